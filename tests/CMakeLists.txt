@@ -1,0 +1,18 @@
+include(KestrelTesting)
+
+# Each folder mirrors a source folder; a folder is added when its part is built.
+set(kestrel_test_dirs protocol)
+if(KESTREL_BUILD_ONBOARD)
+    list(APPEND kestrel_test_dirs onboard integration)
+endif()
+if(KESTREL_BUILD_STATION)
+    list(APPEND kestrel_test_dirs widgets app)
+endif()
+if(KESTREL_BUILD_ONBOARD AND KESTREL_BUILD_STATION)
+    list(APPEND kestrel_test_dirs linkage)
+endif()
+foreach(dir ${kestrel_test_dirs})
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+        add_subdirectory(${dir})
+    endif()
+endforeach()
