@@ -1,0 +1,37 @@
+// The simulated environment's geometry, as the sensor models and the collision check see it.
+// Built from a Scenario (scenario.h). Immutable after construction, so it is safe to query from
+// any thread.
+//
+// Units: metres, world frame (see kestrel/sensors/samples.h).
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace kestrel::sim {
+
+struct RayHit {
+    double distance = 0;        // m along the (unit) direction
+    Eigen::Vector3d point;      // world
+    Eigen::Vector3d normal;     // unit, facing the ray's origin
+};
+
+class World {
+public:
+    virtual ~World() = default;
+
+    // Nearest hit along origin + s * dir for 0 < s <= max_range; dir must be unit length.
+    virtual std::optional<RayHit> cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir,
+                                       double max_range) const = 0;
+
+    // True if any geometry lies within `radius` of `center` (the vehicle's collision sphere).
+    virtual bool intersectsSphere(const Eigen::Vector3d& center, double radius) const = 0;
+
+    // Axis-aligned bounds of all geometry (for the station's view and sanity checks).
+    virtual Eigen::AlignedBox3d bounds() const = 0;
+};
+
+}  // namespace kestrel::sim
