@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "kestrel/protocol/message.h"
 
@@ -32,6 +33,7 @@ class ServerHandshake {
 public:
     enum class State { Greeting, WaitingForAuth, Authenticated, Failed };
 
+    // Throws std::invalid_argument for an empty key or a nonce that is not >= 32 lowercase hex.
     ServerHandshake(std::string key, std::string nonce);
 
     // The two greeting lines (HELLO, AUTH); moves to WaitingForAuth.
@@ -46,6 +48,7 @@ public:
     // Feeds one parsed client message while WaitingForAuth. Anything but a correct `AUTH <mac>`
     // fails the handshake (ERR auth + close). PING is answered with ERR auth as well: nothing but
     // AUTH is accepted before authentication.
+    // Calling it in any other state is a programming error (std::logic_error).
     Outcome receive(const Message& message);
 
     State state() const { return state_; }
@@ -61,13 +64,15 @@ class ClientHandshake {
 public:
     enum class State { WaitingForHello, WaitingForNonce, WaitingForRole, Authenticated, Failed };
 
-    explicit ClientHandshake(std::string key);
+    explicit ClientHandshake(std::string key);  // throws std::invalid_argument for an empty key
 
     struct Step {
         std::optional<Message> send;  // line to send to the server, if any
         bool done = false;            // Authenticated or Failed reached with this message
         std::string error;            // why it failed (server's ERR text or a protocol violation)
     };
+    // Feeds each server line until `done`; ERR at any step fails with the server's line in
+    // `error`. Calling it after `done` is a programming error (std::logic_error).
     Step receive(const Message& message);
 
     State state() const { return state_; }

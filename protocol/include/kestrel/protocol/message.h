@@ -56,20 +56,31 @@ struct ParseResult {
 };
 
 // Parses one line (terminator already removed; a trailing '\r' is tolerated and removed).
-// Checks UTF-8, length, single-space separation, that the verb is in the verb table, and the
-// field count against the table. Numeric validation is left to the typed decoders.
+// Checks UTF-8, control characters (TAB included), length, single-space separation, that the
+// verb is in the verb table, the field count against the table, and each field's syntax: Number
+// fields must satisfy parseNumber, Hex fields be lowercase hex, KeyValue fields be key=value
+// tokens with distinct keys. Range checks and word vocabularies (modes, ERR codes) are left to
+// the typed decoders and the server.
 ParseResult parseLine(std::string_view line);
 
 // Formats a message as a line without terminator. Throws std::invalid_argument if a field is empty,
 // contains a space (except a free-text last field), a control character, or the result is too long.
 std::string formatLine(const Message& message);
 
-// Convenience builders for the replies every command gets.
+// Convenience builders for the replies every command gets. makeOk joins `extra` with single
+// spaces into the OK detail field. makeErr turns control characters and runs of spaces in `text`
+// into one space, trims it, uses "(no reason given)" when empty and truncates it to fit a line,
+// so its result always formats.
 Message makeOk(std::string_view verb, std::vector<std::string> extra = {});
 Message makeErr(ErrorCode code, std::string_view text);
 
-// Numbers on the wire: locale-independent, shortest round-trip or fixed decimals.
+// Numbers on the wire (RLLC.md §2.4): locale-independent. `decimals` >= 0 (at most 17) gives
+// fixed notation with that many decimals ("-0.000" is written "0.000"); `decimals` < 0 the
+// shortest text that reads back to the same double (may use an exponent, e.g. "1e+20").
+// Throws std::invalid_argument for inf/nan or decimals > 17.
 std::string formatNumber(double value, int decimals);
-std::optional<double> parseNumber(std::string_view text);  // rejects inf/nan, trailing junk
+// Accepts exactly -?DIGITS[.DIGITS][(e|E)[+|-]DIGITS]: no leading '+', no bare ".5" or "5.",
+// no inf/nan/hex, no spaces or trailing junk, nothing out of double's range.
+std::optional<double> parseNumber(std::string_view text);
 
 }  // namespace kestrel::rllc

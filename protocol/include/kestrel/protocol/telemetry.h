@@ -12,6 +12,9 @@
 
 namespace kestrel::rllc {
 
+// True when `key` matches [a-z0-9_.]+ (the key syntax of every key=value field).
+bool isValidKey(std::string_view key);
+
 // Ordered key=value pairs. Keys are [a-z0-9_.]+; values contain no spaces or '='.
 struct KeyValues {
     std::vector<std::pair<std::string, std::string>> items;
@@ -21,7 +24,7 @@ struct KeyValues {
     std::optional<double> number(std::string_view key) const;
 };
 
-// Parses key=value tokens; on error returns nullopt and sets `error` (e.g. "field 3 'x' has no '='").
+// Parses tokens[first..] as key=value (keys distinct, values non-empty); on error returns nullopt and sets `error` (e.g. "field 3 'x' has no '='").
 std::optional<KeyValues> parseKeyValues(const std::vector<std::string>& tokens, std::size_t first,
                                         std::string* error);
 std::vector<std::string> formatKeyValues(const KeyValues& kv);
@@ -39,6 +42,8 @@ struct Telemetry {
     bool operator==(const Telemetry&) const = default;
 };
 
+// Numbers are written with fixed decimals: t and positions 3, angles 2, battery 1 (RLLC.md §5).
+// Throws std::invalid_argument when a value is not finite or an `extra` key is a mandatory one.
 Message toMessage(const Telemetry& tel);
 // Requires every mandatory key with a valid number; unknown keys go to `extra`.
 std::optional<Telemetry> telemetryFromMessage(const Message& msg, std::string* error);
