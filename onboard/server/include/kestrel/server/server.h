@@ -1,0 +1,116 @@
+// Server: the RLLC listener of kestrel-onboard (Boost.Asio, one I/O thread).
+//
+// Roles: the first session to authenticate becomes the pilot; every other one is an observer.
+// When the pilot disconnects the pilot seat is free, and the NEXT session to authenticate becomes
+// pilot — sessions already connected as observers stay observers (a role never changes during a
+// session, so an observer is never surprised by suddenly flying the vehicle).
+//
+// Threads: the io_context passed in must be run by exactly one thread (the I/O thread); all
+// sessions live on it. broadcast(), stop(), stats() and statusReport() are thread-safe and may be
+// called from any thread (they post to the I/O thread). listen() is called before the I/O thread
+// runs, or on it.
+#pragma once
+
+#include <atomic>
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/ip/tcp.hpp>
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "kestrel/protocol/handshake.h"
+#include "kestrel/protocol/message.h"
+#include "kestrel/protocol/telemetry.h"
+#include "kestrel/server/command_dispatcher.h"
+#include "kestrel/server/messenger.h"
+#include "kestrel/server/write_queue.h"
+
+namespace kestrel::server {
+
+class Session;
+
+struct ServerConfig {
+    std::string banner = "kestrel-onboard";  // HELLO RLLC/1 <banner>
+    double handshake_timeout_s = 10.0;       // s; unauthenticated connections are closed after it
+    double stall_timeout_s = 10.0;           // s; a full queue without write progress → close
+    double close_linger_s = 2.0;             // s; how long a closing session may flush its queue
+    std::size_t write_queue_bytes = WriteQueue::kDefaultCapacityBytes;  // per session
+    std::size_t max_sessions = 64;  // further connections get ERR busy
+};
+
+struct ServerStats {
+    std::uint64_t connections = 0;    // TCP connections accepted
+    std::uint64_t authenticated = 0;  // sessions that passed the handshake ("clients served")
+    std::uint64_t auth_failures = 0;
+    std::uint64_t commands = 0;     // commands dispatched after authentication
+    std::uint64_t tel_written = 0;  // TEL lines written to client sockets (all sessions)
+    std::uint64_t tel_dropped = 0;  // TEL lines dropped for slow clients
+    std::uint64_t slow_closed = 0;  // sessions closed because their queue overflowed or stalled
+    std::size_t open_sessions = 0;
+    bool pilot_present = false;
+};
+
+class Server {
+  public:
+    Server(boost::asio::io_context& io, ServerConfig config, std::string key,
+           const CommandDispatcher& dispatcher, Messenger& messenger);
+    ~Server();
+    Server(const Server&) = delete;
+    Server& operator=(const Server&) = delete;
+
+    // Binds and listens on `endpoint` (port 0 = ephemeral) and starts accepting; returns the bound
+    // endpoint. Throws boost::system::system_error (e.g. address in use).
+    boost::asio::ip::tcp::endpoint listen(const boost::asio::ip::tcp::endpoint& endpoint);
+
+    // Sends `message` to every authenticated session. TEL lines may be dropped for slow clients.
+    void broadcast(const rllc::Message& message);
+
+    // Stops accepting and closes every session (each may flush for close_linger_s).
+    void stop();
+
+    ServerStats stats() const;
+    // state=ok|off rate_hz=0 (event-driven) clients=<open> pilot=yes|no served=<n> ...
+    rllc::KeyValues statusReport() const;
+
+    const ServerConfig& config() const { return config_; }
+
+  private:
+    friend class Session;
+    // Session callbacks (I/O thread).
+    rllc::Role assignRole(Session& session);
+    void sessionClosed(Session& session);
+    const CommandDispatcher& dispatcher() const { return dispatcher_; }
+    Messenger& messenger() { return messenger_; }
+    const std::string& key() const { return key_; }
+    boost::asio::io_context& io() { return io_; }
+
+    void doAccept();
+    void deliverLog(const Messenger::Entry& entry);
+
+    boost::asio::io_context& io_;
+    const ServerConfig config_;
+    const std::string key_;
+    const CommandDispatcher& dispatcher_;
+    Messenger& messenger_;
+    boost::asio::ip::tcp::acceptor acceptor_;
+    std::map<std::uint64_t, std::shared_ptr<Session>> sessions_;  // I/O thread only
+    std::optional<std::uint64_t> pilot_;                          // I/O thread only
+    std::uint64_t next_id_ = 1;
+    bool stopping_ = false;
+
+    std::atomic<bool> listening_{false};
+    std::atomic<std::uint64_t> connections_{0};
+    std::atomic<std::uint64_t> authenticated_{0};
+    std::atomic<std::uint64_t> auth_failures_{0};
+    std::atomic<std::uint64_t> commands_{0};
+    std::atomic<std::uint64_t> tel_written_{0};
+    std::atomic<std::uint64_t> tel_dropped_{0};
+    std::atomic<std::uint64_t> slow_closed_{0};
+    std::atomic<std::size_t> open_sessions_{0};
+    std::atomic<bool> pilot_present_{false};
+};
+
+}  // namespace kestrel::server

@@ -1,0 +1,90 @@
+// Session: one RLLC client connection (one TCP socket), from greeting to close.
+//
+//  1. Sends `HELLO RLLC/1 <banner>` and `AUTH <nonce>` (rllc::ServerHandshake).
+//  2. Until authenticated, every line must be a correct `AUTH <mac>`; anything else (a wrong MAC,
+//     another verb, a malformed or too long line) is answered `ERR auth ...` and the connection is
+//     closed. A client that has not authenticated within the handshake timeout (10 s) is told so
+//     and closed.
+//  3. On success the Server assigns the role; the session sends `OK pilot|observer`, then the
+//     messenger's backlog as MSG lines, then receives broadcasts (TEL, MSG).
+//  4. Each line after that is parsed (errors → `ERR <code> <text>`, the connection stays open;
+//     too long → `ERR toolong`) and dispatched by the CommandDispatcher.
+// Output goes through a bounded WriteQueue: a slow client loses TEL lines first; if even the
+// other lines do not fit, or a full queue has made no write progress for the stall timeout, the
+// session is closed with a logged warning. Nothing here blocks.
+//
+// Threads: every member runs on the server's I/O thread (a single-threaded io_context).
+#pragma once
+
+#include <array>
+#include <boost/asio/ip/tcp.hpp>
+#include <boost/asio/steady_timer.hpp>
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "kestrel/protocol/handshake.h"
+#include "kestrel/protocol/line_framer.h"
+#include "kestrel/protocol/message.h"
+#include "kestrel/server/write_queue.h"
+
+namespace kestrel::server {
+
+class Server;
+
+class Session : public std::enable_shared_from_this<Session> {
+  public:
+    Session(boost::asio::ip::tcp::socket socket, std::uint64_t id, Server& server);
+
+    void start();
+    // Refuses the connection (`ERR busy <reason>`) and closes it once written.
+    void refuse(std::string_view reason);
+
+    // A broadcast line (already formatted, with '\n'); ignored until authenticated.
+    void deliver(const std::string& line, bool droppable);
+    // A messenger line with its sequence number; skipped if the backlog already carried it.
+    void deliverLog(std::uint64_t seq, const std::string& line);
+
+    // Closes the socket now. `reason` is logged.
+    void close(std::string_view reason);
+    // Stops reading; closes once the queued output is written (at most close_linger_s later).
+    void closeAfterFlush(std::string reason);
+
+    std::uint64_t id() const { return id_; }
+    bool authenticated() const { return authenticated_; }
+    bool closed() const { return closed_; }
+    rllc::Role role() const { return role_; }
+    const std::string& peer() const { return peer_; }
+
+  private:
+    void doRead();
+    void onLine(std::string line);
+    void onTooLong();
+    void handshakeLine(const std::string& line);
+    void failHandshake(std::string text);
+    void send(const rllc::Message& message);
+    void enqueue(std::string bytes, bool droppable);
+    void doWrite();
+
+    boost::asio::ip::tcp::socket socket_;
+    const std::uint64_t id_;
+    Server& server_;
+    std::string peer_;
+    boost::asio::steady_timer timer_;  // handshake deadline, then the linger on close
+    rllc::LineFramer framer_;
+    rllc::ServerHandshake handshake_;
+    WriteQueue queue_;
+    std::array<char, 4096> read_buffer_{};
+    std::chrono::steady_clock::time_point write_started_{};
+    rllc::Role role_ = rllc::Role::Observer;
+    bool authenticated_ = false;
+    bool closing_ = false;  // no more input is processed; close once the queue is flushed
+    bool closed_ = false;
+    std::string close_reason_;
+    std::uint64_t log_seen_ = 0;  // highest messenger seq delivered
+};
+
+}  // namespace kestrel::server

@@ -1,0 +1,258 @@
+#include "kestrel/server/session.h"
+
+#include <boost/asio/write.hpp>
+#include <exception>
+
+#include "kestrel/server/log.h"
+#include "kestrel/server/server.h"
+
+namespace kestrel::server {
+namespace {
+
+std::chrono::steady_clock::duration seconds(double s) {
+    return std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(s));
+}
+
+std::string describePeer(const boost::asio::ip::tcp::socket& socket) {
+    boost::system::error_code ec;
+    const auto ep = socket.remote_endpoint(ec);
+    if (ec) return "?";
+    return ep.address().to_string() + ":" + std::to_string(ep.port());
+}
+
+}  // namespace
+
+Session::Session(boost::asio::ip::tcp::socket socket, std::uint64_t id, Server& server)
+    : socket_(std::move(socket)),
+      id_(id),
+      server_(server),
+      peer_(describePeer(socket_)),
+      timer_(socket_.get_executor()),
+      framer_(rllc::kMaxLineBytes),
+      handshake_(server.key(), rllc::makeNonce()),
+      queue_(server.config().write_queue_bytes) {
+    boost::system::error_code ec;
+    socket_.set_option(boost::asio::ip::tcp::no_delay(true), ec);  // small lines, low lag
+}
+
+void Session::start() {
+    logInfo("Server", "session " + std::to_string(id_) + " connected from " + peer_);
+    for (const auto& line : handshake_.greeting(server_.config().banner))
+        send(line);
+    auto self = shared_from_this();
+    timer_.expires_after(seconds(server_.config().handshake_timeout_s));
+    timer_.async_wait([self](const boost::system::error_code& ec) {
+        if (ec || self->authenticated_ || self->closing_ || self->closed_) return;
+        ++self->server_.auth_failures_;
+        self->send(rllc::makeErr(
+            rllc::ErrorCode::Auth,
+            "no valid AUTH within " +
+                rllc::formatNumber(self->server_.config().handshake_timeout_s, 1) + " s; closing"));
+        self->closeAfterFlush("handshake timed out");
+    });
+    doRead();
+}
+
+void Session::refuse(std::string_view reason) {
+    send(rllc::makeErr(rllc::ErrorCode::Busy, std::string(reason)));
+    closeAfterFlush("refused: " + std::string(reason));
+}
+
+void Session::doRead() {
+    auto self = shared_from_this();
+    socket_.async_read_some(
+        boost::asio::buffer(read_buffer_),
+        [self](const boost::system::error_code& ec, std::size_t n) {
+            if (self->closed_) return;
+            if (ec) {
+                self->close(ec == boost::asio::error::eof ? "client closed the connection"
+                                                          : "read failed: " + ec.message());
+                return;
+            }
+            std::vector<rllc::LineFramer::Event> events;
+            self->framer_.feed(std::string_view(self->read_buffer_.data(), n), events);
+            for (auto& event : events) {
+                if (self->closing_ || self->closed_) break;
+                if (event.kind == rllc::LineFramer::Event::Kind::TooLong) {
+                    self->onTooLong();
+                } else {
+                    self->onLine(std::move(event.line));
+                }
+            }
+            if (!self->closing_ && !self->closed_) self->doRead();
+        });
+}
+
+void Session::onTooLong() {
+    const std::string text =
+        "line longer than " + std::to_string(rllc::kMaxLineBytes) + " bytes dropped";
+    if (!authenticated_) {
+        failHandshake(text + "; expected AUTH <mac>");
+        return;
+    }
+    send(rllc::makeErr(rllc::ErrorCode::TooLong, text));
+}
+
+void Session::onLine(std::string line) {
+    if (!authenticated_) {
+        handshakeLine(line);
+        return;
+    }
+    const rllc::ParseResult parsed = rllc::parseLine(line);
+    if (!parsed.ok()) {
+        send(rllc::makeErr(parsed.error.code, parsed.error.text));
+        return;
+    }
+    ++server_.commands_;
+    DispatchResult result;
+    try {
+        result = server_.dispatcher().dispatch(SessionInfo{id_, role_}, *parsed.message);
+    } catch (const std::exception& e) {
+        logError("Server", "handler for " + parsed.message->verb + " failed: " + e.what());
+        result = DispatchResult::reply(rllc::makeErr(
+            rllc::ErrorCode::Internal, parsed.message->verb + " failed inside the daemon"));
+    }
+    for (const auto& reply : result.replies)
+        send(reply);
+    if (result.close) closeAfterFlush("client sent QUIT");
+}
+
+void Session::handshakeLine(const std::string& line) {
+    const rllc::ParseResult parsed = rllc::parseLine(line);
+    if (!parsed.ok()) {
+        failHandshake(parsed.error.text + "; expected AUTH <mac>");
+        return;
+    }
+    const rllc::ServerHandshake::Outcome outcome = handshake_.receive(*parsed.message);
+    if (!outcome.authenticated) {
+        ++server_.auth_failures_;
+        send(outcome.reply.value_or(rllc::makeErr(rllc::ErrorCode::Auth, "handshake failed")));
+        closeAfterFlush("authentication failed");
+        return;
+    }
+    authenticated_ = true;
+    timer_.cancel();
+    role_ = server_.assignRole(*this);
+    logInfo("Server", "session " + std::to_string(id_) + " (" + peer_ + ") authenticated as " +
+                          std::string(rllc::toString(role_)));
+    send(rllc::makeOk(rllc::toString(role_)));
+    for (const auto& entry : server_.messenger().backlog()) {
+        send(rllc::toMessage(entry.message));
+        log_seen_ = entry.seq;
+    }
+}
+
+void Session::failHandshake(std::string text) {
+    ++server_.auth_failures_;
+    send(rllc::makeErr(rllc::ErrorCode::Auth, text));
+    closeAfterFlush("handshake failed: " + text);
+}
+
+void Session::deliver(const std::string& line, bool droppable) {
+    if (!authenticated_ || closing_ || closed_) return;
+    enqueue(line, droppable);
+}
+
+void Session::deliverLog(std::uint64_t seq, const std::string& line) {
+    if (!authenticated_ || closing_ || closed_ || seq <= log_seen_) return;
+    log_seen_ = seq;
+    enqueue(line, false);
+}
+
+void Session::send(const rllc::Message& message) {
+    if (closed_) return;
+    std::string bytes;
+    try {
+        bytes = rllc::formatLine(message);
+    } catch (const std::exception& e) {
+        logError("Server", "not sending malformed " + message.verb + " line: " + e.what());
+        return;
+    }
+    bytes.push_back('\n');
+    enqueue(std::move(bytes), message.verb == "TEL");
+}
+
+void Session::enqueue(std::string bytes, bool droppable) {
+    if (closed_) return;
+    switch (queue_.push(std::move(bytes), droppable)) {
+        case WriteQueue::PushResult::Queued:
+            break;
+        case WriteQueue::PushResult::Dropped: {
+            ++server_.tel_dropped_;
+            const auto stalled = std::chrono::steady_clock::now() - write_started_;
+            if (queue_.writing() && stalled > seconds(server_.config().stall_timeout_s)) {
+                logWarning("Server", "session " + std::to_string(id_) + " (" + peer_ +
+                                         ") made no write progress for " +
+                                         rllc::formatNumber(server_.config().stall_timeout_s, 1) +
+                                         " s; closing it");
+                server_.slow_closed_ += 1;
+                close("client stalled");
+                return;
+            }
+            break;
+        }
+        case WriteQueue::PushResult::Overflow:
+            logWarning("Server", "session " + std::to_string(id_) + " (" + peer_ +
+                                     ") is too slow: its " +
+                                     std::to_string(queue_.capacity() / 1024) +
+                                     " KiB output queue is full; closing it");
+            server_.slow_closed_ += 1;
+            close("output queue overflow");
+            return;
+    }
+    if (!queue_.writing()) doWrite();
+}
+
+void Session::doWrite() {
+    if (closed_ || queue_.writing() || !queue_.hasQueued()) return;
+    const std::string& batch = queue_.beginWrite();
+    write_started_ = std::chrono::steady_clock::now();
+    auto self = shared_from_this();
+    boost::asio::async_write(socket_, boost::asio::buffer(batch),
+                             [self](const boost::system::error_code& ec, std::size_t) {
+                                 if (self->closed_) return;
+                                 if (ec) {
+                                     self->close("write failed: " + ec.message());
+                                     return;
+                                 }
+                                 self->server_.tel_written_ += self->queue_.inFlightDroppable();
+                                 self->queue_.endWrite();
+                                 if (self->queue_.hasQueued()) {
+                                     self->doWrite();
+                                 } else if (self->closing_) {
+                                     self->close(self->close_reason_);
+                                 }
+                             });
+}
+
+void Session::closeAfterFlush(std::string reason) {
+    if (closing_ || closed_) return;
+    closing_ = true;
+    close_reason_ = std::move(reason);
+    if (queue_.idle()) {
+        close(close_reason_);
+        return;
+    }
+    // A client that does not read must not keep the session alive: bounded linger.
+    auto self = shared_from_this();
+    timer_.expires_after(seconds(server_.config().close_linger_s));
+    timer_.async_wait([self](const boost::system::error_code& ec) {
+        if (!ec) self->close(self->close_reason_ + " (output not flushed)");
+    });
+}
+
+void Session::close(std::string_view reason) {
+    if (closed_) return;
+    closed_ = true;
+    closing_ = true;
+    timer_.cancel();
+    boost::system::error_code ec;
+    socket_.shutdown(boost::asio::ip::tcp::socket::shutdown_both, ec);
+    socket_.close(ec);
+    logInfo("Server",
+            "session " + std::to_string(id_) + " (" + peer_ + ") closed: " + std::string(reason));
+    server_.sessionClosed(*this);
+}
+
+}  // namespace kestrel::server
