@@ -26,7 +26,8 @@ constexpr std::array<FieldSpec, 2> kOk{{
     {"detail", K::Text, "", kOpt, "verb-specific result (key=value pairs or text)"},
 }};
 constexpr std::array<FieldSpec, 2> kErr{{
-    {"code", K::Word, "", kReq, "syntax|unknown|range|role|state|auth|toolong|unsupported|busy|internal"},
+    {"code", K::Word, "", kReq,
+     "syntax|unknown|range|role|state|auth|toolong|unsupported|busy|internal"},
     {"text", K::Text, "", kReq, "human-readable reason"},
 }};
 constexpr std::array<FieldSpec, 1> kToken{{
@@ -151,8 +152,7 @@ const std::array<VerbSpec, 27> kTable{{
      "descend and land where the vehicle is"},
     {"HOLD", D::ClientToServer, kNone, kMoves, kPost, kAny, "control",
      "stop and hold the current position"},
-    {"GOTO", D::ClientToServer, kXyz, kMoves, kPost, kAny, "control",
-     "fly to a world position"},
+    {"GOTO", D::ClientToServer, kXyz, kMoves, kPost, kAny, "control", "fly to a world position"},
     {"MOVE", D::ClientToServer, kDxyz, kMoves, kPost, kAny, "control",
      "fly by an offset from the current target"},
     {"YAW", D::ClientToServer, kYaw, kMoves, kPost, kAny, "control", "turn to an absolute heading"},
@@ -166,8 +166,7 @@ const std::array<VerbSpec, 27> kTable{{
      "mission scripts only: wait until reached or for seconds"},
     {"STREAM", D::ClientToServer, kStream, kStill, kPost, kAny, "slam",
      "subscribe to or leave the SCAN or MAP stream"},
-    {"SCAN", D::ServerToClient, kScan, kStill, kPost, kAny, "slam",
-     "one LiDAR scan, compact"},
+    {"SCAN", D::ServerToClient, kScan, kStill, kPost, kAny, "slam", "one LiDAR scan, compact"},
     {"MAP", D::ServerToClient, kMap, kStill, kPost, kAny, "slam",
      "incremental map update: points added since the last one"},
     {"MAPSYNC", D::ClientToServer, kMapSync, kStill, kPost, kAny, "slam",
@@ -176,11 +175,15 @@ const std::array<VerbSpec, 27> kTable{{
      "simulation only: inject or clear a sensor fault"},
 }};
 
-char upper(char c) { return (c >= 'a' && c <= 'z') ? static_cast<char>(c - 'a' + 'A') : c; }
+char upper(char c) {
+    return (c >= 'a' && c <= 'z') ? static_cast<char>(c - 'a' + 'A') : c;
+}
 
 }  // namespace
 
-std::span<const VerbSpec> verbTable() { return kTable; }
+std::span<const VerbSpec> verbTable() {
+    return kTable;
+}
 
 const VerbSpec* findVerb(std::string_view verb) {
     for (const auto& spec : kTable) {
@@ -207,20 +210,28 @@ std::size_t maxFields(const VerbSpec& spec) {
 
 std::string_view toString(Direction d) {
     switch (d) {
-        case Direction::ClientToServer: return "C→S";
-        case Direction::ServerToClient: return "S→C";
-        case Direction::Both: return "both";
+        case Direction::ClientToServer:
+            return "C→S";
+        case Direction::ServerToClient:
+            return "S→C";
+        case Direction::Both:
+            return "both";
     }
     return "?";
 }
 
 std::string_view toString(FieldKind k) {
     switch (k) {
-        case FieldKind::Word: return "word";
-        case FieldKind::Number: return "number";
-        case FieldKind::Hex: return "hex";
-        case FieldKind::KeyValue: return "key=value…";
-        case FieldKind::Text: return "text";
+        case FieldKind::Word:
+            return "word";
+        case FieldKind::Number:
+            return "number";
+        case FieldKind::Hex:
+            return "hex";
+        case FieldKind::KeyValue:
+            return "key=value…";
+        case FieldKind::Text:
+            return "text";
     }
     return "?";
 }
