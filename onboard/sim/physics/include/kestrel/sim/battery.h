@@ -1,0 +1,48 @@
+// LiPo flight battery of the seed's hexacopter (4S, 14.8 V nominal, thesis §5.3).
+//
+// Model: the current is the avionics' constant draw plus the motors' draw, which scales with
+// thrust as (thrust / hover thrust)^1.5 (momentum theory: induced power ~ T^1.5). The charge is
+// integrated (Coulomb counting); the open-circuit voltage follows a piecewise-linear LiPo curve
+// of the state of charge, minus the internal resistance times the current (sag under load).
+// Defaults: 5 Ah, 24 A motors at hover + 1 A avionics = 25 A, so hover lasts 5/25 h = 12 min.
+// Not thread-safe; advanced by the simulator's thread only.
+#pragma once
+
+#include <optional>
+#include <string>
+
+namespace kestrel::sim {
+
+struct BatteryConfig {
+    int cells = 4;                      // series cells
+    double capacity_ah = 5.0;           // Ah, usable capacity
+    double hover_current_a = 24.0;      // A drawn by the motors at hover thrust
+    double avionics_current_a = 1.0;    // A drawn by computer and sensors, always
+    double current_exponent = 1.5;      // motor current ~ (thrust / hover thrust)^exponent
+    double internal_resistance = 0.02;  // Ω, whole pack
+    double initial_charge = 1.0;        // fraction 0..1 at start
+};
+
+// Empty when the config is valid, otherwise the reason (names the field).
+std::optional<std::string> validate(const BatteryConfig& c);
+
+class Battery {
+  public:
+    explicit Battery(const BatteryConfig& config);
+
+    // Drains for dt seconds at thrust `thrust_ratio` = thrust / hover thrust (0 when motors off).
+    void drain(double dt, double thrust_ratio);
+
+    double fraction() const { return charge_ah_ / config_.capacity_ah; }  // 0..1
+    double percent() const { return 100.0 * fraction(); }
+    double current() const { return current_a_; }  // A, last drain step
+    double voltage() const;                        // V, terminal voltage under the last current
+    bool empty() const { return charge_ah_ <= 0.0; }
+
+  private:
+    BatteryConfig config_;
+    double charge_ah_;
+    double current_a_ = 0;
+};
+
+}  // namespace kestrel::sim

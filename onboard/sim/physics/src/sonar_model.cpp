@@ -1,0 +1,68 @@
+#include "kestrel/sim/sonar_model.h"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "kestrel/sim/attitude.h"
+
+namespace kestrel::sim {
+
+std::optional<std::string> validate(const SonarConfig& c) {
+    if (!(c.rate_hz > 0)) return "sonar.rate_hz must be > 0";
+    if (!(c.min_range >= 0)) return "sonar.min_range must be >= 0";
+    if (!(c.max_range > c.min_range)) return "sonar.max_range must be > min_range";
+    if (!(c.relock_range > c.min_range && c.relock_range <= c.max_range))
+        return "sonar.relock_range must be in (min_range, max_range]";
+    if (!(c.cone_angle >= 0 && c.cone_angle < std::numbers::pi))
+        return "sonar.cone_angle must be in [0, pi)";
+    if (c.rays_per_ring < 1) return "sonar.rays_per_ring must be >= 1";
+    if (!(c.range_sigma >= 0)) return "sonar.range_sigma must be >= 0";
+    if (!(c.resolution > 0)) return "sonar.resolution must be > 0";
+    return std::nullopt;
+}
+
+SonarModel::SonarModel(const SonarConfig& config, std::mt19937_64 rng)
+    : config_(config), rng_(rng) {
+    rays_body_.emplace_back(0, 0, -1);
+    const double half = config_.cone_angle / 2;
+    if (half > 0) {
+        for (const double off : {half / 2, half}) {
+            for (int i = 0; i < config_.rays_per_ring; ++i) {
+                const double az = 2.0 * std::numbers::pi * i / config_.rays_per_ring;
+                rays_body_.emplace_back(std::sin(off) * std::cos(az), std::sin(off) * std::sin(az),
+                                        -std::cos(off));
+            }
+        }
+    }
+}
+
+std::optional<double> SonarModel::nearestEcho(const VehicleState& s, const World& world) const {
+    const Eigen::Matrix3d r = rotationFromEuler(s.roll, s.pitch, s.yaw);
+    std::optional<double> best;
+    for (const auto& ray : rays_body_) {
+        const auto hit = world.cast(s.position, r * ray, config_.max_range);
+        if (hit && (!best || hit->distance < *best)) best = hit->distance;
+    }
+    return best;
+}
+
+sensors::SonarSample SonarModel::sample(double t, const VehicleState& s, const World& world) {
+    sensors::SonarSample out;
+    out.t = t;
+    const auto echo = nearestEcho(s, world);
+    if (!echo)
+        locked_ = false;
+    else if (!locked_ && *echo <= config_.relock_range)
+        locked_ = true;
+    const double noise = config_.range_sigma * normal_(rng_);  // drawn always: stream stays aligned
+    if (!locked_) {
+        out.range = std::numeric_limits<double>::quiet_NaN();
+        return out;
+    }
+    const double measured = std::max(config_.min_range, *echo + noise);
+    out.range = std::round(measured / config_.resolution) * config_.resolution;
+    return out;
+}
+
+}  // namespace kestrel::sim
