@@ -1,0 +1,59 @@
+// Link: the station's one connection to a vehicle, behind an interface so that the GUI runs the
+// same code against TCP (TcpLink), a replay, or a test double. A Link moves RLLC lines and reports
+// what they mean: telemetry, messenger entries, its state and the session's role.
+// GUI thread only (signals are emitted from the Qt event loop).
+#pragma once
+
+#include <QMetaType>
+#include <QObject>
+#include <QString>
+
+#include "kestrel/protocol/handshake.h"
+#include "kestrel/protocol/telemetry.h"
+
+namespace kestrel::station {
+
+struct Endpoint {
+    QString host;
+    quint16 port = 0;
+    QString key;  // the shared RLLC key (content of the key file)
+};
+
+struct LinkStatus {
+    enum class State { Disconnected, Connecting, Authenticating, Connected, Reconnecting, Failed };
+    State state = State::Disconnected;
+    std::optional<rllc::Role> role;  // set while Connected
+    QString reason;                  // why the last attempt ended (Reconnecting, Failed)
+    int retry_in_ms = -1;            // >= 0: next attempt scheduled in this many ms
+    bool auth_failed = false;        // the server refused our key (Failed)
+};
+
+class Link : public QObject {
+    Q_OBJECT
+  public:
+    using QObject::QObject;
+    ~Link() override = default;
+
+    virtual void open(const Endpoint& endpoint) = 0;  // connects, and reconnects until close()
+    virtual void close() = 0;
+    // Sends one line verbatim (no terminator). False, with nothing sent, unless Connected.
+    virtual bool send(const QString& line) = 0;
+    virtual LinkStatus status() const = 0;
+
+  signals:
+    void lineReceived(const QString& line);  // every line from the server, handshake included
+    void lineSent(const QString& line);      // every line we sent, AUTH included
+    void statusChanged(const kestrel::station::LinkStatus& status);
+    void roleChanged(kestrel::rllc::Role role);
+    void telemetryReceived(const kestrel::rllc::Telemetry& telemetry);
+    void messageReceived(kestrel::rllc::Level level, const QString& source, const QString& text);
+    // Something about the link the operator should know (a malformed line, a dropped long line).
+    void problem(const QString& text);
+};
+
+QString describe(LinkStatus::State state);
+
+}  // namespace kestrel::station
+
+Q_DECLARE_METATYPE(kestrel::station::LinkStatus)
+Q_DECLARE_METATYPE(kestrel::rllc::Telemetry)

@@ -1,0 +1,37 @@
+// The station's command line (QCommandLineParser), parsed into a plain struct so the wiring and
+// the tests share one definition.
+#pragma once
+
+#include <QString>
+#include <QStringList>
+
+#include <optional>
+
+namespace kestrel::station {
+
+struct StationOptions {
+    QString connect;   // HOST:PORT, empty = none
+    QString key_file;  // with --connect
+    bool sim = false;  // --sim [SCENARIO]
+    QString scenario = QStringLiteral("arena");
+    QString onboard;  // --onboard PATH, empty = next to our own binary
+    bool smoke_test = false;
+};
+
+struct ParsedOptions {
+    std::optional<StationOptions> options;
+    QString error;          // when !options and not help/version
+    bool exit_now = false;  // --help or --version printed; exit 0
+};
+
+// `arguments` includes the program name (QCoreApplication::arguments()). Prints --help/--version.
+ParsedOptions parseOptions(const QStringList& arguments);
+
+struct HostPort {
+    QString host;
+    quint16 port = 0;
+};
+// "host:port" with a port 1..65535; the error names what is wrong.
+std::optional<HostPort> parseHostPort(const QString& text, QString* error);
+
+}  // namespace kestrel::station

@@ -1,0 +1,66 @@
+// kestrel-station: the ground station. See --help and README.md.
+#include <QApplication>
+#include <QSettings>
+
+#include <cstdio>
+
+#include "kestrel/protocol/key_file.h"
+#include "kestrel/station/options.h"
+#include "kestrel/station/smoke_test.h"
+#include "kestrel/station/station.h"
+
+using namespace kestrel::station;
+
+int main(int argc, char** argv) {
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName(QStringLiteral("Kestrel"));
+    QApplication::setApplicationName(QStringLiteral("kestrel-station"));
+    QApplication::setApplicationVersion(QStringLiteral(KESTREL_VERSION));
+
+    const ParsedOptions parsed = parseOptions(QApplication::arguments());
+    if (parsed.exit_now) return 0;
+    if (!parsed.options) {
+        std::fprintf(stderr, "kestrel-station: %s (see --help)\n", qPrintable(parsed.error));
+        return 2;
+    }
+    const StationOptions& o = *parsed.options;
+
+    Station station;
+    station.window().show();
+
+    std::unique_ptr<SmokeTest> smoke;
+    if (o.smoke_test) {
+        smoke = std::make_unique<SmokeTest>(station.link());
+        // Queued: a failure reported before exec() starts must still end the event loop.
+        QObject::connect(
+            smoke.get(), &SmokeTest::done, &app,
+            [](bool ok, const QString& line) {
+                std::fprintf(ok ? stdout : stderr, "%s\n", qPrintable(line));
+                std::fflush(ok ? stdout : stderr);
+                QCoreApplication::exit(ok ? 0 : 1);
+            },
+            Qt::QueuedConnection);
+        QObject::connect(&station, &Station::simFailed, smoke.get(), &SmokeTest::fail);
+    }
+
+    if (o.sim) {
+        SimConfig sim;
+        sim.onboard_path = o.onboard.isEmpty() ? SimProcess::defaultOnboardPath() : o.onboard;
+        sim.scenario = o.scenario;
+        station.startSim(sim);
+    } else if (!o.connect.isEmpty()) {
+        QString error;
+        const auto hp = parseHostPort(o.connect, &error);  // validated by parseOptions
+        const kestrel::rllc::KeyFileResult key =
+            kestrel::rllc::loadKeyFile(o.key_file.toStdString(), false);
+        if (!key.ok) {
+            std::fprintf(stderr, "kestrel-station: %s\n", key.error.c_str());
+            if (o.smoke_test) std::fprintf(stderr, "smoke-test: failed: %s\n", key.error.c_str());
+            return o.smoke_test ? 1 : 2;
+        }
+        QSettings().setValue(QStringLiteral("connect/address"), o.connect);
+        QSettings().setValue(QStringLiteral("connect/keyFile"), o.key_file);
+        station.connectTo(Endpoint{hp->host, hp->port, QString::fromStdString(key.key)});
+    }
+    return QApplication::exec();
+}

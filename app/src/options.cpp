@@ -1,0 +1,126 @@
+#include "kestrel/station/options.h"
+
+#include <QCommandLineParser>
+#include <QCoreApplication>
+
+#include <cstdio>
+
+namespace kestrel::station {
+
+std::optional<HostPort> parseHostPort(const QString& text, QString* error) {
+    const qsizetype colon = text.lastIndexOf(QLatin1Char(':'));
+    if (colon <= 0) {
+        *error = QCoreApplication::translate("options", "'%1' is not HOST:PORT").arg(text);
+        return std::nullopt;
+    }
+    bool ok = false;
+    const uint port = text.mid(colon + 1).toUInt(&ok);
+    if (!ok || port == 0 || port > 65535) {
+        *error = QCoreApplication::translate("options", "'%1' has no port in 1..65535").arg(text);
+        return std::nullopt;
+    }
+    return HostPort{text.left(colon), static_cast<quint16>(port)};
+}
+
+ParsedOptions parseOptions(const QStringList& arguments) {
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QCoreApplication::translate(
+        "options", "Kestrel ground station: talks RLLC to kestrel-onboard."));
+    const QCommandLineOption help = parser.addHelpOption();
+    const QCommandLineOption version = parser.addVersionOption();
+    const QCommandLineOption connect(
+        QStringLiteral("connect"),
+        QCoreApplication::translate("options", "Connect to a running kestrel-onboard."),
+        QStringLiteral("HOST:PORT"));
+    const QCommandLineOption key_file(
+        QStringLiteral("key-file"),
+        QCoreApplication::translate("options", "The RLLC key file (with --connect)."),
+        QStringLiteral("F"));
+    const QCommandLineOption sim(
+        QStringLiteral("sim"), QCoreApplication::translate(
+                                   "options",
+                                   "Start kestrel-onboard --sim as a child on a free loopback port "
+                                   "with a fresh key and connect to it. Optional argument: the "
+                                   "scenario (default arena), e.g. --sim=arena or --sim arena."));
+    const QCommandLineOption onboard(
+        QStringLiteral("onboard"),
+        QCoreApplication::translate("options",
+                                    "The kestrel-onboard binary for --sim (default: next to this "
+                                    "program)."),
+        QStringLiteral("PATH"));
+    const QCommandLineOption smoke(
+        QStringLiteral("smoke-test"),
+        QCoreApplication::translate("options",
+                                    "Connect, wait for the first TEL (20 s at most), print the "
+                                    "result and exit: 0 on success, 1 with the reason."));
+    parser.addOptions({connect, key_file, sim, onboard, smoke});
+
+    // QCommandLineParser has no optional option values: accept `--sim=SCENARIO`, and take a
+    // following word that is not an option as the scenario (`--sim arena`).
+    QStringList args;
+    QString scenario;
+    for (qsizetype i = 0; i < arguments.size(); ++i) {
+        const QString& a = arguments.at(i);
+        if (a.startsWith(QLatin1String("--sim="))) {
+            scenario = a.mid(6);
+            args << QStringLiteral("--sim");
+        } else if (a == QLatin1String("--sim") && i + 1 < arguments.size() &&
+                   !arguments.at(i + 1).startsWith(QLatin1Char('-'))) {
+            scenario = arguments.at(++i);
+            args << a;
+        } else {
+            args << a;
+        }
+    }
+
+    ParsedOptions result;
+    if (!parser.parse(args)) {
+        result.error = parser.errorText();
+        return result;
+    }
+    if (parser.isSet(help)) {
+        std::fputs(qPrintable(parser.helpText()), stdout);
+        result.exit_now = true;
+        return result;
+    }
+    if (parser.isSet(version)) {
+        parser.showVersion();  // exits
+    }
+    if (!parser.positionalArguments().isEmpty()) {
+        result.error = QCoreApplication::translate("options", "unexpected argument '%1'")
+                           .arg(parser.positionalArguments().first());
+        return result;
+    }
+    StationOptions o;
+    o.connect = parser.value(connect);
+    o.key_file = parser.value(key_file);
+    o.sim = parser.isSet(sim);
+    if (!scenario.isEmpty()) o.scenario = scenario;
+    o.onboard = parser.value(onboard);
+    o.smoke_test = parser.isSet(smoke);
+    if (o.sim && !o.connect.isEmpty()) {
+        result.error =
+            QCoreApplication::translate("options", "--sim and --connect exclude each other");
+        return result;
+    }
+    if (!o.connect.isEmpty()) {
+        QString error;
+        if (!parseHostPort(o.connect, &error)) {
+            result.error = QStringLiteral("--connect: ") + error;
+            return result;
+        }
+        if (o.key_file.isEmpty()) {
+            result.error = QCoreApplication::translate("options", "--connect needs --key-file");
+            return result;
+        }
+    }
+    if (o.smoke_test && !o.sim && o.connect.isEmpty()) {
+        result.error =
+            QCoreApplication::translate("options", "--smoke-test needs --sim or --connect");
+        return result;
+    }
+    result.options = o;
+    return result;
+}
+
+}  // namespace kestrel::station

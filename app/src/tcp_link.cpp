@@ -1,0 +1,217 @@
+#include "kestrel/station/tcp_link.h"
+
+#include "kestrel/protocol/message.h"
+
+namespace kestrel::station {
+
+QString describe(LinkStatus::State state) {
+    switch (state) {
+        case LinkStatus::State::Disconnected:
+            return QObject::tr("Disconnected");
+        case LinkStatus::State::Connecting:
+            return QObject::tr("Connecting");
+        case LinkStatus::State::Authenticating:
+            return QObject::tr("Authenticating");
+        case LinkStatus::State::Connected:
+            return QObject::tr("Connected");
+        case LinkStatus::State::Reconnecting:
+            return QObject::tr("Reconnecting");
+        case LinkStatus::State::Failed:
+            return QObject::tr("Failed");
+    }
+    return {};
+}
+
+TcpLink::TcpLink(QObject* parent, TcpLinkConfig config)
+    : Link(parent), config_(config), backoff_(config.backoff) {
+    retry_timer_.setSingleShot(true);
+    login_timer_.setSingleShot(true);
+    connect(&retry_timer_, &QTimer::timeout, this, &TcpLink::attempt);
+    connect(&login_timer_, &QTimer::timeout, this, [this] {
+        endAttempt(tr("no login within %1 ms").arg(config_.login_timeout.count()), false);
+    });
+    connect(&socket_, &QTcpSocket::connected, this, &TcpLink::onConnected);
+    connect(&socket_, &QTcpSocket::readyRead, this, &TcpLink::onReadyRead);
+    connect(&socket_, &QTcpSocket::disconnected, this, &TcpLink::onDisconnected);
+    connect(&socket_, &QTcpSocket::errorOccurred, this, &TcpLink::onSocketError);
+}
+
+TcpLink::~TcpLink() {
+    // No signals to a half-destroyed owner.
+    socket_.disconnect(this);
+    attempt_active_ = false;
+    socket_.abort();
+}
+
+void TcpLink::open(const Endpoint& endpoint) {
+    close();
+    endpoint_ = endpoint;
+    open_ = true;
+    backoff_.reset();
+    attempt();
+}
+
+void TcpLink::close() {
+    open_ = false;
+    retry_timer_.stop();
+    login_timer_.stop();
+    if (attempt_active_) {
+        attempt_active_ = false;
+        socket_.abort();
+    }
+    if (status_.state != LinkStatus::State::Disconnected) setStatus(LinkStatus{});
+}
+
+bool TcpLink::send(const QString& line) {
+    if (status_.state != LinkStatus::State::Connected) return false;
+    writeLine(line);
+    return true;
+}
+
+void TcpLink::attempt() {
+    if (!open_) return;
+    socket_.abort();  // before the attempt is active: a stale socket's signals are ignored
+    attempt_active_ = true;
+    handshake_ = std::make_unique<rllc::ClientHandshake>(endpoint_.key.toStdString());
+    framer_.reset();
+    LinkStatus s;
+    s.state = LinkStatus::State::Connecting;
+    s.reason = status_.reason;  // keep the last reason visible while retrying
+    setStatus(s);
+    login_timer_.start(config_.login_timeout);
+    socket_.connectToHost(endpoint_.host, endpoint_.port);
+}
+
+void TcpLink::onConnected() {
+    if (!attempt_active_) return;
+    LinkStatus s;
+    s.state = LinkStatus::State::Authenticating;
+    setStatus(s);
+}
+
+void TcpLink::onReadyRead() {
+    const QByteArray bytes = socket_.readAll();
+    std::vector<rllc::LineFramer::Event> events;
+    framer_.feed(std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())),
+                 events);
+    for (const auto& event : events) {
+        if (!attempt_active_) return;  // a line ended the attempt; the rest is stale
+        if (event.kind == rllc::LineFramer::Event::Kind::TooLong) {
+            emit problem(tr("a line from the server was longer than %1 bytes and was dropped")
+                             .arg(rllc::kMaxLineBytes));
+            continue;
+        }
+        emit lineReceived(
+            QString::fromUtf8(event.line.data(), static_cast<qsizetype>(event.line.size())));
+        handleLine(event.line);
+    }
+}
+
+void TcpLink::handleLine(const std::string& line) {
+    if (status_.state == LinkStatus::State::Connected) {
+        handleSession(line);
+    } else {
+        handleHandshake(line);
+    }
+}
+
+void TcpLink::handleHandshake(const std::string& line) {
+    const rllc::ParseResult parsed = rllc::parseLine(line);
+    if (!parsed.ok()) {
+        endAttempt(tr("malformed line from the server during login: %1")
+                       .arg(QString::fromStdString(parsed.error.text)),
+                   false);
+        return;
+    }
+    const rllc::ClientHandshake::Step step = handshake_->receive(*parsed.message);
+    if (step.send) writeLine(QString::fromStdString(rllc::formatLine(*step.send)));
+    if (!step.done) return;
+    if (handshake_->state() == rllc::ClientHandshake::State::Authenticated && handshake_->role()) {
+        login_timer_.stop();
+        backoff_.reset();
+        LinkStatus s;
+        s.state = LinkStatus::State::Connected;
+        s.role = handshake_->role();
+        setStatus(s);
+        emit roleChanged(*s.role);
+        return;
+    }
+    const rllc::Message& m = *parsed.message;
+    const bool refused = m.verb == "ERR" && !m.args.empty() && m.args[0] == "auth";
+    endAttempt(QString::fromStdString(step.error), refused);
+}
+
+void TcpLink::handleSession(const std::string& line) {
+    const rllc::ParseResult parsed = rllc::parseLine(line);
+    if (!parsed.ok()) {
+        emit problem(tr("malformed line from the server: %1")
+                         .arg(QString::fromStdString(parsed.error.text)));
+        return;
+    }
+    const rllc::Message& m = *parsed.message;
+    std::string error;
+    if (m.verb == "TEL") {
+        if (auto tel = rllc::telemetryFromMessage(m, &error)) {
+            emit telemetryReceived(*tel);
+        } else {
+            emit problem(tr("bad TEL: %1").arg(QString::fromStdString(error)));
+        }
+    } else if (m.verb == "MSG") {
+        if (auto msg = rllc::logMessageFromMessage(m, &error)) {
+            emit messageReceived(msg->level, QString::fromStdString(msg->source),
+                                 QString::fromStdString(msg->text));
+        } else {
+            emit problem(tr("bad MSG: %1").arg(QString::fromStdString(error)));
+        }
+    }
+}
+
+void TcpLink::writeLine(const QString& line) {
+    QByteArray bytes = line.toUtf8();
+    bytes.append('\n');
+    socket_.write(bytes);
+    emit lineSent(line);
+}
+
+void TcpLink::onDisconnected() {
+    if (!attempt_active_) return;
+    endAttempt(status_.state == LinkStatus::State::Connected
+                   ? tr("connection lost")
+                   : tr("the server closed the connection during login"),
+               false);
+}
+
+void TcpLink::onSocketError() {
+    if (!attempt_active_) return;
+    if (socket_.error() == QAbstractSocket::RemoteHostClosedError) {
+        onDisconnected();
+        return;
+    }
+    endAttempt(socket_.errorString(), false);
+}
+
+void TcpLink::endAttempt(const QString& reason, bool auth_failed) {
+    if (!attempt_active_) return;
+    attempt_active_ = false;
+    login_timer_.stop();
+    socket_.abort();
+    if (!open_) {
+        setStatus(LinkStatus{});
+        return;
+    }
+    const auto delay = backoff_.next();
+    LinkStatus s;
+    s.state = auth_failed ? LinkStatus::State::Failed : LinkStatus::State::Reconnecting;
+    s.reason = reason;
+    s.auth_failed = auth_failed;
+    s.retry_in_ms = static_cast<int>(delay.count());
+    setStatus(s);
+    retry_timer_.start(delay);
+}
+
+void TcpLink::setStatus(LinkStatus status) {
+    status_ = std::move(status);
+    emit statusChanged(status_);
+}
+
+}  // namespace kestrel::station
