@@ -118,7 +118,7 @@ MainWindow::MainWindow(Link& link, QWidget* parent) : QMainWindow(parent), link_
         console_->appendLine(RllcConsole::Direction::Tx, line);
     });
     connect(&link_, &Link::statusChanged, this, &MainWindow::onStatus);
-    connect(&link_, &Link::telemetryReceived, telemetry_, &TelemetryPanel::show);
+    connect(&link_, &Link::telemetryReceived, telemetry_, &TelemetryPanel::setTelemetry);
     connect(&link_, &Link::messageReceived, this,
             [this](rllc::Level level, const QString& source, const QString& text) {
                 log_->addMessage(toWidget(level), source, text);

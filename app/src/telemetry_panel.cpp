@@ -46,7 +46,7 @@ QString TelemetryPanel::valueText(const QString& name) const {
     return {};
 }
 
-void TelemetryPanel::show(const rllc::Telemetry& tel) {
+void TelemetryPanel::setTelemetry(const rllc::Telemetry& tel) {
     const qint64 now = clock_.elapsed();
     arrivals_ms_.push_back(now);
     while (!arrivals_ms_.empty() && arrivals_ms_.front() <= now - 1000)

@@ -116,10 +116,10 @@ void RllcConsole::appendLine(Direction direction, const QString& line, const QDa
         updateHiddenLabel();
         return;
     }
-    show(entry);
+    display(entry);
 }
 
-void RllcConsole::show(const Line& line) {
+void RllcConsole::display(const Line& line) {
     QTextCharFormat format;
     format.setForeground(colourOf(line.direction));
     QTextCursor cursor(view_->document());
@@ -146,7 +146,7 @@ void RllcConsole::rebuild() {
         if (line.telemetry && !show_tel) {
             ++hidden_tel_;
         } else {
-            show(line);
+            display(line);
         }
     }
     updateHiddenLabel();

@@ -19,7 +19,7 @@ class TelemetryPanel : public QWidget {
   public:
     explicit TelemetryPanel(QWidget* parent = nullptr);
 
-    void show(const rllc::Telemetry& tel);
+    void setTelemetry(const rllc::Telemetry& tel);
     void clear();                                  // no telemetry (disconnected)
     double rateHz() const;                         // TEL lines received in the last second
     QString valueText(const QString& name) const;  // a value label's text, for tests

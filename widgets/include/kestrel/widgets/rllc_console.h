@@ -71,7 +71,7 @@ class RllcConsole : public QWidget {
         bool telemetry;
     };
 
-    void show(const Line& line);
+    void display(const Line& line);
     void rebuild();
     void submit();
     void browseHistory(int step);
