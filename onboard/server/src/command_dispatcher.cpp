@@ -94,9 +94,8 @@ DispatchResult CommandDispatcher::dispatch(const SessionInfo& session,
                     "observers cannot " + lower(verb) + "; only the pilot moves the vehicle"));
     }
     if (spec->sim_only && !simulating_) {
-        return DispatchResult::reply(
-            makeErr(ErrorCode::State,
-                    verb + " needs the simulator; this daemon was not started with --sim"));
+        return DispatchResult::reply(makeErr(
+            ErrorCode::State, verb + " needs the simulator, which this daemon is not running"));
     }
     const auto it = handlers_.find(verb);
     if (it == handlers_.end()) {

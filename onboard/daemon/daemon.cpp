@@ -1,0 +1,186 @@
+#include "daemon.h"
+
+#include <pthread.h>
+#include <sys/stat.h>
+
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/ip/tcp.hpp>
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <thread>
+
+#include "kestrel/onboard/clock.h"
+#include "kestrel/protocol/key_file.h"
+#include "kestrel/server/command_dispatcher.h"
+#include "kestrel/server/component_registry.h"
+#include "kestrel/server/log.h"
+#include "kestrel/server/messenger.h"
+#include "kestrel/server/server.h"
+#include "kestrel/server/telemetry_broadcaster.h"
+
+namespace kestrel::daemon {
+
+namespace asio = boost::asio;
+using server::logError;
+using server::logInfo;
+
+bool createKeyDirectory(const std::string& path, std::string* error) {
+    const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+    if (parent.empty()) return true;
+    std::filesystem::path current;
+    for (const auto& part : parent) {
+        current /= part;
+        struct stat st {};
+        if (::stat(current.c_str(), &st) == 0) {
+            if (!S_ISDIR(st.st_mode)) {
+                if (error) *error = current.string() + " exists and is not a directory";
+                return false;
+            }
+            continue;
+        }
+        if (errno != ENOENT || (::mkdir(current.c_str(), 0700) != 0 && errno != EEXIST)) {
+            if (error)
+                *error =
+                    "cannot create directory " + current.string() + ": " + std::strerror(errno);
+            return false;
+        }
+    }
+    return true;
+}
+
+Daemon::Daemon(Options options, BackendFactory backend_factory, std::string version)
+    : options_(std::move(options)),
+      backend_factory_(std::move(backend_factory)),
+      version_(std::move(version)) {}
+
+int Daemon::run() {
+    server::setLogThreshold(options_.log_level);
+
+    // 1. The key.
+    std::string dir_error;
+    if (!createKeyDirectory(options_.key_file, &dir_error)) {
+        std::fprintf(stderr, "kestrel-onboard: %s\n", dir_error.c_str());
+        return kExitUsage;
+    }
+    const rllc::KeyFileResult key = rllc::loadKeyFile(options_.key_file, true);
+    if (!key.ok) {
+        std::fprintf(stderr, "kestrel-onboard: %s\n", key.error.c_str());
+        return kExitUsage;
+    }
+    if (key.created) logInfo("Daemon", "created a new RLLC key in " + options_.key_file);
+
+    // Signals are received synchronously by the main loop; every thread started below inherits
+    // this mask. A vanished client must not kill the daemon with SIGPIPE.
+    std::signal(SIGPIPE, SIG_IGN);
+    sigset_t signals;
+    sigemptyset(&signals);
+    sigaddset(&signals, SIGINT);
+    sigaddset(&signals, SIGTERM);
+    pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+
+    // 2. The parts.
+    const onboard::SteadyClock clock;
+    asio::io_context io(1);
+    server::Messenger messenger;
+    server::ComponentRegistry components;
+    server::CommandDispatcher dispatcher(components);
+    messenger.info("Server", "Start-Up - Starting RLLC Server");
+    server::ServerConfig config;
+    config.banner = "kestrel-onboard " + version_;
+    server::Server rllc_server(io, config, key.key, dispatcher, messenger);
+    messenger.info("Server", "Start-Up - Starting Messenger");
+
+    std::unique_ptr<VehicleBackend> backend = backend_factory_(options_, clock);
+    dispatcher.setSimulating(backend->simulating());
+    server::TelemetryBroadcaster broadcaster(io, rllc_server, backend->stateSource(), clock,
+                                             options_.telemetry_hz);
+    components.add("server", [&rllc_server] { return rllc_server.statusReport(); });
+    components.add("telemetry", [&broadcaster] { return broadcaster.statusReport(); });
+    components.add("messenger", [&messenger] {
+        rllc::KeyValues kv;
+        kv.set("state", "ok");
+        kv.set("rate_hz", "0");
+        kv.set("posted", std::to_string(messenger.posted()));
+        kv.set("backlog", std::to_string(messenger.backlog().size()));
+        return kv;
+    });
+    backend->attach(dispatcher, components, messenger);
+
+    // 3. Listen.
+    asio::ip::tcp::endpoint bound;
+    try {
+        bound = rllc_server.listen(asio::ip::tcp::endpoint(
+            asio::ip::make_address(options_.listen.host), options_.listen.port));
+    } catch (const std::exception& e) {
+        logError("Server", "cannot listen on " + options_.listen.host + ":" +
+                               std::to_string(options_.listen.port) + ": " + e.what());
+        return kExitFailure;
+    }
+    const std::string host = bound.address().is_v6() ? "[" + bound.address().to_string() + "]"
+                                                     : bound.address().to_string();
+    const std::string port = std::to_string(bound.port());
+    std::printf("listening %s:%s\n", host.c_str(), port.c_str());
+    std::fflush(stdout);
+    messenger.info("Server", "Server Started on port " + port);
+
+    // 4. Run: I/O thread, backend threads, main loop here.
+    std::thread io_thread([&io] {
+        try {
+            io.run();
+        } catch (const std::exception& e) {
+            logError("Server", std::string("I/O thread stopped by an exception: ") + e.what());
+        }
+    });
+    broadcaster.start();
+    messenger.info("Broadcaster", "Broadcaster started on port " + port + " (TEL at " +
+                                      rllc::formatNumber(options_.telemetry_hz, 1) + " Hz)");
+    backend->start();
+
+    std::string why = "duration reached";
+    for (;;) {
+        if (options_.duration_s && clock.now() >= *options_.duration_s) break;
+        double wait_s = 0.1;
+        if (options_.duration_s) wait_s = std::min(wait_s, *options_.duration_s - clock.now());
+        timespec timeout{};
+        timeout.tv_nsec = static_cast<long>(std::max(wait_s, 0.001) * 1e9);
+        const int sig = sigtimedwait(&signals, nullptr, &timeout);
+        if (sig == SIGINT || sig == SIGTERM) {
+            why = sig == SIGINT ? "SIGINT" : "SIGTERM";
+            break;
+        }
+    }
+
+    // 5. Shut down: the vehicle first, then the network (clients see the last MSG).
+    const double ran_s = clock.now();
+    messenger.info("Server", "Shutdown - stopping (" + why + ")");
+    backend->stop();
+    broadcaster.stop();
+    rllc_server.stop();
+    // Sessions flush for at most close_linger_s; then the I/O thread has no work left.
+    const auto deadline = std::chrono::steady_clock::now() +
+                          std::chrono::duration<double>(config.close_linger_s + 1.0);
+    while (rllc_server.stats().open_sessions > 0 && std::chrono::steady_clock::now() < deadline) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    io.stop();
+    io_thread.join();
+
+    const server::ServerStats s = rllc_server.stats();
+    std::fprintf(stderr,
+                 "kestrel-onboard: summary: ran %.1f s (%s); clients served: %llu "
+                 "(connections: %llu, failed handshakes: %llu); TEL lines sent: %llu "
+                 "(dropped for slow clients: %llu); commands handled: %llu\n",
+                 ran_s, why.c_str(), static_cast<unsigned long long>(s.authenticated),
+                 static_cast<unsigned long long>(s.connections),
+                 static_cast<unsigned long long>(s.auth_failures),
+                 static_cast<unsigned long long>(s.tel_written),
+                 static_cast<unsigned long long>(s.tel_dropped),
+                 static_cast<unsigned long long>(s.commands));
+    return kExitOk;
+}
+
+}  // namespace kestrel::daemon

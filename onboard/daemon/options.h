@@ -1,0 +1,60 @@
+// kestrel-onboard's command line. Pure: parseCommandLine() gets the arguments (without argv[0])
+// and $HOME, and returns what to do; nothing is printed or opened here.
+//
+//   --listen ADDR:PORT     address to listen on (default 127.0.0.1:1300; port 0 = ephemeral;
+//                          IPv6 as [::1]:1300)
+//   --key-file PATH        RLLC key (default $HOME/.config/kestrel/rllc.key; created if missing)
+//   --sim [SCENARIO]       run the built-in simulator (scenario name optional, default "default")
+//   --duration SECONDS     run this long, then shut down cleanly and print a summary
+//   --telemetry-hz HZ      TEL rate, 20..200 Hz (default 25; RLLC requires >= 20 Hz)
+//   --log-level LEVEL      debug|info|warning|error (default info)
+//   --help, --version
+// Options take their value as the next argument or after '=' (--listen=127.0.0.1:0).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "kestrel/server/log.h"
+
+namespace kestrel::daemon {
+
+struct ListenAddress {
+    std::string host = "127.0.0.1";  // numeric IPv4 or IPv6 address
+    std::uint16_t port = 1300;       // 0 = let the kernel choose
+};
+
+struct Options {
+    ListenAddress listen;
+    std::string key_file;                     // never empty after a successful parse
+    std::optional<std::string> sim_scenario;  // set when --sim was given
+    std::optional<double> duration_s;         // s, > 0
+    double telemetry_hz = 25.0;               // Hz, [kMinTelemetryHz, kMaxTelemetryHz]
+    server::LogLevel log_level = server::LogLevel::Info;
+};
+
+inline constexpr double kMinTelemetryHz = 20.0;
+inline constexpr double kMaxTelemetryHz = 200.0;
+inline constexpr std::string_view kDefaultScenario = "default";
+
+struct CommandLine {
+    enum class Action { Run, Help, Version, Error };
+    Action action = Action::Run;
+    Options options;
+    std::string error;  // for Error: one precise line, naming the option
+};
+
+// `home` is $HOME (nullopt when unset; then --key-file is required).
+CommandLine parseCommandLine(const std::vector<std::string>& args,
+                             const std::optional<std::string>& home);
+
+// "ADDR:PORT" → address; nullopt and `error` set when malformed.
+std::optional<ListenAddress> parseListenAddress(std::string_view text, std::string* error);
+
+// The --help text (every option, its default and units).
+std::string usageText();
+
+}  // namespace kestrel::daemon

@@ -1,0 +1,41 @@
+// VehicleBackend: what the daemon runs for the vehicle. The daemon asks a BackendFactory for one
+// (main.cpp picks it: today always IdleVehicle; the simulator's backend plugs in here), then:
+//   1. attach(): register command handlers (TAKEOFF, ...) and STATUS components, post start-up
+//      MSGs — called once on the main thread before the server accepts clients;
+//   2. start(): start the backend's own threads (e.g. the simulation loop);
+//   3. stateSource(): read by the TelemetryBroadcaster on the I/O thread at the TEL rate;
+//   4. stop(): stop and join those threads — called after the server has stopped.
+// Threads: attach/start/stop are called on the daemon's main thread; handlers and reporters run on
+// the I/O thread (see CommandDispatcher and ComponentRegistry).
+#pragma once
+
+#include <functional>
+#include <memory>
+
+#include "kestrel/onboard/clock.h"
+#include "kestrel/server/command_dispatcher.h"
+#include "kestrel/server/component_registry.h"
+#include "kestrel/server/messenger.h"
+#include "kestrel/server/vehicle_state_source.h"
+#include "options.h"
+
+namespace kestrel::daemon {
+
+class VehicleBackend {
+  public:
+    virtual ~VehicleBackend() = default;
+
+    // Whether this backend is the simulator (sim_only verbs such as FAULT are accepted then).
+    virtual bool simulating() const = 0;
+    virtual void attach(server::CommandDispatcher& dispatcher,
+                        server::ComponentRegistry& components, server::Messenger& messenger) = 0;
+    virtual void start() = 0;
+    virtual void stop() = 0;
+    virtual const server::VehicleStateSource& stateSource() const = 0;
+};
+
+// `clock` is the daemon's clock (s since start) and outlives the backend.
+using BackendFactory =
+    std::function<std::unique_ptr<VehicleBackend>(const Options&, const onboard::Clock& clock)>;
+
+}  // namespace kestrel::daemon
