@@ -1,5 +1,7 @@
 #include "kestrel/sim/mesh_loader.h"
 
+#include <Eigen/Geometry>
+
 #include <vtkAlgorithm.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>

@@ -1,0 +1,11 @@
+# kestrel-tool: offline commands (one subcommand per file under src/; the table in main.cpp).
+add_executable(kestrel-tool
+    src/main.cpp
+    src/arguments.cpp
+    src/scan_command.cpp
+    src/scenarios_command.cpp
+)
+target_link_libraries(kestrel-tool PRIVATE kestrel::sim_env)
+set_target_properties(kestrel-tool PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+kestrel_warnings(kestrel-tool)
+install(TARGETS kestrel-tool RUNTIME DESTINATION bin)

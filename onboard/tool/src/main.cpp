@@ -1,0 +1,54 @@
+// kestrel-tool: offline commands. `kestrel-tool COMMAND [ARGS]`; add a command by adding a row to
+// kCommands (and its file).
+#include <cstring>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "command.h"
+
+namespace {
+
+using kestrel::tool::Command;
+
+const Command kCommands[] = {
+    {"scan", "print one simulated LiDAR scan of a scenario from a given pose",
+     kestrel::tool::kScanUsage, kestrel::tool::runScan},
+    {"scenarios", "list the built-in scenarios", kestrel::tool::kScenariosUsage,
+     kestrel::tool::runScenarios},
+};
+
+void printHelp(std::ostream& out) {
+    out << "usage: kestrel-tool COMMAND [ARGS...]\n"
+           "       kestrel-tool COMMAND --help\n\ncommands:\n";
+    for (const auto& c : kCommands)
+        out << "  " << c.name << std::string(12 - std::strlen(c.name), ' ') << c.summary << "\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    const std::vector<std::string> args(argv + 1, argv + argc);
+    if (args.empty()) {
+        printHelp(std::cerr);
+        return 2;
+    }
+    if (args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+        printHelp(std::cout);
+        return 0;
+    }
+    for (const auto& c : kCommands) {
+        if (args[0] != c.name) continue;
+        const std::vector<std::string> rest(args.begin() + 1, args.end());
+        for (const auto& a : rest) {
+            if (a == "--help" || a == "-h") {
+                std::cout << c.usage;
+                return 0;
+            }
+        }
+        return c.run(rest, std::cout, std::cerr);
+    }
+    std::cerr << "kestrel-tool: unknown command '" << args[0] << "'\n";
+    printHelp(std::cerr);
+    return 2;
+}
