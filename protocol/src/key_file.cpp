@@ -115,7 +115,8 @@ std::string makeRandomKey() {
 
 KeyFileResult loadKeyFile(const std::string& path, bool create_if_missing) {
     Fd f;
-    f.fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    // O_NONBLOCK: a FIFO planted at the path must not hang the daemon (it fails S_ISREG below).
+    f.fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
     if (f.fd < 0) {
         const int err = errno;
         if (err != ENOENT) {

@@ -130,6 +130,10 @@ TEST_F(KeyFile, RefusesEmptyKeysAndDirectories) {
     const auto d = loadKeyFile(path("d"), false);
     EXPECT_FALSE(d.ok);
     EXPECT_NE(d.error.find("not a regular file"), std::string::npos) << d.error;
+    ASSERT_EQ(::mkfifo(path("fifo").c_str(), 0600), 0);  // must not block on open
+    const auto f = loadKeyFile(path("fifo"), false);
+    EXPECT_FALSE(f.ok);
+    EXPECT_NE(f.error.find("not a regular file"), std::string::npos) << f.error;
 }
 
 TEST_F(KeyFile, WriteReplacesAtomicallyWithMode0600) {
