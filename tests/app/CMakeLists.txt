@@ -1,0 +1,28 @@
+# QtTest executables for app/ (kestrel-station), offscreen.
+find_package(Qt6 REQUIRED COMPONENTS Widgets Network Test)
+
+function(kestrel_add_app_test name)
+    add_executable(${name} ${ARGN})
+    set_target_properties(${name} PROPERTIES AUTOMOC ON)
+    target_link_libraries(${name} PRIVATE kestrel::station_core Qt6::Test)
+    kestrel_warnings(${name})
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES TIMEOUT 60 ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+endfunction()
+
+kestrel_add_app_test(app_tcp_link tst_tcp_link.cpp rllc_test_server.h)
+kestrel_add_app_test(app_main_window tst_main_window.cpp rllc_test_server.h)
+
+# Against the real daemon, when it is part of this build.
+if(TARGET kestrel-onboard)
+    kestrel_add_app_test(app_station_e2e tst_station_e2e.cpp)
+    add_dependencies(app_station_e2e kestrel-onboard)
+    target_compile_definitions(app_station_e2e PRIVATE
+        KESTREL_ONBOARD_PATH="$<TARGET_FILE:kestrel-onboard>")
+
+    # The program itself: exits 0 only after the first TEL. No --onboard: kestrel-onboard is found
+    # next to kestrel-station (both in ${CMAKE_BINARY_DIR}/bin).
+    add_test(NAME app_station_smoke_test COMMAND kestrel-station --smoke-test --sim)
+    set_tests_properties(app_station_smoke_test PROPERTIES TIMEOUT 60
+        ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/smoke-config")
+endif()
