@@ -14,9 +14,9 @@ add_library(kestrel_sim
     src/vehicle_dynamics.cpp
     src/wind.cpp)
 add_library(kestrel::sim ALIAS kestrel_sim)
-target_include_directories(kestrel_sim PUBLIC
-    ${CMAKE_CURRENT_SOURCE_DIR}/include
-    ${CMAKE_CURRENT_SOURCE_DIR}/../environment/include)
+target_include_directories(kestrel_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-target_link_libraries(kestrel_sim PUBLIC kestrel::sensors kestrel::onboard_common Eigen3::Eigen)
+# kestrel::sim_env provides the World interface (and its default surfaceCrossings()).
+target_link_libraries(kestrel_sim PUBLIC kestrel::sim_env kestrel::sensors kestrel::onboard_common
+    Eigen3::Eigen)
 kestrel_warnings(kestrel_sim)

@@ -24,30 +24,12 @@ std::optional<std::string> validate(const DosimeterConfig& c) {
 DosimeterModel::DosimeterModel(const DosimeterConfig& config, std::mt19937_64 rng)
     : config_(config), rng_(rng) {}
 
-int DosimeterModel::surfacesBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                                    const World& world) const {
-    constexpr double kStep = 1e-4;  // m, moves past a surface just hit
-    const Eigen::Vector3d d = b - a;
-    const double length = d.norm();
-    if (length <= kStep) return 0;
-    const Eigen::Vector3d dir = d / length;
-    int count = 0;
-    double travelled = 0;
-    while (count < config_.max_surfaces) {
-        const auto hit = world.cast(a + dir * travelled, dir, length - travelled);
-        if (!hit) break;
-        ++count;
-        travelled += hit->distance + kStep;
-        if (travelled >= length) break;
-    }
-    return count;
-}
-
 double DosimeterModel::trueRate(const Eigen::Vector3d& position, const World& world) const {
     double rate = config_.background;
     for (const auto& src : config_.sources) {
         const double d = std::max(config_.min_distance, (position - src.position).norm());
-        const int walls = surfacesBetween(src.position, position, world);
+        const int walls =
+            std::min(config_.max_surfaces, world.surfaceCrossings(src.position, position));
         rate += src.rate_at_1m / (d * d) * std::pow(config_.transmission_per_surface, walls);
     }
     return rate;

@@ -30,6 +30,7 @@ std::optional<std::string> validate(const VehicleConfig& c) {
     if (c.rotors < 1) return "vehicle.rotors must be >= 1";
     if (!(c.max_landing_speed > 0)) return "vehicle.max_landing_speed must be > 0";
     if (!(c.ground_probe_range > 0)) return "vehicle.ground_probe_range must be > 0";
+    if (!(c.initial_height >= 0)) return "vehicle.initial_height must be >= 0";
     return std::nullopt;
 }
 
@@ -47,7 +48,12 @@ VehicleDynamics::VehicleDynamics(const VehicleConfig& config, const BatteryConfi
            << feet_position.y() << ", " << feet_position.z() << ")";
         throw std::invalid_argument(os.str());
     }
-    state_.position = {feet_position.x(), feet_position.y(), *ground + config_.gear_height};
+    state_.position = {feet_position.x(), feet_position.y(),
+                       *ground + config_.gear_height + config_.initial_height};
+    if (config_.initial_height > 0) {
+        state_.landed = false;
+        state_.thrust = weight();
+    }
     state_.ground_z = ground;
     state_.yaw = wrapAngle(yaw);
 }

@@ -2,8 +2,8 @@
 //
 // Dose rate at the vehicle centre = background + Σ sources rate_at_1m / max(d, min_distance)²,
 // each source's term multiplied by `transmission_per_surface` for every surface of the World
-// crossed on the straight line between source and vehicle (found with repeated World::cast; a
-// solid wall whose two faces the World reports counts twice — a simple build-up-free model of
+// crossed on the straight line between source and vehicle (World::surfaceCrossings: a solid
+// wall counts twice, a thin sheet once — a simple build-up-free model of
 // shielding, documented rather than physical). Noise: Poisson counting statistics over the
 // integration window: counts ~ Poisson(rate · counts_per_usvh · window), reported as
 // counts / (counts_per_usvh · window). Rate 1 Hz. Units: µSv/h, m, s. Not thread-safe.
@@ -33,7 +33,7 @@ struct DosimeterConfig {
     double min_distance = 0.1;              // m, inverse square is capped inside this
     double transmission_per_surface = 0.5;  // factor per surface crossed, in (0, 1]
     double counts_per_usvh = 100;           // counts per second per µSv/h (sensitivity)
-    int max_surfaces = 32;                  // stop counting crossings after this many
+    int max_surfaces = 32;                  // crossings counted at most (deeper: same factor)
 };
 
 std::optional<std::string> validate(const DosimeterConfig& c);
@@ -44,9 +44,6 @@ class DosimeterModel {
 
     // Noise-free dose rate at `position` (µSv/h).
     double trueRate(const Eigen::Vector3d& position, const World& world) const;
-    // Number of World surfaces on the segment from a to b.
-    int surfacesBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                        const World& world) const;
     sensors::DoseSample sample(double t, const Eigen::Vector3d& position, const World& world);
 
   private:

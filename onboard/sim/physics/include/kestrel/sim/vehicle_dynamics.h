@@ -49,6 +49,7 @@ struct VehicleConfig {
     int rotors = 6;
     double max_landing_speed = 3.0;   // m/s, touch-down faster than this is a crash
     double ground_probe_range = 500;  // m, how far below the vehicle the ground is searched
+    double initial_height = 0;  // m, feet clearance at start: 0 = landed, > 0 = hovering there
 };
 
 std::optional<std::string> validate(const VehicleConfig& c);
@@ -68,9 +69,9 @@ struct VehicleState {
 
 class VehicleDynamics {
   public:
-    // Starts landed with its feet on the ground below `feet_position` (searched from
-    // gear_height above it). Throws std::invalid_argument if the config is invalid or there is
-    // no ground there.
+    // Starts with its feet on the ground below `feet_position` (searched from gear_height above
+    // it), or initial_height above that ground, hovering (thrust = weight, motors spun up). Throws
+    // std::invalid_argument if the config is invalid or there is no ground there.
     VehicleDynamics(const VehicleConfig& config, const BatteryConfig& battery, const World& world,
                     const Eigen::Vector3d& feet_position, double yaw);
 

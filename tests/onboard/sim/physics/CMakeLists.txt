@@ -1,0 +1,9 @@
+# Tests of kestrel_sim (the simulator's physics half), each against small World doubles
+# (test_worlds.h), so they do not depend on the scenario library.
+kestrel_add_gtest(kestrel_sim_physics_tests
+    SOURCES
+        test_vehicle_dynamics.cpp
+        test_battery.cpp
+    LIBS kestrel::sim
+    TIMEOUT 60
+    LABELS sim)
