@@ -1,0 +1,15 @@
+# Integration tests: the real kestrel-onboard binary on 127.0.0.1 (ephemeral port) and clients
+# written against protocol/ only.
+find_package(Threads REQUIRED)
+add_library(kestrel_rllc_test_client STATIC rllc_test_client.cpp daemon_process.cpp)
+target_include_directories(kestrel_rllc_test_client PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(kestrel_rllc_test_client PUBLIC kestrel::protocol)
+kestrel_warnings(kestrel_rllc_test_client)
+
+kestrel_add_gtest(test_integration_onboard
+    SOURCES test_onboard_daemon.cpp
+    LIBS kestrel_rllc_test_client Threads::Threads
+    TIMEOUT 60)
+target_compile_definitions(test_integration_onboard
+    PRIVATE KESTREL_ONBOARD_BINARY="$<TARGET_FILE:kestrel-onboard>")
+add_dependencies(test_integration_onboard kestrel-onboard)

@@ -1,0 +1,398 @@
+// The real kestrel-onboard on 127.0.0.1 (ephemeral port, temporary key file) and clients that
+// know nothing but protocol/: login, PING, TEL rate, roles, errors, slow clients, shutdown.
+#include <sys/stat.h>
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <thread>
+
+#include "daemon_process.h"
+#include "kestrel/protocol/key_file.h"
+#include "kestrel/protocol/message.h"
+#include "kestrel/protocol/telemetry.h"
+#include "rllc_test_client.h"
+
+namespace kestrel::testing {
+namespace {
+
+namespace fs = std::filesystem;
+using SteadyClock = std::chrono::steady_clock;
+
+constexpr const char* kBinary = KESTREL_ONBOARD_BINARY;
+
+// A fresh directory under $TMPDIR (or /tmp), removed afterwards.
+class TempDir {
+  public:
+    TempDir() {
+        const char* base = std::getenv("TMPDIR");
+        std::string pattern = std::string(base ? base : "/tmp") + "/kestrel-it-XXXXXX";
+        if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
+        path_ = pattern;
+    }
+    ~TempDir() {
+        std::error_code ec;
+        fs::remove_all(path_, ec);
+    }
+    std::string file(const std::string& name) const { return (path_ / name).string(); }
+
+  private:
+    fs::path path_;
+};
+
+// Counts TEL lines received by `client` during `seconds` of wall time; each must parse.
+struct TelCount {
+    int lines = 0;
+    int bad = 0;
+    double first_t = -1, last_t = -1;
+    std::optional<rllc::Telemetry> last;
+};
+TelCount countTelemetry(RllcTestClient& client, double seconds) {
+    TelCount c;
+    const auto end = SteadyClock::now() + std::chrono::duration_cast<SteadyClock::duration>(
+                                              std::chrono::duration<double>(seconds));
+    while (SteadyClock::now() < end) {
+        const double left = std::chrono::duration<double>(end - SteadyClock::now()).count();
+        const auto line = client.readLine(left);
+        if (!line) break;
+        if (line->rfind("TEL ", 0) != 0) continue;
+        const auto parsed = rllc::parseLine(*line);
+        std::string error;
+        const auto tel =
+            parsed.ok() ? rllc::telemetryFromMessage(*parsed.message, &error) : std::nullopt;
+        if (!tel) {
+            ++c.bad;
+            continue;
+        }
+        ++c.lines;
+        if (c.first_t < 0) c.first_t = tel->t;
+        c.last_t = tel->t;
+        c.last = tel;
+    }
+    return c;
+}
+
+class OnboardDaemon : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        key = rllc::makeRandomKey();
+        const auto written = rllc::writeKeyFile(dir.file("rllc.key"), key);
+        ASSERT_TRUE(written.ok) << written.error;
+    }
+    void TearDown() override { daemon.reset(); }  // SIGTERM, then SIGKILL if needed
+
+    // Starts the daemon on an ephemeral port; `extra` are further options.
+    void startDaemon(std::vector<std::string> extra = {}) {
+        std::vector<std::string> args{"--listen", "127.0.0.1:0", "--key-file",
+                                      dir.file("rllc.key")};
+        args.insert(args.end(), extra.begin(), extra.end());
+        daemon = std::make_unique<DaemonProcess>();
+        ASSERT_TRUE(daemon->start(kBinary, args, dir.file("stderr.txt")));
+        const auto p = daemon->waitForListening(10.0);
+        ASSERT_TRUE(p) << "no listening line; stdout: " << daemon->stdoutText()
+                       << "\nstderr: " << daemon->stderrText();
+        port = *p;
+    }
+
+    // A connected, logged-in client with the given role.
+    std::unique_ptr<RllcTestClient> loggedIn(rllc::Role expected) {
+        auto c = std::make_unique<RllcTestClient>();
+        EXPECT_TRUE(c->connect(port));
+        const auto login = c->login(key);
+        EXPECT_TRUE(login.ok) << login.error;
+        EXPECT_EQ(login.role, expected);
+        return c;
+    }
+
+    TempDir dir;
+    std::string key;
+    std::unique_ptr<DaemonProcess> daemon;
+    std::uint16_t port = 0;
+};
+
+TEST_F(OnboardDaemon, PilotAuthenticatesAndPings) {
+    startDaemon();
+    RllcTestClient c;
+    ASSERT_TRUE(c.connect(port));
+    const auto hello = c.readLine();
+    ASSERT_TRUE(hello);
+    EXPECT_EQ(hello->rfind("HELLO RLLC/1 kestrel-onboard ", 0), 0u) << *hello;
+    c.close();
+
+    auto pilot = loggedIn(rllc::Role::Pilot);
+    ASSERT_TRUE(pilot->sendLine("PING abc"));
+    EXPECT_EQ(pilot->readReply(), "PONG abc");
+    ASSERT_TRUE(pilot->sendLine("ping"));  // verbs are case-insensitive
+    EXPECT_EQ(pilot->readReply(), "PONG");
+}
+
+TEST_F(OnboardDaemon, TelemetryArrivesAtTwentyHertzOrMoreAndIsTruthful) {
+    startDaemon();
+    auto c = loggedIn(rllc::Role::Pilot);
+    const TelCount tel = countTelemetry(*c, 2.0);
+    EXPECT_EQ(tel.bad, 0);
+    EXPECT_GE(tel.lines, 40) << "TEL lines in 2 s of wall time";
+    ASSERT_TRUE(tel.last);
+    EXPECT_GT(tel.last_t, tel.first_t);  // t advances
+    // No simulator: landed and idle at the origin, and it says where the state comes from.
+    EXPECT_EQ(tel.last->mode, "landed");
+    EXPECT_EQ(tel.last->x, 0.0);
+    EXPECT_EQ(tel.last->z, 0.0);
+    EXPECT_EQ(tel.last->roll, 0.0);
+    EXPECT_EQ(tel.last->tx, tel.last->x);
+    EXPECT_EQ(tel.last->battery, 100.0);
+    EXPECT_EQ(tel.last->extra.get("source"), "none");
+}
+
+TEST_F(OnboardDaemon, WrongKeyIsRefusedAndTheServerCloses) {
+    startDaemon();
+    RllcTestClient c;
+    ASSERT_TRUE(c.connect(port));
+    const auto login = c.login(rllc::makeRandomKey());
+    EXPECT_FALSE(login.ok);
+    EXPECT_FALSE(login.error.empty());
+    EXPECT_TRUE(c.waitForClose(5.0));
+    // The daemon is still fine for the right key.
+    loggedIn(rllc::Role::Pilot);
+}
+
+TEST_F(OnboardDaemon, WrongKeyGetsErrAuthOnTheWire) {
+    startDaemon();
+    RllcTestClient c;
+    ASSERT_TRUE(c.connect(port));
+    ASSERT_TRUE(c.readLine());  // HELLO
+    ASSERT_TRUE(c.readLine());  // AUTH nonce
+    ASSERT_TRUE(c.sendLine("AUTH " + std::string(64, 'a')));
+    const auto err = c.readLine();
+    ASSERT_TRUE(err);
+    EXPECT_EQ(err->rfind("ERR auth ", 0), 0u) << *err;
+    EXPECT_TRUE(c.waitForClose(5.0));
+}
+
+TEST_F(OnboardDaemon, SecondClientIsObserverAndCannotTakeOff) {
+    startDaemon();
+    auto pilot = loggedIn(rllc::Role::Pilot);
+    auto observer = loggedIn(rllc::Role::Observer);
+    ASSERT_TRUE(observer->sendLine("TAKEOFF 1.0"));
+    const auto refused = observer->readReply();
+    ASSERT_TRUE(refused);
+    EXPECT_EQ(*refused, "ERR role observers cannot takeoff; only the pilot moves the vehicle");
+    // The pilot may, but flight control does not exist yet: said so, nothing invented.
+    ASSERT_TRUE(pilot->sendLine("TAKEOFF 1.0"));
+    const auto unsupported = pilot->readReply();
+    ASSERT_TRUE(unsupported);
+    EXPECT_EQ(unsupported->rfind("ERR unsupported TAKEOFF ", 0), 0u) << *unsupported;
+    // Observers still get telemetry.
+    EXPECT_GT(countTelemetry(*observer, 0.5).lines, 0);
+}
+
+TEST_F(OnboardDaemon, OverlongLineIsRefusedAndTheConnectionStaysUsable) {
+    startDaemon();
+    auto c = loggedIn(rllc::Role::Pilot);
+    ASSERT_TRUE(c->sendLine("PING " + std::string(5000, 'x')));
+    const auto err = c->readReply();
+    ASSERT_TRUE(err);
+    EXPECT_EQ(err->rfind("ERR toolong ", 0), 0u) << *err;
+    ASSERT_TRUE(c->sendLine("PING after"));
+    EXPECT_EQ(c->readReply(), "PONG after");
+}
+
+TEST_F(OnboardDaemon, MalformedAndUnknownLinesGetErrors) {
+    startDaemon();
+    auto c = loggedIn(rllc::Role::Pilot);
+    ASSERT_TRUE(c->sendLine("PING  a"));  // double space
+    auto r = c->readReply();
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->rfind("ERR syntax ", 0), 0u) << *r;
+    ASSERT_TRUE(c->sendLine("FLY 1 2"));
+    r = c->readReply();
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->rfind("ERR unknown ", 0), 0u) << *r;
+    ASSERT_TRUE(c->sendLine("TEL x=1"));  // a server-only verb
+    r = c->readReply();
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->rfind("ERR syntax ", 0), 0u) << *r;
+    ASSERT_TRUE(c->sendLine("PING ok"));
+    EXPECT_EQ(c->readReply(), "PONG ok");
+}
+
+TEST_F(OnboardDaemon, StatusListsComponentsWithStateAndRate) {
+    startDaemon();
+    auto pilot = loggedIn(rllc::Role::Pilot);
+    auto c = loggedIn(rllc::Role::Observer);  // STATUS is for everyone
+    ASSERT_TRUE(c->sendLine("STATUS"));
+    std::vector<std::string> components;
+    std::optional<std::string> ok;
+    for (int i = 0; i < 20; ++i) {
+        const auto line = c->readReply();
+        ASSERT_TRUE(line);
+        if (line->rfind("STAT ", 0) == 0) {
+            const auto parsed = rllc::parseLine(*line);
+            ASSERT_TRUE(parsed.ok()) << *line;
+            std::string error;
+            const auto kv = rllc::parseKeyValues(parsed.message->args, 1, &error);
+            ASSERT_TRUE(kv) << error;
+            EXPECT_TRUE(kv->get("state")) << *line;
+            EXPECT_TRUE(kv->number("rate_hz")) << *line;
+            components.push_back(parsed.message->args.at(0));
+            continue;
+        }
+        ok = line;
+        break;
+    }
+    ASSERT_TRUE(ok);
+    EXPECT_EQ(*ok, "OK STATUS " + std::to_string(components.size()));
+    for (const char* name : {"server", "telemetry", "messenger", "vehicle"}) {
+        EXPECT_NE(std::find(components.begin(), components.end(), name), components.end()) << name;
+    }
+}
+
+TEST_F(OnboardDaemon, MessageBacklogIsDeliveredAfterLogin) {
+    startDaemon();
+    // Connect only after the start-up: the messages come from the backlog.
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    auto c = loggedIn(rllc::Role::Pilot);
+    ASSERT_TRUE(c->sendLine("PING sync"));
+    ASSERT_EQ(c->readReply(), "PONG sync");
+    const auto& msgs = c->skippedMsg();
+    auto has = [&](const std::string& line) {
+        return std::find(msgs.begin(), msgs.end(), line) != msgs.end();
+    };
+    EXPECT_TRUE(has("MSG info Server Start-Up - Starting RLLC Server"));
+    EXPECT_TRUE(has("MSG info Server Start-Up - Starting Messenger"));
+    EXPECT_TRUE(has("MSG info Server Server Started on port " + std::to_string(port)));
+    for (const auto& m : msgs) {
+        std::string error;
+        EXPECT_TRUE(rllc::logMessageFromMessage(*rllc::parseLine(m).message, &error)) << m;
+    }
+}
+
+TEST_F(OnboardDaemon, SimWarnsThatTheSimulatorIsNotBuiltIn) {
+    startDaemon({"--sim", "office"});
+    auto c = loggedIn(rllc::Role::Pilot);
+    ASSERT_TRUE(c->sendLine("PING sync"));
+    ASSERT_EQ(c->readReply(), "PONG sync");
+    bool warned = false;
+    for (const auto& m : c->skippedMsg()) {
+        if (m.rfind("MSG warning Sim simulator not built into this daemon yet", 0) == 0) {
+            warned = true;
+        }
+    }
+    EXPECT_TRUE(warned);
+    const TelCount tel = countTelemetry(*c, 0.5);
+    ASSERT_TRUE(tel.last);
+    EXPECT_EQ(tel.last->mode, "landed");
+    EXPECT_EQ(tel.last->extra.get("source"), "none");
+}
+
+TEST_F(OnboardDaemon, QuitIsAnsweredThenTheServerCloses) {
+    startDaemon();
+    auto c = loggedIn(rllc::Role::Pilot);
+    ASSERT_TRUE(c->sendLine("QUIT"));
+    EXPECT_EQ(c->readReply(), "OK QUIT");
+    EXPECT_TRUE(c->waitForClose(5.0));
+}
+
+TEST_F(OnboardDaemon, SlowClientDoesNotStallOthersAndIsDisconnected) {
+    startDaemon();
+    auto good = loggedIn(rllc::Role::Pilot);
+    // The slow client logs in, then never reads again (tiny receive buffer) while asking for
+    // big replies: its output queue fills up and the daemon must drop it, not wait for it.
+    auto slow = std::make_unique<RllcTestClient>();
+    ASSERT_TRUE(slow->connect(port, 5.0, 4096));
+    ASSERT_TRUE(slow->login(key).ok);
+    std::atomic<bool> slow_cut{false};
+    std::atomic<std::size_t> slow_bytes{0};
+    std::thread flooder([&] {
+        const std::string ping = "PING " + std::string(4000, 'p') + "\n";
+        const auto end = SteadyClock::now() + std::chrono::seconds(20);
+        // Bounded in bytes and time: 64 MiB is far beyond every buffer in the way.
+        while (slow_bytes < (64u << 20) && SteadyClock::now() < end) {
+            if (!slow->sendRaw(ping, 2.0)) {
+                slow_cut = true;
+                return;
+            }
+            slow_bytes += ping.size();
+        }
+    });
+    const TelCount tel = countTelemetry(*good, 2.0);
+    flooder.join();
+    EXPECT_GE(tel.lines, 40) << "TEL lines to the good client in 2 s";
+    EXPECT_TRUE(slow_cut) << "the slow client was never disconnected after " << slow_bytes
+                          << " bytes";
+    ASSERT_TRUE(good->sendLine("PING still"));
+    EXPECT_EQ(good->readReply(), "PONG still");
+    EXPECT_NE(daemon->stderrText().find("is too slow"), std::string::npos);
+}
+
+TEST_F(OnboardDaemon, KeyFileReadableByOthersIsRefused) {
+    ASSERT_EQ(::chmod(dir.file("rllc.key").c_str(), 0644), 0);
+    DaemonProcess d;
+    ASSERT_TRUE(d.start(kBinary, {"--listen", "127.0.0.1:0", "--key-file", dir.file("rllc.key")},
+                        dir.file("stderr.txt")));
+    EXPECT_EQ(d.waitForExit(10.0), 2);
+    const std::string err = d.stderrText();
+    EXPECT_NE(err.find(dir.file("rllc.key")), std::string::npos) << err;
+    EXPECT_NE(err.find("0644"), std::string::npos) << err;
+    EXPECT_EQ(d.stdoutText().find("listening"), std::string::npos);
+}
+
+TEST_F(OnboardDaemon, MissingKeyFileIsCreatedPrivately) {
+    const std::string key_path = dir.file("new/dir/rllc.key");
+    DaemonProcess d;
+    ASSERT_TRUE(d.start(kBinary,
+                        {"--listen", "127.0.0.1:0", "--key-file", key_path, "--duration", "0.2"},
+                        dir.file("stderr.txt")));
+    ASSERT_TRUE(d.waitForListening());
+    EXPECT_EQ(d.waitForExit(10.0), 0) << d.stderrText();
+    struct stat st {};
+    ASSERT_EQ(::stat(key_path.c_str(), &st), 0);
+    EXPECT_EQ(st.st_mode & 0777, 0600u);
+    ASSERT_EQ(::stat(dir.file("new/dir").c_str(), &st), 0);
+    EXPECT_EQ(st.st_mode & 0777, 0700u);
+    const auto loaded = rllc::loadKeyFile(key_path, false);
+    ASSERT_TRUE(loaded.ok) << loaded.error;
+    EXPECT_GE(loaded.key.size(), 32u);
+}
+
+TEST_F(OnboardDaemon, DurationEndsTheDaemonWithASummary) {
+    DaemonProcess d;
+    ASSERT_TRUE(d.start(
+        kBinary,
+        {"--listen", "127.0.0.1:0", "--key-file", dir.file("rllc.key"), "--duration", "1.5"},
+        dir.file("stderr.txt")));
+    const auto p = d.waitForListening();
+    ASSERT_TRUE(p);
+    RllcTestClient c;
+    ASSERT_TRUE(c.connect(*p));
+    ASSERT_TRUE(c.login(key).ok);
+    ASSERT_TRUE(c.sendLine("PING x"));
+    ASSERT_EQ(c.readReply(), "PONG x");
+    EXPECT_TRUE(c.waitForClose(10.0));  // the daemon closes its clients when it ends
+    EXPECT_EQ(d.waitForExit(10.0), 0);
+    const std::string err = d.stderrText();
+    EXPECT_NE(err.find("summary: ran 1.5 s"), std::string::npos) << err;
+    EXPECT_NE(err.find("clients served: 1"), std::string::npos) << err;
+    EXPECT_NE(err.find("commands handled: 1"), std::string::npos) << err;
+}
+
+TEST_F(OnboardDaemon, SigtermShutsDownCleanly) {
+    startDaemon();
+    daemon->signal(SIGTERM);
+    EXPECT_EQ(daemon->waitForExit(10.0), 0);
+    EXPECT_NE(daemon->stderrText().find("(SIGTERM)"), std::string::npos);
+}
+
+TEST_F(OnboardDaemon, BadOptionExitsWithTwo) {
+    DaemonProcess d;
+    ASSERT_TRUE(d.start(kBinary, {"--telemetry-hz", "5"}, dir.file("stderr.txt")));
+    EXPECT_EQ(d.waitForExit(10.0), 2);
+    EXPECT_NE(d.stderrText().find("--telemetry-hz"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace kestrel::testing

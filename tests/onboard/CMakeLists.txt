@@ -1,0 +1,6 @@
+# Tests of the onboard libraries; one folder per library.
+foreach(dir server sim)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+        add_subdirectory(${dir})
+    endif()
+endforeach()

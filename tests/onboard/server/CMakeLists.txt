@@ -1,0 +1,14 @@
+find_package(Boost 1.74 REQUIRED COMPONENTS system)
+find_package(Threads REQUIRED)
+kestrel_add_gtest(test_onboard_server
+    SOURCES
+        test_command_dispatcher.cpp
+        test_component_registry.cpp
+        test_write_queue.cpp
+        test_rate_meter.cpp
+        test_messenger.cpp
+        test_log.cpp
+        test_options.cpp
+        test_server_sessions.cpp
+    LIBS kestrel_server kestrel_daemon kestrel_rllc_test_client
+    TIMEOUT 60)

@@ -1,0 +1,107 @@
+#include "options.h"
+
+#include <gtest/gtest.h>
+
+namespace kestrel::daemon {
+namespace {
+
+using Action = CommandLine::Action;
+
+CommandLine parse(std::vector<std::string> args,
+                  std::optional<std::string> home = std::string("/home/op")) {
+    return parseCommandLine(args, home);
+}
+
+TEST(Options, Defaults) {
+    const auto cl = parse({});
+    ASSERT_EQ(cl.action, Action::Run) << cl.error;
+    EXPECT_EQ(cl.options.listen.host, "127.0.0.1");
+    EXPECT_EQ(cl.options.listen.port, 1300);
+    EXPECT_EQ(cl.options.key_file, "/home/op/.config/kestrel/rllc.key");
+    EXPECT_FALSE(cl.options.sim_scenario);
+    EXPECT_FALSE(cl.options.duration_s);
+    EXPECT_EQ(cl.options.telemetry_hz, 25.0);
+    EXPECT_EQ(cl.options.log_level, server::LogLevel::Info);
+}
+
+TEST(Options, EveryOptionWithSeparateAndInlineValues) {
+    const auto cl = parse({"--listen", "0.0.0.0:0", "--key-file=/tmp/k", "--sim", "office",
+                           "--duration", "2.5", "--telemetry-hz=50", "--log-level", "debug"});
+    ASSERT_EQ(cl.action, Action::Run) << cl.error;
+    EXPECT_EQ(cl.options.listen.host, "0.0.0.0");
+    EXPECT_EQ(cl.options.listen.port, 0);
+    EXPECT_EQ(cl.options.key_file, "/tmp/k");
+    EXPECT_EQ(cl.options.sim_scenario, "office");
+    EXPECT_EQ(cl.options.duration_s, 2.5);
+    EXPECT_EQ(cl.options.telemetry_hz, 50.0);
+    EXPECT_EQ(cl.options.log_level, server::LogLevel::Debug);
+}
+
+TEST(Options, SimScenarioIsOptional) {
+    auto cl = parse({"--sim", "--duration", "1"});
+    ASSERT_EQ(cl.action, Action::Run) << cl.error;
+    EXPECT_EQ(cl.options.sim_scenario, std::string(kDefaultScenario));
+    EXPECT_EQ(cl.options.duration_s, 1.0);
+    cl = parse({"--sim"});
+    EXPECT_EQ(cl.options.sim_scenario, std::string(kDefaultScenario));
+}
+
+TEST(Options, Ipv6ListenAddress) {
+    const auto cl = parse({"--listen", "[::1]:1400"});
+    ASSERT_EQ(cl.action, Action::Run) << cl.error;
+    EXPECT_EQ(cl.options.listen.host, "::1");
+    EXPECT_EQ(cl.options.listen.port, 1400);
+}
+
+TEST(Options, HelpAndVersion) {
+    EXPECT_EQ(parse({"--help"}).action, Action::Help);
+    EXPECT_EQ(parse({"--version"}).action, Action::Version);
+    EXPECT_EQ(parse({"--version", "--help"}).action, Action::Help);
+    const std::string usage = usageText();
+    for (const char* opt : {"--listen", "--key-file", "--sim", "--duration", "--telemetry-hz",
+                            "--log-level", "--help", "--version"}) {
+        EXPECT_NE(usage.find(opt), std::string::npos) << opt;
+    }
+}
+
+struct Bad {
+    std::vector<std::string> args;
+    std::string expected;  // a part of the error message
+};
+
+class BadOptions : public ::testing::TestWithParam<Bad> {};
+
+TEST_P(BadOptions, AreRefusedWithAPreciseMessage) {
+    const auto cl = parse(GetParam().args);
+    EXPECT_EQ(cl.action, Action::Error);
+    EXPECT_NE(cl.error.find(GetParam().expected), std::string::npos) << cl.error;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Options, BadOptions,
+    ::testing::Values(
+        Bad{{"--bogus"}, "unknown option '--bogus'"}, Bad{{"stray"}, "unexpected argument 'stray'"},
+        Bad{{"--listen"}, "--listen needs"}, Bad{{"--listen", "1300"}, "expected ADDR:PORT"},
+        Bad{{"--listen", "localhost:1300"}, "not a numeric IP address"},
+        Bad{{"--listen", "127.0.0.1:70000"}, "0 to 65535"},
+        Bad{{"--listen", "127.0.0.1:"}, "0 to 65535"},
+        Bad{{"--listen", "127.0.0.1:12x"}, "0 to 65535"},
+        Bad{{"--listen", "::1:1300"}, "[ADDR]:PORT"},
+        Bad{{"--key-file"}, "--key-file needs a path"},
+        Bad{{"--key-file="}, "--key-file needs a path"}, Bad{{"--duration", "abc"}, "not a number"},
+        Bad{{"--duration", "0"}, "more than 0 s"}, Bad{{"--duration", "-3"}, "more than 0 s"},
+        Bad{{"--duration"}, "needs a value"}, Bad{{"--telemetry-hz", "10"}, "20 to 200 Hz"},
+        Bad{{"--telemetry-hz", "500"}, "20 to 200 Hz"},
+        Bad{{"--log-level", "loud"}, "expected debug|info|warning|error"},
+        Bad{{"--help=yes"}, "takes no value"}, Bad{{"--sim="}, "needs a scenario"}));
+
+TEST(Options, NoHomeNeedsAKeyFile) {
+    auto cl = parse({}, std::nullopt);
+    EXPECT_EQ(cl.action, Action::Error);
+    EXPECT_NE(cl.error.find("--key-file"), std::string::npos);
+    cl = parse({"--key-file", "/tmp/k"}, std::nullopt);
+    EXPECT_EQ(cl.action, Action::Run);
+}
+
+}  // namespace
+}  // namespace kestrel::daemon
