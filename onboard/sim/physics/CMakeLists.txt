@@ -7,6 +7,7 @@ add_library(kestrel_sim
     src/dosimeter_model.cpp
     src/imu_model.cpp
     src/rng_streams.cpp
+    src/scenario_config.cpp
     src/sensor_faults.cpp
     src/sim_event.cpp
     src/simulator.cpp

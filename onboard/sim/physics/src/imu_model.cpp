@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "kestrel/sim/attitude.h"
+#include "kestrel/sim/euler.h"
 
 namespace kestrel::sim {
 

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "kestrel/sim/euler.h"
 #include "kestrel/sim/rng_streams.h"
 
 namespace kestrel::sim {
@@ -27,7 +28,10 @@ std::optional<std::string> validate(const SimulatorConfig& c) {
     if (!(c.step_dt > 0 && c.step_dt <= 0.01)) return "step_dt must be in (0, 0.01] s";
     if (!c.takeoff_position.allFinite()) return "takeoff_position must be finite";
     if (!std::isfinite(c.takeoff_yaw)) return "takeoff_yaw must be finite";
-    if (!(c.lidar_rate_hz > 0)) return "lidar_rate_hz must be > 0";
+    if (!(c.lidar.rate_hz > 0)) return "lidar.rate_hz must be > 0";
+    if (c.lidar.beams < 1) return "lidar.beams must be >= 1";
+    if (!(c.lidar.max_range > c.lidar.min_range && c.lidar.min_range >= 0))
+        return "lidar.max_range must be > lidar.min_range >= 0";
     if (auto e = validate(c.vehicle)) return e;
     if (auto e = validate(c.battery)) return e;
     if (auto e = validate(c.wind)) return e;
@@ -39,11 +43,10 @@ std::optional<std::string> validate(const SimulatorConfig& c) {
     return std::nullopt;
 }
 
-Simulator::Simulator(std::shared_ptr<const World> world, const SimulatorConfig& config,
-                     LidarFunction lidar)
+Simulator::Simulator(std::shared_ptr<const World> world, const SimulatorConfig& config)
     : config_(requireValid(config)),
       world_(std::move(world)),
-      lidar_(std::move(lidar)),
+      lidar_(config_.lidar),
       dynamics_(config_.vehicle, config_.battery, requireWorld(world_), config_.takeoff_position,
                 config_.takeoff_yaw),
       wind_(config_.wind, makeStream(config_.seed, "wind")),
@@ -90,10 +93,10 @@ sensors::SensorFrame Simulator::step(const sensors::VehicleCommand& command) {
     if (config_.dosimeter.enabled && due(config_.dosimeter.rate_hz))
         frame.dose = dose_out_.apply(faults_.active(SensorId::Dosimeter, t),
                                      dosimeter_.sample(t, s.position, *world_), t);
-    if (lidar_ && due(config_.lidar_rate_hz)) {
-        const SensorPose pose{s.position, s.roll, s.pitch, s.yaw};
-        frame.lidar = lidar_out_.apply(faults_.active(SensorId::Lidar, t),
-                                       lidar_(t, pose, *world_, lidar_rng_), t);
+    if (config_.lidar_enabled && due(config_.lidar.rate_hz)) {
+        auto scan = lidar_.scan(*world_, s.position, rotationFromEuler(s.roll, s.pitch, s.yaw), t,
+                                lidar_rng_);
+        frame.lidar = lidar_out_.apply(faults_.active(SensorId::Lidar, t), std::move(scan), t);
     }
     return frame;
 }

@@ -4,7 +4,7 @@
 #include <limits>
 #include <numbers>
 
-#include "kestrel/sim/attitude.h"
+#include "kestrel/sim/euler.h"
 
 namespace kestrel::sim {
 

@@ -6,7 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "kestrel/sim/attitude.h"
+#include "kestrel/sim/euler.h"
 
 namespace kestrel::sim {
 

@@ -9,8 +9,8 @@
 // Randomness: one std::mt19937_64 per consumer, derived from (seed, name) (rng_streams.h):
 // the same seed and the same commands give identical frames, and adding a sensor or a fault does
 // not change another sensor's noise.
-// LiDAR: produced by an injected LidarFunction (the environment library's LiDAR model); without
-// one, frames carry no scans.
+// LiDAR: the environment library's LidarModel (lidar.h), from the vehicle centre with its true
+// attitude, at its configured rate (40 Hz), noise from its own stream.
 // Threads: not thread-safe; one thread steps it. clock() may be read from any thread.
 // Speed: step() does no I/O and no allocation beyond the frame's samples; `--speed` pacing is the
 // daemon's job.
@@ -18,7 +18,6 @@
 
 #include <Eigen/Core>
 #include <cstdint>
-#include <functional>
 #include <memory>
 #include <optional>
 #include <random>
@@ -31,6 +30,7 @@
 #include "kestrel/sim/battery.h"
 #include "kestrel/sim/dosimeter_model.h"
 #include "kestrel/sim/imu_model.h"
+#include "kestrel/sim/lidar.h"
 #include "kestrel/sim/sensor_faults.h"
 #include "kestrel/sim/sim_event.h"
 #include "kestrel/sim/sonar_model.h"
@@ -40,16 +40,6 @@
 #include "kestrel/sim/world.h"
 
 namespace kestrel::sim {
-
-// The pose a LiDAR scan is taken from: the vehicle centre and its true attitude (rad).
-struct SensorPose {
-    Eigen::Vector3d position{0, 0, 0};
-    double roll = 0, pitch = 0, yaw = 0;
-};
-
-// Produces one scan at time t from `pose`, drawing its noise from `rng` (its own stream).
-using LidarFunction = std::function<sensors::LidarScan(double t, const SensorPose& pose,
-                                                       const World& world, std::mt19937_64& rng)>;
 
 struct SimulatorConfig {
     std::uint64_t seed = 1;                     // `--seed N`
@@ -63,7 +53,8 @@ struct SimulatorConfig {
     SonarConfig sonar;
     BaroConfig baro;
     DosimeterConfig dosimeter;  // enabled when the scenario has sources
-    double lidar_rate_hz = 40;  // Hz (Hokuyo UTM-30LX)
+    LidarConfig lidar;          // Hokuyo UTM-30LX (lidar.h)
+    bool lidar_enabled = true;  // off: frames carry no scans (faster)
     FaultSchedule faults;
 };
 
@@ -73,8 +64,7 @@ class Simulator {
   public:
     // Throws std::invalid_argument (precise message) for an invalid config, a null world, or a
     // take-off position without ground below.
-    Simulator(std::shared_ptr<const World> world, const SimulatorConfig& config,
-              LidarFunction lidar = {});
+    Simulator(std::shared_ptr<const World> world, const SimulatorConfig& config);
 
     // Advances one step_dt under `command` and returns what the sensors produced.
     sensors::SensorFrame step(const sensors::VehicleCommand& command);
@@ -100,7 +90,7 @@ class Simulator {
 
     SimulatorConfig config_;
     std::shared_ptr<const World> world_;
-    LidarFunction lidar_;
+    LidarModel lidar_;
     onboard::SimClock clock_;
     std::uint64_t steps_ = 0;
     VehicleDynamics dynamics_;

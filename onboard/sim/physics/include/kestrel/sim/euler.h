@@ -1,4 +1,5 @@
-// Attitude helpers shared by the dynamics and the sensor models.
+// Euler-angle helpers of the physics models (same convention as attitude.h's bodyToWorld(),
+// written out with sin/cos because the dynamics evaluate it at 400 Hz).
 //
 // Convention: Z-Y-X Euler angles (yaw about world z, then pitch about the new y, then roll about
 // the new x), body = x forward, y left, z up; R = Rz(yaw) Ry(pitch) Rx(roll) maps body vectors
