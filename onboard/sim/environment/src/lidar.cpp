@@ -5,6 +5,28 @@
 
 namespace kestrel::sim {
 
+std::string validate(const LidarConfig& c) {
+    auto num = [](double v) { return std::to_string(v); };
+    if (c.beams < 1 || c.beams > 100000)
+        return "lidar.beams must be 1 to 100000, got " + std::to_string(c.beams);
+    if (!std::isfinite(c.first_bearing) || !std::isfinite(c.bearing_step))
+        return "lidar.first_bearing and lidar.bearing_step must be finite";
+    if (!(c.rate_hz > 0 && std::isfinite(c.rate_hz)))
+        return "lidar.rate_hz must be positive, got " + num(c.rate_hz);
+    if (!(c.min_range >= 0) || !(c.max_range > c.min_range) || !std::isfinite(c.max_range))
+        return "lidar.min_range (" + num(c.min_range) +
+               " m) must be at least 0 and below lidar.max_range (" + num(c.max_range) + " m)";
+    if (!(c.sigma_fixed >= 0) || !(c.sigma_proportional >= 0) || !std::isfinite(c.sigma_fixed) ||
+        !std::isfinite(c.sigma_proportional))
+        return "lidar.sigma_fixed and lidar.sigma_proportional must be finite and at least 0";
+    if (!(c.max_incidence > 0 && c.max_incidence <= std::numbers::pi / 2))
+        return "lidar.max_incidence must be in (0, pi/2] rad, got " + num(c.max_incidence);
+    if (!(c.dropout_probability >= 0 && c.dropout_probability <= 1))
+        return "lidar.dropout_probability must be in [0, 1], got " + num(c.dropout_probability);
+    if (!c.mount_offset.allFinite()) return "lidar.mount_offset must be finite";
+    return {};
+}
+
 sensors::LidarScan LidarModel::scan(const World& world, const Eigen::Vector3d& position,
                                     const Eigen::Matrix3d& body_to_world, double t,
                                     std::mt19937_64& rng) const {

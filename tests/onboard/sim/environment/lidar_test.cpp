@@ -42,6 +42,26 @@ TEST(Lidar, BeamLayout) {
     EXPECT_NEAR(scan.first_bearing + 1079 * scan.bearing_step, 134.75 * kDeg, 1e-12);
 }
 
+TEST(Lidar, ConfigValidation) {
+    EXPECT_EQ(validate(LidarConfig{}), "");
+    LidarConfig c;
+    c.min_range = 0.5;
+    c.max_range = 0.2;
+    EXPECT_NE(validate(c).find("lidar.min_range"), std::string::npos);
+    c = {};
+    c.dropout_probability = 1.5;
+    EXPECT_NE(validate(c).find("lidar.dropout_probability"), std::string::npos);
+    c = {};
+    c.beams = 0;
+    EXPECT_NE(validate(c).find("lidar.beams"), std::string::npos);
+    c = {};
+    c.sigma_fixed = -0.01;
+    EXPECT_NE(validate(c).find("lidar.sigma_fixed"), std::string::npos);
+    c = {};
+    c.max_incidence = 2;
+    EXPECT_NE(validate(c).find("lidar.max_incidence"), std::string::npos);
+}
+
 TEST(Lidar, BearingsFollowTheBodyFrame) {
     // Room interior x ±5, y ±3: ahead 5 m, left (+90°) 3 m, right 3 m; yawed 90° the body's
     // "ahead" is the world's +y.

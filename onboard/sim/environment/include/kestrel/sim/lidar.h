@@ -24,6 +24,7 @@
 #include <Eigen/Core>
 #include <numbers>
 #include <random>
+#include <string>
 
 #include "kestrel/sensors/samples.h"
 #include "kestrel/sim/world.h"
@@ -44,6 +45,10 @@ struct LidarConfig {
     bool noise = true;
     Eigen::Vector3d mount_offset = Eigen::Vector3d::Zero();  // m, body frame
 };
+
+// Empty if `config` is usable, else what is wrong with it (e.g. "lidar.min_range (0.5 m) must be
+// below lidar.max_range (0.2 m)"). scan() does not check; callers validate once at start-up.
+std::string validate(const LidarConfig& config);
 
 class LidarModel {
   public:
