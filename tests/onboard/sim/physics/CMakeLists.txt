@@ -8,6 +8,7 @@ kestrel_add_gtest(kestrel_sim_physics_tests
         test_sonar_model.cpp
         test_baro_model.cpp
         test_dosimeter_model.cpp
+        test_sensor_faults.cpp
     LIBS kestrel::sim
     TIMEOUT 60
     LABELS sim)
