@@ -9,6 +9,7 @@ kestrel_add_gtest(kestrel_sim_physics_tests
         test_baro_model.cpp
         test_dosimeter_model.cpp
         test_sensor_faults.cpp
+        test_simulator.cpp
     LIBS kestrel::sim
     TIMEOUT 60
     LABELS sim)
