@@ -154,10 +154,10 @@ int Daemon::run() {
         }
     }
 
-    // 5. Shut down: the vehicle first, then the network (clients see the last MSG).
+    // 5. Shut down: the network first (clients see the last MSG, the broadcaster stops reading
+    // the state source), then the vehicle backend, whose state nobody reads any more.
     const double ran_s = clock.now();
     messenger.info("Server", "Shutdown - stopping (" + why + ")");
-    backend->stop();
     broadcaster.stop();
     rllc_server.stop();
     // Sessions flush for at most close_linger_s; then the I/O thread has no work left.
@@ -168,6 +168,7 @@ int Daemon::run() {
     }
     io.stop();
     io_thread.join();
+    backend->stop();
 
     const server::ServerStats s = rllc_server.stats();
     std::fprintf(stderr,

@@ -4,7 +4,8 @@
 //   3. listens, prints `listening ADDR:PORT` on stdout (flushed), posts the start-up MSGs;
 //   4. runs the io_context on its own I/O thread while the main thread runs the daemon's main
 //      loop: it waits for SIGINT/SIGTERM or the end of --duration;
-//   5. shuts down cleanly (backend, broadcaster, sessions) and prints a summary on stderr.
+//   5. shuts down cleanly (broadcaster, sessions, I/O thread, then the backend) and prints a
+//      summary on stderr.
 // Threads: construct and run() on the main thread. run() blocks SIGINT/SIGTERM in every thread
 // and receives them synchronously (sigtimedwait), so no signal handler touches daemon state.
 #pragma once

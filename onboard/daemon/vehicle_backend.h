@@ -3,7 +3,8 @@
 //   1. attach(): register command handlers (TAKEOFF, ...) and STATUS components, post start-up
 //      MSGs — called once on the main thread before the server accepts clients;
 //   2. start(): start the backend's own threads (e.g. the simulation loop);
-//   3. stateSource(): read by the TelemetryBroadcaster on the I/O thread at the TEL rate;
+//   3. stateSource(): read by the TelemetryBroadcaster on the I/O thread at the TEL rate — from
+//      just before start() until after the server has stopped, so it must be valid from attach();
 //   4. stop(): stop and join those threads — called after the server has stopped.
 // Threads: attach/start/stop are called on the daemon's main thread; handlers and reporters run on
 // the I/O thread (see CommandDispatcher and ComponentRegistry).
