@@ -13,3 +13,10 @@ kestrel_add_gtest(kestrel_sim_physics_tests
     LIBS kestrel::sim
     TIMEOUT 60
     LABELS sim)
+
+if(KESTREL_BUILD_BENCH)
+    # Prints simulated seconds per wall second of Simulator::step() in a built-in scenario.
+    add_executable(kestrel_sim_physics_bench sim_bench.cpp)
+    target_link_libraries(kestrel_sim_physics_bench PRIVATE kestrel::sim)
+    kestrel_warnings(kestrel_sim_physics_bench)
+endif()

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <memory>
 
+#include "kestrel/sim/scenario.h"
 #include "kestrel/sim/scenario_config.h"
 #include "kestrel/sim/simulator.h"
 #include "sample_compare.h"
@@ -212,6 +213,33 @@ TEST(Simulator, ConfigFromScenario) {
     EXPECT_DOUBLE_EQ(c.dosimeter.sources[0].rate_at_1m, 7.5);
     EXPECT_DOUBLE_EQ(c.imu.heading_drift_deg_per_min, 0.0);
     EXPECT_FALSE(simulatorConfigFor(Scenario{}, 1).dosimeter.enabled);
+}
+
+TEST(Simulator, HoversInTheBuiltInArena) {
+    std::string err;
+    const auto scenario = loadScenario("arena", &err);
+    ASSERT_TRUE(scenario) << err;
+    std::shared_ptr<const World> world = buildWorld(*scenario);
+    SimulatorConfig c = simulatorConfigFor(*scenario, 5);
+    c.lidar_enabled = false;
+    Simulator sim(world, c);
+    std::optional<sensors::SonarSample> sonar;
+    while (sim.time() < 6.0 - 1e-9) {
+        sensors::VehicleCommand cmd;
+        cmd.armed = true;
+        // Climb for 1 s, brake for 1 s, then hover (the centre ends near 0.7 m).
+        cmd.throttle = sim.time() < 1.0 ? 0.6 : sim.time() < 2.0 ? 0.4 : 0.5;
+        const auto f = sim.step(cmd);
+        if (f.sonar) sonar = f.sonar;
+    }
+    const Truth truth = sim.groundTruth();
+    EXPECT_TRUE(sim.takeEvents().empty());
+    EXPECT_FALSE(truth.collided);
+    EXPECT_GT(truth.position.z(), 0.5);
+    EXPECT_LT(truth.position.z(), 3.5);
+    EXPECT_LT(std::abs(truth.velocity.z()), 0.3);
+    ASSERT_TRUE(sonar);
+    EXPECT_NEAR(sonar->range, truth.position.z(), 0.05);  // the arena's floor top is z = 0
 }
 
 }  // namespace
