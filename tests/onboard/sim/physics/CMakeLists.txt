@@ -10,6 +10,8 @@ kestrel_add_gtest(kestrel_sim_physics_tests
         test_dosimeter_model.cpp
         test_sensor_faults.cpp
         test_simulator.cpp
+        test_wind.cpp
+        test_euler.cpp
     LIBS kestrel::sim
     TIMEOUT 60
     LABELS sim)
