@@ -81,6 +81,23 @@ class TestRllcConsole : public QObject {
         QCOMPARE(c->completionCount(), 0);
     }
 
+    void argumentHintFollowsTheTypedVerb() {
+        RllcConsole console;
+        console.setVerbs({QStringLiteral("GOTO"), QStringLiteral("PING")});
+        console.setVerbHints({{QStringLiteral("GOTO"), QStringLiteral("GOTO <x:m> <y:m> <z:m>")}});
+        QCOMPARE(console.currentHint(), QString());
+        console.commandLine()->setText(QStringLiteral("goto 1 2"));
+        QCOMPARE(console.currentHint(), QStringLiteral("GOTO <x:m> <y:m> <z:m>"));
+        QCOMPARE(console.commandLine()->toolTip(), console.currentHint());
+        console.commandLine()->setText(QStringLiteral("GOTOX"));
+        QCOMPARE(console.currentHint(), QString());
+        console.commandLine()->setText(QStringLiteral("PING"));  // a verb without a hint
+        QCOMPARE(console.currentHint(), QString());
+        // The completion popup's entries carry the synopsis as their tooltip.
+        const QModelIndex first = console.completer()->model()->index(0, 0);
+        QCOMPARE(first.data(Qt::ToolTipRole).toString(), QStringLiteral("GOTO <x:m> <y:m> <z:m>"));
+    }
+
     void telemetryHiddenByDefaultAndCounted() {
         RllcConsole console;
         QVERIFY(!console.showTelemetry());

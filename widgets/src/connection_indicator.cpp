@@ -1,5 +1,6 @@
 #include "kestrel/widgets/connection_indicator.h"
 
+#include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPainter>
@@ -97,6 +98,12 @@ void ConnectionIndicator::paintEvent(QPaintEvent* event) {
     painter.setPen(QPen(colour().darker(150), 1));
     painter.setBrush(colour());
     painter.drawEllipse(QRectF(4, (height() - kDot) / 2.0, kDot, kDot));
+}
+
+void ConnectionIndicator::changeEvent(QEvent* event) {
+    // text() is built from tr() on every refresh, so a refresh is the whole retranslation.
+    if (event->type() == QEvent::LanguageChange) refresh();
+    QWidget::changeEvent(event);
 }
 
 void ConnectionIndicator::refresh() {

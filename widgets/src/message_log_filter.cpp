@@ -37,6 +37,13 @@ void MessageLogFilter::setText(const QString& text) {
     changed();
 }
 
+void MessageLogFilter::setTab(int index) {
+    if (index < 0 || index >= static_cast<int>(messageTabs().size())) index = 0;
+    if (index == tab_) return;
+    tab_ = index;
+    changed();
+}
+
 void MessageLogFilter::changed() {
     invalidateFilter();
     emit filterChanged();
@@ -48,6 +55,8 @@ bool MessageLogFilter::filterAcceptsRow(int source_row, const QModelIndex& sourc
     const int level = model->data(index, MessageLogModel::LevelRole).toInt();
     if (!((levels_ >> level) & 1u)) return false;
     const QString source = model->data(index, MessageLogModel::SourceRole).toString();
+    const auto& tab = messageTabs()[static_cast<std::size_t>(tab_)];
+    if (!tabAccepts(tab, static_cast<MessageLevel>(level), source)) return false;
     if (!source_.isEmpty() && source.compare(source_, Qt::CaseInsensitive) != 0) return false;
     if (!text_.isEmpty()) {
         const QString text = model->data(index, Qt::DisplayRole).toString();

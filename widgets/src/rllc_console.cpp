@@ -14,7 +14,7 @@
 #include <QMenu>
 #include <QPlainTextEdit>
 #include <QScrollBar>
-#include <QStringListModel>
+#include <QStandardItemModel>
 #include <QTextBlock>
 #include <QTextCursor>
 #include <QVBoxLayout>
@@ -53,7 +53,7 @@ RllcConsole::RllcConsole(QWidget* parent, int max_lines)
     view_->setContextMenuPolicy(Qt::CustomContextMenu);
     connect(view_, &QWidget::customContextMenuRequested, this, [this](const QPoint& pos) {
         QMenu* menu = view_->createStandardContextMenu(pos);
-        QAction* all = menu->addAction(tr("Copy all"));
+        QAction* all = menu->addAction(tr("Copy all"));  // built per click: always current
         connect(all, &QAction::triggered, this,
                 [this] { QApplication::clipboard()->setText(view_->toPlainText()); });
         menu->exec(view_->viewport()->mapToGlobal(pos));
@@ -65,21 +65,21 @@ RllcConsole::RllcConsole(QWidget* parent, int max_lines)
         follow_->setChecked(value >= view_->verticalScrollBar()->maximum());
     });
 
-    follow_ = new QCheckBox(tr("Follow"), this);
+    follow_ = new QCheckBox(this);
     follow_->setChecked(true);
     connect(follow_, &QCheckBox::toggled, this, [this](bool on) {
         if (on) scrollToEnd();
     });
-    show_tel_ = new QCheckBox(tr("Show TEL"), this);
+    show_tel_ = new QCheckBox(this);
     show_tel_->setChecked(false);
     connect(show_tel_, &QCheckBox::toggled, this, [this] { rebuild(); });
     hidden_label_ = new QLabel(this);
 
     command_ = new QLineEdit(this);
-    command_->setPlaceholderText(tr("RLLC command, e.g. PING"));
     command_->installEventFilter(this);
     connect(command_, &QLineEdit::returnPressed, this, &RllcConsole::submit);
-    completer_ = new QCompleter(new QStringListModel(this), this);
+    connect(command_, &QLineEdit::textChanged, this, &RllcConsole::updateHint);
+    completer_ = new QCompleter(new QStandardItemModel(this), this);
     completer_->setCaseSensitivity(Qt::CaseInsensitive);
     completer_->setCompletionMode(QCompleter::PopupCompletion);
     command_->setCompleter(completer_);
@@ -94,7 +94,47 @@ RllcConsole::RllcConsole(QWidget* parent, int max_lines)
     layout->addLayout(options);
     layout->addWidget(view_, 1);
     layout->addWidget(command_);
+    hint_ = new QLabel(this);
+    hint_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    hint_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
+    layout->addWidget(hint_);
+    retranslateUi();
+}
+
+void RllcConsole::retranslateUi() {
+    follow_->setText(tr("Follow"));
+    follow_->setToolTip(tr("Keep the newest line in view"));
+    show_tel_->setText(tr("Show TEL"));
+    show_tel_->setToolTip(tr("Show the telemetry lines (25 Hz)"));
+    command_->setPlaceholderText(tr("RLLC command, e.g. PING"));
     updateHiddenLabel();
+}
+
+void RllcConsole::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) retranslateUi();
+    QWidget::changeEvent(event);
+}
+
+void RllcConsole::setVerbHints(const QHash<QString, QString>& hints) {
+    hints_ = hints;
+    auto* model = static_cast<QStandardItemModel*>(completer_->model());
+    for (int r = 0; r < model->rowCount(); ++r) {
+        QStandardItem* item = model->item(r);
+        item->setToolTip(hints_.value(item->text().toUpper()));
+    }
+    updateHint();
+}
+
+QString RllcConsole::currentHint() const {
+    return hint_->text();
+}
+
+void RllcConsole::updateHint() {
+    const QString text = command_->text().trimmed();
+    const QString verb = text.section(QLatin1Char(' '), 0, 0).toUpper();
+    const QString hint = hints_.value(verb);
+    hint_->setText(hint);
+    command_->setToolTip(hint);
 }
 
 QString RllcConsole::formatLine(Direction direction, const QString& line, const QDateTime& time) {
@@ -159,7 +199,13 @@ void RllcConsole::clear() {
 }
 
 void RllcConsole::setVerbs(const QStringList& verbs) {
-    static_cast<QStringListModel*>(completer_->model())->setStringList(verbs);
+    auto* model = static_cast<QStandardItemModel*>(completer_->model());
+    model->clear();
+    for (const QString& verb : verbs) {
+        auto* item = new QStandardItem(verb);
+        item->setToolTip(hints_.value(verb.toUpper()));
+        model->appendRow(item);
+    }
 }
 
 void RllcConsole::setShowTelemetry(bool show) {

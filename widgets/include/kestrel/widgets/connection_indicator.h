@@ -1,7 +1,7 @@
 // ConnectionIndicator: a small view of the link state — a coloured dot and a sentence
 // ("Connected as pilot", "Reconnecting in 3 s", "Failed: <reason>"). It only displays what it is
 // told; the countdown of "Reconnecting in N s" is run here (a 250 ms view timer) so the owner sets
-// the state once per attempt. GUI thread only.
+// the state once per attempt. Retranslates itself on QEvent::LanguageChange. GUI thread only.
 #pragma once
 
 #include <QColor>
@@ -34,6 +34,7 @@ class ConnectionIndicator : public QWidget {
 
   protected:
     void paintEvent(QPaintEvent* event) override;
+    void changeEvent(QEvent* event) override;
 
   private:
     void refresh();

@@ -1,11 +1,13 @@
-// MessageLogFilter: a proxy over MessageLogModel selecting rows by level (a set, or "at least"),
-// by source (exact, case-insensitive; empty = all) and by free text (case-insensitive substring of
-// the text or the source). GUI thread only.
+// MessageLogFilter: a proxy over MessageLogModel selecting rows by quick-filter tab
+// (message_log_tabs.h), by level (a set, or "at least"), by source (exact, case-insensitive;
+// empty = all) and by free text (case-insensitive substring of the text or the source). A row is
+// shown when it passes all four. GUI thread only.
 #pragma once
 
 #include <QSortFilterProxyModel>
 
 #include "kestrel/widgets/message_log_model.h"
+#include "kestrel/widgets/message_log_tabs.h"
 
 namespace kestrel::widgets {
 
@@ -21,6 +23,8 @@ class MessageLogFilter : public QSortFilterProxyModel {
     QString source() const { return source_; }
     void setText(const QString& text);
     QString text() const { return text_; }
+    void setTab(int index);  // an index into messageTabs(); out of range = General
+    int tab() const { return tab_; }
 
   signals:
     void filterChanged();
@@ -34,6 +38,7 @@ class MessageLogFilter : public QSortFilterProxyModel {
     unsigned levels_ = 0xF;  // bit i = MessageLevel i shown
     QString source_;
     QString text_;
+    int tab_ = 0;
 };
 
 }  // namespace kestrel::widgets

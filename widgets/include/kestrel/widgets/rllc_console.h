@@ -9,11 +9,16 @@
 //   still kept in the history and counted, and appear when the box is ticked.
 // - Command line: history with Up/Down (kept for the widget's lifetime), case-insensitive
 //   completion of the verbs given to setVerbs(). Enter emits commandEntered(text) verbatim.
+// - Argument hints: while the first word of the command line is a verb given to setVerbHints()
+//   (case-insensitive), its synopsis (e.g. "GOTO <x:m> <y:m> <z:m> — fly to a world position")
+//   shows in a line under the command line and as its tooltip; the completion popup's tooltips too.
+// - Retranslates itself on QEvent::LanguageChange.
 // The widget does not know RLLC beyond the word "TEL"; it displays what appendLine() gives it.
 // GUI thread only.
 #pragma once
 
 #include <QDateTime>
+#include <QHash>
 #include <QStringList>
 #include <QWidget>
 
@@ -38,6 +43,9 @@ class RllcConsole : public QWidget {
     void appendLine(Direction direction, const QString& line,
                     const QDateTime& time = QDateTime::currentDateTime());
     void setVerbs(const QStringList& verbs);  // completion candidates for the command line
+    // verb (upper case) → one-line synopsis shown while typing that verb.
+    void setVerbHints(const QHash<QString, QString>& hints);
+    QString currentHint() const;  // the synopsis shown now, "" when none
     void clear();
 
     void setShowTelemetry(bool show);
@@ -62,6 +70,7 @@ class RllcConsole : public QWidget {
 
   protected:
     bool eventFilter(QObject* watched, QEvent* event) override;
+    void changeEvent(QEvent* event) override;
 
   private:
     struct Line {
@@ -77,6 +86,8 @@ class RllcConsole : public QWidget {
     void browseHistory(int step);
     void updateHiddenLabel();
     void scrollToEnd();
+    void retranslateUi();
+    void updateHint();
 
     int max_lines_;
     std::deque<Line> lines_;
@@ -93,6 +104,8 @@ class RllcConsole : public QWidget {
     QLabel* hidden_label_ = nullptr;
     QLineEdit* command_ = nullptr;
     QCompleter* completer_ = nullptr;
+    QLabel* hint_ = nullptr;
+    QHash<QString, QString> hints_;
 };
 
 }  // namespace kestrel::widgets
