@@ -6,11 +6,13 @@ add_library(kestrel_widgets STATIC
     src/connection_indicator.cpp
     src/message_log_filter.cpp
     src/message_log_model.cpp
+    src/message_log_tabs.cpp
     src/message_log_view.cpp
     src/rllc_console.cpp
     include/kestrel/widgets/connection_indicator.h
     include/kestrel/widgets/message_log_filter.h
     include/kestrel/widgets/message_log_model.h
+    include/kestrel/widgets/message_log_tabs.h
     include/kestrel/widgets/message_log_view.h
     include/kestrel/widgets/rllc_console.h
 )
