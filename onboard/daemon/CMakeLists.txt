@@ -3,10 +3,11 @@
 add_library(kestrel_daemon STATIC
     options.cpp
     idle_vehicle.cpp
+    sim_backend.cpp
     daemon.cpp
 )
 target_include_directories(kestrel_daemon PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(kestrel_daemon PUBLIC kestrel::server kestrel::protocol)
+target_link_libraries(kestrel_daemon PUBLIC kestrel::server kestrel::protocol kestrel::sim)
 kestrel_warnings(kestrel_daemon)
 
 add_executable(kestrel-onboard main.cpp)

@@ -181,6 +181,10 @@ int Daemon::run() {
                  static_cast<unsigned long long>(s.tel_written),
                  static_cast<unsigned long long>(s.tel_dropped),
                  static_cast<unsigned long long>(s.commands));
+    const std::string backend_summary = backend->summary();
+    if (!backend_summary.empty()) {
+        std::fprintf(stderr, "kestrel-onboard: summary: %s\n", backend_summary.c_str());
+    }
     return kExitOk;
 }
 

@@ -2,11 +2,14 @@
 // for what it does.
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "daemon.h"
 #include "idle_vehicle.h"
+#include "sim_backend.h"
 #include "options.h"
 
 #ifndef KESTREL_VERSION
@@ -32,8 +35,31 @@ int main(int argc, char** argv) {
         case CommandLine::Action::Run:
             break;
     }
-    // The vehicle backend: the simulator plugs in here once it exists (--sim); until then the
-    // vehicle is reported truthfully as landed and idle.
-    kestrel::daemon::Daemon daemon(cl.options, kestrel::daemon::makeIdleVehicle, KESTREL_VERSION);
+    // The vehicle backend: the simulator with --sim; otherwise there are no vehicle drivers in
+    // this build and the vehicle is reported truthfully as landed and idle.
+    kestrel::daemon::BackendFactory factory = kestrel::daemon::makeIdleVehicle;
+    std::optional<kestrel::sim::Scenario> scenario;
+    if (cl.options.sim_scenario) {
+        std::string error;
+        scenario = kestrel::daemon::loadSimScenario(*cl.options.sim_scenario, &error);
+        if (!scenario) {
+            std::fprintf(stderr, "kestrel-onboard: --sim %s: %s\n",
+                         cl.options.sim_scenario->c_str(), error.c_str());
+            return kestrel::daemon::kExitUsage;
+        }
+        // Build once here so a scenario the simulator refuses fails before we listen.
+        auto backend = std::make_shared<std::unique_ptr<kestrel::daemon::VehicleBackend>>();
+        try {
+            *backend = std::make_unique<kestrel::daemon::SimBackend>(*scenario, cl.options);
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "kestrel-onboard: --sim %s: %s\n",
+                         cl.options.sim_scenario->c_str(), e.what());
+            return kestrel::daemon::kExitUsage;
+        }
+        factory = [backend](const kestrel::daemon::Options&, const kestrel::onboard::Clock&) {
+            return std::move(*backend);
+        };
+    }
+    kestrel::daemon::Daemon daemon(cl.options, factory, KESTREL_VERSION);
     return daemon.run();
 }

@@ -54,10 +54,50 @@ std::optional<ListenAddress> parseListenAddress(std::string_view text, std::stri
     return out;
 }
 
+std::optional<std::uint64_t> parseSeed(std::string_view text) {
+    if (text.empty() || text.size() > 19) return std::nullopt;
+    std::uint64_t v = 0;
+    for (const char c : text) {
+        if (c < '0' || c > '9') return std::nullopt;
+        v = v * 10 + static_cast<std::uint64_t>(c - '0');
+    }
+    return v;
+}
+
+std::optional<FaultOption> parseFaultOption(std::string_view text, std::string* error) {
+    const auto c1 = text.find(':');
+    const auto c2 = c1 == std::string_view::npos ? c1 : text.find(':', c1 + 1);
+    if (c2 == std::string_view::npos || text.find(':', c2 + 1) != std::string_view::npos) {
+        *error = "expected SENSOR:KIND:AT, e.g. sonar:timeout:30";
+        return std::nullopt;
+    }
+    FaultOption f;
+    const auto sensor = sim::parseSensor(text.substr(0, c1));
+    if (!sensor) {
+        *error = "unknown sensor (lidar|imu|sonar|baro|dosimeter)";
+        return std::nullopt;
+    }
+    const auto kind = sim::parseFault(text.substr(c1 + 1, c2 - c1 - 1));
+    if (!kind) {
+        *error = "unknown fault kind (timeout|freeze|garbage)";
+        return std::nullopt;
+    }
+    const auto at = rllc::parseNumber(text.substr(c2 + 1));
+    if (!at || *at < 0) {
+        *error = "AT must be a simulation time >= 0 s";
+        return std::nullopt;
+    }
+    f.sensor = *sensor;
+    f.kind = *kind;
+    f.at = *at;
+    return f;
+}
+
 CommandLine parseCommandLine(const std::vector<std::string>& args,
                              const std::optional<std::string>& home) {
     CommandLine cl;
     Options& o = cl.options;
+    bool seen_sim_only = false;
     for (std::size_t i = 0; i < args.size(); ++i) {
         std::string name = args[i];
         std::optional<std::string> inline_value;
@@ -131,6 +171,33 @@ CommandLine parseCommandLine(const std::vector<std::string>& args,
                 return failure("--telemetry-hz must be from 20 to 200 Hz (RLLC requires >= 20 Hz)");
             }
             o.telemetry_hz = *hz;
+        } else if (name == "--seed") {
+            seen_sim_only = true;
+            const auto v = value();
+            if (!v) return failure("--seed needs a whole number");
+            const auto seed = parseSeed(*v);
+            if (!seed) return failure("--seed '" + *v + "': expected a whole number >= 0");
+            o.sim_seed = *seed;
+        } else if (name == "--speed") {
+            seen_sim_only = true;
+            const auto v = value();
+            if (!v) return failure("--speed needs a factor (e.g. 1, 10) or max");
+            if (*v == "max") {
+                o.sim_speed = std::nullopt;
+            } else {
+                const auto x = rllc::parseNumber(*v);
+                if (!x || !(*x > 0) || *x > 1000) {
+                    return failure("--speed '" + *v + "': expected a factor from 0 to 1000, or max");
+                }
+                o.sim_speed = *x;
+            }
+        } else if (name == "--fault") {
+            const auto v = value();
+            if (!v) return failure("--fault needs SENSOR:KIND:AT (e.g. sonar:timeout:30)");
+            std::string error;
+            const auto fault = parseFaultOption(*v, &error);
+            if (!fault) return failure("--fault '" + *v + "': " + error);
+            o.sim_faults.push_back(*fault);
         } else if (name == "--log-level") {
             const auto v = value();
             if (!v) return failure("--log-level needs debug|info|warning|error");
@@ -144,6 +211,9 @@ CommandLine parseCommandLine(const std::vector<std::string>& args,
         }
     }
     if (cl.action != CommandLine::Action::Run) return cl;
+    if (!o.sim_scenario && (seen_sim_only || !o.sim_faults.empty())) {
+        return failure("--seed, --speed and --fault need --sim");
+    }
     if (o.key_file.empty()) {
         if (!home || home->empty()) {
             return failure("$HOME is not set; name the key with --key-file PATH");
@@ -165,9 +235,18 @@ Options:
   --key-file PATH       the shared RLLC key (default $HOME/.config/kestrel/rllc.key). A missing
                         file is created with a random key, mode 0600 (its directory with 0700);
                         a key file readable or writable by group or others is refused (exit 2).
-  --sim [SCENARIO]      run with the built-in simulator (scenario default: "default").
-                        The simulator is not built into this daemon yet: the vehicle is then
-                        reported landed and idle (TEL source=none) and a warning says so.
+  --sim [SCENARIO]      run the built-in simulator in SCENARIO: a built-in name (arena, pit,
+                        hall, auditorium, workshop, chimney, sellafield) or a scenario file
+                        (resources/scenarios/FORMAT.md). Default scenario: arena.
+                        Without --sim there are no vehicle drivers in this build: the vehicle
+                        is reported landed and idle (TEL source=none) and a warning says so.
+  --seed N              simulator seed, a whole number (default 1): the same seed gives the
+                        same sensor noise, gusts and frames.
+  --speed X|max         simulation speed: X times real time (default 1), or max = as fast as
+                        the machine allows.
+  --fault SENSOR:KIND:AT  inject a simulated sensor fault at simulation time AT (s); SENSOR is
+                        lidar|imu|sonar|baro|dosimeter, KIND timeout|freeze|garbage. Repeatable.
+                        At run time: RLLC `FAULT <sensor> <kind> [at]`.
   --duration SECONDS    run this long, then shut down cleanly and print a summary on stderr
                         (default: until SIGINT or SIGTERM).
   --telemetry-hz HZ     TEL broadcast rate, 20 to 200 Hz (default 25).

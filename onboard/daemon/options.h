@@ -4,7 +4,10 @@
 //   --listen ADDR:PORT     address to listen on (default 127.0.0.1:1300; port 0 = ephemeral;
 //                          IPv6 as [::1]:1300)
 //   --key-file PATH        RLLC key (default $HOME/.config/kestrel/rllc.key; created if missing)
-//   --sim [SCENARIO]       run the built-in simulator (scenario name optional, default "default")
+//   --sim [SCENARIO]       run the built-in simulator (scenario name or file, default "arena")
+//   --seed N               simulator seed (default 1)
+//   --speed X|max          simulation speed: X times real time (default 1) or as fast as possible
+//   --fault S:K:AT         scheduled simulator fault (sensor, kind, simulation time in s)
 //   --duration SECONDS     run this long, then shut down cleanly and print a summary
 //   --telemetry-hz HZ      TEL rate, 20..200 Hz (default 25; RLLC requires >= 20 Hz)
 //   --log-level LEVEL      debug|info|warning|error (default info)
@@ -19,6 +22,7 @@
 #include <vector>
 
 #include "kestrel/server/log.h"
+#include "kestrel/sim/sensor_faults.h"
 
 namespace kestrel::daemon {
 
@@ -27,10 +31,20 @@ struct ListenAddress {
     std::uint16_t port = 1300;       // 0 = let the kernel choose
 };
 
+// A simulator fault scheduled on the command line (`--fault sonar:timeout:30`).
+struct FaultOption {
+    sim::SensorId sensor = sim::SensorId::Imu;
+    sim::FaultKind kind = sim::FaultKind::Timeout;
+    double at = 0;  // s, simulation time
+};
+
 struct Options {
     ListenAddress listen;
     std::string key_file;                     // never empty after a successful parse
     std::optional<std::string> sim_scenario;  // set when --sim was given
+    std::uint64_t sim_seed = 1;               // --seed
+    std::optional<double> sim_speed = 1.0;    // × real time; nullopt = max
+    std::vector<FaultOption> sim_faults;      // --fault
     std::optional<double> duration_s;         // s, > 0
     double telemetry_hz = 25.0;               // Hz, [kMinTelemetryHz, kMaxTelemetryHz]
     server::LogLevel log_level = server::LogLevel::Info;
@@ -38,7 +52,7 @@ struct Options {
 
 inline constexpr double kMinTelemetryHz = 20.0;
 inline constexpr double kMaxTelemetryHz = 200.0;
-inline constexpr std::string_view kDefaultScenario = "default";
+inline constexpr std::string_view kDefaultScenario = "arena";
 
 struct CommandLine {
     enum class Action { Run, Help, Version, Error };
@@ -53,6 +67,9 @@ CommandLine parseCommandLine(const std::vector<std::string>& args,
 
 // "ADDR:PORT" → address; nullopt and `error` set when malformed.
 std::optional<ListenAddress> parseListenAddress(std::string_view text, std::string* error);
+
+std::optional<std::uint64_t> parseSeed(std::string_view text);
+std::optional<FaultOption> parseFaultOption(std::string_view text, std::string* error);
 
 // The --help text (every option, its default and units).
 std::string usageText();

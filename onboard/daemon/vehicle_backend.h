@@ -12,6 +12,7 @@
 
 #include <functional>
 #include <memory>
+#include <string>
 
 #include "kestrel/onboard/clock.h"
 #include "kestrel/server/command_dispatcher.h"
@@ -33,6 +34,8 @@ class VehicleBackend {
     virtual void start() = 0;
     virtual void stop() = 0;
     virtual const server::VehicleStateSource& stateSource() const = 0;
+    // One line for the daemon's shutdown summary (after stop()); empty for nothing to say.
+    virtual std::string summary() const { return {}; }
 };
 
 // `clock` is the daemon's clock (s since start) and outlives the backend.

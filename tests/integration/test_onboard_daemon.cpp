@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
@@ -271,14 +272,14 @@ TEST_F(OnboardDaemon, MessageBacklogIsDeliveredAfterLogin) {
     }
 }
 
-TEST_F(OnboardDaemon, SimWarnsThatTheSimulatorIsNotBuiltIn) {
-    startDaemon({"--sim", "office"});
+TEST_F(OnboardDaemon, WithoutSimTheVehicleIsReportedIdleAndFaultNeedsTheSimulator) {
+    startDaemon();
     auto c = loggedIn(rllc::Role::Pilot);
     ASSERT_TRUE(c->sendLine("PING sync"));
     ASSERT_EQ(c->readReply(), "PONG sync");
     bool warned = false;
     for (const auto& m : c->skippedMsg()) {
-        if (m.rfind("MSG warning Sim simulator not built into this daemon yet", 0) == 0) {
+        if (m.rfind("MSG warning Vehicle No simulator (--sim) and no vehicle drivers", 0) == 0) {
             warned = true;
         }
     }
@@ -287,6 +288,99 @@ TEST_F(OnboardDaemon, SimWarnsThatTheSimulatorIsNotBuiltIn) {
     ASSERT_TRUE(tel.last);
     EXPECT_EQ(tel.last->mode, "landed");
     EXPECT_EQ(tel.last->extra.get("source"), "none");
+    ASSERT_TRUE(c->sendLine("FAULT sonar timeout"));
+    const auto reply = c->readReply();
+    ASSERT_TRUE(reply);
+    EXPECT_EQ(reply->rfind("ERR state ", 0), 0u) << *reply;
+}
+
+TEST_F(OnboardDaemon, UnknownScenarioExitsWithTwoAndSaysWhichExist) {
+    daemon = std::make_unique<DaemonProcess>();
+    ASSERT_TRUE(daemon->start(kBinary,
+                              {"--listen", "127.0.0.1:0", "--key-file", dir.file("rllc.key"),
+                               "--sim", "office"},
+                              dir.file("stderr.txt")));
+    EXPECT_EQ(daemon->waitForExit(10.0), 2);
+    const std::string err = daemon->stderrText();
+    EXPECT_NE(err.find("unknown scenario 'office'"), std::string::npos) << err;
+    EXPECT_NE(err.find("arena"), std::string::npos) << err;
+}
+
+TEST_F(OnboardDaemon, SimulatorDrivesTelemetryFromItsSensors) {
+    startDaemon({"--sim", "arena", "--seed", "7"});
+    auto c = loggedIn(rllc::Role::Pilot);
+    const TelCount tel = countTelemetry(*c, 1.0);
+    ASSERT_TRUE(tel.last);
+    EXPECT_GE(tel.lines, 20);
+    EXPECT_EQ(tel.bad, 0);
+    EXPECT_EQ(tel.last->mode, "landed");
+    EXPECT_EQ(tel.last->extra.get("source"), "sim");
+    EXPECT_EQ(tel.last->extra.get("est"), "none");
+    EXPECT_EQ(tel.last->extra.get("imu"), "ok");
+    // Sitting on the take-off mark: the vehicle centre is above the floor, level within noise.
+    const auto gt_z = tel.last->extra.number("gt_z");
+    ASSERT_TRUE(gt_z);
+    EXPECT_GT(*gt_z, 0.1);
+    EXPECT_LT(*gt_z, 1.0);
+    EXPECT_LT(std::abs(tel.last->roll), 2.0);
+    EXPECT_LT(std::abs(tel.last->pitch), 2.0);
+    EXPECT_GT(tel.last->battery, 90.0);
+    EXPECT_GT(tel.last_t, tel.first_t);  // simulated time advances
+
+    ASSERT_TRUE(c->sendLine("STATUS sim"));
+    const auto stat = c->readReply();
+    ASSERT_TRUE(stat);
+    EXPECT_EQ(stat->rfind("STAT sim state=ok ", 0), 0u) << *stat;
+    EXPECT_NE(stat->find("scenario=arena"), std::string::npos) << *stat;
+    EXPECT_NE(stat->find("seed=7"), std::string::npos) << *stat;
+    EXPECT_EQ(c->readReply(), "OK STATUS 1");
+}
+
+TEST_F(OnboardDaemon, FaultCommandInjectsSimulatorFaultsForThePilotOnly) {
+    startDaemon({"--sim", "arena"});
+    auto pilot = loggedIn(rllc::Role::Pilot);
+    auto observer = loggedIn(rllc::Role::Observer);
+
+    ASSERT_TRUE(observer->sendLine("FAULT sonar timeout"));
+    auto reply = observer->readReply();
+    ASSERT_TRUE(reply);
+    EXPECT_EQ(reply->rfind("ERR role ", 0), 0u) << *reply;
+
+    ASSERT_TRUE(pilot->sendLine("FAULT radar timeout"));
+    reply = pilot->readReply();
+    ASSERT_TRUE(reply);
+    EXPECT_EQ(reply->rfind("ERR range unknown sensor 'radar'", 0), 0u) << *reply;
+    ASSERT_TRUE(pilot->sendLine("FAULT sonar melt"));
+    reply = pilot->readReply();
+    ASSERT_TRUE(reply);
+    EXPECT_EQ(reply->rfind("ERR range unknown fault kind 'melt'", 0), 0u) << *reply;
+
+    ASSERT_TRUE(pilot->sendLine("FAULT sonar timeout"));
+    EXPECT_EQ(pilot->readReply(), "OK FAULT sonar timeout");
+    // The simulator announces the fault when it becomes active, to every client.
+    bool announced = false;
+    const auto end = SteadyClock::now() + std::chrono::seconds(5);
+    while (!announced && SteadyClock::now() < end) {
+        const auto line = observer->readLine(1.0);
+        if (line && line->rfind("MSG warning Sim ", 0) == 0 &&
+            line->find("sonar") != std::string::npos) {
+            announced = true;
+        }
+    }
+    EXPECT_TRUE(announced);
+    ASSERT_TRUE(pilot->sendLine("FAULT sonar clear"));
+    EXPECT_EQ(pilot->readReply(), "OK FAULT sonar clear");
+}
+
+TEST_F(OnboardDaemon, MaxSpeedRunsTheSimulatorFasterThanRealTime) {
+    startDaemon({"--sim", "arena", "--speed", "max"});
+    auto c = loggedIn(rllc::Role::Pilot);
+    const auto wall0 = SteadyClock::now();
+    const TelCount tel = countTelemetry(*c, 1.5);
+    const double wall = std::chrono::duration<double>(SteadyClock::now() - wall0).count();
+    ASSERT_TRUE(tel.last);
+    // Behaviour, not a benchmark: "max" must not be paced to real time (≈ 50x here).
+    EXPECT_GT(tel.last_t - tel.first_t, 2.0 * wall);
 }
 
 TEST_F(OnboardDaemon, QuitIsAnsweredThenTheServerCloses) {

@@ -46,6 +46,50 @@ TEST(Options, SimScenarioIsOptional) {
     EXPECT_EQ(cl.options.sim_scenario, std::string(kDefaultScenario));
 }
 
+TEST(Options, SimulatorSeedSpeedAndFaults) {
+    auto cl = parse({"--sim", "pit", "--seed", "42", "--speed=max", "--fault", "sonar:timeout:30",
+                     "--fault=imu:garbage:2.5"});
+    ASSERT_EQ(cl.action, Action::Run) << cl.error;
+    EXPECT_EQ(cl.options.sim_scenario, "pit");
+    EXPECT_EQ(cl.options.sim_seed, 42u);
+    EXPECT_FALSE(cl.options.sim_speed);  // max
+    ASSERT_EQ(cl.options.sim_faults.size(), 2u);
+    EXPECT_EQ(cl.options.sim_faults[0].sensor, sim::SensorId::Sonar);
+    EXPECT_EQ(cl.options.sim_faults[0].kind, sim::FaultKind::Timeout);
+    EXPECT_EQ(cl.options.sim_faults[0].at, 30.0);
+    EXPECT_EQ(cl.options.sim_faults[1].sensor, sim::SensorId::Imu);
+    EXPECT_EQ(cl.options.sim_faults[1].kind, sim::FaultKind::Garbage);
+
+    cl = parse({"--sim", "--speed", "10"});
+    ASSERT_EQ(cl.action, Action::Run) << cl.error;
+    EXPECT_EQ(cl.options.sim_speed, 10.0);
+    EXPECT_EQ(cl.options.sim_seed, 1u);  // default
+    EXPECT_EQ(cl.options.sim_scenario, "arena");
+}
+
+TEST(Options, SimulatorOptionsAreCheckedPrecisely) {
+    struct Bad {
+        std::vector<std::string> args;
+        std::string message;
+    };
+    for (const auto& b : {
+             Bad{{"--sim", "--seed", "-1"}, "expected a whole number"},
+             Bad{{"--sim", "--seed", "1.5"}, "expected a whole number"},
+             Bad{{"--sim", "--speed", "0"}, "expected a factor"},
+             Bad{{"--sim", "--speed", "fast"}, "expected a factor"},
+             Bad{{"--sim", "--fault", "sonar:timeout"}, "expected SENSOR:KIND:AT"},
+             Bad{{"--sim", "--fault", "radar:timeout:1"}, "unknown sensor"},
+             Bad{{"--sim", "--fault", "sonar:melt:1"}, "unknown fault kind"},
+             Bad{{"--sim", "--fault", "sonar:freeze:-3"}, "AT must be"},
+             Bad{{"--seed", "3"}, "need --sim"},
+             Bad{{"--fault", "imu:timeout:1"}, "need --sim"},
+         }) {
+        const auto cl = parse(b.args);
+        EXPECT_EQ(cl.action, Action::Error) << b.args.back();
+        EXPECT_NE(cl.error.find(b.message), std::string::npos) << cl.error;
+    }
+}
+
 TEST(Options, Ipv6ListenAddress) {
     const auto cl = parse({"--listen", "[::1]:1400"});
     ASSERT_EQ(cl.action, Action::Run) << cl.error;
