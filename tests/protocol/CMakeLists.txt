@@ -7,6 +7,7 @@ kestrel_add_gtest(test_protocol
         test_key_file.cpp
         test_telemetry.cpp
         test_spec_table.cpp
+        test_stream_codec.cpp
     LIBS kestrel::protocol
     TIMEOUT 30)
 target_compile_definitions(test_protocol PRIVATE
