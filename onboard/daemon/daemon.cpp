@@ -1,5 +1,7 @@
 #include "daemon.h"
 
+#include <set>
+
 #include <pthread.h>
 #include <sys/stat.h>
 
@@ -109,6 +111,34 @@ int Daemon::run() {
         return kv;
     });
     backend->attach(dispatcher, components, messenger);
+
+    // STREAM scan|map on|off: per-session subscriptions to what the backend produces.
+    const std::set<std::string> streams = backend->streams();
+    dispatcher.registerHandler(
+        "STREAM", [&rllc_server, streams](const server::SessionInfo& session,
+                                          const rllc::Message& m) {
+            const std::string& stream = m.args[0];
+            const std::string& state = m.args[1];
+            if (stream != "scan" && stream != "map") {
+                return server::DispatchResult::reply(rllc::makeErr(
+                    rllc::ErrorCode::Range, "unknown stream '" + stream + "' (scan|map)"));
+            }
+            if (state != "on" && state != "off") {
+                return server::DispatchResult::reply(rllc::makeErr(
+                    rllc::ErrorCode::Range, "stream state must be on or off, got '" + state + "'"));
+            }
+            if (state == "on" && streams.count(stream) == 0) {
+                return server::DispatchResult::reply(rllc::makeErr(
+                    rllc::ErrorCode::Unsupported,
+                    "this daemon produces no " + stream + " stream (" +
+                        (stream == "map" ? "no SLAM running" : "no LiDAR source") + ")"));
+            }
+            rllc_server.setStream(session.id, stream, state == "on");
+            return server::DispatchResult::reply(rllc::makeOk("STREAM", {stream, state}));
+        });
+    backend->setPublisher([&rllc_server](const std::string& stream, const rllc::Message& m) {
+        rllc_server.broadcastStream(stream, m);
+    });
 
     // 3. Listen.
     asio::ip::tcp::endpoint bound;

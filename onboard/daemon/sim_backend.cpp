@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "kestrel/protocol/message.h"
+#include "kestrel/protocol/stream_codec.h"
 #include "kestrel/sim/scenario_config.h"
 #include "sim_pacer.h"
 
@@ -122,6 +123,8 @@ void SimBackend::loop() {
     command.throttle = 0;
 
     Snapshot local;
+    std::optional<sensors::LidarScan> latest_scan;
+    double last_scan_wall = -1.0;
     while (!stop_.load(std::memory_order_relaxed)) {
         std::deque<FaultRequest> requests;
         {
@@ -140,6 +143,7 @@ void SimBackend::loop() {
         for (std::uint64_t i = 0; i < due && !stop_.load(std::memory_order_relaxed); ++i) {
             command.t = sim_.time();
             const sensors::SensorFrame frame = sim_.step(command);
+            if (frame.lidar) latest_scan = frame.lidar;
             if (frame.imu) {
                 local.roll = frame.imu->roll;
                 local.pitch = frame.imu->pitch;
@@ -147,6 +151,12 @@ void SimBackend::loop() {
                 local.imu_seen = true;
             }
             ++local.steps;
+        }
+        // At most 10 SCAN lines per wall second, whatever the speed: the link is the limit.
+        if (latest_scan && publisher_ && wall() - last_scan_wall >= kScanPeriodS) {
+            publishScan(*latest_scan, local);
+            last_scan_wall = wall();
+            latest_scan.reset();
         }
         for (const auto& e : sim_.takeEvents()) {
             if (messenger_) {
@@ -165,6 +175,27 @@ void SimBackend::loop() {
             std::this_thread::sleep_for(std::chrono::duration<double>(std::max(wait, 0.0005)));
         }
     }
+}
+
+void SimBackend::publishScan(const sensors::LidarScan& scan, const Snapshot& pose) const {
+    rllc::ScanLine line;
+    line.t = scan.t;
+    // The reported pose (TEL): the take-off mark, attitude from the orientation sensor.
+    line.roll = pose.roll * kRadToDeg;
+    line.pitch = pose.pitch * kRadToDeg;
+    line.yaw = pose.yaw * kRadToDeg;
+    line.first = scan.first_bearing * kRadToDeg;
+    line.step = scan.bearing_step * kRadToDeg;
+    line.ranges = scan.range;
+    if (line.ranges.size() > rllc::kMaxScanBeams) {
+        // Keep the line within RLLC's limit: every k-th beam.
+        const std::size_t k = (line.ranges.size() + rllc::kMaxScanBeams - 1) / rllc::kMaxScanBeams;
+        std::vector<float> kept;
+        for (std::size_t i = 0; i < line.ranges.size(); i += k) kept.push_back(line.ranges[i]);
+        line.ranges = std::move(kept);
+        line.step *= static_cast<double>(k);
+    }
+    publisher_("scan", rllc::toMessage(line));
 }
 
 rllc::Telemetry SimBackend::telemetry() const {

@@ -9,6 +9,8 @@
 //     estimator runs yet;
 //   - battery from the simulated battery monitor;
 //   - ground truth as separate `gt_*` keys, for display and evaluation only (RLLC.md §5.3).
+// With `STREAM scan on` a session receives the latest LiDAR scan 10 times per wall second (at any
+// --speed) as SCAN, all 1080 beams, at the reported pose.
 // Simulator events (collision, battery empty, faults) become MSG lines from source `Sim`.
 // RLLC `FAULT <sensor> <kind> [at]` is accepted (pilot only, simulation only) and queued to the
 // simulation thread. `--fault SENSOR:KIND:AT` schedules faults from the command line.
@@ -23,6 +25,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <string>
 #include <thread>
 
@@ -45,6 +48,8 @@ public:
     void stop() override;
     const server::VehicleStateSource& stateSource() const override { return *this; }
     std::string summary() const override;
+    std::set<std::string> streams() const override { return {"scan"}; }
+    void setPublisher(Publisher publisher) override { publisher_ = std::move(publisher); }
 
     rllc::Telemetry telemetry() const override;
 
@@ -64,16 +69,20 @@ private:
     };
 
     void loop();
+    void publishScan(const sensors::LidarScan& scan, const Snapshot& pose) const;
     rllc::KeyValues statusReport() const;
 
     std::string scenario_name_;
     Options options_;
     sim::Simulator sim_;
     server::Messenger* messenger_ = nullptr;
+    Publisher publisher_;  // set before start(); called from the sim thread
 
     mutable std::mutex mutex_;
     Snapshot snapshot_;
     std::deque<FaultRequest> fault_requests_;
+
+    static constexpr double kScanPeriodS = 0.1;  // wall s between SCAN lines (10 Hz)
 
     std::atomic<bool> stop_{false};
     std::thread thread_;

@@ -12,6 +12,7 @@
 
 #include <functional>
 #include <memory>
+#include <set>
 #include <string>
 
 #include "kestrel/onboard/clock.h"
@@ -34,6 +35,13 @@ class VehicleBackend {
     virtual void start() = 0;
     virtual void stop() = 0;
     virtual const server::VehicleStateSource& stateSource() const = 0;
+    // Streams this backend produces (RLLC `STREAM <name> on`): e.g. {"scan"}. A subscription to
+    // any other stream is refused with ERR unsupported.
+    virtual std::set<std::string> streams() const { return {}; }
+    // Where stream lines go (SCAN, MAP); set by the daemon before start(). Thread-safe sink.
+    using Publisher = std::function<void(const std::string& stream, const rllc::Message&)>;
+    virtual void setPublisher(Publisher publisher) { (void)publisher; }
+
     // One line for the daemon's shutdown summary (after stop()); empty for nothing to say.
     virtual std::string summary() const { return {}; }
 };

@@ -124,6 +124,8 @@ std::optional<std::string> RllcTestClient::readReply(double timeout_s) {
             ++skipped_tel_;
         } else if (line->rfind("MSG ", 0) == 0) {
             skipped_msg_.push_back(*line);
+        } else if (line->rfind("SCAN ", 0) == 0 || line->rfind("MAP ", 0) == 0) {
+            ++skipped_stream_;
         } else {
             return line;
         }

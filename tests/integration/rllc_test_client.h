@@ -29,7 +29,7 @@ class RllcTestClient {
 
     // The next line (without '\n'); nullopt on timeout or when the server closed (see eof()).
     std::optional<std::string> readLine(double timeout_s = 5.0);
-    // The next line that is neither TEL nor MSG (a command's reply); skipped lines are counted.
+    // The next line that is not a push (TEL, MSG, SCAN, MAP) (a command's reply); skipped lines are counted.
     std::optional<std::string> readReply(double timeout_s = 5.0);
     // Reads until the server closes; true if it did within the timeout.
     bool waitForClose(double timeout_s = 5.0);
@@ -44,6 +44,7 @@ class RllcTestClient {
 
     bool eof() const { return eof_; }
     std::size_t skippedTel() const { return skipped_tel_; }
+    std::size_t skippedStream() const { return skipped_stream_; }  // SCAN and MAP lines
     const std::vector<std::string>& skippedMsg() const { return skipped_msg_; }
 
   private:
@@ -51,6 +52,7 @@ class RllcTestClient {
     bool eof_ = false;
     std::string buffer_;
     std::size_t skipped_tel_ = 0;
+    std::size_t skipped_stream_ = 0;
     std::vector<std::string> skipped_msg_;
 };
 

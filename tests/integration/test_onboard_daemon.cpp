@@ -15,6 +15,7 @@
 #include "daemon_process.h"
 #include "kestrel/protocol/key_file.h"
 #include "kestrel/protocol/message.h"
+#include "kestrel/protocol/stream_codec.h"
 #include "kestrel/protocol/telemetry.h"
 #include "rllc_test_client.h"
 
@@ -370,6 +371,55 @@ TEST_F(OnboardDaemon, FaultCommandInjectsSimulatorFaultsForThePilotOnly) {
     EXPECT_TRUE(announced);
     ASSERT_TRUE(pilot->sendLine("FAULT sonar clear"));
     EXPECT_EQ(pilot->readReply(), "OK FAULT sonar clear");
+}
+
+TEST_F(OnboardDaemon, ScanStreamDeliversFullResolutionScansToSubscribersOnly) {
+    startDaemon({"--sim", "arena"});
+    auto subscriber = loggedIn(rllc::Role::Pilot);
+    auto other = loggedIn(rllc::Role::Observer);
+    ASSERT_TRUE(subscriber->sendLine("STREAM map on"));
+    auto reply = subscriber->readReply();
+    ASSERT_TRUE(reply);
+    EXPECT_EQ(reply->rfind("ERR unsupported ", 0), 0u) << *reply;  // no SLAM yet
+    ASSERT_TRUE(subscriber->sendLine("STREAM lidar on"));
+    reply = subscriber->readReply();
+    ASSERT_TRUE(reply);
+    EXPECT_EQ(reply->rfind("ERR range ", 0), 0u) << *reply;
+    ASSERT_TRUE(subscriber->sendLine("STREAM scan on"));
+    EXPECT_EQ(subscriber->readReply(), "OK STREAM scan on");
+
+    std::optional<rllc::ScanLine> scan;
+    int scans = 0;
+    const auto end = SteadyClock::now() + std::chrono::seconds(2);
+    while (SteadyClock::now() < end) {
+        const auto line = subscriber->readLine(1.0);
+        if (!line || line->rfind("SCAN ", 0) != 0) continue;
+        std::string error;
+        scan = rllc::scanFromMessage(*rllc::parseLine(*line).message, &error);
+        ASSERT_TRUE(scan) << error;
+        ++scans;
+    }
+    EXPECT_GE(scans, 5);  // 10 Hz for 2 s, with slack for a busy machine
+    ASSERT_TRUE(scan);
+    EXPECT_EQ(scan->ranges.size(), 1080u);
+    EXPECT_NEAR(scan->first, -135.0, 1e-6);
+    EXPECT_NEAR(scan->step, 0.25, 1e-6);
+    // In the closed arena hall most beams return.
+    int returns = 0;
+    for (const float r : scan->ranges) returns += std::isnan(r) ? 0 : 1;
+    EXPECT_GT(returns, 540);
+
+    // The observer did not subscribe: it sees TEL but no SCAN.
+    bool other_got_scan = false;
+    const auto end2 = SteadyClock::now() + std::chrono::milliseconds(500);
+    while (SteadyClock::now() < end2) {
+        const auto line = other->readLine(0.5);
+        if (line && line->rfind("SCAN ", 0) == 0) other_got_scan = true;
+    }
+    EXPECT_FALSE(other_got_scan);
+
+    ASSERT_TRUE(subscriber->sendLine("STREAM scan off"));
+    EXPECT_EQ(subscriber->readReply(), "OK STREAM scan off");
 }
 
 TEST_F(OnboardDaemon, MaxSpeedRunsTheSimulatorFasterThanRealTime) {

@@ -101,6 +101,32 @@ void Server::broadcast(const rllc::Message& message) {
     });
 }
 
+void Server::broadcastStream(const std::string& stream, const rllc::Message& message) {
+    std::string line;
+    try {
+        line = rllc::formatLine(message);
+    } catch (const std::exception& e) {
+        logError("Server", "not broadcasting malformed " + message.verb + " line: " + e.what());
+        return;
+    }
+    line.push_back('\n');
+    asio::post(io_, [this, stream, line = std::move(line)] {
+        std::vector<std::shared_ptr<Session>> targets;
+        for (const auto& [id, s] : sessions_) {
+            if (s->subscribed(stream)) targets.push_back(s);
+        }
+        for (const auto& s : targets)
+            s->deliver(line, true);
+    });
+}
+
+bool Server::setStream(std::uint64_t session_id, const std::string& stream, bool on) {
+    const auto it = sessions_.find(session_id);
+    if (it == sessions_.end()) return false;
+    it->second->setStream(stream, on);
+    return true;
+}
+
 void Server::deliverLog(const Messenger::Entry& entry) {
     std::string line;
     try {

@@ -68,6 +68,14 @@ class Server {
     // Sends `message` to every authenticated session. TEL lines may be dropped for slow clients.
     void broadcast(const rllc::Message& message);
 
+    // Sends `message` only to the sessions subscribed to `stream` (STREAM scan|map on). Such
+    // lines are droppable for slow clients, like TEL.
+    void broadcastStream(const std::string& stream, const rllc::Message& message);
+
+    // Subscribes or unsubscribes a session. I/O thread only (a STREAM handler runs there).
+    // False when there is no such session.
+    bool setStream(std::uint64_t session_id, const std::string& stream, bool on);
+
     // Stops accepting and closes every session (each may flush for close_linger_s).
     void stop();
 

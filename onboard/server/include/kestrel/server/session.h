@@ -16,6 +16,9 @@
 // Threads: every member runs on the server's I/O thread (a single-threaded io_context).
 #pragma once
 
+#include <set>
+#include <string>
+
 #include <array>
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/asio/steady_timer.hpp>
@@ -53,6 +56,16 @@ class Session : public std::enable_shared_from_this<Session> {
     // Stops reading; closes once the queued output is written (at most close_linger_s later).
     void closeAfterFlush(std::string reason);
 
+    // Stream subscriptions (RLLC `STREAM scan|map on|off`); all off at login.
+    void setStream(const std::string& stream, bool on) {
+        if (on) {
+            streams_.insert(stream);
+        } else {
+            streams_.erase(stream);
+        }
+    }
+    bool subscribed(const std::string& stream) const { return streams_.count(stream) != 0; }
+
     std::uint64_t id() const { return id_; }
     bool authenticated() const { return authenticated_; }
     bool closed() const { return closed_; }
@@ -85,6 +98,7 @@ class Session : public std::enable_shared_from_this<Session> {
     bool closed_ = false;
     std::string close_reason_;
     std::uint64_t log_seen_ = 0;  // highest messenger seq delivered
+    std::set<std::string> streams_;
 };
 
 }  // namespace kestrel::server
