@@ -12,3 +12,4 @@ kestrel_add_gtest(test_protocol
     TIMEOUT 30)
 target_compile_definitions(test_protocol PRIVATE
     KESTREL_RLLC_SPEC="${PROJECT_SOURCE_DIR}/protocol/RLLC.md")
+add_subdirectory(blackbox)

@@ -1,0 +1,8 @@
+# Black-box log format: round trip, truncation at random bytes, WAL scanner. Bench: write figures.
+kestrel_add_gtest(test_blackbox_format
+    SOURCES
+        test_log_round_trip.cpp
+        test_truncation.cpp
+    LIBS kestrel::blackbox_format
+    TIMEOUT 60)
+target_include_directories(test_blackbox_format PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
