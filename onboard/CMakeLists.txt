@@ -2,10 +2,11 @@
 #   common/  clock, logging — used by every onboard library
 #   sensors/ sample types (LiDAR scan, IMU, sonar, baro, dose) shared by sim and real drivers
 #   sim/     the built-in simulator (scenarios, dynamics, sensors, ground truth)
+#   slam/    scan projection, SLAM engines (thesis, kestrel), CARMEN parser, relation metric
 #   server/  RLLC server (Boost.Asio): sessions, roles, broadcast, command dispatch
 #   daemon/  kestrel-onboard's main and wiring
 #   tool/    kestrel-tool, offline commands
-foreach(dir common sensors sim server daemon tool)
+foreach(dir common sensors sim slam control mission blackbox server daemon tool)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
         add_subdirectory(${dir})
     endif()
