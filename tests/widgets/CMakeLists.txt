@@ -12,3 +12,8 @@ endfunction()
 
 kestrel_add_widgets_test(widgets_rllc_console tst_rllc_console.cpp)
 kestrel_add_widgets_test(widgets_message_log tst_message_log.cpp)
+kestrel_add_widgets_test(widgets_map_transform tst_map_transform.cpp)
+kestrel_add_widgets_test(widgets_artificial_horizon tst_artificial_horizon.cpp)
+kestrel_add_widgets_test(widgets_height_slider tst_height_slider.cpp)
+kestrel_add_widgets_test(widgets_warning_lights tst_warning_lights.cpp)
+kestrel_add_widgets_test(widgets_map_view tst_map_view.cpp)

@@ -67,7 +67,12 @@ HeightSlider::HeightSlider(QWidget* parent) : QWidget(parent) {
     confirm_->setToolTip(tr("Send the proposed target height"));
     confirm_->setEnabled(false);
     column->addWidget(confirm_);
-    connect(spin_, &QDoubleSpinBox::valueChanged, this, [this](double v) { propose(v); });
+    // Typing proposes without writing back into the spin box (that would fight the typist).
+    connect(spin_, &QDoubleSpinBox::valueChanged, this, [this](double v) {
+        proposal_ = clamp(v);
+        confirm_->setEnabled(true);
+        scale_->update();
+    });
     connect(confirm_, &QPushButton::clicked, this, &HeightSlider::confirm);
 }
 

@@ -15,6 +15,7 @@ const QColor kMagenta(230, 0, 200);
 }  // namespace
 
 WarningLights::WarningLights(QWidget* parent) : QWidget(parent) {
+    setMinimumWidth(110);  // room for "Warning (999)"
     timer_.setInterval(kPhaseMs);
     connect(&timer_, &QTimer::timeout, this, &WarningLights::advancePhase);
     timer_.start();

@@ -40,7 +40,7 @@ class WarningLights : public QWidget {
     void setFlashTimerEnabled(bool on);
     int phase() const { return phase_; }
 
-    QSize sizeHint() const override { return {96, 150}; }
+    QSize sizeHint() const override { return {130, 150}; }
 
   public slots:
     void acknowledge(MessageLevel level);
