@@ -4,8 +4,10 @@
 #include <cmath>
 #include <numbers>
 
+#include "kestrel/widgets/height_colour_ramp.h"
 #include "kestrel/widgets/map_transform.h"
 
+using kestrel::widgets::HeightColourRamp;
 using kestrel::widgets::MapTransform;
 
 namespace {
@@ -117,6 +119,27 @@ class TestMapTransform : public QObject {
         const QPointF w = t.screenToWorld(grabbed);
         t.panByPixels({37, -12});
         QVERIFY(near(t.worldToScreen(w), grabbed + QPointF(37, -12), 1e-9));
+    }
+
+    void heightRampIsPerceptualAndClamps() {
+        HeightColourRamp ramp(0.0, 3.0);
+        QCOMPARE(ramp.rgb(-5.0), ramp.rgb(0.0));
+        QCOMPARE(ramp.rgb(99.0), ramp.rgb(3.0));
+        QCOMPARE(ramp.rgb(std::nan("")), ramp.rgb(0.0));
+        QCOMPARE(ramp.rgb(0.0), qRgb(68, 1, 84));  // viridis ends
+        QCOMPARE(ramp.rgb(3.0), qRgb(253, 231, 37));
+        // Luma (Rec. 709 weights) rises monotonically from low to high: readable in grey-scale.
+        double last = -1;
+        for (int k = 0; k <= 30; ++k) {
+            const QRgb c = ramp.rgb(k * 0.1);
+            const double l = 0.2126 * qRed(c) + 0.7152 * qGreen(c) + 0.0722 * qBlue(c);
+            QVERIFY2(l > last, qPrintable(QString::number(k)));
+            last = l;
+        }
+        QVERIFY(!ramp.setRange(2.0, 1.0));
+        QCOMPARE(ramp.low(), 0.0);
+        QVERIFY(ramp.setRange(-1.0, 1.0));
+        QCOMPARE(ramp.rgb(1.0), qRgb(253, 231, 37));
     }
 
     void rejectsBadValues() {

@@ -286,6 +286,26 @@ class TestMapView : public QObject {
         QVERIFY2(std::abs(a - b) < a / 5, qPrintable(QStringLiteral("%1 vs %2").arg(a).arg(b)));
     }
 
+    void manyPendingPointsReRenderTheTile() {
+        m_->setZoom(64);  // exactly a cache level: one tile = 4 m
+        m_->centreOn({2, 2});
+        m_->addMapPoints({{2.0f, 2.0f, 1.0f}});
+        m_->grab();
+        const size_t rendered = m_->layer().tilesRendered();
+        QVERIFY(rendered > 0);
+        std::vector<MapPoint> burst(kestrel::widgets::MapPointLayer::kRepaintLimit + 1,
+                                    MapPoint{2.5f, 2.5f, 2.0f});
+        m_->addMapPoints(burst);
+        const QImage img = m_->grab().toImage();
+        QCOMPARE(m_->layer().tilesRendered(), rendered + 1);  // that one tile, from the grid
+        QCOMPARE(m_->layer().pointsPatched(), size_t{0});
+        QVERIFY(colourNear(img, m_->view().worldToScreen({2.5, 2.5}).toPoint(),
+                           m_->layer().ramp().rgb(2.0)));
+        m_->clearMap();
+        QCOMPARE(m_->layer().size(), size_t{0});
+        QCOMPARE(m_->layer().cachedTiles(), size_t{0});
+    }
+
   private:
     std::unique_ptr<MapView> m_;
 };

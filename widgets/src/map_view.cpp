@@ -26,9 +26,9 @@ double niceLength(double metres) {
 }
 
 QString lengthText(double m) {
-    if (m < 1.0) return QObject::tr("%1 cm").arg(m * 100.0, 0, 'f', m < 0.1 ? 1 : 0);
-    if (m < 1000.0) return QObject::tr("%1 m").arg(m, 0, 'f', m < 10.0 ? 2 : 1);
-    return QObject::tr("%1 km").arg(m / 1000.0, 0, 'f', 2);
+    if (m < 1.0) return MapView::tr("%1 cm").arg(m * 100.0, 0, 'f', m < 0.1 ? 1 : 0);
+    if (m < 1000.0) return MapView::tr("%1 m").arg(m, 0, 'f', m < 10.0 ? 2 : 1);
+    return MapView::tr("%1 km").arg(m / 1000.0, 0, 'f', 2);
 }
 
 QColor pieEyeColour(int level) {
@@ -124,6 +124,11 @@ void MapView::setZoom(double px_per_m) {
 void MapView::centreOn(QPointF world) {
     view_.setCenter(world);
     emit viewChanged();
+    update();
+}
+
+void MapView::setTileCacheEnabled(bool on) {
+    layer_.setCacheEnabled(on);
     update();
 }
 

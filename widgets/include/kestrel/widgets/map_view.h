@@ -78,7 +78,7 @@ class MapView : public QWidget {
     void centreOn(QPointF world);
     void setTool(Tool tool);
     Tool tool() const { return tool_; }
-    void setTileCacheEnabled(bool on) { layer_.setCacheEnabled(on); }
+    void setTileCacheEnabled(bool on);  // on by default; off = the benchmark's baseline
     const MapPointLayer& layer() const { return layer_; }
 
     bool northUp() const { return north_up_; }
