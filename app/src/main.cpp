@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
     const StationOptions& o = *parsed.options;
 
     Station station;
+    if (!o.language.isEmpty()) station.window().setLanguage(o.language);
     station.window().show();
 
     std::unique_ptr<SmokeTest> smoke;

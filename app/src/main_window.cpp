@@ -1,6 +1,8 @@
 #include "kestrel/station/main_window.h"
 
+#include <QActionGroup>
 #include <QCloseEvent>
+#include <QCoreApplication>
 #include <QDialog>
 #include <QDialogButtonBox>
 #include <QFileDialog>
@@ -18,8 +20,17 @@
 
 #include "kestrel/protocol/key_file.h"
 #include "kestrel/protocol/verbs.h"
+#include "kestrel/station/command_sender.h"
+#include "kestrel/station/control_panel.h"
+#include "kestrel/station/gamepad.h"
+#include "kestrel/station/gamepad_pilot.h"
+#include "kestrel/station/gamepad_settings_dialog.h"
+#include "kestrel/station/help_dialogs.h"
 #include "kestrel/station/options.h"
+#include "kestrel/station/rllc_commands.h"
+#include "kestrel/station/station_controls.h"
 #include "kestrel/station/telemetry_panel.h"
+#include "kestrel/station/translations.h"
 #include "kestrel/widgets/connection_indicator.h"
 #include "kestrel/widgets/message_log_view.h"
 #include "kestrel/widgets/rllc_console.h"
@@ -27,6 +38,8 @@
 namespace kestrel::station {
 
 namespace {
+
+constexpr qint64 kRefusalRepeatMs = 2000;  // same refusal within this: counted, not logged again
 
 widgets::MessageLevel toWidget(rllc::Level level) {
     switch (level) {
@@ -65,6 +78,10 @@ QString roleName(rllc::Role role) {
     return QString::fromLatin1(rllc::toString(role));
 }
 
+QString latin1(std::string_view s) {
+    return QString::fromLatin1(s.data(), static_cast<qsizetype>(s.size()));
+}
+
 }  // namespace
 
 QStringList MainWindow::consoleVerbs() {
@@ -72,24 +89,52 @@ QStringList MainWindow::consoleVerbs() {
     for (const rllc::VerbSpec& spec : rllc::verbTable()) {
         // The operator types commands after login; AUTH belongs to the handshake.
         if (spec.direction == rllc::Direction::ServerToClient || spec.before_auth) continue;
-        verbs << QString::fromLatin1(spec.verb.data(), static_cast<qsizetype>(spec.verb.size()));
+        verbs << latin1(spec.verb);
     }
     verbs.sort();
     return verbs;
 }
 
-MainWindow::MainWindow(Link& link, QWidget* parent) : QMainWindow(parent), link_(link) {
+QHash<QString, QString> MainWindow::verbHints() {
+    QHash<QString, QString> hints;
+    for (const QString& verb : consoleVerbs()) {
+        const rllc::VerbSpec* spec = rllc::findVerb(verb.toStdString());
+        QString synopsis = verb;
+        for (const rllc::FieldSpec& f : spec->fields) {
+            QString field = latin1(f.name);
+            if (!f.unit.empty()) field += QLatin1Char(':') + latin1(f.unit);
+            synopsis += f.optional ? QStringLiteral(" [<%1>]").arg(field)
+                                   : QStringLiteral(" <%1>").arg(field);
+        }
+        // The protocol's own words (English): the wire is not translated.
+        hints.insert(verb, QStringLiteral("%1 — %2").arg(synopsis, latin1(spec->summary)));
+    }
+    return hints;
+}
+
+MainWindow::MainWindow(Link& link, QWidget* parent, MainWindowOptions options)
+    : QMainWindow(parent), link_(link) {
+    translations_ = new Translations(this);
+    sender_ = new CommandSender(link_, this);
+    controls_ = new StationControls(this);
+    pilot_ = new GamepadPilot(GamepadLimits{}, this);
+
     indicator_ = new widgets::ConnectionIndicator(this);
     telemetry_ = new TelemetryPanel(this);
+    control_panel_ = new ControlPanel(*controls_, this);
     log_ = new widgets::MessageLogView(this);
     console_ = new widgets::RllcConsole(this);
     console_->setVerbs(consoleVerbs());
+    console_->setVerbHints(verbHints());
 
     auto* upper = new QWidget(this);
-    auto* upper_layout = new QVBoxLayout(upper);
-    upper_layout->addWidget(indicator_);
-    upper_layout->addWidget(telemetry_);
-    upper_layout->addStretch(1);
+    auto* upper_layout = new QHBoxLayout(upper);
+    auto* state_column = new QVBoxLayout;
+    state_column->addWidget(indicator_);
+    state_column->addWidget(telemetry_);
+    state_column->addStretch(1);
+    upper_layout->addLayout(state_column, 1);
+    upper_layout->addWidget(control_panel_);
 
     lower_ = new QSplitter(Qt::Horizontal, this);
     lower_->addWidget(log_);
@@ -101,14 +146,9 @@ MainWindow::MainWindow(Link& link, QWidget* parent) : QMainWindow(parent), link_
     vertical_->setObjectName(QStringLiteral("verticalSplitter"));
     setCentralWidget(vertical_);
 
-    QMenu* menu = menuBar()->addMenu(tr("&Connection"));
-    menu->addAction(tr("&Connect…"), this, &MainWindow::connectDialog);
-    menu->addAction(tr("&Disconnect"), this, [this] { link_.close(); });
-    menu->addSeparator();
-    menu->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
-
     status_label_ = new QLabel(this);
-    statusBar()->addWidget(status_label_, 1);
+    statusBar()->addPermanentWidget(status_label_);
+    buildMenus();
 
     using widgets::RllcConsole;
     connect(&link_, &Link::lineReceived, this, [this](const QString& line) {
@@ -118,7 +158,7 @@ MainWindow::MainWindow(Link& link, QWidget* parent) : QMainWindow(parent), link_
         console_->appendLine(RllcConsole::Direction::Tx, line);
     });
     connect(&link_, &Link::statusChanged, this, &MainWindow::onStatus);
-    connect(&link_, &Link::telemetryReceived, telemetry_, &TelemetryPanel::setTelemetry);
+    connect(&link_, &Link::telemetryReceived, this, &MainWindow::onTelemetry);
     connect(&link_, &Link::messageReceived, this,
             [this](rllc::Level level, const QString& source, const QString& text) {
                 log_->addMessage(toWidget(level), source, text);
@@ -127,18 +167,182 @@ MainWindow::MainWindow(Link& link, QWidget* parent) : QMainWindow(parent), link_
             [this](const QString& text) { report(rllc::Level::Warning, text); });
     connect(console_, &RllcConsole::commandEntered, this, &MainWindow::onCommand);
 
+    connect(controls_, &StationControls::command, sender_, &CommandSender::send);
+    connect(controls_, &StationControls::notice, this,
+            [this](const QString& text) { statusBar()->showMessage(text, 5000); });
+    connect(controls_, &StationControls::velocityModeChanged, pilot_,
+            &GamepadPilot::setVelocityMode);
+    connect(pilot_, &GamepadPilot::command, sender_, &CommandSender::send);
+    connect(sender_, &CommandSender::refused, this, &MainWindow::onRefused);
+    connect(sender_, &CommandSender::notSent, this, &MainWindow::onNotSent);
+    connect(sender_, &CommandSender::noReply, this, [this](const QString& command) {
+        report(rllc::Level::Warning, QStringLiteral("RLLC"),
+               tr("%1: no reply (the connection ended)").arg(command));
+    });
+    connect(log_, &widgets::MessageLogView::filtersChanged, this, [this] {
+        QSettings().setValue(QStringLiteral("messages/filters"), log_->saveState());
+    });
+
+    if (options.gamepad) connectGamepad();
+
     QSettings settings;
     restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
     vertical_->restoreState(settings.value(QStringLiteral("window/vertical")).toByteArray());
     lower_->restoreState(settings.value(QStringLiteral("window/lower")).toByteArray());
-    if (settings.value(QStringLiteral("window/geometry")).isNull()) resize(1100, 750);
+    log_->restoreState(settings.value(QStringLiteral("messages/filters")).toMap());
+    if (settings.value(QStringLiteral("window/geometry")).isNull()) resize(1200, 800);
+    const QString language =
+        settings.value(QStringLiteral("ui/language"), QStringLiteral("en")).toString();
+    if (!translations_->setLanguage(language)) translations_->setLanguage(QStringLiteral("en"));
+    retranslateUi();
     onStatus(link_.status());
 }
 
 MainWindow::~MainWindow() = default;
 
+void MainWindow::connectGamepad() {
+    GamepadConfig config;
+    config.shaping = loadShaping();
+    gamepad_ = std::make_unique<Gamepad>(config);
+    if (!gamepad_->available()) {
+        report(rllc::Level::Warning, QStringLiteral("Gamepad"),
+               tr("game controllers unavailable: %1").arg(gamepad_->initError()));
+        return;
+    }
+    connect(gamepad_.get(), &Gamepad::sticksChanged, pilot_, &GamepadPilot::setSticks);
+    connect(gamepad_.get(), &Gamepad::attached, this, [this](const QString& name) {
+        report(rllc::Level::Info, QStringLiteral("Gamepad"), tr("%1 connected").arg(name));
+    });
+    connect(gamepad_.get(), &Gamepad::detached, this, [this](const QString& name) {
+        pilot_->detached();  // HOLD once
+        report(rllc::Level::Warning, QStringLiteral("Gamepad"),
+               tr("%1 disconnected: HOLD sent, the vehicle holds its position").arg(name));
+    });
+    connect(gamepad_.get(), &Gamepad::action, this, [this](GamepadAction a) {
+        // Through the same actions as buttons and keys.
+        switch (a) {
+            case GamepadAction::TakeOff:
+                controls_->action(StationControls::TakeOff)->trigger();
+                break;
+            case GamepadAction::Land:
+                controls_->action(StationControls::Land)->trigger();
+                break;
+            case GamepadAction::Hold:
+                controls_->action(StationControls::Hold)->trigger();
+                break;
+            case GamepadAction::ToggleVelocityMode:
+                controls_->action(StationControls::VelocityMode)->toggle();
+                break;
+            case GamepadAction::RotateLeft:
+                controls_->action(StationControls::RotateLeft)->trigger();
+                break;
+            case GamepadAction::RotateRight:
+                controls_->action(StationControls::RotateRight)->trigger();
+                break;
+            case GamepadAction::HeightUp:
+                controls_->action(StationControls::HeightUp)->trigger();
+                break;
+            case GamepadAction::HeightDown:
+                controls_->action(StationControls::HeightDown)->trigger();
+                break;
+        }
+    });
+    // The chord (LB + RB + Start held 1 s) is the pad's guard; it stops at once.
+    connect(gamepad_.get(), &Gamepad::estopChord, this, [this] {
+        report(rllc::Level::Info, QStringLiteral("Gamepad"),
+               tr("emergency stop chord held: sending ESTOP CONFIRM"));
+        sender_->send(commands::estop());
+    });
+}
+
+void MainWindow::buildMenus() {
+    connection_menu_ = menuBar()->addMenu(QString());
+    connect_action_ = connection_menu_->addAction(QString(), this, &MainWindow::connectDialog);
+    disconnect_action_ = connection_menu_->addAction(QString(), this, [this] { link_.close(); });
+    connection_menu_->addSeparator();
+    quit_action_ =
+        connection_menu_->addAction(QString(), QKeySequence::Quit, this, &QWidget::close);
+
+    vehicle_menu_ = menuBar()->addMenu(QString());
+    for (int i = 0; i < StationControls::ActionCount; ++i) {
+        if (i == StationControls::VelocityMode || i == StationControls::EmergencyStop)
+            vehicle_menu_->addSeparator();
+        vehicle_menu_->addAction(controls_->action(static_cast<StationControls::Id>(i)));
+    }
+
+    settings_menu_ = menuBar()->addMenu(QString());
+    gamepad_settings_action_ =
+        settings_menu_->addAction(QString(), this, &MainWindow::gamepadSettings);
+
+    language_menu_ = menuBar()->addMenu(QString());
+    language_group_ = new QActionGroup(this);
+    for (const QString& code : Translations::available()) {
+        QAction* a = language_menu_->addAction(Translations::nativeName(code));
+        a->setCheckable(true);
+        a->setData(code);
+        language_group_->addAction(a);
+        connect(a, &QAction::triggered, this, [this, code] { setLanguage(code); });
+    }
+
+    help_menu_ = menuBar()->addMenu(QString());
+    shortcuts_action_ = help_menu_->addAction(QString(), this, [this] {
+        ShortcutsDialog dialog(this, this);
+        dialog.exec();
+    });
+    shortcuts_action_->setShortcut(QKeySequence::HelpContents);
+    gamepad_help_action_ = help_menu_->addAction(QString(), this, [this] {
+        GamepadHelpDialog dialog(this);
+        dialog.exec();
+    });
+    about_action_ = help_menu_->addAction(QString(), this, [this] {
+        QMessageBox::about(this, tr("About Kestrel station"),
+                           tr("Kestrel ground station %1: talks RLLC to kestrel-onboard.")
+                               .arg(QCoreApplication::applicationVersion()));
+    });
+}
+
+void MainWindow::retranslateUi() {
+    connection_menu_->setTitle(tr("&Connection"));
+    connect_action_->setText(tr("&Connect…"));
+    disconnect_action_->setText(tr("&Disconnect"));
+    quit_action_->setText(tr("&Quit"));
+    vehicle_menu_->setTitle(tr("&Vehicle"));
+    settings_menu_->setTitle(tr("&Settings"));
+    gamepad_settings_action_->setText(tr("&Gamepad…"));
+    language_menu_->setTitle(tr("&Language"));
+    help_menu_->setTitle(tr("&Help"));
+    shortcuts_action_->setText(tr("&Keyboard shortcuts…"));
+    gamepad_help_action_->setText(tr("&Gamepad layout…"));
+    about_action_->setText(tr("&About…"));
+    for (QAction* a : language_group_->actions())
+        a->setChecked(a->data().toString() == translations_->language());
+    controls_->retranslateUi();
+    status_label_->setText(indicator_->text());
+    updateTitle();
+}
+
+void MainWindow::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) retranslateUi();
+    QMainWindow::changeEvent(event);
+}
+
+bool MainWindow::setLanguage(const QString& code) {
+    QString error;
+    if (!translations_->setLanguage(code, &error)) {
+        report(rllc::Level::Warning, error);
+        return false;
+    }
+    QSettings().setValue(QStringLiteral("ui/language"), code);
+    retranslateUi();  // also when the language did not change (menu ticks)
+    return true;
+}
+
 void MainWindow::report(rllc::Level level, const QString& text) {
-    log_->addMessage(toWidget(level), QStringLiteral("Station"), text);
+    report(level, QStringLiteral("Station"), text);
+}
+
+void MainWindow::report(rllc::Level level, const QString& source, const QString& text) {
+    log_->addMessage(toWidget(level), source, text);
 }
 
 void MainWindow::onStatus(const LinkStatus& status) {
@@ -155,14 +359,51 @@ void MainWindow::onStatus(const LinkStatus& status) {
         role_ = status.role;
     } else {
         role_.reset();
-        if (status.state != LinkStatus::State::Authenticating) telemetry_->clear();
+        if (status.state != LinkStatus::State::Authenticating) {
+            telemetry_->clear();
+            controls_->clearTelemetry();
+        }
     }
     if (status.state == LinkStatus::State::Reconnecting ||
         status.state == LinkStatus::State::Failed) {
         report(status.auth_failed ? rllc::Level::Error : rllc::Level::Warning,
                tr("%1: %2").arg(describe(status.state), status.reason));
     }
+    last_status_ = status;
     updateTitle();
+}
+
+void MainWindow::onTelemetry(const rllc::Telemetry& tel) {
+    telemetry_->setTelemetry(tel);
+    controls_->setTelemetry(tel);
+}
+
+void MainWindow::onRefused(const QString& command, const QString& code, const QString& reason) {
+    const QString key = verbOf(command) + QLatin1Char(' ') + code + QLatin1Char(' ') + reason;
+    const bool repeat = key == last_refusal_ && refusal_clock_.isValid() &&
+                        refusal_clock_.elapsed() < kRefusalRepeatMs;
+    refusal_clock_.start();
+    if (repeat) {
+        ++refusal_repeats_;
+        statusBar()->showMessage(
+            tr("%1 refused (%2): %3 — %n time(s) more", nullptr, refusal_repeats_)
+                .arg(verbOf(command), code, reason),
+            10000);
+        return;
+    }
+    last_refusal_ = key;
+    refusal_repeats_ = 0;
+    const QString text = tr("%1 refused (%2): %3").arg(command, code, reason);
+    statusBar()->showMessage(text, 10000);
+    report(code == QLatin1String("internal") ? rllc::Level::Error : rllc::Level::Warning,
+           QStringLiteral("RLLC"), text);
+}
+
+void MainWindow::onNotSent(const QString& command, const QString& reason) {
+    const QString text = tr("%1 not sent: %2").arg(command, reason);
+    statusBar()->showMessage(text, 10000);
+    console_->appendLine(widgets::RllcConsole::Direction::Local, text);
+    report(rllc::Level::Warning, QStringLiteral("RLLC"), text);
 }
 
 void MainWindow::updateTitle() {
@@ -171,10 +412,22 @@ void MainWindow::updateTitle() {
 }
 
 void MainWindow::onCommand(const QString& command) {
-    if (!link_.send(command)) {
-        console_->appendLine(widgets::RllcConsole::Direction::Local,
-                             tr("not sent (not connected): %1").arg(command));
+    sender_->send(command);
+}
+
+void MainWindow::gamepadSettings() {
+    const StickShapingConfig current = gamepad_ ? gamepad_->config().shaping : loadShaping();
+    QString state = tr("none connected");
+    if (!gamepad_ || !gamepad_->available()) {
+        state = tr("unavailable");
+    } else if (gamepad_->connected()) {
+        state = gamepad_->name();
     }
+    GamepadSettingsDialog dialog(current, state, this);
+    if (dialog.exec() != QDialog::Accepted) return;
+    const StickShapingConfig shaping = dialog.shaping();
+    if (gamepad_) gamepad_->setShaping(shaping);
+    saveShaping(shaping);
 }
 
 void MainWindow::connectDialog() {
@@ -220,11 +473,18 @@ void MainWindow::connectDialog() {
     link_.open(Endpoint{hp->host, hp->port, QString::fromStdString(k.key)});
 }
 
-void MainWindow::closeEvent(QCloseEvent* event) {
+void MainWindow::saveSettings() const {
     QSettings settings;
     settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
     settings.setValue(QStringLiteral("window/vertical"), vertical_->saveState());
     settings.setValue(QStringLiteral("window/lower"), lower_->saveState());
+    settings.setValue(QStringLiteral("messages/filters"), log_->saveState());
+    settings.setValue(QStringLiteral("ui/language"), translations_->language());
+    if (gamepad_) saveShaping(gamepad_->config().shaping);
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    saveSettings();
     event->accept();
 }
 

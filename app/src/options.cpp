@@ -53,7 +53,13 @@ ParsedOptions parseOptions(const QStringList& arguments) {
         QCoreApplication::translate("options",
                                     "Connect, wait for the first TEL (20 s at most), print the "
                                     "result and exit: 0 on success, 1 with the reason."));
-    parser.addOptions({connect, key_file, sim, onboard, smoke});
+    const QCommandLineOption lang(
+        QStringLiteral("lang"),
+        QCoreApplication::translate("options",
+                                    "User interface language: en, de or fr (default: the last "
+                                    "one chosen in the Language menu, else en)."),
+        QStringLiteral("CODE"));
+    parser.addOptions({connect, key_file, sim, onboard, smoke, lang});
 
     // QCommandLineParser has no optional option values: accept `--sim=SCENARIO`, and take a
     // following word that is not an option as the scenario (`--sim arena`).
@@ -98,6 +104,16 @@ ParsedOptions parseOptions(const QStringList& arguments) {
     if (!scenario.isEmpty()) o.scenario = scenario;
     o.onboard = parser.value(onboard);
     o.smoke_test = parser.isSet(smoke);
+    o.language = parser.value(lang);
+    if (parser.isSet(lang) &&
+        !QStringList{QStringLiteral("en"), QStringLiteral("de"), QStringLiteral("fr")}.contains(
+            o.language)) {
+        result.error = QCoreApplication::translate("options",
+                                                   "--lang: unknown language '%1' "
+                                                   "(available: en, de, fr)")
+                           .arg(o.language);
+        return result;
+    }
     if (o.sim && !o.connect.isEmpty()) {
         result.error =
             QCoreApplication::translate("options", "--sim and --connect exclude each other");

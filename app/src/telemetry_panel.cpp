@@ -1,5 +1,6 @@
 #include "kestrel/station/telemetry_panel.h"
 
+#include <QEvent>
 #include <QFormLayout>
 #include <QLabel>
 
@@ -13,23 +14,31 @@ QString num(double v, int decimals) {
 
 TelemetryPanel::TelemetryPanel(QWidget* parent) : QWidget(parent) {
     auto* form = new QFormLayout(this);
-    const std::pair<const char*, QString> rows[] = {
-        {"t", tr("Time [s]")},
-        {"xyz", tr("Position x y z [m]")},
-        {"rpy", tr("Roll pitch yaw [°]")},
-        {"target", tr("Target x y z [m]")},
-        {"mode", tr("Mode")},
-        {"battery", tr("Battery [%]")},
-        {"rate", tr("TEL rate [Hz]")},
-    };
-    for (const auto& [name, label] : rows) {
+    const char* names[] = {"t", "xyz", "rpy", "target", "mode", "battery", "rate"};
+    for (const char* name : names) {
+        auto* label = new QLabel(this);
         auto* v = new QLabel(this);
         v->setTextInteractionFlags(Qt::TextSelectableByMouse);
         form->addRow(label, v);
+        labels_.push_back(label);
         values_.emplace_back(QString::fromLatin1(name), v);
     }
     clock_.start();
+    retranslateUi();
     clear();
+}
+
+void TelemetryPanel::retranslateUi() {
+    const QString texts[] = {
+        tr("Time [s]"), tr("Position x y z [m]"), tr("Roll pitch yaw [°]"), tr("Target x y z [m]"),
+        tr("Mode"),     tr("Battery [%]"),        tr("TEL rate [Hz]")};
+    for (std::size_t i = 0; i < labels_.size(); ++i)
+        labels_[i]->setText(texts[i]);
+}
+
+void TelemetryPanel::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) retranslateUi();
+    QWidget::changeEvent(event);
 }
 
 QLabel* TelemetryPanel::value(const QString& name) {

@@ -1,5 +1,6 @@
 # QtTest executables for app/ (kestrel-station), offscreen.
 find_package(Qt6 REQUIRED COMPONENTS Widgets Network Test)
+find_package(SDL2 REQUIRED)
 
 function(kestrel_add_app_test name)
     add_executable(${name} ${ARGN})
@@ -12,6 +13,10 @@ endfunction()
 
 kestrel_add_app_test(app_tcp_link tst_tcp_link.cpp rllc_test_server.h)
 kestrel_add_app_test(app_main_window tst_main_window.cpp rllc_test_server.h)
+kestrel_add_app_test(app_controls tst_controls.cpp recording_link.h)
+kestrel_add_app_test(app_gamepad tst_gamepad.cpp recording_link.h)
+target_link_libraries(app_gamepad PRIVATE SDL2::SDL2)
+set_tests_properties(app_gamepad PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;SDL_VIDEODRIVER=dummy")
 
 # Against the real daemon, when it is part of this build.
 if(TARGET kestrel-onboard)

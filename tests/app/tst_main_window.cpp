@@ -68,8 +68,7 @@ class TestMainWindow : public QObject {
                  kestrel::widgets::ConnectionIndicator::State::Disconnected);
         console->commandLine()->setText(QStringLiteral("PING 43"));
         QTest::keyClick(console->commandLine(), Qt::Key_Return);
-        QVERIFY(
-            console->visibleText().contains(QStringLiteral("not sent (not connected): PING 43")));
+        QVERIFY(console->visibleText().contains(QStringLiteral("PING 43 not sent: not connected")));
     }
 
     void wrongKeyShowsReason() {

@@ -1,15 +1,35 @@
-// MainWindow: the station's window (seed Fig. 5.17 layout). Upper half: connection indicator and
-// the telemetry panel; lower half: message log and RLLC console side by side in a splitter.
-// It shows what the Link reports and sends what the operator types over it verbatim; it does not
-// own the Link. Geometry, splitter state and the last connect address persist in QSettings.
-// GUI thread only.
+// MainWindow: the station's window (seed Fig. 5.17 layout). Upper half: connection indicator,
+// the telemetry panel and the vehicle controls; lower half: message log and RLLC console side by
+// side. A vertical splitter between the halves (and one between log and console) lets the
+// operator resize them.
+//
+// Commands: every button, shortcut (Help → Keyboard shortcuts), gamepad input and typed console
+// line goes over the Link as its RLLC line through one CommandSender. Every refusal (an ERR
+// reply) and every command that could not be sent shows why: in the status bar and as a message
+// log entry from source "RLLC" (repeats of the same refusal within 2 s are counted, not repeated:
+// a 25 Hz VEL stream would otherwise flood the log). Nothing is shown as done before its OK.
+//
+// Gamepad: one Gamepad (SDL) + GamepadPilot, active without opening any settings page; unplugging
+// sends HOLD and logs a Warning (source "Gamepad").
+//
+// Language: Language menu and setLanguage(); every text is set in retranslateUi(), called again on
+// QEvent::LanguageChange.
+//
+// Persisted in QSettings: window geometry, splitter states, message filters (messages/filters),
+// gamepad deadzone/expo (gamepad/*), language (ui/language), last connect address (connect/*).
+// It does not own the Link. GUI thread only.
 #pragma once
 
+#include <QElapsedTimer>
 #include <QMainWindow>
+
+#include <memory>
 
 #include "kestrel/station/link.h"
 
+class QActionGroup;
 class QLabel;
+class QMenu;
 class QSplitter;
 
 namespace kestrel::widgets {
@@ -20,36 +40,72 @@ class RllcConsole;
 
 namespace kestrel::station {
 
+class CommandSender;
+class ControlPanel;
+class Gamepad;
+class GamepadPilot;
+class StationControls;
 class TelemetryPanel;
+class Translations;
+
+struct MainWindowOptions {
+    bool gamepad = true;  // poll SDL for a game controller
+};
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
   public:
-    explicit MainWindow(Link& link, QWidget* parent = nullptr);
+    explicit MainWindow(Link& link, QWidget* parent = nullptr, MainWindowOptions options = {});
     ~MainWindow() override;
 
     widgets::RllcConsole* console() const { return console_; }
     widgets::MessageLogView* messageLog() const { return log_; }
     widgets::ConnectionIndicator* indicator() const { return indicator_; }
     TelemetryPanel* telemetry() const { return telemetry_; }
+    StationControls& controls() const { return *controls_; }
+    ControlPanel* controlPanel() const { return control_panel_; }
+    CommandSender& sender() const { return *sender_; }
+    Gamepad* gamepad() const { return gamepad_.get(); }  // null without the gamepad option
+    GamepadPilot& pilot() const { return *pilot_; }
+    Translations& translations() const { return *translations_; }
+    QMenu* languageMenu() const { return language_menu_; }
+    QMenu* vehicleMenu() const { return vehicle_menu_; }
 
     // A station-side event for the message log (source "Station").
     void report(rllc::Level level, const QString& text);
+    // A log entry from another station component ("RLLC" for refusals, "Gamepad").
+    void report(rllc::Level level, const QString& source, const QString& text);
+
+    // Switches the interface language (en, de, fr) and remembers it; false for an unknown code.
+    bool setLanguage(const QString& code);
+
+    void saveSettings() const;
 
     // Client→server verbs of the protocol, after login (what the console completes).
     static QStringList consoleVerbs();
+    // verb → "GOTO <x:m> <y:m> <z:m> — fly to a world position", from rllc::verbTable().
+    static QHash<QString, QString> verbHints();
 
   protected:
     void closeEvent(QCloseEvent* event) override;
+    void changeEvent(QEvent* event) override;
 
   private:
+    void buildMenus();
+    void retranslateUi();
+    void connectGamepad();
     void onStatus(const LinkStatus& status);
     void onCommand(const QString& command);
+    void onRefused(const QString& command, const QString& code, const QString& reason);
+    void onNotSent(const QString& command, const QString& reason);
+    void onTelemetry(const rllc::Telemetry& tel);
     void connectDialog();
+    void gamepadSettings();
     void updateTitle();
 
     Link& link_;
     std::optional<rllc::Role> role_;
+    LinkStatus last_status_;
     widgets::ConnectionIndicator* indicator_ = nullptr;
     TelemetryPanel* telemetry_ = nullptr;
     widgets::MessageLogView* log_ = nullptr;
@@ -57,6 +113,32 @@ class MainWindow : public QMainWindow {
     QSplitter* vertical_ = nullptr;
     QSplitter* lower_ = nullptr;
     QLabel* status_label_ = nullptr;
+    StationControls* controls_ = nullptr;
+    ControlPanel* control_panel_ = nullptr;
+    CommandSender* sender_ = nullptr;
+    std::unique_ptr<Gamepad> gamepad_;
+    GamepadPilot* pilot_ = nullptr;
+    Translations* translations_ = nullptr;
+
+    // Menus and their own actions (the vehicle actions belong to StationControls).
+    QMenu* connection_menu_ = nullptr;
+    QMenu* vehicle_menu_ = nullptr;
+    QMenu* settings_menu_ = nullptr;
+    QMenu* language_menu_ = nullptr;
+    QMenu* help_menu_ = nullptr;
+    QAction* connect_action_ = nullptr;
+    QAction* disconnect_action_ = nullptr;
+    QAction* quit_action_ = nullptr;
+    QAction* gamepad_settings_action_ = nullptr;
+    QAction* shortcuts_action_ = nullptr;
+    QAction* gamepad_help_action_ = nullptr;
+    QAction* about_action_ = nullptr;
+    QActionGroup* language_group_ = nullptr;
+
+    // The last refusal, to count repeats instead of logging each (see the header comment).
+    QString last_refusal_;
+    int refusal_repeats_ = 0;
+    QElapsedTimer refusal_clock_;
 };
 
 }  // namespace kestrel::station

@@ -16,6 +16,7 @@ struct StationOptions {
     QString scenario = QStringLiteral("arena");
     QString onboard;  // --onboard PATH, empty = next to our own binary
     bool smoke_test = false;
+    QString language;  // --lang CODE (en, de, fr); empty = the saved choice
 };
 
 struct ParsedOptions {

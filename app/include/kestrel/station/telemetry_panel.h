@@ -1,6 +1,7 @@
 // TelemetryPanel: the latest TEL as plain numbers (t, position, attitude, target, mode, battery)
 // and the TEL rate measured over the last second. Plain labels on purpose: the instruments
-// (horizon, height slider, lights, map) come with issue 6. GUI thread only.
+// (horizon, height slider, lights, map) show the same values graphically. Retranslates itself on
+// QEvent::LanguageChange. GUI thread only.
 #pragma once
 
 #include <QElapsedTimer>
@@ -24,9 +25,14 @@ class TelemetryPanel : public QWidget {
     double rateHz() const;                         // TEL lines received in the last second
     QString valueText(const QString& name) const;  // a value label's text, for tests
 
+  protected:
+    void changeEvent(QEvent* event) override;
+
   private:
     QLabel* value(const QString& name);
+    void retranslateUi();
 
+    std::vector<QLabel*> labels_;
     QElapsedTimer clock_;
     std::deque<qint64> arrivals_ms_;
     std::vector<std::pair<QString, QLabel*>> values_;
