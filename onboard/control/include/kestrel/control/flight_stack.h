@@ -1,0 +1,173 @@
+// FlightStack: the on-board flight logic in one pure object — height, estimator, motion planner,
+// controller and PieEye — behind the operator's command API (issue 5 §6) and one call per sensor
+// frame that returns the vehicle command.
+//
+// Contract:
+//   update(frame, fix) once per sensor frame (any rate; the control law runs on frames that carry
+//     an IMU sample, i.e. at the IMU rate) → the VehicleCommand to send now. A fix is a position
+//     fix from the localisation source, with the time it is valid at (may be in the past).
+//   Commands act at the time of the last update() and return CommandResult: accepted, or the
+//     refusal as "<category> <detail>" for `ERR <category> <detail>` on the wire
+//     (e.g. "state not airborne", "range outside geofence",
+//     "range GOTO distance 40.0 m exceeds the 25.0 m limit").
+//   States: landed → takeoff → hold ⇄ goto / vel → land → landed; estop from anywhere.
+//   Never replays a stale command: between IMU samples the last command is returned only while
+//     it is younger than imu_timeout; after that: level trim, throttle just below hover (Table
+//     5.2). VEL must be refreshed within vel_timeout or the stack holds. Height lost → throttle
+//     just below hover (controlled descent). Degenerate/absent fixes → the estimator coasts.
+//   takeEvents(): operator messages (MSG) since the last call, with a level.
+// Units: SI, rad (degrees only on the wire), world frame (samples.h). Time: frame.t (injected).
+// Pure: no I/O, no threads, not thread-safe (the control loop's thread).
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "kestrel/control/controller.h"
+#include "kestrel/control/estimator.h"
+#include "kestrel/control/height_estimator.h"
+#include "kestrel/control/motion_planner.h"
+#include "kestrel/control/pie_eye.h"
+#include "kestrel/control/position_fix.h"
+#include "kestrel/sensors/samples.h"
+#include "kestrel/sensors/vehicle_command.h"
+
+namespace kestrel::control {
+
+struct Geofence {
+    Eigen::Vector3d min{-1e9, -1e9, -1e9};  // m, world
+    Eigen::Vector3d max{1e9, 1e9, 1e9};
+    bool contains(const Eigen::Vector3d& p) const {
+        return (p.array() >= min.array()).all() && (p.array() <= max.array()).all();
+    }
+};
+
+struct FlightStackConfig {
+    HeightConfig height;
+    EstimatorConfig estimator;
+    MotionPlannerConfig planner;
+    ControllerConfig controller;
+    PieEyeConfig pie_eye;
+    VerticalGuardConfig vertical_guard;
+    std::optional<Geofence> geofence;      // GOTO/MOVE/TAKEOFF targets must lie inside
+    double max_goto_distance = 25.0;       // m from the current position
+    double max_takeoff_height = 6.0;       // m above the ground below
+    double min_takeoff_height = 0.6;       // m
+    double vel_timeout = 0.2;              // s, VEL must be refreshed within this (≥ 5 Hz)
+    double imu_timeout = 0.1;              // s without IMU → level trim, below-hover throttle
+    double failsafe_throttle_drop = 0.04;  // throttle below hover in the failsafes (descent)
+    double gear_height = 0.30;             // m, vehicle centre above its feet
+    double touchdown_margin = 0.06;        // m above gear height that counts as touched down
+    double touchdown_time = 0.3;           // s on the ground before the motors stop
+    double land_below_ground = 0.15;       // m, the landing setpoint ends this far under the feet
+    bool use_fix_z = false;                // fuse the fix's z (else z comes from the height only)
+    double sonar_height_sigma = 0.03;      // m, height measurement noise for the estimator
+    double baro_height_sigma = 0.2;        // m
+};
+
+std::optional<std::string> validate(const FlightStackConfig& c);
+
+enum class FlightState { Landed, TakeOff, Hold, Goto, Vel, Land, EStop };
+const char* flightStateName(FlightState s);
+
+struct CommandResult {
+    bool accepted = true;
+    std::string error;  // "<category> <detail>" when refused
+    explicit operator bool() const { return accepted; }
+    static CommandResult ok() { return {}; }
+    static CommandResult refuse(std::string e) { return {false, std::move(e)}; }
+};
+
+enum class EventLevel { Info, Warning, Error };
+struct FlightEvent {
+    double t = 0;
+    EventLevel level = EventLevel::Info;
+    std::string text;
+};
+
+// Failsafe flags currently active.
+struct Failsafes {
+    bool imu_lost = false;
+    bool height_lost = false;
+    bool localisation_lost = false;  // estimator coasting while airborne
+    bool avoidance = false;          // PieEye pushing
+};
+
+struct FlightStatus {
+    double t = 0;
+    FlightState state = FlightState::Landed;
+    Estimate estimate;
+    HeightEstimate height;
+    Setpoint setpoint;
+    ControlTerms terms;
+    PieEyeResult pie_eye;
+    VerticalGuardResult vertical;
+    Failsafes failsafes;
+    sensors::VehicleCommand command;
+};
+
+class FlightStack {
+  public:
+    explicit FlightStack(const FlightStackConfig& config = {});
+
+    sensors::VehicleCommand update(const sensors::SensorFrame& frame,
+                                   const std::optional<PositionFix>& fix = std::nullopt);
+
+    // Commands (act at the last update's time).
+    CommandResult takeoff(double height);  // m, centre above the ground below
+    CommandResult land();
+    CommandResult hold();
+    CommandResult goTo(const Eigen::Vector3d& target);  // world
+    CommandResult move(const Eigen::Vector3d& delta);   // world, from the current target
+    CommandResult yaw(double heading);                  // rad, absolute
+    CommandResult rotate(double delta);                 // rad, relative
+    // Heading frame (x forward along the current yaw, y left, z up), m/s and rad/s.
+    CommandResult vel(double vx, double vy, double vz, double yaw_rate);
+    CommandResult estop();
+    CommandResult clearEstop();  // after an estop, once on the ground: back to landed
+    CommandResult setController(ControllerMode mode);
+
+    // Obstacle points near the vehicle (world) for the vertical guard; replaced on each call.
+    void setObstaclePoints(std::vector<Eigen::Vector3d> points);
+    void setBatteryVoltage(std::optional<double> volts) { controller_.setBatteryVoltage(volts); }
+
+    std::vector<FlightEvent> takeEvents();
+    const FlightStatus& status() const { return status_; }
+    FlightState state() const { return state_; }
+    bool airborne() const;
+    const FlightStackConfig& config() const { return config_; }
+
+  private:
+    CommandResult requireAirborne() const;
+    CommandResult checkTarget(const Eigen::Vector3d& target, const char* verb) const;
+    void emit(EventLevel level, std::string text);
+    void setState(FlightState s);
+    sensors::VehicleCommand disarmed() const;
+    sensors::VehicleCommand failsafeCommand() const;
+    double groundZ() const;
+    void controlStep(double t, const sensors::ImuSample& imu);
+    void handleAvoidance(double t);
+
+    FlightStackConfig config_;
+    HeightEstimator height_;
+    Estimator estimator_;
+    MotionPlanner planner_;
+    Controller controller_;
+    PieEye pie_eye_;
+    FlightState state_ = FlightState::Landed;
+    FlightStatus status_;
+    std::vector<FlightEvent> events_;
+    std::vector<Eigen::Vector3d> obstacle_points_;
+    double now_ = 0;
+    std::optional<double> last_imu_t_;
+    std::optional<sensors::ImuSample> last_imu_;
+    double last_vel_t_ = -1e9;
+    std::optional<double> touchdown_since_;
+    sensors::VehicleCommand last_cmd_;
+    double last_cmd_t_ = -1e9;
+    bool fix_degenerate_reported_ = false;
+};
+
+}  // namespace kestrel::control

@@ -1,0 +1,104 @@
+// Height of the vehicle (thesis §6.1.1, Figures 6.1–6.3): downward sonar near the ground,
+// barometer above the sonar's range or when it drops out, blended without jumps, and a flag for
+// ramped floors (the seed's open problem).
+//
+// Outputs (HeightEstimate):
+//   height        m, vehicle centre above the TAKE-OFF floor (= world z): what the height loop
+//   holds above_ground  m, centre above whatever is below (raw tilt-corrected sonar; NaN without
+//   lock)
+// Algorithm, per sample:
+//  1. Sonar (10 Hz): slant range × cos(roll)·cos(pitch) = centre above the surface below. A jump
+//     of more than step_threshold between consecutive valid samples (beyond what the vertical
+//     speed explains) is an object edge, not a climb: the floor offset absorbs it (Figure 6.3),
+//     so overflying a box does not move the vehicle. sonar_height = above_ground + floor_offset.
+//  2. Baro (25 Hz): height above take-off plus a bias, tracked (first-order, bias_time_constant)
+//     against the sonar while the sonar is trusted and the vehicle is clear of the rotors'
+//     ground effect (Figure 6.1: the baro reads low below ~20 cm), so the baro stays aligned for
+//     when it is needed.
+//  3. Source: sonar while it has lock, reads below sonar_max_height and is fresh; otherwise the
+//     biased baro. On every switch the output keeps its value: the difference becomes a blend
+//     offset that decays with blend_time_constant (no jump, no lasting error).
+//  4. Ramp: linear trends of sonar_height and baro over ramp_window; when they disagree by more
+//     than ramp_rate_threshold for ramp_min_duration, the floor is a ramp: `ramp` is flagged and
+//     the baro takes over (the sonar follows the ramp); when the trends agree again the floor
+//     offset is re-seated from the baro, without a jump.
+// Time: the samples' t (s, injected clock). Pure, not thread-safe.
+#pragma once
+
+#include <cmath>
+#include <deque>
+#include <optional>
+#include <string>
+
+#include "kestrel/sensors/samples.h"
+
+namespace kestrel::control {
+
+struct HeightConfig {
+    double sonar_max_height = 5.0;         // m, above this the baro takes over (seed: 5–6 m)
+    double sonar_timeout = 0.35;           // s without a valid sonar sample → baro
+    double baro_timeout = 0.5;             // s without a baro sample → baro unhealthy
+    double step_threshold = 0.30;          // m, a jump larger than this is an object edge
+    double bias_time_constant = 3.0;       // s, baro bias tracking
+    double baro_zero_height = 0.30;        // m, world z where the baro reads 0 (centre at take-off)
+    double ground_effect_clearance = 0.6;  // m above ground below which the bias is not tracked
+    double blend_time_constant = 1.5;      // s, decay of the hand-over offset
+    double ramp_window = 3.0;              // s, trend window
+    double ramp_rate_threshold = 0.08;  // m/s, trend disagreement that means a ramp (≈5σ of the
+                                        // baro slope over the window)
+    double ramp_min_duration = 1.0;     // s the disagreement must last
+};
+
+std::optional<std::string> validate(const HeightConfig& c);
+
+enum class HeightSource { None, Sonar, Baro };
+const char* heightSourceName(HeightSource s);
+
+struct HeightEstimate {
+    double t = 0;
+    double height = 0;                   // m, above the take-off floor
+    double above_ground = std::nan("");  // m, NaN without sonar lock
+    double floor_offset = 0;             // m, floor below relative to the take-off floor
+    double baro_bias = 0;                // m
+    HeightSource source = HeightSource::None;
+    bool healthy = false;  // a source is fresh
+    bool ramp = false;     // sonar and baro trends disagree: a ramped floor
+    int steps = 0;         // object edges absorbed so far
+};
+
+class HeightEstimator {
+  public:
+    explicit HeightEstimator(const HeightConfig& config = {});
+
+    // roll/pitch (rad) for the tilt correction; vz (m/s) from the estimator, used to tell a climb
+    // from an edge.
+    void addSonar(const sensors::SonarSample& s, double roll, double pitch, double vz = 0);
+    void addBaro(const sensors::BaroSample& b);
+    // Re-evaluates timeouts and the blend at t and returns the estimate.
+    HeightEstimate update(double t);
+    const HeightEstimate& last() const { return est_; }
+
+  private:
+    struct Trend {
+        double t, sonar, baro;
+    };
+    double sourceValue(HeightSource s) const;
+    void updateRamp(double t);
+    void endRamp();
+
+    HeightConfig config_;
+    HeightEstimate est_;
+    std::optional<double> last_sonar_t_, last_baro_t_;
+    std::optional<double> last_above_ground_;
+    double sonar_height_ = 0;
+    double baro_ = 0;
+    bool bias_initialised_ = false;
+    double blend_offset_ = 0;
+    bool has_output_ = false;
+    HeightSource active_ = HeightSource::None;  // source of the last output
+    double last_update_t_ = 0;
+    std::deque<Trend> trend_;
+    std::optional<double> ramp_since_;
+};
+
+}  // namespace kestrel::control

@@ -1,0 +1,443 @@
+#include "kestrel/control/flight_stack.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <stdexcept>
+
+#include "kestrel/control/frames.h"
+
+namespace kestrel::control {
+namespace {
+
+std::string fmt(const char* f, double a, double b = 0) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, f, a, b);
+    return buf;
+}
+
+bool finiteImu(const sensors::ImuSample& s) {
+    return std::isfinite(s.roll) && std::isfinite(s.pitch) && std::isfinite(s.yaw) &&
+           std::isfinite(s.ax) && std::isfinite(s.ay) && std::isfinite(s.az);
+}
+
+}  // namespace
+
+std::optional<std::string> validate(const FlightStackConfig& c) {
+    if (auto e = validate(c.height)) return e;
+    if (auto e = validate(c.estimator)) return e;
+    if (auto e = validate(c.planner)) return e;
+    if (auto e = validate(c.controller)) return e;
+    if (auto e = validate(c.pie_eye)) return e;
+    if (c.geofence && !(c.geofence->min.array() < c.geofence->max.array()).all())
+        return "flight geofence min must be < max on every axis";
+    if (!(c.max_goto_distance > 0)) return "flight max_goto_distance must be > 0";
+    if (!(c.min_takeoff_height > 0 && c.min_takeoff_height < c.max_takeoff_height))
+        return "flight needs 0 < min_takeoff_height < max_takeoff_height";
+    if (!(c.vel_timeout > 0) || !(c.imu_timeout > 0)) return "flight timeouts must be > 0";
+    if (!(c.failsafe_throttle_drop >= 0 && c.failsafe_throttle_drop < 0.3))
+        return "flight failsafe_throttle_drop must be in [0, 0.3)";
+    if (!(c.gear_height > 0) || !(c.touchdown_margin > 0) || !(c.touchdown_time >= 0) ||
+        !(c.land_below_ground >= 0))
+        return "flight gear_height, touchdown_margin must be > 0, touchdown_time, "
+               "land_below_ground >= 0";
+    if (!(c.sonar_height_sigma > 0) || !(c.baro_height_sigma > 0))
+        return "flight height sigmas must be > 0";
+    return std::nullopt;
+}
+
+const char* flightStateName(FlightState s) {
+    switch (s) {
+        case FlightState::Landed:
+            return "landed";
+        case FlightState::TakeOff:
+            return "takeoff";
+        case FlightState::Hold:
+            return "hold";
+        case FlightState::Goto:
+            return "goto";
+        case FlightState::Vel:
+            return "vel";
+        case FlightState::Land:
+            return "land";
+        case FlightState::EStop:
+            return "estop";
+    }
+    return "?";
+}
+
+FlightStack::FlightStack(const FlightStackConfig& config)
+    : config_(config),
+      height_(config.height),
+      estimator_(config.estimator),
+      planner_(config.planner),
+      controller_(config.controller),
+      pie_eye_(config.pie_eye) {
+    if (auto e = validate(config)) throw std::invalid_argument(*e);
+    last_cmd_ = disarmed();
+}
+
+bool FlightStack::airborne() const {
+    return state_ == FlightState::TakeOff || state_ == FlightState::Hold ||
+           state_ == FlightState::Goto || state_ == FlightState::Vel || state_ == FlightState::Land;
+}
+
+void FlightStack::emit(EventLevel level, std::string text) {
+    events_.push_back({now_, level, std::move(text)});
+}
+
+std::vector<FlightEvent> FlightStack::takeEvents() {
+    std::vector<FlightEvent> out;
+    out.swap(events_);
+    return out;
+}
+
+void FlightStack::setState(FlightState s) {
+    if (s == state_) return;
+    state_ = s;
+    status_.state = s;
+}
+
+sensors::VehicleCommand FlightStack::disarmed() const {
+    sensors::VehicleCommand c;
+    c.t = now_;
+    c.armed = false;
+    return c;
+}
+
+// Table 5.2: level trim, throttle slightly below hover: a slow, controlled descent.
+sensors::VehicleCommand FlightStack::failsafeCommand() const {
+    sensors::VehicleCommand c;
+    c.t = now_;
+    c.armed = true;
+    c.throttle = std::max(0.0, controller_.hover() - config_.failsafe_throttle_drop);
+    return c;
+}
+
+double FlightStack::groundZ() const {
+    const HeightEstimate& h = status_.height;
+    if (std::isfinite(h.above_ground)) return estimator_.estimate().position.z() - h.above_ground;
+    return h.floor_offset;
+}
+
+void FlightStack::setObstaclePoints(std::vector<Eigen::Vector3d> points) {
+    obstacle_points_ = std::move(points);
+}
+
+sensors::VehicleCommand FlightStack::update(const sensors::SensorFrame& frame,
+                                            const std::optional<PositionFix>& fix) {
+    now_ = frame.t;
+    status_.t = now_;
+    const Estimate& est = estimator_.estimate();
+    const double roll = last_imu_ ? last_imu_->roll : 0.0;
+    const double pitch = last_imu_ ? last_imu_->pitch : 0.0;
+    if (frame.sonar) height_.addSonar(*frame.sonar, roll, pitch, est.velocity.z());
+    if (frame.baro) height_.addBaro(*frame.baro);
+    const bool height_was_healthy = status_.height.healthy;
+    status_.height = height_.update(now_);
+    if (airborne() && height_was_healthy && !status_.height.healthy)
+        emit(EventLevel::Error, "height lost (sonar and barometer): descending below hover");
+    if (airborne() && !height_was_healthy && status_.height.healthy && status_.height.t > 0)
+        emit(EventLevel::Info,
+             std::string("height restored from ") + heightSourceName(status_.height.source));
+    status_.failsafes.height_lost = !status_.height.healthy;
+
+    if (fix) {
+        PositionFix f = *fix;
+        if (!config_.use_fix_z) f.z.reset();
+        std::string why;
+        const bool used = estimator_.addFix(f, &why);
+        if (!used && f.degenerate && !fix_degenerate_reported_ && airborne()) {
+            emit(EventLevel::Warning, "localisation error: INS only");
+            fix_degenerate_reported_ = true;
+        }
+        if (used && fix_degenerate_reported_) {
+            emit(EventLevel::Info, "localisation restored");
+            fix_degenerate_reported_ = false;
+        }
+    }
+    if (frame.lidar) {
+        status_.pie_eye = pie_eye_.update(*frame.lidar);
+        if (airborne() && state_ != FlightState::Land) {
+            for (auto& w : status_.pie_eye.warnings)
+                emit(EventLevel::Warning, std::move(w));
+            if (status_.pie_eye.event == PieEyeEvent::Clear) handleAvoidance(now_);
+        }
+        status_.pie_eye.warnings.clear();
+    }
+    status_.vertical = verticalGuard(config_.vertical_guard, est.position, obstacle_points_);
+
+    if (frame.imu && finiteImu(*frame.imu)) {
+        if (last_imu_t_ && now_ - *last_imu_t_ > config_.imu_timeout && airborne())
+            emit(EventLevel::Info, "IMU restored");
+        last_imu_ = *frame.imu;
+        last_imu_t_ = frame.imu->t;
+        estimator_.addImu(*frame.imu);
+        if (status_.height.healthy) {
+            const double sigma = status_.height.source == HeightSource::Sonar
+                                     ? config_.sonar_height_sigma
+                                     : config_.baro_height_sigma;
+            estimator_.addHeight(status_.height.height, sigma * sigma);
+        }
+        controlStep(now_, *frame.imu);
+        status_.failsafes.imu_lost = false;
+    }
+    status_.estimate = estimator_.estimate();
+    status_.failsafes.localisation_lost = airborne() && status_.estimate.coasting;
+
+    sensors::VehicleCommand cmd;
+    if (state_ == FlightState::Landed || state_ == FlightState::EStop) {
+        cmd = disarmed();
+    } else if (!last_imu_t_ || now_ - last_cmd_t_ > config_.imu_timeout) {
+        if (!status_.failsafes.imu_lost)
+            emit(EventLevel::Error, "IMU timeout: level trim, throttle below hover");
+        status_.failsafes.imu_lost = true;
+        cmd = failsafeCommand();
+    } else if (!status_.height.healthy) {
+        cmd = last_cmd_;  // attitude from the loops, but no height: descend slowly
+        cmd.throttle = failsafeCommand().throttle;
+        cmd.t = now_;
+    } else {
+        cmd = last_cmd_;  // computed at the last IMU sample, younger than imu_timeout
+        cmd.t = now_;
+    }
+    status_.command = cmd;
+    return cmd;
+}
+
+void FlightStack::handleAvoidance(double t) {
+    // Clear: the new waypoint is where the vehicle is now, not where it was going.
+    const Estimate& est = estimator_.estimate();
+    planner_.holdAt(t, est.position, planner_.current().yaw);
+    controller_.reset();
+    if (state_ == FlightState::Goto || state_ == FlightState::Vel || state_ == FlightState::TakeOff)
+        setState(FlightState::Hold);
+}
+
+void FlightStack::controlStep(double t, const sensors::ImuSample& imu) {
+    if (!airborne()) {
+        // On the ground (or estopped): keep the setpoint on the vehicle, loops at rest.
+        planner_.holdAt(t, estimator_.estimate().position, estimator_.estimate().yaw);
+        controller_.reset();
+        status_.setpoint = planner_.current();
+        return;
+    }
+    const Estimate& est = estimator_.estimate();
+    if (state_ == FlightState::Vel && t - last_vel_t_ > config_.vel_timeout) {
+        planner_.hold(t);
+        setState(FlightState::Hold);
+        emit(EventLevel::Warning, "VEL timeout: holding");
+    }
+    Setpoint sp = planner_.update(t);
+    // Vertical guard: stop a climb or descent into an obstacle.
+    const bool climbing = sp.velocity.z() > 0.02;
+    const bool descending = sp.velocity.z() < -0.02 && state_ != FlightState::Land;
+    if ((climbing && status_.vertical.climb_blocked) ||
+        (descending && status_.vertical.descent_blocked)) {
+        // Stop the setpoint where it is (not a 5 s ramp-down into the obstacle).
+        planner_.holdAt(t, sp.position, sp.yaw);
+        if (state_ != FlightState::Hold) setState(FlightState::Hold);
+        emit(EventLevel::Warning,
+             climbing
+                 ? fmt("climb blocked: obstacle %.2f m above", status_.vertical.clearance_above)
+                 : fmt("descent blocked: obstacle %.2f m below", status_.vertical.clearance_below));
+        sp = planner_.update(t);
+    }
+    if ((state_ == FlightState::TakeOff || state_ == FlightState::Goto) && !sp.moving) {
+        setState(FlightState::Hold);
+        emit(EventLevel::Info, "target reached");
+    }
+    const HeightEstimate& h = status_.height;
+    const bool on_ground = std::isfinite(h.above_ground) &&
+                           h.above_ground < config_.gear_height + config_.touchdown_margin;
+    if (state_ == FlightState::Land) {
+        if (on_ground && std::abs(est.velocity.z()) < 0.2) {
+            if (!touchdown_since_) touchdown_since_ = t;
+            if (t - *touchdown_since_ >= config_.touchdown_time) {
+                setState(FlightState::Landed);
+                emit(EventLevel::Info, "landed: motors off");
+                touchdown_since_.reset();
+                last_cmd_ = disarmed();
+                last_cmd_t_ = t;
+                status_.setpoint = sp;
+                return;
+            }
+        } else {
+            touchdown_since_.reset();
+        }
+    }
+    ControlInput in;
+    in.t = t;
+    in.dt = last_cmd_t_ > -1e8 ? std::clamp(t - last_cmd_t_, 0.0, 0.05) : 0.0;
+    in.position = est.position;
+    in.velocity = est.velocity;
+    in.acceleration = est.acceleration;
+    in.specific_force = std::sqrt(imu.ax * imu.ax + imu.ay * imu.ay + imu.az * imu.az);
+    in.roll = imu.roll;
+    in.pitch = imu.pitch;
+    in.yaw = est.yaw;
+    in.height = h.height;
+    in.airborne = !on_ground;
+    in.setpoint = sp;
+    const PieEyeResult& pe = status_.pie_eye;
+    status_.failsafes.avoidance = false;
+    if (pe.active && state_ != FlightState::Land && state_ != FlightState::TakeOff &&
+        t - pe.t < 0.2) {
+        // Body-frame push (roll/pitch) → world tilt for the controller's angular stage.
+        const double fwd = pe.pitch, left = -pe.roll;
+        in.avoidance_tilt = Eigen::Vector2d(std::cos(est.yaw) * fwd - std::sin(est.yaw) * left,
+                                            std::sin(est.yaw) * fwd + std::cos(est.yaw) * left);
+        status_.failsafes.avoidance = true;
+    }
+    last_cmd_ = controller_.update(in);
+    last_cmd_t_ = t;
+    status_.setpoint = sp;
+    status_.terms = controller_.terms();
+}
+
+CommandResult FlightStack::requireAirborne() const {
+    if (state_ == FlightState::EStop) return CommandResult::refuse("state estopped");
+    if (!airborne()) return CommandResult::refuse("state not airborne");
+    return CommandResult::ok();
+}
+
+CommandResult FlightStack::checkTarget(const Eigen::Vector3d& target, const char* verb) const {
+    if (!target.allFinite()) return CommandResult::refuse("range target is not a number");
+    if (config_.geofence && !config_.geofence->contains(target))
+        return CommandResult::refuse("range outside geofence");
+    const double d = (target - estimator_.estimate().position).norm();
+    if (d > config_.max_goto_distance)
+        return CommandResult::refuse(
+            std::string("range ") + verb +
+            fmt(" distance %.1f m exceeds the %.1f m limit", d, config_.max_goto_distance));
+    if (target.z() > estimator_.estimate().position.z() + 0.1 && status_.vertical.climb_blocked)
+        return CommandResult::refuse(
+            fmt("blocked climb: obstacle %.2f m above", status_.vertical.clearance_above));
+    if (target.z() < estimator_.estimate().position.z() - 0.1 && status_.vertical.descent_blocked)
+        return CommandResult::refuse(
+            fmt("blocked descent: obstacle %.2f m below", status_.vertical.clearance_below));
+    return CommandResult::ok();
+}
+
+CommandResult FlightStack::takeoff(double height) {
+    if (state_ == FlightState::EStop) return CommandResult::refuse("state estopped");
+    if (state_ != FlightState::Landed) return CommandResult::refuse("state already airborne");
+    if (!std::isfinite(height) || height < config_.min_takeoff_height ||
+        height > config_.max_takeoff_height)
+        return CommandResult::refuse(fmt("range takeoff height must be %.1f..%.1f m",
+                                         config_.min_takeoff_height, config_.max_takeoff_height));
+    if (!last_imu_t_ || now_ - *last_imu_t_ > config_.imu_timeout)
+        return CommandResult::refuse("sensor imu not ready");
+    if (!status_.height.healthy) return CommandResult::refuse("sensor height not ready");
+    const Estimate& est = estimator_.estimate();
+    const Eigen::Vector3d target(est.position.x(), est.position.y(), groundZ() + height);
+    if (config_.geofence && !config_.geofence->contains(target))
+        return CommandResult::refuse("range outside geofence");
+    if (status_.vertical.climb_blocked)
+        return CommandResult::refuse(
+            fmt("blocked climb: obstacle %.2f m above", status_.vertical.clearance_above));
+    controller_.reset();
+    planner_.holdAt(now_, est.position, est.yaw);
+    planner_.goTo(now_, target);
+    last_cmd_t_ = now_;  // the first control step integrates from here
+    setState(FlightState::TakeOff);
+    emit(EventLevel::Info, fmt("taking off to %.2f m", height));
+    return CommandResult::ok();
+}
+
+CommandResult FlightStack::land() {
+    if (auto r = requireAirborne(); !r) return r;
+    const Estimate& est = estimator_.estimate();
+    const Eigen::Vector3d target(planner_.current().position.x(), planner_.current().position.y(),
+                                 groundZ() + config_.gear_height - config_.land_below_ground);
+    (void)est;
+    planner_.goTo(now_, target);
+    setState(FlightState::Land);
+    emit(EventLevel::Info, "landing");
+    return CommandResult::ok();
+}
+
+CommandResult FlightStack::hold() {
+    if (auto r = requireAirborne(); !r) return r;
+    planner_.hold(now_);
+    setState(FlightState::Hold);
+    return CommandResult::ok();
+}
+
+CommandResult FlightStack::goTo(const Eigen::Vector3d& target) {
+    if (auto r = requireAirborne(); !r) return r;
+    if (state_ == FlightState::Land || state_ == FlightState::TakeOff)
+        return CommandResult::refuse(std::string("state ") + flightStateName(state_) +
+                                     " in progress");
+    if (auto r = checkTarget(target, "GOTO"); !r) return r;
+    planner_.goTo(now_, target);
+    setState(FlightState::Goto);
+    return CommandResult::ok();
+}
+
+CommandResult FlightStack::move(const Eigen::Vector3d& delta) {
+    if (auto r = requireAirborne(); !r) return r;
+    if (state_ == FlightState::Land || state_ == FlightState::TakeOff)
+        return CommandResult::refuse(std::string("state ") + flightStateName(state_) +
+                                     " in progress");
+    const Eigen::Vector3d from = planner_.target().value_or(planner_.current().position);
+    const Eigen::Vector3d target = from + delta;
+    if (auto r = checkTarget(target, "MOVE"); !r) return r;
+    planner_.goTo(now_, target);
+    setState(FlightState::Goto);
+    return CommandResult::ok();
+}
+
+CommandResult FlightStack::yaw(double heading) {
+    if (auto r = requireAirborne(); !r) return r;
+    if (!std::isfinite(heading)) return CommandResult::refuse("range heading is not a number");
+    planner_.yawTo(now_, heading);
+    return CommandResult::ok();
+}
+
+CommandResult FlightStack::rotate(double delta) {
+    if (auto r = requireAirborne(); !r) return r;
+    if (!std::isfinite(delta)) return CommandResult::refuse("range angle is not a number");
+    planner_.rotateBy(now_, delta);
+    return CommandResult::ok();
+}
+
+CommandResult FlightStack::vel(double vx, double vy, double vz, double yaw_rate) {
+    if (auto r = requireAirborne(); !r) return r;
+    if (state_ == FlightState::Land || state_ == FlightState::TakeOff)
+        return CommandResult::refuse(std::string("state ") + flightStateName(state_) +
+                                     " in progress");
+    if (!std::isfinite(vx) || !std::isfinite(vy) || !std::isfinite(vz) || !std::isfinite(yaw_rate))
+        return CommandResult::refuse("range velocity is not a number");
+    const double y = estimator_.estimate().yaw;
+    Eigen::Vector3d v(std::cos(y) * vx - std::sin(y) * vy, std::sin(y) * vx + std::cos(y) * vy, vz);
+    if (v.z() > 0 && status_.vertical.climb_blocked) v.z() = 0;
+    if (v.z() < 0 && status_.vertical.descent_blocked) v.z() = 0;
+    planner_.velocity(now_, v, yaw_rate);
+    last_vel_t_ = now_;
+    setState(FlightState::Vel);
+    return CommandResult::ok();
+}
+
+CommandResult FlightStack::estop() {
+    setState(FlightState::EStop);
+    last_cmd_ = disarmed();
+    emit(EventLevel::Error, "emergency stop: motors off");
+    return CommandResult::ok();
+}
+
+CommandResult FlightStack::clearEstop() {
+    if (state_ != FlightState::EStop) return CommandResult::refuse("state not estopped");
+    setState(FlightState::Landed);
+    emit(EventLevel::Info, "emergency stop cleared");
+    return CommandResult::ok();
+}
+
+CommandResult FlightStack::setController(ControllerMode mode) {
+    controller_.setMode(mode);
+    emit(EventLevel::Info, std::string("controller ") + controllerModeName(mode));
+    return CommandResult::ok();
+}
+
+}  // namespace kestrel::control

@@ -1,0 +1,183 @@
+#include "kestrel/control/height_estimator.h"
+
+#include <algorithm>
+
+namespace kestrel::control {
+
+std::optional<std::string> validate(const HeightConfig& c) {
+    if (!(c.sonar_max_height > 0)) return "height sonar_max_height must be > 0";
+    if (!(c.sonar_timeout > 0) || !(c.baro_timeout > 0)) return "height timeouts must be > 0";
+    if (!(c.step_threshold > 0)) return "height step_threshold must be > 0";
+    if (!(c.bias_time_constant > 0) || !(c.blend_time_constant > 0))
+        return "height bias_time_constant and blend_time_constant must be > 0";
+    if (!(c.ramp_window > 0) || !(c.ramp_rate_threshold > 0) || !(c.ramp_min_duration >= 0))
+        return "height ramp_window, ramp_rate_threshold must be > 0, ramp_min_duration >= 0";
+    return std::nullopt;
+}
+
+const char* heightSourceName(HeightSource s) {
+    switch (s) {
+        case HeightSource::Sonar:
+            return "sonar";
+        case HeightSource::Baro:
+            return "baro";
+        case HeightSource::None:
+            break;
+    }
+    return "none";
+}
+
+HeightEstimator::HeightEstimator(const HeightConfig& config) : config_(config) {}
+
+void HeightEstimator::addSonar(const sensors::SonarSample& s, double roll, double pitch,
+                               double vz) {
+    if (!std::isfinite(s.range) || s.range <= 0) {
+        est_.above_ground = std::nan("");
+        return;
+    }
+    const double above = s.range * std::cos(roll) * std::cos(pitch);
+    const double gap = last_sonar_t_ ? s.t - *last_sonar_t_ : 1e9;
+    if (last_above_ground_ && gap <= config_.sonar_timeout) {
+        // Step filter: a change the vertical speed cannot explain is an edge below the vehicle.
+        const double change = above - *last_above_ground_;
+        if (std::abs(change) > config_.step_threshold + std::abs(vz) * gap) {
+            est_.floor_offset -= change;  // the surface below rose by -change
+            ++est_.steps;
+        }
+    } else if (last_sonar_t_ && has_output_ && est_.healthy) {
+        // Lock regained after a gap: what is below is unknown, so seat the floor offset on the
+        // current (baro) height instead of guessing a step.
+        est_.floor_offset = est_.height - above;
+    }
+    const double dt = std::min(gap, 1.0);
+    last_above_ground_ = above;
+    last_sonar_t_ = s.t;
+    est_.above_ground = above;
+    sonar_height_ = above + est_.floor_offset;
+    // Track the baro bias while the sonar is trusted and clear of the ground effect.
+    if (last_baro_t_ && !est_.ramp && above > config_.ground_effect_clearance &&
+        above < config_.sonar_max_height) {
+        const double target = sonar_height_ - baro_;
+        if (!bias_initialised_) {
+            est_.baro_bias = target;
+            bias_initialised_ = true;
+        } else {
+            est_.baro_bias +=
+                (1.0 - std::exp(-dt / config_.bias_time_constant)) * (target - est_.baro_bias);
+        }
+    }
+}
+
+void HeightEstimator::addBaro(const sensors::BaroSample& b) {
+    if (!std::isfinite(b.height)) return;
+    baro_ = b.height;
+    if (!last_baro_t_ && !bias_initialised_) {
+        // The baro's zero is the centre's height at take-off; tracking against the sonar
+        // refines it once clear of the ground effect.
+        est_.baro_bias = config_.baro_zero_height;
+    }
+    last_baro_t_ = b.t;
+}
+
+double HeightEstimator::sourceValue(HeightSource s) const {
+    switch (s) {
+        case HeightSource::Sonar:
+            return sonar_height_;
+        case HeightSource::Baro:
+            return baro_ + est_.baro_bias;
+        case HeightSource::None:
+            break;
+    }
+    return est_.height;
+}
+
+// Ramp over: re-seat the floor offset so the sonar agrees with the baro again.
+void HeightEstimator::endRamp() {
+    est_.ramp = false;
+    est_.floor_offset = (baro_ + est_.baro_bias) - last_above_ground_.value_or(0);
+    sonar_height_ = last_above_ground_.value_or(0) + est_.floor_offset;
+    trend_.clear();
+}
+
+void HeightEstimator::updateRamp(double t) {
+    if (!last_sonar_t_ || !last_baro_t_ || t - *last_sonar_t_ > config_.sonar_timeout) {
+        trend_.clear();
+        ramp_since_.reset();
+        est_.ramp = false;  // without both sensors there is nothing to contrast
+        return;
+    }
+    // Only clear of the rotors' ground effect: climbing out of it moves the baro by up to
+    // half a metre more than the sonar (Figure 6.1), which is not a ramp.
+    if (!std::isfinite(est_.above_ground) || est_.above_ground < config_.ground_effect_clearance) {
+        trend_.clear();
+        ramp_since_.reset();
+        if (est_.ramp) endRamp();  // near the ground the sonar is what counts
+        return;
+    }
+    if (trend_.empty() || t - trend_.back().t >= 0.1)
+        trend_.push_back({t, last_above_ground_.value_or(0) + est_.floor_offset, baro_});
+    while (!trend_.empty() && t - trend_.front().t > config_.ramp_window)
+        trend_.pop_front();
+    if (trend_.size() < 10 || trend_.back().t - trend_.front().t < 0.6 * config_.ramp_window)
+        return;
+    // Least-squares slopes of sonar height and baro over the window.
+    double st = 0, ss = 0, sb = 0, stt = 0, sts = 0, stb = 0;
+    const double n = static_cast<double>(trend_.size());
+    const double t0 = trend_.front().t;
+    for (const auto& p : trend_) {
+        const double x = p.t - t0;
+        st += x;
+        ss += p.sonar;
+        sb += p.baro;
+        stt += x * x;
+        sts += x * p.sonar;
+        stb += x * p.baro;
+    }
+    const double den = n * stt - st * st;
+    if (den <= 0) return;
+    const double slope_s = (n * sts - st * ss) / den;
+    const double slope_b = (n * stb - st * sb) / den;
+    const bool disagree = std::abs(slope_s - slope_b) > config_.ramp_rate_threshold;
+    if (disagree) {
+        if (!ramp_since_) ramp_since_ = t;
+        if (t - *ramp_since_ >= config_.ramp_min_duration) est_.ramp = true;
+    } else {
+        ramp_since_.reset();
+        if (est_.ramp) endRamp();
+    }
+}
+
+HeightEstimate HeightEstimator::update(double t) {
+    const double dt = std::max(0.0, t - last_update_t_);
+    last_update_t_ = t;
+    updateRamp(t);
+    const bool sonar_ok = last_sonar_t_ && t - *last_sonar_t_ <= config_.sonar_timeout &&
+                          std::isfinite(est_.above_ground) &&
+                          est_.above_ground < config_.sonar_max_height && !est_.ramp;
+    const bool baro_ok = last_baro_t_ && t - *last_baro_t_ <= config_.baro_timeout;
+    HeightSource src =
+        sonar_ok ? HeightSource::Sonar : (baro_ok ? HeightSource::Baro : HeightSource::None);
+    if (src == HeightSource::None) {
+        est_.source = src;
+        est_.healthy = false;
+        active_ = HeightSource::None;
+        est_.t = t;
+        return est_;  // height stays at its last value
+    }
+    const double raw = sourceValue(src);
+    if (has_output_ && src != active_) {
+        // Hand-over (or recovery from no source): keep the output continuous, let the
+        // difference decay.
+        blend_offset_ = est_.height - raw;
+    }
+    active_ = src;
+    has_output_ = true;
+    blend_offset_ *= std::exp(-dt / config_.blend_time_constant);
+    est_.source = src;
+    est_.height = raw + blend_offset_;
+    est_.healthy = true;
+    est_.t = t;
+    return est_;
+}
+
+}  // namespace kestrel::control

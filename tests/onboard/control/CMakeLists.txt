@@ -1,0 +1,9 @@
+# Tests of kestrel_control: unit tests of each part (pure, fast), and closed-loop flights with the
+# simulator as the plant (position fixes from a SLAM stand-in, see closed_loop.h).
+kestrel_add_gtest(kestrel_control_closed_loop_tests
+    SOURCES
+        closed_loop.cpp
+        test_closed_loop.cpp
+    LIBS kestrel::control kestrel::sim
+    TIMEOUT 120
+    LABELS control)
