@@ -18,6 +18,8 @@
 #include <QStatusBar>
 #include <QVBoxLayout>
 
+#include <numbers>
+
 #include "kestrel/protocol/key_file.h"
 #include "kestrel/protocol/verbs.h"
 #include "kestrel/station/command_sender.h"
@@ -26,14 +28,20 @@
 #include "kestrel/station/gamepad_pilot.h"
 #include "kestrel/station/gamepad_settings_dialog.h"
 #include "kestrel/station/help_dialogs.h"
+#include "kestrel/station/horizon_attitude.h"
 #include "kestrel/station/options.h"
 #include "kestrel/station/rllc_commands.h"
 #include "kestrel/station/station_controls.h"
 #include "kestrel/station/telemetry_panel.h"
 #include "kestrel/station/translations.h"
+#include "kestrel/widgets/artificial_horizon.h"
 #include "kestrel/widgets/connection_indicator.h"
+#include "kestrel/widgets/height_slider.h"
+#include "kestrel/widgets/map_toolbar.h"
+#include "kestrel/widgets/map_view.h"
 #include "kestrel/widgets/message_log_view.h"
 #include "kestrel/widgets/rllc_console.h"
+#include "kestrel/widgets/warning_lights.h"
 
 namespace kestrel::station {
 
@@ -127,21 +135,45 @@ MainWindow::MainWindow(Link& link, QWidget* parent, MainWindowOptions options)
     console_->setVerbs(consoleVerbs());
     console_->setVerbHints(verbHints());
 
-    auto* upper = new QWidget(this);
-    auto* upper_layout = new QHBoxLayout(upper);
-    auto* state_column = new QVBoxLayout;
+    horizon_ = new widgets::ArtificialHorizon(this);
+    height_ = new widgets::HeightSlider(this);
+    lights_ = new widgets::WarningLights(this);
+    map_ = new widgets::MapView(this);
+    map_toolbar_ = new widgets::MapToolbar(map_, this);
+
+    auto* instruments = new QWidget(this);
+    auto* instruments_layout = new QHBoxLayout(instruments);
+    instruments_layout->setContentsMargins(0, 0, 0, 0);
+    instruments_layout->addWidget(horizon_, 2);
+    instruments_layout->addWidget(height_);
+    instruments_layout->addWidget(lights_);
+    auto* map_box = new QWidget(this);
+    auto* map_layout = new QVBoxLayout(map_box);
+    map_layout->setContentsMargins(0, 0, 0, 0);
+    map_layout->addWidget(map_toolbar_);
+    map_layout->addWidget(map_, 1);
+    auto* state_box = new QWidget(this);
+    auto* state_column = new QVBoxLayout(state_box);
+    state_column->setContentsMargins(0, 0, 0, 0);
     state_column->addWidget(indicator_);
+    state_column->addWidget(control_panel_);
     state_column->addWidget(telemetry_);
     state_column->addStretch(1);
-    upper_layout->addLayout(state_column, 1);
-    upper_layout->addWidget(control_panel_);
+    upper_ = new QSplitter(Qt::Horizontal, this);
+    upper_->setObjectName(QStringLiteral("upperSplitter"));
+    upper_->addWidget(instruments);
+    upper_->addWidget(map_box);
+    upper_->addWidget(state_box);
+    upper_->setStretchFactor(0, 2);
+    upper_->setStretchFactor(1, 3);
+    upper_->setStretchFactor(2, 0);
 
     lower_ = new QSplitter(Qt::Horizontal, this);
     lower_->addWidget(log_);
     lower_->addWidget(console_);
     lower_->setObjectName(QStringLiteral("lowerSplitter"));
     vertical_ = new QSplitter(Qt::Vertical, this);
-    vertical_->addWidget(upper);
+    vertical_->addWidget(upper_);
     vertical_->addWidget(lower_);
     vertical_->setObjectName(QStringLiteral("verticalSplitter"));
     setCentralWidget(vertical_);
@@ -159,10 +191,16 @@ MainWindow::MainWindow(Link& link, QWidget* parent, MainWindowOptions options)
     });
     connect(&link_, &Link::statusChanged, this, &MainWindow::onStatus);
     connect(&link_, &Link::telemetryReceived, this, &MainWindow::onTelemetry);
-    connect(&link_, &Link::messageReceived, this,
-            [this](rllc::Level level, const QString& source, const QString& text) {
-                log_->addMessage(toWidget(level), source, text);
-            });
+    connect(&link_, &Link::messageReceived, this, &MainWindow::addLog);
+    connect(lights_, &widgets::WarningLights::lightClicked, log_,
+            &widgets::MessageLogView::showLevel);
+    connect(map_, &widgets::MapView::waypointRequested, controls_, &StationControls::goToPoint);
+    connect(map_, &widgets::MapView::waypointRefused, this, [this](const QString& reason) {
+        statusBar()->showMessage(reason, 10000);
+        report(rllc::Level::Warning, reason);
+    });
+    connect(height_, &widgets::HeightSlider::targetHeightRequested, this,
+            &MainWindow::onHeightRequested);
     connect(&link_, &Link::problem, this,
             [this](const QString& text) { report(rllc::Level::Warning, text); });
     connect(console_, &RllcConsole::commandEntered, this, &MainWindow::onCommand);
@@ -189,6 +227,7 @@ MainWindow::MainWindow(Link& link, QWidget* parent, MainWindowOptions options)
     restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
     vertical_->restoreState(settings.value(QStringLiteral("window/vertical")).toByteArray());
     lower_->restoreState(settings.value(QStringLiteral("window/lower")).toByteArray());
+    upper_->restoreState(settings.value(QStringLiteral("window/upper")).toByteArray());
     log_->restoreState(settings.value(QStringLiteral("messages/filters")).toMap());
     if (settings.value(QStringLiteral("window/geometry")).isNull()) resize(1200, 800);
     const QString language =
@@ -342,7 +381,12 @@ void MainWindow::report(rllc::Level level, const QString& text) {
 }
 
 void MainWindow::report(rllc::Level level, const QString& source, const QString& text) {
+    addLog(level, source, text);
+}
+
+void MainWindow::addLog(rllc::Level level, const QString& source, const QString& text) {
     log_->addMessage(toWidget(level), source, text);
+    lights_->report(toWidget(level));  // Info lights nothing
 }
 
 void MainWindow::onStatus(const LinkStatus& status) {
@@ -362,6 +406,7 @@ void MainWindow::onStatus(const LinkStatus& status) {
         if (status.state != LinkStatus::State::Authenticating) {
             telemetry_->clear();
             controls_->clearTelemetry();
+            last_tel_.reset();
         }
     }
     if (status.state == LinkStatus::State::Reconnecting ||
@@ -374,8 +419,26 @@ void MainWindow::onStatus(const LinkStatus& status) {
 }
 
 void MainWindow::onTelemetry(const rllc::Telemetry& tel) {
+    last_tel_ = tel;
     telemetry_->setTelemetry(tel);
     controls_->setTelemetry(tel);
+    const HorizonAttitude a = horizonAttitude(tel);
+    horizon_->setAttitude(a.roll_deg, a.pitch_deg, a.yaw_deg);
+    height_->setHeight(tel.z);
+    height_->setTarget(tel.tz);
+    map_->setVehiclePose(tel.x, tel.y, tel.yaw * std::numbers::pi / 180.0);
+    map_->setTarget(QPointF(tel.tx, tel.ty));
+}
+
+void MainWindow::onHeightRequested(double h_m) {
+    if (!last_tel_ || last_tel_->mode == "landed") {
+        // On the ground a target height is the next take-off's height.
+        controls_->setTakeoffHeight(h_m);
+        statusBar()->showMessage(
+            tr("Take-off height %1 m: press Take off").arg(commands::number(h_m, 2)), 10000);
+        return;
+    }
+    controls_->goToHeight(h_m);
 }
 
 void MainWindow::onRefused(const QString& command, const QString& code, const QString& reason) {
@@ -478,6 +541,7 @@ void MainWindow::saveSettings() const {
     settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
     settings.setValue(QStringLiteral("window/vertical"), vertical_->saveState());
     settings.setValue(QStringLiteral("window/lower"), lower_->saveState());
+    settings.setValue(QStringLiteral("window/upper"), upper_->saveState());
     settings.setValue(QStringLiteral("messages/filters"), log_->saveState());
     settings.setValue(QStringLiteral("ui/language"), translations_->language());
     if (gamepad_) saveShaping(gamepad_->config().shaping);

@@ -1,7 +1,14 @@
-// MainWindow: the station's window (seed Fig. 5.17 layout). Upper half: connection indicator,
-// the telemetry panel and the vehicle controls; lower half: message log and RLLC console side by
-// side. A vertical splitter between the halves (and one between log and console) lets the
-// operator resize them.
+// MainWindow: the station's window (seed Fig. 5.17 layout). Upper half, left to right: artificial
+// horizon, height slider, the three warning lights, the map with its toolbar, and a column with
+// the connection indicator, the vehicle controls and the telemetry numbers; lower half: message
+// log and RLLC console side by side. A vertical splitter between the halves (and one between log
+// and console, one between the instruments and the map) lets the operator resize them.
+//
+// Instruments are fed from TEL: horizon (roll, -pitch: horizon_attitude.h, yaw), height slider
+// (z, tz), map (x, y, yaw; target tx, ty). Every message-log entry also lights its warning light;
+// clicking a light selects that level's tab in the log and highlights those messages. A confirmed
+// map click sends `GOTO x y <current target height>`; a confirmed height-slider target sends
+// `GOTO tx ty h` when airborne, and while landed (or before any TEL) becomes the take-off height.
 //
 // Commands: every button, shortcut (Help → Keyboard shortcuts), gamepad input and typed console
 // line goes over the Link as its RLLC line through one CommandSender. Every refusal (an ERR
@@ -33,9 +40,14 @@ class QMenu;
 class QSplitter;
 
 namespace kestrel::widgets {
+class ArtificialHorizon;
 class ConnectionIndicator;
+class HeightSlider;
+class MapToolbar;
+class MapView;
 class MessageLogView;
 class RllcConsole;
+class WarningLights;
 }  // namespace kestrel::widgets
 
 namespace kestrel::station {
@@ -62,6 +74,11 @@ class MainWindow : public QMainWindow {
     widgets::MessageLogView* messageLog() const { return log_; }
     widgets::ConnectionIndicator* indicator() const { return indicator_; }
     TelemetryPanel* telemetry() const { return telemetry_; }
+    widgets::ArtificialHorizon* horizon() const { return horizon_; }
+    widgets::HeightSlider* heightSlider() const { return height_; }
+    widgets::WarningLights* lights() const { return lights_; }
+    widgets::MapView* map() const { return map_; }
+    widgets::MapToolbar* mapToolbar() const { return map_toolbar_; }
     StationControls& controls() const { return *controls_; }
     ControlPanel* controlPanel() const { return control_panel_; }
     CommandSender& sender() const { return *sender_; }
@@ -99,6 +116,8 @@ class MainWindow : public QMainWindow {
     void onRefused(const QString& command, const QString& code, const QString& reason);
     void onNotSent(const QString& command, const QString& reason);
     void onTelemetry(const rllc::Telemetry& tel);
+    void onHeightRequested(double h_m);
+    void addLog(rllc::Level level, const QString& source, const QString& text);
     void connectDialog();
     void gamepadSettings();
     void updateTitle();
@@ -112,6 +131,13 @@ class MainWindow : public QMainWindow {
     widgets::RllcConsole* console_ = nullptr;
     QSplitter* vertical_ = nullptr;
     QSplitter* lower_ = nullptr;
+    QSplitter* upper_ = nullptr;
+    widgets::ArtificialHorizon* horizon_ = nullptr;
+    widgets::HeightSlider* height_ = nullptr;
+    widgets::WarningLights* lights_ = nullptr;
+    widgets::MapView* map_ = nullptr;
+    widgets::MapToolbar* map_toolbar_ = nullptr;
+    std::optional<rllc::Telemetry> last_tel_;
     QLabel* status_label_ = nullptr;
     StationControls* controls_ = nullptr;
     ControlPanel* control_panel_ = nullptr;
