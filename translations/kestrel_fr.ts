@@ -5,639 +5,632 @@
     <name>QObject</name>
     <message>
         <source>Disconnected</source>
-        <translation type="unfinished"></translation>
+        <translation>Déconnecté</translation>
     </message>
     <message>
         <source>Connecting</source>
-        <translation type="unfinished"></translation>
+        <translation>Connexion</translation>
     </message>
     <message>
         <source>Authenticating</source>
-        <translation type="unfinished"></translation>
+        <translation>Authentification</translation>
     </message>
     <message>
         <source>Connected</source>
-        <translation type="unfinished"></translation>
+        <translation>Connecté</translation>
     </message>
     <message>
         <source>Reconnecting</source>
-        <translation type="unfinished"></translation>
+        <translation>Reconnexion</translation>
     </message>
     <message>
         <source>Failed</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 cm</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 m</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 km</source>
-        <translation type="unfinished"></translation>
+        <translation>Échec</translation>
     </message>
 </context>
 <context>
     <name>StickShaping</name>
     <message>
         <source>deadzone %1 is outside 0..0.5</source>
-        <translation type="unfinished"></translation>
+        <translation>zone morte %1 hors de 0..0,5</translation>
     </message>
     <message>
         <source>expo %1 is outside 0..1</source>
-        <translation type="unfinished"></translation>
+        <translation>expo %1 hors de 0..1</translation>
     </message>
 </context>
 <context>
     <name>kestrel::station::CommandSender</name>
     <message>
         <source>not connected</source>
-        <translation type="unfinished"></translation>
+        <translation>non connecté</translation>
     </message>
 </context>
 <context>
     <name>kestrel::station::Gamepad</name>
     <message>
         <source>game controller</source>
-        <translation type="unfinished"></translation>
+        <translation>manette de jeu</translation>
     </message>
 </context>
 <context>
     <name>kestrel::station::GamepadHelpDialog</name>
     <message>
         <source>Gamepad layout</source>
-        <translation type="unfinished"></translation>
+        <translation>Disposition de la manette</translation>
     </message>
     <message>
         <source>Control</source>
-        <translation type="unfinished"></translation>
+        <translation>Commande</translation>
     </message>
     <message>
         <source>Function</source>
-        <translation type="unfinished"></translation>
+        <translation>Fonction</translation>
     </message>
     <message>
         <source>Velocity control: the sticks stream VEL at 25 Hz while deflected; centred, the vehicle holds (HOLD is sent once). Position control: the sticks are ignored. Unplugging the pad sends HOLD and raises a warning. Deadzone and expo: Settings → Gamepad.</source>
-        <translation type="unfinished"></translation>
+        <translation>Contrôle en vitesse : tant qu’un stick est dévié, VEL est envoyé à 25 Hz ; au centre, le véhicule se maintient (HOLD est envoyé une fois). Contrôle en position : les sticks sont ignorés. Débrancher la manette envoie HOLD et déclenche un avertissement. Zone morte et expo : Paramètres → Manette.</translation>
     </message>
 </context>
 <context>
     <name>kestrel::station::GamepadLayoutPicture</name>
     <message>
         <source>Left stick</source>
-        <translation type="unfinished"></translation>
+        <translation>Stick gauche</translation>
     </message>
     <message>
         <source>forward/back, left/right (velocity)</source>
-        <translation type="unfinished"></translation>
+        <translation>avant/arrière, gauche/droite (vitesse)</translation>
     </message>
     <message>
         <source>Right stick</source>
-        <translation type="unfinished"></translation>
+        <translation>Stick droit</translation>
     </message>
     <message>
         <source>climb/descend, yaw left/right</source>
-        <translation type="unfinished"></translation>
+        <translation>monter/descendre, lacet gauche/droite</translation>
     </message>
     <message>
         <source>Y</source>
-        <translation type="unfinished"></translation>
+        <translation>Y</translation>
     </message>
     <message>
         <source>take off</source>
-        <translation type="unfinished"></translation>
+        <translation>décoller</translation>
     </message>
     <message>
         <source>B</source>
-        <translation type="unfinished"></translation>
+        <translation>B</translation>
     </message>
     <message>
         <source>land</source>
-        <translation type="unfinished"></translation>
+        <translation>atterrir</translation>
     </message>
     <message>
         <source>A</source>
-        <translation type="unfinished"></translation>
+        <translation>A</translation>
     </message>
     <message>
         <source>hold</source>
-        <translation type="unfinished"></translation>
+        <translation>maintenir la position</translation>
     </message>
     <message>
         <source>X</source>
-        <translation type="unfinished"></translation>
+        <translation>X</translation>
     </message>
     <message>
         <source>switch velocity/position control</source>
-        <translation type="unfinished"></translation>
+        <translation>basculer contrôle vitesse/position</translation>
     </message>
     <message>
         <source>D-pad ◀ ▶</source>
-        <translation type="unfinished"></translation>
+        <translation>Croix ◀ ▶</translation>
     </message>
     <message>
         <source>rotate 90° left/right</source>
-        <translation type="unfinished"></translation>
+        <translation>tourner de 90° à gauche/droite</translation>
     </message>
     <message>
         <source>D-pad ▲ ▼</source>
-        <translation type="unfinished"></translation>
+        <translation>Croix ▲ ▼</translation>
     </message>
     <message>
         <source>height ±0.25 m</source>
-        <translation type="unfinished"></translation>
+        <translation>hauteur ±0,25 m</translation>
     </message>
     <message>
         <source>LB + RB + Start (1 s)</source>
-        <translation type="unfinished"></translation>
+        <translation>LB + RB + Start (1 s)</translation>
     </message>
     <message>
         <source>EMERGENCY STOP</source>
-        <translation type="unfinished"></translation>
+        <translation>ARRÊT D’URGENCE</translation>
     </message>
 </context>
 <context>
     <name>kestrel::station::GamepadSettingsDialog</name>
     <message>
         <source>Gamepad settings</source>
-        <translation type="unfinished"></translation>
+        <translation>Paramètres de la manette</translation>
     </message>
     <message>
         <source>Deflection (fraction of full travel) that still counts as centred</source>
-        <translation type="unfinished"></translation>
+        <translation>Déviation (fraction de la course totale) encore considérée comme centrée</translation>
     </message>
     <message>
         <source>0 = linear, 1 = cubic: finer control near the centre</source>
-        <translation type="unfinished"></translation>
+        <translation>0 = linéaire, 1 = cubique : contrôle plus fin près du centre</translation>
     </message>
     <message>
         <source>Controller</source>
-        <translation type="unfinished"></translation>
+        <translation>Manette</translation>
     </message>
     <message>
         <source>Deadzone</source>
-        <translation type="unfinished"></translation>
+        <translation>Zone morte</translation>
     </message>
     <message>
         <source>Expo</source>
-        <translation type="unfinished"></translation>
+        <translation>Expo</translation>
     </message>
 </context>
 <context>
     <name>kestrel::station::MainWindow</name>
     <message>
         <source>%1: no reply (the connection ended)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 : pas de réponse (la connexion s’est terminée)</translation>
     </message>
     <message>
         <source>game controllers unavailable: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>manettes indisponibles : %1</translation>
     </message>
     <message>
         <source>%1 connected</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 connectée</translation>
     </message>
     <message>
         <source>%1 disconnected: HOLD sent, the vehicle holds its position</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>emergency stop chord</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 déconnectée : HOLD envoyé, le véhicule maintient sa position</translation>
     </message>
     <message>
         <source>About Kestrel station</source>
-        <translation type="unfinished"></translation>
+        <translation>À propos de la station Kestrel</translation>
     </message>
     <message>
         <source>Kestrel ground station %1: talks RLLC to kestrel-onboard.</source>
-        <translation type="unfinished"></translation>
+        <translation>Station sol Kestrel %1 : dialogue en RLLC avec kestrel-onboard.</translation>
     </message>
     <message>
         <source>&amp;Connection</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Connexion</translation>
     </message>
     <message>
         <source>&amp;Connect…</source>
-        <translation type="unfinished"></translation>
+        <translation>Se &amp;connecter…</translation>
     </message>
     <message>
         <source>&amp;Disconnect</source>
-        <translation type="unfinished"></translation>
+        <translation>Se &amp;déconnecter</translation>
     </message>
     <message>
         <source>&amp;Quit</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Quitter</translation>
     </message>
     <message>
         <source>&amp;Vehicle</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Véhicule</translation>
     </message>
     <message>
         <source>&amp;Settings</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Paramètres</translation>
     </message>
     <message>
         <source>&amp;Gamepad…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Manette…</translation>
     </message>
     <message>
         <source>&amp;Language</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Langue</translation>
     </message>
     <message>
         <source>&amp;Help</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Aide</translation>
     </message>
     <message>
         <source>&amp;Keyboard shortcuts…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Raccourcis clavier…</translation>
     </message>
     <message>
         <source>&amp;Gamepad layout…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Disposition de la manette…</translation>
     </message>
     <message>
         <source>&amp;About…</source>
-        <translation type="unfinished"></translation>
+        <translation>À &amp;propos…</translation>
     </message>
     <message>
         <source>%1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 : %2</translation>
     </message>
     <message numerus="yes">
         <source>%1 refused (%2): %3 — %n time(s) more</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%1 refusé (%2) : %3 — %n fois de plus</numerusform>
+            <numerusform>%1 refusé (%2) : %3 — %n fois de plus</numerusform>
         </translation>
     </message>
     <message>
         <source>%1 refused (%2): %3</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 refusé (%2) : %3</translation>
     </message>
     <message>
         <source>%1 not sent: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 non envoyé : %2</translation>
     </message>
     <message>
         <source>Kestrel station — %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Station Kestrel — %1</translation>
     </message>
     <message>
         <source>Kestrel station — not connected</source>
-        <translation type="unfinished"></translation>
+        <translation>Station Kestrel — non connectée</translation>
     </message>
     <message>
         <source>none connected</source>
-        <translation type="unfinished"></translation>
+        <translation>aucune branchée</translation>
     </message>
     <message>
         <source>unavailable</source>
-        <translation type="unfinished"></translation>
+        <translation>indisponible</translation>
     </message>
     <message>
         <source>Connect to kestrel-onboard</source>
-        <translation type="unfinished"></translation>
+        <translation>Se connecter à kestrel-onboard</translation>
     </message>
     <message>
         <source>Browse…</source>
-        <translation type="unfinished"></translation>
+        <translation>Parcourir…</translation>
     </message>
     <message>
         <source>RLLC key file</source>
-        <translation type="unfinished"></translation>
+        <translation>Fichier de clé RLLC</translation>
     </message>
     <message>
         <source>Address (host:port)</source>
-        <translation type="unfinished"></translation>
+        <translation>Adresse (hôte:port)</translation>
     </message>
     <message>
         <source>Key file</source>
-        <translation type="unfinished"></translation>
+        <translation>Fichier de clé</translation>
     </message>
     <message>
         <source>Connect</source>
-        <translation type="unfinished"></translation>
+        <translation>Connexion</translation>
+    </message>
+    <message>
+        <source>emergency stop chord held: sending ESTOP CONFIRM</source>
+        <translation>combinaison d’arrêt d’urgence maintenue : envoi de ESTOP CONFIRM</translation>
+    </message>
+    <message>
+        <source>Take-off height %1 m: press Take off</source>
+        <translation>Hauteur de décollage %1 m : appuyez sur « Décoller »</translation>
     </message>
 </context>
 <context>
     <name>kestrel::station::ShortcutsDialog</name>
     <message>
         <source>Keyboard shortcuts</source>
-        <translation type="unfinished"></translation>
+        <translation>Raccourcis clavier</translation>
     </message>
     <message>
         <source>Command</source>
-        <translation type="unfinished"></translation>
+        <translation>Commande</translation>
     </message>
     <message>
         <source>Key</source>
-        <translation type="unfinished"></translation>
+        <translation>Touche</translation>
     </message>
     <message>
         <source>Letter keys act when the RLLC command line does not have the focus. The emergency stop needs two presses of F12 within 3 s.</source>
-        <translation type="unfinished"></translation>
+        <translation>Les touches lettres agissent lorsque la ligne de commande RLLC n’a pas le focus. L’arrêt d’urgence demande deux appuis sur F12 en moins de 3 s.</translation>
     </message>
 </context>
 <context>
     <name>kestrel::station::SimProcess</name>
     <message>
         <source>kestrel-onboard did not report &apos;listening&apos; within %1 s</source>
-        <translation type="unfinished"></translation>
+        <translation>kestrel-onboard n’a pas annoncé « listening » en %1 s</translation>
     </message>
     <message>
         <source>cannot start %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>impossible de lancer %1 : %2</translation>
     </message>
     <message>
         <source>no kestrel-onboard executable at %1 (use --onboard PATH)</source>
-        <translation type="unfinished"></translation>
+        <translation>aucun exécutable kestrel-onboard à %1 (utilisez --onboard CHEMIN)</translation>
     </message>
     <message>
         <source>cannot create a temporary directory for the key: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>impossible de créer un répertoire temporaire pour la clé : %1</translation>
     </message>
     <message>
         <source>cannot write the key file: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>impossible d’écrire le fichier de clé : %1</translation>
     </message>
     <message>
         <source>kestrel-onboard announced an unusable address: &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>kestrel-onboard a annoncé une adresse inutilisable : « %1 »</translation>
     </message>
     <message>
         <source>kestrel-onboard crashed</source>
-        <translation type="unfinished"></translation>
+        <translation>kestrel-onboard a planté</translation>
     </message>
     <message>
         <source>kestrel-onboard exited with code %1</source>
-        <translation type="unfinished"></translation>
+        <translation>kestrel-onboard s’est terminé avec le code %1</translation>
     </message>
     <message>
         <source>%1; its stderr ends with:
 %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 ; sa sortie d’erreur se termine par :
+%2</translation>
     </message>
 </context>
 <context>
     <name>kestrel::station::SmokeTest</name>
     <message>
         <source>no TEL within %1 s (link: %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>aucun TEL en %1 s (liaison : %2)</translation>
     </message>
     <message>
         <source>smoke-test: ok (first TEL after %1 ms)</source>
-        <translation type="unfinished"></translation>
+        <translation>smoke-test : ok (premier TEL après %1 ms)</translation>
     </message>
     <message>
         <source>login refused: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>connexion refusée : %1</translation>
     </message>
     <message>
         <source>smoke-test: failed: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>smoke-test : échec : %1</translation>
     </message>
 </context>
 <context>
     <name>kestrel::station::Station</name>
     <message>
         <source>kestrel-onboard listens on %1:%2</source>
-        <translation type="unfinished"></translation>
+        <translation>kestrel-onboard écoute sur %1:%2</translation>
     </message>
     <message>
         <source>simulator: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>simulateur : %1</translation>
     </message>
     <message>
         <source>starting %1 --sim %2</source>
-        <translation type="unfinished"></translation>
+        <translation>lancement de %1 --sim %2</translation>
     </message>
 </context>
 <context>
     <name>kestrel::station::StationControls</name>
     <message numerus="yes">
         <source>Emergency stop armed: press again within %n s to stop the motors</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Arrêt d’urgence armé : appuyez de nouveau dans les %n seconde pour couper les moteurs</numerusform>
+            <numerusform>Arrêt d’urgence armé : appuyez de nouveau dans les %n secondes pour couper les moteurs</numerusform>
         </translation>
     </message>
     <message>
         <source>Emergency stop disarmed (not confirmed in time)</source>
-        <translation type="unfinished"></translation>
+        <translation>Arrêt d’urgence désarmé (pas confirmé à temps)</translation>
     </message>
     <message>
         <source>Take off</source>
-        <translation type="unfinished"></translation>
+        <translation>Décoller</translation>
     </message>
     <message>
         <source>Land</source>
-        <translation type="unfinished"></translation>
+        <translation>Atterrir</translation>
     </message>
     <message>
         <source>Hold</source>
-        <translation type="unfinished"></translation>
+        <translation>Maintenir</translation>
     </message>
     <message>
         <source>Rotate left 90°</source>
-        <translation type="unfinished"></translation>
+        <translation>Tourner de 90° à gauche</translation>
     </message>
     <message>
         <source>Rotate right 90°</source>
-        <translation type="unfinished"></translation>
+        <translation>Tourner de 90° à droite</translation>
     </message>
     <message>
         <source>Height +0.25 m</source>
-        <translation type="unfinished"></translation>
+        <translation>Hauteur +0,25 m</translation>
     </message>
     <message>
         <source>Height −0.25 m</source>
-        <translation type="unfinished"></translation>
+        <translation>Hauteur −0,25 m</translation>
     </message>
     <message>
         <source>Velocity control</source>
-        <translation type="unfinished"></translation>
+        <translation>Contrôle en vitesse</translation>
     </message>
     <message>
         <source>CONFIRM emergency stop</source>
-        <translation type="unfinished"></translation>
+        <translation>CONFIRMER l’arrêt d’urgence</translation>
     </message>
     <message>
         <source>Emergency stop</source>
-        <translation type="unfinished"></translation>
+        <translation>Arrêt d’urgence</translation>
     </message>
     <message>
         <source>Take off to the height slider&apos;s target (1.0 m if none)</source>
-        <translation type="unfinished"></translation>
+        <translation>Décoller à la hauteur cible du curseur de hauteur (1,0 m à défaut)</translation>
     </message>
     <message>
         <source>Descend and land where the vehicle is</source>
-        <translation type="unfinished"></translation>
+        <translation>Descendre et atterrir à l’endroit où se trouve le véhicule</translation>
     </message>
     <message>
         <source>Stop and hold the current position</source>
-        <translation type="unfinished"></translation>
+        <translation>S’arrêter et maintenir la position actuelle</translation>
     </message>
     <message>
         <source>Turn 90° anticlockwise</source>
-        <translation type="unfinished"></translation>
+        <translation>Tourner de 90° dans le sens antihoraire</translation>
     </message>
     <message>
         <source>Turn 90° clockwise</source>
-        <translation type="unfinished"></translation>
+        <translation>Tourner de 90° dans le sens horaire</translation>
     </message>
     <message>
         <source>Raise the target by 0.25 m</source>
-        <translation type="unfinished"></translation>
+        <translation>Monter la cible de 0,25 m</translation>
     </message>
     <message>
         <source>Lower the target by 0.25 m</source>
-        <translation type="unfinished"></translation>
+        <translation>Descendre la cible de 0,25 m</translation>
     </message>
     <message>
         <source>On: the gamepad&apos;s sticks fly the vehicle by velocity. Off: position control, sticks ignored</source>
-        <translation type="unfinished"></translation>
+        <translation>Activé : les sticks de la manette pilotent le véhicule en vitesse. Désactivé : contrôle en position, sticks ignorés</translation>
     </message>
     <message>
         <source>Motors off now. Press twice within 3 s: the first press arms, the second confirms</source>
-        <translation type="unfinished"></translation>
+        <translation>Coupe les moteurs immédiatement. Appuyer deux fois en moins de 3 s : le premier appui arme, le second confirme</translation>
     </message>
     <message>
         <source>No telemetry yet: the current target height is unknown</source>
-        <translation type="unfinished"></translation>
+        <translation>Pas encore de télémesure : la hauteur cible actuelle est inconnue</translation>
     </message>
     <message>
         <source>No telemetry yet: the target height cannot be set</source>
-        <translation type="unfinished"></translation>
+        <translation>Pas encore de télémesure : la hauteur cible ne peut pas être réglée</translation>
     </message>
 </context>
 <context>
     <name>kestrel::station::TcpLink</name>
     <message>
         <source>no login within %1 ms</source>
-        <translation type="unfinished"></translation>
+        <translation>pas de connexion en %1 ms</translation>
     </message>
     <message>
         <source>a line from the server was longer than %1 bytes and was dropped</source>
-        <translation type="unfinished"></translation>
+        <translation>une ligne du serveur dépassait %1 octets et a été rejetée</translation>
     </message>
     <message>
         <source>malformed line from the server during login: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>ligne mal formée du serveur pendant la connexion : %1</translation>
     </message>
     <message>
         <source>malformed line from the server: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>ligne mal formée du serveur : %1</translation>
     </message>
     <message>
         <source>bad TEL: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>TEL invalide : %1</translation>
     </message>
     <message>
         <source>bad MSG: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>MSG invalide : %1</translation>
     </message>
     <message>
         <source>connection lost</source>
-        <translation type="unfinished"></translation>
+        <translation>connexion perdue</translation>
     </message>
     <message>
         <source>the server closed the connection during login</source>
-        <translation type="unfinished"></translation>
+        <translation>le serveur a fermé la connexion pendant l’authentification</translation>
     </message>
 </context>
 <context>
     <name>kestrel::station::TelemetryPanel</name>
     <message>
         <source>Time [s]</source>
-        <translation type="unfinished"></translation>
+        <translation>Temps [s]</translation>
     </message>
     <message>
         <source>Position x y z [m]</source>
-        <translation type="unfinished"></translation>
+        <translation>Position x y z [m]</translation>
     </message>
     <message>
         <source>Roll pitch yaw [°]</source>
-        <translation type="unfinished"></translation>
+        <translation>Roulis tangage lacet [°]</translation>
     </message>
     <message>
         <source>Target x y z [m]</source>
-        <translation type="unfinished"></translation>
+        <translation>Cible x y z [m]</translation>
     </message>
     <message>
         <source>Mode</source>
-        <translation type="unfinished"></translation>
+        <translation>Mode</translation>
     </message>
     <message>
         <source>Battery [%]</source>
-        <translation type="unfinished"></translation>
+        <translation>Batterie [%]</translation>
     </message>
     <message>
         <source>TEL rate [Hz]</source>
-        <translation type="unfinished"></translation>
+        <translation>Cadence TEL [Hz]</translation>
     </message>
 </context>
 <context>
     <name>kestrel::station::Translations</name>
     <message>
         <source>unknown language &apos;%1&apos; (available: %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>langue inconnue « %1 » (disponibles : %2)</translation>
     </message>
     <message>
         <source>the translation %1 is missing</source>
-        <translation type="unfinished"></translation>
+        <translation>la traduction %1 est absente</translation>
     </message>
 </context>
 <context>
     <name>kestrel::widgets::ArtificialHorizon</name>
     <message>
         <source>Artificial horizon: roll, pitch and heading</source>
-        <translation type="unfinished"></translation>
+        <translation>Horizon artificiel : roulis, tangage et cap</translation>
     </message>
     <message>
         <source>%1°</source>
-        <translation type="unfinished"></translation>
+        <translation>%1°</translation>
     </message>
 </context>
 <context>
     <name>kestrel::widgets::ConnectionIndicator</name>
     <message>
         <source>Disconnected</source>
-        <translation type="unfinished"></translation>
+        <translation>Déconnecté</translation>
     </message>
     <message>
         <source>Connecting…</source>
-        <translation type="unfinished"></translation>
+        <translation>Connexion…</translation>
     </message>
     <message>
         <source>Authenticating…</source>
-        <translation type="unfinished"></translation>
+        <translation>Authentification…</translation>
     </message>
     <message>
         <source>Connected as %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Connecté en tant que %1</translation>
     </message>
     <message>
         <source>Connection lost</source>
-        <translation type="unfinished"></translation>
+        <translation>Connexion perdue</translation>
     </message>
     <message>
         <source>Failed: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Échec : %1</translation>
     </message>
     <message>
         <source>%1 (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (%2)</translation>
     </message>
     <message numerus="yes">
         <source>%1 — reconnecting in %n s</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%1 — reconnexion dans %n s</numerusform>
+            <numerusform>%1 — reconnexion dans %n s</numerusform>
         </translation>
     </message>
 </context>
@@ -645,253 +638,261 @@
     <name>kestrel::widgets::HeightSlider</name>
     <message>
         <source> m</source>
-        <translation type="unfinished"></translation>
+        <translation> m</translation>
     </message>
     <message>
         <source>New target height; Enter confirms, Esc cancels</source>
-        <translation type="unfinished"></translation>
+        <translation>Nouvelle hauteur cible ; Entrée confirme, Échap annule</translation>
     </message>
     <message>
         <source>Set height</source>
-        <translation type="unfinished"></translation>
+        <translation>Régler la hauteur</translation>
     </message>
     <message>
         <source>Send the proposed target height</source>
-        <translation type="unfinished"></translation>
+        <translation>Envoyer la hauteur cible proposée</translation>
     </message>
     <message>
         <source>%1 m</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 m</translation>
     </message>
 </context>
 <context>
     <name>kestrel::widgets::MapToolbar</name>
     <message>
         <source>Rotate North Up</source>
-        <translation type="unfinished"></translation>
+        <translation>Nord en haut</translation>
     </message>
     <message>
         <source>On: world +x points up. Off: the vehicle&apos;s heading points up.</source>
-        <translation type="unfinished"></translation>
+        <translation>Activé : le +x du monde pointe vers le haut. Désactivé : le cap du véhicule pointe vers le haut.</translation>
     </message>
     <message>
         <source>Disp. Trails</source>
-        <translation type="unfinished"></translation>
+        <translation>Aff. trace</translation>
     </message>
     <message>
         <source>Show the breadcrumb trail</source>
-        <translation type="unfinished"></translation>
+        <translation>Afficher la trace parcourue</translation>
     </message>
     <message>
         <source>Disp. Heading</source>
-        <translation type="unfinished"></translation>
+        <translation>Aff. cap</translation>
     </message>
     <message>
         <source>Show the heading line</source>
-        <translation type="unfinished"></translation>
+        <translation>Afficher la ligne de cap</translation>
     </message>
     <message>
         <source>Disp. Position</source>
-        <translation type="unfinished"></translation>
+        <translation>Aff. position</translation>
     </message>
     <message>
         <source>Show the vehicle&apos;s coordinates</source>
-        <translation type="unfinished"></translation>
+        <translation>Afficher les coordonnées du véhicule</translation>
     </message>
     <message>
         <source>Follow</source>
-        <translation type="unfinished"></translation>
+        <translation>Suivre</translation>
     </message>
     <message>
         <source>Keep the vehicle in the centre</source>
-        <translation type="unfinished"></translation>
+        <translation>Garder le véhicule au centre</translation>
     </message>
     <message>
         <source>Measure</source>
-        <translation type="unfinished"></translation>
+        <translation>Mesurer</translation>
     </message>
     <message>
         <source>Drag (or click twice) to measure a distance; Shift does the same in any mode</source>
-        <translation type="unfinished"></translation>
+        <translation>Glisser (ou cliquer deux fois) pour mesurer une distance ; Maj fait de même dans tous les modes</translation>
     </message>
     <message>
         <source>+</source>
-        <translation type="unfinished"></translation>
+        <translation>+</translation>
     </message>
     <message>
         <source>Zoom in</source>
-        <translation type="unfinished"></translation>
+        <translation>Zoom avant</translation>
     </message>
     <message>
         <source>−</source>
-        <translation type="unfinished"></translation>
+        <translation>−</translation>
     </message>
     <message>
         <source>Zoom out</source>
-        <translation type="unfinished"></translation>
+        <translation>Zoom arrière</translation>
     </message>
 </context>
 <context>
     <name>kestrel::widgets::MapView</name>
     <message>
         <source>Go here? (x %1 m, y %2 m) — Enter/click again to confirm, Esc to cancel</source>
-        <translation type="unfinished"></translation>
+        <translation>Aller ici ? (x %1 m, y %2 m) — Entrée/cliquer à nouveau pour confirmer, Échap pour annuler</translation>
     </message>
     <message>
         <source>(%1, %2) m is outside the geofence x %3…%4 m, y %5…%6 m</source>
-        <translation type="unfinished"></translation>
+        <translation>(%1, %2) m est hors de la géobarrière x %3…%4 m, y %5…%6 m</translation>
     </message>
     <message>
         <source>x %1 m, y %2 m, ψ %3°</source>
-        <translation type="unfinished"></translation>
+        <translation>x %1 m, y %2 m, ψ %3°</translation>
     </message>
     <message>
         <source>x</source>
-        <translation type="unfinished"></translation>
+        <translation>x</translation>
     </message>
     <message>
         <source>%1 m</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 m</translation>
     </message>
     <message>
         <source>height</source>
-        <translation type="unfinished"></translation>
+        <translation>hauteur</translation>
+    </message>
+    <message>
+        <source>%1 cm</source>
+        <translation>%1 cm</translation>
+    </message>
+    <message>
+        <source>%1 km</source>
+        <translation>%1 km</translation>
     </message>
 </context>
 <context>
     <name>kestrel::widgets::MessageLogModel</name>
     <message>
         <source>Time</source>
-        <translation type="unfinished"></translation>
+        <translation>Heure</translation>
     </message>
     <message>
         <source>Level</source>
-        <translation type="unfinished"></translation>
+        <translation>Niveau</translation>
     </message>
     <message>
         <source>Source</source>
-        <translation type="unfinished"></translation>
+        <translation>Source</translation>
     </message>
     <message>
         <source>Message</source>
-        <translation type="unfinished"></translation>
+        <translation>Message</translation>
     </message>
 </context>
 <context>
     <name>kestrel::widgets::MessageLogView</name>
     <message>
         <source>General</source>
-        <translation type="unfinished"></translation>
+        <translation>Général</translation>
     </message>
     <message>
         <source>Warnings</source>
-        <translation type="unfinished"></translation>
+        <translation>Avertissements</translation>
     </message>
     <message>
         <source>Errors</source>
-        <translation type="unfinished"></translation>
+        <translation>Erreurs</translation>
     </message>
     <message>
         <source>Fatals</source>
-        <translation type="unfinished"></translation>
+        <translation>Fatales</translation>
     </message>
     <message>
         <source>Safety</source>
-        <translation type="unfinished"></translation>
+        <translation>Sécurité</translation>
     </message>
     <message>
         <source>Server</source>
-        <translation type="unfinished"></translation>
+        <translation>Serveur</translation>
     </message>
     <message>
         <source>Broadcaster</source>
-        <translation type="unfinished"></translation>
+        <translation>Diffuseur</translation>
     </message>
     <message>
         <source>Devices</source>
-        <translation type="unfinished"></translation>
+        <translation>Appareils</translation>
     </message>
     <message>
         <source>Target</source>
-        <translation type="unfinished"></translation>
+        <translation>Cible</translation>
     </message>
     <message>
         <source>RLLC</source>
-        <translation type="unfinished"></translation>
+        <translation>RLLC</translation>
     </message>
     <message>
         <source>Info</source>
-        <translation type="unfinished"></translation>
+        <translation>Info</translation>
     </message>
     <message>
         <source>Warning</source>
-        <translation type="unfinished"></translation>
+        <translation>Avertissement</translation>
     </message>
     <message>
         <source>Error</source>
-        <translation type="unfinished"></translation>
+        <translation>Erreur</translation>
     </message>
     <message>
         <source>Fatal</source>
-        <translation type="unfinished"></translation>
+        <translation>Fatal</translation>
     </message>
     <message>
         <source>All sources</source>
-        <translation type="unfinished"></translation>
+        <translation>Toutes les sources</translation>
     </message>
     <message>
         <source>Show only this source</source>
-        <translation type="unfinished"></translation>
+        <translation>Afficher uniquement cette source</translation>
     </message>
     <message>
         <source>Search</source>
-        <translation type="unfinished"></translation>
+        <translation>Rechercher</translation>
     </message>
     <message>
         <source>Copy</source>
-        <translation type="unfinished"></translation>
+        <translation>Copier</translation>
     </message>
     <message>
         <source>%1 (%2)</source>
         <extracomment>A message-log tab: its name and how many messages it holds.</extracomment>
-        <translation type="unfinished"></translation>
+        <translation>%1 (%2)</translation>
     </message>
     <message>
         <source>Info %1 · Warning %2 · Error %3 · Fatal %4 — showing %5 of %6</source>
-        <translation type="unfinished"></translation>
+        <translation>Info %1 · Avertissement %2 · Erreur %3 · Fatal %4 — %5 sur %6 affichés</translation>
     </message>
 </context>
 <context>
     <name>kestrel::widgets::RllcConsole</name>
     <message>
         <source>Copy all</source>
-        <translation type="unfinished"></translation>
+        <translation>Tout copier</translation>
     </message>
     <message>
         <source>Follow</source>
-        <translation type="unfinished"></translation>
+        <translation>Suivre</translation>
     </message>
     <message>
         <source>Keep the newest line in view</source>
-        <translation type="unfinished"></translation>
+        <translation>Garder la ligne la plus récente visible</translation>
     </message>
     <message>
         <source>Show TEL</source>
-        <translation type="unfinished"></translation>
+        <translation>Afficher TEL</translation>
     </message>
     <message>
         <source>Show the telemetry lines (25 Hz)</source>
-        <translation type="unfinished"></translation>
+        <translation>Afficher les lignes de télémesure (25 Hz)</translation>
     </message>
     <message>
         <source>RLLC command, e.g. PING</source>
-        <translation type="unfinished"></translation>
+        <translation>Commande RLLC, p. ex. PING</translation>
     </message>
     <message numerus="yes">
         <source>%n TEL line(s) hidden</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n ligne TEL masquée</numerusform>
+            <numerusform>%n lignes TEL masquées</numerusform>
         </translation>
     </message>
 </context>
@@ -899,78 +900,78 @@
     <name>kestrel::widgets::WarningLights</name>
     <message>
         <source>Click a light to show its messages and acknowledge it</source>
-        <translation type="unfinished"></translation>
+        <translation>Cliquer sur un voyant pour afficher ses messages et l’acquitter</translation>
     </message>
     <message>
         <source>Warning (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>Avertissement (%1)</translation>
     </message>
     <message>
         <source>Error (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>Erreur (%1)</translation>
     </message>
     <message>
         <source>Fatal (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>Fatal (%1)</translation>
     </message>
 </context>
 <context>
     <name>options</name>
     <message>
         <source>&apos;%1&apos; is not HOST:PORT</source>
-        <translation type="unfinished"></translation>
+        <translation>« %1 » n’est pas HÔTE:PORT</translation>
     </message>
     <message>
         <source>&apos;%1&apos; has no port in 1..65535</source>
-        <translation type="unfinished"></translation>
+        <translation>« %1 » n’a pas de port dans 1..65535</translation>
     </message>
     <message>
         <source>Kestrel ground station: talks RLLC to kestrel-onboard.</source>
-        <translation type="unfinished"></translation>
+        <translation>Station sol Kestrel : dialogue en RLLC avec kestrel-onboard.</translation>
     </message>
     <message>
         <source>Connect to a running kestrel-onboard.</source>
-        <translation type="unfinished"></translation>
+        <translation>Se connecter à un kestrel-onboard en cours d’exécution.</translation>
     </message>
     <message>
         <source>The RLLC key file (with --connect).</source>
-        <translation type="unfinished"></translation>
+        <translation>Le fichier de clé RLLC (avec --connect).</translation>
     </message>
     <message>
         <source>Start kestrel-onboard --sim as a child on a free loopback port with a fresh key and connect to it. Optional argument: the scenario (default arena), e.g. --sim=arena or --sim arena.</source>
-        <translation type="unfinished"></translation>
+        <translation>Lancer kestrel-onboard --sim comme processus enfant sur un port de bouclage libre avec une clé neuve et s’y connecter. Argument facultatif : le scénario (par défaut arena), p. ex. --sim=arena ou --sim arena.</translation>
     </message>
     <message>
         <source>The kestrel-onboard binary for --sim (default: next to this program).</source>
-        <translation type="unfinished"></translation>
+        <translation>L’exécutable kestrel-onboard pour --sim (par défaut : à côté de ce programme).</translation>
     </message>
     <message>
         <source>Connect, wait for the first TEL (20 s at most), print the result and exit: 0 on success, 1 with the reason.</source>
-        <translation type="unfinished"></translation>
+        <translation>Se connecter, attendre le premier TEL (20 s au plus), afficher le résultat et quitter : 0 en cas de succès, 1 avec la raison.</translation>
     </message>
     <message>
         <source>User interface language: en, de or fr (default: the last one chosen in the Language menu, else en).</source>
-        <translation type="unfinished"></translation>
+        <translation>Langue de l’interface : en, de ou fr (par défaut : la dernière choisie dans le menu Langue, sinon en).</translation>
     </message>
     <message>
         <source>unexpected argument &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>argument inattendu « %1 »</translation>
     </message>
     <message>
         <source>--lang: unknown language &apos;%1&apos; (available: en, de, fr)</source>
-        <translation type="unfinished"></translation>
+        <translation>--lang : langue inconnue « %1 » (disponibles : en, de, fr)</translation>
     </message>
     <message>
         <source>--sim and --connect exclude each other</source>
-        <translation type="unfinished"></translation>
+        <translation>--sim et --connect s’excluent mutuellement</translation>
     </message>
     <message>
         <source>--connect needs --key-file</source>
-        <translation type="unfinished"></translation>
+        <translation>--connect nécessite --key-file</translation>
     </message>
     <message>
         <source>--smoke-test needs --sim or --connect</source>
-        <translation type="unfinished"></translation>
+        <translation>--smoke-test nécessite --sim ou --connect</translation>
     </message>
 </context>
 </TS>

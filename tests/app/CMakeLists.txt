@@ -1,5 +1,5 @@
 # QtTest executables for app/ (kestrel-station), offscreen.
-find_package(Qt6 REQUIRED COMPONENTS Widgets Network Test)
+find_package(Qt6 REQUIRED COMPONENTS Widgets Network Test Xml LinguistTools)
 find_package(SDL2 REQUIRED)
 
 function(kestrel_add_app_test name)
@@ -15,6 +15,10 @@ kestrel_add_app_test(app_tcp_link tst_tcp_link.cpp rllc_test_server.h)
 kestrel_add_app_test(app_main_window tst_main_window.cpp rllc_test_server.h)
 kestrel_add_app_test(app_controls tst_controls.cpp recording_link.h)
 kestrel_add_app_test(app_instruments tst_instruments.cpp recording_link.h)
+kestrel_add_app_test(app_translations tst_translations.cpp recording_link.h)
+target_link_libraries(app_translations PRIVATE Qt6::Xml)
+target_compile_definitions(app_translations PRIVATE
+    KESTREL_LUPDATE="$<TARGET_FILE:Qt6::lupdate>" KESTREL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 kestrel_add_app_test(app_gamepad tst_gamepad.cpp recording_link.h)
 target_link_libraries(app_gamepad PRIVATE SDL2::SDL2)
 set_tests_properties(app_gamepad PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;SDL_VIDEODRIVER=dummy")
