@@ -78,18 +78,18 @@ void GamepadLayoutPicture::paintEvent(QPaintEvent*) {
     QPainter p(this);
     p.setRenderHint(QPainter::Antialiasing);
     p.fillRect(rect(), palette().window());
-    // The pad in a 400 × 220 design box, centred.
+    // The pad in a 640 × 360 design box, scaled to fit and centred.
     const double scale = std::min(width() / 640.0, height() / 360.0);
     p.translate((width() - 640 * scale) / 2, (height() - 360 * scale) / 2);
     p.scale(scale, scale);
 
-    QPainterPath body;
-    body.addRoundedRect(QRectF(170, 90, 300, 150), 70, 70);
-    body.addEllipse(QRectF(150, 150, 120, 150));
-    body.addEllipse(QRectF(370, 150, 120, 150));
+    QPainterPath centre, left_grip, right_grip;
+    centre.addRoundedRect(QRectF(170, 90, 300, 150), 70, 70);
+    left_grip.addEllipse(QRectF(150, 150, 120, 150));
+    right_grip.addEllipse(QRectF(370, 150, 120, 150));
     p.setPen(QPen(QColor(60, 60, 60), 2));
     p.setBrush(QColor(200, 200, 205));
-    p.drawPath(body.simplified());
+    p.drawPath(centre.united(left_grip).united(right_grip));
 
     // Shoulders.
     p.setBrush(QColor(150, 150, 160));
@@ -121,9 +121,12 @@ void GamepadLayoutPicture::paintEvent(QPaintEvent*) {
         p.drawText(QRectF(b.at.x() - 11, b.at.y() - 11, 22, 22), Qt::AlignCenter,
                    QLatin1String(b.letter));
     }
-    // Start.
+    // Start, and the names of the chord's buttons.
     p.setBrush(QColor(90, 90, 95));
     p.drawRoundedRect(QRectF(330, 140, 22, 12), 5, 5);
+    p.drawText(QRectF(185, 70, 80, 22), Qt::AlignCenter, QStringLiteral("LB"));
+    p.drawText(QRectF(375, 70, 80, 22), Qt::AlignCenter, QStringLiteral("RB"));
+    p.drawText(QRectF(316, 152, 50, 16), Qt::AlignCenter, QStringLiteral("Start"));
 
     // Labels with leader lines: (anchor on the pad, label position, alignment).
     const auto rows = mapping();

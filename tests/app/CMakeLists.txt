@@ -19,6 +19,7 @@ kestrel_add_app_test(app_translations tst_translations.cpp recording_link.h)
 target_link_libraries(app_translations PRIVATE Qt6::Xml)
 target_compile_definitions(app_translations PRIVATE
     KESTREL_LUPDATE="$<TARGET_FILE:Qt6::lupdate>" KESTREL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+kestrel_add_app_test(app_settings tst_settings.cpp recording_link.h)
 kestrel_add_app_test(app_gamepad tst_gamepad.cpp recording_link.h)
 target_link_libraries(app_gamepad PRIVATE SDL2::SDL2)
 set_tests_properties(app_gamepad PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;SDL_VIDEODRIVER=dummy")
