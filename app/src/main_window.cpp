@@ -356,6 +356,10 @@ void MainWindow::retranslateUi() {
     for (QAction* a : language_group_->actions())
         a->setChecked(a->data().toString() == translations_->language());
     controls_->retranslateUi();
+    // Instruments that draw their texts while painting show the new language on the next paint.
+    horizon_->update();
+    lights_->update();
+    map_->update();
     status_label_->setText(indicator_->text());
     updateTitle();
 }
