@@ -8,8 +8,10 @@ std::optional<std::string> validate(const HeightConfig& c) {
     if (!(c.sonar_max_height > 0)) return "height sonar_max_height must be > 0";
     if (!(c.sonar_timeout > 0) || !(c.baro_timeout > 0)) return "height timeouts must be > 0";
     if (!(c.step_threshold > 0)) return "height step_threshold must be > 0";
-    if (!(c.bias_time_constant > 0) || !(c.blend_time_constant > 0))
-        return "height bias_time_constant and blend_time_constant must be > 0";
+    if (!(c.bias_time_constant > 0) || !(c.blend_time_constant > 0) ||
+        !(c.baro_filter_time_constant > 0))
+        return "height bias_time_constant, blend_time_constant, baro_filter_time_constant must be "
+               "> 0";
     if (!(c.ramp_window > 0) || !(c.ramp_rate_threshold > 0) || !(c.ramp_min_duration >= 0))
         return "height ramp_window, ramp_rate_threshold must be > 0, ramp_min_duration >= 0";
     return std::nullopt;
@@ -45,9 +47,14 @@ void HeightEstimator::addSonar(const sensors::SonarSample& s, double roll, doubl
             ++est_.steps;
         }
     } else if (last_sonar_t_ && has_output_ && est_.healthy) {
-        // Lock regained after a gap: what is below is unknown, so seat the floor offset on the
-        // current (baro) height instead of guessing a step.
-        est_.floor_offset = est_.height - above;
+        // Lock regained after a gap. If the surface below agrees with the old floor offset
+        // within a step, it is the same floor (the difference is baro error): keep the offset.
+        // Otherwise something else is below now: seat the offset on the current (baro) height.
+        const double implied = est_.height - above;
+        if (std::abs(implied - est_.floor_offset) > config_.step_threshold) {
+            est_.floor_offset = implied;
+            ++est_.steps;
+        }
     }
     const double dt = std::min(gap, 1.0);
     last_above_ground_ = above;
@@ -57,7 +64,7 @@ void HeightEstimator::addSonar(const sensors::SonarSample& s, double roll, doubl
     // Track the baro bias while the sonar is trusted and clear of the ground effect.
     if (last_baro_t_ && !est_.ramp && above > config_.ground_effect_clearance &&
         above < config_.sonar_max_height) {
-        const double target = sonar_height_ - baro_;
+        const double target = sonar_height_ - baro_filtered_;
         if (!bias_initialised_) {
             est_.baro_bias = target;
             bias_initialised_ = true;
@@ -71,6 +78,15 @@ void HeightEstimator::addSonar(const sensors::SonarSample& s, double roll, doubl
 void HeightEstimator::addBaro(const sensors::BaroSample& b) {
     if (!std::isfinite(b.height)) return;
     baro_ = b.height;
+    // Low-pass the baro for the output (white noise ~0.1 m and a 0.1 m ADC step); the trend
+    // fit for the ramp detector uses the raw samples.
+    if (!last_baro_t_) {
+        baro_filtered_ = b.height;
+    } else {
+        const double dt = std::clamp(b.t - *last_baro_t_, 0.0, 1.0);
+        baro_filtered_ +=
+            (1.0 - std::exp(-dt / config_.baro_filter_time_constant)) * (b.height - baro_filtered_);
+    }
     if (!last_baro_t_ && !bias_initialised_) {
         // The baro's zero is the centre's height at take-off; tracking against the sonar
         // refines it once clear of the ground effect.
@@ -84,7 +100,7 @@ double HeightEstimator::sourceValue(HeightSource s) const {
         case HeightSource::Sonar:
             return sonar_height_;
         case HeightSource::Baro:
-            return baro_ + est_.baro_bias;
+            return baro_filtered_ + est_.baro_bias;
         case HeightSource::None:
             break;
     }
@@ -94,7 +110,7 @@ double HeightEstimator::sourceValue(HeightSource s) const {
 // Ramp over: re-seat the floor offset so the sonar agrees with the baro again.
 void HeightEstimator::endRamp() {
     est_.ramp = false;
-    est_.floor_offset = (baro_ + est_.baro_bias) - last_above_ground_.value_or(0);
+    est_.floor_offset = (baro_filtered_ + est_.baro_bias) - last_above_ground_.value_or(0);
     sonar_height_ = last_above_ground_.value_or(0) + est_.floor_offset;
     trend_.clear();
 }

@@ -1,5 +1,17 @@
 # Tests of kestrel_control: unit tests of each part (pure, fast), and closed-loop flights with the
 # simulator as the plant (position fixes from a SLAM stand-in, see closed_loop.h).
+kestrel_add_gtest(kestrel_control_tests
+    SOURCES
+        test_ramp_profile.cpp
+        test_motion_planner.cpp
+        test_pid.cpp
+        test_estimator.cpp
+        test_height.cpp
+        test_pie_eye.cpp
+    LIBS kestrel::control
+    TIMEOUT 60
+    LABELS control)
+
 kestrel_add_gtest(kestrel_control_closed_loop_tests
     SOURCES
         closed_loop.cpp

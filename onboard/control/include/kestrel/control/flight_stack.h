@@ -135,6 +135,7 @@ class FlightStack {
 
     std::vector<FlightEvent> takeEvents();
     const FlightStatus& status() const { return status_; }
+    const MotionPlanner& planner() const { return planner_; }
     FlightState state() const { return state_; }
     bool airborne() const;
     const FlightStackConfig& config() const { return config_; }

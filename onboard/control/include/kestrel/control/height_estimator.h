@@ -11,7 +11,11 @@
 //     of more than step_threshold between consecutive valid samples (beyond what the vertical
 //     speed explains) is an object edge, not a climb: the floor offset absorbs it (Figure 6.3),
 //     so overflying a box does not move the vehicle. sonar_height = above_ground + floor_offset.
-//  2. Baro (25 Hz): height above take-off plus a bias, tracked (first-order, bias_time_constant)
+//     When the lock comes back after a gap, the old offset is kept if the baro-based height
+//     agrees with it within a step (same floor), else re-seated from the baro (something else
+//     is below now).
+//  2. Baro (25 Hz): low-passed (baro_filter_time_constant), height above take-off plus a bias,
+//  tracked (first-order, bias_time_constant)
 //     against the sonar while the sonar is trusted and the vehicle is clear of the rotors'
 //     ground effect (Figure 6.1: the baro reads low below ~20 cm), so the baro stays aligned for
 //     when it is needed.
@@ -35,11 +39,12 @@
 namespace kestrel::control {
 
 struct HeightConfig {
-    double sonar_max_height = 5.0;         // m, above this the baro takes over (seed: 5–6 m)
-    double sonar_timeout = 0.35;           // s without a valid sonar sample → baro
-    double baro_timeout = 0.5;             // s without a baro sample → baro unhealthy
-    double step_threshold = 0.30;          // m, a jump larger than this is an object edge
-    double bias_time_constant = 3.0;       // s, baro bias tracking
+    double sonar_max_height = 5.0;           // m, above this the baro takes over (seed: 5–6 m)
+    double sonar_timeout = 0.35;             // s without a valid sonar sample → baro
+    double baro_timeout = 0.5;               // s without a baro sample → baro unhealthy
+    double step_threshold = 0.30;            // m, a jump larger than this is an object edge
+    double bias_time_constant = 3.0;         // s, baro bias tracking
+    double baro_filter_time_constant = 0.3;  // s, low-pass of the baro samples
     double baro_zero_height = 0.30;        // m, world z where the baro reads 0 (centre at take-off)
     double ground_effect_clearance = 0.6;  // m above ground below which the bias is not tracked
     double blend_time_constant = 1.5;      // s, decay of the hand-over offset
@@ -91,7 +96,8 @@ class HeightEstimator {
     std::optional<double> last_sonar_t_, last_baro_t_;
     std::optional<double> last_above_ground_;
     double sonar_height_ = 0;
-    double baro_ = 0;
+    double baro_ = 0;           // m, last raw sample
+    double baro_filtered_ = 0;  // m, low-passed
     bool bias_initialised_ = false;
     double blend_offset_ = 0;
     bool has_output_ = false;

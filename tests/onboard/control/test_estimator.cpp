@@ -1,0 +1,170 @@
+// Estimator: delayed fixes rewound into the history (no lag), coasting, gating, yaw alignment.
+// Synthetic truth: 1D motion along world x, level attitude, IMU at 100 Hz with noise.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <deque>
+#include <random>
+
+#include "kestrel/control/estimator.h"
+
+namespace kestrel::control {
+namespace {
+
+struct Truth {
+    double x, v, a;
+};
+
+// A stop-and-go trajectory: accelerate, cruise, brake, repeat (period 8 s).
+Truth truthAt(double t) {
+    const double w = 2 * 3.141592653589793 / 8.0;
+    return {1.5 * std::sin(w * t), 1.5 * w * std::cos(w * t), -1.5 * w * w * std::sin(w * t)};
+}
+
+// Flies `seconds`; fixes valid at t − delay arrive at t (every 0.05 s). `rewind`=false stamps the
+// fix with its arrival time instead (what a filter without a history has to do). Returns the RMS
+// position error over the last half.
+double fly(double delay, bool rewind, double seconds = 16.0, Truth (*truth)(double) = truthAt,
+           double* mean_error = nullptr) {
+    Estimator est;
+    std::mt19937_64 rng(3);
+    std::normal_distribution<double> n(0.0, 1.0);
+    std::deque<std::pair<double, double>> pending;  // (valid t, x)
+    double sq = 0, sum = 0;
+    int count = 0;
+    est.reset(0, {truth(0).x, 0, 1}, 0);
+    for (int k = 1; k <= static_cast<int>(seconds * 100); ++k) {
+        const double t = k * 0.01;
+        const Truth tr = truth(t);
+        sensors::ImuSample imu;
+        imu.t = t;
+        imu.ax = tr.a + 0.05 * n(rng);
+        imu.az = 9.81 + 0.05 * n(rng);
+        est.addImu(imu);
+        est.addHeight(1.0, 0.01 * 0.01);
+        if (k % 5 == 0) pending.emplace_back(t, tr.x + 0.01 * n(rng));
+        while (!pending.empty() && pending.front().first + delay <= t + 1e-9) {
+            PositionFix f;
+            f.t = rewind ? pending.front().first : t;
+            f.x = pending.front().second;
+            f.y = 0;
+            f.covariance = Eigen::Matrix3d::Identity() * 1e-4;
+            est.addFix(f);
+            pending.pop_front();
+        }
+        if (t > seconds / 2) {
+            const double e = est.estimate().position.x() - tr.x;
+            sq += e * e;
+            sum += e;
+            ++count;
+        }
+    }
+    if (mean_error) *mean_error = sum / count;
+    return std::sqrt(sq / count);
+}
+
+TEST(Estimator, DelayedFixesAreRewoundSoTheErrorIsSmallerThanWithoutRewind) {
+    const double with = fly(0.10, true);
+    const double without = fly(0.10, false);
+    std::printf("[estimator] 100 ms delayed fixes: rmse with rewind %.4f m, without %.4f m\n", with,
+                without);
+    EXPECT_LT(with, 0.02);
+    EXPECT_LT(with, 0.5 * without);
+}
+
+Truth ramp(double t) {
+    return {0.5 * t, 0.5, 0.0};
+}
+
+TEST(Estimator, NoLagOnARamp) {
+    double mean_with = 0, mean_without = 0;
+    fly(0.10, true, 10.0, ramp, &mean_with);
+    fly(0.10, false, 10.0, ramp, &mean_without);
+    // A filter that treats a 100 ms old fix as current lags by v·delay = 5 cm.
+    EXPECT_LT(std::abs(mean_with), 0.005);
+    EXPECT_LT(mean_without, -0.02);
+}
+
+TEST(Estimator, CoastsOnTheImuWhenFixesAreDegenerate) {
+    Estimator est;
+    est.reset(0, {0, 0, 1});
+    auto fix = [](double t, bool degenerate) {
+        PositionFix f;
+        f.t = t;
+        f.degenerate = degenerate;
+        f.covariance = Eigen::Matrix3d::Identity() * 1e-4;
+        return f;
+    };
+    for (int k = 1; k <= 100; ++k) {
+        sensors::ImuSample imu;
+        imu.t = k * 0.01;
+        imu.az = 9.81;
+        est.addImu(imu);
+        if (k % 5 == 0) est.addFix(fix(imu.t, false));
+    }
+    EXPECT_FALSE(est.estimate().coasting);
+    const double var_before = est.estimate().covariance(0, 0);
+    std::string why;
+    for (int k = 101; k <= 300; ++k) {
+        sensors::ImuSample imu;
+        imu.t = k * 0.01;
+        imu.az = 9.81;
+        est.addImu(imu);
+        if (k % 5 == 0) {
+            EXPECT_FALSE(est.addFix(fix(imu.t, true), &why));
+        }
+    }
+    EXPECT_NE(why.find("degenerate"), std::string::npos);
+    EXPECT_TRUE(est.estimate().coasting);
+    EXPECT_GT(est.estimate().covariance(0, 0), 10 * var_before);
+    EXPECT_TRUE(est.addFix(fix(3.0, false)));
+    EXPECT_FALSE(est.estimate().coasting);
+}
+
+TEST(Estimator, RejectsFixesOlderThanTheHistoryAndGatesOutliers) {
+    Estimator est;
+    est.reset(0, {0, 0, 1});
+    for (int k = 1; k <= 200; ++k) {
+        sensors::ImuSample imu;
+        imu.t = k * 0.01;
+        imu.az = 9.81;
+        est.addImu(imu);
+    }
+    PositionFix old;
+    old.t = 0.5;  // history is 1 s, now is 2 s
+    std::string why;
+    EXPECT_FALSE(est.addFix(old, &why));
+    EXPECT_NE(why.find("older"), std::string::npos);
+    PositionFix good;
+    good.t = 1.95;
+    good.covariance = Eigen::Matrix3d::Identity() * 1e-4;
+    EXPECT_TRUE(est.addFix(good));
+    PositionFix jump = good;
+    jump.x = 5.0;  // a 5 m jump with 1 cm sigma
+    EXPECT_FALSE(est.addFix(jump, &why));
+    EXPECT_NE(why.find("gate"), std::string::npos);
+    EXPECT_NEAR(est.estimate().position.x(), 0.0, 0.01);
+}
+
+TEST(Estimator, AlignsTheImuHeadingWithTheFixes) {
+    Estimator est;
+    est.reset(0, {0, 0, 1});
+    for (int k = 1; k <= 300; ++k) {
+        sensors::ImuSample imu;
+        imu.t = k * 0.01;
+        imu.yaw = 0.3;  // the IMU's drifted heading; the world heading is 0.2
+        imu.az = 9.81;
+        est.addImu(imu);
+        if (k % 5 == 0) {
+            PositionFix f;
+            f.t = imu.t;
+            f.yaw = 0.2;
+            est.addFix(f);
+        }
+    }
+    EXPECT_NEAR(est.estimate().yaw, 0.2, 1e-3);
+    EXPECT_NEAR(est.estimate().yaw_offset, -0.1, 1e-3);
+}
+
+}  // namespace
+}  // namespace kestrel::control

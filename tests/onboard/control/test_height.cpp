@@ -1,0 +1,145 @@
+// Height: the seed's sonar step filter over a box (Figures 6.2–6.3), baro hand-over without a
+// jump, the ramped-floor flag.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <random>
+
+#include "kestrel/control/height_estimator.h"
+
+namespace kestrel::control {
+namespace {
+
+// Feeds sonar (10 Hz) and baro (25 Hz) for [t0, t1) from `height(t)` (centre above the take-off
+// floor) and `floor(t)` (surface below), returning the largest step of the output.
+struct Rig {
+    HeightEstimator est;
+    std::mt19937_64 rng{5};
+    std::normal_distribution<double> n{0.0, 1.0};
+    double baro_offset = -0.3;  // the baro's zero is the take-off centre (0.3 m up)
+    double max_jump = 0;
+    std::optional<double> prev;
+    HeightEstimate last;
+
+    void run(double t0, double t1, const std::function<double(double)>& height,
+             const std::function<double(double)>& floor, double sonar_max = 6.0) {
+        for (int k = static_cast<int>(std::lround(t0 * 100)); k < std::lround(t1 * 100); ++k) {
+            const double t = k * 0.01;
+            if (k % 10 == 0) {
+                const double r = height(t) - floor(t);
+                sensors::SonarSample s{
+                    t, r < sonar_max ? std::round((r + 0.01 * n(rng)) * 100) / 100 : std::nan("")};
+                est.addSonar(s, 0, 0);
+            }
+            if (k % 4 == 0) est.addBaro({t, height(t) + baro_offset + 0.05 * n(rng)});
+            last = est.update(t);
+            if (prev) max_jump = std::max(max_jump, std::abs(last.height - *prev));
+            if (prev && std::abs(last.height - *prev) > 0.06 && std::getenv("KESTREL_TRACE"))
+                std::printf("jump t=%.2f %.3f -> %.3f src=%s\n", t, *prev, last.height,
+                            heightSourceName(last.source));
+            prev = last.height;
+        }
+    }
+};
+
+TEST(HeightEstimator, StepFilterOverflyingABoxKeepsTheHeight) {
+    Rig rig;
+    auto h = [](double) { return 1.5; };
+    auto box = [](double t) { return (t >= 5 && t < 8) ? 0.5 : 0.0; };  // 0.5 m box under it
+    rig.run(0, 12, h, box);
+    EXPECT_EQ(rig.last.steps, 2);  // on and off the box
+    EXPECT_NEAR(rig.last.height, 1.5, 0.05);
+    EXPECT_NEAR(rig.last.floor_offset, 0.0, 0.03);
+    EXPECT_LT(rig.max_jump, 0.1);
+    // Over the box itself: height unchanged, above_ground shows the box.
+    Rig over;
+    over.run(0, 6.5, h, box);
+    EXPECT_NEAR(over.last.height, 1.5, 0.05);
+    EXPECT_NEAR(over.last.above_ground, 1.0, 0.05);
+    EXPECT_EQ(over.last.source, HeightSource::Sonar);
+}
+
+TEST(HeightEstimator, AClimbIsNotAStep) {
+    Rig rig;
+    rig.run(
+        0, 10, [](double t) { return 0.3 + 0.2 * t; }, [](double) { return 0.0; });
+    EXPECT_EQ(rig.last.steps, 0);
+    EXPECT_NEAR(rig.last.height, 0.3 + 0.2 * 9.99, 0.1);
+}
+
+TEST(HeightEstimator, BaroTakesOverAboveSonarRangeWithoutAJump) {
+    Rig rig;
+    rig.baro_offset = -0.3 + 0.4;  // the baro has drifted 0.4 m since take-off
+    auto climb = [](double t) { return t < 2 ? 2.0 : std::min(2.0 + 0.3 * (t - 2), 7.0); };
+    rig.run(0, 2, climb, [](double) { return 0.0; });
+    rig.run(2, 40, climb, [](double) { return 0.0; });  // sonar reads NaN above 6 m
+    EXPECT_EQ(rig.last.source, HeightSource::Baro);
+    // Sonar samples at 10 Hz while climbing 0.3 m/s step by ≤ 0.07 m; an unblended hand-over
+    // would jump by the baro drift, 0.4 m.
+    EXPECT_LT(rig.max_jump, 0.1);
+    EXPECT_NEAR(rig.last.height, 7.0, 0.15);  // the bias learned under the sonar holds
+    EXPECT_NEAR(rig.last.baro_bias, -0.4 + 0.3, 0.15);
+    // And back down into sonar range: again no jump.
+    rig.run(
+        40, 70, [](double t) { return std::max(7.0 - 0.3 * (t - 40), 1.5); },
+        [](double) { return 0.0; });
+    EXPECT_EQ(rig.last.source, HeightSource::Sonar);
+    EXPECT_LT(rig.max_jump, 0.1);
+    EXPECT_NEAR(rig.last.height, 1.5, 0.1);
+}
+
+TEST(HeightEstimator, SonarDropoutFallsBackToBaro) {
+    Rig rig;
+    rig.run(
+        0, 5, [](double) { return 1.5; }, [](double) { return 0.0; });
+    for (int k = 500; k < 1000; ++k) {  // sonar silent for 5 s
+        const double t = k * 0.01;
+        if (k % 4 == 0) rig.est.addBaro({t, 1.5 - 0.3});
+        rig.last = rig.est.update(t);
+    }
+    EXPECT_EQ(rig.last.source, HeightSource::Baro);
+    EXPECT_TRUE(rig.last.healthy);
+    EXPECT_NEAR(rig.last.height, 1.5, 0.1);
+    HeightEstimate none = rig.est.update(20.0);  // nothing for 10 s
+    EXPECT_FALSE(none.healthy);
+    EXPECT_EQ(none.source, HeightSource::None);
+}
+
+TEST(HeightEstimator, RampedFloorIsFlaggedAndNotFollowed) {
+    Rig rig;
+    auto h = [](double) { return 2.0; };
+    // Level flight over a floor that rises 0.15 m/s from t = 5 s to 11 s (0.9 m), then flat.
+    auto floor = [](double t) { return std::clamp(0.15 * (t - 5), 0.0, 0.9); };
+    rig.run(0, 5, h, floor);
+    EXPECT_FALSE(rig.last.ramp);
+    bool flagged = false;
+    double worst = 0;
+    for (double t = 5; t < 11; t += 0.5) {
+        rig.run(t, t + 0.5, h, floor);
+        flagged = flagged || rig.last.ramp;
+        worst = std::max(worst, std::abs(rig.last.height - 2.0));
+    }
+    EXPECT_TRUE(flagged);
+    EXPECT_LT(worst, 0.45);  // a step filter alone would follow the ramp: 0.9 m
+    rig.run(11, 20, h, floor);
+    EXPECT_FALSE(rig.last.ramp);
+    EXPECT_NEAR(rig.last.height, 2.0, 0.2);
+    EXPECT_NEAR(rig.last.above_ground, 1.1, 0.05);
+}
+
+TEST(HeightEstimator, NoRampOnALevelFloor) {
+    Rig rig;
+    bool flagged = false;
+    for (double t = 0; t < 30; t += 0.5) {
+        rig.run(
+            t, t + 0.5, [](double) { return 1.8; }, [](double) { return 0.0; });
+        flagged = flagged || rig.last.ramp;
+    }
+    EXPECT_FALSE(flagged);
+}
+
+}  // namespace
+}  // namespace kestrel::control
