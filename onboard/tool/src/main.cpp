@@ -6,12 +6,17 @@
 #include <vector>
 
 #include "command.h"
+#include "export.h"
 
 namespace {
 
 using kestrel::tool::Command;
 
 const Command kCommands[] = {
+    {"export", "write a black-box log as one CSV file per stream", kestrel::tool::kExportUsage,
+     kestrel::tool::runExport},
+    {"log-info", "print a black-box log's header, streams and damage", kestrel::tool::kLogInfoUsage,
+     kestrel::tool::runLogInfo},
     {"scan", "print one simulated LiDAR scan of a scenario from a given pose",
      kestrel::tool::kScanUsage, kestrel::tool::runScan},
     {"scenarios", "list the built-in scenarios", kestrel::tool::kScenariosUsage,

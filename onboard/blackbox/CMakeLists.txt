@@ -1,0 +1,20 @@
+# kestrel_blackbox: the flight recorder (bounded queue + writer thread) on top of the log format
+# in protocol/ (kestrel_blackbox_format). See include/kestrel/blackbox/recorder.h.
+find_package(Threads REQUIRED)
+add_library(kestrel_blackbox STATIC src/recorder.cpp)
+add_library(kestrel::blackbox ALIAS kestrel_blackbox)
+target_include_directories(kestrel_blackbox PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(kestrel_blackbox
+    PUBLIC kestrel::blackbox_format kestrel::protocol kestrel::onboard_common kestrel::sensors
+    PRIVATE Threads::Threads)
+kestrel_warnings(kestrel_blackbox)
+
+# kestrel-tool's black-box commands (export, log-info) live in onboard/tool/src/export.*. This
+# folder is added before tool/, so they are attached when onboard/ has been processed.
+function(kestrel_blackbox_attach_tool_commands)
+    if(TARGET kestrel-tool)
+        target_sources(kestrel-tool PRIVATE ${PROJECT_SOURCE_DIR}/onboard/tool/src/export.cpp)
+        target_link_libraries(kestrel-tool PRIVATE kestrel::blackbox_format)
+    endif()
+endfunction()
+cmake_language(DEFER DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/.. CALL kestrel_blackbox_attach_tool_commands)

@@ -1,0 +1,127 @@
+// The black-box recorder: every sensor frame and every decision of a flight into one crash-safe
+// log (format: protocol/BLACKBOX.md), written off the control thread.
+//
+// Contract:
+//  - record*() never block on the disk: they take a mutex for a queue push (no I/O, no waiting
+//    on the writer) and return. The queue is bounded by bytes (RecorderConfig::queue_bytes); when
+//    it is full the oldest SENSOR records (lidar, imu, sonar, baro, dose, truth) are dropped first,
+//    then the oldest others; drops are counted (stats()) and noted in the log as "blackbox" events.
+//  - A writer thread commits one transaction every commit_period_s (≤ 0.1 s): on kill -9 or power
+//    loss (SyncMode::Full) at most the last period plus the commit in flight is lost (≤ 200 ms).
+//  - Disk full, a write error, or a log that cannot be created: on_error is called ONCE with a
+//    precise message (the daemon turns it into a Fatal MSG), recording stops cleanly (what was
+//    committed stays readable), record*() become no-ops, the flight goes on.
+//  - Times: `t` of the Record overload is seconds since the flight's start; the sample overloads
+//    take the samples' injected-clock time and subtract the flight's start (clock.now() when the
+//    recorder was constructed); rllc/message/event stamp clock.now().
+// Threads: record*() and stats() from any thread; construct/stop()/destroy from one thread.
+// on_error runs on the writer thread (or inside the constructor when the log cannot be created).
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "kestrel/onboard/clock.h"
+#include "kestrel/protocol/blackbox/log_writer.h"
+#include "kestrel/protocol/blackbox/records.h"
+#include "kestrel/protocol/telemetry.h"
+#include "kestrel/sensors/samples.h"
+#include "kestrel/sensors/vehicle_command.h"
+
+namespace kestrel::blackbox {
+
+namespace format = protocol::blackbox;
+
+struct RecorderConfig {
+    // Folder of the logs (kestrel-onboard --blackbox DIR); created if missing. One log per flight,
+    // named by its start time (UTC): DIR/kestrel-YYYYMMDD-HHMMSS.kbb (+ "-2", "-3"... when taken).
+    // Default: format::defaultLogDirectory($HOME) = $HOME/.local/share/kestrel/blackbox.
+    std::string directory;
+    std::size_t queue_bytes = 32u << 20;  // bytes; ≈ 2 min of 40 Hz scans if the disk stalls
+    double commit_period_s = 0.1;         // s, in (0, 0.1]
+    format::WriterOptions writer;         // SyncMode::Full by default
+};
+
+struct RecorderStats {
+    std::uint64_t recorded = 0;        // records accepted by record*()
+    std::uint64_t written = 0;         // records committed to the log
+    std::uint64_t dropped_sensor = 0;  // sensor records dropped because the queue was full
+    std::uint64_t dropped_other = 0;   // other records dropped (queue full of non-sensor records)
+    std::uint64_t ignored = 0;         // records offered after recording stopped
+    std::size_t queued_bytes = 0;
+    std::uint64_t transactions = 0;
+    bool recording = false;
+};
+
+class Recorder {
+  public:
+    using ErrorCallback = std::function<void(const std::string& message)>;
+
+    // Creates the log and starts the writer thread. header.start_unix / start_wall_time are
+    // filled from the system clock when left empty (they name the file).
+    Recorder(RecorderConfig config, format::FlightHeader header, const onboard::Clock& clock,
+             ErrorCallback on_error);
+    ~Recorder();  // stop()
+    Recorder(const Recorder&) = delete;
+    Recorder& operator=(const Recorder&) = delete;
+
+    // Writes what is queued, the end marker, and closes the log. Idempotent.
+    void stop();
+
+    bool recording() const { return recording_.load(std::memory_order_acquire); }
+    const std::string& path() const { return path_; }  // "" if the log could not be created
+    double startTime() const { return t0_; }           // s, injected clock at the flight's start
+    RecorderStats stats() const;
+
+    // A record whose t is already seconds since the flight's start.
+    void record(format::Record r);
+
+    // Sensor samples (t = injected-clock time; converted to flight time).
+    void record(const sensors::SensorFrame& frame);
+    void record(const sensors::ImuSample& s);
+    void record(const sensors::LidarScan& s);
+    void record(const sensors::SonarSample& s);
+    void record(const sensors::BaroSample& s);
+    void record(const sensors::DoseSample& s);
+    void record(const sensors::VehicleCommand& c);
+
+    // Stamped with clock.now().
+    void rllc(std::int64_t session, bool outgoing, std::string line);
+    void message(rllc::Level level, std::string source, std::string text);
+    void event(std::string kind, std::string name, std::string detail);
+
+  private:
+    struct Queued {
+        std::uint64_t seq;
+        format::Record record;
+    };
+    void run();
+    void fail(const std::string& message);
+    double flightTime(double clock_t) const { return clock_t - t0_; }
+
+    RecorderConfig config_;
+    const onboard::Clock& clock_;
+    ErrorCallback on_error_;
+    double t0_ = 0;
+    std::string path_;
+    std::unique_ptr<format::LogWriter> writer_;  // used by the writer thread only
+
+    mutable std::mutex mutex_;
+    std::condition_variable wake_;
+    std::deque<Queued> sensors_, others_;
+    std::size_t queued_bytes_ = 0;
+    std::uint64_t seq_ = 0;
+    bool stop_requested_ = false;
+    RecorderStats stats_;  // under mutex_ (recording and written are updated by the writer)
+
+    std::atomic<bool> recording_{false};
+    std::thread thread_;
+};
+
+}  // namespace kestrel::blackbox

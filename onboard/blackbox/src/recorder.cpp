@@ -1,0 +1,247 @@
+#include "kestrel/blackbox/recorder.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <utility>
+#include <vector>
+
+#include "kestrel/protocol/blackbox/log_format.h"
+
+namespace kestrel::blackbox {
+
+namespace {
+
+std::string isoUtc(double unix_s) {
+    const auto secs = static_cast<std::time_t>(std::floor(unix_s));
+    const int ms =
+        static_cast<int>(std::lround((unix_s - static_cast<double>(secs)) * 1000.0)) % 1000;
+    std::tm tm{};
+    gmtime_r(&secs, &tm);
+    char buf[48];
+    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%S", &tm);
+    char out[64];
+    std::snprintf(out, sizeof out, "%s.%03dZ", buf, ms);
+    return out;
+}
+
+// DIR/kestrel-YYYYMMDD-HHMMSS.kbb, or with "-2", "-3"... before the extension when taken.
+std::string freeLogPath(const std::string& dir, double unix_s) {
+    namespace fs = std::filesystem;
+    const std::string base = format::logFileName(static_cast<std::time_t>(std::floor(unix_s)));
+    const std::string stem =
+        base.substr(0, base.size() - std::string(format::kFileExtension).size());
+    std::error_code ec;
+    for (int i = 1;; ++i) {
+        const std::string name =
+            i == 1 ? base : stem + "-" + std::to_string(i) + format::kFileExtension;
+        const std::string p = (fs::path(dir) / name).string();
+        if (!fs::exists(p, ec) && !fs::exists(format::walPath(p), ec)) return p;
+    }
+}
+
+}  // namespace
+
+Recorder::Recorder(RecorderConfig config, format::FlightHeader header, const onboard::Clock& clock,
+                   ErrorCallback on_error)
+    : config_(std::move(config)), clock_(clock), on_error_(std::move(on_error)), t0_(clock.now()) {
+    if (!(config_.commit_period_s > 0) || config_.commit_period_s > 0.1)
+        config_.commit_period_s = 0.1;
+    if (header.start_unix == 0)
+        header.start_unix =
+            std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
+                .count();
+    if (header.start_wall_time.empty()) header.start_wall_time = isoUtc(header.start_unix);
+
+    std::error_code ec;
+    std::filesystem::create_directories(config_.directory, ec);
+    if (ec) {
+        fail("black box: cannot create the log folder " + config_.directory + ": " + ec.message() +
+             "; this flight is not recorded");
+        return;
+    }
+    const std::string path = freeLogPath(config_.directory, header.start_unix);
+    std::string error;
+    writer_ = format::LogWriter::create(path, header, config_.writer, &error);
+    if (!writer_) {
+        fail(error + "; this flight is not recorded");
+        return;
+    }
+    path_ = path;
+    recording_.store(true, std::memory_order_release);
+    stats_.recording = true;
+    thread_ = std::thread([this] { run(); });
+}
+
+Recorder::~Recorder() {
+    stop();
+}
+
+void Recorder::stop() {
+    {
+        std::lock_guard lock(mutex_);
+        stop_requested_ = true;
+    }
+    wake_.notify_all();
+    if (thread_.joinable()) thread_.join();
+}
+
+RecorderStats Recorder::stats() const {
+    std::lock_guard lock(mutex_);
+    RecorderStats s = stats_;
+    s.queued_bytes = queued_bytes_;
+    s.recording = recording();
+    return s;
+}
+
+void Recorder::fail(const std::string& message) {
+    recording_.store(false, std::memory_order_release);
+    {
+        std::lock_guard lock(mutex_);
+        sensors_.clear();
+        others_.clear();
+        queued_bytes_ = 0;
+        stats_.recording = false;
+    }
+    if (on_error_) on_error_(message);
+}
+
+void Recorder::record(format::Record r) {
+    const bool sensor = format::isSensorStream(format::streamOf(r));
+    const std::size_t bytes = format::recordBytes(r);
+    std::lock_guard lock(mutex_);
+    if (!recording_.load(std::memory_order_acquire) || stop_requested_) {
+        ++stats_.ignored;
+        return;
+    }
+    ++stats_.recorded;
+    (sensor ? sensors_ : others_).push_back({seq_++, std::move(r)});
+    queued_bytes_ += bytes;
+    // Over the bound: the oldest sensor records go first; decisions and messages are kept longer.
+    while (queued_bytes_ > config_.queue_bytes && (!sensors_.empty() || !others_.empty())) {
+        auto& from = !sensors_.empty() ? sensors_ : others_;
+        queued_bytes_ -= format::recordBytes(from.front().record);
+        from.pop_front();
+        ++(&from == &sensors_ ? stats_.dropped_sensor : stats_.dropped_other);
+    }
+}
+
+void Recorder::run() {
+    using Clock = std::chrono::steady_clock;
+    const auto period = std::chrono::duration_cast<Clock::duration>(
+        std::chrono::duration<double>(config_.commit_period_s));
+    auto next = Clock::now() + period;
+    std::uint64_t dropped_noted = 0;
+    std::vector<Queued> batch;
+    for (;;) {
+        std::deque<Queued> sensors, others;
+        bool stopping;
+        std::uint64_t dropped;
+        {
+            std::unique_lock lock(mutex_);
+            wake_.wait_until(lock, next, [&] { return stop_requested_; });
+            stopping = stop_requested_;
+            sensors.swap(sensors_);
+            others.swap(others_);
+            queued_bytes_ = 0;
+            dropped = stats_.dropped_sensor + stats_.dropped_other;
+        }
+        next = Clock::now() + period;
+        // Merge both queues back into recording order.
+        batch.clear();
+        batch.reserve(sensors.size() + others.size());
+        auto s = sensors.begin(), o = others.begin();
+        while (s != sensors.end() || o != others.end()) {
+            if (o == others.end() || (s != sensors.end() && s->seq < o->seq))
+                batch.push_back(std::move(*s++));
+            else
+                batch.push_back(std::move(*o++));
+        }
+        bool ok = true;
+        for (const auto& q : batch)
+            if (!(ok = writer_->append(q.record))) break;
+        if (ok && dropped > dropped_noted) {
+            ok = writer_->append(format::EventRecord{
+                flightTime(clock_.now()), "blackbox", "dropped",
+                std::to_string(dropped - dropped_noted) + " records dropped: the queue was full"});
+            dropped_noted = dropped;
+        }
+        if (ok) ok = writer_->commit();
+        if (ok && stopping) ok = writer_->close(flightTime(clock_.now()));
+        if (ok) {
+            std::lock_guard lock(mutex_);
+            stats_.written = writer_->recordsWritten();
+            stats_.transactions = writer_->transactions();
+        }
+        if (!ok) {
+            const std::string error = writer_->lastError();
+            const auto kept = writer_->recordsWritten();
+            writer_.reset();  // rolls back the failed transaction; committed ones stay
+            {
+                std::lock_guard lock(mutex_);
+                stats_.written = kept;
+            }
+            fail(error + "; recording stopped, " + std::to_string(kept) +
+                 " records are in the log, the flight continues");
+            return;
+        }
+        if (stopping) {
+            recording_.store(false, std::memory_order_release);
+            std::lock_guard lock(mutex_);
+            stats_.recording = false;
+            return;
+        }
+    }
+}
+
+void Recorder::record(const sensors::SensorFrame& f) {
+    if (f.imu) record(*f.imu);
+    if (f.lidar) record(*f.lidar);
+    if (f.sonar) record(*f.sonar);
+    if (f.baro) record(*f.baro);
+    if (f.dose) record(*f.dose);
+}
+
+void Recorder::record(const sensors::ImuSample& s) {
+    record(format::ImuRecord{flightTime(s.t), s.roll, s.pitch, s.yaw, s.ax, s.ay, s.az, s.gx, s.gy,
+                             s.gz});
+}
+
+void Recorder::record(const sensors::LidarScan& s) {
+    record(format::LidarRecord{flightTime(s.t), s.first_bearing, s.bearing_step, s.range});
+}
+
+void Recorder::record(const sensors::SonarSample& s) {
+    record(format::SonarRecord{flightTime(s.t), s.range});
+}
+
+void Recorder::record(const sensors::BaroSample& s) {
+    record(format::BaroRecord{flightTime(s.t), s.height});
+}
+
+void Recorder::record(const sensors::DoseSample& s) {
+    record(format::DoseRecord{flightTime(s.t), s.rate});
+}
+
+void Recorder::record(const sensors::VehicleCommand& c) {
+    record(
+        format::CommandRecord{flightTime(c.t), c.roll, c.pitch, c.yaw_rate, c.throttle, c.armed});
+}
+
+void Recorder::rllc(std::int64_t session, bool outgoing, std::string line) {
+    record(format::RllcRecord{flightTime(clock_.now()), session, outgoing ? "out" : "in",
+                              std::move(line)});
+}
+
+void Recorder::message(rllc::Level level, std::string source, std::string text) {
+    record(format::MessageRecord{flightTime(clock_.now()), std::string(rllc::toString(level)),
+                                 std::move(source), std::move(text)});
+}
+
+void Recorder::event(std::string kind, std::string name, std::string detail) {
+    record(format::EventRecord{flightTime(clock_.now()), std::move(kind), std::move(name),
+                               std::move(detail)});
+}
+
+}  // namespace kestrel::blackbox

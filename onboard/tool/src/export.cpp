@@ -1,0 +1,213 @@
+// kestrel-tool export / log-info: black-box logs to CSV, and a log's summary.
+//
+// CSV (RFC 4180): one file per stream, DIR/<stream>.csv, a header row of the field names whose
+// first column is t (s since the flight's start), rows in recording order, CRLF line ends,
+// numbers with 17 significant digits (they read back exactly), NaN as an empty field, booleans
+// 0/1, text quoted when it holds a comma, quote, CR or LF (quotes doubled). LiDAR scans: one row
+// per scan, t, first_bearing, bearing_step, n, r0 ... r(N-1), N the most beams of any scan
+// (rows with fewer beams leave the rest empty).
+#include "export.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <ostream>
+#include <type_traits>
+#include <variant>
+
+#include "kestrel/protocol/blackbox/log_reader.h"
+
+namespace kestrel::tool {
+
+namespace bb = protocol::blackbox;
+
+const char* const kExportUsage =
+    "usage: kestrel-tool export LOG --csv DIR\n"
+    "\n"
+    "Writes one CSV file per stream of the black-box log LOG into DIR (created if missing):\n"
+    "DIR/imu.csv, DIR/lidar.csv, ... Each has a header row whose first column is t (seconds\n"
+    "since the flight's start). NaN is an empty field; text is quoted as in RFC 4180. LiDAR:\n"
+    "one row per scan: t, first_bearing, bearing_step, n, r0 ... (metres). A damaged log is\n"
+    "exported as far as it can be read, and what was lost is reported on stderr.\n";
+
+const char* const kLogInfoUsage =
+    "usage: kestrel-tool log-info LOG\n"
+    "\n"
+    "Prints the flight header of the black-box log LOG, the record count and time span of each\n"
+    "stream, and whether the log is complete or what a crash or cut lost.\n";
+
+namespace {
+
+std::string number(double v) {
+    if (std::isnan(v)) return "";
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return buf;
+}
+
+std::string csvText(const std::string& s) {
+    if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
+    std::string q = "\"";
+    for (char c : s) {
+        if (c == '"') q += '"';
+        q += c;
+    }
+    return q + "\"";
+}
+
+template <class T>
+std::string cell(const T& v) {
+    if constexpr (std::is_same_v<T, double>)
+        return number(v);
+    else if constexpr (std::is_same_v<T, bool>)
+        return v ? "1" : "0";
+    else if constexpr (std::is_same_v<T, std::int64_t>)
+        return std::to_string(v);
+    else
+        return csvText(v);
+}
+
+constexpr const char* kEol = "\r\n";
+
+// Writes R's stream to `file`; returns the number of rows, or -1 when the file cannot be written.
+template <class R>
+long long exportStream(bb::LogReader& reader, const std::string& file) {
+    std::ofstream out(file, std::ios::binary | std::ios::trunc);
+    if (!out) return -1;
+    long long rows = 0;
+    if constexpr (std::is_same_v<R, bb::LidarRecord>) {
+        std::size_t beams = 0;
+        reader.forEach<R>([&](const R& r) { beams = std::max(beams, r.ranges.size()); });
+        out << "t,first_bearing,bearing_step,n";
+        for (std::size_t i = 0; i < beams; ++i)
+            out << ",r" << i;
+        out << kEol;
+        reader.forEach<R>([&](const R& r) {
+            out << number(r.t) << ',' << number(r.first_bearing) << ',' << number(r.bearing_step)
+                << ',' << r.ranges.size();
+            for (std::size_t i = 0; i < beams; ++i)
+                out << ',' << (i < r.ranges.size() ? number(r.ranges[i]) : "");
+            out << kEol;
+            ++rows;
+        });
+    } else {
+        bool first = true;
+        bb::forEachField<R>([&](const auto& f) {
+            out << (first ? "" : ",") << f.name;
+            first = false;
+        });
+        out << kEol;
+        reader.forEach<R>([&](const R& r) {
+            bool first_cell = true;
+            bb::forEachField<R>([&](const auto& f) {
+                out << (first_cell ? "" : ",") << cell(r.*(f.member));
+                first_cell = false;
+            });
+            out << kEol;
+            ++rows;
+        });
+    }
+    out.flush();
+    return out ? rows : -1;
+}
+
+template <std::size_t... I>
+bool exportAll(bb::LogReader& reader, const std::string& dir, std::ostream& out, std::ostream& err,
+               std::index_sequence<I...>) {
+    bool ok = true;
+    auto one = [&](auto tag) {
+        using R = typename decltype(tag)::type;
+        const std::string file =
+            (std::filesystem::path(dir) / (std::string(R::kStream) + ".csv")).string();
+        const long long rows = exportStream<R>(reader, file);
+        if (rows < 0) {
+            err << "kestrel-tool export: cannot write " << file << "\n";
+            ok = false;
+        } else {
+            out << file << "\t" << rows << " rows\n";
+        }
+    };
+    (one(std::type_identity<std::variant_alternative_t<I, bb::Record>>{}), ...);
+    return ok;
+}
+
+std::unique_ptr<bb::LogReader> openLog(const std::string& path, const char* cmd,
+                                       std::ostream& err) {
+    std::string error;
+    auto reader = bb::LogReader::open(path, &error);
+    if (!reader) err << "kestrel-tool " << cmd << ": " << error << "\n";
+    return reader;
+}
+
+}  // namespace
+
+int runExport(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+    std::string log, dir;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string& a = args[i];
+        if (a == "--csv" && i + 1 < args.size()) {
+            dir = args[++i];
+        } else if (a.rfind("--csv=", 0) == 0) {
+            dir = a.substr(6);
+        } else if (!a.empty() && a[0] == '-') {
+            err << "kestrel-tool export: unknown option '" << a << "'\n" << kExportUsage;
+            return 2;
+        } else if (log.empty()) {
+            log = a;
+        } else {
+            err << "kestrel-tool export: unexpected argument '" << a << "'\n" << kExportUsage;
+            return 2;
+        }
+    }
+    if (log.empty() || dir.empty()) {
+        err << "kestrel-tool export: needs LOG and --csv DIR\n" << kExportUsage;
+        return 2;
+    }
+    auto reader = openLog(log, "export", err);
+    if (!reader) return 1;
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) {
+        err << "kestrel-tool export: cannot create " << dir << ": " << ec.message() << "\n";
+        return 1;
+    }
+    const bool ok = exportAll(*reader, dir, out, err, std::make_index_sequence<bb::kStreamCount>{});
+    if (!reader->endedCleanly() || !reader->problems().empty())
+        err << "kestrel-tool export: " << log << ": " << reader->damageReport() << "\n";
+    return ok ? 0 : 1;
+}
+
+int runLogInfo(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+    if (args.size() != 1 || (!args[0].empty() && args[0][0] == '-')) {
+        err << kLogInfoUsage;
+        return 2;
+    }
+    auto reader = openLog(args[0], "log-info", err);
+    if (!reader) return 1;
+    const auto& h = reader->header();
+    out << "log            " << args[0] << "\n"
+        << "format         " << reader->formatVersion() << "\n"
+        << "start          " << h.start_wall_time << " (unix " << number(h.start_unix) << ")\n"
+        << "daemon         " << h.daemon_version << "\n"
+        << "scenario       " << (h.scenario.empty() ? "(real flight)" : h.scenario) << "\n"
+        << "seed           " << h.seed << "\n"
+        << "config         " << h.config.size() << " bytes\n"
+        << "\nstream         records       t first     t last\n";
+    for (std::size_t i = 0; i < bb::kStreamCount; ++i) {
+        const auto s = static_cast<bb::Stream>(i);
+        const auto& sum = reader->summary(s);
+        char line[128];
+        if (sum.count)
+            std::snprintf(line, sizeof line, "%-12s %9llu %12.3f %10.3f\n", bb::streamName(s),
+                          static_cast<unsigned long long>(sum.count), sum.t_first, sum.t_last);
+        else
+            std::snprintf(line, sizeof line, "%-12s %9d %12s %10s\n", bb::streamName(s), 0, "-",
+                          "-");
+        out << line;
+    }
+    out << "\n" << reader->damageReport() << "\n";
+    return 0;
+}
+
+}  // namespace kestrel::tool

@@ -1,0 +1,16 @@
+// kestrel-tool's black-box commands: `export LOG --csv DIR` (one CSV per stream) and
+// `log-info LOG` (header, record counts, time span, damage). See protocol/BLACKBOX.md.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace kestrel::tool {
+
+int runExport(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+extern const char* const kExportUsage;
+int runLogInfo(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+extern const char* const kLogInfoUsage;
+
+}  // namespace kestrel::tool

@@ -1,0 +1,22 @@
+# The black-box recorder: queue/drop policy, error handling (disk full, permission denied), kill -9
+# durability with a child that records in real time, and kestrel-tool export/log-info.
+add_executable(blackbox_crash_child crash_child.cpp)
+target_link_libraries(blackbox_crash_child PRIVATE kestrel::blackbox)
+kestrel_warnings(blackbox_crash_child)
+
+kestrel_add_gtest(test_blackbox_recorder
+    SOURCES
+        test_recorder.cpp
+        test_recorder_errors.cpp
+        test_crash.cpp
+        test_export.cpp
+    LIBS kestrel::blackbox
+    TIMEOUT 60)
+target_include_directories(test_blackbox_recorder PRIVATE ${PROJECT_SOURCE_DIR}/tests/protocol/blackbox)
+add_dependencies(test_blackbox_recorder blackbox_crash_child)
+target_compile_definitions(test_blackbox_recorder PRIVATE
+    KESTREL_BLACKBOX_CRASH_CHILD="$<TARGET_FILE:blackbox_crash_child>"
+    $<$<TARGET_EXISTS:kestrel-tool>:KESTREL_TOOL="$<TARGET_FILE:kestrel-tool>">)
+if(TARGET kestrel-tool)
+    add_dependencies(test_blackbox_recorder kestrel-tool)
+endif()
