@@ -26,6 +26,17 @@ std::optional<rllc::Message> MissionRunner::poll(double now, const MissionProgre
     if (finished() || awaiting_reply_) return std::nullopt;
     const MissionStep& step = script_.steps[index_];
     if (!step_started_) step_started_ = now;
+    if (!started_) {
+        if (!progress.ready) {
+            if (now - *step_started_ > reached_timeout_) {
+                fail("the vehicle did not become ready within " +
+                     rllc::formatNumber(reached_timeout_, 0) + " s");
+            }
+            return std::nullopt;
+        }
+        started_ = true;
+        step_started_ = now;
+    }
     if (step.command.verb == "WAIT") {
         const auto seconds = waitSeconds(step.command);
         if (seconds) {

@@ -47,14 +47,14 @@ TEST(MissionRunner, WaitSecondsUsesTheCallersClock) {
 
 TEST(MissionRunner, WaitReachedWaitsForTheVehicleOrTimesOut) {
     MissionRunner r(script("WAIT reached\nLAND\n"), 30.0);
-    EXPECT_FALSE(r.poll(0.0, {false}));
-    EXPECT_FALSE(r.poll(29.0, {false}));
-    EXPECT_FALSE(r.poll(29.5, {true}));
-    EXPECT_EQ(r.poll(29.5, {false})->verb, "LAND");
+    EXPECT_FALSE(r.poll(0.0, {true, false}));
+    EXPECT_FALSE(r.poll(29.0, {true, false}));
+    EXPECT_FALSE(r.poll(29.5, {true, true}));
+    EXPECT_EQ(r.poll(29.5, {true, false})->verb, "LAND");
 
     MissionRunner late(script("WAIT reached\nLAND\n"), 30.0);
-    late.poll(0.0, {false});
-    late.poll(30.5, {false});
+    late.poll(0.0, {true, false});
+    late.poll(30.5, {true, false});
     EXPECT_TRUE(late.failed());
     EXPECT_EQ(late.failure(), "line 1: WAIT reached timed out after 30 s");
 }
@@ -69,6 +69,21 @@ TEST(MissionRunner, ARefusalEndsTheMissionWithTheReason) {
     EXPECT_FALSE(r.completed());
     EXPECT_EQ(r.failure(), "line 2: GOTO refused: ERR range outside geofence");
     EXPECT_FALSE(r.poll(2, {}));
+}
+
+TEST(MissionRunner, WaitsForTheVehicleToBeReadyBeforeTheFirstCommand) {
+    MissionRunner r(script("TAKEOFF 1\nLAND\n"), 10.0);
+    EXPECT_FALSE(r.poll(0.0, {false, false}));
+    EXPECT_FALSE(r.poll(5.0, {false, false}));
+    const auto m = r.poll(6.0, {true, false});
+    ASSERT_TRUE(m);
+    EXPECT_EQ(m->verb, "TAKEOFF");
+
+    MissionRunner never(script("TAKEOFF 1\n"), 10.0);
+    never.poll(0.0, {false, false});
+    never.poll(10.5, {false, false});
+    EXPECT_TRUE(never.failed());
+    EXPECT_EQ(never.failure(), "the vehicle did not become ready within 10 s");
 }
 
 }  // namespace

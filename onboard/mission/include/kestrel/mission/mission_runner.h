@@ -6,6 +6,8 @@
 //     mission fails ("line 7: GOTO refused: ERR range outside geofence").
 //   - `WAIT <s>` waits s seconds of the caller's clock; `WAIT reached` waits until the caller
 //     reports the target reached, or fails after `reached_timeout` seconds.
+//   - The first command waits until the vehicle reports ready (pre-flight checks passed), or the
+//     mission fails after `reached_timeout`.
 //   - After the last step the mission is complete.
 // Threads: not thread-safe; one thread polls it.
 #pragma once
@@ -18,6 +20,7 @@
 namespace kestrel::mission {
 
 struct MissionProgress {
+    bool ready = true;            // pre-flight: sensors and localisation healthy
     bool target_reached = false;  // the vehicle holds at its target (the flight stack says so)
 };
 
@@ -47,6 +50,7 @@ private:
     double reached_timeout_;
     std::size_t index_ = 0;
     bool awaiting_reply_ = false;
+    bool started_ = false;
     std::optional<double> step_started_;
     bool failed_ = false;
     std::string failure_;
