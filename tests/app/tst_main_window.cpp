@@ -30,6 +30,20 @@ class TestMainWindow : public QObject {
             QVERIFY(kestrel::rllc::findVerb(v.toStdString()));
     }
 
+    void consoleHintsComeFromTheVerbTable() {
+        const QHash<QString, QString> hints = MainWindow::verbHints();
+        QCOMPARE(hints.value(QStringLiteral("GOTO")),
+                 QStringLiteral("GOTO <x:m> <y:m> <z:m> — fly to a world position"));
+        QCOMPARE(hints.value(QStringLiteral("VEL")).section(QStringLiteral(" — "), 0, 0),
+                 QStringLiteral("VEL <vx:m/s> <vy:m/s> <vz:m/s> <yawrate:deg/s>"));
+        QVERIFY(hints.value(QStringLiteral("PING")).startsWith(QStringLiteral("PING [<token>]")));
+        QCOMPARE(hints.size(), MainWindow::consoleVerbs().size());
+        TcpLink link;
+        MainWindow window(link);
+        window.console()->commandLine()->setText(QStringLiteral("rotate "));
+        QVERIFY(window.console()->currentHint().startsWith(QStringLiteral("ROTATE <dyaw:deg>")));
+    }
+
     void showsLinkTraffic() {
         RllcTestServer server("key");
         TcpLink link;
