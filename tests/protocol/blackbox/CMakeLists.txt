@@ -6,3 +6,10 @@ kestrel_add_gtest(test_blackbox_format
     LIBS kestrel::blackbox_format
     TIMEOUT 60)
 target_include_directories(test_blackbox_format PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
+if(KESTREL_BUILD_BENCH)
+    add_executable(bench_blackbox bench_blackbox.cpp)
+    target_link_libraries(bench_blackbox PRIVATE kestrel::blackbox_format)
+    target_include_directories(bench_blackbox PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    kestrel_warnings(bench_blackbox)
+endif()

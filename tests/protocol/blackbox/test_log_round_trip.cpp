@@ -63,8 +63,8 @@ TEST(BlackboxLog, RoundTripOfEveryRecordType) {
     ASSERT_TRUE(w->close(0.3)) << w->lastError();
     EXPECT_EQ(w->recordsWritten(), written.size());
     // The log stays a WAL: the data is in PATH-wal, the main file is the 1-page header.
-    EXPECT_EQ(std::filesystem::file_size(path), 4096u);
-    EXPECT_GT(std::filesystem::file_size(bb::walPath(path)), 30u * 4096u);
+    EXPECT_EQ(std::filesystem::file_size(path), 1024u);
+    EXPECT_GT(std::filesystem::file_size(bb::walPath(path)), 30u * 4320u);
 
     auto r = bb::LogReader::open(path, &error);
     ASSERT_TRUE(r) << error;
@@ -85,7 +85,7 @@ TEST(BlackboxLog, RoundTripOfEveryRecordType) {
     expectAll(*r, written, std::make_index_sequence<bb::kStreamCount>{});
 
     // Reading never changes the log.
-    EXPECT_EQ(std::filesystem::file_size(path), 4096u);
+    EXPECT_EQ(std::filesystem::file_size(path), 1024u);
     EXPECT_FALSE(std::filesystem::exists(path + "-shm"));
 }
 

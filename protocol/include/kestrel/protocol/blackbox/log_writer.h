@@ -30,7 +30,7 @@ enum class SyncMode {
 
 struct WriterOptions {
     SyncMode sync = SyncMode::Full;
-    int page_size = 4096;  // bytes, power of two in [512, 65536]; measured in BLACKBOX.md
+    int page_size = 1024;  // bytes, power of two in [512, 65536]; 1024 measured best (BLACKBOX.md)
 };
 
 class LogWriter {
