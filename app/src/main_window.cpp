@@ -144,6 +144,7 @@ MainWindow::MainWindow(Link& link, QWidget* parent, MainWindowOptions options)
     auto* instruments = new QWidget(this);
     auto* instruments_layout = new QHBoxLayout(instruments);
     instruments_layout->setContentsMargins(0, 0, 0, 0);
+    horizon_->setMinimumSize(200, 200);  // readable ladder and heading tape
     instruments_layout->addWidget(horizon_, 2);
     instruments_layout->addWidget(height_);
     instruments_layout->addWidget(lights_);
@@ -159,6 +160,7 @@ MainWindow::MainWindow(Link& link, QWidget* parent, MainWindowOptions options)
     state_column->addWidget(control_panel_);
     state_column->addWidget(telemetry_);
     state_column->addStretch(1);
+    state_box->setMaximumWidth(420);
     upper_ = new QSplitter(Qt::Horizontal, this);
     upper_->setObjectName(QStringLiteral("upperSplitter"));
     upper_->addWidget(instruments);
@@ -227,7 +229,10 @@ MainWindow::MainWindow(Link& link, QWidget* parent, MainWindowOptions options)
     restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
     vertical_->restoreState(settings.value(QStringLiteral("window/vertical")).toByteArray());
     lower_->restoreState(settings.value(QStringLiteral("window/lower")).toByteArray());
-    upper_->restoreState(settings.value(QStringLiteral("window/upper")).toByteArray());
+    if (!upper_->restoreState(settings.value(QStringLiteral("window/upper")).toByteArray())) {
+        // First start: instruments and map get the room, the button column what it needs.
+        upper_->setSizes({460, 620, 340});
+    }
     log_->restoreState(settings.value(QStringLiteral("messages/filters")).toMap());
     if (settings.value(QStringLiteral("window/geometry")).isNull()) resize(1200, 800);
     const QString language =
