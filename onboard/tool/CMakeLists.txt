@@ -4,8 +4,9 @@ add_executable(kestrel-tool
     src/arguments.cpp
     src/scan_command.cpp
     src/scenarios_command.cpp
+    src/slam_eval.cpp
 )
-target_link_libraries(kestrel-tool PRIVATE kestrel::sim_env)
+target_link_libraries(kestrel-tool PRIVATE kestrel::sim_env kestrel::slam)
 set_target_properties(kestrel-tool PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 kestrel_warnings(kestrel-tool)
 install(TARGETS kestrel-tool RUNTIME DESTINATION bin)

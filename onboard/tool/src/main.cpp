@@ -7,6 +7,7 @@
 
 #include "command.h"
 #include "export.h"
+#include "slam_eval.h"
 
 namespace {
 
@@ -21,6 +22,8 @@ const Command kCommands[] = {
      kestrel::tool::kScanUsage, kestrel::tool::runScan},
     {"scenarios", "list the built-in scenarios", kestrel::tool::kScenariosUsage,
      kestrel::tool::runScenarios},
+    {"slam-eval", "score a SLAM mode on a CARMEN log against a relations file",
+     kestrel::tool::kSlamEvalUsage, kestrel::tool::runSlamEval},
 };
 
 void printHelp(std::ostream& out) {

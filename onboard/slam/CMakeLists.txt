@@ -1,0 +1,23 @@
+# kestrel_slam: scan projection, the SLAM engines (`thesis`: the seed's ICP, faithfully;
+# `kestrel`: x-y-yaw Gauss-Newton ICP against a bounded voxel hash map), the CARMEN log parser and
+# the relation metric of Kümmerle et al. 2009. Pure: no file or network I/O, no threads, no Qt.
+# FLANN (randomised kd-tree, used only by `thesis`) is linked PRIVATE; its headers need lz4.
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(KESTREL_LZ4 REQUIRED IMPORTED_TARGET liblz4)
+
+add_library(kestrel_slam STATIC
+    src/projection.cpp
+    src/voxel_map.cpp
+    src/thesis_slam.cpp
+    src/kestrel_slam.cpp
+    src/make_slam.cpp
+    src/slam_config.cpp
+    src/carmen.cpp
+    src/carmen_eval.cpp
+)
+add_library(kestrel::slam ALIAS kestrel_slam)
+target_include_directories(kestrel_slam PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(kestrel_slam PUBLIC kestrel::sensors Eigen3::Eigen PRIVATE PkgConfig::KESTREL_LZ4)
+set_target_properties(kestrel_slam PROPERTIES POSITION_INDEPENDENT_CODE ON)
+kestrel_warnings(kestrel_slam)

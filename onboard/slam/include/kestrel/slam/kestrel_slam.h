@@ -1,0 +1,55 @@
+// Mode `kestrel` (the default). Per scan, in this order:
+//   1. Project: body points (full resolution) → levelled with roll/pitch from the IMU.
+//   2. Decimate by geometry: one point per scan_voxel cell (dense near returns thin out, sparse
+//      far returns are all kept) — not every n-th beam.
+//   3. Predict: last pose ∘ odometry increment when odometry is given; otherwise yaw from the
+//      heading input's increment and x-y at constant velocity. z is the height input.
+//   4. Register: Gauss-Newton over (x, y, yaw). Each scan point q finds its `neighbours` nearest
+//      map points within the adaptive threshold τ; they give a line (all at one height: 2D) or a
+//      plane (3D, its horizontal part must be ≥ 0.2 to constrain x-y) with normal n; residual
+//      r = n·(q − mean), weighted by Geman-McClure w = κ⁴/(κ² + r²)², κ = σ/3, τ = 3σ, where σ is
+//      KISS-ICP's adaptive threshold (RMS of the prior's past errors). Optional soft prior.
+//      Stop when the increment is below converged_translation and converged_yaw, or at
+//      max_iterations.
+//   5. Quality: inliers (|r| < 3κ and matched) / scan points, their RMS, covariance s²·H⁻¹ of
+//      (x, y, yaw), and degeneracy: the smallest eigenvalue of H normalised by the weight sum and
+//      the points' RMS lever arm (diag(1, 1, 1/L)·H·diag(1, 1, 1/L) / Σw) below
+//      degeneracy_threshold — a corridor (x along it unconstrained), a ramp (a weak horizontal
+//      normal), a round room (yaw unconstrained).
+//   6. Accept when there are min_correspondences and min_inlier_ratio; otherwise keep the
+//      prediction and do not touch the map.
+//   7. Map: insert the decimated scan (world frame) into the voxel map; remove voxels farther than
+//      map_radius (done whenever the vehicle has moved one voxel since the last removal).
+#pragma once
+
+#include "kestrel/slam/slam.h"
+#include "kestrel/slam/voxel_map.h"
+
+namespace kestrel::slam {
+
+class KestrelSlam final : public SlamEngine {
+  public:
+    explicit KestrelSlam(SlamConfig config);
+    std::string_view mode() const override { return "kestrel"; }
+    SlamFix process(const ScanInput& input) override;
+    std::size_t mapSize() const override { return map_.pointCount(); }
+    PointCloud mapPoints() const override { return map_.points(); }
+    void reset() override;
+    const VoxelMap& map() const { return map_; }
+
+  private:
+    SlamConfig config_;
+    VoxelMap map_;
+    bool started_ = false;
+    Pose2D pose_, previous_pose_;
+    double last_heading_ = 0;
+    std::optional<Pose2D> last_odometry_;
+    Eigen::Vector2d last_prune_ = Eigen::Vector2d::Zero();
+    double sse_ = 0;  // adaptive threshold statistics
+    int samples_ = 0;
+};
+
+// Decimation: the first point in every cell of `voxel` m (order kept).
+PointCloud voxelDownsample(const PointCloud& points, double voxel);
+
+}  // namespace kestrel::slam

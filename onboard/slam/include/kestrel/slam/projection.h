@@ -1,0 +1,54 @@
+// Scan projection: a 2D LiDAR sweep + the vehicle's attitude and position → 3D points.
+//
+// Frames (kestrel/sensors/samples.h): world x forward at take-off, y left, z up. Body x forward,
+// y left, z up. Attitude is Z-Y-X Euler (kestrel/sim/attitude.h): R = Rz(yaw)·Ry(pitch)·Rx(roll)
+// maps body vectors to the world; positive roll lowers the right (−y) side, positive pitch lowers
+// the nose, positive yaw turns anticlockwise seen from above.
+//
+// Beam i leaves the sensor at body position `mount_offset` along body direction
+// (cos b, sin b, 0), b = first_bearing + i·bearing_step + mount_yaw. So a return at range r is the
+// body point  p_b = mount_offset + r·(cos b, sin b, 0)  and the world point
+// p_w = position + R(roll, pitch, yaw)·p_b.
+//
+// "Levelled" points are p_l = Ry(pitch)·Rx(roll)·p_b: body points with the tilt removed but not
+// the heading. The SLAM engines take levelled points so that they can apply their own yaw and
+// translation: p_w = Rz(yaw)·p_l + position.
+//
+// Units: metres and radians. Pure functions, thread-safe.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "kestrel/sensors/samples.h"
+
+namespace kestrel::slam {
+
+struct ProjectionConfig {
+    Eigen::Vector3d mount_offset = Eigen::Vector3d::Zero();  // m, sensor origin in the body frame
+    double mount_yaw = 0;                                    // rad, added to every bearing
+    double min_range = 0.1;  // m; shorter returns are dropped (the vehicle's own frame)
+    double max_range = 30;   // m; longer returns are dropped (no return / unreliable)
+};
+
+using PointCloud = std::vector<Eigen::Vector3f>;
+
+// Body-frame points of the scan's valid returns (finite, min_range <= r <= max_range), in beam
+// order. Every `step`-th beam is used (step >= 1; 1 = all).
+PointCloud scanToBody(const sensors::LidarScan& scan, const ProjectionConfig& config, int step = 1);
+
+// Rotation body → world, Z-Y-X (same as kestrel/sim/attitude.h).
+Eigen::Matrix3d bodyToWorld(double roll, double pitch, double yaw);
+
+// Body points → levelled points (tilt removed, heading kept; see above).
+PointCloud levelPoints(const PointCloud& body, double roll, double pitch);
+
+// Body points → world points for a vehicle at `position` with attitude (roll, pitch, yaw).
+PointCloud bodyToWorldPoints(const PointCloud& body, double roll, double pitch, double yaw,
+                             const Eigen::Vector3d& position);
+
+// The whole chain: scan + attitude + position → world points.
+PointCloud projectScan(const sensors::LidarScan& scan, const ProjectionConfig& config, double roll,
+                       double pitch, double yaw, const Eigen::Vector3d& position);
+
+}  // namespace kestrel::slam

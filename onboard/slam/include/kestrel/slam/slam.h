@@ -1,0 +1,134 @@
+// The SLAM engines' common interface: one scan in, one fix out.
+//
+//   auto slam = kestrel::slam::makeSlam("kestrel", config);   // or "thesis"
+//   SlamFix fix = slam->process(input);                       // once per LiDAR sweep
+//
+// Modes (slamModes()):
+//   thesis   the seed's algorithm (thesis §5.4.3, Appendix B), faithfully: translation-only ICP,
+//            heading taken from the orientation sensor. The reference baseline. thesis_slam.h.
+//   kestrel  the default: x-y-yaw Gauss-Newton point-to-line/plane ICP with a robust kernel and an
+//            adaptive threshold against a bounded voxel hash map. kestrel_slam.h.
+//
+// Frames and units: world frame of kestrel/sensors/samples.h (z up); metres, radians, seconds.
+// The world frame's x-y origin is the body position of the first scan; z is the height input as
+// given (the engines estimate x, y and — kestrel — yaw, never z); the frame's yaw is the first
+// scan's heading input, so the map is aligned with the orientation sensor
+// (or, in CARMEN logs, with the odometry).
+//
+// Threads: an engine is not thread-safe; one thread calls process() (the daemon's SLAM thread).
+// The core does no I/O. SlamFix::time_ms is the only clock read (a steady-clock measurement of
+// process() for reports; no decision depends on it).
+#pragma once
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "kestrel/sensors/samples.h"
+#include "kestrel/slam/pose2d.h"
+#include "kestrel/slam/projection.h"
+
+namespace kestrel::slam {
+
+// Parameters of mode `thesis`; the defaults are the seed's (Appendix B).
+struct ThesisConfig {
+    int point_step = 5;             // use every n-th beam (1080 → 216)
+    int iterations = 14;            // fixed ICP iterations
+    double max_jump = 1.0;          // m; skip the scan when the ICP moves further than this
+    double max_error_ratio = 1.05;  // skip the scan when error after / error before exceeds this
+    double insert_lateral = 0.5;    // m of x-y movement since the last insertion → insert
+    double insert_height = 0.2;     // m of height change since the last insertion → insert
+    int kdtree_trees = 1;           // FLANN randomised kd-trees
+    int kdtree_checks = 256;        // FLANN leaves checked per query
+};
+
+// Parameters of mode `kestrel` (kestrel_slam.h explains each step).
+struct KestrelConfig {
+    double scan_voxel = 0.05;         // m; scan decimation: one point per cell of this size
+    double map_voxel = 0.5;           // m; voxel hash map cell size (also the largest threshold)
+    int max_points_per_voxel = 20;    // points kept per map voxel
+    double min_point_spacing = 0.04;  // m; a new point this close to a voxel's point is not stored
+    double map_radius = 100;          // m; voxels farther than this from the vehicle are removed
+    int neighbours = 6;               // map points used to fit the local line/plane
+    double initial_threshold = 0.5;   // m; correspondence distance before any motion statistics
+    double min_threshold = 0.1;       // m; smallest adaptive correspondence distance
+    double min_motion = 0.01;         // m; prior errors below this do not update the threshold
+    double reference_range = 10;      // m; lever arm converting a yaw error into metres
+    int max_iterations = 30;          // Gauss-Newton cap
+    double converged_translation = 1e-4;  // m; stop when the increment is below both
+    double converged_yaw = 1e-5;          // rad
+    double prior_sigma_xy = 0;   // m; > 0: the motion prior also enters as a soft constraint
+    double prior_sigma_yaw = 0;  // rad; > 0: likewise for yaw
+    double degeneracy_threshold = 0.02;  // smallest eigenvalue of the normalised Hessian
+    int min_correspondences = 20;        // fewer → the fix is rejected
+    double min_inlier_ratio = 0.2;       // fewer inliers / scan points → the fix is rejected
+};
+
+struct SlamConfig {
+    ProjectionConfig projection;
+    ThesisConfig thesis;
+    KestrelConfig kestrel;
+};
+
+// Sets one field by its name ("section.field", e.g. "kestrel.map_voxel", units as above). Empty
+// on success, else why not (unknown key, not a number, not whole). Does not validate().
+std::string setConfigValue(SlamConfig& config, const std::string& key, const std::string& value);
+
+// Empty if usable, else what is wrong (e.g. "kestrel.map_voxel (0 m) must be > 0").
+std::string validate(const SlamConfig& config);
+
+// One sweep and what the other sensors said at its time.
+struct ScanInput {
+    double t = 0;                // s
+    sensors::LidarScan scan;     // used when body_points is empty
+    PointCloud body_points;      // optional: points already in the body frame (then scan is unused)
+    double roll = 0, pitch = 0;  // rad, orientation sensor (Z-Y-X, projection.h)
+    double heading = 0;          // rad, orientation sensor yaw (may drift)
+    double height = 0;           // m, z of the body origin (sonar / baro)
+    // Optional wheel/visual odometry pose in its own frame; only the increment between consecutive
+    // scans is used (as the motion prior in place of the heading increments).
+    std::optional<Pose2D> odometry;
+};
+
+struct SlamFix {
+    double t = 0;                         // s, the input's time
+    double x = 0, y = 0, z = 0, yaw = 0;  // m, rad: body pose in the world frame
+    // Covariance of (x, y, yaw) (m², m·rad, rad²) from the Gauss-Newton Hessian; NaN where the
+    // mode does not estimate it (thesis).
+    Eigen::Matrix3d covariance =
+        Eigen::Matrix3d::Constant(std::numeric_limits<double>::quiet_NaN());
+    int scan_points = 0;      // points of the scan that took part
+    int correspondences = 0;  // of those, matched to the map
+    double inlier_ratio = 0;  // inliers / scan_points
+    double rms = 0;           // m, RMS residual of the inliers
+    int iterations = 0;
+    bool degenerate = false;  // geometry leaves a direction (x, y or yaw) unconstrained
+    bool accepted = false;    // false: the scan was skipped; the pose is the prior's
+    bool inserted = false;    // the scan was added to the map
+    std::size_t map_points = 0;
+    double time_ms = 0;  // wall time of process(), informational
+};
+
+class SlamEngine {
+  public:
+    virtual ~SlamEngine() = default;
+    virtual std::string_view mode() const = 0;
+    // Localise one sweep against the map and update the map. The first call starts the map.
+    virtual SlamFix process(const ScanInput& input) = 0;
+    virtual std::size_t mapSize() const = 0;   // points
+    virtual PointCloud mapPoints() const = 0;  // world frame, a copy
+    // Forget the map and the pose; the next scan starts a new map (Table 5.2: "a new map").
+    virtual void reset() = 0;
+};
+
+// The mode names makeSlam() accepts.
+std::vector<std::string> slamModes();
+// An engine by name; throws std::invalid_argument for an unknown mode or an invalid config.
+std::unique_ptr<SlamEngine> makeSlam(std::string_view mode, const SlamConfig& config = {});
+
+}  // namespace kestrel::slam

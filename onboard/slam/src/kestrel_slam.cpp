@@ -1,0 +1,253 @@
+#include "kestrel/slam/kestrel_slam.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <chrono>
+#include <cmath>
+#include <unordered_set>
+
+namespace kestrel::slam {
+
+namespace {
+
+struct Normal {
+    Eigen::Vector3d n;
+    Eigen::Vector3d mean;
+};
+
+// The line (neighbours at one height) or plane through the neighbours; false when they do not
+// constrain the horizontal position (too few, or a nearly horizontal surface).
+bool fitNormal(const Eigen::Vector3f* nb, int count, Normal& out) {
+    if (count < 3) return false;
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (int i = 0; i < count; ++i)
+        mean += nb[i].cast<double>();
+    mean /= count;
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    for (int i = 0; i < count; ++i) {
+        const Eigen::Vector3d d = nb[i].cast<double>() - mean;
+        cov += d * d.transpose();
+    }
+    cov /= count;
+    out.mean = mean;
+    if (cov(2, 2) < 1e-6) {  // all at one height (2D scans): fit a line in x-y
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(cov.topLeftCorner<2, 2>());
+        const Eigen::Vector2d n = es.eigenvectors().col(0);
+        if (es.eigenvalues()(1) < 1e-8) return false;
+        out.n = Eigen::Vector3d(n.x(), n.y(), 0.0);
+        return true;
+    }
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+    out.n = es.eigenvectors().col(0);
+    return out.n.head<2>().norm() >= 0.2;
+}
+
+}  // namespace
+
+PointCloud voxelDownsample(const PointCloud& points, double voxel) {
+    if (voxel <= 0) return points;
+    struct Hash {
+        std::size_t operator()(const Eigen::Vector3i& k) const {
+            return (static_cast<std::size_t>(k.x()) * 73856093u) ^
+                   (static_cast<std::size_t>(k.y()) * 19349669u) ^
+                   (static_cast<std::size_t>(k.z()) * 83492791u);
+        }
+    };
+    std::unordered_set<Eigen::Vector3i, Hash> seen;
+    seen.reserve(points.size());
+    PointCloud out;
+    out.reserve(points.size());
+    const double inv = 1.0 / voxel;
+    for (const auto& p : points) {
+        const Eigen::Vector3i k(static_cast<int>(std::floor(p.x() * inv)),
+                                static_cast<int>(std::floor(p.y() * inv)),
+                                static_cast<int>(std::floor(p.z() * inv)));
+        if (seen.insert(k).second) out.push_back(p);
+    }
+    return out;
+}
+
+KestrelSlam::KestrelSlam(SlamConfig config)
+    : config_(std::move(config)),
+      map_(config_.kestrel.map_voxel, config_.kestrel.max_points_per_voxel,
+           config_.kestrel.min_point_spacing) {}
+
+void KestrelSlam::reset() {
+    map_.clear();
+    started_ = false;
+    pose_ = previous_pose_ = {};
+    last_odometry_.reset();
+    last_prune_.setZero();
+    sse_ = 0;
+    samples_ = 0;
+}
+
+SlamFix KestrelSlam::process(const ScanInput& input) {
+    const auto start = std::chrono::steady_clock::now();
+    const KestrelConfig& c = config_.kestrel;
+    SlamFix fix;
+    fix.t = input.t;
+    fix.z = input.height;
+
+    // Steps 1-2: project, level, decimate.
+    const PointCloud body =
+        input.body_points.empty() ? scanToBody(input.scan, config_.projection) : input.body_points;
+    const PointCloud src =
+        voxelDownsample(levelPoints(body, input.roll, input.pitch), c.scan_voxel);
+    fix.scan_points = static_cast<int>(src.size());
+    const auto toWorld = [&](const Pose2D& p) {
+        const Eigen::Matrix3f r =
+            Eigen::AngleAxisf(static_cast<float>(p.yaw), Eigen::Vector3f::UnitZ())
+                .toRotationMatrix();
+        const Eigen::Vector3f t(static_cast<float>(p.x), static_cast<float>(p.y),
+                                static_cast<float>(input.height));
+        PointCloud out;
+        out.reserve(src.size());
+        for (const auto& q : src)
+            out.push_back(r * q + t);
+        return out;
+    };
+    const auto finish = [&](SlamFix& f) {
+        f.x = pose_.x;
+        f.y = pose_.y;
+        f.yaw = pose_.yaw;
+        f.map_points = map_.pointCount();
+        f.time_ms =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                .count();
+        last_heading_ = input.heading;
+        if (input.odometry) last_odometry_ = input.odometry;
+        return f;
+    };
+
+    if (!started_) {
+        if (src.empty()) return finish(fix);
+        pose_ = previous_pose_ = {0, 0, input.heading};
+        map_.insert(toWorld(pose_));
+        started_ = true;
+        fix.accepted = fix.inserted = true;
+        return finish(fix);
+    }
+
+    // Step 3: predict.
+    Pose2D prior;
+    if (input.odometry && last_odometry_) {
+        prior = compose(pose_, between(*last_odometry_, *input.odometry));
+    } else {
+        const Pose2D velocity = between(previous_pose_, pose_);
+        prior = compose(pose_, {velocity.x, velocity.y, 0.0});
+        prior.yaw = wrapAngle(pose_.yaw + (input.heading - last_heading_));
+    }
+
+    // Step 4: register.
+    const double sigma = samples_ > 0 ? std::sqrt(sse_ / samples_) : c.initial_threshold / 3.0;
+    const double tau = std::clamp(3.0 * sigma, c.min_threshold, c.map_voxel);
+    const double kappa = tau / 9.0;  // σ/3
+    const double kappa2 = kappa * kappa;
+    Pose2D est = prior;
+    Eigen::Matrix3d h_scan = Eigen::Matrix3d::Zero();
+    double weight_sum = 0, lever2_sum = 0, inlier_r2 = 0, wr2_sum = 0;
+    int inliers = 0, matched = 0;
+    std::vector<Eigen::Vector3f> nb(static_cast<std::size_t>(std::max(c.neighbours, 3)));
+    for (int it = 0; it < c.max_iterations; ++it) {
+        const PointCloud world = toWorld(est);
+        Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
+        Eigen::Vector3d g = Eigen::Vector3d::Zero();
+        weight_sum = lever2_sum = inlier_r2 = wr2_sum = 0;
+        inliers = matched = 0;
+        for (const auto& q : world) {
+            const int count = map_.nearest(q, tau, c.neighbours, nb.data());
+            Normal fit;
+            if (!fitNormal(nb.data(), count, fit)) continue;
+            const Eigen::Vector3d qd = q.cast<double>();
+            const double r = fit.n.dot(qd - fit.mean);
+            if (std::abs(r) > tau) continue;
+            ++matched;
+            const double ax = qd.x() - est.x, ay = qd.y() - est.y;
+            const Eigen::Vector3d j(fit.n.x(), fit.n.y(), -fit.n.x() * ay + fit.n.y() * ax);
+            const double denom = kappa2 + r * r;
+            const double w = kappa2 * kappa2 / (denom * denom);
+            h += w * j * j.transpose();
+            g += w * j * r;
+            weight_sum += w;
+            wr2_sum += w * r * r;
+            lever2_sum += w * (ax * ax + ay * ay);
+            if (std::abs(r) < 3.0 * kappa) {
+                ++inliers;
+                inlier_r2 += r * r;
+            }
+        }
+        h_scan = h;
+        fix.iterations = it + 1;
+        if (matched < 3) break;
+        Eigen::Matrix3d h_total = h;
+        Eigen::Vector3d g_total = g;
+        if (c.prior_sigma_xy > 0 || c.prior_sigma_yaw > 0) {  // soft prior: (est − prior)ᵀ Λ (…)
+            const Eigen::Vector3d info(
+                c.prior_sigma_xy > 0 ? 1 / (c.prior_sigma_xy * c.prior_sigma_xy) : 0,
+                c.prior_sigma_xy > 0 ? 1 / (c.prior_sigma_xy * c.prior_sigma_xy) : 0,
+                c.prior_sigma_yaw > 0 ? 1 / (c.prior_sigma_yaw * c.prior_sigma_yaw) : 0);
+            const Eigen::Vector3d e(est.x - prior.x, est.y - prior.y,
+                                    wrapAngle(est.yaw - prior.yaw));
+            // Scale the prior into the robust problem's weight units.
+            h_total.diagonal() += info * kappa2;
+            g_total += (info * kappa2).cwiseProduct(e);
+        }
+        const Eigen::Vector3d dx = h_total.ldlt().solve(-g_total);
+        if (!dx.allFinite()) break;
+        est.x += dx.x();
+        est.y += dx.y();
+        est.yaw = wrapAngle(est.yaw + dx.z());
+        if (dx.head<2>().norm() < c.converged_translation && std::abs(dx.z()) < c.converged_yaw)
+            break;
+    }
+
+    // Step 5: quality.
+    fix.correspondences = matched;
+    fix.inlier_ratio =
+        src.empty() ? 0.0 : static_cast<double>(inliers) / static_cast<double>(src.size());
+    fix.rms = inliers > 0 ? std::sqrt(inlier_r2 / inliers) : 0.0;
+    if (weight_sum > 0) {
+        const double lever = std::sqrt(std::max(lever2_sum / weight_sum, 1e-6));
+        const Eigen::Vector3d d(1.0, 1.0, 1.0 / lever);
+        const Eigen::Matrix3d hn = d.asDiagonal() * h_scan * d.asDiagonal() / weight_sum;
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(hn);
+        fix.degenerate = es.eigenvalues()(0) < c.degeneracy_threshold;
+        // s² = weighted residual variance; cov = s²·H⁻¹ (Gauss-Newton).
+        const double s2 = wr2_sum / std::max(weight_sum - 3.0, 1.0);
+        const Eigen::FullPivLU<Eigen::Matrix3d> lu(h_scan);
+        if (lu.isInvertible()) fix.covariance = s2 * lu.inverse();
+    } else {
+        fix.degenerate = true;
+    }
+
+    // Step 6: accept or keep the prediction.
+    fix.accepted = matched >= c.min_correspondences && fix.inlier_ratio >= c.min_inlier_ratio;
+    previous_pose_ = pose_;
+    if (!fix.accepted) {
+        pose_ = prior;
+        return finish(fix);
+    }
+    const Pose2D deviation = between(prior, est);
+    const double model_error = std::hypot(deviation.x, deviation.y) +
+                               2.0 * c.reference_range * std::sin(std::abs(deviation.yaw) / 2.0);
+    if (model_error > c.min_motion) {
+        sse_ += model_error * model_error;
+        ++samples_;
+    }
+    pose_ = est;
+
+    // Step 7: map update and bounded removal.
+    map_.insert(toWorld(pose_));
+    fix.inserted = true;
+    const Eigen::Vector2d xy(pose_.x, pose_.y);
+    if ((xy - last_prune_).norm() > c.map_voxel) {
+        map_.removeFarFrom(Eigen::Vector3d(pose_.x, pose_.y, input.height), c.map_radius);
+        last_prune_ = xy;
+    }
+    return finish(fix);
+}
+
+}  // namespace kestrel::slam

@@ -1,0 +1,65 @@
+#include <cmath>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+#include "kestrel/slam/kestrel_slam.h"
+#include "kestrel/slam/slam.h"
+#include "kestrel/slam/thesis_slam.h"
+
+namespace kestrel::slam {
+
+std::string validate(const SlamConfig& config) {
+    std::ostringstream e;
+    const auto positive = [&](const char* name, double v, const char* unit) {
+        if (!(v > 0) && e.tellp() == 0) e << name << " (" << v << unit << ") must be > 0";
+    };
+    const auto& p = config.projection;
+    if (!(p.min_range >= 0 && p.min_range < p.max_range) && e.tellp() == 0)
+        e << "projection.min_range (" << p.min_range << " m) must be >= 0 and below "
+          << "projection.max_range (" << p.max_range << " m)";
+    const auto& t = config.thesis;
+    positive("thesis.point_step", t.point_step, "");
+    positive("thesis.iterations", t.iterations, "");
+    positive("thesis.max_jump", t.max_jump, " m");
+    positive("thesis.max_error_ratio", t.max_error_ratio, "");
+    positive("thesis.kdtree_trees", t.kdtree_trees, "");
+    positive("thesis.kdtree_checks", t.kdtree_checks, "");
+    if ((t.insert_lateral < 0 || t.insert_height < 0) && e.tellp() == 0)
+        e << "thesis.insert_lateral and thesis.insert_height must be >= 0";
+    const auto& k = config.kestrel;
+    positive("kestrel.map_voxel", k.map_voxel, " m");
+    positive("kestrel.max_points_per_voxel", k.max_points_per_voxel, "");
+    positive("kestrel.map_radius", k.map_radius, " m");
+    positive("kestrel.initial_threshold", k.initial_threshold, " m");
+    positive("kestrel.min_threshold", k.min_threshold, " m");
+    positive("kestrel.max_iterations", k.max_iterations, "");
+    positive("kestrel.reference_range", k.reference_range, " m");
+    if ((k.neighbours < 3 || k.neighbours > 16) && e.tellp() == 0)
+        e << "kestrel.neighbours (" << k.neighbours << ") must be in 3..16";
+    if (k.min_threshold > k.map_voxel && e.tellp() == 0)
+        e << "kestrel.min_threshold (" << k.min_threshold
+          << " m) must not exceed kestrel.map_voxel (" << k.map_voxel
+          << " m): neighbours are searched in the adjacent voxels only";
+    if ((k.scan_voxel < 0 || k.min_point_spacing < 0 || k.prior_sigma_xy < 0 ||
+         k.prior_sigma_yaw < 0 || k.degeneracy_threshold < 0 || k.min_inlier_ratio < 0) &&
+        e.tellp() == 0)
+        e << "kestrel: scan_voxel, min_point_spacing, prior sigmas, degeneracy_threshold and "
+             "min_inlier_ratio must be >= 0";
+    return e.str();
+}
+
+std::vector<std::string> slamModes() {
+    return {"kestrel", "thesis"};
+}
+
+std::unique_ptr<SlamEngine> makeSlam(std::string_view mode, const SlamConfig& config) {
+    if (const std::string error = validate(config); !error.empty())
+        throw std::invalid_argument("bad SLAM config: " + error);
+    if (mode == "kestrel") return std::make_unique<KestrelSlam>(config);
+    if (mode == "thesis") return std::make_unique<ThesisSlam>(config);
+    throw std::invalid_argument("unknown SLAM mode '" + std::string(mode) +
+                                "' (modes: kestrel, thesis)");
+}
+
+}  // namespace kestrel::slam

@@ -1,0 +1,84 @@
+#include <charconv>
+#include <cmath>
+
+#include "kestrel/slam/slam.h"
+
+namespace kestrel::slam {
+
+std::string setConfigValue(SlamConfig& c, const std::string& key, const std::string& value) {
+    double v = 0;
+    const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
+    if (ec != std::errc() || end != value.data() + value.size() || !std::isfinite(v))
+        return "bad number '" + value + "' for " + key;
+    const auto integer = [&](int& field) -> std::string {
+        if (v != std::floor(v) || std::abs(v) > 1e9) return key + " must be a whole number";
+        field = static_cast<int>(v);
+        return {};
+    };
+    auto& p = c.projection;
+    auto& t = c.thesis;
+    auto& k = c.kestrel;
+    if (key == "projection.min_range")
+        p.min_range = v;
+    else if (key == "projection.max_range")
+        p.max_range = v;
+    else if (key == "projection.mount_yaw")
+        p.mount_yaw = v;
+    else if (key == "thesis.point_step")
+        return integer(t.point_step);
+    else if (key == "thesis.iterations")
+        return integer(t.iterations);
+    else if (key == "thesis.max_jump")
+        t.max_jump = v;
+    else if (key == "thesis.max_error_ratio")
+        t.max_error_ratio = v;
+    else if (key == "thesis.insert_lateral")
+        t.insert_lateral = v;
+    else if (key == "thesis.insert_height")
+        t.insert_height = v;
+    else if (key == "thesis.kdtree_trees")
+        return integer(t.kdtree_trees);
+    else if (key == "thesis.kdtree_checks")
+        return integer(t.kdtree_checks);
+    else if (key == "kestrel.scan_voxel")
+        k.scan_voxel = v;
+    else if (key == "kestrel.map_voxel")
+        k.map_voxel = v;
+    else if (key == "kestrel.max_points_per_voxel")
+        return integer(k.max_points_per_voxel);
+    else if (key == "kestrel.min_point_spacing")
+        k.min_point_spacing = v;
+    else if (key == "kestrel.map_radius")
+        k.map_radius = v;
+    else if (key == "kestrel.neighbours")
+        return integer(k.neighbours);
+    else if (key == "kestrel.initial_threshold")
+        k.initial_threshold = v;
+    else if (key == "kestrel.min_threshold")
+        k.min_threshold = v;
+    else if (key == "kestrel.min_motion")
+        k.min_motion = v;
+    else if (key == "kestrel.reference_range")
+        k.reference_range = v;
+    else if (key == "kestrel.max_iterations")
+        return integer(k.max_iterations);
+    else if (key == "kestrel.converged_translation")
+        k.converged_translation = v;
+    else if (key == "kestrel.converged_yaw")
+        k.converged_yaw = v;
+    else if (key == "kestrel.prior_sigma_xy")
+        k.prior_sigma_xy = v;
+    else if (key == "kestrel.prior_sigma_yaw")
+        k.prior_sigma_yaw = v;
+    else if (key == "kestrel.degeneracy_threshold")
+        k.degeneracy_threshold = v;
+    else if (key == "kestrel.min_correspondences")
+        return integer(k.min_correspondences);
+    else if (key == "kestrel.min_inlier_ratio")
+        k.min_inlier_ratio = v;
+    else
+        return "unknown SLAM config key '" + key + "'";
+    return {};
+}
+
+}  // namespace kestrel::slam

@@ -1,0 +1,150 @@
+// kestrel-tool slam-eval --carmen FILE.clf --relations FILE.relations [--mode M] [--scans N]
+// [--json]. File I/O lives here; parsing, SLAM and scoring are kestrel_slam's.
+#include "slam_eval.h"
+
+#include <chrono>
+#include <fstream>
+#include <iomanip>
+#include <ostream>
+
+#include "arguments.h"
+#include "kestrel/slam/carmen_eval.h"
+
+namespace kestrel::tool {
+
+const char* const kSlamEvalUsage =
+    "usage: kestrel-tool slam-eval --carmen FILE.clf --relations FILE.relations\n"
+    "                              [--mode kestrel|thesis] [--scans N] [--set KEY=VALUE]... "
+    "[--json]\n"
+    "\n"
+    "Runs a SLAM mode (default kestrel) over a CARMEN log (FLASER / ROBOTLASER1 / ODOM / PARAM\n"
+    "lines), the log's odometry serving as the motion prior in place of the orientation sensor,\n"
+    "and scores the estimated poses with the relation metric of Kümmerle et al. 2009: for each\n"
+    "relation, the error of the estimated relative pose against the ground truth.\n"
+    "  --scans N   only the first N scans (relations outside them count as missing)\n"
+    "  By default the projection's maximum range is the log's sensor maximum.\n"
+    "  --set K=V   override one SLAM config field, e.g. --set kestrel.map_voxel=0.3\n"
+    "              (kestrel/slam/slam.h lists the fields; unknown keys are refused)\n"
+    "  --json      one JSON object: relations, missing, trans_mean_m, trans_std_m, rot_mean_deg,\n"
+    "              rot_std_deg, scans, accepted, degenerate, map_points, seconds, "
+    "slam_ms_per_scan,\n"
+    "              mode\n";
+
+namespace {
+
+template <class T>
+bool parseFile(const std::string& path, T (*parse)(std::istream&, const std::string&), T& result,
+               std::ostream& err) {
+    std::ifstream in(path);
+    if (!in) {
+        err << "kestrel-tool slam-eval: cannot open '" << path << "'\n";
+        return false;
+    }
+    try {
+        result = parse(in, path);
+    } catch (const slam::CarmenError& e) {
+        err << "kestrel-tool slam-eval: " << e.what() << "\n";
+        return false;
+    }
+    return true;
+}
+
+slam::CarmenLog parseLog(std::istream& in, const std::string& name) {
+    return slam::parseCarmen(in, name);
+}
+
+}  // namespace
+
+int runSlamEval(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+    std::string carmen, relations_path, mode = "kestrel";
+    bool json = false;
+    slam::SlamConfig config;
+    bool max_range_set = false;
+    std::size_t max_scans = 0;
+    try {
+        for (std::size_t i = 0; i < args.size(); ++i) {
+            const auto value = [&]() -> const std::string& {
+                if (i + 1 >= args.size()) throw UsageError(args[i] + " needs a value");
+                return args[++i];
+            };
+            if (args[i] == "--carmen")
+                carmen = value();
+            else if (args[i] == "--relations")
+                relations_path = value();
+            else if (args[i] == "--mode")
+                mode = value();
+            else if (args[i] == "--scans")
+                max_scans = parseUnsigned(value(), "--scans");
+            else if (args[i] == "--json")
+                json = true;
+            else if (args[i] == "--set") {
+                const std::string& kv = value();
+                const auto eq = kv.find('=');
+                if (eq == std::string::npos)
+                    throw UsageError("--set needs KEY=VALUE, got '" + kv + "'");
+                max_range_set |= kv.rfind("projection.max_range=", 0) == 0;
+                if (const auto e =
+                        slam::setConfigValue(config, kv.substr(0, eq), kv.substr(eq + 1));
+                    !e.empty())
+                    throw UsageError(e);
+            } else
+                throw UsageError("unexpected argument '" + args[i] + "'");
+        }
+        if (carmen.empty() || relations_path.empty())
+            throw UsageError("--carmen and --relations are required");
+    } catch (const UsageError& e) {
+        err << "kestrel-tool slam-eval: " << e.what() << "\n" << kSlamEvalUsage;
+        return 2;
+    }
+
+    slam::CarmenLog log;
+    std::vector<slam::Relation> relations;
+    if (!parseFile<slam::CarmenLog>(carmen, parseLog, log, err)) return 1;
+    if (!parseFile<std::vector<slam::Relation>>(relations_path, slam::parseRelations, relations,
+                                                err))
+        return 1;
+    if (log.scans.empty()) {
+        err << "kestrel-tool slam-eval: '" << carmen << "' holds no FLASER or ROBOTLASER1 scans\n";
+        return 1;
+    }
+
+    // The log marks no-returns itself (NaN after parsing): use every return the sensor gave.
+    if (!max_range_set) config.projection.max_range = log.scans.front().max_range;
+
+    slam::CarmenRun run;
+    const auto start = std::chrono::steady_clock::now();
+    try {
+        run = slam::runCarmen(log, relations, mode, config, max_scans);
+    } catch (const std::invalid_argument& e) {
+        err << "kestrel-tool slam-eval: " << e.what() << "\n";
+        return 2;
+    }
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const auto& s = run.stats;
+    const double per_scan = run.scans > 0 ? run.slam_ms / static_cast<double>(run.scans) : 0.0;
+    if (json) {
+        out << std::setprecision(6) << "{\"mode\": \"" << mode
+            << "\", \"relations\": " << s.relations << ", \"missing\": " << s.missing
+            << ", \"trans_mean_m\": " << s.trans_mean << ", \"trans_std_m\": " << s.trans_std
+            << ", \"rot_mean_deg\": " << s.rot_mean << ", \"rot_std_deg\": " << s.rot_std
+            << ", \"scans\": " << run.scans << ", \"accepted\": " << run.accepted
+            << ", \"degenerate\": " << run.degenerate << ", \"map_points\": " << run.map_points
+            << ", \"seconds\": " << seconds << ", \"slam_ms_per_scan\": " << per_scan
+            << ", \"iterations_per_scan\": "
+            << (run.scans > 0 ? static_cast<double>(run.iterations) / static_cast<double>(run.scans)
+                              : 0.0)
+            << "}\n";
+    } else {
+        out << std::fixed << std::setprecision(4) << "mode " << mode << ": " << run.scans
+            << " scans (" << run.accepted << " accepted, " << run.degenerate << " degenerate), "
+            << run.map_points << " map points, " << seconds << " s (" << per_scan
+            << " ms/scan in SLAM)\n"
+            << s.relations << " relations (" << s.missing << " missing): translation "
+            << s.trans_mean << " ± " << s.trans_std << " m, rotation " << s.rot_mean << " ± "
+            << s.rot_std << " deg\n";
+    }
+    return 0;
+}
+
+}  // namespace kestrel::tool

@@ -1,0 +1,129 @@
+// Mode `kestrel` on synthetic clouds: it recovers known translation and yaw offsets (heading input
+// deliberately wrong), stops on convergence, and flags degenerate geometry — a corridor, a ramp, a
+// round tiered room — but not a box room.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "kestrel/slam/kestrel_slam.h"
+#include "synthetic_clouds.h"
+
+namespace {
+
+using namespace kestrel::slam;
+using namespace kestrel::slam::test;
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+ScanInput input(const PointCloud& body, double t, double heading = 0, double height = 0) {
+    ScanInput in;
+    in.t = t;
+    in.body_points = body;
+    in.heading = heading;
+    in.height = height;
+    return in;
+}
+
+// Map from the room seen at the origin; then the room seen from `truth`, with the heading input
+// still saying 0 (a drifted orientation sensor) and no odometry.
+SlamFix secondFix(const PointCloud& room, double x, double y, double yaw, SlamConfig config = {}) {
+    KestrelSlam slam(config);
+    EXPECT_TRUE(slam.process(input(room, 0)).accepted);
+    return slam.process(input(seenFrom(room, x, y, 0.0, yaw), 0.1));
+}
+
+TEST(KestrelIcp, RecoversTranslationAndYaw) {
+    const PointCloud room = boxRoom(4, 3, -1, 1, 0.05);
+    struct Case {
+        double x, y, yaw;
+    };
+    for (const Case c :
+         {Case{0.2, -0.1, 0.0}, Case{-0.15, 0.25, 3 * kDeg}, Case{0.1, 0.1, -4 * kDeg}}) {
+        const SlamFix fix = secondFix(room, c.x, c.y, c.yaw);
+        EXPECT_TRUE(fix.accepted);
+        EXPECT_NEAR(fix.x, c.x, 0.005) << c.x << " " << c.y << " " << c.yaw;
+        EXPECT_NEAR(fix.y, c.y, 0.005);
+        EXPECT_NEAR(fix.yaw, c.yaw, 0.1 * kDeg);
+        EXPECT_FALSE(fix.degenerate);
+        EXPECT_GT(fix.inlier_ratio, 0.9);
+        EXPECT_LT(fix.rms, 0.03);  // exact data; corners and the pillar's edges fit planes badly
+        // The covariance is a real, small, positive-definite matrix.
+        ASSERT_TRUE(fix.covariance.allFinite());
+        EXPECT_GT(fix.covariance(0, 0), 0);
+        EXPECT_LT(fix.covariance(0, 0), 1e-4);
+    }
+}
+
+TEST(KestrelIcp, StopsOnConvergenceBeforeTheCap) {
+    SlamConfig config;
+    config.kestrel.max_iterations = 50;
+    const SlamFix fix = secondFix(boxRoom(4, 3, -1, 1, 0.05), 0.1, 0.05, 2 * kDeg, config);
+    EXPECT_GT(fix.iterations, 1);
+    EXPECT_LT(fix.iterations, 20);
+    // And with a cap of 2 it uses exactly 2 (and is then not yet exact).
+    config.kestrel.max_iterations = 2;
+    const SlamFix capped = secondFix(boxRoom(4, 3, -1, 1, 0.05), 0.1, 0.05, 2 * kDeg, config);
+    EXPECT_EQ(capped.iterations, 2);
+}
+
+TEST(KestrelIcp, OdometryIncrementIsTheMotionPrior) {
+    const PointCloud room = boxRoom(4, 3, -1, 1, 0.05);
+    KestrelSlam slam(SlamConfig{});
+    ScanInput first = input(room, 0);
+    first.odometry = Pose2D{10, 20, 1.0};  // an odometry frame unrelated to the map's
+    slam.process(first);
+    // Truth moved 0.6 m forward and turned 8°: beyond the first threshold without a prior.
+    ScanInput second = input(seenFrom(room, 0.6, 0.0, 0.0, 8 * kDeg), 0.1);
+    second.odometry = compose(*first.odometry, Pose2D{0.58, 0.01, 7.5 * kDeg});
+    const SlamFix fix = slam.process(second);
+    EXPECT_TRUE(fix.accepted);
+    EXPECT_NEAR(fix.x, 0.6, 0.005);
+    EXPECT_NEAR(fix.y, 0.0, 0.005);
+    EXPECT_NEAR(fix.yaw, 8 * kDeg, 0.1 * kDeg);
+}
+
+TEST(KestrelIcp, CorridorIsDegenerateBoxRoomIsNot) {
+    const SlamFix corridor_fix = secondFix(corridor(60, 1.2, -1, 1, 0.05), 0.0, 0.05, 0.0);
+    EXPECT_TRUE(corridor_fix.degenerate);
+    const SlamFix room_fix = secondFix(boxRoom(4, 3, -1, 1, 0.05), 0.0, 0.05, 0.0);
+    EXPECT_FALSE(room_fix.degenerate);
+}
+
+TEST(KestrelIcp, RampAndRoundTieredRoomAreDegenerate) {
+    // A shallow ramp's normal is nearly vertical: it does not constrain x, the walls only y.
+    const SlamFix ramp = secondFix(rampCorridor(8, 1.2, 0.05), 0.0, 0.05, 0.0);
+    EXPECT_TRUE(ramp.degenerate);
+    // An auditorium-like round room with tiered (sloping) walls: yaw is unconstrained.
+    const SlamFix round = secondFix(auditorium(5, 0.6, -1, 1, 0.05), 0.05, 0.0, 0.0);
+    EXPECT_TRUE(round.degenerate);
+}
+
+TEST(KestrelIcp, ResetStartsANewMap) {
+    KestrelSlam slam(SlamConfig{});
+    slam.process(input(boxRoom(4, 3, -1, 1, 0.1), 0));
+    EXPECT_GT(slam.mapSize(), 0u);
+    slam.reset();
+    EXPECT_EQ(slam.mapSize(), 0u);
+    const SlamFix fix = slam.process(input(boxRoom(4, 3, -1, 1, 0.1), 1, 0.3));
+    EXPECT_TRUE(fix.inserted);
+    EXPECT_DOUBLE_EQ(fix.x, 0.0);
+    EXPECT_DOUBLE_EQ(fix.yaw, 0.3);  // a new map takes the heading input as its frame
+}
+
+TEST(KestrelIcp, FactoryKnowsBothModesAndRejectsOthers) {
+    EXPECT_EQ(makeSlam("kestrel")->mode(), "kestrel");
+    EXPECT_EQ(makeSlam("thesis")->mode(), "thesis");
+    EXPECT_THROW(makeSlam("magic"), std::invalid_argument);
+    SlamConfig bad;
+    bad.kestrel.map_voxel = 0;
+    EXPECT_THROW(makeSlam("kestrel", bad), std::invalid_argument);
+    EXPECT_NE(validate(bad).find("kestrel.map_voxel"), std::string::npos);
+    SlamConfig c;
+    EXPECT_EQ(setConfigValue(c, "kestrel.map_voxel", "0.3"), "");
+    EXPECT_DOUBLE_EQ(c.kestrel.map_voxel, 0.3);
+    EXPECT_NE(setConfigValue(c, "kestrel.nope", "1"), "");
+    EXPECT_NE(setConfigValue(c, "kestrel.max_iterations", "2.5"), "");
+    EXPECT_NE(setConfigValue(c, "kestrel.map_voxel", "abc"), "");
+}
+
+}  // namespace
