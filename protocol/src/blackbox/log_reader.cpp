@@ -26,6 +26,7 @@ struct MainFile {
     std::uint64_t size = 0;
     bool magic = false;
     std::uint32_t page_size = 0;
+    std::uint32_t pages = 0;  // database size in pages from the header (bytes 28..31)
 };
 
 MainFile inspectMain(const std::string& path) {
@@ -44,6 +45,9 @@ MainFile inspectMain(const std::string& path) {
         const std::uint32_t ps = (std::uint32_t{h[16]} << 8) | h[17];
         m.page_size = ps == 1 ? 65536 : ps;
     }
+    if (got >= 32)
+        m.pages = (std::uint32_t{h[28]} << 24) | (std::uint32_t{h[29]} << 16) |
+                  (std::uint32_t{h[30]} << 8) | std::uint32_t{h[31]};
     return m;
 }
 
@@ -119,6 +123,21 @@ bool LogReader::load(const std::string& path, std::string* error) {
             *error = "cannot copy the log: " + ec.message();
             return false;
         }
+        // A page cut in the middle would read as zero-filled, i.e. as plausible garbage: drop it,
+        // so that SQLite sees the page as missing and reports it.
+        if (main.size % main.page_size != 0) {
+            fs::resize_file(copy, main.size - main.size % main.page_size, ec);
+            if (ec) {
+                *error = "cannot trim the copy: " + ec.message();
+                return false;
+            }
+        }
+        const std::uint64_t expected = std::uint64_t{main.pages} * main.page_size;
+        if (main.pages > 1 && main.size < expected)
+            problems_.push_back(
+                "the main file is cut at " + std::to_string(main.size) + " of " +
+                std::to_string(expected) +
+                " bytes (a checkpointed log): records in the missing pages are lost");
     } else {
         const std::uint32_t ps = wal_.header_valid ? wal_.page_size : 4096;
         if (!rebuildMain(copy, ps, error)) return false;
@@ -141,7 +160,10 @@ bool LogReader::load(const std::string& path, std::string* error) {
     }
     // The copy is scratch: no fsync, no checkpoint when it is closed.
     sqlite3_db_config(db_, SQLITE_DBCONFIG_NO_CKPT_ON_CLOSE, 1, nullptr);
-    sqlite3_exec(db_, "PRAGMA synchronous=OFF", nullptr, nullptr, nullptr);
+    // writable_schema lets SQLite open a database shorter than its header says (a cut
+    // checkpointed log) instead of refusing it; nothing is written through this connection.
+    sqlite3_exec(db_, "PRAGMA writable_schema=ON;PRAGMA synchronous=OFF", nullptr, nullptr,
+                 nullptr);
     auto pragmaInt = [&](const char* sql, std::int64_t* out) {
         sqlite3_stmt* st = nullptr;
         bool ok = sqlite3_prepare_v2(db_, sql, -1, &st, nullptr) == SQLITE_OK &&

@@ -1,9 +1,11 @@
 # Black-box log format: round trip, truncation at random bytes, WAL scanner. Bench: write figures.
+find_package(SQLite3 REQUIRED)  # the checkpointed-log test drives SQLite directly
 kestrel_add_gtest(test_blackbox_format
     SOURCES
         test_log_round_trip.cpp
         test_truncation.cpp
-    LIBS kestrel::blackbox_format
+        test_checkpointed_cut.cpp
+    LIBS kestrel::blackbox_format SQLite::SQLite3
     TIMEOUT 60)
 target_include_directories(test_blackbox_format PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
