@@ -28,6 +28,7 @@ set_tests_properties(app_gamepad PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscre
 if(TARGET kestrel-onboard)
     kestrel_add_app_test(app_station_e2e tst_station_e2e.cpp)
     add_dependencies(app_station_e2e kestrel-onboard)
+    set_tests_properties(app_station_e2e PROPERTIES TIMEOUT 150)
     target_compile_definitions(app_station_e2e PRIVATE
         KESTREL_ONBOARD_PATH="$<TARGET_FILE:kestrel-onboard>")
 

@@ -1,10 +1,15 @@
 // End to end: the station's real wiring (Station = SimProcess + TcpLink + MainWindow) against the
 // real kestrel-onboard --sim. The console must show the server's HELLO and TEL lines, the message
-// log at least one start-up message from source "Server".
+// log at least one start-up message from source "Server". Then the operator's path: Take off
+// (button action) and a confirmed map click make the simulated vehicle climb and arrive there.
 #include <QStandardPaths>
+#include <QStatusBar>
 #include <QTest>
 
+#include "kestrel/station/command_sender.h"
 #include "kestrel/station/station.h"
+#include "kestrel/station/station_controls.h"
+#include "kestrel/widgets/map_view.h"
 #include "kestrel/widgets/message_log_view.h"
 #include "kestrel/widgets/rllc_console.h"
 
@@ -45,6 +50,68 @@ class TestStationE2e : public QObject {
 
         station.sim().stop();
         QVERIFY(!station.sim().running());
+    }
+
+    void takeOffAndMapClickFlyTheSimulatedVehicle() {
+        Station station;
+        QString sim_error;
+        connect(&station, &Station::simFailed, this, [&](const QString& r) { sim_error = r; });
+        MainWindow& w = station.window();
+        w.resize(1400, 900);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        kestrel::rllc::Telemetry tel;
+        bool have_tel = false;
+        connect(&station.link(), &Link::telemetryReceived, this,
+                [&](const kestrel::rllc::Telemetry& t) {
+                    tel = t;
+                    have_tel = true;
+                });
+        QStringList refusals;
+        connect(&w.sender(), &CommandSender::refused, this,
+                [&](const QString& c, const QString& code, const QString& reason) {
+                    refusals << QStringLiteral("%1: %2 %3").arg(c, code, reason);
+                });
+        SimConfig config;
+        config.onboard_path = QStringLiteral(KESTREL_ONBOARD_PATH);
+        station.startSim(config);
+        QTRY_VERIFY_WITH_TIMEOUT(!sim_error.isEmpty() || have_tel, 20000);
+        QVERIFY2(sim_error.isEmpty(), qPrintable(sim_error));
+
+        w.controls().action(StationControls::TakeOff)->trigger();  // 1.00 m
+        QTRY_VERIFY_WITH_TIMEOUT(!refusals.isEmpty() || tel.z > 0.8, 30000);
+        QVERIFY2(refusals.isEmpty(), qPrintable(refusals.join(QLatin1Char('\n'))));
+        QTRY_VERIFY_WITH_TIMEOUT(tel.mode != "takeoff", 20000);
+
+        // Click 1.5 m ahead and 0.5 m to the left of the start, confirm, and the vehicle goes.
+        auto* map = w.map();
+        map->setFollowVehicle(false);
+        map->setZoom(60);
+        map->centreOn(QPointF(0, 0));
+        const QPointF screen = map->view().worldToScreen(QPointF(1.5, 0.5));
+        QTest::mouseClick(map, Qt::LeftButton, {}, screen.toPoint());
+        QVERIFY(map->pendingWaypoint().has_value());
+        const QPointF goal = *map->pendingWaypoint();
+        map->confirmWaypoint();
+        QTRY_VERIFY_WITH_TIMEOUT(
+            !refusals.isEmpty() || std::hypot(tel.x - goal.x(), tel.y - goal.y()) < 0.25, 40000);
+        QVERIFY2(refusals.isEmpty(), qPrintable(refusals.join(QLatin1Char('\n'))));
+        QVERIFY(std::abs(tel.tz - 1.0) < 0.05);  // the click kept the target height
+
+        // A refusal by the real daemon shows why: status bar and a log entry from RLLC.
+        w.sender().send(QStringLiteral("GOTO 500 0 1"));
+        QTRY_VERIFY_WITH_TIMEOUT(!refusals.isEmpty(), 5000);
+        QVERIFY2(refusals.first().startsWith(QStringLiteral("GOTO 500 0 1: range ")),
+                 qPrintable(refusals.first()));
+        const auto* model = w.messageLog()->model();
+        bool logged = false;
+        for (int r = 0; r < model->rowCount(); ++r)
+            logged |=
+                model->entry(r).source == QLatin1String("RLLC") &&
+                model->entry(r).text.startsWith(QStringLiteral("GOTO 500 0 1 refused (range)"));
+        QVERIFY(logged);
+        QVERIFY(w.statusBar()->currentMessage().contains(QStringLiteral("refused (range)")));
+        station.sim().stop();
     }
 };
 
