@@ -5,6 +5,7 @@
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QStatusBar>
+#include <QTableWidget>
 #include <QTest>
 #include <QToolButton>
 
@@ -12,6 +13,7 @@
 #include "kestrel/station/control_panel.h"
 #include "kestrel/station/estop_guard.h"
 #include "kestrel/station/gamepad_pilot.h"
+#include "kestrel/station/help_dialogs.h"
 #include "kestrel/station/main_window.h"
 #include "kestrel/station/rllc_commands.h"
 #include "kestrel/station/station_controls.h"
@@ -122,6 +124,35 @@ class TestControls : public QObject {
         for (int i = 0; i < StationControls::ActionCount; ++i)
             QVERIFY(
                 !w.controls().action(static_cast<StationControls::Id>(i))->shortcut().isEmpty());
+    }
+
+    void shortcutsDialogListsTheLiveShortcuts() {
+        RecordingLink link;
+        MainWindow w(link, nullptr, {.gamepad = false});
+        const auto rows = shortcutList(&w);
+        const auto has = [&rows](const QString& text, const QString& key) {
+            for (const auto& [t, k] : rows)
+                if (t == text && k == key) return true;
+            return false;
+        };
+        QVERIFY(has(QStringLiteral("Take off"), QStringLiteral("T")));
+        QVERIFY(has(QStringLiteral("Emergency stop"), QStringLiteral("F12")));
+        QVERIFY(has(QStringLiteral("Height +0.25 m"), QStringLiteral("PgUp")));
+        QVERIFY(has(QStringLiteral("Keyboard shortcuts"), QStringLiteral("F1")));
+        ShortcutsDialog dialog(&w);
+        QCOMPARE(dialog.table()->rowCount(), static_cast<int>(rows.size()));
+        QVERIFY(rows.size() >= StationControls::ActionCount + 2);
+        // The gamepad picture draws something besides its background.
+        GamepadLayoutPicture picture;
+        picture.resize(640, 360);
+        const QImage image = picture.grab().toImage();
+        const QRgb background = image.pixel(2, 2);
+        int drawn = 0;
+        for (int y = 0; y < image.height(); y += 4)
+            for (int x = 0; x < image.width(); x += 4)
+                drawn += image.pixel(x, y) != background;
+        QVERIFY(drawn > 500);
+        QCOMPARE(GamepadLayoutPicture::mapping().size(), 9);
     }
 
     void emergencyStopNeedsTwoPresses() {
