@@ -59,13 +59,16 @@ void ClosedLoop::runUntil(double max_time, const std::function<bool()>& done) {
             const FlightStatus& st = stack_->status();
             std::printf(
                 "t=%.1f %s true=(%.2f %.2f %.2f) est=(%.2f %.2f %.2f) sp=(%.2f %.2f %.2f) "
-                "h=%.2f ag=%.2f src=%s off=%.2f bias=%.2f thr=%.3f hov=%.3f coast=%d\n",
+                "h=%.2f ag=%.2f src=%s off=%.2f bias=%.2f thr=%.3f hov=%.3f coast=%d "
+                "v=(%.2f %.2f) vtrue=(%.2f %.2f) ab=(%.3f %.3f)\n",
                 frame.t, flightStateName(st.state), truth.position.x(), truth.position.y(),
                 truth.position.z(), st.estimate.position.x(), st.estimate.position.y(),
                 st.estimate.position.z(), st.setpoint.position.x(), st.setpoint.position.y(),
                 st.setpoint.position.z(), st.height.height, st.height.above_ground,
                 heightSourceName(st.height.source), st.height.floor_offset, st.height.baro_bias,
-                cmd_.throttle, st.terms.hover, st.estimate.coasting ? 1 : 0);
+                cmd_.throttle, st.terms.hover, st.estimate.coasting ? 1 : 0,
+                st.estimate.velocity.x(), st.estimate.velocity.y(), truth.velocity.x(),
+                truth.velocity.y(), st.estimate.accel_bias.x(), st.estimate.accel_bias.y());
         }
         if (done && done()) break;
     }

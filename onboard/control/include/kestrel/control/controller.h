@@ -37,10 +37,10 @@ std::optional<ControllerMode> parseControllerMode(const std::string& name);  // 
 
 struct ThesisGains {
     // Positional P(I+I²)D, eq. 5.1: rad per (m/s), rad per (m/s²), rad per m, rad per (m·s).
-    double kp_vel = 0.15, kd_acc = 0.02, ki_pos = 0.04, kii_pos = 0.004;
+    double kp_vel = 0.2, kd_acc = 0.02, ki_pos = 0.04, kii_pos = 0.001;
     double ii_limit = 0.05;                                      // rad, |Kii·∫Pos| limit
     double max_angle = 0.12;                                     // rad, target tilt cap (~7°)
-    PidConfig angle{0.3, 1.0, 0.0, 0.05, -0.2, 0.2, 0.0};        // rad → rad correction
+    PidConfig angle{0.3, 0.3, 0.0, 0.05, -0.2, 0.2, 0.0};        // rad → rad correction
     PidConfig yaw{0.8, 0.0, 0.0, 0.0, -0.5, 0.5, 0.0};           // rad → rad/s
     PidConfig height{0.10, 0.03, 0.10, 0.08, -0.15, 0.15, 0.0};  // m → throttle (D: m/s)
     double hover_throttle = 0.5;  // nominal hover the height loop works around

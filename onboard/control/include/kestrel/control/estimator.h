@@ -29,14 +29,14 @@
 namespace kestrel::control {
 
 struct EstimatorConfig {
-    double gravity = 9.81;     // m/s²
-    double accel_noise = 0.3;  // m/s² /√Hz, white acceleration (IMU noise + attitude error)
-    double bias_walk = 0.02;   // m/s² /√s, accelerometer bias random walk
-    double history = 1.0;      // s of state history kept for delayed fixes
-    double fix_timeout = 0.5;  // s without an accepted fix → coasting
-    double gate_chi2 = 25.0;   // Mahalanobis² gate for fixes (0 = no gate)
-    int gate_max_rejects = 5;  // after this many rejections in a row, accept (re-localised)
-    double yaw_gain = 0.2;     // per fix, weight of the fix heading in the yaw offset
+    double gravity = 9.81;      // m/s²
+    double accel_noise = 0.05;  // m/s² /√Hz, white acceleration (IMU noise + attitude error)
+    double bias_walk = 0.005;   // m/s² /√s, accelerometer bias random walk
+    double history = 1.0;       // s of state history kept for delayed fixes
+    double fix_timeout = 0.5;   // s without an accepted fix → coasting
+    double gate_chi2 = 25.0;    // Mahalanobis² gate for fixes (0 = no gate)
+    int gate_max_rejects = 5;   // after this many rejections in a row, accept (re-localised)
+    double yaw_gain = 0.2;      // per fix, weight of the fix heading in the yaw offset
     double initial_position_sigma = 0.05;  // m
     double initial_velocity_sigma = 0.05;  // m/s
     double initial_bias_sigma = 0.1;       // m/s²

@@ -1,0 +1,214 @@
+// FlightStack: command API, refusals, states and the failsafes, flown in kestrel::sim's `arena`.
+// Position fixes come from the SLAM STAND-IN of closed_loop.h (truth + noise + 50 ms delay).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "closed_loop.h"
+#include "kestrel/control/frames.h"
+#include "kestrel/sim/attitude.h"
+
+namespace kestrel::control {
+namespace {
+
+using testing::ClosedLoop;
+
+bool hasEvent(const std::vector<FlightEvent>& ev, const std::string& text) {
+    for (const auto& e : ev)
+        if (e.text.find(text) != std::string::npos) return true;
+    return false;
+}
+
+// Takes off to 1.5 m and waits for Hold.
+void takeOff(ClosedLoop& loop, double h = 1.5) {
+    loop.runFor(1.0);
+    const auto r = loop.stack().takeoff(h);
+    ASSERT_TRUE(r) << r.error;
+    loop.runUntil(loop.sim().time() + 20,
+                  [&] { return loop.stack().state() == FlightState::Hold; });
+    ASSERT_EQ(loop.stack().state(), FlightState::Hold);
+}
+
+TEST(FlightStack, RefusesCommandsThatNeedTheAirWhileLanded) {
+    ClosedLoop loop("arena", 1, FlightStackConfig{});
+    loop.runFor(0.5);
+    EXPECT_EQ(loop.stack().goTo({1, 0, 1}).error, "state not airborne");
+    EXPECT_EQ(loop.stack().vel(0.2, 0, 0, 0).error, "state not airborne");
+    EXPECT_EQ(loop.stack().land().error, "state not airborne");
+    EXPECT_EQ(loop.stack().takeoff(20).error, "range takeoff height must be 0.6..6.0 m");
+    EXPECT_EQ(loop.stack().state(), FlightState::Landed);
+    EXPECT_FALSE(loop.stack().status().command.armed);
+}
+
+TEST(FlightStack, GeofenceAndGotoDistanceRefusals) {
+    FlightStackConfig cfg;
+    cfg.geofence = Geofence{{-3.5, -5.5, 0}, {15.5, 5.5, 7.5}};
+    ClosedLoop loop("arena", 2, cfg);
+    takeOff(loop);
+    EXPECT_EQ(loop.stack().goTo({0, 8, 1.5}).error, "range outside geofence");
+    EXPECT_EQ(loop.stack().move({0, 0, 7}).error, "range outside geofence");
+    FlightStackConfig open;
+    ClosedLoop far("arena", 2, open);
+    takeOff(far);
+    const Eigen::Vector3d here = far.stack().status().estimate.position;
+    EXPECT_EQ(far.stack().goTo(here + Eigen::Vector3d(40, 0, 0)).error,
+              "range GOTO distance 40.0 m exceeds the 25.0 m limit");
+    EXPECT_EQ(far.stack().state(), FlightState::Hold);  // a refusal changes nothing
+    EXPECT_EQ(far.stack().takeoff(1.0).error, "state already airborne");
+}
+
+TEST(FlightStack, VelMustBeRefreshedOrTheVehicleHolds) {
+    ClosedLoop loop("arena", 3, FlightStackConfig{});
+    takeOff(loop);
+    for (int i = 0; i < 20; ++i) {  // 10 Hz for 2 s
+        ASSERT_TRUE(loop.stack().vel(0.4, 0, 0, 0));
+        loop.runFor(0.1);
+        EXPECT_EQ(loop.stack().state(), FlightState::Vel);
+    }
+    const double x_moving = loop.sim().groundTruth().position.x();
+    EXPECT_GT(x_moving, 0.3);
+    loop.runFor(0.25);  // no refresh
+    EXPECT_EQ(loop.stack().state(), FlightState::Hold);
+    EXPECT_TRUE(hasEvent(loop.stack().takeEvents(), "VEL timeout"));
+    loop.runFor(8.0);
+    const sim::Truth t = loop.sim().groundTruth();
+    EXPECT_LT(t.velocity.norm(), 0.1);
+    EXPECT_LT(t.position.x() - x_moving, 1.5);  // braked, not replaying the last VEL
+}
+
+TEST(FlightStack, ImuTimeoutGivesLevelTrimAndBelowHoverThrottle) {
+    ClosedLoop loop("arena", 4, FlightStackConfig{});
+    takeOff(loop, 2.0);
+    loop.stack().takeEvents();
+    loop.sim().injectFault(sim::SensorId::Imu, sim::FaultKind::Timeout);
+    loop.runFor(0.3);
+    const sensors::VehicleCommand c = loop.stack().status().command;
+    EXPECT_TRUE(c.armed);
+    EXPECT_DOUBLE_EQ(c.roll, 0.0);
+    EXPECT_DOUBLE_EQ(c.pitch, 0.0);
+    EXPECT_DOUBLE_EQ(c.yaw_rate, 0.0);
+    EXPECT_LT(c.throttle, loop.stack().status().terms.hover);
+    EXPECT_TRUE(loop.stack().status().failsafes.imu_lost);
+    EXPECT_TRUE(hasEvent(loop.stack().takeEvents(), "IMU timeout"));
+    const double z0 = loop.sim().groundTruth().position.z();
+    loop.runFor(1.5);
+    EXPECT_LT(loop.sim().groundTruth().position.z(), z0);  // a controlled descent
+    loop.sim().clearFault(sim::SensorId::Imu);
+    loop.runFor(0.5);
+    EXPECT_FALSE(loop.stack().status().failsafes.imu_lost);
+}
+
+TEST(FlightStack, LandsAndStopsTheMotors) {
+    ClosedLoop loop("arena", 5, FlightStackConfig{});
+    takeOff(loop);
+    ASSERT_TRUE(loop.stack().land());
+    loop.runUntil(loop.sim().time() + 30,
+                  [&] { return loop.stack().state() == FlightState::Landed; });
+    EXPECT_EQ(loop.stack().state(), FlightState::Landed);
+    loop.runFor(1.0);
+    const sim::Truth t = loop.sim().groundTruth();
+    EXPECT_TRUE(t.landed);
+    EXPECT_FALSE(t.motors_on);
+    EXPECT_FALSE(t.collided);
+    EXPECT_LT(t.position.head<2>().norm(), 0.2);
+}
+
+TEST(FlightStack, EstopCutsTheMotorsAtOnce) {
+    ClosedLoop loop("arena", 6, FlightStackConfig{});
+    takeOff(loop);
+    ASSERT_TRUE(loop.stack().estop());
+    loop.runFor(0.0025);
+    EXPECT_FALSE(loop.stack().status().command.armed);
+    EXPECT_EQ(loop.stack().goTo({1, 0, 1.5}).error, "state estopped");
+    EXPECT_EQ(loop.stack().takeoff(1.5).error, "state estopped");
+    loop.runFor(3.0);
+    EXPECT_FALSE(loop.stack().status().command.armed);
+    ASSERT_TRUE(loop.stack().clearEstop());
+    EXPECT_EQ(loop.stack().state(), FlightState::Landed);
+}
+
+TEST(FlightStack, LocalisationErrorCoastsOnTheImu) {
+    ClosedLoop loop("arena", 7, FlightStackConfig{});
+    takeOff(loop);
+    loop.stack().takeEvents();
+    loop.fixes_degenerate = true;
+    loop.runFor(3.0);
+    EXPECT_TRUE(loop.stack().status().failsafes.localisation_lost);
+    EXPECT_TRUE(loop.stack().status().estimate.coasting);
+    EXPECT_TRUE(hasEvent(loop.stack().takeEvents(), "localisation error: INS only"));
+    // Three seconds on the IMU alone: the vehicle stays roughly where it was.
+    const double drift = loop.sim().groundTruth().position.head<2>().norm();
+    std::printf("[coasting] 3 s INS only: horizontal drift %.3f m\n", drift);
+    EXPECT_LT(drift, 0.4);
+    loop.fixes_degenerate = false;
+    loop.runFor(3.0);
+    EXPECT_FALSE(loop.stack().status().failsafes.localisation_lost);
+    EXPECT_TRUE(hasEvent(loop.stack().takeEvents(), "localisation restored"));
+}
+
+TEST(FlightStack, YawAndRotateTurnTheVehicle) {
+    ClosedLoop loop("arena", 8, FlightStackConfig{});
+    takeOff(loop);
+    ASSERT_TRUE(loop.stack().yaw(1.0));
+    loop.runFor(8.0);
+    EXPECT_NEAR(wrapAngle(loop.sim().groundTruth().yaw - 1.0), 0.0, 0.05);
+    ASSERT_TRUE(loop.stack().rotate(-0.5));
+    loop.runFor(6.0);
+    EXPECT_NEAR(wrapAngle(loop.sim().groundTruth().yaw - 0.5), 0.0, 0.05);
+}
+
+TEST(FlightStack, PieEyePushesAwayFromAColumnAndHoldsWhereItCleared) {
+    // Column at (2, 5), radius 0.3: a GOTO to (2, 3.6) ends 1.1 m from its surface.
+    ClosedLoop loop("arena", 9, FlightStackConfig{}, true, /*lidar=*/true);
+    takeOff(loop);
+    ASSERT_TRUE(loop.stack().goTo({2.0, 3.6, 1.5}));
+    bool breached = false;
+    loop.runUntil(loop.sim().time() + 40, [&] {
+        breached = breached || loop.stack().status().failsafes.avoidance;
+        return breached && loop.stack().state() == FlightState::Hold &&
+               !loop.stack().status().failsafes.avoidance;
+    });
+    EXPECT_TRUE(breached);
+    const auto ev = loop.stack().takeEvents();
+    EXPECT_TRUE(hasEvent(ev, "PieEye level"));
+    EXPECT_TRUE(hasEvent(ev, "PieEye clear"));
+    loop.runFor(5.0);
+    const sim::Truth t = loop.sim().groundTruth();
+    EXPECT_FALSE(t.collided);
+    // Held clear of the column: farther than the first level from its centre line.
+    EXPECT_GT(std::hypot(t.position.x() - 2.0, t.position.y() - 5.0) - 0.3, 1.2);
+    // The setpoint became the position at the clear event, not the GOTO target.
+    EXPECT_GT((loop.stack().status().setpoint.position - Eigen::Vector3d(2.0, 3.6, 1.5)).norm(),
+              0.1);
+}
+
+TEST(FlightStack, VerticalGuardRefusesAClimbIntoAnObstacle) {
+    ClosedLoop loop("arena", 10, FlightStackConfig{});
+    takeOff(loop);
+    const Eigen::Vector3d p = loop.stack().status().estimate.position;
+    loop.stack().setObstaclePoints({p + Eigen::Vector3d(0.1, 0, 0.7)});  // a beam 0.4 m over
+    loop.runFor(0.05);
+    EXPECT_TRUE(loop.stack().status().vertical.climb_blocked);
+    const auto r = loop.stack().move({0, 0, 1.0});
+    EXPECT_FALSE(r);
+    EXPECT_NE(r.error.find("blocked climb"), std::string::npos);
+    EXPECT_TRUE(loop.stack().move({0, 0, -0.5}));
+}
+
+TEST(Frames, ControlConventionMatchesTheSimulator) {
+    for (double r : {-0.3, 0.0, 0.2})
+        for (double p : {-0.25, 0.1})
+            for (double y : {-2.0, 0.5, 3.0})
+                EXPECT_LT((bodyToWorld(r, p, y) - sim::bodyToWorld(r, p, y)).norm(), 1e-12);
+    double roll = 0, pitch = 0;
+    tiltToRollPitch(0.1, 0, 0, roll, pitch);  // lean to +x
+    EXPECT_GT((bodyToWorld(roll, pitch, 0) * Eigen::Vector3d::UnitZ()).x(), 0);
+    tiltToRollPitch(0, 0.1, 0, roll, pitch);  // lean to +y
+    EXPECT_GT((bodyToWorld(roll, pitch, 0) * Eigen::Vector3d::UnitZ()).y(), 0);
+    tiltToRollPitch(0.1, 0, 1.5707963, roll, pitch);  // facing +y, lean to +x = to the right
+    EXPECT_GT((bodyToWorld(roll, pitch, 1.5707963) * Eigen::Vector3d::UnitZ()).x(), 0.09);
+}
+
+}  // namespace
+}  // namespace kestrel::control
