@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <utility>
 #include <vector>
@@ -54,6 +55,10 @@ Recorder::Recorder(RecorderConfig config, format::FlightHeader header, const onb
                 .count();
     if (header.start_wall_time.empty()) header.start_wall_time = isoUtc(header.start_unix);
 
+    if (config_.directory.empty()) {
+        const char* home = std::getenv("HOME");
+        config_.directory = format::defaultLogDirectory(home ? home : "");
+    }
     std::error_code ec;
     std::filesystem::create_directories(config_.directory, ec);
     if (ec) {

@@ -10,7 +10,8 @@ kestrel_add_gtest(test_blackbox_recorder
         test_recorder_errors.cpp
         test_crash.cpp
         test_export.cpp
-    LIBS kestrel::blackbox
+        test_sim_records.cpp
+    LIBS kestrel::blackbox kestrel::sim
     TIMEOUT 60)
 target_include_directories(test_blackbox_recorder PRIVATE ${PROJECT_SOURCE_DIR}/tests/protocol/blackbox)
 add_dependencies(test_blackbox_recorder blackbox_crash_child)

@@ -155,3 +155,19 @@ TEST(BlackboxRecorder, NonSensorRecordsAreDroppedOnlyWhenNoSensorRecordIsLeft) {
     ASSERT_TRUE(r) << error;
     EXPECT_EQ(r->summary(bb::Stream::Rllc).count + st.dropped_other, 2000u);
 }
+
+TEST(BlackboxRecorder, EmptyFolderMeansTheDefaultUnderHome) {
+    TempDir dir;
+    const char* old = std::getenv("HOME");
+    const std::string saved = old ? old : "";
+    ::setenv("HOME", dir.path().c_str(), 1);
+    kestrel::onboard::SimClock clock;
+    Recorder rec(RecorderConfig{}, {}, clock, nullptr);
+    rec.stop();
+    if (old)
+        ::setenv("HOME", saved.c_str(), 1);
+    else
+        ::unsetenv("HOME");
+    EXPECT_EQ(std::filesystem::path(rec.path()).parent_path().string(),
+              dir.path() + "/.local/share/kestrel/blackbox");
+}

@@ -41,7 +41,7 @@ namespace format = protocol::blackbox;
 struct RecorderConfig {
     // Folder of the logs (kestrel-onboard --blackbox DIR); created if missing. One log per flight,
     // named by its start time (UTC): DIR/kestrel-YYYYMMDD-HHMMSS.kbb (+ "-2", "-3"... when taken).
-    // Default: format::defaultLogDirectory($HOME) = $HOME/.local/share/kestrel/blackbox.
+    // Empty = format::defaultLogDirectory($HOME) = $HOME/.local/share/kestrel/blackbox.
     std::string directory;
     std::size_t queue_bytes = 32u << 20;  // bytes; ≈ 2 min of 40 Hz scans if the disk stalls
     double commit_period_s = 0.1;         // s, in (0, 0.1]
@@ -77,6 +77,8 @@ class Recorder {
     bool recording() const { return recording_.load(std::memory_order_acquire); }
     const std::string& path() const { return path_; }  // "" if the log could not be created
     double startTime() const { return t0_; }           // s, injected clock at the flight's start
+    // s since the flight's start for an injected-clock time: the t of the Record overload.
+    double flightTime(double clock_t) const { return clock_t - t0_; }
     RecorderStats stats() const;
 
     // A record whose t is already seconds since the flight's start.
@@ -103,7 +105,6 @@ class Recorder {
     };
     void run();
     void fail(const std::string& message);
-    double flightTime(double clock_t) const { return clock_t - t0_; }
 
     RecorderConfig config_;
     const onboard::Clock& clock_;
