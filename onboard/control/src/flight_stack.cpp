@@ -168,18 +168,20 @@ sensors::VehicleCommand FlightStack::update(const sensors::SensorFrame& frame,
     }
     status_.vertical = verticalGuard(config_.vertical_guard, est.position, obstacle_points_);
 
+    // Height into the estimator once per new sonar/baro sample (not once per IMU step: the same
+    // sample repeated would be over-trusted).
+    if ((frame.sonar || frame.baro) && status_.height.healthy) {
+        const double sigma = status_.height.source == HeightSource::Sonar
+                                 ? config_.sonar_height_sigma
+                                 : config_.baro_height_sigma;
+        estimator_.addHeight(status_.height.height, sigma * sigma);
+    }
     if (frame.imu && finiteImu(*frame.imu)) {
         if (last_imu_t_ && now_ - *last_imu_t_ > config_.imu_timeout && airborne())
             emit(EventLevel::Info, "IMU restored");
         last_imu_ = *frame.imu;
         last_imu_t_ = frame.imu->t;
         estimator_.addImu(*frame.imu);
-        if (status_.height.healthy) {
-            const double sigma = status_.height.source == HeightSource::Sonar
-                                     ? config_.sonar_height_sigma
-                                     : config_.baro_height_sigma;
-            estimator_.addHeight(status_.height.height, sigma * sigma);
-        }
         controlStep(now_, *frame.imu);
         status_.failsafes.imu_lost = false;
     }
@@ -348,10 +350,8 @@ CommandResult FlightStack::takeoff(double height) {
 
 CommandResult FlightStack::land() {
     if (auto r = requireAirborne(); !r) return r;
-    const Estimate& est = estimator_.estimate();
     const Eigen::Vector3d target(planner_.current().position.x(), planner_.current().position.y(),
                                  groundZ() + config_.gear_height - config_.land_below_ground);
-    (void)est;
     planner_.goTo(now_, target);
     setState(FlightState::Land);
     emit(EventLevel::Info, "landing");

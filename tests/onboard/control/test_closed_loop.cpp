@@ -15,10 +15,12 @@ namespace {
 using testing::ClosedLoop;
 using testing::FlightScore;
 
-FlightScore flyMission(ControllerMode mode, std::uint64_t seed, bool* reached) {
+FlightScore flyMission(ControllerMode mode, std::uint64_t seed, bool* reached,
+                       const testing::SlamStandIn& slam = {}) {
     FlightStackConfig cfg;
     cfg.controller.mode = mode;
     ClosedLoop loop("arena", seed, cfg);
+    loop.slam = slam;
     loop.runFor(1.0);  // sensors settle on the ground
     EXPECT_TRUE(loop.stack().takeoff(1.5)) << loop.stack().takeoff(1.5).error;
     loop.runUntil(20.0, [&] { return loop.stack().state() == FlightState::Hold; });
@@ -31,11 +33,11 @@ FlightScore flyMission(ControllerMode mode, std::uint64_t seed, bool* reached) {
     const FlightScore s = loop.score();
     *reached = (s.final_position - Eigen::Vector3d(4.0, 0.0, 1.5)).norm() < 0.3;
     std::printf(
-        "[closed loop] controller=%s seed=%llu rmse_target_m=%.3f max_drift_m=%.3f "
-        "flight_time_s=%.1f final=(%.2f, %.2f, %.2f)\n",
-        controllerModeName(mode), static_cast<unsigned long long>(seed), s.rmse_target_m,
-        s.max_drift_m, s.flight_time_s, s.final_position.x(), s.final_position.y(),
-        s.final_position.z());
+        "[closed loop] controller=%s seed=%llu fixes=%.0fHz/%.0fmm/%.0fms rmse_target_m=%.3f "
+        "max_drift_m=%.3f flight_time_s=%.1f final=(%.2f, %.2f, %.2f)\n",
+        controllerModeName(mode), static_cast<unsigned long long>(seed), slam.rate_hz,
+        slam.sigma_xy * 1000, slam.delay_s * 1000, s.rmse_target_m, s.max_drift_m, s.flight_time_s,
+        s.final_position.x(), s.final_position.y(), s.final_position.z());
     return s;
 }
 
@@ -63,6 +65,21 @@ TEST(ClosedLoop, ThesisControllerTakeOffGotoHoldWithGusts) {
         EXPECT_FALSE(s.collided);
         EXPECT_LT(s.rmse_target_m, 1.2);  // the seed flew 0.72–1.17 m in the real hall
         EXPECT_LT(s.max_drift_m, 4.2);
+    }
+}
+
+TEST(ClosedLoop, KestrelControllerWithPoorerFixes) {
+    // 10 Hz fixes, 5 cm noise, 100 ms delay: closer to a scan matcher in a cluttered hall.
+    const testing::SlamStandIn poor{10, 0.10, 0.05, 0.01};
+    for (ControllerMode mode : {ControllerMode::Kestrel, ControllerMode::Thesis}) {
+        bool reached = false;
+        const FlightScore s = flyMission(mode, 4, &reached, poor);
+        EXPECT_TRUE(reached);
+        EXPECT_FALSE(s.collided);
+        if (mode == ControllerMode::Kestrel) {
+            EXPECT_LT(s.rmse_target_m, 0.15);
+            EXPECT_LT(s.max_drift_m, 0.45);
+        }
     }
 }
 
