@@ -21,3 +21,9 @@ target_compile_definitions(test_blackbox_recorder PRIVATE
 if(TARGET kestrel-tool)
     add_dependencies(test_blackbox_recorder kestrel-tool)
 endif()
+
+if(KESTREL_BUILD_BENCH)
+    add_executable(bench_recorder bench_recorder.cpp)
+    target_link_libraries(bench_recorder PRIVATE kestrel::blackbox)
+    kestrel_warnings(bench_recorder)
+endif()
