@@ -9,8 +9,8 @@
 //     pitch (the analogue channel's error is what the seed's loop corrected), yaw-rate channel =
 //     PID(heading error).
 //   The seed published no gain values; the defaults reproduce its "slow and safe" over-damped
-//   behaviour on the simulator: the horizontal closed loop s² + g·Kp·s + g·Ki has ζ ≈ 1.2,
-//   ωn ≈ 0.6 rad/s (see README.md).
+//   behaviour on the simulator: in the ideal model s³ + g'Kp s² + g'Ki s + g'Kii all poles are
+//   real (1.41, 0.20, 0.029 rad/s); a 1 m step takes ~8.6 s to 90 % (README.md).
 // Mode `kestrel` (default): cascade position P → velocity PID → acceleration → attitude/thrust:
 //   v_cmd = v_sp + Kp_pos·(p_sp − p);  a_cmd = a_sp + PID_vel(v_cmd − v) (clamped, anti-windup);
 //   thrust vector t = a_cmd + g·ẑ → roll/pitch from its direction at the current heading (tilt
