@@ -42,6 +42,8 @@ std::optional<std::string> validate(const FlightStackConfig& c) {
         !(c.land_below_ground >= 0))
         return "flight gear_height, touchdown_margin must be > 0, touchdown_time, "
                "land_below_ground >= 0";
+    if (!(c.blind_landing_height > 0) || !(c.blind_landing_drop > 0 && c.blind_landing_drop < 0.2))
+        return "flight blind_landing_height must be > 0 and blind_landing_drop in (0, 0.2)";
     if (!(c.sonar_height_sigma > 0) || !(c.baro_height_sigma > 0))
         return "flight height sigmas must be > 0";
     return std::nullopt;
@@ -135,7 +137,16 @@ sensors::VehicleCommand FlightStack::update(const sensors::SensorFrame& frame,
     if (frame.sonar) height_.addSonar(*frame.sonar, roll, pitch, est.velocity.z());
     if (frame.baro) height_.addBaro(*frame.baro);
     const bool height_was_healthy = status_.height.healthy;
+    const HeightSource source_before = status_.height.source;
     status_.height = height_.update(now_);
+    if (airborne() && source_before == HeightSource::Sonar &&
+        status_.height.source == HeightSource::Baro)
+        emit(EventLevel::Warning, status_.height.ramp ? "ramped floor: height from barometer"
+                                                      : "sonar out of range or lost: height from "
+                                                        "barometer");
+    if (airborne() && source_before == HeightSource::Baro &&
+        status_.height.source == HeightSource::Sonar)
+        emit(EventLevel::Info, "height from sonar again");
     if (airborne() && height_was_healthy && !status_.height.healthy)
         emit(EventLevel::Error, "height lost (sonar and barometer): descending below hover");
     if (airborne() && !height_was_healthy && status_.height.healthy && status_.height.t > 0)
@@ -254,9 +265,16 @@ void FlightStack::controlStep(double t, const sensors::ImuSample& imu) {
     const bool on_ground = std::isfinite(h.above_ground) &&
                            h.above_ground < config_.gear_height + config_.touchdown_margin;
     if (state_ == FlightState::Land) {
-        if (on_ground && std::abs(est.velocity.z()) < 0.2) {
+        // Touch-down: the sonar reads the gear height; or, landing blind (below), the vehicle
+        // stops descending although the throttle is below hover: the floor carries it.
+        const bool down = std::isfinite(h.above_ground)
+                              ? on_ground && std::abs(est.velocity.z()) < 0.2
+                              : blindLanding() && std::abs(est.velocity.z()) < 0.1;
+        if (down) {
             if (!touchdown_since_) touchdown_since_ = t;
-            if (t - *touchdown_since_ >= config_.touchdown_time) {
+            const double need =
+                std::isfinite(h.above_ground) ? config_.touchdown_time : 3 * config_.touchdown_time;
+            if (t - *touchdown_since_ >= need) {
                 setState(FlightState::Landed);
                 emit(EventLevel::Info, "landed: motors off");
                 touchdown_since_.reset();
@@ -280,7 +298,8 @@ void FlightStack::controlStep(double t, const sensors::ImuSample& imu) {
     in.pitch = imu.pitch;
     in.yaw = est.yaw;
     in.height = h.height;
-    in.airborne = !on_ground;
+    // Hover learning needs the vehicle off the floor; landing blind we cannot tell, so stop.
+    in.airborne = !on_ground && !blindLanding();
     in.setpoint = sp;
     const PieEyeResult& pe = status_.pie_eye;
     status_.failsafes.avoidance = false;
@@ -293,9 +312,19 @@ void FlightStack::controlStep(double t, const sensors::ImuSample& imu) {
         status_.failsafes.avoidance = true;
     }
     last_cmd_ = controller_.update(in);
+    if (blindLanding()) {
+        // No sonar near the floor: the baro's ground effect (Figure 6.1) would make the height
+        // loop bounce. Table 5.2's answer: throttle just below hover, a slow steady descent.
+        last_cmd_.throttle = controller_.hover() * (1.0 - config_.blind_landing_drop);
+    }
     last_cmd_t_ = t;
     status_.setpoint = sp;
     status_.terms = controller_.terms();
+}
+
+bool FlightStack::blindLanding() const {
+    return state_ == FlightState::Land && !std::isfinite(status_.height.above_ground) &&
+           estimator_.estimate().position.z() - groundZ() < config_.blind_landing_height;
 }
 
 CommandResult FlightStack::requireAirborne() const {

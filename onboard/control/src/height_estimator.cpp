@@ -167,6 +167,8 @@ HeightEstimate HeightEstimator::update(double t) {
     const double dt = std::max(0.0, t - last_update_t_);
     last_update_t_ = t;
     updateRamp(t);
+    if (!last_sonar_t_ || t - *last_sonar_t_ > config_.sonar_timeout)
+        est_.above_ground = std::nan("");  // a stale range is no range
     const bool sonar_ok = last_sonar_t_ && t - *last_sonar_t_ <= config_.sonar_timeout &&
                           std::isfinite(est_.above_ground) &&
                           est_.above_ground < config_.sonar_max_height && !est_.ramp;

@@ -212,3 +212,29 @@ TEST(Frames, ControlConventionMatchesTheSimulator) {
 
 }  // namespace
 }  // namespace kestrel::control
+
+namespace kestrel::control {
+namespace {
+
+TEST(FlightStack, SonarLossHandsOverToTheBaroAndLandingStillWorks) {
+    testing::ClosedLoop loop("arena", 12, FlightStackConfig{});
+    loop.runFor(1.0);
+    ASSERT_TRUE(loop.stack().takeoff(1.5));
+    loop.runUntil(loop.sim().time() + 20,
+                  [&] { return loop.stack().state() == FlightState::Hold; });
+    loop.stack().takeEvents();
+    loop.sim().injectFault(sim::SensorId::Sonar, sim::FaultKind::Timeout);
+    loop.runFor(3.0);
+    EXPECT_EQ(loop.stack().status().height.source, HeightSource::Baro);
+    EXPECT_TRUE(hasEvent(loop.stack().takeEvents(), "height from barometer"));
+    EXPECT_NEAR(loop.sim().groundTruth().position.z(), 1.5, 0.3);
+    ASSERT_TRUE(loop.stack().land());
+    loop.runUntil(loop.sim().time() + 40,
+                  [&] { return loop.stack().state() == FlightState::Landed; });
+    EXPECT_EQ(loop.stack().state(), FlightState::Landed);
+    EXPECT_TRUE(loop.sim().groundTruth().landed);
+    EXPECT_FALSE(loop.sim().groundTruth().collided);
+}
+
+}  // namespace
+}  // namespace kestrel::control

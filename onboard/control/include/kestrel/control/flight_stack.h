@@ -14,7 +14,9 @@
 //   Never replays a stale command: between IMU samples the last command is returned only while
 //     it is younger than imu_timeout; after that: level trim, throttle just below hover (Table
 //     5.2). VEL must be refreshed within vel_timeout or the stack holds. Height lost → throttle
-//     just below hover (controlled descent). Degenerate/absent fixes → the estimator coasts.
+//     just below hover (controlled descent). Landing without sonar: the last metre open loop,
+//     throttle just below hover, until the floor carries the vehicle. Degenerate/absent fixes → the
+//     estimator coasts.
 //   takeEvents(): operator messages (MSG) since the last call, with a level.
 // Units: SI, rad (degrees only on the wire), world frame (samples.h). Time: frame.t (injected).
 // Pure: no I/O, no threads, not thread-safe (the control loop's thread).
@@ -62,9 +64,11 @@ struct FlightStackConfig {
     double touchdown_margin = 0.06;        // m above gear height that counts as touched down
     double touchdown_time = 0.3;           // s on the ground before the motors stop
     double land_below_ground = 0.15;       // m, the landing setpoint ends this far under the feet
-    bool use_fix_z = false;                // fuse the fix's z (else z comes from the height only)
-    double sonar_height_sigma = 0.03;      // m, height measurement noise for the estimator
-    double baro_height_sigma = 0.2;        // m
+    double blind_landing_height = 1.0;  // m above the floor: landing without sonar goes open loop
+    double blind_landing_drop = 0.03;   // fraction below hover throttle for that last metre
+    bool use_fix_z = false;             // fuse the fix's z (else z comes from the height only)
+    double sonar_height_sigma = 0.03;   // m, height measurement noise for the estimator
+    double baro_height_sigma = 0.2;     // m
 };
 
 std::optional<std::string> validate(const FlightStackConfig& c);
@@ -148,6 +152,7 @@ class FlightStack {
     sensors::VehicleCommand disarmed() const;
     sensors::VehicleCommand failsafeCommand() const;
     double groundZ() const;
+    bool blindLanding() const;
     void controlStep(double t, const sensors::ImuSample& imu);
     void handleAvoidance(double t);
 
