@@ -40,6 +40,19 @@ bool fitNormal(const Eigen::Vector3f* nb, int count, Normal& out) {
         return true;
     }
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+    const Eigen::Vector3d lambda = es.eigenvalues();  // ascending
+    if (lambda(1) < 0.05 * lambda(2)) {
+        // A line, not a plane: one scan layer of a wall seen with a little tilt and noise (a
+        // hovering vehicle's map). The plane normal is then ill-defined — the smallest
+        // eigenvector may point anywhere around the line — so use the vertical plane through
+        // the line, as in the 2D case. A near-vertical line (a pole seen at several heights)
+        // constrains nothing horizontal: skip it.
+        const Eigen::Vector3d d = es.eigenvectors().col(2);
+        const Eigen::Vector3d n(-d.y(), d.x(), 0.0);
+        if (n.norm() < 0.5) return false;
+        out.n = n.normalized();
+        return true;
+    }
     out.n = es.eigenvectors().col(0);
     return out.n.head<2>().norm() >= 0.2;
 }
@@ -80,8 +93,17 @@ void KestrelSlam::reset() {
     pose_ = previous_pose_ = {};
     last_odometry_.reset();
     last_prune_.setZero();
+    matched_height_ = 0;
     sse_ = 0;
     samples_ = 0;
+}
+
+PointCloud KestrelSlam::mapPoints() const {
+    PointCloud points = map_.points();
+    const float unsquash = static_cast<float>(1.0 / config_.kestrel.vertical_scale);
+    for (auto& p : points)
+        p.z() *= unsquash;
+    return points;
 }
 
 SlamFix KestrelSlam::process(const ScanInput& input) {
@@ -103,10 +125,12 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
                 .toRotationMatrix();
         const Eigen::Vector3f t(static_cast<float>(p.x), static_cast<float>(p.y),
                                 static_cast<float>(input.height));
+        // The map lives in a space whose z is compressed by vertical_scale (see the config).
+        const Eigen::Vector3f squash(1.0f, 1.0f, static_cast<float>(c.vertical_scale));
         PointCloud out;
         out.reserve(src.size());
         for (const auto& q : src)
-            out.push_back(r * q + t);
+            out.push_back((r * q + t).cwiseProduct(squash));
         return out;
     };
     const auto finish = [&](SlamFix& f) {
@@ -126,6 +150,7 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
         if (src.empty()) return finish(fix);
         pose_ = previous_pose_ = {0, 0, input.heading};
         map_.insert(toWorld(pose_));
+        matched_height_ = input.height;
         started_ = true;
         fix.accepted = fix.inserted = true;
         return finish(fix);
@@ -228,8 +253,20 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
     previous_pose_ = pose_;
     if (!fix.accepted) {
         pose_ = prior;
+        // A vehicle that climbs or descends beyond the heights it has mapped finds nothing
+        // within the threshold: the map has no points there yet, not a wrong pose. Like the
+        // seed's insertion after 0.2 m of height change, extend the map upwards (or down) with
+        // this scan at the predicted pose; the fix stays unaccepted (the estimator coasts for a
+        // scan or two) and the next scans match against it.
+        if (matched < c.min_correspondences &&
+            std::abs(input.height - matched_height_) > c.vertical_extension) {
+            map_.insert(toWorld(pose_));
+            fix.inserted = true;
+            matched_height_ = input.height;
+        }
         return finish(fix);
     }
+    matched_height_ = input.height;
     const Pose2D deviation = between(prior, est);
     const double model_error = std::hypot(deviation.x, deviation.y) +
                                2.0 * c.reference_range * std::sin(std::abs(deviation.yaw) / 2.0);
@@ -244,7 +281,8 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
     fix.inserted = true;
     const Eigen::Vector2d xy(pose_.x, pose_.y);
     if ((xy - last_prune_).norm() > c.map_voxel) {
-        map_.removeFarFrom(Eigen::Vector3d(pose_.x, pose_.y, input.height), c.map_radius);
+        map_.removeFarFrom(Eigen::Vector3d(pose_.x, pose_.y, input.height * c.vertical_scale),
+                           c.map_radius);
         last_prune_ = xy;
     }
     return finish(fix);

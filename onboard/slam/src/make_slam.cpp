@@ -31,6 +31,8 @@ std::string validate(const SlamConfig& config) {
     positive("kestrel.map_voxel", k.map_voxel, " m");
     positive("kestrel.max_points_per_voxel", k.max_points_per_voxel, "");
     positive("kestrel.map_radius", k.map_radius, " m");
+    positive("kestrel.vertical_scale", k.vertical_scale, "");
+    if (k.vertical_scale > 1 && e.tellp() == 0) e << "kestrel.vertical_scale must be <= 1";
     positive("kestrel.initial_threshold", k.initial_threshold, " m");
     positive("kestrel.min_threshold", k.min_threshold, " m");
     positive("kestrel.max_iterations", k.max_iterations, "");

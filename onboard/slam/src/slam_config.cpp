@@ -50,6 +50,10 @@ std::string setConfigValue(SlamConfig& c, const std::string& key, const std::str
         k.min_point_spacing = v;
     else if (key == "kestrel.map_radius")
         k.map_radius = v;
+    else if (key == "kestrel.vertical_scale")
+        k.vertical_scale = v;
+    else if (key == "kestrel.vertical_extension")
+        k.vertical_extension = v;
     else if (key == "kestrel.neighbours")
         return integer(k.neighbours);
     else if (key == "kestrel.initial_threshold")

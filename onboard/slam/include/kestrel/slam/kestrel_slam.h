@@ -33,7 +33,7 @@ class KestrelSlam final : public SlamEngine {
     std::string_view mode() const override { return "kestrel"; }
     SlamFix process(const ScanInput& input) override;
     std::size_t mapSize() const override { return map_.pointCount(); }
-    PointCloud mapPoints() const override { return map_.points(); }
+    PointCloud mapPoints() const override;
     void reset() override;
     const VoxelMap& map() const { return map_; }
 
@@ -45,6 +45,7 @@ class KestrelSlam final : public SlamEngine {
     double last_heading_ = 0;
     std::optional<Pose2D> last_odometry_;
     Eigen::Vector2d last_prune_ = Eigen::Vector2d::Zero();
+    double matched_height_ = 0;  // m, height of the last scan that matched the map
     double sse_ = 0;  // adaptive threshold statistics
     int samples_ = 0;
 };

@@ -54,12 +54,23 @@ struct KestrelConfig {
     int max_points_per_voxel = 20;    // points kept per map voxel
     double min_point_spacing = 0.04;  // m; a new point this close to a voxel's point is not stored
     double map_radius = 100;          // m; voxels farther than this from the vehicle are removed
-    int neighbours = 6;               // map points used to fit the local line/plane
-    double initial_threshold = 0.5;   // m; correspondence distance before any motion statistics
-    double min_threshold = 0.1;       // m; smallest adaptive correspondence distance
-    double min_motion = 0.01;         // m; prior errors below this do not update the threshold
-    double reference_range = 10;      // m; lever arm converting a yaw error into metres
-    int max_iterations = 30;          // Gauss-Newton cap
+    // Matching happens in a space whose z is multiplied by this (0 < s <= 1): a wall seen from
+    // 1 m higher than where it was mapped is then 1·s m away. Smaller values keep a climbing
+    // vehicle matched against walls mapped lower down, but match geometry that changes with
+    // height (the seed's auditorium) across heights, so the degeneracy flag no longer catches
+    // it: measured on the simulated arena take-off, 1 → no match from 1.4 m up without
+    // vertical_extension; 0.05 → within 1.5 cm, but the ramp/tiered-room degeneracy tests fail.
+    // Default 1 (plain 3D distances); climbs are handled by vertical_extension.
+    double vertical_scale = 1.0;
+    // m; a scan that finds no map at all and is more than this above or below the last scan
+    // that matched is inserted at the predicted pose (the map grows into new heights).
+    double vertical_extension = 0.15;
+    int neighbours = 6;                   // map points used to fit the local line/plane
+    double initial_threshold = 0.5;       // m; correspondence distance before any motion statistics
+    double min_threshold = 0.1;           // m; smallest adaptive correspondence distance
+    double min_motion = 0.01;             // m; prior errors below this do not update the threshold
+    double reference_range = 10;          // m; lever arm converting a yaw error into metres
+    int max_iterations = 30;              // Gauss-Newton cap
     double converged_translation = 1e-4;  // m; stop when the increment is below both
     double converged_yaw = 1e-5;          // rad
     double prior_sigma_xy = 0;   // m; > 0: the motion prior also enters as a soft constraint
