@@ -4,10 +4,13 @@ add_library(kestrel_daemon STATIC
     options.cpp
     idle_vehicle.cpp
     sim_backend.cpp
+    vehicle_stack.cpp
+    flight_report.cpp
     daemon.cpp
 )
 target_include_directories(kestrel_daemon PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(kestrel_daemon PUBLIC kestrel::server kestrel::protocol kestrel::sim)
+target_link_libraries(kestrel_daemon PUBLIC kestrel::server kestrel::protocol kestrel::sim
+    kestrel::control kestrel::slam kestrel::mission)
 kestrel_warnings(kestrel_daemon)
 
 add_executable(kestrel-onboard main.cpp)

@@ -114,48 +114,52 @@ int Daemon::run() {
 
     // STREAM scan|map on|off: per-session subscriptions to what the backend produces.
     const std::set<std::string> streams = backend->streams();
-    dispatcher.registerHandler(
-        "STREAM", [&rllc_server, streams](const server::SessionInfo& session,
-                                          const rllc::Message& m) {
-            const std::string& stream = m.args[0];
-            const std::string& state = m.args[1];
-            if (stream != "scan" && stream != "map") {
-                return server::DispatchResult::reply(rllc::makeErr(
-                    rllc::ErrorCode::Range, "unknown stream '" + stream + "' (scan|map)"));
-            }
-            if (state != "on" && state != "off") {
-                return server::DispatchResult::reply(rllc::makeErr(
-                    rllc::ErrorCode::Range, "stream state must be on or off, got '" + state + "'"));
-            }
-            if (state == "on" && streams.count(stream) == 0) {
-                return server::DispatchResult::reply(rllc::makeErr(
-                    rllc::ErrorCode::Unsupported,
-                    "this daemon produces no " + stream + " stream (" +
-                        (stream == "map" ? "no SLAM running" : "no LiDAR source") + ")"));
-            }
-            rllc_server.setStream(session.id, stream, state == "on");
-            return server::DispatchResult::reply(rllc::makeOk("STREAM", {stream, state}));
-        });
+    dispatcher.registerHandler("STREAM", [&rllc_server, streams](const server::SessionInfo& session,
+                                                                 const rllc::Message& m) {
+        const std::string& stream = m.args[0];
+        const std::string& state = m.args[1];
+        if (stream != "scan" && stream != "map") {
+            return server::DispatchResult::reply(rllc::makeErr(
+                rllc::ErrorCode::Range, "unknown stream '" + stream + "' (scan|map)"));
+        }
+        if (state != "on" && state != "off") {
+            return server::DispatchResult::reply(rllc::makeErr(
+                rllc::ErrorCode::Range, "stream state must be on or off, got '" + state + "'"));
+        }
+        if (state == "on" && streams.count(stream) == 0) {
+            return server::DispatchResult::reply(
+                rllc::makeErr(rllc::ErrorCode::Unsupported,
+                              "this daemon produces no " + stream + " stream (" +
+                                  (stream == "map" ? "no SLAM running" : "no LiDAR source") + ")"));
+        }
+        rllc_server.setStream(session.id, stream, state == "on");
+        return server::DispatchResult::reply(rllc::makeOk("STREAM", {stream, state}));
+    });
     backend->setPublisher([&rllc_server](const std::string& stream, const rllc::Message& m) {
         rllc_server.broadcastStream(stream, m);
     });
 
-    // 3. Listen.
-    asio::ip::tcp::endpoint bound;
-    try {
-        bound = rllc_server.listen(asio::ip::tcp::endpoint(
-            asio::ip::make_address(options_.listen.host), options_.listen.port));
-    } catch (const std::exception& e) {
-        logError("Server", "cannot listen on " + options_.listen.host + ":" +
-                               std::to_string(options_.listen.port) + ": " + e.what());
-        return kExitFailure;
+    // 3. Listen (not when headless: a mission flown on its own).
+    std::string port = "none";
+    if (!options_.headless) {
+        asio::ip::tcp::endpoint bound;
+        try {
+            bound = rllc_server.listen(asio::ip::tcp::endpoint(
+                asio::ip::make_address(options_.listen.host), options_.listen.port));
+        } catch (const std::exception& e) {
+            logError("Server", "cannot listen on " + options_.listen.host + ":" +
+                                   std::to_string(options_.listen.port) + ": " + e.what());
+            return kExitFailure;
+        }
+        const std::string host = bound.address().is_v6() ? "[" + bound.address().to_string() + "]"
+                                                         : bound.address().to_string();
+        port = std::to_string(bound.port());
+        std::printf("listening %s:%s\n", host.c_str(), port.c_str());
+        std::fflush(stdout);
+        messenger.info("Server", "Server Started on port " + port);
+    } else {
+        messenger.info("Server", "Headless: no RLLC server");
     }
-    const std::string host = bound.address().is_v6() ? "[" + bound.address().to_string() + "]"
-                                                     : bound.address().to_string();
-    const std::string port = std::to_string(bound.port());
-    std::printf("listening %s:%s\n", host.c_str(), port.c_str());
-    std::fflush(stdout);
-    messenger.info("Server", "Server Started on port " + port);
 
     // 4. Run: I/O thread, backend threads, main loop here.
     std::thread io_thread([&io] {
@@ -165,14 +169,20 @@ int Daemon::run() {
             logError("Server", std::string("I/O thread stopped by an exception: ") + e.what());
         }
     });
-    broadcaster.start();
-    messenger.info("Broadcaster", "Broadcaster started on port " + port + " (TEL at " +
-                                      rllc::formatNumber(options_.telemetry_hz, 1) + " Hz)");
+    if (!options_.headless) {
+        broadcaster.start();
+        messenger.info("Broadcaster", "Broadcaster started on port " + port + " (TEL at " +
+                                          rllc::formatNumber(options_.telemetry_hz, 1) + " Hz)");
+    }
     backend->start();
 
     std::string why = "duration reached";
     for (;;) {
         if (options_.duration_s && clock.now() >= *options_.duration_s) break;
+        if (const auto done = backend->finished()) {
+            why = *done;
+            break;
+        }
         double wait_s = 0.1;
         if (options_.duration_s) wait_s = std::min(wait_s, *options_.duration_s - clock.now());
         timespec timeout{};
@@ -215,7 +225,26 @@ int Daemon::run() {
     if (!backend_summary.empty()) {
         std::fprintf(stderr, "kestrel-onboard: summary: %s\n", backend_summary.c_str());
     }
-    return kExitOk;
+    int rc = kExitOk;
+    if (const auto report = backend->flightReport()) {
+        if (options_.headless || options_.mission) {
+            std::fputs(report->tableText().c_str(), options_.headless ? stdout : stderr);
+        }
+        if (options_.report) {
+            std::FILE* f = std::fopen(options_.report->c_str(), "w");
+            const std::string json = report->toJson();
+            if (!f || std::fwrite(json.data(), 1, json.size(), f) != json.size() ||
+                std::fclose(f) != 0) {
+                logError("Daemon", "cannot write the report to " + *options_.report);
+                rc = kExitFailure;
+            } else {
+                std::fprintf(options_.headless ? stdout : stderr, "report written to %s\n",
+                             options_.report->c_str());
+            }
+        }
+        if (options_.mission && !report->completed) rc = kExitFailure;
+    }
+    return rc;
 }
 
 }  // namespace kestrel::daemon

@@ -9,8 +9,8 @@
 
 #include "daemon.h"
 #include "idle_vehicle.h"
-#include "sim_backend.h"
 #include "options.h"
+#include "sim_backend.h"
 
 #ifndef KESTREL_VERSION
 #error "KESTREL_VERSION must be defined by the build"
@@ -47,10 +47,19 @@ int main(int argc, char** argv) {
                          cl.options.sim_scenario->c_str(), error.c_str());
             return kestrel::daemon::kExitUsage;
         }
+        std::optional<kestrel::mission::MissionScript> mission;
+        if (cl.options.mission) {
+            mission = kestrel::mission::loadMission(*cl.options.mission, &error);
+            if (!mission) {
+                std::fprintf(stderr, "kestrel-onboard: --mission: %s\n", error.c_str());
+                return kestrel::daemon::kExitUsage;
+            }
+        }
         // Build once here so a scenario the simulator refuses fails before we listen.
         auto backend = std::make_shared<std::unique_ptr<kestrel::daemon::VehicleBackend>>();
         try {
-            *backend = std::make_unique<kestrel::daemon::SimBackend>(*scenario, cl.options);
+            *backend =
+                std::make_unique<kestrel::daemon::SimBackend>(*scenario, cl.options, mission);
         } catch (const std::exception& e) {
             std::fprintf(stderr, "kestrel-onboard: --sim %s: %s\n",
                          cl.options.sim_scenario->c_str(), e.what());

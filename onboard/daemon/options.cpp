@@ -187,7 +187,8 @@ CommandLine parseCommandLine(const std::vector<std::string>& args,
             } else {
                 const auto x = rllc::parseNumber(*v);
                 if (!x || !(*x > 0) || *x > 1000) {
-                    return failure("--speed '" + *v + "': expected a factor from 0 to 1000, or max");
+                    return failure("--speed '" + *v +
+                                   "': expected a factor from 0 to 1000, or max");
                 }
                 o.sim_speed = *x;
             }
@@ -198,6 +199,23 @@ CommandLine parseCommandLine(const std::vector<std::string>& args,
             const auto fault = parseFaultOption(*v, &error);
             if (!fault) return failure("--fault '" + *v + "': " + error);
             o.sim_faults.push_back(*fault);
+        } else if (name == "--controller" || name == "--slam") {
+            const auto v = value();
+            if (!v || (*v != "kestrel" && *v != "thesis")) {
+                return failure(name + " needs kestrel or thesis");
+            }
+            (name == "--controller" ? o.controller : o.slam_mode) = *v;
+        } else if (name == "--mission") {
+            const auto v = value();
+            if (!v || v->empty()) return failure("--mission needs a mission file");
+            o.mission = *v;
+        } else if (name == "--report") {
+            const auto v = value();
+            if (!v || v->empty()) return failure("--report needs a file path");
+            o.report = *v;
+        } else if (name == "--headless") {
+            if (inline_value) return failure("--headless takes no value");
+            o.headless = true;
         } else if (name == "--log-level") {
             const auto v = value();
             if (!v) return failure("--log-level needs debug|info|warning|error");
@@ -211,8 +229,13 @@ CommandLine parseCommandLine(const std::vector<std::string>& args,
         }
     }
     if (cl.action != CommandLine::Action::Run) return cl;
-    if (!o.sim_scenario && (seen_sim_only || !o.sim_faults.empty())) {
-        return failure("--seed, --speed and --fault need --sim");
+    if (!o.sim_scenario && (seen_sim_only || !o.sim_faults.empty() || o.mission || o.report)) {
+        return failure("--seed, --speed, --fault, --mission and --report need --sim");
+    }
+    if (o.headless && !o.mission) {
+        return failure(
+            "--headless needs --mission (with no server and no mission there is "
+            "nothing to do)");
     }
     if (o.key_file.empty()) {
         if (!home || home->empty()) {
@@ -250,12 +273,23 @@ Options:
   --duration SECONDS    run this long, then shut down cleanly and print a summary on stderr
                         (default: until SIGINT or SIGTERM).
   --telemetry-hz HZ     TEL broadcast rate, 20 to 200 Hz (default 25).
+  --controller MODE     flight controller: kestrel (default) or thesis (the seed's PID
+                        structure, for comparison).
+  --slam MODE           SLAM: kestrel (default) or thesis (the seed's algorithm).
+  --mission FILE        fly a mission script (RLLC commands plus WAIT; see
+                        resources/missions/) through the same dispatcher as the link, as the
+                        pilot; the daemon stops once it is done and the vehicle has landed
+                        (needs --sim).
+  --headless            with --mission: run without the RLLC server and print the flight's
+                        summary (the seed's Table 7.1) on stdout.
+  --report FILE         write the flight's figures as JSON (needs --sim).
   --log-level LEVEL     stderr log threshold: debug, info, warning or error (default info).
   --help                print this help and exit.
   --version             print the version and exit.
 
-Values may also be given as --option=value. Exit status: 0 after a clean shutdown, 1 when the
-daemon cannot run (e.g. the address is in use), 2 for bad options or a refused key file.
+Values may also be given as --option=value. Exit status: 0 after a clean shutdown (or a completed
+mission), 1 when the daemon cannot run (e.g. the address is in use) or a mission failed, 2 for
+bad options, a refused key file, or a scenario or mission file that does not load.
 )";
 }
 

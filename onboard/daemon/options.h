@@ -8,6 +8,9 @@
 //   --seed N               simulator seed (default 1)
 //   --speed X|max          simulation speed: X times real time (default 1) or as fast as possible
 //   --fault S:K:AT         scheduled simulator fault (sensor, kind, simulation time in s)
+//   --controller M         kestrel|thesis; --slam M: kestrel|thesis
+//   --mission FILE         run a mission script; the daemon stops when it is done
+//   --headless             no RLLC server (a mission run on its own); --report FILE (JSON)
 //   --duration SECONDS     run this long, then shut down cleanly and print a summary
 //   --telemetry-hz HZ      TEL rate, 20..200 Hz (default 25; RLLC requires >= 20 Hz)
 //   --log-level LEVEL      debug|info|warning|error (default info)
@@ -45,6 +48,11 @@ struct Options {
     std::uint64_t sim_seed = 1;               // --seed
     std::optional<double> sim_speed = 1.0;    // × real time; nullopt = max
     std::vector<FaultOption> sim_faults;      // --fault
+    std::string controller = "kestrel";       // --controller kestrel|thesis
+    std::string slam_mode = "kestrel";        // --slam kestrel|thesis
+    std::optional<std::string> mission;       // --mission FILE (needs --sim)
+    bool headless = false;                    // --headless: no RLLC server; summary on stdout
+    std::optional<std::string> report;        // --report FILE: the flight's figures as JSON
     std::optional<double> duration_s;         // s, > 0
     double telemetry_hz = 25.0;               // Hz, [kMinTelemetryHz, kMaxTelemetryHz]
     server::LogLevel log_level = server::LogLevel::Info;

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 #include "kestrel/protocol/message.h"
@@ -12,7 +13,10 @@
 namespace kestrel::daemon {
 namespace {
 
-constexpr double kRadToDeg = 180.0 / M_PI;
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+// A mission that has not finished after this much simulated time has failed.
+constexpr double kMissionTimeLimitS = 1800;
 
 sim::SimulatorConfig configFor(const sim::Scenario& scenario, const Options& options) {
     sim::SimulatorConfig base;
@@ -28,12 +32,44 @@ sim::SimulatorConfig configFor(const sim::Scenario& scenario, const Options& opt
 
 rllc::Level levelFor(sim::EventLevel level) {
     switch (level) {
-        case sim::EventLevel::Info: return rllc::Level::Info;
-        case sim::EventLevel::Warning: return rllc::Level::Warning;
-        case sim::EventLevel::Error: return rllc::Level::Error;
-        case sim::EventLevel::Fatal: return rllc::Level::Fatal;
+        case sim::EventLevel::Info:
+            return rllc::Level::Info;
+        case sim::EventLevel::Warning:
+            return rllc::Level::Warning;
+        case sim::EventLevel::Error:
+            return rllc::Level::Error;
+        case sim::EventLevel::Fatal:
+            return rllc::Level::Fatal;
     }
     return rllc::Level::Info;
+}
+
+rllc::Level levelFor(control::EventLevel level) {
+    switch (level) {
+        case control::EventLevel::Info:
+            return rllc::Level::Info;
+        case control::EventLevel::Warning:
+            return rllc::Level::Warning;
+        case control::EventLevel::Error:
+            return rllc::Level::Error;
+    }
+    return rllc::Level::Info;
+}
+
+// "state not airborne" → ERR state not airborne.
+rllc::Message refusal(const std::string& error) {
+    const auto space = error.find(' ');
+    const std::string code = error.substr(0, space);
+    const std::string text = space == std::string::npos ? "refused" : error.substr(space + 1);
+    return rllc::makeErr(rllc::errorCodeFromString(code).value_or(rllc::ErrorCode::State), text);
+}
+
+double arg(const rllc::Message& m, std::size_t i) {
+    return rllc::parseNumber(m.args.at(i)).value_or(0);  // the parser validated Number fields
+}
+
+bool airborneState(control::FlightState s) {
+    return s != control::FlightState::Landed && s != control::FlightState::EStop;
 }
 
 }  // namespace
@@ -42,62 +78,208 @@ std::optional<sim::Scenario> loadSimScenario(const std::string& name_or_path, st
     return sim::loadScenario(name_or_path, error);
 }
 
-SimBackend::SimBackend(const sim::Scenario& scenario, const Options& options)
+VehicleStackConfig stackConfigFor(const sim::Scenario& scenario, const Options& options) {
+    VehicleStackConfig c;
+    c.slam_mode = options.slam_mode;
+    const auto mode = control::parseControllerMode(options.controller);
+    if (!mode) throw std::invalid_argument("unknown controller '" + options.controller + "'");
+    c.flight.controller.mode = *mode;
+    if (scenario.geofence) {
+        control::Geofence g;
+        g.min = scenario.geofence->min();
+        g.max = scenario.geofence->max();
+        c.flight.geofence = g;
+    }
+    return c;
+}
+
+SimBackend::SimBackend(const sim::Scenario& scenario, const Options& options,
+                       std::optional<mission::MissionScript> mission)
     : scenario_name_(scenario.name),
       options_(options),
-      sim_(sim::buildWorld(scenario), configFor(scenario, options)) {
+      sim_(sim::buildWorld(scenario), configFor(scenario, options)),
+      stack_(stackConfigFor(scenario, options)) {
+    if (mission) mission_.emplace(std::move(*mission));
     snapshot_.truth = sim_.groundTruth();
 }
 
-SimBackend::~SimBackend() { stop(); }
+SimBackend::~SimBackend() {
+    stop();
+}
+
+server::DispatchResult SimBackend::vehicleCommand(const rllc::Message& m) {
+    using control::FlightStack;
+    std::function<control::CommandResult(FlightStack&)> action;
+    const std::string& v = m.verb;
+    if (v == "TAKEOFF") {
+        action = [h = arg(m, 0)](FlightStack& f) { return f.takeoff(h); };
+    } else if (v == "LAND") {
+        action = [](FlightStack& f) { return f.land(); };
+    } else if (v == "HOLD") {
+        action = [](FlightStack& f) { return f.hold(); };
+    } else if (v == "GOTO") {
+        action = [p = Eigen::Vector3d(arg(m, 0), arg(m, 1), arg(m, 2))](FlightStack& f) {
+            return f.goTo(p);
+        };
+    } else if (v == "MOVE") {
+        action = [d = Eigen::Vector3d(arg(m, 0), arg(m, 1), arg(m, 2))](FlightStack& f) {
+            return f.move(d);
+        };
+    } else if (v == "YAW") {
+        action = [y = arg(m, 0) * kDegToRad](FlightStack& f) { return f.yaw(y); };
+    } else if (v == "ROTATE") {
+        action = [d = arg(m, 0) * kDegToRad](FlightStack& f) { return f.rotate(d); };
+    } else if (v == "VEL") {
+        action = [vx = arg(m, 0), vy = arg(m, 1), vz = arg(m, 2),
+                  r = arg(m, 3) * kDegToRad](FlightStack& f) { return f.vel(vx, vy, vz, r); };
+    } else if (v == "ESTOP") {
+        if (m.args.at(0) != "CONFIRM") {
+            return server::DispatchResult::reply(rllc::makeErr(
+                rllc::ErrorCode::Syntax, "ESTOP needs the literal word CONFIRM: ESTOP CONFIRM"));
+        }
+        action = [](FlightStack& f) { return f.estop(); };
+    } else {
+        return server::DispatchResult::reply(
+            rllc::makeErr(rllc::ErrorCode::Internal, "no vehicle action for " + v));
+    }
+    const control::CommandResult r = stack_.command(action);
+    if (!r) return server::DispatchResult::reply(refusal(r.error));
+    return server::DispatchResult::reply(rllc::makeOk(v));
+}
+
+void SimBackend::registerVehicleCommands(server::CommandDispatcher& dispatcher) {
+    for (const char* verb :
+         {"TAKEOFF", "LAND", "HOLD", "GOTO", "MOVE", "YAW", "ROTATE", "VEL", "ESTOP"}) {
+        dispatcher.registerHandler(verb,
+                                   [this](const server::SessionInfo&, const rllc::Message& m) {
+                                       return vehicleCommand(m);
+                                   });
+    }
+    dispatcher.registerHandler("WAIT", [](const server::SessionInfo&, const rllc::Message&) {
+        return server::DispatchResult::reply(rllc::makeErr(
+            rllc::ErrorCode::Unsupported, "WAIT is for mission scripts (--mission), not the link"));
+    });
+    dispatcher.registerHandler(
+        "MAPSYNC", [this](const server::SessionInfo&, const rllc::Message& m) {
+            std::uint64_t from = 0;
+            if (!m.args.empty()) {
+                const auto v = rllc::parseNumber(m.args[0]);
+                if (!v || *v < 0 || std::floor(*v) != *v) {
+                    return server::DispatchResult::reply(
+                        rllc::makeErr(rllc::ErrorCode::Range, "from must be a whole number >= 0"));
+                }
+                from = static_cast<std::uint64_t>(*v);
+            }
+            server::DispatchResult result;
+            std::uint64_t next = 0;
+            {
+                std::lock_guard lock(mutex_);
+                // map_lines_ holds seq 0..next_map_seq_-1 minus what the bound dropped at the
+                // front.
+                const std::uint64_t first = next_map_seq_ - map_lines_.size();
+                next = std::max(from, first);
+                // A page at a time, so a resend never overflows the session's output queue.
+                for (; next < next_map_seq_ && result.replies.size() < kMapSyncPage; ++next) {
+                    result.replies.push_back(map_lines_[next - first]);
+                }
+            }
+            const std::size_t n = result.replies.size();
+            result.replies.push_back(
+                rllc::makeOk("MAPSYNC", {std::to_string(n), "next=" + std::to_string(next)}));
+            return result;
+        });
+}
 
 void SimBackend::attach(server::CommandDispatcher& dispatcher,
                         server::ComponentRegistry& components, server::Messenger& messenger) {
     messenger_ = &messenger;
+    dispatcher_ = &dispatcher;
     components.add("sim", [this] { return statusReport(); });
+    components.add("slam", [this] {
+        const SlamStats s = stack_.slamStats();
+        rllc::KeyValues kv;
+        const VehicleSnapshot v = stack_.snapshot();
+        kv.set("state", s.scans == 0 ? "off" : (v.coasting ? "degraded" : "ok"));
+        kv.set("rate_hz", "40");
+        kv.set("mode", stack_.config().slam_mode);
+        kv.set("scans", std::to_string(s.scans));
+        kv.set("accepted", std::to_string(s.accepted));
+        kv.set("degenerate", std::to_string(s.degenerate));
+        kv.set("map_points", std::to_string(s.map_points));
+        kv.set("update_ms_median", rllc::formatNumber(percentile(s.update_ms, 50), 3));
+        return kv;
+    });
+    components.add("control", [this] {
+        const VehicleSnapshot v = stack_.snapshot();
+        const control::ControlTerms terms = stack_.controlTerms();
+        rllc::KeyValues kv;
+        kv.set("state", "ok");
+        kv.set("rate_hz", "100");
+        kv.set("controller", v.controller);
+        kv.set("mode", control::flightStateName(v.state));
+        kv.set("height_src", v.height_source);
+        const char* axes[] = {"x", "y", "z"};
+        for (int i = 0; i < 3; ++i) {
+            const auto& t = terms.vel[i];
+            kv.set(std::string("vel_") + axes[i] + "_p", rllc::formatNumber(t.p, 4));
+            kv.set(std::string("vel_") + axes[i] + "_i", rllc::formatNumber(t.i, 4));
+            kv.set(std::string("vel_") + axes[i] + "_d", rllc::formatNumber(t.d, 4));
+            kv.set(std::string("vel_") + axes[i] + "_out", rllc::formatNumber(t.out, 4));
+        }
+        kv.set("yaw_p", rllc::formatNumber(terms.yaw.p, 4));
+        kv.set("yaw_i", rllc::formatNumber(terms.yaw.i, 4));
+        kv.set("yaw_d", rllc::formatNumber(terms.yaw.d, 4));
+        kv.set("yaw_out", rllc::formatNumber(terms.yaw.out, 4));
+        kv.set("hover", rllc::formatNumber(terms.hover, 4));
+        return kv;
+    });
+
+    registerVehicleCommands(dispatcher);
 
     // FAULT <sensor> <kind> [at]: validated here (I/O thread), applied by the sim thread.
-    dispatcher.registerHandler(
-        "FAULT", [this](const server::SessionInfo&, const rllc::Message& m) {
-            const auto sensor = sim::parseSensor(m.args[0]);
-            if (!sensor) {
+    dispatcher.registerHandler("FAULT", [this](const server::SessionInfo&, const rllc::Message& m) {
+        const auto sensor = sim::parseSensor(m.args[0]);
+        if (!sensor) {
+            return server::DispatchResult::reply(rllc::makeErr(
+                rllc::ErrorCode::Range,
+                "unknown sensor '" + m.args[0] + "' (lidar|imu|sonar|baro|dosimeter)"));
+        }
+        FaultRequest request{*sensor, std::nullopt, std::nullopt};
+        if (m.args[1] != "clear") {
+            request.kind = sim::parseFault(m.args[1]);
+            if (!request.kind) {
                 return server::DispatchResult::reply(rllc::makeErr(
-                    rllc::ErrorCode::Range, "unknown sensor '" + m.args[0] +
-                                                "' (lidar|imu|sonar|baro|dosimeter)"));
+                    rllc::ErrorCode::Range,
+                    "unknown fault kind '" + m.args[1] + "' (timeout|freeze|garbage|clear)"));
             }
-            FaultRequest request{*sensor, std::nullopt, std::nullopt};
-            if (m.args[1] != "clear") {
-                request.kind = sim::parseFault(m.args[1]);
-                if (!request.kind) {
-                    return server::DispatchResult::reply(rllc::makeErr(
-                        rllc::ErrorCode::Range, "unknown fault kind '" + m.args[1] +
-                                                    "' (timeout|freeze|garbage|clear)"));
-                }
+        }
+        if (m.args.size() > 2) {
+            const auto at = rllc::parseNumber(m.args[2]);
+            if (!at || *at < 0) {
+                return server::DispatchResult::reply(
+                    rllc::makeErr(rllc::ErrorCode::Range, "'at' must be a time >= 0 s"));
             }
-            if (m.args.size() > 2) {
-                const auto at = rllc::parseNumber(m.args[2]);
-                if (!at || *at < 0) {
-                    return server::DispatchResult::reply(
-                        rllc::makeErr(rllc::ErrorCode::Range, "'at' must be a time >= 0 s"));
-                }
-                request.at = *at;
-            }
-            {
-                std::lock_guard lock(mutex_);
-                fault_requests_.push_back(request);
-            }
-            std::vector<std::string> detail{m.args[0], m.args[1]};
-            if (request.at) detail.push_back("at=" + rllc::formatNumber(*request.at, 3));
-            return server::DispatchResult::reply(rllc::makeOk("FAULT", detail));
-        });
+            request.at = *at;
+        }
+        {
+            std::lock_guard lock(mutex_);
+            fault_requests_.push_back(request);
+        }
+        std::vector<std::string> detail{m.args[0], m.args[1]};
+        if (request.at) detail.push_back("at=" + rllc::formatNumber(*request.at, 3));
+        return server::DispatchResult::reply(rllc::makeOk("FAULT", detail));
+    });
 
     const std::string speed =
         options_.sim_speed ? rllc::formatNumber(*options_.sim_speed, 2) + "x" : "max";
     messenger.info("Sim", "Start-Up - Simulator: scenario '" + scenario_name_ + "', seed " +
                               std::to_string(options_.sim_seed) + ", speed " + speed);
-    messenger.warning("Sim",
-                      "No flight stack yet (estimator, SLAM and control are not built in): the "
-                      "vehicle stays disarmed on its take-off mark; TEL est=none");
+    messenger.info("Control", "Start-Up - Flight stack: controller " + options_.controller +
+                                  ", SLAM " + options_.slam_mode);
+    if (mission_) {
+        messenger.info("Mission", "Mission '" + mission_->script().name + "' loaded: " +
+                                      std::to_string(mission_->script().steps.size()) + " steps");
+    }
 }
 
 void SimBackend::start() {
@@ -111,25 +293,82 @@ void SimBackend::stop() {
     if (thread_.joinable()) thread_.join();
 }
 
+std::optional<std::string> SimBackend::finished() const {
+    std::lock_guard lock(mutex_);
+    return finished_;
+}
+
+void SimBackend::stepMission(double t) {
+    if (!mission_ || !dispatcher_) return;
+    {
+        std::lock_guard lock(mutex_);
+        if (finished_) return;
+    }
+    if (!mission_->finished()) {
+        mission::MissionProgress progress;
+        progress.ready = stack_.ready();
+        progress.target_reached = stack_.targetReached();
+        const mission::MissionStep* step = mission_->current();
+        if (auto command = mission_->poll(t, progress)) {
+            // The same dispatcher as the network, as the pilot.
+            const server::DispatchResult r =
+                dispatcher_->dispatch(server::SessionInfo{0, rllc::Role::Pilot}, *command);
+            const rllc::Message reply = r.replies.empty()
+                                            ? rllc::makeErr(rllc::ErrorCode::Internal, "no reply")
+                                            : r.replies.front();
+            if (messenger_) {
+                messenger_->info("Mission", "line " + std::to_string(step->line) + ": " +
+                                                rllc::formatLine(*command) + " → " +
+                                                rllc::formatLine(reply));
+            }
+            mission_->onReply(t, reply);
+        }
+        if (mission_->failed() && messenger_) {
+            messenger_->error("Mission", "Mission failed: " + mission_->failure());
+        }
+    }
+    const bool landed = stack_.snapshot().state == control::FlightState::Landed;
+    std::optional<std::string> done;
+    if (mission_->failed()) {
+        done = "mission failed: " + mission_->failure();
+    } else if (mission_->completed() && landed) {
+        done = "mission complete";
+    } else if (t > kMissionTimeLimitS) {
+        done = "mission failed: not finished after " + rllc::formatNumber(kMissionTimeLimitS, 0) +
+               " s of simulated time";
+    } else if (sim_.groundTruth().collided) {
+        done = "mission failed: collision";
+    }
+    if (done) {
+        if (messenger_) messenger_->info("Mission", *done);
+        std::lock_guard lock(mutex_);
+        finished_ = done;
+    }
+}
+
 void SimBackend::loop() {
     using Clock = std::chrono::steady_clock;
     SimPacer pacer(options_.sim_speed, sim_.stepDt());
     const auto wall0 = Clock::now();
     auto wall = [&] { return std::chrono::duration<double>(Clock::now() - wall0).count(); };
 
-    // No flight stack yet: motors off. This is a fresh command every step, not a replay.
-    sensors::VehicleCommand command;
+    sensors::VehicleCommand command;  // the stack's answer to the last frame (motors off first)
     command.armed = false;
-    command.throttle = 0;
-
     Snapshot local;
     std::optional<sensors::LidarScan> latest_scan;
     double last_scan_wall = -1.0;
+    bool collided = false;
+    control::Failsafes seen;
+
     while (!stop_.load(std::memory_order_relaxed)) {
         std::deque<FaultRequest> requests;
         {
             std::lock_guard lock(mutex_);
             requests.swap(fault_requests_);
+            if (finished_) {
+                // The mission is over: keep the last state, do not fly on.
+                requests.clear();
+            }
         }
         for (const auto& r : requests) {
             if (r.kind) {
@@ -138,29 +377,60 @@ void SimBackend::loop() {
                 sim_.clearFault(r.sensor);
             }
         }
-
-        const std::uint64_t due = pacer.stepsDue(wall(), sim_.time());
-        for (std::uint64_t i = 0; i < due && !stop_.load(std::memory_order_relaxed); ++i) {
-            command.t = sim_.time();
-            const sensors::SensorFrame frame = sim_.step(command);
-            if (frame.lidar) latest_scan = frame.lidar;
-            if (frame.imu) {
-                local.roll = frame.imu->roll;
-                local.pitch = frame.imu->pitch;
-                local.yaw = frame.imu->yaw;
-                local.imu_seen = true;
-            }
-            ++local.steps;
+        bool done;
+        {
+            std::lock_guard lock(mutex_);
+            done = finished_.has_value();
         }
-        // At most 10 SCAN lines per wall second, whatever the speed: the link is the limit.
+        const std::uint64_t due = done ? 0 : pacer.stepsDue(wall(), sim_.time());
+        for (std::uint64_t i = 0; i < due && !stop_.load(std::memory_order_relaxed); ++i) {
+            const sensors::SensorFrame frame = sim_.step(command);
+            const sim::Truth truth = sim_.groundTruth();
+            stack_.setBatteryVoltage(truth.battery_voltage);  // the battery monitor's reading
+            command = stack_.process(frame);
+            if (frame.lidar) latest_scan = frame.lidar;
+
+            // Evaluation only: the stack has already acted on this frame.
+            const VehicleSnapshot v = stack_.snapshot();
+            {
+                std::lock_guard lock(mutex_);
+                recorder_.sample(frame.t, airborneState(v.state) && !truth.landed, truth.position,
+                                 v.setpoint, sim_.stepDt());
+                if (frame.lidar) {
+                    if (const auto fix = stack_.lastFix(); fix && fix->accepted) {
+                        recorder_.fix({fix->x, fix->y}, fix->yaw, truth.position.head<2>(),
+                                      truth.yaw);
+                    }
+                }
+                auto note = [&](bool now, bool& before, const char* name) {
+                    if (now && !before) recorder_.failsafe(name);
+                    before = before || now;
+                };
+                note(v.failsafes.imu_lost, seen.imu_lost, "imu_lost");
+                note(v.failsafes.height_lost, seen.height_lost, "height_lost");
+                note(v.failsafes.localisation_lost, seen.localisation_lost, "localisation_lost");
+                note(v.failsafes.avoidance, seen.avoidance, "pie_eye_avoidance");
+                if (truth.collided && !collided) recorder_.collision();
+            }
+            collided = truth.collided;
+            ++local.steps;
+            stepMission(frame.t);
+            {
+                std::lock_guard lock(mutex_);
+                if (finished_) break;
+            }
+        }
         if (latest_scan && publisher_ && wall() - last_scan_wall >= kScanPeriodS) {
-            publishScan(*latest_scan, local);
+            publishScan(*latest_scan);
             last_scan_wall = wall();
             latest_scan.reset();
         }
-        for (const auto& e : sim_.takeEvents()) {
-            if (messenger_) {
+        publishMap();
+        if (messenger_) {
+            for (const auto& e : sim_.takeEvents())
                 messenger_->post(levelFor(e.level), "Sim", e.text);
+            for (const auto& e : stack_.takeEvents()) {
+                messenger_->post(levelFor(e.level), "Control", e.text);
             }
         }
         local.t = sim_.time();
@@ -177,13 +447,16 @@ void SimBackend::loop() {
     }
 }
 
-void SimBackend::publishScan(const sensors::LidarScan& scan, const Snapshot& pose) const {
+void SimBackend::publishScan(const sensors::LidarScan& scan) {
+    const VehicleSnapshot v = stack_.snapshot();
     rllc::ScanLine line;
     line.t = scan.t;
-    // The reported pose (TEL): the take-off mark, attitude from the orientation sensor.
-    line.roll = pose.roll * kRadToDeg;
-    line.pitch = pose.pitch * kRadToDeg;
-    line.yaw = pose.yaw * kRadToDeg;
+    line.x = v.position.x();
+    line.y = v.position.y();
+    line.z = v.position.z();
+    line.roll = v.roll * kRadToDeg;
+    line.pitch = v.pitch * kRadToDeg;
+    line.yaw = v.yaw * kRadToDeg;
     line.first = scan.first_bearing * kRadToDeg;
     line.step = scan.bearing_step * kRadToDeg;
     line.ranges = scan.range;
@@ -191,11 +464,33 @@ void SimBackend::publishScan(const sensors::LidarScan& scan, const Snapshot& pos
         // Keep the line within RLLC's limit: every k-th beam.
         const std::size_t k = (line.ranges.size() + rllc::kMaxScanBeams - 1) / rllc::kMaxScanBeams;
         std::vector<float> kept;
-        for (std::size_t i = 0; i < line.ranges.size(); i += k) kept.push_back(line.ranges[i]);
+        for (std::size_t i = 0; i < line.ranges.size(); i += k)
+            kept.push_back(line.ranges[i]);
         line.ranges = std::move(kept);
         line.step *= static_cast<double>(k);
     }
     publisher_("scan", rllc::toMessage(line));
+}
+
+void SimBackend::publishMap() {
+    const auto points = stack_.takeNewMapPoints();
+    if (points.empty()) return;
+    std::vector<rllc::Message> lines;
+    {
+        std::lock_guard lock(mutex_);
+        lines = rllc::toMessages(points, next_map_seq_);
+        next_map_seq_ += lines.size();
+        map_lines_.insert(map_lines_.end(), lines.begin(), lines.end());
+        if (map_lines_.size() > kMaxMapLines) {
+            map_lines_.erase(
+                map_lines_.begin(),
+                map_lines_.begin() + static_cast<std::ptrdiff_t>(map_lines_.size() - kMaxMapLines));
+        }
+    }
+    if (publisher_) {
+        for (const auto& l : lines)
+            publisher_("map", l);
+    }
 }
 
 rllc::Telemetry SimBackend::telemetry() const {
@@ -204,17 +499,31 @@ rllc::Telemetry SimBackend::telemetry() const {
         std::lock_guard lock(mutex_);
         s = snapshot_;
     }
+    const VehicleSnapshot v = stack_.snapshot();
     rllc::Telemetry tel;
     tel.t = s.t;
-    // Landed on the take-off mark, which is the world origin; nothing moves a disarmed vehicle.
-    tel.mode = s.truth.collided ? "crashed" : "landed";
-    tel.roll = s.roll * kRadToDeg;
-    tel.pitch = s.pitch * kRadToDeg;
-    tel.yaw = s.yaw * kRadToDeg;
+    tel.mode = s.truth.collided ? "crashed" : control::flightStateName(v.state);
+    tel.x = v.position.x();
+    tel.y = v.position.y();
+    tel.z = v.position.z();
+    tel.roll = v.roll * kRadToDeg;
+    tel.pitch = v.pitch * kRadToDeg;
+    tel.yaw = v.yaw * kRadToDeg;
+    tel.tx = v.target.x();
+    tel.ty = v.target.y();
+    tel.tz = v.target.z();
     tel.battery = s.truth.battery_percent;
     tel.extra.set("source", "sim");
-    tel.extra.set("est", "none");
-    tel.extra.set("imu", s.imu_seen ? "ok" : "none");
+    tel.extra.set("est", v.coasting ? "coasting" : "slam");
+    tel.extra.set("sx", rllc::formatNumber(v.setpoint.x(), 3));
+    tel.extra.set("sy", rllc::formatNumber(v.setpoint.y(), 3));
+    tel.extra.set("sz", rllc::formatNumber(v.setpoint.z(), 3));
+    tel.extra.set("vx", rllc::formatNumber(v.velocity.x(), 3));
+    tel.extra.set("vy", rllc::formatNumber(v.velocity.y(), 3));
+    tel.extra.set("vz", rllc::formatNumber(v.velocity.z(), 3));
+    tel.extra.set("height_src", v.height_source);
+    tel.extra.set("pie", std::to_string(v.pie_eye_level));
+    tel.extra.set("degenerate", v.slam_degenerate ? "yes" : "no");
     tel.extra.set("gt_x", rllc::formatNumber(s.truth.position.x(), 3));
     tel.extra.set("gt_y", rllc::formatNumber(s.truth.position.y(), 3));
     tel.extra.set("gt_z", rllc::formatNumber(s.truth.position.z(), 3));
@@ -222,19 +531,44 @@ rllc::Telemetry SimBackend::telemetry() const {
     return tel;
 }
 
-std::string SimBackend::summary() const {
+FlightReport SimBackend::report() const {
+    FlightReport r;
     Snapshot s;
     {
         std::lock_guard lock(mutex_);
         s = snapshot_;
+        recorder_.fill(r);
+        if (mission_) {
+            r.completed = finished_ && *finished_ == "mission complete";
+            if (!r.completed) r.failure = finished_.value_or("not finished");
+        }
     }
-    const double factor = s.wall_s > 0 ? s.t / s.wall_s : 0.0;
-    return "simulated " + rllc::formatNumber(s.t, 1) + " s of '" + scenario_name_ + "' in " +
-           rllc::formatNumber(s.wall_s, 1) + " s (" + rllc::formatNumber(factor, 1) +
-           "x real time, " + std::to_string(s.steps) + " steps, seed " +
-           std::to_string(options_.sim_seed) + "); vehicle " +
-           (s.truth.collided ? "collided" : (s.truth.landed ? "landed" : "airborne")) +
-           ", battery " + rllc::formatNumber(s.truth.battery_percent, 1) + " %";
+    r.scenario = scenario_name_;
+    r.controller = options_.controller;
+    r.slam_mode = options_.slam_mode;
+    r.mission = mission_ ? mission_->script().name : "";
+    r.seed = options_.sim_seed;
+    r.sim_time_s = s.t;
+    r.wall_time_s = s.wall_s;
+    r.battery_end_percent = s.truth.battery_percent;
+    const SlamStats slam = stack_.slamStats();
+    r.slam_update_ms_median = percentile(slam.update_ms, 50);
+    r.slam_update_ms_p99 = percentile(slam.update_ms, 99);
+    r.slam_scans = slam.scans;
+    r.slam_degenerate = slam.degenerate;
+    r.map_points = slam.map_points;
+    return r;
+}
+
+std::string SimBackend::summary() const {
+    const FlightReport r = report();
+    return "simulated " + rllc::formatNumber(r.sim_time_s, 1) + " s of '" + scenario_name_ +
+           "' in " + rllc::formatNumber(r.wall_time_s, 1) + " s (" +
+           rllc::formatNumber(r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0, 1) +
+           "x real time, seed " + std::to_string(options_.sim_seed) + "); flight time " +
+           rllc::formatNumber(r.flight_time_s, 1) + " s, battery " +
+           rllc::formatNumber(r.battery_end_percent, 1) + " %, collisions " +
+           std::to_string(r.collisions);
 }
 
 rllc::KeyValues SimBackend::statusReport() const {

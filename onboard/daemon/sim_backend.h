@@ -1,23 +1,25 @@
 // SimBackend: kestrel-onboard's vehicle when it runs the built-in simulator (`--sim SCENARIO`).
 //
-// It owns the Simulator (onboard/sim) and steps it on its own thread, paced by SimPacer
-// (`--speed X|max`). The flight stack (estimator, SLAM, control) is not part of it yet, so the
-// vehicle is disarmed and stays landed on its take-off mark; what TEL reports is what the sensors
-// and the vehicle's own battery monitor say, never invented motion:
-//   - roll, pitch, yaw from the orientation sensor (IMU), heading drift included;
-//   - x y z = the take-off mark (the origin) and target = position, with `est=none` because no
-//     estimator runs yet;
-//   - battery from the simulated battery monitor;
-//   - ground truth as separate `gt_*` keys, for display and evaluation only (RLLC.md §5.3).
-// With `STREAM scan on` a session receives the latest LiDAR scan 10 times per wall second (at any
-// --speed) as SCAN, all 1080 beams, at the reported pose.
-// Simulator events (collision, battery empty, faults) become MSG lines from source `Sim`.
-// RLLC `FAULT <sensor> <kind> [at]` is accepted (pilot only, simulation only) and queued to the
-// simulation thread. `--fault SENSOR:KIND:AT` schedules faults from the command line.
+// It owns the Simulator (onboard/sim) and the VehicleStack (SLAM + flight stack) and steps them
+// together on its own thread, paced by SimPacer (`--speed X|max`): each step the simulator turns
+// the last vehicle command into sensor frames and the stack turns the frames into the next
+// command. The stack never sees ground truth.
+//   - TEL reports the stack's estimate (x y z, heading), the attitude from the orientation sensor,
+//     the planner's target, the flight state as `mode`, and the battery monitor; ground truth is
+//     published apart, as `gt_*` keys, for display and evaluation only (RLLC.md §5.3).
+//   - The vehicle commands (TAKEOFF LAND HOLD GOTO MOVE YAW ROTATE VEL ESTOP) go to the flight
+//     stack; refusals carry its reason (`ERR state not airborne`).
+//   - `STREAM scan on`: the latest LiDAR scan 10 times per wall second, all 1080 beams, at the
+//     estimated pose. `STREAM map on`: the points each SLAM map insertion adds, as MAP lines
+//     (MAPSYNC resends them).
+//   - Simulator and flight-stack events become MSG lines (sources `Sim`, `Control`).
+//   - `FAULT <sensor> <kind> [at]` and `--fault` inject simulator faults.
+//   - `--mission FILE` runs a mission script through the same dispatcher as network commands,
+//     as the pilot; when it has finished and the vehicle has landed, finished() turns true and
+//     the daemon stops. `--report FILE` writes the flight's figures as JSON (report()).
 //
-// Threads: attach/start/stop on the daemon's main thread; telemetry() and the FAULT handler on the
-// I/O thread; the simulation on the backend's own thread. Shared state is behind one mutex,
-// held only to copy a small snapshot.
+// Threads: attach/start/stop on the daemon's main thread; telemetry() and the command handlers on
+// the I/O thread; the simulation, stack and mission on the backend's own thread.
 #pragma once
 
 #include <atomic>
@@ -29,16 +31,20 @@
 #include <string>
 #include <thread>
 
+#include "flight_report.h"
+#include "kestrel/mission/mission_runner.h"
 #include "kestrel/sim/scenario.h"
 #include "kestrel/sim/simulator.h"
 #include "vehicle_backend.h"
+#include "vehicle_stack.h"
 
 namespace kestrel::daemon {
 
 class SimBackend final : public VehicleBackend, private server::VehicleStateSource {
-public:
-    // Throws std::invalid_argument when the simulator refuses the scenario or config.
-    SimBackend(const sim::Scenario& scenario, const Options& options);
+  public:
+    // Throws std::invalid_argument when the simulator or the stack refuses the configuration.
+    SimBackend(const sim::Scenario& scenario, const Options& options,
+               std::optional<mission::MissionScript> mission = std::nullopt);
     ~SimBackend() override;
 
     bool simulating() const override { return true; }
@@ -48,16 +54,17 @@ public:
     void stop() override;
     const server::VehicleStateSource& stateSource() const override { return *this; }
     std::string summary() const override;
-    std::set<std::string> streams() const override { return {"scan"}; }
+    std::set<std::string> streams() const override { return {"scan", "map"}; }
     void setPublisher(Publisher publisher) override { publisher_ = std::move(publisher); }
+    std::optional<std::string> finished() const override;
+    std::optional<FlightReport> flightReport() const override { return report(); }
 
     rllc::Telemetry telemetry() const override;
+    FlightReport report() const;
 
-private:
+  private:
     struct Snapshot {
-        double t = 0;                         // s, simulation time
-        double roll = 0, pitch = 0, yaw = 0;  // rad, from the last IMU sample
-        bool imu_seen = false;
+        double t = 0;  // s, simulation time
         sim::Truth truth;
         std::uint64_t steps = 0;
         double wall_s = 0;  // wall time the loop has run
@@ -69,20 +76,33 @@ private:
     };
 
     void loop();
-    void publishScan(const sensors::LidarScan& scan, const Snapshot& pose) const;
+    void stepMission(double t);
+    void publishScan(const sensors::LidarScan& scan);
+    void publishMap();
     rllc::KeyValues statusReport() const;
+    server::DispatchResult vehicleCommand(const rllc::Message& m);
+    void registerVehicleCommands(server::CommandDispatcher& dispatcher);
 
     std::string scenario_name_;
     Options options_;
     sim::Simulator sim_;
+    VehicleStack stack_;
+    std::optional<mission::MissionRunner> mission_;  // sim thread only
     server::Messenger* messenger_ = nullptr;
+    const server::CommandDispatcher* dispatcher_ = nullptr;
     Publisher publisher_;  // set before start(); called from the sim thread
 
     mutable std::mutex mutex_;
     Snapshot snapshot_;
     std::deque<FaultRequest> fault_requests_;
+    FlightRecorder recorder_;               // guarded by mutex_
+    std::optional<std::string> finished_;   // guarded by mutex_
+    std::vector<rllc::Message> map_lines_;  // guarded by mutex_: every MAP line, for MAPSYNC
+    std::uint64_t next_map_seq_ = 0;        // guarded by mutex_
 
-    static constexpr double kScanPeriodS = 0.1;  // wall s between SCAN lines (10 Hz)
+    static constexpr double kScanPeriodS = 0.1;         // wall s between SCAN lines (10 Hz)
+    static constexpr std::size_t kMaxMapLines = 40000;  // ≈ 2·10⁷ points, ≈ 120 MB worst case
+    static constexpr std::size_t kMapSyncPage = 64;     // MAP lines per MAPSYNC reply (≈ 190 KB)
 
     std::atomic<bool> stop_{false};
     std::thread thread_;
@@ -90,5 +110,9 @@ private:
 
 // Loads --sim's scenario (a built-in name or a file). nullopt with `error` set on failure.
 std::optional<sim::Scenario> loadSimScenario(const std::string& name_or_path, std::string* error);
+
+// The stack's configuration for a scenario: its geofence (`bounds`), the chosen controller and
+// SLAM mode.
+VehicleStackConfig stackConfigFor(const sim::Scenario& scenario, const Options& options);
 
 }  // namespace kestrel::daemon

@@ -14,7 +14,7 @@
 namespace kestrel::daemon {
 
 class SimPacer {
-public:
+  public:
     SimPacer(std::optional<double> speed, double step_dt, double max_lag_s = 0.25)
         : speed_(speed), dt_(step_dt), max_lag_(max_lag_s) {}
 
@@ -44,7 +44,7 @@ public:
 
     static constexpr std::uint64_t kMaxBatch = 400;  // 1 s of simulation at 400 Hz
 
-private:
+  private:
     std::optional<double> speed_;
     double dt_;
     double max_lag_;

@@ -12,9 +12,11 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 
+#include "flight_report.h"
 #include "kestrel/onboard/clock.h"
 #include "kestrel/server/command_dispatcher.h"
 #include "kestrel/server/component_registry.h"
@@ -41,6 +43,12 @@ class VehicleBackend {
     // Where stream lines go (SCAN, MAP); set by the daemon before start(). Thread-safe sink.
     using Publisher = std::function<void(const std::string& stream, const rllc::Message&)>;
     virtual void setPublisher(Publisher publisher) { (void)publisher; }
+
+    // Set once the backend has nothing more to do (a mission finished): the daemon then stops,
+    // giving this as the reason. Polled by the daemon's main loop.
+    virtual std::optional<std::string> finished() const { return std::nullopt; }
+    // The flight's figures (simulation), for --report and the headless summary.
+    virtual std::optional<FlightReport> flightReport() const { return std::nullopt; }
 
     // One line for the daemon's shutdown summary (after stop()); empty for nothing to say.
     virtual std::string summary() const { return {}; }

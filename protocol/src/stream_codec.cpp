@@ -50,8 +50,8 @@ std::optional<std::string> base64Decode(std::string_view text) {
         const bool alpha = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') ||
                            (c >= '0' && c <= '9') || c == '+' || c == '/';
         // '=' only as the last one or two characters.
-        const bool pad = c == '=' && i + 2 >= text.size() &&
-                         (i + 1 == text.size() || text[i + 1] == '=');
+        const bool pad =
+            c == '=' && i + 2 >= text.size() && (i + 1 == text.size() || text[i + 1] == '=');
         if (!alpha && !pad) return std::nullopt;
     }
     std::string out(3 * text.size() / 4, '\0');
@@ -86,8 +86,7 @@ Message toMessage(const ScanLine& scan) {
                    {formatNumber(scan.t, 3), formatNumber(scan.x, 3), formatNumber(scan.y, 3),
                     formatNumber(scan.z, 3), formatNumber(scan.roll, 2),
                     formatNumber(scan.pitch, 2), formatNumber(scan.yaw, 2),
-                    formatNumber(scan.first, 3), formatNumber(scan.step, 4),
-                    base64Encode(bytes)}};
+                    formatNumber(scan.first, 3), formatNumber(scan.step, 4), base64Encode(bytes)}};
 }
 
 std::optional<ScanLine> scanFromMessage(const Message& msg, std::string* error) {
@@ -109,8 +108,8 @@ std::optional<ScanLine> scanFromMessage(const Message& msg, std::string* error) 
         return std::nullopt;
     }
     if (bytes->size() % 2 != 0) {
-        fail(error, "ranges decode to an odd number of bytes (" + std::to_string(bytes->size()) +
-                        ")");
+        fail(error,
+             "ranges decode to an odd number of bytes (" + std::to_string(bytes->size()) + ")");
         return std::nullopt;
     }
     s.ranges.reserve(bytes->size() / 2);
@@ -131,14 +130,14 @@ std::vector<Message> toMessages(const std::vector<std::array<float, 3>>& points,
         bytes.reserve(6 * (end - begin));
         for (std::size_t i = begin; i < end; ++i) {
             for (const float c : points[i]) {
-                const double cm = std::clamp(std::round(static_cast<double>(c) * 100.0),
-                                             -32768.0, 32767.0);
+                const double cm =
+                    std::clamp(std::round(static_cast<double>(c) * 100.0), -32768.0, 32767.0);
                 putU16(bytes, static_cast<std::uint16_t>(static_cast<std::int16_t>(cm)));
             }
         }
         out.push_back(Message{"MAP",
-                              {std::to_string(first_seq + out.size()),
-                               std::to_string(end - begin), base64Encode(bytes)}});
+                              {std::to_string(first_seq + out.size()), std::to_string(end - begin),
+                               base64Encode(bytes)}});
     }
     return out;
 }
@@ -176,7 +175,8 @@ std::optional<MapUpdate> mapFromMessage(const Message& msg, std::string* error) 
     for (std::size_t i = 0; i < bytes->size(); i += 6) {
         std::array<float, 3> p{};
         for (std::size_t k = 0; k < 3; ++k) {
-            p[k] = static_cast<float>(static_cast<std::int16_t>(getU16(*bytes, i + 2 * k))) / 100.0f;
+            p[k] =
+                static_cast<float>(static_cast<std::int16_t>(getU16(*bytes, i + 2 * k))) / 100.0f;
         }
         u.points.push_back(p);
     }

@@ -9,7 +9,8 @@ kestrel_warnings(kestrel_rllc_test_client)
 kestrel_add_gtest(test_integration_onboard
     SOURCES test_onboard_daemon.cpp
     LIBS kestrel_rllc_test_client Threads::Threads
-    TIMEOUT 60)
+    TIMEOUT 120)
 target_compile_definitions(test_integration_onboard
-    PRIVATE KESTREL_ONBOARD_BINARY="$<TARGET_FILE:kestrel-onboard>")
+    PRIVATE KESTREL_ONBOARD_BINARY="$<TARGET_FILE:kestrel-onboard>"
+            KESTREL_TEST_MISSION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/missions")
 add_dependencies(test_integration_onboard kestrel-onboard)

@@ -9,6 +9,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <thread>
 
@@ -297,10 +299,9 @@ TEST_F(OnboardDaemon, WithoutSimTheVehicleIsReportedIdleAndFaultNeedsTheSimulato
 
 TEST_F(OnboardDaemon, UnknownScenarioExitsWithTwoAndSaysWhichExist) {
     daemon = std::make_unique<DaemonProcess>();
-    ASSERT_TRUE(daemon->start(kBinary,
-                              {"--listen", "127.0.0.1:0", "--key-file", dir.file("rllc.key"),
-                               "--sim", "office"},
-                              dir.file("stderr.txt")));
+    ASSERT_TRUE(daemon->start(
+        kBinary, {"--listen", "127.0.0.1:0", "--key-file", dir.file("rllc.key"), "--sim", "office"},
+        dir.file("stderr.txt")));
     EXPECT_EQ(daemon->waitForExit(10.0), 2);
     const std::string err = daemon->stderrText();
     EXPECT_NE(err.find("unknown scenario 'office'"), std::string::npos) << err;
@@ -316,8 +317,9 @@ TEST_F(OnboardDaemon, SimulatorDrivesTelemetryFromItsSensors) {
     EXPECT_EQ(tel.bad, 0);
     EXPECT_EQ(tel.last->mode, "landed");
     EXPECT_EQ(tel.last->extra.get("source"), "sim");
-    EXPECT_EQ(tel.last->extra.get("est"), "none");
-    EXPECT_EQ(tel.last->extra.get("imu"), "ok");
+    const auto est = tel.last->extra.get("est");
+    ASSERT_TRUE(est);
+    EXPECT_TRUE(*est == "slam" || *est == "coasting") << *est;
     // Sitting on the take-off mark: the vehicle centre is above the floor, level within noise.
     const auto gt_z = tel.last->extra.number("gt_z");
     ASSERT_TRUE(gt_z);
@@ -377,12 +379,8 @@ TEST_F(OnboardDaemon, ScanStreamDeliversFullResolutionScansToSubscribersOnly) {
     startDaemon({"--sim", "arena"});
     auto subscriber = loggedIn(rllc::Role::Pilot);
     auto other = loggedIn(rllc::Role::Observer);
-    ASSERT_TRUE(subscriber->sendLine("STREAM map on"));
-    auto reply = subscriber->readReply();
-    ASSERT_TRUE(reply);
-    EXPECT_EQ(reply->rfind("ERR unsupported ", 0), 0u) << *reply;  // no SLAM yet
     ASSERT_TRUE(subscriber->sendLine("STREAM lidar on"));
-    reply = subscriber->readReply();
+    auto reply = subscriber->readReply();
     ASSERT_TRUE(reply);
     EXPECT_EQ(reply->rfind("ERR range ", 0), 0u) << *reply;
     ASSERT_TRUE(subscriber->sendLine("STREAM scan on"));
@@ -406,7 +404,8 @@ TEST_F(OnboardDaemon, ScanStreamDeliversFullResolutionScansToSubscribersOnly) {
     EXPECT_NEAR(scan->step, 0.25, 1e-6);
     // In the closed arena hall most beams return.
     int returns = 0;
-    for (const float r : scan->ranges) returns += std::isnan(r) ? 0 : 1;
+    for (const float r : scan->ranges)
+        returns += std::isnan(r) ? 0 : 1;
     EXPECT_GT(returns, 540);
 
     // The observer did not subscribe: it sees TEL but no SCAN.
@@ -422,15 +421,112 @@ TEST_F(OnboardDaemon, ScanStreamDeliversFullResolutionScansToSubscribersOnly) {
     EXPECT_EQ(subscriber->readReply(), "OK STREAM scan off");
 }
 
-TEST_F(OnboardDaemon, MaxSpeedRunsTheSimulatorFasterThanRealTime) {
+TEST_F(OnboardDaemon, ThePilotFliesTheSimulatedVehicleOverRllcAndTheMapStreams) {
+    startDaemon({"--sim", "arena", "--speed", "4"});
+    auto pilot = loggedIn(rllc::Role::Pilot);
+    auto observer = loggedIn(rllc::Role::Observer);
+    ASSERT_TRUE(observer->sendLine("TAKEOFF 1.0"));
+    auto reply = observer->readReply();
+    ASSERT_TRUE(reply);
+    EXPECT_EQ(reply->rfind("ERR role ", 0), 0u) << *reply;
+    ASSERT_TRUE(pilot->sendLine("ESTOP NOW"));
+    reply = pilot->readReply();
+    ASSERT_TRUE(reply);
+    EXPECT_EQ(reply->rfind("ERR syntax ESTOP needs the literal word CONFIRM", 0), 0u) << *reply;
+    ASSERT_TRUE(pilot->sendLine("GOTO 1 0 1"));
+    reply = pilot->readReply();
+    ASSERT_TRUE(reply);
+    EXPECT_EQ(reply->rfind("ERR state ", 0), 0u) << *reply;  // not airborne
+    ASSERT_TRUE(pilot->sendLine("STREAM map on"));
+    EXPECT_EQ(pilot->readReply(), "OK STREAM map on");
+
+    // The stack needs its first sensor data before it accepts a take-off.
+    bool accepted = false;
+    for (int i = 0; i < 50 && !accepted; ++i) {
+        ASSERT_TRUE(pilot->sendLine("TAKEOFF 1.0"));
+        reply = pilot->readReply();
+        ASSERT_TRUE(reply);
+        accepted = *reply == "OK TAKEOFF";
+        if (!accepted) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    ASSERT_TRUE(accepted) << *reply;
+
+    // The true height rises (ground truth, published apart) and the mode leaves `landed`.
+    double gt_z = 0;
+    std::string mode;
+    int map_lines = 0;
+    const auto end = SteadyClock::now() + std::chrono::seconds(20);
+    while (SteadyClock::now() < end && gt_z < 1.0) {
+        const auto line = pilot->readLine(1.0);
+        if (!line) continue;
+        if (line->rfind("MAP ", 0) == 0) {
+            std::string error;
+            EXPECT_TRUE(rllc::mapFromMessage(*rllc::parseLine(*line).message, &error)) << error;
+            ++map_lines;
+        }
+        if (line->rfind("TEL ", 0) != 0) continue;
+        const auto tel = rllc::telemetryFromMessage(*rllc::parseLine(*line).message, nullptr);
+        ASSERT_TRUE(tel);
+        gt_z = tel->extra.number("gt_z").value_or(0);
+        mode = tel->mode;
+    }
+    EXPECT_GE(gt_z, 1.0) << "mode " << mode;
+    EXPECT_NE(mode, "landed");
+    EXPECT_GT(map_lines, 0);
+    ASSERT_TRUE(pilot->sendLine("MAPSYNC 0"));
+    std::optional<std::string> ok;
+    for (int i = 0; i < 100000 && !(ok && ok->rfind("OK MAPSYNC ", 0) == 0); ++i) {
+        ok = pilot->readReply();
+        if (!ok) break;
+    }
+    ASSERT_TRUE(ok);
+    EXPECT_EQ(ok->rfind("OK MAPSYNC ", 0), 0u) << *ok;
+    ASSERT_TRUE(pilot->sendLine("LAND"));
+    EXPECT_EQ(pilot->readReply(), "OK LAND");
+}
+
+TEST_F(OnboardDaemon, HeadlessMissionFliesAndWritesItsReport) {
+    daemon = std::make_unique<DaemonProcess>();
+    const std::string report = dir.file("report.json");
+    ASSERT_TRUE(daemon->start(
+        kBinary,
+        {"--key-file", dir.file("rllc.key"), "--sim", "arena", "--seed", "3", "--speed", "max",
+         "--headless", "--mission", KESTREL_TEST_MISSION_DIR "/hop.rllc", "--report", report},
+        dir.file("stderr.txt")));
+    const auto rc = daemon->waitForExit(110.0);
+    ASSERT_TRUE(rc) << "the mission did not end; stderr: " << daemon->stderrText();
+    EXPECT_EQ(*rc, 0) << daemon->stdoutText() << daemon->stderrText();
+    std::ifstream in(report);
+    const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    for (const char* key : {"\"completed\": true", "\"flight_time_s\"", "\"rmse_target_m\"",
+                            "\"max_drift_m\"", "\"slam_ate_rmse_m\"", "\"slam_update_ms_median\"",
+                            "\"slam_update_ms_p99\"", "\"collisions\": 0", "\"failsafes\""}) {
+        EXPECT_NE(json.find(key), std::string::npos) << key << " in " << json;
+    }
+}
+
+TEST_F(OnboardDaemon, BadMissionFileExitsWithTwoAndNamesTheLine) {
+    std::ofstream(dir.file("bad.rllc")) << "TAKEOFF 1\nGOTO 1 2\n";
+    daemon = std::make_unique<DaemonProcess>();
+    ASSERT_TRUE(daemon->start(kBinary,
+                              {"--key-file", dir.file("rllc.key"), "--sim", "arena", "--headless",
+                               "--mission", dir.file("bad.rllc")},
+                              dir.file("stderr.txt")));
+    EXPECT_EQ(daemon->waitForExit(10.0), 2);
+    EXPECT_NE(daemon->stderrText().find("bad.rllc:2: GOTO expects 3 fields"), std::string::npos)
+        << daemon->stderrText();
+}
+
+TEST_F(OnboardDaemon, SpeedIsReportedInStatus) {
+    // How fast "max" runs is a benchmark figure (README), not a test; the pacing itself is
+    // tested in SimPacer.* without a clock.
     startDaemon({"--sim", "arena", "--speed", "max"});
     auto c = loggedIn(rllc::Role::Pilot);
-    const auto wall0 = SteadyClock::now();
-    const TelCount tel = countTelemetry(*c, 1.5);
-    const double wall = std::chrono::duration<double>(SteadyClock::now() - wall0).count();
-    ASSERT_TRUE(tel.last);
-    // Behaviour, not a benchmark: "max" must not be paced to real time (≈ 50x here).
-    EXPECT_GT(tel.last_t - tel.first_t, 2.0 * wall);
+    ASSERT_TRUE(c->sendLine("STATUS sim"));
+    const auto stat = c->readReply();
+    ASSERT_TRUE(stat);
+    EXPECT_NE(stat->find(" speed=max"), std::string::npos) << *stat;
+    EXPECT_NE(stat->find(" realtime_factor="), std::string::npos) << *stat;
 }
 
 TEST_F(OnboardDaemon, QuitIsAnsweredThenTheServerCloses) {

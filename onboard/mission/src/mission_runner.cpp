@@ -61,7 +61,8 @@ void MissionRunner::onReply(double now, const rllc::Message& reply) {
         return;
     }
     std::string text = reply.verb;
-    for (const auto& a : reply.args) text += " " + a;
+    for (const auto& a : reply.args)
+        text += " " + a;
     fail("line " + std::to_string(step.line) + ": " + step.command.verb + " refused: " + text);
 }
 

@@ -11,7 +11,7 @@ namespace kestrel::mission {
 namespace {
 
 const std::set<std::string>& missionVerbs() {
-    static const std::set<std::string> verbs{"TAKEOFF", "LAND", "HOLD",  "GOTO", "MOVE",
+    static const std::set<std::string> verbs{"TAKEOFF", "LAND",   "HOLD", "GOTO", "MOVE",
                                              "YAW",     "ROTATE", "WAIT", "FAULT"};
     return verbs;
 }
@@ -61,16 +61,17 @@ std::optional<MissionScript> parseMission(const std::string& text, const std::st
         }
         if (missionVerbs().count(m.verb) == 0) {
             fail(error, source_name, line_no,
-                 m.verb + " is not a mission command (TAKEOFF LAND HOLD GOTO MOVE YAW ROTATE "
-                          "WAIT FAULT)");
+                 m.verb +
+                     " is not a mission command (TAKEOFF LAND HOLD GOTO MOVE YAW ROTATE "
+                     "WAIT FAULT)");
             return std::nullopt;
         }
         if (m.verb == "WAIT" && m.args[0] != "reached") {
             const auto s = rllc::parseNumber(m.args[0]);
             if (!s || *s < 0 || *s > 3600) {
-                fail(error, source_name, line_no,
-                     "WAIT takes `reached` or a duration from 0 to 3600 s, got '" + m.args[0] +
-                         "'");
+                fail(
+                    error, source_name, line_no,
+                    "WAIT takes `reached` or a duration from 0 to 3600 s, got '" + m.args[0] + "'");
                 return std::nullopt;
             }
         }

@@ -13,7 +13,9 @@ MissionScript script(const std::string& text) {
     return m ? *m : MissionScript{};
 }
 
-rllc::Message ok(const std::string& verb) { return rllc::makeOk(verb); }
+rllc::Message ok(const std::string& verb) {
+    return rllc::makeOk(verb);
+}
 
 TEST(MissionRunner, SendsEachCommandOnceAndWaitsForItsReply) {
     MissionRunner r(script("TAKEOFF 1\nGOTO 1 0 1\nLAND\n"));
@@ -39,7 +41,7 @@ TEST(MissionRunner, WaitSecondsUsesTheCallersClock) {
     MissionRunner r(script("WAIT 2\nLAND\n"));
     EXPECT_FALSE(r.poll(10.0, {}));
     EXPECT_FALSE(r.poll(11.9, {}));
-    EXPECT_FALSE(r.poll(12.0, {}));  // the wait ends here...
+    EXPECT_FALSE(r.poll(12.0, {}));   // the wait ends here...
     const auto m = r.poll(12.0, {});  // ...and the next command goes out
     ASSERT_TRUE(m);
     EXPECT_EQ(m->verb, "LAND");

@@ -41,8 +41,7 @@ TEST(MissionScript, RefusalsNameTheLineAndTheReason) {
               std::string::npos);
     EXPECT_NE(parseError("TEL t=1\n").find("m.rllc:1: TEL is not a mission command"),
               std::string::npos);
-    EXPECT_NE(parseError("WAIT soon\n").find("m.rllc:1: WAIT takes `reached`"),
-              std::string::npos);
+    EXPECT_NE(parseError("WAIT soon\n").find("m.rllc:1: WAIT takes `reached`"), std::string::npos);
     EXPECT_NE(parseError("WAIT -1\n").find("m.rllc:1: WAIT takes"), std::string::npos);
     EXPECT_NE(parseError("# nothing\n\n").find("the mission has no commands"), std::string::npos);
     EXPECT_NE(parseError("GOTO  1 2 3\n").find("m.rllc:1: double space"), std::string::npos);

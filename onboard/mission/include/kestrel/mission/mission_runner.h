@@ -25,7 +25,7 @@ struct MissionProgress {
 };
 
 class MissionRunner {
-public:
+  public:
     explicit MissionRunner(MissionScript script, double reached_timeout_s = 120.0);
 
     // What to send now (at most one command), if anything.
@@ -42,7 +42,7 @@ public:
     std::size_t stepIndex() const { return index_; }
     const MissionScript& script() const { return script_; }
 
-private:
+  private:
     void fail(std::string why);
     void advance(double now);
 

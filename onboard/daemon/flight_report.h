@@ -1,0 +1,74 @@
+// FlightRecorder / FlightReport: the figures of one simulated flight, in the form of the seed's
+// Table 7.1 (flight time, RMSE from target, maximum drift) plus SLAM accuracy and timing.
+// Ground truth is used here — for evaluation only, after the stack has acted.
+//
+// Definitions (issue 5 §8):
+//   rmse_target_m   RMSE of the TRUE position against the planner's setpoint while airborne
+//   max_drift_m     largest distance between the true position and the setpoint while airborne
+//   slam_ate_rmse_m RMSE of the SLAM fixes' x-y against the true x-y at the scan's time
+//   slam_heading_error_deg  |SLAM heading − true heading| at the last fix
+// Pure; not thread-safe (the owner locks).
+#pragma once
+
+#include <Eigen/Core>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace kestrel::daemon {
+
+struct FlightReport {
+    std::string scenario, controller, slam_mode, mission;
+    std::uint64_t seed = 0;
+    bool completed = false;
+    std::string failure;  // why not, when !completed
+    double flight_time_s = 0;
+    double sim_time_s = 0;
+    double wall_time_s = 0;
+    double rmse_target_m = 0;
+    double max_drift_m = 0;
+    double slam_ate_rmse_m = 0;
+    double slam_heading_error_deg = 0;
+    double slam_update_ms_median = 0;
+    double slam_update_ms_p99 = 0;
+    std::size_t slam_scans = 0, slam_degenerate = 0, map_points = 0;
+    int collisions = 0;
+    std::vector<std::string> failsafes;  // each kind once, in the order first triggered
+    double battery_end_percent = 0;
+
+    std::string toJson() const;
+    // The seed's Table 7.1 row, with Kestrel's extra columns, as text lines.
+    std::string tableText() const;
+};
+
+class FlightRecorder {
+  public:
+    // Once per simulation step.
+    void sample(double t, bool airborne, const Eigen::Vector3d& truth,
+                const Eigen::Vector3d& setpoint, double dt);
+    // Once per SLAM fix: its x-y and heading against the truth at the scan's time.
+    void fix(const Eigen::Vector2d& fix_xy, double fix_yaw, const Eigen::Vector2d& truth_xy,
+             double truth_yaw);
+    void failsafe(const std::string& name);  // recorded once per name
+    void collision() { ++collisions_; }
+
+    // Fills the flight figures of `report` (times, errors, failsafes, collisions).
+    void fill(FlightReport& report) const;
+
+  private:
+    double airborne_s_ = 0;
+    double sq_sum_ = 0;
+    std::size_t samples_ = 0;
+    double max_drift_ = 0;
+    double fix_sq_sum_ = 0;
+    std::size_t fixes_ = 0;
+    double last_heading_error_ = 0;
+    int collisions_ = 0;
+    std::vector<std::string> failsafes_;
+    std::set<std::string> failsafe_seen_;
+};
+
+// Median and 99th percentile (nearest rank) of `values`; 0 for none.
+double percentile(std::vector<double> values, double p);
+
+}  // namespace kestrel::daemon
