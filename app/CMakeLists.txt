@@ -13,6 +13,7 @@ add_library(kestrel_station_core STATIC
     src/gamepad_settings_dialog.cpp
     src/help_dialogs.cpp
     src/main_window.cpp
+    src/map_feed.cpp
     src/options.cpp
     src/rllc_commands.cpp
     src/sim_process.cpp
@@ -25,6 +26,7 @@ add_library(kestrel_station_core STATIC
     src/translations.cpp
     include/kestrel/station/backoff.h
     include/kestrel/station/command_sender.h
+    include/kestrel/station/map_feed.h
     include/kestrel/station/control_panel.h
     include/kestrel/station/estop_guard.h
     include/kestrel/station/gamepad.h

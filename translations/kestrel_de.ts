@@ -535,6 +535,14 @@
         <translation>ungültige MSG: %1</translation>
     </message>
     <message>
+        <source>bad SCAN: %1</source>
+        <translation>ungültiger SCAN: %1</translation>
+    </message>
+    <message>
+        <source>bad MAP: %1</source>
+        <translation>ungültige MAP: %1</translation>
+    </message>
+    <message>
         <source>connection lost</source>
         <translation>Verbindung verloren</translation>
     </message>

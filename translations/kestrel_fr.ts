@@ -535,6 +535,14 @@
         <translation>MSG invalide : %1</translation>
     </message>
     <message>
+        <source>bad SCAN: %1</source>
+        <translation>SCAN invalide : %1</translation>
+    </message>
+    <message>
+        <source>bad MAP: %1</source>
+        <translation>MAP invalide : %1</translation>
+    </message>
+    <message>
         <source>connection lost</source>
         <translation>connexion perdue</translation>
     </message>

@@ -1,5 +1,7 @@
 #include "kestrel/station/main_window.h"
 
+#include "kestrel/station/map_feed.h"
+
 #include <QActionGroup>
 #include <QCloseEvent>
 #include <QCoreApplication>
@@ -214,6 +216,7 @@ MainWindow::MainWindow(Link& link, QWidget* parent, MainWindowOptions options)
             &GamepadPilot::setVelocityMode);
     connect(pilot_, &GamepadPilot::command, sender_, &CommandSender::send);
     connect(sender_, &CommandSender::refused, this, &MainWindow::onRefused);
+    map_feed_ = new MapFeed(link_, *sender_, *map_, this);
     connect(sender_, &CommandSender::notSent, this, &MainWindow::onNotSent);
     connect(sender_, &CommandSender::noReply, this, [this](const QString& command) {
         report(rllc::Level::Warning, QStringLiteral("RLLC"),

@@ -156,6 +156,18 @@ void TcpLink::handleSession(const std::string& line) {
         } else {
             emit problem(tr("bad TEL: %1").arg(QString::fromStdString(error)));
         }
+    } else if (m.verb == "SCAN") {
+        if (auto scan = rllc::scanFromMessage(m, &error)) {
+            emit scanReceived(*scan);
+        } else {
+            emit problem(tr("bad SCAN: %1").arg(QString::fromStdString(error)));
+        }
+    } else if (m.verb == "MAP") {
+        if (auto map = rllc::mapFromMessage(m, &error)) {
+            emit mapReceived(*map);
+        } else {
+            emit problem(tr("bad MAP: %1").arg(QString::fromStdString(error)));
+        }
     } else if (m.verb == "MSG") {
         if (auto msg = rllc::logMessageFromMessage(m, &error)) {
             emit messageReceived(msg->level, QString::fromStdString(msg->source),

@@ -1,6 +1,7 @@
 // RecordingLink: a Link test double (ARCHITECTURE.md: TCP, replay, test double). It records every
 // line sent, with the time since construction, answers each with what `responder` returns (none
-// when it returns an empty string), and lets a test inject server lines. setConnected() drives the
+// when it returns an empty string), and lets a test inject server lines. The map feed's STREAM
+// and MAPSYNC lines are answered as by a daemon with an empty map and listed apart. setConnected() drives the
 // status like a real link would (Connected as pilot / Disconnected).
 #pragma once
 
@@ -20,6 +21,17 @@ class RecordingLink : public kestrel::station::Link {
     void close() override { setConnected(false); }
     bool send(const QString& line) override {
         if (status_.state != kestrel::station::LinkStatus::State::Connected) return false;
+        const QString verb = line.section(QLatin1Char(' '), 0, 0).toUpper();
+        if (verb == QLatin1String("STREAM") || verb == QLatin1String("MAPSYNC")) {
+            // The map feed's housekeeping: answered like a daemon with an empty map, and kept
+            // out of `sent` so tests see only what the operator's actions sent.
+            housekeeping.append(line);
+            emit lineSent(line);
+            emit lineReceived(verb == QLatin1String("STREAM")
+                                  ? QStringLiteral("OK STREAM ") + line.section(' ', 1)
+                                  : QStringLiteral("OK MAPSYNC 0 next=0"));
+            return true;
+        }
         sent.append(line);
         sent_ms.push_back(clock_.elapsed());
         emit lineSent(line);
@@ -50,6 +62,7 @@ class RecordingLink : public kestrel::station::Link {
     }
 
     QStringList sent;
+    QStringList housekeeping;  // STREAM / MAPSYNC lines (see send())
     std::vector<qint64> sent_ms;
     std::function<QString(const QString&)> responder;
 

@@ -1,5 +1,7 @@
 #include "kestrel/widgets/height_slider.h"
 
+#include <QEvent>
+
 #include <QDoubleSpinBox>
 #include <QKeyEvent>
 #include <QMouseEvent>
@@ -50,6 +52,19 @@ class HeightScale : public QWidget {
     bool dragging_ = false;
 };
 
+void HeightSlider::retranslate() {
+    spin_->setSuffix(tr(" m"));
+    spin_->setToolTip(tr("New target height; Enter confirms, Esc cancels"));
+    confirm_->setText(tr("Set height"));
+    confirm_->setToolTip(tr("Send the proposed target height"));
+    update();
+}
+
+void HeightSlider::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) retranslate();
+    QWidget::changeEvent(event);
+}
+
 HeightSlider::HeightSlider(QWidget* parent) : QWidget(parent) {
     auto* column = new QVBoxLayout(this);
     column->setContentsMargins(2, 2, 2, 2);
@@ -58,7 +73,7 @@ HeightSlider::HeightSlider(QWidget* parent) : QWidget(parent) {
     spin_ = new QDoubleSpinBox(this);
     spin_->setDecimals(2);
     spin_->setSingleStep(0.1);
-    spin_->setSuffix(tr(" m"));
+    spin_->setSuffix(tr(" m"));  // retranslate() sets these again on a language change
     spin_->setRange(min_, max_);
     spin_->setToolTip(tr("New target height; Enter confirms, Esc cancels"));
     spin_->installEventFilter(this);

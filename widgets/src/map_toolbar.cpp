@@ -1,5 +1,7 @@
 #include "kestrel/widgets/map_toolbar.h"
 
+#include <QEvent>
+
 #include <QHBoxLayout>
 #include <QSignalBlocker>
 #include <QToolButton>
@@ -19,23 +21,46 @@ QToolButton* makeButton(QWidget* parent, const QString& text, const QString& tip
 }
 }  // namespace
 
+void MapToolbar::retranslate() {
+    north_up_->setText(tr("Rotate North Up"));
+    north_up_->setToolTip(tr("On: world +x points up. Off: the vehicle's heading points up."));
+    trails_->setText(tr("Disp. Trails"));
+    trails_->setToolTip(tr("Show the breadcrumb trail"));
+    heading_->setText(tr("Disp. Heading"));
+    heading_->setToolTip(tr("Show the heading line"));
+    position_->setText(tr("Disp. Position"));
+    position_->setToolTip(tr("Show the vehicle's coordinates"));
+    follow_->setText(tr("Follow"));
+    follow_->setToolTip(tr("Keep the vehicle in the centre"));
+    measure_->setText(tr("Measure"));
+    measure_->setToolTip(
+        tr("Drag (or click twice) to measure a distance; Shift does the same in any mode"));
+    zoom_in_->setText(tr("+"));
+    zoom_in_->setToolTip(tr("Zoom in"));
+    zoom_out_->setText(tr("−"));
+    zoom_out_->setToolTip(tr("Zoom out"));
+}
+
+void MapToolbar::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) retranslate();
+    QWidget::changeEvent(event);
+}
+
 MapToolbar::MapToolbar(MapView* view, QWidget* parent) : QWidget(parent), view_(view) {
     auto* row = new QHBoxLayout(this);
     row->setContentsMargins(0, 0, 0, 0);
     row->setSpacing(2);
-    north_up_ =
-        makeButton(this, tr("Rotate North Up"),
-                   tr("On: world +x points up. Off: the vehicle's heading points up."), true);
-    trails_ = makeButton(this, tr("Disp. Trails"), tr("Show the breadcrumb trail"), true);
-    heading_ = makeButton(this, tr("Disp. Heading"), tr("Show the heading line"), true);
-    position_ = makeButton(this, tr("Disp. Position"), tr("Show the vehicle's coordinates"), true);
-    follow_ = makeButton(this, tr("Follow"), tr("Keep the vehicle in the centre"), true);
-    measure_ = makeButton(this, tr("Measure"),
-                          tr("Drag (or click twice) to measure a distance; Shift does the same "
-                             "in any mode"),
-                          true);
-    auto* zoom_in = makeButton(this, tr("+"), tr("Zoom in"), false);
-    auto* zoom_out = makeButton(this, tr("−"), tr("Zoom out"), false);
+    north_up_ = makeButton(this, {}, {}, true);
+    trails_ = makeButton(this, {}, {}, true);
+    heading_ = makeButton(this, {}, {}, true);
+    position_ = makeButton(this, {}, {}, true);
+    follow_ = makeButton(this, {}, {}, true);
+    measure_ = makeButton(this, {}, {}, true);
+    zoom_in_ = makeButton(this, {}, {}, false);
+    zoom_out_ = makeButton(this, {}, {}, false);
+    auto* zoom_in = zoom_in_;
+    auto* zoom_out = zoom_out_;
+    retranslate();
     for (QToolButton* b :
          {north_up_, trails_, heading_, position_, follow_, measure_, zoom_in, zoom_out}) {
         row->addWidget(b);

@@ -9,6 +9,7 @@
 #include <QString>
 
 #include "kestrel/protocol/handshake.h"
+#include "kestrel/protocol/stream_codec.h"
 #include "kestrel/protocol/telemetry.h"
 
 namespace kestrel::station {
@@ -47,6 +48,8 @@ class Link : public QObject {
     void roleChanged(kestrel::rllc::Role role);
     void telemetryReceived(const kestrel::rllc::Telemetry& telemetry);
     void messageReceived(kestrel::rllc::Level level, const QString& source, const QString& text);
+    void scanReceived(const kestrel::rllc::ScanLine& scan);  // STREAM scan on (RLLC.md §5.6)
+    void mapReceived(const kestrel::rllc::MapUpdate& update);  // STREAM map on, MAPSYNC
     // Something about the link the operator should know (a malformed line, a dropped long line).
     void problem(const QString& text);
 };
@@ -57,3 +60,5 @@ QString describe(LinkStatus::State state);
 
 Q_DECLARE_METATYPE(kestrel::station::LinkStatus)
 Q_DECLARE_METATYPE(kestrel::rllc::Telemetry)
+Q_DECLARE_METATYPE(kestrel::rllc::ScanLine)
+Q_DECLARE_METATYPE(kestrel::rllc::MapUpdate)

@@ -142,6 +142,7 @@ class MainWindow : public QMainWindow {
     StationControls* controls_ = nullptr;
     ControlPanel* control_panel_ = nullptr;
     CommandSender* sender_ = nullptr;
+    class MapFeed* map_feed_ = nullptr;
     std::unique_ptr<Gamepad> gamepad_;
     GamepadPilot* pilot_ = nullptr;
     Translations* translations_ = nullptr;

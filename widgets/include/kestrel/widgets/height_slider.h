@@ -53,10 +53,12 @@ class HeightSlider : public QWidget {
     void targetHeightRequested(double metres);
 
   protected:
+    void changeEvent(QEvent* event) override;
     bool eventFilter(QObject* watched, QEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
 
   private:
+    void retranslate();
     friend class HeightScale;
     void paintScale(QPainter& p, const QRectF& area) const;
     QRectF barArea() const;  // in scale coordinates

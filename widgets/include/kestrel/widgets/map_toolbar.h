@@ -25,10 +25,16 @@ class MapToolbar : public QWidget {
     QToolButton* followButton() const { return follow_; }
     QToolButton* measureButton() const { return measure_; }
 
+  protected:
+    void changeEvent(QEvent* event) override;
+
   private:
     void sync();
+    void retranslate();
 
     MapView* view_;
+    QToolButton* zoom_in_ = nullptr;
+    QToolButton* zoom_out_ = nullptr;
     QToolButton* north_up_;
     QToolButton* trails_;
     QToolButton* heading_;
