@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # run-demo.sh BUILD_DIR [SCENARIO]: what `./kestrel run` does after building.
 # With a display: kestrel-station --sim SCENARIO (the station starts kestrel-onboard itself).
-# Without one: says so and runs the default demo headless, writing its results to out/demo/.
+# Without one: says so and flies the seed's full-system mission headless (the whole stack),
+# writing its results to out/demo/.
 set -euo pipefail
 build_dir="$1"; shift
 scenario="${1:-arena}"
@@ -15,15 +16,19 @@ fi
 
 out="$here/out/demo"
 mkdir -p "$out"
-duration="${KESTREL_DEMO_SECONDS:-20}"
-echo "kestrel: no display (DISPLAY and WAYLAND_DISPLAY are unset): running the demo headless." >&2
-echo "kestrel: kestrel-onboard --sim $scenario for ${duration} s; log in $out/onboard.log" >&2
+seed="${KESTREL_DEMO_SEED:-1}"
+mission="$here/resources/missions/thesis-full.rllc"
+echo "kestrel: no display (DISPLAY and WAYLAND_DISPLAY are unset): flying the demo headless." >&2
+echo "kestrel: the seed's full-system mission ($mission) in '$scenario', seed $seed, whole" >&2
+echo "kestrel: stack (simulator, SLAM, flight control), as fast as this machine allows..." >&2
 set +e
-"$bin/kestrel-onboard" --sim "$scenario" --listen 127.0.0.1:0 --key-file "$out/rllc.key" \
-    --duration "$duration" >"$out/onboard.stdout" 2>"$out/onboard.log"
+"$bin/kestrel-onboard" --sim "$scenario" --mission "$mission" --headless --speed max \
+    --seed "$seed" --key-file "$out/rllc.key" --report "$out/report.json" \
+    >"$out/summary.txt" 2>"$out/onboard.log"
 rc=$?
 set -e
-echo "kestrel: kestrel-onboard exited with code $rc. Its summary:" >&2
-tail -n 15 "$out/onboard.log" >&2
-echo "kestrel: results in $out/ (onboard.log, onboard.stdout)" >&2
+cat "$out/summary.txt"
+echo "kestrel: kestrel-onboard exited with code $rc (0 = mission completed)." >&2
+echo "kestrel: results in $out/: summary.txt (the seed's Table 7.1 form), report.json," >&2
+echo "kestrel: onboard.log (every message of the flight)." >&2
 exit $rc
