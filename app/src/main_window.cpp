@@ -440,6 +440,20 @@ void MainWindow::onTelemetry(const rllc::Telemetry& tel) {
     height_->setTarget(tel.tz);
     map_->setVehiclePose(tel.x, tel.y, tel.yaw * std::numbers::pi / 180.0);
     map_->setTarget(QPointF(tel.tx, tel.ty));
+    const auto sx = tel.extra.number("sx"), sy = tel.extra.number("sy");
+    map_->setSetpoint(sx && sy ? std::optional<QPointF>(QPointF(*sx, *sy)) : std::nullopt);
+    // PieEye slices while it is active (TEL pie_slices: one digit 0-5 per slice).
+    std::vector<int> pie;
+    if (const auto slices = tel.extra.get("pie_slices")) {
+        for (const char c : *slices) {
+            if (c < '0' || c > '9') {
+                pie.clear();
+                break;
+            }
+            pie.push_back(c - '0');
+        }
+    }
+    map_->setPieEye(pie);
 }
 
 void MainWindow::onHeightRequested(double h_m) {

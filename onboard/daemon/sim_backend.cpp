@@ -523,6 +523,12 @@ rllc::Telemetry SimBackend::telemetry() const {
     tel.extra.set("vz", rllc::formatNumber(v.velocity.z(), 3));
     tel.extra.set("height_src", v.height_source);
     tel.extra.set("pie", std::to_string(v.pie_eye_level));
+    if (v.pie_eye_level > 0) {
+        std::string slices;
+        for (const int level : v.pie_severity)
+            slices.push_back(static_cast<char>('0' + level));
+        if (!slices.empty()) tel.extra.set("pie_slices", slices);
+    }
     tel.extra.set("degenerate", v.slam_degenerate ? "yes" : "no");
     tel.extra.set("gt_x", rllc::formatNumber(s.truth.position.x(), 3));
     tel.extra.set("gt_y", rllc::formatNumber(s.truth.position.y(), 3));

@@ -127,6 +127,7 @@ VehicleSnapshot VehicleStack::snapshot() const {
     v.coasting = s.estimate.coasting;
     v.failsafes = s.failsafes;
     v.pie_eye_level = s.pie_eye.level;
+    v.pie_severity = s.pie_eye.severity;
     v.height = s.height.height;
     v.height_source = control::heightSourceName(s.height.source);
     v.controller = control::controllerModeName(s.terms.mode);

@@ -50,6 +50,7 @@ struct VehicleSnapshot {
     bool coasting = true;
     control::Failsafes failsafes;
     int pie_eye_level = 0;
+    std::vector<int> pie_severity;  // per PieEye slice, 0 = clear
     bool slam_degenerate = false;
     double slam_rms = 0;
     double height = 0;
