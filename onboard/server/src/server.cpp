@@ -82,26 +82,15 @@ void Server::sessionClosed(Session& session) {
 }
 
 void Server::broadcast(const rllc::Message& message) {
-    std::string line;
-    try {
-        line = rllc::formatLine(message);
-    } catch (const std::exception& e) {
-        logError("Server", "not broadcasting malformed " + message.verb + " line: " + e.what());
-        return;
-    }
-    line.push_back('\n');
-    const bool droppable = message.verb == "TEL";
-    asio::post(io_, [this, line = std::move(line), droppable] {
-        std::vector<std::shared_ptr<Session>> targets;
-        targets.reserve(sessions_.size());
-        for (const auto& [id, s] : sessions_)
-            targets.push_back(s);
-        for (const auto& s : targets)
-            s->deliver(line, droppable);
-    });
+    deliverToAll(message, std::nullopt, message.verb == "TEL");
 }
 
 void Server::broadcastStream(const std::string& stream, const rllc::Message& message) {
+    deliverToAll(message, stream, true);
+}
+
+void Server::deliverToAll(const rllc::Message& message, std::optional<std::string> stream,
+                          bool droppable) {
     std::string line;
     try {
         line = rllc::formatLine(message);
@@ -110,13 +99,15 @@ void Server::broadcastStream(const std::string& stream, const rllc::Message& mes
         return;
     }
     line.push_back('\n');
-    asio::post(io_, [this, stream, line = std::move(line)] {
+    asio::post(io_, [this, stream = std::move(stream), line = std::move(line), droppable] {
+        // Copy the targets first: delivering may close a session, which erases it.
         std::vector<std::shared_ptr<Session>> targets;
+        targets.reserve(sessions_.size());
         for (const auto& [id, s] : sessions_) {
-            if (s->subscribed(stream)) targets.push_back(s);
+            if (!stream || s->subscribed(*stream)) targets.push_back(s);
         }
         for (const auto& s : targets)
-            s->deliver(line, true);
+            s->deliver(line, droppable);
     });
 }
 

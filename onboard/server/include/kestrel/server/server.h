@@ -96,6 +96,10 @@ class Server {
     boost::asio::io_context& io() { return io_; }
 
     void doAccept();
+    // Formats `message` once and queues it to every authenticated session (only those
+    // subscribed to `stream`, when given).
+    void deliverToAll(const rllc::Message& message, std::optional<std::string> stream,
+                      bool droppable);
     void deliverLog(const Messenger::Entry& entry);
 
     boost::asio::io_context& io_;
