@@ -10,7 +10,7 @@ add_library(kestrel_daemon STATIC
 )
 target_include_directories(kestrel_daemon PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kestrel_daemon PUBLIC kestrel::server kestrel::protocol kestrel::sim
-    kestrel::control kestrel::slam kestrel::mission)
+    kestrel::control kestrel::slam kestrel::mission kestrel::blackbox)
 kestrel_warnings(kestrel_daemon)
 
 add_executable(kestrel-onboard main.cpp)

@@ -213,6 +213,13 @@ CommandLine parseCommandLine(const std::vector<std::string>& args,
             const auto v = value();
             if (!v || v->empty()) return failure("--report needs a file path");
             o.report = *v;
+        } else if (name == "--blackbox") {
+            const auto v = value();
+            if (!v || v->empty()) return failure("--blackbox needs a directory");
+            o.blackbox_dir = *v;
+        } else if (name == "--no-blackbox") {
+            if (inline_value) return failure("--no-blackbox takes no value");
+            o.blackbox = false;
         } else if (name == "--headless") {
             if (inline_value) return failure("--headless takes no value");
             o.headless = true;
@@ -283,6 +290,10 @@ Options:
   --headless            with --mission: run without the RLLC server and print the flight's
                         summary (the seed's Table 7.1) on stdout.
   --report FILE         write the flight's figures as JSON (needs --sim).
+  --blackbox DIR        where the black box writes one crash-safe log per flight
+                        (protocol/BLACKBOX.md; default $HOME/.local/share/kestrel/blackbox).
+                        Simulation only for now.
+  --no-blackbox         record nothing.
   --log-level LEVEL     stderr log threshold: debug, info, warning or error (default info).
   --help                print this help and exit.
   --version             print the version and exit.

@@ -11,6 +11,7 @@
 //   --controller M         kestrel|thesis; --slam M: kestrel|thesis
 //   --mission FILE         run a mission script; the daemon stops when it is done
 //   --headless             no RLLC server (a mission run on its own); --report FILE (JSON)
+//   --blackbox DIR         where flight logs go; --no-blackbox: record nothing
 //   --duration SECONDS     run this long, then shut down cleanly and print a summary
 //   --telemetry-hz HZ      TEL rate, 20..200 Hz (default 25; RLLC requires >= 20 Hz)
 //   --log-level LEVEL      debug|info|warning|error (default info)
@@ -53,6 +54,8 @@ struct Options {
     std::optional<std::string> mission;       // --mission FILE (needs --sim)
     bool headless = false;                    // --headless: no RLLC server; summary on stdout
     std::optional<std::string> report;        // --report FILE: the flight's figures as JSON
+    std::string blackbox_dir;                 // --blackbox DIR; "" = the recorder's default
+    bool blackbox = true;                     // --no-blackbox turns recording off
     std::optional<double> duration_s;         // s, > 0
     double telemetry_hz = 25.0;               // Hz, [kMinTelemetryHz, kMaxTelemetryHz]
     server::LogLevel log_level = server::LogLevel::Info;

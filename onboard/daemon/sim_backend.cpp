@@ -5,6 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "kestrel/blackbox/sim_records.h"
 #include "kestrel/protocol/message.h"
 #include "kestrel/protocol/stream_codec.h"
 #include "kestrel/sim/scenario_config.h"
@@ -236,6 +237,29 @@ void SimBackend::attach(server::CommandDispatcher& dispatcher,
 
     registerVehicleCommands(dispatcher);
 
+    if (options_.blackbox) {
+        blackbox::RecorderConfig rc;
+        rc.directory = options_.blackbox_dir;
+        protocol::blackbox::FlightHeader header;
+        header.daemon_version = "kestrel-onboard";
+        header.scenario = scenario_name_;
+        header.seed = static_cast<std::int64_t>(options_.sim_seed);
+        header.config = "controller=" + options_.controller + " slam=" + options_.slam_mode +
+                        (options_.mission ? " mission=" + *options_.mission : "");
+        // Flight time is simulation time: the recorder reads the simulator's clock.
+        blackbox_ = std::make_unique<blackbox::Recorder>(
+            rc, header, sim_.clock(), [&messenger](const std::string& error) {
+                messenger.post(rllc::Level::Fatal, "Blackbox",
+                               "recording stopped: " + error + "; the flight goes on");
+            });
+        messenger.addObserver([r = blackbox_.get()](const server::Messenger::Entry& e) {
+            r->message(e.message.level, e.message.source, e.message.text);
+        });
+        if (blackbox_->recording()) {
+            messenger.info("Blackbox", "Start-Up - recording to " + blackbox_->path());
+        }
+    }
+
     // FAULT <sensor> <kind> [at]: validated here (I/O thread), applied by the sim thread.
     dispatcher.registerHandler("FAULT", [this](const server::SessionInfo&, const rllc::Message& m) {
         const auto sensor = sim::parseSensor(m.args[0]);
@@ -291,6 +315,7 @@ void SimBackend::start() {
 void SimBackend::stop() {
     stop_ = true;
     if (thread_.joinable()) thread_.join();
+    if (blackbox_) blackbox_->stop();
 }
 
 std::optional<std::string> SimBackend::finished() const {
@@ -389,6 +414,7 @@ void SimBackend::loop() {
             stack_.setBatteryVoltage(truth.battery_voltage);  // the battery monitor's reading
             command = stack_.process(frame);
             if (frame.lidar) latest_scan = frame.lidar;
+            if (blackbox_) record(frame, command, truth);
 
             // Evaluation only: the stack has already acted on this frame.
             const VehicleSnapshot v = stack_.snapshot();
@@ -443,6 +469,42 @@ void SimBackend::loop() {
         if (due == 0) {
             const double wait = std::min(pacer.waitHint(wall(), sim_.time()), 0.005);
             std::this_thread::sleep_for(std::chrono::duration<double>(std::max(wait, 0.0005)));
+        }
+    }
+}
+
+void SimBackend::record(const sensors::SensorFrame& frame, const sensors::VehicleCommand& command,
+                        const sim::Truth& truth) {
+    namespace bb = protocol::blackbox;
+    blackbox_->record(frame);
+    // The control law acts on IMU frames: record its inputs and outputs at that rate.
+    if (frame.imu) {
+        const VehicleSnapshot v = stack_.snapshot();
+        const double t = blackbox_->flightTime(frame.t);
+        blackbox_->record(command);
+        blackbox_->record(bb::EstimatorRecord{t, v.position.x(), v.position.y(), v.position.z(),
+                                              v.velocity.x(), v.velocity.y(), v.velocity.z(),
+                                              v.roll, v.pitch, v.yaw});
+        blackbox_->record(
+            bb::SetpointRecord{t, v.setpoint.x(), v.setpoint.y(), v.setpoint.z(), 0, 0, 0, v.yaw});
+        blackbox_->record(blackbox::truthRecord(truth, blackbox_->startTime()));
+    }
+    if (frame.lidar) {
+        if (const auto f = stack_.lastFix()) {
+            bb::SlamFixRecord r;
+            r.t = blackbox_->flightTime(f->t);
+            r.x = f->x;
+            r.y = f->y;
+            r.z = f->z;
+            r.yaw = f->yaw;
+            const Eigen::Matrix3d& c = f->covariance;
+            r.c00 = c(0, 0), r.c01 = c(0, 1), r.c02 = c(0, 2);
+            r.c10 = c(1, 0), r.c11 = c(1, 1), r.c12 = c(1, 2);
+            r.c20 = c(2, 0), r.c21 = c(2, 1), r.c22 = c(2, 2);
+            r.inliers = f->correspondences;
+            r.rms = f->rms;
+            r.degenerate = f->degenerate;
+            blackbox_->record(r);
         }
     }
 }
@@ -574,7 +636,14 @@ std::string SimBackend::summary() const {
            "x real time, seed " + std::to_string(options_.sim_seed) + "); flight time " +
            rllc::formatNumber(r.flight_time_s, 1) + " s, battery " +
            rllc::formatNumber(r.battery_end_percent, 1) + " %, collisions " +
-           std::to_string(r.collisions);
+           std::to_string(r.collisions) + blackboxSummary();
+}
+
+std::string SimBackend::blackboxSummary() const {
+    if (!blackbox_) return "; black box off";
+    const blackbox::RecorderStats s = blackbox_->stats();
+    return "; black box " + blackbox_->path() + " (" + std::to_string(s.written) +
+           " records written, " + std::to_string(s.dropped_sensor + s.dropped_other) + " dropped)";
 }
 
 rllc::KeyValues SimBackend::statusReport() const {

@@ -14,6 +14,8 @@
 //     (MAPSYNC resends them).
 //   - Simulator and flight-stack events become MSG lines (sources `Sim`, `Control`).
 //   - `FAULT <sensor> <kind> [at]` and `--fault` inject simulator faults.
+//   - The black box (onboard/blackbox) records every sensor frame, SLAM fix, estimate, setpoint,
+//     vehicle command, MSG and, apart, the ground truth, from t = 0 of the simulation.
 //   - `--mission FILE` runs a mission script through the same dispatcher as network commands,
 //     as the pilot; when it has finished and the vehicle has landed, finished() turns true and
 //     the daemon stops. `--report FILE` writes the flight's figures as JSON (report()).
@@ -32,6 +34,7 @@
 #include <thread>
 
 #include "flight_report.h"
+#include "kestrel/blackbox/recorder.h"
 #include "kestrel/mission/mission_runner.h"
 #include "kestrel/sim/scenario.h"
 #include "kestrel/sim/simulator.h"
@@ -78,8 +81,11 @@ class SimBackend final : public VehicleBackend, private server::VehicleStateSour
     void loop();
     void stepMission(double t);
     void publishScan(const sensors::LidarScan& scan);
+    void record(const sensors::SensorFrame& frame, const sensors::VehicleCommand& command,
+                const sim::Truth& truth);
     void publishMap();
     rllc::KeyValues statusReport() const;
+    std::string blackboxSummary() const;
     server::DispatchResult vehicleCommand(const rllc::Message& m);
     void registerVehicleCommands(server::CommandDispatcher& dispatcher);
 
@@ -91,6 +97,7 @@ class SimBackend final : public VehicleBackend, private server::VehicleStateSour
     server::Messenger* messenger_ = nullptr;
     const server::CommandDispatcher* dispatcher_ = nullptr;
     Publisher publisher_;  // set before start(); called from the sim thread
+    std::unique_ptr<blackbox::Recorder> blackbox_;  // created in attach(); thread-safe calls
 
     mutable std::mutex mutex_;
     Snapshot snapshot_;

@@ -91,8 +91,9 @@ class OnboardDaemon : public ::testing::Test {
 
     // Starts the daemon on an ephemeral port; `extra` are further options.
     void startDaemon(std::vector<std::string> extra = {}) {
-        std::vector<std::string> args{"--listen", "127.0.0.1:0", "--key-file",
-                                      dir.file("rllc.key")};
+        // Flight logs go to the test's own folder, not the user's.
+        std::vector<std::string> args{"--listen",           "127.0.0.1:0", "--key-file",
+                                      dir.file("rllc.key"), "--blackbox",  dir.file("blackbox")};
         args.insert(args.end(), extra.begin(), extra.end());
         daemon = std::make_unique<DaemonProcess>();
         ASSERT_TRUE(daemon->start(kBinary, args, dir.file("stderr.txt")));
@@ -491,13 +492,22 @@ TEST_F(OnboardDaemon, HeadlessMissionFliesAndWritesItsReport) {
     ASSERT_TRUE(daemon->start(
         kBinary,
         {"--key-file", dir.file("rllc.key"), "--sim", "arena", "--seed", "3", "--speed", "max",
-         "--headless", "--mission", KESTREL_TEST_MISSION_DIR "/hop.rllc", "--report", report},
+         "--headless", "--mission", KESTREL_TEST_MISSION_DIR "/hop.rllc", "--report", report,
+         "--blackbox", dir.file("blackbox")},
         dir.file("stderr.txt")));
     const auto rc = daemon->waitForExit(110.0);
     ASSERT_TRUE(rc) << "the mission did not end; stderr: " << daemon->stderrText();
     EXPECT_EQ(*rc, 0) << daemon->stdoutText() << daemon->stderrText();
     std::ifstream in(report);
     const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    // The flight's black-box log is there, complete.
+    std::vector<fs::path> logs;
+    for (const auto& e : fs::directory_iterator(dir.file("blackbox"))) {
+        if (e.path().extension() == ".kbb") logs.push_back(e.path());
+    }
+    ASSERT_EQ(logs.size(), 1u);
+    EXPECT_GT(fs::file_size(logs[0].string() + "-wal"), 100000u);
+    EXPECT_NE(daemon->stderrText().find("black box " + logs[0].string()), std::string::npos);
     for (const char* key : {"\"completed\": true", "\"flight_time_s\"", "\"rmse_target_m\"",
                             "\"max_drift_m\"", "\"slam_ate_rmse_m\"", "\"slam_update_ms_median\"",
                             "\"slam_update_ms_p99\"", "\"collisions\": 0", "\"failsafes\""}) {

@@ -43,7 +43,14 @@ std::uint64_t Messenger::post(rllc::Level level, std::string source, std::string
     while (backlog_.size() > limit_)
         backlog_.pop_front();
     if (sink_) sink_(entry);
+    for (const auto& o : observers_)
+        o(entry);
     return entry.seq;
+}
+
+void Messenger::addObserver(Sink observer) {
+    std::lock_guard lock(mutex_);
+    observers_.push_back(std::move(observer));
 }
 
 void Messenger::setSink(Sink sink) {

@@ -67,6 +67,19 @@ TEST(Options, SimulatorSeedSpeedAndFaults) {
     EXPECT_EQ(cl.options.sim_scenario, "arena");
 }
 
+TEST(Options, BlackboxDirectoryOrOff) {
+    auto cl = parse({"--sim", "--blackbox", "/var/log/kestrel"});
+    ASSERT_EQ(cl.action, Action::Run) << cl.error;
+    EXPECT_EQ(cl.options.blackbox_dir, "/var/log/kestrel");
+    EXPECT_TRUE(cl.options.blackbox);
+    cl = parse({"--sim", "--no-blackbox"});
+    ASSERT_EQ(cl.action, Action::Run) << cl.error;
+    EXPECT_FALSE(cl.options.blackbox);
+    cl = parse({"--sim", "--blackbox"});
+    EXPECT_EQ(cl.action, Action::Error);
+    EXPECT_NE(cl.error.find("--blackbox needs a directory"), std::string::npos) << cl.error;
+}
+
 TEST(Options, SimulatorOptionsAreCheckedPrecisely) {
     struct Bad {
         std::vector<std::string> args;

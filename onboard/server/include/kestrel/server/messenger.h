@@ -48,6 +48,8 @@ class Messenger {
     }
 
     void setSink(Sink sink);
+    // Further listeners (the black box): called like the sink, after it, on the posting thread.
+    void addObserver(Sink observer);
 
     std::vector<Entry> backlog() const;  // oldest first
     std::uint64_t lastSeq() const;
@@ -60,6 +62,7 @@ class Messenger {
     std::deque<Entry> backlog_;
     std::uint64_t seq_ = 0;
     Sink sink_;
+    std::vector<Sink> observers_;
 };
 
 }  // namespace kestrel::server
