@@ -24,11 +24,13 @@ echo "kestrel: stack (simulator, SLAM, flight control), as fast as this machine 
 set +e
 "$bin/kestrel-onboard" --sim "$scenario" --mission "$mission" --headless --speed max \
     --seed "$seed" --key-file "$out/rllc.key" --report "$out/report.json" \
+    --blackbox "$out/blackbox" \
     >"$out/summary.txt" 2>"$out/onboard.log"
 rc=$?
 set -e
 cat "$out/summary.txt"
 echo "kestrel: kestrel-onboard exited with code $rc (0 = mission completed)." >&2
 echo "kestrel: results in $out/: summary.txt (the seed's Table 7.1 form), report.json," >&2
-echo "kestrel: onboard.log (every message of the flight)." >&2
+echo "kestrel: onboard.log (every message of the flight), blackbox/ (the flight log:" >&2
+echo "kestrel: kestrel-tool log-info|export, or the sqlite3 shell)." >&2
 exit $rc
