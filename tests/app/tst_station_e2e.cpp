@@ -77,6 +77,9 @@ class TestStationE2e : public QObject {
         station.startSim(config);
         QTRY_VERIFY_WITH_TIMEOUT(!sim_error.isEmpty() || have_tel, 20000);
         QVERIFY2(sim_error.isEmpty(), qPrintable(sim_error));
+        // Like an operator, wait until the vehicle reports a height source (its first sonar
+        // sample): before that the daemon rightly refuses TAKEOFF ("height not ready").
+        QTRY_VERIFY_WITH_TIMEOUT(tel.extra.get("height_src").value_or("none") != "none", 20000);
 
         w.controls().action(StationControls::TakeOff)->trigger();  // 1.00 m
         QTRY_VERIFY_WITH_TIMEOUT(!refusals.isEmpty() || tel.z > 0.8, 30000);
