@@ -95,6 +95,7 @@ void Session::onTooLong() {
 }
 
 void Session::onLine(std::string line) {
+    if (LineTap* tap = server_.lineTap()) tap->line(id_, LineTap::Direction::In, line);
     if (!authenticated_) {
         handshakeLine(line);
         return;
@@ -209,21 +210,36 @@ void Session::doWrite() {
     const std::string& batch = queue_.beginWrite();
     write_started_ = std::chrono::steady_clock::now();
     auto self = shared_from_this();
-    boost::asio::async_write(socket_, boost::asio::buffer(batch),
-                             [self](const boost::system::error_code& ec, std::size_t) {
-                                 if (self->closed_) return;
-                                 if (ec) {
-                                     self->close("write failed: " + ec.message());
-                                     return;
-                                 }
-                                 self->server_.tel_written_ += self->queue_.inFlightDroppable();
-                                 self->queue_.endWrite();
-                                 if (self->queue_.hasQueued()) {
-                                     self->doWrite();
-                                 } else if (self->closing_) {
-                                     self->close(self->close_reason_);
-                                 }
-                             });
+    boost::asio::async_write(
+        socket_, boost::asio::buffer(batch),
+        [self, written = &batch](const boost::system::error_code& ec, std::size_t) {
+            if (self->closed_) return;
+            if (ec) {
+                self->close("write failed: " + ec.message());
+                return;
+            }
+            self->server_.tel_written_ += self->queue_.inFlightDroppable();
+            if (LineTap* tap = self->server_.lineTap()) {
+                self->tapWritten(*tap, *written);
+            }
+            self->queue_.endWrite();
+            if (self->queue_.hasQueued()) {
+                self->doWrite();
+            } else if (self->closing_) {
+                self->close(self->close_reason_);
+            }
+        });
+}
+
+void Session::tapWritten(LineTap& tap, const std::string& batch) const {
+    // The batch is whole lines, each ending in '\n' (WriteQueue::push's contract).
+    std::size_t begin = 0;
+    while (begin < batch.size()) {
+        std::size_t end = batch.find('\n', begin);
+        if (end == std::string::npos) end = batch.size();
+        tap.line(id_, LineTap::Direction::Out, std::string_view(batch).substr(begin, end - begin));
+        begin = end + 1;
+    }
 }
 
 void Session::closeAfterFlush(std::string reason) {

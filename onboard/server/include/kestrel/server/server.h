@@ -25,6 +25,7 @@
 #include "kestrel/protocol/message.h"
 #include "kestrel/protocol/telemetry.h"
 #include "kestrel/server/command_dispatcher.h"
+#include "kestrel/server/line_tap.h"
 #include "kestrel/server/messenger.h"
 #include "kestrel/server/write_queue.h"
 
@@ -76,6 +77,10 @@ class Server {
     // False when there is no such session.
     bool setStream(std::uint64_t session_id, const std::string& stream, bool on);
 
+    // Every line read or written by a session goes to `tap` (nullptr = none). Call before
+    // listen(); `tap` must outlive the sessions (see line_tap.h).
+    void setLineTap(LineTap* tap) { tap_ = tap; }
+
     // Stops accepting and closes every session (each may flush for close_linger_s).
     void stop();
 
@@ -92,6 +97,7 @@ class Server {
     void sessionClosed(Session& session);
     const CommandDispatcher& dispatcher() const { return dispatcher_; }
     Messenger& messenger() { return messenger_; }
+    LineTap* lineTap() const { return tap_; }
     const std::string& key() const { return key_; }
     boost::asio::io_context& io() { return io_; }
 
@@ -112,6 +118,7 @@ class Server {
     std::optional<std::uint64_t> pilot_;                          // I/O thread only
     std::uint64_t next_id_ = 1;
     bool stopping_ = false;
+    LineTap* tap_ = nullptr;  // set before listen(), read on the I/O thread
 
     std::atomic<bool> listening_{false};
     std::atomic<std::uint64_t> connections_{0};

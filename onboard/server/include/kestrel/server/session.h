@@ -32,6 +32,7 @@
 #include "kestrel/protocol/handshake.h"
 #include "kestrel/protocol/line_framer.h"
 #include "kestrel/protocol/message.h"
+#include "kestrel/server/line_tap.h"
 #include "kestrel/server/write_queue.h"
 
 namespace kestrel::server {
@@ -81,6 +82,8 @@ class Session : public std::enable_shared_from_this<Session> {
     void send(const rllc::Message& message);
     void enqueue(std::string bytes, bool droppable);
     void doWrite();
+    // Reports the batch just written, line by line.
+    void tapWritten(LineTap& tap, const std::string& batch) const;
 
     boost::asio::ip::tcp::socket socket_;
     const std::uint64_t id_;
