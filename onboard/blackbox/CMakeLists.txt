@@ -6,6 +6,7 @@ add_library(kestrel::blackbox ALIAS kestrel_blackbox)
 target_include_directories(kestrel_blackbox PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(kestrel_blackbox
     PUBLIC kestrel::blackbox_format kestrel::protocol kestrel::onboard_common kestrel::sensors
+        kestrel::server
     PRIVATE Threads::Threads)
 kestrel_warnings(kestrel_blackbox)
 

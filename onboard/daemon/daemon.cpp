@@ -111,6 +111,7 @@ int Daemon::run() {
         return kv;
     });
     backend->attach(dispatcher, components, messenger);
+    rllc_server.setLineTap(backend->lineTap());  // the black box records every RLLC line
 
     // STREAM scan|map on|off: per-session subscriptions to what the backend produces.
     const std::set<std::string> streams = backend->streams();
@@ -208,6 +209,7 @@ int Daemon::run() {
     }
     io.stop();
     io_thread.join();
+    rllc_server.setLineTap(nullptr);  // the backend (and its tap) goes before the server
     backend->stop();
 
     const server::ServerStats s = rllc_server.stats();

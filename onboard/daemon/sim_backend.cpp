@@ -255,6 +255,7 @@ void SimBackend::attach(server::CommandDispatcher& dispatcher,
         messenger.addObserver([r = blackbox_.get()](const server::Messenger::Entry& e) {
             r->message(e.message.level, e.message.source, e.message.text);
         });
+        rllc_tap_ = std::make_unique<blackbox::RllcTap>(*blackbox_);
         if (blackbox_->recording()) {
             messenger.info("Blackbox", "Start-Up - recording to " + blackbox_->path());
         }

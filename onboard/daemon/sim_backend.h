@@ -35,6 +35,7 @@
 
 #include "flight_report.h"
 #include "kestrel/blackbox/recorder.h"
+#include "kestrel/blackbox/rllc_tap.h"
 #include "kestrel/mission/mission_runner.h"
 #include "kestrel/sim/scenario.h"
 #include "kestrel/sim/simulator.h"
@@ -60,6 +61,7 @@ class SimBackend final : public VehicleBackend, private server::VehicleStateSour
     std::set<std::string> streams() const override { return {"scan", "map"}; }
     void setPublisher(Publisher publisher) override { publisher_ = std::move(publisher); }
     std::optional<std::string> finished() const override;
+    server::LineTap* lineTap() override { return rllc_tap_.get(); }
     std::optional<FlightReport> flightReport() const override { return report(); }
 
     rllc::Telemetry telemetry() const override;
@@ -98,6 +100,7 @@ class SimBackend final : public VehicleBackend, private server::VehicleStateSour
     const server::CommandDispatcher* dispatcher_ = nullptr;
     Publisher publisher_;  // set before start(); called from the sim thread
     std::unique_ptr<blackbox::Recorder> blackbox_;  // created in attach(); thread-safe calls
+    std::unique_ptr<blackbox::RllcTap> rllc_tap_;   // into blackbox_; created with it
 
     mutable std::mutex mutex_;
     Snapshot snapshot_;

@@ -20,6 +20,7 @@
 #include "kestrel/onboard/clock.h"
 #include "kestrel/server/command_dispatcher.h"
 #include "kestrel/server/component_registry.h"
+#include "kestrel/server/line_tap.h"
 #include "kestrel/server/messenger.h"
 #include "kestrel/server/vehicle_state_source.h"
 #include "options.h"
@@ -49,6 +50,10 @@ class VehicleBackend {
     virtual std::optional<std::string> finished() const { return std::nullopt; }
     // The flight's figures (simulation), for --report and the headless summary.
     virtual std::optional<FlightReport> flightReport() const { return std::nullopt; }
+
+    // Where the server reports every RLLC line (the black box); nullptr = nobody. Valid from
+    // attach() until the backend is destroyed; called on the I/O thread.
+    virtual server::LineTap* lineTap() { return nullptr; }
 
     // One line for the daemon's shutdown summary (after stop()); empty for nothing to say.
     virtual std::string summary() const { return {}; }

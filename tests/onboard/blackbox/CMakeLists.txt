@@ -11,7 +11,8 @@ kestrel_add_gtest(test_blackbox_recorder
         test_crash.cpp
         test_export.cpp
         test_sim_records.cpp
-    LIBS kestrel::blackbox kestrel::sim
+        test_rllc_tap.cpp
+    LIBS kestrel::blackbox kestrel::sim kestrel_rllc_test_client
     TIMEOUT 60)
 target_include_directories(test_blackbox_recorder PRIVATE ${PROJECT_SOURCE_DIR}/tests/protocol/blackbox)
 add_dependencies(test_blackbox_recorder blackbox_crash_child)
