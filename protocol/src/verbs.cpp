@@ -109,6 +109,30 @@ constexpr std::array<FieldSpec, 3> kFault{{
     {"kind", K::Word, "", kReq, "timeout|freeze|garbage|clear"},
     {"at", K::Number, "s", kOpt, "simulation time to start (default now)"},
 }};
+constexpr std::array<FieldSpec, 4> kLog{{
+    {"action", K::Word, "", kReq, "list|get|sum"},
+    {"name", K::Word, "", kOpt, "get, sum: a file named by LOGFILE"},
+    {"offset", K::Number, "B", kOpt, "get: first byte wanted; sum: 0"},
+    {"length", K::Number, "B", kOpt, "get: bytes wanted (<= 131072); sum: bytes to hash"},
+}};
+constexpr std::array<FieldSpec, 3> kLogFile{{
+    {"name", K::Word, "", kReq, "file name, e.g. kestrel-20261214-170512.kbb-wal"},
+    {"size", K::Number, "B", kReq, "bytes that can be downloaded now"},
+    {"state", K::Word, "", kReq, "recording|done"},
+}};
+constexpr std::array<FieldSpec, 3> kLogData{{
+    {"name", K::Word, "", kReq, "the file"},
+    {"offset", K::Number, "B", kReq, "position of the first byte"},
+    {"data", K::Word, "", kReq, "base64 of up to 2048 bytes"},
+}};
+constexpr std::array<FieldSpec, 2> kPilot{{
+    {"action", K::Word, "", kReq, "claim|request|grant|release"},
+    {"session", K::Number, "", kOpt, "grant only: the id of the session that gets the seat"},
+}};
+constexpr std::array<FieldSpec, 2> kRole{{
+    {"role", K::Word, "", kReq, "pilot|observer: this session's role from now on"},
+    {"fields", K::KeyValue, "", kOpt, "session=<id> pilot=<id>|none requests=<id>,...|none"},
+}};
 constexpr std::array<FieldSpec, 1> kHelp{{
     {"verb", K::Word, "", kOpt, "describe this verb"},
 }};
@@ -121,7 +145,7 @@ constexpr bool kPost = false;
 constexpr bool kSim = true;
 constexpr bool kAny = false;
 
-const std::array<VerbSpec, 27> kTable{{
+const std::array<VerbSpec, 32> kTable{{
     // verb, direction, fields, moves, before_auth, sim_only, defined by, summary
     {"HELLO", D::ServerToClient, kHello, kStill, kPre, kAny, "foundation",
      "first line of every connection"},
@@ -173,6 +197,16 @@ const std::array<VerbSpec, 27> kTable{{
      "resend map updates from a sequence number"},
     {"FAULT", D::ClientToServer, kFault, kMoves, kPost, kSim, "simulator",
      "simulation only: inject or clear a sensor fault"},
+    {"LOG", D::ClientToServer, kLog, kStill, kPost, kAny, "blackbox",
+     "black-box logs: list them, read a byte range, SHA-256 of a prefix"},
+    {"LOGFILE", D::ServerToClient, kLogFile, kStill, kPost, kAny, "blackbox",
+     "one log file (reply to LOG list)"},
+    {"LOGDATA", D::ServerToClient, kLogData, kStill, kPost, kAny, "blackbox",
+     "bytes of a log file (reply to LOG get)"},
+    {"PILOT", D::ClientToServer, kPilot, kStill, kPost, kAny, "hardening",
+     "the pilot seat: claim it, request it, grant it to a requester, release it"},
+    {"ROLE", D::ServerToClient, kRole, kStill, kPost, kAny, "hardening",
+     "this session's role changed, or the pilot is asked for the seat"},
 }};
 
 char upper(char c) {
