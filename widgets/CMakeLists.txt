@@ -37,3 +37,39 @@ set_target_properties(kestrel_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(kestrel_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(kestrel_widgets PUBLIC Qt6::Widgets)
 kestrel_warnings(kestrel_widgets)
+
+# The inspector's 3D view. kestrel_cloud_math: its pure maths (camera presets, picking,
+# measuring) and cloud files, no Qt and no GL — tested without a display. kestrel_cloud_view:
+# CloudView, VTK inside a Qt 6 QOpenGLWidget. Only VTK modules that need no Qt are named (Debian's
+# VTK Qt module is built for Qt 5: TOOLCHAIN.md); VTK stays PRIVATE.
+find_package(Eigen3 REQUIRED NO_MODULE)
+add_library(kestrel_cloud_math STATIC
+    src/cloud_camera.cpp
+    src/cloud_pick.cpp
+    include/kestrel/widgets/cloud_camera.h
+    include/kestrel/widgets/cloud_pick.h
+)
+add_library(kestrel::cloud_math ALIAS kestrel_cloud_math)
+target_include_directories(kestrel_cloud_math PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(kestrel_cloud_math PUBLIC Eigen3::Eigen)
+kestrel_warnings(kestrel_cloud_math)
+
+find_package(Qt6 REQUIRED COMPONENTS OpenGL OpenGLWidgets)
+# InteractionStyle is not named: it drags in VTK::mpi through FiltersExtraction, and CloudView
+# does its own orbit / zoom / pan (cloud_camera.h).
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel RenderingCore RenderingOpenGL2
+             RenderingUI)
+add_library(kestrel_cloud_view STATIC
+    src/cloud_view.cpp
+    include/kestrel/widgets/cloud_view.h
+)
+add_library(kestrel::cloud_view ALIAS kestrel_cloud_view)
+set_target_properties(kestrel_cloud_view PROPERTIES AUTOMOC ON)
+target_link_libraries(kestrel_cloud_view
+    PUBLIC kestrel::cloud_math kestrel::widgets Qt6::OpenGLWidgets Qt6::OpenGL
+    PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingOpenGL2
+            VTK::RenderingUI)
+# Without autoinit VTK's object factories stay empty and it silently renders nothing.
+vtk_module_autoinit(TARGETS kestrel_cloud_view MODULES VTK::RenderingCore VTK::RenderingOpenGL2
+                    VTK::RenderingUI)
+kestrel_warnings(kestrel_cloud_view)

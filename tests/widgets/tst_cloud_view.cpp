@@ -1,0 +1,227 @@
+// CloudView rendered by VTK in a Qt 6 QOpenGLWidget, probed pixel by pixel: points appear exactly
+// where the camera maths (cloud_camera.h) put them, the rest is background, height colouring
+// follows the ramp, and clicks pick / measure through the same maths. Needs an OpenGL context:
+// run under Xvfb (ctest does, QT_QPA_PLATFORM=xcb); skips itself on the offscreen platform.
+#include <QGuiApplication>
+#include <QImage>
+#include <QSignalSpy>
+#include <QTest>
+
+#include "kestrel/widgets/cloud_view.h"
+
+using kestrel::widgets::CameraPreset;
+using kestrel::widgets::CloudPoint;
+using kestrel::widgets::CloudView;
+using kestrel::widgets::Measurement;
+using kestrel::widgets::projectToPixel;
+
+namespace {
+
+constexpr int kW = 320, kH = 240;
+// Not black: a blank (never blitted) framebuffer must not pass as background.
+const QColor kBackground(0, 0, 96);
+
+bool isBackground(QRgb c) {
+    return std::abs(qRed(c) - kBackground.red()) <= 2 &&
+           std::abs(qGreen(c) - kBackground.green()) <= 2 &&
+           std::abs(qBlue(c) - kBackground.blue()) <= 2;
+}
+
+// True if every pixel within `r` of (x, y) is background.
+bool backgroundNear(const QImage& img, double x, double y, int r) {
+    for (int j = int(y) - r; j <= int(y) + r; ++j)
+        for (int i = int(x) - r; i <= int(x) + r; ++i)
+            if (img.rect().contains(i, j) && !isBackground(img.pixel(i, j))) return false;
+    return true;
+}
+
+int brightness(QRgb c) {
+    return std::max({qRed(c), qGreen(c), qBlue(c)});
+}
+
+// The brightest pixel within `r` pixels of (x, y).
+int brightestNear(const QImage& img, double x, double y, int r) {
+    int best = 0;
+    for (int j = int(y) - r; j <= int(y) + r; ++j)
+        for (int i = int(x) - r; i <= int(x) + r; ++i)
+            if (img.rect().contains(i, j)) best = std::max(best, brightness(img.pixel(i, j)));
+    return best;
+}
+
+}  // namespace
+
+class TestCloudView : public QObject {
+    Q_OBJECT
+  private slots:
+    void initTestCase();
+    void init();
+    void cleanup();
+    void pointsLandWhereTheCameraSays_data();
+    void pointsLandWhereTheCameraSays();
+    void eyeDomeLightingStillShowsThePoints();
+    void heightColouringFollowsTheRamp();
+    void appendKeepsEarlierPoints();
+    void clickPicksAndCtrlClickMeasures();
+    void rejectsBadHeightRange();
+
+  private:
+    QImage frame() {
+        view_->update();
+        QTest::qWait(30);
+        return view_->grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+    }
+    CloudView* view_ = nullptr;
+};
+
+void TestCloudView::initTestCase() {
+    const QString platform = QGuiApplication::platformName();
+    if (platform == QLatin1String("offscreen") || platform == QLatin1String("minimal"))
+        QSKIP("needs an OpenGL context: run under Xvfb with QT_QPA_PLATFORM=xcb");
+}
+
+void TestCloudView::init() {
+    view_ = new CloudView;
+    view_->resize(kW, kH);
+    view_->setBackground(kBackground);
+    view_->setEyeDomeLighting(false);
+    view_->setColourMode(CloudView::ColourMode::Flat);
+    view_->setFlatColour(Qt::white);
+    view_->setPointSize(7);
+    view_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(view_));
+    QCOMPARE(view_->width(), kW);
+}
+
+void TestCloudView::cleanup() {
+    delete view_;
+    view_ = nullptr;
+}
+
+void TestCloudView::pointsLandWhereTheCameraSays_data() {
+    QTest::addColumn<int>("preset");
+    QTest::newRow("plan") << int(CameraPreset::Plan);
+    QTest::newRow("side") << int(CameraPreset::Side);
+    QTest::newRow("perspective") << int(CameraPreset::Perspective);
+}
+
+void TestCloudView::pointsLandWhereTheCameraSays() {
+    QFETCH(int, preset);
+    // Two points inside a frame of eight corner points (the frame sets the bounds).
+    const std::vector<CloudPoint> probes = {{2.0f, 1.0f, 0.5f}, {-3.0f, -2.5f, 2.0f}};
+    std::vector<CloudPoint> pts = probes;
+    for (float x : {-5.0f, 5.0f})
+        for (float y : {-5.0f, 5.0f})
+            for (float z : {0.0f, 3.0f})
+                pts.push_back({x, y, z});
+    view_->appendPoints(pts);
+    view_->setCameraPreset(static_cast<CameraPreset>(preset));
+    const QImage img = frame();
+    QCOMPARE(img.width(), kW);  // devicePixelRatio 1 under Xvfb
+
+    for (const CloudPoint& p : probes) {
+        const auto px =
+            projectToPixel(view_->cameraPose(), Eigen::Vector3d(p[0], p[1], p[2]), kW, kH);
+        QVERIFY(px);
+        // Point size 7: the pixel the camera names (±1 for rasterisation) is lit.
+        QVERIFY2(brightestNear(img, px->x(), px->y(), 1) > 200,
+                 qPrintable(QStringLiteral("no point at (%1, %2)").arg(px->x()).arg(px->y())));
+    }
+    // Where no point projects, background: the first probe's mirror images (through the origin,
+    // across x, across y) that land at least 8 px from every point of the cloud.
+    int empty_probes = 0;
+    for (const Eigen::Vector3d& m :
+         {Eigen::Vector3d(-2, -1, 0.5), Eigen::Vector3d(-2, 1, 0.5), Eigen::Vector3d(2, -1, 0.5)}) {
+        const auto mp = projectToPixel(view_->cameraPose(), m, kW, kH);
+        QVERIFY(mp);
+        bool clear = true;
+        for (const CloudPoint& p : pts) {
+            const auto q =
+                projectToPixel(view_->cameraPose(), Eigen::Vector3d(p[0], p[1], p[2]), kW, kH);
+            if ((*q - *mp).norm() < 8) clear = false;
+        }
+        if (!clear) continue;
+        ++empty_probes;
+        QVERIFY(backgroundNear(img, mp->x(), mp->y(), 2));
+    }
+    QVERIFY(empty_probes > 0);
+    QVERIFY(isBackground(img.pixel(kW / 2, 2)));
+    QVERIFY(isBackground(img.pixel(2, kH / 2)));
+    // Alpha forced to 1: an opaque widget.
+    QCOMPARE(qAlpha(view_->grabFramebuffer().pixel(kW / 2, kH / 2)), 255);
+}
+
+void TestCloudView::eyeDomeLightingStillShowsThePoints() {
+    view_->appendPoints({{0, 0, 0}, {4, 4, 1}, {-4, -4, 1}});
+    view_->setCameraPreset(CameraPreset::Plan);
+    view_->setEyeDomeLighting(true);
+    QVERIFY(view_->eyeDomeLighting());
+    const QImage img = frame();
+    const auto px = projectToPixel(view_->cameraPose(), Eigen::Vector3d(0, 0, 0), kW, kH);
+    QVERIFY(brightestNear(img, px->x(), px->y(), 1) > 100);
+    QVERIFY(isBackground(img.pixel(3, 3)));
+}
+
+void TestCloudView::heightColouringFollowsTheRamp() {
+    view_->setColourMode(CloudView::ColourMode::Height);
+    QVERIFY(view_->setHeightRange(0, 4));
+    const Eigen::Vector3d low(-2, 0, 0), high(2, 0, 4);
+    view_->appendPoints({{-2, 0, 0}, {2, 0, 4}});
+    view_->setCameraPreset(CameraPreset::Plan);
+    const QImage img = frame();
+    const auto pl = projectToPixel(view_->cameraPose(), low, kW, kH);
+    const auto ph = projectToPixel(view_->cameraPose(), high, kW, kH);
+    const QRgb cl = img.pixel(int(pl->x()), int(pl->y()));
+    const QRgb ch = img.pixel(int(ph->x()), int(ph->y()));
+    // Viridis: low = dark purple (68, 1, 84), high = yellow (253, 231, 37).
+    QVERIFY2(qBlue(cl) > qGreen(cl) && qRed(cl) < 120, qPrintable(QString::number(cl, 16)));
+    QVERIFY2(qRed(ch) > 200 && qGreen(ch) > 180 && qBlue(ch) < 100,
+             qPrintable(QString::number(ch, 16)));
+}
+
+void TestCloudView::appendKeepsEarlierPoints() {
+    view_->appendPoints({{1, 2, 3}});
+    view_->appendPoints({{4, 5, 6}, {7, 8, 9}});
+    view_->appendPoints({{NAN, 0, 0}});  // dropped
+    QCOMPARE(view_->pointCount(), std::size_t(3));
+    const auto pts = view_->points();
+    QCOMPARE(pts[0][0], 1.0f);
+    QCOMPARE(pts[2][2], 9.0f);
+    QCOMPARE(view_->bounds().max.z(), 9.0);
+    view_->clearPoints();
+    QCOMPARE(view_->pointCount(), std::size_t(0));
+}
+
+void TestCloudView::clickPicksAndCtrlClickMeasures() {
+    view_->appendPoints({{1, 1, 0}, {4, 5, 0}, {-5, -5, 0}, {5, 5, 2}});
+    view_->setCameraPreset(CameraPreset::Plan);
+    frame();
+    QSignalSpy picked(view_, &CloudView::pointPicked);
+    QSignalSpy measured(view_, &CloudView::measured);
+    const auto a = projectToPixel(view_->cameraPose(), Eigen::Vector3d(1, 1, 0), kW, kH);
+    const auto b = projectToPixel(view_->cameraPose(), Eigen::Vector3d(4, 5, 0), kW, kH);
+    QTest::mouseClick(view_, Qt::LeftButton, Qt::NoModifier, QPoint(int(a->x()), int(a->y())));
+    QCOMPARE(picked.count(), 1);
+    QCOMPARE(picked.at(0).at(0).toDouble(), 1.0);
+    QCOMPARE(picked.at(0).at(1).toDouble(), 1.0);
+    QTest::mouseClick(view_, Qt::LeftButton, Qt::ControlModifier, QPoint(int(b->x()), int(b->y())));
+    QCOMPARE(picked.count(), 2);
+    QCOMPARE(measured.count(), 1);
+    const auto m = measured.at(0).at(0).value<Measurement>();
+    QCOMPARE(m.distance_m, 5.0);
+    QCOMPARE(view_->picks().size(), std::size_t(2));
+    // A click on empty space picks nothing; Escape clears.
+    QTest::mouseClick(view_, Qt::LeftButton, Qt::NoModifier, QPoint(kW / 2, 3));
+    QCOMPARE(picked.count(), 2);
+    QTest::keyClick(view_, Qt::Key_Escape);
+    QVERIFY(view_->picks().empty());
+}
+
+void TestCloudView::rejectsBadHeightRange() {
+    QVERIFY(!view_->setHeightRange(3, 3));
+    QVERIFY(!view_->setHeightRange(NAN, 1));
+    QCOMPARE(view_->heightLow(), 0.0);
+    QCOMPARE(view_->heightHigh(), 3.0);
+}
+
+QTEST_MAIN(TestCloudView)
+#include "tst_cloud_view.moc"

@@ -1,0 +1,124 @@
+// CloudView: the inspector's 3D point-cloud view — VTK rendering inside a Qt 6 QOpenGLWidget
+// (Debian's VTK Qt module is built for Qt 5, so this widget owns a vtkGenericOpenGLRenderWindow
+// itself; TOOLCHAIN.md "VTK inside a Qt 6 widget"). A dumb view: the owner appends points and
+// sets overlays; it emits what the user picked and measured. It knows nothing of RLLC.
+//
+// Shows: the cloud (appended incrementally — appendPoints() adds, never replaces), coloured by
+// height (viridis, adjustable range) or flat; the current LiDAR scan (replaced on each
+// setScan()); the vehicle (a heading arrow) and its path; picked points and the measure line.
+// Depth cue: eye-dome lighting (vtkEDLShading), on by default. Camera: presets plan / side /
+// perspective (cloud_camera.h) and free orbit with the mouse:
+//   left drag: orbit about the focal point; right drag or wheel: zoom; middle drag or Shift +
+//   left drag: pan; a left click without drag: pick the point under the cursor; with Ctrl held,
+//   the second of a pair of picks → measured(). Escape clears picks.
+// Dose-rate colouring is not implemented yet (a later issue feeds per-point dose values).
+//
+// Units: metres, world frame (x forward at take-off, y left, z up), yaw in radians. Points are
+// stored once, as float xyz in VTK's array (for 5·10⁶ points: 60 MB plus 40 MB of vertex cells).
+// GUI thread only. Needs a desktop OpenGL context: under tests use Xvfb (QT_QPA_PLATFORM=xcb);
+// Qt's offscreen platform cannot create one.
+#pragma once
+
+#include <QColor>
+#include <QOpenGLWidget>
+#include <QPoint>
+#include <array>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "kestrel/widgets/cloud_camera.h"
+#include "kestrel/widgets/cloud_pick.h"
+
+namespace kestrel::widgets {
+
+using CloudPoint = std::array<float, 3>;  // x, y, z in metres
+
+class CloudView : public QOpenGLWidget {
+    Q_OBJECT
+  public:
+    enum class ColourMode { Height, Flat };
+
+    static constexpr double kPathMinStepM = 0.05;  // a path vertex after ≥ 5 cm of motion
+    static constexpr double kPickRadiusPx = 6;     // how near the cursor a point must lie
+    static constexpr int kClickSlopPx = 4;         // a press+release within this is a click
+
+    explicit CloudView(QWidget* parent = nullptr);
+    ~CloudView() override;
+
+    // --- the cloud ---
+    void appendPoints(const std::vector<CloudPoint>& points);
+    void clearPoints();
+    std::size_t pointCount() const;
+    // Copy of every stored point, in insertion order (for export).
+    std::vector<CloudPoint> points() const;
+    const CloudBounds& bounds() const { return bounds_; }
+
+    // --- overlays ---
+    void setScan(const std::vector<CloudPoint>& points);  // replaces the previous scan
+    void setVehicle(const Eigen::Vector3d& position, double yaw_rad);
+    void clearPath();
+    std::size_t pathLength() const { return path_.size(); }
+
+    // --- appearance ---
+    void setColourMode(ColourMode mode);
+    ColourMode colourMode() const { return colour_mode_; }
+    // low < high, metres; otherwise ignored and false returned.
+    bool setHeightRange(double low_m, double high_m);
+    double heightLow() const { return height_low_; }
+    double heightHigh() const { return height_high_; }
+    void setFlatColour(const QColor& colour);
+    void setPointSize(double pixels);  // clamped to [1, 20]
+    double pointSize() const { return point_size_; }
+    void setEyeDomeLighting(bool on);
+    bool eyeDomeLighting() const { return edl_; }
+    void setBackground(const QColor& colour);
+
+    // --- camera ---
+    void setCameraPreset(CameraPreset preset);  // frames the current bounds
+    void setCameraPose(const CameraPose& pose);
+    const CameraPose& cameraPose() const { return camera_; }
+
+    // --- picking (widget coordinates, logical pixels) ---
+    std::optional<PickResult> pickAt(QPoint widget_pos) const;
+    const std::vector<Eigen::Vector3d>& picks() const { return picks_; }
+    void clearPicks();
+
+  signals:
+    void pointPicked(double x, double y, double z);
+    void measured(const kestrel::widgets::Measurement& m);
+    void picksCleared();
+
+  protected:
+    void initializeGL() override;
+    void resizeGL(int w, int h) override;
+    void paintGL() override;
+    void mousePressEvent(QMouseEvent* e) override;
+    void mouseMoveEvent(QMouseEvent* e) override;
+    void mouseReleaseEvent(QMouseEvent* e) override;
+    void wheelEvent(QWheelEvent* e) override;
+    void keyPressEvent(QKeyEvent* e) override;
+
+  private:
+    struct Vtk;  // VTK objects, kept out of this header (and out of every includer's build)
+    void applyCamera();
+    void updatePickOverlay();
+    void releaseGL();
+    void handleClick(QPoint pos, bool measure);
+
+    std::unique_ptr<Vtk> vtk_;
+    CloudBounds bounds_;
+    CameraPose camera_;
+    bool camera_set_ = false;  // until the user or owner sets one, presets follow the bounds
+    ColourMode colour_mode_ = ColourMode::Height;
+    double height_low_ = 0, height_high_ = 3;
+    double point_size_ = 2;
+    bool edl_ = true;
+    std::vector<Eigen::Vector3d> path_;
+    std::vector<Eigen::Vector3d> picks_;  // at most two
+    QPoint press_pos_, last_pos_;
+    Qt::MouseButton drag_button_ = Qt::NoButton;
+    bool dragged_ = false;
+};
+
+}  // namespace kestrel::widgets
