@@ -1,20 +1,25 @@
 # kestrel_station_core: everything of kestrel-station but main() — link, simulator child, window,
 # controls, gamepad, translations, options — so tests drive the real code. kestrel-station: the
 # executable. Links widgets/ and protocol/, never onboard/ (it talks to the daemon over RLLC only).
-find_package(Qt6 REQUIRED COMPONENTS Widgets Network LinguistTools)
+find_package(Qt6 REQUIRED COMPONENTS Widgets Network LinguistTools Charts)
 find_package(SDL2 REQUIRED)
 
 add_library(kestrel_station_core STATIC
     src/command_sender.cpp
     src/control_panel.cpp
     src/estop_guard.cpp
+    src/flight_log_analysis.cpp
     src/gamepad.cpp
     src/gamepad_pilot.cpp
     src/gamepad_settings_dialog.cpp
     src/help_dialogs.cpp
+    src/inspector_feed.cpp
+    src/inspector_window.cpp
     src/main_window.cpp
     src/map_feed.cpp
+    src/mission_report.cpp
     src/options.cpp
+    src/report_command.cpp
     src/rllc_commands.cpp
     src/sim_process.cpp
     src/smoke_test.cpp
@@ -29,13 +34,18 @@ add_library(kestrel_station_core STATIC
     include/kestrel/station/map_feed.h
     include/kestrel/station/control_panel.h
     include/kestrel/station/estop_guard.h
+    include/kestrel/station/flight_log_analysis.h
     include/kestrel/station/gamepad.h
     include/kestrel/station/gamepad_pilot.h
     include/kestrel/station/gamepad_settings_dialog.h
     include/kestrel/station/help_dialogs.h
+    include/kestrel/station/inspector_feed.h
+    include/kestrel/station/inspector_window.h
     include/kestrel/station/link.h
     include/kestrel/station/main_window.h
+    include/kestrel/station/mission_report.h
     include/kestrel/station/options.h
+    include/kestrel/station/report_command.h
     include/kestrel/station/rllc_commands.h
     include/kestrel/station/sim_process.h
     include/kestrel/station/smoke_test.h
@@ -49,8 +59,9 @@ add_library(kestrel_station_core STATIC
 add_library(kestrel::station_core ALIAS kestrel_station_core)
 set_target_properties(kestrel_station_core PROPERTIES AUTOMOC ON)
 target_include_directories(kestrel_station_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(kestrel_station_core PUBLIC kestrel::widgets kestrel::protocol
-                      Qt6::Widgets Qt6::Network PRIVATE SDL2::SDL2)
+target_link_libraries(kestrel_station_core PUBLIC kestrel::widgets kestrel::cloud_view kestrel::protocol
+                      Qt6::Widgets Qt6::Network
+                      PRIVATE SDL2::SDL2 Qt6::Charts kestrel::blackbox_format)
 kestrel_warnings(kestrel_station_core)
 
 # Translations (translations/README.md). English is the source language. The .ts files cover every

@@ -981,5 +981,21 @@
         <source>--smoke-test needs --sim or --connect</source>
         <translation>--smoke-test braucht --sim oder --connect</translation>
     </message>
+    <message>
+        <source>Write the mission report of a black-box flight log (figures as PNG, report.pdf, summary.txt/.json) into the folder given by -o, then exit. Needs no display.</source>
+        <translation>Den Missionsbericht eines Flugschreiber-Logs (Grafiken als PNG, report.pdf, summary.txt/.json) in den mit -o angegebenen Ordner schreiben und beenden. Braucht keinen Bildschirm.</translation>
+    </message>
+    <message>
+        <source>The folder for --report.</source>
+        <translation>Der Ordner für --report.</translation>
+    </message>
+    <message>
+        <source>--report needs -o DIR</source>
+        <translation>--report braucht -o ORDNER</translation>
+    </message>
+    <message>
+        <source>-o is only used with --report</source>
+        <translation>-o gilt nur zusammen mit --report</translation>
+    </message>
 </context>
 </TS>

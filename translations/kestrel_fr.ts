@@ -981,5 +981,21 @@
         <source>--smoke-test needs --sim or --connect</source>
         <translation>--smoke-test nécessite --sim ou --connect</translation>
     </message>
+    <message>
+        <source>Write the mission report of a black-box flight log (figures as PNG, report.pdf, summary.txt/.json) into the folder given by -o, then exit. Needs no display.</source>
+        <translation>Écrire le rapport de mission d’un journal de la boîte noire (figures PNG, report.pdf, summary.txt/.json) dans le dossier donné par -o, puis quitter. Aucun écran n’est nécessaire.</translation>
+    </message>
+    <message>
+        <source>The folder for --report.</source>
+        <translation>Le dossier pour --report.</translation>
+    </message>
+    <message>
+        <source>--report needs -o DIR</source>
+        <translation>--report exige -o DOSSIER</translation>
+    </message>
+    <message>
+        <source>-o is only used with --report</source>
+        <translation>-o ne sert qu’avec --report</translation>
+    </message>
 </context>
 </TS>

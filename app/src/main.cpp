@@ -6,12 +6,15 @@
 
 #include "kestrel/protocol/key_file.h"
 #include "kestrel/station/options.h"
+#include "kestrel/station/report_command.h"
 #include "kestrel/station/smoke_test.h"
 #include "kestrel/station/station.h"
 
 using namespace kestrel::station;
 
 int main(int argc, char** argv) {
+    // A report is written without a window: on a machine without a display, Qt must not try one.
+    if (reportNeedsOffscreen(argc, argv)) qputenv("QT_QPA_PLATFORM", "offscreen");
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("Kestrel"));
     QApplication::setApplicationName(QStringLiteral("kestrel-station"));
@@ -24,6 +27,7 @@ int main(int argc, char** argv) {
         return 2;
     }
     const StationOptions& o = *parsed.options;
+    if (!o.report_log.isEmpty()) return runReportCommand(o.report_log, o.report_dir);
 
     Station station;
     if (!o.language.isEmpty()) station.window().setLanguage(o.language);

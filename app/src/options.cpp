@@ -59,7 +59,17 @@ ParsedOptions parseOptions(const QStringList& arguments) {
                                     "User interface language: en, de or fr (default: the last "
                                     "one chosen in the Language menu, else en)."),
         QStringLiteral("CODE"));
-    parser.addOptions({connect, key_file, sim, onboard, smoke, lang});
+    const QCommandLineOption report(
+        QStringLiteral("report"),
+        QCoreApplication::translate("options",
+                                    "Write the mission report of a black-box flight log (figures "
+                                    "as PNG, report.pdf, summary.txt/.json) into the folder given "
+                                    "by -o, then exit. Needs no display."),
+        QStringLiteral("LOG"));
+    const QCommandLineOption output(
+        QStringList{QStringLiteral("o"), QStringLiteral("output")},
+        QCoreApplication::translate("options", "The folder for --report."), QStringLiteral("DIR"));
+    parser.addOptions({connect, key_file, sim, onboard, smoke, lang, report, output});
 
     // QCommandLineParser has no optional option values: accept `--sim=SCENARIO`, and take a
     // following word that is not an option as the scenario (`--sim arena`).
@@ -105,6 +115,16 @@ ParsedOptions parseOptions(const QStringList& arguments) {
     o.onboard = parser.value(onboard);
     o.smoke_test = parser.isSet(smoke);
     o.language = parser.value(lang);
+    o.report_log = parser.value(report);
+    o.report_dir = parser.value(output);
+    if (!o.report_log.isEmpty() && o.report_dir.isEmpty()) {
+        result.error = QCoreApplication::translate("options", "--report needs -o DIR");
+        return result;
+    }
+    if (o.report_log.isEmpty() && !o.report_dir.isEmpty()) {
+        result.error = QCoreApplication::translate("options", "-o is only used with --report");
+        return result;
+    }
     if (parser.isSet(lang) &&
         !QStringList{QStringLiteral("en"), QStringLiteral("de"), QStringLiteral("fr")}.contains(
             o.language)) {

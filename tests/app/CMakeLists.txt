@@ -21,6 +21,8 @@ target_link_libraries(app_translations PRIVATE Qt6::Xml)
 target_compile_definitions(app_translations PRIVATE
     KESTREL_LUPDATE="$<TARGET_FILE:Qt6::lupdate>" KESTREL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 kestrel_add_app_test(app_settings tst_settings.cpp recording_link.h)
+kestrel_add_app_test(app_mission_report tst_mission_report.cpp)
+target_link_libraries(app_mission_report PRIVATE kestrel::blackbox_format)
 kestrel_add_app_test(app_gamepad tst_gamepad.cpp recording_link.h)
 target_link_libraries(app_gamepad PRIVATE SDL2::SDL2)
 set_tests_properties(app_gamepad PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;SDL_VIDEODRIVER=dummy")
@@ -35,6 +37,14 @@ if(TARGET kestrel-onboard)
 
     # The program itself: exits 0 only after the first TEL. No --onboard: kestrel-onboard is found
     # next to kestrel-station (both in ${CMAKE_BINARY_DIR}/bin).
+    # The mission report of a real simulated flight's log, headless (no display at all).
+    add_test(NAME app_station_report_from_sim
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_from_sim.sh $<TARGET_FILE:kestrel-onboard>
+                     $<TARGET_FILE:kestrel-station>
+                     ${PROJECT_SOURCE_DIR}/tests/integration/missions/hop.rllc
+                     ${CMAKE_CURRENT_BINARY_DIR}/report-from-sim)
+    set_tests_properties(app_station_report_from_sim PROPERTIES TIMEOUT 240)
+
     add_test(NAME app_station_smoke_test COMMAND kestrel-station --smoke-test --sim)
     set_tests_properties(app_station_smoke_test PROPERTIES TIMEOUT 60
         ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/smoke-config")

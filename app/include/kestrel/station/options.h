@@ -17,6 +17,8 @@ struct StationOptions {
     QString onboard;  // --onboard PATH, empty = next to our own binary
     bool smoke_test = false;
     QString language;  // --lang CODE (en, de, fr); empty = the saved choice
+    QString report_log;  // --report LOG: write the mission report and exit
+    QString report_dir;  // -o DIR, with --report
 };
 
 struct ParsedOptions {

@@ -1,0 +1,17 @@
+// `kestrel-station --report LOG -o DIR`: the mission report without a window (issue 8 §3).
+// Prints each file written to stdout, errors to stderr. Needs a QApplication (any platform,
+// offscreen included). Returns the process exit code: 0 written, 1 the log could not be read or a
+// file not written.
+#pragma once
+
+#include <QString>
+
+namespace kestrel::station {
+
+int runReportCommand(const QString& log, const QString& dir);
+
+// True when `argv` asks for --report and there is no display to open: main() then selects Qt's
+// offscreen platform before the QApplication exists.
+bool reportNeedsOffscreen(int argc, char** argv);
+
+}  // namespace kestrel::station

@@ -1,0 +1,44 @@
+#include "kestrel/station/report_command.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+#include "kestrel/station/flight_log_analysis.h"
+#include "kestrel/station/mission_report.h"
+
+namespace kestrel::station {
+
+int runReportCommand(const QString& log, const QString& dir) {
+    std::string error;
+    const std::optional<FlightAnalysis> analysis =
+        analyseFlightLog(log.toStdString(), AnalysisOptions{}, &error);
+    if (!analysis) {
+        std::fprintf(stderr, "kestrel-station: --report: %s\n", error.c_str());
+        return 1;
+    }
+    QStringList written;
+    QString write_error;
+    const bool ok = writeMissionReport(*analysis, dir, ReportOptions{}, &written, &write_error);
+    for (const QString& f : written)
+        std::printf("wrote %s\n", qPrintable(f));
+    if (!ok) {
+        std::fprintf(stderr, "kestrel-station: --report: %s\n", qPrintable(write_error));
+        return 1;
+    }
+    std::fputs(qPrintable(summaryText(*analysis)), stdout);
+    return 0;
+}
+
+bool reportNeedsOffscreen(int argc, char** argv) {
+    bool report = false;
+    for (int i = 1; i < argc; ++i)
+        if (std::strcmp(argv[i], "--report") == 0 || std::strncmp(argv[i], "--report=", 9) == 0)
+            report = true;
+    if (!report || std::getenv("QT_QPA_PLATFORM")) return false;
+    const char* display = std::getenv("DISPLAY");
+    const char* wayland = std::getenv("WAYLAND_DISPLAY");
+    return !(display && *display) && !(wayland && *wayland);
+}
+
+}  // namespace kestrel::station

@@ -1,0 +1,218 @@
+// The mission report (issue 8 §3–4) from a black-box log written here with known figures: the
+// analysis must find them, and the report files must be written and readable.
+#include <QFile>
+#include <QImage>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <cmath>
+#include <filesystem>
+
+#include "kestrel/protocol/blackbox/log_writer.h"
+#include "kestrel/station/flight_log_analysis.h"
+#include "kestrel/station/mission_report.h"
+#include "kestrel/station/options.h"
+
+using namespace kestrel::station;
+namespace bb = kestrel::protocol::blackbox;
+
+namespace {
+
+// A 20 s flight: armed 1–19 s, setpoint (0, 0, 1), truth and estimate 0.1 m off in +x, SLAM
+// fixes (0.13, 0.04) off the truth by 0.05 m, every 10th degenerate, a dose peak of 50 µSv/h at
+// t = 10 s, one scan at t = 5 s with a 2 m return straight ahead, a repeated failsafe.
+QString writeLog(const QString& dir, bool with_dose = true) {
+    const QString path = dir + QStringLiteral("/flight.kbb");
+    bb::FlightHeader h;
+    h.start_wall_time = "2026-12-14T10:00:00.000Z";
+    h.daemon_version = "test";
+    h.scenario = "unit";
+    h.seed = 7;
+    std::string error;
+    auto w = bb::LogWriter::create(path.toStdString(), h, bb::WriterOptions{bb::SyncMode::Normal},
+                                   &error);
+    if (!w) qFatal("%s", error.c_str());
+    for (int k = 0; k <= 2000; ++k) {
+        const double t = k * 0.01;
+        w->append(bb::CommandRecord{t, 0, 0, 0, 0.5, t >= 1.0 && t < 19.0});
+        w->append(bb::SetpointRecord{t, 0, 0, 1, 0, 0, 0, 0});
+        bb::TruthRecord tr;
+        tr.t = t, tr.x = 0.1, tr.z = 1, tr.battery_percent = 90 - t, tr.collided = false;
+        w->append(tr);
+        w->append(bb::EstimatorRecord{t, 0.1, 0, 1, 0, 0, 0, 0, 0, 0});
+        if (k % 25 == 0) {
+            bb::SlamFixRecord f;
+            f.t = t, f.x = 0.13, f.y = 0.04, f.z = 1, f.rms = 0.02, f.inliers = 300;
+            f.degenerate = (k / 25) % 10 == 0;
+            w->append(f);
+        }
+        if (with_dose && k % 10 == 0) w->append(bb::DoseRecord{t, k == 1000 ? 50.0 : 1.0});
+        if (k == 500) {
+            bb::LidarRecord scan;
+            scan.t = t;
+            scan.first_bearing = 0;
+            scan.bearing_step = 0.01;
+            scan.ranges = {2.0f, NAN, 2.0f};
+            w->append(scan);
+        }
+        if (k == 600 || k == 700) w->append(bb::EventRecord{t, "failsafe", "link_loss", "hold"});
+        if (k == 800) w->append(bb::MessageRecord{t, "warning", "safety", "link lost"});
+        if (k == 900) w->append(bb::MessageRecord{t, "error", "slam", "localisation error"});
+        if (k % 10 == 0) w->commit();
+    }
+    if (!w->close(20.0)) qFatal("%s", w->lastError().c_str());
+    return path;
+}
+
+}  // namespace
+
+class TestMissionReport : public QObject {
+    Q_OBJECT
+  private slots:
+    void analysisFindsTheFlightsFigures() {
+        QTemporaryDir dir;
+        const auto a = analyseFlightLog(writeLog(dir.path()).toStdString(), {}, nullptr);
+        QVERIFY(a);
+        const FlightSummary& s = a->summary;
+        QVERIFY(s.has_truth);
+        QVERIFY(s.ended_cleanly);
+        QCOMPARE(s.scenario, std::string("unit"));
+        QVERIFY(std::abs(s.flight_time_s - 18.0) < 0.02);
+        QVERIFY2(std::abs(s.rmse_target_m - 0.1) < 1e-9,
+                 qPrintable(QString::number(s.rmse_target_m)));
+        QVERIFY(std::abs(s.max_drift_m - 0.1) < 1e-9);
+        QVERIFY(std::abs(s.slam_ate_rmse_m - 0.05) < 1e-9);
+        QCOMPARE(s.slam_fixes, std::size_t(81));
+        QCOMPARE(s.slam_degenerate, std::size_t(9));
+        QVERIFY(std::abs(s.slam_fix_interval_median_ms - 250.0) < 1e-6);
+        QCOMPARE(s.scans, std::size_t(1));
+        QCOMPARE(s.failsafes, std::vector<std::string>{"link_loss"});
+        QCOMPARE(s.warnings, std::size_t(1));
+        QCOMPARE(s.errors, std::size_t(1));
+        QVERIFY(std::abs(s.battery_end_percent - 70.0) < 1e-9);
+        // The deviation points +x (actual − target) and only while airborne.
+        QVERIFY(!a->deviation.empty());
+        QVERIFY(a->deviation.front().t >= 1.0 && a->deviation.back().t <= 19.0 + 1e-9);
+        QVERIFY(std::abs(a->deviation.front().dx - 0.1) < 1e-9);
+        // Dose: the peak is the hottest spot, where the vehicle was.
+        QVERIFY(s.has_dose);
+        QCOMPARE(s.dose_max, 50.0);
+        QVERIFY(!a->hot_spots.empty());
+        QCOMPARE(a->hot_spots.front().rate, 50.0);
+        QVERIFY(std::abs(a->hot_spots.front().t - 10.0) < 1e-9);
+        QVERIFY(std::abs(a->hot_spots.front().p.x - 0.1) < 1e-9);
+        // The scan, projected from the estimate: 2 m ahead of (0.1, 0, 1), the NaN beam skipped.
+        QCOMPARE(a->cloud.size(), std::size_t(2));
+        QVERIFY(std::abs(a->cloud[0].x - 2.1f) < 1e-5f && std::abs(a->cloud[0].z - 1.0f) < 1e-5f);
+        // Raw velocity of motionless fixes is zero.
+        QVERIFY(!a->velocity_raw.empty());
+        QVERIFY(std::abs(a->velocity_raw.front().vx) < 1e-9);
+    }
+
+    void reportFilesAreWritten() {
+        QTemporaryDir dir;
+        const auto a = analyseFlightLog(writeLog(dir.path()).toStdString(), {}, nullptr);
+        QVERIFY(a);
+        QStringList written;
+        QString error;
+        const QString out = dir.path() + QStringLiteral("/report");
+        QVERIFY2(writeMissionReport(*a, out, ReportOptions{QSize(800, 500)}, &written, &error),
+                 qPrintable(error));
+        for (const char* f :
+             {"summary.txt", "summary.json", "dose_spots.csv", "position.png", "plan.png",
+              "deviation.png", "slam.png", "velocity.png", "radiation.png", "report.pdf"})
+            QVERIFY2(written.contains(out + QLatin1Char('/') + QLatin1String(f)), f);
+        for (const char* f : {"position.png", "plan.png", "radiation.png"}) {
+            QImage img(out + QLatin1Char('/') + QLatin1String(f));
+            QCOMPARE(img.size(), QSize(800, 500));
+            // Something was drawn: not a blank page.
+            int non_white = 0;
+            for (int y = 0; y < img.height(); y += 4)
+                for (int x = 0; x < img.width(); x += 4)
+                    if (img.pixelColor(x, y) != QColor(Qt::white)) ++non_white;
+            QVERIFY2(non_white > 200, f);
+        }
+        QFile pdf(out + QStringLiteral("/report.pdf"));
+        QVERIFY(pdf.open(QIODevice::ReadOnly));
+        const QByteArray bytes = pdf.readAll();
+        QVERIFY(bytes.startsWith("%PDF-"));
+        QCOMPARE(bytes.count("/Type /Page") - bytes.count("/Type /Pages"),
+                 qsizetype(7));  // the summary + 6 figures
+
+        QFile json(out + QStringLiteral("/summary.json"));
+        QVERIFY(json.open(QIODevice::ReadOnly));
+        const QJsonObject o = QJsonDocument::fromJson(json.readAll()).object();
+        QVERIFY(std::abs(o.value(QStringLiteral("rmse_target_m")).toDouble() - 0.1) < 1e-9);
+        QCOMPARE(o.value(QStringLiteral("failsafes")).toArray().size(), 1);
+        QFile txt(out + QStringLiteral("/summary.txt"));
+        QVERIFY(txt.open(QIODevice::ReadOnly));
+        const QString summary = QString::fromUtf8(txt.readAll());
+        QVERIFY2(summary.contains(QStringLiteral("0 min 18 s")), qPrintable(summary));
+        QVERIFY(summary.contains(QStringLiteral("50.00 µSv/h at (0.10, 0.00, 1.00) m")));
+    }
+
+    void noDoseMeansNoRadiationFigure() {
+        QTemporaryDir dir;
+        const auto a = analyseFlightLog(writeLog(dir.path(), false).toStdString(), {}, nullptr);
+        QVERIFY(a);
+        QVERIFY(!a->summary.has_dose);
+        QStringList written;
+        QVERIFY(writeMissionReport(*a, dir.path() + QStringLiteral("/r"),
+                                   ReportOptions{QSize(400, 300)}, &written, nullptr));
+        QVERIFY(!QFile::exists(dir.path() + QStringLiteral("/r/radiation.png")));
+        QVERIFY(summaryText(*a).contains(QStringLiteral("not recorded")));
+    }
+
+    void aCutLogIsReportedUpToTheCut() {
+        QTemporaryDir dir;
+        const QString path = writeLog(dir.path());
+        const QString wal = path + QStringLiteral("-wal");
+        std::filesystem::resize_file(wal.toStdString(), QFileInfo(wal).size() / 2);
+        const auto a = analyseFlightLog(path.toStdString(), {}, nullptr);
+        QVERIFY(a);
+        QVERIFY(!a->summary.ended_cleanly);
+        QVERIFY2(a->summary.damage.find("incomplete") != std::string::npos,
+                 a->summary.damage.c_str());
+        QVERIFY(a->summary.log_span_s > 1.0 && a->summary.log_span_s < 20.0);
+    }
+
+    void badInputIsAPreciseError() {
+        QTemporaryDir dir;
+        std::string error;
+        QVERIFY(!analyseFlightLog((dir.path() + QStringLiteral("/absent.kbb")).toStdString(), {},
+                                  &error));
+        QVERIFY2(error.find("absent.kbb") != std::string::npos, error.c_str());
+        const QString junk = dir.path() + QStringLiteral("/junk.kbb");
+        QFile f(junk);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("this is not a log\n");
+        f.close();
+        error.clear();
+        QVERIFY(!analyseFlightLog(junk.toStdString(), {}, &error));
+        QVERIFY(!error.empty());
+        // An unwritable report folder: the file that failed is named.
+        const auto a = analyseFlightLog(writeLog(dir.path()).toStdString(), {}, nullptr);
+        QVERIFY(a);
+        QString werr;
+        QVERIFY(!writeMissionReport(*a, junk + QStringLiteral("/sub"), {}, nullptr, &werr));
+        QVERIFY2(werr.contains(QStringLiteral("junk.kbb/sub")), qPrintable(werr));
+    }
+
+    void commandLine() {
+        const auto ok =
+            parseOptions({QStringLiteral("kestrel-station"), QStringLiteral("--report"),
+                          QStringLiteral("a.kbb"), QStringLiteral("-o"), QStringLiteral("out")});
+        QVERIFY(ok.options);
+        QCOMPARE(ok.options->report_log, QStringLiteral("a.kbb"));
+        QCOMPARE(ok.options->report_dir, QStringLiteral("out"));
+        const auto no_dir = parseOptions({QStringLiteral("kestrel-station"),
+                                          QStringLiteral("--report"), QStringLiteral("a.kbb")});
+        QVERIFY(!no_dir.options);
+        QVERIFY(no_dir.error.contains(QStringLiteral("-o")));
+    }
+};
+
+QTEST_MAIN(TestMissionReport)
+#include "tst_mission_report.moc"
