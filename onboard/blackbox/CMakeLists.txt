@@ -1,13 +1,14 @@
 # kestrel_blackbox: the flight recorder (bounded queue + writer thread) on top of the log format
 # in protocol/ (kestrel_blackbox_format). See include/kestrel/blackbox/recorder.h.
 find_package(Threads REQUIRED)
-add_library(kestrel_blackbox STATIC src/recorder.cpp)
+find_package(OpenSSL REQUIRED)
+add_library(kestrel_blackbox STATIC src/recorder.cpp src/log_store.cpp src/log_verbs.cpp)
 add_library(kestrel::blackbox ALIAS kestrel_blackbox)
 target_include_directories(kestrel_blackbox PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(kestrel_blackbox
     PUBLIC kestrel::blackbox_format kestrel::protocol kestrel::onboard_common kestrel::sensors
         kestrel::server
-    PRIVATE Threads::Threads)
+    PRIVATE Threads::Threads OpenSSL::Crypto)
 kestrel_warnings(kestrel_blackbox)
 
 # kestrel-tool's black-box commands (export, log-info) live in onboard/tool/src/export.*. This

@@ -74,6 +74,7 @@ Recorder::Recorder(RecorderConfig config, format::FlightHeader header, const onb
         return;
     }
     path_ = path;
+    noteCommitted();
     recording_.store(true, std::memory_order_release);
     stats_.recording = true;
     thread_ = std::thread([this] { run(); });
@@ -98,6 +99,12 @@ RecorderStats Recorder::stats() const {
     s.queued_bytes = queued_bytes_;
     s.recording = recording();
     return s;
+}
+
+void Recorder::noteCommitted() {
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(format::walPath(path_), ec);
+    if (!ec) committed_wal_bytes_.store(size, std::memory_order_release);
 }
 
 void Recorder::fail(const std::string& message) {
@@ -175,6 +182,7 @@ void Recorder::run() {
         if (ok) ok = writer_->commit();
         if (ok && stopping) ok = writer_->close(flightTime(clock_.now()));
         if (ok) {
+            noteCommitted();
             std::lock_guard lock(mutex_);
             stats_.written = writer_->recordsWritten();
             stats_.transactions = writer_->transactions();

@@ -1,5 +1,7 @@
 # The black-box recorder: queue/drop policy, error handling (disk full, permission denied), kill -9
-# durability with a child that records in real time, and kestrel-tool export/log-info.
+# durability with a child that records in real time, and kestrel-tool export/log-info; the RLLC
+# tap and the LOG download store.
+find_package(OpenSSL REQUIRED)
 add_executable(blackbox_crash_child crash_child.cpp)
 target_link_libraries(blackbox_crash_child PRIVATE kestrel::blackbox)
 kestrel_warnings(blackbox_crash_child)
@@ -12,7 +14,8 @@ kestrel_add_gtest(test_blackbox_recorder
         test_export.cpp
         test_sim_records.cpp
         test_rllc_tap.cpp
-    LIBS kestrel::blackbox kestrel::sim kestrel_rllc_test_client
+        test_log_store.cpp
+    LIBS kestrel::blackbox kestrel::sim kestrel_rllc_test_client OpenSSL::Crypto
     TIMEOUT 60)
 target_include_directories(test_blackbox_recorder PRIVATE ${PROJECT_SOURCE_DIR}/tests/protocol/blackbox)
 add_dependencies(test_blackbox_recorder blackbox_crash_child)

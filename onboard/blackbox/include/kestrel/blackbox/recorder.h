@@ -80,6 +80,13 @@ class Recorder {
     // s since the flight's start for an injected-clock time: the t of the Record overload.
     double flightTime(double clock_t) const { return clock_t - t0_; }
     RecorderStats stats() const;
+    // Length in bytes of the log's -wal file up to the end of its last committed transaction
+    // (0 if the log could not be created). Those bytes never change again: the WAL is only
+    // appended to, never checkpointed (BLACKBOX.md §1) — so a download of the log being recorded
+    // can take this prefix and verify it (log_store.h). Updated after every commit.
+    std::uint64_t committedWalBytes() const {
+        return committed_wal_bytes_.load(std::memory_order_acquire);
+    }
 
     // A record whose t is already seconds since the flight's start.
     void record(format::Record r);
@@ -105,6 +112,7 @@ class Recorder {
     };
     void run();
     void fail(const std::string& message);
+    void noteCommitted();  // after a commit: committed_wal_bytes_ = the -wal file's size
 
     RecorderConfig config_;
     const onboard::Clock& clock_;
@@ -122,6 +130,7 @@ class Recorder {
     RecorderStats stats_;  // under mutex_ (recording and written are updated by the writer)
 
     std::atomic<bool> recording_{false};
+    std::atomic<std::uint64_t> committed_wal_bytes_{0};
     std::thread thread_;
 };
 

@@ -1,0 +1,88 @@
+// LogStore: the daemon's side of a log download (RLLC `LOG`, protocol/RLLC.md §5.8) — lists the
+// logs in the black-box folder, reads byte ranges of their files and computes SHA-256 digests of
+// a file's first `size` bytes, in bounded steps so the I/O thread is never held for long.
+//
+// Files: a log is two files, `NAME.kbb` and `NAME.kbb-wal` (BLACKBOX.md §1); each is listed and
+// downloaded on its own. Only names of that form, directly in the folder, are served (no paths).
+// The log being recorded is served too, as the prefix committed so far: its main file never
+// changes after creation and its -wal file only grows, so the first Recorder::committedWalBytes()
+// bytes are final — a station can download them now and verify them, and later resume from where
+// it stopped to fetch the rest. Its listed state is `recording`; other logs are `done`.
+//
+// Digest cost: sum() hashes at most kHashStepBytes per call and keeps the running SHA-256 state
+// per file, so a caller polls until it is done (each call ≈ 10 ms of CPU on the development VM);
+// a later sum() of a longer prefix of the same file continues from where the last one stopped.
+// Threads: not thread-safe; used from the server's I/O thread only. `active` is called from it.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace kestrel::blackbox {
+
+struct LogFileInfo {
+    std::string name;    // e.g. kestrel-20261214-170512.kbb-wal
+    std::uint64_t size;  // bytes that can be downloaded now
+    bool recording;      // part of the log being recorded (size grows; the prefix is final)
+};
+
+// The log being recorded: its main file's path and the -wal bytes committed so far.
+struct ActiveLog {
+    std::string path;
+    std::uint64_t committed_wal_bytes = 0;
+};
+
+class LogStore {
+  public:
+    static constexpr std::uint64_t kMaxReadBytes = 128 * 1024;  // one read() at most
+    static constexpr std::uint64_t kHashStepBytes = 4u << 20;   // hashed per sum() call at most
+
+    // `directory`: the black-box folder. `active`: the log being recorded, nullopt if none.
+    LogStore(std::string directory, std::function<std::optional<ActiveLog>()> active);
+    ~LogStore();
+    LogStore(const LogStore&) = delete;
+    LogStore& operator=(const LogStore&) = delete;
+
+    // Every log file in the folder, sorted by name (= by start time). nullopt + error if the
+    // folder cannot be read.
+    std::optional<std::vector<LogFileInfo>> list(std::string* error) const;
+
+    // Bytes [offset, offset + length) of `name`, clipped to its downloadable size (offset ==
+    // size gives an empty result: the end); length ≤ kMaxReadBytes. nullopt + error for a bad
+    // name, a missing file, an offset beyond the size, or a read error.
+    struct Chunk {
+        std::string bytes;
+        std::uint64_t size = 0;  // downloadable size of the file now
+        bool recording = false;  // part of the log being recorded
+    };
+    std::optional<Chunk> read(const std::string& name, std::uint64_t offset, std::uint64_t length,
+                              std::string* error) const;
+
+    // SHA-256 of the first `size` bytes of `name` (size ≤ its downloadable size). Each call
+    // hashes at most kHashStepBytes more; `done` false means call again.
+    struct Digest {
+        bool done = false;
+        std::uint64_t hashed = 0;  // bytes hashed so far
+        std::string hex;           // 64 lowercase hex digits when done
+    };
+    std::optional<Digest> sum(const std::string& name, std::uint64_t size, std::string* error);
+
+    // Whether `name` has the form of a log file (kestrel-YYYYMMDD-HHMMSS[-N].kbb[-wal]).
+    static bool validName(const std::string& name);
+
+  private:
+    std::optional<std::uint64_t> downloadableSize(const std::string& name, bool* recording,
+                                                  std::string* error) const;
+    struct Hashing;
+
+    std::string directory_;
+    std::function<std::optional<ActiveLog>()> active_;
+    std::map<std::string, std::unique_ptr<Hashing>> hashing_;  // per file name
+};
+
+}  // namespace kestrel::blackbox

@@ -1,0 +1,101 @@
+#include "kestrel/blackbox/log_verbs.h"
+
+#include <charconv>
+#include <optional>
+#include <string_view>
+
+#include "kestrel/protocol/stream_codec.h"
+
+namespace kestrel::blackbox {
+namespace {
+
+using server::DispatchResult;
+
+DispatchResult err(rllc::ErrorCode code, std::string text) {
+    return DispatchResult::reply(rllc::makeErr(code, text));
+}
+
+// A byte count or offset: a non-negative integer, nothing else.
+std::optional<std::uint64_t> parseBytes(std::string_view s) {
+    std::uint64_t v = 0;
+    const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (r.ec != std::errc() || r.ptr != s.data() + s.size()) return std::nullopt;
+    return v;
+}
+
+DispatchResult list(LogStore& store) {
+    std::string error;
+    const auto files = store.list(&error);
+    if (!files) return err(rllc::ErrorCode::Internal, error);
+    DispatchResult result;
+    for (const auto& f : *files) {
+        result.replies.push_back(rllc::Message{
+            "LOGFILE", {f.name, std::to_string(f.size), f.recording ? "recording" : "done"}});
+    }
+    result.replies.push_back(rllc::makeOk("LOG", {"list", std::to_string(files->size())}));
+    return result;
+}
+
+}  // namespace
+
+DispatchResult handleLog(LogStore& store, const rllc::Message& m) {
+    const std::string& action = m.args[0];
+    if (action == "list") {
+        if (m.args.size() != 1) return err(rllc::ErrorCode::Syntax, "LOG list takes no arguments");
+        return list(store);
+    }
+    if (action != "get" && action != "sum") {
+        return err(rllc::ErrorCode::Range, "unknown LOG action '" + action + "' (list|get|sum)");
+    }
+    if (m.args.size() != 4) {
+        return err(rllc::ErrorCode::Syntax, "LOG " + action + " needs <name> <offset> <length>");
+    }
+    const std::string& name = m.args[1];
+    const auto offset = parseBytes(m.args[2]);
+    const auto length = parseBytes(m.args[3]);
+    if (!offset || !length) {
+        return err(rllc::ErrorCode::Range, "offset and length must be whole numbers of bytes");
+    }
+    if (!LogStore::validName(name)) {
+        return err(rllc::ErrorCode::Range, "'" + name + "' is not a log file name");
+    }
+    std::string error;
+    if (action == "sum") {
+        if (*offset != 0) {
+            return err(rllc::ErrorCode::Range, "LOG sum hashes a prefix: offset must be 0");
+        }
+        const auto digest = store.sum(name, *length, &error);
+        if (!digest) return err(rllc::ErrorCode::Range, error);
+        return DispatchResult::reply(
+            rllc::makeOk("LOG", {"sum", name, std::to_string(*length),
+                                 digest->done ? "sha256=" + digest->hex
+                                              : "pending=" + std::to_string(digest->hashed)}));
+    }
+    if (*length > LogStore::kMaxReadBytes) {
+        return err(rllc::ErrorCode::Range, "length " + std::to_string(*length) + " exceeds " +
+                                               std::to_string(LogStore::kMaxReadBytes) + " B");
+    }
+    const auto chunk = store.read(name, *offset, *length, &error);
+    if (!chunk) return err(rllc::ErrorCode::Range, error);
+    DispatchResult result;
+    const std::string_view bytes(chunk->bytes);
+    for (std::size_t at = 0; at < bytes.size(); at += kLogDataBytesPerLine) {
+        result.replies.push_back(
+            rllc::Message{"LOGDATA",
+                          {name, std::to_string(*offset + at),
+                           rllc::base64Encode(bytes.substr(at, kLogDataBytesPerLine))}});
+    }
+    result.replies.push_back(
+        rllc::makeOk("LOG", {"get", name, std::to_string(*offset), std::to_string(bytes.size()),
+                             "size=" + std::to_string(chunk->size),
+                             std::string("state=") + (chunk->recording ? "recording" : "done")}));
+    return result;
+}
+
+void registerLogVerbs(server::CommandDispatcher& dispatcher, LogStore& store) {
+    dispatcher.registerHandler("LOG", [&store](const server::SessionInfo&, const rllc::Message& m) {
+        return handleLog(store, m);
+    });
+}
+
+}  // namespace kestrel::blackbox

@@ -1,0 +1,245 @@
+// The daemon's side of a log download: LogStore (list, byte ranges, SHA-256 of a prefix in bounded
+// steps) and the LOG verb's replies — including the log being recorded, whose committed prefix is
+// downloaded while the recorder goes on and must open as a log.
+#include <openssl/sha.h>
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "blackbox_test_support.h"
+#include "kestrel/blackbox/log_store.h"
+#include "kestrel/blackbox/log_verbs.h"
+#include "kestrel/blackbox/recorder.h"
+#include "kestrel/protocol/blackbox/log_reader.h"
+#include "kestrel/protocol/stream_codec.h"
+
+namespace bb = kestrel::protocol::blackbox;
+using kestrel::blackbox::ActiveLog;
+using kestrel::blackbox::handleLog;
+using kestrel::blackbox::LogStore;
+using kestrel::protocol::blackbox::test::TempDir;
+using kestrel::rllc::Message;
+
+namespace {
+
+void writeFile(const std::string& path, const std::string& bytes) {
+    std::ofstream(path, std::ios::binary) << bytes;
+}
+
+std::string randomBytes(std::size_t n, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::string s(n, '\0');
+    for (auto& c : s)
+        c = static_cast<char>(rng() & 0xff);
+    return s;
+}
+
+std::string sha256Hex(std::string_view bytes) {
+    unsigned char md[SHA256_DIGEST_LENGTH];
+    SHA256(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(), md);
+    std::string out;
+    const char* digits = "0123456789abcdef";
+    for (unsigned char b : md) {
+        out.push_back(digits[b >> 4]);
+        out.push_back(digits[b & 15]);
+    }
+    return out;
+}
+
+// The words of an OK reply's detail ("get NAME 0 1024 size=1024 state=done" → 6 words).
+std::vector<std::string> words(const Message& ok) {
+    std::vector<std::string> out;
+    std::istringstream in(ok.args.size() > 1 ? ok.args[1] : "");
+    for (std::string w; in >> w;)
+        out.push_back(w);
+    return out;
+}
+
+Message log(std::vector<std::string> args) {
+    return Message{"LOG", std::move(args)};
+}
+
+// Downloads `name` through the LOG verb as a station would: get in 128 KiB steps from `from`,
+// appending to `out`; returns the size the daemon reported last.
+std::uint64_t download(LogStore& store, const std::string& name, std::string& out) {
+    std::uint64_t size = 0;
+    for (int guard = 0; guard < 100000; ++guard) {
+        const auto r =
+            handleLog(store, log({"get", name, std::to_string(out.size()), "131072"})).replies;
+        EXPECT_FALSE(r.empty());
+        const Message& ok = r.back();
+        EXPECT_EQ(ok.verb, "OK") << ok.args.at(0);
+        if (ok.verb != "OK") return 0;
+        for (std::size_t i = 0; i + 1 < r.size(); ++i) {
+            EXPECT_EQ(r[i].verb, "LOGDATA");
+            EXPECT_EQ(r[i].args[1], std::to_string(out.size()));  // consecutive
+            const auto bytes = kestrel::rllc::base64Decode(r[i].args[2]);
+            EXPECT_TRUE(bytes);
+            if (bytes) out += *bytes;
+        }
+        const auto w = words(ok);  // get NAME OFFSET BYTES size=N state=S
+        EXPECT_EQ(w.size(), 6u);
+        if (w.size() != 6) return 0;
+        size = std::stoull(w[4].substr(5));
+        if (std::stoull(w[3]) == 0) break;  // nothing more now
+    }
+    return size;
+}
+
+std::string sumVerb(LogStore& store, const std::string& name, std::uint64_t length, int* calls) {
+    for (*calls = 1; *calls < 1000; ++*calls) {
+        const auto r = handleLog(store, log({"sum", name, "0", std::to_string(length)})).replies;
+        EXPECT_EQ(r.size(), 1u);
+        EXPECT_EQ(r[0].verb, "OK");
+        const std::string last = words(r[0]).back();
+        if (last.rfind("sha256=", 0) == 0) return last.substr(7);
+        EXPECT_EQ(last.rfind("pending=", 0), 0u) << last;
+    }
+    return {};
+}
+
+}  // namespace
+
+TEST(BlackboxLogStore, ListsOnlyLogFilesSortedWithTheirSizes) {
+    TempDir dir;
+    writeFile(dir.file("kestrel-20261214-170512.kbb"), std::string(1024, 'a'));
+    writeFile(dir.file("kestrel-20261214-170512.kbb-wal"), std::string(5000, 'b'));
+    writeFile(dir.file("kestrel-20261213-090000-2.kbb"), std::string(10, 'c'));
+    writeFile(dir.file("notes.txt"), "x");
+    writeFile(dir.file("kestrel-20261214-170512.kbb-shm"), "scratch");
+    LogStore store(dir.path(), nullptr);
+    std::string error;
+    const auto files = store.list(&error);
+    ASSERT_TRUE(files) << error;
+    ASSERT_EQ(files->size(), 3u);
+    EXPECT_EQ((*files)[0].name, "kestrel-20261213-090000-2.kbb");
+    EXPECT_EQ((*files)[1].name, "kestrel-20261214-170512.kbb");
+    EXPECT_EQ((*files)[2].name, "kestrel-20261214-170512.kbb-wal");
+    EXPECT_EQ((*files)[2].size, 5000u);
+    EXPECT_FALSE((*files)[2].recording);
+    const auto r = handleLog(store, log({"list"})).replies;
+    ASSERT_EQ(r.size(), 4u);
+    EXPECT_EQ(kestrel::rllc::formatLine(r[0]), "LOGFILE kestrel-20261213-090000-2.kbb 10 done");
+    EXPECT_EQ(kestrel::rllc::formatLine(r[3]), "OK LOG list 3");
+
+    LogStore missing(dir.file("nope"), nullptr);
+    EXPECT_FALSE(missing.list(&error));
+    EXPECT_NE(error.find("cannot read the black-box folder"), std::string::npos) << error;
+}
+
+TEST(BlackboxLogStore, DownloadsInChunksResumesAndVerifiesBySha256) {
+    TempDir dir;
+    // Larger than one hashing step, not a multiple of a chunk or a LOGDATA line.
+    const std::string content = randomBytes(LogStore::kHashStepBytes + 300001, 1);
+    const std::string name = "kestrel-20261214-170512.kbb-wal";
+    writeFile(dir.file(name), content);
+    LogStore store(dir.path(), nullptr);
+
+    std::string got = content.substr(0, 777777);  // an interrupted earlier download
+    EXPECT_EQ(download(store, name, got), content.size());
+    EXPECT_EQ(got, content);
+    int calls = 0;
+    EXPECT_EQ(sumVerb(store, name, content.size(), &calls), sha256Hex(content));
+    EXPECT_EQ(calls, 2);  // bounded work per request: one 4 MiB step, then the rest
+    // A prefix shorter than what was hashed starts again, and is right.
+    EXPECT_EQ(sumVerb(store, name, 1000, &calls), sha256Hex(content.substr(0, 1000)));
+    EXPECT_EQ(calls, 1);
+    // Each LOGDATA line stays well inside the 4096-byte line limit.
+    const auto r = handleLog(store, log({"get", name, "0", "131072"})).replies;
+    ASSERT_EQ(r.size(), 131072 / kestrel::blackbox::kLogDataBytesPerLine + 1);
+    for (const auto& m : r)
+        EXPECT_LT(kestrel::rllc::formatLine(m).size(), kestrel::rllc::kMaxLineBytes);
+}
+
+TEST(BlackboxLogStore, RefusesBadNamesRangesAndActions) {
+    TempDir dir;
+    const std::string name = "kestrel-20261214-170512.kbb";
+    writeFile(dir.file(name), std::string(100, 'z'));
+    writeFile(dir.file("secret"), "s");
+    LogStore store(dir.path(), nullptr);
+    auto first = [&](std::vector<std::string> args) {
+        return kestrel::rllc::formatLine(handleLog(store, log(std::move(args))).replies.front());
+    };
+    EXPECT_EQ(first({"get", "../secret", "0", "10"}).rfind("ERR range", 0), 0u);
+    EXPECT_EQ(first({"get", "secret", "0", "10"}).rfind("ERR range", 0), 0u);
+    EXPECT_EQ(first({"get", "kestrel-20990101-000000.kbb", "0", "10"}).rfind("ERR range no log", 0),
+              0u);
+    EXPECT_EQ(first({"get", name, "101", "10"}).rfind("ERR range offset 101 is beyond", 0), 0u);
+    EXPECT_EQ(first({"get", name, "100", "10"}),
+              "OK LOG get " + name + " 100 0 size=100 state=done");
+    EXPECT_EQ(first({"get", name, "0", "131073"}).rfind("ERR range length", 0), 0u);
+    EXPECT_EQ(first({"get", name, "-1", "10"}).rfind("ERR range", 0), 0u);
+    EXPECT_EQ(first({"get", name, "1.5", "10"}).rfind("ERR range", 0), 0u);
+    EXPECT_EQ(first({"get", name}).rfind("ERR syntax", 0), 0u);
+    EXPECT_EQ(first({"sum", name, "5", "10"}).rfind("ERR range LOG sum hashes a prefix", 0), 0u);
+    EXPECT_EQ(first({"sum", name, "0", "101"}).rfind("ERR range size 101 is beyond", 0), 0u);
+    EXPECT_EQ(first({"delete", name}).rfind("ERR range unknown LOG action", 0), 0u);
+    EXPECT_EQ(first({"list", "x"}).rfind("ERR syntax", 0), 0u);
+}
+
+TEST(BlackboxLogStore, TheLogBeingRecordedDownloadsAsAVerifiedPrefixThatOpens) {
+    TempDir dir;
+    kestrel::onboard::SteadyClock clock;
+    std::vector<std::string> errors;
+    kestrel::blackbox::RecorderConfig config;
+    config.directory = dir.file("logs");
+    kestrel::blackbox::Recorder recorder(config, {"", 0, "test", "", 0, ""}, clock,
+                                         [&](const std::string& e) { errors.push_back(e); });
+    ASSERT_TRUE(recorder.recording());
+    LogStore store(config.directory, [&]() -> std::optional<ActiveLog> {
+        if (!recorder.recording()) return std::nullopt;
+        return ActiveLog{recorder.path(), recorder.committedWalBytes()};
+    });
+    auto feed = [&](int n) {
+        for (int i = 0; i < n; ++i)
+            recorder.event("state", "step", std::to_string(i) + std::string(200, 'x'));
+    };
+    feed(300);
+    // Wait (bounded) until something beyond the header is committed.
+    const auto start_bytes = recorder.committedWalBytes();
+    for (int i = 0; i < 200 && recorder.committedWalBytes() == start_bytes; ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+
+    const std::string main_name = std::filesystem::path(recorder.path()).filename().string();
+    const std::string wal_name = main_name + "-wal";
+    const auto files = store.list(nullptr);
+    ASSERT_TRUE(files);
+    ASSERT_EQ(files->size(), 2u);
+    EXPECT_TRUE((*files)[1].recording);
+    std::string main_bytes, wal_bytes;
+    download(store, main_name, main_bytes);
+    const std::uint64_t first_size = download(store, wal_name, wal_bytes);
+    EXPECT_EQ(wal_bytes.size(), first_size);
+    feed(300);  // the recording goes on while the station holds its first part
+    int calls = 0;
+    EXPECT_EQ(sumVerb(store, wal_name, wal_bytes.size(), &calls), sha256Hex(wal_bytes));
+
+    // The prefix is a log: it opens and holds the first events.
+    TempDir copy;
+    writeFile(copy.file(main_name), main_bytes);
+    writeFile(copy.file(wal_name), wal_bytes);
+    std::string error;
+    auto partial = bb::LogReader::open(copy.file(main_name), &error);
+    ASSERT_TRUE(partial) << error;
+    const auto first_events = partial->read<bb::EventRecord>();
+    ASSERT_FALSE(first_events.empty());
+    EXPECT_EQ(first_events[0].name, "step");
+
+    // After the recording ends, resuming from the held bytes completes the log exactly.
+    recorder.stop();
+    ASSERT_TRUE(errors.empty()) << errors.front();
+    const std::uint64_t final_size = download(store, wal_name, wal_bytes);
+    EXPECT_GT(final_size, first_size);
+    std::ifstream in(dir.file("logs/" + wal_name), std::ios::binary);
+    const std::string on_disk((std::istreambuf_iterator<char>(in)), {});
+    EXPECT_EQ(wal_bytes, on_disk);  // the early prefix did not change underneath
+    EXPECT_EQ(sumVerb(store, wal_name, wal_bytes.size(), &calls), sha256Hex(on_disk));
+    writeFile(copy.file(wal_name), wal_bytes);
+    auto full = bb::LogReader::open(copy.file(main_name), &error);
+    ASSERT_TRUE(full) << error;
+    EXPECT_TRUE(full->endedCleanly());
+    EXPECT_EQ(full->read<bb::EventRecord>().size(), 600u);
+}
