@@ -10,6 +10,8 @@ add_library(kestrel_server STATIC
     src/write_queue.cpp
     src/rate_meter.cpp
     src/messenger.cpp
+    src/auth_throttle.cpp
+    src/pilot_seat.cpp
     src/session.cpp
     src/server.cpp
     src/telemetry_broadcaster.cpp

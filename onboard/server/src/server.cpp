@@ -1,6 +1,8 @@
 #include "kestrel/server/server.h"
 
+#include <algorithm>
 #include <boost/asio/post.hpp>
+#include <chrono>
 #include <exception>
 #include <vector>
 
@@ -19,7 +21,9 @@ Server::Server(asio::io_context& io, ServerConfig config, std::string key,
       key_(std::move(key)),
       dispatcher_(dispatcher),
       messenger_(messenger),
-      acceptor_(io) {
+      acceptor_(io),
+      seat_(config_.first_login_pilots),
+      throttle_(config_.auth_throttle) {
     messenger_.setSink([this](const Messenger::Entry& entry) { deliverLog(entry); });
 }
 
@@ -47,12 +51,33 @@ void Server::doAccept() {
             ++connections_;
             const std::uint64_t id = next_id_++;
             auto session = std::make_shared<Session>(std::move(socket), id, *this);
-            const bool full = sessions_.size() >= config_.max_sessions;
+            // Limits, counted before this session joins: total, then those still in the handshake
+            // (in total and from this address) — a flood of half-open logins cannot lock out
+            // the station or grow memory.
+            std::size_t unauthenticated = 0;
+            std::size_t from_peer = 0;
+            for (const auto& [other_id, other] : sessions_) {
+                if (other->authenticated()) continue;
+                ++unauthenticated;
+                if (other->address() == session->address()) ++from_peer;
+            }
+            std::string refusal;
+            if (sessions_.size() >= config_.max_sessions) {
+                refusal = "the daemon already serves " + std::to_string(config_.max_sessions) +
+                          " clients";
+            } else if (unauthenticated >= config_.max_unauthenticated) {
+                refusal = std::to_string(unauthenticated) +
+                          " connections are still logging in; try again later";
+            } else if (from_peer >= config_.max_unauthenticated_per_peer) {
+                refusal = std::to_string(from_peer) + " connections from " + session->address() +
+                          " are still logging in; try again later";
+            }
             sessions_.emplace(id, session);
             open_sessions_ = sessions_.size();
-            if (full) {
-                session->refuse("the daemon already serves " +
-                                std::to_string(config_.max_sessions) + " clients");
+            if (!refusal.empty()) {
+                ++refused_;
+                logWarning("Server", "refused " + describe(id) + ": " + refusal);
+                session->refuse(refusal);
             } else {
                 session->start();
             }
@@ -63,22 +88,106 @@ void Server::doAccept() {
 
 rllc::Role Server::assignRole(Session& session) {
     ++authenticated_;
-    if (!pilot_) {
-        pilot_ = session.id();
-        pilot_present_ = true;
-        return rllc::Role::Pilot;
-    }
-    return rllc::Role::Observer;
+    throttle_.recordSuccess(session.address());
+    PilotSeat::Outcome outcome;
+    const rllc::Role role = seat_.login(session.id(), &outcome);
+    applySeatOutcome(outcome);
+    return role;
 }
 
 void Server::sessionClosed(Session& session) {
-    if (pilot_ && *pilot_ == session.id()) {
-        pilot_.reset();
-        pilot_present_ = false;
-        logInfo("Server", "the pilot left; the next client to authenticate becomes pilot");
-    }
+    const bool authenticated = session.authenticated();
     sessions_.erase(session.id());
     open_sessions_ = sessions_.size();
+    if (authenticated) applySeatOutcome(seat_.leave(session.id()));
+}
+
+double Server::handshakeFailed(Session& session, const std::string& reason) {
+    ++auth_failures_;
+    const auto now =
+        std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+    const AuthThrottle::Failure failure = throttle_.recordFailure(session.address(), now);
+    const std::string text = "failed login from " + session.peer() + " (" + reason + "), " +
+                             std::to_string(failure.in_a_row) + " in a row from " +
+                             session.address() + "; answering after " +
+                             rllc::formatNumber(failure.delay_s, 1) + " s";
+    logWarning("Server", describe(session.id()) + ": " + text);
+    // Operators hear of the first failure of a run and of every power of two after it: a brute
+    // force shows up without flooding the message log.
+    const std::uint64_t k = failure.in_a_row;
+    if ((k & (k - 1)) == 0) messenger_.warning("Server", text);
+    return failure.delay_s;
+}
+
+std::string Server::describe(std::uint64_t session) const {
+    const auto it = sessions_.find(session);
+    return "session " + std::to_string(session) +
+           (it != sessions_.end() ? " (" + it->second->peer() + ")" : std::string());
+}
+
+DispatchResult Server::pilotCommand(Session& session, const rllc::Message& message) {
+    const PilotSeat::Outcome outcome = seat_.command(session.id(), message);
+    DispatchResult result;
+    if (outcome.error) {
+        result.replies.push_back(*outcome.error);
+        return result;
+    }
+    // The sender's own ROLE comes before its OK (RLLC.md §5.7); everyone else's is pushed.
+    for (const auto id : outcome.role_changed) {
+        if (id == session.id()) result.replies.push_back(seat_.roleLine(id));
+    }
+    result.replies.push_back(rllc::makeOk("PILOT", {message.args.at(0)}));
+    PilotSeat::Outcome others = outcome;
+    std::erase(others.role_changed, session.id());
+    applySeatOutcome(others);
+    return result;
+}
+
+void Server::applySeatOutcome(const PilotSeat::Outcome& outcome) {
+    pilot_present_ = seat_.pilot().has_value();
+    pilot_handovers_ = seat_.handovers();
+    const auto push = [this](std::uint64_t id) {
+        const auto it = sessions_.find(id);
+        if (it != sessions_.end()) it->second->sendMessage(seat_.roleLine(id));
+    };
+    for (const auto id : outcome.role_changed)
+        push(id);
+    const bool pilot_told =
+        seat_.pilot() && std::find(outcome.role_changed.begin(), outcome.role_changed.end(),
+                                   *seat_.pilot()) != outcome.role_changed.end();
+    if (outcome.requests_changed && seat_.pilot() && !pilot_told) push(*seat_.pilot());
+
+    const std::string actor = describe(outcome.actor);
+    const std::string other = outcome.other ? describe(*outcome.other) : std::string("nobody");
+    switch (outcome.event) {
+        case PilotSeat::Event::None:
+        case PilotSeat::Event::FirstPilot:  // the login's own log line says it
+            break;
+        case PilotSeat::Event::Claimed:
+            messenger_.info("Server", actor + " claimed the free pilot seat and is now the pilot");
+            break;
+        case PilotSeat::Event::Requested:
+            messenger_.info("Server", actor + " requests the pilot seat; the pilot (" + other +
+                                          ") hands it over with PILOT grant " +
+                                          std::to_string(outcome.actor));
+            break;
+        case PilotSeat::Event::Granted:
+            messenger_.info("Server", other + " is now the pilot (granted by " + actor + ")");
+            break;
+        case PilotSeat::Event::Released:
+            messenger_.warning("Server", "the pilot (" + actor +
+                                             ") released the pilot seat; the vehicle has no "
+                                             "pilot until a client sends PILOT claim");
+            break;
+        case PilotSeat::Event::PilotLeft:
+            // `actor` is already gone from sessions_: name it by id.
+            messenger_.warning("Server", "the pilot (session " + std::to_string(outcome.actor) +
+                                             ") disconnected; the vehicle has no pilot until a "
+                                             "client sends PILOT claim");
+            break;
+        case PilotSeat::Event::RequestWithdrawn:
+            break;
+    }
 }
 
 void Server::broadcast(const rllc::Message& message) {
@@ -160,8 +269,11 @@ ServerStats Server::stats() const {
     s.tel_written = tel_written_;
     s.tel_dropped = tel_dropped_;
     s.slow_closed = slow_closed_;
+    s.refused = refused_;
+    s.idle_closed = idle_closed_;
     s.open_sessions = open_sessions_;
     s.pilot_present = pilot_present_;
+    s.pilot_handovers = pilot_handovers_;
     return s;
 }
 
@@ -177,6 +289,8 @@ rllc::KeyValues Server::statusReport() const {
     kv.set("commands", std::to_string(s.commands));
     kv.set("tel_dropped", std::to_string(s.tel_dropped));
     kv.set("slow_closed", std::to_string(s.slow_closed));
+    kv.set("refused", std::to_string(s.refused));
+    kv.set("idle_closed", std::to_string(s.idle_closed));
     return kv;
 }
 

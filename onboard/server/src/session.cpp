@@ -21,6 +21,12 @@ std::string describePeer(const boost::asio::ip::tcp::socket& socket) {
     return ep.address().to_string() + ":" + std::to_string(ep.port());
 }
 
+std::string peerAddress(const boost::asio::ip::tcp::socket& socket) {
+    boost::system::error_code ec;
+    const auto ep = socket.remote_endpoint(ec);
+    return ec ? std::string("?") : ep.address().to_string();
+}
+
 }  // namespace
 
 Session::Session(boost::asio::ip::tcp::socket socket, std::uint64_t id, Server& server)
@@ -28,12 +34,17 @@ Session::Session(boost::asio::ip::tcp::socket socket, std::uint64_t id, Server& 
       id_(id),
       server_(server),
       peer_(describePeer(socket_)),
+      address_(peerAddress(socket_)),
       timer_(socket_.get_executor()),
+      idle_timer_(socket_.get_executor()),
       framer_(rllc::kMaxLineBytes),
       handshake_(server.key(), rllc::makeNonce()),
       queue_(server.config().write_queue_bytes) {
     boost::system::error_code ec;
     socket_.set_option(boost::asio::ip::tcp::no_delay(true), ec);  // small lines, low lag
+    // A peer that vanished (radio shadow, pulled cable) is eventually noticed by TCP even when
+    // no idle timeout is configured.
+    socket_.set_option(boost::asio::socket_base::keep_alive(true), ec);
 }
 
 void Session::start() {
@@ -73,18 +84,19 @@ void Session::doRead() {
             std::vector<rllc::LineFramer::Event> events;
             self->framer_.feed(std::string_view(self->read_buffer_.data(), n), events);
             for (auto& event : events) {
-                if (self->closing_ || self->closed_) break;
+                if (self->closing_ || self->closed_ || self->rejecting_) break;
                 if (event.kind == rllc::LineFramer::Event::Kind::TooLong) {
                     self->onTooLong();
                 } else {
                     self->onLine(std::move(event.line));
                 }
             }
-            if (!self->closing_ && !self->closed_) self->doRead();
+            if (!self->closing_ && !self->closed_ && !self->rejecting_) self->doRead();
         });
 }
 
 void Session::onTooLong() {
+    last_input_ = std::chrono::steady_clock::now();
     const std::string text =
         "line longer than " + std::to_string(rllc::kMaxLineBytes) + " bytes dropped";
     if (!authenticated_) {
@@ -96,6 +108,7 @@ void Session::onTooLong() {
 
 void Session::onLine(std::string line) {
     if (LineTap* tap = server_.lineTap()) tap->line(id_, LineTap::Direction::In, line);
+    last_input_ = std::chrono::steady_clock::now();
     if (!authenticated_) {
         handshakeLine(line);
         return;
@@ -108,7 +121,10 @@ void Session::onLine(std::string line) {
     ++server_.commands_;
     DispatchResult result;
     try {
-        result = server_.dispatcher().dispatch(SessionInfo{id_, role_}, *parsed.message);
+        // The pilot seat belongs to the server, not to the vehicle's dispatcher.
+        result = parsed.message->verb == "PILOT"
+                     ? server_.pilotCommand(*this, *parsed.message)
+                     : server_.dispatcher().dispatch(SessionInfo{id_, role()}, *parsed.message);
     } catch (const std::exception& e) {
         logError("Server", "handler for " + parsed.message->verb + " failed: " + e.what());
         result = DispatchResult::reply(rllc::makeErr(
@@ -127,17 +143,20 @@ void Session::handshakeLine(const std::string& line) {
     }
     const rllc::ServerHandshake::Outcome outcome = handshake_.receive(*parsed.message);
     if (!outcome.authenticated) {
-        ++server_.auth_failures_;
-        send(outcome.reply.value_or(rllc::makeErr(rllc::ErrorCode::Auth, "handshake failed")));
-        closeAfterFlush("authentication failed");
+        const rllc::Message reply =
+            outcome.reply.value_or(rllc::makeErr(rllc::ErrorCode::Auth, "handshake failed"));
+        rejectLogin(reply, reply.args.size() > 1 ? reply.args[1] : std::string("refused"));
         return;
     }
     authenticated_ = true;
     timer_.cancel();
-    role_ = server_.assignRole(*this);
+    const rllc::Role role = server_.assignRole(*this);
     logInfo("Server", "session " + std::to_string(id_) + " (" + peer_ + ") authenticated as " +
-                          std::string(rllc::toString(role_)));
-    send(rllc::makeOk(rllc::toString(role_)));
+                          std::string(rllc::toString(role)));
+    send(rllc::makeOk(rllc::toString(role)));
+    if (server_.config().idle_timeout_s > 0) {
+        armIdleTimer(seconds(server_.config().idle_timeout_s));
+    }
     for (const auto& entry : server_.messenger().backlog()) {
         send(rllc::toMessage(entry.message));
         log_seen_ = entry.seq;
@@ -145,9 +164,53 @@ void Session::handshakeLine(const std::string& line) {
 }
 
 void Session::failHandshake(std::string text) {
-    ++server_.auth_failures_;
-    send(rllc::makeErr(rllc::ErrorCode::Auth, text));
-    closeAfterFlush("handshake failed: " + text);
+    rejectLogin(rllc::makeErr(rllc::ErrorCode::Auth, text), text);
+}
+
+void Session::rejectLogin(rllc::Message reply, std::string reason) {
+    if (rejecting_ || closing_ || closed_) return;
+    rejecting_ = true;  // no further input: one attempt per connection
+    const double delay_s = server_.handshakeFailed(*this, reason);
+    // Replaces the handshake deadline: the answer comes after the throttle's delay, and the
+    // connection keeps its unauthenticated slot until then (that is what bounds the guess rate).
+    auto self = shared_from_this();
+    timer_.expires_after(seconds(delay_s));
+    timer_.async_wait([self, reply = std::move(reply),
+                       reason = std::move(reason)](const boost::system::error_code&) {
+        if (self->closed_) return;
+        self->send(reply);
+        self->closeAfterFlush("authentication failed: " + reason);
+    });
+}
+
+void Session::armIdleTimer(std::chrono::steady_clock::duration after) {
+    auto self = shared_from_this();
+    idle_timer_.expires_after(after);
+    idle_timer_.async_wait([self](const boost::system::error_code& ec) {
+        if (ec || self->closing_ || self->closed_) return;
+        const double timeout_s = self->server_.config().idle_timeout_s;
+        const auto quiet = std::chrono::steady_clock::now() - self->last_input_;
+        if (quiet < seconds(timeout_s)) {
+            self->armIdleTimer(seconds(timeout_s) - quiet);
+            return;
+        }
+        ++self->server_.idle_closed_;
+        const std::string text = "idle for " + rllc::formatNumber(timeout_s, 1) +
+                                 " s without a line from the client; closing";
+        logWarning("Server",
+                   "session " + std::to_string(self->id_) + " (" + self->peer_ + ") " + text);
+        self->send(rllc::makeErr(rllc::ErrorCode::Busy, text));
+        self->closeAfterFlush("idle timeout");
+    });
+}
+
+void Session::sendMessage(const rllc::Message& message) {
+    if (!authenticated_ || closing_ || closed_) return;
+    send(message);
+}
+
+rllc::Role Session::role() const {
+    return authenticated_ ? server_.roleOf(id_) : rllc::Role::Observer;
 }
 
 void Session::deliver(const std::string& line, bool droppable) {
@@ -263,6 +326,7 @@ void Session::close(std::string_view reason) {
     closed_ = true;
     closing_ = true;
     timer_.cancel();
+    idle_timer_.cancel();
     boost::system::error_code ec;
     socket_.shutdown(boost::asio::ip::tcp::socket::shutdown_both, ec);
     socket_.close(ec);

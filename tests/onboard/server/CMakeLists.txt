@@ -10,5 +10,7 @@ kestrel_add_gtest(test_onboard_server
         test_log.cpp
         test_options.cpp
         test_server_sessions.cpp
+        test_auth_throttle.cpp
+        test_pilot_seat.cpp
     LIBS kestrel_server kestrel_daemon kestrel_rllc_test_client
     TIMEOUT 60)

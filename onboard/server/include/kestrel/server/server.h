@@ -1,9 +1,14 @@
 // Server: the RLLC listener of kestrel-onboard (Boost.Asio, one I/O thread).
 //
-// Roles: the first session to authenticate becomes the pilot; every other one is an observer.
-// When the pilot disconnects the pilot seat is free, and the NEXT session to authenticate becomes
-// pilot — sessions already connected as observers stay observers (a role never changes during a
-// session, so an observer is never surprised by suddenly flying the vehicle).
+// Roles (PilotSeat, RLLC.md §4.1/§5.7): the first session to authenticate while nobody has ever
+// been pilot becomes the pilot; every other one is an observer. The seat changes hands only on
+// request: PILOT claim (free seat), request/grant (hand-over), release. When the pilot disconnects
+// the seat stays free — stats().pilot_present goes false, so the vehicle holds — until a session
+// claims it; a station that reconnects is an observer until it claims.
+//
+// Limits (RLLC.md §3, §6): max_sessions connections at once; max_unauthenticated connections in
+// the handshake (max_unauthenticated_per_peer from one address); a failed handshake is answered
+// only after AuthThrottle's per-address delay and logged; optional idle timeout.
 //
 // Threads: the io_context passed in must be run by exactly one thread (the I/O thread); all
 // sessions live on it. broadcast(), stop(), stats() and statusReport() are thread-safe and may be
@@ -24,9 +29,11 @@
 #include "kestrel/protocol/handshake.h"
 #include "kestrel/protocol/message.h"
 #include "kestrel/protocol/telemetry.h"
+#include "kestrel/server/auth_throttle.h"
 #include "kestrel/server/command_dispatcher.h"
 #include "kestrel/server/line_tap.h"
 #include "kestrel/server/messenger.h"
+#include "kestrel/server/pilot_seat.h"
 #include "kestrel/server/write_queue.h"
 
 namespace kestrel::server {
@@ -39,7 +46,16 @@ struct ServerConfig {
     double stall_timeout_s = 10.0;           // s; a full queue without write progress → close
     double close_linger_s = 2.0;             // s; how long a closing session may flush its queue
     std::size_t write_queue_bytes = WriteQueue::kDefaultCapacityBytes;  // per session
-    std::size_t max_sessions = 64;  // further connections get ERR busy
+    // Connections at once, authenticated or not (64 observers + a pilot fit); more get ERR busy.
+    std::size_t max_sessions = 72;
+    std::size_t max_unauthenticated = 16;          // connections still in the handshake
+    std::size_t max_unauthenticated_per_peer = 4;  // ... of them from one client address
+    // s; 0 = off. An authenticated session that sends no line for this long is closed with
+    // ERR busy (clients keep alive with PING, RLLC.md §6). Off by default: kestrel-station does
+    // not ping yet, and an observer may legitimately be silent for hours.
+    double idle_timeout_s = 0;
+    AuthThrottleConfig auth_throttle;  // delay before a failed handshake is answered
+    bool first_login_pilots = true;    // the first login ever becomes pilot (PilotSeat)
 };
 
 struct ServerStats {
@@ -50,8 +66,11 @@ struct ServerStats {
     std::uint64_t tel_written = 0;  // TEL lines written to client sockets (all sessions)
     std::uint64_t tel_dropped = 0;  // TEL lines dropped for slow clients
     std::uint64_t slow_closed = 0;  // sessions closed because their queue overflowed or stalled
+    std::uint64_t refused = 0;      // connections refused with ERR busy (limits)
+    std::uint64_t idle_closed = 0;  // sessions closed by the idle timeout
     std::size_t open_sessions = 0;
     bool pilot_present = false;
+    std::uint64_t pilot_handovers = 0;  // times the seat went to a session (login, claim, grant)
 };
 
 class Server {
@@ -95,6 +114,14 @@ class Server {
     // Session callbacks (I/O thread).
     rllc::Role assignRole(Session& session);
     void sessionClosed(Session& session);
+    rllc::Role roleOf(std::uint64_t session) const { return seat_.roleOf(session); }
+    // PILOT <action> [<session>]: the replies for the sender (ROLE before OK), ROLE pushes to
+    // the other sessions concerned, and a MSG for everyone.
+    DispatchResult pilotCommand(Session& session, const rllc::Message& message);
+    // A failed handshake: logs it and returns how long to wait before answering (s).
+    double handshakeFailed(Session& session, const std::string& reason);
+    void applySeatOutcome(const PilotSeat::Outcome& outcome);
+    std::string describe(std::uint64_t session) const;  // "session 3 (127.0.0.1:4711)"
     const CommandDispatcher& dispatcher() const { return dispatcher_; }
     Messenger& messenger() { return messenger_; }
     LineTap* lineTap() const { return tap_; }
@@ -115,7 +142,8 @@ class Server {
     Messenger& messenger_;
     boost::asio::ip::tcp::acceptor acceptor_;
     std::map<std::uint64_t, std::shared_ptr<Session>> sessions_;  // I/O thread only
-    std::optional<std::uint64_t> pilot_;                          // I/O thread only
+    PilotSeat seat_;                                              // I/O thread only
+    AuthThrottle throttle_;                                       // I/O thread only
     std::uint64_t next_id_ = 1;
     bool stopping_ = false;
     LineTap* tap_ = nullptr;  // set before listen(), read on the I/O thread
@@ -128,6 +156,9 @@ class Server {
     std::atomic<std::uint64_t> tel_written_{0};
     std::atomic<std::uint64_t> tel_dropped_{0};
     std::atomic<std::uint64_t> slow_closed_{0};
+    std::atomic<std::uint64_t> refused_{0};
+    std::atomic<std::uint64_t> idle_closed_{0};
+    std::atomic<std::uint64_t> pilot_handovers_{0};
     std::atomic<std::size_t> open_sessions_{0};
     std::atomic<bool> pilot_present_{false};
 };

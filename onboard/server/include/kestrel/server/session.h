@@ -2,13 +2,17 @@
 //
 //  1. Sends `HELLO RLLC/1 <banner>` and `AUTH <nonce>` (rllc::ServerHandshake).
 //  2. Until authenticated, every line must be a correct `AUTH <mac>`; anything else (a wrong MAC,
-//     another verb, a malformed or too long line) is answered `ERR auth ...` and the connection is
-//     closed. A client that has not authenticated within the handshake timeout (10 s) is told so
-//     and closed.
+//     another verb, a malformed or too long line) fails the login: the session stops reading,
+//     waits the Server's per-address delay (AuthThrottle), answers `ERR auth ...` and closes.
+//     A client that has not authenticated within the handshake timeout (10 s) is told so and
+//     closed (no delay: it made no guess).
 //  3. On success the Server assigns the role; the session sends `OK pilot|observer`, then the
 //     messenger's backlog as MSG lines, then receives broadcasts (TEL, MSG).
 //  4. Each line after that is parsed (errors → `ERR <code> <text>`, the connection stays open;
-//     too long → `ERR toolong`) and dispatched by the CommandDispatcher.
+//     too long → `ERR toolong`) and dispatched: PILOT by the Server (the pilot seat), everything
+//     else by the CommandDispatcher with the session's current role.
+//  5. With an idle timeout configured, a session that sends no line for that long is told
+//     `ERR busy idle ...` and closed.
 // Output goes through a bounded WriteQueue: a slow client loses TEL lines first; if even the
 // other lines do not fit, or a full queue has made no write progress for the stall timeout, the
 // session is closed with a logged warning. Nothing here blocks.
@@ -67,11 +71,15 @@ class Session : public std::enable_shared_from_this<Session> {
     }
     bool subscribed(const std::string& stream) const { return streams_.count(stream) != 0; }
 
+    // Sends a server-initiated line (ROLE) to an authenticated session.
+    void sendMessage(const rllc::Message& message);
+
     std::uint64_t id() const { return id_; }
     bool authenticated() const { return authenticated_; }
     bool closed() const { return closed_; }
-    rllc::Role role() const { return role_; }
-    const std::string& peer() const { return peer_; }
+    rllc::Role role() const;  // the pilot seat's current answer for this session
+    const std::string& peer() const { return peer_; }        // "address:port"
+    const std::string& address() const { return address_; }  // the client's address only
 
   private:
     void doRead();
@@ -79,6 +87,8 @@ class Session : public std::enable_shared_from_this<Session> {
     void onTooLong();
     void handshakeLine(const std::string& line);
     void failHandshake(std::string text);
+    void rejectLogin(rllc::Message reply, std::string reason);
+    void armIdleTimer(std::chrono::steady_clock::duration after);
     void send(const rllc::Message& message);
     void enqueue(std::string bytes, bool droppable);
     void doWrite();
@@ -89,15 +99,18 @@ class Session : public std::enable_shared_from_this<Session> {
     const std::uint64_t id_;
     Server& server_;
     std::string peer_;
-    boost::asio::steady_timer timer_;  // handshake deadline, then the linger on close
+    std::string address_;
+    boost::asio::steady_timer timer_;  // handshake deadline or login rejection, then the linger
+    boost::asio::steady_timer idle_timer_;
     rllc::LineFramer framer_;
     rllc::ServerHandshake handshake_;
     WriteQueue queue_;
     std::array<char, 4096> read_buffer_{};
     std::chrono::steady_clock::time_point write_started_{};
-    rllc::Role role_ = rllc::Role::Observer;
+    std::chrono::steady_clock::time_point last_input_ = std::chrono::steady_clock::now();
     bool authenticated_ = false;
-    bool closing_ = false;  // no more input is processed; close once the queue is flushed
+    bool rejecting_ = false;  // login failed: waiting out the delay before ERR auth
+    bool closing_ = false;    // no more input is processed; close once the queue is flushed
     bool closed_ = false;
     std::string close_reason_;
     std::uint64_t log_seen_ = 0;  // highest messenger seq delivered
