@@ -3,12 +3,14 @@
 #include <QSettings>
 
 #include <cstdio>
+#include <optional>
 
 #include "kestrel/protocol/key_file.h"
 #include "kestrel/station/options.h"
 #include "kestrel/station/report_command.h"
 #include "kestrel/station/smoke_test.h"
 #include "kestrel/station/station.h"
+#include "kestrel/station/translations.h"
 
 using namespace kestrel::station;
 
@@ -20,7 +22,18 @@ int main(int argc, char** argv) {
     QApplication::setApplicationName(QStringLiteral("kestrel-station"));
     QApplication::setApplicationVersion(QStringLiteral(KESTREL_VERSION));
 
-    const ParsedOptions parsed = parseOptions(QApplication::arguments());
+    // The command line's own texts (--help, errors) in the chosen language: --lang if given,
+    // else the language saved from the last session. An unknown code is reported by
+    // parseOptions below; until then English stays.
+    std::optional<ParsedOptions> parsed_opt;
+    {
+        Translations early;
+        early.setLanguage(languageForCommandLine(
+            QApplication::arguments(),
+            QSettings().value(QStringLiteral("ui/language"), QStringLiteral("en")).toString()));
+        parsed_opt = parseOptions(QApplication::arguments());
+    }  // the window installs its own translators
+    const ParsedOptions& parsed = *parsed_opt;
     if (parsed.exit_now) return 0;
     if (!parsed.options) {
         std::fprintf(stderr, "kestrel-station: %s (see --help)\n", qPrintable(parsed.error));

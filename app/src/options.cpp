@@ -22,6 +22,18 @@ std::optional<HostPort> parseHostPort(const QString& text, QString* error) {
     return HostPort{text.left(colon), static_cast<quint16>(port)};
 }
 
+QString languageForCommandLine(const QStringList& arguments, const QString& saved) {
+    QString code = saved;
+    for (qsizetype i = 1; i < arguments.size(); ++i) {
+        const QString& a = arguments.at(i);
+        if (a.startsWith(QLatin1String("--lang=")))
+            code = a.mid(7);
+        else if (a == QLatin1String("--lang") && i + 1 < arguments.size())
+            code = arguments.at(++i);
+    }
+    return code;
+}
+
 ParsedOptions parseOptions(const QStringList& arguments) {
     QCommandLineParser parser;
     parser.setApplicationDescription(QCoreApplication::translate(

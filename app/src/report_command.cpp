@@ -31,11 +31,16 @@ int runReportCommand(const QString& log, const QString& dir) {
 }
 
 bool reportNeedsOffscreen(int argc, char** argv) {
-    bool report = false;
-    for (int i = 1; i < argc; ++i)
-        if (std::strcmp(argv[i], "--report") == 0 || std::strncmp(argv[i], "--report=", 9) == 0)
-            report = true;
-    if (!report || std::getenv("QT_QPA_PLATFORM")) return false;
+    bool windowless = false;
+    for (int i = 1; i < argc; ++i) {
+        const char* a = argv[i];
+        if (std::strcmp(a, "--report") == 0 || std::strncmp(a, "--report=", 9) == 0 ||
+            std::strcmp(a, "--help") == 0 || std::strcmp(a, "-h") == 0 ||
+            std::strcmp(a, "--help-all") == 0 || std::strcmp(a, "--version") == 0 ||
+            std::strcmp(a, "-v") == 0)
+            windowless = true;
+    }
+    if (!windowless || std::getenv("QT_QPA_PLATFORM")) return false;
     const char* display = std::getenv("DISPLAY");
     const char* wayland = std::getenv("WAYLAND_DISPLAY");
     return !(display && *display) && !(wayland && *wayland);

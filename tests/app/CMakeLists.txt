@@ -27,6 +27,12 @@ kestrel_add_app_test(app_gamepad tst_gamepad.cpp recording_link.h)
 target_link_libraries(app_gamepad PRIVATE SDL2::SDL2)
 set_tests_properties(app_gamepad PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;SDL_VIDEODRIVER=dummy")
 
+# --help in the language of --lang (the translator is installed before the options are parsed).
+add_test(NAME app_station_help_translated COMMAND kestrel-station --lang de --help)
+set_tests_properties(app_station_help_translated PROPERTIES TIMEOUT 30
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/help-config"
+    PASS_REGULAR_EXPRESSION "Mit einem laufenden kestrel-onboard verbinden")
+
 # Against the real daemon, when it is part of this build.
 if(TARGET kestrel-onboard)
     kestrel_add_app_test(app_station_e2e tst_station_e2e.cpp)
@@ -49,3 +55,5 @@ if(TARGET kestrel-onboard)
     set_tests_properties(app_station_smoke_test PROPERTIES TIMEOUT 60
         ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/smoke-config")
 endif()
+
+kestrel_add_app_test(app_inspector tst_inspector.cpp recording_link.h)

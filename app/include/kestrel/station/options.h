@@ -16,7 +16,7 @@ struct StationOptions {
     QString scenario = QStringLiteral("arena");
     QString onboard;  // --onboard PATH, empty = next to our own binary
     bool smoke_test = false;
-    QString language;  // --lang CODE (en, de, fr); empty = the saved choice
+    QString language;    // --lang CODE (en, de, fr); empty = the saved choice
     QString report_log;  // --report LOG: write the mission report and exit
     QString report_dir;  // -o DIR, with --report
 };
@@ -29,6 +29,10 @@ struct ParsedOptions {
 
 // `arguments` includes the program name (QCoreApplication::arguments()). Prints --help/--version.
 ParsedOptions parseOptions(const QStringList& arguments);
+
+// The language the command line asks for (`--lang CODE` or `--lang=CODE`, the last one wins),
+// else `saved`; read before parseOptions() so that its --help and errors can be translated.
+QString languageForCommandLine(const QStringList& arguments, const QString& saved);
 
 struct HostPort {
     QString host;

@@ -10,8 +10,9 @@ namespace kestrel::station {
 
 int runReportCommand(const QString& log, const QString& dir);
 
-// True when `argv` asks for --report and there is no display to open: main() then selects Qt's
-// offscreen platform before the QApplication exists.
+// True when `argv` asks for something that opens no window (--report, --help, --version) and
+// there is no display to open: main() then selects Qt's offscreen platform before the
+// QApplication exists, so these work on a headless machine too.
 bool reportNeedsOffscreen(int argc, char** argv);
 
 }  // namespace kestrel::station
