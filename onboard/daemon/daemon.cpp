@@ -93,6 +93,8 @@ int Daemon::run() {
     messenger.info("Server", "Start-Up - Starting RLLC Server");
     server::ServerConfig config;
     config.banner = "kestrel-onboard " + version_;
+    config.max_sessions = options_.max_clients;
+    config.idle_timeout_s = options_.idle_timeout_s;
     server::Server rllc_server(io, config, key.key, dispatcher, messenger);
     messenger.info("Server", "Start-Up - Starting Messenger");
 

@@ -163,6 +163,23 @@ CommandLine parseCommandLine(const std::vector<std::string>& args,
                 return failure("--duration must be more than 0 s (and at most 1e7 s)");
             }
             o.duration_s = *d;
+        } else if (name == "--max-clients") {
+            std::string error;
+            const auto n = number("--max-clients", value(), &error);
+            if (!n) return failure(error);
+            if (!(*n >= 1 && *n <= 1024) || std::floor(*n) != *n) {
+                return failure("--max-clients must be a whole number from 1 to 1024");
+            }
+            o.max_clients = static_cast<std::size_t>(*n);
+        } else if (name == "--idle-timeout") {
+            std::string error;
+            const auto s = number("--idle-timeout", value(), &error);
+            if (!s) return failure(error);
+            // Below 5 s a client that follows RLLC.md §6 (PING after 5 s of silence) is cut off.
+            if (!(*s == 0 || (*s >= 5 && *s <= 86400))) {
+                return failure("--idle-timeout must be 0 (off) or from 5 to 86400 s");
+            }
+            o.idle_timeout_s = *s;
         } else if (name == "--telemetry-hz") {
             std::string error;
             const auto hz = number("--telemetry-hz", value(), &error);
@@ -280,6 +297,10 @@ Options:
   --duration SECONDS    run this long, then shut down cleanly and print a summary on stderr
                         (default: until SIGINT or SIGTERM).
   --telemetry-hz HZ     TEL broadcast rate, 20 to 200 Hz (default 25).
+  --max-clients N       RLLC connections served at once, 1 to 1024 (default 72); more get
+                        ERR busy. Logins in progress are limited too (16, 4 per address).
+  --idle-timeout S      close a session that sent no line for S seconds (ERR busy), 5 to
+                        86400; 0 = off (default). Clients keep alive with PING (RLLC.md §6).
   --controller MODE     flight controller: kestrel (default) or thesis (the seed's PID
                         structure, for comparison).
   --slam MODE           SLAM: kestrel (default) or thesis (the seed's algorithm).

@@ -14,6 +14,8 @@
 //   --blackbox DIR         where flight logs go; --no-blackbox: record nothing
 //   --duration SECONDS     run this long, then shut down cleanly and print a summary
 //   --telemetry-hz HZ      TEL rate, 20..200 Hz (default 25; RLLC requires >= 20 Hz)
+//   --max-clients N        RLLC connections at once, 1..1024 (default 72)
+//   --idle-timeout S       close a session silent for S s, 0 = off (default), else >= 5
 //   --log-level LEVEL      debug|info|warning|error (default info)
 //   --help, --version
 // Options take their value as the next argument or after '=' (--listen=127.0.0.1:0).
@@ -58,6 +60,8 @@ struct Options {
     bool blackbox = true;                     // --no-blackbox turns recording off
     std::optional<double> duration_s;         // s, > 0
     double telemetry_hz = 25.0;               // Hz, [kMinTelemetryHz, kMaxTelemetryHz]
+    std::size_t max_clients = 72;             // --max-clients: RLLC connections at once
+    double idle_timeout_s = 0;                // --idle-timeout: s, 0 = off (RLLC.md §6)
     server::LogLevel log_level = server::LogLevel::Info;
 };
 

@@ -150,7 +150,26 @@ INSTANTIATE_TEST_SUITE_P(
         Bad{{"--duration"}, "needs a value"}, Bad{{"--telemetry-hz", "10"}, "20 to 200 Hz"},
         Bad{{"--telemetry-hz", "500"}, "20 to 200 Hz"},
         Bad{{"--log-level", "loud"}, "expected debug|info|warning|error"},
-        Bad{{"--help=yes"}, "takes no value"}, Bad{{"--sim="}, "needs a scenario"}));
+        Bad{{"--help=yes"}, "takes no value"}, Bad{{"--sim="}, "needs a scenario"},
+        Bad{{"--max-clients", "0"}, "1 to 1024"}, Bad{{"--max-clients", "2.5"}, "1 to 1024"},
+        Bad{{"--max-clients", "5000"}, "1 to 1024"},
+        Bad{{"--idle-timeout", "2"}, "0 (off) or from 5 to 86400 s"},
+        Bad{{"--idle-timeout", "-1"}, "0 (off) or from 5 to 86400 s"},
+        Bad{{"--idle-timeout"}, "needs a value"}));
+
+TEST(Options, ServerLimits) {
+    auto cl = parse({});
+    ASSERT_EQ(cl.action, Action::Run) << cl.error;
+    EXPECT_EQ(cl.options.max_clients, 72u);
+    EXPECT_EQ(cl.options.idle_timeout_s, 0.0);  // off: kestrel-station does not ping yet
+    cl = parse({"--max-clients", "100", "--idle-timeout=30"});
+    ASSERT_EQ(cl.action, Action::Run) << cl.error;
+    EXPECT_EQ(cl.options.max_clients, 100u);
+    EXPECT_EQ(cl.options.idle_timeout_s, 30.0);
+    const std::string usage = usageText();
+    EXPECT_NE(usage.find("--max-clients"), std::string::npos);
+    EXPECT_NE(usage.find("--idle-timeout"), std::string::npos);
+}
 
 TEST(Options, NoHomeNeedsAKeyFile) {
     auto cl = parse({}, std::nullopt);
