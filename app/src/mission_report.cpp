@@ -281,8 +281,6 @@ FigureBuilder planFigure(const FlightAnalysis& a, bool dose) {
             hot->setBorderColor(Qt::black);
             for (const DoseSpot& h : a.hot_spots)
                 hot->append(h.p.x, h.p.y);
-            hot->setPointLabelsFormat(QStringLiteral("(@xPoint, @yPoint)"));
-            hot->setPointLabelsVisible(true);
             attach(c, hot, ax, ay);
         }
         if (!a.actual.empty()) {
@@ -297,7 +295,7 @@ FigureBuilder planFigure(const FlightAnalysis& a, bool dose) {
         }
         stack(scene, size, {c});
         QAbstractSeries* anchor = c->series().first();
-        return [&a, c, anchor, band_colour, z_floor, z_top, rx, ry](QPainter& painter) {
+        return [&a, c, anchor, band_colour, z_floor, z_top, rx, ry, dose](QPainter& painter) {
             // Data → scene is affine: take it from two mapped corners.
             const QPointF p0 = c->mapToPosition(QPointF(rx.lo, ry.lo), anchor);
             const QPointF p1 = c->mapToPosition(QPointF(rx.hi, ry.hi), anchor);
@@ -318,6 +316,16 @@ FigureBuilder planFigure(const FlightAnalysis& a, bool dose) {
                 pen.setWidthF(2.0);
                 painter.setPen(pen);
                 painter.drawPoints(bands[b].constData(), static_cast<int>(bands[b].size()));
+            }
+            if (!dose) return;
+            // The hottest spots' rank and rate beside their marker (summary.txt lists them).
+            painter.setPen(Qt::black);
+            for (std::size_t i = 0; i < a.hot_spots.size(); ++i) {
+                const DoseSpot& h = a.hot_spots[i];
+                const QPointF at(
+                    p0.x() + (h.p.x - rx.lo) * kx + 10,
+                    p0.y() + (h.p.y - ry.lo) * ky - 10 - 14.0 * static_cast<double>(i % 2));
+                painter.drawText(at, QStringLiteral("#%1 %2").arg(i + 1).arg(num(h.rate, 2)));
             }
         };
     };
