@@ -998,4 +998,95 @@
         <translation>-o gilt nur zusammen mit --report</translation>
     </message>
 </context>
+<context>
+    <name>kestrel::station::InspectorWindow</name>
+    <message>
+        <source>Kestrel inspector — 3D map</source>
+        <translation>Kestrel-Inspektor — 3D-Karte</translation>
+    </message>
+    <message>
+        <source>&amp;Inspector</source>
+        <translation>&amp;Inspektor</translation>
+    </message>
+    <message>
+        <source>&amp;3D view</source>
+        <translation>&amp;3D-Ansicht</translation>
+    </message>
+    <message>
+        <source>&amp;Export map…</source>
+        <translation>Karte &amp;exportieren…</translation>
+    </message>
+    <message>
+        <source>View</source>
+        <translation>Ansicht</translation>
+    </message>
+    <message>
+        <source>Plan</source>
+        <translation>Draufsicht</translation>
+    </message>
+    <message>
+        <source>Side</source>
+        <translation>Seitenansicht</translation>
+    </message>
+    <message>
+        <source>Perspective</source>
+        <translation>Perspektive</translation>
+    </message>
+    <message>
+        <source>Colour</source>
+        <translation>Farbe</translation>
+    </message>
+    <message>
+        <source>Height</source>
+        <translation>Höhe</translation>
+    </message>
+    <message>
+        <source>Flat</source>
+        <translation>Einfarbig</translation>
+    </message>
+    <message>
+        <source>Height range</source>
+        <translation>Höhenbereich</translation>
+    </message>
+    <message>
+        <source>Point size</source>
+        <translation>Punktgröße</translation>
+    </message>
+    <message>
+        <source>Depth shading</source>
+        <translation>Tiefenschattierung</translation>
+    </message>
+    <message>
+        <source>Export…</source>
+        <translation>Exportieren…</translation>
+    </message>
+    <message>
+        <source>Click a point to read its coordinates; Ctrl+click a second to measure. Drag: orbit; Shift+drag: pan; wheel: zoom.</source>
+        <translation>Punkt anklicken, um seine Koordinaten zu lesen; Strg+Klick auf einen zweiten misst den Abstand. Ziehen: umkreisen; Umschalt+Ziehen: verschieben; Mausrad: zoomen.</translation>
+    </message>
+    <message>
+        <source>Point: x %1 m, y %2 m, z %3 m</source>
+        <translation>Punkt: x %1 m, y %2 m, z %3 m</translation>
+    </message>
+    <message>
+        <source>Distance %1 m (horizontal %2 m, vertical %3 m)</source>
+        <translation>Abstand %1 m (horizontal %2 m, vertikal %3 m)</translation>
+    </message>
+    <message>
+        <source>%1: unknown format (use .ply, .pcd, .csv or .xyz)</source>
+        <translation>%1: unbekanntes Format (.ply, .pcd, .csv oder .xyz verwenden)</translation>
+    </message>
+    <message>
+        <source>The map is empty: nothing to export.</source>
+        <translation>Die Karte ist leer: nichts zu exportieren.</translation>
+    </message>
+    <message>
+        <source>Export map</source>
+        <translation>Karte exportieren</translation>
+    </message>
+    <message>
+        <source>PLY (*.ply);;PCD (*.pcd);;XYZ CSV (*.csv *.xyz)</source>
+        <translation>PLY (*.ply);;PCD (*.pcd);;XYZ-CSV (*.csv *.xyz)</translation>
+    </message>
+</context>
 </TS>

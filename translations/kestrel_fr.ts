@@ -998,4 +998,95 @@
         <translation>-o ne sert qu’avec --report</translation>
     </message>
 </context>
+<context>
+    <name>kestrel::station::InspectorWindow</name>
+    <message>
+        <source>Kestrel inspector — 3D map</source>
+        <translation>Inspecteur Kestrel — carte 3D</translation>
+    </message>
+    <message>
+        <source>&amp;Inspector</source>
+        <translation>&amp;Inspecteur</translation>
+    </message>
+    <message>
+        <source>&amp;3D view</source>
+        <translation>Vue &amp;3D</translation>
+    </message>
+    <message>
+        <source>&amp;Export map…</source>
+        <translation>&amp;Exporter la carte…</translation>
+    </message>
+    <message>
+        <source>View</source>
+        <translation>Vue</translation>
+    </message>
+    <message>
+        <source>Plan</source>
+        <translation>Plan</translation>
+    </message>
+    <message>
+        <source>Side</source>
+        <translation>Côté</translation>
+    </message>
+    <message>
+        <source>Perspective</source>
+        <translation>Perspective</translation>
+    </message>
+    <message>
+        <source>Colour</source>
+        <translation>Couleur</translation>
+    </message>
+    <message>
+        <source>Height</source>
+        <translation>Hauteur</translation>
+    </message>
+    <message>
+        <source>Flat</source>
+        <translation>Uniforme</translation>
+    </message>
+    <message>
+        <source>Height range</source>
+        <translation>Plage de hauteur</translation>
+    </message>
+    <message>
+        <source>Point size</source>
+        <translation>Taille des points</translation>
+    </message>
+    <message>
+        <source>Depth shading</source>
+        <translation>Ombrage de profondeur</translation>
+    </message>
+    <message>
+        <source>Export…</source>
+        <translation>Exporter…</translation>
+    </message>
+    <message>
+        <source>Click a point to read its coordinates; Ctrl+click a second to measure. Drag: orbit; Shift+drag: pan; wheel: zoom.</source>
+        <translation>Cliquez sur un point pour lire ses coordonnées ; Ctrl+clic sur un second pour mesurer. Glisser : orbite ; Maj+glisser : déplacer ; molette : zoom.</translation>
+    </message>
+    <message>
+        <source>Point: x %1 m, y %2 m, z %3 m</source>
+        <translation>Point : x %1 m, y %2 m, z %3 m</translation>
+    </message>
+    <message>
+        <source>Distance %1 m (horizontal %2 m, vertical %3 m)</source>
+        <translation>Distance %1 m (horizontale %2 m, verticale %3 m)</translation>
+    </message>
+    <message>
+        <source>%1: unknown format (use .ply, .pcd, .csv or .xyz)</source>
+        <translation>%1 : format inconnu (utilisez .ply, .pcd, .csv ou .xyz)</translation>
+    </message>
+    <message>
+        <source>The map is empty: nothing to export.</source>
+        <translation>La carte est vide : rien à exporter.</translation>
+    </message>
+    <message>
+        <source>Export map</source>
+        <translation>Exporter la carte</translation>
+    </message>
+    <message>
+        <source>PLY (*.ply);;PCD (*.pcd);;XYZ CSV (*.csv *.xyz)</source>
+        <translation>PLY (*.ply);;PCD (*.pcd);;CSV XYZ (*.csv *.xyz)</translation>
+    </message>
+</context>
 </TS>

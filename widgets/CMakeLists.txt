@@ -46,8 +46,10 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 add_library(kestrel_cloud_math STATIC
     src/cloud_camera.cpp
     src/cloud_pick.cpp
+    src/cloud_file.cpp
     include/kestrel/widgets/cloud_camera.h
     include/kestrel/widgets/cloud_pick.h
+    include/kestrel/widgets/cloud_file.h
 )
 add_library(kestrel::cloud_math ALIAS kestrel_cloud_math)
 target_include_directories(kestrel_cloud_math PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

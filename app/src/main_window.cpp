@@ -31,6 +31,7 @@
 #include "kestrel/station/gamepad_settings_dialog.h"
 #include "kestrel/station/help_dialogs.h"
 #include "kestrel/station/horizon_attitude.h"
+#include "kestrel/station/inspector_window.h"
 #include "kestrel/station/options.h"
 #include "kestrel/station/rllc_commands.h"
 #include "kestrel/station/station_controls.h"
@@ -185,6 +186,13 @@ MainWindow::MainWindow(Link& link, QWidget* parent, MainWindowOptions options)
     status_label_ = new QLabel(this);
     statusBar()->addPermanentWidget(status_label_);
     buildMenus();
+    // The inspector's 3D view: a window of its own, fed from the link like the map. Not a child:
+    // a QOpenGLWidget under this window would switch its whole backing store to OpenGL (which
+    // Qt's offscreen platform cannot do). Deleted with this window; never keeps the app running.
+    auto* inspector = new InspectorWindow(link_);
+    inspector->setAttribute(Qt::WA_QuitOnClose, false);
+    connect(this, &QObject::destroyed, inspector, [inspector] { delete inspector; });
+    menuBar()->insertMenu(help_menu_->menuAction(), inspector->menu());
 
     using widgets::RllcConsole;
     connect(&link_, &Link::lineReceived, this, [this](const QString& line) {

@@ -1,0 +1,155 @@
+// The inspector's 3D view in the station: InspectorFeed appends each MAP line's points once (a
+// resend adds nothing, a new connection starts afresh), projects SCAN lines to 3D with their pose,
+// moves the vehicle on TEL; InspectorWindow's readout and the map's export (PLY, PCD, XYZ CSV)
+// read back point for point. Offscreen: the CloudView is never shown (no GL needed).
+#include <QLabel>
+#include <QMenu>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <cmath>
+
+#include "kestrel/station/inspector_feed.h"
+#include "kestrel/station/inspector_window.h"
+#include "kestrel/widgets/cloud_file.h"
+#include "kestrel/widgets/cloud_view.h"
+#include "recording_link.h"
+
+using namespace kestrel;
+using namespace kestrel::station;
+
+class TestInspector : public QObject {
+    Q_OBJECT
+  private slots:
+    void feedAppendsEachMapLineOnce() {
+        RecordingLink link;
+        InspectorWindow w(link);
+        widgets::CloudView& view = *w.view();
+        link.setConnected(true);
+        rllc::MapUpdate u;
+        u.seq = 0;
+        u.points = {{1.0f, 2.0f, 0.5f}, {3.0f, 4.0f, 1.5f}};
+        emit link.mapReceived(u);
+        QCOMPARE(view.pointCount(), std::size_t(2));
+        emit link.mapReceived(u);  // a MAPSYNC resend of the same line
+        QCOMPARE(view.pointCount(), std::size_t(2));
+        u.seq = 1;
+        u.points = {{5.0f, 6.0f, 2.5f}};
+        emit link.mapReceived(u);
+        QCOMPARE(view.pointCount(), std::size_t(3));
+        QCOMPARE(w.feed()->mapLinesApplied(), std::size_t(2));
+        const auto pts = view.points();
+        QCOMPARE(pts[0][0], 1.0f);  // earlier points stay, in order
+        QCOMPARE(pts[2][2], 2.5f);
+        // A new connection (maybe another daemon run): the cloud starts afresh.
+        link.setConnected(false);
+        QCOMPARE(view.pointCount(), std::size_t(3));  // kept while disconnected
+        link.setConnected(true);
+        QCOMPARE(view.pointCount(), std::size_t(0));
+        QCOMPARE(w.feed()->mapLinesApplied(), std::size_t(0));
+    }
+
+    void scanIsProjectedIn3dWithItsPose() {
+        rllc::ScanLine s;
+        s.x = 1;
+        s.y = 2;
+        s.z = 3;
+        s.first = 0;
+        s.step = 45;
+        s.ranges = {2.0f, NAN, 2.0f};  // ahead, (no return at 45°), left
+        s.pitch = 30;                  // nose down: the beam ahead hits below
+        auto pts = scanToWorld3d(s);
+        QCOMPARE(pts.size(), std::size_t(2));
+        QVERIFY(std::abs(pts[0][0] - (1 + 2 * std::cos(M_PI / 6))) < 1e-5);
+        QVERIFY(std::abs(pts[0][2] - (3 - 1.0)) < 1e-5);
+        QVERIFY(std::abs(pts[1][1] - 4.0) < 1e-5);  // left beam: unaffected by pitch
+        QVERIFY(std::abs(pts[1][2] - 3.0) < 1e-5);
+        s.pitch = 0;
+        s.roll = 30;  // right side down: the beam to the left hits above
+        s.yaw = 90;   // and the whole scan turns: ahead is +y
+        pts = scanToWorld3d(s);
+        QVERIFY(std::abs(pts[0][0] - 1.0) < 1e-5);
+        QVERIFY(std::abs(pts[0][1] - 4.0) < 1e-5);
+        QVERIFY(std::abs(pts[1][2] - (3 + 1.0)) < 1e-5);
+        QVERIFY(std::abs(pts[1][0] - (1 - 2 * std::cos(M_PI / 6))) < 1e-5);
+    }
+
+    void telemetryMovesTheVehicleAndExtendsThePath() {
+        RecordingLink link;
+        InspectorWindow w(link);
+        link.setConnected(true);
+        rllc::Telemetry t;
+        t.x = 0;
+        emit link.telemetryReceived(t);
+        t.x = 0.01;  // under 5 cm: no new path vertex
+        emit link.telemetryReceived(t);
+        t.x = 1;
+        emit link.telemetryReceived(t);
+        QCOMPARE(w.view()->pathLength(), std::size_t(2));
+        link.setConnected(false);
+        link.setConnected(true);
+        QCOMPARE(w.view()->pathLength(), std::size_t(0));
+    }
+
+    void readoutShowsPickAndMeasurement() {
+        RecordingLink link;
+        InspectorWindow w(link);
+        emit w.view()->pointPicked(1.25, -2.5, 3.0);
+        QVERIFY2(w.readout()->text().contains(QStringLiteral("1.25")),
+                 qPrintable(w.readout()->text()));
+        QVERIFY(w.readout()->text().contains(QStringLiteral("-2.50")));
+        emit w.view()->measured(widgets::measure({0, 0, 0}, {3, 4, 12}));
+        QVERIFY2(w.readout()->text().contains(QStringLiteral("13.000")),
+                 qPrintable(w.readout()->text()));
+        QVERIFY(w.readout()->text().contains(QStringLiteral("5.000")));
+        QVERIFY(w.menu()->actions().contains(w.showAction()));
+    }
+
+    void exportRoundTrips_data() {
+        QTest::addColumn<QString>("name");
+        QTest::newRow("ply") << "map.ply";
+        QTest::newRow("pcd") << "map.pcd";
+        QTest::newRow("csv") << "map.csv";
+        QTest::newRow("xyz") << "map.XYZ";
+    }
+    void exportRoundTrips() {
+        QFETCH(QString, name);
+        RecordingLink link;
+        InspectorWindow w(link);
+        link.setConnected(true);
+        rllc::MapUpdate u;
+        u.seq = 0;
+        u.points = {{1.01f, -2.37f, 0.5f}, {-123.456f, 7.0e-3f, 2.99f}, {0, 0, 0}};
+        emit link.mapReceived(u);
+        QTemporaryDir dir;
+        const QString path = dir.filePath(name);
+        QString error;
+        QVERIFY2(w.exportMap(path, &error), qPrintable(error));
+        std::string why;
+        const auto back = widgets::readCloud(path.toStdString(), &why);
+        QVERIFY2(back, why.c_str());
+        QCOMPARE(back->size(), u.points.size());
+        for (std::size_t i = 0; i < u.points.size(); ++i)
+            QCOMPARE((*back)[i], u.points[i]);  // bit for bit, CSV included
+        QVERIFY(!QFile::exists(path + QStringLiteral(".part")));
+    }
+
+    void exportRefusesWhatItCannotWrite() {
+        RecordingLink link;
+        InspectorWindow w(link);
+        QTemporaryDir dir;
+        QString error;
+        QVERIFY(!w.exportMap(dir.filePath(QStringLiteral("map.ply")), &error));  // empty map
+        QVERIFY(error.contains(QStringLiteral("empty")));
+        link.setConnected(true);
+        rllc::MapUpdate u;
+        u.points = {{1, 2, 3}};
+        emit link.mapReceived(u);
+        QVERIFY(!w.exportMap(dir.filePath(QStringLiteral("map.las")), &error));
+        QVERIFY(error.contains(QStringLiteral(".ply")));
+        QVERIFY(!w.exportMap(dir.filePath(QStringLiteral("no/such/dir/map.ply")), &error));
+        QVERIFY(error.contains(QStringLiteral("cannot write")));
+    }
+};
+
+QTEST_MAIN(TestInspector)
+#include "tst_inspector.moc"
