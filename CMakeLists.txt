@@ -21,6 +21,13 @@ option(KESTREL_BUILD_STATION "Build kestrel-station and the Qt widgets" ON)
 option(KESTREL_BUILD_TESTS "Build the test suite" ON)
 option(KESTREL_BUILD_BENCH "Build the benchmarks" ON)
 option(KESTREL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(KESTREL_FUZZ "Build tests/fuzz as libFuzzer executables (clang; preset fuzz)" OFF)
+
+if(KESTREL_FUZZ)
+    # Coverage feedback for libFuzzer in every library the targets link; the targets add
+    # -fsanitize=fuzzer (tests/fuzz/CMakeLists.txt).
+    add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 if(KESTREL_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)

@@ -259,6 +259,13 @@ void SimBackend::attach(server::CommandDispatcher& dispatcher,
         if (blackbox_->recording()) {
             messenger.info("Blackbox", "Start-Up - recording to " + blackbox_->path());
         }
+        // LOG list|get|sum: the station downloads the logs of this folder, this one included.
+        log_store_ = std::make_unique<blackbox::LogStore>(
+            blackbox_->directory(), [r = blackbox_.get()]() -> std::optional<blackbox::ActiveLog> {
+                if (!r->recording()) return std::nullopt;
+                return blackbox::ActiveLog{r->path(), r->committedWalBytes()};
+            });
+        blackbox::registerLogVerbs(dispatcher, *log_store_);
     }
 
     // FAULT <sensor> <kind> [at]: validated here (I/O thread), applied by the sim thread.
@@ -489,6 +496,20 @@ void SimBackend::record(const sensors::SensorFrame& frame, const sensors::Vehicl
         blackbox_->record(
             bb::SetpointRecord{t, v.setpoint.x(), v.setpoint.y(), v.setpoint.z(), 0, 0, 0, v.yaw});
         blackbox_->record(blackbox::truthRecord(truth, blackbox_->startTime()));
+        recordControlTerms(t);
+        // State changes and failsafes as their own records (the MSGs say it in words).
+        std::vector<bb::EventRecord> events;
+        changes_.observe(t, "state", "flight_state", control::flightStateName(v.state), events);
+        changes_.observe(t, "state", "height_source", v.height_source, events);
+        changes_.observe(t, "state", "localisation", v.coasting ? "coasting" : "fixed", events);
+        changes_.observe(t, "state", "pie_eye_level", std::to_string(v.pie_eye_level), events);
+        changes_.observe(t, "failsafe", "imu_lost", v.failsafes.imu_lost, events);
+        changes_.observe(t, "failsafe", "height_lost", v.failsafes.height_lost, events);
+        changes_.observe(t, "failsafe", "localisation_lost", v.failsafes.localisation_lost, events);
+        changes_.observe(t, "failsafe", "pie_eye_avoidance", v.failsafes.avoidance, events);
+        changes_.observe(t, "sim", "collided", truth.collided, events);  // ground truth
+        for (auto& e : events)
+            blackbox_->record(std::move(e));
     }
     if (frame.lidar) {
         if (const auto f = stack_.lastFix()) {
@@ -508,6 +529,27 @@ void SimBackend::record(const sensors::SensorFrame& frame, const sensors::Vehicl
             blackbox_->record(r);
         }
     }
+}
+
+void SimBackend::recordControlTerms(double t) {
+    namespace bb = protocol::blackbox;
+    const control::ControlTerms c = stack_.controlTerms();
+    auto pid = [&](const char* loop, const control::PidTerms& p) {
+        blackbox_->record(bb::ControlRecord{t, loop, p.p, p.i, p.d, p.out});
+    };
+    if (c.mode == control::ControllerMode::Kestrel) {
+        pid("pos_x", c.pos[0]), pid("pos_y", c.pos[1]), pid("pos_z", c.pos[2]);
+        pid("vel_x", c.vel[0]), pid("vel_y", c.vel[1]), pid("vel_z", c.vel[2]);
+    } else {
+        // The thesis' positional loop: i = Ki·Pos + Kii·∫Pos (its two integral terms).
+        const char* names[2] = {"positional_x", "positional_y"};
+        for (int k = 0; k < 2; ++k) {
+            const control::PositionalTerms& p = c.positional[k];
+            blackbox_->record(bb::ControlRecord{t, names[k], p.p, p.i + p.ii, p.d, p.out});
+        }
+        pid("angle_roll", c.angle[0]), pid("angle_pitch", c.angle[1]), pid("height", c.height);
+    }
+    pid("yaw", c.yaw);
 }
 
 void SimBackend::publishScan(const sensors::LidarScan& scan) {

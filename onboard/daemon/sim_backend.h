@@ -34,6 +34,9 @@
 #include <thread>
 
 #include "flight_report.h"
+#include "kestrel/blackbox/change_tracker.h"
+#include "kestrel/blackbox/log_store.h"
+#include "kestrel/blackbox/log_verbs.h"
 #include "kestrel/blackbox/recorder.h"
 #include "kestrel/blackbox/rllc_tap.h"
 #include "kestrel/mission/mission_runner.h"
@@ -85,6 +88,7 @@ class SimBackend final : public VehicleBackend, private server::VehicleStateSour
     void publishScan(const sensors::LidarScan& scan);
     void record(const sensors::SensorFrame& frame, const sensors::VehicleCommand& command,
                 const sim::Truth& truth);
+    void recordControlTerms(double t);  // every active loop's P/I/D and output, flight time t
     void publishMap();
     rllc::KeyValues statusReport() const;
     std::string blackboxSummary() const;
@@ -101,6 +105,8 @@ class SimBackend final : public VehicleBackend, private server::VehicleStateSour
     Publisher publisher_;  // set before start(); called from the sim thread
     std::unique_ptr<blackbox::Recorder> blackbox_;  // created in attach(); thread-safe calls
     std::unique_ptr<blackbox::RllcTap> rllc_tap_;   // into blackbox_; created with it
+    blackbox::ChangeTracker changes_;               // sim thread only: state/failsafe events
+    std::unique_ptr<blackbox::LogStore> log_store_;  // LOG verb (I/O thread); with blackbox_
 
     mutable std::mutex mutex_;
     Snapshot snapshot_;
