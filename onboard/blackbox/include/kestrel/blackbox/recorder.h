@@ -76,7 +76,9 @@ class Recorder {
 
     bool recording() const { return recording_.load(std::memory_order_acquire); }
     const std::string& path() const { return path_; }  // "" if the log could not be created
-    double startTime() const { return t0_; }           // s, injected clock at the flight's start
+    // The log folder (RecorderConfig::directory, the default filled in), even if it is unusable.
+    const std::string& directory() const { return config_.directory; }
+    double startTime() const { return t0_; }  // s, injected clock at the flight's start
     // s since the flight's start for an injected-clock time: the t of the Record overload.
     double flightTime(double clock_t) const { return clock_t - t0_; }
     RecorderStats stats() const;
