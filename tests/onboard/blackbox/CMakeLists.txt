@@ -15,6 +15,7 @@ kestrel_add_gtest(test_blackbox_recorder
         test_sim_records.cpp
         test_rllc_tap.cpp
         test_log_store.cpp
+        test_change_tracker.cpp
     LIBS kestrel::blackbox kestrel::sim kestrel_rllc_test_client OpenSSL::Crypto
     TIMEOUT 60)
 target_include_directories(test_blackbox_recorder PRIVATE ${PROJECT_SOURCE_DIR}/tests/protocol/blackbox)
