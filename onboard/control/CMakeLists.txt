@@ -10,7 +10,8 @@ add_library(kestrel_control
     src/hover_estimator.cpp
     src/controller.cpp
     src/pie_eye.cpp
-    src/flight_stack.cpp)
+    src/flight_stack.cpp
+    src/loop_terms.cpp)
 add_library(kestrel::control ALIAS kestrel_control)
 target_include_directories(kestrel_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -5,6 +5,8 @@ add_library(kestrel_daemon STATIC
     idle_vehicle.cpp
     sim_backend.cpp
     vehicle_stack.cpp
+    safety_monitor.cpp
+    preflight_checklist.cpp
     flight_report.cpp
     daemon.cpp
 )

@@ -141,6 +141,10 @@ int Daemon::run() {
     backend->setPublisher([&rllc_server](const std::string& stream, const rllc::Message& m) {
         rllc_server.broadcastStream(stream, m);
     });
+    // Link loss: the backend watches the pilot seat (nobody can sit in it when headless).
+    if (!options_.headless) {
+        backend->setLinkMonitor([&rllc_server] { return rllc_server.stats().pilot_present; });
+    }
 
     // 3. Listen (not when headless: a mission flown on its own).
     std::string port = "none";

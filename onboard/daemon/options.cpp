@@ -222,6 +222,30 @@ CommandLine parseCommandLine(const std::vector<std::string>& args,
                 return failure(name + " needs kestrel or thesis");
             }
             (name == "--controller" ? o.controller : o.slam_mode) = *v;
+        } else if (name == "--link-loss-land") {
+            std::string error;
+            const auto v = number("--link-loss-land", value(), &error);
+            if (!v) return failure(error);
+            if (!(*v >= 0) || *v > 3600) {
+                return failure("--link-loss-land must be from 0 to 3600 s");
+            }
+            o.link_loss_land_s = *v;
+        } else if (name == "--low-battery") {
+            std::string error;
+            const auto v = number("--low-battery", value(), &error);
+            if (!v) return failure(error);
+            if (!(*v > 8) || *v >= 100) {
+                return failure("--low-battery must be more than 8 % (the critical level) and "
+                               "below 100 %");
+            }
+            o.low_battery_percent = *v;
+        } else if (name == "--battery") {
+            seen_sim_only = true;
+            std::string error;
+            const auto v = number("--battery", value(), &error);
+            if (!v) return failure(error);
+            if (!(*v > 0) || *v > 100) return failure("--battery must be from 0 to 100 %");
+            o.battery_start_percent = *v;
         } else if (name == "--mission") {
             const auto v = value();
             if (!v || v->empty()) return failure("--mission needs a mission file");
@@ -254,7 +278,7 @@ CommandLine parseCommandLine(const std::vector<std::string>& args,
     }
     if (cl.action != CommandLine::Action::Run) return cl;
     if (!o.sim_scenario && (seen_sim_only || !o.sim_faults.empty() || o.mission || o.report)) {
-        return failure("--seed, --speed, --fault, --mission and --report need --sim");
+        return failure("--seed, --speed, --battery, --fault, --mission and --report need --sim");
     }
     if (o.headless && !o.mission) {
         return failure(
@@ -311,6 +335,12 @@ Options:
   --headless            with --mission: run without the RLLC server and print the flight's
                         summary (the seed's Table 7.1) on stdout.
   --report FILE         write the flight's figures as JSON (needs --sim).
+  --link-loss-land S    link loss (no pilot connected while airborne, no mission running): hold
+                        at once, land after S seconds unless a pilot sends a command (default 30).
+  --low-battery PERCENT at this state of charge the vehicle returns to the take-off point and
+                        lands; TAKEOFF is refused at or below it (default 20; critical: 8 %,
+                        land at once).
+  --battery PERCENT     the simulated battery's charge at start (default 100; needs --sim).
   --blackbox DIR        where the black box writes one crash-safe log per flight
                         (protocol/BLACKBOX.md; default $HOME/.local/share/kestrel/blackbox).
                         Simulation only for now.

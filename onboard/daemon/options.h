@@ -11,6 +11,9 @@
 //   --controller M         kestrel|thesis; --slam M: kestrel|thesis
 //   --mission FILE         run a mission script; the daemon stops when it is done
 //   --headless             no RLLC server (a mission run on its own); --report FILE (JSON)
+//   --link-loss-land S     link loss: hold, then land after S seconds (default 30)
+//   --low-battery PERCENT  return to the take-off point and land at this charge (default 20)
+//   --battery PERCENT      simulated battery's charge at start (default 100)
 //   --blackbox DIR         where flight logs go; --no-blackbox: record nothing
 //   --duration SECONDS     run this long, then shut down cleanly and print a summary
 //   --telemetry-hz HZ      TEL rate, 20..200 Hz (default 25; RLLC requires >= 20 Hz)
@@ -56,6 +59,9 @@ struct Options {
     std::optional<std::string> mission;       // --mission FILE (needs --sim)
     bool headless = false;                    // --headless: no RLLC server; summary on stdout
     std::optional<std::string> report;        // --report FILE: the flight's figures as JSON
+    double link_loss_land_s = 30.0;           // --link-loss-land S: s of hold before landing
+    double low_battery_percent = 20.0;        // --low-battery PERCENT: return home and land
+    double battery_start_percent = 100.0;     // --battery PERCENT: simulated charge at start
     std::string blackbox_dir;                 // --blackbox DIR; "" = the recorder's default
     bool blackbox = true;                     // --no-blackbox turns recording off
     std::optional<double> duration_s;         // s, > 0

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "kestrel/blackbox/sim_records.h"
+#include "kestrel/control/loop_terms.h"
 #include "kestrel/protocol/message.h"
 #include "kestrel/protocol/stream_codec.h"
 #include "kestrel/sim/scenario_config.h"
@@ -28,6 +29,7 @@ sim::SimulatorConfig configFor(const sim::Scenario& scenario, const Options& opt
         fault.start = f.at;
         base.faults.faults.push_back(fault);
     }
+    base.battery.initial_charge = options.battery_start_percent / 100.0;
     return sim::simulatorConfigFor(scenario, options.sim_seed, base);
 }
 
@@ -85,6 +87,8 @@ VehicleStackConfig stackConfigFor(const sim::Scenario& scenario, const Options& 
     const auto mode = control::parseControllerMode(options.controller);
     if (!mode) throw std::invalid_argument("unknown controller '" + options.controller + "'");
     c.flight.controller.mode = *mode;
+    c.safety.link_loss_land_s = options.link_loss_land_s;
+    c.safety.low_battery_percent = options.low_battery_percent;
     if (scenario.geofence) {
         control::Geofence g;
         g.min = scenario.geofence->min();
@@ -143,6 +147,8 @@ server::DispatchResult SimBackend::vehicleCommand(const rllc::Message& m) {
         return server::DispatchResult::reply(
             rllc::makeErr(rllc::ErrorCode::Internal, "no vehicle action for " + v));
     }
+    // The vehicle-level gates first: the pre-flight checklist, a low-battery return.
+    if (const auto why = stack_.refusal(v)) return server::DispatchResult::reply(refusal(*why));
     const control::CommandResult r = stack_.command(action);
     if (!r) return server::DispatchResult::reply(refusal(r.error));
     return server::DispatchResult::reply(rllc::makeOk(v));
@@ -219,19 +225,38 @@ void SimBackend::attach(server::CommandDispatcher& dispatcher,
         kv.set("controller", v.controller);
         kv.set("mode", control::flightStateName(v.state));
         kv.set("height_src", v.height_source);
-        const char* axes[] = {"x", "y", "z"};
-        for (int i = 0; i < 3; ++i) {
-            const auto& t = terms.vel[i];
-            kv.set(std::string("vel_") + axes[i] + "_p", rllc::formatNumber(t.p, 4));
-            kv.set(std::string("vel_") + axes[i] + "_i", rllc::formatNumber(t.i, 4));
-            kv.set(std::string("vel_") + axes[i] + "_d", rllc::formatNumber(t.d, 4));
-            kv.set(std::string("vel_") + axes[i] + "_out", rllc::formatNumber(t.out, 4));
+        // Every active loop: <loop>_p _i _d _out (loop_terms.h names them).
+        for (const auto& l : control::activeLoops(terms)) {
+            const std::string name = l.loop;
+            kv.set(name + "_p", rllc::formatNumber(l.p, 4));
+            kv.set(name + "_i", rllc::formatNumber(l.i, 4));
+            kv.set(name + "_d", rllc::formatNumber(l.d, 4));
+            kv.set(name + "_out", rllc::formatNumber(l.out, 4));
         }
-        kv.set("yaw_p", rllc::formatNumber(terms.yaw.p, 4));
-        kv.set("yaw_i", rllc::formatNumber(terms.yaw.i, 4));
-        kv.set("yaw_d", rllc::formatNumber(terms.yaw.d, 4));
-        kv.set("yaw_out", rllc::formatNumber(terms.yaw.out, 4));
         kv.set("hover", rllc::formatNumber(terms.hover, 4));
+        return kv;
+    });
+
+    components.add("safety", [this] {
+        rllc::KeyValues kv;
+        std::string failing;
+        for (const auto& r : stack_.checklist()) {
+            if (r.failure) failing += (failing.empty() ? "" : ",") + r.name;
+        }
+        kv.set("state", failing.empty() ? "ok" : "degraded");
+        kv.set("rate_hz", "400");
+        kv.set("checklist", failing.empty() ? "good-to-go" : "not-good-to-go");
+        kv.set("items", std::to_string(stack_.checklistSize()));
+        if (!failing.empty()) kv.set("failing", failing);
+        kv.set("link",
+               !link_monitor_ || mission_ ? "unmonitored" : (stack_.linkLost() ? "lost" : "ok"));
+        kv.set("link_loss_land_s", rllc::formatNumber(options_.link_loss_land_s, 1));
+        kv.set("low_battery_percent", rllc::formatNumber(options_.low_battery_percent, 1));
+        kv.set("slam_resets", std::to_string(stack_.slamResets()));
+        std::lock_guard lock(mutex_);
+        for (int i = 0; i < 4; ++i)
+            kv.set(std::string("reinit_") + sensorKey(static_cast<Sensor>(i)),
+                   std::to_string(reinit_counts_[static_cast<std::size_t>(i)]));
         return kv;
     });
 
@@ -415,11 +440,15 @@ void SimBackend::loop() {
             std::lock_guard lock(mutex_);
             done = finished_.has_value();
         }
+        // Link loss is watched only when a pilot can hold the seat and no mission flies.
+        stack_.setPilotPresent(link_monitor_ && !mission_ ? std::optional<bool>(link_monitor_())
+                                                          : std::nullopt);
         const std::uint64_t due = done ? 0 : pacer.stepsDue(wall(), sim_.time());
         for (std::uint64_t i = 0; i < due && !stop_.load(std::memory_order_relaxed); ++i) {
             const sensors::SensorFrame frame = sim_.step(command);
             const sim::Truth truth = sim_.groundTruth();
-            stack_.setBatteryVoltage(truth.battery_voltage);  // the battery monitor's reading
+            // The battery monitor's reading (the simulated pack's voltage and charge).
+            stack_.setBattery(truth.battery_voltage, truth.battery_percent);
             command = stack_.process(frame);
             if (frame.lidar) latest_scan = frame.lidar;
             if (blackbox_) record(frame, command, truth);
@@ -444,6 +473,9 @@ void SimBackend::loop() {
                 note(v.failsafes.height_lost, seen.height_lost, "height_lost");
                 note(v.failsafes.localisation_lost, seen.localisation_lost, "localisation_lost");
                 note(v.failsafes.avoidance, seen.avoidance, "pie_eye_avoidance");
+                note(v.failsafes.vertical_guard, seen.vertical_guard, "vertical_guard");
+                for (const auto& name : stack_.takeFailsafes())
+                    recorder_.failsafe(name);
                 if (truth.collided && !collided) recorder_.collision();
             }
             collided = truth.collided;
@@ -460,11 +492,17 @@ void SimBackend::loop() {
             latest_scan.reset();
         }
         publishMap();
+        // Simulated sensors have no port to reopen: a request is counted (STATUS safety) and the
+        // sensor comes back when its injected fault ends.
+        for (const Sensor s : stack_.takeReinitRequests()) {
+            std::lock_guard lock(mutex_);
+            ++reinit_counts_[static_cast<int>(s)];
+        }
         if (messenger_) {
             for (const auto& e : sim_.takeEvents())
                 messenger_->post(levelFor(e.level), "Sim", e.text);
             for (const auto& e : stack_.takeEvents()) {
-                messenger_->post(levelFor(e.level), "Control", e.text);
+                messenger_->post(levelFor(e.event.level), e.source, e.event.text);
             }
         }
         local.t = sim_.time();
@@ -635,6 +673,12 @@ rllc::Telemetry SimBackend::telemetry() const {
         if (!slices.empty()) tel.extra.set("pie_slices", slices);
     }
     tel.extra.set("degenerate", v.slam_degenerate ? "yes" : "no");
+    // The control loops' terms: ctl_<loop>=p,i,d,out (loop_terms.h; RLLC.md §5.3).
+    for (const auto& l : control::activeLoops(stack_.controlTerms())) {
+        tel.extra.set(std::string("ctl_") + l.loop,
+                      rllc::formatNumber(l.p, 4) + "," + rllc::formatNumber(l.i, 4) + "," +
+                          rllc::formatNumber(l.d, 4) + "," + rllc::formatNumber(l.out, 4));
+    }
     tel.extra.set("gt_x", rllc::formatNumber(s.truth.position.x(), 3));
     tel.extra.set("gt_y", rllc::formatNumber(s.truth.position.y(), 3));
     tel.extra.set("gt_z", rllc::formatNumber(s.truth.position.z(), 3));

@@ -14,6 +14,10 @@
 //     (MAPSYNC resends them).
 //   - Simulator and flight-stack events become MSG lines (sources `Sim`, `Control`).
 //   - `FAULT <sensor> <kind> [at]` and `--fault` inject simulator faults.
+//   - Safety (VehicleStack): TAKEOFF waits for the pre-flight checklist; link loss (no pilot in
+//     the seat while airborne, no mission) holds, then lands after --link-loss-land; low battery
+//     (--low-battery) returns to the take-off point; Table 5.2 sensor timeouts. MSG source
+//     `Safety`; `STATUS safety` lists the checklist, the link and the re-initialisation requests.
 //   - The black box (onboard/blackbox) records every sensor frame, SLAM fix, estimate, setpoint,
 //     vehicle command, MSG and, apart, the ground truth, from t = 0 of the simulation.
 //   - `--mission FILE` runs a mission script through the same dispatcher as network commands,
@@ -24,8 +28,10 @@
 // the I/O thread; the simulation, stack and mission on the backend's own thread.
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -63,6 +69,9 @@ class SimBackend final : public VehicleBackend, private server::VehicleStateSour
     std::string summary() const override;
     std::set<std::string> streams() const override { return {"scan", "map"}; }
     void setPublisher(Publisher publisher) override { publisher_ = std::move(publisher); }
+    void setLinkMonitor(std::function<bool()> pilot_present) override {
+        link_monitor_ = std::move(pilot_present);
+    }
     std::optional<std::string> finished() const override;
     server::LineTap* lineTap() override { return rllc_tap_.get(); }
     std::optional<FlightReport> flightReport() const override { return report(); }
@@ -102,10 +111,11 @@ class SimBackend final : public VehicleBackend, private server::VehicleStateSour
     std::optional<mission::MissionRunner> mission_;  // sim thread only
     server::Messenger* messenger_ = nullptr;
     const server::CommandDispatcher* dispatcher_ = nullptr;
-    Publisher publisher_;  // set before start(); called from the sim thread
-    std::unique_ptr<blackbox::Recorder> blackbox_;  // created in attach(); thread-safe calls
-    std::unique_ptr<blackbox::RllcTap> rllc_tap_;   // into blackbox_; created with it
-    blackbox::ChangeTracker changes_;               // sim thread only: state/failsafe events
+    Publisher publisher_;                 // set before start(); called from the sim thread
+    std::function<bool()> link_monitor_;  // set before start(); called from the sim thread
+    std::unique_ptr<blackbox::Recorder> blackbox_;   // created in attach(); thread-safe calls
+    std::unique_ptr<blackbox::RllcTap> rllc_tap_;    // into blackbox_; created with it
+    blackbox::ChangeTracker changes_;                // sim thread only: state/failsafe events
     std::unique_ptr<blackbox::LogStore> log_store_;  // LOG verb (I/O thread); with blackbox_
 
     mutable std::mutex mutex_;
@@ -115,6 +125,7 @@ class SimBackend final : public VehicleBackend, private server::VehicleStateSour
     std::optional<std::string> finished_;   // guarded by mutex_
     std::vector<rllc::Message> map_lines_;  // guarded by mutex_: every MAP line, for MAPSYNC
     std::uint64_t next_map_seq_ = 0;        // guarded by mutex_
+    std::array<std::uint64_t, 4> reinit_counts_{};  // guarded by mutex_: per daemon::Sensor
 
     static constexpr double kScanPeriodS = 0.1;         // wall s between SCAN lines (10 Hz)
     static constexpr std::size_t kMaxMapLines = 40000;  // ≈ 2·10⁷ points, ≈ 120 MB worst case

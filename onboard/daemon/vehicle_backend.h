@@ -45,6 +45,10 @@ class VehicleBackend {
     using Publisher = std::function<void(const std::string& stream, const rllc::Message&)>;
     virtual void setPublisher(Publisher publisher) { (void)publisher; }
 
+    // How the backend learns whether a pilot holds the seat (link-loss failsafe); called by the
+    // daemon before start() when it serves RLLC; the function is thread-safe and cheap.
+    virtual void setLinkMonitor(std::function<bool()> pilot_present) { (void)pilot_present; }
+
     // Set once the backend has nothing more to do (a mission finished): the daemon then stops,
     // giving this as the reason. Polled by the daemon's main loop.
     virtual std::optional<std::string> finished() const { return std::nullopt; }

@@ -1,6 +1,7 @@
 #include "vehicle_stack.h"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <unordered_set>
 
@@ -25,14 +26,83 @@ std::vector<std::array<float, 3>> newCells(const slam::PointCloud& points, doubl
     return out;
 }
 
+std::string seconds(double s) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.1f s", s);
+    return buf;
+}
+
 }  // namespace
 
 VehicleStack::VehicleStack(VehicleStackConfig config)
     : config_(std::move(config)),
       slam_(slam::makeSlam(config_.slam_mode, config_.slam)),
-      flight_(config_.flight) {}
+      flight_(config_.flight),
+      safety_(config_.safety) {
+    buildChecklist();
+}
+
+void VehicleStack::buildChecklist() {
+    // Each check runs under mutex_ (from process() or refusal()), at the last frame's time.
+    auto fresh = [this](Sensor s) -> std::optional<std::string> {
+        const auto age = safety_.age(s, now_);
+        if (!age) return std::string("no data");
+        if (safety_.timedOut(s, now_)) return "no data for " + seconds(*age);
+        return std::nullopt;
+    };
+    checklist_.add("IMU", [fresh] { return fresh(Sensor::Imu); });
+    checklist_.add("LiDAR", [fresh] { return fresh(Sensor::Lidar); });
+    checklist_.add("sonar", [this, fresh]() -> std::optional<std::string> {
+        if (auto why = fresh(Sensor::Sonar)) return why;
+        if (!std::isfinite(flight_.status().height.above_ground)) return std::string("no echo");
+        return std::nullopt;
+    });
+    checklist_.add("barometer", [fresh] { return fresh(Sensor::Baro); });
+    checklist_.add("height", [this]() -> std::optional<std::string> {
+        if (!flight_.status().height.healthy) return std::string("no height source");
+        return std::nullopt;
+    });
+    checklist_.add("SLAM", [this]() -> std::optional<std::string> {
+        if (!last_fix_) return std::string("not initialised (no scan matched yet)");
+        if (!last_fix_->accepted) return std::string("last scan not matched");
+        return std::nullopt;
+    });
+    checklist_.add("battery", [this]() -> std::optional<std::string> {
+        if (!battery_percent_) return std::nullopt;  // no monitor: nothing to check
+        if (*battery_percent_ <= config_.safety.low_battery_percent) {
+            char buf[96];
+            std::snprintf(buf, sizeof buf, "%.1f %% (low-battery level %.0f %%)", *battery_percent_,
+                          config_.safety.low_battery_percent);
+            return std::string(buf);
+        }
+        return std::nullopt;
+    });
+}
+
+slam::SlamFix VehicleStack::toWorld(const slam::SlamFix& f) const {
+    const slam::Pose2D p = slam::compose(map_to_world_, {f.x, f.y, f.yaw});
+    slam::SlamFix w = f;
+    w.x = p.x;
+    w.y = p.y;
+    w.yaw = p.yaw;
+    if (map_to_world_.yaw != 0 && std::isfinite(f.covariance(0, 0))) {
+        Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
+        const double c = std::cos(map_to_world_.yaw), s = std::sin(map_to_world_.yaw);
+        r(0, 0) = c, r(0, 1) = -s, r(1, 0) = s, r(1, 1) = c;
+        w.covariance = r * f.covariance * r.transpose();
+    }
+    return w;
+}
 
 sensors::VehicleCommand VehicleStack::process(const sensors::SensorFrame& frame) {
+    {
+        std::lock_guard lock(mutex_);
+        if (reset_requested_) {
+            reset_requested_ = false;
+            slam_->reset();
+            reset_pending_ = true;
+        }
+    }
     if (frame.imu) last_imu_ = frame.imu;
     if (frame.lidar && last_imu_) processScan(*frame.lidar);
 
@@ -46,8 +116,112 @@ sensors::VehicleCommand VehicleStack::process(const sensors::SensorFrame& frame)
             ++it;
         }
     }
+    refreshGuard(frame.t);
+
     std::lock_guard lock(mutex_);
-    return flight_.update(frame, fix);
+    now_ = frame.t;
+    const sensors::VehicleCommand cmd = flight_.update(frame, fix);
+    for (auto& e : flight_.takeEvents())
+        events_.push_back({"Control", std::move(e)});
+
+    SafetyInput in;
+    const control::FlightStatus& s = flight_.status();
+    in.state = s.state;
+    in.position = s.estimate.position;
+    in.fix_arrived = fix.has_value();
+    in.fix_good = fix && !fix->degenerate;
+    in.pilot_present = pilot_present_;
+    in.battery_percent = battery_percent_;
+    if (s.state == control::FlightState::Hold && !s.setpoint.moving) {
+        const Eigen::Vector3d goal = flight_.planner().target().value_or(s.setpoint.position);
+        in.target_reached =
+            (s.estimate.position - goal).norm() < 0.15 && s.estimate.velocity.norm() < 0.1;
+    }
+    applySafety(safety_.update(frame, in));
+    if (s.state == control::FlightState::Landed) {
+        for (auto& e : checklist_.update(now_))
+            events_.push_back({"Safety", std::move(e)});
+    }
+    return cmd;
+}
+
+void VehicleStack::applySafety(const SafetyOutput& out) {
+    for (const auto& e : out.events)
+        events_.push_back({"Safety", e});
+    failsafes_.insert(failsafes_.end(), out.failsafes.begin(), out.failsafes.end());
+    auto note = [this](const control::CommandResult& r, const char* what) {
+        if (!r)
+            events_.push_back(
+                {"Safety",
+                 {now_, control::EventLevel::Error, std::string(what) + " refused: " + r.error}});
+        return static_cast<bool>(r);
+    };
+    for (const auto& c : out.commands) {
+        switch (c.action) {
+            case SafetyAction::Hold:
+                note(flight_.hold(), "failsafe HOLD");
+                break;
+            case SafetyAction::Land:
+                note(flight_.land(), "failsafe LAND");
+                break;
+            case SafetyAction::ReturnHome: {
+                // A take-off or move in progress is stopped first: the return starts from here.
+                if (flight_.state() != control::FlightState::Hold) flight_.hold();
+                if (!note(flight_.goTo(c.target), "return to the take-off point")) {
+                    events_.push_back({"Safety",
+                                       {now_, control::EventLevel::Warning,
+                                        "battery low: landing where the vehicle is"}});
+                    flight_.land();
+                }
+                break;
+            }
+            case SafetyAction::ResetSlam:
+                reset_requested_ = true;  // process() resets SLAM before the next scan
+                ++slam_resets_;
+                break;
+            case SafetyAction::ReinitSensor:
+                reinit_requests_.push_back(c.sensor);
+                break;
+        }
+    }
+    for (auto& e : flight_.takeEvents())
+        events_.push_back({"Control", std::move(e)});
+}
+
+void VehicleStack::refreshGuard(double t) {
+    Eigen::Vector3d at;
+    bool up;
+    {
+        std::lock_guard lock(mutex_);
+        up = flight_.airborne();
+        at = flight_.status().estimate.position;
+    }
+    if (!up) {
+        if (!guard_points_.empty()) {
+            guard_points_.clear();
+            std::lock_guard lock(mutex_);
+            flight_.setObstaclePoints({});
+        }
+        guard_t_ = -1e9;
+        return;
+    }
+    if (t - guard_t_ < config_.guard_refresh_s &&
+        (at - guard_at_).head<2>().norm() < config_.guard_refresh_move)
+        return;
+    guard_t_ = t;
+    guard_at_ = at;
+    // The map's points in the vehicle's column (a radius wider than the guard's, so the set stays
+    // valid until the next refresh), in the world frame.
+    guard_points_.clear();
+    const double r2 = config_.guard_query_radius * config_.guard_query_radius;
+    const double c = std::cos(map_to_world_.yaw), s = std::sin(map_to_world_.yaw);
+    for (const auto& p : slam_->mapPoints()) {
+        const Eigen::Vector3d w(map_to_world_.x + c * p.x() - s * p.y(),
+                                map_to_world_.y + s * p.x() + c * p.y(), p.z());
+        if ((w - at).head<2>().squaredNorm() <= r2) guard_points_.push_back(w);
+    }
+    std::lock_guard lock(mutex_);
+    flight_.setObstaclePoints(guard_points_);
 }
 
 void VehicleStack::processScan(const sensors::LidarScan& scan) {
@@ -60,8 +234,16 @@ void VehicleStack::processScan(const sensors::LidarScan& scan) {
     {
         std::lock_guard lock(mutex_);
         in.height = flight_.status().height.height;
+        if (reset_pending_) {
+            // Table 5.2's new map: it starts at the body pose of this scan with the heading input
+            // as its yaw; tie that pose to the INS estimate so the world frame stays one frame.
+            const control::Estimate& e = flight_.status().estimate;
+            const double d = slam::wrapAngle(e.yaw - in.heading);
+            map_to_world_ = {e.position.x(), e.position.y(), d};
+            reset_pending_ = false;
+        }
     }
-    const slam::SlamFix f = slam_->process(in);
+    const slam::SlamFix f = toWorld(slam_->process(in));
 
     control::PositionFix fix;
     fix.t = f.t;
@@ -100,12 +282,39 @@ void VehicleStack::processScan(const sensors::LidarScan& scan) {
 control::CommandResult VehicleStack::command(
     const std::function<control::CommandResult(control::FlightStack&)>& action) {
     std::lock_guard lock(mutex_);
-    return action(flight_);
+    const control::CommandResult r = action(flight_);
+    if (r) {
+        for (auto& e : safety_.onPilotCommand(now_))
+            events_.push_back({"Safety", std::move(e)});
+    }
+    return r;
 }
 
-void VehicleStack::setBatteryVoltage(double volts) {
+std::optional<std::string> VehicleStack::refusal(const std::string& verb) const {
+    std::lock_guard lock(mutex_);
+    if (verb == "TAKEOFF" && flight_.state() == control::FlightState::Landed) {
+        if (auto why = checklist_.firstFailure()) return "state preflight " + *why;
+    }
+    if (safety_.returningHome() && verb != "LAND" && verb != "ESTOP")
+        return "state battery low: returning to the take-off point (only LAND and ESTOP "
+               "accepted)";
+    return std::nullopt;
+}
+
+std::vector<PreflightChecklist::Result> VehicleStack::checklist() const {
+    std::lock_guard lock(mutex_);
+    return checklist_.evaluate();
+}
+
+void VehicleStack::setBattery(double volts, std::optional<double> percent) {
     std::lock_guard lock(mutex_);
     flight_.setBatteryVoltage(volts);
+    battery_percent_ = percent;
+}
+
+void VehicleStack::setPilotPresent(std::optional<bool> present) {
+    std::lock_guard lock(mutex_);
+    pilot_present_ = present;
 }
 
 VehicleSnapshot VehicleStack::snapshot() const {
@@ -148,13 +357,38 @@ bool VehicleStack::targetReached() const {
 
 bool VehicleStack::ready() const {
     std::lock_guard lock(mutex_);
-    return last_imu_.has_value() && flight_.status().height.healthy && last_fix_ &&
-           last_fix_->accepted;
+    return !checklist_.firstFailure();
 }
 
-std::vector<control::FlightEvent> VehicleStack::takeEvents() {
+std::vector<StackEvent> VehicleStack::takeEvents() {
     std::lock_guard lock(mutex_);
-    return flight_.takeEvents();
+    std::vector<StackEvent> out;
+    out.swap(events_);
+    return out;
+}
+
+std::vector<std::string> VehicleStack::takeFailsafes() {
+    std::lock_guard lock(mutex_);
+    std::vector<std::string> out;
+    out.swap(failsafes_);
+    return out;
+}
+
+std::vector<Sensor> VehicleStack::takeReinitRequests() {
+    std::lock_guard lock(mutex_);
+    std::vector<Sensor> out;
+    out.swap(reinit_requests_);
+    return out;
+}
+
+std::size_t VehicleStack::slamResets() const {
+    std::lock_guard lock(mutex_);
+    return slam_resets_;
+}
+
+bool VehicleStack::linkLost() const {
+    std::lock_guard lock(mutex_);
+    return safety_.linkLost();
 }
 
 std::vector<std::array<float, 3>> VehicleStack::takeNewMapPoints() {

@@ -9,11 +9,25 @@
 // vehicle, with real time, SLAM will run on its own thread; the estimator's delayed-fix handling
 // is the same.)
 //
+// Safety (safety_monitor.h, preflight_checklist.h): every frame also goes through the
+// SafetyMonitor (Table 5.2 watchdog, link loss, low battery), whose actions are applied here: to
+// the flight stack (HOLD, LAND, return to the take-off point), to SLAM (a new map: the new map's
+// frame is tied to the world frame at the INS estimate, so fixes, MAP lines and the vertical
+// guard stay in one world frame) and, as requests, to the sensor drivers (takeReinitRequests()).
+// The pre-flight checklist (IMU, LiDAR, sonar, barometer, height, SLAM, battery) gates TAKEOFF:
+// refusal("TAKEOFF") says which item failed.
+// Vertical guard (seed's Figure 7.22): the SLAM map points near the vehicle's column are handed
+// to FlightStack::setObstaclePoints, refreshed every `guard_refresh_s` or when the vehicle has
+// moved `guard_refresh_move` since the last query (SlamEngine::mapPoints(), the public API).
+//
 // Threads: process() on the control thread; commands, telemetry() and the stats from any thread
-// (one mutex guards the flight stack; SLAM is touched by process() only).
+// (one mutex guards the flight stack, the safety monitor and the checklist; SLAM is touched by
+// process() only).
 #pragma once
 
 #include <array>
+#include <functional>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -24,7 +38,10 @@
 #include "kestrel/protocol/telemetry.h"
 #include "kestrel/sensors/samples.h"
 #include "kestrel/sensors/vehicle_command.h"
+#include "kestrel/slam/pose2d.h"
 #include "kestrel/slam/slam.h"
+#include "preflight_checklist.h"
+#include "safety_monitor.h"
 
 namespace kestrel::daemon {
 
@@ -33,8 +50,18 @@ struct VehicleStackConfig {
     double slam_latency_s = 0.02;       // s from scan time to the fix reaching the estimator
     double thesis_fix_sigma = 0.05;     // m, fix noise when the SLAM mode gives no covariance
     double map_publish_voxel = 0.10;    // m; MAP lines carry one point per cell of this, once
+    double guard_query_radius = 2.0;    // m horizontally: map points kept for the vertical guard
+    double guard_refresh_s = 0.5;       // s between map queries while airborne
+    double guard_refresh_move = 0.5;    // m moved since the last query → query again
     control::FlightStackConfig flight;
     slam::SlamConfig slam;
+    SafetyConfig safety;
+};
+
+// An operator message from the stack; source "Control" (flight stack) or "Safety".
+struct StackEvent {
+    std::string source;
+    control::FlightEvent event;
 };
 
 // What the operator sees of the stack (TEL); copied under the lock.
@@ -75,15 +102,31 @@ class VehicleStack {
     control::CommandResult command(
         const std::function<control::CommandResult(control::FlightStack&)>& action);
 
-    // The battery monitor's reading, for the controller's sag compensation.
-    void setBatteryVoltage(double volts);
+    // The battery monitor's reading: volts for the controller's sag compensation, the state of
+    // charge (%) for the low-battery failsafe and the checklist.
+    void setBattery(double volts, std::optional<double> percent);
+    // Whether a pilot holds the seat (link monitoring); nullopt = not monitored (a mission flies).
+    void setPilotPresent(std::optional<bool> present);
+    // Why the stack refuses `verb` now (pre-flight checklist for TAKEOFF, low-battery return for
+    // everything but LAND and ESTOP), as "<code> <text>"; nullopt = let the flight stack decide.
+    std::optional<std::string> refusal(const std::string& verb) const;
+    // The checklist's results now (STATUS safety).
+    std::vector<PreflightChecklist::Result> checklist() const;
+    std::size_t checklistSize() const { return checklist_.size(); }
 
     VehicleSnapshot snapshot() const;
     // The target is reached: holding, setpoint at rest, estimate within 0.15 m and slow.
     bool targetReached() const;
-    // Pre-flight: the orientation sensor and the height have data and SLAM has an accepted fix.
+    // Pre-flight: every checklist item passes (Good-to-Go).
     bool ready() const;
-    std::vector<control::FlightEvent> takeEvents();
+    std::vector<StackEvent> takeEvents();
+    // Failsafe kinds triggered since the last call (report names, e.g. "link_loss").
+    std::vector<std::string> takeFailsafes();
+    // Sensors the safety monitor asks the drivers to re-initialise, since the last call.
+    std::vector<Sensor> takeReinitRequests();
+    // SLAM resets (new maps) so far.
+    std::size_t slamResets() const;
+    bool linkLost() const;
     // Map points added since the last call (world frame, thinned), for MAP lines.
     std::vector<std::array<float, 3>> takeNewMapPoints();
     // Latest SLAM fix (world frame) for evaluation: time, x, y, yaw.
@@ -98,15 +141,34 @@ class VehicleStack {
         control::PositionFix fix;
     };
     void processScan(const sensors::LidarScan& scan);
+    void applySafety(const SafetyOutput& out);  // under mutex_
+    void refreshGuard(double t);                // control thread
+    void buildChecklist();
+    slam::SlamFix toWorld(const slam::SlamFix& f) const;
 
     VehicleStackConfig config_;
     std::unique_ptr<slam::SlamEngine> slam_;             // control thread only
     std::optional<sensors::ImuSample> last_imu_;         // control thread only
     std::vector<PendingFix> pending_;                    // control thread only
     std::unordered_set<std::uint64_t> published_cells_;  // control thread only: MAP dedup
+    bool reset_pending_ = false;  // control thread only: tie the next map to the estimate
+    slam::Pose2D map_to_world_;   // control thread only: current SLAM map → world
+    double guard_t_ = -1e9;       // control thread only
+    Eigen::Vector3d guard_at_{1e9, 1e9, 1e9};
+    std::vector<Eigen::Vector3d> guard_points_;  // control thread only, world, near the column
 
     mutable std::mutex mutex_;
     control::FlightStack flight_;
+    SafetyMonitor safety_;
+    PreflightChecklist checklist_;
+    double now_ = 0;
+    std::optional<bool> pilot_present_;
+    std::optional<double> battery_percent_;
+    std::vector<StackEvent> events_;
+    std::vector<std::string> failsafes_;
+    std::vector<Sensor> reinit_requests_;
+    std::size_t slam_resets_ = 0;
+    bool reset_requested_ = false;  // set under mutex_, taken by process()
     std::vector<std::array<float, 3>> new_map_points_;
     std::optional<slam::SlamFix> last_fix_;
     SlamStats slam_stats_;

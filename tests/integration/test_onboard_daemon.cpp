@@ -4,12 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <memory>
 #include <thread>
@@ -642,6 +644,255 @@ TEST_F(OnboardDaemon, BadOptionExitsWithTwo) {
     ASSERT_TRUE(d.start(kBinary, {"--telemetry-hz", "5"}, dir.file("stderr.txt")));
     EXPECT_EQ(d.waitForExit(10.0), 2);
     EXPECT_NE(d.stderrText().find("--telemetry-hz"), std::string::npos);
+}
+
+// ---- Safety (issue 5 §7): pre-flight checklist, link loss, Table 5.2 faults, low battery ----
+
+// Reads `client`'s lines until `done(line)` holds or `timeout_s` of wall time pass; every MSG
+// line seen is kept in `msgs`, the last TEL in `tel`.
+struct LineWatch {
+    std::vector<std::string> msgs;
+    std::optional<rllc::Telemetry> tel;
+    std::size_t absorbed = 0;  // of the client's skippedMsg() (MSGs readReply() passed over)
+
+    void absorb(const RllcTestClient& client) {
+        const auto& skipped = client.skippedMsg();
+        for (; absorbed < skipped.size(); ++absorbed)
+            msgs.push_back(skipped[absorbed]);
+    }
+    bool until(RllcTestClient& client, double timeout_s,
+               const std::function<bool(const std::string&)>& done) {
+        absorb(client);
+        const auto end = SteadyClock::now() + std::chrono::duration_cast<SteadyClock::duration>(
+                                                  std::chrono::duration<double>(timeout_s));
+        while (SteadyClock::now() < end) {
+            const auto line = client.readLine(0.5);
+            if (!line) continue;
+            if (line->rfind("MSG ", 0) == 0) msgs.push_back(*line);
+            if (line->rfind("TEL ", 0) == 0) {
+                const auto parsed = rllc::parseLine(*line);
+                if (parsed.ok()) tel = rllc::telemetryFromMessage(*parsed.message, nullptr);
+            }
+            if (done(*line)) return true;
+        }
+        return false;
+    }
+    bool untilMode(RllcTestClient& client, double timeout_s, const std::string& mode) {
+        return until(client, timeout_s,
+                     [&](const std::string&) { return tel && tel->mode == mode; });
+    }
+    // The first MSG starting with `prefix`, seen before or within `timeout_s`.
+    std::optional<std::string> untilMsg(RllcTestClient& client, double timeout_s,
+                                        const std::string& prefix) {
+        absorb(client);
+        if (auto m = find(prefix)) return m;
+        std::optional<std::string> hit;
+        until(client, timeout_s, [&](const std::string& l) {
+            if (l.rfind(prefix, 0) == 0) hit = l;
+            return hit.has_value();
+        });
+        return hit;
+    }
+    std::optional<std::string> find(const std::string& prefix) const {
+        for (const auto& m : msgs)
+            if (m.rfind(prefix, 0) == 0) return m;
+        return std::nullopt;
+    }
+    bool sawMsg(const std::string& prefix) const { return find(prefix).has_value(); }
+    std::string msgText() const {
+        std::string all;
+        for (const auto& m : msgs)
+            all += m + "\n";
+        return all;
+    }
+};
+
+class OnboardSafety : public OnboardDaemon {
+  protected:
+    // TAKEOFF until the checklist lets it through; the last reply.
+    std::string takeOff(RllcTestClient& pilot, double height, double timeout_s = 20.0) {
+        std::string reply;
+        const auto end = SteadyClock::now() + std::chrono::duration_cast<SteadyClock::duration>(
+                                                  std::chrono::duration<double>(timeout_s));
+        while (SteadyClock::now() < end) {
+            EXPECT_TRUE(pilot.sendLine("TAKEOFF " + rllc::formatNumber(height, 2)));
+            reply = pilot.readReply().value_or("no reply");
+            if (reply == "OK TAKEOFF") break;
+            std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        }
+        return reply;
+    }
+    // Airborne at about `height` (ground truth), watched on `watcher`.
+    void climbTo(RllcTestClient& watcher, LineWatch& w, double height) {
+        ASSERT_TRUE(w.until(watcher, 40.0,
+                            [&](const std::string&) {
+                                return w.tel &&
+                                       w.tel->extra.number("gt_z").value_or(0) > height - 0.1 &&
+                                       w.tel->mode == "hold";
+                            }))
+            << "never reached " << height << " m; " << w.msgText();
+    }
+};
+
+TEST_F(OnboardSafety, PreflightChecklistBlocksTakeoffUntilEverySensorIsHealthy) {
+    startDaemon({"--sim", "arena", "--speed", "4", "--fault", "sonar:timeout:0"});
+    auto pilot = loggedIn(rllc::Role::Pilot);
+    LineWatch w;
+    // The checklist waits for the sonar, and TAKEOFF says so.
+    const auto not_ready =
+        w.untilMsg(*pilot, 20.0, "MSG warning Safety CheckList - Not Good-to-Go: ");
+    ASSERT_TRUE(not_ready) << w.msgText();
+    EXPECT_NE(not_ready->find("sonar: no data"), std::string::npos) << *not_ready;
+    ASSERT_TRUE(pilot->sendLine("TAKEOFF 1.0"));
+    const auto refused = pilot->readReply();
+    ASSERT_TRUE(refused);
+    EXPECT_EQ(refused->rfind("ERR state preflight sonar: no data", 0), 0u) << *refused;
+    ASSERT_TRUE(pilot->sendLine("FAULT sonar clear"));
+    EXPECT_EQ(pilot->readReply(), "OK FAULT sonar clear");
+    EXPECT_EQ(takeOff(*pilot, 1.0), "OK TAKEOFF");
+    w.until(*pilot, 1.0, [](const std::string&) { return false; });  // collect the MSGs
+    // The seed's wording, every item listed.
+    EXPECT_TRUE(w.sawMsg("MSG info Safety CheckList - Please wait. Testing all 7 registered items"))
+        << w.msgText();
+    for (const char* item : {"IMU", "LiDAR", "sonar", "barometer", "height", "SLAM", "battery"}) {
+        EXPECT_TRUE(w.sawMsg(std::string("MSG info Safety CheckList - ") + item + ": ok"))
+            << item << "\n"
+            << w.msgText();
+    }
+    EXPECT_TRUE(w.sawMsg("MSG info Safety CheckList - Good-to-Go")) << w.msgText();
+}
+
+TEST_F(OnboardSafety, LinkLossHoldsAtOnceThenLandsAfterTheConfiguredTime) {
+    startDaemon({"--sim", "arena", "--speed", "4", "--link-loss-land", "4"});
+    auto pilot = loggedIn(rllc::Role::Pilot);
+    auto observer = loggedIn(rllc::Role::Observer);
+    ASSERT_EQ(takeOff(*pilot, 1.0), "OK TAKEOFF");
+    LineWatch w;
+    climbTo(*observer, w, 1.0);
+    // A move in progress, then the pilot vanishes: the move is not continued.
+    ASSERT_TRUE(pilot->sendLine("GOTO 4 0 1"));
+    ASSERT_EQ(pilot->readReply(), "OK GOTO");
+    pilot->close();
+    ASSERT_TRUE(w.untilMsg(*observer, 10.0, "MSG warning Safety link lost: no pilot connected"))
+        << w.msgText();
+    ASSERT_TRUE(w.untilMode(*observer, 5.0, "hold")) << w.msgText();
+    ASSERT_TRUE(w.untilMsg(*observer, 20.0, "MSG warning Safety link lost for 4 s: landing"))
+        << w.msgText();
+    ASSERT_TRUE(w.untilMode(*observer, 30.0, "landed")) << w.msgText();
+    ASSERT_TRUE(w.tel);
+    EXPECT_LT(w.tel->extra.number("gt_x").value_or(99), 2.0) << "the GOTO went on";
+    EXPECT_LT(w.tel->extra.number("gt_z").value_or(99), 0.5);
+}
+
+TEST_F(OnboardSafety, SonarTimeoutInFlightDescendsUnderControlAndReinitialises) {
+    startDaemon({"--sim", "arena", "--speed", "4"});
+    auto pilot = loggedIn(rllc::Role::Pilot);
+    ASSERT_EQ(takeOff(*pilot, 1.5), "OK TAKEOFF");
+    LineWatch w;
+    climbTo(*pilot, w, 1.5);
+    ASSERT_TRUE(pilot->sendLine("FAULT sonar timeout"));
+    const auto timeout = w.untilMsg(*pilot, 10.0, "MSG error Safety sonar timeout");
+    ASSERT_TRUE(timeout) << w.msgText();
+    EXPECT_NE(timeout->find("controlled descent"), std::string::npos) << *timeout;
+    ASSERT_TRUE(w.untilMsg(*pilot, 10.0, "MSG warning Safety re-initialising the sonar (attempt"))
+        << w.msgText();
+    ASSERT_TRUE(w.untilMode(*pilot, 40.0, "landed")) << w.msgText();
+    EXPECT_FALSE(w.sawMsg("MSG error Sim collision")) << w.msgText();
+    ASSERT_TRUE(pilot->sendLine("FAULT sonar clear"));
+    ASSERT_TRUE(w.untilMsg(*pilot, 10.0, "MSG info Safety sonar re-initialised")) << w.msgText();
+}
+
+TEST_F(OnboardSafety, LidarTimeoutHoldsAndReinitialises) {
+    startDaemon({"--sim", "arena", "--speed", "4"});
+    auto pilot = loggedIn(rllc::Role::Pilot);
+    ASSERT_EQ(takeOff(*pilot, 1.0), "OK TAKEOFF");
+    LineWatch w;
+    climbTo(*pilot, w, 1.0);
+    ASSERT_TRUE(pilot->sendLine("GOTO 3 0 1"));
+    ASSERT_EQ(pilot->readReply(), "OK GOTO");
+    ASSERT_TRUE(pilot->sendLine("FAULT lidar timeout"));
+    ASSERT_TRUE(w.untilMsg(*pilot, 10.0, "MSG error Safety LiDAR timeout")) << w.msgText();
+    ASSERT_TRUE(w.untilMode(*pilot, 5.0, "hold")) << w.msgText();
+    ASSERT_TRUE(w.untilMsg(*pilot, 10.0, "MSG warning Safety re-initialising the LiDAR (attempt"))
+        << w.msgText();
+    ASSERT_TRUE(pilot->sendLine("FAULT lidar clear"));
+    ASSERT_TRUE(w.untilMsg(*pilot, 10.0, "MSG info Safety LiDAR re-initialised")) << w.msgText();
+    ASSERT_TRUE(pilot->sendLine("LAND"));
+    ASSERT_TRUE(w.untilMode(*pilot, 40.0, "landed")) << w.msgText();
+}
+
+TEST_F(OnboardSafety, OrientationSensorTimeoutLevelsTheTrimAndReinitialises) {
+    startDaemon({"--sim", "arena", "--speed", "2"});
+    auto pilot = loggedIn(rllc::Role::Pilot);
+    ASSERT_EQ(takeOff(*pilot, 1.5), "OK TAKEOFF");
+    LineWatch w;
+    climbTo(*pilot, w, 1.5);
+    ASSERT_TRUE(pilot->sendLine("FAULT imu timeout"));
+    ASSERT_TRUE(w.untilMsg(*pilot, 10.0, "MSG error Control IMU timeout: level trim"))
+        << w.msgText();
+    ASSERT_TRUE(w.untilMsg(*pilot, 5.0, "MSG error Safety orientation sensor timeout"))
+        << w.msgText();
+    ASSERT_TRUE(pilot->sendLine("FAULT imu clear"));
+    ASSERT_TRUE(w.untilMsg(*pilot, 10.0, "MSG info Safety orientation sensor re-initialised"))
+        << w.msgText();
+    ASSERT_TRUE(pilot->sendLine("LAND"));
+    ASSERT_TRUE(w.untilMode(*pilot, 40.0, "landed")) << w.msgText();
+}
+
+TEST_F(OnboardSafety, LocalisationErrorGoesInsOnlyThenStartsANewMap) {
+    startDaemon({"--sim", "arena", "--speed", "4"});
+    auto pilot = loggedIn(rllc::Role::Pilot);
+    ASSERT_EQ(takeOff(*pilot, 1.0), "OK TAKEOFF");
+    LineWatch w;
+    climbTo(*pilot, w, 1.0);
+    // Scans that arrive but match nothing: SLAM reports a localisation error.
+    ASSERT_TRUE(pilot->sendLine("FAULT lidar garbage"));
+    ASSERT_TRUE(w.untilMsg(*pilot, 10.0, "MSG warning Control localisation error: INS only"))
+        << w.msgText();
+    const auto reset =
+        w.untilMsg(*pilot, 10.0, "MSG warning Safety localisation not restored after");
+    ASSERT_TRUE(reset) << w.msgText();
+    EXPECT_NE(reset->find("new map"), std::string::npos) << *reset;
+    ASSERT_TRUE(pilot->sendLine("FAULT lidar clear"));
+    ASSERT_TRUE(w.untilMsg(*pilot, 15.0, "MSG info Control localisation restored")) << w.msgText();
+    ASSERT_TRUE(pilot->sendLine("STATUS safety"));
+    std::optional<std::string> stat;
+    ASSERT_TRUE(w.until(*pilot, 5.0, [&](const std::string& l) {
+        if (l.rfind("STAT safety ", 0) == 0) stat = l;
+        return stat.has_value();
+    }));
+    EXPECT_EQ(stat->find("slam_resets=0"), std::string::npos) << *stat;
+    ASSERT_TRUE(pilot->sendLine("LAND"));
+    ASSERT_TRUE(w.untilMode(*pilot, 40.0, "landed")) << w.msgText();
+}
+
+TEST_F(OnboardSafety, LowBatteryReturnsToTheTakeOffPointAndLands) {
+    // 21 % at start, 20 % low: about 7 s of flight (5 Ah at 25 A).
+    startDaemon({"--sim", "arena", "--speed", "4", "--battery", "21.5", "--low-battery", "20"});
+    auto pilot = loggedIn(rllc::Role::Pilot);
+    ASSERT_EQ(takeOff(*pilot, 1.0), "OK TAKEOFF");
+    LineWatch w;
+    climbTo(*pilot, w, 1.0);
+    ASSERT_TRUE(pilot->sendLine("GOTO 2.5 1 1"));
+    ASSERT_EQ(pilot->readReply(), "OK GOTO");
+    const auto low = w.untilMsg(*pilot, 60.0, "MSG warning Safety battery low (");
+    ASSERT_TRUE(low) << w.msgText();
+    EXPECT_NE(low->find("returning to the take-off point"), std::string::npos) << *low;
+    ASSERT_TRUE(pilot->sendLine("GOTO 3 0 1"));  // the return is not the pilot's to cancel
+    const auto refused = pilot->readReply();
+    ASSERT_TRUE(refused);
+    EXPECT_EQ(refused->rfind("ERR state battery low: returning to the take-off point", 0), 0u)
+        << *refused;
+    ASSERT_TRUE(w.untilMode(*pilot, 60.0, "landed")) << w.msgText();
+    EXPECT_TRUE(w.sawMsg("MSG warning Safety battery low: over the take-off point, landing"))
+        << w.msgText();
+    ASSERT_TRUE(w.tel);
+    EXPECT_LT(std::hypot(*w.tel->extra.number("gt_x"), *w.tel->extra.number("gt_y")), 0.4);
+    // And a charge at the low level is refused for the next take-off, with the reason.
+    ASSERT_TRUE(pilot->sendLine("TAKEOFF 1.0"));
+    const auto again = pilot->readReply();
+    ASSERT_TRUE(again);
+    EXPECT_EQ(again->rfind("ERR state preflight battery: ", 0), 0u) << *again;
 }
 
 }  // namespace

@@ -163,9 +163,16 @@ sensors::VehicleCommand FlightStack::update(const sensors::SensorFrame& frame,
             emit(EventLevel::Warning, "localisation error: INS only");
             fix_degenerate_reported_ = true;
         }
+        // Restored only after usable fixes for localisation_restore_time: a flapping source
+        // (some scans matched, most not) stays one error, not a message per scan.
+        if (!used) loc_good_since_.reset();
         if (used && fix_degenerate_reported_) {
-            emit(EventLevel::Info, "localisation restored");
-            fix_degenerate_reported_ = false;
+            if (!loc_good_since_) loc_good_since_ = now_;
+            if (now_ - *loc_good_since_ >= config_.localisation_restore_time) {
+                emit(EventLevel::Info, "localisation restored");
+                fix_degenerate_reported_ = false;
+                loc_good_since_.reset();
+            }
         }
     }
     if (frame.lidar) {
@@ -243,6 +250,7 @@ void FlightStack::controlStep(double t, const sensors::ImuSample& imu) {
         emit(EventLevel::Warning, "VEL timeout: holding");
     }
     Setpoint sp = planner_.update(t);
+    status_.failsafes.vertical_guard = false;
     // Vertical guard: stop a climb or descent into an obstacle.
     const bool climbing = sp.velocity.z() > 0.02;
     const bool descending = sp.velocity.z() < -0.02 && state_ != FlightState::Land;
@@ -250,6 +258,7 @@ void FlightStack::controlStep(double t, const sensors::ImuSample& imu) {
         (descending && status_.vertical.descent_blocked)) {
         // Stop the setpoint where it is (not a 5 s ramp-down into the obstacle).
         planner_.holdAt(t, sp.position, sp.yaw);
+        status_.failsafes.vertical_guard = true;
         if (state_ != FlightState::Hold) setState(FlightState::Hold);
         emit(EventLevel::Warning,
              climbing

@@ -69,6 +69,8 @@ struct FlightStackConfig {
     bool use_fix_z = false;             // fuse the fix's z (else z comes from the height only)
     double sonar_height_sigma = 0.03;   // m, height measurement noise for the estimator
     double baro_height_sigma = 0.2;     // m
+    // s of usable fixes before "localisation restored" is announced after an error
+    double localisation_restore_time = 0.5;
 };
 
 std::optional<std::string> validate(const FlightStackConfig& c);
@@ -97,6 +99,7 @@ struct Failsafes {
     bool height_lost = false;
     bool localisation_lost = false;  // estimator coasting while airborne
     bool avoidance = false;          // PieEye pushing
+    bool vertical_guard = false;     // the vertical guard stopped a climb or descent this step
 };
 
 struct FlightStatus {
@@ -174,6 +177,7 @@ class FlightStack {
     sensors::VehicleCommand last_cmd_;
     double last_cmd_t_ = -1e9;
     bool fix_degenerate_reported_ = false;
+    std::optional<double> loc_good_since_;  // usable fixes since, while an error is reported
 };
 
 }  // namespace kestrel::control
