@@ -19,6 +19,7 @@ add_library(kestrel_station_core STATIC
     src/map_feed.cpp
     src/mission_report.cpp
     src/options.cpp
+    src/pilot_seat_controls.cpp
     src/report_command.cpp
     src/rllc_commands.cpp
     src/sim_process.cpp
@@ -45,6 +46,7 @@ add_library(kestrel_station_core STATIC
     include/kestrel/station/main_window.h
     include/kestrel/station/mission_report.h
     include/kestrel/station/options.h
+    include/kestrel/station/pilot_seat_controls.h
     include/kestrel/station/report_command.h
     include/kestrel/station/rllc_commands.h
     include/kestrel/station/sim_process.h

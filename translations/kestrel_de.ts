@@ -175,6 +175,97 @@
     </message>
 </context>
 <context>
+    <name>kestrel::station::InspectorWindow</name>
+    <message>
+        <source>Kestrel inspector — 3D map</source>
+        <translation>Kestrel-Inspektor — 3D-Karte</translation>
+    </message>
+    <message>
+        <source>&amp;Inspector</source>
+        <translation>&amp;Inspektor</translation>
+    </message>
+    <message>
+        <source>&amp;3D view</source>
+        <translation>&amp;3D-Ansicht</translation>
+    </message>
+    <message>
+        <source>&amp;Export map…</source>
+        <translation>Karte &amp;exportieren…</translation>
+    </message>
+    <message>
+        <source>View</source>
+        <translation>Ansicht</translation>
+    </message>
+    <message>
+        <source>Plan</source>
+        <translation>Draufsicht</translation>
+    </message>
+    <message>
+        <source>Side</source>
+        <translation>Seitenansicht</translation>
+    </message>
+    <message>
+        <source>Perspective</source>
+        <translation>Perspektive</translation>
+    </message>
+    <message>
+        <source>Colour</source>
+        <translation>Farbe</translation>
+    </message>
+    <message>
+        <source>Height</source>
+        <translation>Höhe</translation>
+    </message>
+    <message>
+        <source>Flat</source>
+        <translation>Einfarbig</translation>
+    </message>
+    <message>
+        <source>Height range</source>
+        <translation>Höhenbereich</translation>
+    </message>
+    <message>
+        <source>Point size</source>
+        <translation>Punktgröße</translation>
+    </message>
+    <message>
+        <source>Depth shading</source>
+        <translation>Tiefenschattierung</translation>
+    </message>
+    <message>
+        <source>Export…</source>
+        <translation>Exportieren…</translation>
+    </message>
+    <message>
+        <source>Click a point to read its coordinates; Ctrl+click a second to measure. Drag: orbit; Shift+drag: pan; wheel: zoom.</source>
+        <translation>Punkt anklicken, um seine Koordinaten zu lesen; Strg+Klick auf einen zweiten misst den Abstand. Ziehen: umkreisen; Umschalt+Ziehen: verschieben; Mausrad: zoomen.</translation>
+    </message>
+    <message>
+        <source>Point: x %1 m, y %2 m, z %3 m</source>
+        <translation>Punkt: x %1 m, y %2 m, z %3 m</translation>
+    </message>
+    <message>
+        <source>Distance %1 m (horizontal %2 m, vertical %3 m)</source>
+        <translation>Abstand %1 m (horizontal %2 m, vertikal %3 m)</translation>
+    </message>
+    <message>
+        <source>%1: unknown format (use .ply, .pcd, .csv or .xyz)</source>
+        <translation>%1: unbekanntes Format (.ply, .pcd, .csv oder .xyz verwenden)</translation>
+    </message>
+    <message>
+        <source>The map is empty: nothing to export.</source>
+        <translation>Die Karte ist leer: nichts zu exportieren.</translation>
+    </message>
+    <message>
+        <source>Export map</source>
+        <translation>Karte exportieren</translation>
+    </message>
+    <message>
+        <source>PLY (*.ply);;PCD (*.pcd);;XYZ CSV (*.csv *.xyz)</source>
+        <translation>PLY (*.ply);;PCD (*.pcd);;XYZ-CSV (*.csv *.xyz)</translation>
+    </message>
+</context>
+<context>
     <name>kestrel::station::MainWindow</name>
     <message>
         <source>%1: no reply (the connection ended)</source>
@@ -314,6 +405,61 @@
     <message>
         <source>Take-off height %1 m: press Take off</source>
         <translation>Starthöhe %1 m: „Starten“ drücken</translation>
+    </message>
+</context>
+<context>
+    <name>kestrel::station::PilotSeatControls</name>
+    <message>
+        <source>connected as observer: the vehicle obeys only the pilot. To fly, take the pilot seat (Vehicle menu).</source>
+        <translation>als Beobachter verbunden: das Fahrzeug gehorcht nur dem Piloten. Zum Fliegen den Pilotensitz übernehmen (Menü Fahrzeug).</translation>
+    </message>
+    <message>
+        <source>you are the pilot now</source>
+        <translation>Sie sind jetzt der Pilot</translation>
+    </message>
+    <message>
+        <source>you are an observer now: the pilot seat went to another station</source>
+        <translation>Sie sind jetzt Beobachter: der Pilotensitz ging an eine andere Station</translation>
+    </message>
+    <message>
+        <source>the pilot seat is free: the vehicle has no pilot</source>
+        <translation>der Pilotensitz ist frei: das Fahrzeug hat keinen Piloten</translation>
+    </message>
+    <message>
+        <source>station %1 asks for the pilot seat (Vehicle ▸ Hand over the pilot seat)</source>
+        <translation>Station %1 bittet um den Pilotensitz (Fahrzeug ▸ Pilotensitz übergeben)</translation>
+    </message>
+    <message>
+        <source>Take the pilot seat</source>
+        <translation>Pilotensitz übernehmen</translation>
+    </message>
+    <message>
+        <source>PILOT claim: fly the vehicle (only while nobody else is pilot)</source>
+        <translation>PILOT claim: das Fahrzeug fliegen (nur solange niemand sonst Pilot ist)</translation>
+    </message>
+    <message>
+        <source>Ask the pilot for the seat</source>
+        <translation>Den Piloten um den Sitz bitten</translation>
+    </message>
+    <message>
+        <source>PILOT request: the pilot may hand the seat over</source>
+        <translation>PILOT request: der Pilot kann den Sitz übergeben</translation>
+    </message>
+    <message>
+        <source>Hand over the pilot seat</source>
+        <translation>Pilotensitz übergeben</translation>
+    </message>
+    <message>
+        <source>PILOT grant: give the seat to the station that asked for it</source>
+        <translation>PILOT grant: den Sitz der Station geben, die darum gebeten hat</translation>
+    </message>
+    <message>
+        <source>Give up the pilot seat</source>
+        <translation>Pilotensitz abgeben</translation>
+    </message>
+    <message>
+        <source>PILOT release: the vehicle has no pilot and follows its link-loss rules</source>
+        <translation>PILOT release: das Fahrzeug hat keinen Piloten und folgt seinen Regeln für Verbindungsverlust</translation>
     </message>
 </context>
 <context>
@@ -549,6 +695,10 @@
     <message>
         <source>the server closed the connection during login</source>
         <translation>der Server hat die Verbindung während der Anmeldung geschlossen</translation>
+    </message>
+    <message>
+        <source>bad ROLE: the first field must be pilot or observer</source>
+        <translation>fehlerhaftes ROLE: das erste Feld muss pilot oder observer sein</translation>
     </message>
 </context>
 <context>
@@ -996,97 +1146,6 @@
     <message>
         <source>-o is only used with --report</source>
         <translation>-o gilt nur zusammen mit --report</translation>
-    </message>
-</context>
-<context>
-    <name>kestrel::station::InspectorWindow</name>
-    <message>
-        <source>Kestrel inspector — 3D map</source>
-        <translation>Kestrel-Inspektor — 3D-Karte</translation>
-    </message>
-    <message>
-        <source>&amp;Inspector</source>
-        <translation>&amp;Inspektor</translation>
-    </message>
-    <message>
-        <source>&amp;3D view</source>
-        <translation>&amp;3D-Ansicht</translation>
-    </message>
-    <message>
-        <source>&amp;Export map…</source>
-        <translation>Karte &amp;exportieren…</translation>
-    </message>
-    <message>
-        <source>View</source>
-        <translation>Ansicht</translation>
-    </message>
-    <message>
-        <source>Plan</source>
-        <translation>Draufsicht</translation>
-    </message>
-    <message>
-        <source>Side</source>
-        <translation>Seitenansicht</translation>
-    </message>
-    <message>
-        <source>Perspective</source>
-        <translation>Perspektive</translation>
-    </message>
-    <message>
-        <source>Colour</source>
-        <translation>Farbe</translation>
-    </message>
-    <message>
-        <source>Height</source>
-        <translation>Höhe</translation>
-    </message>
-    <message>
-        <source>Flat</source>
-        <translation>Einfarbig</translation>
-    </message>
-    <message>
-        <source>Height range</source>
-        <translation>Höhenbereich</translation>
-    </message>
-    <message>
-        <source>Point size</source>
-        <translation>Punktgröße</translation>
-    </message>
-    <message>
-        <source>Depth shading</source>
-        <translation>Tiefenschattierung</translation>
-    </message>
-    <message>
-        <source>Export…</source>
-        <translation>Exportieren…</translation>
-    </message>
-    <message>
-        <source>Click a point to read its coordinates; Ctrl+click a second to measure. Drag: orbit; Shift+drag: pan; wheel: zoom.</source>
-        <translation>Punkt anklicken, um seine Koordinaten zu lesen; Strg+Klick auf einen zweiten misst den Abstand. Ziehen: umkreisen; Umschalt+Ziehen: verschieben; Mausrad: zoomen.</translation>
-    </message>
-    <message>
-        <source>Point: x %1 m, y %2 m, z %3 m</source>
-        <translation>Punkt: x %1 m, y %2 m, z %3 m</translation>
-    </message>
-    <message>
-        <source>Distance %1 m (horizontal %2 m, vertical %3 m)</source>
-        <translation>Abstand %1 m (horizontal %2 m, vertikal %3 m)</translation>
-    </message>
-    <message>
-        <source>%1: unknown format (use .ply, .pcd, .csv or .xyz)</source>
-        <translation>%1: unbekanntes Format (.ply, .pcd, .csv oder .xyz verwenden)</translation>
-    </message>
-    <message>
-        <source>The map is empty: nothing to export.</source>
-        <translation>Die Karte ist leer: nichts zu exportieren.</translation>
-    </message>
-    <message>
-        <source>Export map</source>
-        <translation>Karte exportieren</translation>
-    </message>
-    <message>
-        <source>PLY (*.ply);;PCD (*.pcd);;XYZ CSV (*.csv *.xyz)</source>
-        <translation>PLY (*.ply);;PCD (*.pcd);;XYZ-CSV (*.csv *.xyz)</translation>
     </message>
 </context>
 </TS>

@@ -175,6 +175,97 @@
     </message>
 </context>
 <context>
+    <name>kestrel::station::InspectorWindow</name>
+    <message>
+        <source>Kestrel inspector — 3D map</source>
+        <translation>Inspecteur Kestrel — carte 3D</translation>
+    </message>
+    <message>
+        <source>&amp;Inspector</source>
+        <translation>&amp;Inspecteur</translation>
+    </message>
+    <message>
+        <source>&amp;3D view</source>
+        <translation>Vue &amp;3D</translation>
+    </message>
+    <message>
+        <source>&amp;Export map…</source>
+        <translation>&amp;Exporter la carte…</translation>
+    </message>
+    <message>
+        <source>View</source>
+        <translation>Vue</translation>
+    </message>
+    <message>
+        <source>Plan</source>
+        <translation>Plan</translation>
+    </message>
+    <message>
+        <source>Side</source>
+        <translation>Côté</translation>
+    </message>
+    <message>
+        <source>Perspective</source>
+        <translation>Perspective</translation>
+    </message>
+    <message>
+        <source>Colour</source>
+        <translation>Couleur</translation>
+    </message>
+    <message>
+        <source>Height</source>
+        <translation>Hauteur</translation>
+    </message>
+    <message>
+        <source>Flat</source>
+        <translation>Uniforme</translation>
+    </message>
+    <message>
+        <source>Height range</source>
+        <translation>Plage de hauteur</translation>
+    </message>
+    <message>
+        <source>Point size</source>
+        <translation>Taille des points</translation>
+    </message>
+    <message>
+        <source>Depth shading</source>
+        <translation>Ombrage de profondeur</translation>
+    </message>
+    <message>
+        <source>Export…</source>
+        <translation>Exporter…</translation>
+    </message>
+    <message>
+        <source>Click a point to read its coordinates; Ctrl+click a second to measure. Drag: orbit; Shift+drag: pan; wheel: zoom.</source>
+        <translation>Cliquez sur un point pour lire ses coordonnées ; Ctrl+clic sur un second pour mesurer. Glisser : orbite ; Maj+glisser : déplacer ; molette : zoom.</translation>
+    </message>
+    <message>
+        <source>Point: x %1 m, y %2 m, z %3 m</source>
+        <translation>Point : x %1 m, y %2 m, z %3 m</translation>
+    </message>
+    <message>
+        <source>Distance %1 m (horizontal %2 m, vertical %3 m)</source>
+        <translation>Distance %1 m (horizontale %2 m, verticale %3 m)</translation>
+    </message>
+    <message>
+        <source>%1: unknown format (use .ply, .pcd, .csv or .xyz)</source>
+        <translation>%1 : format inconnu (utilisez .ply, .pcd, .csv ou .xyz)</translation>
+    </message>
+    <message>
+        <source>The map is empty: nothing to export.</source>
+        <translation>La carte est vide : rien à exporter.</translation>
+    </message>
+    <message>
+        <source>Export map</source>
+        <translation>Exporter la carte</translation>
+    </message>
+    <message>
+        <source>PLY (*.ply);;PCD (*.pcd);;XYZ CSV (*.csv *.xyz)</source>
+        <translation>PLY (*.ply);;PCD (*.pcd);;CSV XYZ (*.csv *.xyz)</translation>
+    </message>
+</context>
+<context>
     <name>kestrel::station::MainWindow</name>
     <message>
         <source>%1: no reply (the connection ended)</source>
@@ -314,6 +405,61 @@
     <message>
         <source>Take-off height %1 m: press Take off</source>
         <translation>Hauteur de décollage %1 m : appuyez sur « Décoller »</translation>
+    </message>
+</context>
+<context>
+    <name>kestrel::station::PilotSeatControls</name>
+    <message>
+        <source>connected as observer: the vehicle obeys only the pilot. To fly, take the pilot seat (Vehicle menu).</source>
+        <translation>connecté en observateur : le véhicule n’obéit qu’au pilote. Pour voler, prenez le siège du pilote (menu Véhicule).</translation>
+    </message>
+    <message>
+        <source>you are the pilot now</source>
+        <translation>vous êtes maintenant le pilote</translation>
+    </message>
+    <message>
+        <source>you are an observer now: the pilot seat went to another station</source>
+        <translation>vous êtes maintenant observateur : le siège du pilote est passé à une autre station</translation>
+    </message>
+    <message>
+        <source>the pilot seat is free: the vehicle has no pilot</source>
+        <translation>le siège du pilote est libre : le véhicule n’a pas de pilote</translation>
+    </message>
+    <message>
+        <source>station %1 asks for the pilot seat (Vehicle ▸ Hand over the pilot seat)</source>
+        <translation>la station %1 demande le siège du pilote (Véhicule ▸ Céder le siège du pilote)</translation>
+    </message>
+    <message>
+        <source>Take the pilot seat</source>
+        <translation>Prendre le siège du pilote</translation>
+    </message>
+    <message>
+        <source>PILOT claim: fly the vehicle (only while nobody else is pilot)</source>
+        <translation>PILOT claim : piloter le véhicule (seulement si personne d’autre n’est pilote)</translation>
+    </message>
+    <message>
+        <source>Ask the pilot for the seat</source>
+        <translation>Demander le siège au pilote</translation>
+    </message>
+    <message>
+        <source>PILOT request: the pilot may hand the seat over</source>
+        <translation>PILOT request : le pilote peut céder le siège</translation>
+    </message>
+    <message>
+        <source>Hand over the pilot seat</source>
+        <translation>Céder le siège du pilote</translation>
+    </message>
+    <message>
+        <source>PILOT grant: give the seat to the station that asked for it</source>
+        <translation>PILOT grant : donner le siège à la station qui l’a demandé</translation>
+    </message>
+    <message>
+        <source>Give up the pilot seat</source>
+        <translation>Quitter le siège du pilote</translation>
+    </message>
+    <message>
+        <source>PILOT release: the vehicle has no pilot and follows its link-loss rules</source>
+        <translation>PILOT release : le véhicule n’a plus de pilote et suit ses règles de perte de liaison</translation>
     </message>
 </context>
 <context>
@@ -549,6 +695,10 @@
     <message>
         <source>the server closed the connection during login</source>
         <translation>le serveur a fermé la connexion pendant l’authentification</translation>
+    </message>
+    <message>
+        <source>bad ROLE: the first field must be pilot or observer</source>
+        <translation>ROLE invalide : le premier champ doit être pilot ou observer</translation>
     </message>
 </context>
 <context>
@@ -996,97 +1146,6 @@
     <message>
         <source>-o is only used with --report</source>
         <translation>-o ne sert qu’avec --report</translation>
-    </message>
-</context>
-<context>
-    <name>kestrel::station::InspectorWindow</name>
-    <message>
-        <source>Kestrel inspector — 3D map</source>
-        <translation>Inspecteur Kestrel — carte 3D</translation>
-    </message>
-    <message>
-        <source>&amp;Inspector</source>
-        <translation>&amp;Inspecteur</translation>
-    </message>
-    <message>
-        <source>&amp;3D view</source>
-        <translation>Vue &amp;3D</translation>
-    </message>
-    <message>
-        <source>&amp;Export map…</source>
-        <translation>&amp;Exporter la carte…</translation>
-    </message>
-    <message>
-        <source>View</source>
-        <translation>Vue</translation>
-    </message>
-    <message>
-        <source>Plan</source>
-        <translation>Plan</translation>
-    </message>
-    <message>
-        <source>Side</source>
-        <translation>Côté</translation>
-    </message>
-    <message>
-        <source>Perspective</source>
-        <translation>Perspective</translation>
-    </message>
-    <message>
-        <source>Colour</source>
-        <translation>Couleur</translation>
-    </message>
-    <message>
-        <source>Height</source>
-        <translation>Hauteur</translation>
-    </message>
-    <message>
-        <source>Flat</source>
-        <translation>Uniforme</translation>
-    </message>
-    <message>
-        <source>Height range</source>
-        <translation>Plage de hauteur</translation>
-    </message>
-    <message>
-        <source>Point size</source>
-        <translation>Taille des points</translation>
-    </message>
-    <message>
-        <source>Depth shading</source>
-        <translation>Ombrage de profondeur</translation>
-    </message>
-    <message>
-        <source>Export…</source>
-        <translation>Exporter…</translation>
-    </message>
-    <message>
-        <source>Click a point to read its coordinates; Ctrl+click a second to measure. Drag: orbit; Shift+drag: pan; wheel: zoom.</source>
-        <translation>Cliquez sur un point pour lire ses coordonnées ; Ctrl+clic sur un second pour mesurer. Glisser : orbite ; Maj+glisser : déplacer ; molette : zoom.</translation>
-    </message>
-    <message>
-        <source>Point: x %1 m, y %2 m, z %3 m</source>
-        <translation>Point : x %1 m, y %2 m, z %3 m</translation>
-    </message>
-    <message>
-        <source>Distance %1 m (horizontal %2 m, vertical %3 m)</source>
-        <translation>Distance %1 m (horizontale %2 m, verticale %3 m)</translation>
-    </message>
-    <message>
-        <source>%1: unknown format (use .ply, .pcd, .csv or .xyz)</source>
-        <translation>%1 : format inconnu (utilisez .ply, .pcd, .csv ou .xyz)</translation>
-    </message>
-    <message>
-        <source>The map is empty: nothing to export.</source>
-        <translation>La carte est vide : rien à exporter.</translation>
-    </message>
-    <message>
-        <source>Export map</source>
-        <translation>Exporter la carte</translation>
-    </message>
-    <message>
-        <source>PLY (*.ply);;PCD (*.pcd);;XYZ CSV (*.csv *.xyz)</source>
-        <translation>PLY (*.ply);;PCD (*.pcd);;CSV XYZ (*.csv *.xyz)</translation>
     </message>
 </context>
 </TS>

@@ -1,6 +1,7 @@
 #include "kestrel/station/main_window.h"
 
 #include "kestrel/station/map_feed.h"
+#include "kestrel/station/pilot_seat_controls.h"
 
 #include <QActionGroup>
 #include <QCloseEvent>
@@ -128,6 +129,7 @@ MainWindow::MainWindow(Link& link, QWidget* parent, MainWindowOptions options)
     translations_ = new Translations(this);
     sender_ = new CommandSender(link_, this);
     controls_ = new StationControls(this);
+    seat_ = new PilotSeatControls(this);
     pilot_ = new GamepadPilot(GamepadLimits{}, this);
 
     indicator_ = new widgets::ConnectionIndicator(this);
@@ -218,6 +220,10 @@ MainWindow::MainWindow(Link& link, QWidget* parent, MainWindowOptions options)
     connect(console_, &RllcConsole::commandEntered, this, &MainWindow::onCommand);
 
     connect(controls_, &StationControls::command, sender_, &CommandSender::send);
+    connect(seat_, &PilotSeatControls::command, sender_, &CommandSender::send);
+    connect(seat_, &PilotSeatControls::notice, this,
+            [this](const QString& text) { report(rllc::Level::Warning, text); });
+    connect(&link_, &Link::statusChanged, seat_, &PilotSeatControls::setStatus);
     connect(controls_, &StationControls::notice, this,
             [this](const QString& text) { statusBar()->showMessage(text, 5000); });
     connect(controls_, &StationControls::velocityModeChanged, pilot_,
@@ -324,6 +330,9 @@ void MainWindow::buildMenus() {
             vehicle_menu_->addSeparator();
         vehicle_menu_->addAction(controls_->action(static_cast<StationControls::Id>(i)));
     }
+    vehicle_menu_->addSeparator();
+    for (int i = 0; i < PilotSeatControls::ActionCount; ++i)
+        vehicle_menu_->addAction(seat_->action(static_cast<PilotSeatControls::Id>(i)));
 
     settings_menu_ = menuBar()->addMenu(QString());
     gamepad_settings_action_ =
@@ -372,6 +381,7 @@ void MainWindow::retranslateUi() {
     for (QAction* a : language_group_->actions())
         a->setChecked(a->data().toString() == translations_->language());
     controls_->retranslateUi();
+    seat_->retranslateUi();
     // Instruments that draw their texts while painting show the new language on the next paint.
     horizon_->update();
     lights_->update();

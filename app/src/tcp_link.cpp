@@ -30,6 +30,10 @@ TcpLink::TcpLink(QObject* parent, TcpLinkConfig config)
     connect(&login_timer_, &QTimer::timeout, this, [this] {
         endAttempt(tr("no login within %1 ms").arg(config_.login_timeout.count()), false);
     });
+    keepalive_timer_.setSingleShot(true);
+    connect(&keepalive_timer_, &QTimer::timeout, this, [this] {
+        if (status_.state == LinkStatus::State::Connected) writeLine(QStringLiteral("PING"));
+    });
     connect(&socket_, &QTcpSocket::connected, this, &TcpLink::onConnected);
     connect(&socket_, &QTcpSocket::readyRead, this, &TcpLink::onReadyRead);
     connect(&socket_, &QTcpSocket::disconnected, this, &TcpLink::onDisconnected);
@@ -55,6 +59,7 @@ void TcpLink::close() {
     open_ = false;
     retry_timer_.stop();
     login_timer_.stop();
+    keepalive_timer_.stop();
     if (attempt_active_) {
         attempt_active_ = false;
         socket_.abort();
@@ -168,6 +173,8 @@ void TcpLink::handleSession(const std::string& line) {
         } else {
             emit problem(tr("bad MAP: %1").arg(QString::fromStdString(error)));
         }
+    } else if (m.verb == "ROLE") {
+        handleRole(m);
     } else if (m.verb == "MSG") {
         if (auto msg = rllc::logMessageFromMessage(m, &error)) {
             emit messageReceived(msg->level, QString::fromStdString(msg->source),
@@ -178,10 +185,53 @@ void TcpLink::handleSession(const std::string& line) {
     }
 }
 
+// ROLE <role> [session=<id>] [pilot=<id>|none] [requests=<id>,...|none] (RLLC.md §5.7).
+void TcpLink::handleRole(const rllc::Message& m) {
+    std::optional<rllc::Role> role;
+    if (!m.args.empty() && m.args[0] == "pilot") role = rllc::Role::Pilot;
+    if (!m.args.empty() && m.args[0] == "observer") role = rllc::Role::Observer;
+    if (!role) {
+        emit problem(tr("bad ROLE: the first field must be pilot or observer"));
+        return;
+    }
+    PilotSeat seat = status_.seat;
+    for (std::size_t i = 1; i < m.args.size(); ++i) {
+        const std::string& kv = m.args[i];
+        const auto eq = kv.find('=');
+        if (eq == std::string::npos) continue;  // unknown forms are ignored, like unknown keys
+        const QString key = QString::fromStdString(kv.substr(0, eq));
+        const QString value = QString::fromStdString(kv.substr(eq + 1));
+        bool ok = false;
+        if (key == QLatin1String("session")) {
+            const quint64 id = value.toULongLong(&ok);
+            if (ok) seat.session = id;
+        } else if (key == QLatin1String("pilot")) {
+            const quint64 id = value.toULongLong(&ok);
+            seat.pilot = ok ? std::optional<quint64>(id) : std::nullopt;
+            seat.free = value == QLatin1String("none");
+        } else if (key == QLatin1String("requests")) {
+            seat.requests.clear();
+            if (value != QLatin1String("none"))
+                for (const QString& part : value.split(QLatin1Char(','), Qt::SkipEmptyParts)) {
+                    const quint64 id = part.toULongLong(&ok);
+                    if (ok) seat.requests.append(id);
+                }
+        }
+    }
+    if (*role == rllc::Role::Observer) seat.requests.clear();  // only the pilot is asked
+    LinkStatus s = status_;
+    const bool changed = s.role != role;
+    s.role = role;
+    s.seat = seat;
+    setStatus(s);
+    if (changed) emit roleChanged(*role);
+}
+
 void TcpLink::writeLine(const QString& line) {
     QByteArray bytes = line.toUtf8();
     bytes.append('\n');
     socket_.write(bytes);
+    if (config_.keepalive.count() > 0) keepalive_timer_.start(config_.keepalive);
     emit lineSent(line);
 }
 
@@ -206,6 +256,7 @@ void TcpLink::endAttempt(const QString& reason, bool auth_failed) {
     if (!attempt_active_) return;
     attempt_active_ = false;
     login_timer_.stop();
+    keepalive_timer_.stop();
     socket_.abort();
     if (!open_) {
         setStatus(LinkStatus{});

@@ -1,7 +1,8 @@
 // A small in-process RLLC server for the station's tests (a test double, not a daemon): listens on
 // 127.0.0.1 (ephemeral port), runs rllc::ServerHandshake per connection, answers OK pilot to the
 // first authenticated client and OK observer to later ones, then sends one MSG and one TEL line,
-// answers PING with PONG. dropAll() cuts every connection (a "server drop").
+// answers PING with PONG, and records what authenticated clients send. pushAll() sends a line to
+// every client; dropAll() cuts every connection (a "server drop").
 #pragma once
 
 #include <QTcpServer>
@@ -24,6 +25,15 @@ class RllcTestServer {
     quint16 port() const { return server_.serverPort(); }
     int connections() const { return connections_; }
     int logins() const { return logins_; }
+
+    // Lines received from authenticated clients (all sessions, in arrival order).
+    const std::vector<std::string>& received() const { return received_; }
+    // Sends `line` to every authenticated session.
+    void pushAll(const std::string& line) {
+        for (auto& s : sessions_)
+            if (s->handshake.state() == kestrel::rllc::ServerHandshake::State::Authenticated)
+                s->socket->write(QByteArray::fromStdString(line + "\n"));
+    }
 
     void dropAll() {
         for (auto& s : sessions_)
@@ -81,7 +91,7 @@ class RllcTestServer {
                                        "mode=landed battery=99")
                                        .message.value());
                 }
-            } else if (parsed.message->verb == "PING") {
+            } else if (received_.push_back(e.line); parsed.message->verb == "PING") {
                 kestrel::rllc::Message pong{"PONG", parsed.message->args};
                 send(s.socket, pong);
             }
@@ -93,4 +103,5 @@ class RllcTestServer {
     std::vector<std::shared_ptr<Session>> sessions_;
     int connections_ = 0;
     int logins_ = 0;
+    std::vector<std::string> received_;
 };

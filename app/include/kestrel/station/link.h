@@ -4,9 +4,12 @@
 // GUI thread only (signals are emitted from the Qt event loop).
 #pragma once
 
+#include <QList>
 #include <QMetaType>
 #include <QObject>
 #include <QString>
+
+#include <optional>
 
 #include "kestrel/protocol/handshake.h"
 #include "kestrel/protocol/stream_codec.h"
@@ -20,6 +23,16 @@ struct Endpoint {
     QString key;  // the shared RLLC key (content of the key file)
 };
 
+// The pilot seat as the server last described it (RLLC.md §4.1, §5.7: ROLE pushes). Unknown
+// fields stay unset: after `OK observer` the station does not know who holds the seat until a
+// ROLE line says so.
+struct PilotSeat {
+    std::optional<quint64> session;  // this session's id
+    std::optional<quint64> pilot;    // the pilot's session id; unset = none or unknown
+    bool free = false;               // ROLE said pilot=none
+    QList<quint64> requests;         // sessions asking for the seat (sent to the pilot only)
+};
+
 struct LinkStatus {
     enum class State { Disconnected, Connecting, Authenticating, Connected, Reconnecting, Failed };
     State state = State::Disconnected;
@@ -27,6 +40,7 @@ struct LinkStatus {
     QString reason;                  // why the last attempt ended (Reconnecting, Failed)
     int retry_in_ms = -1;            // >= 0: next attempt scheduled in this many ms
     bool auth_failed = false;        // the server refused our key (Failed)
+    PilotSeat seat;                  // while Connected, from ROLE pushes
 };
 
 class Link : public QObject {
@@ -48,7 +62,7 @@ class Link : public QObject {
     void roleChanged(kestrel::rllc::Role role);
     void telemetryReceived(const kestrel::rllc::Telemetry& telemetry);
     void messageReceived(kestrel::rllc::Level level, const QString& source, const QString& text);
-    void scanReceived(const kestrel::rllc::ScanLine& scan);  // STREAM scan on (RLLC.md §5.6)
+    void scanReceived(const kestrel::rllc::ScanLine& scan);    // STREAM scan on (RLLC.md §5.6)
     void mapReceived(const kestrel::rllc::MapUpdate& update);  // STREAM map on, MAPSYNC
     // Something about the link the operator should know (a malformed line, a dropped long line).
     void problem(const QString& text);

@@ -57,6 +57,7 @@ class ControlPanel;
 class Gamepad;
 class GamepadPilot;
 class StationControls;
+class PilotSeatControls;
 class TelemetryPanel;
 class Translations;
 
@@ -140,6 +141,7 @@ class MainWindow : public QMainWindow {
     std::optional<rllc::Telemetry> last_tel_;
     QLabel* status_label_ = nullptr;
     StationControls* controls_ = nullptr;
+    PilotSeatControls* seat_ = nullptr;
     ControlPanel* control_panel_ = nullptr;
     CommandSender* sender_ = nullptr;
     class MapFeed* map_feed_ = nullptr;

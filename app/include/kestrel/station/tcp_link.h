@@ -6,6 +6,9 @@
 // login resets the backoff. A refused key is reported as Failed (auth_failed, with the server's
 // reason) and retried only at the backoff's pace, never in a tight loop. An attempt that neither
 // connects nor logs in within `login_timeout` is aborted and counts as a failure.
+// Keep-alive (RLLC.md §6): when nothing has been sent for `keepalive`, a PING is sent, so a
+// server with an idle timeout never closes a quiet station. ROLE pushes update status().role and
+// status().seat and emit statusChanged() and roleChanged().
 // GUI thread only.
 #pragma once
 
@@ -24,6 +27,7 @@ namespace kestrel::station {
 struct TcpLinkConfig {
     BackoffConfig backoff;
     std::chrono::milliseconds login_timeout{5000};  // connect + handshake
+    std::chrono::milliseconds keepalive{5000};      // PING after this long without sending
 };
 
 class TcpLink : public Link {
@@ -49,6 +53,7 @@ class TcpLink : public Link {
     void writeLine(const QString& line);
     void endAttempt(const QString& reason, bool auth_failed);
     void setStatus(LinkStatus status);
+    void handleRole(const rllc::Message& m);
 
     TcpLinkConfig config_;
     Backoff backoff_;
@@ -58,6 +63,7 @@ class TcpLink : public Link {
     QTcpSocket socket_;
     QTimer retry_timer_;
     QTimer login_timer_;
+    QTimer keepalive_timer_;  // restarted by every line sent
     rllc::LineFramer framer_;
     std::unique_ptr<rllc::ClientHandshake> handshake_;
     LinkStatus status_;
