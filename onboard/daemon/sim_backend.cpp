@@ -541,11 +541,12 @@ void SimBackend::record(const sensors::SensorFrame& frame, const sensors::Vehicl
         changes_.observe(t, "state", "height_source", v.height_source, events);
         changes_.observe(t, "state", "localisation", v.coasting ? "coasting" : "fixed", events);
         changes_.observe(t, "state", "pie_eye_level", std::to_string(v.pie_eye_level), events);
-        changes_.observe(t, "failsafe", "imu_lost", v.failsafes.imu_lost, events);
-        changes_.observe(t, "failsafe", "height_lost", v.failsafes.height_lost, events);
-        changes_.observe(t, "failsafe", "localisation_lost", v.failsafes.localisation_lost, events);
-        changes_.observe(t, "failsafe", "pie_eye_avoidance", v.failsafes.avoidance, events);
-        changes_.observe(t, "sim", "collided", truth.collided, events);  // ground truth
+        changes_.observeFlag(t, "failsafe", "imu_lost", v.failsafes.imu_lost, events);
+        changes_.observeFlag(t, "failsafe", "height_lost", v.failsafes.height_lost, events);
+        changes_.observeFlag(t, "failsafe", "localisation_lost", v.failsafes.localisation_lost,
+                             events);
+        changes_.observeFlag(t, "failsafe", "pie_eye_avoidance", v.failsafes.avoidance, events);
+        changes_.observeFlag(t, "sim", "collided", truth.collided, events);  // ground truth
         for (auto& e : events)
             blackbox_->record(std::move(e));
     }

@@ -4,9 +4,10 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <Eigen/LU>
+#include <array>
 #include <chrono>
 #include <cmath>
-#include <unordered_set>
+#include <cstdint>
 
 namespace kestrel::slam {
 
@@ -33,13 +34,17 @@ bool fitNormal(const Eigen::Vector3f* nb, int count, Normal& out) {
     cov /= count;
     out.mean = mean;
     if (cov(2, 2) < 1e-6) {  // all at one height (2D scans): fit a line in x-y
-        Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(cov.topLeftCorner<2, 2>());
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es;
+        es.computeDirect(cov.topLeftCorner<2, 2>());
         const Eigen::Vector2d n = es.eigenvectors().col(0);
         if (es.eigenvalues()(1) < 1e-8) return false;
         out.n = Eigen::Vector3d(n.x(), n.y(), 0.0);
         return true;
     }
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+    // Closed-form 3×3 eigen decomposition: ~5× faster than the iterative solver and accurate to
+    // well below the scanner's noise for these covariances (metres²).
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+    es.computeDirect(cov);
     const Eigen::Vector3d lambda = es.eigenvalues();  // ascending
     if (lambda(1) < 0.05 * lambda(2)) {
         // A line, not a plane: one scan layer of a wall seen with a little tilt and noise (a
@@ -57,28 +62,45 @@ bool fitNormal(const Eigen::Vector3f* nb, int count, Normal& out) {
     return out.n.head<2>().norm() >= 0.2;
 }
 
+// The first point in every cell, into `out`; `table` is scratch (an open-addressing set of packed
+// cell keys), kept by the caller so that a scan allocates nothing once it has grown.
+void downsampleInto(const PointCloud& points, double voxel, PointCloud& out,
+                    std::vector<std::uint64_t>& table) {
+    out.clear();
+    if (voxel <= 0) {
+        out = points;
+        return;
+    }
+    std::size_t capacity = 64;
+    while (capacity < 2 * points.size())
+        capacity *= 2;
+    constexpr std::uint64_t kFree = ~std::uint64_t{0};
+    table.assign(capacity, kFree);
+    const std::size_t mask = capacity - 1;
+    const double inv = 1.0 / voxel;
+    for (const auto& p : points) {
+        // 21 bits per axis: cells of ≥ 1 cm over ±10 km stay distinct. Double, as in the first
+        // version: the same cells, so the same points, bit for bit.
+        const auto cell = [&](double v) {
+            return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(v * inv)) &
+                                              0x1fffff);
+        };
+        const std::uint64_t key = (cell(p.x()) << 42) | (cell(p.y()) << 21) | cell(p.z());
+        std::size_t i = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 20) & mask;
+        while (table[i] != kFree && table[i] != key)
+            i = (i + 1) & mask;
+        if (table[i] == key) continue;
+        table[i] = key;
+        out.push_back(p);
+    }
+}
+
 }  // namespace
 
 PointCloud voxelDownsample(const PointCloud& points, double voxel) {
-    if (voxel <= 0) return points;
-    struct Hash {
-        std::size_t operator()(const Eigen::Vector3i& k) const {
-            return (static_cast<std::size_t>(k.x()) * 73856093u) ^
-                   (static_cast<std::size_t>(k.y()) * 19349669u) ^
-                   (static_cast<std::size_t>(k.z()) * 83492791u);
-        }
-    };
-    std::unordered_set<Eigen::Vector3i, Hash> seen;
-    seen.reserve(points.size());
     PointCloud out;
-    out.reserve(points.size());
-    const double inv = 1.0 / voxel;
-    for (const auto& p : points) {
-        const Eigen::Vector3i k(static_cast<int>(std::floor(p.x() * inv)),
-                                static_cast<int>(std::floor(p.y() * inv)),
-                                static_cast<int>(std::floor(p.z() * inv)));
-        if (seen.insert(k).second) out.push_back(p);
-    }
+    std::vector<std::uint64_t> table;
+    downsampleInto(points, voxel, out, table);
     return out;
 }
 
@@ -108,51 +130,64 @@ PointCloud KestrelSlam::mapPoints() const {
 
 SlamFix KestrelSlam::process(const ScanInput& input) {
     const auto start = std::chrono::steady_clock::now();
+    const auto ms_since = [](std::chrono::steady_clock::time_point t0) {
+        return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+            .count();
+    };
     const KestrelConfig& c = config_.kestrel;
     SlamFix fix;
     fix.t = input.t;
     fix.z = input.height;
 
-    // Steps 1-2: project, level, decimate.
-    const PointCloud body =
-        input.body_points.empty() ? scanToBody(input.scan, config_.projection) : input.body_points;
-    const PointCloud src =
-        voxelDownsample(levelPoints(body, input.roll, input.pitch), c.scan_voxel);
-    fix.scan_points = static_cast<int>(src.size());
-    const auto toWorld = [&](const Pose2D& p) {
+    // Steps 1-2: project, level, decimate (src_: for the map; reg_: for registration).
+    const PointCloud* body = &input.body_points;
+    if (input.body_points.empty()) {
+        body_ = scanToBody(input.scan, config_.projection);
+        body = &body_;
+    }
+    level_ = levelPoints(*body, input.roll, input.pitch);
+    downsampleInto(level_, c.scan_voxel, src_, cells_);
+    const bool coarser = c.register_voxel > c.scan_voxel;
+    if (coarser) downsampleInto(src_, c.register_voxel, reg_, cells_);
+    const PointCloud& reg = coarser ? reg_ : src_;
+    fix.scan_points = static_cast<int>(reg.size());
+    // The map lives in a space whose z is compressed by vertical_scale (see the config).
+    const Eigen::Vector3f squash(1.0f, 1.0f, static_cast<float>(c.vertical_scale));
+    const auto toWorld = [&](const Pose2D& p, const PointCloud& from, PointCloud& out) {
         const Eigen::Matrix3f r =
             Eigen::AngleAxisf(static_cast<float>(p.yaw), Eigen::Vector3f::UnitZ())
                 .toRotationMatrix();
         const Eigen::Vector3f t(static_cast<float>(p.x), static_cast<float>(p.y),
                                 static_cast<float>(input.height));
-        // The map lives in a space whose z is compressed by vertical_scale (see the config).
-        const Eigen::Vector3f squash(1.0f, 1.0f, static_cast<float>(c.vertical_scale));
-        PointCloud out;
-        out.reserve(src.size());
-        for (const auto& q : src)
-            out.push_back((r * q + t).cwiseProduct(squash));
-        return out;
+        out.resize(from.size());
+        for (std::size_t i = 0; i < from.size(); ++i)
+            out[i] = (r * from[i] + t).cwiseProduct(squash);
+    };
+    const auto insert = [&](SlamFix& f) {
+        const auto t0 = std::chrono::steady_clock::now();
+        toWorld(pose_, src_, world_);
+        map_.insert(world_);
+        f.inserted = true;
+        f.insert_ms = ms_since(t0);
     };
     const auto finish = [&](SlamFix& f) {
         f.x = pose_.x;
         f.y = pose_.y;
         f.yaw = pose_.yaw;
         f.map_points = map_.pointCount();
-        f.time_ms =
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-                .count();
+        f.time_ms = ms_since(start);
         last_heading_ = input.heading;
         if (input.odometry) last_odometry_ = input.odometry;
         return f;
     };
 
     if (!started_) {
-        if (src.empty()) return finish(fix);
+        if (src_.empty()) return finish(fix);
         pose_ = previous_pose_ = {0, 0, input.heading};
-        map_.insert(toWorld(pose_));
+        insert(fix);
         matched_height_ = input.height;
         started_ = true;
-        fix.accepted = fix.inserted = true;
+        fix.accepted = true;
         return finish(fix);
     }
 
@@ -172,26 +207,46 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
     const double kappa = tau / 9.0;  // σ/3
     const double kappa2 = kappa * kappa;
     Pose2D est = prior;
+    Pose2D fitted_at = prior;  // where the cached lines/planes were fitted
+    bool refit = true;
+    const auto moved = [&](const Pose2D& a, const Pose2D& b) {
+        return std::hypot(a.x - b.x, a.y - b.y) +
+               c.reference_range * std::abs(wrapAngle(a.yaw - b.yaw));
+    };
     Eigen::Matrix3d h_scan = Eigen::Matrix3d::Zero();
     double weight_sum = 0, lever2_sum = 0, inlier_r2 = 0, wr2_sum = 0;
     int inliers = 0, matched = 0;
-    std::vector<Eigen::Vector3f> nb(static_cast<std::size_t>(std::max(c.neighbours, 3)));
+    std::array<Eigen::Vector3f, 16> nb;
+    matches_.resize(reg.size());
     for (int it = 0; it < c.max_iterations; ++it) {
-        const PointCloud world = toWorld(est);
+        toWorld(est, reg, world_);
+        if (refit) {
+            for (std::size_t i = 0; i < reg.size(); ++i) {
+                const int count = map_.nearest(world_[i], tau, c.neighbours, nb.data());
+                Normal fit;
+                Match& m = matches_[i];
+                m.valid = fitNormal(nb.data(), count, fit);
+                if (m.valid) {
+                    m.n = fit.n;
+                    m.mean = fit.mean;
+                }
+            }
+            fitted_at = est;
+            refit = false;
+        }
         Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
         Eigen::Vector3d g = Eigen::Vector3d::Zero();
         weight_sum = lever2_sum = inlier_r2 = wr2_sum = 0;
         inliers = matched = 0;
-        for (const auto& q : world) {
-            const int count = map_.nearest(q, tau, c.neighbours, nb.data());
-            Normal fit;
-            if (!fitNormal(nb.data(), count, fit)) continue;
-            const Eigen::Vector3d qd = q.cast<double>();
-            const double r = fit.n.dot(qd - fit.mean);
+        for (std::size_t i = 0; i < reg.size(); ++i) {
+            const Match& m = matches_[i];
+            if (!m.valid) continue;
+            const Eigen::Vector3d qd = world_[i].cast<double>();
+            const double r = m.n.dot(qd - m.mean);
             if (std::abs(r) > tau) continue;
             ++matched;
             const double ax = qd.x() - est.x, ay = qd.y() - est.y;
-            const Eigen::Vector3d j(fit.n.x(), fit.n.y(), -fit.n.x() * ay + fit.n.y() * ax);
+            const Eigen::Vector3d j(m.n.x(), m.n.y(), -m.n.x() * ay + m.n.y() * ax);
             const double denom = kappa2 + r * r;
             const double w = kappa2 * kappa2 / (denom * denom);
             h += w * j * j.transpose();
@@ -225,14 +280,20 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
         est.x += dx.x();
         est.y += dx.y();
         est.yaw = wrapAngle(est.yaw + dx.z());
-        if (dx.head<2>().norm() < c.converged_translation && std::abs(dx.z()) < c.converged_yaw)
-            break;
+        const double since_fit = moved(est, fitted_at);
+        if (dx.head<2>().norm() < c.converged_translation && std::abs(dx.z()) < c.converged_yaw) {
+            // Converged on the cached fits: done if they were made close enough to here.
+            if (c.reassociate_motion <= 0 || since_fit <= 0.1 * c.reassociate_motion) break;
+            refit = true;
+            continue;
+        }
+        refit = c.reassociate_motion <= 0 || since_fit > c.reassociate_motion;
     }
 
     // Step 5: quality.
     fix.correspondences = matched;
     fix.inlier_ratio =
-        src.empty() ? 0.0 : static_cast<double>(inliers) / static_cast<double>(src.size());
+        reg.empty() ? 0.0 : static_cast<double>(inliers) / static_cast<double>(reg.size());
     fix.rms = inliers > 0 ? std::sqrt(inlier_r2 / inliers) : 0.0;
     if (weight_sum > 0) {
         const double lever = std::sqrt(std::max(lever2_sum / weight_sum, 1e-6));
@@ -260,8 +321,7 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
         // scan or two) and the next scans match against it.
         if (matched < c.min_correspondences &&
             std::abs(input.height - matched_height_) > c.vertical_extension) {
-            map_.insert(toWorld(pose_));
-            fix.inserted = true;
+            insert(fix);
             matched_height_ = input.height;
         }
         return finish(fix);
@@ -277,13 +337,14 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
     pose_ = est;
 
     // Step 7: map update and bounded removal.
-    map_.insert(toWorld(pose_));
-    fix.inserted = true;
+    insert(fix);
     const Eigen::Vector2d xy(pose_.x, pose_.y);
     if ((xy - last_prune_).norm() > c.map_voxel) {
+        const auto t0 = std::chrono::steady_clock::now();
         map_.removeFarFrom(Eigen::Vector3d(pose_.x, pose_.y, input.height * c.vertical_scale),
                            c.map_radius);
         last_prune_ = xy;
+        fix.insert_ms += ms_since(t0);
     }
     return finish(fix);
 }

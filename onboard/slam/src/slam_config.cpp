@@ -70,6 +70,10 @@ std::string setConfigValue(SlamConfig& c, const std::string& key, const std::str
         k.converged_translation = v;
     else if (key == "kestrel.converged_yaw")
         k.converged_yaw = v;
+    else if (key == "kestrel.reassociate_motion")
+        k.reassociate_motion = v;
+    else if (key == "kestrel.register_voxel")
+        k.register_voxel = v;
     else if (key == "kestrel.prior_sigma_xy")
         k.prior_sigma_xy = v;
     else if (key == "kestrel.prior_sigma_yaw")

@@ -30,6 +30,11 @@ PointCloud ThesisSlam::mapPoints() const {
     return out;
 }
 
+std::size_t ThesisSlam::mapBytes() const {
+    return world_.capacity() * sizeof(float) +
+           (index_ ? static_cast<std::size_t>(index_->index.usedMemory()) : 0);
+}
+
 void ThesisSlam::reset() {
     index_.reset();
     world_.clear();
@@ -162,9 +167,13 @@ SlamFix ThesisSlam::process(const ScanInput& input) {
         std::abs(z - last_insert_height_) > c.insert_height) {
         last_insert_xy_ = xy;
         last_insert_height_ = z;
+        const auto insert_start = std::chrono::steady_clock::now();
         world_.insert(world_.end(), scan.begin(), scan.end());
         index_ = std::make_unique<Index>(world_, c.kdtree_trees);
         fix.inserted = true;
+        fix.insert_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() -
+                                                                  insert_start)
+                            .count();
     }
     return finish(fix);
 }

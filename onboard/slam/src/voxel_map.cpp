@@ -1,15 +1,18 @@
 #include "kestrel/slam/voxel_map.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace kestrel::slam {
 
 VoxelMap::VoxelMap(double voxel_size, int max_points, double min_spacing)
     : size_(voxel_size),
-      inv_size_(1.0 / voxel_size),
+      inv_size_(static_cast<float>(1.0 / voxel_size)),
       max_points_(max_points),
-      min_spacing2_(static_cast<float>(min_spacing * min_spacing)) {}
+      min_spacing2_(static_cast<float>(min_spacing * min_spacing)) {
+    rehash(1024);
+}
 
 VoxelMap::Key VoxelMap::keyOf(const Eigen::Vector3f& p) const {
     return {static_cast<std::int32_t>(std::floor(p.x() * inv_size_)),
@@ -17,31 +20,93 @@ VoxelMap::Key VoxelMap::keyOf(const Eigen::Vector3f& p) const {
             static_cast<std::int32_t>(std::floor(p.z() * inv_size_))};
 }
 
+std::size_t VoxelMap::hash(const Key& k) {
+    // Large odd multipliers, mixed down: neighbouring keys spread over the table.
+    std::uint64_t h =
+        static_cast<std::uint64_t>(static_cast<std::uint32_t>(k.x)) * 0x9E3779B185EBCA87ull ^
+        static_cast<std::uint64_t>(static_cast<std::uint32_t>(k.y)) * 0xC2B2AE3D27D4EB4Full ^
+        static_cast<std::uint64_t>(static_cast<std::uint32_t>(k.z)) * 0x165667B19E3779F9ull;
+    return static_cast<std::size_t>(h ^ (h >> 29));
+}
+
+std::int32_t VoxelMap::find(const Key& k) const {
+    const std::size_t mask = table_.size() - 1;
+    for (std::size_t i = hash(k) & mask;; i = (i + 1) & mask) {
+        const Entry& e = table_[i];
+        if (e.slot == kEmpty) return -1;
+        if (e.slot >= 0 && e.key == k) return e.slot;
+    }
+}
+
+std::int32_t VoxelMap::findOrCreate(const Key& k) {
+    if (const std::int32_t s = find(k); s >= 0) return s;
+    if (2 * (used_entries_ + 1) > table_.size())
+        rehash(2 * (voxels_ + 1) > table_.size() / 2 ? 2 * table_.size() : table_.size());
+    std::int32_t slot;
+    if (!free_slots_.empty()) {
+        slot = free_slots_.back();
+        free_slots_.pop_back();
+    } else {
+        slot = static_cast<std::int32_t>(count_.size());
+        count_.push_back(0);
+        slot_key_.push_back(k);
+        pool_.resize(pool_.size() + static_cast<std::size_t>(max_points_));
+    }
+    slot_key_[static_cast<std::size_t>(slot)] = k;
+    const std::size_t mask = table_.size() - 1;
+    std::size_t i = hash(k) & mask;
+    while (table_[i].slot >= 0)
+        i = (i + 1) & mask;
+    if (table_[i].slot == kEmpty) ++used_entries_;  // reusing a removed entry adds no chain
+    table_[i] = {k, slot};
+    ++voxels_;
+    return slot;
+}
+
+void VoxelMap::rehash(std::size_t capacity) {
+    std::vector<Entry> old;
+    old.swap(table_);
+    table_.assign(capacity, Entry{{0, 0, 0}, kEmpty});
+    used_entries_ = 0;
+    const std::size_t mask = capacity - 1;
+    for (const Entry& e : old) {
+        if (e.slot < 0) continue;
+        std::size_t i = hash(e.key) & mask;
+        while (table_[i].slot != kEmpty)
+            i = (i + 1) & mask;
+        table_[i] = e;
+        ++used_entries_;
+    }
+}
+
 void VoxelMap::insert(const PointCloud& points) {
     for (const auto& p : points) {
-        auto& bucket = voxels_[keyOf(p)];
-        if (static_cast<int>(bucket.size()) >= max_points_) continue;
-        const bool crowded = std::any_of(bucket.begin(), bucket.end(), [&](const auto& q) {
+        const std::int32_t slot = findOrCreate(keyOf(p));
+        auto& n = count_[static_cast<std::size_t>(slot)];
+        if (n >= max_points_) continue;
+        Eigen::Vector3f* bucket =
+            &pool_[static_cast<std::size_t>(slot) * static_cast<std::size_t>(max_points_)];
+        const bool crowded = std::any_of(bucket, bucket + n, [&](const Eigen::Vector3f& q) {
             return (q - p).squaredNorm() < min_spacing2_;
         });
         if (crowded) continue;
-        if (bucket.empty()) bucket.reserve(static_cast<std::size_t>(max_points_));
-        bucket.push_back(p);
+        bucket[n++] = p;
         ++points_;
     }
 }
 
 void VoxelMap::removeFarFrom(const Eigen::Vector3d& centre, double radius) {
     const double r2 = radius * radius;
-    for (auto it = voxels_.begin(); it != voxels_.end();) {
-        const Eigen::Vector3d c((it->first.x + 0.5) * size_, (it->first.y + 0.5) * size_,
-                                (it->first.z + 0.5) * size_);
-        if ((c - centre).squaredNorm() > r2) {
-            points_ -= it->second.size();
-            it = voxels_.erase(it);
-        } else {
-            ++it;
-        }
+    for (Entry& e : table_) {
+        if (e.slot < 0) continue;
+        const Eigen::Vector3d c((e.key.x + 0.5) * size_, (e.key.y + 0.5) * size_,
+                                (e.key.z + 0.5) * size_);
+        if ((c - centre).squaredNorm() <= r2) continue;
+        points_ -= count_[static_cast<std::size_t>(e.slot)];
+        count_[static_cast<std::size_t>(e.slot)] = 0;
+        free_slots_.push_back(e.slot);
+        e.slot = kGone;
+        --voxels_;
     }
 }
 
@@ -50,16 +115,30 @@ int VoxelMap::nearest(const Eigen::Vector3f& q, double radius, int k, Eigen::Vec
     constexpr int kMax = 16;
     k = std::clamp(k, 1, kMax);
     std::array<float, kMax> best_d;
-    std::array<Eigen::Vector3f, kMax> best_p;
+    std::array<const Eigen::Vector3f*, kMax> best_p;
     int count = 0;
-    const float r2 = static_cast<float>(radius * radius);
+    const float r = static_cast<float>(radius);
+    const float r2 = r * r;
+    // The voxels the ball around q touches, at most one step away from q's voxel per axis.
     const Key c = keyOf(q);
-    for (int dx = -1; dx <= 1; ++dx) {
-        for (int dy = -1; dy <= 1; ++dy) {
-            for (int dz = -1; dz <= 1; ++dz) {
-                const auto it = voxels_.find(Key{c.x + dx, c.y + dy, c.z + dz});
-                if (it == voxels_.end()) continue;
-                for (const auto& p : it->second) {
+    const Key lo = keyOf(q - Eigen::Vector3f::Constant(r));
+    const Key hi = keyOf(q + Eigen::Vector3f::Constant(r));
+    const auto range = [](std::int32_t a, std::int32_t centre, std::int32_t b) {
+        return std::pair{std::max(a, centre - 1), std::min(b, centre + 1)};
+    };
+    const auto [x0, x1] = range(lo.x, c.x, hi.x);
+    const auto [y0, y1] = range(lo.y, c.y, hi.y);
+    const auto [z0, z1] = range(lo.z, c.z, hi.z);
+    for (std::int32_t x = x0; x <= x1; ++x) {
+        for (std::int32_t y = y0; y <= y1; ++y) {
+            for (std::int32_t z = z0; z <= z1; ++z) {
+                const std::int32_t slot = find(Key{x, y, z});
+                if (slot < 0) continue;
+                const std::size_t base =
+                    static_cast<std::size_t>(slot) * static_cast<std::size_t>(max_points_);
+                const int n = count_[static_cast<std::size_t>(slot)];
+                for (int j = 0; j < n; ++j) {
+                    const Eigen::Vector3f& p = pool_[base + static_cast<std::size_t>(j)];
                     const float d = (p - q).squaredNorm();
                     if (d > r2 || (count == k && d >= best_d[static_cast<std::size_t>(k - 1)]))
                         continue;
@@ -72,27 +151,40 @@ int VoxelMap::nearest(const Eigen::Vector3f& q, double radius, int k, Eigen::Vec
                         --i;
                     }
                     best_d[static_cast<std::size_t>(i)] = d;
-                    best_p[static_cast<std::size_t>(i)] = p;
+                    best_p[static_cast<std::size_t>(i)] = &p;
                 }
             }
         }
     }
     for (int i = 0; i < count; ++i)
-        out[i] = best_p[static_cast<std::size_t>(i)];
+        out[i] = *best_p[static_cast<std::size_t>(i)];
     return count;
+}
+
+std::size_t VoxelMap::bytes() const {
+    return table_.capacity() * sizeof(Entry) + pool_.capacity() * sizeof(Eigen::Vector3f) +
+           count_.capacity() * sizeof(std::uint16_t) + slot_key_.capacity() * sizeof(Key) +
+           free_slots_.capacity() * sizeof(std::int32_t);
 }
 
 PointCloud VoxelMap::points() const {
     PointCloud out;
     out.reserve(points_);
-    for (const auto& [key, bucket] : voxels_)
-        out.insert(out.end(), bucket.begin(), bucket.end());
+    for (std::size_t s = 0; s < count_.size(); ++s) {
+        const auto begin = pool_.begin() + static_cast<std::ptrdiff_t>(s) * max_points_;
+        out.insert(out.end(), begin, begin + count_[s]);
+    }
     return out;
 }
 
 void VoxelMap::clear() {
-    voxels_.clear();
-    points_ = 0;
+    table_.clear();
+    pool_.clear();
+    count_.clear();
+    slot_key_.clear();
+    free_slots_.clear();
+    points_ = voxels_ = 0;
+    rehash(1024);
 }
 
 }  // namespace kestrel::slam

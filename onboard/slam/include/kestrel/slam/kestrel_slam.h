@@ -25,6 +25,9 @@
 #include "kestrel/slam/slam.h"
 #include "kestrel/slam/voxel_map.h"
 
+#include <cstdint>
+#include <vector>
+
 namespace kestrel::slam {
 
 class KestrelSlam final : public SlamEngine {
@@ -34,10 +37,16 @@ class KestrelSlam final : public SlamEngine {
     SlamFix process(const ScanInput& input) override;
     std::size_t mapSize() const override { return map_.pointCount(); }
     PointCloud mapPoints() const override;
+    std::size_t mapBytes() const override { return map_.bytes(); }
     void reset() override;
     const VoxelMap& map() const { return map_; }
 
   private:
+    // A scan point's cached line/plane (step 4): unit normal and the neighbours' mean.
+    struct Match {
+        Eigen::Vector3d n, mean;
+        bool valid = false;
+    };
     SlamConfig config_;
     VoxelMap map_;
     bool started_ = false;
@@ -46,8 +55,12 @@ class KestrelSlam final : public SlamEngine {
     std::optional<Pose2D> last_odometry_;
     Eigen::Vector2d last_prune_ = Eigen::Vector2d::Zero();
     double matched_height_ = 0;  // m, height of the last scan that matched the map
-    double sse_ = 0;  // adaptive threshold statistics
+    double sse_ = 0;             // adaptive threshold statistics
     int samples_ = 0;
+    // Per-scan working buffers, kept to avoid allocating on every scan.
+    PointCloud body_, level_, src_, reg_, world_;
+    std::vector<Match> matches_;
+    std::vector<std::uint64_t> cells_;  // decimation scratch
 };
 
 // Decimation: the first point in every cell of `voxel` m (order kept).

@@ -49,7 +49,11 @@ struct ThesisConfig {
 
 // Parameters of mode `kestrel` (kestrel_slam.h explains each step).
 struct KestrelConfig {
-    double scan_voxel = 0.05;         // m; scan decimation: one point per cell of this size
+    double scan_voxel = 0.05;  // m; scan decimation: one point per cell of this size
+    // m; registration uses a coarser geometric subsample of the decimated scan: one point per
+    // cell of this size (0 = the scan_voxel cloud itself). The map still gets the scan_voxel
+    // cloud. See kestrel_slam.h for the measurements.
+    double register_voxel = 0;
     double map_voxel = 0.5;           // m; voxel hash map cell size (also the largest threshold)
     int max_points_per_voxel = 20;    // points kept per map voxel
     double min_point_spacing = 0.04;  // m; a new point this close to a voxel's point is not stored
@@ -73,6 +77,11 @@ struct KestrelConfig {
     int max_iterations = 30;              // Gauss-Newton cap
     double converged_translation = 1e-4;  // m; stop when the increment is below both
     double converged_yaw = 1e-5;          // rad
+    // m; the neighbour search and line/plane fits are redone only when the estimate has moved
+    // this much (x-y plus reference_range × yaw) since they were last done; in between,
+    // Gauss-Newton iterates on the cached lines/planes. Convergence counts only on fits made
+    // within a tenth of this of the final estimate. 0 = refit every iteration.
+    double reassociate_motion = 0;
     double prior_sigma_xy = 0;   // m; > 0: the motion prior also enters as a soft constraint
     double prior_sigma_yaw = 0;  // rad; > 0: likewise for yaw
     double degeneracy_threshold = 0.02;  // smallest eigenvalue of the normalised Hessian
@@ -122,7 +131,8 @@ struct SlamFix {
     bool accepted = false;    // false: the scan was skipped; the pose is the prior's
     bool inserted = false;    // the scan was added to the map
     std::size_t map_points = 0;
-    double time_ms = 0;  // wall time of process(), informational
+    double time_ms = 0;    // wall time of process(), informational
+    double insert_ms = 0;  // of which the map insertion (thesis: with the index rebuild)
 };
 
 class SlamEngine {
@@ -133,6 +143,9 @@ class SlamEngine {
     virtual SlamFix process(const ScanInput& input) = 0;
     virtual std::size_t mapSize() const = 0;   // points
     virtual PointCloud mapPoints() const = 0;  // world frame, a copy
+    // Heap bytes the map's own containers hold (points, hash table / kd-tree index), counted
+    // from their sizes and capacities — not the process's RSS. For memory reports.
+    virtual std::size_t mapBytes() const = 0;
     // Forget the map and the pose; the next scan starts a new map (Table 5.2: "a new map").
     virtual void reset() = 0;
 };

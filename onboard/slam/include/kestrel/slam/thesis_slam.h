@@ -31,6 +31,7 @@ class ThesisSlam final : public SlamEngine {
     SlamFix process(const ScanInput& input) override;
     std::size_t mapSize() const override;
     PointCloud mapPoints() const override;
+    std::size_t mapBytes() const override;  // the world cloud + FLANN's usedMemory()
     void reset() override;
 
   private:

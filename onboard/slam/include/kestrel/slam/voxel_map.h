@@ -1,25 +1,28 @@
-// The kestrel engine's map: a voxel hash map (std::unordered_map from integer voxel keys to small
-// point buckets).
+// The kestrel engine's map: a voxel hash map — an open-addressing hash table (linear probing,
+// power-of-two size) from integer voxel keys to fixed-size point buckets in one flat pool.
 //
 // Bounds (why per-scan cost and memory do not grow with the map):
 //   - a voxel keeps at most max_points points, none closer than min_spacing to another;
 //   - removeFarFrom() drops every voxel whose centre is farther than a radius from the vehicle;
-//   - a nearest-neighbour query looks at the 3×3×3 voxels around the query only, so it costs at
-//     most 27·max_points distance tests, whatever the map's size.
+//   - a nearest-neighbour query visits only the voxels its search ball touches (at most 2 per
+//     axis, since radius ≤ voxel size; 3 × 3 × 3 is the hard limit), so it costs at most
+//     8·max_points distance tests plus ≤ 8 hash probes, whatever the map's size.
 // So the map holds at most max_points × (voxels on surfaces within the radius) points. For the
 // 125 m chimney (inner radius 7.5 m, 0.5 m voxels, 40 m radius, 20 points per voxel): the wall
 // within ±40 m of the vehicle is 2π·7.5 m × 80 m ≈ 3770 m², ≈ 15 000 voxels of 0.25 m² face
 // (a wall cuts up to ~2 voxels deep: ≤ 30 000), so ≤ 600 000 points ≈ 7 MB of floats plus the
 // hash table, however long the flight — and the same above 40 m, where old voxels are dropped.
 //
-// Units: metres, world frame. Not thread-safe.
+// Why not std::unordered_map (the first version): measured on the ACES log, its node-based
+// lookups were 21 % and the 27-voxel search 50 % of the kestrel engine's time (perf).
+//
+// Units: metres, world frame. Not thread-safe. No allocation once the table and the pool have
+// grown to the map's working size (slots of removed voxels are reused).
 #pragma once
 
 #include <Eigen/Core>
-#include <array>
 #include <cstddef>
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 #include "kestrel/slam/projection.h"
@@ -34,13 +37,15 @@ class VoxelMap {
     void insert(const PointCloud& points);
     // Removes every voxel whose centre is farther than `radius` from `centre`.
     void removeFarFrom(const Eigen::Vector3d& centre, double radius);
-    // Up to k nearest stored points within `radius` (≤ voxel_size) of q, nearest first, written
-    // to out[0..k); returns how many.
+    // Up to k (≤ 16) nearest stored points within `radius` (≤ voxel_size) of q, nearest first,
+    // written to out[0..k); returns how many.
     int nearest(const Eigen::Vector3f& q, double radius, int k, Eigen::Vector3f* out) const;
 
     std::size_t pointCount() const { return points_; }
-    std::size_t voxelCount() const { return voxels_.size(); }
+    std::size_t voxelCount() const { return voxels_; }
     double voxelSize() const { return size_; }
+    // Heap bytes of the table and the point pool (capacity, not just what is used).
+    std::size_t bytes() const;
     PointCloud points() const;
     void clear();
 
@@ -49,21 +54,34 @@ class VoxelMap {
         std::int32_t x, y, z;
         bool operator==(const Key&) const = default;
     };
-    struct KeyHash {
-        std::size_t operator()(const Key& k) const {
-            return (static_cast<std::size_t>(k.x) * 73856093u) ^
-                   (static_cast<std::size_t>(k.y) * 19349669u) ^
-                   (static_cast<std::size_t>(k.z) * 83492791u);
-        }
+    // A table entry: the key and the voxel's bucket (kEmpty: never used, kGone: removed).
+    struct Entry {
+        Key key;
+        std::int32_t slot;
     };
+    static constexpr std::int32_t kEmpty = -1;
+    static constexpr std::int32_t kGone = -2;
+
     Key keyOf(const Eigen::Vector3f& p) const;
+    static std::size_t hash(const Key& k);
+    // The bucket of `k`, or -1.
+    std::int32_t find(const Key& k) const;
+    // The bucket of `k`, created when missing.
+    std::int32_t findOrCreate(const Key& k);
+    void rehash(std::size_t capacity);
 
     double size_;
-    double inv_size_;
+    float inv_size_;
     int max_points_;
     float min_spacing2_;
     std::size_t points_ = 0;
-    std::unordered_map<Key, std::vector<Eigen::Vector3f>, KeyHash> voxels_;
+    std::size_t voxels_ = 0;
+    std::size_t used_entries_ = 0;       // live + removed entries (probe chains)
+    std::vector<Entry> table_;           // size: a power of two
+    std::vector<Eigen::Vector3f> pool_;  // slot s holds pool_[s·max_points, +count_[s])
+    std::vector<std::uint16_t> count_;   // points per slot
+    std::vector<Key> slot_key_;          // the key of each slot (for removal and points())
+    std::vector<std::int32_t> free_slots_;
 };
 
 }  // namespace kestrel::slam
