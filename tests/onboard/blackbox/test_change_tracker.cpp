@@ -9,12 +9,13 @@ namespace bb = kestrel::protocol::blackbox;
 TEST(BlackboxChangeTracker, OneEventPerChangeWithOldAndNewValues) {
     ChangeTracker tracker;
     std::vector<bb::EventRecord> events;
+    // A C string is a value, not a flag.
     EXPECT_TRUE(tracker.observe(0.0, "state", "flight_state", "landed", events));
     EXPECT_FALSE(tracker.observe(0.01, "state", "flight_state", "landed", events));
     EXPECT_TRUE(tracker.observe(0.5, "state", "flight_state", "takeoff", events));
-    EXPECT_TRUE(tracker.observe(0.5, "failsafe", "imu_lost", false, events));
-    EXPECT_FALSE(tracker.observe(0.6, "failsafe", "imu_lost", false, events));
-    EXPECT_TRUE(tracker.observe(0.7, "failsafe", "imu_lost", true, events));
+    EXPECT_TRUE(tracker.observeFlag(0.5, "failsafe", "imu_lost", false, events));
+    EXPECT_FALSE(tracker.observeFlag(0.6, "failsafe", "imu_lost", false, events));
+    EXPECT_TRUE(tracker.observeFlag(0.7, "failsafe", "imu_lost", true, events));
     // Same name, another kind: its own state.
     EXPECT_TRUE(tracker.observe(0.7, "state", "imu_lost", "x", events));
     ASSERT_EQ(events.size(), 5u);

@@ -30,8 +30,9 @@ class ChangeTracker {
         out.push_back(protocol::blackbox::EventRecord{t, kind, name, std::move(detail)});
         return true;
     }
-    bool observe(double t, const std::string& kind, const std::string& name, bool value,
-                 std::vector<protocol::blackbox::EventRecord>& out) {
+    // A flag: "on" / "off". (Its own name: a const char* value would bind to a bool overload.)
+    bool observeFlag(double t, const std::string& kind, const std::string& name, bool value,
+                     std::vector<protocol::blackbox::EventRecord>& out) {
         return observe(t, kind, name, std::string(value ? "on" : "off"), out);
     }
 
