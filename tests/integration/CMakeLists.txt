@@ -14,3 +14,14 @@ target_compile_definitions(test_integration_onboard
     PRIVATE KESTREL_ONBOARD_BINARY="$<TARGET_FILE:kestrel-onboard>"
             KESTREL_TEST_MISSION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/missions")
 add_dependencies(test_integration_onboard kestrel-onboard)
+
+# The black box in the real daemon: kill -9 mid-flight, unwritable folder, full disk, download
+# over RLLC (LOG). Flies at --speed 1 (the download at 4), ≈ 20 s in all.
+find_package(OpenSSL REQUIRED)
+kestrel_add_gtest(test_integration_blackbox
+    SOURCES test_blackbox_flight.cpp
+    LIBS kestrel_rllc_test_client kestrel::blackbox_format OpenSSL::Crypto Threads::Threads
+    TIMEOUT 180)
+target_compile_definitions(test_integration_blackbox
+    PRIVATE KESTREL_ONBOARD_BINARY="$<TARGET_FILE:kestrel-onboard>")
+add_dependencies(test_integration_blackbox kestrel-onboard)

@@ -1,0 +1,363 @@
+// The black box in the real kestrel-onboard --sim: kill -9 mid-flight (the log opens and holds the
+// records up to ≤ 200 ms before the kill), an unwritable --blackbox folder and a full disk (a
+// Fatal MSG, the flight goes on), and the log downloaded over RLLC (LOG list/get/sum) and opened.
+#include <grp.h>
+#include <openssl/sha.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <thread>
+
+#include "daemon_process.h"
+#include "kestrel/protocol/blackbox/log_format.h"
+#include "kestrel/protocol/blackbox/log_reader.h"
+#include "kestrel/protocol/key_file.h"
+#include "kestrel/protocol/message.h"
+#include "kestrel/protocol/stream_codec.h"
+#include "kestrel/protocol/telemetry.h"
+#include "rllc_test_client.h"
+
+namespace kestrel::testing {
+namespace {
+
+namespace fs = std::filesystem;
+namespace bb = protocol::blackbox;
+using Wall = std::chrono::steady_clock;
+
+constexpr const char* kBinary = KESTREL_ONBOARD_BINARY;
+constexpr uid_t kNobody = 65534;
+
+double seconds(Wall::time_point a, Wall::time_point b) {
+    return std::chrono::duration<double>(b - a).count();
+}
+
+class TempDir {
+  public:
+    TempDir() {
+        const char* base = std::getenv("TMPDIR");
+        std::string pattern = std::string(base ? base : "/tmp") + "/kestrel-bb-XXXXXX";
+        if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
+        path_ = pattern;
+    }
+    ~TempDir() {
+        std::error_code ec;
+        fs::remove_all(path_, ec);
+    }
+    std::string file(const std::string& name) const { return (path_ / name).string(); }
+    const fs::path& path() const { return path_; }
+
+  private:
+    fs::path path_;
+};
+
+// The one log (*.kbb) in `dir`, or "" when there is none.
+std::string findLog(const std::string& dir) {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir, ec)) {
+        if (e.path().extension() == ".kbb") return e.path().string();
+    }
+    return {};
+}
+
+class BlackboxFlight : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        key = rllc::makeRandomKey();
+        const auto written = rllc::writeKeyFile(dir.file("rllc.key"), key);
+        ASSERT_TRUE(written.ok) << written.error;
+    }
+    void TearDown() override { daemon.reset(); }
+
+    // Starts `program prefix...` with the key, the port, the simulator and --speed `speed`.
+    void start(const std::string& program, std::vector<std::string> prefix,
+               const std::string& key_file, const std::string& blackbox,
+               const std::string& speed = "1") {
+        std::vector<std::string> args = std::move(prefix);
+        for (const std::string& a :
+             {std::string("--listen"), std::string("127.0.0.1:0"), std::string("--key-file"),
+              key_file, std::string("--blackbox"), blackbox, std::string("--sim"),
+              std::string("arena"), std::string("--speed"), speed})
+            args.push_back(a);
+        daemon = std::make_unique<DaemonProcess>();
+        ASSERT_TRUE(daemon->start(program, args, dir.file("stderr.txt")));
+        const auto p = daemon->waitForListening(15.0);
+        ASSERT_TRUE(p) << "no listening line; stderr: " << daemon->stderrText();
+        port = *p;
+    }
+
+    std::unique_ptr<RllcTestClient> pilot() {
+        auto c = std::make_unique<RllcTestClient>();
+        EXPECT_TRUE(c->connect(port));
+        const auto login = c->login(key);
+        EXPECT_TRUE(login.ok) << login.error;
+        return c;
+    }
+
+    // TAKEOFF, retried while the stack waits for its first sensor data / pre-flight checks.
+    static void takeOff(RllcTestClient& c) {
+        std::optional<std::string> reply;
+        for (int i = 0; i < 100; ++i) {
+            ASSERT_TRUE(c.sendLine("TAKEOFF 1.0"));
+            reply = c.readReply();
+            ASSERT_TRUE(reply);
+            if (*reply == "OK TAKEOFF") return;
+            std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        }
+        FAIL() << "TAKEOFF refused: " << *reply;
+    }
+
+    // Reads lines for up to `timeout_s` until the TEL ground-truth height reaches `z`.
+    static double climbTo(RllcTestClient& c, double z, double timeout_s) {
+        double gt_z = 0;
+        const auto end = Wall::now() + std::chrono::duration<double>(timeout_s);
+        while (Wall::now() < end && gt_z < z) {
+            const auto line = c.readLine(1.0);
+            if (!line || line->rfind("TEL ", 0) != 0) continue;
+            const auto tel = rllc::telemetryFromMessage(*rllc::parseLine(*line).message, nullptr);
+            if (tel) gt_z = tel->extra.number("gt_z").value_or(0);
+        }
+        return gt_z;
+    }
+
+    // Every MSG seen so far (skipped by readReply or read directly) with this prefix.
+    static bool sawMsg(RllcTestClient& c, const std::string& prefix, double timeout_s) {
+        for (const auto& m : c.skippedMsg())
+            if (m.rfind(prefix, 0) == 0) return true;
+        const auto end = Wall::now() + std::chrono::duration<double>(timeout_s);
+        while (Wall::now() < end) {
+            const auto line = c.readLine(0.5);
+            if (line && line->rfind(prefix, 0) == 0) return true;
+        }
+        return false;
+    }
+
+    TempDir dir;
+    std::string key;
+    std::unique_ptr<DaemonProcess> daemon;
+    std::uint16_t port = 0;
+};
+
+TEST_F(BlackboxFlight, KillNineMidFlightKeepsTheRecordsUpTo200msBeforeTheKill) {
+    const std::string logs = dir.file("blackbox");
+    start(kBinary, {}, dir.file("rllc.key"), logs);
+    auto c = pilot();
+    ASSERT_TRUE(c->sendLine("STREAM scan on"));
+    ASSERT_EQ(c->readReply(), "OK STREAM scan on");
+    ASSERT_TRUE(c->sendLine("STREAM map on"));
+    ASSERT_EQ(c->readReply(), "OK STREAM map on");
+    takeOff(*c);
+    // Airborne for ≈ 3 s, then PING k back to back (each answered before the next): the daemon
+    // records "in PING k" at its clock when it reads it. The kill comes right after a PONG.
+    const auto fly_until = Wall::now() + std::chrono::seconds(3);
+    while (Wall::now() < fly_until)
+        c->readLine(0.2);
+    std::map<int, Wall::time_point> sent, answered;
+    for (int k = 0; k < 40; ++k) {
+        sent[k] = Wall::now();
+        ASSERT_TRUE(c->sendLine("PING " + std::to_string(k)));
+        ASSERT_EQ(c->readReply(), "PONG " + std::to_string(k));
+        answered[k] = Wall::now();
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    const int last = 39;
+    daemon->signal(SIGKILL);
+    const auto killed = Wall::now();
+    ASSERT_EQ(daemon->waitForExit(5.0), -SIGKILL);
+
+    const std::string path = findLog(logs);
+    ASSERT_FALSE(path.empty()) << "no log in " << logs;
+    std::string error;
+    auto log = bb::LogReader::open(path, &error);
+    ASSERT_TRUE(log) << error;
+    EXPECT_FALSE(log->endedCleanly());  // no end marker: it was killed
+    // The newest PING the log holds.
+    int newest = -1;
+    double newest_t = 0;
+    std::uint64_t rllc_bytes = 0, tel_lines = 0, stream_lines = 0;
+    const auto rllc = log->read<bb::RllcRecord>();
+    for (const auto& r : rllc) {
+        rllc_bytes += r.line.size() + 1;
+        if (r.direction == "out" && r.line.rfind("TEL ", 0) == 0) ++tel_lines;
+        if (r.direction == "out" && (r.line.rfind("SCAN ", 0) == 0 || r.line.rfind("MAP ", 0) == 0))
+            ++stream_lines;
+        if (r.direction != "in" || r.line.rfind("PING ", 0) != 0) continue;
+        const int k = std::stoi(r.line.substr(5));
+        if (k > newest) newest = k, newest_t = r.t;
+    }
+    ASSERT_GE(newest, 0) << "no PING in the log";
+    // The daemon read PING `newest` between its sending and its PONG; the kill came `lost`
+    // later at most (speed 1: the simulation clock the log uses follows the wall clock, or lags
+    // it under load, which only makes the real loss smaller).
+    const double lost_max = seconds(sent[newest], killed);
+    const double lost_min = seconds(answered[newest], killed);
+    std::printf(
+        "kill -9: newest PING in the log %d of %d; loss in [%.0f, %.0f] ms; last record "
+        "t = %.3f s, that PING t = %.3f s\n",
+        newest, last, 1e3 * lost_min, 1e3 * lost_max, log->lastTime(), newest_t);
+    EXPECT_LE(lost_max, 0.2);
+    EXPECT_GE(log->lastTime(), newest_t);
+    // The other streams too: sensors and the control law up to the same horizon.
+    EXPECT_GE(log->summary(bb::Stream::Imu).t_last, newest_t - 0.2);
+    EXPECT_GE(log->summary(bb::Stream::Lidar).t_last, newest_t - 0.2);
+    EXPECT_GT(log->summary(bb::Stream::Control).count, 0u);
+    EXPECT_GT(log->summary(bb::Stream::Event).count, 0u);
+
+    // Figures for BLACKBOX.md: what the RLLC lines (TEL, SCAN, MAP included) cost.
+    const double span = log->lastTime();
+    std::error_code ec;
+    const double wal = static_cast<double>(fs::file_size(bb::walPath(path), ec));
+    std::printf(
+        "flight %.1f s: %zu rllc records (%.0f/s; TEL %.0f/s, SCAN+MAP %.0f/s), "
+        "%.0f B/s of line text; log %.0f B/s on disk; %llu records in all (%.0f/s)\n",
+        span, rllc.size(), rllc.size() / span, tel_lines / span, stream_lines / span,
+        rllc_bytes / span, wal / span, static_cast<unsigned long long>(log->totalRecords()),
+        log->totalRecords() / span);
+}
+
+TEST_F(BlackboxFlight, UnwritableFolderGivesAFatalMessageAndTheVehicleStillFlies) {
+    // The daemon runs as `nobody` (when the test is root, root ignores permissions) and the log
+    // folder belongs to someone else, read-only.
+    const std::string ro = dir.file("readonly");
+    fs::create_directory(ro);
+    std::vector<std::string> prefix;
+    std::string program = kBinary, key_file = dir.file("rllc.key");
+    if (::geteuid() == 0) {
+        if (!fs::exists("/usr/bin/setpriv")) GTEST_SKIP() << "root without setpriv";
+        const std::string home = dir.file("nobody");
+        fs::create_directory(home);
+        key_file = home + "/rllc.key";
+        fs::copy_file(dir.file("rllc.key"), key_file);
+        ASSERT_EQ(::chown(home.c_str(), kNobody, kNobody), 0);
+        ASSERT_EQ(::chown(key_file.c_str(), kNobody, kNobody), 0);
+        ASSERT_EQ(::chmod(dir.path().c_str(), 0711), 0);
+        program = "/usr/bin/setpriv";
+        prefix = {"--reuid=65534", "--regid=65534", "--clear-groups", kBinary};
+    }
+    ASSERT_EQ(::chmod(ro.c_str(), 0555), 0);
+    start(program, prefix, key_file, ro + "/logs");
+    auto c = pilot();
+    EXPECT_TRUE(sawMsg(*c, "MSG fatal Blackbox recording stopped: black box: cannot create", 3.0));
+    takeOff(*c);
+    EXPECT_GE(climbTo(*c, 0.8, 20.0), 0.8);
+    ASSERT_TRUE(c->sendLine("LOG list"));  // the folder cannot be read either: a precise ERR
+    const auto reply = c->readReply();
+    ASSERT_TRUE(reply);
+    EXPECT_EQ(reply->rfind("ERR internal cannot read the black-box folder", 0), 0u) << *reply;
+    EXPECT_TRUE(findLog(ro + "/logs").empty());
+}
+
+TEST_F(BlackboxFlight, FullDiskStopsRecordingWithAFatalMessageAndTheVehicleStillFlies) {
+    // A file-size limit (RLIMIT_FSIZE, SIGXFSZ ignored) makes the log's writes fail with EFBIG
+    // after 600 KiB, as a full disk does with ENOSPC: SQLite reports it, the recorder stops.
+    const std::string logs = dir.file("blackbox");
+    start("/bin/sh", {"-c", "trap '' XFSZ; ulimit -f 600; exec \"$0\" \"$@\"", kBinary},
+          dir.file("rllc.key"), logs);
+    auto c = pilot();
+    takeOff(*c);
+    EXPECT_TRUE(sawMsg(*c, "MSG fatal Blackbox recording stopped:", 20.0));
+    EXPECT_GE(climbTo(*c, 0.8, 20.0), 0.8);  // flying on
+    ASSERT_TRUE(c->sendLine("PING still"));
+    EXPECT_EQ(c->readReply(), "PONG still");
+    daemon->signal(SIGTERM);
+    EXPECT_TRUE(daemon->waitForExit(10.0));
+    // What was committed before the error is a readable log.
+    const std::string path = findLog(logs);
+    ASSERT_FALSE(path.empty());
+    std::string error;
+    auto log = bb::LogReader::open(path, &error);
+    ASSERT_TRUE(log) << error;
+    EXPECT_FALSE(log->endedCleanly());
+    EXPECT_GT(log->summary(bb::Stream::Imu).count, 0u);
+}
+
+// One file of the log through LOG get (resuming from what is held) and LOG sum.
+std::string fetch(RllcTestClient& c, const std::string& name, std::uint64_t size) {
+    std::string bytes;
+    while (bytes.size() < size) {
+        // Up to the listed size: the file being recorded grows meanwhile.
+        const std::uint64_t want = std::min<std::uint64_t>(131072, size - bytes.size());
+        EXPECT_TRUE(c.sendLine("LOG get " + name + " " + std::to_string(bytes.size()) + " " +
+                               std::to_string(want)));
+        for (;;) {
+            const auto line = c.readReply();
+            EXPECT_TRUE(line);
+            if (!line) return bytes;
+            if (line->rfind("OK LOG get", 0) == 0) break;
+            const auto m = rllc::parseLine(*line);
+            EXPECT_TRUE(m.ok() && m.message->verb == "LOGDATA") << *line;
+            if (!m.ok() || m.message->verb != "LOGDATA") return bytes;
+            EXPECT_EQ(m.message->args[1], std::to_string(bytes.size()));
+            bytes += rllc::base64Decode(m.message->args[2]).value_or("");
+        }
+    }
+    return bytes;
+}
+
+TEST_F(BlackboxFlight, TheStationDownloadsTheLogOverRllcAndItOpens) {
+    const std::string logs = dir.file("blackbox");
+    start(kBinary, {}, dir.file("rllc.key"), logs, "4");
+    auto c = pilot();
+    takeOff(*c);
+    EXPECT_GE(climbTo(*c, 0.8, 20.0), 0.8);
+    ASSERT_TRUE(c->sendLine("LAND"));
+    ASSERT_EQ(c->readReply(), "OK LAND");
+    ASSERT_TRUE(c->sendLine("LOG list"));
+    std::vector<std::pair<std::string, std::uint64_t>> files;
+    for (;;) {
+        const auto line = c->readReply();
+        ASSERT_TRUE(line);
+        if (line->rfind("OK LOG list", 0) == 0) break;
+        std::istringstream in(*line);
+        std::string verb, name, state;
+        std::uint64_t size = 0;
+        in >> verb >> name >> size >> state;
+        ASSERT_EQ(verb, "LOGFILE");
+        EXPECT_EQ(state, "recording");
+        files.emplace_back(name, size);
+    }
+    ASSERT_EQ(files.size(), 2u);  // NAME.kbb and NAME.kbb-wal
+    TempDir local;
+    for (const auto& [name, size] : files) {
+        const std::string bytes = fetch(*c, name, size);
+        ASSERT_EQ(bytes.size(), size);
+        unsigned char md[SHA256_DIGEST_LENGTH];
+        SHA256(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(), md);
+        std::string hex;
+        for (unsigned char b : md) {
+            const char* d = "0123456789abcdef";
+            hex += d[b >> 4];
+            hex += d[b & 15];
+        }
+        std::string reply;
+        for (int i = 0; i < 100; ++i) {
+            ASSERT_TRUE(c->sendLine("LOG sum " + name + " 0 " + std::to_string(size)));
+            reply = c->readReply().value_or("");
+            if (reply.find("pending=") == std::string::npos) break;
+        }
+        EXPECT_EQ(reply, "OK LOG sum " + name + " " + std::to_string(size) + " sha256=" + hex);
+        std::ofstream(local.file(name), std::ios::binary) << bytes;
+    }
+    std::string error;
+    auto log = bb::LogReader::open(local.file(files[0].first), &error);
+    ASSERT_TRUE(log) << error;
+    EXPECT_GT(log->summary(bb::Stream::Imu).count, 100u);
+    EXPECT_GT(log->summary(bb::Stream::Rllc).count, 10u);
+    // The state history: the take-off is an event of its own.
+    std::string states;
+    for (const auto& e : log->read<bb::EventRecord>())
+        if (e.name == "flight_state") states += e.detail + "; ";
+    EXPECT_NE(states.find("landed -> takeoff"), std::string::npos) << states;
+}
+
+}  // namespace
+}  // namespace kestrel::testing
