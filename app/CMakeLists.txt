@@ -9,6 +9,7 @@ add_library(kestrel_station_core STATIC
     src/control_panel.cpp
     src/estop_guard.cpp
     src/flight_log_analysis.cpp
+    src/flight_log_menu.cpp
     src/gamepad.cpp
     src/gamepad_pilot.cpp
     src/gamepad_settings_dialog.cpp
@@ -17,6 +18,7 @@ add_library(kestrel_station_core STATIC
     src/inspector_window.cpp
     src/main_window.cpp
     src/map_feed.cpp
+    src/log_download.cpp
     src/mission_report.cpp
     src/options.cpp
     src/pilot_seat_controls.cpp
@@ -36,6 +38,7 @@ add_library(kestrel_station_core STATIC
     include/kestrel/station/control_panel.h
     include/kestrel/station/estop_guard.h
     include/kestrel/station/flight_log_analysis.h
+    include/kestrel/station/flight_log_menu.h
     include/kestrel/station/gamepad.h
     include/kestrel/station/gamepad_pilot.h
     include/kestrel/station/gamepad_settings_dialog.h
@@ -44,6 +47,7 @@ add_library(kestrel_station_core STATIC
     include/kestrel/station/inspector_window.h
     include/kestrel/station/link.h
     include/kestrel/station/main_window.h
+    include/kestrel/station/log_download.h
     include/kestrel/station/mission_report.h
     include/kestrel/station/options.h
     include/kestrel/station/pilot_seat_controls.h

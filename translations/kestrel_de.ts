@@ -47,6 +47,49 @@
     </message>
 </context>
 <context>
+    <name>kestrel::station::FlightLogMenu</name>
+    <message>
+        <source>&amp;Flight logs</source>
+        <translation>&amp;Flugprotokolle</translation>
+    </message>
+    <message>
+        <source>Mission &amp;report from a log…</source>
+        <translation>Missions&amp;bericht aus einem Protokoll…</translation>
+    </message>
+    <message>
+        <source>Figures, PDF and the Table 7.1 summary of a black-box log (.kbb)</source>
+        <translation>Grafiken, PDF und die Zusammenfassung nach Tabelle 7.1 eines Flugschreiber-Protokolls (.kbb)</translation>
+    </message>
+    <message>
+        <source>mission report: %1</source>
+        <translation>Missionsbericht: %1</translation>
+    </message>
+    <message>
+        <source>mission report of %1 written to %2 (flight %3 s, RMSE from target %4 m)</source>
+        <translation>Missionsbericht von %1 nach %2 geschrieben (Flug %3 s, RMSE zum Ziel %4 m)</translation>
+    </message>
+    <message>
+        <source>Open a flight log</source>
+        <translation>Flugprotokoll öffnen</translation>
+    </message>
+    <message>
+        <source>Kestrel flight logs (*.kbb)</source>
+        <translation>Kestrel-Flugprotokolle (*.kbb)</translation>
+    </message>
+    <message>
+        <source>Folder for the report</source>
+        <translation>Ordner für den Bericht</translation>
+    </message>
+    <message>
+        <source>Mission report</source>
+        <translation>Missionsbericht</translation>
+    </message>
+    <message>
+        <source>The report is in %1. Open the folder?</source>
+        <translation>Der Bericht liegt in %1. Ordner öffnen?</translation>
+    </message>
+</context>
+<context>
     <name>kestrel::station::Gamepad</name>
     <message>
         <source>game controller</source>

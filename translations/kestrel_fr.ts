@@ -47,6 +47,49 @@
     </message>
 </context>
 <context>
+    <name>kestrel::station::FlightLogMenu</name>
+    <message>
+        <source>&amp;Flight logs</source>
+        <translation>&amp;Journaux de vol</translation>
+    </message>
+    <message>
+        <source>Mission &amp;report from a log…</source>
+        <translation>&amp;Rapport de mission d’un journal…</translation>
+    </message>
+    <message>
+        <source>Figures, PDF and the Table 7.1 summary of a black-box log (.kbb)</source>
+        <translation>Figures, PDF et le résumé du tableau 7.1 d’un journal de la boîte noire (.kbb)</translation>
+    </message>
+    <message>
+        <source>mission report: %1</source>
+        <translation>rapport de mission : %1</translation>
+    </message>
+    <message>
+        <source>mission report of %1 written to %2 (flight %3 s, RMSE from target %4 m)</source>
+        <translation>rapport de mission de %1 écrit dans %2 (vol %3 s, RMSE par rapport à la cible %4 m)</translation>
+    </message>
+    <message>
+        <source>Open a flight log</source>
+        <translation>Ouvrir un journal de vol</translation>
+    </message>
+    <message>
+        <source>Kestrel flight logs (*.kbb)</source>
+        <translation>Journaux de vol Kestrel (*.kbb)</translation>
+    </message>
+    <message>
+        <source>Folder for the report</source>
+        <translation>Dossier du rapport</translation>
+    </message>
+    <message>
+        <source>Mission report</source>
+        <translation>Rapport de mission</translation>
+    </message>
+    <message>
+        <source>The report is in %1. Open the folder?</source>
+        <translation>Le rapport est dans %1. Ouvrir le dossier ?</translation>
+    </message>
+</context>
+<context>
     <name>kestrel::station::Gamepad</name>
     <message>
         <source>game controller</source>

@@ -1,5 +1,6 @@
 #include "kestrel/station/main_window.h"
 
+#include "kestrel/station/flight_log_menu.h"
 #include "kestrel/station/map_feed.h"
 #include "kestrel/station/pilot_seat_controls.h"
 
@@ -195,6 +196,11 @@ MainWindow::MainWindow(Link& link, QWidget* parent, MainWindowOptions options)
     inspector->setAttribute(Qt::WA_QuitOnClose, false);
     connect(this, &QObject::destroyed, inspector, [inspector] { delete inspector; });
     menuBar()->insertMenu(help_menu_->menuAction(), inspector->menu());
+    flight_logs_ = new FlightLogMenu(this);
+    menuBar()->insertMenu(help_menu_->menuAction(), flight_logs_->menu());
+    connect(flight_logs_, &FlightLogMenu::done, this, [this](bool ok, const QString& text) {
+        report(ok ? rllc::Level::Info : rllc::Level::Error, text);
+    });
 
     using widgets::RllcConsole;
     connect(&link_, &Link::lineReceived, this, [this](const QString& line) {
@@ -382,6 +388,7 @@ void MainWindow::retranslateUi() {
         a->setChecked(a->data().toString() == translations_->language());
     controls_->retranslateUi();
     seat_->retranslateUi();
+    if (flight_logs_) flight_logs_->retranslateUi();
     // Instruments that draw their texts while painting show the new language on the next paint.
     horizon_->update();
     lights_->update();

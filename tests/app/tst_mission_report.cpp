@@ -4,7 +4,10 @@
 #include <QImage>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QMenu>
+#include <QSignalSpy>
 #include <QTemporaryDir>
+#include <QWidget>
 #include <QtTest>
 
 #include <cmath>
@@ -12,6 +15,7 @@
 
 #include "kestrel/protocol/blackbox/log_writer.h"
 #include "kestrel/station/flight_log_analysis.h"
+#include "kestrel/station/flight_log_menu.h"
 #include "kestrel/station/mission_report.h"
 #include "kestrel/station/options.h"
 
@@ -198,6 +202,24 @@ class TestMissionReport : public QObject {
         QString werr;
         QVERIFY(!writeMissionReport(*a, junk + QStringLiteral("/sub"), {}, nullptr, &werr));
         QVERIFY2(werr.contains(QStringLiteral("junk.kbb/sub")), qPrintable(werr));
+    }
+
+    void menuWritesTheReportAndSaysWhere() {
+        QTemporaryDir dir;
+        QWidget window;
+        FlightLogMenu menu(&window);
+        QVERIFY(!menu.menu()->title().isEmpty());
+        QSignalSpy done(&menu, &FlightLogMenu::done);
+        const QString out = dir.path() + QStringLiteral("/menu-report");
+        QVERIFY(menu.writeReport(writeLog(dir.path()), out));
+        QCOMPARE(done.count(), 1);
+        QVERIFY(done.at(0).at(0).toBool());
+        QVERIFY(done.at(0).at(1).toString().contains(out));
+        QVERIFY(QFile::exists(out + QStringLiteral("/report.pdf")));
+        QVERIFY(!menu.writeReport(dir.path() + QStringLiteral("/absent.kbb"), out));
+        QCOMPARE(done.count(), 2);
+        QVERIFY(!done.at(1).at(0).toBool());
+        QVERIFY(done.at(1).at(1).toString().contains(QStringLiteral("absent.kbb")));
     }
 
     void commandLine() {

@@ -58,6 +58,7 @@ class Gamepad;
 class GamepadPilot;
 class StationControls;
 class PilotSeatControls;
+class FlightLogMenu;
 class TelemetryPanel;
 class Translations;
 
@@ -142,6 +143,7 @@ class MainWindow : public QMainWindow {
     QLabel* status_label_ = nullptr;
     StationControls* controls_ = nullptr;
     PilotSeatControls* seat_ = nullptr;
+    FlightLogMenu* flight_logs_ = nullptr;
     ControlPanel* control_panel_ = nullptr;
     CommandSender* sender_ = nullptr;
     class MapFeed* map_feed_ = nullptr;
