@@ -5,8 +5,9 @@
 #   slam/    scan projection, SLAM engines (thesis, kestrel), CARMEN parser, relation metric
 #   server/  RLLC server (Boost.Asio): sessions, roles, broadcast, command dispatch
 #   daemon/  kestrel-onboard's main and wiring
+#   cloud/   inspection clouds: PLY/PCD I/O and comparing two inspections (PCL, offline only)
 #   tool/    kestrel-tool, offline commands
-foreach(dir common sensors sim slam control mission blackbox server daemon tool)
+foreach(dir common sensors sim slam control mission blackbox cloud server daemon tool)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
         add_subdirectory(${dir})
     endif()

@@ -7,6 +7,10 @@ add_executable(kestrel-tool
     src/slam_eval.cpp
 )
 target_link_libraries(kestrel-tool PRIVATE kestrel::sim_env kestrel::slam)
+if(TARGET kestrel::cloud)  # kestrel-tool diff (onboard/cloud)
+    target_sources(kestrel-tool PRIVATE src/diff_command.cpp)
+    target_link_libraries(kestrel-tool PRIVATE kestrel::cloud)
+endif()
 set_target_properties(kestrel-tool PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 kestrel_warnings(kestrel-tool)
 install(TARGETS kestrel-tool RUNTIME DESTINATION bin)

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "command.h"
+#include "diff_command.h"
 #include "export.h"
 #include "slam_eval.h"
 
@@ -14,6 +15,8 @@ namespace {
 using kestrel::tool::Command;
 
 const Command kCommands[] = {
+    {"diff", "compare two inspection clouds: aligned changes, clustered", kestrel::tool::kDiffUsage,
+     kestrel::tool::runDiff},
     {"export", "write a black-box log as one CSV file per stream", kestrel::tool::kExportUsage,
      kestrel::tool::runExport},
     {"log-info", "print a black-box log's header, streams and damage", kestrel::tool::kLogInfoUsage,

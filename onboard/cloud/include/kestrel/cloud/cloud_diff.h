@@ -1,0 +1,65 @@
+// Comparing two inspections of the same place (issue 8 §5): cloud B (the newer) is aligned onto
+// cloud A (the reference) — an automatic initial alignment, then ICP — and the differences beyond
+// a threshold are found and grouped:
+//   - appeared:    points of B (in A's frame) with no point of A within `threshold_m`;
+//   - disappeared: points of A with no point of B (aligned) within `threshold_m`.
+// Candidates come from PCL's octree change detector (voxels of `threshold_m` occupied in one cloud
+// and not the other), confirmed by an exact nearest-neighbour distance, so a surface sampled
+// differently in the two flights does not count as a change. Each set is clustered (Euclidean
+// clustering); a moved object shows as one disappeared cluster where it was and one appeared
+// cluster where it is now.
+//
+// Automatic initial alignment: candidate starts are identity and "centroid onto centroid", each
+// turned by 0°, 90°, 180° and 270° about z (the clouds share the vertical: both are gravity
+// aligned); a coarse ICP from each (clouds voxel-filtered to 2·icp_voxel_m), scored by the share
+// of B's points that land near A — the best wins, and a start that puts 80 % of B near A ends
+// the search. A fine ICP (icp_voxel_m, correspondences within 3·threshold) refines it. Units:
+// metres, A's frame. Pure computation, any thread; seconds for ~10⁵ points.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "kestrel/cloud/cloud_io.h"
+
+namespace kestrel::cloud {
+
+struct DiffConfig {
+    double threshold_m = 0.10;              // a change is farther than this from the other cloud
+    bool align = true;                      // false: compare as given (clouds already registered)
+    double icp_voxel_m = 0.10;              // both clouds are voxel-filtered to this for ICP only
+    double icp_max_correspondence_m = 1.0;  // coarse ICP pass; the fine one uses 3·threshold
+    int icp_iterations = 60;                // per pass
+    double cluster_tolerance_m = 0.0;  // neighbours within this join a cluster; 0: 3·threshold
+    int min_cluster_points = 15;       // smaller groups are noise, not reported as clusters
+};
+
+enum class ChangeKind { Appeared, Disappeared };
+const char* toString(ChangeKind kind);
+
+struct ChangeCluster {
+    ChangeKind kind = ChangeKind::Appeared;
+    std::size_t points = 0;
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    Eigen::Vector3d min = Eigen::Vector3d::Zero(), max = Eigen::Vector3d::Zero();  // bounds
+    Eigen::Vector3d size() const { return max - min; }
+};
+
+struct DiffResult {
+    Eigen::Matrix4d b_to_a = Eigen::Matrix4d::Identity();  // applied to B
+    double fitness_m2 = 0;  // ICP's mean squared correspondence distance after alignment
+    bool converged = true;
+    Points appeared;     // in A's frame
+    Points disappeared;  // in A's frame
+    // Clusters, largest first; points in no cluster (noise) stay in appeared / disappeared.
+    std::vector<ChangeCluster> clusters;
+};
+
+// nullopt with *error for an empty cloud or a non-positive threshold; a failed ICP is not an error
+// (converged = false: the differences are then those of the best start found).
+std::optional<DiffResult> diffClouds(const Points& a, const Points& b, const DiffConfig& config,
+                                     std::string* error);
+
+}  // namespace kestrel::cloud

@@ -1,0 +1,149 @@
+#include "diff_command.h"
+
+#include <cstdio>
+#include <ostream>
+#include <string>
+
+#include "arguments.h"
+#include "kestrel/cloud/cloud_diff.h"
+
+namespace kestrel::tool {
+
+const char* const kDiffUsage =
+    "usage: kestrel-tool diff A B -o OUT [--threshold M] [--no-align] [--json]\n"
+    "\n"
+    "Compares two clouds of the same place from different inspections (PLY or PCD). B is\n"
+    "aligned onto A (automatic initial alignment, then ICP), then every point farther than the\n"
+    "threshold from the other cloud is a change: 'appeared' (in B, not in A) or 'disappeared'\n"
+    "(in A, not in B), grouped into clusters (Euclidean clustering) with size and centroid.\n"
+    "\n"
+    "  -o OUT          the differences, .ply or .pcd: x y z label (1 appeared, 2 disappeared),\n"
+    "                  in A's frame\n"
+    "  --threshold M   metres (default 0.10)\n"
+    "  --no-align      the clouds are already in one frame: compare as given\n"
+    "  --json          print one JSON object instead of the table: transform (B to A, 4x4 row\n"
+    "                  major), fitness_m2, converged, appeared_points, disappeared_points,\n"
+    "                  clusters [{kind, points, centroid [x,y,z], size [x,y,z], min, max}]\n";
+
+namespace {
+
+std::string vec(const Eigen::Vector3d& v) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "[%.3f, %.3f, %.3f]", v.x(), v.y(), v.z());
+    return buf;
+}
+
+void printJson(std::ostream& out, const cloud::DiffResult& r) {
+    char buf[64];
+    out << "{\"transform\": [";
+    for (int i = 0; i < 16; ++i) {
+        std::snprintf(buf, sizeof buf, "%s%.9g", i ? ", " : "", r.b_to_a(i / 4, i % 4));
+        out << buf;
+    }
+    std::snprintf(buf, sizeof buf, "%.9g", r.fitness_m2);
+    out << "], \"fitness_m2\": " << buf << ", \"converged\": " << (r.converged ? "true" : "false")
+        << ", \"appeared_points\": " << r.appeared.size()
+        << ", \"disappeared_points\": " << r.disappeared.size() << ", \"clusters\": [";
+    for (std::size_t i = 0; i < r.clusters.size(); ++i) {
+        const auto& c = r.clusters[i];
+        out << (i ? ", " : "") << "{\"kind\": \"" << cloud::toString(c.kind)
+            << "\", \"points\": " << c.points << ", \"centroid\": " << vec(c.centroid)
+            << ", \"size\": " << vec(c.size()) << ", \"min\": " << vec(c.min)
+            << ", \"max\": " << vec(c.max) << "}";
+    }
+    out << "]}\n";
+}
+
+void printTable(std::ostream& out, const cloud::DiffResult& r) {
+    char buf[200];
+    const Eigen::Matrix3d R = r.b_to_a.topLeftCorner<3, 3>();
+    const double yaw = std::atan2(R(1, 0), R(0, 0)) * 180 / 3.14159265358979323846;
+    std::snprintf(buf, sizeof buf,
+                  "alignment: B→A translation %s m, yaw %.2f deg, fitness %.4g m^2%s\n",
+                  vec(r.b_to_a.topRightCorner<3, 1>()).c_str(), yaw, r.fitness_m2,
+                  r.converged ? "" : " (ICP did not converge)");
+    out << buf;
+    out << "appeared points: " << r.appeared.size()
+        << ", disappeared points: " << r.disappeared.size() << ", clusters: " << r.clusters.size()
+        << "\n";
+    if (r.clusters.empty()) return;
+    out << "  #  kind         points  centroid x      y      z (m)   size x     y     z (m)\n";
+    for (std::size_t i = 0; i < r.clusters.size(); ++i) {
+        const auto& c = r.clusters[i];
+        const Eigen::Vector3d s = c.size();
+        std::snprintf(buf, sizeof buf, "%3zu  %-11s %7zu  %8.2f %6.2f %6.2f   %6.2f %5.2f %5.2f\n",
+                      i + 1, cloud::toString(c.kind), c.points, c.centroid.x(), c.centroid.y(),
+                      c.centroid.z(), s.x(), s.y(), s.z());
+        out << buf;
+    }
+}
+
+}  // namespace
+
+int runDiff(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+    std::vector<std::string> inputs;
+    std::string output;
+    bool json = false;
+    cloud::DiffConfig cfg;
+    try {
+        for (std::size_t i = 0; i < args.size(); ++i) {
+            const std::string& a = args[i];
+            auto value = [&]() -> const std::string& {
+                if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
+                return args[++i];
+            };
+            if (a == "-o" || a == "--output") {
+                output = value();
+            } else if (a == "--threshold") {
+                cfg.threshold_m = parseDouble(value(), "--threshold");
+                if (!(cfg.threshold_m > 0)) throw UsageError("--threshold must be positive");
+            } else if (a == "--no-align") {
+                cfg.align = false;
+            } else if (a == "--json") {
+                json = true;
+            } else if (!a.empty() && a[0] == '-') {
+                throw UsageError("unknown option '" + a + "'");
+            } else {
+                inputs.push_back(a);
+            }
+        }
+        if (inputs.size() != 2) throw UsageError("expected two clouds, A and B");
+        if (output.empty()) throw UsageError("-o OUT is required");
+    } catch (const UsageError& e) {
+        err << "kestrel-tool diff: " << e.what() << "\n" << kDiffUsage;
+        return 2;
+    }
+
+    std::string error;
+    const auto a = cloud::loadCloud(inputs[0], &error);
+    if (!a) {
+        err << "kestrel-tool diff: " << error << "\n";
+        return 1;
+    }
+    const auto b = cloud::loadCloud(inputs[1], &error);
+    if (!b) {
+        err << "kestrel-tool diff: " << error << "\n";
+        return 1;
+    }
+    const auto result = cloud::diffClouds(*a, *b, cfg, &error);
+    if (!result) {
+        err << "kestrel-tool diff: " << error << "\n";
+        return 1;
+    }
+    cloud::Points pts = result->appeared;
+    pts.insert(pts.end(), result->disappeared.begin(), result->disappeared.end());
+    std::vector<std::uint32_t> labels(result->appeared.size(), 1);
+    labels.resize(pts.size(), 2);
+    if (!cloud::saveLabelledCloud(output, pts, labels, &error)) {
+        err << "kestrel-tool diff: " << error << "\n";
+        return 1;
+    }
+    if (json) {
+        printJson(out, *result);
+    } else {
+        printTable(out, *result);
+    }
+    return 0;
+}
+
+}  // namespace kestrel::tool

@@ -1,0 +1,17 @@
+// `kestrel-tool diff A B -o OUT [--threshold m] [--no-align] [--json]`: compares two inspection
+// clouds (kestrel/cloud/cloud_diff.h) and writes the differences to OUT (.ply or .pcd, PCL's
+// PointXYZL: label 1 = appeared, 2 = disappeared, in A's frame), then prints the cluster list —
+// or, with --json, one JSON object. Exit 0 when compared (with or without changes), 1 when a
+// cloud cannot be read or OUT written, 2 on bad usage.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace kestrel::tool {
+
+int runDiff(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+extern const char* const kDiffUsage;
+
+}  // namespace kestrel::tool

@@ -1,0 +1,88 @@
+// `kestrel-tool diff` end to end on files: the scenario pair written as PLY and PCD, compared; the
+// JSON lists the three changes, the output file holds the labelled difference points; usage and
+// input errors give exit codes 2 and 1 with a message.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <sstream>
+
+#include "box_sampler.h"
+#include "diff_command.h"
+#include "kestrel/cloud/cloud_io.h"
+
+using namespace kestrel;
+
+namespace {
+
+const std::string kData = KESTREL_CLOUD_TEST_DATA;
+
+cloud::Points sample(const std::string& name, unsigned seed) {
+    std::string error;
+    const auto s = sim::loadScenario(kData + "/" + name, &error);
+    EXPECT_TRUE(s) << error;
+    return s ? test::sampleBoxes(*s, 0.06, seed) : cloud::Points{};
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+    std::size_t n = 0;
+    for (auto p = text.find(what); p != std::string::npos; p = text.find(what, p + 1))
+        ++n;
+    return n;
+}
+
+class DiffCommand : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        dir_ = std::filesystem::temp_directory_path() /
+               ("kestrel_diff_cmd_" +
+                std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+        std::filesystem::create_directories(dir_);
+    }
+    void TearDown() override { std::filesystem::remove_all(dir_); }
+    std::string path(const std::string& name) const { return (dir_ / name).string(); }
+    std::filesystem::path dir_;
+};
+
+}  // namespace
+
+TEST_F(DiffCommand, ComparesTwoFilesAndWritesLabelledDifferences) {
+    std::string error;
+    const cloud::Points a = sample("storeroom_before.scn", 11);
+    const cloud::Points b = test::moved(sample("storeroom_after.scn", 12), 0.05, {0.3, 0.2, 0});
+    ASSERT_TRUE(
+        cloud::saveLabelledCloud(path("a.ply"), a, std::vector<std::uint32_t>(a.size()), &error));
+    ASSERT_TRUE(
+        cloud::saveLabelledCloud(path("b.pcd"), b, std::vector<std::uint32_t>(b.size()), &error));
+    std::ostringstream out, err;
+    const int rc = tool::runDiff(
+        {path("a.ply"), path("b.pcd"), "-o", path("d.ply"), "--json", "--threshold", "0.1"}, out,
+        err);
+    ASSERT_EQ(rc, 0) << err.str();
+    const std::string json = out.str();
+    EXPECT_EQ(json.front(), '{');
+    EXPECT_EQ(count(json, "\"kind\": \"appeared\""), 1u) << json;
+    EXPECT_EQ(count(json, "\"kind\": \"disappeared\""), 2u) << json;
+    EXPECT_NE(json.find("\"converged\": true"), std::string::npos);
+    const auto d = cloud::loadCloud(path("d.ply"), &error);
+    ASSERT_TRUE(d) << error;
+    EXPECT_GT(d->size(), 100u);
+
+    // The table form names the same clusters.
+    std::ostringstream table;
+    ASSERT_EQ(tool::runDiff({path("a.ply"), path("b.pcd"), "-o", path("d.pcd")}, table, err), 0);
+    EXPECT_EQ(count(table.str(), "  appeared "), 1u) << table.str();  // table rows
+    EXPECT_EQ(count(table.str(), "  disappeared "), 2u) << table.str();
+}
+
+TEST_F(DiffCommand, UsageAndInputErrors) {
+    std::ostringstream out, err;
+    EXPECT_EQ(tool::runDiff({"a.ply"}, out, err), 2);
+    EXPECT_NE(err.str().find("two clouds"), std::string::npos);
+    EXPECT_EQ(tool::runDiff({"a.ply", "b.ply"}, out, err), 2);  // no -o
+    EXPECT_EQ(tool::runDiff({"a.ply", "b.ply", "-o", "d.ply", "--threshold", "-1"}, out, err), 2);
+    EXPECT_EQ(tool::runDiff({"a.ply", "b.ply", "-o", "d.ply", "--frobnicate"}, out, err), 2);
+    err.str("");
+    EXPECT_EQ(tool::runDiff({path("none.ply"), path("none2.ply"), "-o", path("d.ply")}, out, err),
+              1);
+    EXPECT_NE(err.str().find("none.ply: no such file"), std::string::npos) << err.str();
+}
