@@ -39,6 +39,13 @@ if(TARGET kestrel-onboard)
     kestrel_add_app_test(app_station_e2e tst_station_e2e.cpp)
     add_dependencies(app_station_e2e kestrel-onboard)
     set_tests_properties(app_station_e2e PROPERTIES TIMEOUT 150)
+
+    # The log download (RLLC LOG) against the real daemon and a scripted double.
+    kestrel_add_app_test(app_log_download tst_log_download.cpp recording_link.h)
+    add_dependencies(app_log_download kestrel-onboard)
+    target_link_libraries(app_log_download PRIVATE kestrel::blackbox_format)
+    target_compile_definitions(app_log_download PRIVATE
+        KESTREL_ONBOARD_PATH="$<TARGET_FILE:kestrel-onboard>")
     target_compile_definitions(app_station_e2e PRIVATE
         KESTREL_ONBOARD_PATH="$<TARGET_FILE:kestrel-onboard>")
 
