@@ -6,6 +6,11 @@ if(TARGET kestrel-station)
     add_test(NAME linkage.station_has_no_qt5
              COMMAND ${check} $<TARGET_FILE:kestrel-station> "libQt5" "libQt6Widgets")
 endif()
+if(TARGET kestrel-station)
+    # PCL stays out of the station (it drags in Qt 5); the 3D view's VTK rendering is in.
+    add_test(NAME linkage.station_has_no_pcl
+             COMMAND ${check} $<TARGET_FILE:kestrel-station> "libpcl_" "libvtkRenderingOpenGL2")
+endif()
 foreach(tgt kestrel-onboard kestrel-tool)
     if(TARGET ${tgt})
         add_test(NAME linkage.${tgt}_has_no_qt COMMAND ${check} $<TARGET_FILE:${tgt}> "libQt[0-9]")
