@@ -65,3 +65,18 @@ if(TARGET kestrel-onboard)
 endif()
 
 kestrel_add_app_test(app_inspector tst_inspector.cpp recording_link.h)
+# The same window on screen: OpenGL, so under Xvfb (TOOLCHAIN.md); skips itself on offscreen.
+add_executable(app_inspector_render tst_inspector_render.cpp recording_link.h)
+set_target_properties(app_inspector_render PROPERTIES AUTOMOC ON)
+target_link_libraries(app_inspector_render PRIVATE kestrel::station_core Qt6::Test)
+kestrel_warnings(app_inspector_render)
+find_program(KESTREL_XVFB_RUN xvfb-run)
+if(KESTREL_XVFB_RUN)
+    add_test(NAME app_inspector_render COMMAND ${KESTREL_XVFB_RUN} -a -s "-screen 0 1280x1024x24"
+                                               $<TARGET_FILE:app_inspector_render>)
+    set_tests_properties(app_inspector_render PROPERTIES TIMEOUT 60 ENVIRONMENT QT_QPA_PLATFORM=xcb)
+else()
+    add_test(NAME app_inspector_render COMMAND app_inspector_render)
+    set_tests_properties(app_inspector_render PROPERTIES TIMEOUT 60
+                         ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+endif()
