@@ -1,6 +1,7 @@
 // cloud_view_bench: frames per second of CloudView (VTK in a Qt 6 QOpenGLWidget) while the camera
-// orbits, with 5·10⁶ points (issue 8 §1 asks for ≥ 30 fps) — eye-dome lighting on and off, and a
-// 10⁵-point baseline in the same run. A frame = update() until Qt reports the frame swapped, so
+// orbits, with 5·10⁶ points (issue 8 §1 asks for ≥ 30 fps) — eye-dome lighting on and off, the
+// whole cloud and the level of detail drawn while the camera moves, and a 10⁵-point baseline in
+// the same run. A frame = update() until Qt reports the frame swapped, so
 // it counts VTK's render, the blit into Qt's framebuffer and Qt's composition.
 // Needs an OpenGL display (xvfb-run -a with QT_QPA_PLATFORM=xcb gives Mesa llvmpipe — software
 // rendering, far below a GPU). Usage: cloud_view_bench [--points N] [--seconds S] [--size WxH].
@@ -65,16 +66,30 @@ std::vector<CloudPoint> makeCloud(std::size_t n) {
     return pts;
 }
 
-double measureFps(CloudView& view, double seconds) {
+double measureFps(CloudView& view, double seconds, bool orbit = true) {
     QEventLoop loop;
-    QObject::connect(&view, &QOpenGLWidget::frameSwapped, &loop, &QEventLoop::quit);
+    bool swapped = false;
+    QObject::connect(&view, &QOpenGLWidget::frameSwapped, &loop, [&] {
+        swapped = true;
+        loop.quit();
+    });
+    QTimer guard;  // never hang on a lost frame; one timer, restarted per frame
+    guard.setSingleShot(true);
+    QObject::connect(&guard, &QTimer::timeout, &loop, &QEventLoop::quit);
     QElapsedTimer timer;
     int frames = 0;
     timer.start();
     while (timer.elapsed() < seconds * 1000) {
-        view.setCameraPose(kestrel::widgets::orbit(view.cameraPose(), 1.0, 0.0));
-        QTimer::singleShot(2000, &loop, &QEventLoop::quit);  // never hang on a lost frame
+        if (orbit) {
+            view.setCameraPose(kestrel::widgets::orbit(view.cameraPose(), 1.0, 0.0));
+        } else {
+            view.update();
+        }
+        swapped = false;
+        guard.start(20000);
         loop.exec();
+        guard.stop();
+        if (!swapped) break;  // no frame within 20 s: report what was counted
         ++frames;
     }
     return frames / (timer.elapsed() / 1000.0);
@@ -125,6 +140,20 @@ int main(int argc, char** argv) {
             std::printf("  %9zu points  EDL %-3s  %7.1f fps  (append %.0f ms)  %.2fx baseline\n", n,
                         edl ? "on" : "off", fps, append_ms, base_fps > 0 ? fps / base_fps : 0);
         }
+        // Orbiting with the level of detail a mouse drag uses (at most the default budget).
+        view.setInteracting(true);
+        for (const bool edl : {false, true}) {
+            view.setEyeDomeLighting(edl);
+            const double fps = measureFps(view, opt.seconds);
+            std::printf(
+                "  %9zu points  EDL %-3s  %7.1f fps  orbit with level of detail (%zu drawn)\n", n,
+                edl ? "on" : "off", fps, view.drawnPointCount());
+        }
+        view.setInteracting(false);
+        // The same frame again, camera still: what a redraw costs without any camera change.
+        view.setEyeDomeLighting(false);
+        std::printf("  %9zu points  still camera, EDL off  %7.1f fps\n", n,
+                    measureFps(view, opt.seconds, false));
         if (QOpenGLContext* c = view.context())
             std::printf("  GL: %s\n", reinterpret_cast<const char*>(
                                           c->functions()->glGetString(0x1F01 /*GL_RENDERER*/)));

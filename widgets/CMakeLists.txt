@@ -47,7 +47,9 @@ add_library(kestrel_cloud_math STATIC
     src/cloud_camera.cpp
     src/cloud_pick.cpp
     src/cloud_file.cpp
+    src/cloud_lod.cpp
     include/kestrel/widgets/cloud_camera.h
+    include/kestrel/widgets/cloud_lod.h
     include/kestrel/widgets/cloud_pick.h
     include/kestrel/widgets/cloud_file.h
 )

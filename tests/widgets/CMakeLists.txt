@@ -21,7 +21,7 @@ kestrel_add_widgets_test(widgets_map_view tst_map_view.cpp)
 # The 3D cloud view: its maths without GL (GoogleTest), and the widget rendered by VTK with pixel
 # probes — under Xvfb, as Qt's offscreen platform has no OpenGL (TOOLCHAIN.md); it skips itself
 # when run on offscreen.
-kestrel_add_gtest(widgets_cloud_math SOURCES tst_cloud_camera.cpp tst_cloud_pick.cpp
+kestrel_add_gtest(widgets_cloud_math SOURCES tst_cloud_camera.cpp tst_cloud_pick.cpp tst_cloud_lod.cpp
                   LIBS kestrel::cloud_math)
 add_executable(widgets_cloud_view tst_cloud_view.cpp)
 set_target_properties(widgets_cloud_view PROPERTIES AUTOMOC ON)

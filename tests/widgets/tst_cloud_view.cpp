@@ -2,8 +2,10 @@
 // where the camera maths (cloud_camera.h) put them, the rest is background, height colouring
 // follows the ramp, and clicks pick / measure through the same maths. Needs an OpenGL context:
 // run under Xvfb (ctest does, QT_QPA_PLATFORM=xcb); skips itself on the offscreen platform.
+#include <QApplication>
 #include <QGuiApplication>
 #include <QImage>
+#include <QMouseEvent>
 #include <QSignalSpy>
 #include <QTest>
 
@@ -63,6 +65,7 @@ class TestCloudView : public QObject {
     void appendKeepsEarlierPoints();
     void clickPicksAndCtrlClickMeasures();
     void rejectsBadHeightRange();
+    void movingCameraDrawsTheDecimatedCloud();
 
   private:
     QImage frame() {
@@ -221,6 +224,32 @@ void TestCloudView::rejectsBadHeightRange() {
     QVERIFY(!view_->setHeightRange(NAN, 1));
     QCOMPARE(view_->heightLow(), 0.0);
     QCOMPARE(view_->heightHigh(), 3.0);
+}
+
+void TestCloudView::movingCameraDrawsTheDecimatedCloud() {
+    // Budget 1 with three points: stride 4, only point 0 is drawn while the camera moves.
+    view_->setInteractivePointBudget(1);
+    view_->appendPoints({{-3, -3, 0}, {3, 3, 0}, {3, -3, 0}});
+    view_->setCameraPreset(CameraPreset::Plan);
+    const auto p0 = projectToPixel(view_->cameraPose(), Eigen::Vector3d(-3, -3, 0), kW, kH);
+    const auto p1 = projectToPixel(view_->cameraPose(), Eigen::Vector3d(3, 3, 0), kW, kH);
+    QCOMPARE(view_->drawnPointCount(), std::size_t(3));
+    view_->setInteracting(true);
+    QCOMPARE(view_->drawnPointCount(), std::size_t(1));
+    QImage img = frame();
+    QVERIFY(brightestNear(img, p0->x(), p0->y(), 1) > 200);
+    QVERIFY(backgroundNear(img, p1->x(), p1->y(), 2));
+    view_->setInteracting(false);  // at rest: every point again
+    img = frame();
+    QVERIFY(brightestNear(img, p1->x(), p1->y(), 1) > 200);
+    // A drag with the mouse is an interaction; the release ends it.
+    QTest::mousePress(view_, Qt::LeftButton, Qt::NoModifier, QPoint(100, 100));
+    QMouseEvent move(QEvent::MouseMove, QPointF(140, 100), view_->mapToGlobal(QPointF(140, 100)),
+                     Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(view_, &move);
+    QVERIFY(view_->interacting());
+    QTest::mouseRelease(view_, Qt::LeftButton, Qt::NoModifier, QPoint(140, 100));
+    QVERIFY(!view_->interacting());
 }
 
 QTEST_MAIN(TestCloudView)

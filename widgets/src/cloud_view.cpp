@@ -5,6 +5,7 @@
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
 #include <QSurfaceFormat>
+#include <QTimer>
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
@@ -28,6 +29,7 @@
 #include <vtkRenderStepsPass.h>
 #include <vtkRenderer.h>
 
+#include "kestrel/widgets/cloud_lod.h"
 #include "kestrel/widgets/height_colour_ramp.h"
 
 namespace kestrel::widgets {
@@ -85,6 +87,12 @@ struct CloudView::Vtk {
     vtkNew<vtkLookupTable> lut;
     vtkNew<vtkFloatArray> heights;  // the cloud's colour scalars: z, m
     Layer cloud, scan, vehicle, path, picks;
+    // The decimated cloud drawn while the camera moves: the same points and colours, fewer cells.
+    vtkNew<vtkCellArray> lod_verts;
+    vtkNew<vtkPolyData> lod_data;
+    vtkNew<vtkPolyDataMapper> lod_mapper;
+    vtkNew<vtkActor> lod_actor;
+    std::size_t lod_stride = 1;
     vtkNew<vtkCallbackCommand> make_current, is_current, supports_gl, is_direct;
     bool gl_ready = false;
 };
@@ -152,6 +160,22 @@ CloudView::CloudView(QWidget* parent) : QOpenGLWidget(parent), vtk_(std::make_un
     v.cloud.mapper->SetScalarModeToUsePointData();
     v.cloud.actor->GetProperty()->SetColor(0.85, 0.85, 0.85);
     v.cloud.actor->GetProperty()->SetLighting(false);
+    v.lod_data->SetPoints(v.cloud.points);
+    v.lod_data->SetVerts(v.lod_verts);
+    v.lod_data->GetPointData()->SetScalars(v.heights);
+    v.lod_mapper->SetInputData(v.lod_data);
+    v.lod_mapper->SetLookupTable(v.lut);
+    v.lod_mapper->UseLookupTableScalarRangeOff();
+    v.lod_mapper->SetColorModeToMapScalars();
+    v.lod_mapper->SetScalarModeToUsePointData();
+    v.lod_actor->SetMapper(v.lod_mapper);
+    v.lod_actor->SetProperty(v.cloud.actor->GetProperty());  // colour and point size follow
+    v.lod_actor->SetVisibility(false);
+    v.renderer->AddActor(v.lod_actor);
+    wheel_rest_ = new QTimer(this);
+    wheel_rest_->setSingleShot(true);
+    wheel_rest_->setInterval(300);
+    connect(wheel_rest_, &QTimer::timeout, this, [this] { setInteracting(false); });
 
     v.scan.actor->GetProperty()->SetColor(1.0, 0.2, 0.2);  // the live scan: red, larger
     v.scan.actor->GetProperty()->SetPointSize(3);
@@ -193,6 +217,10 @@ CloudView::~CloudView() {
 
 void CloudView::releaseGL() {
     if (!vtk_->gl_ready) return;
+    // The EDL pass is detached from the renderer while EDL is off, so the window does not reach
+    // it: release its textures and framebuffers here.
+    vtk_->edl_pass->ReleaseGraphicsResources(vtk_->window);
+    vtk_->basic_pass->ReleaseGraphicsResources(vtk_->window);
     vtk_->window->ReleaseGraphicsResources(vtk_->window);
     vtk_->gl_ready = false;
 }
@@ -258,10 +286,17 @@ void CloudView::appendPoints(const std::vector<CloudPoint>& points) {
         const vtkIdType id = v.cloud.points->InsertNextPoint(p[0], p[1], p[2]);
         v.heights->InsertNextValue(p[2]);
         v.cloud.verts->InsertNextCell(1, &id);
+        if (static_cast<std::size_t>(id) % v.lod_stride == 0) v.lod_verts->InsertNextCell(1, &id);
         bounds_.add(Eigen::Vector3d(p[0], p[1], p[2]));
     }
     v.heights->Modified();
     v.cloud.modified();
+    if (lodStride(pointCount(), budget_) != v.lod_stride) {
+        rebuildLod();
+    } else {
+        v.lod_verts->Modified();
+        v.lod_data->Modified();
+    }
     // Until the user or the owner moves the camera, it keeps the whole cloud in view.
     if (!camera_set_) {
         const double aspect = height() > 0 ? double(width()) / height() : 4.0 / 3.0;
@@ -274,9 +309,43 @@ void CloudView::clearPoints() {
     vtk_->cloud.clear();
     vtk_->heights->Reset();
     vtk_->heights->Modified();
+    rebuildLod();
     bounds_ = CloudBounds{};
     clearPicks();
     update();
+}
+
+void CloudView::rebuildLod() {
+    Vtk& v = *vtk_;
+    const std::size_t n = pointCount();
+    v.lod_stride = lodStride(n, budget_);
+    v.lod_verts->Reset();
+    for (std::size_t i = 0; i < n; i += v.lod_stride) {
+        const auto id = static_cast<vtkIdType>(i);
+        v.lod_verts->InsertNextCell(1, &id);
+    }
+    v.lod_verts->Modified();
+    v.lod_data->Modified();
+    setInteracting(interacting_);  // which actor shows may change with the stride
+}
+
+void CloudView::setInteractivePointBudget(std::size_t points) {
+    budget_ = std::max<std::size_t>(1, points);
+    rebuildLod();
+}
+
+void CloudView::setInteracting(bool on) {
+    interacting_ = on;
+    const bool decimate = on && vtk_->lod_stride > 1;
+    vtk_->cloud.actor->SetVisibility(!decimate);
+    vtk_->lod_actor->SetVisibility(decimate);
+    update();
+}
+
+std::size_t CloudView::drawnPointCount() const {
+    if (interacting_ && vtk_->lod_stride > 1)
+        return static_cast<std::size_t>(vtk_->lod_verts->GetNumberOfCells());
+    return pointCount();
 }
 
 std::size_t CloudView::pointCount() const {
@@ -343,6 +412,7 @@ void CloudView::clearPath() {
 void CloudView::setColourMode(ColourMode mode) {
     colour_mode_ = mode;
     vtk_->cloud.mapper->SetScalarVisibility(mode == ColourMode::Height);
+    vtk_->lod_mapper->SetScalarVisibility(mode == ColourMode::Height);
     update();
 }
 
@@ -351,6 +421,7 @@ bool CloudView::setHeightRange(double low_m, double high_m) {
     height_low_ = low_m;
     height_high_ = high_m;
     vtk_->cloud.mapper->SetScalarRange(low_m, high_m);
+    vtk_->lod_mapper->SetScalarRange(low_m, high_m);
     update();
     return true;
 }
@@ -455,6 +526,7 @@ void CloudView::mouseMoveEvent(QMouseEvent* e) {
     const QPoint d = pos - last_pos_;
     last_pos_ = pos;
     if (!dragged_) return;
+    if (!interacting_) setInteracting(true);
     const bool panning = drag_button_ == Qt::MiddleButton ||
                          (drag_button_ == Qt::LeftButton && (e->modifiers() & Qt::ShiftModifier));
     if (panning) {
@@ -473,12 +545,15 @@ void CloudView::mouseReleaseEvent(QMouseEvent* e) {
     if (e->button() == drag_button_ && drag_button_ == Qt::LeftButton && !dragged_)
         handleClick(e->position().toPoint(), e->modifiers() & Qt::ControlModifier);
     drag_button_ = Qt::NoButton;
+    if (dragged_) setInteracting(false);  // the camera rests: draw every point
 }
 
 void CloudView::wheelEvent(QWheelEvent* e) {
     // One notch (120) zooms by 10 %.
     camera_ = dolly(camera_, std::pow(1.1, e->angleDelta().y() / 120.0));
     camera_set_ = true;
+    if (!interacting_) setInteracting(true);
+    wheel_rest_->start();
     update();
     e->accept();
 }

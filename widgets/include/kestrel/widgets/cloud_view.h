@@ -11,6 +11,9 @@
 //   left drag: orbit about the focal point; right drag or wheel: zoom; middle drag or Shift +
 //   left drag: pan; a left click without drag: pick the point under the cursor; with Ctrl held,
 //   the second of a pair of picks → measured(). Escape clears picks.
+// While the camera moves (a drag, or within 300 ms of a wheel step) at most
+// interactivePointBudget() points are drawn (every lodStride()-th, cloud_lod.h); the full cloud
+// is drawn again when it rests. Picking always uses every point.
 // Dose-rate colouring is not implemented yet (a later issue feeds per-point dose values).
 //
 // Units: metres, world frame (x forward at take-off, y left, z up), yaw in radians. Points are
@@ -42,6 +45,7 @@ class CloudView : public QOpenGLWidget {
     static constexpr double kPathMinStepM = 0.05;  // a path vertex after ≥ 5 cm of motion
     static constexpr double kPickRadiusPx = 6;     // how near the cursor a point must lie
     static constexpr int kClickSlopPx = 4;         // a press+release within this is a click
+    static constexpr std::size_t kDefaultInteractiveBudget = 1'000'000;  // points while moving
 
     explicit CloudView(QWidget* parent = nullptr);
     ~CloudView() override;
@@ -73,6 +77,14 @@ class CloudView : public QOpenGLWidget {
     void setEyeDomeLighting(bool on);
     bool eyeDomeLighting() const { return edl_; }
     void setBackground(const QColor& colour);
+    // Level of detail while the camera moves (see above); budget >= 1.
+    void setInteractivePointBudget(std::size_t points);
+    std::size_t interactivePointBudget() const { return budget_; }
+    // True while the camera is being moved (set by the mouse handlers; owners and benchmarks
+    // may set it too): only the decimated cloud is drawn.
+    void setInteracting(bool on);
+    bool interacting() const { return interacting_; }
+    std::size_t drawnPointCount() const;  // what the next frame draws of the cloud
 
     // --- camera ---
     void setCameraPreset(CameraPreset preset);  // frames the current bounds
@@ -105,6 +117,7 @@ class CloudView : public QOpenGLWidget {
     void updatePickOverlay();
     void releaseGL();
     void handleClick(QPoint pos, bool measure);
+    void rebuildLod();
 
     std::unique_ptr<Vtk> vtk_;
     CloudBounds bounds_;
@@ -114,6 +127,9 @@ class CloudView : public QOpenGLWidget {
     double height_low_ = 0, height_high_ = 3;
     double point_size_ = 2;
     bool edl_ = true;
+    bool interacting_ = false;
+    std::size_t budget_ = kDefaultInteractiveBudget;
+    class QTimer* wheel_rest_ = nullptr;  // ends the wheel's interaction 300 ms after the last step
     std::vector<Eigen::Vector3d> path_;
     std::vector<Eigen::Vector3d> picks_;  // at most two
     QPoint press_pos_, last_pos_;
