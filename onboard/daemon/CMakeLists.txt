@@ -7,6 +7,7 @@ add_library(kestrel_daemon STATIC
     vehicle_stack.cpp
     safety_monitor.cpp
     preflight_checklist.cpp
+    map_column.cpp
     flight_report.cpp
     daemon.cpp
 )

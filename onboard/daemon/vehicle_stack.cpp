@@ -6,6 +6,7 @@
 #include <unordered_set>
 
 #include "kestrel/slam/projection.h"
+#include "map_column.h"
 
 namespace kestrel::daemon {
 namespace {
@@ -212,14 +213,7 @@ void VehicleStack::refreshGuard(double t) {
     guard_at_ = at;
     // The map's points in the vehicle's column (a radius wider than the guard's, so the set stays
     // valid until the next refresh), in the world frame.
-    guard_points_.clear();
-    const double r2 = config_.guard_query_radius * config_.guard_query_radius;
-    const double c = std::cos(map_to_world_.yaw), s = std::sin(map_to_world_.yaw);
-    for (const auto& p : slam_->mapPoints()) {
-        const Eigen::Vector3d w(map_to_world_.x + c * p.x() - s * p.y(),
-                                map_to_world_.y + s * p.x() + c * p.y(), p.z());
-        if ((w - at).head<2>().squaredNorm() <= r2) guard_points_.push_back(w);
-    }
+    guard_points_ = columnPoints(slam_->mapPoints(), map_to_world_, at, config_.guard_query_radius);
     std::lock_guard lock(mutex_);
     flight_.setObstaclePoints(guard_points_);
 }

@@ -750,7 +750,8 @@ TEST_F(OnboardSafety, PreflightChecklistBlocksTakeoffUntilEverySensorIsHealthy) 
     ASSERT_TRUE(pilot->sendLine("FAULT sonar clear"));
     EXPECT_EQ(pilot->readReply(), "OK FAULT sonar clear");
     EXPECT_EQ(takeOff(*pilot, 1.0), "OK TAKEOFF");
-    w.until(*pilot, 1.0, [](const std::string&) { return false; });  // collect the MSGs
+    // The MSGs of the frames before the take-off may still be on their way (a loaded machine).
+    ASSERT_TRUE(w.untilMsg(*pilot, 20.0, "MSG info Safety CheckList - Good-to-Go")) << w.msgText();
     // The seed's wording, every item listed.
     EXPECT_TRUE(w.sawMsg("MSG info Safety CheckList - Please wait. Testing all 7 registered items"))
         << w.msgText();
