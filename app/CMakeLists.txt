@@ -23,6 +23,8 @@ add_library(kestrel_station_core STATIC
     src/options.cpp
     src/pilot_seat_controls.cpp
     src/report_command.cpp
+    src/replay_link.cpp
+    src/replay_timeline.cpp
     src/rllc_commands.cpp
     src/sim_process.cpp
     src/smoke_test.cpp
@@ -52,6 +54,8 @@ add_library(kestrel_station_core STATIC
     include/kestrel/station/options.h
     include/kestrel/station/pilot_seat_controls.h
     include/kestrel/station/report_command.h
+    include/kestrel/station/replay_link.h
+    include/kestrel/station/replay_timeline.h
     include/kestrel/station/rllc_commands.h
     include/kestrel/station/sim_process.h
     include/kestrel/station/smoke_test.h

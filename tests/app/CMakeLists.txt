@@ -46,6 +46,12 @@ if(TARGET kestrel-onboard)
     target_link_libraries(app_log_download PRIVATE kestrel::blackbox_format)
     target_compile_definitions(app_log_download PRIVATE
         KESTREL_ONBOARD_PATH="$<TARGET_FILE:kestrel-onboard>")
+    # Replay of a black-box log through a Link, and its determinism against the real daemon.
+    kestrel_add_app_test(app_replay tst_replay.cpp)
+    add_dependencies(app_replay kestrel-onboard)
+    target_link_libraries(app_replay PRIVATE kestrel::blackbox_format)
+    target_compile_definitions(app_replay PRIVATE
+        KESTREL_ONBOARD_PATH="$<TARGET_FILE:kestrel-onboard>")
     target_compile_definitions(app_station_e2e PRIVATE
         KESTREL_ONBOARD_PATH="$<TARGET_FILE:kestrel-onboard>")
 
