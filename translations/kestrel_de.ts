@@ -220,6 +220,26 @@
 <context>
     <name>kestrel::station::InspectorWindow</name>
     <message>
+        <source>Open cloud…</source>
+        <translation>Punktwolke öffnen…</translation>
+    </message>
+    <message>
+        <source>&amp;Open cloud…</source>
+        <translation>Punktwolke ö&amp;ffnen…</translation>
+    </message>
+    <message>
+        <source>%1: %2 points</source>
+        <translation>%1: %2 Punkte</translation>
+    </message>
+    <message>
+        <source>Open cloud</source>
+        <translation>Punktwolke öffnen</translation>
+    </message>
+    <message>
+        <source>Clouds (*.ply *.pcd *.csv *.xyz)</source>
+        <translation>Punktwolken (*.ply *.pcd *.csv *.xyz)</translation>
+    </message>
+    <message>
         <source>Kestrel inspector — 3D map</source>
         <translation>Kestrel-Inspektor — 3D-Karte</translation>
     </message>

@@ -220,6 +220,26 @@
 <context>
     <name>kestrel::station::InspectorWindow</name>
     <message>
+        <source>Open cloud…</source>
+        <translation>Ouvrir un nuage…</translation>
+    </message>
+    <message>
+        <source>&amp;Open cloud…</source>
+        <translation>&amp;Ouvrir un nuage…</translation>
+    </message>
+    <message>
+        <source>%1: %2 points</source>
+        <translation>%1 : %2 points</translation>
+    </message>
+    <message>
+        <source>Open cloud</source>
+        <translation>Ouvrir un nuage</translation>
+    </message>
+    <message>
+        <source>Clouds (*.ply *.pcd *.csv *.xyz)</source>
+        <translation>Nuages de points (*.ply *.pcd *.csv *.xyz)</translation>
+    </message>
+    <message>
         <source>Kestrel inspector — 3D map</source>
         <translation>Inspecteur Kestrel — carte 3D</translation>
     </message>

@@ -6,11 +6,13 @@
 #include <QDoubleSpinBox>
 #include <QEvent>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QMenu>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QSplitter>
 #include <QVBoxLayout>
 
 #include "kestrel/station/inspector_feed.h"
@@ -54,6 +56,15 @@ InspectorWindow::InspectorWindow(Link& link, QWidget* parent) : QWidget(parent, 
     edl_ = new QCheckBox(this);
     edl_->setChecked(view_->eyeDomeLighting());
     export_button_ = new QPushButton(this);
+    open_button_ = new QPushButton(this);
+    file_box_ = new QWidget(this);
+    file_label_ = new QLabel(file_box_);
+    file_view_ = new CloudView(file_box_);
+    auto* file_layout = new QVBoxLayout(file_box_);
+    file_layout->setContentsMargins(0, 0, 0, 0);
+    file_layout->addWidget(file_label_);
+    file_layout->addWidget(file_view_, 1);
+    file_box_->hide();  // until a cloud is opened
     readout_ = new QLabel(this);
     readout_->setTextInteractionFlags(Qt::TextSelectableByMouse);
 
@@ -63,10 +74,14 @@ InspectorWindow::InspectorWindow(Link& link, QWidget* parent) : QWidget(parent, 
                                          range_label_, low_, high_, size_label_, size_, edl_})
         bar->addWidget(w);
     bar->addStretch(1);
+    bar->addWidget(open_button_);
     bar->addWidget(export_button_);
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(bar);
-    layout->addWidget(view_, 1);
+    auto* views = new QSplitter(Qt::Horizontal, this);
+    views->addWidget(view_);
+    views->addWidget(file_box_);
+    layout->addWidget(views, 1);
     layout->addWidget(readout_);
 
     connect(preset_, &QComboBox::activated, this,
@@ -83,12 +98,25 @@ InspectorWindow::InspectorWindow(Link& link, QWidget* parent) : QWidget(parent, 
             low_->setValue(view_->heightLow());
             high_->setValue(view_->heightHigh());
         }
+        file_view_->setHeightRange(view_->heightLow(), view_->heightHigh());
     };
     connect(low_, &QDoubleSpinBox::valueChanged, this, apply_range);
     connect(high_, &QDoubleSpinBox::valueChanged, this, apply_range);
     connect(size_, &QDoubleSpinBox::valueChanged, view_, &CloudView::setPointSize);
     connect(edl_, &QCheckBox::toggled, view_, &CloudView::setEyeDomeLighting);
     connect(export_button_, &QPushButton::clicked, this, &InspectorWindow::exportDialog);
+    connect(open_button_, &QPushButton::clicked, this, &InspectorWindow::openDialog);
+    // The view controls apply to both views.
+    connect(preset_, &QComboBox::activated, this,
+            [this](int i) { file_view_->setCameraPreset(static_cast<CameraPreset>(i)); });
+    connect(colour_, &QComboBox::currentIndexChanged, this, [this](int i) {
+        file_view_->setColourMode(i == 0 ? CloudView::ColourMode::Height
+                                         : CloudView::ColourMode::Flat);
+    });
+    connect(size_, &QDoubleSpinBox::valueChanged, file_view_, &CloudView::setPointSize);
+    connect(edl_, &QCheckBox::toggled, file_view_, &CloudView::setEyeDomeLighting);
+    connect(file_view_, &CloudView::pointPicked, this, &InspectorWindow::onPicked);
+    connect(file_view_, &CloudView::measured, this, &InspectorWindow::onMeasured);
     connect(view_, &CloudView::pointPicked, this, &InspectorWindow::onPicked);
     connect(view_, &CloudView::measured, this, &InspectorWindow::onMeasured);
     connect(view_, &CloudView::picksCleared, this, [this] {
@@ -103,6 +131,7 @@ InspectorWindow::InspectorWindow(Link& link, QWidget* parent) : QWidget(parent, 
         activateWindow();
     });
     export_action_ = menu_->addAction(QString(), this, &InspectorWindow::exportDialog);
+    open_action_ = menu_->addAction(QString(), this, &InspectorWindow::openDialog);
     resize(1000, 700);
     retranslateUi();
 }
@@ -128,6 +157,9 @@ void InspectorWindow::retranslateUi() {
     size_label_->setText(tr("Point size"));
     edl_->setText(tr("Depth shading"));
     export_button_->setText(tr("Export…"));
+    open_button_->setText(tr("Open cloud…"));
+    open_action_->setText(tr("&Open cloud…"));
+    file_label_->setText(tr("%1: %2 points").arg(file_name_).arg(file_points_));
     switch (readout_kind_) {
         case Readout::None:
             readout_->setText(
@@ -191,6 +223,35 @@ void InspectorWindow::exportDialog() {
     if (path.isEmpty()) return;
     QString error;
     if (!exportMap(path, &error)) QMessageBox::warning(this, tr("Export map"), error);
+}
+
+}  // namespace kestrel::station
+
+namespace kestrel::station {
+
+bool InspectorWindow::openCloud(const QString& path, QString* error) {
+    std::string why;
+    const auto pts = widgets::readCloud(path.toStdString(), &why);
+    if (!pts) {
+        *error = QString::fromStdString(why);
+        return false;
+    }
+    file_view_->clearPoints();
+    file_view_->appendPoints(*pts);
+    file_view_->setCameraPreset(static_cast<CameraPreset>(preset_->currentIndex()));
+    file_name_ = QFileInfo(path).fileName();
+    file_points_ = pts->size();
+    file_box_->show();
+    retranslateUi();
+    return true;
+}
+
+void InspectorWindow::openDialog() {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open cloud"), QString(),
+                                                      tr("Clouds (*.ply *.pcd *.csv *.xyz)"));
+    if (path.isEmpty()) return;
+    QString error;
+    if (!openCloud(path, &error)) QMessageBox::warning(this, tr("Open cloud"), error);
 }
 
 }  // namespace kestrel::station

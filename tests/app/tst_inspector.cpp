@@ -133,6 +133,25 @@ class TestInspector : public QObject {
         QVERIFY(!QFile::exists(path + QStringLiteral(".part")));
     }
 
+    void opensACloudFileNextToTheLiveMap() {
+        RecordingLink link;
+        InspectorWindow w(link);
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("post.pcd"));
+        const std::vector<std::array<float, 3>> pts = {{1, 2, 3}, {4, 5, 6}};
+        std::string why;
+        QVERIFY(widgets::writeCloud(path.toStdString(), widgets::CloudFormat::Pcd, pts, &why));
+        QString error;
+        QVERIFY2(w.openCloud(path, &error), qPrintable(error));
+        QCOMPARE(w.fileView()->pointCount(), std::size_t(2));
+        QCOMPARE(w.fileView()->points()[1][2], 6.0f);
+        QCOMPARE(w.view()->pointCount(), std::size_t(0));  // the live map is another view
+        // A bad file: an error naming it, the opened cloud kept.
+        QVERIFY(!w.openCloud(dir.filePath(QStringLiteral("missing.ply")), &error));
+        QVERIFY(error.contains(QStringLiteral("missing.ply")));
+        QCOMPARE(w.fileView()->pointCount(), std::size_t(2));
+    }
+
     void exportRefusesWhatItCannotWrite() {
         RecordingLink link;
         InspectorWindow w(link);

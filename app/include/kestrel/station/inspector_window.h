@@ -3,6 +3,8 @@
 // navigation map appended update by update, the current scan, the vehicle and its path), view
 // controls (camera preset, colour by height or flat, height range, point size, eye-dome lighting),
 // the pick / measure readout, and the map's export as PLY, PCD or XYZ CSV (cloud_file.h).
+// Open cloud… shows a cloud file (e.g. a post-processed or `kestrel-tool diff` result; PLY, PCD
+// or XYZ CSV) in a second view next to the live map.
 // The window and its menu retranslate themselves on a language change. GUI thread only.
 #pragma once
 
@@ -44,6 +46,10 @@ class InspectorWindow : public QWidget {
     // false with *error (a sentence for the operator) when the extension is unknown, the map is
     // empty or the file cannot be written.
     bool exportMap(const QString& path, QString* error) const;
+    // Loads a cloud file into the second view and shows it; false with *error (the reader's
+    // "FILE: reason") otherwise, leaving the view as it was.
+    bool openCloud(const QString& path, QString* error);
+    widgets::CloudView* fileView() const { return file_view_; }
 
   protected:
     void changeEvent(QEvent* event) override;
@@ -51,6 +57,7 @@ class InspectorWindow : public QWidget {
   private:
     void retranslateUi();
     void exportDialog();
+    void openDialog();
     void onPicked(double x, double y, double z);
     void onMeasured(const widgets::Measurement& m);
 
@@ -66,6 +73,13 @@ class InspectorWindow : public QWidget {
     QDoubleSpinBox* size_ = nullptr;
     QCheckBox* edl_ = nullptr;
     QPushButton* export_button_ = nullptr;
+    QPushButton* open_button_ = nullptr;
+    QAction* open_action_ = nullptr;
+    widgets::CloudView* file_view_ = nullptr;
+    QLabel* file_label_ = nullptr;
+    QWidget* file_box_ = nullptr;
+    QString file_name_;
+    std::size_t file_points_ = 0;
     QLabel* preset_label_ = nullptr;
     QLabel* colour_label_ = nullptr;
     QLabel* range_label_ = nullptr;
