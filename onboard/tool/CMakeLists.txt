@@ -5,8 +5,12 @@ add_executable(kestrel-tool
     src/scan_command.cpp
     src/scenarios_command.cpp
     src/slam_eval.cpp
+    src/slam_eval_flight.cpp
+    src/bench_slam.cpp
+    src/postprocess.cpp
 )
-target_link_libraries(kestrel-tool PRIVATE kestrel::sim_env kestrel::slam)
+target_link_libraries(kestrel-tool PRIVATE kestrel::sim_env kestrel::sim kestrel::control
+    kestrel::slam kestrel::blackbox_format kestrel_tool_pcl)
 if(TARGET kestrel::cloud)  # kestrel-tool diff (onboard/cloud)
     target_sources(kestrel-tool PRIVATE src/diff_command.cpp)
     target_link_libraries(kestrel-tool PRIVATE kestrel::cloud)
@@ -14,3 +18,21 @@ endif()
 set_target_properties(kestrel-tool PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 kestrel_warnings(kestrel-tool)
 install(TARGETS kestrel-tool RUNTIME DESTINATION bin)
+
+# PCL, for bench-slam's PCL ICP baseline and postprocess, in a library of its own (linked
+# PRIVATE, pcl_* targets named). VTK is hidden from find_package(PCL) so that PCL never looks for
+# Debian's Qt 5 VTK module (../shared/TOOLCHAIN.md); PCL's VTK features are not used.
+set(CMAKE_DISABLE_FIND_PACKAGE_VTK TRUE)
+find_package(PCL 1.13 REQUIRED COMPONENTS common kdtree search registration filters io)
+unset(CMAKE_DISABLE_FIND_PACKAGE_VTK)
+add_library(kestrel_tool_pcl STATIC
+    src/bench_slam_pcl_icp.cpp
+    src/postprocess_pcl.cpp
+)
+target_include_directories(kestrel_tool_pcl PRIVATE ${PCL_INCLUDE_DIRS})
+target_link_libraries(kestrel_tool_pcl PUBLIC kestrel::slam
+    PRIVATE pcl_common pcl_kdtree pcl_search pcl_registration pcl_filters pcl_io)
+kestrel_warnings(kestrel_tool_pcl)
+# GCC 12 false positive inside Eigen::umeyama (instantiated by PCL's SVD ICP): an SSE load of a
+# 3-float vector reported as "partly outside array bounds". Only this file, only this warning.
+set_source_files_properties(src/bench_slam_pcl_icp.cpp PROPERTIES COMPILE_OPTIONS -Wno-array-bounds)

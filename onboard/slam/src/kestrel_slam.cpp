@@ -147,9 +147,23 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
     }
     level_ = levelPoints(*body, input.roll, input.pitch);
     downsampleInto(level_, c.scan_voxel, src_, cells_);
-    const bool coarser = c.register_voxel > c.scan_voxel;
-    if (coarser) downsampleInto(src_, c.register_voxel, reg_, cells_);
-    const PointCloud& reg = coarser ? reg_ : src_;
+    // A scan with more than max_register_points decimated points (a 1080-beam sweep) registers
+    // a coarser geometric subsample, grown until it fits, and refits its lines/planes only after
+    // reassociate_motion of movement: the bounded-cost path. Smaller scans take every decimated
+    // point and refit on every iteration.
+    const bool bounded =
+        c.max_register_points > 0 && src_.size() > static_cast<std::size_t>(c.max_register_points);
+    if (bounded) {
+        double voxel = std::max(c.register_voxel, c.scan_voxel);
+        downsampleInto(src_, voxel, reg_, cells_);
+        for (int grow = 0;
+             grow < 8 && reg_.size() > static_cast<std::size_t>(c.max_register_points); ++grow) {
+            voxel *= 1.4;
+            downsampleInto(src_, voxel, reg_, cells_);
+        }
+    }
+    const PointCloud& reg = bounded ? reg_ : src_;
+    const double reassociate = bounded ? c.reassociate_motion : 0.0;
     fix.scan_points = static_cast<int>(reg.size());
     // The map lives in a space whose z is compressed by vertical_scale (see the config).
     const Eigen::Vector3f squash(1.0f, 1.0f, static_cast<float>(c.vertical_scale));
@@ -203,9 +217,9 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
 
     // Step 4: register.
     const double sigma = samples_ > 0 ? std::sqrt(sse_ / samples_) : c.initial_threshold / 3.0;
-    const double tau = std::clamp(3.0 * sigma, c.min_threshold, c.map_voxel);
-    const double kappa = tau / 9.0;  // σ/3
-    const double kappa2 = kappa * kappa;
+    double tau = std::clamp(3.0 * sigma, c.min_threshold, c.map_voxel);
+    double kappa = tau / 9.0;  // σ/3
+    double kappa2 = kappa * kappa;
     Pose2D est = prior;
     Pose2D fitted_at = prior;  // where the cached lines/planes were fitted
     bool refit = true;
@@ -218,76 +232,94 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
     int inliers = 0, matched = 0;
     std::array<Eigen::Vector3f, 16> nb;
     matches_.resize(reg.size());
-    for (int it = 0; it < c.max_iterations; ++it) {
-        toWorld(est, reg, world_);
-        if (refit) {
+    for (int attempt = 0; attempt < 2; ++attempt) {
+        if (attempt == 1) {
+            // The first attempt failed (too few matches or inliers): the prediction was further off
+            // than the adaptive threshold. Start again from the prediction with retry_threshold.
+            const bool failed =
+                matched < c.min_correspondences ||
+                static_cast<double>(inliers) < c.min_inlier_ratio * static_cast<double>(reg.size());
+            if (!failed || !(c.retry_threshold > tau)) break;
+            tau = std::min(c.retry_threshold, c.map_voxel);
+            kappa = tau / 9.0;
+            kappa2 = kappa * kappa;
+            est = fitted_at = prior;
+            refit = true;
+            ++fix.retries;
+        }
+        for (int it = 0; it < c.max_iterations; ++it) {
+            toWorld(est, reg, world_);
+            if (refit) {
+                for (std::size_t i = 0; i < reg.size(); ++i) {
+                    const int count = map_.nearest(world_[i], tau, c.neighbours, nb.data());
+                    Normal fit;
+                    Match& m = matches_[i];
+                    m.valid = fitNormal(nb.data(), count, fit);
+                    if (m.valid) {
+                        m.n = fit.n;
+                        m.mean = fit.mean;
+                    }
+                }
+                fitted_at = est;
+                refit = false;
+            }
+            Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
+            Eigen::Vector3d g = Eigen::Vector3d::Zero();
+            weight_sum = lever2_sum = inlier_r2 = wr2_sum = 0;
+            inliers = matched = 0;
             for (std::size_t i = 0; i < reg.size(); ++i) {
-                const int count = map_.nearest(world_[i], tau, c.neighbours, nb.data());
-                Normal fit;
-                Match& m = matches_[i];
-                m.valid = fitNormal(nb.data(), count, fit);
-                if (m.valid) {
-                    m.n = fit.n;
-                    m.mean = fit.mean;
+                const Match& m = matches_[i];
+                if (!m.valid) continue;
+                const Eigen::Vector3d qd = world_[i].cast<double>();
+                const double r = m.n.dot(qd - m.mean);
+                if (std::abs(r) > tau) continue;
+                ++matched;
+                const double ax = qd.x() - est.x, ay = qd.y() - est.y;
+                const Eigen::Vector3d j(m.n.x(), m.n.y(), -m.n.x() * ay + m.n.y() * ax);
+                const double denom = kappa2 + r * r;
+                const double w = kappa2 * kappa2 / (denom * denom);
+                h += w * j * j.transpose();
+                g += w * j * r;
+                weight_sum += w;
+                wr2_sum += w * r * r;
+                lever2_sum += w * (ax * ax + ay * ay);
+                if (std::abs(r) < 3.0 * kappa) {
+                    ++inliers;
+                    inlier_r2 += r * r;
                 }
             }
-            fitted_at = est;
-            refit = false;
-        }
-        Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
-        Eigen::Vector3d g = Eigen::Vector3d::Zero();
-        weight_sum = lever2_sum = inlier_r2 = wr2_sum = 0;
-        inliers = matched = 0;
-        for (std::size_t i = 0; i < reg.size(); ++i) {
-            const Match& m = matches_[i];
-            if (!m.valid) continue;
-            const Eigen::Vector3d qd = world_[i].cast<double>();
-            const double r = m.n.dot(qd - m.mean);
-            if (std::abs(r) > tau) continue;
-            ++matched;
-            const double ax = qd.x() - est.x, ay = qd.y() - est.y;
-            const Eigen::Vector3d j(m.n.x(), m.n.y(), -m.n.x() * ay + m.n.y() * ax);
-            const double denom = kappa2 + r * r;
-            const double w = kappa2 * kappa2 / (denom * denom);
-            h += w * j * j.transpose();
-            g += w * j * r;
-            weight_sum += w;
-            wr2_sum += w * r * r;
-            lever2_sum += w * (ax * ax + ay * ay);
-            if (std::abs(r) < 3.0 * kappa) {
-                ++inliers;
-                inlier_r2 += r * r;
+            h_scan = h;
+            fix.iterations = it + 1;
+            if (matched < 3) break;
+            Eigen::Matrix3d h_total = h;
+            Eigen::Vector3d g_total = g;
+            if (c.prior_sigma_xy > 0 ||
+                c.prior_sigma_yaw > 0) {  // soft prior: (est − prior)ᵀ Λ (…)
+                const Eigen::Vector3d info(
+                    c.prior_sigma_xy > 0 ? 1 / (c.prior_sigma_xy * c.prior_sigma_xy) : 0,
+                    c.prior_sigma_xy > 0 ? 1 / (c.prior_sigma_xy * c.prior_sigma_xy) : 0,
+                    c.prior_sigma_yaw > 0 ? 1 / (c.prior_sigma_yaw * c.prior_sigma_yaw) : 0);
+                const Eigen::Vector3d e(est.x - prior.x, est.y - prior.y,
+                                        wrapAngle(est.yaw - prior.yaw));
+                // Scale the prior into the robust problem's weight units.
+                h_total.diagonal() += info * kappa2;
+                g_total += (info * kappa2).cwiseProduct(e);
             }
+            const Eigen::Vector3d dx = h_total.ldlt().solve(-g_total);
+            if (!dx.allFinite()) break;
+            est.x += dx.x();
+            est.y += dx.y();
+            est.yaw = wrapAngle(est.yaw + dx.z());
+            const double since_fit = moved(est, fitted_at);
+            if (dx.head<2>().norm() < c.converged_translation &&
+                std::abs(dx.z()) < c.converged_yaw) {
+                // Converged on the cached fits: done if they were made close enough to here.
+                if (reassociate <= 0 || since_fit <= 0.1 * reassociate) break;
+                refit = true;
+                continue;
+            }
+            refit = reassociate <= 0 || since_fit > reassociate;
         }
-        h_scan = h;
-        fix.iterations = it + 1;
-        if (matched < 3) break;
-        Eigen::Matrix3d h_total = h;
-        Eigen::Vector3d g_total = g;
-        if (c.prior_sigma_xy > 0 || c.prior_sigma_yaw > 0) {  // soft prior: (est − prior)ᵀ Λ (…)
-            const Eigen::Vector3d info(
-                c.prior_sigma_xy > 0 ? 1 / (c.prior_sigma_xy * c.prior_sigma_xy) : 0,
-                c.prior_sigma_xy > 0 ? 1 / (c.prior_sigma_xy * c.prior_sigma_xy) : 0,
-                c.prior_sigma_yaw > 0 ? 1 / (c.prior_sigma_yaw * c.prior_sigma_yaw) : 0);
-            const Eigen::Vector3d e(est.x - prior.x, est.y - prior.y,
-                                    wrapAngle(est.yaw - prior.yaw));
-            // Scale the prior into the robust problem's weight units.
-            h_total.diagonal() += info * kappa2;
-            g_total += (info * kappa2).cwiseProduct(e);
-        }
-        const Eigen::Vector3d dx = h_total.ldlt().solve(-g_total);
-        if (!dx.allFinite()) break;
-        est.x += dx.x();
-        est.y += dx.y();
-        est.yaw = wrapAngle(est.yaw + dx.z());
-        const double since_fit = moved(est, fitted_at);
-        if (dx.head<2>().norm() < c.converged_translation && std::abs(dx.z()) < c.converged_yaw) {
-            // Converged on the cached fits: done if they were made close enough to here.
-            if (c.reassociate_motion <= 0 || since_fit <= 0.1 * c.reassociate_motion) break;
-            refit = true;
-            continue;
-        }
-        refit = c.reassociate_motion <= 0 || since_fit > c.reassociate_motion;
     }
 
     // Step 5: quality.

@@ -43,11 +43,14 @@ std::string validate(const SlamConfig& config) {
         e << "kestrel.min_threshold (" << k.min_threshold
           << " m) must not exceed kestrel.map_voxel (" << k.map_voxel
           << " m): neighbours are searched in the adjacent voxels only";
-    if ((k.scan_voxel < 0 || k.register_voxel < 0 || k.reassociate_motion < 0 ||
-         k.min_point_spacing < 0 || k.prior_sigma_xy < 0 || k.prior_sigma_yaw < 0 ||
-         k.degeneracy_threshold < 0 || k.min_inlier_ratio < 0) &&
+    if ((k.scan_voxel < 0 || k.register_voxel < 0 || k.max_register_points < 0 ||
+         k.retry_threshold < 0 || k.reassociate_motion < 0 || k.min_point_spacing < 0 ||
+         k.prior_sigma_xy < 0 || k.prior_sigma_yaw < 0 || k.degeneracy_threshold < 0 ||
+         k.min_inlier_ratio < 0) &&
         e.tellp() == 0)
-        e << "kestrel: scan_voxel, register_voxel, reassociate_motion, min_point_spacing, prior "
+        e << "kestrel: scan_voxel, register_voxel, max_register_points, retry_threshold, "
+             "reassociate_motion, "
+             "min_point_spacing, prior "
              "sigmas, degeneracy_threshold and "
              "min_inlier_ratio must be >= 0";
     return e.str();

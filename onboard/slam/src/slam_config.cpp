@@ -72,6 +72,10 @@ std::string setConfigValue(SlamConfig& c, const std::string& key, const std::str
         k.converged_yaw = v;
     else if (key == "kestrel.reassociate_motion")
         k.reassociate_motion = v;
+    else if (key == "kestrel.retry_threshold")
+        k.retry_threshold = v;
+    else if (key == "kestrel.max_register_points")
+        return integer(k.max_register_points);
     else if (key == "kestrel.register_voxel")
         k.register_voxel = v;
     else if (key == "kestrel.prior_sigma_xy")

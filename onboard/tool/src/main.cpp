@@ -5,9 +5,11 @@
 #include <string>
 #include <vector>
 
+#include "bench_slam.h"
 #include "command.h"
 #include "diff_command.h"
 #include "export.h"
+#include "postprocess.h"
 #include "slam_eval.h"
 
 namespace {
@@ -17,10 +19,14 @@ using kestrel::tool::Command;
 const Command kCommands[] = {
     {"diff", "compare two inspection clouds: aligned changes, clustered", kestrel::tool::kDiffUsage,
      kestrel::tool::runDiff},
+    {"bench-slam", "benchmark thesis, kestrel and PCL ICP SLAM on one simulated flight",
+     kestrel::tool::kBenchSlamUsage, kestrel::tool::runBenchSlam},
     {"export", "write a black-box log as one CSV file per stream", kestrel::tool::kExportUsage,
      kestrel::tool::runExport},
     {"log-info", "print a black-box log's header, streams and damage", kestrel::tool::kLogInfoUsage,
      kestrel::tool::runLogInfo},
+    {"postprocess", "dense inspection cloud (PLY/PCD) from a black-box log",
+     kestrel::tool::kPostprocessUsage, kestrel::tool::runPostprocess},
     {"scan", "print one simulated LiDAR scan of a scenario from a given pose",
      kestrel::tool::kScanUsage, kestrel::tool::runScan},
     {"scenarios", "list the built-in scenarios", kestrel::tool::kScenariosUsage,

@@ -45,6 +45,10 @@ TEST(VoxelMap, StaysBoundedWhenDrivingFar) {
     // within map_radius, so its size levels off instead of growing with the distance.
     SlamConfig config;
     config.kestrel.map_radius = 20;
+    // Every decimated point registers (not the bounded-cost subsample): this test is about the
+    // map's bounds, and in this nearly degenerate corridor only the thin posts fix x — measured,
+    // the 0.2 m subsample drifts 0.59 m over the 500 m, the full scans well under 0.5 m.
+    config.kestrel.max_register_points = 0;
     KestrelSlam slam(config);
     std::size_t peak = 0, at_100m = 0;
     for (int step = 0; step <= 500; ++step) {

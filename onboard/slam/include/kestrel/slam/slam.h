@@ -50,10 +50,12 @@ struct ThesisConfig {
 // Parameters of mode `kestrel` (kestrel_slam.h explains each step).
 struct KestrelConfig {
     double scan_voxel = 0.05;  // m; scan decimation: one point per cell of this size
-    // m; registration uses a coarser geometric subsample of the decimated scan: one point per
-    // cell of this size (0 = the scan_voxel cloud itself). The map still gets the scan_voxel
-    // cloud. See kestrel_slam.h for the measurements.
-    double register_voxel = 0;
+    // The bounded-cost path (kestrel_slam.h, step 2): a decimated scan with more points than
+    // max_register_points (0 = never) registers a geometric subsample — one point per cell of
+    // register_voxel m, the cell grown ×1.4 until it fits — and refits its lines/planes only
+    // after reassociate_motion (below). The map still gets the whole scan_voxel cloud.
+    int max_register_points = 300;
+    double register_voxel = 0.2;      // m
     double map_voxel = 0.5;           // m; voxel hash map cell size (also the largest threshold)
     int max_points_per_voxel = 20;    // points kept per map voxel
     double min_point_spacing = 0.04;  // m; a new point this close to a voxel's point is not stored
@@ -69,19 +71,24 @@ struct KestrelConfig {
     // m; a scan that finds no map at all and is more than this above or below the last scan
     // that matched is inserted at the predicted pose (the map grows into new heights).
     double vertical_extension = 0.15;
-    int neighbours = 6;                   // map points used to fit the local line/plane
-    double initial_threshold = 0.5;       // m; correspondence distance before any motion statistics
-    double min_threshold = 0.1;           // m; smallest adaptive correspondence distance
+    int neighbours = 6;              // map points used to fit the local line/plane
+    double initial_threshold = 0.5;  // m; correspondence distance before any motion statistics
+    double min_threshold = 0.1;      // m; smallest adaptive correspondence distance
+    // m; a scan that fails (min_correspondences / min_inlier_ratio) at the adaptive threshold is
+    // registered once more from the prediction with this threshold (≤ map_voxel; 0 = never):
+    // a vehicle that accelerates or climbs outruns the constant-velocity prediction by more than
+    // the adaptive threshold, and without a retry the prediction itself becomes the pose.
+    double retry_threshold = 0.5;
     double min_motion = 0.01;             // m; prior errors below this do not update the threshold
     double reference_range = 10;          // m; lever arm converting a yaw error into metres
     int max_iterations = 30;              // Gauss-Newton cap
     double converged_translation = 1e-4;  // m; stop when the increment is below both
     double converged_yaw = 1e-5;          // rad
-    // m; the neighbour search and line/plane fits are redone only when the estimate has moved
-    // this much (x-y plus reference_range × yaw) since they were last done; in between,
-    // Gauss-Newton iterates on the cached lines/planes. Convergence counts only on fits made
-    // within a tenth of this of the final estimate. 0 = refit every iteration.
-    double reassociate_motion = 0;
+    // m; on the bounded-cost path, the neighbour search and line/plane fits are redone only when
+    // the estimate has moved this much (x-y plus reference_range × yaw) since they were last
+    // done; in between, Gauss-Newton iterates on the cached lines/planes. Convergence counts only
+    // on fits made within a tenth of this of the final estimate. 0 = refit every iteration.
+    double reassociate_motion = 0.01;
     double prior_sigma_xy = 0;   // m; > 0: the motion prior also enters as a soft constraint
     double prior_sigma_yaw = 0;  // rad; > 0: likewise for yaw
     double degeneracy_threshold = 0.02;  // smallest eigenvalue of the normalised Hessian
@@ -127,6 +134,7 @@ struct SlamFix {
     double inlier_ratio = 0;  // inliers / scan_points
     double rms = 0;           // m, RMS residual of the inliers
     int iterations = 0;
+    int retries = 0;          // kestrel: registrations repeated with a wider threshold
     bool degenerate = false;  // geometry leaves a direction (x, y or yaw) unconstrained
     bool accepted = false;    // false: the scan was skipped; the pose is the prior's
     bool inserted = false;    // the scan was added to the map

@@ -1,0 +1,189 @@
+// kestrel-tool bench-slam [--json] [--scenario S] [--seconds N] [--seed N]
+#include "bench_slam.h"
+
+#include <chrono>
+#include <iomanip>
+#include <ostream>
+#include <sstream>
+
+#include "arguments.h"
+#include "bench_slam_pcl_icp.h"
+#include "kestrel/slam/slam.h"
+#include "slam_eval_flight.h"
+
+namespace kestrel::tool {
+
+const char* const kBenchSlamUsage =
+    "usage: kestrel-tool bench-slam [--json] [--scenario S] [--seconds N] [--seed N]\n"
+    "                               [--heading-drift DEG_PER_MIN]\n"
+    "\n"
+    "Flies one simulated flight (the simulator and the flight stack on a scripted loop, localised\n"
+    "by a ground-truth stand-in; full 1080-beam scans at 40 Hz) and runs, on exactly the same\n"
+    "recorded sweeps, one after the other on this thread: thesis (the seed's ICP), kestrel (the\n"
+    "default) and PCL's pcl::IterativeClosestPoint (off the shelf: 6-DoF SVD ICP of the full scan\n"
+    "against the accumulated map, kd-tree rebuilt on insertion, the thesis's insertion rule).\n"
+    "For each: per-scan latency median and p99 (process() wall time), the median insertion cost\n"
+    "(map update incl. index rebuilds, inserting scans only), peak map memory (the map's own\n"
+    "containers: points, hash table or kd-tree, from their sizes; not the process's RSS), ATE "
+    "RMSE\n"
+    "of x-y against ground truth, final heading error; and the ratios of the medians.\n"
+    "  --scenario S     built-in name or .scn path (default arena)\n"
+    "  --seconds N      flight length after take-off (default 60)\n"
+    "  --seed N         simulator seed (default 1)\n"
+    "  --heading-drift D  orientation sensor heading drift, deg/min (default 3)\n"
+    "  --set K=V        override a SLAM config field for all modes (kestrel/slam/slam.h)\n"
+    "  --kestrel-only   run kestrel alone (for tuning; the ratios are then 0)\n"
+    "  --json           one JSON object: map_points (kestrel's final map), scans, kestrel, "
+    "thesis,\n"
+    "                   pcl_icp (each: median_ms, p99_ms, insert_median_ms, peak_mb, ate_rmse_m,\n"
+    "                   heading_err_deg, accepted, map_points), speedup_vs_thesis,\n"
+    "                   speedup_vs_pcl_icp\n";
+
+namespace {
+
+struct Result {
+    std::string name;
+    SimRunScore score;
+    double peak_mb = 0;
+    double median_ms = 0, p99_ms = 0, insert_median_ms = 0;
+};
+
+Result measure(const std::string& name, slam::SlamEngine& engine, const SimFlight& flight) {
+    Result r;
+    r.name = name;
+    // Peak map memory: the engine's mapBytes() after every scan, through this thin wrapper
+    // (outside the timed process() call). runSimFlight() resets the engine first.
+    struct Peak final : slam::SlamEngine {
+        slam::SlamEngine& inner;
+        std::size_t peak = 0;
+        explicit Peak(slam::SlamEngine& e) : inner(e) {}
+        std::string_view mode() const override { return inner.mode(); }
+        slam::SlamFix process(const slam::ScanInput& in) override {
+            slam::SlamFix f = inner.process(in);
+            peak = std::max(peak, inner.mapBytes());
+            return f;
+        }
+        std::size_t mapSize() const override { return inner.mapSize(); }
+        slam::PointCloud mapPoints() const override { return inner.mapPoints(); }
+        std::size_t mapBytes() const override { return inner.mapBytes(); }
+        void reset() override { inner.reset(); }
+    } peak(engine);
+    r.score = runSimFlight(flight, peak);
+    r.peak_mb = static_cast<double>(peak.peak) / (1024.0 * 1024.0);
+    r.median_ms = percentile(r.score.scan_ms, 50);
+    r.p99_ms = percentile(r.score.scan_ms, 99);
+    r.insert_median_ms = percentile(r.score.insert_ms, 50);
+    return r;
+}
+
+std::string json(const Result& r) {
+    std::ostringstream o;
+    o << std::setprecision(6) << "{\"median_ms\": " << r.median_ms << ", \"p99_ms\": " << r.p99_ms
+      << ", \"insert_median_ms\": " << r.insert_median_ms << ", \"peak_mb\": " << r.peak_mb
+      << ", \"ate_rmse_m\": " << r.score.ate_rmse_m
+      << ", \"heading_err_deg\": " << r.score.final_heading_err_deg
+      << ", \"accepted\": " << r.score.accepted << ", \"degenerate\": " << r.score.degenerate
+      << ", \"inserted\": " << r.score.inserted << ", \"map_points\": " << r.score.map_points
+      << "}";
+    return o.str();
+}
+
+}  // namespace
+
+int runBenchSlam(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+    SimFlightPlan plan;
+    slam::SlamConfig config;
+    bool as_json = false, kestrel_only = false;
+    try {
+        for (std::size_t i = 0; i < args.size(); ++i) {
+            const auto value = [&]() -> const std::string& {
+                if (i + 1 >= args.size()) throw UsageError(args[i] + " needs a value");
+                return args[++i];
+            };
+            if (args[i] == "--json")
+                as_json = true;
+            else if (args[i] == "--scenario")
+                plan.scenario = value();
+            else if (args[i] == "--seconds")
+                plan.seconds = parseDouble(value(), "--seconds");
+            else if (args[i] == "--seed")
+                plan.seed = parseUnsigned(value(), "--seed");
+            else if (args[i] == "--heading-drift")
+                plan.heading_drift_deg_per_min = parseDouble(value(), "--heading-drift");
+            else if (args[i] == "--set") {
+                const std::string& kv = value();
+                const auto eq = kv.find('=');
+                if (eq == std::string::npos)
+                    throw UsageError("--set needs KEY=VALUE, got '" + kv + "'");
+                if (const auto e =
+                        slam::setConfigValue(config, kv.substr(0, eq), kv.substr(eq + 1));
+                    !e.empty())
+                    throw UsageError(e);
+            } else if (args[i] == "--kestrel-only")
+                kestrel_only = true;
+            else
+                throw UsageError("unexpected argument '" + args[i] + "'");
+        }
+        if (!(plan.seconds > 0)) throw UsageError("--seconds must be > 0");
+    } catch (const UsageError& e) {
+        err << "kestrel-tool bench-slam: " << e.what() << "\n" << kBenchSlamUsage;
+        return 2;
+    }
+
+    SimFlight flight;
+    try {
+        flight = recordSimFlight(plan);
+    } catch (const std::exception& e) {
+        err << "kestrel-tool bench-slam: " << e.what() << "\n";
+        return 1;
+    }
+    if (flight.scans.empty()) {
+        err << "kestrel-tool bench-slam: the flight recorded no scans\n";
+        return 1;
+    }
+    if (flight.collided) err << "kestrel-tool bench-slam: note: the flight ended in a collision\n";
+
+    std::unique_ptr<slam::SlamEngine> thesis, kestrel;
+    try {
+        thesis = slam::makeSlam("thesis", config);
+        kestrel = slam::makeSlam("kestrel", config);
+    } catch (const std::invalid_argument& e) {
+        err << "kestrel-tool bench-slam: " << e.what() << "\n";
+        return 2;
+    }
+    const auto pcl_icp = makePclIcpSlam(config);
+    const Result k = measure("kestrel", *kestrel, flight);
+    const Result t = kestrel_only ? Result{} : measure("thesis", *thesis, flight);
+    const Result p = kestrel_only ? Result{} : measure("pcl_icp", *pcl_icp, flight);
+    const double vs_thesis = k.median_ms > 0 ? t.median_ms / k.median_ms : 0;
+    const double vs_pcl = k.median_ms > 0 ? p.median_ms / k.median_ms : 0;
+
+    if (as_json) {
+        out << std::setprecision(6) << "{\"scenario\": \"" << plan.scenario
+            << "\", \"seed\": " << plan.seed << ", \"flight_s\": " << flight.flight_seconds
+            << ", \"collided\": " << (flight.collided ? "true" : "false")
+            << ", \"map_points\": " << k.score.map_points << ", \"scans\": " << flight.scans.size()
+            << ", \"kestrel\": " << json(k) << ", \"thesis\": " << json(t)
+            << ", \"pcl_icp\": " << json(p) << ", \"speedup_vs_thesis\": " << vs_thesis
+            << ", \"speedup_vs_pcl_icp\": " << vs_pcl << "}\n";
+        return 0;
+    }
+    out << "bench-slam: " << plan.scenario << ", seed " << plan.seed << ", " << std::fixed
+        << std::setprecision(1) << flight.flight_seconds << " s flight, " << flight.scans.size()
+        << " scans of 1080 beams\n";
+    out << "mode       median ms   p99 ms  insert ms  peak MB  ATE m   heading deg  map points"
+           "  degenerate\n";
+    for (const Result* r : {&k, &t, &p}) {
+        out << std::left << std::setw(9) << r->name << std::right << std::setprecision(3)
+            << std::setw(10) << r->median_ms << std::setw(9) << r->p99_ms << std::setw(11)
+            << r->insert_median_ms << std::setw(9) << std::setprecision(2) << r->peak_mb
+            << std::setw(8) << std::setprecision(3) << r->score.ate_rmse_m << std::setw(12)
+            << std::setprecision(2) << r->score.final_heading_err_deg << std::setw(12)
+            << r->score.map_points << std::setw(12) << r->score.degenerate << "\n";
+    }
+    out << std::setprecision(1) << "kestrel is " << vs_thesis << "x faster than thesis and "
+        << vs_pcl << "x faster than PCL ICP (median per-scan latency, same run)\n";
+    return 0;
+}
+
+}  // namespace kestrel::tool

@@ -1,0 +1,80 @@
+#include "postprocess_pcl.h"
+
+#include <pcl/filters/statistical_outlier_removal.h>
+#include <pcl/filters/voxel_grid.h>
+#include <pcl/io/pcd_io.h>
+#include <pcl/io/ply_io.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <algorithm>
+#include <cctype>
+
+namespace kestrel::tool {
+
+namespace {
+
+std::string lowerExtension(const std::string& path) {
+    const auto dot = path.rfind('.');
+    if (dot == std::string::npos) return {};
+    std::string ext = path.substr(dot);
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return ext;
+}
+
+}  // namespace
+
+bool filterAndWrite(const slam::PointCloud& points, const DenseFilter& filter,
+                    const std::string& path, DenseResult& result, std::string* error) {
+    const std::string ext = lowerExtension(path);
+    if (ext != ".ply" && ext != ".pcd") {
+        if (error) *error = path + ": the output must end in .ply or .pcd";
+        return false;
+    }
+    pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
+    cloud->reserve(points.size());
+    for (const auto& p : points)
+        cloud->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+
+    pcl::PointCloud<pcl::PointXYZ>::Ptr inliers(new pcl::PointCloud<pcl::PointXYZ>);
+    if (filter.sor_k > 0 && cloud->size() > static_cast<std::size_t>(filter.sor_k)) {
+        pcl::StatisticalOutlierRemoval<pcl::PointXYZ> sor;
+        sor.setInputCloud(cloud);
+        sor.setMeanK(filter.sor_k);
+        sor.setStddevMulThresh(filter.sor_std);
+        sor.filter(*inliers);
+    } else {
+        *inliers = *cloud;
+    }
+    result.after_outliers = inliers->size();
+
+    pcl::PointCloud<pcl::PointXYZ> out;
+    if (filter.voxel > 0) {
+        pcl::VoxelGrid<pcl::PointXYZ> grid;
+        grid.setInputCloud(inliers);
+        const float leaf = static_cast<float>(filter.voxel);
+        grid.setLeafSize(leaf, leaf, leaf);
+        grid.filter(out);
+    } else {
+        out = *inliers;
+    }
+    result.after_voxel = out.size();
+    out.width = static_cast<std::uint32_t>(out.size());
+    out.height = 1;
+    out.is_dense = true;
+
+    if (out.empty()) {
+        if (error) *error = path + ": no points left to write";
+        return false;
+    }
+    const int rc = ext == ".ply" ? pcl::io::savePLYFileBinary(path, out)
+                                 : pcl::io::savePCDFileBinary(path, out);
+    if (rc != 0) {
+        if (error) *error = path + ": PCL could not write the file";
+        return false;
+    }
+    return true;
+}
+
+}  // namespace kestrel::tool
