@@ -329,6 +329,65 @@
     </message>
 </context>
 <context>
+    <name>kestrel::station::LogDownload</name>
+    <message>
+        <source>cannot create the folder %1</source>
+        <translation>Der Ordner %1 kann nicht angelegt werden</translation>
+    </message>
+    <message>
+        <source>the link is not connected</source>
+        <translation>Die Verbindung besteht nicht</translation>
+    </message>
+    <message>
+        <source>the link was lost; start again to resume</source>
+        <translation>Die Verbindung ist abgerissen; erneut starten, um fortzusetzen</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>abgebrochen</translation>
+    </message>
+    <message>
+        <source>malformed LOGFILE line: %1</source>
+        <translation>fehlerhafte LOGFILE-Zeile: %1</translation>
+    </message>
+    <message>
+        <source>unexpected LOGDATA line for %1 at %2</source>
+        <translation>unerwartete LOGDATA-Zeile für %1 bei %2</translation>
+    </message>
+    <message>
+        <source>LOGDATA with bad base64 for %1</source>
+        <translation>LOGDATA mit ungültigem Base64 für %1</translation>
+    </message>
+    <message>
+        <source>cannot write %1: %2</source>
+        <translation>%1 kann nicht geschrieben werden: %2</translation>
+    </message>
+    <message>
+        <source>the daemon refused: %1</source>
+        <translation>der Daemon lehnt ab: %1</translation>
+    </message>
+    <message>
+        <source>unexpected reply: %1</source>
+        <translation>unerwartete Antwort: %1</translation>
+    </message>
+    <message>
+        <source>the daemon has no black-box log</source>
+        <translation>der Daemon hat kein Flugschreiber-Log</translation>
+    </message>
+    <message>
+        <source>the daemon lists no %1</source>
+        <translation>der Daemon führt kein %1</translation>
+    </message>
+    <message>
+        <source>cannot read back %1</source>
+        <translation>%1 kann nicht zurückgelesen werden</translation>
+    </message>
+    <message>
+        <source>%1: checksum mismatch (SHA-256 of the local copy differs from the daemon&apos;s); the local copy was removed, start again</source>
+        <translation>%1: Prüfsumme stimmt nicht (SHA-256 der lokalen Kopie weicht von der des Daemons ab); die lokale Kopie wurde gelöscht, bitte erneut starten</translation>
+    </message>
+</context>
+<context>
     <name>kestrel::station::MainWindow</name>
     <message>
         <source>%1: no reply (the connection ended)</source>
@@ -523,6 +582,25 @@
     <message>
         <source>PILOT release: the vehicle has no pilot and follows its link-loss rules</source>
         <translation>PILOT release: das Fahrzeug hat keinen Piloten und folgt seinen Regeln für Verbindungsverlust</translation>
+    </message>
+</context>
+<context>
+    <name>kestrel::station::ReplayLink</name>
+    <message>
+        <source>the log holds no RLLC session to replay</source>
+        <translation>das Log enthält keine RLLC-Sitzung zum Abspielen</translation>
+    </message>
+    <message>
+        <source>the log holds no session %1</source>
+        <translation>das Log enthält keine Sitzung %1</translation>
+    </message>
+    <message>
+        <source>malformed line in the log: %1</source>
+        <translation>fehlerhafte Zeile im Log: %1</translation>
+    </message>
+    <message>
+        <source>bad %1 in the log: %2</source>
+        <translation>ungültiges %1 im Log: %2</translation>
     </message>
 </context>
 <context>

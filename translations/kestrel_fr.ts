@@ -329,6 +329,65 @@
     </message>
 </context>
 <context>
+    <name>kestrel::station::LogDownload</name>
+    <message>
+        <source>cannot create the folder %1</source>
+        <translation>impossible de créer le dossier %1</translation>
+    </message>
+    <message>
+        <source>the link is not connected</source>
+        <translation>la liaison n&apos;est pas établie</translation>
+    </message>
+    <message>
+        <source>the link was lost; start again to resume</source>
+        <translation>la liaison a été perdue ; relancer pour reprendre</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>annulé</translation>
+    </message>
+    <message>
+        <source>malformed LOGFILE line: %1</source>
+        <translation>ligne LOGFILE mal formée : %1</translation>
+    </message>
+    <message>
+        <source>unexpected LOGDATA line for %1 at %2</source>
+        <translation>ligne LOGDATA inattendue pour %1 à %2</translation>
+    </message>
+    <message>
+        <source>LOGDATA with bad base64 for %1</source>
+        <translation>LOGDATA avec un base64 invalide pour %1</translation>
+    </message>
+    <message>
+        <source>cannot write %1: %2</source>
+        <translation>impossible d&apos;écrire %1 : %2</translation>
+    </message>
+    <message>
+        <source>the daemon refused: %1</source>
+        <translation>le démon refuse : %1</translation>
+    </message>
+    <message>
+        <source>unexpected reply: %1</source>
+        <translation>réponse inattendue : %1</translation>
+    </message>
+    <message>
+        <source>the daemon has no black-box log</source>
+        <translation>le démon n&apos;a aucun journal de la boîte noire</translation>
+    </message>
+    <message>
+        <source>the daemon lists no %1</source>
+        <translation>le démon ne liste pas %1</translation>
+    </message>
+    <message>
+        <source>cannot read back %1</source>
+        <translation>impossible de relire %1</translation>
+    </message>
+    <message>
+        <source>%1: checksum mismatch (SHA-256 of the local copy differs from the daemon&apos;s); the local copy was removed, start again</source>
+        <translation>%1 : somme de contrôle différente (le SHA-256 de la copie locale diffère de celui du démon) ; la copie locale a été supprimée, relancer</translation>
+    </message>
+</context>
+<context>
     <name>kestrel::station::MainWindow</name>
     <message>
         <source>%1: no reply (the connection ended)</source>
@@ -523,6 +582,25 @@
     <message>
         <source>PILOT release: the vehicle has no pilot and follows its link-loss rules</source>
         <translation>PILOT release : le véhicule n’a plus de pilote et suit ses règles de perte de liaison</translation>
+    </message>
+</context>
+<context>
+    <name>kestrel::station::ReplayLink</name>
+    <message>
+        <source>the log holds no RLLC session to replay</source>
+        <translation>le journal ne contient aucune session RLLC à rejouer</translation>
+    </message>
+    <message>
+        <source>the log holds no session %1</source>
+        <translation>le journal ne contient pas de session %1</translation>
+    </message>
+    <message>
+        <source>malformed line in the log: %1</source>
+        <translation>ligne mal formée dans le journal : %1</translation>
+    </message>
+    <message>
+        <source>bad %1 in the log: %2</source>
+        <translation>%1 invalide dans le journal : %2</translation>
     </message>
 </context>
 <context>
