@@ -68,7 +68,8 @@ bool filterAndWrite(const slam::PointCloud& points, const DenseFilter& filter,
         if (error) *error = path + ": no points left to write";
         return false;
     }
-    const int rc = ext == ".ply" ? pcl::io::savePLYFileBinary(path, out)
+    // PLY without PCL's "camera" element, which other readers do not expect.
+    const int rc = ext == ".ply" ? pcl::PLYWriter().write(path, out, true, false)
                                  : pcl::io::savePCDFileBinary(path, out);
     if (rc != 0) {
         if (error) *error = path + ": PCL could not write the file";

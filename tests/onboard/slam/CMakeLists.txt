@@ -14,3 +14,25 @@ kestrel_add_gtest(slam_test
     LIBS kestrel::slam kestrel::sim_env
     TIMEOUT 60)
 target_compile_definitions(slam_test PRIVATE KESTREL_SHARED_DIR="${KESTREL_SHARED_DIR}")
+
+# kestrel-tool bench-slam and postprocess, their command functions compiled in (like the diff
+# command's test). The postprocess test flies a short mission with kestrel-onboard for its log.
+if(TARGET kestrel_tool_pcl)
+    set(tool_src ${PROJECT_SOURCE_DIR}/onboard/tool/src)
+    kestrel_add_gtest(bench_slam_tool_test
+        SOURCES bench_slam_tool_test.cpp ${tool_src}/bench_slam.cpp
+                ${tool_src}/slam_eval_flight.cpp ${tool_src}/arguments.cpp
+        LIBS kestrel_tool_pcl kestrel::slam kestrel::sim kestrel::sim_env kestrel::control
+        TIMEOUT 120)
+    target_include_directories(bench_slam_tool_test PRIVATE ${tool_src})
+    if(TARGET kestrel-onboard AND TARGET kestrel::cloud)
+        kestrel_add_gtest(postprocess_tool_test
+            SOURCES postprocess_tool_test.cpp ${tool_src}/postprocess.cpp ${tool_src}/arguments.cpp
+            LIBS kestrel_tool_pcl kestrel::slam kestrel::blackbox_format kestrel::cloud
+            TIMEOUT 180)
+        target_include_directories(postprocess_tool_test PRIVATE ${tool_src})
+        target_compile_definitions(postprocess_tool_test PRIVATE
+            KESTREL_ONBOARD="$<TARGET_FILE:kestrel-onboard>")
+        add_dependencies(postprocess_tool_test kestrel-onboard)
+    endif()
+endif()

@@ -1,0 +1,69 @@
+// kestrel-tool bench-slam --json on a very short simulated flight: the object's shape and sane
+// values (not speed: no timing is asserted beyond being measured at all).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <regex>
+#include <sstream>
+#include <string>
+
+#include "bench_slam.h"
+
+namespace {
+
+// The number after "key": inside the object that follows "section": (or at the top level when
+// section is empty). NaN when absent.
+double number(const std::string& json, const std::string& section, const std::string& key) {
+    std::string scope = json;
+    if (!section.empty()) {
+        const auto at = json.find("\"" + section + "\": {");
+        if (at == std::string::npos) return std::nan("");
+        scope = json.substr(at, json.find('}', at) - at);
+    }
+    std::smatch m;
+    if (!std::regex_search(scope, m, std::regex("\"" + key + "\": (-?[0-9.eE+-]+)")))
+        return std::nan("");
+    return std::stod(m[1]);
+}
+
+TEST(BenchSlamTool, JsonHoldsEveryModeWithSaneFigures) {
+    std::ostringstream out, err;
+    const int rc =
+        kestrel::tool::runBenchSlam({"--json", "--seconds", "2", "--seed", "3"}, out, err);
+    ASSERT_EQ(rc, 0) << err.str();
+    const std::string json = out.str();
+    EXPECT_EQ(json.front(), '{');
+    EXPECT_GT(number(json, "", "scans"), 40);  // ≥ 2 s at 40 Hz after take-off
+    EXPECT_GT(number(json, "", "map_points"), 1000);
+    EXPECT_GT(number(json, "", "speedup_vs_thesis"), 0);
+    EXPECT_GT(number(json, "", "speedup_vs_pcl_icp"), 0);
+    for (const char* mode : {"kestrel", "thesis", "pcl_icp"}) {
+        SCOPED_TRACE(mode);
+        const double median = number(json, mode, "median_ms");
+        const double p99 = number(json, mode, "p99_ms");
+        EXPECT_GT(median, 0);
+        EXPECT_GE(p99, median);
+        EXPECT_GE(number(json, mode, "insert_median_ms"), 0);
+        EXPECT_GT(number(json, mode, "peak_mb"), 0);
+        const double ate = number(json, mode, "ate_rmse_m");
+        EXPECT_GE(ate, 0);
+        EXPECT_LT(ate, 0.5);  // a 2 s hover-and-climb: every mode stays near the truth
+    }
+    EXPECT_LT(number(json, "kestrel", "ate_rmse_m"), 0.1);
+}
+
+TEST(BenchSlamTool, BadArgumentsAreRefusedWithTheReason) {
+    std::ostringstream out, err;
+    EXPECT_EQ(kestrel::tool::runBenchSlam({"--seconds", "-1"}, out, err), 2);
+    EXPECT_NE(err.str().find("--seconds must be > 0"), std::string::npos) << err.str();
+    std::ostringstream out2, err2;
+    EXPECT_EQ(kestrel::tool::runBenchSlam({"--set", "kestrel.nope=1"}, out2, err2), 2);
+    EXPECT_NE(err2.str().find("unknown SLAM config key"), std::string::npos) << err2.str();
+    std::ostringstream out3, err3;
+    EXPECT_EQ(
+        kestrel::tool::runBenchSlam({"--scenario", "no-such-place", "--seconds", "1"}, out3, err3),
+        1);
+    EXPECT_FALSE(err3.str().empty());
+}
+
+}  // namespace
