@@ -2,6 +2,7 @@
 #include "bench_slam.h"
 
 #include <chrono>
+#include <ctime>
 #include <iomanip>
 #include <ostream>
 #include <sstream>
@@ -26,7 +27,9 @@ const char* const kBenchSlamUsage =
     "(map update incl. index rebuilds, inserting scans only), peak map memory (the map's own\n"
     "containers: points, hash table or kd-tree, from their sizes; not the process's RSS), ATE "
     "RMSE\n"
-    "of x-y against ground truth, final heading error; and the ratios of the medians.\n"
+    "of x-y against ground truth, final heading error; and the ratios of the medians. Latency\n"
+    "is wall time (median_ms, p99_ms) and this thread's CPU time (cpu_median_ms, cpu_p99_ms:\n"
+    "not inflated when other processes share the core).\n"
     "  --scenario S     built-in name or .scn path (default arena)\n"
     "  --seconds N      flight length after take-off (default 60)\n"
     "  --seed N         simulator seed (default 1)\n"
@@ -46,7 +49,16 @@ struct Result {
     SimRunScore score;
     double peak_mb = 0;
     double median_ms = 0, p99_ms = 0, insert_median_ms = 0;
+    double cpu_median_ms = 0, cpu_p99_ms = 0;
 };
+
+// CPU time of the calling thread: unlike wall time, not inflated when other processes share
+// the core (the development machine's 2 cores are shared).
+double threadCpuMs() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
+}
 
 Result measure(const std::string& name, slam::SlamEngine& engine, const SimFlight& flight) {
     Result r;
@@ -58,8 +70,11 @@ Result measure(const std::string& name, slam::SlamEngine& engine, const SimFligh
         std::size_t peak = 0;
         explicit Peak(slam::SlamEngine& e) : inner(e) {}
         std::string_view mode() const override { return inner.mode(); }
+        std::vector<double> cpu_ms;  // this thread's CPU time per process() call
         slam::SlamFix process(const slam::ScanInput& in) override {
+            const double t0 = threadCpuMs();
             slam::SlamFix f = inner.process(in);
+            cpu_ms.push_back(threadCpuMs() - t0);
             peak = std::max(peak, inner.mapBytes());
             return f;
         }
@@ -73,12 +88,15 @@ Result measure(const std::string& name, slam::SlamEngine& engine, const SimFligh
     r.median_ms = percentile(r.score.scan_ms, 50);
     r.p99_ms = percentile(r.score.scan_ms, 99);
     r.insert_median_ms = percentile(r.score.insert_ms, 50);
+    r.cpu_median_ms = percentile(peak.cpu_ms, 50);
+    r.cpu_p99_ms = percentile(peak.cpu_ms, 99);
     return r;
 }
 
 std::string json(const Result& r) {
     std::ostringstream o;
     o << std::setprecision(6) << "{\"median_ms\": " << r.median_ms << ", \"p99_ms\": " << r.p99_ms
+      << ", \"cpu_median_ms\": " << r.cpu_median_ms << ", \"cpu_p99_ms\": " << r.cpu_p99_ms
       << ", \"insert_median_ms\": " << r.insert_median_ms << ", \"peak_mb\": " << r.peak_mb
       << ", \"ate_rmse_m\": " << r.score.ate_rmse_m
       << ", \"heading_err_deg\": " << r.score.final_heading_err_deg
@@ -157,6 +175,8 @@ int runBenchSlam(const std::vector<std::string>& args, std::ostream& out, std::o
     const Result p = kestrel_only ? Result{} : measure("pcl_icp", *pcl_icp, flight);
     const double vs_thesis = k.median_ms > 0 ? t.median_ms / k.median_ms : 0;
     const double vs_pcl = k.median_ms > 0 ? p.median_ms / k.median_ms : 0;
+    const double cpu_vs_thesis = k.cpu_median_ms > 0 ? t.cpu_median_ms / k.cpu_median_ms : 0;
+    const double cpu_vs_pcl = k.cpu_median_ms > 0 ? p.cpu_median_ms / k.cpu_median_ms : 0;
 
     if (as_json) {
         out << std::setprecision(6) << "{\"scenario\": \"" << plan.scenario
@@ -165,24 +185,29 @@ int runBenchSlam(const std::vector<std::string>& args, std::ostream& out, std::o
             << ", \"map_points\": " << k.score.map_points << ", \"scans\": " << flight.scans.size()
             << ", \"kestrel\": " << json(k) << ", \"thesis\": " << json(t)
             << ", \"pcl_icp\": " << json(p) << ", \"speedup_vs_thesis\": " << vs_thesis
-            << ", \"speedup_vs_pcl_icp\": " << vs_pcl << "}\n";
+            << ", \"speedup_vs_pcl_icp\": " << vs_pcl
+            << ", \"cpu_speedup_vs_thesis\": " << cpu_vs_thesis
+            << ", \"cpu_speedup_vs_pcl_icp\": " << cpu_vs_pcl << "}\n";
         return 0;
     }
     out << "bench-slam: " << plan.scenario << ", seed " << plan.seed << ", " << std::fixed
         << std::setprecision(1) << flight.flight_seconds << " s flight, " << flight.scans.size()
         << " scans of 1080 beams\n";
-    out << "mode       median ms   p99 ms  insert ms  peak MB  ATE m   heading deg  map points"
-           "  degenerate\n";
+    out << "mode       median ms   p99 ms  cpu med  cpu p99  insert ms  peak MB  ATE m   "
+           "heading deg  map points  degenerate\n";
     for (const Result* r : {&k, &t, &p}) {
         out << std::left << std::setw(9) << r->name << std::right << std::setprecision(3)
-            << std::setw(10) << r->median_ms << std::setw(9) << r->p99_ms << std::setw(11)
+            << std::setw(10) << r->median_ms << std::setw(9) << r->p99_ms << std::setw(9)
+            << r->cpu_median_ms << std::setw(9) << r->cpu_p99_ms << std::setw(11)
             << r->insert_median_ms << std::setw(9) << std::setprecision(2) << r->peak_mb
             << std::setw(8) << std::setprecision(3) << r->score.ate_rmse_m << std::setw(12)
             << std::setprecision(2) << r->score.final_heading_err_deg << std::setw(12)
             << r->score.map_points << std::setw(12) << r->score.degenerate << "\n";
     }
     out << std::setprecision(1) << "kestrel is " << vs_thesis << "x faster than thesis and "
-        << vs_pcl << "x faster than PCL ICP (median per-scan latency, same run)\n";
+        << vs_pcl
+        << "x faster than PCL ICP (median per-scan latency, same run); CPU time: " << cpu_vs_thesis
+        << "x and " << cpu_vs_pcl << "x\n";
     return 0;
 }
 

@@ -9,6 +9,7 @@
 
 #include "arguments.h"
 #include "kestrel/slam/carmen_eval.h"
+#include "slam_eval_flight.h"
 
 namespace kestrel::tool {
 
@@ -16,7 +17,19 @@ const char* const kSlamEvalUsage =
     "usage: kestrel-tool slam-eval --carmen FILE.clf --relations FILE.relations\n"
     "                              [--mode kestrel|thesis] [--scans N] [--set KEY=VALUE]... "
     "[--json]\n"
+    "       kestrel-tool slam-eval --sim SCENARIO [--heading-drift DEG_PER_MIN] [--seconds N]\n"
+    "                              [--seed N] [--mode M] [--set KEY=VALUE]... [--json]\n"
     "\n"
+    "--sim: flies a simulated flight (the scripted loop of bench-slam: simulator + flight stack,\n"
+    "localised by a ground-truth stand-in, full 1080-beam scans) with the orientation sensor's\n"
+    "heading drifting DEG_PER_MIN (default 3), runs the mode over the recorded sweeps and scores\n"
+    "it against ground truth: ATE RMSE of x-y, final and largest heading error, degenerate fixes.\n"
+    "  --seconds N flight length after take-off (default 60); --seed N simulator seed (1)\n"
+    "  --json      one object: mode, scenario, heading_drift_deg_per_min, scans, accepted,\n"
+    "              degenerate, ate_rmse_m, heading_err_deg, max_heading_err_deg, map_points,\n"
+    "              seconds, slam_ms_median\n"
+    "\n"
+    "--carmen:\n"
     "Runs a SLAM mode (default kestrel) over a CARMEN log (FLASER / ROBOTLASER1 / ODOM / PARAM\n"
     "lines), the log's odometry serving as the motion prior in place of the orientation sensor,\n"
     "and scores the estimated poses with the relation metric of Kümmerle et al. 2009: for each\n"
@@ -53,6 +66,54 @@ slam::CarmenLog parseLog(std::istream& in, const std::string& name) {
     return slam::parseCarmen(in, name);
 }
 
+int runSimEval(const SimFlightPlan& plan, const std::string& mode, const slam::SlamConfig& config,
+               bool json, std::ostream& out, std::ostream& err) {
+    std::unique_ptr<slam::SlamEngine> engine;
+    try {
+        engine = slam::makeSlam(mode, config);
+    } catch (const std::invalid_argument& e) {
+        err << "kestrel-tool slam-eval: " << e.what() << "\n";
+        return 2;
+    }
+    SimFlight flight;
+    try {
+        flight = recordSimFlight(plan);
+    } catch (const std::exception& e) {
+        err << "kestrel-tool slam-eval: " << e.what() << "\n";
+        return 1;
+    }
+    if (flight.scans.empty()) {
+        err << "kestrel-tool slam-eval: the flight recorded no scans\n";
+        return 1;
+    }
+    if (flight.collided) err << "kestrel-tool slam-eval: note: the flight ended in a collision\n";
+    const auto start = std::chrono::steady_clock::now();
+    const SimRunScore s = runSimFlight(flight, *engine);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (json) {
+        out << std::setprecision(6) << "{\"mode\": \"" << mode << "\", \"scenario\": \""
+            << plan.scenario
+            << "\", \"heading_drift_deg_per_min\": " << plan.heading_drift_deg_per_min
+            << ", \"flight_s\": " << flight.flight_seconds
+            << ", \"collided\": " << (flight.collided ? "true" : "false")
+            << ", \"scans\": " << s.scans << ", \"accepted\": " << s.accepted
+            << ", \"degenerate\": " << s.degenerate << ", \"ate_rmse_m\": " << s.ate_rmse_m
+            << ", \"heading_err_deg\": " << s.final_heading_err_deg
+            << ", \"max_heading_err_deg\": " << s.max_heading_err_deg
+            << ", \"map_points\": " << s.map_points << ", \"seconds\": " << seconds
+            << ", \"slam_ms_median\": " << percentile(s.scan_ms, 50) << "}\n";
+    } else {
+        out << std::fixed << std::setprecision(4) << "mode " << mode << " on simulated "
+            << plan.scenario << " (" << flight.flight_seconds << " s, heading drift "
+            << plan.heading_drift_deg_per_min << " deg/min): " << s.scans << " scans ("
+            << s.accepted << " accepted, " << s.degenerate << " degenerate), ATE RMSE "
+            << s.ate_rmse_m << " m, final heading error " << s.final_heading_err_deg << " deg (max "
+            << s.max_heading_err_deg << "), " << s.map_points << " map points\n";
+    }
+    return 0;
+}
+
 }  // namespace
 
 int runSlamEval(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
@@ -61,6 +122,8 @@ int runSlamEval(const std::vector<std::string>& args, std::ostream& out, std::os
     slam::SlamConfig config;
     bool max_range_set = false;
     std::size_t max_scans = 0;
+    std::string sim_scenario;
+    SimFlightPlan plan;
     try {
         for (std::size_t i = 0; i < args.size(); ++i) {
             const auto value = [&]() -> const std::string& {
@@ -77,6 +140,14 @@ int runSlamEval(const std::vector<std::string>& args, std::ostream& out, std::os
                 max_scans = parseUnsigned(value(), "--scans");
             else if (args[i] == "--json")
                 json = true;
+            else if (args[i] == "--sim")
+                sim_scenario = value();
+            else if (args[i] == "--heading-drift")
+                plan.heading_drift_deg_per_min = parseDouble(value(), "--heading-drift");
+            else if (args[i] == "--seconds")
+                plan.seconds = parseDouble(value(), "--seconds");
+            else if (args[i] == "--seed")
+                plan.seed = parseUnsigned(value(), "--seed");
             else if (args[i] == "--set") {
                 const std::string& kv = value();
                 const auto eq = kv.find('=');
@@ -90,11 +161,19 @@ int runSlamEval(const std::vector<std::string>& args, std::ostream& out, std::os
             } else
                 throw UsageError("unexpected argument '" + args[i] + "'");
         }
-        if (carmen.empty() || relations_path.empty())
-            throw UsageError("--carmen and --relations are required");
+        if (!sim_scenario.empty() && !carmen.empty())
+            throw UsageError("--sim and --carmen exclude each other");
+        if (sim_scenario.empty() && (carmen.empty() || relations_path.empty()))
+            throw UsageError("--carmen and --relations (or --sim) are required");
+        if (!(plan.seconds > 0)) throw UsageError("--seconds must be > 0");
     } catch (const UsageError& e) {
         err << "kestrel-tool slam-eval: " << e.what() << "\n" << kSlamEvalUsage;
         return 2;
+    }
+
+    if (!sim_scenario.empty()) {
+        plan.scenario = sim_scenario;
+        return runSimEval(plan, mode, config, json, out, err);
     }
 
     slam::CarmenLog log;

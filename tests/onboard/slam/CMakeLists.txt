@@ -15,12 +15,12 @@ kestrel_add_gtest(slam_test
     TIMEOUT 60)
 target_compile_definitions(slam_test PRIVATE KESTREL_SHARED_DIR="${KESTREL_SHARED_DIR}")
 
-# kestrel-tool bench-slam and postprocess, their command functions compiled in (like the diff
+# kestrel-tool bench-slam, slam-eval --sim and postprocess, their command functions compiled in (like the diff
 # command's test). The postprocess test flies a short mission with kestrel-onboard for its log.
 if(TARGET kestrel_tool_pcl)
     set(tool_src ${PROJECT_SOURCE_DIR}/onboard/tool/src)
     kestrel_add_gtest(bench_slam_tool_test
-        SOURCES bench_slam_tool_test.cpp ${tool_src}/bench_slam.cpp
+        SOURCES bench_slam_tool_test.cpp ${tool_src}/bench_slam.cpp ${tool_src}/slam_eval.cpp
                 ${tool_src}/slam_eval_flight.cpp ${tool_src}/arguments.cpp
         LIBS kestrel_tool_pcl kestrel::slam kestrel::sim kestrel::sim_env kestrel::control
         TIMEOUT 120)

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "bench_slam.h"
+#include "slam_eval.h"
 
 namespace {
 
@@ -64,6 +65,26 @@ TEST(BenchSlamTool, BadArgumentsAreRefusedWithTheReason) {
         kestrel::tool::runBenchSlam({"--scenario", "no-such-place", "--seconds", "1"}, out3, err3),
         1);
     EXPECT_FALSE(err3.str().empty());
+}
+
+TEST(SlamEvalSim, ScoresASimulatedFlightAgainstGroundTruth) {
+    std::ostringstream out, err;
+    ASSERT_EQ(kestrel::tool::runSlamEval(
+                  {"--sim", "arena", "--seconds", "2", "--heading-drift", "3", "--json"}, out, err),
+              0)
+        << err.str();
+    const std::string json = out.str();
+    EXPECT_NE(json.find("\"mode\": \"kestrel\""), std::string::npos) << json;
+    EXPECT_GT(number(json, "", "scans"), 40);
+    EXPECT_EQ(number(json, "", "heading_drift_deg_per_min"), 3);
+    const double ate = number(json, "", "ate_rmse_m");
+    EXPECT_GE(ate, 0);
+    EXPECT_LT(ate, 0.1);
+    EXPECT_GE(number(json, "", "heading_err_deg"), 0);
+    EXPECT_LT(number(json, "", "heading_err_deg"), 1);
+    std::ostringstream out2, err2;
+    EXPECT_EQ(kestrel::tool::runSlamEval({"--sim", "arena", "--carmen", "x.clf"}, out2, err2), 2);
+    EXPECT_NE(err2.str().find("exclude each other"), std::string::npos) << err2.str();
 }
 
 }  // namespace
