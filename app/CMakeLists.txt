@@ -22,6 +22,8 @@ add_library(kestrel_station_core STATIC
     src/mission_report.cpp
     src/options.cpp
     src/pilot_seat_controls.cpp
+    src/replay_bar.cpp
+    src/replay_command.cpp
     src/report_command.cpp
     src/replay_link.cpp
     src/replay_timeline.cpp
@@ -53,6 +55,8 @@ add_library(kestrel_station_core STATIC
     include/kestrel/station/mission_report.h
     include/kestrel/station/options.h
     include/kestrel/station/pilot_seat_controls.h
+    include/kestrel/station/replay_bar.h
+    include/kestrel/station/replay_command.h
     include/kestrel/station/report_command.h
     include/kestrel/station/replay_link.h
     include/kestrel/station/replay_timeline.h

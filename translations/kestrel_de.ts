@@ -88,6 +88,62 @@
         <source>The report is in %1. Open the folder?</source>
         <translation>Der Bericht liegt in %1. Ordner öffnen?</translation>
     </message>
+    <message>
+        <source>flight log downloaded and verified: %1</source>
+        <translation>Flugprotokoll heruntergeladen und geprüft: %1</translation>
+    </message>
+    <message>
+        <source>log download failed: %1</source>
+        <translation>Herunterladen des Protokolls fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>log download: this window replays a log; there is no vehicle</source>
+        <translation>Protokoll herunterladen: dieses Fenster spielt ein Protokoll ab; es gibt kein Fahrzeug</translation>
+    </message>
+    <message>
+        <source>a log download is already running</source>
+        <translation>ein Protokoll wird bereits heruntergeladen</translation>
+    </message>
+    <message>
+        <source>Download the vehicle&apos;s newest log into</source>
+        <translation>Das neueste Protokoll des Fahrzeugs herunterladen nach</translation>
+    </message>
+    <message>
+        <source>log download: the link is not connected to a vehicle</source>
+        <translation>Protokoll herunterladen: die Verbindung führt zu keinem Fahrzeug</translation>
+    </message>
+    <message>
+        <source>downloading the vehicle&apos;s newest log into %1…</source>
+        <translation>das neueste Protokoll des Fahrzeugs wird nach %1 heruntergeladen…</translation>
+    </message>
+    <message>
+        <source>Replay a flight log</source>
+        <translation>Flugprotokoll abspielen</translation>
+    </message>
+    <message>
+        <source>replaying %1 in a new window</source>
+        <translation>%1 wird in einem neuen Fenster abgespielt</translation>
+    </message>
+    <message>
+        <source>could not start the replay window</source>
+        <translation>das Wiedergabefenster konnte nicht gestartet werden</translation>
+    </message>
+    <message>
+        <source>&amp;Download the vehicle&apos;s log…</source>
+        <translation>Protokoll des Fahrzeugs &amp;herunterladen…</translation>
+    </message>
+    <message>
+        <source>Fetch the newest black-box log over RLLC (resumable, verified by SHA-256)</source>
+        <translation>Das neueste Flugschreiber-Protokoll über RLLC holen (fortsetzbar, per SHA-256 geprüft)</translation>
+    </message>
+    <message>
+        <source>Re&amp;play a log…</source>
+        <translation>Protokoll &amp;abspielen…</translation>
+    </message>
+    <message>
+        <source>Play a flight log through the station&apos;s window</source>
+        <translation>Ein Flugprotokoll im Fenster der Station abspielen</translation>
+    </message>
 </context>
 <context>
     <name>kestrel::station::Gamepad</name>
@@ -582,6 +638,49 @@
     <message>
         <source>PILOT release: the vehicle has no pilot and follows its link-loss rules</source>
         <translation>PILOT release: das Fahrzeug hat keinen Piloten und folgt seinen Regeln für Verbindungsverlust</translation>
+    </message>
+</context>
+<context>
+    <name>kestrel::station::ReplayBar</name>
+    <message>
+        <source>%1 / %2 s</source>
+        <translation>%1 / %2 s</translation>
+    </message>
+    <message>
+        <source>Replay</source>
+        <translation>Wiedergabe</translation>
+    </message>
+    <message>
+        <source>Play / pause</source>
+        <translation>Abspielen / Pause</translation>
+    </message>
+    <message>
+        <source>Play or pause the replay (Space)</source>
+        <translation>Wiedergabe starten oder anhalten (Leertaste)</translation>
+    </message>
+    <message>
+        <source>Step</source>
+        <translation>Schritt</translation>
+    </message>
+    <message>
+        <source>Feed the next recorded line and pause</source>
+        <translation>Die nächste aufgezeichnete Zeile einspeisen und anhalten</translation>
+    </message>
+    <message>
+        <source>Next message</source>
+        <translation>Nächste Meldung</translation>
+    </message>
+    <message>
+        <source>Jump to the next message of the flight</source>
+        <translation>Zur nächsten Meldung des Flugs springen</translation>
+    </message>
+    <message>
+        <source>Replay speed (0.1–10 × the flight&apos;s time)</source>
+        <translation>Wiedergabegeschwindigkeit (0,1–10 × die Zeit des Flugs)</translation>
+    </message>
+    <message>
+        <source>Position in the flight: drag to seek</source>
+        <translation>Position im Flug: zum Springen ziehen</translation>
     </message>
 </context>
 <context>
@@ -1287,6 +1386,29 @@
     <message>
         <source>-o is only used with --report</source>
         <translation>-o gilt nur zusammen mit --report</translation>
+    </message>
+    <message>
+        <source>Replay a black-box flight log in the station&apos;s window (timeline at the bottom; nothing is sent to a vehicle).</source>
+        <translation>Ein Flugschreiber-Protokoll im Fenster der Station abspielen (Zeitleiste unten; nichts wird an ein Fahrzeug gesendet).</translation>
+    </message>
+    <message>
+        <source>With --replay: the daemon session to replay (default: the first pilot).</source>
+        <translation>Mit --replay: die abzuspielende Sitzung des Daemons (Vorgabe: der erste Pilot).</translation>
+    </message>
+    <message>
+        <source>--replay-session needs --replay and a session number</source>
+        <translation>--replay-session braucht --replay und eine Sitzungsnummer</translation>
+    </message>
+    <message>
+        <source>--replay excludes --sim, --connect and --report</source>
+        <translation>--replay schließt --sim, --connect und --report aus</translation>
+    </message>
+</context>
+<context>
+    <name>replay</name>
+    <message>
+        <source>Kestrel station — replay of %1</source>
+        <translation>Kestrel-Station — Wiedergabe von %1</translation>
     </message>
 </context>
 </TS>

@@ -88,6 +88,62 @@
         <source>The report is in %1. Open the folder?</source>
         <translation>Le rapport est dans %1. Ouvrir le dossier ?</translation>
     </message>
+    <message>
+        <source>flight log downloaded and verified: %1</source>
+        <translation>journal de vol téléchargé et vérifié : %1</translation>
+    </message>
+    <message>
+        <source>log download failed: %1</source>
+        <translation>échec du téléchargement du journal : %1</translation>
+    </message>
+    <message>
+        <source>log download: this window replays a log; there is no vehicle</source>
+        <translation>téléchargement du journal : cette fenêtre rejoue un journal ; il n’y a pas de véhicule</translation>
+    </message>
+    <message>
+        <source>a log download is already running</source>
+        <translation>un téléchargement de journal est déjà en cours</translation>
+    </message>
+    <message>
+        <source>Download the vehicle&apos;s newest log into</source>
+        <translation>Télécharger le journal le plus récent du véhicule dans</translation>
+    </message>
+    <message>
+        <source>log download: the link is not connected to a vehicle</source>
+        <translation>téléchargement du journal : la liaison n’est connectée à aucun véhicule</translation>
+    </message>
+    <message>
+        <source>downloading the vehicle&apos;s newest log into %1…</source>
+        <translation>téléchargement du journal le plus récent du véhicule dans %1…</translation>
+    </message>
+    <message>
+        <source>Replay a flight log</source>
+        <translation>Rejouer un journal de vol</translation>
+    </message>
+    <message>
+        <source>replaying %1 in a new window</source>
+        <translation>%1 est rejoué dans une nouvelle fenêtre</translation>
+    </message>
+    <message>
+        <source>could not start the replay window</source>
+        <translation>impossible de lancer la fenêtre de relecture</translation>
+    </message>
+    <message>
+        <source>&amp;Download the vehicle&apos;s log…</source>
+        <translation>&amp;Télécharger le journal du véhicule…</translation>
+    </message>
+    <message>
+        <source>Fetch the newest black-box log over RLLC (resumable, verified by SHA-256)</source>
+        <translation>Récupérer le journal le plus récent de la boîte noire par RLLC (reprise possible, vérifié par SHA-256)</translation>
+    </message>
+    <message>
+        <source>Re&amp;play a log…</source>
+        <translation>Re&amp;jouer un journal…</translation>
+    </message>
+    <message>
+        <source>Play a flight log through the station&apos;s window</source>
+        <translation>Rejouer un journal de vol dans la fenêtre de la station</translation>
+    </message>
 </context>
 <context>
     <name>kestrel::station::Gamepad</name>
@@ -582,6 +638,49 @@
     <message>
         <source>PILOT release: the vehicle has no pilot and follows its link-loss rules</source>
         <translation>PILOT release : le véhicule n’a plus de pilote et suit ses règles de perte de liaison</translation>
+    </message>
+</context>
+<context>
+    <name>kestrel::station::ReplayBar</name>
+    <message>
+        <source>%1 / %2 s</source>
+        <translation>%1 / %2 s</translation>
+    </message>
+    <message>
+        <source>Replay</source>
+        <translation>Relecture</translation>
+    </message>
+    <message>
+        <source>Play / pause</source>
+        <translation>Lecture / pause</translation>
+    </message>
+    <message>
+        <source>Play or pause the replay (Space)</source>
+        <translation>Lancer ou mettre en pause la relecture (Espace)</translation>
+    </message>
+    <message>
+        <source>Step</source>
+        <translation>Pas</translation>
+    </message>
+    <message>
+        <source>Feed the next recorded line and pause</source>
+        <translation>Injecter la ligne enregistrée suivante et faire une pause</translation>
+    </message>
+    <message>
+        <source>Next message</source>
+        <translation>Message suivant</translation>
+    </message>
+    <message>
+        <source>Jump to the next message of the flight</source>
+        <translation>Aller au message suivant du vol</translation>
+    </message>
+    <message>
+        <source>Replay speed (0.1–10 × the flight&apos;s time)</source>
+        <translation>Vitesse de relecture (0,1–10 × le temps du vol)</translation>
+    </message>
+    <message>
+        <source>Position in the flight: drag to seek</source>
+        <translation>Position dans le vol : faire glisser pour se déplacer</translation>
     </message>
 </context>
 <context>
@@ -1287,6 +1386,29 @@
     <message>
         <source>-o is only used with --report</source>
         <translation>-o ne sert qu’avec --report</translation>
+    </message>
+    <message>
+        <source>Replay a black-box flight log in the station&apos;s window (timeline at the bottom; nothing is sent to a vehicle).</source>
+        <translation>Rejouer un journal de la boîte noire dans la fenêtre de la station (frise en bas ; rien n’est envoyé à un véhicule).</translation>
+    </message>
+    <message>
+        <source>With --replay: the daemon session to replay (default: the first pilot).</source>
+        <translation>Avec --replay : la session du démon à rejouer (par défaut : le premier pilote).</translation>
+    </message>
+    <message>
+        <source>--replay-session needs --replay and a session number</source>
+        <translation>--replay-session exige --replay et un numéro de session</translation>
+    </message>
+    <message>
+        <source>--replay excludes --sim, --connect and --report</source>
+        <translation>--replay exclut --sim, --connect et --report</translation>
+    </message>
+</context>
+<context>
+    <name>replay</name>
+    <message>
+        <source>Kestrel station — replay of %1</source>
+        <translation>Station Kestrel — relecture de %1</translation>
     </message>
 </context>
 </TS>

@@ -12,19 +12,89 @@
 #include <QUrl>
 #include <QWidget>
 
+#include <QCoreApplication>
+#include <QProcess>
+#include <QStandardPaths>
+
 #include "kestrel/station/flight_log_analysis.h"
+#include "kestrel/station/link.h"
+#include "kestrel/station/log_download.h"
 #include "kestrel/station/mission_report.h"
+#include "kestrel/station/replay_link.h"
 
 namespace kestrel::station {
 
-FlightLogMenu::FlightLogMenu(QWidget* window)
-    : QObject(window), window_(window), menu_(new QMenu(window)) {
+FlightLogMenu::FlightLogMenu(QWidget* window, Link* link)
+    : QObject(window), window_(window), link_(link), menu_(new QMenu(window)) {
+    download_action_ = menu_->addAction(QString(), this, &FlightLogMenu::chooseAndDownload);
+    download_action_->setEnabled(link_ != nullptr);
+    replay_action_ = menu_->addAction(QString(), this, &FlightLogMenu::chooseAndReplay);
     report_action_ = menu_->addAction(QString(), this, &FlightLogMenu::chooseAndWriteReport);
+    if (link_) {
+        download_ = new LogDownload(*link_, this);
+        connect(download_, &LogDownload::finished, this, [this](const QString& path) {
+            emit done(true, tr("flight log downloaded and verified: %1").arg(path));
+        });
+        connect(download_, &LogDownload::failed, this, [this](const QString& reason) {
+            emit done(false, tr("log download failed: %1").arg(reason));
+        });
+    }
     retranslateUi();
+}
+
+void FlightLogMenu::chooseAndDownload() {
+    if (!download_) return;
+    if (qobject_cast<ReplayLink*>(link_)) {
+        emit done(false, tr("log download: this window replays a log; there is no vehicle"));
+        return;
+    }
+    if (download_->busy()) {
+        emit done(false, tr("a log download is already running"));
+        return;
+    }
+    QSettings settings;
+    const QString start =
+        settings
+            .value(QStringLiteral("logs/downloadFolder"),
+                   QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation) +
+                       QStringLiteral("/kestrel-logs"))
+            .toString();
+    const QString dir = QFileDialog::getExistingDirectory(
+        window_, tr("Download the vehicle's newest log into"), start);
+    if (dir.isEmpty()) return;
+    settings.setValue(QStringLiteral("logs/downloadFolder"), dir);
+    if (!download_->start(dir))
+        emit done(false, tr("log download: the link is not connected to a vehicle"));
+    else
+        emit done(true, tr("downloading the vehicle's newest log into %1…").arg(dir));
+}
+
+void FlightLogMenu::chooseAndReplay() {
+    QSettings settings;
+    const QString start =
+        settings
+            .value(QStringLiteral("logs/lastFolder"),
+                   QDir::homePath() + QStringLiteral("/.local/share/kestrel/blackbox"))
+            .toString();
+    const QString log = QFileDialog::getOpenFileName(window_, tr("Replay a flight log"), start,
+                                                     tr("Kestrel flight logs (*.kbb)"));
+    if (log.isEmpty()) return;
+    settings.setValue(QStringLiteral("logs/lastFolder"), QFileInfo(log).absolutePath());
+    // A window of its own, in its own process: the live window keeps its link and state.
+    if (QProcess::startDetached(QCoreApplication::applicationFilePath(),
+                                {QStringLiteral("--replay"), log}))
+        emit done(true, tr("replaying %1 in a new window").arg(QFileInfo(log).fileName()));
+    else
+        emit done(false, tr("could not start the replay window"));
 }
 
 void FlightLogMenu::retranslateUi() {
     menu_->setTitle(tr("&Flight logs"));
+    download_action_->setText(tr("&Download the vehicle's log…"));
+    download_action_->setToolTip(
+        tr("Fetch the newest black-box log over RLLC (resumable, verified by SHA-256)"));
+    replay_action_->setText(tr("Re&play a log…"));
+    replay_action_->setToolTip(tr("Play a flight log through the station's window"));
     report_action_->setText(tr("Mission &report from a log…"));
     report_action_->setToolTip(
         tr("Figures, PDF and the Table 7.1 summary of a black-box log (.kbb)"));

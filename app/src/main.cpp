@@ -7,6 +7,7 @@
 
 #include "kestrel/protocol/key_file.h"
 #include "kestrel/station/options.h"
+#include "kestrel/station/replay_command.h"
 #include "kestrel/station/report_command.h"
 #include "kestrel/station/smoke_test.h"
 #include "kestrel/station/station.h"
@@ -41,6 +42,7 @@ int main(int argc, char** argv) {
     }
     const StationOptions& o = *parsed.options;
     if (!o.report_log.isEmpty()) return runReportCommand(o.report_log, o.report_dir);
+    if (!o.replay_log.isEmpty()) return runReplay(o.replay_log, o.replay_session, o.language);
 
     Station station;
     if (!o.language.isEmpty()) station.window().setLanguage(o.language);

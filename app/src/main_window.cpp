@@ -196,7 +196,7 @@ MainWindow::MainWindow(Link& link, QWidget* parent, MainWindowOptions options)
     inspector->setAttribute(Qt::WA_QuitOnClose, false);
     connect(this, &QObject::destroyed, inspector, [inspector] { delete inspector; });
     menuBar()->insertMenu(help_menu_->menuAction(), inspector->menu());
-    flight_logs_ = new FlightLogMenu(this);
+    flight_logs_ = new FlightLogMenu(this, &link_);
     menuBar()->insertMenu(help_menu_->menuAction(), flight_logs_->menu());
     connect(flight_logs_, &FlightLogMenu::done, this, [this](bool ok, const QString& text) {
         report(ok ? rllc::Level::Info : rllc::Level::Error, text);

@@ -81,7 +81,20 @@ ParsedOptions parseOptions(const QStringList& arguments) {
     const QCommandLineOption output(
         QStringList{QStringLiteral("o"), QStringLiteral("output")},
         QCoreApplication::translate("options", "The folder for --report."), QStringLiteral("DIR"));
-    parser.addOptions({connect, key_file, sim, onboard, smoke, lang, report, output});
+    const QCommandLineOption replay(
+        QStringLiteral("replay"),
+        QCoreApplication::translate("options",
+                                    "Replay a black-box flight log in the station's window "
+                                    "(timeline at the bottom; nothing is sent to a vehicle)."),
+        QStringLiteral("LOG"));
+    const QCommandLineOption replay_session(
+        QStringLiteral("replay-session"),
+        QCoreApplication::translate("options",
+                                    "With --replay: the daemon session to replay (default: the "
+                                    "first pilot)."),
+        QStringLiteral("N"));
+    parser.addOptions(
+        {connect, key_file, sim, onboard, smoke, lang, report, output, replay, replay_session});
 
     // QCommandLineParser has no optional option values: accept `--sim=SCENARIO`, and take a
     // following word that is not an option as the scenario (`--sim arena`).
@@ -131,6 +144,22 @@ ParsedOptions parseOptions(const QStringList& arguments) {
     o.report_dir = parser.value(output);
     if (!o.report_log.isEmpty() && o.report_dir.isEmpty()) {
         result.error = QCoreApplication::translate("options", "--report needs -o DIR");
+        return result;
+    }
+    o.replay_log = parser.value(replay);
+    if (parser.isSet(replay_session)) {
+        bool ok = false;
+        const qint64 n = parser.value(replay_session).toLongLong(&ok);
+        if (!ok || n < 0 || o.replay_log.isEmpty()) {
+            result.error = QCoreApplication::translate(
+                "options", "--replay-session needs --replay and a session number");
+            return result;
+        }
+        o.replay_session = n;
+    }
+    if (!o.replay_log.isEmpty() && (o.sim || !o.connect.isEmpty() || !o.report_log.isEmpty())) {
+        result.error = QCoreApplication::translate(
+            "options", "--replay excludes --sim, --connect and --report");
         return result;
     }
     if (o.report_log.isEmpty() && !o.report_dir.isEmpty()) {

@@ -207,7 +207,7 @@ class TestMissionReport : public QObject {
     void menuWritesTheReportAndSaysWhere() {
         QTemporaryDir dir;
         QWidget window;
-        FlightLogMenu menu(&window);
+        FlightLogMenu menu(&window, nullptr);
         QVERIFY(!menu.menu()->title().isEmpty());
         QSignalSpy done(&menu, &FlightLogMenu::done);
         const QString out = dir.path() + QStringLiteral("/menu-report");

@@ -1,7 +1,8 @@
-// FlightLogMenu: the station's "Flight logs" menu — what the operator or inspector does with a
-// black-box log file (protocol/BLACKBOX.md) after a flight. Today: write its mission report
-// (mission_report.h), like `kestrel-station --report LOG -o DIR`, with the result in the message
-// log and the folder opened on request.
+// FlightLogMenu: the station's "Flight logs" menu — black-box logs (protocol/BLACKBOX.md):
+//   Download the vehicle's log…   LogDownload over the link (resumable, SHA-256 verified)
+//   Replay a log…                 a second station window on the log (`--replay LOG`)
+//   Mission report from a log…    mission_report.h, like `kestrel-station --report LOG -o DIR`
+// Results go to done() (the window puts them in the message log).
 // GUI thread only. The report is written synchronously (about 2 s for a 90 s flight), with a
 // busy cursor.
 #pragma once
@@ -15,10 +16,14 @@ class QWidget;
 
 namespace kestrel::station {
 
+class Link;
+class LogDownload;
+
 class FlightLogMenu : public QObject {
     Q_OBJECT
   public:
-    explicit FlightLogMenu(QWidget* window);
+    // `link`: the live link logs are downloaded over (nullptr: no download).
+    FlightLogMenu(QWidget* window, Link* link);
 
     QMenu* menu() const { return menu_; }
     // Writes the report of `log` into `dir`; emits done(). Returns false on failure (also emitted).
@@ -31,9 +36,15 @@ class FlightLogMenu : public QObject {
 
   private:
     void chooseAndWriteReport();
+    void chooseAndReplay();
+    void chooseAndDownload();
 
     QWidget* window_;
+    Link* link_;
+    LogDownload* download_ = nullptr;
     QMenu* menu_;
+    QAction* download_action_;
+    QAction* replay_action_;
     QAction* report_action_;
 };
 

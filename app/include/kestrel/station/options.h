@@ -16,9 +16,11 @@ struct StationOptions {
     QString scenario = QStringLiteral("arena");
     QString onboard;  // --onboard PATH, empty = next to our own binary
     bool smoke_test = false;
-    QString language;    // --lang CODE (en, de, fr); empty = the saved choice
-    QString report_log;  // --report LOG: write the mission report and exit
-    QString report_dir;  // -o DIR, with --report
+    QString language;                      // --lang CODE (en, de, fr); empty = the saved choice
+    QString report_log;                    // --report LOG: write the mission report and exit
+    QString report_dir;                    // -o DIR, with --report
+    QString replay_log;                    // --replay LOG: the window on a recorded flight
+    std::optional<qint64> replay_session;  // --replay-session N
 };
 
 struct ParsedOptions {
