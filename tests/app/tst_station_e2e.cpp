@@ -72,13 +72,22 @@ class TestStationE2e : public QObject {
                 [&](const QString& c, const QString& code, const QString& reason) {
                     refusals << QStringLiteral("%1: %2 %3").arg(c, code, reason);
                 });
+        bool good_to_go = false;
+        connect(&station.link(), &Link::messageReceived, this,
+                [&](kestrel::rllc::Level, const QString&, const QString& text) {
+                    if (text.contains(QStringLiteral("Good-to-Go")) &&
+                        !text.contains(QStringLiteral("Not Good-to-Go")))
+                        good_to_go = true;
+                });
         SimConfig config;
         config.onboard_path = QStringLiteral(KESTREL_ONBOARD_PATH);
         station.startSim(config);
         QTRY_VERIFY_WITH_TIMEOUT(!sim_error.isEmpty() || have_tel, 20000);
         QVERIFY2(sim_error.isEmpty(), qPrintable(sim_error));
-        // Like an operator, wait until the vehicle reports a height source (its first sonar
-        // sample): before that the daemon rightly refuses TAKEOFF ("height not ready").
+        // Like an operator, wait for the pre-flight checklist's "Good-to-Go" (every sensor
+        // healthy, SLAM initialised): before that the daemon rightly refuses TAKEOFF
+        // ("state preflight ...").
+        QTRY_VERIFY_WITH_TIMEOUT(good_to_go, 30000);
         QTRY_VERIFY_WITH_TIMEOUT(tel.extra.get("height_src").value_or("none") != "none", 20000);
 
         w.controls().action(StationControls::TakeOff)->trigger();  // 1.00 m
