@@ -8,6 +8,8 @@ std::optional<std::string> validate(const HeightConfig& c) {
     if (!(c.sonar_max_height > 0)) return "height sonar_max_height must be > 0";
     if (!(c.sonar_timeout > 0) || !(c.baro_timeout > 0)) return "height timeouts must be > 0";
     if (!(c.step_threshold > 0)) return "height step_threshold must be > 0";
+    if (!(c.edge_window > 0) || !(c.edge_threshold > 0) || !(c.edge_rate > 0))
+        return "height edge_window, edge_threshold and edge_rate must be > 0";
     if (!(c.bias_time_constant > 0) || !(c.blend_time_constant > 0) ||
         !(c.baro_filter_time_constant > 0))
         return "height bias_time_constant, blend_time_constant, baro_filter_time_constant must be "
@@ -45,6 +47,43 @@ void HeightEstimator::addSonar(const sensors::SonarSample& s, double roll, doubl
         if (std::abs(change) > config_.step_threshold + std::abs(vz) * gap) {
             est_.floor_offset -= change;  // the surface below rose by -change
             ++est_.steps;
+            edge_window_.clear();
+            edge_active_ = false;
+        } else if (last_baro_t_ && s.t - *last_baro_t_ <= config_.baro_timeout &&
+                   above > config_.ground_effect_clearance && !est_.ramp) {
+            // Gradual edge: the vehicle's own motion moves sonar and baro alike; what the
+            // sonar shows beyond the baro over the window is the surface below. Clear of the
+            // ground effect only (it moves the baro by up to 0.5 m near the floor).
+            const EdgeSample now{s.t, above, baro_filtered_};
+            if (edge_active_ && !edge_window_.empty()) {
+                // Inside an edge: absorb each sample's change beyond the baro while it is
+                // faster than the vehicle could climb, so no remainder is left at the end.
+                const EdgeSample& prev = edge_window_.back();
+                const double per = (above - prev.above) - (baro_filtered_ - prev.baro);
+                if (std::abs(per) > config_.edge_rate * gap) {
+                    est_.floor_offset -= per;
+                } else {
+                    edge_active_ = false;
+                }
+                edge_window_.clear();
+                edge_window_.push_back(now);
+            } else {
+                edge_window_.push_back(now);
+                while (s.t - edge_window_.front().t > config_.edge_window)
+                    edge_window_.pop_front();
+                const EdgeSample& first = edge_window_.front();
+                const double unexplained = (above - first.above) - (baro_filtered_ - first.baro);
+                if (std::abs(unexplained) > config_.edge_threshold) {
+                    est_.floor_offset -= unexplained;
+                    ++est_.steps;
+                    edge_active_ = true;
+                    edge_window_.clear();
+                    edge_window_.push_back(now);
+                }
+            }
+        } else {
+            edge_window_.clear();
+            edge_active_ = false;
         }
     } else if (last_sonar_t_ && has_output_ && est_.healthy) {
         // Lock regained after a gap. If the surface below agrees with the old floor offset

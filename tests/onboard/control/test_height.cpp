@@ -62,6 +62,30 @@ TEST(HeightEstimator, StepFilterOverflyingABoxKeepsTheHeight) {
     EXPECT_EQ(over.last.source, HeightSource::Sonar);
 }
 
+// A ledge whose edge the sonar's cone sweeps over in 0.8 s (2 m high): every sample moves by
+// 0.25 m, under the step threshold, so only the contrast with the baro shows it is the floor
+// and not the vehicle that moved (the seed mission's ledge, where the vehicle once dropped 2.7 m).
+TEST(HeightEstimator, AnEdgeSweptGraduallyIsNotAClimb) {
+    Rig rig;
+    auto h = [](double) { return 3.0; };
+    auto ledge = [](double t) {
+        if (t < 4) return 0.0;
+        if (t < 4.8) return 2.0 * (t - 4) / 0.8;  // onto the ledge
+        if (t < 9) return 2.0;
+        if (t < 9.8) return 2.0 * (1 - (t - 9) / 0.8);  // off it again
+        return 0.0;
+    };
+    double worst = 0;
+    for (double t0 = 0; t0 < 14; t0 += 0.5) {
+        rig.run(t0, t0 + 0.5, h, ledge);
+        worst = std::max(worst, std::abs(rig.last.height - 3.0));
+    }
+    EXPECT_GE(rig.last.steps, 2);
+    EXPECT_LT(worst, 0.5) << "the height followed the floor";
+    EXPECT_NEAR(rig.last.height, 3.0, 0.1);
+    EXPECT_NEAR(rig.last.floor_offset, 0.0, 0.15);
+}
+
 TEST(HeightEstimator, AClimbIsNotAStep) {
     Rig rig;
     rig.run(

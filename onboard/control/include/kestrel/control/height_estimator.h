@@ -11,6 +11,13 @@
 //     of more than step_threshold between consecutive valid samples (beyond what the vertical
 //     speed explains) is an object edge, not a climb: the floor offset absorbs it (Figure 6.3),
 //     so overflying a box does not move the vehicle. sonar_height = above_ground + floor_offset.
+//     An edge the sonar's cone sweeps over gradually (a ledge crossed at speed: several samples
+//     each below the step threshold) is caught against the barometer: when, over the last
+//     edge_window, the sonar's range changed by more than edge_threshold beyond what the
+//     (low-passed) baro shows, the surface below moved and the floor offset absorbs that
+//     change; until the change slows below edge_rate, each further sample's change beyond the
+//     baro is absorbed too, so no remainder is left. The estimator's vz cannot tell the two
+//     apart there — it follows the sonar.
 //     When the lock comes back after a gap, the old offset is kept if the baro-based height
 //     agrees with it within a step (same floor), else re-seated from the baro (something else
 //     is below now).
@@ -39,10 +46,13 @@
 namespace kestrel::control {
 
 struct HeightConfig {
-    double sonar_max_height = 5.0;           // m, above this the baro takes over (seed: 5–6 m)
-    double sonar_timeout = 0.35;             // s without a valid sonar sample → baro
-    double baro_timeout = 0.5;               // s without a baro sample → baro unhealthy
-    double step_threshold = 0.30;            // m, a jump larger than this is an object edge
+    double sonar_max_height = 5.0;  // m, above this the baro takes over (seed: 5–6 m)
+    double sonar_timeout = 0.35;    // s without a valid sonar sample → baro
+    double baro_timeout = 0.5;      // s without a baro sample → baro unhealthy
+    double step_threshold = 0.30;   // m, a jump larger than this is an object edge
+    double edge_window = 0.6;       // s, window of the gradual-edge check against the baro
+    double edge_threshold = 0.3;    // m, sonar change the baro does not show over that window
+    double edge_rate = 0.5;  // m/s, inside an edge: a faster change beyond the baro is the edge
     double bias_time_constant = 3.0;         // s, baro bias tracking
     double baro_filter_time_constant = 0.3;  // s, low-pass of the baro samples
     double baro_zero_height = 0.30;        // m, world z where the baro reads 0 (centre at take-off)
@@ -87,6 +97,9 @@ class HeightEstimator {
     struct Trend {
         double t, sonar, baro;
     };
+    struct EdgeSample {
+        double t, above, baro;  // s, m above ground (sonar), m (filtered baro)
+    };
     double sourceValue(HeightSource s) const;
     void updateRamp(double t);
     void endRamp();
@@ -104,6 +117,8 @@ class HeightEstimator {
     HeightSource active_ = HeightSource::None;  // source of the last output
     double last_update_t_ = 0;
     std::deque<Trend> trend_;
+    std::deque<EdgeSample> edge_window_;
+    bool edge_active_ = false;  // a gradual edge is being absorbed
     std::optional<double> ramp_since_;
 };
 
