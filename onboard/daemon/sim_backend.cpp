@@ -465,7 +465,12 @@ void SimBackend::loop() {
                                       truth.yaw);
                     }
                 }
-                auto note = [&](bool now, bool& before, const char* name) {
+                // A flag counts as a failsafe only while airborne: before take-off a sensor
+                // that has not reported yet is the checklist's business (it blocks TAKEOFF),
+                // not a failsafe that triggered.
+                const bool airborne = airborneState(v.state) && !truth.landed;
+                auto note = [&](bool flag, bool& before, const char* name) {
+                    const bool now = flag && airborne;
                     if (now && !before) recorder_.failsafe(name);
                     before = before || now;
                 };
