@@ -37,6 +37,7 @@ add_library(kestrel_station_core STATIC
     src/telemetry_panel.cpp
     src/translations.cpp
     include/kestrel/station/backoff.h
+    include/kestrel/station/beam_projection.h
     include/kestrel/station/command_sender.h
     include/kestrel/station/map_feed.h
     include/kestrel/station/control_panel.h

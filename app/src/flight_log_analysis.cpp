@@ -9,6 +9,7 @@
 #include <unordered_set>
 
 #include "kestrel/protocol/blackbox/log_reader.h"
+#include "kestrel/station/beam_projection.h"
 
 namespace kestrel::station {
 namespace bb = protocol::blackbox;
@@ -211,7 +212,7 @@ std::optional<FlightAnalysis> analyseFlightLog(const std::string& path,
     }
 
     // Plan-view cloud: each recorded scan projected with the estimator's pose at the scan's time
-    // (beam in the body x-y plane, body → world by Z-Y-X yaw-pitch-roll; BLACKBOX.md frames).
+    // (BeamProjection; BLACKBOX.md frames).
     // The estimate, not the truth: the cloud is what the vehicle believed, like the seed's
     // Figure 7.6. Deduplicated per voxel so a long flight stays bounded.
     std::unordered_set<std::uint64_t> voxels;
@@ -226,20 +227,12 @@ std::optional<FlightAnalysis> analyseFlightLog(const std::string& path,
             ++i;
         const auto& e = estimates[i];
         if (std::abs(e.t - scan.t) > 0.1) return;  // no pose near this scan
-        const double cr = std::cos(e.roll), sr = std::sin(e.roll);
-        const double cp = std::cos(e.pitch), sp = std::sin(e.pitch);
-        const double cy = std::cos(e.yaw), sy = std::sin(e.yaw);
+        const BeamProjection project(e.x, e.y, e.z, e.roll, e.pitch, e.yaw);
         for (std::size_t k = 0; k < scan.ranges.size(); k += stride) {
             const double r = scan.ranges[k];
             if (!std::isfinite(r) || r <= 0) continue;
-            const double b = scan.first_bearing + static_cast<double>(k) * scan.bearing_step;
-            const double bx = r * std::cos(b), by = r * std::sin(b);  // body, z = 0
-            // R = Rz(yaw) · Ry(pitch) · Rx(roll) applied to (bx, by, 0).
-            const double x1 = bx, y1 = cr * by, z1 = sr * by;
-            const double x2 = cp * x1 + sp * z1, z2 = -sp * x1 + cp * z1;
-            const double wx = e.x + cy * x2 - sy * y1;
-            const double wy = e.y + sy * x2 + cy * y1;
-            const double wz = e.z + z2;
+            const auto [wx, wy, wz] =
+                project(r, scan.first_bearing + static_cast<double>(k) * scan.bearing_step);
             if (!voxels.insert(voxelKey(wx, wy, wz, voxel)).second) continue;
             a.cloud.push_back(
                 {static_cast<float>(wx), static_cast<float>(wy), static_cast<float>(wz)});

@@ -69,17 +69,23 @@ void FlightLogMenu::chooseAndDownload() {
         emit done(true, tr("downloading the vehicle's newest log into %1…").arg(dir));
 }
 
-void FlightLogMenu::chooseAndReplay() {
+QString FlightLogMenu::chooseLog(const QString& title) {
     QSettings settings;
     const QString start =
         settings
             .value(QStringLiteral("logs/lastFolder"),
                    QDir::homePath() + QStringLiteral("/.local/share/kestrel/blackbox"))
             .toString();
-    const QString log = QFileDialog::getOpenFileName(window_, tr("Replay a flight log"), start,
-                                                     tr("Kestrel flight logs (*.kbb)"));
+    const QString log =
+        QFileDialog::getOpenFileName(window_, title, start, tr("Kestrel flight logs (*.kbb)"));
+    if (!log.isEmpty())
+        settings.setValue(QStringLiteral("logs/lastFolder"), QFileInfo(log).absolutePath());
+    return log;
+}
+
+void FlightLogMenu::chooseAndReplay() {
+    const QString log = chooseLog(tr("Replay a flight log"));
     if (log.isEmpty()) return;
-    settings.setValue(QStringLiteral("logs/lastFolder"), QFileInfo(log).absolutePath());
     // A window of its own, in its own process: the live window keeps its link and state.
     if (QProcess::startDetached(QCoreApplication::applicationFilePath(),
                                 {QStringLiteral("--replay"), log}))
@@ -125,16 +131,8 @@ bool FlightLogMenu::writeReport(const QString& log, const QString& dir) {
 }
 
 void FlightLogMenu::chooseAndWriteReport() {
-    QSettings settings;
-    const QString start =
-        settings
-            .value(QStringLiteral("logs/lastFolder"),
-                   QDir::homePath() + QStringLiteral("/.local/share/kestrel/blackbox"))
-            .toString();
-    const QString log = QFileDialog::getOpenFileName(window_, tr("Open a flight log"), start,
-                                                     tr("Kestrel flight logs (*.kbb)"));
+    const QString log = chooseLog(tr("Open a flight log"));
     if (log.isEmpty()) return;
-    settings.setValue(QStringLiteral("logs/lastFolder"), QFileInfo(log).absolutePath());
     const QString suggested = QFileInfo(log).absolutePath() + QLatin1Char('/') +
                               QFileInfo(log).completeBaseName() + QStringLiteral("-report");
     const QString dir =

@@ -4,29 +4,22 @@
 #include <numbers>
 
 #include "kestrel/protocol/telemetry.h"
+#include "kestrel/station/beam_projection.h"
 
 namespace kestrel::station {
 
 std::vector<widgets::CloudPoint> scanToWorld3d(const rllc::ScanLine& scan) {
     constexpr double kDeg = std::numbers::pi / 180.0;
-    // R = Rz(yaw)·Ry(pitch)·Rx(roll) applied to the beam (r cos b, r sin b, 0) in the body frame.
-    const double cr = std::cos(scan.roll * kDeg), sr = std::sin(scan.roll * kDeg);
-    const double cp = std::cos(scan.pitch * kDeg), sp = std::sin(scan.pitch * kDeg);
-    const double cy = std::cos(scan.yaw * kDeg), sy = std::sin(scan.yaw * kDeg);
+    const BeamProjection project(scan.x, scan.y, scan.z, scan.roll * kDeg, scan.pitch * kDeg,
+                                 scan.yaw * kDeg);
     std::vector<widgets::CloudPoint> out;
     out.reserve(scan.ranges.size());
     for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
         const float r = scan.ranges[i];
         if (!std::isfinite(r)) continue;
-        const double b = (scan.first + static_cast<double>(i) * scan.step) * kDeg;
-        const double bx = r * std::cos(b), by = r * std::sin(b);
-        // Ry·Rx·(bx, by, 0), then Rz.
-        const double lx = cp * bx + sp * sr * by;
-        const double ly = cr * by;
-        const double lz = -sp * bx + cp * sr * by;
-        out.push_back({static_cast<float>(scan.x + cy * lx - sy * ly),
-                       static_cast<float>(scan.y + sy * lx + cy * ly),
-                       static_cast<float>(scan.z + lz)});
+        const auto w = project(r, (scan.first + static_cast<double>(i) * scan.step) * kDeg);
+        out.push_back(
+            {static_cast<float>(w[0]), static_cast<float>(w[1]), static_cast<float>(w[2])});
     }
     return out;
 }

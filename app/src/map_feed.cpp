@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "kestrel/station/beam_projection.h"
 #include "kestrel/station/command_sender.h"
 #include "kestrel/widgets/map_view.h"
 
@@ -11,22 +12,16 @@ namespace kestrel::station {
 
 std::vector<QPointF> scanToWorld(const rllc::ScanLine& scan) {
     constexpr double kDeg = std::numbers::pi / 180.0;
-    // R = Rz(yaw)·Ry(pitch)·Rx(roll) applied to the beam (r cos b, r sin b, 0); only the x-y
-    // rows are needed for the top-down view.
-    const double cr = std::cos(scan.roll * kDeg), sr = std::sin(scan.roll * kDeg);
-    const double cp = std::cos(scan.pitch * kDeg), sp = std::sin(scan.pitch * kDeg);
-    const double cy = std::cos(scan.yaw * kDeg), sy = std::sin(scan.yaw * kDeg);
+    // The full 3D rotation matters (a tilted scan reaches less far); only x-y is drawn.
+    const BeamProjection project(scan.x, scan.y, scan.z, scan.roll * kDeg, scan.pitch * kDeg,
+                                 scan.yaw * kDeg);
     std::vector<QPointF> out;
     out.reserve(scan.ranges.size());
     for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
         const float r = scan.ranges[i];
         if (!std::isfinite(r)) continue;
-        const double b = (scan.first + static_cast<double>(i) * scan.step) * kDeg;
-        const double bx = r * std::cos(b), by = r * std::sin(b);
-        // Body → world: x' = Ry Rx (bx, by, 0), then Rz.
-        const double lx = cp * bx + sp * sr * by;
-        const double ly = cr * by;
-        out.emplace_back(scan.x + cy * lx - sy * ly, scan.y + sy * lx + cy * ly);
+        const auto w = project(r, (scan.first + static_cast<double>(i) * scan.step) * kDeg);
+        out.emplace_back(w[0], w[1]);
     }
     return out;
 }

@@ -35,6 +35,8 @@ class FlightLogMenu : public QObject {
     void done(bool ok, const QString& text);
 
   private:
+    // A .kbb file chosen by the user, starting in the last folder used (remembered); "" if none.
+    QString chooseLog(const QString& title);
     void chooseAndWriteReport();
     void chooseAndReplay();
     void chooseAndDownload();
