@@ -570,6 +570,7 @@ void SimBackend::record(const sensors::SensorFrame& frame, const sensors::Vehicl
             r.inliers = f->correspondences;
             r.rms = f->rms;
             r.degenerate = f->degenerate;
+            r.update_ms = f->time_ms;  // the per-scan time of the report's slam_update_ms_*
             blackbox_->record(r);
         }
     }

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include "kestrel/protocol/blackbox/log_format.h"
 #include "sql_mapping.h"
@@ -279,8 +280,22 @@ std::string LogReader::damageReport() const {
 template <class R>
 bool LogReader::forEach(const std::function<void(const R&)>& f) {
     if (empty_) return true;
+    // The table's columns: a log of an older format lacks the fields added since (records.h).
+    std::set<std::string> columns;
     sqlite3_stmt* st = nullptr;
-    if (sqlite3_prepare_v2(db_, detail::selectSql<R>().c_str(), -1, &st, nullptr) != SQLITE_OK) {
+    const std::string info = std::string("PRAGMA table_info(") + R::kStream + ")";
+    if (sqlite3_prepare_v2(db_, info.c_str(), -1, &st, nullptr) == SQLITE_OK) {
+        while (sqlite3_step(st) == SQLITE_ROW)
+            columns.insert(reinterpret_cast<const char*>(sqlite3_column_text(st, 1)));
+    }
+    sqlite3_finalize(st);
+    st = nullptr;
+    const std::string sql = detail::selectSql<R>([&](const char* name) {
+        // No column list (unreadable schema): select every field, so that the SELECT
+        // reports the damage instead of returning NULL rows.
+        return columns.empty() || columns.count(name) > 0;
+    });
+    if (sqlite3_prepare_v2(db_, sql.c_str(), -1, &st, nullptr) != SQLITE_OK) {
         problems_.push_back(std::string("stream ") + R::kStream + ": " + sqlite3_errmsg(db_));
         sqlite3_finalize(st);
         return false;

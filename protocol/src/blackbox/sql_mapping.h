@@ -11,6 +11,7 @@
 #include <limits>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include "kestrel/protocol/blackbox/records.h"
 
@@ -59,10 +60,17 @@ std::string insertSql() {
            ")";
 }
 
-// Rows in insertion order (rowid), which is the order record() was called in.
-template <class R>
-std::string selectSql() {
-    return "SELECT " + columnList<R>() + " FROM " + R::kStream + " ORDER BY rowid";
+// Rows in insertion order (rowid), which is the order record() was called in. A column the
+// table lacks (`present(name)` false: a log of an older format) is selected as NULL, which
+// readRecord() turns into NaN / 0 / "".
+template <class R, class Present>
+std::string selectSql(const Present& present) {
+    std::string s;
+    forEachField<R>([&](const auto& f) {
+        s += s.empty() ? "" : ", ";
+        s += present(f.name) ? std::string(f.name) : "NULL AS " + std::string(f.name);
+    });
+    return "SELECT " + s + " FROM " + R::kStream + " ORDER BY rowid";
 }
 
 inline int bindValue(sqlite3_stmt* st, int i, double v) {

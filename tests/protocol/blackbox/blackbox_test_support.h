@@ -93,8 +93,10 @@ inline Record makeRecord(Stream s, double t, int k) {
         case Stream::Dose:
             return DoseRecord{t, 0.12 + v};
         case Stream::SlamFix:
-            return SlamFixRecord{t,    1 + v, 2, 0.5, 0.1,  1e-4,    1e-6, 0,         1e-6,
-                                 2e-4, 0,     0, 0,   1e-5, 400 + k, 0.02, k % 2 == 0};
+            return SlamFixRecord{
+                t,    1 + v, 2,       0.5,  0.1,        1e-4,
+                1e-6, 0,     1e-6,    2e-4, 0,          0,
+                0,    1e-5,  400 + k, 0.02, k % 2 == 0, k % 7 == 0 ? std::nan("") : 3.25 + v};
         case Stream::Estimator:
             return EstimatorRecord{t, 1, 2 + v, 1.5, 0.1, 0.2, -0.05, 0.01, 0.02, 0.3};
         case Stream::Setpoint:

@@ -13,6 +13,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <tuple>
 #include <variant>
@@ -20,9 +21,12 @@
 
 namespace kestrel::protocol::blackbox {
 
-// Bump when a stream or field changes meaning; stored in the log (PRAGMA user_version and
-// meta.format_version). Readers refuse logs with a newer major format.
-inline constexpr int kFormatVersion = 1;
+// Bump when a stream or field is added or changes meaning; stored in the log (PRAGMA user_version
+// and meta.format_version). Readers refuse logs of a newer format and read older ones: a column
+// an older log lacks reads as NaN (double), 0 (integer, bool) or "" (text).
+//   1: the first format.
+//   2: slam_fix.update_ms (the SLAM processing time of the fix's scan).
+inline constexpr int kFormatVersion = 2;
 
 template <class R, class T>
 struct Field {
@@ -99,7 +103,10 @@ struct DoseRecord {
 };
 
 // A SLAM fix with its quality. cov is the 3×3 covariance of (x, y, yaw), row-major
-// (c01 = cov(x, y), c02 = cov(x, yaw), ...): m², m·rad, rad².
+// (c01 = cov(x, y), c02 = cov(x, yaw), ...): m², m·rad, rad². update_ms (format 2): the wall time
+// the SLAM engine took to process this fix's scan (registration + map insertion; the same
+// per-scan figure as the flight report's slam_update_ms_median) — NaN when not measured or when
+// read from a version-1 log.
 struct SlamFixRecord {
     static constexpr const char* kStream = "slam_fix";
     double t = 0;                // s, time of the scan the fix belongs to
@@ -109,6 +116,7 @@ struct SlamFixRecord {
     std::int64_t inliers = 0;  // matched points
     double rms = 0;            // m, RMS point-to-map residual of the inliers
     bool degenerate = false;   // the match was unconstrained in some direction
+    double update_ms = std::numeric_limits<double>::quiet_NaN();  // ms, wall time (format 2)
     static constexpr auto fields() {
         using R = SlamFixRecord;
         return std::tuple{field("t", &R::t, "s"),
@@ -127,7 +135,8 @@ struct SlamFixRecord {
                           field("c22", &R::c22, "rad2"),
                           field("inliers", &R::inliers, ""),
                           field("rms", &R::rms, "m"),
-                          field("degenerate", &R::degenerate, "")};
+                          field("degenerate", &R::degenerate, ""),
+                          field("update_ms", &R::update_ms, "ms")};
     }
 };
 

@@ -1,0 +1,99 @@
+// Format versions (records.h kFormatVersion): a version-1 log (before slam_fix.update_ms) still
+// opens, every v1 column reads back and update_ms is NaN; a log of a newer format is refused with
+// a precise message. The older logs are made from a current one with the sqlite3 C API (drop the
+// column, set the version): the v1 schema is exactly the current one without update_ms.
+#include <gtest/gtest.h>
+#include <sqlite3.h>
+
+#include <cmath>
+#include <string>
+
+#include "blackbox_test_support.h"
+#include "kestrel/protocol/blackbox/log_reader.h"
+#include "kestrel/protocol/blackbox/log_writer.h"
+
+namespace bb = kestrel::protocol::blackbox;
+using bb::test::TempDir;
+
+namespace {
+
+// A closed current-format log with `n` SLAM fixes (update_ms = 10 + k) and one IMU record each.
+void writeLog(const std::string& path, int n) {
+    std::string error;
+    auto w = bb::LogWriter::create(path, bb::FlightHeader{}, {}, &error);
+    ASSERT_TRUE(w) << error;
+    for (int k = 0; k < n; ++k) {
+        auto fix = std::get<bb::SlamFixRecord>(bb::test::makeRecord(bb::Stream::SlamFix, k, k));
+        fix.update_ms = 10 + k;
+        ASSERT_TRUE(w->append(fix));
+        ASSERT_TRUE(w->append(bb::test::makeRecord(bb::Stream::Imu, k, k)));
+    }
+    ASSERT_TRUE(w->close(n));
+}
+
+// Runs `sql` on the log with SQLite itself (read-write: it checkpoints the WAL on close, which
+// the reader handles, BLACKBOX.md §1).
+void execSql(const std::string& path, const std::string& sql) {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+    char* msg = nullptr;
+    const int rc = sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &msg);
+    const std::string text = msg ? msg : "";
+    sqlite3_free(msg);
+    sqlite3_close(db);
+    ASSERT_EQ(rc, SQLITE_OK) << text;
+}
+
+}  // namespace
+
+TEST(BlackboxFormatVersions, CurrentFormatIsTwoWithUpdateMs) {
+    EXPECT_EQ(bb::kFormatVersion, 2);
+    TempDir dir;
+    const std::string path = dir.file("v2.kbb");
+    writeLog(path, 5);
+    std::string error;
+    auto r = bb::LogReader::open(path, &error);
+    ASSERT_TRUE(r) << error;
+    EXPECT_EQ(r->formatVersion(), 2);
+    const auto fixes = r->read<bb::SlamFixRecord>();
+    ASSERT_EQ(fixes.size(), 5u);
+    for (int k = 0; k < 5; ++k)
+        EXPECT_DOUBLE_EQ(fixes[static_cast<std::size_t>(k)].update_ms, 10 + k);
+}
+
+TEST(BlackboxFormatVersions, AVersionOneLogOpensWithUpdateMsNaN) {
+    TempDir dir;
+    const std::string path = dir.file("v1.kbb");
+    writeLog(path, 7);
+    execSql(path,
+            "ALTER TABLE slam_fix DROP COLUMN update_ms; PRAGMA user_version=1;"
+            "UPDATE meta SET value='1' WHERE key='format_version';");
+    std::string error;
+    auto r = bb::LogReader::open(path, &error);
+    ASSERT_TRUE(r) << error;
+    EXPECT_EQ(r->formatVersion(), 1);
+    EXPECT_TRUE(r->problems().empty()) << r->damageReport();
+    const auto fixes = r->read<bb::SlamFixRecord>();
+    ASSERT_EQ(fixes.size(), 7u);
+    for (int k = 0; k < 7; ++k) {
+        const auto& f = fixes[static_cast<std::size_t>(k)];
+        auto expected =
+            std::get<bb::SlamFixRecord>(bb::test::makeRecord(bb::Stream::SlamFix, k, k));
+        EXPECT_TRUE(std::isnan(f.update_ms)) << k;
+        expected.update_ms = f.update_ms;  // every v1 column as written
+        EXPECT_TRUE(bb::test::sameRecord(f, expected)) << k;
+    }
+    EXPECT_EQ(r->read<bb::ImuRecord>().size(), 7u);
+    EXPECT_TRUE(r->problems().empty()) << r->damageReport();
+}
+
+TEST(BlackboxFormatVersions, ANewerFormatIsRefusedWithAPreciseMessage) {
+    TempDir dir;
+    const std::string path = dir.file("v3.kbb");
+    writeLog(path, 2);
+    execSql(path, "PRAGMA user_version=3;");
+    std::string error;
+    EXPECT_FALSE(bb::LogReader::open(path, &error));
+    EXPECT_NE(error.find("format version 3 is newer than this reader's (2)"), std::string::npos)
+        << error;
+}
