@@ -23,6 +23,7 @@
 #include "kestrel/server/messenger.h"
 #include "kestrel/server/server.h"
 #include "kestrel/server/telemetry_broadcaster.h"
+#include "kestrel/server/tls_identity.h"
 
 namespace kestrel::daemon {
 
@@ -75,6 +76,33 @@ int Daemon::run() {
     }
     if (key.created) logInfo("Daemon", "created a new RLLC key in " + options_.key_file);
 
+    // 1b. The TLS identity (--tls): the stations pin its fingerprint, so it is logged.
+    std::shared_ptr<asio::ssl::context> tls;
+    if (options_.tls) {
+        const server::TlsIdentityResult identity =
+            server::loadOrCreateTlsIdentity(options_.tls_cert, options_.tls_key, true);
+        if (!identity.ok) {
+            std::fprintf(stderr, "kestrel-onboard: %s\n", identity.error.c_str());
+            return kExitUsage;
+        }
+        if (identity.created) {
+            logInfo("Daemon", "created a self-signed TLS certificate " + options_.tls_cert +
+                                  " and key " + options_.tls_key);
+        }
+        std::string error;
+        tls = server::makeServerTlsContext(identity.identity, &error);
+        if (!tls) {
+            std::fprintf(stderr, "kestrel-onboard: %s\n", error.c_str());
+            return kExitUsage;
+        }
+        logInfo("Daemon", "TLS certificate SHA-256 fingerprint " + identity.identity.fingerprint);
+    } else if (options_.allow_plain_remote &&
+               !asio::ip::make_address(options_.listen.host).is_loopback()) {
+        server::logWarning("Daemon", "--allow-plain-remote: RLLC in plain text on " +
+                                         options_.listen.host +
+                                         "; anyone on the path can read and inject lines");
+    }
+
     // Signals are received synchronously by the main loop; every thread started below inherits
     // this mask. A vanished client must not kill the daemon with SIGPIPE.
     std::signal(SIGPIPE, SIG_IGN);
@@ -82,6 +110,7 @@ int Daemon::run() {
     sigemptyset(&signals);
     sigaddset(&signals, SIGINT);
     sigaddset(&signals, SIGTERM);
+    sigaddset(&signals, SIGHUP);  // key rotation: re-read the key file
     pthread_sigmask(SIG_BLOCK, &signals, nullptr);
 
     // 2. The parts.
@@ -96,6 +125,7 @@ int Daemon::run() {
     config.max_sessions = options_.max_clients;
     config.idle_timeout_s = options_.idle_timeout_s;
     server::Server rllc_server(io, config, key.key, dispatcher, messenger);
+    if (tls) rllc_server.enableTls(tls);
     messenger.info("Server", "Start-Up - Starting Messenger");
 
     std::unique_ptr<VehicleBackend> backend = backend_factory_(options_, clock);
@@ -198,6 +228,19 @@ int Daemon::run() {
         if (sig == SIGINT || sig == SIGTERM) {
             why = sig == SIGINT ? "SIGINT" : "SIGTERM";
             break;
+        }
+        if (sig == SIGHUP) {
+            // Key rotation without a restart (RLLC.md §3.2). A file that does not load keeps
+            // the current key: a typo must not lock every station out.
+            const rllc::KeyFileResult fresh = rllc::loadKeyFile(options_.key_file, false);
+            if (fresh.ok) {
+                rllc_server.rotateKey(fresh.key, "SIGHUP: re-read " + options_.key_file);
+            } else {
+                const std::string text =
+                    "SIGHUP: the RLLC key was not rotated, the current key stays: " + fresh.error;
+                logError("Server", text);
+                messenger.error("Server", text);
+            }
         }
     }
 

@@ -145,6 +145,16 @@ CommandLine parseCommandLine(const std::vector<std::string>& args,
             const auto v = value();
             if (!v || v->empty()) return failure("--key-file needs a path");
             o.key_file = *v;
+        } else if (name == "--tls") {
+            if (inline_value) return failure("--tls takes no value");
+            o.tls = true;
+        } else if (name == "--tls-cert" || name == "--tls-key") {
+            const auto v = value();
+            if (!v || v->empty()) return failure(name + " needs a path");
+            (name == "--tls-cert" ? o.tls_cert : o.tls_key) = *v;
+        } else if (name == "--allow-plain-remote") {
+            if (inline_value) return failure("--allow-plain-remote takes no value");
+            o.allow_plain_remote = true;
         } else if (name == "--sim") {
             // The scenario is optional: take the next argument unless it is another option.
             if (inline_value) {
@@ -291,6 +301,27 @@ CommandLine parseCommandLine(const std::vector<std::string>& args,
         }
         o.key_file = *home + "/.config/kestrel/rllc.key";
     }
+    if (!o.tls && (!o.tls_cert.empty() || !o.tls_key.empty())) {
+        return failure("--tls-cert and --tls-key need --tls");
+    }
+    if (o.tls) {
+        // Beside the RLLC key: one private directory holds the daemon's secrets.
+        const auto slash = o.key_file.rfind('/');
+        const std::string dir = slash == std::string::npos ? "" : o.key_file.substr(0, slash + 1);
+        if (o.tls_cert.empty()) o.tls_cert = dir + "tls-cert.pem";
+        if (o.tls_key.empty()) o.tls_key = dir + "tls-key.pem";
+    }
+    if (!o.headless && !o.tls && !o.allow_plain_remote) {
+        boost::system::error_code ec;
+        const auto address = boost::asio::ip::make_address(o.listen.host, ec);
+        if (ec || !address.is_loopback()) {
+            return failure("--listen " + o.listen.host +
+                           " is not a loopback address: plain RLLC there lets anyone on the "
+                           "network read the telemetry and inject lines into a logged-in "
+                           "session; use --tls (stations pin the certificate), or "
+                           "--allow-plain-remote on a link you trust (SECURITY.md)");
+        }
+    }
     return cl;
 }
 
@@ -306,6 +337,18 @@ Options:
   --key-file PATH       the shared RLLC key (default $HOME/.config/kestrel/rllc.key). A missing
                         file is created with a random key, mode 0600 (its directory with 0700);
                         a key file readable or writable by group or others is refused (exit 2).
+                        SIGHUP re-reads it (key rotation): new logins need the new key,
+                        sessions logged in stay; an unreadable file keeps the old key.
+  --tls                 serve RLLC over TLS 1.3 (the RLLC login still runs inside it). The
+                        station pins the certificate's SHA-256 fingerprint, which the daemon
+                        logs at start ("TLS certificate SHA-256 fingerprint ...").
+  --tls-cert PATH       the TLS certificate (PEM; default tls-cert.pem beside the key file).
+  --tls-key PATH        its private key (PEM, mode 0600 like the key file; default
+                        tls-key.pem beside the key file). When both files are missing, a
+                        self-signed P-256 certificate and key are generated.
+  --allow-plain-remote  accept a non-loopback --listen address without --tls. Without it,
+                        plain TCP is refused there (exit 2): anyone on the path could read
+                        and inject RLLC lines.
   --sim [SCENARIO]      run the built-in simulator in SCENARIO: a built-in name (arena, pit,
                         hall, auditorium, workshop, chimney, sellafield) or a scenario file
                         (resources/scenarios/FORMAT.md). Default scenario: arena.

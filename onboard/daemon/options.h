@@ -3,7 +3,12 @@
 //
 //   --listen ADDR:PORT     address to listen on (default 127.0.0.1:1300; port 0 = ephemeral;
 //                          IPv6 as [::1]:1300)
-//   --key-file PATH        RLLC key (default $HOME/.config/kestrel/rllc.key; created if missing)
+//   --key-file PATH        RLLC key (default $HOME/.config/kestrel/rllc.key; created if missing;
+//                          SIGHUP re-reads it: key rotation, RLLC.md §3.2)
+//   --tls                  RLLC over TLS 1.3 (SECURITY.md); --tls-cert PATH, --tls-key PATH
+//                          (default tls-cert.pem / tls-key.pem beside the key file; both
+//                          generated, self-signed, when both are missing)
+//   --allow-plain-remote   allow plain TCP on a non-loopback --listen address (else refused)
 //   --sim [SCENARIO]       run the built-in simulator (scenario name or file, default "arena")
 //   --seed N               simulator seed (default 1)
 //   --speed X|max          simulation speed: X times real time (default 1) or as fast as possible
@@ -50,6 +55,10 @@ struct FaultOption {
 struct Options {
     ListenAddress listen;
     std::string key_file;                     // never empty after a successful parse
+    bool tls = false;                         // --tls
+    std::string tls_cert;                     // --tls-cert; with --tls never empty after parse
+    std::string tls_key;                      // --tls-key; with --tls never empty after parse
+    bool allow_plain_remote = false;          // --allow-plain-remote
     std::optional<std::string> sim_scenario;  // set when --sim was given
     std::uint64_t sim_seed = 1;               // --seed
     std::optional<double> sim_speed = 1.0;    // × real time; nullopt = max

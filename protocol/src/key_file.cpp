@@ -60,9 +60,9 @@ struct Fd {
     }
 };
 
-// Writes `key` + "\n" to a fresh temporary file (mode 0600) beside `path` and fsyncs it.
+// Writes `content` to a fresh temporary file (mode 0600) beside `path` and fsyncs it.
 // Returns the temporary's path, or "" with `error` set.
-std::string writeTemp(const std::string& path, const std::string& key, std::string* error) {
+std::string writeTemp(const std::string& path, const std::string& content, std::string* error) {
     const std::string dir = directoryOf(path);
     std::string tmpl = path + ".tmp.XXXXXX";
     std::vector<char> name(tmpl.begin(), tmpl.end());
@@ -81,7 +81,7 @@ std::string writeTemp(const std::string& path, const std::string& key, std::stri
         return {};
     }
     const std::string tmp(name.data());
-    if (::fchmod(f.fd, 0600) != 0 || !writeAll(f.fd, key + "\n") || ::fsync(f.fd) != 0) {
+    if (::fchmod(f.fd, 0600) != 0 || !writeAll(f.fd, content) || ::fsync(f.fd) != 0) {
         *error = "cannot write key file " + quote(tmp) + ": " + std::strerror(errno);
         ::unlink(tmp.c_str());
         return {};
@@ -107,41 +107,19 @@ bool acceptableKey(const std::string& key, const std::string& path, std::string*
     return true;
 }
 
-}  // namespace
-
-std::string makeRandomKey() {
-    return makeNonce();
-}  // 32 CSPRNG bytes as 64 lowercase hex
-
-KeyFileResult loadKeyFile(const std::string& path, bool create_if_missing) {
+// Opens and reads `path` under the key file rules (regular file, no group/other access, at most
+// `max_bytes`); `missing` is set when it does not exist. The content is returned verbatim.
+KeyFileResult readPrivate(const std::string& path, std::size_t max_bytes, bool* missing) {
     Fd f;
     // O_NONBLOCK: a FIFO planted at the path must not hang the daemon (it fails S_ISREG below).
     f.fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
     if (f.fd < 0) {
         const int err = errno;
+        if (err == ENOENT) *missing = true;
         if (err != ENOENT) {
             return failure("cannot open key file " + quote(path) + ": " + std::strerror(err));
         }
-        if (!create_if_missing) return failure("key file " + quote(path) + " does not exist");
-        const std::string key = makeRandomKey();
-        std::string error;
-        const std::string tmp = writeTemp(path, key, &error);
-        if (tmp.empty()) return failure(error);
-        // link() fails with EEXIST instead of replacing: when two daemons start at once, the
-        // first key written wins and both then read that same key.
-        const int linked = ::link(tmp.c_str(), path.c_str());
-        const int link_err = errno;
-        ::unlink(tmp.c_str());
-        if (linked == 0) {
-            syncDirectory(path);
-            KeyFileResult r;
-            r.ok = true;
-            r.created = true;
-            r.key = key;
-            return r;
-        }
-        if (link_err == EEXIST) return loadKeyFile(path, false);
-        return failure("cannot create key file " + quote(path) + ": " + std::strerror(link_err));
+        return failure("key file " + quote(path) + " does not exist");
     }
 
     struct stat st {};
@@ -154,9 +132,9 @@ KeyFileResult loadKeyFile(const std::string& path, bool create_if_missing) {
         return failure("key file " + quote(path) + " is " + what + " by others (mode " +
                        modeText(st.st_mode) + "); chmod 600 it");
     }
-    if (static_cast<std::size_t>(st.st_size) > kMaxKeyFileBytes) {
+    if (static_cast<std::size_t>(st.st_size) > max_bytes) {
         return failure("key file " + quote(path) + " is " + std::to_string(st.st_size) +
-                       " bytes; a key file holds at most " + std::to_string(kMaxKeyFileBytes));
+                       " bytes; it may hold at most " + std::to_string(max_bytes));
     }
 
     std::string content;
@@ -169,11 +147,57 @@ KeyFileResult loadKeyFile(const std::string& path, bool create_if_missing) {
         }
         if (n == 0) break;
         content.append(buf, static_cast<std::size_t>(n));
-        if (content.size() > kMaxKeyFileBytes) {
+        if (content.size() > max_bytes) {
             return failure("key file " + quote(path) + " holds more than " +
-                           std::to_string(kMaxKeyFileBytes) + " bytes");
+                           std::to_string(max_bytes) + " bytes");
         }
     }
+    KeyFileResult r;
+    r.ok = true;
+    r.key = std::move(content);
+    return r;
+}
+
+// Creates `path` with `content` atomically: link() fails with EEXIST instead of replacing, so
+// when two daemons start at once the first file written wins. `exists` is set in that case.
+KeyFileResult createExclusive(const std::string& path, const std::string& content, bool* exists) {
+    std::string error;
+    const std::string tmp = writeTemp(path, content, &error);
+    if (tmp.empty()) return failure(error);
+    const int linked = ::link(tmp.c_str(), path.c_str());
+    const int link_err = errno;
+    ::unlink(tmp.c_str());
+    if (linked != 0) {
+        if (link_err == EEXIST) *exists = true;
+        return failure("cannot create key file " + quote(path) + ": " + std::strerror(link_err));
+    }
+    syncDirectory(path);
+    KeyFileResult r;
+    r.ok = true;
+    r.created = true;
+    r.key = content;
+    return r;
+}
+
+}  // namespace
+
+std::string makeRandomKey() {
+    return makeNonce();
+}  // 32 CSPRNG bytes as 64 lowercase hex
+
+KeyFileResult loadKeyFile(const std::string& path, bool create_if_missing) {
+    bool missing = false;
+    KeyFileResult read = readPrivate(path, kMaxKeyFileBytes, &missing);
+    if (!read.ok) {
+        if (!missing || !create_if_missing) return read;
+        const std::string key = makeRandomKey();
+        bool exists = false;
+        KeyFileResult created = createExclusive(path, key + "\n", &exists);
+        if (exists) return loadKeyFile(path, false);  // another daemon's key won: use it
+        if (created.ok) created.key = key;
+        return created;
+    }
+    std::string content = std::move(read.key);
     if (content.ends_with("\r\n")) {
         content.resize(content.size() - 2);
     } else if (content.ends_with('\n')) {
@@ -190,7 +214,7 @@ KeyFileResult loadKeyFile(const std::string& path, bool create_if_missing) {
 KeyFileResult writeKeyFile(const std::string& path, const std::string& key) {
     std::string error;
     if (!acceptableKey(key, path, &error)) return failure(error);
-    const std::string tmp = writeTemp(path, key, &error);
+    const std::string tmp = writeTemp(path, key + "\n", &error);
     if (tmp.empty()) return failure(error);
     if (::rename(tmp.c_str(), path.c_str()) != 0) {
         const int err = errno;
@@ -203,6 +227,17 @@ KeyFileResult writeKeyFile(const std::string& path, const std::string& key) {
     r.created = true;
     r.key = key;
     return r;
+}
+
+KeyFileResult loadPrivateFile(const std::string& path, std::size_t max_bytes) {
+    bool missing = false;
+    return readPrivate(path, max_bytes, &missing);
+}
+
+KeyFileResult createPrivateFile(const std::string& path, const std::string& content) {
+    if (content.empty()) return failure("refusing to write an empty file to " + quote(path));
+    bool exists = false;
+    return createExclusive(path, content, &exists);
 }
 
 }  // namespace kestrel::rllc

@@ -50,7 +50,9 @@ void Server::doAccept() {
         } else {
             ++connections_;
             const std::uint64_t id = next_id_++;
-            auto session = std::make_shared<Session>(std::move(socket), id, *this);
+            auto transport = tls_ ? makeTlsTransport(std::move(socket), *tls_)
+                                  : makePlainTransport(std::move(socket));
+            auto session = std::make_shared<Session>(std::move(transport), id, *this);
             // Limits, counted before this session joins: total, then those still in the handshake
             // (in total and from this address) — a flood of half-open logins cannot lock out
             // the station or grow memory.
@@ -246,6 +248,27 @@ void Server::deliverLog(const Messenger::Entry& entry) {
     });
 }
 
+void Server::rotateKey(std::string key, std::string origin) {
+    if (key.empty()) {
+        logError("Server", "refusing to rotate to an empty RLLC key (" + origin + ")");
+        return;
+    }
+    asio::post(io_, [this, key = std::move(key), origin = std::move(origin)]() mutable {
+        const bool same = key == key_;
+        key_ = std::move(key);
+        ++key_rotations_;
+        std::size_t logged_in = 0;
+        for (const auto& [id, s] : sessions_)
+            if (s->authenticated()) ++logged_in;
+        const std::string text =
+            std::string(same ? "RLLC key re-read, unchanged" : "RLLC key rotated") + " (" + origin +
+            "): new logins must use the " + (same ? "same" : "new") + " key; the " +
+            std::to_string(logged_in) + " session(s) logged in stay connected";
+        logInfo("Server", text);
+        messenger_.warning("Server", text);
+    });
+}
+
 void Server::stop() {
     asio::post(io_, [this] {
         stopping_ = true;
@@ -271,6 +294,8 @@ ServerStats Server::stats() const {
     s.slow_closed = slow_closed_;
     s.refused = refused_;
     s.idle_closed = idle_closed_;
+    s.tls_failures = tls_failures_;
+    s.key_rotations = key_rotations_;
     s.open_sessions = open_sessions_;
     s.pilot_present = pilot_present_;
     s.pilot_handovers = pilot_handovers_;
@@ -291,6 +316,9 @@ rllc::KeyValues Server::statusReport() const {
     kv.set("slow_closed", std::to_string(s.slow_closed));
     kv.set("refused", std::to_string(s.refused));
     kv.set("idle_closed", std::to_string(s.idle_closed));
+    kv.set("transport", tls_ ? "tls" : "plain");
+    kv.set("tls_failures", std::to_string(s.tls_failures));
+    kv.set("key_rotations", std::to_string(s.key_rotations));
     return kv;
 }
 

@@ -1,6 +1,5 @@
 #include "kestrel/server/session.h"
 
-#include <boost/asio/write.hpp>
 #include <exception>
 
 #include "kestrel/server/log.h"
@@ -29,32 +28,47 @@ std::string peerAddress(const boost::asio::ip::tcp::socket& socket) {
 
 }  // namespace
 
-Session::Session(boost::asio::ip::tcp::socket socket, std::uint64_t id, Server& server)
-    : socket_(std::move(socket)),
+Session::Session(std::unique_ptr<Transport> transport, std::uint64_t id, Server& server)
+    : transport_(std::move(transport)),
       id_(id),
       server_(server),
-      peer_(describePeer(socket_)),
-      address_(peerAddress(socket_)),
-      timer_(socket_.get_executor()),
-      idle_timer_(socket_.get_executor()),
+      peer_(describePeer(transport_->socket())),
+      address_(peerAddress(transport_->socket())),
+      timer_(transport_->socket().get_executor()),
+      idle_timer_(transport_->socket().get_executor()),
       framer_(rllc::kMaxLineBytes),
       handshake_(server.key(), rllc::makeNonce()),
       queue_(server.config().write_queue_bytes) {
     boost::system::error_code ec;
-    socket_.set_option(boost::asio::ip::tcp::no_delay(true), ec);  // small lines, low lag
+    auto& socket = transport_->socket();
+    socket.set_option(boost::asio::ip::tcp::no_delay(true), ec);  // small lines, low lag
     // A peer that vanished (radio shadow, pulled cable) is eventually noticed by TCP even when
     // no idle timeout is configured.
-    socket_.set_option(boost::asio::socket_base::keep_alive(true), ec);
+    socket.set_option(boost::asio::socket_base::keep_alive(true), ec);
 }
 
 void Session::start() {
-    logInfo("Server", "session " + std::to_string(id_) + " connected from " + peer_);
-    for (const auto& line : handshake_.greeting(server_.config().banner))
-        send(line);
+    logInfo("Server", "session " + std::to_string(id_) + " connected from " + peer_ +
+                          (transport_->encrypted() ? " (TLS)" : " (plain TCP)"));
+    begin(std::nullopt);
+}
+
+void Session::refuse(std::string_view reason) {
+    begin(std::string(reason));
+}
+
+void Session::begin(std::optional<std::string> refusal) {
     auto self = shared_from_this();
     timer_.expires_after(seconds(server_.config().handshake_timeout_s));
     timer_.async_wait([self](const boost::system::error_code& ec) {
         if (ec || self->authenticated_ || self->closing_ || self->closed_) return;
+        if (!self->transport_ready_) {
+            ++self->server_.tls_failures_;
+            logWarning("Server", "session " + std::to_string(self->id_) + " (" + self->peer_ +
+                                     ") did not complete the TLS handshake in time; closing");
+            self->close("TLS handshake timed out");
+            return;
+        }
         ++self->server_.auth_failures_;
         self->send(rllc::makeErr(
             rllc::ErrorCode::Auth,
@@ -62,17 +76,34 @@ void Session::start() {
                 rllc::formatNumber(self->server_.config().handshake_timeout_s, 1) + " s; closing"));
         self->closeAfterFlush("handshake timed out");
     });
-    doRead();
+    transport_->start([self, refusal = std::move(refusal)](const boost::system::error_code& ec) {
+        if (self->closed_) return;
+        if (ec) {
+            ++self->server_.tls_failures_;
+            logWarning("Server", "session " + std::to_string(self->id_) + " (" + self->peer_ +
+                                     ") failed the TLS handshake: " + ec.message());
+            self->close("TLS handshake failed: " + ec.message());
+            return;
+        }
+        self->onTransportReady(refusal);
+    });
 }
 
-void Session::refuse(std::string_view reason) {
-    send(rllc::makeErr(rllc::ErrorCode::Busy, std::string(reason)));
-    closeAfterFlush("refused: " + std::string(reason));
+void Session::onTransportReady(const std::optional<std::string>& refusal) {
+    transport_ready_ = true;
+    if (refusal) {
+        send(rllc::makeErr(rllc::ErrorCode::Busy, *refusal));
+        closeAfterFlush("refused: " + *refusal);
+        return;
+    }
+    for (const auto& line : handshake_.greeting(server_.config().banner))
+        send(line);
+    doRead();
 }
 
 void Session::doRead() {
     auto self = shared_from_this();
-    socket_.async_read_some(
+    transport_->readSome(
         boost::asio::buffer(read_buffer_),
         [self](const boost::system::error_code& ec, std::size_t n) {
             if (self->closed_) return;
@@ -269,29 +300,28 @@ void Session::enqueue(std::string bytes, bool droppable) {
 }
 
 void Session::doWrite() {
-    if (closed_ || queue_.writing() || !queue_.hasQueued()) return;
+    if (closed_ || !transport_ready_ || queue_.writing() || !queue_.hasQueued()) return;
     const std::string& batch = queue_.beginWrite();
     write_started_ = std::chrono::steady_clock::now();
     auto self = shared_from_this();
-    boost::asio::async_write(
-        socket_, boost::asio::buffer(batch),
-        [self, written = &batch](const boost::system::error_code& ec, std::size_t) {
-            if (self->closed_) return;
-            if (ec) {
-                self->close("write failed: " + ec.message());
-                return;
-            }
-            self->server_.tel_written_ += self->queue_.inFlightDroppable();
-            if (LineTap* tap = self->server_.lineTap()) {
-                self->tapWritten(*tap, *written);
-            }
-            self->queue_.endWrite();
-            if (self->queue_.hasQueued()) {
-                self->doWrite();
-            } else if (self->closing_) {
-                self->close(self->close_reason_);
-            }
-        });
+    transport_->write(boost::asio::buffer(batch),
+                      [self, written = &batch](const boost::system::error_code& ec, std::size_t) {
+                          if (self->closed_) return;
+                          if (ec) {
+                              self->close("write failed: " + ec.message());
+                              return;
+                          }
+                          self->server_.tel_written_ += self->queue_.inFlightDroppable();
+                          if (LineTap* tap = self->server_.lineTap()) {
+                              self->tapWritten(*tap, *written);
+                          }
+                          self->queue_.endWrite();
+                          if (self->queue_.hasQueued()) {
+                              self->doWrite();
+                          } else if (self->closing_) {
+                              self->close(self->close_reason_);
+                          }
+                      });
 }
 
 void Session::tapWritten(LineTap& tap, const std::string& batch) const {
@@ -327,9 +357,7 @@ void Session::close(std::string_view reason) {
     closing_ = true;
     timer_.cancel();
     idle_timer_.cancel();
-    boost::system::error_code ec;
-    socket_.shutdown(boost::asio::ip::tcp::socket::shutdown_both, ec);
-    socket_.close(ec);
+    transport_->close();
     logInfo("Server",
             "session " + std::to_string(id_) + " (" + peer_ + ") closed: " + std::string(reason));
     server_.sessionClosed(*this);

@@ -6,19 +6,27 @@
 // the seat stays free — stats().pilot_present goes false, so the vehicle holds — until a session
 // claims it; a station that reconnects is an observer until it claims.
 //
+// Transport (SECURITY.md): plain TCP, or TLS after enableTls(); the session logic is the same
+// (Transport). The RLLC handshake runs inside TLS too.
+//
+// Key rotation (RLLC.md §3.2): rotateKey() replaces the key for connections accepted from then
+// on; sessions already logged in stay, a login already challenged completes against the key it
+// was challenged with. It is logged and told to operators (MSG).
+//
 // Limits (RLLC.md §3, §6): max_sessions connections at once; max_unauthenticated connections in
 // the handshake (max_unauthenticated_per_peer from one address); a failed handshake is answered
 // only after AuthThrottle's per-address delay and logged; optional idle timeout.
 //
 // Threads: the io_context passed in must be run by exactly one thread (the I/O thread); all
-// sessions live on it. broadcast(), stop(), stats() and statusReport() are thread-safe and may be
-// called from any thread (they post to the I/O thread). listen() is called before the I/O thread
-// runs, or on it.
+// sessions live on it. broadcast(), stop(), rotateKey(), stats() and statusReport() are
+// thread-safe and may be called from any thread (they post to the I/O thread). listen() and
+// enableTls() are called before the I/O thread runs, or on it.
 #pragma once
 
 #include <atomic>
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
+#include <boost/asio/ssl/context.hpp>
 #include <cstddef>
 #include <cstdint>
 #include <map>
@@ -62,12 +70,14 @@ struct ServerStats {
     std::uint64_t connections = 0;    // TCP connections accepted
     std::uint64_t authenticated = 0;  // sessions that passed the handshake ("clients served")
     std::uint64_t auth_failures = 0;
-    std::uint64_t commands = 0;     // commands dispatched after authentication
-    std::uint64_t tel_written = 0;  // TEL lines written to client sockets (all sessions)
-    std::uint64_t tel_dropped = 0;  // TEL lines dropped for slow clients
-    std::uint64_t slow_closed = 0;  // sessions closed because their queue overflowed or stalled
-    std::uint64_t refused = 0;      // connections refused with ERR busy (limits)
-    std::uint64_t idle_closed = 0;  // sessions closed by the idle timeout
+    std::uint64_t commands = 0;       // commands dispatched after authentication
+    std::uint64_t tel_written = 0;    // TEL lines written to client sockets (all sessions)
+    std::uint64_t tel_dropped = 0;    // TEL lines dropped for slow clients
+    std::uint64_t slow_closed = 0;    // sessions closed because their queue overflowed or stalled
+    std::uint64_t refused = 0;        // connections refused with ERR busy (limits)
+    std::uint64_t idle_closed = 0;    // sessions closed by the idle timeout
+    std::uint64_t tls_failures = 0;   // TLS handshakes that failed or timed out
+    std::uint64_t key_rotations = 0;  // rotateKey() calls applied
     std::size_t open_sessions = 0;
     bool pilot_present = false;
     std::uint64_t pilot_handovers = 0;  // times the seat went to a session (login, claim, grant)
@@ -99,6 +109,17 @@ class Server {
     // Every line read or written by a session goes to `tap` (nullptr = none). Call before
     // listen(); `tap` must outlive the sessions (see line_tap.h).
     void setLineTap(LineTap* tap) { tap_ = tap; }
+
+    // Every connection accepted from now on speaks TLS with `context` (tls_identity.h); plain
+    // clients fail the TLS handshake and are closed. Call before listen().
+    void enableTls(std::shared_ptr<boost::asio::ssl::context> context) {
+        tls_ = std::move(context);
+    }
+    bool tlsEnabled() const { return tls_ != nullptr; }
+
+    // Logins accepted from now on are checked against `key` (non-empty); `origin` says why, for
+    // the log and the operators' MSG (e.g. "SIGHUP: re-read /path/rllc.key").
+    void rotateKey(std::string key, std::string origin);
 
     // Stops accepting and closes every session (each may flush for close_linger_s).
     void stop();
@@ -137,7 +158,8 @@ class Server {
 
     boost::asio::io_context& io_;
     const ServerConfig config_;
-    const std::string key_;
+    std::string key_;                                 // I/O thread only (rotateKey posts)
+    std::shared_ptr<boost::asio::ssl::context> tls_;  // null = plain TCP
     const CommandDispatcher& dispatcher_;
     Messenger& messenger_;
     boost::asio::ip::tcp::acceptor acceptor_;
@@ -158,6 +180,8 @@ class Server {
     std::atomic<std::uint64_t> slow_closed_{0};
     std::atomic<std::uint64_t> refused_{0};
     std::atomic<std::uint64_t> idle_closed_{0};
+    std::atomic<std::uint64_t> tls_failures_{0};
+    std::atomic<std::uint64_t> key_rotations_{0};
     std::atomic<std::uint64_t> pilot_handovers_{0};
     std::atomic<std::size_t> open_sessions_{0};
     std::atomic<bool> pilot_present_{false};

@@ -1,5 +1,9 @@
-// Session: one RLLC client connection (one TCP socket), from greeting to close.
+// Session: one RLLC client connection (one TCP socket, plain or TLS: see transport.h), from
+// greeting to close.
 //
+//  0. With TLS, the TLS handshake comes first; it must complete within the same handshake
+//     timeout as the login, and a failed one (a plain client on the TLS port, a bad ClientHello)
+//     closes the connection without a reply. Nothing is written before it is done.
 //  1. Sends `HELLO RLLC/1 <banner>` and `AUTH <nonce>` (rllc::ServerHandshake).
 //  2. Until authenticated, every line must be a correct `AUTH <mac>`; anything else (a wrong MAC,
 //     another verb, a malformed or too long line) fails the login: the session stops reading,
@@ -24,7 +28,6 @@
 #include <string>
 
 #include <array>
-#include <boost/asio/ip/tcp.hpp>
 #include <boost/asio/steady_timer.hpp>
 #include <chrono>
 #include <cstdint>
@@ -37,6 +40,7 @@
 #include "kestrel/protocol/line_framer.h"
 #include "kestrel/protocol/message.h"
 #include "kestrel/server/line_tap.h"
+#include "kestrel/server/transport.h"
 #include "kestrel/server/write_queue.h"
 
 namespace kestrel::server {
@@ -45,10 +49,13 @@ class Server;
 
 class Session : public std::enable_shared_from_this<Session> {
   public:
-    Session(boost::asio::ip::tcp::socket socket, std::uint64_t id, Server& server);
+    // The login is checked against the server's key as it is now (a key rotated later applies
+    // to later connections).
+    Session(std::unique_ptr<Transport> transport, std::uint64_t id, Server& server);
 
     void start();
-    // Refuses the connection (`ERR busy <reason>`) and closes it once written.
+    // Refuses the connection (`ERR busy <reason>`, after the TLS handshake with TLS) and closes
+    // it once written.
     void refuse(std::string_view reason);
 
     // A broadcast line (already formatted, with '\n'); ignored until authenticated.
@@ -82,6 +89,10 @@ class Session : public std::enable_shared_from_this<Session> {
     const std::string& address() const { return address_; }  // the client's address only
 
   private:
+    // Starts the transport (the TLS handshake) under the handshake deadline; then greets, or
+    // sends the refusal.
+    void begin(std::optional<std::string> refusal);
+    void onTransportReady(const std::optional<std::string>& refusal);
     void doRead();
     void onLine(std::string line);
     void onTooLong();
@@ -95,7 +106,7 @@ class Session : public std::enable_shared_from_this<Session> {
     // Reports the batch just written, line by line.
     void tapWritten(LineTap& tap, const std::string& batch) const;
 
-    boost::asio::ip::tcp::socket socket_;
+    std::unique_ptr<Transport> transport_;
     const std::uint64_t id_;
     Server& server_;
     std::string peer_;
@@ -108,6 +119,7 @@ class Session : public std::enable_shared_from_this<Session> {
     std::array<char, 4096> read_buffer_{};
     std::chrono::steady_clock::time_point write_started_{};
     std::chrono::steady_clock::time_point last_input_ = std::chrono::steady_clock::now();
+    bool transport_ready_ = false;  // the TLS handshake is done (at once when plain)
     bool authenticated_ = false;
     bool rejecting_ = false;  // login failed: waiting out the delay before ERR auth
     bool closing_ = false;    // no more input is processed; close once the queue is flushed
