@@ -3,6 +3,7 @@
 find_package(Qt6 REQUIRED COMPONENTS Widgets)
 
 add_library(kestrel_widgets STATIC
+    src/colour_legend.cpp
     src/connection_indicator.cpp
     src/message_log_filter.cpp
     src/message_log_model.cpp
@@ -17,6 +18,7 @@ add_library(kestrel_widgets STATIC
     src/map_transform.cpp
     src/map_view.cpp
     src/warning_lights.cpp
+    include/kestrel/widgets/colour_legend.h
     include/kestrel/widgets/connection_indicator.h
     include/kestrel/widgets/message_log_filter.h
     include/kestrel/widgets/message_log_model.h
@@ -43,19 +45,22 @@ kestrel_warnings(kestrel_widgets)
 # CloudView, VTK inside a Qt 6 QOpenGLWidget. Only VTK modules that need no Qt are named (Debian's
 # VTK Qt module is built for Qt 5: TOOLCHAIN.md); VTK stays PRIVATE.
 find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(nanoflann REQUIRED)
 add_library(kestrel_cloud_math STATIC
     src/cloud_camera.cpp
     src/cloud_pick.cpp
     src/cloud_file.cpp
     src/cloud_lod.cpp
+    src/cloud_dose.cpp
     include/kestrel/widgets/cloud_camera.h
+    include/kestrel/widgets/cloud_dose.h
     include/kestrel/widgets/cloud_lod.h
     include/kestrel/widgets/cloud_pick.h
     include/kestrel/widgets/cloud_file.h
 )
 add_library(kestrel::cloud_math ALIAS kestrel_cloud_math)
 target_include_directories(kestrel_cloud_math PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(kestrel_cloud_math PUBLIC Eigen3::Eigen)
+target_link_libraries(kestrel_cloud_math PUBLIC Eigen3::Eigen PRIVATE nanoflann::nanoflann)
 kestrel_warnings(kestrel_cloud_math)
 
 find_package(Qt6 REQUIRED COMPONENTS OpenGL OpenGLWidgets)

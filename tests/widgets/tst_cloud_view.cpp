@@ -8,6 +8,7 @@
 #include <QMouseEvent>
 #include <QSignalSpy>
 #include <QTest>
+#include <cmath>
 
 #include "kestrel/widgets/cloud_view.h"
 
@@ -62,6 +63,7 @@ class TestCloudView : public QObject {
     void pointsLandWhereTheCameraSays();
     void eyeDomeLightingStillShowsThePoints();
     void heightColouringFollowsTheRamp();
+    void doseColouringFollowsItsRampAndGreysUnmeasuredPoints();
     void appendKeepsEarlierPoints();
     void clickPicksAndCtrlClickMeasures();
     void rejectsBadHeightRange();
@@ -179,6 +181,43 @@ void TestCloudView::heightColouringFollowsTheRamp() {
     QVERIFY2(qBlue(cl) > qGreen(cl) && qRed(cl) < 120, qPrintable(QString::number(cl, 16)));
     QVERIFY2(qRed(ch) > 200 && qGreen(ch) > 180 && qBlue(ch) < 100,
              qPrintable(QString::number(ch, 16)));
+}
+
+void TestCloudView::doseColouringFollowsItsRampAndGreysUnmeasuredPoints() {
+    // Two samples on the path: 0 µSv/h near the first point, 10 near the second; the third point
+    // lies beyond reach of both. Heights are equal, so height colouring could not tell them apart.
+    using kestrel::widgets::DoseField;
+    view_->setDoseField(DoseField({{{-2, 0, 1}, 0.0}, {{2, 0, 1}, 10.0}}, 1.5));
+    const Eigen::Vector3d cold(-2, 0, 0), hot(2, 0, 0), none(0, 3, 0);
+    view_->appendPoints({{-2, 0, 0}, {2, 0, 0}, {0, 3, 0}});
+    QCOMPARE(view_->pointDose(0), 0.0);
+    QCOMPARE(view_->pointDose(1), 10.0);
+    QVERIFY(std::isnan(view_->pointDose(2)));
+    view_->setColourMode(CloudView::ColourMode::Dose);
+    QVERIFY(view_->setDoseRange(0, 10));
+    QVERIFY(!view_->setDoseRange(3, 3));
+    view_->setCameraPreset(CameraPreset::Plan);
+    const QImage img = frame();
+    auto at = [&](const Eigen::Vector3d& p) {
+        const auto px = projectToPixel(view_->cameraPose(), p, kW, kH);
+        return img.pixel(int(px->x()), int(px->y()));
+    };
+    const QRgb c = at(cold), h = at(hot), n = at(none);
+    // The ramp's ends: (85, 15, 109) and (252, 255, 164); no sample within reach: grey (115).
+    auto near = [](QRgb got, int r, int g, int b) {
+        return std::abs(qRed(got) - r) <= 6 && std::abs(qGreen(got) - g) <= 6 &&
+               std::abs(qBlue(got) - b) <= 6;
+    };
+    QVERIFY2(near(c, 85, 15, 109), qPrintable(QString::number(c, 16)));
+    QVERIFY2(near(h, 252, 255, 164), qPrintable(QString::number(h, 16)));
+    QVERIFY2(near(n, 115, 115, 115), qPrintable(QString::number(n, 16)));
+    // A field set afterwards recolours the stored points: now the third is measured, hot.
+    view_->setDoseField(DoseField({{{0, 3, 0.5}, 20.0}}, 1.0));
+    QCOMPARE(view_->pointDose(2), 20.0);
+    QVERIFY(std::isnan(view_->pointDose(0)));
+    const QImage img2 = frame();
+    const auto pn = projectToPixel(view_->cameraPose(), none, kW, kH);
+    QVERIFY(near(img2.pixel(int(pn->x()), int(pn->y())), 252, 255, 164));
 }
 
 void TestCloudView::appendKeepsEarlierPoints() {

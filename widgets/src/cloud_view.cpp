@@ -9,6 +9,7 @@
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <vtkActor.h>
 #include <vtkCallbackCommand.h>
@@ -86,6 +87,9 @@ struct CloudView::Vtk {
     vtkNew<vtkEDLShading> edl_pass;
     vtkNew<vtkLookupTable> lut;
     vtkNew<vtkFloatArray> heights;  // the cloud's colour scalars: z, m
+    vtkNew<vtkLookupTable> dose_lut;
+    vtkNew<vtkFloatArray> doses;       // the cloud's dose scalars: µSv/h, NaN = none within reach
+    vtkNew<vtkFloatArray> path_doses;  // the same for the path's vertices
     Layer cloud, scan, vehicle, path, picks;
     // The decimated cloud drawn while the camera moves: the same points and colours, fewer cells.
     vtkNew<vtkCellArray> lod_verts;
@@ -152,7 +156,23 @@ CloudView::CloudView(QWidget* parent) : QOpenGLWidget(parent), vtk_(std::make_un
         v.lut->SetTableValue(i, qRed(c) / 255.0, qGreen(c) / 255.0, qBlue(c) / 255.0, 1.0);
     }
     v.lut->Build();
+    v.dose_lut->SetNumberOfTableValues(HeightColourRamp::kSteps);
+    for (int i = 0; i < HeightColourRamp::kSteps; ++i) {
+        const auto c = doseRampRgb(static_cast<double>(i) / (HeightColourRamp::kSteps - 1));
+        v.dose_lut->SetTableValue(i, c[0] / 255.0, c[1] / 255.0, c[2] / 255.0, 1.0);
+    }
+    v.dose_lut->SetNanColor(0.45, 0.45, 0.45, 1.0);  // no sample within reach: neutral grey
+    v.dose_lut->Build();
     v.heights->SetName("height");
+    v.doses->SetName("dose");
+    v.path_doses->SetName("dose");
+    v.cloud.data->GetPointData()->AddArray(v.doses);
+    v.lod_data->GetPointData()->AddArray(v.doses);
+    v.path.data->GetPointData()->SetScalars(v.path_doses);
+    v.path.mapper->SetLookupTable(v.dose_lut);
+    v.path.mapper->UseLookupTableScalarRangeOff();
+    v.path.mapper->SetColorModeToMapScalars();
+    v.path.mapper->SetScalarModeToUsePointData();
     v.cloud.data->GetPointData()->SetScalars(v.heights);
     v.cloud.mapper->SetLookupTable(v.lut);
     v.cloud.mapper->UseLookupTableScalarRangeOff();
@@ -285,11 +305,14 @@ void CloudView::appendPoints(const std::vector<CloudPoint>& points) {
         if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) continue;
         const vtkIdType id = v.cloud.points->InsertNextPoint(p[0], p[1], p[2]);
         v.heights->InsertNextValue(p[2]);
+        v.doses->InsertNextValue(static_cast<float>(
+            dose_field_.rateAt(Eigen::Vector3d(p[0], p[1], p[2]))));  // NaN when the field is empty
         v.cloud.verts->InsertNextCell(1, &id);
         if (static_cast<std::size_t>(id) % v.lod_stride == 0) v.lod_verts->InsertNextCell(1, &id);
         bounds_.add(Eigen::Vector3d(p[0], p[1], p[2]));
     }
     v.heights->Modified();
+    v.doses->Modified();
     v.cloud.modified();
     if (lodStride(pointCount(), budget_) != v.lod_stride) {
         rebuildLod();
@@ -309,6 +332,8 @@ void CloudView::clearPoints() {
     vtk_->cloud.clear();
     vtk_->heights->Reset();
     vtk_->heights->Modified();
+    vtk_->doses->Reset();
+    vtk_->doses->Modified();
     rebuildLod();
     bounds_ = CloudBounds{};
     clearPicks();
@@ -396,6 +421,8 @@ void CloudView::setVehicle(const Eigen::Vector3d& position, double yaw_rad) {
             p.lines->InsertNextCell(2, ids);
         }
         path_.push_back(position);
+        vtk_->path_doses->InsertNextValue(static_cast<float>(dose_field_.rateAt(position)));
+        vtk_->path_doses->Modified();
         p.modified();
     }
     update();
@@ -404,6 +431,8 @@ void CloudView::setVehicle(const Eigen::Vector3d& position, double yaw_rad) {
 void CloudView::clearPath() {
     path_.clear();
     vtk_->path.clear();
+    vtk_->path_doses->Reset();
+    vtk_->path_doses->Modified();
     update();
 }
 
@@ -411,18 +440,70 @@ void CloudView::clearPath() {
 
 void CloudView::setColourMode(ColourMode mode) {
     colour_mode_ = mode;
-    vtk_->cloud.mapper->SetScalarVisibility(mode == ColourMode::Height);
-    vtk_->lod_mapper->SetScalarVisibility(mode == ColourMode::Height);
+    applyColourMode();
+}
+
+// Height and Dose share the cloud's mappers: the mode picks the active array, table and range.
+void CloudView::applyColourMode() {
+    Vtk& v = *vtk_;
+    const bool dose = colour_mode_ == ColourMode::Dose;
+    const bool scalars = colour_mode_ != ColourMode::Flat;
+    for (vtkPolyData* d : {v.cloud.data.Get(), v.lod_data.Get()})
+        d->GetPointData()->SetActiveScalars(dose ? "dose" : "height");
+    for (vtkPolyDataMapper* m : {v.cloud.mapper.Get(), v.lod_mapper.Get()}) {
+        m->SetScalarVisibility(scalars);
+        m->SetLookupTable(dose ? v.dose_lut.Get() : v.lut.Get());
+        if (dose)
+            m->SetScalarRange(dose_low_, dose_high_);
+        else
+            m->SetScalarRange(height_low_, height_high_);
+    }
+    v.path.mapper->SetScalarVisibility(dose);
+    v.path.mapper->SetScalarRange(dose_low_, dose_high_);
+    v.cloud.data->Modified();
+    v.lod_data->Modified();
     update();
+}
+
+void CloudView::setDoseField(DoseField field) {
+    dose_field_ = std::move(field);
+    Vtk& v = *vtk_;
+    const std::size_t n = pointCount();
+    const auto* xyz = n ? static_cast<const float*>(v.cloud.points->GetVoidPointer(0)) : nullptr;
+    v.doses->SetNumberOfValues(static_cast<vtkIdType>(n));
+    for (std::size_t i = 0; i < n; ++i)
+        v.doses->SetValue(static_cast<vtkIdType>(i),
+                          static_cast<float>(dose_field_.rateAt(
+                              Eigen::Vector3d(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]))));
+    v.doses->Modified();
+    v.path_doses->SetNumberOfValues(static_cast<vtkIdType>(path_.size()));
+    for (std::size_t i = 0; i < path_.size(); ++i)
+        v.path_doses->SetValue(static_cast<vtkIdType>(i),
+                               static_cast<float>(dose_field_.rateAt(path_[i])));
+    v.path_doses->Modified();
+    v.path.modified();
+    applyColourMode();
+}
+
+double CloudView::pointDose(std::size_t i) const {
+    if (i >= static_cast<std::size_t>(vtk_->doses->GetNumberOfValues()))
+        return std::numeric_limits<double>::quiet_NaN();
+    return vtk_->doses->GetValue(static_cast<vtkIdType>(i));
+}
+
+bool CloudView::setDoseRange(double low, double high) {
+    if (!(low < high) || !std::isfinite(low) || !std::isfinite(high)) return false;
+    dose_low_ = low;
+    dose_high_ = high;
+    applyColourMode();
+    return true;
 }
 
 bool CloudView::setHeightRange(double low_m, double high_m) {
     if (!(low_m < high_m) || !std::isfinite(low_m) || !std::isfinite(high_m)) return false;
     height_low_ = low_m;
     height_high_ = high_m;
-    vtk_->cloud.mapper->SetScalarRange(low_m, high_m);
-    vtk_->lod_mapper->SetScalarRange(low_m, high_m);
-    update();
+    applyColourMode();
     return true;
 }
 

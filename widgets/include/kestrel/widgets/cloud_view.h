@@ -4,7 +4,9 @@
 // sets overlays; it emits what the user picked and measured. It knows nothing of RLLC.
 //
 // Shows: the cloud (appended incrementally — appendPoints() adds, never replaces), coloured by
-// height (viridis, adjustable range) or flat; the current LiDAR scan (replaced on each
+// height (viridis, adjustable range), by dose rate (cloud_dose.h: the rate measured nearest each
+// point, inferno ramp, adjustable range, grey where no sample lies within reach; the path is
+// coloured the same way) or flat; the current LiDAR scan (replaced on each
 // setScan()); the vehicle (a heading arrow) and its path; picked points and the measure line.
 // Depth cue: eye-dome lighting (vtkEDLShading), on by default. Camera: presets plan / side /
 // perspective (cloud_camera.h) and free orbit with the mouse:
@@ -14,7 +16,8 @@
 // While the camera moves (a drag, or within 300 ms of a wheel step) at most
 // interactivePointBudget() points are drawn (every lodStride()-th, cloud_lod.h); the full cloud
 // is drawn again when it rests. Picking always uses every point.
-// Dose-rate colouring is not implemented yet (a later issue feeds per-point dose values).
+// The rates come from the owner (setDoseField(), e.g. a flight log's dosimeter samples): the live
+// RLLC stream carries no dose, so a live map stays grey in Dose mode until a field is set.
 //
 // Units: metres, world frame (x forward at take-off, y left, z up), yaw in radians. Points are
 // stored once, as float xyz in VTK's array (for 5·10⁶ points: 60 MB plus 40 MB of vertex cells).
@@ -31,6 +34,7 @@
 #include <vector>
 
 #include "kestrel/widgets/cloud_camera.h"
+#include "kestrel/widgets/cloud_dose.h"
 #include "kestrel/widgets/cloud_pick.h"
 
 namespace kestrel::widgets {
@@ -40,7 +44,7 @@ using CloudPoint = std::array<float, 3>;  // x, y, z in metres
 class CloudView : public QOpenGLWidget {
     Q_OBJECT
   public:
-    enum class ColourMode { Height, Flat };
+    enum class ColourMode { Height, Flat, Dose };
 
     static constexpr double kPathMinStepM = 0.05;  // a path vertex after ≥ 5 cm of motion
     static constexpr double kPickRadiusPx = 6;     // how near the cursor a point must lie
@@ -72,6 +76,17 @@ class CloudView : public QOpenGLWidget {
     double heightLow() const { return height_low_; }
     double heightHigh() const { return height_high_; }
     void setFlatColour(const QColor& colour);
+    // Dose mode's data: every point (present and later appended) and path vertex takes its rate
+    // from `field`; an empty field clears them (all grey). Costs one nearest-neighbour query per
+    // point (≈ 1 s for 10⁶ points).
+    void setDoseField(DoseField field);
+    const DoseField& doseField() const { return dose_field_; }
+    // Rate of stored point i (µSv/h, NaN without one), for tests and readouts.
+    double pointDose(std::size_t i) const;
+    // low < high, µSv/h; otherwise ignored and false returned.
+    bool setDoseRange(double low, double high);
+    double doseLow() const { return dose_low_; }
+    double doseHigh() const { return dose_high_; }
     void setPointSize(double pixels);  // clamped to [1, 20]
     double pointSize() const { return point_size_; }
     void setEyeDomeLighting(bool on);
@@ -118,6 +133,7 @@ class CloudView : public QOpenGLWidget {
     void releaseGL();
     void handleClick(QPoint pos, bool measure);
     void rebuildLod();
+    void applyColourMode();
 
     std::unique_ptr<Vtk> vtk_;
     CloudBounds bounds_;
@@ -125,6 +141,8 @@ class CloudView : public QOpenGLWidget {
     bool camera_set_ = false;  // until the user or owner sets one, presets follow the bounds
     ColourMode colour_mode_ = ColourMode::Height;
     double height_low_ = 0, height_high_ = 3;
+    DoseField dose_field_;
+    double dose_low_ = 0, dose_high_ = 10;
     double point_size_ = 2;
     bool edl_ = true;
     bool interacting_ = false;
