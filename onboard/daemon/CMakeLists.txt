@@ -9,6 +9,7 @@ add_library(kestrel_daemon STATIC
     preflight_checklist.cpp
     map_column.cpp
     flight_report.cpp
+    loop_timing.cpp
     daemon.cpp
 )
 target_include_directories(kestrel_daemon PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -103,7 +103,8 @@ SimBackend::SimBackend(const sim::Scenario& scenario, const Options& options,
     : scenario_name_(scenario.name),
       options_(options),
       sim_(sim::buildWorld(scenario), configFor(scenario, options)),
-      stack_(stackConfigFor(scenario, options)) {
+      stack_(stackConfigFor(scenario, options)),
+      loop_timing_(sim_.stepDt(), options.sim_speed) {
     if (mission) mission_.emplace(std::move(*mission));
     snapshot_.truth = sim_.groundTruth();
 }
@@ -234,6 +235,29 @@ void SimBackend::attach(server::CommandDispatcher& dispatcher,
             kv.set(name + "_out", rllc::formatNumber(l.out, 4));
         }
         kv.set("hover", rllc::formatNumber(terms.hover, 4));
+        return kv;
+    });
+
+    // The control loop's wall-clock timing over its last iterations (loop_timing.h).
+    components.add("loop", [this] {
+        const LoopTimingStats s = loop_timing_.stats();
+        rllc::KeyValues kv;
+        kv.set("state", s.samples == 0 ? "off" : "ok");
+        kv.set("rate_hz", rllc::formatNumber(1.0 / sim_.stepDt(), 1));
+        kv.set("window", std::to_string(s.samples));
+        kv.set("iterations", std::to_string(s.total));
+        kv.set("exec_us_p50", rllc::formatNumber(s.exec_us_p50, 1));
+        kv.set("exec_us_p99", rllc::formatNumber(s.exec_us_p99, 1));
+        kv.set("exec_us_max", rllc::formatNumber(s.exec_us_max, 1));
+        kv.set("period_us_p50", rllc::formatNumber(s.period_us_p50, 1));
+        if (s.nominal_period_us) {
+            kv.set("nominal_period_us", rllc::formatNumber(*s.nominal_period_us, 1));
+            kv.set("jitter_us_p50", rllc::formatNumber(s.jitter_us_p50, 1));
+            kv.set("jitter_us_p99", rllc::formatNumber(s.jitter_us_p99, 1));
+            kv.set("jitter_us_max", rllc::formatNumber(s.jitter_us_max, 1));
+            kv.set("late_us_p99", rllc::formatNumber(s.late_us_p99, 1));
+            kv.set("late_us_max", rllc::formatNumber(s.late_us_max, 1));
+        }
         return kv;
     });
 
@@ -445,6 +469,9 @@ void SimBackend::loop() {
                                                           : std::nullopt);
         const std::uint64_t due = done ? 0 : pacer.stepsDue(wall(), sim_.time());
         for (std::uint64_t i = 0; i < due && !stop_.load(std::memory_order_relaxed); ++i) {
+            // One control iteration, timed on the wall clock (STATUS loop).
+            const double iteration_start = wall();
+            const double iteration_sim_t = sim_.time();
             const sensors::SensorFrame frame = sim_.step(command);
             const sim::Truth truth = sim_.groundTruth();
             // The battery monitor's reading (the simulated pack's voltage and charge).
@@ -486,6 +513,7 @@ void SimBackend::loop() {
             collided = truth.collided;
             ++local.steps;
             stepMission(frame.t);
+            loop_timing_.record(iteration_start, wall(), iteration_sim_t);
             {
                 std::lock_guard lock(mutex_);
                 if (finished_) break;

@@ -14,6 +14,8 @@
 //     (MAPSYNC resends them).
 //   - Simulator and flight-stack events become MSG lines (sources `Sim`, `Control`).
 //   - `FAULT <sensor> <kind> [at]` and `--fault` inject simulator faults.
+//   - `STATUS loop`: the control loop's wall-clock timing (iteration time, period jitter,
+//     pacing error) over its last 4000 iterations (loop_timing.h).
 //   - Safety (VehicleStack): TAKEOFF waits for the pre-flight checklist; link loss (no pilot in
 //     the seat while airborne, no mission) holds, then lands after --link-loss-land; low battery
 //     (--low-battery) returns to the take-off point; Table 5.2 sensor timeouts. MSG source
@@ -48,6 +50,7 @@
 #include "kestrel/mission/mission_runner.h"
 #include "kestrel/sim/scenario.h"
 #include "kestrel/sim/simulator.h"
+#include "loop_timing.h"
 #include "vehicle_backend.h"
 #include "vehicle_stack.h"
 
@@ -126,6 +129,7 @@ class SimBackend final : public VehicleBackend, private server::VehicleStateSour
     std::vector<rllc::Message> map_lines_;  // guarded by mutex_: every MAP line, for MAPSYNC
     std::uint64_t next_map_seq_ = 0;        // guarded by mutex_
     std::array<std::uint64_t, 4> reinit_counts_{};  // guarded by mutex_: per daemon::Sensor
+    LoopTiming loop_timing_;  // the sim thread records, STATUS loop reads (its own mutex)
 
     static constexpr double kScanPeriodS = 0.1;         // wall s between SCAN lines (10 Hz)
     static constexpr std::size_t kMaxMapLines = 40000;  // ≈ 2·10⁷ points, ≈ 120 MB worst case
