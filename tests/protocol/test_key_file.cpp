@@ -149,6 +149,29 @@ TEST_F(KeyFile, WriteReplacesAtomicallyWithMode0600) {
     EXPECT_FALSE(writeKeyFile(path("missing/dir.key"), "k").ok);
 }
 
+TEST_F(KeyFile, PrivateFilesKeepTheirContentVerbatimUnderTheSameRules) {
+    const std::string p = path("tls-key.pem");
+    const std::string pem = "-----BEGIN PRIVATE KEY-----\nabc\n-----END PRIVATE KEY-----\n";
+    const auto created = createPrivateFile(p, pem);
+    ASSERT_TRUE(created.ok) << created.error;
+    EXPECT_TRUE(created.created);
+    EXPECT_EQ(modeOf(p), 0600u);
+    EXPECT_EQ(loadPrivateFile(p, 4096).key, pem);  // line breaks and the last newline kept
+    // Never replaced: the stations pinned what belongs to it.
+    const auto again = createPrivateFile(p, "other");
+    EXPECT_FALSE(again.ok);
+    EXPECT_NE(again.error.find("exists"), std::string::npos) << again.error;
+    EXPECT_EQ(loadPrivateFile(p, 4096).key, pem);
+    EXPECT_FALSE(createPrivateFile(path("empty.pem"), "").ok);
+    const auto small = loadPrivateFile(p, 10);
+    EXPECT_FALSE(small.ok);
+    EXPECT_NE(small.error.find("at most 10"), std::string::npos) << small.error;
+    ASSERT_EQ(::chmod(p.c_str(), 0604), 0);
+    const auto exposed = loadPrivateFile(p, 4096);
+    EXPECT_FALSE(exposed.ok);
+    EXPECT_NE(exposed.error.find("readable by others"), std::string::npos) << exposed.error;
+}
+
 TEST(RandomKey, SixtyFourHexAndFresh) {
     const std::string a = makeRandomKey();
     EXPECT_EQ(a.size(), 64u);

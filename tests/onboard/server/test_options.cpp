@@ -26,8 +26,10 @@ TEST(Options, Defaults) {
 
 TEST(Options, EveryOptionWithSeparateAndInlineValues) {
     const auto cl = parse({"--listen", "0.0.0.0:0", "--key-file=/tmp/k", "--sim", "office",
-                           "--duration", "2.5", "--telemetry-hz=50", "--log-level", "debug"});
+                           "--duration", "2.5", "--telemetry-hz=50", "--log-level", "debug",
+                           "--allow-plain-remote"});
     ASSERT_EQ(cl.action, Action::Run) << cl.error;
+    EXPECT_TRUE(cl.options.allow_plain_remote);
     EXPECT_EQ(cl.options.listen.host, "0.0.0.0");
     EXPECT_EQ(cl.options.listen.port, 0);
     EXPECT_EQ(cl.options.key_file, "/tmp/k");
@@ -35,6 +37,40 @@ TEST(Options, EveryOptionWithSeparateAndInlineValues) {
     EXPECT_EQ(cl.options.duration_s, 2.5);
     EXPECT_EQ(cl.options.telemetry_hz, 50.0);
     EXPECT_EQ(cl.options.log_level, server::LogLevel::Debug);
+}
+
+TEST(Options, PlainTcpOnANonLoopbackAddressIsRefusedUnlessTlsOrExplicitlyAllowed) {
+    for (const char* address : {"0.0.0.0:1300", "192.168.1.20:1300", "[::]:1300"}) {
+        const auto refused = parse({"--listen", address});
+        ASSERT_EQ(refused.action, Action::Error) << address;
+        EXPECT_NE(refused.error.find("is not a loopback address"), std::string::npos)
+            << refused.error;
+        EXPECT_NE(refused.error.find("--allow-plain-remote"), std::string::npos) << refused.error;
+        EXPECT_EQ(parse({"--listen", address, "--tls"}).action, Action::Run) << address;
+        EXPECT_EQ(parse({"--listen", address, "--allow-plain-remote"}).action, Action::Run);
+    }
+    for (const char* address : {"127.0.0.1:0", "127.0.0.2:1300", "[::1]:1300"}) {
+        EXPECT_EQ(parse({"--listen", address}).action, Action::Run) << address;
+    }
+}
+
+TEST(Options, TlsFilesDefaultBesideTheKeyFile) {
+    auto cl = parse({"--tls", "--key-file", "/etc/kestrel/rllc.key"});
+    ASSERT_EQ(cl.action, Action::Run) << cl.error;
+    EXPECT_TRUE(cl.options.tls);
+    EXPECT_EQ(cl.options.tls_cert, "/etc/kestrel/tls-cert.pem");
+    EXPECT_EQ(cl.options.tls_key, "/etc/kestrel/tls-key.pem");
+    cl = parse({"--tls"});
+    EXPECT_EQ(cl.options.tls_cert, "/home/op/.config/kestrel/tls-cert.pem");
+    cl = parse({"--tls", "--tls-cert=/a/c.pem", "--tls-key", "/b/k.pem"});
+    EXPECT_EQ(cl.options.tls_cert, "/a/c.pem");
+    EXPECT_EQ(cl.options.tls_key, "/b/k.pem");
+    EXPECT_FALSE(parse({}).options.tls);
+    cl = parse({"--tls-cert", "/a/c.pem"});
+    ASSERT_EQ(cl.action, Action::Error);
+    EXPECT_NE(cl.error.find("need --tls"), std::string::npos) << cl.error;
+    EXPECT_EQ(parse({"--tls=yes"}).action, Action::Error);
+    EXPECT_EQ(parse({"--tls-key"}).action, Action::Error);
 }
 
 TEST(Options, SimScenarioIsOptional) {
