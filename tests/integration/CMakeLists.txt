@@ -25,3 +25,13 @@ kestrel_add_gtest(test_integration_blackbox
 target_compile_definitions(test_integration_blackbox
     PRIVATE KESTREL_ONBOARD_BINARY="$<TARGET_FILE:kestrel-onboard>")
 add_dependencies(test_integration_blackbox kestrel-onboard)
+
+# Transport security in the real daemon: non-loopback plain refused, RLLC over TLS with the
+# generated certificate, key rotation by SIGHUP. ≈ 3 s.
+kestrel_add_gtest(test_integration_transport
+    SOURCES test_transport_security.cpp
+    LIBS kestrel_rllc_test_client kestrel_tls_test_client Threads::Threads
+    TIMEOUT 60)
+target_compile_definitions(test_integration_transport
+    PRIVATE KESTREL_ONBOARD_BINARY="$<TARGET_FILE:kestrel-onboard>")
+add_dependencies(test_integration_transport kestrel-onboard)

@@ -25,9 +25,9 @@ TEST(Options, Defaults) {
 }
 
 TEST(Options, EveryOptionWithSeparateAndInlineValues) {
-    const auto cl = parse({"--listen", "0.0.0.0:0", "--key-file=/tmp/k", "--sim", "office",
-                           "--duration", "2.5", "--telemetry-hz=50", "--log-level", "debug",
-                           "--allow-plain-remote"});
+    const auto cl =
+        parse({"--listen", "0.0.0.0:0", "--key-file=/tmp/k", "--sim", "office", "--duration", "2.5",
+               "--telemetry-hz=50", "--log-level", "debug", "--allow-plain-remote"});
     ASSERT_EQ(cl.action, Action::Run) << cl.error;
     EXPECT_TRUE(cl.options.allow_plain_remote);
     EXPECT_EQ(cl.options.listen.host, "0.0.0.0");
