@@ -80,7 +80,8 @@ int main(int argc, char** argv) {
         }
         QSettings().setValue(QStringLiteral("connect/address"), o.connect);
         QSettings().setValue(QStringLiteral("connect/keyFile"), o.key_file);
-        station.connectTo(Endpoint{hp->host, hp->port, QString::fromStdString(key.key)});
+        station.connectTo(Endpoint{hp->host, hp->port, QString::fromStdString(key.key), o.tls,
+                                   o.tls_fingerprint});
     }
     return QApplication::exec();
 }

@@ -5,6 +5,7 @@
 #include "kestrel/station/pilot_seat_controls.h"
 
 #include <QActionGroup>
+#include <QCheckBox>
 #include <QCloseEvent>
 #include <QCoreApplication>
 #include <QDialog>
@@ -37,6 +38,7 @@
 #include "kestrel/station/options.h"
 #include "kestrel/station/rllc_commands.h"
 #include "kestrel/station/station_controls.h"
+#include "kestrel/station/tcp_link.h"
 #include "kestrel/station/telemetry_panel.h"
 #include "kestrel/station/translations.h"
 #include "kestrel/widgets/artificial_horizon.h"
@@ -562,12 +564,23 @@ void MainWindow::connectDialog() {
     auto* key_row = new QHBoxLayout;
     key_row->addWidget(key, 1);
     key_row->addWidget(browse);
+    // TLS (SECURITY.md): the daemon's certificate is pinned by its SHA-256 fingerprint. Left
+    // empty, the first attempt fails and shows the fingerprint the daemon presented.
+    auto* tls = new QCheckBox(tr("TLS (kestrel-onboard --tls)"), &dialog);
+    tls->setChecked(settings.value(QStringLiteral("connect/tls"), false).toBool());
+    auto* fingerprint =
+        new QLineEdit(settings.value(QStringLiteral("connect/tlsFingerprint")).toString(), &dialog);
+    fingerprint->setPlaceholderText(tr("SHA-256 from the daemon's log: AB:CD:…"));
+    fingerprint->setEnabled(tls->isChecked());
+    connect(tls, &QCheckBox::toggled, fingerprint, &QLineEdit::setEnabled);
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
     connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
     connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
     auto* form = new QFormLayout(&dialog);
     form->addRow(tr("Address (host:port)"), address);
     form->addRow(tr("Key file"), key_row);
+    form->addRow(QString(), tls);
+    form->addRow(tr("Certificate fingerprint"), fingerprint);
     form->addRow(buttons);
     if (dialog.exec() != QDialog::Accepted) return;
 
@@ -583,8 +596,17 @@ void MainWindow::connectDialog() {
         return;
     }
     settings.setValue(QStringLiteral("connect/address"), address->text().trimmed());
+    const QString pin = fingerprint->text().trimmed();
+    if (tls->isChecked() && !pin.isEmpty() && parseFingerprint(pin).isEmpty()) {
+        QMessageBox::warning(this, tr("Connect"),
+                             tr("The certificate fingerprint must be 64 hex digits (pairs may "
+                                "be separated by ':')."));
+        return;
+    }
     settings.setValue(QStringLiteral("connect/keyFile"), key->text());
-    link_.open(Endpoint{hp->host, hp->port, QString::fromStdString(k.key)});
+    settings.setValue(QStringLiteral("connect/tls"), tls->isChecked());
+    settings.setValue(QStringLiteral("connect/tlsFingerprint"), pin);
+    link_.open(Endpoint{hp->host, hp->port, QString::fromStdString(k.key), tls->isChecked(), pin});
 }
 
 void MainWindow::saveSettings() const {

@@ -1,4 +1,5 @@
 #include "kestrel/station/options.h"
+#include "kestrel/station/tcp_link.h"
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
@@ -48,6 +49,17 @@ ParsedOptions parseOptions(const QStringList& arguments) {
         QStringLiteral("key-file"),
         QCoreApplication::translate("options", "The RLLC key file (with --connect)."),
         QStringLiteral("F"));
+    const QCommandLineOption tls(
+        QStringLiteral("tls"),
+        QCoreApplication::translate("options",
+                                    "Connect over TLS (kestrel-onboard --tls); needs "
+                                    "--tls-fingerprint."));
+    const QCommandLineOption tls_fingerprint(
+        QStringLiteral("tls-fingerprint"),
+        QCoreApplication::translate("options",
+                                    "The SHA-256 fingerprint of the daemon's certificate to pin "
+                                    "(the daemon logs it at start), with --tls."),
+        QStringLiteral("HEX"));
     const QCommandLineOption sim(
         QStringLiteral("sim"), QCoreApplication::translate(
                                    "options",
@@ -93,8 +105,8 @@ ParsedOptions parseOptions(const QStringList& arguments) {
                                     "With --replay: the daemon session to replay (default: the "
                                     "first pilot)."),
         QStringLiteral("N"));
-    parser.addOptions(
-        {connect, key_file, sim, onboard, smoke, lang, report, output, replay, replay_session});
+    parser.addOptions({connect, key_file, tls, tls_fingerprint, sim, onboard, smoke, lang, report,
+                       output, replay, replay_session});
 
     // QCommandLineParser has no optional option values: accept `--sim=SCENARIO`, and take a
     // following word that is not an option as the scenario (`--sim arena`).
@@ -135,6 +147,8 @@ ParsedOptions parseOptions(const QStringList& arguments) {
     StationOptions o;
     o.connect = parser.value(connect);
     o.key_file = parser.value(key_file);
+    o.tls = parser.isSet(tls);
+    o.tls_fingerprint = parser.value(tls_fingerprint);
     o.sim = parser.isSet(sim);
     if (!scenario.isEmpty()) o.scenario = scenario;
     o.onboard = parser.value(onboard);
@@ -190,6 +204,23 @@ ParsedOptions parseOptions(const QStringList& arguments) {
             result.error = QCoreApplication::translate("options", "--connect needs --key-file");
             return result;
         }
+    }
+    if ((o.tls || parser.isSet(tls_fingerprint)) && o.connect.isEmpty()) {
+        result.error =
+            QCoreApplication::translate("options", "--tls and --tls-fingerprint need --connect");
+        return result;
+    }
+    if (o.tls != parser.isSet(tls_fingerprint)) {
+        result.error = QCoreApplication::translate(
+            "options", "--tls and --tls-fingerprint go together (the certificate is pinned)");
+        return result;
+    }
+    if (o.tls && parseFingerprint(o.tls_fingerprint).isEmpty()) {
+        result.error = QCoreApplication::translate("options",
+                                                   "--tls-fingerprint '%1': expected 64 hex digits "
+                                                   "(pairs may be separated by ':')")
+                           .arg(o.tls_fingerprint);
+        return result;
     }
     if (o.smoke_test && !o.sim && o.connect.isEmpty()) {
         result.error =

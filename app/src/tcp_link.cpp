@@ -1,8 +1,36 @@
 #include "kestrel/station/tcp_link.h"
 
+#include <QCryptographicHash>
+#include <QHostAddress>
+#include <QSslCertificate>
+#include <QSslConfiguration>
+
 #include "kestrel/protocol/message.h"
 
 namespace kestrel::station {
+
+QByteArray parseFingerprint(const QString& text) {
+    QString hex = text.trimmed();
+    if (hex.startsWith(QLatin1String("SHA256:"), Qt::CaseInsensitive)) hex = hex.mid(7);
+    hex.remove(QLatin1Char(':'));
+    hex.remove(QLatin1Char(' '));
+    if (hex.size() != 64) return {};
+    for (const QChar c : hex) {
+        if (!c.isDigit() && !(c.toLower() >= QLatin1Char('a') && c.toLower() <= QLatin1Char('f')))
+            return {};
+    }
+    return QByteArray::fromHex(hex.toLatin1());
+}
+
+QString formatFingerprint(const QByteArray& sha256) {
+    return QString::fromLatin1(sha256.toHex(':').toUpper());
+}
+
+bool isLoopbackHost(const QString& host) {
+    if (host.compare(QLatin1String("localhost"), Qt::CaseInsensitive) == 0) return true;
+    const QHostAddress address(host);
+    return !address.isNull() && address.isLoopback();
+}
 
 QString describe(LinkStatus::State state) {
     switch (state) {
@@ -35,6 +63,7 @@ TcpLink::TcpLink(QObject* parent, TcpLinkConfig config)
         if (status_.state == LinkStatus::State::Connected) writeLine(QStringLiteral("PING"));
     });
     connect(&socket_, &QTcpSocket::connected, this, &TcpLink::onConnected);
+    connect(&socket_, &QSslSocket::encrypted, this, &TcpLink::onEncrypted);
     connect(&socket_, &QTcpSocket::readyRead, this, &TcpLink::onReadyRead);
     connect(&socket_, &QTcpSocket::disconnected, this, &TcpLink::onDisconnected);
     connect(&socket_, &QTcpSocket::errorOccurred, this, &TcpLink::onSocketError);
@@ -52,6 +81,12 @@ void TcpLink::open(const Endpoint& endpoint) {
     endpoint_ = endpoint;
     open_ = true;
     backoff_.reset();
+    if (!endpoint_.tls && !isLoopbackHost(endpoint_.host)) {
+        emit problem(tr("connecting to %1 in plain text: anyone on the network path can read the "
+                        "telemetry and inject commands; use TLS (kestrel-onboard --tls) or a "
+                        "tunnel")
+                         .arg(endpoint_.host));
+    }
     attempt();
 }
 
@@ -84,7 +119,44 @@ void TcpLink::attempt() {
     s.reason = status_.reason;  // keep the last reason visible while retrying
     setStatus(s);
     login_timer_.start(config_.login_timeout);
-    socket_.connectToHost(endpoint_.host, endpoint_.port);
+    peer_verified_ = !endpoint_.tls;
+    if (!endpoint_.tls) {
+        socket_.connectToHost(endpoint_.host, endpoint_.port);
+        return;
+    }
+    QSslConfiguration tls = QSslConfiguration::defaultConfiguration();
+    tls.setProtocol(QSsl::TlsV1_3OrLater);
+    // The daemon's certificate is self-signed: no CA can vouch for it. QueryPeer gets it without
+    // judging it; onEncrypted() then accepts exactly the pinned one.
+    tls.setPeerVerifyMode(QSslSocket::QueryPeer);
+    socket_.setSslConfiguration(tls);
+    socket_.connectToHostEncrypted(endpoint_.host, endpoint_.port);
+}
+
+void TcpLink::onEncrypted() {
+    if (!attempt_active_) return;
+    const QByteArray presented = socket_.peerCertificate().digest(QCryptographicHash::Sha256);
+    const QByteArray pinned = parseFingerprint(endpoint_.tls_fingerprint);
+    if (pinned.isEmpty()) {
+        endAttempt(tr("TLS: no certificate fingerprint is pinned for %1; the daemon presented "
+                      "%2. Compare it with the daemon's log line \"TLS certificate SHA-256 "
+                      "fingerprint\" and pin it to connect")
+                       .arg(endpoint_.host, formatFingerprint(presented)),
+                   false, true);
+        return;
+    }
+    if (presented != pinned) {
+        endAttempt(
+            tr("TLS: the certificate of %1 is not the pinned one (presented %2, pinned "
+               "%3); the key was not sent. Someone may be intercepting the link; if the "
+               "daemon's certificate was replaced, pin the new fingerprint")
+                .arg(endpoint_.host, formatFingerprint(presented), formatFingerprint(pinned)),
+            false, true);
+        return;
+    }
+    peer_verified_ = true;
+    // Lines that arrived with the last handshake record are read now.
+    if (socket_.bytesAvailable() > 0) onReadyRead();
 }
 
 void TcpLink::onConnected() {
@@ -95,6 +167,7 @@ void TcpLink::onConnected() {
 }
 
 void TcpLink::onReadyRead() {
+    if (!attempt_active_ || !peer_verified_) return;  // nothing before the pin is checked
     const QByteArray bytes = socket_.readAll();
     std::vector<rllc::LineFramer::Event> events;
     framer_.feed(std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())),
@@ -249,10 +322,11 @@ void TcpLink::onSocketError() {
         onDisconnected();
         return;
     }
-    endAttempt(socket_.errorString(), false);
+    endAttempt(endpoint_.tls ? tr("TLS: %1").arg(socket_.errorString()) : socket_.errorString(),
+               false);
 }
 
-void TcpLink::endAttempt(const QString& reason, bool auth_failed) {
+void TcpLink::endAttempt(const QString& reason, bool auth_failed, bool failed) {
     if (!attempt_active_) return;
     attempt_active_ = false;
     login_timer_.stop();
@@ -264,7 +338,7 @@ void TcpLink::endAttempt(const QString& reason, bool auth_failed) {
     }
     const auto delay = backoff_.next();
     LinkStatus s;
-    s.state = auth_failed ? LinkStatus::State::Failed : LinkStatus::State::Reconnecting;
+    s.state = auth_failed || failed ? LinkStatus::State::Failed : LinkStatus::State::Reconnecting;
     s.reason = reason;
     s.auth_failed = auth_failed;
     s.retry_in_ms = static_cast<int>(delay.count());

@@ -12,6 +12,9 @@ function(kestrel_add_app_test name)
 endfunction()
 
 kestrel_add_app_test(app_tcp_link tst_tcp_link.cpp rllc_test_server.h)
+# Its TLS server double generates a self-signed certificate with OpenSSL, as the daemon does.
+find_package(OpenSSL 3 REQUIRED)
+target_link_libraries(app_tcp_link PRIVATE OpenSSL::Crypto)
 kestrel_add_app_test(app_main_window tst_main_window.cpp rllc_test_server.h)
 kestrel_add_app_test(app_controls tst_controls.cpp recording_link.h)
 kestrel_add_app_test(app_instruments tst_instruments.cpp recording_link.h)

@@ -21,6 +21,10 @@ struct Endpoint {
     QString host;
     quint16 port = 0;
     QString key;  // the shared RLLC key (content of the key file)
+    // RLLC over TLS (SECURITY.md "Transport"): the daemon is authenticated by its certificate's
+    // SHA-256 fingerprint, pinned here (hex, ':' optional); the key is sent only after it matched.
+    bool tls = false;
+    QString tls_fingerprint{};
 };
 
 // The pilot seat as the server last described it (RLLC.md §4.1, §5.7: ROLE pushes). Unknown

@@ -10,9 +10,11 @@
 namespace kestrel::station {
 
 struct StationOptions {
-    QString connect;   // HOST:PORT, empty = none
-    QString key_file;  // with --connect
-    bool sim = false;  // --sim [SCENARIO]
+    QString connect;          // HOST:PORT, empty = none
+    QString key_file;         // with --connect
+    bool tls = false;         // --tls (with --connect)
+    QString tls_fingerprint;  // --tls-fingerprint: the pinned SHA-256, with --tls
+    bool sim = false;         // --sim [SCENARIO]
     QString scenario = QStringLiteral("arena");
     QString onboard;  // --onboard PATH, empty = next to our own binary
     bool smoke_test = false;

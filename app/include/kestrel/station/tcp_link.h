@@ -1,5 +1,14 @@
-// TcpLink: RLLC over a QTcpSocket. Frames input with rllc::LineFramer, parses with
-// rllc::parseLine, logs in with rllc::ClientHandshake, then decodes TEL and MSG.
+// TcpLink: RLLC over a QSslSocket, in plain TCP or TLS (Endpoint::tls). Frames input with
+// rllc::LineFramer, parses with rllc::parseLine, logs in with rllc::ClientHandshake, then decodes
+// TEL and MSG.
+//
+// TLS (SECURITY.md "Transport"): TLS 1.3; the daemon's self-signed certificate is accepted only
+// when its SHA-256 fingerprint equals Endpoint::tls_fingerprint, checked once the TLS handshake is
+// done and before any RLLC line is read or the key's MAC is sent. A mismatch, or no pin at all,
+// ends the attempt as Failed with a reason that shows the fingerprint the daemon presented, so
+// the operator can compare it with the daemon's log line (trust on first use is never silent).
+// Plain TCP to a host that is not loopback is allowed but reported once per open() as a
+// problem() (anyone on the path can read and inject lines).
 //
 // Reconnects automatically until close(): after a refused connection, a lost connection or a
 // failed login it waits Backoff::next() (0.5 s doubling to 8 s) and tries again; a successful
@@ -12,8 +21,10 @@
 // GUI thread only.
 #pragma once
 
+#include <QByteArray>
 #include <QElapsedTimer>
-#include <QTcpSocket>
+#include <QSslSocket>
+#include <QString>
 #include <QTimer>
 
 #include <memory>
@@ -30,6 +41,14 @@ struct TcpLinkConfig {
     std::chrono::milliseconds keepalive{5000};      // PING after this long without sending
 };
 
+// A SHA-256 fingerprint as 32 bytes from "AB:CD:...", "abcd..." or "SHA256:..."; empty when it
+// is not 64 hex digits (':' and spaces between pairs ignored).
+QByteArray parseFingerprint(const QString& text);
+// 32 bytes as "AB:CD:..." (the daemon's log format).
+QString formatFingerprint(const QByteArray& sha256);
+// True for "localhost", 127.0.0.0/8 and ::1 (where plain TCP is not exposed to a network).
+bool isLoopbackHost(const QString& host);
+
 class TcpLink : public Link {
     Q_OBJECT
   public:
@@ -44,6 +63,7 @@ class TcpLink : public Link {
   private:
     void attempt();
     void onConnected();
+    void onEncrypted();  // TLS: checks the pinned fingerprint
     void onReadyRead();
     void onDisconnected();
     void onSocketError();
@@ -51,7 +71,9 @@ class TcpLink : public Link {
     void handleHandshake(const std::string& line);
     void handleSession(const std::string& line);
     void writeLine(const QString& line);
-    void endAttempt(const QString& reason, bool auth_failed);
+    // `failed`: the attempt cannot succeed by retrying as is (key refused, certificate not the
+    // pinned one): State::Failed, still retried at the backoff's pace.
+    void endAttempt(const QString& reason, bool auth_failed, bool failed = false);
     void setStatus(LinkStatus status);
     void handleRole(const rllc::Message& m);
 
@@ -60,7 +82,8 @@ class TcpLink : public Link {
     Endpoint endpoint_;
     bool open_ = false;            // between open() and close(): keep reconnecting
     bool attempt_active_ = false;  // a socket attempt is in progress and not yet ended
-    QTcpSocket socket_;
+    QSslSocket socket_;
+    bool peer_verified_ = false;  // plain TCP, or TLS with the pinned certificate
     QTimer retry_timer_;
     QTimer login_timer_;
     QTimer keepalive_timer_;  // restarted by every line sent
