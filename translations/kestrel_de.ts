@@ -383,6 +383,114 @@
         <source>PLY (*.ply);;PCD (*.pcd);;XYZ CSV (*.csv *.xyz)</source>
         <translation>PLY (*.ply);;PCD (*.pcd);;XYZ-CSV (*.csv *.xyz)</translation>
     </message>
+    <message>
+        <source>Post-processing cancelled.</source>
+        <translation>Nachbearbeitung abgebrochen.</translation>
+    </message>
+    <message>
+        <source>Dose rate</source>
+        <translation>Dosisleistung</translation>
+    </message>
+    <message>
+        <source>Dose range</source>
+        <translation>Dosisbereich</translation>
+    </message>
+    <message>
+        <source>Open flight log…</source>
+        <translation>Fluglog öffnen…</translation>
+    </message>
+    <message>
+        <source>Post-process…</source>
+        <translation>Nachbearbeiten…</translation>
+    </message>
+    <message>
+        <source>Open &amp;flight log…</source>
+        <translation>&amp;Fluglog öffnen…</translation>
+    </message>
+    <message>
+        <source>&amp;Post-process the flight log…</source>
+        <translation>Fluglog &amp;nachbearbeiten…</translation>
+    </message>
+    <message>
+        <source>Export &amp;opened cloud…</source>
+        <translation>&amp;Geöffnete Punktwolke exportieren…</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Post-processing: outlier removal and voxel grid…</source>
+        <translation>Nachbearbeitung: Ausreißerentfernung und Voxelraster…</translation>
+    </message>
+    <message>
+        <source>Post-processing: re-running SLAM over every sweep…</source>
+        <translation>Nachbearbeitung: SLAM läuft erneut über jeden Scan…</translation>
+    </message>
+    <message>
+        <source>%1: %2 points re-projected from the recorded scans</source>
+        <translation>%1: %2 Punkte, aus den aufgezeichneten Scans zurückprojiziert</translation>
+    </message>
+    <message>
+        <source>%1: %2 points, post-processed</source>
+        <translation>%1: %2 Punkte, nachbearbeitet</translation>
+    </message>
+    <message>
+        <source>Dose rate recorded; hottest: %1</source>
+        <translation>Dosisleistung aufgezeichnet; höchste: %1</translation>
+    </message>
+    <message>
+        <source>No dose rate recorded in this flight.</source>
+        <translation>In diesem Flug wurde keine Dosisleistung aufgezeichnet.</translation>
+    </message>
+    <message>
+        <source>No cloud is open: nothing to export.</source>
+        <translation>Keine Punktwolke geöffnet: nichts zu exportieren.</translation>
+    </message>
+    <message>
+        <source>Export opened cloud</source>
+        <translation>Geöffnete Punktwolke exportieren</translation>
+    </message>
+    <message>
+        <source>A post-processing job is running: cancel it first.</source>
+        <translation>Eine Nachbearbeitung läuft: zuerst abbrechen.</translation>
+    </message>
+    <message>
+        <source>%1 µSv/h at (%2, %3, %4) m</source>
+        <translation>%1 µSv/h bei (%2, %3, %4) m</translation>
+    </message>
+    <message>
+        <source>Open flight log</source>
+        <translation>Fluglog öffnen</translation>
+    </message>
+    <message>
+        <source>Black-box logs (*.kbb)</source>
+        <translation>Blackbox-Logs (*.kbb)</translation>
+    </message>
+    <message>
+        <source>Open a flight log first.</source>
+        <translation>Zuerst ein Fluglog öffnen.</translation>
+    </message>
+    <message>
+        <source>A post-processing job is already running.</source>
+        <translation>Es läuft bereits eine Nachbearbeitung.</translation>
+    </message>
+    <message>
+        <source>cannot create a temporary directory: %1</source>
+        <translation>temporäres Verzeichnis kann nicht angelegt werden: %1</translation>
+    </message>
+    <message>
+        <source>Post-process</source>
+        <translation>Nachbearbeiten</translation>
+    </message>
+    <message>
+        <source>Post-processed: %1 points.</source>
+        <translation>Nachbearbeitet: %1 Punkte.</translation>
+    </message>
+    <message>
+        <source>not measured within %1 m</source>
+        <translation>nicht innerhalb von %1 m gemessen</translation>
+    </message>
 </context>
 <context>
     <name>kestrel::station::LogDownload</name>
@@ -583,6 +691,22 @@
     <message>
         <source>Take-off height %1 m: press Take off</source>
         <translation>Starthöhe %1 m: „Starten“ drücken</translation>
+    </message>
+    <message>
+        <source>TLS (kestrel-onboard --tls)</source>
+        <translation>TLS (kestrel-onboard --tls)</translation>
+    </message>
+    <message>
+        <source>SHA-256 from the daemon&apos;s log: AB:CD:…</source>
+        <translation>SHA-256 aus dem Log des Daemons: AB:CD:…</translation>
+    </message>
+    <message>
+        <source>Certificate fingerprint</source>
+        <translation>Zertifikat-Fingerabdruck</translation>
+    </message>
+    <message>
+        <source>The certificate fingerprint must be 64 hex digits (pairs may be separated by &apos;:&apos;).</source>
+        <translation>Der Zertifikat-Fingerabdruck muss aus 64 Hexadezimalziffern bestehen (Paare dürfen durch &apos;:&apos; getrennt sein).</translation>
     </message>
 </context>
 <context>
@@ -940,6 +1064,22 @@
         <source>bad ROLE: the first field must be pilot or observer</source>
         <translation>fehlerhaftes ROLE: das erste Feld muss pilot oder observer sein</translation>
     </message>
+    <message>
+        <source>connecting to %1 in plain text: anyone on the network path can read the telemetry and inject commands; use TLS (kestrel-onboard --tls) or a tunnel</source>
+        <translation>Verbindung zu %1 im Klartext: jeder auf dem Netzwerkpfad kann die Telemetrie mitlesen und Befehle einschleusen; TLS (kestrel-onboard --tls) oder einen Tunnel verwenden</translation>
+    </message>
+    <message>
+        <source>TLS: no certificate fingerprint is pinned for %1; the daemon presented %2. Compare it with the daemon&apos;s log line &quot;TLS certificate SHA-256 fingerprint&quot; and pin it to connect</source>
+        <translation>TLS: für %1 ist kein Zertifikat-Fingerabdruck hinterlegt; der Daemon hat %2 vorgelegt. Mit der Logzeile des Daemons &quot;TLS certificate SHA-256 fingerprint&quot; vergleichen und hinterlegen, um zu verbinden</translation>
+    </message>
+    <message>
+        <source>TLS: the certificate of %1 is not the pinned one (presented %2, pinned %3); the key was not sent. Someone may be intercepting the link; if the daemon&apos;s certificate was replaced, pin the new fingerprint</source>
+        <translation>TLS: das Zertifikat von %1 ist nicht das hinterlegte (vorgelegt %2, hinterlegt %3); der Schlüssel wurde nicht gesendet. Möglicherweise fängt jemand die Verbindung ab; wurde das Zertifikat des Daemons ersetzt, den neuen Fingerabdruck hinterlegen</translation>
+    </message>
+    <message>
+        <source>TLS: %1</source>
+        <translation>TLS: %1</translation>
+    </message>
 </context>
 <context>
     <name>kestrel::station::TelemetryPanel</name>
@@ -970,6 +1110,29 @@
     <message>
         <source>TEL rate [Hz]</source>
         <translation>TEL-Rate [Hz]</translation>
+    </message>
+</context>
+<context>
+    <name>kestrel::station::ToolJob</name>
+    <message>
+        <source>cannot start %1: %2</source>
+        <translation>%1 kann nicht gestartet werden: %2</translation>
+    </message>
+    <message>
+        <source>another job is still running</source>
+        <translation>ein anderer Auftrag läuft noch</translation>
+    </message>
+    <message>
+        <source>no kestrel-tool executable at %1</source>
+        <translation>keine ausführbare Datei kestrel-tool unter %1</translation>
+    </message>
+    <message>
+        <source>%1 crashed%2</source>
+        <translation>%1 ist abgestürzt%2</translation>
+    </message>
+    <message>
+        <source>%1 exited with code %2%3</source>
+        <translation>%1 wurde mit Code %2 beendet%3</translation>
     </message>
 </context>
 <context>
@@ -1402,6 +1565,26 @@
     <message>
         <source>--replay excludes --sim, --connect and --report</source>
         <translation>--replay schließt --sim, --connect und --report aus</translation>
+    </message>
+    <message>
+        <source>Connect over TLS (kestrel-onboard --tls); needs --tls-fingerprint.</source>
+        <translation>Über TLS verbinden (kestrel-onboard --tls); benötigt --tls-fingerprint.</translation>
+    </message>
+    <message>
+        <source>The SHA-256 fingerprint of the daemon&apos;s certificate to pin (the daemon logs it at start), with --tls.</source>
+        <translation>Der zu hinterlegende SHA-256-Fingerabdruck des Daemon-Zertifikats (der Daemon protokolliert ihn beim Start), mit --tls.</translation>
+    </message>
+    <message>
+        <source>--tls and --tls-fingerprint need --connect</source>
+        <translation>--tls und --tls-fingerprint benötigen --connect</translation>
+    </message>
+    <message>
+        <source>--tls and --tls-fingerprint go together (the certificate is pinned)</source>
+        <translation>--tls und --tls-fingerprint gehören zusammen (das Zertifikat wird hinterlegt)</translation>
+    </message>
+    <message>
+        <source>--tls-fingerprint &apos;%1&apos;: expected 64 hex digits (pairs may be separated by &apos;:&apos;)</source>
+        <translation>--tls-fingerprint &apos;%1&apos;: 64 Hexadezimalziffern erwartet (Paare dürfen durch &apos;:&apos; getrennt sein)</translation>
     </message>
 </context>
 <context>

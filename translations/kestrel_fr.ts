@@ -383,6 +383,114 @@
         <source>PLY (*.ply);;PCD (*.pcd);;XYZ CSV (*.csv *.xyz)</source>
         <translation>PLY (*.ply);;PCD (*.pcd);;CSV XYZ (*.csv *.xyz)</translation>
     </message>
+    <message>
+        <source>Post-processing cancelled.</source>
+        <translation>Post-traitement annulé.</translation>
+    </message>
+    <message>
+        <source>Dose rate</source>
+        <translation>Débit de dose</translation>
+    </message>
+    <message>
+        <source>Dose range</source>
+        <translation>Plage de dose</translation>
+    </message>
+    <message>
+        <source>Open flight log…</source>
+        <translation>Ouvrir un journal de vol…</translation>
+    </message>
+    <message>
+        <source>Post-process…</source>
+        <translation>Post-traiter…</translation>
+    </message>
+    <message>
+        <source>Open &amp;flight log…</source>
+        <translation>Ouvrir un &amp;journal de vol…</translation>
+    </message>
+    <message>
+        <source>&amp;Post-process the flight log…</source>
+        <translation>&amp;Post-traiter le journal de vol…</translation>
+    </message>
+    <message>
+        <source>Export &amp;opened cloud…</source>
+        <translation>Exporter le nuage &amp;ouvert…</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Annuler</translation>
+    </message>
+    <message>
+        <source>Post-processing: outlier removal and voxel grid…</source>
+        <translation>Post-traitement : suppression des points aberrants et grille de voxels…</translation>
+    </message>
+    <message>
+        <source>Post-processing: re-running SLAM over every sweep…</source>
+        <translation>Post-traitement : SLAM relancé sur chaque balayage…</translation>
+    </message>
+    <message>
+        <source>%1: %2 points re-projected from the recorded scans</source>
+        <translation>%1 : %2 points reprojetés à partir des balayages enregistrés</translation>
+    </message>
+    <message>
+        <source>%1: %2 points, post-processed</source>
+        <translation>%1 : %2 points, post-traités</translation>
+    </message>
+    <message>
+        <source>Dose rate recorded; hottest: %1</source>
+        <translation>Débit de dose enregistré ; points les plus chauds : %1</translation>
+    </message>
+    <message>
+        <source>No dose rate recorded in this flight.</source>
+        <translation>Aucun débit de dose enregistré pendant ce vol.</translation>
+    </message>
+    <message>
+        <source>No cloud is open: nothing to export.</source>
+        <translation>Aucun nuage ouvert : rien à exporter.</translation>
+    </message>
+    <message>
+        <source>Export opened cloud</source>
+        <translation>Exporter le nuage ouvert</translation>
+    </message>
+    <message>
+        <source>A post-processing job is running: cancel it first.</source>
+        <translation>Un post-traitement est en cours : annulez-le d&apos;abord.</translation>
+    </message>
+    <message>
+        <source>%1 µSv/h at (%2, %3, %4) m</source>
+        <translation>%1 µSv/h en (%2, %3, %4) m</translation>
+    </message>
+    <message>
+        <source>Open flight log</source>
+        <translation>Ouvrir un journal de vol</translation>
+    </message>
+    <message>
+        <source>Black-box logs (*.kbb)</source>
+        <translation>Journaux de boîte noire (*.kbb)</translation>
+    </message>
+    <message>
+        <source>Open a flight log first.</source>
+        <translation>Ouvrez d&apos;abord un journal de vol.</translation>
+    </message>
+    <message>
+        <source>A post-processing job is already running.</source>
+        <translation>Un post-traitement est déjà en cours.</translation>
+    </message>
+    <message>
+        <source>cannot create a temporary directory: %1</source>
+        <translation>impossible de créer un répertoire temporaire : %1</translation>
+    </message>
+    <message>
+        <source>Post-process</source>
+        <translation>Post-traiter</translation>
+    </message>
+    <message>
+        <source>Post-processed: %1 points.</source>
+        <translation>Post-traité : %1 points.</translation>
+    </message>
+    <message>
+        <source>not measured within %1 m</source>
+        <translation>non mesuré à moins de %1 m</translation>
+    </message>
 </context>
 <context>
     <name>kestrel::station::LogDownload</name>
@@ -583,6 +691,22 @@
     <message>
         <source>Take-off height %1 m: press Take off</source>
         <translation>Hauteur de décollage %1 m : appuyez sur « Décoller »</translation>
+    </message>
+    <message>
+        <source>TLS (kestrel-onboard --tls)</source>
+        <translation>TLS (kestrel-onboard --tls)</translation>
+    </message>
+    <message>
+        <source>SHA-256 from the daemon&apos;s log: AB:CD:…</source>
+        <translation>SHA-256 du journal du démon : AB:CD:…</translation>
+    </message>
+    <message>
+        <source>Certificate fingerprint</source>
+        <translation>Empreinte du certificat</translation>
+    </message>
+    <message>
+        <source>The certificate fingerprint must be 64 hex digits (pairs may be separated by &apos;:&apos;).</source>
+        <translation>L&apos;empreinte du certificat doit comporter 64 chiffres hexadécimaux (les paires peuvent être séparées par &apos;:&apos;).</translation>
     </message>
 </context>
 <context>
@@ -940,6 +1064,22 @@
         <source>bad ROLE: the first field must be pilot or observer</source>
         <translation>ROLE invalide : le premier champ doit être pilot ou observer</translation>
     </message>
+    <message>
+        <source>connecting to %1 in plain text: anyone on the network path can read the telemetry and inject commands; use TLS (kestrel-onboard --tls) or a tunnel</source>
+        <translation>connexion à %1 en clair : toute personne sur le chemin réseau peut lire la télémétrie et injecter des commandes ; utilisez TLS (kestrel-onboard --tls) ou un tunnel</translation>
+    </message>
+    <message>
+        <source>TLS: no certificate fingerprint is pinned for %1; the daemon presented %2. Compare it with the daemon&apos;s log line &quot;TLS certificate SHA-256 fingerprint&quot; and pin it to connect</source>
+        <translation>TLS : aucune empreinte de certificat n&apos;est épinglée pour %1 ; le démon a présenté %2. Comparez-la avec la ligne &quot;TLS certificate SHA-256 fingerprint&quot; du journal du démon et épinglez-la pour vous connecter</translation>
+    </message>
+    <message>
+        <source>TLS: the certificate of %1 is not the pinned one (presented %2, pinned %3); the key was not sent. Someone may be intercepting the link; if the daemon&apos;s certificate was replaced, pin the new fingerprint</source>
+        <translation>TLS : le certificat de %1 n&apos;est pas celui épinglé (présenté %2, épinglé %3) ; la clé n&apos;a pas été envoyée. Quelqu&apos;un intercepte peut-être la liaison ; si le certificat du démon a été remplacé, épinglez la nouvelle empreinte</translation>
+    </message>
+    <message>
+        <source>TLS: %1</source>
+        <translation>TLS : %1</translation>
+    </message>
 </context>
 <context>
     <name>kestrel::station::TelemetryPanel</name>
@@ -970,6 +1110,29 @@
     <message>
         <source>TEL rate [Hz]</source>
         <translation>Cadence TEL [Hz]</translation>
+    </message>
+</context>
+<context>
+    <name>kestrel::station::ToolJob</name>
+    <message>
+        <source>cannot start %1: %2</source>
+        <translation>impossible de démarrer %1 : %2</translation>
+    </message>
+    <message>
+        <source>another job is still running</source>
+        <translation>une autre tâche est encore en cours</translation>
+    </message>
+    <message>
+        <source>no kestrel-tool executable at %1</source>
+        <translation>aucun exécutable kestrel-tool à %1</translation>
+    </message>
+    <message>
+        <source>%1 crashed%2</source>
+        <translation>%1 a planté%2</translation>
+    </message>
+    <message>
+        <source>%1 exited with code %2%3</source>
+        <translation>%1 s&apos;est terminé avec le code %2%3</translation>
     </message>
 </context>
 <context>
@@ -1402,6 +1565,26 @@
     <message>
         <source>--replay excludes --sim, --connect and --report</source>
         <translation>--replay exclut --sim, --connect et --report</translation>
+    </message>
+    <message>
+        <source>Connect over TLS (kestrel-onboard --tls); needs --tls-fingerprint.</source>
+        <translation>Se connecter via TLS (kestrel-onboard --tls) ; nécessite --tls-fingerprint.</translation>
+    </message>
+    <message>
+        <source>The SHA-256 fingerprint of the daemon&apos;s certificate to pin (the daemon logs it at start), with --tls.</source>
+        <translation>L&apos;empreinte SHA-256 du certificat du démon à épingler (le démon la journalise au démarrage), avec --tls.</translation>
+    </message>
+    <message>
+        <source>--tls and --tls-fingerprint need --connect</source>
+        <translation>--tls et --tls-fingerprint nécessitent --connect</translation>
+    </message>
+    <message>
+        <source>--tls and --tls-fingerprint go together (the certificate is pinned)</source>
+        <translation>--tls et --tls-fingerprint vont ensemble (le certificat est épinglé)</translation>
+    </message>
+    <message>
+        <source>--tls-fingerprint &apos;%1&apos;: expected 64 hex digits (pairs may be separated by &apos;:&apos;)</source>
+        <translation>--tls-fingerprint &apos;%1&apos; : 64 chiffres hexadécimaux attendus (les paires peuvent être séparées par &apos;:&apos;)</translation>
     </message>
 </context>
 <context>
