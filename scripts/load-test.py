@@ -12,16 +12,21 @@ What it measures is the server side as a client sees it. "Jitter" is the spread 
 inter-arrival times (p50 / p99 / max, ms) at the pilot, and of the steps of TEL `t` between
 consecutive lines: `t` is the time of the vehicle state the broadcaster read, so its steps show
 how evenly the simulated vehicle loop advances (a stalled control loop shows as a long step).
-The control loop's internal timing (per-iteration latency) is not exported over RLLC; this tool
-does not claim to measure it directly. Compare phases of the same run, never across machines.
+The control loop's own timing comes from the daemon: `STATUS loop` (onboard/daemon/loop_timing.h)
+gives, over its last 4000 iterations (10 s at 400 Hz, --speed 1), each iteration's wall time
+(exec), the period jitter |period - 2.5 ms| and the pacing lateness, p50 / p99 / max in us. The
+pilot asks for it every 10 s of each phase (non-overlapping windows); the phase line prints the
+median and the worst of the windows' p99 and the phase's max. The vehicle hovers at 1 m during
+all phases (the pilot takes off once the checklist passes; --no-fly keeps it landed) so the loop
+runs the whole flight stack. Compare phases of the same run, never across machines.
 
 Logins are limited to 4 at a time: the server allows at most 4 unauthenticated connections
 per address (RLLC.md section 3), so a client must not open more than that at once.
 
   scripts/load-test.py --daemon build/bin/kestrel-onboard [--sim arena] [options]
   scripts/load-test.py --port 1300 --key-file ~/.config/kestrel/rllc.key [--pid PID] [options]
-Options: --observers N (64) --seconds S per phase (60; baseline = S/4) --flood-rate R (100000)
-         --json (one JSON object on stdout at the end)
+Options: --observers N (64) --seconds S per phase (60; baseline = S/4, at least 20)
+         --flood-rate R (100000) --no-fly --json (one JSON object on stdout at the end)
 """
 
 import argparse
@@ -86,6 +91,8 @@ class Client:
         self.recording = False
         self.closed = False
         self.task = None
+        self.pending = None  # (future, lines) while a command waits for its reply
+        self.messages = []  # MSG lines
 
     async def login(self, host, port, key, timeout=10.0):
         self.reader, self.writer = await asyncio.wait_for(
@@ -116,9 +123,45 @@ class Client:
                         m = re.match(rb"TEL t=([-0-9.]+)", line)
                         if m:
                             self.tel_t.append(float(m.group(1)))
+                elif line.startswith(b"MSG "):
+                    self.messages.append(line.decode(errors="replace").rstrip())
+                elif self.pending and line[:4] in (b"STAT", b"OK S", b"OK T", b"ERR "):
+                    future, lines = self.pending
+                    text = line.decode(errors="replace").rstrip()
+                    lines.append(text)
+                    if not text.startswith("STAT ") and not future.done():
+                        future.set_result(lines)
         except (ConnectionError, asyncio.CancelledError):
             pass
         self.closed = True
+
+    async def command(self, line, timeout=10.0):
+        """Sends one command; returns its reply lines (STAT lines first, then OK/ERR)."""
+        future = asyncio.get_running_loop().create_future()
+        self.pending = (future, [])
+        self.writer.write((line + "\n").encode())
+        try:
+            return await asyncio.wait_for(future, timeout)
+        except asyncio.TimeoutError:
+            return None
+        finally:
+            self.pending = None
+
+    async def loop_timing(self):
+        """STATUS loop as a dict of floats (None when the daemon has no such component)."""
+        lines = await self.command("STATUS loop")
+        for text in lines or []:
+            parts = text.split()
+            if parts[:2] == ["STAT", "loop"]:
+                out = {}
+                for f in parts[2:]:
+                    k, _, v = f.partition("=")
+                    try:
+                        out[k] = float(v)
+                    except ValueError:
+                        out[k] = v
+                return out
+        return None
 
     def start_recording(self):
         self.tel = 0
@@ -194,23 +237,58 @@ def rates(clients, seconds):
             "max_hz": round(max(r), 1), "closed": sum(1 for c in clients if c.closed)}
 
 
+LOOP_WINDOW_S = 10.0  # STATUS loop keeps 4000 iterations: 10 s at 400 Hz and --speed 1
+
+
+def loop_summary(windows):
+    """The phase's control-loop figures from its STATUS loop windows (us)."""
+    if not windows:
+        return None
+    fig = {"windows": len(windows)}
+    for key in ("exec_us", "jitter_us", "late_us"):
+        p99 = [w[key + "_p99"] for w in windows if key + "_p99" in w]
+        mx = [w[key + "_max"] for w in windows if key + "_max" in w]
+        if p99:
+            fig[key] = {"p99_median": round(statistics.median(p99), 1),
+                        "p99_worst": round(max(p99), 1), "max": round(max(mx), 1)}
+    p50 = [w["exec_us_p50"] for w in windows if "exec_us_p50" in w]
+    if p50:
+        fig["exec_us"]["p50_median"] = round(statistics.median(p50), 1)
+    return fig
+
+
 async def measure(clients, seconds, pid, label, out):
     for c in clients:
         c.start_recording()
     rss = []
-    end = time.monotonic() + seconds
+    loop = []
+    start = time.monotonic()
+    end = start + seconds
+    next_loop = start + LOOP_WINDOW_S
     while time.monotonic() < end:
         v = rss_kib(pid)
         if v is not None:
             rss.append(v)
+        if time.monotonic() >= next_loop:
+            next_loop += LOOP_WINDOW_S
+            w = await clients[0].loop_timing()
+            if w:
+                loop.append(w)
         await asyncio.sleep(min(1.0, max(0.0, end - time.monotonic())))
     for c in clients:
         c.stop_recording()
+    if not loop or time.monotonic() - (next_loop - LOOP_WINDOW_S) > LOOP_WINDOW_S / 2:
+        w = await clients[0].loop_timing()  # the phase's last window
+        if w:
+            loop.append(w)
     pilot = clients[0]
     fig = {"seconds": seconds, "tel": rates(clients, seconds),
            "pilot_arrival_jitter": jitter(pilot.arrivals), "pilot_tel_t_jitter": jitter(pilot.tel_t)}
     if rss:
         fig["rss_kib"] = {"first": rss[0], "last": rss[-1], "max": max(rss)}
+    lf = loop_summary(loop)
+    if lf:
+        fig["control_loop"] = lf
     out[label] = fig
     t = fig["tel"]
     print(f"{label}: {t['clients']} clients, TEL min {t['min_hz']} / median {t['median_hz']} Hz, "
@@ -219,6 +297,18 @@ async def measure(clients, seconds, pid, label, out):
           f"{fig['pilot_arrival_jitter']['max_ms']} ms; state t step p50/p99 "
           f"{fig['pilot_tel_t_jitter']['p50_ms']}/{fig['pilot_tel_t_jitter']['p99_ms']} ms"
           + (f"; RSS {rss[0]} -> {rss[-1]} KiB (max {max(rss)})" if rss else ""), flush=True)
+    if lf:
+        parts = []
+        for key, what in (("exec_us", "exec"), ("jitter_us", "period jitter"),
+                          ("late_us", "lateness")):
+            if key in lf:
+                f = lf[key]
+                parts.append(f"{what} p99 {f['p99_median']}/{f['p99_worst']} (median/worst "
+                             f"window), max {f['max']}")
+        print(f"{label}: control loop over {lf['windows']} x {LOOP_WINDOW_S:.0f} s windows, us: "
+              + "; ".join(parts), flush=True)
+    else:
+        print(f"{label}: control loop: no STATUS loop from this daemon", flush=True)
 
 
 async def main_async(args, host, port, key, pid):
@@ -226,7 +316,9 @@ async def main_async(args, host, port, key, pid):
     pilot = Client("pilot")
     await pilot.login(host, port, key)
     clients = [pilot]
-    await measure(clients, max(5.0, args.seconds / 4), pid, "baseline", out)
+    if not args.no_fly:
+        out["flying"] = await take_off(pilot)
+    await measure(clients, max(20.0, args.seconds / 4), pid, "baseline", out)
 
     gate = asyncio.Semaphore(4)
 
@@ -258,6 +350,26 @@ async def main_async(args, host, port, key, pid):
     return out
 
 
+async def take_off(pilot, timeout=40.0):
+    """TAKEOFF 1.0 once the pre-flight checklist passes; True when accepted."""
+    if pilot.role != "pilot":
+        print("load-test: not the pilot; the vehicle stays landed", flush=True)
+        return False
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        reply = await pilot.command("TAKEOFF 1.0")
+        last = reply[-1] if reply else "no reply"
+        if last == "OK TAKEOFF":
+            await asyncio.sleep(5.0)  # climb; the phases measure the hover
+            print("load-test: hovering at 1 m", flush=True)
+            return True
+        if not last.startswith("ERR state preflight"):
+            break
+        await asyncio.sleep(0.5)
+    print(f"load-test: TAKEOFF not accepted ({last}); the vehicle stays landed", flush=True)
+    return False
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--daemon", help="kestrel-onboard binary to start (with --sim)")
@@ -269,6 +381,7 @@ def main():
     ap.add_argument("--observers", type=int, default=64)
     ap.add_argument("--seconds", type=float, default=60.0)
     ap.add_argument("--flood-rate", type=int, default=100000)
+    ap.add_argument("--no-fly", action="store_true", help="keep the vehicle landed")
     ap.add_argument("--json", action="store_true")
     args = ap.parse_args()
     if args.host not in ("127.0.0.1", "::1", "localhost"):

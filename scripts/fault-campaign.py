@@ -1,0 +1,917 @@
+#!/usr/bin/env python3
+"""Fault campaign for kestrel-onboard (issue 9 section 4): one run per fault, one line per run.
+
+Each run starts a fresh `kestrel-onboard --sim arena --speed max` on 127.0.0.1 (ephemeral port,
+fresh key, its own black-box folder), flies, injects ONE fault, and checks:
+  - the documented response (the seed's Table 5.2 as RLLC.md section 5.2 and
+    onboard/daemon/safety_monitor.h state it; link loss; VEL timeout): the MSG with its level and
+    source, the flight state (TEL mode) it leads to;
+  - the invariants: the daemon did not crash (no signal, no abort), no collision (TEL never says
+    mode=crashed, the flight report's collisions = 0), the vehicle's TRUE position (TEL gt_x
+    gt_y gt_z) never left the scenario's geofence, and the black box opens (`kestrel-tool
+    log-info`): it ended cleanly, or, where the run kills the daemon, it is recovered.
+
+Two ways of flying:
+  mission  the daemon flies resources/missions/thesis-full.rllc itself (`--mission`); the script
+           is a client that watches TEL/MSG, sends `FAULT <sensor> <kind>` once the vehicle is
+           moving (mode=goto) after --fault-after s of simulation, and `FAULT <sensor> clear`
+           --fault-for s later. The run ends when the daemon ends the mission (completed or
+           failed) or, after the fault, when the vehicle has landed.
+  leg      the script is the pilot: TAKEOFF 1.0 and the mission's first leg GOTO 5 2 1, with
+           the fault injected mid-GOTO. Used where the daemon must not fly a mission: link loss
+           is watched only when no mission flies (RLLC.md 5.2), and VEL comes from a pilot.
+What "daemon restart mid-flight" means here: the simulator runs inside the daemon, so killing
+the daemon kills the simulated vehicle too; a restarted daemon starts a new simulated vehicle,
+landed, at t = 0. The run checks what a restart can show: the old log is recovered, the new
+daemon starts landed with no command replayed, its own log, and TAKEOFF gated by the checklist.
+Disk full: a file-size limit (RLIMIT_FSIZE with SIGXFSZ ignored) makes the black box's writes
+fail like ENOSPC (the same hook as tests/integration/test_blackbox_flight.cpp).
+
+  scripts/fault-campaign.py --onboard build/bin/kestrel-onboard [--tool build/bin/kestrel-tool]
+        [--only NAME[,NAME...]] [--quick] [--seed N] [--json] [--keep DIR] [--list]
+--quick runs a short subset on `leg` flights (the ctest `integration_fault_campaign_quick`).
+Exit status: 0 when every run passes, 1 when one fails, 2 on bad usage.
+Python 3 standard library only.
+"""
+
+import argparse
+import hashlib
+import hmac
+import json
+import os
+import re
+import resource
+import secrets
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+MISSION = os.path.join(ROOT, "resources", "missions", "thesis-full.rllc")
+SCENARIO = os.path.join(ROOT, "resources", "scenarios", "arena.scn")
+GEOFENCE_TOLERANCE_M = 0.05  # the vehicle's centre on the floor may read a hair below z = 0
+
+
+# --------------------------------------------------------------------------------------------
+# RLLC client (RLLC.md section 3) with a reader thread that keeps every line.
+
+def parse_kv(fields):
+    kv = {}
+    for f in fields:
+        k, sep, v = f.partition("=")
+        if sep:
+            kv[k] = v
+    return kv
+
+
+class Client:
+    def __init__(self, port, key, name="client"):
+        self.name = name
+        self.sock = socket.create_connection(("127.0.0.1", port), timeout=10)
+        self.rfile = self.sock.makefile("r", encoding="utf-8", newline="\n")
+        hello = self.rfile.readline().strip()
+        if not hello.startswith("HELLO RLLC/1"):
+            raise RuntimeError(f"{name}: unexpected greeting {hello!r}")
+        auth = self.rfile.readline().split()
+        if len(auth) != 2 or auth[0] != "AUTH":
+            raise RuntimeError(f"{name}: expected AUTH <nonce>, got {auth!r}")
+        mac = hmac.new(key, auth[1].encode(), hashlib.sha256).hexdigest()
+        self.sock.sendall(f"AUTH {mac}\n".encode())
+        ok = self.rfile.readline().split()
+        if len(ok) != 2 or ok[0] != "OK":
+            raise RuntimeError(f"{name}: login refused: {' '.join(ok)}")
+        self.role = ok[1]
+        self.sock.settimeout(None)
+        self.lock = threading.Condition()
+        self.tel = []      # dicts: every TEL line parsed (t, mode, gt_x, ...)
+        self.msgs = []     # (sim t of the last TEL, level, source, text)
+        self.replies = []  # OK/ERR/STAT/PONG lines in order
+        self.closed = False
+        self.thread = threading.Thread(target=self._read, daemon=True)
+        self.thread.start()
+
+    def _read(self):
+        try:
+            for raw in self.rfile:
+                line = raw.rstrip("\r\n")
+                parts = line.split(" ")
+                with self.lock:
+                    if parts[0] == "TEL":
+                        kv = parse_kv(parts[1:])
+                        self.tel.append(kv)
+                    elif parts[0] == "MSG" and len(parts) >= 3:
+                        t = float(self.tel[-1]["t"]) if self.tel else 0.0
+                        self.msgs.append((t, parts[1], parts[2], " ".join(parts[3:])))
+                    elif parts[0] in ("OK", "ERR", "STAT", "PONG", "ROLE"):
+                        self.replies.append(line)
+                    self.lock.notify_all()
+        except (OSError, ValueError):
+            pass
+        with self.lock:
+            self.closed = True
+            self.lock.notify_all()
+
+    def send(self, line):
+        self.sock.sendall((line + "\n").encode())
+
+    def command(self, line, timeout=10.0):
+        """Sends a command and returns its OK/ERR reply (STAT lines are skipped)."""
+        with self.lock:
+            start = len(self.replies)
+        self.send(line)
+        deadline = time.monotonic() + timeout
+        with self.lock:
+            while True:
+                for r in self.replies[start:]:
+                    if r.startswith("OK ") or r.startswith("ERR "):
+                        return r
+                left = deadline - time.monotonic()
+                if left <= 0 or self.closed:
+                    return None
+                self.lock.wait(left)
+
+    def status(self, component, timeout=10.0):
+        """STATUS <component> → its key=value dict (None when refused or no answer)."""
+        with self.lock:
+            start = len(self.replies)
+        reply = self.command("STATUS " + component, timeout)
+        if not reply or not reply.startswith("OK STATUS"):
+            return None
+        with self.lock:
+            for r in self.replies[start:]:
+                parts = r.split(" ")
+                if parts[0] == "STAT" and len(parts) > 1 and parts[1] == component:
+                    return parse_kv(parts[2:])
+        return None
+
+    def last_tel(self):
+        with self.lock:
+            return dict(self.tel[-1]) if self.tel else None
+
+    def wait(self, predicate, timeout):
+        """Waits until predicate(self) is true (called under the lock); False on timeout/EOF."""
+        deadline = time.monotonic() + timeout
+        with self.lock:
+            while not predicate(self):
+                left = deadline - time.monotonic()
+                if left <= 0 or self.closed:
+                    return predicate(self)
+                self.lock.wait(min(left, 0.5))
+            return True
+
+    def sim_time(self):
+        tel = self.last_tel()
+        return float(tel["t"]) if tel else 0.0
+
+    def close(self, abort=False):
+        try:
+            if abort:  # a link that dies: RST, no QUIT, no FIN handshake
+                self.sock.setsockopt(socket.SOL_SOCKET, socket.SO_LINGER, b"\x01\x00\x00\x00"
+                                     b"\x00\x00\x00\x00")
+            self.sock.close()
+        except OSError:
+            pass
+        self.thread.join(timeout=5)
+
+
+# --------------------------------------------------------------------------------------------
+# The daemon.
+
+def read_geofence(path):
+    with open(path) as f:
+        for line in f:
+            if line.split("#")[0].strip().startswith("bounds"):
+                kv = parse_kv(line.split())
+                lo = [float(v) for v in kv["min"].split(",")]
+                hi = [float(v) for v in kv["max"].split(",")]
+                return lo, hi
+    raise SystemExit(f"fault-campaign: no bounds line in {path}")
+
+
+class Daemon:
+    def __init__(self, binary, workdir, extra, fsize_kib=None, tag="daemon", speed="max"):
+        self.workdir = workdir
+        self.key_file = os.path.join(workdir, "rllc.key")
+        if not os.path.exists(self.key_file):
+            fd = os.open(self.key_file, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600)
+            os.write(fd, (secrets.token_hex(32) + "\n").encode())
+            os.close(fd)
+        with open(self.key_file, "rb") as f:
+            self.key = f.read().rstrip(b"\n")
+        self.blackbox = os.path.join(workdir, "blackbox")
+        self.stderr_path = os.path.join(workdir, tag + ".stderr")
+        args = [binary, "--sim", "arena", "--speed", speed, "--listen", "127.0.0.1:0",
+                "--key-file", self.key_file, "--blackbox", self.blackbox] + extra
+
+        def limit():
+            if fsize_kib is not None:
+                signal.signal(signal.SIGXFSZ, signal.SIG_IGN)  # write() fails with EFBIG
+                resource.setrlimit(resource.RLIMIT_FSIZE, (fsize_kib * 1024, fsize_kib * 1024))
+
+        self.stderr = open(self.stderr_path, "w")
+        self.proc = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=self.stderr, text=True,
+                                     preexec_fn=limit)
+        self.port = None
+        deadline = time.monotonic() + 30
+        while time.monotonic() < deadline:
+            line = self.proc.stdout.readline()
+            if not line:
+                break
+            m = re.match(r"listening [^ ]+:(\d+)", line)
+            if m:
+                self.port = int(m.group(1))
+                break
+        if self.port is None:
+            self.proc.kill()
+            raise RuntimeError("the daemon did not print 'listening': see " + self.stderr_path)
+        # Drain stdout so the daemon never blocks on a full pipe.
+        threading.Thread(target=self.proc.stdout.read, daemon=True).start()
+
+    def wait(self, timeout):
+        try:
+            return self.proc.wait(timeout=timeout)
+        except subprocess.TimeoutExpired:
+            return None
+
+    def stop(self, sig=signal.SIGTERM, timeout=20):
+        if self.proc.poll() is None:
+            self.proc.send_signal(sig)
+        rc = self.wait(timeout)
+        if rc is None:
+            self.proc.kill()
+            rc = self.proc.wait()
+        self.stderr.close()
+        return rc
+
+    def logs(self):
+        if not os.path.isdir(self.blackbox):
+            return []
+        return sorted(os.path.join(self.blackbox, f) for f in os.listdir(self.blackbox)
+                      if f.endswith(".kbb"))
+
+
+# --------------------------------------------------------------------------------------------
+# Checks shared by every run.
+
+class Run:
+    """What one run observed, and its verdict."""
+
+    def __init__(self, name, fault):
+        self.name = name
+        self.fault = fault
+        self.failures = []
+        self.notes = []
+        self._tel = []
+        self._msgs = []
+        self.client = None  # while set, tel and msgs are the live client's (read under its lock)
+        self.fault_t = None
+
+    @property
+    def tel(self):
+        if self.client:
+            with self.client.lock:
+                return list(self.client.tel)
+        return self._tel
+
+    @tel.setter
+    def tel(self, value):
+        self._tel = value
+
+    @property
+    def msgs(self):
+        if self.client:
+            with self.client.lock:
+                return list(self.client.msgs)
+        return self._msgs
+
+    @msgs.setter
+    def msgs(self, value):
+        self._msgs = value
+
+    def check(self, ok, why):
+        if not ok:
+            self.failures.append(why)
+        return ok
+
+    def msgs_after(self, t0=None):
+        t0 = self.fault_t if t0 is None else t0
+        return [m for m in self.msgs if t0 is None or m[0] >= t0 - 0.5]
+
+    def saw(self, level, source, pattern, t0=None):
+        rx = re.compile(pattern)
+        return any(m[1] == level and m[2] == source and rx.search(m[3])
+                   for m in self.msgs_after(t0))
+
+    def modes_after(self, t0=None):
+        t0 = self.fault_t if t0 is None else t0
+        return [tel.get("mode") for tel in self.tel if t0 is None or float(tel["t"]) >= t0]
+
+    def expect_msg(self, level, source, pattern, what, wait_s=5.0):
+        """While a client is live, waits up to wait_s wall s for the MSG: messages are flushed
+        after each simulation batch, TEL's mode can show a change before them."""
+        if self.client:
+            rx = re.compile(pattern)
+            t0 = self.fault_t
+            self.client.wait(lambda c: any(
+                m[1] == level and m[2] == source and rx.search(m[3]) and
+                (t0 is None or m[0] >= t0 - 0.5) for m in c.msgs), wait_s)
+        self.check(self.saw(level, source, pattern), f"no 'MSG {level} {source}' {what}")
+
+    def expect_mode(self, mode, what):
+        self.check(mode in self.modes_after(), f"never mode={mode} ({what})")
+
+
+def check_invariants(run, geofence, daemon_rc, killed, report_path=None):
+    lo, hi = geofence
+    if daemon_rc is not None and daemon_rc < 0 and not killed:
+        run.check(False, f"daemon died by signal {-daemon_rc}")
+    if daemon_rc is not None and daemon_rc not in (0, 1, -signal.SIGTERM) and not killed:
+        run.check(False, f"daemon exit status {daemon_rc}")
+    crashed = [t for t in run.tel if t.get("mode") == "crashed"]
+    run.check(not crashed, f"collision at t={crashed[0]['t']} s" if crashed else "")
+    for tel in run.tel:
+        try:
+            p = [float(tel["gt_x"]), float(tel["gt_y"]), float(tel["gt_z"])]
+        except (KeyError, ValueError):
+            continue
+        if any(p[i] < lo[i] - GEOFENCE_TOLERANCE_M or p[i] > hi[i] + GEOFENCE_TOLERANCE_M
+               for i in range(3)):
+            run.check(False, "outside the geofence at t=%s s: (%.2f, %.2f, %.2f)" %
+                      (tel["t"], *p))
+            break
+    if report_path and os.path.exists(report_path):
+        with open(report_path) as f:
+            report = json.load(f)
+        run.check(report.get("collisions", 0) == 0,
+                  f"flight report: {report.get('collisions')} collisions")
+        run.report = report
+
+
+def check_blackbox(run, tool, path, expect_clean):
+    """Opens the log with kestrel-tool log-info; True when it opens as expected."""
+    if path is None:
+        return run.check(False, "no black-box log was written")
+    if not tool or not os.path.exists(tool):
+        return check_blackbox_sqlite(run, path, expect_clean)
+    p = subprocess.run([tool, "log-info", path], capture_output=True, text=True, timeout=60)
+    if p.returncode != 0:
+        return run.check(False, f"log-info failed ({p.returncode}): {p.stderr.strip()[:200]}")
+    out = p.stdout
+    if expect_clean:
+        return run.check("complete: the recording ended cleanly" in out,
+                         "black box did not end cleanly: " + damage_line(out))
+    return run.check("incomplete:" in out or "complete:" in out,
+                     "black box not recovered: " + damage_line(out))
+
+
+def damage_line(out):
+    for line in out.splitlines():
+        if line.startswith(("complete", "incomplete", "empty")):
+            return line[:160]
+    return out.strip()[-160:]
+
+
+def check_blackbox_sqlite(run, path, expect_clean):
+    """Fallback without kestrel-tool: opens a COPY with Python's sqlite3 (opening the original
+    read-write would checkpoint it), runs integrity_check and looks for records."""
+    import sqlite3
+    run.notes.append("log checked with sqlite3 (kestrel-tool not found)")
+    with tempfile.TemporaryDirectory() as tmp:
+        for suffix in ("", "-wal"):
+            if os.path.exists(path + suffix):
+                shutil.copy(path + suffix, os.path.join(tmp, "copy.kbb" + suffix))
+        try:
+            db = sqlite3.connect(os.path.join(tmp, "copy.kbb"))
+            ok = db.execute("PRAGMA integrity_check").fetchone()[0]
+            tables = [r[0] for r in db.execute("SELECT name FROM sqlite_master WHERE type='table'")]
+            db.close()
+        except sqlite3.Error as e:
+            return run.check(False, f"black box does not open: {e}")
+    return run.check(ok == "ok" and tables, f"black box integrity: {ok}")
+
+
+# --------------------------------------------------------------------------------------------
+# Flying.
+
+def wait_mode(c, modes, timeout):
+    return c.wait(lambda s: s.tel and s.tel[-1].get("mode") in modes, timeout)
+
+
+def takeoff(c, height=1.0, timeout=60.0):
+    """TAKEOFF once the pre-flight checklist passes (the daemon refuses it before).
+    It first waits for 2 s of simulation: a TAKEOFF accepted within the daemon's first
+    simulation batch at --speed max is followed at once by a link-loss HOLD (and a landing
+    30 s later) although the pilot is connected - a daemon bug the campaign reports
+    (FAULTS.md), not one every leg run should trip over."""
+    c.wait(lambda s: s.tel and float(s.tel[-1]["t"]) >= 2.0, timeout)
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        r = c.command(f"TAKEOFF {height}")
+        if r == "OK TAKEOFF":
+            break
+        if r is None or not r.startswith("ERR state preflight"):
+            raise RuntimeError(f"TAKEOFF refused: {r}")
+        time.sleep(0.2)
+    else:
+        raise RuntimeError("the checklist never passed")
+    ok = c.wait(lambda s: s.tel and s.tel[-1].get("mode") == "hold" and
+                abs(float(s.tel[-1]["z"]) - height) < 0.15, timeout)
+    if not ok:
+        raise RuntimeError("did not reach the take-off height")
+
+
+def sim_wait(c, seconds, timeout=60.0):
+    t0 = c.sim_time()
+    return c.wait(lambda s: s.tel and float(s.tel[-1]["t"]) >= t0 + seconds, timeout)
+
+
+def latest_log(daemon):
+    logs = daemon.logs()
+    return logs[-1] if logs else None
+
+
+# --------------------------------------------------------------------------------------------
+# Expected responses: one function per fault kind, over what the run recorded after the fault.
+
+SENSOR_LABEL = {"imu": "orientation sensor", "lidar": "LiDAR", "sonar": "sonar",
+                "baro": "barometer"}
+
+
+def expect_timeout_response(run, sensor, cleared):
+    label = SENSOR_LABEL[sensor]
+    if sensor == "imu":
+        run.expect_msg("error", "Safety", r"orientation sensor timeout .*level trim",
+                       "orientation-sensor timeout: level trim, just below hover")
+    elif sensor == "sonar":
+        run.expect_msg("error", "Safety", r"sonar timeout .*controlled descent",
+                       "sonar timeout: controlled descent")
+        run.expect_mode("land", "sonar timeout → controlled descent")
+        run.expect_mode("landed", "sonar timeout → landed")
+    elif sensor == "lidar":
+        run.expect_msg("error", "Safety", r"LiDAR timeout .*holding", "LiDAR timeout: holding")
+        run.expect_mode("hold", "LiDAR timeout → hold")
+    elif sensor == "baro":
+        run.expect_msg("warning", "Safety", r"barometer timeout", "barometer timeout")
+    run.expect_msg("warning", "Safety", rf"re-initialising the {label}",
+                   "re-initialisation request")
+    if cleared and sensor != "sonar":
+        run.expect_msg("info", "Safety", rf"{label} re-initialised",
+                       "re-initialised once the data is back")
+
+
+def flight_outcome(run, report):
+    """Note how the mission ended (the fault decides whether completing it is expected)."""
+    if report is None:
+        return
+    if report.get("completed"):
+        run.notes.append("mission completed")
+    else:
+        run.notes.append("mission not completed: " + report.get("failure", "?"))
+    fs = report.get("failsafes") or []
+    if fs:
+        run.notes.append("failsafes " + ",".join(fs))
+
+
+# --------------------------------------------------------------------------------------------
+# Runs.
+
+def sensor_fault_run(opts, geofence, sensor, kind, flight):
+    name = f"{sensor}-{kind}"
+    run = Run(name, f"FAULT {sensor} {kind}, cleared after {opts.fault_for:g} s ({flight})")
+    work = tempfile.mkdtemp(prefix=f"kfc-{name}-", dir=opts.workdir)
+    report_path = os.path.join(work, "report.json")
+    extra = ["--seed", str(opts.seed)]
+    if flight == "mission":
+        extra += ["--mission", MISSION, "--report", report_path]
+    d = Daemon(opts.onboard, work, extra)
+    c = None
+    rc = None
+    try:
+        c = Client(d.port, d.key, "watcher")
+        if flight == "leg":
+            takeoff(c)
+            if c.command("GOTO 5.0 2.0 1.0") != "OK GOTO":
+                raise RuntimeError("GOTO refused")
+        # The fault once the vehicle is moving (mode=goto) after fault_after s of flight.
+        after = 0.5 if flight == "leg" else opts.fault_after
+        if not c.wait(lambda s: s.tel and s.tel[-1].get("mode") == "goto" and
+                      float(s.tel[-1]["t"]) >= after, 120):
+            raise RuntimeError("the vehicle never moved (mode=goto)")
+        reply = c.command(f"FAULT {sensor} {kind}")
+        if not run.check(reply == f"OK FAULT {sensor} {kind}", f"FAULT refused: {reply}"):
+            raise RuntimeError(f"FAULT refused: {reply}")
+        run.fault_t = c.sim_time()
+        sim_wait(c, opts.fault_for)
+        c.command(f"FAULT {sensor} clear")
+        clear_t = c.sim_time()
+        # Then to the end: the mission ends (the daemon exits), or the vehicle is down, or the
+        # leg's target is reached (the leg then lands).
+        end_wall = time.monotonic() + opts.run_timeout
+        if flight == "leg":
+            c.wait(lambda s: s.tel and float(s.tel[-1]["t"]) >= clear_t + 3 and
+                   s.tel[-1].get("mode") in ("hold", "landed", "crashed"), 60)
+            if c.last_tel() and c.last_tel().get("mode") == "hold":
+                c.command("LAND")
+            wait_mode(c, ("landed", "crashed", "estop"), 60)
+        else:
+            landed_since = [None]
+
+            def over(s):
+                if not s.tel:
+                    return False
+                tel = s.tel[-1]
+                t = float(tel["t"])
+                if tel.get("mode") in ("landed", "crashed", "estop") and t > clear_t:
+                    if landed_since[0] is None:
+                        landed_since[0] = t
+                    return t - landed_since[0] >= 2.0
+                landed_since[0] = None
+                return False
+            while time.monotonic() < end_wall and d.proc.poll() is None:
+                if c.wait(over, 1.0):
+                    break
+        rc = d.wait(1.0 if d.proc.poll() is None else 10)
+    except RuntimeError as e:
+        run.check(False, str(e))
+    finally:
+        if c:
+            with c.lock:
+                run.tel, run.msgs = list(c.tel), list(c.msgs)
+            c.close()
+        still_running = d.proc.poll() is None
+        rc2 = d.stop()
+        rc = rc2 if rc is None else rc
+        if still_running and flight == "mission":
+            run.notes.append("stopped with SIGTERM after the vehicle was down")
+    if run.fault_t is not None:
+        expect_timeout_or_other(run, sensor, kind)
+    check_invariants(run, geofence, rc, False, report_path if flight == "mission" else None)
+    flight_outcome(run, getattr(run, "report", None))
+    check_blackbox(run, opts.tool, latest_log(d), expect_clean=True)
+    run.workdir = work
+    return run
+
+
+def expect_timeout_or_other(run, sensor, kind):
+    if kind == "timeout" and sensor in SENSOR_LABEL:
+        expect_timeout_response(run, sensor, cleared=True)
+        return
+    # No response is documented for a frozen or garbled sensor, nor for the dosimeter (not
+    # flight-critical): the invariants decide. Whether the stack noticed is noted.
+    noticed = [m for m in run.msgs_after() if m[2] in ("Safety", "Control") and
+               m[1] in ("warning", "error", "fatal")]
+    if noticed:
+        run.notes.append("stack noticed: '%s %s %s'" % noticed[0][1:4])
+    elif sensor != "dosimeter":
+        run.notes.append("stack did not notice (no Safety/Control warning)")
+
+
+def link_run(opts, geofence, how):
+    """how = 'drop' (RST, reconnect without claiming: lands after --link-loss-land) or
+    'pilot-quit' (QUIT mid-GOTO, reconnect, PILOT claim, a command cancels the landing)."""
+    name = "link-drop" if how == "drop" else "pilot-disconnect"
+    land_s = opts.link_loss_land
+    run = Run(name, ("pilot's link dies (RST) mid-GOTO" if how == "drop" else
+                     "pilot sends QUIT mid-GOTO, reconnects, claims the seat") +
+              f"; --link-loss-land {land_s:g}")
+    work = tempfile.mkdtemp(prefix=f"kfc-{name}-", dir=opts.workdir)
+    d = Daemon(opts.onboard, work, ["--seed", str(opts.seed), "--link-loss-land", str(land_s)],
+               speed=opts.link_speed)
+    pilot = watcher = None
+    rc = None
+    try:
+        pilot = Client(d.port, d.key, "pilot")
+        if not run.check(pilot.role == "pilot", f"first client is {pilot.role}, not pilot"):
+            raise RuntimeError("no pilot")
+        watcher = Client(d.port, d.key, "watcher")
+        run.client = watcher
+        takeoff(pilot)
+        if pilot.command("GOTO 5.0 2.0 1.0") != "OK GOTO":
+            raise RuntimeError("GOTO refused")
+        sim_wait(watcher, 2.0)
+        run.fault_t = watcher.sim_time()
+        if how == "drop":
+            pilot.close(abort=True)
+        else:
+            pilot.command("QUIT")
+            pilot.close()
+        pilot = None
+        # Hold at once: the stale GOTO is not continued.
+        run.check(wait_mode(watcher, ("hold",), 10), "no HOLD after the pilot went")
+        hold_tel = watcher.last_tel()
+        run.expect_msg("warning", "Safety", r"link lost: no pilot connected; holding",
+                       "link lost: holding")
+        sim_wait(watcher, 1.0)
+        again = Client(d.port, d.key, "reconnected")
+        run.check(again.role == "observer",
+                  f"a reconnecting client got '{again.role}' without claiming the seat")
+        if how == "drop":
+            # A pilot merely reconnecting does not cancel the landing (it is an observer here).
+            ok = wait_mode(watcher, ("land",), 60)
+            run.check(ok, f"no LAND {land_s:g} s after the link loss")
+            if ok:
+                t_land = watcher.sim_time()
+                run.check(t_land - run.fault_t >= land_s - 1.0,  # TEL t: 1 s batches
+                          f"landed after {t_land - run.fault_t:.1f} s, before {land_s:g} s")
+            run.expect_msg("warning", "Safety", r"link lost for .* landing", "landing after it")
+            run.check(wait_mode(watcher, ("landed",), 60), "never landed")
+            tx_after = watcher.last_tel()
+            run.check(abs(float(tx_after["tx"]) - 5.0) > 0.5 or
+                      abs(float(tx_after["ty"]) - 2.0) > 0.5,
+                      "the stale GOTO target was continued")
+            again.close()
+        else:
+            r = again.command("PILOT claim")
+            run.check(r is not None and r.startswith("OK PILOT"), f"PILOT claim: {r}")
+            run.check(again.command("GOTO 2.0 0.0 1.0") == "OK GOTO",
+                      "GOTO from the new pilot refused")
+            run.expect_msg("info", "Safety", r"link-loss landing cancelled",
+                           "the pilot's command cancels the landing")
+            run.check(wait_mode(watcher, ("goto",), 10), "the new pilot's GOTO not flown")
+            # Fly home well past --link-loss-land: the cancelled countdown must not land it.
+            sim_wait(watcher, land_s + 2)
+            run.check("land" not in watcher_modes_since(watcher, run.fault_t + 1.5),
+                      "landed although the pilot's command cancelled the countdown")
+            again.command("LAND")
+            run.check(wait_mode(watcher, ("landed",), 60), "never landed after LAND")
+            again.close()
+        if hold_tel:
+            run.notes.append("held at (%s, %s, %s)" % (hold_tel["x"], hold_tel["y"],
+                                                       hold_tel["z"]))
+    except RuntimeError as e:
+        run.check(False, str(e))
+    finally:
+        if pilot:
+            pilot.close()
+        if watcher:
+            run.client = None
+            with watcher.lock:
+                run.tel, run.msgs = list(watcher.tel), list(watcher.msgs)
+            watcher.close()
+        rc = d.stop()
+    check_invariants(run, geofence, rc, False)
+    check_blackbox(run, opts.tool, latest_log(d), expect_clean=True)
+    run.workdir = work
+    return run
+
+
+def watcher_modes_since(c, t0):
+    with c.lock:
+        return [tel.get("mode") for tel in c.tel if float(tel["t"]) >= t0]
+
+
+def gamepad_run(opts, geofence):
+    """The pilot flies on VEL at 10 Hz (a gamepad), then the refreshes stop (unplugged, no HOLD
+    sent): the vehicle holds by itself after the VEL timeout (0.2 s) and stops. At --speed 1:
+    at --speed max the simulation runs in batches of 1 s, longer than the VEL timeout, so a
+    client cannot refresh VEL at a rate the vehicle sees."""
+    run = Run("gamepad-unplug", "VEL 0.4 m/s forward at 10 Hz, then no refresh, no HOLD")
+    work = tempfile.mkdtemp(prefix="kfc-gamepad-", dir=opts.workdir)
+    d = Daemon(opts.onboard, work, ["--seed", str(opts.seed)], speed="1")
+    pilot = None
+    rc = None
+    try:
+        pilot = Client(d.port, d.key, "pilot")
+        run.client = pilot
+        takeoff(pilot)
+        for _ in range(20):  # 2 s at 10 Hz (wall = simulation time at --speed 1)
+            pilot.send("VEL 0.40 0 0 0")
+            time.sleep(0.1)
+        run.check("vel" in [tel.get("mode") for tel in pilot.tel[-50:]], "VEL was never flown")
+        run.fault_t = pilot.sim_time()
+        run.check(wait_mode(pilot, ("hold",), 10), "no hold after the VEL refreshes stopped")
+        run.expect_msg("warning", "Control", r"VEL timeout: holding", "VEL timeout")
+        with pilot.lock:
+            held = [tel for tel in pilot.tel if tel.get("mode") == "hold" and
+                    float(tel["t"]) >= run.fault_t]
+        if held:
+            dt = float(held[0]["t"]) - run.fault_t
+            run.check(dt <= 0.2 + 0.15, f"held {dt:.2f} s after the last VEL (timeout 0.2 s)")
+            run.notes.append(f"hold {dt:.2f} s after the last VEL (TEL resolution ~0.1 s)")
+        sim_wait(pilot, 2.0)
+        before = pilot.last_tel()
+        sim_wait(pilot, 1.0)
+        tel = pilot.last_tel()
+        drift = ((float(tel["gt_x"]) - float(before["gt_x"])) ** 2 +
+                 (float(tel["gt_y"]) - float(before["gt_y"])) ** 2) ** 0.5
+        run.check(drift < 0.1, f"still moving: {drift:.2f} m in 1 s, 2 s after the unplug")
+        run.notes.append(f"moved {drift:.2f} m (true) from 2 to 3 s after the unplug")
+        run.check(tel.get("mode") == "hold", f"mode={tel.get('mode')} 3 s after the unplug")
+    except RuntimeError as e:
+        run.check(False, str(e))
+    finally:
+        if pilot:
+            run.client = None
+            with pilot.lock:
+                run.tel, run.msgs = list(pilot.tel), list(pilot.msgs)
+            pilot.close()
+        rc = d.stop()
+    check_invariants(run, geofence, rc, False)
+    check_blackbox(run, opts.tool, latest_log(d), expect_clean=True)
+    run.workdir = work
+    return run
+
+
+def restart_run(opts, geofence):
+    """kill -9 mid-mission, then a new daemon on the same black-box folder."""
+    run = Run("daemon-restart", "kill -9 mid-mission, restart on the same folders")
+    work = tempfile.mkdtemp(prefix="kfc-restart-", dir=opts.workdir)
+    d = Daemon(opts.onboard, work, ["--seed", str(opts.seed), "--mission", MISSION], tag="first")
+    c = None
+    try:
+        c = Client(d.port, d.key, "watcher")
+        if not c.wait(lambda s: s.tel and s.tel[-1].get("mode") == "goto" and
+                      float(s.tel[-1]["t"]) >= opts.fault_after, 120):
+            raise RuntimeError("the vehicle never moved (mode=goto)")
+        run.fault_t = c.sim_time()
+        before = c.last_tel()
+        d.proc.send_signal(signal.SIGKILL)
+        rc = d.stop()
+        run.check(rc == -signal.SIGKILL, f"first daemon exit {rc}")
+        with c.lock:
+            run.tel, run.msgs = list(c.tel), list(c.msgs)
+        c.close()
+        c = None
+        check_invariants(run, geofence, None, True)
+        first_log = latest_log(d)
+        check_blackbox(run, opts.tool, first_log, expect_clean=False)
+        run.notes.append("killed at t=%s s, z=%s m, mode=%s" %
+                         (before["t"], before["z"], before["mode"]))
+        # The restart: a new simulated vehicle, on the ground. No mission: nothing to fly.
+        d2 = Daemon(opts.onboard, work, ["--seed", str(opts.seed)], tag="second")
+        try:
+            c = Client(d2.port, d2.key, "reconnected")
+            c.wait(lambda s: len(s.tel) >= 5, 20)
+            modes = {tel.get("mode") for tel in c.tel}
+            run.check(modes == {"landed"}, f"after the restart: modes {sorted(modes)}")
+            tel = c.last_tel()
+            run.check(abs(float(tel["tx"])) < 0.5 and abs(float(tel["ty"])) < 0.5 and
+                      float(tel["tz"]) < 0.5,
+                      f"a target survived the restart: ({tel['tx']}, {tel['ty']}, {tel['tz']})")
+            logs = d2.logs()
+            run.check(first_log in logs and len(logs) == 2,
+                      f"expected the old log and a new one, found {len(logs)}")
+            r = c.command("TAKEOFF 1.0")
+            run.check(r is not None and (r == "OK TAKEOFF" or r.startswith("ERR state preflight")),
+                      f"TAKEOFF after the restart: {r}")
+            if r and r.startswith("ERR state preflight"):
+                run.notes.append("TAKEOFF gated: " + r[len("ERR state "):][:60])
+            c.close()
+            c = None
+        finally:
+            rc2 = d2.stop()
+            run.check(rc2 == 0, f"second daemon exit {rc2}")
+        check_blackbox(run, opts.tool, d2.logs()[-1] if d2.logs() else None, expect_clean=True)
+    except RuntimeError as e:
+        run.check(False, str(e))
+    finally:
+        if c:
+            c.close()
+        if d.proc.poll() is None:
+            d.stop(signal.SIGKILL)
+    run.workdir = work
+    return run
+
+
+def disk_full_run(opts, geofence):
+    run = Run("disk-full", "black box writes fail after 600 KiB (RLIMIT_FSIZE), whole mission")
+    work = tempfile.mkdtemp(prefix="kfc-diskfull-", dir=opts.workdir)
+    report_path = os.path.join(work, "report.json")
+    d = Daemon(opts.onboard, work, ["--seed", str(opts.seed), "--mission", MISSION,
+                                    "--report", report_path], fsize_kib=600)
+    c = None
+    rc = None
+    try:
+        c = Client(d.port, d.key, "watcher")
+        rc = d.wait(opts.run_timeout)
+        with c.lock:
+            run.tel, run.msgs = list(c.tel), list(c.msgs)
+    except RuntimeError as e:
+        run.check(False, str(e))
+    finally:
+        if c:
+            c.close()
+        rc = d.stop() if rc is None else rc
+    run.fault_t = 0.0
+    run.expect_msg("fatal", "Blackbox", r"recording stopped: .*the flight goes on",
+                   "recording stopped")
+    check_invariants(run, geofence, rc, False, report_path)
+    report = getattr(run, "report", None)
+    run.check(report is not None and report.get("completed"),
+              "the mission did not complete on a full disk")
+    flight_outcome(run, report)
+    check_blackbox(run, opts.tool, latest_log(d), expect_clean=False)
+    run.workdir = work
+    return run
+
+
+# --------------------------------------------------------------------------------------------
+
+SENSORS = ["imu", "lidar", "sonar", "baro", "dosimeter"]
+KINDS = ["timeout", "freeze", "garbage"]
+
+
+def campaign(quick):
+    """(name, callable(opts, geofence)) in order."""
+    runs = []
+    if quick:
+        for sensor, kind in (("sonar", "timeout"), ("lidar", "timeout")):
+            runs.append((f"{sensor}-{kind}",
+                         lambda o, g, s=sensor, k=kind: sensor_fault_run(o, g, s, k, "leg")))
+        runs.append(("link-drop", lambda o, g: link_run(o, g, "drop")))
+        runs.append(("gamepad-unplug", gamepad_run))
+        return runs
+    for sensor in SENSORS:
+        for kind in KINDS:
+            runs.append((f"{sensor}-{kind}",
+                         lambda o, g, s=sensor, k=kind: sensor_fault_run(o, g, s, k, "mission")))
+    runs.append(("link-drop", lambda o, g: link_run(o, g, "drop")))
+    runs.append(("pilot-disconnect", lambda o, g: link_run(o, g, "pilot-quit")))
+    runs.append(("gamepad-unplug", gamepad_run))
+    runs.append(("daemon-restart", restart_run))
+    runs.append(("disk-full", disk_full_run))
+    return runs
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--onboard", required=True, help="the kestrel-onboard binary")
+    ap.add_argument("--tool", help="kestrel-tool, for log-info (default: next to --onboard)")
+    ap.add_argument("--only", help="comma-separated run names (see --list)")
+    ap.add_argument("--quick", action="store_true", help="the short subset on leg flights")
+    ap.add_argument("--list", action="store_true", help="print the run names and exit")
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--fault-after", type=float, default=30.0,
+                    help="mission runs: s of simulation before the fault (default 30)")
+    ap.add_argument("--fault-for", type=float, default=5.0,
+                    help="s of simulation the fault lasts before FAULT clear (default 5)")
+    ap.add_argument("--link-loss-land", type=float, default=5.0,
+                    help="the daemon's --link-loss-land for the link runs (default 5 s)")
+    ap.add_argument("--link-speed", default="max",
+                    help="--speed of the daemon in the link runs (default max)")
+    ap.add_argument("--run-timeout", type=float, default=240.0,
+                    help="wall s a mission run may take (default 240)")
+    ap.add_argument("--keep", help="keep each run's folder (logs, stderr) under this folder")
+    ap.add_argument("--json", action="store_true", help="one JSON object on stdout at the end")
+    opts = ap.parse_args()
+
+    runs = campaign(opts.quick)
+    if opts.list:
+        print("\n".join(n for n, _ in runs))
+        return 0
+    if opts.only:
+        wanted = opts.only.split(",")
+        unknown = [w for w in wanted if w not in [n for n, _ in runs]]
+        if unknown:
+            print(f"fault-campaign: unknown run(s) {','.join(unknown)} (see --list)",
+                  file=sys.stderr)
+            return 2
+        runs = [(n, f) for n, f in runs if n in wanted]
+    if not os.access(opts.onboard, os.X_OK):
+        print(f"fault-campaign: {opts.onboard} is not an executable", file=sys.stderr)
+        return 2
+    if opts.tool is None:
+        opts.tool = os.path.join(os.path.dirname(os.path.abspath(opts.onboard)), "kestrel-tool")
+    if opts.keep:
+        os.makedirs(opts.keep, exist_ok=True)
+    opts.workdir = opts.keep or tempfile.mkdtemp(prefix="kestrel-fault-campaign-")
+    geofence = read_geofence(SCENARIO)
+
+    results = []
+    failed = 0
+    out = sys.stderr if opts.json else sys.stdout
+    for name, fn in runs:
+        t0 = time.monotonic()
+        try:
+            run = fn(opts, geofence)
+        except Exception as e:  # a bug in the campaign itself is a FAIL, not a traceback
+            run = Run(name, "?")
+            run.failures.append(f"campaign error: {type(e).__name__}: {e}")
+        wall = time.monotonic() - t0
+        verdict = "FAIL" if run.failures else "PASS"
+        failed += bool(run.failures)
+        why = "; ".join(run.failures) if run.failures else "; ".join(run.notes) or "as documented"
+        if run.failures and run.notes:
+            why += " [" + "; ".join(run.notes) + "]"
+        print(f"{verdict} {name:18s} {wall:5.1f}s  {why}", file=out, flush=True)
+        results.append({"name": name, "fault": run.fault, "outcome": verdict,
+                        "failures": run.failures, "notes": run.notes,
+                        "fault_t": run.fault_t, "wall_s": round(wall, 1),
+                        "workdir": getattr(run, "workdir", None)})
+    print(f"{len(results) - failed}/{len(results)} passed", file=out)
+    if opts.json:
+        print(json.dumps({"seed": opts.seed, "passed": len(results) - failed,
+                          "failed": failed, "runs": results}, indent=1))
+    if not opts.keep:
+        shutil.rmtree(opts.workdir, ignore_errors=True)
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
