@@ -80,6 +80,8 @@ int main(int argc, char** argv) {
         }
         QSettings().setValue(QStringLiteral("connect/address"), o.connect);
         QSettings().setValue(QStringLiteral("connect/keyFile"), o.key_file);
+        QSettings().setValue(QStringLiteral("connect/tls"), o.tls);
+        QSettings().setValue(QStringLiteral("connect/tlsFingerprint"), o.tls_fingerprint);
         station.connectTo(Endpoint{hp->host, hp->port, QString::fromStdString(key.key), o.tls,
                                    o.tls_fingerprint});
     }

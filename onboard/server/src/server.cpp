@@ -50,7 +50,7 @@ void Server::doAccept() {
         } else {
             ++connections_;
             const std::uint64_t id = next_id_++;
-            auto transport = tls_ ? makeTlsTransport(std::move(socket), *tls_)
+            auto transport = tls_ ? makeTlsTransport(std::move(socket), tls_)
                                   : makePlainTransport(std::move(socket));
             auto session = std::make_shared<Session>(std::move(transport), id, *this);
             // Limits, counted before this session joins: total, then those still in the handshake

@@ -41,8 +41,8 @@ class PlainTransport final : public Transport {
 
 class TlsTransport final : public Transport {
   public:
-    TlsTransport(tcp::socket socket, asio::ssl::context& context)
-        : stream_(std::move(socket), context) {}
+    TlsTransport(tcp::socket socket, std::shared_ptr<asio::ssl::context> context)
+        : context_(std::move(context)), stream_(std::move(socket), *context_) {}
 
     void start(DoneHandler done) override {
         stream_.async_handshake(asio::ssl::stream_base::server, std::move(done));
@@ -58,6 +58,7 @@ class TlsTransport final : public Transport {
     bool encrypted() const override { return true; }
 
   private:
+    std::shared_ptr<asio::ssl::context> context_;  // before stream_: outlives it
     asio::ssl::stream<tcp::socket> stream_;
 };
 
@@ -67,8 +68,9 @@ std::unique_ptr<Transport> makePlainTransport(tcp::socket socket) {
     return std::make_unique<PlainTransport>(std::move(socket));
 }
 
-std::unique_ptr<Transport> makeTlsTransport(tcp::socket socket, asio::ssl::context& context) {
-    return std::make_unique<TlsTransport>(std::move(socket), context);
+std::unique_ptr<Transport> makeTlsTransport(tcp::socket socket,
+                                            std::shared_ptr<asio::ssl::context> context) {
+    return std::make_unique<TlsTransport>(std::move(socket), std::move(context));
 }
 
 }  // namespace kestrel::server

@@ -38,8 +38,9 @@ class Transport {
 };
 
 std::unique_ptr<Transport> makePlainTransport(boost::asio::ip::tcp::socket socket);
-// `context` (a TLS server context, see tls_identity.h) must outlive the transport.
+// `context`: a TLS server context (tls_identity.h), kept alive by the transport (a session may
+// outlive its Server inside a stopped io_context).
 std::unique_ptr<Transport> makeTlsTransport(boost::asio::ip::tcp::socket socket,
-                                            boost::asio::ssl::context& context);
+                                            std::shared_ptr<boost::asio::ssl::context> context);
 
 }  // namespace kestrel::server
