@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -310,10 +311,7 @@ void SimBackend::attach(server::CommandDispatcher& dispatcher,
         }
         // LOG list|get|sum: the station downloads the logs of this folder, this one included.
         log_store_ = std::make_unique<blackbox::LogStore>(
-            blackbox_->directory(), [r = blackbox_.get()]() -> std::optional<blackbox::ActiveLog> {
-                if (!r->recording()) return std::nullopt;
-                return blackbox::ActiveLog{r->path(), r->committedWalBytes()};
-            });
+            blackbox_->directory(), [r = blackbox_.get()] { return r->active(); });
         blackbox::registerLogVerbs(dispatcher, *log_store_);
     }
 
@@ -555,6 +553,15 @@ void SimBackend::loop() {
 void SimBackend::record(const sensors::SensorFrame& frame, const sensors::VehicleCommand& command,
                         const sim::Truth& truth) {
     namespace bb = protocol::blackbox;
+    // One log per flight (BLACKBOX.md §1.1): a cut comes before this cycle's records, and the
+    // next log starts with every state's initial value again.
+    if (frame.imu &&
+        blackbox_->observe(frame.t, command.armed || airborneState(stack_.snapshot().state))) {
+        changes_ = blackbox::ChangeTracker{};
+        if (messenger_)
+            messenger_->info("Blackbox", "log " + std::to_string(blackbox_->stats().logs) +
+                                             " of this run starts (one log per flight)");
+    }
     blackbox_->record(frame);
     // The control law acts on IMU frames: record its inputs and outputs at that rate.
     if (frame.imu) {
@@ -564,8 +571,11 @@ void SimBackend::record(const sensors::SensorFrame& frame, const sensors::Vehicl
         blackbox_->record(bb::EstimatorRecord{t, v.position.x(), v.position.y(), v.position.z(),
                                               v.velocity.x(), v.velocity.y(), v.velocity.z(),
                                               v.roll, v.pitch, v.yaw});
-        blackbox_->record(
-            bb::SetpointRecord{t, v.setpoint.x(), v.setpoint.y(), v.setpoint.z(), 0, 0, 0, v.yaw});
+        // The snapshot carries the setpoint's position only: its velocity and yaw are not
+        // known here, so they are recorded as not measured (NaN), not as 0 or the estimate's yaw.
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        blackbox_->record(bb::SetpointRecord{t, v.setpoint.x(), v.setpoint.y(), v.setpoint.z(), nan,
+                                             nan, nan, nan});
         blackbox_->record(blackbox::truthRecord(truth, blackbox_->startTime()));
         recordControlTerms(t);
         // State changes and failsafes as their own records (the MSGs say it in words).

@@ -23,8 +23,12 @@ kestrel_add_gtest(test_integration_blackbox
     LIBS kestrel_rllc_test_client kestrel::blackbox_format OpenSSL::Crypto Threads::Threads
     TIMEOUT 180)
 target_compile_definitions(test_integration_blackbox
-    PRIVATE KESTREL_ONBOARD_BINARY="$<TARGET_FILE:kestrel-onboard>")
+    PRIVATE KESTREL_ONBOARD_BINARY="$<TARGET_FILE:kestrel-onboard>"
+        $<$<TARGET_EXISTS:kestrel-tool>:KESTREL_TOOL="$<TARGET_FILE:kestrel-tool>">)
 add_dependencies(test_integration_blackbox kestrel-onboard)
+if(TARGET kestrel-tool)
+    add_dependencies(test_integration_blackbox kestrel-tool)  # the export of each flight's log
+endif()
 
 # Transport security in the real daemon: non-loopback plain refused, RLLC over TLS with the
 # generated certificate, key rotation by SIGHUP. ≈ 3 s.

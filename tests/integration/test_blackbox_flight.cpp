@@ -5,11 +5,15 @@
 #include <openssl/sha.h>
 #include <signal.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -17,6 +21,7 @@
 #include <memory>
 #include <sstream>
 #include <thread>
+#include <tuple>
 
 #include "daemon_process.h"
 #include "kestrel/protocol/blackbox/log_format.h"
@@ -127,6 +132,18 @@ class BlackboxFlight : public ::testing::Test {
             if (tel) gt_z = tel->extra.number("gt_z").value_or(0);
         }
         return gt_z;
+    }
+
+    // Reads lines for up to `timeout_s` until TEL reports `mode`.
+    static bool untilMode(RllcTestClient& c, const std::string& mode, double timeout_s) {
+        const auto end = Wall::now() + std::chrono::duration<double>(timeout_s);
+        while (Wall::now() < end) {
+            const auto line = c.readLine(1.0);
+            if (!line || line->rfind("TEL ", 0) != 0) continue;
+            const auto tel = rllc::telemetryFromMessage(*rllc::parseLine(*line).message, nullptr);
+            if (tel && tel->mode == mode) return true;
+        }
+        return false;
     }
 
     // Every MSG seen so far (skipped by readReply or read directly) with this prefix.
@@ -303,6 +320,47 @@ std::string fetch(RllcTestClient& c, const std::string& name, std::uint64_t size
     return bytes;
 }
 
+// `LOG list`: (name, size, state) of every file.
+std::vector<std::tuple<std::string, std::uint64_t, std::string>> listLogs(RllcTestClient& c) {
+    std::vector<std::tuple<std::string, std::uint64_t, std::string>> files;
+    EXPECT_TRUE(c.sendLine("LOG list"));
+    for (;;) {
+        const auto line = c.readReply();
+        EXPECT_TRUE(line);
+        if (!line || line->rfind("OK LOG list", 0) == 0) break;
+        std::istringstream in(*line);
+        std::string verb, name, state;
+        std::uint64_t size = 0;
+        in >> verb >> name >> size >> state;
+        EXPECT_EQ(verb, "LOGFILE");
+        files.emplace_back(name, size, state);
+    }
+    return files;
+}
+
+// Downloads `name` up to `size` and checks the daemon's SHA-256 of it; writes it to `to`.
+void fetchVerified(RllcTestClient& c, const std::string& name, std::uint64_t size,
+                   const std::string& to) {
+    const std::string bytes = fetch(c, name, size);
+    ASSERT_EQ(bytes.size(), size);
+    unsigned char md[SHA256_DIGEST_LENGTH];
+    SHA256(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(), md);
+    std::string hex;
+    for (unsigned char b : md) {
+        const char* d = "0123456789abcdef";
+        hex += d[b >> 4];
+        hex += d[b & 15];
+    }
+    std::string reply;
+    for (int i = 0; i < 100; ++i) {
+        ASSERT_TRUE(c.sendLine("LOG sum " + name + " 0 " + std::to_string(size)));
+        reply = c.readReply().value_or("");
+        if (reply.find("pending=") == std::string::npos) break;
+    }
+    EXPECT_EQ(reply, "OK LOG sum " + name + " " + std::to_string(size) + " sha256=" + hex);
+    std::ofstream(to, std::ios::binary) << bytes;
+}
+
 TEST_F(BlackboxFlight, TheStationDownloadsTheLogOverRllcAndItOpens) {
     const std::string logs = dir.file("blackbox");
     start(kBinary, {}, dir.file("rllc.key"), logs, "4");
@@ -357,6 +415,111 @@ TEST_F(BlackboxFlight, TheStationDownloadsTheLogOverRllcAndItOpens) {
     for (const auto& e : log->read<bb::EventRecord>())
         if (e.name == "flight_state") states += e.detail + "; ";
     EXPECT_NE(states.find("landed -> takeoff"), std::string::npos) << states;
+}
+
+#ifdef KESTREL_TOOL
+// kestrel-tool's output and exit status.
+int tool(const std::string& args, std::string* out) {
+    const std::string cmd = std::string(KESTREL_TOOL) + " " + args + " 2>&1";
+    FILE* p = ::popen(cmd.c_str(), "r");
+    if (!p) return -1;
+    char buf[4096];
+    std::size_t n;
+    while ((n = std::fread(buf, 1, sizeof buf, p)) > 0)
+        out->append(buf, n);
+    const int status = ::pclose(p);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// The first two lines of a CSV file.
+std::pair<std::string, std::string> headAndFirstRow(const std::string& path) {
+    std::ifstream in(path);
+    std::string head, row;
+    std::getline(in, head);
+    std::getline(in, row);
+    if (!head.empty() && head.back() == '\r') head.pop_back();
+    if (!row.empty() && row.back() == '\r') row.pop_back();
+    return {head, row};
+}
+#endif
+
+// One log per flight (BLACKBOX.md §1.1): two flights in one daemon run give two logs; LOG list
+// shows both (the first done, the second being recorded), each downloads verified, opens, starts
+// at t = 0 with its own header, holds its own take-off, and exports.
+TEST_F(BlackboxFlight, TwoFlightsInOneRunGiveTwoLogsThatEachDownloadOpenAndExport) {
+    const std::string logs = dir.file("blackbox");
+    start(kBinary, {}, dir.file("rllc.key"), logs, "4");
+    auto c = pilot();
+    for (int flight = 1; flight <= 2; ++flight) {
+        takeOff(*c);
+        EXPECT_GE(climbTo(*c, 0.8, 20.0), 0.8) << "flight " << flight;
+        ASSERT_TRUE(c->sendLine("LAND"));
+        ASSERT_EQ(c->readReply(), "OK LAND");
+        ASSERT_TRUE(untilMode(*c, "landed", 30.0)) << "flight " << flight;
+        if (flight == 1) {
+            // The first log closes 10 s (simulated) after the landing, the next one opens.
+            ASSERT_TRUE(sawMsg(*c, "MSG info Blackbox log 2 of this run starts", 15.0));
+        }
+    }
+    const auto files = listLogs(*c);
+    ASSERT_EQ(files.size(), 4u);               // two logs, NAME.kbb and NAME.kbb-wal each
+    std::map<std::string, std::string> state;  // name → done/recording
+    for (const auto& [name, size, st] : files)
+        state[name] = st;
+    TempDir local;
+    std::vector<std::string> mains;
+    for (const auto& [name, size, st] : files) {
+        fetchVerified(*c, name, size, local.file(name));
+        if (name.size() > 4 && name.substr(name.size() - 4) == ".kbb")
+            mains.push_back(local.file(name));
+    }
+    ASSERT_EQ(mains.size(), 2u);
+    std::vector<std::unique_ptr<bb::LogReader>> opened;
+    for (const auto& m : mains) {
+        std::string error;
+        auto log = bb::LogReader::open(m, &error);
+        ASSERT_TRUE(log) << error;
+        opened.push_back(std::move(log));
+    }
+    std::sort(opened.begin(), opened.end(), [](const auto& a, const auto& b) {
+        return a->header().log_index < b->header().log_index;
+    });
+    EXPECT_EQ(opened[0]->header().log_index, 1);
+    EXPECT_EQ(opened[1]->header().log_index, 2);
+    EXPECT_TRUE(opened[0]->endedCleanly()) << opened[0]->damageReport();  // closed and done
+    EXPECT_FALSE(opened[1]->endedCleanly());  // a prefix of the log being recorded
+    for (const auto& log : opened) {
+        EXPECT_EQ(log->header().scenario, "arena");
+        EXPECT_LT(log->summary(bb::Stream::Imu).t_first, 0.05);  // t from this log's start
+        EXPECT_GT(log->summary(bb::Stream::Lidar).count, 10u);
+        int takeoffs = 0;
+        for (const auto& e : log->read<bb::EventRecord>())
+            if (e.kind == "flight" && e.name == "takeoff") ++takeoffs;
+        EXPECT_EQ(takeoffs, 1) << "log " << log->header().log_index;
+        // SLAM's per-scan time, measured (format 2).
+        const auto fixes = log->read<bb::SlamFixRecord>();
+        ASSERT_FALSE(fixes.empty());
+        for (const auto& f : fixes)
+            ASSERT_TRUE(std::isfinite(f.update_ms) && f.update_ms > 0) << f.update_ms;
+    }
+    int ends = 0;
+    for (const auto& e : opened[0]->read<bb::EventRecord>())
+        if (e.kind == "flight" && e.name == "log_end") ++ends;
+    EXPECT_EQ(ends, 1);
+    daemon->signal(SIGTERM);
+    EXPECT_TRUE(daemon->waitForExit(10.0));
+#ifdef KESTREL_TOOL
+    for (std::size_t i = 0; i < opened.size(); ++i) {
+        const std::string csv = local.file("csv" + std::to_string(i));
+        std::string out;
+        ASSERT_EQ(tool("export " + mains[i] + " --csv " + csv, &out), 0) << out;
+        const auto [imu_head, imu_row] = headAndFirstRow(csv + "/imu.csv");
+        EXPECT_EQ(imu_head.rfind("t,", 0), 0u) << imu_head;
+        EXPECT_LT(std::stod(imu_row.substr(0, imu_row.find(','))), 0.05) << imu_row;
+        const auto [fix_head, fix_row] = headAndFirstRow(csv + "/slam_fix.csv");
+        EXPECT_NE(fix_head.find(",update_ms"), std::string::npos) << fix_head;
+    }
+#endif
 }
 
 }  // namespace

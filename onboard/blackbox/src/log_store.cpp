@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 #include <regex>
+#include <tuple>
 
 #include "kestrel/protocol/blackbox/log_format.h"
 
@@ -107,8 +108,17 @@ std::optional<std::vector<LogFileInfo>> LogStore::list(std::string* error) const
         const auto size = downloadableSize(name, &recording, nullptr);
         if (size) files.push_back({name, *size, recording});
     }
-    std::sort(files.begin(), files.end(),
-              [](const LogFileInfo& a, const LogFileInfo& b) { return a.name < b.name; });
+    // By start time: kestrel-T.kbb, kestrel-T-2.kbb, kestrel-T-3.kbb ... (plain name order would
+    // put "-2" before ".kbb"), each main file before its -wal.
+    auto key = [](const std::string& name) {
+        const std::size_t stamp = std::string("kestrel-YYYYMMDD-HHMMSS").size();
+        const std::size_t dot = name.find('.', stamp);
+        const long n = dot > stamp + 1 ? std::stol(name.substr(stamp + 1, dot - stamp - 1)) : 1;
+        return std::make_tuple(name.substr(0, stamp), n, name.substr(dot));
+    };
+    std::sort(files.begin(), files.end(), [&](const LogFileInfo& a, const LogFileInfo& b) {
+        return key(a.name) < key(b.name);
+    });
     return files;
 }
 

@@ -14,6 +14,17 @@ namespace kestrel::blackbox {
 
 namespace {
 
+double unixNow() {
+    return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
+        .count();
+}
+
+std::string fixed1(double s) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.1f", s);
+    return buf;
+}
+
 std::string isoUtc(double unix_s) {
     const auto secs = static_cast<std::time_t>(std::floor(unix_s));
     const int ms =
@@ -46,14 +57,18 @@ std::string freeLogPath(const std::string& dir, double unix_s) {
 
 Recorder::Recorder(RecorderConfig config, format::FlightHeader header, const onboard::Clock& clock,
                    ErrorCallback on_error)
-    : config_(std::move(config)), clock_(clock), on_error_(std::move(on_error)), t0_(clock.now()) {
+    : config_(std::move(config)),
+      clock_(clock),
+      on_error_(std::move(on_error)),
+      t0_(clock.now()),
+      segmenter_(config_.segmenter, t0_.load()) {
     if (!(config_.commit_period_s > 0) || config_.commit_period_s > 0.1)
         config_.commit_period_s = 0.1;
-    if (header.start_unix == 0)
-        header.start_unix =
-            std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
-                .count();
+    header_ = header;
+    if (header.start_unix == 0) header.start_unix = unixNow();
     if (header.start_wall_time.empty()) header.start_wall_time = isoUtc(header.start_unix);
+    header.log_index = 1;
+    stats_.logs = 1;
 
     if (config_.directory.empty()) {
         const char* home = std::getenv("HOME");
@@ -73,7 +88,10 @@ Recorder::Recorder(RecorderConfig config, format::FlightHeader header, const onb
         fail(error + "; this flight is not recorded");
         return;
     }
-    path_ = path;
+    {
+        std::lock_guard lock(mutex_);
+        path_ = path;
+    }
     noteCommitted();
     recording_.store(true, std::memory_order_release);
     stats_.recording = true;
@@ -101,10 +119,66 @@ RecorderStats Recorder::stats() const {
     return s;
 }
 
+std::string Recorder::path() const {
+    std::lock_guard lock(mutex_);
+    return path_;
+}
+
+std::optional<ActiveLog> Recorder::active() const {
+    std::lock_guard lock(mutex_);
+    if (!recording()) return std::nullopt;
+    return ActiveLog{path_, committed_wal_bytes_.load(std::memory_order_acquire)};
+}
+
 void Recorder::noteCommitted() {
     std::error_code ec;
-    const auto size = std::filesystem::file_size(format::walPath(path_), ec);
+    const std::string path = this->path();
+    const auto size = std::filesystem::file_size(format::walPath(path), ec);
     if (!ec) committed_wal_bytes_.store(size, std::memory_order_release);
+}
+
+bool Recorder::observe(double t, bool in_flight) {
+    using Phase = FlightSegmenter::Phase;
+    using Cut = FlightSegmenter::Cut;
+    const Phase before = segmenter_.phase();
+    const double opened = segmenter_.opened();
+    const double landed = segmenter_.landed();
+    const Cut cut = segmenter_.observe(t, in_flight);
+    const Phase after = segmenter_.phase();
+    std::lock_guard lock(mutex_);
+    if (!recording_.load(std::memory_order_acquire) || stop_requested_) return false;
+    const double ft = t - t0_.load(std::memory_order_acquire);
+    if (cut == Cut::None) {
+        if (before == Phase::Ground && after == Phase::InFlight)
+            queue(format::EventRecord{ft, "flight", "takeoff",
+                                      "after " + fixed1(t - opened) + " s on the ground"});
+        else if (before == Phase::Landed && after == Phase::InFlight)
+            queue(format::EventRecord{
+                ft, "flight", "takeoff",
+                "again " + fixed1(t - landed) + " s after the landing: the same flight"});
+        else if (before == Phase::InFlight && after == Phase::Landed)
+            queue(format::EventRecord{
+                ft, "flight", "landing",
+                "this log closes in " + fixed1(config_.segmenter.post_landing_s) + " s"});
+        return false;
+    }
+    const bool ground = cut == Cut::GroundLimit;
+    queue(format::EventRecord{
+        ft, "flight", "log_end",
+        ground ? "no take-off in " + fixed1(t - opened) + " s: a ground log; the next log starts"
+               : "landed " + fixed1(t - landed) + " s ago; the next flight's log starts"});
+    CutRequest c;
+    c.first_seq = seq_;
+    c.end_t = ft;
+    c.ground_log = ground;
+    c.header = header_;
+    c.header.start_unix = unixNow();
+    c.header.start_wall_time = isoUtc(c.header.start_unix);
+    c.header.log_index = ++stats_.logs;
+    cuts_.push_back(std::move(c));
+    t0_.store(t, std::memory_order_release);
+    wake_.notify_all();  // the writer opens the next log now, not at its next period
+    return true;
 }
 
 void Recorder::fail(const std::string& message) {
@@ -113,6 +187,7 @@ void Recorder::fail(const std::string& message) {
         std::lock_guard lock(mutex_);
         sensors_.clear();
         others_.clear();
+        cuts_.clear();
         queued_bytes_ = 0;
         stats_.recording = false;
     }
@@ -120,9 +195,20 @@ void Recorder::fail(const std::string& message) {
 }
 
 void Recorder::record(format::Record r) {
+    std::lock_guard lock(mutex_);
+    queue(std::move(r));
+}
+
+void Recorder::queueStamped(format::Record r) {
+    // Under mutex_: the time and the log it goes into are read together (a cut moves t0).
+    const double t = clock_.now() - t0_.load(std::memory_order_acquire);
+    std::visit([t](auto& x) { x.t = t; }, r);
+    queue(std::move(r));
+}
+
+void Recorder::queue(format::Record r) {
     const bool sensor = format::isSensorStream(format::streamOf(r));
     const std::size_t bytes = format::recordBytes(r);
-    std::lock_guard lock(mutex_);
     if (!recording_.load(std::memory_order_acquire) || stop_requested_) {
         ++stats_.ignored;
         return;
@@ -148,14 +234,16 @@ void Recorder::run() {
     std::vector<Queued> batch;
     for (;;) {
         std::deque<Queued> sensors, others;
+        std::deque<CutRequest> cuts;
         bool stopping;
         std::uint64_t dropped;
         {
             std::unique_lock lock(mutex_);
-            wake_.wait_until(lock, next, [&] { return stop_requested_; });
+            wake_.wait_until(lock, next, [&] { return stop_requested_ || !cuts_.empty(); });
             stopping = stop_requested_;
             sensors.swap(sensors_);
             others.swap(others_);
+            cuts.swap(cuts_);
             queued_bytes_ = 0;
             dropped = stats_.dropped_sensor + stats_.dropped_other;
         }
@@ -171,8 +259,17 @@ void Recorder::run() {
                 batch.push_back(std::move(*o++));
         }
         bool ok = true;
-        for (const auto& q : batch)
+        std::string error;
+        auto cut = cuts.begin();
+        for (const auto& q : batch) {
+            // The records from a cut's first_seq on belong to the next log.
+            for (; ok && cut != cuts.end() && q.seq >= cut->first_seq; ++cut)
+                ok = cutOver(*cut, &error);
+            if (!ok) break;
             if (!(ok = writer_->append(q.record))) break;
+        }
+        for (; ok && cut != cuts.end(); ++cut)
+            ok = cutOver(*cut, &error);
         if (ok && dropped > dropped_noted) {
             ok = writer_->append(format::EventRecord{
                 flightTime(clock_.now()), "blackbox", "dropped",
@@ -184,19 +281,19 @@ void Recorder::run() {
         if (ok) {
             noteCommitted();
             std::lock_guard lock(mutex_);
-            stats_.written = writer_->recordsWritten();
-            stats_.transactions = writer_->transactions();
+            stats_.written = written_before_ + writer_->recordsWritten();
+            stats_.transactions = transactions_before_ + writer_->transactions();
         }
         if (!ok) {
-            const std::string error = writer_->lastError();
-            const auto kept = writer_->recordsWritten();
+            if (error.empty() && writer_) error = writer_->lastError();
+            const auto kept = written_before_ + (writer_ ? writer_->recordsWritten() : 0);
             writer_.reset();  // rolls back the failed transaction; committed ones stay
             {
                 std::lock_guard lock(mutex_);
                 stats_.written = kept;
             }
             fail(error + "; recording stopped, " + std::to_string(kept) +
-                 " records are in the log, the flight continues");
+                 " records are in the logs, the flight continues");
             return;
         }
         if (stopping) {
@@ -206,6 +303,44 @@ void Recorder::run() {
             return;
         }
     }
+}
+
+bool Recorder::cutOver(const CutRequest& cut, std::string* error) {
+    namespace fs = std::filesystem;
+    // The old log: what is pending, its end marker, closed.
+    if (!writer_->close(cut.end_t)) {
+        *error = writer_->lastError();
+        return false;
+    }
+    written_before_ += writer_->recordsWritten();
+    transactions_before_ += writer_->transactions();
+    writer_.reset();
+    const std::string old = path();
+    if (cut.ground_log) ground_logs_.push_back(old);
+    // Surplus ground logs, the oldest first: an idle vehicle keeps only the newest ones.
+    while (ground_logs_.size() > config_.keep_ground_logs) {
+        std::error_code ec;
+        fs::remove(ground_logs_.front(), ec);
+        fs::remove(format::walPath(ground_logs_.front()), ec);
+        ground_logs_.pop_front();
+    }
+    // The next log.
+    const std::string next = freeLogPath(config_.directory, cut.header.start_unix);
+    writer_ = format::LogWriter::create(next, cut.header, config_.writer, error);
+    if (!writer_) {
+        {
+            std::lock_guard lock(mutex_);
+            path_.clear();
+        }
+        *error += "; log " + std::to_string(cut.header.log_index) + " of this run is not recorded";
+        return false;
+    }
+    std::error_code ec;
+    const auto size = fs::file_size(format::walPath(next), ec);
+    std::lock_guard lock(mutex_);
+    path_ = next;  // with its committed size, together (active())
+    committed_wal_bytes_.store(ec ? 0 : size, std::memory_order_release);
+    return true;
 }
 
 void Recorder::record(const sensors::SensorFrame& f) {
@@ -243,18 +378,22 @@ void Recorder::record(const sensors::VehicleCommand& c) {
 }
 
 void Recorder::rllc(std::int64_t session, bool outgoing, std::string line) {
-    record(format::RllcRecord{flightTime(clock_.now()), session, outgoing ? "out" : "in",
-                              std::move(line)});
+    format::Record r = format::RllcRecord{0, session, outgoing ? "out" : "in", std::move(line)};
+    std::lock_guard lock(mutex_);
+    queueStamped(std::move(r));
 }
 
 void Recorder::message(rllc::Level level, std::string source, std::string text) {
-    record(format::MessageRecord{flightTime(clock_.now()), std::string(rllc::toString(level)),
-                                 std::move(source), std::move(text)});
+    format::Record r = format::MessageRecord{0, std::string(rllc::toString(level)),
+                                             std::move(source), std::move(text)};
+    std::lock_guard lock(mutex_);
+    queueStamped(std::move(r));
 }
 
 void Recorder::event(std::string kind, std::string name, std::string detail) {
-    record(format::EventRecord{flightTime(clock_.now()), std::move(kind), std::move(name),
-                               std::move(detail)});
+    format::Record r = format::EventRecord{0, std::move(kind), std::move(name), std::move(detail)};
+    std::lock_guard lock(mutex_);
+    queueStamped(std::move(r));
 }
 
 }  // namespace kestrel::blackbox

@@ -215,6 +215,8 @@ bool LogReader::load(const std::string& path, std::string* error) {
                 header_.seed = std::strtoll(v.c_str(), nullptr, 10);
             else if (k == "config")
                 header_.config = v;
+            else if (k == "log_index")
+                header_.log_index = std::strtoll(v.c_str(), nullptr, 10);
             else if (k == "end_t")
                 end_t_ = std::strtod(v.c_str(), nullptr);
         }

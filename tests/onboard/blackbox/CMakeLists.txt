@@ -9,6 +9,7 @@ kestrel_warnings(blackbox_crash_child)
 kestrel_add_gtest(test_blackbox_recorder
     SOURCES
         test_recorder.cpp
+        test_flight_logs.cpp
         test_recorder_errors.cpp
         test_crash.cpp
         test_export.cpp

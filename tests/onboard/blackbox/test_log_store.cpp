@@ -125,6 +125,21 @@ TEST(BlackboxLogStore, ListsOnlyLogFilesSortedWithTheirSizes) {
     EXPECT_EQ(kestrel::rllc::formatLine(r[0]), "LOGFILE kestrel-20261213-090000-2.kbb 10 done");
     EXPECT_EQ(kestrel::rllc::formatLine(r[3]), "OK LOG list 3");
 
+    // Two logs started in the same second: NAME.kbb, then NAME-2.kbb, then NAME-10.kbb (by start
+    // time, not by plain name order, which would put "-" before ".").
+    writeFile(dir.file("kestrel-20261214-170512-2.kbb"), "d");
+    writeFile(dir.file("kestrel-20261214-170512-10.kbb"), "e");
+    writeFile(dir.file("kestrel-20261214-170512-2.kbb-wal"), "f");
+    const auto same = store.list(&error);
+    ASSERT_TRUE(same) << error;
+    std::vector<std::string> names;
+    for (const auto& f : *same)
+        names.push_back(f.name);
+    EXPECT_EQ(names, (std::vector<std::string>{
+                         "kestrel-20261213-090000-2.kbb", "kestrel-20261214-170512.kbb",
+                         "kestrel-20261214-170512.kbb-wal", "kestrel-20261214-170512-2.kbb",
+                         "kestrel-20261214-170512-2.kbb-wal", "kestrel-20261214-170512-10.kbb"}));
+
     LogStore missing(dir.file("nope"), nullptr);
     EXPECT_FALSE(missing.list(&error));
     EXPECT_NE(error.find("cannot read the black-box folder"), std::string::npos) << error;
@@ -186,7 +201,7 @@ TEST(BlackboxLogStore, TheLogBeingRecordedDownloadsAsAVerifiedPrefixThatOpens) {
     std::vector<std::string> errors;
     kestrel::blackbox::RecorderConfig config;
     config.directory = dir.file("logs");
-    kestrel::blackbox::Recorder recorder(config, {"", 0, "test", "", 0, ""}, clock,
+    kestrel::blackbox::Recorder recorder(config, {"", 0, "test", "", 0, "", 0}, clock,
                                          [&](const std::string& e) { errors.push_back(e); });
     ASSERT_TRUE(recorder.recording());
     LogStore store(config.directory, [&]() -> std::optional<ActiveLog> {

@@ -31,7 +31,7 @@ TEST(BlackboxRecorder, RecordsEveryKindWithFlightTimesAndEndsCleanly) {
     Errors errors;
     RecorderConfig config;
     config.directory = dir.file("logs");
-    Recorder rec(config, {"", 0, "kestrel-onboard test", "arena", 7, "a = 1\n"}, clock,
+    Recorder rec(config, {"", 0, "kestrel-onboard test", "arena", 7, "a = 1\n", 0}, clock,
                  errors.callback());
     ASSERT_TRUE(rec.recording());
     EXPECT_TRUE(std::regex_match(std::filesystem::path(rec.path()).filename().string(),
@@ -100,7 +100,7 @@ TEST(BlackboxRecorder, OneLogPerFlightWithDistinctNames) {
     kestrel::onboard::SimClock clock;
     RecorderConfig config;
     config.directory = dir.path();
-    const bb::FlightHeader h{"", 1797267912.0, "v", "", 0, ""};
+    const bb::FlightHeader h{"", 1797267912.0, "v", "", 0, "", 0};
     Recorder a(config, h, clock, nullptr);
     Recorder b(config, h, clock, nullptr);
     a.stop();

@@ -44,7 +44,7 @@ TEST(BlackboxRllcTap, RecordsEveryLineOfEverySessionWithItsDirection) {
     std::vector<std::string> errors;
     kestrel::blackbox::RecorderConfig config;
     config.directory = dir.file("logs");
-    Recorder recorder(config, {"", 0, "test", "", 0, ""}, clock,
+    Recorder recorder(config, {"", 0, "test", "", 0, "", 0}, clock,
                       [&](const std::string& e) { errors.push_back(e); });
     RllcTap tap(recorder);
 

@@ -20,7 +20,8 @@ bb::FlightHeader sampleHeader() {
             "kestrel-onboard 0.1.0",
             "arena",
             42,
-            "telemetry_hz = 25\nscenario = \"arena\"\n"};
+            "telemetry_hz = 25\nscenario = \"arena\"\n",
+            3};
 }
 
 template <class R>
@@ -75,6 +76,7 @@ TEST(BlackboxLog, RoundTripOfEveryRecordType) {
     EXPECT_EQ(r->header().scenario, "arena");
     EXPECT_EQ(r->header().seed, 42);
     EXPECT_EQ(r->header().config, sampleHeader().config);
+    EXPECT_EQ(r->header().log_index, 3);
     EXPECT_TRUE(r->endedCleanly());
     EXPECT_DOUBLE_EQ(*r->endTime(), 0.3);
     EXPECT_EQ(r->totalRecords(), written.size());

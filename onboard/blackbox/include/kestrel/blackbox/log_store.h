@@ -48,8 +48,9 @@ class LogStore {
     LogStore(const LogStore&) = delete;
     LogStore& operator=(const LogStore&) = delete;
 
-    // Every log file in the folder, sorted by name (= by start time). nullopt + error if the
-    // folder cannot be read.
+    // Every log file in the folder, by start time (the name's; "-2", "-3" after the plain name
+    // of the same second), each main file before its -wal. nullopt + error if the folder cannot
+    // be read.
     std::optional<std::vector<LogFileInfo>> list(std::string* error) const;
 
     // Bytes [offset, offset + length) of `name`, clipped to its downloadable size (offset ==

@@ -1,7 +1,16 @@
 // The black-box recorder: every sensor frame and every decision of a flight into one crash-safe
-// log (format: protocol/BLACKBOX.md), written off the control thread.
+// log per flight (format: protocol/BLACKBOX.md), written off the control thread.
 //
 // Contract:
+//  - One log per flight (BLACKBOX.md §1.1): the control thread calls observe(t, in_flight) every
+//    cycle; FlightSegmenter decides the cuts. The first log opens at construction; a log closes
+//    post_landing_s after a landing (and the next flight's log opens, so its pre-flight ground
+//    time is the start of that flight's log), or after max_ground_s on the ground without a
+//    take-off (a ground log; only the newest keep_ground_logs of them are kept). Without
+//    observe() calls the recorder writes one log, as before. Each log has its own header
+//    (log_index = its number in this run), t = s since ITS start, its own end marker, and
+//    `event` rows of kind `flight` (takeoff, landing, log_end). The writer thread closes the old
+//    log and creates the next one: the control thread never waits for a file.
 //  - record*() never block on the disk: they take a mutex for a queue push (no I/O, no waiting
 //    on the writer) and return. The queue is bounded by bytes (RecorderConfig::queue_bytes); when
 //    it is full the oldest SENSOR records (lidar, imu, sonar, baro, dose, truth) are dropped first,
@@ -11,9 +20,10 @@
 //  - Disk full, a write error, or a log that cannot be created: on_error is called ONCE with a
 //    precise message (the daemon turns it into a Fatal MSG), recording stops cleanly (what was
 //    committed stays readable), record*() become no-ops, the flight goes on.
-//  - Times: `t` of the Record overload is seconds since the flight's start; the sample overloads
-//    take the samples' injected-clock time and subtract the flight's start (clock.now() when the
-//    recorder was constructed); rllc/message/event stamp clock.now().
+//  - Times: `t` of the Record overload is seconds since the current log's start (flightTime() on
+//    the thread that calls observe(), so that a cut cannot fall between the two); the sample
+//    overloads take the samples' injected-clock time and subtract the log's start (clock.now()
+//    when it opened); rllc/message/event stamp clock.now() against the log they go into.
 // Threads: record*() and stats() from any thread; construct/stop()/destroy from one thread.
 // on_error runs on the writer thread (or inside the constructor when the log cannot be created).
 #pragma once
@@ -24,9 +34,12 @@
 #include <deque>
 #include <functional>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 
+#include "kestrel/blackbox/flight_segmenter.h"
+#include "kestrel/blackbox/log_store.h"
 #include "kestrel/onboard/clock.h"
 #include "kestrel/protocol/blackbox/log_writer.h"
 #include "kestrel/protocol/blackbox/records.h"
@@ -41,11 +54,14 @@ namespace format = protocol::blackbox;
 struct RecorderConfig {
     // Folder of the logs (kestrel-onboard --blackbox DIR); created if missing. One log per flight,
     // named by its start time (UTC): DIR/kestrel-YYYYMMDD-HHMMSS.kbb (+ "-2", "-3"... when taken).
+    // Only logs this recorder wrote are ever deleted (surplus ground logs, keep_ground_logs).
     // Empty = format::defaultLogDirectory($HOME) = $HOME/.local/share/kestrel/blackbox.
     std::string directory;
     std::size_t queue_bytes = 32u << 20;  // bytes; ≈ 2 min of 40 Hz scans if the disk stalls
     double commit_period_s = 0.1;         // s, in (0, 0.1]
     format::WriterOptions writer;         // SyncMode::Full by default
+    FlightSegmenterConfig segmenter;      // post_landing_s (10 s), max_ground_s (600 s)
+    std::size_t keep_ground_logs = 1;     // ground logs (no take-off) of this run kept, newest
 };
 
 struct RecorderStats {
@@ -56,6 +72,7 @@ struct RecorderStats {
     std::uint64_t ignored = 0;         // records offered after recording stopped
     std::size_t queued_bytes = 0;
     std::uint64_t transactions = 0;
+    std::int64_t logs = 0;  // logs opened (the current one included)
     bool recording = false;
 };
 
@@ -63,8 +80,9 @@ class Recorder {
   public:
     using ErrorCallback = std::function<void(const std::string& message)>;
 
-    // Creates the log and starts the writer thread. header.start_unix / start_wall_time are
-    // filled from the system clock when left empty (they name the file).
+    // Creates the first log and starts the writer thread. header.start_unix / start_wall_time
+    // are filled from the system clock when left empty (they name the file); later logs take
+    // the system clock at their cut. header.log_index is set per log (1, 2, ...).
     Recorder(RecorderConfig config, format::FlightHeader header, const onboard::Clock& clock,
              ErrorCallback on_error);
     ~Recorder();  // stop()
@@ -74,13 +92,24 @@ class Recorder {
     // Writes what is queued, the end marker, and closes the log. Idempotent.
     void stop();
 
+    // The vehicle's state at injected-clock time t (s, non-decreasing): in_flight = the motors
+    // are armed or the flight state is not `landed`. From the control thread, once per cycle,
+    // before that cycle's records. True when it cut: the records after it go to the next log
+    // (state trackers that write a log's initial values, ChangeTracker, start again).
+    bool observe(double t, bool in_flight);
+
     bool recording() const { return recording_.load(std::memory_order_acquire); }
-    const std::string& path() const { return path_; }  // "" if the log could not be created
+    // The log being written ("" if it could not be created). Changes at a cut, once the writer
+    // thread has opened the next log (≤ commit_period_s after observe() cut).
+    std::string path() const;
+    // path() with its committedWalBytes(), read together; nullopt when not recording.
+    std::optional<ActiveLog> active() const;  // for LogStore
     // The log folder (RecorderConfig::directory, the default filled in), even if it is unusable.
     const std::string& directory() const { return config_.directory; }
-    double startTime() const { return t0_; }  // s, injected clock at the flight's start
-    // s since the flight's start for an injected-clock time: the t of the Record overload.
-    double flightTime(double clock_t) const { return clock_t - t0_; }
+    // s, injected clock at the current log's start (for the records queued from now on).
+    double startTime() const { return t0_.load(std::memory_order_acquire); }
+    // s since the current log's start for an injected-clock time: the t of the Record overload.
+    double flightTime(double clock_t) const { return clock_t - startTime(); }
     RecorderStats stats() const;
     // Length in bytes of the log's -wal file up to the end of its last committed transaction
     // (0 if the log could not be created). Those bytes never change again: the WAL is only
@@ -112,20 +141,37 @@ class Recorder {
         std::uint64_t seq;
         format::Record record;
     };
+    // A cut between two logs: the records from seq `first_seq` on go to the next log.
+    struct CutRequest {
+        std::uint64_t first_seq;
+        double end_t;     // s, the old log's end (its flight time at the cut)
+        bool ground_log;  // the old log had no take-off (a ground log: may be deleted later)
+        format::FlightHeader header;  // the next log's
+    };
     void run();
     void fail(const std::string& message);
     void noteCommitted();  // after a commit: committed_wal_bytes_ = the -wal file's size
+    // Writer thread: closes the current log and opens the next. False + lastError on failure.
+    bool cutOver(const CutRequest& cut, std::string* error);
+    void queue(format::Record r);         // under mutex_
+    void queueStamped(format::Record r);  // under mutex_: t = clock.now() - t0
 
     RecorderConfig config_;
     const onboard::Clock& clock_;
     ErrorCallback on_error_;
-    double t0_ = 0;
-    std::string path_;
+    std::atomic<double> t0_{0};
+    std::string path_;  // under mutex_ (written by the writer thread at a cut)
     std::unique_ptr<format::LogWriter> writer_;  // used by the writer thread only
+    format::FlightHeader header_;                // the first log's, template for the next
+    FlightSegmenter segmenter_;                  // control thread only (observe)
+    std::deque<std::string> ground_logs_;        // writer thread: closed ground logs, oldest first
+    std::uint64_t written_before_ = 0;           // writer thread: records of the closed logs
+    std::uint64_t transactions_before_ = 0;      // writer thread
 
     mutable std::mutex mutex_;
     std::condition_variable wake_;
     std::deque<Queued> sensors_, others_;
+    std::deque<CutRequest> cuts_;  // in seq order
     std::size_t queued_bytes_ = 0;
     std::uint64_t seq_ = 0;
     bool stop_requested_ = false;

@@ -320,6 +320,9 @@ struct FlightHeader {
     std::string scenario;   // simulator scenario, "" for a real flight
     std::int64_t seed = 0;  // simulator seed
     std::string config;     // the daemon's effective configuration, as text
+    // Format 2: the log's number in its daemon run (1 = the log opened at start-up; one log per
+    // flight, BLACKBOX.md §1.1); 0 = not known (a version-1 log, or a log not written by it).
+    std::int64_t log_index = 0;
 };
 
 // Calls f(field) for every field of R, in order.
