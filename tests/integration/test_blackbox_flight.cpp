@@ -19,6 +19,7 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <set>
 #include <sstream>
 #include <thread>
 #include <tuple>
@@ -417,6 +418,28 @@ TEST_F(BlackboxFlight, TheStationDownloadsTheLogOverRllcAndItOpens) {
     EXPECT_NE(states.find("landed -> takeoff"), std::string::npos) << states;
 }
 
+// Without --sim the daemon has no vehicle backend that records (IdleVehicle; there is no hardware
+// backend): no log is created and LOG is answered as not implemented, precisely.
+TEST_F(BlackboxFlight, WithoutTheSimulatorNothingIsRecordedAndLogIsNotImplemented) {
+    const std::string logs = dir.file("blackbox");
+    daemon = std::make_unique<DaemonProcess>();
+    ASSERT_TRUE(daemon->start(
+        kBinary,
+        {"--listen", "127.0.0.1:0", "--key-file", dir.file("rllc.key"), "--blackbox", logs},
+        dir.file("stderr.txt")));
+    const auto p = daemon->waitForListening(15.0);
+    ASSERT_TRUE(p) << "no listening line; stderr: " << daemon->stderrText();
+    port = *p;
+    auto c = pilot();
+    ASSERT_TRUE(c->sendLine("LOG list"));
+    EXPECT_EQ(c->readReply(),
+              "ERR unsupported LOG is part of RLLC/1 but this daemon does not "
+              "implement it yet");
+    daemon->signal(SIGTERM);
+    EXPECT_TRUE(daemon->waitForExit(10.0));
+    EXPECT_FALSE(fs::exists(logs));
+}
+
 #ifdef KESTREL_TOOL
 // kestrel-tool's output and exit status.
 int tool(const std::string& args, std::string* out) {
@@ -502,6 +525,25 @@ TEST_F(BlackboxFlight, TwoFlightsInOneRunGiveTwoLogsThatEachDownloadOpenAndExpor
         for (const auto& f : fixes)
             ASSERT_TRUE(std::isfinite(f.update_ms) && f.update_ms > 0) << f.update_ms;
     }
+    // Issue #7 §1 in a real flight's log: every stream the simulator has, each control loop's
+    // terms, the state changes and ground truth apart.
+    const bb::LogReader& first = *opened[0];
+    for (const bb::Stream s :
+         {bb::Stream::Lidar, bb::Stream::Imu, bb::Stream::Sonar, bb::Stream::Baro,
+          bb::Stream::SlamFix, bb::Stream::Estimator, bb::Stream::Setpoint, bb::Stream::Control,
+          bb::Stream::Command, bb::Stream::Rllc, bb::Stream::Message, bb::Stream::Event,
+          bb::Stream::Truth})
+        EXPECT_GT(first.summary(s).count, 0u) << bb::streamName(s);
+    std::set<std::string> loops;
+    for (const auto& r : opened[0]->read<bb::ControlRecord>())
+        loops.insert(r.loop);
+    EXPECT_EQ(loops,
+              (std::set<std::string>{"pos_x", "pos_y", "pos_z", "vel_x", "vel_y", "vel_z", "yaw"}));
+    std::string states;
+    for (const auto& e : opened[0]->read<bb::EventRecord>())
+        if (e.kind == "state" && e.name == "flight_state") states += e.detail + "; ";
+    EXPECT_NE(states.find("landed -> takeoff"), std::string::npos) << states;
+    EXPECT_NE(states.find("-> landed"), std::string::npos) << states;
     int ends = 0;
     for (const auto& e : opened[0]->read<bb::EventRecord>())
         if (e.kind == "flight" && e.name == "log_end") ++ends;
