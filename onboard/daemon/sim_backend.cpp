@@ -504,8 +504,12 @@ void SimBackend::loop() {
                 note(v.failsafes.localisation_lost, seen.localisation_lost, "localisation_lost");
                 note(v.failsafes.avoidance, seen.avoidance, "pie_eye_avoidance");
                 note(v.failsafes.vertical_guard, seen.vertical_guard, "vertical_guard");
-                for (const auto& name : stack_.takeFailsafes())
+                for (const auto& name : stack_.takeFailsafes()) {
                     recorder_.failsafe(name);
+                    // The safety monitor's one-shot failsafes (link_loss, battery_low, …) as
+                    // black-box events too (the flag-like ones are tracked in record()).
+                    if (blackbox_) blackbox_->event("failsafe", name, "triggered");
+                }
                 if (truth.collided && !collided) recorder_.collision();
             }
             collided = truth.collided;
@@ -589,6 +593,7 @@ void SimBackend::record(const sensors::SensorFrame& frame, const sensors::Vehicl
         changes_.observeFlag(t, "failsafe", "localisation_lost", v.failsafes.localisation_lost,
                              events);
         changes_.observeFlag(t, "failsafe", "pie_eye_avoidance", v.failsafes.avoidance, events);
+        changes_.observeFlag(t, "failsafe", "vertical_guard", v.failsafes.vertical_guard, events);
         changes_.observeFlag(t, "sim", "collided", truth.collided, events);  // ground truth
         for (auto& e : events)
             blackbox_->record(std::move(e));

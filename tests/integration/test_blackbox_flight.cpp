@@ -418,6 +418,32 @@ TEST_F(BlackboxFlight, TheStationDownloadsTheLogOverRllcAndItOpens) {
     EXPECT_NE(states.find("landed -> takeoff"), std::string::npos) << states;
 }
 
+// A failsafe in flight is an `event` row of its own (kind failsafe), besides its MSG.
+TEST_F(BlackboxFlight, AFailsafeInFlightIsAnEventOfItsOwn) {
+    const std::string logs = dir.file("blackbox");
+    start(kBinary, {}, dir.file("rllc.key"), logs, "4");
+    auto c = pilot();
+    takeOff(*c);
+    EXPECT_GE(climbTo(*c, 0.8, 20.0), 0.8);
+    ASSERT_TRUE(c->sendLine("FAULT sonar timeout"));
+    ASSERT_TRUE(sawMsg(*c, "MSG error Safety sonar timeout", 10.0));
+    daemon->signal(SIGTERM);
+    EXPECT_TRUE(daemon->waitForExit(10.0));
+    const std::string path = findLog(logs);
+    ASSERT_FALSE(path.empty());
+    std::string error;
+    auto log = bb::LogReader::open(path, &error);
+    ASSERT_TRUE(log) << error;
+    EXPECT_TRUE(log->endedCleanly()) << log->damageReport();
+    bool timeout_event = false, message = false;
+    for (const auto& e : log->read<bb::EventRecord>())
+        timeout_event = timeout_event || (e.kind == "failsafe" && e.name == "sonar_timeout");
+    for (const auto& m : log->read<bb::MessageRecord>())
+        message = message || (m.level == "error" && m.text.rfind("sonar timeout", 0) == 0);
+    EXPECT_TRUE(timeout_event);
+    EXPECT_TRUE(message);
+}
+
 // Without --sim the daemon has no vehicle backend that records (IdleVehicle; there is no hardware
 // backend): no log is created and LOG is answered as not implemented, precisely.
 TEST_F(BlackboxFlight, WithoutTheSimulatorNothingIsRecordedAndLogIsNotImplemented) {
