@@ -130,7 +130,7 @@ sensors::VehicleCommand VehicleStack::process(const sensors::SensorFrame& frame)
     in.state = s.state;
     in.position = s.estimate.position;
     in.fix_arrived = fix.has_value();
-    in.fix_good = fix && !fix->degenerate;
+    in.fix_good = fix && s.fix_used;  // the estimator used it (gated against the INS)
     in.pilot_present = pilot_present_;
     in.battery_percent = battery_percent_;
     if (s.state == control::FlightState::Hold && !s.setpoint.moving) {
@@ -253,7 +253,8 @@ void VehicleStack::processScan(const sensors::LidarScan& scan) {
             Eigen::Matrix3d::Identity() * config_.thesis_fix_sigma * config_.thesis_fix_sigma;
         fix.yaw = std::nullopt;  // thesis mode: heading is the orientation sensor's, not a fix
     }
-    fix.degenerate = f.degenerate || !f.accepted;
+    fix.degenerate = f.degenerate;
+    fix.matched = f.accepted;  // a skipped scan's pose is only SLAM's own prediction
     pending_.push_back({scan.t + config_.slam_latency_s, fix});
 
     std::vector<std::array<float, 3>> added;

@@ -14,9 +14,13 @@ std::optional<std::string> validate(const EstimatorConfig& c) {
         return "estimator accel_noise must be > 0 and bias_walk >= 0";
     if (!(c.history > 0)) return "estimator history must be > 0";
     if (!(c.fix_timeout > 0)) return "estimator fix_timeout must be > 0";
-    if (!(c.gate_chi2 >= 0) || c.gate_max_rejects < 0)
-        return "estimator gate_chi2 and gate_max_rejects must be >= 0";
+    if (!(c.gate_chi2 >= 0)) return "estimator gate_chi2 must be >= 0";
+    if (!(c.min_fix_sigma > 0) || !(c.degenerate_sigma > c.min_fix_sigma))
+        return "estimator needs 0 < min_fix_sigma < degenerate_sigma";
+    if (!(c.reacquire_after > 0) || c.reacquire_fixes < 1)
+        return "estimator reacquire_after must be > 0 and reacquire_fixes >= 1";
     if (!(c.yaw_gain >= 0 && c.yaw_gain <= 1)) return "estimator yaw_gain must be in [0, 1]";
+    if (!(c.yaw_gate > 0)) return "estimator yaw_gate must be > 0";
     if (!(c.initial_position_sigma > 0) || !(c.initial_velocity_sigma > 0) ||
         !(c.initial_bias_sigma > 0))
         return "estimator initial sigmas must be > 0";
@@ -46,7 +50,9 @@ void Estimator::reset(double t, const Eigen::Vector3d& position, double yaw_offs
     est_.fixes_accepted = old.fixes_accepted;
     est_.fixes_rejected = old.fixes_rejected;
     est_.fixes_too_old = old.fixes_too_old;
-    rejects_in_row_ = 0;
+    est_.fixes_partial = old.fixes_partial;
+    est_.fixes_held = old.fixes_held;
+    held_.clear();
     publish();
 }
 
@@ -72,31 +78,22 @@ void Estimator::predict(const State& x, const Cov& p, double dt, const Eigen::Ve
     p_out = f * p * f.transpose() + qm;
 }
 
-bool Estimator::apply(const Measurement& m, State& x, Cov& p, bool gate) const {
-    int rows[3], n = 0;
-    for (int i = 0; i < 3; ++i)
-        if (m.axis[i]) rows[n++] = i;
+bool Estimator::apply(const Measurement& m, State& x, Cov& p, bool gate, double* d2) const {
+    const auto n = m.h.rows();
     if (n == 0) return true;
     Eigen::MatrixXd h = Eigen::MatrixXd::Zero(n, 9);
-    Eigen::VectorXd innov(n);
-    Eigen::MatrixXd r(n, n);
-    for (int a = 0; a < n; ++a) {
-        h(a, rows[a]) = 1.0;
-        innov(a) = m.z(rows[a]) - x(rows[a]);
-        for (int b = 0; b < n; ++b)
-            r(a, b) = m.r(rows[a], rows[b]);
-    }
-    const Eigen::MatrixXd s = h * p * h.transpose() + r;
+    h.leftCols<3>() = m.h;
+    const Eigen::VectorXd innov = m.z - m.h * x.head<3>();
+    const Eigen::MatrixXd s = h * p * h.transpose() + m.r;
     const Eigen::LDLT<Eigen::MatrixXd> ldlt(s);
     if (ldlt.info() != Eigen::Success) return false;
-    if (gate && config_.gate_chi2 > 0) {
-        const double d2 = innov.dot(ldlt.solve(innov));
-        if (d2 > config_.gate_chi2) return false;
-    }
+    const double dist = innov.dot(ldlt.solve(innov));
+    if (d2) *d2 = dist;
+    if (gate && config_.gate_chi2 > 0 && !(dist <= config_.gate_chi2)) return false;
     const Eigen::MatrixXd k = p * h.transpose() * ldlt.solve(Eigen::MatrixXd::Identity(n, n));
     x += k * innov;
     const Cov ikh = Cov::Identity() - k * h;
-    p = ikh * p * ikh.transpose() + k * r * k.transpose();  // Joseph form: stays symmetric PSD
+    p = ikh * p * ikh.transpose() + k * m.r * k.transpose();  // Joseph form: stays symmetric PSD
     return true;
 }
 
@@ -123,61 +120,199 @@ void Estimator::addImu(const sensors::ImuSample& imu) {
 void Estimator::addHeight(double z, double variance) {
     if (!std::isfinite(z) || !(variance > 0)) return;
     Measurement m;
-    m.z(2) = z;
-    m.r(2, 2) = variance;
-    m.axis[2] = true;
+    m.h = Eigen::MatrixXd::Zero(1, 3);
+    m.h(0, 2) = 1.0;
+    m.z = Eigen::VectorXd::Constant(1, z);
+    m.r = Eigen::MatrixXd::Constant(1, 1, variance);
     Entry& e = history_.back();
     if (apply(m, e.x, e.p, false)) e.meas.push_back(m);
     publish();
 }
 
-bool Estimator::addFix(const PositionFix& fix, std::string* why) {
-    auto refuse = [&](const char* text) {
+std::size_t Estimator::entryAt(double t) const {
+    std::size_t k = history_.size() - 1;
+    while (k > 0 && history_[k].t > t)
+        --k;
+    if (k + 1 < history_.size() && history_[k + 1].t - t < t - history_[k].t) ++k;
+    return k;
+}
+
+Estimator::Measurement Estimator::measurementOf(const PositionFix& fix, bool* partial) const {
+    // xy: eigen-directions of the covariance, σ floored; a degenerate fix keeps only the
+    // directions its geometry constrains.
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(
+        0.5 *
+        (fix.covariance.topLeftCorner<2, 2>() + fix.covariance.topLeftCorner<2, 2>().transpose()));
+    const double floor = config_.min_fix_sigma * config_.min_fix_sigma;
+    const double loose = config_.degenerate_sigma * config_.degenerate_sigma;
+    std::vector<int> keep;
+    for (int i = 0; i < 2; ++i)
+        if (!fix.degenerate || eig.eigenvalues()(i) <= loose) keep.push_back(i);
+    // Degenerate, but the covariance does not say which direction is loose: nothing in it can
+    // be trusted.
+    if (fix.degenerate && keep.size() == 2) keep.clear();
+    const bool use_z = fix.z.has_value() && !fix.degenerate;
+    const int n = static_cast<int>(keep.size()) + (use_z ? 1 : 0);
+    Measurement m;
+    m.h = Eigen::MatrixXd::Zero(n, 3);
+    m.z = Eigen::VectorXd::Zero(n);
+    m.r = Eigen::MatrixXd::Zero(n, n);
+    const Eigen::Vector2d xy(fix.x, fix.y);
+    int row = 0;
+    for (int i : keep) {
+        const Eigen::Vector2d u = eig.eigenvectors().col(i);
+        m.h.block<1, 2>(row, 0) = u.transpose();
+        m.z(row) = u.dot(xy);
+        m.r(row, row) = std::max(eig.eigenvalues()(i), floor);
+        ++row;
+    }
+    if (use_z) {
+        m.h(row, 2) = 1.0;
+        m.z(row) = *fix.z;
+        m.r(row, row) = std::max(fix.covariance(2, 2), floor);
+    }
+    if (partial) *partial = fix.degenerate && n > 0;
+    return m;
+}
+
+// Applies an already gated fix at history entry k and re-propagates to now.
+bool Estimator::useFix(const PositionFix& fix, const Measurement& m, std::size_t k) {
+    Entry& e = history_[k];
+    State x = e.x;
+    Cov p = e.p;
+    if (!apply(m, x, p, true, &est_.last_gate_d2)) return false;
+    e.meas.push_back(m);
+    e.x = x;
+    e.p = p;
+    if (fix.yaw && !fix.degenerate && std::isfinite(*fix.yaw)) {
+        const double offset = wrapAngle(*fix.yaw - e.imu_yaw);
+        const double d = wrapAngle(offset - yaw_offset_);
+        if (std::abs(d) <= config_.yaw_gate)
+            yaw_offset_ = wrapAngle(yaw_offset_ + config_.yaw_gain * d);
+    }
+    replayFrom(k + 1);
+    ++est_.fixes_accepted;
+    est_.last_fix_t = std::max(est_.last_fix_t, fix.t);
+    return true;
+}
+
+// Two held fixes agree when their xy innovations against the INS (the INS's own drift between
+// them is common to both) differ, along the directions the newer one constrains, by no more
+// than the gate allows for two such fixes.
+bool Estimator::consistent(const Held& older, const Held& newer) const {
+    const Eigen::Vector2d d = newer.innovation - older.innovation;
+    const Eigen::MatrixXd h = newer.m.h.leftCols<2>();
+    const Eigen::VectorXd dd = h * d;
+    const Eigen::MatrixXd s = 2.0 * newer.m.r;
+    const Eigen::LDLT<Eigen::MatrixXd> ldlt(s);
+    if (ldlt.info() != Eigen::Success) return false;
+    return dd.dot(ldlt.solve(dd)) <= std::max(config_.gate_chi2, 1.0);
+}
+
+bool Estimator::addFix(const PositionFix& fix, std::string* why, bool* partial) {
+    if (partial) *partial = false;
+    auto refuse = [&](const std::string& text) {
         if (why) *why = text;
         return false;
     };
     if (!std::isfinite(fix.x) || !std::isfinite(fix.y) || (fix.z && !std::isfinite(*fix.z)) ||
         !fix.covariance.allFinite())
         return refuse("fix has non-finite values");
-    if (fix.degenerate) {
+    if (!fix.matched) {
         ++est_.fixes_rejected;
-        return refuse("fix degenerate: coasting on the IMU");
+        return refuse(
+            "fix unmatched (the source could not localise the scan): coasting on the "
+            "IMU");
     }
     if (fix.t < history_.front().t - 1e-9) {
         ++est_.fixes_too_old;
         return refuse("fix older than the estimator's history");
     }
-    // Nearest history entry to the fix's validity time.
-    std::size_t k = history_.size() - 1;
-    while (k > 0 && history_[k].t > fix.t)
-        --k;
-    if (k + 1 < history_.size() && history_[k + 1].t - fix.t < fix.t - history_[k].t) ++k;
-    Measurement m;
-    m.z = Eigen::Vector3d(fix.x, fix.y, fix.z.value_or(0));
-    m.r = fix.covariance;
-    m.axis[0] = m.axis[1] = true;
-    m.axis[2] = fix.z.has_value();
-    Entry& e = history_[k];
-    State x = e.x;
-    Cov p = e.p;
-    const bool gate = rejects_in_row_ < config_.gate_max_rejects;
-    if (!apply(m, x, p, gate)) {
-        ++rejects_in_row_;
+    bool part = false;
+    const Measurement m = measurementOf(fix, &part);
+    if (m.h.rows() == 0) {
         ++est_.fixes_rejected;
-        return refuse("fix rejected by the innovation gate");
+        return refuse(
+            "fix degenerate and no direction constrained by its covariance: coasting on the IMU");
     }
-    rejects_in_row_ = 0;
-    e.meas.push_back(m);
-    e.x = x;
-    e.p = p;
-    if (fix.yaw) {
-        const double offset = wrapAngle(*fix.yaw - e.imu_yaw);
-        yaw_offset_ = wrapAngle(yaw_offset_ + config_.yaw_gain * wrapAngle(offset - yaw_offset_));
+    const std::size_t k = entryAt(fix.t);
+    const Entry& e = history_[k];
+    // The gate against the prediction at the fix's time.
+    double d2 = 0;
+    bool pass = false;
+    {
+        State x = e.x;
+        Cov p = e.p;
+        pass = apply(m, x, p, true, &d2);
+        est_.last_gate_d2 = d2;
     }
-    replayFrom(k + 1);
-    ++est_.fixes_accepted;
-    est_.last_fix_t = std::max(est_.last_fix_t, fix.t);
-    publish();
+    char buf[160];
+    const bool reacquiring = est_.last_fix_t >= 0 && config_.reacquire_fixes > 1 &&
+                             history_.back().t - est_.last_fix_t > config_.reacquire_after;
+    if (!reacquiring) {
+        held_.clear();
+        if (!pass || !useFix(fix, m, k)) {
+            ++est_.fixes_rejected;
+            std::snprintf(buf, sizeof buf,
+                          "fix rejected by the innovation gate (Mahalanobis² %.1f > %.1f)", d2,
+                          config_.gate_chi2);
+            return refuse(buf);
+        }
+        publish();
+    } else {
+        // Re-acquiring after an outage: every fix is held until reacquire_fixes consecutive
+        // ones agree with each other. If they all pass the gate they are applied. If they do not
+        // (the INS itself has drifted beyond its covariance, or was mis-initialised), agreeing
+        // fixes over at least reacquire_after are the evidence that the prediction is wrong: the
+        // position and velocity covariance is widened by the disagreement, then they are applied.
+        Held h{fix, m, Eigen::Vector2d(fix.x, fix.y) - e.x.head<2>(), pass};
+        if (!held_.empty() && !consistent(held_.back(), h)) held_.clear();
+        held_.push_back(std::move(h));
+        bool all_pass = true;
+        for (const auto& c : held_)
+            all_pass = all_pass && c.passed;
+        const double span = held_.back().fix.t - held_.front().fix.t;
+        const bool enough = static_cast<int>(held_.size()) >= config_.reacquire_fixes &&
+                            (all_pass || span >= config_.reacquire_after);
+        if (!enough) {
+            ++est_.fixes_held;
+            std::snprintf(buf, sizeof buf,
+                          "fix held: re-acquiring (%zu consistent, Mahalanobis² %.1f)",
+                          held_.size(), d2);
+            return refuse(buf);
+        }
+        std::vector<Held> confirmed;
+        confirmed.swap(held_);
+        if (!all_pass) {
+            // Widen P at the oldest held fix still in the history by what the fixes say.
+            std::size_t first = 0;
+            while (first < confirmed.size() && confirmed[first].fix.t < history_.front().t - 1e-9)
+                ++first;
+            if (first == confirmed.size()) return refuse("fix held: re-acquisition too old");
+            const Held& last = confirmed.back();
+            const Held& from = confirmed[first];
+            const std::size_t kf = entryAt(from.fix.t);
+            Entry& ef = history_[kf];
+            const Eigen::Vector2d nu = Eigen::Vector2d(from.fix.x, from.fix.y) - ef.x.head<2>();
+            const double dt = std::max(last.fix.t - from.fix.t, 0.05);
+            const Eigen::Vector2d dv = (last.innovation - from.innovation) / dt;
+            ef.p.block<2, 2>(0, 0) +=
+                nu * nu.transpose() * 4.0 + Eigen::Matrix2d::Identity() * 0.01;
+            ef.p.block<2, 2>(3, 3) +=
+                dv * dv.transpose() * 4.0 + Eigen::Matrix2d::Identity() * 0.01;
+            replayFrom(kf + 1);
+            ++est_.relocalisations;
+        }
+        bool any = false;
+        for (const auto& c : confirmed) {
+            if (c.fix.t < history_.front().t - 1e-9) continue;
+            any = useFix(c.fix, c.m, entryAt(c.fix.t)) || any;
+        }
+        publish();
+        if (!any) return refuse("fix rejected by the innovation gate while re-acquiring");
+    }
+    if (part) ++est_.fixes_partial;
+    if (partial) *partial = part;
     return true;
 }
 
@@ -191,7 +326,7 @@ void Estimator::replayFrom(std::size_t k) {
         e.x = e.x_pred;
         e.p = e.p_pred;
         for (const auto& m : e.meas)
-            apply(m, e.x, e.p, false);
+            apply(m, e.x, e.p, false);  // gated when they were added
     }
 }
 

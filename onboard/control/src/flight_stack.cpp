@@ -134,7 +134,14 @@ sensors::VehicleCommand FlightStack::update(const sensors::SensorFrame& frame,
     const Estimate& est = estimator_.estimate();
     const double roll = last_imu_ ? last_imu_->roll : 0.0;
     const double pitch = last_imu_ ? last_imu_->pitch : 0.0;
-    if (frame.sonar) height_.addSonar(*frame.sonar, roll, pitch, est.velocity.z());
+    if (frame.sonar) {
+        // The INS's height at the sample's time, once airborne (on the ground before take-off
+        // the estimator is still settling onto the sonar).
+        std::optional<double> ins_z;
+        if (airborne() && last_imu_)
+            ins_z = est.position.z() + est.velocity.z() * (frame.sonar->t - est.t);
+        height_.addSonar(*frame.sonar, roll, pitch, est.velocity.z(), ins_z);
+    }
     if (frame.baro) height_.addBaro(*frame.baro);
     const bool height_was_healthy = status_.height.healthy;
     const HeightSource source_before = status_.height.source;
@@ -154,15 +161,29 @@ sensors::VehicleCommand FlightStack::update(const sensors::SensorFrame& frame,
              std::string("height restored from ") + heightSourceName(status_.height.source));
     status_.failsafes.height_lost = !status_.height.healthy;
 
+    status_.fix_arrived = fix.has_value();
+    status_.fix_used = false;
     if (fix) {
         PositionFix f = *fix;
         if (!config_.use_fix_z) f.z.reset();
         std::string why;
-        const bool used = estimator_.addFix(f, &why);
-        if (!used && f.degenerate && !fix_degenerate_reported_ && airborne()) {
-            emit(EventLevel::Warning, "localisation error: INS only");
+        bool partial = false;
+        const bool used = estimator_.addFix(f, &why, &partial);
+        status_.fix_used = used;
+        status_.fix_note = used ? (partial ? "partial: degenerate direction dropped" : "") : why;
+        // Table 5.2 "Localisation Error": a fix that cannot be used (degenerate, unmatched, or
+        // disagreeing with the INS beyond the gate) → INS only. Announced once.
+        if (!used && !fix_degenerate_reported_ && airborne()) {
+            emit(EventLevel::Warning, "localisation error: INS only (" + why + ")");
             fix_degenerate_reported_ = true;
         }
+        if (used && partial && !partial_reported_ && airborne()) {
+            emit(EventLevel::Warning,
+                 "localisation degraded: degenerate geometry, updating only along the "
+                 "constrained direction");
+            partial_reported_ = true;
+        }
+        if (used && !partial) partial_reported_ = false;
         // Restored only after usable fixes for localisation_restore_time: a flapping source
         // (some scans matched, most not) stays one error, not a message per scan.
         if (!used) loc_good_since_.reset();

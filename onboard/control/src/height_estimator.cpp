@@ -8,8 +8,10 @@ std::optional<std::string> validate(const HeightConfig& c) {
     if (!(c.sonar_max_height > 0)) return "height sonar_max_height must be > 0";
     if (!(c.sonar_timeout > 0) || !(c.baro_timeout > 0)) return "height timeouts must be > 0";
     if (!(c.step_threshold > 0)) return "height step_threshold must be > 0";
-    if (!(c.edge_window > 0) || !(c.edge_threshold > 0) || !(c.edge_rate > 0))
-        return "height edge_window, edge_threshold and edge_rate must be > 0";
+    if (!(c.edge_window > 0) || !(c.edge_threshold > 0) || !(c.edge_rate > 0) ||
+        !(c.ins_edge_gate > 0) || !(c.sonar_half_cone >= 0 && c.sonar_half_cone < 1.0))
+        return "height edge_window, edge_threshold, edge_rate, ins_edge_gate must be > 0, "
+               "sonar_half_cone in [0, 1) rad";
     if (!(c.bias_time_constant > 0) || !(c.blend_time_constant > 0) ||
         !(c.baro_filter_time_constant > 0))
         return "height bias_time_constant, blend_time_constant, baro_filter_time_constant must be "
@@ -33,18 +35,31 @@ const char* heightSourceName(HeightSource s) {
 
 HeightEstimator::HeightEstimator(const HeightConfig& config) : config_(config) {}
 
-void HeightEstimator::addSonar(const sensors::SonarSample& s, double roll, double pitch,
-                               double vz) {
+void HeightEstimator::addSonar(const sensors::SonarSample& s, double roll, double pitch, double vz,
+                               std::optional<double> ins_z) {
     if (!std::isfinite(s.range) || s.range <= 0) {
         est_.above_ground = std::nan("");
         return;
     }
-    const double above = s.range * std::cos(roll) * std::cos(pitch);
+    const double tilt = std::acos(std::clamp(std::cos(roll) * std::cos(pitch), -1.0, 1.0));
+    const double above = s.range * std::cos(std::max(0.0, tilt - config_.sonar_half_cone));
     const double gap = last_sonar_t_ ? s.t - *last_sonar_t_ : 1e9;
     if (last_above_ground_ && gap <= config_.sonar_timeout) {
         // Step filter: a change the vertical speed cannot explain is an edge below the vehicle.
         const double change = above - *last_above_ground_;
-        if (std::abs(change) > config_.step_threshold + std::abs(vz) * gap) {
+        // Against the INS: what the sonar height should read now is the predicted height less
+        // the hand-over blend still in the output (output = sonar height + blend offset).
+        const bool ins_ref = ins_z && std::isfinite(*ins_z) && has_output_ &&
+                             active_ == HeightSource::Sonar && !est_.ramp;
+        const double ins_innov =
+            ins_ref ? above + est_.floor_offset - (*ins_z - blend_offset_) : 0.0;
+        if (ins_ref && std::abs(ins_innov) > config_.ins_edge_gate) {
+            est_.floor_offset -= ins_innov;
+            if (s.t - last_ins_edge_t_ > 1.0) ++est_.steps;  // one jumpy edge, one step
+            last_ins_edge_t_ = s.t;
+            edge_window_.clear();
+            edge_active_ = false;
+        } else if (!ins_ref && std::abs(change) > config_.step_threshold + std::abs(vz) * gap) {
             est_.floor_offset -= change;  // the surface below rose by -change
             ++est_.steps;
             edge_window_.clear();

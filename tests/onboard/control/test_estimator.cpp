@@ -15,10 +15,12 @@ struct Truth {
     double x, v, a;
 };
 
-// A stop-and-go trajectory: accelerate, cruise, brake, repeat (period 8 s).
+// A stop-and-go trajectory: accelerate, cruise, brake, repeat (period 8 s). It starts at rest,
+// as Estimator::reset() assumes (a filter told "at rest, σv 5 cm/s" while moving at 1.2 m/s
+// rightly rejects the first fixes and has to re-acquire).
 Truth truthAt(double t) {
     const double w = 2 * 3.141592653589793 / 8.0;
-    return {1.5 * std::sin(w * t), 1.5 * w * std::cos(w * t), -1.5 * w * w * std::sin(w * t)};
+    return {1.5 * (1 - std::cos(w * t)), 1.5 * w * std::sin(w * t), 1.5 * w * w * std::cos(w * t)};
 }
 
 // Flies `seconds`; fixes valid at t − delay arrive at t (every 0.05 s). `rewind`=false stamps the
@@ -117,6 +119,10 @@ TEST(Estimator, CoastsOnTheImuWhenFixesAreDegenerate) {
     EXPECT_NE(why.find("degenerate"), std::string::npos);
     EXPECT_TRUE(est.estimate().coasting);
     EXPECT_GT(est.estimate().covariance(0, 0), 10 * var_before);
+    // After 2 s without a usable fix the first good ones are held until three agree.
+    EXPECT_FALSE(est.addFix(fix(2.96, false), &why));
+    EXPECT_NE(why.find("held"), std::string::npos);
+    EXPECT_FALSE(est.addFix(fix(2.98, false)));
     EXPECT_TRUE(est.addFix(fix(3.0, false)));
     EXPECT_FALSE(est.estimate().coasting);
 }

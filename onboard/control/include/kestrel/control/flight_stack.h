@@ -113,6 +113,11 @@ struct FlightStatus {
     VerticalGuardResult vertical;
     Failsafes failsafes;
     sensors::VehicleCommand command;
+    // The localisation fix handed to this update(): whether it came, whether the estimator used
+    // it (fully or along its constrained directions), and why not / "partial: …".
+    bool fix_arrived = false;
+    bool fix_used = false;
+    std::string fix_note;
 };
 
 class FlightStack {
@@ -176,7 +181,8 @@ class FlightStack {
     std::optional<double> touchdown_since_;
     sensors::VehicleCommand last_cmd_;
     double last_cmd_t_ = -1e9;
-    bool fix_degenerate_reported_ = false;
+    bool fix_degenerate_reported_ = false;  // "localisation error" announced, not yet restored
+    bool partial_reported_ = false;
     std::optional<double> loc_good_since_;  // usable fixes since, while an error is reported
 };
 

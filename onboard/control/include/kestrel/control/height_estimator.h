@@ -7,7 +7,10 @@
 //   holds above_ground  m, centre above whatever is below (raw tilt-corrected sonar; NaN without
 //   lock)
 // Algorithm, per sample:
-//  1. Sonar (10 Hz): slant range × cos(roll)·cos(pitch) = centre above the surface below. A jump
+//  1. Sonar (10 Hz): the first echo comes from the nearest point in the cone, which over a level
+//     floor is straight below while the tilt is within the half-cone angle: range ×
+//     cos(max(0, tilt − sonar_half_cone)) = centre above the surface below (a plain cos(tilt)
+//     would read 1.5–6 cm low at 3 m in the 0.1–0.2 rad tilts of a gust). A jump
 //     of more than step_threshold between consecutive valid samples (beyond what the vertical
 //     speed explains) is an object edge, not a climb: the floor offset absorbs it (Figure 6.3),
 //     so overflying a box does not move the vehicle. sonar_height = above_ground + floor_offset.
@@ -18,6 +21,14 @@
 //     change; until the change slows below edge_rate, each further sample's change beyond the
 //     baro is absorbed too, so no remainder is left. The estimator's vz cannot tell the two
 //     apart there — it follows the sonar.
+//     With the INS (ins_z: the estimator's predicted centre height at the sample's time, passed
+//     while airborne) the step test is sharper: while the sonar is the source, a sample whose
+//     sonar height disagrees with the INS prediction by more than ins_edge_gate is an edge and
+//     the floor offset absorbs the whole disagreement — so an edge the cone sweeps over jumpily
+//     (mixed returns: 3.0, 2.55, 2.23, 1.96, 2.28, 1.64 m… over a 2 m ledge) is followed sample by
+//     sample against the vehicle's own motion, not against the previous sample or the noisy baro.
+//     The INS is independent of the sonar only over a sample interval (the estimator fuses the
+//     height), which is all this needs; sub-gate changes still go through the baro window below.
 //     When the lock comes back after a gap, the old offset is kept if the baro-based height
 //     agrees with it within a step (same floor), else re-seated from the baro (something else
 //     is below now).
@@ -53,6 +64,9 @@ struct HeightConfig {
     double edge_window = 0.6;       // s, window of the gradual-edge check against the baro
     double edge_threshold = 0.3;    // m, sonar change the baro does not show over that window
     double edge_rate = 0.5;  // m/s, inside an edge: a faster change beyond the baro is the edge
+    double ins_edge_gate = 0.06;  // m, sonar height vs the INS prediction beyond this → an edge
+                                  // (≈4σ of the sonar's 1 cm noise + 1 cm resolution)
+    double sonar_half_cone = 0.175;          // rad, half the sonar's beam angle (20° cone)
     double bias_time_constant = 3.0;         // s, baro bias tracking
     double baro_filter_time_constant = 0.3;  // s, low-pass of the baro samples
     double baro_zero_height = 0.30;        // m, world z where the baro reads 0 (centre at take-off)
@@ -86,8 +100,10 @@ class HeightEstimator {
     explicit HeightEstimator(const HeightConfig& config = {});
 
     // roll/pitch (rad) for the tilt correction; vz (m/s) from the estimator, used to tell a climb
-    // from an edge.
-    void addSonar(const sensors::SonarSample& s, double roll, double pitch, double vz = 0);
+    // from an edge; ins_z (m, world): the estimator's predicted centre height at s.t, or nullopt
+    // when the estimator has not converged on the height yet (on the ground before take-off).
+    void addSonar(const sensors::SonarSample& s, double roll, double pitch, double vz = 0,
+                  std::optional<double> ins_z = std::nullopt);
     void addBaro(const sensors::BaroSample& b);
     // Re-evaluates timeouts and the blend at t and returns the estimate.
     HeightEstimate update(double t);
@@ -118,7 +134,8 @@ class HeightEstimator {
     double last_update_t_ = 0;
     std::deque<Trend> trend_;
     std::deque<EdgeSample> edge_window_;
-    bool edge_active_ = false;  // a gradual edge is being absorbed
+    bool edge_active_ = false;       // a gradual edge is being absorbed
+    double last_ins_edge_t_ = -1e9;  // s, last INS-gated absorption (one edge = one step count)
     std::optional<double> ramp_since_;
 };
 

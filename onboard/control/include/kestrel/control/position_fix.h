@@ -4,8 +4,10 @@
 //
 // Frames: world (samples.h). t is the time the fix is VALID at (the scan's time), not the time it
 // arrived: the estimator compensates the delay. covariance: rows/cols x, y, z in m² (the z row
-// and column are ignored when z is absent). degenerate: the source reports a localisation error
-// or a degenerate geometry (corridor, featureless hall): the estimator coasts on the IMU.
+// and column are ignored when z is absent). degenerate: the geometry leaves a direction
+// unconstrained (corridor, featureless hall): the estimator uses only the directions the
+// covariance constrains (estimator.h). matched = false: the source could not localise this
+// scan at all (its pose is only its own prediction): not used.
 #pragma once
 
 #include <Eigen/Core>
@@ -21,6 +23,7 @@ struct PositionFix {
     Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity() * 0.01;  // m²
     double yaw_variance = 0.001;                                      // rad²
     bool degenerate = false;
+    bool matched = true;
 };
 
 }  // namespace kestrel::control
