@@ -171,10 +171,15 @@ class Client:
 
     def close(self, abort=False):
         try:
-            if abort:  # a link that dies: RST, no QUIT, no FIN handshake
-                self.sock.setsockopt(socket.SOL_SOCKET, socket.SO_LINGER, b"\x01\x00\x00\x00"
-                                     b"\x00\x00\x00\x00")
-            self.sock.close()
+            if abort:
+                # A link that dies: RST, no QUIT, no FIN. The fd is closed at once (detach):
+                # socket.close() would wait for the reader's makefile() to let go of it.
+                self.sock.setsockopt(socket.SOL_SOCKET, socket.SO_LINGER,
+                                     b"\x01\x00\x00\x00\x00\x00\x00\x00")
+                os.close(self.sock.detach())
+            else:
+                self.sock.shutdown(socket.SHUT_RDWR)
+                self.sock.close()
         except OSError:
             pass
         self.thread.join(timeout=5)
@@ -694,15 +699,25 @@ def gamepad_run(opts, geofence):
             dt = float(held[0]["t"]) - run.fault_t
             run.check(dt <= 0.2 + 0.15, f"held {dt:.2f} s after the last VEL (timeout 0.2 s)")
             run.notes.append(f"hold {dt:.2f} s after the last VEL (TEL resolution ~0.1 s)")
-        sim_wait(pilot, 2.0)
-        before = pilot.last_tel()
-        sim_wait(pilot, 1.0)
+        sim_wait(pilot, 5.0)
         tel = pilot.last_tel()
-        drift = ((float(tel["gt_x"]) - float(before["gt_x"])) ** 2 +
-                 (float(tel["gt_y"]) - float(before["gt_y"])) ** 2) ** 0.5
-        run.check(drift < 0.1, f"still moving: {drift:.2f} m in 1 s, 2 s after the unplug")
-        run.notes.append(f"moved {drift:.2f} m (true) from 2 to 3 s after the unplug")
-        run.check(tel.get("mode") == "hold", f"mode={tel.get('mode')} 3 s after the unplug")
+        # How far the vehicle went after the last VEL, and whether it has stopped 5 s later:
+        # the stale VEL continued would be 2 m in 5 s. The hold brakes on the planner's ramp.
+        with pilot.lock:
+            after = [t for t in pilot.tel if float(t["t"]) >= run.fault_t]
+        p0 = (float(after[0]["gt_x"]), float(after[0]["gt_y"]))
+        dist = [((float(t["gt_x"]) - p0[0]) ** 2 + (float(t["gt_y"]) - p0[1]) ** 2) ** 0.5
+                for t in after]
+        far = max(dist)
+        stop_t = next((float(t["t"]) - run.fault_t for t, d_ in zip(after, dist)
+                       if d_ >= far - 0.02), None)
+        run.check(far < 1.0, f"went {far:.2f} m after the last VEL (the stale command: 2 m)")
+        last = [t for t in after if float(t["t"]) >= float(tel["t"]) - 0.5]
+        moved = ((float(last[-1]["gt_x"]) - float(last[0]["gt_x"])) ** 2 +
+                 (float(last[-1]["gt_y"]) - float(last[0]["gt_y"])) ** 2) ** 0.5
+        run.check(moved < 0.05, f"still moving 5 s after the last VEL ({moved:.2f} m in 0.5 s)")
+        run.notes.append(f"braked over {far:.2f} m, stopped {stop_t:.1f} s after the last VEL")
+        run.check(tel.get("mode") == "hold", f"mode={tel.get('mode')} 5 s after the unplug")
     except RuntimeError as e:
         run.check(False, str(e))
     finally:

@@ -30,6 +30,24 @@ if(TARGET kestrel-tool)
     add_dependencies(test_integration_blackbox kestrel-tool)  # the export of each flight's log
 endif()
 
+# The fault campaign's short subset (scripts/fault-campaign.py --quick): each run a fresh daemon
+# (gamepad-unplug at --speed 1) flying TAKEOFF + the mission's first leg with one fault mid-GOTO,
+# checking the documented response, no collision, the geofence and the black box (log-info).
+# 5-15 s each.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(_fault_campaign_tool)
+if(TARGET kestrel-tool)
+    set(_fault_campaign_tool --tool $<TARGET_FILE:kestrel-tool>)
+endif()
+foreach(run sonar-timeout lidar-timeout link-drop gamepad-unplug)
+    add_test(NAME integration_fault_campaign.${run}
+             COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/fault-campaign.py
+                     --onboard $<TARGET_FILE:kestrel-onboard> ${_fault_campaign_tool}
+                     --quick --only ${run} --link-loss-land 3)
+    kestrel_test_timeout(integration_fault_campaign.${run} 60)
+    set_tests_properties(integration_fault_campaign.${run} PROPERTIES LABELS integration)
+endforeach()
+
 # Transport security in the real daemon: non-loopback plain refused, RLLC over TLS with the
 # generated certificate, key rotation by SIGHUP. ≈ 3 s.
 kestrel_add_gtest(test_integration_transport
