@@ -570,6 +570,9 @@ TEST_F(BlackboxFlight, TwoFlightsInOneRunGiveTwoLogsThatEachDownloadOpenAndExpor
         if (e.kind == "state" && e.name == "flight_state") states += e.detail + "; ";
     EXPECT_NE(states.find("landed -> takeoff"), std::string::npos) << states;
     EXPECT_NE(states.find("-> landed"), std::string::npos) << states;
+    for (const auto& e : opened[1]->read<bb::EventRecord>())
+        if (e.kind == "blackbox" && e.name == "log_start")
+            std::printf("cut in the daemon: %s\n", e.detail.c_str());
     int ends = 0;
     for (const auto& e : opened[0]->read<bb::EventRecord>())
         if (e.kind == "flight" && e.name == "log_end") ++ends;

@@ -307,6 +307,7 @@ void Recorder::run() {
 
 bool Recorder::cutOver(const CutRequest& cut, std::string* error) {
     namespace fs = std::filesystem;
+    const auto began = std::chrono::steady_clock::now();
     // The old log: what is pending, its end marker, closed.
     if (!writer_->close(cut.end_t)) {
         *error = writer_->lastError();
@@ -337,10 +338,20 @@ bool Recorder::cutOver(const CutRequest& cut, std::string* error) {
     }
     std::error_code ec;
     const auto size = fs::file_size(format::walPath(next), ec);
-    std::lock_guard lock(mutex_);
-    path_ = next;  // with its committed size, together (active())
-    committed_wal_bytes_.store(ec ? 0 : size, std::memory_order_release);
-    return true;
+    {
+        std::lock_guard lock(mutex_);
+        path_ = next;  // with its committed size, together (active())
+        committed_wal_bytes_.store(ec ? 0 : size, std::memory_order_release);
+    }
+    // The new log says where it comes from and what the cut cost (writer thread only).
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - began).count();
+    char detail[160];
+    std::snprintf(detail, sizeof detail,
+                  "log %lld of this run; closing the previous log and creating this one took "
+                  "%.1f ms on the writer thread",
+                  static_cast<long long>(cut.header.log_index), ms);
+    return writer_->append(format::EventRecord{0, "blackbox", "log_start", detail});
 }
 
 void Recorder::record(const sensors::SensorFrame& f) {

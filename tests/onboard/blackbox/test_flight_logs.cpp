@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <functional>
 #include <thread>
@@ -189,6 +190,20 @@ TEST(BlackboxFlightLogs, TwoFlightsGiveTwoLogsEachFromTZeroWithNothingLost) {
     EXPECT_NEAR(ea[1].t, 8.0, 1e-6);
     EXPECT_EQ(ea[2].name, "log_end");
     EXPECT_NEAR(ea[2].t, 10.0, 1e-6);
+    // The recorder's note at the start of the second log: the cut's cost.
+    bool noted = false;
+    for (const auto& e : b->read<bb::EventRecord>())
+        if (e.kind == "blackbox" && e.name == "log_start") {
+            noted = true;
+            EXPECT_EQ(e.t, 0.0);
+            EXPECT_EQ(e.detail.rfind("log 2 of this run; closing the previous log and creating "
+                                     "this one took ",
+                                     0),
+                      0u)
+                << e.detail;
+            std::printf("cut: %s\n", e.detail.c_str());
+        }
+    EXPECT_TRUE(noted);
     ASSERT_EQ(eb.size(), 2u);  // the second flight's log ended with the recorder
     EXPECT_EQ(eb[0].name, "takeoff");
     EXPECT_NEAR(eb[0].t, 1.5, 1e-6);  // 1.5 s of pre-flight after the first log closed
