@@ -35,6 +35,7 @@ add_library(kestrel_station_core STATIC
     src/stick_shaping.cpp
     src/tcp_link.cpp
     src/telemetry_panel.cpp
+    src/tool_job.cpp
     src/translations.cpp
     include/kestrel/station/backoff.h
     include/kestrel/station/beam_projection.h
@@ -69,6 +70,7 @@ add_library(kestrel_station_core STATIC
     include/kestrel/station/stick_shaping.h
     include/kestrel/station/tcp_link.h
     include/kestrel/station/telemetry_panel.h
+    include/kestrel/station/tool_job.h
     include/kestrel/station/translations.h
 )
 add_library(kestrel::station_core ALIAS kestrel_station_core)

@@ -30,6 +30,17 @@ double medianOf(std::vector<double> v) {
     return *mid;
 }
 
+// Nearest-rank percentile (q in (0, 1]): the smallest value with at least q of the values at or
+// below it. NaN when empty.
+double percentileOf(std::vector<double> v, double q) {
+    if (v.empty()) return kNaN;
+    const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size())));
+    const auto k =
+        v.begin() + static_cast<std::ptrdiff_t>(std::clamp<std::size_t>(rank, 1, v.size()) - 1);
+    std::nth_element(v.begin(), k, v.end());
+    return *k;
+}
+
 // Index of the last sample with t ≤ `t` (0 when t precedes all). Series sorted by t.
 template <class S>
 std::size_t lastAtOrBefore(const std::vector<S>& series, double t) {
@@ -144,11 +155,12 @@ std::optional<FlightAnalysis> analyseFlightLog(const std::string& path,
     if (!n) s.max_drift_m = kNaN;
 
     // SLAM fixes, their spacing, their accuracy against the truth, raw velocity.
-    std::vector<double> intervals;
+    std::vector<double> intervals, updates;
     double fix_sq = 0;
     for (std::size_t i = 0; i < fixes.size(); ++i) {
         const auto& f = fixes[i];
-        FixSample fs{f.t, {f.x, f.y, f.z}, f.yaw, 0, f.rms, f.inliers, f.degenerate};
+        FixSample fs{f.t, {f.x, f.y, f.z}, f.yaw, 0, f.rms, f.inliers, f.degenerate, f.update_ms};
+        if (std::isfinite(f.update_ms)) updates.push_back(f.update_ms);
         if (i > 0) {
             fs.interval_s = f.t - fixes[i - 1].t;
             intervals.push_back(fs.interval_s * 1e3);
@@ -163,6 +175,9 @@ std::optional<FlightAnalysis> analyseFlightLog(const std::string& path,
     }
     s.slam_fixes = fixes.size();
     s.slam_fix_interval_median_ms = medianOf(intervals);
+    s.slam_update_recorded = updates.size();
+    s.slam_update_median_ms = medianOf(updates);
+    s.slam_update_p99_ms = percentileOf(updates, 0.99);
     s.slam_ate_rmse_m = s.has_truth && !fixes.empty()
                             ? std::sqrt(fix_sq / static_cast<double>(fixes.size()))
                             : kNaN;

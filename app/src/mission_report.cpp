@@ -378,15 +378,20 @@ FigureBuilder deviationFigure(const FlightAnalysis& a) {
 
 FigureBuilder slamFigure(const FlightAnalysis& a) {
     return [&a](QGraphicsScene& scene, const QSizeF& size) -> Underlay {
+        // The update time per fix (black-box format 2) when the log has it; older logs did not
+        // record it, which the title says, and only the time between fixes is drawn.
+        const bool recorded = a.summary.slam_update_recorded > 0;
         QChart* top = newChart(
-            QStringLiteral("Time between SLAM fixes (ms) — the log does not record processing "
-                           "time per fix"));
+            recorded ? QStringLiteral("SLAM update time per fix and time between fixes (ms)")
+                     : QStringLiteral("Time between SLAM fixes (ms) — SLAM update time per fix: "
+                                      "not recorded in this log"));
         QChart* bottom =
             newChart(QStringLiteral("SLAM match residual (RMS, mm) and degenerate fixes"));
         Range t, iv, rms;
         for (const FixSample& f : a.fixes) {
             t.add(f.t);
             if (f.interval_s > 0) iv.add(f.interval_s * 1e3);
+            if (std::isfinite(f.update_ms)) iv.add(f.update_ms);
             rms.add(f.rms * 1e3);
         }
         if (!t.valid()) t.add(0), iv.add(0), rms.add(0);
@@ -402,6 +407,20 @@ FigureBuilder slamFigure(const FlightAnalysis& a) {
         addDecimated(s1, a.fixes,
                      [](const FixSample& f) { return QPointF(f.t, f.interval_s * 1e3); });
         attach(top, s1, ax1, ay1);
+        if (recorded) {
+            auto* s3 = new QScatterSeries;
+            s3->setName(QStringLiteral("update time (median %1, p99 %2)")
+                            .arg(a.summary.slam_update_median_ms, 0, 'f', 1)
+                            .arg(a.summary.slam_update_p99_ms, 0, 'f', 1));
+            s3->setMarkerSize(4.0);
+            s3->setColor(QColor(220, 120, 0));
+            s3->setBorderColor(QColor(220, 120, 0));
+            const std::size_t step = std::max<std::size_t>(1, a.fixes.size() / 4000);
+            for (std::size_t i = 0; i < a.fixes.size(); i += step)
+                if (std::isfinite(a.fixes[i].update_ms))
+                    s3->append(a.fixes[i].t, a.fixes[i].update_ms);
+            attach(top, s3, ax1, ay1);
+        }
         auto* ax2 = axis(QStringLiteral("t (s)"), t.lo, t.hi);
         auto* ay2 = axis(QStringLiteral("mm"), 0, std::max(rms.hi, 1.0) * 1.1);
         bottom->addAxis(ax2, Qt::AlignBottom);
@@ -492,6 +511,11 @@ QString summaryText(const FlightAnalysis& a) {
     o << "SLAM: " << s.slam_fixes << " fixes (" << s.slam_degenerate << " degenerate), " << s.scans
       << " scans, median time between fixes " << num(s.slam_fix_interval_median_ms, 1)
       << " ms, ATE RMSE " << num(s.slam_ate_rmse_m, 3) << " m\n";
+    if (s.slam_update_recorded > 0)
+        o << "SLAM update time per fix: median " << num(s.slam_update_median_ms, 2) << " ms, p99 "
+          << num(s.slam_update_p99_ms, 2) << " ms (" << s.slam_update_recorded << " fixes)\n";
+    else
+        o << "SLAM update time per fix: not recorded in this log\n";
     o << "collision: " << (s.collided ? "yes" : "no")
       << ", battery at end: " << num(s.battery_end_percent, 1) << " %\n";
     o << "failsafes: " << (s.failsafes.empty() ? QStringLiteral("none") : QString());
@@ -531,6 +555,9 @@ QByteArray summaryJson(const FlightAnalysis& a) {
     o[QStringLiteral("slam_fixes")] = static_cast<qint64>(s.slam_fixes);
     o[QStringLiteral("slam_degenerate")] = static_cast<qint64>(s.slam_degenerate);
     o[QStringLiteral("slam_fix_interval_median_ms")] = numOrNull(s.slam_fix_interval_median_ms);
+    o[QStringLiteral("slam_update_recorded")] = static_cast<qint64>(s.slam_update_recorded);
+    o[QStringLiteral("slam_update_median_ms")] = numOrNull(s.slam_update_median_ms);
+    o[QStringLiteral("slam_update_p99_ms")] = numOrNull(s.slam_update_p99_ms);
     o[QStringLiteral("scans")] = static_cast<qint64>(s.scans);
     o[QStringLiteral("collided")] = s.collided;
     o[QStringLiteral("battery_end_percent")] = numOrNull(s.battery_end_percent);

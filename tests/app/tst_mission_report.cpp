@@ -27,7 +27,8 @@ namespace {
 // A 20 s flight: armed 1–19 s, setpoint (0, 0, 1), truth and estimate 0.1 m off in +x, SLAM
 // fixes (0.13, 0.04) off the truth by 0.05 m, every 10th degenerate, a dose peak of 50 µSv/h at
 // t = 10 s, one scan at t = 5 s with a 2 m return straight ahead, a repeated failsafe.
-QString writeLog(const QString& dir, bool with_dose = true) {
+// with_update_ms: the fixes carry their SLAM update time (format 2): fix i took 2 + 0.5·i ms.
+QString writeLog(const QString& dir, bool with_dose = true, bool with_update_ms = false) {
     const QString path = dir + QStringLiteral("/flight.kbb");
     bb::FlightHeader h;
     h.start_wall_time = "2026-12-14T10:00:00.000Z";
@@ -50,6 +51,7 @@ QString writeLog(const QString& dir, bool with_dose = true) {
             bb::SlamFixRecord f;
             f.t = t, f.x = 0.13, f.y = 0.04, f.z = 1, f.rms = 0.02, f.inliers = 300;
             f.degenerate = (k / 25) % 10 == 0;
+            if (with_update_ms) f.update_ms = 2.0 + 0.5 * (k / 25);
             w->append(f);
         }
         if (with_dose && k % 10 == 0) w->append(bb::DoseRecord{t, k == 1000 ? 50.0 : 1.0});
@@ -166,7 +168,39 @@ class TestMissionReport : public QObject {
         QVERIFY(writeMissionReport(*a, dir.path() + QStringLiteral("/r"),
                                    ReportOptions{QSize(400, 300)}, &written, nullptr));
         QVERIFY(!QFile::exists(dir.path() + QStringLiteral("/r/radiation.png")));
-        QVERIFY(summaryText(*a).contains(QStringLiteral("not recorded")));
+        QVERIFY(summaryText(*a).contains(QStringLiteral("dose rate: not recorded")));
+    }
+
+    void slamUpdateTimeIsSummarisedOrSaidNotRecorded() {
+        QTemporaryDir dir;
+        // 81 fixes taking 2.0, 2.5, …, 42.0 ms: median 22.0, nearest-rank p99 (81st) 42.0.
+        const auto a =
+            analyseFlightLog(writeLog(dir.path(), true, true).toStdString(), {}, nullptr);
+        QVERIFY(a);
+        QCOMPARE(a->summary.slam_update_recorded, std::size_t(81));
+        QCOMPARE(a->summary.slam_update_median_ms, 22.0);
+        QCOMPARE(a->summary.slam_update_p99_ms, 42.0);
+        QCOMPARE(a->fixes[3].update_ms, 3.5);
+        QVERIFY2(summaryText(*a).contains(
+                     QStringLiteral("SLAM update time per fix: median 22.00 ms, p99 42.00 ms")),
+                 qPrintable(summaryText(*a)));
+        const QJsonObject o = QJsonDocument::fromJson(summaryJson(*a)).object();
+        QCOMPARE(o.value(QStringLiteral("slam_update_p99_ms")).toDouble(), 42.0);
+        QStringList written;
+        QVERIFY(writeMissionReport(*a, dir.path() + QStringLiteral("/r"),
+                                   ReportOptions{QSize(400, 300)}, &written, nullptr));
+        QVERIFY(QFileInfo(dir.path() + QStringLiteral("/r/slam.png")).size() > 0);
+
+        // Without the column (an older log's fixes read NaN): said, not invented.
+        QTemporaryDir dir2;
+        const auto old = analyseFlightLog(writeLog(dir2.path()).toStdString(), {}, nullptr);
+        QVERIFY(old);
+        QCOMPARE(old->summary.slam_update_recorded, std::size_t(0));
+        QVERIFY(std::isnan(old->summary.slam_update_median_ms));
+        QVERIFY(summaryText(*old).contains(
+            QStringLiteral("SLAM update time per fix: not recorded in this log")));
+        const QJsonObject o2 = QJsonDocument::fromJson(summaryJson(*old)).object();
+        QVERIFY(o2.value(QStringLiteral("slam_update_median_ms")).isNull());
     }
 
     void aCutLogIsReportedUpToTheCut() {

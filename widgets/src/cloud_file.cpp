@@ -36,7 +36,8 @@ std::optional<CloudFormat> cloudFormatForPath(const std::string& path) {
     const std::string ext = lower(std::filesystem::path(path).extension().string());
     if (ext == ".ply") return CloudFormat::Ply;
     if (ext == ".pcd") return CloudFormat::Pcd;
-    if (ext == ".csv" || ext == ".xyz") return CloudFormat::Csv;
+    if (ext == ".csv") return CloudFormat::Csv;
+    if (ext == ".xyz") return CloudFormat::Xyz;
     return std::nullopt;
 }
 
@@ -61,12 +62,15 @@ bool writeCloud(const std::string& path, CloudFormat format,
                     << points.size() << "\nDATA binary\n";
                 writeFloats(out, points);
                 break;
-            case CloudFormat::Csv: {
-                out << "x,y,z\n";
+            case CloudFormat::Csv:
+            case CloudFormat::Xyz: {
+                const bool csv = format == CloudFormat::Csv;
+                if (csv) out << "x,y,z\n";
                 char line[96];
                 for (const auto& p : points) {
-                    const int n =
-                        std::snprintf(line, sizeof line, "%.9g,%.9g,%.9g\n", p[0], p[1], p[2]);
+                    const int n = std::snprintf(line, sizeof line,
+                                                csv ? "%.9g,%.9g,%.9g\n" : "%.9g %.9g %.9g\n", p[0],
+                                                p[1], p[2]);
                     out.write(line, n);
                 }
                 break;
@@ -245,6 +249,7 @@ std::optional<std::vector<std::array<float, 3>>> readCloud(const std::string& pa
         case CloudFormat::Pcd:
             return readPcd(in, path, error);
         case CloudFormat::Csv:
+        case CloudFormat::Xyz:
             return readCsv(in, path, error);
     }
     return std::nullopt;

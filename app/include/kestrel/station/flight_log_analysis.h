@@ -43,6 +43,8 @@ struct FixSample {
     double rms = 0;         // m
     long long inliers = 0;
     bool degenerate = false;
+    double update_ms = 0;  // SLAM processing time of the fix's scan; NaN when not recorded
+                           // (logs before black-box format 2)
 };
 
 struct VelocitySample {
@@ -83,6 +85,10 @@ struct FlightSummary {
     double max_drift_m = 0;
     double slam_ate_rmse_m = 0;  // NaN without truth
     double slam_fix_interval_median_ms = 0;
+    // SLAM update time per fix (slam_fix.update_ms, black-box format 2): over the fixes that
+    // recorded it; NaN (and 0 recorded) for older logs. p99 = nearest-rank 99th percentile.
+    std::size_t slam_update_recorded = 0;
+    double slam_update_median_ms = 0, slam_update_p99_ms = 0;
     std::size_t slam_fixes = 0, slam_degenerate = 0;
     std::size_t scans = 0;
     bool collided = false;

@@ -5,16 +5,26 @@
 // the pick / measure readout, and the map's export as PLY, PCD or XYZ CSV (cloud_file.h).
 // Open cloud… shows a cloud file (e.g. a post-processed or `kestrel-tool diff` result; PLY, PCD
 // or XYZ CSV) in a second view next to the live map.
+// Open flight log… shows a black-box log's flight there instead (issue 8 §2, §4): the cloud
+// re-projected from its recorded scans (flight_log_analysis.h), its path, and — when the dosimeter
+// flew — its dose samples, so both views can be coloured by dose rate (legend under the views;
+// the hottest spots listed). Post-process… runs the dense post-processing of that log
+// (`kestrel-tool postprocess --progress` in a ToolJob, tool_job.h) with a progress bar and a
+// Cancel button; the dense cloud then replaces the log's cloud in the second view (path and dose
+// kept) and Export opened cloud… writes it as PLY, PCD or XYZ CSV.
 // The window and its menu retranslate themselves on a language change. GUI thread only.
 #pragma once
 
 #include <QString>
 #include <QWidget>
+#include <memory>
 
 #include "kestrel/station/link.h"
 
 class QAction;
 class QCheckBox;
+class QProgressBar;
+class QTemporaryDir;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
@@ -23,17 +33,20 @@ class QPushButton;
 
 namespace kestrel::widgets {
 class CloudView;
+class ColourLegend;
 struct Measurement;
 }  // namespace kestrel::widgets
 
 namespace kestrel::station {
 
 class InspectorFeed;
+class ToolJob;
 
 class InspectorWindow : public QWidget {
     Q_OBJECT
   public:
     explicit InspectorWindow(Link& link, QWidget* parent = nullptr);
+    ~InspectorWindow() override;  // a running job's child is killed
 
     widgets::CloudView* view() const { return view_; }
     InspectorFeed* feed() const { return feed_; }
@@ -50,6 +63,34 @@ class InspectorWindow : public QWidget {
     // "FILE: reason") otherwise, leaving the view as it was.
     bool openCloud(const QString& path, QString* error);
     widgets::CloudView* fileView() const { return file_view_; }
+    // Writes the second view's points (an opened cloud, a log's cloud or the post-processed one),
+    // like exportMap().
+    bool exportOpenedCloud(const QString& path, QString* error) const;
+
+    // Analyses the black-box log and shows its flight in the second view (see above); false with
+    // *error (the analysis's reason) otherwise, leaving the view as it was.
+    bool openFlightLog(const QString& path, QString* error);
+    QString flightLogPath() const { return log_path_; }
+    bool flightLogHasDose() const { return log_has_dose_; }
+    // Starts the dense post-processing of the opened flight log; false with *error when no log is
+    // open or a job already runs. jobEnded() tells the outcome; on success the second view holds
+    // the dense cloud.
+    bool startPostprocess(QString* error);
+    void cancelJob();
+    bool jobRunning() const;
+    // Where kestrel-tool is (default: ToolJob::defaultToolPath()).
+    void setToolPath(const QString& path) { tool_path_ = path; }
+    QProgressBar* progressBar() const { return progress_; }
+    QAction* postprocessAction() const { return postprocess_action_; }
+    QPushButton* cancelButton() const { return cancel_button_; }
+    QComboBox* colourBox() const { return colour_; }
+    widgets::ColourLegend* legend() const { return legend_; }
+    QLabel* fileLabel() const { return file_label_; }
+
+  signals:
+    // A post-processing job ended: ok, or not with a sentence for the operator (cancelled, or
+    // the tool's error).
+    void jobEnded(bool ok, const QString& message);
 
   protected:
     void changeEvent(QEvent* event) override;
@@ -60,6 +101,14 @@ class InspectorWindow : public QWidget {
     void openDialog();
     void onPicked(double x, double y, double z);
     void onMeasured(const widgets::Measurement& m);
+    void openLogDialog();
+    void postprocessDialog();
+    void exportOpenedDialog();
+    void applyColourMode(int index);
+    void updateLegend();
+    // tell: also in a message box (failures; not a cancel the operator asked for).
+    void endJob(bool ok, const QString& message, bool tell = true);
+    void loadDenseResult();
 
     widgets::CloudView* view_ = nullptr;
     InspectorFeed* feed_ = nullptr;
@@ -80,6 +129,27 @@ class InspectorWindow : public QWidget {
     QWidget* file_box_ = nullptr;
     QString file_name_;
     std::size_t file_points_ = 0;
+    QString file_note_;  // e.g. the log's hottest spots, under the label
+    enum class FileKind { None, Cloud, Log, Dense } file_kind_ = FileKind::None;
+    QString log_path_;
+    bool log_has_dose_ = false;
+    QAction* open_log_action_ = nullptr;
+    QAction* postprocess_action_ = nullptr;
+    QAction* export_opened_action_ = nullptr;
+    QPushButton* open_log_button_ = nullptr;
+    QPushButton* postprocess_button_ = nullptr;
+    QLabel* dose_label_ = nullptr;
+    QDoubleSpinBox* dose_low_ = nullptr;
+    QDoubleSpinBox* dose_high_ = nullptr;
+    widgets::ColourLegend* legend_ = nullptr;
+    QWidget* job_box_ = nullptr;
+    QLabel* job_label_ = nullptr;
+    QProgressBar* progress_ = nullptr;
+    QPushButton* cancel_button_ = nullptr;
+    ToolJob* job_ = nullptr;
+    QString tool_path_;
+    std::unique_ptr<QTemporaryDir> job_dir_;
+    QString job_stage_;
     QLabel* preset_label_ = nullptr;
     QLabel* colour_label_ = nullptr;
     QLabel* range_label_ = nullptr;

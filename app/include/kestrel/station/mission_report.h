@@ -6,15 +6,17 @@
 //   position.png    target vs actual X, Y and height over time (Figure C.1)
 //   plan.png        plan view of the actual and target path over the re-projected cloud (C.2)
 //   deviation.png   polar plot of the lateral deviation from the target (C.3)
-//   slam.png        SLAM fix spacing and residual per fix (C.4; see below)
+//   slam.png        SLAM update time per fix, fix spacing and residual per fix (C.4; see below)
 //   velocity.png    velocity estimator output against the differentiated raw fixes (C.5)
 //   radiation.png   dose rate along the path with the hottest spots (only with dose data)
 //   dose_spots.csv  the hottest spots: t, x, y, z, rate (only with dose data)
 //   report.pdf      all of the above, one figure per page
 //
-// The seed's Figure C.4 plots each fix's processing time. Log format version 1 does not record
-// it, so slam.png shows what the log has — the time between consecutive fixes (a slow or
-// rejected match shows up as a gap) and the match's residual — and says so in its title.
+// The seed's Figure C.4 plots each fix's processing time: black-box format 2 records it
+// (slam_fix.update_ms), and slam.png plots it with the time between consecutive fixes (a slow or
+// rejected match shows up as a gap) and the match's residual; the summary gives its median and
+// p99. A format-1 log does not record it: slam.png then says "not recorded in this log" in its
+// title and draws the spacing only, and the summary says so (JSON: null).
 //
 // Rendering uses Qt Charts off screen: a QApplication must exist (QT_QPA_PLATFORM=offscreen is
 // enough; `kestrel-station --report` sets it when there is no display). GUI thread only.

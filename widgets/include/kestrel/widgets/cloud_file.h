@@ -1,9 +1,11 @@
 // Point-cloud files the inspector exports and the diff tool's tests read: PLY (binary little
 // endian, float x y z — CloudCompare, MeshLab, PCL's PLYReader), PCD v0.7 (binary, float x y z —
-// PCL's tools) and XYZ CSV (header row `x,y,z`, one point a line — CloudCompare's ASCII import).
+// PCL's tools), XYZ CSV (.csv: header row `x,y,z`, one point a line — CloudCompare's ASCII
+// import) and plain XYZ (.xyz: `x y z` a line, no header — CloudCompare, and PCL's ASCIIReader,
+// which would take a header row for a point).
 // Pure C++ (no Qt, no PCL: the station must not link PCL, which drags in Qt 5 — TOOLCHAIN.md),
 // any thread. Units: metres, world frame. Floats are written with full precision (binary formats
-// bit for bit; CSV with 9 significant digits, enough to read back the same float).
+// bit for bit; CSV and XYZ with 9 significant digits, enough to read back the same float).
 #pragma once
 
 #include <array>
@@ -13,7 +15,7 @@
 
 namespace kestrel::widgets {
 
-enum class CloudFormat { Ply, Pcd, Csv };
+enum class CloudFormat { Ply, Pcd, Csv, Xyz };
 
 // By extension (.ply, .pcd, .csv or .xyz, case-insensitive); nullopt for anything else.
 std::optional<CloudFormat> cloudFormatForPath(const std::string& path);
