@@ -568,13 +568,16 @@ def expect_timeout_or_other(run, sensor, kind):
         expect_timeout_response(run, sensor, cleared=True)
         return
     # No response is documented for a frozen or garbled sensor, nor for the dosimeter (not
-    # flight-critical): the invariants decide. Whether the stack noticed is noted.
+    # flight-critical): the invariants decide.
     noticed = [m for m in run.msgs_after() if m[2] in ("Safety", "Control") and
                m[1] in ("warning", "error", "fatal")]
+    # The first such warning is not necessarily about the fault (a ramped floor, a SLAM
+    # coast): it is printed so a reader can judge, not counted as a detection.
     if noticed:
-        run.notes.append("stack noticed: '%s %s %s'" % noticed[0][1:4])
+        run.notes.append("first Safety/Control warning after the fault: '%s %s %s'" %
+                         noticed[0][1:4])
     elif sensor != "dosimeter":
-        run.notes.append("stack did not notice (no Safety/Control warning)")
+        run.notes.append("no Safety/Control warning after the fault")
 
 
 def link_run(opts, geofence, how):
