@@ -52,7 +52,9 @@ void Estimator::reset(double t, const Eigen::Vector3d& position, double yaw_offs
     est_.fixes_too_old = old.fixes_too_old;
     est_.fixes_partial = old.fixes_partial;
     est_.fixes_held = old.fixes_held;
+    est_.relocalisations = old.relocalisations;
     held_.clear();
+    reset_t_ = t;
     publish();
 }
 
@@ -247,8 +249,12 @@ bool Estimator::addFix(const PositionFix& fix, std::string* why, bool* partial) 
         est_.last_gate_d2 = d2;
     }
     char buf[160];
-    const bool reacquiring = est_.last_fix_t >= 0 && config_.reacquire_fixes > 1 &&
-                             history_.back().t - est_.last_fix_t > config_.reacquire_after;
+    // Re-acquiring: after an outage; or, from reset() on, once fixes keep failing the gate (a
+    // first fix that passes it is simply used).
+    const double now = history_.back().t;
+    const bool outage = est_.last_fix_t >= 0 && now - est_.last_fix_t > config_.reacquire_after;
+    const bool never = est_.last_fix_t < 0 && now - reset_t_ > config_.reacquire_after;
+    const bool reacquiring = config_.reacquire_fixes > 1 && (outage || (never && !pass));
     if (!reacquiring) {
         held_.clear();
         if (!pass || !useFix(fix, m, k)) {
@@ -284,6 +290,27 @@ bool Estimator::addFix(const PositionFix& fix, std::string* why, bool* partial) 
         std::vector<Held> confirmed;
         confirmed.swap(held_);
         if (!all_pass) {
+            // The innovations' common drift is a velocity error of the INS; a slide that
+            // agrees with itself shows up as one too, but faster than the INS's velocity
+            // covariance allows: then it is the fixes that are wrong.
+            const Held& a0 = confirmed.front();
+            const Held& a1 = confirmed.back();
+            const double span_t = std::max(a1.fix.t - a0.fix.t, 1e-3);
+            const Eigen::Vector2d slope = (a1.innovation - a0.innovation) / span_t;
+            const Eigen::Matrix2d sv = history_.back().p.block<2, 2>(3, 3) +
+                                       Eigen::Matrix2d::Identity() * 2.0 * config_.min_fix_sigma *
+                                           config_.min_fix_sigma / (span_t * span_t);
+            const double slope_d2 = slope.dot(sv.ldlt().solve(slope));
+            if (!(slope_d2 <= config_.gate_chi2)) {
+                ++est_.fixes_rejected;
+                std::snprintf(buf, sizeof buf,
+                              "fixes rejected: they agree with each other but drift %.2f m/s "
+                              "from the INS (a slide)",
+                              slope.norm());
+                confirmed.erase(confirmed.begin());  // keep watching the newer ones
+                held_.swap(confirmed);
+                return refuse(buf);
+            }
             // Widen P at the oldest held fix still in the history by what the fixes say.
             std::size_t first = 0;
             while (first < confirmed.size() && confirmed[first].fix.t < history_.front().t - 1e-9)

@@ -172,5 +172,155 @@ TEST(Estimator, AlignsTheImuHeadingWithTheFixes) {
     EXPECT_NEAR(est.estimate().yaw_offset, -0.1, 1e-3);
 }
 
+// Hovers at the origin with 40 Hz fixes delayed 50 ms; from t = 2 s the fixes slide away along x
+// at `slide` m/s (what a scan matcher does in a featureless direction), flagged or not; from
+// t = 5 s they are right again. Returns the largest |estimate − truth| and fills the estimator.
+double hoverWithSlidingFixes(Estimator& est, double slide, bool flagged, double slide_sigma,
+                             std::vector<std::string>* reasons = nullptr) {
+    std::mt19937_64 rng(11);
+    std::normal_distribution<double> n(0.0, 1.0);
+    std::deque<PositionFix> pending;
+    double worst = 0;
+    est.reset(0, {0, 0, 1});
+    for (int k = 1; k <= 800; ++k) {
+        const double t = k * 0.01;
+        sensors::ImuSample imu;
+        imu.t = t;
+        imu.ax = 0.05 * n(rng);
+        imu.ay = 0.05 * n(rng);
+        imu.az = 9.81 + 0.05 * n(rng);
+        est.addImu(imu);
+        est.addHeight(1.0, 0.01 * 0.01);
+        if (k % 25 == 0 || (k % 25 == 12)) {  // ~8 Hz per phase, 40 Hz would only be denser
+            PositionFix f;
+            f.t = t;
+            const bool sliding = t >= 2.0 && t < 5.0;
+            f.x = 0.01 * n(rng) + (sliding ? slide * (t - 2.0) : 0.0);
+            f.y = 0.01 * n(rng);
+            f.covariance = Eigen::Matrix3d::Identity() * 1e-5;  // a matcher's optimistic σ 3 mm
+            if (sliding && flagged) {
+                f.degenerate = true;
+                f.covariance(0, 0) = slide_sigma * slide_sigma;  // loose along x
+            }
+            pending.push_back(f);
+        }
+        while (!pending.empty() && pending.front().t + 0.05 <= t + 1e-9) {
+            std::string why;
+            if (!est.addFix(pending.front(), &why) && reasons) reasons->push_back(why);
+            pending.pop_front();
+        }
+        worst = std::max(worst, est.estimate().position.head<2>().norm());
+    }
+    return worst;
+}
+
+// The seed-1 failure: SLAM slides metres along x with a confident (unflagged) covariance. The
+// gate rejects every sliding fix however often it repeats; the filter coasts and comes back.
+TEST(Estimator, ASlidingConfidentFixIsRejectedNotFollowed) {
+    Estimator est;
+    std::vector<std::string> why;
+    const double worst = hoverWithSlidingFixes(est, 1.2, false, 0, &why);
+    EXPECT_LT(worst, 0.15) << "the estimate followed the slide";
+    EXPECT_GT(est.estimate().fixes_rejected + est.estimate().fixes_held, 15);
+    bool gated = false;
+    for (const auto& w : why)
+        gated = gated || w.find("innovation gate") != std::string::npos;
+    EXPECT_TRUE(gated);
+    // Right again from t = 5 s: re-acquired (held, then applied), not coasting at the end.
+    EXPECT_FALSE(est.estimate().coasting);
+    EXPECT_GT(est.estimate().fixes_held, 0);
+    EXPECT_NEAR(est.estimate().position.x(), 0.0, 0.05);
+}
+
+// Flagged degenerate with a loose x: y keeps being corrected, x is not pulled by the slide.
+TEST(Estimator, ADegenerateFixUpdatesOnlyAlongItsConstrainedDirection) {
+    Estimator est;
+    const double worst = hoverWithSlidingFixes(est, 1.2, true, 1.0);
+    EXPECT_LT(worst, 0.15);
+    EXPECT_GT(est.estimate().fixes_partial, 10);
+    EXPECT_NEAR(est.estimate().position.x(), 0.0, 0.05);
+    EXPECT_NEAR(est.estimate().position.y(), 0.0, 0.03);
+}
+
+// A lucky fix among garbage after an outage does not pull the estimate: re-acquisition needs
+// consecutive fixes that agree with each other.
+TEST(Estimator, ReacquisitionNeedsConsecutiveAgreeingFixes) {
+    Estimator est;
+    est.reset(0, {0, 0, 1});
+    auto imuStep = [&](double t) {
+        sensors::ImuSample imu;
+        imu.t = t;
+        imu.az = 9.81;
+        est.addImu(imu);
+    };
+    for (int k = 1; k <= 100; ++k) {
+        imuStep(k * 0.01);
+        if (k % 5 == 0) {
+            PositionFix f;
+            f.t = k * 0.01;
+            est.addFix(f);
+        }
+    }
+    for (int k = 101; k <= 300; ++k)  // 2 s without fixes
+        imuStep(k * 0.01);
+    // Alternating fixes 0.3 m apart, each within the grown gate, never agree with the previous.
+    int used = 0;
+    for (int k = 301; k <= 400; ++k) {
+        imuStep(k * 0.01);
+        if (k % 5 == 0) {
+            PositionFix f;
+            f.t = k * 0.01;
+            f.x = (k / 5) % 2 ? 0.3 : 0.0;
+            f.covariance = Eigen::Matrix3d::Identity() * 1e-4;
+            used += est.addFix(f) ? 1 : 0;
+        }
+    }
+    EXPECT_EQ(used, 0);
+    EXPECT_TRUE(est.estimate().coasting);
+    // Three agreeing fixes (0.15 m: agreeing with neither of the alternating ones): accepted on
+    // the third.
+    auto agreeing = [](double t) {
+        PositionFix f;
+        f.t = t;
+        f.x = 0.15;
+        f.covariance = Eigen::Matrix3d::Identity() * 1e-4;
+        return f;
+    };
+    std::string why;
+    EXPECT_FALSE(est.addFix(agreeing(3.96), &why));
+    EXPECT_NE(why.find("held"), std::string::npos);
+    EXPECT_FALSE(est.addFix(agreeing(3.98)));
+    EXPECT_TRUE(est.addFix(agreeing(4.0)));
+    EXPECT_FALSE(est.estimate().coasting);
+    EXPECT_NEAR(est.estimate().position.x(), 0.15, 0.03);
+}
+
+// The prediction itself is wrong: the filter was started at the take-off mark (2 m off) while
+// the vehicle hovers elsewhere. Fixes that agree with each other for reacquire_after are the
+// evidence (no velocity error between them): the filter re-localises onto them.
+TEST(Estimator, AgreeingFixesReLocaliseAWrongPrediction) {
+    Estimator est;
+    est.reset(0, {2, 0, 1});
+    std::string why;
+    int held = 0;
+    for (int k = 1; k <= 300; ++k) {
+        const double t = k * 0.01;
+        sensors::ImuSample imu;
+        imu.t = t;
+        imu.az = 9.81;
+        est.addImu(imu);
+        if (k % 5 == 0) {
+            PositionFix f;
+            f.t = t;
+            f.covariance = Eigen::Matrix3d::Identity() * 1e-4;
+            if (!est.addFix(f, &why) && why.find("held") != std::string::npos) ++held;
+        }
+    }
+    EXPECT_GT(held, 3);
+    EXPECT_GE(est.estimate().relocalisations, 1);
+    EXPECT_NEAR(est.estimate().position.x(), 0.0, 0.05);
+    EXPECT_FALSE(est.estimate().coasting);
+}
+
 }  // namespace
 }  // namespace kestrel::control

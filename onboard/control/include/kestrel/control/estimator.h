@@ -29,7 +29,9 @@
 //     fixes failing the gate are held too: reacquire_fixes consecutive, mutually agreeing ones
 //     spanning reacquire_after are the evidence that the PREDICTION is wrong (INS drift beyond
 //     its covariance, a mis-initialised filter): P is widened by their disagreement and they are
-//     applied (`relocalisations`). A slide does not agree with itself against the INS motion.
+//     applied (`relocalisations`) — unless their common drift against the INS is a velocity
+//     the INS's velocity covariance does not allow (a slide that agrees with itself).
+//     Re-acquisition also applies from reset() on until the first fix is accepted.
 //   - Heading: a fix's yaw moves the yaw offset (yaw_gain per fix) only when its position was
 //     fully accepted and it is within yaw_gate of the current offset.
 // Height: addHeight() is a z measurement at the current time (the height estimator's output), kept
@@ -151,6 +153,7 @@ class Estimator {
     Estimate est_;
     double yaw_offset_ = 0;
     std::vector<Held> held_;  // re-acquisition candidates, oldest first
+    double reset_t_ = 0;      // s, time of the last reset()
 };
 
 }  // namespace kestrel::control
