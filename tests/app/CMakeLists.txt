@@ -76,6 +76,17 @@ if(TARGET kestrel-onboard)
 endif()
 
 kestrel_add_app_test(app_inspector tst_inspector.cpp recording_link.h)
+# Flight logs in the inspector: dose colouring, ToolJob (tool_double.sh), and with the daemon and
+# kestrel-tool built, the real post-processing of a simulated flight from the window.
+kestrel_add_app_test(app_inspector_log tst_inspector_log.cpp recording_link.h tool_double.sh)
+target_link_libraries(app_inspector_log PRIVATE kestrel::blackbox_format)
+if(TARGET kestrel-tool AND TARGET kestrel-onboard)
+    add_dependencies(app_inspector_log kestrel-tool kestrel-onboard)
+    target_compile_definitions(app_inspector_log PRIVATE
+        KESTREL_TOOL_PATH="$<TARGET_FILE:kestrel-tool>"
+        KESTREL_ONBOARD_PATH="$<TARGET_FILE:kestrel-onboard>")
+    set_tests_properties(app_inspector_log PROPERTIES TIMEOUT 240)
+endif()
 # The same window on screen: OpenGL, so under Xvfb (TOOLCHAIN.md); skips itself on offscreen.
 add_executable(app_inspector_render tst_inspector_render.cpp recording_link.h)
 set_target_properties(app_inspector_render PROPERTIES AUTOMOC ON)

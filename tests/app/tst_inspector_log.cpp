@@ -1,0 +1,251 @@
+// The inspector's flight-log side (issue 8 §2, §4): a black-box log written here opens in the
+// second view with its cloud, path and dose samples, and colouring by dose rate gives each point
+// the rate measured nearest it (legend and hottest spot shown); ToolJob's progress protocol, its
+// failure report and its cancel, against a scripted child; and, when kestrel-onboard and
+// kestrel-tool are built, the real dense post-processing of a simulated flight's log from the
+// window — its progress, its cancel (nothing changes) and its result (more points than the log's
+// re-projected cloud, exported as PLY, PCD and CSV and read back identically). Offscreen.
+#include <QAction>
+#include <QComboBox>
+#include <QLabel>
+#include <QProcess>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <cmath>
+
+#include "kestrel/protocol/blackbox/log_writer.h"
+#include "kestrel/station/inspector_window.h"
+#include "kestrel/station/tool_job.h"
+#include "kestrel/widgets/cloud_file.h"
+#include "kestrel/widgets/cloud_view.h"
+#include "kestrel/widgets/colour_legend.h"
+#include "recording_link.h"
+
+using namespace kestrel;
+using namespace kestrel::station;
+namespace bb = kestrel::protocol::blackbox;
+
+namespace {
+
+// A 20 s flight along +x at 0.2 m/s, 1 m up; the dose rate is 10 µSv/h per metre of x (so the
+// hottest, 40 µSv/h, is at the end); a scan every 2 s with one return 1 m ahead, so each cloud
+// point lies on the path's line, 1 m beyond where the vehicle was.
+QString writeLog(const QString& dir, bool with_dose) {
+    const QString path = dir + QStringLiteral("/flight.kbb");
+    bb::FlightHeader h;
+    h.start_wall_time = "2026-12-14T10:00:00.000Z";
+    h.daemon_version = "test";
+    h.scenario = "unit";
+    std::string error;
+    auto w = bb::LogWriter::create(path.toStdString(), h, bb::WriterOptions{bb::SyncMode::Normal},
+                                   &error);
+    if (!w) qFatal("%s", error.c_str());
+    for (int k = 0; k <= 2000; ++k) {
+        const double t = k * 0.01, x = 0.2 * t;
+        w->append(bb::CommandRecord{t, 0, 0, 0, 0.5, true});
+        w->append(bb::SetpointRecord{t, x, 0, 1, 0, 0, 0, 0});
+        bb::TruthRecord tr;
+        tr.t = t, tr.x = x, tr.z = 1, tr.vx = 0.2;
+        w->append(tr);
+        w->append(bb::EstimatorRecord{t, x, 0, 1, 0.2, 0, 0, 0, 0, 0});
+        if (k % 25 == 0) {
+            bb::SlamFixRecord f;
+            f.t = t, f.x = x, f.z = 1, f.rms = 0.02, f.inliers = 300;
+            w->append(f);
+        }
+        if (with_dose && k % 10 == 0) w->append(bb::DoseRecord{t, 10.0 * x});
+        if (k % 200 == 0) {
+            bb::LidarRecord scan;
+            scan.t = t;
+            scan.first_bearing = 0;
+            scan.bearing_step = 0.01;
+            scan.ranges = {1.0f};
+            w->append(scan);
+        }
+        if (k % 10 == 0) w->commit();
+    }
+    if (!w->close(20.0)) qFatal("%s", w->lastError().c_str());
+    return path;
+}
+
+QString toolDouble() {
+    return QFINDTESTDATA("tool_double.sh");
+}
+
+}  // namespace
+
+class TestInspectorLog : public QObject {
+    Q_OBJECT
+  private slots:
+    void parsesTheToolsProgressLines() {
+        auto p = parseToolLine("progress 3 10");
+        QVERIFY(p && p->kind == ToolLine::Kind::Progress && p->done == 3 && p->total == 10);
+        p = parseToolLine("stage filter");
+        QVERIFY(p && p->kind == ToolLine::Kind::Stage && p->stage == QStringLiteral("filter"));
+        for (const char* bad : {"progress 11 10", "progress -1 10", "progress 1", "progress a b",
+                                "progress 1 2 3", "stage", "postprocess: 12 sweeps", ""})
+            QVERIFY2(!parseToolLine(bad), bad);
+    }
+
+    void toolJobReportsProgressFailureAndCancel() {
+        ToolJob job;
+        QSignalSpy progress(&job, &ToolJob::progress), stage(&job, &ToolJob::stage),
+            finished(&job, &ToolJob::finished), failed(&job, &ToolJob::failed),
+            cancelled(&job, &ToolJob::cancelled);
+        QVERIFY(job.start(toolDouble(), {QStringLiteral("ok")}));
+        QVERIFY(finished.wait(5000));
+        QCOMPARE(progress.count(), 3);
+        QCOMPARE(progress.last().at(0).toLongLong(), 2);
+        QCOMPARE(stage.count(), 1);
+        QCOMPARE(job.output(), QStringLiteral("postprocess: 2 sweeps\n"));
+        QVERIFY(failed.isEmpty() && cancelled.isEmpty());
+
+        QVERIFY(job.start(toolDouble(), {QStringLiteral("fail")}));
+        QVERIFY(failed.wait(5000));
+        const QString why = failed.last().at(0).toString();
+        QVERIFY2(why.contains(QStringLiteral("code 3")) && why.contains(QStringLiteral("damaged")),
+                 qPrintable(why));
+
+        QVERIFY(job.start(toolDouble(), {QStringLiteral("slow")}));
+        QVERIFY(progress.wait(5000));
+        QVERIFY(!job.start(toolDouble(), {QStringLiteral("ok")}));  // one at a time
+        QElapsedTimer timer;
+        timer.start();
+        job.cancel();
+        QVERIFY(cancelled.wait(5000));
+        QVERIFY(timer.elapsed() < 3000);
+        QVERIFY(!job.running());
+        QCOMPARE(finished.count(), 1);  // the cancelled run did not finish
+
+        QVERIFY(!job.start(QStringLiteral("/nonexistent/kestrel-tool"), {}));
+        QVERIFY(failed.last().at(0).toString().contains(QStringLiteral("/nonexistent")));
+    }
+
+    void flightLogOpensWithItsPathAndDose() {
+        RecordingLink link;
+        InspectorWindow w(link);
+        QTemporaryDir dir;
+        QString error;
+        QVERIFY2(w.openFlightLog(writeLog(dir.path(), true), &error), qPrintable(error));
+        widgets::CloudView& v = *w.fileView();
+        QCOMPARE(v.pointCount(), std::size_t(11));  // one return per scan, t = 0, 2, …, 20 s
+        QVERIFY(v.pathLength() > 50);
+        QVERIFY(w.flightLogHasDose());
+        QCOMPARE(v.doseField().maxRate(), 40.0);
+        // Each return lies 1 m ahead of the vehicle, on the path's line: the nearest sample is the
+        // one taken there (every 2 cm), so its rate is 10 µSv/h per metre of the point's x.
+        const auto pts = v.points();
+        for (std::size_t i = 0; i < pts.size(); ++i) {
+            const double expected = pts[i][0] <= 4.0 ? 10.0 * pts[i][0] : 40.0;
+            if (pts[i][0] <= 4.0 + 1e-6)
+                QVERIFY2(std::abs(v.pointDose(i) - expected) < 0.15,
+                         qPrintable(QStringLiteral("%1: %2").arg(pts[i][0]).arg(v.pointDose(i))));
+            else if (pts[i][0] < 4.0 + widgets::DoseField::kDefaultReachM)
+                QCOMPARE(v.pointDose(i), 40.0);  // beyond the path's end, within reach
+        }
+        // Colour by dose: both views, the legend over the flight's range, the hottest spot listed.
+        w.colourBox()->setCurrentIndex(2);
+        QCOMPARE(v.colourMode(), widgets::CloudView::ColourMode::Dose);
+        QCOMPARE(w.view()->colourMode(), widgets::CloudView::ColourMode::Dose);
+        QCOMPARE(w.legend()->title(), QStringLiteral("Dose rate"));
+        QCOMPARE(w.legend()->high(), 40.0);
+        QCOMPARE(v.doseHigh(), 40.0);
+        QVERIFY2(
+            w.fileLabel()->text().contains(QStringLiteral("40.00 µSv/h at (4.00, 0.00, 1.00)")),
+            qPrintable(w.fileLabel()->text()));
+        QVERIFY(w.postprocessAction()->isEnabled());
+        w.colourBox()->setCurrentIndex(0);
+        QCOMPARE(w.legend()->title(), QStringLiteral("Height"));
+
+        // A flight without the dosimeter: no field, said so.
+        QTemporaryDir dir2;
+        QVERIFY(w.openFlightLog(writeLog(dir2.path(), false), &error));
+        QVERIFY(!w.flightLogHasDose());
+        QVERIFY(v.doseField().empty());
+        QVERIFY(std::isnan(v.pointDose(0)));
+        QVERIFY(w.fileLabel()->text().contains(QStringLiteral("No dose rate recorded")));
+        // Not a log: the reason, the view unchanged.
+        QVERIFY(!w.openFlightLog(dir.filePath(QStringLiteral("missing.kbb")), &error));
+        QVERIFY(!error.isEmpty());
+        QCOMPARE(v.pointCount(), std::size_t(11));
+        // Post-processing needs a log; a cloud file is not one.
+        const QString cloud = dir.filePath(QStringLiteral("c.ply"));
+        std::string why;
+        QVERIFY(
+            widgets::writeCloud(cloud.toStdString(), widgets::CloudFormat::Ply, {{1, 2, 3}}, &why));
+        QVERIFY(w.openCloud(cloud, &error));
+        QVERIFY(!w.startPostprocess(&error));
+        QVERIFY(error.contains(QStringLiteral("flight log")));
+    }
+
+#if defined(KESTREL_TOOL_PATH) && defined(KESTREL_ONBOARD_PATH)
+    void postprocessesARealFlightFromTheWindow() {
+        QTemporaryDir dir;
+        QVERIFY(QDir(dir.path()).mkdir(QStringLiteral("logs")));
+        QFile mission(dir.filePath(QStringLiteral("short.rllc")));
+        QVERIFY(mission.open(QIODevice::WriteOnly));
+        mission.write("TAKEOFF 1.0\nWAIT reached\nGOTO 1.5 0.5 1.3\nWAIT reached\nLAND\n");
+        mission.close();
+        QProcess onboard;
+        onboard.start(
+            QStringLiteral(KESTREL_ONBOARD_PATH),
+            {QStringLiteral("--sim"), QStringLiteral("arena"), QStringLiteral("--mission"),
+             mission.fileName(), QStringLiteral("--headless"), QStringLiteral("--speed"),
+             QStringLiteral("max"), QStringLiteral("--seed"), QStringLiteral("2"),
+             QStringLiteral("--blackbox"), dir.filePath(QStringLiteral("logs"))});
+        QVERIFY(onboard.waitForFinished(90000));
+        QCOMPARE(onboard.exitCode(), 0);
+        const QStringList logs =
+            QDir(dir.filePath(QStringLiteral("logs"))).entryList({QStringLiteral("*.kbb")});
+        QCOMPARE(logs.size(), 1);
+
+        RecordingLink link;
+        InspectorWindow w(link);
+        w.setToolPath(QStringLiteral(KESTREL_TOOL_PATH));
+        QString error;
+        QVERIFY2(w.openFlightLog(dir.filePath(QStringLiteral("logs/") + logs.front()), &error),
+                 qPrintable(error));
+        const std::size_t log_points = w.fileView()->pointCount();
+        const auto before = w.fileView()->points();
+        QSignalSpy ended(&w, &InspectorWindow::jobEnded);
+
+        // Cancel at the first progress report: nothing changes, the job is gone.
+        QVERIFY2(w.startPostprocess(&error), qPrintable(error));
+        QVERIFY(w.jobRunning());
+        QVERIFY(!w.startPostprocess(&error));  // one at a time
+        QTRY_VERIFY_WITH_TIMEOUT(w.progressBar()->value() > 0 || !w.jobRunning(), 30000);
+        QVERIFY(w.jobRunning());
+        w.cancelButton()->click();
+        QVERIFY(ended.wait(5000));
+        QCOMPARE(ended.last().at(0).toBool(), false);
+        QVERIFY(ended.last().at(1).toString().contains(QStringLiteral("cancelled")));
+        QVERIFY(!w.jobRunning());
+        QCOMPARE(w.fileView()->points(), before);
+
+        // Run to the end: the dense cloud replaces the log's, with more points.
+        QVERIFY(w.startPostprocess(&error));
+        QVERIFY(ended.wait(150000));
+        QVERIFY2(ended.last().at(0).toBool(), qPrintable(ended.last().at(1).toString()));
+        QCOMPARE(w.progressBar()->isVisible(), false);
+        const std::size_t dense = w.fileView()->pointCount();
+        QVERIFY2(dense > log_points,
+                 qPrintable(QStringLiteral("%1 vs %2").arg(dense).arg(log_points)));
+        QVERIFY(w.fileView()->pathLength() > 0);  // the log's path stays
+        const auto pts = w.fileView()->points();
+        for (const char* name : {"dense.ply", "dense.pcd", "dense.csv"}) {
+            const QString out = dir.filePath(QLatin1String(name));
+            QVERIFY2(w.exportOpenedCloud(out, &error), qPrintable(error));
+            std::string why;
+            const auto back = widgets::readCloud(out.toStdString(), &why);
+            QVERIFY2(back, why.c_str());
+            QVERIFY2(*back == pts, name);
+        }
+    }
+#endif
+};
+
+QTEST_MAIN(TestInspectorLog)
+#include "tst_inspector_log.moc"
