@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <ostream>
+#include <string>
 #include <type_traits>
 #include <variant>
 
@@ -192,6 +193,11 @@ int runLogInfo(const std::vector<std::string>& args, std::ostream& out, std::ost
         << "daemon         " << h.daemon_version << "\n"
         << "scenario       " << (h.scenario.empty() ? "(real flight)" : h.scenario) << "\n"
         << "seed           " << h.seed << "\n"
+        << "log index      "
+        << (h.log_index > 0
+                ? std::to_string(h.log_index) + " of its daemon run (one log per flight)"
+                : std::string("not recorded (format 1)"))
+        << "\n"
         << "config         " << h.config.size() << " bytes\n"
         << "\nstream         records       t first     t last\n";
     for (std::size_t i = 0; i < bb::kStreamCount; ++i) {

@@ -141,7 +141,7 @@ std::string writeLog(const TempDir& dir, std::vector<bb::Record>& written, bool 
     const std::string path = dir.file("flight.kbb");
     std::string error;
     auto w = bb::LogWriter::create(
-        path, {"2026-12-14T17:05:12.000Z", 1797267912, "kestrel 0.1", "hall", 3, "x = 1"}, {},
+        path, {"2026-12-14T17:05:12.000Z", 1797267912, "kestrel 0.1", "hall", 3, "x = 1", 2}, {},
         &error);
     EXPECT_TRUE(w) << error;
     for (int k = 0; k < 12; ++k) {
@@ -180,6 +180,7 @@ TEST(BlackboxExport, LogInfoShowsHeaderCountsAndDamage) {
     ASSERT_EQ(r.status, 0) << r.out;
     EXPECT_NE(r.out.find("2026-12-14T17:05:12.000Z"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("hall"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("log index      2 of its daemon run"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("imu                 12"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("did not end cleanly"), std::string::npos) << r.out;
     // A damaged log still exports, with the damage on stderr.
