@@ -358,6 +358,18 @@ def check_invariants(run, geofence, daemon_rc, killed, report_path=None):
         run.report = report
 
 
+def check_logs(run, tool, logs, last_clean):
+    """Every log of the run (one per flight, BLACKBOX.md section 1.1) opens; every one but the
+    last ended cleanly (it was closed when the vehicle landed); the last as last_clean says."""
+    if not logs:
+        return run.check(False, "no black-box log was written")
+    for i, path in enumerate(logs):
+        check_blackbox(run, tool, path, expect_clean=last_clean or i + 1 < len(logs))
+    if len(logs) > 1:
+        run.notes.append(f"{len(logs)} logs")
+    return True
+
+
 def check_blackbox(run, tool, path, expect_clean):
     """Opens the log with kestrel-tool log-info; True when it opens as expected."""
     if path is None:
@@ -386,7 +398,9 @@ def check_blackbox_sqlite(run, path, expect_clean):
     """Fallback without kestrel-tool: opens a COPY with Python's sqlite3 (opening the original
     read-write would checkpoint it), runs integrity_check and looks for records."""
     import sqlite3
-    run.notes.append("log checked with sqlite3 (kestrel-tool not found)")
+    note = "logs checked with sqlite3 (kestrel-tool not found)"
+    if note not in run.notes:
+        run.notes.append(note)
     with tempfile.TemporaryDirectory() as tmp:
         for suffix in ("", "-wal"):
             if os.path.exists(path + suffix):
@@ -434,11 +448,6 @@ def takeoff(c, height=1.0, timeout=60.0):
 def sim_wait(c, seconds, timeout=60.0):
     t0 = c.sim_time()
     return c.wait(lambda s: s.tel and float(s.tel[-1]["t"]) >= t0 + seconds, timeout)
-
-
-def latest_log(daemon):
-    logs = daemon.logs()
-    return logs[-1] if logs else None
 
 
 # --------------------------------------------------------------------------------------------
@@ -558,7 +567,7 @@ def sensor_fault_run(opts, geofence, sensor, kind, flight):
         expect_timeout_or_other(run, sensor, kind)
     check_invariants(run, geofence, rc, False, report_path if flight == "mission" else None)
     flight_outcome(run, getattr(run, "report", None))
-    check_blackbox(run, opts.tool, latest_log(d), expect_clean=True)
+    check_logs(run, opts.tool, d.logs(), last_clean=True)
     run.workdir = work
     return run
 
@@ -664,7 +673,7 @@ def link_run(opts, geofence, how):
             watcher.close()
         rc = d.stop()
     check_invariants(run, geofence, rc, False)
-    check_blackbox(run, opts.tool, latest_log(d), expect_clean=True)
+    check_logs(run, opts.tool, d.logs(), last_clean=True)
     run.workdir = work
     return run
 
@@ -731,7 +740,7 @@ def gamepad_run(opts, geofence):
             pilot.close()
         rc = d.stop()
     check_invariants(run, geofence, rc, False)
-    check_blackbox(run, opts.tool, latest_log(d), expect_clean=True)
+    check_logs(run, opts.tool, d.logs(), last_clean=True)
     run.workdir = work
     return run
 
@@ -757,8 +766,8 @@ def restart_run(opts, geofence):
         c.close()
         c = None
         check_invariants(run, geofence, None, True)
-        first_log = latest_log(d)
-        check_blackbox(run, opts.tool, first_log, expect_clean=False)
+        first_logs = d.logs()
+        check_logs(run, opts.tool, first_logs, last_clean=False)
         run.notes.append("killed at t=%s s, z=%s m, mode=%s" %
                          (before["t"], before["z"], before["mode"]))
         # The restart: a new simulated vehicle, on the ground. No mission: nothing to fly.
@@ -773,8 +782,8 @@ def restart_run(opts, geofence):
                       float(tel["tz"]) < 0.5,
                       f"a target survived the restart: ({tel['tx']}, {tel['ty']}, {tel['tz']})")
             logs = d2.logs()
-            run.check(first_log in logs and len(logs) == 2,
-                      f"expected the old log and a new one, found {len(logs)}")
+            run.check(set(first_logs) < set(logs),
+                      f"expected the old logs and a new one, found {len(logs)}")
             r = c.command("TAKEOFF 1.0")
             run.check(r is not None and (r == "OK TAKEOFF" or r.startswith("ERR state preflight")),
                       f"TAKEOFF after the restart: {r}")
@@ -785,7 +794,8 @@ def restart_run(opts, geofence):
         finally:
             rc2 = d2.stop()
             run.check(rc2 == 0, f"second daemon exit {rc2}")
-        check_blackbox(run, opts.tool, d2.logs()[-1] if d2.logs() else None, expect_clean=True)
+        new_logs = [p for p in d2.logs() if p not in first_logs]
+        check_logs(run, opts.tool, new_logs, last_clean=True)
     except RuntimeError as e:
         run.check(False, str(e))
     finally:
@@ -824,7 +834,7 @@ def disk_full_run(opts, geofence):
     run.check(report is not None and report.get("completed"),
               "the mission did not complete on a full disk")
     flight_outcome(run, report)
-    check_blackbox(run, opts.tool, latest_log(d), expect_clean=False)
+    check_logs(run, opts.tool, d.logs(), last_clean=False)
     run.workdir = work
     return run
 
