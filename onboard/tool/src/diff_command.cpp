@@ -1,6 +1,8 @@
 #include "diff_command.h"
 
+#include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <ostream>
 #include <string>
 
@@ -10,7 +12,8 @@
 namespace kestrel::tool {
 
 const char* const kDiffUsage =
-    "usage: kestrel-tool diff A B -o OUT [--threshold M] [--no-align] [--json]\n"
+    "usage: kestrel-tool diff A B -o OUT [--threshold M] [--no-align | --init X,Y,Z,YAW]\n"
+    "                         [--json]\n"
     "\n"
     "Compares two clouds of the same place from different inspections (PLY or PCD). B is\n"
     "aligned onto A (automatic initial alignment, then ICP), then every point farther than the\n"
@@ -21,6 +24,9 @@ const char* const kDiffUsage =
     "                  in A's frame\n"
     "  --threshold M   metres (default 0.10)\n"
     "  --no-align      the clouds are already in one frame: compare as given\n"
+    "  --init X,Y,Z,YAW  quick manual initial alignment instead of the automatic one: turn B\n"
+    "                  by YAW degrees about z (anticlockwise), then shift it by X,Y,Z metres;\n"
+    "                  ICP refines from there\n"
     "  --json          print one JSON object instead of the table: transform (B to A, 4x4 row\n"
     "                  major), fitness_m2, converged, appeared_points, disappeared_points,\n"
     "                  clusters [{kind, points, centroid [x,y,z], size [x,y,z], min, max}]\n";
@@ -99,6 +105,19 @@ int runDiff(const std::vector<std::string>& args, std::ostream& out, std::ostrea
                 if (!(cfg.threshold_m > 0)) throw UsageError("--threshold must be positive");
             } else if (a == "--no-align") {
                 cfg.align = false;
+            } else if (a == "--init") {
+                const std::string& v = value();
+                std::vector<double> n;
+                std::size_t from = 0;
+                while (true) {
+                    const std::size_t comma = v.find(',', from);
+                    n.push_back(parseDouble(v.substr(from, comma - from), "--init"));
+                    if (comma == std::string::npos) break;
+                    from = comma + 1;
+                }
+                if (n.size() != 4) throw UsageError("--init needs X,Y,Z,YAW (4 numbers)");
+                cfg.initial =
+                    cloud::manualAlignment(n[0], n[1], n[2], n[3] * std::numbers::pi / 180);
             } else if (a == "--json") {
                 json = true;
             } else if (!a.empty() && a[0] == '-') {
@@ -108,6 +127,7 @@ int runDiff(const std::vector<std::string>& args, std::ostream& out, std::ostrea
             }
         }
         if (inputs.size() != 2) throw UsageError("expected two clouds, A and B");
+        if (cfg.initial && !cfg.align) throw UsageError("--init and --no-align exclude each other");
         if (output.empty()) throw UsageError("-o OUT is required");
     } catch (const UsageError& e) {
         err << "kestrel-tool diff: " << e.what() << "\n" << kDiffUsage;

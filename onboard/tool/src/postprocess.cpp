@@ -15,7 +15,7 @@ namespace bb = kestrel::protocol::blackbox;
 
 const char* const kPostprocessUsage =
     "usage: kestrel-tool postprocess LOG -o FILE.ply|FILE.pcd [--voxel M] [--sor-k N]\n"
-    "                                [--sor-std S]\n"
+    "                                [--sor-std S] [--progress]\n"
     "\n"
     "Dense post-processing of a black-box log (kestrel-onboard --blackbox DIR): re-runs the\n"
     "kestrel SLAM engine over every logged LiDAR sweep with every point and exact nearest\n"
@@ -25,11 +25,14 @@ const char* const kPostprocessUsage =
     "  -o FILE      output, .ply or .pcd\n"
     "  --voxel M    VoxelGrid leaf in m (default 0.02; 0 = keep every inlier)\n"
     "  --sor-k N    outlier removal: neighbours per point (default 20; 0 = off)\n"
-    "  --sor-std S  outlier removal: standard deviations (default 2)\n";
+    "  --sor-std S  outlier removal: standard deviations (default 2)\n"
+    "  --progress   print `progress DONE TOTAL` (sweeps done so far) before each sweep and\n"
+    "               `stage filter` before the filters, on stdout (for a progress bar)\n";
 
 int runPostprocess(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
     std::string log_path, output;
     DenseFilter filter;
+    bool progress = false;
     try {
         for (std::size_t i = 0; i < args.size(); ++i) {
             const auto value = [&]() -> const std::string& {
@@ -44,6 +47,8 @@ int runPostprocess(const std::vector<std::string>& args, std::ostream& out, std:
                 filter.sor_k = static_cast<int>(parseUnsigned(value(), "--sor-k"));
             else if (args[i] == "--sor-std")
                 filter.sor_std = parseDouble(value(), "--sor-std");
+            else if (args[i] == "--progress")
+                progress = true;
             else if (!args[i].empty() && args[i][0] == '-')
                 throw UsageError("unexpected option '" + args[i] + "'");
             else if (log_path.empty())
@@ -88,7 +93,10 @@ int runPostprocess(const std::vector<std::string>& args, std::ostream& out, std:
     std::size_t used = 0, accepted = 0, live_points = 0;
     auto attitude = imu.begin();
     auto fix = fixes.begin();
+    std::size_t done = 0;
     for (const auto& s : scans) {
+        // Flushed, so that a caller reading the pipe sees each step as it happens.
+        if (progress) out << "progress " << done++ << " " << scans.size() << std::endl;
         while (std::next(attitude) != imu.end() && std::next(attitude)->t <= s.t)
             ++attitude;
         while (fix != fixes.end() && fix->t < s.t - 1e-9)
@@ -121,6 +129,8 @@ int runPostprocess(const std::vector<std::string>& args, std::ostream& out, std:
     }
 
     // Steps 4-5.
+    if (progress)
+        out << "progress " << scans.size() << " " << scans.size() << "\nstage filter" << std::endl;
     DenseResult result;
     if (!filterAndWrite(dense, filter, output, result, &error)) {
         err << "kestrel-tool postprocess: " << error << "\n";
