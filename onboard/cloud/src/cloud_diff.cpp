@@ -11,6 +11,7 @@
 #include <pcl/segmentation/extract_clusters.h>
 
 #include <Eigen/Geometry>
+#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -169,6 +170,39 @@ const char* toString(ChangeKind kind) {
     return kind == ChangeKind::Appeared ? "appeared" : "disappeared";
 }
 
+Eigen::Matrix4d manualAlignment(double x, double y, double z, double yaw_rad) {
+    const Eigen::Affine3d t =
+        Eigen::Translation3d(x, y, z) * Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ());
+    return t.matrix();
+}
+
+std::optional<Eigen::Matrix4d> alignmentFromPointPairs(const std::vector<PointPair>& pairs,
+                                                       std::string* error) {
+    auto fail = [&](const std::string& why) -> std::optional<Eigen::Matrix4d> {
+        if (error) *error = why;
+        return std::nullopt;
+    };
+    if (pairs.size() < 3)
+        return fail("at least 3 point pairs are needed (" + std::to_string(pairs.size()) +
+                    " given)");
+    const auto n = static_cast<Eigen::Index>(pairs.size());
+    Eigen::Matrix3Xd src(3, n), dst(3, n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+        const PointPair& p = pairs[static_cast<std::size_t>(i)];
+        if (!p.a.allFinite() || !p.b.allFinite()) return fail("a point pair is not finite");
+        src.col(i) = p.b;
+        dst.col(i) = p.a;
+    }
+    // Collinear (or coincident) points fix no turn about their line: the second singular value
+    // of the centred points is then ~0. 1 cm of spread is the least that a pick can mean.
+    for (const Eigen::Matrix3Xd* m : {&src, &dst}) {
+        const Eigen::Matrix3Xd centred = m->colwise() - m->rowwise().mean();
+        const Eigen::Vector3d sv = Eigen::JacobiSVD<Eigen::Matrix3Xd>(centred).singularValues();
+        if (sv(1) < 0.01) return fail("the picked points lie on one line: pick three spread out");
+    }
+    return Eigen::Matrix4d(Eigen::umeyama(src, dst, false));
+}
+
 std::optional<DiffResult> diffClouds(const Points& a_pts, const Points& b_pts,
                                      const DiffConfig& cfg, std::string* error) {
     auto fail = [&](const char* why) -> std::optional<DiffResult> {
@@ -192,27 +226,35 @@ std::optional<DiffResult> diffClouds(const Points& a_pts, const Points& b_pts,
         const double inlier_m = std::max(cfg.threshold_m, coarse_voxel);
         const Eigen::Vector3d ca = centroid(*a_coarse), cb = centroid(*b_coarse);
         Alignment best;
-        double best_inliers = -1;
-        for (const bool centre : {false, true}) {
-            for (const int quarter : {0, 1, 3, 2}) {
-                // Start: turn B about its centroid (or the origin) by quarter·90°, then shift.
-                const Eigen::Vector3d pivot = centre ? cb : Eigen::Vector3d::Zero();
-                const Eigen::Vector3d target = centre ? ca : Eigen::Vector3d::Zero();
-                const Eigen::Affine3d start =
-                    Eigen::Translation3d(target) *
-                    Eigen::AngleAxisd(quarter * std::numbers::pi / 2, Eigen::Vector3d::UnitZ()) *
-                    Eigen::Translation3d(-pivot);
-                const Alignment coarse = icp(a_coarse, b_coarse, start.matrix().cast<float>(),
-                                             cfg.icp_max_correspondence_m, cfg.icp_iterations / 2);
-                const double inliers =
-                    inlierFraction(a_tree, *b_coarse, coarse.transform, inlier_m);
-                if (inliers > best_inliers) {
-                    best_inliers = inliers;
-                    best = coarse;
+        if (cfg.initial) {
+            // The operator's start replaces the search.
+            best = icp(a_coarse, b_coarse, cfg.initial->cast<float>(), cfg.icp_max_correspondence_m,
+                       cfg.icp_iterations / 2);
+        } else {
+            double best_inliers = -1;
+            for (const bool centre : {false, true}) {
+                for (const int quarter : {0, 1, 3, 2}) {
+                    // Start: turn B about its centroid (or the origin) by quarter·90°, then
+                    // shift.
+                    const Eigen::Vector3d pivot = centre ? cb : Eigen::Vector3d::Zero();
+                    const Eigen::Vector3d target = centre ? ca : Eigen::Vector3d::Zero();
+                    const Eigen::Affine3d start = Eigen::Translation3d(target) *
+                                                  Eigen::AngleAxisd(quarter * std::numbers::pi / 2,
+                                                                    Eigen::Vector3d::UnitZ()) *
+                                                  Eigen::Translation3d(-pivot);
+                    const Alignment coarse =
+                        icp(a_coarse, b_coarse, start.matrix().cast<float>(),
+                            cfg.icp_max_correspondence_m, cfg.icp_iterations / 2);
+                    const double inliers =
+                        inlierFraction(a_tree, *b_coarse, coarse.transform, inlier_m);
+                    if (inliers > best_inliers) {
+                        best_inliers = inliers;
+                        best = coarse;
+                    }
+                    if (best_inliers >= kGoodInliers) break;
                 }
                 if (best_inliers >= kGoodInliers) break;
             }
-            if (best_inliers >= kGoodInliers) break;
         }
         const Cloud::Ptr a_fine = voxelFilter(a, cfg.icp_voxel_m);
         const Cloud::Ptr b_fine = voxelFilter(b, cfg.icp_voxel_m);

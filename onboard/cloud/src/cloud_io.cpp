@@ -1,5 +1,7 @@
 #include "kestrel/cloud/cloud_io.h"
 
+#include <pcl/conversions.h>
+#include <pcl/io/ascii_io.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
 #include <pcl/point_cloud.h>
@@ -30,12 +32,26 @@ std::optional<Points> loadCloud(const std::string& path, std::string* error) {
         if (error) *error = path + ": " + why;
         return std::nullopt;
     };
-    if (ext != ".ply" && ext != ".pcd") return fail("unknown cloud format (expected .ply or .pcd)");
+    if (ext != ".ply" && ext != ".pcd" && ext != ".xyz")
+        return fail("unknown cloud format (expected .ply, .pcd or .xyz)");
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) return fail("no such file");
     pcl::PointCloud<pcl::PointXYZ> cloud;
-    const int rc =
-        ext == ".ply" ? pcl::io::loadPLYFile(path, cloud) : pcl::io::loadPCDFile(path, cloud);
+    int rc = 0;
+    if (ext == ".xyz") {
+        // Plain `x y z` lines (no header: PCL's ASCIIReader would read one as a point).
+        pcl::ASCIIReader reader;
+        reader.setExtension(".xyz");
+        reader.setInputFields<pcl::PointXYZ>();
+        pcl::PCLPointCloud2 blob;
+        Eigen::Vector4f origin;
+        Eigen::Quaternionf orientation;
+        int version = 0;
+        rc = reader.read(path, blob, origin, orientation, version);
+        if (rc >= 0) pcl::fromPCLPointCloud2(blob, cloud);
+    } else {
+        rc = ext == ".ply" ? pcl::io::loadPLYFile(path, cloud) : pcl::io::loadPCDFile(path, cloud);
+    }
     if (rc < 0) return fail("not a readable " + ext.substr(1) + " point cloud");
     Points out;
     out.reserve(cloud.size());

@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <numbers>
 
+#include <Eigen/Geometry>
+
 #include "box_sampler.h"
 #include "kestrel/cloud/cloud_diff.h"
 
@@ -74,6 +76,61 @@ TEST(CloudDiff, ScenarioPairFindsTheMovedAndTheRemovedCrate) {
         EXPECT_TRUE(std::hypot(p[0] - 2.0, p[1] - 2.0) < 0.8 ||
                     std::hypot(p[0] + 2.0, p[1] + 2.0) < 0.9)
             << p[0] << " " << p[1];
+}
+
+TEST(CloudDiff, ManualInitialAlignmentFromARoughGuess) {
+    // B's frame 45° and (3, -2) m off — between the automatic quarter-turn starts and beyond the
+    // coarse ICP's 1 m reach from identity; the operator's rough guess (0.2 m, 4° off) suffices.
+    const cloud::Points a = test::sampleBoxes(load("storeroom_before.scn"), kSpacing, 6);
+    const double yaw = 45 * std::numbers::pi / 180;
+    const Eigen::Vector3d shift(3, -2, 0);
+    const cloud::Points b =
+        test::moved(test::sampleBoxes(load("storeroom_after.scn"), kSpacing, 7), yaw, shift);
+    // test::moved turns about the origin, then shifts: B→A turns by −yaw after taking the shift
+    // back, i.e. the guess is manualAlignment of (−R(−yaw)·shift, −yaw), perturbed.
+    const Eigen::Matrix3d back_turn =
+        Eigen::AngleAxisd(-yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const Eigen::Vector3d t = -(back_turn * shift) + Eigen::Vector3d(0.15, -0.12, 0.0);
+    cloud::DiffConfig cfg;
+    cfg.initial = cloud::manualAlignment(t.x(), t.y(), t.z(), -yaw + 4 * std::numbers::pi / 180);
+    std::string error;
+    const auto r = cloud::diffClouds(a, b, cfg, &error);
+    ASSERT_TRUE(r) << error;
+    const Eigen::Matrix3d R = r->b_to_a.topLeftCorner<3, 3>();
+    EXPECT_NEAR(std::atan2(R(1, 0), R(0, 0)), -yaw, 0.2 * std::numbers::pi / 180);
+    const Eigen::Vector3d residual = R * shift + r->b_to_a.topRightCorner<3, 1>();
+    EXPECT_LT(residual.norm(), 0.02) << residual.transpose();
+    ASSERT_EQ(r->clusters.size(), 3u);
+    EXPECT_TRUE(find(r->clusters, cloud::ChangeKind::Disappeared, 2, 2));
+    EXPECT_TRUE(find(r->clusters, cloud::ChangeKind::Appeared, 2, -0.5));
+    EXPECT_TRUE(find(r->clusters, cloud::ChangeKind::Disappeared, -2, -2));
+}
+
+TEST(CloudDiff, ManualAlignmentMathsAndPointPairs) {
+    // Turn, then shift: (1, 0, 0) turned 90° is (0, 1, 0), shifted by (2, 3, 4).
+    const Eigen::Matrix4d m = cloud::manualAlignment(2, 3, 4, std::numbers::pi / 2);
+    const Eigen::Vector4d p = m * Eigen::Vector4d(1, 0, 0, 1);
+    EXPECT_NEAR((p.head<3>() - Eigen::Vector3d(2, 4, 4)).norm(), 0, 1e-12);
+    // Three picked pairs of a known transform give it back.
+    const Eigen::Matrix4d truth = cloud::manualAlignment(-1.5, 0.25, 0.1, 0.7);
+    std::vector<cloud::PointPair> pairs;
+    for (const Eigen::Vector3d& q :
+         {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(4, 1, 0.5), Eigen::Vector3d(-2, 3, 2)})
+        pairs.push_back({(truth * q.homogeneous()).head<3>(), q});
+    std::string error;
+    const auto got = cloud::alignmentFromPointPairs(pairs, &error);
+    ASSERT_TRUE(got) << error;
+    EXPECT_LT((*got - truth).norm(), 1e-9);
+    // Too few, collinear, or not finite: refused with the reason.
+    EXPECT_FALSE(cloud::alignmentFromPointPairs({pairs[0], pairs[1]}, &error));
+    EXPECT_NE(error.find("3 point pairs"), std::string::npos);
+    std::vector<cloud::PointPair> line;
+    for (double k : {0.0, 1.0, 2.5})
+        line.push_back({Eigen::Vector3d(k, k, 0), Eigen::Vector3d(k, 0, 0)});
+    EXPECT_FALSE(cloud::alignmentFromPointPairs(line, &error));
+    EXPECT_NE(error.find("one line"), std::string::npos);
+    pairs[2].b.x() = NAN;
+    EXPECT_FALSE(cloud::alignmentFromPointPairs(pairs, &error));
 }
 
 TEST(CloudDiff, TwoSamplingsOfOnePlaceHaveNoChanges) {

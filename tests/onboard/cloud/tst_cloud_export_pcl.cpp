@@ -1,5 +1,6 @@
 // The station's map export (widgets/cloud_file.h: PLY, PCD, written without PCL) read back by
-// PCL's own readers — what CloudCompare and the PCL tools open — point for point.
+// PCL's own readers — what CloudCompare and the PCL tools open — point for point (PLY, PCD, and
+// the header-less .xyz text through PCL's ASCIIReader).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -16,7 +17,8 @@ TEST(CloudExport, StationPlyAndPcdReadBackByPclIdentically) {
     for (int i = 0; i < 1000; ++i)
         pts.push_back({0.001f * float(i) - 0.37f, 12.5f - 0.03f * float(i), 0.1f * float(i % 31)});
     for (const auto& [name, format] : {std::pair{"m.ply", widgets::CloudFormat::Ply},
-                                      std::pair{"m.pcd", widgets::CloudFormat::Pcd}}) {
+                                       std::pair{"m.pcd", widgets::CloudFormat::Pcd},
+                                       std::pair{"m.xyz", widgets::CloudFormat::Xyz}}) {
         const std::string path = (dir / name).string();
         std::string error;
         ASSERT_TRUE(widgets::writeCloud(path, format, pts, &error)) << error;

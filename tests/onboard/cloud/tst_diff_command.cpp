@@ -72,6 +72,17 @@ TEST_F(DiffCommand, ComparesTwoFilesAndWritesLabelledDifferences) {
     ASSERT_EQ(tool::runDiff({path("a.ply"), path("b.pcd"), "-o", path("d.pcd")}, table, err), 0);
     EXPECT_EQ(count(table.str(), "  appeared "), 1u) << table.str();  // table rows
     EXPECT_EQ(count(table.str(), "  disappeared "), 2u) << table.str();
+
+    // A quick manual initial alignment (B turned 0.05 rad ≈ 2.9°, shifted (0.3, 0.2)): roughly
+    // undone by the operator, refined by ICP to the same three clusters.
+    std::ostringstream manual;
+    ASSERT_EQ(tool::runDiff({path("a.ply"), path("b.pcd"), "-o", path("m.ply"), "--json", "--init",
+                             "-0.3,-0.15,0,-3"},
+                            manual, err),
+              0)
+        << err.str();
+    EXPECT_EQ(count(manual.str(), "\"kind\": \"appeared\""), 1u) << manual.str();
+    EXPECT_EQ(count(manual.str(), "\"kind\": \"disappeared\""), 2u) << manual.str();
 }
 
 TEST_F(DiffCommand, UsageAndInputErrors) {
@@ -81,6 +92,13 @@ TEST_F(DiffCommand, UsageAndInputErrors) {
     EXPECT_EQ(tool::runDiff({"a.ply", "b.ply"}, out, err), 2);  // no -o
     EXPECT_EQ(tool::runDiff({"a.ply", "b.ply", "-o", "d.ply", "--threshold", "-1"}, out, err), 2);
     EXPECT_EQ(tool::runDiff({"a.ply", "b.ply", "-o", "d.ply", "--frobnicate"}, out, err), 2);
+    err.str("");
+    EXPECT_EQ(tool::runDiff({"a.ply", "b.ply", "-o", "d.ply", "--init", "1,2,3"}, out, err), 2);
+    EXPECT_NE(err.str().find("4 numbers"), std::string::npos) << err.str();
+    EXPECT_EQ(tool::runDiff({"a.ply", "b.ply", "-o", "d.ply", "--init", "1,2,x,4"}, out, err), 2);
+    EXPECT_EQ(tool::runDiff({"a.ply", "b.ply", "-o", "d.ply", "--init", "1,2,3,4", "--no-align"},
+                            out, err),
+              2);
     err.str("");
     EXPECT_EQ(tool::runDiff({path("none.ply"), path("none2.ply"), "-o", path("d.ply")}, out, err),
               1);

@@ -13,8 +13,13 @@
 // turned by 0°, 90°, 180° and 270° about z (the clouds share the vertical: both are gravity
 // aligned); a coarse ICP from each (clouds voxel-filtered to 2·icp_voxel_m), scored by the share
 // of B's points that land near A — the best wins, and a start that puts 80 % of B near A ends
-// the search. A fine ICP (icp_voxel_m, correspondences within 3·threshold) refines it. Units:
-// metres, A's frame. Pure computation, any thread; seconds for ~10⁵ points.
+// the search. A fine ICP (icp_voxel_m, correspondences within 3·threshold) refines it.
+// Quick manual initial alignment (DiffConfig::initial): when the operator gives a rough B→A
+// transform — a translation and a yaw (manualAlignment), or three or more picked point pairs
+// (alignmentFromPointPairs) — the automatic search is skipped: the coarse ICP starts from it
+// and the fine ICP refines as above. For clouds whose offset or turn the automatic starts do not
+// cover (e.g. 45° apart, or shifted by more than the coarse ICP's reach).
+// Units: metres, radians, A's frame. Pure computation, any thread; seconds for ~10⁵ points.
 #pragma once
 
 #include <Eigen/Core>
@@ -34,7 +39,21 @@ struct DiffConfig {
     int icp_iterations = 60;                // per pass
     double cluster_tolerance_m = 0.0;  // neighbours within this join a cluster; 0: 3·threshold
     int min_cluster_points = 15;       // smaller groups are noise, not reported as clusters
+    // Rough B→A transform to start the ICP from instead of the automatic search (align only).
+    std::optional<Eigen::Matrix4d> initial;
 };
+
+// B→A as "turn B by yaw_rad about z (anticlockwise seen from above), then shift it by (x, y, z)".
+Eigen::Matrix4d manualAlignment(double x, double y, double z, double yaw_rad);
+
+// The rigid B→A transform (rotation + translation, no scale; Eigen's Umeyama least squares) that
+// best maps each pair's B point onto its A point. nullopt with *error for fewer than 3 pairs,
+// non-finite coordinates, or points (nearly) on one line, which leave the turn undetermined.
+struct PointPair {
+    Eigen::Vector3d a, b;  // the same feature picked in A and in B
+};
+std::optional<Eigen::Matrix4d> alignmentFromPointPairs(const std::vector<PointPair>& pairs,
+                                                       std::string* error);
 
 enum class ChangeKind { Appeared, Disappeared };
 const char* toString(ChangeKind kind);

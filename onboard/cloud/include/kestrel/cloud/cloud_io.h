@@ -1,5 +1,7 @@
 // Reading and writing inspection clouds with PCL's readers and writers: PLY (any PCL reads: ascii
-// or binary, extra properties ignored) and PCD (ascii, binary or compressed). Pure I/O, any thread.
+// or binary, extra properties ignored), PCD (ascii, binary or compressed) and plain XYZ text
+// (`x y z` a line, no header: PCL's ASCIIReader — what the station exports as .xyz). Pure I/O,
+// any thread.
 // Units: metres, the file's own frame.
 #pragma once
 
@@ -14,8 +16,9 @@ namespace kestrel::cloud {
 using Point = std::array<float, 3>;
 using Points = std::vector<Point>;
 
-// By extension, .ply or .pcd (case-insensitive). nullopt with *error ("FILE: reason") for another
-// extension, a file PCL cannot read, or a cloud without points. Non-finite points are dropped.
+// By extension, .ply, .pcd or .xyz (case-insensitive). nullopt with *error ("FILE: reason") for
+// another extension, a file PCL cannot read, or a cloud without points. Non-finite points are
+// dropped.
 std::optional<Points> loadCloud(const std::string& path, std::string* error);
 
 // Points with a label each (same length), written as PCL's PointXYZL: fields x y z label (PLY:
