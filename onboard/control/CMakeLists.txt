@@ -7,6 +7,7 @@ add_library(kestrel_control
     src/motion_planner.cpp
     src/height_estimator.cpp
     src/estimator.cpp
+    src/imu_validator.cpp
     src/hover_estimator.cpp
     src/controller.cpp
     src/pie_eye.cpp

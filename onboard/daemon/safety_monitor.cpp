@@ -101,11 +101,26 @@ bool SafetyMonitor::timedOut(Sensor s, double t) const {
 SafetyOutput SafetyMonitor::update(const sensors::SensorFrame& frame, const SafetyInput& in) {
     SafetyOutput out;
     const double t = frame.t;
-    // Only samples a driver would call valid count as "the sensor talks" (garbage IMU values are
-    // dropped by the flight stack, so they are a timeout to it as well).
-    if (frame.imu && std::isfinite(frame.imu->roll) && std::isfinite(frame.imu->pitch) &&
-        std::isfinite(frame.imu->az))
-        watch_[0].last_t = t;
+    // Only plausible samples count as "the sensor talks": garbage (non-finite, or finite but
+    // physically impossible: ImuValidator, the same test the flight stack drops them by) is a
+    // timeout to both — Table 5.2's orientation-sensor response (level trim, re-initialise).
+    if (frame.imu) {
+        if (auto why = imu_check_.check(*frame.imu)) {
+            if (!imu_garbage_) {
+                imu_garbage_ = true;
+                if (airborne(in.state)) out.failsafes.push_back("imu_garbage");
+                out.events.push_back({t,
+                                      airborne(in.state) ? EventLevel::Error : EventLevel::Warning,
+                                      "orientation sensor implausible (" + *why +
+                                          "): its samples are treated as missing"});
+            }
+        } else {
+            if (imu_garbage_)
+                out.events.push_back({t, EventLevel::Info, "orientation sensor plausible again"});
+            imu_garbage_ = false;
+            watch_[0].last_t = t;
+        }
+    }
     if (frame.lidar && !frame.lidar->range.empty()) watch_[1].last_t = t;
     if (frame.sonar) watch_[2].last_t = t;
     if (frame.baro && std::isfinite(frame.baro->height)) watch_[3].last_t = t;

@@ -9,7 +9,9 @@
 //     just below hover throttle (FlightStack's blind landing); re-initialise the sonar; notify.
 //     Without a barometer as well the flight stack already holds the throttle just below hover.
 //   orientation-sensor timeout → the flight stack levels the trim (its own failsafe); here:
-//     re-initialise the sensor, notify.
+//     re-initialise the sensor, notify. Implausible samples (control/imu_validator.h: finite
+//     but beyond the airframe's range, or jumps) count as missing ones, with their own notice
+//     and the failsafe kind "imu_garbage".
 //   LiDAR timeout → re-initialise, notify; and HOLD (Kestrel: without scans there is no
 //     localisation and PieEye is blind, so a move in progress is not continued).
 //   localisation error (fixes degenerate or rejected) → the estimator coasts on the IMU (flight
@@ -30,6 +32,7 @@
 #include <vector>
 
 #include "kestrel/control/flight_stack.h"
+#include "kestrel/control/imu_validator.h"
 #include "kestrel/sensors/samples.h"
 
 namespace kestrel::daemon {
@@ -115,6 +118,8 @@ class SafetyMonitor {
 
     SafetyConfig config_;
     Watch watch_[4];
+    control::ImuValidator imu_check_;
+    bool imu_garbage_ = false;
     std::optional<double> start_t_;
     bool was_airborne_ = false;
     std::optional<Eigen::Vector3d> home_;

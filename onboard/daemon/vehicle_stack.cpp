@@ -104,7 +104,7 @@ sensors::VehicleCommand VehicleStack::process(const sensors::SensorFrame& frame)
             reset_pending_ = true;
         }
     }
-    if (frame.imu) last_imu_ = frame.imu;
+    if (frame.imu && !imu_check_.check(*frame.imu)) last_imu_ = frame.imu;  // SLAM's attitude
     if (frame.lidar && last_imu_) processScan(*frame.lidar);
 
     // Fixes whose latency has passed reach the estimator, stamped with their scan's time.

@@ -148,7 +148,8 @@ class VehicleStack {
 
     VehicleStackConfig config_;
     std::unique_ptr<slam::SlamEngine> slam_;             // control thread only
-    std::optional<sensors::ImuSample> last_imu_;         // control thread only
+    std::optional<sensors::ImuSample> last_imu_;         // control thread only, plausible
+    control::ImuValidator imu_check_;                    // control thread only
     std::vector<PendingFix> pending_;                    // control thread only
     std::unordered_set<std::uint64_t> published_cells_;  // control thread only: MAP dedup
     bool reset_pending_ = false;  // control thread only: tie the next map to the estimate

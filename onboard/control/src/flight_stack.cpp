@@ -17,11 +17,6 @@ std::string fmt(const char* f, double a, double b = 0) {
     return buf;
 }
 
-bool finiteImu(const sensors::ImuSample& s) {
-    return std::isfinite(s.roll) && std::isfinite(s.pitch) && std::isfinite(s.yaw) &&
-           std::isfinite(s.ax) && std::isfinite(s.ay) && std::isfinite(s.az);
-}
-
 }  // namespace
 
 std::optional<std::string> validate(const FlightStackConfig& c) {
@@ -30,6 +25,7 @@ std::optional<std::string> validate(const FlightStackConfig& c) {
     if (auto e = validate(c.planner)) return e;
     if (auto e = validate(c.controller)) return e;
     if (auto e = validate(c.pie_eye)) return e;
+    if (auto e = validate(c.imu_validator)) return e;
     if (c.geofence && !(c.geofence->min.array() < c.geofence->max.array()).all())
         return "flight geofence min must be < max on every axis";
     if (!(c.max_goto_distance > 0)) return "flight max_goto_distance must be > 0";
@@ -75,7 +71,8 @@ FlightStack::FlightStack(const FlightStackConfig& config)
       estimator_(config.estimator),
       planner_(config.planner),
       controller_(config.controller),
-      pie_eye_(config.pie_eye) {
+      pie_eye_(config.pie_eye),
+      imu_check_(config.imu_validator) {
     if (auto e = validate(config)) throw std::invalid_argument(*e);
     last_cmd_ = disarmed();
 }
@@ -215,7 +212,18 @@ sensors::VehicleCommand FlightStack::update(const sensors::SensorFrame& frame,
                                  : config_.baro_height_sigma;
         estimator_.addHeight(status_.height.height, sigma * sigma);
     }
-    if (frame.imu && finiteImu(*frame.imu)) {
+    std::optional<std::string> imu_bad;
+    if (frame.imu) imu_bad = imu_check_.check(*frame.imu);
+    if (frame.imu && imu_bad) {
+        // Table 5.2 orientation-sensor fault: the sample is dropped like a missing one, so the
+        // IMU timeout below levels the trim if the garbage lasts.
+        if (!status_.failsafes.imu_implausible && airborne())
+            emit(EventLevel::Warning, "orientation sensor implausible (" + *imu_bad +
+                                          "): sample dropped, level trim if it lasts");
+        status_.failsafes.imu_implausible = true;
+    }
+    if (frame.imu && !imu_bad) {
+        status_.failsafes.imu_implausible = false;
         if (last_imu_t_ && now_ - *last_imu_t_ > config_.imu_timeout && airborne())
             emit(EventLevel::Info, "IMU restored");
         last_imu_ = *frame.imu;

@@ -6,6 +6,7 @@ kestrel_add_gtest(kestrel_control_tests
         test_motion_planner.cpp
         test_pid.cpp
         test_estimator.cpp
+        test_imu_validator.cpp
         test_height.cpp
         test_pie_eye.cpp
         test_loop_terms.cpp

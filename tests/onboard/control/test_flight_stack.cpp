@@ -99,6 +99,36 @@ TEST(FlightStack, ImuTimeoutGivesLevelTrimAndBelowHoverThrottle) {
     EXPECT_FALSE(loop.stack().status().failsafes.imu_lost);
 }
 
+// The simulator's IMU garbage (NaN, ±1e9 and finite values far out of range): dropped, so the
+// controllers never act on it; lasting, it is the IMU timeout's level trim (Table 5.2).
+TEST(FlightStack, ImuGarbageIsDroppedAndLevelsTheTrim) {
+    ClosedLoop loop("arena", 4, FlightStackConfig{});
+    takeOff(loop, 2.0);
+    loop.stack().takeEvents();
+    loop.sim().injectFault(sim::SensorId::Imu, sim::FaultKind::Garbage);
+    double worst_tilt = 0;
+    for (int i = 0; i < 30; ++i) {
+        loop.runFor(0.01);
+        const auto& c = loop.stack().status().command;
+        ASSERT_TRUE(std::isfinite(c.roll) && std::isfinite(c.pitch) && std::isfinite(c.throttle));
+        worst_tilt = std::max({worst_tilt, std::abs(c.roll), std::abs(c.pitch)});
+    }
+    EXPECT_LE(worst_tilt, 0.35);  // never beyond the controller's own cap
+    EXPECT_TRUE(loop.stack().status().failsafes.imu_implausible);
+    EXPECT_TRUE(loop.stack().status().failsafes.imu_lost);
+    const sensors::VehicleCommand c = loop.stack().status().command;
+    EXPECT_DOUBLE_EQ(c.roll, 0.0);
+    EXPECT_DOUBLE_EQ(c.pitch, 0.0);
+    EXPECT_LT(c.throttle, loop.stack().status().terms.hover);
+    const auto events = loop.stack().takeEvents();
+    EXPECT_TRUE(hasEvent(events, "orientation sensor implausible"));
+    EXPECT_TRUE(hasEvent(events, "IMU timeout"));
+    loop.sim().clearFault(sim::SensorId::Imu);
+    loop.runFor(0.5);
+    EXPECT_FALSE(loop.stack().status().failsafes.imu_implausible);
+    EXPECT_FALSE(loop.stack().status().failsafes.imu_lost);
+}
+
 TEST(FlightStack, LandsAndStopsTheMotors) {
     ClosedLoop loop("arena", 5, FlightStackConfig{});
     takeOff(loop);

@@ -133,6 +133,35 @@ TEST(SafetyMonitor, ImuTimeoutIsNotifiedAndReinitialisedTheStackLevelsItself) {
     EXPECT_EQ(r.find("orientation sensor timeout")->level, EventLevel::Error);
 }
 
+// Finite but impossible orientation samples (roll 2.5 rad, 15 g) keep arriving: they are no
+// data, so the IMU timeout's response follows, with its own notice first.
+TEST(SafetyMonitor, FiniteImuGarbageIsATimeoutWithItsOwnNotice) {
+    MonitorRun r;
+    r.step(1.0);
+    for (int i = 0; i < 120; ++i, ++r.k) {
+        auto f = frameAt(r.k);
+        if (f.imu) {
+            f.imu->roll = 2.5;
+            f.imu->az = 150;
+        }
+        r.in.fix_arrived = f.lidar.has_value();
+        r.in.fix_good = r.in.fix_arrived;
+        const SafetyOutput out = r.monitor.update(f, r.in);
+        r.events.insert(r.events.end(), out.events.begin(), out.events.end());
+        r.failsafes.insert(r.failsafes.end(), out.failsafes.begin(), out.failsafes.end());
+        r.commands.insert(r.commands.end(), out.commands.begin(), out.commands.end());
+    }
+    ASSERT_TRUE(r.find("orientation sensor implausible"));
+    EXPECT_EQ(r.find("orientation sensor implausible")->level, EventLevel::Error);
+    ASSERT_TRUE(r.find("orientation sensor timeout"));
+    EXPECT_EQ(r.count(SafetyAction::ReinitSensor), 1);
+    EXPECT_NE(std::find(r.failsafes.begin(), r.failsafes.end(), "imu_garbage"), r.failsafes.end());
+    EXPECT_NE(std::find(r.failsafes.begin(), r.failsafes.end(), "imu_timeout"), r.failsafes.end());
+    r.clear();
+    r.step(0.2);
+    EXPECT_TRUE(r.find("plausible again"));
+}
+
 TEST(SafetyMonitor, OnTheGroundATimeoutOnlyWarns) {
     MonitorRun r;
     r.in.state = FlightState::Landed;

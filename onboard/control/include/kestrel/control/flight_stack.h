@@ -30,6 +30,7 @@
 #include "kestrel/control/controller.h"
 #include "kestrel/control/estimator.h"
 #include "kestrel/control/height_estimator.h"
+#include "kestrel/control/imu_validator.h"
 #include "kestrel/control/motion_planner.h"
 #include "kestrel/control/pie_eye.h"
 #include "kestrel/control/position_fix.h"
@@ -53,6 +54,7 @@ struct FlightStackConfig {
     ControllerConfig controller;
     PieEyeConfig pie_eye;
     VerticalGuardConfig vertical_guard;
+    ImuValidatorConfig imu_validator;      // implausible IMU samples are dropped (Table 5.2)
     std::optional<Geofence> geofence;      // GOTO/MOVE/TAKEOFF targets must lie inside
     double max_goto_distance = 25.0;       // m from the current position
     double max_takeoff_height = 6.0;       // m above the ground below
@@ -96,6 +98,7 @@ struct FlightEvent {
 // Failsafe flags currently active.
 struct Failsafes {
     bool imu_lost = false;
+    bool imu_implausible = false;  // the last IMU sample failed ImuValidator (dropped)
     bool height_lost = false;
     bool localisation_lost = false;  // estimator coasting while airborne
     bool avoidance = false;          // PieEye pushing
@@ -170,6 +173,7 @@ class FlightStack {
     MotionPlanner planner_;
     Controller controller_;
     PieEye pie_eye_;
+    ImuValidator imu_check_;
     FlightState state_ = FlightState::Landed;
     FlightStatus status_;
     std::vector<FlightEvent> events_;
