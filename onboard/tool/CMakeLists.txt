@@ -6,6 +6,7 @@ add_executable(kestrel-tool
     src/scenarios_command.cpp
     src/slam_eval.cpp
     src/slam_eval_flight.cpp
+    src/slam_eval_log.cpp
     src/bench_slam.cpp
     src/postprocess.cpp
 )

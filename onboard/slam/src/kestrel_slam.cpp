@@ -95,6 +95,50 @@ void downsampleInto(const PointCloud& points, double voxel, PointCloud& out,
     }
 }
 
+// Degeneracy analysis of one Gauss-Newton system (Zhang, Kaess & Singh 2016, "On degeneracy of
+// optimization-based state estimation problems"). The scan's Hessian H of (x, y, yaw) is judged
+// in scaled coordinates u = (x, y, L·yaw), L = the points' RMS lever arm (so a yaw error is
+// metres at the points), normalised by the weight sum: Hn = D·H·D / Σw, D = diag(1, 1, 1/L).
+// Its eigenvalues are then the mean squared normal component along each eigen-direction, in
+// [0, 1], independent of the number of points and of the robust kernel's scale. A direction
+// whose eigenvalue is below `threshold` is degenerate.
+struct Spectrum {
+    Eigen::Matrix3d d = Eigen::Matrix3d::Identity();   // D
+    Eigen::Matrix3d v = Eigen::Matrix3d::Identity();   // eigenvectors of Hn (columns, u space)
+    Eigen::Vector3d lambda = Eigen::Vector3d::Zero();  // eigenvalues of Hn, ascending
+    int degenerate = 3;                                // how many (the first ones)
+};
+
+Spectrum analyse(const Eigen::Matrix3d& h, double weight_sum, double lever2_sum, double threshold) {
+    Spectrum s;
+    if (!(weight_sum > 0)) return s;
+    const double lever = std::sqrt(std::max(lever2_sum / weight_sum, 1e-6));
+    s.d.diagonal() << 1.0, 1.0, 1.0 / lever;
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+    es.computeDirect(s.d * h * s.d / weight_sum);
+    s.v = es.eigenvectors();
+    s.lambda = es.eigenvalues();
+    s.degenerate = 0;
+    while (s.degenerate < 3 && !(s.lambda(s.degenerate) >= threshold))
+        ++s.degenerate;
+    return s;
+}
+
+// Solution remapping: the Gauss-Newton step of H·dx = −g restricted to the well-constrained
+// eigen-directions of `s` (in u space: du = Vc (Vcᵀ Hu Vc)⁻¹ Vcᵀ (−gu), dx = D·du). Along the
+// degenerate directions the estimate does not move: it stays at the motion prior it started
+// from, instead of sliding wherever noise and geometry that changes with height pull it.
+Eigen::Vector3d constrainedStep(const Spectrum& s, const Eigen::Matrix3d& h,
+                                const Eigen::Vector3d& g) {
+    const int k = 3 - s.degenerate;
+    if (k <= 0) return Eigen::Vector3d::Zero();
+    const Eigen::MatrixXd vc = s.v.rightCols(k);
+    const Eigen::MatrixXd hr = vc.transpose() * (s.d * h * s.d) * vc;
+    const Eigen::VectorXd gr = vc.transpose() * (s.d * g);
+    const Eigen::VectorXd dr = hr.ldlt().solve(-gr);
+    return s.d * (vc * dr);
+}
+
 }  // namespace
 
 PointCloud voxelDownsample(const PointCloud& points, double voxel) {
@@ -113,11 +157,13 @@ void KestrelSlam::reset() {
     map_.clear();
     started_ = false;
     pose_ = previous_pose_ = {};
+    velocity_.setZero();
     last_odometry_.reset();
     last_prune_.setZero();
     matched_height_ = 0;
     sse_ = 0;
     samples_ = 0;
+    degenerate_run_ = 0;
 }
 
 PointCloud KestrelSlam::mapPoints() const {
@@ -198,6 +244,7 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
     if (!started_) {
         if (src_.empty()) return finish(fix);
         pose_ = previous_pose_ = {0, 0, input.heading};
+        velocity_.setZero();
         insert(fix);
         matched_height_ = input.height;
         started_ = true;
@@ -210,8 +257,7 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
     if (input.odometry && last_odometry_) {
         prior = compose(pose_, between(*last_odometry_, *input.odometry));
     } else {
-        const Pose2D velocity = between(previous_pose_, pose_);
-        prior = compose(pose_, {velocity.x, velocity.y, 0.0});
+        prior = compose(pose_, {velocity_.x(), velocity_.y(), 0.0});
         prior.yaw = wrapAngle(pose_.yaw + (input.heading - last_heading_));
     }
 
@@ -228,6 +274,7 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
                c.reference_range * std::abs(wrapAngle(a.yaw - b.yaw));
     };
     Eigen::Matrix3d h_scan = Eigen::Matrix3d::Zero();
+    Spectrum spectrum;
     double weight_sum = 0, lever2_sum = 0, inlier_r2 = 0, wr2_sum = 0;
     int inliers = 0, matched = 0;
     std::array<Eigen::Vector3f, 16> nb;
@@ -305,7 +352,14 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
                 h_total.diagonal() += info * kappa2;
                 g_total += (info * kappa2).cwiseProduct(e);
             }
-            const Eigen::Vector3d dx = h_total.ldlt().solve(-g_total);
+            // Re-analysed every iteration: Zhang et al. fix the basis at the first iteration,
+            // but here the first iteration's correspondences (at the prior, wide threshold)
+            // often still constrain a direction that the converged ones do not — measured on the
+            // ramp test: slide 0.19 m with the first-iteration basis, 0.05 m re-analysed.
+            spectrum = analyse(h, weight_sum, lever2_sum, c.degeneracy_threshold);
+            const Eigen::Vector3d dx = c.remap_degenerate
+                                           ? constrainedStep(spectrum, h_total, g_total)
+                                           : Eigen::Vector3d(h_total.ldlt().solve(-g_total));
             if (!dx.allFinite()) break;
             est.x += dx.x();
             est.y += dx.y();
@@ -327,23 +381,52 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
     fix.inlier_ratio =
         reg.empty() ? 0.0 : static_cast<double>(inliers) / static_cast<double>(reg.size());
     fix.rms = inliers > 0 ? std::sqrt(inlier_r2 / inliers) : 0.0;
-    if (weight_sum > 0) {
-        const double lever = std::sqrt(std::max(lever2_sum / weight_sum, 1e-6));
-        const Eigen::Vector3d d(1.0, 1.0, 1.0 / lever);
-        const Eigen::Matrix3d hn = d.asDiagonal() * h_scan * d.asDiagonal() / weight_sum;
-        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(hn);
-        fix.degenerate = es.eigenvalues()(0) < c.degeneracy_threshold;
-        // s² = weighted residual variance; cov = s²·H⁻¹ (Gauss-Newton).
+    spectrum = analyse(h_scan, weight_sum, lever2_sum, c.degeneracy_threshold);
+    fix.degenerate = spectrum.degenerate > 0;
+    fix.constraint = spectrum.lambda;
+    fix.constraint_directions = spectrum.v;
+    fix.degenerate_directions = spectrum.degenerate;
+    fix.lever_arm = weight_sum > 0 ? 1.0 / spectrum.d(2, 2) : 0.0;
+    // The prediction's own uncertainty, for the degenerate directions: the RMS of its past errors
+    // (the adaptive threshold's σ, metres; yaw as metres at the lever arm), growing like a random
+    // walk over consecutive degenerate fixes, since each keeps the prediction there.
+    degenerate_run_ = fix.degenerate ? degenerate_run_ + 1 : 0;
+    const double prior_var = std::max(sigma, c.min_motion) * std::max(sigma, c.min_motion) *
+                             std::max(degenerate_run_, 1);
+    if (weight_sum > 0 && spectrum.degenerate < 3) {
+        // s² = weighted residual variance; cov = s²·H⁻¹ (Gauss-Newton) in the constrained
+        // directions, prior_var in the degenerate ones (in u space, then back: cov = D·cov_u·D).
         const double s2 = wr2_sum / std::max(weight_sum - 3.0, 1.0);
-        const Eigen::FullPivLU<Eigen::Matrix3d> lu(h_scan);
-        if (lu.isInvertible()) fix.covariance = s2 * lu.inverse();
+        const int k = 3 - spectrum.degenerate;
+        const Eigen::MatrixXd vc = spectrum.v.rightCols(k);
+        const Eigen::MatrixXd hr = vc.transpose() * (spectrum.d * h_scan * spectrum.d) * vc;
+        Eigen::Matrix3d cov_u = s2 * vc * hr.inverse() * vc.transpose();
+        for (int i = 0; i < spectrum.degenerate; ++i)
+            cov_u += prior_var * spectrum.v.col(i) * spectrum.v.col(i).transpose();
+        fix.covariance = spectrum.d * cov_u * spectrum.d;
     } else {
-        fix.degenerate = true;
+        fix.covariance = prior_var * spectrum.d * spectrum.d;  // nothing constrains the pose
     }
 
     // Step 6: accept or keep the prediction.
     fix.accepted = matched >= c.min_correspondences && fix.inlier_ratio >= c.min_inlier_ratio;
     previous_pose_ = pose_;
+    // The constant-velocity model's velocity: smoothed over scans, since one scan's error (a
+    // few cm at 40 Hz is 1 m/s) would otherwise be repeated by every following prediction — and
+    // along a weakly constrained direction nothing corrects it (the seed-1 mission's 0.25 m per
+    // scan slide). A degenerate fix says nothing about motion along its free direction, so it
+    // does not update the velocity; the velocity decays instead, towards hover.
+    const auto updateVelocity = [&](const Pose2D& next) {
+        if (!fix.accepted) return;
+        if (fix.degenerate) {
+            velocity_ *= c.degenerate_velocity_decay;
+            return;
+        }
+        const Pose2D inc = between(pose_, next);
+        velocity_ = c.velocity_smoothing * Eigen::Vector2d(inc.x, inc.y) +
+                    (1 - c.velocity_smoothing) * velocity_;
+    };
+    updateVelocity(est);
     if (!fix.accepted) {
         pose_ = prior;
         // A vehicle that climbs or descends beyond the heights it has mapped finds nothing

@@ -53,6 +53,11 @@ std::string validate(const SlamConfig& config) {
              "min_point_spacing, prior "
              "sigmas, degeneracy_threshold and "
              "min_inlier_ratio must be >= 0";
+    if (!(k.velocity_smoothing > 0 && k.velocity_smoothing <= 1) && e.tellp() == 0)
+        e << "kestrel.velocity_smoothing (" << k.velocity_smoothing << ") must be in (0, 1]";
+    if (!(k.degenerate_velocity_decay >= 0 && k.degenerate_velocity_decay <= 1) && e.tellp() == 0)
+        e << "kestrel.degenerate_velocity_decay (" << k.degenerate_velocity_decay
+          << ") must be in [0, 1]";
     return e.str();
 }
 

@@ -78,13 +78,20 @@ std::string setConfigValue(SlamConfig& c, const std::string& key, const std::str
         return integer(k.max_register_points);
     else if (key == "kestrel.register_voxel")
         k.register_voxel = v;
+    else if (key == "kestrel.velocity_smoothing")
+        k.velocity_smoothing = v;
+    else if (key == "kestrel.degenerate_velocity_decay")
+        k.degenerate_velocity_decay = v;
     else if (key == "kestrel.prior_sigma_xy")
         k.prior_sigma_xy = v;
     else if (key == "kestrel.prior_sigma_yaw")
         k.prior_sigma_yaw = v;
     else if (key == "kestrel.degeneracy_threshold")
         k.degeneracy_threshold = v;
-    else if (key == "kestrel.min_correspondences")
+    else if (key == "kestrel.remap_degenerate") {
+        if (v != 0 && v != 1) return key + " must be 0 or 1";
+        k.remap_degenerate = v != 0;
+    } else if (key == "kestrel.min_correspondences")
         return integer(k.min_correspondences);
     else if (key == "kestrel.min_inlier_ratio")
         k.min_inlier_ratio = v;

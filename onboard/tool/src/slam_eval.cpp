@@ -10,6 +10,7 @@
 #include "arguments.h"
 #include "kestrel/slam/carmen_eval.h"
 #include "slam_eval_flight.h"
+#include "slam_eval_log.h"
 
 namespace kestrel::tool {
 
@@ -19,6 +20,7 @@ const char* const kSlamEvalUsage =
     "[--json]\n"
     "       kestrel-tool slam-eval --sim SCENARIO [--heading-drift DEG_PER_MIN] [--seconds N]\n"
     "                              [--seed N] [--mode M] [--set KEY=VALUE]... [--json]\n"
+    "       kestrel-tool slam-eval --log FLIGHT.kbb [--mode M] [--set KEY=VALUE]... [--json]\n"
     "\n"
     "--sim: flies a simulated flight (the scripted loop of bench-slam: simulator + flight stack,\n"
     "localised by a ground-truth stand-in, full 1080-beam scans) with the orientation sensor's\n"
@@ -28,6 +30,11 @@ const char* const kSlamEvalUsage =
     "  --json      one object: mode, scenario, heading_drift_deg_per_min, scans, accepted,\n"
     "              degenerate, ate_rmse_m, heading_err_deg, max_heading_err_deg, map_points,\n"
     "              seconds, slam_ms_median\n"
+    "  --trace FILE (--sim, --log) one CSV line per scan: estimate, truth, quality\n"
+    "\n"
+    "--log: replays a simulated flight's black-box log (kestrel-onboard --blackbox) open loop:\n"
+    "every sweep the live SLAM processed, with the attitude and height the daemon gave it, scored\n"
+    "against the log's ground truth like --sim (same output).\n"
     "\n"
     "--carmen:\n"
     "Runs a SLAM mode (default kestrel) over a CARMEN log (FLASER / ROBOTLASER1 / ODOM / PARAM\n"
@@ -66,8 +73,9 @@ slam::CarmenLog parseLog(std::istream& in, const std::string& name) {
     return slam::parseCarmen(in, name);
 }
 
-int runSimEval(const SimFlightPlan& plan, const std::string& mode, const slam::SlamConfig& config,
-               bool json, std::ostream& out, std::ostream& err) {
+int runSimEval(const SimFlightPlan& plan, const std::string& log_path, const std::string& mode,
+               const slam::SlamConfig& config, bool json, const std::string& trace_path,
+               std::ostream& out, std::ostream& err) {
     std::unique_ptr<slam::SlamEngine> engine;
     try {
         engine = slam::makeSlam(mode, config);
@@ -76,11 +84,28 @@ int runSimEval(const SimFlightPlan& plan, const std::string& mode, const slam::S
         return 2;
     }
     SimFlight flight;
-    try {
-        flight = recordSimFlight(plan);
-    } catch (const std::exception& e) {
-        err << "kestrel-tool slam-eval: " << e.what() << "\n";
-        return 1;
+    if (!log_path.empty()) {
+        std::string error;
+        if (!flightFromLog(log_path, flight, &error)) {
+            err << "kestrel-tool slam-eval: " << error << "\n";
+            return 1;
+        }
+    } else {
+        try {
+            flight = recordSimFlight(plan);
+        } catch (const std::exception& e) {
+            err << "kestrel-tool slam-eval: " << e.what() << "\n";
+            return 1;
+        }
+    }
+    std::ofstream trace;
+    if (!trace_path.empty()) {
+        trace.open(trace_path);
+        if (!trace) {
+            err << "kestrel-tool slam-eval: cannot write '" << trace_path << "'\n";
+            return 1;
+        }
+        trace << std::setprecision(9);
     }
     if (flight.scans.empty()) {
         err << "kestrel-tool slam-eval: the flight recorded no scans\n";
@@ -88,12 +113,12 @@ int runSimEval(const SimFlightPlan& plan, const std::string& mode, const slam::S
     }
     if (flight.collided) err << "kestrel-tool slam-eval: note: the flight ended in a collision\n";
     const auto start = std::chrono::steady_clock::now();
-    const SimRunScore s = runSimFlight(flight, *engine);
+    const SimRunScore s = runSimFlight(flight, *engine, trace_path.empty() ? nullptr : &trace);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (json) {
         out << std::setprecision(6) << "{\"mode\": \"" << mode << "\", \"scenario\": \""
-            << plan.scenario
+            << (log_path.empty() ? plan.scenario : log_path)
             << "\", \"heading_drift_deg_per_min\": " << plan.heading_drift_deg_per_min
             << ", \"flight_s\": " << flight.flight_seconds
             << ", \"collided\": " << (flight.collided ? "true" : "false")
@@ -104,12 +129,17 @@ int runSimEval(const SimFlightPlan& plan, const std::string& mode, const slam::S
             << ", \"map_points\": " << s.map_points << ", \"seconds\": " << seconds
             << ", \"slam_ms_median\": " << percentile(s.scan_ms, 50) << "}\n";
     } else {
-        out << std::fixed << std::setprecision(4) << "mode " << mode << " on simulated "
-            << plan.scenario << " (" << flight.flight_seconds << " s, heading drift "
-            << plan.heading_drift_deg_per_min << " deg/min): " << s.scans << " scans ("
-            << s.accepted << " accepted, " << s.degenerate << " degenerate), ATE RMSE "
-            << s.ate_rmse_m << " m, final heading error " << s.final_heading_err_deg << " deg (max "
-            << s.max_heading_err_deg << "), " << s.map_points << " map points\n";
+        out << std::fixed << std::setprecision(4) << "mode " << mode << " on "
+            << (log_path.empty() ? "simulated " + plan.scenario : "log " + log_path) << " ("
+            << flight.flight_seconds << " s"
+            << (log_path.empty() ? ", heading drift " +
+                                       std::to_string(plan.heading_drift_deg_per_min) + " deg/min"
+                                 : std::string())
+            << "): " << s.scans << " scans (" << s.accepted << " accepted, " << s.degenerate
+            << " degenerate), ATE RMSE " << s.ate_rmse_m << " m, final heading error "
+            << s.final_heading_err_deg << " deg (max " << s.max_heading_err_deg << "), "
+            << s.map_points << " map points, " << percentile(s.scan_ms, 50)
+            << " ms median per scan\n";
     }
     return 0;
 }
@@ -122,7 +152,7 @@ int runSlamEval(const std::vector<std::string>& args, std::ostream& out, std::os
     slam::SlamConfig config;
     bool max_range_set = false;
     std::size_t max_scans = 0;
-    std::string sim_scenario;
+    std::string sim_scenario, log_path, trace_path;
     SimFlightPlan plan;
     try {
         for (std::size_t i = 0; i < args.size(); ++i) {
@@ -142,6 +172,10 @@ int runSlamEval(const std::vector<std::string>& args, std::ostream& out, std::os
                 json = true;
             else if (args[i] == "--sim")
                 sim_scenario = value();
+            else if (args[i] == "--log")
+                log_path = value();
+            else if (args[i] == "--trace")
+                trace_path = value();
             else if (args[i] == "--heading-drift")
                 plan.heading_drift_deg_per_min = parseDouble(value(), "--heading-drift");
             else if (args[i] == "--seconds")
@@ -161,19 +195,21 @@ int runSlamEval(const std::vector<std::string>& args, std::ostream& out, std::os
             } else
                 throw UsageError("unexpected argument '" + args[i] + "'");
         }
-        if (!sim_scenario.empty() && !carmen.empty())
-            throw UsageError("--sim and --carmen exclude each other");
-        if (sim_scenario.empty() && (carmen.empty() || relations_path.empty()))
-            throw UsageError("--carmen and --relations (or --sim) are required");
+        if ((!sim_scenario.empty()) + (!carmen.empty()) + (!log_path.empty()) > 1)
+            throw UsageError("--sim, --log and --carmen exclude each other");
+        if (sim_scenario.empty() && log_path.empty() && (carmen.empty() || relations_path.empty()))
+            throw UsageError("--carmen and --relations (or --sim, or --log) are required");
+        if (!trace_path.empty() && sim_scenario.empty() && log_path.empty())
+            throw UsageError("--trace needs --sim or --log");
         if (!(plan.seconds > 0)) throw UsageError("--seconds must be > 0");
     } catch (const UsageError& e) {
         err << "kestrel-tool slam-eval: " << e.what() << "\n" << kSlamEvalUsage;
         return 2;
     }
 
-    if (!sim_scenario.empty()) {
+    if (!sim_scenario.empty() || !log_path.empty()) {
         plan.scenario = sim_scenario;
-        return runSimEval(plan, mode, config, json, out, err);
+        return runSimEval(plan, log_path, mode, config, json, trace_path, out, err);
     }
 
     slam::CarmenLog log;

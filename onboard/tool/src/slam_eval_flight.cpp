@@ -132,13 +132,16 @@ SimFlight recordSimFlight(const SimFlightPlan& plan) {
     return flight;
 }
 
-SimRunScore runSimFlight(const SimFlight& flight, slam::SlamEngine& engine) {
+SimRunScore runSimFlight(const SimFlight& flight, slam::SlamEngine& engine, std::ostream* trace) {
     engine.reset();
     SimRunScore score;
     if (flight.scans.empty()) return score;
     const Eigen::Vector2d origin = flight.scans.front().truth_position.head<2>();
     double sq_sum = 0;
     score.scan_ms.reserve(flight.scans.size());
+    if (trace)
+        *trace << "t,x,y,yaw,true_x,true_y,true_yaw,accepted,degenerate,correspondences,rms,"
+                  "iterations,retries,sxx,syy,syaw\n";
     for (const auto& s : flight.scans) {
         const slam::SlamFix f = engine.process(s.input);
         ++score.scans;
@@ -151,6 +154,13 @@ SimRunScore runSimFlight(const SimFlight& flight, slam::SlamEngine& engine) {
         }
         const Eigen::Vector2d est = origin + Eigen::Vector2d(f.x, f.y);
         sq_sum += (est - s.truth_position.head<2>()).squaredNorm();
+        if (trace)
+            *trace << s.input.t << ',' << est.x() << ',' << est.y() << ',' << f.yaw << ','
+                   << s.truth_position.x() << ',' << s.truth_position.y() << ',' << s.truth_yaw
+                   << ',' << f.accepted << ',' << f.degenerate << ',' << f.correspondences << ','
+                   << f.rms << ',' << f.iterations << ',' << f.retries << ','
+                   << std::sqrt(f.covariance(0, 0)) << ',' << std::sqrt(f.covariance(1, 1)) << ','
+                   << std::sqrt(f.covariance(2, 2)) << '\n';
         const double heading_err =
             std::abs(std::remainder(f.yaw - s.truth_yaw, 2 * std::numbers::pi)) * 180 /
             std::numbers::pi;

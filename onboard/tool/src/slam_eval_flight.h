@@ -18,6 +18,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -63,7 +64,10 @@ struct SimRunScore {
 // Runs `engine` over `flight` from a fresh map. The engine's world frame has its origin at the
 // first scan's body position and its yaw at the first heading input (slam.h): estimates are
 // moved into the simulator's frame by the first scan's true position before scoring.
-SimRunScore runSimFlight(const SimFlight& flight, slam::SlamEngine& engine);
+// `trace`, when given, gets one CSV line per scan (header first): t, estimate and truth (x, y in
+// the simulator's frame, yaw), accepted, degenerate, correspondences, rms, iterations, retries.
+SimRunScore runSimFlight(const SimFlight& flight, slam::SlamEngine& engine,
+                         std::ostream* trace = nullptr);
 
 double percentile(std::vector<double> values, double p);  // p in [0, 100]; 0 for none
 

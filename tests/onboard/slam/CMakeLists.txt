@@ -21,8 +21,10 @@ if(TARGET kestrel_tool_pcl)
     set(tool_src ${PROJECT_SOURCE_DIR}/onboard/tool/src)
     kestrel_add_gtest(bench_slam_tool_test
         SOURCES bench_slam_tool_test.cpp ${tool_src}/bench_slam.cpp ${tool_src}/slam_eval.cpp
-                ${tool_src}/slam_eval_flight.cpp ${tool_src}/arguments.cpp
+                ${tool_src}/slam_eval_flight.cpp ${tool_src}/slam_eval_log.cpp
+                ${tool_src}/arguments.cpp
         LIBS kestrel_tool_pcl kestrel::slam kestrel::sim kestrel::sim_env kestrel::control
+             kestrel::blackbox_format
         TIMEOUT 120)
     target_include_directories(bench_slam_tool_test PRIVATE ${tool_src})
     if(TARGET kestrel-onboard AND TARGET kestrel::cloud)

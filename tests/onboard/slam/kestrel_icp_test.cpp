@@ -103,6 +103,72 @@ TEST(KestrelIcp, RampAndRoundTieredRoomAreDegenerate) {
     EXPECT_TRUE(round.degenerate);
 }
 
+// Solution remapping (Zhang, Kaess & Singh 2016). A corridor with a 15° ramp: the ramp's normal
+// has a horizontal part of 0.26, so it constrains x, but weakly (normalised eigenvalue ≈ 0.01,
+// most points being on the 6 m high walls).
+// The second scan is taken from the same x-y with a height input 5 cm low (a sonar step): the
+// ramp then appears 5 cm / tan 15° = 0.19 m further along x — a confident wrong fix unless x, the
+// degenerate direction, keeps the prior. y (the walls) is still estimated.
+TEST(KestrelIcp, DegenerateDirectionKeepsThePriorAndTheCovarianceSaysSo) {
+    const PointCloud ramp = steepRampCorridor(8, 1.2, 15, 0.05);
+    const auto run = [&](bool remap) {
+        SlamConfig config;
+        config.kestrel.max_register_points = 0;
+        config.kestrel.remap_degenerate = remap;
+        KestrelSlam slam(config);
+        EXPECT_TRUE(slam.process(input(ramp, 0)).accepted);
+        return slam.process(input(seenFrom(ramp, 0.0, 0.05, 0.05, 0.0), 0.1, 0, 0.0));
+    };
+    const SlamFix fix = run(true);
+    EXPECT_TRUE(fix.accepted);
+    EXPECT_TRUE(fix.degenerate);
+    ASSERT_EQ(fix.degenerate_directions, 1);
+    EXPECT_LT(fix.constraint(0), SlamConfig{}.kestrel.degeneracy_threshold);
+    // The degenerate direction is x (u space: x, y, lever·yaw).
+    EXPECT_GT(std::abs(fix.constraint_directions(0, 0)), 0.9);
+    // Near the prior (no motion yet): the first iterations, before the direction falls below the
+    // threshold, move it a little.
+    EXPECT_LT(std::abs(fix.x), 0.06);
+    EXPECT_NEAR(fix.y, 0.05, 0.01);
+    // Covariance: the prior's uncertainty along x (initial σ = initial_threshold / 3 = 0.17 m),
+    // millimetres along y.
+    ASSERT_TRUE(fix.covariance.allFinite());
+    EXPECT_GT(std::sqrt(fix.covariance(0, 0)), 0.1);
+    EXPECT_LT(std::sqrt(fix.covariance(1, 1)), 0.01);
+    // Without remapping the same scan slides along the ramp (the flag still fires).
+    const SlamFix free = run(false);
+    EXPECT_TRUE(free.degenerate);
+    EXPECT_GT(std::abs(free.x), 0.15);
+}
+
+// A vehicle hovering in a corridor after one noisy fix: the constant-velocity prediction must not
+// turn a 3 cm error into a runaway along the unobservable direction (seed-1 mission, t = 32 s:
+// 0.25 m per scan). First scans see the corridor's end walls (x observable), then only the side
+// walls (x degenerate: the ends out of sight) while the vehicle stays put.
+TEST(KestrelIcp, DegenerateStretchDoesNotRunAwayOnTheMotionPrior) {
+    PointCloud closed = corridor(8, 1.2, -1, 1, 0.05);
+    for (const float end : {-4.0f, 4.0f})
+        for (double y = -1.2; y <= 1.2; y += 0.05)
+            for (double z = -1; z <= 1; z += 0.05)
+                closed.emplace_back(end, static_cast<float>(y), static_cast<float>(z));
+    const PointCloud open = corridor(20, 1.2, -1, 1, 0.05);
+    KestrelSlam slam(SlamConfig{});
+    double t = 0;
+    for (int i = 0; i < 5; ++i)
+        slam.process(input(closed, t += 0.025));
+    const SlamFix glitch = slam.process(input(seenFrom(closed, 0.03, 0, 0, 0), t += 0.025));
+    EXPECT_NEAR(glitch.x, 0.03, 0.005);
+    SlamFix fix;
+    for (int i = 0; i < 40; ++i) {
+        fix = slam.process(input(open, t += 0.025));
+        EXPECT_TRUE(fix.degenerate) << i;
+    }
+    EXPECT_LT(std::abs(fix.x), 0.1);  // a 3 cm/scan velocity kept for 40 scans: 1.2 m
+    EXPECT_NEAR(fix.y, 0.0, 0.01);
+    // And the covariance along x has grown with the stretch (a random walk on the prior).
+    EXPECT_GT(fix.covariance(0, 0), 10 * fix.covariance(1, 1));
+}
+
 TEST(KestrelIcp, ResetStartsANewMap) {
     KestrelSlam slam(SlamConfig{});
     slam.process(input(boxRoom(4, 3, -1, 1, 0.1), 0));

@@ -67,6 +67,16 @@ PointCloud rampCorridor(double length, double w, double step) {
     return out;
 }
 
+PointCloud steepRampCorridor(double length, double w, double slope_deg, double step) {
+    PointCloud out = corridor(length, w, -1.0, 5.0, step);
+    const double slope = std::tan(slope_deg * std::numbers::pi / 180.0);
+    for (double x = -length / 2; x <= length / 2; x += step)
+        for (double y = -w; y <= w; y += step)
+            out.emplace_back(static_cast<float>(x), static_cast<float>(y),
+                             static_cast<float>(-1.0 + slope * (x + length / 2)));
+    return out;
+}
+
 PointCloud seenFrom(const PointCloud& world, double x, double y, double z, double yaw) {
     const Eigen::Matrix3f r =
         Eigen::AngleAxisf(static_cast<float>(-yaw), Eigen::Vector3f::UnitZ()).toRotationMatrix();

@@ -15,6 +15,8 @@ PointCloud corridor(double length, double w, double z0, double z1, double step);
 PointCloud auditorium(double r0, double slope, double z0, double z1, double step);
 // A corridor whose only cross-surface is a shallow ramp (10°) rising along +x.
 PointCloud rampCorridor(double length, double w, double step);
+// Like rampCorridor (walls from z = -1 to 5), with a ramp `slope_deg` steep rising along +x.
+PointCloud steepRampCorridor(double length, double w, double slope_deg, double step);
 // World points as seen in the body frame of a vehicle at (x, y, z, yaw), level.
 PointCloud seenFrom(const PointCloud& world, double x, double y, double z, double yaw);
 

@@ -70,7 +70,9 @@ TEST(VoxelMap, StaysBoundedWhenDrivingFar) {
         in.body_points = test::seenFrom(world, x, 0, 0, 0);
         in.odometry = Pose2D{x, 0, 0};
         const SlamFix fix = slam.process(in);
-        peak = std::max(peak, fix.map_points);
+        // From 100 m on: before the vehicle is map_radius from the start the map is still
+        // filling (its early transient peak, ~2800 points at 25 m, says nothing about bounds).
+        if (step >= 100) peak = std::max(peak, fix.map_points);
         if (step == 100) at_100m = fix.map_points;
         if (step == 500) {
             EXPECT_NEAR(fix.x, 500.0, 0.5);

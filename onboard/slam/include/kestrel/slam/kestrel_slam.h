@@ -3,19 +3,26 @@
 //   2. Decimate by geometry: one point per scan_voxel cell (dense near returns thin out, sparse
 //      far returns are all kept) — not every n-th beam.
 //   3. Predict: last pose ∘ odometry increment when odometry is given; otherwise yaw from the
-//      heading input's increment and x-y at constant velocity. z is the height input.
+//      heading input's increment and x-y at constant velocity — a velocity smoothed over scans
+//      (velocity_smoothing), not updated by degenerate fixes but decayed towards hover
+//      (degenerate_velocity_decay): one scan's error must not be repeated by every prediction
+//      along a direction nothing corrects. z is the height input.
 //   4. Register: Gauss-Newton over (x, y, yaw). Each scan point q finds its `neighbours` nearest
 //      map points within the adaptive threshold τ; they give a line (all at one height: 2D) or a
 //      plane (3D, its horizontal part must be ≥ 0.2 to constrain x-y) with normal n; residual
 //      r = n·(q − mean), weighted by Geman-McClure w = κ⁴/(κ² + r²)², κ = σ/3, τ = 3σ, where σ is
 //      KISS-ICP's adaptive threshold (RMS of the prior's past errors). Optional soft prior.
-//      Stop when the increment is below converged_translation and converged_yaw, or at
-//      max_iterations.
-//   5. Quality: inliers (|r| < 3κ and matched) / scan points, their RMS, covariance s²·H⁻¹ of
-//      (x, y, yaw), and degeneracy: the smallest eigenvalue of H normalised by the weight sum and
-//      the points' RMS lever arm (diag(1, 1, 1/L)·H·diag(1, 1, 1/L) / Σw) below
-//      degeneracy_threshold — a corridor (x along it unconstrained), a ramp (a weak horizontal
-//      normal), a round room (yaw unconstrained).
+//      Each step is solved only along the well-constrained eigen-directions of the normalised
+//      Hessian (step 5; solution remapping, Zhang, Kaess & Singh 2016): along degenerate ones
+//      the estimate keeps the prior. Stop when the increment is below converged_translation and
+//      converged_yaw, or at max_iterations.
+//   5. Quality: inliers (|r| < 3κ and matched) / scan points, their RMS, and degeneracy: each
+//      eigenvalue of H normalised by the weight sum and the points' RMS lever arm
+//      (diag(1, 1, 1/L)·H·diag(1, 1, 1/L) / Σw) below degeneracy_threshold marks a degenerate
+//      direction — a corridor (x along it unconstrained), a ramp (a weak horizontal normal), a
+//      round room (yaw unconstrained); SlamFix reports the spectrum. Covariance of (x, y, yaw):
+//      s²·H⁻¹ restricted to the constrained directions, plus, along each degenerate one, the
+//      prediction's variance σ² (σ as in step 4) times the number of consecutive degenerate fixes.
 //   6. Accept when there are min_correspondences and min_inlier_ratio; otherwise keep the
 //      prediction and do not touch the map.
 //   7. Map: insert the decimated scan (world frame) into the voxel map; remove voxels farther than
@@ -57,6 +64,9 @@ class KestrelSlam final : public SlamEngine {
     double matched_height_ = 0;  // m, height of the last scan that matched the map
     double sse_ = 0;             // adaptive threshold statistics
     int samples_ = 0;
+    int degenerate_run_ = 0;
+    Eigen::Vector2d velocity_ = Eigen::Vector2d::Zero();  // m per scan, body frame of pose_     //
+                                                          // consecutive degenerate fixes
     // Per-scan working buffers, kept to avoid allocating on every scan.
     PointCloud body_, level_, src_, reg_, world_;
     std::vector<Match> matches_;

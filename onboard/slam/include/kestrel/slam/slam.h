@@ -89,11 +89,25 @@ struct KestrelConfig {
     // done; in between, Gauss-Newton iterates on the cached lines/planes. Convergence counts only
     // on fits made within a tenth of this of the final estimate. 0 = refit every iteration.
     double reassociate_motion = 0.01;
+    // Constant-velocity prediction (no odometry): the velocity is an exponential average of the
+    // per-scan increments with this weight on the newest (1 = the last increment alone, the
+    // first version); after a degenerate fix it is multiplied by degenerate_velocity_decay
+    // instead. Measured (README): the seed-1 mission's slide came from one noisy increment.
+    double velocity_smoothing = 0.3;
+    double degenerate_velocity_decay = 0.8;
     double prior_sigma_xy = 0;   // m; > 0: the motion prior also enters as a soft constraint
     double prior_sigma_yaw = 0;  // rad; > 0: likewise for yaw
-    double degeneracy_threshold = 0.02;  // smallest eigenvalue of the normalised Hessian
-    int min_correspondences = 20;        // fewer → the fix is rejected
-    double min_inlier_ratio = 0.2;       // fewer inliers / scan points → the fix is rejected
+    // Degeneracy (kestrel_slam.h, steps 4-5; Zhang, Kaess & Singh 2016): an eigen-direction of
+    // the normalised Hessian (eigenvalues in [0, 1]: the mean squared normal component along it)
+    // whose eigenvalue is below this is degenerate. Measured (README): the scans that slid on the
+    // seed-1 mission and in the auditorium lie at 0.02-0.08, a healthy arena flight's at 0.1-0.6.
+    double degeneracy_threshold = 0.02;
+    // 1: solution remapping — Gauss-Newton moves only along the well-constrained directions; the
+    // degenerate ones keep the motion prior, and the covariance there is the prior's. 0: solve
+    // the full system (the degenerate direction is then free to slide; the flag still fires).
+    bool remap_degenerate = true;
+    int min_correspondences = 20;   // fewer → the fix is rejected
+    double min_inlier_ratio = 0.2;  // fewer inliers / scan points → the fix is rejected
 };
 
 struct SlamConfig {
@@ -136,8 +150,19 @@ struct SlamFix {
     int iterations = 0;
     int retries = 0;          // kestrel: registrations repeated with a wider threshold
     bool degenerate = false;  // geometry leaves a direction (x, y or yaw) unconstrained
-    bool accepted = false;    // false: the scan was skipped; the pose is the prior's
-    bool inserted = false;    // the scan was added to the map
+    // kestrel: the degeneracy analysis behind `degenerate` (kestrel_slam.h, step 5). The scan's
+    // normalised Hessian in scaled coordinates u = (x, y, lever_arm·yaw) (m, m, m): eigenvalues
+    // ascending in [0, 1] (`constraint`), their unit eigenvectors as columns in u space
+    // (`constraint_directions`), and how many of the first ones are below the threshold
+    // (`degenerate_directions`; along those the pose is the motion prior's and the covariance
+    // the prior's uncertainty). NaN / 0 in mode thesis.
+    Eigen::Vector3d constraint =
+        Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+    Eigen::Matrix3d constraint_directions = Eigen::Matrix3d::Identity();
+    int degenerate_directions = 0;
+    double lever_arm = 0;   // m, RMS horizontal distance of the matched points from the body
+    bool accepted = false;  // false: the scan was skipped; the pose is the prior's
+    bool inserted = false;  // the scan was added to the map
     std::size_t map_points = 0;
     double time_ms = 0;    // wall time of process(), informational
     double insert_ms = 0;  // of which the map insertion (thesis: with the index rebuild)

@@ -1,0 +1,20 @@
+// A black-box log (kestrel-onboard --blackbox, protocol/BLACKBOX.md) turned into a SimFlight for
+// slam-eval --log: every LiDAR sweep that the live SLAM processed (it has a slam_fix record at
+// the sweep's time), with the inputs the daemon gave it — the latest attitude sample at or
+// before the sweep (roll, pitch, heading) and the height the fix records — and the ground truth
+// of the log's truth stream (simulated flights only) at the sweep's time. So an engine replays a
+// closed-loop flight offline, open loop, on the same inputs.
+//
+// Units: SI, rad; the log's world frame. Threads: none; reads the file.
+#pragma once
+
+#include <string>
+
+#include "slam_eval_flight.h"
+
+namespace kestrel::tool {
+
+// False + *error (unreadable log, no sweeps with attitude and fixes, no truth stream).
+bool flightFromLog(const std::string& path, SimFlight& flight, std::string* error);
+
+}  // namespace kestrel::tool
