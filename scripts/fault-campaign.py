@@ -853,6 +853,7 @@ def campaign(quick):
             runs.append((f"{sensor}-{kind}",
                          lambda o, g, s=sensor, k=kind: sensor_fault_run(o, g, s, k, "leg")))
         runs.append(("link-drop", lambda o, g: link_run(o, g, "drop")))
+        runs.append(("pilot-disconnect", lambda o, g: link_run(o, g, "pilot-quit")))
         runs.append(("gamepad-unplug", gamepad_run))
         return runs
     for sensor in SENSORS:

@@ -279,6 +279,11 @@ control::CommandResult VehicleStack::command(
     std::lock_guard lock(mutex_);
     const control::CommandResult r = action(flight_);
     if (r) {
+        // An accepted command came from the pilot, so a pilot is present now. The presence flag
+        // is sampled once per simulation batch (up to 1 s at --speed max); without this, a stale
+        // "absent" taken before the pilot claimed the seat would restart the link-loss countdown
+        // right after this command cancelled it.
+        if (pilot_present_) pilot_present_ = true;
         for (auto& e : safety_.onPilotCommand(now_))
             events_.push_back({"Safety", std::move(e)});
     }
