@@ -652,6 +652,13 @@ void SimBackend::publishScan(const sensors::LidarScan& scan) {
     line.yaw = v.yaw * kRadToDeg;
     line.first = scan.first_bearing * kRadToDeg;
     line.step = scan.bearing_step * kRadToDeg;
+    // A garbage attitude sample (simulated IMU fault) can make the pose non-finite; RLLC has no
+    // encoding for that, and a SCAN without a pose is useless to the station: skip the line
+    // rather than let the formatter's exception end the simulation thread.
+    for (const double value :
+         {line.x, line.y, line.z, line.roll, line.pitch, line.yaw, line.first, line.step}) {
+        if (!std::isfinite(value)) return;
+    }
     line.ranges = scan.range;
     if (line.ranges.size() > rllc::kMaxScanBeams) {
         // Keep the line within RLLC's limit: every k-th beam.
