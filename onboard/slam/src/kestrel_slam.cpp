@@ -131,11 +131,17 @@ Spectrum analyse(const Eigen::Matrix3d& h, double weight_sum, double lever2_sum,
 Eigen::Vector3d constrainedStep(const Spectrum& s, const Eigen::Matrix3d& h,
                                 const Eigen::Vector3d& g) {
     const int k = 3 - s.degenerate;
+    // Nothing degenerate: the plain step, in the plain arithmetic (fixed size, no allocation).
+    if (k == 3) return h.ldlt().solve(-g);
     if (k <= 0) return Eigen::Vector3d::Zero();
-    const Eigen::MatrixXd vc = s.v.rightCols(k);
-    const Eigen::MatrixXd hr = vc.transpose() * (s.d * h * s.d) * vc;
-    const Eigen::VectorXd gr = vc.transpose() * (s.d * g);
-    const Eigen::VectorXd dr = hr.ldlt().solve(-gr);
+    // Fixed-capacity matrices: no heap allocation inside the Gauss-Newton loop.
+    using Basis = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 2>;
+    using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 2, 2>;
+    using SmallVec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 2, 1>;
+    const Basis vc = s.v.rightCols(k);
+    const Small hr = vc.transpose() * (s.d * h * s.d) * vc;
+    const SmallVec gr = vc.transpose() * (s.d * g);
+    const SmallVec dr = hr.ldlt().solve(-gr);
     return s.d * (vc * dr);
 }
 
