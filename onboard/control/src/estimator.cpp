@@ -24,6 +24,8 @@ std::optional<std::string> validate(const EstimatorConfig& c) {
     if (!(c.initial_position_sigma > 0) || !(c.initial_velocity_sigma > 0) ||
         !(c.initial_bias_sigma > 0))
         return "estimator initial sigmas must be > 0";
+    if (!(c.max_imu_gap > 0) || !(c.gap_speed > 0))
+        return "estimator max_imu_gap and gap_speed must be > 0";
     return std::nullopt;
 }
 
@@ -80,6 +82,24 @@ void Estimator::predict(const State& x, const Cov& p, double dt, const Eigen::Ve
     p_out = f * p * f.transpose() + qm;
 }
 
+void Estimator::propagate(const State& x, const Cov& p, double dt, const Eigen::Vector3d& accel,
+                          State& x_out, Cov& p_out) const {
+    if (dt <= config_.max_imu_gap) {
+        predict(x, p, dt, accel, x_out, p_out);
+        return;
+    }
+    // No inertial data across the gap: keep the position, forget the velocity, and widen both
+    // by what an unobserved vehicle could have done (see EstimatorConfig::max_imu_gap).
+    x_out = x;
+    x_out.segment<3>(3).setZero();
+    p_out = p;
+    const double drift = config_.gap_speed * dt;
+    p_out.block<3, 3>(0, 0) += Eigen::Matrix3d::Identity() * drift * drift;
+    p_out.block<9, 3>(0, 3).setZero();
+    p_out.block<3, 9>(3, 0).setZero();
+    p_out.block<3, 3>(3, 3) = Eigen::Matrix3d::Identity() * config_.gap_speed * config_.gap_speed;
+}
+
 bool Estimator::apply(const Measurement& m, State& x, Cov& p, bool gate, double* d2) const {
     const auto n = m.h.rows();
     if (n == 0) return true;
@@ -110,7 +130,7 @@ void Estimator::addImu(const sensors::ImuSample& imu) {
     e.imu_yaw = imu.yaw;
     e.accel = bodyToWorld(imu.roll, imu.pitch, imu.yaw + yaw_offset_) * f -
               Eigen::Vector3d(0, 0, config_.gravity);
-    predict(last.x, last.p, dt, e.accel, e.x_pred, e.p_pred);
+    propagate(last.x, last.p, dt, e.accel, e.x_pred, e.p_pred);
     e.x = e.x_pred;
     e.p = e.p_pred;
     history_.push_back(std::move(e));
@@ -349,7 +369,7 @@ void Estimator::replayFrom(std::size_t k) {
     for (; k < history_.size(); ++k) {
         Entry& prev = history_[k - 1];
         Entry& e = history_[k];
-        predict(prev.x, prev.p, e.dt, e.accel, e.x_pred, e.p_pred);
+        propagate(prev.x, prev.p, e.dt, e.accel, e.x_pred, e.p_pred);
         e.x = e.x_pred;
         e.p = e.p_pred;
         for (const auto& m : e.meas)

@@ -133,9 +133,14 @@ sensors::VehicleCommand FlightStack::update(const sensors::SensorFrame& frame,
     const double pitch = last_imu_ ? last_imu_->pitch : 0.0;
     if (frame.sonar) {
         // The INS's height at the sample's time, once airborne (on the ground before take-off
-        // the estimator is still settling onto the sonar).
+        // the estimator is still settling onto the sonar). Only while the IMU is live and the
+        // INS height is known to within its edge gate's order: during an orientation-sensor
+        // timeout the "INS" is this very height extrapolated, and using it as the edge
+        // reference fed the height back into itself (9 km below the floor in the fault
+        // campaign's imu-timeout run).
         std::optional<double> ins_z;
-        if (airborne() && last_imu_)
+        const bool imu_live = last_imu_t_ && now_ - *last_imu_t_ <= config_.imu_timeout;
+        if (airborne() && last_imu_ && imu_live && est.covariance(2, 2) < 0.5 * 0.5)
             ins_z = est.position.z() + est.velocity.z() * (frame.sonar->t - est.t);
         height_.addSonar(*frame.sonar, roll, pitch, est.velocity.z(), ins_z);
     }

@@ -127,6 +127,47 @@ TEST(Estimator, CoastsOnTheImuWhenFixesAreDegenerate) {
     EXPECT_FALSE(est.estimate().coasting);
 }
 
+TEST(Estimator, AnImuGapIsNotDeadReckonedAndTheNextFixesReLocalise) {
+    // An orientation-sensor timeout: 6 s without IMU samples while the vehicle sinks 2.5 m and
+    // drifts 1 m. One sample's acceleration must not be integrated over the gap (it once sent
+    // the estimate kilometres below the floor); the estimate stays put, its σ covers the gap,
+    // and the first heights and fixes afterwards bring it back.
+    Estimator est;
+    est.reset(0, {0, 0, 3});
+    sensors::ImuSample imu;
+    for (int k = 1; k <= 100; ++k) {
+        imu.t = k * 0.01;
+        imu.az = 9.81;
+        est.addImu(imu);
+        est.addHeight(3.0, 0.01 * 0.01);
+    }
+    imu.t = 7.0;  // the first sample after the gap, with a climb's specific force
+    imu.az = 12.0;
+    est.addImu(imu);
+    const Estimate& after = est.estimate();
+    EXPECT_LT((after.position - Eigen::Vector3d(0, 0, 3)).norm(), 0.05);
+    EXPECT_LT(after.velocity.norm(), 1e-9);
+    EXPECT_GT(std::sqrt(after.covariance(0, 0)), 5.0);  // σ ≥ gap_speed · 6 s ≈ 12 m
+    EXPECT_GT(std::sqrt(after.covariance(3, 3)), 1.0);
+    for (int k = 1; k <= 100; ++k) {
+        imu.t = 7.0 + k * 0.01;
+        imu.az = 9.81;
+        est.addImu(imu);
+        est.addHeight(0.5, 0.01 * 0.01);
+        if (k % 5 == 0) {
+            PositionFix f;
+            f.t = imu.t;
+            f.x = 1.0;
+            f.y = 0.0;
+            f.covariance = Eigen::Matrix3d::Identity() * 1e-4;
+            est.addFix(f);
+        }
+    }
+    EXPECT_NEAR(est.estimate().position.z(), 0.5, 0.05);
+    EXPECT_NEAR(est.estimate().position.x(), 1.0, 0.05);
+    EXPECT_LT(std::abs(est.estimate().velocity.z()), 0.3);
+}
+
 TEST(Estimator, RejectsFixesOlderThanTheHistoryAndGatesOutliers) {
     Estimator est;
     est.reset(0, {0, 0, 1});

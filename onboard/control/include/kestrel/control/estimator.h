@@ -68,6 +68,12 @@ struct EstimatorConfig {
     double initial_position_sigma = 0.05;  // m
     double initial_velocity_sigma = 0.05;  // m/s
     double initial_bias_sigma = 0.1;       // m/s²
+    // An IMU gap longer than max_imu_gap (s) is not dead-reckoned: one sample's acceleration
+    // over seconds is meaningless (an orientation-sensor timeout once sent the estimate 9 km
+    // below the floor). The position is kept, the velocity becomes unknown (0 ± gap_speed) and
+    // the position's σ grows by gap_speed·gap, so the next fixes and heights re-localise.
+    double max_imu_gap = 0.25;  // s
+    double gap_speed = 2.0;     // m/s, the fastest the vehicle can drift unobserved
 };
 
 std::optional<std::string> validate(const EstimatorConfig& c);
@@ -137,6 +143,9 @@ class Estimator {
     };
     void predict(const State& x, const Cov& p, double dt, const Eigen::Vector3d& accel,
                  State& x_out, Cov& p_out) const;
+    // predict() for an IMU step; across a gap longer than max_imu_gap, the widening instead.
+    void propagate(const State& x, const Cov& p, double dt, const Eigen::Vector3d& accel,
+                   State& x_out, Cov& p_out) const;
     // Applies m to (x, p); with `gate`, refuses (returns false) beyond gate_chi2; *d2 = νᵀS⁻¹ν.
     bool apply(const Measurement& m, State& x, Cov& p, bool gate, double* d2 = nullptr) const;
     std::size_t entryAt(double t) const;
