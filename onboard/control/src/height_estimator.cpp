@@ -1,6 +1,8 @@
 #include "kestrel/control/height_estimator.h"
 
 #include <algorithm>
+#include <cmath>
+#include <utility>
 
 namespace kestrel::control {
 
@@ -18,6 +20,8 @@ std::optional<std::string> validate(const HeightConfig& c) {
                "> 0";
     if (!(c.ramp_window > 0) || !(c.ramp_rate_threshold > 0) || !(c.ramp_min_duration >= 0))
         return "height ramp_window, ramp_rate_threshold must be > 0, ramp_min_duration >= 0";
+    if (!(c.baro_max_abs > 0) || !(c.baro_jump > 0) || !(c.baro_max_rate > 0))
+        return "height baro_max_abs, baro_jump, baro_max_rate must be > 0";
     return std::nullopt;
 }
 
@@ -130,7 +134,17 @@ void HeightEstimator::addSonar(const sensors::SonarSample& s, double roll, doubl
 }
 
 void HeightEstimator::addBaro(const sensors::BaroSample& b) {
-    if (!std::isfinite(b.height)) return;
+    if (!std::isfinite(b.height) || std::abs(b.height) > config_.baro_max_abs) {
+        ++est_.baro_rejected;
+        return;
+    }
+    const auto prev = baro_prev_raw_;
+    baro_prev_raw_ = std::pair{b.t, b.height};
+    if (!prev || std::abs(b.height - prev->second) >
+                     config_.baro_jump + config_.baro_max_rate * std::max(b.t - prev->first, 0.0)) {
+        ++est_.baro_rejected;
+        return;
+    }
     baro_ = b.height;
     // Low-pass the baro for the output (white noise ~0.1 m and a 0.1 m ADC step); the trend
     // fit for the ramp detector uses the raw samples.

@@ -164,6 +164,30 @@ TEST(HeightEstimator, SonarDropoutFallsBackToBaro) {
     EXPECT_EQ(none.source, HeightSource::None);
 }
 
+TEST(HeightEstimator, GarbageBarometerReadingsAreDroppedAndARealStepIsTaken) {
+    // Above the sonar's range the baro is the height. Garbage (±1e9, random within ±1000 m)
+    // for 3 s must not move the height; after the fault the real readings count again.
+    Rig rig;
+    rig.run(
+        0, 5, [](double) { return 8.0; }, [](double) { return 0.0; });
+    ASSERT_EQ(rig.last.source, HeightSource::Baro);
+    const int rejected_before = rig.last.baro_rejected;
+    std::mt19937_64 rng(9);
+    std::uniform_real_distribution<double> garbage(-1000.0, 1000.0);
+    for (int k = 500; k < 800; ++k) {
+        const double t = k * 0.01;
+        if (k % 4 == 0) rig.est.addBaro({t, k % 8 == 0 ? 1e9 : garbage(rng)});
+        rig.last = rig.est.update(t);
+        EXPECT_NEAR(rig.last.height, 8.0, 0.3) << "t=" << t;
+    }
+    EXPECT_GE(rig.last.baro_rejected - rejected_before, 70);
+    // A genuine 2 m climb reading by reading is followed; the garbage left no trace.
+    rig.run(
+        8, 14, [](double t) { return 8.0 + std::min(2.0, 0.5 * (t - 8)); },
+        [](double) { return 0.0; });
+    EXPECT_NEAR(rig.last.height, 10.0, 0.2);
+}
+
 TEST(HeightEstimator, RampedFloorIsFlaggedAndNotFollowed) {
     Rig rig;
     auto h = [](double) { return 2.0; };

@@ -51,6 +51,7 @@
 #include <deque>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "kestrel/sensors/samples.h"
 
@@ -76,6 +77,13 @@ struct HeightConfig {
     double ramp_rate_threshold = 0.08;  // m/s, trend disagreement that means a ramp (≈5σ of the
                                         // baro slope over the window)
     double ramp_min_duration = 1.0;     // s the disagreement must last
+    // Barometer plausibility: a reading beyond ±baro_max_abs, or one that disagrees with the
+    // previous raw reading by more than baro_jump + baro_max_rate·dt, is dropped (a garbage
+    // baro once flew the vehicle into an obstacle). Two consecutive agreeing readings are
+    // needed, so random garbage never passes and a real step is taken on its second sample.
+    double baro_max_abs = 2000.0;  // m
+    double baro_jump = 1.0;        // m
+    double baro_max_rate = 5.0;    // m/s
 };
 
 std::optional<std::string> validate(const HeightConfig& c);
@@ -90,9 +98,10 @@ struct HeightEstimate {
     double floor_offset = 0;             // m, floor below relative to the take-off floor
     double baro_bias = 0;                // m
     HeightSource source = HeightSource::None;
-    bool healthy = false;  // a source is fresh
-    bool ramp = false;     // sonar and baro trends disagree: a ramped floor
-    int steps = 0;         // object edges absorbed so far
+    bool healthy = false;   // a source is fresh
+    bool ramp = false;      // sonar and baro trends disagree: a ramped floor
+    int steps = 0;          // object edges absorbed so far
+    int baro_rejected = 0;  // implausible barometer readings dropped so far
 };
 
 class HeightEstimator {
@@ -125,8 +134,9 @@ class HeightEstimator {
     std::optional<double> last_sonar_t_, last_baro_t_;
     std::optional<double> last_above_ground_;
     double sonar_height_ = 0;
-    double baro_ = 0;           // m, last raw sample
-    double baro_filtered_ = 0;  // m, low-passed
+    double baro_ = 0;                                         // m, last raw sample
+    std::optional<std::pair<double, double>> baro_prev_raw_;  // (s, m): the plausibility check
+    double baro_filtered_ = 0;                                // m, low-passed
     bool bias_initialised_ = false;
     double blend_offset_ = 0;
     bool has_output_ = false;
