@@ -849,7 +849,8 @@ def campaign(quick):
     """(name, callable(opts, geofence)) in order."""
     runs = []
     if quick:
-        for sensor, kind in (("sonar", "timeout"), ("lidar", "timeout")):
+        for sensor, kind in (("sonar", "timeout"), ("lidar", "timeout"), ("lidar", "freeze"),
+                             ("imu", "garbage")):
             runs.append((f"{sensor}-{kind}",
                          lambda o, g, s=sensor, k=kind: sensor_fault_run(o, g, s, k, "leg")))
         runs.append(("link-drop", lambda o, g: link_run(o, g, "drop")))

@@ -1,7 +1,9 @@
 #include "vehicle_stack.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <stdexcept>
 #include <unordered_set>
 
@@ -105,7 +107,17 @@ sensors::VehicleCommand VehicleStack::process(const sensors::SensorFrame& frame)
         }
     }
     if (frame.imu && !imu_check_.check(*frame.imu)) last_imu_ = frame.imu;  // SLAM's attitude
-    if (frame.lidar && last_imu_) processScan(*frame.lidar);
+    // A frozen LiDAR (the driver repeating its last scan) is treated as a missing one: matched
+    // as if the vehicle stood still, it once flew the vehicle into a wall. The safety monitor's
+    // LiDAR timeout then holds, notifies and re-initialises (Table 5.2).
+    const sensors::SensorFrame* in_frame = &frame;
+    std::optional<sensors::SensorFrame> thawed;
+    if (frame.lidar && lidarFrozen(*frame.lidar)) {
+        thawed = frame;
+        thawed->lidar.reset();
+        in_frame = &*thawed;
+    }
+    if (in_frame->lidar && last_imu_) processScan(*in_frame->lidar);
 
     // Fixes whose latency has passed reach the estimator, stamped with their scan's time.
     std::optional<control::PositionFix> fix;
@@ -121,7 +133,7 @@ sensors::VehicleCommand VehicleStack::process(const sensors::SensorFrame& frame)
 
     std::lock_guard lock(mutex_);
     now_ = frame.t;
-    const sensors::VehicleCommand cmd = flight_.update(frame, fix);
+    const sensors::VehicleCommand cmd = flight_.update(*in_frame, fix);
     for (auto& e : flight_.takeEvents())
         events_.push_back({"Control", std::move(e)});
 
@@ -138,12 +150,31 @@ sensors::VehicleCommand VehicleStack::process(const sensors::SensorFrame& frame)
         in.target_reached =
             (s.estimate.position - goal).norm() < 0.15 && s.estimate.velocity.norm() < 0.1;
     }
-    applySafety(safety_.update(frame, in));
+    applySafety(safety_.update(*in_frame, in));
     if (s.state == control::FlightState::Landed) {
         for (auto& e : checklist_.update(now_))
             events_.push_back({"Safety", std::move(e)});
     }
     return cmd;
+}
+
+bool VehicleStack::lidarFrozen(const sensors::LidarScan& scan) {
+    // Bit for bit (NaN no-returns included): a real scan's range noise never repeats 1080 beams.
+    // A scan with almost no returns (open space beyond range) repeats legitimately: not judged.
+    const std::size_t returns = static_cast<std::size_t>(std::count_if(
+        scan.range.begin(), scan.range.end(), [](float r) { return std::isfinite(r); }));
+    const bool same = returns >= 10 && scan.range.size() == last_scan_ranges_.size() &&
+                      std::memcmp(scan.range.data(), last_scan_ranges_.data(),
+                                  scan.range.size() * sizeof(float)) == 0;
+    last_scan_ranges_ = scan.range;
+    if (same && !lidar_frozen_) {
+        std::lock_guard lock(mutex_);
+        events_.push_back({"Safety",
+                           {scan.t, control::EventLevel::Error,
+                            "LiDAR frozen: the scan repeats bit for bit; treated as missing"}});
+    }
+    lidar_frozen_ = same;
+    return same;
 }
 
 void VehicleStack::applySafety(const SafetyOutput& out) {

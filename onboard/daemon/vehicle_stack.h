@@ -141,8 +141,9 @@ class VehicleStack {
         control::PositionFix fix;
     };
     void processScan(const sensors::LidarScan& scan);
-    void applySafety(const SafetyOutput& out);  // under mutex_
-    void refreshGuard(double t);                // control thread
+    bool lidarFrozen(const sensors::LidarScan& scan);  // control thread; true: drop the scan
+    void applySafety(const SafetyOutput& out);         // under mutex_
+    void refreshGuard(double t);                       // control thread
     void buildChecklist();
     slam::SlamFix toWorld(const slam::SlamFix& f) const;
 
@@ -151,6 +152,8 @@ class VehicleStack {
     std::optional<sensors::ImuSample> last_imu_;         // control thread only, plausible
     control::ImuValidator imu_check_;                    // control thread only
     std::vector<PendingFix> pending_;                    // control thread only
+    std::vector<float> last_scan_ranges_;                // control thread only: freeze check
+    bool lidar_frozen_ = false;                          // control thread only
     std::unordered_set<std::uint64_t> published_cells_;  // control thread only: MAP dedup
     bool reset_pending_ = false;  // control thread only: tie the next map to the estimate
     slam::Pose2D map_to_world_;   // control thread only: current SLAM map → world

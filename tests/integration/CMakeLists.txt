@@ -39,7 +39,8 @@ set(_fault_campaign_tool)
 if(TARGET kestrel-tool)
     set(_fault_campaign_tool --tool $<TARGET_FILE:kestrel-tool>)
 endif()
-foreach(run sonar-timeout lidar-timeout link-drop pilot-disconnect gamepad-unplug)
+foreach(run sonar-timeout lidar-timeout lidar-freeze imu-garbage link-drop pilot-disconnect
+            gamepad-unplug)
     add_test(NAME integration_fault_campaign.${run}
              COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/fault-campaign.py
                      --onboard $<TARGET_FILE:kestrel-onboard> ${_fault_campaign_tool}

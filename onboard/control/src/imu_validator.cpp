@@ -25,6 +25,7 @@ std::optional<std::string> validate(const ImuValidatorConfig& c) {
         return "imu validator needs 0 <= min_accel_norm < max_accel";
     if (!(c.max_rate > 0) || !(c.jump_margin >= 0))
         return "imu validator max_rate must be > 0 and jump_margin >= 0";
+    if (c.max_identical < 2) return "imu validator max_identical must be >= 2";
     return std::nullopt;
 }
 
@@ -35,6 +36,17 @@ ImuValidator::ImuValidator(const ImuValidatorConfig& config) : config_(config) {
 std::optional<std::string> ImuValidator::check(const sensors::ImuSample& s) {
     for (double v : {s.roll, s.pitch, s.yaw, s.ax, s.ay, s.az, s.gx, s.gy, s.gz})
         if (!std::isfinite(v)) return std::string("non-finite value");
+    const auto same = [](const sensors::ImuSample& a, const sensors::ImuSample& b) {
+        return a.roll == b.roll && a.pitch == b.pitch && a.yaw == b.yaw && a.ax == b.ax &&
+               a.ay == b.ay && a.az == b.az && a.gx == b.gx && a.gy == b.gy && a.gz == b.gz;
+    };
+    identical_ = prev_raw_ && same(*prev_raw_, s) ? identical_ + 1 : 0;
+    prev_raw_ = s;
+    if (identical_ >= config_.max_identical) {
+        char buf[96];
+        std::snprintf(buf, sizeof buf, "frozen: %d identical samples in a row", identical_ + 1);
+        return std::string(buf);
+    }
     if (std::abs(s.roll) > config_.max_tilt) return beyond("roll", s.roll, config_.max_tilt, "rad");
     if (std::abs(s.pitch) > config_.max_tilt)
         return beyond("pitch", s.pitch, config_.max_tilt, "rad");

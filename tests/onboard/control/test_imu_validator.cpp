@@ -16,7 +16,7 @@ sensors::ImuSample hover(double t) {
     s.roll = 0.02;
     s.pitch = -0.03;
     s.yaw = 3.1;
-    s.az = 9.81;
+    s.az = 9.81 + 0.01 * std::sin(37.0 * t);  // a real sensor's noise: no two samples equal
     return s;
 }
 
@@ -60,6 +60,24 @@ TEST(ImuValidator, RefusesOutOfRangeAndJumpsWithTheReason) {
     auto later = hover(1.0);
     later.pitch = 0.5;
     EXPECT_FALSE(v.check(later));
+}
+
+TEST(ImuValidator, AFrozenSensorIsRefusedAndPassesAgainWhenItMoves) {
+    ImuValidator v;
+    for (int k = 0; k < 50; ++k)
+        EXPECT_FALSE(v.check(hover(k * 0.01)));
+    sensors::ImuSample frozen = hover(0.49);
+    std::optional<std::string> why;
+    int accepted = 0;
+    for (int k = 50; k < 80; ++k) {
+        frozen.t = k * 0.01;  // the same values with new time stamps (a stuck sensor)
+        why = v.check(frozen);
+        if (!why) ++accepted;
+    }
+    ASSERT_TRUE(why);
+    EXPECT_NE(why->find("frozen"), std::string::npos) << *why;
+    EXPECT_EQ(accepted, 9);  // with the original, max_identical equal samples pass; not more
+    EXPECT_FALSE(v.check(hover(0.80)));
 }
 
 TEST(ImuValidator, InvalidConfigIsRefused) {

@@ -21,7 +21,9 @@ struct Silence {
 sensors::SensorFrame frameAt(int k, const Silence& s = {}) {
     sensors::SensorFrame f;
     f.t = k * 0.0025;
-    if (!s.imu && k % 4 == 0) f.imu = sensors::ImuSample{f.t, 0, 0, 0, 0, 0, 9.81};
+    // A real sensor's noise: bit-identical samples in a row are a frozen sensor (ImuValidator).
+    if (!s.imu && k % 4 == 0)
+        f.imu = sensors::ImuSample{f.t, 0, 0, 0, 0, 0, 9.81 + 0.01 * std::sin(0.37 * k)};
     if (!s.lidar && k % 10 == 0) {
         f.lidar = sensors::LidarScan{};
         f.lidar->t = f.t;

@@ -9,7 +9,9 @@
 // max_tilt; |yaw| ≤ π + 0.01 (the sensor reports a wrapped heading); each specific-force axis
 // within ±max_accel and its norm within [min_accel_norm, max_accel]; each body rate within
 // ±max_rate; and against the last ACCEPTED sample, the attitude change no larger than
-// max_rate · Δt + jump_margin (a rate no airframe reaches, or a jump).
+// max_rate · Δt + jump_margin (a rate no airframe reaches, or a jump); and not frozen: a sample
+// whose nine values all equal the previous sample's, max_identical times in a row, is a sensor
+// repeating itself (a real IMU's noise never repeats all nine readings), not a still vehicle.
 // Units: rad, m/s², rad/s, s. Pure; one instance per consumer (it keeps the last accepted
 // sample); not thread-safe.
 #pragma once
@@ -27,6 +29,7 @@ struct ImuValidatorConfig {
     double min_accel_norm = 2.0;  // m/s²: below, the vehicle would be in free fall
     double max_rate = 10.0;       // rad/s (≈ 570°/s)
     double jump_margin = 0.05;    // rad, allowed beyond max_rate · Δt (sensor noise)
+    int max_identical = 10;       // consecutive bit-identical samples → frozen (0.1 s at 100 Hz)
 };
 
 std::optional<std::string> validate(const ImuValidatorConfig& c);
@@ -37,11 +40,17 @@ class ImuValidator {
     // nullopt: plausible (and remembered as the last accepted sample); else why not, e.g.
     // "roll 2.41 rad beyond 1.00 rad".
     std::optional<std::string> check(const sensors::ImuSample& s);
-    void reset() { last_.reset(); }
+    void reset() {
+        last_.reset();
+        prev_raw_.reset();
+        identical_ = 0;
+    }
 
   private:
     ImuValidatorConfig config_;
     std::optional<sensors::ImuSample> last_;
+    std::optional<sensors::ImuSample> prev_raw_;  // the previous sample, accepted or not
+    int identical_ = 0;                           // consecutive repeats of prev_raw_
 };
 
 }  // namespace kestrel::control
