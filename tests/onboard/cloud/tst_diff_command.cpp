@@ -3,6 +3,8 @@
 // input errors give exit codes 2 and 1 with a message.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <sstream>
 
@@ -33,9 +35,12 @@ std::size_t count(const std::string& text, const std::string& what) {
 class DiffCommand : public ::testing::Test {
   protected:
     void SetUp() override {
+        // One folder per test and process: ctest runs these tests in parallel, and a shared
+        // folder was removed by one test's TearDown while another wrote into it.
         dir_ = std::filesystem::temp_directory_path() /
                ("kestrel_diff_cmd_" +
-                std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+                std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+                std::to_string(::getpid()));
         std::filesystem::create_directories(dir_);
     }
     void TearDown() override { std::filesystem::remove_all(dir_); }
