@@ -319,15 +319,18 @@ void InspectorWindow::onMeasured(const widgets::Measurement& m) {
     retranslateUi();
 }
 
-bool InspectorWindow::exportMap(const QString& path, QString* error) const {
+namespace {
+
+// Writes `pts` in the format `path` names; `empty` is the message for an empty cloud.
+bool exportPoints(const std::vector<widgets::CloudPoint>& pts, const QString& path,
+                  const QString& empty, QString* error) {
     const auto format = widgets::cloudFormatForPath(path.toStdString());
     if (!format) {
-        *error = tr("%1: unknown format (use .ply, .pcd, .csv or .xyz)").arg(path);
+        *error = InspectorWindow::tr("%1: unknown format (use .ply, .pcd, .csv or .xyz)").arg(path);
         return false;
     }
-    const auto pts = view_->points();
     if (pts.empty()) {
-        *error = tr("The map is empty: nothing to export.");
+        *error = empty;
         return false;
     }
     std::string why;
@@ -336,6 +339,12 @@ bool InspectorWindow::exportMap(const QString& path, QString* error) const {
         return false;
     }
     return true;
+}
+
+}  // namespace
+
+bool InspectorWindow::exportMap(const QString& path, QString* error) const {
+    return exportPoints(view_->points(), path, tr("The map is empty: nothing to export."), error);
 }
 
 void InspectorWindow::exportDialog() {
@@ -377,22 +386,8 @@ bool InspectorWindow::openCloud(const QString& path, QString* error) {
 }
 
 bool InspectorWindow::exportOpenedCloud(const QString& path, QString* error) const {
-    const auto format = widgets::cloudFormatForPath(path.toStdString());
-    if (!format) {
-        *error = tr("%1: unknown format (use .ply, .pcd, .csv or .xyz)").arg(path);
-        return false;
-    }
-    const auto pts = file_view_->points();
-    if (pts.empty()) {
-        *error = tr("No cloud is open: nothing to export.");
-        return false;
-    }
-    std::string why;
-    if (!widgets::writeCloud(path.toStdString(), *format, pts, &why)) {
-        *error = QString::fromStdString(why);
-        return false;
-    }
-    return true;
+    return exportPoints(file_view_->points(), path, tr("No cloud is open: nothing to export."),
+                        error);
 }
 
 void InspectorWindow::exportOpenedDialog() {
