@@ -203,8 +203,26 @@ std::optional<Eigen::Matrix4d> alignmentFromPointPairs(const std::vector<PointPa
     return Eigen::Matrix4d(Eigen::umeyama(src, dst, false));
 }
 
+const char* toString(DiffStage stage) {
+    switch (stage) {
+        case DiffStage::Align:
+            return "align";
+        case DiffStage::Refine:
+            return "refine";
+        case DiffStage::Detect:
+            return "detect";
+        case DiffStage::Cluster:
+            return "cluster";
+    }
+    return "?";
+}
+
 std::optional<DiffResult> diffClouds(const Points& a_pts, const Points& b_pts,
-                                     const DiffConfig& cfg, std::string* error) {
+                                     const DiffConfig& cfg, std::string* error,
+                                     const DiffStageCallback& on_stage) {
+    auto stage = [&](DiffStage s) {
+        if (on_stage) on_stage(s);
+    };
     auto fail = [&](const char* why) -> std::optional<DiffResult> {
         if (error) *error = why;
         return std::nullopt;
@@ -216,6 +234,7 @@ std::optional<DiffResult> diffClouds(const Points& a_pts, const Points& b_pts,
     const Cloud::Ptr b = toPcl(b_pts);
     DiffResult result;
     if (cfg.align) {
+        stage(DiffStage::Align);
         // Starts are tried on a coarse copy (twice the ICP voxel), scored by how many of B's
         // points land within the tolerance of A; the best is refined on the finer copy.
         const double coarse_voxel = 2 * cfg.icp_voxel_m;
@@ -256,6 +275,7 @@ std::optional<DiffResult> diffClouds(const Points& a_pts, const Points& b_pts,
                 if (best_inliers >= kGoodInliers) break;
             }
         }
+        stage(DiffStage::Refine);
         const Cloud::Ptr a_fine = voxelFilter(a, cfg.icp_voxel_m);
         const Cloud::Ptr b_fine = voxelFilter(b, cfg.icp_voxel_m);
         const Alignment fine =
@@ -265,6 +285,7 @@ std::optional<DiffResult> diffClouds(const Points& a_pts, const Points& b_pts,
         result.fitness_m2 = fine.fitness;
         result.converged = fine.converged;
     }
+    stage(DiffStage::Detect);
     auto b_aligned = std::make_shared<Cloud>();
     pcl::transformPointCloud(*b, *b_aligned, result.b_to_a.cast<float>().eval());
 
@@ -272,6 +293,7 @@ std::optional<DiffResult> diffClouds(const Points& a_pts, const Points& b_pts,
     const std::vector<int> disappeared = absentFrom(b_aligned, a, cfg.threshold_m);
     result.appeared = fromPcl(*b_aligned, appeared);
     result.disappeared = fromPcl(*a, disappeared);
+    stage(DiffStage::Cluster);
     cluster(toPcl(result.appeared), ChangeKind::Appeared, cfg, result.clusters);
     cluster(toPcl(result.disappeared), ChangeKind::Disappeared, cfg, result.clusters);
     std::stable_sort(

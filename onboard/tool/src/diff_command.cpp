@@ -12,24 +12,29 @@
 namespace kestrel::tool {
 
 const char* const kDiffUsage =
-    "usage: kestrel-tool diff A B -o OUT [--threshold M] [--no-align | --init X,Y,Z,YAW]\n"
-    "                         [--json]\n"
+    "usage: kestrel-tool diff A B -o OUT [-o OUT2] [--threshold M]\n"
+    "                         [--no-align | --init X,Y,Z,YAW] [--appeared FILE]\n"
+    "                         [--disappeared FILE] [--json] [--progress]\n"
     "\n"
-    "Compares two clouds of the same place from different inspections (PLY or PCD). B is\n"
+    "Compares two clouds of the same place from different inspections (PLY, PCD or XYZ). B is\n"
     "aligned onto A (automatic initial alignment, then ICP), then every point farther than the\n"
     "threshold from the other cloud is a change: 'appeared' (in B, not in A) or 'disappeared'\n"
     "(in A, not in B), grouped into clusters (Euclidean clustering) with size and centroid.\n"
     "\n"
     "  -o OUT          the differences, .ply or .pcd: x y z label (1 appeared, 2 disappeared),\n"
-    "                  in A's frame\n"
+    "                  in A's frame; repeat -o to write several files (e.g. both formats)\n"
     "  --threshold M   metres (default 0.10)\n"
     "  --no-align      the clouds are already in one frame: compare as given\n"
     "  --init X,Y,Z,YAW  quick manual initial alignment instead of the automatic one: turn B\n"
     "                  by YAW degrees about z (anticlockwise), then shift it by X,Y,Z metres;\n"
     "                  ICP refines from there\n"
+    "  --appeared FILE, --disappeared FILE\n"
+    "                  also write those points alone (.ply or .pcd, same fields as OUT)\n"
     "  --json          print one JSON object instead of the table: transform (B to A, 4x4 row\n"
     "                  major), fitness_m2, converged, appeared_points, disappeared_points,\n"
-    "                  clusters [{kind, points, centroid [x,y,z], size [x,y,z], min, max}]\n";
+    "                  clusters [{kind, points, centroid [x,y,z], size [x,y,z], min, max}]\n"
+    "  --progress      before the result, report each step on stdout: 'stage NAME'\n"
+    "                  (load, align, refine, detect, cluster, write) and 'progress DONE TOTAL'\n";
 
 namespace {
 
@@ -87,9 +92,9 @@ void printTable(std::ostream& out, const cloud::DiffResult& r) {
 }  // namespace
 
 int runDiff(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-    std::vector<std::string> inputs;
-    std::string output;
-    bool json = false;
+    std::vector<std::string> inputs, outputs;
+    std::string appeared_out, disappeared_out;
+    bool json = false, progress = false;
     cloud::DiffConfig cfg;
     try {
         for (std::size_t i = 0; i < args.size(); ++i) {
@@ -99,7 +104,13 @@ int runDiff(const std::vector<std::string>& args, std::ostream& out, std::ostrea
                 return args[++i];
             };
             if (a == "-o" || a == "--output") {
-                output = value();
+                outputs.push_back(value());
+            } else if (a == "--appeared") {
+                appeared_out = value();
+            } else if (a == "--disappeared") {
+                disappeared_out = value();
+            } else if (a == "--progress") {
+                progress = true;
             } else if (a == "--threshold") {
                 cfg.threshold_m = parseDouble(value(), "--threshold");
                 if (!(cfg.threshold_m > 0)) throw UsageError("--threshold must be positive");
@@ -128,13 +139,22 @@ int runDiff(const std::vector<std::string>& args, std::ostream& out, std::ostrea
         }
         if (inputs.size() != 2) throw UsageError("expected two clouds, A and B");
         if (cfg.initial && !cfg.align) throw UsageError("--init and --no-align exclude each other");
-        if (output.empty()) throw UsageError("-o OUT is required");
+        if (outputs.empty()) throw UsageError("-o OUT is required");
     } catch (const UsageError& e) {
         err << "kestrel-tool diff: " << e.what() << "\n" << kDiffUsage;
         return 2;
     }
 
+    // Steps for --progress: load, the diff's stages, write.
+    const int total = cloud::kDiffStages + 2;
+    int done = 0;
+    auto report = [&](const char* name) {
+        if (!progress) return;
+        out << "stage " << name << "\nprogress " << done << " " << total << "\n" << std::flush;
+        ++done;
+    };
     std::string error;
+    report("load");
     const auto a = cloud::loadCloud(inputs[0], &error);
     if (!a) {
         err << "kestrel-tool diff: " << error << "\n";
@@ -145,19 +165,34 @@ int runDiff(const std::vector<std::string>& args, std::ostream& out, std::ostrea
         err << "kestrel-tool diff: " << error << "\n";
         return 1;
     }
-    const auto result = cloud::diffClouds(*a, *b, cfg, &error);
+    if (!cfg.align) done += 2;  // align and refine do not happen
+    const auto result = cloud::diffClouds(*a, *b, cfg, &error,
+                                          [&](cloud::DiffStage s) { report(cloud::toString(s)); });
     if (!result) {
         err << "kestrel-tool diff: " << error << "\n";
         return 1;
     }
+    report("write");
     cloud::Points pts = result->appeared;
     pts.insert(pts.end(), result->disappeared.begin(), result->disappeared.end());
     std::vector<std::uint32_t> labels(result->appeared.size(), 1);
     labels.resize(pts.size(), 2);
-    if (!cloud::saveLabelledCloud(output, pts, labels, &error)) {
+    auto save = [&](const std::string& path, const cloud::Points& points,
+                    const std::vector<std::uint32_t>& point_labels) {
+        if (cloud::saveLabelledCloud(path, points, point_labels, &error)) return true;
         err << "kestrel-tool diff: " << error << "\n";
+        return false;
+    };
+    for (const auto& o : outputs)
+        if (!save(o, pts, labels)) return 1;
+    if (!appeared_out.empty() && !save(appeared_out, result->appeared,
+                                       std::vector<std::uint32_t>(result->appeared.size(), 1)))
         return 1;
-    }
+    if (!disappeared_out.empty() &&
+        !save(disappeared_out, result->disappeared,
+              std::vector<std::uint32_t>(result->disappeared.size(), 2)))
+        return 1;
+    if (progress) out << "progress " << total << " " << total << "\n";
     if (json) {
         printJson(out, *result);
     } else {

@@ -90,6 +90,63 @@ TEST_F(DiffCommand, ComparesTwoFilesAndWritesLabelledDifferences) {
     EXPECT_EQ(count(manual.str(), "\"kind\": \"disappeared\""), 2u) << manual.str();
 }
 
+// What the station's Compare inspections window runs: two outputs, each kind alone, progress lines
+// before the JSON.
+TEST_F(DiffCommand, ProgressAndSeveralOutputs) {
+    std::string error;
+    const cloud::Points a = sample("storeroom_before.scn", 21);
+    const cloud::Points b = test::moved(sample("storeroom_after.scn", 22), -0.03, {0.1, 0.2, 0});
+    ASSERT_TRUE(
+        cloud::saveLabelledCloud(path("a.pcd"), a, std::vector<std::uint32_t>(a.size()), &error));
+    ASSERT_TRUE(
+        cloud::saveLabelledCloud(path("b.ply"), b, std::vector<std::uint32_t>(b.size()), &error));
+    std::ostringstream out, err;
+    ASSERT_EQ(tool::runDiff({path("a.pcd"), path("b.ply"), "-o", path("d.ply"), "-o", path("d.pcd"),
+                             "--appeared", path("app.ply"), "--disappeared", path("dis.pcd"),
+                             "--json", "--progress"},
+                            out, err),
+              0)
+        << err.str();
+    const std::string text = out.str();
+    const char* expected[] = {"stage load\nprogress 0 6\n",
+                              "stage align\nprogress 1 6\n",
+                              "stage refine\nprogress 2 6\n",
+                              "stage detect\nprogress 3 6\n",
+                              "stage cluster\nprogress 4 6\n",
+                              "stage write\nprogress 5 6\n",
+                              "progress 6 6\n{"};
+    std::size_t at = 0;
+    for (const char* e : expected) {
+        const std::size_t found = text.find(e, at);
+        ASSERT_NE(found, std::string::npos) << e << " in\n" << text;
+        at = found + 1;
+    }
+    const auto d_ply = cloud::loadCloud(path("d.ply"), &error);
+    ASSERT_TRUE(d_ply) << error;
+    const auto d_pcd = cloud::loadCloud(path("d.pcd"), &error);
+    ASSERT_TRUE(d_pcd) << error;
+    EXPECT_EQ(*d_ply, *d_pcd);
+    const auto app = cloud::loadCloud(path("app.ply"), &error);
+    ASSERT_TRUE(app) << error;
+    const auto dis = cloud::loadCloud(path("dis.pcd"), &error);
+    ASSERT_TRUE(dis) << error;
+    // The differences are the appeared points, then the disappeared ones.
+    ASSERT_EQ(app->size() + dis->size(), d_ply->size());
+    EXPECT_TRUE(std::equal(app->begin(), app->end(), d_ply->begin()));
+    EXPECT_TRUE(std::equal(dis->begin(), dis->end(), d_ply->begin() + std::ptrdiff_t(app->size())));
+    EXPECT_NE(text.find("\"appeared_points\": " + std::to_string(app->size())), std::string::npos);
+
+    // Without alignment the two ICP stages are skipped, and the count still ends at the total.
+    std::ostringstream plain;
+    ASSERT_EQ(tool::runDiff(
+                  {path("a.pcd"), path("a.pcd"), "-o", path("s.ply"), "--no-align", "--progress"},
+                  plain, err),
+              0);
+    EXPECT_EQ(plain.str().find("stage align"), std::string::npos) << plain.str();
+    EXPECT_NE(plain.str().find("stage detect\nprogress 3 6\n"), std::string::npos) << plain.str();
+    EXPECT_NE(plain.str().find("progress 6 6\n"), std::string::npos) << plain.str();
+}
+
 TEST_F(DiffCommand, UsageAndInputErrors) {
     std::ostringstream out, err;
     EXPECT_EQ(tool::runDiff({"a.ply"}, out, err), 2);

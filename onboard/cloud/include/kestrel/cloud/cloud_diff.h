@@ -23,6 +23,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -76,9 +77,18 @@ struct DiffResult {
     std::vector<ChangeCluster> clusters;
 };
 
+// The steps of diffClouds, in order, for a progress report (kestrel-tool diff --progress). Align
+// (the initial alignment: the automatic search or the operator's start) and Refine (the fine ICP)
+// are skipped when config.align is false.
+enum class DiffStage { Align, Refine, Detect, Cluster };
+inline constexpr int kDiffStages = 4;
+const char* toString(DiffStage stage);
+// Called on diffClouds' thread as each stage begins.
+using DiffStageCallback = std::function<void(DiffStage)>;
+
 // nullopt with *error for an empty cloud or a non-positive threshold; a failed ICP is not an error
 // (converged = false: the differences are then those of the best start found).
 std::optional<DiffResult> diffClouds(const Points& a, const Points& b, const DiffConfig& config,
-                                     std::string* error);
+                                     std::string* error, const DiffStageCallback& on_stage = {});
 
 }  // namespace kestrel::cloud
