@@ -115,10 +115,13 @@ constexpr std::array<FieldSpec, 4> kLog{{
     {"offset", K::Number, "B", kOpt, "get: first byte wanted; sum: 0"},
     {"length", K::Number, "B", kOpt, "get: bytes wanted (<= 131072); sum: bytes to hash"},
 }};
-constexpr std::array<FieldSpec, 3> kLogFile{{
+constexpr std::array<FieldSpec, 4> kLogFile{{
     {"name", K::Word, "", kReq, "file name, e.g. kestrel-20261214-170512.kbb-wal"},
     {"size", K::Number, "B", kReq, "bytes that can be downloaded now"},
     {"state", K::Word, "", kReq, "recording|done"},
+    {"facts", K::KeyValue, "", kOpt,
+     "what the recorder knows of the log: index= start_unix= duration_s= flight=yes|no "
+     "takeoffs= takeoff_t= airborne_s= in_flight=yes|no (RLLC.md 5.8)"},
 }};
 constexpr std::array<FieldSpec, 3> kLogData{{
     {"name", K::Word, "", kReq, "the file"},
@@ -200,7 +203,7 @@ const std::array<VerbSpec, 32> kTable{{
     {"LOG", D::ClientToServer, kLog, kStill, kPost, kAny, "blackbox",
      "black-box logs: list them, read a byte range, SHA-256 of a prefix"},
     {"LOGFILE", D::ServerToClient, kLogFile, kStill, kPost, kAny, "blackbox",
-     "one log file (reply to LOG list)"},
+     "one log file and whether its log holds a flight (reply to LOG list)"},
     {"LOGDATA", D::ServerToClient, kLogData, kStill, kPost, kAny, "blackbox",
      "bytes of a log file (reply to LOG get)"},
     {"PILOT", D::ClientToServer, kPilot, kStill, kPost, kAny, "hardening",

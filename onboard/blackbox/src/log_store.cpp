@@ -79,7 +79,7 @@ std::optional<std::uint64_t> LogStore::downloadableSize(const std::string& name,
     }
     *recording = false;
     if (active_) {
-        if (const auto active = active_()) {
+        if (const auto active = active_(); active && !active->path.empty()) {
             const fs::path main = active->path;
             if (fs::equivalent(main, path, ec)) {
                 *recording = true;  // the main file is final from its creation on
@@ -100,13 +100,25 @@ std::optional<std::vector<LogFileInfo>> LogStore::list(std::string* error) const
         if (error) *error = "cannot read the black-box folder " + directory_ + ": " + ec.message();
         return std::nullopt;
     }
+    // The recorder's facts, by the log's main file name (NAME.kbb, also for NAME.kbb-wal).
+    std::map<std::string, LogFacts> facts;
+    if (active_)
+        if (const auto active = active_())
+            for (const auto& f : active->logs)
+                if (!f.name.empty()) facts[f.name] = f;
     std::vector<LogFileInfo> files;
     for (const auto& entry : it) {
         const std::string name = entry.path().filename().string();
         if (!validName(name) || !entry.is_regular_file(ec)) continue;
         bool recording = false;
         const auto size = downloadableSize(name, &recording, nullptr);
-        if (size) files.push_back({name, *size, recording});
+        if (!size) continue;
+        const std::string wal_suffix = "-wal";
+        const std::string main =
+            name.ends_with(wal_suffix) ? name.substr(0, name.size() - wal_suffix.size()) : name;
+        const auto known = facts.find(main);
+        files.push_back({name, *size, recording,
+                         known == facts.end() ? std::nullopt : std::optional(known->second)});
     }
     // By start time: kestrel-T.kbb, kestrel-T-2.kbb, kestrel-T-3.kbb ... (plain name order would
     // put "-2" before ".kbb"), each main file before its -wal.

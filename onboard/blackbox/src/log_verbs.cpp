@@ -1,6 +1,7 @@
 #include "kestrel/blackbox/log_verbs.h"
 
 #include <charconv>
+#include <cstdio>
 #include <optional>
 #include <string_view>
 
@@ -23,15 +24,39 @@ std::optional<std::uint64_t> parseBytes(std::string_view s) {
     return v;
 }
 
+std::string fixed(double v, int decimals) {
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+    return buf;
+}
+
+}  // namespace
+
+std::vector<std::string> logFileFields(const LogFileInfo& f) {
+    std::vector<std::string> out{f.name, std::to_string(f.size),
+                                 f.recording ? "recording" : "done"};
+    if (!f.facts) return out;  // not this run's log: no facts rather than guessed ones
+    const LogFacts& k = *f.facts;
+    out.push_back("index=" + std::to_string(k.index));
+    out.push_back("start_unix=" + fixed(k.start_unix, 3));
+    out.push_back("duration_s=" + fixed(k.duration_s, 1));
+    out.push_back(std::string("flight=") + (k.flight() ? "yes" : "no"));
+    out.push_back("takeoffs=" + std::to_string(k.takeoffs));
+    if (k.flight()) out.push_back("takeoff_t=" + fixed(k.takeoff_t, 1));
+    out.push_back("airborne_s=" + fixed(k.airborne_s, 1));
+    if (f.recording) out.push_back(std::string("in_flight=") + (k.airborne_now ? "yes" : "no"));
+    return out;
+}
+
+namespace {
+
 DispatchResult list(LogStore& store) {
     std::string error;
     const auto files = store.list(&error);
     if (!files) return err(rllc::ErrorCode::Internal, error);
     DispatchResult result;
-    for (const auto& f : *files) {
-        result.replies.push_back(rllc::Message{
-            "LOGFILE", {f.name, std::to_string(f.size), f.recording ? "recording" : "done"}});
-    }
+    for (const auto& f : *files)
+        result.replies.push_back(rllc::Message{"LOGFILE", logFileFields(f)});
     result.replies.push_back(rllc::makeOk("LOG", {"list", std::to_string(files->size())}));
     return result;
 }

@@ -1,5 +1,6 @@
 #include "kestrel/blackbox/recorder.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -69,6 +70,10 @@ Recorder::Recorder(RecorderConfig config, format::FlightHeader header, const onb
     if (header.start_wall_time.empty()) header.start_wall_time = isoUtc(header.start_unix);
     header.log_index = 1;
     stats_.logs = 1;
+    facts_.push_back(LogFacts{});
+    facts_.back().index = 1;
+    facts_.back().start_unix = header.start_unix;
+    last_t_ = t0_.load();
 
     if (config_.directory.empty()) {
         const char* home = std::getenv("HOME");
@@ -91,6 +96,7 @@ Recorder::Recorder(RecorderConfig config, format::FlightHeader header, const onb
     {
         std::lock_guard lock(mutex_);
         path_ = path;
+        facts_.back().name = std::filesystem::path(path).filename().string();
     }
     noteCommitted();
     recording_.store(true, std::memory_order_release);
@@ -125,9 +131,18 @@ std::string Recorder::path() const {
 }
 
 std::optional<ActiveLog> Recorder::active() const {
+    const double now = clock_.now();
     std::lock_guard lock(mutex_);
-    if (!recording()) return std::nullopt;
-    return ActiveLog{path_, committed_wal_bytes_.load(std::memory_order_acquire)};
+    ActiveLog a;
+    if (recording()) {
+        a.path = path_;
+        a.committed_wal_bytes = committed_wal_bytes_.load(std::memory_order_acquire);
+    }
+    a.logs = facts_;
+    // The log records go into now: its length so far (a closed one's is its end_t).
+    if (!a.logs.empty() && recording())
+        a.logs.back().duration_s = std::max(a.logs.back().duration_s, now - startTime());
+    return a;
 }
 
 void Recorder::noteCommitted() {
@@ -145,9 +160,22 @@ bool Recorder::observe(double t, bool in_flight) {
     const double landed = segmenter_.landed();
     const Cut cut = segmenter_.observe(t, in_flight);
     const Phase after = segmenter_.phase();
+    const double since = last_t_;
+    const bool was_in_flight = last_in_flight_;
+    last_t_ = t;
+    last_in_flight_ = in_flight;
     std::lock_guard lock(mutex_);
     if (!recording_.load(std::memory_order_acquire) || stop_requested_) return false;
     const double ft = t - t0_.load(std::memory_order_acquire);
+    // The current log's facts (LOGFILE, RLLC.md §5.8). A cut comes only on the ground, so an
+    // interval in flight always belongs to the log that is current here.
+    LogFacts& facts = facts_.back();
+    if (was_in_flight && t > since) facts.airborne_s += t - since;
+    facts.airborne_now = in_flight;
+    facts.duration_s = ft;
+    if (before != Phase::InFlight && after == Phase::InFlight) {
+        if (facts.takeoffs++ == 0) facts.takeoff_t = ft;
+    }
     if (cut == Cut::None) {
         if (before == Phase::Ground && after == Phase::InFlight)
             queue(format::EventRecord{ft, "flight", "takeoff",
@@ -175,6 +203,10 @@ bool Recorder::observe(double t, bool in_flight) {
     c.header.start_unix = unixNow();
     c.header.start_wall_time = isoUtc(c.header.start_unix);
     c.header.log_index = ++stats_.logs;
+    LogFacts next;
+    next.index = c.header.log_index;
+    next.start_unix = c.header.start_unix;
+    facts_.push_back(next);
     cuts_.push_back(std::move(c));
     t0_.store(t, std::memory_order_release);
     wake_.notify_all();  // the writer opens the next log now, not at its next period
@@ -323,6 +355,11 @@ bool Recorder::cutOver(const CutRequest& cut, std::string* error) {
         std::error_code ec;
         fs::remove(ground_logs_.front(), ec);
         fs::remove(format::walPath(ground_logs_.front()), ec);
+        const std::string gone = fs::path(ground_logs_.front()).filename().string();
+        {
+            std::lock_guard lock(mutex_);
+            std::erase_if(facts_, [&](const LogFacts& f) { return f.name == gone; });
+        }
         ground_logs_.pop_front();
     }
     // The next log.
@@ -342,6 +379,8 @@ bool Recorder::cutOver(const CutRequest& cut, std::string* error) {
         std::lock_guard lock(mutex_);
         path_ = next;  // with its committed size, together (active())
         committed_wal_bytes_.store(ec ? 0 : size, std::memory_order_release);
+        for (auto& f : facts_)
+            if (f.index == cut.header.log_index) f.name = fs::path(next).filename().string();
     }
     // The new log says where it comes from and what the cut cost (writer thread only).
     const double ms =

@@ -5,15 +5,20 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cstdio>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <sstream>
+#include <thread>
 
 #include "blackbox_test_support.h"
 #include "kestrel/blackbox/log_store.h"
 #include "kestrel/blackbox/log_verbs.h"
 #include "kestrel/blackbox/recorder.h"
 #include "kestrel/protocol/blackbox/log_reader.h"
+#include "kestrel/protocol/message.h"
 #include "kestrel/protocol/stream_codec.h"
 
 namespace bb = kestrel::protocol::blackbox;
@@ -204,10 +209,7 @@ TEST(BlackboxLogStore, TheLogBeingRecordedDownloadsAsAVerifiedPrefixThatOpens) {
     kestrel::blackbox::Recorder recorder(config, {"", 0, "test", "", 0, "", 0}, clock,
                                          [&](const std::string& e) { errors.push_back(e); });
     ASSERT_TRUE(recorder.recording());
-    LogStore store(config.directory, [&]() -> std::optional<ActiveLog> {
-        if (!recorder.recording()) return std::nullopt;
-        return ActiveLog{recorder.path(), recorder.committedWalBytes()};
-    });
+    LogStore store(config.directory, [&] { return recorder.active(); });
     auto feed = [&](int n) {
         for (int i = 0; i < n; ++i)
             recorder.event("state", "step", std::to_string(i) + std::string(200, 'x'));
@@ -257,4 +259,137 @@ TEST(BlackboxLogStore, TheLogBeingRecordedDownloadsAsAVerifiedPrefixThatOpens) {
     ASSERT_TRUE(full) << error;
     EXPECT_TRUE(full->endedCleanly());
     EXPECT_EQ(full->read<bb::EventRecord>().size(), 600u);
+}
+
+namespace {
+
+// The LOGFILE lines of `LOG list` (formatted), and the key=value facts of the one for `file`.
+std::vector<std::string> listLines(LogStore& store) {
+    std::vector<std::string> out;
+    for (const auto& m : handleLog(store, log({"list"})).replies)
+        out.push_back(kestrel::rllc::formatLine(m));
+    return out;
+}
+
+std::string lineOf(const std::vector<std::string>& lines, const std::string& file) {
+    for (const auto& l : lines)
+        if (l.rfind("LOGFILE " + file + " ", 0) == 0) return l;
+    return {};
+}
+
+// "LOGFILE NAME SIZE STATE k=v..." → NAME STATE and the facts, size left out (it grows).
+std::string withoutSize(const std::string& line) {
+    std::istringstream in(line);
+    std::string verb, name, size, rest;
+    in >> verb >> name >> size;
+    std::getline(in, rest);
+    return verb + " " + name + rest;
+}
+
+bool waitUntil(const std::function<bool()>& done) {
+    for (int i = 0; i < 400 && !done(); ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    return done();
+}
+
+}  // namespace
+
+// LOGFILE's facts (RLLC.md §5.8) are the recorder's: a ground log (max_ground_s without a
+// take-off), a flight's log (its take-off time and time in flight, both files), the log being
+// recorded (in flight, then on the ground after the cut), and a log of an earlier run that the
+// recorder did not write — listed without facts, exactly as before.
+TEST(BlackboxLogStore, LogFileSaysWhichLogsHoldAFlightFromTheRecordersOwnAccount) {
+    TempDir dir;
+    kestrel::onboard::SimClock clock(0.0);
+    kestrel::blackbox::RecorderConfig config;
+    config.directory = dir.file("logs");
+    config.segmenter.max_ground_s = 1.0;
+    config.segmenter.post_landing_s = 0.5;
+    std::filesystem::create_directories(config.directory);
+    const std::string earlier = "kestrel-20200101-000000.kbb";  // another run's log
+    writeFile(config.directory + "/" + earlier, std::string(1024, 'a'));
+    kestrel::blackbox::Recorder rec(config, {}, clock, nullptr);
+    LogStore store(config.directory, [&] { return rec.active(); });
+    std::vector<std::string> names;  // this run's main files, in order
+    auto step = [&](int k, bool in_flight) {
+        const double t = 0.01 * k;
+        clock.set(t);
+        rec.observe(t, in_flight);
+        rec.record(kestrel::sensors::ImuSample{t, 0, 0, 0, 0, 0, 9.81, 0, 0, 0});
+    };
+    auto current = [&] { return std::filesystem::path(rec.path()).filename().string(); };
+    names.push_back(current());
+    for (int k = 0; k <= 100; ++k)  // 1 s on the ground: a ground log, cut at t = 1.0
+        step(k, false);
+    ASSERT_TRUE(waitUntil([&] { return current() != names[0]; }));
+    names.push_back(current());
+    for (int k = 101; k < 200; ++k)  // take-off at t = 1.5 (0.5 s into log 2)
+        step(k, k >= 150);
+    auto start = [&](std::size_t i) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.3f", rec.active()->logs.at(i).start_unix);
+        return std::string(buf);
+    };
+    // In flight: the log being recorded already holds a flight.
+    EXPECT_EQ(withoutSize(lineOf(listLines(store), names[1])),
+              "LOGFILE " + names[1] + " recording index=2 start_unix=" + start(1) +
+                  " duration_s=1.0 flight=yes takeoffs=1 takeoff_t=0.5 airborne_s=0.5 "
+                  "in_flight=yes");
+    for (int k = 200; k <= 380; ++k)  // lands at t = 3.0; log 2 closes at 3.5; 0.3 s of log 3
+        step(k, k < 300);
+    ASSERT_TRUE(waitUntil([&] { return current() != names[1]; }));
+    names.push_back(current());
+    ASSERT_TRUE(waitUntil([&] { return listLines(store).size() == 8u; }));  // log 2 is done
+
+    const auto lines = listLines(store);
+    ASSERT_EQ(lines.size(), 8u);  // the earlier log's main file, 3 logs × 2 files, OK
+    EXPECT_EQ(lines.front(), "LOGFILE " + earlier + " 1024 done");  // no facts: not this run's
+    EXPECT_EQ(lines.back(), "OK LOG list 7");
+    const auto facts = rec.active()->logs;
+    ASSERT_EQ(facts.size(), 3u);
+    const std::string ground = " done index=1 start_unix=" + start(0) +
+                               " duration_s=1.0 flight=no takeoffs=0 airborne_s=0.0";
+    const std::string flight = " done index=2 start_unix=" + start(1) +
+                               " duration_s=2.5 flight=yes takeoffs=1 takeoff_t=0.5 airborne_s=1.5";
+    const std::string recording =
+        " recording index=3 start_unix=" + start(2) +
+        " duration_s=0.3 flight=no takeoffs=0 airborne_s=0.0 in_flight=no";
+    for (const std::string& suffix : {std::string(), std::string("-wal")}) {
+        EXPECT_EQ(withoutSize(lineOf(lines, names[0] + suffix)),
+                  "LOGFILE " + names[0] + suffix + ground);
+        EXPECT_EQ(withoutSize(lineOf(lines, names[1] + suffix)),
+                  "LOGFILE " + names[1] + suffix + flight);
+        EXPECT_EQ(withoutSize(lineOf(lines, names[2] + suffix)),
+                  "LOGFILE " + names[2] + suffix + recording);
+    }
+    // Every line parses against the verb table, old three-field lines included.
+    for (const auto& l : lines)
+        EXPECT_TRUE(kestrel::rllc::parseLine(l).ok()) << l;
+
+    // True to the logs themselves: the flight's log header and its take-off event say the same.
+    rec.stop();
+    std::string error;
+    auto flown = bb::LogReader::open(config.directory + "/" + names[1], &error);
+    ASSERT_TRUE(flown) << error;
+    EXPECT_EQ(flown->header().log_index, 2);
+    EXPECT_DOUBLE_EQ(flown->header().start_unix, facts[1].start_unix);
+    int takeoffs = 0;
+    for (const auto& e : flown->read<bb::EventRecord>())
+        if (e.kind == "flight" && e.name == "takeoff") {
+            ++takeoffs;
+            EXPECT_NEAR(e.t, 0.5, 1e-9);
+        }
+    EXPECT_EQ(takeoffs, 1);
+    ASSERT_TRUE(flown->endTime());
+    EXPECT_NEAR(*flown->endTime(), 2.5, 1e-9);
+    auto idle = bb::LogReader::open(config.directory + "/" + names[0], &error);
+    ASSERT_TRUE(idle) << error;
+    for (const auto& e : idle->read<bb::EventRecord>())
+        EXPECT_FALSE(e.kind == "flight" && e.name == "takeoff");
+    // After stop() nothing is recording; the facts stay (the station can still choose).
+    const auto after = rec.active();
+    ASSERT_TRUE(after);
+    EXPECT_TRUE(after->path.empty());
+    EXPECT_EQ(after->logs.size(), 3u);
+    EXPECT_EQ(withoutSize(lineOf(listLines(store), names[1])), "LOGFILE " + names[1] + flight);
 }

@@ -9,6 +9,11 @@
 // bytes are final — a station can download them now and verify them, and later resume from where
 // it stopped to fetch the rest. Its listed state is `recording`; other logs are `done`.
 //
+// What a log holds (LOGFILE's key=value fields, RLLC.md §5.8): the recorder's own account of the
+// logs it wrote in this daemon run (LogFacts, from its FlightSegmenter and the headers it wrote),
+// handed over with the active log. A log the running recorder did not write (an earlier run's)
+// has no facts: it is listed without them, never with values guessed from its name.
+//
 // Digest cost: sum() hashes at most kHashStepBytes per call and keeps the running SHA-256 state
 // per file, so a caller polls until it is done (each call ≈ 10 ms of CPU on the development VM);
 // a later sum() of a longer prefix of the same file continues from where the last one stopped.
@@ -25,16 +30,33 @@
 
 namespace kestrel::blackbox {
 
+// One log of this daemon run, as its recorder knows it (times in s; flight time = s since the
+// log's own t = 0).
+struct LogFacts {
+    std::string name;           // its main file's name (kestrel-….kbb); "" until created
+    std::int64_t index = 0;     // log_index of its header: 1 = opened at start-up (BLACKBOX §1.1)
+    double start_unix = 0;      // s since 1970 UTC at its t = 0 (header start_unix)
+    double duration_s = 0;      // its length: end_t once its flight was cut, else up to now
+    int takeoffs = 0;           // take-offs in it (a touch-and-go counts again); 0 = ground log
+    double takeoff_t = 0;       // flight time of its first take-off (when takeoffs > 0)
+    double airborne_s = 0;      // time in flight (in_flight true), up to the last observe()
+    bool airborne_now = false;  // in flight at the last observe() (the log being recorded)
+    bool flight() const { return takeoffs > 0; }
+};
+
 struct LogFileInfo {
     std::string name;    // e.g. kestrel-20261214-170512.kbb-wal
     std::uint64_t size;  // bytes that can be downloaded now
     bool recording;      // part of the log being recorded (size grows; the prefix is final)
+    std::optional<LogFacts> facts;  // of its log, when the recorder knows it (this run's)
 };
 
-// The log being recorded: its main file's path and the -wal bytes committed so far.
+// The log being recorded: its main file's path and the -wal bytes committed so far ("" and 0
+// when nothing is being recorded), and the facts of every log of this run still on disk.
 struct ActiveLog {
     std::string path;
     std::uint64_t committed_wal_bytes = 0;
+    std::vector<LogFacts> logs;
 };
 
 class LogStore {
@@ -49,8 +71,8 @@ class LogStore {
     LogStore& operator=(const LogStore&) = delete;
 
     // Every log file in the folder, by start time (the name's; "-2", "-3" after the plain name
-    // of the same second), each main file before its -wal. nullopt + error if the folder cannot
-    // be read.
+    // of the same second), each main file before its -wal, both with their log's facts when
+    // `active` gives them. nullopt + error if the folder cannot be read.
     std::optional<std::vector<LogFileInfo>> list(std::string* error) const;
 
     // Bytes [offset, offset + length) of `name`, clipped to its downloadable size (offset ==

@@ -37,6 +37,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "kestrel/blackbox/flight_segmenter.h"
 #include "kestrel/blackbox/log_store.h"
@@ -102,8 +103,13 @@ class Recorder {
     // The log being written ("" if it could not be created). Changes at a cut, once the writer
     // thread has opened the next log (≤ commit_period_s after observe() cut).
     std::string path() const;
-    // path() with its committedWalBytes(), read together; nullopt when not recording.
-    std::optional<ActiveLog> active() const;  // for LogStore
+    // For LogStore: path() with its committedWalBytes(), read together (path "" when not
+    // recording: stopped, or after an error), and the LogFacts of every log of this run still
+    // on disk (surplus ground logs leave the list when deleted), oldest first. The facts come
+    // from observe() (the FlightSegmenter's take-offs and landings, time in flight) and the
+    // headers this recorder wrote; the open log's duration_s is clock.now() - startTime().
+    // Always a value (std::optional for LogStore's callback type).
+    std::optional<ActiveLog> active() const;
     // The log folder (RecorderConfig::directory, the default filled in), even if it is unusable.
     const std::string& directory() const { return config_.directory; }
     // s, injected clock at the current log's start (for the records queued from now on).
@@ -164,6 +170,8 @@ class Recorder {
     std::unique_ptr<format::LogWriter> writer_;  // used by the writer thread only
     format::FlightHeader header_;                // the first log's, template for the next
     FlightSegmenter segmenter_;                  // control thread only (observe)
+    double last_t_ = 0;                          // control thread: the previous observe()'s t
+    bool last_in_flight_ = false;                // control thread: its in_flight
     std::deque<std::string> ground_logs_;        // writer thread: closed ground logs, oldest first
     std::uint64_t written_before_ = 0;           // writer thread: records of the closed logs
     std::uint64_t transactions_before_ = 0;      // writer thread
@@ -176,6 +184,9 @@ class Recorder {
     std::uint64_t seq_ = 0;
     bool stop_requested_ = false;
     RecorderStats stats_;  // under mutex_ (recording and written are updated by the writer)
+    // Under mutex_: this run's logs, oldest first; back() is the one records go into now (its
+    // name is filled in by the writer thread when it created the file).
+    std::vector<LogFacts> facts_;
 
     std::atomic<bool> recording_{false};
     std::atomic<std::uint64_t> committed_wal_bytes_{0};
