@@ -18,6 +18,7 @@ add_library(kestrel_station_core STATIC
     src/inspector_window.cpp
     src/main_window.cpp
     src/map_feed.cpp
+    src/log_chooser_dialog.cpp
     src/log_download.cpp
     src/mission_report.cpp
     src/options.cpp
@@ -53,6 +54,8 @@ add_library(kestrel_station_core STATIC
     include/kestrel/station/inspector_window.h
     include/kestrel/station/link.h
     include/kestrel/station/main_window.h
+    include/kestrel/station/log_catalog.h
+    include/kestrel/station/log_chooser_dialog.h
     include/kestrel/station/log_download.h
     include/kestrel/station/mission_report.h
     include/kestrel/station/options.h

@@ -8,6 +8,7 @@
 #include <QFileInfo>
 #include <QMenu>
 #include <QMessageBox>
+#include <QPointer>
 #include <QSettings>
 #include <QUrl>
 #include <QWidget>
@@ -18,6 +19,7 @@
 
 #include "kestrel/station/flight_log_analysis.h"
 #include "kestrel/station/link.h"
+#include "kestrel/station/log_chooser_dialog.h"
 #include "kestrel/station/log_download.h"
 #include "kestrel/station/mission_report.h"
 #include "kestrel/station/replay_link.h"
@@ -32,7 +34,7 @@ FlightLogMenu::FlightLogMenu(QWidget* window, Link* link)
     report_action_ = menu_->addAction(QString(), this, &FlightLogMenu::chooseAndWriteReport);
     if (link_) {
         download_ = new LogDownload(*link_, this);
-        connect(download_, &LogDownload::finished, this, [this](const QString& path) {
+        connect(download_, &LogDownload::logFinished, this, [this](const QString& path) {
             emit done(true, tr("flight log downloaded and verified: %1").arg(path));
         });
         connect(download_, &LogDownload::failed, this, [this](const QString& reason) {
@@ -48,25 +50,28 @@ void FlightLogMenu::chooseAndDownload() {
         emit done(false, tr("log download: this window replays a log; there is no vehicle"));
         return;
     }
-    if (download_->busy()) {
-        emit done(false, tr("a log download is already running"));
+    if (chooser_) {  // one chooser: bring it back (it may be downloading)
+        chooser_->show();
+        chooser_->raise();
+        chooser_->activateWindow();
+        if (!download_->busy()) chooser_->refresh();
         return;
     }
     QSettings settings;
-    const QString start =
+    const QString folder =
         settings
             .value(QStringLiteral("logs/downloadFolder"),
                    QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation) +
                        QStringLiteral("/kestrel-logs"))
             .toString();
-    const QString dir = QFileDialog::getExistingDirectory(
-        window_, tr("Download the vehicle's newest log into"), start);
-    if (dir.isEmpty()) return;
-    settings.setValue(QStringLiteral("logs/downloadFolder"), dir);
-    if (!download_->start(dir))
-        emit done(false, tr("log download: the link is not connected to a vehicle"));
-    else
-        emit done(true, tr("downloading the vehicle's newest log into %1…").arg(dir));
+    chooser_ = new LogChooserDialog(*download_, folder, window_);
+    chooser_->setAttribute(Qt::WA_DeleteOnClose);
+    connect(chooser_, &LogChooserDialog::folderChosen, this, [](const QString& dir) {
+        QSettings().setValue(QStringLiteral("logs/downloadFolder"), dir);
+    });
+    // Closing the chooser stops a download in progress (it resumes from what is held).
+    connect(chooser_, &QObject::destroyed, download_, &LogDownload::cancel);
+    chooser_->show();
 }
 
 QString FlightLogMenu::chooseLog(const QString& title) {
@@ -96,9 +101,10 @@ void FlightLogMenu::chooseAndReplay() {
 
 void FlightLogMenu::retranslateUi() {
     menu_->setTitle(tr("&Flight logs"));
-    download_action_->setText(tr("&Download the vehicle's log…"));
+    download_action_->setText(tr("&Download…"));
     download_action_->setToolTip(
-        tr("Fetch the newest black-box log over RLLC (resumable, verified by SHA-256)"));
+        tr("Choose the vehicle's black-box logs to fetch over RLLC (the last flight's is "
+           "preselected; resumable, verified by SHA-256)"));
     replay_action_->setText(tr("Re&play a log…"));
     replay_action_->setToolTip(tr("Play a flight log through the station's window"));
     report_action_->setText(tr("Mission &report from a log…"));

@@ -24,12 +24,6 @@ bool terminal(const QString& verb) {
            verb == QLatin1String("PONG");
 }
 
-QString baseName(const QString& file) {
-    if (file.endsWith(QLatin1String(".kbb-wal"))) return file.chopped(8);
-    if (file.endsWith(QLatin1String(".kbb"))) return file.chopped(4);
-    return {};
-}
-
 }  // namespace
 
 LogDownload::LogDownload(Link& link, QObject* parent) : QObject(parent), link_(link) {
@@ -40,20 +34,34 @@ LogDownload::LogDownload(Link& link, QObject* parent) : QObject(parent), link_(l
 
 LogDownload::~LogDownload() = default;
 
-bool LogDownload::start(const QString& directory, const QString& name) {
+bool LogDownload::list() {
+    return begin(Goal::List);
+}
+
+bool LogDownload::download(const QString& directory, const QStringList& names) {
     if (busy() || link_.status().state != LinkStatus::State::Connected) return false;
     if (!QDir().mkpath(directory)) {
         emit failed(tr("cannot create the folder %1").arg(directory));
         return false;
     }
     directory_ = directory;
-    wanted_ = name;
+    wanted_ = names;
+    return begin(Goal::Download);
+}
+
+bool LogDownload::begin(Goal goal) {
+    if (busy() || link_.status().state != LinkStatus::State::Connected) return false;
+    goal_ = goal;
     cancelled_ = false;
     synced_ = false;
     outstanding_.clear();
-    listed_.clear();
+    listing_.clear();
+    list_error_.clear();
     files_.clear();
+    chosen_.clear();
+    finished_paths_.clear();
     current_ = 0;
+    done_bytes_ = total_bytes_ = 0;
     request(Phase::Sync, QStringLiteral("PING ") + kSyncToken);
     return phase_ != Phase::Idle;
 }
@@ -100,11 +108,16 @@ void LogDownload::onLine(const QString& line) {
         // Part of the reply at the head of the queue, if that one is ours.
         if (outstanding_.empty() || !outstanding_.front()) return;
         if (phase_ == Phase::List && verb == QLatin1String("LOGFILE")) {
-            const QStringList f = line.split(QLatin1Char(' '));
-            bool ok = false;
-            const qint64 size = f.size() == 4 ? f[2].toLongLong(&ok) : -1;
-            if (!ok || size < 0) return fail(tr("malformed LOGFILE line: %1").arg(line));
-            listed_.push_back({f[1], size});
+            // Old three-field lines and lines with facts alike (log_catalog.h); the first bad
+            // line fails the list once its reply is complete.
+            const rllc::ParseResult parsed = rllc::parseLine(line.toStdString());
+            std::string error;
+            if (!parsed.message)
+                error = "malformed LOGFILE line (" + parsed.error.text + "): " + line.toStdString();
+            else
+                addLogFile(listing_, *parsed.message, &error);
+            if (!error.empty() && list_error_.isEmpty())
+                list_error_ = QString::fromStdString(error);
         } else if (phase_ == Phase::Get && verb == QLatin1String("LOGDATA")) {
             const QStringList f = line.split(QLatin1Char(' '));
             const RemoteFile& remote = files_[current_];
@@ -129,6 +142,12 @@ void LogDownload::onLine(const QString& line) {
 
 void LogDownload::reply(const QString& line) {
     if (line.startsWith(QLatin1String("ERR "))) {
+        if ((phase_ == Phase::Get || phase_ == Phase::Sum) && current_ < files_.size()) {
+            // Typically the log was deleted on the vehicle since it was listed.
+            return fail(tr("%1 can no longer be fetched from the vehicle (deleted since it was "
+                           "listed?): %2")
+                            .arg(files_[current_].name, line.mid(4)));
+        }
         return fail(tr("the daemon refused: %1").arg(line.mid(4)));
     }
     if (cancelled_) return fail(tr("cancelled"));
@@ -138,9 +157,10 @@ void LogDownload::reply(const QString& line) {
     }
     switch (phase_) {
         case Phase::List:
-            return chooseFiles();
+            return listDone();
         case Phase::Get:
             emit progress(files_[current_].name, file_->size(), files_[current_].size);
+            emitOverall(file_->size());
             return getMore();
         case Phase::Sum: {
             const QString last = w.last();
@@ -160,21 +180,52 @@ void LogDownload::reply(const QString& line) {
     }
 }
 
-void LogDownload::chooseFiles() {
-    QString name = wanted_;
-    if (name.isEmpty()) {
-        for (const auto& f : listed_)  // listed oldest first
-            if (!baseName(f.name).isEmpty()) name = baseName(f.name);
+void LogDownload::listDone() {
+    if (!list_error_.isEmpty()) return fail(list_error_);
+    logs_ = listing_;
+    if (goal_ == Goal::List) {
+        phase_ = Phase::Idle;
+        emit listed(logs_);
+        return;
     }
-    if (name.isEmpty()) return fail(tr("the daemon has no black-box log"));
-    for (const QString& suffix : {QStringLiteral(".kbb"), QStringLiteral(".kbb-wal")}) {
-        const auto it = std::find_if(listed_.begin(), listed_.end(),
-                                     [&](const RemoteFile& f) { return f.name == name + suffix; });
-        if (it == listed_.end()) return fail(tr("the daemon lists no %1").arg(name + suffix));
-        files_.push_back(*it);
+    chooseFiles();
+}
+
+void LogDownload::chooseFiles() {
+    QStringList names = wanted_;
+    if (names.isEmpty()) {
+        const auto pick = preselected();
+        if (!pick) {
+            return fail(logs_.empty() ? tr("the daemon has no black-box log")
+                                      : tr("no log on the vehicle is known to hold a flight; "
+                                           "choose one by name"));
+        }
+        names << QString::fromStdString(logs_[*pick].name);
+    }
+    for (const QString& name : names) {
+        const auto it = std::find_if(logs_.begin(), logs_.end(), [&](const RemoteLog& l) {
+            return QString::fromStdString(l.name) == name;
+        });
+        if (it == logs_.end())
+            return fail(tr("the vehicle no longer lists the log %1 (deleted since it was "
+                           "listed?)")
+                            .arg(name));
+        if (!it->complete())
+            return fail(tr("the vehicle lists only one of the two files of the log %1").arg(name));
+        const int index = static_cast<int>(chosen_.size());
+        chosen_ << name;
+        files_.push_back(
+            {name + QStringLiteral(".kbb"), static_cast<qint64>(it->main_size), index});
+        files_.push_back(
+            {name + QStringLiteral(".kbb-wal"), static_cast<qint64>(it->wal_size), index});
+        total_bytes_ += static_cast<qint64>(it->size());
     }
     current_ = 0;
     nextFile();
+}
+
+void LogDownload::emitOverall(qint64 current_bytes) {
+    emit overallProgress(done_bytes_ + current_bytes, total_bytes_);
 }
 
 void LogDownload::nextFile() {
@@ -216,7 +267,16 @@ void LogDownload::verify(const QString& sha256_hex) {
                        "daemon's); the local copy was removed, start again")
                         .arg(remote.name));
     }
+    done_bytes_ += remote.size;
+    const bool log_done = current_ + 1 == files_.size() || files_[current_ + 1].log != remote.log;
+    if (log_done) {
+        const QString main =
+            QDir(directory_).filePath(chosen_[remote.log] + QStringLiteral(".kbb"));
+        finished_paths_ << main;
+        emit logFinished(main);
+    }
     ++current_;
+    emitOverall(0);
     nextFile();
 }
 
@@ -229,7 +289,7 @@ void LogDownload::fail(const QString& reason) {
 
 void LogDownload::finish() {
     phase_ = Phase::Idle;
-    emit finished(QDir(directory_).filePath(files_.front().name));
+    emit finished(finished_paths_);
 }
 
 }  // namespace kestrel::station

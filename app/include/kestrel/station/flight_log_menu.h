@@ -1,5 +1,6 @@
 // FlightLogMenu: the station's "Flight logs" menu — black-box logs (protocol/BLACKBOX.md):
-//   Download the vehicle's log…   LogDownload over the link (resumable, SHA-256 verified)
+//   Download…                     LogChooserDialog: the vehicle's logs, the last flight's
+//                                 preselected; LogDownload over the link (resumable, verified)
 //   Replay a log…                 a second station window on the log (`--replay LOG`)
 //   Mission report from a log…    mission_report.h, like `kestrel-station --report LOG -o DIR`
 // Results go to done() (the window puts them in the message log).
@@ -8,6 +9,7 @@
 #pragma once
 
 #include <QObject>
+#include <QPointer>
 #include <QString>
 
 class QAction;
@@ -17,6 +19,7 @@ class QWidget;
 namespace kestrel::station {
 
 class Link;
+class LogChooserDialog;
 class LogDownload;
 
 class FlightLogMenu : public QObject {
@@ -44,6 +47,7 @@ class FlightLogMenu : public QObject {
     QWidget* window_;
     Link* link_;
     LogDownload* download_ = nullptr;
+    QPointer<LogChooserDialog> chooser_;  // the open chooser (deletes itself on close)
     QMenu* menu_;
     QAction* download_action_;
     QAction* replay_action_;
