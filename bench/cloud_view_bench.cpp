@@ -1,11 +1,18 @@
-// cloud_view_bench: frames per second of CloudView (VTK in a Qt 6 QOpenGLWidget) while the camera
-// orbits, with 5·10⁶ points (issue 8 §1 asks for ≥ 30 fps) — eye-dome lighting on and off, the
-// whole cloud and the level of detail drawn while the camera moves, and a 10⁵-point baseline in
-// the same run. A frame = update() until Qt reports the frame swapped, so
-// it counts VTK's render, the blit into Qt's framebuffer and Qt's composition.
+// cloud_view_bench: where CloudView's frame time goes and how interactive it is (issue 8 §1 asks
+// for ≥ 30 frames/s with 5·10⁶ points), for each cloud size given (default 10⁵, 10⁶, 5·10⁶):
+//  1. stages of a still frame, with glFinish() between them (CloudView::setFrameProfiling): VTK's
+//     render (first frame: with the upload), the blit into Qt's framebuffer, and Qt's composition
+//     and swap (the rest up to frameSwapped) — with and without eye-dome lighting, point size 1 /
+//     2 / 4, height colours and flat; an empty view gives the fixed cost of a frame;
+//  2. orbiting (the camera held moving, one orbit step per frame, as a drag does) and then the
+//     time from the release to the refined still frame swapped, for the pre-round-5 behaviour
+//     ("old": a fixed budget of at most 10⁶ points as every 2^k-th point, EDL kept while moving)
+//     and the current defaults ("new": adaptive budget for 30 frames/s, EDL off while moving),
+//     plus "new, half resolution" (moving frames rendered at 50 % per axis), without and with EDL.
+// A frame = update() until Qt reports the frame swapped: VTK's render, the blit, Qt's composition.
 // Needs an OpenGL display (xvfb-run -a with QT_QPA_PLATFORM=xcb gives Mesa llvmpipe — software
-// rendering, far below a GPU). Usage: cloud_view_bench [--points N] [--seconds S] [--size WxH].
-// Prints figures, asserts nothing.
+// rendering, far below a GPU).
+// Usage: cloud_view_bench [--points N[,N...]] [--seconds S] [--size WxH]. Prints, asserts nothing.
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QEventLoop>
@@ -18,6 +25,9 @@
 #include <numbers>
 #include <random>
 #include <string>
+#include <vector>
+
+#include "kestrel/widgets/cloud_lod.h"
 
 #include "kestrel/widgets/cloud_view.h"
 
@@ -27,7 +37,7 @@ using kestrel::widgets::CloudView;
 namespace {
 
 struct Options {
-    std::size_t points = 5'000'000;
+    std::vector<std::size_t> points{100'000, 1'000'000, 5'000'000};
     double seconds = 3.0;
     int width = 1280, height = 720;
 };
@@ -66,33 +76,78 @@ std::vector<CloudPoint> makeCloud(std::size_t n) {
     return pts;
 }
 
-double measureFps(CloudView& view, double seconds, bool orbit = true) {
+// Waits for the next swapped frame after update(); false after 20 s without one.
+bool nextFrame(CloudView& view) {
     QEventLoop loop;
     bool swapped = false;
-    QObject::connect(&view, &QOpenGLWidget::frameSwapped, &loop, [&] {
+    const auto c = QObject::connect(&view, &QOpenGLWidget::frameSwapped, &loop, [&] {
         swapped = true;
         loop.quit();
     });
-    QTimer guard;  // never hang on a lost frame; one timer, restarted per frame
+    QTimer guard;
     guard.setSingleShot(true);
     QObject::connect(&guard, &QTimer::timeout, &loop, &QEventLoop::quit);
+    guard.start(20000);
+    view.update();
+    loop.exec();
+    QObject::disconnect(c);
+    return swapped;
+}
+
+struct Orbit {
+    double fps = 0;
+    double mean_drawn = 0;
+    double mean_frame_ms = 0;
+};
+
+// Orbits for `seconds`, one 1° step per frame.
+Orbit orbitFor(CloudView& view, double seconds) {
     QElapsedTimer timer;
     int frames = 0;
+    double drawn = 0, ms = 0;
     timer.start();
     while (timer.elapsed() < seconds * 1000) {
-        if (orbit) {
-            view.setCameraPose(kestrel::widgets::orbit(view.cameraPose(), 1.0, 0.0));
-        } else {
-            view.update();
-        }
-        swapped = false;
-        guard.start(20000);
-        loop.exec();
-        guard.stop();
-        if (!swapped) break;  // no frame within 20 s: report what was counted
+        view.setCameraPose(kestrel::widgets::orbit(view.cameraPose(), 1.0, 0.0));
+        if (!nextFrame(view)) break;
         ++frames;
+        drawn += double(view.lastFrame().drawn);
+        ms += view.lastFrame().frame_ms;
     }
-    return frames / (timer.elapsed() / 1000.0);
+    Orbit o;
+    o.fps = frames / (timer.elapsed() / 1000.0);
+    if (frames > 0) {
+        o.mean_drawn = drawn / frames;
+        o.mean_frame_ms = ms / frames;
+    }
+    return o;
+}
+
+void printStage(const char* what, const CloudView::FrameStats& f) {
+    std::printf(
+        "    %-34s render %7.1f  blit %5.1f  compose+swap %6.1f  frame %7.1f ms  (%zu drawn)\n",
+        what, f.render_ms, f.blit_ms, std::max(0.0, f.frame_ms - f.render_ms - f.blit_ms),
+        f.frame_ms, f.drawn);
+}
+
+// One profiled still frame (glFinish between stages) with the view as it is.
+CloudView::FrameStats stillFrame(CloudView& view) {
+    view.setFrameProfiling(true);
+    nextFrame(view);
+    view.setFrameProfiling(false);
+    return view.lastFrame();
+}
+
+// The pre-round-5 level of detail: every 2^k-th point within 10⁶, EDL kept while moving.
+CloudView::InteractiveQuality oldQuality(std::size_t n) {
+    std::size_t stride = 1;
+    while ((n + stride - 1) / stride > 1'000'000)
+        stride *= 2;
+    CloudView::InteractiveQuality q;
+    q.adaptive_budget = false;
+    q.edl_while_moving = true;
+    q.budget.initial_points = (n + stride - 1) / stride;
+    q.budget.min_points = 1;
+    return q;
 }
 
 }  // namespace
@@ -102,14 +157,20 @@ int main(int argc, char** argv) {
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--points" && i + 1 < argc) {
-            opt.points = std::stoul(argv[++i]);
+            opt.points.clear();
+            std::string list = argv[++i];
+            for (std::size_t pos = 0; pos <= list.size();) {
+                const std::size_t comma = std::min(list.find(',', pos), list.size());
+                opt.points.push_back(std::stoul(list.substr(pos, comma - pos)));
+                pos = comma + 1;
+            }
         } else if (a == "--seconds" && i + 1 < argc) {
             opt.seconds = std::stod(argv[++i]);
         } else if (a == "--size" && i + 1 < argc) {
             if (std::sscanf(argv[++i], "%dx%d", &opt.width, &opt.height) != 2) return 2;
         } else {
-            std::fprintf(stderr,
-                         "usage: cloud_view_bench [--points N] [--seconds S] [--size WxH]\n");
+            std::fprintf(
+                stderr, "usage: cloud_view_bench [--points N[,N...]] [--seconds S] [--size WxH]\n");
             return 2;
         }
     }
@@ -120,43 +181,79 @@ int main(int argc, char** argv) {
                      "QT_QPA_PLATFORM=xcb, or on a desktop\n");
         return 1;
     }
-    std::printf("cloud_view_bench: %dx%d, %.1f s per case\n", opt.width, opt.height, opt.seconds);
-    const std::size_t baseline = std::min<std::size_t>(100'000, opt.points);
-    double base_fps = 0;
-    for (const std::size_t n : {baseline, opt.points}) {
+    std::printf("cloud_view_bench: %dx%d, %.1f s per orbit\n", opt.width, opt.height, opt.seconds);
+    {
         CloudView view;
         view.resize(opt.width, opt.height);
         view.show();
-        QElapsedTimer t;
-        t.start();
-        view.appendPoints(makeCloud(n));
-        const double append_ms = t.elapsed();
-        view.setCameraPreset(kestrel::widgets::CameraPreset::Perspective);
-        measureFps(view, 0.5);  // first upload of the points to the GPU, shader compilation
-        for (const bool edl : {false, true}) {
-            view.setEyeDomeLighting(edl);
-            const double fps = measureFps(view, opt.seconds);
-            if (n == baseline && !edl) base_fps = fps;
-            std::printf("  %9zu points  EDL %-3s  %7.1f fps  (append %.0f ms)  %.2fx baseline\n", n,
-                        edl ? "on" : "off", fps, append_ms, base_fps > 0 ? fps / base_fps : 0);
-        }
-        // Orbiting with the level of detail a mouse drag uses (at most the default budget).
-        view.setInteracting(true);
-        for (const bool edl : {false, true}) {
-            view.setEyeDomeLighting(edl);
-            const double fps = measureFps(view, opt.seconds);
-            std::printf(
-                "  %9zu points  EDL %-3s  %7.1f fps  orbit with level of detail (%zu drawn)\n", n,
-                edl ? "on" : "off", fps, view.drawnPointCount());
-        }
-        view.setInteracting(false);
-        // The same frame again, camera still: what a redraw costs without any camera change.
-        view.setEyeDomeLighting(false);
-        std::printf("  %9zu points  still camera, EDL off  %7.1f fps\n", n,
-                    measureFps(view, opt.seconds, false));
+        nextFrame(view);
         if (QOpenGLContext* c = view.context())
             std::printf("  GL: %s\n", reinterpret_cast<const char*>(
                                           c->functions()->glGetString(0x1F01 /*GL_RENDERER*/)));
+        std::printf("  empty view (the fixed cost of a frame), still:\n");
+        view.setEyeDomeLighting(false);
+        printStage("EDL off", stillFrame(view));
+        view.setEyeDomeLighting(true);
+        printStage("EDL on", stillFrame(view));
+    }
+    for (const std::size_t n : opt.points) {
+        CloudView view;
+        view.resize(opt.width, opt.height);
+        view.show();
+        nextFrame(view);
+        QElapsedTimer t;
+        t.start();
+        view.appendPoints(makeCloud(n));
+        const double append_ms = double(t.elapsed());
+        view.setCameraPreset(kestrel::widgets::CameraPreset::Perspective);
+        std::printf("\n  %zu points (append %.0f ms), still frames:\n", n, append_ms);
+        view.setEyeDomeLighting(false);
+        printStage("first frame (upload), EDL off", stillFrame(view));
+        printStage("EDL off, point size 2", stillFrame(view));
+        view.setEyeDomeLighting(true);
+        printStage("EDL on", stillFrame(view));
+        view.setEyeDomeLighting(false);
+        view.setPointSize(1);
+        stillFrame(view);  // the property changed: VTK rebuilds the buffers once
+        printStage("point size 1", stillFrame(view));
+        view.setPointSize(4);
+        stillFrame(view);
+        printStage("point size 4", stillFrame(view));
+        view.setPointSize(2);
+        view.setColourMode(CloudView::ColourMode::Flat);
+        printStage("flat colour (first: re-upload)", stillFrame(view));
+        printStage("flat colour", stillFrame(view));
+        view.setColourMode(CloudView::ColourMode::Height);
+        stillFrame(view);
+
+        std::printf("  orbiting, then released (EDL on at rest):\n");
+        view.setEyeDomeLighting(true);
+        struct Case {
+            const char* name;
+            CloudView::InteractiveQuality quality;
+        };
+        CloudView::InteractiveQuality half;
+        half.moving_render_scale = 0.5;
+        CloudView::InteractiveQuality half_edl = half;
+        half_edl.edl_while_moving = true;
+        for (const Case& c :
+             {Case{"old", oldQuality(n)}, Case{"new", CloudView::InteractiveQuality{}},
+              Case{"new, half resolution", half}, Case{"new, half resolution + EDL", half_edl}}) {
+            view.setInteractiveQuality(c.quality);
+            view.setInteracting(true);
+            orbitFor(view, std::min(1.0, opt.seconds));  // the adaptive budget settles
+            const Orbit o = orbitFor(view, opt.seconds);
+            QElapsedTimer rest;
+            rest.start();
+            view.setInteracting(false);
+            nextFrame(view);
+            const double refined_ms = double(rest.nsecsElapsed()) / 1e6;
+            std::printf(
+                "    %-27s %6.1f fps orbiting (frame %6.1f ms, %8.0f drawn, budget %zu); "
+                "refined still frame %6.0f ms after release\n",
+                c.name, o.fps, o.mean_frame_ms, o.mean_drawn, view.interactivePointBudget(),
+                refined_ms);
+        }
     }
     return 0;
 }

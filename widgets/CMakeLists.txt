@@ -51,10 +51,12 @@ add_library(kestrel_cloud_math STATIC
     src/cloud_pick.cpp
     src/cloud_file.cpp
     src/cloud_lod.cpp
+    src/cloud_motion.cpp
     src/cloud_dose.cpp
     include/kestrel/widgets/cloud_camera.h
     include/kestrel/widgets/cloud_dose.h
     include/kestrel/widgets/cloud_lod.h
+    include/kestrel/widgets/cloud_motion.h
     include/kestrel/widgets/cloud_pick.h
     include/kestrel/widgets/cloud_file.h
 )

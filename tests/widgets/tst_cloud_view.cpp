@@ -68,8 +68,11 @@ class TestCloudView : public QObject {
     void clickPicksAndCtrlClickMeasures();
     void rejectsBadHeightRange();
     void movingCameraDrawsTheDecimatedCloud();
+    void chunksKeepInsertionOrderPicksAndDoses();
+    void movingFramesDrawTheBudgetWithoutEdlAndTheRestIsRefined();
 
   private:
+    double devicePixelRatioOf() const { return view_->devicePixelRatioF(); }
     QImage frame() {
         view_->update();
         QTest::qWait(30);
@@ -266,7 +269,8 @@ void TestCloudView::rejectsBadHeightRange() {
 }
 
 void TestCloudView::movingCameraDrawsTheDecimatedCloud() {
-    // Budget 1 with three points: stride 4, only point 0 is drawn while the camera moves.
+    // Budget 1 with three points: the first 64 of the 256 LOD classes hold point 0 alone
+    // (cloud_lod.h), so only point 0 is drawn while the camera moves.
     view_->setInteractivePointBudget(1);
     view_->appendPoints({{-3, -3, 0}, {3, 3, 0}, {3, -3, 0}});
     view_->setCameraPreset(CameraPreset::Plan);
@@ -289,6 +293,68 @@ void TestCloudView::movingCameraDrawsTheDecimatedCloud() {
     QVERIFY(view_->interacting());
     QTest::mouseRelease(view_, Qt::LeftButton, Qt::NoModifier, QPoint(140, 100));
     QVERIFY(!view_->interacting());
+}
+
+void TestCloudView::chunksKeepInsertionOrderPicksAndDoses() {
+    // More than one chunk: a first append fills chunk 0 and starts chunk 1, a second one grows it.
+    const std::size_t n0 = kestrel::widgets::kLodChunkPoints + 5, n1 = 7;
+    std::vector<CloudPoint> a(n0), b(n1);
+    for (std::size_t i = 0; i < n0; ++i)
+        a[i] = {float(i % 1000) * 0.001f - 10, -10, float(i / 1000) * 0.001f};
+    for (std::size_t i = 0; i < n1; ++i)
+        b[i] = {2.0f + float(i), 1.0f, 0.5f};
+    view_->appendPoints(a);
+    view_->appendPoints(b);
+    QCOMPARE(view_->pointCount(), n0 + n1);
+    const auto all = view_->points();
+    QCOMPARE(all[0], a[0]);
+    QCOMPARE(all[n0 - 1], a[n0 - 1]);
+    QCOMPARE(all[n0 + 3], b[3]);
+    // A dose field reaching only the second append's points: indices past the chunk boundary.
+    view_->setDoseField(kestrel::widgets::DoseField({{Eigen::Vector3d(5, 1, 0.5), 4.0}}, 1.5));
+    QCOMPARE(view_->pointDose(n0 + 3), 4.0);        // x = 5
+    QVERIFY(std::isnan(view_->pointDose(n0 + 0)));  // x = 2, 3 m away
+    QVERIFY(std::isnan(view_->pointDose(0)));
+    QVERIFY(std::isnan(view_->pointDose(n0 + n1)));  // past the end
+    // A pick in the second chunk reports its global index.
+    view_->setCameraPreset(CameraPreset::Plan);
+    const auto px = projectToPixel(view_->cameraPose(), Eigen::Vector3d(5, 1, 0.5), kW, kH);
+    QVERIFY(px);
+    const auto hit = view_->pickAt(QPoint(int(px->x()), int(px->y())));
+    QVERIFY(hit);
+    QCOMPARE(hit->index, n0 + 3);
+}
+
+void TestCloudView::movingFramesDrawTheBudgetWithoutEdlAndTheRestIsRefined() {
+    std::vector<CloudPoint> pts(20'000);
+    for (std::size_t i = 0; i < pts.size(); ++i)
+        pts[i] = {float(i % 200) * 0.02f - 2, float(i / 200) * 0.04f - 2, 0};
+    view_->appendPoints(pts);
+    view_->setEyeDomeLighting(true);
+    view_->setInteractivePointBudget(1000);
+    QCOMPARE(view_->interactivePointBudget(), std::size_t(1000));
+    QVERIFY(!view_->interactiveQuality().adaptive_budget);
+    QSignalSpy swapped(view_, &QOpenGLWidget::frameSwapped);
+    view_->setInteracting(true);
+    QVERIFY(swapped.wait(5000));
+    QVERIFY(view_->lastFrame().moving);
+    QVERIFY(!view_->lastFrame().edl);  // eye-dome lighting waits for the rest
+    QVERIFY(view_->lastFrame().drawn <= 1000);
+    QVERIFY(view_->lastFrame().drawn >= 500);  // and about the budget, not a token few
+    QCOMPARE(view_->lastFrame().drawn, view_->drawnPointCount());
+    // Half resolution while moving: VTK renders a quarter of the pixels.
+    auto q = view_->interactiveQuality();
+    q.moving_render_scale = 0.5;
+    view_->setInteractiveQuality(q);
+    QVERIFY(swapped.wait(5000));
+    QVERIFY(view_->lastFrame().moving);
+    QCOMPARE(view_->lastFrame().render_width, int(std::lround(kW * devicePixelRatioOf())) / 2);
+    view_->setInteracting(false);
+    QVERIFY(swapped.wait(5000));
+    QVERIFY(!view_->lastFrame().moving);  // the refined frame: everything, with EDL
+    QVERIFY(view_->lastFrame().edl);
+    QCOMPARE(view_->lastFrame().drawn, pts.size());
+    QCOMPARE(view_->lastFrame().render_width, int(std::lround(kW * devicePixelRatioOf())));
 }
 
 QTEST_MAIN(TestCloudView)

@@ -1,5 +1,6 @@
 #include "kestrel/widgets/cloud_view.h"
 
+#include <QElapsedTimer>
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
@@ -18,8 +19,13 @@
 #include <vtkEDLShading.h>
 #include <vtkFloatArray.h>
 #include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkIdTypeArray.h>
 #include <vtkLookupTable.h>
 #include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkOpenGLHelper.h>
+#include <vtkOpenGLIndexBufferObject.h>
+#include <vtkOpenGLPolyDataMapper.h>
 #include <vtkOpenGLRenderer.h>
 #include <vtkOpenGLState.h>
 #include <vtkPointData.h>
@@ -30,7 +36,6 @@
 #include <vtkRenderStepsPass.h>
 #include <vtkRenderer.h>
 
-#include "kestrel/widgets/cloud_lod.h"
 #include "kestrel/widgets/height_colour_ramp.h"
 
 namespace kestrel::widgets {
@@ -78,6 +83,80 @@ struct Layer {
     }
 };
 
+// A polydata mapper that draws only the first `limit` indices of its point primitives: the
+// cloud's chunks list their points in LOD class order (cloud_lod.h), so a prefix is a uniform
+// subsample and the level of detail costs neither a second buffer nor a re-upload. The index
+// buffer's count is narrowed just for the draw call and restored, so VTK's own bookkeeping
+// (rebuilds, bounds, selection) still sees every point.
+class PrefixMapper : public vtkOpenGLPolyDataMapper {
+  public:
+    static PrefixMapper* New();
+    vtkTypeMacro(PrefixMapper, vtkOpenGLPolyDataMapper) std::size_t limit =
+        std::numeric_limits<std::size_t>::max();
+
+  protected:
+    PrefixMapper() = default;
+    ~PrefixMapper() override = default;
+    void RenderPieceDraw(vtkRenderer* ren, vtkActor* act) override {
+        vtkOpenGLIndexBufferObject* ibo = this->Primitives[PrimitivePoints].IBO;
+        const std::size_t full = ibo->IndexCount;
+        ibo->IndexCount = std::min(full, limit);
+        Superclass::RenderPieceDraw(ren, act);
+        ibo->IndexCount = full;
+    }
+};
+vtkStandardNewMacro(PrefixMapper)
+
+    // Up to kLodChunkPoints of the cloud: its own arrays, buffers and actor. Only the last chunk
+    // grows, so an append re-uploads at most one chunk.
+    struct Chunk {
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkFloatArray> heights;  // colour scalars: z, m
+    vtkNew<vtkFloatArray> doses;    // µSv/h, NaN = no sample within reach
+    vtkNew<vtkCellArray> verts;     // one vertex per point, in LOD class order
+    vtkNew<vtkPolyData> data;
+    vtkNew<PrefixMapper> mapper;
+    vtkNew<vtkActor> actor;
+
+    Chunk(vtkProperty* shared, vtkLookupTable* lut) {
+        points->SetDataTypeToFloat();
+        heights->SetName("height");
+        doses->SetName("dose");
+        data->SetPoints(points);
+        data->SetVerts(verts);
+        data->GetPointData()->AddArray(doses);
+        data->GetPointData()->SetScalars(heights);
+        mapper->SetInputData(data);
+        mapper->SetLookupTable(lut);
+        mapper->UseLookupTableScalarRangeOff();
+        mapper->SetColorModeToMapScalars();
+        mapper->SetScalarModeToUsePointData();
+        actor->SetMapper(mapper);
+        actor->SetProperty(shared);  // flat colour and point size follow the view's
+    }
+    std::size_t size() const { return static_cast<std::size_t>(points->GetNumberOfPoints()); }
+    const float* xyz() const { return static_cast<const float*>(points->GetVoidPointer(0)); }
+    // The vertex cells in class order, for the current size.
+    void rebuildVerts() {
+        const auto n = static_cast<std::uint32_t>(size());
+        const LodOrder lod = lodOrder(n);
+        vtkNew<vtkIdTypeArray> offsets, connectivity;
+        offsets->SetNumberOfValues(vtkIdType(n) + 1);
+        connectivity->SetNumberOfValues(vtkIdType(n));
+        for (std::uint32_t k = 0; k < n; ++k) {
+            offsets->SetValue(k, k);
+            connectivity->SetValue(k, lod.order[k]);
+        }
+        offsets->SetValue(n, n);
+        verts->SetData(offsets, connectivity);
+        points->Modified();
+        heights->Modified();
+        doses->Modified();
+        verts->Modified();
+        data->Modified();
+    }
+};
+
 }  // namespace
 
 struct CloudView::Vtk {
@@ -86,22 +165,27 @@ struct CloudView::Vtk {
     vtkNew<vtkRenderStepsPass> basic_pass;
     vtkNew<vtkEDLShading> edl_pass;
     vtkNew<vtkLookupTable> lut;
-    vtkNew<vtkFloatArray> heights;  // the cloud's colour scalars: z, m
     vtkNew<vtkLookupTable> dose_lut;
-    vtkNew<vtkFloatArray> doses;       // the cloud's dose scalars: µSv/h, NaN = none within reach
-    vtkNew<vtkFloatArray> path_doses;  // the same for the path's vertices
-    Layer cloud, scan, vehicle, path, picks;
-    // The decimated cloud drawn while the camera moves: the same points and colours, fewer cells.
-    vtkNew<vtkCellArray> lod_verts;
-    vtkNew<vtkPolyData> lod_data;
-    vtkNew<vtkPolyDataMapper> lod_mapper;
-    vtkNew<vtkActor> lod_actor;
-    std::size_t lod_stride = 1;
+    vtkNew<vtkFloatArray> path_doses;    // the path's vertices: µSv/h, NaN = none within reach
+    vtkNew<vtkProperty> cloud_property;  // shared by every chunk's actor
+    std::vector<std::unique_ptr<Chunk>> chunks;
+    Layer scan, vehicle, path, picks;
     vtkNew<vtkCallbackCommand> make_current, is_current, supports_gl, is_direct;
     bool gl_ready = false;
+    bool edl_attached = false;
+
+    std::vector<std::size_t> chunkSizes() const {
+        std::vector<std::size_t> out;
+        out.reserve(chunks.size());
+        for (const auto& c : chunks)
+            out.push_back(c->size());
+        return out;
+    }
 };
 
-CloudView::CloudView(QWidget* parent) : QOpenGLWidget(parent), vtk_(std::make_unique<Vtk>()) {
+CloudView::CloudView(QWidget* parent)
+    : QOpenGLWidget(parent), vtk_(std::make_unique<Vtk>()), budget_(quality_.budget) {
+    clock_.start();
     setFocusPolicy(Qt::StrongFocus);
     setMinimumSize(160, 120);
     // VTK's OpenGL2 backend needs a 3.2 core context; Qt's default is a legacy one, in which
@@ -163,39 +247,24 @@ CloudView::CloudView(QWidget* parent) : QOpenGLWidget(parent), vtk_(std::make_un
     }
     v.dose_lut->SetNanColor(0.45, 0.45, 0.45, 1.0);  // no sample within reach: neutral grey
     v.dose_lut->Build();
-    v.heights->SetName("height");
-    v.doses->SetName("dose");
     v.path_doses->SetName("dose");
-    v.cloud.data->GetPointData()->AddArray(v.doses);
-    v.lod_data->GetPointData()->AddArray(v.doses);
     v.path.data->GetPointData()->SetScalars(v.path_doses);
     v.path.mapper->SetLookupTable(v.dose_lut);
     v.path.mapper->UseLookupTableScalarRangeOff();
     v.path.mapper->SetColorModeToMapScalars();
     v.path.mapper->SetScalarModeToUsePointData();
-    v.cloud.data->GetPointData()->SetScalars(v.heights);
-    v.cloud.mapper->SetLookupTable(v.lut);
-    v.cloud.mapper->UseLookupTableScalarRangeOff();
-    v.cloud.mapper->SetColorModeToMapScalars();
-    v.cloud.mapper->SetScalarModeToUsePointData();
-    v.cloud.actor->GetProperty()->SetColor(0.85, 0.85, 0.85);
-    v.cloud.actor->GetProperty()->SetLighting(false);
-    v.lod_data->SetPoints(v.cloud.points);
-    v.lod_data->SetVerts(v.lod_verts);
-    v.lod_data->GetPointData()->SetScalars(v.heights);
-    v.lod_mapper->SetInputData(v.lod_data);
-    v.lod_mapper->SetLookupTable(v.lut);
-    v.lod_mapper->UseLookupTableScalarRangeOff();
-    v.lod_mapper->SetColorModeToMapScalars();
-    v.lod_mapper->SetScalarModeToUsePointData();
-    v.lod_actor->SetMapper(v.lod_mapper);
-    v.lod_actor->SetProperty(v.cloud.actor->GetProperty());  // colour and point size follow
-    v.lod_actor->SetVisibility(false);
-    v.renderer->AddActor(v.lod_actor);
-    wheel_rest_ = new QTimer(this);
-    wheel_rest_->setSingleShot(true);
-    wheel_rest_->setInterval(300);
-    connect(wheel_rest_, &QTimer::timeout, this, [this] { setInteracting(false); });
+    v.cloud_property->SetColor(0.85, 0.85, 0.85);
+    v.cloud_property->SetLighting(false);
+    rest_timer_ = new QTimer(this);
+    rest_timer_->setSingleShot(true);
+    connect(rest_timer_, &QTimer::timeout, this, [this] {
+        if (const auto at = motion_.restsAt(); at && nowMs() < *at) {
+            rest_timer_->start(std::max(1, int(std::ceil(*at - nowMs()))));
+            return;
+        }
+        update();  // at rest: the refined frame
+    });
+    connect(this, &QOpenGLWidget::frameSwapped, this, &CloudView::onFrameSwapped);
 
     v.scan.actor->GetProperty()->SetColor(1.0, 0.2, 0.2);  // the live scan: red, larger
     v.scan.actor->GetProperty()->SetPointSize(3);
@@ -211,7 +280,7 @@ CloudView::CloudView(QWidget* parent) : QOpenGLWidget(parent), vtk_(std::make_un
     v.picks.actor->GetProperty()->SetPointSize(10);
     v.picks.actor->GetProperty()->SetLineWidth(2);
     v.picks.actor->GetProperty()->SetLighting(false);
-    for (Layer* l : {&v.cloud, &v.scan, &v.vehicle, &v.path, &v.picks})
+    for (Layer* l : {&v.scan, &v.vehicle, &v.path, &v.picks})
         v.renderer->AddActor(l->actor);
 
     v.edl_pass->SetDelegatePass(v.basic_pass);
@@ -262,15 +331,39 @@ void CloudView::resizeGL(int w, int h) {
                           std::max(1, int(h * devicePixelRatioF())));
 }
 
+double CloudView::nowMs() const {
+    return static_cast<double>(clock_.nsecsElapsed()) / 1e6;
+}
+
 void CloudView::paintGL() {
     Vtk& v = *vtk_;
     if (!v.gl_ready) return;
+    frame_start_ms_ = nowMs();
+    const bool moving = motion_.moving(frame_start_ms_);
     const int w = std::max(1, int(width() * devicePixelRatioF()));
     const int h = std::max(1, int(height() * devicePixelRatioF()));
-    v.window->SetSize(w, h);
+    const double scale = moving ? std::clamp(quality_.moving_render_scale, 0.25, 1.0) : 1.0;
+    const int rw = std::max(1, int(std::lround(w * scale)));
+    const int rh = std::max(1, int(std::lround(h * scale)));
+    v.window->SetSize(rw, rh);
     applyCamera();
+
+    // The level of detail: the same prefix fraction of every chunk.
+    const std::size_t classes = classesToDraw(moving);
+    std::size_t drawn = 0;
+    for (const auto& c : v.chunks) {
+        c->mapper->limit = lodPrefixLength(c->size(), classes);
+        drawn += c->mapper->limit;
+    }
+    const bool edl = edl_ && (!moving || quality_.edl_while_moving);
+    if (edl != v.edl_attached) {
+        if (auto* gl = vtkOpenGLRenderer::SafeDownCast(v.renderer))
+            gl->SetPass(edl ? static_cast<vtkRenderPass*>(v.edl_pass) : nullptr);
+        v.edl_attached = edl;
+    }
     v.renderer->ResetCameraClippingRange();
 
+    QOpenGLFunctions* f = context()->functions();
     vtkOpenGLState* state = v.window->GetState();
     state->Reset();  // Qt changed GL state since the last frame: re-read it
     state->Push();
@@ -278,20 +371,46 @@ void CloudView::paintGL() {
     v.window->SetReadyForRendering(true);
     v.window->Render();
     v.window->SetReadyForRendering(false);
-    // Copy VTK's display framebuffer into the widget's framebuffer.
+    if (profiling_) f->glFinish();
+    const double rendered_ms = nowMs();
+    // Copy VTK's display framebuffer into the widget's framebuffer (scaled up while moving at a
+    // reduced resolution).
     state->PushDrawFramebufferBinding();
     state->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, defaultFramebufferObject());
-    v.window->BlitDisplayFramebuffer(0, 0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    v.window->BlitDisplayFramebuffer(0, 0, 0, rw, rh, 0, 0, w, h, GL_COLOR_BUFFER_BIT,
+                                     (rw == w && rh == h) ? GL_NEAREST : GL_LINEAR);
     state->PopDrawFramebufferBinding();
     state->Pop();
 
     // VTK's alpha is not 1 everywhere: force it, or the widget composes transparent.
-    QOpenGLFunctions* f = context()->functions();
     f->glBindFramebuffer(GL_FRAMEBUFFER, defaultFramebufferObject());
     f->glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
     f->glClearColor(0, 0, 0, 1);
     f->glClear(GL_COLOR_BUFFER_BIT);
     f->glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    if (profiling_) f->glFinish();
+
+    pending_frame_ = FrameStats{
+        moving, edl, drawn, rw, rh, rendered_ms - frame_start_ms_, nowMs() - rendered_ms, 0};
+    frame_pending_ = true;
+}
+
+void CloudView::onFrameSwapped() {
+    if (!frame_pending_) return;
+    frame_pending_ = false;
+    last_frame_ = pending_frame_;
+    last_frame_.frame_ms = nowMs() - frame_start_ms_;
+    if (last_frame_.moving && quality_.adaptive_budget)
+        budget_.frameDrawn(last_frame_.drawn, last_frame_.frame_ms);
+    // Still moving (a drag holds the motion without new events, or a step's rest is pending):
+    // nothing to do; the next camera change asks for the next frame. A frame drawn moving whose
+    // motion has since ended is followed by the refined one.
+    if (last_frame_.moving && !motion_.moving(nowMs())) update();
+}
+
+std::size_t CloudView::classesToDraw(bool moving) const {
+    if (!moving) return kLodClasses;
+    return lodClassesWithin(vtk_->chunkSizes(), budget_.budget());
 }
 
 // --- the cloud ---
@@ -299,27 +418,24 @@ void CloudView::paintGL() {
 void CloudView::appendPoints(const std::vector<CloudPoint>& points) {
     if (points.empty()) return;
     Vtk& v = *vtk_;
-    const auto n = static_cast<vtkIdType>(points.size());
-    for (vtkIdType k = 0; k < n; ++k) {
-        const CloudPoint& p = points[static_cast<std::size_t>(k)];
+    std::vector<Chunk*> touched;
+    for (const CloudPoint& p : points) {
         if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) continue;
-        const vtkIdType id = v.cloud.points->InsertNextPoint(p[0], p[1], p[2]);
-        v.heights->InsertNextValue(p[2]);
-        v.doses->InsertNextValue(static_cast<float>(
+        if (v.chunks.empty() || v.chunks.back()->size() >= kLodChunkPoints) {
+            v.chunks.push_back(std::make_unique<Chunk>(v.cloud_property, v.lut));
+            v.renderer->AddActor(v.chunks.back()->actor);
+        }
+        Chunk& c = *v.chunks.back();
+        if (touched.empty() || touched.back() != &c) touched.push_back(&c);
+        c.points->InsertNextPoint(p[0], p[1], p[2]);
+        c.heights->InsertNextValue(p[2]);
+        c.doses->InsertNextValue(static_cast<float>(
             dose_field_.rateAt(Eigen::Vector3d(p[0], p[1], p[2]))));  // NaN when the field is empty
-        v.cloud.verts->InsertNextCell(1, &id);
-        if (static_cast<std::size_t>(id) % v.lod_stride == 0) v.lod_verts->InsertNextCell(1, &id);
         bounds_.add(Eigen::Vector3d(p[0], p[1], p[2]));
     }
-    v.heights->Modified();
-    v.doses->Modified();
-    v.cloud.modified();
-    if (lodStride(pointCount(), budget_) != v.lod_stride) {
-        rebuildLod();
-    } else {
-        v.lod_verts->Modified();
-        v.lod_data->Modified();
-    }
+    for (Chunk* c : touched)
+        c->rebuildVerts();
+    if (!touched.empty()) applyColourMode();  // new chunks take the mode's table and range
     // Until the user or the owner moves the camera, it keeps the whole cloud in view.
     if (!camera_set_) {
         const double aspect = height() > 0 ? double(width()) / height() : 4.0 / 3.0;
@@ -329,60 +445,69 @@ void CloudView::appendPoints(const std::vector<CloudPoint>& points) {
 }
 
 void CloudView::clearPoints() {
-    vtk_->cloud.clear();
-    vtk_->heights->Reset();
-    vtk_->heights->Modified();
-    vtk_->doses->Reset();
-    vtk_->doses->Modified();
-    rebuildLod();
+    Vtk& v = *vtk_;
+    if (v.gl_ready && context()) {
+        makeCurrent();
+        for (const auto& c : v.chunks)
+            c->mapper->ReleaseGraphicsResources(v.window);
+        doneCurrent();
+    }
+    for (const auto& c : v.chunks)
+        v.renderer->RemoveActor(c->actor);
+    v.chunks.clear();
     bounds_ = CloudBounds{};
     clearPicks();
     update();
 }
 
-void CloudView::rebuildLod() {
-    Vtk& v = *vtk_;
-    const std::size_t n = pointCount();
-    v.lod_stride = lodStride(n, budget_);
-    v.lod_verts->Reset();
-    for (std::size_t i = 0; i < n; i += v.lod_stride) {
-        const auto id = static_cast<vtkIdType>(i);
-        v.lod_verts->InsertNextCell(1, &id);
-    }
-    v.lod_verts->Modified();
-    v.lod_data->Modified();
-    setInteracting(interacting_);  // which actor shows may change with the stride
-}
-
-void CloudView::setInteractivePointBudget(std::size_t points) {
-    budget_ = std::max<std::size_t>(1, points);
-    rebuildLod();
-}
-
-void CloudView::setInteracting(bool on) {
-    interacting_ = on;
-    const bool decimate = on && vtk_->lod_stride > 1;
-    vtk_->cloud.actor->SetVisibility(!decimate);
-    vtk_->lod_actor->SetVisibility(decimate);
+void CloudView::setInteractiveQuality(const InteractiveQuality& quality) {
+    quality_ = quality;
+    budget_ = FrameBudget(quality_.budget);
     update();
 }
 
+void CloudView::setInteractivePointBudget(std::size_t points) {
+    InteractiveQuality q = quality_;
+    q.adaptive_budget = false;
+    q.budget.initial_points = std::max<std::size_t>(1, points);
+    q.budget.min_points = std::min(q.budget.min_points, q.budget.initial_points);
+    setInteractiveQuality(q);
+}
+
+void CloudView::setInteracting(bool on) {
+    if (on)
+        motion_.hold();
+    else
+        motion_.release();
+    update();
+}
+
+bool CloudView::interacting() const {
+    return motion_.moving(nowMs());
+}
+
 std::size_t CloudView::drawnPointCount() const {
-    if (interacting_ && vtk_->lod_stride > 1)
-        return static_cast<std::size_t>(vtk_->lod_verts->GetNumberOfCells());
-    return pointCount();
+    const std::size_t classes = classesToDraw(interacting());
+    std::size_t n = 0;
+    for (const auto& c : vtk_->chunks)
+        n += lodPrefixLength(c->size(), classes);
+    return n;
 }
 
 std::size_t CloudView::pointCount() const {
-    return static_cast<std::size_t>(vtk_->cloud.points->GetNumberOfPoints());
+    std::size_t n = 0;
+    for (const auto& c : vtk_->chunks)
+        n += c->size();
+    return n;
 }
 
 std::vector<CloudPoint> CloudView::points() const {
-    const std::size_t n = pointCount();
-    std::vector<CloudPoint> out(n);
-    if (n == 0) return out;
-    const auto* xyz = static_cast<const float*>(vtk_->cloud.points->GetVoidPointer(0));
-    std::copy(xyz, xyz + 3 * n, out.front().data());
+    std::vector<CloudPoint> out(pointCount());
+    float* dst = out.empty() ? nullptr : out.front().data();
+    for (const auto& c : vtk_->chunks) {
+        std::copy(c->xyz(), c->xyz() + 3 * c->size(), dst);
+        dst += 3 * c->size();
+    }
     return out;
 }
 
@@ -448,34 +573,36 @@ void CloudView::applyColourMode() {
     Vtk& v = *vtk_;
     const bool dose = colour_mode_ == ColourMode::Dose;
     const bool scalars = colour_mode_ != ColourMode::Flat;
-    for (vtkPolyData* d : {v.cloud.data.Get(), v.lod_data.Get()})
-        d->GetPointData()->SetActiveScalars(dose ? "dose" : "height");
-    for (vtkPolyDataMapper* m : {v.cloud.mapper.Get(), v.lod_mapper.Get()}) {
-        m->SetScalarVisibility(scalars);
-        m->SetLookupTable(dose ? v.dose_lut.Get() : v.lut.Get());
+    // Setting an unchanged value does not touch VTK's modification times, so chunks whose mode
+    // is already right keep their uploaded colours.
+    for (const auto& c : v.chunks) {
+        c->data->GetPointData()->SetActiveScalars(dose ? "dose" : "height");
+        PrefixMapper& m = *c->mapper;
+        m.SetScalarVisibility(scalars);
+        m.SetLookupTable(dose ? v.dose_lut.Get() : v.lut.Get());
         if (dose)
-            m->SetScalarRange(dose_low_, dose_high_);
+            m.SetScalarRange(dose_low_, dose_high_);
         else
-            m->SetScalarRange(height_low_, height_high_);
+            m.SetScalarRange(height_low_, height_high_);
     }
     v.path.mapper->SetScalarVisibility(dose);
     v.path.mapper->SetScalarRange(dose_low_, dose_high_);
-    v.cloud.data->Modified();
-    v.lod_data->Modified();
     update();
 }
 
 void CloudView::setDoseField(DoseField field) {
     dose_field_ = std::move(field);
     Vtk& v = *vtk_;
-    const std::size_t n = pointCount();
-    const auto* xyz = n ? static_cast<const float*>(v.cloud.points->GetVoidPointer(0)) : nullptr;
-    v.doses->SetNumberOfValues(static_cast<vtkIdType>(n));
-    for (std::size_t i = 0; i < n; ++i)
-        v.doses->SetValue(static_cast<vtkIdType>(i),
-                          static_cast<float>(dose_field_.rateAt(
-                              Eigen::Vector3d(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]))));
-    v.doses->Modified();
+    for (const auto& c : v.chunks) {
+        const std::size_t n = c->size();
+        const float* xyz = c->xyz();
+        for (std::size_t i = 0; i < n; ++i)
+            c->doses->SetValue(static_cast<vtkIdType>(i),
+                               static_cast<float>(dose_field_.rateAt(
+                                   Eigen::Vector3d(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]))));
+        c->doses->Modified();
+        c->data->Modified();
+    }
     v.path_doses->SetNumberOfValues(static_cast<vtkIdType>(path_.size()));
     for (std::size_t i = 0; i < path_.size(); ++i)
         v.path_doses->SetValue(static_cast<vtkIdType>(i),
@@ -486,9 +613,11 @@ void CloudView::setDoseField(DoseField field) {
 }
 
 double CloudView::pointDose(std::size_t i) const {
-    if (i >= static_cast<std::size_t>(vtk_->doses->GetNumberOfValues()))
+    // Every chunk but the last is full.
+    const std::size_t k = i / kLodChunkPoints;
+    if (k >= vtk_->chunks.size() || i % kLodChunkPoints >= vtk_->chunks[k]->size())
         return std::numeric_limits<double>::quiet_NaN();
-    return vtk_->doses->GetValue(static_cast<vtkIdType>(i));
+    return vtk_->chunks[k]->doses->GetValue(static_cast<vtkIdType>(i % kLodChunkPoints));
 }
 
 bool CloudView::setDoseRange(double low, double high) {
@@ -508,20 +637,18 @@ bool CloudView::setHeightRange(double low_m, double high_m) {
 }
 
 void CloudView::setFlatColour(const QColor& c) {
-    vtk_->cloud.actor->GetProperty()->SetColor(c.redF(), c.greenF(), c.blueF());
+    vtk_->cloud_property->SetColor(c.redF(), c.greenF(), c.blueF());
     update();
 }
 
 void CloudView::setPointSize(double pixels) {
     point_size_ = std::clamp(pixels, 1.0, 20.0);
-    vtk_->cloud.actor->GetProperty()->SetPointSize(static_cast<float>(point_size_));
+    vtk_->cloud_property->SetPointSize(static_cast<float>(point_size_));
     update();
 }
 
 void CloudView::setEyeDomeLighting(bool on) {
-    edl_ = on;
-    auto* gl = vtkOpenGLRenderer::SafeDownCast(vtk_->renderer);
-    if (gl) gl->SetPass(on ? static_cast<vtkRenderPass*>(vtk_->edl_pass) : nullptr);
+    edl_ = on;  // paintGL attaches or detaches the pass (it may also be off while moving)
     update();
 }
 
@@ -557,11 +684,23 @@ void CloudView::applyCamera() {
 // --- picking ---
 
 std::optional<PickResult> CloudView::pickAt(QPoint pos) const {
-    const std::size_t n = pointCount();
-    if (n == 0) return std::nullopt;
     const Ray ray = pixelRay(camera_, pos.x() + 0.5, pos.y() + 0.5, width(), height());
-    const auto* xyz = static_cast<const float*>(vtk_->cloud.points->GetVoidPointer(0));
-    return pickAlongRay(ray, xyz, n, pixelTolerance(camera_, height(), kPickRadiusPx));
+    const PickTolerance tol = pixelTolerance(camera_, height(), kPickRadiusPx);
+    std::optional<PickResult> best;
+    std::size_t first = 0;  // global index of the chunk's first point
+    for (const auto& c : vtk_->chunks) {
+        auto hit = pickAlongRay(ray, c->xyz(), c->size(), tol);
+        if (hit) {
+            hit->index += first;
+            // The rule pickAlongRay applies point by point, applied to the chunks' winners.
+            const double limit = tol.absolute_m + tol.per_depth * hit->depth;
+            const bool same_band = best && std::abs(hit->depth - best->depth) <= limit;
+            if (!best || (same_band ? hit->off_ray_m < best->off_ray_m : hit->depth < best->depth))
+                best = hit;
+        }
+        first += c->size();
+    }
+    return best;
 }
 
 void CloudView::clearPicks() {
@@ -607,7 +746,7 @@ void CloudView::mouseMoveEvent(QMouseEvent* e) {
     const QPoint d = pos - last_pos_;
     last_pos_ = pos;
     if (!dragged_) return;
-    if (!interacting_) setInteracting(true);
+    motion_.hold();
     const bool panning = drag_button_ == Qt::MiddleButton ||
                          (drag_button_ == Qt::LeftButton && (e->modifiers() & Qt::ShiftModifier));
     if (panning) {
@@ -626,15 +765,15 @@ void CloudView::mouseReleaseEvent(QMouseEvent* e) {
     if (e->button() == drag_button_ && drag_button_ == Qt::LeftButton && !dragged_)
         handleClick(e->position().toPoint(), e->modifiers() & Qt::ControlModifier);
     drag_button_ = Qt::NoButton;
-    if (dragged_) setInteracting(false);  // the camera rests: draw every point
+    if (dragged_) setInteracting(false);  // the camera rests: the refined frame
 }
 
 void CloudView::wheelEvent(QWheelEvent* e) {
     // One notch (120) zooms by 10 %.
     camera_ = dolly(camera_, std::pow(1.1, e->angleDelta().y() / 120.0));
     camera_set_ = true;
-    if (!interacting_) setInteracting(true);
-    wheel_rest_->start();
+    motion_.step(nowMs());
+    rest_timer_->start(int(std::ceil(CameraMotion::kDefaultRestMs)));
     update();
     e->accept();
 }

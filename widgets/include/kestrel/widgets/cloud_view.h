@@ -13,19 +13,25 @@
 //   left drag: orbit about the focal point; right drag or wheel: zoom; middle drag or Shift +
 //   left drag: pan; a left click without drag: pick the point under the cursor; with Ctrl held,
 //   the second of a pair of picks → measured(). Escape clears picks.
-// While the camera moves (a drag, or within 300 ms of a wheel step) at most
-// interactivePointBudget() points are drawn (every lodStride()-th, cloud_lod.h); the full cloud
-// is drawn again when it rests. Picking always uses every point.
+// Level of detail (cloud_lod.h, cloud_motion.h): the cloud is stored and uploaded in chunks of
+// kLodChunkPoints, each once (appending re-uploads only the last, growing chunk), drawn in an
+// order in which every prefix is a uniform subsample. While the camera moves (a drag, or within
+// 300 ms of a wheel step) each chunk draws only a prefix — interactivePointBudget() points in all,
+// adapted frame by frame to hold InteractiveQuality::budget.target_frame_ms — and, by default,
+// without eye-dome lighting; when it rests, one refined frame draws every point with full
+// quality. Picking always uses every point. lastFrame() says what each frame cost.
 // The rates come from the owner (setDoseField(), e.g. a flight log's dosimeter samples): the live
 // RLLC stream carries no dose, so a live map stays grey in Dose mode until a field is set.
 //
 // Units: metres, world frame (x forward at take-off, y left, z up), yaw in radians. Points are
-// stored once, as float xyz in VTK's array (for 5·10⁶ points: 60 MB plus 40 MB of vertex cells).
+// stored once, in chunks: float xyz, height and dose scalars and one vertex cell each (≈ 36 B a
+// point, 180 MB for 5·10⁶), plus VTK's mapped colours and the GL buffers (≈ 20 B a point).
 // GUI thread only. Needs a desktop OpenGL context: under tests use Xvfb (QT_QPA_PLATFORM=xcb);
 // Qt's offscreen platform cannot create one.
 #pragma once
 
 #include <QColor>
+#include <QElapsedTimer>
 #include <QOpenGLWidget>
 #include <QPoint>
 #include <array>
@@ -35,6 +41,8 @@
 
 #include "kestrel/widgets/cloud_camera.h"
 #include "kestrel/widgets/cloud_dose.h"
+#include "kestrel/widgets/cloud_lod.h"
+#include "kestrel/widgets/cloud_motion.h"
 #include "kestrel/widgets/cloud_pick.h"
 
 namespace kestrel::widgets {
@@ -49,7 +57,27 @@ class CloudView : public QOpenGLWidget {
     static constexpr double kPathMinStepM = 0.05;  // a path vertex after ≥ 5 cm of motion
     static constexpr double kPickRadiusPx = 6;     // how near the cursor a point must lie
     static constexpr int kClickSlopPx = 4;         // a press+release within this is a click
-    static constexpr std::size_t kDefaultInteractiveBudget = 1'000'000;  // points while moving
+
+    // How the moving camera trades quality for frame rate.
+    struct InteractiveQuality {
+        bool adaptive_budget = true;    // false: the budget stays budget.initial_points
+        bool edl_while_moving = false;  // eye-dome lighting also while moving (if it is on)
+        // Fraction (0.25…1) of the widget's pixels per axis VTK renders while moving; the frame
+        // is scaled up when blitted (points look coarser, every per-pixel cost shrinks).
+        double moving_render_scale = 1.0;
+        FrameBudgetConfig budget;
+    };
+
+    // What one frame cost (milliseconds of wall time on the GUI thread).
+    struct FrameStats {
+        bool moving = false;                      // drawn with the interactive level of detail
+        bool edl = false;                         // with eye-dome lighting
+        std::size_t drawn = 0;                    // cloud points drawn
+        int render_width = 0, render_height = 0;  // VTK's framebuffer, device pixels
+        double render_ms = 0;  // VTK's Render() (incl. uploads of modified chunks)
+        double blit_ms = 0;    // VTK's framebuffer into the widget's, alpha forced to 1
+        double frame_ms = 0;   // paintGL start → Qt reports the frame swapped
+    };
 
     explicit CloudView(QWidget* parent = nullptr);
     ~CloudView() override;
@@ -92,14 +120,21 @@ class CloudView : public QOpenGLWidget {
     void setEyeDomeLighting(bool on);
     bool eyeDomeLighting() const { return edl_; }
     void setBackground(const QColor& colour);
-    // Level of detail while the camera moves (see above); budget >= 1.
+    // Level of detail while the camera moves (see above).
+    void setInteractiveQuality(const InteractiveQuality& quality);
+    const InteractiveQuality& interactiveQuality() const { return quality_; }
+    // A fixed budget (>= 1 point) for the moving camera: adaptation off.
     void setInteractivePointBudget(std::size_t points);
-    std::size_t interactivePointBudget() const { return budget_; }
+    std::size_t interactivePointBudget() const { return budget_.budget(); }
     // True while the camera is being moved (set by the mouse handlers; owners and benchmarks
-    // may set it too): only the decimated cloud is drawn.
+    // may hold it too): only the level of detail is drawn. Off: the next frame is refined.
     void setInteracting(bool on);
-    bool interacting() const { return interacting_; }
+    bool interacting() const;
     std::size_t drawnPointCount() const;  // what the next frame draws of the cloud
+    // The latest frame swapped. With profiling on, glFinish() after the render and after the
+    // blit make render_ms and blit_ms the GPU's time too (slower frames; for benchmarks).
+    const FrameStats& lastFrame() const { return last_frame_; }
+    void setFrameProfiling(bool on) { profiling_ = on; }
 
     // --- camera ---
     void setCameraPreset(CameraPreset preset);  // frames the current bounds
@@ -132,8 +167,10 @@ class CloudView : public QOpenGLWidget {
     void updatePickOverlay();
     void releaseGL();
     void handleClick(QPoint pos, bool measure);
-    void rebuildLod();
     void applyColourMode();
+    void onFrameSwapped();
+    double nowMs() const;
+    std::size_t classesToDraw(bool moving) const;
 
     std::unique_ptr<Vtk> vtk_;
     CloudBounds bounds_;
@@ -145,9 +182,15 @@ class CloudView : public QOpenGLWidget {
     double dose_low_ = 0, dose_high_ = 10;
     double point_size_ = 2;
     bool edl_ = true;
-    bool interacting_ = false;
-    std::size_t budget_ = kDefaultInteractiveBudget;
-    class QTimer* wheel_rest_ = nullptr;  // ends the wheel's interaction 300 ms after the last step
+    InteractiveQuality quality_;
+    FrameBudget budget_;
+    CameraMotion motion_;
+    class QTimer* rest_timer_ = nullptr;  // draws the refined frame when a step's motion ends
+    QElapsedTimer clock_;                 // frame timing and motion (monotonic)
+    FrameStats pending_frame_, last_frame_;
+    double frame_start_ms_ = 0;
+    bool frame_pending_ = false;
+    bool profiling_ = false;
     std::vector<Eigen::Vector3d> path_;
     std::vector<Eigen::Vector3d> picks_;  // at most two
     QPoint press_pos_, last_pos_;
