@@ -32,6 +32,9 @@
 #include "kestrel/protocol/stream_codec.h"
 #include "kestrel/protocol/telemetry.h"
 #include "rllc_test_client.h"
+// The station's reading of LOG list: a header of pure protocol-level code (no Qt), so this
+// protocol-only client applies the station's own choice to the real daemon's list.
+#include "../../app/include/kestrel/station/log_catalog.h"
 
 namespace kestrel::testing {
 namespace {
@@ -321,22 +324,43 @@ std::string fetch(RllcTestClient& c, const std::string& name, std::uint64_t size
     return bytes;
 }
 
-// `LOG list`: (name, size, state) of every file.
-std::vector<std::tuple<std::string, std::uint64_t, std::string>> listLogs(RllcTestClient& c) {
-    std::vector<std::tuple<std::string, std::uint64_t, std::string>> files;
+// One LOGFILE line of `LOG list`.
+struct ListedFile {
+    std::string name, state, line;
+    std::uint64_t size = 0;
+};
+
+// `LOG list`: every file, in the daemon's order.
+std::vector<ListedFile> listLogs(RllcTestClient& c) {
+    std::vector<ListedFile> files;
     EXPECT_TRUE(c.sendLine("LOG list"));
     for (;;) {
         const auto line = c.readReply();
         EXPECT_TRUE(line);
         if (!line || line->rfind("OK LOG list", 0) == 0) break;
         std::istringstream in(*line);
-        std::string verb, name, state;
-        std::uint64_t size = 0;
-        in >> verb >> name >> size >> state;
+        ListedFile f;
+        std::string verb;
+        in >> verb >> f.name >> f.size >> f.state;
+        f.line = *line;
         EXPECT_EQ(verb, "LOGFILE");
-        files.emplace_back(name, size, state);
+        files.push_back(f);
     }
     return files;
+}
+
+// What the station makes of that list (app/…/log_catalog.h: the same code as LogDownload).
+std::vector<station::RemoteLog> stationCatalog(const std::vector<ListedFile>& files) {
+    std::vector<station::RemoteLog> logs;
+    for (const auto& f : files) {
+        const auto m = rllc::parseLine(f.line);
+        EXPECT_TRUE(m.ok()) << f.line << ": " << m.error.text;
+        std::string error;
+        if (m.ok()) {
+            EXPECT_TRUE(station::addLogFile(logs, *m.message, &error)) << error;
+        }
+    }
+    return logs;
 }
 
 // Downloads `name` up to `size` and checks the daemon's SHA-256 of it; writes it to `to`.
@@ -362,7 +386,11 @@ void fetchVerified(RllcTestClient& c, const std::string& name, std::uint64_t siz
     std::ofstream(to, std::ios::binary) << bytes;
 }
 
-TEST_F(BlackboxFlight, TheStationDownloadsTheLogOverRllcAndItOpens) {
+// Issue #7 §4: after a flight, its landing and the 10 s tail, the daemon has cut to the next
+// flight's log (recording its pre-flight time); the station's choice (preselectLog on the LOGFILE
+// facts) is the flight's log, not that newest one, and it downloads verified and opens as that
+// flight: its take-off, its airborne time and its header agree with what LOG list said.
+TEST_F(BlackboxFlight, AfterTheLandingAndItsTailTheStationChoosesAndDownloadsTheFlightsLog) {
     const std::string logs = dir.file("blackbox");
     start(kBinary, {}, dir.file("rllc.key"), logs, "4");
     auto c = pilot();
@@ -370,47 +398,59 @@ TEST_F(BlackboxFlight, TheStationDownloadsTheLogOverRllcAndItOpens) {
     EXPECT_GE(climbTo(*c, 0.8, 20.0), 0.8);
     ASSERT_TRUE(c->sendLine("LAND"));
     ASSERT_EQ(c->readReply(), "OK LAND");
-    ASSERT_TRUE(c->sendLine("LOG list"));
-    std::vector<std::pair<std::string, std::uint64_t>> files;
-    for (;;) {
-        const auto line = c->readReply();
-        ASSERT_TRUE(line);
-        if (line->rfind("OK LOG list", 0) == 0) break;
-        std::istringstream in(*line);
-        std::string verb, name, state;
-        std::uint64_t size = 0;
-        in >> verb >> name >> size >> state;
-        ASSERT_EQ(verb, "LOGFILE");
-        EXPECT_EQ(state, "recording");
-        files.emplace_back(name, size);
+    ASSERT_TRUE(untilMode(*c, "landed", 30.0));
+    ASSERT_TRUE(sawMsg(*c, "MSG info Blackbox log 2 of this run starts", 15.0));
+    // The old log turns done once its end marker is written (≤ 100 ms after the cut).
+    std::vector<ListedFile> files;
+    for (int i = 0; i < 50; ++i) {
+        files = listLogs(*c);
+        if (files.size() == 4 && files[0].state == "done") break;
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
-    ASSERT_EQ(files.size(), 2u);  // NAME.kbb and NAME.kbb-wal
+    ASSERT_EQ(files.size(), 4u);  // NAME.kbb and NAME.kbb-wal of two logs
+    const auto catalog = stationCatalog(files);
+    ASSERT_EQ(catalog.size(), 2u);
+    const station::RemoteLog& newest = catalog.back();
+    EXPECT_TRUE(newest.recording);
+    EXPECT_EQ(newest.flight, std::optional<bool>(false));  // the next flight's pre-flight log
+    EXPECT_EQ(newest.index, 2);
+    const auto chosen = station::preselectLog(catalog);
+    ASSERT_TRUE(chosen);
+    ASSERT_EQ(*chosen, 0u) << "the station chose " << catalog[*chosen].name;
+    const station::RemoteLog& flight = catalog[*chosen];
+    EXPECT_FALSE(flight.recording);
+    EXPECT_EQ(flight.flight, std::optional<bool>(true));
+    EXPECT_EQ(flight.index, 1);
+    EXPECT_EQ(flight.takeoffs, 1);
+    EXPECT_GT(flight.airborne_s, 1.0);
+    EXPECT_GE(flight.duration_s, flight.takeoff_t + flight.airborne_s + 10.0 - 0.2);
+    std::printf("LOG list after the landing:\n");
+    for (const auto& f : files)
+        std::printf("  %s\n", f.line.c_str());
+
     TempDir local;
-    for (const auto& [name, size] : files) {
-        const std::string bytes = fetch(*c, name, size);
-        ASSERT_EQ(bytes.size(), size);
-        unsigned char md[SHA256_DIGEST_LENGTH];
-        SHA256(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(), md);
-        std::string hex;
-        for (unsigned char b : md) {
-            const char* d = "0123456789abcdef";
-            hex += d[b >> 4];
-            hex += d[b & 15];
-        }
-        std::string reply;
-        for (int i = 0; i < 100; ++i) {
-            ASSERT_TRUE(c->sendLine("LOG sum " + name + " 0 " + std::to_string(size)));
-            reply = c->readReply().value_or("");
-            if (reply.find("pending=") == std::string::npos) break;
-        }
-        EXPECT_EQ(reply, "OK LOG sum " + name + " " + std::to_string(size) + " sha256=" + hex);
-        std::ofstream(local.file(name), std::ios::binary) << bytes;
-    }
+    for (const auto& f : files)
+        if (f.name.rfind(flight.name + ".", 0) == 0)
+            fetchVerified(*c, f.name, f.size, local.file(f.name));
     std::string error;
-    auto log = bb::LogReader::open(local.file(files[0].first), &error);
+    auto log = bb::LogReader::open(local.file(flight.name + ".kbb"), &error);
     ASSERT_TRUE(log) << error;
+    EXPECT_TRUE(log->endedCleanly()) << log->damageReport();
+    EXPECT_EQ(log->header().log_index, 1);
+    EXPECT_NEAR(log->header().start_unix, flight.start_unix, 0.0006);
+    ASSERT_TRUE(log->endTime());
+    EXPECT_NEAR(*log->endTime(), flight.duration_s, 0.06);
     EXPECT_GT(log->summary(bb::Stream::Imu).count, 100u);
     EXPECT_GT(log->summary(bb::Stream::Rllc).count, 10u);
+    double takeoff_t = -1, landing_t = -1;
+    for (const auto& e : log->read<bb::EventRecord>()) {
+        if (e.kind == "flight" && e.name == "takeoff") takeoff_t = e.t;
+        if (e.kind == "flight" && e.name == "landing") landing_t = e.t;
+    }
+    ASSERT_GE(takeoff_t, 0);
+    ASSERT_GT(landing_t, takeoff_t);
+    EXPECT_NEAR(flight.takeoff_t, takeoff_t, 0.06);
+    EXPECT_NEAR(flight.airborne_s, landing_t - takeoff_t, 0.06);
     // The state history: the take-off is an event of its own.
     std::string states;
     for (const auto& e : log->read<bb::EventRecord>())
@@ -511,16 +551,13 @@ TEST_F(BlackboxFlight, TwoFlightsInOneRunGiveTwoLogsThatEachDownloadOpenAndExpor
         }
     }
     const auto files = listLogs(*c);
-    ASSERT_EQ(files.size(), 4u);               // two logs, NAME.kbb and NAME.kbb-wal each
-    std::map<std::string, std::string> state;  // name → done/recording
-    for (const auto& [name, size, st] : files)
-        state[name] = st;
+    ASSERT_EQ(files.size(), 4u);  // two logs, NAME.kbb and NAME.kbb-wal each
     TempDir local;
     std::vector<std::string> mains;
-    for (const auto& [name, size, st] : files) {
-        fetchVerified(*c, name, size, local.file(name));
-        if (name.size() > 4 && name.substr(name.size() - 4) == ".kbb")
-            mains.push_back(local.file(name));
+    for (const auto& f : files) {
+        fetchVerified(*c, f.name, f.size, local.file(f.name));
+        if (f.name.size() > 4 && f.name.substr(f.name.size() - 4) == ".kbb")
+            mains.push_back(local.file(f.name));
     }
     ASSERT_EQ(mains.size(), 2u);
     std::vector<std::unique_ptr<bb::LogReader>> opened;
