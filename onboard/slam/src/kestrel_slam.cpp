@@ -1,5 +1,7 @@
 #include "kestrel/slam/kestrel_slam.h"
 
+#include "kestrel/slam/surface_fit.h"
+
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
@@ -12,55 +14,6 @@
 namespace kestrel::slam {
 
 namespace {
-
-struct Normal {
-    Eigen::Vector3d n;
-    Eigen::Vector3d mean;
-};
-
-// The line (neighbours at one height) or plane through the neighbours; false when they do not
-// constrain the horizontal position (too few, or a nearly horizontal surface).
-bool fitNormal(const Eigen::Vector3f* nb, int count, Normal& out) {
-    if (count < 3) return false;
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (int i = 0; i < count; ++i)
-        mean += nb[i].cast<double>();
-    mean /= count;
-    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-    for (int i = 0; i < count; ++i) {
-        const Eigen::Vector3d d = nb[i].cast<double>() - mean;
-        cov += d * d.transpose();
-    }
-    cov /= count;
-    out.mean = mean;
-    if (cov(2, 2) < 1e-6) {  // all at one height (2D scans): fit a line in x-y
-        Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es;
-        es.computeDirect(cov.topLeftCorner<2, 2>());
-        const Eigen::Vector2d n = es.eigenvectors().col(0);
-        if (es.eigenvalues()(1) < 1e-8) return false;
-        out.n = Eigen::Vector3d(n.x(), n.y(), 0.0);
-        return true;
-    }
-    // Closed-form 3×3 eigen decomposition: ~5× faster than the iterative solver and accurate to
-    // well below the scanner's noise for these covariances (metres²).
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
-    es.computeDirect(cov);
-    const Eigen::Vector3d lambda = es.eigenvalues();  // ascending
-    if (lambda(1) < 0.05 * lambda(2)) {
-        // A line, not a plane: one scan layer of a wall seen with a little tilt and noise (a
-        // hovering vehicle's map). The plane normal is then ill-defined — the smallest
-        // eigenvector may point anywhere around the line — so use the vertical plane through
-        // the line, as in the 2D case. A near-vertical line (a pole seen at several heights)
-        // constrains nothing horizontal: skip it.
-        const Eigen::Vector3d d = es.eigenvectors().col(2);
-        const Eigen::Vector3d n(-d.y(), d.x(), 0.0);
-        if (n.norm() < 0.5) return false;
-        out.n = n.normalized();
-        return true;
-    }
-    out.n = es.eigenvectors().col(0);
-    return out.n.head<2>().norm() >= 0.2;
-}
 
 // The first point in every cell, into `out`; `table` is scratch (an open-addressing set of packed
 // cell keys), kept by the caller so that a scan allocates nothing once it has grown.
@@ -157,7 +110,9 @@ PointCloud voxelDownsample(const PointCloud& points, double voxel) {
 KestrelSlam::KestrelSlam(SlamConfig config)
     : config_(std::move(config)),
       map_(config_.kestrel.map_voxel, config_.kestrel.max_points_per_voxel,
-           config_.kestrel.min_point_spacing) {}
+           config_.kestrel.min_point_spacing,
+           VoxelMap::PlaneOptions{config_.kestrel.voxel_planes, config_.kestrel.plane_min_points,
+                                  config_.kestrel.plane_max_rms}) {}
 
 void KestrelSlam::reset() {
     map_.clear();
@@ -216,6 +171,9 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
     }
     const PointCloud& reg = bounded ? reg_ : src_;
     const double reassociate = bounded ? c.reassociate_motion : 0.0;
+    // The bounded path takes its correspondences from the map's per-voxel plane cache (one
+    // probe per touched voxel) instead of a k-nearest search and a fit per point.
+    const bool voxel_planes = bounded && c.voxel_planes;
     fix.scan_points = static_cast<int>(reg.size());
     // The map lives in a space whose z is compressed by vertical_scale (see the config).
     const Eigen::Vector3f squash(1.0f, 1.0f, static_cast<float>(c.vertical_scale));
@@ -304,13 +262,12 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
             toWorld(est, reg, world_);
             if (refit) {
                 for (std::size_t i = 0; i < reg.size(); ++i) {
-                    const int count = map_.nearest(world_[i], tau, c.neighbours, nb.data());
-                    Normal fit;
                     Match& m = matches_[i];
-                    m.valid = fitNormal(nb.data(), count, fit);
-                    if (m.valid) {
-                        m.n = fit.n;
-                        m.mean = fit.mean;
+                    if (voxel_planes) {
+                        m.valid = map_.nearestPlane(world_[i], tau, m.surface);
+                    } else {
+                        const int count = map_.nearest(world_[i], tau, c.neighbours, nb.data());
+                        m.valid = fitSurface(nb.data(), count, m.surface);
                     }
                 }
                 fitted_at = est;
@@ -324,11 +281,12 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
                 const Match& m = matches_[i];
                 if (!m.valid) continue;
                 const Eigen::Vector3d qd = world_[i].cast<double>();
-                const double r = m.n.dot(qd - m.mean);
+                const Eigen::Vector3d& n = m.surface.n;
+                const double r = n.dot(qd - m.surface.mean);
                 if (std::abs(r) > tau) continue;
                 ++matched;
                 const double ax = qd.x() - est.x, ay = qd.y() - est.y;
-                const Eigen::Vector3d j(m.n.x(), m.n.y(), -m.n.x() * ay + m.n.y() * ax);
+                const Eigen::Vector3d j(n.x(), n.y(), -n.x() * ay + n.y() * ax);
                 const double denom = kappa2 + r * r;
                 const double w = kappa2 * kappa2 / (denom * denom);
                 h += w * j * j.transpose();

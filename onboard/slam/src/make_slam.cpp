@@ -53,6 +53,9 @@ std::string validate(const SlamConfig& config) {
              "min_point_spacing, prior "
              "sigmas, degeneracy_threshold and "
              "min_inlier_ratio must be >= 0";
+    positive("kestrel.plane_max_rms", k.plane_max_rms, " m");
+    if (k.plane_min_points < 3 && e.tellp() == 0)
+        e << "kestrel.plane_min_points (" << k.plane_min_points << ") must be >= 3";
     if (!(k.velocity_smoothing > 0 && k.velocity_smoothing <= 1) && e.tellp() == 0)
         e << "kestrel.velocity_smoothing (" << k.velocity_smoothing << ") must be in (0, 1]";
     if (!(k.degenerate_velocity_decay >= 0 && k.degenerate_velocity_decay <= 1) && e.tellp() == 0)

@@ -72,6 +72,13 @@ std::string setConfigValue(SlamConfig& c, const std::string& key, const std::str
         k.converged_yaw = v;
     else if (key == "kestrel.reassociate_motion")
         k.reassociate_motion = v;
+    else if (key == "kestrel.voxel_planes") {
+        if (v != 0 && v != 1) return key + " must be 0 or 1";
+        k.voxel_planes = v != 0;
+    } else if (key == "kestrel.plane_min_points")
+        return integer(k.plane_min_points);
+    else if (key == "kestrel.plane_max_rms")
+        k.plane_max_rms = v;
     else if (key == "kestrel.retry_threshold")
         k.retry_threshold = v;
     else if (key == "kestrel.max_register_points")

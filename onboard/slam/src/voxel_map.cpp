@@ -6,11 +6,12 @@
 
 namespace kestrel::slam {
 
-VoxelMap::VoxelMap(double voxel_size, int max_points, double min_spacing)
+VoxelMap::VoxelMap(double voxel_size, int max_points, double min_spacing, PlaneOptions planes)
     : size_(voxel_size),
       inv_size_(static_cast<float>(1.0 / voxel_size)),
       max_points_(max_points),
-      min_spacing2_(static_cast<float>(min_spacing * min_spacing)) {
+      min_spacing2_(static_cast<float>(min_spacing * min_spacing)),
+      plane_options_(planes) {
     rehash(1024);
 }
 
@@ -51,7 +52,10 @@ std::int32_t VoxelMap::findOrCreate(const Key& k) {
         count_.push_back(0);
         slot_key_.push_back(k);
         pool_.resize(pool_.size() + static_cast<std::size_t>(max_points_));
+        plane_.emplace_back();
+        plane_state_.push_back(0);
     }
+    plane_state_[static_cast<std::size_t>(slot)] = 0;
     slot_key_[static_cast<std::size_t>(slot)] = k;
     const std::size_t mask = table_.size() - 1;
     std::size_t i = hash(k) & mask;
@@ -92,7 +96,25 @@ void VoxelMap::insert(const PointCloud& points) {
         if (crowded) continue;
         bucket[n++] = p;
         ++points_;
+        if (plane_options_.enabled && plane_state_[static_cast<std::size_t>(slot)] != 2) {
+            plane_state_[static_cast<std::size_t>(slot)] = 2;
+            dirty_.push_back(slot);
+        }
     }
+    // Each voxel that gained points is refitted once, from all of its points.
+    for (const std::int32_t slot : dirty_)
+        refitPlane(slot);
+    dirty_.clear();
+}
+
+void VoxelMap::refitPlane(std::int32_t slot) {
+    const auto s = static_cast<std::size_t>(slot);
+    const int n = count_[s];
+    const Eigen::Vector3f* bucket = &pool_[s * static_cast<std::size_t>(max_points_)];
+    plane_state_[s] =
+        n >= plane_options_.min_points && fitSurface(bucket, n, plane_[s], plane_options_.max_rms)
+            ? 1
+            : 0;
 }
 
 void VoxelMap::removeFarFrom(const Eigen::Vector3d& centre, double radius) {
@@ -104,6 +126,7 @@ void VoxelMap::removeFarFrom(const Eigen::Vector3d& centre, double radius) {
         if ((c - centre).squaredNorm() <= r2) continue;
         points_ -= count_[static_cast<std::size_t>(e.slot)];
         count_[static_cast<std::size_t>(e.slot)] = 0;
+        plane_state_[static_cast<std::size_t>(e.slot)] = 0;
         free_slots_.push_back(e.slot);
         e.slot = kGone;
         --voxels_;
@@ -161,10 +184,54 @@ int VoxelMap::nearest(const Eigen::Vector3f& q, double radius, int k, Eigen::Vec
     return count;
 }
 
+bool VoxelMap::nearestPlane(const Eigen::Vector3f& q, double radius, Surface& out) const {
+    if (!plane_options_.enabled) return false;
+    const float r = static_cast<float>(radius);
+    // The same voxels as nearest(): those the ball touches, at most one step from q's voxel.
+    const Key c = keyOf(q);
+    const Key lo = keyOf(q - Eigen::Vector3f::Constant(r));
+    const Key hi = keyOf(q + Eigen::Vector3f::Constant(r));
+    const auto range = [](std::int32_t a, std::int32_t centre, std::int32_t b) {
+        return std::pair{std::max(a, centre - 1), std::min(b, centre + 1)};
+    };
+    const auto [x0, x1] = range(lo.x, c.x, hi.x);
+    const auto [y0, y1] = range(lo.y, c.y, hi.y);
+    const auto [z0, z1] = range(lo.z, c.z, hi.z);
+    const Eigen::Vector3d qd = q.cast<double>();
+    double best = radius;
+    const Surface* found = nullptr;
+    for (std::int32_t x = x0; x <= x1; ++x) {
+        for (std::int32_t y = y0; y <= y1; ++y) {
+            for (std::int32_t z = z0; z <= z1; ++z) {
+                const std::int32_t slot = find(Key{x, y, z});
+                if (slot < 0 || plane_state_[static_cast<std::size_t>(slot)] != 1) continue;
+                const Surface& s = plane_[static_cast<std::size_t>(slot)];
+                const double d = std::abs(s.n.dot(qd - s.mean));
+                if (d <= best) {
+                    best = d;
+                    found = &s;
+                }
+            }
+        }
+    }
+    if (found == nullptr) return false;
+    out = *found;
+    return true;
+}
+
+bool VoxelMap::planeAt(const Eigen::Vector3f& p, Surface& out) const {
+    if (!plane_options_.enabled) return false;
+    const std::int32_t slot = find(keyOf(p));
+    if (slot < 0 || plane_state_[static_cast<std::size_t>(slot)] != 1) return false;
+    out = plane_[static_cast<std::size_t>(slot)];
+    return true;
+}
+
 std::size_t VoxelMap::bytes() const {
     return table_.capacity() * sizeof(Entry) + pool_.capacity() * sizeof(Eigen::Vector3f) +
            count_.capacity() * sizeof(std::uint16_t) + slot_key_.capacity() * sizeof(Key) +
-           free_slots_.capacity() * sizeof(std::int32_t);
+           free_slots_.capacity() * sizeof(std::int32_t) + plane_.capacity() * sizeof(Surface) +
+           plane_state_.capacity() + dirty_.capacity() * sizeof(std::int32_t);
 }
 
 PointCloud VoxelMap::points() const {
@@ -183,6 +250,9 @@ void VoxelMap::clear() {
     count_.clear();
     slot_key_.clear();
     free_slots_.clear();
+    plane_.clear();
+    plane_state_.clear();
+    dirty_.clear();
     points_ = voxels_ = 0;
     rehash(1024);
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "kestrel/slam/kestrel_slam.h"
+#include "kestrel/slam/surface_fit.h"
 #include "kestrel/slam/voxel_map.h"
 #include "synthetic_clouds.h"
 
@@ -83,6 +84,117 @@ TEST(VoxelMap, StaysBoundedWhenDrivingFar) {
     EXPECT_LE(
         slam.map().voxelCount() * static_cast<std::size_t>(config.kestrel.max_points_per_voxel),
         200000u);
+}
+
+// The per-voxel plane cache: after every insert(), the cached plane of each voxel must be what a
+// fresh fit of that voxel's current points gives (the cache is refitted when a voxel gains a
+// point, not left stale).
+PointCloud voxelPoints(const VoxelMap& map, const Eigen::Vector3f& inside) {
+    const float s = static_cast<float>(map.voxelSize());
+    PointCloud out;
+    for (const auto& p : map.points())
+        if (((p / s).array().floor() == (inside / s).array().floor()).all()) out.push_back(p);
+    return out;
+}
+
+VoxelPlaneOptions planesOn() {
+    VoxelPlaneOptions o;
+    o.enabled = true;
+    return o;
+}
+
+TEST(VoxelMapPlanes, CacheEqualsAFreshFitAfterEveryInsertion) {
+    VoxelMap map(0.5, 30, 0.0, planesOn());
+    const Eigen::Vector3f probe(0.25f, 0.25f, 0.25f);
+    Surface cached, fresh;
+    EXPECT_FALSE(map.planeAt(probe, cached));  // nothing there yet
+    // Batch 1: a wall x = 0.1 (normal ±x) at several heights.
+    PointCloud wall;
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 3; ++j)
+            wall.emplace_back(0.1f, 0.05f + 0.1f * i, 0.1f + 0.1f * j);
+    map.insert(wall);
+    ASSERT_TRUE(map.planeAt(probe, cached));
+    ASSERT_TRUE(fitSurface(voxelPoints(map, probe).data(), 12, fresh, 0.05));
+    EXPECT_NEAR(std::abs(cached.n.x()), 1.0, 1e-9);
+    EXPECT_EQ(cached.n, fresh.n);
+    EXPECT_EQ(cached.mean, fresh.mean);
+    // Batch 2: points that tilt the wall (x grows with y): the cached plane must follow.
+    PointCloud tilt;
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 3; ++j)
+            tilt.emplace_back(0.1f + 0.02f * i, 0.05f + 0.1f * i, 0.15f + 0.1f * j);
+    map.insert(tilt);
+    const PointCloud now = voxelPoints(map, probe);
+    ASSERT_EQ(now.size(), 24u);
+    ASSERT_TRUE(map.planeAt(probe, cached));
+    ASSERT_TRUE(fitSurface(now.data(), static_cast<int>(now.size()), fresh, 0.05));
+    EXPECT_EQ(cached.n, fresh.n);
+    EXPECT_EQ(cached.mean, fresh.mean);
+    EXPECT_GT(std::abs(cached.n.y()), 1e-3);  // it did change
+    // A batch whose points are all crowded out (spacing) or go to a full voxel changes nothing.
+    VoxelMap full(0.5, 12, 0.0, planesOn());
+    full.insert(wall);
+    Surface before, after;
+    ASSERT_TRUE(full.planeAt(probe, before));
+    full.insert(tilt);
+    ASSERT_TRUE(full.planeAt(probe, after));
+    EXPECT_EQ(before.n, after.n);
+}
+
+TEST(VoxelMapPlanes, NearestPlaneGivesTheSameCorrespondenceAsRefittingTheVoxel) {
+    // Two parallel walls in neighbouring voxels (x = 0.4 and x = 0.6); a query between them
+    // gets the one nearer along the normal, with the plane a fresh fit of that voxel gives.
+    VoxelMap map(0.5, 20, 0.0, planesOn());
+    PointCloud pts;
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 3; ++j) {
+            pts.emplace_back(0.4f, 0.05f + 0.1f * i, 0.1f + 0.1f * j);
+            pts.emplace_back(0.6f, 0.05f + 0.1f * i, 0.1f + 0.1f * j);
+        }
+    map.insert(pts);
+    Surface got, fresh;
+    ASSERT_TRUE(map.nearestPlane({0.47f, 0.2f, 0.2f}, 0.2, got));
+    const PointCloud left = voxelPoints(map, {0.4f, 0.2f, 0.2f});
+    ASSERT_TRUE(fitSurface(left.data(), static_cast<int>(left.size()), fresh, 0.05));
+    EXPECT_EQ(got.mean, fresh.mean);
+    EXPECT_NEAR(got.mean.x(), 0.4, 1e-6);
+    ASSERT_TRUE(map.nearestPlane({0.56f, 0.2f, 0.2f}, 0.2, got));
+    EXPECT_NEAR(got.mean.x(), 0.6, 1e-6);
+    // Beyond the radius along the normal: no correspondence.
+    EXPECT_FALSE(map.nearestPlane({0.47f, 0.2f, 0.2f}, 0.05, got));
+    // Off: never a plane.
+    VoxelMap off(0.5, 20, 0.0);
+    off.insert(pts);
+    EXPECT_FALSE(off.nearestPlane({0.47f, 0.2f, 0.2f}, 0.2, got));
+}
+
+TEST(VoxelMapPlanes, CornersAndSparseVoxelsHaveNoPlaneAndRemovedVoxelsForgetTheirs) {
+    VoxelMap map(0.5, 40, 0.0, planesOn());
+    // A corner: walls x = 0.1 and y = 0.1 in one voxel — no single plane fits (RMS > 5 cm).
+    PointCloud corner;
+    for (int i = 0; i < 5; ++i)
+        for (int j = 0; j < 3; ++j) {
+            corner.emplace_back(0.1f, 0.1f + 0.08f * i, 0.1f + 0.1f * j);
+            corner.emplace_back(0.1f + 0.08f * i, 0.1f, 0.1f + 0.1f * j);
+        }
+    map.insert(corner);
+    Surface s;
+    EXPECT_FALSE(map.planeAt({0.25f, 0.25f, 0.25f}, s));
+    // Four points (< min_points 5) of a clean wall in another voxel: no plane; the fifth: one.
+    PointCloud sparse;
+    for (int i = 0; i < 4; ++i)
+        sparse.emplace_back(2.1f, 0.05f + 0.1f * i, 0.1f + 0.05f * i);
+    map.insert(sparse);
+    EXPECT_FALSE(map.planeAt({2.25f, 0.25f, 0.25f}, s));
+    map.insert({{2.1f, 0.3f, 0.4f}});
+    EXPECT_TRUE(map.planeAt({2.25f, 0.25f, 0.25f}, s));
+    // Removed, then the slot reused by a new voxel with only two points: no stale plane.
+    map.removeFarFrom({0, 0, 0}, 1.0);
+    EXPECT_FALSE(map.planeAt({2.25f, 0.25f, 0.25f}, s));
+    map.insert({{5.1f, 0.1f, 0.1f}, {5.1f, 0.2f, 0.2f}});
+    EXPECT_FALSE(map.planeAt({5.25f, 0.25f, 0.25f}, s));
+    EXPECT_FALSE(map.nearestPlane({5.12f, 0.15f, 0.15f}, 0.3, s));
 }
 
 }  // namespace

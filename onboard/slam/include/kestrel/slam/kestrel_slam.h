@@ -9,7 +9,9 @@
 //      along a direction nothing corrects. z is the height input.
 //   4. Register: Gauss-Newton over (x, y, yaw). Each scan point q finds its `neighbours` nearest
 //      map points within the adaptive threshold τ; they give a line (all at one height: 2D) or a
-//      plane (3D, its horizontal part must be ≥ 0.2 to constrain x-y) with normal n; residual
+//      plane (3D, its horizontal part must be ≥ 0.2 to constrain x-y) with normal n (on the
+//      bounded-cost path with voxel_planes: the nearest cached plane of the map voxels within τ
+//      instead, voxel_map.h; the same fit rule, surface_fit.h); residual
 //      r = n·(q − mean), weighted by Geman-McClure w = κ⁴/(κ² + r²)², κ = σ/3, τ = 3σ, where σ is
 //      KISS-ICP's adaptive threshold (RMS of the prior's past errors). Optional soft prior.
 //      Each step is solved only along the well-constrained eigen-directions of the normalised
@@ -30,6 +32,7 @@
 #pragma once
 
 #include "kestrel/slam/slam.h"
+#include "kestrel/slam/surface_fit.h"
 #include "kestrel/slam/voxel_map.h"
 
 #include <cstdint>
@@ -51,7 +54,7 @@ class KestrelSlam final : public SlamEngine {
   private:
     // A scan point's cached line/plane (step 4): unit normal and the neighbours' mean.
     struct Match {
-        Eigen::Vector3d n, mean;
+        Surface surface;
         bool valid = false;
     };
     SlamConfig config_;

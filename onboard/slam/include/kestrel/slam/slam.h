@@ -89,6 +89,16 @@ struct KestrelConfig {
     // done; in between, Gauss-Newton iterates on the cached lines/planes. Convergence counts only
     // on fits made within a tenth of this of the final estimate. 0 = refit every iteration.
     double reassociate_motion = 0.01;
+    // On the bounded-cost path, correspondences come from the voxel map's per-voxel plane cache
+    // (voxel_map.h: each voxel's plane fitted to all its points, refitted when it gains one):
+    // the nearest such plane within the threshold, instead of a k-nearest search and a fit per
+    // scan point. Measured (README): most of the engine's time went to that search and fit.
+    // A voxel needs plane_min_points points whose RMS distance from their plane is at most
+    // plane_max_rms m (a voxel holding a corner or clutter has no plane). Smaller scans (the
+    // 180-beam CARMEN logs) never take the bounded path and always use the k-nearest fit.
+    bool voxel_planes = true;
+    int plane_min_points = 5;
+    double plane_max_rms = 0.05;  // m
     // Constant-velocity prediction (no odometry): the velocity is an exponential average of the
     // per-scan increments with this weight on the newest (1 = the last increment alone, the
     // first version); after a degenerate fix it is multiplied by degenerate_velocity_decay

@@ -16,6 +16,13 @@
 // Why not std::unordered_map (the first version): measured on the ACES log, its node-based
 // lookups were 21 % and the 27-voxel search 50 % of the kestrel engine's time (perf).
 //
+// Per-voxel plane cache (optional, PlaneOptions::enabled): each voxel keeps the surface
+// (surface_fit.h) fitted to all of its points. insert() refits exactly the voxels that gained a
+// point, once per call, so a cached plane always equals a fit of the voxel's current points;
+// nearestPlane() then costs ≤ 8 hash probes and dot products per query instead of a k-nearest
+// search over ≤ 8 × max_points points and a fit (measured, README: 46 % + 17 % of the engine's
+// time went there). Its cost is independent of how densely the voxels are filled.
+//
 // Units: metres, world frame. Not thread-safe. No allocation once the table and the pool have
 // grown to the map's working size (slots of removed voxels are reused).
 #pragma once
@@ -26,20 +33,37 @@
 #include <vector>
 
 #include "kestrel/slam/projection.h"
+#include "kestrel/slam/surface_fit.h"
 
 namespace kestrel::slam {
 
+// The per-voxel plane cache (see above). Off: insert() does no fitting.
+struct VoxelPlaneOptions {
+    bool enabled = false;
+    int min_points = 5;     // a voxel with fewer points has no plane
+    double max_rms = 0.05;  // m; points farther (RMS) from their plane: no plane (a corner)
+};
+
 class VoxelMap {
   public:
-    VoxelMap(double voxel_size, int max_points, double min_spacing);
+    using PlaneOptions = VoxelPlaneOptions;
 
-    // Adds points (world frame) subject to the per-voxel bounds.
+    VoxelMap(double voxel_size, int max_points, double min_spacing, PlaneOptions planes = {});
+
+    // Adds points (world frame) subject to the per-voxel bounds; with the plane cache on, then
+    // refits the plane of every voxel that gained a point.
     void insert(const PointCloud& points);
     // Removes every voxel whose centre is farther than `radius` from `centre`.
     void removeFarFrom(const Eigen::Vector3d& centre, double radius);
     // Up to k (≤ 16) nearest stored points within `radius` (≤ voxel_size) of q, nearest first,
     // written to out[0..k); returns how many.
     int nearest(const Eigen::Vector3f& q, double radius, int k, Eigen::Vector3f* out) const;
+    // Plane cache on: among the cached planes of the voxels the ball of `radius` (≤ voxel_size)
+    // around q touches, the one nearest to q along its normal, if that distance is ≤ radius.
+    // False when there is none (or the cache is off).
+    bool nearestPlane(const Eigen::Vector3f& q, double radius, Surface& out) const;
+    // Plane cache on: the cached plane of the voxel containing p (false: none).
+    bool planeAt(const Eigen::Vector3f& p, Surface& out) const;
 
     std::size_t pointCount() const { return points_; }
     std::size_t voxelCount() const { return voxels_; }
@@ -69,6 +93,7 @@ class VoxelMap {
     // The bucket of `k`, created when missing.
     std::int32_t findOrCreate(const Key& k);
     void rehash(std::size_t capacity);
+    void refitPlane(std::int32_t slot);
 
     double size_;
     float inv_size_;
@@ -82,6 +107,10 @@ class VoxelMap {
     std::vector<std::uint16_t> count_;   // points per slot
     std::vector<Key> slot_key_;          // the key of each slot (for removal and points())
     std::vector<std::int32_t> free_slots_;
+    PlaneOptions plane_options_;
+    std::vector<Surface> plane_;             // per slot: the cached plane (plane cache on)
+    std::vector<std::uint8_t> plane_state_;  // per slot: 0 none, 1 valid, 2 awaiting a refit
+    std::vector<std::int32_t> dirty_;        // slots that gained a point in this insert()
 };
 
 }  // namespace kestrel::slam
