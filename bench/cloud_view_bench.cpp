@@ -95,18 +95,20 @@ bool nextFrame(CloudView& view) {
 }
 
 struct Orbit {
+    int frames = 0;
     double fps = 0;
     double mean_drawn = 0;
     double mean_frame_ms = 0;
 };
 
-// Orbits for `seconds`, one 1° step per frame.
-Orbit orbitFor(CloudView& view, double seconds) {
+// Orbits for `seconds` and at least `min_frames` (but at most 4·seconds), one 1° step per frame.
+Orbit orbitFor(CloudView& view, double seconds, int min_frames = 0) {
     QElapsedTimer timer;
     int frames = 0;
     double drawn = 0, ms = 0;
     timer.start();
-    while (timer.elapsed() < seconds * 1000) {
+    while (timer.elapsed() < seconds * 1000 ||
+           (frames < min_frames && timer.elapsed() < 4 * seconds * 1000)) {
         view.setCameraPose(kestrel::widgets::orbit(view.cameraPose(), 1.0, 0.0));
         if (!nextFrame(view)) break;
         ++frames;
@@ -114,6 +116,7 @@ Orbit orbitFor(CloudView& view, double seconds) {
         ms += view.lastFrame().frame_ms;
     }
     Orbit o;
+    o.frames = frames;
     o.fps = frames / (timer.elapsed() / 1000.0);
     if (frames > 0) {
         o.mean_drawn = drawn / frames;
@@ -153,6 +156,7 @@ CloudView::InteractiveQuality oldQuality(std::size_t n) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    std::setvbuf(stdout, nullptr, _IOLBF, 0);  // figures appear as they are measured
     Options opt;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
@@ -241,7 +245,8 @@ int main(int argc, char** argv) {
               Case{"new, half resolution", half}, Case{"new, half resolution + EDL", half_edl}}) {
             view.setInteractiveQuality(c.quality);
             view.setInteracting(true);
-            orbitFor(view, std::min(1.0, opt.seconds));  // the adaptive budget settles
+            // The adaptive budget settles (a few frames); then the figures.
+            const Orbit settle = orbitFor(view, std::min(1.0, opt.seconds), 8);
             const Orbit o = orbitFor(view, opt.seconds);
             QElapsedTimer rest;
             rest.start();
@@ -249,10 +254,11 @@ int main(int argc, char** argv) {
             nextFrame(view);
             const double refined_ms = double(rest.nsecsElapsed()) / 1e6;
             std::printf(
-                "    %-27s %6.1f fps orbiting (frame %6.1f ms, %8.0f drawn, budget %zu); "
-                "refined still frame %6.0f ms after release\n",
+                "    %-27s %6.1f fps orbiting (frame %6.1f ms, %8.0f drawn, budget %zu; "
+                "settling %d frames at %.1f fps); refined still frame %6.0f ms after "
+                "release\n",
                 c.name, o.fps, o.mean_frame_ms, o.mean_drawn, view.interactivePointBudget(),
-                refined_ms);
+                settle.frames, settle.fps, refined_ms);
         }
     }
     return 0;

@@ -123,18 +123,32 @@ TEST(CloudLod, FrameBudgetFallsToItsFloorWhenTheFixedCostExceedsTheTarget) {
 TEST(CloudLod, FrameBudgetStepsAreBoundedAndBadTimesIgnored) {
     FrameBudgetConfig cfg;
     cfg.initial_points = 1'000'000;
-    cfg.max_step = 2.0;
+    cfg.max_step_down = 8.0;
+    cfg.max_step_up = 1.5;
     FrameBudget b(cfg);
-    b.frameDrawn(b.budget(), 10'000);  // a 10 s hiccup: at most halved
-    EXPECT_EQ(b.budget(), 500'000u);
-    b.frameDrawn(b.budget(), 0.01);  // absurdly fast: at most doubled
-    EXPECT_EQ(b.budget(), 1'000'000u);
+    b.frameDrawn(b.budget(), 10'000);  // a 10 s hiccup: at most ÷8
+    EXPECT_EQ(b.budget(), 125'000u);
+    b.frameDrawn(b.budget(), 0.01);  // absurdly fast: at most ×1.5
+    EXPECT_EQ(b.budget(), 187'500u);
     b.frameDrawn(b.budget(), std::numeric_limits<double>::quiet_NaN());
     b.frameDrawn(b.budget(), -1);
-    EXPECT_EQ(b.budget(), 1'000'000u);
+    EXPECT_EQ(b.budget(), 187'500u);
     // A small cloud drawn whole and fast does not inflate the budget.
     b.frameDrawn(1000, 1.0);
-    EXPECT_EQ(b.budget(), 1'000'000u);
+    EXPECT_EQ(b.budget(), 187'500u);
     b.reset();
     EXPECT_EQ(b.budget(), 1'000'000u);
+}
+
+TEST(CloudLod, FrameBudgetReachesTheTargetWithinAFewFramesFromFarAbove) {
+    // 5·10⁶ points in software rendering: 1.5 µs a point, 30 ms fixed — the initial budget's
+    // first frame takes ~0.4 s; a handful of frames later the budget is at its floor.
+    FrameBudget b;
+    int frames = 0;
+    while (b.budget() > b.config().min_points && frames < 100) {
+        b.frameDrawn(b.budget(), frameMs(b.budget(), 30, 1.5e-3));
+        ++frames;
+    }
+    EXPECT_EQ(b.budget(), b.config().min_points);
+    EXPECT_LE(frames, 6);
 }

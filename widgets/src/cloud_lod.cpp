@@ -63,7 +63,8 @@ FrameBudget::FrameBudget(const FrameBudgetConfig& config) : config_(config) {
     config_.min_points = std::max<std::size_t>(1, config_.min_points);
     config_.max_points = std::max(config_.max_points, config_.min_points);
     if (!(config_.gain > 0 && config_.gain <= 1)) config_.gain = FrameBudgetConfig{}.gain;
-    if (!(config_.max_step > 1)) config_.max_step = FrameBudgetConfig{}.max_step;
+    if (!(config_.max_step_down > 1)) config_.max_step_down = FrameBudgetConfig{}.max_step_down;
+    if (!(config_.max_step_up > 1)) config_.max_step_up = FrameBudgetConfig{}.max_step_up;
     reset();
 }
 
@@ -74,7 +75,7 @@ void FrameBudget::reset() {
 void FrameBudget::frameDrawn(std::size_t drawn_points, double frame_ms) {
     if (!std::isfinite(frame_ms) || frame_ms <= 0) return;
     double factor = std::pow(config_.target_frame_ms / frame_ms, config_.gain);
-    factor = std::clamp(factor, 1.0 / config_.max_step, config_.max_step);
+    factor = std::clamp(factor, 1.0 / config_.max_step_down, config_.max_step_up);
     // Fast because the cloud is small, not because the budget is generous: raising the budget
     // beyond what was drawn would only store up a slow frame for when the cloud grows.
     if (factor > 1 && drawn_points < budget_) return;

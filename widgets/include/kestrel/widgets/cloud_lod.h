@@ -10,9 +10,10 @@
 //
 // Budget. FrameBudget picks how many points the moving camera may draw so that a frame takes
 // about target_frame_ms: after each frame it scales the budget by (target / measured)^gain,
-// limited to a factor max_step per frame and to [min_points, max_points]. When even a nearly
-// empty frame is slower than the target (the fixed cost of the frame — clearing, eye-dome
-// lighting, the blit, the window system — exceeds it), the budget falls to min_points: as
+// limited per frame to ÷max_step_down and ×max_step_up (down fast: a slow frame is what the user
+// feels; up gently: a lucky fast frame must not buy a slow one) and to [min_points, max_points].
+// When even a nearly empty frame is slower than the target (the fixed cost of the frame — clearing,
+// eye-dome lighting, the blit, the window system — exceeds it), the budget falls to min_points: as
 // responsive as the machine allows; nothing can reach the target then.
 //
 // Pure (no Qt, no GL, no clock: the caller measures frame times), any thread.
@@ -51,11 +52,12 @@ std::size_t lodClassesWithin(const std::vector<std::size_t>& chunk_sizes, std::s
 
 struct FrameBudgetConfig {
     double target_frame_ms = 1000.0 / 30;  // the interactive frame rate asked for: 30 frames/s
-    std::size_t initial_points = 1'000'000;
+    std::size_t initial_points = 250'000;
     std::size_t min_points = 20'000;  // never fewer while moving: the scene stays recognisable
     std::size_t max_points = std::size_t{1} << 31;
     double gain = 0.5;  // 0…1: fraction of the measured error corrected per frame (damps noise)
-    double max_step = 2.0;  // at most ×2 or ÷2 per frame
+    double max_step_down = 8.0;  // at most ÷8 per frame
+    double max_step_up = 1.5;    // at most ×1.5 per frame
 };
 
 class FrameBudget {
