@@ -252,12 +252,12 @@ const QString kGround = QStringLiteral("kestrel-20261214-170000");
 const QString kFlight = QStringLiteral("kestrel-20261214-171000");
 const QString kNext = QStringLiteral("kestrel-20261214-171500");
 const QString kGroundFacts = QStringLiteral(
-    "index=1 start_unix=1765731600.000 duration_s=600.0 flight=no takeoffs=0 airborne_s=0.0");
+    "index=1 start_unix=1797267600.000 duration_s=600.0 flight=no takeoffs=0 airborne_s=0.0");
 const QString kFlightFacts = QStringLiteral(
-    "index=2 start_unix=1765732200.000 duration_s=284.2 flight=yes takeoffs=1 takeoff_t=12.4 "
+    "index=2 start_unix=1797268200.000 duration_s=284.2 flight=yes takeoffs=1 takeoff_t=12.4 "
     "airborne_s=261.8");
 const QString kNextFacts = QStringLiteral(
-    "index=3 start_unix=1765732484.200 duration_s=11.3 flight=no takeoffs=0 airborne_s=0.0 "
+    "index=3 start_unix=1797268484.200 duration_s=11.3 flight=no takeoffs=0 airborne_s=0.0 "
     "in_flight=no");
 
 void afterALanding(FakeDaemon& d) {
@@ -274,11 +274,11 @@ void TestLogDownload::parsesOldAndNewLogFileLinesIntoLogs() {
     const auto logs = catalog(
         {"LOGFILE kestrel-20261214-160000.kbb 1024 done",  // an older daemon: no facts
          "LOGFILE kestrel-20261214-160000.kbb-wal 90000 done",
-         "LOGFILE kestrel-20261214-171000.kbb 1024 recording index=2 start_unix=1765732200.250 "
+         "LOGFILE kestrel-20261214-171000.kbb 1024 recording index=2 start_unix=1797268200.250 "
          "duration_s=84.2 flight=yes takeoffs=2 takeoff_t=12.4 airborne_s=61.8 in_flight=yes "
          "colour=red",  // a key this station does not know: ignored
          "LOGFILE kestrel-20261214-171000.kbb-wal 5000 recording index=2 "
-         "start_unix=1765732200.250 duration_s=84.2 flight=yes takeoffs=2 takeoff_t=12.4 "
+         "start_unix=1797268200.250 duration_s=84.2 flight=yes takeoffs=2 takeoff_t=12.4 "
          "airborne_s=61.8 in_flight=yes"},
         &error);
     QVERIFY2(error.empty(), error.c_str());
@@ -294,7 +294,7 @@ void TestLogDownload::parsesOldAndNewLogFileLinesIntoLogs() {
     QCOMPARE(now.in_flight, std::optional<bool>(true));
     QCOMPARE(now.index, std::int64_t(2));
     QCOMPARE(now.takeoffs, 2);
-    QCOMPARE(now.start_unix, 1765732200.25);
+    QCOMPARE(now.start_unix, 1797268200.25);
     QCOMPARE(now.duration_s, 84.2);
     QCOMPARE(now.takeoff_t, 12.4);
     QCOMPARE(now.airborne_s, 61.8);
