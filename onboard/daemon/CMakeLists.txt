@@ -5,6 +5,7 @@ add_library(kestrel_daemon STATIC
     idle_vehicle.cpp
     sim_backend.cpp
     vehicle_stack.cpp
+    slam_worker.cpp
     safety_monitor.cpp
     preflight_checklist.cpp
     map_column.cpp

@@ -85,6 +85,10 @@ std::optional<sim::Scenario> loadSimScenario(const std::string& name_or_path, st
 VehicleStackConfig stackConfigFor(const sim::Scenario& scenario, const Options& options) {
     VehicleStackConfig c;
     c.slam_mode = options.slam_mode;
+    // Paced for an operator (--speed X with the server): SLAM never holds the control loop up.
+    // --speed max and headless missions: reproducible, the loop waits for a fix that is due.
+    c.slam_timing =
+        options.sim_speed && !options.headless ? SlamTiming::RealTime : SlamTiming::Deterministic;
     const auto mode = control::parseControllerMode(options.controller);
     if (!mode) throw std::invalid_argument("unknown controller '" + options.controller + "'");
     c.flight.controller.mode = *mode;
@@ -216,6 +220,10 @@ void SimBackend::attach(server::CommandDispatcher& dispatcher,
         kv.set("degenerate", std::to_string(s.degenerate));
         kv.set("map_points", std::to_string(s.map_points));
         kv.set("update_ms_median", rllc::formatNumber(percentile(s.update_ms, 50), 3));
+        // The SLAM thread: scans it never matched (a newer one came while it was busy), fixes
+        // that reached the estimator later than the nominal latency (vehicle_stack.h).
+        kv.set("dropped", std::to_string(s.dropped));
+        kv.set("late", std::to_string(s.late));
         return kv;
     });
     components.add("control", [this] {
@@ -436,6 +444,12 @@ void SimBackend::loop() {
     command.armed = false;
     Snapshot local;
     std::optional<sensors::LidarScan> latest_scan;
+    struct ScanTruth {
+        double t;  // s, scan time
+        Eigen::Vector2d xy;
+        double yaw;
+    };
+    std::deque<ScanTruth> scan_truth;  // truth at the scans whose fixes are still to come
     double last_scan_wall = -1.0;
     bool collided = false;
     control::Failsafes seen;
@@ -475,8 +489,15 @@ void SimBackend::loop() {
             // The battery monitor's reading (the simulated pack's voltage and charge).
             stack_.setBattery(truth.battery_voltage, truth.battery_percent);
             command = stack_.process(frame);
-            if (frame.lidar) latest_scan = frame.lidar;
-            if (blackbox_) record(frame, command, truth);
+            // The SLAM fixes that reached the estimator in this iteration: scans of up to
+            // slam_latency_s (or, in real time, longer) ago. Evaluated against the truth at
+            // their scan's time.
+            const std::vector<slam::SlamFix> fixes = stack_.takeFixes();
+            if (frame.lidar) {
+                latest_scan = frame.lidar;
+                scan_truth.push_back({frame.t, truth.position.head<2>(), truth.yaw});
+            }
+            if (blackbox_) record(frame, command, truth, fixes);
 
             // Evaluation only: the stack has already acted on this frame.
             const VehicleSnapshot v = stack_.snapshot();
@@ -484,11 +505,13 @@ void SimBackend::loop() {
                 std::lock_guard lock(mutex_);
                 recorder_.sample(frame.t, airborneState(v.state) && !truth.landed, truth.position,
                                  v.setpoint, sim_.stepDt());
-                if (frame.lidar) {
-                    if (const auto fix = stack_.lastFix(); fix && fix->accepted) {
-                        recorder_.fix({fix->x, fix->y}, fix->yaw, truth.position.head<2>(),
-                                      truth.yaw);
-                    }
+                for (const auto& fix : fixes) {
+                    while (!scan_truth.empty() && scan_truth.front().t < fix.t)
+                        scan_truth.pop_front();
+                    if (scan_truth.empty() || scan_truth.front().t != fix.t) continue;
+                    if (fix.accepted)
+                        recorder_.fix({fix.x, fix.y}, fix.yaw, scan_truth.front().xy,
+                                      scan_truth.front().yaw);
                 }
                 // A flag counts as a failsafe only while airborne: before take-off a sensor
                 // that has not reported yet is the checklist's business (it blocks TAKEOFF),
@@ -555,7 +578,7 @@ void SimBackend::loop() {
 }
 
 void SimBackend::record(const sensors::SensorFrame& frame, const sensors::VehicleCommand& command,
-                        const sim::Truth& truth) {
+                        const sim::Truth& truth, const std::vector<slam::SlamFix>& fixes) {
     namespace bb = protocol::blackbox;
     // One log per flight (BLACKBOX.md §1.1): a cut comes before this cycle's records, and the
     // next log starts with every state's initial value again.
@@ -598,24 +621,25 @@ void SimBackend::record(const sensors::SensorFrame& frame, const sensors::Vehicl
         for (auto& e : events)
             blackbox_->record(std::move(e));
     }
-    if (frame.lidar) {
-        if (const auto f = stack_.lastFix()) {
-            bb::SlamFixRecord r;
-            r.t = blackbox_->flightTime(f->t);
-            r.x = f->x;
-            r.y = f->y;
-            r.z = f->z;
-            r.yaw = f->yaw;
-            const Eigen::Matrix3d& c = f->covariance;
-            r.c00 = c(0, 0), r.c01 = c(0, 1), r.c02 = c(0, 2);
-            r.c10 = c(1, 0), r.c11 = c(1, 1), r.c12 = c(1, 2);
-            r.c20 = c(2, 0), r.c21 = c(2, 1), r.c22 = c(2, 2);
-            r.inliers = f->correspondences;
-            r.rms = f->rms;
-            r.degenerate = f->degenerate;
-            r.update_ms = f->time_ms;  // the per-scan time of the report's slam_update_ms_*
-            blackbox_->record(r);
-        }
+    for (const slam::SlamFix& f : fixes) {
+        // A fix arrives slam_latency_s after its scan: one of a scan before this log's cut
+        // belongs to the previous flight's log, which is closed.
+        if (f.t < blackbox_->startTime()) continue;
+        bb::SlamFixRecord r;
+        r.t = blackbox_->flightTime(f.t);
+        r.x = f.x;
+        r.y = f.y;
+        r.z = f.z;
+        r.yaw = f.yaw;
+        const Eigen::Matrix3d& c = f.covariance;
+        r.c00 = c(0, 0), r.c01 = c(0, 1), r.c02 = c(0, 2);
+        r.c10 = c(1, 0), r.c11 = c(1, 1), r.c12 = c(1, 2);
+        r.c20 = c(2, 0), r.c21 = c(2, 1), r.c22 = c(2, 2);
+        r.inliers = f.correspondences;
+        r.rms = f.rms;
+        r.degenerate = f.degenerate;
+        r.update_ms = f.time_ms;  // the per-scan time of the report's slam_update_ms_*
+        blackbox_->record(r);
     }
 }
 

@@ -98,8 +98,9 @@ class SimBackend final : public VehicleBackend, private server::VehicleStateSour
     void loop();
     void stepMission(double t);
     void publishScan(const sensors::LidarScan& scan);
+    // `fixes`: the SLAM fixes that reached the estimator in this iteration (takeFixes()).
     void record(const sensors::SensorFrame& frame, const sensors::VehicleCommand& command,
-                const sim::Truth& truth);
+                const sim::Truth& truth, const std::vector<slam::SlamFix>& fixes);
     void recordControlTerms(double t);  // every active loop's P/I/D and output, flight time t
     void publishMap();
     rllc::KeyValues statusReport() const;

@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
-#include <unordered_set>
 
 #include "kestrel/slam/projection.h"
 #include "map_column.h"
@@ -13,37 +12,40 @@
 namespace kestrel::daemon {
 namespace {
 
-// Keeps the points that fall into a cell of `voxel` metres not published before (first point
-// wins), so the MAP stream carries each part of the map once, however often it is rescanned.
-std::vector<std::array<float, 3>> newCells(const slam::PointCloud& points, double voxel,
-                                           std::unordered_set<std::uint64_t>& published) {
-    std::vector<std::array<float, 3>> out;
-    for (const auto& p : points) {
-        const auto cell = [&](float v) {
-            return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(v / voxel)) &
-                                              0x1fffff);
-        };
-        const std::uint64_t key = (cell(p.x()) << 42) | (cell(p.y()) << 21) | cell(p.z());
-        if (published.insert(key).second) out.push_back({p.x(), p.y(), p.z()});
-    }
-    return out;
-}
-
 std::string seconds(double s) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.1f s", s);
     return buf;
 }
 
+SlamWorkerConfig workerConfig(const VehicleStackConfig& c) {
+    SlamWorkerConfig w;
+    w.threaded = c.slam_timing != SlamTiming::Lockstep;
+    w.max_pending = 1;
+    w.map_publish_voxel = c.map_publish_voxel;
+    w.projection = c.slam.projection;
+    return w;
+}
+
 }  // namespace
 
 VehicleStack::VehicleStack(VehicleStackConfig config)
+    : VehicleStack(config, slam::makeSlam(config.slam_mode, config.slam)) {}
+
+VehicleStack::VehicleStack(VehicleStackConfig config, std::unique_ptr<slam::SlamEngine> engine)
     : config_(std::move(config)),
-      slam_(slam::makeSlam(config_.slam_mode, config_.slam)),
+      slam_(std::move(engine), workerConfig(config_)),
       flight_(config_.flight),
       safety_(config_.safety) {
+    if (!(config_.slam_latency_s >= 0))
+        throw std::invalid_argument("slam_latency_s must be >= 0 s");
+    if (!(config_.slam_wait_limit_s > 0))
+        throw std::invalid_argument("slam_wait_limit_s must be > 0 s");
     buildChecklist();
 }
+
+// The SLAM thread stops first (a scan in flight finishes); nothing of it touches the rest.
+VehicleStack::~VehicleStack() = default;
 
 void VehicleStack::buildChecklist() {
     // Each check runs under mutex_ (from process() or refusal()), at the last frame's time.
@@ -82,27 +84,12 @@ void VehicleStack::buildChecklist() {
     });
 }
 
-slam::SlamFix VehicleStack::toWorld(const slam::SlamFix& f) const {
-    const slam::Pose2D p = slam::compose(map_to_world_, {f.x, f.y, f.yaw});
-    slam::SlamFix w = f;
-    w.x = p.x;
-    w.y = p.y;
-    w.yaw = p.yaw;
-    if (map_to_world_.yaw != 0 && std::isfinite(f.covariance(0, 0))) {
-        Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
-        const double c = std::cos(map_to_world_.yaw), s = std::sin(map_to_world_.yaw);
-        r(0, 0) = c, r(0, 1) = -s, r(1, 0) = s, r(1, 1) = c;
-        w.covariance = r * f.covariance * r.transpose();
-    }
-    return w;
-}
-
 sensors::VehicleCommand VehicleStack::process(const sensors::SensorFrame& frame) {
     {
         std::lock_guard lock(mutex_);
         if (reset_requested_) {
             reset_requested_ = false;
-            slam_->reset();
+            slam_.reset();  // between two scans, on the SLAM thread
             reset_pending_ = true;
         }
     }
@@ -117,22 +104,15 @@ sensors::VehicleCommand VehicleStack::process(const sensors::SensorFrame& frame)
         thawed->lidar.reset();
         in_frame = &*thawed;
     }
-    if (in_frame->lidar && last_imu_) processScan(*in_frame->lidar);
+    if (in_frame->lidar && last_imu_) submitScan(*in_frame->lidar);
 
     // Fixes whose latency has passed reach the estimator, stamped with their scan's time.
-    std::optional<control::PositionFix> fix;
-    for (auto it = pending_.begin(); it != pending_.end();) {
-        if (it->deliver_at <= frame.t) {
-            fix = it->fix;  // the newest due one wins (there is rarely more than one)
-            it = pending_.erase(it);
-        } else {
-            ++it;
-        }
-    }
+    const std::optional<control::PositionFix> fix = collectSlam(frame.t);
     refreshGuard(frame.t);
 
     std::lock_guard lock(mutex_);
     now_ = frame.t;
+    ++frames_;
     const sensors::VehicleCommand cmd = flight_.update(*in_frame, fix);
     for (auto& e : flight_.takeEvents())
         events_.push_back({"Control", std::move(e)});
@@ -229,6 +209,7 @@ void VehicleStack::refreshGuard(double t) {
         at = flight_.status().estimate.position;
     }
     if (!up) {
+        guard_query_.reset();  // an answer still to come is for a flight that ended
         if (!guard_points_.empty()) {
             guard_points_.clear();
             std::lock_guard lock(mutex_);
@@ -237,20 +218,47 @@ void VehicleStack::refreshGuard(double t) {
         guard_t_ = -1e9;
         return;
     }
+    auto apply = [this](std::vector<Eigen::Vector3d> points) {
+        guard_points_ = std::move(points);
+        std::lock_guard lock(mutex_);
+        flight_.setObstaclePoints(guard_points_);
+    };
+    if (guard_query_) {
+        if (auto points = slam_.takeColumn(*guard_query_)) {
+            guard_query_.reset();
+            apply(std::move(*points));
+        }
+    }
     if (t - guard_t_ < config_.guard_refresh_s &&
         (at - guard_at_).head<2>().norm() < config_.guard_refresh_move)
         return;
+    if (guard_query_) return;  // one query at a time (real time: the SLAM thread is behind)
     guard_t_ = t;
     guard_at_ = at;
     // The map's points in the vehicle's column (a radius wider than the guard's, so the set stays
-    // valid until the next refresh), in the world frame.
-    guard_points_ = columnPoints(slam_->mapPoints(), map_to_world_, at, config_.guard_query_radius);
-    std::lock_guard lock(mutex_);
-    flight_.setObstaclePoints(guard_points_);
+    // valid until the next refresh), in the world frame; the SLAM thread reads its map between
+    // scans. Deterministic: the answer includes every scan submitted so far, as in lockstep.
+    guard_query_ = slam_.requestColumn(at, config_.guard_query_radius);
+    if (config_.slam_timing == SlamTiming::RealTime) return;  // applied when it comes
+    if (!slam_.waitForColumn(*guard_query_, config_.slam_wait_limit_s)) {
+        error(t, "SLAM map query not answered within " + seconds(config_.slam_wait_limit_s) +
+                     ": the vertical guard keeps its previous map points");
+        std::lock_guard lock(mutex_);
+        ++slam_stats_.wait_timeouts;
+        return;
+    }
+    if (auto points = slam_.takeColumn(*guard_query_)) apply(std::move(*points));
+    guard_query_.reset();
 }
 
-void VehicleStack::processScan(const sensors::LidarScan& scan) {
-    slam::ScanInput in;
+void VehicleStack::error(double t, const std::string& text) {
+    std::lock_guard lock(mutex_);
+    events_.push_back({"Safety", {t, control::EventLevel::Error, text}});
+}
+
+void VehicleStack::submitScan(const sensors::LidarScan& scan) {
+    SlamJob job;
+    slam::ScanInput& in = job.input;
     in.t = scan.t;
     in.scan = scan;
     in.roll = last_imu_->roll;
@@ -268,8 +276,17 @@ void VehicleStack::processScan(const sensors::LidarScan& scan) {
             reset_pending_ = false;
         }
     }
-    const slam::SlamFix f = toWorld(slam_->process(in));
+    job.map_to_world = map_to_world_;
+    // Real time: never wait (the newest scan wins). Deterministic: wait for room rather than
+    // drop (the SLAM thread is at most one scan behind; the limit only guards against a hang).
+    const bool wait = config_.slam_timing == SlamTiming::Deterministic;
+    const std::uint64_t seq = slam_.submit(
+        std::move(job), wait ? SlamWorker::Submit::WaitForRoom : SlamWorker::Submit::NewestWins,
+        wait ? config_.slam_wait_limit_s : 0.0);
+    in_flight_.push_back({seq, scan.t + config_.slam_latency_s});
+}
 
+control::PositionFix VehicleStack::positionFix(const slam::SlamFix& f) const {
     control::PositionFix fix;
     fix.t = f.t;
     fix.x = f.x;
@@ -286,23 +303,73 @@ void VehicleStack::processScan(const sensors::LidarScan& scan) {
     }
     fix.degenerate = f.degenerate;
     fix.matched = f.accepted;  // a skipped scan's pose is only SLAM's own prediction
-    pending_.push_back({scan.t + config_.slam_latency_s, fix});
+    return fix;
+}
 
-    std::vector<std::array<float, 3>> added;
-    if (f.inserted) {
-        const auto world = slam::projectScan(scan, config_.slam.projection, in.roll, in.pitch,
-                                             f.yaw, Eigen::Vector3d(f.x, f.y, f.z));
-        added = newCells(world, config_.map_publish_voxel, published_cells_);
+std::optional<control::PositionFix> VehicleStack::collectSlam(double t) {
+    if (config_.slam_timing == SlamTiming::Deterministic) {
+        // The fix of every scan due by now must be there: wait for it (never in real time).
+        for (auto it = in_flight_.begin(); it != in_flight_.end() && it->due <= t;) {
+            if (finished_.contains(it->seq) || slam_.waitForResult(it->seq, 0)) {
+                ++it;
+                continue;
+            }
+            if (slam_.waitForResult(it->seq, config_.slam_wait_limit_s)) {
+                ++it;
+                continue;
+            }
+            error(t, "SLAM fix of the scan at " + seconds(it->due - config_.slam_latency_s) +
+                         " not ready within " + seconds(config_.slam_wait_limit_s) +
+                         ": flying on without it");
+            {
+                std::lock_guard lock(mutex_);
+                ++slam_stats_.wait_timeouts;
+            }
+            it = in_flight_.erase(it);
+        }
     }
-    std::lock_guard lock(mutex_);
-    last_fix_ = f;
-    ++slam_stats_.scans;
-    slam_stats_.update_ms.push_back(f.time_ms);
-    if (f.accepted) ++slam_stats_.accepted;
-    if (f.degenerate) ++slam_stats_.degenerate;
-    if (f.inserted) ++slam_stats_.inserted;
-    slam_stats_.map_points = f.map_points;
-    new_map_points_.insert(new_map_points_.end(), added.begin(), added.end());
+    for (auto& r : slam_.takeResults()) {
+        const auto f = std::find_if(in_flight_.begin(), in_flight_.end(),
+                                    [&](const InFlight& i) { return i.seq == r.seq; });
+        if (f == in_flight_.end()) continue;  // given up on (wait limit)
+        if (r.dropped) {
+            // Never matched: nothing reaches the estimator; counted at once (STATUS slam).
+            in_flight_.erase(f);
+            std::lock_guard lock(mutex_);
+            ++slam_stats_.dropped;
+            continue;
+        }
+        finished_.emplace(r.seq, std::move(r));
+    }
+    // Apply the finished results in scan order, each once its latency has passed.
+    std::optional<control::PositionFix> fix;
+    while (!in_flight_.empty()) {
+        const InFlight f = in_flight_.front();
+        const auto it = finished_.find(f.seq);
+        if (it == finished_.end() || f.due > t) break;
+        const SlamResult& r = it->second;
+        fix = positionFix(r.fix);  // the newest due one wins
+        {
+            std::lock_guard lock(mutex_);
+            const slam::SlamFix& w = r.fix;
+            // Late: it was due at the previous frame already (now_ is still that frame's time)
+            // but not finished then (SLAM slower than the latency).
+            if (frames_ > 0 && f.due <= now_) ++slam_stats_.late;
+            last_fix_ = w;
+            new_fixes_.push_back(w);
+            ++slam_stats_.scans;
+            slam_stats_.update_ms.push_back(w.time_ms);
+            if (w.accepted) ++slam_stats_.accepted;
+            if (w.degenerate) ++slam_stats_.degenerate;
+            if (w.inserted) ++slam_stats_.inserted;
+            slam_stats_.map_points = w.map_points;
+            new_map_points_.insert(new_map_points_.end(), r.new_map_points.begin(),
+                                   r.new_map_points.end());
+        }
+        finished_.erase(it);
+        in_flight_.pop_front();
+    }
+    return fix;
 }
 
 control::CommandResult VehicleStack::command(
@@ -432,6 +499,13 @@ std::vector<std::array<float, 3>> VehicleStack::takeNewMapPoints() {
 std::optional<slam::SlamFix> VehicleStack::lastFix() const {
     std::lock_guard lock(mutex_);
     return last_fix_;
+}
+
+std::vector<slam::SlamFix> VehicleStack::takeFixes() {
+    std::lock_guard lock(mutex_);
+    std::vector<slam::SlamFix> out;
+    out.swap(new_fixes_);
+    return out;
 }
 
 SlamStats VehicleStack::slamStats() const {

@@ -3,35 +3,47 @@
 // sensor-source-agnostic call: process(SensorFrame) → VehicleCommand. The simulator's backend
 // uses it today; real drivers will hand it the same frames.
 //
-// SLAM runs in lockstep with the frames (one scan, one process() call) and its fix reaches the
-// estimator `slam_latency_s` later in frame time, stamped with the scan's time, so the estimator
-// compensates a real delay — and a run is deterministic for a given seed, at any --speed. (On the
-// vehicle, with real time, SLAM will run on its own thread; the estimator's delayed-fix handling
-// is the same.)
+// SLAM runs on its own thread (SlamWorker, slam_worker.h): process() hands it each scan with the
+// attitude and height of that moment and goes on; a fix reaches the estimator at the first frame
+// at or after scan time + `slam_latency_s` at which it is finished, stamped with the scan's time,
+// so the estimator compensates the delay. The fix's other effects (lastFix(), takeFixes(),
+// slamStats(), the MAP points, the checklist's SLAM item) take effect at that same frame.
+// `slam_timing` (SlamTiming below):
+//   RealTime       never waits: a fix slower than the latency arrives later (slamStats().late);
+//                  when SLAM is busy, the newest scan wins (slamStats().dropped). Paced runs.
+//   Deterministic  at frame time scan time + slam_latency_s the control thread waits for that
+//                  scan's fix, scans are never dropped, and a vertical-guard refresh waits for the
+//                  scans before it: a seed gives the same flight as Lockstep, at any machine speed
+//                  (--speed max, headless missions, tests, tools). A wait is bounded by
+//                  `slam_wait_limit_s` (then the run goes on without that fix, with an Error).
+//   Lockstep       no SLAM thread: the scan is matched inside process() (the reference).
 //
 // Safety (safety_monitor.h, preflight_checklist.h): every frame also goes through the
 // SafetyMonitor (Table 5.2 watchdog, link loss, low battery), whose actions are applied here: to
-// the flight stack (HOLD, LAND, return to the take-off point), to SLAM (a new map: the new map's
-// frame is tied to the world frame at the INS estimate, so fixes, MAP lines and the vertical
-// guard stay in one world frame) and, as requests, to the sensor drivers (takeReinitRequests()).
+// the flight stack (HOLD, LAND, return to the take-off point), to SLAM (a new map, done by the
+// SLAM thread between two scans: the new map's frame is tied to the world frame at the INS
+// estimate, so fixes, MAP lines and the vertical guard stay in one world frame) and, as
+// requests, to the sensor drivers (takeReinitRequests()).
 // The pre-flight checklist (IMU, LiDAR, sonar, barometer, height, SLAM, battery) gates TAKEOFF:
 // refusal("TAKEOFF") says which item failed.
 // Vertical guard (seed's Figure 7.22): the SLAM map points near the vehicle's column are handed
 // to FlightStack::setObstaclePoints, refreshed every `guard_refresh_s` or when the vehicle has
-// moved `guard_refresh_move` since the last query (SlamEngine::mapPoints(), the public API).
+// moved `guard_refresh_move` since the last query — a message to the SLAM thread, which reads its
+// map between scans (real time: the answer is applied when it comes, one query at a time).
 //
 // Threads: process() on the control thread; commands, telemetry() and the stats from any thread
-// (one mutex guards the flight stack, the safety monitor and the checklist; SLAM is touched by
-// process() only).
+// (one mutex guards the flight stack, the safety monitor, the checklist and the SLAM results;
+// it is never held while waiting for SLAM). The SLAM engine is used by the SLAM thread only.
 #pragma once
 
 #include <array>
+#include <deque>
 #include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
-#include <unordered_set>
 #include <vector>
 
 #include "kestrel/control/flight_stack.h"
@@ -42,17 +54,23 @@
 #include "kestrel/slam/slam.h"
 #include "preflight_checklist.h"
 #include "safety_monitor.h"
+#include "slam_worker.h"
 
 namespace kestrel::daemon {
+
+// How process() and the SLAM thread keep time (see the top of this file).
+enum class SlamTiming { RealTime, Deterministic, Lockstep };
 
 struct VehicleStackConfig {
     std::string slam_mode = "kestrel";  // kestrel | thesis (slam.h)
     double slam_latency_s = 0.02;       // s from scan time to the fix reaching the estimator
-    double thesis_fix_sigma = 0.05;     // m, fix noise when the SLAM mode gives no covariance
-    double map_publish_voxel = 0.10;    // m; MAP lines carry one point per cell of this, once
-    double guard_query_radius = 2.0;    // m horizontally: map points kept for the vertical guard
-    double guard_refresh_s = 0.5;       // s between map queries while airborne
-    double guard_refresh_move = 0.5;    // m moved since the last query → query again
+    SlamTiming slam_timing = SlamTiming::Deterministic;
+    double slam_wait_limit_s = 10;    // s, Deterministic: longest wait for one fix or map query
+    double thesis_fix_sigma = 0.05;   // m, fix noise when the SLAM mode gives no covariance
+    double map_publish_voxel = 0.10;  // m; MAP lines carry one point per cell of this, once
+    double guard_query_radius = 2.0;  // m horizontally: map points kept for the vertical guard
+    double guard_refresh_s = 0.5;     // s between map queries while airborne
+    double guard_refresh_move = 0.5;  // m moved since the last query → query again
     control::FlightStackConfig flight;
     slam::SlamConfig slam;
     SafetyConfig safety;
@@ -89,12 +107,22 @@ struct SlamStats {
     std::vector<double> update_ms;  // per processed scan
     std::size_t scans = 0, accepted = 0, degenerate = 0, inserted = 0;
     std::size_t map_points = 0;
+    // Scans the SLAM thread never matched because a newer one arrived while it was busy
+    // (RealTime), and fixes that reached the estimator after more than slam_latency_s of frame
+    // time because SLAM was slower than that (RealTime; Deterministic waits instead).
+    std::size_t dropped = 0, late = 0;
+    // Deterministic: waits that ran out (slam_wait_limit_s); the run then is no longer
+    // reproducible.
+    std::size_t wait_timeouts = 0;
 };
 
 class VehicleStack {
   public:
     // Throws std::invalid_argument for an unknown SLAM mode or an invalid config.
     explicit VehicleStack(VehicleStackConfig config);
+    // With a given engine (config.slam_mode is then only a label), e.g. a test double.
+    VehicleStack(VehicleStackConfig config, std::unique_ptr<slam::SlamEngine> engine);
+    ~VehicleStack();
 
     sensors::VehicleCommand process(const sensors::SensorFrame& frame);
 
@@ -131,30 +159,37 @@ class VehicleStack {
     std::vector<std::array<float, 3>> takeNewMapPoints();
     // Latest SLAM fix (world frame) for evaluation: time, x, y, yaw.
     std::optional<slam::SlamFix> lastFix() const;
+    // Every SLAM fix (world frame) that reached the estimator since the last call, in scan order;
+    // fix.t is the scan's time (evaluation, black box).
+    std::vector<slam::SlamFix> takeFixes();
     SlamStats slamStats() const;
     control::ControlTerms controlTerms() const;
     const VehicleStackConfig& config() const { return config_; }
 
   private:
-    struct PendingFix {
-        double deliver_at;
-        control::PositionFix fix;
+    struct InFlight {
+        std::uint64_t seq;
+        double due;  // frame time at which the fix is due at the estimator
     };
-    void processScan(const sensors::LidarScan& scan);
+    void submitScan(const sensors::LidarScan& scan);  // control thread
+    // The fix due at frame time t (the newest one), after applying every finished due result.
+    std::optional<control::PositionFix> collectSlam(double t);  // control thread
+    control::PositionFix positionFix(const slam::SlamFix& f) const;
     bool lidarFrozen(const sensors::LidarScan& scan);  // control thread; true: drop the scan
     void applySafety(const SafetyOutput& out);         // under mutex_
     void refreshGuard(double t);                       // control thread
     void buildChecklist();
-    slam::SlamFix toWorld(const slam::SlamFix& f) const;
+    void error(double t, const std::string& text);  // takes mutex_
 
     VehicleStackConfig config_;
-    std::unique_ptr<slam::SlamEngine> slam_;             // control thread only
-    std::optional<sensors::ImuSample> last_imu_;         // control thread only, plausible
-    control::ImuValidator imu_check_;                    // control thread only
-    std::vector<PendingFix> pending_;                    // control thread only
-    std::vector<float> last_scan_ranges_;                // control thread only: freeze check
-    bool lidar_frozen_ = false;                          // control thread only
-    std::unordered_set<std::uint64_t> published_cells_;  // control thread only: MAP dedup
+    SlamWorker slam_;                               // calls from the control thread only
+    std::deque<InFlight> in_flight_;                // control thread only, by seq
+    std::map<std::uint64_t, SlamResult> finished_;  // control thread only, by seq
+    std::optional<std::uint64_t> guard_query_;      // control thread only: unanswered
+    std::optional<sensors::ImuSample> last_imu_;    // control thread only, plausible
+    control::ImuValidator imu_check_;               // control thread only
+    std::vector<float> last_scan_ranges_;           // control thread only: freeze check
+    bool lidar_frozen_ = false;                     // control thread only
     bool reset_pending_ = false;  // control thread only: tie the next map to the estimate
     slam::Pose2D map_to_world_;   // control thread only: current SLAM map → world
     double guard_t_ = -1e9;       // control thread only
@@ -166,6 +201,7 @@ class VehicleStack {
     SafetyMonitor safety_;
     PreflightChecklist checklist_;
     double now_ = 0;
+    std::uint64_t frames_ = 0;  // frames processed
     std::optional<bool> pilot_present_;
     std::optional<double> battery_percent_;
     std::vector<StackEvent> events_;
@@ -175,6 +211,7 @@ class VehicleStack {
     bool reset_requested_ = false;  // set under mutex_, taken by process()
     std::vector<std::array<float, 3>> new_map_points_;
     std::optional<slam::SlamFix> last_fix_;
+    std::vector<slam::SlamFix> new_fixes_;
     SlamStats slam_stats_;
 };
 

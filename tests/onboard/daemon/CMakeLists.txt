@@ -2,3 +2,10 @@ kestrel_add_gtest(test_onboard_daemon
     SOURCES test_sim_pacer.cpp test_safety_monitor.cpp test_preflight_checklist.cpp test_map_column.cpp test_safety_options.cpp test_loop_timing.cpp
     LIBS kestrel_daemon
     TIMEOUT 30)
+
+# SLAM on its own thread (SlamWorker, VehicleStack's timing modes); its own executable so the
+# TSan build can run it alone.
+kestrel_add_gtest(test_onboard_daemon_slam
+    SOURCES test_slam_worker.cpp test_vehicle_stack_slam.cpp
+    LIBS kestrel_daemon
+    TIMEOUT 120)

@@ -1,0 +1,143 @@
+// SlamWorker: runs one SLAM engine (onboard/slam, SlamEngine) on a thread of its own, so a scan
+// match (1.5-4 ms) never runs inside a control iteration (ARCHITECTURE.md: "SLAM runs at the
+// LiDAR rate on its own thread and hands fixes to the estimator with their timestamps").
+//
+// Messages, in one FIFO, processed in order by the worker thread:
+//   submit()         a scan to match (with the map → world tie it is to be reported in). Bounded:
+//                    at most `max_pending` scans wait while one is matched. When the queue is full,
+//                    Submit::NewestWins drops the oldest waiting scan (counted: stats().dropped,
+//                    and a SlamResult with dropped = true, so every submitted scan gets exactly one
+//                    result); Submit::WaitForRoom blocks the caller until there is room (at most
+//                    `timeout_s`, then it drops like NewestWins) — deterministic runs lose nothing.
+//   reset()          forget the map (Table 5.2 "a new map"): done after the scans queued before it
+//                    and before those queued after it, never in the middle of a scan match.
+//   requestColumn()  the map points within `radius` horizontally of `at` (world frame, for the
+//                    vertical guard, map_column.h), computed after the work queued before it, in
+//                    the tie of the last scan matched. The map is read only on the worker thread.
+// Results: a fix per matched scan, in the world frame (SlamJob::map_to_world applied), stamped
+// with the scan's time (SlamFix::t), plus the map points its insertion adds that fall into a
+// `map_publish_voxel` cell not published before (MAP lines; none for a scan not inserted).
+//
+// Threads: every public call from one owner thread (the control thread); the engine is used by
+// the worker thread only. The owner never waits on a lock held across a scan match: the queue's
+// mutex is held only to move messages and results. take*() never wait; waitFor*() wait at most
+// `timeout_s` (false on timeout or after shutdown). The destructor stops the thread: a scan in
+// flight finishes (bounded by one match), the messages still queued are discarded.
+// threaded = false: no thread; submit(), reset() and requestColumn() do the work on the caller's
+// thread before returning (lockstep — the reference a threaded deterministic run must reproduce,
+// and single-threaded tools).
+// Units: seconds, metres, radians (kestrel/slam/slam.h).
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <condition_variable>
+#include <cstddef>
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <thread>
+#include <unordered_set>
+#include <vector>
+
+#include "kestrel/slam/pose2d.h"
+#include "kestrel/slam/slam.h"
+
+namespace kestrel::daemon {
+
+struct SlamWorkerConfig {
+    bool threaded = true;               // false: lockstep on the caller's thread (see above)
+    std::size_t max_pending = 1;        // scans waiting while one is matched (>= 1)
+    double map_publish_voxel = 0.10;    // m; new map points are thinned to one per cell of this
+    slam::ProjectionConfig projection;  // for the inserted scan's points (MAP)
+};
+
+struct SlamJob {
+    slam::ScanInput input;
+    slam::Pose2D map_to_world;  // the current SLAM map's frame → world frame
+};
+
+struct SlamResult {
+    std::uint64_t seq = 0;  // submit()'s number for the scan
+    double scan_t = 0;      // s, the scan's time
+    bool dropped = false;   // superseded before it was matched (newest wins): no fix
+    slam::SlamFix fix;      // world frame; fix.t = scan_t
+    std::vector<std::array<float, 3>> new_map_points;  // world frame, not published before
+};
+
+struct SlamWorkerStats {
+    std::uint64_t submitted = 0, matched = 0, dropped = 0, resets = 0;
+    std::size_t queued = 0;  // scans waiting now
+    bool busy = false;       // a scan is being matched now
+};
+
+class SlamWorker {
+  public:
+    enum class Submit { NewestWins, WaitForRoom };
+
+    // Throws std::invalid_argument for a null engine, max_pending 0 or a voxel <= 0.
+    SlamWorker(std::unique_ptr<slam::SlamEngine> engine, SlamWorkerConfig config);
+    ~SlamWorker();
+    SlamWorker(const SlamWorker&) = delete;
+    SlamWorker& operator=(const SlamWorker&) = delete;
+
+    // Queues a scan; returns its sequence number (1, 2, ...).
+    std::uint64_t submit(SlamJob job, Submit policy = Submit::NewestWins, double timeout_s = 0);
+    void reset();
+    // Returns the request's id for takeColumn()/waitForColumn().
+    std::uint64_t requestColumn(const Eigen::Vector3d& at, double radius);
+
+    // Finished results (matched or dropped) since the last call, in the order they finished.
+    std::vector<SlamResult> takeResults();
+    // Waits until scan `seq` is finished (its result may already have been taken).
+    bool waitForResult(std::uint64_t seq, double timeout_s);
+    // The answer to column request `id`, once (nullopt while not answered).
+    std::optional<std::vector<Eigen::Vector3d>> takeColumn(std::uint64_t id);
+    bool waitForColumn(std::uint64_t id, double timeout_s);
+
+    SlamWorkerStats stats() const;
+    bool threaded() const { return config_.threaded; }
+
+  private:
+    struct Message {
+        enum class Kind { Scan, Reset, Column } kind = Kind::Scan;
+        std::uint64_t id = 0;  // scan seq or column id
+        SlamJob job;           // Scan
+        Eigen::Vector3d at{0, 0, 0};
+        double radius = 0;  // Column
+    };
+    void run();                               // the worker thread
+    void execute(Message& m);                 // worker thread (or caller when not threaded)
+    SlamResult match(const Message& m);       // engine use: worker thread only
+    void dropOldestWaiting();                 // under mutex_
+    bool finished(std::uint64_t seq) const {  // under mutex_
+        return seq > 0 && seq < next_seq_ && !unfinished_.contains(seq);
+    }
+    bool answered(std::uint64_t id) const {  // under mutex_
+        return id > 0 && id < next_column_ && !unanswered_.contains(id);
+    }
+
+    SlamWorkerConfig config_;
+    std::unique_ptr<slam::SlamEngine> engine_;           // worker thread only
+    slam::Pose2D last_tie_;                              // worker thread only
+    std::unordered_set<std::uint64_t> published_cells_;  // worker thread only: MAP dedup
+
+    mutable std::mutex mutex_;
+    std::condition_variable work_cv_;  // worker waits for messages / stop
+    std::condition_variable done_cv_;  // owner waits for results / room / answers
+    std::deque<Message> queue_;
+    std::vector<SlamResult> results_;
+    std::set<std::uint64_t> unfinished_;  // scans submitted, not yet matched or dropped
+    std::map<std::uint64_t, std::vector<Eigen::Vector3d>> answers_;
+    std::set<std::uint64_t> unanswered_;
+    std::uint64_t next_seq_ = 1, next_column_ = 1;
+    SlamWorkerStats stats_;
+    bool stop_ = false;
+    std::thread thread_;  // last: started when everything above exists
+};
+
+}  // namespace kestrel::daemon
