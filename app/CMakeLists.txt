@@ -6,6 +6,8 @@ find_package(SDL2 REQUIRED)
 
 add_library(kestrel_station_core STATIC
     src/command_sender.cpp
+    src/compare_result.cpp
+    src/compare_window.cpp
     src/control_panel.cpp
     src/estop_guard.cpp
     src/flight_log_analysis.cpp
@@ -41,6 +43,8 @@ add_library(kestrel_station_core STATIC
     include/kestrel/station/backoff.h
     include/kestrel/station/beam_projection.h
     include/kestrel/station/command_sender.h
+    include/kestrel/station/compare_result.h
+    include/kestrel/station/compare_window.h
     include/kestrel/station/map_feed.h
     include/kestrel/station/control_panel.h
     include/kestrel/station/estop_guard.h

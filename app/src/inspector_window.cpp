@@ -18,6 +18,7 @@
 #include <QVBoxLayout>
 #include <cmath>
 
+#include "kestrel/station/compare_window.h"
 #include "kestrel/station/flight_log_analysis.h"
 #include "kestrel/station/inspector_feed.h"
 #include "kestrel/station/tool_job.h"
@@ -222,6 +223,17 @@ InspectorWindow::InspectorWindow(Link& link, QWidget* parent) : QWidget(parent, 
     postprocess_action_->setEnabled(false);
     export_opened_action_ = menu_->addAction(QString(), this, &InspectorWindow::exportOpenedDialog);
     export_opened_action_->setEnabled(false);
+    compare_action_ = menu_->addAction(QString(), this, [this] {
+        // One comparison window, made on first use; it keeps its inputs and result when closed.
+        if (!compare_) {
+            compare_ = new CompareWindow(this);
+            compare_->setWindowFlag(Qt::Window);
+        }
+        if (!compare_->running()) compare_->setToolPath(tool_path_);
+        compare_->show();
+        compare_->raise();
+        compare_->activateWindow();
+    });
     resize(1100, 750);
     applyColourMode(colour_->currentIndex());
     retranslateUi();
@@ -254,6 +266,7 @@ void InspectorWindow::retranslateUi() {
     open_log_action_->setText(tr("Open &flight log…"));
     postprocess_action_->setText(tr("&Post-process the flight log…"));
     export_opened_action_->setText(tr("Export &opened cloud…"));
+    compare_action_->setText(tr("&Compare inspections…"));
     cancel_button_->setText(tr("Cancel"));
     job_label_->setText(job_stage_ == QLatin1String("filter")
                             ? tr("Post-processing: outlier removal and voxel grid…")

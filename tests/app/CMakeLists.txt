@@ -87,6 +87,20 @@ if(TARGET kestrel-tool AND TARGET kestrel-onboard)
         KESTREL_ONBOARD_PATH="$<TARGET_FILE:kestrel-onboard>")
     set_tests_properties(app_inspector_log PROPERTIES TIMEOUT 240)
 endif()
+# Inspector ▸ Compare inspections: the diff tool's JSON and command line, scripted stand-ins for
+# kestrel-tool (failure, garbage, cancel), and with kestrel-tool built the real comparison of the
+# scenario pair of tests/onboard/cloud (sampled with its box_sampler.h, hence kestrel::sim_env).
+kestrel_add_app_test(app_compare tst_compare.cpp)
+if(TARGET kestrel-tool AND TARGET kestrel::sim_env)
+    add_dependencies(app_compare kestrel-tool)
+    target_link_libraries(app_compare PRIVATE kestrel::sim_env)
+    target_include_directories(app_compare PRIVATE ${PROJECT_SOURCE_DIR}/tests/onboard/cloud
+                               ${PROJECT_SOURCE_DIR}/onboard/cloud/include)
+    target_compile_definitions(app_compare PRIVATE
+        KESTREL_TOOL_PATH="$<TARGET_FILE:kestrel-tool>"
+        KESTREL_CLOUD_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/onboard/cloud/data")
+    set_tests_properties(app_compare PROPERTIES TIMEOUT 120)
+endif()
 # The same window on screen: OpenGL, so under Xvfb (TOOLCHAIN.md); skips itself on offscreen.
 add_executable(app_inspector_render tst_inspector_render.cpp recording_link.h)
 set_target_properties(app_inspector_render PROPERTIES AUTOMOC ON)

@@ -5,6 +5,7 @@
 // the pick / measure readout, and the map's export as PLY, PCD or XYZ CSV (cloud_file.h).
 // Open cloud… shows a cloud file (e.g. a post-processed or `kestrel-tool diff` result; PLY, PCD
 // or XYZ CSV) in a second view next to the live map.
+// Compare inspections… opens the comparison of two clouds (compare_window.h).
 // Open flight log… shows a black-box log's flight there instead (issue 8 §2, §4): the cloud
 // re-projected from its recorded scans (flight_log_analysis.h), its path, and — when the dosimeter
 // flew — its dose samples, so both views can be coloured by dose rate (legend under the views;
@@ -39,6 +40,7 @@ struct Measurement;
 
 namespace kestrel::station {
 
+class CompareWindow;
 class InspectorFeed;
 class ToolJob;
 
@@ -86,6 +88,9 @@ class InspectorWindow : public QWidget {
     QComboBox* colourBox() const { return colour_; }
     widgets::ColourLegend* legend() const { return legend_; }
     QLabel* fileLabel() const { return file_label_; }
+    // Compare inspections… (compare_window.h): opens the comparison window (made on first use).
+    QAction* compareAction() const { return compare_action_; }
+    CompareWindow* compareWindow() const { return compare_; }
 
   signals:
     // A post-processing job ended: ok, or not with a sentence for the operator (cancelled, or
@@ -136,6 +141,8 @@ class InspectorWindow : public QWidget {
     QAction* open_log_action_ = nullptr;
     QAction* postprocess_action_ = nullptr;
     QAction* export_opened_action_ = nullptr;
+    QAction* compare_action_ = nullptr;
+    CompareWindow* compare_ = nullptr;
     QPushButton* open_log_button_ = nullptr;
     QPushButton* postprocess_button_ = nullptr;
     QLabel* dose_label_ = nullptr;

@@ -1,0 +1,82 @@
+// The result of comparing two inspections (issue 8 §5) as the station sees it: what
+// `kestrel-tool diff A B … --json` prints (onboard/tool/src/diff_command.h) read back, the
+// command line the Compare inspections window runs, the clusters as CSV, and the small geometry
+// the window needs (B moved by a B→A transform, a cluster's points picked out of a change set).
+// The station never links the comparison itself (PCL drags Qt 5 in — TOOLCHAIN.md): it runs the
+// tool as a child process (tool_job.h) and reads this.
+// Units: metres, degrees where a name says so; A's frame (the reference cloud). Pure (Qt Core
+// only), any thread.
+#pragma once
+
+#include <QByteArray>
+#include <QString>
+#include <QStringList>
+#include <array>
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace kestrel::station {
+
+using ComparePoint = std::array<float, 3>;  // x, y, z, metres
+
+struct CompareCluster {
+    enum class Kind { Appeared, Disappeared } kind = Kind::Appeared;
+    qint64 points = 0;
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    Eigen::Vector3d size = Eigen::Vector3d::Zero();  // extent of its bounds, m
+    Eigen::Vector3d min = Eigen::Vector3d::Zero(), max = Eigen::Vector3d::Zero();
+};
+
+struct CompareResult {
+    Eigen::Matrix4d b_to_a = Eigen::Matrix4d::Identity();  // applied to B
+    double fitness_m2 = 0;  // ICP's mean squared correspondence distance (0 without alignment)
+    bool converged = true;
+    qint64 appeared_points = 0, disappeared_points = 0;
+    std::vector<CompareCluster> clusters;  // largest first, as the tool lists them
+
+    Eigen::Vector3d translation() const { return b_to_a.topRightCorner<3, 1>(); }
+    double yawDeg() const;  // the turn about z of b_to_a
+};
+
+// Reads the tool's --json object. nullopt with *error naming what is missing or malformed (not
+// JSON, a field absent or of the wrong type, a transform that is not 16 finite numbers, an
+// unknown cluster kind).
+std::optional<CompareResult> parseDiffJson(const QByteArray& json, QString* error);
+
+// What the window asks of the comparison.
+struct CompareRequest {
+    QString a, b;  // cloud files (.ply, .pcd or .xyz: what the tool reads)
+    double threshold_m = 0.10;
+    // Quick manual initial alignment (turn B by yaw about z, then shift); nullopt: automatic.
+    struct Init {
+        double x = 0, y = 0, z = 0, yaw_deg = 0;
+    };
+    std::optional<Init> init;
+};
+// File names the run writes in its output folder.
+inline constexpr char kDifferencesPly[] = "differences.ply";
+inline constexpr char kDifferencesPcd[] = "differences.pcd";
+inline constexpr char kAppearedPcd[] = "appeared.pcd";
+inline constexpr char kDisappearedPcd[] = "disappeared.pcd";
+// `diff A B -o DIR/differences.ply -o DIR/differences.pcd --appeared DIR/appeared.pcd
+//  --disappeared DIR/disappeared.pcd --threshold T [--init X,Y,Z,YAW] --json --progress`.
+QStringList diffArguments(const CompareRequest& request, const QString& out_dir);
+
+// The clusters, one CSV row each after a header:
+// `kind,points,centre_x,centre_y,centre_z,size_x,size_y,size_z,min_x,min_y,min_z,max_x,max_y,max_z`
+// (metres, A's frame, millimetre resolution).
+QByteArray clustersCsv(const std::vector<CompareCluster>& clusters);
+
+// The B→A transform applied to each point.
+std::vector<ComparePoint> transformed(const std::vector<ComparePoint>& points,
+                                      const Eigen::Matrix4d& b_to_a);
+// B→A as "turn B by yaw_deg about z (anticlockwise seen from above), then shift it by (x, y, z)"
+// — what the tool's --init builds, for showing the operator's guess before the run.
+Eigen::Matrix4d manualTransform(const CompareRequest::Init& init);
+// The points of `set` (those of one kind) within the cluster's bounds, widened by `margin_m`.
+std::vector<ComparePoint> pointsInCluster(const std::vector<ComparePoint>& set,
+                                          const CompareCluster& cluster, double margin_m);
+
+}  // namespace kestrel::station

@@ -1,0 +1,175 @@
+// CompareWindow: Inspector ▸ Compare inspections… (issue 8 §5). The operator picks the reference
+// cloud A (an earlier inspection) and the new cloud B of the same place (PLY, PCD or XYZ — what
+// `kestrel-tool diff` reads; a .csv is handed to the tool as a temporary PLY), chooses automatic
+// initial alignment or a quick manual one (turn B by yaw about z, then shift it by x, y, z — shown
+// applied to B in the view as the numbers change, B in red over A, before anything runs) and a
+// threshold, and runs the comparison: `kestrel-tool diff … --json --progress` as a child process
+// (ToolJob, tool_job.h; the station never links PCL), with a progress bar and Cancel.
+// The result: A and B aligned onto it in one CloudView, the changed points coloured by kind
+// (appeared / disappeared; unchanged points grey; a legend under the view), the alignment found
+// (B→A translation, yaw, ICP fitness and its square root as RMS), and a table of the change
+// clusters (kind, points, centre, size); selecting a row frames that cluster in the view and
+// draws its points larger, in red. Export differences… writes the labelled difference points
+// (PLY or PCD: x y z label, 1 appeared, 2 disappeared — the tool's own file) and the cluster list
+// as CSV next to it (compare_result.h).
+// A failed, cancelled or refused run changes nothing that was shown: the previous result (its
+// view, table and files) stays until a run succeeds; the message says what went wrong.
+// Colouring: CloudView has one cloud layer, coloured by height, flat or by a nearest-sample
+// field (cloud_dose.h) — no per-point colours. The kinds are therefore given as such a field: one
+// sample on each changed point (0.3 disappeared, 0.95 appeared on the view's ramp), reaching
+// only a few millimetres, so exactly the changed points take a colour and every other point
+// stays at the field's "no value" grey. Units: metres, degrees; A's frame. GUI thread only.
+#pragma once
+
+#include <QString>
+#include <QStringList>
+#include <QWidget>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "kestrel/station/compare_result.h"
+
+class QButtonGroup;
+class QDoubleSpinBox;
+class QLabel;
+class QLineEdit;
+class QProgressBar;
+class QPushButton;
+class QRadioButton;
+class QTableWidget;
+class QTemporaryDir;
+class QTimer;
+
+namespace kestrel::widgets {
+class CloudView;
+}
+
+namespace kestrel::station {
+
+class ToolJob;
+
+class CompareWindow : public QWidget {
+    Q_OBJECT
+  public:
+    // Ramp values of the two kinds in the view's field (see above), and how far a sample reaches.
+    static constexpr double kDisappearedValue = 0.3, kAppearedValue = 0.95;
+    static constexpr double kChangeReachM = 0.005;
+
+    explicit CompareWindow(QWidget* parent = nullptr);
+    ~CompareWindow() override;  // a running comparison's child is killed
+
+    // Where kestrel-tool is (default: ToolJob::defaultToolPath()).
+    void setToolPath(const QString& path) { tool_path_ = path; }
+
+    // Reads a cloud (widgets/cloud_file.h) as A or B and shows it; false with *error ("FILE:
+    // reason") leaves everything as it was.
+    bool loadReference(const QString& path, QString* error);
+    bool loadNew(const QString& path, QString* error);
+    // Manual initial alignment on (the x, y, z, yaw boxes apply) or automatic.
+    void setManualAlignment(bool on);
+    bool manualAlignment() const;
+    // The operator's manual guess as in the boxes.
+    CompareRequest::Init manualInit() const;
+    void setManualInit(const CompareRequest::Init& init);
+    void setThreshold(double metres);
+    // The request Run would send now.
+    CompareRequest request() const;
+
+    // Starts the comparison; false with *error when A or B is not loaded or one already runs.
+    // runEnded() tells the outcome.
+    bool run(QString* error);
+    void cancel();
+    bool running() const;
+    // The arguments of the last run started (for the operator's log and for tests).
+    QStringList lastArguments() const { return last_args_; }
+
+    const std::optional<CompareResult>& result() const { return result_; }
+    // The result's change points by kind (A's frame).
+    const std::vector<ComparePoint>& appeared() const { return appeared_; }
+    const std::vector<ComparePoint>& disappeared() const { return disappeared_; }
+    // Frames cluster `row` of the table (as selecting it does).
+    void showCluster(int row);
+
+    // Writes the result's labelled differences to `path` (.ply or .pcd) and the cluster list to
+    // the same name with `_clusters.csv`; *written lists both. false with *error when no result
+    // is held, the extension is neither, or a file cannot be written (an existing file is
+    // replaced only by a complete one).
+    bool exportDifferences(const QString& path, QStringList* written, QString* error) const;
+
+    widgets::CloudView* view() const { return view_; }
+    QTableWidget* clusterTable() const { return table_; }
+    QLabel* alignmentLabel() const { return alignment_label_; }
+    QLabel* statusLabel() const { return status_; }
+    QLabel* legend() const { return legend_; }
+    QProgressBar* progressBar() const { return progress_; }
+    QPushButton* runButton() const { return run_button_; }
+    QPushButton* cancelButton() const { return cancel_button_; }
+    QPushButton* exportButton() const { return export_button_; }
+
+  signals:
+    // A run ended: ok (the result is shown), or not, with a sentence for the operator.
+    void runEnded(bool ok, const QString& message);
+
+  protected:
+    void changeEvent(QEvent* event) override;
+
+  private:
+    void retranslateUi();
+    void browse(bool reference);
+    void runClicked();
+    void exportDialog();
+    void updatePreview();
+    void showResult();
+    void fillTable();
+    void onFinished();
+    void endRun(bool ok, const QString& message, bool tell);
+    void updateButtons();
+    void setStatus(const QString& text, bool error);
+    QString stageText() const;
+    // The tool's input for a loaded cloud: its own file, or (.csv, which the tool does not read)
+    // the points written as a PLY into `dir`. Empty with *error when that cannot be written.
+    QString toolInput(const QString& path, const std::vector<ComparePoint>& points,
+                      const QString& dir, const char* name, QString* error) const;
+
+    widgets::CloudView* view_ = nullptr;
+    QLineEdit* a_edit_ = nullptr;
+    QLineEdit* b_edit_ = nullptr;
+    QPushButton* a_browse_ = nullptr;
+    QPushButton* b_browse_ = nullptr;
+    QRadioButton* automatic_ = nullptr;
+    QRadioButton* manual_ = nullptr;
+    QDoubleSpinBox* init_[4] = {};  // x, y, z (m), yaw (deg)
+    QDoubleSpinBox* threshold_ = nullptr;
+    QPushButton* run_button_ = nullptr;
+    QPushButton* cancel_button_ = nullptr;
+    QPushButton* export_button_ = nullptr;
+    QProgressBar* progress_ = nullptr;
+    QLabel* stage_label_ = nullptr;
+    QLabel* alignment_label_ = nullptr;
+    QLabel* status_ = nullptr;
+    QLabel* legend_ = nullptr;
+    QTableWidget* table_ = nullptr;
+    QTimer* preview_timer_ = nullptr;
+    // Labels of the form, kept to retranslate.
+    QLabel* form_labels_[8] = {};
+
+    ToolJob* job_ = nullptr;
+    QString tool_path_;
+    std::unique_ptr<QTemporaryDir> pending_dir_;  // the running comparison's output
+    std::unique_ptr<QTemporaryDir> result_dir_;   // the shown result's files
+    QStringList last_args_;
+    QString stage_;
+    double pending_threshold_ = 0;
+
+    QString a_path_, b_path_;
+    std::vector<ComparePoint> a_, b_;
+    std::optional<CompareResult> result_;
+    double result_threshold_ = 0;
+    std::vector<ComparePoint> appeared_, disappeared_;
+    bool showing_result_ = false;  // the view holds the result (else the preview of A and B)
+    QString status_text_;
+    bool status_error_ = false;
+};
+
+}  // namespace kestrel::station

@@ -1,0 +1,404 @@
+// Inspector ▸ Compare inspections (issue 8 §5), offscreen: the diff tool's JSON read back and its
+// command line (the manual initial alignment passed through); the window's refusals, a failing,
+// a garbled and a cancelled comparison against scripted stand-ins for kestrel-tool (the previous
+// state kept, the reason shown); and, with kestrel-tool built, the real comparison of the
+// scenario pair of tests/onboard/cloud (crate A moved 2.5 m, crate B removed, crate C unchanged),
+// automatic and from a rough manual guess 45° away: exactly those changes in the table, the view
+// colouring exactly the changed points, a selected cluster framed, the export read back.
+#include <QFile>
+#include <QLabel>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <cmath>
+#include <numbers>
+
+#include "kestrel/station/compare_result.h"
+#include "kestrel/station/compare_window.h"
+#include "kestrel/widgets/cloud_file.h"
+#include "kestrel/widgets/cloud_view.h"
+
+#ifdef KESTREL_TOOL_PATH
+#include <Eigen/Geometry>
+
+#include "box_sampler.h"
+#endif
+
+using namespace kestrel;
+using namespace kestrel::station;
+
+namespace {
+
+const QByteArray kJson =
+    "{\"transform\": [0.99875, 0.0499792, 0, -0.309, -0.0499792, 0.99875, 0, -0.185, 0, 0, 1, "
+    "0.001, 0, 0, 0, 1], \"fitness_m2\": 0.00041, \"converged\": true, \"appeared_points\": 812, "
+    "\"disappeared_points\": 1700, \"clusters\": [{\"kind\": \"disappeared\", \"points\": 900, "
+    "\"centroid\": [2.000, 2.000, 0.600], \"size\": [1.000, 1.000, 1.000], \"min\": [1.500, "
+    "1.500, 0.000], \"max\": [2.500, 2.500, 1.000]}, {\"kind\": \"appeared\", \"points\": 800, "
+    "\"centroid\": [2.000, -0.500, 0.600], \"size\": [1.000, 1.000, 1.000], \"min\": [1.500, "
+    "-1.000, 0.000], \"max\": [2.500, 0.000, 1.000]}]}\n";
+
+// A shell script standing in for kestrel-tool: records its arguments in DIR/args.txt, then runs
+// `body`.
+QString writeDouble(const QString& dir, const QString& body) {
+    const QString path = dir + QStringLiteral("/tool.sh");
+    QFile f(path);
+    if (!f.open(QIODevice::WriteOnly)) qFatal("cannot write %s", qPrintable(path));
+    f.write(QStringLiteral("#!/bin/sh\nfor a in \"$@\"; do echo \"$a\"; done > '%1/args.txt'\n%2\n")
+                .arg(dir, body)
+                .toUtf8());
+    f.close();
+    f.setPermissions(QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner);
+    return path;
+}
+
+bool writeXyz(const QString& path, const std::vector<ComparePoint>& pts) {
+    std::string error;
+    return widgets::writeCloud(path.toStdString(), widgets::CloudFormat::Xyz, pts, &error);
+}
+
+const std::vector<ComparePoint> kSmall = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+
+}  // namespace
+
+class TestCompare : public QObject {
+    Q_OBJECT
+  private slots:
+    void readsTheToolsJson();
+    void refusesMalformedJson();
+    void argumentsAndGeometry();
+    void windowRefusesMissingInputs();
+    void failedGarbledAndCancelledRunsKeepTheState();
+#ifdef KESTREL_TOOL_PATH
+    void scenarioPairAutomatic();
+    void scenarioPairFromAManualGuess();
+#endif
+};
+
+void TestCompare::readsTheToolsJson() {
+    QString error;
+    const auto r = parseDiffJson(kJson, &error);
+    QVERIFY2(r, qPrintable(error));
+    QCOMPARE(r->appeared_points, 812);
+    QCOMPARE(r->disappeared_points, 1700);
+    QVERIFY(r->converged);
+    QCOMPARE(r->fitness_m2, 0.00041);
+    QVERIFY(std::abs(r->yawDeg() - (-2.8648)) < 1e-3);
+    QCOMPARE(r->translation().x(), -0.309);
+    QCOMPARE(r->b_to_a(2, 3), 0.001);
+    QCOMPARE(r->clusters.size(), 2u);
+    QCOMPARE(r->clusters[0].kind, CompareCluster::Kind::Disappeared);
+    QCOMPARE(r->clusters[0].points, 900);
+    QCOMPARE(r->clusters[1].kind, CompareCluster::Kind::Appeared);
+    QCOMPARE(r->clusters[1].centroid.y(), -0.5);
+    QCOMPARE(r->clusters[1].min.y(), -1.0);
+    QCOMPARE(r->clusters[1].size.z(), 1.0);
+
+    const QList<QByteArray> rows = clustersCsv(r->clusters).trimmed().split('\n');
+    QCOMPARE(rows.size(), 3);
+    QCOMPARE(rows[0], QByteArray("kind,points,centre_x,centre_y,centre_z,size_x,size_y,size_z,"
+                                 "min_x,min_y,min_z,max_x,max_y,max_z"));
+    QCOMPARE(rows[2], QByteArray("appeared,800,2.000,-0.500,0.600,1.000,1.000,1.000,1.500,-1.000,"
+                                 "0.000,2.500,0.000,1.000"));
+}
+
+void TestCompare::refusesMalformedJson() {
+    QString error;
+    QVERIFY(!parseDiffJson("kestrel-tool diff: oops", &error));
+    QVERIFY2(error.contains(QLatin1String("not a JSON object")), qPrintable(error));
+    QByteArray short_transform = kJson;
+    short_transform.replace("0, 0, 0, 1]", "0, 0, 1]");
+    QVERIFY(!parseDiffJson(short_transform, &error));
+    QVERIFY2(error.contains(QLatin1String("16 numbers")), qPrintable(error));
+    QByteArray kind = kJson;
+    kind.replace("\"appeared\", \"points\"", "\"moved\", \"points\"");
+    QVERIFY(!parseDiffJson(kind, &error));
+    QVERIFY2(error.contains(QLatin1String("'moved'")), qPrintable(error));
+    QByteArray count = kJson;
+    count.replace("\"points\": 800", "\"points\": -3");
+    QVERIFY(!parseDiffJson(count, &error));
+    QVERIFY2(error.contains(QLatin1String("'points'")), qPrintable(error));
+    QByteArray centroid = kJson;
+    centroid.replace("[2.000, -0.500, 0.600]", "[2.000, -0.500]");
+    QVERIFY(!parseDiffJson(centroid, &error));
+    QVERIFY2(error.contains(QLatin1String("'centroid'")), qPrintable(error));
+}
+
+void TestCompare::argumentsAndGeometry() {
+    CompareRequest req;
+    req.a = QStringLiteral("/d/a.ply");
+    req.b = QStringLiteral("/d/b.pcd");
+    req.threshold_m = 0.15;
+    QStringList args = diffArguments(req, QStringLiteral("/out"));
+    QCOMPARE(args.mid(0, 3), (QStringList{"diff", "/d/a.ply", "/d/b.pcd"}));
+    QCOMPARE(args.at(args.indexOf("--threshold") + 1), QStringLiteral("0.15"));
+    QVERIFY(args.contains("/out/differences.ply") && args.contains("/out/differences.pcd"));
+    QCOMPARE(args.at(args.indexOf("--appeared") + 1), QStringLiteral("/out/appeared.pcd"));
+    QCOMPARE(args.at(args.indexOf("--disappeared") + 1), QStringLiteral("/out/disappeared.pcd"));
+    QVERIFY(args.contains("--json") && args.contains("--progress"));
+    QVERIFY(!args.contains("--init"));
+    req.init = CompareRequest::Init{1.5, -2, 0.25, -30};
+    args = diffArguments(req, QStringLiteral("/out"));
+    QCOMPARE(args.at(args.indexOf("--init") + 1), QStringLiteral("1.5,-2,0.25,-30"));
+
+    // The manual guess: turn by yaw, then shift (as the tool's --init).
+    const Eigen::Matrix4d m = manualTransform({1, 2, 0.5, 90});
+    const auto moved = transformed({{1, 0, 0}}, m);
+    QVERIFY(std::abs(moved[0][0] - 1) < 1e-6 && std::abs(moved[0][1] - 3) < 1e-6 &&
+            std::abs(moved[0][2] - 0.5) < 1e-6);
+
+    CompareCluster c;
+    c.min = {0, 0, 0};
+    c.max = {1, 1, 1};
+    const auto in = pointsInCluster({{0.5f, 0.5f, 0.5f}, {1.05f, 0, 0}, {2, 2, 2}}, c, 0.1);
+    QCOMPARE(in.size(), 2u);
+}
+
+void TestCompare::windowRefusesMissingInputs() {
+    QTemporaryDir dir;
+    CompareWindow w;
+    QString error;
+    QVERIFY(!w.run(&error));
+    QVERIFY2(error.contains(QLatin1String("first")), qPrintable(error));
+    QVERIFY(!w.runButton()->isEnabled());
+    const QString missing = dir.filePath(QStringLiteral("nowhere.ply"));
+    QVERIFY(!w.loadReference(missing, &error));
+    QVERIFY2(error.startsWith(missing), qPrintable(error));
+    QCOMPARE(w.view()->pointCount(), 0u);
+    QStringList written;
+    QVERIFY(!w.exportDifferences(dir.filePath(QStringLiteral("d.ply")), &written, &error));
+    QVERIFY2(error.contains(QLatin1String("No comparison")), qPrintable(error));
+    QVERIFY(!w.exportButton()->isEnabled());
+
+    // Loaded: the view previews A (cloud layer) and B (overlay); Run becomes possible.
+    const QString a = dir.filePath(QStringLiteral("a.xyz"));
+    QVERIFY(writeXyz(a, kSmall));
+    QVERIFY2(w.loadReference(a, &error), qPrintable(error));
+    QVERIFY(!w.runButton()->isEnabled());
+    QVERIFY2(w.loadNew(a, &error), qPrintable(error));
+    QCOMPARE(w.view()->pointCount(), kSmall.size());
+    QVERIFY(w.runButton()->isEnabled());
+    QVERIFY(!w.loadNew(missing, &error));  // a failed load keeps the loaded B
+    QCOMPARE(w.request().b, a);
+}
+
+void TestCompare::failedGarbledAndCancelledRunsKeepTheState() {
+    QTemporaryDir dir;
+    const QString a = dir.filePath(QStringLiteral("a.xyz"));
+    QVERIFY(writeXyz(a, kSmall));
+    CompareWindow w;
+    QString error;
+    QVERIFY(w.loadReference(a, &error) && w.loadNew(a, &error));
+    w.setManualAlignment(true);
+    w.setManualInit({0.5, -1.25, 0.1, 12.5});
+    w.setThreshold(0.2);
+    QSignalSpy ended(&w, &CompareWindow::runEnded);
+
+    // The tool fails: its stderr's last line is shown, the manual guess went on its command line.
+    w.setToolPath(writeDouble(
+        dir.path(), QStringLiteral("echo 'progress 1 6'; echo 'kestrel-tool diff: b.ply: bad "
+                                   "header' >&2; exit 1")));
+    QVERIFY2(w.run(&error), qPrintable(error));
+    QVERIFY(w.running());
+    QVERIFY(!w.runButton()->isEnabled() && w.cancelButton()->isEnabled());
+    QVERIFY(ended.wait(5000));
+    QCOMPARE(ended.last().at(0).toBool(), false);
+    const QString message = ended.last().at(1).toString();
+    QVERIFY2(message.contains(QLatin1String("b.ply: bad header")), qPrintable(message));
+    QCOMPARE(w.statusLabel()->text(), message);
+    QVERIFY(!w.result());
+    QFile args(dir.filePath(QStringLiteral("args.txt")));
+    QVERIFY(args.open(QIODevice::ReadOnly));
+    const QStringList passed = QString::fromUtf8(args.readAll()).trimmed().split('\n');
+    QCOMPARE(passed, w.lastArguments());
+    QCOMPARE(passed.at(passed.indexOf("--init") + 1), QStringLiteral("0.5,-1.25,0.1,12.5"));
+    QCOMPARE(passed.at(passed.indexOf("--threshold") + 1), QStringLiteral("0.2"));
+    QVERIFY(w.runButton()->isEnabled());
+
+    // Exit 0 but no usable result (not JSON; then JSON whose files are missing).
+    w.setToolPath(writeDouble(dir.path(), QStringLiteral("echo 'compared, trust me'")));
+    QVERIFY(w.run(&error));
+    QVERIFY(ended.wait(5000));
+    QCOMPARE(ended.last().at(0).toBool(), false);
+    QVERIFY2(ended.last().at(1).toString().contains(QLatin1String("cannot be read")),
+             qPrintable(ended.last().at(1).toString()));
+    QFile json(dir.filePath(QStringLiteral("r.json")));
+    QVERIFY(json.open(QIODevice::WriteOnly));
+    json.write(kJson);
+    json.close();
+    w.setToolPath(writeDouble(dir.path(), QStringLiteral("cat '%1'").arg(json.fileName())));
+    QVERIFY(w.run(&error));
+    QVERIFY(ended.wait(5000));
+    QCOMPARE(ended.last().at(0).toBool(), false);
+    QVERIFY2(ended.last().at(1).toString().contains(QLatin1String("appeared.pcd")),
+             qPrintable(ended.last().at(1).toString()));
+    QVERIFY(!w.result());
+    QCOMPARE(w.clusterTable()->rowCount(), 0);
+
+    // Cancelled: ends promptly, says so, keeps the state.
+    w.setToolPath(writeDouble(dir.path(), QStringLiteral("echo 'stage load'; exec sleep 30")));
+    QVERIFY(w.run(&error));
+    QVERIFY(!w.run(&error));  // one at a time
+    QVERIFY2(error.contains(QLatin1String("already running")), qPrintable(error));
+    QTRY_VERIFY_WITH_TIMEOUT(QFile::exists(dir.filePath(QStringLiteral("args.txt"))), 5000);
+    w.cancel();
+    QVERIFY(ended.wait(5000));
+    QCOMPARE(ended.last().at(0).toBool(), false);
+    QVERIFY2(ended.last().at(1).toString().contains(QLatin1String("cancelled")),
+             qPrintable(ended.last().at(1).toString()));
+    QVERIFY(!w.running());
+    QVERIFY(!w.result());
+    QCOMPARE(w.view()->pointCount(), kSmall.size());
+}
+
+#ifdef KESTREL_TOOL_PATH
+namespace {
+
+std::vector<ComparePoint> sample(const char* name, unsigned seed) {
+    std::string error;
+    const auto s = sim::loadScenario(std::string(KESTREL_CLOUD_TEST_DATA) + "/" + name, &error);
+    if (!s) qFatal("%s", error.c_str());
+    return test::sampleBoxes(*s, 0.06, seed);
+}
+
+// Runs the window's comparison with the real tool and checks the scenario pair's three changes:
+// crate A gone from (2, 2) and there at (2, -0.5) (1 × 1 m), crate B gone from (-2, -2)
+// (0.8 × 1.2 m); nothing else.
+void compareScenarioPair(CompareWindow& w, const QTemporaryDir& dir, double b_yaw_rad,
+                         const Eigen::Vector3d& b_shift) {
+    const auto a_pts = sample("storeroom_before.scn", 11);
+    const auto b_pts = test::moved(sample("storeroom_after.scn", 12), b_yaw_rad, b_shift);
+    const QString a = dir.filePath(QStringLiteral("a.ply")),
+                  b = dir.filePath(QStringLiteral("b.pcd"));
+    std::string why;
+    QVERIFY(widgets::writeCloud(a.toStdString(), widgets::CloudFormat::Ply, a_pts, &why));
+    QVERIFY(widgets::writeCloud(b.toStdString(), widgets::CloudFormat::Pcd, b_pts, &why));
+    QString error;
+    QVERIFY2(w.loadReference(a, &error), qPrintable(error));
+    QVERIFY2(w.loadNew(b, &error), qPrintable(error));
+    w.setToolPath(QStringLiteral(KESTREL_TOOL_PATH));
+    QSignalSpy ended(&w, &CompareWindow::runEnded);
+    QVERIFY2(w.run(&error), qPrintable(error));
+    QVERIFY(ended.wait(60000));
+    QVERIFY2(ended.last().at(0).toBool(), qPrintable(ended.last().at(1).toString()));
+
+    const CompareResult& r = *w.result();
+    QVERIFY(r.converged);
+    // B was turned by b_yaw and shifted: the alignment undoes it.
+    const Eigen::Matrix4d expected = Eigen::Matrix4d(
+        (Eigen::Translation3d(b_shift) * Eigen::AngleAxisd(b_yaw_rad, Eigen::Vector3d::UnitZ()))
+            .inverse()
+            .matrix());
+    QVERIFY2((r.b_to_a.topRightCorner<3, 1>() - expected.topRightCorner<3, 1>()).norm() < 0.02,
+             qPrintable(w.alignmentLabel()->text()));
+    const double yaw_err = std::remainder(r.yawDeg() + b_yaw_rad * 180 / std::numbers::pi, 360.0);
+    QVERIFY2(std::abs(yaw_err) < 0.2, qPrintable(w.alignmentLabel()->text()));
+    QVERIFY(w.alignmentLabel()->text().contains(QLatin1String("RMS")));
+
+    // Exactly the three changes, in the table as in the result.
+    QTableWidget* t = w.clusterTable();
+    QCOMPARE(t->rowCount(), 3);
+    struct Expect {
+        const char* kind;
+        double x, y, sx, sy;
+    };
+    const Expect expect[] = {{"disappeared", 2, 2, 1, 1},
+                             {"appeared", 2, -0.5, 1, 1},
+                             {"disappeared", -2, -2, 0.8, 1.2}};
+    for (const Expect& e : expect) {
+        int found = 0;
+        for (int row = 0; row < t->rowCount(); ++row) {
+            const auto num = [&](int col) { return t->item(row, col)->text().toDouble(); };
+            if (t->item(row, 1)->text() == QLatin1String(e.kind) && std::abs(num(3) - e.x) < 0.15 &&
+                std::abs(num(4) - e.y) < 0.15 && std::abs(num(6) - e.sx) < 0.1 &&
+                std::abs(num(7) - e.sy) < 0.1) {
+                ++found;
+                QCOMPARE(t->item(row, 2)->text().toLongLong(),
+                         r.clusters[static_cast<std::size_t>(row)].points);
+            }
+        }
+        QVERIFY2(found == 1, e.kind);
+    }
+
+    // The view: A and aligned B; the changed points, and only they (bar a few within the
+    // colouring's 5 mm of one), take the kinds' colours.
+    QCOMPARE(w.view()->pointCount(), a_pts.size() + b_pts.size());
+    std::size_t appeared = 0, disappeared = 0, grey = 0;
+    for (std::size_t i = 0; i < w.view()->pointCount(); ++i) {
+        const double v = w.view()->pointDose(i);
+        if (std::isnan(v))
+            ++grey;
+        else if (std::abs(v - CompareWindow::kAppearedValue) < 1e-6)  // stored as float
+            ++appeared;
+        else if (std::abs(v - CompareWindow::kDisappearedValue) < 1e-6)
+            ++disappeared;
+    }
+    QCOMPARE(appeared + disappeared + grey, w.view()->pointCount());
+    QVERIFY2(appeared >= std::size_t(r.appeared_points) &&
+                 appeared <= std::size_t(r.appeared_points * 1.01),
+             qPrintable(QString::number(appeared)));
+    QVERIFY2(disappeared >= std::size_t(r.disappeared_points) &&
+                 disappeared <= std::size_t(r.disappeared_points * 1.01),
+             qPrintable(QString::number(disappeared)));
+    QCOMPARE(w.appeared().size(), std::size_t(r.appeared_points));
+
+    // Selecting a cluster frames it.
+    t->selectRow(2);
+    const CompareCluster& c = r.clusters[2];
+    QVERIFY((w.view()->cameraPose().focal - (c.min + c.max) / 2).norm() < 1e-6);
+
+    // Export: the labelled differences and the cluster list, read back.
+    QStringList written;
+    QVERIFY(!w.exportDifferences(dir.filePath(QStringLiteral("d.txt")), &written, &error));
+    QVERIFY2(error.contains(QLatin1String(".ply or .pcd")), qPrintable(error));
+    for (const char* name : {"out/d.ply", "out/d.pcd"}) {
+        QVERIFY(QDir(dir.path()).mkpath(QStringLiteral("out")));
+        const QString path = dir.filePath(QLatin1String(name));
+        QVERIFY2(w.exportDifferences(path, &written, &error), qPrintable(error));
+        QCOMPARE(written.size(), 2);
+        QCOMPARE(written[0], path);
+        QVERIFY(written[1].endsWith(QLatin1String("/out/d_clusters.csv")));
+        const auto back = widgets::readCloud(path.toStdString(), &why);
+        QVERIFY2(back, why.c_str());
+        QCOMPARE(back->size(), std::size_t(r.appeared_points + r.disappeared_points));
+        QFile csv(written[1]);
+        QVERIFY(csv.open(QIODevice::ReadOnly));
+        const QList<QByteArray> rows = csv.readAll().trimmed().split('\n');
+        QCOMPARE(rows.size(), 4);
+        QVERIFY(rows[0].startsWith("kind,points,centre_x"));
+        QCOMPARE(rows.count(QByteArray()), 0);
+    }
+}
+
+}  // namespace
+
+void TestCompare::scenarioPairAutomatic() {
+    QTemporaryDir dir;
+    CompareWindow w;
+    w.setThreshold(0.1);
+    compareScenarioPair(w, dir, 0.05, {0.3, 0.2, 0});
+    QVERIFY(!w.lastArguments().contains("--init"));
+}
+
+// 45° and (3, −2) m apart, beyond the automatic starts; the operator's guess is 4° and 0.2 m off.
+void TestCompare::scenarioPairFromAManualGuess() {
+    QTemporaryDir dir;
+    CompareWindow w;
+    const double yaw = std::numbers::pi / 4;
+    const Eigen::Vector3d shift(3, -2, 0);
+    // B→A exactly: turn by −45°, then shift by −R(−45°)·shift.
+    const Eigen::Vector3d t = -(Eigen::AngleAxisd(-yaw, Eigen::Vector3d::UnitZ()) * shift);
+    w.setManualAlignment(true);
+    w.setManualInit({t.x() + 0.2, t.y(), 0, -45 + 4});
+    compareScenarioPair(w, dir, yaw, shift);
+    const QStringList args = w.lastArguments();
+    QVERIFY(args.contains("--init"));
+    QCOMPARE(args.at(args.indexOf("--init") + 1).split(',').size(), 4);
+    QCOMPARE(args.at(args.indexOf("--init") + 1).split(',').at(3), QStringLiteral("-41"));
+}
+#endif
+
+QTEST_MAIN(TestCompare)
+#include "tst_compare.moc"
