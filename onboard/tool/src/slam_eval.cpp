@@ -23,13 +23,16 @@ const char* const kSlamEvalUsage =
     "       kestrel-tool slam-eval --log FLIGHT.kbb [--mode M] [--set KEY=VALUE]... [--json]\n"
     "\n"
     "--sim: flies a simulated flight (the scripted loop of bench-slam: simulator + flight stack,\n"
-    "localised by a ground-truth stand-in, full 1080-beam scans) with the orientation sensor's\n"
+    "localised by a ground-truth stand-in, full 1080-beam scans; its legs clipped against the\n"
+    "world's geometry with a 0.9 m clearance, so it flies collision-free) with the orientation "
+    "sensor's\n"
     "heading drifting DEG_PER_MIN (default 3), runs the mode over the recorded sweeps and scores\n"
     "it against ground truth: ATE RMSE of x-y, final and largest heading error, degenerate fixes.\n"
     "  --seconds N flight length after take-off (default 60); --seed N simulator seed (1)\n"
     "  --json      one object: mode, scenario, heading_drift_deg_per_min, scans, accepted,\n"
     "              degenerate, ate_rmse_m, heading_err_deg, max_heading_err_deg, map_points,\n"
-    "              seconds, slam_ms_median\n"
+    "              seconds, slam_ms_median, flight_s, collided; with --sim also\n"
+    "              min_clearance_m (true closest approach) and clipped_legs\n"
     "  --trace FILE (--sim, --log) one CSV line per scan: estimate, truth, quality\n"
     "\n"
     "--log: replays a simulated flight's black-box log (kestrel-onboard --blackbox) open loop:\n"
@@ -121,8 +124,11 @@ int runSimEval(const SimFlightPlan& plan, const std::string& log_path, const std
             << (log_path.empty() ? plan.scenario : log_path)
             << "\", \"heading_drift_deg_per_min\": " << plan.heading_drift_deg_per_min
             << ", \"flight_s\": " << flight.flight_seconds
-            << ", \"collided\": " << (flight.collided ? "true" : "false")
-            << ", \"scans\": " << s.scans << ", \"accepted\": " << s.accepted
+            << ", \"collided\": " << (flight.collided ? "true" : "false");
+        if (log_path.empty())
+            out << ", \"min_clearance_m\": " << flight.min_clearance_m
+                << ", \"clipped_legs\": " << flight.clipped_legs;
+        out << ", \"scans\": " << s.scans << ", \"accepted\": " << s.accepted
             << ", \"degenerate\": " << s.degenerate << ", \"ate_rmse_m\": " << s.ate_rmse_m
             << ", \"heading_err_deg\": " << s.final_heading_err_deg
             << ", \"max_heading_err_deg\": " << s.max_heading_err_deg

@@ -1,8 +1,10 @@
 #include "slam_eval_flight.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <deque>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <stdexcept>
@@ -11,6 +13,7 @@
 #include "kestrel/sim/scenario.h"
 #include "kestrel/sim/scenario_config.h"
 #include "kestrel/sim/simulator.h"
+#include "kestrel/sim/world.h"
 
 namespace kestrel::tool {
 
@@ -27,7 +30,99 @@ const Waypoint kLoop[] = {
     {{-1.0, -1.5, 3.0}, -90}, {{2.0, -2.0, 2.0}, 0}, {{0.0, 0.0, 1.5}, 0},
 };
 
+// Distance from `p` to the nearest geometry, by bisection on the sphere query (to 1 cm, capped).
+double clearanceAt(const sim::World& world, const Eigen::Vector3d& p) {
+    double lo = 0, hi = 5.0;
+    if (!world.intersectsSphere(p, hi)) return hi;
+    while (hi - lo > 0.01) {
+        const double mid = 0.5 * (lo + hi);
+        (world.intersectsSphere(p, mid) ? hi : lo) = mid;
+    }
+    return lo;
+}
+
 }  // namespace
+
+Eigen::Vector3d clipLeg(const sim::World& world, const Eigen::Vector3d& from,
+                        const Eigen::Vector3d& to, double clearance) {
+    const Eigen::Vector3d d = to - from;
+    const int steps = static_cast<int>(std::ceil(d.norm() / 0.05));
+    Eigen::Vector3d last = from;
+    for (int i = 1; i <= steps; ++i) {
+        // The last sample is `to` itself (from + d may differ from it in the last bit).
+        const Eigen::Vector3d p = i == steps ? to : from + d * (static_cast<double>(i) / steps);
+        if (world.intersectsSphere(p, clearance)) break;
+        last = p;
+    }
+    return last;
+}
+
+namespace {
+
+bool segmentFree(const sim::World& world, const Eigen::Vector3d& from, const Eigen::Vector3d& to,
+                 double clearance) {
+    return clipLeg(world, from, to, clearance) == to;
+}
+
+// The points slideLeg walks through (from excluded), one per 5 cm step taken.
+std::vector<Eigen::Vector3d> slidePath(const sim::World& world, const Eigen::Vector3d& from,
+                                       const Eigen::Vector3d& to, double clearance) {
+    std::vector<Eigen::Vector3d> path;
+    const Eigen::Vector3d d = to - from;
+    const int steps = static_cast<int>(std::ceil(d.norm() / 0.05));
+    if (steps == 0) return path;
+    const Eigen::Vector3d step = d / steps;
+    // Per step: the whole step, else without one axis, else one axis alone (larger first).
+    std::vector<Eigen::Vector3d> tries;
+    std::array<int, 3> axes{0, 1, 2};
+    std::sort(axes.begin(), axes.end(),
+              [&](int a, int b) { return std::abs(step[a]) > std::abs(step[b]); });
+    tries.push_back(step);
+    for (int a : {axes[2], axes[1], axes[0]}) {  // drop the smallest component first
+        Eigen::Vector3d t = step;
+        t[a] = 0;
+        tries.push_back(t);
+    }
+    for (int a : axes)
+        tries.push_back(Eigen::Vector3d::Unit(a) * step[a]);
+    Eigen::Vector3d p = from;
+    for (int i = 0; i < steps; ++i) {
+        bool moved = false;
+        for (const Eigen::Vector3d& t : tries) {
+            if (t.squaredNorm() == 0 || world.intersectsSphere(p + t, clearance)) continue;
+            p += t;
+            path.push_back(p);
+            moved = true;
+            break;
+        }
+        if (!moved) break;
+    }
+    return path;
+}
+
+}  // namespace
+
+Eigen::Vector3d slideLeg(const sim::World& world, const Eigen::Vector3d& from,
+                         const Eigen::Vector3d& to, double clearance) {
+    const auto path = slidePath(world, from, to, clearance);
+    return path.empty() ? from : path.back();
+}
+
+std::vector<Eigen::Vector3d> planLeg(const sim::World& world, const Eigen::Vector3d& from,
+                                     const Eigen::Vector3d& to, double clearance) {
+    const auto path = slidePath(world, from, to, clearance);
+    std::vector<Eigen::Vector3d> waypoints;
+    if (path.empty()) return waypoints;
+    // String pulling: a corner wherever the straight line from the last corner stops being free.
+    Eigen::Vector3d anchor = from;
+    for (std::size_t i = 1; i < path.size(); ++i)
+        if (!segmentFree(world, anchor, path[i], clearance)) {
+            anchor = path[i - 1];
+            waypoints.push_back(anchor);
+        }
+    waypoints.push_back(path.back());
+    return waypoints;
+}
 
 double percentile(std::vector<double> values, double p) {
     if (values.empty()) return 0;
@@ -47,7 +142,15 @@ SimFlight recordSimFlight(const SimFlightPlan& plan) {
     config.lidar.rate_hz = plan.lidar_rate_hz;
     if (plan.gusts) config.wind.gust_sigma = {0.5, 0.5, 0.2};
     sim::Simulator sim(world, config);
-    control::FlightStack stack{control::FlightStackConfig{}};
+    if (!(plan.clearance_m >= config.vehicle.radius))
+        throw std::runtime_error("the planning clearance must be at least the vehicle's radius");
+    control::FlightStackConfig stack_config;
+    // PieEye scaled to the planned clearance (header): the path keeps the clearance already.
+    const double pie_scale = plan.clearance_m / stack_config.pie_eye.levels.front();
+    if (pie_scale < 1)
+        for (double& level : stack_config.pie_eye.levels)
+            level *= pie_scale;
+    control::FlightStack stack{stack_config};
 
     // Waypoints inside the scenario's bounds with a 1.5 m margin.
     const Eigen::Vector3d home = config.takeoff_position;
@@ -68,6 +171,9 @@ SimFlight recordSimFlight(const SimFlightPlan& plan) {
     bool took_off = false;
     double airborne_since = -1, last_command_t = 0;
     std::size_t next_waypoint = 0;
+    Eigen::Vector3d leg_start = home + Eigen::Vector3d(0, 0, 1.5);  // the take-off hover point
+    std::deque<Eigen::Vector3d> pending;  // the current leg's remaining waypoints
+    flight.min_clearance_m = std::numeric_limits<double>::infinity();
     const double max_time = plan.seconds + 60;  // take-off allowance
 
     while (sim.time() < max_time) {
@@ -105,6 +211,9 @@ SimFlight recordSimFlight(const SimFlightPlan& plan) {
             s.truth_position = truth.position;
             s.truth_yaw = truth.yaw;
             flight.scans.push_back(std::move(s));
+            if (airborne_since >= 0)  // not the floor under the feet before take-off
+                flight.min_clearance_m =
+                    std::min(flight.min_clearance_m, clearanceAt(*world, truth.position));
         }
         command = stack.update(frame, deliver);
 
@@ -120,14 +229,29 @@ SimFlight recordSimFlight(const SimFlightPlan& plan) {
             airborne_since = frame.t;
         if (airborne_since >= 0 && frame.t - airborne_since >= plan.seconds) break;
         if (stack.state() == control::FlightState::Hold && frame.t - last_command_t > 1.0) {
-            const Waypoint& w = kLoop[next_waypoint % std::size(kLoop)];
-            ++next_waypoint;
-            const Eigen::Vector3d target = (home + w.offset).cwiseMax(lo).cwiseMin(hi);
-            stack.goTo(target);  // a refusal (geofence) just moves on to the next waypoint
-            stack.yaw(w.yaw_deg * std::numbers::pi / 180.0);
+            if (pending.empty()) {  // the next leg of the loop, planned from where the last ended
+                const Waypoint& w = kLoop[next_waypoint % std::size(kLoop)];
+                ++next_waypoint;
+                const Eigen::Vector3d bounded = (home + w.offset).cwiseMax(lo).cwiseMin(hi);
+                const auto legs = planLeg(*world, leg_start, bounded, plan.clearance_m);
+                if (legs.size() != 1 || (legs.front() - bounded).norm() > 1e-6)
+                    ++flight.clipped_legs;
+                pending.assign(legs.begin(), legs.end());
+                if (pending.empty()) pending.push_back(leg_start);  // blocked: turn in place
+                stack.yaw(w.yaw_deg * std::numbers::pi / 180.0);
+            }
+            const Eigen::Vector3d target = pending.front();
+            pending.pop_front();
+            if (stack.goTo(target)) {  // a refusal just moves on to the next waypoint
+                leg_start = target;
+                flight.route.push_back(target);
+            } else {
+                ++flight.refused_commands;
+            }
             last_command_t = frame.t;
         }
     }
+    if (!std::isfinite(flight.min_clearance_m)) flight.min_clearance_m = 0;
     flight.flight_seconds = airborne_since >= 0 ? sim.time() - airborne_since : 0;
     return flight;
 }

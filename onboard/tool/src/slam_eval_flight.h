@@ -9,9 +9,21 @@
 // by ground truth + Gaussian noise (2 cm, 20 Hz, 50 ms delay), so the path flown does not depend
 // on the engine under test. The engines never see the truth; it is used for scoring only.
 //
-// The path (relative to the scenario's take-off pose, clipped to its bounds): take off to 1.5 m,
-// then repeat until `seconds` of flight: out along x and climb, sideways, yaw turns, back,
-// down — a loop that sees the walls from several heights and headings.
+// The path (relative to the scenario's take-off pose): take off to 1.5 m, then repeat until
+// `seconds` of flight: out along x and climb, sideways, yaw turns, back, down — a loop that sees
+// the walls from several heights and headings (kLoop in the .cpp). Each waypoint is clipped to the
+// scenario's bounds (1.5 m margin), then its leg is PLANNED AGAINST THE WORLD'S GEOMETRY
+// (planLeg below): from the previous waypoint towards the new one, keeping a sphere of
+// `clearance_m` (the vehicle's 0.5 m radius + a margin for tracking error under gusts) free of
+// every shape — sliding along a wall where the leg runs into one, round an obstacle in straight
+// pieces, stopping where it cannot (the loop then just turns in place and goes on). This
+// uses the simulator's ground truth to PLAN THE EVALUATION PATH only — the engines never see it.
+// So the same loop flies collision-free in every scenario: unchanged in the open arena (nothing
+// clips there, so its published figures stand), shortened to the 2.4 m take-off corridor of
+// `hall` and around the cables and machines of `workshop`. PieEye (the flight stack's reactive
+// avoidance) stays on, its levels scaled so the outermost equals the planning clearance: with the
+// seed's 1.5 m it fires on both walls of the corridor and its push along the corridor drove the
+// vehicle into the end wall; scaled, it still catches any tracking error beyond the margin.
 //
 // Units: SI, rad; world frame of the simulator (kestrel/sensors/samples.h).
 #pragma once
@@ -24,6 +36,10 @@
 
 #include "kestrel/slam/slam.h"
 
+namespace kestrel::sim {
+class World;
+}
+
 namespace kestrel::tool {
 
 struct SimFlightPlan {
@@ -33,6 +49,7 @@ struct SimFlightPlan {
     double heading_drift_deg_per_min = 3.0;  // orientation sensor's heading drift
     bool gusts = true;
     double lidar_rate_hz = 40;
+    double clearance_m = 0.9;  // planning clearance around the vehicle's centre (radius 0.5 + 0.4)
 };
 
 struct SimFlightScan {
@@ -43,9 +60,32 @@ struct SimFlightScan {
 
 struct SimFlight {
     std::vector<SimFlightScan> scans;
+    std::vector<Eigen::Vector3d>
+        route;                         // the waypoints commanded, in order (world, after clipping)
+    std::size_t clipped_legs = 0;      // legs the geometry changed (not the bounds)
+    std::size_t refused_commands = 0;  // GOTOs the flight stack refused
     bool collided = false;
     double flight_seconds = 0;
+    double min_clearance_m = 0;  // true closest approach of the vehicle's centre to any geometry
+                                 // at the scans once airborne (to 1 cm; capped at 5 m)
 };
+
+// Route planning against the world (ground truth, for the evaluation path only). A point is free
+// when a sphere of `clearance` around it touches no geometry; legs are sampled every 5 cm.
+// clipLeg: the furthest free point on the straight segment from -> to before the first blocked
+// sample (`from` when the first step is blocked).
+Eigen::Vector3d clipLeg(const sim::World& world, const Eigen::Vector3d& from,
+                        const Eigen::Vector3d& to, double clearance);
+// slideLeg: walks from -> to, and where a step is blocked keeps its free components (slides
+// along the wall, ceiling or floor) instead of stopping; stops where no component is free.
+Eigen::Vector3d slideLeg(const sim::World& world, const Eigen::Vector3d& from,
+                         const Eigen::Vector3d& to, double clearance);
+// planLeg: the waypoints flown for one leg — slideLeg's path cut into straight, free pieces (the
+// flight stack flies straight lines; round a cable or a machine the slid end is not in sight of
+// `from`): a corner wherever the straight line from the previous corner stops being free; the
+// last is slideLeg's end. Empty when the very first step is blocked.
+std::vector<Eigen::Vector3d> planLeg(const sim::World& world, const Eigen::Vector3d& from,
+                                     const Eigen::Vector3d& to, double clearance);
 
 // Flies the plan. Throws std::runtime_error with the reason (unknown scenario, simulator config).
 SimFlight recordSimFlight(const SimFlightPlan& plan);

@@ -1,0 +1,9 @@
+# kestrel-tool's simulated evaluation flight (slam-eval --sim, bench-slam): the route clipped
+# against the world's geometry, and short flights in the tight scenarios staying collision-free.
+# The flight's source is compiled in (the tool has no library of its own).
+set(tool_src ${PROJECT_SOURCE_DIR}/onboard/tool/src)
+kestrel_add_gtest(slam_eval_flight_test
+    SOURCES slam_eval_flight_test.cpp ${tool_src}/slam_eval_flight.cpp
+    LIBS kestrel::slam kestrel::sim kestrel::sim_env kestrel::control
+    TIMEOUT 60)
+target_include_directories(slam_eval_flight_test PRIVATE ${tool_src})
