@@ -10,7 +10,9 @@
 //    observe() calls the recorder writes one log, as before. Each log has its own header
 //    (log_index = its number in this run), t = s since ITS start, its own end marker, and
 //    `event` rows of kind `flight` (takeoff, landing, log_end). The writer thread closes the old
-//    log and creates the next one: the control thread never waits for a file.
+//    log and creates the next one: the control thread never waits for a file. observe() also
+//    keeps each log's LogFacts (take-offs, first take-off, time airborne, length; log_store.h),
+//    which active() hands to LogStore for LOG list (RLLC.md §5.8).
 //  - record*() never block on the disk: they take a mutex for a queue push (no I/O, no waiting
 //    on the writer) and return. The queue is bounded by bytes (RecorderConfig::queue_bytes); when
 //    it is full the oldest SENSOR records (lidar, imu, sonar, baro, dose, truth) are dropped first,
