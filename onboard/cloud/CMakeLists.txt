@@ -12,7 +12,9 @@ unset(CMAKE_DISABLE_FIND_PACKAGE_VTK)
 add_library(kestrel_cloud STATIC
     src/cloud_diff.cpp
     src/cloud_io.cpp
+    src/cluster_moves.cpp
     include/kestrel/cloud/cloud_diff.h
+    include/kestrel/cloud/cluster_moves.h
     include/kestrel/cloud/cloud_io.h
 )
 add_library(kestrel::cloud ALIAS kestrel_cloud)

@@ -299,6 +299,7 @@ std::optional<DiffResult> diffClouds(const Points& a_pts, const Points& b_pts,
     std::stable_sort(
         result.clusters.begin(), result.clusters.end(),
         [](const ChangeCluster& x, const ChangeCluster& y) { return x.points > y.points; });
+    result.moves = findMoves(result.clusters, cfg.threshold_m);
     return result;
 }
 

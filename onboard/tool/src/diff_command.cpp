@@ -32,7 +32,9 @@ const char* const kDiffUsage =
     "                  also write those points alone (.ply or .pcd, same fields as OUT)\n"
     "  --json          print one JSON object instead of the table: transform (B to A, 4x4 row\n"
     "                  major), fitness_m2, converged, appeared_points, disappeared_points,\n"
-    "                  clusters [{kind, points, centroid [x,y,z], size [x,y,z], min, max}]\n"
+    "                  clusters [{kind, points, centroid [x,y,z], size [x,y,z], min, max}],\n"
+    "                  moves [{from, to, shift [x,y,z]}] (indices into clusters: the\n"
+    "                  disappeared and the appeared cluster of an object that moved)\n"
     "  --progress      before the result, report each step on stdout: 'stage NAME'\n"
     "                  (load, align, refine, detect, cluster, write) and 'progress DONE TOTAL'\n";
 
@@ -62,6 +64,12 @@ void printJson(std::ostream& out, const cloud::DiffResult& r) {
             << ", \"size\": " << vec(c.size()) << ", \"min\": " << vec(c.min)
             << ", \"max\": " << vec(c.max) << "}";
     }
+    out << "], \"moves\": [";
+    for (std::size_t i = 0; i < r.moves.size(); ++i) {
+        const auto& m = r.moves[i];
+        out << (i ? ", " : "") << "{\"from\": " << m.from << ", \"to\": " << m.to
+            << ", \"shift\": " << vec(m.shift) << "}";
+    }
     out << "]}\n";
 }
 
@@ -85,6 +93,11 @@ void printTable(std::ostream& out, const cloud::DiffResult& r) {
         std::snprintf(buf, sizeof buf, "%3zu  %-11s %7zu  %8.2f %6.2f %6.2f   %6.2f %5.2f %5.2f\n",
                       i + 1, cloud::toString(c.kind), c.points, c.centroid.x(), c.centroid.y(),
                       c.centroid.z(), s.x(), s.y(), s.z());
+        out << buf;
+    }
+    for (const auto& m : r.moves) {
+        std::snprintf(buf, sizeof buf, "moved: #%zu -> #%zu by %s m (%.2f m)\n", m.from + 1,
+                      m.to + 1, vec(m.shift).c_str(), m.shift.norm());
         out << buf;
     }
 }

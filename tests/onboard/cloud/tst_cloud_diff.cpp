@@ -69,6 +69,13 @@ TEST(CloudDiff, ScenarioPairFindsTheMovedAndTheRemovedCrate) {
     EXPECT_NEAR(gone_b->size().x(), 0.8, 0.1);
     EXPECT_NEAR(gone_b->size().y(), 1.2, 0.1);
     EXPECT_NEAR(gone_b->max.z(), 0.8, 0.05);
+    // Crate A moved (its two clusters pair up, 2.5 m towards -y); crate B has no partner: removed.
+    ASSERT_EQ(r->moves.size(), 1u);
+    EXPECT_EQ(&r->clusters[r->moves[0].from], gone_a);
+    EXPECT_EQ(&r->clusters[r->moves[0].to], new_a);
+    EXPECT_NEAR(r->moves[0].shift.x(), 0.0, 0.05);
+    EXPECT_NEAR(r->moves[0].shift.y(), -2.5, 0.05);
+    EXPECT_NEAR(r->moves[0].shift.z(), 0.0, 0.05);
     // Every change point belongs to one of the crates (nothing at crate C, walls or floor).
     for (const auto& p : r->appeared)
         EXPECT_LT(std::hypot(p[0] - 2.0, p[1] + 0.5), 0.8) << p[0] << " " << p[1];
@@ -104,6 +111,46 @@ TEST(CloudDiff, ManualInitialAlignmentFromARoughGuess) {
     EXPECT_TRUE(find(r->clusters, cloud::ChangeKind::Disappeared, 2, 2));
     EXPECT_TRUE(find(r->clusters, cloud::ChangeKind::Appeared, 2, -0.5));
     EXPECT_TRUE(find(r->clusters, cloud::ChangeKind::Disappeared, -2, -2));
+}
+
+// Pairing by shape: alike bounds (also turned 90°) and counts pair, the most alike first;
+// another height, footprint or count does not.
+TEST(CloudDiff, MovesPairAlikeClustersOnly) {
+    auto make = [](cloud::ChangeKind kind, std::size_t points, Eigen::Vector3d centre,
+                   Eigen::Vector3d size) {
+        cloud::ChangeCluster c;
+        c.kind = kind;
+        c.points = points;
+        c.centroid = centre;
+        c.min = centre - size / 2;
+        c.max = centre + size / 2;
+        return c;
+    };
+    using K = cloud::ChangeKind;
+    const std::vector<cloud::ChangeCluster> clusters = {
+        make(K::Disappeared, 1000, {0, 0, 0.5}, {1.0, 2.0, 1.0}),  // 0: moved and turned 90°
+        make(K::Disappeared, 500, {5, 0, 0.4}, {0.8, 0.8, 0.8}),   // 1: removed
+        make(K::Appeared, 1100, {3, 3, 0.5}, {2.05, 0.98, 1.02}),  // 2: 0's new place
+        make(K::Appeared, 980, {0.5, 0, 0.5}, {1.0, 2.0, 1.6}),    // 3: too tall
+        make(K::Appeared, 100, {5, 1, 0.4}, {0.8, 0.8, 0.8}),      // 4: too few points for 1
+        make(K::Appeared, 520, {9, 9, 0.4}, {0.8, 1.4, 0.8}),      // 5: other footprint than 1
+    };
+    const auto moves = cloud::findMoves(clusters, 0.1);
+    ASSERT_EQ(moves.size(), 1u);
+    EXPECT_EQ(moves[0].from, 0u);
+    EXPECT_EQ(moves[0].to, 2u);
+    EXPECT_TRUE(moves[0].shift.isApprox(Eigen::Vector3d(3, 3, 0)));
+
+    // Two alike candidates: the more alike wins, the other is left unpaired.
+    const std::vector<cloud::ChangeCluster> two = {
+        make(K::Disappeared, 1000, {0, 0, 0.5}, {1.0, 1.0, 1.0}),
+        make(K::Appeared, 1000, {1, 0, 0.5}, {1.1, 1.1, 1.0}),
+        make(K::Appeared, 1000, {4, 0, 0.5}, {1.0, 1.0, 1.0}),
+    };
+    const auto best = cloud::findMoves(two, 0.1);
+    ASSERT_EQ(best.size(), 1u);
+    EXPECT_EQ(best[0].to, 2u);
+    EXPECT_TRUE(cloud::findMoves({}, 0.1).empty());
 }
 
 TEST(CloudDiff, ManualAlignmentMathsAndPointPairs) {

@@ -68,6 +68,9 @@ TEST_F(DiffCommand, ComparesTwoFilesAndWritesLabelledDifferences) {
     EXPECT_EQ(count(json, "\"kind\": \"appeared\""), 1u) << json;
     EXPECT_EQ(count(json, "\"kind\": \"disappeared\""), 2u) << json;
     EXPECT_NE(json.find("\"converged\": true"), std::string::npos);
+    // Crate A's two clusters are one move (2.5 m towards -y), listed by cluster index.
+    EXPECT_EQ(count(json, "\"from\": "), 1u) << json;
+    EXPECT_NE(json.find("\"moves\": [{\"from\": "), std::string::npos) << json;
     const auto d = cloud::loadCloud(path("d.ply"), &error);
     ASSERT_TRUE(d) << error;
     EXPECT_GT(d->size(), 100u);
@@ -77,6 +80,7 @@ TEST_F(DiffCommand, ComparesTwoFilesAndWritesLabelledDifferences) {
     ASSERT_EQ(tool::runDiff({path("a.ply"), path("b.pcd"), "-o", path("d.pcd")}, table, err), 0);
     EXPECT_EQ(count(table.str(), "  appeared "), 1u) << table.str();  // table rows
     EXPECT_EQ(count(table.str(), "  disappeared "), 2u) << table.str();
+    EXPECT_EQ(count(table.str(), "moved: #"), 1u) << table.str();
 
     // A quick manual initial alignment (B turned 0.05 rad ≈ 2.9°, shifted (0.3, 0.2)): roughly
     // undone by the operator, refined by ICP to the same three clusters.

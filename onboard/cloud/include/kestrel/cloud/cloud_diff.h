@@ -7,7 +7,7 @@
 // and not the other), confirmed by an exact nearest-neighbour distance, so a surface sampled
 // differently in the two flights does not count as a change. Each set is clustered (Euclidean
 // clustering); a moved object shows as one disappeared cluster where it was and one appeared
-// cluster where it is now.
+// cluster where it is now; findMoves (cluster_moves.h) pairs those up by shape.
 //
 // Automatic initial alignment: candidate starts are identity and "centroid onto centroid", each
 // turned by 0°, 90°, 180° and 270° about z (the clouds share the vertical: both are gravity
@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "kestrel/cloud/cloud_io.h"
+#include "kestrel/cloud/cluster_moves.h"
 
 namespace kestrel::cloud {
 
@@ -75,6 +76,8 @@ struct DiffResult {
     Points disappeared;  // in A's frame
     // Clusters, largest first; points in no cluster (noise) stay in appeared / disappeared.
     std::vector<ChangeCluster> clusters;
+    // Disappeared/appeared pairs of the same shape: objects that moved (cluster_moves.h).
+    std::vector<ClusterMove> moves;
 };
 
 // The steps of diffClouds, in order, for a progress report (kestrel-tool diff --progress). Align
