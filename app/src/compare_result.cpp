@@ -43,6 +43,12 @@ QString mm(double v) {
 
 }  // namespace
 
+const CompareMove* CompareResult::moveOf(int index) const {
+    for (const CompareMove& m : moves)
+        if (m.from == index || m.to == index) return &m;
+    return nullptr;
+}
+
 double CompareResult::yawDeg() const {
     return std::atan2(b_to_a(1, 0), b_to_a(0, 0)) * 180 / std::numbers::pi;
 }
@@ -105,6 +111,33 @@ std::optional<CompareResult> parseDiffJson(const QByteArray& json, QString* erro
             return std::nullopt;
         r.clusters.push_back(k);
     }
+    const QJsonValue moves = o.value(QLatin1String("moves"));
+    if (!moves.isArray()) {
+        fail(error, QStringLiteral("'moves' is not a list"));
+        return std::nullopt;
+    }
+    const auto n = static_cast<qint64>(r.clusters.size());
+    for (const QJsonValue& v : moves.toArray()) {
+        const QJsonObject m = v.toObject();
+        qint64 from = -1, to = -1;
+        CompareMove move;
+        if (!readCount(m, "from", &from, error) || !readCount(m, "to", &to, error) ||
+            !readVector(m, "shift", &move.shift, error))
+            return std::nullopt;
+        if (from >= n || to >= n ||
+            r.clusters[static_cast<std::size_t>(from)].kind != CompareCluster::Kind::Disappeared ||
+            r.clusters[static_cast<std::size_t>(to)].kind != CompareCluster::Kind::Appeared ||
+            r.moveOf(static_cast<int>(from)) || r.moveOf(static_cast<int>(to))) {
+            fail(error, QStringLiteral("move %1 -> %2 is not a disappeared then an appeared "
+                                       "cluster of its own")
+                            .arg(from)
+                            .arg(to));
+            return std::nullopt;
+        }
+        move.from = static_cast<int>(from);
+        move.to = static_cast<int>(to);
+        r.moves.push_back(move);
+    }
     return r;
 }
 
@@ -134,17 +167,25 @@ QStringList diffArguments(const CompareRequest& request, const QString& out_dir)
     return args;
 }
 
-QByteArray clustersCsv(const std::vector<CompareCluster>& clusters) {
+QByteArray clustersCsv(const CompareResult& result) {
     QString out = QStringLiteral(
-        "kind,points,centre_x,centre_y,centre_z,size_x,size_y,size_z,min_x,min_y,min_z,max_x,"
-        "max_y,max_z\n");
-    for (const CompareCluster& c : clusters) {
+        "number,kind,points,centre_x,centre_y,centre_z,size_x,size_y,size_z,min_x,min_y,min_z,"
+        "max_x,max_y,max_z,moved_with,moved_m\n");
+    for (std::size_t i = 0; i < result.clusters.size(); ++i) {
+        const CompareCluster& c = result.clusters[i];
+        out += QString::number(i + 1) + QLatin1Char(',');
         out += c.kind == CompareCluster::Kind::Appeared ? QStringLiteral("appeared")
                                                         : QStringLiteral("disappeared");
         out += QLatin1Char(',') + QString::number(c.points);
         for (const Eigen::Vector3d* v : {&c.centroid, &c.size, &c.min, &c.max})
-            for (int i = 0; i < 3; ++i)
-                out += QLatin1Char(',') + mm((*v)[i]);
+            for (int k = 0; k < 3; ++k)
+                out += QLatin1Char(',') + mm((*v)[k]);
+        if (const CompareMove* m = result.moveOf(static_cast<int>(i))) {
+            const int other = m->from == static_cast<int>(i) ? m->to : m->from;
+            out += QStringLiteral(",%1,%2").arg(other + 1).arg(mm(m->shift.norm()));
+        } else {
+            out += QStringLiteral(",,");
+        }
         out += QLatin1Char('\n');
     }
     return out.toUtf8();

@@ -35,7 +35,19 @@ using widgets::CloudView;
 
 namespace {
 
-enum Column { kColIndex, kColKind, kColPoints, kColX, kColY, kColZ, kColSx, kColSy, kColSz, kCols };
+enum Column {
+    kColIndex,
+    kColKind,
+    kColPoints,
+    kColX,
+    kColY,
+    kColZ,
+    kColSx,
+    kColSy,
+    kColSz,
+    kColMoved,
+    kCols
+};
 
 QString hexColour(double t) {
     const auto rgb = widgets::doseRampRgb(t);
@@ -237,7 +249,7 @@ void CompareWindow::retranslateUi() {
     export_button_->setText(tr("Export differences…"));
     table_->setHorizontalHeaderLabels({tr("#"), tr("Kind"), tr("Points"), tr("Centre x (m)"),
                                        tr("y (m)"), tr("z (m)"), tr("Size x (m)"), tr("y (m)"),
-                                       tr("z (m)")});
+                                       tr("z (m)"), tr("Moved")});
     if (showing_result_) {
         legend_->setText(
             tr("<span style='color:%1'>■</span> appeared (in B only) &nbsp; "
@@ -267,6 +279,12 @@ void CompareWindow::retranslateUi() {
             const bool appeared =
                 r.clusters[static_cast<std::size_t>(row)].kind == CompareCluster::Kind::Appeared;
             table_->item(row, kColKind)->setText(appeared ? tr("appeared") : tr("disappeared"));
+            QString moved;
+            if (const CompareMove* m = r.moveOf(row))
+                moved = m->from == row
+                            ? tr("to #%1, %2 m").arg(m->to + 1).arg(m->shift.norm(), 0, 'f', 2)
+                            : tr("from #%1").arg(m->from + 1);
+            table_->item(row, kColMoved)->setText(moved);
         }
     } else {
         alignment_label_->setText(tr("not run yet"));
@@ -412,11 +430,13 @@ void CompareWindow::fillTable() {
         const CompareCluster& c = result_->clusters[static_cast<std::size_t>(row)];
         auto set = [&](int col, const QString& text) {
             auto* item = new QTableWidgetItem(text);
-            if (col != kColKind) item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+            if (col != kColKind && col != kColMoved)
+                item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
             table_->setItem(row, col, item);
         };
         set(kColIndex, QString::number(row + 1));
-        set(kColKind, QString());  // retranslateUi() names the kind
+        set(kColKind, QString());   // retranslateUi() names the kind
+        set(kColMoved, QString());  // and the move
         set(kColPoints, QString::number(c.points));
         for (int i = 0; i < 3; ++i) {
             set(kColX + i, QString::number(c.centroid[i], 'f', 2));
@@ -428,8 +448,18 @@ void CompareWindow::fillTable() {
 void CompareWindow::showCluster(int row) {
     if (!result_ || row < 0 || row >= static_cast<int>(result_->clusters.size())) return;
     const CompareCluster& c = result_->clusters[static_cast<std::size_t>(row)];
-    const auto& set = c.kind == CompareCluster::Kind::Appeared ? appeared_ : disappeared_;
-    if (showing_result_) view_->setScan(pointsInCluster(set, c, result_threshold_ / 2));
+    // Its points drawn larger, in red — both ends of a move.
+    auto points_of = [&](int index) {
+        const CompareCluster& k = result_->clusters[static_cast<std::size_t>(index)];
+        return pointsInCluster(k.kind == CompareCluster::Kind::Appeared ? appeared_ : disappeared_,
+                               k, result_threshold_ / 2);
+    };
+    std::vector<ComparePoint> marked = points_of(row);
+    if (const CompareMove* m = result_->moveOf(row)) {
+        const auto other = points_of(m->from == row ? m->to : m->from);
+        marked.insert(marked.end(), other.begin(), other.end());
+    }
+    if (showing_result_) view_->setScan(marked);
     // Frame the cluster with 1 m around it.
     widgets::CloudBounds b;
     b.add(c.min - Eigen::Vector3d::Constant(1.0));
@@ -538,8 +568,10 @@ void CompareWindow::onFinished() {
     fillTable();
     showResult();
     endRun(true,
-           tr("%1 change clusters; %2 points appeared, %3 disappeared (threshold %4 m).")
+           tr("%1 change clusters, %2 of them a moved object; %3 points appeared, %4 "
+              "disappeared (threshold %5 m).")
                .arg(result_->clusters.size())
+               .arg(result_->moves.size())
                .arg(result_->appeared_points)
                .arg(result_->disappeared_points)
                .arg(result_threshold_, 0, 'f', 3),
@@ -590,7 +622,7 @@ bool CompareWindow::exportDifferences(const QString& path, QStringList* written,
     const QFileInfo info(path);
     const QString csv =
         info.dir().filePath(info.completeBaseName() + QStringLiteral("_clusters.csv"));
-    if (!writeAll(csv, clustersCsv(result_->clusters), error)) return false;
+    if (!writeAll(csv, clustersCsv(*result_), error)) return false;
     if (written) *written = {path, csv};
     return true;
 }

@@ -38,7 +38,8 @@ const QByteArray kJson =
     "\"centroid\": [2.000, 2.000, 0.600], \"size\": [1.000, 1.000, 1.000], \"min\": [1.500, "
     "1.500, 0.000], \"max\": [2.500, 2.500, 1.000]}, {\"kind\": \"appeared\", \"points\": 800, "
     "\"centroid\": [2.000, -0.500, 0.600], \"size\": [1.000, 1.000, 1.000], \"min\": [1.500, "
-    "-1.000, 0.000], \"max\": [2.500, 0.000, 1.000]}]}\n";
+    "-1.000, 0.000], \"max\": [2.500, 0.000, 1.000]}], \"moves\": [{\"from\": 0, \"to\": 1, "
+    "\"shift\": [0.000, -2.500, 0.000]}]}\n";
 
 // A shell script standing in for kestrel-tool: records its arguments in DIR/args.txt, then runs
 // `body`.
@@ -95,13 +96,23 @@ void TestCompare::readsTheToolsJson() {
     QCOMPARE(r->clusters[1].centroid.y(), -0.5);
     QCOMPARE(r->clusters[1].min.y(), -1.0);
     QCOMPARE(r->clusters[1].size.z(), 1.0);
+    QCOMPARE(r->moves.size(), 1u);
+    QCOMPARE(r->moves[0].from, 0);
+    QCOMPARE(r->moves[0].to, 1);
+    QCOMPARE(r->moves[0].shift.y(), -2.5);
+    QCOMPARE(r->moveOf(1), &r->moves[0]);
 
-    const QList<QByteArray> rows = clustersCsv(r->clusters).trimmed().split('\n');
+    CompareResult unpaired = *r;
+    unpaired.moves.clear();
+    QCOMPARE(unpaired.moveOf(1), nullptr);
+
+    const QList<QByteArray> rows = clustersCsv(*r).trimmed().split('\n');
     QCOMPARE(rows.size(), 3);
-    QCOMPARE(rows[0], QByteArray("kind,points,centre_x,centre_y,centre_z,size_x,size_y,size_z,"
-                                 "min_x,min_y,min_z,max_x,max_y,max_z"));
-    QCOMPARE(rows[2], QByteArray("appeared,800,2.000,-0.500,0.600,1.000,1.000,1.000,1.500,-1.000,"
-                                 "0.000,2.500,0.000,1.000"));
+    QCOMPARE(rows[0], QByteArray("number,kind,points,centre_x,centre_y,centre_z,size_x,size_y,"
+                                 "size_z,min_x,min_y,min_z,max_x,max_y,max_z,moved_with,moved_m"));
+    QCOMPARE(rows[2], QByteArray("2,appeared,800,2.000,-0.500,0.600,1.000,1.000,1.000,1.500,"
+                                 "-1.000,0.000,2.500,0.000,1.000,1,2.500"));
+    QVERIFY(clustersCsv(unpaired).trimmed().split('\n')[1].endsWith("1.000,,"));
 }
 
 void TestCompare::refusesMalformedJson() {
@@ -124,6 +135,14 @@ void TestCompare::refusesMalformedJson() {
     centroid.replace("[2.000, -0.500, 0.600]", "[2.000, -0.500]");
     QVERIFY(!parseDiffJson(centroid, &error));
     QVERIFY2(error.contains(QLatin1String("'centroid'")), qPrintable(error));
+    QByteArray move = kJson;
+    move.replace("\"from\": 0, \"to\": 1", "\"from\": 1, \"to\": 0");
+    QVERIFY(!parseDiffJson(move, &error));
+    QVERIFY2(error.contains(QLatin1String("move 1 -> 0")), qPrintable(error));
+    move = kJson;
+    move.replace("\"to\": 1", "\"to\": 2");
+    QVERIFY(!parseDiffJson(move, &error));
+    QVERIFY2(error.contains(QLatin1String("move 0 -> 2")), qPrintable(error));
 }
 
 void TestCompare::argumentsAndGeometry() {
@@ -321,6 +340,15 @@ void compareScenarioPair(CompareWindow& w, const QTemporaryDir& dir, double b_ya
         }
         QVERIFY2(found == 1, e.kind);
     }
+    // Crate A moved: its two rows name each other; crate B's row names none.
+    QCOMPARE(r.moves.size(), 1u);
+    const int from = r.moves[0].from, to = r.moves[0].to;
+    QVERIFY(std::abs(r.moves[0].shift.y() + 2.5) < 0.05 && std::abs(r.moves[0].shift.x()) < 0.05);
+    const double moved_m = r.moves[0].shift.norm();
+    QCOMPARE(t->item(from, 9)->text(),
+             QStringLiteral("to #%1, %2 m").arg(to + 1).arg(moved_m, 0, 'f', 2));
+    QCOMPARE(t->item(to, 9)->text(), QStringLiteral("from #%1").arg(from + 1));
+    QCOMPARE(t->item(3 - from - to, 9)->text(), QString());
 
     // The view: A and aligned B; the changed points, and only they (bar a few within the
     // colouring's 5 mm of one), take the kinds' colours.
@@ -367,7 +395,9 @@ void compareScenarioPair(CompareWindow& w, const QTemporaryDir& dir, double b_ya
         QVERIFY(csv.open(QIODevice::ReadOnly));
         const QList<QByteArray> rows = csv.readAll().trimmed().split('\n');
         QCOMPARE(rows.size(), 4);
-        QVERIFY(rows[0].startsWith("kind,points,centre_x"));
+        QVERIFY(rows[0].startsWith("number,kind,points,centre_x"));
+        QVERIFY(rows[1 + from].endsWith(QByteArray::number(to + 1) + "," +
+                                        QByteArray::number(moved_m, 'f', 3)));
         QCOMPARE(rows.count(QByteArray()), 0);
     }
 }

@@ -29,12 +29,23 @@ struct CompareCluster {
     Eigen::Vector3d min = Eigen::Vector3d::Zero(), max = Eigen::Vector3d::Zero();
 };
 
+// An object that moved: the disappeared cluster where it was and the appeared one where it is
+// (indices into CompareResult::clusters; the tool pairs them by shape, cluster_moves.h).
+struct CompareMove {
+    int from = 0, to = 0;
+    Eigen::Vector3d shift = Eigen::Vector3d::Zero();  // centroid to centroid, m
+};
+
 struct CompareResult {
     Eigen::Matrix4d b_to_a = Eigen::Matrix4d::Identity();  // applied to B
     double fitness_m2 = 0;  // ICP's mean squared correspondence distance (0 without alignment)
     bool converged = true;
     qint64 appeared_points = 0, disappeared_points = 0;
     std::vector<CompareCluster> clusters;  // largest first, as the tool lists them
+    std::vector<CompareMove> moves;
+
+    // The move cluster `index` belongs to (as its start or its end), if any.
+    const CompareMove* moveOf(int index) const;
 
     Eigen::Vector3d translation() const { return b_to_a.topRightCorner<3, 1>(); }
     double yawDeg() const;  // the turn about z of b_to_a
@@ -42,7 +53,7 @@ struct CompareResult {
 
 // Reads the tool's --json object. nullopt with *error naming what is missing or malformed (not
 // JSON, a field absent or of the wrong type, a transform that is not 16 finite numbers, an
-// unknown cluster kind).
+// unknown cluster kind, a move whose indices are not a disappeared then an appeared cluster).
 std::optional<CompareResult> parseDiffJson(const QByteArray& json, QString* error);
 
 // What the window asks of the comparison.
@@ -65,9 +76,11 @@ inline constexpr char kDisappearedPcd[] = "disappeared.pcd";
 QStringList diffArguments(const CompareRequest& request, const QString& out_dir);
 
 // The clusters, one CSV row each after a header:
-// `kind,points,centre_x,centre_y,centre_z,size_x,size_y,size_z,min_x,min_y,min_z,max_x,max_y,max_z`
-// (metres, A's frame, millimetre resolution).
-QByteArray clustersCsv(const std::vector<CompareCluster>& clusters);
+// `number,kind,points,centre_x,centre_y,centre_z,size_x,size_y,size_z,min_x,min_y,min_z,max_x,
+// max_y,max_z,moved_with,moved_m` (metres, A's frame, millimetre resolution; number counts from
+// 1 as the window's table; moved_with: the number of the other cluster of a move, and moved_m
+// the distance between their centres, both empty for a cluster that is not part of one).
+QByteArray clustersCsv(const CompareResult& result);
 
 // The B→A transform applied to each point.
 std::vector<ComparePoint> transformed(const std::vector<ComparePoint>& points,
