@@ -88,15 +88,22 @@ struct Layer {
 // subsample and the level of detail costs neither a second buffer nor a re-upload. The index
 // buffer's count is narrowed just for the draw call and restored, so VTK's own bookkeeping
 // (rebuilds, bounds, selection) still sees every point.
+// VTK's type macros end without a semicolon, which clang-format misreads.
+// clang-format off
 class PrefixMapper : public vtkOpenGLPolyDataMapper {
   public:
     static PrefixMapper* New();
-    vtkTypeMacro(PrefixMapper, vtkOpenGLPolyDataMapper) std::size_t limit =
-        std::numeric_limits<std::size_t>::max();
+    vtkTypeMacro(PrefixMapper, vtkOpenGLPolyDataMapper)
+    std::size_t limit = std::numeric_limits<std::size_t>::max();
+    std::size_t uploads = 0;  // how often VTK (re)built this mapper's buffers
 
   protected:
     PrefixMapper() = default;
     ~PrefixMapper() override = default;
+    void BuildBufferObjects(vtkRenderer* ren, vtkActor* act) override {
+        ++uploads;
+        Superclass::BuildBufferObjects(ren, act);
+    }
     void RenderPieceDraw(vtkRenderer* ren, vtkActor* act) override {
         vtkOpenGLIndexBufferObject* ibo = this->Primitives[PrimitivePoints].IBO;
         const std::size_t full = ibo->IndexCount;
@@ -105,11 +112,14 @@ class PrefixMapper : public vtkOpenGLPolyDataMapper {
         ibo->IndexCount = full;
     }
 };
-vtkStandardNewMacro(PrefixMapper)
+// clang-format on
+PrefixMapper* PrefixMapper::New() {
+    VTK_STANDARD_NEW_BODY(PrefixMapper);
+}
 
-    // Up to kLodChunkPoints of the cloud: its own arrays, buffers and actor. Only the last chunk
-    // grows, so an append re-uploads at most one chunk.
-    struct Chunk {
+// Up to kLodChunkPoints of the cloud: its own arrays, buffers and actor. Only the last chunk
+// grows, so an append re-uploads at most one chunk.
+struct Chunk {
     vtkNew<vtkPoints> points;
     vtkNew<vtkFloatArray> heights;  // colour scalars: z, m
     vtkNew<vtkFloatArray> doses;    // µSv/h, NaN = no sample within reach
@@ -573,10 +583,14 @@ void CloudView::applyColourMode() {
     Vtk& v = *vtk_;
     const bool dose = colour_mode_ == ColourMode::Dose;
     const bool scalars = colour_mode_ != ColourMode::Flat;
-    // Setting an unchanged value does not touch VTK's modification times, so chunks whose mode
-    // is already right keep their uploaded colours.
+    // Called on every append (for the new chunk): a chunk already in the mode must keep its
+    // uploaded buffers. The mappers' setters leave VTK's modification times alone for an
+    // unchanged value, but SetActiveScalars() marks the point data modified even then (checked
+    // on VTK 9.1), which may make VTK rebuild every chunk: switch only when the mode did.
     for (const auto& c : v.chunks) {
-        c->data->GetPointData()->SetActiveScalars(dose ? "dose" : "height");
+        vtkDataArray* wanted = dose ? static_cast<vtkDataArray*>(c->doses.Get()) : c->heights.Get();
+        if (c->data->GetPointData()->GetScalars() != wanted)
+            c->data->GetPointData()->SetActiveScalars(dose ? "dose" : "height");
         PrefixMapper& m = *c->mapper;
         m.SetScalarVisibility(scalars);
         m.SetLookupTable(dose ? v.dose_lut.Get() : v.lut.Get());
