@@ -18,7 +18,9 @@ gives, over its last 4000 iterations (10 s at 400 Hz, --speed 1), each iteration
 pilot asks for it every 10 s of each phase (non-overlapping windows); the phase line prints the
 median and the worst of the windows' p99 and the phase's max. The vehicle hovers at 1 m during
 all phases (the pilot takes off once the checklist passes; --no-fly keeps it landed) so the loop
-runs the whole flight stack. Compare phases of the same run, never across machines.
+runs the whole flight stack. Compare phases of the same run, never across machines. Each phase
+also prints STATUS slam's totals since start (daemons with SLAM on its own thread): fixes,
+scans dropped because SLAM was busy, and fixes that reached the estimator late.
 
 Logins are limited to 4 at a time: the server allows at most 4 unauthenticated connections
 per address (RLLC.md section 3), so a client must not open more than that at once.
@@ -149,10 +151,14 @@ class Client:
 
     async def loop_timing(self):
         """STATUS loop as a dict of floats (None when the daemon has no such component)."""
-        lines = await self.command("STATUS loop")
+        return await self.status("loop")
+
+    async def status(self, component):
+        """STATUS <component> as a dict (numbers as floats); None when there is no such one."""
+        lines = await self.command("STATUS " + component)
         for text in lines or []:
             parts = text.split()
-            if parts[:2] == ["STAT", "loop"]:
+            if parts[:2] == ["STAT", component]:
                 out = {}
                 for f in parts[2:]:
                     k, _, v = f.partition("=")
@@ -282,6 +288,7 @@ async def measure(clients, seconds, pid, label, out):
         if w:
             loop.append(w)
     pilot = clients[0]
+    slam = await pilot.status("slam")  # SLAM thread: scans never matched, fixes late (totals)
     fig = {"seconds": seconds, "tel": rates(clients, seconds),
            "pilot_arrival_jitter": jitter(pilot.arrivals), "pilot_tel_t_jitter": jitter(pilot.tel_t)}
     if rss:
@@ -289,6 +296,8 @@ async def measure(clients, seconds, pid, label, out):
     lf = loop_summary(loop)
     if lf:
         fig["control_loop"] = lf
+    if slam and "dropped" in slam:
+        fig["slam"] = {k: int(slam[k]) for k in ("scans", "dropped", "late") if k in slam}
     out[label] = fig
     t = fig["tel"]
     print(f"{label}: {t['clients']} clients, TEL min {t['min_hz']} / median {t['median_hz']} Hz, "
@@ -309,6 +318,10 @@ async def measure(clients, seconds, pid, label, out):
               + "; ".join(parts), flush=True)
     else:
         print(f"{label}: control loop: no STATUS loop from this daemon", flush=True)
+    if "slam" in fig:
+        g = fig["slam"]
+        print(f"{label}: SLAM thread since start: {g.get('scans')} fixes, {g.get('dropped')} "
+              f"scans dropped (busy), {g.get('late')} fixes late", flush=True)
 
 
 async def main_async(args, host, port, key, pid):

@@ -6,6 +6,7 @@ add_library(kestrel_daemon STATIC
     sim_backend.cpp
     vehicle_stack.cpp
     slam_worker.cpp
+    thread_priority.cpp
     safety_monitor.cpp
     preflight_checklist.cpp
     map_column.cpp

@@ -3,9 +3,10 @@
 //
 // The simulator injects simulation time, so the stack's own clock says nothing about how the
 // loop runs on the machine. This measures the loop as the machine runs it: for each iteration
-// (one simulation step: sensor frame → VehicleStack::process → black box → evaluation, SLAM
-// included on LiDAR frames since it runs in lockstep) the caller passes its wall start and end
-// and the simulation time it stepped from. Figures over the last `window` iterations:
+// (one simulation step: sensor frame → VehicleStack::process → black box → evaluation; a scan
+// match is not part of it in real-time pacing, SLAM runs on its own thread — but at --speed max
+// and in headless missions an iteration may wait for a due fix) the caller passes its wall start
+// and end and the simulation time it stepped from. Figures over the last `window` iterations:
 //   exec        end − start: the iteration's duration (µs).
 //   period      start-to-start interval of consecutive iterations (µs).
 //   jitter      |period − nominal|, nominal = step_dt / speed (µs). Only with a finite speed:

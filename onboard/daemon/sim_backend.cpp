@@ -12,6 +12,7 @@
 #include "kestrel/protocol/stream_codec.h"
 #include "kestrel/sim/scenario_config.h"
 #include "sim_pacer.h"
+#include "thread_priority.h"
 
 namespace kestrel::daemon {
 namespace {
@@ -437,6 +438,22 @@ void SimBackend::stepMission(double t) {
 void SimBackend::loop() {
     using Clock = std::chrono::steady_clock;
     SimPacer pacer(options_.sim_speed, sim_.stepDt());
+    // Paced at real time or slower, the loop sleeps between steps: real-time scheduling wakes it
+    // ahead of the server's threads and other processes (its period jitter). Not at higher
+    // speeds or --speed max, where it may never sleep and would starve the server's threads.
+    if (options_.sim_speed && *options_.sim_speed <= 1.0) {
+        const auto why = useRealtimeScheduling(kControlPriority);
+        if (messenger_) {
+            if (why) {
+                messenger_->post(
+                    rllc::Level::Info, "Control",
+                    "control loop keeps normal scheduling (SCHED_FIFO refused: " + *why + ")");
+            } else {
+                messenger_->info("Control", "control loop runs with SCHED_FIFO priority " +
+                                                std::to_string(kControlPriority));
+            }
+        }
+    }
     const auto wall0 = Clock::now();
     auto wall = [&] { return std::chrono::duration<double>(Clock::now() - wall0).count(); };
 

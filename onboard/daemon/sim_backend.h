@@ -15,7 +15,11 @@
 //   - Simulator and flight-stack events become MSG lines (sources `Sim`, `Control`).
 //   - `FAULT <sensor> <kind> [at]` and `--fault` inject simulator faults.
 //   - `STATUS loop`: the control loop's wall-clock timing (iteration time, period jitter,
-//     pacing error) over its last 4000 iterations (loop_timing.h).
+//     pacing error) over its last 4000 iterations (loop_timing.h). At --speed <= 1 the loop's
+//     thread asks for SCHED_FIFO priority 20 (thread_priority.h; a MSG says whether it got it).
+//   - SLAM runs on its own thread (VehicleStack, slam_worker.h): RealTime timing when paced with
+//     the server, Deterministic at --speed max and in headless missions (the same seed gives the
+//     same flight at any machine speed). `STATUS slam` adds `dropped` and `late`.
 //   - Safety (VehicleStack): TAKEOFF waits for the pre-flight checklist; link loss (no pilot in
 //     the seat while airborne, no mission) holds, then lands after --link-loss-land; low battery
 //     (--low-battery) returns to the take-off point; Table 5.2 sensor timeouts. MSG source
@@ -132,7 +136,8 @@ class SimBackend final : public VehicleBackend, private server::VehicleStateSour
     std::array<std::uint64_t, 4> reinit_counts_{};  // guarded by mutex_: per daemon::Sensor
     LoopTiming loop_timing_;  // the sim thread records, STATUS loop reads (its own mutex)
 
-    static constexpr double kScanPeriodS = 0.1;         // wall s between SCAN lines (10 Hz)
+    static constexpr int kControlPriority = 20;  // SCHED_FIFO, at --speed <= 1 (if permitted)
+    static constexpr double kScanPeriodS = 0.1;  // wall s between SCAN lines (10 Hz)
     static constexpr std::size_t kMaxMapLines = 40000;  // ≈ 2·10⁷ points, ≈ 120 MB worst case
     static constexpr std::size_t kMapSyncPage = 64;     // MAP lines per MAPSYNC reply (≈ 190 KB)
 
