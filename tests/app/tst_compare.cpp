@@ -5,8 +5,10 @@
 // scenario pair of tests/onboard/cloud (crate A moved 2.5 m, crate B removed, crate C unchanged),
 // automatic and from a rough manual guess 45° away: exactly those changes in the table, the view
 // colouring exactly the changed points, a selected cluster framed, the export read back.
+#include <QAction>
 #include <QFile>
 #include <QLabel>
+#include <QMenu>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTableWidget>
@@ -17,8 +19,10 @@
 
 #include "kestrel/station/compare_result.h"
 #include "kestrel/station/compare_window.h"
+#include "kestrel/station/inspector_window.h"
 #include "kestrel/widgets/cloud_file.h"
 #include "kestrel/widgets/cloud_view.h"
+#include "recording_link.h"
 
 #ifdef KESTREL_TOOL_PATH
 #include <Eigen/Geometry>
@@ -70,6 +74,7 @@ class TestCompare : public QObject {
     void readsTheToolsJson();
     void refusesMalformedJson();
     void argumentsAndGeometry();
+    void openedFromTheInspectorMenu();
     void windowRefusesMissingInputs();
     void failedGarbledAndCancelledRunsKeepTheState();
 #ifdef KESTREL_TOOL_PATH
@@ -173,6 +178,30 @@ void TestCompare::argumentsAndGeometry() {
     c.max = {1, 1, 1};
     const auto in = pointsInCluster({{0.5f, 0.5f, 0.5f}, {1.05f, 0, 0}, {2, 2, 2}}, c, 0.1);
     QCOMPARE(in.size(), 2u);
+}
+
+// Inspector ▸ Compare inspections… makes one window (a top-level one, owned by the inspector) and
+// shows it again on the next use, with what it held.
+void TestCompare::openedFromTheInspectorMenu() {
+    RecordingLink link;
+    InspectorWindow inspector(link);
+    QVERIFY(inspector.menu()->actions().contains(inspector.compareAction()));
+    QVERIFY(!inspector.compareWindow());
+    inspector.compareAction()->trigger();
+    CompareWindow* w = inspector.compareWindow();
+    QVERIFY(w);
+    QVERIFY(w->isVisible());
+    QVERIFY(w->isWindow());
+    QTemporaryDir dir;
+    const QString a = dir.filePath(QStringLiteral("a.xyz"));
+    QVERIFY(writeXyz(a, kSmall));
+    QString error;
+    QVERIFY2(w->loadReference(a, &error), qPrintable(error));
+    w->close();
+    inspector.compareAction()->trigger();
+    QCOMPARE(inspector.compareWindow(), w);
+    QVERIFY(w->isVisible());
+    QCOMPARE(w->request().a, a);
 }
 
 void TestCompare::windowRefusesMissingInputs() {

@@ -5,21 +5,29 @@
 // applied to B in the view as the numbers change, B in red over A, before anything runs) and a
 // threshold, and runs the comparison: `kestrel-tool diff … --json --progress` as a child process
 // (ToolJob, tool_job.h; the station never links PCL), with a progress bar and Cancel.
+//
 // The result: A and B aligned onto it in one CloudView, the changed points coloured by kind
 // (appeared / disappeared; unchanged points grey; a legend under the view), the alignment found
 // (B→A translation, yaw, ICP fitness and its square root as RMS), and a table of the change
 // clusters (kind, points, centre, size, and for an object that moved — a disappeared and an
 // appeared cluster the tool paired by shape — the other cluster and the distance); selecting a
 // row frames that cluster in the view and draws its points (and its partner's) larger, in red.
-// Export differences… writes the labelled difference points (PLY or PCD: x y z label, 1 appeared, 2
-// disappeared — the tool's own file) and the cluster list as CSV next to it (compare_result.h). A
-// failed, cancelled or refused run changes nothing that was shown: the previous result (its view,
-// table and files) stays until a run succeeds; the message says what went wrong. Colouring:
-// CloudView has one cloud layer, coloured by height, flat or by a nearest-sample field
-// (cloud_dose.h) — no per-point colours. The kinds are therefore given as such a field: one sample
-// on each changed point (0.3 disappeared, 0.95 appeared on the view's ramp), reaching only a few
-// millimetres, so exactly the changed points take a colour and every other point stays at the
-// field's "no value" grey. Units: metres, degrees; A's frame. GUI thread only.
+// Export differences… writes the labelled difference points (PLY or PCD: x y z label, 1
+// appeared, 2 disappeared — the tool's own file) and the cluster list as CSV next to it
+// (compare_result.h).
+//
+// A failed, cancelled or refused run changes nothing that was shown: the previous result (its
+// view, table and files) stays until a run succeeds; the message says what went wrong. Loading
+// another cloud or changing the alignment fields brings the preview back into the view; the last
+// result's table and export stay until the next run succeeds.
+//
+// Colouring: CloudView has one cloud layer, coloured by height, flat or by a nearest-sample field
+// (cloud_dose.h) — no per-point colours. The kinds are therefore given as such a field: one
+// sample on each changed point (0.3 disappeared, 0.95 appeared on the view's ramp), reaching only
+// a few millimetres, so exactly the changed points take a colour and every other point stays at
+// the field's "no value" grey.
+//
+// Units: metres, degrees; A's frame. GUI thread only.
 #pragma once
 
 #include <QString>
