@@ -10,6 +10,7 @@
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
+#include <QKeyEvent>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMessageBox>
@@ -62,6 +63,21 @@ std::optional<std::vector<ComparePoint>> readPoints(const QString& path, QString
         return std::nullopt;
     }
     return pts;
+}
+
+// The screen's right and up directions laid on the ground (unit, world xy): how a nudge from the
+// view moves B. Up is the view direction on the ground, or — looking straight down, where that
+// vanishes — the screen's up.
+std::pair<Eigen::Vector3d, Eigen::Vector3d> groundAxes(const widgets::CameraPose& pose) {
+    auto flat = [](Eigen::Vector3d v) {
+        v.z() = 0;
+        return v.norm() > 1e-6 ? Eigen::Vector3d(v.normalized()) : Eigen::Vector3d::Zero();
+    };
+    Eigen::Vector3d up = flat(pose.forward());
+    if (up.isZero()) up = flat(pose.upOrtho());
+    if (up.isZero()) up = Eigen::Vector3d::UnitX();
+    const Eigen::Vector3d right(up.y(), -up.x(), 0);  // up turned 90° clockwise seen from above
+    return {right, up};
 }
 
 bool writeAll(const QString& path, const QByteArray& data, QString* error) {
@@ -126,6 +142,8 @@ CompareWindow::CompareWindow(QWidget* parent) : QWidget(parent) {
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     for (QLabel*& l : form_labels_)
         l = new QLabel(this);
+    nudge_hint_ = new QLabel(this);
+    nudge_hint_->setWordWrap(true);
 
     auto* form = new QFormLayout;
     auto file_row = [](QLineEdit* e, QPushButton* b) {
@@ -146,6 +164,7 @@ CompareWindow::CompareWindow(QWidget* parent) : QWidget(parent) {
         shift->addWidget(init_[i]);
     form->addRow(form_labels_[3], shift);
     form->addRow(form_labels_[4], init_[3]);
+    form->addRow(nudge_hint_);
     form->addRow(form_labels_[5], threshold_);
     auto* buttons = new QHBoxLayout;
     buttons->addWidget(run_button_);
@@ -184,6 +203,7 @@ CompareWindow::CompareWindow(QWidget* parent) : QWidget(parent) {
     preview_timer_->setInterval(100);  // while the operator types or holds an arrow key
 
     connect(preview_timer_, &QTimer::timeout, this, &CompareWindow::updatePreview);
+    view_->installEventFilter(this);
     connect(a_browse_, &QPushButton::clicked, this, [this] { browse(true); });
     connect(b_browse_, &QPushButton::clicked, this, [this] { browse(false); });
     connect(manual_, &QRadioButton::toggled, this, [this](bool on) {
@@ -225,6 +245,55 @@ CompareWindow::CompareWindow(QWidget* parent) : QWidget(parent) {
 
 CompareWindow::~CompareWindow() = default;
 
+bool CompareWindow::eventFilter(QObject* watched, QEvent* event) {
+    if (watched == view_ && event->type() == QEvent::KeyPress && manualAlignment() && !running()) {
+        if (nudge(static_cast<QKeyEvent*>(event)->key(),
+                  static_cast<QKeyEvent*>(event)->modifiers()))
+            return true;
+    }
+    return QWidget::eventFilter(watched, event);
+}
+
+bool CompareWindow::nudge(int key, Qt::KeyboardModifiers modifiers) {
+    const double scale = (modifiers & Qt::ShiftModifier) ? 10 : 1;
+    const double step = init_[0]->singleStep() * scale;
+    const auto [right, up] = groundAxes(view_->cameraPose());
+    Eigen::Vector3d shift = Eigen::Vector3d::Zero();
+    double turn = 0;
+    switch (key) {
+        case Qt::Key_Left:
+            shift = -step * right;
+            break;
+        case Qt::Key_Right:
+            shift = step * right;
+            break;
+        case Qt::Key_Up:
+            shift = step * up;
+            break;
+        case Qt::Key_Down:
+            shift = -step * up;
+            break;
+        case Qt::Key_PageUp:
+            shift = Eigen::Vector3d(0, 0, step);
+            break;
+        case Qt::Key_PageDown:
+            shift = Eigen::Vector3d(0, 0, -step);
+            break;
+        case Qt::Key_BracketLeft:
+            turn = init_[3]->singleStep() * scale;  // anticlockwise seen from above
+            break;
+        case Qt::Key_BracketRight:
+            turn = -init_[3]->singleStep() * scale;
+            break;
+        default:
+            return false;
+    }
+    for (int i = 0; i < 3; ++i)
+        if (shift[i] != 0) init_[i]->setValue(init_[i]->value() + shift[i]);
+    if (turn != 0) init_[3]->setValue(init_[3]->value() + turn);
+    return true;
+}
+
 void CompareWindow::changeEvent(QEvent* event) {
     if (event->type() == QEvent::LanguageChange) retranslateUi();
     QWidget::changeEvent(event);
@@ -240,6 +309,9 @@ void CompareWindow::retranslateUi() {
     form_labels_[5]->setText(tr("Change threshold:"));
     form_labels_[6]->setText(tr("Alignment (B onto A):"));
     form_labels_[7]->setText(tr("Changes:"));
+    nudge_hint_->setText(
+        tr("Manual: in the view, the arrow keys shift B along the screen, Page "
+           "Up / Down raise or lower it, [ and ] turn it (Shift: ×10)."));
     a_browse_->setText(tr("Browse…"));
     b_browse_->setText(tr("Browse…"));
     automatic_->setText(tr("Automatic"));

@@ -75,6 +75,7 @@ class TestCompare : public QObject {
     void refusesMalformedJson();
     void argumentsAndGeometry();
     void openedFromTheInspectorMenu();
+    void nudgesTheManualGuessFromTheView();
     void windowRefusesMissingInputs();
     void failedGarbledAndCancelledRunsKeepTheState();
 #ifdef KESTREL_TOOL_PATH
@@ -202,6 +203,38 @@ void TestCompare::openedFromTheInspectorMenu() {
     QCOMPARE(inspector.compareWindow(), w);
     QVERIFY(w->isVisible());
     QCOMPARE(w->request().a, a);
+}
+
+// With manual alignment on, keys on the view move the guess: along the screen laid on the ground
+// (plan view: screen up = +x, screen right = -y), in height, and in yaw; Shift ×10. Automatic:
+// the keys are the view's own.
+void TestCompare::nudgesTheManualGuessFromTheView() {
+    QTemporaryDir dir;
+    const QString a = dir.filePath(QStringLiteral("a.xyz"));
+    QVERIFY(writeXyz(a, kSmall));
+    CompareWindow w;
+    QString error;
+    QVERIFY(w.loadReference(a, &error) && w.loadNew(a, &error));
+    w.view()->setCameraPreset(widgets::CameraPreset::Plan);
+    QTest::keyClick(w.view(), Qt::Key_Up);
+    QCOMPARE(w.manualInit().x, 0.0);  // automatic: not a nudge
+    w.setManualAlignment(true);
+    QTest::keyClick(w.view(), Qt::Key_Up);
+    QTest::keyClick(w.view(), Qt::Key_Right, Qt::ShiftModifier);
+    QTest::keyClick(w.view(), Qt::Key_PageUp);
+    QTest::keyClick(w.view(), Qt::Key_BracketLeft);
+    QTest::keyClick(w.view(), Qt::Key_BracketLeft);
+    QTest::keyClick(w.view(), Qt::Key_BracketRight, Qt::ShiftModifier);
+    const CompareRequest::Init i = w.manualInit();
+    QVERIFY2(std::abs(i.x - 0.05) < 1e-9, qPrintable(QString::number(i.x)));
+    QVERIFY2(std::abs(i.y + 0.5) < 1e-9, qPrintable(QString::number(i.y)));
+    QVERIFY2(std::abs(i.z - 0.05) < 1e-9, qPrintable(QString::number(i.z)));
+    QVERIFY2(std::abs(i.yaw_deg + 8) < 1e-9, qPrintable(QString::number(i.yaw_deg)));
+    // Side view (looking along +y): screen up is vertical, so Up moves B away along +y.
+    w.view()->setCameraPreset(widgets::CameraPreset::Side);
+    QTest::keyClick(w.view(), Qt::Key_Up);
+    QVERIFY2(std::abs(w.manualInit().y + 0.45) < 1e-9,
+             qPrintable(QString::number(w.manualInit().y)));
 }
 
 void TestCompare::windowRefusesMissingInputs() {

@@ -2,7 +2,9 @@
 // cloud A (an earlier inspection) and the new cloud B of the same place (PLY, PCD or XYZ — what
 // `kestrel-tool diff` reads; a .csv is handed to the tool as a temporary PLY), chooses automatic
 // initial alignment or a quick manual one (turn B by yaw about z, then shift it by x, y, z — shown
-// applied to B in the view as the numbers change, B in red over A, before anything runs) and a
+// applied to B in the view as the numbers change, B in red over A, before anything runs; with
+// the view focused, the arrow keys nudge B along the screen's right / up laid on the ground,
+// Page Up / Down in height, [ and ] turn it, one box step each, ×10 with Shift) and a
 // threshold, and runs the comparison: `kestrel-tool diff … --json --progress` as a child process
 // (ToolJob, tool_job.h; the station never links PCL), with a progress bar and Cancel.
 //
@@ -122,9 +124,12 @@ class CompareWindow : public QWidget {
 
   protected:
     void changeEvent(QEvent* event) override;
+    bool eventFilter(QObject* watched, QEvent* event) override;  // the view's nudge keys
 
   private:
     void retranslateUi();
+    // Applies a nudge key to the manual guess; false for a key that is not one.
+    bool nudge(int key, Qt::KeyboardModifiers modifiers);
     void browse(bool reference);
     void runClicked();
     void exportDialog();
@@ -162,6 +167,7 @@ class CompareWindow : public QWidget {
     QTimer* preview_timer_ = nullptr;
     // Labels of the form, kept to retranslate.
     QLabel* form_labels_[8] = {};
+    QLabel* nudge_hint_ = nullptr;
 
     ToolJob* job_ = nullptr;
     QString tool_path_;
