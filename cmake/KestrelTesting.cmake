@@ -16,6 +16,17 @@ if(NOT KESTREL_TEST_TIMEOUT_SCALE MATCHES "^[1-9][0-9]*$")
                         "got '${KESTREL_TEST_TIMEOUT_SCALE}'")
 endif()
 
+# Sanitizer runtime options for every test added below (and the processes it starts, which
+# inherit them): halt on the first report, and suppressions for findings in third-party libraries
+# only (tests/sanitizers/*.supp, each entry says why). A ThreadSanitizer build is recognised by
+# -fsanitize=thread in CMAKE_CXX_FLAGS (the tsan preset). One variable per build, so that the
+# value never holds a ';' (it travels through gtest_discover_tests' PROPERTIES).
+set(kestrel_test_environment)
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=thread")
+    set(kestrel_test_environment "TSAN_OPTIONS=halt_on_error=1 second_deadlock_stack=1 \
+suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizers/tsan.supp")
+endif()
+
 # kestrel_scaled_timeout(OUT seconds): seconds × KESTREL_TEST_TIMEOUT_SCALE.
 function(kestrel_scaled_timeout out seconds)
     math(EXPR scaled "${seconds} * ${KESTREL_TEST_TIMEOUT_SCALE}")
@@ -26,6 +37,9 @@ endfunction()
 function(kestrel_test_timeout test seconds)
     kestrel_scaled_timeout(scaled ${seconds})
     set_tests_properties(${test} PROPERTIES TIMEOUT ${scaled})
+    if(kestrel_test_environment)
+        set_tests_properties(${test} PROPERTIES ENVIRONMENT "${kestrel_test_environment}")
+    endif()
 endfunction()
 
 # kestrel_add_gtest(NAME SOURCES a.cpp b.cpp LIBS lib... [TIMEOUT s] [LABELS l...])
@@ -40,8 +54,12 @@ function(kestrel_add_gtest name)
     add_executable(${name} ${ARG_SOURCES})
     target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
     kestrel_warnings(${name})
+    set(environment)
+    if(kestrel_test_environment)
+        set(environment ENVIRONMENT "${kestrel_test_environment}")
+    endif()
     gtest_discover_tests(${name}
         DISCOVERY_MODE PRE_TEST
-        PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}"
+        PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}" ${environment}
         EXTRA_ARGS --gtest_color=no)
 endfunction()
