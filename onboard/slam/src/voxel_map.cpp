@@ -15,30 +15,6 @@ VoxelMap::VoxelMap(double voxel_size, int max_points, double min_spacing, PlaneO
     rehash(1024);
 }
 
-VoxelMap::Key VoxelMap::keyOf(const Eigen::Vector3f& p) const {
-    return {static_cast<std::int32_t>(std::floor(p.x() * inv_size_)),
-            static_cast<std::int32_t>(std::floor(p.y() * inv_size_)),
-            static_cast<std::int32_t>(std::floor(p.z() * inv_size_))};
-}
-
-std::size_t VoxelMap::hash(const Key& k) {
-    // Large odd multipliers, mixed down: neighbouring keys spread over the table.
-    std::uint64_t h =
-        static_cast<std::uint64_t>(static_cast<std::uint32_t>(k.x)) * 0x9E3779B185EBCA87ull ^
-        static_cast<std::uint64_t>(static_cast<std::uint32_t>(k.y)) * 0xC2B2AE3D27D4EB4Full ^
-        static_cast<std::uint64_t>(static_cast<std::uint32_t>(k.z)) * 0x165667B19E3779F9ull;
-    return static_cast<std::size_t>(h ^ (h >> 29));
-}
-
-std::int32_t VoxelMap::find(const Key& k) const {
-    const std::size_t mask = table_.size() - 1;
-    for (std::size_t i = hash(k) & mask;; i = (i + 1) & mask) {
-        const Entry& e = table_[i];
-        if (e.slot == kEmpty) return -1;
-        if (e.slot >= 0 && e.key == k) return e.slot;
-    }
-}
-
 std::int32_t VoxelMap::findOrCreate(const Key& k) {
     if (const std::int32_t s = find(k); s >= 0) return s;
     if (2 * (used_entries_ + 1) > table_.size())

@@ -1,9 +1,10 @@
-// kestrel-tool bench-slam [--json] [--scenario S] [--seconds N] [--seed N]
+// kestrel-tool bench-slam [--json] [--scenario S] [--seconds N] [--seed N] [--dense-map]
 #include "bench_slam.h"
 
 #include <chrono>
 #include <ctime>
 #include <iomanip>
+#include <numeric>
 #include <ostream>
 #include <sstream>
 
@@ -35,12 +36,21 @@ const char* const kBenchSlamUsage =
     "  --seed N         simulator seed (default 1)\n"
     "  --heading-drift D  orientation sensor heading drift, deg/min (default 3)\n"
     "  --set K=V        override a SLAM config field for all modes (kestrel/slam/slam.h)\n"
+    "  --dense-map      kestrel keeps a denser map (kestrel.min_point_spacing=0.02,\n"
+    "                   kestrel.max_points_per_voxel=64; later --set wins): > 10^5 points on\n"
+    "                   the arena, whose surfaces fill the default map at ~34 000. thesis keeps\n"
+    "                   its own rule (216 points per 0.5 m moved), so its map reaches 10^5\n"
+    "                   points only on a long flight (about --seconds 900 on the arena)\n"
+    "  --no-pcl         skip PCL ICP (long flights; its figures and ratio are then 0)\n"
     "  --kestrel-only   run kestrel alone (for tuning; the ratios are then 0)\n"
     "  --json           one JSON object: map_points (kestrel's final map), scans, kestrel, "
     "thesis,\n"
     "                   pcl_icp (each: median_ms, p99_ms, insert_median_ms, peak_mb, ate_rmse_m,\n"
-    "                   heading_err_deg, accepted, map_points), speedup_vs_thesis,\n"
-    "                   speedup_vs_pcl_icp\n";
+    "                   heading_err_deg, accepted, map_points, mean_ms, cpu_mean_ms — the mean\n"
+    "                   includes the scans that rebuild an index), speedup_vs_thesis,\n"
+    "                   speedup_vs_pcl_icp (medians), mean_speedup_vs_thesis; large_map_*:\n"
+    "                   the same over the scans processed while that mode's map held >= 10^5\n"
+    "                   points, large_map_speedup_vs_thesis the ratio of those medians\n";
 
 namespace {
 
@@ -50,7 +60,19 @@ struct Result {
     double peak_mb = 0;
     double median_ms = 0, p99_ms = 0, insert_median_ms = 0;
     double cpu_median_ms = 0, cpu_p99_ms = 0;
+    double mean_ms = 0, cpu_mean_ms = 0;
+    // Over the scans processed while the mode's map already held ≥ kLargeMap points (the
+    // target's map size): how many, and their latency.
+    std::size_t large_scans = 0;
+    double large_median_ms = 0, large_p99_ms = 0, large_cpu_median_ms = 0, large_cpu_p99_ms = 0;
 };
+
+constexpr std::size_t kLargeMap = 100000;
+
+double mean(const std::vector<double>& v) {
+    return v.empty() ? 0.0
+                     : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+}
 
 // CPU time of the calling thread: unlike wall time, not inflated when other processes share
 // the core (the development machine's 2 cores are shared).
@@ -70,11 +92,17 @@ Result measure(const std::string& name, slam::SlamEngine& engine, const SimFligh
         std::size_t peak = 0;
         explicit Peak(slam::SlamEngine& e) : inner(e) {}
         std::string_view mode() const override { return inner.mode(); }
-        std::vector<double> cpu_ms;  // this thread's CPU time per process() call
+        std::vector<double> cpu_ms;                  // this thread's CPU time per process() call
+        std::vector<double> large_ms, large_cpu_ms;  // the same, map ≥ kLargeMap before the scan
         slam::SlamFix process(const slam::ScanInput& in) override {
+            const bool large = inner.mapSize() >= kLargeMap;
             const double t0 = threadCpuMs();
             slam::SlamFix f = inner.process(in);
             cpu_ms.push_back(threadCpuMs() - t0);
+            if (large) {
+                large_ms.push_back(f.time_ms);
+                large_cpu_ms.push_back(cpu_ms.back());
+            }
             peak = std::max(peak, inner.mapBytes());
             return f;
         }
@@ -90,6 +118,13 @@ Result measure(const std::string& name, slam::SlamEngine& engine, const SimFligh
     r.insert_median_ms = percentile(r.score.insert_ms, 50);
     r.cpu_median_ms = percentile(peak.cpu_ms, 50);
     r.cpu_p99_ms = percentile(peak.cpu_ms, 99);
+    r.mean_ms = mean(r.score.scan_ms);
+    r.cpu_mean_ms = mean(peak.cpu_ms);
+    r.large_scans = peak.large_ms.size();
+    r.large_median_ms = percentile(peak.large_ms, 50);
+    r.large_p99_ms = percentile(peak.large_ms, 99);
+    r.large_cpu_median_ms = percentile(peak.large_cpu_ms, 50);
+    r.large_cpu_p99_ms = percentile(peak.large_cpu_ms, 99);
     return r;
 }
 
@@ -97,6 +132,12 @@ std::string json(const Result& r) {
     std::ostringstream o;
     o << std::setprecision(6) << "{\"median_ms\": " << r.median_ms << ", \"p99_ms\": " << r.p99_ms
       << ", \"cpu_median_ms\": " << r.cpu_median_ms << ", \"cpu_p99_ms\": " << r.cpu_p99_ms
+      << ", \"mean_ms\": " << r.mean_ms << ", \"cpu_mean_ms\": " << r.cpu_mean_ms
+      << ", \"large_map_scans\": " << r.large_scans
+      << ", \"large_map_median_ms\": " << r.large_median_ms
+      << ", \"large_map_p99_ms\": " << r.large_p99_ms
+      << ", \"large_map_cpu_median_ms\": " << r.large_cpu_median_ms
+      << ", \"large_map_cpu_p99_ms\": " << r.large_cpu_p99_ms
       << ", \"insert_median_ms\": " << r.insert_median_ms << ", \"peak_mb\": " << r.peak_mb
       << ", \"ate_rmse_m\": " << r.score.ate_rmse_m
       << ", \"heading_err_deg\": " << r.score.final_heading_err_deg
@@ -111,7 +152,7 @@ std::string json(const Result& r) {
 int runBenchSlam(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
     SimFlightPlan plan;
     slam::SlamConfig config;
-    bool as_json = false, kestrel_only = false;
+    bool as_json = false, kestrel_only = false, no_pcl = false;
     try {
         for (std::size_t i = 0; i < args.size(); ++i) {
             const auto value = [&]() -> const std::string& {
@@ -120,6 +161,11 @@ int runBenchSlam(const std::vector<std::string>& args, std::ostream& out, std::o
             };
             if (args[i] == "--json")
                 as_json = true;
+            else if (args[i] == "--dense-map") {
+                config.kestrel.min_point_spacing = 0.02;
+                config.kestrel.max_points_per_voxel = 64;
+            } else if (args[i] == "--no-pcl")
+                no_pcl = true;
             else if (args[i] == "--scenario")
                 plan.scenario = value();
             else if (args[i] == "--seconds")
@@ -172,11 +218,14 @@ int runBenchSlam(const std::vector<std::string>& args, std::ostream& out, std::o
     const auto pcl_icp = makePclIcpSlam(config);
     const Result k = measure("kestrel", *kestrel, flight);
     const Result t = kestrel_only ? Result{} : measure("thesis", *thesis, flight);
-    const Result p = kestrel_only ? Result{} : measure("pcl_icp", *pcl_icp, flight);
+    const Result p = kestrel_only || no_pcl ? Result{} : measure("pcl_icp", *pcl_icp, flight);
     const double vs_thesis = k.median_ms > 0 ? t.median_ms / k.median_ms : 0;
     const double vs_pcl = k.median_ms > 0 ? p.median_ms / k.median_ms : 0;
     const double cpu_vs_thesis = k.cpu_median_ms > 0 ? t.cpu_median_ms / k.cpu_median_ms : 0;
     const double cpu_vs_pcl = k.cpu_median_ms > 0 ? p.cpu_median_ms / k.cpu_median_ms : 0;
+    const double mean_vs_thesis = k.mean_ms > 0 ? t.mean_ms / k.mean_ms : 0;
+    const double large_vs_thesis =
+        k.large_median_ms > 0 ? t.large_median_ms / k.large_median_ms : 0;
 
     if (as_json) {
         out << std::setprecision(6) << "{\"scenario\": \"" << plan.scenario
@@ -187,7 +236,10 @@ int runBenchSlam(const std::vector<std::string>& args, std::ostream& out, std::o
             << ", \"pcl_icp\": " << json(p) << ", \"speedup_vs_thesis\": " << vs_thesis
             << ", \"speedup_vs_pcl_icp\": " << vs_pcl
             << ", \"cpu_speedup_vs_thesis\": " << cpu_vs_thesis
-            << ", \"cpu_speedup_vs_pcl_icp\": " << cpu_vs_pcl << "}\n";
+            << ", \"cpu_speedup_vs_pcl_icp\": " << cpu_vs_pcl
+            << ", \"mean_speedup_vs_thesis\": " << mean_vs_thesis
+            << ", \"large_map_speedup_vs_thesis\": " << large_vs_thesis
+            << ", \"thesis_map_points\": " << t.score.map_points << "}\n";
         return 0;
     }
     out << "bench-slam: " << plan.scenario << ", seed " << plan.seed << ", " << std::fixed
@@ -196,6 +248,7 @@ int runBenchSlam(const std::vector<std::string>& args, std::ostream& out, std::o
     out << "mode       median ms   p99 ms  cpu med  cpu p99  insert ms  peak MB  ATE m   "
            "heading deg  map points  degenerate\n";
     for (const Result* r : {&k, &t, &p}) {
+        if (r->name.empty()) continue;  // not run (--no-pcl, --kestrel-only)
         out << std::left << std::setw(9) << r->name << std::right << std::setprecision(3)
             << std::setw(10) << r->median_ms << std::setw(9) << r->p99_ms << std::setw(9)
             << r->cpu_median_ms << std::setw(9) << r->cpu_p99_ms << std::setw(11)
@@ -207,7 +260,14 @@ int runBenchSlam(const std::vector<std::string>& args, std::ostream& out, std::o
     out << std::setprecision(1) << "kestrel is " << vs_thesis << "x faster than thesis and "
         << vs_pcl
         << "x faster than PCL ICP (median per-scan latency, same run); CPU time: " << cpu_vs_thesis
-        << "x and " << cpu_vs_pcl << "x\n";
+        << "x and " << cpu_vs_pcl << "x; mean per-scan latency: " << mean_vs_thesis << "x thesis\n";
+    if (k.large_scans > 0 || t.large_scans > 0)
+        out << "map >= 10^5 points: kestrel " << k.large_scans << " scans, median "
+            << std::setprecision(3) << k.large_median_ms << " ms / p99 " << k.large_p99_ms
+            << " ms (CPU " << k.large_cpu_median_ms << " / " << k.large_cpu_p99_ms << "); thesis "
+            << t.large_scans << " scans, median " << t.large_median_ms << " ms / p99 "
+            << t.large_p99_ms << " ms (CPU " << t.large_cpu_median_ms << " / " << t.large_cpu_p99_ms
+            << "); ratio of medians " << std::setprecision(1) << large_vs_thesis << "x\n";
     return 0;
 }
 

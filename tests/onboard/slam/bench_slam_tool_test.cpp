@@ -53,6 +53,30 @@ TEST(BenchSlamTool, JsonHoldsEveryModeWithSaneFigures) {
     EXPECT_LT(number(json, "kestrel", "ate_rmse_m"), 0.1);
 }
 
+TEST(BenchSlamTool, DenseMapStoresMorePointsAndNoPclSkipsIt) {
+    std::ostringstream out, err, dense_out, dense_err;
+    ASSERT_EQ(kestrel::tool::runBenchSlam({"--json", "--seconds", "2", "--no-pcl"}, out, err), 0)
+        << err.str();
+    ASSERT_EQ(kestrel::tool::runBenchSlam({"--json", "--seconds", "2", "--no-pcl", "--dense-map"},
+                                          dense_out, dense_err),
+              0)
+        << dense_err.str();
+    const std::string plain = out.str(), dense = dense_out.str();
+    // The same flight; kestrel keeps more points per voxel, thesis's map is its own rule.
+    EXPECT_EQ(number(plain, "", "scans"), number(dense, "", "scans"));
+    EXPECT_GT(number(dense, "kestrel", "map_points"), 1.3 * number(plain, "kestrel", "map_points"));
+    EXPECT_EQ(number(dense, "thesis", "map_points"), number(plain, "thesis", "map_points"));
+    EXPECT_EQ(number(dense, "", "thesis_map_points"), number(dense, "thesis", "map_points"));
+    // PCL ICP not run: its figures and ratio are 0; the means are measured.
+    EXPECT_EQ(number(dense, "pcl_icp", "median_ms"), 0);
+    EXPECT_EQ(number(dense, "", "speedup_vs_pcl_icp"), 0);
+    EXPECT_GT(number(dense, "kestrel", "mean_ms"), 0);
+    EXPECT_GT(number(dense, "", "mean_speedup_vs_thesis"), 0);
+    // A 2 s flight never holds 10^5 points: no large-map scans, ratio 0.
+    EXPECT_EQ(number(dense, "kestrel", "large_map_scans"), 0);
+    EXPECT_EQ(number(dense, "", "large_map_speedup_vs_thesis"), 0);
+}
+
 TEST(BenchSlamTool, BadArgumentsAreRefusedWithTheReason) {
     std::ostringstream out, err;
     EXPECT_EQ(kestrel::tool::runBenchSlam({"--seconds", "-1"}, out, err), 2);

@@ -28,6 +28,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -86,10 +87,30 @@ class VoxelMap {
     static constexpr std::int32_t kEmpty = -1;
     static constexpr std::int32_t kGone = -2;
 
-    Key keyOf(const Eigen::Vector3f& p) const;
-    static std::size_t hash(const Key& k);
+    // keyOf(), hash() and find() are defined here so that the queries inline them (measured:
+    // as calls they were a quarter of the plane-cache path's time).
+    Key keyOf(const Eigen::Vector3f& p) const {
+        return {static_cast<std::int32_t>(std::floor(p.x() * inv_size_)),
+                static_cast<std::int32_t>(std::floor(p.y() * inv_size_)),
+                static_cast<std::int32_t>(std::floor(p.z() * inv_size_))};
+    }
+    static std::size_t hash(const Key& k) {
+        // Large odd multipliers, mixed down: neighbouring keys spread over the table.
+        std::uint64_t h =
+            static_cast<std::uint64_t>(static_cast<std::uint32_t>(k.x)) * 0x9E3779B185EBCA87ull ^
+            static_cast<std::uint64_t>(static_cast<std::uint32_t>(k.y)) * 0xC2B2AE3D27D4EB4Full ^
+            static_cast<std::uint64_t>(static_cast<std::uint32_t>(k.z)) * 0x165667B19E3779F9ull;
+        return static_cast<std::size_t>(h ^ (h >> 29));
+    }
     // The bucket of `k`, or -1.
-    std::int32_t find(const Key& k) const;
+    std::int32_t find(const Key& k) const {
+        const std::size_t mask = table_.size() - 1;
+        for (std::size_t i = hash(k) & mask;; i = (i + 1) & mask) {
+            const Entry& e = table_[i];
+            if (e.slot == kEmpty) return -1;
+            if (e.slot >= 0 && e.key == k) return e.slot;
+        }
+    }
     // The bucket of `k`, created when missing.
     std::int32_t findOrCreate(const Key& k);
     void rehash(std::size_t capacity);
