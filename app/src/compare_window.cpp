@@ -387,6 +387,7 @@ bool CompareWindow::loadReference(const QString& path, QString* error) {
     const auto pts = readPoints(path, error);
     if (!pts) return false;
     a_ = *pts;
+    preview_holds_a_ = false;
     a_path_ = path;
     a_edit_->setText(path);
     showing_result_ = false;
@@ -458,10 +459,15 @@ void CompareWindow::browse(bool reference) {
 // guess land before running.
 void CompareWindow::updatePreview() {
     if (showing_result_) return;
-    view_->clearPoints();
-    view_->setDoseField(widgets::DoseField());
-    view_->setColourMode(CloudView::ColourMode::Flat);
-    view_->appendPoints(a_);
+    // A is drawn again only when it changed or the view held the result: a nudge moves B alone
+    // (a 10⁶-point A is not re-uploaded at every key press).
+    if (!preview_holds_a_) {
+        view_->clearPoints();
+        view_->setDoseField(widgets::DoseField());
+        view_->setColourMode(CloudView::ColourMode::Flat);
+        view_->appendPoints(a_);
+        preview_holds_a_ = true;
+    }
     const Eigen::Matrix4d guess =
         manualAlignment() ? manualTransform(manualInit()) : Eigen::Matrix4d::Identity();
     view_->setScan(transformed(b_, guess));
@@ -472,6 +478,7 @@ void CompareWindow::updatePreview() {
 // through a short-reach field (see the header), nothing in the overlay until a cluster is picked.
 void CompareWindow::showResult() {
     showing_result_ = true;
+    preview_holds_a_ = false;
     view_->clearPoints();
     view_->setScan({});
     std::vector<widgets::DoseSample> samples;

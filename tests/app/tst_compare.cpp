@@ -472,6 +472,17 @@ void TestCompare::scenarioPairAutomatic() {
     w.setThreshold(0.1);
     compareScenarioPair(w, dir, 0.05, {0.3, 0.2, 0});
     QVERIFY(!w.lastArguments().contains("--init"));
+    // Changing the alignment afterwards brings the preview back (A alone in the cloud layer,
+    // flat); the result's table and export stay.
+    const std::size_t shown = w.view()->pointCount();
+    w.setManualAlignment(true);
+    QTRY_COMPARE_WITH_TIMEOUT(w.view()->colourMode(), widgets::CloudView::ColourMode::Flat, 5000);
+    QVERIFY(w.view()->pointCount() < shown);
+    QCOMPARE(w.clusterTable()->rowCount(), 3);
+    QStringList written;
+    QString error;
+    QVERIFY2(w.exportDifferences(dir.filePath(QStringLiteral("again.ply")), &written, &error),
+             qPrintable(error));
 }
 
 // 45° and (3, −2) m apart, beyond the automatic starts; the operator's guess is 4° and 0.2 m off.

@@ -182,7 +182,8 @@ class CompareWindow : public QWidget {
     std::optional<CompareResult> result_;
     double result_threshold_ = 0;
     std::vector<ComparePoint> appeared_, disappeared_;
-    bool showing_result_ = false;  // the view holds the result (else the preview of A and B)
+    bool showing_result_ = false;   // the view holds the result (else the preview of A and B)
+    bool preview_holds_a_ = false;  // the cloud layer holds A alone, flat (the preview's)
     QString status_text_;
     bool status_error_ = false;
 };
