@@ -232,6 +232,13 @@ CommandLine parseCommandLine(const std::vector<std::string>& args,
                 return failure(name + " needs kestrel or thesis");
             }
             (name == "--controller" ? o.controller : o.slam_mode) = *v;
+        } else if (name == "--slam-timing") {
+            const auto v = value();
+            if (!v ||
+                (*v != "auto" && *v != "realtime" && *v != "deterministic" && *v != "lockstep")) {
+                return failure("--slam-timing needs auto, realtime, deterministic or lockstep");
+            }
+            o.slam_timing = *v;
         } else if (name == "--link-loss-land") {
             std::string error;
             const auto v = number("--link-loss-land", value(), &error);
@@ -371,6 +378,11 @@ Options:
   --controller MODE     flight controller: kestrel (default) or thesis (the seed's PID
                         structure, for comparison).
   --slam MODE           SLAM: kestrel (default) or thesis (the seed's algorithm).
+  --slam-timing T       SLAM's own thread: auto (default: realtime when paced with the
+                        server, deterministic at --speed max and with --headless), realtime
+                        (never waits; the newest scan wins), deterministic (waits for a fix
+                        that is due: the same seed gives the same flight) or lockstep (no SLAM
+                        thread, the reference).
   --mission FILE        fly a mission script (RLLC commands plus WAIT; see
                         resources/missions/) through the same dispatcher as the link, as the
                         pilot; the daemon stops once it is done and the vehicle has landed

@@ -14,6 +14,7 @@
 //   --speed X|max          simulation speed: X times real time (default 1) or as fast as possible
 //   --fault S:K:AT         scheduled simulator fault (sensor, kind, simulation time in s)
 //   --controller M         kestrel|thesis; --slam M: kestrel|thesis
+//   --slam-timing T        auto|realtime|deterministic|lockstep (vehicle_stack.h)
 //   --mission FILE         run a mission script; the daemon stops when it is done
 //   --headless             no RLLC server (a mission run on its own); --report FILE (JSON)
 //   --link-loss-land S     link loss: hold, then land after S seconds (default 30)
@@ -65,6 +66,7 @@ struct Options {
     std::vector<FaultOption> sim_faults;      // --fault
     std::string controller = "kestrel";       // --controller kestrel|thesis
     std::string slam_mode = "kestrel";        // --slam kestrel|thesis
+    std::string slam_timing = "auto";  // --slam-timing auto|realtime|deterministic|lockstep
     std::optional<std::string> mission;       // --mission FILE (needs --sim)
     bool headless = false;                    // --headless: no RLLC server; summary on stdout
     std::optional<std::string> report;        // --report FILE: the flight's figures as JSON

@@ -90,6 +90,9 @@ VehicleStackConfig stackConfigFor(const sim::Scenario& scenario, const Options& 
     // --speed max and headless missions: reproducible, the loop waits for a fix that is due.
     c.slam_timing =
         options.sim_speed && !options.headless ? SlamTiming::RealTime : SlamTiming::Deterministic;
+    if (options.slam_timing == "realtime") c.slam_timing = SlamTiming::RealTime;
+    if (options.slam_timing == "deterministic") c.slam_timing = SlamTiming::Deterministic;
+    if (options.slam_timing == "lockstep") c.slam_timing = SlamTiming::Lockstep;
     const auto mode = control::parseControllerMode(options.controller);
     if (!mode) throw std::invalid_argument("unknown controller '" + options.controller + "'");
     c.flight.controller.mode = *mode;

@@ -4,8 +4,8 @@ kestrel_add_gtest(test_onboard_daemon
     TIMEOUT 30)
 
 # SLAM on its own thread (SlamWorker, VehicleStack's timing modes); its own executable so the
-# TSan build can run it alone.
+# TSan build can run it alone (≈ 3 s here, 51 s under TSan on the loaded 2-core machine).
 kestrel_add_gtest(test_onboard_daemon_slam
     SOURCES test_slam_worker.cpp test_vehicle_stack_slam.cpp
     LIBS kestrel_daemon
-    TIMEOUT 120)
+    TIMEOUT 180)

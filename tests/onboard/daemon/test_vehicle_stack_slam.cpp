@@ -171,5 +171,28 @@ TEST(VehicleStackSlam, DeterministicModeWaitsForTheDueFix) {
     EXPECT_EQ(stack.slamStats().late, 0u);
 }
 
+TEST(VehicleStackSlam, SlamTimingOptionPicksTheMode) {
+    std::string error;
+    const auto scenario = sim::loadScenario("arena", &error);
+    ASSERT_TRUE(scenario) << error;
+    auto timing = [&](std::vector<std::string> args) {
+        const CommandLine cl = parseCommandLine(args, std::string("/home/test"));
+        EXPECT_EQ(cl.action, CommandLine::Action::Run) << cl.error;
+        return stackConfigFor(*scenario, cl.options).slam_timing;
+    };
+    EXPECT_EQ(timing({"--sim"}), SlamTiming::RealTime);  // paced at 1x with the server
+    EXPECT_EQ(timing({"--sim", "--speed", "max"}), SlamTiming::Deterministic);
+    EXPECT_EQ(timing({"--sim", "--speed", "max", "--slam-timing", "lockstep"}),
+              SlamTiming::Lockstep);
+    EXPECT_EQ(timing({"--sim", "--slam-timing=deterministic"}), SlamTiming::Deterministic);
+    EXPECT_EQ(timing({"--sim", "--speed", "max", "--slam-timing", "realtime"}),
+              SlamTiming::RealTime);
+    const CommandLine bad = parseCommandLine({"--slam-timing", "fast"}, std::string("/h"));
+    EXPECT_EQ(bad.action, CommandLine::Action::Error);
+    EXPECT_NE(bad.error.find("--slam-timing needs auto, realtime, deterministic or lockstep"),
+              std::string::npos)
+        << bad.error;
+}
+
 }  // namespace
 }  // namespace kestrel::daemon
