@@ -47,6 +47,249 @@
     </message>
 </context>
 <context>
+    <name>kestrel::station::CompareWindow</name>
+    <message>
+        <source>The comparison failed: %1</source>
+        <translation>Der Vergleich ist fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>Comparison cancelled; nothing changed.</source>
+        <translation>Vergleich abgebrochen; nichts wurde geändert.</translation>
+    </message>
+    <message>
+        <source>Kestrel inspector — compare inspections</source>
+        <translation>Kestrel-Inspektor — Inspektionen vergleichen</translation>
+    </message>
+    <message>
+        <source>Reference (A):</source>
+        <translation>Referenz (A):</translation>
+    </message>
+    <message>
+        <source>New (B):</source>
+        <translation>Neu (B):</translation>
+    </message>
+    <message>
+        <source>Initial alignment:</source>
+        <translation>Anfangsausrichtung:</translation>
+    </message>
+    <message>
+        <source>Shift B by x, y, z:</source>
+        <translation>B verschieben um x, y, z:</translation>
+    </message>
+    <message>
+        <source>Turn B about z by:</source>
+        <translation>B um z drehen um:</translation>
+    </message>
+    <message>
+        <source>Change threshold:</source>
+        <translation>Änderungsschwelle:</translation>
+    </message>
+    <message>
+        <source>Alignment (B onto A):</source>
+        <translation>Ausrichtung (B auf A):</translation>
+    </message>
+    <message>
+        <source>Changes:</source>
+        <translation>Änderungen:</translation>
+    </message>
+    <message>
+        <source>Manual: in the view, the arrow keys shift B along the screen, Page Up / Down raise or lower it, [ and ] turn it (Shift: ×10).</source>
+        <translation>Manuell: In der Ansicht verschieben die Pfeiltasten B entlang des Bildschirms, Bild auf / ab heben oder senken es, [ und ] drehen es (Umschalt: ×10).</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Durchsuchen…</translation>
+    </message>
+    <message>
+        <source>Automatic</source>
+        <translation>Automatisch</translation>
+    </message>
+    <message>
+        <source>Manual (then ICP)</source>
+        <translation>Manuell (dann ICP)</translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation>Ausführen</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Export differences…</source>
+        <translation>Unterschiede exportieren…</translation>
+    </message>
+    <message>
+        <source>#</source>
+        <translation>#</translation>
+    </message>
+    <message>
+        <source>Kind</source>
+        <translation>Art</translation>
+    </message>
+    <message>
+        <source>Points</source>
+        <translation>Punkte</translation>
+    </message>
+    <message>
+        <source>Centre x (m)</source>
+        <translation>Mitte x (m)</translation>
+    </message>
+    <message>
+        <source>y (m)</source>
+        <translation>y (m)</translation>
+    </message>
+    <message>
+        <source>z (m)</source>
+        <translation>z (m)</translation>
+    </message>
+    <message>
+        <source>Size x (m)</source>
+        <translation>Größe x (m)</translation>
+    </message>
+    <message>
+        <source>Moved</source>
+        <translation>Verschoben</translation>
+    </message>
+    <message>
+        <source>&lt;span style=&apos;color:%1&apos;&gt;■&lt;/span&gt; appeared (in B only) &amp;nbsp; &lt;span style=&apos;color:%2&apos;&gt;■&lt;/span&gt; disappeared (in A only) &amp;nbsp; &lt;span style=&apos;color:#737373&apos;&gt;■&lt;/span&gt; unchanged (A and aligned B) &amp;nbsp; &lt;span style=&apos;color:#ff3333&apos;&gt;■&lt;/span&gt; selected cluster</source>
+        <translation>&lt;span style=&apos;color:%1&apos;&gt;■&lt;/span&gt; hinzugekommen (nur in B) &amp;nbsp; &lt;span style=&apos;color:%2&apos;&gt;■&lt;/span&gt; verschwunden (nur in A) &amp;nbsp; &lt;span style=&apos;color:#737373&apos;&gt;■&lt;/span&gt; unverändert (A und ausgerichtetes B) &amp;nbsp; &lt;span style=&apos;color:#ff3333&apos;&gt;■&lt;/span&gt; gewählter Cluster</translation>
+    </message>
+    <message>
+        <source>&lt;span style=&apos;color:#96aac8&apos;&gt;■&lt;/span&gt; reference A &amp;nbsp; &lt;span style=&apos;color:#ff3333&apos;&gt;■&lt;/span&gt; new B, with the manual alignment applied (before the comparison)</source>
+        <translation>&lt;span style=&apos;color:#96aac8&apos;&gt;■&lt;/span&gt; Referenz A &amp;nbsp; &lt;span style=&apos;color:#ff3333&apos;&gt;■&lt;/span&gt; neues B, mit der manuellen Ausrichtung (vor dem Vergleich)</translation>
+    </message>
+    <message>
+        <source>translation (%1, %2, %3) m, yaw %4°; ICP fitness %5 m² (RMS %6 cm)%7</source>
+        <translation>Verschiebung (%1, %2, %3) m, Gier %4°; ICP-Güte %5 m² (RMS %6 cm)%7</translation>
+    </message>
+    <message>
+        <source> — ICP did not converge</source>
+        <translation> — ICP ist nicht konvergiert</translation>
+    </message>
+    <message>
+        <source>appeared</source>
+        <translation>hinzugekommen</translation>
+    </message>
+    <message>
+        <source>disappeared</source>
+        <translation>verschwunden</translation>
+    </message>
+    <message>
+        <source>to #%1, %2 m</source>
+        <translation>nach #%1, %2 m</translation>
+    </message>
+    <message>
+        <source>from #%1</source>
+        <translation>von #%1</translation>
+    </message>
+    <message>
+        <source>not run yet</source>
+        <translation>noch nicht ausgeführt</translation>
+    </message>
+    <message>
+        <source>Reading the clouds</source>
+        <translation>Wolken werden gelesen</translation>
+    </message>
+    <message>
+        <source>Initial alignment</source>
+        <translation>Anfangsausrichtung</translation>
+    </message>
+    <message>
+        <source>ICP</source>
+        <translation>ICP</translation>
+    </message>
+    <message>
+        <source>Change detection</source>
+        <translation>Änderungserkennung</translation>
+    </message>
+    <message>
+        <source>Clustering</source>
+        <translation>Clusterbildung</translation>
+    </message>
+    <message>
+        <source>Writing the differences</source>
+        <translation>Unterschiede werden geschrieben</translation>
+    </message>
+    <message>
+        <source>Starting</source>
+        <translation>Start</translation>
+    </message>
+    <message>
+        <source>Reference A: %1 points.</source>
+        <translation>Referenz A: %1 Punkte.</translation>
+    </message>
+    <message>
+        <source>New B: %1 points.</source>
+        <translation>Neu B: %1 Punkte.</translation>
+    </message>
+    <message>
+        <source>Reference cloud (A)</source>
+        <translation>Referenzwolke (A)</translation>
+    </message>
+    <message>
+        <source>New cloud (B)</source>
+        <translation>Neue Wolke (B)</translation>
+    </message>
+    <message>
+        <source>Clouds (*.ply *.pcd *.xyz *.csv)</source>
+        <translation>Wolken (*.ply *.pcd *.xyz *.csv)</translation>
+    </message>
+    <message>
+        <source>Compare inspections</source>
+        <translation>Inspektionen vergleichen</translation>
+    </message>
+    <message>
+        <source>A comparison is already running.</source>
+        <translation>Ein Vergleich läuft bereits.</translation>
+    </message>
+    <message>
+        <source>Load the reference cloud (A) and the new cloud (B) first.</source>
+        <translation>Zuerst die Referenzwolke (A) und die neue Wolke (B) laden.</translation>
+    </message>
+    <message>
+        <source>cannot create a temporary directory: %1</source>
+        <translation>kann kein temporäres Verzeichnis anlegen: %1</translation>
+    </message>
+    <message>
+        <source>Comparing…</source>
+        <translation>Vergleiche…</translation>
+    </message>
+    <message>
+        <source>The comparison&apos;s result cannot be read: %1</source>
+        <translation>Das Ergebnis des Vergleichs ist nicht lesbar: %1</translation>
+    </message>
+    <message>
+        <source>The comparison&apos;s result cannot be read: its files hold %1 + %2 points, its summary %3 + %4</source>
+        <translation>Das Ergebnis des Vergleichs ist nicht lesbar: seine Dateien enthalten %1 + %2 Punkte, seine Zusammenfassung %3 + %4</translation>
+    </message>
+    <message>
+        <source>%1 change clusters, %2 of them a moved object; %3 points appeared, %4 disappeared (threshold %5 m).</source>
+        <translation>%1 Änderungscluster, davon %2 ein verschobenes Objekt; %3 Punkte hinzugekommen, %4 verschwunden (Schwelle %5 m).</translation>
+    </message>
+    <message>
+        <source>No comparison result to export yet.</source>
+        <translation>Noch kein Vergleichsergebnis zum Exportieren.</translation>
+    </message>
+    <message>
+        <source>%1: the differences are written as .ply or .pcd</source>
+        <translation>%1: die Unterschiede werden als .ply oder .pcd geschrieben</translation>
+    </message>
+    <message>
+        <source>Export differences</source>
+        <translation>Unterschiede exportieren</translation>
+    </message>
+    <message>
+        <source>Labelled PLY (*.ply);;Labelled PCD (*.pcd)</source>
+        <translation>Beschriftetes PLY (*.ply);;Beschriftetes PCD (*.pcd)</translation>
+    </message>
+    <message>
+        <source>Exported %1 and %2.</source>
+        <translation>%1 und %2 exportiert.</translation>
+    </message>
+</context>
+<context>
     <name>kestrel::station::FlightLogMenu</name>
     <message>
         <source>&amp;Flight logs</source>
@@ -101,22 +344,6 @@
         <translation>Protokoll herunterladen: dieses Fenster spielt ein Protokoll ab; es gibt kein Fahrzeug</translation>
     </message>
     <message>
-        <source>a log download is already running</source>
-        <translation>ein Protokoll wird bereits heruntergeladen</translation>
-    </message>
-    <message>
-        <source>Download the vehicle&apos;s newest log into</source>
-        <translation>Das neueste Protokoll des Fahrzeugs herunterladen nach</translation>
-    </message>
-    <message>
-        <source>log download: the link is not connected to a vehicle</source>
-        <translation>Protokoll herunterladen: die Verbindung führt zu keinem Fahrzeug</translation>
-    </message>
-    <message>
-        <source>downloading the vehicle&apos;s newest log into %1…</source>
-        <translation>das neueste Protokoll des Fahrzeugs wird nach %1 heruntergeladen…</translation>
-    </message>
-    <message>
         <source>Replay a flight log</source>
         <translation>Flugprotokoll abspielen</translation>
     </message>
@@ -129,20 +356,20 @@
         <translation>das Wiedergabefenster konnte nicht gestartet werden</translation>
     </message>
     <message>
-        <source>&amp;Download the vehicle&apos;s log…</source>
-        <translation>Protokoll des Fahrzeugs &amp;herunterladen…</translation>
-    </message>
-    <message>
-        <source>Fetch the newest black-box log over RLLC (resumable, verified by SHA-256)</source>
-        <translation>Das neueste Flugschreiber-Protokoll über RLLC holen (fortsetzbar, per SHA-256 geprüft)</translation>
-    </message>
-    <message>
         <source>Re&amp;play a log…</source>
         <translation>Protokoll &amp;abspielen…</translation>
     </message>
     <message>
         <source>Play a flight log through the station&apos;s window</source>
         <translation>Ein Flugprotokoll im Fenster der Station abspielen</translation>
+    </message>
+    <message>
+        <source>&amp;Download…</source>
+        <translation>&amp;Herunterladen…</translation>
+    </message>
+    <message>
+        <source>Choose the vehicle&apos;s black-box logs to fetch over RLLC (the last flight&apos;s is preselected; resumable, verified by SHA-256)</source>
+        <translation>Die Black-Box-Protokolle des Fahrzeugs zum Abruf über RLLC wählen (das des letzten Flugs ist vorausgewählt; fortsetzbar, per SHA-256 geprüft)</translation>
     </message>
 </context>
 <context>
@@ -491,6 +718,181 @@
         <source>not measured within %1 m</source>
         <translation>nicht innerhalb von %1 m gemessen</translation>
     </message>
+    <message>
+        <source>&amp;Compare inspections…</source>
+        <translation>Inspektionen &amp;vergleichen…</translation>
+    </message>
+</context>
+<context>
+    <name>kestrel::station::LogChooserDialog</name>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>%1 min %2 s</source>
+        <translation>%1 min %2 s</translation>
+    </message>
+    <message>
+        <source>Downloading %1: %2 of %3</source>
+        <translation>Lade %1 herunter: %2 von %3</translation>
+    </message>
+    <message>
+        <source>Downloaded and verified (SHA-256): %1</source>
+        <translation>Heruntergeladen und geprüft (SHA-256): %1</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+    <message>
+        <source>Failed: %1</source>
+        <translation>Fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>Download flight logs</source>
+        <translation>Flugprotokolle herunterladen</translation>
+    </message>
+    <message>
+        <source>Log</source>
+        <translation>Protokoll</translation>
+    </message>
+    <message>
+        <source>Started</source>
+        <translation>Beginn</translation>
+    </message>
+    <message>
+        <source>Duration</source>
+        <translation>Dauer</translation>
+    </message>
+    <message>
+        <source>Size</source>
+        <translation>Größe</translation>
+    </message>
+    <message>
+        <source>State</source>
+        <translation>Zustand</translation>
+    </message>
+    <message>
+        <source>Flight</source>
+        <translation>Flug</translation>
+    </message>
+    <message>
+        <source>Folder to download into</source>
+        <translation>Zielordner für den Download</translation>
+    </message>
+    <message>
+        <source>&amp;Browse…</source>
+        <translation>&amp;Durchsuchen…</translation>
+    </message>
+    <message>
+        <source>&amp;Refresh</source>
+        <translation>&amp;Aktualisieren</translation>
+    </message>
+    <message>
+        <source>&amp;Download</source>
+        <translation>&amp;Herunterladen</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel</source>
+        <translation>Abb&amp;rechen</translation>
+    </message>
+    <message>
+        <source>C&amp;lose</source>
+        <translation>&amp;Schließen</translation>
+    </message>
+    <message>
+        <source>A log download is running.</source>
+        <translation>Ein Protokoll-Download läuft.</translation>
+    </message>
+    <message>
+        <source>Not connected to a vehicle.</source>
+        <translation>Nicht mit einem Fahrzeug verbunden.</translation>
+    </message>
+    <message>
+        <source>Asking the vehicle for its logs…</source>
+        <translation>Frage das Fahrzeug nach seinen Protokollen…</translation>
+    </message>
+    <message>
+        <source>recording</source>
+        <translation>wird aufgezeichnet</translation>
+    </message>
+    <message>
+        <source>done</source>
+        <translation>fertig</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n log(s) on the vehicle. The most recent flight&apos;s log is checked.</source>
+        <translation>
+            <numerusform>%n Protokoll auf dem Fahrzeug. Das Protokoll des letzten Flugs ist ausgewählt.</numerusform>
+            <numerusform>%n Protokolle auf dem Fahrzeug. Das Protokoll des letzten Flugs ist ausgewählt.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The vehicle has no flight log.</source>
+        <translation>Das Fahrzeug hat kein Flugprotokoll.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n log(s) on the vehicle; none is known to hold a flight: check the ones to download.</source>
+        <translation>
+            <numerusform>%n Protokoll auf dem Fahrzeug; von keinem ist bekannt, dass es einen Flug enthält: die gewünschten auswählen.</numerusform>
+            <numerusform>%n Protokolle auf dem Fahrzeug; von keinem ist bekannt, dass es einen Flug enthält: die gewünschten auswählen.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Download the flight logs into</source>
+        <translation>Flugprotokolle herunterladen nach</translation>
+    </message>
+    <message>
+        <source>Check at least one log to download.</source>
+        <translation>Mindestens ein Protokoll zum Herunterladen auswählen.</translation>
+    </message>
+    <message>
+        <source>Choose a folder to download into.</source>
+        <translation>Einen Zielordner wählen.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Downloading %n log(s)…</source>
+        <translation>
+            <numerusform>Lade %n Protokoll herunter…</numerusform>
+            <numerusform>Lade %n Protokolle herunter…</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>not known</source>
+        <translation>unbekannt</translation>
+    </message>
+    <message>
+        <source>%1 so far</source>
+        <translation>%1 bisher</translation>
+    </message>
+    <message>
+        <source>not known (the vehicle does not say)</source>
+        <translation>unbekannt (das Fahrzeug sagt es nicht)</translation>
+    </message>
+    <message>
+        <source>no flight (on the ground only)</source>
+        <translation>kein Flug (nur am Boden)</translation>
+    </message>
+    <message>
+        <source>?</source>
+        <translation>?</translation>
+    </message>
+    <message>
+        <source>in flight now: take-off at %1, %2 airborne so far</source>
+        <translation>jetzt im Flug: Start um %1, bisher %2 in der Luft</translation>
+    </message>
+    <message>
+        <source>flight: take-off at %1, %2 airborne</source>
+        <translation>Flug: Start um %1, %2 in der Luft</translation>
+    </message>
+    <message numerus="yes">
+        <source> (%n take-offs)</source>
+        <translation>
+            <numerusform> (%n Start)</numerusform>
+            <numerusform> (%n Starts)</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>kestrel::station::LogDownload</name>
@@ -509,10 +911,6 @@
     <message>
         <source>cancelled</source>
         <translation>abgebrochen</translation>
-    </message>
-    <message>
-        <source>malformed LOGFILE line: %1</source>
-        <translation>fehlerhafte LOGFILE-Zeile: %1</translation>
     </message>
     <message>
         <source>unexpected LOGDATA line for %1 at %2</source>
@@ -539,16 +937,28 @@
         <translation>der Daemon hat kein Flugschreiber-Log</translation>
     </message>
     <message>
-        <source>the daemon lists no %1</source>
-        <translation>der Daemon führt kein %1</translation>
-    </message>
-    <message>
         <source>cannot read back %1</source>
         <translation>%1 kann nicht zurückgelesen werden</translation>
     </message>
     <message>
         <source>%1: checksum mismatch (SHA-256 of the local copy differs from the daemon&apos;s); the local copy was removed, start again</source>
         <translation>%1: Prüfsumme stimmt nicht (SHA-256 der lokalen Kopie weicht von der des Daemons ab); die lokale Kopie wurde gelöscht, bitte erneut starten</translation>
+    </message>
+    <message>
+        <source>%1 can no longer be fetched from the vehicle (deleted since it was listed?): %2</source>
+        <translation>%1 kann nicht mehr vom Fahrzeug geholt werden (seit der Liste gelöscht?): %2</translation>
+    </message>
+    <message>
+        <source>no log on the vehicle is known to hold a flight; choose one by name</source>
+        <translation>von keinem Protokoll auf dem Fahrzeug ist bekannt, dass es einen Flug enthält; eines per Name wählen</translation>
+    </message>
+    <message>
+        <source>the vehicle no longer lists the log %1 (deleted since it was listed?)</source>
+        <translation>das Fahrzeug listet das Protokoll %1 nicht mehr (seit der Liste gelöscht?)</translation>
+    </message>
+    <message>
+        <source>the vehicle lists only one of the two files of the log %1</source>
+        <translation>das Fahrzeug listet nur eine der beiden Dateien des Protokolls %1</translation>
     </message>
 </context>
 <context>

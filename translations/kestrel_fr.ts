@@ -47,6 +47,249 @@
     </message>
 </context>
 <context>
+    <name>kestrel::station::CompareWindow</name>
+    <message>
+        <source>The comparison failed: %1</source>
+        <translation>La comparaison a échoué : %1</translation>
+    </message>
+    <message>
+        <source>Comparison cancelled; nothing changed.</source>
+        <translation>Comparaison annulée ; rien n’a changé.</translation>
+    </message>
+    <message>
+        <source>Kestrel inspector — compare inspections</source>
+        <translation>Inspecteur Kestrel — comparer des inspections</translation>
+    </message>
+    <message>
+        <source>Reference (A):</source>
+        <translation>Référence (A) :</translation>
+    </message>
+    <message>
+        <source>New (B):</source>
+        <translation>Nouveau (B) :</translation>
+    </message>
+    <message>
+        <source>Initial alignment:</source>
+        <translation>Alignement initial :</translation>
+    </message>
+    <message>
+        <source>Shift B by x, y, z:</source>
+        <translation>Décaler B de x, y, z :</translation>
+    </message>
+    <message>
+        <source>Turn B about z by:</source>
+        <translation>Tourner B autour de z de :</translation>
+    </message>
+    <message>
+        <source>Change threshold:</source>
+        <translation>Seuil de changement :</translation>
+    </message>
+    <message>
+        <source>Alignment (B onto A):</source>
+        <translation>Alignement (B sur A) :</translation>
+    </message>
+    <message>
+        <source>Changes:</source>
+        <translation>Changements :</translation>
+    </message>
+    <message>
+        <source>Manual: in the view, the arrow keys shift B along the screen, Page Up / Down raise or lower it, [ and ] turn it (Shift: ×10).</source>
+        <translation>Manuel : dans la vue, les flèches déplacent B le long de l’écran, Page préc. / suiv. le montent ou le descendent, [ et ] le tournent (Maj : ×10).</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Parcourir…</translation>
+    </message>
+    <message>
+        <source>Automatic</source>
+        <translation>Automatique</translation>
+    </message>
+    <message>
+        <source>Manual (then ICP)</source>
+        <translation>Manuel (puis ICP)</translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation>Lancer</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Annuler</translation>
+    </message>
+    <message>
+        <source>Export differences…</source>
+        <translation>Exporter les différences…</translation>
+    </message>
+    <message>
+        <source>#</source>
+        <translation>#</translation>
+    </message>
+    <message>
+        <source>Kind</source>
+        <translation>Type</translation>
+    </message>
+    <message>
+        <source>Points</source>
+        <translation>Points</translation>
+    </message>
+    <message>
+        <source>Centre x (m)</source>
+        <translation>Centre x (m)</translation>
+    </message>
+    <message>
+        <source>y (m)</source>
+        <translation>y (m)</translation>
+    </message>
+    <message>
+        <source>z (m)</source>
+        <translation>z (m)</translation>
+    </message>
+    <message>
+        <source>Size x (m)</source>
+        <translation>Taille x (m)</translation>
+    </message>
+    <message>
+        <source>Moved</source>
+        <translation>Déplacé</translation>
+    </message>
+    <message>
+        <source>&lt;span style=&apos;color:%1&apos;&gt;■&lt;/span&gt; appeared (in B only) &amp;nbsp; &lt;span style=&apos;color:%2&apos;&gt;■&lt;/span&gt; disappeared (in A only) &amp;nbsp; &lt;span style=&apos;color:#737373&apos;&gt;■&lt;/span&gt; unchanged (A and aligned B) &amp;nbsp; &lt;span style=&apos;color:#ff3333&apos;&gt;■&lt;/span&gt; selected cluster</source>
+        <translation>&lt;span style=&apos;color:%1&apos;&gt;■&lt;/span&gt; apparu (dans B seulement) &amp;nbsp; &lt;span style=&apos;color:%2&apos;&gt;■&lt;/span&gt; disparu (dans A seulement) &amp;nbsp; &lt;span style=&apos;color:#737373&apos;&gt;■&lt;/span&gt; inchangé (A et B aligné) &amp;nbsp; &lt;span style=&apos;color:#ff3333&apos;&gt;■&lt;/span&gt; groupe sélectionné</translation>
+    </message>
+    <message>
+        <source>&lt;span style=&apos;color:#96aac8&apos;&gt;■&lt;/span&gt; reference A &amp;nbsp; &lt;span style=&apos;color:#ff3333&apos;&gt;■&lt;/span&gt; new B, with the manual alignment applied (before the comparison)</source>
+        <translation>&lt;span style=&apos;color:#96aac8&apos;&gt;■&lt;/span&gt; référence A &amp;nbsp; &lt;span style=&apos;color:#ff3333&apos;&gt;■&lt;/span&gt; nouveau B, avec l’alignement manuel appliqué (avant la comparaison)</translation>
+    </message>
+    <message>
+        <source>translation (%1, %2, %3) m, yaw %4°; ICP fitness %5 m² (RMS %6 cm)%7</source>
+        <translation>translation (%1, %2, %3) m, lacet %4° ; qualité ICP %5 m² (RMS %6 cm)%7</translation>
+    </message>
+    <message>
+        <source> — ICP did not converge</source>
+        <translation> — l’ICP n’a pas convergé</translation>
+    </message>
+    <message>
+        <source>appeared</source>
+        <translation>apparu</translation>
+    </message>
+    <message>
+        <source>disappeared</source>
+        <translation>disparu</translation>
+    </message>
+    <message>
+        <source>to #%1, %2 m</source>
+        <translation>vers #%1, %2 m</translation>
+    </message>
+    <message>
+        <source>from #%1</source>
+        <translation>depuis #%1</translation>
+    </message>
+    <message>
+        <source>not run yet</source>
+        <translation>pas encore lancé</translation>
+    </message>
+    <message>
+        <source>Reading the clouds</source>
+        <translation>Lecture des nuages</translation>
+    </message>
+    <message>
+        <source>Initial alignment</source>
+        <translation>Alignement initial</translation>
+    </message>
+    <message>
+        <source>ICP</source>
+        <translation>ICP</translation>
+    </message>
+    <message>
+        <source>Change detection</source>
+        <translation>Détection des changements</translation>
+    </message>
+    <message>
+        <source>Clustering</source>
+        <translation>Regroupement</translation>
+    </message>
+    <message>
+        <source>Writing the differences</source>
+        <translation>Écriture des différences</translation>
+    </message>
+    <message>
+        <source>Starting</source>
+        <translation>Démarrage</translation>
+    </message>
+    <message>
+        <source>Reference A: %1 points.</source>
+        <translation>Référence A : %1 points.</translation>
+    </message>
+    <message>
+        <source>New B: %1 points.</source>
+        <translation>Nouveau B : %1 points.</translation>
+    </message>
+    <message>
+        <source>Reference cloud (A)</source>
+        <translation>Nuage de référence (A)</translation>
+    </message>
+    <message>
+        <source>New cloud (B)</source>
+        <translation>Nouveau nuage (B)</translation>
+    </message>
+    <message>
+        <source>Clouds (*.ply *.pcd *.xyz *.csv)</source>
+        <translation>Nuages (*.ply *.pcd *.xyz *.csv)</translation>
+    </message>
+    <message>
+        <source>Compare inspections</source>
+        <translation>Comparer des inspections</translation>
+    </message>
+    <message>
+        <source>A comparison is already running.</source>
+        <translation>Une comparaison est déjà en cours.</translation>
+    </message>
+    <message>
+        <source>Load the reference cloud (A) and the new cloud (B) first.</source>
+        <translation>Chargez d’abord le nuage de référence (A) et le nouveau nuage (B).</translation>
+    </message>
+    <message>
+        <source>cannot create a temporary directory: %1</source>
+        <translation>impossible de créer un dossier temporaire : %1</translation>
+    </message>
+    <message>
+        <source>Comparing…</source>
+        <translation>Comparaison…</translation>
+    </message>
+    <message>
+        <source>The comparison&apos;s result cannot be read: %1</source>
+        <translation>Le résultat de la comparaison est illisible : %1</translation>
+    </message>
+    <message>
+        <source>The comparison&apos;s result cannot be read: its files hold %1 + %2 points, its summary %3 + %4</source>
+        <translation>Le résultat de la comparaison est illisible : ses fichiers contiennent %1 + %2 points, son résumé %3 + %4</translation>
+    </message>
+    <message>
+        <source>%1 change clusters, %2 of them a moved object; %3 points appeared, %4 disappeared (threshold %5 m).</source>
+        <translation>%1 groupes de changements, dont %2 objet(s) déplacé(s) ; %3 points apparus, %4 disparus (seuil %5 m).</translation>
+    </message>
+    <message>
+        <source>No comparison result to export yet.</source>
+        <translation>Aucun résultat de comparaison à exporter pour l’instant.</translation>
+    </message>
+    <message>
+        <source>%1: the differences are written as .ply or .pcd</source>
+        <translation>%1 : les différences s’écrivent en .ply ou .pcd</translation>
+    </message>
+    <message>
+        <source>Export differences</source>
+        <translation>Exporter les différences</translation>
+    </message>
+    <message>
+        <source>Labelled PLY (*.ply);;Labelled PCD (*.pcd)</source>
+        <translation>PLY étiqueté (*.ply);;PCD étiqueté (*.pcd)</translation>
+    </message>
+    <message>
+        <source>Exported %1 and %2.</source>
+        <translation>%1 et %2 exportés.</translation>
+    </message>
+</context>
+<context>
     <name>kestrel::station::FlightLogMenu</name>
     <message>
         <source>&amp;Flight logs</source>
@@ -101,22 +344,6 @@
         <translation>téléchargement du journal : cette fenêtre rejoue un journal ; il n’y a pas de véhicule</translation>
     </message>
     <message>
-        <source>a log download is already running</source>
-        <translation>un téléchargement de journal est déjà en cours</translation>
-    </message>
-    <message>
-        <source>Download the vehicle&apos;s newest log into</source>
-        <translation>Télécharger le journal le plus récent du véhicule dans</translation>
-    </message>
-    <message>
-        <source>log download: the link is not connected to a vehicle</source>
-        <translation>téléchargement du journal : la liaison n’est connectée à aucun véhicule</translation>
-    </message>
-    <message>
-        <source>downloading the vehicle&apos;s newest log into %1…</source>
-        <translation>téléchargement du journal le plus récent du véhicule dans %1…</translation>
-    </message>
-    <message>
         <source>Replay a flight log</source>
         <translation>Rejouer un journal de vol</translation>
     </message>
@@ -129,20 +356,20 @@
         <translation>impossible de lancer la fenêtre de relecture</translation>
     </message>
     <message>
-        <source>&amp;Download the vehicle&apos;s log…</source>
-        <translation>&amp;Télécharger le journal du véhicule…</translation>
-    </message>
-    <message>
-        <source>Fetch the newest black-box log over RLLC (resumable, verified by SHA-256)</source>
-        <translation>Récupérer le journal le plus récent de la boîte noire par RLLC (reprise possible, vérifié par SHA-256)</translation>
-    </message>
-    <message>
         <source>Re&amp;play a log…</source>
         <translation>Re&amp;jouer un journal…</translation>
     </message>
     <message>
         <source>Play a flight log through the station&apos;s window</source>
         <translation>Rejouer un journal de vol dans la fenêtre de la station</translation>
+    </message>
+    <message>
+        <source>&amp;Download…</source>
+        <translation>&amp;Télécharger…</translation>
+    </message>
+    <message>
+        <source>Choose the vehicle&apos;s black-box logs to fetch over RLLC (the last flight&apos;s is preselected; resumable, verified by SHA-256)</source>
+        <translation>Choisir les journaux de boîte noire du véhicule à récupérer par RLLC (celui du dernier vol est présélectionné ; reprise possible, vérifiés par SHA-256)</translation>
     </message>
 </context>
 <context>
@@ -491,6 +718,181 @@
         <source>not measured within %1 m</source>
         <translation>non mesuré à moins de %1 m</translation>
     </message>
+    <message>
+        <source>&amp;Compare inspections…</source>
+        <translation>&amp;Comparer des inspections…</translation>
+    </message>
+</context>
+<context>
+    <name>kestrel::station::LogChooserDialog</name>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>%1 min %2 s</source>
+        <translation>%1 min %2 s</translation>
+    </message>
+    <message>
+        <source>Downloading %1: %2 of %3</source>
+        <translation>Téléchargement de %1 : %2 sur %3</translation>
+    </message>
+    <message>
+        <source>Downloaded and verified (SHA-256): %1</source>
+        <translation>Téléchargé et vérifié (SHA-256) : %1</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+    <message>
+        <source>Failed: %1</source>
+        <translation>Échec : %1</translation>
+    </message>
+    <message>
+        <source>Download flight logs</source>
+        <translation>Télécharger les journaux de vol</translation>
+    </message>
+    <message>
+        <source>Log</source>
+        <translation>Journal</translation>
+    </message>
+    <message>
+        <source>Started</source>
+        <translation>Début</translation>
+    </message>
+    <message>
+        <source>Duration</source>
+        <translation>Durée</translation>
+    </message>
+    <message>
+        <source>Size</source>
+        <translation>Taille</translation>
+    </message>
+    <message>
+        <source>State</source>
+        <translation>État</translation>
+    </message>
+    <message>
+        <source>Flight</source>
+        <translation>Vol</translation>
+    </message>
+    <message>
+        <source>Folder to download into</source>
+        <translation>Dossier de téléchargement</translation>
+    </message>
+    <message>
+        <source>&amp;Browse…</source>
+        <translation>&amp;Parcourir…</translation>
+    </message>
+    <message>
+        <source>&amp;Refresh</source>
+        <translation>&amp;Actualiser</translation>
+    </message>
+    <message>
+        <source>&amp;Download</source>
+        <translation>&amp;Télécharger</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel</source>
+        <translation>&amp;Annuler</translation>
+    </message>
+    <message>
+        <source>C&amp;lose</source>
+        <translation>&amp;Fermer</translation>
+    </message>
+    <message>
+        <source>A log download is running.</source>
+        <translation>Un téléchargement de journal est en cours.</translation>
+    </message>
+    <message>
+        <source>Not connected to a vehicle.</source>
+        <translation>Non connecté à un véhicule.</translation>
+    </message>
+    <message>
+        <source>Asking the vehicle for its logs…</source>
+        <translation>Demande de ses journaux au véhicule…</translation>
+    </message>
+    <message>
+        <source>recording</source>
+        <translation>en enregistrement</translation>
+    </message>
+    <message>
+        <source>done</source>
+        <translation>terminé</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n log(s) on the vehicle. The most recent flight&apos;s log is checked.</source>
+        <translation>
+            <numerusform>%n journal sur le véhicule. Celui du dernier vol est coché.</numerusform>
+            <numerusform>%n journaux sur le véhicule. Celui du dernier vol est coché.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The vehicle has no flight log.</source>
+        <translation>Le véhicule n’a aucun journal de vol.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n log(s) on the vehicle; none is known to hold a flight: check the ones to download.</source>
+        <translation>
+            <numerusform>%n journal sur le véhicule ; aucun n’est connu pour contenir un vol : cochez ceux à télécharger.</numerusform>
+            <numerusform>%n journaux sur le véhicule ; aucun n’est connu pour contenir un vol : cochez ceux à télécharger.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Download the flight logs into</source>
+        <translation>Télécharger les journaux de vol dans</translation>
+    </message>
+    <message>
+        <source>Check at least one log to download.</source>
+        <translation>Cochez au moins un journal à télécharger.</translation>
+    </message>
+    <message>
+        <source>Choose a folder to download into.</source>
+        <translation>Choisissez un dossier de téléchargement.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Downloading %n log(s)…</source>
+        <translation>
+            <numerusform>Téléchargement de %n journal…</numerusform>
+            <numerusform>Téléchargement de %n journaux…</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>not known</source>
+        <translation>inconnu</translation>
+    </message>
+    <message>
+        <source>%1 so far</source>
+        <translation>%1 jusqu’ici</translation>
+    </message>
+    <message>
+        <source>not known (the vehicle does not say)</source>
+        <translation>inconnu (le véhicule ne le dit pas)</translation>
+    </message>
+    <message>
+        <source>no flight (on the ground only)</source>
+        <translation>pas de vol (au sol seulement)</translation>
+    </message>
+    <message>
+        <source>?</source>
+        <translation>?</translation>
+    </message>
+    <message>
+        <source>in flight now: take-off at %1, %2 airborne so far</source>
+        <translation>en vol : décollage à %1, %2 en l’air jusqu’ici</translation>
+    </message>
+    <message>
+        <source>flight: take-off at %1, %2 airborne</source>
+        <translation>vol : décollage à %1, %2 en l’air</translation>
+    </message>
+    <message numerus="yes">
+        <source> (%n take-offs)</source>
+        <translation>
+            <numerusform> (%n décollage)</numerusform>
+            <numerusform> (%n décollages)</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>kestrel::station::LogDownload</name>
@@ -509,10 +911,6 @@
     <message>
         <source>cancelled</source>
         <translation>annulé</translation>
-    </message>
-    <message>
-        <source>malformed LOGFILE line: %1</source>
-        <translation>ligne LOGFILE mal formée : %1</translation>
     </message>
     <message>
         <source>unexpected LOGDATA line for %1 at %2</source>
@@ -539,16 +937,28 @@
         <translation>le démon n&apos;a aucun journal de la boîte noire</translation>
     </message>
     <message>
-        <source>the daemon lists no %1</source>
-        <translation>le démon ne liste pas %1</translation>
-    </message>
-    <message>
         <source>cannot read back %1</source>
         <translation>impossible de relire %1</translation>
     </message>
     <message>
         <source>%1: checksum mismatch (SHA-256 of the local copy differs from the daemon&apos;s); the local copy was removed, start again</source>
         <translation>%1 : somme de contrôle différente (le SHA-256 de la copie locale diffère de celui du démon) ; la copie locale a été supprimée, relancer</translation>
+    </message>
+    <message>
+        <source>%1 can no longer be fetched from the vehicle (deleted since it was listed?): %2</source>
+        <translation>%1 ne peut plus être récupéré du véhicule (supprimé depuis la liste ?) : %2</translation>
+    </message>
+    <message>
+        <source>no log on the vehicle is known to hold a flight; choose one by name</source>
+        <translation>aucun journal du véhicule n’est connu pour contenir un vol ; choisissez-en un par son nom</translation>
+    </message>
+    <message>
+        <source>the vehicle no longer lists the log %1 (deleted since it was listed?)</source>
+        <translation>le véhicule ne liste plus le journal %1 (supprimé depuis la liste ?)</translation>
+    </message>
+    <message>
+        <source>the vehicle lists only one of the two files of the log %1</source>
+        <translation>le véhicule ne liste qu’un des deux fichiers du journal %1</translation>
     </message>
 </context>
 <context>
