@@ -258,7 +258,8 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
             refit = true;
             ++fix.retries;
         }
-        for (int it = 0; it < c.max_iterations; ++it) {
+        const int max_iterations = bounded ? c.bounded_max_iterations : c.max_iterations;
+        for (int it = 0; it < max_iterations; ++it) {
             toWorld(est, reg, world_);
             if (refit) {
                 for (std::size_t i = 0; i < reg.size(); ++i) {

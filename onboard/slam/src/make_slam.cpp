@@ -36,6 +36,7 @@ std::string validate(const SlamConfig& config) {
     positive("kestrel.initial_threshold", k.initial_threshold, " m");
     positive("kestrel.min_threshold", k.min_threshold, " m");
     positive("kestrel.max_iterations", k.max_iterations, "");
+    positive("kestrel.bounded_max_iterations", k.bounded_max_iterations, "");
     positive("kestrel.reference_range", k.reference_range, " m");
     if ((k.neighbours < 3 || k.neighbours > 16) && e.tellp() == 0)
         e << "kestrel.neighbours (" << k.neighbours << ") must be in 3..16";

@@ -66,6 +66,8 @@ std::string setConfigValue(SlamConfig& c, const std::string& key, const std::str
         k.reference_range = v;
     else if (key == "kestrel.max_iterations")
         return integer(k.max_iterations);
+    else if (key == "kestrel.bounded_max_iterations")
+        return integer(k.bounded_max_iterations);
     else if (key == "kestrel.converged_translation")
         k.converged_translation = v;
     else if (key == "kestrel.converged_yaw")

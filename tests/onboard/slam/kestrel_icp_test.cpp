@@ -55,15 +55,22 @@ TEST(KestrelIcp, RecoversTranslationAndYaw) {
 }
 
 TEST(KestrelIcp, StopsOnConvergenceBeforeTheCap) {
+    // This room's scans are large enough for the bounded-cost path (its own cap); both caps set.
     SlamConfig config;
-    config.kestrel.max_iterations = 50;
+    config.kestrel.max_iterations = config.kestrel.bounded_max_iterations = 50;
     const SlamFix fix = secondFix(boxRoom(4, 3, -1, 1, 0.05), 0.1, 0.05, 2 * kDeg, config);
     EXPECT_GT(fix.iterations, 1);
     EXPECT_LT(fix.iterations, 20);
     // And with a cap of 2 it uses exactly 2 (and is then not yet exact).
-    config.kestrel.max_iterations = 2;
+    config.kestrel.max_iterations = config.kestrel.bounded_max_iterations = 2;
     const SlamFix capped = secondFix(boxRoom(4, 3, -1, 1, 0.05), 0.1, 0.05, 2 * kDeg, config);
     EXPECT_EQ(capped.iterations, 2);
+    // The bounded path's cap alone applies to these scans.
+    config.kestrel.max_iterations = 50;
+    config.kestrel.bounded_max_iterations = 3;
+    const SlamFix bounded = secondFix(boxRoom(4, 3, -1, 1, 0.05), 0.1, 0.05, 2 * kDeg, config);
+    EXPECT_EQ(bounded.iterations, 3);
+    EXPECT_GT(bounded.scan_points, config.kestrel.max_register_points / 2);
 }
 
 TEST(KestrelIcp, OdometryIncrementIsTheMotionPrior) {

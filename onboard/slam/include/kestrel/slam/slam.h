@@ -79,9 +79,14 @@ struct KestrelConfig {
     // a vehicle that accelerates or climbs outruns the constant-velocity prediction by more than
     // the adaptive threshold, and without a retry the prediction itself becomes the pose.
     double retry_threshold = 0.5;
-    double min_motion = 0.01;             // m; prior errors below this do not update the threshold
-    double reference_range = 10;          // m; lever arm converting a yaw error into metres
-    int max_iterations = 30;              // Gauss-Newton cap
+    double min_motion = 0.01;     // m; prior errors below this do not update the threshold
+    double reference_range = 10;  // m; lever arm converting a yaw error into metres
+    int max_iterations = 30;      // Gauss-Newton cap
+    // Gauss-Newton cap on the bounded-cost path. Measured (README, round 5): with the cap at 30,
+    // 38 % of the arena's 1080-beam scans ran to it — each refit after converging moves the
+    // estimate a few mm (correspondences switch), so "converged within 1 mm of the fits" is rarely
+    // met — while capping at 10 leaves the ATE unchanged (0.0088 → 0.0086 m) at 0.59× the time.
+    int bounded_max_iterations = 10;
     double converged_translation = 1e-4;  // m; stop when the increment is below both
     double converged_yaw = 1e-5;          // rad
     // m; on the bounded-cost path, the neighbour search and line/plane fits are redone only when
