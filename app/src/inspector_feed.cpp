@@ -1,5 +1,6 @@
 #include "kestrel/station/inspector_feed.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -30,9 +31,50 @@ InspectorFeed::InspectorFeed(Link& link, widgets::CloudView& view, QObject* pare
     connect(&link_, &Link::mapReceived, this, &InspectorFeed::onMap);
     connect(&link_, &Link::scanReceived, this,
             [this](const rllc::ScanLine& scan) { view_.setScan(scanToWorld3d(scan)); });
-    connect(&link_, &Link::telemetryReceived, this, [this](const rllc::Telemetry& tel) {
-        view_.setVehicle(Eigen::Vector3d(tel.x, tel.y, tel.z), tel.yaw * std::numbers::pi / 180);
-    });
+    connect(&link_, &Link::telemetryReceived, this, &InspectorFeed::onTelemetry);
+    dose_timer_.setSingleShot(true);
+    connect(&dose_timer_, &QTimer::timeout, this, &InspectorFeed::flushDose);
+}
+
+void InspectorFeed::onTelemetry(const rllc::Telemetry& tel) {
+    const Eigen::Vector3d position(tel.x, tel.y, tel.z);
+    view_.setVehicle(position, tel.yaw * std::numbers::pi / 180);
+    const auto seq = tel.extra.get("dose_seq");
+    const auto rate = tel.extra.number("dose");
+    if (!seq || !rate || !std::isfinite(*rate) || *rate < 0 || !position.allFinite()) return;
+    if (dose_seq_ && *dose_seq_ == *seq) return;  // the same sample, repeated in every TEL
+    dose_seq_ = std::string(*seq);
+    dose_samples_.push_back({position, *rate});
+    if (dose_samples_.size() == 1 || *rate > dose_samples_[hottest_].rate)
+        hottest_ = dose_samples_.size() - 1;
+    dose_dirty_ = true;
+    scheduleDoseRebuild();
+    emit doseChanged();
+}
+
+std::optional<widgets::DoseSample> InspectorFeed::hottestDose() const {
+    if (dose_samples_.empty()) return std::nullopt;
+    return dose_samples_[hottest_];
+}
+
+void InspectorFeed::scheduleDoseRebuild() {
+    if (dose_timer_.isActive()) return;  // the pending rebuild takes this sample too
+    const qint64 wait = since_rebuild_.isValid()
+                            ? std::max<qint64>(0, rebuild_gap_ms_ - since_rebuild_.elapsed())
+                            : 0;
+    dose_timer_.start(static_cast<int>(wait));
+}
+
+void InspectorFeed::flushDose() {
+    dose_timer_.stop();
+    if (!dose_dirty_) return;
+    dose_dirty_ = false;
+    QElapsedTimer cost;
+    cost.start();
+    view_.setDoseField(widgets::DoseField(dose_samples_));
+    // A large map makes each rebuild cost more: keep them to ≤ 10 % of the GUI thread.
+    rebuild_gap_ms_ = std::max<qint64>(kDoseRefreshMinMs, 10 * cost.elapsed());
+    since_rebuild_.start();
 }
 
 void InspectorFeed::onStatus(const LinkStatus& status) {
@@ -42,6 +84,12 @@ void InspectorFeed::onStatus(const LinkStatus& status) {
         view_.setScan({});
         view_.clearPath();
         applied_.clear();
+        dose_samples_.clear();
+        dose_seq_.reset();
+        dose_dirty_ = false;
+        dose_timer_.stop();
+        view_.setDoseField(widgets::DoseField{});  // the cloud was just cleared: cheap
+        emit doseChanged();
     }
     connected_ = connected;
 }

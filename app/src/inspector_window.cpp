@@ -57,6 +57,18 @@ std::vector<QRgb> rampStops(bool dose) {
     }
     return stops;
 }
+
+// The live feed's dose line: the hottest sample so far with its coordinates (issue 8 §4).
+QString liveDoseText(const InspectorFeed& feed) {
+    const auto hot = feed.hottestDose();
+    if (!hot) return InspectorWindow::tr("Live dose rate: no samples on this link.");
+    return InspectorWindow::tr("Live dose rate: %1 samples; hottest %2 µSv/h at (%3, %4, %5) m")
+        .arg(feed.doseSamples().size())
+        .arg(hot->rate, 0, 'f', 2)
+        .arg(hot->position.x(), 0, 'f', 2)
+        .arg(hot->position.y(), 0, 'f', 2)
+        .arg(hot->position.z(), 0, 'f', 2);
+}
 }  // namespace
 
 InspectorWindow::InspectorWindow(Link& link, QWidget* parent) : QWidget(parent, Qt::Window) {
@@ -129,6 +141,11 @@ InspectorWindow::InspectorWindow(Link& link, QWidget* parent) : QWidget(parent, 
     file_box_->hide();  // until a cloud is opened
     readout_ = new QLabel(this);
     readout_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    auto* live_dose = new QLabel(this);  // found by name in retranslateUi()
+    live_dose->setObjectName(QStringLiteral("liveDose"));
+    live_dose->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    connect(feed_, &InspectorFeed::doseChanged, live_dose,
+            [this, live_dose] { live_dose->setText(liveDoseText(*feed_)); });
 
     auto* bar = new QHBoxLayout;
     for (QWidget* w : std::initializer_list<QWidget*>{
@@ -148,6 +165,7 @@ InspectorWindow::InspectorWindow(Link& link, QWidget* parent) : QWidget(parent, 
     layout->addWidget(views, 1);
     layout->addWidget(legend_);
     layout->addWidget(job_box_);
+    layout->addWidget(live_dose);
     layout->addWidget(readout_);
 
     connect(preset_, &QComboBox::activated, this,
@@ -272,6 +290,8 @@ void InspectorWindow::retranslateUi() {
                             ? tr("Post-processing: outlier removal and voxel grid…")
                             : tr("Post-processing: re-running SLAM over every sweep…"));
     updateLegend();
+    if (auto* live_dose = findChild<QLabel*>(QStringLiteral("liveDose")))
+        live_dose->setText(liveDoseText(*feed_));
     size_label_->setText(tr("Point size"));
     edl_->setText(tr("Depth shading"));
     export_button_->setText(tr("Export…"));

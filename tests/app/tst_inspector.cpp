@@ -1,7 +1,8 @@
 // The inspector's 3D view in the station: InspectorFeed appends each MAP line's points once (a
 // resend adds nothing, a new connection starts afresh), projects SCAN lines to 3D with their pose,
-// moves the vehicle on TEL; InspectorWindow's readout and the map's export (PLY, PCD, XYZ CSV)
-// read back point for point. Offscreen: the CloudView is never shown (no GL needed).
+// moves the vehicle on TEL and keeps its dose samples; InspectorWindow's readout and the map's
+// export (PLY, PCD, XYZ CSV) read back point for point. Offscreen: the CloudView is never shown (no
+// GL needed).
 #include <QLabel>
 #include <QMenu>
 #include <QTemporaryDir>
@@ -88,6 +89,71 @@ class TestInspector : public QObject {
         link.setConnected(false);
         link.setConnected(true);
         QCOMPARE(w.view()->pathLength(), std::size_t(0));
+    }
+
+    // TEL `dose`/`dose_seq` (RLLC.md §5.3): each sample once, at that TEL's position; the
+    // hottest with its coordinates; lines without a (valid) dose change nothing.
+    void liveDoseSamplesAndTheHottestSpot() {
+        RecordingLink link;
+        InspectorWindow w(link);
+        InspectorFeed& feed = *w.feed();
+        widgets::CloudView& view = *w.view();
+        auto* label = w.findChild<QLabel*>(QStringLiteral("liveDose"));
+        QVERIFY(label);
+        link.setConnected(true);
+        rllc::MapUpdate u;
+        u.points = {{3.0f, 0.2f, 1.5f}, {20.0f, 0.0f, 1.0f}};  // near the hot sample; far away
+        emit link.mapReceived(u);
+        auto tel = [&](double x, const char* dose, const char* seq) {
+            rllc::Telemetry t;
+            t.x = x;
+            t.z = 1;
+            if (dose) t.extra.set("dose", dose);
+            if (seq) t.extra.set("dose_seq", seq);
+            emit link.telemetryReceived(t);
+        };
+        tel(0, nullptr, nullptr);
+        QCOMPARE(feed.doseSamples().size(), std::size_t(0));
+        QVERIFY(!feed.hottestDose());
+        tel(1, "2.50", "1");
+        tel(1.5, "2.50", "1");  // the same sample, repeated: not a second one
+        tel(3, "7.25", "2");
+        tel(4, "-1.00", "3");  // not a rate
+        tel(4.2, "abc", "4");
+        tel(4.4, "9.00", nullptr);  // no sequence number: cannot tell a new sample
+        tel(4.6, nullptr, "5");
+        tel(5, "1.00", "6");
+        const auto& samples = feed.doseSamples();
+        QCOMPARE(samples.size(), std::size_t(3));
+        QCOMPARE(samples[0].position, Eigen::Vector3d(1, 0, 1));
+        QCOMPARE(samples[0].rate, 2.5);
+        QCOMPARE(samples[1].position, Eigen::Vector3d(3, 0, 1));
+        QCOMPARE(samples[2].rate, 1.0);
+        const auto hot = feed.hottestDose();
+        QVERIFY(hot);
+        QCOMPARE(hot->rate, 7.25);
+        QCOMPARE(hot->position, Eigen::Vector3d(3, 0, 1));
+        QVERIFY2(label->text().contains(QStringLiteral("7.25")), qPrintable(label->text()));
+        QVERIFY2(label->text().contains(QStringLiteral("(3.00, 0.00, 1.00)")),
+                 qPrintable(label->text()));
+        // The view's field: the map point near the hot sample takes its rate, the far one none.
+        QTRY_COMPARE_WITH_TIMEOUT(view.doseField().size(), std::size_t(3), 3000);
+        QCOMPARE(view.pointDose(0), 7.25);
+        QVERIFY(std::isnan(view.pointDose(1)));
+        // A later sample reaches the view too (after the rebuild gap), hotter than the rest.
+        tel(20, "12.00", "7");
+        QCOMPARE(feed.hottestDose()->rate, 12.0);
+        QTRY_COMPARE_WITH_TIMEOUT(view.doseField().size(), std::size_t(4), 3000);
+        QCOMPARE(view.pointDose(1), 12.0);
+        // A new connection starts afresh; its first sample counts even with a seen dose_seq.
+        link.setConnected(false);
+        link.setConnected(true);
+        QCOMPARE(feed.doseSamples().size(), std::size_t(0));
+        QVERIFY(!feed.hottestDose());
+        QVERIFY(view.doseField().empty());
+        QVERIFY(!label->text().contains(QStringLiteral("12.00")));
+        tel(0, "0.50", "7");
+        QCOMPARE(feed.doseSamples().size(), std::size_t(1));
     }
 
     void readoutShowsPickAndMeasurement() {
