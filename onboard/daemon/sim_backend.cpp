@@ -516,6 +516,9 @@ void SimBackend::loop() {
             if (frame.lidar) {
                 latest_scan = frame.lidar;
                 scan_truth.push_back({frame.t, truth.position.head<2>(), truth.yaw});
+                // Scans SLAM never gets (no IMU yet, a frozen LiDAR) have no fix to wait for:
+                // keep 10 s at 40 Hz, far longer than any fix takes.
+                if (scan_truth.size() > 400) scan_truth.pop_front();
             }
             if (blackbox_) record(frame, command, truth, fixes);
 
