@@ -222,9 +222,8 @@ std::vector<SlamResult> SlamWorker::takeResults() {
 
 bool SlamWorker::waitForResult(std::uint64_t seq, double timeout_s) {
     std::unique_lock lock(mutex_);
-    return done_cv_.wait_for(lock, seconds(timeout_s), [&] {
-        return finished(seq) || stop_;
-    }) && finished(seq);
+    return done_cv_.wait_for(lock, seconds(timeout_s), [&] { return finished(seq) || stop_; }) &&
+           finished(seq);
 }
 
 std::optional<std::vector<Eigen::Vector3d>> SlamWorker::takeColumn(std::uint64_t id) {
@@ -238,9 +237,8 @@ std::optional<std::vector<Eigen::Vector3d>> SlamWorker::takeColumn(std::uint64_t
 
 bool SlamWorker::waitForColumn(std::uint64_t id, double timeout_s) {
     std::unique_lock lock(mutex_);
-    return done_cv_.wait_for(lock, seconds(timeout_s), [&] {
-        return answered(id) || stop_;
-    }) && answered(id);
+    return done_cv_.wait_for(lock, seconds(timeout_s), [&] { return answered(id) || stop_; }) &&
+           answered(id);
 }
 
 SlamWorkerStats SlamWorker::stats() const {
