@@ -520,6 +520,10 @@ void SimBackend::loop() {
                 // keep 10 s at 40 Hz, far longer than any fix takes.
                 if (scan_truth.size() > 400) scan_truth.pop_front();
             }
+            if (frame.dose && std::isfinite(frame.dose->rate) && frame.dose->rate >= 0) {
+                local.dose = frame.dose->rate;  // a garbage (NaN, negative) sample is not shown
+                ++local.dose_seq;
+            }
             if (blackbox_) record(frame, command, truth, fixes);
 
             // Evaluation only: the stack has already acted on this frame.
@@ -782,6 +786,12 @@ rllc::Telemetry SimBackend::telemetry() const {
         tel.extra.set(std::string("ctl_") + l.loop,
                       rllc::formatNumber(l.p, 4) + "," + rllc::formatNumber(l.i, 4) + "," +
                           rllc::formatNumber(l.d, 4) + "," + rllc::formatNumber(l.out, 4));
+    }
+    // Every TEL repeats the newest sample: a client that misses TEL lines still gets each one,
+    // once, by its number (RLLC.md §5.3).
+    if (s.dose_seq > 0) {
+        tel.extra.set("dose", rllc::formatNumber(s.dose, 2));
+        tel.extra.set("dose_seq", std::to_string(s.dose_seq));
     }
     tel.extra.set("gt_x", rllc::formatNumber(s.truth.position.x(), 3));
     tel.extra.set("gt_y", rllc::formatNumber(s.truth.position.y(), 3));

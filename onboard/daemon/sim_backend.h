@@ -6,7 +6,8 @@
 // command. The stack never sees ground truth.
 //   - TEL reports the stack's estimate (x y z, heading), the attitude from the orientation sensor,
 //     the planner's target, the flight state as `mode`, and the battery monitor; ground truth is
-//     published apart, as `gt_*` keys, for display and evaluation only (RLLC.md §5.3).
+//     published apart, as `gt_*` keys, for display and evaluation only (RLLC.md §5.3). With a
+//     dosimeter, `dose` and `dose_seq`: the newest finite, non-negative sample and its number.
 //   - The vehicle commands (TAKEOFF LAND HOLD GOTO MOVE YAW ROTATE VEL ESTOP) go to the flight
 //     stack; refusals carry its reason (`ERR state not airborne`).
 //   - `STREAM scan on`: the latest LiDAR scan 10 times per wall second, all 1080 beams, at the
@@ -92,6 +93,10 @@ class SimBackend final : public VehicleBackend, private server::VehicleStateSour
         sim::Truth truth;
         std::uint64_t steps = 0;
         double wall_s = 0;  // wall time the loop has run
+        // The newest valid dosimeter sample (µSv/h) and its number, 1 for the first, +1 for each
+        // later one; 0 = none yet. TEL `dose`/`dose_seq` (RLLC.md §5.3).
+        double dose = 0;
+        std::uint64_t dose_seq = 0;
     };
     struct FaultRequest {
         sim::SensorId sensor;

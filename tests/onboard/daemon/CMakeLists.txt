@@ -9,3 +9,9 @@ kestrel_add_gtest(test_onboard_daemon_slam
     SOURCES test_slam_worker.cpp test_vehicle_stack_slam.cpp
     LIBS kestrel_daemon
     TIMEOUT 180)
+
+# SimBackend's TEL dose keys on a scenario with radiation sources (≈ 1.5 s: the sim at --speed max).
+kestrel_add_gtest(test_onboard_daemon_dose
+    SOURCES test_sim_backend_dose.cpp
+    LIBS kestrel_daemon
+    TIMEOUT 60)
