@@ -35,8 +35,8 @@ std::optional<std::string> validate(const FlightStackConfig& c) {
     if (!(c.failsafe_throttle_drop >= 0 && c.failsafe_throttle_drop < 0.3))
         return "flight failsafe_throttle_drop must be in [0, 0.3)";
     if (!(c.gear_height > 0) || !(c.touchdown_margin > 0) || !(c.touchdown_time >= 0) ||
-        !(c.land_below_ground >= 0))
-        return "flight gear_height, touchdown_margin must be > 0, touchdown_time, "
+        !(c.land_below_ground >= 0) || !(c.land_retarget > 0))
+        return "flight gear_height, touchdown_margin, land_retarget must be > 0, touchdown_time, "
                "land_below_ground >= 0";
     if (!(c.blind_landing_height > 0) || !(c.blind_landing_drop > 0 && c.blind_landing_drop < 0.2))
         return "flight blind_landing_height must be > 0 and blind_landing_drop in (0, 0.2)";
@@ -260,6 +260,25 @@ sensors::VehicleCommand FlightStack::update(const sensors::SensorFrame& frame,
     return cmd;
 }
 
+// The landing target comes from the ground known when LAND came: the floor offset when the
+// sonar was out. When the sonar then sees the ground elsewhere (it came back after a blind
+// start; a regained lock re-seated the floor offset on a baro height that was off by the
+// ground effect), the descent follows the measured ground. Otherwise the vehicle reaches the
+// stale target, well above the real floor, and hovers there until the battery is gone (the
+// fault campaign's sonar timeout cleared mid-descent did exactly that).
+void FlightStack::retargetLanding(double t) {
+    if (!std::isfinite(status_.height.above_ground)) return;
+    const double want = groundZ() + config_.gear_height - config_.land_below_ground;
+    if (std::abs(want - land_target_z_) <= config_.land_retarget) return;
+    land_target_z_ = want;
+    const Setpoint& now = planner_.current();
+    planner_.goTo(t, Eigen::Vector3d(now.position.x(), now.position.y(), want));
+    if (land_retargeted_) return;  // once per landing: the estimate settling moves it again
+    land_retargeted_ = true;
+    emit(EventLevel::Info, fmt("landing: the sonar sees the ground at %.2f m, descending to it",
+                               want + config_.land_below_ground - config_.gear_height));
+}
+
 void FlightStack::handleAvoidance(double t) {
     // Clear: the new waypoint is where the vehicle is now, not where it was going.
     const Estimate& est = estimator_.estimate();
@@ -283,6 +302,7 @@ void FlightStack::controlStep(double t, const sensors::ImuSample& imu) {
         setState(FlightState::Hold);
         emit(EventLevel::Warning, "VEL timeout: holding");
     }
+    if (state_ == FlightState::Land) retargetLanding(t);
     Setpoint sp = planner_.update(t);
     status_.failsafes.vertical_guard = false;
     // Vertical guard: stop a climb or descent into an obstacle.
@@ -422,8 +442,10 @@ CommandResult FlightStack::takeoff(double height) {
 
 CommandResult FlightStack::land() {
     if (auto r = requireAirborne(); !r) return r;
+    land_target_z_ = groundZ() + config_.gear_height - config_.land_below_ground;
+    land_retargeted_ = false;
     const Eigen::Vector3d target(planner_.current().position.x(), planner_.current().position.y(),
-                                 groundZ() + config_.gear_height - config_.land_below_ground);
+                                 land_target_z_);
     planner_.goTo(now_, target);
     setState(FlightState::Land);
     emit(EventLevel::Info, "landing");

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "closed_loop.h"
 #include "kestrel/control/frames.h"
@@ -264,6 +265,35 @@ TEST(FlightStack, SonarLossHandsOverToTheBaroAndLandingStillWorks) {
     EXPECT_EQ(loop.stack().state(), FlightState::Landed);
     EXPECT_TRUE(loop.sim().groundTruth().landed);
     EXPECT_FALSE(loop.sim().groundTruth().collided);
+}
+
+// The fault campaign's sonar timeout cleared mid-descent: the landing began blind (its target
+// from the floor offset), then the regained lock re-seated the floor offset on a baro height that
+// the ground effect had moved by half a metre. The vehicle reached the stale target 0.6 m above
+// the real floor and hovered there until the battery ran out. The descent must follow the
+// ground the sonar sees again, whatever the moment the sonar comes back.
+TEST(FlightStack, SonarBackDuringABlindLandingTheDescentFollowsTheMeasuredGround) {
+    for (const double outage : {2.5, 3.5, 4.0}) {
+        SCOPED_TRACE("sonar out for " + std::to_string(outage) + " s");
+        testing::ClosedLoop loop("arena", 1, FlightStackConfig{});
+        takeOff(loop, 1.0);
+        ASSERT_TRUE(loop.stack().goTo(Eigen::Vector3d(5, 2, 1)));
+        loop.runFor(0.5);
+        loop.stack().takeEvents();
+        loop.trace = std::getenv("KESTREL_TRACE") != nullptr;
+        loop.sim().injectFault(sim::SensorId::Sonar, sim::FaultKind::Timeout);
+        loop.runUntil(loop.sim().time() + 5,
+                      [&] { return loop.stack().status().height.source == HeightSource::Baro; });
+        ASSERT_TRUE(loop.stack().land());
+        loop.runFor(outage - 0.5);
+        loop.sim().clearFault(sim::SensorId::Sonar);
+        loop.runUntil(loop.sim().time() + 40,
+                      [&] { return loop.stack().state() == FlightState::Landed; });
+        EXPECT_EQ(loop.stack().state(), FlightState::Landed);
+        loop.runFor(2.0);  // motors off a few cm up: the airframe settles onto its feet
+        EXPECT_TRUE(loop.sim().groundTruth().landed);
+        EXPECT_FALSE(loop.sim().groundTruth().collided);
+    }
 }
 
 }  // namespace

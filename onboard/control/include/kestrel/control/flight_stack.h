@@ -66,6 +66,7 @@ struct FlightStackConfig {
     double touchdown_margin = 0.06;        // m above gear height that counts as touched down
     double touchdown_time = 0.3;           // s on the ground before the motors stop
     double land_below_ground = 0.15;       // m, the landing setpoint ends this far under the feet
+    double land_retarget = 0.10;  // m: the sonar's ground this far from the landing target moves it
     double blind_landing_height = 1.0;  // m above the floor: landing without sonar goes open loop
     double blind_landing_drop = 0.03;   // fraction below hover throttle for that last metre
     bool use_fix_z = false;             // fuse the fix's z (else z comes from the height only)
@@ -164,6 +165,7 @@ class FlightStack {
     sensors::VehicleCommand failsafeCommand() const;
     double groundZ() const;
     bool blindLanding() const;
+    void retargetLanding(double t);
     void controlStep(double t, const sensors::ImuSample& imu);
     void handleAvoidance(double t);
 
@@ -183,6 +185,9 @@ class FlightStack {
     std::optional<sensors::ImuSample> last_imu_;
     double last_vel_t_ = -1e9;
     std::optional<double> touchdown_since_;
+    // m, world: where the landing setpoint ends (land(), retargetLanding); said so this landing
+    double land_target_z_ = 0;
+    bool land_retargeted_ = false;
     sensors::VehicleCommand last_cmd_;
     double last_cmd_t_ = -1e9;
     bool fix_degenerate_reported_ = false;  // "localisation error" announced, not yet restored
