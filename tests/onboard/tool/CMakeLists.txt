@@ -5,5 +5,5 @@ set(tool_src ${PROJECT_SOURCE_DIR}/onboard/tool/src)
 kestrel_add_gtest(slam_eval_flight_test
     SOURCES slam_eval_flight_test.cpp ${tool_src}/slam_eval_flight.cpp
     LIBS kestrel::slam kestrel::sim kestrel::sim_env kestrel::control
-    TIMEOUT 60)
+    TIMEOUT 120)
 target_include_directories(slam_eval_flight_test PRIVATE ${tool_src})

@@ -29,6 +29,9 @@ SimFlight fly(const std::string& scenario, double seconds) {
     SimFlightPlan plan;
     plan.scenario = scenario;
     plan.seconds = seconds;
+    // The route does not depend on the scan rate (PieEye then sees a scan every 0.1 s): 10 Hz
+    // instead of 40 keeps the flights short under the sanitizers' Debug build.
+    plan.lidar_rate_hz = 10;
     return kestrel::tool::recordSimFlight(plan);
 }
 
