@@ -517,6 +517,26 @@ TEST_F(OnboardDaemon, HeadlessMissionFliesAndWritesItsReport) {
     }
 }
 
+TEST_F(OnboardDaemon, SonarBackDuringABlindLandingTheMissionStillLands) {
+    daemon = std::make_unique<DaemonProcess>();
+    const std::string report = dir.file("report.json");
+    ASSERT_TRUE(daemon->start(
+        kBinary,
+        {"--key-file", dir.file("rllc.key"), "--sim", "arena", "--seed", "1", "--speed", "max",
+         "--headless", "--mission", KESTREL_TEST_MISSION_DIR "/sonar-back.rllc", "--report", report,
+         "--no-blackbox"},
+        dir.file("stderr.txt")));
+    const auto rc = daemon->waitForExit(110.0);
+    ASSERT_TRUE(rc) << "the mission did not end; stderr: " << daemon->stderrText();
+    std::ifstream in(report);
+    const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    // Landed within the mission's 30 s tail, not after an endless hover and a dead battery.
+    EXPECT_NE(json.find("\"completed\": true"), std::string::npos) << json;
+    EXPECT_NE(json.find("\"collisions\": 0"), std::string::npos) << json;
+    EXPECT_NE(daemon->stderrText().find("landed: motors off"), std::string::npos)
+        << daemon->stderrText();
+}
+
 TEST_F(OnboardDaemon, BadMissionFileExitsWithTwoAndNamesTheLine) {
     std::ofstream(dir.file("bad.rllc")) << "TAKEOFF 1\nGOTO 1 2\n";
     daemon = std::make_unique<DaemonProcess>();

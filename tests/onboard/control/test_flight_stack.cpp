@@ -271,7 +271,10 @@ TEST(FlightStack, SonarLossHandsOverToTheBaroAndLandingStillWorks) {
 // from the floor offset), then the regained lock re-seated the floor offset on a baro height that
 // the ground effect had moved by half a metre. The vehicle reached the stale target 0.6 m above
 // the real floor and hovered there until the battery ran out. The descent must follow the
-// ground the sonar sees again, whatever the moment the sonar comes back.
+// ground the sonar sees again, whatever the moment the sonar comes back. (This harness's
+// stand-in fixes do not reproduce the endless hover; the daemon test
+// OnboardDaemon.SonarBackDuringABlindLandingTheMissionStillLands does, and fails without the
+// change. Here the landing must complete, on the floor, for several outage lengths.)
 TEST(FlightStack, SonarBackDuringABlindLandingTheDescentFollowsTheMeasuredGround) {
     for (const double outage : {2.5, 3.5, 4.0}) {
         SCOPED_TRACE("sonar out for " + std::to_string(outage) + " s");
