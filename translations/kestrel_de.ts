@@ -722,6 +722,14 @@
         <source>&amp;Compare inspections…</source>
         <translation>Inspektionen &amp;vergleichen…</translation>
     </message>
+    <message>
+        <source>Live dose rate: no samples on this link.</source>
+        <translation>Live-Dosisleistung: keine Messwerte auf dieser Verbindung.</translation>
+    </message>
+    <message>
+        <source>Live dose rate: %1 samples; hottest %2 µSv/h at (%3, %4, %5) m</source>
+        <translation>Live-Dosisleistung: %1 Messwerte; höchster %2 µSv/h bei (%3, %4, %5) m</translation>
+    </message>
 </context>
 <context>
     <name>kestrel::station::LogChooserDialog</name>

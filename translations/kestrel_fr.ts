@@ -722,6 +722,14 @@
         <source>&amp;Compare inspections…</source>
         <translation>&amp;Comparer des inspections…</translation>
     </message>
+    <message>
+        <source>Live dose rate: no samples on this link.</source>
+        <translation>Débit de dose en direct : aucune mesure sur cette liaison.</translation>
+    </message>
+    <message>
+        <source>Live dose rate: %1 samples; hottest %2 µSv/h at (%3, %4, %5) m</source>
+        <translation>Débit de dose en direct : %1 mesures ; maximum %2 µSv/h en (%3, %4, %5) m</translation>
+    </message>
 </context>
 <context>
     <name>kestrel::station::LogChooserDialog</name>
