@@ -20,8 +20,8 @@
 // adapted frame by frame to hold InteractiveQuality::budget.target_frame_ms — and, by default,
 // without eye-dome lighting; when it rests, one refined frame draws every point with full
 // quality. Picking always uses every point. lastFrame() says what each frame cost.
-// The rates come from the owner (setDoseField(), e.g. a flight log's dosimeter samples): the live
-// RLLC stream carries no dose, so a live map stays grey in Dose mode until a field is set.
+// The rates come from the owner (setDoseField()): a flight log's dosimeter samples, or live the
+// TEL `dose`/`dose_seq` samples placed at the TEL position (app/src/inspector_feed.cpp).
 //
 // Units: metres, world frame (x forward at take-off, y left, z up), yaw in radians. Points are
 // stored once, in chunks: float xyz, height and dose scalars and one vertex cell each (≈ 36 B a
