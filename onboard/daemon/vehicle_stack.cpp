@@ -85,6 +85,7 @@ void VehicleStack::buildChecklist() {
 }
 
 sensors::VehicleCommand VehicleStack::process(const sensors::SensorFrame& frame) {
+    const bool imu_plausible = frame.imu && !imu_check_.check(*frame.imu);
     {
         std::lock_guard lock(mutex_);
         if (reset_requested_) {
@@ -92,8 +93,10 @@ sensors::VehicleCommand VehicleStack::process(const sensors::SensorFrame& frame)
             slam_.reset();  // between two scans, on the SLAM thread
             reset_pending_ = true;
         }
+        // SLAM's attitude; snapshot() reads it for TEL from another thread (TSan found the
+        // unlocked write).
+        if (imu_plausible) last_imu_ = frame.imu;
     }
-    if (frame.imu && !imu_check_.check(*frame.imu)) last_imu_ = frame.imu;  // SLAM's attitude
     // A frozen LiDAR (the driver repeating its last scan) is treated as a missing one: matched
     // as if the vehicle stood still, it once flew the vehicle into a wall. The safety monitor's
     // LiDAR timeout then holds, notifies and re-initialises (Table 5.2).

@@ -186,7 +186,7 @@ class VehicleStack {
     std::deque<InFlight> in_flight_;                // control thread only, by seq
     std::map<std::uint64_t, SlamResult> finished_;  // control thread only, by seq
     std::optional<std::uint64_t> guard_query_;      // control thread only: unanswered
-    std::optional<sensors::ImuSample> last_imu_;    // control thread only, plausible
+    std::optional<sensors::ImuSample> last_imu_;    // plausible; written under mutex_ (control)
     control::ImuValidator imu_check_;               // control thread only
     std::vector<float> last_scan_ranges_;           // control thread only: freeze check
     bool lidar_frozen_ = false;                     // control thread only
