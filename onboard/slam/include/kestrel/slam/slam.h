@@ -107,9 +107,11 @@ struct KestrelConfig {
     // Constant-velocity prediction (no odometry): the velocity is an exponential average of the
     // per-scan increments with this weight on the newest (1 = the last increment alone, the
     // first version); after a degenerate fix it is multiplied by degenerate_velocity_decay
-    // instead. Measured (README): the seed-1 mission's slide came from one noisy increment.
+    // instead. Measured (README): the seed-1 mission's slide came from one noisy increment; with
+    // 0.8 the hall's corridor (x unobservable) still slid 0.2-0.5 m at hover, 0 (the prior
+    // assumes hover during a degenerate stretch) fixed that and changed nothing else measured.
     double velocity_smoothing = 0.3;
-    double degenerate_velocity_decay = 0.8;
+    double degenerate_velocity_decay = 0.0;
     double prior_sigma_xy = 0;   // m; > 0: the motion prior also enters as a soft constraint
     double prior_sigma_yaw = 0;  // rad; > 0: likewise for yaw
     // Degeneracy (kestrel_slam.h, steps 4-5; Zhang, Kaess & Singh 2016): an eigen-direction of
