@@ -118,19 +118,10 @@ int VoxelMap::nearest(const Eigen::Vector3f& q, double radius, int k, Eigen::Vec
     int count = 0;
     const float r = static_cast<float>(radius);
     const float r2 = r * r;
-    // The voxels the ball around q touches, at most one step away from q's voxel per axis.
-    const Key c = keyOf(q);
-    const Key lo = keyOf(q - Eigen::Vector3f::Constant(r));
-    const Key hi = keyOf(q + Eigen::Vector3f::Constant(r));
-    const auto range = [](std::int32_t a, std::int32_t centre, std::int32_t b) {
-        return std::pair{std::max(a, centre - 1), std::min(b, centre + 1)};
-    };
-    const auto [x0, x1] = range(lo.x, c.x, hi.x);
-    const auto [y0, y1] = range(lo.y, c.y, hi.y);
-    const auto [z0, z1] = range(lo.z, c.z, hi.z);
-    for (std::int32_t x = x0; x <= x1; ++x) {
-        for (std::int32_t y = y0; y <= y1; ++y) {
-            for (std::int32_t z = z0; z <= z1; ++z) {
+    const auto [lo, hi] = ballBox(q, r);
+    for (std::int32_t x = lo.x; x <= hi.x; ++x) {
+        for (std::int32_t y = lo.y; y <= hi.y; ++y) {
+            for (std::int32_t z = lo.z; z <= hi.z; ++z) {
                 const std::int32_t slot = find(Key{x, y, z});
                 if (slot < 0) continue;
                 const std::size_t base =
@@ -163,22 +154,13 @@ int VoxelMap::nearest(const Eigen::Vector3f& q, double radius, int k, Eigen::Vec
 bool VoxelMap::nearestPlane(const Eigen::Vector3f& q, double radius, Surface& out) const {
     if (!plane_options_.enabled) return false;
     const float r = static_cast<float>(radius);
-    // The same voxels as nearest(): those the ball touches, at most one step from q's voxel.
-    const Key c = keyOf(q);
-    const Key lo = keyOf(q - Eigen::Vector3f::Constant(r));
-    const Key hi = keyOf(q + Eigen::Vector3f::Constant(r));
-    const auto range = [](std::int32_t a, std::int32_t centre, std::int32_t b) {
-        return std::pair{std::max(a, centre - 1), std::min(b, centre + 1)};
-    };
-    const auto [x0, x1] = range(lo.x, c.x, hi.x);
-    const auto [y0, y1] = range(lo.y, c.y, hi.y);
-    const auto [z0, z1] = range(lo.z, c.z, hi.z);
+    const auto [lo, hi] = ballBox(q, r);  // the same voxels as nearest()
     const Eigen::Vector3d qd = q.cast<double>();
     double best = radius;
     const Surface* found = nullptr;
-    for (std::int32_t x = x0; x <= x1; ++x) {
-        for (std::int32_t y = y0; y <= y1; ++y) {
-            for (std::int32_t z = z0; z <= z1; ++z) {
+    for (std::int32_t x = lo.x; x <= hi.x; ++x) {
+        for (std::int32_t y = lo.y; y <= hi.y; ++y) {
+            for (std::int32_t z = lo.z; z <= hi.z; ++z) {
                 const std::int32_t slot = find(Key{x, y, z});
                 if (slot < 0 || plane_state_[static_cast<std::size_t>(slot)] != 1) continue;
                 const Surface& s = plane_[static_cast<std::size_t>(slot)];

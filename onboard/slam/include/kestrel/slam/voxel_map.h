@@ -28,9 +28,11 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "kestrel/slam/projection.h"
@@ -93,6 +95,20 @@ class VoxelMap {
         return {static_cast<std::int32_t>(std::floor(p.x() * inv_size_)),
                 static_cast<std::int32_t>(std::floor(p.y() * inv_size_)),
                 static_cast<std::int32_t>(std::floor(p.z() * inv_size_))};
+    }
+    // The voxels a ball of radius r around q touches, at most one step from q's voxel per axis
+    // (the queries' search box, inclusive bounds).
+    std::pair<Key, Key> ballBox(const Eigen::Vector3f& q, float r) const {
+        const Key c = keyOf(q);
+        const Key lo = keyOf(q - Eigen::Vector3f::Constant(r));
+        const Key hi = keyOf(q + Eigen::Vector3f::Constant(r));
+        const auto clampAxis = [](std::int32_t a, std::int32_t centre, std::int32_t b) {
+            return std::pair{std::max(a, centre - 1), std::min(b, centre + 1)};
+        };
+        const auto [x0, x1] = clampAxis(lo.x, c.x, hi.x);
+        const auto [y0, y1] = clampAxis(lo.y, c.y, hi.y);
+        const auto [z0, z1] = clampAxis(lo.z, c.z, hi.z);
+        return {Key{x0, y0, z0}, Key{x1, y1, z1}};
     }
     static std::size_t hash(const Key& k) {
         // Large odd multipliers, mixed down: neighbouring keys spread over the table.
