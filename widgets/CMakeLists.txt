@@ -72,7 +72,9 @@ find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel RenderingCore Re
              RenderingUI)
 add_library(kestrel_cloud_view STATIC
     src/cloud_view.cpp
+    src/cloud_markers.cpp
     include/kestrel/widgets/cloud_view.h
+    include/kestrel/widgets/cloud_markers.h
 )
 add_library(kestrel::cloud_view ALIAS kestrel_cloud_view)
 set_target_properties(kestrel_cloud_view PROPERTIES AUTOMOC ON)

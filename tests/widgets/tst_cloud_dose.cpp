@@ -95,3 +95,37 @@ TEST(CloudDose, FractionClampsAndRejectsBadInput) {
     EXPECT_TRUE(std::isnan(doseFraction(1, 10, 10)));
     EXPECT_TRUE(std::isnan(doseFraction(1, 10, 0)));
 }
+
+TEST(CloudDose, AutoRangeTopIsTheNextNiceNumber) {
+    using kestrel::widgets::autoDoseHigh;
+    using kestrel::widgets::kMinAutoDoseHigh;
+    EXPECT_DOUBLE_EQ(autoDoseHigh(0.73), 1.0);
+    EXPECT_DOUBLE_EQ(autoDoseHigh(1.0), 1.0);
+    EXPECT_DOUBLE_EQ(autoDoseHigh(1.01), 2.0);
+    EXPECT_DOUBLE_EQ(autoDoseHigh(3.2), 5.0);
+    EXPECT_DOUBLE_EQ(autoDoseHigh(7.25), 10.0);
+    EXPECT_DOUBLE_EQ(autoDoseHigh(12.0), 20.0);
+    EXPECT_DOUBLE_EQ(autoDoseHigh(480.0), 500.0);
+    EXPECT_DOUBLE_EQ(autoDoseHigh(static_cast<float>(2.0)), 2.0);
+    // Background levels and bad input: the floor.
+    EXPECT_DOUBLE_EQ(autoDoseHigh(0.02), kMinAutoDoseHigh);
+    EXPECT_DOUBLE_EQ(autoDoseHigh(0.0), kMinAutoDoseHigh);
+    EXPECT_DOUBLE_EQ(autoDoseHigh(-3.0), kMinAutoDoseHigh);
+    EXPECT_DOUBLE_EQ(autoDoseHigh(NAN), kMinAutoDoseHigh);
+    EXPECT_DOUBLE_EQ(autoDoseHigh(INFINITY), kMinAutoDoseHigh);
+}
+
+TEST(CloudDose, HottestSpotsAreSeparatedAndHottestFirst) {
+    using kestrel::widgets::hottestSpots;
+    const std::vector<DoseSample> samples = {
+        {{0, 0, 1}, 2.0},  {{10, 0, 1}, 9.0}, {{10.5, 0, 1}, 8.5},  // 8.5 lies 0.5 m from 9
+        {{20, 0, 1}, 5.0}, {{5, 5, 1}, 9.0},  {{30, 0, 1}, NAN}};
+    const auto hot = hottestSpots(samples, 3, 1.0);
+    ASSERT_EQ(hot.size(), 3u);
+    EXPECT_EQ(hot[0].position, Eigen::Vector3d(10, 0, 1));  // the earlier of the two 9s
+    EXPECT_EQ(hot[1].position, Eigen::Vector3d(5, 5, 1));
+    EXPECT_DOUBLE_EQ(hot[2].rate, 5.0);  // 8.5 is too near the first spot
+    EXPECT_EQ(hottestSpots(samples, 10, 1.0).size(), 4u);
+    EXPECT_EQ(hottestSpots(samples, 10, 0.1).size(), 5u);
+    EXPECT_TRUE(hottestSpots({}, 3, 1.0).empty());
+}

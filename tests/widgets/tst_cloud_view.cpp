@@ -70,6 +70,10 @@ class TestCloudView : public QObject {
     void movingCameraDrawsTheDecimatedCloud();
     void chunksKeepInsertionOrderPicksAndDoses();
     void movingFramesDrawTheBudgetWithoutEdlAndTheRestIsRefined();
+    void markerIsDrawnAtItsProjectedPointOverTheCloud();
+    void markersAreReplacedAndCleared();
+    void markerPlacementLeavesOutHiddenOnesAndOrdersHighlightedLast();
+    void labelColoursRenderThePalette();
 
   private:
     double devicePixelRatioOf() const { return view_->devicePixelRatioF(); }
@@ -355,6 +359,189 @@ void TestCloudView::movingFramesDrawTheBudgetWithoutEdlAndTheRestIsRefined() {
     QVERIFY(view_->lastFrame().edl);
     QCOMPARE(view_->lastFrame().drawn, pts.size());
     QCOMPARE(view_->lastFrame().render_width, int(std::lround(kW * devicePixelRatioOf())));
+}
+
+namespace {
+bool nearRgb(QRgb got, const QColor& want, int tol = 6) {
+    return std::abs(qRed(got) - want.red()) <= tol && std::abs(qGreen(got) - want.green()) <= tol &&
+           std::abs(qBlue(got) - want.blue()) <= tol;
+}
+// Pixels within `r` of (x, y) of colour `want`.
+int countNear(const QImage& img, double x, double y, int r, const QColor& want) {
+    int n = 0;
+    for (int j = int(y) - r; j <= int(y) + r; ++j)
+        for (int i = int(x) - r; i <= int(x) + r; ++i)
+            if (img.rect().contains(i, j) && nearRgb(img.pixel(i, j), want)) ++n;
+    return n;
+}
+int countAll(const QImage& img, const QColor& want) {
+    return countNear(img, img.width() / 2, img.height() / 2, std::max(img.width(), img.height()),
+                     want);
+}
+const QColor kMarkerGreen(0, 255, 0);
+}  // namespace
+
+void TestCloudView::markerIsDrawnAtItsProjectedPointOverTheCloud() {
+    using kestrel::widgets::CloudMarker;
+    // A white cloud with a point exactly under the marker, seen in perspective: the marker's
+    // glyph covers the point (drawn over the cloud), centred where the camera projects it.
+    std::vector<CloudPoint> pts;
+    for (float x : {-5.0f, 5.0f})
+        for (float y : {-5.0f, 5.0f})
+            pts.push_back({x, y, 0});
+    pts.push_back({2, 1, 0.5f});
+    view_->appendPoints(pts);
+    view_->setCameraPreset(CameraPreset::Perspective);
+    const Eigen::Vector3d at(2, 1, 0.5);
+    view_->setMarkers(QStringLiteral("test"),
+                      {CloudMarker{at, QStringLiteral("hot 9.0"), kMarkerGreen, false}});
+    QCOMPARE(view_->markers(QStringLiteral("test")).size(), std::size_t(1));
+    QImage img = frame();
+    const auto px = projectToPixel(view_->cameraPose(), at, kW, kH);
+    QVERIFY(px);
+    QVERIFY2(nearRgb(img.pixel(int(px->x()), int(px->y())), kMarkerGreen),
+             qPrintable(QString::number(img.pixel(int(px->x()), int(px->y())), 16)));
+    const auto placed = view_->placedMarkers();
+    QCOMPARE(placed.size(), std::size_t(1));
+    QCOMPARE(placed[0].anchor.x(), px->x());
+    const QRectF label = placed[0].label;
+    // The glyph is a diamond of half size 6 px: solid within 2 px of the anchor; elsewhere the
+    // marker's colour only frames its label (whose text is light grey on black).
+    QVERIFY(countNear(img, px->x(), px->y(), 2, kMarkerGreen) >= 20);
+    int stray = 0;
+    for (int j = 0; j < img.height(); ++j)
+        for (int i = 0; i < img.width(); ++i)
+            if (nearRgb(img.pixel(i, j), kMarkerGreen) &&
+                std::hypot(i - px->x(), j - px->y()) > 8 &&
+                !label.adjusted(-1.5, -1.5, 1.5, 1.5).contains(i + 0.5, j + 0.5))
+                ++stray;
+    QCOMPARE(stray, 0);
+    // The label: its box lies right of and above the glyph, dark with light text.
+    QVERIFY(label.left() > px->x() && label.bottom() < px->y());
+    int light = 0, dark = 0;
+    for (int j = int(label.top()) + 4; j < int(label.bottom()) - 3; ++j)
+        for (int i = int(label.left()) + 4; i < int(label.right()) - 3; ++i) {
+            const int b = brightness(img.pixel(i, j));
+            light += b > 150;
+            dark += b < 40;
+        }
+    QVERIFY2(light > 10 && dark > light, qPrintable(QStringLiteral("%1 %2").arg(light).arg(dark)));
+    // Not subject to the level of detail: with one point drawn while moving, still there.
+    view_->setInteractivePointBudget(1);
+    view_->setInteracting(true);
+    img = frame();
+    QVERIFY(nearRgb(img.pixel(int(px->x()), int(px->y())), kMarkerGreen));
+    view_->setInteracting(false);
+}
+
+void TestCloudView::markersAreReplacedAndCleared() {
+    using kestrel::widgets::CloudMarker;
+    view_->appendPoints({{-5, -5, 0}, {5, 5, 0}});
+    view_->setCameraPreset(CameraPreset::Plan);
+    const Eigen::Vector3d a(-2, 2, 0), b(3, -1, 0);
+    const QColor blue(0, 128, 255);
+    view_->setMarkers(QStringLiteral("one"), {CloudMarker{a, QString(), kMarkerGreen, false}});
+    view_->addMarker(QStringLiteral("two"), CloudMarker{b, QString(), blue, false});
+    QCOMPARE(view_->allMarkers().size(), std::size_t(2));
+    QImage img = frame();
+    const auto pa = projectToPixel(view_->cameraPose(), a, kW, kH);
+    const auto pb = projectToPixel(view_->cameraPose(), b, kW, kH);
+    QVERIFY(nearRgb(img.pixel(int(pa->x()), int(pa->y())), kMarkerGreen));
+    QVERIFY(nearRgb(img.pixel(int(pb->x()), int(pb->y())), blue));
+    // Replacing set "one" moves its marker; set "two" stays.
+    view_->setMarkers(QStringLiteral("one"),
+                      {CloudMarker{b + Eigen::Vector3d(0, 3, 0), QString(), kMarkerGreen, false}});
+    img = frame();
+    QVERIFY(backgroundNear(img, pa->x(), pa->y(), 2));
+    QVERIFY(nearRgb(img.pixel(int(pb->x()), int(pb->y())), blue));
+    QVERIFY(countAll(img, kMarkerGreen) > 20);
+    view_->clearMarkers(QStringLiteral("one"));
+    img = frame();
+    QCOMPARE(countAll(img, kMarkerGreen), 0);
+    QVERIFY(nearRgb(img.pixel(int(pb->x()), int(pb->y())), blue));
+    view_->setMarkers(QStringLiteral("two"), {});  // an empty list removes the set
+    QVERIFY(view_->allMarkers().empty());
+    img = frame();
+    QCOMPARE(countAll(img, blue), 0);
+    view_->addMarker(QStringLiteral("x"), CloudMarker{a, QString(), blue, false});
+    view_->clearAllMarkers();
+    QVERIFY(view_->allMarkers().empty());
+}
+
+void TestCloudView::markerPlacementLeavesOutHiddenOnesAndOrdersHighlightedLast() {
+    using kestrel::widgets::CloudMarker;
+    using kestrel::widgets::placeMarkers;
+    kestrel::widgets::CameraPose pose;  // plan view of a 20 m high area around the origin
+    pose.position = {0, 0, 10};
+    pose.focal = {0, 0, 0};
+    pose.up = {1, 0, 0};
+    pose.parallel = false;
+    const std::vector<CloudMarker> m = {
+        {{0, 0, 0}, QStringLiteral("centre"), Qt::red, true},
+        {{0, 0, 5}, QStringLiteral("near"), Qt::red, false},
+        {{0, 0, 20}, QStringLiteral("behind"), Qt::red, false},
+        {{500, 0, 0}, QStringLiteral("outside"), Qt::red, false},
+        {{NAN, 0, 0}, QStringLiteral("bad"), Qt::red, false},
+        {{0, 0, -3}, QString(), Qt::red, false},
+    };
+    const auto placed = placeMarkers(pose, m, kW, kH, QFont());
+    QCOMPARE(placed.size(), std::size_t(3));
+    QCOMPARE(placed[0].index, std::size_t(5));  // farthest first
+    QVERIFY(placed[0].label.isEmpty());         // no text, no label
+    QCOMPARE(placed[1].index, std::size_t(1));
+    QCOMPARE(placed[2].index, std::size_t(0));  // highlighted last, though not the nearest
+    QCOMPARE(placed[2].radius_px, kestrel::widgets::MarkerStyle::kHighlightRadiusPx);
+    QVERIFY(std::abs(placed[2].anchor.x() - kW / 2.0) < 1e-6);
+    // A marker at the right edge keeps its label inside the viewport, left of the glyph.
+    const auto edge = projectToPixel(pose, Eigen::Vector3d(0, 0, 0), kW, kH);
+    QVERIFY(edge);
+    kestrel::widgets::CameraPose shifted = pose;
+    const double half_w = std::tan(15 * M_PI / 180) * 10 * kW / kH;  // 30° field of view
+    const std::vector<CloudMarker> e = {
+        {{0, -half_w * 0.98, 0}, QStringLiteral("at the edge"), Qt::red, false}};
+    const auto pe = placeMarkers(shifted, e, kW, kH, QFont());
+    QCOMPARE(pe.size(), std::size_t(1));
+    QVERIFY2(pe[0].anchor.x() > kW - 10, qPrintable(QString::number(pe[0].anchor.x())));
+    QVERIFY(pe[0].label.right() <= kW && pe[0].label.right() < pe[0].anchor.x());
+}
+
+void TestCloudView::labelColoursRenderThePalette() {
+    const QColor red(230, 30, 30), green(30, 200, 60), blue(40, 90, 250);
+    view_->setLabelPalette({{red, QStringLiteral("zero")},
+                            {green, QStringLiteral("one")},
+                            {blue, QStringLiteral("two")}});
+    QCOMPARE(view_->labelPalette().size(), std::size_t(3));
+    const std::vector<CloudPoint> pts = {{-3, -3, 0}, {3, 3, 0}, {3, -3, 0}, {-3, 3, 0}, {0, 0, 0}};
+    QVERIFY(!view_->appendPoints(pts, {0, 1}));  // one label per point, or nothing
+    QCOMPARE(view_->pointCount(), std::size_t(0));
+    QVERIFY(view_->appendPoints(pts, {0, 1, 2, 9, 1}));
+    QCOMPARE(view_->pointLabel(2), std::uint8_t(2));
+    QCOMPARE(view_->pointLabel(3), std::uint8_t(9));
+    view_->appendPoints({{0, 4, 0}});  // without labels: label 0
+    QCOMPARE(view_->pointLabel(5), std::uint8_t(0));
+    view_->setColourMode(CloudView::ColourMode::Label);
+    view_->setCameraPreset(CameraPreset::Plan);
+    QImage img = frame();
+    auto at = [&](const CloudPoint& p) {
+        const auto px =
+            projectToPixel(view_->cameraPose(), Eigen::Vector3d(p[0], p[1], p[2]), kW, kH);
+        return img.pixel(int(px->x()), int(px->y()));
+    };
+    QVERIFY2(nearRgb(at(pts[0]), red), qPrintable(QString::number(at(pts[0]), 16)));
+    QVERIFY2(nearRgb(at(pts[1]), green), qPrintable(QString::number(at(pts[1]), 16)));
+    QVERIFY2(nearRgb(at(pts[2]), blue), qPrintable(QString::number(at(pts[2]), 16)));
+    QVERIFY2(nearRgb(at(pts[3]), QColor::fromRgb(CloudView::kUnlabelledRgb)),
+             qPrintable(QString::number(at(pts[3]), 16)));  // no palette entry: grey
+    QVERIFY(nearRgb(at({0, 4, 0}), red));
+    // A new palette recolours the stored points; other modes ignore the labels.
+    view_->setLabelPalette({{blue, QString()}, {red, QString()}});
+    img = frame();
+    QVERIFY(nearRgb(at(pts[0]), blue));
+    QVERIFY(nearRgb(at(pts[1]), red));
+    QVERIFY(nearRgb(at(pts[2]), QColor::fromRgb(CloudView::kUnlabelledRgb)));
+    view_->setColourMode(CloudView::ColourMode::Flat);
+    img = frame();
+    QVERIFY(nearRgb(at(pts[0]), Qt::white));
 }
 
 QTEST_MAIN(TestCloudView)

@@ -110,4 +110,36 @@ double doseFraction(double rate, double low, double high) {
     return std::clamp((rate - low) / (high - low), 0.0, 1.0);
 }
 
+double autoDoseHigh(double max_rate) {
+    if (!std::isfinite(max_rate) || max_rate <= kMinAutoDoseHigh) return kMinAutoDoseHigh;
+    double decade = std::pow(10.0, std::floor(std::log10(max_rate)));
+    for (;;) {
+        for (double step : {1.0, 2.0, 5.0}) {
+            // A relative tolerance: 2.0000000001 after a float round trip still tops out at 2.
+            if (step * decade >= max_rate * (1 - 1e-9)) return step * decade;
+        }
+        decade *= 10;
+    }
+}
+
+std::vector<DoseSample> hottestSpots(const std::vector<DoseSample>& samples, std::size_t count,
+                                     double separation_m) {
+    std::vector<std::size_t> order;
+    order.reserve(samples.size());
+    for (std::size_t i = 0; i < samples.size(); ++i)
+        if (samples[i].position.allFinite() && std::isfinite(samples[i].rate)) order.push_back(i);
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return samples[a].rate > samples[b].rate;
+    });
+    std::vector<DoseSample> out;
+    for (std::size_t i : order) {
+        if (out.size() >= count) break;
+        const bool near = std::any_of(out.begin(), out.end(), [&](const DoseSample& h) {
+            return (h.position - samples[i].position).norm() < separation_m;
+        });
+        if (!near) out.push_back(samples[i]);
+    }
+    return out;
+}
+
 }  // namespace kestrel::widgets

@@ -5,6 +5,7 @@
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
+#include <QPainter>
 #include <QSurfaceFormat>
 #include <QTimer>
 #include <QWheelEvent>
@@ -35,6 +36,7 @@
 #include <vtkProperty.h>
 #include <vtkRenderStepsPass.h>
 #include <vtkRenderer.h>
+#include <vtkUnsignedCharArray.h>
 
 #include "kestrel/widgets/height_colour_ramp.h"
 
@@ -121,9 +123,10 @@ PrefixMapper* PrefixMapper::New() {
 // grows, so an append re-uploads at most one chunk.
 struct Chunk {
     vtkNew<vtkPoints> points;
-    vtkNew<vtkFloatArray> heights;  // colour scalars: z, m
-    vtkNew<vtkFloatArray> doses;    // µSv/h, NaN = no sample within reach
-    vtkNew<vtkCellArray> verts;     // one vertex per point, in LOD class order
+    vtkNew<vtkFloatArray> heights;        // colour scalars: z, m
+    vtkNew<vtkFloatArray> doses;          // µSv/h, NaN = no sample within reach
+    vtkNew<vtkUnsignedCharArray> labels;  // Label mode's palette index
+    vtkNew<vtkCellArray> verts;           // one vertex per point, in LOD class order
     vtkNew<vtkPolyData> data;
     vtkNew<PrefixMapper> mapper;
     vtkNew<vtkActor> actor;
@@ -132,9 +135,11 @@ struct Chunk {
         points->SetDataTypeToFloat();
         heights->SetName("height");
         doses->SetName("dose");
+        labels->SetName("label");
         data->SetPoints(points);
         data->SetVerts(verts);
         data->GetPointData()->AddArray(doses);
+        data->GetPointData()->AddArray(labels);
         data->GetPointData()->SetScalars(heights);
         mapper->SetInputData(data);
         mapper->SetLookupTable(lut);
@@ -162,6 +167,7 @@ struct Chunk {
         points->Modified();
         heights->Modified();
         doses->Modified();
+        labels->Modified();
         verts->Modified();
         data->Modified();
     }
@@ -176,6 +182,7 @@ struct CloudView::Vtk {
     vtkNew<vtkEDLShading> edl_pass;
     vtkNew<vtkLookupTable> lut;
     vtkNew<vtkLookupTable> dose_lut;
+    vtkNew<vtkLookupTable> label_lut;    // one entry per palette class, range (-0.5, n - 0.5)
     vtkNew<vtkFloatArray> path_doses;    // the path's vertices: µSv/h, NaN = none within reach
     vtkNew<vtkProperty> cloud_property;  // shared by every chunk's actor
     std::vector<std::unique_ptr<Chunk>> chunks;
@@ -257,6 +264,7 @@ CloudView::CloudView(QWidget* parent)
     }
     v.dose_lut->SetNanColor(0.45, 0.45, 0.45, 1.0);  // no sample within reach: neutral grey
     v.dose_lut->Build();
+    setLabelPalette({});
     v.path_doses->SetName("dose");
     v.path.data->GetPointData()->SetScalars(v.path_doses);
     v.path.mapper->SetLookupTable(v.dose_lut);
@@ -398,6 +406,7 @@ void CloudView::paintGL() {
     f->glClearColor(0, 0, 0, 1);
     f->glClear(GL_COLOR_BUFFER_BIT);
     f->glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    paintMarkerOverlay();
     if (profiling_) f->glFinish();
 
     pending_frame_ = FrameStats{
@@ -426,10 +435,17 @@ std::size_t CloudView::classesToDraw(bool moving) const {
 // --- the cloud ---
 
 void CloudView::appendPoints(const std::vector<CloudPoint>& points) {
-    if (points.empty()) return;
+    appendPoints(points, std::vector<std::uint8_t>(points.size(), 0));
+}
+
+bool CloudView::appendPoints(const std::vector<CloudPoint>& points,
+                             const std::vector<std::uint8_t>& labels) {
+    if (labels.size() != points.size()) return false;
+    if (points.empty()) return true;
     Vtk& v = *vtk_;
     std::vector<Chunk*> touched;
-    for (const CloudPoint& p : points) {
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const CloudPoint& p = points[i];
         if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) continue;
         if (v.chunks.empty() || v.chunks.back()->size() >= kLodChunkPoints) {
             v.chunks.push_back(std::make_unique<Chunk>(v.cloud_property, v.lut));
@@ -441,6 +457,7 @@ void CloudView::appendPoints(const std::vector<CloudPoint>& points) {
         c.heights->InsertNextValue(p[2]);
         c.doses->InsertNextValue(static_cast<float>(
             dose_field_.rateAt(Eigen::Vector3d(p[0], p[1], p[2]))));  // NaN when the field is empty
+        c.labels->InsertNextValue(labels[i]);
         bounds_.add(Eigen::Vector3d(p[0], p[1], p[2]));
     }
     for (Chunk* c : touched)
@@ -452,6 +469,7 @@ void CloudView::appendPoints(const std::vector<CloudPoint>& points) {
         camera_ = presetPose(CameraPreset::Perspective, bounds_, aspect);
     }
     update();
+    return true;
 }
 
 void CloudView::clearPoints() {
@@ -582,26 +600,61 @@ void CloudView::setColourMode(ColourMode mode) {
 void CloudView::applyColourMode() {
     Vtk& v = *vtk_;
     const bool dose = colour_mode_ == ColourMode::Dose;
+    const bool label = colour_mode_ == ColourMode::Label;
     const bool scalars = colour_mode_ != ColourMode::Flat;
+    const char* array = dose ? "dose" : label ? "label" : "height";
+    vtkLookupTable* lut = dose ? v.dose_lut.Get() : label ? v.label_lut.Get() : v.lut.Get();
+    // Label k maps to entry k: the range puts each integer in the middle of its entry.
+    const double classes = static_cast<double>(std::max<std::size_t>(1, label_palette_.size()));
+    const double low = dose ? dose_low_ : label ? -0.5 : height_low_;
+    const double high = dose ? dose_high_ : label ? classes - 0.5 : height_high_;
     // Called on every append (for the new chunk): a chunk already in the mode must keep its
     // uploaded buffers. The mappers' setters leave VTK's modification times alone for an
     // unchanged value, but SetActiveScalars() marks the point data modified even then (checked
     // on VTK 9.1), which may make VTK rebuild every chunk: switch only when the mode did.
     for (const auto& c : v.chunks) {
-        vtkDataArray* wanted = dose ? static_cast<vtkDataArray*>(c->doses.Get()) : c->heights.Get();
+        vtkDataArray* wanted = dose    ? static_cast<vtkDataArray*>(c->doses.Get())
+                               : label ? static_cast<vtkDataArray*>(c->labels.Get())
+                                       : static_cast<vtkDataArray*>(c->heights.Get());
         if (c->data->GetPointData()->GetScalars() != wanted)
-            c->data->GetPointData()->SetActiveScalars(dose ? "dose" : "height");
+            c->data->GetPointData()->SetActiveScalars(array);
         PrefixMapper& m = *c->mapper;
         m.SetScalarVisibility(scalars);
-        m.SetLookupTable(dose ? v.dose_lut.Get() : v.lut.Get());
-        if (dose)
-            m.SetScalarRange(dose_low_, dose_high_);
-        else
-            m.SetScalarRange(height_low_, height_high_);
+        m.SetLookupTable(lut);
+        m.SetScalarRange(low, high);
     }
     v.path.mapper->SetScalarVisibility(dose);
     v.path.mapper->SetScalarRange(dose_low_, dose_high_);
     update();
+}
+
+void CloudView::setLabelPalette(const std::vector<LabelClass>& palette) {
+    label_palette_.assign(
+        palette.begin(),
+        palette.begin() + static_cast<std::ptrdiff_t>(std::min<std::size_t>(palette.size(), 256)));
+    vtkLookupTable& lut = *vtk_->label_lut;
+    const auto n = static_cast<vtkIdType>(std::max<std::size_t>(1, label_palette_.size()));
+    lut.SetNumberOfTableValues(n);
+    const QColor none = QColor::fromRgb(kUnlabelledRgb);
+    for (vtkIdType k = 0; k < n; ++k) {
+        const QColor c = k < static_cast<vtkIdType>(label_palette_.size())
+                             ? label_palette_[static_cast<std::size_t>(k)].colour
+                             : none;
+        lut.SetTableValue(k, c.redF(), c.greenF(), c.blueF(), 1.0);
+    }
+    lut.SetTableRange(-0.5, static_cast<double>(n) - 0.5);
+    // A label past the palette: the unlabelled grey, not the last class's colour.
+    lut.SetAboveRangeColor(none.redF(), none.greenF(), none.blueF(), 1.0);
+    lut.UseAboveRangeColorOn();
+    lut.Build();
+    lut.Modified();
+    applyColourMode();
+}
+
+std::uint8_t CloudView::pointLabel(std::size_t i) const {
+    const std::size_t k = i / kLodChunkPoints;
+    if (k >= vtk_->chunks.size() || i % kLodChunkPoints >= vtk_->chunks[k]->size()) return 0;
+    return vtk_->chunks[k]->labels->GetValue(static_cast<vtkIdType>(i % kLodChunkPoints));
 }
 
 void CloudView::setDoseField(DoseField field) {
@@ -624,6 +677,7 @@ void CloudView::setDoseField(DoseField field) {
     v.path_doses->Modified();
     v.path.modified();
     applyColourMode();
+    emit doseFieldChanged();
 }
 
 double CloudView::pointDose(std::size_t i) const {
@@ -669,6 +723,56 @@ void CloudView::setEyeDomeLighting(bool on) {
 void CloudView::setBackground(const QColor& c) {
     vtk_->renderer->SetBackground(c.redF(), c.greenF(), c.blueF());
     update();
+}
+
+// --- markers ---
+
+void CloudView::setMarkers(const QString& name, std::vector<CloudMarker> markers) {
+    if (markers.empty())
+        marker_sets_.erase(name);
+    else
+        marker_sets_[name] = std::move(markers);
+    update();
+}
+
+void CloudView::addMarker(const QString& name, const CloudMarker& marker) {
+    marker_sets_[name].push_back(marker);
+    update();
+}
+
+void CloudView::clearMarkers(const QString& name) {
+    if (marker_sets_.erase(name) > 0) update();
+}
+
+void CloudView::clearAllMarkers() {
+    marker_sets_.clear();
+    update();
+}
+
+std::vector<CloudMarker> CloudView::markers(const QString& name) const {
+    const auto it = marker_sets_.find(name);
+    return it == marker_sets_.end() ? std::vector<CloudMarker>{} : it->second;
+}
+
+std::vector<CloudMarker> CloudView::allMarkers() const {
+    std::vector<CloudMarker> out;
+    for (const auto& [name, set] : marker_sets_)
+        out.insert(out.end(), set.begin(), set.end());
+    return out;
+}
+
+std::vector<PlacedMarker> CloudView::placedMarkers() const {
+    return placeMarkers(camera_, allMarkers(), width(), height(), font());
+}
+
+// Over VTK's frame, in logical pixels (QPainter scales to the device's).
+void CloudView::paintMarkerOverlay() {
+    if (marker_sets_.empty()) return;
+    const std::vector<CloudMarker> all = allMarkers();
+    const auto placed = placeMarkers(camera_, all, width(), height(), font());
+    if (placed.empty()) return;
+    QPainter painter(this);
+    paintMarkers(painter, all, placed, font());
 }
 
 // --- camera ---

@@ -53,6 +53,19 @@ class DoseField {
 
 // The dose ramp at fraction t (clamped to [0, 1]; NaN gives t = 0): r, g, b in 0…255.
 std::array<std::uint8_t, 3> doseRampRgb(double t);
+// The automatic colour range's top for rates up to `max_rate`: the smallest 1, 2 or 5 × 10^k
+// µSv/h that is ≥ max_rate, at least kMinAutoDoseHigh (so background levels do not fill the
+// ramp with noise); kMinAutoDoseHigh for a NaN, infinite or non-positive max_rate. The range's
+// bottom is 0: a rate's colour then reads as a fraction of the top.
+inline constexpr double kMinAutoDoseHigh = 0.1;  // µSv/h
+double autoDoseHigh(double max_rate);
+
+// The hottest spots among `samples`: up to `count` samples, hottest first (the earlier of equal
+// rates), each at least `separation_m` from every hotter one kept — so one source is marked
+// once, not by every sample near it. Non-finite samples are left out.
+std::vector<DoseSample> hottestSpots(const std::vector<DoseSample>& samples, std::size_t count,
+                                     double separation_m);
+
 // Where `rate` lies in [low, high] as a fraction, clamped to [0, 1]; NaN for a NaN rate or a bad
 // range (low ≥ high).
 double doseFraction(double rate, double low, double high);

@@ -6,8 +6,11 @@
 // Shows: the cloud (appended incrementally — appendPoints() adds, never replaces), coloured by
 // height (viridis, adjustable range), by dose rate (cloud_dose.h: the rate measured nearest each
 // point, inferno ramp, adjustable range, grey where no sample lies within reach; the path is
-// coloured the same way) or flat; the current LiDAR scan (replaced on each
-// setScan()); the vehicle (a heading arrow) and its path; picked points and the measure line.
+// coloured the same way), by a per-point label (categorical: each point carries a small label
+// index, the owner gives the palette — a colour and a name per label, for a legend) or flat; the
+// current LiDAR scan (replaced on each setScan()); the vehicle (a heading arrow) and its path;
+// picked points and the measure line; labelled markers (cloud_markers.h) in named sets the owner
+// replaces or clears, painted over the rendered frame and never decimated.
 // Depth cue: eye-dome lighting (vtkEDLShading), on by default. Camera: presets plan / side /
 // perspective (cloud_camera.h) and free orbit with the mouse:
 //   left drag: orbit about the focal point; right drag or wheel: zoom; middle drag or Shift +
@@ -24,17 +27,20 @@
 // TEL `dose`/`dose_seq` samples placed at the TEL position (app/src/inspector_feed.cpp).
 //
 // Units: metres, world frame (x forward at take-off, y left, z up), yaw in radians. Points are
-// stored once, in chunks: float xyz, height and dose scalars and one vertex cell each (≈ 36 B a
-// point, 180 MB for 5·10⁶), plus VTK's mapped colours and the GL buffers (≈ 20 B a point).
-// GUI thread only. Needs a desktop OpenGL context: under tests use Xvfb (QT_QPA_PLATFORM=xcb);
-// Qt's offscreen platform cannot create one.
+// stored once, in chunks: float xyz, height and dose scalars, a one-byte label and one vertex
+// cell each (≈ 37 B a point, 185 MB for 5·10⁶), plus VTK's mapped colours and the GL buffers (≈ 20
+// B a point). GUI thread only. Needs a desktop OpenGL context: under tests use Xvfb
+// (QT_QPA_PLATFORM=xcb); Qt's offscreen platform cannot create one.
 #pragma once
 
 #include <QColor>
 #include <QElapsedTimer>
 #include <QOpenGLWidget>
 #include <QPoint>
+#include <QString>
 #include <array>
+#include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -42,6 +48,7 @@
 #include "kestrel/widgets/cloud_camera.h"
 #include "kestrel/widgets/cloud_dose.h"
 #include "kestrel/widgets/cloud_lod.h"
+#include "kestrel/widgets/cloud_markers.h"
 #include "kestrel/widgets/cloud_motion.h"
 #include "kestrel/widgets/cloud_pick.h"
 
@@ -52,7 +59,15 @@ using CloudPoint = std::array<float, 3>;  // x, y, z in metres
 class CloudView : public QOpenGLWidget {
     Q_OBJECT
   public:
-    enum class ColourMode { Height, Flat, Dose };
+    enum class ColourMode { Height, Flat, Dose, Label };
+
+    // Label mode's palette: entry k colours the points whose label is k.
+    struct LabelClass {
+        QColor colour;
+        QString name;  // for the owner's legend; the view does not draw it
+    };
+    // Colour of points whose label has no palette entry.
+    static constexpr QRgb kUnlabelledRgb = 0xff737373;
 
     static constexpr double kPathMinStepM = 0.05;  // a path vertex after ≥ 5 cm of motion
     static constexpr double kPickRadiusPx = 6;     // how near the cursor a point must lie
@@ -83,7 +98,11 @@ class CloudView : public QOpenGLWidget {
     ~CloudView() override;
 
     // --- the cloud ---
-    void appendPoints(const std::vector<CloudPoint>& points);
+    void appendPoints(const std::vector<CloudPoint>& points);  // every point's label is 0
+    // With one label per point (Label mode's palette index); false, nothing added, when the
+    // sizes differ. A non-finite point is left out with its label.
+    bool appendPoints(const std::vector<CloudPoint>& points,
+                      const std::vector<std::uint8_t>& labels);
     void clearPoints();
     std::size_t pointCount() const;
     // Copy of every stored point, in insertion order (for export).
@@ -115,6 +134,12 @@ class CloudView : public QOpenGLWidget {
     bool setDoseRange(double low, double high);
     double doseLow() const { return dose_low_; }
     double doseHigh() const { return dose_high_; }
+    // Label mode: the palette (index = label, at most 256 entries; further ones are ignored).
+    // Labels without an entry are drawn kUnlabelledRgb.
+    void setLabelPalette(const std::vector<LabelClass>& palette);
+    const std::vector<LabelClass>& labelPalette() const { return label_palette_; }
+    // Label of stored point i (0 beyond the cloud), for tests and readouts.
+    std::uint8_t pointLabel(std::size_t i) const;
     void setPointSize(double pixels);  // clamped to [1, 20]
     double pointSize() const { return point_size_; }
     void setEyeDomeLighting(bool on);
@@ -136,6 +161,20 @@ class CloudView : public QOpenGLWidget {
     const FrameStats& lastFrame() const { return last_frame_; }
     void setFrameProfiling(bool on) { profiling_ = on; }
 
+    // --- markers (cloud_markers.h): named sets, each replaced or cleared as a whole ---
+    // Replaces set `name` (an empty list removes it). Sets are drawn in name order, then by
+    // placeMarkers()'s order within the whole.
+    void setMarkers(const QString& name, std::vector<CloudMarker> markers);
+    void addMarker(const QString& name, const CloudMarker& marker);
+    void clearMarkers(const QString& name);
+    void clearAllMarkers();
+    std::vector<CloudMarker> markers(const QString& name) const;
+    // Every set's markers, in name order (what the view draws).
+    std::vector<CloudMarker> allMarkers() const;
+    // Where the current camera puts them in the widget (logical pixels), as the next frame
+    // draws them; indices into allMarkers().
+    std::vector<PlacedMarker> placedMarkers() const;
+
     // --- camera ---
     void setCameraPreset(CameraPreset preset);  // frames the current bounds
     void setCameraPose(const CameraPose& pose);
@@ -150,6 +189,8 @@ class CloudView : public QOpenGLWidget {
     void pointPicked(double x, double y, double z);
     void measured(const kestrel::widgets::Measurement& m);
     void picksCleared();
+    // setDoseField() applied a new field (e.g. for an owner that ranges the colours on it).
+    void doseFieldChanged();
 
   protected:
     void initializeGL() override;
@@ -168,6 +209,7 @@ class CloudView : public QOpenGLWidget {
     void releaseGL();
     void handleClick(QPoint pos, bool measure);
     void applyColourMode();
+    void paintMarkerOverlay();
     void onFrameSwapped();
     double nowMs() const;
     std::size_t classesToDraw(bool moving) const;
@@ -180,6 +222,8 @@ class CloudView : public QOpenGLWidget {
     double height_low_ = 0, height_high_ = 3;
     DoseField dose_field_;
     double dose_low_ = 0, dose_high_ = 10;
+    std::vector<LabelClass> label_palette_;
+    std::map<QString, std::vector<CloudMarker>> marker_sets_;
     double point_size_ = 2;
     bool edl_ = true;
     InteractiveQuality quality_;
