@@ -42,6 +42,31 @@ class TestColourLegend : public QObject {
         const QRgb mid = img.pixel(bar.center());
         QVERIFY(std::abs(qRed(mid) - 128) < 8 && std::abs(qBlue(mid) - 128) < 8);
     }
+
+    void categoricalEntriesDrawTheirSwatchesInOrder() {
+        ColourLegend l;
+        l.setTitle(QStringLiteral("Changes"));
+        const QColor colours[] = {QColor(200, 20, 20), QColor(20, 200, 20), QColor(20, 20, 200)};
+        l.setEntries({{colours[0], QStringLiteral("appeared")},
+                      {colours[1], QStringLiteral("disappeared")},
+                      {colours[2], QStringLiteral("unchanged")}});
+        QVERIFY(l.categorical());
+        QCOMPARE(l.entries().size(), std::size_t(3));
+        QCOMPARE(l.entries()[1].text, QStringLiteral("disappeared"));
+        QVERIFY(l.entrySwatchRect(3).isEmpty());
+        l.resize(l.sizeHint());
+        const QImage img = l.grab().toImage();
+        int last_x = -1;
+        for (int i = 0; i < 3; ++i) {
+            const QRect sw = l.entrySwatchRect(i);
+            QVERIFY(img.rect().contains(sw));
+            QVERIFY(sw.left() > last_x);  // left to right, no overlap
+            last_x = sw.right();
+            QCOMPARE(QColor(img.pixel(sw.center())), colours[i]);
+        }
+        l.setEntries({});  // the ramp again
+        QVERIFY(!l.categorical());
+    }
 };
 
 QTEST_MAIN(TestColourLegend)

@@ -63,8 +63,29 @@ QRect ColourLegend::barRect() const {
     return {left, (height() - kBarHeight) / 2, kBarWidth, kBarHeight};
 }
 
+void ColourLegend::setEntries(const std::vector<Entry>& entries) {
+    entries_ = entries;
+    updateGeometry();
+    update();
+}
+
+QRect ColourLegend::entrySwatchRect(int i) const {
+    if (i < 0 || i >= static_cast<int>(entries_.size())) return {};
+    const QFontMetrics fm(font());
+    int x = kMargin + (title_.isEmpty() ? 0 : fm.horizontalAdvance(title_) + 8);
+    for (int k = 0; k < i; ++k)
+        x += kSwatch + 4 + fm.horizontalAdvance(entries_[static_cast<std::size_t>(k)].text) + 14;
+    return {x, height() / 2 - kSwatch / 2, kSwatch, kSwatch};
+}
+
 QSize ColourLegend::sizeHint() const {
     const QFontMetrics fm(font());
+    if (categorical()) {
+        int w = 2 * kMargin + (title_.isEmpty() ? 0 : fm.horizontalAdvance(title_) + 8);
+        for (const Entry& e : entries_)
+            w += kSwatch + 4 + fm.horizontalAdvance(e.text) + 14;
+        return {w, std::max(kSwatch, fm.height()) + 2 * kMargin};
+    }
     const int w =
         kMargin * 2 + fm.horizontalAdvance(title_) + 8 + kBarWidth + 12 +
         fm.horizontalAdvance(QStringLiteral("00000.0 ") + unit_) * 2 +
@@ -82,6 +103,14 @@ void ColourLegend::paintEvent(QPaintEvent*) {
     if (!title_.isEmpty()) {
         p.drawText(x, text_y, title_);
         x += fm.horizontalAdvance(title_) + 8;
+    }
+    if (categorical()) {
+        for (int i = 0; i < static_cast<int>(entries_.size()); ++i) {
+            const QRect sw = entrySwatchRect(i);
+            p.fillRect(sw, entries_[static_cast<std::size_t>(i)].colour);
+            p.drawText(sw.right() + 5, text_y, entries_[static_cast<std::size_t>(i)].text);
+        }
+        return;
     }
     const QString low = QLocale().toString(low_, 'f', decimals_);
     p.drawText(x, text_y, low);

@@ -3,6 +3,8 @@
 // the unit as labels, and optionally a swatch for "no value" (e.g. points with no dose sample
 // within reach). The ramp is given as evenly spaced colour stops (≥ 2), drawn linearly between
 // them — the caller passes the same ramp its view uses, so legend and view cannot disagree.
+// Categorical colourings (CloudView's Label mode) give entries instead: a swatch and a name each,
+// drawn in a row after the title in place of the ramp.
 // QPainter only (renders on the offscreen platform). GUI thread only.
 #pragma once
 
@@ -27,6 +29,18 @@ class ColourLegend : public QWidget {
     // Empty text: no swatch.
     void setNoValue(const QColor& colour, const QString& text);
 
+    struct Entry {
+        QColor colour;
+        QString text;
+    };
+    // Non-empty: the legend shows these swatches and names instead of the ramp (and the range
+    // and "no value" swatch are not drawn); empty: the ramp again.
+    void setEntries(const std::vector<Entry>& entries);
+    const std::vector<Entry>& entries() const { return entries_; }
+    bool categorical() const { return !entries_.empty(); }
+    // Where entry i's swatch is drawn, in widget coordinates (empty when there is none).
+    QRect entrySwatchRect(int i) const;
+
     double low() const { return low_; }
     double high() const { return high_; }
     QString title() const { return title_; }
@@ -46,6 +60,7 @@ class ColourLegend : public QWidget {
     int decimals_ = 1;
     QString unit_, title_, no_value_text_;
     QColor no_value_colour_;
+    std::vector<Entry> entries_;
 };
 
 }  // namespace kestrel::widgets
