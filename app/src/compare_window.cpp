@@ -24,11 +24,13 @@
 #include <QTimer>
 #include <QVBoxLayout>
 #include <cmath>
+#include <set>
 
 #include "kestrel/station/tool_job.h"
 #include "kestrel/widgets/cloud_dose.h"
 #include "kestrel/widgets/cloud_file.h"
 #include "kestrel/widgets/cloud_view.h"
+#include "kestrel/widgets/colour_legend.h"
 
 namespace kestrel::station {
 
@@ -50,10 +52,8 @@ enum Column {
     kCols
 };
 
-QString hexColour(double t) {
-    const auto rgb = widgets::doseRampRgb(t);
-    return QColor(rgb[0], rgb[1], rgb[2]).name();
-}
+// The preview's colours: A flat, B the overlay's red (CloudView's scan colour).
+const QColor kPreviewA(150, 170, 200), kPreviewB(255, 51, 51);
 
 std::optional<std::vector<ComparePoint>> readPoints(const QString& path, QString* error) {
     std::string why;
@@ -93,7 +93,13 @@ bool writeAll(const QString& path, const QByteArray& data, QString* error) {
 
 CompareWindow::CompareWindow(QWidget* parent) : QWidget(parent) {
     view_ = new CloudView(this);
-    view_->setFlatColour(QColor(150, 170, 200));
+    view_->setFlatColour(kPreviewA);
+    {
+        std::vector<CloudView::LabelClass> palette;
+        for (int k = 0; k < kChangeLabels; ++k)
+            palette.push_back({labelColour(k), QString()});  // names: updateLegend()
+        view_->setLabelPalette(palette);
+    }
     a_edit_ = new QLineEdit(this);
     b_edit_ = new QLineEdit(this);
     for (QLineEdit* e : {a_edit_, b_edit_})
@@ -133,7 +139,7 @@ CompareWindow::CompareWindow(QWidget* parent) : QWidget(parent) {
     status_ = new QLabel(this);
     status_->setWordWrap(true);
     status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    legend_ = new QLabel(this);
+    legend_ = new widgets::ColourLegend(this);
     table_ = new QTableWidget(0, kCols, this);
     table_->setSelectionBehavior(QAbstractItemView::SelectRows);
     table_->setSelectionMode(QAbstractItemView::SingleSelection);
@@ -322,19 +328,8 @@ void CompareWindow::retranslateUi() {
     table_->setHorizontalHeaderLabels({tr("#"), tr("Kind"), tr("Points"), tr("Centre x (m)"),
                                        tr("y (m)"), tr("z (m)"), tr("Size x (m)"), tr("y (m)"),
                                        tr("z (m)"), tr("Moved")});
-    if (showing_result_) {
-        legend_->setText(
-            tr("<span style='color:%1'>■</span> appeared (in B only) &nbsp; "
-               "<span style='color:%2'>■</span> disappeared (in A only) &nbsp; "
-               "<span style='color:#737373'>■</span> unchanged (A and aligned B) &nbsp; "
-               "<span style='color:#ff3333'>■</span> selected cluster")
-                .arg(hexColour(kAppearedValue), hexColour(kDisappearedValue)));
-    } else {
-        legend_->setText(
-            tr("<span style='color:#96aac8'>■</span> reference A &nbsp; "
-               "<span style='color:#ff3333'>■</span> new B, with the manual "
-               "alignment applied (before the comparison)"));
-    }
+    updateLegend();
+    updateClusterMarkers();
     if (result_) {
         const CompareResult& r = *result_;
         const Eigen::Vector3d t = r.translation();
@@ -348,9 +343,7 @@ void CompareWindow::retranslateUi() {
                 .arg(100 * std::sqrt(std::max(0.0, r.fitness_m2)), 0, 'f', 1)
                 .arg(r.converged ? QString() : tr(" — ICP did not converge")));
         for (int row = 0; row < table_->rowCount(); ++row) {
-            const bool appeared =
-                r.clusters[static_cast<std::size_t>(row)].kind == CompareCluster::Kind::Appeared;
-            table_->item(row, kColKind)->setText(appeared ? tr("appeared") : tr("disappeared"));
+            table_->item(row, kColKind)->setText(clusterKindText(row));
             QString moved;
             if (const CompareMove* m = r.moveOf(row))
                 moved = m->from == row
@@ -363,6 +356,70 @@ void CompareWindow::retranslateUi() {
     }
     stage_label_->setText(stageText());
     if (!status_text_.isEmpty()) status_->setText(status_text_);
+}
+
+QColor CompareWindow::labelColour(int label) {
+    switch (label) {
+        case kAppeared:
+            return QColor(60, 200, 90);  // green: new in B
+        case kDisappeared:
+            return QColor(80, 140, 255);  // blue: gone from A
+        case kMoved:
+            return QColor(255, 170, 0);  // amber: both ends of a move
+        default:
+            return QColor::fromRgb(CloudView::kUnlabelledRgb);  // unchanged: grey
+    }
+}
+
+QString CompareWindow::clusterKindText(int row) const {
+    if (!result_ || row < 0 || row >= static_cast<int>(result_->clusters.size())) return QString();
+    return result_->clusters[static_cast<std::size_t>(row)].kind == CompareCluster::Kind::Appeared
+               ? tr("appeared")
+               : tr("disappeared");
+}
+
+void CompareWindow::updateLegend() {
+    if (showing_result_) {
+        legend_->setTitle(tr("Changes"));
+        legend_->setEntries({{labelColour(kUnchanged), tr("unchanged (A and aligned B)")},
+                             {labelColour(kAppeared), tr("appeared (in B only)")},
+                             {labelColour(kDisappeared), tr("disappeared (in A only)")},
+                             {labelColour(kMoved), tr("moved (both places)")},
+                             {kPreviewB, tr("selected cluster")}});
+    } else {
+        legend_->setTitle(tr("Preview"));
+        legend_->setEntries(
+            {{kPreviewA, tr("reference A")},
+             {kPreviewB, tr("new B, with the manual alignment applied (before the comparison)")}});
+    }
+}
+
+// Each cluster's centre marked "#n kind" in its kind's colour (moved for either end of a move),
+// the shown one highlighted; none while the preview is up.
+void CompareWindow::updateClusterMarkers() {
+    if (!showing_result_ || !result_) {
+        view_->clearMarkers(QLatin1String(kClusterMarkers));
+        return;
+    }
+    std::vector<widgets::CloudMarker> markers;
+    const CompareResult& r = *result_;
+    for (int row = 0; row < static_cast<int>(r.clusters.size()); ++row) {
+        const CompareCluster& c = r.clusters[static_cast<std::size_t>(row)];
+        widgets::CloudMarker m;
+        m.position = c.centroid;
+        m.highlighted = row == shown_cluster_;
+        if (const CompareMove* mv = r.moveOf(row)) {
+            m.colour = labelColour(kMoved);
+            m.text = mv->from == row ? tr("#%1 moved to #%2").arg(row + 1).arg(mv->to + 1)
+                                     : tr("#%1 moved from #%2").arg(row + 1).arg(mv->from + 1);
+        } else {
+            const bool appeared = c.kind == CompareCluster::Kind::Appeared;
+            m.colour = labelColour(appeared ? kAppeared : kDisappeared);
+            m.text = tr("#%1 %2").arg(row + 1).arg(clusterKindText(row));
+        }
+        markers.push_back(std::move(m));
+    }
+    view_->setMarkers(QLatin1String(kClusterMarkers), std::move(markers));
 }
 
 QString CompareWindow::stageText() const {
@@ -463,10 +520,10 @@ void CompareWindow::updatePreview() {
     // (a 10⁶-point A is not re-uploaded at every key press).
     if (!preview_holds_a_) {
         view_->clearPoints();
-        view_->setDoseField(widgets::DoseField());
         view_->setColourMode(CloudView::ColourMode::Flat);
         view_->appendPoints(a_);
         preview_holds_a_ = true;
+        shown_cluster_ = -1;
     }
     const Eigen::Matrix4d guess =
         manualAlignment() ? manualTransform(manualInit()) : Eigen::Matrix4d::Identity();
@@ -474,28 +531,46 @@ void CompareWindow::updatePreview() {
     retranslateUi();
 }
 
-// After a run: A and B aligned by the result in the cloud layer, the changed points coloured
-// through a short-reach field (see the header), nothing in the overlay until a cluster is picked.
+// After a run: A and B aligned by the result in the cloud layer, each point labelled with its
+// change kind (see the header), nothing in the overlay until a cluster is picked.
 void CompareWindow::showResult() {
     showing_result_ = true;
     preview_holds_a_ = false;
+    shown_cluster_ = -1;
     view_->clearPoints();
     view_->setScan({});
+    // The points of the clusters that are an end of a move.
+    std::set<ComparePoint> moved;
+    for (const CompareMove& m : result_->moves)
+        for (const int index : {m.from, m.to}) {
+            const CompareCluster& k = result_->clusters[static_cast<std::size_t>(index)];
+            const auto pts =
+                pointsInCluster(k.kind == CompareCluster::Kind::Appeared ? appeared_ : disappeared_,
+                                k, result_threshold_ / 2);
+            moved.insert(pts.begin(), pts.end());
+        }
+    // The kinds as a nearest-change lookup (its value: the label), reaching below the threshold.
     std::vector<widgets::DoseSample> samples;
     samples.reserve(appeared_.size() + disappeared_.size());
     for (const auto* set : {&appeared_, &disappeared_}) {
-        const double value = set == &appeared_ ? kAppearedValue : kDisappearedValue;
+        const double kind = set == &appeared_ ? kAppeared : kDisappeared;
         for (const ComparePoint& p : *set)
-            samples.push_back({Eigen::Vector3d(p[0], p[1], p[2]), value});
+            samples.push_back(
+                {Eigen::Vector3d(p[0], p[1], p[2]), moved.count(p) ? double(kMoved) : kind});
     }
-    // The reach stays below the threshold: no unchanged point lies that close to a changed one
-    // of the other cloud, so only the changed points (and their own duplicates) are coloured.
-    view_->setDoseField(
-        widgets::DoseField(samples, std::min(kChangeReachM, result_threshold_ / 2)));
-    view_->setDoseRange(0, 1);
-    view_->setColourMode(CloudView::ColourMode::Dose);
-    view_->appendPoints(a_);
-    view_->appendPoints(transformed(b_, result_->b_to_a));
+    const widgets::DoseField kinds(samples, std::min(kChangeReachM, result_threshold_ / 2));
+    auto labelled = [&kinds](const std::vector<ComparePoint>& pts) {
+        std::vector<std::uint8_t> labels(pts.size(), kUnchanged);
+        for (std::size_t i = 0; i < pts.size(); ++i) {
+            const double k = kinds.rateAt(Eigen::Vector3d(pts[i][0], pts[i][1], pts[i][2]));
+            if (std::isfinite(k)) labels[i] = static_cast<std::uint8_t>(k);
+        }
+        return labels;
+    };
+    const std::vector<ComparePoint> b_aligned = transformed(b_, result_->b_to_a);
+    view_->setColourMode(CloudView::ColourMode::Label);
+    view_->appendPoints(a_, labelled(a_));
+    view_->appendPoints(b_aligned, labelled(b_aligned));
     view_->setCameraPreset(widgets::CameraPreset::Perspective);
     retranslateUi();
 }
@@ -549,6 +624,8 @@ void CompareWindow::showCluster(int row) {
         const QSignalBlocker block(table_);
         table_->selectRow(row);
     }
+    shown_cluster_ = row;
+    updateClusterMarkers();
 }
 
 bool CompareWindow::running() const {

@@ -104,6 +104,10 @@ InspectorWindow::InspectorWindow(Link& link, QWidget* parent) : QWidget(parent, 
     }
     dose_low_->setValue(view_->doseLow());
     dose_high_->setValue(view_->doseHigh());
+    dose_auto_ = new QCheckBox(this);
+    dose_auto_->setChecked(true);
+    dose_low_->setEnabled(false);  // while automatic
+    dose_high_->setEnabled(false);
     size_label_ = new QLabel(this);
     size_ = new QDoubleSpinBox(this);
     size_->setRange(1, 20);
@@ -144,13 +148,15 @@ InspectorWindow::InspectorWindow(Link& link, QWidget* parent) : QWidget(parent, 
     auto* live_dose = new QLabel(this);  // found by name in retranslateUi()
     live_dose->setObjectName(QStringLiteral("liveDose"));
     live_dose->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    connect(feed_, &InspectorFeed::doseChanged, live_dose,
-            [this, live_dose] { live_dose->setText(liveDoseText(*feed_)); });
+    connect(feed_, &InspectorFeed::doseChanged, live_dose, [this, live_dose] {
+        live_dose->setText(liveDoseText(*feed_));
+        updateHotSpotMarkers();
+    });
 
     auto* bar = new QHBoxLayout;
     for (QWidget* w : std::initializer_list<QWidget*>{
              preset_label_, preset_, colour_label_, colour_, range_label_, low_, high_, dose_label_,
-             dose_low_, dose_high_, size_label_, size_, edl_})
+             dose_low_, dose_high_, dose_auto_, size_label_, size_, edl_})
         bar->addWidget(w);
     bar->addStretch(1);
     bar->addWidget(open_button_);
@@ -194,6 +200,14 @@ InspectorWindow::InspectorWindow(Link& link, QWidget* parent) : QWidget(parent, 
     };
     connect(dose_low_, &QDoubleSpinBox::valueChanged, this, apply_dose_range);
     connect(dose_high_, &QDoubleSpinBox::valueChanged, this, apply_dose_range);
+    connect(dose_auto_, &QCheckBox::toggled, this, [this](bool on) {
+        dose_low_->setEnabled(!on);
+        dose_high_->setEnabled(!on);
+        applyAutoDoseRange();
+    });
+    // Each new field (live samples or an opened log) re-ranges the colours while automatic.
+    connect(view_, &CloudView::doseFieldChanged, this, &InspectorWindow::applyAutoDoseRange);
+    connect(file_view_, &CloudView::doseFieldChanged, this, &InspectorWindow::applyAutoDoseRange);
     connect(open_log_button_, &QPushButton::clicked, this, &InspectorWindow::openLogDialog);
     connect(postprocess_button_, &QPushButton::clicked, this, &InspectorWindow::postprocessDialog);
     connect(cancel_button_, &QPushButton::clicked, this, &InspectorWindow::cancelJob);
@@ -279,6 +293,10 @@ void InspectorWindow::retranslateUi() {
     colour_->setItemText(2, tr("Dose rate"));
     range_label_->setText(tr("Height range"));
     dose_label_->setText(tr("Dose range"));
+    dose_auto_->setText(tr("Auto"));
+    dose_auto_->setToolTip(
+        tr("Range the dose colours from 0 to the hottest rate measured, rounded "
+           "up; untick to set the range by hand."));
     open_log_button_->setText(tr("Open flight log…"));
     postprocess_button_->setText(tr("Post-process…"));
     open_log_action_->setText(tr("Open &flight log…"));
@@ -292,6 +310,7 @@ void InspectorWindow::retranslateUi() {
     updateLegend();
     if (auto* live_dose = findChild<QLabel*>(QStringLiteral("liveDose")))
         live_dose->setText(liveDoseText(*feed_));
+    updateHotSpotMarkers();
     size_label_->setText(tr("Point size"));
     edl_->setText(tr("Depth shading"));
     export_button_->setText(tr("Export…"));
@@ -410,6 +429,7 @@ bool InspectorWindow::openCloud(const QString& path, QString* error) {
     file_kind_ = FileKind::Cloud;
     log_path_.clear();
     log_has_dose_ = false;
+    log_hot_spots_.clear();
     postprocess_button_->setEnabled(false);
     postprocess_action_->setEnabled(false);
     export_opened_action_->setEnabled(true);
@@ -472,15 +492,11 @@ bool InspectorWindow::openFlightLog(const QString& path, QString* error) {
                      .arg(h.p.y, 0, 'f', 2)
                      .arg(h.p.z, 0, 'f', 2);
     file_note_ = spots.join(QStringLiteral("; "));
-    if (log_has_dose_) {
-        // The flight's own range, so its hottest spot is the ramp's top.
-        const double top = std::max(analysis->summary.dose_max, 0.01);  // the boxes' resolution
-        const QSignalBlocker bl(dose_low_), bh(dose_high_);
-        dose_low_->setValue(0);
-        dose_high_->setValue(top);
-        view_->setDoseRange(0, top);
-        file_view_->setDoseRange(0, top);
-    }
+    log_hot_spots_.clear();
+    for (const DoseSpot& h : analysis->hot_spots)
+        log_hot_spots_.push_back({Eigen::Vector3d(h.p.x, h.p.y, h.p.z), h.rate});
+    // The colour range: while automatic, the new field re-ranged it (doseFieldChanged); a range
+    // the operator fixed stays.
     file_name_ = QFileInfo(path).fileName();
     file_points_ = pts.size();
     file_kind_ = FileKind::Log;
@@ -599,6 +615,59 @@ void InspectorWindow::updateLegend() {
         legend_->setRange(view_->heightLow(), view_->heightHigh(), QStringLiteral("m"), 1);
         legend_->setNoValue(QColor(), QString());
     }
+}
+
+void InspectorWindow::setDoseRangeAuto(bool on) {
+    dose_auto_->setChecked(on);
+}
+
+bool InspectorWindow::doseRangeAuto() const {
+    return dose_auto_->isChecked();
+}
+
+// Both views share one range (one legend): 0 to the hottest rate either field holds, rounded up.
+// Without any sample the range in force stays (nothing is coloured by it).
+void InspectorWindow::applyAutoDoseRange() {
+    if (!dose_auto_ || !dose_auto_->isChecked()) return;
+    const widgets::DoseField& live = view_->doseField();
+    const widgets::DoseField& log = file_view_->doseField();
+    if (live.empty() && log.empty()) return;
+    const double hottest =
+        std::max(live.empty() ? 0.0 : live.maxRate(), log.empty() ? 0.0 : log.maxRate());
+    const double high = widgets::autoDoseHigh(hottest);
+    view_->setDoseRange(0, high);
+    file_view_->setDoseRange(0, high);
+    const QSignalBlocker bl(dose_low_), bh(dose_high_);
+    dose_low_->setValue(0);
+    dose_high_->setValue(high);
+    updateLegend();
+}
+
+namespace {
+std::vector<widgets::CloudMarker> hotSpotMarkers(const std::vector<widgets::DoseSample>& spots) {
+    std::vector<widgets::CloudMarker> out;
+    for (std::size_t i = 0; i < spots.size(); ++i) {
+        const widgets::DoseSample& s = spots[i];
+        widgets::CloudMarker m;
+        m.position = s.position;
+        m.colour = QColor(0, 220, 255);  // cyan: apart from every colour of the dose ramp
+        m.highlighted = i == 0;          // the hottest
+        m.text = InspectorWindow::tr("%1 µSv/h\n(%2, %3, %4) m")
+                     .arg(s.rate, 0, 'f', 2)
+                     .arg(s.position.x(), 0, 'f', 2)
+                     .arg(s.position.y(), 0, 'f', 2)
+                     .arg(s.position.z(), 0, 'f', 2);
+        out.push_back(std::move(m));
+    }
+    return out;
+}
+}  // namespace
+
+void InspectorWindow::updateHotSpotMarkers() {
+    view_->setMarkers(QLatin1String(kHotSpotSet),
+                      hotSpotMarkers(widgets::hottestSpots(feed_->doseSamples(), kHotSpotMarkers,
+                                                           kHotSpotSeparationM)));
+    file_view_->setMarkers(QLatin1String(kHotSpotSet), hotSpotMarkers(log_hot_spots_));
 }
 
 void InspectorWindow::openDialog() {

@@ -4,7 +4,9 @@
 // state kept, the reason shown); and, with kestrel-tool built, the real comparison of the
 // scenario pair of tests/onboard/cloud (crate A moved 2.5 m, crate B removed, crate C unchanged),
 // automatic and from a rough manual guess 45° away: exactly those changes in the table, the view
-// colouring exactly the changed points, a selected cluster framed, the export read back.
+// labelling exactly the changed points by kind (moved for crate A's two places), the legend
+// naming the kinds, a marker on each cluster's centre, a selected cluster framed and its marker
+// highlighted, the export read back.
 #include <QAction>
 #include <QFile>
 #include <QLabel>
@@ -22,6 +24,7 @@
 #include "kestrel/station/inspector_window.h"
 #include "kestrel/widgets/cloud_file.h"
 #include "kestrel/widgets/cloud_view.h"
+#include "kestrel/widgets/colour_legend.h"
 #include "recording_link.h"
 
 #ifdef KESTREL_TOOL_PATH
@@ -412,32 +415,72 @@ void compareScenarioPair(CompareWindow& w, const QTemporaryDir& dir, double b_ya
     QCOMPARE(t->item(to, 9)->text(), QStringLiteral("from #%1").arg(from + 1));
     QCOMPARE(t->item(3 - from - to, 9)->text(), QString());
 
-    // The view: A and aligned B; the changed points, and only they (bar a few within the
-    // colouring's 5 mm of one), take the kinds' colours.
+    // The view: A and aligned B in label mode; the changed points, and only they (bar a few
+    // within the colouring's 5 mm of one), take their kind — crate A's two places "moved".
+    QCOMPARE(w.view()->colourMode(), widgets::CloudView::ColourMode::Label);
     QCOMPARE(w.view()->pointCount(), a_pts.size() + b_pts.size());
-    std::size_t appeared = 0, disappeared = 0, grey = 0;
+    std::size_t count[CompareWindow::kChangeLabels] = {};
     for (std::size_t i = 0; i < w.view()->pointCount(); ++i) {
-        const double v = w.view()->pointDose(i);
-        if (std::isnan(v))
-            ++grey;
-        else if (std::abs(v - CompareWindow::kAppearedValue) < 1e-6)  // stored as float
-            ++appeared;
-        else if (std::abs(v - CompareWindow::kDisappearedValue) < 1e-6)
-            ++disappeared;
+        const int label = w.view()->pointLabel(i);
+        QVERIFY(label < CompareWindow::kChangeLabels);
+        ++count[label];
     }
-    QCOMPARE(appeared + disappeared + grey, w.view()->pointCount());
-    QVERIFY2(appeared >= std::size_t(r.appeared_points) &&
-                 appeared <= std::size_t(r.appeared_points * 1.01),
-             qPrintable(QString::number(appeared)));
-    QVERIFY2(disappeared >= std::size_t(r.disappeared_points) &&
-                 disappeared <= std::size_t(r.disappeared_points * 1.01),
-             qPrintable(QString::number(disappeared)));
+    const auto cluster_points = [&](int i) {
+        return std::size_t(r.clusters[static_cast<std::size_t>(i)].points);
+    };
+    const std::size_t moved = cluster_points(from) + cluster_points(to);
+    const std::size_t changed = std::size_t(r.appeared_points + r.disappeared_points);
+    const std::size_t labelled = count[CompareWindow::kAppeared] +
+                                 count[CompareWindow::kDisappeared] + count[CompareWindow::kMoved];
+    QVERIFY2(labelled >= changed && labelled <= changed * 1.01,
+             qPrintable(QString::number(labelled)));
+    QVERIFY2(count[CompareWindow::kMoved] >= moved && count[CompareWindow::kMoved] <= moved * 1.02,
+             qPrintable(QString::number(count[CompareWindow::kMoved])));
+    // Crate B's removal is the only plain disappearance; every appeared point is crate A's.
+    const std::size_t removed = cluster_points(3 - from - to);
+    QVERIFY2(count[CompareWindow::kDisappeared] >= removed &&
+                 count[CompareWindow::kDisappeared] <= removed * 1.02,
+             qPrintable(QString::number(count[CompareWindow::kDisappeared])));
+    QVERIFY2(count[CompareWindow::kAppeared] <= changed / 100,
+             qPrintable(QString::number(count[CompareWindow::kAppeared])));
     QCOMPARE(w.appeared().size(), std::size_t(r.appeared_points));
+    // The legend names the kinds in the view's colours.
+    QVERIFY(w.legend()->categorical());
+    QStringList names;
+    for (const auto& e : w.legend()->entries())
+        names << e.text;
+    for (const char* kind : {"unchanged", "appeared", "disappeared", "moved"})
+        QVERIFY2(names.filter(QLatin1String(kind)).size() >= 1, qPrintable(names.join(", ")));
+    QCOMPARE(w.legend()->entries()[CompareWindow::kMoved].colour,
+             w.view()->labelPalette()[CompareWindow::kMoved].colour);
+    // A marker on each cluster's centre, named by its number and kind; none highlighted yet.
+    auto markers = w.view()->markers(QLatin1String(CompareWindow::kClusterMarkers));
+    QCOMPARE(markers.size(), r.clusters.size());
+    for (std::size_t i = 0; i < markers.size(); ++i) {
+        QCOMPARE(markers[i].position, r.clusters[i].centroid);
+        QVERIFY2(markers[i].text.startsWith(QStringLiteral("#%1 ").arg(i + 1)),
+                 qPrintable(markers[i].text));
+        QVERIFY(!markers[i].highlighted);
+    }
+    QCOMPARE(markers[std::size_t(from)].text,
+             QStringLiteral("#%1 moved to #%2").arg(from + 1).arg(to + 1));
+    QCOMPARE(markers[std::size_t(3 - from - to)].text,
+             QStringLiteral("#%1 disappeared").arg(4 - from - to));
+    QCOMPARE(markers[std::size_t(3 - from - to)].colour,
+             CompareWindow::labelColour(CompareWindow::kDisappeared));
 
     // Selecting a cluster frames it.
     t->selectRow(2);
     const CompareCluster& c = r.clusters[2];
     QVERIFY((w.view()->cameraPose().focal - (c.min + c.max) / 2).norm() < 1e-6);
+    // ... and highlights its marker alone.
+    QCOMPARE(w.shownCluster(), 2);
+    markers = w.view()->markers(QLatin1String(CompareWindow::kClusterMarkers));
+    for (std::size_t i = 0; i < markers.size(); ++i)
+        QCOMPARE(markers[i].highlighted, i == 2);
+    t->selectRow(0);
+    QVERIFY(w.view()->markers(QLatin1String(CompareWindow::kClusterMarkers))[0].highlighted);
+    QVERIFY(!w.view()->markers(QLatin1String(CompareWindow::kClusterMarkers))[2].highlighted);
 
     // Export: the labelled differences and the cluster list, read back.
     QStringList written;

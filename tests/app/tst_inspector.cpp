@@ -1,8 +1,12 @@
 // The inspector's 3D view in the station: InspectorFeed appends each MAP line's points once (a
 // resend adds nothing, a new connection starts afresh), projects SCAN lines to 3D with their pose,
-// moves the vehicle on TEL and keeps its dose samples; InspectorWindow's readout and the map's
-// export (PLY, PCD, XYZ CSV) read back point for point. Offscreen: the CloudView is never shown (no
-// GL needed).
+// moves the vehicle on TEL and keeps its dose samples; InspectorWindow marks the hottest spots and
+// ranges the dose colours automatically until the operator fixes the range; its readout and the
+// map's export (PLY, PCD, XYZ CSV) read back point for point. Offscreen: the CloudView is never
+// shown (no GL needed).
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QLabel>
 #include <QMenu>
 #include <QTemporaryDir>
@@ -13,6 +17,7 @@
 #include "kestrel/station/inspector_window.h"
 #include "kestrel/widgets/cloud_file.h"
 #include "kestrel/widgets/cloud_view.h"
+#include "kestrel/widgets/colour_legend.h"
 #include "recording_link.h"
 
 using namespace kestrel;
@@ -154,6 +159,99 @@ class TestInspector : public QObject {
         QVERIFY(!label->text().contains(QStringLiteral("12.00")));
         tel(0, "0.50", "7");
         QCOMPARE(feed.doseSamples().size(), std::size_t(1));
+    }
+
+    void liveInspectorMarksTheHottestSpots() {
+        RecordingLink link;
+        InspectorWindow w(link);
+        widgets::CloudView& view = *w.view();
+        link.setConnected(true);
+        int seq = 0;
+        auto tel = [&](double x, double y, double rate) {
+            rllc::Telemetry t;
+            t.x = x;
+            t.y = y;
+            t.z = 1;
+            t.extra.set("dose", QByteArray::number(rate, 'f', 2).toStdString());
+            t.extra.set("dose_seq", std::to_string(++seq));
+            emit link.telemetryReceived(t);
+        };
+        const QLatin1String set(InspectorWindow::kHotSpotSet);
+        QVERIFY(view.markers(set).empty());
+        tel(0, 0, 1.0);
+        QCOMPARE(view.markers(set).size(), std::size_t(1));
+        tel(2, 0, 6.5);
+        tel(2.3, 0, 6.0);  // 0.3 m from the 6.5 sample: the same spot, not marked again
+        tel(5, 1, 3.0);
+        tel(9, -2, 0.5);
+        const auto m = view.markers(set);
+        QCOMPARE(m.size(), InspectorWindow::kHotSpotMarkers);
+        QCOMPARE(m[0].position, Eigen::Vector3d(2, 0, 1));
+        QVERIFY(m[0].highlighted);
+        QVERIFY2(m[0].text.contains(QStringLiteral("6.50 µSv/h")) &&
+                     m[0].text.contains(QStringLiteral("(2.00, 0.00, 1.00) m")),
+                 qPrintable(m[0].text));
+        QCOMPARE(m[1].position, Eigen::Vector3d(5, 1, 1));
+        QVERIFY(!m[1].highlighted);
+        QCOMPARE(m[2].position, Eigen::Vector3d(0, 0, 1));
+        // A hotter sample elsewhere takes the lead.
+        tel(-4, 3, 12.0);
+        QCOMPARE(view.markers(set)[0].position, Eigen::Vector3d(-4, 3, 1));
+        QCOMPARE(view.markers(set)[1].position, Eigen::Vector3d(2, 0, 1));
+        // A new connection clears them with the samples.
+        link.setConnected(false);
+        link.setConnected(true);
+        QVERIFY(view.markers(set).empty());
+    }
+
+    void liveDoseRangeFollowsSamplesUntilFixedByHand() {
+        RecordingLink link;
+        InspectorWindow w(link);
+        widgets::CloudView& view = *w.view();
+        link.setConnected(true);
+        rllc::MapUpdate u;
+        u.points = {{0, 0, 1}};
+        emit link.mapReceived(u);
+        int seq = 0;
+        auto tel = [&](double x, double rate) {
+            rllc::Telemetry t;
+            t.x = x;
+            t.z = 1;
+            t.extra.set("dose", QByteArray::number(rate, 'f', 2).toStdString());
+            t.extra.set("dose_seq", std::to_string(++seq));
+            emit link.telemetryReceived(t);
+            w.feed()->flushDose();
+        };
+        QVERIFY(w.doseRangeAuto());
+        QVERIFY(!w.doseHighBox()->isEnabled());
+        w.colourBox()->setCurrentIndex(2);  // dose: the legend shows the range
+        tel(0, 0.7);
+        QCOMPARE(view.doseLow(), 0.0);
+        QCOMPARE(view.doseHigh(), 1.0);
+        QCOMPARE(w.legend()->high(), 1.0);
+        tel(1, 3.2);
+        QCOMPARE(view.doseHigh(), 5.0);
+        tel(2, 2.0);  // cooler: the range keeps the hottest
+        QCOMPARE(view.doseHigh(), 5.0);
+        tel(3, 48.0);  // near a source: the top follows, nothing saturates at a fixed 10
+        QCOMPARE(view.doseHigh(), 50.0);
+        QCOMPARE(w.legend()->high(), 50.0);
+        QCOMPARE(w.doseHighBox()->value(), 50.0);
+        QCOMPARE(w.fileView()->doseHigh(), 50.0);  // one range for both views
+        // Fixed by hand: the boxes set it, later samples leave it alone.
+        w.setDoseRangeAuto(false);
+        QVERIFY(w.doseHighBox()->isEnabled());
+        w.doseHighBox()->setValue(20);
+        QCOMPARE(view.doseHigh(), 20.0);
+        QCOMPARE(w.legend()->high(), 20.0);
+        tel(4, 90.0);
+        QCOMPARE(view.doseHigh(), 20.0);
+        QCOMPARE(w.legend()->high(), 20.0);
+        // Automatic again: back to the observed range.
+        w.setDoseRangeAuto(true);
+        QCOMPARE(view.doseHigh(), 100.0);
+        QCOMPARE(w.legend()->high(), 100.0);
+        QVERIFY(!w.doseHighBox()->isEnabled());
     }
 
     void readoutShowsPickAndMeasurement() {

@@ -7,6 +7,7 @@
 // re-projected cloud, exported as PLY, PCD and CSV and read back identically). Offscreen.
 #include <QAction>
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QLabel>
 #include <QProcess>
 #include <QProgressBar>
@@ -151,8 +152,22 @@ class TestInspectorLog : public QObject {
         QCOMPARE(v.colourMode(), widgets::CloudView::ColourMode::Dose);
         QCOMPARE(w.view()->colourMode(), widgets::CloudView::ColourMode::Dose);
         QCOMPARE(w.legend()->title(), QStringLiteral("Dose rate"));
-        QCOMPARE(w.legend()->high(), 40.0);
-        QCOMPARE(v.doseHigh(), 40.0);
+        // The automatic range: 0 to the hottest rate (40) rounded up to a nice number.
+        QVERIFY(w.doseRangeAuto());
+        QCOMPARE(w.legend()->low(), 0.0);
+        QCOMPARE(w.legend()->high(), 50.0);
+        QCOMPARE(v.doseHigh(), 50.0);
+        QCOMPARE(w.view()->doseHigh(), 50.0);
+        QCOMPARE(w.doseHighBox()->value(), 50.0);
+        // The log's hot spots are marked on its cloud, the hottest first and highlighted.
+        const auto hot = v.markers(QLatin1String(InspectorWindow::kHotSpotSet));
+        QVERIFY(!hot.empty());
+        QCOMPARE(hot[0].position, Eigen::Vector3d(4, 0, 1));
+        QVERIFY(hot[0].highlighted);
+        QVERIFY2(hot[0].text.contains(QStringLiteral("40.00 µSv/h")) &&
+                     hot[0].text.contains(QStringLiteral("(4.00, 0.00, 1.00) m")),
+                 qPrintable(hot[0].text));
+        QVERIFY(w.view()->markers(QLatin1String(InspectorWindow::kHotSpotSet)).empty());
         QVERIFY2(
             w.fileLabel()->text().contains(QStringLiteral("40.00 µSv/h at (4.00, 0.00, 1.00)")),
             qPrintable(w.fileLabel()->text()));
@@ -167,6 +182,7 @@ class TestInspectorLog : public QObject {
         QVERIFY(v.doseField().empty());
         QVERIFY(std::isnan(v.pointDose(0)));
         QVERIFY(w.fileLabel()->text().contains(QStringLiteral("No dose rate recorded")));
+        QVERIFY(v.markers(QLatin1String(InspectorWindow::kHotSpotSet)).empty());
         // Not a log: the reason, the view unchanged.
         QVERIFY(!w.openFlightLog(dir.filePath(QStringLiteral("missing.kbb")), &error));
         QVERIFY(!error.isEmpty());

@@ -23,18 +23,22 @@
 // another cloud or changing the alignment fields brings the preview back into the view; the last
 // result's table and export stay until the next run succeeds.
 //
-// Colouring: CloudView has one cloud layer, coloured by height, flat or by a nearest-sample field
-// (cloud_dose.h) — no per-point colours. The kinds are therefore given as such a field: one
-// sample on each changed point (0.3 disappeared, 0.95 appeared on the view's ramp), reaching only
-// a few millimetres, so exactly the changed points take a colour and every other point stays at
-// the field's "no value" grey.
+// Colouring: the result is shown in CloudView's Label mode — each point of A and of aligned B
+// carries its change kind (ChangeLabel: unchanged, appeared, disappeared, or moved for the points
+// of a cluster that is one end of a move), the legend names the kinds with their colours, and
+// every cluster's centre carries a marker "#n kind" (cloud_markers.h), the selected one
+// highlighted. A point's kind is that of the nearest change point within kChangeReachM (the tool
+// writes the change points as its own copies of A's and aligned B's points; the reach stays below
+// half the threshold, so no unchanged point is taken for a changed one).
 //
 // Units: metres, degrees; A's frame. GUI thread only.
 #pragma once
 
+#include <QColor>
 #include <QString>
 #include <QStringList>
 #include <QWidget>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -54,7 +58,8 @@ class QTimer;
 
 namespace kestrel::widgets {
 class CloudView;
-}
+class ColourLegend;
+}  // namespace kestrel::widgets
 
 namespace kestrel::station {
 
@@ -63,9 +68,15 @@ class ToolJob;
 class CompareWindow : public QWidget {
     Q_OBJECT
   public:
-    // Ramp values of the two kinds in the view's field (see above), and how far a sample reaches.
-    static constexpr double kDisappearedValue = 0.3, kAppearedValue = 0.95;
+    // The view's point labels (CloudView Label mode) and palette order.
+    enum ChangeLabel : std::uint8_t { kUnchanged = 0, kAppeared = 1, kDisappeared = 2, kMoved = 3 };
+    static constexpr int kChangeLabels = 4;
+    // How far from a change point a view point takes its kind (see above).
     static constexpr double kChangeReachM = 0.005;
+    // The name of the view's marker set holding the clusters' centres.
+    static constexpr char kClusterMarkers[] = "clusters";
+    // The kinds' colours, indexed by ChangeLabel.
+    static QColor labelColour(int label);
 
     explicit CompareWindow(QWidget* parent = nullptr);
     ~CompareWindow() override;  // a running comparison's child is killed
@@ -112,7 +123,9 @@ class CompareWindow : public QWidget {
     QTableWidget* clusterTable() const { return table_; }
     QLabel* alignmentLabel() const { return alignment_label_; }
     QLabel* statusLabel() const { return status_; }
-    QLabel* legend() const { return legend_; }
+    widgets::ColourLegend* legend() const { return legend_; }
+    // The row whose cluster is highlighted (-1: none).
+    int shownCluster() const { return shown_cluster_; }
     QProgressBar* progressBar() const { return progress_; }
     QPushButton* runButton() const { return run_button_; }
     QPushButton* cancelButton() const { return cancel_button_; }
@@ -136,6 +149,10 @@ class CompareWindow : public QWidget {
     void updatePreview();
     void showResult();
     void fillTable();
+    void updateLegend();
+    void updateClusterMarkers();
+    // The name of cluster `row`'s kind as the table, markers and legend say it.
+    QString clusterKindText(int row) const;
     void onFinished();
     void endRun(bool ok, const QString& message, bool tell);
     void updateButtons();
@@ -162,7 +179,7 @@ class CompareWindow : public QWidget {
     QLabel* stage_label_ = nullptr;
     QLabel* alignment_label_ = nullptr;
     QLabel* status_ = nullptr;
-    QLabel* legend_ = nullptr;
+    widgets::ColourLegend* legend_ = nullptr;
     QTableWidget* table_ = nullptr;
     QTimer* preview_timer_ = nullptr;
     // Labels of the form, kept to retranslate.
@@ -182,6 +199,7 @@ class CompareWindow : public QWidget {
     std::optional<CompareResult> result_;
     double result_threshold_ = 0;
     std::vector<ComparePoint> appeared_, disappeared_;
+    int shown_cluster_ = -1;
     bool showing_result_ = false;   // the view holds the result (else the preview of A and B)
     bool preview_holds_a_ = false;  // the cloud layer holds A alone, flat (the preview's)
     QString status_text_;

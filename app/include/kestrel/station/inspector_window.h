@@ -9,18 +9,27 @@
 // Open flight log… shows a black-box log's flight there instead (issue 8 §2, §4): the cloud
 // re-projected from its recorded scans (flight_log_analysis.h), its path, and — when the dosimeter
 // flew — its dose samples, so both views can be coloured by dose rate (legend under the views;
-// the hottest spots listed). Post-process… runs the dense post-processing of that log
+// the hottest spots listed and marked on the cloud with their coordinates). Post-process… runs the
+// dense post-processing of that log
 // (`kestrel-tool postprocess --progress` in a ToolJob, tool_job.h) with a progress bar and a
 // Cancel button; the dense cloud then replaces the log's cloud in the second view (path and dose
 // kept) and Export opened cloud… writes it as PLY, PCD or XYZ CSV.
+// Dose (issue 8 §4): the live view marks the hottest spots of the link's samples so far
+// (widgets::hottestSpots: up to kHotSpotMarkers, ≥ kHotSpotSeparationM apart; the hottest
+// highlighted), the flight-log view its log's hot spots; a marker reads "rate µSv/h" and
+// "(x, y, z) m". The dose colour range is automatic by default — 0 to the hottest rate of both
+// views' fields rounded up to a nice number (widgets::autoDoseHigh), following each new field —
+// and fixed by hand once "Auto" is unticked (the boxes then set it; ticking Auto again resumes).
 // The window and its menu retranslate themselves on a language change. GUI thread only.
 #pragma once
 
 #include <QString>
 #include <QWidget>
 #include <memory>
+#include <vector>
 
 #include "kestrel/station/link.h"
+#include "kestrel/widgets/cloud_dose.h"
 
 class QAction;
 class QCheckBox;
@@ -47,6 +56,11 @@ class ToolJob;
 class InspectorWindow : public QWidget {
     Q_OBJECT
   public:
+    static constexpr std::size_t kHotSpotMarkers = 3;
+    static constexpr double kHotSpotSeparationM = 1.0;
+    // The views' marker set holding the hot spots.
+    static constexpr char kHotSpotSet[] = "hotspots";
+
     explicit InspectorWindow(Link& link, QWidget* parent = nullptr);
     ~InspectorWindow() override;  // a running job's child is killed
 
@@ -88,6 +102,12 @@ class InspectorWindow : public QWidget {
     QComboBox* colourBox() const { return colour_; }
     widgets::ColourLegend* legend() const { return legend_; }
     QLabel* fileLabel() const { return file_label_; }
+    // The dose colour range: automatic (see above) or the boxes' (manual).
+    void setDoseRangeAuto(bool on);
+    bool doseRangeAuto() const;
+    QCheckBox* doseAutoBox() const { return dose_auto_; }
+    QDoubleSpinBox* doseLowBox() const { return dose_low_; }
+    QDoubleSpinBox* doseHighBox() const { return dose_high_; }
     // Compare inspections… (compare_window.h): opens the comparison window (made on first use).
     QAction* compareAction() const { return compare_action_; }
     CompareWindow* compareWindow() const { return compare_; }
@@ -111,6 +131,8 @@ class InspectorWindow : public QWidget {
     void exportOpenedDialog();
     void applyColourMode(int index);
     void updateLegend();
+    void applyAutoDoseRange();
+    void updateHotSpotMarkers();
     // tell: also in a message box (failures; not a cancel the operator asked for).
     void endJob(bool ok, const QString& message, bool tell = true);
     void loadDenseResult();
@@ -148,6 +170,8 @@ class InspectorWindow : public QWidget {
     QLabel* dose_label_ = nullptr;
     QDoubleSpinBox* dose_low_ = nullptr;
     QDoubleSpinBox* dose_high_ = nullptr;
+    QCheckBox* dose_auto_ = nullptr;
+    std::vector<widgets::DoseSample> log_hot_spots_;  // the opened flight log's, hottest first
     widgets::ColourLegend* legend_ = nullptr;
     QWidget* job_box_ = nullptr;
     QLabel* job_label_ = nullptr;
