@@ -1,5 +1,6 @@
 // The inspector's window end to end on screen: MAP lines from the link appear in the 3D view
-// where its camera puts them, a resend draws nothing new, and the readout follows a click.
+// where its camera puts them, a resend draws nothing new, and the readout follows a click; the
+// hottest live dose sample's marker is drawn where the camera puts its position.
 // Needs OpenGL: run under Xvfb (ctest does); skips itself on the offscreen platform.
 #include <QGuiApplication>
 #include <QLabel>
@@ -54,6 +55,43 @@ class TestInspectorRender : public QObject {
                           QPoint(int(px->x()), int(px->y())));
         QVERIFY2(w.readout()->text().contains(QStringLiteral("1.50")),
                  qPrintable(w.readout()->text()));
+    }
+
+    void hottestLiveSpotIsMarkedOnScreen() {
+        RecordingLink link;
+        InspectorWindow w(link);
+        widgets::CloudView& view = *w.view();
+        view.setBackground(QColor(0, 0, 96));
+        view.setEyeDomeLighting(false);
+        w.showAction()->trigger();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        link.setConnected(true);
+        rllc::MapUpdate u;
+        u.points = {{-4, -4, 0}, {4, 4, 2}};
+        emit link.mapReceived(u);
+        int seq = 0;
+        for (const auto& [x, rate] : {std::pair{-2.0, 1.5}, std::pair{1.0, 8.75}}) {
+            rllc::Telemetry t;
+            t.x = x;
+            t.y = 1;
+            t.z = 1;
+            t.extra.set("dose", QByteArray::number(rate, 'f', 2).toStdString());
+            t.extra.set("dose_seq", std::to_string(++seq));
+            emit link.telemetryReceived(t);
+        }
+        view.setCameraPreset(widgets::CameraPreset::Plan);
+        QTest::qWait(50);
+        const QImage img = view.grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+        const auto px = widgets::projectToPixel(view.cameraPose(), Eigen::Vector3d(1, 1, 1),
+                                                view.width(), view.height());
+        QVERIFY(px);
+        // The hottest spot's glyph (cyan, highlighted) covers the projected sample position.
+        const QColor got = img.pixel(int(px->x()), int(px->y()));
+        QVERIFY2(got.red() < 30 && got.green() > 200 && got.blue() > 230, qPrintable(got.name()));
+        const auto placed = view.placedMarkers();
+        QCOMPARE(placed.size(), std::size_t(2));
+        QCOMPARE(view.allMarkers()[placed.back().index].position, Eigen::Vector3d(1, 1, 1));
+        QVERIFY(view.allMarkers()[placed.back().index].text.contains(QStringLiteral("8.75")));
     }
 };
 
