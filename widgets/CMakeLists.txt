@@ -73,8 +73,10 @@ find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel RenderingCore Re
 add_library(kestrel_cloud_view STATIC
     src/cloud_view.cpp
     src/cloud_markers.cpp
+    src/cloud_loader.cpp
     include/kestrel/widgets/cloud_view.h
     include/kestrel/widgets/cloud_markers.h
+    include/kestrel/widgets/cloud_loader.h
 )
 add_library(kestrel::cloud_view ALIAS kestrel_cloud_view)
 set_target_properties(kestrel_cloud_view PROPERTIES AUTOMOC ON)

@@ -24,6 +24,7 @@
 #include "kestrel/station/tool_job.h"
 #include "kestrel/widgets/cloud_dose.h"
 #include "kestrel/widgets/cloud_file.h"
+#include "kestrel/widgets/cloud_loader.h"
 #include "kestrel/widgets/cloud_view.h"
 #include "kestrel/widgets/colour_legend.h"
 #include "kestrel/widgets/height_colour_ramp.h"
@@ -145,6 +146,21 @@ InspectorWindow::InspectorWindow(Link& link, QWidget* parent) : QWidget(parent, 
     file_box_->hide();  // until a cloud is opened
     readout_ = new QLabel(this);
     readout_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    load_label_ = new QLabel(this);
+    load_label_->hide();  // while nothing loads
+    loader_ = new widgets::CloudLoader(this);
+    connect(loader_, &widgets::CloudLoader::loaded, this,
+            [this](const QString& path, const std::vector<widgets::CloudPoint>& pts) {
+                load_label_->hide();
+                showCloud(path, pts);
+                emit cloudLoadEnded(true, tr("%1: %2 points.").arg(path).arg(pts.size()));
+            });
+    connect(loader_, &widgets::CloudLoader::failed, this,
+            [this](const QString&, const QString& error) {
+                load_label_->hide();
+                emit cloudLoadEnded(false, error);
+                if (isVisible()) QMessageBox::warning(this, tr("Open cloud"), error);
+            });
     auto* live_dose = new QLabel(this);  // found by name in retranslateUi()
     live_dose->setObjectName(QStringLiteral("liveDose"));
     live_dose->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -169,6 +185,7 @@ InspectorWindow::InspectorWindow(Link& link, QWidget* parent) : QWidget(parent, 
     views->addWidget(view_);
     views->addWidget(file_box_);
     layout->addWidget(views, 1);
+    layout->addWidget(load_label_);
     layout->addWidget(legend_);
     layout->addWidget(job_box_);
     layout->addWidget(live_dose);
@@ -334,6 +351,8 @@ void InspectorWindow::retranslateUi() {
                              (log_has_dose_ ? tr("Dose rate recorded; hottest: %1").arg(file_note_)
                                             : tr("No dose rate recorded in this flight.")));
     }
+    if (loader_ && loader_->running())
+        load_label_->setText(tr("Loading %1…").arg(QFileInfo(loader_->path()).fileName()));
     switch (readout_kind_) {
         case Readout::None:
             readout_->setText(
@@ -419,13 +438,30 @@ bool InspectorWindow::openCloud(const QString& path, QString* error) {
         *error = QString::fromStdString(why);
         return false;
     }
+    showCloud(path, *pts);
+    return true;
+}
+
+void InspectorWindow::loadCloud(const QString& path) {
+    loader_->start(path);
+    load_label_->show();
+    retranslateUi();
+}
+
+bool InspectorWindow::cloudLoading() const {
+    return loader_->running();
+}
+
+void InspectorWindow::showCloud(const QString& path, const std::vector<widgets::CloudPoint>& pts) {
+    loader_->cancel();  // whatever still loads would replace this
+    load_label_->hide();
     file_view_->clearPoints();
     file_view_->clearPath();
     file_view_->setDoseField(widgets::DoseField{});
-    file_view_->appendPoints(*pts);
+    file_view_->appendPoints(pts);
     file_view_->setCameraPreset(static_cast<CameraPreset>(preset_->currentIndex()));
     file_name_ = QFileInfo(path).fileName();
-    file_points_ = pts->size();
+    file_points_ = pts.size();
     file_kind_ = FileKind::Cloud;
     log_path_.clear();
     log_has_dose_ = false;
@@ -435,7 +471,6 @@ bool InspectorWindow::openCloud(const QString& path, QString* error) {
     export_opened_action_->setEnabled(true);
     file_box_->show();
     retranslateUi();
-    return true;
 }
 
 bool InspectorWindow::exportOpenedCloud(const QString& path, QString* error) const {
@@ -473,6 +508,8 @@ bool InspectorWindow::openFlightLog(const QString& path, QString* error) {
     for (const DoseSpot& d : analysis->dose)
         samples.push_back({Eigen::Vector3d(d.p.x, d.p.y, d.p.z), d.rate});
 
+    loader_->cancel();  // a cloud still loading would replace the log's
+    load_label_->hide();
     file_view_->clearPoints();
     file_view_->clearPath();
     // The field first: the points and path vertices take their rates as they are added.
@@ -674,8 +711,7 @@ void InspectorWindow::openDialog() {
     const QString path = QFileDialog::getOpenFileName(this, tr("Open cloud"), QString(),
                                                       tr("Clouds (*.ply *.pcd *.csv *.xyz)"));
     if (path.isEmpty()) return;
-    QString error;
-    if (!openCloud(path, &error)) QMessageBox::warning(this, tr("Open cloud"), error);
+    loadCloud(path);  // off the GUI thread; a failure is shown when it ends
 }
 
 }  // namespace kestrel::station

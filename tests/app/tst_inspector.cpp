@@ -9,6 +9,7 @@
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QMenu>
+#include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QtTest>
 #include <cmath>
@@ -314,6 +315,58 @@ class TestInspector : public QObject {
         QVERIFY(!w.openCloud(dir.filePath(QStringLiteral("missing.ply")), &error));
         QVERIFY(error.contains(QStringLiteral("missing.ply")));
         QCOMPARE(w.fileView()->pointCount(), std::size_t(2));
+    }
+
+    void loadsACloudOffTheGuiThread() {
+        RecordingLink link;
+        InspectorWindow w(link);
+        QTemporaryDir dir;
+        std::vector<std::array<float, 3>> big(300'000);
+        for (std::size_t i = 0; i < big.size(); ++i)
+            big[i] = {float(i % 1000) * 0.01f, float(i / 1000) * 0.01f, 1.5f};
+        const QString a = dir.filePath(QStringLiteral("a.ply")),
+                      b = dir.filePath(QStringLiteral("b.csv"));
+        std::string why;
+        QVERIFY(widgets::writeCloud(a.toStdString(), widgets::CloudFormat::Ply, big, &why));
+        QVERIFY(widgets::writeCloud(b.toStdString(), widgets::CloudFormat::Csv, {{7, 8, 9}}, &why));
+        QSignalSpy ended(&w, &InspectorWindow::cloudLoadEnded);
+        // Returns at once: the file is read on a worker; the window says so meanwhile.
+        w.loadCloud(a);
+        QVERIFY(w.cloudLoading());
+        QVERIFY(!w.loadLabel()->isHidden());
+        QVERIFY2(w.loadLabel()->text().contains(QStringLiteral("a.ply")),
+                 qPrintable(w.loadLabel()->text()));
+        QCOMPARE(w.fileView()->pointCount(), std::size_t(0));
+        QVERIFY(ended.wait(20000));
+        QCOMPARE(ended.count(), 1);
+        QVERIFY(ended.last().at(0).toBool());
+        QVERIFY(!w.cloudLoading());
+        QVERIFY(w.loadLabel()->isHidden());
+        QCOMPARE(w.fileView()->pointCount(), big.size());
+        QCOMPARE(w.fileView()->points()[123'456], big[123'456]);
+        // A later load supersedes one still running: only the last is shown, one signal.
+        w.loadCloud(a);
+        w.loadCloud(b);
+        QVERIFY(ended.wait(20000));
+        QTest::qWait(200);  // the superseded read's result, had it not been dropped
+        QCOMPARE(ended.count(), 2);
+        QCOMPARE(w.fileView()->pointCount(), std::size_t(1));
+        QCOMPARE(w.fileView()->points()[0][2], 9.0f);
+        // A file that cannot be read: the reason, naming it; the view as it was.
+        w.loadCloud(dir.filePath(QStringLiteral("missing.pcd")));
+        QVERIFY(ended.wait(20000));
+        QVERIFY(!ended.last().at(0).toBool());
+        QVERIFY2(ended.last().at(1).toString().contains(QStringLiteral("missing.pcd")),
+                 qPrintable(ended.last().at(1).toString()));
+        QCOMPARE(w.fileView()->pointCount(), std::size_t(1));
+        // Opening a flight log or a cloud synchronously drops a load still running.
+        w.loadCloud(a);
+        QString error;
+        QVERIFY(w.openCloud(b, &error));
+        QVERIFY(!w.cloudLoading());
+        QTest::qWait(1500);
+        QCOMPARE(ended.count(), 3);
+        QCOMPARE(w.fileView()->pointCount(), std::size_t(1));
     }
 
     void exportRefusesWhatItCannotWrite() {

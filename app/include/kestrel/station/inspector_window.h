@@ -4,7 +4,9 @@
 // controls (camera preset, colour by height or flat, height range, point size, eye-dome lighting),
 // the pick / measure readout, and the map's export as PLY, PCD or XYZ CSV (cloud_file.h).
 // Open cloud… shows a cloud file (e.g. a post-processed or `kestrel-tool diff` result; PLY, PCD
-// or XYZ CSV) in a second view next to the live map.
+// or XYZ CSV) in a second view next to the live map; the file is read on a worker thread
+// (widgets::CloudLoader) with "Loading…" shown, the window staying responsive, and a file that
+// cannot be read is named with the reason in a message box, the view left as it was.
 // Compare inspections… opens the comparison of two clouds (compare_window.h).
 // Open flight log… shows a black-box log's flight there instead (issue 8 §2, §4): the cloud
 // re-projected from its recorded scans (flight_log_analysis.h), its path, and — when the dosimeter
@@ -30,6 +32,7 @@
 
 #include "kestrel/station/link.h"
 #include "kestrel/widgets/cloud_dose.h"
+#include "kestrel/widgets/cloud_view.h"
 
 class QAction;
 class QCheckBox;
@@ -42,6 +45,7 @@ class QMenu;
 class QPushButton;
 
 namespace kestrel::widgets {
+class CloudLoader;
 class CloudView;
 class ColourLegend;
 struct Measurement;
@@ -79,6 +83,12 @@ class InspectorWindow : public QWidget {
     // "FILE: reason") otherwise, leaving the view as it was.
     bool openCloud(const QString& path, QString* error);
     widgets::CloudView* fileView() const { return file_view_; }
+    // Reads the cloud file on a worker thread, then shows it as openCloud() does; returns at
+    // once. cloudLoadEnded() tells the outcome (a later loadCloud(), openCloud() or
+    // openFlightLog() supersedes a load still running: its result is dropped, no signal).
+    void loadCloud(const QString& path);
+    bool cloudLoading() const;
+    QLabel* loadLabel() const { return load_label_; }
     // Writes the second view's points (an opened cloud, a log's cloud or the post-processed one),
     // like exportMap().
     bool exportOpenedCloud(const QString& path, QString* error) const;
@@ -116,6 +126,8 @@ class InspectorWindow : public QWidget {
     // A post-processing job ended: ok, or not with a sentence for the operator (cancelled, or
     // the tool's error).
     void jobEnded(bool ok, const QString& message);
+    // A loadCloud() ended: ok (the cloud is shown), or not with the reader's "FILE: reason".
+    void cloudLoadEnded(bool ok, const QString& message);
 
   protected:
     void changeEvent(QEvent* event) override;
@@ -136,6 +148,7 @@ class InspectorWindow : public QWidget {
     // tell: also in a message box (failures; not a cancel the operator asked for).
     void endJob(bool ok, const QString& message, bool tell = true);
     void loadDenseResult();
+    void showCloud(const QString& path, const std::vector<widgets::CloudPoint>& points);
 
     widgets::CloudView* view_ = nullptr;
     InspectorFeed* feed_ = nullptr;
@@ -186,6 +199,8 @@ class InspectorWindow : public QWidget {
     QLabel* range_label_ = nullptr;
     QLabel* size_label_ = nullptr;
     QLabel* readout_ = nullptr;
+    QLabel* load_label_ = nullptr;  // "Loading NAME…" while the loader reads
+    widgets::CloudLoader* loader_ = nullptr;
     QString readout_text_;  // last pick / measurement, rebuilt on language change
     enum class Readout { None, Pick, Measure } readout_kind_ = Readout::None;
     double pick_[3] = {0, 0, 0};
