@@ -12,10 +12,16 @@
 // A frame = update() until Qt reports the frame swapped: VTK's render, the blit, Qt's composition.
 // Needs an OpenGL display (xvfb-run -a with QT_QPA_PLATFORM=xcb gives Mesa llvmpipe — software
 // rendering, far below a GPU).
-// Usage: cloud_view_bench [--points N[,N...]] [--seconds S] [--size WxH]. Prints, asserts nothing.
+//  3. with --load N: opening an N-point PLY file, "old" = read on the GUI thread (readCloud, then
+//     appendPoints) against "new" = CloudLoader (read on a worker thread while the GUI's event
+//     loop runs a 10 ms heartbeat, then appendPoints on the GUI thread): how long the GUI is
+//     blocked at most (the longest gap between heartbeats) and in total.
+// Usage: cloud_view_bench [--points N[,N...]] [--seconds S] [--size WxH] [--load N]. Prints,
+// asserts nothing.
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QEventLoop>
+#include <QFileInfo>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
 #include <QTimer>
@@ -27,6 +33,10 @@
 #include <string>
 #include <vector>
 
+#include <QTemporaryDir>
+
+#include "kestrel/widgets/cloud_file.h"
+#include "kestrel/widgets/cloud_loader.h"
 #include "kestrel/widgets/cloud_lod.h"
 
 #include "kestrel/widgets/cloud_view.h"
@@ -40,6 +50,7 @@ struct Options {
     std::vector<std::size_t> points{100'000, 1'000'000, 5'000'000};
     double seconds = 3.0;
     int width = 1280, height = 720;
+    std::size_t load = 0;  // --load N: the file-opening comparison only
 };
 
 // A 40 × 30 × 8 m hall: floor, walls, pillars and clutter.
@@ -153,6 +164,77 @@ CloudView::InteractiveQuality oldQuality(std::size_t n) {
     return q;
 }
 
+// Section 3 (see the top).
+int benchLoad(const Options& opt) {
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("cloud.ply"));
+    std::string why;
+    if (!kestrel::widgets::writeCloud(path.toStdString(), kestrel::widgets::CloudFormat::Ply,
+                                      makeCloud(opt.load), &why)) {
+        std::fprintf(stderr, "%s\n", why.c_str());
+        return 1;
+    }
+    std::printf("cloud_view_bench --load: %zu points, PLY %.0f MB\n", opt.load,
+                double(QFileInfo(path).size()) / 1e6);
+    {
+        CloudView view;
+        view.resize(opt.width, opt.height);
+        view.show();
+        nextFrame(view);
+        QElapsedTimer t;
+        t.start();
+        const auto pts = kestrel::widgets::readCloud(path.toStdString(), &why);
+        const double read_ms = double(t.nsecsElapsed()) / 1e6;
+        view.appendPoints(*pts);
+        const double total_ms = double(t.nsecsElapsed()) / 1e6;
+        std::printf(
+            "  old (GUI thread): GUI blocked %.0f ms in one piece (read %.0f, append %.0f)\n",
+            total_ms, read_ms, total_ms - read_ms);
+    }
+    {
+        CloudView view;
+        view.resize(opt.width, opt.height);
+        view.show();
+        nextFrame(view);
+        kestrel::widgets::CloudLoader loader;
+        QEventLoop loop;
+        QElapsedTimer t, beat;
+        double longest_gap_ms = 0, read_ms = 0, append_ms = 0;
+        int beats = 0;
+        QTimer heartbeat;
+        heartbeat.setInterval(10);
+        QObject::connect(&heartbeat, &QTimer::timeout, [&] {
+            longest_gap_ms = std::max(longest_gap_ms, double(beat.nsecsElapsed()) / 1e6);
+            beat.restart();
+            ++beats;
+        });
+        QObject::connect(&loader, &kestrel::widgets::CloudLoader::loaded,
+                         [&](const QString&, const std::vector<CloudPoint>& pts) {
+                             read_ms = double(t.nsecsElapsed()) / 1e6;
+                             QElapsedTimer a;
+                             a.start();
+                             view.appendPoints(pts);
+                             append_ms = double(a.nsecsElapsed()) / 1e6;
+                             loop.quit();
+                         });
+        QObject::connect(&loader, &kestrel::widgets::CloudLoader::failed,
+                         [&](const QString&, const QString& e) {
+                             std::fprintf(stderr, "%s\n", qPrintable(e));
+                             loop.quit();
+                         });
+        t.start();
+        beat.start();
+        heartbeat.start();
+        loader.start(path);
+        loop.exec();
+        std::printf(
+            "  new (CloudLoader): read %.0f ms off the GUI thread, the GUI's longest stall "
+            "meanwhile %.0f ms (%d heartbeats of 10 ms); then append %.0f ms on the GUI thread\n",
+            read_ms, longest_gap_ms, beats, append_ms);
+    }
+    return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -170,11 +252,14 @@ int main(int argc, char** argv) {
             }
         } else if (a == "--seconds" && i + 1 < argc) {
             opt.seconds = std::stod(argv[++i]);
+        } else if (a == "--load" && i + 1 < argc) {
+            opt.load = std::stoul(argv[++i]);
         } else if (a == "--size" && i + 1 < argc) {
             if (std::sscanf(argv[++i], "%dx%d", &opt.width, &opt.height) != 2) return 2;
         } else {
-            std::fprintf(
-                stderr, "usage: cloud_view_bench [--points N[,N...]] [--seconds S] [--size WxH]\n");
+            std::fprintf(stderr,
+                         "usage: cloud_view_bench [--points N[,N...]] [--seconds S] [--size WxH] "
+                         "[--load N]\n");
             return 2;
         }
     }
@@ -185,6 +270,7 @@ int main(int argc, char** argv) {
                      "QT_QPA_PLATFORM=xcb, or on a desktop\n");
         return 1;
     }
+    if (opt.load > 0) return benchLoad(opt);
     std::printf("cloud_view_bench: %dx%d, %.1f s per orbit\n", opt.width, opt.height, opt.seconds);
     {
         CloudView view;
