@@ -131,19 +131,7 @@ sensors::VehicleCommand FlightStack::update(const sensors::SensorFrame& frame,
     const Estimate& est = estimator_.estimate();
     const double roll = last_imu_ ? last_imu_->roll : 0.0;
     const double pitch = last_imu_ ? last_imu_->pitch : 0.0;
-    if (frame.sonar) {
-        // The INS's height at the sample's time, once airborne (on the ground before take-off
-        // the estimator is still settling onto the sonar). Only while the IMU is live and the
-        // INS height is known to within its edge gate's order: during an orientation-sensor
-        // timeout the "INS" is this very height extrapolated, and using it as the edge
-        // reference fed the height back into itself (9 km below the floor in the fault
-        // campaign's imu-timeout run).
-        std::optional<double> ins_z;
-        const bool imu_live = last_imu_t_ && now_ - *last_imu_t_ <= config_.imu_timeout;
-        if (airborne() && last_imu_ && imu_live && est.covariance(2, 2) < 0.5 * 0.5)
-            ins_z = est.position.z() + est.velocity.z() * (frame.sonar->t - est.t);
-        height_.addSonar(*frame.sonar, roll, pitch, est.velocity.z(), ins_z);
-    }
+    if (frame.sonar) height_.addSonar(*frame.sonar, roll, pitch, est.velocity.z());
     if (frame.baro) height_.addBaro(*frame.baro);
     const bool height_was_healthy = status_.height.healthy;
     const HeightSource source_before = status_.height.source;
@@ -233,6 +221,13 @@ sensors::VehicleCommand FlightStack::update(const sensors::SensorFrame& frame,
             emit(EventLevel::Info, "IMU restored");
         last_imu_ = *frame.imu;
         last_imu_t_ = frame.imu->t;
+        // The height's baro-inertial reference: the specific force's world z minus g (yaw
+        // does not enter), independent of the estimator, which is fused with the height.
+        const sensors::ImuSample& m = *frame.imu;
+        const double az =
+            (bodyToWorld(m.roll, m.pitch, 0.0) * Eigen::Vector3d(m.ax, m.ay, m.az)).z() -
+            config_.estimator.gravity;
+        height_.addAccel(m.t, az, status_.command.armed, est.velocity.z());
         estimator_.addImu(*frame.imu);
         controlStep(now_, *frame.imu);
         status_.failsafes.imu_lost = false;
@@ -302,7 +297,23 @@ void FlightStack::controlStep(double t, const sensors::ImuSample& imu) {
         setState(FlightState::Hold);
         emit(EventLevel::Warning, "VEL timeout: holding");
     }
-    if (state_ == FlightState::Land) retargetLanding(t);
+    if (state_ == FlightState::Land) {
+        // The blind part of a landing runs open loop (throttle just below hover), so the
+        // planner's descent is no measure of where the vehicle is: when the sonar comes back,
+        // a setpoint still above the vehicle would make it climb back up to it (it did, 0.4 m,
+        // from the floor). The descent restarts from the estimate.
+        const bool blind = blindLanding();
+        const Setpoint& now = planner_.current();
+        if (was_blind_landing_ && !blind && now.position.z() > est.position.z()) {
+            planner_.holdAt(
+                t, Eigen::Vector3d(now.position.x(), now.position.y(), est.position.z()), now.yaw);
+            planner_.goTo(t, Eigen::Vector3d(now.position.x(), now.position.y(), land_target_z_));
+        }
+        was_blind_landing_ = blind;
+        retargetLanding(t);
+    } else {
+        was_blind_landing_ = false;
+    }
     Setpoint sp = planner_.update(t);
     status_.failsafes.vertical_guard = false;
     // Vertical guard: stop a climb or descent into an obstacle.

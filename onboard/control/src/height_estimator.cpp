@@ -7,7 +7,8 @@
 namespace kestrel::control {
 
 std::optional<std::string> validate(const HeightConfig& c) {
-    if (!(c.sonar_max_height > 0)) return "height sonar_max_height must be > 0";
+    if (!(c.sonar_max_height > 0) || !(c.sonar_max_range >= c.sonar_max_height))
+        return "height sonar_max_height must be > 0 and sonar_max_range >= sonar_max_height";
     if (!(c.sonar_timeout > 0) || !(c.baro_timeout > 0)) return "height timeouts must be > 0";
     if (!(c.step_threshold > 0)) return "height step_threshold must be > 0";
     if (!(c.edge_window > 0) || !(c.edge_threshold > 0) || !(c.edge_rate > 0) ||
@@ -22,6 +23,14 @@ std::optional<std::string> validate(const HeightConfig& c) {
         return "height ramp_window, ramp_rate_threshold must be > 0, ramp_min_duration >= 0";
     if (!(c.baro_max_abs > 0) || !(c.baro_jump > 0) || !(c.baro_max_rate > 0))
         return "height baro_max_abs, baro_jump, baro_max_rate must be > 0";
+    if (!(c.ref_omega > 0) || !(c.ref_sonar_omega > 0) || !(c.ref_settle >= 0) ||
+        !(c.accel_timeout > 0) || !(c.edge_baseline_time_constant > 0) ||
+        !(c.relock_drift_rate >= 0) || !(c.ref_coast > 0) || !(c.ground_effect_max >= 0) ||
+        !(c.edge_hold >= 0) || !(c.edge_inner_gate > 0 && c.edge_inner_gate <= c.ins_edge_gate))
+        return "height ref_omega, ref_sonar_omega, ref_coast, accel_timeout, "
+               "edge_baseline_time_constant must be "
+               "> 0, ref_settle, relock_drift_rate, ground_effect_max, edge_hold >= 0, "
+               "0 < edge_inner_gate <= ins_edge_gate";
     return std::nullopt;
 }
 
@@ -39,31 +48,104 @@ const char* heightSourceName(HeightSource s) {
 
 HeightEstimator::HeightEstimator(const HeightConfig& config) : config_(config) {}
 
-void HeightEstimator::addSonar(const sensors::SonarSample& s, double roll, double pitch, double vz,
-                               std::optional<double> ins_z) {
-    if (!std::isfinite(s.range) || s.range <= 0) {
+bool HeightEstimator::refUsable(double t) const {
+    return ref_valid_ && t - ref_t_ <= config_.accel_timeout &&
+           ref_t_ - ref_since_ >= config_.ref_settle && t - ref_corrected_t_ <= config_.ref_coast;
+}
+
+// Pulls the reference towards a measurement of it (e = measured − z_ref over dt s): poles at
+// −ref_omega (triple). After more than ref_coast without one (inertial only: the accelerometer
+// does not see a touch-down stop it), it is re-seated instead and settles again.
+void HeightEstimator::correctRef(double t, double measured, double dt, double w) {
+    if (!ref_valid_) return;
+    if (t - ref_corrected_t_ > config_.ref_coast) {
+        ref_z_ = measured;
+        ref_v_ = vz_hint_;
+        ref_since_ = t;
+    } else {
+        const double e = measured - refAt(t);
+        ref_z_ += 3.0 * w * e * dt;
+        ref_v_ += 3.0 * w * w * e * dt;
+        ref_b_ -= w * w * w * e * dt;
+    }
+    ref_corrected_t_ = t;
+}
+
+// The rotors' ground effect bends the baro (Figure 6.1) while they produce thrust near the
+// floor: by the sonar when it has lock, else by the reference's own height above the floor
+// known last (a blind landing's last metre).
+bool HeightEstimator::groundEffectPossible() const {
+    if (!thrust_) return false;
+    double clearance = std::nan("");
+    if (std::isfinite(est_.above_ground))
+        clearance = est_.above_ground;
+    else if (ref_baseline_)
+        clearance = ref_z_ + *ref_baseline_ - est_.floor_offset;
+    else
+        clearance = est_.height - est_.floor_offset;
+    return !(clearance > config_.ground_effect_clearance);
+}
+
+void HeightEstimator::addAccel(double t, double az, bool thrust, double vz) {
+    if (!std::isfinite(az) || !std::isfinite(t)) return;
+    thrust_ = thrust;
+    vz_hint_ = std::isfinite(vz) ? vz : 0.0;
+    const double dt = t - ref_t_;
+    if (!ref_valid_ || dt > config_.accel_timeout || dt < 0) {
+        // (Re)start: one sample's acceleration over a gap means nothing. Position from the
+        // low-passed baro (its lag made up with vz), velocity vz; the edge test waits
+        // ref_settle for the loop to converge.
+        if (!last_baro_t_) return;
+        ref_valid_ = true;
+        ref_z_ = baro_filtered_ + vz_hint_ * config_.baro_filter_time_constant;
+        ref_v_ = vz_hint_;
+        ref_t_ = t;
+        ref_since_ = t;
+        ref_corrected_t_ = t;
+        return;
+    }
+    const double a = az - ref_b_;
+    ref_z_ += ref_v_ * dt + 0.5 * a * dt * dt;
+    ref_v_ += a * dt;
+    ref_t_ = t;
+}
+
+void HeightEstimator::addSonar(const sensors::SonarSample& s, double roll, double pitch,
+                               double vz) {
+    if (!std::isfinite(s.range) || s.range <= 0 || s.range > config_.sonar_max_range) {
+        // No echo, or a range the sonar cannot measure (garbage: the fault campaign sends
+        // 1e9 and ±50 m): no lock.
         est_.above_ground = std::nan("");
         return;
     }
     const double tilt = std::acos(std::clamp(std::cos(roll) * std::cos(pitch), -1.0, 1.0));
     const double above = s.range * std::cos(std::max(0.0, tilt - config_.sonar_half_cone));
     const double gap = last_sonar_t_ ? s.t - *last_sonar_t_ : 1e9;
+    // Near the floor with the rotors on, the baro is bent (ground effect) and the reference is
+    // pulled towards the sonar instead (below), so it is no independent witness there: only
+    // the plain step filter runs. Elsewhere, the residual against the reference.
+    const bool near_ground = thrust_ && !(above > config_.ground_effect_clearance);
+    const bool ref_ok = refUsable(s.t) && !est_.ramp && !near_ground;
+    const double ref_now = ref_ok ? refAt(s.t) : 0.0;
     if (last_above_ground_ && gap <= config_.sonar_timeout) {
-        // Step filter: a change the vertical speed cannot explain is an edge below the vehicle.
         const double change = above - *last_above_ground_;
-        // Against the INS: what the sonar height should read now is the predicted height less
-        // the hand-over blend still in the output (output = sonar height + blend offset).
-        const bool ins_ref = ins_z && std::isfinite(*ins_z) && has_output_ &&
-                             active_ == HeightSource::Sonar && !est_.ramp;
-        const double ins_innov =
-            ins_ref ? above + est_.floor_offset - (*ins_z - blend_offset_) : 0.0;
-        if (ins_ref && std::abs(ins_innov) > config_.ins_edge_gate) {
-            est_.floor_offset -= ins_innov;
-            if (s.t - last_ins_edge_t_ > 1.0) ++est_.steps;  // one jumpy edge, one step
-            last_ins_edge_t_ = s.t;
-            edge_window_.clear();
-            edge_active_ = false;
-        } else if (!ins_ref && std::abs(change) > config_.step_threshold + std::abs(vz) * gap) {
+        if (ref_ok && ref_baseline_) {
+            const double d = above + est_.floor_offset - ref_now - *ref_baseline_;
+            // Inside an edge (the last absorption less than edge_hold ago) the inner gate
+            // applies, so the cone's last mixed returns leave no remainder for the height.
+            const bool in_edge = s.t - last_ins_edge_t_ <= config_.edge_hold;
+            if (std::abs(d) > (in_edge ? config_.edge_inner_gate : config_.ins_edge_gate)) {
+                est_.floor_offset -= d;  // the surface below moved by −d; r is back on r0
+                if (s.t - last_ins_edge_t_ > 1.0) ++est_.steps;  // one jumpy edge, one step
+                last_ins_edge_t_ = s.t;
+                edge_window_.clear();
+                edge_active_ = false;
+            } else if (!in_edge) {
+                // Sub-gate: the reference's own slow drift (baro) moves the baseline.
+                *ref_baseline_ += (1.0 - std::exp(-gap / config_.edge_baseline_time_constant)) * d;
+            }
+        } else if (std::abs(change) > config_.step_threshold + std::abs(vz) * gap) {
+            // No reference: a change the vertical speed cannot explain is an edge below.
             est_.floor_offset -= change;  // the surface below rose by -change
             ++est_.steps;
             edge_window_.clear();
@@ -105,15 +187,54 @@ void HeightEstimator::addSonar(const sensors::SonarSample& s, double roll, doubl
             edge_active_ = false;
         }
     } else if (last_sonar_t_ && has_output_ && est_.healthy) {
-        // Lock regained after a gap. If the surface below agrees with the old floor offset
-        // within a step, it is the same floor (the difference is baro error): keep the offset.
-        // Otherwise something else is below now: seat the offset on the current (baro) height.
-        const double implied = est_.height - above;
-        if (std::abs(implied - est_.floor_offset) > config_.step_threshold) {
-            est_.floor_offset = implied;
-            ++est_.steps;
+        // Lock regained after a gap.
+        if (ref_ok && ref_baseline_) {
+            // Against the reference: within what it may have drifted during the gap, the same
+            // floor (keep the offset: the height re-anchors on the sonar); beyond, the floor
+            // below changed by d and the offset absorbs it (the height stays the reference's).
+            const double d = above + est_.floor_offset - ref_now - *ref_baseline_;
+            const double tol = std::min(config_.step_threshold,
+                                        config_.ins_edge_gate + config_.relock_drift_rate * gap);
+            if (std::abs(d) > tol) {
+                est_.floor_offset -= d;
+                ++est_.steps;
+            }
+        } else {
+            // Against the output height (the baro's). If the surface below agrees with the old
+            // floor offset within a step, it is the same floor (the difference is baro error):
+            // keep the offset; otherwise seat the offset on the current height. Near the floor
+            // with the rotors on the baro reads LOW by up to ground_effect_max (Figure 6.1): a
+            // blind landing's baro height re-seated the offset that much too low once, so the
+            // tolerance is widened on that side there.
+            const double implied = est_.height - above;
+            const double low_tol =
+                config_.step_threshold + (near_ground ? config_.ground_effect_max : 0.0);
+            const double diff = implied - est_.floor_offset;
+            if (diff > config_.step_threshold || diff < -low_tol) {
+                est_.floor_offset = implied;
+                ++est_.steps;
+            }
         }
+        edge_window_.clear();
+        edge_active_ = false;
     }
+    // (Re)seat the baseline: at the first sample with the reference, and after a gap (the
+    // decision above is made; from here on r − r0 is measured against this lock). Near the
+    // floor the sonar carries the reference (r0 kept), so it leaves the ground effect in
+    // step with the sonar.
+    if (ref_ok && (!ref_baseline_ || !last_above_ground_ || gap > config_.sonar_timeout))
+        ref_baseline_ = above + est_.floor_offset - ref_now;
+    if (near_ground && ref_valid_) {
+        if (!ref_baseline_) ref_baseline_ = above + est_.floor_offset - refAt(s.t);
+        if (gap <= config_.sonar_timeout)
+            correctRef(s.t, above + est_.floor_offset - *ref_baseline_, std::min(gap, 0.5),
+                       config_.ref_sonar_omega);
+    } else if (ref_ok && was_near_ground_) {
+        // Out of the ground effect: the reference was the sonar's there, so it has no
+        // independent say yet about this sample; measure from here.
+        ref_baseline_ = above + est_.floor_offset - ref_now;
+    }
+    was_near_ground_ = near_ground;
     const double dt = std::min(gap, 1.0);
     last_above_ground_ = above;
     last_sonar_t_ = s.t;
@@ -154,6 +275,15 @@ void HeightEstimator::addBaro(const sensors::BaroSample& b) {
         const double dt = std::clamp(b.t - *last_baro_t_, 0.0, 1.0);
         baro_filtered_ +=
             (1.0 - std::exp(-dt / config_.baro_filter_time_constant)) * (b.height - baro_filtered_);
+    }
+    if (last_baro_t_ && !groundEffectPossible()) {
+        correctRef(b.t, b.height, std::clamp(b.t - *last_baro_t_, 0.0, 0.5), config_.ref_omega);
+    } else if (!std::isfinite(est_.above_ground)) {
+        // Near the floor with the rotors on and no sonar (a blind landing's last part): the
+        // touch-down may come any moment, and its stop need not show in the accelerometer (it
+        // does not in the simulator), so the inertial coast is over at once: the next pull
+        // re-seats the reference and it settles again.
+        ref_corrected_t_ = -1e9;
     }
     if (!last_baro_t_ && !bias_initialised_) {
         // The baro's zero is the centre's height at take-off; tracking against the sonar
@@ -263,6 +393,7 @@ HeightEstimate HeightEstimator::update(double t) {
     est_.height = raw + blend_offset_;
     est_.healthy = true;
     est_.t = t;
+    est_.reference = refUsable(t) && ref_baseline_ ? refAt(t) + *ref_baseline_ : std::nan("");
     return est_;
 }
 

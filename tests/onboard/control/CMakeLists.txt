@@ -19,6 +19,7 @@ kestrel_add_gtest(kestrel_control_closed_loop_tests
         closed_loop.cpp
         test_closed_loop.cpp
         test_flight_stack.cpp
+        test_height_closed_loop.cpp
         test_controller_steps.cpp
     LIBS kestrel::control kestrel::sim
     TIMEOUT 120

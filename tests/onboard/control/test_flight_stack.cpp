@@ -2,6 +2,7 @@
 // Position fixes come from the SLAM STAND-IN of closed_loop.h (truth + noise + 50 ms delay).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -290,8 +291,30 @@ TEST(FlightStack, SonarBackDuringABlindLandingTheDescentFollowsTheMeasuredGround
         ASSERT_TRUE(loop.stack().land());
         loop.runFor(outage - 0.5);
         loop.sim().clearFault(sim::SensorId::Sonar);
-        loop.runUntil(loop.sim().time() + 40,
-                      [&] { return loop.stack().state() == FlightState::Landed; });
+        // The regained lock must not run away: the floor offset once absorbed the vehicle's
+        // own climb (the estimate stayed on the landing target while the vehicle rose from
+        // 0.4 m to 1.15 m). The estimate must stay on the true height once the hand-over blend
+        // has mostly decayed (1 s on; its time constant is 1.5 s), and the vehicle must not climb
+        // back up. Bound 0.35 m: the touch-down stop does not show in the simulator's
+        // accelerometer, so after a blind touch-down at ~0.6 m/s the estimator still believes in
+        // the descent and the velocity loop lifts the vehicle off by up to ~0.3 m before it settles
+        // (a simulator limitation, left alone here).
+        const double t_back = loop.sim().time();
+        const double z_back = loop.sim().groundTruth().position.z();
+        double z_max = z_back, est_err = 0;
+        loop.runUntil(loop.sim().time() + 40, [&] {
+            z_max = std::max(z_max, loop.sim().groundTruth().position.z());
+            if (loop.sim().time() > t_back + 1.0 && !loop.sim().groundTruth().landed)
+                est_err = std::max(est_err, std::abs(loop.stack().status().estimate.position.z() -
+                                                     loop.sim().groundTruth().position.z()));
+            return loop.stack().state() == FlightState::Landed;
+        });
+        std::printf(
+            "[height] sonar back after %.1f s of a blind landing at z %.2f m: highest "
+            "%.2f m afterwards, worst |estimate - true z| %.3f m\n",
+            outage, z_back, z_max, est_err);
+        EXPECT_LT(z_max, z_back + 0.35);
+        EXPECT_LT(est_err, 0.3);
         EXPECT_EQ(loop.stack().state(), FlightState::Landed);
         loop.runFor(2.0);  // motors off a few cm up: the airframe settles onto its feet
         EXPECT_TRUE(loop.sim().groundTruth().landed);

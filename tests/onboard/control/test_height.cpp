@@ -88,32 +88,38 @@ TEST(HeightEstimator, AnEdgeSweptGraduallyIsNotAClimb) {
 
 // The cone's mixed returns over a 2 m ledge edge, as the simulator produced them at 3 m while
 // the vehicle held its height: each sample moves by less than the 0.3 m step threshold, some
-// back up. Against the INS (ins_z = the true height here), every disagreement beyond
-// ins_edge_gate is the floor: the height stays, the floor offset ends at the ledge.
-TEST(HeightEstimator, AJumpyEdgeIsFollowedAgainstTheIns) {
+// back up. Against the baro-inertial reference (level flight: no vertical acceleration, the
+// baro steady), every disagreement beyond ins_edge_gate is the floor: the height stays, the
+// floor offset ends at the ledge.
+TEST(HeightEstimator, AJumpyEdgeIsFollowedAgainstTheReference) {
     const double ranges[] = {3.00, 3.00, 2.93, 2.78, 2.66, 2.51, 2.34, 2.20, 2.05, 1.94, 1.82,
                              1.67, 1.53, 1.41, 1.31, 1.37, 1.29, 1.18, 1.05, 1.00, 1.01, 0.99};
-    for (bool with_ins : {false, true}) {
+    for (bool with_ref : {false, true}) {
         HeightEstimator est;
         double t = 0;
-        for (int k = 0; k < 30; ++k, t += 0.1) {  // settle at 3 m over the floor
-            est.addSonar({t, 3.0}, 0, 0, 0, with_ins ? std::optional<double>(3.0) : std::nullopt);
-            est.addBaro({t, 2.7});
-            est.update(t);
-        }
+        auto step = [&](double range) {  // one sonar period: 10 accelerations, 2–3 baro samples
+            est.addSonar({t, range}, 0, 0, 0);
+            for (int k = 0; k < 10; ++k) {
+                const double tk = t + 0.01 * k;
+                if (with_ref) est.addAccel(tk, 0.0, true);
+                if (std::lround(tk * 100) % 4 == 0) est.addBaro({tk, 2.7});
+                est.update(tk);
+            }
+            t += 0.1;
+        };
+        for (int k = 0; k < 30; ++k)  // settle at 3 m over the floor
+            step(3.0);
         double worst = 0;
         for (double r : ranges) {
-            est.addSonar({t, r}, 0, 0, 0, with_ins ? std::optional<double>(3.0) : std::nullopt);
-            est.addBaro({t, 2.7});
-            worst = std::max(worst, std::abs(est.update(t).height - 3.0));
-            t += 0.1;
+            step(r);
+            worst = std::max(worst, std::abs(est.last().height - 3.0));
         }
-        if (with_ins) {
+        if (with_ref) {
             EXPECT_LT(worst, 0.07) << "the height followed the edge";
             EXPECT_NEAR(est.last().floor_offset, 2.0, 0.07);
             EXPECT_EQ(est.last().steps, 1);  // one edge, however many samples it took
         } else {
-            std::printf("[height] jumpy 2 m edge without the INS: worst %.2f m\n", worst);
+            std::printf("[height] jumpy 2 m edge without the reference: worst %.2f m\n", worst);
         }
     }
 }

@@ -188,6 +188,7 @@ class FlightStack {
     // m, world: where the landing setpoint ends (land(), retargetLanding); said so this landing
     double land_target_z_ = 0;
     bool land_retargeted_ = false;
+    bool was_blind_landing_ = false;  // the last control step landed blind (no sonar)
     sensors::VehicleCommand last_cmd_;
     double last_cmd_t_ = -1e9;
     bool fix_degenerate_reported_ = false;  // "localisation error" announced, not yet restored

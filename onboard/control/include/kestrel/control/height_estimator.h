@@ -4,8 +4,8 @@
 //
 // Outputs (HeightEstimate):
 //   height        m, vehicle centre above the TAKE-OFF floor (= world z): what the height loop
-//   holds above_ground  m, centre above whatever is below (raw tilt-corrected sonar; NaN without
-//   lock)
+//                 holds
+//   above_ground  m, centre above whatever is below (tilt-corrected sonar; NaN without lock)
 // Algorithm, per sample:
 //  1. Sonar (10 Hz): the first echo comes from the nearest point in the cone, which over a level
 //     floor is straight below while the tilt is within the half-cone angle: range ×
@@ -21,22 +21,44 @@
 //     change; until the change slows below edge_rate, each further sample's change beyond the
 //     baro is absorbed too, so no remainder is left. The estimator's vz cannot tell the two
 //     apart there — it follows the sonar.
-//     With the INS (ins_z: the estimator's predicted centre height at the sample's time, passed
-//     while airborne) the step test is sharper: while the sonar is the source, a sample whose
-//     sonar height disagrees with the INS prediction by more than ins_edge_gate is an edge and
-//     the floor offset absorbs the whole disagreement — so an edge the cone sweeps over jumpily
-//     (mixed returns: 3.0, 2.55, 2.23, 1.96, 2.28, 1.64 m… over a 2 m ledge) is followed sample by
-//     sample against the vehicle's own motion, not against the previous sample or the noisy baro.
-//     The INS is independent of the sonar only over a sample interval (the estimator fuses the
-//     height), which is all this needs; sub-gate changes still go through the baro window below.
-//     When the lock comes back after a gap, the old offset is kept if the baro-based height
-//     agrees with it within a step (same floor), else re-seated from the baro (something else
-//     is below now).
+//     With the vertical acceleration (addAccel) the step test is sharper, against a
+//     BARO-INERTIAL REFERENCE that never sees the sonar: z_ref, v_ref, b_ref of a third-order
+//     complementary filter driven by the world-frame vertical acceleration and pulled towards
+//     the raw barometer with bandwidth ref_omega (poles at −ref_omega, triple), the baro pull
+//     suspended while the rotors' ground effect may bend the baro (thrust on and less than
+//     ground_effect_clearance above the ground). The residual r = sonar height − z_ref is
+//     constant while only the vehicle moves (both see the motion) and steps when the surface
+//     below does; its baseline r0 follows r slowly (edge_baseline_time_constant: the baro's
+//     drift). A sample with |r − r0| > ins_edge_gate is an edge: the floor offset absorbs
+//     r − r0 whole, so an edge the cone sweeps over jumpily (mixed returns: 3.0, 2.55, 2.23,
+//     1.96, 2.28, 1.64 m… over a 2 m ledge) is followed sample by sample against the vehicle's
+//     own motion. WHY NOT THE ESTIMATOR'S INS: it is fused with this very height, so an edge
+//     test against it has no restoring force — once the INS was off (a baro bent by the ground
+//     effect during a blind landing), every sonar sample of the vehicle's own climb read as an
+//     edge and was absorbed, the INS stayed on the height it was fed, and the vehicle climbed
+//     1.1 m while the estimate stayed on the target. The reference is independent of the sonar
+//     by construction, so real motion is never absorbed.
+//     When the lock comes back after a gap: with the reference, r − r0 within
+//     ins_edge_gate + relock_drift_rate·gap (at most step_threshold) is the reference's drift
+//     during the gap (same floor: the offset is kept, the height re-anchors on the sonar);
+//     beyond it the floor below changed by r − r0 (the offset absorbs it, so the height is
+//     the reference's, i.e. baro + inertial). Without the reference: the old offset is kept if
+//     the baro-based height agrees with it within a step, else re-seated from the baro.
+//     Inside an edge (edge_hold after an absorption) the gate is edge_inner_gate, so the
+//     cone's last mixed returns leave no remainder. Near the floor with the rotors on (sonar
+//     below ground_effect_clearance) the baro is bent, so the SONAR pulls the reference
+//     (ref_sonar_omega) and only the step filter runs there (the reference is no independent
+//     witness); a relock there keeps the old offset unless the baro-based height disagrees by
+//     more than a step, widened by ground_effect_max on the low side (the ground effect only
+//     reads low). Landing blind (no sonar, near the floor), the reference is not trusted at
+//     all: the touch-down stop need not show in the accelerometer (it does not in the
+//     simulator); the next pull re-seats it (baro/sonar height, the estimator's vz).
+//     The reference counts only while accelerations arrive (accel_timeout), within ref_coast
+//     of its last pull and ref_settle after a (re)start; otherwise only the step filters run.
 //  2. Baro (25 Hz): low-passed (baro_filter_time_constant), height above take-off plus a bias,
-//  tracked (first-order, bias_time_constant)
-//     against the sonar while the sonar is trusted and the vehicle is clear of the rotors'
-//     ground effect (Figure 6.1: the baro reads low below ~20 cm), so the baro stays aligned for
-//     when it is needed.
+//     tracked (first-order, bias_time_constant) against the sonar while the sonar is trusted and
+//     the vehicle is clear of the rotors' ground effect (Figure 6.1: the baro reads low below ~20
+//     cm), so the baro stays aligned for when it is needed.
 //  3. Source: sonar while it has lock, reads below sonar_max_height and is fresh; otherwise the
 //     biased baro. On every switch the output keeps its value: the difference becomes a blend
 //     offset that decays with blend_time_constant (no jump, no lasting error).
@@ -59,19 +81,33 @@ namespace kestrel::control {
 
 struct HeightConfig {
     double sonar_max_height = 5.0;  // m, above this the baro takes over (seed: 5–6 m)
+    double sonar_max_range = 7.0;   // m, a longer range is garbage (SRF02: ~6 m), dropped
     double sonar_timeout = 0.35;    // s without a valid sonar sample → baro
     double baro_timeout = 0.5;      // s without a baro sample → baro unhealthy
     double step_threshold = 0.30;   // m, a jump larger than this is an object edge
     double edge_window = 0.6;       // s, window of the gradual-edge check against the baro
     double edge_threshold = 0.3;    // m, sonar change the baro does not show over that window
     double edge_rate = 0.5;  // m/s, inside an edge: a faster change beyond the baro is the edge
-    double ins_edge_gate = 0.06;  // m, sonar height vs the INS prediction beyond this → an edge
-                                  // (≈4σ of the sonar's 1 cm noise + 1 cm resolution)
-    double sonar_half_cone = 0.175;          // rad, half the sonar's beam angle (20° cone)
-    double bias_time_constant = 3.0;         // s, baro bias tracking
-    double baro_filter_time_constant = 0.3;  // s, low-pass of the baro samples
+    double ins_edge_gate = 0.10;  // m, sonar height vs the baro-inertial reference beyond this →
+                                  // edge (≈4σ of the sonar's 1 cm noise + 1 cm resolution)
+    // Baro-inertial reference (step 1): its bandwidth, how long it needs after a (re)start,
+    // the longest acceleration gap it coasts, the residual baseline's time constant, and how
+    // fast the reference may drift from the sonar while the sonar is out (the relock test).
+    double ref_omega = 0.2;        // rad/s
+    double ref_sonar_omega = 1.0;  // rad/s, near the floor the sonar pulls it instead
+    double ref_settle = 2.0;       // s
+    double ref_coast = 1.0;  // s without a baro/sonar pull (inertial only) → not used, re-seated
+    double accel_timeout = 0.25;               // s
+    double edge_baseline_time_constant = 1.0;  // s
+    double relock_drift_rate = 0.03;           // m/s (baro drift + inertial error in a gap)
+    double edge_hold = 0.5;                    // s after an absorption: still inside the edge
+    double edge_inner_gate = 0.03;             // m, the gate inside an edge (≈1.5σ of r − r0)
+    double sonar_half_cone = 0.175;            // rad, half the sonar's beam angle (20° cone)
+    double bias_time_constant = 3.0;           // s, baro bias tracking
+    double baro_filter_time_constant = 0.3;    // s, low-pass of the baro samples
     double baro_zero_height = 0.30;        // m, world z where the baro reads 0 (centre at take-off)
     double ground_effect_clearance = 0.6;  // m above ground below which the bias is not tracked
+    double ground_effect_max = 0.5;        // m, the most the baro reads low in the ground effect
     double blend_time_constant = 1.5;      // s, decay of the hand-over offset
     double ramp_window = 3.0;              // s, trend window
     double ramp_rate_threshold = 0.08;  // m/s, trend disagreement that means a ramp (≈5σ of the
@@ -102,18 +138,26 @@ struct HeightEstimate {
     bool ramp = false;      // sonar and baro trends disagree: a ramped floor
     int steps = 0;          // object edges absorbed so far
     int baro_rejected = 0;  // implausible barometer readings dropped so far
+    // m above the take-off floor: the baro-inertial reference where the sonar's floor would put
+    // it (z_ref + r0); NaN while the reference is not usable or has no sonar baseline yet.
+    double reference = std::nan("");
 };
 
 class HeightEstimator {
   public:
     explicit HeightEstimator(const HeightConfig& config = {});
 
-    // roll/pitch (rad) for the tilt correction; vz (m/s) from the estimator, used to tell a climb
-    // from an edge; ins_z (m, world): the estimator's predicted centre height at s.t, or nullopt
-    // when the estimator has not converged on the height yet (on the ground before take-off).
-    void addSonar(const sensors::SonarSample& s, double roll, double pitch, double vz = 0,
-                  std::optional<double> ins_z = std::nullopt);
+    // roll/pitch (rad) for the tilt correction; vz (m/s) from the estimator, used by the plain
+    // step filter (no reference) to tell a climb from an edge.
+    void addSonar(const sensors::SonarSample& s, double roll, double pitch, double vz = 0);
     void addBaro(const sensors::BaroSample& b);
+    // Vertical acceleration at t (s): az in m/s², world frame, up positive, gravity removed
+    // (specific force rotated to the world minus g; the estimator's bias is NOT subtracted:
+    // the reference learns its own, against the baro). thrust: the rotors are producing thrust
+    // (armed), so the ground effect may bend the baro near the floor. vz (m/s): the
+    // estimator's vertical velocity, used only to re-seat the reference after a gap or a coast
+    // (never as a reference). Only plausible samples.
+    void addAccel(double t, double az, bool thrust, double vz = 0);
     // Re-evaluates timeouts and the blend at t and returns the estimate.
     HeightEstimate update(double t);
     const HeightEstimate& last() const { return est_; }
@@ -126,6 +170,10 @@ class HeightEstimator {
         double t, above, baro;  // s, m above ground (sonar), m (filtered baro)
     };
     double sourceValue(HeightSource s) const;
+    bool refUsable(double t) const;
+    void correctRef(double t, double measured, double dt, double omega);
+    double refAt(double t) const { return ref_z_ + ref_v_ * (t - ref_t_); }
+    bool groundEffectPossible() const;
     void updateRamp(double t);
     void endRamp();
 
@@ -145,8 +193,17 @@ class HeightEstimator {
     std::deque<Trend> trend_;
     std::deque<EdgeSample> edge_window_;
     bool edge_active_ = false;       // a gradual edge is being absorbed
-    double last_ins_edge_t_ = -1e9;  // s, last INS-gated absorption (one edge = one step count)
+    double last_ins_edge_t_ = -1e9;  // s, last reference-gated absorption (one edge = one step)
     std::optional<double> ramp_since_;
+    // Baro-inertial reference (baro frame: m above the take-off centre, as the baro reads).
+    bool ref_valid_ = false;
+    double ref_z_ = 0, ref_v_ = 0, ref_b_ = 0;  // m, m/s, m/s² (accelerometer bias)
+    double ref_t_ = 0, ref_since_ = 0;          // s, last acceleration, (re)start
+    double ref_corrected_t_ = 0;                // s, last baro/sonar pull
+    bool thrust_ = false;
+    double vz_hint_ = 0;  // m/s, the estimator's, for re-seating
+    bool was_near_ground_ = false;
+    std::optional<double> ref_baseline_;  // m, r0: sonar height − z_ref while only we move
 };
 
 }  // namespace kestrel::control
