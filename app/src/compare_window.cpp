@@ -29,6 +29,7 @@
 #include "kestrel/station/tool_job.h"
 #include "kestrel/widgets/cloud_dose.h"
 #include "kestrel/widgets/cloud_file.h"
+#include "kestrel/widgets/cloud_loader.h"
 #include "kestrel/widgets/cloud_view.h"
 #include "kestrel/widgets/colour_legend.h"
 
@@ -204,6 +205,22 @@ CompareWindow::CompareWindow(QWidget* parent) : QWidget(parent) {
 
     job_ = new ToolJob(this);
     tool_path_ = ToolJob::defaultToolPath();
+    for (int side = 0; side < 2; ++side) {
+        const bool reference = side == 0;
+        loaders_[side] = new widgets::CloudLoader(this);
+        connect(loaders_[side], &widgets::CloudLoader::loaded, this,
+                [this, reference](const QString& path, const std::vector<ComparePoint>& pts) {
+                    applyLoaded(reference, path, pts);
+                    emit loadEnded(reference, true, status_text_);
+                });
+        connect(loaders_[side], &widgets::CloudLoader::failed, this,
+                [this, reference](const QString&, const QString& error) {
+                    setStatus(error, true);
+                    updateButtons();
+                    emit loadEnded(reference, false, error);
+                    if (isVisible()) QMessageBox::warning(this, tr("Compare inspections"), error);
+                });
+    }
     preview_timer_ = new QTimer(this);
     preview_timer_->setSingleShot(true);
     preview_timer_->setInterval(100);  // while the operator types or holds an arrow key
@@ -443,29 +460,49 @@ void CompareWindow::setStatus(const QString& text, bool error) {
 bool CompareWindow::loadReference(const QString& path, QString* error) {
     const auto pts = readPoints(path, error);
     if (!pts) return false;
-    a_ = *pts;
-    preview_holds_a_ = false;
-    a_path_ = path;
-    a_edit_->setText(path);
-    showing_result_ = false;
-    updatePreview();
-    view_->setCameraPreset(widgets::CameraPreset::Perspective);
-    setStatus(tr("Reference A: %1 points.").arg(a_.size()), false);
-    updateButtons();
+    applyLoaded(true, path, *pts);
     return true;
 }
 
 bool CompareWindow::loadNew(const QString& path, QString* error) {
     const auto pts = readPoints(path, error);
     if (!pts) return false;
-    b_ = *pts;
-    b_path_ = path;
-    b_edit_->setText(path);
+    applyLoaded(false, path, *pts);
+    return true;
+}
+
+void CompareWindow::applyLoaded(bool reference, const QString& path,
+                                const std::vector<ComparePoint>& pts) {
+    loaders_[reference ? 0 : 1]->cancel();  // a load of this side still running would replace it
+    if (reference) {
+        a_ = pts;
+        preview_holds_a_ = false;
+        a_path_ = path;
+        a_edit_->setText(path);
+    } else {
+        b_ = pts;
+        b_path_ = path;
+        b_edit_->setText(path);
+    }
     showing_result_ = false;
     updatePreview();
-    setStatus(tr("New B: %1 points.").arg(b_.size()), false);
+    if (reference) view_->setCameraPreset(widgets::CameraPreset::Perspective);
+    setStatus(reference ? tr("Reference A: %1 points.").arg(a_.size())
+                        : tr("New B: %1 points.").arg(b_.size()),
+              false);
     updateButtons();
-    return true;
+}
+
+void CompareWindow::startLoad(bool reference, const QString& path) {
+    loaders_[reference ? 0 : 1]->start(path);
+    setStatus(reference ? tr("Loading reference A: %1…").arg(QFileInfo(path).fileName())
+                        : tr("Loading new B: %1…").arg(QFileInfo(path).fileName()),
+              false);
+    updateButtons();
+}
+
+bool CompareWindow::loading() const {
+    return loaders_[0]->running() || loaders_[1]->running();
 }
 
 void CompareWindow::setManualAlignment(bool on) {
@@ -504,11 +541,7 @@ void CompareWindow::browse(bool reference) {
         this, reference ? tr("Reference cloud (A)") : tr("New cloud (B)"), QString(),
         tr("Clouds (*.ply *.pcd *.xyz *.csv)"));
     if (path.isEmpty()) return;
-    QString error;
-    if (!(reference ? loadReference(path, &error) : loadNew(path, &error))) {
-        setStatus(error, true);
-        if (isVisible()) QMessageBox::warning(this, tr("Compare inspections"), error);
-    }
+    startLoad(reference, path);  // off the GUI thread; a failure is shown when it ends
 }
 
 // Before a run (or after the inputs changed): A in the cloud layer, flat; B with the manual
@@ -650,6 +683,10 @@ bool CompareWindow::run(QString* error) {
         *error = tr("A comparison is already running.");
         return false;
     }
+    if (loading()) {
+        *error = tr("A cloud is still loading: wait for it.");
+        return false;
+    }
     if (a_path_.isEmpty() || b_path_.isEmpty()) {
         *error = tr("Load the reference cloud (A) and the new cloud (B) first.");
         return false;
@@ -746,7 +783,7 @@ void CompareWindow::endRun(bool ok, const QString& message, bool tell) {
 
 void CompareWindow::updateButtons() {
     const bool busy = running();
-    run_button_->setEnabled(!busy && !a_path_.isEmpty() && !b_path_.isEmpty());
+    run_button_->setEnabled(!busy && !loading() && !a_path_.isEmpty() && !b_path_.isEmpty());
     cancel_button_->setEnabled(busy);
     export_button_->setEnabled(result_.has_value());
     progress_->setVisible(busy);

@@ -80,6 +80,7 @@ class TestCompare : public QObject {
     void openedFromTheInspectorMenu();
     void nudgesTheManualGuessFromTheView();
     void windowRefusesMissingInputs();
+    void loadsCloudsOffTheGuiThread();
     void failedGarbledAndCancelledRunsKeepTheState();
 #ifdef KESTREL_TOOL_PATH
     void scenarioPairAutomatic();
@@ -266,6 +267,49 @@ void TestCompare::windowRefusesMissingInputs() {
     QVERIFY(w.runButton()->isEnabled());
     QVERIFY(!w.loadNew(missing, &error));  // a failed load keeps the loaded B
     QCOMPARE(w.request().b, a);
+}
+
+void TestCompare::loadsCloudsOffTheGuiThread() {
+    QTemporaryDir dir;
+    CompareWindow w;
+    const QString a = dir.filePath(QStringLiteral("a.xyz"));
+    QVERIFY(writeXyz(a, kSmall));
+    QSignalSpy ended(&w, &CompareWindow::loadEnded);
+    w.startLoad(true, a);
+    QVERIFY(w.loading());
+    QVERIFY2(w.statusLabel()->text().contains(QLatin1String("Loading")),
+             qPrintable(w.statusLabel()->text()));
+    QString error;
+    QVERIFY(!w.run(&error));  // nothing to run yet, and A still loads
+    QVERIFY(ended.wait(10000));
+    QCOMPARE(ended.last().at(0).toBool(), true);
+    QCOMPARE(ended.last().at(1).toBool(), true);
+    QCOMPARE(w.view()->pointCount(), kSmall.size());
+    QCOMPARE(w.request().a, a);
+    w.startLoad(false, a);
+    QVERIFY(!w.runButton()->isEnabled());  // Run waits for the load
+    QVERIFY(ended.wait(10000));
+    QCOMPARE(ended.last().at(0).toBool(), false);
+    QVERIFY(!w.loading());
+    QVERIFY(w.runButton()->isEnabled());
+    // A file that cannot be read: the reason in the status, in red; B kept.
+    const QString missing = dir.filePath(QStringLiteral("gone.pcd"));
+    w.startLoad(false, missing);
+    QVERIFY(ended.wait(10000));
+    QCOMPARE(ended.last().at(1).toBool(), false);
+    QVERIFY2(ended.last().at(2).toString().startsWith(missing),
+             qPrintable(ended.last().at(2).toString()));
+    QVERIFY(w.statusLabel()->text().startsWith(missing));
+    QVERIFY(w.statusLabel()->styleSheet().contains(QLatin1String("color")));
+    QCOMPARE(w.request().b, a);
+    // A synchronous load of the same side supersedes one still running: no signal for it.
+    const int count = ended.count();
+    w.startLoad(true, missing);
+    QVERIFY(w.loadReference(a, &error));
+    QVERIFY(!w.loading());
+    QTest::qWait(300);
+    QCOMPARE(ended.count(), count);
+    QCOMPARE(w.request().a, a);
 }
 
 void TestCompare::failedGarbledAndCancelledRunsKeepTheState() {

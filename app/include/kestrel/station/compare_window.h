@@ -57,6 +57,7 @@ class QTemporaryDir;
 class QTimer;
 
 namespace kestrel::widgets {
+class CloudLoader;
 class CloudView;
 class ColourLegend;
 }  // namespace kestrel::widgets
@@ -88,6 +89,12 @@ class CompareWindow : public QWidget {
     // reason") leaves everything as it was.
     bool loadReference(const QString& path, QString* error);
     bool loadNew(const QString& path, QString* error);
+    // The same, the file read on a worker thread (widgets::CloudLoader; what Browse… does):
+    // returns at once, the status says "Loading…", Run waits; loadEnded() tells the outcome (a
+    // failure also in the status, in red). A later load of the same side, sync or not,
+    // supersedes one still running (its result is dropped, no signal).
+    void startLoad(bool reference, const QString& path);
+    bool loading() const;
     // Manual initial alignment on (the x, y, z, yaw boxes apply) or automatic.
     void setManualAlignment(bool on);
     bool manualAlignment() const;
@@ -134,6 +141,8 @@ class CompareWindow : public QWidget {
   signals:
     // A run ended: ok (the result is shown), or not, with a sentence for the operator.
     void runEnded(bool ok, const QString& message);
+    // A startLoad() ended: ok (the cloud is shown), or not with the reader's "FILE: reason".
+    void loadEnded(bool reference, bool ok, const QString& message);
 
   protected:
     void changeEvent(QEvent* event) override;
@@ -147,6 +156,7 @@ class CompareWindow : public QWidget {
     void runClicked();
     void exportDialog();
     void updatePreview();
+    void applyLoaded(bool reference, const QString& path, const std::vector<ComparePoint>& pts);
     void showResult();
     void fillTable();
     void updateLegend();
@@ -187,6 +197,7 @@ class CompareWindow : public QWidget {
     QLabel* nudge_hint_ = nullptr;
 
     ToolJob* job_ = nullptr;
+    widgets::CloudLoader* loaders_[2] = {};  // A, B
     QString tool_path_;
     std::unique_ptr<QTemporaryDir> pending_dir_;  // the running comparison's output
     std::unique_ptr<QTemporaryDir> result_dir_;   // the shown result's files
