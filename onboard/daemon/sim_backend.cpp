@@ -400,6 +400,7 @@ void SimBackend::stepMission(double t) {
         mission::MissionProgress progress;
         progress.ready = stack_.ready();
         progress.target_reached = stack_.targetReached();
+        progress.target_abandoned = stack_.targetAbandoned();
         const mission::MissionStep* step = mission_->current();
         if (auto command = mission_->poll(t, progress)) {
             // The same dispatcher as the network, as the pilot.

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "kestrel/protocol/message.h"
 #include "kestrel/slam/projection.h"
 #include "map_column.h"
 
@@ -116,9 +117,12 @@ sensors::VehicleCommand VehicleStack::process(const sensors::SensorFrame& frame)
     std::lock_guard lock(mutex_);
     now_ = frame.t;
     ++frames_;
+    const control::FlightState state_before = flight_.state();
+    const std::optional<Eigen::Vector3d> goal_before = flight_.planner().target();
     const sensors::VehicleCommand cmd = flight_.update(*in_frame, fix);
     for (auto& e : flight_.takeEvents())
         events_.push_back({"Control", std::move(e)});
+    if (in_frame->lidar) noteAbandonedGoal(state_before, goal_before);  // PieEye ran
 
     SafetyInput in;
     const control::FlightStatus& s = flight_.status();
@@ -128,11 +132,7 @@ sensors::VehicleCommand VehicleStack::process(const sensors::SensorFrame& frame)
     in.fix_good = fix && s.fix_used;  // the estimator used it (gated against the INS)
     in.pilot_present = pilot_present_;
     in.battery_percent = battery_percent_;
-    if (s.state == control::FlightState::Hold && !s.setpoint.moving) {
-        const Eigen::Vector3d goal = flight_.planner().target().value_or(s.setpoint.position);
-        in.target_reached =
-            (s.estimate.position - goal).norm() < 0.15 && s.estimate.velocity.norm() < 0.1;
-    }
+    in.target_reached = holdingAtTarget();
     applySafety(safety_.update(*in_frame, in));
     if (s.state == control::FlightState::Landed) {
         for (auto& e : checklist_.update(now_))
@@ -378,8 +378,14 @@ std::optional<control::PositionFix> VehicleStack::collectSlam(double t) {
 control::CommandResult VehicleStack::command(
     const std::function<control::CommandResult(control::FlightStack&)>& action) {
     std::lock_guard lock(mutex_);
+    const control::FlightState state_before = flight_.state();
+    const std::optional<Eigen::Vector3d> goal_before = flight_.planner().target();
     const control::CommandResult r = action(flight_);
     if (r) {
+        // A new goal (or a new kind of motion) replaces the one collision avoidance abandoned;
+        // a command that changes neither (a gain, a mode) leaves the abandonment standing.
+        if (flight_.state() != state_before || flight_.planner().target() != goal_before)
+            abandoned_.reset();
         // An accepted command came from the pilot, so a pilot is present now. The presence flag
         // is sampled once per simulation batch (up to 1 s at --speed max); without this, a stale
         // "absent" taken before the pilot claimed the seat would restart the link-loss countdown
@@ -448,12 +454,47 @@ VehicleSnapshot VehicleStack::snapshot() const {
     return v;
 }
 
-bool VehicleStack::targetReached() const {
-    std::lock_guard lock(mutex_);
+bool VehicleStack::holdingAtTarget() const {
     const control::FlightStatus& s = flight_.status();
     if (s.state != control::FlightState::Hold || s.setpoint.moving) return false;
     const Eigen::Vector3d goal = flight_.planner().target().value_or(s.setpoint.position);
     return (s.estimate.position - goal).norm() < 0.15 && s.estimate.velocity.norm() < 0.1;
+}
+
+void VehicleStack::noteAbandonedGoal(control::FlightState state_before,
+                                     const std::optional<Eigen::Vector3d>& goal_before) {
+    // PieEye's Clear makes the vehicle hold where it is (the seed's rule), so the flight stack's
+    // target becomes the current position and "holding at the target" would read as arrival.
+    const control::FlightStatus& s = flight_.status();
+    if (s.pie_eye.event != control::PieEyeEvent::Clear) return;
+    const bool moving_before = state_before == control::FlightState::Goto ||
+                               state_before == control::FlightState::TakeOff ||
+                               state_before == control::FlightState::Vel;
+    if (!moving_before || s.state != control::FlightState::Hold) return;
+    const char* verb = state_before == control::FlightState::Goto      ? "GOTO"
+                       : state_before == control::FlightState::TakeOff ? "TAKEOFF"
+                                                                       : "VEL";
+    const Eigen::Vector3d at = s.estimate.position;
+    std::string why = "collision avoidance stopped the " + std::string(verb) + " at (" +
+                      rllc::formatNumber(at.x(), 2) + ", " + rllc::formatNumber(at.y(), 2) + ", " +
+                      rllc::formatNumber(at.z(), 2) + ")";
+    if (goal_before) {
+        why += ", " + rllc::formatNumber((*goal_before - at).norm(), 2) + " m short of (" +
+               rllc::formatNumber(goal_before->x(), 2) + ", " +
+               rllc::formatNumber(goal_before->y(), 2) + ", " +
+               rllc::formatNumber(goal_before->z(), 2) + ")";
+    }
+    abandoned_ = why;
+}
+
+bool VehicleStack::targetReached() const {
+    std::lock_guard lock(mutex_);
+    return !abandoned_ && holdingAtTarget();
+}
+
+std::optional<std::string> VehicleStack::targetAbandoned() const {
+    std::lock_guard lock(mutex_);
+    return abandoned_;
 }
 
 bool VehicleStack::ready() const {

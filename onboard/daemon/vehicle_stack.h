@@ -143,8 +143,14 @@ class VehicleStack {
     std::size_t checklistSize() const { return checklist_.size(); }
 
     VehicleSnapshot snapshot() const;
-    // The target is reached: holding, setpoint at rest, estimate within 0.15 m and slow.
+    // The target is reached: holding, setpoint at rest, estimate within 0.15 m and slow, and the
+    // goal was not abandoned (below).
     bool targetReached() const;
+    // Why the last commanded goal will not be reached: collision avoidance interrupted the GOTO,
+    // TAKEOFF or VEL and the vehicle now holds where the push left it (e.g. "collision avoidance
+    // stopped the GOTO at (x, y, z), 1.20 m short of (x, y, z)"). nullopt: not abandoned. The next
+    // accepted command that sets a new goal or state clears it.
+    std::optional<std::string> targetAbandoned() const;
     // Pre-flight: every checklist item passes (Good-to-Go).
     bool ready() const;
     std::vector<StackEvent> takeEvents();
@@ -177,7 +183,10 @@ class VehicleStack {
     control::PositionFix positionFix(const slam::SlamFix& f) const;
     bool lidarFrozen(const sensors::LidarScan& scan);  // control thread; true: drop the scan
     void applySafety(const SafetyOutput& out);         // under mutex_
-    void refreshGuard(double t);                       // control thread
+    bool holdingAtTarget() const;                      // under mutex_
+    void noteAbandonedGoal(control::FlightState state_before,
+                           const std::optional<Eigen::Vector3d>& goal_before);  // under mutex_
+    void refreshGuard(double t);                                                // control thread
     void buildChecklist();
     void error(double t, const std::string& text);  // takes mutex_
 
@@ -203,6 +212,7 @@ class VehicleStack {
     double now_ = 0;
     std::uint64_t frames_ = 0;  // frames processed
     std::optional<bool> pilot_present_;
+    std::optional<std::string> abandoned_;  // see targetAbandoned()
     std::optional<double> battery_percent_;
     std::vector<StackEvent> events_;
     std::vector<std::string> failsafes_;

@@ -41,6 +41,9 @@ std::optional<rllc::Message> MissionRunner::poll(double now, const MissionProgre
         const auto seconds = waitSeconds(step.command);
         if (seconds) {
             if (now - *step_started_ >= *seconds) advance(now);
+        } else if (progress.target_abandoned) {
+            fail("line " + std::to_string(step.line) +
+                 ": WAIT reached: " + *progress.target_abandoned);
         } else if (progress.target_reached) {
             advance(now);
         } else if (now - *step_started_ > reached_timeout_) {

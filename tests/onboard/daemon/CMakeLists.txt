@@ -15,3 +15,9 @@ kestrel_add_gtest(test_onboard_daemon_dose
     SOURCES test_sim_backend_dose.cpp
     LIBS kestrel_daemon
     TIMEOUT 60)
+
+# Collision avoidance stopping a GOTO short: abandoned, not reached (≈ 2 s: a closed-loop flight).
+kestrel_add_gtest(test_onboard_daemon_avoidance
+    SOURCES test_vehicle_stack_avoidance.cpp
+    LIBS kestrel_daemon
+    TIMEOUT 60)

@@ -13,6 +13,13 @@ MissionScript script(const std::string& text) {
     return m ? *m : MissionScript{};
 }
 
+MissionProgress progress(bool ready, bool reached) {
+    MissionProgress p;
+    p.ready = ready;
+    p.target_reached = reached;
+    return p;
+}
+
 rllc::Message ok(const std::string& verb) {
     return rllc::makeOk(verb);
 }
@@ -49,16 +56,37 @@ TEST(MissionRunner, WaitSecondsUsesTheCallersClock) {
 
 TEST(MissionRunner, WaitReachedWaitsForTheVehicleOrTimesOut) {
     MissionRunner r(script("WAIT reached\nLAND\n"), 30.0);
-    EXPECT_FALSE(r.poll(0.0, {true, false}));
-    EXPECT_FALSE(r.poll(29.0, {true, false}));
-    EXPECT_FALSE(r.poll(29.5, {true, true}));
-    EXPECT_EQ(r.poll(29.5, {true, false})->verb, "LAND");
+    EXPECT_FALSE(r.poll(0.0, progress(true, false)));
+    EXPECT_FALSE(r.poll(29.0, progress(true, false)));
+    EXPECT_FALSE(r.poll(29.5, progress(true, true)));
+    EXPECT_EQ(r.poll(29.5, progress(true, false))->verb, "LAND");
 
     MissionRunner late(script("WAIT reached\nLAND\n"), 30.0);
-    late.poll(0.0, {true, false});
-    late.poll(30.5, {true, false});
+    late.poll(0.0, progress(true, false));
+    late.poll(30.5, progress(true, false));
     EXPECT_TRUE(late.failed());
     EXPECT_EQ(late.failure(), "line 1: WAIT reached timed out after 30 s");
+}
+
+TEST(MissionRunner, WaitReachedFailsAtOnceWhenTheGoalWasAbandoned) {
+    // Collision avoidance leaves the vehicle holding short of the waypoint: that hold is not
+    // arrival, and the mission must not go on to the next waypoint as if it were.
+    MissionRunner r(script("WAIT reached\nLAND\n"), 30.0);
+    MissionProgress p;
+    p.target_reached = true;  // holding, but where the push left it
+    p.target_abandoned = "collision avoidance stopped the GOTO at (1, 2, 1.5)";
+    EXPECT_FALSE(r.poll(1.0, p));
+    EXPECT_TRUE(r.failed());
+    EXPECT_EQ(r.failure(),
+              "line 1: WAIT reached: collision avoidance stopped the GOTO at (1, 2, 1.5)");
+    EXPECT_FALSE(r.poll(2.0, {}));
+
+    // A timed WAIT does not claim arrival: an abandonment does not fail it.
+    MissionRunner timed(script("WAIT 2\nLAND\n"));
+    EXPECT_FALSE(timed.poll(0.0, p));
+    EXPECT_FALSE(timed.poll(2.0, p));
+    EXPECT_FALSE(timed.failed());
+    EXPECT_EQ(timed.poll(2.0, p)->verb, "LAND");
 }
 
 TEST(MissionRunner, ARefusalEndsTheMissionWithTheReason) {
@@ -75,15 +103,15 @@ TEST(MissionRunner, ARefusalEndsTheMissionWithTheReason) {
 
 TEST(MissionRunner, WaitsForTheVehicleToBeReadyBeforeTheFirstCommand) {
     MissionRunner r(script("TAKEOFF 1\nLAND\n"), 10.0);
-    EXPECT_FALSE(r.poll(0.0, {false, false}));
-    EXPECT_FALSE(r.poll(5.0, {false, false}));
-    const auto m = r.poll(6.0, {true, false});
+    EXPECT_FALSE(r.poll(0.0, progress(false, false)));
+    EXPECT_FALSE(r.poll(5.0, progress(false, false)));
+    const auto m = r.poll(6.0, progress(true, false));
     ASSERT_TRUE(m);
     EXPECT_EQ(m->verb, "TAKEOFF");
 
     MissionRunner never(script("TAKEOFF 1\n"), 10.0);
-    never.poll(0.0, {false, false});
-    never.poll(10.5, {false, false});
+    never.poll(0.0, progress(false, false));
+    never.poll(10.5, progress(false, false));
     EXPECT_TRUE(never.failed());
     EXPECT_EQ(never.failure(), "the vehicle did not become ready within 10 s");
 }

@@ -5,7 +5,9 @@
 //   - a command is sent once; the next step waits for its reply. OK → next step; ERR → the
 //     mission fails ("line 7: GOTO refused: ERR range outside geofence").
 //   - `WAIT <s>` waits s seconds of the caller's clock; `WAIT reached` waits until the caller
-//     reports the target reached, or fails after `reached_timeout` seconds.
+//     reports the target reached, or fails after `reached_timeout` seconds, or at once when the
+//     caller reports the goal abandoned (collision avoidance: the mission must not skip a
+//     waypoint silently).
 //   - The first command waits until the vehicle reports ready (pre-flight checks passed), or the
 //     mission fails after `reached_timeout`.
 //   - After the last step the mission is complete.
@@ -22,6 +24,9 @@ namespace kestrel::mission {
 struct MissionProgress {
     bool ready = true;            // pre-flight: sensors and localisation healthy
     bool target_reached = false;  // the vehicle holds at its target (the flight stack says so)
+    // Why the commanded goal will not be reached (collision avoidance stopped the vehicle short
+    // of it); `WAIT reached` then fails with this reason instead of counting the hold as arrival.
+    std::optional<std::string> target_abandoned;
 };
 
 class MissionRunner {

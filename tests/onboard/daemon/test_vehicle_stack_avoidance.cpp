@@ -1,0 +1,84 @@
+// VehicleStack with collision avoidance in the loop: a GOTO that PieEye stops short of its goal
+// is reported abandoned, and the hold where the push left the vehicle is not "target reached"
+// (a mission once skipped a waypoint silently this way). A new GOTO clears the abandonment.
+#include <gtest/gtest.h>
+
+#include "kestrel/sim/scenario.h"
+#include "kestrel/sim/scenario_config.h"
+#include "kestrel/sim/simulator.h"
+#include "options.h"
+#include "sim_backend.h"
+#include "vehicle_stack.h"
+
+namespace kestrel::daemon {
+namespace {
+
+struct Flight {
+    explicit Flight(const sim::Scenario& scenario)
+        : sim(sim::buildWorld(scenario), sim::simulatorConfigFor(scenario, 1)),
+          stack(deterministic(stackConfigFor(scenario, Options{}))) {}
+
+    // SLAM on its thread, but its results reach the loop at fixed frames: the same flight on
+    // every run and machine.
+    static VehicleStackConfig deterministic(VehicleStackConfig c) {
+        c.slam_timing = SlamTiming::Deterministic;
+        return c;
+    }
+
+    // Steps until `done` holds or `seconds` of simulated time pass; true if `done` held.
+    template <typename Done>
+    bool flyUntil(double seconds, Done done) {
+        const auto steps = static_cast<int>(seconds / sim.stepDt());
+        for (int i = 0; i < steps; ++i) {
+            const sensors::SensorFrame frame = sim.step(command);
+            stack.setBattery(12.0, std::nullopt);
+            command = stack.process(frame);
+            if (done()) return true;
+        }
+        return false;
+    }
+
+    sim::Simulator sim;
+    VehicleStack stack;
+    sensors::VehicleCommand command;
+};
+
+TEST(VehicleStackAvoidance, AGotoStoppedShortByAvoidanceIsAbandonedNotReached) {
+    std::string error;
+    const auto scenario = sim::loadScenario("arena", &error);
+    ASSERT_TRUE(scenario) << error;
+    Flight f(*scenario);
+    ASSERT_TRUE(f.flyUntil(20, [&] { return f.stack.ready(); })) << "checklist never passed";
+    ASSERT_TRUE(f.stack.command([](control::FlightStack& s) { return s.takeoff(1.5); }));
+    ASSERT_TRUE(f.flyUntil(30, [&] { return f.stack.targetReached(); })) << "take-off";
+    EXPECT_FALSE(f.stack.targetAbandoned());
+
+    // The arena's column stands at (2, 5), radius 0.3 m: this goal is 0.7 m from its surface,
+    // inside PieEye's first level (1.5 m), so the push stops the vehicle before the goal.
+    const Eigen::Vector3d goal(2.0, 4.0, 1.5);
+    ASSERT_TRUE(f.stack.command([&](control::FlightStack& s) { return s.goTo(goal); }));
+    bool reached = false;
+    const bool abandoned = f.flyUntil(30, [&] {
+        reached = reached || f.stack.targetReached();
+        return f.stack.targetAbandoned().has_value();
+    });
+    ASSERT_TRUE(abandoned) << "avoidance never stopped the GOTO";
+    EXPECT_FALSE(reached) << "the GOTO read as reached before it was abandoned";
+    const std::string why = *f.stack.targetAbandoned();
+    EXPECT_NE(why.find("collision avoidance stopped the GOTO at ("), std::string::npos) << why;
+    EXPECT_NE(why.find("m short of (2.00, 4.00, 1.50)"), std::string::npos) << why;
+    EXPECT_GT((f.stack.snapshot().position - goal).norm(), 0.15);
+
+    // Holding where the push left it, settled: still not reached, still abandoned.
+    f.flyUntil(3, [] { return false; });
+    EXPECT_FALSE(f.stack.targetReached());
+    EXPECT_TRUE(f.stack.targetAbandoned());
+
+    // A new goal, clear of the column, replaces it and is reached.
+    ASSERT_TRUE(f.stack.command([](control::FlightStack& s) { return s.goTo({2.0, 1.5, 1.5}); }));
+    EXPECT_FALSE(f.stack.targetAbandoned());
+    EXPECT_TRUE(f.flyUntil(30, [&] { return f.stack.targetReached(); }));
+}
+
+}  // namespace
+}  // namespace kestrel::daemon
