@@ -112,5 +112,29 @@ TEST(HeightClosedLoop, AFloorStepUnderTheVehicleMovesTheFloorOffsetNotTheHeight)
     }
 }
 
+// Holding with the sonar's cone on the pit's rim (its nearest echo the rim's corner, which
+// moves with every gust): the seed's step filter and the INS-gated edge took the corner's
+// slant range changes for height changes (the daemon's pit mission, baseline: 0.72 m low at
+// 2.5 m, a collision lower down). Held within kBound now, on both sides of the rim.
+TEST(HeightClosedLoop, HoldingOverThePitRimKeepsTheHeight) {
+    for (const double h : {2.5, 2.1}) {
+        SCOPED_TRACE("at " + std::to_string(h) + " m");
+        ClosedLoop loop("pit", 1, FlightStackConfig{});
+        takeOff(loop, h);
+        double worst = 0;
+        for (const double x : {1.7, 2.1, 2.5}) {
+            ASSERT_TRUE(loop.stack().goTo(Eigen::Vector3d(x, 0.0, h)));
+            worst = std::max(worst, worstHeightError(loop, 14.0));
+        }
+        std::printf(
+            "[height] holding over the pit rim at %.1f m: worst |z - sp| %.3f m, floor "
+            "offset %.2f m\n",
+            h, worst, loop.stack().status().height.floor_offset);
+        EXPECT_LT(worst, kBound);
+        EXPECT_NEAR(loop.stack().status().height.floor_offset, 1.5, 0.1);
+        EXPECT_FALSE(loop.sim().groundTruth().collided);
+    }
+}
+
 }  // namespace
 }  // namespace kestrel::control
