@@ -84,8 +84,9 @@ class InspectorWindow : public QWidget {
     bool openCloud(const QString& path, QString* error);
     widgets::CloudView* fileView() const { return file_view_; }
     // Reads the cloud file on a worker thread, then shows it as openCloud() does; returns at
-    // once. cloudLoadEnded() tells the outcome (a later loadCloud(), openCloud() or
-    // openFlightLog() supersedes a load still running: its result is dropped, no signal).
+    // once. cloudLoadEnded() tells the outcome (a later loadCloud(), or an openCloud() or
+    // openFlightLog() that succeeds, supersedes a load still running: its result is dropped,
+    // no signal).
     void loadCloud(const QString& path);
     bool cloudLoading() const;
     QLabel* loadLabel() const { return load_label_; }
