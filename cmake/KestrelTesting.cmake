@@ -41,6 +41,12 @@ suppressions=${kestrel_tsan_supp}")
     set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${kestrel_tsan_supp})
 endif()
 
+# Every test also sees the factor at run time as KESTREL_TEST_TIME_SCALE (an environment variable,
+# set through ENVIRONMENT_MODIFICATION so that it never joins the ENVIRONMENT value above): a test
+# that waits a bounded wall time for something the code under test does (a TEL rate, a reply)
+# multiplies that bound by it (tests/integration/test_time_scale.h), never what it asserts.
+set(kestrel_test_time_scale_env "KESTREL_TEST_TIME_SCALE=set:${KESTREL_TEST_TIMEOUT_SCALE}")
+
 # kestrel_scaled_timeout(OUT seconds): seconds × KESTREL_TEST_TIMEOUT_SCALE.
 function(kestrel_scaled_timeout out seconds)
     math(EXPR scaled "${seconds} * ${KESTREL_TEST_TIMEOUT_SCALE}")
@@ -50,7 +56,8 @@ endfunction()
 # kestrel_test_timeout(TEST seconds): the scaled timeout for a test added with add_test().
 function(kestrel_test_timeout test seconds)
     kestrel_scaled_timeout(scaled ${seconds})
-    set_tests_properties(${test} PROPERTIES TIMEOUT ${scaled})
+    set_tests_properties(${test} PROPERTIES TIMEOUT ${scaled}
+                         ENVIRONMENT_MODIFICATION "${kestrel_test_time_scale_env}")
     if(kestrel_test_environment)
         set_tests_properties(${test} PROPERTIES ENVIRONMENT "${kestrel_test_environment}")
     endif()
@@ -69,7 +76,7 @@ function(kestrel_add_gtest name)
     target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
     kestrel_warnings(${name})
     # Only non-empty values: an empty one drops out and shifts the key/value pairs.
-    set(properties TIMEOUT ${ARG_TIMEOUT})
+    set(properties TIMEOUT ${ARG_TIMEOUT} ENVIRONMENT_MODIFICATION "${kestrel_test_time_scale_env}")
     if(ARG_LABELS)
         list(APPEND properties LABELS "${ARG_LABELS}")
     endif()
