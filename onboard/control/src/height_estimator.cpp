@@ -23,6 +23,7 @@ std::optional<std::string> validate(const HeightConfig& c) {
         return "height ramp_window, ramp_rate_threshold must be > 0, ramp_min_duration >= 0";
     if (!(c.baro_max_abs > 0) || !(c.baro_jump > 0) || !(c.baro_max_rate > 0))
         return "height baro_max_abs, baro_jump, baro_max_rate must be > 0";
+    if (c.sonar_freeze_samples < 2) return "height sonar_freeze_samples must be >= 2";
     if (!(c.ref_omega > 0) || !(c.ref_sonar_omega > 0) || !(c.ref_settle >= 0) ||
         !(c.accel_timeout > 0) || !(c.edge_baseline_time_constant > 0) ||
         !(c.relock_drift_rate >= 0) || !(c.ref_coast > 0) || !(c.ground_effect_max >= 0) ||
@@ -115,6 +116,22 @@ void HeightEstimator::addSonar(const sensors::SonarSample& s, double roll, doubl
     if (!std::isfinite(s.range) || s.range <= 0 || s.range > config_.sonar_max_range) {
         // No echo, or a range the sonar cannot measure (garbage: the fault campaign sends
         // 1e9 and ±50 m): no lock.
+        est_.above_ground = std::nan("");
+        return;
+    }
+    // Frozen sonar: the same range bit for bit for sonar_freeze_samples samples while the
+    // reference moved by more than ins_edge_gate. Without this the edge test would take the
+    // stuck range for a floor that moves with the vehicle (the height stays right, carried by
+    // the reference, but nothing would say the sonar is dead). Dropped like no echo until the
+    // range changes, so the documented hand-over to the baro follows.
+    if (freeze_run_ && s.range == freeze_run_->range) {
+        ++freeze_run_->count;
+    } else {
+        freeze_run_ = FreezeRun{s.range, 1, refUsable(s.t) ? refAt(s.t) : std::nan("")};
+    }
+    if (freeze_run_->count >= config_.sonar_freeze_samples && refUsable(s.t) &&
+        std::abs(refAt(s.t) - freeze_run_->ref) > config_.ins_edge_gate) {
+        ++est_.sonar_frozen;
         est_.above_ground = std::nan("");
         return;
     }

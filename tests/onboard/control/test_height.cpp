@@ -124,6 +124,31 @@ TEST(HeightEstimator, AJumpyEdgeIsFollowedAgainstTheReference) {
     }
 }
 
+// A sonar stuck on one reading while the vehicle climbs (the fault campaign's sonar freeze):
+// against the reference it is not a floor that moves with the vehicle but a dead sonar. Its
+// samples are dropped, the baro takes over, and the height keeps following the climb.
+TEST(HeightEstimator, AFrozenSonarDuringAClimbHandsOverToTheBaro) {
+    HeightEstimator est;
+    std::mt19937_64 rng(3);
+    std::normal_distribution<double> n(0.0, 1.0);
+    auto z = [](double t) { return 1.0 + 0.3 * t; };  // climbing 0.3 m/s throughout
+    double frozen = 0;
+    for (int k = 0; k < 800; ++k) {
+        const double t = k * 0.01;
+        est.addAccel(t, 0.0, true, 0.3);
+        if (k % 10 == 0) {
+            const double r = std::round((z(t) + 0.01 * n(rng)) * 100) / 100;
+            if (t < 4.0) frozen = r;
+            est.addSonar({t, t < 4.0 ? r : frozen}, 0, 0, 0.3);
+        }
+        if (k % 4 == 0) est.addBaro({t, z(t) - 0.3 + 0.05 * n(rng)});
+        est.update(t);
+    }
+    EXPECT_EQ(est.last().source, HeightSource::Baro);
+    EXPECT_GT(est.last().sonar_frozen, 0);
+    EXPECT_NEAR(est.last().height, z(7.99), 0.15);
+}
+
 TEST(HeightEstimator, AClimbIsNotAStep) {
     Rig rig;
     rig.run(

@@ -81,6 +81,7 @@ namespace kestrel::control {
 
 struct HeightConfig {
     double sonar_max_height = 5.0;  // m, above this the baro takes over (seed: 5–6 m)
+    int sonar_freeze_samples = 10;  // bit-identical ranges in a row + the reference moving: frozen
     double sonar_max_range = 7.0;   // m, a longer range is garbage (SRF02: ~6 m), dropped
     double sonar_timeout = 0.35;    // s without a valid sonar sample → baro
     double baro_timeout = 0.5;      // s without a baro sample → baro unhealthy
@@ -138,6 +139,7 @@ struct HeightEstimate {
     bool ramp = false;      // sonar and baro trends disagree: a ramped floor
     int steps = 0;          // object edges absorbed so far
     int baro_rejected = 0;  // implausible barometer readings dropped so far
+    int sonar_frozen = 0;   // sonar samples dropped as frozen so far
     // m above the take-off floor: the baro-inertial reference where the sonar's floor would put
     // it (z_ref + r0); NaN while the reference is not usable or has no sonar baseline yet.
     double reference = std::nan("");
@@ -203,6 +205,12 @@ class HeightEstimator {
     bool thrust_ = false;
     double vz_hint_ = 0;  // m/s, the estimator's, for re-seating
     bool was_near_ground_ = false;
+    struct FreezeRun {
+        double range;
+        int count;
+        double ref;  // m, the reference at the run's first sample (NaN: none)
+    };
+    std::optional<FreezeRun> freeze_run_;
     std::optional<double> ref_baseline_;  // m, r0: sonar height − z_ref while only we move
 };
 
