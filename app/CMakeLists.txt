@@ -21,6 +21,7 @@ add_library(kestrel_station_core STATIC
     src/main_window.cpp
     src/map_feed.cpp
     src/log_chooser_dialog.cpp
+    src/link.cpp
     src/log_download.cpp
     src/mission_report.cpp
     src/options.cpp

@@ -136,7 +136,7 @@ void ReplayLink::feedUpTo(std::size_t end) {
         emitLine(timeline_.at(next_++).text);
 }
 
-// What TcpLink does with a line of an authenticated session (tcp_link.cpp handleSession).
+// What TcpLink does with a line of an authenticated session (Link::emitStream).
 void ReplayLink::emitLine(const std::string& line) {
     emit lineReceived(QString::fromStdString(line));
     const rllc::ParseResult parsed = rllc::parseLine(line);
@@ -146,22 +146,9 @@ void ReplayLink::emitLine(const std::string& line) {
         return;
     }
     const rllc::Message& m = *parsed.message;
-    std::string error;
-    if (m.verb == "TEL") {
-        if (auto tel = rllc::telemetryFromMessage(m, &error)) emit telemetryReceived(*tel);
-    } else if (m.verb == "SCAN") {
-        if (auto scan = rllc::scanFromMessage(m, &error)) emit scanReceived(*scan);
-    } else if (m.verb == "MAP") {
-        if (auto map = rllc::mapFromMessage(m, &error)) emit mapReceived(*map);
-    } else if (m.verb == "MSG") {
-        if (auto msg = rllc::logMessageFromMessage(m, &error)) {
-            emit messageReceived(msg->level, QString::fromStdString(msg->source),
-                                 QString::fromStdString(msg->text));
-        }
-    }
-    if (!error.empty()) {
+    if (const auto error = emitStream(m)) {
         emit problem(tr("bad %1 in the log: %2")
-                         .arg(QString::fromStdString(m.verb), QString::fromStdString(error)));
+                         .arg(QString::fromStdString(m.verb), QString::fromStdString(*error)));
     }
 }
 

@@ -32,24 +32,6 @@ bool isLoopbackHost(const QString& host) {
     return !address.isNull() && address.isLoopback();
 }
 
-QString describe(LinkStatus::State state) {
-    switch (state) {
-        case LinkStatus::State::Disconnected:
-            return QObject::tr("Disconnected");
-        case LinkStatus::State::Connecting:
-            return QObject::tr("Connecting");
-        case LinkStatus::State::Authenticating:
-            return QObject::tr("Authenticating");
-        case LinkStatus::State::Connected:
-            return QObject::tr("Connected");
-        case LinkStatus::State::Reconnecting:
-            return QObject::tr("Reconnecting");
-        case LinkStatus::State::Failed:
-            return QObject::tr("Failed");
-    }
-    return {};
-}
-
 TcpLink::TcpLink(QObject* parent, TcpLinkConfig config)
     : Link(parent), config_(config), backoff_(config.backoff) {
     retry_timer_.setSingleShot(true);
@@ -227,34 +209,11 @@ void TcpLink::handleSession(const std::string& line) {
         return;
     }
     const rllc::Message& m = *parsed.message;
-    std::string error;
-    if (m.verb == "TEL") {
-        if (auto tel = rllc::telemetryFromMessage(m, &error)) {
-            emit telemetryReceived(*tel);
-        } else {
-            emit problem(tr("bad TEL: %1").arg(QString::fromStdString(error)));
-        }
-    } else if (m.verb == "SCAN") {
-        if (auto scan = rllc::scanFromMessage(m, &error)) {
-            emit scanReceived(*scan);
-        } else {
-            emit problem(tr("bad SCAN: %1").arg(QString::fromStdString(error)));
-        }
-    } else if (m.verb == "MAP") {
-        if (auto map = rllc::mapFromMessage(m, &error)) {
-            emit mapReceived(*map);
-        } else {
-            emit problem(tr("bad MAP: %1").arg(QString::fromStdString(error)));
-        }
-    } else if (m.verb == "ROLE") {
+    if (m.verb == "ROLE") {
         handleRole(m);
-    } else if (m.verb == "MSG") {
-        if (auto msg = rllc::logMessageFromMessage(m, &error)) {
-            emit messageReceived(msg->level, QString::fromStdString(msg->source),
-                                 QString::fromStdString(msg->text));
-        } else {
-            emit problem(tr("bad MSG: %1").arg(QString::fromStdString(error)));
-        }
+    } else if (const auto error = emitStream(m)) {
+        emit problem(
+            tr("bad %1: %2").arg(QString::fromStdString(m.verb), QString::fromStdString(*error)));
     }
 }
 

@@ -175,6 +175,28 @@ class TestTcpLink : public QObject {
         QCOMPARE(link.status().state, State::Disconnected);
     }
 
+    void aStreamLineThatDoesNotDecodeIsReportedAndTheSessionGoesOn() {
+        RllcTestServer server("k");
+        TcpLink link;
+        QSignalSpy tel(&link, &Link::telemetryReceived);
+        QSignalSpy scans(&link, &Link::scanReceived);
+        QSignalSpy problems(&link, &Link::problem);
+        link.open({QStringLiteral("127.0.0.1"), server.port(), QStringLiteral("k")});
+        QTRY_COMPARE_WITH_TIMEOUT(link.status().state, State::Connected, 5000);
+        QTRY_COMPARE_WITH_TIMEOUT(tel.count(), 1, 5000);
+        server.pushAll("TEL t=oops");
+        server.pushAll("SCAN 1 0 0 0 0 0 0 0 0.1 not-base64!");
+        QTRY_COMPARE_WITH_TIMEOUT(problems.count(), 2, 5000);
+        QVERIFY2(problems.at(0).at(0).toString().startsWith(QStringLiteral("bad TEL: ")),
+                 qPrintable(problems.at(0).at(0).toString()));
+        QVERIFY2(problems.at(1).at(0).toString().startsWith(QStringLiteral("bad SCAN: ")),
+                 qPrintable(problems.at(1).at(0).toString()));
+        QCOMPARE(tel.count(), 1);  // nothing emitted for the bad lines
+        QCOMPARE(scans.count(), 0);
+        QCOMPARE(link.status().state, State::Connected);
+        link.close();
+    }
+
     void secondClientIsObserver() {
         RllcTestServer server("k");
         TcpLink a, b;

@@ -10,6 +10,7 @@
 #include <QString>
 
 #include <optional>
+#include <string>
 
 #include "kestrel/protocol/handshake.h"
 #include "kestrel/protocol/stream_codec.h"
@@ -58,6 +59,13 @@ class Link : public QObject {
     // Sends one line verbatim (no terminator). False, with nothing sent, unless Connected.
     virtual bool send(const QString& line) = 0;
     virtual LinkStatus status() const = 0;
+
+  protected:
+    // Decodes a stream line of an authenticated session (TEL, SCAN, MAP, MSG) and emits its
+    // signal. Returns the decoder's error for a stream verb that does not decode (nothing emitted);
+    // nullopt when it was emitted or `m` is no stream verb. One decoder for every Link, so a live
+    // session and a replayed log mean the same thing.
+    std::optional<std::string> emitStream(const rllc::Message& m);
 
   signals:
     void lineReceived(const QString& line);  // every line from the server, handshake included
