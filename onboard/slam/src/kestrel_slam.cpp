@@ -125,6 +125,7 @@ void KestrelSlam::reset() {
     sse_ = 0;
     samples_ = 0;
     degenerate_run_ = 0;
+    heading_offset_ = 0;
 }
 
 PointCloud KestrelSlam::mapPoints() const {
@@ -222,7 +223,9 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
         prior = compose(pose_, between(*last_odometry_, *input.odometry));
     } else {
         prior = compose(pose_, {velocity_.x(), velocity_.y(), 0.0});
-        prior.yaw = wrapAngle(pose_.yaw + (input.heading - last_heading_));
+        prior.yaw = c.heading_offset_smoothing > 0
+                        ? wrapAngle(input.heading + heading_offset_)
+                        : wrapAngle(pose_.yaw + (input.heading - last_heading_));
     }
 
     // Step 4: register.
@@ -392,6 +395,14 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
                     (1 - c.velocity_smoothing) * velocity_;
     };
     updateVelocity(est);
+    // The heading input's offset from the scans' heading, averaged over well-constrained fixes:
+    // it changes only with the sensor's drift, while the input's own noise is white per sample,
+    // so heading + offset predicts yaw with one sample's noise instead of the increment's two
+    // plus the last fix's error — what a degenerate fix keeps along a yaw-like direction.
+    if (fix.accepted && !fix.degenerate && c.heading_offset_smoothing > 0)
+        heading_offset_ =
+            wrapAngle(heading_offset_ + c.heading_offset_smoothing *
+                                            wrapAngle(est.yaw - input.heading - heading_offset_));
     if (!fix.accepted) {
         pose_ = prior;
         // A vehicle that climbs or descends beyond the heights it has mapped finds nothing
@@ -417,7 +428,7 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
     pose_ = est;
 
     // Step 7: map update and bounded removal.
-    insert(fix);
+    if (!fix.degenerate || c.insert_degenerate) insert(fix);
     const Eigen::Vector2d xy(pose_.x, pose_.y);
     if ((xy - last_prune_).norm() > c.map_voxel) {
         const auto t0 = std::chrono::steady_clock::now();

@@ -62,6 +62,9 @@ std::string validate(const SlamConfig& config) {
     if (!(k.degenerate_velocity_decay >= 0 && k.degenerate_velocity_decay <= 1) && e.tellp() == 0)
         e << "kestrel.degenerate_velocity_decay (" << k.degenerate_velocity_decay
           << ") must be in [0, 1]";
+    if (!(k.heading_offset_smoothing >= 0 && k.heading_offset_smoothing <= 1) && e.tellp() == 0)
+        e << "kestrel.heading_offset_smoothing (" << k.heading_offset_smoothing
+          << ") must be in [0, 1]";
     return e.str();
 }
 

@@ -91,6 +91,8 @@ std::string setConfigValue(SlamConfig& c, const std::string& key, const std::str
         k.velocity_smoothing = v;
     else if (key == "kestrel.degenerate_velocity_decay")
         k.degenerate_velocity_decay = v;
+    else if (key == "kestrel.heading_offset_smoothing")
+        k.heading_offset_smoothing = v;
     else if (key == "kestrel.prior_sigma_xy")
         k.prior_sigma_xy = v;
     else if (key == "kestrel.prior_sigma_yaw")
@@ -100,6 +102,9 @@ std::string setConfigValue(SlamConfig& c, const std::string& key, const std::str
     else if (key == "kestrel.remap_degenerate") {
         if (v != 0 && v != 1) return key + " must be 0 or 1";
         k.remap_degenerate = v != 0;
+    } else if (key == "kestrel.insert_degenerate") {
+        if (v != 0 && v != 1) return key + " must be 0 or 1";
+        k.insert_degenerate = v != 0;
     } else if (key == "kestrel.min_correspondences")
         return integer(k.min_correspondences);
     else if (key == "kestrel.min_inlier_ratio")

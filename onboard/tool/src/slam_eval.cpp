@@ -27,10 +27,13 @@ const char* const kSlamEvalUsage =
     "world's geometry with a 0.9 m clearance, so it flies collision-free) with the orientation "
     "sensor's\n"
     "heading drifting DEG_PER_MIN (default 3), runs the mode over the recorded sweeps and scores\n"
-    "it against ground truth: ATE RMSE of x-y, final and largest heading error, degenerate fixes.\n"
+    "it against ground truth: ATE RMSE of x-y (origin aligned), final and largest absolute\n"
+    "heading error, the same less the first heading input's error (aligned), degenerate fixes.\n"
     "  --seconds N flight length after take-off (default 60); --seed N simulator seed (1)\n"
     "  --json      one object: mode, scenario, heading_drift_deg_per_min, scans, accepted,\n"
-    "              degenerate, ate_rmse_m, heading_err_deg, max_heading_err_deg, map_points,\n"
+    "              degenerate, ate_rmse_m, heading_err_deg, max_heading_err_deg,\n"
+    "              frame_yaw_deg (first heading input − true yaw), heading_err_aligned_deg,\n"
+    "              max_heading_err_aligned_deg (both less frame_yaw_deg), map_points,\n"
     "              seconds, slam_ms_median, flight_s, collided; with --sim also\n"
     "              min_clearance_m (true closest approach) and clipped_legs\n"
     "  --trace FILE (--sim, --log) one CSV line per scan: estimate, truth, quality\n"
@@ -132,6 +135,9 @@ int runSimEval(const SimFlightPlan& plan, const std::string& log_path, const std
             << ", \"degenerate\": " << s.degenerate << ", \"ate_rmse_m\": " << s.ate_rmse_m
             << ", \"heading_err_deg\": " << s.final_heading_err_deg
             << ", \"max_heading_err_deg\": " << s.max_heading_err_deg
+            << ", \"frame_yaw_deg\": " << s.frame_yaw_deg
+            << ", \"heading_err_aligned_deg\": " << s.final_heading_err_aligned_deg
+            << ", \"max_heading_err_aligned_deg\": " << s.max_heading_err_aligned_deg
             << ", \"map_points\": " << s.map_points << ", \"seconds\": " << seconds
             << ", \"slam_ms_median\": " << percentile(s.scan_ms, 50) << "}\n";
     } else {

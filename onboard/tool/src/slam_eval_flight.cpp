@@ -260,12 +260,26 @@ SimRunScore runSimFlight(const SimFlight& flight, slam::SlamEngine& engine, std:
     engine.reset();
     SimRunScore score;
     if (flight.scans.empty()) return score;
+    // Scored against ground truth in the simulator's frame: only the origin is moved (the
+    // engine's frame starts at the first scan's body position). Its yaw is the orientation
+    // sensor's at the start: the first scan's heading input (truth + noise + drift so far), then
+    // refined by the map layers inserted at the predicted heading while the vehicle climbs —
+    // so it is not exactly that first input. The heading errors are therefore absolute (they
+    // include an initial offset no SLAM can observe); the *_aligned ones subtract frame_yaw,
+    // the first heading input's error. Measured (15 Dec, round 6): rotating the estimates by
+    // −frame_yaw as well made arena seeds 2 / 3 worse (ATE 0.0082 → 0.0107, 0.0089 → 0.0122 m),
+    // i.e. that is not the engine's actual frame, so the ATE stays unrotated.
     const Eigen::Vector2d origin = flight.scans.front().truth_position.head<2>();
+    const double frame_yaw = std::remainder(
+        flight.scans.front().input.heading - flight.scans.front().truth_yaw, 2 * std::numbers::pi);
+    score.frame_yaw_deg = frame_yaw * 180 / std::numbers::pi;
     double sq_sum = 0;
     score.scan_ms.reserve(flight.scans.size());
     if (trace)
         *trace << "t,x,y,yaw,true_x,true_y,true_yaw,accepted,degenerate,correspondences,rms,"
-                  "iterations,retries,sxx,syy,syaw\n";
+                  "iterations,retries,sxx,syy,syaw,lambda0,dir0_x,dir0_y,dir0_yaw,degenerate_"
+                  "directions,"
+                  "inserted\n";
     for (const auto& s : flight.scans) {
         const slam::SlamFix f = engine.process(s.input);
         ++score.scans;
@@ -284,12 +298,20 @@ SimRunScore runSimFlight(const SimFlight& flight, slam::SlamEngine& engine, std:
                    << ',' << f.accepted << ',' << f.degenerate << ',' << f.correspondences << ','
                    << f.rms << ',' << f.iterations << ',' << f.retries << ','
                    << std::sqrt(f.covariance(0, 0)) << ',' << std::sqrt(f.covariance(1, 1)) << ','
-                   << std::sqrt(f.covariance(2, 2)) << '\n';
-        const double heading_err =
-            std::abs(std::remainder(f.yaw - s.truth_yaw, 2 * std::numbers::pi)) * 180 /
-            std::numbers::pi;
+                   << std::sqrt(f.covariance(2, 2)) << ',' << f.constraint(0) << ','
+                   << f.constraint_directions(0, 0) << ',' << f.constraint_directions(1, 0) << ','
+                   << f.constraint_directions(2, 0) << ',' << f.degenerate_directions << ','
+                   << f.inserted << '\n';
+        const auto degrees = [](double rad) {
+            return std::abs(std::remainder(rad, 2 * std::numbers::pi)) * 180 / std::numbers::pi;
+        };
+        const double heading_err = degrees(f.yaw - s.truth_yaw);
+        const double aligned_err = degrees(f.yaw - frame_yaw - s.truth_yaw);
         score.final_heading_err_deg = heading_err;
         score.max_heading_err_deg = std::max(score.max_heading_err_deg, heading_err);
+        score.final_heading_err_aligned_deg = aligned_err;
+        score.max_heading_err_aligned_deg =
+            std::max(score.max_heading_err_aligned_deg, aligned_err);
         score.map_points = f.map_points;
     }
     score.ate_rmse_m = std::sqrt(sq_sum / static_cast<double>(score.scans));

@@ -93,9 +93,15 @@ SimFlight recordSimFlight(const SimFlightPlan& plan);
 // One engine's run over a recorded flight.
 struct SimRunScore {
     std::size_t scans = 0, accepted = 0, degenerate = 0, inserted = 0;
-    double ate_rmse_m = 0;             // RMS of |estimated x-y − true x-y| over every scan
-    double final_heading_err_deg = 0;  // |estimated − true heading| at the last scan
+    double ate_rmse_m = 0;  // RMS of |estimated x-y − true x-y| over every scan
+    // |estimated − true heading|, absolute: includes the engine frame's initial yaw offset.
+    double final_heading_err_deg = 0;  // at the last scan
     double max_heading_err_deg = 0;
+    // The first scan's heading input − true yaw (deg): the offset the engine's frame starts with.
+    double frame_yaw_deg = 0;
+    // The same errors less frame_yaw_deg: |estimated − frame_yaw − true heading|.
+    double final_heading_err_aligned_deg = 0;
+    double max_heading_err_aligned_deg = 0;
     std::size_t map_points = 0;
     std::vector<double> scan_ms;    // per scan: process() wall time
     std::vector<double> insert_ms;  // per inserting scan: the insertion's wall time
@@ -103,9 +109,13 @@ struct SimRunScore {
 
 // Runs `engine` over `flight` from a fresh map. The engine's world frame has its origin at the
 // first scan's body position and its yaw at the first heading input (slam.h): estimates are
-// moved into the simulator's frame by the first scan's true position before scoring.
+// moved into the simulator's frame by the first scan's true position before scoring (not
+// rotated: the .cpp says why); the heading errors are absolute, and also given less the first
+// heading input's error (frame_yaw_deg, *_aligned).
 // `trace`, when given, gets one CSV line per scan (header first): t, estimate and truth (x, y in
-// the simulator's frame, yaw), accepted, degenerate, correspondences, rms, iterations, retries.
+// the simulator's frame, yaw), accepted, degenerate, correspondences, rms, iterations, retries,
+// the covariance's σ (x, y, yaw), the weakest constraint (lambda0) and its direction (u space,
+// slam.h), degenerate_directions, inserted.
 SimRunScore runSimFlight(const SimFlight& flight, slam::SlamEngine& engine,
                          std::ostream* trace = nullptr);
 

@@ -106,6 +106,16 @@ TEST(SlamEvalSim, ScoresASimulatedFlightAgainstGroundTruth) {
     EXPECT_LT(ate, 0.1);
     EXPECT_GE(number(json, "", "heading_err_deg"), 0);
     EXPECT_LT(number(json, "", "heading_err_deg"), 1);
+    // The engine's frame starts at the first heading input: its error (the orientation sensor's
+    // noise, σ 0.2°, + 1 s of drift) is reported, and the aligned heading error differs from the
+    // absolute one by at most that much (same units: degrees).
+    const double frame_yaw = number(json, "", "frame_yaw_deg");
+    EXPECT_NE(frame_yaw, 0);
+    EXPECT_LT(std::abs(frame_yaw), 1.0);
+    const double aligned = number(json, "", "heading_err_aligned_deg");
+    EXPECT_GE(aligned, 0);
+    EXPECT_LE(std::abs(aligned - number(json, "", "heading_err_deg")), std::abs(frame_yaw) + 1e-9);
+    EXPECT_GE(number(json, "", "max_heading_err_aligned_deg"), aligned);
     std::ostringstream out2, err2;
     EXPECT_EQ(kestrel::tool::runSlamEval({"--sim", "arena", "--carmen", "x.clf"}, out2, err2), 2);
     EXPECT_NE(err2.str().find("exclude each other"), std::string::npos) << err2.str();

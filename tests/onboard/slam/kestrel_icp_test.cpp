@@ -3,8 +3,10 @@
 // round tiered room — but not a box room.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "kestrel/slam/kestrel_slam.h"
 #include "synthetic_clouds.h"
@@ -174,6 +176,82 @@ TEST(KestrelIcp, DegenerateStretchDoesNotRunAwayOnTheMotionPrior) {
     EXPECT_NEAR(fix.y, 0.0, 0.01);
     // And the covariance along x has grown with the stretch (a random walk on the prior).
     EXPECT_GT(fix.covariance(0, 0), 10 * fix.covariance(1, 1));
+}
+
+// The yaw prediction without odometry (heading_offset_smoothing, kestrel_slam.h step 3): the
+// heading input plus its offset from the scans' yaw, averaged over well-constrained fixes. A
+// round room is degenerate in yaw at its centre (every normal is radial), so a fix there keeps
+// the prediction's yaw. The orientation sensor reads 0.5° off (drift) and spikes by 0.5° on the
+// last scan that still sees the pillars: the first version (last yaw + heading increment) then
+// carries the spike into every degenerate fix (−0.5°); the offset-based prediction does not
+// (−0.05°). (Larger offsets leave the pillars' correspondences outside the robust kernel.)
+TEST(KestrelIcp, YawDegenerateFixKeepsTheHeadingPlusItsOffsetNotASpike) {
+    const PointCloud round = auditorium(4, 0.0, -1, 1, 0.1);
+    PointCloud pillars = round;
+    const double h = 0.4;  // half side of a square pillar, m
+    for (const auto& [cx, cy] : {std::pair{2.0, 1.5}, {-2.0, 1.0}, {0.5, -2.5}, {-1.5, -2.0}})
+        for (double z = -1; z <= 1; z += 0.05)
+            for (double d = -h; d <= h; d += 0.05) {
+                const auto f = [](double v) { return static_cast<float>(v); };
+                pillars.emplace_back(f(cx + d), f(cy - h), f(z));
+                pillars.emplace_back(f(cx + d), f(cy + h), f(z));
+                pillars.emplace_back(f(cx - h), f(cy + d), f(z));
+                pillars.emplace_back(f(cx + h), f(cy + d), f(z));
+            }
+    const auto run = [&](double smoothing) {
+        SlamConfig config;
+        config.kestrel.max_register_points = 0;  // every point registers (as in the tests above)
+        config.kestrel.heading_offset_smoothing = smoothing;
+        // A wide robust kernel (κ = τ/9 ≥ 3 cm), so that the pillars' correspondences recover a
+        // yaw offset of 0.5° (2 cm at their 2.5 m) instead of leaving yaw near-degenerate.
+        config.kestrel.min_threshold = 0.3;
+        KestrelSlam slam(config);
+        double t = 0;
+        EXPECT_TRUE(slam.process(input(pillars, t)).accepted);  // the frame: heading input 0
+        for (int i = 0; i < 60; ++i) {
+            const SlamFix fix = slam.process(input(pillars, t += 0.025, 0.5 * kDeg));
+            EXPECT_FALSE(fix.degenerate) << i;
+            EXPECT_NEAR(fix.yaw, 0.0, 0.1 * kDeg) << i;  // the scans say 0, not the sensor's 0.5°
+        }
+        const SlamFix spike = slam.process(input(pillars, t += 0.025, 1.0 * kDeg));
+        EXPECT_NEAR(spike.yaw, 0.0, 0.1 * kDeg)
+            << smoothing << " deg " << spike.degenerate << " it " << spike.iterations << " l "
+            << spike.constraint.transpose() << " n " << spike.correspondences;
+        double worst = 0;
+        for (int i = 0; i < 10; ++i) {
+            const SlamFix fix = slam.process(input(round, t += 0.025, 0.5 * kDeg));
+            EXPECT_TRUE(fix.degenerate) << i;
+            EXPECT_GT(std::abs(fix.constraint_directions(2, 0)), 0.9) << i;  // the yaw direction
+            worst = std::max(worst, std::abs(fix.yaw));
+        }
+        return worst / kDeg;
+    };
+    EXPECT_LT(run(SlamConfig{}.kestrel.heading_offset_smoothing), 0.2);  // the default (0.1)
+    EXPECT_GT(run(0.0), 0.4);  // the first version: the spike is kept (−0.5°)
+}
+
+// insert_degenerate = 0 keeps degenerate fixes out of the map (an experiment switch: measured in
+// the hall, README round 6, a map that never grows); the default inserts them.
+TEST(KestrelIcp, InsertDegenerateSwitch) {
+    const PointCloud open = corridor(20, 1.2, -1, 1, 0.05);
+    for (const bool insert : {true, false}) {
+        SlamConfig config;
+        config.kestrel.insert_degenerate = insert;
+        KestrelSlam slam(config);
+        EXPECT_TRUE(slam.process(input(open, 0)).inserted);  // the first scan starts the map
+        const SlamFix fix = slam.process(input(seenFrom(open, 0.0, 0.05, 0.0, 0.0), 0.025));
+        EXPECT_TRUE(fix.accepted);
+        EXPECT_TRUE(fix.degenerate);
+        EXPECT_EQ(fix.inserted, insert);
+    }
+    SlamConfig c;
+    EXPECT_EQ(setConfigValue(c, "kestrel.insert_degenerate", "0"), "");
+    EXPECT_FALSE(c.kestrel.insert_degenerate);
+    EXPECT_NE(setConfigValue(c, "kestrel.insert_degenerate", "2"), "");
+    EXPECT_EQ(setConfigValue(c, "kestrel.heading_offset_smoothing", "0.3"), "");
+    EXPECT_EQ(c.kestrel.heading_offset_smoothing, 0.3);
+    c.kestrel.heading_offset_smoothing = 1.5;
+    EXPECT_NE(validate(c).find("kestrel.heading_offset_smoothing"), std::string::npos);
 }
 
 TEST(KestrelIcp, ResetStartsANewMap) {

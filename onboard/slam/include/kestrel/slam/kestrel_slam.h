@@ -2,11 +2,12 @@
 //   1. Project: body points (full resolution) → levelled with roll/pitch from the IMU.
 //   2. Decimate by geometry: one point per scan_voxel cell (dense near returns thin out, sparse
 //      far returns are all kept) — not every n-th beam.
-//   3. Predict: last pose ∘ odometry increment when odometry is given; otherwise yaw from the
-//      heading input's increment and x-y at constant velocity — a velocity smoothed over scans
-//      (velocity_smoothing), not updated by degenerate fixes but decayed towards hover
-//      (degenerate_velocity_decay): one scan's error must not be repeated by every prediction
-//      along a direction nothing corrects. z is the height input.
+//   3. Predict: last pose ∘ odometry increment when odometry is given; otherwise yaw = heading
+//      input + its offset from the scans' yaw, averaged over well-constrained fixes
+//      (heading_offset_smoothing; 0 = the heading input's increment) and x-y at constant velocity —
+//      a velocity smoothed over scans (velocity_smoothing), not updated by degenerate fixes but
+//      decayed towards hover (degenerate_velocity_decay): one scan's error must not be repeated by
+//      every prediction along a direction nothing corrects. z is the height input.
 //   4. Register: Gauss-Newton over (x, y, yaw). Each scan point q finds its `neighbours` nearest
 //      map points within the adaptive threshold τ; they give a line (all at one height: 2D) or a
 //      plane (3D, its horizontal part must be ≥ 0.2 to constrain x-y) with normal n (on the
@@ -67,9 +68,9 @@ class KestrelSlam final : public SlamEngine {
     double matched_height_ = 0;  // m, height of the last scan that matched the map
     double sse_ = 0;             // adaptive threshold statistics
     int samples_ = 0;
-    int degenerate_run_ = 0;
-    Eigen::Vector2d velocity_ = Eigen::Vector2d::Zero();  // m per scan, body frame of pose_     //
-                                                          // consecutive degenerate fixes
+    int degenerate_run_ = 0;                              // consecutive degenerate fixes
+    Eigen::Vector2d velocity_ = Eigen::Vector2d::Zero();  // m per scan, body frame of pose_
+    double heading_offset_ = 0;  // rad, scan yaw − heading input, smoothed (step 3)
     // Per-scan working buffers, kept to avoid allocating on every scan.
     PointCloud body_, level_, src_, reg_, world_;
     std::vector<Match> matches_;

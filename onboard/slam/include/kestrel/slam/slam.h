@@ -123,6 +123,18 @@ struct KestrelConfig {
     // degenerate ones keep the motion prior, and the covariance there is the prior's. 0: solve
     // the full system (the degenerate direction is then free to slide; the flag still fires).
     bool remap_degenerate = true;
+    // 1: a degenerate fix is inserted into the map like any other (default). 0: it is not —
+    // measured (README, round 6): in the hall's corridor the take-off scans are all degenerate,
+    // so the map never grows (ATE 0.9-1.7 m on seeds 1-5); kept as a switch for experiments.
+    bool insert_degenerate = true;
+    // Yaw prediction without odometry (step 3): 0 = last yaw + the heading input's increment
+    // (the first version: two samples' noise plus the last fix's error); > 0 = heading input +
+    // an offset (scan yaw − heading input) averaged over well-constrained fixes with this weight
+    // on the newest. The offset changes only with the sensor's drift; the sensor's noise is per
+    // sample. A degenerate fix keeps this prediction along a yaw-like degenerate direction.
+    // Measured (README, round 6): hall seeds 1-5 ATE 0.034/0.028/0.060/0.75/0.12 m → 0.041/
+    // 0.031/0.056/0.041/0.028 m at 0.1; 0.05 and 0.2 are more chaotic (one seed ≥ 0.16 m).
+    double heading_offset_smoothing = 0.1;
     int min_correspondences = 20;   // fewer → the fix is rejected
     double min_inlier_ratio = 0.2;  // fewer inliers / scan points → the fix is rejected
 };
