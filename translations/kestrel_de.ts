@@ -153,14 +153,6 @@
         <translation>Verschoben</translation>
     </message>
     <message>
-        <source>&lt;span style=&apos;color:%1&apos;&gt;■&lt;/span&gt; appeared (in B only) &amp;nbsp; &lt;span style=&apos;color:%2&apos;&gt;■&lt;/span&gt; disappeared (in A only) &amp;nbsp; &lt;span style=&apos;color:#737373&apos;&gt;■&lt;/span&gt; unchanged (A and aligned B) &amp;nbsp; &lt;span style=&apos;color:#ff3333&apos;&gt;■&lt;/span&gt; selected cluster</source>
-        <translation>&lt;span style=&apos;color:%1&apos;&gt;■&lt;/span&gt; hinzugekommen (nur in B) &amp;nbsp; &lt;span style=&apos;color:%2&apos;&gt;■&lt;/span&gt; verschwunden (nur in A) &amp;nbsp; &lt;span style=&apos;color:#737373&apos;&gt;■&lt;/span&gt; unverändert (A und ausgerichtetes B) &amp;nbsp; &lt;span style=&apos;color:#ff3333&apos;&gt;■&lt;/span&gt; gewählter Cluster</translation>
-    </message>
-    <message>
-        <source>&lt;span style=&apos;color:#96aac8&apos;&gt;■&lt;/span&gt; reference A &amp;nbsp; &lt;span style=&apos;color:#ff3333&apos;&gt;■&lt;/span&gt; new B, with the manual alignment applied (before the comparison)</source>
-        <translation>&lt;span style=&apos;color:#96aac8&apos;&gt;■&lt;/span&gt; Referenz A &amp;nbsp; &lt;span style=&apos;color:#ff3333&apos;&gt;■&lt;/span&gt; neues B, mit der manuellen Ausrichtung (vor dem Vergleich)</translation>
-    </message>
-    <message>
         <source>translation (%1, %2, %3) m, yaw %4°; ICP fitness %5 m² (RMS %6 cm)%7</source>
         <translation>Verschiebung (%1, %2, %3) m, Gier %4°; ICP-Güte %5 m² (RMS %6 cm)%7</translation>
     </message>
@@ -287,6 +279,66 @@
     <message>
         <source>Exported %1 and %2.</source>
         <translation>%1 und %2 exportiert.</translation>
+    </message>
+    <message>
+        <source>Changes</source>
+        <translation>Änderungen</translation>
+    </message>
+    <message>
+        <source>unchanged (A and aligned B)</source>
+        <translation>unverändert (A und ausgerichtetes B)</translation>
+    </message>
+    <message>
+        <source>appeared (in B only)</source>
+        <translation>hinzugekommen (nur in B)</translation>
+    </message>
+    <message>
+        <source>disappeared (in A only)</source>
+        <translation>verschwunden (nur in A)</translation>
+    </message>
+    <message>
+        <source>moved (both places)</source>
+        <translation>verschoben (beide Orte)</translation>
+    </message>
+    <message>
+        <source>selected cluster</source>
+        <translation>ausgewählter Cluster</translation>
+    </message>
+    <message>
+        <source>Preview</source>
+        <translation>Vorschau</translation>
+    </message>
+    <message>
+        <source>reference A</source>
+        <translation>Referenz A</translation>
+    </message>
+    <message>
+        <source>new B, with the manual alignment applied (before the comparison)</source>
+        <translation>neu B, mit der manuellen Ausrichtung (vor dem Vergleich)</translation>
+    </message>
+    <message>
+        <source>#%1 moved to #%2</source>
+        <translation>#%1 verschoben nach #%2</translation>
+    </message>
+    <message>
+        <source>#%1 moved from #%2</source>
+        <translation>#%1 verschoben von #%2</translation>
+    </message>
+    <message>
+        <source>#%1 %2</source>
+        <translation>#%1 %2</translation>
+    </message>
+    <message>
+        <source>Loading reference A: %1…</source>
+        <translation>Referenz A wird geladen: %1…</translation>
+    </message>
+    <message>
+        <source>Loading new B: %1…</source>
+        <translation>Neu B wird geladen: %1…</translation>
+    </message>
+    <message>
+        <source>A cloud is still loading: wait for it.</source>
+        <translation>Eine Punktwolke wird noch geladen: bitte warten.</translation>
     </message>
 </context>
 <context>
@@ -729,6 +781,28 @@
     <message>
         <source>Live dose rate: %1 samples; hottest %2 µSv/h at (%3, %4, %5) m</source>
         <translation>Live-Dosisleistung: %1 Messwerte; höchster %2 µSv/h bei (%3, %4, %5) m</translation>
+    </message>
+    <message>
+        <source>%1: %2 points.</source>
+        <translation>%1: %2 Punkte.</translation>
+    </message>
+    <message>
+        <source>Auto</source>
+        <translation>Auto</translation>
+    </message>
+    <message>
+        <source>Range the dose colours from 0 to the hottest rate measured, rounded up; untick to set the range by hand.</source>
+        <translation>Die Dosisfarben von 0 bis zur höchsten gemessenen Dosisleistung (aufgerundet) skalieren; abwählen, um den Bereich von Hand festzulegen.</translation>
+    </message>
+    <message>
+        <source>Loading %1…</source>
+        <translation>%1 wird geladen…</translation>
+    </message>
+    <message>
+        <source>%1 µSv/h
+(%2, %3, %4) m</source>
+        <translation>%1 µSv/h
+(%2, %3, %4) m</translation>
     </message>
 </context>
 <context>
@@ -1455,22 +1529,6 @@
         <translation>fehlerhafte Zeile vom Server: %1</translation>
     </message>
     <message>
-        <source>bad TEL: %1</source>
-        <translation>ungültiges TEL: %1</translation>
-    </message>
-    <message>
-        <source>bad MSG: %1</source>
-        <translation>ungültige MSG: %1</translation>
-    </message>
-    <message>
-        <source>bad SCAN: %1</source>
-        <translation>ungültiger SCAN: %1</translation>
-    </message>
-    <message>
-        <source>bad MAP: %1</source>
-        <translation>ungültige MAP: %1</translation>
-    </message>
-    <message>
         <source>connection lost</source>
         <translation>Verbindung verloren</translation>
     </message>
@@ -1497,6 +1555,10 @@
     <message>
         <source>TLS: %1</source>
         <translation>TLS: %1</translation>
+    </message>
+    <message>
+        <source>bad %1: %2</source>
+        <translation>ungültige Zeile %1: %2</translation>
     </message>
 </context>
 <context>

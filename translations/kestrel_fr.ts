@@ -153,14 +153,6 @@
         <translation>Déplacé</translation>
     </message>
     <message>
-        <source>&lt;span style=&apos;color:%1&apos;&gt;■&lt;/span&gt; appeared (in B only) &amp;nbsp; &lt;span style=&apos;color:%2&apos;&gt;■&lt;/span&gt; disappeared (in A only) &amp;nbsp; &lt;span style=&apos;color:#737373&apos;&gt;■&lt;/span&gt; unchanged (A and aligned B) &amp;nbsp; &lt;span style=&apos;color:#ff3333&apos;&gt;■&lt;/span&gt; selected cluster</source>
-        <translation>&lt;span style=&apos;color:%1&apos;&gt;■&lt;/span&gt; apparu (dans B seulement) &amp;nbsp; &lt;span style=&apos;color:%2&apos;&gt;■&lt;/span&gt; disparu (dans A seulement) &amp;nbsp; &lt;span style=&apos;color:#737373&apos;&gt;■&lt;/span&gt; inchangé (A et B aligné) &amp;nbsp; &lt;span style=&apos;color:#ff3333&apos;&gt;■&lt;/span&gt; groupe sélectionné</translation>
-    </message>
-    <message>
-        <source>&lt;span style=&apos;color:#96aac8&apos;&gt;■&lt;/span&gt; reference A &amp;nbsp; &lt;span style=&apos;color:#ff3333&apos;&gt;■&lt;/span&gt; new B, with the manual alignment applied (before the comparison)</source>
-        <translation>&lt;span style=&apos;color:#96aac8&apos;&gt;■&lt;/span&gt; référence A &amp;nbsp; &lt;span style=&apos;color:#ff3333&apos;&gt;■&lt;/span&gt; nouveau B, avec l’alignement manuel appliqué (avant la comparaison)</translation>
-    </message>
-    <message>
         <source>translation (%1, %2, %3) m, yaw %4°; ICP fitness %5 m² (RMS %6 cm)%7</source>
         <translation>translation (%1, %2, %3) m, lacet %4° ; qualité ICP %5 m² (RMS %6 cm)%7</translation>
     </message>
@@ -287,6 +279,66 @@
     <message>
         <source>Exported %1 and %2.</source>
         <translation>%1 et %2 exportés.</translation>
+    </message>
+    <message>
+        <source>Changes</source>
+        <translation>Changements</translation>
+    </message>
+    <message>
+        <source>unchanged (A and aligned B)</source>
+        <translation>inchangé (A et B aligné)</translation>
+    </message>
+    <message>
+        <source>appeared (in B only)</source>
+        <translation>apparu (dans B seulement)</translation>
+    </message>
+    <message>
+        <source>disappeared (in A only)</source>
+        <translation>disparu (dans A seulement)</translation>
+    </message>
+    <message>
+        <source>moved (both places)</source>
+        <translation>déplacé (les deux emplacements)</translation>
+    </message>
+    <message>
+        <source>selected cluster</source>
+        <translation>cluster sélectionné</translation>
+    </message>
+    <message>
+        <source>Preview</source>
+        <translation>Aperçu</translation>
+    </message>
+    <message>
+        <source>reference A</source>
+        <translation>référence A</translation>
+    </message>
+    <message>
+        <source>new B, with the manual alignment applied (before the comparison)</source>
+        <translation>nouveau B, avec l’alignement manuel appliqué (avant la comparaison)</translation>
+    </message>
+    <message>
+        <source>#%1 moved to #%2</source>
+        <translation>#%1 déplacé vers #%2</translation>
+    </message>
+    <message>
+        <source>#%1 moved from #%2</source>
+        <translation>#%1 déplacé depuis #%2</translation>
+    </message>
+    <message>
+        <source>#%1 %2</source>
+        <translation>#%1 %2</translation>
+    </message>
+    <message>
+        <source>Loading reference A: %1…</source>
+        <translation>Chargement de la référence A : %1…</translation>
+    </message>
+    <message>
+        <source>Loading new B: %1…</source>
+        <translation>Chargement du nouveau B : %1…</translation>
+    </message>
+    <message>
+        <source>A cloud is still loading: wait for it.</source>
+        <translation>Un nuage est encore en cours de chargement : attendez-le.</translation>
     </message>
 </context>
 <context>
@@ -729,6 +781,28 @@
     <message>
         <source>Live dose rate: %1 samples; hottest %2 µSv/h at (%3, %4, %5) m</source>
         <translation>Débit de dose en direct : %1 mesures ; maximum %2 µSv/h en (%3, %4, %5) m</translation>
+    </message>
+    <message>
+        <source>%1: %2 points.</source>
+        <translation>%1 : %2 points.</translation>
+    </message>
+    <message>
+        <source>Auto</source>
+        <translation>Auto</translation>
+    </message>
+    <message>
+        <source>Range the dose colours from 0 to the hottest rate measured, rounded up; untick to set the range by hand.</source>
+        <translation>Étaler les couleurs de dose de 0 au débit le plus élevé mesuré, arrondi au-dessus ; décocher pour fixer la plage à la main.</translation>
+    </message>
+    <message>
+        <source>Loading %1…</source>
+        <translation>Chargement de %1…</translation>
+    </message>
+    <message>
+        <source>%1 µSv/h
+(%2, %3, %4) m</source>
+        <translation>%1 µSv/h
+(%2, %3, %4) m</translation>
     </message>
 </context>
 <context>
@@ -1455,22 +1529,6 @@
         <translation>ligne mal formée du serveur : %1</translation>
     </message>
     <message>
-        <source>bad TEL: %1</source>
-        <translation>TEL invalide : %1</translation>
-    </message>
-    <message>
-        <source>bad MSG: %1</source>
-        <translation>MSG invalide : %1</translation>
-    </message>
-    <message>
-        <source>bad SCAN: %1</source>
-        <translation>SCAN invalide : %1</translation>
-    </message>
-    <message>
-        <source>bad MAP: %1</source>
-        <translation>MAP invalide : %1</translation>
-    </message>
-    <message>
         <source>connection lost</source>
         <translation>connexion perdue</translation>
     </message>
@@ -1497,6 +1555,10 @@
     <message>
         <source>TLS: %1</source>
         <translation>TLS : %1</translation>
+    </message>
+    <message>
+        <source>bad %1: %2</source>
+        <translation>%1 invalide : %2</translation>
     </message>
 </context>
 <context>
