@@ -32,6 +32,7 @@
 #include "kestrel/protocol/stream_codec.h"
 #include "kestrel/protocol/telemetry.h"
 #include "rllc_test_client.h"
+#include "test_time_scale.h"
 // The station's reading of LOG list: a header of pure protocol-level code (no Qt), so this
 // protocol-only client applies the station's own choice to the real daemon's list.
 #include "../../app/include/kestrel/station/log_catalog.h"
@@ -125,10 +126,13 @@ class BlackboxFlight : public ::testing::Test {
         FAIL() << "TAKEOFF refused: " << *reply;
     }
 
+    // The waits below are for the simulated flight, which a sanitizer build runs slower than
+    // real time: each `timeout_s` is a normal build's and scales (test_time_scale.h).
+
     // Reads lines for up to `timeout_s` until the TEL ground-truth height reaches `z`.
     static double climbTo(RllcTestClient& c, double z, double timeout_s) {
         double gt_z = 0;
-        const auto end = Wall::now() + std::chrono::duration<double>(timeout_s);
+        const auto end = Wall::now() + std::chrono::duration<double>(scaledSeconds(timeout_s));
         while (Wall::now() < end && gt_z < z) {
             const auto line = c.readLine(1.0);
             if (!line || line->rfind("TEL ", 0) != 0) continue;
@@ -140,7 +144,7 @@ class BlackboxFlight : public ::testing::Test {
 
     // Reads lines for up to `timeout_s` until TEL reports `mode`.
     static bool untilMode(RllcTestClient& c, const std::string& mode, double timeout_s) {
-        const auto end = Wall::now() + std::chrono::duration<double>(timeout_s);
+        const auto end = Wall::now() + std::chrono::duration<double>(scaledSeconds(timeout_s));
         while (Wall::now() < end) {
             const auto line = c.readLine(1.0);
             if (!line || line->rfind("TEL ", 0) != 0) continue;
@@ -154,7 +158,7 @@ class BlackboxFlight : public ::testing::Test {
     static bool sawMsg(RllcTestClient& c, const std::string& prefix, double timeout_s) {
         for (const auto& m : c.skippedMsg())
             if (m.rfind(prefix, 0) == 0) return true;
-        const auto end = Wall::now() + std::chrono::duration<double>(timeout_s);
+        const auto end = Wall::now() + std::chrono::duration<double>(scaledSeconds(timeout_s));
         while (Wall::now() < end) {
             const auto line = c.readLine(0.5);
             if (line && line->rfind(prefix, 0) == 0) return true;

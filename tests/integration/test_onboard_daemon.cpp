@@ -22,6 +22,7 @@
 #include "kestrel/protocol/stream_codec.h"
 #include "kestrel/protocol/telemetry.h"
 #include "rllc_test_client.h"
+#include "test_time_scale.h"
 
 namespace kestrel::testing {
 namespace {
@@ -579,12 +580,17 @@ TEST_F(OnboardDaemon, SlowClientDoesNotStallOthersAndIsDisconnected) {
     ASSERT_TRUE(slow->login(key).ok);
     std::atomic<bool> slow_cut{false};
     std::atomic<std::size_t> slow_bytes{0};
+    // Bounded in bytes and time: 64 MiB is far beyond every buffer in the way. A send that makes
+    // no progress for 2 s counts as the cut (the daemon no longer reads); both waits scale with
+    // the build (a sanitizer build reads the flood several times slower), what is asserted not.
+    const double send_timeout_s = scaledSeconds(2.0);
+    const auto flood_for = std::chrono::duration_cast<SteadyClock::duration>(
+        std::chrono::duration<double>(scaledSeconds(20.0)));
     std::thread flooder([&] {
         const std::string ping = "PING " + std::string(4000, 'p') + "\n";
-        const auto end = SteadyClock::now() + std::chrono::seconds(20);
-        // Bounded in bytes and time: 64 MiB is far beyond every buffer in the way.
+        const auto end = SteadyClock::now() + flood_for;
         while (slow_bytes < (64u << 20) && SteadyClock::now() < end) {
-            if (!slow->sendRaw(ping, 2.0)) {
+            if (!slow->sendRaw(ping, send_timeout_s)) {
                 slow_cut = true;
                 return;
             }
@@ -680,11 +686,14 @@ struct LineWatch {
         for (; absorbed < skipped.size(); ++absorbed)
             msgs.push_back(skipped[absorbed]);
     }
+    // `timeout_s` is a normal build's: the wait scales with the build (test_time_scale.h), as
+    // the simulated flight it waits for runs slower under sanitizers.
     bool until(RllcTestClient& client, double timeout_s,
                const std::function<bool(const std::string&)>& done) {
         absorb(client);
-        const auto end = SteadyClock::now() + std::chrono::duration_cast<SteadyClock::duration>(
-                                                  std::chrono::duration<double>(timeout_s));
+        const auto end =
+            SteadyClock::now() + std::chrono::duration_cast<SteadyClock::duration>(
+                                     std::chrono::duration<double>(scaledSeconds(timeout_s)));
         while (SteadyClock::now() < end) {
             const auto line = client.readLine(0.5);
             if (!line) continue;
@@ -888,8 +897,11 @@ TEST_F(OnboardSafety, LocalisationErrorGoesInsOnlyThenStartsANewMap) {
 }
 
 TEST_F(OnboardSafety, LowBatteryReturnsToTheTakeOffPointAndLands) {
-    // 21 % at start, 20 % low: about 7 s of flight (5 Ah at 25 A).
-    startDaemon({"--sim", "arena", "--speed", "4", "--battery", "21.5", "--low-battery", "20"});
+    // 21 % at start, 20 % low: about 7 s of flight (5 Ah at 25 A). At 4x real time, divided by
+    // the build's slowdown: SLAM keeps only the newest scan when it falls behind (realtime
+    // timing), so a sanitizer build at 4x drifted 1.2 m on this flight (TSan).
+    const std::string speed = rllc::formatNumber(4.0 / testTimeScale(), 3);
+    startDaemon({"--sim", "arena", "--speed", speed, "--battery", "21.5", "--low-battery", "20"});
     auto pilot = loggedIn(rllc::Role::Pilot);
     ASSERT_EQ(takeOff(*pilot, 1.0), "OK TAKEOFF");
     LineWatch w;
