@@ -11,6 +11,7 @@
 #include <string>
 #include <thread>
 
+#include "../../integration/test_time_scale.h"
 #include "kestrel/sim/scenario.h"
 #include "kestrel/sim/scenario_config.h"
 #include "options.h"
@@ -54,8 +55,10 @@ TEST(SimBackendDose, EachSampleIsNumberedAndCarriesItsRate) {
     const double rate_hz = sim::simulatorConfigFor(*scenario, 1).dosimeter.rate_hz;
     ASSERT_GT(rate_hz, 0);
 
+    // About a second of wall time, times the build's slowdown: TSan's simulator reached only
+    // t = 1.7 s in one second, short of the two samples asserted below.
     std::vector<DoseTel> seen;
-    for (const auto& tel : run("sellafield", 1.0)) {
+    for (const auto& tel : run("sellafield", kestrel::testing::scaledSeconds(1.0))) {
         const auto dose = tel.extra.get("dose");
         const auto seq = tel.extra.get("dose_seq");
         ASSERT_EQ(dose.has_value(), seq.has_value()) << "t=" << tel.t;
