@@ -646,8 +646,8 @@ def link_run(opts, geofence, how):
         else:
             r = again.command("PILOT claim")
             run.check(r is not None and r.startswith("OK PILOT"), f"PILOT claim: {r}")
-            run.check(again.command("GOTO 2.0 0.0 1.0") == "OK GOTO",
-                      "GOTO from the new pilot refused")
+            r = again.command("GOTO 2.0 0.0 1.0")
+            run.check(r == "OK GOTO", f"GOTO from the new pilot refused ({r})")
             run.expect_msg("info", "Safety", r"link-loss landing cancelled",
                            "the pilot's command cancels the landing")
             run.check(wait_mode(watcher, ("goto",), 10), "the new pilot's GOTO not flown")

@@ -33,7 +33,9 @@ endif()
 # The fault campaign's short subset (scripts/fault-campaign.py --quick): each run a fresh daemon
 # (gamepad-unplug at --speed 1) flying TAKEOFF + the mission's first leg with one fault mid-GOTO,
 # checking the documented response, no collision, the geofence and the black box (log-info).
-# 5-15 s each.
+# 5-15 s each. --link-loss-land 10: at --speed max the simulation runs 15-25x real time, so with
+# 3 s the link-loss landing began while the new pilot was still logging in under load (2 runs in
+# 3 under ctest -j2: "GOTO refused: state land in progress").
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(_fault_campaign_tool)
 if(TARGET kestrel-tool)
@@ -44,7 +46,7 @@ foreach(run sonar-timeout lidar-timeout lidar-freeze imu-garbage link-drop pilot
     add_test(NAME integration_fault_campaign.${run}
              COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/fault-campaign.py
                      --onboard $<TARGET_FILE:kestrel-onboard> ${_fault_campaign_tool}
-                     --quick --only ${run} --link-loss-land 3)
+                     --quick --only ${run} --link-loss-land 10)
     kestrel_test_timeout(integration_fault_campaign.${run} 60)
     set_tests_properties(integration_fault_campaign.${run} PROPERTIES LABELS integration)
 endforeach()
