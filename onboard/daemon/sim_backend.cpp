@@ -626,11 +626,9 @@ void SimBackend::record(const sensors::SensorFrame& frame, const sensors::Vehicl
         blackbox_->record(bb::EstimatorRecord{t, v.position.x(), v.position.y(), v.position.z(),
                                               v.velocity.x(), v.velocity.y(), v.velocity.z(),
                                               v.roll, v.pitch, v.yaw});
-        // The snapshot carries the setpoint's position only: its velocity and yaw are not
-        // known here, so they are recorded as not measured (NaN), not as 0 or the estimate's yaw.
-        const double nan = std::numeric_limits<double>::quiet_NaN();
-        blackbox_->record(bb::SetpointRecord{t, v.setpoint.x(), v.setpoint.y(), v.setpoint.z(), nan,
-                                             nan, nan, nan});
+        blackbox_->record(bb::SetpointRecord{t, v.setpoint.x(), v.setpoint.y(), v.setpoint.z(),
+                                             v.setpoint_velocity.x(), v.setpoint_velocity.y(),
+                                             v.setpoint_velocity.z(), v.setpoint_yaw});
         blackbox_->record(blackbox::truthRecord(truth, blackbox_->startTime()));
         recordControlTerms(t);
         // State changes and failsafes as their own records (the MSGs say it in words).

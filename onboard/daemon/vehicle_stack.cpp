@@ -438,6 +438,8 @@ VehicleSnapshot VehicleStack::snapshot() const {
     }
     v.yaw = s.estimate.yaw;
     v.setpoint = s.setpoint.position;
+    v.setpoint_velocity = s.setpoint.velocity;
+    v.setpoint_yaw = s.setpoint.yaw;
     v.setpoint_moving = s.setpoint.moving;
     v.target = flight_.planner().target().value_or(s.setpoint.position);
     v.coasting = s.estimate.coasting;

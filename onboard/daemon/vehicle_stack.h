@@ -88,9 +88,11 @@ struct VehicleSnapshot {
     control::FlightState state = control::FlightState::Landed;
     Eigen::Vector3d position{0, 0, 0};  // m, estimate
     Eigen::Vector3d velocity{0, 0, 0};
-    double roll = 0, pitch = 0, yaw = 0;  // rad: IMU attitude, estimated heading
-    Eigen::Vector3d target{0, 0, 0};      // m, where the vehicle is going
-    Eigen::Vector3d setpoint{0, 0, 0};    // m, the planner's ramped setpoint now
+    double roll = 0, pitch = 0, yaw = 0;         // rad: IMU attitude, estimated heading
+    Eigen::Vector3d target{0, 0, 0};             // m, where the vehicle is going
+    Eigen::Vector3d setpoint{0, 0, 0};           // m, the planner's ramped setpoint now
+    Eigen::Vector3d setpoint_velocity{0, 0, 0};  // m/s, the ramp's velocity now
+    double setpoint_yaw = 0;                     // rad, the ramped yaw setpoint now
     bool setpoint_moving = false;
     bool coasting = true;
     control::Failsafes failsafes;

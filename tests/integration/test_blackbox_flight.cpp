@@ -601,6 +601,15 @@ TEST_F(BlackboxFlight, TwoFlightsInOneRunGiveTwoLogsThatEachDownloadOpenAndExpor
           bb::Stream::Command, bb::Stream::Rllc, bb::Stream::Message, bb::Stream::Event,
           bb::Stream::Truth})
         EXPECT_GT(first.summary(s).count, 0u) << bb::streamName(s);
+    // The setpoint is recorded whole: position, the ramp's velocity (the climb) and yaw.
+    double fastest_climb = 0;
+    for (const auto& r : opened[0]->read<bb::SetpointRecord>()) {
+        ASSERT_TRUE(std::isfinite(r.vx) && std::isfinite(r.vy) && std::isfinite(r.vz) &&
+                    std::isfinite(r.yaw))
+            << "setpoint at t = " << r.t;
+        fastest_climb = std::max(fastest_climb, r.vz);
+    }
+    EXPECT_GT(fastest_climb, 0.1) << "the take-off ramp's velocity is not in the log";
     std::set<std::string> loops;
     for (const auto& r : opened[0]->read<bb::ControlRecord>())
         loops.insert(r.loop);
