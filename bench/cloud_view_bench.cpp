@@ -7,7 +7,8 @@
 //  2. orbiting (the camera held moving, one orbit step per frame, as a drag does) and then the
 //     time from the release to the refined still frame swapped, for the pre-round-5 behaviour
 //     ("old": a fixed budget of at most 10⁶ points as every 2^k-th point, EDL kept while moving)
-//     and the current defaults ("new": adaptive budget for 30 frames/s, EDL off while moving),
+//     and the current defaults ("new": adaptive budget for 30 frames/s, EDL off while moving, the
+//     refined frame within still_frame_ms),
 //     plus "new, half resolution" (moving frames rendered at 50 % per axis), without and with EDL.
 // A frame = update() until Qt reports the frame swapped: VTK's render, the blit, Qt's composition.
 // Needs an OpenGL display (xvfb-run -a with QT_QPA_PLATFORM=xcb gives Mesa llvmpipe — software
@@ -161,6 +162,7 @@ CloudView::InteractiveQuality oldQuality(std::size_t n) {
     q.edl_while_moving = true;
     q.budget.initial_points = (n + stride - 1) / stride;
     q.budget.min_points = 1;
+    q.still_frame_ms = 0;  // the refined frame draws every point, however long it takes
     return q;
 }
 
@@ -339,12 +341,13 @@ int main(int argc, char** argv) {
             view.setInteracting(false);
             nextFrame(view);
             const double refined_ms = double(rest.nsecsElapsed()) / 1e6;
+            const std::size_t refined_drawn = view.lastFrame().drawn;
             std::printf(
                 "    %-27s %6.1f fps orbiting (frame %6.1f ms, %8.0f drawn, budget %zu; "
                 "settling %d frames at %.1f fps); refined still frame %6.0f ms after "
-                "release\n",
+                "release (%zu of %zu points)\n",
                 c.name, o.fps, o.mean_frame_ms, o.mean_drawn, view.interactivePointBudget(),
-                settle.frames, settle.fps, refined_ms);
+                settle.frames, settle.fps, refined_ms, refined_drawn, view.pointCount());
         }
     }
     return 0;

@@ -70,6 +70,7 @@ class TestCloudView : public QObject {
     void movingCameraDrawsTheDecimatedCloud();
     void chunksKeepInsertionOrderPicksAndDoses();
     void movingFramesDrawTheBudgetWithoutEdlAndTheRestIsRefined();
+    void theRefinedFrameDrawsWhatItsTimeAllows();
     void markerIsDrawnAtItsProjectedPointOverTheCloud();
     void markersAreReplacedAndCleared();
     void markerPlacementLeavesOutHiddenOnesAndOrdersHighlightedLast();
@@ -359,6 +360,43 @@ void TestCloudView::movingFramesDrawTheBudgetWithoutEdlAndTheRestIsRefined() {
     QVERIFY(view_->lastFrame().edl);
     QCOMPARE(view_->lastFrame().drawn, pts.size());
     QCOMPARE(view_->lastFrame().render_width, int(std::lround(kW * devicePixelRatioOf())));
+}
+
+void TestCloudView::theRefinedFrameDrawsWhatItsTimeAllows() {
+    // 300 000 points: more than a refined frame draws before its cost per point is measured
+    // (budget.initial_points = 250 000), and enough for the measurement (kStillProbePoints).
+    std::vector<CloudPoint> pts(300'000);
+    for (std::size_t i = 0; i < pts.size(); ++i)
+        pts[i] = {float(i % 600) * 0.01f - 3, float(i / 600) * 0.012f - 3, 0};
+    auto q = view_->interactiveQuality();
+    q.still_frame_ms = 1e9;  // any machine draws everything within this
+    view_->setInteractiveQuality(q);
+    QSignalSpy swapped(view_, &QOpenGLWidget::frameSwapped);
+    view_->appendPoints(pts);
+    // Unmeasured: a probe first, whole LOD classes within 250 000 points.
+    const std::size_t probe = view_->stillPointCount();
+    QVERIFY2(probe <= 250'000 && probe > 240'000, qPrintable(QString::number(probe)));
+    QVERIFY(swapped.wait(10000));
+    QCOMPARE(view_->lastFrame().drawn, probe);
+    // Measured: the refined frame that follows by itself draws every point.
+    QCOMPARE(view_->stillPointCount(), pts.size());
+    QTRY_COMPARE_WITH_TIMEOUT(view_->lastFrame().drawn, pts.size(), 10000);
+    QVERIFY(!view_->lastFrame().moving);
+
+    // A time no machine meets: the refined frame falls to the coarsest level, a uniform
+    // subsample, and is not followed by another (nothing more is affordable).
+    q.still_frame_ms = 1e-9;
+    view_->setInteractiveQuality(q);
+    QVERIFY(view_->stillPointCount() < 2000);
+    QVERIFY(view_->stillPointCount() >= 1);
+    QVERIFY(swapped.wait(10000));
+    QCOMPARE(view_->lastFrame().drawn, view_->stillPointCount());
+    QVERIFY(!swapped.wait(300));
+    // Unlimited: every point, whatever it costs.
+    q.still_frame_ms = 0;
+    view_->setInteractiveQuality(q);
+    QCOMPARE(view_->stillPointCount(), pts.size());
+    QTRY_COMPARE_WITH_TIMEOUT(view_->lastFrame().drawn, pts.size(), 10000);
 }
 
 namespace {

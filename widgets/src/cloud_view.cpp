@@ -421,15 +421,46 @@ void CloudView::onFrameSwapped() {
     last_frame_.frame_ms = nowMs() - frame_start_ms_;
     if (last_frame_.moving && quality_.adaptive_budget)
         budget_.frameDrawn(last_frame_.drawn, last_frame_.frame_ms);
+    const std::size_t still_before = stillClasses();
+    if (last_frame_.drawn >= kStillProbePoints && last_frame_.render_ms > 0)
+        ms_per_point_ = last_frame_.render_ms / static_cast<double>(last_frame_.drawn);
     // Still moving (a drag holds the motion without new events, or a step's rest is pending):
     // nothing to do; the next camera change asks for the next frame. A frame drawn moving whose
-    // motion has since ended is followed by the refined one.
-    if (last_frame_.moving && !motion_.moving(nowMs())) update();
+    // motion has since ended is followed by the refined one; a refined frame drawn before the
+    // cost per point was known (or when it changed) by one that draws what the cost allows.
+    if (last_frame_.moving && !motion_.moving(nowMs())) {
+        update();
+    } else if (!last_frame_.moving && stillClasses() > still_before) {
+        update();
+    }
+}
+
+std::size_t CloudView::stillClasses() const {
+    if (!(quality_.still_frame_ms > 0) || !std::isfinite(quality_.still_frame_ms))
+        return kLodClasses;
+    const std::vector<std::size_t> sizes = vtk_->chunkSizes();
+    std::size_t total = 0;
+    for (std::size_t n : sizes)
+        total += n;
+    const double affordable =
+        ms_per_point_ > 0
+            ? quality_.still_frame_ms / ms_per_point_
+            : static_cast<double>(std::max(quality_.budget.initial_points, kStillProbePoints));
+    if (affordable >= static_cast<double>(total)) return kLodClasses;
+    return lodClassesWithin(sizes, static_cast<std::size_t>(affordable));
 }
 
 std::size_t CloudView::classesToDraw(bool moving) const {
-    if (!moving) return kLodClasses;
+    if (!moving) return stillClasses();
     return lodClassesWithin(vtk_->chunkSizes(), budget_.budget());
+}
+
+std::size_t CloudView::stillPointCount() const {
+    const std::size_t classes = stillClasses();
+    std::size_t n = 0;
+    for (const auto& c : vtk_->chunks)
+        n += lodPrefixLength(c->size(), classes);
+    return n;
 }
 
 // --- the cloud ---

@@ -21,8 +21,13 @@
 // order in which every prefix is a uniform subsample. While the camera moves (a drag, or within
 // 300 ms of a wheel step) each chunk draws only a prefix — interactivePointBudget() points in all,
 // adapted frame by frame to hold InteractiveQuality::budget.target_frame_ms — and, by default,
-// without eye-dome lighting; when it rests, one refined frame draws every point with full
-// quality. Picking always uses every point. lastFrame() says what each frame cost.
+// without eye-dome lighting; when it rests, the refined frame draws with full quality as many
+// points as are predicted to render within InteractiveQuality::still_frame_ms (every point on any
+// GPU; a uniform subsample of 5·10⁶ on a software renderer, which would otherwise block the GUI
+// for 7–12 s per frame) — stillPointCount() of pointCount(). The prediction is the measured cost
+// per point of the last frame that drew at least kStillProbePoints; until one was measured, the
+// refined frame draws at most budget.initial_points, then refines once with the measurement.
+// Picking always uses every point. lastFrame() says what each frame cost.
 // The rates come from the owner (setDoseField()): a flight log's dosimeter samples, or live the
 // TEL `dose`/`dose_seq` samples placed at the TEL position (app/src/inspector_feed.cpp).
 //
@@ -81,7 +86,12 @@ class CloudView : public QOpenGLWidget {
         // is scaled up when blitted (points look coarser, every per-pixel cost shrinks).
         double moving_render_scale = 1.0;
         FrameBudgetConfig budget;
+        // At rest: the refined frame draws what is predicted to render within this many ms
+        // (<= 0 or not finite: always every point, however long the frame blocks the GUI).
+        double still_frame_ms = 1500;
     };
+    // Frames drawing at least this many points measure the cost per point for the refined frame.
+    static constexpr std::size_t kStillProbePoints = 100'000;
 
     // What one frame cost (milliseconds of wall time on the GUI thread).
     struct FrameStats {
@@ -156,6 +166,7 @@ class CloudView : public QOpenGLWidget {
     void setInteracting(bool on);
     bool interacting() const;
     std::size_t drawnPointCount() const;  // what the next frame draws of the cloud
+    std::size_t stillPointCount() const;  // what a refined frame at rest draws now (see above)
     // The latest frame swapped. With profiling on, glFinish() after the render and after the
     // blit make render_ms and blit_ms the GPU's time too (slower frames; for benchmarks).
     const FrameStats& lastFrame() const { return last_frame_; }
@@ -213,6 +224,7 @@ class CloudView : public QOpenGLWidget {
     void onFrameSwapped();
     double nowMs() const;
     std::size_t classesToDraw(bool moving) const;
+    std::size_t stillClasses() const;  // the refined frame's level of detail
 
     std::unique_ptr<Vtk> vtk_;
     CloudBounds bounds_;
@@ -232,6 +244,7 @@ class CloudView : public QOpenGLWidget {
     class QTimer* rest_timer_ = nullptr;  // draws the refined frame when a step's motion ends
     QElapsedTimer clock_;                 // frame timing and motion (monotonic)
     FrameStats pending_frame_, last_frame_;
+    double ms_per_point_ = 0;  // render ms per point of the last large frame; 0: not measured
     double frame_start_ms_ = 0;
     bool frame_pending_ = false;
     bool profiling_ = false;
