@@ -498,7 +498,7 @@ TEST_F(OnboardDaemon, HeadlessMissionFliesAndWritesItsReport) {
          "--headless", "--mission", KESTREL_TEST_MISSION_DIR "/hop.rllc", "--report", report,
          "--blackbox", dir.file("blackbox")},
         dir.file("stderr.txt")));
-    const auto rc = daemon->waitForExit(110.0);
+    const auto rc = daemon->waitForExit(scaledSeconds(110.0));  // --speed max: as fast as the build
     ASSERT_TRUE(rc) << "the mission did not end; stderr: " << daemon->stderrText();
     EXPECT_EQ(*rc, 0) << daemon->stdoutText() << daemon->stderrText();
     std::ifstream in(report);
@@ -527,7 +527,7 @@ TEST_F(OnboardDaemon, SonarBackDuringABlindLandingTheMissionStillLands) {
          "--headless", "--mission", KESTREL_TEST_MISSION_DIR "/sonar-back.rllc", "--report", report,
          "--no-blackbox"},
         dir.file("stderr.txt")));
-    const auto rc = daemon->waitForExit(110.0);
+    const auto rc = daemon->waitForExit(scaledSeconds(110.0));  // --speed max: as fast as the build
     ASSERT_TRUE(rc) << "the mission did not end; stderr: " << daemon->stderrText();
     std::ifstream in(report);
     const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
