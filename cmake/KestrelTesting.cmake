@@ -74,6 +74,8 @@ function(kestrel_add_gtest name)
     kestrel_scaled_timeout(ARG_TIMEOUT ${ARG_TIMEOUT})
     add_executable(${name} ${ARG_SOURCES} ${kestrel_test_extra_sources})
     target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+    # Helpers every test may use (tests/support: TempDir).
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
     kestrel_warnings(${name})
     # Only non-empty values: an empty one drops out and shifts the key/value pairs.
     set(properties TIMEOUT ${ARG_TIMEOUT} ENVIRONMENT_MODIFICATION "${kestrel_test_time_scale_env}")

@@ -32,6 +32,7 @@
 #include "kestrel/protocol/stream_codec.h"
 #include "kestrel/protocol/telemetry.h"
 #include "rllc_test_client.h"
+#include "temp_dir.h"
 #include "test_time_scale.h"
 // The station's reading of LOG list: a header of pure protocol-level code (no Qt), so this
 // protocol-only client applies the station's own choice to the real daemon's list.
@@ -50,25 +51,6 @@ constexpr uid_t kNobody = 65534;
 double seconds(Wall::time_point a, Wall::time_point b) {
     return std::chrono::duration<double>(b - a).count();
 }
-
-class TempDir {
-  public:
-    TempDir() {
-        const char* base = std::getenv("TMPDIR");
-        std::string pattern = std::string(base ? base : "/tmp") + "/kestrel-bb-XXXXXX";
-        if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
-        path_ = pattern;
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path_, ec);
-    }
-    std::string file(const std::string& name) const { return (path_ / name).string(); }
-    const fs::path& path() const { return path_; }
-
-  private:
-    fs::path path_;
-};
 
 // The one log (*.kbb) in `dir`, or "" when there is none.
 std::string findLog(const std::string& dir) {

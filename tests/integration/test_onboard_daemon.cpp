@@ -22,6 +22,7 @@
 #include "kestrel/protocol/stream_codec.h"
 #include "kestrel/protocol/telemetry.h"
 #include "rllc_test_client.h"
+#include "temp_dir.h"
 #include "test_time_scale.h"
 
 namespace kestrel::testing {
@@ -31,25 +32,6 @@ namespace fs = std::filesystem;
 using SteadyClock = std::chrono::steady_clock;
 
 constexpr const char* kBinary = KESTREL_ONBOARD_BINARY;
-
-// A fresh directory under $TMPDIR (or /tmp), removed afterwards.
-class TempDir {
-  public:
-    TempDir() {
-        const char* base = std::getenv("TMPDIR");
-        std::string pattern = std::string(base ? base : "/tmp") + "/kestrel-it-XXXXXX";
-        if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
-        path_ = pattern;
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path_, ec);
-    }
-    std::string file(const std::string& name) const { return (path_ / name).string(); }
-
-  private:
-    fs::path path_;
-};
 
 // Counts TEL lines received by `client` during `seconds` of wall time; each must parse.
 struct TelCount {

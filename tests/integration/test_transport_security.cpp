@@ -15,6 +15,7 @@
 #include "daemon_process.h"
 #include "kestrel/protocol/key_file.h"
 #include "rllc_test_client.h"
+#include "temp_dir.h"
 #include "tls_test_client.h"
 
 namespace kestrel {
@@ -22,23 +23,10 @@ namespace {
 
 using testing::DaemonProcess;
 using testing::RllcTestClient;
+using testing::TempDir;
 using testing::TlsTestClient;
 
 constexpr const char* kBinary = KESTREL_ONBOARD_BINARY;
-
-class TempDir {
-  public:
-    TempDir() {
-        std::string tmpl =
-            (std::filesystem::temp_directory_path() / "kestrel-transport-XXXXXX").string();
-        path_ = ::mkdtemp(tmpl.data());
-    }
-    ~TempDir() { std::filesystem::remove_all(path_); }
-    std::string file(const std::string& name) const { return path_ + "/" + name; }
-
-  private:
-    std::string path_;
-};
 
 // The fingerprint from the daemon's "TLS certificate SHA-256 fingerprint XX:..." log line.
 std::string loggedFingerprint(const std::string& stderr_text) {

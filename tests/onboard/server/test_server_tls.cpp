@@ -21,12 +21,14 @@
 #include "kestrel/server/server.h"
 #include "kestrel/server/tls_identity.h"
 #include "rllc_test_client.h"
+#include "temp_dir.h"
 #include "tls_test_client.h"
 
 namespace kestrel::server {
 namespace {
 
 using testing::RllcTestClient;
+using testing::TempDir;
 using testing::TlsTestClient;
 
 constexpr const char* kKey = "0123456789abcdef0123456789abcdef";
@@ -40,19 +42,6 @@ bool waitFor(F done) {
     }
     return done();
 }
-
-class TempDir {
-  public:
-    TempDir() {
-        std::string tmpl = (std::filesystem::temp_directory_path() / "kestrel-tls-XXXXXX").string();
-        path_ = ::mkdtemp(tmpl.data());
-    }
-    ~TempDir() { std::filesystem::remove_all(path_); }
-    std::string file(const std::string& name) const { return path_ + "/" + name; }
-
-  private:
-    std::string path_;
-};
 
 class ServerTls : public ::testing::Test {
   protected:
