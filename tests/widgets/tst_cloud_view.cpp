@@ -376,8 +376,7 @@ void TestCloudView::theRefinedFrameDrawsWhatItsTimeAllows() {
     // Unmeasured: a probe first, whole LOD classes within 250 000 points.
     const std::size_t probe = view_->stillPointCount();
     QVERIFY2(probe <= 250'000 && probe > 240'000, qPrintable(QString::number(probe)));
-    QVERIFY(swapped.wait(10000));
-    QCOMPARE(view_->lastFrame().drawn, probe);
+    QTRY_COMPARE_WITH_TIMEOUT(view_->lastFrame().drawn, probe, 10000);
     // Measured: the refined frame that follows by itself draws every point.
     QCOMPARE(view_->stillPointCount(), pts.size());
     QTRY_COMPARE_WITH_TIMEOUT(view_->lastFrame().drawn, pts.size(), 10000);
@@ -389,9 +388,11 @@ void TestCloudView::theRefinedFrameDrawsWhatItsTimeAllows() {
     view_->setInteractiveQuality(q);
     QVERIFY(view_->stillPointCount() < 2000);
     QVERIFY(view_->stillPointCount() >= 1);
-    QVERIFY(swapped.wait(10000));
-    QCOMPARE(view_->lastFrame().drawn, view_->stillPointCount());
-    QVERIFY(!swapped.wait(300));
+    const std::size_t coarsest = view_->stillPointCount();
+    QTRY_COMPARE_WITH_TIMEOUT(view_->lastFrame().drawn, coarsest, 10000);
+    const qsizetype frames = swapped.count();
+    QTest::qWait(300);
+    QCOMPARE(swapped.count(), frames);
     // Unlimited: every point, whatever it costs.
     q.still_frame_ms = 0;
     view_->setInteractiveQuality(q);
