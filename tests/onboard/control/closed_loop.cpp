@@ -1,5 +1,7 @@
 #include "closed_loop.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -83,6 +85,15 @@ FlightScore ClosedLoop::score() const {
     s.collided = t.collided;
     s.final_position = t.position;
     return s;
+}
+
+void takeOff(ClosedLoop& loop, double h) {
+    loop.runFor(1.0);
+    const auto r = loop.stack().takeoff(h);
+    ASSERT_TRUE(r) << r.error;
+    loop.runUntil(loop.sim().time() + 20,
+                  [&] { return loop.stack().state() == FlightState::Hold; });
+    ASSERT_EQ(loop.stack().state(), FlightState::Hold);
 }
 
 }  // namespace kestrel::control::testing

@@ -50,9 +50,8 @@ class ClosedLoop {
     FlightScore score() const;
     bool scoring = true;
     SlamStandIn slam;
-    bool fixes_degenerate = false;
-    bool trace = false;  // KESTREL_TRACE=1: prints the state every 0.5 s  // the stand-in reports a
-                         // localisation error
+    bool fixes_degenerate = false;  // the stand-in reports a localisation error
+    bool trace = false;             // KESTREL_TRACE=1: prints the state every 0.5 s
 
   private:
     std::unique_ptr<sim::Simulator> sim_;
@@ -64,5 +63,9 @@ class ClosedLoop {
     double sq_sum_ = 0, max_drift_ = 0, airborne_time_ = 0;
     long samples_ = 0;
 };
+
+// Lets the loop settle 1 s, takes off to h m and waits (≤ 20 s) for Hold; a GoogleTest failure
+// when the take-off is refused or never reaches Hold.
+void takeOff(ClosedLoop& loop, double h = 1.5);
 
 }  // namespace kestrel::control::testing

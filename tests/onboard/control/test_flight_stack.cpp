@@ -15,21 +15,12 @@ namespace kestrel::control {
 namespace {
 
 using testing::ClosedLoop;
+using testing::takeOff;
 
 bool hasEvent(const std::vector<FlightEvent>& ev, const std::string& text) {
     for (const auto& e : ev)
         if (e.text.find(text) != std::string::npos) return true;
     return false;
-}
-
-// Takes off to 1.5 m and waits for Hold.
-void takeOff(ClosedLoop& loop, double h = 1.5) {
-    loop.runFor(1.0);
-    const auto r = loop.stack().takeoff(h);
-    ASSERT_TRUE(r) << r.error;
-    loop.runUntil(loop.sim().time() + 20,
-                  [&] { return loop.stack().state() == FlightState::Hold; });
-    ASSERT_EQ(loop.stack().state(), FlightState::Hold);
 }
 
 TEST(FlightStack, RefusesCommandsThatNeedTheAirWhileLanded) {

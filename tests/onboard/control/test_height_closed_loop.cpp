@@ -21,17 +21,9 @@ namespace kestrel::control {
 namespace {
 
 using testing::ClosedLoop;
+using testing::takeOff;
 
 constexpr double kBound = 0.15;  // m, see above
-
-void takeOff(ClosedLoop& loop, double h) {
-    loop.runFor(1.0);
-    const auto r = loop.stack().takeoff(h);
-    ASSERT_TRUE(r) << r.error;
-    loop.runUntil(loop.sim().time() + 20,
-                  [&] { return loop.stack().state() == FlightState::Hold; });
-    ASSERT_EQ(loop.stack().state(), FlightState::Hold);
-}
 
 // Runs `seconds` and returns the worst |true z − setpoint z| over them.
 double worstHeightError(ClosedLoop& loop, double seconds) {
