@@ -555,6 +555,10 @@ TEST_F(OnboardDaemon, QuitIsAnsweredThenTheServerCloses) {
 TEST_F(OnboardDaemon, SlowClientDoesNotStallOthersAndIsDisconnected) {
     startDaemon();
     auto good = loggedIn(rllc::Role::Pilot);
+    // The good client's telemetry without the flood: what the flood must not take away. (An
+    // absolute rate would measure the build: a sanitizer build sends fewer TEL lines anyway.)
+    const TelCount quiet = countTelemetry(*good, 2.0);
+    ASSERT_GE(quiet.lines, 10) << "TEL lines to the good client in 2 s before the flood";
     // The slow client logs in, then never reads again (tiny receive buffer) while asking for
     // big replies: its output queue fills up and the daemon must drop it, not wait for it.
     auto slow = std::make_unique<RllcTestClient>();
@@ -581,12 +585,19 @@ TEST_F(OnboardDaemon, SlowClientDoesNotStallOthersAndIsDisconnected) {
     });
     const TelCount tel = countTelemetry(*good, 2.0);
     flooder.join();
-    EXPECT_GE(tel.lines, 40) << "TEL lines to the good client in 2 s";
+    EXPECT_GE(tel.lines, quiet.lines * 4 / 5)
+        << "TEL lines to the good client in 2 s during the flood, " << quiet.lines << " before";
     EXPECT_TRUE(slow_cut) << "the slow client was never disconnected after " << slow_bytes
                           << " bytes";
     ASSERT_TRUE(good->sendLine("PING still"));
     EXPECT_EQ(good->readReply(), "PONG still");
-    EXPECT_NE(daemon->stderrText().find("is too slow"), std::string::npos);
+    // Either guard may cut it first: the output queue's cap (replies pile up faster than the
+    // client reads) or the stall timeout (no write progress while TEL lines are being dropped),
+    // which wins when the daemon itself runs slowly (a sanitizer build).
+    const std::string err = daemon->stderrText();
+    EXPECT_TRUE(err.find("is too slow") != std::string::npos ||
+                err.find("made no write progress") != std::string::npos)
+        << err;
 }
 
 TEST_F(OnboardDaemon, KeyFileReadableByOthersIsRefused) {
