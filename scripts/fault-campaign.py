@@ -32,6 +32,10 @@ fail like ENOSPC (the same hook as tests/integration/test_blackbox_flight.cpp).
 --quick runs a short subset on `leg` flights (the ctest `integration_fault_campaign_quick`).
 Exit status: 0 when every run passes, 1 when one fails, 2 on bad usage.
 Python 3 standard library only.
+
+Sanitizer builds: KESTREL_TEST_TIME_SCALE (set by ctest, tests/integration/test_time_scale.h)
+stretches every wall-clock wait by its factor, and the one run paced in wall time
+(gamepad-unplug, --speed 1) flies at --speed 1/factor instead; what is asserted is unchanged.
 """
 
 import argparse
@@ -50,6 +54,12 @@ import sys
 import tempfile
 import threading
 import time
+
+# How much slower than a release build this one runs (1 unless a sanitizer build's ctest says).
+try:
+    TIME_SCALE = max(1.0, float(os.environ.get("KESTREL_TEST_TIME_SCALE", "1")))
+except ValueError:
+    TIME_SCALE = 1.0
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
@@ -125,7 +135,7 @@ class Client:
         with self.lock:
             start = len(self.replies)
         self.send(line)
-        deadline = time.monotonic() + timeout
+        deadline = time.monotonic() + timeout * TIME_SCALE
         with self.lock:
             while True:
                 for r in self.replies[start:]:
@@ -155,8 +165,9 @@ class Client:
             return dict(self.tel[-1]) if self.tel else None
 
     def wait(self, predicate, timeout):
-        """Waits until predicate(self) is true (called under the lock); False on timeout/EOF."""
-        deadline = time.monotonic() + timeout
+        """Waits until predicate(self) is true (called under the lock); False on timeout/EOF.
+        timeout is in wall s of a release build (times TIME_SCALE)."""
+        deadline = time.monotonic() + timeout * TIME_SCALE
         with self.lock:
             while not predicate(self):
                 left = deadline - time.monotonic()
@@ -223,7 +234,7 @@ class Daemon:
         self.proc = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=self.stderr, text=True,
                                      preexec_fn=limit)
         self.port = None
-        deadline = time.monotonic() + 30
+        deadline = time.monotonic() + 30 * TIME_SCALE
         while time.monotonic() < deadline:
             line = self.proc.stdout.readline()
             if not line:
@@ -240,7 +251,7 @@ class Daemon:
 
     def wait(self, timeout):
         try:
-            return self.proc.wait(timeout=timeout)
+            return self.proc.wait(timeout=timeout * TIME_SCALE)
         except subprocess.TimeoutExpired:
             return None
 
@@ -429,7 +440,7 @@ def takeoff(c, height=1.0, timeout=60.0):
     30 s later) although the pilot is connected - a daemon bug the campaign reports
     (FAULTS.md), not one every leg run should trip over."""
     c.wait(lambda s: s.tel and float(s.tel[-1]["t"]) >= 2.0, timeout)
-    deadline = time.monotonic() + timeout
+    deadline = time.monotonic() + timeout * TIME_SCALE
     while time.monotonic() < deadline:
         r = c.command(f"TAKEOFF {height}")
         if r == "OK TAKEOFF":
@@ -526,7 +537,7 @@ def sensor_fault_run(opts, geofence, sensor, kind, flight):
         clear_t = c.sim_time()
         # Then to the end: the mission ends (the daemon exits), or the vehicle is down, or the
         # leg's target is reached (the leg then lands).
-        end_wall = time.monotonic() + opts.run_timeout
+        end_wall = time.monotonic() + opts.run_timeout * TIME_SCALE
         if flight == "leg":
             c.wait(lambda s: s.tel and float(s.tel[-1]["t"]) >= clear_t + 3 and
                    s.tel[-1].get("mode") in ("hold", "landed", "crashed"), 60)
@@ -690,14 +701,16 @@ def gamepad_run(opts, geofence):
     client cannot refresh VEL at a rate the vehicle sees."""
     run = Run("gamepad-unplug", "VEL 0.4 m/s forward at 10 Hz, then no refresh, no HOLD")
     work = tempfile.mkdtemp(prefix="kfc-gamepad-", dir=opts.workdir)
-    d = Daemon(opts.onboard, work, ["--seed", str(opts.seed)], speed="1")
+    # Real time, or as much slower as the build is: the daemon must keep the pace for the
+    # 10 Hz refreshes (wall time) to mean 10 Hz to the vehicle.
+    d = Daemon(opts.onboard, work, ["--seed", str(opts.seed)], speed=f"{1 / TIME_SCALE:g}")
     pilot = None
     rc = None
     try:
         pilot = Client(d.port, d.key, "pilot")
         run.client = pilot
         takeoff(pilot)
-        for _ in range(20):  # 2 s at 10 Hz (wall = simulation time at --speed 1)
+        for _ in range(round(20 * TIME_SCALE)):  # 2 s of simulation, refreshed at 10 Hz wall
             pilot.send("VEL 0.40 0 0 0")
             time.sleep(0.1)
         run.check("vel" in [tel.get("mode") for tel in pilot.tel[-50:]], "VEL was never flown")
