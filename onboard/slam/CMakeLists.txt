@@ -12,6 +12,7 @@ add_library(kestrel_slam STATIC
     src/voxel_map.cpp
     src/thesis_slam.cpp
     src/kestrel_slam.cpp
+    src/imu_velocity.cpp
     src/make_slam.cpp
     src/slam_config.cpp
     src/carmen.cpp

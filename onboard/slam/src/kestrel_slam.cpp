@@ -126,6 +126,9 @@ void KestrelSlam::reset() {
     samples_ = 0;
     degenerate_run_ = 0;
     heading_offset_ = 0;
+    imu_velocity_.setZero();
+    imu_velocity_valid_ = false;
+    last_t_ = 0;
 }
 
 PointCloud KestrelSlam::mapPoints() const {
@@ -202,6 +205,7 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
         f.map_points = map_.pointCount();
         f.time_ms = ms_since(start);
         last_heading_ = input.heading;
+        last_t_ = input.t;
         if (input.odometry) last_odometry_ = input.odometry;
         return f;
     };
@@ -210,6 +214,8 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
         if (src_.empty()) return finish(fix);
         pose_ = previous_pose_ = {0, 0, input.heading};
         velocity_.setZero();
+        imu_velocity_.setZero();
+        imu_velocity_valid_ = false;
         insert(fix);
         matched_height_ = input.height;
         started_ = true;
@@ -219,7 +225,14 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
 
     // Step 3: predict.
     Pose2D prior;
-    if (input.odometry && last_odometry_) {
+    const bool odometry = input.odometry && last_odometry_;
+    const double dt = input.t - last_t_;
+    // The accelerometer prior needs a velocity change over a sane interval (a scan after a long
+    // pause predicts from the constant-velocity state instead).
+    const bool use_imu = !odometry && c.imu_prior && input.imu_delta_v &&
+                         input.imu_delta_v->allFinite() && dt > 0 && dt <= 0.5;
+    Eigen::Vector2d imu_velocity_predicted = Eigen::Vector2d::Zero();
+    if (odometry) {
         prior = compose(pose_, between(*last_odometry_, *input.odometry));
     } else {
         prior = compose(pose_, {velocity_.x(), velocity_.y(), 0.0});
@@ -227,8 +240,23 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
                         ? wrapAngle(input.heading + heading_offset_)
                         : wrapAngle(pose_.yaw + (input.heading - last_heading_));
     }
+    if (use_imu) {
+        // Restart from the constant-velocity state (m per scan, body frame) when the last scan
+        // had no velocity change.
+        if (!imu_velocity_valid_) imu_velocity_ = Eigen::Rotation2Dd(pose_.yaw) * velocity_ / dt;
+        // The increment is in the heading input's frame; the map's differs by its yaw offset.
+        const Eigen::Vector2d dv =
+            Eigen::Rotation2Dd(wrapAngle(prior.yaw - input.heading)) * *input.imu_delta_v;
+        imu_velocity_predicted = imu_velocity_ + dv;
+        const Eigen::Vector2d step = (imu_velocity_ + 0.5 * dv) * dt;
+        prior.x = pose_.x + step.x();
+        prior.y = pose_.y + step.y();
+    }
 
-    // Step 4: register.
+    // Step 4: register. The soft x-y prior: the accelerometer-propagated prediction's, else the
+    // general one.
+    const double sigma_xy =
+        use_imu && c.imu_prior_sigma_xy > 0 ? c.imu_prior_sigma_xy : c.prior_sigma_xy;
     const double sigma = samples_ > 0 ? std::sqrt(sse_ / samples_) : c.initial_threshold / 3.0;
     double tau = std::clamp(3.0 * sigma, c.min_threshold, c.map_voxel);
     double kappa = tau / 9.0;  // σ/3
@@ -308,11 +336,10 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
             if (matched < 3) break;
             Eigen::Matrix3d h_total = h;
             Eigen::Vector3d g_total = g;
-            if (c.prior_sigma_xy > 0 ||
-                c.prior_sigma_yaw > 0) {  // soft prior: (est − prior)ᵀ Λ (…)
+            if (sigma_xy > 0 || c.prior_sigma_yaw > 0) {  // soft prior: (est − prior)ᵀ Λ (…)
                 const Eigen::Vector3d info(
-                    c.prior_sigma_xy > 0 ? 1 / (c.prior_sigma_xy * c.prior_sigma_xy) : 0,
-                    c.prior_sigma_xy > 0 ? 1 / (c.prior_sigma_xy * c.prior_sigma_xy) : 0,
+                    sigma_xy > 0 ? 1 / (sigma_xy * sigma_xy) : 0,
+                    sigma_xy > 0 ? 1 / (sigma_xy * sigma_xy) : 0,
                     c.prior_sigma_yaw > 0 ? 1 / (c.prior_sigma_yaw * c.prior_sigma_yaw) : 0);
                 const Eigen::Vector3d e(est.x - prior.x, est.y - prior.y,
                                         wrapAngle(est.yaw - prior.yaw));
@@ -385,6 +412,20 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
     // scan slide). A degenerate fix says nothing about motion along its free direction, so it
     // does not update the velocity; the velocity decays instead, towards hover.
     const auto updateVelocity = [&](const Pose2D& next) {
+        if (use_imu) {
+            // Complementary filter: the accelerometer's propagation, corrected by the fix's
+            // deviation from the prediction (zero along degenerate directions, step 4). The
+            // constant-velocity state follows, for scans without a velocity change.
+            imu_velocity_ = imu_velocity_predicted;
+            if (fix.accepted)
+                imu_velocity_ +=
+                    c.imu_velocity_gain * Eigen::Vector2d(next.x - prior.x, next.y - prior.y);
+            imu_velocity_valid_ = true;
+            velocity_ =
+                Eigen::Rotation2Dd(-(fix.accepted ? next.yaw : prior.yaw)) * imu_velocity_ * dt;
+            return;
+        }
+        imu_velocity_valid_ = false;
         if (!fix.accepted) return;
         if (fix.degenerate) {
             velocity_ *= c.degenerate_velocity_decay;

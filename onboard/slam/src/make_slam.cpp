@@ -65,6 +65,10 @@ std::string validate(const SlamConfig& config) {
     if (!(k.heading_offset_smoothing >= 0 && k.heading_offset_smoothing <= 1) && e.tellp() == 0)
         e << "kestrel.heading_offset_smoothing (" << k.heading_offset_smoothing
           << ") must be in [0, 1]";
+    if (!(k.imu_velocity_gain >= 0 && k.imu_velocity_gain <= 100) && e.tellp() == 0)
+        e << "kestrel.imu_velocity_gain (" << k.imu_velocity_gain << " 1/s) must be in [0, 100]";
+    if (!(k.imu_prior_sigma_xy >= 0) && e.tellp() == 0)
+        e << "kestrel.imu_prior_sigma_xy (" << k.imu_prior_sigma_xy << " m) must be >= 0";
     return e.str();
 }
 

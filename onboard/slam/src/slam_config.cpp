@@ -93,7 +93,14 @@ std::string setConfigValue(SlamConfig& c, const std::string& key, const std::str
         k.degenerate_velocity_decay = v;
     else if (key == "kestrel.heading_offset_smoothing")
         k.heading_offset_smoothing = v;
-    else if (key == "kestrel.prior_sigma_xy")
+    else if (key == "kestrel.imu_prior_sigma_xy")
+        k.imu_prior_sigma_xy = v;
+    else if (key == "kestrel.imu_velocity_gain")
+        k.imu_velocity_gain = v;
+    else if (key == "kestrel.imu_prior") {
+        if (v != 0 && v != 1) return key + " must be 0 or 1";
+        k.imu_prior = v != 0;
+    } else if (key == "kestrel.prior_sigma_xy")
         k.prior_sigma_xy = v;
     else if (key == "kestrel.prior_sigma_yaw")
         k.prior_sigma_yaw = v;

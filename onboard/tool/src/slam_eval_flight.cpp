@@ -14,6 +14,7 @@
 #include "kestrel/sim/scenario_config.h"
 #include "kestrel/sim/simulator.h"
 #include "kestrel/sim/world.h"
+#include "kestrel/slam/imu_velocity.h"
 
 namespace kestrel::tool {
 
@@ -166,6 +167,7 @@ SimFlight recordSimFlight(const SimFlightPlan& plan) {
     std::deque<control::PositionFix> in_flight;
     double next_fix_t = 0;
     std::optional<sensors::ImuSample> imu;
+    slam::ImuVelocityIntegrator accelerometer;  // the sweeps' ScanInput::imu_delta_v
     sensors::VehicleCommand command;
     SimFlight flight;
     bool took_off = false;
@@ -199,7 +201,14 @@ SimFlight recordSimFlight(const SimFlightPlan& plan) {
             deliver = in_flight.front();
             in_flight.pop_front();
         }
-        if (frame.imu) imu = frame.imu;
+        if (frame.imu) {
+            imu = frame.imu;
+            accelerometer.add(*frame.imu);
+        }
+        // Every sweep closes an accelerometer interval, recorded or not (the first recorded one
+        // then already has its velocity change).
+        std::optional<Eigen::Vector2d> delta_v;
+        if (frame.lidar) delta_v = accelerometer.take(frame.lidar->t);
         if (frame.lidar && imu && took_off) {
             SimFlightScan s;
             s.input.t = frame.lidar->t;
@@ -208,7 +217,9 @@ SimFlight recordSimFlight(const SimFlightPlan& plan) {
             s.input.pitch = imu->pitch;
             s.input.heading = imu->yaw;
             s.input.height = stack.status().height.height;
+            s.input.imu_delta_v = delta_v;
             s.truth_position = truth.position;
+            s.truth_velocity = truth.velocity;
             s.truth_yaw = truth.yaw;
             flight.scans.push_back(std::move(s));
             if (airborne_since >= 0)  // not the floor under the feet before take-off
@@ -279,7 +290,7 @@ SimRunScore runSimFlight(const SimFlight& flight, slam::SlamEngine& engine, std:
         *trace << "t,x,y,yaw,true_x,true_y,true_yaw,accepted,degenerate,correspondences,rms,"
                   "iterations,retries,sxx,syy,syaw,lambda0,dir0_x,dir0_y,dir0_yaw,degenerate_"
                   "directions,"
-                  "inserted\n";
+                  "inserted,imu_dvx,imu_dvy,true_vx,true_vy\n";
     for (const auto& s : flight.scans) {
         const slam::SlamFix f = engine.process(s.input);
         ++score.scans;
@@ -301,7 +312,10 @@ SimRunScore runSimFlight(const SimFlight& flight, slam::SlamEngine& engine, std:
                    << std::sqrt(f.covariance(2, 2)) << ',' << f.constraint(0) << ','
                    << f.constraint_directions(0, 0) << ',' << f.constraint_directions(1, 0) << ','
                    << f.constraint_directions(2, 0) << ',' << f.degenerate_directions << ','
-                   << f.inserted << '\n';
+                   << f.inserted << ','
+                   << (s.input.imu_delta_v ? s.input.imu_delta_v->x() : std::nan("")) << ','
+                   << (s.input.imu_delta_v ? s.input.imu_delta_v->y() : std::nan("")) << ','
+                   << s.truth_velocity.x() << ',' << s.truth_velocity.y() << '\n';
         const auto degrees = [](double rad) {
             return std::abs(std::remainder(rad, 2 * std::numbers::pi)) * 180 / std::numbers::pi;
         };

@@ -1,7 +1,8 @@
 // A simulated flight for SLAM evaluation (kestrel-tool slam-eval --sim, bench-slam): the
 // simulator (kestrel_sim) flies a scripted path with the flight stack (kestrel_control), and
 // every LiDAR sweep is recorded with what the SLAM engines would be given (the scan, the
-// orientation sensor's roll/pitch/heading, the height estimate) and the ground truth at its time.
+// orientation sensor's roll/pitch/heading, the accelerometer's velocity change since the previous
+// sweep, the height estimate) and the ground truth at its time.
 // The engines then run over the recording afterwards, so every engine sees exactly the same
 // input.
 //
@@ -55,6 +56,7 @@ struct SimFlightPlan {
 struct SimFlightScan {
     slam::ScanInput input;  // what an engine gets
     Eigen::Vector3d truth_position{0, 0, 0};
+    Eigen::Vector3d truth_velocity{0, 0, 0};  // m/s, world (scoring and the trace only)
     double truth_yaw = 0;
 };
 
@@ -115,7 +117,8 @@ struct SimRunScore {
 // `trace`, when given, gets one CSV line per scan (header first): t, estimate and truth (x, y in
 // the simulator's frame, yaw), accepted, degenerate, correspondences, rms, iterations, retries,
 // the covariance's σ (x, y, yaw), the weakest constraint (lambda0) and its direction (u space,
-// slam.h), degenerate_directions, inserted.
+// slam.h), degenerate_directions, inserted, the input's imu_delta_v (x, y; NaN when absent) and
+// the true velocity (x, y; NaN in a log without it).
 SimRunScore runSimFlight(const SimFlight& flight, slam::SlamEngine& engine,
                          std::ostream* trace = nullptr);
 
