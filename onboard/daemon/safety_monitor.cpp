@@ -309,6 +309,16 @@ void SafetyMonitor::watchBattery(double t, const SafetyInput& in, SafetyOutput& 
              fmt("battery low (%.1f %%): returning to the take-off point to land", pct)});
         return;
     }
+    if (returning_ && in.target_abandoned && in.state == control::FlightState::Hold) {
+        // The way home is blocked: holding would only drain the battery to the critical level
+        // away from home anyway, so land here, and say it is not the take-off point.
+        returning_ = false;
+        out.commands.push_back({SafetyAction::Land});
+        out.events.push_back(
+            {t, EventLevel::Error,
+             "battery low: the return failed, " + *in.target_abandoned + "; landing here"});
+        return;
+    }
     if (returning_ && in.target_reached && in.state == control::FlightState::Hold) {
         returning_ = false;
         out.commands.push_back({SafetyAction::Land});

@@ -62,6 +62,9 @@ struct SafetyInput {
     control::FlightState state = control::FlightState::Landed;
     Eigen::Vector3d position{0, 0, 0};  // m, estimate (world)
     bool target_reached = false;        // holding at the target
+    // Collision avoidance stopped the current goal short: why, where and how far short
+    // (VehicleStack::targetAbandoned); the vehicle then holds where it stopped, not at the goal.
+    std::optional<std::string> target_abandoned;
     // Localisation this frame: a fix arrived, and it was usable (accepted, not degenerate).
     bool fix_arrived = false;
     bool fix_good = false;

@@ -132,7 +132,8 @@ sensors::VehicleCommand VehicleStack::process(const sensors::SensorFrame& frame)
     in.fix_good = fix && s.fix_used;  // the estimator used it (gated against the INS)
     in.pilot_present = pilot_present_;
     in.battery_percent = battery_percent_;
-    in.target_reached = holdingAtTarget();
+    in.target_reached = !abandoned_ && holdingAtTarget();
+    in.target_abandoned = abandoned_;
     applySafety(safety_.update(*in_frame, in));
     if (s.state == control::FlightState::Landed) {
         for (auto& e : checklist_.update(now_))
@@ -182,7 +183,9 @@ void VehicleStack::applySafety(const SafetyOutput& out) {
             case SafetyAction::ReturnHome: {
                 // A take-off or move in progress is stopped first: the return starts from here.
                 if (flight_.state() != control::FlightState::Hold) flight_.hold();
-                if (!note(flight_.goTo(c.target), "return to the take-off point")) {
+                const bool going = note(flight_.goTo(c.target), "return to the take-off point");
+                if (going) abandoned_.reset();  // the return is the goal now, not an old GOTO
+                if (!going) {
                     events_.push_back({"Safety",
                                        {now_, control::EventLevel::Warning,
                                         "battery low: landing where the vehicle is"}});

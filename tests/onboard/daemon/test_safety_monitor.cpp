@@ -282,6 +282,33 @@ TEST(SafetyMonitor, LowBatteryReturnsToTheTakeOffPointThenLands) {
     EXPECT_EQ(r.failsafes, std::vector<std::string>{"battery_low"});
 }
 
+TEST(SafetyMonitor, LowBatteryReturnStoppedByCollisionAvoidanceLandsWhereItIsAndSaysSo) {
+    MonitorRun r;
+    r.in.state = FlightState::Landed;
+    r.step(0.1);
+    r.in.state = FlightState::Goto;
+    r.in.position = {5.0, -1.0, 1.5};
+    r.in.battery_percent = 19.5;
+    r.step(0.1);
+    ASSERT_EQ(r.count(SafetyAction::ReturnHome), 1);
+    // PieEye stops the return short: the vehicle holds there, which is not the take-off point.
+    r.in.state = FlightState::Hold;
+    r.in.position = {3.0, -0.5, 1.5};
+    r.in.target_reached = false;
+    r.in.target_abandoned =
+        "collision avoidance stopped the GOTO at (3.00, -0.50, 1.50), 3.04 m short of (0.00, "
+        "0.00, 1.50)";
+    r.step(0.1);
+    EXPECT_EQ(r.count(SafetyAction::Land), 1);
+    EXPECT_FALSE(r.monitor.returningHome());
+    const auto* e = r.find("the return failed");
+    ASSERT_TRUE(e);
+    EXPECT_EQ(e->level, EventLevel::Error);
+    EXPECT_NE(e->text.find("3.04 m short"), std::string::npos) << e->text;
+    EXPECT_NE(e->text.find("landing here"), std::string::npos) << e->text;
+    EXPECT_FALSE(r.find("over the take-off point"));
+}
+
 TEST(SafetyMonitor, CriticalBatteryLandsAtOnce) {
     MonitorRun r;
     r.in.battery_percent = 7.0;

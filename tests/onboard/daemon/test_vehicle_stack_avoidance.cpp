@@ -1,7 +1,14 @@
 // VehicleStack with collision avoidance in the loop: a GOTO that PieEye stops short of its goal
 // is reported abandoned, and the hold where the push left the vehicle is not "target reached"
-// (a mission once skipped a waypoint silently this way). A new GOTO clears the abandonment.
+// (a mission once skipped a waypoint silently this way). A new GOTO clears the abandonment. A
+// low-battery return that avoidance stops short lands there and says so (it once read as "over
+// the take-off point").
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "kestrel/sim/scenario.h"
 #include "kestrel/sim/scenario_config.h"
@@ -31,16 +38,25 @@ struct Flight {
         const auto steps = static_cast<int>(seconds / sim.stepDt());
         for (int i = 0; i < steps; ++i) {
             const sensors::SensorFrame frame = sim.step(command);
-            stack.setBattery(12.0, std::nullopt);
+            stack.setBattery(12.0, battery_percent);
             command = stack.process(frame);
+            for (auto& e : stack.takeEvents())
+                events.push_back(e.event.text);
             if (done()) return true;
         }
         return false;
     }
 
+    bool said(const std::string& text) const {
+        return std::any_of(events.begin(), events.end(),
+                           [&](const std::string& e) { return e.find(text) != std::string::npos; });
+    }
+
     sim::Simulator sim;
     VehicleStack stack;
     sensors::VehicleCommand command;
+    std::optional<double> battery_percent;  // nullopt: no battery monitor
+    std::vector<std::string> events;        // every stack event's text, in order
 };
 
 TEST(VehicleStackAvoidance, AGotoStoppedShortByAvoidanceIsAbandonedNotReached) {
@@ -78,6 +94,41 @@ TEST(VehicleStackAvoidance, AGotoStoppedShortByAvoidanceIsAbandonedNotReached) {
     ASSERT_TRUE(f.stack.command([](control::FlightStack& s) { return s.goTo({2.0, 1.5, 1.5}); }));
     EXPECT_FALSE(f.stack.targetAbandoned());
     EXPECT_TRUE(f.flyUntil(30, [&] { return f.stack.targetReached(); }));
+}
+
+TEST(VehicleStackAvoidance, ALowBatteryReturnStoppedShortLandsThereAndSaysWhy) {
+    std::string error;
+    const auto scenario = sim::loadScenario("arena", &error);
+    ASSERT_TRUE(scenario) << error;
+    Flight f(*scenario);
+    ASSERT_TRUE(f.flyUntil(20, [&] { return f.stack.ready(); })) << "checklist never passed";
+    ASSERT_TRUE(f.stack.command([](control::FlightStack& s) { return s.takeoff(1.5); }));
+    ASSERT_TRUE(f.flyUntil(30, [&] { return f.stack.targetReached(); })) << "take-off";
+
+    // Past the end of the left ledge (x 6..12, y 3..6, 2 m high), clear of everything: the
+    // straight way home from there, at 1.5 m, runs into the ledge's end face (x = 12, y ≈ 3.7).
+    for (const Eigen::Vector3d& p :
+         {Eigen::Vector3d(14.0, 1.3, 1.5), Eigen::Vector3d(14.0, 4.3, 1.5)}) {
+        ASSERT_TRUE(f.stack.command([&](control::FlightStack& s) { return s.goTo(p); }));
+        ASSERT_TRUE(f.flyUntil(60, [&] { return f.stack.targetReached(); }))
+            << "never reached (" << p.transpose() << ")";
+    }
+    ASSERT_FALSE(f.stack.targetAbandoned());
+
+    f.battery_percent = 19.5;  // below the low-battery level: return to the take-off point
+    const bool down = f.flyUntil(120, [&] {
+        return f.stack.snapshot().state == control::FlightState::Landed ||
+               f.sim.groundTruth().collided;
+    });
+    ASSERT_TRUE(f.said("returning to the take-off point")) << "no return started";
+    ASSERT_TRUE(down) << "never landed";
+    EXPECT_FALSE(f.sim.groundTruth().collided);
+    EXPECT_TRUE(f.said("battery low: the return failed, collision avoidance stopped the GOTO at"));
+    EXPECT_FALSE(f.said("over the take-off point"));
+    // Where it stopped, short of the ledge, not home.
+    const Eigen::Vector3d at = f.stack.snapshot().position;
+    EXPECT_GT(at.head<2>().norm(), 5.0) << at.transpose();
+    EXPECT_GT(at.x(), 12.0) << at.transpose();
 }
 
 }  // namespace
