@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -59,14 +60,24 @@ struct Flight {
     std::vector<std::string> events;        // every stack event's text, in order
 };
 
-TEST(VehicleStackAvoidance, AGotoStoppedShortByAvoidanceIsAbandonedNotReached) {
-    std::string error;
-    const auto scenario = sim::loadScenario("arena", &error);
-    ASSERT_TRUE(scenario) << error;
-    Flight f(*scenario);
-    ASSERT_TRUE(f.flyUntil(20, [&] { return f.stack.ready(); })) << "checklist never passed";
-    ASSERT_TRUE(f.stack.command([](control::FlightStack& s) { return s.takeoff(1.5); }));
-    ASSERT_TRUE(f.flyUntil(30, [&] { return f.stack.targetReached(); })) << "take-off";
+// The arena's vehicle, taken off to a 1.5 m hover over the take-off point (0, 0).
+class VehicleStackAvoidance : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        std::string error;
+        const auto scenario = sim::loadScenario("arena", &error);
+        ASSERT_TRUE(scenario) << error;
+        flight = std::make_unique<Flight>(*scenario);
+        Flight& f = *flight;
+        ASSERT_TRUE(f.flyUntil(20, [&] { return f.stack.ready(); })) << "checklist never passed";
+        ASSERT_TRUE(f.stack.command([](control::FlightStack& s) { return s.takeoff(1.5); }));
+        ASSERT_TRUE(f.flyUntil(30, [&] { return f.stack.targetReached(); })) << "take-off";
+    }
+    std::unique_ptr<Flight> flight;
+};
+
+TEST_F(VehicleStackAvoidance, AGotoStoppedShortByAvoidanceIsAbandonedNotReached) {
+    Flight& f = *flight;
     EXPECT_FALSE(f.stack.targetAbandoned());
 
     // The arena's column stands at (2, 5), radius 0.3 m: this goal is 0.7 m from its surface,
@@ -96,14 +107,8 @@ TEST(VehicleStackAvoidance, AGotoStoppedShortByAvoidanceIsAbandonedNotReached) {
     EXPECT_TRUE(f.flyUntil(30, [&] { return f.stack.targetReached(); }));
 }
 
-TEST(VehicleStackAvoidance, ALowBatteryReturnStoppedShortLandsThereAndSaysWhy) {
-    std::string error;
-    const auto scenario = sim::loadScenario("arena", &error);
-    ASSERT_TRUE(scenario) << error;
-    Flight f(*scenario);
-    ASSERT_TRUE(f.flyUntil(20, [&] { return f.stack.ready(); })) << "checklist never passed";
-    ASSERT_TRUE(f.stack.command([](control::FlightStack& s) { return s.takeoff(1.5); }));
-    ASSERT_TRUE(f.flyUntil(30, [&] { return f.stack.targetReached(); })) << "take-off";
+TEST_F(VehicleStackAvoidance, ALowBatteryReturnStoppedShortLandsThereAndSaysWhy) {
+    Flight& f = *flight;
 
     // Past the end of the left ledge (x 6..12, y 3..6, 2 m high), clear of everything: the
     // straight way home from there, at 1.5 m, runs into the ledge's end face (x = 12, y ≈ 3.7).
