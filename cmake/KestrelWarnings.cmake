@@ -7,4 +7,10 @@ function(kestrel_warnings target)
     if(KESTREL_WERROR)
         target_compile_options(${target} PRIVATE -Werror)
     endif()
+    if(KESTREL_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+        # GCC's instrumentation makes -Wmaybe-uninitialized report false positives (its manual
+        # says so under -fsanitize): at -O1 it flags libstdc++'s own std::regex internals. The
+        # release builds keep the warning; the sanitizer itself checks what it was for.
+        target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+    endif()
 endfunction()
