@@ -93,7 +93,7 @@ class SafetyMonitor {
     SafetyOutput update(const sensors::SensorFrame& frame, const SafetyInput& in);
     // An accepted command from the pilot (network or mission): cancels the link-loss countdown.
     // (A low-battery return is not cancelled by commands: the caller refuses every command but
-    // LAND and ESTOP while returningHome().)
+    // LAND and ESTOP while returningHome(), and while batteryCritical() in the air.)
     std::vector<control::FlightEvent> onPilotCommand(double t);
 
     // s since the sensor's last sample at t; nullopt = never seen.
@@ -102,6 +102,9 @@ class SafetyMonitor {
     bool linkLost() const { return link_lost_since_.has_value(); }
     bool landingCountdown() const { return countdown_; }
     bool returningHome() const { return returning_; }
+    // The charge fell to critical_battery_percent in flight and the landing was commanded: latched
+    // (a HOLD or GOTO must not stop that landing, which nothing would command again).
+    bool batteryCritical() const { return critical_battery_; }
     std::optional<Eigen::Vector3d> home() const { return home_; }
     const SafetyConfig& config() const { return config_; }
 

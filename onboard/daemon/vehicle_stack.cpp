@@ -408,6 +408,11 @@ std::optional<std::string> VehicleStack::refusal(const std::string& verb) const 
     if (safety_.returningHome() && verb != "LAND" && verb != "ESTOP")
         return "state battery low: returning to the take-off point (only LAND and ESTOP "
                "accepted)";
+    const control::FlightState state = flight_.state();
+    const bool airborne =
+        state != control::FlightState::Landed && state != control::FlightState::EStop;
+    if (safety_.batteryCritical() && airborne && verb != "LAND" && verb != "ESTOP")
+        return "state battery critical: landing (only LAND and ESTOP accepted)";
     return std::nullopt;
 }
 

@@ -16,8 +16,9 @@ kestrel_add_gtest(test_onboard_daemon_dose
     LIBS kestrel_daemon
     TIMEOUT 60)
 
-# Collision avoidance stopping a GOTO short: abandoned, not reached (≈ 2 s: a closed-loop flight).
-kestrel_add_gtest(test_onboard_daemon_avoidance
-    SOURCES test_vehicle_stack_avoidance.cpp
+# Closed-loop failsafes in the arena (≈ 5 s): collision avoidance stopping a GOTO short
+# (abandoned, not reached) and a low-battery return; a critical-battery landing refusing commands.
+kestrel_add_gtest(test_onboard_daemon_failsafes
+    SOURCES test_vehicle_stack_failsafes.cpp
     LIBS kestrel_daemon
     TIMEOUT 60)

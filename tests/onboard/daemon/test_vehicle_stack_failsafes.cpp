@@ -1,8 +1,9 @@
-// VehicleStack with collision avoidance in the loop: a GOTO that PieEye stops short of its goal
-// is reported abandoned, and the hold where the push left the vehicle is not "target reached"
-// (a mission once skipped a waypoint silently this way). A new GOTO clears the abandonment. A
-// low-battery return that avoidance stops short lands there and says so (it once read as "over
-// the take-off point").
+// VehicleStack's failsafes in the closed loop (simulated arena, deterministic SLAM):
+// - collision avoidance: a GOTO that PieEye stops short of its goal is reported abandoned, and
+//   the hold where the push left the vehicle is not "target reached" (a mission once skipped a
+//   waypoint silently this way); a new GOTO clears the abandonment;
+// - low battery: a return that avoidance stops short lands there and says so (it once read as
+//   "over the take-off point"); a critical battery's landing refuses all but LAND and ESTOP.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -61,7 +62,7 @@ struct Flight {
 };
 
 // The arena's vehicle, taken off to a 1.5 m hover over the take-off point (0, 0).
-class VehicleStackAvoidance : public ::testing::Test {
+class VehicleStackFailsafes : public ::testing::Test {
   protected:
     void SetUp() override {
         std::string error;
@@ -76,7 +77,7 @@ class VehicleStackAvoidance : public ::testing::Test {
     std::unique_ptr<Flight> flight;
 };
 
-TEST_F(VehicleStackAvoidance, AGotoStoppedShortByAvoidanceIsAbandonedNotReached) {
+TEST_F(VehicleStackFailsafes, AGotoStoppedShortByAvoidanceIsAbandonedNotReached) {
     Flight& f = *flight;
     EXPECT_FALSE(f.stack.targetAbandoned());
 
@@ -107,7 +108,7 @@ TEST_F(VehicleStackAvoidance, AGotoStoppedShortByAvoidanceIsAbandonedNotReached)
     EXPECT_TRUE(f.flyUntil(30, [&] { return f.stack.targetReached(); }));
 }
 
-TEST_F(VehicleStackAvoidance, ALowBatteryReturnStoppedShortLandsThereAndSaysWhy) {
+TEST_F(VehicleStackFailsafes, ALowBatteryReturnStoppedShortLandsThereAndSaysWhy) {
     Flight& f = *flight;
 
     // Past the end of the left ledge (x 6..12, y 3..6, 2 m high), clear of everything: the
@@ -134,6 +135,32 @@ TEST_F(VehicleStackAvoidance, ALowBatteryReturnStoppedShortLandsThereAndSaysWhy)
     const Eigen::Vector3d at = f.stack.snapshot().position;
     EXPECT_GT(at.head<2>().norm(), 5.0) << at.transpose();
     EXPECT_GT(at.x(), 12.0) << at.transpose();
+}
+
+// Critical battery: the landing it commands cannot be stopped by a HOLD or a new goal (nothing
+// would command it again: the critical level is latched), only LAND and ESTOP pass.
+TEST_F(VehicleStackFailsafes, ACriticalBatteryLandingRefusesEveryCommandButLandAndEstop) {
+    Flight& f = *flight;
+    ASSERT_TRUE(f.stack.command([](control::FlightStack& s) { return s.goTo({2.0, 1.5, 1.5}); }));
+    f.battery_percent = 7.5;
+    ASSERT_TRUE(
+        f.flyUntil(1, [&] { return f.stack.snapshot().state == control::FlightState::Land; }));
+    EXPECT_TRUE(f.said("battery critical (7.5 %): landing now"));
+    for (const char* verb : {"HOLD", "GOTO", "MOVE", "VEL", "YAW", "ROTATE", "TAKEOFF"}) {
+        const auto why = f.stack.refusal(verb);
+        ASSERT_TRUE(why) << verb << " was let through";
+        EXPECT_EQ(*why, "state battery critical: landing (only LAND and ESTOP accepted)");
+    }
+    EXPECT_FALSE(f.stack.refusal("LAND"));
+    EXPECT_FALSE(f.stack.refusal("ESTOP"));
+    ASSERT_TRUE(
+        f.flyUntil(60, [&] { return f.stack.snapshot().state == control::FlightState::Landed; }));
+    EXPECT_FALSE(f.sim.groundTruth().collided);
+    // Down: the flight stack and the checklist decide again (the battery item refuses TAKEOFF).
+    EXPECT_FALSE(f.stack.refusal("HOLD"));
+    const auto takeoff = f.stack.refusal("TAKEOFF");
+    ASSERT_TRUE(takeoff);
+    EXPECT_EQ(takeoff->rfind("state preflight battery", 0), 0u) << *takeoff;
 }
 
 }  // namespace
