@@ -48,7 +48,11 @@ if [[ ! -f "$build/CMakeCache.txt" ]]; then
         echo "fuzz.sh: $build is not configured (cmake --preset fuzz)" >&2; exit 2
     fi
 fi
-cmake --build "$build" -j"$parallel" --target "${targets[@]/#/fuzz_}" >/dev/null
+if ! cmake --build "$build" -j"$(nproc)" --target "${targets[@]/#/fuzz_}" >"$build/fuzz-build.log" 2>&1; then
+    tail -40 "$build/fuzz-build.log" >&2
+    echo "fuzz.sh: building the targets failed (log: $build/fuzz-build.log)" >&2
+    exit 2
+fi
 
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:symbolize=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
