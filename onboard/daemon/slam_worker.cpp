@@ -89,6 +89,7 @@ std::uint64_t SlamWorker::submit(SlamJob job, Submit policy, double timeout_s) {
     Message m;
     m.kind = Message::Kind::Scan;
     m.job = std::move(job);
+    if (!m.job.input.imu_velocity) m.job.input.imu_velocity = imu_.at(m.job.input.t);
     if (!config_.threaded) {
         {
             std::lock_guard lock(mutex_);

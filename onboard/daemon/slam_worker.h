@@ -3,6 +3,12 @@
 // LiDAR rate on its own thread and hands fixes to the estimator with their timestamps").
 //
 // Messages, in one FIFO, processed in order by the worker thread:
+//   addImu()         (not queued) an orientation-sensor sample for the accelerometer prior: the
+//                    worker integrates the horizontal acceleration (slam/imu_velocity.h) on the
+//                    owner thread and stamps every submitted scan that has no
+//                    ScanInput::imu_velocity with the integral at its time, so each scan carries
+//                    the accelerometer's motion since the last one the engine matched — also
+//                    when newest-wins dropped scans in between (the engine differences integrals).
 //   submit()         a scan to match (with the map → world tie it is to be reported in). Bounded:
 //                    at most `max_pending` scans wait while one is matched. When the queue is full,
 //                    Submit::NewestWins drops the oldest waiting scan (counted: stats().dropped,
@@ -44,6 +50,7 @@
 #include <unordered_set>
 #include <vector>
 
+#include "kestrel/slam/imu_velocity.h"
 #include "kestrel/slam/pose2d.h"
 #include "kestrel/slam/slam.h"
 
@@ -87,6 +94,8 @@ class SlamWorker {
 
     // Queues a scan; returns its sequence number (1, 2, ...).
     std::uint64_t submit(SlamJob job, Submit policy = Submit::NewestWins, double timeout_s = 0);
+    // A plausible orientation-sensor sample (the caller validates), in time order.
+    void addImu(const sensors::ImuSample& sample) { imu_.add(sample); }
     void reset();
     // Returns the request's id for takeColumn()/waitForColumn().
     std::uint64_t requestColumn(const Eigen::Vector3d& at, double radius);
@@ -122,6 +131,7 @@ class SlamWorker {
     }
 
     SlamWorkerConfig config_;
+    slam::ImuVelocityIntegrator imu_;                    // owner thread only
     std::unique_ptr<slam::SlamEngine> engine_;           // worker thread only
     slam::Pose2D last_tie_;                              // worker thread only
     std::unordered_set<std::uint64_t> published_cells_;  // worker thread only: MAP dedup

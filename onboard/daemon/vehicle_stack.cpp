@@ -108,6 +108,7 @@ sensors::VehicleCommand VehicleStack::process(const sensors::SensorFrame& frame)
         thawed->lidar.reset();
         in_frame = &*thawed;
     }
+    if (imu_plausible) slam_.addImu(*frame.imu);  // the accelerometer prior (slam_worker.h)
     if (in_frame->lidar && last_imu_) submitScan(*in_frame->lidar);
 
     // Fixes whose latency has passed reach the estimator, stamped with their scan's time.

@@ -1,6 +1,5 @@
 #include "kestrel/slam/imu_velocity.h"
 
-#include <algorithm>
 #include <cmath>
 
 #include "kestrel/slam/projection.h"
@@ -16,44 +15,38 @@ void ImuVelocityIntegrator::add(const sensors::ImuSample& s) {
     const bool finite = std::isfinite(s.t) && std::isfinite(s.roll) && std::isfinite(s.pitch) &&
                         std::isfinite(s.yaw) && std::isfinite(s.ax) && std::isfinite(s.ay) &&
                         std::isfinite(s.az);
-    if (have_sample_ && finite && s.t < last_sample_t_) return;  // out of order
-    if (!finite || !have_sample_ || s.t - last_sample_t_ > max_gap_s_) {
-        // A gap (or the first sample): nothing is known between the last sample and this one.
-        covered_ = false;
-        have_sample_ = finite;
-        if (finite) {
-            last_a_ = horizontalAcceleration(s);
-            last_sample_t_ = s.t;
-            cursor_ = std::max(cursor_, s.t);
-        }
+    if (!finite) {
+        have_sample_ = false;  // the next finite sample starts a new epoch
         return;
     }
-    if (s.t > cursor_) {
-        sum_ += last_a_ * (s.t - cursor_);
+    if (have_sample_ && s.t < last_sample_t_) return;  // out of order
+    if (!have_sample_ || s.t - last_sample_t_ > max_gap_s_) {
+        // The first sample, or one after a gap: nothing is known since the last, so a new epoch.
+        ++value_.epoch;
+        value_.integral.setZero();
+        cursor_ = s.t;
+    } else if (s.t > cursor_) {
+        value_.integral += last_a_ * (s.t - cursor_);
         cursor_ = s.t;
     }
+    have_sample_ = true;
     last_a_ = horizontalAcceleration(s);
     last_sample_t_ = s.t;
 }
 
-std::optional<Eigen::Vector2d> ImuVelocityIntegrator::take(double t) {
-    std::optional<Eigen::Vector2d> out;
-    const bool fresh = have_sample_ && t - last_sample_t_ <= max_gap_s_;
-    if (fresh && t > cursor_) {
-        sum_ += last_a_ * (t - cursor_);
+std::optional<ImuVelocity> ImuVelocityIntegrator::at(double t) {
+    if (!have_sample_ || !(t - last_sample_t_ <= max_gap_s_)) return std::nullopt;
+    if (t > cursor_) {
+        value_.integral += last_a_ * (t - cursor_);
         cursor_ = t;
     }
-    if (have_take_ && covered_ && fresh) out = sum_;
-    // The next interval starts here; it is covered if a sample holds at its start.
-    have_take_ = true;
-    covered_ = fresh;
-    sum_.setZero();
-    if (t > cursor_) cursor_ = t;
-    return out;
+    return value_;
 }
 
 void ImuVelocityIntegrator::reset() {
+    const std::uint64_t epoch = value_.epoch;  // epochs stay unique across a reset
     *this = ImuVelocityIntegrator(max_gap_s_);
+    value_.epoch = epoch;
 }
 
 }  // namespace kestrel::slam

@@ -128,6 +128,7 @@ void KestrelSlam::reset() {
     heading_offset_ = 0;
     imu_velocity_.setZero();
     imu_velocity_valid_ = false;
+    last_imu_.reset();
     last_t_ = 0;
 }
 
@@ -206,6 +207,7 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
         f.time_ms = ms_since(start);
         last_heading_ = input.heading;
         last_t_ = input.t;
+        last_imu_ = input.imu_velocity;
         if (input.odometry) last_odometry_ = input.odometry;
         return f;
     };
@@ -229,8 +231,10 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
     const double dt = input.t - last_t_;
     // The accelerometer prior needs a velocity change over a sane interval (a scan after a long
     // pause predicts from the constant-velocity state instead).
-    const bool use_imu = !odometry && c.imu_prior && input.imu_delta_v &&
-                         input.imu_delta_v->allFinite() && dt > 0 && dt <= 0.5;
+    const bool use_imu = !odometry && c.imu_prior && input.imu_velocity && last_imu_ &&
+                         input.imu_velocity->epoch == last_imu_->epoch &&
+                         input.imu_velocity->integral.allFinite() &&
+                         last_imu_->integral.allFinite() && dt > 0 && dt <= 0.5;
     Eigen::Vector2d imu_velocity_predicted = Eigen::Vector2d::Zero();
     if (odometry) {
         prior = compose(pose_, between(*last_odometry_, *input.odometry));
@@ -245,8 +249,8 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
         // had no velocity change.
         if (!imu_velocity_valid_) imu_velocity_ = Eigen::Rotation2Dd(pose_.yaw) * velocity_ / dt;
         // The increment is in the heading input's frame; the map's differs by its yaw offset.
-        const Eigen::Vector2d dv =
-            Eigen::Rotation2Dd(wrapAngle(prior.yaw - input.heading)) * *input.imu_delta_v;
+        const Eigen::Vector2d dv = Eigen::Rotation2Dd(wrapAngle(prior.yaw - input.heading)) *
+                                   (input.imu_velocity->integral - last_imu_->integral);
         imu_velocity_predicted = imu_velocity_ + dv;
         const Eigen::Vector2d step = (imu_velocity_ + 0.5 * dv) * dt;
         prior.x = pose_.x + step.x();

@@ -8,6 +8,7 @@
 #include "kestrel/protocol/blackbox/log_reader.h"
 #include "kestrel/slam/slam.h"
 #include "postprocess_pcl.h"
+#include "slam_eval_imu.h"
 
 namespace kestrel::tool {
 
@@ -93,6 +94,7 @@ int runPostprocess(const std::vector<std::string>& args, std::ostream& out, std:
     std::size_t used = 0, accepted = 0, live_points = 0;
     auto attitude = imu.begin();
     auto fix = fixes.begin();
+    LogImuVelocity accelerometer(imu);  // the live run's accelerometer prior
     std::size_t done = 0;
     for (const auto& s : scans) {
         // Flushed, so that a caller reading the pipe sees each step as it happens.
@@ -113,6 +115,7 @@ int runPostprocess(const std::vector<std::string>& args, std::ostream& out, std:
         in.pitch = attitude->pitch;
         in.heading = attitude->yaw;
         in.height = fix->z;
+        in.imu_velocity = accelerometer.at(s.t);
         ++used;
         const slam::SlamFix f = engine->process(in);
         if (!f.accepted) continue;

@@ -167,7 +167,7 @@ SimFlight recordSimFlight(const SimFlightPlan& plan) {
     std::deque<control::PositionFix> in_flight;
     double next_fix_t = 0;
     std::optional<sensors::ImuSample> imu;
-    slam::ImuVelocityIntegrator accelerometer;  // the sweeps' ScanInput::imu_delta_v
+    slam::ImuVelocityIntegrator accelerometer;  // the sweeps' ScanInput::imu_velocity
     sensors::VehicleCommand command;
     SimFlight flight;
     bool took_off = false;
@@ -205,10 +205,6 @@ SimFlight recordSimFlight(const SimFlightPlan& plan) {
             imu = frame.imu;
             accelerometer.add(*frame.imu);
         }
-        // Every sweep closes an accelerometer interval, recorded or not (the first recorded one
-        // then already has its velocity change).
-        std::optional<Eigen::Vector2d> delta_v;
-        if (frame.lidar) delta_v = accelerometer.take(frame.lidar->t);
         if (frame.lidar && imu && took_off) {
             SimFlightScan s;
             s.input.t = frame.lidar->t;
@@ -217,7 +213,7 @@ SimFlight recordSimFlight(const SimFlightPlan& plan) {
             s.input.pitch = imu->pitch;
             s.input.heading = imu->yaw;
             s.input.height = stack.status().height.height;
-            s.input.imu_delta_v = delta_v;
+            s.input.imu_velocity = accelerometer.at(frame.lidar->t);
             s.truth_position = truth.position;
             s.truth_velocity = truth.velocity;
             s.truth_yaw = truth.yaw;
@@ -286,6 +282,7 @@ SimRunScore runSimFlight(const SimFlight& flight, slam::SlamEngine& engine, std:
     score.frame_yaw_deg = frame_yaw * 180 / std::numbers::pi;
     double sq_sum = 0;
     score.scan_ms.reserve(flight.scans.size());
+    std::optional<slam::ImuVelocity> last_imu;
     if (trace)
         *trace << "t,x,y,yaw,true_x,true_y,true_yaw,accepted,degenerate,correspondences,rms,"
                   "iterations,retries,sxx,syy,syaw,lambda0,dir0_x,dir0_y,dir0_yaw,degenerate_"
@@ -293,6 +290,11 @@ SimRunScore runSimFlight(const SimFlight& flight, slam::SlamEngine& engine, std:
                   "inserted,imu_dvx,imu_dvy,true_vx,true_vy\n";
     for (const auto& s : flight.scans) {
         const slam::SlamFix f = engine.process(s.input);
+        // The accelerometer's velocity change since the previous scan, for the trace.
+        Eigen::Vector2d delta_v = Eigen::Vector2d::Constant(std::nan(""));
+        if (s.input.imu_velocity && last_imu && s.input.imu_velocity->epoch == last_imu->epoch)
+            delta_v = s.input.imu_velocity->integral - last_imu->integral;
+        last_imu = s.input.imu_velocity;
         ++score.scans;
         score.accepted += f.accepted ? 1 : 0;
         score.degenerate += f.degenerate ? 1 : 0;
@@ -312,9 +314,7 @@ SimRunScore runSimFlight(const SimFlight& flight, slam::SlamEngine& engine, std:
                    << std::sqrt(f.covariance(2, 2)) << ',' << f.constraint(0) << ','
                    << f.constraint_directions(0, 0) << ',' << f.constraint_directions(1, 0) << ','
                    << f.constraint_directions(2, 0) << ',' << f.degenerate_directions << ','
-                   << f.inserted << ','
-                   << (s.input.imu_delta_v ? s.input.imu_delta_v->x() : std::nan("")) << ','
-                   << (s.input.imu_delta_v ? s.input.imu_delta_v->y() : std::nan("")) << ','
+                   << f.inserted << ',' << delta_v.x() << ',' << delta_v.y() << ','
                    << s.truth_velocity.x() << ',' << s.truth_velocity.y() << '\n';
         const auto degrees = [](double rad) {
             return std::abs(std::remainder(rad, 2 * std::numbers::pi)) * 180 / std::numbers::pi;

@@ -117,8 +117,8 @@ struct SimRunScore {
 // `trace`, when given, gets one CSV line per scan (header first): t, estimate and truth (x, y in
 // the simulator's frame, yaw), accepted, degenerate, correspondences, rms, iterations, retries,
 // the covariance's σ (x, y, yaw), the weakest constraint (lambda0) and its direction (u space,
-// slam.h), degenerate_directions, inserted, the input's imu_delta_v (x, y; NaN when absent) and
-// the true velocity (x, y; NaN in a log without it).
+// slam.h), degenerate_directions, inserted, the accelerometer's velocity change since the previous
+// scan (x, y; NaN when absent) and the true velocity (x, y; NaN in a log without it).
 SimRunScore runSimFlight(const SimFlight& flight, slam::SlamEngine& engine,
                          std::ostream* trace = nullptr);
 

@@ -5,6 +5,7 @@
 #include <iterator>
 
 #include "kestrel/protocol/blackbox/log_reader.h"
+#include "slam_eval_imu.h"
 
 namespace kestrel::tool {
 
@@ -28,6 +29,7 @@ bool flightFromLog(const std::string& path, SimFlight& flight, std::string* erro
     auto attitude = imu.begin();
     auto fix = fixes.begin();
     auto gt = truth.begin();
+    LogImuVelocity accelerometer(imu);
     for (const auto& s : scans) {
         while (std::next(attitude) != imu.end() && std::next(attitude)->t <= s.t)
             ++attitude;
@@ -50,7 +52,9 @@ bool flightFromLog(const std::string& path, SimFlight& flight, std::string* erro
         in.pitch = attitude->pitch;
         in.heading = attitude->yaw;
         in.height = fix->z;
+        in.imu_velocity = accelerometer.at(s.t);
         scan.truth_position = Eigen::Vector3d(gt->x, gt->y, gt->z);
+        scan.truth_velocity = Eigen::Vector3d(gt->vx, gt->vy, gt->vz);
         scan.truth_yaw = gt->yaw;
         flight.collided |= gt->collided;
         flight.scans.push_back(std::move(scan));

@@ -1,7 +1,8 @@
 // A black-box log (kestrel-onboard --blackbox, protocol/BLACKBOX.md) turned into a SimFlight for
 // slam-eval --log: every LiDAR sweep that the live SLAM processed (it has a slam_fix record at
 // the sweep's time), with the inputs the daemon gave it — the latest attitude sample at or
-// before the sweep (roll, pitch, heading) and the height the fix records — and the ground truth
+// before the sweep (roll, pitch, heading), the accelerometer's velocity integral (slam_eval_imu.h)
+// and the height the fix records — and the ground truth
 // of the log's truth stream (simulated flights only) at the sweep's time. So an engine replays a
 // closed-loop flight offline, open loop, on the same inputs.
 //

@@ -6,6 +6,7 @@ kestrel_add_gtest(slam_test
         projection_test.cpp
         synthetic_clouds.cpp
         kestrel_icp_test.cpp
+        imu_prior_test.cpp
         thesis_rules_test.cpp
         voxel_map_test.cpp
         carmen_test.cpp
@@ -31,6 +32,7 @@ if(TARGET kestrel_tool_pcl)
         kestrel_add_gtest(postprocess_tool_test
             SOURCES postprocess_tool_test.cpp ${tool_src}/postprocess.cpp ${tool_src}/arguments.cpp
             LIBS kestrel_tool_pcl kestrel::slam kestrel::blackbox_format kestrel::cloud
+                 kestrel::control
             TIMEOUT 180)
         target_include_directories(postprocess_tool_test PRIVATE ${tool_src})
         target_compile_definitions(postprocess_tool_test PRIVATE

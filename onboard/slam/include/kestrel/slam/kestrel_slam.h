@@ -8,7 +8,7 @@
 //      a velocity smoothed over scans (velocity_smoothing), not updated by degenerate fixes but
 //      decayed towards hover (degenerate_velocity_decay): one scan's error must not be repeated by
 //      every prediction along a direction nothing corrects. z is the height input. With the
-//      accelerometer's velocity change (ScanInput::imu_delta_v, rotated from the heading input's
+//      accelerometer's velocity change (ScanInput::imu_velocity, rotated from the heading input's
 //      frame into the map's by yaw prior − heading input) the velocity is instead a world-frame
 //      m/s propagated by it, x-y = last + (v + Δv/2)·dt, and after the fix v = v + Δv +
 //      imu_velocity_gain·(fix − prediction): along a degenerate direction (no deviation, step 4)
@@ -77,10 +77,11 @@ class KestrelSlam final : public SlamEngine {
     Eigen::Vector2d velocity_ = Eigen::Vector2d::Zero();  // m per scan, body frame of pose_
     double heading_offset_ = 0;  // rad, scan yaw − heading input, smoothed (step 3)
     // The accelerometer prior's velocity (step 3): m/s, world frame; valid while every scan
-    // since it was set carried imu_delta_v (else it restarts from velocity_).
+    // since it was set carried a velocity change (else it restarts from velocity_).
     Eigen::Vector2d imu_velocity_ = Eigen::Vector2d::Zero();
     bool imu_velocity_valid_ = false;
-    double last_t_ = 0;  // s, the previous scan's time
+    std::optional<ImuVelocity> last_imu_;  // the previous scan's ScanInput::imu_velocity
+    double last_t_ = 0;                    // s, the previous scan's time
     // Per-scan working buffers, kept to avoid allocating on every scan.
     PointCloud body_, level_, src_, reg_, world_;
     std::vector<Match> matches_;

@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "kestrel/sensors/samples.h"
+#include "kestrel/slam/imu_velocity.h"
 #include "kestrel/slam/pose2d.h"
 #include "kestrel/slam/projection.h"
 
@@ -135,13 +136,13 @@ struct KestrelConfig {
     // Measured (README, round 6): hall seeds 1-5 ATE 0.034/0.028/0.060/0.75/0.12 m → 0.041/
     // 0.031/0.056/0.041/0.028 m at 0.1; 0.05 and 0.2 are more chaotic (one seed ≥ 0.16 m).
     double heading_offset_smoothing = 0.1;
-    // The accelerometer prior (step 3; ScanInput::imu_delta_v): when a scan carries the
+    // The accelerometer prior (step 3; ScanInput::imu_velocity): when a scan carries the
     // velocity change since the previous one, the velocity (m/s, world frame) is propagated with
     // it and corrected by imu_velocity_gain × the fix's deviation from the prediction (1/s; a
     // complementary filter: the accelerometer is trusted over short times, the fixes over long
     // ones). Along a degenerate direction the fix keeps the prediction (remapping), so the
     // velocity there follows the accelerometer alone instead of being zeroed or kept stale.
-    // false: imu_delta_v is ignored (the constant-velocity prior alone, as before).
+    // false: imu_velocity is ignored (the constant-velocity prior alone, as before).
     // With it, the prediction also enters the registration as a soft x-y constraint of
     // imu_prior_sigma_xy m (like prior_sigma_xy, which applies to every prediction; 0 = none):
     // the propagated prediction is good to millimetres over one scan, so along a weakly
@@ -179,12 +180,13 @@ struct ScanInput {
     // Optional wheel/visual odometry pose in its own frame; only the increment between consecutive
     // scans is used (as the motion prior in place of the heading increments).
     std::optional<Pose2D> odometry;
-    // Optional: the horizontal velocity change since the previous scan (m/s), integrated from the
-    // accelerometer in the heading input's frame (imu_velocity.h: ImuVelocityIntegrator). Mode
-    // kestrel propagates its velocity prior with it (KestrelConfig::imu_prior); absent (no IMU,
-    // or a gap in its samples) = the constant-velocity prior for that scan. Not used with
-    // odometry, nor by mode thesis.
-    std::optional<Eigen::Vector2d> imu_delta_v;
+    // Optional: the accelerometer's horizontal velocity integral at the scan's time (m/s, the
+    // heading input's frame; imu_velocity.h: ImuVelocityIntegrator::at). Mode kestrel takes the
+    // difference from the previous scan's (same epoch) as the velocity change between them and
+    // propagates its velocity prior with it (KestrelConfig::imu_prior); absent here or at the
+    // previous scan, or another epoch (a gap in the samples) = the constant-velocity prior for
+    // that scan. Not used with odometry, nor by mode thesis.
+    std::optional<ImuVelocity> imu_velocity;
 };
 
 struct SlamFix {

@@ -1,0 +1,135 @@
+// The accelerometer prior (kestrel/slam/imu_velocity.h, KestrelConfig::imu_prior): the
+// integrator's frame, zero-order hold, gaps and epochs; and the engine keeping x on track along
+// a corridor (x unobservable) while the vehicle accelerates — where the constant-velocity prior
+// (the hall's take-off corridor, README round 6) holds x still.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "kestrel/slam/imu_velocity.h"
+#include "kestrel/slam/kestrel_slam.h"
+#include "synthetic_clouds.h"
+
+namespace {
+
+using namespace kestrel::slam;
+using namespace kestrel::slam::test;
+using kestrel::sensors::ImuSample;
+constexpr double kG = 9.81;
+
+ImuSample level(double t, double ax, double ay = 0, double yaw = 0) {
+    ImuSample s;
+    s.t = t;
+    s.yaw = yaw;
+    s.ax = ax;
+    s.ay = ay;
+    s.az = kG;
+    return s;
+}
+
+TEST(ImuVelocity, RotatesTheSpecificForceWithTheAttitude) {
+    // Heading 90°: body +x is world +y.
+    EXPECT_NEAR(horizontalAcceleration(level(0, 1.0, 0, std::numbers::pi / 2)).y(), 1.0, 1e-12);
+    EXPECT_NEAR(horizontalAcceleration(level(0, 1.0, 0, std::numbers::pi / 2)).x(), 0.0, 1e-12);
+    // Hovering nose-down (pitch θ, Z-Y-X): the thrust tilts forward; the specific force is
+    // (0, 0, g/cos θ) in the body, its horizontal part g·tan θ forward — the acceleration.
+    ImuSample tilted = level(0, 0);
+    tilted.pitch = 0.1;
+    tilted.az = kG / std::cos(0.1);
+    EXPECT_NEAR(horizontalAcceleration(tilted).x(), kG * std::tan(0.1), 1e-9);
+    EXPECT_NEAR(horizontalAcceleration(tilted).y(), 0.0, 1e-12);
+}
+
+TEST(ImuVelocity, IntegratesWithAZeroOrderHoldAndStartsAnEpochAfterAGap) {
+    ImuVelocityIntegrator imu(0.1);
+    EXPECT_FALSE(imu.at(0.0));  // no sample yet
+    imu.add(level(0.00, 1.0));
+    imu.add(level(0.01, 2.0));     // 1 m/s² held for 10 ms
+    const auto a = imu.at(0.015);  // + 2 m/s² for 5 ms
+    ASSERT_TRUE(a);
+    EXPECT_NEAR(a->integral.x(), 0.01 + 0.01, 1e-12);
+    imu.add(level(0.02, 0.0));  // the held 2 m/s² up to here: + 0.01
+    const auto b = imu.at(0.02);
+    ASSERT_TRUE(b);
+    EXPECT_EQ(b->epoch, a->epoch);
+    EXPECT_NEAR(b->integral.x() - a->integral.x(), 0.01, 1e-12);
+    EXPECT_FALSE(imu.at(0.5));  // the last sample is 0.48 s old: stale
+    imu.add(level(0.5, 1.0));   // after a 0.48 s gap: a new epoch, the sum restarts
+    const auto c = imu.at(0.5);
+    ASSERT_TRUE(c);
+    EXPECT_NE(c->epoch, b->epoch);
+    EXPECT_EQ(c->integral.x(), 0.0);
+    ImuSample bad = level(0.51, 1.0);
+    bad.ax = std::nan("");
+    imu.add(bad);  // non-finite: a gap
+    EXPECT_FALSE(imu.at(0.51));
+}
+
+// The hall's failure in miniature: the map is made at rest in a closed corridor (x observable),
+// then the end walls are out of sight (x degenerate) while the vehicle accelerates along x at
+// 1 m/s² for 0.4 s and goes on at 0.4 m/s: 0.32 m in 1 s. The accelerometer (level, no noise)
+// says so; without it the degenerate fixes keep a zeroed velocity (degenerate_velocity_decay 0)
+// and x stays where the end walls were last seen.
+TEST(ImuPrior, KeepsXOnTrackAlongADegenerateCorridorWhileAccelerating) {
+    PointCloud closed = corridor(8, 1.2, -1, 1, 0.05);
+    for (const float end : {-4.0f, 4.0f})
+        for (double y = -1.2; y <= 1.2; y += 0.05)
+            for (double z = -1; z <= 1; z += 0.05)
+                closed.emplace_back(end, static_cast<float>(y), static_cast<float>(z));
+    const PointCloud open = corridor(20, 1.2, -1, 1, 0.05);
+    const auto run = [&](bool imu_prior) {
+        SlamConfig config;
+        config.kestrel.imu_prior = imu_prior;
+        KestrelSlam slam(config);
+        ImuVelocityIntegrator imu;
+        const double scan_dt = 0.025, imu_dt = 0.01;
+        double t = 0, t_imu = 0;
+        const auto accel = [](double at) { return at >= 0.25 && at < 0.65 ? 1.0 : 0.0; };
+        const auto truth = [](double at) {  // x(t): 1 m/s² from 0.25 s to 0.65 s, then 0.4 m/s
+            const double a = std::clamp(at - 0.25, 0.0, 0.4);
+            return 0.5 * a * a + 0.4 * std::max(at - 0.65, 0.0);
+        };
+        double worst = 0;
+        SlamFix fix;
+        for (int i = 0; i < 50; ++i, t += scan_dt) {
+            for (; t_imu <= t + 1e-9; t_imu += imu_dt)
+                imu.add(level(t_imu, accel(t_imu)));
+            const double x = truth(t);
+            ScanInput in;
+            in.t = t;
+            in.body_points = seenFrom(t < 0.25 ? closed : open, x, 0, 0, 0);
+            in.imu_velocity = imu.at(t);
+            fix = slam.process(in);
+            EXPECT_TRUE(fix.accepted) << i;
+            if (t >= 0.25) {
+                EXPECT_TRUE(fix.degenerate) << i;  // the end walls are out of sight
+            }
+            worst = std::max(worst, std::abs(fix.x - x));
+            EXPECT_NEAR(fix.y, 0.0, 0.01) << i;
+        }
+        EXPECT_GT(truth(t - scan_dt), 0.3);
+        return worst;
+    };
+    EXPECT_LT(run(true), 0.01);   // zero-order hold at 100 Hz: millimetres
+    EXPECT_GT(run(false), 0.25);  // x held at the last observable position
+}
+
+TEST(ImuPrior, ConfigKeysAndValidation) {
+    SlamConfig c;
+    EXPECT_EQ(setConfigValue(c, "kestrel.imu_prior", "0"), "");
+    EXPECT_FALSE(c.kestrel.imu_prior);
+    EXPECT_NE(setConfigValue(c, "kestrel.imu_prior", "0.5"), "");
+    EXPECT_EQ(setConfigValue(c, "kestrel.imu_velocity_gain", "0.5"), "");
+    EXPECT_EQ(c.kestrel.imu_velocity_gain, 0.5);
+    EXPECT_EQ(setConfigValue(c, "kestrel.imu_prior_sigma_xy", "0.01"), "");
+    EXPECT_EQ(c.kestrel.imu_prior_sigma_xy, 0.01);
+    c.kestrel.imu_velocity_gain = -1;
+    EXPECT_NE(validate(c).find("kestrel.imu_velocity_gain"), std::string::npos);
+    c.kestrel.imu_velocity_gain = 1;
+    c.kestrel.imu_prior_sigma_xy = -0.1;
+    EXPECT_NE(validate(c).find("kestrel.imu_prior_sigma_xy"), std::string::npos);
+}
+
+}  // namespace
