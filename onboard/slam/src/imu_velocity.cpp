@@ -11,10 +11,14 @@ Eigen::Vector2d horizontalAcceleration(const sensors::ImuSample& s) {
     return (bodyToWorld(s.roll, s.pitch, s.yaw) * f).head<2>();
 }
 
+double headingRate(const sensors::ImuSample& s) {
+    return (s.gy * std::sin(s.roll) + s.gz * std::cos(s.roll)) / std::cos(s.pitch);
+}
+
 void ImuVelocityIntegrator::add(const sensors::ImuSample& s) {
     const bool finite = std::isfinite(s.t) && std::isfinite(s.roll) && std::isfinite(s.pitch) &&
                         std::isfinite(s.yaw) && std::isfinite(s.ax) && std::isfinite(s.ay) &&
-                        std::isfinite(s.az);
+                        std::isfinite(s.az) && std::isfinite(s.gy) && std::isfinite(s.gz);
     if (!finite) {
         have_sample_ = false;  // the next finite sample starts a new epoch
         return;
@@ -24,13 +28,16 @@ void ImuVelocityIntegrator::add(const sensors::ImuSample& s) {
         // The first sample, or one after a gap: nothing is known since the last, so a new epoch.
         ++value_.epoch;
         value_.integral.setZero();
+        value_.yaw_integral = 0;
         cursor_ = s.t;
     } else if (s.t > cursor_) {
         value_.integral += last_a_ * (s.t - cursor_);
+        value_.yaw_integral += last_yaw_rate_ * (s.t - cursor_);
         cursor_ = s.t;
     }
     have_sample_ = true;
     last_a_ = horizontalAcceleration(s);
+    last_yaw_rate_ = headingRate(s);
     last_sample_t_ = s.t;
 }
 
@@ -38,6 +45,7 @@ std::optional<ImuVelocity> ImuVelocityIntegrator::at(double t) {
     if (!have_sample_ || !(t - last_sample_t_ <= max_gap_s_)) return std::nullopt;
     if (t > cursor_) {
         value_.integral += last_a_ * (t - cursor_);
+        value_.yaw_integral += last_yaw_rate_ * (t - cursor_);
         cursor_ = t;
     }
     return value_;

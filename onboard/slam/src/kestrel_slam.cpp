@@ -128,6 +128,8 @@ void KestrelSlam::reset() {
     heading_offset_ = 0;
     imu_velocity_.setZero();
     imu_velocity_valid_ = false;
+    frame_sum_ = 0;
+    frame_count_ = 0;
     last_imu_.reset();
     last_t_ = 0;
 }
@@ -218,6 +220,8 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
         velocity_.setZero();
         imu_velocity_.setZero();
         imu_velocity_valid_ = false;
+        frame_sum_ = 0;
+        frame_count_ = 0;
         insert(fix);
         matched_height_ = input.height;
         started_ = true;
@@ -247,7 +251,28 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
     if (use_imu) {
         // Restart from the constant-velocity state (m per scan, body frame) when the last scan
         // had no velocity change.
-        if (!imu_velocity_valid_) imu_velocity_ = Eigen::Rotation2Dd(pose_.yaw) * velocity_ / dt;
+        if (!imu_velocity_valid_) {
+            imu_velocity_ = Eigen::Rotation2Dd(pose_.yaw) * velocity_ / dt;
+            imu_cov_.setZero();
+            imu_cov_.diagonal() << 1e-4, 1e-4, 1e-2, 1e-2;
+            imu_yaw_var_ = 1e-4;
+        }
+        if (c.imu_filter && c.imu_gyro_noise > 0) {
+            prior.yaw =
+                wrapAngle(pose_.yaw + input.imu_velocity->yaw_integral - last_imu_->yaw_integral);
+            imu_yaw_var_ += c.imu_gyro_noise * c.imu_gyro_noise * dt;
+        }
+        if (c.imu_filter) {
+            Eigen::Matrix4d f = Eigen::Matrix4d::Identity();
+            f.topRightCorner<2, 2>() = dt * Eigen::Matrix2d::Identity();
+            const double q = c.imu_accel_noise * c.imu_accel_noise;
+            Eigen::Matrix4d qm = Eigen::Matrix4d::Zero();
+            qm.topLeftCorner<2, 2>() = q * dt * dt * dt / 3 * Eigen::Matrix2d::Identity();
+            qm.topRightCorner<2, 2>() = q * dt * dt / 2 * Eigen::Matrix2d::Identity();
+            qm.bottomLeftCorner<2, 2>() = q * dt * dt / 2 * Eigen::Matrix2d::Identity();
+            qm.bottomRightCorner<2, 2>() = q * dt * Eigen::Matrix2d::Identity();
+            imu_cov_ = f * imu_cov_ * f.transpose() + qm;
+        }
         // The increment is in the heading input's frame; the map's differs by its yaw offset.
         const Eigen::Vector2d dv = Eigen::Rotation2Dd(wrapAngle(prior.yaw - input.heading)) *
                                    (input.imu_velocity->integral - last_imu_->integral);
@@ -259,8 +284,11 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
 
     // Step 4: register. The soft x-y prior: the accelerometer-propagated prediction's, else the
     // general one.
+    const bool filter = use_imu && c.imu_filter;
     const double sigma_xy =
-        use_imu && c.imu_prior_sigma_xy > 0 ? c.imu_prior_sigma_xy : c.prior_sigma_xy;
+        use_imu && !filter && c.imu_prior_sigma_xy > 0 ? c.imu_prior_sigma_xy : c.prior_sigma_xy;
+    Eigen::Matrix2d filter_info = Eigen::Matrix2d::Zero();  // P_pp⁻¹
+    if (filter) filter_info = imu_cov_.topLeftCorner<2, 2>().inverse();
     const double sigma = samples_ > 0 ? std::sqrt(sse_ / samples_) : c.initial_threshold / 3.0;
     double tau = std::clamp(3.0 * sigma, c.min_threshold, c.map_voxel);
     double kappa = tau / 9.0;  // σ/3
@@ -351,6 +379,16 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
                 h_total.diagonal() += info * kappa2;
                 g_total += (info * kappa2).cwiseProduct(e);
             }
+            if (filter) {
+                const Eigen::Matrix2d info = kappa2 * c.imu_scan_noise_scale * filter_info;
+                h_total.topLeftCorner<2, 2>() += info;
+                g_total.head<2>() += info * Eigen::Vector2d(est.x - prior.x, est.y - prior.y);
+                if (c.imu_gyro_noise > 0) {
+                    const double yaw_info = kappa2 * c.imu_scan_noise_scale / imu_yaw_var_;
+                    h_total(2, 2) += yaw_info;
+                    g_total(2) += yaw_info * wrapAngle(est.yaw - prior.yaw);
+                }
+            }
             // Re-analysed every iteration: Zhang et al. fix the basis at the first iteration,
             // but here the first iteration's correspondences (at the prior, wide threshold)
             // often still constrain a direction that the converged ones do not — measured on the
@@ -421,9 +459,31 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
             // deviation from the prediction (zero along degenerate directions, step 4). The
             // constant-velocity state follows, for scans without a velocity change.
             imu_velocity_ = imu_velocity_predicted;
-            if (fix.accepted)
+            if (filter && fix.accepted && h_scan(2, 2) > 0) {
+                const Eigen::Matrix2d hs =
+                    h_scan.topLeftCorner<2, 2>() -
+                    h_scan.topRightCorner<2, 1>() * h_scan.bottomLeftCorner<1, 2>() / h_scan(2, 2);
+                const Eigen::Matrix2d scan_info = hs / (kappa2 * c.imu_scan_noise_scale);
+                const Eigen::Matrix2d ppp = imu_cov_.topLeftCorner<2, 2>();
+                const Eigen::Matrix2d post = (filter_info + scan_info).inverse();
+                const Eigen::Matrix<double, 4, 2> a = imu_cov_.leftCols<2>();
+                imu_velocity_ += imu_cov_.bottomLeftCorner<2, 2>() * filter_info *
+                                 Eigen::Vector2d(next.x - prior.x, next.y - prior.y);
+                imu_cov_ -= a * filter_info * (ppp - post) * filter_info * a.transpose();
+                imu_cov_ = 0.5 * (imu_cov_ + imu_cov_.transpose()).eval();
+                if (c.imu_gyro_noise > 0) {  // yaw: the scan's information, x-y marginalised
+                    const Eigen::Matrix2d hxy = h_scan.topLeftCorner<2, 2>();
+                    double hyaw = h_scan(2, 2);
+                    if (std::abs(hxy.determinant()) > 1e-12)
+                        hyaw -= (h_scan.bottomLeftCorner<1, 2>() * hxy.inverse() *
+                                 h_scan.topRightCorner<2, 1>())(0, 0);
+                    imu_yaw_var_ = 1 / (1 / imu_yaw_var_ +
+                                        std::max(hyaw, 0.0) / (kappa2 * c.imu_scan_noise_scale));
+                }
+            } else if (!filter && fix.accepted) {
                 imu_velocity_ +=
                     c.imu_velocity_gain * Eigen::Vector2d(next.x - prior.x, next.y - prior.y);
+            }
             imu_velocity_valid_ = true;
             velocity_ =
                 Eigen::Rotation2Dd(-(fix.accepted ? next.yaw : prior.yaw)) * imu_velocity_ * dt;
@@ -474,6 +534,38 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
 
     // Step 7: map update and bounded removal.
     if (!fix.degenerate || c.insert_degenerate) insert(fix);
+    // The frame's yaw, once: with the gyro predicting yaw nothing ties the map to the heading
+    // input after the first scan, whose one sample set the frame; align it with their mean.
+    if (filter && c.imu_gyro_noise > 0 && c.frame_heading_scans > 0 && frame_count_ >= 0 &&
+        !fix.degenerate) {
+        frame_sum_ += wrapAngle(input.heading - pose_.yaw);
+        if (++frame_count_ >= c.frame_heading_scans) {
+            const double d = frame_sum_ / frame_count_;
+            const Eigen::Rotation2Dd r(d);
+            const auto turn = [&](Pose2D& p) {
+                const Eigen::Vector2d xy = r * Eigen::Vector2d(p.x, p.y);
+                p = {xy.x(), xy.y(), wrapAngle(p.yaw + d)};
+            };
+            turn(pose_);
+            turn(previous_pose_);
+            imu_velocity_ = r * imu_velocity_;
+            Eigen::Matrix4d r4 = Eigen::Matrix4d::Zero();
+            r4.topLeftCorner<2, 2>() = r.toRotationMatrix();
+            r4.bottomRightCorner<2, 2>() = r.toRotationMatrix();
+            imu_cov_ = r4 * imu_cov_ * r4.transpose();
+            heading_offset_ = wrapAngle(heading_offset_ + d);
+            last_prune_ = r * last_prune_;
+            PointCloud points = map_.points();
+            const Eigen::Matrix3f rz =
+                Eigen::AngleAxisf(static_cast<float>(d), Eigen::Vector3f::UnitZ())
+                    .toRotationMatrix();
+            for (auto& p : points)
+                p = rz * p;
+            map_.clear();
+            map_.insert(points);
+            frame_count_ = -1;
+        }
+    }
     const Eigen::Vector2d xy(pose_.x, pose_.y);
     if ((xy - last_prune_).norm() > c.map_voxel) {
         const auto t0 = std::chrono::steady_clock::now();

@@ -67,6 +67,14 @@ std::string validate(const SlamConfig& config) {
           << ") must be in [0, 1]";
     if (!(k.imu_velocity_gain >= 0 && k.imu_velocity_gain <= 100) && e.tellp() == 0)
         e << "kestrel.imu_velocity_gain (" << k.imu_velocity_gain << " 1/s) must be in [0, 100]";
+    if (!(k.imu_accel_noise > 0) && e.tellp() == 0)
+        e << "kestrel.imu_accel_noise (" << k.imu_accel_noise << " m/s/√s) must be > 0";
+    if (!(k.imu_gyro_noise >= 0) && e.tellp() == 0)
+        e << "kestrel.imu_gyro_noise (" << k.imu_gyro_noise << " rad/√s) must be >= 0";
+    if (!(k.imu_scan_noise_scale >= 1) && e.tellp() == 0)
+        e << "kestrel.imu_scan_noise_scale (" << k.imu_scan_noise_scale << ") must be >= 1";
+    if (k.frame_heading_scans < 0 && e.tellp() == 0)
+        e << "kestrel.frame_heading_scans (" << k.frame_heading_scans << ") must be >= 0";
     if (!(k.imu_prior_sigma_xy >= 0) && e.tellp() == 0)
         e << "kestrel.imu_prior_sigma_xy (" << k.imu_prior_sigma_xy << " m) must be >= 0";
     return e.str();

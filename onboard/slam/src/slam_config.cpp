@@ -93,6 +93,17 @@ std::string setConfigValue(SlamConfig& c, const std::string& key, const std::str
         k.degenerate_velocity_decay = v;
     else if (key == "kestrel.heading_offset_smoothing")
         k.heading_offset_smoothing = v;
+    else if (key == "kestrel.imu_filter") {
+        if (v != 0 && v != 1) return key + " must be 0 or 1";
+        k.imu_filter = v != 0;
+    } else if (key == "kestrel.frame_heading_scans")
+        return integer(k.frame_heading_scans);
+    else if (key == "kestrel.imu_gyro_noise")
+        k.imu_gyro_noise = v;
+    else if (key == "kestrel.imu_accel_noise")
+        k.imu_accel_noise = v;
+    else if (key == "kestrel.imu_scan_noise_scale")
+        k.imu_scan_noise_scale = v;
     else if (key == "kestrel.imu_prior_sigma_xy")
         k.imu_prior_sigma_xy = v;
     else if (key == "kestrel.imu_velocity_gain")

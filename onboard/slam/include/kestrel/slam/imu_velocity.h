@@ -38,11 +38,16 @@ namespace kestrel::slam {
 // different epochs are unrelated (a gap in the samples lies between them).
 struct ImuVelocity {
     Eigen::Vector2d integral = Eigen::Vector2d::Zero();
+    // rad: the integral of the heading rate (gyro body rates → Euler yaw rate,
+    // ψ̇ = (gy·sin φ + gz·cos φ) / cos θ), same hold and epoch.
+    double yaw_integral = 0;
     std::uint64_t epoch = 0;
 };
 
 // Horizontal specific force of one sample in the heading input's frame (m/s²), as above.
 Eigen::Vector2d horizontalAcceleration(const sensors::ImuSample& sample);
+// The sample's heading rate (rad/s) from its body rates and attitude, as above.
+double headingRate(const sensors::ImuSample& sample);
 
 class ImuVelocityIntegrator {
   public:
@@ -63,6 +68,7 @@ class ImuVelocityIntegrator {
     double max_gap_s_;
     bool have_sample_ = false;
     Eigen::Vector2d last_a_ = Eigen::Vector2d::Zero();  // the held acceleration
+    double last_yaw_rate_ = 0;                          // rad/s, the held heading rate
     double last_sample_t_ = 0;                          // s, the held sample's time
     double cursor_ = 0;                                 // s, integrated up to here
     ImuVelocity value_;

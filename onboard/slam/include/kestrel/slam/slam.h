@@ -136,24 +136,35 @@ struct KestrelConfig {
     // Measured (README, round 6): hall seeds 1-5 ATE 0.034/0.028/0.060/0.75/0.12 m → 0.041/
     // 0.031/0.056/0.041/0.028 m at 0.1; 0.05 and 0.2 are more chaotic (one seed ≥ 0.16 m).
     double heading_offset_smoothing = 0.1;
-    // The accelerometer prior (step 3; ScanInput::imu_velocity): when a scan carries the
-    // velocity change since the previous one, the velocity (m/s, world frame) is propagated with
-    // it and corrected by imu_velocity_gain × the fix's deviation from the prediction (1/s; a
-    // complementary filter: the accelerometer is trusted over short times, the fixes over long
-    // ones). Along a degenerate direction the fix keeps the prediction (remapping), so the
-    // velocity there follows the accelerometer alone instead of being zeroed or kept stale.
+    // The inertial prior (step 3; ScanInput::imu_velocity: the accelerometer's horizontal
+    // velocity integral and the gyro's heading integral). When a scan carries it, a Kalman filter
+    // over (x, y, vx, vy) propagates the pose with the integrated acceleration (process noise
+    // imu_accel_noise, m/s per √s), and the yaw with the gyro's heading increment (process noise
+    // imu_gyro_noise, rad per √s; 0 = yaw predicted as without it); the prediction enters the
+    // registration as a soft prior with the filter's covariance, and the scan's information
+    // (its Hessian, the other states marginalised, / (κ²·imu_scan_noise_scale): correspondences
+    // are not independent) updates the filter. Along a degenerate direction the scan adds
+    // nothing (remapping), so the pose follows the inertial prediction instead of assuming hover
+    // (the hall's corridor) — and its uncertainty grows there until a scan constrains it again.
+    // Measured (README, round 7): hall seeds 1-30 all ≤ 0.05 m and ≤ 0.5° with these defaults.
     // false: imu_velocity is ignored (the constant-velocity prior alone, as before).
-    // With it, the prediction also enters the registration as a soft x-y constraint of
-    // imu_prior_sigma_xy m (like prior_sigma_xy, which applies to every prediction; 0 = none):
-    // the propagated prediction is good to millimetres over one scan, so along a weakly
-    // constrained direction (a few far returns whose fit jumps ±1-2 cm from scan to scan) the
-    // estimate follows the accelerometer, while well-constrained directions still follow the
-    // scan. Measured (README, round 7).
     bool imu_prior = true;
+    double imu_accel_noise = 0.04;  // m/s/√s (integrated-acceleration random walk, measured ~0.01)
+    double imu_gyro_noise = 0.001;    // rad/√s
+    double imu_scan_noise_scale = 4;  // ≥ 1
+    // imu_filter = false: the first version of this round instead — velocity corrected by
+    // imu_velocity_gain (1/s) × the fix's deviation from the prediction, the prediction a soft
+    // x-y prior of imu_prior_sigma_xy m, yaw as without the IMU. Kept for comparison (README).
+    bool imu_filter = true;
     double imu_velocity_gain = 1.0;     // 1/s
     double imu_prior_sigma_xy = 0.003;  // m
-    int min_correspondences = 20;       // fewer → the fix is rejected
-    double min_inlier_ratio = 0.2;      // fewer inliers / scan points → the fix is rejected
+    // With the gyro's yaw, the map frame's yaw would stay the first heading input's forever
+    // (one sample: ±0.2° noise). After this many well-constrained fixes the map, pose and filter
+    // are rotated once by the mean of (heading input − estimated yaw) over them: the frame is
+    // aligned with the orientation sensor's average instead of one sample. 0 = never.
+    int frame_heading_scans = 40;
+    int min_correspondences = 20;   // fewer → the fix is rejected
+    double min_inlier_ratio = 0.2;  // fewer inliers / scan points → the fix is rejected
 };
 
 struct SlamConfig {
