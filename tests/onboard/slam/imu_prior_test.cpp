@@ -1,7 +1,8 @@
-// The accelerometer prior (kestrel/slam/imu_velocity.h, KestrelConfig::imu_prior): the
-// integrator's frame, zero-order hold, gaps and epochs; and the engine keeping x on track along
-// a corridor (x unobservable) while the vehicle accelerates — where the constant-velocity prior
-// (the hall's take-off corridor, README round 6) holds x still.
+// The inertial prior (kestrel/slam/imu_velocity.h, KestrelConfig::imu_prior): the integrator's
+// frame, zero-order hold, gaps and epochs; the engine keeping x on track along a corridor (x
+// unobservable) while the vehicle accelerates — where the constant-velocity prior (the hall's
+// take-off corridor, README round 6) holds x still; and the map frame's one-off alignment with
+// the mean heading input.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -40,6 +41,20 @@ TEST(ImuVelocity, RotatesTheSpecificForceWithTheAttitude) {
     tilted.az = kG / std::cos(0.1);
     EXPECT_NEAR(horizontalAcceleration(tilted).x(), kG * std::tan(0.1), 1e-9);
     EXPECT_NEAR(horizontalAcceleration(tilted).y(), 0.0, 1e-12);
+    // The heading rate: level, the body z rate; rolled by φ, ψ̇ = (gy·sin φ + gz·cos φ) / cos θ.
+    ImuSample turning = level(0, 0);
+    turning.gz = 0.5;
+    EXPECT_NEAR(headingRate(turning), 0.5, 1e-12);
+    turning.roll = 0.2;
+    turning.gy = 0.1;
+    EXPECT_NEAR(headingRate(turning), 0.1 * std::sin(0.2) + 0.5 * std::cos(0.2), 1e-12);
+    ImuVelocityIntegrator imu;
+    turning = level(0, 0);
+    turning.gz = 1.0;
+    imu.add(turning);
+    turning.t = 0.01;
+    imu.add(turning);
+    EXPECT_NEAR(imu.at(0.02)->yaw_integral, 0.02, 1e-12);
 }
 
 TEST(ImuVelocity, IntegratesWithAZeroOrderHoldAndStartsAnEpochAfterAGap) {
@@ -116,6 +131,40 @@ TEST(ImuPrior, KeepsXOnTrackAlongADegenerateCorridorWhileAccelerating) {
     EXPECT_GT(run(false), 0.25);  // x held at the last observable position
 }
 
+// With the gyro predicting yaw, the map frame's yaw is set by the first heading input alone —
+// here 0.3° off (one noisy sample) while every later input reads the truth, 0. The frame is
+// re-aligned with the mean heading input after frame_heading_scans well-constrained fixes;
+// without that, every fix keeps the first sample's 0.3°.
+TEST(ImuPrior, FrameAlignsWithTheMeanHeadingInputNotTheFirstSample) {
+    constexpr double kDeg = std::numbers::pi / 180;
+    const PointCloud room = boxRoom(4, 3, -1, 1, 0.1);
+    const auto run = [&](int frame_scans) {
+        SlamConfig config;
+        config.kestrel.frame_heading_scans = frame_scans;
+        KestrelSlam slam(config);
+        ImuVelocityIntegrator imu;
+        SlamFix fix;
+        double t_imu = 0;
+        for (int i = 0; i < 60; ++i) {
+            const double t = 0.025 * i;
+            for (; t_imu <= t + 1e-9; t_imu += 0.01)
+                imu.add(level(t_imu, 0.0));
+            ScanInput in;
+            in.t = t;
+            in.body_points = room;
+            in.heading = i == 0 ? 0.3 * kDeg : 0.0;
+            in.imu_velocity = imu.at(t);
+            fix = slam.process(in);
+            EXPECT_TRUE(fix.accepted) << i;
+        }
+        EXPECT_NEAR(fix.x, 0.0, 0.005);
+        EXPECT_NEAR(fix.y, 0.0, 0.005);
+        return std::abs(fix.yaw) / kDeg;
+    };
+    EXPECT_LT(run(SlamConfig{}.kestrel.frame_heading_scans), 0.05);  // default 40
+    EXPECT_GT(run(0), 0.25);
+}
+
 TEST(ImuPrior, ConfigKeysAndValidation) {
     SlamConfig c;
     EXPECT_EQ(setConfigValue(c, "kestrel.imu_prior", "0"), "");
@@ -130,6 +179,13 @@ TEST(ImuPrior, ConfigKeysAndValidation) {
     c.kestrel.imu_velocity_gain = 1;
     c.kestrel.imu_prior_sigma_xy = -0.1;
     EXPECT_NE(validate(c).find("kestrel.imu_prior_sigma_xy"), std::string::npos);
+    c.kestrel.imu_prior_sigma_xy = 0.003;
+    EXPECT_EQ(setConfigValue(c, "kestrel.imu_filter", "2"), "kestrel.imu_filter must be 0 or 1");
+    EXPECT_EQ(setConfigValue(c, "kestrel.imu_accel_noise", "0.05"), "");
+    EXPECT_EQ(setConfigValue(c, "kestrel.frame_heading_scans", "1.5"),
+              "kestrel.frame_heading_scans must be a whole number");
+    c.kestrel.imu_scan_noise_scale = 0.5;
+    EXPECT_NE(validate(c).find("kestrel.imu_scan_noise_scale"), std::string::npos);
 }
 
 }  // namespace
