@@ -262,7 +262,7 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
                 wrapAngle(pose_.yaw + input.imu_velocity->yaw_integral - last_imu_->yaw_integral);
             imu_yaw_var_ += c.imu_gyro_noise * c.imu_gyro_noise * dt;
         }
-        if (c.imu_filter) {
+        if (c.imu_filter) {  // constant velocity + the integrated acceleration's random walk
             Eigen::Matrix4d f = Eigen::Matrix4d::Identity();
             f.topRightCorner<2, 2>() = dt * Eigen::Matrix2d::Identity();
             const double q = c.imu_accel_noise * c.imu_accel_noise;
@@ -455,9 +455,11 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
     // does not update the velocity; the velocity decays instead, towards hover.
     const auto updateVelocity = [&](const Pose2D& next) {
         if (use_imu) {
-            // Complementary filter: the accelerometer's propagation, corrected by the fix's
-            // deviation from the prediction (zero along degenerate directions, step 4). The
-            // constant-velocity state follows, for scans without a velocity change.
+            // The inertial propagation, corrected by the fix: imu_filter — the Kalman update with
+            // the scan's information (the fix's x-y posterior conditions the velocity through
+            // their covariance); otherwise a fixed gain on the fix's deviation from the
+            // prediction. Along degenerate directions the deviation is zero (step 4). The
+            // constant-velocity state follows, for scans without an inertial input.
             imu_velocity_ = imu_velocity_predicted;
             if (filter && fix.accepted && h_scan(2, 2) > 0) {
                 const Eigen::Matrix2d hs =

@@ -8,11 +8,16 @@
 //      a velocity smoothed over scans (velocity_smoothing), not updated by degenerate fixes but
 //      decayed towards hover (degenerate_velocity_decay): one scan's error must not be repeated by
 //      every prediction along a direction nothing corrects. z is the height input. With the
-//      accelerometer's velocity change (ScanInput::imu_velocity, rotated from the heading input's
-//      frame into the map's by yaw prior − heading input) the velocity is instead a world-frame
-//      m/s propagated by it, x-y = last + (v + Δv/2)·dt, and after the fix v = v + Δv +
-//      imu_velocity_gain·(fix − prediction): along a degenerate direction (no deviation, step 4)
-//      the prediction follows the accelerometer alone.
+//      inertial input (ScanInput::imu_velocity: accelerometer and gyro integrals, differenced
+//      between consecutive scans) a Kalman filter over (x, y, vx, vy) predicts instead:
+//      x-y = last + (v + Δv/2)·dt with Δv rotated from the heading input's frame into the map's
+//      (by yaw prior − heading input), yaw = last + the gyro's heading increment; its covariance
+//      is the soft prior of step 4, and the scan's Hessian (other states marginalised) updates
+//      it afterwards. Along a degenerate direction the scan adds nothing, so the pose follows the
+//      inertial prediction there. After frame_heading_scans well-constrained fixes the map and
+//      the state are rotated once by the mean (heading input − yaw): the frame follows the
+//      orientation sensor's average, not its first sample. (imu_filter = false: the fixed-gain
+//      variant, slam.h.)
 //   4. Register: Gauss-Newton over (x, y, yaw). Each scan point q finds its `neighbours` nearest
 //      map points within the adaptive threshold τ; they give a line (all at one height: 2D) or a
 //      plane (3D, its horizontal part must be ≥ 0.2 to constrain x-y) with normal n (on the
