@@ -94,6 +94,10 @@ class TestStationE2e : public QObject {
         QTRY_VERIFY_WITH_TIMEOUT(!refusals.isEmpty() || tel.z > 0.8, 30000);
         QVERIFY2(refusals.isEmpty(), qPrintable(refusals.join(QLatin1Char('\n'))));
         QTRY_VERIFY_WITH_TIMEOUT(tel.mode != "takeoff", 20000);
+        // The take-off's target: 1.00 m above the floor as the vehicle estimated it at take-off
+        // (groundZ + 1, a few cm off 1.00 in the world frame).
+        const double takeoff_tz = tel.tz;
+        QVERIFY2(std::abs(takeoff_tz - 1.0) < 0.1, qPrintable(QString::number(takeoff_tz)));
 
         // Click 1.5 m ahead and 0.5 m to the left of the start, confirm, and the vehicle goes.
         auto* map = w.map();
@@ -108,7 +112,9 @@ class TestStationE2e : public QObject {
         QTRY_VERIFY_WITH_TIMEOUT(
             !refusals.isEmpty() || std::hypot(tel.x - goal.x(), tel.y - goal.y()) < 0.25, 40000);
         QVERIFY2(refusals.isEmpty(), qPrintable(refusals.join(QLatin1Char('\n'))));
-        QVERIFY(std::abs(tel.tz - 1.0) < 0.05);  // the click kept the target height
+        QVERIFY2(
+            std::abs(tel.tz - takeoff_tz) < 0.002,  // the click kept the target height
+            qPrintable(QStringLiteral("target z %1, take-off's %2").arg(tel.tz).arg(takeoff_tz)));
 
         // A refusal by the real daemon shows why: status bar and a log entry from RLLC.
         w.sender().send(QStringLiteral("GOTO 500 0 1"));
