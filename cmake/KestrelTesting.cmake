@@ -63,6 +63,16 @@ function(kestrel_test_timeout test seconds)
     endif()
 endfunction()
 
+# kestrel_asan_options(TEST options): in a KESTREL_SANITIZE build the test runs with these
+# ASan/LSan runtime options appended to the ones the asan test preset sets (a later option wins,
+# e.g. detect_leaks=0). Each caller says why; nothing else should need it.
+function(kestrel_asan_options test options)
+    if(KESTREL_SANITIZE)
+        set_property(TEST ${test} APPEND PROPERTY ENVIRONMENT_MODIFICATION
+                     "ASAN_OPTIONS=string_append::${options}")
+    endif()
+endfunction()
+
 # kestrel_add_gtest(NAME SOURCES a.cpp b.cpp LIBS lib... [TIMEOUT s] [LABELS l...])
 # One GoogleTest executable; every TEST becomes its own ctest entry (discovered when ctest runs,
 # not at build time), each with a timeout.

@@ -100,6 +100,10 @@ if(TARGET kestrel-tool AND TARGET kestrel::sim_env)
         KESTREL_TOOL_PATH="$<TARGET_FILE:kestrel-tool>"
         KESTREL_CLOUD_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/onboard/cloud/data")
     set_tests_properties(app_compare PROPERTIES TIMEOUT 120)
+    # It shows a CloudView (a QOpenGLWidget) twice offscreen, where Qt leaks the failed contexts
+    # (tests/sanitizers/lsan.supp): their stacks reach QOpenGLWidget only with the slow unwinder
+    # (Qt has no frame pointers), 10x slower here, so only this test uses it.
+    kestrel_asan_options(app_compare "fast_unwind_on_malloc=0")
 endif()
 # The same window on screen: OpenGL, so under Xvfb (TOOLCHAIN.md); skips itself on offscreen.
 add_executable(app_inspector_render tst_inspector_render.cpp recording_link.h)
@@ -111,6 +115,11 @@ if(KESTREL_XVFB_RUN)
     add_test(NAME app_inspector_render COMMAND ${KESTREL_XVFB_RUN} -a -s "-screen 0 1280x1024x24"
                                                $<TARGET_FILE:app_inspector_render>)
     set_tests_properties(app_inspector_render PROPERTIES TIMEOUT 60 ENVIRONMENT QT_QPA_PLATFORM=xcb)
+    # Under Xvfb, heap blocks that libraries unloaded at exit (dlclose) still referenced are
+    # reported as leaks from "<unknown module>", which no suppression can name; with dlclose made
+    # a no-op none is left. So no leak check here (ASan and UBSan stay on); the same window's
+    # code is leak-checked offscreen by app_inspector and app_inspector_log.
+    kestrel_asan_options(app_inspector_render "detect_leaks=0")
 else()
     add_test(NAME app_inspector_render COMMAND app_inspector_render)
     set_tests_properties(app_inspector_render PROPERTIES TIMEOUT 60

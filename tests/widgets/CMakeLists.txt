@@ -36,6 +36,10 @@ if(KESTREL_XVFB_RUN)
              COMMAND ${KESTREL_XVFB_RUN} -a -s "-screen 0 1280x1024x24"
                      $<TARGET_FILE:widgets_cloud_view>)
     set_tests_properties(widgets_cloud_view PROPERTIES TIMEOUT 60 ENVIRONMENT QT_QPA_PLATFORM=xcb)
+    # Under Xvfb, heap blocks that libraries unloaded at exit (dlclose) still referenced are
+    # reported as leaks from "<unknown module>", which no suppression can name (with dlclose a
+    # no-op none is left): no leak check here; ASan and UBSan stay on.
+    kestrel_asan_options(widgets_cloud_view "detect_leaks=0")
 else()
     add_test(NAME widgets_cloud_view COMMAND widgets_cloud_view)
     set_tests_properties(widgets_cloud_view PROPERTIES TIMEOUT 60
