@@ -100,10 +100,6 @@ if(TARGET kestrel-tool AND TARGET kestrel::sim_env)
         KESTREL_TOOL_PATH="$<TARGET_FILE:kestrel-tool>"
         KESTREL_CLOUD_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/onboard/cloud/data")
     set_tests_properties(app_compare PROPERTIES TIMEOUT 120)
-    # It shows a CloudView (a QOpenGLWidget) twice offscreen, where Qt leaks the failed contexts
-    # (tests/sanitizers/lsan.supp): their stacks reach QOpenGLWidget only with the slow unwinder
-    # (Qt has no frame pointers), 10x slower here, so only this test uses it.
-    kestrel_asan_options(app_compare "fast_unwind_on_malloc=0")
 endif()
 # The same window on screen: OpenGL, so under Xvfb (TOOLCHAIN.md); skips itself on offscreen.
 add_executable(app_inspector_render tst_inspector_render.cpp recording_link.h)

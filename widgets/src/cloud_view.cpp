@@ -344,6 +344,18 @@ void CloudView::initializeGL() {
     vtk_->gl_ready = true;
 }
 
+void CloudView::resizeEvent(QResizeEvent* e) {
+    // Where no OpenGL context can be made (a display without OpenGL, Qt's offscreen platform),
+    // Qt 6.4's QOpenGLWidget tries again on every resize and loses the failed context each time
+    // (LeakSanitizer showed it). One failed try is the answer: later resizes only lay out.
+    if (gl_failed_) {
+        QWidget::resizeEvent(e);  // not QOpenGLWidget::resizeEvent: no retry
+        return;
+    }
+    QOpenGLWidget::resizeEvent(e);
+    if (context() && !context()->isValid()) gl_failed_ = true;
+}
+
 void CloudView::resizeGL(int w, int h) {
     vtk_->window->SetSize(std::max(1, int(w * devicePixelRatioF())),
                           std::max(1, int(h * devicePixelRatioF())));

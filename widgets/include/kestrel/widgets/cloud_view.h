@@ -207,6 +207,7 @@ class CloudView : public QOpenGLWidget {
     void initializeGL() override;
     void resizeGL(int w, int h) override;
     void paintGL() override;
+    void resizeEvent(QResizeEvent* e) override;
     void mousePressEvent(QMouseEvent* e) override;
     void mouseMoveEvent(QMouseEvent* e) override;
     void mouseReleaseEvent(QMouseEvent* e) override;
@@ -230,6 +231,7 @@ class CloudView : public QOpenGLWidget {
     CloudBounds bounds_;
     CameraPose camera_;
     bool camera_set_ = false;  // until the user or owner sets one, presets follow the bounds
+    bool gl_failed_ = false;   // no OpenGL context could be made here: no further tries
     ColourMode colour_mode_ = ColourMode::Height;
     double height_low_ = 0, height_high_ = 3;
     DoseField dose_field_;
