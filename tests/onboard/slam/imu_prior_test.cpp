@@ -88,11 +88,7 @@ TEST(ImuVelocity, IntegratesWithAZeroOrderHoldAndStartsAnEpochAfterAGap) {
 // says so; without it the degenerate fixes keep a zeroed velocity (degenerate_velocity_decay 0)
 // and x stays where the end walls were last seen.
 TEST(ImuPrior, KeepsXOnTrackAlongADegenerateCorridorWhileAccelerating) {
-    PointCloud closed = corridor(8, 1.2, -1, 1, 0.05);
-    for (const float end : {-4.0f, 4.0f})
-        for (double y = -1.2; y <= 1.2; y += 0.05)
-            for (double z = -1; z <= 1; z += 0.05)
-                closed.emplace_back(end, static_cast<float>(y), static_cast<float>(z));
+    const PointCloud closed = closedCorridor(8, 1.2, -1, 1, 0.05);
     const PointCloud open = corridor(20, 1.2, -1, 1, 0.05);
     const auto run = [&](bool imu_prior) {
         SlamConfig config;

@@ -155,11 +155,7 @@ TEST(KestrelIcp, DegenerateDirectionKeepsThePriorAndTheCovarianceSaysSo) {
 // 0.25 m per scan). First scans see the corridor's end walls (x observable), then only the side
 // walls (x degenerate: the ends out of sight) while the vehicle stays put.
 TEST(KestrelIcp, DegenerateStretchDoesNotRunAwayOnTheMotionPrior) {
-    PointCloud closed = corridor(8, 1.2, -1, 1, 0.05);
-    for (const float end : {-4.0f, 4.0f})
-        for (double y = -1.2; y <= 1.2; y += 0.05)
-            for (double z = -1; z <= 1; z += 0.05)
-                closed.emplace_back(end, static_cast<float>(y), static_cast<float>(z));
+    const PointCloud closed = closedCorridor(8, 1.2, -1, 1, 0.05);
     const PointCloud open = corridor(20, 1.2, -1, 1, 0.05);
     KestrelSlam slam(SlamConfig{});
     double t = 0;

@@ -43,6 +43,16 @@ PointCloud corridor(double length, double w, double z0, double z1, double step) 
     return out;
 }
 
+PointCloud closedCorridor(double length, double w, double z0, double z1, double step) {
+    PointCloud out = corridor(length, w, z0, z1, step);
+    for (const double end : {-length / 2, length / 2})
+        for (double y = -w; y <= w; y += step)
+            for (double z = z0; z <= z1; z += step)
+                out.emplace_back(static_cast<float>(end), static_cast<float>(y),
+                                 static_cast<float>(z));
+    return out;
+}
+
 PointCloud auditorium(double r0, double slope, double z0, double z1, double step) {
     PointCloud out;
     for (double z = z0; z <= z1 + 1e-9; z += step) {

@@ -11,6 +11,8 @@ namespace kestrel::slam::test {
 PointCloud boxRoom(double a, double b, double z0, double z1, double step);
 // Two parallel walls y = ±w, x in [-length/2, length/2].
 PointCloud corridor(double length, double w, double z0, double z1, double step);
+// The same corridor closed by end walls x = ±length/2 (x observable), walls y from -w to w.
+PointCloud closedCorridor(double length, double w, double z0, double z1, double step);
 // A round room with conical (tiered) walls: radius r(z) = r0 + slope·z.
 PointCloud auditorium(double r0, double slope, double z0, double z1, double step);
 // A corridor whose only cross-surface is a shallow ramp (10°) rising along +x.
