@@ -233,12 +233,16 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
     Pose2D prior;
     const bool odometry = input.odometry && last_odometry_;
     const double dt = input.t - last_t_;
-    // The accelerometer prior needs a velocity change over a sane interval (a scan after a long
-    // pause predicts from the constant-velocity state instead).
+    // A scan after a pause (the LiDAR out, scans dropped) is not one scan interval on: the motion
+    // models say nothing across it. The accelerometer prior needs a velocity change over a sane
+    // interval, and the constant-velocity state (m per scan) must not learn the whole pause's
+    // displacement as one scan's step (it did: 0.1 m of drift over a 4 s outage became 4 m/s).
+    constexpr double kMaxPredictionGap = 0.5;  // s
+    const bool gap = !(dt > 0 && dt <= kMaxPredictionGap);
     const bool use_imu = !odometry && c.imu_prior && input.imu_velocity && last_imu_ &&
                          input.imu_velocity->epoch == last_imu_->epoch &&
                          input.imu_velocity->integral.allFinite() &&
-                         last_imu_->integral.allFinite() && dt > 0 && dt <= 0.5;
+                         last_imu_->integral.allFinite() && !gap;
     Eigen::Vector2d imu_velocity_predicted = Eigen::Vector2d::Zero();
     if (odometry) {
         prior = compose(pose_, between(*last_odometry_, *input.odometry));
@@ -492,6 +496,10 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
             return;
         }
         imu_velocity_valid_ = false;
+        if (gap && !odometry) {  // the step spans the pause: no velocity from it (hover)
+            velocity_.setZero();
+            return;
+        }
         if (!fix.accepted) return;
         if (fix.degenerate) {
             velocity_ *= c.degenerate_velocity_decay;

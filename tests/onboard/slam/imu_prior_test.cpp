@@ -127,6 +127,33 @@ TEST(ImuPrior, KeepsXOnTrackAlongADegenerateCorridorWhileAccelerating) {
     EXPECT_GT(run(false), 0.25);  // x held at the last observable position
 }
 
+// The LiDAR out for 4 s (a frozen scan is dropped, the daemon's Table 5.2 hold) while the
+// vehicle drifts 0.1 m at hover: the first fix after the gap spans 4 s of motion, not one scan's.
+// Taken as one scan's step it became a 4 m/s velocity, and the inertial prior then carried the
+// fixes away at 0.8 m/s while the vehicle hovered (fault campaign, lidar-freeze: a collision).
+TEST(ImuPrior, AScanGapIsNotTakenAsOneScansMotion) {
+    const PointCloud room = boxRoom(4, 3, -1, 1, 0.1);
+    KestrelSlam slam(SlamConfig{});
+    ImuVelocityIntegrator imu;
+    double t_imu = 0, worst = 0;
+    const auto scan = [&](double t, double x) {
+        for (; t_imu <= t + 1e-9; t_imu += 0.01)
+            imu.add(level(t_imu, 0.0));
+        ScanInput in;
+        in.t = t;
+        in.body_points = seenFrom(room, x, 0, 0, 0);
+        in.imu_velocity = imu.at(t);
+        return slam.process(in);
+    };
+    for (int i = 0; i < 40; ++i)
+        scan(0.025 * i, 0.0);
+    for (int i = 0; i < 80; ++i) {  // after the gap: 5.0 s on, at rest 0.1 m further on
+        const SlamFix fix = scan(5.0 + 0.025 * i, 0.1);
+        worst = std::max(worst, std::abs(fix.x - 0.1));
+    }
+    EXPECT_LT(worst, 0.02);
+}
+
 // With the gyro predicting yaw, the map frame's yaw is set by the first heading input alone —
 // here 0.3° off (one noisy sample) while every later input reads the truth, 0. The frame is
 // re-aligned with the mean heading input after frame_heading_scans well-constrained fixes;
