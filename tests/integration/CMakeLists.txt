@@ -30,6 +30,15 @@ if(TARGET kestrel-tool)
     add_dependencies(test_integration_blackbox kestrel-tool)  # the export of each flight's log
 endif()
 
+# A LiDAR outage mid-GOTO, at fixed simulation times (the campaign's injection time varies with
+# the machine's load): the headless mission fails, exit 1, on a collision. ≈ 1 s.
+add_test(NAME integration_lidar_freeze_mid_goto
+         COMMAND kestrel-onboard --sim arena --headless --seed 2 --speed max
+                 --mission ${CMAKE_CURRENT_SOURCE_DIR}/missions/lidar-freeze-mid-goto.rllc
+                 --blackbox ${CMAKE_CURRENT_BINARY_DIR}/lidar-freeze-mid-goto-blackbox)
+kestrel_test_timeout(integration_lidar_freeze_mid_goto 60)
+set_tests_properties(integration_lidar_freeze_mid_goto PROPERTIES LABELS integration)
+
 # The fault campaign's short subset (scripts/fault-campaign.py --quick): each run a fresh daemon
 # (gamepad-unplug at --speed 1) flying TAKEOFF + the mission's first leg with one fault mid-GOTO,
 # checking the documented response, no collision, the geofence and the black box (log-info).
