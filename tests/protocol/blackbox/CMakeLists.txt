@@ -13,6 +13,7 @@ target_include_directories(test_blackbox_format PRIVATE ${CMAKE_CURRENT_SOURCE_D
 if(KESTREL_BUILD_BENCH)
     add_executable(bench_blackbox bench_blackbox.cpp)
     target_link_libraries(bench_blackbox PRIVATE kestrel::blackbox_format)
-    target_include_directories(bench_blackbox PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_include_directories(bench_blackbox PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                                                  ${PROJECT_SOURCE_DIR}/tests/support)
     kestrel_warnings(bench_blackbox)
 endif()

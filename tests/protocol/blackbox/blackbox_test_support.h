@@ -3,8 +3,6 @@
 // onboard black-box tests.
 #pragma once
 
-#include <stdlib.h>
-
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -14,29 +12,20 @@
 #include <vector>
 
 #include "kestrel/protocol/blackbox/records.h"
+#include "temp_dir.h"
 
 namespace kestrel::protocol::blackbox::test {
 
+// The shared temporary folder (tests/support/temp_dir.h), its path as a string: what these
+// tests hand to the log API and join file names to.
 class TempDir {
   public:
-    TempDir() {
-        std::string t =
-            (std::filesystem::temp_directory_path() / "kestrel-bb-test-XXXXXX").string();
-        if (::mkdtemp(t.data())) path_ = t;
-    }
-    ~TempDir() {
-        std::error_code ec;
-        std::filesystem::permissions(path_, std::filesystem::perms::owner_all,
-                                     std::filesystem::perm_options::add, ec);
-        std::filesystem::remove_all(path_, ec);
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
     const std::string& path() const { return path_; }
-    std::string file(const std::string& name) const { return path_ + "/" + name; }
+    std::string file(const std::string& name) const { return dir_.file(name); }
 
   private:
-    std::string path_;
+    kestrel::testing::TempDir dir_{"kestrel-bb-test"};
+    std::string path_ = dir_.path().string();
 };
 
 inline bool sameDouble(double a, double b) {
