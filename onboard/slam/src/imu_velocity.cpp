@@ -29,15 +29,18 @@ void ImuVelocityIntegrator::add(const sensors::ImuSample& s) {
         ++value_.epoch;
         value_.integral.setZero();
         value_.yaw_integral = 0;
+        value_.heading_integral.setZero();
         cursor_ = s.t;
     } else if (s.t > cursor_) {
         value_.integral += last_a_ * (s.t - cursor_);
         value_.yaw_integral += last_yaw_rate_ * (s.t - cursor_);
+        value_.heading_integral += last_heading_ * (s.t - cursor_);
         cursor_ = s.t;
     }
     have_sample_ = true;
     last_a_ = horizontalAcceleration(s);
     last_yaw_rate_ = headingRate(s);
+    last_heading_ = Eigen::Vector2d(std::cos(s.yaw), std::sin(s.yaw));
     last_sample_t_ = s.t;
 }
 
@@ -46,6 +49,7 @@ std::optional<ImuVelocity> ImuVelocityIntegrator::at(double t) {
     if (t > cursor_) {
         value_.integral += last_a_ * (t - cursor_);
         value_.yaw_integral += last_yaw_rate_ * (t - cursor_);
+        value_.heading_integral += last_heading_ * (t - cursor_);
         cursor_ = t;
     }
     return value_;

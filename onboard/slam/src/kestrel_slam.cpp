@@ -128,6 +128,9 @@ void KestrelSlam::reset() {
     heading_offset_ = 0;
     imu_velocity_.setZero();
     imu_velocity_valid_ = false;
+    imu_cov_.setZero();
+    accel_bias_.setZero();
+    accel_bias_started_ = false;
     frame_sum_ = 0;
     frame_count_ = 0;
     last_imu_.reset();
@@ -244,6 +247,7 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
                          input.imu_velocity->integral.allFinite() &&
                          last_imu_->integral.allFinite() && !gap;
     Eigen::Vector2d imu_velocity_predicted = Eigen::Vector2d::Zero();
+    const bool bias = c.imu_filter && c.imu_accel_bias_sigma > 0;
     if (odometry) {
         prior = compose(pose_, between(*last_odometry_, *input.odometry));
     } else {
@@ -257,8 +261,19 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
         // had no velocity change.
         if (!imu_velocity_valid_) {
             imu_velocity_ = Eigen::Rotation2Dd(pose_.yaw) * velocity_ / dt;
+            // The bias is the sensor's: what was learnt of it survives the restart (its
+            // correlations with the old velocity do not).
+            const Eigen::Matrix2d bias_cov =
+                accel_bias_started_
+                    ? imu_cov_.bottomRightCorner<2, 2>().eval()
+                    : Eigen::Matrix2d(c.imu_accel_bias_sigma * c.imu_accel_bias_sigma *
+                                      Eigen::Matrix2d::Identity());
             imu_cov_.setZero();
-            imu_cov_.diagonal() << 1e-4, 1e-4, 1e-2, 1e-2;
+            imu_cov_.diagonal().head<4>() << 1e-4, 1e-4, 1e-2, 1e-2;
+            if (bias) {
+                imu_cov_.bottomRightCorner<2, 2>() = bias_cov;
+                accel_bias_started_ = true;
+            }
             imu_yaw_var_ = 1e-4;
         }
         if (c.imu_filter && c.imu_gyro_noise > 0) {
@@ -266,20 +281,39 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
                 wrapAngle(pose_.yaw + input.imu_velocity->yaw_integral - last_imu_->yaw_integral);
             imu_yaw_var_ += c.imu_gyro_noise * c.imu_gyro_noise * dt;
         }
-        if (c.imu_filter) {  // constant velocity + the integrated acceleration's random walk
-            Eigen::Matrix4d f = Eigen::Matrix4d::Identity();
-            f.topRightCorner<2, 2>() = dt * Eigen::Matrix2d::Identity();
+        // The increment is in the heading input's frame; the map's differs by its yaw offset.
+        // The bias estimate comes off it: dv = R·(Δintegral − H·b), H = [[c, −s], [s, c]] from
+        // Δheading_integral (imu_velocity.h), so ∂dv/∂b = −R·H.
+        const Eigen::Matrix2d to_map =
+            Eigen::Rotation2Dd(wrapAngle(prior.yaw - input.heading)).toRotationMatrix();
+        Eigen::Matrix2d dv_db = Eigen::Matrix2d::Zero();
+        if (bias) {
+            const Eigen::Vector2d hi =
+                input.imu_velocity->heading_integral - last_imu_->heading_integral;
+            Eigen::Matrix2d h;
+            h << hi.x(), -hi.y(), hi.y(), hi.x();
+            dv_db = -to_map * h;
+        }
+        const Eigen::Vector2d dv =
+            to_map * (input.imu_velocity->integral - last_imu_->integral) + dv_db * accel_bias_;
+        if (c.imu_filter) {
+            // Constant velocity + the integrated acceleration's random walk; the bias a random
+            // walk of its own, entering the velocity through dv_db (and the position by half).
+            Eigen::Matrix<double, 6, 6> f = Eigen::Matrix<double, 6, 6>::Identity();
+            f.block<2, 2>(0, 2) = dt * Eigen::Matrix2d::Identity();
+            f.block<2, 2>(0, 4) = 0.5 * dt * dv_db;
+            f.block<2, 2>(2, 4) = dv_db;
             const double q = c.imu_accel_noise * c.imu_accel_noise;
-            Eigen::Matrix4d qm = Eigen::Matrix4d::Zero();
-            qm.topLeftCorner<2, 2>() = q * dt * dt * dt / 3 * Eigen::Matrix2d::Identity();
-            qm.topRightCorner<2, 2>() = q * dt * dt / 2 * Eigen::Matrix2d::Identity();
-            qm.bottomLeftCorner<2, 2>() = q * dt * dt / 2 * Eigen::Matrix2d::Identity();
-            qm.bottomRightCorner<2, 2>() = q * dt * Eigen::Matrix2d::Identity();
+            const Eigen::Matrix2d i2 = Eigen::Matrix2d::Identity();
+            Eigen::Matrix<double, 6, 6> qm = Eigen::Matrix<double, 6, 6>::Zero();
+            qm.block<2, 2>(0, 0) = q * dt * dt * dt / 3 * i2;
+            qm.block<2, 2>(0, 2) = q * dt * dt / 2 * i2;
+            qm.block<2, 2>(2, 0) = q * dt * dt / 2 * i2;
+            qm.block<2, 2>(2, 2) = q * dt * i2;
+            if (bias)
+                qm.block<2, 2>(4, 4) = c.imu_accel_bias_walk * c.imu_accel_bias_walk * dt * i2;
             imu_cov_ = f * imu_cov_ * f.transpose() + qm;
         }
-        // The increment is in the heading input's frame; the map's differs by its yaw offset.
-        const Eigen::Vector2d dv = Eigen::Rotation2Dd(wrapAngle(prior.yaw - input.heading)) *
-                                   (input.imu_velocity->integral - last_imu_->integral);
         imu_velocity_predicted = imu_velocity_ + dv;
         const Eigen::Vector2d step = (imu_velocity_ + 0.5 * dv) * dt;
         prior.x = pose_.x + step.x();
@@ -472,9 +506,10 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
                 const Eigen::Matrix2d scan_info = hs / (kappa2 * c.imu_scan_noise_scale);
                 const Eigen::Matrix2d ppp = imu_cov_.topLeftCorner<2, 2>();
                 const Eigen::Matrix2d post = (filter_info + scan_info).inverse();
-                const Eigen::Matrix<double, 4, 2> a = imu_cov_.leftCols<2>();
-                imu_velocity_ += imu_cov_.bottomLeftCorner<2, 2>() * filter_info *
-                                 Eigen::Vector2d(next.x - prior.x, next.y - prior.y);
+                const Eigen::Matrix<double, 6, 2> a = imu_cov_.leftCols<2>();
+                const Eigen::Vector2d innovation(next.x - prior.x, next.y - prior.y);
+                imu_velocity_ += imu_cov_.block<2, 2>(2, 0) * filter_info * innovation;
+                if (bias) accel_bias_ += imu_cov_.block<2, 2>(4, 0) * filter_info * innovation;
                 imu_cov_ -= a * filter_info * (ppp - post) * filter_info * a.transpose();
                 imu_cov_ = 0.5 * (imu_cov_ + imu_cov_.transpose()).eval();
                 if (c.imu_gyro_noise > 0) {  // yaw: the scan's information, x-y marginalised
@@ -559,10 +594,11 @@ SlamFix KestrelSlam::process(const ScanInput& input) {
             turn(pose_);
             turn(previous_pose_);
             imu_velocity_ = r * imu_velocity_;
-            Eigen::Matrix4d r4 = Eigen::Matrix4d::Zero();
-            r4.topLeftCorner<2, 2>() = r.toRotationMatrix();
-            r4.bottomRightCorner<2, 2>() = r.toRotationMatrix();
-            imu_cov_ = r4 * imu_cov_ * r4.transpose();
+            // Position and velocity turn with the frame; the bias is the body's.
+            Eigen::Matrix<double, 6, 6> r6 = Eigen::Matrix<double, 6, 6>::Identity();
+            r6.block<2, 2>(0, 0) = r.toRotationMatrix();
+            r6.block<2, 2>(2, 2) = r.toRotationMatrix();
+            imu_cov_ = r6 * imu_cov_ * r6.transpose();
             heading_offset_ = wrapAngle(heading_offset_ + d);
             last_prune_ = r * last_prune_;
             PointCloud points = map_.points();

@@ -73,6 +73,10 @@ std::string validate(const SlamConfig& config) {
         e << "kestrel.imu_gyro_noise (" << k.imu_gyro_noise << " rad/√s) must be >= 0";
     if (!(k.imu_scan_noise_scale >= 1) && e.tellp() == 0)
         e << "kestrel.imu_scan_noise_scale (" << k.imu_scan_noise_scale << ") must be >= 1";
+    if (!(k.imu_accel_bias_sigma >= 0) && e.tellp() == 0)
+        e << "kestrel.imu_accel_bias_sigma (" << k.imu_accel_bias_sigma << " m/s²) must be >= 0";
+    if (!(k.imu_accel_bias_walk >= 0) && e.tellp() == 0)
+        e << "kestrel.imu_accel_bias_walk (" << k.imu_accel_bias_walk << " m/s²/√s) must be >= 0";
     if (k.frame_heading_scans < 0 && e.tellp() == 0)
         e << "kestrel.frame_heading_scans (" << k.frame_heading_scans << ") must be >= 0";
     if (!(k.imu_prior_sigma_xy >= 0) && e.tellp() == 0)

@@ -104,6 +104,10 @@ std::string setConfigValue(SlamConfig& c, const std::string& key, const std::str
         k.imu_accel_noise = v;
     else if (key == "kestrel.imu_scan_noise_scale")
         k.imu_scan_noise_scale = v;
+    else if (key == "kestrel.imu_accel_bias_sigma")
+        k.imu_accel_bias_sigma = v;
+    else if (key == "kestrel.imu_accel_bias_walk")
+        k.imu_accel_bias_walk = v;
     else if (key == "kestrel.imu_prior_sigma_xy")
         k.imu_prior_sigma_xy = v;
     else if (key == "kestrel.imu_velocity_gain")

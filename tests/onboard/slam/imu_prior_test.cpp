@@ -127,6 +127,44 @@ TEST(ImuPrior, KeepsXOnTrackAlongADegenerateCorridorWhileAccelerating) {
     EXPECT_GT(run(false), 0.25);  // x held at the last observable position
 }
 
+// An accelerometer bias of 0.04 m/s² (2σ of the MTi's bias stability) along body y, the vehicle
+// yawed 86° (body y close to the corridor's axis, world −x): 6 s at rest in the closed
+// corridor (x observable), then 3 s with the end walls out of sight (x degenerate). With the bias
+// among the filter's states it is learnt while x is observed and the degenerate stretch stays on
+// the spot; without, the bias integrates along the axis (½·0.04·3² = 0.18 m, plus the velocity
+// error it left behind).
+TEST(ImuPrior, LearnsTheAccelerometerBiasWhileObservedAndHoldsADegenerateCorridor) {
+    const PointCloud closed = closedCorridor(8, 1.2, -1, 1, 0.05);
+    const PointCloud open = corridor(20, 1.2, -1, 1, 0.05);
+    const double yaw = 1.5;  // rad
+    const auto run = [&](double bias_sigma) {
+        SlamConfig config;
+        config.kestrel.imu_accel_bias_sigma = bias_sigma;
+        KestrelSlam slam(config);
+        ImuVelocityIntegrator imu;
+        double t_imu = 0, worst = 0;
+        for (int i = 0; i < 360; ++i) {
+            const double t = 0.025 * i;
+            for (; t_imu <= t + 1e-9; t_imu += 0.01)
+                imu.add(level(t_imu, 0.0, 0.04, yaw));
+            ScanInput in;
+            in.t = t;
+            in.heading = yaw;
+            in.body_points = seenFrom(t < 6 ? closed : open, 0, 0, 0, yaw);
+            in.imu_velocity = imu.at(t);
+            const SlamFix fix = slam.process(in);
+            EXPECT_TRUE(fix.accepted) << i;
+            if (t >= 6) {
+                EXPECT_TRUE(fix.degenerate) << i;
+                worst = std::max(worst, std::hypot(fix.x, fix.y));
+            }
+        }
+        return worst;
+    };
+    EXPECT_LT(run(SlamConfig{}.kestrel.imu_accel_bias_sigma), 0.03);
+    EXPECT_GT(run(0), 0.15);
+}
+
 // The LiDAR out for 4 s (a frozen scan is dropped, the daemon's Table 5.2 hold) while the
 // vehicle drifts 0.1 m at hover: the first fix after the gap spans 4 s of motion, not one scan's.
 // Taken as one scan's step it became a 4 m/s velocity, and the inertial prior then carried the
@@ -205,10 +243,17 @@ TEST(ImuPrior, ConfigKeysAndValidation) {
     c.kestrel.imu_prior_sigma_xy = 0.003;
     EXPECT_EQ(setConfigValue(c, "kestrel.imu_filter", "2"), "kestrel.imu_filter must be 0 or 1");
     EXPECT_EQ(setConfigValue(c, "kestrel.imu_accel_noise", "0.05"), "");
+    EXPECT_EQ(setConfigValue(c, "kestrel.imu_accel_bias_sigma", "0.1"), "");
+    EXPECT_EQ(c.kestrel.imu_accel_bias_sigma, 0.1);
+    EXPECT_EQ(setConfigValue(c, "kestrel.imu_accel_bias_walk", "0.002"), "");
+    EXPECT_EQ(c.kestrel.imu_accel_bias_walk, 0.002);
     EXPECT_EQ(setConfigValue(c, "kestrel.frame_heading_scans", "1.5"),
               "kestrel.frame_heading_scans must be a whole number");
     c.kestrel.imu_scan_noise_scale = 0.5;
     EXPECT_NE(validate(c).find("kestrel.imu_scan_noise_scale"), std::string::npos);
+    c.kestrel.imu_scan_noise_scale = 4;
+    c.kestrel.imu_accel_bias_walk = -1e-3;
+    EXPECT_NE(validate(c).find("kestrel.imu_accel_bias_walk"), std::string::npos);
 }
 
 }  // namespace

@@ -41,6 +41,11 @@ struct ImuVelocity {
     // rad: the integral of the heading rate (gyro body rates → Euler yaw rate,
     // ψ̇ = (gy·sin φ + gz·cos φ) / cos θ), same hold and epoch.
     double yaw_integral = 0;
+    // s: the integral of (cos ψ, sin ψ), ψ the heading input, same hold and epoch. A constant
+    // body-frame bias b of the horizontal specific force adds Rz(ψ)·b to every sample's
+    // acceleration, so it adds [[c, −s], [s, c]]·b to `integral` (c, s this integral's
+    // components): how the engine subtracts its estimate of the accelerometer's bias.
+    Eigen::Vector2d heading_integral = Eigen::Vector2d::Zero();
     std::uint64_t epoch = 0;
 };
 
@@ -67,10 +72,11 @@ class ImuVelocityIntegrator {
   private:
     double max_gap_s_;
     bool have_sample_ = false;
-    Eigen::Vector2d last_a_ = Eigen::Vector2d::Zero();  // the held acceleration
-    double last_yaw_rate_ = 0;                          // rad/s, the held heading rate
-    double last_sample_t_ = 0;                          // s, the held sample's time
-    double cursor_ = 0;                                 // s, integrated up to here
+    Eigen::Vector2d last_a_ = Eigen::Vector2d::Zero();         // the held acceleration
+    double last_yaw_rate_ = 0;                                 // rad/s, the held heading rate
+    Eigen::Vector2d last_heading_ = Eigen::Vector2d::UnitX();  // the held (cos ψ, sin ψ)
+    double last_sample_t_ = 0;                                 // s, the held sample's time
+    double cursor_ = 0;                                        // s, integrated up to here
     ImuVelocity value_;
 };
 

@@ -85,10 +85,14 @@ class KestrelSlam final : public SlamEngine {
     // since it was set carried a velocity change (else it restarts from velocity_).
     Eigen::Vector2d imu_velocity_ = Eigen::Vector2d::Zero();
     bool imu_velocity_valid_ = false;
-    Eigen::Matrix4d imu_cov_ = Eigen::Matrix4d::Zero();  // imu_filter: (x, y, vx, vy)
-    double imu_yaw_var_ = 0;                             // rad², imu_filter: yaw
-    double frame_sum_ = 0;  // rad, Σ (heading input − yaw) for frame_heading_scans
-    int frame_count_ = 0;   // fixes summed; -1 once the frame was re-aligned
+    // imu_filter: the covariance of (x, y, vx, vy, bx, by); b is the accelerometer's horizontal
+    // bias (m/s², body frame), kept across restarts of the velocity: it belongs to the sensor.
+    Eigen::Matrix<double, 6, 6> imu_cov_ = Eigen::Matrix<double, 6, 6>::Zero();
+    Eigen::Vector2d accel_bias_ = Eigen::Vector2d::Zero();
+    bool accel_bias_started_ = false;
+    double imu_yaw_var_ = 0;  // rad², imu_filter: yaw
+    double frame_sum_ = 0;    // rad, Σ (heading input − yaw) for frame_heading_scans
+    int frame_count_ = 0;     // fixes summed; -1 once the frame was re-aligned
     std::optional<ImuVelocity> last_imu_;  // the previous scan's ScanInput::imu_velocity
     double last_t_ = 0;                    // s, the previous scan's time
     // Per-scan working buffers, kept to avoid allocating on every scan.

@@ -152,6 +152,15 @@ struct KestrelConfig {
     double imu_accel_noise = 0.04;  // m/s/√s (integrated-acceleration random walk, measured ~0.01)
     double imu_gyro_noise = 0.001;    // rad/√s
     double imu_scan_noise_scale = 4;  // ≥ 1
+    // The accelerometer's horizontal bias as two more filter states (body frame, subtracted
+    // from every sample: ImuVelocity::heading_integral). Uncorrected, a 0.02 m/s² bias — the
+    // MTi's specified bias stability — integrates to a velocity error that grows 0.02 m/s every
+    // second, and along a weakly constrained direction (a corridor's axis) the map slides with
+    // the pose. imu_accel_bias_sigma: its initial 1σ (m/s²; the turn-on bias, 0.02, plus the
+    // attitude output's misalignment leaking gravity, ~0.2° · g = 0.034); 0 = no bias states.
+    // imu_accel_bias_walk: its random walk (m/s²/√s; the sensor's in-run drift, with margin).
+    double imu_accel_bias_sigma = 0.05;
+    double imu_accel_bias_walk = 1e-3;
     // imu_filter = false: the first version of this round instead — velocity corrected by
     // imu_velocity_gain (1/s) × the fix's deviation from the prediction, the prediction a soft
     // x-y prior of imu_prior_sigma_xy m, yaw as without the IMU. Kept for comparison (README).
