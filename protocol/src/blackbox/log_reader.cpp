@@ -125,6 +125,11 @@ bool LogReader::load(const std::string& path, std::string* error) {
         *error = "no such log";
         return false;
     }
+    if (fs::is_directory(path, ec)) {  // kestrel-onboard --blackbox takes the folder, not a log
+        *error =
+            "is a folder, not a log (the daemon's --blackbox folder holds one .kbb per flight)";
+        return false;
+    }
     std::string tmpl = (fs::temp_directory_path(ec) / "kestrel-blackbox-XXXXXX").string();
     if (!::mkdtemp(tmpl.data())) {
         *error = std::string("cannot create a temporary folder: ") + std::strerror(errno);

@@ -151,6 +151,10 @@ TEST(BlackboxLog, ReaderRejectsWhatIsNotALog) {
     std::string error;
     EXPECT_FALSE(bb::LogReader::open(dir.file("absent.kbb"), &error));
     EXPECT_NE(error.find("no such log"), std::string::npos) << error;
+    // The daemon's --blackbox folder given in place of one of its logs.
+    std::filesystem::create_directory(dir.file("flights"));
+    EXPECT_FALSE(bb::LogReader::open(dir.file("flights"), &error));
+    EXPECT_NE(error.find("is a folder, not a log"), std::string::npos) << error;
 
     const auto text = dir.file("text.kbb");
     std::ofstream(text) << "this is not a database, just some text of enough length\n";
