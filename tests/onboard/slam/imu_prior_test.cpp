@@ -128,33 +128,36 @@ TEST(ImuPrior, KeepsXOnTrackAlongADegenerateCorridorWhileAccelerating) {
 }
 
 // An accelerometer bias of 0.04 m/s² (2σ of the MTi's bias stability) along body y, the vehicle
-// yawed 86° (body y close to the corridor's axis, world −x): 6 s at rest in the closed
+// yawed 86° (body y close to the corridor's axis, world −x): 20 s at rest in the closed
 // corridor (x observable), then 3 s with the end walls out of sight (x degenerate). With the bias
 // among the filter's states it is learnt while x is observed and the degenerate stretch stays on
 // the spot; without, the bias integrates along the axis (½·0.04·3² = 0.18 m, plus the velocity
-// error it left behind).
+// error it left behind). 20 s: with the default velocity noise (imu_accel_noise, sized for a
+// vibrating accelerometer) the filter lays a constant error on the bias only slowly — after
+// 6 s it has learnt about half of it (0.07 m of drift in the 3 s).
 TEST(ImuPrior, LearnsTheAccelerometerBiasWhileObservedAndHoldsADegenerateCorridor) {
     const PointCloud closed = closedCorridor(8, 1.2, -1, 1, 0.05);
     const PointCloud open = corridor(20, 1.2, -1, 1, 0.05);
-    const double yaw = 1.5;  // rad
+    const double yaw = 1.5;           // rad
+    constexpr double kObserved = 20;  // s
     const auto run = [&](double bias_sigma) {
         SlamConfig config;
         config.kestrel.imu_accel_bias_sigma = bias_sigma;
         KestrelSlam slam(config);
         ImuVelocityIntegrator imu;
         double t_imu = 0, worst = 0;
-        for (int i = 0; i < 360; ++i) {
+        for (int i = 0; i < (kObserved + 3) * 40; ++i) {
             const double t = 0.025 * i;
             for (; t_imu <= t + 1e-9; t_imu += 0.01)
                 imu.add(level(t_imu, 0.0, 0.04, yaw));
             ScanInput in;
             in.t = t;
             in.heading = yaw;
-            in.body_points = seenFrom(t < 6 ? closed : open, 0, 0, 0, yaw);
+            in.body_points = seenFrom(t < kObserved ? closed : open, 0, 0, 0, yaw);
             in.imu_velocity = imu.at(t);
             const SlamFix fix = slam.process(in);
             EXPECT_TRUE(fix.accepted) << i;
-            if (t >= 6) {
+            if (t >= kObserved) {
                 EXPECT_TRUE(fix.degenerate) << i;
                 worst = std::max(worst, std::hypot(fix.x, fix.y));
             }

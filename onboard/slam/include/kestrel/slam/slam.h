@@ -149,7 +149,13 @@ struct KestrelConfig {
     // Measured (README, round 7): hall seeds 1-30 all ≤ 0.05 m and ≤ 0.5° with these defaults.
     // false: imu_velocity is ignored (the constant-velocity prior alone, as before).
     bool imu_prior = true;
-    double imu_accel_noise = 0.04;  // m/s/√s (integrated-acceleration random walk, measured ~0.01)
+    // m/s/√s, the integrated acceleration's random walk: a quiet MTi measures ~0.01; motor
+    // vibration (the honest model's 0.5 m/s² per axis at hover, half its power broadband,
+    // white at 100 Hz) alone is σ·√Δt = 0.35 m/s² · √0.01 s = 0.035 (0.05 were it all
+    // broadband); with margin for the rotor tone and the bias estimate's own error. Measured (slam-eval --sim, seeds 1-10): 0.04 → 0.08 takes
+    // the honest arena from 0.030 to 0.023 m and the honest hall's median from 0.26 to 0.06 m;
+    // the simple sensors' figures move by under 0.003 m.
+    double imu_accel_noise = 0.08;
     double imu_gyro_noise = 0.001;    // rad/√s
     double imu_scan_noise_scale = 4;  // ≥ 1
     // The accelerometer's horizontal bias as two more filter states (body frame, subtracted
@@ -158,9 +164,12 @@ struct KestrelConfig {
     // second, and along a weakly constrained direction (a corridor's axis) the map slides with
     // the pose. imu_accel_bias_sigma: its initial 1σ (m/s²; the turn-on bias, 0.02, plus the
     // attitude output's misalignment leaking gravity, ~0.2° · g = 0.034); 0 = no bias states.
-    // imu_accel_bias_walk: its random walk (m/s²/√s; the sensor's in-run drift, with margin).
+    // imu_accel_bias_walk: its random walk (m/s²/√s): the in-run drift the simulator's honest
+    // IMU assumes (7.7e-3 m/s² over 4 min, under the turn-on figure). Measured (slam-eval
+    // --sim hall, simple sensors, seeds 1-30): worst ATE 0.030 m at 5e-4, 0.089 m at 1e-3 — a
+    // bias free to wander absorbs what the corridor's axis does not constrain.
     double imu_accel_bias_sigma = 0.05;
-    double imu_accel_bias_walk = 1e-3;
+    double imu_accel_bias_walk = 5e-4;
     // imu_filter = false: the first version of this round instead — velocity corrected by
     // imu_velocity_gain (1/s) × the fix's deviation from the prediction, the prediction a soft
     // x-y prior of imu_prior_sigma_xy m, yaw as without the IMU. Kept for comparison (README).
