@@ -6,6 +6,7 @@ add_library(kestrel_control
     src/ramp_profile.cpp
     src/motion_planner.cpp
     src/height_estimator.cpp
+    src/floor_memory.cpp
     src/estimator.cpp
     src/imu_validator.cpp
     src/hover_estimator.cpp

@@ -32,6 +32,8 @@ std::optional<std::string> validate(const HeightConfig& c) {
                "edge_baseline_time_constant must be "
                "> 0, ref_settle, relock_drift_rate, ground_effect_max, edge_hold >= 0, "
                "0 < edge_inner_gate <= ins_edge_gate";
+    if (!(c.floor_settle >= 0)) return "height floor_settle must be >= 0";
+    if (auto e = validate(c.floor_memory)) return "height " + *e;
     return std::nullopt;
 }
 
@@ -47,7 +49,8 @@ const char* heightSourceName(HeightSource s) {
     return "none";
 }
 
-HeightEstimator::HeightEstimator(const HeightConfig& config) : config_(config) {}
+HeightEstimator::HeightEstimator(const HeightConfig& config)
+    : config_(config), floor_memory_(config.floor_memory) {}
 
 bool HeightEstimator::refUsable(double t) const {
     return ref_valid_ && t - ref_t_ <= config_.accel_timeout &&
@@ -256,6 +259,7 @@ void HeightEstimator::addSonar(const sensors::SonarSample& s, double roll, doubl
     last_above_ground_ = above;
     last_sonar_t_ = s.t;
     est_.above_ground = above;
+    rememberFloor(s.t);
     sonar_height_ = above + est_.floor_offset;
     // Track the baro bias while the sonar is trusted and clear of the ground effect.
     if (last_baro_t_ && !est_.ramp && above > config_.ground_effect_clearance &&
@@ -269,6 +273,25 @@ void HeightEstimator::addSonar(const sensors::SonarSample& s, double roll, doubl
                 (1.0 - std::exp(-dt / config_.bias_time_constant)) * (target - est_.baro_bias);
         }
     }
+}
+
+void HeightEstimator::rememberFloor(double t) {
+    if (est_.floor_offset != floor_seen_) {
+        floor_seen_ = est_.floor_offset;
+        floor_changed_t_ = t;
+    }
+    if (!xy_ || est_.ramp || t - floor_changed_t_ < config_.floor_settle) return;
+    // Matched on every settled sample, not only after an edge: the vehicle may come back over
+    // known floor only later, having settled on a newer level of the same floor meanwhile.
+    const auto known = floor_memory_.match(est_.floor_offset, *xy_);
+    if (known && *known != est_.floor_offset) {
+        const double delta = *known - est_.floor_offset;
+        est_.floor_offset = floor_seen_ = *known;
+        if (ref_baseline_) *ref_baseline_ += delta;                  // r − r0 unchanged: no edge
+        if (active_ == HeightSource::Sonar) blend_offset_ -= delta;  // no jump in the output
+        ++est_.floor_matches;
+    }
+    floor_memory_.observe(est_.floor_offset, *xy_);
 }
 
 void HeightEstimator::addBaro(const sensors::BaroSample& b) {

@@ -8,6 +8,7 @@ kestrel_add_gtest(kestrel_control_tests
         test_estimator.cpp
         test_imu_validator.cpp
         test_height.cpp
+        test_floor_memory.cpp
         test_pie_eye.cpp
         test_loop_terms.cpp
     LIBS kestrel::control

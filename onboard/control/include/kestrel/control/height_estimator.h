@@ -66,6 +66,11 @@
 //     than ramp_rate_threshold for ramp_min_duration, the floor is a ramp: `ramp` is flagged and
 //     the baro takes over (the sonar follows the ramp); when the trends agree again the floor
 //     offset is re-seated from the baro, without a jump.
+//  5. Floor memory (floor_memory.h), with the vehicle's x-y (setPosition): once the floor offset
+//     has not changed for floor_settle, the level is remembered where the vehicle is, and an
+//     older known level within the memory's tolerance that was seen within its radius of here
+//     replaces it (the baseline r0 moves with it, so the reference test does not take the
+//     correction for an edge; the output blends over to it).
 // Time: the samples' t (s, injected clock). Pure, not thread-safe.
 #pragma once
 
@@ -75,6 +80,7 @@
 #include <string>
 #include <utility>
 
+#include "kestrel/control/floor_memory.h"
 #include "kestrel/sensors/samples.h"
 
 namespace kestrel::control {
@@ -121,6 +127,10 @@ struct HeightConfig {
     double baro_max_abs = 2000.0;  // m
     double baro_jump = 1.0;        // m
     double baro_max_rate = 5.0;    // m/s
+    // Step 5: how long the floor offset must stay unchanged before it counts as settled (the
+    // cone's last mixed returns of an edge are over), and the memory itself.
+    double floor_settle = 1.0;  // s
+    FloorMemoryConfig floor_memory;
 };
 
 std::optional<std::string> validate(const HeightConfig& c);
@@ -140,6 +150,7 @@ struct HeightEstimate {
     int steps = 0;          // object edges absorbed so far
     int baro_rejected = 0;  // implausible barometer readings dropped so far
     int sonar_frozen = 0;   // sonar samples dropped as frozen so far
+    int floor_matches = 0;  // settled floors replaced by a level from the floor memory
     // m above the take-off floor: the baro-inertial reference where the sonar's floor would put
     // it (z_ref + r0); NaN while the reference is not usable or has no sonar baseline yet.
     double reference = std::nan("");
@@ -160,6 +171,9 @@ class HeightEstimator {
     // estimator's vertical velocity, used only to re-seat the reference after a gap or a coast
     // (never as a reference). Only plausible samples.
     void addAccel(double t, double az, bool thrust, double vz = 0);
+    // The vehicle's world x-y (m) for the floor memory, while it is localised; nullopt while
+    // it is not (the memory is then neither read nor written).
+    void setPosition(const std::optional<Eigen::Vector2d>& xy) { xy_ = xy; }
     // Re-evaluates timeouts and the blend at t and returns the estimate.
     HeightEstimate update(double t);
     const HeightEstimate& last() const { return est_; }
@@ -178,6 +192,7 @@ class HeightEstimator {
     bool groundEffectPossible() const;
     void updateRamp(double t);
     void endRamp();
+    void rememberFloor(double t);
 
     HeightConfig config_;
     HeightEstimate est_;
@@ -212,6 +227,11 @@ class HeightEstimator {
     };
     std::optional<FreezeRun> freeze_run_;
     std::optional<double> ref_baseline_;  // m, r0: sonar height − z_ref while only we move
+    // Step 5.
+    FloorMemory floor_memory_;
+    std::optional<Eigen::Vector2d> xy_;
+    double floor_seen_ = 0;          // m, the floor offset at the last sonar sample
+    double floor_changed_t_ = -1e9;  // s, when it last changed
 };
 
 }  // namespace kestrel::control
