@@ -11,6 +11,7 @@ add_library(kestrel_control
     src/hover_estimator.cpp
     src/controller.cpp
     src/pie_eye.cpp
+    src/pie_eye_passage.cpp
     src/flight_stack.cpp
     src/loop_terms.cpp)
 add_library(kestrel::control ALIAS kestrel_control)

@@ -486,10 +486,13 @@ bool VehicleStack::holdingAtTarget() const {
 
 void VehicleStack::noteAbandonedGoal(control::FlightState state_before,
                                      const std::optional<Eigen::Vector3d>& goal_before) {
-    // PieEye's Clear makes the vehicle hold where it is (the seed's rule), so the flight stack's
-    // target becomes the current position and "holding at the target" would read as arrival.
+    // PieEye's Clear (the seed's rule) and Stop make the vehicle hold where it is, so the flight
+    // stack's target becomes the current position and "holding at the target" would read as
+    // arrival.
     const control::FlightStatus& s = flight_.status();
-    if (s.pie_eye.event != control::PieEyeEvent::Clear) return;
+    if (s.pie_eye.event != control::PieEyeEvent::Clear &&
+        s.pie_eye.event != control::PieEyeEvent::Stop)
+        return;
     const bool moving_before = state_before == control::FlightState::Goto ||
                                state_before == control::FlightState::TakeOff ||
                                state_before == control::FlightState::Vel;
@@ -508,6 +511,8 @@ void VehicleStack::noteAbandonedGoal(control::FlightState state_before,
                rllc::formatNumber(goal_before->z(), 2) + ")";
     }
     abandoned_ = why;
+    // The operator hears it when it happens, not only from a WAIT that fails.
+    events_.push_back({"Control", {s.t, control::EventLevel::Warning, why}});
 }
 
 bool VehicleStack::targetReached() const {

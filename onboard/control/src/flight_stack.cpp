@@ -29,6 +29,7 @@ std::optional<std::string> validate(const FlightStackConfig& c) {
     if (c.geofence && !(c.geofence->min.array() < c.geofence->max.array()).all())
         return "flight geofence min must be < max on every axis";
     if (!(c.max_goto_distance > 0)) return "flight max_goto_distance must be > 0";
+    if (!(c.speed_limit_slew > 0)) return "flight speed_limit_slew must be > 0";
     if (!(c.min_takeoff_height > 0 && c.min_takeoff_height < c.max_takeoff_height))
         return "flight needs 0 < min_takeoff_height < max_takeoff_height";
     if (!(c.vel_timeout > 0) || !(c.imu_timeout > 0)) return "flight timeouts must be > 0";
@@ -187,11 +188,14 @@ sensors::VehicleCommand FlightStack::update(const sensors::SensorFrame& frame,
         }
     }
     if (frame.lidar) {
-        status_.pie_eye = pie_eye_.update(*frame.lidar);
+        status_.pie_eye = pie_eye_.update(*frame.lidar, pieEyeContext());
         if (airborne() && state_ != FlightState::Land) {
             for (auto& w : status_.pie_eye.warnings)
                 emit(EventLevel::Warning, std::move(w));
-            if (status_.pie_eye.event == PieEyeEvent::Clear) handleAvoidance(now_);
+            const PieEyeEvent e = status_.pie_eye.event;
+            // Stop: the commanded motion is blocked, or avoidance has nowhere known to go.
+            const bool moving = state_ == FlightState::Goto || state_ == FlightState::Vel;
+            if (e == PieEyeEvent::Clear || (e == PieEyeEvent::Stop && moving)) handleAvoidance();
         }
         status_.pie_eye.warnings.clear();
     }
@@ -274,26 +278,72 @@ void FlightStack::retargetLanding(double t) {
                                want + config_.land_below_ground - config_.gear_height));
 }
 
-void FlightStack::handleAvoidance(double t) {
+PieEyeContext FlightStack::pieEyeContext() const {
+    // The map is in the world frame, PieEye in the heading frame: shift to the estimate and
+    // turn by the estimated yaw (an error in either is an error in the map-filled slices).
+    PieEyeContext c;
+    const Estimate& est = estimator_.estimate();
+    const double cy = std::cos(est.yaw), sy = std::sin(est.yaw);
+    c.map_points.reserve(obstacle_points_.size());
+    for (const Eigen::Vector3d& p : obstacle_points_) {
+        const Eigen::Vector3d d = p - est.position;
+        c.map_points.emplace_back(cy * d.x() + sy * d.y(), -sy * d.x() + cy * d.y(), d.z());
+    }
+    // The commanded motion: the setpoint's horizontal velocity of the last control step.
+    const Eigen::Vector2d v = status_.setpoint.velocity.head<2>();
+    if ((state_ == FlightState::Goto || state_ == FlightState::Vel) && v.norm() > 0.05)
+        c.intent = Eigen::Vector2d(cy * v.x() + sy * v.y(), -sy * v.x() + cy * v.y()).normalized();
+    return c;
+}
+
+Setpoint FlightStack::scaledSetpoint(double t) {
+    Setpoint sp = planner_.update(plan_t_);
+    sp.t = t;
+    sp.velocity *= plan_rate_;
+    sp.acceleration *= plan_rate_ * plan_rate_;
+    sp.yaw_rate *= plan_rate_;
+    return sp;
+}
+
+void FlightStack::handleAvoidance() {
     // Clear: the new waypoint is where the vehicle is now, not where it was going.
     const Estimate& est = estimator_.estimate();
-    planner_.holdAt(t, est.position, planner_.current().yaw);
+    planner_.holdAt(plan_t_, est.position, planner_.current().yaw);
     controller_.reset();
     if (state_ == FlightState::Goto || state_ == FlightState::Vel || state_ == FlightState::TakeOff)
         setState(FlightState::Hold);
 }
 
+void FlightStack::advancePlanClock(double t) {
+    // PieEye's speed limit towards Unknown space: the planner runs on its own clock, slowed by
+    // plan_rate_ (velocity × rate, acceleration × rate²), so the move keeps its path and its
+    // ramps and is only flown slower; the rate slews, so the velocity never steps.
+    double want = 1.0;
+    const PieEyeResult& pe = status_.pie_eye;
+    const double v = planner_.current().velocity.head<2>().norm();
+    if (airborne() && pe.speed_limit && now_ - pe.t < 0.2 && v > *pe.speed_limit)
+        want = *pe.speed_limit / v;
+    const double dt = plan_real_t_ > -1e8 ? std::max(0.0, t - plan_real_t_) : 0.0;
+    if (plan_real_t_ < -1e8) plan_t_ = t;
+    const double step = config_.speed_limit_slew * dt;
+    plan_rate_ = std::clamp(want, plan_rate_ - step, plan_rate_ + step);
+    plan_t_ += plan_rate_ * dt;
+    plan_real_t_ = t;
+}
+
 void FlightStack::controlStep(double t, const sensors::ImuSample& imu) {
+    advancePlanClock(t);
+    const double pt = plan_t_;  // the planner's clock (advancePlanClock)
     if (!airborne()) {
         // On the ground (or estopped): keep the setpoint on the vehicle, loops at rest.
-        planner_.holdAt(t, estimator_.estimate().position, estimator_.estimate().yaw);
+        planner_.holdAt(pt, estimator_.estimate().position, estimator_.estimate().yaw);
         controller_.reset();
         status_.setpoint = planner_.current();
         return;
     }
     const Estimate& est = estimator_.estimate();
     if (state_ == FlightState::Vel && t - last_vel_t_ > config_.vel_timeout) {
-        planner_.hold(t);
+        planner_.hold(pt);
         setState(FlightState::Hold);
         emit(EventLevel::Warning, "VEL timeout: holding");
     }
@@ -306,15 +356,15 @@ void FlightStack::controlStep(double t, const sensors::ImuSample& imu) {
         const Setpoint& now = planner_.current();
         if (was_blind_landing_ && !blind && now.position.z() > est.position.z()) {
             planner_.holdAt(
-                t, Eigen::Vector3d(now.position.x(), now.position.y(), est.position.z()), now.yaw);
-            planner_.goTo(t, Eigen::Vector3d(now.position.x(), now.position.y(), land_target_z_));
+                pt, Eigen::Vector3d(now.position.x(), now.position.y(), est.position.z()), now.yaw);
+            planner_.goTo(pt, Eigen::Vector3d(now.position.x(), now.position.y(), land_target_z_));
         }
         was_blind_landing_ = blind;
-        retargetLanding(t);
+        retargetLanding(pt);
     } else {
         was_blind_landing_ = false;
     }
-    Setpoint sp = planner_.update(t);
+    Setpoint sp = scaledSetpoint(t);
     status_.failsafes.vertical_guard = false;
     // Vertical guard: stop a climb or descent into an obstacle.
     const bool climbing = sp.velocity.z() > 0.02;
@@ -322,14 +372,14 @@ void FlightStack::controlStep(double t, const sensors::ImuSample& imu) {
     if ((climbing && status_.vertical.climb_blocked) ||
         (descending && status_.vertical.descent_blocked)) {
         // Stop the setpoint where it is (not a 5 s ramp-down into the obstacle).
-        planner_.holdAt(t, sp.position, sp.yaw);
+        planner_.holdAt(pt, sp.position, sp.yaw);
         status_.failsafes.vertical_guard = true;
         if (state_ != FlightState::Hold) setState(FlightState::Hold);
         emit(EventLevel::Warning,
              climbing
                  ? fmt("climb blocked: obstacle %.2f m above", status_.vertical.clearance_above)
                  : fmt("descent blocked: obstacle %.2f m below", status_.vertical.clearance_below));
-        sp = planner_.update(t);
+        sp = scaledSetpoint(t);
     }
     if ((state_ == FlightState::TakeOff || state_ == FlightState::Goto) && !sp.moving) {
         setState(FlightState::Hold);
@@ -377,6 +427,18 @@ void FlightStack::controlStep(double t, const sensors::ImuSample& imu) {
     in.setpoint = sp;
     const PieEyeResult& pe = status_.pie_eye;
     status_.failsafes.avoidance = false;
+    if (pe.mode == PieEyeMode::Centre && state_ != FlightState::Land &&
+        state_ != FlightState::TakeOff && t - pe.t < 0.2) {
+        // A passage: the setpoint's across-axis part moves to the passage's centre (measured
+        // from the estimate, so SLAM's offset does not enter); along the axis the planner's
+        // motion goes on. The loops fly it, damped, instead of a tilt override.
+        const double a = est.yaw + pe.axis_bearing + 0.5 * std::numbers::pi;
+        const Eigen::Vector2d across(std::cos(a), std::sin(a));  // world, left of the axis
+        const double want = across.dot(est.position.head<2>()) + pe.centre_offset;
+        in.setpoint.position.head<2>() += (want - across.dot(sp.position.head<2>())) * across;
+        in.setpoint.velocity.head<2>() -= across.dot(sp.velocity.head<2>()) * across;
+        in.setpoint.acceleration.head<2>() -= across.dot(sp.acceleration.head<2>()) * across;
+    }
     if (pe.active && state_ != FlightState::Land && state_ != FlightState::TakeOff &&
         t - pe.t < 0.2) {
         // Body-frame push (roll/pitch) → world tilt for the controller's angular stage.
@@ -443,8 +505,8 @@ CommandResult FlightStack::takeoff(double height) {
         return CommandResult::refuse(
             fmt("blocked climb: obstacle %.2f m above", status_.vertical.clearance_above));
     controller_.reset();
-    planner_.holdAt(now_, est.position, est.yaw);
-    planner_.goTo(now_, target);
+    planner_.holdAt(plan_t_, est.position, est.yaw);
+    planner_.goTo(plan_t_, target);
     last_cmd_t_ = now_;  // the first control step integrates from here
     setState(FlightState::TakeOff);
     emit(EventLevel::Info, fmt("taking off to %.2f m", height));
@@ -457,7 +519,7 @@ CommandResult FlightStack::land() {
     land_retargeted_ = false;
     const Eigen::Vector3d target(planner_.current().position.x(), planner_.current().position.y(),
                                  land_target_z_);
-    planner_.goTo(now_, target);
+    planner_.goTo(plan_t_, target);
     setState(FlightState::Land);
     emit(EventLevel::Info, "landing");
     return CommandResult::ok();
@@ -465,7 +527,7 @@ CommandResult FlightStack::land() {
 
 CommandResult FlightStack::hold() {
     if (auto r = requireAirborne(); !r) return r;
-    planner_.hold(now_);
+    planner_.hold(plan_t_);
     setState(FlightState::Hold);
     return CommandResult::ok();
 }
@@ -476,7 +538,7 @@ CommandResult FlightStack::goTo(const Eigen::Vector3d& target) {
         return CommandResult::refuse(std::string("state ") + flightStateName(state_) +
                                      " in progress");
     if (auto r = checkTarget(target, "GOTO"); !r) return r;
-    planner_.goTo(now_, target);
+    planner_.goTo(plan_t_, target);
     setState(FlightState::Goto);
     return CommandResult::ok();
 }
@@ -489,7 +551,7 @@ CommandResult FlightStack::move(const Eigen::Vector3d& delta) {
     const Eigen::Vector3d from = planner_.target().value_or(planner_.current().position);
     const Eigen::Vector3d target = from + delta;
     if (auto r = checkTarget(target, "MOVE"); !r) return r;
-    planner_.goTo(now_, target);
+    planner_.goTo(plan_t_, target);
     setState(FlightState::Goto);
     return CommandResult::ok();
 }
@@ -497,14 +559,14 @@ CommandResult FlightStack::move(const Eigen::Vector3d& delta) {
 CommandResult FlightStack::yaw(double heading) {
     if (auto r = requireAirborne(); !r) return r;
     if (!std::isfinite(heading)) return CommandResult::refuse("range heading is not a number");
-    planner_.yawTo(now_, heading);
+    planner_.yawTo(plan_t_, heading);
     return CommandResult::ok();
 }
 
 CommandResult FlightStack::rotate(double delta) {
     if (auto r = requireAirborne(); !r) return r;
     if (!std::isfinite(delta)) return CommandResult::refuse("range angle is not a number");
-    planner_.rotateBy(now_, delta);
+    planner_.rotateBy(plan_t_, delta);
     return CommandResult::ok();
 }
 
@@ -519,7 +581,7 @@ CommandResult FlightStack::vel(double vx, double vy, double vz, double yaw_rate)
     Eigen::Vector3d v(std::cos(y) * vx - std::sin(y) * vy, std::sin(y) * vx + std::cos(y) * vy, vz);
     if (v.z() > 0 && status_.vertical.climb_blocked) v.z() = 0;
     if (v.z() < 0 && status_.vertical.descent_blocked) v.z() = 0;
-    planner_.velocity(now_, v, yaw_rate);
+    planner_.velocity(plan_t_, v, yaw_rate);
     last_vel_t_ = now_;
     setState(FlightState::Vel);
     return CommandResult::ok();

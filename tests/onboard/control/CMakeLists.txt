@@ -9,6 +9,7 @@ kestrel_add_gtest(kestrel_control_tests
         test_imu_validator.cpp
         test_height.cpp
         test_pie_eye.cpp
+        test_pie_eye_confined.cpp
         test_loop_terms.cpp
     LIBS kestrel::control
     TIMEOUT 60

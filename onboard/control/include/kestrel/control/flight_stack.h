@@ -57,6 +57,7 @@ struct FlightStackConfig {
     ImuValidatorConfig imu_validator;      // implausible IMU samples are dropped (Table 5.2)
     std::optional<Geofence> geofence;      // GOTO/MOVE/TAKEOFF targets must lie inside
     double max_goto_distance = 25.0;       // m from the current position
+    double speed_limit_slew = 0.5;         // 1/s, how fast PieEye's speed limit scales the planner
     double max_takeoff_height = 6.0;       // m above the ground below
     double min_takeoff_height = 0.6;       // m
     double vel_timeout = 0.2;              // s, VEL must be refreshed within this (≥ 5 Hz)
@@ -102,7 +103,7 @@ struct Failsafes {
     bool imu_implausible = false;  // the last IMU sample failed ImuValidator (dropped)
     bool height_lost = false;
     bool localisation_lost = false;  // estimator coasting while airborne
-    bool avoidance = false;          // PieEye pushing
+    bool avoidance = false;          // PieEye pushing (centring in a passage is no failsafe)
     bool vertical_guard = false;     // the vertical guard stopped a climb or descent this step
 };
 
@@ -145,7 +146,9 @@ class FlightStack {
     CommandResult clearEstop();  // after an estop, once on the ground: back to landed
     CommandResult setController(ControllerMode mode);
 
-    // Obstacle points near the vehicle (world) for the vertical guard; replaced on each call.
+    // Obstacle points near the vehicle (world; the SLAM map's column) for the vertical guard and
+    // for PieEye's blind slices (turned into the heading frame by the estimate); replaced on
+    // each call.
     void setObstaclePoints(std::vector<Eigen::Vector3d> points);
     void setBatteryVoltage(std::optional<double> volts) { controller_.setBatteryVoltage(volts); }
 
@@ -167,7 +170,10 @@ class FlightStack {
     bool blindLanding() const;
     void retargetLanding(double t);
     void controlStep(double t, const sensors::ImuSample& imu);
-    void handleAvoidance(double t);
+    void handleAvoidance();
+    void advancePlanClock(double t);      // the planner's clock, slowed by a speed limit
+    Setpoint scaledSetpoint(double t);    // the planner's setpoint now, at the clock's rate
+    PieEyeContext pieEyeContext() const;  // the map points and the commanded motion, heading frame
 
     FlightStackConfig config_;
     HeightEstimator height_;
@@ -181,6 +187,9 @@ class FlightStack {
     std::vector<FlightEvent> events_;
     std::vector<Eigen::Vector3d> obstacle_points_;
     double now_ = 0;
+    // s: the planner's clock, which runs at plan_rate_ (≤ 1) of frame time while PieEye limits
+    // the speed towards Unknown space (advancePlanClock); plan_real_t_: frame time of its last step
+    double plan_t_ = 0, plan_rate_ = 1, plan_real_t_ = -1e9;
     std::optional<double> last_imu_t_;
     std::optional<sensors::ImuSample> last_imu_;
     double last_vel_t_ = -1e9;

@@ -1,18 +1,45 @@
-// PieEye reactive collision avoidance (thesis §5.3.2, Figure 5.9; Warwick Mobile Robotics 2008).
+// PieEye reactive collision avoidance (thesis §5.3.2, Figure 5.9; Warwick Mobile Robotics 2008),
+// made to know what it cannot see (issue 24 §1).
 //
-// The horizontal plane around the vehicle is cut into `slices` equal slices (31), slice i centred
-// on bearing i·2π/slices (body frame, 0 = forward, anticlockwise). Each slice's distance is the
-// mean (the seed) or the minimum (option) of the scan's ranges in it; its severity is the number
-// of the `levels` distances (first 1.5 m from the centre, then closer) it is inside: 0..5.
-// On a breach (max severity ≥ 1) it finds the largest open area — the widest run of consecutive
-// clear slices, ties broken by their mean distance — and pushes towards its centre, with the
-// component towards the worst breached slice removed, by a tilt of push_tilt[level − 1]: harder
-// as levels escalate. The push is a body-frame tilt request for the ANGULAR stage, so it works
-// without localisation. When every slice is clear again for clear_time, a Clear event tells the
-// caller to set the position setpoint to the current position (the seed's rule: do not return to
-// where the collision nearly happened).
+// Frame: the heading frame — origin at the vehicle's centre, x along its heading, y left, z up
+// (the scan's body frame with roll and pitch neglected). The plane around the vehicle is cut into
+// `slices` equal slices (31), slice i centred on bearing i·2π/slices (0 = forward, anticlockwise).
+//
+// 1. Slices. A slice the scanner covers (at least half of it inside the beams' span) is Scan: its
+//    distance is the mean (the seed) or the minimum (option) of its returns; no return there
+//    means nothing within the scanner's range: clear. A slice outside the field of view (the
+//    UTM-30LX's blind 90° behind) is filled from the SLAM map: the nearest map point in it at the
+//    vehicle's height (|dz| < map_half_band) makes it Map; with no map point it is Unknown —
+//    never observed, so neither free nor occupied. The caller supplies the map points, rotated
+//    into the heading frame (the map is in the world frame; rotate by the estimated yaw).
+// 2. Severity: the number of the `levels` distances (first 1.5 m from the centre, then closer) a
+//    known slice is inside: 0..5. An Unknown slice has no severity (it is no breach), but it is
+//    never "clear": only a known slice with severity 0 is.
+// 3. On a breach (max severity ≥ 1), one of three answers:
+//    Centre — a passage: breached slices on both sides of the axis (the commanded motion's
+//      direction, or when holding the line across the two nearest opposite walls), at least
+//      pass_width apart across it, and (when moving) the cone of ±pass_cone around the motion
+//      known clear. The answer is the passage's centre across the axis (`centre_offset`): the
+//      caller moves its setpoint's across-axis component there and leaves the motion along the
+//      axis alone (no push along a corridor; a doorway is flown through). A wall on one side
+//      only, beside a clear path, at least pass_width/2 from its axis, is the same answer with
+//      no offset (the vehicle goes on beside it).
+//    Stop — the commanded motion is blocked (its cone not known clear within levels[0], or the
+//      passage narrower than pass_width), or there is no known-clear slice to push to: the
+//      caller stops the motion where the vehicle is.
+//    Push — otherwise (the seed's answer): towards the largest open area — the widest run of
+//      consecutive clear slices, ties broken by their mean distance — never towards the worst
+//      breached slice (the run's most-away slice is taken then) and never into Unknown or
+//      occupied slices, by a tilt of push_tilt[level − 1]: harder as levels escalate. The push
+//      is a heading-frame tilt request for the ANGULAR stage, so it works without localisation.
+//      When every slice is clear again for clear_time, a Clear event tells the caller to set
+//      the position setpoint to the current position (the seed's rule: do not return to where
+//      the collision nearly happened). A Centre answer after a push ends the push (the path is
+//      clear) without a Clear.
+// 4. Towards Unknown space: `intent_unknown` says the commanded motion's cone holds an Unknown
+//    slice, and `speed_limit` the speed the caller should keep to then (unknown_speed).
 // The vertical guard (VerticalGuard below) blocks climbs/descents into obstacles above/below.
-// Units: m, rad, s. Pure, not thread-safe.
+// Units: m, rad, s. Time: the scan's stamp (injected). Pure, not thread-safe.
 #pragma once
 
 #include <Eigen/Core>
@@ -31,40 +58,76 @@ struct PieEyeConfig {
     bool use_minimum = false;  // false: the seed's slice mean; true: the nearest return
     double min_range = 0.1;    // m, returns closer than this are the vehicle itself
     double clear_time = 0.3;   // s every slice must stay clear before Clear
+    // m, map points within this height of the vehicle's centre fill the blind slices (the
+    // vehicle's half height: what is above or below it is the vertical guard's)
+    double map_half_band = 0.3;
+    double pass_width = 1.2;     // m, narrowest passage flown through: vehicle 1.0 + 2 × 0.1
+    double pass_cone = 0.35;     // rad each side of the motion that must be known clear
+    double unknown_speed = 0.2;  // m/s, the speed limit towards Unknown slices
 };
 
 std::optional<std::string> validate(const PieEyeConfig& c);
 
-enum class PieEyeEvent { None, Breach, Escalated, Eased, Clear };
+// Where a slice's distance comes from (step 1 above).
+enum class SliceSource { Scan, Map, Unknown };
+const char* sliceSourceName(SliceSource s);
+
+enum class PieEyeEvent { None, Breach, Escalated, Eased, Clear, Stop };
 const char* pieEyeEventName(PieEyeEvent e);
+
+// What PieEye's answer to a breach is (step 3 above); None: no breach.
+enum class PieEyeMode { None, Centre, Stop, Push };
+
+// What PieEye knows besides the scan, heading frame.
+struct PieEyeContext {
+    std::vector<Eigen::Vector3d> map_points;  // m, SLAM map points near the vehicle
+    std::optional<Eigen::Vector2d> intent;    // unit, commanded horizontal motion; none: holding
+};
 
 struct PieEyeResult {
     double t = 0;
-    int level = 0;               // 0 = clear, 1..levels
-    int worst_slice = -1;        // slice with the highest severity (nearest on ties)
-    double worst_distance = 0;   // m
-    double push_bearing = 0;     // rad, body frame, where the push goes
-    double roll = 0, pitch = 0;  // rad, the avoidance tilt as vehicle commands (body)
-    bool active = false;         // the push is on
+    int level = 0;              // 0 = clear, 1..levels
+    int worst_slice = -1;       // slice with the highest severity (nearest on ties)
+    double worst_distance = 0;  // m
+    PieEyeMode mode = PieEyeMode::None;
+    double push_bearing = 0;            // rad, heading frame, where the push goes
+    double roll = 0, pitch = 0;         // rad, the avoidance tilt as vehicle commands (body)
+    bool active = false;                // the push is on
+    double axis_bearing = 0;            // rad, Centre: the passage's axis (heading frame)
+    double centre_offset = 0;           // m, Centre: the passage's centre, left (+) of the axis
+    double passage_width = 0;           // m, Centre with walls on both sides (0: one side)
+    bool intent_unknown = false;        // the commanded motion heads into Unknown slices
+    std::optional<double> speed_limit;  // m/s the caller keeps to (towards Unknown)
     PieEyeEvent event = PieEyeEvent::None;
-    std::vector<double> distance;       // m per slice (+inf: no return)
+    std::vector<double> distance;       // m per slice (+inf: no obstacle known)
+    std::vector<SliceSource> source;    // per slice
     std::vector<int> severity;          // per slice
     std::vector<std::string> warnings;  // operator messages produced by this scan
+    bool clear(int slice) const;        // known and severity 0
 };
 
 class PieEye {
   public:
     explicit PieEye(const PieEyeConfig& config = {});
 
-    // One LiDAR sweep (body-frame bearings and ranges). Returns the state after it.
-    PieEyeResult update(const sensors::LidarScan& scan);
-    // Same, from precomputed per-slice distances (tests, or other range sensors).
+    // One LiDAR sweep (heading-frame bearings and ranges) with what else is known. Returns the
+    // state after it.
+    PieEyeResult update(const sensors::LidarScan& scan, const PieEyeContext& context = {});
+    // Same, from precomputed per-slice distances, every slice Scan (tests, other range sensors).
     PieEyeResult updateSlices(double t, const std::vector<double>& distance);
+    // Same, with each slice's source and the commanded motion (heading frame, unit).
+    PieEyeResult updateSlices(double t, std::vector<double> distance,
+                              std::vector<SliceSource> source,
+                              const std::optional<Eigen::Vector2d>& intent);
     const PieEyeResult& last() const { return last_; }
     int sliceOf(double bearing) const;
     double bearingOf(int slice) const;
 
   private:
+    // Step 3: Centre (offset and axis set in r), Stop, or None (push).
+    PieEyeMode centre(PieEyeResult& r, const std::optional<Eigen::Vector2d>& intent) const;
+    void push(PieEyeResult& r) const;
+
     PieEyeConfig config_;
     PieEyeResult last_;
     std::optional<double> clear_since_;
