@@ -206,6 +206,33 @@ TEST(FlightStack, PieEyePushesAwayFromAColumnAndHoldsWhereItCleared) {
               0.1);
 }
 
+TEST(FlightStack, MapPointsFillPieEyesBlindSectorTurnedByTheEstimatedYaw) {
+    // Facing world +y (yaw 90°), the blind sector behind is world −y. A wall there, known only
+    // from the map (world frame), must land in PieEye's rear slices, at its distance; the same
+    // points ahead of the vehicle (world +y) are in the scanned part and change nothing there.
+    ClosedLoop loop("arena", 11, FlightStackConfig{}, true, /*lidar=*/true);
+    takeOff(loop);
+    ASSERT_TRUE(loop.stack().yaw(std::numbers::pi / 2));
+    loop.runFor(10.0);
+    const Eigen::Vector3d p = loop.stack().status().estimate.position;
+    ASSERT_NEAR(loop.stack().status().estimate.yaw, std::numbers::pi / 2, 0.05);
+    std::vector<Eigen::Vector3d> wall;
+    for (double x = -2; x <= 2.001; x += 0.05)
+        wall.push_back(p + Eigen::Vector3d(x, -1.2, 0.0));  // 1.2 m behind, world −y
+    loop.stack().setObstaclePoints(wall);
+    loop.runFor(0.1);
+    const PieEyeResult& r = loop.stack().status().pie_eye;
+    PieEye pe;
+    const auto rear = static_cast<std::size_t>(pe.sliceOf(std::numbers::pi));
+    ASSERT_EQ(r.source.size(), 31u);
+    EXPECT_EQ(r.source[rear], SliceSource::Map);
+    EXPECT_NEAR(r.distance[rear], 1.2, 0.1);
+    EXPECT_GT(r.severity[rear], 0);
+    // Left (world −x) is scanned: the map does not replace what the scan sees.
+    EXPECT_EQ(r.source[static_cast<std::size_t>(pe.sliceOf(std::numbers::pi / 2))],
+              SliceSource::Scan);
+}
+
 TEST(FlightStack, VerticalGuardRefusesAClimbIntoAnObstacle) {
     ClosedLoop loop("arena", 10, FlightStackConfig{});
     takeOff(loop);

@@ -126,6 +126,7 @@ TEST_F(VehicleStackFailsafes, AGotoStoppedShortByAvoidanceIsAbandonedNotReached)
     const std::string why = *f.stack.targetAbandoned();
     EXPECT_NE(why.find("collision avoidance stopped the GOTO at ("), std::string::npos) << why;
     EXPECT_NE(why.find("m short of (2.00, 4.00, 1.50)"), std::string::npos) << why;
+    EXPECT_TRUE(f.said(why)) << "the operator is not told (MSG) where avoidance stopped the GOTO";
     EXPECT_GT((f.stack.snapshot().position - goal).norm(), 0.15);
 
     // Holding where the push left it, settled: still not reached, still abandoned.

@@ -17,16 +17,18 @@
 //    never "clear": only a known slice with severity 0 is.
 // 3. On a breach (max severity ≥ 1), one of three answers:
 //    Centre — a passage: breached slices on both sides of the axis (the commanded motion's
-//      direction, or when holding the line across the two nearest opposite walls), at least
-//      pass_width apart across it, and (when moving) the cone of ±pass_cone around the motion
-//      known clear. The answer is the passage's centre across the axis (`centre_offset`): the
-//      caller moves its setpoint's across-axis component there and leaves the motion along the
-//      axis alone (no push along a corridor; a doorway is flown through). A wall on one side
-//      only, beside a clear path, at least pass_width/2 from its axis, is the same answer with
-//      no offset (the vehicle goes on beside it).
-//    Stop — the commanded motion is blocked (its cone not known clear within levels[0], or the
-//      passage narrower than pass_width), or there is no known-clear slice to push to: the
-//      caller stops the motion where the vehicle is.
+//      direction, or when holding the line across the two nearest roughly opposite obstacles,
+//      turned a right angle), at least pass_width apart across it. Moving, the breached slices
+//      behind the vehicle are left out (it moves away from them) and none may lie in the cone
+//      of ±pass_cone around the motion. The answer is the passage's centre across the axis
+//      (`centre_offset`): the caller moves its setpoint's across-axis part there and leaves the
+//      motion along the axis alone (no push along a corridor; a doorway is flown through). A
+//      wall on one side only of a moving vehicle's clear path is the same answer, with an
+//      offset only when the wall is nearer than pass_width/2 across (the vehicle goes on
+//      beside it).
+//    Stop — the commanded motion is blocked (a breached slice in its cone, or a passage
+//      narrower than pass_width), or there is no known-clear slice to push to: the caller stops
+//      the motion where the vehicle is (and says where).
 //    Push — otherwise (the seed's answer): towards the largest open area — the widest run of
 //      consecutive clear slices, ties broken by their mean distance — never towards the worst
 //      breached slice (the run's most-away slice is taken then) and never into Unknown or
