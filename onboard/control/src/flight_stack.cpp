@@ -299,8 +299,9 @@ PieEyeContext FlightStack::pieEyeContext() const {
 Setpoint FlightStack::scaledSetpoint(double t) {
     Setpoint sp = planner_.update(plan_t_);
     sp.t = t;
+    // d/dt of rate · v(plan time): rate² · a + d(rate)/dt · v, so slowing down is fed forward.
+    sp.acceleration = plan_rate_ * plan_rate_ * sp.acceleration + plan_rate_dot_ * sp.velocity;
     sp.velocity *= plan_rate_;
-    sp.acceleration *= plan_rate_ * plan_rate_;
     sp.yaw_rate *= plan_rate_;
     return sp;
 }
@@ -326,7 +327,9 @@ void FlightStack::advancePlanClock(double t) {
     const double dt = plan_real_t_ > -1e8 ? std::max(0.0, t - plan_real_t_) : 0.0;
     if (plan_real_t_ < -1e8) plan_t_ = t;
     const double step = config_.speed_limit_slew * dt;
-    plan_rate_ = std::clamp(want, plan_rate_ - step, plan_rate_ + step);
+    const double rate = std::clamp(want, plan_rate_ - step, plan_rate_ + step);
+    plan_rate_dot_ = dt > 0 ? (rate - plan_rate_) / dt : 0.0;
+    plan_rate_ = rate;
     plan_t_ += plan_rate_ * dt;
     plan_real_t_ = t;
 }

@@ -189,7 +189,7 @@ class FlightStack {
     double now_ = 0;
     // s: the planner's clock, which runs at plan_rate_ (≤ 1) of frame time while PieEye limits
     // the speed towards Unknown space (advancePlanClock); plan_real_t_: frame time of its last step
-    double plan_t_ = 0, plan_rate_ = 1, plan_real_t_ = -1e9;
+    double plan_t_ = 0, plan_rate_ = 1, plan_rate_dot_ = 0, plan_real_t_ = -1e9;
     std::optional<double> last_imu_t_;
     std::optional<sensors::ImuSample> last_imu_;
     double last_vel_t_ = -1e9;
