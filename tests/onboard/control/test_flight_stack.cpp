@@ -233,6 +233,31 @@ TEST(FlightStack, MapPointsFillPieEyesBlindSectorTurnedByTheEstimatedYaw) {
               SliceSource::Scan);
 }
 
+TEST(FlightStack, TowardsTheBlindSectorTheSpeedIsLimited) {
+    // No map (no points): the sector behind the vehicle is Unknown. 3 m forwards is flown at
+    // the planner's Vmax; the same 3 m backwards, into the blind sector, at PieEye's
+    // unknown_speed — and still reaches its target.
+    ClosedLoop loop("arena", 12, FlightStackConfig{}, true, /*lidar=*/true);
+    takeOff(loop);
+    const Eigen::Vector3d p0 = loop.stack().status().estimate.position;
+    auto fly = [&](const Eigen::Vector3d& to) {
+        EXPECT_TRUE(loop.stack().goTo(to));
+        double vmax = 0;
+        loop.runUntil(loop.sim().time() + 60, [&] {
+            vmax = std::max(vmax, loop.stack().status().setpoint.velocity.head<2>().norm());
+            return loop.stack().state() == FlightState::Hold;
+        });
+        EXPECT_LT((loop.sim().groundTruth().position - to).norm(), 0.2) << "never arrived";
+        return vmax;
+    };
+    const double forwards = fly(p0 + Eigen::Vector3d(3, 0, 0));
+    const double backwards = fly(p0);
+    const PieEyeConfig pe;
+    EXPECT_GT(forwards, 0.45);
+    EXPECT_LT(backwards, pe.unknown_speed + 0.02);
+    EXPECT_GT(backwards, 0.5 * pe.unknown_speed);  // limited, not stopped
+}
+
 TEST(FlightStack, VerticalGuardRefusesAClimbIntoAnObstacle) {
     ClosedLoop loop("arena", 10, FlightStackConfig{});
     takeOff(loop);
