@@ -193,9 +193,16 @@ sensors::VehicleCommand FlightStack::update(const sensors::SensorFrame& frame,
             for (auto& w : status_.pie_eye.warnings)
                 emit(EventLevel::Warning, std::move(w));
             const PieEyeEvent e = status_.pie_eye.event;
+            // The motion a push interrupts: on Clear, that one is given up (the seed's rule); a
+            // goal commanded since the push began (the operator's answer to it) stands.
+            if (e == PieEyeEvent::Breach) pushed_goal_ = {state_, planner_.target()};
+            const bool same_goal = pushed_goal_ && pushed_goal_->first == state_ &&
+                                   pushed_goal_->second == planner_.target();
             // Stop: the commanded motion is blocked, or avoidance has nowhere known to go.
             const bool moving = state_ == FlightState::Goto || state_ == FlightState::Vel;
-            if (e == PieEyeEvent::Clear || (e == PieEyeEvent::Stop && moving)) handleAvoidance();
+            if ((e == PieEyeEvent::Clear && same_goal) || (e == PieEyeEvent::Stop && moving))
+                handleAvoidance();
+            if (e == PieEyeEvent::Clear) pushed_goal_.reset();
         }
         status_.pie_eye.warnings.clear();
     }
@@ -289,8 +296,11 @@ PieEyeContext FlightStack::pieEyeContext() const {
         const Eigen::Vector3d d = p - est.position;
         c.map_points.emplace_back(cy * d.x() + sy * d.y(), -sy * d.x() + cy * d.y(), d.z());
     }
-    // The commanded motion: the setpoint's horizontal velocity of the last control step.
-    const Eigen::Vector2d v = status_.setpoint.velocity.head<2>();
+    // The commanded motion: a GOTO's way to its target (from the first instant, before the ramp
+    // has any speed), VEL's setpoint velocity.
+    Eigen::Vector2d v = status_.setpoint.velocity.head<2>();
+    if (state_ == FlightState::Goto && planner_.target())
+        v = (*planner_.target() - planner_.current().position).head<2>();
     if ((state_ == FlightState::Goto || state_ == FlightState::Vel) && v.norm() > 0.05)
         c.intent = Eigen::Vector2d(cy * v.x() + sy * v.y(), -sy * v.x() + cy * v.y()).normalized();
     return c;

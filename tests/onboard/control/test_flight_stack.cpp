@@ -258,6 +258,40 @@ TEST(FlightStack, TowardsTheBlindSectorTheSpeedIsLimited) {
     EXPECT_GT(backwards, 0.5 * pe.unknown_speed);  // limited, not stopped
 }
 
+TEST(FlightStack, AGotoCommandedDuringAPushIsFlownNotGivenUpAtItsClear) {
+    // A wall 1.2 m behind (world −x, in the blind sector), known from the map: PieEye pushes the
+    // holding vehicle forwards. A GOTO along the wall, commanded while the push is on (in its
+    // clear time), is the operator's answer to it: it is flown to its target, not dropped when the
+    // push clears a moment later.
+    ClosedLoop loop("arena", 13, FlightStackConfig{}, true, /*lidar=*/true);
+    takeOff(loop);
+    const Eigen::Vector3d p = loop.stack().status().estimate.position;
+    std::vector<Eigen::Vector3d> wall;
+    for (double y = -3; y <= 5.001; y += 0.05)
+        wall.push_back(p + Eigen::Vector3d(-1.2, y, 0.0));
+    loop.stack().setObstaclePoints(wall);
+    // The push's last moments: out of the first level, pushing on for clear_time.
+    auto tail = [&] {
+        const PieEyeResult& r = loop.stack().status().pie_eye;
+        return r.active && r.level == 0;
+    };
+    loop.runUntil(loop.sim().time() + 5, tail);
+    ASSERT_TRUE(tail()) << "no push from the mapped wall";
+    const Eigen::Vector3d to = p + Eigen::Vector3d(0, 2.5, 0);
+    loop.stack().takeEvents();  // the take-off's "target reached"
+    ASSERT_TRUE(loop.stack().goTo(to));
+    bool reached = false;
+    loop.runUntil(loop.sim().time() + 30, [&] {
+        for (const auto& e : loop.stack().takeEvents())
+            reached = reached || e.text.find("target reached") != std::string::npos;
+        return reached;
+    });
+    EXPECT_TRUE(reached) << "the GOTO was given up";
+    loop.runFor(3.0);  // settled at the target
+    EXPECT_LT((loop.sim().groundTruth().position - to).head<2>().norm(), 0.3);
+    EXPECT_FALSE(loop.sim().groundTruth().collided);
+}
+
 TEST(FlightStack, VerticalGuardRefusesAClimbIntoAnObstacle) {
     ClosedLoop loop("arena", 10, FlightStackConfig{});
     takeOff(loop);

@@ -25,6 +25,7 @@
 #include <Eigen/Core>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "kestrel/control/controller.h"
@@ -186,6 +187,8 @@ class FlightStack {
     FlightStatus status_;
     std::vector<FlightEvent> events_;
     std::vector<Eigen::Vector3d> obstacle_points_;
+    // The state and goal when PieEye's push began (its Clear gives up only that one)
+    std::optional<std::pair<FlightState, std::optional<Eigen::Vector3d>>> pushed_goal_;
     double now_ = 0;
     // s: the planner's clock, which runs at plan_rate_ (≤ 1) of frame time while PieEye limits
     // the speed towards Unknown space (advancePlanClock); plan_real_t_: frame time of its last step
