@@ -1,6 +1,6 @@
-// The SLAM map points in the vehicle's column, for the vertical guard (seed's Figure 7.22):
-// VehicleStack hands them to FlightStack::setObstaclePoints, which stops a climb or descent into
-// them. Pure.
+// The SLAM map points in the vehicle's column, for the vertical guard (seed's Figure 7.22) and
+// PieEye's blind sector: VehicleStack hands them to FlightStack::setObstaclePoints, which stops a
+// climb or descent into them and fills the slices the LiDAR cannot see. Pure.
 // Frames: `map` in the current SLAM map's frame; `map_to_world` ties that frame to the world
 // (identity until SLAM starts a new map, see vehicle_stack.h); `at` and the result in the world
 // frame; metres.

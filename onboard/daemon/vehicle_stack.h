@@ -26,10 +26,11 @@
 // requests, to the sensor drivers (takeReinitRequests()).
 // The pre-flight checklist (IMU, LiDAR, sonar, barometer, height, SLAM, battery) gates TAKEOFF:
 // refusal("TAKEOFF") says which item failed.
-// Vertical guard (seed's Figure 7.22): the SLAM map points near the vehicle's column are handed
-// to FlightStack::setObstaclePoints, refreshed every `guard_refresh_s` or when the vehicle has
-// moved `guard_refresh_move` since the last query — a message to the SLAM thread, which reads its
-// map between scans (real time: the answer is applied when it comes, one query at a time).
+// Vertical guard (seed's Figure 7.22) and PieEye's blind sector (pie_eye.h): the SLAM map points
+// near the vehicle's column are handed to FlightStack::setObstaclePoints, refreshed every
+// `guard_refresh_s` or when the vehicle has moved `guard_refresh_move` since the last query — a
+// message to the SLAM thread, which reads its map between scans (real time: the answer is applied
+// when it comes, one query at a time).
 //
 // Threads: process() on the control thread; commands, telemetry() and the stats from any thread
 // (one mutex guards the flight stack, the safety monitor, the checklist and the SLAM results;
@@ -70,7 +71,7 @@ struct VehicleStackConfig {
     double slam_extra_delay_s = 0;    // s added to every scan match (SlamWorkerConfig)
     double thesis_fix_sigma = 0.05;   // m, fix noise when the SLAM mode gives no covariance
     double map_publish_voxel = 0.10;  // m; MAP lines carry one point per cell of this, once
-    double guard_query_radius = 2.0;  // m horizontally: map points kept for the vertical guard
+    double guard_query_radius = 2.0;  // m horizontally: map points kept (guard, PieEye's blind)
     double guard_refresh_s = 0.5;     // s between map queries while airborne
     double guard_refresh_move = 0.5;  // m moved since the last query → query again
     control::FlightStackConfig flight;
