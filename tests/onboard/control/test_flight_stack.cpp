@@ -206,6 +206,92 @@ TEST(FlightStack, PieEyePushesAwayFromAColumnAndHoldsWhereItCleared) {
               0.1);
 }
 
+TEST(FlightStack, MapPointsFillPieEyesBlindSectorTurnedByTheEstimatedYaw) {
+    // Facing world +y (yaw 90°), the blind sector behind is world −y. A wall there, known only
+    // from the map (world frame), must land in PieEye's rear slices, at its distance; the same
+    // points ahead of the vehicle (world +y) are in the scanned part and change nothing there.
+    ClosedLoop loop("arena", 11, FlightStackConfig{}, true, /*lidar=*/true);
+    takeOff(loop);
+    ASSERT_TRUE(loop.stack().yaw(std::numbers::pi / 2));
+    loop.runFor(10.0);
+    const Eigen::Vector3d p = loop.stack().status().estimate.position;
+    ASSERT_NEAR(loop.stack().status().estimate.yaw, std::numbers::pi / 2, 0.05);
+    std::vector<Eigen::Vector3d> wall;
+    for (double x = -2; x <= 2.001; x += 0.05)
+        wall.push_back(p + Eigen::Vector3d(x, -1.2, 0.0));  // 1.2 m behind, world −y
+    loop.stack().setObstaclePoints(wall);
+    loop.runFor(0.1);
+    const PieEyeResult& r = loop.stack().status().pie_eye;
+    PieEye pe;
+    const auto rear = static_cast<std::size_t>(pe.sliceOf(std::numbers::pi));
+    ASSERT_EQ(r.source.size(), 31u);
+    EXPECT_EQ(r.source[rear], SliceSource::Map);
+    EXPECT_NEAR(r.distance[rear], 1.2, 0.1);
+    EXPECT_GT(r.severity[rear], 0);
+    // Left (world −x) is scanned: the map does not replace what the scan sees.
+    EXPECT_EQ(r.source[static_cast<std::size_t>(pe.sliceOf(std::numbers::pi / 2))],
+              SliceSource::Scan);
+}
+
+TEST(FlightStack, TowardsTheBlindSectorTheSpeedIsLimited) {
+    // No map (no points): the sector behind the vehicle is Unknown. 3 m forwards is flown at
+    // the planner's Vmax; the same 3 m backwards, into the blind sector, at PieEye's
+    // unknown_speed — and still reaches its target.
+    ClosedLoop loop("arena", 12, FlightStackConfig{}, true, /*lidar=*/true);
+    takeOff(loop);
+    const Eigen::Vector3d p0 = loop.stack().status().estimate.position;
+    auto fly = [&](const Eigen::Vector3d& to) {
+        EXPECT_TRUE(loop.stack().goTo(to));
+        double vmax = 0;
+        loop.runUntil(loop.sim().time() + 60, [&] {
+            vmax = std::max(vmax, loop.stack().status().setpoint.velocity.head<2>().norm());
+            return loop.stack().state() == FlightState::Hold;
+        });
+        EXPECT_LT((loop.sim().groundTruth().position - to).norm(), 0.2) << "never arrived";
+        return vmax;
+    };
+    const double forwards = fly(p0 + Eigen::Vector3d(3, 0, 0));
+    const double backwards = fly(p0);
+    const PieEyeConfig pe;
+    EXPECT_GT(forwards, 0.45);
+    EXPECT_LT(backwards, pe.unknown_speed + 0.02);
+    EXPECT_GT(backwards, 0.5 * pe.unknown_speed);  // limited, not stopped
+}
+
+TEST(FlightStack, AGotoCommandedDuringAPushIsFlownNotGivenUpAtItsClear) {
+    // A wall 1.2 m behind (world −x, in the blind sector), known from the map: PieEye pushes the
+    // holding vehicle forwards. A GOTO along the wall, commanded while the push is on (in its
+    // clear time), is the operator's answer to it: it is flown to its target, not dropped when the
+    // push clears a moment later.
+    ClosedLoop loop("arena", 13, FlightStackConfig{}, true, /*lidar=*/true);
+    takeOff(loop);
+    const Eigen::Vector3d p = loop.stack().status().estimate.position;
+    std::vector<Eigen::Vector3d> wall;
+    for (double y = -3; y <= 5.001; y += 0.05)
+        wall.push_back(p + Eigen::Vector3d(-1.2, y, 0.0));
+    loop.stack().setObstaclePoints(wall);
+    // The push's last moments: out of the first level, pushing on for clear_time.
+    auto tail = [&] {
+        const PieEyeResult& r = loop.stack().status().pie_eye;
+        return r.active && r.level == 0;
+    };
+    loop.runUntil(loop.sim().time() + 5, tail);
+    ASSERT_TRUE(tail()) << "no push from the mapped wall";
+    const Eigen::Vector3d to = p + Eigen::Vector3d(0, 2.5, 0);
+    loop.stack().takeEvents();  // the take-off's "target reached"
+    ASSERT_TRUE(loop.stack().goTo(to));
+    bool reached = false;
+    loop.runUntil(loop.sim().time() + 30, [&] {
+        for (const auto& e : loop.stack().takeEvents())
+            reached = reached || e.text.find("target reached") != std::string::npos;
+        return reached;
+    });
+    EXPECT_TRUE(reached) << "the GOTO was given up";
+    loop.runFor(3.0);  // settled at the target
+    EXPECT_LT((loop.sim().groundTruth().position - to).head<2>().norm(), 0.3);
+    EXPECT_FALSE(loop.sim().groundTruth().collided);
+}
+
 TEST(FlightStack, VerticalGuardRefusesAClimbIntoAnObstacle) {
     ClosedLoop loop("arena", 10, FlightStackConfig{});
     takeOff(loop);
