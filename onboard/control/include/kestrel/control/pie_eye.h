@@ -1,5 +1,4 @@
-// PieEye reactive collision avoidance (thesis §5.3.2, Figure 5.9; Warwick Mobile Robotics 2008),
-// made to know what it cannot see (issue 24 §1).
+// PieEye reactive collision avoidance (thesis §5.3.2, Figure 5.9; Warwick Mobile Robotics 2008).
 //
 // Frame: the heading frame — origin at the vehicle's centre, x along its heading, y left, z up
 // (the scan's body frame with roll and pitch neglected). The plane around the vehicle is cut into
