@@ -11,7 +11,11 @@
 #include "map_column.h"
 
 namespace kestrel::daemon {
+
 namespace {
+
+// m: the estimate this close to the goal, holding, is at the goal (WAIT reached).
+constexpr double kReachedRadius = 0.15;
 
 std::string seconds(double s) {
     char buf[64];
@@ -481,7 +485,7 @@ bool VehicleStack::holdingAtTarget() const {
     const control::FlightStatus& s = flight_.status();
     if (s.state != control::FlightState::Hold || s.setpoint.moving) return false;
     const Eigen::Vector3d goal = flight_.planner().target().value_or(s.setpoint.position);
-    return (s.estimate.position - goal).norm() < 0.15 && s.estimate.velocity.norm() < 0.1;
+    return (s.estimate.position - goal).norm() < kReachedRadius && s.estimate.velocity.norm() < 0.1;
 }
 
 void VehicleStack::noteAbandonedGoal(control::FlightState state_before,
@@ -501,6 +505,8 @@ void VehicleStack::noteAbandonedGoal(control::FlightState state_before,
                        : state_before == control::FlightState::TakeOff ? "TAKEOFF"
                                                                        : "VEL";
     const Eigen::Vector3d at = s.estimate.position;
+    // Stopped within the radius in which a hold counts as arrival: the goal is reached.
+    if (goal_before && (*goal_before - at).norm() < kReachedRadius) return;
     std::string why = "collision avoidance stopped the " + std::string(verb) + " at (" +
                       rllc::formatNumber(at.x(), 2) + ", " + rllc::formatNumber(at.y(), 2) + ", " +
                       rllc::formatNumber(at.z(), 2) + ")";

@@ -140,6 +140,26 @@ TEST_F(VehicleStackFailsafes, AGotoStoppedShortByAvoidanceIsAbandonedNotReached)
     EXPECT_TRUE(f.flyUntil(30, [&] { return f.stack.targetReached(); }));
 }
 
+// Head-on towards the column (centre (2, 5), radius 0.3 m), a goal 1.4 m from its surface, just
+// inside PieEye's first level (1.5 m): avoidance stops the approach 0.07 m before it — within the
+// 0.15 m in which a hold counts as arrival. That is the goal reached, not abandoned (it failed
+// a mission of the seed's system, honest sensors, seed 3).
+TEST_F(VehicleStackFailsafes, AGotoStoppedWithinReachOfItsGoalIsReached) {
+    Flight& f = *flight;
+    ASSERT_TRUE(f.stack.command([&](control::FlightStack& s) { return s.goTo({2.0, 0.0, 1.5}); }));
+    ASSERT_TRUE(f.flyUntil(30, [&] { return f.stack.targetReached(); }));
+    const Eigen::Vector3d goal(2.0, 3.3, 1.5);
+    ASSERT_TRUE(f.stack.command([&](control::FlightStack& s) { return s.goTo(goal); }));
+    f.flyUntil(1, [] { return false; });  // under way
+    ASSERT_FALSE(f.stack.targetReached());
+    f.flyUntil(30, [&] { return f.stack.targetReached() || f.stack.targetAbandoned(); });
+    EXPECT_TRUE(f.stack.targetReached())
+        << f.stack.targetAbandoned().value_or("never reached, not abandoned");
+    EXPECT_FALSE(f.stack.targetAbandoned());
+    EXPECT_LT((f.stack.snapshot().position - goal).norm(), 0.15);
+    EXPECT_FALSE(f.said("collision avoidance stopped the GOTO"));
+}
+
 TEST_F(VehicleStackFailsafes, ALowBatteryReturnStoppedShortLandsThereAndSaysWhy) {
     Flight& f = *flight;
 
