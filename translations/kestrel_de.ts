@@ -1768,6 +1768,14 @@
 <context>
     <name>kestrel::widgets::MapView</name>
     <message>
+        <source>avoidance: stopped</source>
+        <translation>Ausweichen: angehalten</translation>
+    </message>
+    <message>
+        <source>avoidance: centring</source>
+        <translation>Ausweichen: zentriert</translation>
+    </message>
+    <message>
         <source>Go here? (x %1 m, y %2 m) — Enter/click again to confirm, Esc to cancel</source>
         <translation>Hierhin fliegen? (x %1 m, y %2 m) — Enter/erneut klicken bestätigt, Esc bricht ab</translation>
     </message>

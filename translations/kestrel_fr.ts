@@ -1768,6 +1768,14 @@
 <context>
     <name>kestrel::widgets::MapView</name>
     <message>
+        <source>avoidance: stopped</source>
+        <translation>évitement : arrêté</translation>
+    </message>
+    <message>
+        <source>avoidance: centring</source>
+        <translation>évitement : centrage</translation>
+    </message>
+    <message>
         <source>Go here? (x %1 m, y %2 m) — Enter/click again to confirm, Esc to cancel</source>
         <translation>Aller ici ? (x %1 m, y %2 m) — Entrée/cliquer à nouveau pour confirmer, Échap pour annuler</translation>
     </message>

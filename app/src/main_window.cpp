@@ -36,6 +36,7 @@
 #include "kestrel/station/horizon_attitude.h"
 #include "kestrel/station/inspector_window.h"
 #include "kestrel/station/options.h"
+#include "kestrel/station/pie_eye_telemetry.h"
 #include "kestrel/station/rllc_commands.h"
 #include "kestrel/station/station_controls.h"
 #include "kestrel/station/tcp_link.h"
@@ -469,18 +470,11 @@ void MainWindow::onTelemetry(const rllc::Telemetry& tel) {
     map_->setTarget(QPointF(tel.tx, tel.ty));
     const auto sx = tel.extra.number("sx"), sy = tel.extra.number("sy");
     map_->setSetpoint(sx && sy ? std::optional<QPointF>(QPointF(*sx, *sy)) : std::nullopt);
-    // PieEye slices while it is active (TEL pie_slices: one digit 0-5 per slice).
-    std::vector<int> pie;
-    if (const auto slices = tel.extra.get("pie_slices")) {
-        for (const char c : *slices) {
-            if (c < '0' || c > '9') {
-                pie.clear();
-                break;
-            }
-            pie.push_back(c - '0');
-        }
-    }
-    map_->setPieEye(pie);
+    // PieEye: its slices while it is active, what it cannot see, and its answer.
+    const PieEyeTelemetry pie = pieEyeTelemetry(tel);
+    map_->setPieEye(pie.levels);
+    map_->setPieEyeSources(pie.sources);
+    map_->setPieEyeAction(pie.action, pie.push_rad);
 }
 
 void MainWindow::onHeightRequested(double h_m) {

@@ -52,6 +52,12 @@ rllc::Telemetry FlightLoop::telemetry() const {
             slices.push_back(static_cast<char>('0' + level));
         if (!slices.empty()) tel.extra.set("pie_slices", slices);
     }
+    // What PieEye knows and does, for the operator (RLLC.md §5.3): every slice's source, its
+    // answer, and the push's direction.
+    if (!v.pie_sources.empty()) tel.extra.set("pie_src", v.pie_sources);
+    tel.extra.set("pie_mode", v.pie_mode);
+    if (v.pie_push_bearing)
+        tel.extra.set("pie_push", rllc::formatNumber(*v.pie_push_bearing * kRadToDeg, 1));
     tel.extra.set("degenerate", v.slam_degenerate ? "yes" : "no");
     // The control loops' terms: ctl_<loop>=p,i,d,out (loop_terms.h; RLLC.md §5.3).
     for (const auto& l : control::activeLoops(stack_.controlTerms())) {

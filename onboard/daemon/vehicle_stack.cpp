@@ -471,6 +471,15 @@ VehicleSnapshot VehicleStack::snapshot() const {
     v.failsafes = s.failsafes;
     v.pie_eye_level = s.pie_eye.level;
     v.pie_severity = s.pie_eye.severity;
+    v.pie_sources.clear();
+    for (const control::SliceSource src : s.pie_eye.source)
+        v.pie_sources.push_back(src == control::SliceSource::Scan  ? 's'
+                                : src == control::SliceSource::Map ? 'm'
+                                                                   : 'u');
+    v.pie_mode = control::pieEyeModeName(s.pie_eye.mode);
+    v.pie_push_bearing = s.pie_eye.active && s.pie_eye.mode == control::PieEyeMode::Push
+                             ? std::optional<double>(s.pie_eye.push_bearing)
+                             : std::nullopt;
     v.height = s.height.height;
     v.height_source = control::heightSourceName(s.height.source);
     v.controller = control::controllerModeName(s.terms.mode);

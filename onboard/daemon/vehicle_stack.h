@@ -102,6 +102,11 @@ struct VehicleSnapshot {
     control::Failsafes failsafes;
     int pie_eye_level = 0;
     std::vector<int> pie_severity;  // per PieEye slice, 0 = clear
+    // Per PieEye slice, where its distance came from: 's' the scan, 'm' the SLAM map (the
+    // scanner's blind sector), 'u' unknown (never observed). Empty before the first scan.
+    std::string pie_sources;
+    std::string pie_mode = "clear";          // pieEyeModeName: clear, centre, stop, push
+    std::optional<double> pie_push_bearing;  // rad, heading frame, while a push is on
     bool slam_degenerate = false;
     double slam_rms = 0;
     double height = 0;

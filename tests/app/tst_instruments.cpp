@@ -6,9 +6,12 @@
 #include <QTabBar>
 #include <QTableView>
 #include <QTest>
+#include <cmath>
+#include <numbers>
 
 #include "kestrel/station/horizon_attitude.h"
 #include "kestrel/station/main_window.h"
+#include "kestrel/station/pie_eye_telemetry.h"
 #include "kestrel/station/rllc_commands.h"
 #include "kestrel/station/station_controls.h"
 #include "kestrel/widgets/artificial_horizon.h"
@@ -48,6 +51,37 @@ class TestInstruments : public QObject {
         QCOMPARE(a.roll_deg, 5.0);
         QCOMPARE(a.pitch_deg, -10.0);  // aviation: nose down is negative
         QCOMPARE(a.yaw_deg, 30.0);
+    }
+
+    void pieEyeFromTelemetry() {
+        using kestrel::widgets::MapView;
+        kestrel::rllc::Telemetry t = flying();
+        t.extra.set("pie_slices", "0120000000000000000000000000000");
+        t.extra.set("pie_src", "sssssssssssssssuussssssssssssmm");
+        t.extra.set("pie_mode", "push");
+        t.extra.set("pie_push", "-90.0");
+        PieEyeTelemetry p = pieEyeTelemetry(t);
+        QCOMPARE(p.levels.size(), size_t{31});
+        QCOMPARE(p.levels[2], 2);
+        QCOMPARE(p.sources.size(), size_t{31});
+        QVERIFY(p.sources[15] == MapView::PieSource::Unknown);
+        QVERIFY(p.sources[30] == MapView::PieSource::Map);
+        QVERIFY(p.sources[0] == MapView::PieSource::Scan);
+        QVERIFY(p.action == MapView::PieAction::Push);
+        QVERIFY(p.push_rad && std::abs(*p.push_rad + std::numbers::pi / 2) < 1e-9);
+        // Malformed keys are dropped whole; a push bearing without a push is no push.
+        t.extra.set("pie_src", "sssx");
+        t.extra.set("pie_mode", "stop");
+        p = pieEyeTelemetry(t);
+        QVERIFY(p.sources.empty());
+        QVERIFY(p.action == MapView::PieAction::Stop);
+        QVERIFY(!p.push_rad);
+        // Fed to the window: the map shows the answer.
+        RecordingLink link;
+        MainWindow w(link, nullptr, {.gamepad = false});
+        link.setConnected(true);
+        emit link.telemetryReceived(t);
+        QVERIFY(w.map()->pieEyeAction() == MapView::PieAction::Stop);
     }
 
     void telemetryFeedsInstruments() {

@@ -306,6 +306,19 @@ TEST_F(OnboardDaemon, SimulatorDrivesTelemetryFromItsSensors) {
     const auto est = tel.last->extra.get("est");
     ASSERT_TRUE(est);
     EXPECT_TRUE(*est == "slam" || *est == "coasting") << *est;
+    // PieEye's slices and where each comes from: ahead the scan; behind, the UTM-30LX's blind
+    // 90° (slices 15 and 16 are centred 174° and 186° from the nose), the map or nothing.
+    const auto src = tel.last->extra.get("pie_src");
+    ASSERT_TRUE(src);
+    ASSERT_EQ(src->size(), 31u) << *src;
+    EXPECT_EQ(src->find_first_not_of("smu"), std::string::npos) << *src;
+    EXPECT_EQ((*src)[0], 's') << *src;
+    EXPECT_NE((*src)[15], 's') << *src;
+    EXPECT_NE((*src)[16], 's') << *src;
+    const auto mode = tel.last->extra.get("pie_mode");
+    ASSERT_TRUE(mode);
+    EXPECT_TRUE(*mode == "clear" || *mode == "centre" || *mode == "stop" || *mode == "push")
+        << *mode;
     // Sitting on the take-off mark: the vehicle centre is above the floor, level within noise.
     const auto gt_z = tel.last->extra.number("gt_z");
     ASSERT_TRUE(gt_z);

@@ -236,6 +236,44 @@ class TestMapView : public QObject {
         QVERIFY2(b.red() < 100, qPrintable(b.name()));
     }
 
+    // The scanner's blind sector: hatched where nothing is known, outlined and tinted blue where
+    // the map fills it in; a push drawn as an arrow along its bearing.
+    void pieEyeShowsWhatItCannotSeeAndThePush() {
+        m_->setZoom(100);
+        m_->centreOn({0, 0});
+        m_->setDisplayHeading(false);
+        m_->setDisplayPosition(false);
+        m_->setDisplayTrails(false);
+        m_->setVehiclePose(0, 0, 0);  // facing +x
+        QVERIFY(m_->setPieEye({}));
+        const QImage before = m_->grab().toImage();
+        std::vector<MapView::PieSource> src(31, MapView::PieSource::Scan);
+        src[15] = src[16] = MapView::PieSource::Unknown;  // 174° and 186°: behind
+        src[8] = MapView::PieSource::Map;                 // 93°: to the left (+y)
+        m_->setPieEyeSources(src);
+        m_->setPieEyeAction(MapView::PieAction::Push, -kPi / 2);  // to the right (−y)
+        QCOMPARE(m_->pieEyeAction(), MapView::PieAction::Push);
+        const QImage img = m_->grab().toImage();
+        const auto changed = [&](QPointF world, int radius_px) {
+            const QPoint c = m_->view().worldToScreen(world).toPoint();
+            int n = 0;
+            for (int dx = -radius_px; dx <= radius_px; ++dx)
+                for (int dy = -radius_px; dy <= radius_px; ++dy)
+                    n += img.pixel(c + QPoint(dx, dy)) != before.pixel(c + QPoint(dx, dy));
+            return n;
+        };
+        QVERIFY2(changed({-1.0, 0}, 6) > 10, "the unknown sector behind is not hatched");
+        QVERIFY2(changed({0, 1.0}, 4) > 10, "the map-filled sector on the left is not drawn");
+        QVERIFY2(changed({0, -1.0}, 2) > 5, "no push arrow to the right");
+        QCOMPARE(changed({1.0, 0}, 6), 0);  // ahead: scanned, clear, nothing drawn
+        // The answer cleared: no arrow.
+        m_->setPieEyeAction(MapView::PieAction::Clear, -kPi / 2);
+        m_->setPieEyeSources({});
+        const QImage cleared = m_->grab().toImage();
+        const QPoint right = m_->view().worldToScreen({0, -1.0}).toPoint();
+        QCOMPARE(cleared.pixel(right), before.pixel(right));
+    }
+
     void tileCacheDrawsWhatTheDirectPathDraws() {
         m_->setZoom(60);
         m_->centreOn({1, 1});

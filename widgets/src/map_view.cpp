@@ -103,6 +103,17 @@ bool MapView::setPieEye(const std::vector<int>& levels) {
     return true;
 }
 
+void MapView::setPieEyeSources(std::vector<PieSource> sources) {
+    pie_sources_ = std::move(sources);
+    update();
+}
+
+void MapView::setPieEyeAction(PieAction action, std::optional<double> push_bearing_rad) {
+    pie_action_ = action;
+    pie_push_ = action == PieAction::Push ? push_bearing_rad : std::nullopt;
+    update();
+}
+
 void MapView::setGeofence(std::optional<QRectF> world) {
     geofence_ = world ? std::optional<QRectF>(world->normalized()) : std::nullopt;
     update();
@@ -441,25 +452,56 @@ void MapView::drawScan(QPainter& p) const {
 }
 
 void MapView::drawPieEye(QPainter& p) const {
-    if (pie_eye_.empty()) return;
-    const double n = static_cast<double>(pie_eye_.size());
-    const double width = 2.0 * std::numbers::pi / n;
     const QPointF c = view_.worldToScreen(vehicle_);
     const double r_px = kPieEyeRadiusM * view_.zoom();
     const QRectF box(c.x() - r_px, c.y() - r_px, 2 * r_px, 2 * r_px);
+    // Slice k of n centred on heading + k·2π/n (world, anticlockwise). Qt's arc angles are
+    // anticlockwise from screen-right in degrees; screen-up is 90°.
+    const auto slice = [&](size_t k, size_t n) {
+        const double width = 2.0 * std::numbers::pi / static_cast<double>(n);
+        const double centre_world = yaw_ + static_cast<double>(k) * width;
+        const double from_up = -view_.screenAngleFromUp(centre_world);  // anticlockwise, rad
+        QPainterPath path(c);
+        path.arcTo(box, 90.0 + (from_up - width / 2.0) * kDeg, width * kDeg);
+        path.closeSubpath();
+        return path;
+    };
     p.setPen(Qt::NoPen);
     for (size_t k = 0; k < pie_eye_.size(); ++k) {
         if (pie_eye_[k] <= 0) continue;
-        // Slice k centred on heading + k·width (world, anticlockwise). Qt's arc angles are
-        // anticlockwise from screen-right in degrees; screen-up is 90°.
-        const double centre_world = yaw_ + static_cast<double>(k) * width;
-        const double from_up = -view_.screenAngleFromUp(centre_world);  // anticlockwise, rad
-        const double start_deg = 90.0 + (from_up - width / 2.0) * kDeg;
-        QPainterPath path(c);
-        path.arcTo(box, start_deg, width * kDeg);
-        path.closeSubpath();
         p.setBrush(pieEyeColour(pie_eye_[k]));
-        p.drawPath(path);
+        p.drawPath(slice(k, pie_eye_.size()));
+    }
+    // What the scanner cannot see: hatched where nothing is known, outlined where the map fills
+    // it in.
+    for (size_t k = 0; k < pie_sources_.size(); ++k) {
+        if (pie_sources_[k] == PieSource::Unknown) {
+            p.setPen(Qt::NoPen);
+            p.setBrush(QBrush(QColor(170, 170, 180, 200), Qt::BDiagPattern));
+        } else if (pie_sources_[k] == PieSource::Map) {
+            p.setPen(QPen(QColor(110, 170, 255, 220), 1.0, Qt::DashLine));
+            p.setBrush(QColor(110, 170, 255, 40));
+        } else {
+            continue;
+        }
+        p.drawPath(slice(k, pie_sources_.size()));
+    }
+    if (pie_push_) {
+        const double a = yaw_ + *pie_push_;
+        const QPointF tip = view_.worldToScreen({vehicle_.x() + kPieEyeRadiusM * std::cos(a),
+                                                 vehicle_.y() + kPieEyeRadiusM * std::sin(a)});
+        p.setPen(QPen(QColor(255, 160, 40), 3.0, Qt::SolidLine, Qt::RoundCap));
+        p.drawLine(c, tip);
+        const QPointF d = (tip - c) / std::max(1.0, std::hypot((tip - c).x(), (tip - c).y()));
+        const QPointF n(-d.y(), d.x());
+        p.drawLine(tip, tip - 10.0 * d + 6.0 * n);
+        p.drawLine(tip, tip - 10.0 * d - 6.0 * n);
+    }
+    if (pie_action_ == PieAction::Centre || pie_action_ == PieAction::Stop) {
+        p.setPen(pie_action_ == PieAction::Stop ? QColor(255, 90, 80) : QColor(255, 200, 80));
+        p.drawText(c + QPointF(r_px * 0.75, -r_px * 0.75), pie_action_ == PieAction::Stop
+                                                               ? tr("avoidance: stopped")
+                                                               : tr("avoidance: centring"));
     }
 }
 

@@ -54,6 +54,20 @@ const char* sliceSourceName(SliceSource s) {
     return "unknown";
 }
 
+const char* pieEyeModeName(PieEyeMode m) {
+    switch (m) {
+        case PieEyeMode::Centre:
+            return "centre";
+        case PieEyeMode::Stop:
+            return "stop";
+        case PieEyeMode::Push:
+            return "push";
+        case PieEyeMode::None:
+            break;
+    }
+    return "clear";
+}
+
 const char* pieEyeEventName(PieEyeEvent e) {
     switch (e) {
         case PieEyeEvent::Breach:

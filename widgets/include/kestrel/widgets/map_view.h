@@ -4,8 +4,9 @@
 //
 // Shows: the navigation map (MapPointLayer: points coloured by height, legend), the live LiDAR
 // scan (already in world coordinates), the vehicle with its heading, a decimated breadcrumb trail,
-// the current target and setpoint, PieEye slices, an optional geofence, a metric grid, a scale bar
-// and a north (+x) arrow.
+// the current target and setpoint, PieEye slices (their severity, which of them the scanner cannot
+// see — filled from the map or unknown — and avoidance's answer: a push's arrow, a centring or a
+// stop), an optional geofence, a metric grid, a scale bar and a north (+x) arrow.
 //
 // Interaction (mouse and keyboard; no modal dialogs, so tests can drive it):
 //   - wheel: zoom at the cursor (the world point under it stays put);
@@ -48,6 +49,11 @@ class MapView : public QWidget {
   public:
     enum class Tool { Waypoint, Measure };
     Q_ENUM(Tool)
+    // Where a PieEye slice's distance comes from: the live scan, the SLAM map (the scanner's
+    // blind sector), or nowhere (never observed).
+    enum class PieSource { Scan, Map, Unknown };
+    // PieEye's answer to a breach (none, centring in a passage, a stop, a push).
+    enum class PieAction { Clear, Centre, Stop, Push };
 
     static constexpr double kTrailMinStepM = 0.05;    // a trail point only after ≥ 5 cm of motion
     static constexpr size_t kTrailMaxPoints = 20000;  // oldest dropped beyond this
@@ -69,6 +75,13 @@ class MapView : public QWidget {
     // from the vehicle's heading (slice 0 centred on it); the seed uses 31. Empty hides it.
     // Returns false (and keeps the previous state) for a level outside 0 … kPieEyeLevels.
     bool setPieEye(const std::vector<int>& levels);
+    // Each slice's source, same slices (empty hides them): Map slices are outlined, Unknown ones
+    // hatched, so the operator sees what avoidance cannot see.
+    void setPieEyeSources(std::vector<PieSource> sources);
+    // The answer, and a push's direction (rad, from the heading, anticlockwise): an arrow for a
+    // push, a label for a centring or a stop.
+    void setPieEyeAction(PieAction action, std::optional<double> push_bearing_rad = std::nullopt);
+    PieAction pieEyeAction() const { return pie_action_; }
     void setGeofence(std::optional<QRectF> world);  // x in [left, right], y in [top, bottom]
     void clearTrail();
 
@@ -145,6 +158,9 @@ class MapView : public QWidget {
     std::optional<QPointF> target_, setpoint_, pending_;
     std::optional<QRectF> geofence_;
     std::vector<int> pie_eye_;
+    std::vector<PieSource> pie_sources_;
+    PieAction pie_action_ = PieAction::Clear;
+    std::optional<double> pie_push_;  // rad, from the heading
 
     Tool tool_ = Tool::Waypoint;
     bool north_up_ = true;

@@ -78,6 +78,7 @@ const char* pieEyeEventName(PieEyeEvent e);
 
 // What PieEye's answer to a breach is (step 3 above); None: no breach.
 enum class PieEyeMode { None, Centre, Stop, Push };
+const char* pieEyeModeName(PieEyeMode m);  // "clear", "centre", "stop", "push"
 
 // What PieEye knows besides the scan, heading frame.
 struct PieEyeContext {
