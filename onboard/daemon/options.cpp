@@ -364,7 +364,7 @@ Options:
                         plain TCP is refused there (exit 2): anyone on the path could read
                         and inject RLLC lines.
   --sim [SCENARIO]      run the built-in simulator in SCENARIO: a built-in name (arena, pit,
-                        hall, auditorium, workshop, chimney, sellafield) or a scenario file
+                        hall, auditorium, workshop, chimney, sellafield, doorway) or a scenario file
                         (resources/scenarios/FORMAT.md). Default scenario: arena.
                         Without --sim there are no vehicle drivers in this build: the vehicle
                         is reported landed and idle (TEL source=none) and a warning says so.

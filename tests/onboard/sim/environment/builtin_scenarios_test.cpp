@@ -9,10 +9,10 @@
 namespace kestrel::sim {
 namespace {
 
-TEST(BuiltinScenarios, AllSevenArePresent) {
+TEST(BuiltinScenarios, AllEightArePresent) {
     const auto names = builtinScenarioNames();
     for (const char* expected :
-         {"arena", "pit", "hall", "auditorium", "workshop", "chimney", "sellafield"})
+         {"arena", "pit", "hall", "auditorium", "workshop", "chimney", "sellafield", "doorway"})
         EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << expected;
 }
 
@@ -77,6 +77,26 @@ TEST(BuiltinScenarios, SizesFollowTheSeedsSites) {
     EXPECT_TRUE(std::any_of(sellafield->shapes.begin(), sellafield->shapes.end(),
                             [](const ShapeSpec& s) { return std::holds_alternative<MeshSpec>(s); }))
         << "uses the hopper mesh";
+}
+
+TEST(BuiltinScenarios, DoorwayIsTheVehiclePlusTwiceThirtyCentimetres) {
+    std::string error;
+    const auto doorway = loadScenario("doorway", &error);
+    ASSERT_TRUE(doorway) << error;
+    const auto world = buildWorld(*doorway);
+    // In the door at 1 m height, the jambs are 0.8 m each side: 1.6 m, the 1.0 m vehicle + 2 × 0.3.
+    const Eigen::Vector3d door(3, 0, 1);
+    for (const double side : {1.0, -1.0}) {
+        const auto jamb = world->cast(door, Eigen::Vector3d(0, side, 0), 5);
+        ASSERT_TRUE(jamb);
+        EXPECT_NEAR(jamb->distance, 0.8, 1e-9);
+    }
+    EXPECT_FALSE(world->intersectsSphere(door, 0.79));
+    const auto lintel = world->cast(door, Eigen::Vector3d::UnitZ(), 5);
+    ASSERT_TRUE(lintel);
+    EXPECT_NEAR(lintel->point.z(), 2.1, 1e-9);
+    // Beside the door the wall is solid.
+    EXPECT_TRUE(world->intersectsSphere(Eigen::Vector3d(3, 1.5, 1), 0.2));
 }
 
 }  // namespace
