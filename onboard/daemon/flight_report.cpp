@@ -69,6 +69,10 @@ void FlightRecorder::failsafe(const std::string& name) {
     if (failsafe_seen_.insert(name).second) failsafes_.push_back(name);
 }
 
+void FlightRecorder::clearance(double metres) {
+    min_clearance_ = std::min(min_clearance_, metres);
+}
+
 void FlightRecorder::fill(FlightReport& r) const {
     r.flight_time_s = airborne_s_;
     r.rmse_target_m = samples_ ? std::sqrt(sq_sum_ / static_cast<double>(samples_)) : 0;
@@ -76,6 +80,8 @@ void FlightRecorder::fill(FlightReport& r) const {
     r.slam_ate_rmse_m = fixes_ ? std::sqrt(fix_sq_sum_ / static_cast<double>(fixes_)) : 0;
     r.slam_heading_error_deg = last_heading_error_;
     r.collisions = collisions_;
+    r.min_clearance_m =
+        std::isfinite(min_clearance_) ? min_clearance_ : std::numeric_limits<double>::quiet_NaN();
     r.failsafes = failsafes_;
 }
 
@@ -112,6 +118,7 @@ std::string FlightReport::toJson() const {
     add("slam_degenerate", std::to_string(slam_degenerate));
     add("map_points", std::to_string(map_points));
     add("collisions", std::to_string(collisions));
+    add("min_clearance_m", std::isnan(min_clearance_m) ? "null" : num(min_clearance_m, 3));
     add("battery_end_percent", num(battery_end_percent, 1));
     add("failsafes", fs, true);
     return j + "}\n";
@@ -130,6 +137,9 @@ std::string FlightReport::tableText() const {
          num(rmse_calculated_m, 3) + " m, max drift " + num(max_drift_calculated_m, 3) + " m\n";
     t += "completed: " + std::string(completed ? "yes" : "no") +
          (completed ? "" : " (" + failure + ")") + "; collisions: " + std::to_string(collisions) +
+         "; min clearance: " +
+         (std::isnan(min_clearance_m) ? std::string("not measured")
+                                      : num(min_clearance_m, 2) + " m") +
          "; failsafes: " + (failsafes.empty() ? std::string("none") : "");
     for (std::size_t i = 0; i < failsafes.size(); ++i)
         t += (i ? ", " : "") + failsafes[i];

@@ -7,6 +7,10 @@
 //   max_drift_m     largest distance between the true position and the setpoint while airborne
 //   slam_ate_rmse_m RMSE of the SLAM fixes' x-y against the true x-y at the scan's time
 //   slam_heading_error_deg  |SLAM heading − true heading| at the last fix
+//   min_clearance_m the smallest true clearance of the vehicle's outer extent (its collision
+//                   spheres, radius 0.5 m) from any geometry, while airborne with the feet at least
+//                   kClearanceFeetHeight above the ground below (take-off and landing meet the
+//                   floor by design); at most kClearanceCap; NaN (JSON null) when never measured
 //   rmse_calculated_m, max_drift_calculated_m  the same as rmse_target_m and max_drift_m with the
 //                   vehicle's own ESTIMATE in place of the true position, while the stack's state
 //                   is airborne: the quantity of the seed's Table 7.1 (it had no ground truth)
@@ -14,11 +18,15 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <set>
 #include <string>
 #include <vector>
 
 namespace kestrel::daemon {
+
+inline constexpr double kClearanceFeetHeight = 0.5;  // m, feet above the ground below
+inline constexpr double kClearanceCap = 3.0;         // m, clearances beyond are reported as this
 
 struct FlightReport {
     std::string scenario, controller, slam_mode, mission;
@@ -38,6 +46,7 @@ struct FlightReport {
     double slam_update_ms_p99 = 0;
     std::size_t slam_scans = 0, slam_degenerate = 0, map_points = 0;
     int collisions = 0;
+    double min_clearance_m = std::numeric_limits<double>::quiet_NaN();
     std::vector<std::string> failsafes;  // each kind once, in the order first triggered
     double battery_end_percent = 0;
 
@@ -56,6 +65,10 @@ class FlightRecorder {
              double truth_yaw);
     void failsafe(const std::string& name);  // recorded once per name
     void collision() { ++collisions_; }
+    // A true clearance of the outer extent (m), measured where min_clearance_m says.
+    void clearance(double metres);
+    // The smallest so far; +inf before the first.
+    double minClearance() const { return min_clearance_; }
 
     // Fills the flight figures of `report` (times, errors, failsafes, collisions).
     void fill(FlightReport& report) const;
@@ -69,6 +82,7 @@ class FlightRecorder {
     std::size_t fixes_ = 0;
     double last_heading_error_ = 0;
     int collisions_ = 0;
+    double min_clearance_ = std::numeric_limits<double>::infinity();
     std::vector<std::string> failsafes_;
     std::set<std::string> failsafe_seen_;
 };

@@ -1,5 +1,6 @@
 #include "sim_backend.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -179,6 +180,16 @@ void SimEvaluator::observe(const FlightObservation& o) {
         recorder_.failsafe(name);
     if (truth.collided && !collided_) recorder_.collision();
     collided_ = truth.collided;
+    // The true clearance of the outer extent (flight_report.h: min_clearance_m). Only a frame
+    // nearer than the smallest so far needs the bisection; the others cost one sphere test.
+    if (airborne && !truth.collided && truth.height_above_ground >= kClearanceFeetHeight) {
+        const double known = std::min(recorder_.minClearance(), kClearanceCap);
+        const sim::VehicleDynamics& vehicle = sim_.vehicle();
+        if (vehicle.touchesWithin(known))
+            recorder_.clearance(vehicle.extentClearance(known));
+        else if (!std::isfinite(recorder_.minClearance()))
+            recorder_.clearance(kClearanceCap);
+    }
 }
 
 void SimEvaluator::record(blackbox::Recorder& recorder, double t, blackbox::ChangeTracker& changes,

@@ -7,8 +7,9 @@
 //     source `Sim`. Simulated sensors have no port to reopen: a re-initialisation request is
 //     counted by the loop, and the sensor comes back when its injected fault ends.
 //   - SimActuator hands each command to the next step.
-//   - SimEvaluator: the report's truth figures, the black box's truth stream, TEL `gt_*` keys
-//     and `mode=crashed`, a collision failing a mission (flight_evaluator.h).
+//   - SimEvaluator: the report's truth figures (the minimum true clearance among them), the
+//     black box's truth stream, TEL `gt_*` keys and `mode=crashed`, a collision failing a
+//     mission (flight_evaluator.h).
 //   - `FAULT <sensor> <kind> [at]` and `--fault` inject simulator faults; STATUS `sim`.
 // Threads: as FlightLoop; FAULT requests are queued from the I/O thread to the loop's.
 #pragma once

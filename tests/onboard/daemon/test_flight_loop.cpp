@@ -300,6 +300,9 @@ TEST(FlightLoop, GroundTruthNeverReachesTheStack) {
             loop, [] { return false; }, true));
         ASSERT_EQ(loop.finished().value_or(""), "mission complete");
         EXPECT_GT(loop.report().flight_time_s, 3.0);
+        // The evaluator measured the true clearance (the arena's floor and walls are far).
+        EXPECT_GT(loop.report().min_clearance_m, 0.5);
+        EXPECT_LE(loop.report().min_clearance_m, kClearanceCap);
     }
     ASSERT_EQ(frames.size(), flown.size());
 

@@ -69,9 +69,10 @@ std::optional<double> VehicleDynamics::clearance() const {
     return std::max(0.0, state_.position.z() - config_.gear_height - *state_.ground_z);
 }
 
-bool VehicleDynamics::touchesEnvironment(const Eigen::Matrix3d& r) const {
+bool VehicleDynamics::touchesEnvironment(const Eigen::Matrix3d& r, double margin) const {
     const Eigen::Vector3d& p = state_.position;
-    if (world_.intersectsSphere(p, config_.rotor_radius)) return true;
+    const double sphere = config_.rotor_radius + margin;
+    if (world_.intersectsSphere(p, sphere)) return true;
     const double arm = config_.radius - config_.rotor_radius;
     if (arm <= 0) return false;
     for (int i = 0; i < config_.rotors; ++i) {
@@ -79,9 +80,26 @@ bool VehicleDynamics::touchesEnvironment(const Eigen::Matrix3d& r) const {
         const double a = (i + 0.5) * 2.0 * std::numbers::pi / config_.rotors;
         const Eigen::Vector3d rotor =
             p + r * Eigen::Vector3d(arm * std::cos(a), arm * std::sin(a), 0);
-        if (world_.intersectsSphere(rotor, config_.rotor_radius)) return true;
+        if (world_.intersectsSphere(rotor, sphere)) return true;
     }
     return false;
+}
+
+bool VehicleDynamics::touchesWithin(double margin) const {
+    return touchesEnvironment(rotationFromEuler(state_.roll, state_.pitch, state_.yaw), margin);
+}
+
+double VehicleDynamics::extentClearance(double at_most, double tolerance) const {
+    const Eigen::Matrix3d r = rotationFromEuler(state_.roll, state_.pitch, state_.yaw);
+    if (!touchesEnvironment(r, at_most)) return at_most;
+    // Bisection on the margin: `lo` never touches (or is 0), `hi` always does.
+    double lo = 0, hi = at_most;
+    if (touchesEnvironment(r, 0)) return 0;
+    while (hi - lo > tolerance) {
+        const double mid = 0.5 * (lo + hi);
+        (touchesEnvironment(r, mid) ? hi : lo) = mid;
+    }
+    return lo;
 }
 
 void VehicleDynamics::step(double dt, double t_end, const sensors::VehicleCommand& command,

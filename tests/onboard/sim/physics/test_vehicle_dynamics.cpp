@@ -196,6 +196,26 @@ TEST(VehicleDynamics, WallCollisionIsReportedOnceAndStopsTheVehicle) {
     EXPECT_GT(f.dyn.state().position.x(), 3.0 - f.dyn.config().radius - 0.1);
 }
 
+// The outer extent's true clearance: a wall 1 m to the left of a level hexacopter at yaw 0 faces
+// the rotor at 90° (arm 0.37 m, sphere 0.13 m), so it is 0.5 m away; the floor 2 m below is
+// farther. Capped at `at_most`; on the ground it is the floor's gear_height - rotor_radius.
+TEST(VehicleDynamics, ExtentClearanceIsTheMarginOfTheCollisionSpheres) {
+    test::BoxesWorld world;
+    world.addBox({-5, 1.0, 0}, {5, 1.5, 5});
+    Flight f(world, airborne(2.0));
+    const double c = f.dyn.extentClearance(3.0, 0.001);
+    EXPECT_LE(c, 0.5);
+    EXPECT_NEAR(c, 0.5, 0.001);
+    EXPECT_FALSE(f.dyn.touchesWithin(0.49));
+    EXPECT_TRUE(f.dyn.touchesWithin(0.51));
+    EXPECT_DOUBLE_EQ(f.dyn.extentClearance(0.3), 0.3) << "capped";
+
+    test::BoxesWorld open;
+    Flight landed(open);
+    ASSERT_TRUE(landed.dyn.state().landed);
+    EXPECT_NEAR(landed.dyn.extentClearance(3.0, 0.001), 0.30 - 0.13, 0.001);
+}
+
 TEST(VehicleDynamics, HardLandingIsACrash) {
     test::BoxesWorld world;
     Flight f(world, airborne(3.0));

@@ -87,10 +87,18 @@ class VehicleDynamics {
     double weight() const { return config_.mass * config_.gravity; }
     // Height of the feet above the ground below (0 when landed; none without a floor).
     std::optional<double> clearance() const;
+    // True clearance of the vehicle's outer extent (the collision spheres above, at the current
+    // attitude) from the world, for evaluation only: the largest margin in [0, at_most] by which
+    // every sphere could grow without touching any geometry, found to within `tolerance` (the
+    // answer is never above the true margin). The floor counts like anything else: on the ground
+    // the answer is gear_height - rotor_radius (0.17 m by default). Metres.
+    double extentClearance(double at_most, double tolerance = 0.005) const;
+    // Whether the collision spheres grown by `margin` (m) touch any geometry.
+    bool touchesWithin(double margin) const;
 
   private:
     std::optional<double> groundBelow(const Eigen::Vector3d& centre) const;
-    bool touchesEnvironment(const Eigen::Matrix3d& r) const;
+    bool touchesEnvironment(const Eigen::Matrix3d& r, double margin = 0) const;
 
     VehicleConfig config_;
     const World& world_;
