@@ -39,6 +39,10 @@ std::optional<std::string> validate(const PieEyeConfig& c) {
     if (!(c.pass_cone > 0 && c.pass_cone < 0.5 * std::numbers::pi))
         return "pie_eye pass_cone must be in (0, pi/2)";
     if (!(c.unknown_speed >= 0)) return "pie_eye unknown_speed must be >= 0";
+    if (!(c.slow_distance > c.levels.front()))
+        return "pie_eye slow_distance must be beyond the first level";
+    if (!(c.slow_gain >= 0) || !(c.slow_min_speed >= 0))
+        return "pie_eye slow_gain and slow_min_speed must be >= 0";
     return std::nullopt;
 }
 
@@ -167,14 +171,26 @@ PieEyeResult PieEye::updateSlices(double t, std::vector<double> distance,
         }
     }
     r.worst_distance = r.worst_slice >= 0 ? worst_d : kInf;
-    // Step 4: the commanded motion's cone holding Unknown slices.
+    // Step 4: the speed limit from the commanded motion's cone: Unknown slices in it, or the
+    // nearest known one.
+    r.ahead_distance = kInf;
     if (intent && intent->norm() > 1e-9) {
         const double along = std::atan2(intent->y(), intent->x());
-        for (int s = 0; s < n; ++s)
-            if (std::abs(wrapAngle(bearingOf(s) - along)) <= config_.pass_cone &&
-                r.source[static_cast<std::size_t>(s)] == SliceSource::Unknown)
+        for (int s = 0; s < n; ++s) {
+            if (std::abs(wrapAngle(bearingOf(s) - along)) > config_.pass_cone) continue;
+            const auto i = static_cast<std::size_t>(s);
+            if (r.source[i] == SliceSource::Unknown)
                 r.intent_unknown = true;
+            else
+                r.ahead_distance = std::min(r.ahead_distance, r.distance[i]);
+        }
         if (r.intent_unknown) r.speed_limit = config_.unknown_speed;
+        if (r.ahead_distance < config_.slow_distance) {
+            const double v =
+                std::max(config_.slow_min_speed,
+                         config_.slow_gain * (r.ahead_distance - config_.levels.front()));
+            r.speed_limit = std::min(r.speed_limit.value_or(kInf), v);
+        }
     }
     const int prev = last_.level;
     if (r.level > 0) {

@@ -146,6 +146,35 @@ TEST(PieEyeConfined, TowardsTheUnknownSectorTheSpeedIsLimited) {
     EXPECT_FALSE(r.speed_limit);
 }
 
+TEST(PieEyeConfined, TowardsAKnownObstacleTheSpeedFallsWithItsDistance) {
+    const PieEyeConfig cfg;
+    // A wall across the motion, 2.0 m ahead: 0.5 m beyond the first level.
+    const std::vector<Segment> wall{{{2.0, -10}, {2.0, 10}}};
+    PieEye pe;
+    PieEyeResult r = pe.update(scanOf(wall), moving(0.0));
+    EXPECT_NEAR(r.ahead_distance, 2.0, 0.01);
+    ASSERT_TRUE(r.speed_limit);
+    EXPECT_NEAR(*r.speed_limit, cfg.slow_gain * (2.0 - cfg.levels.front()), 0.01);
+    EXPECT_EQ(r.level, 0) << "no breach: the limit acts before avoidance does";
+    // Just outside the first level: the floor, still moving (a target there is reached).
+    const std::vector<Segment> near{{{1.6, -10}, {1.6, 10}}};
+    r = pe.update(scanOf(near), moving(0.0));
+    ASSERT_TRUE(r.speed_limit);
+    EXPECT_DOUBLE_EQ(*r.speed_limit, cfg.slow_min_speed);
+    // Beyond slow_distance, or moving away from it, or holding: no limit.
+    const std::vector<Segment> far{{{3.0, -10}, {3.0, 10}}};
+    EXPECT_FALSE(pe.update(scanOf(far), moving(0.0)).speed_limit);
+    EXPECT_FALSE(pe.update(scanOf(wall), moving(0.5 * kPi)).speed_limit) << "along the wall";
+    EXPECT_FALSE(pe.update(scanOf(wall)).speed_limit);
+    // Known from the map in the blind sector counts the same: backwards towards a wall 2 m
+    // behind, the map's wall limits the speed (not unknown_speed: the sector is known).
+    const std::vector<Segment> behind{{{-2.0, -10}, {-2.0, 10}}};
+    r = pe.update(scanOf({}), moving(kPi, mapOf(behind)));
+    EXPECT_FALSE(r.intent_unknown);
+    ASSERT_TRUE(r.speed_limit);
+    EXPECT_NEAR(*r.speed_limit, cfg.slow_gain * (2.0 - cfg.levels.front()), 0.03);
+}
+
 // A wall across x = d with a door `width` wide centred `door_y` left of the vehicle; the
 // jambs are 0.3 m deep.
 std::vector<Segment> doorWall(double d, double width, double door_y = 0) {

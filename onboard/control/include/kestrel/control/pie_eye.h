@@ -37,13 +37,22 @@
 //      the position setpoint to the current position (the seed's rule: do not return to where
 //      the collision nearly happened). A Centre answer after a push ends the push (the path is
 //      clear) without a Clear.
-// 4. Towards Unknown space: `intent_unknown` says the commanded motion's cone holds an Unknown
-//    slice, and `speed_limit` the speed the caller should keep to then (unknown_speed).
+// 4. Speed: `speed_limit` is the speed the caller should keep to (the planner slows with the
+//    clearance, so a GOTO towards a wall or into a confined space is flown, not refused), the
+//    smaller of:
+//    - towards Unknown space (`intent_unknown`: the commanded motion's cone, ±pass_cone, holds
+//      an Unknown slice): unknown_speed;
+//    - towards a known obstacle (`ahead_distance`: the nearest Scan or Map slice in that cone)
+//      nearer than slow_distance: slow_gain · (ahead_distance − the first level), at least
+//      slow_min_speed — so the first level, where the motion is stopped, is reached at
+//      slow_min_speed rather than at full speed, and a target just outside it is still reached.
+//    None while holding, or with neither in the cone.
 // The vertical guard (VerticalGuard below) blocks climbs/descents into obstacles above/below.
 // Units: m, rad, s. Time: the scan's stamp (injected). Pure, not thread-safe.
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -65,6 +74,11 @@ struct PieEyeConfig {
     double pass_width = 1.2;     // m, narrowest passage flown through: vehicle 1.0 + 2 × 0.1
     double pass_cone = 0.35;     // rad each side of the motion that must be known clear
     double unknown_speed = 0.2;  // m/s, the speed limit towards Unknown slices
+    // m from the centre: a known obstacle in the motion's cone nearer than this limits the
+    // speed (step 4); 2.5 m = the first level + 1 m, where slow_gain gives the planner's 0.5 m/s
+    double slow_distance = 2.5;
+    double slow_gain = 0.5;        // 1/s, the limit per metre beyond the first level
+    double slow_min_speed = 0.15;  // m/s, the limit's floor
 };
 
 std::optional<std::string> validate(const PieEyeConfig& c);
@@ -91,14 +105,15 @@ struct PieEyeResult {
     int worst_slice = -1;       // slice with the highest severity (nearest on ties)
     double worst_distance = 0;  // m
     PieEyeMode mode = PieEyeMode::None;
-    double push_bearing = 0;            // rad, heading frame, where the push goes
-    double roll = 0, pitch = 0;         // rad, the avoidance tilt as vehicle commands (body)
-    bool active = false;                // the push is on
-    double axis_bearing = 0;            // rad, Centre: the passage's axis (heading frame)
-    double centre_offset = 0;           // m, Centre: the passage's centre, left (+) of the axis
-    double passage_width = 0;           // m, Centre with walls on both sides (0: one side)
-    bool intent_unknown = false;        // the commanded motion heads into Unknown slices
-    std::optional<double> speed_limit;  // m/s the caller keeps to (towards Unknown)
+    double push_bearing = 0;      // rad, heading frame, where the push goes
+    double roll = 0, pitch = 0;   // rad, the avoidance tilt as vehicle commands (body)
+    bool active = false;          // the push is on
+    double axis_bearing = 0;      // rad, Centre: the passage's axis (heading frame)
+    double centre_offset = 0;     // m, Centre: the passage's centre, left (+) of the axis
+    double passage_width = 0;     // m, Centre with walls on both sides (0: one side)
+    bool intent_unknown = false;  // the commanded motion heads into Unknown slices
+    double ahead_distance = std::numeric_limits<double>::infinity();  // m, step 4 (+inf: none)
+    std::optional<double> speed_limit;  // m/s the caller keeps to (step 4)
     PieEyeEvent event = PieEyeEvent::None;
     std::vector<double> distance;       // m per slice (+inf: no obstacle known)
     std::vector<SliceSource> source;    // per slice
