@@ -15,6 +15,17 @@ target_compile_definitions(test_integration_onboard
             KESTREL_TEST_MISSION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/missions")
 add_dependencies(test_integration_onboard kestrel-onboard)
 
+# The confined-space missions (issue 24 §4) in the real daemon, headless at --speed max: the
+# doorway, the take-off beside the auditorium's stage, the workshop's aisles; ≈ 2 s each.
+kestrel_add_gtest(test_integration_confined_missions
+    SOURCES test_confined_missions.cpp
+    LIBS kestrel_rllc_test_client
+    TIMEOUT 120)
+target_compile_definitions(test_integration_confined_missions
+    PRIVATE KESTREL_ONBOARD_BINARY="$<TARGET_FILE:kestrel-onboard>"
+            KESTREL_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/resources/missions")
+add_dependencies(test_integration_confined_missions kestrel-onboard)
+
 # The black box in the real daemon: kill -9 mid-flight, unwritable folder, full disk, download
 # over RLLC (LOG). Flies at --speed 1 (the download at 4), ≈ 20 s in all.
 find_package(OpenSSL REQUIRED)
