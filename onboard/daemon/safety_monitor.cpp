@@ -181,7 +181,13 @@ void SafetyMonitor::watchSensors(double t, const SafetyInput& in, SafetyOutput& 
                     }
                     break;
                 case Sensor::Lidar:
-                    if (up && moving(in.state)) out.commands.push_back({SafetyAction::Hold});
+                    if (up && moving(in.state)) {
+                        // Blind and unlocalised, the motion must not go on (nor a WAIT pass):
+                        // flown on the IMU alone down a corridor it ended in a wall.
+                        SafetyCommand hold{SafetyAction::Hold};
+                        hold.cause = "LiDAR timeout";
+                        out.commands.push_back(hold);
+                    }
                     out.events.push_back(
                         {t, up ? EventLevel::Error : EventLevel::Warning,
                          what +

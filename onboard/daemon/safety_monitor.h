@@ -62,8 +62,9 @@ struct SafetyInput {
     control::FlightState state = control::FlightState::Landed;
     Eigen::Vector3d position{0, 0, 0};  // m, estimate (world)
     bool target_reached = false;        // holding at the target
-    // Collision avoidance stopped the current goal short: why, where and how far short
-    // (VehicleStack::targetAbandoned); the vehicle then holds where it stopped, not at the goal.
+    // Collision avoidance or a failsafe hold stopped the current goal short: why, where and how far
+    // short (VehicleStack::targetAbandoned); the vehicle then holds where it stopped, not at the
+    // goal.
     std::optional<std::string> target_abandoned;
     // Localisation this frame: a fix arrived, and it was usable (accepted, not degenerate).
     bool fix_arrived = false;
@@ -77,6 +78,9 @@ struct SafetyCommand {
     SafetyAction action = SafetyAction::Hold;
     Sensor sensor = Sensor::Imu;      // ReinitSensor only
     Eigen::Vector3d target{0, 0, 0};  // ReturnHome only: world, take-off x y at the current z
+    // Hold only: what stops the motion ("LiDAR timeout"); a GOTO, TAKEOFF or VEL it interrupts is
+    // then abandoned (VehicleStack::targetAbandoned), not reached. Empty: a plain hold.
+    std::string cause{};
 };
 
 struct SafetyOutput {

@@ -183,9 +183,13 @@ void VehicleStack::applySafety(const SafetyOutput& out) {
     };
     for (const auto& c : out.commands) {
         switch (c.action) {
-            case SafetyAction::Hold:
-                note(flight_.hold(), "failsafe HOLD");
+            case SafetyAction::Hold: {
+                const control::FlightState state_before = flight_.state();
+                const std::optional<Eigen::Vector3d> goal_before = flight_.planner().target();
+                if (note(flight_.hold(), "failsafe HOLD") && !c.cause.empty())
+                    abandon(c.cause, "Safety", state_before, goal_before);
                 break;
+            }
             case SafetyAction::Land:
                 note(flight_.land(), "failsafe LAND");
                 break;
@@ -493,6 +497,13 @@ void VehicleStack::noteAbandonedGoal(control::FlightState state_before,
     if (s.pie_eye.event != control::PieEyeEvent::Clear &&
         s.pie_eye.event != control::PieEyeEvent::Stop)
         return;
+    abandon("collision avoidance", "Control", state_before, goal_before);
+}
+
+void VehicleStack::abandon(const std::string& cause, const char* component,
+                           control::FlightState state_before,
+                           const std::optional<Eigen::Vector3d>& goal_before) {
+    const control::FlightStatus& s = flight_.status();
     const bool moving_before = state_before == control::FlightState::Goto ||
                                state_before == control::FlightState::TakeOff ||
                                state_before == control::FlightState::Vel;
@@ -501,7 +512,7 @@ void VehicleStack::noteAbandonedGoal(control::FlightState state_before,
                        : state_before == control::FlightState::TakeOff ? "TAKEOFF"
                                                                        : "VEL";
     const Eigen::Vector3d at = s.estimate.position;
-    std::string why = "collision avoidance stopped the " + std::string(verb) + " at (" +
+    std::string why = cause + " stopped the " + std::string(verb) + " at (" +
                       rllc::formatNumber(at.x(), 2) + ", " + rllc::formatNumber(at.y(), 2) + ", " +
                       rllc::formatNumber(at.z(), 2) + ")";
     if (goal_before) {
@@ -512,7 +523,7 @@ void VehicleStack::noteAbandonedGoal(control::FlightState state_before,
     }
     abandoned_ = why;
     // The operator hears it when it happens, not only from a WAIT that fails.
-    events_.push_back({"Control", {s.t, control::EventLevel::Warning, why}});
+    events_.push_back({component, {s.t, control::EventLevel::Warning, why}});
 }
 
 bool VehicleStack::targetReached() const {

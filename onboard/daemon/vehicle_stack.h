@@ -154,10 +154,11 @@ class VehicleStack {
     // The target is reached: holding, setpoint at rest, estimate within 0.15 m and slow, and the
     // goal was not abandoned (below).
     bool targetReached() const;
-    // Why the last commanded goal will not be reached: collision avoidance interrupted the GOTO,
-    // TAKEOFF or VEL and the vehicle now holds where the push left it (e.g. "collision avoidance
-    // stopped the GOTO at (x, y, z), 1.20 m short of (x, y, z)"). nullopt: not abandoned. The next
-    // accepted command that sets a new goal or state clears it.
+    // Why the last commanded goal will not be reached: collision avoidance, or a failsafe hold
+    // with a cause (SafetyCommand::cause, e.g. a LiDAR timeout), interrupted the GOTO, TAKEOFF or
+    // VEL and the vehicle now holds where it stopped (e.g. "collision avoidance stopped the GOTO
+    // at (x, y, z), 1.20 m short of (x, y, z)", "LiDAR timeout stopped the GOTO at …"). nullopt:
+    // not abandoned. The next accepted command that sets a new goal or state clears it.
     std::optional<std::string> targetAbandoned() const;
     // Pre-flight: every checklist item passes (Good-to-Go).
     bool ready() const;
@@ -194,7 +195,10 @@ class VehicleStack {
     bool holdingAtTarget() const;                      // under mutex_
     void noteAbandonedGoal(control::FlightState state_before,
                            const std::optional<Eigen::Vector3d>& goal_before);  // under mutex_
-    void refreshGuard(double t);                                                // control thread
+    // The motion interrupted by `cause` is abandoned, said by `component` (under mutex_).
+    void abandon(const std::string& cause, const char* component, control::FlightState state_before,
+                 const std::optional<Eigen::Vector3d>& goal_before);
+    void refreshGuard(double t);  // control thread
     void buildChecklist();
     void error(double t, const std::string& text);  // takes mutex_
 

@@ -1,7 +1,8 @@
 // VehicleStack's failsafes in the closed loop (simulated arena, deterministic SLAM):
 // - collision avoidance: a GOTO that PieEye stops short of its goal is reported abandoned, and
 //   the hold where the push left the vehicle is not "target reached" (a mission once skipped a
-//   waypoint silently this way); a new GOTO clears the abandonment;
+//   waypoint silently this way); a new GOTO clears the abandonment; a LiDAR timeout's hold
+//   abandons the GOTO the same way;
 // - low battery: a return that avoidance stops short lands there and says so (it once read as
 //   "over the take-off point"); a critical battery's landing refuses all but LAND and ESTOP.
 #include <gtest/gtest.h>
@@ -138,6 +139,34 @@ TEST_F(VehicleStackFailsafes, AGotoStoppedShortByAvoidanceIsAbandonedNotReached)
     ASSERT_TRUE(f.stack.command([](control::FlightStack& s) { return s.goTo({2.0, 1.5, 1.5}); }));
     EXPECT_FALSE(f.stack.targetAbandoned());
     EXPECT_TRUE(f.flyUntil(30, [&] { return f.stack.targetReached(); }));
+}
+
+// A LiDAR outage mid-GOTO: the safety monitor holds, and the hold is the GOTO abandoned, not
+// reached — a mission's WAIT reached once passed on it and flew the next legs on the IMU alone,
+// down the hall's corridor into a wall.
+TEST_F(VehicleStackFailsafes, AGotoHeldByALidarTimeoutIsAbandonedNotReached) {
+    Flight& f = *flight;
+    const Eigen::Vector3d goal(4.0, 0.0, 1.5);
+    ASSERT_TRUE(f.stack.command([&](control::FlightStack& s) { return s.goTo(goal); }));
+    f.flyUntil(2, [] { return false; });  // under way
+    f.sim.injectFault(sim::SensorId::Lidar, sim::FaultKind::Timeout);
+    bool reached = false;
+    const bool abandoned = f.flyUntil(3, [&] {
+        reached = reached || f.stack.targetReached();
+        return f.stack.targetAbandoned().has_value();
+    });
+    ASSERT_TRUE(abandoned) << "the LiDAR timeout's hold did not abandon the GOTO";
+    EXPECT_FALSE(reached);
+    EXPECT_TRUE(f.said("LiDAR timeout (no data for"));
+    const std::string why = *f.stack.targetAbandoned();
+    EXPECT_NE(why.find("LiDAR timeout stopped the GOTO at ("), std::string::npos) << why;
+    EXPECT_NE(why.find("m short of (4.00, 0.00, 1.50)"), std::string::npos) << why;
+    EXPECT_TRUE(f.said(why)) << "the operator is not told where the GOTO stopped";
+    // Holding, settled: still not reached.
+    f.flyUntil(3, [] { return false; });
+    EXPECT_EQ(f.stack.snapshot().state, control::FlightState::Hold);
+    EXPECT_FALSE(f.stack.targetReached());
+    EXPECT_TRUE(f.stack.targetAbandoned());
 }
 
 TEST_F(VehicleStackFailsafes, ALowBatteryReturnStoppedShortLandsThereAndSaysWhy) {
