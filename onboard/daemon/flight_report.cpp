@@ -69,8 +69,10 @@ void FlightRecorder::failsafe(const std::string& name) {
     if (failsafe_seen_.insert(name).second) failsafes_.push_back(name);
 }
 
-void FlightRecorder::clearance(double metres) {
-    min_clearance_ = std::min(min_clearance_, metres);
+void FlightRecorder::clearance(double metres, const Eigen::Vector3d& at) {
+    if (metres >= min_clearance_) return;
+    min_clearance_ = metres;
+    min_clearance_at_ = at;
 }
 
 void FlightRecorder::fill(FlightReport& r) const {
@@ -82,6 +84,7 @@ void FlightRecorder::fill(FlightReport& r) const {
     r.collisions = collisions_;
     r.min_clearance_m =
         std::isfinite(min_clearance_) ? min_clearance_ : std::numeric_limits<double>::quiet_NaN();
+    r.min_clearance_at = min_clearance_at_;
     r.failsafes = failsafes_;
 }
 
@@ -119,6 +122,11 @@ std::string FlightReport::toJson() const {
     add("map_points", std::to_string(map_points));
     add("collisions", std::to_string(collisions));
     add("min_clearance_m", std::isnan(min_clearance_m) ? "null" : num(min_clearance_m, 3));
+    add("min_clearance_at", std::isnan(min_clearance_m)
+                                ? "null"
+                                : "[" + num(min_clearance_at.x(), 2) + ", " +
+                                      num(min_clearance_at.y(), 2) + ", " +
+                                      num(min_clearance_at.z(), 2) + "]");
     add("battery_end_percent", num(battery_end_percent, 1));
     add("failsafes", fs, true);
     return j + "}\n";
@@ -138,8 +146,10 @@ std::string FlightReport::tableText() const {
     t += "completed: " + std::string(completed ? "yes" : "no") +
          (completed ? "" : " (" + failure + ")") + "; collisions: " + std::to_string(collisions) +
          "; min clearance: " +
-         (std::isnan(min_clearance_m) ? std::string("not measured")
-                                      : num(min_clearance_m, 2) + " m") +
+         (std::isnan(min_clearance_m)
+              ? std::string("not measured")
+              : num(min_clearance_m, 2) + " m at (" + num(min_clearance_at.x(), 2) + ", " +
+                    num(min_clearance_at.y(), 2) + ", " + num(min_clearance_at.z(), 2) + ")") +
          "; failsafes: " + (failsafes.empty() ? std::string("none") : "");
     for (std::size_t i = 0; i < failsafes.size(); ++i)
         t += (i ? ", " : "") + failsafes[i];

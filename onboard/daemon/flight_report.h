@@ -10,7 +10,9 @@
 //   min_clearance_m the smallest true clearance of the vehicle's outer extent (its collision
 //                   spheres, radius 0.5 m) from any geometry, while airborne with the feet at least
 //                   kClearanceFeetHeight above the ground below (take-off and landing meet the
-//                   floor by design); at most kClearanceCap; NaN (JSON null) when never measured
+//                   floor by design); at most kClearanceCap; NaN (JSON null) when never
+//                   measured. min_clearance_at: the true position where it was (JSON [x, y, z];
+//                   the floor at that feet height gives 0.67 m, at take-off or landing)
 //   rmse_calculated_m, max_drift_calculated_m  the same as rmse_target_m and max_drift_m with the
 //                   vehicle's own ESTIMATE in place of the true position, while the stack's state
 //                   is airborne: the quantity of the seed's Table 7.1 (it had no ground truth)
@@ -47,7 +49,8 @@ struct FlightReport {
     std::size_t slam_scans = 0, slam_degenerate = 0, map_points = 0;
     int collisions = 0;
     double min_clearance_m = std::numeric_limits<double>::quiet_NaN();
-    std::vector<std::string> failsafes;  // each kind once, in the order first triggered
+    Eigen::Vector3d min_clearance_at{0, 0, 0};  // m, world
+    std::vector<std::string> failsafes;         // each kind once, in the order first triggered
     double battery_end_percent = 0;
 
     std::string toJson() const;
@@ -65,8 +68,9 @@ class FlightRecorder {
              double truth_yaw);
     void failsafe(const std::string& name);  // recorded once per name
     void collision() { ++collisions_; }
-    // A true clearance of the outer extent (m), measured where min_clearance_m says.
-    void clearance(double metres);
+    // A true clearance of the outer extent (m), measured where min_clearance_m says, with the
+    // vehicle's true position.
+    void clearance(double metres, const Eigen::Vector3d& at);
     // The smallest so far; +inf before the first.
     double minClearance() const { return min_clearance_; }
 
@@ -83,6 +87,7 @@ class FlightRecorder {
     double last_heading_error_ = 0;
     int collisions_ = 0;
     double min_clearance_ = std::numeric_limits<double>::infinity();
+    Eigen::Vector3d min_clearance_at_{0, 0, 0};
     std::vector<std::string> failsafes_;
     std::set<std::string> failsafe_seen_;
 };

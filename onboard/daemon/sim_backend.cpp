@@ -186,9 +186,9 @@ void SimEvaluator::observe(const FlightObservation& o) {
         const double known = std::min(recorder_.minClearance(), kClearanceCap);
         const sim::VehicleDynamics& vehicle = sim_.vehicle();
         if (vehicle.touchesWithin(known))
-            recorder_.clearance(vehicle.extentClearance(known));
+            recorder_.clearance(vehicle.extentClearance(known), truth.position);
         else if (!std::isfinite(recorder_.minClearance()))
-            recorder_.clearance(kClearanceCap);
+            recorder_.clearance(kClearanceCap, truth.position);
     }
 }
 
