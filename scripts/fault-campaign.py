@@ -533,7 +533,11 @@ def sensor_fault_run(opts, geofence, sensor, kind, flight):
             raise RuntimeError(f"FAULT refused: {reply}")
         run.fault_t = c.sim_time()
         sim_wait(c, opts.fault_for)
-        c.command(f"FAULT {sensor} clear")
+        # A mission may end during the fault (a LiDAR timeout's hold abandons the GOTO it
+        # interrupts, and WAIT reached fails there): then nothing can be re-initialised.
+        run.cleared = c.command(f"FAULT {sensor} clear") == f"OK FAULT {sensor} clear"
+        if not run.cleared:
+            run.notes.append("the daemon ended the mission before the fault was cleared")
         clear_t = c.sim_time()
         # Then to the end: the mission ends (the daemon exits), or the vehicle is down, or the
         # leg's target is reached (the leg then lands).
@@ -575,7 +579,7 @@ def sensor_fault_run(opts, geofence, sensor, kind, flight):
         if still_running and flight == "mission":
             run.notes.append("stopped with SIGTERM after the vehicle was down")
     if run.fault_t is not None:
-        expect_timeout_or_other(run, sensor, kind)
+        expect_timeout_or_other(run, sensor, kind, getattr(run, "cleared", False))
     check_invariants(run, geofence, rc, False, report_path if flight == "mission" else None)
     flight_outcome(run, getattr(run, "report", None))
     check_logs(run, opts.tool, d.logs(), last_clean=True)
@@ -583,9 +587,9 @@ def sensor_fault_run(opts, geofence, sensor, kind, flight):
     return run
 
 
-def expect_timeout_or_other(run, sensor, kind):
+def expect_timeout_or_other(run, sensor, kind, cleared):
     if kind == "timeout" and sensor in SENSOR_LABEL:
-        expect_timeout_response(run, sensor, cleared=True)
+        expect_timeout_response(run, sensor, cleared=cleared)
         return
     if sensor == "battery" and kind in ("timeout", "garbage"):
         # The battery monitor (onboard/daemon/battery_monitor.h): silent for 2 s, or only

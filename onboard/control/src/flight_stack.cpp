@@ -457,10 +457,17 @@ void FlightStack::controlStep(double t, const sensors::ImuSample& imu) {
     }
     if (pe.active && state_ != FlightState::Land && state_ != FlightState::TakeOff &&
         t - pe.t < 0.2) {
-        // Body-frame push (roll/pitch) → world tilt for the controller's angular stage.
+        // Body-frame push (roll/pitch) → world tilt for the controller's angular stage, eased
+        // to nothing as the speed along it reaches push_max_speed and braking beyond.
         const double fwd = pe.pitch, left = -pe.roll;
-        in.avoidance_tilt = Eigen::Vector2d(std::cos(est.yaw) * fwd - std::sin(est.yaw) * left,
-                                            std::sin(est.yaw) * fwd + std::cos(est.yaw) * left);
+        Eigen::Vector2d tilt(std::cos(est.yaw) * fwd - std::sin(est.yaw) * left,
+                             std::sin(est.yaw) * fwd + std::cos(est.yaw) * left);
+        if (tilt.norm() > 0) {
+            const double vmax = config_.pie_eye.push_max_speed;
+            const double along = tilt.normalized().dot(est.velocity.head<2>());
+            tilt *= std::clamp((vmax - along) / vmax, -1.0, 1.0);
+        }
+        in.avoidance_tilt = tilt;
         status_.failsafes.avoidance = true;
     }
     last_cmd_ = controller_.update(in);

@@ -39,6 +39,7 @@ std::optional<std::string> validate(const PieEyeConfig& c) {
     if (!(c.pass_cone > 0 && c.pass_cone < 0.5 * std::numbers::pi))
         return "pie_eye pass_cone must be in (0, pi/2)";
     if (!(c.unknown_speed >= 0)) return "pie_eye unknown_speed must be >= 0";
+    if (!(c.push_max_speed > 0)) return "pie_eye push_max_speed must be > 0";
     if (!(c.slow_distance > c.levels.front()))
         return "pie_eye slow_distance must be beyond the first level";
     if (!(c.slow_gain >= 0) || !(c.slow_min_speed >= 0))

@@ -258,6 +258,30 @@ TEST(FlightStack, TowardsTheBlindSectorTheSpeedIsLimited) {
     EXPECT_GT(backwards, 0.5 * pe.unknown_speed);  // limited, not stopped
 }
 
+// A breach that never clears: a map point 0.4 m behind the vehicle (in the blind sector) that
+// follows it — what a phantom in the map does. The push is a held tilt; without a bound on the
+// speed it builds, it flew a workshop flight into a wall at 3.6 m/s.
+TEST(FlightStack, APushThatNeverClearsIsHeldToItsSpeed) {
+    const auto run = [](double push_max_speed) {
+        FlightStackConfig config;
+        config.pie_eye.push_max_speed = push_max_speed;
+        ClosedLoop loop("arena", 13, config, true, /*lidar=*/true);
+        takeOff(loop);
+        double vmax = 0;
+        loop.runUntil(loop.sim().time() + 3.0, [&] {
+            const Estimate& e = loop.stack().status().estimate;
+            loop.stack().setObstaclePoints(
+                {e.position - 0.4 * Eigen::Vector3d(std::cos(e.yaw), std::sin(e.yaw), 0)});
+            vmax = std::max(vmax, loop.sim().groundTruth().velocity.head<2>().norm());
+            return loop.sim().groundTruth().collided;
+        });
+        EXPECT_TRUE(loop.stack().status().failsafes.avoidance) << "no push";
+        return vmax;
+    };
+    EXPECT_LT(run(PieEyeConfig{}.push_max_speed), 0.8);
+    EXPECT_GT(run(100.0), 1.5);  // unbounded, as before: the test can tell
+}
+
 TEST(FlightStack, AGotoCommandedDuringAPushIsFlownNotGivenUpAtItsClear) {
     // A wall 1.2 m behind (world −x, in the blind sector), known from the map: PieEye pushes the
     // holding vehicle forwards. A GOTO along the wall, commanded while the push is on (in its

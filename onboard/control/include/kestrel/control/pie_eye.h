@@ -74,6 +74,11 @@ struct PieEyeConfig {
     double pass_width = 1.2;     // m, narrowest passage flown through: vehicle 1.0 + 2 × 0.1
     double pass_cone = 0.35;     // rad each side of the motion that must be known clear
     double unknown_speed = 0.2;  // m/s, the speed limit towards Unknown slices
+    // m/s: the push (a tilt held while the breach lasts) is eased to nothing as the vehicle's
+    // speed along it reaches this, and brakes beyond it. The seed's push was an open-loop tilt:
+    // a breach that does not clear (a map point that stays near, a wall the vehicle slides
+    // along) accelerated the vehicle without bound — 3.6 m/s into a workshop wall.
+    double push_max_speed = 0.5;
     // m from the centre: a known obstacle in the motion's cone nearer than this limits the
     // speed (step 4); 2.5 m = the first level + 1 m, where slow_gain gives the planner's 0.5 m/s
     double slow_distance = 2.5;
