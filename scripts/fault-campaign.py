@@ -480,7 +480,13 @@ def expect_timeout_response(run, sensor, cleared):
         run.expect_mode("landed", "sonar timeout → landed")
     elif sensor == "lidar":
         run.expect_msg("error", "Safety", r"LiDAR timeout .*holding", "LiDAR timeout: holding")
-        run.expect_mode("hold", "LiDAR timeout → hold")
+        if cleared:
+            run.expect_mode("hold", "LiDAR timeout → hold")
+        else:
+            # The hold ended the mission (it abandons the GOTO), possibly before a TEL showed
+            # mode=hold: the abandonment's MSG says where the vehicle held.
+            run.check(run.saw("warning", "Safety", r"LiDAR timeout stopped the "),
+                      "no 'LiDAR timeout stopped the …' (the hold that ended the mission)")
     elif sensor == "baro":
         run.expect_msg("warning", "Safety", r"barometer timeout", "barometer timeout")
     run.expect_msg("warning", "Safety", rf"re-initialising the {label}",
