@@ -9,6 +9,20 @@ kestrel_add_gtest(kestrel_driver_scip2_tests
         test_info.cpp
         test_scan.cpp
         test_time_filter.cpp
+        test_handshake.cpp
     LIBS kestrel::driver_scip2
+    TIMEOUT 60
+    LABELS drivers)
+
+# kestrel_driver_scip2_io: Scip2Device against an emulated UTM-30LX (urg_emulator.h) on a
+# pseudo-terminal and on a 127.0.0.1 TCP listener: handshake results, scans and their host times,
+# ME, garbage and bad sums, stall and resume, a hardware-error status, a stream left running
+# before QT, unplug and replug through a symlink, a missing path, a refused connection, steps
+# outside AMIN..AMAX, QT at stop().
+kestrel_add_gtest(kestrel_driver_scip2_io_tests
+    SOURCES
+        urg_emulator.cpp
+        device_test.cpp
+    LIBS kestrel::driver_scip2_io
     TIMEOUT 60
     LABELS drivers)
