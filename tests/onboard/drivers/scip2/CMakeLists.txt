@@ -1,5 +1,6 @@
 # Tests of kestrel_driver_scip2: byte vectors built from the SCIP 2.0 specification's examples,
-# round trips through the library's sensor-side encoder, and synthetic time-stamp streams.
+# round trips through the library's sensor-side encoder, synthetic time-stamp streams, and the
+# handshake sequencer driven by encoded replies (no I/O).
 kestrel_add_gtest(kestrel_driver_scip2_tests
     SOURCES
         test_encoding.cpp

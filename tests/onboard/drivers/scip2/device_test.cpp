@@ -22,6 +22,7 @@
 #include <memory>
 #include <numbers>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <boost/asio/io_context.hpp>
@@ -452,6 +453,25 @@ TEST_F(Scip2DeviceTest, StopSendsQtAndEndsAllWork) {
     while (urg.quits < 2 && Clock::now() < deadline)
         std::this_thread::sleep_for(std::chrono::milliseconds(1));
     EXPECT_EQ(urg.quits, 2);
+}
+
+TEST_F(Scip2DeviceTest, StopFromAnotherThreadEndsTheIoContextsWork) {
+    UrgEmulator urg;
+    Scip2Device dev(io_, configFor(urg.endpoint()), clock(), rec_.callbacks());
+    ASSERT_FALSE(dev.start());
+    std::thread runner([this] { io_.run(); });
+    // connected() and stats() are the thread-safe views; rec_ is read only after the join.
+    const auto end =
+        Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                           std::chrono::duration<double>(3.0 * kestrel::testing::timeScale()));
+    while (dev.stats().scans < 5 && Clock::now() < end)
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    EXPECT_TRUE(dev.connected());
+    dev.stop();
+    runner.join();  // returns only once no timer, read or write is left
+    EXPECT_FALSE(dev.connected());
+    EXPECT_GE(rec_.scans.size(), 5u);
+    EXPECT_EQ(rec_.count(Scip2EventKind::Connected), 1);
 }
 
 TEST_F(Scip2DeviceTest, RefusesABadConfiguration) {
