@@ -489,7 +489,7 @@ class Scip2Device::Impl : public std::enable_shared_from_this<Scip2Device::Impl>
                     decode_warned_ = true;
                     event(Scip2EventKind::Warning, "reply dropped on " + name_ + ": " +
                                                        error->message +
-                                                       " (further ones only counted)");
+                                                       " (further ones only counted in stats)");
                 }
             } else {
                 const auto& r = std::get<Response>(e);
@@ -557,7 +557,7 @@ class Scip2Device::Impl : public std::enable_shared_from_this<Scip2Device::Impl>
             if (!scan_warned_) {
                 scan_warned_ = true;
                 event(Scip2EventKind::Warning, "scan dropped on " + name_ + ": " + scan.error() +
-                                                   " (further ones only counted)");
+                                                   " (further ones only counted in stats)");
             }
             return;
         }

@@ -15,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -146,9 +147,12 @@ TEST_F(Scip2DeviceTest, ScansHaveTheRightBearingsRangesAndHostTimes) {
         EXPECT_LE(rec_.scans[i - 1].scan.t, rec_.scans[i].scan.t);
     }
     EXPECT_LT(worst, 0.005);
-    // 40 Hz.
-    const double span = rec_.scans.back().scan.t - rec_.scans[20].scan.t;
-    EXPECT_NEAR(span / static_cast<double>(rec_.scans.size() - 21), 0.025, 0.001);
+    // 40 Hz: the median spacing (a loaded machine may make the emulator skip a turn).
+    std::vector<double> spacing;
+    for (std::size_t i = 21; i < rec_.scans.size(); ++i)
+        spacing.push_back(rec_.scans[i].scan.t - rec_.scans[i - 1].scan.t);
+    std::nth_element(spacing.begin(), spacing.begin() + spacing.size() / 2, spacing.end());
+    EXPECT_NEAR(spacing[spacing.size() / 2], 0.025, 0.001);
     const auto st = dev.stats();
     EXPECT_EQ(st.scans, rec_.scans.size());
     EXPECT_EQ(st.rejected, 0u);

@@ -186,7 +186,7 @@ void UrgEmulator::sendScan(Clock::time_point step0) {
         stream_.on = false;
         return;
     }
-    send(encodeScanReply(s));
+    // Counted before the bytes go out: a test that has seen the scan finds its step-0 time.
     if (stream_.old) {
         ++old_scans_sent;
     } else {
@@ -194,6 +194,7 @@ void UrgEmulator::sendScan(Clock::time_point step0) {
         std::lock_guard lock(mutex_);
         step0_.push_back(step0);
     }
+    send(encodeScanReply(s));
 }
 
 void UrgEmulator::handle(const std::string& line) {
