@@ -399,7 +399,9 @@ class Scip2Device::Impl : public std::enable_shared_from_this<Scip2Device::Impl>
         else
             transport_ = std::make_shared<TcpTransport>(io_, endpoint_, config_.reply_timeout);
         const auto generation = generation_;
-        transport_->open(
+        // A local owner: `done` may run inline and close (reset transport_) before open() returns.
+        const auto transport = transport_;
+        transport->open(
             [self = shared_from_this(), generation](std::string error, std::string warning) {
                 if (!self->running_ || generation != self->generation_) return;
                 if (!error.empty()) {
