@@ -5,6 +5,8 @@ find_package(Qt6 REQUIRED COMPONENTS Widgets)
 add_library(kestrel_widgets STATIC
     src/colour_legend.cpp
     src/connection_indicator.cpp
+    src/device_table_model.cpp
+    src/devices_view.cpp
     src/message_log_filter.cpp
     src/message_log_model.cpp
     src/message_log_tabs.cpp
@@ -20,6 +22,8 @@ add_library(kestrel_widgets STATIC
     src/warning_lights.cpp
     include/kestrel/widgets/colour_legend.h
     include/kestrel/widgets/connection_indicator.h
+    include/kestrel/widgets/device_table_model.h
+    include/kestrel/widgets/devices_view.h
     include/kestrel/widgets/message_log_filter.h
     include/kestrel/widgets/message_log_model.h
     include/kestrel/widgets/message_log_tabs.h

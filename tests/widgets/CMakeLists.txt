@@ -18,6 +18,7 @@ kestrel_add_widgets_test(widgets_height_slider tst_height_slider.cpp)
 kestrel_add_widgets_test(widgets_warning_lights tst_warning_lights.cpp)
 kestrel_add_widgets_test(widgets_map_view tst_map_view.cpp)
 kestrel_add_widgets_test(widgets_colour_legend tst_colour_legend.cpp)
+kestrel_add_widgets_test(widgets_devices_view tst_devices_view.cpp)
 kestrel_add_widgets_test(widgets_cloud_loader tst_cloud_loader.cpp)
 target_link_libraries(widgets_cloud_loader PRIVATE kestrel::cloud_view)
 
