@@ -9,6 +9,7 @@ add_library(kestrel_station_core STATIC
     src/compare_result.cpp
     src/compare_window.cpp
     src/control_panel.cpp
+    src/device_feed.cpp
     src/estop_guard.cpp
     src/flight_log_analysis.cpp
     src/flight_log_menu.cpp
@@ -48,6 +49,7 @@ add_library(kestrel_station_core STATIC
     include/kestrel/station/compare_window.h
     include/kestrel/station/map_feed.h
     include/kestrel/station/control_panel.h
+    include/kestrel/station/device_feed.h
     include/kestrel/station/estop_guard.h
     include/kestrel/station/flight_log_analysis.h
     include/kestrel/station/flight_log_menu.h

@@ -1,5 +1,6 @@
 #include "kestrel/station/main_window.h"
 
+#include "kestrel/station/device_feed.h"
 #include "kestrel/station/flight_log_menu.h"
 #include "kestrel/station/map_feed.h"
 #include "kestrel/station/pilot_seat_controls.h"
@@ -10,6 +11,7 @@
 #include <QCoreApplication>
 #include <QDialog>
 #include <QDialogButtonBox>
+#include <QDockWidget>
 #include <QFileDialog>
 #include <QFormLayout>
 #include <QHBoxLayout>
@@ -44,6 +46,7 @@
 #include "kestrel/station/translations.h"
 #include "kestrel/widgets/artificial_horizon.h"
 #include "kestrel/widgets/connection_indicator.h"
+#include "kestrel/widgets/devices_view.h"
 #include "kestrel/widgets/height_slider.h"
 #include "kestrel/widgets/map_toolbar.h"
 #include "kestrel/widgets/map_view.h"
@@ -189,6 +192,15 @@ MainWindow::MainWindow(Link& link, QWidget* parent, MainWindowOptions options)
     vertical_->setObjectName(QStringLiteral("verticalSplitter"));
     setCentralWidget(vertical_);
 
+    // Devices: a dock of its own (an engineer's page, not a flight instrument), hidden at start
+    // and not restored, so no STATUS is polled unless someone opens it.
+    devices_ = new widgets::DevicesView(this);
+    devices_dock_ = new QDockWidget(this);
+    devices_dock_->setObjectName(QStringLiteral("devicesDock"));
+    devices_dock_->setWidget(devices_);
+    addDockWidget(Qt::BottomDockWidgetArea, devices_dock_);
+    devices_dock_->hide();
+
     status_label_ = new QLabel(this);
     statusBar()->addPermanentWidget(status_label_);
     buildMenus();
@@ -205,11 +217,18 @@ MainWindow::MainWindow(Link& link, QWidget* parent, MainWindowOptions options)
         report(ok ? rllc::Level::Info : rllc::Level::Error, text);
     });
 
+    // Before the console's connections: the feed classifies each line before the console asks
+    // whether it was the feed's own once-a-second exchange (device_feed.h).
+    device_feed_ = new DeviceFeed(link_, *sender_, devices_->model(), {}, this);
+    connect(devices_dock_, &QDockWidget::visibilityChanged, device_feed_, &DeviceFeed::setActive);
+
     using widgets::RllcConsole;
     connect(&link_, &Link::lineReceived, this, [this](const QString& line) {
+        if (device_feed_->isOwnTraffic(line)) return;
         console_->appendLine(RllcConsole::Direction::Rx, line);
     });
     connect(&link_, &Link::lineSent, this, [this](const QString& line) {
+        if (device_feed_->isOwnTraffic(line)) return;
         console_->appendLine(RllcConsole::Direction::Tx, line);
     });
     connect(&link_, &Link::statusChanged, this, &MainWindow::onStatus);
@@ -343,6 +362,9 @@ void MainWindow::buildMenus() {
     for (int i = 0; i < PilotSeatControls::ActionCount; ++i)
         vehicle_menu_->addAction(seat_->action(static_cast<PilotSeatControls::Id>(i)));
 
+    view_menu_ = menuBar()->addMenu(QString());
+    view_menu_->addAction(devices_dock_->toggleViewAction());
+
     settings_menu_ = menuBar()->addMenu(QString());
     gamepad_settings_action_ =
         settings_menu_->addAction(QString(), this, &MainWindow::gamepadSettings);
@@ -380,6 +402,8 @@ void MainWindow::retranslateUi() {
     disconnect_action_->setText(tr("&Disconnect"));
     quit_action_->setText(tr("&Quit"));
     vehicle_menu_->setTitle(tr("&Vehicle"));
+    view_menu_->setTitle(tr("V&iew"));
+    devices_dock_->setWindowTitle(tr("Devices"));  // also the View menu's entry
     settings_menu_->setTitle(tr("&Settings"));
     gamepad_settings_action_->setText(tr("&Gamepad…"));
     language_menu_->setTitle(tr("&Language"));

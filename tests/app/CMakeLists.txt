@@ -19,6 +19,7 @@ kestrel_add_app_test(app_main_window tst_main_window.cpp rllc_test_server.h)
 kestrel_add_app_test(app_controls tst_controls.cpp recording_link.h)
 kestrel_add_app_test(app_instruments tst_instruments.cpp recording_link.h)
 kestrel_add_app_test(app_map_feed tst_map_feed.cpp recording_link.h)
+kestrel_add_app_test(app_device_feed tst_device_feed.cpp recording_link.h)
 kestrel_add_app_test(app_translations tst_translations.cpp recording_link.h)
 target_link_libraries(app_translations PRIVATE Qt6::Xml)
 target_compile_definitions(app_translations PRIVATE

@@ -19,6 +19,11 @@
 // Gamepad: one Gamepad (SDL) + GamepadPilot, active without opening any settings page; unplugging
 // sends HOLD and logs a Warning (source "Gamepad").
 //
+// Devices: View ▸ Devices shows a dock (bottom, hidden at start) with widgets::DevicesView, fed by
+// a DeviceFeed that polls `STATUS` once a second only while the dock is visible and the link is
+// Connected. That periodic exchange is kept out of the RLLC console (DeviceFeed::isOwnTraffic);
+// a STATUS the operator types, and its reply, show there as usual.
+//
 // Language: Language menu and setLanguage(); every text is set in retranslateUi(), called again on
 // QEvent::LanguageChange.
 //
@@ -35,6 +40,7 @@
 #include "kestrel/station/link.h"
 
 class QActionGroup;
+class QDockWidget;
 class QLabel;
 class QMenu;
 class QSplitter;
@@ -42,6 +48,7 @@ class QSplitter;
 namespace kestrel::widgets {
 class ArtificialHorizon;
 class ConnectionIndicator;
+class DevicesView;
 class HeightSlider;
 class MapToolbar;
 class MapView;
@@ -54,6 +61,7 @@ namespace kestrel::station {
 
 class CommandSender;
 class ControlPanel;
+class DeviceFeed;
 class Gamepad;
 class GamepadPilot;
 class StationControls;
@@ -89,6 +97,10 @@ class MainWindow : public QMainWindow {
     Translations& translations() const { return *translations_; }
     QMenu* languageMenu() const { return language_menu_; }
     QMenu* vehicleMenu() const { return vehicle_menu_; }
+    QMenu* viewMenu() const { return view_menu_; }
+    QDockWidget* devicesDock() const { return devices_dock_; }
+    widgets::DevicesView* devices() const { return devices_; }
+    DeviceFeed& deviceFeed() const { return *device_feed_; }
 
     // A station-side event for the message log (source "Station").
     void report(rllc::Level level, const QString& text);
@@ -147,6 +159,9 @@ class MainWindow : public QMainWindow {
     ControlPanel* control_panel_ = nullptr;
     CommandSender* sender_ = nullptr;
     class MapFeed* map_feed_ = nullptr;
+    QDockWidget* devices_dock_ = nullptr;
+    widgets::DevicesView* devices_ = nullptr;
+    DeviceFeed* device_feed_ = nullptr;
     std::unique_ptr<Gamepad> gamepad_;
     GamepadPilot* pilot_ = nullptr;
     Translations* translations_ = nullptr;
@@ -154,6 +169,7 @@ class MainWindow : public QMainWindow {
     // Menus and their own actions (the vehicle actions belong to StationControls).
     QMenu* connection_menu_ = nullptr;
     QMenu* vehicle_menu_ = nullptr;
+    QMenu* view_menu_ = nullptr;
     QMenu* settings_menu_ = nullptr;
     QMenu* language_menu_ = nullptr;
     QMenu* help_menu_ = nullptr;
