@@ -342,6 +342,13 @@
     </message>
 </context>
 <context>
+    <name>kestrel::station::DeviceFeed</name>
+    <message>
+        <source>the vehicle refused STATUS (%1: %2); not asked again until the next connection</source>
+        <translation>das Fluggerät hat STATUS abgelehnt (%1: %2); bis zur nächsten Verbindung nicht erneut gefragt</translation>
+    </message>
+</context>
+<context>
     <name>kestrel::station::FlightLogMenu</name>
     <message>
         <source>&amp;Flight logs</source>
@@ -1200,6 +1207,14 @@
         <source>The certificate fingerprint must be 64 hex digits (pairs may be separated by &apos;:&apos;).</source>
         <translation>Der Zertifikat-Fingerabdruck muss aus 64 Hexadezimalziffern bestehen (Paare dürfen durch &apos;:&apos; getrennt sein).</translation>
     </message>
+    <message>
+        <source>V&amp;iew</source>
+        <translation>&amp;Ansicht</translation>
+    </message>
+    <message>
+        <source>Devices</source>
+        <translation>Geräte</translation>
+    </message>
 </context>
 <context>
     <name>kestrel::station::PilotSeatControls</name>
@@ -1673,6 +1688,103 @@
             <numerusform>%1 — neuer Versuch in %n s</numerusform>
             <numerusform>%1 — neuer Versuch in %n s</numerusform>
         </translation>
+    </message>
+</context>
+<context>
+    <name>kestrel::widgets::DeviceTableModel</name>
+    <message>
+        <source>Sensor</source>
+        <translation>Sensor</translation>
+    </message>
+    <message>
+        <source>State</source>
+        <translation>Zustand</translation>
+    </message>
+    <message>
+        <source>Driver</source>
+        <translation>Treiber</translation>
+    </message>
+    <message>
+        <source>Endpoint</source>
+        <translation>Anschluss</translation>
+    </message>
+    <message>
+        <source>Model</source>
+        <translation>Modell</translation>
+    </message>
+    <message>
+        <source>Firmware</source>
+        <translation>Firmware</translation>
+    </message>
+    <message>
+        <source>Serial</source>
+        <translation>Seriennummer</translation>
+    </message>
+    <message>
+        <source>Link</source>
+        <translation>Verbindung</translation>
+    </message>
+    <message>
+        <source>Rate (Hz)</source>
+        <translation>Rate (Hz)</translation>
+    </message>
+    <message>
+        <source>Samples</source>
+        <translation>Messwerte</translation>
+    </message>
+    <message>
+        <source>Errors</source>
+        <translation>Fehler</translation>
+    </message>
+    <message>
+        <source>Last sample</source>
+        <translation>Letzter Messwert</translation>
+    </message>
+    <message>
+        <source>Last error</source>
+        <translation>Letzter Fehler</translation>
+    </message>
+</context>
+<context>
+    <name>kestrel::widgets::DevicesView</name>
+    <message numerus="yes">
+        <source>%n device(s), updated every second while this panel is open</source>
+        <translation>
+            <numerusform>%n Gerät, jede Sekunde aktualisiert, solange dieses Fenster offen ist</numerusform>
+            <numerusform>%n Geräte, jede Sekunde aktualisiert, solange dieses Fenster offen ist</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Waiting for the vehicle&apos;s report…</source>
+        <translation>Warte auf den Bericht des Fluggeräts…</translation>
+    </message>
+    <message>
+        <source>No report for %1 s: the values shown are old</source>
+        <translation>Seit %1 s kein Bericht: die angezeigten Werte sind alt</translation>
+    </message>
+    <message>
+        <source>Not connected: the values shown are from the last connection</source>
+        <translation>Nicht verbunden: die angezeigten Werte stammen von der letzten Verbindung</translation>
+    </message>
+    <message>
+        <source>Not connected</source>
+        <translation>Nicht verbunden</translation>
+    </message>
+    <message>
+        <source>No devices: this vehicle reports none. The simulator in process (kestrel-onboard --sim) has no device components.</source>
+        <translation>Keine Geräte: dieses Fluggerät meldet keine. Der Simulator im Prozess (kestrel-onboard --sim) hat keine Gerätekomponenten.</translation>
+    </message>
+    <message>
+        <source>Actuator %1: %2</source>
+        <translation>Aktor %1: %2</translation>
+    </message>
+    <message>
+        <source>(unnamed)</source>
+        <translation>(ohne Namen)</translation>
+    </message>
+    <message>
+        <source>(no state)</source>
+        <translation>(kein Zustand)</translation>
     </message>
 </context>
 <context>

@@ -342,6 +342,13 @@
     </message>
 </context>
 <context>
+    <name>kestrel::station::DeviceFeed</name>
+    <message>
+        <source>the vehicle refused STATUS (%1: %2); not asked again until the next connection</source>
+        <translation>le véhicule a refusé STATUS (%1 : %2) ; plus demandé avant la prochaine connexion</translation>
+    </message>
+</context>
+<context>
     <name>kestrel::station::FlightLogMenu</name>
     <message>
         <source>&amp;Flight logs</source>
@@ -1200,6 +1207,14 @@
         <source>The certificate fingerprint must be 64 hex digits (pairs may be separated by &apos;:&apos;).</source>
         <translation>L&apos;empreinte du certificat doit comporter 64 chiffres hexadécimaux (les paires peuvent être séparées par &apos;:&apos;).</translation>
     </message>
+    <message>
+        <source>V&amp;iew</source>
+        <translation>Affic&amp;hage</translation>
+    </message>
+    <message>
+        <source>Devices</source>
+        <translation>Périphériques</translation>
+    </message>
 </context>
 <context>
     <name>kestrel::station::PilotSeatControls</name>
@@ -1673,6 +1688,103 @@
             <numerusform>%1 — reconnexion dans %n s</numerusform>
             <numerusform>%1 — reconnexion dans %n s</numerusform>
         </translation>
+    </message>
+</context>
+<context>
+    <name>kestrel::widgets::DeviceTableModel</name>
+    <message>
+        <source>Sensor</source>
+        <translation>Capteur</translation>
+    </message>
+    <message>
+        <source>State</source>
+        <translation>État</translation>
+    </message>
+    <message>
+        <source>Driver</source>
+        <translation>Pilote</translation>
+    </message>
+    <message>
+        <source>Endpoint</source>
+        <translation>Point d’accès</translation>
+    </message>
+    <message>
+        <source>Model</source>
+        <translation>Modèle</translation>
+    </message>
+    <message>
+        <source>Firmware</source>
+        <translation>Micrologiciel</translation>
+    </message>
+    <message>
+        <source>Serial</source>
+        <translation>N° de série</translation>
+    </message>
+    <message>
+        <source>Link</source>
+        <translation>Liaison</translation>
+    </message>
+    <message>
+        <source>Rate (Hz)</source>
+        <translation>Fréquence (Hz)</translation>
+    </message>
+    <message>
+        <source>Samples</source>
+        <translation>Mesures</translation>
+    </message>
+    <message>
+        <source>Errors</source>
+        <translation>Erreurs</translation>
+    </message>
+    <message>
+        <source>Last sample</source>
+        <translation>Dernière mesure</translation>
+    </message>
+    <message>
+        <source>Last error</source>
+        <translation>Dernière erreur</translation>
+    </message>
+</context>
+<context>
+    <name>kestrel::widgets::DevicesView</name>
+    <message numerus="yes">
+        <source>%n device(s), updated every second while this panel is open</source>
+        <translation>
+            <numerusform>%n périphérique, mis à jour chaque seconde tant que ce panneau est ouvert</numerusform>
+            <numerusform>%n périphériques, mis à jour chaque seconde tant que ce panneau est ouvert</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Waiting for the vehicle&apos;s report…</source>
+        <translation>En attente du rapport du véhicule…</translation>
+    </message>
+    <message>
+        <source>No report for %1 s: the values shown are old</source>
+        <translation>Aucun rapport depuis %1 s : les valeurs affichées sont anciennes</translation>
+    </message>
+    <message>
+        <source>Not connected: the values shown are from the last connection</source>
+        <translation>Non connecté : les valeurs affichées datent de la dernière connexion</translation>
+    </message>
+    <message>
+        <source>Not connected</source>
+        <translation>Non connecté</translation>
+    </message>
+    <message>
+        <source>No devices: this vehicle reports none. The simulator in process (kestrel-onboard --sim) has no device components.</source>
+        <translation>Aucun périphérique : ce véhicule n’en signale aucun. Le simulateur intégré au processus (kestrel-onboard --sim) n’a pas de composants périphériques.</translation>
+    </message>
+    <message>
+        <source>Actuator %1: %2</source>
+        <translation>Actionneur %1 : %2</translation>
+    </message>
+    <message>
+        <source>(unnamed)</source>
+        <translation>(sans nom)</translation>
+    </message>
+    <message>
+        <source>(no state)</source>
+        <translation>(sans état)</translation>
     </message>
 </context>
 <context>
