@@ -101,6 +101,7 @@ DeviceFeed::DeviceFeed(Link& link, CommandSender& sender, widgets::DeviceTableMo
     connect(&link_, &Link::lineReceived, this, &DeviceFeed::onReceived);
     // ERR carries no verb: the sender's pairing says which command it answers.
     connect(&sender, &CommandSender::refused, this, &DeviceFeed::onRefused);
+    connect(&sender, &CommandSender::noReply, this, &DeviceFeed::onNoReply);
     onStatus(link_.status());
 }
 
@@ -221,6 +222,16 @@ void DeviceFeed::onRefused(const QString& command, const QString& code, const QS
     model_.setNote(tr("the vehicle refused STATUS (%1: %2); not asked again until the next "
                       "connection")
                        .arg(code, reason));
+}
+
+void DeviceFeed::onNoReply(const QString& command) {
+    // The sender drops its queue before this feed sees the status change (it connected first),
+    // in the same order: the oldest STATUS it names is the oldest one pending here.
+    last_line_own_ = false;
+    if (verbOf(command) != kStatus || pending_.empty()) return;
+    last_line_own_ = pending_.front().own;
+    last_own_line_ = command;
+    pending_.pop_front();
 }
 
 void DeviceFeed::commit(bool full) {

@@ -261,6 +261,7 @@ MainWindow::MainWindow(Link& link, QWidget* parent, MainWindowOptions options)
     map_feed_ = new MapFeed(link_, *sender_, *map_, this);
     connect(sender_, &CommandSender::notSent, this, &MainWindow::onNotSent);
     connect(sender_, &CommandSender::noReply, this, [this](const QString& command) {
+        if (device_feed_->isOwnTraffic(command)) return;  // the Devices panel's background poll
         report(rllc::Level::Warning, QStringLiteral("RLLC"),
                tr("%1: no reply (the connection ended)").arg(command));
     });

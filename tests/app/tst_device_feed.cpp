@@ -13,6 +13,7 @@
 #include "kestrel/station/main_window.h"
 #include "kestrel/widgets/device_table_model.h"
 #include "kestrel/widgets/devices_view.h"
+#include "kestrel/widgets/message_log_view.h"
 #include "kestrel/widgets/rllc_console.h"
 #include "recording_link.h"
 
@@ -38,6 +39,14 @@ const QString kSonar = QStringLiteral(
 
 int countStatus(const RecordingLink& link) {
     return static_cast<int>(link.sentVerb(QStringLiteral("STATUS")).size());
+}
+
+int noReplyEntries(const MainWindow& w, const QString& command) {
+    int n = 0;
+    const auto* model = w.messageLog()->model();
+    for (int r = 0; r < model->rowCount(); ++r)
+        if (model->entry(r).text.startsWith(command + QStringLiteral(": no reply"))) ++n;
+    return n;
 }
 
 struct Clock {
@@ -367,6 +376,22 @@ class TestDeviceFeed : public QObject {
 
         w.devicesDock()->toggleViewAction()->trigger();
         QTRY_VERIFY(!w.deviceFeed().active());
+    }
+
+    void droppedLinkLogsNoReplyOnlyForTheOperatorsCommands() {
+        RecordingLink link;
+        MainWindowOptions options;
+        options.gamepad = false;
+        MainWindow w(link, nullptr, options);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        link.setConnected(true);
+        w.devicesDock()->toggleViewAction()->trigger();
+        QTRY_COMPARE(countStatus(link), 1);  // the panel's poll, unanswered
+        emit w.console()->commandEntered(QStringLiteral("STATUS imu"));  // the operator's
+        link.setConnected(false);  // the link drops before either answer
+        QCOMPARE(noReplyEntries(w, QStringLiteral("STATUS imu")), 1);
+        QCOMPARE(noReplyEntries(w, QStringLiteral("STATUS")), 0);  // not the panel's poll
     }
 };
 

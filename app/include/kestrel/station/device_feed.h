@@ -23,9 +23,11 @@
 // The RLLC console: isOwnTraffic(line) tells whether a line just sent or received is this feed's
 // periodic exchange (its STATUS, and the STAT and OK lines answering it), so the main window can
 // keep a once-a-second exchange out of the console; an operator's typed STATUS and its reply are
-// not "own" and show as usual. It describes the line this feed saw last, so it holds only when
-// the feed's connections to the link are made before the console's (MainWindow does so); for any
-// other line it is false.
+// not "own" and show as usual. The same holds for CommandSender::noReply: after it names this
+// feed's unanswered poll (the link dropped), isOwnTraffic(command) is true, so the main window
+// does not log "STATUS: no reply" for a command the operator never sent. It describes the line this
+// feed saw last, so it holds only when the feed's connections to the link are made before the
+// console's (MainWindow does so); for any other line it is false.
 //
 // Values on the wire: '_' stands for a space and a lone '-' for empty (what the daemon writes).
 // Time: an injectable monotonic clock (ms), so tests need no waiting. GUI thread only.
@@ -91,6 +93,7 @@ class DeviceFeed : public QObject {
     void onSent(const QString& line);
     void onReceived(const QString& line);
     void onRefused(const QString& command, const QString& code, const QString& reason);
+    void onNoReply(const QString& command);
     void commit(bool full);
     void updateFreshness();
     void updateTimer();
