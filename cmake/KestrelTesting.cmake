@@ -73,11 +73,11 @@ function(kestrel_asan_options test options)
     endif()
 endfunction()
 
-# kestrel_add_gtest(NAME SOURCES a.cpp b.cpp LIBS lib... [TIMEOUT s] [LABELS l...])
+# kestrel_add_gtest(NAME SOURCES a.cpp b.cpp LIBS lib... [TIMEOUT s] [LABELS l...] [PREFIX p])
 # One GoogleTest executable; every TEST becomes its own ctest entry (discovered when ctest runs,
 # not at build time), each with a timeout.
 function(kestrel_add_gtest name)
-    cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+    cmake_parse_arguments(ARG "" "TIMEOUT;PREFIX" "SOURCES;LIBS;LABELS" ${ARGN})
     if(NOT ARG_TIMEOUT)
         set(ARG_TIMEOUT 60)
     endif()
@@ -95,7 +95,14 @@ function(kestrel_add_gtest name)
     if(kestrel_test_environment)
         list(APPEND properties ENVIRONMENT "${kestrel_test_environment}")
     endif()
+    # PREFIX: prepended to every discovered test's name (e.g. "sim_devices."), so that
+    # `ctest -R` can pick one executable's tests by name.
+    set(prefix_args)
+    if(ARG_PREFIX)
+        set(prefix_args TEST_PREFIX ${ARG_PREFIX})
+    endif()
     gtest_discover_tests(${name}
+        ${prefix_args}
         DISCOVERY_MODE PRE_TEST
         PROPERTIES ${properties}
         EXTRA_ARGS --gtest_color=no)

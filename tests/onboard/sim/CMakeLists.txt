@@ -1,5 +1,6 @@
-# Tests of the simulator's two libraries: environment (kestrel_sim_env) and physics (kestrel_sim).
-foreach(dir environment physics)
+# Tests of the simulator's libraries: environment (kestrel_sim_env), physics (kestrel_sim) and the
+# device emulators (kestrel_sim_devices).
+foreach(dir environment physics devices)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
         add_subdirectory(${dir})
     endif()

@@ -1,0 +1,15 @@
+# kestrel_sim_devices: the pure device models driven by the drivers' real decoders (and the MTi
+# model by the driver's own configuration sequencer), the byte faults, the pty and TCP ports, and
+# EmulatedDevices through real pseudo-terminals. Every wait is bounded; the whole run takes a few
+# seconds.
+kestrel_add_gtest(sim_devices_test
+    SOURCES
+        urg_model_test.cpp
+        mti_model_test.cpp
+        srf02_model_test.cpp
+        fault_injector_test.cpp
+        pty_port_test.cpp
+        emulated_devices_test.cpp
+    LIBS kestrel::sim_devices kestrel::driver_xbus_io
+    TIMEOUT 60
+    PREFIX sim_devices.)
