@@ -9,6 +9,7 @@
 #include "command.h"
 #include "decode_command.h"
 #include "diff_command.h"
+#include "emulate_command.h"
 #include "export.h"
 #include "postprocess.h"
 #include "slam_eval.h"
@@ -24,6 +25,8 @@ const Command kCommands[] = {
      kestrel::tool::runDiff},
     {"bench-slam", "benchmark thesis, kestrel and PCL ICP SLAM on one simulated flight",
      kestrel::tool::kBenchSlamUsage, kestrel::tool::runBenchSlam},
+    {"emulate", "the simulator in real time behind emulated devices (pty, TCP)",
+     kestrel::tool::kEmulateUsage, kestrel::tool::runEmulate},
     {"export", "write a black-box log as one CSV file per stream", kestrel::tool::kExportUsage,
      kestrel::tool::runExport},
     {"log-info", "print a black-box log's header, streams and damage", kestrel::tool::kLogInfoUsage,

@@ -17,3 +17,13 @@ kestrel_add_gtest(decode_command_test
     TIMEOUT 60)
 target_include_directories(decode_command_test PRIVATE ${tool_src})
 target_compile_definitions(decode_command_test PRIVATE KESTREL_SHARED_DIR="${KESTREL_SHARED_DIR}")
+
+# kestrel-tool emulate as a process: device links while it runs, ground truth rows, the stop at
+# --duration and at SIGTERM, bad --fault refused. It runs the built tool (about 2 s of real time).
+kestrel_add_gtest(emulate_command_test
+    SOURCES emulate_command_test.cpp
+    TIMEOUT 90
+    PREFIX emulate.)
+target_compile_definitions(emulate_command_test PRIVATE
+    KESTREL_TOOL_PATH="$<TARGET_FILE:kestrel-tool>")
+add_dependencies(emulate_command_test kestrel-tool)

@@ -1,0 +1,255 @@
+// kestrel-tool emulate: sim::Simulator stepped at 400 Hz against the wall clock, each step's
+// SensorFrame published to sim::devices::EmulatedDevices, whose service() answers the drivers on
+// the same thread. The vehicle stands on its take-off mark with its motors off (there is no
+// flight controller behind the emulated devices yet).
+#include "emulate_command.h"
+
+#include <signal.h>
+
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <ostream>
+#include <thread>
+
+#include "arguments.h"
+#include "kestrel/sim/devices/emulated_devices.h"
+#include "kestrel/sim/scenario.h"
+#include "kestrel/sim/scenario_config.h"
+#include "kestrel/sim/simulator.h"
+
+namespace kestrel::tool {
+namespace devices = sim::devices;
+
+const char* const kEmulateUsage =
+    "usage: kestrel-tool emulate --scenario SCENARIO --dir DIR [--seed N] [--tcp-port P]\n"
+    "                            [--duration SECONDS] [--mti-baud B] [--sonar-address A]\n"
+    "                            [--fault DEVICE:KIND:AT:DURATION]...\n"
+    "\n"
+    "Runs the simulator in real time (400 Hz steps; the vehicle stands on its take-off mark,\n"
+    "motors off) behind emulated devices that speak the real byte protocols:\n"
+    "  DIR/lidar   Hokuyo UTM-30LX, SCIP 2.0 (USB: any baud)\n"
+    "  DIR/imu     XSens MTi-G-710, Xbus, at --mti-baud (default 115200)\n"
+    "  DIR/sonar   Devantech SRF02, serial mode 9600 8N2\n"
+    "  127.0.0.1:P the UTM-30LX over Ethernet, with --tcp-port (0: any free port)\n"
+    "Each is a symlink to a pseudo-terminal; open it as the device. Ground truth (t, x, y, z,\n"
+    "roll, pitch, yaw; s, m, rad) is written to DIR/truth.csv. Stops after --duration seconds,\n"
+    "or at SIGINT/SIGTERM, and prints a line per device.\n"
+    "\n"
+    "  --scenario SCENARIO  a built-in name (see `kestrel-tool scenarios`) or a .scn file path\n"
+    "  --dir DIR            where the links and truth.csv go (created if missing)\n"
+    "  --seed N             simulator seed (default 1)\n"
+    "  --fault DEVICE:KIND:AT:DURATION\n"
+    "                       DEVICE lidar, lidar-tcp, imu or sonar; KIND corrupt, split, merge,\n"
+    "                       stop, garbage, wrong-baud or unplug; AT and DURATION in seconds of\n"
+    "                       simulated time (onboard/sim/devices/README.md)\n";
+
+namespace {
+
+volatile std::sig_atomic_t g_stop = 0;
+
+void onSignal(int) {
+    g_stop = 1;
+}
+
+// SIGINT/SIGTERM set g_stop while the object lives; the previous handlers come back after.
+class SignalGuard {
+  public:
+    SignalGuard() {
+        struct sigaction sa {};
+        sa.sa_handler = onSignal;
+        sigemptyset(&sa.sa_mask);
+        ::sigaction(SIGINT, &sa, &old_int_);
+        ::sigaction(SIGTERM, &sa, &old_term_);
+    }
+    ~SignalGuard() {
+        ::sigaction(SIGINT, &old_int_, nullptr);
+        ::sigaction(SIGTERM, &old_term_, nullptr);
+    }
+    SignalGuard(const SignalGuard&) = delete;
+    SignalGuard& operator=(const SignalGuard&) = delete;
+
+  private:
+    struct sigaction old_int_ {};
+    struct sigaction old_term_ {};
+};
+
+struct ScheduledFault {
+    devices::Device device;
+    devices::FaultKind kind;
+    double at = 0;
+    double duration = 0;
+};
+
+ScheduledFault parseFault(const std::string& spec) {
+    std::vector<std::string> parts;
+    std::size_t start = 0;
+    for (std::size_t colon; (colon = spec.find(':', start)) != std::string::npos; start = colon + 1)
+        parts.push_back(spec.substr(start, colon - start));
+    parts.push_back(spec.substr(start));
+    if (parts.size() != 4)
+        throw UsageError("--fault takes DEVICE:KIND:AT:DURATION, got '" + spec + "'");
+    std::string error;
+    const auto device = devices::parseDevice(parts[0], &error);
+    if (!device) throw UsageError("--fault " + spec + ": " + error);
+    const auto kind = devices::parseFaultKind(parts[1], &error);
+    if (!kind) throw UsageError("--fault " + spec + ": " + error);
+    ScheduledFault f{*device, *kind, parseDouble(parts[2], "the fault's AT"),
+                     parseDouble(parts[3], "the fault's DURATION")};
+    if (f.at < 0 || !(f.duration > 0))
+        throw UsageError("--fault " + spec + ": AT must be >= 0 and DURATION > 0 s");
+    return f;
+}
+
+void printCounters(std::ostream& out, const devices::EmulatedDevices& emu) {
+    for (const auto d : {devices::Device::Lidar, devices::Device::LidarTcp, devices::Device::Imu,
+                         devices::Device::Sonar}) {
+        if (!emu.enabled(d)) continue;
+        const auto c = emu.counters(d);
+        out << devices::deviceName(d) << ": " << c.bytes_in << " bytes in, " << c.bytes_out
+            << " bytes out, " << c.commands << " commands, " << c.frames << " frames, " << c.dropped
+            << " bytes dropped, " << c.unplugs << " unplugs\n";
+    }
+}
+
+}  // namespace
+
+int runEmulate(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+    std::string scenario_name, dir;
+    unsigned long long seed = 1;
+    std::optional<std::uint16_t> tcp_port;
+    std::optional<double> duration;
+    unsigned mti_baud = 115200;
+    unsigned sonar_address = 0;
+    std::vector<ScheduledFault> faults;
+    try {
+        for (std::size_t i = 0; i < args.size(); ++i) {
+            const std::string& a = args[i];
+            auto value = [&](const char* what) -> const std::string& {
+                if (i + 1 >= args.size()) throw UsageError(a + " needs " + what);
+                return args[++i];
+            };
+            if (a == "--scenario") {
+                scenario_name = value("a scenario name or path");
+            } else if (a == "--dir") {
+                dir = value("a folder");
+            } else if (a == "--seed") {
+                seed = parseUnsigned(value("a number"), "--seed");
+            } else if (a == "--tcp-port") {
+                const auto p = parseUnsigned(value("a port number"), "--tcp-port");
+                if (p > 65535) throw UsageError("--tcp-port must be 0..65535");
+                tcp_port = static_cast<std::uint16_t>(p);
+            } else if (a == "--duration") {
+                duration = parseDouble(value("seconds"), "--duration");
+                if (!(*duration > 0)) throw UsageError("--duration must be > 0 s");
+            } else if (a == "--mti-baud") {
+                const auto b = parseUnsigned(value("a baud rate"), "--mti-baud");
+                if (b != 115200 && b != 230400 && b != 460800 && b != 921600)
+                    throw UsageError("--mti-baud takes 115200, 230400, 460800 or 921600");
+                mti_baud = static_cast<unsigned>(b);
+            } else if (a == "--sonar-address") {
+                const auto s = parseUnsigned(value("an address"), "--sonar-address");
+                if (s > 15) throw UsageError("--sonar-address must be 0..15");
+                sonar_address = static_cast<unsigned>(s);
+            } else if (a == "--fault") {
+                faults.push_back(parseFault(value("DEVICE:KIND:AT:DURATION")));
+            } else {
+                throw UsageError("unknown option '" + a + "'");
+            }
+        }
+        if (scenario_name.empty()) throw UsageError("--scenario is required");
+        if (dir.empty()) throw UsageError("--dir is required");
+    } catch (const UsageError& e) {
+        err << "kestrel-tool emulate: " << e.what() << "\n" << kEmulateUsage;
+        return 2;
+    }
+
+    std::string error;
+    const auto scenario = sim::loadScenario(scenario_name, &error);
+    if (!scenario) {
+        err << "kestrel-tool emulate: " << error << "\n";
+        return 1;
+    }
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) {
+        err << "kestrel-tool emulate: cannot create " << dir << ": " << ec.message() << "\n";
+        return 1;
+    }
+    const std::string truth_path = dir + "/truth.csv";
+    std::ofstream truth(truth_path);
+    if (!truth) {
+        err << "kestrel-tool emulate: cannot write " << truth_path << "\n";
+        return 1;
+    }
+
+    std::shared_ptr<const sim::World> world = sim::buildWorld(*scenario);
+    const sim::SimulatorConfig sim_config = sim::simulatorConfigFor(*scenario, seed);
+    std::optional<sim::Simulator> simulator;
+    std::optional<devices::EmulatedDevices> emu;
+    try {
+        simulator.emplace(world, sim_config);
+        devices::EmulatorConfig c;
+        c.dir = dir;
+        c.tcp_port = tcp_port;
+        c.lidar_config = sim_config.lidar;
+        c.lidar = sim_config.lidar_enabled;
+        c.mti_baud = mti_baud;
+        c.sonar_address = static_cast<std::uint8_t>(sonar_address);
+        c.seed = seed;
+        emu.emplace(c);
+    } catch (const std::exception& e) {
+        err << "kestrel-tool emulate: " << e.what() << "\n";
+        return 1;
+    }
+
+    const auto paths = emu->paths();
+    if (!paths.lidar.empty()) out << "lidar: " << paths.lidar << " (UTM-30LX, SCIP 2.0)\n";
+    if (paths.tcp_port)
+        out << "lidar-tcp: 127.0.0.1:" << *paths.tcp_port << " (UTM-30LX-EW, SCIP 2.0)\n";
+    out << "imu: " << paths.imu << " (MTi-G-710, Xbus, " << mti_baud << " baud)\n";
+    char address[8];
+    std::snprintf(address, sizeof address, "0x%02X", sonar_address);
+    out << "sonar: " << paths.sonar << " (SRF02, serial mode 9600 8N2, address " << address
+        << ")\n";
+    out << "truth: " << truth_path << "\n" << std::flush;
+
+    truth << "t,x,y,z,roll,pitch,yaw\n";
+    std::sort(faults.begin(), faults.end(),
+              [](const ScheduledFault& a, const ScheduledFault& b) { return a.at < b.at; });
+    std::size_t next_fault = 0;
+    const SignalGuard signals;
+    g_stop = 0;
+    sensors::VehicleCommand command;  // disarmed: motors off
+    const auto wall_start = std::chrono::steady_clock::now();
+    std::uint64_t steps = 0;
+    while (!g_stop && !(duration && simulator->time() >= *duration - 1e-9)) {
+        command.t = simulator->time();
+        const auto frame = simulator->step(command);
+        const double t = simulator->time();
+        for (; next_fault < faults.size() && faults[next_fault].at <= t; ++next_fault) {
+            const auto& f = faults[next_fault];
+            emu->fault(f.device, f.kind, f.duration, t);
+        }
+        emu->publish(frame);
+        emu->service(t);
+        const auto g = simulator->groundTruth();
+        char row[160];
+        std::snprintf(row, sizeof row, "%.4f,%.4f,%.4f,%.4f,%.5f,%.5f,%.5f\n", g.t, g.position.x(),
+                      g.position.y(), g.position.z(), g.roll, g.pitch, g.yaw);
+        truth << row;
+        if (++steps % 40 == 0) truth.flush();  // readable while it runs, every 0.1 s
+        // Real time: step k ends at k·dt of wall time; a late step is not made up by skipping.
+        std::this_thread::sleep_until(wall_start + std::chrono::duration<double>(t));
+    }
+    truth.flush();
+    out << (g_stop ? "stopped by signal" : "done") << " at t = " << simulator->time() << " s\n";
+    printCounters(out, *emu);
+    return 0;
+}
+
+}  // namespace kestrel::tool

@@ -1,0 +1,145 @@
+// kestrel-tool emulate as a process: it makes the device links while it runs, writes the ground
+// truth, stops by itself after --duration or cleanly at SIGTERM, and refuses bad faults. Every
+// wait is bounded (the links within 20 s of the start, the exit within 20 s).
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "temp_dir.h"
+
+extern char** environ;
+
+namespace {
+
+using namespace std::chrono_literals;
+
+struct Process {
+    pid_t pid = -1;
+};
+
+Process spawnTool(const std::vector<std::string>& args, const std::string& out_file) {
+    std::vector<std::string> argv_s = {KESTREL_TOOL_PATH, "emulate"};
+    argv_s.insert(argv_s.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (auto& a : argv_s)
+        argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                     0644);
+    posix_spawn_file_actions_adddup2(&actions, 1, 2);
+    Process p;
+    if (posix_spawn(&p.pid, argv[0], &actions, nullptr, argv.data(), environ) != 0) p.pid = -1;
+    posix_spawn_file_actions_destroy(&actions);
+    return p;
+}
+
+// The exit status, or -1 after `limit` (then the process is killed).
+int waitExit(Process& p, std::chrono::milliseconds limit) {
+    const auto end = std::chrono::steady_clock::now() + limit;
+    int status = 0;
+    while (std::chrono::steady_clock::now() < end) {
+        if (::waitpid(p.pid, &status, WNOHANG) == p.pid)
+            return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+        std::this_thread::sleep_for(20ms);
+    }
+    ::kill(p.pid, SIGKILL);
+    ::waitpid(p.pid, &status, 0);
+    return -1;
+}
+
+bool waitForLinks(const kestrel::testing::TempDir& dir, std::chrono::milliseconds limit) {
+    const auto end = std::chrono::steady_clock::now() + limit;
+    while (std::chrono::steady_clock::now() < end) {
+        if (std::filesystem::is_symlink(dir.file("lidar")) &&
+            std::filesystem::is_symlink(dir.file("imu")) &&
+            std::filesystem::is_symlink(dir.file("sonar")))
+            return true;
+        std::this_thread::sleep_for(10ms);
+    }
+    return false;
+}
+
+std::string slurp(const std::string& path) {
+    std::ifstream f(path);
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
+}
+
+std::size_t lines(const std::string& text) {
+    return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+}
+
+TEST(EmulateCommandTest, RunsForItsDurationWithLinksAndGroundTruth) {
+    kestrel::testing::TempDir dir("emulate");
+    const std::string log = dir.file("out.txt");
+    Process p = spawnTool({"--scenario", "arena", "--dir", dir.path().string(), "--duration", "1.5",
+                           "--fault", "sonar:stop:0.5:0.2"},
+                          log);
+    ASSERT_GT(p.pid, 0);
+    const bool links = waitForLinks(dir, 20s);
+    // While it runs, the links lead to pseudo-terminals a driver can open.
+    if (links) {
+        EXPECT_EQ(std::filesystem::read_symlink(dir.file("imu")).string().rfind("/dev/pts/", 0),
+                  0u);
+        const int fd = ::open(dir.file("sonar").c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK);
+        EXPECT_GE(fd, 0);
+        if (fd >= 0) ::close(fd);
+    }
+    const int status = waitExit(p, 20s);
+    EXPECT_TRUE(links) << slurp(log);
+    ASSERT_EQ(status, 0) << slurp(log);
+    const std::string out = slurp(log);
+    EXPECT_NE(out.find("lidar: " + dir.file("lidar") + " (UTM-30LX, SCIP 2.0)"), std::string::npos)
+        << out;
+    EXPECT_NE(out.find("done at t = 1.5"), std::string::npos) << out;
+    EXPECT_NE(out.find("imu: 0 bytes in"), std::string::npos) << out;
+    const std::string truth = slurp(dir.file("truth.csv"));
+    EXPECT_EQ(truth.rfind("t,x,y,z,roll,pitch,yaw\n", 0), 0u);
+    EXPECT_EQ(lines(truth), 1u + 600u);  // 1.5 s of 400 Hz steps
+    // The links go with the process.
+    EXPECT_FALSE(std::filesystem::exists(dir.file("lidar")));
+}
+
+TEST(EmulateCommandTest, SigtermStopsItCleanly) {
+    kestrel::testing::TempDir dir("emulate");
+    const std::string log = dir.file("out.txt");
+    Process p = spawnTool({"--scenario", "arena", "--dir", dir.path().string()}, log);
+    ASSERT_GT(p.pid, 0);
+    const bool links = waitForLinks(dir, 20s);
+    std::this_thread::sleep_for(100ms);
+    ::kill(p.pid, SIGTERM);
+    const int status = waitExit(p, 20s);
+    EXPECT_TRUE(links) << slurp(log);
+    EXPECT_EQ(status, 0) << slurp(log);
+    EXPECT_NE(slurp(log).find("stopped by signal"), std::string::npos) << slurp(log);
+    EXPECT_GT(lines(slurp(dir.file("truth.csv"))), 1u);
+}
+
+TEST(EmulateCommandTest, BadFaultsAreUsageErrors) {
+    kestrel::testing::TempDir dir("emulate");
+    const std::string log = dir.file("out.txt");
+    Process p = spawnTool(
+        {"--scenario", "arena", "--dir", dir.path().string(), "--fault", "imu:melt:1:1"}, log);
+    ASSERT_GT(p.pid, 0);
+    EXPECT_EQ(waitExit(p, 20s), 2);
+    EXPECT_NE(slurp(log).find("--fault imu:melt:1:1: unknown fault 'melt'"), std::string::npos)
+        << slurp(log);
+}
+
+}  // namespace
