@@ -1,6 +1,7 @@
 # kestrel_sim_devices: the pure device models driven by the drivers' real decoders (and the MTi
 # model by the driver's own configuration sequencer), the byte faults, the pty and TCP ports, and
-# EmulatedDevices through real pseudo-terminals. Every wait is bounded; the whole run takes a few
+# EmulatedDevices through real pseudo-terminals, and the real drivers' I/O parts (Xbus, SRF02)
+# against EmulatedDevices in real time. Every wait is bounded; the whole run takes a few
 # seconds.
 kestrel_add_gtest(sim_devices_test
     SOURCES
@@ -10,6 +11,7 @@ kestrel_add_gtest(sim_devices_test
         fault_injector_test.cpp
         pty_port_test.cpp
         emulated_devices_test.cpp
-    LIBS kestrel::sim_devices kestrel::driver_xbus_io
+        real_drivers_test.cpp
+    LIBS kestrel::sim_devices kestrel::driver_xbus_io kestrel::driver_srf02_io
     TIMEOUT 60
     PREFIX sim_devices.)
