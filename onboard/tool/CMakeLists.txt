@@ -13,8 +13,8 @@ add_executable(kestrel-tool
     src/emulate_command.cpp
 )
 find_package(nlohmann_json 3.10 REQUIRED)
-target_link_libraries(kestrel-tool PRIVATE kestrel::sim_env kestrel::sim kestrel::sim_devices kestrel::control
-    kestrel::slam kestrel::blackbox_format kestrel_tool_pcl kestrel::driver_xbus
+target_link_libraries(kestrel-tool PRIVATE kestrel::sim_env kestrel::sim kestrel::sim_devices
+    kestrel::control kestrel::slam kestrel::blackbox_format kestrel_tool_pcl kestrel::driver_xbus
     kestrel::driver_scip2 kestrel::driver_srf02 nlohmann_json::nlohmann_json)
 if(TARGET kestrel::cloud)  # kestrel-tool diff (onboard/cloud)
     target_sources(kestrel-tool PRIVATE src/diff_command.cpp)
