@@ -10,6 +10,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "kestrel/sim/devices/srf02_model.h"
+
 namespace kestrel::drivers::srf02::testing {
 
 Srf02Emulator::Srf02Emulator(std::vector<std::uint16_t> script, std::uint8_t address)
@@ -35,9 +37,12 @@ void Srf02Emulator::inject(std::vector<std::uint8_t> bytes) {
 
 void Srf02Emulator::run() {
     using Clock = std::chrono::steady_clock;
-    std::vector<std::uint8_t> command;
-    bool replying = false;
-    Clock::time_point reply_at{};
+    const auto start = Clock::now();
+    auto seconds = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+    sim::devices::Srf02Config config;
+    config.address = address_;
+    config.ranging_time = delay_ms.load() / 1000.0;
+    sim::devices::Srf02Model model(config);
     std::size_t next = 0;
     std::uint8_t buffer[64];
     while (!quit_) {
@@ -45,17 +50,12 @@ void Srf02Emulator::run() {
         const int ready = ::poll(&p, 1, 1);
         if (ready > 0 && (p.revents & POLLIN)) {
             const ssize_t n = ::read(pty_.fd(), buffer, sizeof buffer);
-            for (ssize_t i = 0; i < n; ++i) {
-                command.push_back(buffer[i]);
-                if (command.size() < 2) continue;
-                if (command[0] == address_ && command[1] == 0x54) {
-                    ++commands;
-                    if (answer) {
-                        replying = true;
-                        reply_at = Clock::now() + std::chrono::milliseconds(delay_ms.load());
-                    }
-                }
-                command.clear();
+            if (n > 0) {
+                const auto before = model.commands();
+                const auto reply = model.receive(
+                    std::span<const std::uint8_t>(buffer, static_cast<std::size_t>(n)), seconds());
+                commands += static_cast<int>(model.commands() - before);
+                if (answer && !reply.empty()) pty_.writeAll(reply);
             }
             if (n <= 0) ::usleep(1000);  // EIO: the slave side is closed
         } else if (ready > 0) {
@@ -67,11 +67,14 @@ void Srf02Emulator::run() {
             extra.swap(injected_);
         }
         if (!extra.empty()) pty_.writeAll(extra);
-        if (replying && Clock::now() >= reply_at) {
-            replying = false;
-            const std::uint16_t v = script_[next++ % script_.size()];
-            pty_.writeAll({static_cast<std::uint8_t>(v >> 8), static_cast<std::uint8_t>(v & 0xFF)});
+        // The range the pending ranging measures: the script's next value (cm), consumed by the
+        // reply that carries it.
+        model.setRange({0, script_[next % script_.size()] / 100.0});
+        const auto done = model.due(seconds());
+        if (!done.empty() && answer) {
+            pty_.writeAll(done);
             ++replies;
+            ++next;
         }
     }
 }

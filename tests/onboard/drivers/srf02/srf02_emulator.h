@@ -1,9 +1,11 @@
 // Srf02Emulator: an emulated SRF02 (serial mode) behind a pseudo-terminal, for the I/O tests. The
-// test (this object) holds the master side; the driver opens slavePath(). A thread reads the
-// 2-byte commands; to each RangeCentimetresAutoTx (0x54) for its address it answers, after
-// `delay_ms`, with the next 16-bit value of the script (high byte first), cycling. Failure modes:
-// silent (no answers), bytes injected, the master closed (an unplug). Every wait in the thread is
-// a poll of at most 2 ms; the destructor joins promptly.
+// test (this object) holds the master side; the driver opens slavePath(). A thread feeds the
+// driver's bytes to the simulator's Srf02Model (onboard/sim/devices), whose range is set to the
+// next value of the script (cm, cycling) before each ranging command for its address; the model
+// answers RangeCentimetresAutoTx (0x54) after its ranging time, `delay_ms` as read when the
+// thread starts, with that value (high byte first). Failure modes: silent (no answers), bytes
+// injected, the master closed (an unplug). Every wait in the thread is a poll of at most 2 ms;
+// the destructor joins promptly.
 #pragma once
 
 #include <atomic>
@@ -28,8 +30,8 @@ class Srf02Emulator {
     const std::string& slavePath() const { return pty_.slavePath(); }
 
     std::atomic<bool> answer{true};  // false: never replies
-    std::atomic<int> delay_ms{5};    // ranging time before the reply
-    std::atomic<int> commands{0};    // ranging commands received for this address
+    std::atomic<int> delay_ms{5};    // ranging time before the reply (read at construction)
+    std::atomic<int> commands{0};    // commands received for this address
     std::atomic<int> replies{0};
 
     // Written to the master at once (garbage).

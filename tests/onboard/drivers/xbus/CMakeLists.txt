@@ -17,10 +17,11 @@ target_compile_definitions(xbus_test PRIVATE KESTREL_SHARED_DIR="${KESTREL_SHARE
 # kestrel_driver_xbus_io: the configuration sequencer alone (pure), and XbusSerialDevice against
 # an emulated MTi on a pseudo-terminal (configuration, samples, damage in the stream, Error
 # replies, stall, unplug and reconnection through a re-pointed symlink, missing device, stop()).
+# The emulated MTi's protocol is the simulator's MtiModel (onboard/sim/devices).
 kestrel_add_gtest(xbus_io_test
     SOURCES
         config_sequencer_test.cpp
         mti_emulator.cpp
         serial_device_test.cpp
-    LIBS kestrel::driver_xbus_io
+    LIBS kestrel::driver_xbus_io kestrel::sim_devices
     TIMEOUT 60)

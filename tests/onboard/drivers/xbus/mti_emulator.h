@@ -1,8 +1,9 @@
 // MtiEmulator: an emulated XSens MTi behind a pseudo-terminal, for the I/O tests. The test (this
-// object) holds the master side; the driver opens slavePath(). A thread answers GoToConfig,
-// ReqDID, ReqProductCode, ReqFWRev, SetOutputConfiguration and GoToMeasurement with the replies
-// a device gives (frames built with the pure encoder), then streams MTData2 at `rate_hz` with
-// fixed values (kRollDeg...). Failure modes: silent (no answers), an Error code instead of the
+// object) holds the master side; the driver opens slavePath(). A thread feeds what the driver
+// sends to the simulator's MtiModel (onboard/sim/devices: it answers GoToConfig, ReqDID,
+// ReqProductCode, ReqFWRev, SetOutputConfiguration and GoToMeasurement as a device does), then,
+// while the model measures, asks it for an MTData2 every 1/rate_hz with fixed values (kRollDeg...)
+// in the configured items. Failure modes: silent (no answers), an Error code instead of the
 // OutputConfiguration, streaming paused, bytes injected into the stream, the master closed (an
 // unplug). Every wait in the thread is a poll of at most 5 ms; the destructor joins promptly.
 #pragma once
@@ -15,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include "kestrel/sim/devices/mti_model.h"
 #include "pty_master.h"
 
 namespace kestrel::drivers::xbus::testing {
@@ -48,12 +50,10 @@ class MtiEmulator {
 
   private:
     void run();
-    void respond(std::uint8_t mid, const std::vector<std::uint8_t>& data);
-    std::vector<std::uint8_t> sample(std::uint16_t counter) const;
 
     kestrel::testing::PtyMaster pty_;
+    sim::devices::MtiModel model_;  // used by the thread only
     std::atomic<bool> quit_{false};
-    bool measuring_ = false;
     std::mutex inject_mutex_;
     std::vector<std::uint8_t> injected_;
     std::thread thread_;
