@@ -3,8 +3,10 @@
 // knows nothing of how it is fed.
 //
 // - Status line: how current the table is — Live ("%n device(s), updated every second while
-//   this panel is open"), Waiting for the first report, Stale ("No report for %1 s: the values
-//   are old", rows grey), Disconnected ("Not connected", rows grey) — then the model's note.
+//   this panel is open"), Waiting ("Waiting for the vehicle's report…"), Stale ("No report for
+//   %1 s: the values shown are old", amber), Disconnected ("Not connected", and with rows ": the
+//   values shown are from the last connection") — then " — " and the model's note, if any.
+//   The rows are grey in every state but Live (DeviceTableModel).
 // - An empty table while Live says why in place of the rows: a vehicle without device components
 //   (the simulator in process reports none).
 // - Actuator line: "Actuator <name>: <state>", and the detail when not ok; coloured like a state
