@@ -5,6 +5,7 @@
 // RLLC console while the operator's own STATUS shows. Against a RecordingLink, offscreen.
 #include <QDockWidget>
 #include <QMenu>
+#include <QSettings>
 #include <QStandardPaths>
 #include <QTest>
 
@@ -62,6 +63,8 @@ class TestDeviceFeed : public QObject {
     Q_OBJECT
   private slots:
     void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+    // A window starts in the remembered language; a failed run must not leave German behind.
+    void init() { QSettings().setValue(QStringLiteral("ui/language"), QStringLiteral("en")); }
 
     void parsesDeviceLines() {
         const auto imu = parseStat(kImu);
@@ -376,6 +379,23 @@ class TestDeviceFeed : public QObject {
 
         w.devicesDock()->toggleViewAction()->trigger();
         QTRY_VERIFY(!w.deviceFeed().active());
+    }
+
+    void dockAndTableFollowTheLanguage() {
+        RecordingLink link;
+        MainWindowOptions options;
+        options.gamepad = false;
+        MainWindow w(link, nullptr, options);
+        QCOMPARE(w.devicesDock()->windowTitle(), QStringLiteral("Devices"));
+        QVERIFY(w.setLanguage(QStringLiteral("de")));
+        QCOMPARE(w.devicesDock()->windowTitle(), QStringLiteral("Geräte"));
+        QCOMPARE(w.devicesDock()->toggleViewAction()->text(), QStringLiteral("Geräte"));
+        QCOMPARE(w.devices()->model().headerData(DeviceTableModel::Driver, Qt::Horizontal),
+                 QVariant(QStringLiteral("Treiber")));
+        // The view retranslates on its LanguageChange event, which Qt posts.
+        QTRY_COMPARE(w.devices()->statusText(), QStringLiteral("Nicht verbunden"));
+        QVERIFY(w.setLanguage(QStringLiteral("en")));  // remembered: leave English behind
+        QTRY_COMPARE(w.devices()->statusText(), QStringLiteral("Not connected"));
     }
 
     void droppedLinkLogsNoReplyOnlyForTheOperatorsCommands() {
