@@ -1,8 +1,11 @@
 # kestrel-onboard: the daemon's options, wiring and main.
 #   kestrel_daemon      everything but main() and the simulator: the flight loop over any sensor
-#                       source and actuator (flight_loop.h), the stack, safety, the server wiring.
+#                       source and actuator (flight_loop.h), the stack, safety, the server wiring,
+#                       and the real devices' source (device_source.h) over the drivers.
 #                       It never links the simulator: a flight build leaves it out.
-#   kestrel_daemon_sim  the simulator as one more source, actuator and evaluator (sim_backend.h).
+#   kestrel_daemon_sim  the simulator as one more source, actuator and evaluator (sim_backend.h),
+#                       in process or behind emulated devices (through_devices_source.h).
+find_package(nlohmann_json 3.10 REQUIRED)  # the vehicle file (device_options.h)
 add_library(kestrel_daemon STATIC
     options.cpp
     idle_vehicle.cpp
@@ -21,16 +24,22 @@ add_library(kestrel_daemon STATIC
     flight_report.cpp
     loop_timing.cpp
     daemon.cpp
+    device_sensors.cpp
+    device_source.cpp
+    device_options.cpp
+    device_backend.cpp
 )
 target_include_directories(kestrel_daemon PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
     # fault_names.h only: the --fault option's names, header-only (no simulator code).
     ${PROJECT_SOURCE_DIR}/onboard/sim/physics/include)
 target_link_libraries(kestrel_daemon PUBLIC kestrel::server kestrel::protocol
-    kestrel::control kestrel::slam kestrel::mission kestrel::blackbox)
+    kestrel::control kestrel::slam kestrel::mission kestrel::blackbox
+    kestrel::driver_scip2_io kestrel::driver_xbus_io kestrel::driver_srf02_io
+    nlohmann_json::nlohmann_json)
 kestrel_warnings(kestrel_daemon)
 
-add_library(kestrel_daemon_sim STATIC sim_backend.cpp)
-target_link_libraries(kestrel_daemon_sim PUBLIC kestrel_daemon kestrel::sim)
+add_library(kestrel_daemon_sim STATIC sim_backend.cpp through_devices_source.cpp)
+target_link_libraries(kestrel_daemon_sim PUBLIC kestrel_daemon kestrel::sim kestrel::sim_devices)
 kestrel_warnings(kestrel_daemon_sim)
 
 # kestrel-onboard, with or without the simulator (KESTREL_ONBOARD_SIM), and the flight build

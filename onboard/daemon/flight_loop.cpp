@@ -335,6 +335,13 @@ void FlightLoop::housekeeping(double wall_s) {
                  "actuator " + health.name + " not ready: " + health.detail);
         }
     }
+    if (wall_s - last_devices_wall_ >= 0.5) {
+        last_devices_wall_ = wall_s;
+        for (const sensors::DeviceStatus& d : source_->devices()) {
+            const char* item = d.sensor == "imu" ? "IMU" : d.sensor == "lidar" ? "LiDAR" : "sonar";
+            stack_.describeDevice(item, d.describe());
+        }
+    }
     if (blackbox_ && wall_s - last_finish_check_wall_ >= 1.0) {
         last_finish_check_wall_ = wall_s;
         reportFinishedLogs();

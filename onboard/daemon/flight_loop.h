@@ -18,7 +18,9 @@
 //     With a dosimeter, `dose` and `dose_seq`: the newest finite, non-negative sample, numbered.
 //   - Vehicle commands (TAKEOFF LAND HOLD GOTO MOVE YAW ROTATE VEL ESTOP) go to the flight stack;
 //     TAKEOFF is refused while the actuator is not healthy; refusals carry the reason.
-//   - STATUS slam, control, loop, safety, actuator.
+//   - STATUS slam, control, loop, safety, actuator, and one component per device behind the
+//     source (`lidar`, `imu`, `sonar`: driver, endpoint, model, firmware, serial, rate, errors,
+//     last sample); the checklist names each device in its lines.
 //   - `--mission FILE`: a mission script through the same dispatcher as network commands, as the
 //     pilot; finished() once it has finished and the vehicle has landed (or failed).
 // Threads: attach/start/stop on the daemon's main thread; telemetry() and the command handlers on
@@ -155,6 +157,7 @@ class FlightLoop final : public VehicleBackend, private server::VehicleStateSour
     bool stall_noted_ = false;
     bool actuator_ok_ = true;
     double last_finish_check_wall_ = -1e9;
+    double last_devices_wall_ = -1e9;  // the checklist's device names, refreshed twice a second
     std::size_t finish_reports_seen_ = 0;
     Snapshot local_;
     FlightRecorder calculated_;  // the estimate against the setpoint (guarded by mutex_)

@@ -4,6 +4,18 @@
 #include "kestrel/control/loop_terms.h"
 
 namespace kestrel::daemon {
+namespace {
+
+// A STAT value holds no spaces and no '=' (RLLC.md §2): "no data for 1.2 s" → "no_data_for_1.2_s".
+std::string token(std::string text) {
+    for (char& c : text) {
+        if (c == ' ' || c == '\t') c = '_';
+        if (c == '=') c = ':';
+    }
+    return text.empty() ? "-" : text;
+}
+
+}  // namespace
 
 void FlightLoop::addComponents(server::ComponentRegistry& components) {
     components.add("slam", [this] {
@@ -96,9 +108,36 @@ void FlightLoop::addComponents(server::ComponentRegistry& components) {
         rllc::KeyValues kv;
         kv.set("state", h.ok ? "ok" : "degraded");
         kv.set("name", h.name);
-        if (!h.ok) kv.set("detail", h.detail);
+        if (!h.ok) kv.set("detail", token(h.detail));
         return kv;
     });
+
+    // One component per device behind the source (real drivers; none for the simulator in
+    // process): what the station's Devices panel shows.
+    for (const sensors::DeviceStatus& d : source_->devices()) {
+        const std::string sensor = d.sensor;
+        components.add(sensor, [this, sensor] {
+            rllc::KeyValues kv;
+            for (const sensors::DeviceStatus& s : source_->devices()) {
+                if (s.sensor != sensor) continue;
+                kv.set("state", s.state == "ok"           ? "ok"
+                                : s.state == "connecting" ? "off"
+                                                          : "degraded");
+                kv.set("rate_hz", rllc::formatNumber(s.rate_hz, 1));
+                kv.set("link", s.state);
+                kv.set("driver", s.driver);
+                kv.set("endpoint", token(s.endpoint));
+                if (!s.model.empty()) kv.set("model", token(s.model));
+                if (!s.firmware.empty()) kv.set("firmware", token(s.firmware));
+                if (!s.serial.empty()) kv.set("serial", token(s.serial));
+                kv.set("samples", std::to_string(s.samples));
+                kv.set("errors", std::to_string(s.errors));
+                if (!s.last_sample.empty()) kv.set("last", token(s.last_sample));
+                if (!s.last_error.empty()) kv.set("last_error", token(s.last_error));
+            }
+            return kv;
+        });
+    }
 }
 
 }  // namespace kestrel::daemon

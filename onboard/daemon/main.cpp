@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "daemon.h"
+#include "device_backend.h"
 #include "idle_vehicle.h"
 #include "options.h"
 #if KESTREL_ONBOARD_SIM
@@ -75,10 +76,18 @@ int main(int argc, char** argv) {
         case CommandLine::Action::Run:
             break;
     }
-    // The vehicle backend: the simulator with --sim; otherwise there are no vehicle drivers in
-    // this build and the vehicle is reported truthfully as landed and idle.
+    // The vehicle backend: the simulator with --sim; the real devices with --lidar, --imu,
+    // --sonar or --vehicle; otherwise the vehicle is reported truthfully as landed and idle.
     kestrel::daemon::BackendFactory factory = kestrel::daemon::makeIdleVehicle;
-    if (cl.options.sim_scenario) {
+    if (cl.options.devices.any()) {
+        std::string error;
+        auto devices = kestrel::daemon::deviceBackendFactory(cl.options, &error);
+        if (!devices) {
+            std::fprintf(stderr, "kestrel-onboard: %s\n", error.c_str());
+            return kestrel::daemon::kExitUsage;
+        }
+        factory = std::move(*devices);
+    } else if (cl.options.sim_scenario) {
 #if KESTREL_ONBOARD_SIM
         auto sim = simulatorFactory(cl.options);
         if (!sim) return kestrel::daemon::kExitUsage;

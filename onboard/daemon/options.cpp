@@ -226,6 +226,33 @@ CommandLine parseCommandLine(const std::vector<std::string>& args,
             const auto fault = parseFaultOption(*v, &error);
             if (!fault) return failure("--fault '" + *v + "': " + error);
             o.sim_faults.push_back(*fault);
+        } else if (name == "--through-devices") {
+            if (inline_value) return failure("--through-devices takes no value");
+            o.through_devices = true;
+        } else if (name == "--device-fault") {
+            const auto v = value();
+            if (!v || v->empty()) {
+                return failure(
+                    "--device-fault needs DEVICE:KIND:AT:DURATION (e.g. imu:unplug:20:2)");
+            }
+            o.device_faults.push_back(*v);
+        } else if (name == "--lidar" || name == "--imu" || name == "--sonar" ||
+                   name == "--vehicle") {
+            const auto v = value();
+            if (!v || v->empty()) {
+                return failure(name +
+                               (name == "--vehicle"
+                                    ? " needs a vehicle file"
+                                    : " needs a device, e.g. " +
+                                          std::string(name == "--lidar" ? "scip2:/dev/ttyACM0"
+                                                      : name == "--imu" ? "xbus:/dev/ttyUSB0"
+                                                                        : "srf02:/dev/ttyUSB1")));
+            }
+            auto& slot = name == "--lidar"   ? o.devices.lidar
+                         : name == "--imu"   ? o.devices.imu
+                         : name == "--sonar" ? o.devices.sonar
+                                             : o.devices.vehicle_file;
+            slot = *v;
         } else if (name == "--controller" || name == "--slam") {
             const auto v = value();
             if (!v || (*v != "kestrel" && *v != "thesis")) {
@@ -304,6 +331,22 @@ CommandLine parseCommandLine(const std::vector<std::string>& args,
     if (!o.sim_scenario && (seen_sim_only || !o.sim_faults.empty() || o.mission || o.report)) {
         return failure("--seed, --speed, --battery, --fault, --mission and --report need --sim");
     }
+    if (o.through_devices && !o.sim_scenario) return failure("--through-devices needs --sim");
+    if (!o.device_faults.empty() && !o.through_devices)
+        return failure("--device-fault needs --through-devices");
+    if (o.through_devices && o.sim_speed != 1.0) {
+        return failure(
+            "--through-devices runs in real time (the drivers' timeouts are wall-clock): "
+            "leave --speed out or give 1");
+    }
+    if (o.sim_scenario && o.devices.any()) {
+        return failure(
+            "--lidar, --imu, --sonar and --vehicle name real devices: not with --sim (use "
+            "--through-devices to fly the simulator through the drivers)");
+    }
+    if (o.devices.any() && o.mission) {
+        return failure("--mission needs --sim (there is no flight-controller link yet)");
+    }
     if (o.headless && !o.mission) {
         return failure(
             "--headless needs --mission (with no server and no mission there is "
@@ -366,8 +409,26 @@ Options:
   --sim [SCENARIO]      run the built-in simulator in SCENARIO: a built-in name (arena, pit,
                         hall, auditorium, workshop, chimney, sellafield, doorway) or a scenario file
                         (resources/scenarios/FORMAT.md). Default scenario: arena.
-                        Without --sim there are no vehicle drivers in this build: the vehicle
-                        is reported landed and idle (TEL source=none) and a warning says so.
+                        Without --sim and without devices (below) the vehicle is reported
+                        landed and idle (TEL source=none) and a warning says so.
+  --through-devices     with --sim: the simulated LiDAR, IMU and sonar speak SCIP 2.0, Xbus and
+                        SRF02 on pseudo-terminals and are read back through the real drivers;
+                        real time only (the drivers' timeouts are wall-clock).
+  --device-fault DEVICE:KIND:AT:DURATION
+                        with --through-devices: a byte-level fault on an emulated device from
+                        simulation time AT for DURATION s. DEVICE lidar|imu|sonar, KIND
+                        corrupt|split|merge|stop|garbage|wrong-baud|unplug. Repeatable.
+  --lidar scip2:PATH|scip2:tcp:HOST[:PORT]
+                        a Hokuyo SCIP 2.0 LiDAR (UTM-30LX) on USB (/dev/ttyACM0) or Ethernet
+                        (port 10940 by default).
+  --imu xbus:PATH[:BAUD]
+                        an XSens MTi on a serial adapter, 115200 (default) to 921600 baud.
+  --sonar srf02:PATH[:ADDRESS]
+                        a Devantech SRF02 in serial mode (9600 8N2), address 0 to 15 (default 0).
+  --vehicle FILE        the devices and the LiDAR's mount as JSON (README: wiring real
+                        sensors); --lidar/--imu/--sonar replace the file's ports. With devices
+                        the sensors, SLAM, map and checklist run; there is no flight-controller
+                        link yet, so TAKEOFF is refused.
   --seed N              simulator seed, a whole number (default 1): the same seed gives the
                         same sensor noise, gusts and frames.
   --speed X|max         simulation speed: X times real time (default 1), or max = as fast as

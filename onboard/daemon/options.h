@@ -13,6 +13,13 @@
 //   --seed N               simulator seed (default 1)
 //   --speed X|max          simulation speed: X times real time (default 1) or as fast as possible
 //   --fault S:K:AT         scheduled simulator fault (sensor, kind, simulation time in s)
+//   --through-devices      with --sim: the simulated LiDAR, IMU and sonar behind emulated devices
+//                          on pseudo-terminals, read back through the real drivers (real time)
+//   --device-fault D:K:AT:DURATION  with --through-devices: a byte-level fault on an emulated
+//                          device (through_devices_source.h)
+//   --lidar SPEC, --imu SPEC, --sonar SPEC, --vehicle FILE
+//                          the vehicle's devices (device_options.h), e.g. scip2:/dev/ttyACM0,
+//                          xbus:/dev/ttyUSB0:921600, srf02:/dev/ttyUSB1
 //   --controller M         kestrel|thesis; --slam M: kestrel|thesis
 //   --slam-timing T        auto|realtime|deterministic|lockstep (vehicle_stack.h)
 //   --slam-delay MS        every scan match takes MS longer (a starved SLAM, for measurements)
@@ -54,6 +61,15 @@ struct FaultOption {
     double at = 0;  // s, simulation time
 };
 
+// The vehicle's devices as given (device_options.h parses and checks them).
+struct DeviceOptions {
+    std::optional<std::string> vehicle_file;  // --vehicle FILE
+    std::optional<std::string> lidar;         // --lidar scip2:...
+    std::optional<std::string> imu;           // --imu xbus:...
+    std::optional<std::string> sonar;         // --sonar srf02:...
+    bool any() const { return vehicle_file || lidar || imu || sonar; }
+};
+
 struct Options {
     ListenAddress listen;
     std::string key_file;                     // never empty after a successful parse
@@ -65,6 +81,9 @@ struct Options {
     std::uint64_t sim_seed = 1;               // --seed
     std::optional<double> sim_speed = 1.0;    // × real time; nullopt = max
     std::vector<FaultOption> sim_faults;      // --fault
+    bool through_devices = false;             // --through-devices (with --sim)
+    std::vector<std::string> device_faults;   // --device-fault DEVICE:KIND:AT:DURATION
+    DeviceOptions devices;                    // --vehicle, --lidar, --imu, --sonar
     std::string controller = "kestrel";       // --controller kestrel|thesis
     std::string slam_mode = "kestrel";        // --slam kestrel|thesis
     std::string slam_timing = "auto";         // --slam-timing auto|realtime|deterministic|lockstep

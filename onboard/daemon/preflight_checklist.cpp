@@ -3,7 +3,20 @@
 namespace kestrel::daemon {
 
 void PreflightChecklist::add(std::string name, Check check) {
-    items_.push_back({std::move(name), std::move(check)});
+    items_.push_back({std::move(name), std::move(check), {}});
+}
+
+void PreflightChecklist::setDetail(const std::string& name, std::string detail) {
+    for (auto& item : items_) {
+        if (item.name == name) item.detail = std::move(detail);
+    }
+}
+
+std::string PreflightChecklist::detailOf(const std::string& name) const {
+    for (const auto& item : items_) {
+        if (item.name == name && !item.detail.empty()) return " (" + item.detail + ")";
+    }
+    return {};
 }
 
 std::vector<PreflightChecklist::Result> PreflightChecklist::evaluate() const {
@@ -35,13 +48,14 @@ std::vector<control::FlightEvent> PreflightChecklist::update(double t) {
     for (const auto& r : results) {
         if (!r.failure) continue;
         if (!failures.empty()) failures += "; ";
-        failures += r.name + ": " + *r.failure;
+        failures += r.name + ": " + *r.failure + detailOf(r.name);
         names += r.name + ";";
     }
     if (failures.empty()) {
         if (!good_) {
             for (const auto& r : results)
-                events.push_back({t, EventLevel::Info, "CheckList - " + r.name + ": ok"});
+                events.push_back(
+                    {t, EventLevel::Info, "CheckList - " + r.name + ": ok" + detailOf(r.name)});
             events.push_back({t, EventLevel::Info, "CheckList - Good-to-Go"});
         }
         good_ = true;

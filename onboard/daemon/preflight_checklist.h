@@ -4,7 +4,7 @@
 //
 // Operator messages (update()), source "Safety" in the daemon:
 //   first call                  Info    "CheckList - Please wait. Testing all N registered items"
-//   every item passes           Info    "CheckList - <item>: ok" for each item, then
+//   every item passes           Info    "CheckList - <item>: ok[ (<detail>)]" for each item, then
 //                               Info    "CheckList - Good-to-Go"
 //   not passing after `grace_s` Warning "CheckList - Not Good-to-Go: <item>: <why>; ..." (once per
 //                                       change of the failing set)
@@ -33,6 +33,9 @@ class PreflightChecklist {
     explicit PreflightChecklist(double grace_s = 2.0) : grace_s_(grace_s) {}
 
     void add(std::string name, Check check);
+    // What stands behind an item (a device: "UTM-30LX firmware 1.2.0 serial H0906078 on
+    // /dev/ttyACM0"), shown after its "ok" line and after its failure. Empty: nothing.
+    void setDetail(const std::string& name, std::string detail);
     std::size_t size() const { return items_.size(); }
 
     std::vector<Result> evaluate() const;
@@ -46,7 +49,9 @@ class PreflightChecklist {
     struct Item {
         std::string name;
         Check check;
+        std::string detail;
     };
+    std::string detailOf(const std::string& name) const;
     std::vector<Item> items_;
     double grace_s_;
     std::optional<double> started_;

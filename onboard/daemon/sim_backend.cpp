@@ -10,6 +10,7 @@
 #include "kestrel/blackbox/sim_records.h"
 #include "kestrel/protocol/message.h"
 #include "kestrel/sim/scenario_config.h"
+#include "through_devices_source.h"
 
 namespace kestrel::daemon {
 namespace {
@@ -229,9 +230,28 @@ SimBackend::SimBackend(const sim::Scenario& scenario, const Options& options,
       sim_(sim::buildWorld(scenario), configFor(scenario, options)),
       evaluator_(sim_) {
     auto actuator = std::make_unique<SimActuator>();
-    auto source = std::make_unique<SimSource>(sim_, actuator->command(), options.sim_speed);
     actuator_ = actuator.get();
-    source_ = source.get();
+    std::unique_ptr<sensors::SensorSource> source;
+    if (options.through_devices) {
+        std::vector<DeviceFaultOption> faults;
+        for (const std::string& text : options.device_faults) {
+            std::string error;
+            auto f = parseDeviceFault(text, &error);
+            if (!f) throw std::invalid_argument("--device-fault '" + text + "': " + error);
+            faults.push_back(*f);
+        }
+        auto through = std::make_unique<ThroughDevicesSource>(
+            sim_, actuator->command(), configFor(scenario, options).lidar, std::move(faults));
+        request_fault_ = [s = through.get()](const SimFaultRequest& r) { s->requestFault(r); };
+        const auto& p = through->paths();
+        devices_text_ = "LiDAR " + p.lidar + " (UTM-30LX, SCIP 2.0), IMU " + p.imu +
+                        " (MTi-G-710, Xbus), sonar " + p.sonar + " (SRF02, serial)";
+        source = std::move(through);
+    } else {
+        auto sim_source = std::make_unique<SimSource>(sim_, actuator->command(), options.sim_speed);
+        request_fault_ = [s = sim_source.get()](const SimFaultRequest& r) { s->requestFault(r); };
+        source = std::move(sim_source);
+    }
     loop_ = std::make_unique<FlightLoop>(loopConfigFor(scenario, options), std::move(source),
                                          std::move(actuator), &evaluator_, std::move(mission));
 }
@@ -268,7 +288,7 @@ void SimBackend::attach(server::CommandDispatcher& dispatcher,
             }
             request.at = *at;
         }
-        source_->requestFault(request);
+        request_fault_(request);
         std::vector<std::string> detail{m.args[0], m.args[1]};
         if (request.at) detail.push_back("at=" + rllc::formatNumber(*request.at, 3));
         return server::DispatchResult::reply(rllc::makeOk("FAULT", detail));
@@ -277,6 +297,9 @@ void SimBackend::attach(server::CommandDispatcher& dispatcher,
         options_.sim_speed ? rllc::formatNumber(*options_.sim_speed, 2) + "x" : "max";
     messenger.info("Sim", "Start-Up - Simulator: scenario '" + scenario_name_ + "', seed " +
                               std::to_string(options_.sim_seed) + ", speed " + speed);
+    if (!devices_text_.empty())
+        messenger.info("Sim",
+                       "Start-Up - Emulated devices, read through the drivers: " + devices_text_);
     loop_->attach(dispatcher, components, messenger);
 }
 

@@ -11,10 +11,13 @@
 //     black box's truth stream, TEL `gt_*` keys and `mode=crashed`, a collision failing a
 //     mission (flight_evaluator.h).
 //   - `FAULT <sensor> <kind> [at]` and `--fault` inject simulator faults; STATUS `sim`.
+//   - `--through-devices`: the source is ThroughDevicesSource (through_devices_source.h) — the
+//     simulator behind emulated devices, read back through the real drivers.
 // Threads: as FlightLoop; FAULT requests are queued from the I/O thread to the loop's.
 #pragma once
 
 #include <deque>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -132,7 +135,9 @@ class SimBackend final : public VehicleBackend {
     Options options_;
     sim::Simulator sim_;
     SimActuator* actuator_ = nullptr;  // owned by loop_
-    SimSource* source_ = nullptr;      // owned by loop_
+    // FAULT requests to the source (SimSource, or ThroughDevicesSource), owned by loop_.
+    std::function<void(const SimFaultRequest&)> request_fault_;
+    std::string devices_text_;  // --through-devices: where the emulated devices are
     SimEvaluator evaluator_;
     std::unique_ptr<FlightLoop> loop_;  // last: stopped and destroyed before the rest
 };

@@ -432,6 +432,11 @@ std::optional<std::string> VehicleStack::refusal(const std::string& verb) const 
     return std::nullopt;
 }
 
+void VehicleStack::describeDevice(const std::string& item, std::string description) {
+    std::lock_guard lock(mutex_);
+    checklist_.setDetail(item, std::move(description));
+}
+
 std::vector<PreflightChecklist::Result> VehicleStack::checklist() const {
     std::lock_guard lock(mutex_);
     return checklist_.evaluate();

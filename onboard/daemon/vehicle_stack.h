@@ -155,6 +155,8 @@ class VehicleStack {
     // The checklist's results now (STATUS safety).
     std::vector<PreflightChecklist::Result> checklist() const;
     std::size_t checklistSize() const { return checklist_.size(); }
+    // The device behind a checklist item ("IMU", "LiDAR", "sonar"), named in its lines.
+    void describeDevice(const std::string& item, std::string description);
 
     VehicleSnapshot snapshot() const;
     // The target is reached: holding, setpoint at rest, estimate within 0.15 m and slow, and the

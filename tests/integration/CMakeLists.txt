@@ -80,3 +80,15 @@ kestrel_add_gtest(test_integration_transport
 target_compile_definitions(test_integration_transport
     PRIVATE KESTREL_ONBOARD_BINARY="$<TARGET_FILE:kestrel-onboard>")
 add_dependencies(test_integration_transport kestrel-onboard)
+
+# The simulator behind emulated devices, read back through the real drivers (--through-devices):
+# the hop mission in real time, clean and with byte-level faults and a LiDAR unplug (≈ 25 s each).
+kestrel_add_gtest(test_integration_through_devices
+    SOURCES test_through_devices.cpp
+    LIBS kestrel_rllc_test_client
+    TIMEOUT 200
+    LABELS drivers)
+target_compile_definitions(test_integration_through_devices
+    PRIVATE KESTREL_ONBOARD_BINARY="$<TARGET_FILE:kestrel-onboard>"
+            KESTREL_TEST_MISSION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/missions")
+add_dependencies(test_integration_through_devices kestrel-onboard)

@@ -14,7 +14,8 @@
 //     processes empty frames at clock time, so the watchdogs fire (never a stale command).
 //   - reinitialise(sensor) asks the driver to reopen and reconfigure a device ("imu", "lidar",
 //     "sonar", "baro"); takeEvents() returns what the source has to tell the operator.
-// Threads: next(), reinitialise() and takeEvents() on the loop thread only; clock() from any.
+// Threads: next(), reinitialise() and takeEvents() on the loop thread only; clock() and
+// devices() from any.
 #pragma once
 
 #include <optional>
@@ -22,6 +23,7 @@
 #include <vector>
 
 #include "kestrel/onboard/clock.h"
+#include "kestrel/sensors/device_status.h"
 #include "kestrel/sensors/samples.h"
 
 namespace kestrel::sensors {
@@ -50,6 +52,9 @@ class SensorSource {
     virtual std::optional<double> speed() const = 0;
     virtual void reinitialise(const std::string& sensor) = 0;
     virtual std::vector<SourceEvent> takeEvents() { return {}; }
+    // The devices behind the source (drivers), for STATUS and the checklist; empty for the
+    // simulator in process. Any thread.
+    virtual std::vector<DeviceStatus> devices() const { return {}; }
 };
 
 }  // namespace kestrel::sensors

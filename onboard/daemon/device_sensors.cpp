@@ -1,0 +1,326 @@
+#include "device_sensors.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+namespace kestrel::daemon {
+namespace {
+
+namespace scip2 = drivers::scip2;
+namespace xbus = drivers::xbus;
+namespace srf02 = drivers::srf02;
+using sensors::SourceEventLevel;
+
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+
+std::string scanText(const sensors::LidarScan& s) {
+    std::size_t returns = 0;
+    for (float r : s.range)
+        returns += std::isfinite(r);
+    return std::to_string(s.range.size()) + " beams, " + std::to_string(returns) + " returns";
+}
+
+std::string imuText(const sensors::ImuSample& s) {
+    char text[128];
+    std::snprintf(text, sizeof text, "roll %.1f pitch %.1f yaw %.1f deg, az %.2f m/s2",
+                  s.roll * kRadToDeg, s.pitch * kRadToDeg, s.yaw * kRadToDeg, s.az);
+    return text;
+}
+
+std::string sonarText(const sensors::SonarSample& s) {
+    if (!std::isfinite(s.range)) return "no lock";
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2f m", s.range);
+    return text;
+}
+
+std::string hex(std::uint64_t v) {
+    char text[24];
+    std::snprintf(text, sizeof text, "%08llX", static_cast<unsigned long long>(v));
+    return text;
+}
+
+}  // namespace
+
+double DeviceSensors::Rate::hz(double now) {
+    while (!times.empty() && times.front() < now - 1.0)
+        times.pop_front();
+    return static_cast<double>(times.size());
+}
+
+DeviceSensors::DeviceSensors(DeviceSetup setup, std::function<double()> clock)
+    : setup_(std::move(setup)), clock_(std::move(clock)) {
+    auto add = [this](const char* sensor, const char* driver, std::string endpoint) {
+        sensors::DeviceStatus s;
+        s.sensor = sensor;
+        s.driver = driver;
+        s.endpoint = std::move(endpoint);
+        s.state = "connecting";
+        status_.push_back(std::move(s));
+        lost_.push_back(false);
+        return status_.size() - 1;
+    };
+    if (setup_.lidar) {
+        lidar_index_ = add("lidar", "scip2", setup_.lidar->endpoint);
+        scip2::Scip2Callbacks callbacks;
+        callbacks.on_scan = [this](const scip2::DecodedScan& s) { scan(s); };
+        callbacks.on_event = [this](const scip2::Scip2Event& e) {
+            using K = scip2::Scip2EventKind;
+            if (e.device) {
+                std::lock_guard lock(mutex_);
+                sensors::DeviceStatus& d = status_[lidar_index_];
+                d.model = !e.device->version.product.empty() ? e.device->version.product
+                                                             : e.device->geometry.model;
+                d.firmware = e.device->version.firmware;
+                d.serial = e.device->version.serial;
+            }
+            switch (e.kind) {
+                case K::Connected:
+                    event(lidar_index_, "LiDAR", SourceEventLevel::Info, "ok", e.text);
+                    break;
+                case K::Error:
+                    event(lidar_index_, "LiDAR", SourceEventLevel::Error, "", e.text);
+                    break;
+                case K::Warning:
+                    event(lidar_index_, "LiDAR", SourceEventLevel::Warning, "", e.text);
+                    break;
+                case K::Stalled:
+                    event(lidar_index_, "LiDAR", SourceEventLevel::Warning, "stalled", e.text);
+                    break;
+                case K::Resumed:
+                    event(lidar_index_, "LiDAR", SourceEventLevel::Info, "ok", e.text);
+                    break;
+                case K::Reconnecting:
+                    event(lidar_index_, "LiDAR", SourceEventLevel::Warning, "reconnecting", e.text);
+                    break;
+            }
+        };
+        lidar_device_ =
+            std::make_unique<scip2::Scip2Device>(io_, *setup_.lidar, clock_, std::move(callbacks));
+    }
+    if (setup_.imu) {
+        imu_index_ = add("imu", "xbus", setup_.imu->path);
+        xbus::XbusCallbacks callbacks;
+        callbacks.on_sample = [this](const sensors::ImuSample& s) { imuSample(s); };
+        callbacks.on_event = [this](const xbus::XbusEvent& e) {
+            using K = xbus::XbusEventKind;
+            if (e.device) {
+                std::lock_guard lock(mutex_);
+                sensors::DeviceStatus& d = status_[imu_index_];
+                d.model = e.device->product_code;
+                d.firmware = xbus::firmwareText(e.device->firmware);
+                d.serial = hex(e.device->device_id);
+            }
+            switch (e.kind) {
+                case K::Connected:
+                    event(imu_index_, "IMU", SourceEventLevel::Info, "ok", e.text);
+                    break;
+                case K::Error:
+                    event(imu_index_, "IMU", SourceEventLevel::Error, "", e.text);
+                    break;
+                case K::Stalled:
+                    event(imu_index_, "IMU", SourceEventLevel::Warning, "stalled", e.text);
+                    break;
+                case K::Resumed:
+                    event(imu_index_, "IMU", SourceEventLevel::Info, "ok", e.text);
+                    break;
+                case K::Reconnecting:
+                    event(imu_index_, "IMU", SourceEventLevel::Warning, "reconnecting", e.text);
+                    break;
+            }
+        };
+        imu_device_ = std::make_unique<xbus::XbusSerialDevice>(io_, *setup_.imu, clock_,
+                                                               std::move(callbacks));
+    }
+    if (setup_.sonar) {
+        sonar_index_ = add("sonar", "srf02", setup_.sonar->path);
+        srf02::Srf02Callbacks callbacks;
+        callbacks.on_sample = [this](const sensors::SonarSample& s) { sonarSample(s); };
+        callbacks.on_event = [this](const srf02::Srf02Event& e) {
+            using K = srf02::Srf02EventKind;
+            switch (e.kind) {
+                case K::Connected:
+                    // The SRF02 has no handshake: the port is open, the samples will tell.
+                    event(sonar_index_, "Sonar", SourceEventLevel::Info, "ok", e.text);
+                    break;
+                case K::Error:
+                    event(sonar_index_, "Sonar", SourceEventLevel::Error, "", e.text);
+                    break;
+                case K::Stalled:
+                    event(sonar_index_, "Sonar", SourceEventLevel::Warning, "stalled", e.text);
+                    break;
+                case K::Resumed:
+                    event(sonar_index_, "Sonar", SourceEventLevel::Info, "ok", e.text);
+                    break;
+                case K::Reconnecting:
+                    event(sonar_index_, "Sonar", SourceEventLevel::Warning, "reconnecting", e.text);
+                    break;
+            }
+        };
+        sonar_device_ = std::make_unique<srf02::Srf02SerialDevice>(io_, *setup_.sonar, clock_,
+                                                                   std::move(callbacks));
+    }
+}
+
+DeviceSensors::~DeviceSensors() {
+    stop();
+}
+
+std::optional<std::string> DeviceSensors::start() {
+    if (started_) return std::nullopt;
+    if (auto why = validate()) return why;
+    if (lidar_device_) lidar_device_->start();
+    if (imu_device_) imu_device_->start();
+    if (sonar_device_) sonar_device_->start();
+    started_ = true;
+    return std::nullopt;
+}
+
+std::optional<std::string> DeviceSensors::validate() const {
+    if (setup_.lidar) {
+        if (auto why = scip2::validate(*setup_.lidar))
+            return "--lidar scip2:" + setup_.lidar->endpoint + ": " + *why;
+    }
+    if (setup_.imu) {
+        if (auto why = xbus::validate(*setup_.imu))
+            return "--imu xbus:" + setup_.imu->path + ": " + *why;
+    }
+    if (setup_.sonar) {
+        if (auto why = srf02::validate(*setup_.sonar))
+            return "--sonar srf02:" + setup_.sonar->path + ": " + *why;
+    }
+    return std::nullopt;
+}
+
+void DeviceSensors::stop() {
+    if (!started_) return;
+    started_ = false;
+    if (lidar_device_) lidar_device_->stop();
+    if (imu_device_) imu_device_->stop();
+    if (sonar_device_) sonar_device_->stop();
+    // Run the stops (and the LiDAR's QT) to completion; the handlers they cancel finish here.
+    if (io_.stopped()) io_.restart();
+    io_.poll();
+}
+
+void DeviceSensors::poll(double max_wait_s) {
+    if (io_.stopped()) io_.restart();
+    io_.poll();
+    if (hasSamples() || !(max_wait_s > 0)) return;
+    const auto deadline = std::chrono::steady_clock::now() +
+                          std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                              std::chrono::duration<double>(max_wait_s));
+    while (!hasSamples()) {
+        const auto now = std::chrono::steady_clock::now();
+        if (now >= deadline) break;
+        if (io_.stopped()) io_.restart();
+        if (io_.run_one_until(deadline) == 0 && io_.stopped()) break;  // no work at all
+    }
+    if (io_.stopped()) io_.restart();
+    io_.poll();
+    refreshErrors();
+}
+
+void DeviceSensors::reinitialise(const std::string& sensor) {
+    if (!started_) return;
+    if (sensor == "lidar" && lidar_device_) {
+        lidar_device_->stop();
+        lidar_device_->start();
+    } else if (sensor == "imu" && imu_device_) {
+        imu_device_->stop();
+        imu_device_->start();
+    } else if (sensor == "sonar" && sonar_device_) {
+        sonar_device_->stop();
+        sonar_device_->start();
+    }
+}
+
+std::vector<sensors::SourceEvent> DeviceSensors::takeEvents() {
+    std::vector<sensors::SourceEvent> out;
+    out.swap(events_);
+    return out;
+}
+
+std::vector<sensors::DeviceStatus> DeviceSensors::devices() const {
+    std::lock_guard lock(mutex_);
+    return status_;
+}
+
+void DeviceSensors::scan(const drivers::scip2::DecodedScan& s) {
+    const double now = clock_();
+    lidar_.push_back(s.scan);
+    rates_[lidar_index_].times.push_back(now);
+    std::lock_guard lock(mutex_);
+    sensors::DeviceStatus& d = status_[lidar_index_];
+    ++d.samples;
+    d.rate_hz = rates_[lidar_index_].hz(now);
+    d.last_sample_t = s.scan.t;
+    d.last_sample = scanText(s.scan);
+}
+
+void DeviceSensors::imuSample(const sensors::ImuSample& s) {
+    imu_.push_back(s);
+    rates_[imu_index_].times.push_back(s.t);
+    std::lock_guard lock(mutex_);
+    sensors::DeviceStatus& d = status_[imu_index_];
+    ++d.samples;
+    d.rate_hz = rates_[imu_index_].hz(s.t);
+    d.last_sample_t = s.t;
+    d.last_sample = imuText(s);
+}
+
+void DeviceSensors::sonarSample(const sensors::SonarSample& s) {
+    sonar_.push_back(s);
+    rates_[sonar_index_].times.push_back(s.t);
+    std::lock_guard lock(mutex_);
+    sensors::DeviceStatus& d = status_[sonar_index_];
+    ++d.samples;
+    d.rate_hz = rates_[sonar_index_].hz(s.t);
+    d.last_sample_t = s.t;
+    d.last_sample = sonarText(s);
+}
+
+void DeviceSensors::event(std::size_t index, const char* source, SourceEventLevel level,
+                          std::string state, std::string text) {
+    const bool reconnecting = state == "reconnecting";
+    {
+        std::lock_guard lock(mutex_);
+        sensors::DeviceStatus& d = status_[index];
+        if (!state.empty()) d.state = state;
+        if (level == SourceEventLevel::Error) d.last_error = text;
+        if (state == "ok") {
+            lost_[index] = false;
+            // The connection names the device as it identified itself, and where it is.
+            if (level == SourceEventLevel::Info && d.samples == 0 && !d.model.empty() &&
+                text.find(d.endpoint) == std::string::npos) {
+                text = text.find(d.model) != std::string::npos ? d.describe()
+                                                               : d.describe() + ": " + text;
+            }
+        }
+    }
+    if (reconnecting) {
+        if (lost_[index]) return;  // the retries of one loss: counted by the driver, not told
+        lost_[index] = true;
+    }
+    events_.push_back({level, source, std::move(text)});
+}
+
+void DeviceSensors::refreshErrors() {
+    std::lock_guard lock(mutex_);
+    if (lidar_device_) {
+        const auto s = lidar_device_->stats();
+        status_[lidar_index_].errors = s.rejected + s.bad_scans + s.status_errors + s.failures;
+    }
+    if (imu_device_) {
+        const auto s = imu_device_->stats();
+        status_[imu_index_].errors = s.checksum_failures + s.bad_mtdata2 + s.failures;
+    }
+    if (sonar_device_) {
+        const auto s = sonar_device_->stats();
+        status_[sonar_index_].errors = s.missed + s.failures;
+    }
+}
+
+}  // namespace kestrel::daemon

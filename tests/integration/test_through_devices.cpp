@@ -1,0 +1,116 @@
+// `kestrel-onboard --sim arena --through-devices`: the simulator's LiDAR, IMU and sonar behind
+// emulated devices on pseudo-terminals, read back through the real SCIP 2.0, Xbus and SRF02
+// drivers (issue 18 §2). The real daemon flies in real time (≈ 20 s a flight): the short hop
+// completes with no collision and RMSE from target ≤ 0.10 m; so it does again with byte-level
+// damage on every device (bad checksums, split and merged frames, garbage), which the drivers
+// drop and say; and a LiDAR unplugged for a second in the hover is a LiDAR timeout (hold on the
+// IMU, Table 5.2) until the driver has reopened it and streams again, then the vehicle lands.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include "daemon_process.h"
+#include "kestrel/protocol/key_file.h"
+#include "temp_dir.h"
+#include "test_time_scale.h"
+
+namespace kestrel::testing {
+namespace {
+
+// The number after `"key": ` in the report; NaN when absent or null.
+double number(const std::string& json, const std::string& key) {
+    const auto at = json.find("\"" + key + "\": ");
+    if (at == std::string::npos) return std::nan("");
+    const char* start = json.c_str() + at + key.size() + 4;
+    char* end = nullptr;
+    const double v = std::strtod(start, &end);
+    return end == start ? std::nan("") : v;
+}
+
+struct Flight {
+    int rc = -1;
+    std::string report;
+    std::string log;  // stderr
+};
+
+Flight fly(const TempDir& dir, const std::string& mission, std::vector<std::string> extra) {
+    Flight f;
+    const auto written = rllc::writeKeyFile(dir.file("rllc.key"), rllc::makeRandomKey());
+    EXPECT_TRUE(written.ok) << written.error;
+    std::vector<std::string> args = {"--key-file",
+                                     dir.file("rllc.key"),
+                                     "--sim",
+                                     "arena",
+                                     "--seed",
+                                     "1",
+                                     "--through-devices",
+                                     "--headless",
+                                     "--mission",
+                                     std::string(KESTREL_TEST_MISSION_DIR "/") + mission,
+                                     "--report",
+                                     dir.file("report.json"),
+                                     "--no-blackbox"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    DaemonProcess daemon;
+    EXPECT_TRUE(daemon.start(KESTREL_ONBOARD_BINARY, args, dir.file("stderr.txt")));
+    const auto rc = daemon.waitForExit(scaledSeconds(90.0));
+    f.log = daemon.stderrText();
+    EXPECT_TRUE(rc) << "the mission did not end; stderr: " << f.log;
+    if (rc) f.rc = *rc;
+    std::ifstream in(dir.file("report.json"));
+    f.report.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    return f;
+}
+
+TEST(ThroughDevices, TheHopFliesThroughTheRealDrivers) {
+    TempDir dir("kestrel-through-devices");
+    const Flight f = fly(dir, "hop.rllc", {});
+    EXPECT_EQ(f.rc, 0) << f.log;
+    ASSERT_FALSE(f.report.empty()) << f.log;
+    EXPECT_NE(f.report.find("\"completed\": true"), std::string::npos) << f.report;
+    EXPECT_EQ(number(f.report, "collisions"), 0) << f.report;
+    EXPECT_LE(number(f.report, "rmse_target_m"), 0.10) << f.report;
+    // Each device named as it identified itself, through its driver.
+    EXPECT_NE(f.log.find("UTM-30LX"), std::string::npos) << f.log;
+    EXPECT_NE(f.log.find("MTi-G-710"), std::string::npos) << f.log;
+    EXPECT_NE(f.log.find("Emulated devices, read through the drivers"), std::string::npos) << f.log;
+}
+
+TEST(ThroughDevices, TheDriversRideOutDamagedBytes) {
+    // Shorter than the LiDAR timeout (0.3 s, Table 5.2): a few scans lost, nothing more.
+    TempDir dir("kestrel-through-devices-bytes");
+    const Flight f =
+        fly(dir, "hop.rllc",
+            {"--device-fault", "lidar:corrupt:6:0.1", "--device-fault", "imu:split:6:2",
+             "--device-fault", "imu:corrupt:9:0.05", "--device-fault", "sonar:garbage:7:2",
+             "--device-fault", "lidar:merge:10:1", "--device-fault", "sonar:split:11:2"});
+    EXPECT_EQ(f.rc, 0) << f.log;
+    ASSERT_FALSE(f.report.empty()) << f.log;
+    EXPECT_NE(f.report.find("\"completed\": true"), std::string::npos) << f.report;
+    EXPECT_EQ(number(f.report, "collisions"), 0) << f.report;
+    EXPECT_LE(number(f.report, "rmse_target_m"), 0.10) << f.report;
+    // The damage was seen and said, not hidden.
+    EXPECT_NE(f.log.find("LiDAR: MSG warning: reply dropped"), std::string::npos) << f.log;
+}
+
+TEST(ThroughDevices, AnUnpluggedLidarIsHeldThroughAndComesBack) {
+    TempDir dir("kestrel-through-devices-unplug");
+    const Flight f = fly(dir, "hover-and-land.rllc", {"--device-fault", "lidar:unplug:9:1"});
+    EXPECT_EQ(f.rc, 0) << f.log;
+    ASSERT_FALSE(f.report.empty()) << f.log;
+    EXPECT_NE(f.report.find("\"completed\": true"), std::string::npos) << f.report;
+    EXPECT_EQ(number(f.report, "collisions"), 0) << f.report;
+    // The stack held on the IMU (Table 5.2), the driver reopened the port and streamed again.
+    const auto timeout = f.log.find("LiDAR timeout");
+    ASSERT_NE(timeout, std::string::npos) << f.log;
+    const auto back = f.log.find("LiDAR: MSG info: UTM-30LX", timeout);
+    EXPECT_NE(back, std::string::npos) << f.log;
+    EXPECT_NE(f.report.find("lidar_timeout"), std::string::npos) << f.report;
+}
+
+}  // namespace
+}  // namespace kestrel::testing

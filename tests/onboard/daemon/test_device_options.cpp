@@ -1,0 +1,143 @@
+// The vehicle's devices on kestrel-onboard's command line and in a vehicle file
+// (device_options.h): what each spelling gives the drivers, and a precise refusal otherwise.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "device_options.h"
+#include "options.h"
+
+namespace kestrel::daemon {
+namespace {
+
+CommandLine parse(std::vector<std::string> args) {
+    return parseCommandLine(args, std::string("/home/test"));
+}
+
+TEST(DeviceOptions, LidarSerialAndTcp) {
+    std::string error;
+    auto c = parseLidarSpec("scip2:/dev/ttyACM0", &error);
+    ASSERT_TRUE(c) << error;
+    EXPECT_EQ(c->endpoint, "/dev/ttyACM0");
+    c = parseLidarSpec("scip2:tcp:192.168.0.10:10940", &error);
+    ASSERT_TRUE(c) << error;
+    EXPECT_EQ(c->endpoint, "tcp:192.168.0.10:10940");
+    EXPECT_FALSE(parseLidarSpec("urg:/dev/ttyACM0", &error));
+    EXPECT_NE(error.find("expected scip2:PATH"), std::string::npos) << error;
+    EXPECT_FALSE(parseLidarSpec("scip2:", &error));
+    EXPECT_NE(error.find("no device path"), std::string::npos) << error;
+    EXPECT_FALSE(parseLidarSpec("scip2:tcp:10.0.0.1:99999", &error));
+    EXPECT_NE(error.find("--lidar 'scip2:tcp:10.0.0.1:99999'"), std::string::npos) << error;
+}
+
+TEST(DeviceOptions, ImuBaudRateAndPathsWithColons) {
+    std::string error;
+    auto c = parseImuSpec("xbus:/dev/ttyUSB0", &error);
+    ASSERT_TRUE(c) << error;
+    EXPECT_EQ(c->path, "/dev/ttyUSB0");
+    EXPECT_EQ(c->baud, 115200u);
+    c = parseImuSpec("xbus:/dev/ttyUSB0:921600", &error);
+    ASSERT_TRUE(c) << error;
+    EXPECT_EQ(c->path, "/dev/ttyUSB0");
+    EXPECT_EQ(c->baud, 921600u);
+    // A udev by-path name holds colons; its last field is not a number, so it is all path.
+    const std::string by_path = "/dev/serial/by-path/pci-0000:00:14.0-usb-0:1:1.0-port0";
+    c = parseImuSpec("xbus:" + by_path, &error);
+    ASSERT_TRUE(c) << error;
+    EXPECT_EQ(c->path, by_path);
+    EXPECT_FALSE(parseImuSpec("xbus:/dev/ttyUSB0:9600", &error));
+    EXPECT_NE(error.find("9600"), std::string::npos) << error;
+}
+
+TEST(DeviceOptions, SonarAddress) {
+    std::string error;
+    auto c = parseSonarSpec("srf02:/dev/ttyUSB1", &error);
+    ASSERT_TRUE(c) << error;
+    EXPECT_EQ(c->address, 0);
+    c = parseSonarSpec("srf02:/dev/ttyUSB1:3", &error);
+    ASSERT_TRUE(c) << error;
+    EXPECT_EQ(c->path, "/dev/ttyUSB1");
+    EXPECT_EQ(c->address, 3);
+    EXPECT_FALSE(parseSonarSpec("srf02:/dev/ttyUSB1:16", &error));
+    EXPECT_NE(error.find("address 16 above 15"), std::string::npos) << error;
+}
+
+TEST(DeviceOptions, VehicleFileWithMount) {
+    std::string error;
+    const auto v = parseVehicleFile(R"({
+        "lidar": {"device": "scip2:/dev/ttyACM0",
+                  "mount": {"x": 0.05, "y": 0, "z": 0.12, "yaw_deg": 90, "upside_down": true}},
+        "imu": {"device": "xbus:/dev/ttyUSB0:460800"},
+        "sonar": {"device": "srf02:/dev/ttyUSB1"}})",
+                                    "v.json", &error);
+    ASSERT_TRUE(v) << error;
+    ASSERT_TRUE(v->setup.lidar && v->setup.imu && v->setup.sonar);
+    EXPECT_TRUE(v->setup.lidar->mount.upside_down);
+    EXPECT_NEAR(v->setup.lidar->mount.yaw, std::numbers::pi / 2, 1e-12);
+    EXPECT_NEAR(v->mounts.lidar_offset.z(), 0.12, 1e-12);
+    EXPECT_NEAR(v->mounts.lidar_offset.x(), 0.05, 1e-12);
+    EXPECT_EQ(v->setup.imu->baud, 460800u);
+}
+
+TEST(DeviceOptions, VehicleFileRefusesWhatItDoesNotKnow) {
+    std::string error;
+    EXPECT_FALSE(
+        parseVehicleFile(R"({"lidar": {"device": "scip2:/dev/x", "mnt": {}}})", "v.json", &error));
+    EXPECT_NE(error.find("--vehicle v.json: unknown key 'mnt' in lidar"), std::string::npos)
+        << error;
+    EXPECT_FALSE(parseVehicleFile(R"({"camera": {}})", "v.json", &error));
+    EXPECT_NE(error.find("unknown key 'camera'"), std::string::npos) << error;
+    EXPECT_FALSE(parseVehicleFile(R"({"lidar": {"device": "scip2:/dev/x",
+        "mount": {"z": 12}}})",
+                                  "v.json", &error));
+    EXPECT_NE(error.find("within ±2 m"), std::string::npos) << error;
+    EXPECT_FALSE(parseVehicleFile(R"({"imu": {}})", "v.json", &error));
+    EXPECT_NE(error.find("imu needs \"device\""), std::string::npos) << error;
+    EXPECT_FALSE(parseVehicleFile("{\"imu\": ", "v.json", &error));
+    EXPECT_NE(error.find("not valid JSON"), std::string::npos) << error;
+}
+
+TEST(DeviceOptions, CommandLineReplacesTheFilesPortsNotItsMount) {
+    DeviceOptions o;
+    o.lidar = "scip2:/dev/ttyACM1";
+    std::string error;
+    auto v = loadVehicleDevices(o, &error);
+    ASSERT_TRUE(v) << error;
+    ASSERT_TRUE(v->setup.lidar);
+    EXPECT_EQ(v->setup.lidar->endpoint, "/dev/ttyACM1");
+    EXPECT_FALSE(v->setup.imu);
+    o.vehicle_file = "/nonexistent/vehicle.json";
+    EXPECT_FALSE(loadVehicleDevices(o, &error));
+    EXPECT_NE(error.find("/nonexistent/vehicle.json: cannot be read"), std::string::npos) << error;
+}
+
+TEST(DeviceOptions, CommandLineCombinations) {
+    auto cl = parse({"--lidar", "scip2:/dev/ttyACM0", "--imu=xbus:/dev/ttyUSB0:921600"});
+    ASSERT_EQ(cl.action, CommandLine::Action::Run) << cl.error;
+    EXPECT_EQ(cl.options.devices.lidar, "scip2:/dev/ttyACM0");
+    EXPECT_EQ(cl.options.devices.imu, "xbus:/dev/ttyUSB0:921600");
+    EXPECT_TRUE(cl.options.devices.any());
+    cl = parse({"--sim", "arena", "--through-devices"});
+    ASSERT_EQ(cl.action, CommandLine::Action::Run) << cl.error;
+    EXPECT_TRUE(cl.options.through_devices);
+    cl = parse({"--through-devices"});
+    EXPECT_EQ(cl.action, CommandLine::Action::Error);
+    EXPECT_NE(cl.error.find("--through-devices needs --sim"), std::string::npos) << cl.error;
+    cl = parse({"--sim", "--through-devices", "--speed", "max"});
+    EXPECT_EQ(cl.action, CommandLine::Action::Error);
+    EXPECT_NE(cl.error.find("real time"), std::string::npos) << cl.error;
+    cl = parse({"--sim", "--lidar", "scip2:/dev/ttyACM0"});
+    EXPECT_EQ(cl.action, CommandLine::Action::Error);
+    EXPECT_NE(cl.error.find("not with --sim"), std::string::npos) << cl.error;
+    cl = parse({"--sonar"});
+    EXPECT_EQ(cl.action, CommandLine::Action::Error);
+    EXPECT_NE(cl.error.find("--sonar needs a device, e.g. srf02:/dev/ttyUSB1"), std::string::npos)
+        << cl.error;
+    const std::string usage = usageText();
+    for (const char* opt : {"--through-devices", "--lidar", "--imu", "--sonar", "--vehicle"})
+        EXPECT_NE(usage.find(opt), std::string::npos) << opt;
+}
+
+}  // namespace
+}  // namespace kestrel::daemon

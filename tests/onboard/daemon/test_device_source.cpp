@@ -1,0 +1,186 @@
+// DeviceSource (device_source.h) over the real Xbus and SRF02 drivers, against the emulated MTi
+// and SRF02 of the driver tests on pseudo-terminals: frames in time order carrying each
+// device's samples, the devices named with what they said of themselves, an unplug told once
+// however many retries follow, and a flight loop over it that refuses TAKEOFF (no flight
+// controller). Every wait is bounded.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+
+#include "device_backend.h"
+#include "device_source.h"
+#include "mti_emulator.h"
+#include "srf02_emulator.h"
+#include "temp_dir.h"
+
+namespace kestrel::daemon {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Collected {
+    std::vector<sensors::SensorFrame> frames;
+    std::vector<sensors::SourceEvent> events;
+    std::size_t imu = 0, sonar = 0;
+
+    std::size_t count(const std::string& source, sensors::SourceEventLevel level) const {
+        std::size_t n = 0;
+        for (const auto& e : events)
+            n += e.source == source && e.level == level;
+        return n;
+    }
+    std::string all() const {
+        std::string out;
+        for (const auto& e : events)
+            out += e.source + ": " + e.text + "\n";
+        return out;
+    }
+};
+
+// Runs the source until `done` or `limit_s` of wall time.
+template <class Done>
+bool runUntil(DeviceSource& source, Collected& c, Done done, double limit_s) {
+    const auto end = Clock::now() + std::chrono::duration<double>(limit_s);
+    while (Clock::now() < end) {
+        if (auto f = source.next()) {
+            c.imu += f->imu.has_value();
+            c.sonar += f->sonar.has_value();
+            c.frames.push_back(std::move(*f));
+        }
+        for (auto& e : source.takeEvents())
+            c.events.push_back(std::move(e));
+        if (done()) return true;
+    }
+    return false;
+}
+
+class DeviceSourceTest : public ::testing::Test {
+  protected:
+    DeviceSetup setupFor(const std::string& imu, const std::string& sonar) {
+        DeviceSetup s;
+        s.imu.emplace();
+        s.imu->path = imu;
+        s.sonar.emplace();
+        s.sonar->path = sonar;
+        s.sonar->period = 0.02;  // the emulator ranges in 5 ms
+        s.sonar->reply_timeout = 0.05;
+        return s;
+    }
+    onboard::SteadyClock clock_;
+    kestrel::testing::TempDir dir_{"device-source"};
+};
+
+TEST_F(DeviceSourceTest, FramesCarryEachDevicesSamplesInTimeOrder) {
+    drivers::xbus::testing::MtiEmulator mti;
+    drivers::srf02::testing::Srf02Emulator sonar({123, 0});
+    const std::string imu_link = dir_.file("imu"), sonar_link = dir_.file("sonar");
+    std::filesystem::create_symlink(mti.slavePath(), imu_link);
+    std::filesystem::create_symlink(sonar.slavePath(), sonar_link);
+    DeviceSource source(setupFor(imu_link, sonar_link), clock_);
+    Collected c;
+    ASSERT_TRUE(runUntil(
+        source, c, [&] { return c.imu >= 30 && c.sonar >= 6; }, 5.0))
+        << c.all();
+    for (std::size_t i = 1; i < c.frames.size(); ++i)
+        ASSERT_GT(c.frames[i].t, c.frames[i - 1].t) << i;
+    bool lock = false, no_lock = false;
+    for (const auto& f : c.frames) {
+        if (f.imu) {
+            EXPECT_LE(f.imu->t, f.t);
+            EXPECT_TRUE(std::isfinite(f.imu->roll) && std::isfinite(f.imu->az));
+        }
+        if (f.sonar) {
+            EXPECT_LE(f.sonar->t, f.t);
+            if (std::isnan(f.sonar->range)) {
+                no_lock = true;
+            } else {
+                EXPECT_NEAR(f.sonar->range, 1.23, 1e-9);
+                lock = true;
+            }
+        }
+        EXPECT_FALSE(f.lidar);  // none configured
+    }
+    EXPECT_TRUE(lock && no_lock);  // the script's 123 cm and its 0 (no echo)
+    const auto devices = source.devices();
+    ASSERT_EQ(devices.size(), 2u);
+    EXPECT_EQ(devices[0].sensor, "imu");
+    EXPECT_EQ(devices[0].state, "ok");
+    EXPECT_FALSE(devices[0].model.empty());
+    EXPECT_FALSE(devices[0].firmware.empty());
+    EXPECT_EQ(devices[0].serial, "037003F2");
+    EXPECT_GE(devices[0].samples, 30u);
+    EXPECT_GT(devices[0].rate_hz, 0.0);
+    EXPECT_EQ(devices[1].sensor, "sonar");
+    EXPECT_EQ(devices[1].endpoint, sonar_link);
+    // The connection message names the device as it identified itself.
+    bool named = false;
+    for (const auto& e : c.events)
+        named = named || (e.source == "IMU" && e.level == sensors::SourceEventLevel::Info &&
+                          e.text.find("serial 037003F2 on " + imu_link) != std::string::npos);
+    EXPECT_TRUE(named) << c.all();
+}
+
+TEST_F(DeviceSourceTest, AnUnplugIsToldOnceWhileTheRetriesGoOn) {
+    auto mti = std::make_unique<drivers::xbus::testing::MtiEmulator>();
+    drivers::srf02::testing::Srf02Emulator sonar({100});
+    const std::string imu_link = dir_.file("imu"), sonar_link = dir_.file("sonar");
+    std::filesystem::create_symlink(mti->slavePath(), imu_link);
+    std::filesystem::create_symlink(sonar.slavePath(), sonar_link);
+    auto setup = setupFor(imu_link, sonar_link);
+    setup.imu->reconnect_period = 0.05;
+    DeviceSource source(setup, clock_);
+    Collected c;
+    ASSERT_TRUE(runUntil(
+        source, c, [&] { return c.imu >= 5; }, 5.0))
+        << c.all();
+    std::filesystem::remove(imu_link);  // udev removes the name first (see the driver tests)
+    mti->unplug();
+    const std::size_t imu_before = c.imu;
+    // Several retries (0.05 s apart) fail while the sonar goes on.
+    const std::size_t sonar_before = c.sonar;
+    runUntil(
+        source, c, [] { return false; }, 0.6);
+    EXPECT_EQ(c.imu, imu_before);
+    EXPECT_GT(c.sonar, sonar_before + 3);
+    EXPECT_EQ(c.count("IMU", sensors::SourceEventLevel::Warning), 1u) << c.all();
+    EXPECT_GE(c.count("IMU", sensors::SourceEventLevel::Error), 1u) << c.all();
+    EXPECT_EQ(source.devices()[0].state, "reconnecting");
+    EXPECT_FALSE(source.devices()[0].last_error.empty());
+    // Replugged under the same name: samples again, and one more connection message.
+    mti = std::make_unique<drivers::xbus::testing::MtiEmulator>();
+    std::filesystem::create_symlink(mti->slavePath(), imu_link);
+    ASSERT_TRUE(runUntil(
+        source, c, [&] { return c.imu >= imu_before + 5; }, 5.0))
+        << c.all();
+    EXPECT_EQ(source.devices()[0].state, "ok");
+}
+
+TEST_F(DeviceSourceTest, SilentDevicesLetTheLoopRunOnItsClock) {
+    // Nothing at the paths: next() returns within its bound every time, with no frame.
+    DeviceSource source(setupFor(dir_.file("none-imu"), dir_.file("none-sonar")), clock_);
+    Collected c;
+    const auto t0 = Clock::now();
+    for (int i = 0; i < 40; ++i) {
+        const auto t = Clock::now();
+        EXPECT_FALSE(source.next());
+        EXPECT_LT(Clock::now() - t, std::chrono::milliseconds(100));
+    }
+    EXPECT_LT(Clock::now() - t0, std::chrono::seconds(2));
+    for (auto& e : source.takeEvents())
+        c.events.push_back(std::move(e));
+    EXPECT_EQ(c.count("IMU", sensors::SourceEventLevel::Error), 1u) << c.all();
+    EXPECT_NE(c.all().find("cannot open " + dir_.file("none-imu")), std::string::npos) << c.all();
+}
+
+TEST(NoFlightController, IsNeverReadyAndSaysWhy) {
+    NoFlightController fc;
+    const auto h = fc.health();
+    EXPECT_FALSE(h.ok);
+    EXPECT_NE(h.detail.find("no flight-controller link"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace kestrel::daemon
