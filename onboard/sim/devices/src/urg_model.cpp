@@ -191,7 +191,12 @@ void UrgModel::publish(const sensors::LidarScan& scan) {
     const double due_at =
         stamp + static_cast<double>(s.end_step) / geometry_.ares * geometry_.turnPeriod();
     pending_.push_back({due_at, scip2::encodeScanReply(s)});
-    if (multi_->scan.num_scans > 0 && remaining_ <= 0) multi_.reset();
+    if (multi_->scan.num_scans > 0 && remaining_ <= 0) {
+        // The last of N scans: the sensor switches the laser off (hokuyo_aist's note on MD/ME;
+        // the next MD switches it on again).
+        multi_.reset();
+        laser_on_ = false;
+    }
 }
 
 std::string UrgModel::due(double t) {

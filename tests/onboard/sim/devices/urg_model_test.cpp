@@ -131,6 +131,7 @@ TEST_F(UrgModelTest, CountedScansCarryTheRemainingCountThenStop) {
     ASSERT_TRUE(second.ok());
     EXPECT_NEAR(static_cast<double>(second->timestamp_ms) - first->timestamp_ms, 50.0, 1.0);
     EXPECT_FALSE(model.streaming());
+    EXPECT_FALSE(model.laserOn());  // off after the last of N scans
 }
 
 TEST_F(UrgModelTest, QtStopsTheStreamAndDropsWhatIsPending) {

@@ -5,7 +5,9 @@
 //   SCIP2.0 VV PP II BM QT RS  answered with status 00 (BM: 02 when the laser is already on)
 //   MD/MS/ME                   00 at once; then one reply (status 99) per published scan, `count`
 //                              scans (00 = until QT/RS), `interval` scans skipped between two
-//                              sent; switches the laser on as the real sensor does (§8.1)
+//                              sent; switches the laser on as the real sensor does (§8.1; the
+//                              URG wiki: "MD, MS light the laser automatically"), and off after
+//                              the last of N scans
 //   GD/GS/GE                   the last published scan at once, status 00; 10 when the laser is
 //                              off (BM first)
 //   anything else              the status parseHostCommand gives (0C, 0E, 0G, 0H, 01..07)
