@@ -163,6 +163,9 @@ int runEmulate(const std::vector<std::string>& args, std::ostream& out, std::ost
         }
         if (scenario_name.empty()) throw UsageError("--scenario is required");
         if (dir.empty()) throw UsageError("--dir is required");
+        for (const auto& f : faults)
+            if (f.device == devices::Device::LidarTcp && !tcp_port)
+                throw UsageError("a lidar-tcp fault needs --tcp-port");
     } catch (const UsageError& e) {
         err << "kestrel-tool emulate: " << e.what() << "\n" << kEmulateUsage;
         return 2;

@@ -19,6 +19,7 @@
 #include <thread>
 
 #include "kestrel/drivers/scip2/info.h"
+#include "kestrel/drivers/scip2/scan.h"
 #include "kestrel/drivers/scip2/stream_decoder.h"
 #include "kestrel/drivers/srf02/reply.h"
 #include "kestrel/drivers/xbus/config_sequencer.h"
@@ -171,6 +172,57 @@ TEST(EmulatedDevicesTest, UnplugFaultRemovesTheLinkUntilItsEnd) {
     devices.service(1.5);
     EXPECT_TRUE(std::filesystem::exists(path));
     EXPECT_EQ(devices.counters(Device::Sonar).unplugs, 1u);
+}
+
+TEST(EmulatedDevicesTest, TheUsbLidarStreamsTheSimsSweepsOverThePty) {
+    testing::TempDir dir("emulated");
+    EmulatorConfig c = configIn(dir);
+    c.imu = c.sonar = false;
+    EmulatedDevices devices(c);
+    const int fd = openSerial(devices.paths().lidar, B115200);
+    ASSERT_GE(fd, 0);
+    const std::string md = "MD0000107900000\n";
+    ASSERT_EQ(::write(fd, md.data(), md.size()), static_cast<ssize_t>(md.size()));
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    drivers::scip2::StreamDecoder decoder;
+    std::vector<drivers::scip2::Scan> scans;
+    const auto geometry = geometryFor(c.lidar_config);
+    for (int k = 1; k <= 80; ++k) {  // 0.2 s of 400 Hz steps, a sweep every 10th
+        const double t = 0.0025 * k;
+        sensors::SensorFrame frame;
+        frame.t = t;
+        if (k % 10 == 0) {
+            sensors::LidarScan s;
+            s.t = t;
+            s.first_bearing = c.lidar_config.first_bearing;
+            s.bearing_step = c.lidar_config.bearing_step;
+            s.range.assign(1080, 2.5f + 0.001f * static_cast<float>(k));
+            frame.lidar = s;
+        }
+        devices.publish(frame);
+        devices.service(t);
+        for (auto& e : decoder.feed(drain(fd))) {
+            ASSERT_TRUE(std::holds_alternative<drivers::scip2::Response>(e));
+            const auto& r = std::get<drivers::scip2::Response>(e);
+            if (!drivers::scip2::carriesScan(r)) continue;
+            const auto scan = drivers::scip2::decodeScan(r);
+            ASSERT_TRUE(scan.ok()) << scan.error();
+            scans.push_back(*scan);
+        }
+    }
+    // Sweeps at 0.025 .. 0.2 s; each leaves ~12.5 ms after its instant, so the last is not due.
+    ASSERT_EQ(scans.size(), 7u);
+    for (std::size_t i = 0; i < scans.size(); ++i) {
+        const double t = 0.025 * static_cast<double>(i + 1);
+        const double stamp = t - drivers::scip2::midSweepOffset(scans[i], geometry);
+        EXPECT_EQ(scans[i].timestamp_ms, static_cast<std::uint32_t>(std::lround(stamp * 1000)));
+        EXPECT_EQ(
+            scans[i].range_mm[0],
+            static_cast<std::uint32_t>(std::lround(
+                static_cast<double>(2.5f + 0.001f * 10.0f * static_cast<float>(i + 1)) * 1000)));
+    }
+    EXPECT_EQ(devices.counters(Device::Lidar).frames, 7u);
+    ::close(fd);
 }
 
 TEST(EmulatedDevicesTest, TheEthernetLidarAnswersOverTcp) {
