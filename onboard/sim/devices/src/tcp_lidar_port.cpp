@@ -85,7 +85,7 @@ void TcpLidarPort::dropClient() {
 std::vector<std::uint8_t> TcpLidarPort::read(bool* connected) {
     if (connected) *connected = false;
     std::vector<std::uint8_t> out;
-    if (client_fd_ < 0) accept(connected);
+    accept(connected);  // a waiting client: taken, or closed when one is served already
     if (client_fd_ < 0) return out;
     std::uint8_t buf[4096];
     for (;;) {

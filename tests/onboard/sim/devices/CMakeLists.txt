@@ -10,6 +10,7 @@ kestrel_add_gtest(sim_devices_test
         srf02_model_test.cpp
         fault_injector_test.cpp
         pty_port_test.cpp
+        tcp_lidar_port_test.cpp
         emulated_devices_test.cpp
         real_drivers_test.cpp
     LIBS kestrel::sim_devices kestrel::driver_xbus_io kestrel::driver_srf02_io
