@@ -88,7 +88,9 @@ std::string UrgModel::handleLine(const std::string& line, double t) {
     const scip2::HostCommand& c = parse.command;
     const std::string echo = echoOf(c);
     const std::string& sym = c.symbol;
-    if (sym == "SCIP2.0") return scip2::encodeStatusReply(echo, "00");
+    // 0E: already in SCIP 2.0, what a sensor running SCIP 2.0 answers (00 is the switch from
+    // SCIP 1.1; the driver's handshake and urg_library accept both).
+    if (sym == "SCIP2.0") return scip2::encodeStatusReply(echo, "0E");
     if (sym == "VV")
         return scip2::encodeVersionReply(
             {id_.vendor, id_.product, id_.firmware, id_.protocol, id_.serial, {}}, c.tag);

@@ -7,12 +7,14 @@
 #include <atomic>
 #include <chrono>
 #include <cstdlib>
+#include <limits>
 #include <mutex>
 #include <thread>
 
 #include <boost/asio/executor_work_guard.hpp>
 #include <boost/asio/io_context.hpp>
 
+#include "kestrel/drivers/scip2/device.h"
 #include "kestrel/drivers/srf02/serial_device.h"
 #include "kestrel/drivers/xbus/serial_device.h"
 #include "kestrel/sim/devices/emulated_devices.h"
@@ -33,7 +35,7 @@ class RealDriversTest : public ::testing::Test {
     RealDriversTest() {
         EmulatorConfig c;
         c.dir = dir_.path().string();
-        c.lidar = false;
+        c.tcp_port = 0;
         devices_.emplace(c);
     }
     ~RealDriversTest() override {
@@ -61,6 +63,19 @@ class RealDriversTest : public ::testing::Test {
                 frame.imu = sensors::ImuSample{t, 0.1, -0.05, 1.0, 0.2, 0.1, 9.81, 0, 0, 0.3};
             }
             frame.sonar = sensors::SonarSample{t, 1.42};
+            if (t >= next_lidar_) {
+                // A sweep every 25 ms whose ranges say when it was taken (1 m + t · 1 m/s: the
+                // millimetres on the wire carry it to the millisecond).
+                next_lidar_ = t + 0.025;
+                sensors::LidarScan scan;
+                scan.t = t;
+                scan.first_bearing = lidar_.first_bearing;
+                scan.bearing_step = lidar_.bearing_step;
+                scan.range.assign(static_cast<std::size_t>(lidar_.beams),
+                                  static_cast<float>(1.0 + t));
+                scan.range[100] = std::numeric_limits<float>::quiet_NaN();
+                frame.lidar = scan;
+            }
             devices_->publish(frame);
             devices_->service(t);
             if (done()) return true;
@@ -81,11 +96,13 @@ class RealDriversTest : public ::testing::Test {
     testing::TempDir dir_{"real-drivers"};
     std::optional<EmulatedDevices> devices_;
     boost::asio::io_context io_;
-    boost::asio::executor_work_guard<boost::asio::io_context::executor_type> work_ =
-        boost::asio::make_work_guard(io_);
+    std::optional<boost::asio::executor_work_guard<boost::asio::io_context::executor_type>> work_{
+        boost::asio::make_work_guard(io_)};
     std::thread runner_;
     Clock::time_point start_ = Clock::now();
     double next_imu_ = 0;
+    double next_lidar_ = 0;
+    sim::LidarConfig lidar_;
 };
 
 TEST_F(RealDriversTest, XbusDriverConfiguresTheEmulatedMtiAndReconnectsAfterAnUnplug) {
@@ -163,6 +180,67 @@ TEST_F(RealDriversTest, XbusDriverAtTheWrongBaudGetsNoAnswer) {
     EXPECT_FALSE(imu.connected());
     imu.stop();
     joinIo();
+}
+
+// The SCIP 2.0 driver's handshake (QT, SCIP2.0, VV, PP, II, BM, MD) and stream, over the pty and
+// over TCP: every scan decodes to the sim's sweep, and its host time (ClockAligner on the sensor's
+// stamps, then toLidarScan's sweep middle) lands within a few ms of the sweep's instant.
+TEST_F(RealDriversTest, Scip2DriverStreamsTheEmulatedUtmOverThePtyAndTcp) {
+    for (const std::string& endpoint :
+         {devices_->paths().lidar,
+          "tcp:127.0.0.1:" + std::to_string(*devices_->paths().tcp_port)}) {
+        SCOPED_TRACE(endpoint);
+        std::mutex m;
+        std::vector<drivers::scip2::DecodedScan> scans;
+        std::vector<std::string> problems;
+        std::optional<drivers::scip2::Scip2DeviceInfo> info;
+        drivers::scip2::Scip2Config config;
+        config.endpoint = endpoint;
+        drivers::scip2::Scip2Callbacks callbacks;
+        callbacks.on_scan = [&](const drivers::scip2::DecodedScan& s) {
+            std::lock_guard lock(m);
+            scans.push_back(s);
+        };
+        callbacks.on_event = [&](const drivers::scip2::Scip2Event& e) {
+            std::lock_guard lock(m);
+            if (e.kind == drivers::scip2::Scip2EventKind::Connected) info = e.device;
+            if (e.kind == drivers::scip2::Scip2EventKind::Error ||
+                e.kind == drivers::scip2::Scip2EventKind::Warning)
+                problems.push_back(std::string(drivers::scip2::eventKindName(e.kind)) + ": " +
+                                   e.text);
+        };
+        drivers::scip2::Scip2Device lidar(io_, config, clock(), callbacks);
+        ASSERT_FALSE(lidar.start());
+        work_.emplace(boost::asio::make_work_guard(io_));
+        io_.restart();
+        runIo();
+        auto count = [&] {
+            std::lock_guard lock(m);
+            return scans.size();
+        };
+        const bool streamed = runUntil([&] { return count() >= 20; }, 3.0);
+        lidar.stop();
+        joinIo();
+        std::lock_guard lock(m);
+        std::string all;
+        for (const auto& p : problems)
+            all += p + "\n";
+        ASSERT_TRUE(streamed) << count() << " scans\n" << all;
+        EXPECT_TRUE(problems.empty()) << all;
+        ASSERT_TRUE(info);
+        EXPECT_EQ(info->geometry.ares, 1440);
+        EXPECT_EQ(info->version.product, "SOKUIKI Sensor TOP-URG UTM-30LX");
+        for (std::size_t i = 10; i < scans.size(); ++i) {  // the aligner has settled
+            const auto& s = scans[i].scan;
+            ASSERT_EQ(s.range.size(), 1080u);
+            EXPECT_NEAR(s.first_bearing, lidar_.first_bearing, 1e-12);
+            EXPECT_TRUE(std::isnan(s.range[100]));
+            // The sweep's instant from its ranges (to 1 ms), and from the driver's stamp: the
+            // aligner's lower envelope leaves the service step (2.5 ms) and the pty's latency.
+            const double taken = static_cast<double>(s.range[0]) - 1.0;
+            EXPECT_NEAR(s.t, taken, 0.006) << i;
+        }
+    }
 }
 
 TEST_F(RealDriversTest, Srf02DriverPollsTheEmulatedSonar) {

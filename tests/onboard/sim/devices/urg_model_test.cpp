@@ -197,7 +197,7 @@ TEST_F(UrgModelTest, SplitAndMergedLinesAndUnknownCommands) {
     EXPECT_FALSE(ii->laser_on);
     EXPECT_EQ(replies[2].status, "0E");  // undefined command
     EXPECT_EQ(replies[3].status, "04");  // end step beyond AMAX
-    EXPECT_EQ(replies[4].status, "00");
+    EXPECT_EQ(replies[4].status, "0E");  // already in SCIP 2.0
     EXPECT_EQ(model.commands(), 5u);
 }
 

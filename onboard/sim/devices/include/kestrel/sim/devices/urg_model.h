@@ -2,7 +2,8 @@
 // scans. Pure: bytes in, bytes out, times passed in (s, the simulator's clock); no I/O, no clock.
 //
 // Commands (host lines end in LF, CR or CR LF; split and merged lines are reassembled):
-//   SCIP2.0 VV PP II BM QT RS  answered with status 00 (BM: 02 when the laser is already on)
+//   VV PP II BM QT RS          answered with status 00 (BM: 02 when the laser is already on)
+//   SCIP2.0                    0E: already in SCIP 2.0 (00 would be the switch from SCIP 1.1)
 //   MD/MS/ME                   00 at once; then one reply (status 99) per published scan, `count`
 //                              scans (00 = until QT/RS), `interval` scans skipped between two
 //                              sent; switches the laser on as the real sensor does (§8.1; the
