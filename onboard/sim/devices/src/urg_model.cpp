@@ -88,7 +88,9 @@ std::string UrgModel::handleLine(const std::string& line, double t) {
     const scip2::HostCommand& c = parse.command;
     const std::string echo = echoOf(c);
     const std::string& sym = c.symbol;
-    if (sym == "SCIP2.0") return scip2::encodeStatusReply(echo, "00");
+    // 0E: already in SCIP 2.0, what a sensor running SCIP 2.0 answers (00 is the switch from
+    // SCIP 1.1; the driver's handshake and urg_library accept both).
+    if (sym == "SCIP2.0") return scip2::encodeStatusReply(echo, "0E");
     if (sym == "VV")
         return scip2::encodeVersionReply(
             {id_.vendor, id_.product, id_.firmware, id_.protocol, id_.serial, {}}, c.tag);
@@ -191,7 +193,12 @@ void UrgModel::publish(const sensors::LidarScan& scan) {
     const double due_at =
         stamp + static_cast<double>(s.end_step) / geometry_.ares * geometry_.turnPeriod();
     pending_.push_back({due_at, scip2::encodeScanReply(s)});
-    if (multi_->scan.num_scans > 0 && remaining_ <= 0) multi_.reset();
+    if (multi_->scan.num_scans > 0 && remaining_ <= 0) {
+        // The last of N scans: the sensor switches the laser off (hokuyo_aist's note on MD/ME;
+        // the next MD switches it on again).
+        multi_.reset();
+        laser_on_ = false;
+    }
 }
 
 std::string UrgModel::due(double t) {
