@@ -14,17 +14,10 @@ std::optional<BackendFactory> deviceBackendFactory(const Options& options, std::
     }
     return [devices = std::move(*devices)](
                const Options& o, const onboard::Clock& clock) -> std::unique_ptr<VehicleBackend> {
-        FlightLoopConfig c;
-        c.stack = stackConfigFor(o, std::nullopt);
+        FlightLoopConfig c = loopConfigFor(o, std::nullopt);
         c.stack.slam.projection.mount_offset = devices.mounts.lidar_offset;
         c.source_name = "devices";
-        c.header_config = "controller=" + o.controller + " slam=" + o.slam_mode + " devices";
-        c.blackbox = o.blackbox;
-        c.blackbox_dir = o.blackbox_dir;
-        c.controller = o.controller;
-        c.slam_mode = o.slam_mode;
-        c.link_loss_land_s = o.link_loss_land_s;
-        c.low_battery_percent = o.low_battery_percent;
+        c.header_config += " devices";
         return std::make_unique<FlightLoop>(c, std::make_unique<DeviceSource>(devices.setup, clock),
                                             std::make_unique<NoFlightController>());
     };

@@ -69,6 +69,20 @@ VehicleStackConfig stackConfigFor(const Options& options,
     return c;
 }
 
+FlightLoopConfig loopConfigFor(const Options& options, std::optional<control::Geofence> geofence) {
+    FlightLoopConfig c;
+    c.stack = stackConfigFor(options, std::move(geofence));
+    c.header_config = "controller=" + options.controller + " slam=" + options.slam_mode +
+                      (options.mission ? " mission=" + *options.mission : "");
+    c.blackbox = options.blackbox;
+    c.blackbox_dir = options.blackbox_dir;
+    c.controller = options.controller;
+    c.slam_mode = options.slam_mode;
+    c.link_loss_land_s = options.link_loss_land_s;
+    c.low_battery_percent = options.low_battery_percent;
+    return c;
+}
+
 FlightLoop::FlightLoop(FlightLoopConfig config, std::unique_ptr<sensors::SensorSource> source,
                        std::unique_ptr<sensors::Actuator> actuator, FlightEvaluator* evaluator,
                        std::optional<mission::MissionScript> mission)

@@ -185,4 +185,9 @@ class FlightLoop final : public VehicleBackend, private server::VehicleStateSour
 VehicleStackConfig stackConfigFor(const Options& options,
                                   std::optional<control::Geofence> geofence = std::nullopt);
 
+// The loop's configuration from the command line, whatever the source: the stack (as
+// stackConfigFor), the black box, the safety options; the caller sets what is its own (source
+// name, scenario, seed).
+FlightLoopConfig loopConfigFor(const Options& options, std::optional<control::Geofence> geofence);
+
 }  // namespace kestrel::daemon

@@ -49,19 +49,11 @@ bool airborneState(control::FlightState s) {
 }
 
 FlightLoopConfig loopConfigFor(const sim::Scenario& scenario, const Options& options) {
-    FlightLoopConfig c;
+    FlightLoopConfig c = daemon::loopConfigFor(options, std::nullopt);
     c.stack = stackConfigFor(scenario, options);
     c.source_name = "sim";
     c.scenario = scenario.name;
     c.seed = static_cast<std::int64_t>(options.sim_seed);
-    c.header_config = "controller=" + options.controller + " slam=" + options.slam_mode +
-                      (options.mission ? " mission=" + *options.mission : "");
-    c.blackbox = options.blackbox;
-    c.blackbox_dir = options.blackbox_dir;
-    c.controller = options.controller;
-    c.slam_mode = options.slam_mode;
-    c.link_loss_land_s = options.link_loss_land_s;
-    c.low_battery_percent = options.low_battery_percent;
     return c;
 }
 

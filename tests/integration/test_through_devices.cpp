@@ -7,13 +7,17 @@
 // IMU, Table 5.2) until the driver has reopened it and streams again, then the vehicle lands.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <csignal>
+#include <thread>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <string>
 
 #include "daemon_process.h"
+#include "rllc_test_client.h"
 #include "kestrel/protocol/key_file.h"
 #include "temp_dir.h"
 #include "test_time_scale.h"
@@ -110,6 +114,89 @@ TEST(ThroughDevices, AnUnpluggedLidarIsHeldThroughAndComesBack) {
     const auto back = f.log.find("LiDAR: MSG info: UTM-30LX", timeout);
     EXPECT_NE(back, std::string::npos) << f.log;
     EXPECT_NE(f.report.find("lidar_timeout"), std::string::npos) << f.report;
+}
+
+// A client sees the daemon through devices exactly as a simulated one, plus one STAT component
+// per device with what its driver knows.
+TEST(ThroughDevices, StatusNamesEachDeviceOverRllc) {
+    TempDir dir("kestrel-through-devices-status");
+    const std::string key = rllc::makeRandomKey();
+    ASSERT_TRUE(rllc::writeKeyFile(dir.file("rllc.key"), key).ok);
+    DaemonProcess daemon;
+    ASSERT_TRUE(daemon.start(KESTREL_ONBOARD_BINARY,
+                             {"--key-file", dir.file("rllc.key"), "--listen", "127.0.0.1:0",
+                              "--sim", "arena", "--through-devices", "--no-blackbox"},
+                             dir.file("stderr.txt")));
+    const auto port = daemon.waitForListening(scaledSeconds(10.0));
+    ASSERT_TRUE(port) << daemon.stderrText();
+    RllcTestClient c;
+    ASSERT_TRUE(c.connect(*port));
+    const auto login = c.login(key);
+    ASSERT_TRUE(login.ok) << login.error;
+    // Until every driver has finished its handshake a device may still say link=connecting.
+    std::string lidar, imu, sonar;
+    for (int attempt = 0; attempt < 50; ++attempt) {
+        ASSERT_TRUE(c.sendLine("STATUS"));
+        lidar.clear(), imu.clear(), sonar.clear();
+        while (true) {
+            const auto line = c.readReply(scaledSeconds(5.0));
+            ASSERT_TRUE(line) << daemon.stderrText();
+            if (line->rfind("OK STATUS", 0) == 0) break;
+            if (line->rfind("STAT lidar ", 0) == 0) lidar = *line;
+            if (line->rfind("STAT imu ", 0) == 0) imu = *line;
+            if (line->rfind("STAT sonar ", 0) == 0) sonar = *line;
+        }
+        const bool all_ok = lidar.find(" link=ok") != std::string::npos &&
+                            imu.find(" link=ok") != std::string::npos &&
+                            sonar.find(" link=ok") != std::string::npos &&
+                            sonar.find(" samples=0 ") == std::string::npos;
+        if (all_ok) break;
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    EXPECT_NE(lidar.find(" state=ok"), std::string::npos) << lidar;
+    EXPECT_NE(lidar.find(" driver=scip2"), std::string::npos) << lidar;
+    EXPECT_NE(lidar.find(" serial=H0000001"), std::string::npos) << lidar;
+    EXPECT_NE(lidar.find(" last=1080_beams,_"), std::string::npos) << lidar;
+    EXPECT_NE(imu.find(" driver=xbus"), std::string::npos) << imu;
+    EXPECT_NE(imu.find(" model=MTi-G-710"), std::string::npos) << imu;
+    EXPECT_NE(imu.find(" serial=037003F2"), std::string::npos) << imu;
+    EXPECT_NE(sonar.find(" driver=srf02"), std::string::npos) << sonar;
+    EXPECT_NE(sonar.find(" link=ok"), std::string::npos) << sonar;
+    daemon.signal(SIGTERM);
+    EXPECT_EQ(daemon.waitForExit(scaledSeconds(10.0)), 0) << daemon.stderrText();
+}
+
+// Real devices without a flight-controller link: the sensors run and report, TAKEOFF is refused
+// with the reason, and a device that is not there is an error message, not a hang.
+TEST(RealDevices, AMissingDeviceIsSaidAndTakeoffIsRefused) {
+    TempDir dir("kestrel-real-devices");
+    const std::string key = rllc::makeRandomKey();
+    ASSERT_TRUE(rllc::writeKeyFile(dir.file("rllc.key"), key).ok);
+    DaemonProcess daemon;
+    ASSERT_TRUE(daemon.start(KESTREL_ONBOARD_BINARY,
+                             {"--key-file", dir.file("rllc.key"), "--listen", "127.0.0.1:0",
+                              "--imu", "xbus:" + dir.file("no-such-imu"), "--no-blackbox"},
+                             dir.file("stderr.txt")));
+    const auto port = daemon.waitForListening(scaledSeconds(10.0));
+    ASSERT_TRUE(port) << daemon.stderrText();
+    RllcTestClient c;
+    ASSERT_TRUE(c.connect(*port));
+    ASSERT_TRUE(c.login(key).ok);
+    ASSERT_TRUE(c.sendLine("STATUS imu"));
+    const auto stat = c.readReply(scaledSeconds(5.0));
+    ASSERT_TRUE(stat);
+    EXPECT_EQ(stat->rfind("STAT imu ", 0), 0u) << *stat;
+    EXPECT_NE(stat->find(" endpoint=" + dir.file("no-such-imu")), std::string::npos) << *stat;
+    EXPECT_EQ(c.readReply(), "OK STATUS 1");
+    ASSERT_TRUE(c.sendLine("TAKEOFF 1.0"));
+    const auto refused = c.readReply(scaledSeconds(5.0));
+    ASSERT_TRUE(refused);
+    EXPECT_EQ(refused->rfind("ERR ", 0), 0u) << *refused;
+    daemon.signal(SIGTERM);
+    EXPECT_EQ(daemon.waitForExit(scaledSeconds(10.0)), 0) << daemon.stderrText();
+    EXPECT_NE(daemon.stderrText().find("cannot open " + dir.file("no-such-imu")),
+              std::string::npos)
+        << daemon.stderrText();
 }
 
 }  // namespace
