@@ -2,12 +2,14 @@
 // decode to replies or precise errors, never crash or throw; the decoder's memory stays within
 // its limits; every decoded scan has the announced number of values and ranges that are finite
 // and non-negative or NaN; the clock aligner's estimates stay finite; the sensor-side command
-// parser refuses with a 2-character status.
+// parser refuses with a 2-character status; the driver's handshake (QT .. MD) streams only what a
+// geometry it accepted allows.
 #include <cmath>
 #include <string_view>
 
 #include "fuzz_target.h"
 #include "kestrel/drivers/scip2/command_parser.h"
+#include "kestrel/drivers/scip2/handshake.h"
 #include "kestrel/drivers/scip2/info.h"
 #include "kestrel/drivers/scip2/scan.h"
 #include "kestrel/drivers/scip2/stream_decoder.h"
@@ -50,6 +52,64 @@ void fuzzScanDecoder(std::string_view bytes, const scip2::ScanGeometry& geometry
     }
     r.status = !r.command.empty() && r.command[0] == 'M' ? "99" : "00";
     if (const auto scan = scip2::decodeScan(r)) checkScan(*scan, geometry, 0);
+}
+
+// The driver's handshake (handshake.h) fed replies made from the input past the sums: blocks
+// separated by an empty line, each an echo, a status and KEY:VALUE data lines — so that a
+// garbled or hostile sensor reaches PP, MD and the stream. Whatever it answers, the handshake
+// writes whole command lines, fails with a reason, and streams only a request within AMIN..AMAX
+// of a geometry it accepted.
+void fuzzHandshake(std::string_view bytes) {
+    scip2::HandshakeConfig config;
+    config.cluster = bytes.empty() ? 1 : bytes[0] % 4;
+    scip2::Handshake h(config);
+    double now = 0;
+    auto check = [&](const scip2::HandshakeOutput& out) {
+        fuzzCheck(out.write.empty() || out.write.back() == '\n', "a command without its LF");
+        if (out.failed) fuzzCheck(h.failure() && !h.failure()->empty(), "a failure without text");
+        if (h.streaming()) {
+            const scip2::ScanGeometry& g = h.geometry();
+            fuzzCheck(g.ares > 0 && g.scan_rpm > 0 && g.amin <= g.amax, "streaming on bad PP");
+            fuzzCheck(h.request().start_step >= g.amin && h.request().end_step <= g.amax &&
+                          h.request().start_step <= h.request().end_step,
+                      "a scan request outside AMIN..AMAX");
+            const double latency = scip2::dataLatency(g, h.request().end_step);
+            fuzzCheck(std::isfinite(latency) && latency >= 0, "a bad data latency");
+        }
+    };
+    check(h.start(now));
+    std::size_t pos = 0;
+    while (pos < bytes.size() && !h.streaming() && h.step() != scip2::HandshakeStep::Failed) {
+        auto end = bytes.find("\n\n", pos);
+        if (end == std::string_view::npos) end = bytes.size();
+        const std::string_view block = bytes.substr(pos, end - pos);
+        pos = end + 2;
+        scip2::Response r;
+        std::size_t line_start = 0;
+        int line = 0;
+        while (line_start <= block.size()) {
+            const auto lf = block.find('\n', line_start);
+            const auto text =
+                block.substr(line_start, lf == std::string_view::npos ? lf : lf - line_start);
+            if (line == 0) {
+                if (!scip2::parseEcho(text, r)) break;
+            } else if (line == 1) {
+                r.status = std::string(text.substr(0, 2));
+            } else {
+                r.data.emplace_back(text);
+            }
+            ++line;
+            if (lf == std::string_view::npos) break;
+            line_start = lf + 1;
+        }
+        if (line < 2 || r.status.size() != 2) {
+            now += 0.6;  // a reply that never comes: the step's timeout
+            check(h.onTime(now));
+            continue;
+        }
+        now += 0.01;
+        check(h.onResponse(r, now));
+    }
 }
 
 }  // namespace
@@ -97,6 +157,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         }
     }
     fuzzScanDecoder(bytes, geometry);
+    fuzzHandshake(bytes);
     // The sensor-side command parser (device emulator) on the first line.
     const auto p = scip2::parseHostCommand(bytes.substr(0, bytes.find('\n')), 1080);
     fuzzCheck(p.ok || p.status.size() == 2, "a refused command without a 2-character status");
