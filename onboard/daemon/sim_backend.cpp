@@ -235,6 +235,9 @@ SimBackend::SimBackend(const sim::Scenario& scenario, const Options& options,
         auto through = std::make_unique<ThroughDevicesSource>(
             sim_, actuator->command(), configFor(scenario, options).lidar, std::move(faults));
         request_fault_ = [s = through.get()](const SimFaultRequest& r) { s->requestFault(r); };
+        request_device_fault_ = [s = through.get()](const DeviceFaultOption& f) {
+            s->requestDeviceFault(f);
+        };
         const auto& p = through->paths();
         devices_text_ = "LiDAR " + p.lidar + " (UTM-30LX, SCIP 2.0), IMU " + p.imu +
                         " (MTi-G-710, Xbus), sonar " + p.sonar + " (SRF02, serial)";
@@ -257,6 +260,11 @@ void SimBackend::attach(server::CommandDispatcher& dispatcher,
     components.add("sim", [this] { return statusReport(); });
     // FAULT <sensor> <kind> [at]: validated here (I/O thread), applied by the loop thread.
     dispatcher.registerHandler("FAULT", [this](const server::SessionInfo&, const rllc::Message& m) {
+        if (m.args[1].rfind("device-", 0) == 0) return deviceFault(m);
+        if (m.args.size() > 3) {
+            return server::DispatchResult::reply(rllc::makeErr(
+                rllc::ErrorCode::Range, "a duration is for device faults (device-<kind>) only"));
+        }
         const auto sensor = sim::parseSensor(m.args[0]);
         if (!sensor) {
             return server::DispatchResult::reply(rllc::makeErr(
@@ -293,6 +301,47 @@ void SimBackend::attach(server::CommandDispatcher& dispatcher,
         messenger.info("Sim",
                        "Start-Up - Emulated devices, read through the drivers: " + devices_text_);
     loop_->attach(dispatcher, components, messenger);
+}
+
+// FAULT <sensor> device-<kind> [at] [duration]: a byte-level fault on an emulated device.
+server::DispatchResult SimBackend::deviceFault(const rllc::Message& m) {
+    if (!request_device_fault_) {
+        return server::DispatchResult::reply(
+            rllc::makeErr(rllc::ErrorCode::Unsupported,
+                          "device faults need --through-devices (the simulator runs in process)"));
+    }
+    std::string error;
+    const auto device = sim::devices::parseDevice(m.args[0], &error);
+    const auto kind = sim::devices::parseFaultKind(m.args[1].substr(7), &error);
+    if (!device || !kind || *device == sim::devices::Device::LidarTcp)
+        return server::DispatchResult::reply(
+            rllc::makeErr(rllc::ErrorCode::Range,
+                          error.empty() ? "device faults are for lidar, imu, sonar" : error));
+    DeviceFaultOption f;
+    f.device = *device;
+    f.kind = *kind;
+    f.at = 0;  // now: applied at the loop's next step
+    if (m.args.size() > 2) {
+        const auto at = rllc::parseNumber(m.args[2]);
+        if (!at || *at < 0) {
+            return server::DispatchResult::reply(
+                rllc::makeErr(rllc::ErrorCode::Range, "'at' must be a time >= 0 s"));
+        }
+        f.at = *at;
+    }
+    if (m.args.size() > 3) {
+        const auto duration = rllc::parseNumber(m.args[3]);
+        if (!duration || !(*duration > 0) || *duration > 3600) {
+            return server::DispatchResult::reply(
+                rllc::makeErr(rllc::ErrorCode::Range, "'duration' must be from 0 to 3600 s"));
+        }
+        f.duration = *duration;
+    }
+    request_device_fault_(f);
+    std::vector<std::string> detail{m.args[0], m.args[1]};
+    if (m.args.size() > 2) detail.push_back("at=" + rllc::formatNumber(f.at, 3));
+    detail.push_back("duration=" + rllc::formatNumber(f.duration, 3));
+    return server::DispatchResult::reply(rllc::makeOk("FAULT", detail));
 }
 
 FlightReport SimBackend::report() const {

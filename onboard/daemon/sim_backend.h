@@ -12,7 +12,8 @@
 //     mission (flight_evaluator.h).
 //   - `FAULT <sensor> <kind> [at]` and `--fault` inject simulator faults; STATUS `sim`.
 //   - `--through-devices`: the source is ThroughDevicesSource (through_devices_source.h) — the
-//     simulator behind emulated devices, read back through the real drivers.
+//     simulator behind emulated devices, read back through the real drivers; `FAULT <sensor>
+//     device-<kind> [at] [duration]` and `--device-fault` damage the devices' bytes.
 // Threads: as FlightLoop; FAULT requests are queued from the I/O thread to the loop's.
 #pragma once
 
@@ -102,6 +103,8 @@ class SimEvaluator final : public FlightEvaluator {
     FlightRecorder recorder_;  // guarded by mutex_
 };
 
+struct DeviceFaultOption;  // through_devices_source.h
+
 class SimBackend final : public VehicleBackend {
   public:
     // Throws std::invalid_argument when the simulator or the stack refuses the configuration.
@@ -130,6 +133,7 @@ class SimBackend final : public VehicleBackend {
 
   private:
     rllc::KeyValues statusReport() const;
+    server::DispatchResult deviceFault(const rllc::Message& m);
 
     std::string scenario_name_;
     Options options_;
@@ -137,6 +141,8 @@ class SimBackend final : public VehicleBackend {
     SimActuator* actuator_ = nullptr;  // owned by loop_
     // FAULT requests to the source (SimSource, or ThroughDevicesSource), owned by loop_.
     std::function<void(const SimFaultRequest&)> request_fault_;
+    // FAULT <sensor> device-<kind>: to the ThroughDevicesSource; empty in process.
+    std::function<void(const DeviceFaultOption&)> request_device_fault_;
     std::string devices_text_;  // --through-devices: where the emulated devices are
     SimEvaluator evaluator_;
     std::unique_ptr<FlightLoop> loop_;  // last: stopped and destroyed before the rest

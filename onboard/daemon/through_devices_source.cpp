@@ -107,6 +107,11 @@ ThroughDevicesSource::~ThroughDevicesSource() {
     std::filesystem::remove_all(dir_, ec);
 }
 
+void ThroughDevicesSource::requestDeviceFault(const DeviceFaultOption& f) {
+    std::lock_guard lock(requests_mutex_);
+    requests_.push_back(f);
+}
+
 std::optional<sensors::SensorFrame> ThroughDevicesSource::next() {
     if (!started_) {
         started_ = true;
@@ -114,6 +119,16 @@ std::optional<sensors::SensorFrame> ThroughDevicesSource::next() {
     }
     std::optional<sensors::SensorFrame> step = inner_.next();
     const double t = sim_.time();
+    {
+        std::lock_guard lock(requests_mutex_);
+        for (const DeviceFaultOption& f : requests_) {
+            const auto at =
+                std::upper_bound(faults_.begin(), faults_.end(), f.at,
+                                 [](double v, const DeviceFaultOption& x) { return v < x.at; });
+            faults_.insert(at, f);
+        }
+        requests_.clear();
+    }
     while (!faults_.empty() && faults_.front().at <= t) {
         const DeviceFaultOption& f = faults_.front();
         emulators_->fault(f.device, f.kind, f.duration, t);

@@ -55,6 +55,8 @@ class ThroughDevicesSource final : public sensors::SensorSource {
     std::vector<sensors::DeviceStatus> devices() const override { return sensors_->devices(); }
 
     void requestFault(const SimFaultRequest& r) { inner_.requestFault(r); }  // any thread
+    // A device fault from `f.at` (0 = now); any thread, applied at the loop's next step.
+    void requestDeviceFault(const DeviceFaultOption& f);
     // Where the emulated devices are (a MSG at start-up names them).
     const sim::devices::DevicePaths& paths() const { return paths_; }
     sim::devices::DeviceCounters counters(sim::devices::Device d) const {
@@ -68,7 +70,9 @@ class ThroughDevicesSource final : public sensors::SensorSource {
     std::unique_ptr<sim::devices::EmulatedDevices> emulators_;
     sim::devices::DevicePaths paths_;
     std::unique_ptr<DeviceSensors> sensors_;
-    std::deque<DeviceFaultOption> faults_;  // sorted by `at`, not yet applied
+    std::deque<DeviceFaultOption> faults_;  // sorted by `at`, not yet applied (loop thread)
+    std::mutex requests_mutex_;
+    std::vector<DeviceFaultOption> requests_;  // from requestDeviceFault, guarded
     bool started_ = false;
 };
 

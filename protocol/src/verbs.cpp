@@ -104,10 +104,13 @@ constexpr std::array<FieldSpec, 3> kMap{{
 constexpr std::array<FieldSpec, 1> kMapSync{{
     {"from", K::Number, "", kOpt, "resend updates with seq >= from (default 0)"},
 }};
-constexpr std::array<FieldSpec, 3> kFault{{
+constexpr std::array<FieldSpec, 4> kFault{{
     {"sensor", K::Word, "", kReq, "lidar|imu|sonar|baro|dosimeter|battery"},
-    {"kind", K::Word, "", kReq, "timeout|freeze|garbage|clear"},
+    {"kind", K::Word, "", kReq,
+     "timeout|freeze|garbage|clear; with --through-devices also device-corrupt|device-split|"
+     "device-merge|device-stop|device-garbage|device-wrong-baud|device-unplug"},
     {"at", K::Number, "s", kOpt, "simulation time to start (default now)"},
+    {"duration", K::Number, "s", kOpt, "device faults only: how long (default 1 s)"},
 }};
 constexpr std::array<FieldSpec, 4> kLog{{
     {"action", K::Word, "", kReq, "list|get|sum"},

@@ -10,15 +10,15 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
-#include <thread>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <thread>
 
 #include "daemon_process.h"
-#include "rllc_test_client.h"
 #include "kestrel/protocol/key_file.h"
+#include "rllc_test_client.h"
 #include "temp_dir.h"
 #include "test_time_scale.h"
 
@@ -162,6 +162,25 @@ TEST(ThroughDevices, StatusNamesEachDeviceOverRllc) {
     EXPECT_NE(imu.find(" serial=037003F2"), std::string::npos) << imu;
     EXPECT_NE(sonar.find(" driver=srf02"), std::string::npos) << sonar;
     EXPECT_NE(sonar.find(" link=ok"), std::string::npos) << sonar;
+    // A byte-level fault on demand: the sonar unplugged for 0.5 s is seen by its driver.
+    ASSERT_TRUE(c.sendLine("FAULT sonar device-unplug 0 0.5"));
+    EXPECT_EQ(c.readReply(), "OK FAULT sonar device-unplug at=0.000 duration=0.500");
+    ASSERT_TRUE(c.sendLine("FAULT sonar device-melt"));
+    const auto refused = c.readReply();
+    ASSERT_TRUE(refused);
+    EXPECT_EQ(refused->rfind("ERR range unknown fault 'melt'", 0), 0u) << *refused;
+    ASSERT_TRUE(c.sendLine("FAULT sonar timeout 0 2"));
+    EXPECT_EQ(c.readReply(), "ERR range a duration is for device faults (device-<kind>) only");
+    bool reconnecting = false;
+    for (int attempt = 0; attempt < 50 && !reconnecting; ++attempt) {
+        ASSERT_TRUE(c.sendLine("STATUS sonar"));
+        const auto line = c.readReply(scaledSeconds(5.0));
+        ASSERT_TRUE(line);
+        reconnecting = line->find(" link=reconnecting") != std::string::npos;
+        EXPECT_EQ(c.readReply(), "OK STATUS 1");
+        if (!reconnecting) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    EXPECT_TRUE(reconnecting) << daemon.stderrText();
     daemon.signal(SIGTERM);
     EXPECT_EQ(daemon.waitForExit(scaledSeconds(10.0)), 0) << daemon.stderrText();
 }
@@ -194,8 +213,7 @@ TEST(RealDevices, AMissingDeviceIsSaidAndTakeoffIsRefused) {
     EXPECT_EQ(refused->rfind("ERR ", 0), 0u) << *refused;
     daemon.signal(SIGTERM);
     EXPECT_EQ(daemon.waitForExit(scaledSeconds(10.0)), 0) << daemon.stderrText();
-    EXPECT_NE(daemon.stderrText().find("cannot open " + dir.file("no-such-imu")),
-              std::string::npos)
+    EXPECT_NE(daemon.stderrText().find("cannot open " + dir.file("no-such-imu")), std::string::npos)
         << daemon.stderrText();
 }
 
