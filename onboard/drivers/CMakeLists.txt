@@ -3,7 +3,8 @@
 #   scip2/  Hokuyo SCIP 2.0 LiDARs (UTM-30LX and family), USB-ACM serial and TCP
 #   xbus/   XSens MTi orientation sensors (Xbus, MTData2)
 #   srf02/  Devantech SRF02 sonar, serial mode
-foreach(dir scip2 xbus srf02)
+#   mavlink/ the flight controller's MAVLink link (codec only so far)
+foreach(dir scip2 xbus srf02 mavlink)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
         add_subdirectory(${dir})
     endif()
