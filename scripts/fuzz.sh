@@ -7,7 +7,7 @@
 #   -j PARALLEL  targets run at once (default 1; each uses one core)
 #   -b DIR       build folder configured with the `fuzz` preset (default build-fuzz; built here)
 #   -m           afterwards, merge inputs that add coverage into tests/fuzz/corpus/<target>/
-#   TARGET       rllc blackbox mission scenario carmen xbus srf02 scip2 (default: all)
+#   TARGET       rllc blackbox mission scenario carmen xbus srf02 scip2 mavlink (default: all)
 #
 # Needs clang and libFuzzer (Debian: clang, libclang-rt-14-dev). The seed corpus in
 # tests/fuzz/corpus/<target>/ is read, never written (unless -m); the growing corpus and any
@@ -33,7 +33,7 @@ while getopts "t:j:b:mh" opt; do
     esac
 done
 shift $((OPTIND - 1))
-all=(rllc blackbox mission scenario carmen xbus srf02 scip2)
+all=(rllc blackbox mission scenario carmen xbus srf02 scip2 mavlink)
 targets=("${@:-${all[@]}}")
 for t in "${targets[@]}"; do
     [[ " ${all[*]} " == *" $t "* ]] || { echo "fuzz.sh: unknown target '$t' (${all[*]})" >&2; exit 2; }
