@@ -14,9 +14,13 @@
 #include <span>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
+#include "kestrel/drivers/mavlink/messages.h"
+#include "kestrel/drivers/mavlink/signing.h"
+#include "kestrel/drivers/mavlink/stream_decoder.h"
 #include "kestrel/drivers/scip2/info.h"
 #include "kestrel/drivers/scip2/scan.h"
 #include "kestrel/drivers/scip2/stream_decoder.h"
@@ -28,7 +32,8 @@
 namespace kestrel::tool {
 
 const char* const kDecodeUsage =
-    "usage: kestrel-tool decode xbus|scip2|srf02 FILE [--json] [--unit cm|in]\n"
+    "usage: kestrel-tool decode xbus|scip2|srf02|mavlink FILE [--json] [--unit cm|in] [--raw]\n"
+    "                           [--key KEYFILE]\n"
     "\n"
     "Decodes a raw byte capture of a device with the drivers' codecs (onboard/drivers/): one\n"
     "line per message or sample (--json: one JSON object per line), then a summary line on\n"
@@ -41,6 +46,12 @@ const char* const kDecodeUsage =
     "         scan before any PP reply is shown by steps)\n"
     "  srf02  Devantech SRF02 serial mode: the capture read as consecutive 2-byte range replies\n"
     "         (the SRF02 sends no framing), in --unit (default cm); 0 or out of range: no lock\n"
+    "  mavlink  MAVLink 1 and 2 (onboard/drivers/mavlink): by default a telemetry log (.tlog:\n"
+    "         each frame preceded by its 8-byte big-endian UNIX time stamp in microseconds, as\n"
+    "         QGroundControl and MAVProxy write them); --raw: a plain byte capture. One line per\n"
+    "         frame: header, message name and fields (the MAVLink units, not converted); an\n"
+    "         unknown message id by number with its payload in hex, its checksum unchecked (no\n"
+    "         CRC_EXTRA); signed frames checked against --key (32 raw bytes or 64 hex digits)\n"
     "Exit status: 0 decoded (damage is reported, not fatal), 1 unreadable file, 2 bad usage.\n";
 
 namespace {
@@ -246,15 +257,157 @@ int decodeSrf02(const std::vector<std::uint8_t>& bytes, drivers::srf02::Unit uni
     return 0;
 }
 
+// The fields of one message as JSON, named as in the definition.
+struct MavlinkJson {
+    json& j;
+    template <class T>
+    void operator()(std::string_view name, const T& v) {
+        const std::string key(name);
+        if constexpr (requires { v.size(); }) {
+            if constexpr (std::is_same_v<typename T::value_type, char>) {
+                j[key] = std::string(v.begin(), std::find(v.begin(), v.end(), '\0'));
+            } else {
+                json a = json::array();
+                for (const auto& e : v)
+                    a.push_back(e);
+                j[key] = a;
+            }
+        } else {
+            j[key] = v;
+        }
+    }
+    void extensions() {}
+};
+
+struct MavlinkCounts {
+    std::uint64_t index = 0, signed_ok = 0, signed_bad = 0, unsigned_frames = 0;
+};
+
+json mavlinkFrame(const drivers::mavlink::Frame& f, std::optional<std::uint64_t> time_us,
+                  drivers::mavlink::SignatureVerifier* verifier, MavlinkCounts& counts) {
+    namespace ml = drivers::mavlink;
+    json j{{"index", counts.index++}};
+    if (time_us) j["time_us"] = *time_us;
+    j["v"] = f.version;
+    j["seq"] = f.seq;
+    j["sys"] = f.sysid;
+    j["comp"] = f.compid;
+    j["msgid"] = f.msgid;
+    if (f.signature) {
+        j["link"] = f.signature->link_id;
+        j["sign_ts"] = f.signature->timestamp;
+        if (verifier) {
+            const ml::SignatureCheck c = verifier->check(f);
+            (c.ok() ? counts.signed_ok : counts.signed_bad)++;
+            j["signature"] = c.ok() ? std::string("ok") : c.reason;
+        } else {
+            j["signature"] = "not checked (no --key)";
+        }
+    } else if (verifier) {
+        ++counts.unsigned_frames;
+        j["signature"] = "none";
+    }
+    const auto m = ml::unpackMessage(f.msgid, f.payload);
+    if (!m) {
+        j["message"] = "unknown";
+        j["checksum"] = "unchecked (no CRC_EXTRA for this id)";
+        j["payload"] = hex(f.payload);
+        return j;
+    }
+    std::visit(
+        [&](const auto& msg) {
+            using M = std::decay_t<decltype(msg)>;
+            j["message"] = std::string(M::kName);
+            MavlinkJson out{j};
+            M::fields(msg, out);
+        },
+        *m);
+    return j;
+}
+
+int decodeMavlink(const std::vector<std::uint8_t>& bytes, bool raw,
+                  const std::optional<drivers::mavlink::SigningKey>& key, bool as_json,
+                  std::ostream& out, std::ostream& err) {
+    namespace ml = drivers::mavlink;
+    ml::StreamDecoder decoder;
+    std::optional<ml::SignatureVerifier> verifier;
+    if (key) verifier.emplace(*key);
+    MavlinkCounts counts;
+    std::uint64_t records = 0, misaligned = 0, left_in_records = 0;
+    std::size_t tail = 0;  // bytes of an unfinished record (or frame, --raw) at the end
+    const auto emit = [&](const std::vector<ml::Frame>& frames, std::optional<std::uint64_t> t) {
+        for (const ml::Frame& f : frames) {
+            const json j = mavlinkFrame(f, t, verifier ? &*verifier : nullptr, counts);
+            out << (as_json ? j.dump() : textLine(j)) << '\n';
+        }
+    };
+    if (raw) {
+        emit(decoder.feed(std::span<const std::uint8_t>(bytes)), std::nullopt);
+        tail = decoder.buffered();
+    } else {
+        // A .tlog record: 8-byte big-endian UNIX time stamp (us), then one whole frame whose
+        // length its header gives. A record that does not start with a magic byte after its
+        // stamp is misaligned: step one byte and look again.
+        std::size_t p = 0;
+        while (p + 8 < bytes.size()) {
+            const std::uint8_t magic = bytes[p + 8];
+            if (magic != ml::kMagicV2 && magic != ml::kMagicV1) {
+                ++misaligned;
+                ++p;
+                continue;
+            }
+            const std::size_t header = magic == ml::kMagicV2 ? ml::kHeaderV2 : ml::kHeaderV1;
+            if (p + 8 + header > bytes.size()) break;
+            std::size_t len = header + bytes[p + 9] + ml::kChecksumSize;
+            if (magic == ml::kMagicV2 && (bytes[p + 10] & ml::kIncompatSigned))
+                len += ml::kSignatureSize;
+            if (p + 8 + len > bytes.size()) break;
+            std::uint64_t t = 0;
+            for (int i = 0; i < 8; ++i)
+                t = (t << 8) | bytes[p + static_cast<std::size_t>(i)];
+            ++records;
+            emit(decoder.feed(std::span(bytes).subspan(p + 8, len)), t);
+            // A damaged record leaves bytes in the decoder: they belong to no later record.
+            left_in_records += decoder.buffered();
+            decoder.reset();
+            p += 8 + len;
+        }
+        tail = bytes.size() - p;
+    }
+    const auto& s = decoder.stats();
+    err << "mavlink: " << s.frames << " frames (" << s.v1_frames << " MAVLink 1), "
+        << s.crc_failures << " CRC failures, " << s.unchecked_frames
+        << " of unknown ids (checksum not checkable), " << s.bad_flags
+        << " unsupported incompat flags, " << s.skipped_bytes + left_in_records << " bytes skipped";
+    if (!raw) err << ", " << records << " tlog records, " << misaligned << " bytes between records";
+    err << ", " << tail << " bytes of an unfinished " << (raw ? "frame" : "record")
+        << " at the end";
+    if (verifier) {
+        err << ", signatures: " << counts.signed_ok << " ok, " << counts.signed_bad << " refused, "
+            << counts.unsigned_frames << " unsigned";
+    }
+    err << '\n';
+    return 0;
+}
+
 }  // namespace
 
 int runDecode(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
     std::vector<std::string> positional;
-    bool as_json = false;
+    bool as_json = false, raw = false;
+    std::optional<std::string> key_path;
     drivers::srf02::Unit unit = drivers::srf02::Unit::Centimetres;
     for (std::size_t i = 0; i < args.size(); ++i) {
         if (args[i] == "--json") {
             as_json = true;
+        } else if (args[i] == "--raw") {
+            raw = true;
+        } else if (args[i] == "--key") {
+            if (i + 1 >= args.size()) {
+                err << "decode: --key needs a key file\n";
+                return 2;
+            }
+            key_path = args[++i];
         } else if (args[i] == "--unit") {
             if (i + 1 >= args.size()) {
                 err << "decode: --unit needs cm or in\n";
@@ -281,9 +434,29 @@ int runDecode(const std::vector<std::string>& args, std::ostream& out, std::ostr
         return 2;
     }
     const std::string& format = positional[0];
-    if (format != "xbus" && format != "scip2" && format != "srf02") {
-        err << "decode: unknown format '" << format << "' (xbus, scip2, srf02)\n";
+    if (format != "xbus" && format != "scip2" && format != "srf02" && format != "mavlink") {
+        err << "decode: unknown format '" << format << "' (xbus, scip2, srf02, mavlink)\n";
         return 2;
+    }
+    if ((raw || key_path) && format != "mavlink") {
+        err << "decode: --raw and --key are for mavlink only\n";
+        return 2;
+    }
+    std::optional<drivers::mavlink::SigningKey> key;
+    if (key_path) {
+        std::ifstream kf(*key_path, std::ios::binary);
+        if (!kf) {
+            err << "decode: cannot open key file '" << *key_path << "'\n";
+            return 1;
+        }
+        const std::vector<std::uint8_t> kb((std::istreambuf_iterator<char>(kf)),
+                                           std::istreambuf_iterator<char>());
+        const auto parsed = drivers::mavlink::parseSigningKey(kb);
+        if (!parsed) {
+            err << "decode: " << *key_path << ": " << parsed.error() << '\n';
+            return 1;
+        }
+        key = *parsed;
     }
     if (std::filesystem::is_directory(positional[1])) {
         err << "decode: '" << positional[1] << "' is a folder, not a capture\n";
@@ -302,6 +475,7 @@ int runDecode(const std::vector<std::string>& args, std::ostream& out, std::ostr
     }
     if (format == "xbus") return decodeXbus(bytes, as_json, out, err);
     if (format == "scip2") return decodeScip2(bytes, as_json, out, err);
+    if (format == "mavlink") return decodeMavlink(bytes, raw, key, as_json, out, err);
     return decodeSrf02(bytes, unit, as_json, out, err);
 }
 

@@ -1,6 +1,7 @@
 // kestrel-tool decode FORMAT FILE [--json]: a raw byte capture of a device (what
-// `cat /dev/ttyUSB0 > FILE` records) decoded by the same codecs the drivers use
-// (onboard/drivers/), one line per message or sample, and a summary of what could not be decoded.
+// `cat /dev/ttyUSB0 > FILE` records) or a MAVLink telemetry log (.tlog) decoded by the same codecs
+// the drivers use (onboard/drivers/), one line per message or sample, and a summary of what could
+// not be decoded.
 #pragma once
 
 #include <iosfwd>

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "kestrel/drivers/mavlink/messages.h"
+#include "kestrel/drivers/mavlink/signing.h"
 #include "kestrel/drivers/scip2/info.h"
 #include "kestrel/drivers/scip2/responder.h"
 #include "kestrel/drivers/scip2/scan.h"
@@ -134,6 +136,130 @@ TEST(DecodeCommand, Srf02RepliesAreRangesOrNoLock) {
         << r.err;
     const Decoded inches = decode({"srf02", write(dir, "i.bin", {0x00, 0x64}), "--unit", "in"});
     EXPECT_NE(inches.out.find("range_m=2.54"), std::string::npos) << inches.out;
+}
+
+namespace {
+
+// One .tlog record: the 8-byte big-endian UNIX time stamp in microseconds, then the frame.
+void tlogRecord(std::vector<std::uint8_t>& out, std::uint64_t time_us,
+                const std::vector<std::uint8_t>& frame) {
+    for (int i = 7; i >= 0; --i)
+        out.push_back(static_cast<std::uint8_t>(time_us >> (8 * i)));
+    out.insert(out.end(), frame.begin(), frame.end());
+}
+
+template <class M>
+std::vector<std::uint8_t> mavFrame(const M& m, std::uint8_t seq,
+                                   const drivers::mavlink::SignParams* sign = nullptr) {
+    return drivers::mavlink::encodeV2({.seq = seq, .sysid = 1, .compid = 1}, M::kId,
+                                      drivers::mavlink::pack(m), M::kCrcExtra, sign);
+}
+
+}  // namespace
+
+TEST(DecodeCommand, MavlinkTlogFramesByNameUnknownIdsByNumberDamageCounted) {
+    testing::TempDir dir("kestrel-decode");
+    namespace ml = drivers::mavlink;
+    std::vector<std::uint8_t> log;
+    tlogRecord(log, 1700000000000000ull,
+               mavFrame(ml::Heartbeat{.type = 2, .autopilot = 12, .system_status = 4}, 0));
+    ml::Attitude a;
+    a.time_boot_ms = 5000;
+    a.roll = 0.5f;
+    tlogRecord(log, 1700000000010000ull, mavFrame(a, 1));
+    auto bad = mavFrame(ml::Heartbeat{.type = 2}, 2);
+    bad[12] ^= 0xFF;  // a payload byte: the checksum fails
+    tlogRecord(log, 1700000000020000ull, bad);
+    const std::vector<std::uint8_t> unknown_payload{0xAB, 0xCD};
+    tlogRecord(log, 1700000000030000ull,
+               ml::encodeV2({.seq = 3, .sysid = 1, .compid = 1}, 24, unknown_payload, 0));
+    ml::StatusText t;
+    t.severity = 4;
+    t.setText("Low battery");
+    tlogRecord(log, 1700000000040000ull, mavFrame(t, 4));
+    log.insert(log.end(), {0x00, 0x01, 0x02});  // an unfinished record
+    const std::string path = write(dir, "flight.tlog", log);
+
+    const Decoded r = decode({"mavlink", path, "--json"});
+    EXPECT_EQ(r.rc, 0) << r.err;
+    EXPECT_EQ(lines(r.out), 4) << r.out;
+    EXPECT_NE(r.out.find("{\"index\":0,\"time_us\":1700000000000000,\"v\":2,\"seq\":0,\"sys\":1,"
+                         "\"comp\":1,\"msgid\":0,\"message\":\"HEARTBEAT\",\"type\":2,"
+                         "\"autopilot\":12,\"base_mode\":0,\"custom_mode\":0,\"system_status\":4,"
+                         "\"mavlink_version\":3}"),
+              std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find("\"message\":\"ATTITUDE\",\"time_boot_ms\":5000,\"roll\":0.5"),
+              std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find("\"msgid\":24,\"message\":\"unknown\",\"checksum\":\"unchecked (no "
+                         "CRC_EXTRA for this id)\",\"payload\":\"abcd\""),
+              std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find("\"severity\":4,\"text\":\"Low battery\""), std::string::npos) << r.out;
+    EXPECT_NE(r.err.find("mavlink: 4 frames (0 MAVLink 1), 1 CRC failures, 1 of unknown ids "
+                         "(checksum not checkable)"),
+              std::string::npos)
+        << r.err;
+    EXPECT_NE(r.err.find("5 tlog records, 0 bytes between records, 3 bytes of an unfinished "
+                         "record at the end"),
+              std::string::npos)
+        << r.err;
+
+    // The text form: key=value, arrays comma-separated.
+    const Decoded text = decode({"mavlink", path});
+    EXPECT_NE(text.out.find("message=HEARTBEAT type=2 autopilot=12"), std::string::npos)
+        << text.out;
+}
+
+TEST(DecodeCommand, MavlinkRawCaptureAndSignaturesAgainstAKeyFile) {
+    testing::TempDir dir("kestrel-decode");
+    namespace ml = drivers::mavlink;
+    ml::SigningKey key;
+    key.secret.fill(0x42);
+    const ml::SignParams sign{&key, 1, 5000};
+    ml::CommandAck ack;
+    ack.command = 400;
+    std::vector<std::uint8_t> capture{0x55, 0x55};  // line noise before the first frame
+    const auto signed_frame = mavFrame(ack, 0, &sign);
+    capture.insert(capture.end(), signed_frame.begin(), signed_frame.end());
+    capture.insert(capture.end(), signed_frame.begin(), signed_frame.end());  // a replay
+    const auto plain = mavFrame(ml::Heartbeat{}, 1);
+    capture.insert(capture.end(), plain.begin(), plain.end());
+    const std::string path = write(dir, "link.bin", capture);
+    const std::string key_path =
+        write(dir, "link.key", std::vector<std::uint8_t>(key.secret.begin(), key.secret.end()));
+
+    const Decoded r = decode({"mavlink", path, "--raw", "--key", key_path, "--json"});
+    EXPECT_EQ(r.rc, 0) << r.err;
+    EXPECT_EQ(lines(r.out), 3) << r.out;
+    EXPECT_NE(r.out.find("\"link\":1,\"sign_ts\":5000,\"signature\":\"ok\",\"message\":"
+                         "\"COMMAND_ACK\",\"command\":400"),
+              std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find("\"signature\":\"timestamp 5000 not after 5000 already accepted from "
+                         "system 1 component 1 link 1 (replayed or reordered)\""),
+              std::string::npos)
+        << r.out;
+    EXPECT_NE(r.err.find("3 frames (0 MAVLink 1), 0 CRC failures"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("2 bytes skipped, 0 bytes of an unfinished frame at the end, "
+                         "signatures: 1 ok, 1 refused, 1 unsigned"),
+              std::string::npos)
+        << r.err;
+
+    // Read as a .tlog, the same bytes have no time stamps: nothing lines up.
+    const Decoded as_tlog = decode({"mavlink", path});
+    EXPECT_EQ(as_tlog.rc, 0);
+    EXPECT_NE(as_tlog.err.find("bytes between records"), std::string::npos) << as_tlog.err;
+
+    const Decoded bad_key =
+        decode({"mavlink", path, "--raw", "--key", write(dir, "short.key", {1, 2, 3})});
+    EXPECT_EQ(bad_key.rc, 1);
+    EXPECT_NE(bad_key.err.find("signing key: expected 32 raw bytes or 64 hexadecimal digits, "
+                               "found 3 bytes"),
+              std::string::npos)
+        << bad_key.err;
+    EXPECT_EQ(decode({"xbus", path, "--raw"}).rc, 2);
 }
 
 TEST(DecodeCommand, RefusesWhatItCannotDecode) {

@@ -40,7 +40,8 @@ template <class... M>
 std::optional<AnyMessage> unpackAny(std::uint32_t id, std::span<const std::uint8_t> payload,
                                     std::variant<M...>*) {
     std::optional<AnyMessage> out;
-    ((id == M::kId ? (out = unpack<M>(payload), true) : false) || ...);
+    // The first alternative whose id matches unpacks; || stops the fold there.
+    (void)((id == M::kId ? (out = unpack<M>(payload), true) : false) || ...);
     return out;
 }
 
