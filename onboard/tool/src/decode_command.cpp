@@ -1,8 +1,10 @@
 #include "decode_command.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -257,6 +259,19 @@ int decodeSrf02(const std::vector<std::uint8_t>& bytes, drivers::srf02::Unit uni
     return 0;
 }
 
+// A float field as the shortest decimal that reads back to the same float (0.1f prints 0.1, not
+// the 0.10000000149011612 of its double); NaN (MAVLink's "unknown") becomes null.
+json mavlinkValue(float f) {
+    if (!std::isfinite(f)) return nullptr;
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, f);
+    return std::strtod(std::string(buf, r.ptr).c_str(), nullptr);
+}
+template <class T>
+json mavlinkValue(T v) {
+    return v;
+}
+
 // The fields of one message as JSON, named as in the definition.
 struct MavlinkJson {
     json& j;
@@ -269,11 +284,11 @@ struct MavlinkJson {
             } else {
                 json a = json::array();
                 for (const auto& e : v)
-                    a.push_back(e);
+                    a.push_back(mavlinkValue(e));
                 j[key] = a;
             }
         } else {
-            j[key] = v;
+            j[key] = mavlinkValue(v);
         }
     }
     void extensions() {}

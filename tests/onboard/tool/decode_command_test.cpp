@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -165,7 +166,8 @@ TEST(DecodeCommand, MavlinkTlogFramesByNameUnknownIdsByNumberDamageCounted) {
                mavFrame(ml::Heartbeat{.type = 2, .autopilot = 12, .system_status = 4}, 0));
     ml::Attitude a;
     a.time_boot_ms = 5000;
-    a.roll = 0.5f;
+    a.roll = 0.1f;  // printed as 0.1, the shortest decimal of the float
+    a.yaw = std::numeric_limits<float>::quiet_NaN();  // printed as null
     tlogRecord(log, 1700000000010000ull, mavFrame(a, 1));
     auto bad = mavFrame(ml::Heartbeat{.type = 2}, 2);
     bad[12] ^= 0xFF;  // a payload byte: the checksum fails
@@ -189,8 +191,10 @@ TEST(DecodeCommand, MavlinkTlogFramesByNameUnknownIdsByNumberDamageCounted) {
                          "\"mavlink_version\":3}"),
               std::string::npos)
         << r.out;
-    EXPECT_NE(r.out.find("\"message\":\"ATTITUDE\",\"time_boot_ms\":5000,\"roll\":0.5"),
-              std::string::npos)
+    EXPECT_NE(
+        r.out.find("\"message\":\"ATTITUDE\",\"time_boot_ms\":5000,\"roll\":0.1,\"pitch\":0.0,"
+                   "\"yaw\":null"),
+        std::string::npos)
         << r.out;
     EXPECT_NE(r.out.find("\"msgid\":24,\"message\":\"unknown\",\"checksum\":\"unchecked (no "
                          "CRC_EXTRA for this id)\",\"payload\":\"abcd\""),
