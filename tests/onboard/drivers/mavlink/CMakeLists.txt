@@ -15,13 +15,13 @@ kestrel_add_gtest(mavlink_test
 
 # Interoperability with node-mavlink (npm), an independent implementation: CRC_EXTRA and lengths
 # compared, frames exchanged both ways, a signature made on each side verified on the other.
-# Skipped with the reason when node/npm is missing or the package cannot be installed; the
-# package is installed once into the build folder (node-mavlink/).
+# Skipped with the reason when node or the package is missing; `./kestrel setup` installs it into
+# .cache/test-peers (the test itself downloads nothing).
 find_package(nlohmann_json 3.10 REQUIRED)
 kestrel_add_gtest(mavlink_interop_test
     SOURCES interop_test.cpp
     LIBS kestrel::driver_mavlink nlohmann_json::nlohmann_json
-    TIMEOUT 400)
+    TIMEOUT 60)
 target_compile_definitions(mavlink_interop_test PRIVATE
-    KESTREL_INTEROP_DIR="${CMAKE_BINARY_DIR}/node-mavlink"
+    KESTREL_INTEROP_DIR="${PROJECT_SOURCE_DIR}/.cache/test-peers"
     KESTREL_INTEROP_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/interop/interop.cjs")

@@ -25,7 +25,7 @@ using json = nlohmann::json;
 
 namespace {
 
-const fs::path kDir = KESTREL_INTEROP_DIR;  // npm prefix in the build folder
+const fs::path kDir = KESTREL_INTEROP_DIR;  // npm prefix: .cache/test-peers
 const char* const kVersion = "node-mavlink@2.3.0";
 
 struct Run {
@@ -45,20 +45,16 @@ Run run(const std::string& command) {
     return r;
 }
 
-// Empty when node-mavlink can be run; otherwise why not.
+// Empty when node-mavlink can be run; otherwise why not. The test never installs anything:
+// `./kestrel setup` (and `./kestrel test`) put node-mavlink into .cache/test-peers.
 std::string prepare() {
-    if (run("command -v node >/dev/null 2>&1 && command -v npm >/dev/null 2>&1").rc != 0)
-        return "node or npm not found: the node-mavlink interop check is skipped";
+    if (run("command -v node >/dev/null 2>&1").rc != 0)
+        return "node not found: the node-mavlink interop check is skipped";
     const fs::path package = kDir / "node_modules/node-mavlink/package.json";
-    if (fs::exists(package)) return {};
-    fs::create_directories(kDir);
-    // ctest may run these tests at once: one installs under the lock, the others wait for it.
-    const Run install =
-        run("flock '" + (kDir / ".lock").string() + "' sh -c \"test -f '" + package.string() +
-            "' || timeout 300 npm install --prefix '" + kDir.string() +
-            "' --no-audit --no-fund --silent " + kVersion + "\" 2>&1");
-    if (install.rc != 0 || !fs::exists(package))
-        return std::string("npm install ") + kVersion + " failed (no registry?): " + install.out;
+    if (!fs::exists(package)) {
+        return std::string(kVersion) + " is not installed in " + kDir.string() +
+               " (./kestrel setup installs it): the interop check is skipped";
+    }
     return {};
 }
 
