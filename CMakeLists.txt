@@ -63,7 +63,8 @@ if(KESTREL_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.t
 endif()
 
 # Every benchmark lands in build/bench/, where `./kestrel bench` finds and runs them.
-foreach(bench sim_env_bench kestrel_sim_physics_bench bench_blackbox bench_recorder map_view_bench)
+foreach(bench sim_env_bench kestrel_sim_physics_bench bench_blackbox bench_recorder map_view_bench
+              drivers_bench)
     if(TARGET ${bench})
         set_target_properties(${bench} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
     endif()
