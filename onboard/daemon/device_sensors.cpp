@@ -208,7 +208,13 @@ void DeviceSensors::stop() {
 void DeviceSensors::poll(double max_wait_s) {
     if (io_.stopped()) io_.restart();
     io_.poll();
-    if (hasSamples() || !(max_wait_s > 0)) return;
+    if (hasSamples() || !(max_wait_s > 0)) {
+        // Also on this early return, which is every call of a caller that never waits
+        // (ThroughDevicesSource polls with 0) or that finds samples queued: otherwise STATUS's
+        // error counts stayed 0 whatever the drivers dropped.
+        refreshErrors();
+        return;
+    }
     const auto deadline = std::chrono::steady_clock::now() +
                           std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                               std::chrono::duration<double>(max_wait_s));
