@@ -20,6 +20,11 @@ Two ways of flying:
   leg      the script is the pilot: TAKEOFF 1.0 and the mission's first leg GOTO 5 2 1, with
            the fault injected mid-GOTO. Used where the daemon must not fly a mission: link loss
            is watched only when no mission flies (RLLC.md 5.2), and VEL comes from a pilot.
+  device   `dev-<device>-<kind>`: `--through-devices --speed 1`, the simulator behind the
+           emulated UTM-30LX, MTi and SRF02 on ptys, read back through the real drivers, and one
+           byte-level fault (`--device-fault DEVICE:KIND:16:DURATION`: corrupt, split, merge,
+           stop, garbage, wrong-baud, unplug) on a leg flight whose GOTO starts 1 s before it.
+           Real time: 35-45 s each. The expected response of each is in FAULTS.md.
 What "daemon restart mid-flight" means here: the simulator runs inside the daemon, so killing
 the daemon kills the simulated vehicle too; a restarted daemon starts a new simulated vehicle,
 landed, at t = 0. The run checks what a restart can show: the old log is recovered, the new
@@ -874,6 +879,217 @@ def disk_full_run(opts, geofence):
 
 
 # --------------------------------------------------------------------------------------------
+# Device runs: the simulator behind the emulated UTM-30LX, MTi and SRF02 (`--through-devices`),
+# read back through the real drivers, with one byte-level fault (`--device-fault`) mid-GOTO.
+# Real time (the drivers' timeouts are wall-clock): `--speed 1`.
+
+LEG_TARGET = (5.0, 2.0, 1.0)
+DEVICE_SOURCE = {"lidar": "LiDAR", "imu": "IMU", "sonar": "Sonar"}
+DEVICE_FAULT_AT = 16.0  # s of simulation: after the handshakes, the checklist and the take-off
+
+
+def device_fault_run(opts, geofence, spec):
+    """spec: name, device, kind, duration, expect (list of (level, source, regex, what)),
+    absent (the same, must not appear), reach (the leg's target must be reached), land (the
+    vehicle must land by itself)."""
+    name, device, kind, duration = spec["name"], spec["device"], spec["kind"], spec["duration"]
+    at = DEVICE_FAULT_AT
+    run = Run(name, f"--through-devices --device-fault {device}:{kind}:{at:g}:{duration:g} "
+                    "mid-GOTO (leg)")
+    work = tempfile.mkdtemp(prefix=f"kfc-{name}-", dir=opts.workdir)
+    d = Daemon(opts.onboard, work,
+               ["--seed", str(opts.seed), "--through-devices",
+                "--device-fault", f"{device}:{kind}:{at:g}:{duration:g}"], speed="1")
+    c = None
+    rc = None
+    regoto = False
+    try:
+        c = Client(d.port, d.key, "pilot")
+        run.client = c
+        takeoff(c, timeout=at)
+        if c.sim_time() > at - 1.5:
+            raise RuntimeError(f"the take-off ended at t={c.sim_time():.1f} s, too late for the "
+                               f"fault at {at:g} s")
+        # The GOTO 1 s before the fault, so that it is flying when the bytes go bad.
+        c.wait(lambda s: s.tel and float(s.tel[-1]["t"]) >= at - 1.0, 30)
+        if c.command("GOTO %g %g %g" % LEG_TARGET) != "OK GOTO":
+            raise RuntimeError("GOTO refused")
+        c.wait(lambda s: s.tel and float(s.tel[-1]["t"]) >= at, 30)
+        run.fault_t = at
+        tel = c.last_tel()
+        run.notes.append(f"mode={tel.get('mode')} at the fault")
+        end = at + duration
+        c.wait(lambda s: s.tel and float(s.tel[-1]["t"]) >= end + 3.0, duration + 30)
+
+        def at_target(s):
+            # The flight stack's own verdict (its estimate within the GOTO's tolerance); how far
+            # the truth is from the target then is noted below.
+            return any(m[1] == "info" and m[2] == "Control" and m[3] == "target reached" and
+                       m[0] >= at - 0.5 for m in s.msgs)
+        tel = c.last_tel() or {}
+        if tel.get("mode") == "hold" and not at_target(c):
+            # A LiDAR timeout's hold abandons the GOTO (safety_monitor.cpp): once the data is
+            # back the pilot sends it again, as a pilot would.
+            regoto = c.command("GOTO %g %g %g" % LEG_TARGET) == "OK GOTO"
+            if regoto:
+                run.notes.append("GOTO sent again after the hold")
+        c.wait(lambda s: at_target(s) or (s.tel and s.tel[-1].get("mode") in
+                                          ("landed", "crashed", "estop")), 40)
+        reached = at_target(c)
+        tel = c.last_tel()
+        if reached:
+            err = sum((float(tel[k]) - v) ** 2
+                      for k, v in zip(("gt_x", "gt_y", "gt_z"), LEG_TARGET)) ** 0.5
+            run.notes.append(f"leg target reached (true position {err:.2f} m from it)")
+        else:
+            run.notes.append(f"leg target not reached (mode={tel.get('mode')})")
+        # The driver's own account: link state and error count (checksums, bad frames, failed
+        # opens, missed replies) as STATUS gives them to the station.
+        st = c.status(device) or {}
+        run.device_errors = int(st.get("errors", "0"))
+        run.notes.append(f"STATUS {device}: link={st.get('link')} errors={st.get('errors')}")
+        if spec.get("errors"):
+            run.check(run.device_errors > 0, f"STATUS {device} counted no error")
+        if spec.get("no_errors"):
+            run.check(run.device_errors == 0, f"STATUS {device} counted {run.device_errors} errors")
+        if spec.get("reach"):
+            run.check(reached, "the leg's target was not reached")
+        if spec.get("land"):
+            run.check(c.last_tel().get("mode") in ("land", "landed"),
+                      f"expected a landing, mode={c.last_tel().get('mode')}")
+        for level, source, pattern, what in spec.get("expect", []):
+            run.expect_msg(level, source, pattern, what, wait_s=3.0)
+        for level, source, pattern, what in spec.get("absent", []):
+            run.check(not run.saw(level, source, pattern),
+                      f"unexpected 'MSG {level} {source}' {what}")
+        # What the stack and the driver said, for the reader: the first of each source.
+        for src in (DEVICE_SOURCE[device], "Safety"):
+            said = [m for m in run.msgs_after() if m[2] == src and m[1] != "info"]
+            if said:
+                run.notes.append(f"first {src}: '{said[0][1]} {said[0][3][:120]}'")
+        back = [m for m in run.msgs_after() if m[2] == "Safety" and
+                "re-initialised: data again" in m[3]]
+        if back:
+            run.notes.append(back[0][3])
+        if device != "imu":
+            # An IMU timeout without an IMU fault: a gap of 0.1 s in the orientation samples
+            # (seen on the loaded 2-core build machine, FAULTS.md); counted, for the reader.
+            imu_t = [m[0] for m in run.msgs if m[2] == "Safety" and
+                     "orientation sensor timeout" in m[3]]
+            if imu_t:
+                run.notes.append("IMU timeout without an IMU fault at t=" +
+                                 ",".join(f"{t:.1f}" for t in imu_t))
+        if c.last_tel().get("mode") not in ("land", "landed", "crashed", "estop"):
+            c.command("LAND")
+        wait_mode(c, ("landed", "crashed", "estop"), 40)
+    except RuntimeError as e:
+        run.check(False, str(e))
+    finally:
+        if c:
+            run.client = None
+            with c.lock:
+                run.tel, run.msgs = list(c.tel), list(c.msgs)
+            c.close()
+        rc = d.stop()
+    check_invariants(run, geofence, rc, False)
+    check_logs(run, opts.tool, d.logs(), last_clean=True)
+    run.workdir = work
+    return run
+
+
+def dev(device, kind, duration, **kw):
+    return dict(name=f"dev-{device}-{kind}", device=device, kind=kind, duration=duration, **kw)
+
+
+# The responses observed and judged right (FAULTS.md, "Device runs"), or, where marked, what the
+# issue asks and the system does not do yet: those runs FAIL on purpose until it does.
+LIDAR_TIMEOUT = [
+    ("error", "Safety", r"LiDAR timeout \(no data for 0\.[0-9]+ s\): holding on the IMU",
+     "LiDAR timeout: holding on the IMU"),
+    ("warning", "Safety", r"re-initialising the LiDAR", "re-initialisation request"),
+    ("info", "LiDAR", r"UTM-30LX .* on .*: MD steps", "the driver's handshake again"),
+    ("info", "Safety", r"LiDAR re-initialised: data again after [0-9.]+ s", "data again"),
+]
+IMU_TIMEOUT = [
+    ("error", "Safety", r"orientation sensor timeout \(no data for 0\.[0-9]+ s\): level trim",
+     "IMU timeout: level trim (Table 5.2)"),
+    ("warning", "Safety", r"re-initialising the orientation sensor", "re-initialisation request"),
+    ("info", "IMU", r"MTi-G-710.* firmware", "the driver's configuration again"),
+    ("info", "Safety", r"orientation sensor re-initialised: data again after [0-9.]+ s",
+     "data again"),
+]
+SONAR_TIMEOUT = [
+    ("error", "Safety", r"sonar timeout \(no data for 0\.[0-9]+ s\): controlled descent",
+     "sonar timeout: controlled descent"),
+    ("warning", "Safety", r"re-initialising the sonar", "re-initialisation request"),
+    ("info", "Safety", r"sonar re-initialised: data again after [0-9.]+ s", "data again"),
+]
+NO_LIDAR_TIMEOUT = [("error", "Safety", r"LiDAR timeout", "LiDAR timeout")]
+NO_IMU_TIMEOUT = [("error", "Safety", r"orientation sensor timeout", "IMU timeout")]
+QUIET = {"lidar": [("warning", "LiDAR", r".", "(nothing was lost)"),
+                   ("error", "LiDAR", r".", "(nothing was lost)")] + NO_LIDAR_TIMEOUT,
+         "imu": [("warning", "IMU", r".", "(nothing was lost)"),
+                 ("error", "IMU", r".", "(nothing was lost)")] + NO_IMU_TIMEOUT}
+
+DEVICE_RUNS = [
+    # Short byte damage (shorter than the LiDAR timeout, 0.3 s): replies dropped, the first one
+    # named; the flight goes on.
+    dev("lidar", "corrupt", 0.2, reach=True, errors=True, absent=NO_LIDAR_TIMEOUT,
+        expect=[("warning", "LiDAR", r"reply dropped on .*: line [0-9]+ sum is",
+                 "naming the dropped reply and its bad sum")]),
+    dev("lidar", "garbage", 0.2, reach=True, errors=True, absent=NO_LIDAR_TIMEOUT,
+        expect=[("warning", "LiDAR", r"reply dropped on .*line 1 .* does not start with a "
+                 r"command symbol", "naming the garbled echo")]),
+    # No byte lost: nothing to say, nothing counted.
+    dev("lidar", "split", 3.0, reach=True, no_errors=True, absent=QUIET["lidar"]),
+    dev("lidar", "merge", 3.0, reach=True, no_errors=True, absent=QUIET["lidar"]),
+    # Longer than the LiDAR timeout: hold, re-initialisation, data again; the pilot re-sends
+    # the GOTO the hold abandoned.
+    dev("lidar", "stop", 2.0, reach=True, expect=[
+        ("warning", "LiDAR", r"no scan from .* for 0\.2[0-9]* s", "the driver's stall")] +
+        LIDAR_TIMEOUT),
+    dev("lidar", "unplug", 2.0, reach=True, errors=True, expect=[
+        ("error", "LiDAR", r"read from .* failed: End of file", "the unplug")] + LIDAR_TIMEOUT),
+    dev("lidar", "wrong-baud", 2.0, reach=True, errors=True, expect=[
+        ("warning", "LiDAR", r"reply dropped on .*", "the garbled replies")] + LIDAR_TIMEOUT),
+    # The issue asks a warning naming the device for short damage: the Xbus driver drops the
+    # frames (STATUS imu errors counts them) and says nothing. Expected to FAIL until it does.
+    dev("imu", "corrupt", 0.05, reach=True, errors=True, absent=NO_IMU_TIMEOUT,
+        expect=[("warning", "IMU", r".", "naming the dropped frames (ISSUE: not said)")]),
+    # Garbage between frames: the Xbus decoder resynchronises on the preamble, no frame lost.
+    dev("imu", "garbage", 2.0, reach=True, absent=NO_IMU_TIMEOUT),
+    dev("imu", "split", 3.0, reach=True, no_errors=True, absent=QUIET["imu"]),
+    dev("imu", "merge", 3.0, reach=True, no_errors=True, absent=QUIET["imu"]),
+    # IMU lost longer than its timeout (0.1 s): Table 5.2's response, level trim, then data
+    # again once the driver is re-initialised.
+    dev("imu", "stop", 2.0, reach=True, expect=[
+        ("error", "Control", r"IMU timeout: level trim", "the flight stack's level trim")] +
+        IMU_TIMEOUT),
+    dev("imu", "unplug", 2.0, reach=True, expect=[
+        ("error", "IMU", r"read from .* failed: End of file", "the unplug")] + IMU_TIMEOUT),
+    # The issue: the reconnection cannot configure the device, a precise error says so. The
+    # safety monitor re-initialises the driver every 1 s, before the configuration's 3 tries of
+    # 0.5 s can fail, so the driver never says it. Expected to FAIL until it does.
+    dev("imu", "wrong-baud", 3.0, reach=True, expect=IMU_TIMEOUT + [
+        ("error", "IMU", r".", "the configuration that fails (ISSUE: never said)")]),
+    # The SRF02's reply has no checksum: a flipped bit is a wrong range the driver cannot see
+    # (+2.56 m at 1 m); the height estimator takes it as a floor edge. Nothing said.
+    dev("sonar", "corrupt", 2.0, reach=True),
+    dev("sonar", "garbage", 2.0, reach=True, expect=[
+        ("warning", "Control", r"sonar out of range or lost: height from barometer",
+         "height handed to the barometer")]),
+    # Sonar lost longer than its timeout (0.5 s): controlled descent, landed.
+    dev("sonar", "stop", 2.0, land=True, expect=[
+        ("warning", "Sonar", r"no reply from the SRF02 .* to 3 requests in a row",
+         "the driver's stall")] + SONAR_TIMEOUT),
+    dev("sonar", "unplug", 2.0, land=True, errors=True, expect=[
+        ("error", "Sonar", r"read from .* failed: End of file", "the unplug")] + SONAR_TIMEOUT),
+]
+# In --quick (ctest): the LiDAR's and the IMU's unplug, the whole reconnection path of each.
+QUICK_DEVICE_RUNS = ["dev-lidar-unplug", "dev-imu-unplug"]
+
+
+# --------------------------------------------------------------------------------------------
 
 SENSORS = ["imu", "lidar", "sonar", "baro", "dosimeter", "battery"]
 KINDS = ["timeout", "freeze", "garbage"]
@@ -890,6 +1106,9 @@ def campaign(quick):
         runs.append(("link-drop", lambda o, g: link_run(o, g, "drop")))
         runs.append(("pilot-disconnect", lambda o, g: link_run(o, g, "pilot-quit")))
         runs.append(("gamepad-unplug", gamepad_run))
+        for spec in DEVICE_RUNS:
+            if spec["name"] in QUICK_DEVICE_RUNS:
+                runs.append((spec["name"], lambda o, g, sp=spec: device_fault_run(o, g, sp)))
         return runs
     for sensor in SENSORS:
         for kind in KINDS:
@@ -900,6 +1119,8 @@ def campaign(quick):
     runs.append(("gamepad-unplug", gamepad_run))
     runs.append(("daemon-restart", restart_run))
     runs.append(("disk-full", disk_full_run))
+    for spec in DEVICE_RUNS:
+        runs.append((spec["name"], lambda o, g, sp=spec: device_fault_run(o, g, sp)))
     return runs
 
 

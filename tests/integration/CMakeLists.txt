@@ -70,6 +70,17 @@ foreach(run sonar-timeout lidar-timeout lidar-freeze imu-garbage link-drop pilot
     kestrel_test_timeout(integration_fault_campaign.${run} 60)
     set_tests_properties(integration_fault_campaign.${run} PROPERTIES LABELS integration)
 endforeach()
+# Its two device runs: --through-devices, the LiDAR's and the IMU's pty unplugged for 2 s
+# mid-GOTO, read back through the real drivers (EOF, timeout response, re-initialisation, data
+# again). Real time (the drivers' timeouts are wall-clock): 40-45 s each.
+foreach(run dev-lidar-unplug dev-imu-unplug)
+    add_test(NAME integration_fault_campaign.${run}
+             COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/fault-campaign.py
+                     --onboard $<TARGET_FILE:kestrel-onboard> ${_fault_campaign_tool}
+                     --quick --only ${run})
+    kestrel_test_timeout(integration_fault_campaign.${run} 120)
+    set_tests_properties(integration_fault_campaign.${run} PROPERTIES LABELS integration)
+endforeach()
 
 # Transport security in the real daemon: non-loopback plain refused, RLLC over TLS with the
 # generated certificate, key rotation by SIGHUP. ≈ 3 s.
