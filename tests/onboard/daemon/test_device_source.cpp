@@ -9,8 +9,10 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
+#include <thread>
 
 #include "device_backend.h"
+#include "device_sensors.h"
 #include "device_source.h"
 #include "mti_emulator.h"
 #include "srf02_emulator.h"
@@ -173,6 +175,38 @@ TEST_F(DeviceSourceTest, SilentDevicesLetTheLoopRunOnItsClock) {
         c.events.push_back(std::move(e));
     EXPECT_EQ(c.count("IMU", sensors::SourceEventLevel::Error), 1u) << c.all();
     EXPECT_NE(c.all().find("cannot open " + dir_.file("none-imu")), std::string::npos) << c.all();
+}
+
+TEST_F(DeviceSourceTest, StatusCountsTheFramesADriverDroppedWhenPolledWithoutWaiting) {
+    // poll(0) is every call of the --through-devices source, and DeviceSource's whenever
+    // samples are queued: the error count must reach devices() on that path too (it stayed 0).
+    drivers::xbus::testing::MtiEmulator mti;
+    const std::string imu_link = dir_.file("imu");
+    std::filesystem::create_symlink(mti.slavePath(), imu_link);
+    DeviceSetup setup;
+    setup.imu.emplace();
+    setup.imu->path = imu_link;
+    DeviceSensors sensors(setup, [this] { return clock_.now(); });
+    ASSERT_FALSE(sensors.start());
+    const auto end = Clock::now() + std::chrono::seconds(5);
+    std::size_t samples = 0;
+    bool injected = false;
+    while (Clock::now() < end && sensors.devices()[0].errors == 0) {
+        sensors.poll(0);
+        samples += sensors.imu().size();
+        sensors.imu().clear();
+        if (samples >= 10 && !injected) {
+            // An empty MTData2 whose checksum is off by one: dropped and counted by the decoder.
+            std::vector<std::uint8_t> frame{0xFA, 0xFF, 0x36, 0x00, 0xCB};
+            frame.back() ^= 0x01;
+            mti.inject(frame);
+            injected = true;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    EXPECT_TRUE(injected);
+    EXPECT_GE(sensors.devices()[0].errors, 1u);
+    sensors.stop();
 }
 
 TEST(NoFlightController, IsNeverReadyAndSaysWhy) {
