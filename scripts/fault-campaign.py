@@ -1001,8 +1001,7 @@ def dev(device, kind, duration, **kw):
     return dict(name=f"dev-{device}-{kind}", device=device, kind=kind, duration=duration, **kw)
 
 
-# The responses observed and judged right (FAULTS.md, "Device runs"), or, where marked, what the
-# issue asks and the system does not do yet: those runs FAIL on purpose until it does.
+# The responses observed and judged right (FAULTS.md, "Device runs").
 LIDAR_TIMEOUT = [
     ("error", "Safety", r"LiDAR timeout \(no data for 0\.[0-9]+ s\): holding on the IMU",
      "LiDAR timeout: holding on the IMU"),
@@ -1052,10 +1051,10 @@ DEVICE_RUNS = [
         ("error", "LiDAR", r"read from .* failed: End of file", "the unplug")] + LIDAR_TIMEOUT),
     dev("lidar", "wrong-baud", 2.0, reach=True, errors=True, expect=[
         ("warning", "LiDAR", r"reply dropped on .*", "the garbled replies")] + LIDAR_TIMEOUT),
-    # The issue asks a warning naming the device for short damage: the Xbus driver drops the
-    # frames (STATUS imu errors counts them) and says nothing. Expected to FAIL until it does.
+    # Short damage: the Xbus driver drops the frames (STATUS imu errors counts them) and warns
+    # once per connection.
     dev("imu", "corrupt", 0.05, reach=True, errors=True, absent=NO_IMU_TIMEOUT,
-        expect=[("warning", "IMU", r".", "naming the dropped frames (ISSUE: not said)")]),
+        expect=[("warning", "IMU", r"frame dropped on .*: bad checksum", "the dropped frames")]),
     # Garbage between frames: the Xbus decoder resynchronises on the preamble, no frame lost.
     dev("imu", "garbage", 2.0, reach=True, absent=NO_IMU_TIMEOUT),
     dev("imu", "split", 3.0, reach=True, no_errors=True, absent=QUIET["imu"]),
@@ -1067,11 +1066,12 @@ DEVICE_RUNS = [
         IMU_TIMEOUT),
     dev("imu", "unplug", 2.0, reach=True, expect=[
         ("error", "IMU", r"read from .* failed: End of file", "the unplug")] + IMU_TIMEOUT),
-    # The issue: the reconnection cannot configure the device, a precise error says so. The
-    # safety monitor re-initialises the driver every 1 s, before the configuration's 3 tries of
-    # 0.5 s can fail, so the driver never says it. Expected to FAIL until it does.
+    # Garbled bytes: the IMU timeout (0.1 s) re-initialises the driver before its own stall
+    # (0.2 s) would speak; the restarted driver cannot configure the device and says so (a
+    # re-initialisation leaves a driver that is configuring alone, so its 3 tries can end).
     dev("imu", "wrong-baud", 3.0, reach=True, expect=IMU_TIMEOUT + [
-        ("error", "IMU", r".", "the configuration that fails (ISSUE: never said)")]),
+        ("error", "IMU", r"no answer to GoToConfig after 3 tries at 921600 baud",
+         "the configuration that fails")]),
     # The SRF02's reply has no checksum: a flipped bit is a wrong range the driver cannot see
     # (+2.56 m at 1 m); the height estimator takes it as a floor edge. Nothing said.
     dev("sonar", "corrupt", 2.0, reach=True),

@@ -129,6 +129,9 @@ DeviceSensors::DeviceSensors(DeviceSetup setup, std::function<double()> clock)
                 case K::Reconnecting:
                     event(imu_index_, "IMU", SourceEventLevel::Warning, "reconnecting", e.text);
                     break;
+                case K::Warning:
+                    event(imu_index_, "IMU", SourceEventLevel::Warning, "", e.text);
+                    break;
             }
         };
         imu_device_ = std::make_unique<xbus::XbusSerialDevice>(io_, *setup_.imu, clock_,
@@ -229,18 +232,19 @@ void DeviceSensors::poll(double max_wait_s) {
     refreshErrors();
 }
 
+// A driver that is not connected is already opening and configuring its device on its own:
+// restarting it would only cut that short (the safety monitor asks every second, an MTi's
+// configuration may take 1.5 s to give up), and it would never get to say what is wrong.
 void DeviceSensors::reinitialise(const std::string& sensor) {
     if (!started_) return;
-    if (sensor == "lidar" && lidar_device_) {
-        lidar_device_->stop();
-        lidar_device_->start();
-    } else if (sensor == "imu" && imu_device_) {
-        imu_device_->stop();
-        imu_device_->start();
-    } else if (sensor == "sonar" && sonar_device_) {
-        sonar_device_->stop();
-        sonar_device_->start();
-    }
+    auto restart = [](auto& device) {
+        if (!device || !device->connected()) return;
+        device->stop();
+        device->start();
+    };
+    if (sensor == "lidar") restart(lidar_device_);
+    if (sensor == "imu") restart(imu_device_);
+    if (sensor == "sonar") restart(sonar_device_);
 }
 
 std::vector<sensors::SourceEvent> DeviceSensors::takeEvents() {

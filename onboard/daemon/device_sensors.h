@@ -67,7 +67,8 @@ class DeviceSensors {
     std::deque<sensors::LidarScan>& lidar() { return lidar_; }
     std::deque<sensors::SonarSample>& sonar() { return sonar_; }
 
-    // Stops and restarts one device's driver ("imu", "lidar", "sonar"); others are ignored.
+    // Stops and restarts one device's driver ("imu", "lidar", "sonar"; others are ignored) when it
+    // is connected; one that is not is already reopening and configuring its device.
     void reinitialise(const std::string& sensor);
     std::vector<sensors::SourceEvent> takeEvents();
 

@@ -59,6 +59,8 @@ const char* eventKindName(XbusEventKind kind) {
             return "Error";
         case XbusEventKind::Stalled:
             return "Stalled";
+        case XbusEventKind::Warning:
+            return "Warning";
         case XbusEventKind::Resumed:
             return "Resumed";
         case XbusEventKind::Reconnecting:
@@ -141,6 +143,9 @@ class XbusSerialDevice::Impl : public std::enable_shared_from_this<XbusSerialDev
         }
         decoder_.reset();
         bad_sample_reported_ = false;
+        checksum_reported_ = false;
+        checksum_failures_at_open_ = decoder_.stats().checksum_failures;
+        bytes_since_data_ = 0;
         const double now = clock_();
         handle(sequencer_.start(now), now);
         read();
@@ -209,7 +214,16 @@ class XbusSerialDevice::Impl : public std::enable_shared_from_this<XbusSerialDev
             stats_.skipped_bytes = d.skipped_bytes;
             stats_.oversize_frames = d.oversize_frames;
         }
+        bytes_since_data_ += n;
         const auto generation = generation_;
+        if (!checksum_reported_ &&
+            decoder_.stats().checksum_failures > checksum_failures_at_open_) {
+            checksum_reported_ = true;
+            event(XbusEventKind::Warning, "frame dropped on " + config_.path +
+                                              ": bad checksum (further ones only counted in "
+                                              "stats)");
+            if (!running_ || generation != generation_) return;
+        }
         for (const Message& message : messages_) {
             if (message.mid == mid::kMtData2 && sequencer_.measuring()) arrived(now);
             handle(sequencer_.onMessage(message, now), now);
@@ -220,6 +234,7 @@ class XbusSerialDevice::Impl : public std::enable_shared_from_this<XbusSerialDev
     // An MTData2 in measurement: whatever it holds, the device is alive.
     void arrived(double now) {
         last_data_ = now;
+        bytes_since_data_ = 0;
         if (stalled_) {
             stalled_ = false;
             event(XbusEventKind::Resumed, "MTData2 again on " + config_.path);
@@ -239,6 +254,7 @@ class XbusSerialDevice::Impl : public std::enable_shared_from_this<XbusSerialDev
             connected_ = true;
             last_failure_.clear();
             last_data_ = now;
+            bytes_since_data_ = 0;
             XbusEvent e{XbusEventKind::Connected, now, describe(*sequencer_.deviceInfo()),
                         sequencer_.deviceInfo()};
             emit(e);
@@ -308,9 +324,13 @@ class XbusSerialDevice::Impl : public std::enable_shared_from_this<XbusSerialDev
                         std::lock_guard lock(self->stats_mutex_);
                         ++self->stats_.stalls;
                     }
-                    self->event(XbusEventKind::Stalled, "no MTData2 on " + self->config_.path +
-                                                            " for " +
-                                                            secondsText(now - self->last_data_));
+                    std::string text = "no MTData2 on " + self->config_.path + " for " +
+                                       secondsText(now - self->last_data_);
+                    if (self->bytes_since_data_ > 0) {
+                        text += ", though " + std::to_string(self->bytes_since_data_) +
+                                " bytes arrived (a wrong baud rate, or a damaged line?)";
+                    }
+                    self->event(XbusEventKind::Stalled, std::move(text));
                 }
                 if (self->running_ && generation == self->generation_) self->tick();
             });
@@ -341,6 +361,9 @@ class XbusSerialDevice::Impl : public std::enable_shared_from_this<XbusSerialDev
     bool running_ = false;
     bool stalled_ = false;
     bool bad_sample_reported_ = false;
+    bool checksum_reported_ = false;               // a Warning this connection already
+    std::uint64_t checksum_failures_at_open_ = 0;  // the decoder's count when it opened
+    std::uint64_t bytes_since_data_ = 0;           // read since the last MTData2
     double last_data_ = 0;
     std::uint64_t generation_ = 0;
     std::atomic<bool> connected_{false};

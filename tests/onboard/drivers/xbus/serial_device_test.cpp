@@ -149,6 +149,31 @@ TEST_F(XbusSerialDeviceTest, GarbageAndABadChecksumAreSkippedAndCountedWhileSamp
     EXPECT_EQ(st.bad_mtdata2, 0u);
     EXPECT_EQ(rec_.count(XbusEventKind::Error), 0) << rec_.all();
     EXPECT_EQ(rec_.count(XbusEventKind::Stalled), 0);
+    // Said once (a damaged line at 100 Hz would flood the log), then only counted.
+    ASSERT_EQ(rec_.count(XbusEventKind::Warning), 1) << rec_.all();
+    EXPECT_NE(rec_.first(XbusEventKind::Warning)->text.find("frame dropped on " + mti.slavePath()),
+              std::string::npos);
+    mti.inject(corrupt);
+    ASSERT_TRUE(runUntil(
+        io_, [&] { return dev.stats().checksum_failures == 2u; }, 3.0));
+    EXPECT_EQ(rec_.count(XbusEventKind::Warning), 1) << rec_.all();
+}
+
+TEST_F(XbusSerialDeviceTest, AStallWithBytesButNoFramesSaysSo) {
+    MtiEmulator mti;
+    XbusSerialDevice dev(io_, configFor(mti.slavePath()), clock(), rec_.callbacks());
+    ASSERT_FALSE(dev.start());
+    ASSERT_TRUE(runUntil(
+        io_, [&] { return rec_.samples.size() >= 5; }, 3.0))
+        << rec_.all();
+    // What a wrong baud rate looks like: bytes, never a frame.
+    mti.streaming = false;
+    mti.inject(std::vector<std::uint8_t>(40, 0x33));
+    ASSERT_TRUE(runUntil(
+        io_, [&] { return rec_.count(XbusEventKind::Stalled) == 1; }, 2.0));
+    EXPECT_NE(rec_.first(XbusEventKind::Stalled)->text.find("bytes arrived (a wrong baud rate"),
+              std::string::npos)
+        << rec_.all();
 }
 
 TEST_F(XbusSerialDeviceTest, AnErrorReplyToSetOutputConfigurationGivesThePreciseFailure) {
@@ -204,6 +229,7 @@ TEST_F(XbusSerialDeviceTest, AStallIsReportedWithinTheBoundAndTheResumeToo) {
     EXPECT_GE(stalled->t - last_sample, 0.2);
     EXPECT_LT(stalled->t - last_sample, 0.2 + 0.1 * timeScale());
     EXPECT_NE(stalled->text.find("no MTData2 on " + mti.slavePath()), std::string::npos);
+    EXPECT_EQ(stalled->text.find("bytes arrived"), std::string::npos);  // a silent device
     // Reported once, not at every tick.
     runUntil(
         io_, [] { return false; }, 0.1);

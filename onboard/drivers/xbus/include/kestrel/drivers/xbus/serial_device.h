@@ -8,7 +8,11 @@
 // until stop(). A path that is a symlink (a udev name) is resolved again at every open, so a
 // re-enumerated adapter is found under the same name.
 // Stall: in measurement, no MTData2 for `stall_timeout` seconds reports Stalled once; the next
-// sample reports Resumed. The port stays open (the cable may be fine and the device busy).
+// sample reports Resumed. The port stays open (the cable may be fine and the device busy). When
+// bytes kept arriving without a valid frame, the Stalled text says so (a wrong baud rate or a
+// damaged line, not a silent device).
+// Damage: the first frame dropped for a bad checksum on a connection is a Warning; the later ones
+// are only counted (stats().checksum_failures) — at 100 Hz a bad line would flood the log.
 // Timing: every wait is a timer (step timeouts, stall, reconnect); opening a tty is done with
 // O_NONBLOCK by Asio and does not wait for a carrier. Nothing blocks the io_context.
 // Threads: everything runs on the io_context the caller passes and runs; callbacks are called
@@ -58,6 +62,7 @@ enum class XbusEventKind : std::uint8_t {
     Stalled,       // no MTData2 for stall_timeout
     Resumed,       // MTData2 again after a stall
     Reconnecting,  // the port is closed; the next open is in reconnect_period
+    Warning,       // not fatal: the first frame dropped for a bad checksum on this connection
 };
 const char* eventKindName(XbusEventKind kind);
 
