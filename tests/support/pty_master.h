@@ -2,6 +2,8 @@
 // test opens slavePath() as it would /dev/ttyUSB0, the emulator reads and writes fd(). The master
 // is non-blocking; close() is the unplug (the slave side then reads EOF or fails).
 // Not thread-safe: one emulator thread uses fd(); close() after that thread has stopped.
+// Wire log: every byte writeAll() got into the pty and every byte read() took out of it, for the
+// tests of the drivers' raw-bytes taps (wireWritten()/wireRead() from any thread).
 #pragma once
 
 #include <fcntl.h>
@@ -13,6 +15,7 @@
 #include <chrono>
 #include <cstdint>
 #include <cstring>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -48,12 +51,38 @@ class PtyMaster {
         while (fd_ >= 0 && done < bytes.size() && std::chrono::steady_clock::now() < give_up) {
             const ssize_t n = ::write(fd_, bytes.data() + done, bytes.size() - done);
             if (n > 0) {
+                {
+                    std::lock_guard lock(wire_mutex_);
+                    wire_written_.insert(wire_written_.end(), bytes.data() + done,
+                                         bytes.data() + done + n);
+                }
                 done += static_cast<std::size_t>(n);
             } else {
                 pollfd p{fd_, POLLOUT, 0};
                 ::poll(&p, 1, poll_ms);
             }
         }
+    }
+
+    // ::read on the master, logged.
+    ssize_t read(void* buffer, std::size_t size) {
+        const ssize_t n = ::read(fd_, buffer, size);
+        if (n > 0) {
+            const auto* p = static_cast<const std::uint8_t*>(buffer);
+            std::lock_guard lock(wire_mutex_);
+            wire_read_.insert(wire_read_.end(), p, p + n);
+        }
+        return n;
+    }
+
+    // The bytes sent to the driver so far / the bytes the driver wrote that were read so far.
+    std::vector<std::uint8_t> wireWritten() const {
+        std::lock_guard lock(wire_mutex_);
+        return wire_written_;
+    }
+    std::vector<std::uint8_t> wireRead() const {
+        std::lock_guard lock(wire_mutex_);
+        return wire_read_;
     }
 
     void close() {
@@ -64,6 +93,8 @@ class PtyMaster {
   private:
     int fd_ = -1;
     std::string slave_path_;
+    mutable std::mutex wire_mutex_;
+    std::vector<std::uint8_t> wire_written_, wire_read_;
 };
 
 }  // namespace kestrel::testing

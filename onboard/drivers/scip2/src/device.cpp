@@ -373,7 +373,11 @@ class Scip2Device::Impl : public std::enable_shared_from_this<Scip2Device::Impl>
     void stop() {
         // Ends the stream the sensor would otherwise keep sending to nobody (and to the next
         // session's QT). Not waited for.
-        if (link_open_ && transport_) transport_->writeNow("QT\n");
+        if (link_open_ && transport_) {
+            constexpr std::string_view kQuit = "QT\n";
+            tap(sensors::RawDirection::Tx, kQuit);
+            transport_->writeNow(kQuit);
+        }
         running_ = false;
         closeLink();
         reconnect_timer_.cancel();
@@ -476,6 +480,9 @@ class Scip2Device::Impl : public std::enable_shared_from_this<Scip2Device::Impl>
     void received(std::size_t n) {
         // The arrival of every reply this read completed.
         const double now = clock_();
+        if (callbacks_.on_raw)
+            callbacks_.on_raw(sensors::RawDirection::Rx,
+                              std::span<const std::uint8_t>(rx_.data(), n), now);
         const auto events = decoder_.feed(std::span<const std::uint8_t>(rx_.data(), n));
         count([&](Scip2Stats& s) {
             s.bytes_read += n;
@@ -585,7 +592,16 @@ class Scip2Device::Impl : public std::enable_shared_from_this<Scip2Device::Impl>
         if (callbacks_.on_scan) callbacks_.on_scan(d);
     }
 
+    void tap(sensors::RawDirection dir, std::string_view bytes) {
+        if (!callbacks_.on_raw) return;
+        callbacks_.on_raw(dir,
+                          std::span<const std::uint8_t>(
+                              reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()),
+                          clock_());
+    }
+
     void write(const std::string& bytes) {
+        tap(sensors::RawDirection::Tx, bytes);
         tx_.push_back(bytes);
         if (!writing_) writeNext();
     }

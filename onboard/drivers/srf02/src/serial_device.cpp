@@ -192,6 +192,10 @@ class Srf02SerialDevice::Impl : public std::enable_shared_from_this<Srf02SerialD
         reply_.clear();
         next_request_ = std::chrono::steady_clock::now() + toDuration(config_.period);
         count([](Srf02SerialStats& s) { ++s.requests; });
+        if (callbacks_.on_raw)
+            callbacks_.on_raw(sensors::RawDirection::Tx,
+                              std::span<const std::uint8_t>(command_.data(), command_.size()),
+                              clock_());
         asio::async_write(
             port_, asio::buffer(command_),
             [self = shared_from_this(), generation](boost::system::error_code ec, std::size_t) {
@@ -254,6 +258,9 @@ class Srf02SerialDevice::Impl : public std::enable_shared_from_this<Srf02SerialD
 
     void received(std::size_t n) {
         const double now = clock_();
+        if (callbacks_.on_raw)
+            callbacks_.on_raw(sensors::RawDirection::Rx,
+                              std::span<const std::uint8_t>(rx_.data(), n), now);
         std::uint64_t garbage = 0;
         std::size_t i = 0;
         if (pending_) {

@@ -198,6 +198,9 @@ class XbusSerialDevice::Impl : public std::enable_shared_from_this<XbusSerialDev
 
     void received(std::size_t n) {
         const double now = clock_();
+        if (callbacks_.on_raw)
+            callbacks_.on_raw(sensors::RawDirection::Rx,
+                              std::span<const std::uint8_t>(rx_.data(), n), now);
         messages_.clear();
         decoder_.feed(std::span<const std::uint8_t>(rx_.data(), n), messages_);
         {
@@ -268,6 +271,7 @@ class XbusSerialDevice::Impl : public std::enable_shared_from_this<XbusSerialDev
     }
 
     void write(const std::vector<std::uint8_t>& bytes) {
+        if (callbacks_.on_raw) callbacks_.on_raw(sensors::RawDirection::Tx, bytes, clock_());
         tx_.push_back(bytes);
         if (!writing_) writeNext();
     }

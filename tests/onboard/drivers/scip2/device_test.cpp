@@ -534,3 +534,46 @@ TEST(Scip2Endpoint, ParsesSerialPathsAndTcpAddresses) {
 
 }  // namespace
 }  // namespace kestrel::drivers::scip2
+
+namespace kestrel::drivers::scip2 {
+namespace {
+
+// The raw-bytes tap (on_raw): the received chunks, concatenated, are exactly what the emulated
+// UTM-30LX sent (the prefix read before stop()) — handshake replies and scans —, and the sent
+// chunks exactly the command lines it read: the handshake's, then the QT of stop().
+TEST_F(Scip2DeviceTest, TheRawTapSeesExactlyTheBytesOnTheWireHandshakeAndQtIncluded) {
+    UrgEmulator urg;
+    std::vector<std::uint8_t> rx, tx;
+    double last_t = -1;
+    bool ordered = true;
+    auto callbacks = rec_.callbacks();
+    callbacks.on_raw = [&](sensors::RawDirection dir, std::span<const std::uint8_t> bytes,
+                           double t) {
+        auto& to = dir == sensors::RawDirection::Rx ? rx : tx;
+        to.insert(to.end(), bytes.begin(), bytes.end());
+        ordered = ordered && t >= last_t;
+        last_t = t;
+    };
+    Scip2Device dev(io_, configFor(urg.endpoint()), clock(), std::move(callbacks));
+    ASSERT_FALSE(dev.start());
+    ASSERT_TRUE(scansAtLeast(5, 3.0)) << rec_.all();
+    dev.stop();
+    io_.restart();
+    io_.poll();
+    EXPECT_TRUE(ordered);
+    const auto sent = urg.wireWritten();
+    ASSERT_GE(sent.size(), rx.size());
+    ASSERT_GT(rx.size(), 5u * 3000);  // five 1081-step MD scans at least
+    EXPECT_TRUE(std::equal(rx.begin(), rx.end(), sent.begin()));
+    EXPECT_EQ(dev.stats().bytes_read, rx.size());
+    const std::string commands(tx.begin(), tx.end());
+    EXPECT_TRUE(commands.starts_with("QT\nSCIP2.0\nVV\nPP\nII\nBM\nMD0000108001000\n")) << commands;
+    EXPECT_TRUE(commands.ends_with("MD0000108001000\nQT\n")) << commands;
+    const auto end = Clock::now() + std::chrono::seconds(2);
+    while (urg.wireRead().size() < tx.size() && Clock::now() < end)
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    EXPECT_EQ(urg.wireRead(), tx);
+}
+
+}  // namespace
+}  // namespace kestrel::drivers::scip2

@@ -290,7 +290,8 @@ void UrgEmulator::run() {
             ::usleep(1000);
         }
         if (readable) {
-            const ssize_t n = ::read(fd, buffer, sizeof buffer);
+            const ssize_t n = link_ == Link::Pty ? pty_.read(buffer, sizeof buffer)
+                                                 : ::read(fd, buffer, sizeof buffer);
             if (n > 0) {
                 for (ssize_t i = 0; i < n; ++i) {
                     const char ch = buffer[i];

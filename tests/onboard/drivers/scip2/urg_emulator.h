@@ -50,6 +50,9 @@ class UrgEmulator {
     // Pty: the slave's path; Tcp: "tcp:127.0.0.1:PORT".
     std::string endpoint() const;
     const std::string& slavePath() const { return pty_.slavePath(); }
+    // Pty link: every byte sent to the driver / read from it so far (any thread).
+    std::vector<std::uint8_t> wireWritten() const { return pty_.wireWritten(); }
+    std::vector<std::uint8_t> wireRead() const { return pty_.wireRead(); }
     unsigned port() const { return port_; }
 
     static ScanGeometry geometry();  // UTM-30LX: ARES 1440, AMIN 0, AMAX 1080, AFRT 540, 2400 rpm

@@ -11,12 +11,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <span>
 #include <thread>
 #include <vector>
 
@@ -350,6 +352,46 @@ TEST_F(Srf02SerialDeviceTest, RefusesABadConfiguration) {
     io_.restart();
     io_.run_for(std::chrono::milliseconds(10));
     EXPECT_TRUE(rec_.events.empty());
+}
+
+// The raw-bytes tap (on_raw): the received chunks, concatenated, are exactly the replies the
+// emulated SRF02 sent (the prefix read before stop()), the sent chunks exactly the ranging
+// commands it read, and every sample's stamp is the stamp of a received chunk.
+TEST_F(Srf02SerialDeviceTest, TheRawTapSeesExactlyTheBytesOnTheWireWithTheSamplesStamps) {
+    Srf02Emulator sonar({150, 230, 42});
+    std::vector<std::uint8_t> rx, tx;
+    std::vector<double> rx_t;
+    auto callbacks = rec_.callbacks();
+    callbacks.on_raw = [&](sensors::RawDirection dir, std::span<const std::uint8_t> bytes,
+                           double t) {
+        auto& to = dir == sensors::RawDirection::Rx ? rx : tx;
+        to.insert(to.end(), bytes.begin(), bytes.end());
+        if (dir == sensors::RawDirection::Rx) rx_t.push_back(t);
+    };
+    Srf02SerialDevice dev(io_, configFor(sonar.slavePath()), clock(), std::move(callbacks));
+    ASSERT_FALSE(dev.start());
+    ASSERT_TRUE(runUntil(
+        io_, [&] { return rec_.samples.size() >= 6; }, 3.0))
+        << rec_.all();
+    dev.stop();
+    io_.restart();
+    io_.poll();
+    ASSERT_GE(rx.size(), 12u);
+    const auto sent = sonar.wireWritten();
+    ASSERT_GE(sent.size(), rx.size());
+    EXPECT_TRUE(std::equal(rx.begin(), rx.end(), sent.begin()));
+    // [address 0x00, 0x54] per request.
+    ASSERT_EQ(tx.size() % 2, 0u);
+    for (std::size_t i = 0; i < tx.size(); i += 2) {
+        EXPECT_EQ(tx[i], 0x00) << i;
+        EXPECT_EQ(tx[i + 1], 0x54) << i;
+    }
+    const auto end = Clock::now() + std::chrono::seconds(2);
+    while (sonar.wireRead().size() < tx.size() && Clock::now() < end)
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    EXPECT_EQ(sonar.wireRead(), tx);
+    for (const auto& s : rec_.samples)
+        EXPECT_NE(std::find(rx_t.begin(), rx_t.end(), s.t), rx_t.end()) << s.t;
 }
 
 }  // namespace

@@ -49,7 +49,7 @@ void Srf02Emulator::run() {
         pollfd p{pty_.fd(), POLLIN, 0};
         const int ready = ::poll(&p, 1, 1);
         if (ready > 0 && (p.revents & POLLIN)) {
-            const ssize_t n = ::read(pty_.fd(), buffer, sizeof buffer);
+            const ssize_t n = pty_.read(buffer, sizeof buffer);
             if (n > 0) {
                 const auto before = model.commands();
                 const auto reply = model.receive(

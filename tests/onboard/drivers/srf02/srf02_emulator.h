@@ -28,6 +28,9 @@ class Srf02Emulator {
     Srf02Emulator& operator=(const Srf02Emulator&) = delete;
 
     const std::string& slavePath() const { return pty_.slavePath(); }
+    // Every byte sent to the driver / read from it so far (any thread).
+    std::vector<std::uint8_t> wireWritten() const { return pty_.wireWritten(); }
+    std::vector<std::uint8_t> wireRead() const { return pty_.wireRead(); }
 
     std::atomic<bool> answer{true};  // false: never replies
     std::atomic<int> delay_ms{5};    // ranging time before the reply (read at construction)

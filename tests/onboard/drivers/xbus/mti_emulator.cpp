@@ -72,7 +72,7 @@ void MtiEmulator::run() {
         pollfd p{pty_.fd(), POLLIN, 0};
         const int ready = ::poll(&p, 1, 2);
         if (ready > 0 && (p.revents & POLLIN)) {
-            const ssize_t n = ::read(pty_.fd(), buffer, sizeof buffer);
+            const ssize_t n = pty_.read(buffer, sizeof buffer);
             if (n > 0) {
                 messages.clear();
                 decoder.feed(std::span<const std::uint8_t>(buffer, static_cast<std::size_t>(n)),

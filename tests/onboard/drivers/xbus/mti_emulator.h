@@ -34,6 +34,9 @@ class MtiEmulator {
     MtiEmulator& operator=(const MtiEmulator&) = delete;
 
     const std::string& slavePath() const { return pty_.slavePath(); }
+    // Every byte sent to the driver / read from it so far (any thread).
+    std::vector<std::uint8_t> wireWritten() const { return pty_.wireWritten(); }
+    std::vector<std::uint8_t> wireRead() const { return pty_.wireRead(); }
 
     std::atomic<bool> answer{true};            // false: never replies
     std::atomic<bool> streaming{true};         // false: measurement mode sends nothing

@@ -6,11 +6,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
+#include <span>
 #include <thread>
 #include <vector>
 
@@ -345,6 +347,42 @@ TEST_F(XbusSerialDeviceTest, RefusesAnUnsupportedBaudRateOrABadConfiguration) {
     io_.restart();
     io_.run_for(std::chrono::milliseconds(10));
     EXPECT_TRUE(rec_.events.empty());
+}
+
+// The raw-bytes tap (on_raw): the received chunks, concatenated, are exactly what the emulated
+// MTi sent (the prefix the driver read before stop()), the sent chunks exactly what it read
+// (the configuration commands), and every sample's stamp is the stamp of the chunk it came in.
+TEST_F(XbusSerialDeviceTest, TheRawTapSeesExactlyTheBytesOnTheWireWithTheSamplesStamps) {
+    MtiEmulator mti;
+    std::vector<std::uint8_t> rx, tx;
+    std::vector<double> rx_t;
+    auto callbacks = rec_.callbacks();
+    callbacks.on_raw = [&](sensors::RawDirection dir, std::span<const std::uint8_t> bytes,
+                           double t) {
+        auto& to = dir == sensors::RawDirection::Rx ? rx : tx;
+        to.insert(to.end(), bytes.begin(), bytes.end());
+        if (dir == sensors::RawDirection::Rx) rx_t.push_back(t);
+    };
+    XbusSerialDevice dev(io_, configFor(mti.slavePath(), 921600), clock(), std::move(callbacks));
+    ASSERT_FALSE(dev.start());
+    ASSERT_TRUE(runUntil(
+        io_, [&] { return rec_.samples.size() >= 20; }, 3.0))
+        << rec_.all();
+    dev.stop();
+    io_.restart();
+    io_.poll();
+    ASSERT_FALSE(rx.empty());
+    ASSERT_FALSE(tx.empty());
+    const auto sent = mti.wireWritten();
+    ASSERT_GE(sent.size(), rx.size());
+    EXPECT_TRUE(std::equal(rx.begin(), rx.end(), sent.begin()));
+    EXPECT_EQ(dev.stats().bytes_read, rx.size());
+    const auto end = Clock::now() + std::chrono::seconds(2);
+    while (mti.wireRead().size() < tx.size() && Clock::now() < end)
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    EXPECT_EQ(mti.wireRead(), tx);
+    for (const auto& s : rec_.samples)
+        EXPECT_NE(std::find(rx_t.begin(), rx_t.end(), s.t), rx_t.end()) << s.t;
 }
 
 }  // namespace

@@ -57,6 +57,7 @@
 #include "kestrel/drivers/scip2/result.h"
 #include "kestrel/drivers/scip2/scan.h"
 #include "kestrel/drivers/scip2/time_filter.h"
+#include "kestrel/sensors/raw_bytes.h"
 
 namespace kestrel::drivers::scip2 {
 
@@ -132,6 +133,9 @@ struct Scip2Stats {
 struct Scip2Callbacks {
     std::function<void(const DecodedScan&)> on_scan;
     std::function<void(const Scip2Event&)> on_event;
+    // Every chunk read and written, unchanged (kestrel/sensors/raw_bytes.h: Rx before the
+    // samples decoded from it, with their arrival stamp). Unset: skipped.
+    sensors::RawTap on_raw = {};  // initialised: {on_x, on_event} initialisers leave it out
 };
 
 class Scip2Device {

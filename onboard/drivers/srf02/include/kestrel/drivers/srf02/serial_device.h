@@ -46,6 +46,7 @@
 #include <boost/asio/io_context.hpp>
 
 #include "kestrel/drivers/srf02/reply.h"
+#include "kestrel/sensors/raw_bytes.h"
 #include "kestrel/sensors/samples.h"
 
 namespace kestrel::drivers::srf02 {
@@ -94,6 +95,9 @@ struct Srf02SerialStats {
 struct Srf02Callbacks {
     std::function<void(const sensors::SonarSample&)> on_sample;
     std::function<void(const Srf02Event&)> on_event;
+    // Every chunk read and written, unchanged (kestrel/sensors/raw_bytes.h: Rx before the
+    // samples decoded from it, with their arrival stamp). Unset: skipped.
+    sensors::RawTap on_raw = {};  // initialised: {on_x, on_event} initialisers leave it out
 };
 
 class Srf02SerialDevice {

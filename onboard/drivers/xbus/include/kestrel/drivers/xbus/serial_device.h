@@ -34,6 +34,7 @@
 #include <boost/asio/io_context.hpp>
 
 #include "kestrel/drivers/xbus/config_sequencer.h"
+#include "kestrel/sensors/raw_bytes.h"
 #include "kestrel/sensors/samples.h"
 
 namespace kestrel::drivers::xbus {
@@ -84,6 +85,9 @@ struct XbusSerialStats {
 struct XbusCallbacks {
     std::function<void(const sensors::ImuSample&)> on_sample;
     std::function<void(const XbusEvent&)> on_event;
+    // Every chunk read and written, unchanged (kestrel/sensors/raw_bytes.h: Rx before the
+    // samples decoded from it, with their arrival stamp). Unset: skipped.
+    sensors::RawTap on_raw = {};  // initialised: {on_x, on_event} initialisers leave it out
 };
 
 class XbusSerialDevice {
