@@ -64,6 +64,18 @@ std::string csvText(const std::string& s) {
     return q + "\"";
 }
 
+// A raw chunk in the CSV: two lower-case hex digits per byte.
+std::string hexText(const std::vector<std::uint8_t>& bytes) {
+    static constexpr char kDigits[] = "0123456789abcdef";
+    std::string s;
+    s.reserve(bytes.size() * 2);
+    for (const std::uint8_t b : bytes) {
+        s += kDigits[b >> 4];
+        s += kDigits[b & 0xF];
+    }
+    return s;
+}
+
 template <class T>
 std::string cell(const T& v) {
     if constexpr (std::is_same_v<T, double>)
@@ -72,6 +84,8 @@ std::string cell(const T& v) {
         return v ? "1" : "0";
     else if constexpr (std::is_same_v<T, std::int64_t>)
         return std::to_string(v);
+    else if constexpr (std::is_same_v<T, std::vector<std::uint8_t>>)
+        return hexText(v);
     else
         return csvText(v);
 }

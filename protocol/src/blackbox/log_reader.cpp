@@ -263,6 +263,8 @@ bool LogReader::load(const std::string& path, std::string* error) {
                 header_.config = v;
             else if (k == "log_index")
                 header_.log_index = std::strtoll(v.c_str(), nullptr, 10);
+            else if (k == "raw_devices")
+                header_.raw_devices = v;
             else if (k == "end_t")
                 end_t_ = std::strtod(v.c_str(), nullptr);
         }
@@ -271,6 +273,7 @@ bool LogReader::load(const std::string& path, std::string* error) {
 
     for (std::size_t i = 0; i < kStreamCount; ++i) {
         const std::string name = streamName(static_cast<Stream>(i));
+        if (absentByFormat(static_cast<Stream>(i))) continue;  // an older log: empty, not damage
         const std::string sql = "SELECT count(*), min(t), max(t) FROM " + name;
         st = nullptr;
         if (sqlite3_prepare_v2(db_, sql.c_str(), -1, &st, nullptr) == SQLITE_OK &&
@@ -325,9 +328,24 @@ std::string LogReader::damageReport() const {
     return s;
 }
 
+bool LogReader::absentByFormat(Stream s) const {
+    if (format_version_ >= streamSince(s)) return false;
+    // A log older than the stream: it has no such table (a table of that name would be read).
+    sqlite3_stmt* st = nullptr;
+    bool present = true;
+    if (sqlite3_prepare_v2(db_, "SELECT count(*) FROM sqlite_master WHERE type='table' AND name=?",
+                           -1, &st, nullptr) == SQLITE_OK) {
+        sqlite3_bind_text(st, 1, streamName(s), -1, SQLITE_STATIC);
+        if (sqlite3_step(st) == SQLITE_ROW) present = sqlite3_column_int64(st, 0) > 0;
+    }
+    sqlite3_finalize(st);
+    return !present;
+}
+
 template <class R>
 bool LogReader::forEach(const std::function<void(const R&)>& f) {
     if (empty_) return true;
+    if (absentByFormat(static_cast<Stream>(Record(R{}).index()))) return true;
     // The table's columns: a log of an older format lacks the fields added since (records.h).
     std::set<std::string> columns;
     sqlite3_stmt* st = nullptr;
@@ -386,6 +404,7 @@ KESTREL_BLACKBOX_INSTANTIATE(RllcRecord)
 KESTREL_BLACKBOX_INSTANTIATE(MessageRecord)
 KESTREL_BLACKBOX_INSTANTIATE(EventRecord)
 KESTREL_BLACKBOX_INSTANTIATE(TruthRecord)
+KESTREL_BLACKBOX_INSTANTIATE(RawRecord)
 #undef KESTREL_BLACKBOX_INSTANTIATE
 
 }  // namespace kestrel::protocol::blackbox

@@ -106,6 +106,7 @@ std::unique_ptr<LogWriter> LogWriter::create(const std::string& path, const Flig
         {"seed", std::to_string(header.seed)},
         {"config", header.config},
         {"log_index", std::to_string(header.log_index)},
+        {"raw_devices", header.raw_devices},
     };
     if (!w->exec(sql.c_str())) return set(w->error_);
     sqlite3_stmt* st = nullptr;

@@ -27,6 +27,7 @@ bool isSensorStream(Stream s) {
         case Stream::Baro:
         case Stream::Dose:
         case Stream::Truth:
+        case Stream::Raw:
             return true;
         default:
             return false;
@@ -48,6 +49,8 @@ std::size_t recordBytes(const Record& r) {
                     n += (x.*(f.member)).size();
                 else if constexpr (std::is_same_v<T, std::vector<float>>)
                     n += (x.*(f.member)).size() * sizeof(float);
+                else if constexpr (std::is_same_v<T, std::vector<std::uint8_t>>)
+                    n += (x.*(f.member)).size();
             });
             return n;
         },

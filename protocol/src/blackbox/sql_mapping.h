@@ -1,7 +1,7 @@
 // Internal: maps the record structs of records.h onto SQLite tables (one table per stream, one
 // column per field, in field order) — CREATE/INSERT/SELECT text, binding and reading a row.
 // Column types: double → REAL (NaN is stored as NULL, read back as NaN), int64/bool → INTEGER,
-// text → TEXT, float vector → BLOB of float32 little-endian.
+// text → TEXT, float vector → BLOB of float32 little-endian, byte vector → BLOB as is.
 #pragma once
 
 #include <sqlite3.h>
@@ -88,6 +88,11 @@ inline int bindValue(sqlite3_stmt* st, int i, const std::string& v) {
 inline int bindValue(sqlite3_stmt* st, int i, const std::vector<float>& v) {
     return sqlite3_bind_blob64(st, i, v.data(), v.size() * sizeof(float), SQLITE_STATIC);
 }
+inline int bindValue(sqlite3_stmt* st, int i, const std::vector<std::uint8_t>& v) {
+    // An empty chunk binds a zero-length BLOB, not NULL (a null data pointer would be NULL).
+    static constexpr std::uint8_t kNone = 0;
+    return sqlite3_bind_blob64(st, i, v.empty() ? &kNone : v.data(), v.size(), SQLITE_STATIC);
+}
 
 // Binds every field of r to st's parameters 1..n. Returns the first error code or SQLITE_OK.
 template <class R>
@@ -120,6 +125,12 @@ inline void readValue(sqlite3_stmt* st, int i, std::vector<float>& v) {
     const auto n = static_cast<std::size_t>(sqlite3_column_bytes(st, i)) / sizeof(float);
     v.resize(n);
     if (n) std::memcpy(v.data(), p, n * sizeof(float));
+}
+
+inline void readValue(sqlite3_stmt* st, int i, std::vector<std::uint8_t>& v) {
+    const auto* p = static_cast<const std::uint8_t*>(sqlite3_column_blob(st, i));
+    const auto n = static_cast<std::size_t>(sqlite3_column_bytes(st, i));
+    v.assign(p, p + (p ? n : 0));
 }
 
 template <class R>

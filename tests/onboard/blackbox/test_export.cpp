@@ -99,6 +99,9 @@ R fromRow(const std::vector<std::string>& row) {
             v = std::stoll(s);
         else if constexpr (std::is_same_v<T, std::string>)
             v = s;
+        else if constexpr (std::is_same_v<T, std::vector<std::uint8_t>>)
+            for (std::size_t b = 0; b + 1 < s.size(); b += 2)  // raw bytes: hex digits
+                v.push_back(static_cast<std::uint8_t>(std::stoul(s.substr(b, 2), nullptr, 16)));
     });
     return r;
 }
@@ -141,7 +144,7 @@ std::string writeLog(const TempDir& dir, std::vector<bb::Record>& written, bool 
     const std::string path = dir.file("flight.kbb");
     std::string error;
     auto w = bb::LogWriter::create(
-        path, {"2026-12-14T17:05:12.000Z", 1797267912, "kestrel 0.1", "hall", 3, "x = 1", 2}, {},
+        path, {"2026-12-14T17:05:12.000Z", 1797267912, "kestrel 0.1", "hall", 3, "x = 1", 2, ""}, {},
         &error);
     EXPECT_TRUE(w) << error;
     for (int k = 0; k < 12; ++k) {

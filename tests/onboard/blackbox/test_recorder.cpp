@@ -100,7 +100,7 @@ TEST(BlackboxRecorder, OneLogPerFlightWithDistinctNames) {
     kestrel::onboard::SimClock clock;
     RecorderConfig config;
     config.directory = dir.path();
-    const bb::FlightHeader h{"", 1797267912.0, "v", "", 0, "", 0};
+    const bb::FlightHeader h{"", 1797267912.0, "v", "", 0, "", 0, ""};
     Recorder a(config, h, clock, nullptr);
     Recorder b(config, h, clock, nullptr);
     a.stop();

@@ -105,6 +105,14 @@ inline Record makeRecord(Stream s, double t, int k) {
         case Stream::Truth:
             return TruthRecord{t,    1,    2,    1.5 + v, 0.1,  0.2,  0.3,
                                0.01, 0.02, 0.03, 87.5,    11.9, false};
+        case Stream::Raw: {
+            // Every byte value (0x00 and 0xFF included), of a length that changes with k.
+            RawRecord r{
+                t, k % 3 == 0 ? "lidar" : (k % 3 == 1 ? "imu" : "sonar"), k % 2 ? "tx" : "rx", {}};
+            for (int i = 0; i < 256 + k; ++i)
+                r.bytes.push_back(static_cast<std::uint8_t>((i * 7 + k) & 0xFF));
+            return r;
+        }
     }
     return ImuRecord{};
 }

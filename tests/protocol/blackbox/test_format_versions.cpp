@@ -1,7 +1,9 @@
 // Format versions (records.h kFormatVersion): a version-1 log (before slam_fix.update_ms) still
-// opens, every v1 column reads back and update_ms is NaN; a log of a newer format is refused with
-// a precise message. The older logs are made from a current one with the sqlite3 C API (drop the
-// column, set the version): the v1 schema is exactly the current one without update_ms.
+// opens, every v1 column reads back and update_ms is NaN; a version-2 log (before the `raw`
+// stream) opens with an empty raw stream and no problem reported; a log of a newer format is
+// refused with a precise message. The older logs are made from a current one with the sqlite3 C
+// API (drop the table or column, set the version): the v2 schema is exactly the current one
+// without the raw table, the v1 schema the v2 one without update_ms.
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
@@ -27,6 +29,7 @@ void writeLog(const std::string& path, int n) {
         fix.update_ms = 10 + k;
         ASSERT_TRUE(w->append(fix));
         ASSERT_TRUE(w->append(bb::test::makeRecord(bb::Stream::Imu, k, k)));
+        ASSERT_TRUE(w->append(bb::test::makeRecord(bb::Stream::Raw, k, k)));
     }
     ASSERT_TRUE(w->close(n));
 }
@@ -46,19 +49,57 @@ void execSql(const std::string& path, const std::string& sql) {
 
 }  // namespace
 
-TEST(BlackboxFormatVersions, CurrentFormatIsTwoWithUpdateMs) {
-    EXPECT_EQ(bb::kFormatVersion, 2);
+TEST(BlackboxFormatVersions, CurrentFormatIsThreeWithUpdateMsAndRaw) {
+    EXPECT_EQ(bb::kFormatVersion, 3);
     TempDir dir;
     const std::string path = dir.file("v2.kbb");
     writeLog(path, 5);
     std::string error;
     auto r = bb::LogReader::open(path, &error);
     ASSERT_TRUE(r) << error;
-    EXPECT_EQ(r->formatVersion(), 2);
+    EXPECT_EQ(r->formatVersion(), 3);
     const auto fixes = r->read<bb::SlamFixRecord>();
     ASSERT_EQ(fixes.size(), 5u);
     for (int k = 0; k < 5; ++k)
         EXPECT_DOUBLE_EQ(fixes[static_cast<std::size_t>(k)].update_ms, 10 + k);
+    const auto raw = r->read<bb::RawRecord>();
+    ASSERT_EQ(raw.size(), 5u);
+    for (int k = 0; k < 5; ++k)
+        EXPECT_TRUE(bb::test::sameRecord(
+            raw[static_cast<std::size_t>(k)],
+            std::get<bb::RawRecord>(bb::test::makeRecord(bb::Stream::Raw, k, k))))
+            << k;
+}
+
+TEST(BlackboxFormatVersions, AVersionTwoLogOpensWithAnEmptyRawStream) {
+    TempDir dir;
+    const std::string path = dir.file("v2.kbb");
+    writeLog(path, 4);
+    execSql(path,
+            "DROP TABLE raw; DELETE FROM meta WHERE key='raw_devices'; PRAGMA user_version=2;"
+            "UPDATE meta SET value='2' WHERE key='format_version';");
+    std::string error;
+    auto r = bb::LogReader::open(path, &error);
+    ASSERT_TRUE(r) << error;
+    EXPECT_EQ(r->formatVersion(), 2);
+    EXPECT_EQ(r->summary(bb::Stream::Raw).count, 0u);
+    EXPECT_TRUE(r->read<bb::RawRecord>().empty());
+    EXPECT_EQ(r->read<bb::SlamFixRecord>().size(), 4u);
+    EXPECT_TRUE(r->header().raw_devices.empty());
+    EXPECT_TRUE(r->problems().empty()) << r->damageReport();
+}
+
+TEST(BlackboxFormatVersions, AVersionThreeLogWithoutItsRawTableIsDamage) {
+    // Only a log older than the stream may lack its table: in a version-3 log that is reported.
+    TempDir dir;
+    const std::string path = dir.file("v3-damaged.kbb");
+    writeLog(path, 2);
+    execSql(path, "DROP TABLE raw;");
+    std::string error;
+    auto r = bb::LogReader::open(path, &error);
+    ASSERT_TRUE(r) << error;
+    EXPECT_FALSE(r->problems().empty());
+    EXPECT_FALSE(r->forEach<bb::RawRecord>([](const bb::RawRecord&) {}));
 }
 
 TEST(BlackboxFormatVersions, AVersionOneLogOpensWithUpdateMsNaN) {
@@ -66,7 +107,7 @@ TEST(BlackboxFormatVersions, AVersionOneLogOpensWithUpdateMsNaN) {
     const std::string path = dir.file("v1.kbb");
     writeLog(path, 7);
     execSql(path,
-            "ALTER TABLE slam_fix DROP COLUMN update_ms; PRAGMA user_version=1;"
+            "DROP TABLE raw; ALTER TABLE slam_fix DROP COLUMN update_ms; PRAGMA user_version=1;"
             "UPDATE meta SET value='1' WHERE key='format_version';");
     std::string error;
     auto r = bb::LogReader::open(path, &error);
@@ -89,11 +130,11 @@ TEST(BlackboxFormatVersions, AVersionOneLogOpensWithUpdateMsNaN) {
 
 TEST(BlackboxFormatVersions, ANewerFormatIsRefusedWithAPreciseMessage) {
     TempDir dir;
-    const std::string path = dir.file("v3.kbb");
+    const std::string path = dir.file("v4.kbb");
     writeLog(path, 2);
-    execSql(path, "PRAGMA user_version=3;");
+    execSql(path, "PRAGMA user_version=4;");
     std::string error;
     EXPECT_FALSE(bb::LogReader::open(path, &error));
-    EXPECT_NE(error.find("format version 3 is newer than this reader's (2)"), std::string::npos)
+    EXPECT_NE(error.find("format version 4 is newer than this reader's (3)"), std::string::npos)
         << error;
 }

@@ -15,8 +15,9 @@
 //    which active() hands to LogStore for LOG list (RLLC.md §5.8).
 //  - record*() never block on the disk: they take a mutex for a queue push (no I/O, no waiting
 //    on the writer) and return. The queue is bounded by bytes (RecorderConfig::queue_bytes); when
-//    it is full the oldest SENSOR records (lidar, imu, sonar, baro, dose, truth) are dropped first,
-//    then the oldest others; drops are counted (stats()) and noted in the log as "blackbox" events.
+//    it is full the oldest SENSOR records (lidar, imu, sonar, baro, dose, truth, raw) are dropped
+//    first, then the oldest others; drops are counted (stats()) and noted in the log as "blackbox"
+//    events.
 //  - A writer thread commits one transaction every commit_period_s (≤ 0.1 s): on kill -9 or power
 //    loss (SyncMode::Full) at most the last period plus the commit in flight is lost (≤ 200 ms).
 //  - Disk full, a write error, or a log that cannot be created: on_error is called ONCE with a

@@ -65,6 +65,9 @@ class LogReader {
   private:
     LogReader() = default;
     bool load(const std::string& path, std::string* error);
+    // The stream came with a later format than the log's and its table is absent: it reads as
+    // empty (a version-2 log has no `raw` table), not as damage.
+    bool absentByFormat(Stream s) const;
     static bool copyFiles(const std::string& path, const std::string& copy,
                           const std::string& wal_copy, std::string* error);
 

@@ -26,7 +26,9 @@ namespace kestrel::protocol::blackbox {
 // an older log lacks reads as NaN (double), 0 (integer, bool) or "" (text).
 //   1: the first format.
 //   2: slam_fix.update_ms (the SLAM processing time of the fix's scan).
-inline constexpr int kFormatVersion = 2;
+//   3: the `raw` stream (every device's bytes, kestrel-onboard --record-raw) and the header's
+//      raw_devices.
+inline constexpr int kFormatVersion = 3;
 
 template <class R, class T>
 struct Field {
@@ -277,10 +279,30 @@ struct TruthRecord {
     }
 };
 
+// Format 3: one chunk of a device's bytes exactly as its driver read or wrote it
+// (kestrel-onboard --record-raw). `t` of a received chunk is the arrival stamp the driver gave
+// the samples decoded from it (the read's return, on the source's clock, as flight time); of a
+// sent chunk the moment the driver queued it. A device's received chunks in recording order are
+// its byte stream from the moment its link opened, handshake included, so the drivers' codecs
+// decode them again (BLACKBOX.md §4.3).
+struct RawRecord {
+    static constexpr const char* kStream = "raw";
+    double t = 0;                     // s
+    std::string device;               // "lidar", "imu" or "sonar"
+    std::string direction;            // "rx" (read from the device) or "tx" (written to it)
+    std::vector<std::uint8_t> bytes;  // the chunk, unchanged
+    static constexpr auto fields() {
+        using R = RawRecord;
+        return std::tuple{field("t", &R::t, "s"), field("device", &R::device, ""),
+                          field("direction", &R::direction, ""), field("bytes", &R::bytes, "")};
+    }
+};
+
 // Any record. The alternative's index is the stream's number (Stream).
-using Record = std::variant<LidarRecord, ImuRecord, SonarRecord, BaroRecord, DoseRecord,
-                            SlamFixRecord, EstimatorRecord, SetpointRecord, ControlRecord,
-                            CommandRecord, RllcRecord, MessageRecord, EventRecord, TruthRecord>;
+using Record =
+    std::variant<LidarRecord, ImuRecord, SonarRecord, BaroRecord, DoseRecord, SlamFixRecord,
+                 EstimatorRecord, SetpointRecord, ControlRecord, CommandRecord, RllcRecord,
+                 MessageRecord, EventRecord, TruthRecord, RawRecord>;
 
 enum class Stream : std::size_t {
     Lidar,
@@ -296,9 +318,15 @@ enum class Stream : std::size_t {
     Rllc,
     Message,
     Event,
-    Truth
+    Truth,
+    Raw
 };
 inline constexpr std::size_t kStreamCount = std::variant_size_v<Record>;
+
+// The format version that introduced stream s (its table is absent from older logs).
+constexpr int streamSince(Stream s) {
+    return s == Stream::Raw ? 3 : 1;
+}
 
 // The stream's table / CSV name ("lidar", "imu", ...).
 const char* streamName(Stream s);
@@ -306,7 +334,7 @@ inline Stream streamOf(const Record& r) {
     return static_cast<Stream>(r.index());
 }
 // Sensor streams are the ones the recorder may drop under overload (lidar, imu, sonar, baro, dose,
-// truth); decisions, commands, RLLC lines, messages and events are kept.
+// truth, raw); decisions, commands, RLLC lines, messages and events are kept.
 bool isSensorStream(Stream s);
 double recordTime(const Record& r);
 // Approximate memory/disk size of a record in bytes (for the recorder's queue bound).
@@ -323,6 +351,12 @@ struct FlightHeader {
     // Format 2: the log's number in its daemon run (1 = the log opened at start-up; one log per
     // flight, BLACKBOX.md §1.1); 0 = not known (a version-1 log, or a log not written by it).
     std::int64_t log_index = 0;
+    // Format 3: "" when the devices' raw bytes were not recorded; with --record-raw, what a
+    // replay of the `raw` stream needs to know, as space-separated key=value words: the devices
+    // and their drivers ("lidar=scip2 imu=xbus sonar=srf02") and the LiDAR driver's settings
+    // that shape its scans ("lidar.upside_down=0 lidar.yaw=0 lidar.extra_latency_s=0",
+    // rad and s). Written as meta raw_devices.
+    std::string raw_devices = {};  // (initialised: aggregate initialisers may leave it out)
 };
 
 // Calls f(field) for every field of R, in order.
