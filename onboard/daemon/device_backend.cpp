@@ -21,6 +21,7 @@ std::optional<BackendFactory> deviceBackendFactory(const Options& options, std::
         c.header_config = "controller=" + o.controller + " slam=" + o.slam_mode + " devices";
         c.blackbox = o.blackbox;
         c.blackbox_dir = o.blackbox_dir;
+        c.record_raw = o.record_raw;
         c.controller = o.controller;
         c.slam_mode = o.slam_mode;
         c.link_loss_land_s = o.link_loss_land_s;

@@ -97,6 +97,7 @@ DeviceSensors::DeviceSensors(DeviceSetup setup, std::function<double()> clock)
                     break;
             }
         };
+        callbacks.on_raw = rawTap("lidar");
         lidar_device_ =
             std::make_unique<scip2::Scip2Device>(io_, *setup_.lidar, clock_, std::move(callbacks));
     }
@@ -131,6 +132,7 @@ DeviceSensors::DeviceSensors(DeviceSetup setup, std::function<double()> clock)
                     break;
             }
         };
+        callbacks.on_raw = rawTap("imu");
         imu_device_ = std::make_unique<xbus::XbusSerialDevice>(io_, *setup_.imu, clock_,
                                                                std::move(callbacks));
     }
@@ -159,9 +161,35 @@ DeviceSensors::DeviceSensors(DeviceSetup setup, std::function<double()> clock)
                     break;
             }
         };
+        callbacks.on_raw = rawTap("sonar");
         sonar_device_ = std::make_unique<srf02::Srf02SerialDevice>(io_, *setup_.sonar, clock_,
                                                                    std::move(callbacks));
     }
+}
+
+sensors::RawTap DeviceSensors::rawTap(const char* device) {
+    return
+        [this, device](sensors::RawDirection dir, std::span<const std::uint8_t> bytes, double t) {
+            if (raw_sink_) raw_sink_(device, dir, bytes, t);
+        };
+}
+
+std::string DeviceSensors::rawDevices() const {
+    std::string s;
+    const auto add = [&](const std::string& word) { s += (s.empty() ? "" : " ") + word; };
+    if (setup_.lidar) add("lidar=scip2");
+    if (setup_.imu) add("imu=xbus");
+    if (setup_.sonar) add("sonar=srf02");
+    if (setup_.lidar) {
+        // What shapes a scan beyond the bytes (scip2::ScanReplayConfig); %.17g reads back exactly.
+        char text[160];
+        std::snprintf(text, sizeof text,
+                      "lidar.upside_down=%d lidar.yaw=%.17g lidar.extra_latency_s=%.17g",
+                      setup_.lidar->mount.upside_down ? 1 : 0, setup_.lidar->mount.yaw,
+                      setup_.lidar->extra_latency_s);
+        add(text);
+    }
+    return s;
 }
 
 DeviceSensors::~DeviceSensors() {

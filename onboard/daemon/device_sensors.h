@@ -11,8 +11,12 @@
 // ("UTM-30LX firmware 1.2.0 serial H1234567 on /dev/ttyACM0"); Error → Error; Stalled → Warning;
 // Resumed → Info; the first Reconnecting after a loss → Warning (the retries that follow are
 // counted, not repeated).
-// Threads: poll(), take*(), reinitialise(), takeEvents(), start() and stop() on the owner's
-// thread; the drivers' callbacks run inside poll() on that thread. devices() from any thread.
+// Raw bytes (--record-raw): setRawSink() forwards every driver's tap (raw_bytes.h) to the sink,
+// with the device's name ("lidar", "imu", "sonar"), inside poll() (and stop(), for the LiDAR's
+// QT); without a sink a chunk costs one test.
+// Threads: poll(), take*(), reinitialise(), takeEvents(), setRawSink(), start() and stop() on the
+// owner's thread; the drivers' callbacks run inside poll() on that thread. devices() and
+// rawDevices() from any thread.
 // Time: `clock` (s) stamps arrivals; it must advance with real time (the drivers' timeouts are
 // wall-clock timers).
 #pragma once
@@ -73,6 +77,11 @@ class DeviceSensors {
 
     std::vector<sensors::DeviceStatus> devices() const;
 
+    void setRawSink(sensors::RawSink sink) { raw_sink_ = std::move(sink); }
+    // "lidar=scip2 imu=xbus sonar=srf02 lidar.upside_down=0 lidar.yaw=0 lidar.extra_latency_s=0"
+    // for the devices configured (FlightHeader::raw_devices).
+    std::string rawDevices() const;
+
   private:
     struct Rate {
         std::deque<double> times;  // arrivals within the last second
@@ -84,10 +93,12 @@ class DeviceSensors {
     void event(std::size_t index, const char* source, sensors::SourceEventLevel level,
                std::string state, std::string text);
     void refreshErrors();
+    sensors::RawTap rawTap(const char* device);
 
     boost::asio::io_context io_;
     DeviceSetup setup_;
     std::function<double()> clock_;
+    sensors::RawSink raw_sink_;  // owner's thread
     std::unique_ptr<drivers::scip2::Scip2Device> lidar_device_;
     std::unique_ptr<drivers::xbus::XbusSerialDevice> imu_device_;
     std::unique_ptr<drivers::srf02::Srf02SerialDevice> sonar_device_;

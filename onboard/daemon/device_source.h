@@ -31,6 +31,8 @@ class DeviceSource final : public sensors::SensorSource {
     void reinitialise(const std::string& sensor) override { sensors_.reinitialise(sensor); }
     std::vector<sensors::SourceEvent> takeEvents() override { return sensors_.takeEvents(); }
     std::vector<sensors::DeviceStatus> devices() const override { return sensors_.devices(); }
+    void setRawSink(sensors::RawSink sink) override { sensors_.setRawSink(std::move(sink)); }
+    std::string rawDevices() const override { return sensors_.rawDevices(); }
 
     // The MTi's nominal output period (100 Hz): the loop's timing reference.
     static constexpr double kPeriodS = 0.01;

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <span>
 #include <stdexcept>
 
 #include "kestrel/blackbox/log_verbs.h"
@@ -112,6 +113,7 @@ void FlightLoop::startBlackbox(server::CommandDispatcher& dispatcher,
     header.scenario = config_.scenario;
     header.seed = config_.seed;
     header.config = config_.header_config;
+    if (config_.record_raw) header.raw_devices = source_->rawDevices();
     // Flight time is the source's time: the recorder reads the source's clock.
     blackbox_ = std::make_unique<blackbox::Recorder>(
         rc, header, source_->clock(), [&messenger](const std::string& error) {
@@ -122,6 +124,20 @@ void FlightLoop::startBlackbox(server::CommandDispatcher& dispatcher,
         r->message(e.message.level, e.message.source, e.message.text);
     });
     rllc_tap_ = std::make_unique<blackbox::RllcTap>(*blackbox_);
+    if (config_.record_raw) {
+        // Called inside source_->next() on this loop thread, the thread that calls observe():
+        // flightTime() is taken against the log the record goes into (recorder.h). One queue
+        // push per chunk: ≈ 250 chunks/s with a LiDAR, an IMU and a sonar (BLACKBOX.md §4.3).
+        source_->setRawSink([r = blackbox_.get()](const char* device, sensors::RawDirection dir,
+                                                  std::span<const std::uint8_t> bytes, double t) {
+            r->record(protocol::blackbox::RawRecord{r->flightTime(t),
+                                                    device,
+                                                    sensors::rawDirectionName(dir),
+                                                    {bytes.begin(), bytes.end()}});
+        });
+        messenger.info("Blackbox",
+                       "Start-Up - recording the devices' raw bytes (" + header.raw_devices + ")");
+    }
     if (blackbox_->recording()) {
         messenger.info("Blackbox", "Start-Up - recording to " + blackbox_->path());
     }
@@ -140,6 +156,9 @@ void FlightLoop::start() {
 void FlightLoop::stop() {
     stop_ = true;
     if (thread_.joinable()) thread_.join();
+    // The source outlives the recorder (members) and its drivers still write at their stop (the
+    // LiDAR's QT): the sink must not reach a destroyed recorder. The loop thread has ended.
+    if (config_.record_raw) source_->setRawSink({});
     if (blackbox_) blackbox_->stop();
 }
 

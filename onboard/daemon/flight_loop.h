@@ -63,6 +63,9 @@ struct FlightLoopConfig {
     std::string header_config;        // black-box header: controller, SLAM, mission
     bool blackbox = true;
     std::string blackbox_dir;  // "" = the recorder's default
+    // --record-raw: the source's device bytes into the black box's `raw` stream (BLACKBOX.md
+    // §4.3), the header's raw_devices from the source.
+    bool record_raw = false;
     std::string controller = "kestrel", slam_mode = "kestrel";
     double link_loss_land_s = 30, low_battery_percent = 20;  // STATUS safety
     // A mission that has not finished after this much frame time has failed.

@@ -226,6 +226,9 @@ CommandLine parseCommandLine(const std::vector<std::string>& args,
             const auto fault = parseFaultOption(*v, &error);
             if (!fault) return failure("--fault '" + *v + "': " + error);
             o.sim_faults.push_back(*fault);
+        } else if (name == "--record-raw") {
+            if (inline_value) return failure("--record-raw takes no value");
+            o.record_raw = true;
         } else if (name == "--through-devices") {
             if (inline_value) return failure("--through-devices takes no value");
             o.through_devices = true;
@@ -344,6 +347,13 @@ CommandLine parseCommandLine(const std::vector<std::string>& args,
             "--lidar, --imu, --sonar and --vehicle name real devices: not with --sim (use "
             "--through-devices to fly the simulator through the drivers)");
     }
+    if (o.record_raw && !o.through_devices && !o.devices.any()) {
+        return failure(
+            "--record-raw records the devices' bytes: it needs devices (--lidar, --imu, --sonar "
+            "or --vehicle) or --sim with --through-devices");
+    }
+    if (o.record_raw && !o.blackbox)
+        return failure("--record-raw records into the black box: not with --no-blackbox");
     if (o.devices.any() && o.mission) {
         return failure("--mission needs --sim (there is no flight-controller link yet)");
     }
@@ -471,6 +481,11 @@ Options:
                         (protocol/BLACKBOX.md; default $HOME/.local/share/kestrel/blackbox).
                         Simulation only for now.
   --no-blackbox         record nothing.
+  --record-raw          also record every device's raw bytes in the black box (stream raw:
+                        each chunk read or written, with its arrival time; BLACKBOX.md §4.3),
+                        so kestrel-tool decode/export and slam-eval --log --from-raw can
+                        replay the flight's sensors exactly. Needs devices (--lidar, ...) or --sim
+                        with --through-devices; about 140 kB/s more log with all three.
   --log-level LEVEL     stderr log threshold: debug, info, warning or error (default info).
   --help                print this help and exit.
   --version             print the version and exit.

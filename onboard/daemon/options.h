@@ -29,6 +29,8 @@
 //   --low-battery PERCENT  return to the take-off point and land at this charge (default 20)
 //   --battery PERCENT      simulated battery's charge at start (default 100)
 //   --blackbox DIR         where flight logs go; --no-blackbox: record nothing
+//   --record-raw           also every device's raw bytes (the black box's `raw` stream, both
+//                          directions, BLACKBOX.md §4.3); needs devices or --through-devices
 //   --duration SECONDS     run this long, then shut down cleanly and print a summary
 //   --telemetry-hz HZ      TEL rate, 20..200 Hz (default 25; RLLC requires >= 20 Hz)
 //   --max-clients N        RLLC connections at once, 1..1024 (default 72)
@@ -96,6 +98,7 @@ struct Options {
     double battery_start_percent = 100.0;     // --battery PERCENT: simulated charge at start
     std::string blackbox_dir;                 // --blackbox DIR; "" = the recorder's default
     bool blackbox = true;                     // --no-blackbox turns recording off
+    bool record_raw = false;                  // --record-raw: the devices' bytes too
     std::optional<double> duration_s;         // s, > 0
     double telemetry_hz = 25.0;               // Hz, [kMinTelemetryHz, kMaxTelemetryHz]
     std::size_t max_clients = 72;             // --max-clients: RLLC connections at once

@@ -58,6 +58,7 @@ FlightLoopConfig loopConfigFor(const sim::Scenario& scenario, const Options& opt
                       (options.mission ? " mission=" + *options.mission : "");
     c.blackbox = options.blackbox;
     c.blackbox_dir = options.blackbox_dir;
+    c.record_raw = options.record_raw;  // only with --through-devices (options.cpp)
     c.controller = options.controller;
     c.slam_mode = options.slam_mode;
     c.link_loss_land_s = options.link_loss_land_s;

@@ -53,6 +53,9 @@ class ThroughDevicesSource final : public sensors::SensorSource {
     void reinitialise(const std::string& sensor) override { sensors_->reinitialise(sensor); }
     std::vector<sensors::SourceEvent> takeEvents() override;
     std::vector<sensors::DeviceStatus> devices() const override { return sensors_->devices(); }
+    // The emulated devices' bytes as the drivers read and wrote them (--record-raw).
+    void setRawSink(sensors::RawSink sink) override { sensors_->setRawSink(std::move(sink)); }
+    std::string rawDevices() const override { return sensors_->rawDevices(); }
 
     void requestFault(const SimFaultRequest& r) { inner_.requestFault(r); }  // any thread
     // Where the emulated devices are (a MSG at start-up names them).

@@ -134,8 +134,32 @@ TEST(DeviceOptions, CommandLineCombinations) {
     EXPECT_EQ(cl.action, CommandLine::Action::Error);
     EXPECT_NE(cl.error.find("--sonar needs a device, e.g. srf02:/dev/ttyUSB1"), std::string::npos)
         << cl.error;
+    // --record-raw: with devices or --through-devices only, and not without the black box.
+    cl = parse({"--lidar", "scip2:/dev/ttyACM0", "--record-raw"});
+    ASSERT_EQ(cl.action, CommandLine::Action::Run) << cl.error;
+    EXPECT_TRUE(cl.options.record_raw);
+    cl = parse({"--sim", "arena", "--through-devices", "--record-raw"});
+    ASSERT_EQ(cl.action, CommandLine::Action::Run) << cl.error;
+    EXPECT_TRUE(cl.options.record_raw);
+    EXPECT_FALSE(parse({"--sim", "arena"}).options.record_raw);
+    for (const auto& args : {std::vector<std::string>{"--record-raw"},
+                             std::vector<std::string>{"--sim", "arena", "--record-raw"}}) {
+        cl = parse(args);
+        EXPECT_EQ(cl.action, CommandLine::Action::Error);
+        EXPECT_EQ(cl.error,
+                  "--record-raw records the devices' bytes: it needs devices (--lidar, --imu, "
+                  "--sonar or --vehicle) or --sim with --through-devices")
+            << cl.error;
+    }
+    cl = parse({"--sim", "arena", "--through-devices", "--record-raw", "--no-blackbox"});
+    EXPECT_EQ(cl.action, CommandLine::Action::Error);
+    EXPECT_EQ(cl.error, "--record-raw records into the black box: not with --no-blackbox");
+    cl = parse({"--record-raw=yes"});
+    EXPECT_EQ(cl.action, CommandLine::Action::Error);
+    EXPECT_EQ(cl.error, "--record-raw takes no value");
     const std::string usage = usageText();
-    for (const char* opt : {"--through-devices", "--lidar", "--imu", "--sonar", "--vehicle"})
+    for (const char* opt :
+         {"--through-devices", "--lidar", "--imu", "--sonar", "--vehicle", "--record-raw"})
         EXPECT_NE(usage.find(opt), std::string::npos) << opt;
 }
 

@@ -5,10 +5,13 @@
 // controller). Every wait is bounded.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <memory>
+#include <span>
 
 #include "device_backend.h"
 #include "device_source.h"
@@ -121,6 +124,46 @@ TEST_F(DeviceSourceTest, FramesCarryEachDevicesSamplesInTimeOrder) {
         named = named || (e.source == "IMU" && e.level == sensors::SourceEventLevel::Info &&
                           e.text.find("serial 037003F2 on " + imu_link) != std::string::npos);
     EXPECT_TRUE(named) << c.all();
+}
+
+// --record-raw's path: the sink gets every chunk of both drivers under its device's name, the
+// received bytes exactly what the emulators sent, each IMU sample stamped like a chunk of its own
+// device; rawDevices() names the drivers.
+TEST_F(DeviceSourceTest, TheRawSinkGetsEveryDevicesBytesUnderItsName) {
+    drivers::xbus::testing::MtiEmulator mti;
+    drivers::srf02::testing::Srf02Emulator sonar({123, 0});
+    DeviceSource source(setupFor(mti.slavePath(), sonar.slavePath()), clock_);
+    EXPECT_EQ(source.rawDevices(), "imu=xbus sonar=srf02");
+    std::map<std::string, std::vector<std::uint8_t>> rx, tx;
+    std::vector<double> imu_t;
+    bool other = false;
+    source.setRawSink([&](const char* device, sensors::RawDirection dir,
+                          std::span<const std::uint8_t> bytes, double t) {
+        const std::string name = device;
+        other = other || (name != "imu" && name != "sonar");
+        auto& to = (dir == sensors::RawDirection::Rx ? rx : tx)[name];
+        to.insert(to.end(), bytes.begin(), bytes.end());
+        if (name == "imu" && dir == sensors::RawDirection::Rx) imu_t.push_back(t);
+    });
+    Collected c;
+    ASSERT_TRUE(runUntil(
+        source, c, [&] { return c.imu >= 20 && c.sonar >= 4; }, 5.0))
+        << c.all();
+    EXPECT_FALSE(other);
+    const auto imu_sent = mti.wireWritten(), sonar_sent = sonar.wireWritten();
+    ASSERT_FALSE(rx["imu"].empty());
+    ASSERT_FALSE(rx["sonar"].empty());
+    ASSERT_GE(imu_sent.size(), rx["imu"].size());
+    ASSERT_GE(sonar_sent.size(), rx["sonar"].size());
+    EXPECT_TRUE(std::equal(rx["imu"].begin(), rx["imu"].end(), imu_sent.begin()));
+    EXPECT_TRUE(std::equal(rx["sonar"].begin(), rx["sonar"].end(), sonar_sent.begin()));
+    EXPECT_FALSE(tx["imu"].empty());    // the configuration
+    EXPECT_FALSE(tx["sonar"].empty());  // the ranging commands
+    for (const auto& f : c.frames) {
+        if (f.imu) {
+            EXPECT_NE(std::find(imu_t.begin(), imu_t.end(), f.imu->t), imu_t.end()) << f.imu->t;
+        }
+    }
 }
 
 TEST_F(DeviceSourceTest, AnUnplugIsToldOnceWhileTheRetriesGoOn) {

@@ -14,8 +14,13 @@
 //     processes empty frames at clock time, so the watchdogs fire (never a stale command).
 //   - reinitialise(sensor) asks the driver to reopen and reconfigure a device ("imu", "lidar",
 //     "sonar", "baro"); takeEvents() returns what the source has to tell the operator.
-// Threads: next(), reinitialise() and takeEvents() on the loop thread only; clock() and
-// devices() from any.
+//   - setRawSink(sink): a source with device drivers hands every chunk its drivers read or write
+//     to `sink` (raw_bytes.h: device name, direction, bytes, arrival time on clock()), from
+//     inside next() on the loop thread; the sink must be cheap (the black box's queue push).
+//     Install it before the first next(). The default (the simulator in process) has no bytes
+//     and ignores it; rawDevices() then is "".
+// Threads: next(), reinitialise(), takeEvents() and setRawSink() on the loop thread only (or
+// before it runs); clock(), devices() and rawDevices() from any.
 #pragma once
 
 #include <optional>
@@ -24,6 +29,7 @@
 
 #include "kestrel/onboard/clock.h"
 #include "kestrel/sensors/device_status.h"
+#include "kestrel/sensors/raw_bytes.h"
 #include "kestrel/sensors/samples.h"
 
 namespace kestrel::sensors {
@@ -55,6 +61,11 @@ class SensorSource {
     // The devices behind the source (drivers), for STATUS and the checklist; empty for the
     // simulator in process. Any thread.
     virtual std::vector<DeviceStatus> devices() const { return {}; }
+    // Every driver's raw-bytes tap into `sink` (see the contract above); an empty sink stops it.
+    virtual void setRawSink(RawSink sink) { (void)sink; }
+    // What a replay of those bytes needs: the devices and their drivers and the LiDAR driver's
+    // settings (black-box header raw_devices, records.h FlightHeader); "" without devices.
+    virtual std::string rawDevices() const { return {}; }
 };
 
 }  // namespace kestrel::sensors
