@@ -11,12 +11,22 @@ target_link_libraries(kestrel_blackbox
     PRIVATE Threads::Threads OpenSSL::Crypto)
 kestrel_warnings(kestrel_blackbox)
 
+# kestrel_blackbox_raw: the `raw` stream (--record-raw) replayed through the drivers' codecs —
+# each device's byte stream, and the scans and IMU samples decoded again (raw_replay.h). For
+# kestrel-tool (export, decode, slam-eval --from-raw) and the tests; the daemon does not need it.
+add_library(kestrel_blackbox_raw STATIC src/raw_replay.cpp)
+add_library(kestrel::blackbox_raw ALIAS kestrel_blackbox_raw)
+target_include_directories(kestrel_blackbox_raw PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(kestrel_blackbox_raw
+    PUBLIC kestrel::blackbox_format kestrel::driver_scip2 kestrel::driver_xbus)
+kestrel_warnings(kestrel_blackbox_raw)
+
 # kestrel-tool's black-box commands (export, log-info) live in onboard/tool/src/export.*. This
 # folder is added before tool/, so they are attached when onboard/ has been processed.
 function(kestrel_blackbox_attach_tool_commands)
     if(TARGET kestrel-tool)
         target_sources(kestrel-tool PRIVATE ${PROJECT_SOURCE_DIR}/onboard/tool/src/export.cpp)
-        target_link_libraries(kestrel-tool PRIVATE kestrel::blackbox_format)
+        target_link_libraries(kestrel-tool PRIVATE kestrel::blackbox_format kestrel::blackbox_raw)
     endif()
 endfunction()
 cmake_language(DEFER DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/.. CALL kestrel_blackbox_attach_tool_commands)

@@ -14,7 +14,8 @@ add_executable(kestrel-tool
 )
 find_package(nlohmann_json 3.10 REQUIRED)
 target_link_libraries(kestrel-tool PRIVATE kestrel::sim_env kestrel::sim kestrel::sim_devices
-    kestrel::control kestrel::slam kestrel::blackbox_format kestrel_tool_pcl kestrel::driver_xbus
+    kestrel::control kestrel::slam kestrel::blackbox_format kestrel::blackbox_raw kestrel_tool_pcl
+    kestrel::driver_xbus
     kestrel::driver_scip2 kestrel::driver_srf02 nlohmann_json::nlohmann_json)
 if(TARGET kestrel::cloud)  # kestrel-tool diff (onboard/cloud)
     target_sources(kestrel-tool PRIVATE src/diff_command.cpp)

@@ -13,7 +13,8 @@ add_library(kestrel_driver_scip2
     src/scan.cpp
     src/responder.cpp
     src/time_filter.cpp
-    src/handshake.cpp)
+    src/handshake.cpp
+    src/scan_replay.cpp)
 add_library(kestrel::driver_scip2 ALIAS kestrel_driver_scip2)
 target_include_directories(kestrel_driver_scip2 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(kestrel_driver_scip2 PUBLIC kestrel::sensors)

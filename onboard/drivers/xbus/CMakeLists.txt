@@ -11,7 +11,8 @@ add_library(kestrel_driver_xbus
     src/output_config.cpp
     src/error_message.cpp
     src/imu_conversion.cpp
-    src/device_info.cpp)
+    src/device_info.cpp
+    src/imu_replay.cpp)
 add_library(kestrel::driver_xbus ALIAS kestrel_driver_xbus)
 target_include_directories(kestrel_driver_xbus PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(kestrel_driver_xbus PUBLIC kestrel::sensors)

@@ -17,6 +17,7 @@
 #include <variant>
 #include <vector>
 
+#include "kestrel/blackbox/raw_replay.h"
 #include "kestrel/drivers/scip2/info.h"
 #include "kestrel/drivers/scip2/scan.h"
 #include "kestrel/drivers/scip2/stream_decoder.h"
@@ -29,10 +30,14 @@ namespace kestrel::tool {
 
 const char* const kDecodeUsage =
     "usage: kestrel-tool decode xbus|scip2|srf02 FILE [--json] [--unit cm|in]\n"
+    "       kestrel-tool decode xbus|scip2|srf02 LOG.kbb [--device imu|lidar|sonar] [--json] ...\n"
     "\n"
     "Decodes a raw byte capture of a device with the drivers' codecs (onboard/drivers/): one\n"
     "line per message or sample (--json: one JSON object per line), then a summary line on\n"
     "stderr with what could not be decoded (checksum failures, skipped bytes, malformed items).\n"
+    "A black-box log recorded with kestrel-onboard --record-raw is decoded from its raw stream:\n"
+    "every byte the device's driver read, in order (--device: which device; by default the one\n"
+    "of the format: scip2 lidar, xbus imu, srf02 sonar).\n"
     "  xbus   XSens MTi, Xbus: every message by name; MTData2 with its items (counter, sample\n"
     "         time, status word, orientation, acceleration, rate of turn, ...); Error decoded\n"
     "  scip2  Hokuyo SCIP 2.0: every reply by command and status, every line's checksum\n"
@@ -250,11 +255,22 @@ int decodeSrf02(const std::vector<std::uint8_t>& bytes, drivers::srf02::Unit uni
 
 int runDecode(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
     std::vector<std::string> positional;
+    std::optional<std::string> device;
     bool as_json = false;
     drivers::srf02::Unit unit = drivers::srf02::Unit::Centimetres;
     for (std::size_t i = 0; i < args.size(); ++i) {
         if (args[i] == "--json") {
             as_json = true;
+        } else if (args[i] == "--device") {
+            if (i + 1 >= args.size()) {
+                err << "decode: --device needs lidar, imu or sonar\n";
+                return 2;
+            }
+            device = args[++i];
+            if (*device != "lidar" && *device != "imu" && *device != "sonar") {
+                err << "decode: --device must be lidar, imu or sonar, not '" << *device << "'\n";
+                return 2;
+            }
         } else if (args[i] == "--unit") {
             if (i + 1 >= args.size()) {
                 err << "decode: --unit needs cm or in\n";
@@ -294,11 +310,40 @@ int runDecode(const std::vector<std::string>& args, std::ostream& out, std::ostr
         err << "decode: cannot open '" << positional[1] << "'\n";
         return 1;
     }
-    const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
-                                          std::istreambuf_iterator<char>());
+    std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                                    std::istreambuf_iterator<char>());
     if (in.bad()) {
         err << "decode: error reading '" << positional[1] << "'\n";
         return 1;
+    }
+    // A black-box log (a SQLite database) or its -wal: the device's received bytes from its raw
+    // stream. Anything else is a capture, and --device makes no sense there.
+    static constexpr std::string_view kSqlite("SQLite format 3\0", 16);
+    const bool is_log = (bytes.size() >= kSqlite.size() &&
+                         std::equal(kSqlite.begin(), kSqlite.end(), bytes.begin())) ||
+                        positional[1].ends_with(".kbb");
+    const char* natural = format == "scip2" ? "lidar" : format == "xbus" ? "imu" : "sonar";
+    if (!is_log && device) {
+        err << "decode: --device reads a black-box log; '" << positional[1]
+            << "' is a capture (not a .kbb log)\n";
+        return 2;
+    }
+    if (is_log) {
+        const std::string name = device.value_or(natural);
+        std::string error;
+        auto log = protocol::blackbox::LogReader::open(positional[1], &error);
+        if (!log) {
+            err << "decode: " << error << "\n";
+            return 1;
+        }
+        bytes = blackbox::receivedBytes(*log, name);
+        if (bytes.empty()) {
+            err << "decode: '" << positional[1] << "' holds no bytes received from the " << name
+                << (log->header().raw_devices.empty()
+                        ? " (the log was not recorded with kestrel-onboard --record-raw)\n"
+                        : " (raw devices recorded: " + log->header().raw_devices + ")\n");
+            return 1;
+        }
     }
     if (format == "xbus") return decodeXbus(bytes, as_json, out, err);
     if (format == "scip2") return decodeScip2(bytes, as_json, out, err);

@@ -5,7 +5,9 @@
 // numbers with 17 significant digits (they read back exactly), NaN as an empty field, booleans
 // 0/1, text quoted when it holds a comma, quote, CR or LF (quotes doubled). LiDAR scans: one row
 // per scan, t, first_bearing, bearing_step, n, r0 ... r(N-1), N the most beams of any scan
-// (rows with fewer beams leave the rest empty).
+// (rows with fewer beams leave the rest empty). Raw chunks (--record-raw): raw.csv has each chunk
+// as hex; DIR/raw-<device>.bin has each device's received bytes, concatenated in recording order
+// — the byte stream the driver read, which `kestrel-tool decode` reads like any capture.
 #include "export.h"
 
 #include <cmath>
@@ -17,6 +19,7 @@
 #include <type_traits>
 #include <variant>
 
+#include "kestrel/blackbox/raw_replay.h"
 #include "kestrel/protocol/blackbox/log_finish.h"
 #include "kestrel/protocol/blackbox/log_format.h"
 #include "kestrel/protocol/blackbox/log_reader.h"
@@ -31,8 +34,11 @@ const char* const kExportUsage =
     "Writes one CSV file per stream of the black-box log LOG into DIR (created if missing):\n"
     "DIR/imu.csv, DIR/lidar.csv, ... Each has a header row whose first column is t (seconds\n"
     "since the flight's start). NaN is an empty field; text is quoted as in RFC 4180. LiDAR:\n"
-    "one row per scan: t, first_bearing, bearing_step, n, r0 ... (metres). A damaged log is\n"
-    "exported as far as it can be read, and what was lost is reported on stderr.\n";
+    "one row per scan: t, first_bearing, bearing_step, n, r0 ... (metres). Raw device bytes\n"
+    "(kestrel-onboard --record-raw): raw.csv (one chunk per row, bytes as hex) and, per device,\n"
+    "DIR/raw-lidar.bin, raw-imu.bin, raw-sonar.bin: every byte the driver read, in order, for\n"
+    "kestrel-tool decode scip2|xbus|srf02 FILE. A damaged log is exported as far as it can be\n"
+    "read, and what was lost is reported on stderr.\n";
 
 const char* const kLogInfoUsage =
     "usage: kestrel-tool log-info [--repair] LOG\n"
@@ -64,7 +70,7 @@ std::string csvText(const std::string& s) {
     return q + "\"";
 }
 
-// A raw chunk in the CSV: two lower-case hex digits per byte.
+// A raw chunk in the CSV: two lower-case hex digits per byte (raw-<device>.bin has the bytes).
 std::string hexText(const std::vector<std::uint8_t>& bytes) {
     static constexpr char kDigits[] = "0123456789abcdef";
     std::string s;
@@ -194,7 +200,25 @@ int runExport(const std::vector<std::string>& args, std::ostream& out, std::ostr
         err << "kestrel-tool export: cannot create " << dir << ": " << ec.message() << "\n";
         return 1;
     }
-    const bool ok = exportAll(*reader, dir, out, err, std::make_index_sequence<bb::kStreamCount>{});
+    bool ok = exportAll(*reader, dir, out, err, std::make_index_sequence<bb::kStreamCount>{});
+    if (reader->summary(bb::Stream::Raw).count > 0) {
+        for (const char* device : {"lidar", "imu", "sonar"}) {
+            const auto bytes = blackbox::receivedBytes(*reader, device);
+            if (bytes.empty()) continue;
+            const std::string file =
+                (std::filesystem::path(dir) / ("raw-" + std::string(device) + ".bin")).string();
+            std::ofstream bin(file, std::ios::binary | std::ios::trunc);
+            bin.write(reinterpret_cast<const char*>(bytes.data()),
+                      static_cast<std::streamsize>(bytes.size()));
+            bin.flush();
+            if (!bin) {
+                err << "kestrel-tool export: cannot write " << file << "\n";
+                ok = false;
+            } else {
+                out << file << "\t" << bytes.size() << " bytes\n";
+            }
+        }
+    }
     if (!reader->endedCleanly() || !reader->problems().empty())
         err << "kestrel-tool export: " << log << ": " << reader->damageReport() << "\n";
     return ok ? 0 : 1;
@@ -249,6 +273,9 @@ int runLogInfo(const std::vector<std::string>& args, std::ostream& out, std::ost
         << (h.log_index > 0
                 ? std::to_string(h.log_index) + " of its daemon run (one log per flight)"
                 : std::string("not recorded (format 1)"))
+        << "\n"
+        << "raw bytes      "
+        << (h.raw_devices.empty() ? std::string("not recorded") : "recorded: " + h.raw_devices)
         << "\n"
         << "config         " << h.config.size() << " bytes\n"
         << "files          "

@@ -20,7 +20,8 @@ const char* const kSlamEvalUsage =
     "[--json]\n"
     "       kestrel-tool slam-eval --sim SCENARIO [--heading-drift DEG_PER_MIN] [--seconds N]\n"
     "                              [--seed N] [--mode M] [--set KEY=VALUE]... [--json]\n"
-    "       kestrel-tool slam-eval --log FLIGHT.kbb [--mode M] [--set KEY=VALUE]... [--json]\n"
+    "       kestrel-tool slam-eval --log FLIGHT.kbb [--from-raw] [--mode M] [--set KEY=VALUE]...\n"
+    "                              [--json]\n"
     "\n"
     "--sim: flies a simulated flight (the scripted loop of bench-slam: simulator + flight stack,\n"
     "localised by a ground-truth stand-in, full 1080-beam scans; its legs clipped against the\n"
@@ -41,6 +42,9 @@ const char* const kSlamEvalUsage =
     "--log: replays a simulated flight's black-box log (kestrel-onboard --blackbox) open loop:\n"
     "every sweep the live SLAM processed, with the attitude and height the daemon gave it, scored\n"
     "against the log's ground truth like --sim (same output).\n"
+    "  --from-raw  the sweeps and attitude samples decoded again from the log's raw device bytes\n"
+    "              (kestrel-onboard --record-raw) through the drivers' codecs and the SCIP clock\n"
+    "              alignment, instead of the recorded lidar and imu streams\n"
     "\n"
     "--carmen:\n"
     "Runs a SLAM mode (default kestrel) over a CARMEN log (FLASER / ROBOTLASER1 / ODOM / PARAM\n"
@@ -79,9 +83,9 @@ slam::CarmenLog parseLog(std::istream& in, const std::string& name) {
     return slam::parseCarmen(in, name);
 }
 
-int runSimEval(const SimFlightPlan& plan, const std::string& log_path, const std::string& mode,
-               const slam::SlamConfig& config, bool json, const std::string& trace_path,
-               std::ostream& out, std::ostream& err) {
+int runSimEval(const SimFlightPlan& plan, const std::string& log_path, bool from_raw,
+               const std::string& mode, const slam::SlamConfig& config, bool json,
+               const std::string& trace_path, std::ostream& out, std::ostream& err) {
     std::unique_ptr<slam::SlamEngine> engine;
     try {
         engine = slam::makeSlam(mode, config);
@@ -92,7 +96,7 @@ int runSimEval(const SimFlightPlan& plan, const std::string& log_path, const std
     SimFlight flight;
     if (!log_path.empty()) {
         std::string error;
-        if (!flightFromLog(log_path, flight, &error)) {
+        if (!flightFromLog(log_path, from_raw, flight, &error)) {
             err << "kestrel-tool slam-eval: " << error << "\n";
             return 1;
         }
@@ -165,6 +169,7 @@ int runSlamEval(const std::vector<std::string>& args, std::ostream& out, std::os
     bool max_range_set = false;
     std::size_t max_scans = 0;
     std::string sim_scenario, log_path, trace_path;
+    bool from_raw = false;
     SimFlightPlan plan;
     try {
         for (std::size_t i = 0; i < args.size(); ++i) {
@@ -186,6 +191,8 @@ int runSlamEval(const std::vector<std::string>& args, std::ostream& out, std::os
                 sim_scenario = value();
             else if (args[i] == "--log")
                 log_path = value();
+            else if (args[i] == "--from-raw")
+                from_raw = true;
             else if (args[i] == "--trace")
                 trace_path = value();
             else if (args[i] == "--heading-drift")
@@ -211,6 +218,8 @@ int runSlamEval(const std::vector<std::string>& args, std::ostream& out, std::os
             throw UsageError("--sim, --log and --carmen exclude each other");
         if (sim_scenario.empty() && log_path.empty() && (carmen.empty() || relations_path.empty()))
             throw UsageError("--carmen and --relations (or --sim, or --log) are required");
+        if (from_raw && log_path.empty())
+            throw UsageError("--from-raw needs --log (it re-decodes a log's raw device bytes)");
         if (!trace_path.empty() && sim_scenario.empty() && log_path.empty())
             throw UsageError("--trace needs --sim or --log");
         if (!(plan.seconds > 0)) throw UsageError("--seconds must be > 0");
@@ -221,7 +230,7 @@ int runSlamEval(const std::vector<std::string>& args, std::ostream& out, std::os
 
     if (!sim_scenario.empty() || !log_path.empty()) {
         plan.scenario = sim_scenario;
-        return runSimEval(plan, log_path, mode, config, json, trace_path, out, err);
+        return runSimEval(plan, log_path, from_raw, mode, config, json, trace_path, out, err);
     }
 
     slam::CarmenLog log;

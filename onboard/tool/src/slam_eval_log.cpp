@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iterator>
 
+#include "kestrel/blackbox/raw_replay.h"
 #include "kestrel/protocol/blackbox/log_reader.h"
 #include "slam_eval_imu.h"
 
@@ -11,11 +12,24 @@ namespace kestrel::tool {
 
 namespace bb = kestrel::protocol::blackbox;
 
-bool flightFromLog(const std::string& path, SimFlight& flight, std::string* error) {
+bool flightFromLog(const std::string& path, bool from_raw, SimFlight& flight, std::string* error) {
     const auto reader = bb::LogReader::open(path, error);
     if (!reader) return false;
-    const std::vector<bb::LidarRecord> scans = reader->read<bb::LidarRecord>();
-    const std::vector<bb::ImuRecord> imu = reader->read<bb::ImuRecord>();
+    std::vector<bb::LidarRecord> scans;
+    std::vector<bb::ImuRecord> imu;
+    if (from_raw) {
+        blackbox::RawReplay replay;
+        if (!blackbox::replayRaw(*reader, replay, error)) {
+            *error = "'" + path + "': " + *error;
+            return false;
+        }
+        // Decoded in arrival order: each device's times never decrease (the drivers' rule).
+        scans = std::move(replay.scans);
+        imu = std::move(replay.imu);
+    } else {
+        scans = reader->read<bb::LidarRecord>();
+        imu = reader->read<bb::ImuRecord>();
+    }
     const std::vector<bb::SlamFixRecord> fixes = reader->read<bb::SlamFixRecord>();
     const std::vector<bb::TruthRecord> truth = reader->read<bb::TruthRecord>();
     if (scans.empty() || imu.empty() || fixes.empty() || truth.empty()) {

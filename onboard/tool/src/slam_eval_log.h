@@ -6,6 +6,9 @@
 // of the log's truth stream (simulated flights only) at the sweep's time. So an engine replays a
 // closed-loop flight offline, open loop, on the same inputs.
 //
+// from_raw (slam-eval --from-raw): the sweeps and attitude samples are decoded again from the
+// log's raw device bytes (kestrel-onboard --record-raw; blackbox/raw_replay.h) instead of read
+// from its lidar and imu streams — the same values when the drivers and the codecs agree.
 // Units: SI, rad; the log's world frame. Threads: none; reads the file.
 #pragma once
 
@@ -15,7 +18,8 @@
 
 namespace kestrel::tool {
 
-// False + *error (unreadable log, no sweeps with attitude and fixes, no truth stream).
-bool flightFromLog(const std::string& path, SimFlight& flight, std::string* error);
+// False + *error (unreadable log, no sweeps with attitude and fixes, no truth stream; with
+// from_raw a log without raw bytes).
+bool flightFromLog(const std::string& path, bool from_raw, SimFlight& flight, std::string* error);
 
 }  // namespace kestrel::tool

@@ -13,7 +13,8 @@ target_include_directories(slam_eval_flight_test PRIVATE ${tool_src})
 find_package(nlohmann_json 3.10 REQUIRED)
 kestrel_add_gtest(decode_command_test
     SOURCES decode_command_test.cpp ${tool_src}/decode_command.cpp
-    LIBS kestrel::driver_xbus kestrel::driver_scip2 kestrel::driver_srf02 nlohmann_json::nlohmann_json
+    LIBS kestrel::driver_xbus kestrel::driver_scip2 kestrel::driver_srf02 kestrel::blackbox_raw
+        nlohmann_json::nlohmann_json
     TIMEOUT 60)
 target_include_directories(decode_command_test PRIVATE ${tool_src})
 target_compile_definitions(decode_command_test PRIVATE KESTREL_SHARED_DIR="${KESTREL_SHARED_DIR}")
