@@ -92,3 +92,20 @@ target_compile_definitions(test_integration_through_devices
     PRIVATE KESTREL_ONBOARD_BINARY="$<TARGET_FILE:kestrel-onboard>"
             KESTREL_TEST_MISSION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/missions")
 add_dependencies(test_integration_through_devices kestrel-onboard)
+
+# --record-raw in the real daemon (--through-devices, the hop, ≈ 25 s, flown once for the suite):
+# the raw stream, the scans and IMU samples decoded again from it equal to the recorded ones,
+# kestrel-tool export/decode of the device bytes, slam-eval --log --from-raw's ATE.
+kestrel_add_gtest(test_integration_record_raw
+    SOURCES test_record_raw.cpp
+    LIBS kestrel_rllc_test_client kestrel::blackbox_raw
+    TIMEOUT 240
+    LABELS drivers)
+target_compile_definitions(test_integration_record_raw
+    PRIVATE KESTREL_ONBOARD_BINARY="$<TARGET_FILE:kestrel-onboard>"
+            KESTREL_TEST_MISSION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/missions"
+        $<$<TARGET_EXISTS:kestrel-tool>:KESTREL_TOOL="$<TARGET_FILE:kestrel-tool>">)
+add_dependencies(test_integration_record_raw kestrel-onboard)
+if(TARGET kestrel-tool)
+    add_dependencies(test_integration_record_raw kestrel-tool)
+endif()
