@@ -15,6 +15,7 @@
 #include "kestrel/drivers/scip2/scan.h"
 #include "kestrel/drivers/xbus/encoder.h"
 #include "kestrel/drivers/xbus/message.h"
+#include "kestrel/protocol/blackbox/log_writer.h"
 #include "temp_dir.h"
 
 namespace kestrel::tool {
@@ -148,6 +149,50 @@ TEST(DecodeCommand, RefusesWhatItCannotDecode) {
     const Decoded folder = decode({"xbus", dir.path().string()});
     EXPECT_EQ(folder.rc, 1);
     EXPECT_NE(folder.err.find("is a folder"), std::string::npos);
+}
+
+// A black-box log recorded with --record-raw: the device's received chunks, in recording order,
+// decode exactly like the same bytes in a capture file; the sent chunks and the other devices'
+// bytes are not part of it. A log without raw bytes, or without the device's, is said.
+TEST(DecodeCommand, ALogsRawBytesDecodeLikeTheCaptureOfTheSameBytes) {
+    testing::TempDir dir("kestrel-decode");
+    namespace bb = protocol::blackbox;
+    const std::vector<std::uint8_t> a{0x00, 0x96, 0x00}, b{0x00, 0x02, 0x58};  // a split reply
+    bb::FlightHeader header;
+    header.raw_devices = "sonar=srf02 imu=xbus";
+    std::string error;
+    auto w = bb::LogWriter::create(dir.file("raw.kbb"), header, {}, &error);
+    ASSERT_TRUE(w) << error;
+    ASSERT_TRUE(w->append(bb::RawRecord{0.1, "sonar", "tx", {0x00, 0x54}}));
+    ASSERT_TRUE(w->append(bb::RawRecord{0.2, "sonar", "rx", a}));
+    ASSERT_TRUE(w->append(bb::RawRecord{0.2, "imu", "rx", {0xFA, 0xFF}}));
+    ASSERT_TRUE(w->append(bb::RawRecord{0.3, "sonar", "rx", b}));
+    ASSERT_TRUE(w->close(0.4));
+    std::vector<std::uint8_t> both = a;
+    both.insert(both.end(), b.begin(), b.end());
+    const Decoded capture = decode({"srf02", write(dir, "s.bin", both)});
+    const Decoded log = decode({"srf02", dir.file("raw.kbb")});
+    EXPECT_EQ(log.rc, 0) << log.err;
+    EXPECT_EQ(log.out, capture.out);
+    EXPECT_EQ(log.err, capture.err);
+    EXPECT_NE(log.out.find("index=2 raw=600"), std::string::npos) << log.out;
+    EXPECT_EQ(decode({"srf02", dir.file("raw.kbb"), "--device", "sonar"}).out, capture.out);
+    const Decoded none = decode({"scip2", dir.file("raw.kbb")});
+    EXPECT_EQ(none.rc, 1);
+    EXPECT_NE(none.err.find("holds no bytes received from the lidar (raw devices recorded: "
+                            "sonar=srf02 imu=xbus)"),
+              std::string::npos)
+        << none.err;
+    EXPECT_EQ(decode({"srf02", dir.file("raw.kbb"), "--device", "radar"}).rc, 2);
+    EXPECT_EQ(decode({"srf02", dir.file("s.bin"), "--device", "sonar"}).rc, 2);
+    // A log recorded without --record-raw.
+    auto plain = bb::LogWriter::create(dir.file("plain.kbb"), bb::FlightHeader{}, {}, &error);
+    ASSERT_TRUE(plain) << error;
+    ASSERT_TRUE(plain->close(0));
+    const Decoded off = decode({"xbus", dir.file("plain.kbb")});
+    EXPECT_EQ(off.rc, 1);
+    EXPECT_NE(off.err.find("not recorded with kestrel-onboard --record-raw"), std::string::npos)
+        << off.err;
 }
 
 }  // namespace
