@@ -11,6 +11,7 @@ kestrel_add_gtest(kestrel_driver_scip2_tests
         test_scan.cpp
         test_time_filter.cpp
         test_handshake.cpp
+        test_scan_replay.cpp
     LIBS kestrel::driver_scip2
     TIMEOUT 60
     LABELS drivers)
