@@ -21,6 +21,7 @@ target_compile_definitions(xbus_test PRIVATE KESTREL_SHARED_DIR="${KESTREL_SHARE
 kestrel_add_gtest(xbus_io_test
     SOURCES
         config_sequencer_test.cpp
+        imu_replay_test.cpp
         mti_emulator.cpp
         serial_device_test.cpp
     LIBS kestrel::driver_xbus_io kestrel::sim_devices

@@ -381,8 +381,9 @@ TEST_F(XbusSerialDeviceTest, TheRawTapSeesExactlyTheBytesOnTheWireWithTheSamples
     while (mti.wireRead().size() < tx.size() && Clock::now() < end)
         std::this_thread::sleep_for(std::chrono::milliseconds(1));
     EXPECT_EQ(mti.wireRead(), tx);
-    for (const auto& s : rec_.samples)
+    for (const auto& s : rec_.samples) {
         EXPECT_NE(std::find(rx_t.begin(), rx_t.end(), s.t), rx_t.end()) << s.t;
+    }
 }
 
 }  // namespace
