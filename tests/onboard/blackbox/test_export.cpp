@@ -144,8 +144,8 @@ std::string writeLog(const TempDir& dir, std::vector<bb::Record>& written, bool 
     const std::string path = dir.file("flight.kbb");
     std::string error;
     auto w = bb::LogWriter::create(
-        path, {"2026-12-14T17:05:12.000Z", 1797267912, "kestrel 0.1", "hall", 3, "x = 1", 2, ""}, {},
-        &error);
+        path, {"2026-12-14T17:05:12.000Z", 1797267912, "kestrel 0.1", "hall", 3, "x = 1", 2, ""},
+        {}, &error);
     EXPECT_TRUE(w) << error;
     for (int k = 0; k < 12; ++k) {
         for (std::size_t s = 0; s < bb::kStreamCount; ++s) {

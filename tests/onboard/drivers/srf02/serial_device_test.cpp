@@ -390,8 +390,9 @@ TEST_F(Srf02SerialDeviceTest, TheRawTapSeesExactlyTheBytesOnTheWireWithTheSample
     while (sonar.wireRead().size() < tx.size() && Clock::now() < end)
         std::this_thread::sleep_for(std::chrono::milliseconds(1));
     EXPECT_EQ(sonar.wireRead(), tx);
-    for (const auto& s : rec_.samples)
+    for (const auto& s : rec_.samples) {
         EXPECT_NE(std::find(rx_t.begin(), rx_t.end(), s.t), rx_t.end()) << s.t;
+    }
 }
 
 }  // namespace
