@@ -13,7 +13,8 @@
 // counted, not repeated).
 // Raw bytes (--record-raw): setRawSink() forwards every driver's tap (raw_bytes.h) to the sink,
 // with the device's name ("lidar", "imu", "sonar"), inside poll() (and stop(), for the LiDAR's
-// QT); without a sink a chunk costs one test.
+// QT); without a sink a chunk costs one call of the tap and a test (the taps are set at
+// construction, before a sink can be).
 // Threads: poll(), take*(), reinitialise(), takeEvents(), setRawSink(), start() and stop() on the
 // owner's thread; the drivers' callbacks run inside poll() on that thread. devices() and
 // rawDevices() from any thread.

@@ -19,7 +19,7 @@ namespace {
 using kestrel::tool::Command;
 
 const Command kCommands[] = {
-    {"decode", "decode a raw device capture (xbus, scip2, srf02) with the drivers' codecs",
+    {"decode", "decode a raw device capture or a log's raw bytes (xbus, scip2, srf02)",
      kestrel::tool::kDecodeUsage, kestrel::tool::runDecode},
     {"diff", "compare two inspection clouds: aligned changes, clustered", kestrel::tool::kDiffUsage,
      kestrel::tool::runDiff},
