@@ -152,6 +152,10 @@ TEST_F(DeviceSourceTest, TheRawSinkGetsEveryDevicesBytesUnderItsName) {
         source, c, [&] { return c.imu >= 20 && c.sonar >= 4; }, 5.0))
         << c.all();
     EXPECT_FALSE(other);
+    // The emulators' threads log a write after it returns, so a driver may have read bytes the
+    // log does not hold yet: stop them (the threads join) before reading what they sent.
+    mti.unplug();
+    sonar.unplug();
     const auto imu_sent = mti.wireWritten(), sonar_sent = sonar.wireWritten();
     ASSERT_FALSE(rx["imu"].empty());
     ASSERT_FALSE(rx["sonar"].empty());

@@ -29,6 +29,7 @@
 #include <boost/asio/io_context.hpp>
 
 #include "asio_run_until.h"
+#include "driver_recorder.h"
 #include "kestrel/drivers/scip2/encoding.h"
 #include "kestrel/drivers/scip2/handshake.h"
 #include "temp_dir.h"
@@ -43,32 +44,7 @@ using kestrel::testing::runUntil;
 
 constexpr double kDeg = std::numbers::pi / 180;
 
-struct Recorder {
-    std::vector<DecodedScan> scans;
-    std::vector<Scip2Event> events;
-
-    Scip2Callbacks callbacks() {
-        return {[this](const DecodedScan& s) { scans.push_back(s); },
-                [this](const Scip2Event& e) { events.push_back(e); }};
-    }
-    int count(Scip2EventKind kind) const {
-        int n = 0;
-        for (const auto& e : events)
-            n += e.kind == kind;
-        return n;
-    }
-    const Scip2Event* first(Scip2EventKind kind) const {
-        for (const auto& e : events)
-            if (e.kind == kind) return &e;
-        return nullptr;
-    }
-    std::string all() const {
-        std::string text;
-        for (const auto& e : events)
-            text += std::string(eventKindName(e.kind)) + ": " + e.text + "\n";
-        return text;
-    }
-};
+using Recorder = kestrel::testing::DriverRecorder<DecodedScan, Scip2Event, Scip2Callbacks>;
 
 class Scip2DeviceTest : public ::testing::Test {
   protected:
@@ -87,7 +63,7 @@ class Scip2DeviceTest : public ::testing::Test {
     }
     bool scansAtLeast(std::size_t n, double seconds) {
         return runUntil(
-            io_, [&] { return rec_.scans.size() >= n; }, seconds);
+            io_, [&] { return rec_.samples.size() >= n; }, seconds);
     }
 
     boost::asio::io_context io_;
@@ -127,34 +103,34 @@ TEST_F(Scip2DeviceTest, ScansHaveTheRightBearingsRangesAndHostTimes) {
     Scip2Device dev(io_, configFor(urg.endpoint()), clock(), rec_.callbacks());
     ASSERT_FALSE(dev.start());
     ASSERT_TRUE(scansAtLeast(40, 5.0)) << rec_.all();
-    const auto& s = rec_.scans.front().scan;
+    const auto& s = rec_.samples.front().scan;
     ASSERT_EQ(s.range.size(), 1081u);
     EXPECT_NEAR(s.first_bearing, -135 * kDeg, 1e-9);
     EXPECT_NEAR(s.bearing_step, 0.25 * kDeg, 1e-12);
     for (std::size_t k = 0; k < s.range.size(); k += 60)
         EXPECT_NEAR(s.range[k], UrgEmulator::rangeOfStep(static_cast<int>(k)) * 1e-3, 1e-6) << k;
-    EXPECT_TRUE(rec_.scans.front().intensity.empty());
+    EXPECT_TRUE(rec_.samples.front().intensity.empty());
     // The stamp is the sweep's middle: step 0 + 540 steps of the 25 ms turn. The driver's fixed
     // latency accounts for the 18.75 ms from step 0 to the sending; without it every stamp would
     // be that much late.
     const auto step0 = urg.stepZeroTimes();
-    ASSERT_GE(step0.size(), rec_.scans.size());
+    ASSERT_GE(step0.size(), rec_.samples.size());
     const double mid = 540 * 0.025 / 1440;
     double worst = 0;
-    for (std::size_t i = 20; i < rec_.scans.size(); ++i) {
-        const double error = rec_.scans[i].scan.t - (at(step0[i]) + mid);
+    for (std::size_t i = 20; i < rec_.samples.size(); ++i) {
+        const double error = rec_.samples[i].scan.t - (at(step0[i]) + mid);
         worst = std::max(worst, std::abs(error));
-        EXPECT_LE(rec_.scans[i - 1].scan.t, rec_.scans[i].scan.t);
+        EXPECT_LE(rec_.samples[i - 1].scan.t, rec_.samples[i].scan.t);
     }
     EXPECT_LT(worst, 0.005);
     // 40 Hz: the median spacing (a loaded machine may make the emulator skip a turn).
     std::vector<double> spacing;
-    for (std::size_t i = 21; i < rec_.scans.size(); ++i)
-        spacing.push_back(rec_.scans[i].scan.t - rec_.scans[i - 1].scan.t);
+    for (std::size_t i = 21; i < rec_.samples.size(); ++i)
+        spacing.push_back(rec_.samples[i].scan.t - rec_.samples[i - 1].scan.t);
     std::nth_element(spacing.begin(), spacing.begin() + spacing.size() / 2, spacing.end());
     EXPECT_NEAR(spacing[spacing.size() / 2], 0.025, 0.001);
     const auto st = dev.stats();
-    EXPECT_EQ(st.scans, rec_.scans.size());
+    EXPECT_EQ(st.scans, rec_.samples.size());
     EXPECT_EQ(st.rejected, 0u);
     EXPECT_EQ(st.bad_scans, 0u);
 }
@@ -169,7 +145,7 @@ TEST_F(Scip2DeviceTest, ClusteredStepsAndAMountAreApplied) {
     Scip2Device dev(io_, config, clock(), rec_.callbacks());
     ASSERT_FALSE(dev.start());
     ASSERT_TRUE(scansAtLeast(2, 3.0)) << rec_.all();
-    const auto& s = rec_.scans.back().scan;
+    const auto& s = rec_.samples.back().scan;
     ASSERT_EQ(s.range.size(), 181u);  // (900 - 180) / 4 + 1
     // Cluster middle 181.5 → (181.5 - 540) · 0.25° = -89.625°, mirrored.
     EXPECT_NEAR(s.first_bearing, 89.625 * kDeg, 1e-9);
@@ -186,7 +162,7 @@ TEST_F(Scip2DeviceTest, MeDeliversIntensities) {
     ASSERT_TRUE(scansAtLeast(3, 3.0)) << rec_.all();
     EXPECT_NE(rec_.first(Scip2EventKind::Connected)->text.find(": ME steps 0..1080"),
               std::string::npos);
-    const auto& d = rec_.scans.back();
+    const auto& d = rec_.samples.back();
     ASSERT_EQ(d.intensity.size(), 1081u);
     ASSERT_EQ(d.scan.range.size(), 1081u);
     EXPECT_FLOAT_EQ(d.intensity[0], 100.0f);
@@ -210,7 +186,7 @@ TEST_F(Scip2DeviceTest, AModelWithoutMeFailsTheHandshakeWithItsAnswer) {
         "ME refused by the UTM-30LX: status 0E (undefined command (2)) on " + urg.slavePath());
     EXPECT_EQ(rec_.count(Scip2EventKind::Error), 1) << rec_.all();  // reported once
     EXPECT_EQ(rec_.count(Scip2EventKind::Connected), 0);
-    EXPECT_TRUE(rec_.scans.empty());
+    EXPECT_TRUE(rec_.samples.empty());
 }
 
 TEST_F(Scip2DeviceTest, GarbageAndBadSumsAreCountedAndStreamingContinues) {
@@ -222,9 +198,10 @@ TEST_F(Scip2DeviceTest, GarbageAndBadSumsAreCountedAndStreamingContinues) {
     urg.inject("\n\nQT\n00Q\n\n");
     urg.inject("MD0000000101000\n99b\n0000\n");  // "0000" is too short for a sum+data check
     urg.inject("\n\n\x01\x02garbage\n\n");
-    const auto before = rec_.scans.size();
+    const auto before = rec_.samples.size();
     ASSERT_TRUE(runUntil(
-        io_, [&] { return dev.stats().checksum_failures >= 1 && rec_.scans.size() >= before + 10; },
+        io_,
+        [&] { return dev.stats().checksum_failures >= 1 && rec_.samples.size() >= before + 10; },
         3.0))
         << rec_.all();
     const auto st = dev.stats();
@@ -253,10 +230,11 @@ TEST_F(Scip2DeviceTest, AStallIsReportedOnceThenResumed) {
     EXPECT_EQ(stalled->text.rfind("no scan from " + urg.slavePath() + " for 0.2", 0), 0u)
         << stalled->text;
     EXPECT_TRUE(dev.connected());  // the port stays open
-    const auto scans = rec_.scans.size();
+    const auto scans = rec_.samples.size();
     urg.paused = false;
     ASSERT_TRUE(runUntil(
-        io_, [&] { return rec_.count(Scip2EventKind::Resumed) == 1 && rec_.scans.size() > scans; },
+        io_,
+        [&] { return rec_.count(Scip2EventKind::Resumed) == 1 && rec_.samples.size() > scans; },
         2.0))
         << rec_.all();
     EXPECT_EQ(rec_.count(Scip2EventKind::Stalled), 1);
@@ -301,7 +279,7 @@ TEST_F(Scip2DeviceTest, AHardwareErrorStatusIsAnErrorAndTheHandshakeRestarts) {
                                "malfunction)): restarting the handshake");
     EXPECT_EQ(dev.stats().status_errors, 1u);
     EXPECT_EQ(urg.quits, 2);
-    const auto before = rec_.scans.size();
+    const auto before = rec_.samples.size();
     ASSERT_TRUE(scansAtLeast(before + 3, 3.0)) << rec_.all();
 }
 
@@ -313,7 +291,7 @@ TEST_F(Scip2DeviceTest, AStreamLeftRunningIsFlushedBeforeTheHandshake) {
     ASSERT_FALSE(dev.start());
     ASSERT_TRUE(scansAtLeast(3, 3.0)) << rec_.all();
     EXPECT_GE(urg.old_scans_sent, 1);
-    for (const auto& s : rec_.scans)
+    for (const auto& s : rec_.samples)
         EXPECT_EQ(s.scan.range.size(), 1081u);  // never the old 0100..0200 stream's 51 values
     EXPECT_EQ(rec_.count(Scip2EventKind::Error), 0) << rec_.all();
     EXPECT_EQ(rec_.count(Scip2EventKind::Connected), 1);
@@ -346,12 +324,12 @@ TEST_F(Scip2DeviceTest, ReconnectsWhenTheSymlinkPointsToANewDevice) {
     auto replugged = std::make_unique<UrgEmulator>();
     std::filesystem::create_symlink(replugged->slavePath(), link + ".new");
     std::filesystem::rename(link + ".new", link);
-    const std::size_t before = rec_.scans.size();
+    const std::size_t before = rec_.samples.size();
     ASSERT_TRUE(scansAtLeast(before + 3, 3.0)) << rec_.all();
     EXPECT_EQ(rec_.count(Scip2EventKind::Connected), 2);
     EXPECT_EQ(replugged->quits, 1);
     EXPECT_TRUE(dev.connected());
-    EXPECT_GT(rec_.scans.back().scan.t, rec_.scans[before - 1].scan.t);
+    EXPECT_GT(rec_.samples.back().scan.t, rec_.samples[before - 1].scan.t);
 }
 
 TEST_F(Scip2DeviceTest, AMissingPathGivesAPreciseErrorAndIsRetried) {
@@ -390,7 +368,7 @@ TEST_F(Scip2DeviceTest, StreamsOverTcpAndReconnectsWhenTheConnectionCloses) {
     const auto* c = rec_.first(Scip2EventKind::Connected);
     ASSERT_NE(c, nullptr);
     EXPECT_EQ(c->device->endpoint, "tcp:127.0.0.1:" + std::to_string(urg.port()));
-    EXPECT_EQ(rec_.scans.back().scan.range.size(), 1081u);
+    EXPECT_EQ(rec_.samples.back().scan.range.size(), 1081u);
     urg.unplug();
     ASSERT_TRUE(runUntil(
         io_, [&] { return rec_.count(Scip2EventKind::Connected) == 2; }, 3.0))
@@ -398,7 +376,7 @@ TEST_F(Scip2DeviceTest, StreamsOverTcpAndReconnectsWhenTheConnectionCloses) {
     EXPECT_EQ(rec_.first(Scip2EventKind::Error)->text,
               "read from " + urg.endpoint() + " failed: End of file");
     EXPECT_EQ(urg.connections, 2);
-    const auto before = rec_.scans.size();
+    const auto before = rec_.samples.size();
     ASSERT_TRUE(scansAtLeast(before + 3, 3.0)) << rec_.all();
 }
 
@@ -474,7 +452,7 @@ TEST_F(Scip2DeviceTest, StopFromAnotherThreadEndsTheIoContextsWork) {
     dev.stop();
     runner.join();  // returns only once no timer, read or write is left
     EXPECT_FALSE(dev.connected());
-    EXPECT_GE(rec_.scans.size(), 5u);
+    EXPECT_GE(rec_.samples.size(), 5u);
     EXPECT_EQ(rec_.count(Scip2EventKind::Connected), 1);
 }
 
@@ -561,6 +539,13 @@ TEST_F(Scip2DeviceTest, TheRawTapSeesExactlyTheBytesOnTheWireHandshakeAndQtInclu
     io_.restart();
     io_.poll();
     EXPECT_TRUE(ordered);
+    const auto end = Clock::now() + std::chrono::seconds(2);
+    while (urg.wireRead().size() < tx.size() && Clock::now() < end)
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    // Everything the driver wrote reached the emulator (its QT at stop too).
+    EXPECT_EQ(urg.wireRead(), tx);
+    // The emulator logs a write after it returns: join its thread before reading the log.
+    urg.unplug();
     const auto sent = urg.wireWritten();
     ASSERT_GE(sent.size(), rx.size());
     ASSERT_GT(rx.size(), 5u * 3000);  // five 1081-step MD scans at least
@@ -569,10 +554,6 @@ TEST_F(Scip2DeviceTest, TheRawTapSeesExactlyTheBytesOnTheWireHandshakeAndQtInclu
     const std::string commands(tx.begin(), tx.end());
     EXPECT_TRUE(commands.starts_with("QT\nSCIP2.0\nVV\nPP\nII\nBM\nMD0000108001000\n")) << commands;
     EXPECT_TRUE(commands.ends_with("MD0000108001000\nQT\n")) << commands;
-    const auto end = Clock::now() + std::chrono::seconds(2);
-    while (urg.wireRead().size() < tx.size() && Clock::now() < end)
-        std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    EXPECT_EQ(urg.wireRead(), tx);
 }
 
 }  // namespace

@@ -25,6 +25,7 @@
 #include <boost/asio/io_context.hpp>
 
 #include "asio_run_until.h"
+#include "driver_recorder.h"
 #include "srf02_emulator.h"
 #include "temp_dir.h"
 
@@ -36,32 +37,7 @@ using Clock = std::chrono::steady_clock;
 using kestrel::testing::runUntil;
 using kestrel::testing::timeScale;
 
-struct Recorder {
-    std::vector<sensors::SonarSample> samples;
-    std::vector<Srf02Event> events;
-
-    Srf02Callbacks callbacks() {
-        return {[this](const sensors::SonarSample& s) { samples.push_back(s); },
-                [this](const Srf02Event& e) { events.push_back(e); }};
-    }
-    int count(Srf02EventKind kind) const {
-        int n = 0;
-        for (const auto& e : events)
-            n += e.kind == kind;
-        return n;
-    }
-    const Srf02Event* first(Srf02EventKind kind) const {
-        for (const auto& e : events)
-            if (e.kind == kind) return &e;
-        return nullptr;
-    }
-    std::string all() const {
-        std::string text;
-        for (const auto& e : events)
-            text += std::string(eventKindName(e.kind)) + ": " + e.text + "\n";
-        return text;
-    }
-};
+using Recorder = kestrel::testing::DriverRecorder<sensors::SonarSample, Srf02Event, Srf02Callbacks>;
 
 class Srf02SerialDeviceTest : public ::testing::Test {
   protected:
@@ -377,6 +353,13 @@ TEST_F(Srf02SerialDeviceTest, TheRawTapSeesExactlyTheBytesOnTheWireWithTheSample
     io_.restart();
     io_.poll();
     ASSERT_GE(rx.size(), 12u);
+    const auto end = Clock::now() + std::chrono::seconds(2);
+    while (sonar.wireRead().size() < tx.size() && Clock::now() < end)
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    // Everything the driver wrote reached the emulator (its QT at stop too).
+    EXPECT_EQ(sonar.wireRead(), tx);
+    // The emulator logs a write after it returns: join its thread before reading the log.
+    sonar.unplug();
     const auto sent = sonar.wireWritten();
     ASSERT_GE(sent.size(), rx.size());
     EXPECT_TRUE(std::equal(rx.begin(), rx.end(), sent.begin()));
@@ -386,10 +369,6 @@ TEST_F(Srf02SerialDeviceTest, TheRawTapSeesExactlyTheBytesOnTheWireWithTheSample
         EXPECT_EQ(tx[i], 0x00) << i;
         EXPECT_EQ(tx[i + 1], 0x54) << i;
     }
-    const auto end = Clock::now() + std::chrono::seconds(2);
-    while (sonar.wireRead().size() < tx.size() && Clock::now() < end)
-        std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    EXPECT_EQ(sonar.wireRead(), tx);
     for (const auto& s : rec_.samples) {
         EXPECT_NE(std::find(rx_t.begin(), rx_t.end(), s.t), rx_t.end()) << s.t;
     }

@@ -19,6 +19,7 @@
 #include <boost/asio/io_context.hpp>
 
 #include "asio_run_until.h"
+#include "driver_recorder.h"
 #include "kestrel/drivers/xbus/encoder.h"
 #include "mti_emulator.h"
 #include "temp_dir.h"
@@ -31,32 +32,7 @@ using Clock = std::chrono::steady_clock;
 using kestrel::testing::runUntil;
 using kestrel::testing::timeScale;
 
-struct Recorder {
-    std::vector<sensors::ImuSample> samples;
-    std::vector<XbusEvent> events;
-
-    XbusCallbacks callbacks() {
-        return {[this](const sensors::ImuSample& s) { samples.push_back(s); },
-                [this](const XbusEvent& e) { events.push_back(e); }};
-    }
-    int count(XbusEventKind kind) const {
-        int n = 0;
-        for (const auto& e : events)
-            n += e.kind == kind;
-        return n;
-    }
-    const XbusEvent* first(XbusEventKind kind) const {
-        for (const auto& e : events)
-            if (e.kind == kind) return &e;
-        return nullptr;
-    }
-    std::string all() const {
-        std::string text;
-        for (const auto& e : events)
-            text += std::string(eventKindName(e.kind)) + ": " + e.text + "\n";
-        return text;
-    }
-};
+using Recorder = kestrel::testing::DriverRecorder<sensors::ImuSample, XbusEvent, XbusCallbacks>;
 
 class XbusSerialDeviceTest : public ::testing::Test {
   protected:
@@ -399,14 +375,17 @@ TEST_F(XbusSerialDeviceTest, TheRawTapSeesExactlyTheBytesOnTheWireWithTheSamples
     io_.poll();
     ASSERT_FALSE(rx.empty());
     ASSERT_FALSE(tx.empty());
+    const auto end = Clock::now() + std::chrono::seconds(2);
+    while (mti.wireRead().size() < tx.size() && Clock::now() < end)
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    // Everything the driver wrote reached the emulator (its QT at stop too).
+    EXPECT_EQ(mti.wireRead(), tx);
+    // The emulator logs a write after it returns: join its thread before reading the log.
+    mti.unplug();
     const auto sent = mti.wireWritten();
     ASSERT_GE(sent.size(), rx.size());
     EXPECT_TRUE(std::equal(rx.begin(), rx.end(), sent.begin()));
     EXPECT_EQ(dev.stats().bytes_read, rx.size());
-    const auto end = Clock::now() + std::chrono::seconds(2);
-    while (mti.wireRead().size() < tx.size() && Clock::now() < end)
-        std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    EXPECT_EQ(mti.wireRead(), tx);
     for (const auto& s : rec_.samples) {
         EXPECT_NE(std::find(rx_t.begin(), rx_t.end(), s.t), rx_t.end()) << s.t;
     }
