@@ -11,5 +11,5 @@ add_library(kestrel_driver_mavlink
     src/messages.cpp)
 add_library(kestrel::driver_mavlink ALIAS kestrel_driver_mavlink)
 target_include_directories(kestrel_driver_mavlink PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(kestrel_driver_mavlink PRIVATE OpenSSL::Crypto)
+target_link_libraries(kestrel_driver_mavlink PUBLIC kestrel::driver_common PRIVATE OpenSSL::Crypto)
 kestrel_warnings(kestrel_driver_mavlink)

@@ -17,7 +17,7 @@ add_library(kestrel_driver_scip2
     src/scan_replay.cpp)
 add_library(kestrel::driver_scip2 ALIAS kestrel_driver_scip2)
 target_include_directories(kestrel_driver_scip2 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(kestrel_driver_scip2 PUBLIC kestrel::sensors)
+target_link_libraries(kestrel_driver_scip2 PUBLIC kestrel::sensors kestrel::driver_common)
 kestrel_warnings(kestrel_driver_scip2)
 
 # kestrel_driver_scip2_io: Scip2Device, the Boost.Asio part: a serial/USB-ACM port (115200 8N1)

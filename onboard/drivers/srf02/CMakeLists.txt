@@ -6,7 +6,7 @@ add_library(kestrel_driver_srf02
     src/reply.cpp)
 add_library(kestrel::driver_srf02 ALIAS kestrel_driver_srf02)
 target_include_directories(kestrel_driver_srf02 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(kestrel_driver_srf02 PUBLIC kestrel::sensors)
+target_link_libraries(kestrel_driver_srf02 PUBLIC kestrel::sensors kestrel::driver_common)
 kestrel_warnings(kestrel_driver_srf02)
 
 # kestrel_driver_srf02_io: Srf02SerialDevice, which polls one SRF02 over a Boost.Asio serial port

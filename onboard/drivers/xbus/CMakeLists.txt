@@ -15,7 +15,7 @@ add_library(kestrel_driver_xbus
     src/imu_replay.cpp)
 add_library(kestrel::driver_xbus ALIAS kestrel_driver_xbus)
 target_include_directories(kestrel_driver_xbus PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(kestrel_driver_xbus PUBLIC kestrel::sensors)
+target_link_libraries(kestrel_driver_xbus PUBLIC kestrel::sensors kestrel::driver_common)
 kestrel_warnings(kestrel_driver_xbus)
 
 # kestrel_driver_xbus_io: the MTi driver's I/O part — the pure configuration sequencer (requests,

@@ -1,5 +1,7 @@
 #include "kestrel/drivers/scip2/device.h"
 
+#include "kestrel/drivers/asio_time.h"
+
 #include <fcntl.h>
 #include <sys/socket.h>
 #include <unistd.h>
@@ -31,16 +33,8 @@ namespace {
 namespace asio = boost::asio;
 using boost::system::error_code;
 
-std::chrono::steady_clock::duration toDuration(double seconds) {
-    return std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-        std::chrono::duration<double>(std::max(seconds, 0.0)));
-}
-
-std::string secondsText(double s) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.3g s", s);
-    return text;
-}
+using drivers::secondsText;
+using drivers::timerDuration;
 
 // The link to the sensor, whichever it is. Every asynchronous operation's handler keeps the
 // transport alive (shared_from_this), so a transport dropped at a close is destroyed only once
@@ -145,7 +139,7 @@ class TcpTransport final : public Transport {
 
     void open(Opened done) override {
         auto self = std::static_pointer_cast<TcpTransport>(shared_from_this());
-        timer_.expires_after(toDuration(timeout_));
+        timer_.expires_after(timerDuration(timeout_));
         timer_.async_wait([self](error_code ec) {
             if (ec) return;
             self->timed_out_ = true;
@@ -443,7 +437,7 @@ class Scip2Device::Impl : public std::enable_shared_from_this<Scip2Device::Impl>
         event(Scip2EventKind::Reconnecting,
               "reopening " + name_ + " in " + secondsText(config_.reconnect_period));
         if (!running_) return;  // a callback may have stopped us
-        reconnect_timer_.expires_after(toDuration(config_.reconnect_period));
+        reconnect_timer_.expires_after(timerDuration(config_.reconnect_period));
         reconnect_timer_.async_wait([self = shared_from_this()](error_code ec) {
             if (ec || !self->running_) return;
             self->open();
@@ -627,7 +621,7 @@ class Scip2Device::Impl : public std::enable_shared_from_this<Scip2Device::Impl>
 
     void tick() {
         const auto generation = generation_;
-        tick_timer_.expires_after(toDuration(config_.tick));
+        tick_timer_.expires_after(timerDuration(config_.tick));
         tick_timer_.async_wait([self = shared_from_this(), generation](error_code ec) {
             if (ec || !self->running_ || generation != self->generation_) return;
             self->checkTime();

@@ -1,5 +1,7 @@
 #include "kestrel/drivers/scip2/handshake.h"
 
+#include "kestrel/drivers/asio_time.h"
+
 #include <cstdio>
 
 #include "kestrel/drivers/scip2/status.h"
@@ -7,11 +9,7 @@
 namespace kestrel::drivers::scip2 {
 namespace {
 
-std::string secondsText(double s) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.3g s", s);
-    return text;
-}
+using drivers::secondsText;
 
 std::string statusWords(std::string_view command, std::string_view status) {
     return "status " + std::string(status) + " (" + statusText(command, status) + ")";

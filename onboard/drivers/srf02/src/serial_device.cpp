@@ -1,5 +1,7 @@
 #include "kestrel/drivers/srf02/serial_device.h"
 
+#include "kestrel/drivers/asio_time.h"
+
 #include <array>
 #include <atomic>
 #include <chrono>
@@ -21,16 +23,8 @@ namespace asio = boost::asio;
 
 constexpr Command kRanging = Command::RangeCentimetresAutoTx;
 
-std::chrono::steady_clock::duration toDuration(double seconds) {
-    return std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-        std::chrono::duration<double>(std::max(seconds, 0.0)));
-}
-
-std::string secondsText(double s) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.3g s", s);
-    return text;
-}
+using drivers::secondsText;
+using drivers::timerDuration;
 
 std::string hexByte(unsigned v) {
     char text[8];
@@ -163,7 +157,7 @@ class Srf02SerialDevice::Impl : public std::enable_shared_from_this<Srf02SerialD
         event(Srf02EventKind::Reconnecting,
               "reopening " + config_.path + " in " + secondsText(config_.reconnect_period));
         if (!running_) return;  // a callback may have stopped us
-        reconnect_timer_.expires_after(toDuration(config_.reconnect_period));
+        reconnect_timer_.expires_after(timerDuration(config_.reconnect_period));
         reconnect_timer_.async_wait([self = shared_from_this()](boost::system::error_code ec) {
             if (ec || !self->running_) return;
             self->open();
@@ -190,7 +184,7 @@ class Srf02SerialDevice::Impl : public std::enable_shared_from_this<Srf02SerialD
         const auto generation = generation_;
         pending_ = true;
         reply_.clear();
-        next_request_ = std::chrono::steady_clock::now() + toDuration(config_.period);
+        next_request_ = std::chrono::steady_clock::now() + timerDuration(config_.period);
         count([](Srf02SerialStats& s) { ++s.requests; });
         if (callbacks_.on_raw)
             callbacks_.on_raw(sensors::RawDirection::Tx,
@@ -203,7 +197,7 @@ class Srf02SerialDevice::Impl : public std::enable_shared_from_this<Srf02SerialD
                 if (ec)
                     self->failure("write to " + self->config_.path + " failed: " + ec.message());
             });
-        reply_timer_.expires_after(toDuration(config_.reply_timeout));
+        reply_timer_.expires_after(timerDuration(config_.reply_timeout));
         reply_timer_.async_wait(
             [self = shared_from_this(), generation](boost::system::error_code ec) {
                 if (ec || !self->running_ || generation != self->generation_ || !self->pending_)

@@ -1,5 +1,7 @@
 #include "kestrel/drivers/xbus/serial_device.h"
 
+#include "kestrel/drivers/asio_time.h"
+
 #include <array>
 #include <atomic>
 #include <chrono>
@@ -20,16 +22,8 @@ namespace kestrel::drivers::xbus {
 namespace {
 namespace asio = boost::asio;
 
-std::chrono::steady_clock::duration toDuration(double seconds) {
-    return std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-        std::chrono::duration<double>(std::max(seconds, 0.0)));
-}
-
-std::string secondsText(double s) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.3g s", s);
-    return text;
-}
+using drivers::secondsText;
+using drivers::timerDuration;
 }  // namespace
 
 bool isSupportedBaud(unsigned baud) {
@@ -165,7 +159,7 @@ class XbusSerialDevice::Impl : public std::enable_shared_from_this<XbusSerialDev
         event(XbusEventKind::Reconnecting,
               "reopening " + config_.path + " in " + secondsText(config_.reconnect_period));
         if (!running_) return;  // a callback may have stopped us
-        reconnect_timer_.expires_after(toDuration(config_.reconnect_period));
+        reconnect_timer_.expires_after(timerDuration(config_.reconnect_period));
         reconnect_timer_.async_wait([self = shared_from_this()](boost::system::error_code ec) {
             if (ec || !self->running_) return;
             self->open();
@@ -314,7 +308,7 @@ class XbusSerialDevice::Impl : public std::enable_shared_from_this<XbusSerialDev
 
     void tick() {
         const auto generation = generation_;
-        tick_timer_.expires_after(toDuration(config_.tick));
+        tick_timer_.expires_after(timerDuration(config_.tick));
         tick_timer_.async_wait(
             [self = shared_from_this(), generation](boost::system::error_code ec) {
                 if (ec || !self->running_ || generation != self->generation_) return;

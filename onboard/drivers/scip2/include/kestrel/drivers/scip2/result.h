@@ -1,39 +1,11 @@
-// Result<T>: a value or a precise, human-readable error. The SCIP 2.0 codec never throws on bad
-// input (bytes from a serial line are hostile until checked); every decoder returns one of these.
-// Pure value type, no threads involved.
+// Result<T> in this codec's namespace: the drivers' shared value-or-error
+// (kestrel/drivers/result.h).
 #pragma once
 
-#include <optional>
-#include <string>
-#include <utility>
+#include "kestrel/drivers/result.h"
 
 namespace kestrel::drivers::scip2 {
 
-template <typename T>
-class Result {
-  public:
-    static Result success(T value) {
-        Result r;
-        r.value_ = std::move(value);
-        return r;
-    }
-    static Result failure(std::string error) {
-        Result r;
-        r.error_ = std::move(error);
-        return r;
-    }
-    bool ok() const { return value_.has_value(); }
-    explicit operator bool() const { return ok(); }
-    const T& value() const& { return *value_; }
-    T&& value() && { return std::move(*value_); }
-    const T& operator*() const& { return *value_; }
-    const T* operator->() const { return &*value_; }
-    const std::string& error() const { return error_; }
-
-  private:
-    Result() = default;
-    std::optional<T> value_;
-    std::string error_;
-};
+using kestrel::drivers::Result;
 
 }  // namespace kestrel::drivers::scip2
