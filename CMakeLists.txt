@@ -55,6 +55,8 @@ if(KESTREL_BUILD_STATION)
     add_subdirectory(widgets)
     add_subdirectory(app)
 endif()
+# Install rules (README.md, "Installing on a vehicle").
+add_subdirectory(packaging)
 if(KESTREL_BUILD_TESTS)
     add_subdirectory(tests)
 endif()

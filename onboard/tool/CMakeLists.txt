@@ -23,7 +23,6 @@ if(TARGET kestrel::cloud)  # kestrel-tool diff (onboard/cloud)
 endif()
 set_target_properties(kestrel-tool PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 kestrel_warnings(kestrel-tool)
-install(TARGETS kestrel-tool RUNTIME DESTINATION bin)
 
 # PCL, for bench-slam's PCL ICP baseline and postprocess, in a library of its own (linked
 # PRIVATE, pcl_* targets named). VTK is hidden from find_package(PCL) so that PCL never looks for

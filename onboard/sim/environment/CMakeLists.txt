@@ -25,13 +25,9 @@ target_include_directories(kestrel_sim_env PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/in
 target_link_libraries(kestrel_sim_env
     PUBLIC kestrel::sensors Eigen3::Eigen
     PRIVATE VTK::IOPLY VTK::IOGeometry VTK::CommonCore VTK::CommonDataModel)
-# Built-in scenarios: the source tree's folder, used when not installed (scenario.h).
+# Built-in scenarios: the source tree's folder, used when not installed (scenario.h; the
+# installed folder is share/kestrel/scenarios, packaging/CMakeLists.txt).
 target_compile_definitions(kestrel_sim_env PRIVATE
     KESTREL_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/resources/scenarios")
 set_target_properties(kestrel_sim_env PROPERTIES POSITION_INDEPENDENT_CODE ON)
 kestrel_warnings(kestrel_sim_env)
-
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/scenarios/
-        DESTINATION share/kestrel/scenarios
-        FILES_MATCHING PATTERN "*.scn" PATTERN "*.md" PATTERN "*.stl" PATTERN "*.obj"
-        PATTERN "*.ply")
