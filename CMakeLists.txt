@@ -55,8 +55,9 @@ if(KESTREL_BUILD_STATION)
     add_subdirectory(widgets)
     add_subdirectory(app)
 endif()
-# Install rules (README.md, "Installing on a vehicle").
+# Install rules and the Debian packages (README.md, "Installing on a vehicle").
 add_subdirectory(packaging)
+include(KestrelPackaging)
 if(KESTREL_BUILD_TESTS)
     add_subdirectory(tests)
 endif()
