@@ -18,7 +18,6 @@ set(CPACK_PACKAGE_NAME kestrel)
 set(CPACK_PACKAGE_VENDOR Kestrel)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGE_CONTACT "${KESTREL_PACKAGE_CONTACT}")
-set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Indoor inspection multicopter software")
 # Debian's prefix: the unit's paths and /etc/kestrel follow it (packaging/install_unit.cmake).
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 # Release binaries without their debug information (170 MB -> a tenth for the daemon); a
@@ -66,7 +65,7 @@ set(CPACK_COMPONENTS_ALL ${kestrel_components})
 
 include(CPack)
 
-# Descriptions: the first line is Debian's synopsis.
+# Descriptions: the first line is Debian's synopsis (CPack indents the rest).
 # The flight build (KESTREL_ONBOARD_SIM=OFF) needs no scenarios; the simulator's build does.
 set(kestrel_onboard_depends)
 if(KESTREL_ONBOARD_SIM)
@@ -74,19 +73,19 @@ if(KESTREL_ONBOARD_SIM)
 endif()
 cpack_add_component(onboard DISPLAY_NAME "kestrel-onboard" ${kestrel_onboard_depends}
     DESCRIPTION "Kestrel onboard daemon for the vehicle's companion computer
- Sensors (Hokuyo SCIP 2.0, XSens Xbus, SRF02), SLAM, estimator, planner, control, safety
- and a crash-safe black box, serving the RLLC protocol to the ground station. Includes a
- systemd unit (kestrel-onboard.service, options in /etc/kestrel/onboard.conf) and udev rules
- that name the devices /dev/kestrel-lidar, -imu, -sonar and -fc.")
+Sensors (Hokuyo SCIP 2.0, XSens Xbus, SRF02), SLAM, estimator, planner, control, safety
+and a crash-safe black box, serving the RLLC protocol to the ground station. Includes a
+systemd unit (kestrel-onboard.service, options in /etc/kestrel/onboard.conf) and udev rules
+that name the devices /dev/kestrel-lidar, -imu, -sonar and -fc.")
 cpack_add_component(tool DISPLAY_NAME "kestrel-tool" DEPENDS data
     DESCRIPTION "Kestrel offline tool
- Simulated scans, SLAM evaluation, black-box log inspection and export, dense
- post-processing, cloud comparison, device capture decoding and device emulators.")
+Simulated scans, SLAM evaluation, black-box log inspection and export, dense
+post-processing, cloud comparison, device capture decoding and device emulators.")
 cpack_add_component(data DISPLAY_NAME "kestrel-data"
     DESCRIPTION "Kestrel scenarios and missions
- The simulator's built-in scenarios with their meshes, and the mission scripts, in
- /usr/share/kestrel.")
+The simulator's built-in scenarios with their meshes, and the mission scripts, in
+/usr/share/kestrel.")
 cpack_add_component(station DISPLAY_NAME "kestrel-station"
     DESCRIPTION "Kestrel ground station (Qt 6)
- The operator's and the inspector's window on a Kestrel vehicle over RLLC: instruments,
- map, messages, console, gamepad, 3D clouds, flight-log replay and mission reports.")
+The operator's and the inspector's window on a Kestrel vehicle over RLLC: instruments,
+map, messages, console, gamepad, 3D clouds, flight-log replay and mission reports.")
