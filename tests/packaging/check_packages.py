@@ -112,6 +112,10 @@ def check_maintainer_scripts(onboard, scratch):
         r = run(["sh", "-n", str(path)])
         if r.returncode != 0:
             fail(f"{script}: sh -n: {r.stderr}")
+        if shutil.which("shellcheck"):
+            r = run(["shellcheck", "--shell=sh", str(path)])
+            if r.returncode != 0:
+                fail(f"{script}: shellcheck:\n{r.stdout}")
     postinst = (control / "postinst").read_text() if (control / "postinst").is_file() else ""
     for needed in ("adduser", "dialout", "/var/lib/kestrel"):
         if needed not in postinst:
@@ -331,6 +335,17 @@ def check_daemon(args, root, scratch, settings):
         r = run([str(onboard), "--sim", "arena"] + listen, env=env, timeout=30)
         if r.returncode != 2 or "flight build without the simulator" not in r.stderr:
             fail(f"the flight build did not refuse --sim: exit {r.returncode}, {r.stderr}")
+
+    # The station starts the kestrel-onboard beside it for --sim: the unpacked pair, connected.
+    station = root / "usr/bin/kestrel-station"
+    if station.is_file():
+        station_env = dict(env, QT_QPA_PLATFORM="offscreen", XDG_CONFIG_HOME=str(scratch / "home"))
+        r = start_daemon([str(station), "--help"], "kestrel-station --help", station_env)
+        if r and "Usage:" not in r.stdout:
+            fail("kestrel-station --help: no usage text")
+        if args.sim == "ON":
+            start_daemon([str(station), "--smoke-test", "--sim"],
+                         "kestrel-station --smoke-test --sim (with the unpacked daemon)", station_env)
 
 
 def main():
