@@ -133,9 +133,6 @@ sensors::VehicleCommand FlightStack::update(const sensors::SensorFrame& frame,
     const Estimate& est = estimator_.estimate();
     const double roll = last_imu_ ? last_imu_->roll : 0.0;
     const double pitch = last_imu_ ? last_imu_->pitch : 0.0;
-    // The floor memory keys levels by place: only while localised (a coasting INS drifts).
-    height_.setPosition(est.coasting ? std::nullopt
-                                     : std::optional<Eigen::Vector2d>(est.position.head<2>()));
     if (frame.sonar) height_.addSonar(*frame.sonar, roll, pitch, est.velocity.z());
     if (frame.baro) height_.addBaro(*frame.baro);
     const bool height_was_healthy = status_.height.healthy;

@@ -1,56 +1,141 @@
 #include "kestrel/control/floor_memory.h"
 
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 
 namespace kestrel::control {
 
 std::optional<std::string> validate(const FloorMemoryConfig& c) {
-    if (!(c.spacing > 0) || !(c.radius > 0) || !(c.tolerance >= 0) || !(c.merge >= 0))
-        return "floor memory spacing and radius must be > 0, tolerance and merge >= 0";
+    if (!(c.tolerance >= 0) || !(c.merge >= 0) || !(c.gate_sigmas >= 0))
+        return "floor memory tolerance, merge and gate_sigmas must be >= 0";
+    if (!(c.max_tolerance >= c.tolerance))
+        return "floor memory max_tolerance must be >= its tolerance";
     if (c.merge > c.tolerance) return "floor memory merge must not exceed its tolerance";
-    if (c.max_levels < 1 || c.max_points_per_level < 1)
-        return "floor memory max_levels and max_points_per_level must be >= 1";
+    if (!(c.step_sigma > 0) || !(c.drift_rate >= 0))
+        return "floor memory step_sigma must be > 0, drift_rate >= 0";
+    if (c.max_levels < 2) return "floor memory max_levels must be >= 2";
     return std::nullopt;
 }
 
-void FloorMemory::observe(double level, const Eigen::Vector2d& xy) {
-    if (!config_.enabled || !std::isfinite(level) || !xy.allFinite()) return;
-    ++observations_;
-    auto it = std::find_if(levels_.begin(), levels_.end(), [&](const Level& l) {
-        return std::abs(l.level - level) <= config_.merge;
-    });
-    if (it == levels_.end()) {
-        if (levels_.size() >= config_.max_levels) {
-            levels_.erase(std::min_element(
-                levels_.begin(), levels_.end(),
-                [](const Level& a, const Level& b) { return a.last_observed < b.last_observed; }));
-        }
-        levels_.push_back({level, {}, 0, created_++});
-        it = std::prev(levels_.end());
-    }
-    it->last_observed = observations_;
-    if (it->points.size() >= config_.max_points_per_level) return;
-    const double s2 = config_.spacing * config_.spacing;
-    const bool near = std::any_of(it->points.begin(), it->points.end(),
-                                  [&](const auto& p) { return (p - xy).squaredNorm() < s2; });
-    if (!near) it->points.push_back(xy);
+FloorMemory::FloorMemory(const FloorMemoryConfig& config) : config_(config) {
+    clear();
 }
 
-std::optional<double> FloorMemory::match(double level, const Eigen::Vector2d& xy) const {
-    if (!config_.enabled || !std::isfinite(level) || !xy.allFinite()) return std::nullopt;
-    const double r2 = config_.radius * config_.radius;
-    const Level* best = nullptr;
-    for (const Level& l : levels_) {
-        if (std::abs(l.level - level) > config_.tolerance || (best && l.created > best->created))
-            continue;
-        const bool seen_here = std::any_of(l.points.begin(), l.points.end(), [&](const auto& p) {
-            return (p - xy).squaredNorm() <= r2;
-        });
-        if (seen_here) best = &l;
+void FloorMemory::clear() {
+    levels_.assign(1, Level{});
+    steps_.clear();
+    current_ = 0;
+    segment_offset_ = 0;
+}
+
+FloorSettle FloorMemory::settle(double offset, double crossing) {
+    if (!config_.enabled || !std::isfinite(offset)) return {offset, false};
+    ++visits_;
+    const double step = offset - segment_offset_;
+    if (std::abs(step) <= config_.merge) {
+        levels_[current_].last_visit = visits_;
+        return {levels_[current_].value, false};
     }
-    if (!best) return std::nullopt;
-    return best->level;
+    const double variance =
+        config_.step_sigma * config_.step_sigma + config_.drift_rate * std::max(crossing, 0.0);
+    const double gate = std::clamp(config_.gate_sigmas * std::sqrt(variance), config_.tolerance,
+                                   config_.max_tolerance);
+    // Where the step puts the vehicle, on the levels as they are known now.
+    const double predicted = levels_[current_].value + step;
+    std::optional<std::size_t> match;
+    for (std::size_t i = 0; i < levels_.size(); ++i) {
+        const double d = std::abs(levels_[i].value - predicted);
+        if (d <= gate && (!match || d < std::abs(levels_[*match].value - predicted))) match = i;
+    }
+    if (match == current_) {
+        // Back within the tolerance of the level left: no step, the floor it was (the offset
+        // moved by the reference's error, e.g. a stray edge and back).
+        levels_[current_].last_visit = visits_;
+        segment_offset_ = levels_[current_].value;
+        return {segment_offset_, true};
+    }
+    const bool known = match.has_value();
+    if (!match) {
+        if (levels_.size() >= config_.max_levels) evict();
+        levels_.push_back({predicted, visits_});
+        match = levels_.size() - 1;
+    }
+    // One aggregated step per pair of levels (bounded memory): their weighted mean is what the
+    // least squares sees of them anyway.
+    std::size_t from = current_, to = *match;
+    double s = step;
+    if (from > to) {
+        std::swap(from, to);
+        s = -s;
+    }
+    const double w = 1.0 / variance;
+    auto it = std::find_if(steps_.begin(), steps_.end(),
+                           [&](const Step& e) { return e.from == from && e.to == to; });
+    if (it == steps_.end()) {
+        steps_.push_back({from, to, s, w});
+    } else {
+        it->step = (it->step * it->weight + s * w) / (it->weight + w);
+        it->weight += w;
+    }
+    current_ = *match;
+    levels_[current_].last_visit = visits_;
+    if (known) solve();
+    segment_offset_ = levels_[current_].value;
+    return {segment_offset_, known};
+}
+
+// Weighted least squares over the levels but the take-off floor (fixed at 0). A faint prior on
+// each level's present value keeps a part cut off by an eviction determined.
+void FloorMemory::solve() {
+    const std::size_t n = levels_.size() - 1;
+    if (n == 0) return;
+    constexpr double kPrior = 1e-6;  // 1/m²
+    Eigen::MatrixXd h = Eigen::MatrixXd::Identity(n, n) * kPrior;
+    Eigen::VectorXd b(n);
+    for (std::size_t i = 0; i < n; ++i)
+        b[i] = kPrior * levels_[i + 1].value;
+    for (const Step& e : steps_) {
+        // residual x_to − x_from − step; index 0 is the fixed take-off floor.
+        if (e.to > 0) {
+            h(e.to - 1, e.to - 1) += e.weight;
+            b[e.to - 1] += e.weight * e.step;
+        }
+        if (e.from > 0) {
+            h(e.from - 1, e.from - 1) += e.weight;
+            b[e.from - 1] -= e.weight * e.step;
+        }
+        if (e.from > 0 && e.to > 0) {
+            h(e.from - 1, e.to - 1) -= e.weight;
+            h(e.to - 1, e.from - 1) -= e.weight;
+        }
+    }
+    const Eigen::VectorXd x = h.ldlt().solve(b);
+    if (!x.allFinite()) return;
+    for (std::size_t i = 0; i < n; ++i)
+        levels_[i + 1].value = x[i];
+}
+
+// The least recently visited level (never the take-off floor or the one under the vehicle)
+// makes room, with its steps.
+void FloorMemory::evict() {
+    std::optional<std::size_t> victim;
+    for (std::size_t i = 1; i < levels_.size(); ++i) {
+        if (i == current_) continue;
+        if (!victim || levels_[i].last_visit < levels_[*victim].last_visit) victim = i;
+    }
+    if (!victim) return;
+    const std::size_t v = *victim;
+    steps_.erase(std::remove_if(steps_.begin(), steps_.end(),
+                                [&](const Step& e) { return e.from == v || e.to == v; }),
+                 steps_.end());
+    for (Step& e : steps_) {
+        if (e.from > v) --e.from;
+        if (e.to > v) --e.to;
+    }
+    levels_.erase(levels_.begin() + static_cast<std::ptrdiff_t>(v));
+    if (current_ > v) --current_;
 }
 
 }  // namespace kestrel::control

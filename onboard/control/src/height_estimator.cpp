@@ -316,21 +316,21 @@ void HeightEstimator::addSonar(const sensors::SonarSample& s, double roll, doubl
 
 void HeightEstimator::rememberFloor(double t) {
     if (est_.floor_offset != floor_seen_) {
+        if (!crossing_since_) crossing_since_ = t;
         floor_seen_ = est_.floor_offset;
         floor_changed_t_ = t;
     }
-    if (!xy_ || est_.ramp || t - floor_changed_t_ < config_.floor_settle) return;
-    // Matched on every settled sample, not only after an edge: the vehicle may come back over
-    // known floor only later, having settled on a newer level of the same floor meanwhile.
-    const auto known = floor_memory_.match(est_.floor_offset, *xy_);
-    if (known && *known != est_.floor_offset) {
-        const double delta = *known - est_.floor_offset;
-        est_.floor_offset = floor_seen_ = *known;
+    if (!crossing_since_ || est_.ramp || t - floor_changed_t_ < config_.floor_settle) return;
+    const FloorSettle settled =
+        floor_memory_.settle(est_.floor_offset, floor_changed_t_ - *crossing_since_);
+    crossing_since_.reset();
+    if (settled.known) ++est_.floor_matches;
+    if (settled.level != est_.floor_offset) {
+        const double delta = settled.level - est_.floor_offset;
+        est_.floor_offset = floor_seen_ = settled.level;
         if (ref_baseline_) *ref_baseline_ += delta;                  // r − r0 unchanged: no edge
         if (active_ == HeightSource::Sonar) blend_offset_ -= delta;  // no jump in the output
-        ++est_.floor_matches;
     }
-    floor_memory_.observe(est_.floor_offset, *xy_);
 }
 
 void HeightEstimator::addBaro(const sensors::BaroSample& b) {
@@ -355,7 +355,18 @@ void HeightEstimator::addBaro(const sensors::BaroSample& b) {
         baro_filtered_ +=
             (1.0 - std::exp(-dt / config_.baro_filter_time_constant)) * (b.height - baro_filtered_);
     }
+    if (last_baro_t_ && groundEffectPossible()) baro_pull_suspended_ = true;
     if (last_baro_t_ && !groundEffectPossible()) {
+        if (baro_pull_suspended_ && ref_valid_) {
+            // Back from the ground effect: the sonar carried the reference there, so its offset
+            // from the baro is stale by the baro's drift meanwhile. Re-anchored on the baro at
+            // once, r − r0 unchanged (a pull would move it during the crossing that follows).
+            const double delta =
+                baro_filtered_ + vz_hint_ * config_.baro_filter_time_constant - refAt(b.t);
+            ref_z_ += delta;
+            if (ref_baseline_) *ref_baseline_ -= delta;
+        }
+        baro_pull_suspended_ = false;
         correctRef(b.t, b.height, std::clamp(b.t - *last_baro_t_, 0.0, 0.5), config_.ref_omega);
     } else if (!std::isfinite(est_.above_ground)) {
         // Near the floor with the rotors on and no sonar (a blind landing's last part): the

@@ -1,5 +1,6 @@
-// Floor memory (floor_memory.h) and its use by the height estimator: a level seen before at a
-// place replaces a newer measurement of it there; a real step beyond the tolerance is kept.
+// Floor memory (floor_memory.h) and its use by the height estimator: a known level replaces a
+// newer measurement of it, closures re-estimate the levels; a real step beyond the tolerance is
+// kept.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,48 +13,102 @@
 namespace kestrel::control {
 namespace {
 
-TEST(FloorMemory, MatchesAKnownLevelNearWhereItWasSeen) {
+TEST(FloorMemory, ANewLevelIsKeptAndAKnownOneIsFoundByHeight) {
     FloorMemory m;
-    for (double x = 0; x <= 2.0; x += 0.1)
-        m.observe(0.0, {x, 0});
-    EXPECT_EQ(m.match(0.15, {3.0, 0}), 0.0);    // 1 m from the nearest point, 0.15 m off
-    EXPECT_EQ(m.match(-0.2, {2.0, 1.0}), 0.0);  // within the 0.25 m tolerance
-    EXPECT_FALSE(m.match(0.15, {4.0, 0}));      // 2 m away: not seen here
-    EXPECT_FALSE(m.match(0.4, {1.0, 0}));       // a real step, not the same floor
-    EXPECT_FALSE(m.match(std::nan(""), {1.0, 0}));
-    EXPECT_FALSE(m.match(0.0, {std::nan(""), 0}));
+    EXPECT_EQ(m.current(), 0.0);                   // standing on the take-off floor
+    const FloorSettle ledge = m.settle(2.1, 3.0);  // onto a ledge: a level never seen
+    EXPECT_FALSE(ledge.known);
+    EXPECT_EQ(ledge.level, 2.1);
+    EXPECT_EQ(m.levels(), 2u);
+    const FloorSettle back = m.settle(0.2, 3.0);  // down again, 0.2 m off: the take-off floor
+    EXPECT_TRUE(back.known);
+    EXPECT_EQ(back.level, 0.0);  // fixed by definition
+    EXPECT_EQ(m.current(), 0.0);
+    const FloorSettle step = m.settle(0.4, 0.0);  // 0.4 m: beyond the tolerance, a level of its own
+    EXPECT_FALSE(step.known);
+    EXPECT_NEAR(step.level, 0.4, 1e-12);
+    EXPECT_EQ(m.levels(), 3u);
+    EXPECT_FALSE(m.settle(std::nan(""), 1.0).known);
+    EXPECT_EQ(m.levels(), 3u);
 }
 
-TEST(FloorMemory, TheOldestLevelWinsAndNewOnesAreThinned) {
+TEST(FloorMemory, AClosureReestimatesTheLevelsFromEveryStep) {
+    // Up a 2 m ledge (+2.1 measured over 3 s), down to the take-off floor (−1.9 over 3 s: back
+    // on it within the tolerance, 0.2 m off): the two equally certain steps say 2.0.
     FloorMemory m;
-    m.observe(0.0, {0, 0});
-    m.observe(0.12, {0.2, 0});  // the same floor measured again, 0.12 m off
-    EXPECT_EQ(m.levels(), 2u);
-    EXPECT_EQ(m.match(0.12, {0.2, 0}), 0.0);  // the take-off floor, not the newer level
-    m.observe(0.005, {0.1, 0});               // within `merge` of 0: the same level
-    EXPECT_EQ(m.levels(), 2u);
+    m.settle(2.1, 3.0);
+    m.settle(0.2, 3.0);
+    EXPECT_EQ(m.current(), 0.0);
+    const FloorSettle again = m.settle(2.0, 3.0);  // up once more: the ledge, now 2.0
+    EXPECT_TRUE(again.known);
+    EXPECT_NEAR(again.level, (2.1 + 1.9 + 2.0) / 3.0, 1e-9);
+    // A longer crossing counts less: its step carries more of the reference's drift. Up at once
+    // (+2.1, variance 0.03²), down over 30 s (−1.9, variance 0.03² + 0.002 · 30).
+    FloorMemory w;
+    w.settle(2.1, 0.0);
+    w.settle(0.2, 30.0);
+    const double w1 = 1 / (0.03 * 0.03), w2 = 1 / (0.03 * 0.03 + 0.06);
+    const double ledge = (2.1 * w1 + 1.9 * w2) / (w1 + w2);
+    EXPECT_GT(ledge, 2.09);
+    // Up again by exactly that estimate: a step that agrees with it changes nothing.
+    EXPECT_NEAR(w.settle(ledge, 0.0).level, ledge, 1e-9);
+}
+
+TEST(FloorMemory, ALongCrossingsStepIsMatchedWithinAWiderGate) {
+    // Back down 0.3 m off the take-off floor: beyond the 0.25 m tolerance after a quick
+    // crossing, within 3σ after a 10 s one (σ = √(0.03² + 0.002 · 10) = 0.145 m; capped at 0.4).
+    FloorMemory quick, slow;
+    quick.settle(2.0, 1.0);
+    slow.settle(2.0, 1.0);
+    EXPECT_FALSE(quick.settle(2.0 - 1.7, 0.0).known);
+    EXPECT_EQ(quick.levels(), 3u);
+    const FloorSettle s = slow.settle(2.0 - 1.7, 10.0);
+    EXPECT_TRUE(s.known);
+    EXPECT_EQ(s.level, 0.0);
+    FloorMemory far;
+    far.settle(2.0, 1.0);
+    EXPECT_FALSE(far.settle(2.0 - 1.55, 100.0).known);  // 0.45 m: beyond max_tolerance
+}
+
+TEST(FloorMemory, WithinTheToleranceOfTheLevelLeftIsNoStep) {
+    FloorMemory m;
+    const FloorSettle s = m.settle(0.15, 2.0);  // a stray edge and back, 0.15 m off
+    EXPECT_TRUE(s.known);
+    EXPECT_EQ(s.level, 0.0);
+    EXPECT_EQ(m.levels(), 1u);
+}
+
+TEST(FloorMemory, TheLeastRecentlyVisitedLevelMakesRoom) {
     FloorMemoryConfig c;
-    c.max_levels = 2;
-    FloorMemory small(c);
-    small.observe(0.0, {0, 0});
-    small.observe(1.0, {0, 0});
-    small.observe(0.0, {0, 0});  // level 0 observed last: level 1 is the least recent
-    small.observe(2.0, {0, 0});  // a third level: level 1 makes room
-    EXPECT_FALSE(small.match(1.0, {0, 0}));
-    EXPECT_EQ(small.match(2.0, {0, 0}), 2.0);
-    EXPECT_EQ(small.match(0.1, {0, 0}), 0.0);
+    c.max_levels = 3;
+    FloorMemory m(c);
+    m.settle(1.0, 1.0);  // level 1.0
+    m.settle(0.0, 1.0);  // back on the floor
+    m.settle(2.0, 1.0);  // level 2.0
+    m.settle(0.0, 1.0);
+    m.settle(3.0, 1.0);  // a fourth level: 1.0, the least recently visited, makes room
+    EXPECT_EQ(m.levels(), 3u);
+    m.settle(0.0, 1.0);
+    EXPECT_FALSE(m.settle(1.0, 1.0).known);    // forgotten
+    EXPECT_EQ(m.settle(0.0, 1.0).level, 0.0);  // the take-off floor is never forgotten
 }
 
 TEST(FloorMemory, ConfigIsValidated) {
     EXPECT_FALSE(validate(FloorMemoryConfig{}));
     FloorMemoryConfig c;
-    c.radius = 0;
+    c.step_sigma = 0;
     EXPECT_TRUE(validate(c));
     c = {};
     c.merge = 0.5;  // beyond the tolerance
     EXPECT_TRUE(validate(c));
+    c = {};
+    c.max_levels = 1;  // the take-off floor alone
+    EXPECT_TRUE(validate(c));
+    c = {};
+    c.max_tolerance = 0.1;  // below the tolerance
+    EXPECT_TRUE(validate(c));
     HeightConfig h;
-    h.floor_memory.spacing = -1;
+    h.floor_memory.drift_rate = -1;
     ASSERT_TRUE(validate(h));
     EXPECT_NE(validate(h)->find("floor memory"), std::string::npos);
 }
@@ -62,13 +117,13 @@ TEST(FloorMemory, ConfigIsValidated) {
 // (the plain step filter). Stepping down, the vehicle also rises 0.15 m between two sonar
 // samples, so the filter takes a 1.15 m step and the floor offset is left 0.15 m low: the height
 // reads 0.15 m low from there on. With the floor memory, once the floor has settled the take-off
-// floor seen 1.4 m back replaces the new level, and the height is right again.
+// floor replaces the new level, and the height is right again.
 struct Flight {
     double height_after = 0, floor_after = 0;
     int matches = 0;
 };
 
-Flight fly(bool memory, bool localised, double box_height) {
+Flight fly(bool memory, double box_height) {
     HeightConfig config;
     config.floor_memory.enabled = memory;
     HeightEstimator est(config);
@@ -78,7 +133,6 @@ Flight fly(bool memory, bool localised, double box_height) {
     HeightEstimate last;
     for (int k = 0; k < 1400; ++k) {  // 14 s: x from 0 to 7 m
         const double t = k * 0.01;
-        est.setPosition(localised ? std::optional<Eigen::Vector2d>({x(t), 0.0}) : std::nullopt);
         if (k % 10 == 0) est.addSonar({t, height(t) - floor(t)}, 0, 0);
         if (k % 4 == 0) est.addBaro({t, height(t) - 0.3});
         last = est.update(t);
@@ -87,28 +141,23 @@ Flight fly(bool memory, bool localised, double box_height) {
 }
 
 TEST(HeightFloorMemory, AFloorSeenBeforeCorrectsTheEdgesError) {
-    const Flight without = fly(false, true, 1.0);
+    const Flight without = fly(false, 1.0);
     EXPECT_NEAR(without.floor_after, -0.15, 0.02);  // the step filter's error, kept
     EXPECT_NEAR(without.height_after, 2.0, 0.02);   // truth 2.15
-    const Flight with = fly(true, true, 1.0);
+    const Flight with = fly(true, 1.0);
     EXPECT_EQ(with.floor_after, 0.0);
     EXPECT_NEAR(with.height_after, 2.15, 0.02);  // blended over within the 8 s left
     EXPECT_EQ(with.matches, 1);
-    // Not localised: the memory has no place to key levels by and stays out of it.
-    const Flight lost = fly(true, false, 1.0);
-    EXPECT_NEAR(lost.floor_after, -0.15, 0.02);
-    EXPECT_EQ(lost.matches, 0);
 }
 
 TEST(HeightFloorMemory, ARealStepBeyondTheToleranceIsKept) {
     // A platform 0.4 m above the known floor (beyond the 0.25 m tolerance) is a level of its
-    // own, though the floor was seen right beside it: kept.
+    // own: kept.
     HeightConfig config;
     HeightEstimator est(config);
     HeightEstimate last;
     for (int k = 0; k < 1000; ++k) {
         const double t = k * 0.01, x = 0.5 * t;
-        est.setPosition(Eigen::Vector2d(x, 0));
         const double floor = x >= 2 ? 0.4 : 0.0;  // onto a 0.4 m platform at x = 2
         if (k % 10 == 0) est.addSonar({t, 2.0 - floor}, 0, 0);
         if (k % 4 == 0) est.addBaro({t, 2.0 - 0.3});

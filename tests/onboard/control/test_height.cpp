@@ -2,6 +2,7 @@
 // jump, the ramped-floor flag.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -122,6 +123,40 @@ TEST(HeightEstimator, AJumpyEdgeIsFollowedAgainstTheReference) {
             std::printf("[height] jumpy 2 m edge without the reference: worst %.2f m\n", worst);
         }
     }
+}
+
+// Hovering 0.4 m over the floor (the rotors' ground effect: the sonar pulls the reference, the
+// baro is bent) while the baro drifts 0.2 m, then a smooth climb to 2 m over the same floor. The
+// reference is re-anchored on the baro as its pull resumes: no edge is taken for the stale
+// offset, the floor offset stays 0 and the height follows the climb (a pull from the stale
+// offset moved the reference 0.2 m during the climb, and the edge test absorbed it).
+TEST(HeightEstimator, LeavingTheGroundEffectTakesNoEdgeForTheBarosDrift) {
+    HeightEstimator est;
+    const double z0 = 0.4, z1 = 2.0, climb_start = 25.0, climb_time = 4.0;
+    const auto z = [&](double t) {
+        const double u = std::clamp((t - climb_start) / climb_time, 0.0, 1.0);
+        return z0 + (z1 - z0) * (3 * u * u - 2 * u * u * u);
+    };
+    const auto az = [&](double t) {
+        const double u = (t - climb_start) / climb_time;
+        if (u < 0 || u > 1) return 0.0;
+        return (z1 - z0) * (6 - 12 * u) / (climb_time * climb_time);
+    };
+    const auto drift = [](double t) { return std::min(t, 20.0) * 0.01; };  // m
+    double worst = 0;
+    for (int k = 0; k < 4000; ++k) {  // 40 s
+        const double t = k * 0.01;
+        est.addAccel(t, az(t), true);
+        if (k % 4 == 0) est.addBaro({t, z(t) - 0.3 + drift(t)});
+        if (k % 10 == 0) est.addSonar({t, z(t)}, 0, 0);
+        est.update(t);
+        // At the sonar's samples: in between, the output holds the last one (0.06 m behind at
+        // the climb's 0.6 m/s).
+        if (t > 5 && k % 10 == 0) worst = std::max(worst, std::abs(est.last().height - z(t)));
+    }
+    EXPECT_EQ(est.last().steps, 0);
+    EXPECT_EQ(est.last().floor_offset, 0.0);
+    EXPECT_LT(worst, 0.05);
 }
 
 // Multipath off a wall near by: single echoes 0.6 m long every 0.3 s while the vehicle descends

@@ -1,25 +1,37 @@
-// Floor memory: the floor levels the height estimator has seen, and where (HeightEstimator).
+// Floor memory: the floor levels the height estimator has settled on, as a one-dimensional
+// graph of levels joined by the steps measured between them (HeightEstimator, step 5).
 //
 // Every edge the sonar crosses is absorbed into the floor offset with the error of the
 // baro-inertial reference over the crossing (height_estimator.h, step 1): with a vibrating
-// accelerometer and the SRF02's wide cone that is 0.1–0.25 m per edge, and the errors add up
-// edge after edge, flight after flight over the same boxes. The floor below a place does not
-// change between visits, so a level seen before where the vehicle is now is a better answer
-// than the one just measured: like a loop closure, but for the floor.
+// accelerometer, a drifting barometer and the SRF02's wide cone (which turns a ledge's side into
+// a ramp 1.4 m long at 3 m) that is 0.05–0.3 m per crossing, and the errors add up edge after
+// edge. The levels themselves do not move, so the floor memory treats them as a pose graph
+// treats places:
 //
-//   observe(level, xy)  while the floor offset is settled: the floor below xy is at `level`
-//   match(level, xy)    the OLDEST known level within `tolerance` of `level` that was seen
-//                       within `radius` of xy, if any (possibly `level` itself). Oldest:
-//                       the take-off floor is exact by definition, and every later level was
-//                       measured across more edges than the one it was first seen from.
+//   node      a floor level (m, relative to the take-off floor); node 0 IS the take-off floor,
+//             fixed at 0 (the world's z = 0 is defined on it)
+//   edge      a step measured by a crossing from one settled level to the next: the change of
+//             the floor offset, with variance step_sigma² + drift_rate · (crossing's duration)
+//             (the reference's error grows like a random walk while the sonar is on an edge)
+//   closure   a settled level close to a known level other than the one left is that level
+//             (the nearest): the edge joins them, and the levels are re-estimated by weighted
+//             least squares over every edge. Close: within gate_sigmas standard deviations of
+//             the step, at least `tolerance` and at most `max_tolerance` (a long crossing's
+//             step is less certain, so its gate is wider)
 //
-// Levels are kept as thinned sets of x-y points (`spacing` apart) so that memory stays bounded
-// (max_levels × max_points_per_level); a full level keeps matching on the points it has, and a
-// new level beyond max_levels replaces the one least recently observed.
-// Units: m, world frame x-y (the estimator's). Pure, not thread-safe.
+// So a vehicle that comes back over the take-off floor has its floor at 0 again, whatever the
+// edges on the way cost, and a ledge crossed twice is known from both crossings. Indoors a floor
+// is one level wherever it is seen (a hall's floor on both sides of a ledge), so levels are
+// matched by height alone; the price is that a real step smaller than `tolerance` next to a
+// known level is taken for that level (bounded: the height is off by that step while over it),
+// where missing a closure leaves the crossing's error on the whole floor for the rest of the
+// flight.
+//
+// settle(offset, crossing) is called once per settled segment with the floor offset the estimator
+// reached; it returns the level to use instead (the offset itself for a new level).
+// Units: m, s. Pure, not thread-safe.
 #pragma once
 
-#include <Eigen/Core>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -29,43 +41,62 @@ namespace kestrel::control {
 
 struct FloorMemoryConfig {
     bool enabled = true;
-    // m: one observation point per this spacing.
-    double spacing = 0.5;
-    // m: a level counts as seen here if one of its points is this close. The SRF02's footprint
-    // radius at 3 m with its 55° cone is 1.56 m; the place the floor was measured is anywhere
-    // under it.
-    double radius = 1.5;
-    // m: a measured level this close to a known one is taken for it. Below the step threshold
-    // (0.30 m): a real step smaller than this beside a known level is taken for that level.
-    double tolerance = 0.25;
-    // m: an observed level this close to a stored one adds to it instead of starting another.
+    // A settled floor within gate_sigmas σ of its step (σ below), at least `tolerance` and at
+    // most `max_tolerance` m, from a known level is that level.
+    double tolerance = 0.25;      // m
+    double max_tolerance = 0.40;  // m
+    double gate_sigmas = 3.0;
+    // m: a settled floor this close to the level left is no step at all (the same floor).
     double merge = 0.01;
+    // m, 1σ: a step measured by a crossing of no duration (the sonar's 1 cm noise and
+    // resolution, and the cone's last mixed returns).
+    double step_sigma = 0.03;
+    // m²/s: what each second of a crossing adds to a step's variance — the baro-inertial
+    // reference's drift over the crossing (measured on the honest arena flights: 0.10 m RMS over
+    // 5 s, i.e. 0.002 m²/s).
+    double drift_rate = 0.002;
     std::size_t max_levels = 32;
-    std::size_t max_points_per_level = 1024;
 };
 
 std::optional<std::string> validate(const FloorMemoryConfig& c);
 
+struct FloorSettle {
+    double level = 0;    // m, the level to use for the floor offset
+    bool known = false;  // a level known before (the one left included): the offset corrected
+};
+
 class FloorMemory {
   public:
-    explicit FloorMemory(const FloorMemoryConfig& config = {}) : config_(config) {}
+    explicit FloorMemory(const FloorMemoryConfig& config = {});
 
-    void observe(double level, const Eigen::Vector2d& xy);
-    std::optional<double> match(double level, const Eigen::Vector2d& xy) const;
-    void clear() { levels_.clear(); }
+    // The floor offset settled at `offset` (m) after a crossing of `crossing` s that began on the
+    // level settled before (the take-off floor at first).
+    FloorSettle settle(double offset, double crossing);
+    // The level the vehicle is over now (m).
+    double current() const { return levels_[current_].value; }
     std::size_t levels() const { return levels_.size(); }
+    // Forget every level but the take-off floor, and stand on it.
+    void clear();
 
   private:
     struct Level {
-        double level = 0;
-        std::vector<Eigen::Vector2d> points;
-        std::size_t last_observed = 0;  // observation counter
-        std::size_t created = 0;        // creation order: lower is older
+        double value = 0;            // m
+        std::size_t last_visit = 0;  // settle counter
     };
+    struct Step {
+        std::size_t from, to;  // indices into levels_
+        double step;           // m, level[to] − level[from] as measured
+        double weight;         // 1/m², the inverse variance
+    };
+    void solve();
+    void evict();
+
     FloorMemoryConfig config_;
-    std::vector<Level> levels_;
-    std::size_t observations_ = 0;
-    std::size_t created_ = 0;
+    std::vector<Level> levels_;  // [0]: the take-off floor
+    std::vector<Step> steps_;
+    std::size_t current_ = 0;
+    double segment_offset_ = 0;  // m, the floor offset the current segment was given
+    std::size_t visits_ = 0;
 };
 
 }  // namespace kestrel::control

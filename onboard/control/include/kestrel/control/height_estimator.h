@@ -26,10 +26,11 @@
 //     complementary filter driven by the world-frame vertical acceleration and pulled towards
 //     the raw barometer with bandwidth ref_omega (poles at −ref_omega, triple), the baro pull
 //     suspended while the rotors' ground effect may bend the baro (thrust on and less than
-//     ground_effect_clearance above the ground). The residual r = sonar height − z_ref is
-//     constant while only the vehicle moves (both see the motion) and steps when the surface
-//     below does; its baseline r0 follows r slowly (edge_baseline_time_constant: the baro's
-//     drift). A sample with |r − r0| > ins_edge_gate is an edge: the floor offset absorbs
+//     ground_effect_clearance above the ground) and re-anchored on the baro when it resumes (the
+//     sonar pulled it meanwhile, so its offset from the baro is stale). The residual
+//     r = sonar height − z_ref is constant while only the vehicle moves (both see the motion)
+//     and steps when the surface below does; its baseline r0 follows r slowly
+//     (edge_baseline_time_constant: the baro's drift). A sample with |r − r0| > ins_edge_gate is an edge: the floor offset absorbs
 //     r − r0 whole, so an edge the cone sweeps over jumpily (mixed returns: 3.0, 2.55, 2.23,
 //     1.96, 2.28, 1.64 m… over a 2 m ledge) is followed sample by sample against the vehicle's
 //     own motion. WHY NOT THE ESTIMATOR'S INS: it is fused with this very height, so an edge
@@ -72,11 +73,13 @@
 //     than ramp_rate_threshold for ramp_min_duration, the floor is a ramp: `ramp` is flagged and
 //     the baro takes over (the sonar follows the ramp); when the trends agree again the floor
 //     offset is re-seated from the baro, without a jump.
-//  5. Floor memory (floor_memory.h), with the vehicle's x-y (setPosition): once the floor offset
-//     has not changed for floor_settle, the level is remembered where the vehicle is, and an
-//     older known level within the memory's tolerance that was seen within its radius of here
-//     replaces it (the baseline r0 moves with it, so the reference test does not take the
-//     correction for an edge; the output blends over to it).
+//  5. Floor memory (floor_memory.h): once the floor offset has not changed for floor_settle,
+//     the segment is settled and the memory told the offset reached and how long the crossing
+//     from the level before took; it answers with the level to use: a known level within its
+//     tolerance (a closure, which also re-estimates every level from all the steps measured),
+//     or the offset itself for a new level. The take-off floor is level 0 by definition, so
+//     coming back over it puts the floor offset back at 0. The baseline r0 moves with a
+//     correction (the reference test does not take it for an edge); the output blends over.
 // Time: the samples' t (s, injected clock). Pure, not thread-safe.
 #pragma once
 
@@ -106,7 +109,12 @@ struct HeightConfig {
     // Baro-inertial reference (step 1): its bandwidth, how long it needs after a (re)start,
     // the longest acceleration gap it coasts, the residual baseline's time constant, and how
     // fast the reference may drift from the sonar while the sonar is out (the relock test).
-    double ref_omega = 0.2;        // rad/s
+    // rad/s. The bandwidth a Kalman filter gives a double integrator driven by white
+    // acceleration noise q and measured with white noise r is (q / r)^(1/4): with the baro's
+    // 0.085 m at 25 Hz, 0.54 for the MTi's own noise (0.05 m/s² at 100 Hz), 1.4 with motor
+    // vibration. 0.2 trusted a vibrating accelerometer for seconds (0.10 m RMS of drift over
+    // any 5 s on the honest arena flights; 0.066 m at 0.5).
+    double ref_omega = 0.5;
     double ref_sonar_omega = 1.0;  // rad/s, near the floor the sonar pulls it instead
     double ref_settle = 2.0;       // s
     double ref_coast = 1.0;  // s without a baro/sonar pull (inertial only) → not used, re-seated
@@ -157,7 +165,7 @@ struct HeightEstimate {
     int baro_rejected = 0;   // implausible barometer readings dropped so far
     int sonar_frozen = 0;    // sonar samples dropped as frozen so far
     int sonar_outliers = 0;  // single stray echoes dropped so far (step 1: one-sample departure)
-    int floor_matches = 0;   // settled floors replaced by a level from the floor memory
+    int floor_matches = 0;   // settled floors found to be a known level (floor memory closures)
     // m above the take-off floor: the baro-inertial reference where the sonar's floor would put
     // it (z_ref + r0); NaN while the reference is not usable or has no sonar baseline yet.
     double reference = std::nan("");
@@ -178,9 +186,6 @@ class HeightEstimator {
     // estimator's vertical velocity, used only to re-seat the reference after a gap or a coast
     // (never as a reference). Only plausible samples.
     void addAccel(double t, double az, bool thrust, double vz = 0);
-    // The vehicle's world x-y (m) for the floor memory, while it is localised; nullopt while
-    // it is not (the memory is then neither read nor written).
-    void setPosition(const std::optional<Eigen::Vector2d>& xy) { xy_ = xy; }
     // Re-evaluates timeouts and the blend at t and returns the estimate.
     HeightEstimate update(double t);
     const HeightEstimate& last() const { return est_; }
@@ -226,8 +231,9 @@ class HeightEstimator {
     double ref_t_ = 0, ref_since_ = 0;          // s, last acceleration, (re)start
     double ref_corrected_t_ = 0;                // s, last baro/sonar pull
     bool thrust_ = false;
+    bool baro_pull_suspended_ = false;  // the ground effect stopped the baro's pull
     std::optional<double> last_accel_t_;  // s, the last acceleration (with its thrust flag)
-    double vz_hint_ = 0;  // m/s, the estimator's, for re-seating
+    double vz_hint_ = 0;                  // m/s, the estimator's, for re-seating
     bool was_near_ground_ = false;
     struct FreezeRun {
         double range;
@@ -238,9 +244,9 @@ class HeightEstimator {
     std::optional<double> ref_baseline_;  // m, r0: sonar height − z_ref while only we move
     // Step 5.
     FloorMemory floor_memory_;
-    std::optional<Eigen::Vector2d> xy_;
-    double floor_seen_ = 0;          // m, the floor offset at the last sonar sample
-    double floor_changed_t_ = -1e9;  // s, when it last changed
+    double floor_seen_ = 0;                 // m, the floor offset at the last sonar sample
+    double floor_changed_t_ = -1e9;         // s, when it last changed
+    std::optional<double> crossing_since_;  // s, its first change since the last settle
 };
 
 }  // namespace kestrel::control
