@@ -4,6 +4,7 @@
 # thin POSIX part (pseudo-terminals, a TCP listener) that EmulatedDevices polls from one thread.
 add_library(kestrel_sim_devices
     src/urg_model.cpp
+    src/fc_model.cpp
     src/mti_model.cpp
     src/srf02_model.cpp
     src/fault_injector.cpp
@@ -13,6 +14,7 @@ add_library(kestrel_sim_devices
 add_library(kestrel::sim_devices ALIAS kestrel_sim_devices)
 target_include_directories(kestrel_sim_devices PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(kestrel_sim_devices
-    PUBLIC kestrel::driver_scip2 kestrel::driver_xbus kestrel::driver_srf02 kestrel::sensors
+    PUBLIC kestrel::driver_scip2 kestrel::driver_xbus kestrel::driver_srf02 kestrel::driver_mavlink
+           kestrel::sensors
            kestrel::sim_env)
 kestrel_warnings(kestrel_sim_devices)

@@ -23,14 +23,38 @@ const char* deviceName(Device device) {
             return "imu";
         case Device::Sonar:
             return "sonar";
+        case Device::Fc:
+            return "fc";
     }
     return "unknown";
 }
 
 std::optional<Device> parseDevice(std::string_view name, std::string* error) {
-    for (const auto d : {Device::Lidar, Device::LidarTcp, Device::Imu, Device::Sonar})
+    for (const auto d : {Device::Lidar, Device::LidarTcp, Device::Imu, Device::Sonar, Device::Fc})
         if (name == deviceName(d)) return d;
-    if (error) *error = "unknown device '" + std::string(name) + "' (lidar, lidar-tcp, imu, sonar)";
+    if (error)
+        *error = "unknown device '" + std::string(name) + "' (lidar, lidar-tcp, imu, sonar, fc)";
+    return std::nullopt;
+}
+
+const char* fcFaultName(FcFault kind) {
+    switch (kind) {
+        case FcFault::HeartbeatStop:
+            return "heartbeat-stop";
+        case FcFault::RefuseArm:
+            return "refuse-arm";
+        case FcFault::RefuseMode:
+            return "refuse-mode";
+    }
+    return "unknown";
+}
+
+std::optional<FcFault> parseFcFault(std::string_view name, std::string* error) {
+    for (const auto k : {FcFault::HeartbeatStop, FcFault::RefuseArm, FcFault::RefuseMode})
+        if (name == fcFaultName(k)) return k;
+    if (error)
+        *error = "unknown flight-controller fault '" + std::string(name) +
+                 "' (heartbeat-stop, refuse-arm, refuse-mode)";
     return std::nullopt;
 }
 
@@ -56,6 +80,10 @@ EmulatedDevices::EmulatedDevices(EmulatorConfig config) : config_(std::move(conf
         srf02_ = std::make_unique<Srf02Model>(config_.srf02);
         sonar_port_ = std::make_unique<PtyPort>(config_.dir, "sonar");
     }
+    if (config_.fc) {
+        fc_ = std::make_unique<FcModel>(config_.fc_config);
+        fc_port_ = std::make_unique<PtyPort>(config_.dir, "fc");
+    }
 }
 
 EmulatedDevices::~EmulatedDevices() = default;
@@ -65,6 +93,7 @@ DevicePaths EmulatedDevices::paths() const {
     if (lidar_port_) p.lidar = lidar_port_->linkPath();
     if (imu_port_) p.imu = imu_port_->linkPath();
     if (sonar_port_) p.sonar = sonar_port_->linkPath();
+    if (fc_port_) p.fc = fc_port_->linkPath();
     if (tcp_port_) p.tcp_port = tcp_port_->port();
     return p;
 }
@@ -79,6 +108,8 @@ bool EmulatedDevices::enabled(Device device) const {
             return imu_port_ != nullptr;
         case Device::Sonar:
             return sonar_port_ != nullptr;
+        case Device::Fc:
+            return fc_port_ != nullptr;
     }
     return false;
 }
@@ -92,9 +123,12 @@ const UrgModel* EmulatedDevices::urg(Device device) const {
 bool EmulatedDevices::baudMatches(Device device) const {
     const PtyPort* port = device == Device::Imu     ? imu_port_.get()
                           : device == Device::Sonar ? sonar_port_.get()
+                          : device == Device::Fc    ? fc_port_.get()
                                                     : nullptr;
     if (!port) return true;  // the LiDAR: USB CDC-ACM or TCP, no line speed
-    const unsigned want = device == Device::Imu ? config_.mti_baud : drivers::srf02::kBaudRate;
+    const unsigned want = device == Device::Imu  ? config_.mti_baud
+                          : device == Device::Fc ? config_.fc_baud
+                                                 : drivers::srf02::kBaudRate;
     const auto have = port->baud();
     return !have || *have == want;  // unplugged: nothing to mismatch
 }
@@ -109,6 +143,7 @@ void EmulatedDevices::publish(const sensors::SensorFrame& frame) {
         if (urg_tcp_) urg_tcp_->publish(*frame.lidar);
     }
     if (frame.sonar && srf02_) srf02_->setRange(*frame.sonar);
+    if (fc_) fc_->sense(frame);
 }
 
 void EmulatedDevices::send(Device device, std::span<const std::uint8_t> bytes, double t) {
@@ -149,6 +184,11 @@ void EmulatedDevices::writePieces(Device device,
                 sonar_port_->write(piece);
                 dropped_after = sonar_port_->dropped();
                 break;
+            case Device::Fc:
+                dropped_before = fc_port_->dropped();
+                fc_port_->write(piece);
+                dropped_after = fc_port_->dropped();
+                break;
         }
         const std::uint64_t lost = dropped_after - dropped_before;
         s.counters.bytes_out += piece.size() > lost ? piece.size() - lost : 0;
@@ -156,7 +196,7 @@ void EmulatedDevices::writePieces(Device device,
 }
 
 void EmulatedDevices::service(double t) {
-    for (const auto d : {Device::Lidar, Device::LidarTcp, Device::Imu, Device::Sonar}) {
+    for (const auto d : {Device::Lidar, Device::LidarTcp, Device::Imu, Device::Sonar, Device::Fc}) {
         if (!enabled(d)) continue;
         Slot& s = slot(d);
         if (s.replug_at && t >= *s.replug_at) replug(d);
@@ -210,6 +250,30 @@ void EmulatedDevices::service(double t) {
                 sonar_port_->flush();
                 break;
             }
+            case Device::Fc: {
+                // The fault windows switch the model's behaviour faults on and off; the run's
+                // configured ones stay on throughout.
+                auto on = [&](FcFault k) {
+                    for (const auto& w : fc_faults_)
+                        if (w.kind == k && t >= w.start && t < w.end) return true;
+                    return false;
+                };
+                fc_->setHeartbeatStop(config_.fc_config.heartbeat_stop ||
+                                      on(FcFault::HeartbeatStop));
+                fc_->setRefuseArm(config_.fc_config.refuse_arm || on(FcFault::RefuseArm));
+                fc_->setRefuseMode(config_.fc_config.refuse_mode || on(FcFault::RefuseMode));
+                const auto in = fc_port_->read();
+                s.counters.bytes_in += in.size();
+                // The FC runs whether or not a host listens (it flies the vehicle): due() every
+                // step; each frame is its own write, so a Corrupt fault spoils every frame.
+                if (baud_ok && !in.empty())
+                    for (const auto& f : fc_->receive(in, t))
+                        send(d, f, t);
+                for (const auto& f : fc_->due(t))
+                    send(d, f, t);
+                fc_port_->flush();
+                break;
+            }
         }
         auto held = s.faults.poll(t);
         if (!held.empty()) {
@@ -232,6 +296,16 @@ void EmulatedDevices::fault(Device device, FaultKind kind, double duration, doub
     slot(device).faults.set(kind, t, duration);
 }
 
+void EmulatedDevices::fcFault(FcFault kind, double duration, double t) {
+    if (!fc_ || !(duration > 0)) return;
+    fc_faults_.push_back({kind, t, t + duration});
+}
+
+std::optional<sensors::VehicleCommand> EmulatedDevices::fcCommand() const {
+    if (!fc_) return std::nullopt;
+    return fc_->command();
+}
+
 void EmulatedDevices::unplug(Device device) {
     if (!enabled(device)) return;
     Slot& s = slot(device);
@@ -252,6 +326,10 @@ void EmulatedDevices::unplug(Device device) {
         case Device::Sonar:
             was = sonar_port_->plugged();
             sonar_port_->unplug();
+            break;
+        case Device::Fc:
+            was = fc_port_->plugged();
+            fc_port_->unplug();
             break;
     }
     if (was) ++s.counters.unplugs;
@@ -286,6 +364,11 @@ void EmulatedDevices::replug(Device device) {
             sonar_port_->replug();
             srf02_ = std::make_unique<Srf02Model>(config_.srf02);
             break;
+        case Device::Fc:
+            // The cable, not the flight controller's power: the same FcModel goes on.
+            if (fc_port_->plugged()) return;
+            fc_port_->replug();
+            break;
     }
 }
 
@@ -312,6 +395,8 @@ void EmulatedDevices::retire(Device device) {
                 c.frames += srf02_->rangings();
             }
             break;
+        case Device::Fc:
+            break;  // the FcModel is never replaced: counters() reads it
     }
 }
 
@@ -341,6 +426,13 @@ DeviceCounters EmulatedDevices::counters(Device device) const {
                 c.frames += srf02_->rangings();
             }
             if (sonar_port_) c.dropped = sonar_port_->dropped();
+            break;
+        case Device::Fc:
+            if (fc_) {
+                c.commands += fc_->counters().commands;
+                c.frames += fc_->counters().frames_out;
+            }
+            if (fc_port_) c.dropped = fc_port_->dropped();
             break;
     }
     c.dropped += slot(device).faults.dropped();
