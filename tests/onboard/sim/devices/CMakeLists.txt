@@ -6,6 +6,7 @@
 kestrel_add_gtest(sim_devices_test
     SOURCES
         urg_model_test.cpp
+        fc_model_test.cpp
         mti_model_test.cpp
         srf02_model_test.cpp
         fault_injector_test.cpp
