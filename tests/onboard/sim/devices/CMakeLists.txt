@@ -7,6 +7,8 @@ kestrel_add_gtest(sim_devices_test
     SOURCES
         urg_model_test.cpp
         fc_model_test.cpp
+        fc_closed_loop_test.cpp
+        fc_device_test.cpp
         mti_model_test.cpp
         srf02_model_test.cpp
         fault_injector_test.cpp
@@ -14,7 +16,7 @@ kestrel_add_gtest(sim_devices_test
         tcp_lidar_port_test.cpp
         emulated_devices_test.cpp
         real_drivers_test.cpp
-    LIBS kestrel::sim_devices kestrel::driver_xbus_io kestrel::driver_srf02_io
+    LIBS kestrel::sim_devices kestrel::sim kestrel::driver_xbus_io kestrel::driver_srf02_io
          kestrel::driver_scip2_io
     TIMEOUT 60
     PREFIX sim_devices.)
