@@ -1,7 +1,9 @@
 // kestrel-tool emulate: sim::Simulator stepped at 400 Hz against the wall clock, each step's
 // SensorFrame published to sim::devices::EmulatedDevices, whose service() answers the drivers on
-// the same thread. The vehicle stands on its take-off mark with its motors off (there is no
-// flight controller behind the emulated devices yet).
+// the same thread. The emulated flight controller (DIR/fc, FcModel) gives each step's
+// VehicleCommand: the vehicle stands disarmed on its take-off mark until a companion computer
+// arms it over MAVLink, and then flies on its attitude targets. With --no-fc the vehicle stands
+// with its motors off throughout.
 #include "emulate_command.h"
 
 #include <signal.h>
@@ -28,25 +30,36 @@ namespace devices = sim::devices;
 const char* const kEmulateUsage =
     "usage: kestrel-tool emulate --scenario SCENARIO --dir DIR [--seed N] [--tcp-port P]\n"
     "                            [--duration SECONDS] [--mti-baud B] [--sonar-address A]\n"
+    "                            [--fc-baud B] [--no-fc] [--fc-refuse-arm] [--fc-refuse-mode]\n"
     "                            [--fault DEVICE:KIND:AT:DURATION]...\n"
     "\n"
-    "Runs the simulator in real time (400 Hz steps; the vehicle stands on its take-off mark,\n"
-    "motors off) behind emulated devices that speak the real byte protocols:\n"
+    "Runs the simulator in real time (400 Hz steps) behind emulated devices that speak the real\n"
+    "byte protocols:\n"
     "  DIR/lidar   Hokuyo UTM-30LX, SCIP 2.0 (USB: any baud)\n"
     "  DIR/imu     XSens MTi-G-710, Xbus, at --mti-baud (default 115200)\n"
     "  DIR/sonar   Devantech SRF02, serial mode 9600 8N2\n"
+    "  DIR/fc      a PX4-like flight controller, MAVLink 2, at --fc-baud (default 921600): it\n"
+    "              flies the vehicle on the SET_ATTITUDE_TARGETs of a companion computer in\n"
+    "              OFFBOARD, and lands it when they stop (without --no-fc)\n"
     "  127.0.0.1:P the UTM-30LX over Ethernet, with --tcp-port (0: any free port)\n"
-    "Each is a symlink to a pseudo-terminal; open it as the device. Ground truth (t, x, y, z,\n"
-    "roll, pitch, yaw; s, m, rad) is written to DIR/truth.csv. Stops after --duration seconds,\n"
-    "or at SIGINT/SIGTERM, and prints a line per device.\n"
+    "Each is a symlink to a pseudo-terminal; open it as the device. The vehicle stands disarmed\n"
+    "on its take-off mark until the flight controller is armed. Ground truth (t, x, y, z, roll,\n"
+    "pitch, yaw; s, m, rad) is written to DIR/truth.csv. Stops after --duration seconds, or at\n"
+    "SIGINT/SIGTERM, and prints a line per device.\n"
     "\n"
     "  --scenario SCENARIO  a built-in name (see `kestrel-tool scenarios`) or a .scn file path\n"
     "  --dir DIR            where the links and truth.csv go (created if missing)\n"
     "  --seed N             simulator seed (default 1)\n"
+    "  --no-fc              no DIR/fc: the motors stay off\n"
+    "  --fc-refuse-arm      the flight controller denies every arm request (a failed preflight\n"
+    "                       check); --fc-refuse-mode: every mode switch\n"
     "  --fault DEVICE:KIND:AT:DURATION\n"
-    "                       DEVICE lidar, lidar-tcp, imu or sonar; KIND corrupt, split, merge,\n"
-    "                       stop, garbage, wrong-baud or unplug; AT and DURATION in seconds of\n"
-    "                       simulated time (onboard/sim/devices/README.md)\n";
+    "                       DEVICE lidar, lidar-tcp, imu, sonar or fc; KIND corrupt, split, "
+    "merge,\n"
+    "                       stop, garbage, wrong-baud or unplug (fc: the cable only, the flight\n"
+    "                       controller flies on), and for fc also heartbeat-stop, refuse-arm or\n"
+    "                       refuse-mode; AT and DURATION in seconds of simulated time\n"
+    "                       (onboard/sim/devices/README.md)\n";
 
 namespace {
 
@@ -80,7 +93,8 @@ class SignalGuard {
 
 struct ScheduledFault {
     devices::Device device;
-    devices::FaultKind kind;
+    std::optional<devices::FaultKind> kind;   // a byte fault, or
+    std::optional<devices::FcFault> fc_kind;  // a flight-controller behaviour fault
     double at = 0;
     double duration = 0;
 };
@@ -97,8 +111,18 @@ ScheduledFault parseFault(const std::string& spec) {
     const auto device = devices::parseDevice(parts[0], &error);
     if (!device) throw UsageError("--fault " + spec + ": " + error);
     const auto kind = devices::parseFaultKind(parts[1], &error);
-    if (!kind) throw UsageError("--fault " + spec + ": " + error);
-    ScheduledFault f{*device, *kind, parseDouble(parts[2], "the fault's AT"),
+    std::optional<devices::FcFault> fc_kind;
+    if (!kind && *device == devices::Device::Fc) {
+        std::string fc_error;
+        fc_kind = devices::parseFcFault(parts[1], &fc_error);
+        if (!fc_kind)
+            throw UsageError("--fault " + spec + ": unknown fault '" + parts[1] +
+                             "' (corrupt, split, merge, stop, garbage, wrong-baud, unplug, "
+                             "heartbeat-stop, refuse-arm, refuse-mode)");
+    } else if (!kind) {
+        throw UsageError("--fault " + spec + ": " + error);
+    }
+    ScheduledFault f{*device, kind, fc_kind, parseDouble(parts[2], "the fault's AT"),
                      parseDouble(parts[3], "the fault's DURATION")};
     if (f.at < 0 || !(f.duration > 0))
         throw UsageError("--fault " + spec + ": AT must be >= 0 and DURATION > 0 s");
@@ -107,7 +131,7 @@ ScheduledFault parseFault(const std::string& spec) {
 
 void printCounters(std::ostream& out, const devices::EmulatedDevices& emu) {
     for (const auto d : {devices::Device::Lidar, devices::Device::LidarTcp, devices::Device::Imu,
-                         devices::Device::Sonar}) {
+                         devices::Device::Sonar, devices::Device::Fc}) {
         if (!emu.enabled(d)) continue;
         const auto c = emu.counters(d);
         out << devices::deviceName(d) << ": " << c.bytes_in << " bytes in, " << c.bytes_out
@@ -125,6 +149,8 @@ int runEmulate(const std::vector<std::string>& args, std::ostream& out, std::ost
     std::optional<double> duration;
     unsigned mti_baud = 115200;
     unsigned sonar_address = 0;
+    unsigned fc_baud = 921600;
+    bool fc = true, fc_refuse_arm = false, fc_refuse_mode = false;
     std::vector<ScheduledFault> faults;
     try {
         for (std::size_t i = 0; i < args.size(); ++i) {
@@ -155,6 +181,17 @@ int runEmulate(const std::vector<std::string>& args, std::ostream& out, std::ost
                 const auto s = parseUnsigned(value("an address"), "--sonar-address");
                 if (s > 15) throw UsageError("--sonar-address must be 0..15");
                 sonar_address = static_cast<unsigned>(s);
+            } else if (a == "--fc-baud") {
+                const auto b = parseUnsigned(value("a baud rate"), "--fc-baud");
+                if (b != 57600 && b != 115200 && b != 230400 && b != 460800 && b != 921600)
+                    throw UsageError("--fc-baud takes 57600, 115200, 230400, 460800 or 921600");
+                fc_baud = static_cast<unsigned>(b);
+            } else if (a == "--no-fc") {
+                fc = false;
+            } else if (a == "--fc-refuse-arm") {
+                fc_refuse_arm = true;
+            } else if (a == "--fc-refuse-mode") {
+                fc_refuse_mode = true;
             } else if (a == "--fault") {
                 faults.push_back(parseFault(value("DEVICE:KIND:AT:DURATION")));
             } else {
@@ -166,6 +203,8 @@ int runEmulate(const std::vector<std::string>& args, std::ostream& out, std::ost
         for (const auto& f : faults)
             if (f.device == devices::Device::LidarTcp && !tcp_port)
                 throw UsageError("a lidar-tcp fault needs --tcp-port");
+            else if (f.device == devices::Device::Fc && !fc)
+                throw UsageError("an fc fault needs the flight controller (no --no-fc)");
     } catch (const UsageError& e) {
         err << "kestrel-tool emulate: " << e.what() << "\n" << kEmulateUsage;
         return 2;
@@ -204,6 +243,11 @@ int runEmulate(const std::vector<std::string>& args, std::ostream& out, std::ost
         c.mti_baud = mti_baud;
         c.sonar_address = static_cast<std::uint8_t>(sonar_address);
         c.seed = seed;
+        c.fc = fc;
+        c.fc_baud = fc_baud;
+        c.fc_config.hover_throttle = sim_config.vehicle.hover_throttle;
+        c.fc_config.refuse_arm = fc_refuse_arm;
+        c.fc_config.refuse_mode = fc_refuse_mode;
         emu.emplace(c);
     } catch (const std::exception& e) {
         err << "kestrel-tool emulate: " << e.what() << "\n";
@@ -219,6 +263,9 @@ int runEmulate(const std::vector<std::string>& args, std::ostream& out, std::ost
     std::snprintf(address, sizeof address, "0x%02X", sonar_address);
     out << "sonar: " << paths.sonar << " (SRF02, serial mode 9600 8N2, address " << address
         << ")\n";
+    if (!paths.fc.empty())
+        out << "fc: " << paths.fc << " (PX4-like flight controller, MAVLink 2, " << fc_baud
+            << " baud, system 1 component 1)\n";
     out << "truth: " << truth_path << "\n" << std::flush;
 
     truth << "t,x,y,z,roll,pitch,yaw\n";
@@ -227,19 +274,32 @@ int runEmulate(const std::vector<std::string>& args, std::ostream& out, std::ost
     std::size_t next_fault = 0;
     const SignalGuard signals;
     g_stop = 0;
-    sensors::VehicleCommand command;  // disarmed: motors off
     const auto wall_start = std::chrono::steady_clock::now();
     std::uint64_t steps = 0;
+    std::size_t fc_texts = 0;
     while (!g_stop && !(duration && simulator->time() >= *duration - 1e-9)) {
+        // The flight controller's command of the last service() (disarmed before the first, and
+        // always without one: motors off).
+        sensors::VehicleCommand command = emu->fcCommand().value_or(sensors::VehicleCommand{});
         command.t = simulator->time();
         const auto frame = simulator->step(command);
         const double t = simulator->time();
         for (; next_fault < faults.size() && faults[next_fault].at <= t; ++next_fault) {
             const auto& f = faults[next_fault];
-            emu->fault(f.device, f.kind, f.duration, t);
+            if (f.kind)
+                emu->fault(f.device, *f.kind, f.duration, t);
+            else
+                emu->fcFault(*f.fc_kind, f.duration, t);
         }
         emu->publish(frame);
         emu->service(t);
+        // The flight controller's STATUSTEXTs, as a ground station would show them.
+        if (const auto* model = emu->fc())
+            for (; fc_texts < model->statusLog().size(); ++fc_texts) {
+                char stamp[32];
+                std::snprintf(stamp, sizeof stamp, "[%.3f] ", t);
+                out << stamp << "fc: " << model->statusLog()[fc_texts] << "\n" << std::flush;
+            }
         const auto g = simulator->groundTruth();
         char row[160];
         std::snprintf(row, sizeof row, "%.4f,%.4f,%.4f,%.4f,%.5f,%.5f,%.5f\n", g.t, g.position.x(),

@@ -67,7 +67,8 @@ bool waitForLinks(const kestrel::testing::TempDir& dir, std::chrono::millisecond
     while (std::chrono::steady_clock::now() < end) {
         if (std::filesystem::is_symlink(dir.file("lidar")) &&
             std::filesystem::is_symlink(dir.file("imu")) &&
-            std::filesystem::is_symlink(dir.file("sonar")))
+            std::filesystem::is_symlink(dir.file("sonar")) &&
+            std::filesystem::is_symlink(dir.file("fc")))
             return true;
         std::this_thread::sleep_for(10ms);
     }
@@ -89,7 +90,7 @@ TEST(EmulateCommandTest, RunsForItsDurationWithLinksAndGroundTruth) {
     kestrel::testing::TempDir dir("emulate");
     const std::string log = dir.file("out.txt");
     Process p = spawnTool({"--scenario", "arena", "--dir", dir.path().string(), "--duration", "1.5",
-                           "--fault", "sonar:stop:0.5:0.2"},
+                           "--fault", "sonar:stop:0.5:0.2", "--fault", "fc:heartbeat-stop:0.5:0.2"},
                           log);
     ASSERT_GT(p.pid, 0);
     const bool links = waitForLinks(dir, 20s);
@@ -109,6 +110,12 @@ TEST(EmulateCommandTest, RunsForItsDurationWithLinksAndGroundTruth) {
         << out;
     EXPECT_NE(out.find("done at t = 1.5"), std::string::npos) << out;
     EXPECT_NE(out.find("imu: 0 bytes in"), std::string::npos) << out;
+    EXPECT_NE(
+        out.find("fc: " + dir.file("fc") + " (PX4-like flight controller, MAVLink 2, 921600 baud"),
+        std::string::npos)
+        << out;
+    // No host: nothing in, but the flight controller sent its telemetry (dropped at the pty).
+    EXPECT_NE(out.find("fc: 0 bytes in, 0 bytes out, 0 commands, "), std::string::npos) << out;
     const std::string truth = slurp(dir.file("truth.csv"));
     EXPECT_EQ(truth.rfind("t,x,y,z,roll,pitch,yaw\n", 0), 0u);
     EXPECT_EQ(lines(truth), 1u + 600u);  // 1.5 s of 400 Hz steps
@@ -139,6 +146,22 @@ TEST(EmulateCommandTest, BadFaultsAreUsageErrors) {
     ASSERT_GT(p.pid, 0);
     EXPECT_EQ(waitExit(p, 20s), 2);
     EXPECT_NE(slurp(log).find("--fault imu:melt:1:1: unknown fault 'melt'"), std::string::npos)
+        << slurp(log);
+    // The flight controller's own faults are for fc only, and listed when misspelt.
+    Process q = spawnTool(
+        {"--scenario", "arena", "--dir", dir.path().string(), "--fault", "imu:refuse-arm:1:1"},
+        log);
+    ASSERT_GT(q.pid, 0);
+    EXPECT_EQ(waitExit(q, 20s), 2);
+    EXPECT_NE(slurp(log).find("unknown fault 'refuse-arm'"), std::string::npos) << slurp(log);
+    Process r = spawnTool(
+        {"--scenario", "arena", "--dir", dir.path().string(), "--fault", "fc:melt:1:1"}, log);
+    ASSERT_GT(r.pid, 0);
+    EXPECT_EQ(waitExit(r, 20s), 2);
+    EXPECT_NE(slurp(log).find("--fault fc:melt:1:1: unknown fault 'melt' (corrupt, split, merge, "
+                              "stop, garbage, wrong-baud, unplug, heartbeat-stop, refuse-arm, "
+                              "refuse-mode)"),
+              std::string::npos)
         << slurp(log);
 }
 
