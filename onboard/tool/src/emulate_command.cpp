@@ -30,7 +30,8 @@ namespace devices = sim::devices;
 const char* const kEmulateUsage =
     "usage: kestrel-tool emulate --scenario SCENARIO --dir DIR [--seed N] [--tcp-port P]\n"
     "                            [--duration SECONDS] [--mti-baud B] [--sonar-address A]\n"
-    "                            [--fc-baud B] [--no-fc] [--fc-refuse-arm] [--fc-refuse-mode]\n"
+    "                            [--fc-baud B] [--fc-autopilot px4|ardupilot] [--no-fc]\n"
+    "                            [--fc-refuse-arm] [--fc-refuse-mode]\n"
     "                            [--fault DEVICE:KIND:AT:DURATION]...\n"
     "\n"
     "Runs the simulator in real time (400 Hz steps) behind emulated devices that speak the real\n"
@@ -51,6 +52,8 @@ const char* const kEmulateUsage =
     "  --dir DIR            where the links and truth.csv go (created if missing)\n"
     "  --seed N             simulator seed (default 1)\n"
     "  --no-fc              no DIR/fc: the motors stay off\n"
+    "  --fc-autopilot A     px4 (default: OFFBOARD, PX4 custom modes) or ardupilot (ArduCopter:\n"
+    "                       GUIDED_NOGPS, SET_ATTITUDE_TARGET thrust as a climb rate)\n"
     "  --fc-refuse-arm      the flight controller denies every arm request (a failed preflight\n"
     "                       check); --fc-refuse-mode: every mode switch\n"
     "  --fault DEVICE:KIND:AT:DURATION\n"
@@ -151,6 +154,7 @@ int runEmulate(const std::vector<std::string>& args, std::ostream& out, std::ost
     unsigned sonar_address = 0;
     unsigned fc_baud = 921600;
     bool fc = true, fc_refuse_arm = false, fc_refuse_mode = false;
+    devices::Autopilot autopilot = devices::Autopilot::Px4;
     std::vector<ScheduledFault> faults;
     try {
         for (std::size_t i = 0; i < args.size(); ++i) {
@@ -186,6 +190,14 @@ int runEmulate(const std::vector<std::string>& args, std::ostream& out, std::ost
                 if (b != 57600 && b != 115200 && b != 230400 && b != 460800 && b != 921600)
                     throw UsageError("--fc-baud takes 57600, 115200, 230400, 460800 or 921600");
                 fc_baud = static_cast<unsigned>(b);
+            } else if (a == "--fc-autopilot") {
+                const std::string& v = value("px4 or ardupilot");
+                if (v == "px4")
+                    autopilot = devices::Autopilot::Px4;
+                else if (v == "ardupilot")
+                    autopilot = devices::Autopilot::ArduPilot;
+                else
+                    throw UsageError("--fc-autopilot takes px4 or ardupilot, got '" + v + "'");
             } else if (a == "--no-fc") {
                 fc = false;
             } else if (a == "--fc-refuse-arm") {
@@ -248,6 +260,7 @@ int runEmulate(const std::vector<std::string>& args, std::ostream& out, std::ost
         c.fc_config.hover_throttle = sim_config.vehicle.hover_throttle;
         c.fc_config.refuse_arm = fc_refuse_arm;
         c.fc_config.refuse_mode = fc_refuse_mode;
+        c.fc_config.autopilot = autopilot;
         emu.emplace(c);
     } catch (const std::exception& e) {
         err << "kestrel-tool emulate: " << e.what() << "\n";
@@ -264,7 +277,9 @@ int runEmulate(const std::vector<std::string>& args, std::ostream& out, std::ost
     out << "sonar: " << paths.sonar << " (SRF02, serial mode 9600 8N2, address " << address
         << ")\n";
     if (!paths.fc.empty())
-        out << "fc: " << paths.fc << " (PX4-like flight controller, MAVLink 2, " << fc_baud
+        out << "fc: " << paths.fc << " ("
+            << (autopilot == devices::Autopilot::Px4 ? "PX4" : "ArduPilot")
+            << "-like flight controller, MAVLink 2, " << fc_baud
             << " baud, system 1 component 1)\n";
     out << "truth: " << truth_path << "\n" << std::flush;
 

@@ -63,7 +63,19 @@ T clampTo(double v) {
 
 }  // namespace
 
-const char* fcModeName(FcMode mode) {
+const char* fcModeName(FcMode mode, Autopilot autopilot) {
+    if (autopilot == Autopilot::ArduPilot) {
+        switch (mode) {
+            case FcMode::Altctl:
+                return "ALT_HOLD";
+            case FcMode::Land:
+                return "LAND";
+            case FcMode::GuidedNoGps:
+                return "GUIDED_NOGPS";
+            default:
+                return "?";
+        }
+    }
     switch (mode) {
         case FcMode::Manual:
             return "MANUAL";
@@ -77,8 +89,30 @@ const char* fcModeName(FcMode mode) {
             return "AUTO.LAND";
         case FcMode::Offboard:
             return "OFFBOARD";
+        case FcMode::GuidedNoGps:
+            return "GUIDED_NOGPS";
     }
     return "?";
+}
+
+std::uint32_t ardupilotCustomMode(FcMode mode) {
+    switch (mode) {
+        case FcMode::Manual:
+            return ardupilot::kStabilize;
+        case FcMode::Altctl:
+            return ardupilot::kAltHold;
+        case FcMode::Posctl:
+            return ardupilot::kPosHold;
+        case FcMode::Loiter:
+            return ardupilot::kLoiter;
+        case FcMode::Land:
+            return ardupilot::kLand;
+        case FcMode::Offboard:
+            return ardupilot::kGuided;
+        case FcMode::GuidedNoGps:
+            return ardupilot::kGuidedNoGps;
+    }
+    return 0;
 }
 
 std::uint32_t px4CustomMode(FcMode mode) {
@@ -96,6 +130,8 @@ std::uint32_t px4CustomMode(FcMode mode) {
             return cm(px4::kMainAuto, px4::kSubAutoLand);
         case FcMode::Offboard:
             return cm(px4::kMainOffboard, 0);
+        case FcMode::GuidedNoGps:
+            return 0;  // no PX4 mode
     }
     return 0;
 }
@@ -135,7 +171,13 @@ double isaHeightFromPressure(double p) {
     return 288.15 / 0.0065 * (1.0 - std::pow(p / 1013.25, 1.0 / 5.25588));
 }
 
-FcModel::FcModel(FcConfig config) : config_(config), mode_(config.initial_mode) {}
+FcModel::FcModel(FcConfig config) : config_(config), mode_(config.initial_mode) {
+    // Each personality starts in a mode it has.
+    const bool ap_mode =
+        mode_ == FcMode::Altctl || mode_ == FcMode::Land || mode_ == FcMode::GuidedNoGps;
+    if (ardupilot() && !ap_mode) mode_ = FcMode::Altctl;
+    if (!ardupilot() && mode_ == FcMode::GuidedNoGps) mode_ = FcMode::Loiter;
+}
 
 template <class M>
 void FcModel::emit(Frames& out, const M& message) {
@@ -276,7 +318,7 @@ void FcModel::onCommand(const mavlink::CommandLong& c, std::uint8_t from_sys,
 std::uint8_t FcModel::setMode(const mavlink::CommandLong& c, double t, Frames& out) {
     auto deny = [&](std::uint8_t result, const std::string& why) {
         statusText(out, kWarning, why);
-        return result;
+        return ardupilot() ? static_cast<std::uint8_t>(mav::kFailed) : result;  // ArduPilot: FAILED
     };
     if (config_.refuse_mode) return deny(mav::kDenied, "Mode switch denied (emulated fault)");
     auto integral = [](float v) {
@@ -286,6 +328,7 @@ std::uint8_t FcModel::setMode(const mavlink::CommandLong& c, double t, Frames& o
         return deny(mav::kDenied, "Mode switch denied: custom mode flag not set");
     if (!integral(c.param2) || !integral(c.param3))
         return deny(mav::kDenied, "Mode switch denied: bad mode numbers");
+    if (ardupilot()) return setModeArduPilot(static_cast<int>(c.param2), t, out);
     const int main = static_cast<int>(c.param2), sub = static_cast<int>(c.param3);
     std::optional<FcMode> want;
     switch (main) {
@@ -321,35 +364,79 @@ std::uint8_t FcModel::setMode(const mavlink::CommandLong& c, double t, Frames& o
     return mav::kAccepted;
 }
 
+std::uint8_t FcModel::setModeArduPilot(int number, double t, Frames& out) {
+    auto fail = [&](const std::string& why) {
+        statusText(out, kWarning, "Flight mode change failed: " + why);
+        return static_cast<std::uint8_t>(mav::kFailed);
+    };
+    FcMode want;
+    switch (number) {
+        case ardupilot::kGuidedNoGps:
+            want = FcMode::GuidedNoGps;
+            break;
+        case ardupilot::kAltHold:
+            want = FcMode::Altctl;
+            break;
+        case ardupilot::kLand:
+            want = FcMode::Land;
+            break;
+        case ardupilot::kStabilize:
+        case ardupilot::kAcro:
+        case ardupilot::kDrift:
+        case ardupilot::kSport:
+        case ardupilot::kFlip:
+            return fail("needs RC");
+        case ardupilot::kAuto:
+        case ardupilot::kGuided:
+        case ardupilot::kLoiter:
+        case ardupilot::kRtl:
+        case ardupilot::kCircle:
+        case ardupilot::kPosHold:
+        case ardupilot::kBrake:
+        case ardupilot::kSmartRtl:
+            return fail("needs position");
+        default:
+            return fail("mode " + std::to_string(number) + " absent");
+    }
+    failsafe_ = false;
+    enterMode(want, t, out);
+    return mav::kAccepted;
+}
+
 std::uint8_t FcModel::armDisarm(const mavlink::CommandLong& c, double t, Frames& out) {
-    auto deny = [&](const std::string& why) {
-        statusText(out, kWarning, why);
-        return static_cast<std::uint8_t>(mav::kDenied);
+    // PX4 answers a refusal DENIED with its own wording, ArduPilot FAILED with "PreArm:"/"Arm:".
+    auto deny = [&](const std::string& px4_text, const std::string& ap_text) {
+        statusText(out, kWarning, ardupilot() ? ap_text : px4_text);
+        return static_cast<std::uint8_t>(ardupilot() ? mav::kFailed : mav::kDenied);
     };
     if (!std::isfinite(c.param1) || (c.param1 != 0 && c.param1 != 1))
-        return deny("Arm/disarm denied: param1 must be 0 or 1");
+        return deny("Arm/disarm denied: param1 must be 0 or 1", "Arm: param1 must be 0 or 1");
     const bool force = std::abs(c.param2 - mav::kForceMagic) < 0.5f;
     if (c.param1 == 0) {
         if (!armed_) return mav::kAccepted;
-        if (!force && !landed_) return deny("Disarming denied: not landed");
+        if (!force && !landed_) return deny("Disarming denied: not landed", "Disarm: not landed");
         disarm(t, out, force ? "forced" : "by command");
         return mav::kAccepted;
     }
     if (armed_) return mav::kAccepted;
     if (!force) {
         // Preflight checks, in PX4's spirit; the first that fails is the reason given.
-        if (config_.refuse_arm) return deny("Arming denied: preflight check failed (emulated)");
-        if (!imuFresh(t)) return deny("Arming denied: no IMU data");
+        if (config_.refuse_arm)
+            return deny("Arming denied: preflight check failed (emulated)",
+                        "PreArm: check failed (emulated)");
+        if (!imuFresh(t)) return deny("Arming denied: no IMU data", "PreArm: no IMU data");
         const double tilt = std::max(std::abs(imu_->roll), std::abs(imu_->pitch));
         if (tilt > config_.max_arm_tilt)
             return deny("Arming denied: tilted " + degrees(tilt) + " deg > " +
-                        degrees(config_.max_arm_tilt));
-        if (mode_ == FcMode::Manual) return deny("Arming denied: MANUAL needs RC");
-        if (mode_ == FcMode::Land) return deny("Arming denied: in AUTO.LAND");
+                            degrees(config_.max_arm_tilt),
+                        "Arm: Leaning");
+        if (mode_ == FcMode::Manual) return deny("Arming denied: MANUAL needs RC", "");
+        if (mode_ == FcMode::Land)
+            return deny("Arming denied: in AUTO.LAND", "Arm: Mode not armable");
         if (mode_ == FcMode::Offboard && !streamEstablished(t))
-            return deny("Arming denied: no offboard setpoints");
+            return deny("Arming denied: no offboard setpoints", "");
         if (battery_ && std::isfinite(battery_->percent) && battery_->percent < 5)
-            return deny("Arming denied: battery low");
+            return deny("Arming denied: battery low", "PreArm: Battery low");
     }
     armed_ = true;
     landed_ = true;
@@ -357,8 +444,7 @@ std::uint8_t FcModel::armDisarm(const mavlink::CommandLong& c, double t, Frames&
     hold_height_ = h_;
     vz_integral_ = 0;
     low_thrust_since_ = -1;
-    statusText(out, kInfo,
-               std::string(force ? "Armed (forced) in " : "Armed in ") + fcModeName(mode_));
+    statusText(out, kInfo, std::string(force ? "Armed (forced) in " : "Armed in ") + modeName());
     return mav::kAccepted;
 }
 
@@ -370,7 +456,7 @@ void FcModel::enterMode(FcMode mode, double /*t*/, Frames& out, const std::strin
     if (!why.empty())
         statusText(out, failsafe_ ? kCritical : kInfo, why);
     else if (changed)
-        statusText(out, kInfo, std::string("Mode: ") + fcModeName(mode));
+        statusText(out, kInfo, std::string("Mode: ") + modeName());
 }
 
 void FcModel::disarm(double /*t*/, Frames& out, const std::string& why) {
@@ -398,19 +484,45 @@ void FcModel::updateControl(double t) {
         if (imu_) tilt = std::max(0.5, std::cos(imu_->roll) * std::cos(imu_->pitch));
         return std::clamp(hover * (kGravity + a) / kGravity / tilt, 0.0, 1.0);
     };
+    auto attitude = [&] {
+        const auto att = kestrelFromNedQuaternion(setpoint_->q);
+        command_.roll = att.roll;
+        command_.pitch = att.pitch;
+        if (setpoint_->type_mask & mav::kIgnoreYawRate)
+            command_.yaw_rate = imu_ ? config_.yaw_gain * wrap(att.yaw - imu_->yaw) : 0;
+        else
+            command_.yaw_rate = -setpoint_->body_yaw_rate;  // FRD z down → FLU z up
+    };
     switch (mode_) {
         case FcMode::Offboard:
             if (setpoint_) {
-                const auto att = kestrelFromNedQuaternion(setpoint_->q);
-                command_.roll = att.roll;
-                command_.pitch = att.pitch;
-                if (setpoint_->type_mask & mav::kIgnoreYawRate)
-                    command_.yaw_rate = imu_ ? config_.yaw_gain * wrap(att.yaw - imu_->yaw) : 0;
-                else
-                    command_.yaw_rate = -setpoint_->body_yaw_rate;  // FRD z down → FLU z up
+                attitude();
                 command_.throttle = std::clamp(double(setpoint_->thrust), 0.0, 1.0);
             }
             break;
+        case FcMode::GuidedNoGps: {
+            // ArduPilot: a target older than the attitude timeout is replaced by level with no
+            // climb; thrust is a climb rate unless GUID_OPTIONS says thrust.
+            const bool fresh = setpoint_ && t - setpoint_t_ <= config_.ardupilot_attitude_timeout;
+            if (fresh) attitude();
+            if (fresh && config_.ardupilot_thrust_is_thrust) {
+                command_.throttle = std::clamp(double(setpoint_->thrust), 0.0, 1.0);
+                break;
+            }
+            double climb = 0;
+            if (fresh) {
+                const double th = std::clamp(double(setpoint_->thrust), 0.0, 1.0) - 0.5;
+                climb =
+                    2 * th * (th > 0 ? config_.ardupilot_speed_up : config_.ardupilot_speed_down);
+            }
+            if (landed_ && climb <= 0) {
+                command_.throttle = 0;  // on the ground, not asked to climb: idle
+                hold_height_ = h_;
+            } else {
+                command_.throttle = vertical(climb);
+            }
+            break;
+        }
         case FcMode::Land:
             command_.throttle = vertical(-config_.land_speed);
             break;
@@ -485,9 +597,9 @@ void FcModel::telemetry(double t, Frames& out) {
     if (due_now(next_heartbeat_, 1.0) && !config_.heartbeat_stop) {
         mavlink::Heartbeat hb;
         hb.type = mav::kTypeHexarotor;
-        hb.autopilot = mav::kAutopilotPx4;
+        hb.autopilot = ardupilot() ? mav::kAutopilotArduPilot : mav::kAutopilotPx4;
         hb.base_mode = mav::kModeFlagCustom | (armed_ ? mav::kModeFlagArmed : 0);
-        hb.custom_mode = px4CustomMode(mode_);
+        hb.custom_mode = ardupilot() ? ardupilotCustomMode(mode_) : px4CustomMode(mode_);
         hb.system_status = failsafe_ ? mav::kStateCritical
                            : armed_  ? mav::kStateActive
                                      : mav::kStateStandby;

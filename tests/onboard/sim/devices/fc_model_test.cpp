@@ -568,6 +568,74 @@ TEST(FcModelTest, OffboardFollowsTheAttitudeTargetInKestrelsFrames) {
     EXPECT_NEAR(rig.fc.command().yaw_rate, 2.0 * (kPi / 2 - kPi / 6), 1e-5);  // IMU yaw 0
 }
 
+TEST(FcModelTest, ArduPilotGuidedNoGpsTakesThrustAsClimbRateAndLevelsOnTimeout) {
+    FcConfig c;
+    c.autopilot = Autopilot::ArduPilot;
+    Rig rig(c);
+    rig.run(1.1);
+    EXPECT_EQ(rig.lastHeartbeat().autopilot, 3);
+    EXPECT_EQ(rig.lastHeartbeat().custom_mode, 2u);  // ALT_HOLD
+    EXPECT_EQ(rig.ackOf(setMode(ardupilot::kGuided)), mav::kFailed);
+    EXPECT_TRUE(rig.host.said("Flight mode change failed: needs position"));
+    EXPECT_EQ(rig.ackOf(setMode(ardupilot::kStabilize)), mav::kFailed);
+    EXPECT_TRUE(rig.host.said("Flight mode change failed: needs RC"));
+    EXPECT_EQ(rig.ackOf(setMode(99)), mav::kFailed);
+    // No stream is needed before GUIDED_NOGPS, nor to arm in it.
+    EXPECT_EQ(rig.ackOf(setMode(ardupilot::kGuidedNoGps)), mav::kAccepted);
+    EXPECT_TRUE(rig.host.said("Mode: GUIDED_NOGPS"));
+    EXPECT_EQ(rig.ackOf(arm(true)), mav::kAccepted);
+    EXPECT_TRUE(rig.host.said("Armed in GUIDED_NOGPS"));
+    // Thrust 0.5 = no climb: it idles on the ground; 0.7 = +0.4 · 2 · 2.5 m/s = 1 m/s up.
+    rig.stream = true;
+    rig.thrust = 0.5f;
+    rig.run(1.0);
+    EXPECT_TRUE(rig.plant.on_ground);
+    rig.thrust = 0.7f;
+    rig.run(3.0);
+    EXPECT_NEAR(rig.plant.vz, 1.0, 0.15);
+    EXPECT_GT(rig.plant.z, 1.5);
+    // The stream stops: after the 1 s attitude timeout level with no climb, still GUIDED_NOGPS.
+    rig.stream = false;
+    rig.run(3.0);
+    EXPECT_LT(std::abs(rig.plant.vz), 0.2);
+    const double z = rig.plant.z;
+    rig.run(3.0);
+    EXPECT_NEAR(rig.plant.z, z, 0.3);
+    EXPECT_EQ(rig.fc.mode(), FcMode::GuidedNoGps);
+    EXPECT_TRUE(rig.fc.armed());
+    EXPECT_FALSE(rig.fc.failsafe());
+    EXPECT_EQ(rig.lastHeartbeat().custom_mode, 20u);
+    EXPECT_EQ(rig.lastHeartbeat().base_mode, 129);
+    EXPECT_EQ(rig.ackOf(arm(false)), mav::kFailed);
+    EXPECT_TRUE(rig.host.said("Disarm: not landed"));
+    EXPECT_EQ(rig.ackOf(setMode(ardupilot::kLand)), mav::kAccepted);
+    rig.run(40, [&] { return !rig.fc.armed(); });
+    EXPECT_FALSE(rig.fc.armed());
+    EXPECT_TRUE(rig.plant.on_ground);
+    EXPECT_EQ(rig.ackOf(arm(true)), mav::kFailed);
+    EXPECT_TRUE(rig.host.said("Arm: Mode not armable"));
+    rig.fc.setRefuseArm(true);
+    EXPECT_EQ(rig.ackOf(setMode(ardupilot::kAltHold)), mav::kAccepted);
+    EXPECT_EQ(rig.ackOf(arm(true)), mav::kFailed);
+    EXPECT_TRUE(rig.host.said("PreArm: check failed (emulated)"));
+}
+
+TEST(FcModelTest, ArduPilotThrustAsThrustWithGuidOptions) {
+    FcConfig c;
+    c.autopilot = Autopilot::ArduPilot;
+    c.ardupilot_thrust_is_thrust = true;
+    Rig rig(c);
+    rig.run(0.5);
+    ASSERT_EQ(rig.ackOf(setMode(ardupilot::kGuidedNoGps)), mav::kAccepted);
+    ASSERT_EQ(rig.ackOf(arm(true)), mav::kAccepted);
+    rig.stream = true;
+    rig.thrust = 0.55f;
+    rig.run(0.1);
+    EXPECT_NEAR(rig.fc.command().throttle, 0.55, 1e-6);
+    EXPECT_EQ(fcModeName(FcMode::Land, Autopilot::ArduPilot), std::string("LAND"));
+    EXPECT_EQ(ardupilotCustomMode(FcMode::GuidedNoGps), 20u);
+}
+
 // R_ned = P R_enu D, computed with matrices, against the closed forms.
 TEST(FcModelTest, AttitudeConversionBothWaysAgreesWithTheFrameMatrices) {
     Eigen::Matrix3d p, d;

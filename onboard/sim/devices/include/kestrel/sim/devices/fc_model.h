@@ -46,6 +46,19 @@
 // land_speed on the model's own baro + IMU vertical estimate, disarm once landed for
 // land_detect_time); disarmed → AUTO.LOITER. Likewise the companion's HEARTBEAT missing for
 // > companion_loss_timeout (once one has been seen) while armed in OFFBOARD.
+//
+// ArduPilot personality (FcConfig::autopilot = ArduPilot; ArduCopter as its Guided-mode page and
+// mode_guided.cpp describe it): HEARTBEAT autopilot 3 (ARDUPILOTMEGA), custom_mode = the Copter
+// mode number (ALT_HOLD 2, LAND 9, GUIDED_NOGPS 20), start in ALT_HOLD. DO_SET_MODE param1 1,
+// param2 = the mode number: GUIDED_NOGPS, ALT_HOLD, LAND → ACCEPTED (no stream is needed
+// before GUIDED_NOGPS); the modes needing RC (STABILIZE 0, ACRO 1, DRIFT 11, SPORT 13, FLIP 14)
+// or a position estimate (AUTO 3, GUIDED 4, LOITER 5, RTL 6, CIRCLE 7, POSHOLD 16, BRAKE 17,
+// SMART_RTL 21, ...) → FAILED, as ArduPilot answers a mode change it cannot make. Refused
+// arming and disarming are FAILED too, with "PreArm: …" / "Arm: …" / "Disarm: …" texts.
+// SET_ATTITUDE_TARGET's thrust is a climb rate (0.5 none, 0 → -ardupilot_speed_down,
+// 1 → +ardupilot_speed_up) unless ardupilot_thrust_is_thrust (GUID_OPTIONS bit 3). No
+// SET_ATTITUDE_TARGET for ardupilot_attitude_timeout (1 s): level, climb rate 0, still in
+// GUIDED_NOGPS — ArduPilot's guided attitude timeout, no failsafe; no companion-loss failsafe.
 // Not thread-safe: one thread (the simulator's) calls everything.
 #pragma once
 
@@ -71,6 +84,14 @@ inline constexpr std::uint8_t kMainManual = 1, kMainAltctl = 2, kMainPosctl = 3,
 inline constexpr std::uint8_t kSubAutoLoiter = 3, kSubAutoLand = 6;
 }  // namespace px4
 
+namespace ardupilot {
+// ArduCopter flight mode numbers (its custom_mode).
+inline constexpr std::uint8_t kStabilize = 0, kAcro = 1, kAltHold = 2, kAuto = 3, kGuided = 4,
+                              kLoiter = 5, kRtl = 6, kCircle = 7, kLand = 9, kDrift = 11,
+                              kSport = 13, kFlip = 14, kPosHold = 16, kBrake = 17,
+                              kGuidedNoGps = 20, kSmartRtl = 21;
+}  // namespace ardupilot
+
 namespace mav {
 inline constexpr std::uint16_t kCmdDoSetMode = 176, kCmdComponentArmDisarm = 400;
 inline constexpr float kForceMagic = 21196.0f;  // param2 of 400: arm/disarm regardless of checks
@@ -81,7 +102,7 @@ enum Result : std::uint8_t {
     kUnsupported = 3,
     kFailed = 4
 };
-inline constexpr std::uint8_t kTypeHexarotor = 13, kAutopilotPx4 = 12;
+inline constexpr std::uint8_t kTypeHexarotor = 13, kAutopilotPx4 = 12, kAutopilotArduPilot = 3;
 inline constexpr std::uint8_t kModeFlagCustom = 1, kModeFlagArmed = 128;
 inline constexpr std::uint8_t kStateStandby = 3, kStateActive = 4, kStateCritical = 5;
 // SET_ATTITUDE_TARGET type_mask bits (set = ignore).
@@ -89,16 +110,24 @@ inline constexpr std::uint8_t kIgnoreRollRate = 1, kIgnorePitchRate = 2, kIgnore
                               kIgnoreThrust = 64, kIgnoreAttitude = 128;
 }  // namespace mav
 
-enum class FcMode : std::uint8_t { Manual, Altctl, Posctl, Loiter, Land, Offboard };
-// "MANUAL", "ALTCTL", "POSCTL", "AUTO.LOITER", "AUTO.LAND", "OFFBOARD".
-const char* fcModeName(FcMode mode);
-// HEARTBEAT's custom_mode for the mode (main << 16 | sub << 24).
+enum class Autopilot : std::uint8_t { Px4, ArduPilot };
+
+// The modes the model can be in. GuidedNoGps is ArduPilot's; Altctl and Land are also
+// ArduPilot's ALT_HOLD and LAND; the others are PX4's only.
+enum class FcMode : std::uint8_t { Manual, Altctl, Posctl, Loiter, Land, Offboard, GuidedNoGps };
+// PX4: "MANUAL", "ALTCTL", "POSCTL", "AUTO.LOITER", "AUTO.LAND", "OFFBOARD"; ArduPilot:
+// "ALT_HOLD", "LAND", "GUIDED_NOGPS" (the others "?").
+const char* fcModeName(FcMode mode, Autopilot autopilot = Autopilot::Px4);
+// HEARTBEAT's custom_mode: PX4 main << 16 | sub << 24; ArduPilot the Copter mode number.
 std::uint32_t px4CustomMode(FcMode mode);
+std::uint32_t ardupilotCustomMode(FcMode mode);
 
 struct FcConfig {
     std::uint8_t sysid = 1;
     std::uint8_t compid = 1;
+    Autopilot autopilot = Autopilot::Px4;
     FcMode initial_mode = FcMode::Loiter;  // PX4 "Hold": arming there idles on the ground
+                                           // (ArduPilot: ALT_HOLD unless Land/GuidedNoGps)
     double offboard_loss_timeout = 0.5;    // s, COM_OF_LOSS_T-like (gap > this: stream lost)
     double offboard_warmup = 1.0;          // s of stream before OFFBOARD may be entered
     double companion_loss_timeout = 3.0;   // s, companion HEARTBEAT gap; 0: not watched
@@ -112,6 +141,11 @@ struct FcConfig {
     bool refuse_arm = false;               // fault: every arm request DENIED
     bool refuse_mode = false;              // fault: every DO_SET_MODE DENIED
     bool heartbeat_stop = false;           // fault: no HEARTBEAT sent (the rest continues)
+    // ArduPilot only.
+    bool ardupilot_thrust_is_thrust = false;  // GUID_OPTIONS bit 3; false: thrust = climb rate
+    double ardupilot_attitude_timeout = 1.0;  // s, then level with climb rate 0
+    double ardupilot_speed_up = 2.5;          // m/s at thrust 1 (PILOT_SPEED_UP)
+    double ardupilot_speed_down = 1.5;        // m/s at thrust 0 (PILOT_SPEED_DN)
 };
 
 // Kestrel's attitude (body FLU in the ENU-like world; Z-Y-X Euler, rad) from a MAVLink
@@ -165,6 +199,7 @@ class FcModel {
     void setHeartbeatStop(bool on) { config_.heartbeat_stop = on; }
 
     FcMode mode() const { return mode_; }
+    const char* modeName() const { return fcModeName(mode_, config_.autopilot); }
     bool armed() const { return armed_; }
     bool failsafe() const { return failsafe_; }
     bool landed() const { return landed_; }
@@ -185,6 +220,8 @@ class FcModel {
     void onCommand(const drivers::mavlink::CommandLong& c, std::uint8_t from_sys,
                    std::uint8_t from_comp, double t, Frames& out);
     std::uint8_t setMode(const drivers::mavlink::CommandLong& c, double t, Frames& out);
+    std::uint8_t setModeArduPilot(int number, double t, Frames& out);
+    bool ardupilot() const { return config_.autopilot == Autopilot::ArduPilot; }
     std::uint8_t armDisarm(const drivers::mavlink::CommandLong& c, double t, Frames& out);
     void onSetpoint(const drivers::mavlink::SetAttitudeTarget& s, double t);
     bool streamEstablished(double t) const;
