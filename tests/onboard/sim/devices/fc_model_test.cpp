@@ -636,6 +636,57 @@ TEST(FcModelTest, ArduPilotThrustAsThrustWithGuidOptions) {
     EXPECT_EQ(ardupilotCustomMode(FcMode::GuidedNoGps), 20u);
 }
 
+// Well-formed frames with arbitrary contents (NaN, infinities, huge numbers, any command, any
+// mode, any target): never a crash, one ACK per COMMAND_LONG addressed to the model, and a
+// command the vehicle can take (finite, throttle in 0..1).
+TEST(FcModelTest, ArbitraryWellFormedFramesGetDefinedAnswers) {
+    for (const auto autopilot : {Autopilot::Px4, Autopilot::ArduPilot}) {
+        FcConfig c;
+        c.autopilot = autopilot;
+        Rig rig(c);
+        std::mt19937_64 rng(11);
+        const float specials[] = {NAN, INFINITY, -INFINITY, 1e30f, -1e30f, 0, 1, 21196, 176, 6};
+        auto value = [&]() -> float {
+            if (rng() % 3 == 0) return specials[rng() % std::size(specials)];
+            return std::uniform_real_distribution<float>(-10, 10)(rng);
+        };
+        std::uint64_t ours = 0;
+        for (int i = 0; i < 3000; ++i) {
+            if (rng() % 2) {
+                auto m = command(static_cast<std::uint16_t>(rng() % 4 == 0   ? rng()
+                                                            : rng() % 3 == 0 ? 176
+                                                                             : 400),
+                                 value(), value(), value());
+                m.target_system = rng() % 8 == 0 ? 7 : 1;
+                m.target_component = rng() % 8 == 0 ? 42 : rng() % 2;
+                m.param4 = value();
+                m.param7 = value();
+                ours +=
+                    m.target_system == 1 && (m.target_component == 1 || m.target_component == 0);
+                rig.send(m);
+            } else {
+                mavlink::SetAttitudeTarget s;
+                s.target_system = 1;
+                s.target_component = 1;
+                s.type_mask = static_cast<std::uint8_t>(rng() % 4 == 0 ? rng() : 3);
+                for (auto& q : s.q)
+                    q = value();
+                s.body_yaw_rate = value();
+                s.thrust = value();
+                rig.send(s);
+            }
+            const auto& cmd = rig.fc.command();
+            ASSERT_TRUE(std::isfinite(cmd.roll) && std::isfinite(cmd.pitch) &&
+                        std::isfinite(cmd.yaw_rate) && std::isfinite(cmd.throttle))
+                << i;
+            ASSERT_GE(cmd.throttle, 0.0);
+            ASSERT_LE(cmd.throttle, 1.0);
+        }
+        EXPECT_EQ(rig.host.all<mavlink::CommandAck>().size(), ours);
+        EXPECT_EQ(rig.fc.counters().commands, ours);
+    }
+}
+
 // R_ned = P R_enu D, computed with matrices, against the closed forms.
 TEST(FcModelTest, AttitudeConversionBothWaysAgreesWithTheFrameMatrices) {
     Eigen::Matrix3d p, d;
