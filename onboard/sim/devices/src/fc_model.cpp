@@ -561,7 +561,6 @@ void FcModel::updateControl(double t) {
 
 std::vector<std::vector<std::uint8_t>> FcModel::due(double t) {
     Frames out;
-    out.swap(pending_);
     // Offboard loss (COM_OF_LOSS_T) and companion loss.
     if (mode_ == FcMode::Offboard) {
         const bool stream_lost = setpoint_t_ < 0 || t - setpoint_t_ > config_.offboard_loss_timeout;

@@ -16,6 +16,7 @@
 
 #include "kestrel/drivers/mavlink/frame.h"
 #include "kestrel/drivers/mavlink/messages.h"
+#include "kestrel/drivers/mavlink/signing.h"
 #include "kestrel/drivers/mavlink/stream_decoder.h"
 
 namespace kestrel::sim::devices {
@@ -527,6 +528,24 @@ TEST(FcModelTest, GarbageAndCorruptFramesAreCountedNeverAnswered) {
     rig.step({good.begin() + 5, good.end()});
     ASSERT_EQ(rig.host.all<mavlink::CommandAck>().size(), 1u);
     EXPECT_FALSE(rig.fc.armed());
+}
+
+// Signing is absent: a signed frame is read like an unsigned one (whatever its signature).
+TEST(FcModelTest, SignedFramesAreReadWithoutVerification) {
+    Rig rig;
+    rig.run(0.2);
+    mavlink::SigningKey key;
+    key.secret.fill(0x42);
+    const mavlink::SignParams sign{&key, 3, 123456789};
+    const auto payload = mavlink::packMessage(mavlink::AnyMessage{command(520)});
+    auto bytes = mavlink::encodeV2({rig.host.seq++, 1, 191, 0}, mavlink::CommandLong::kId, payload,
+                                   mavlink::CommandLong::kCrcExtra, &sign);
+    bytes.back() ^= 0xFF;  // a wrong signature value: still not checked
+    rig.step(bytes);
+    ASSERT_EQ(rig.host.all<mavlink::CommandAck>().size(), 1u);
+    EXPECT_EQ(rig.host.all<mavlink::CommandAck>()[0].result, mav::kUnsupported);
+    for (const auto& f : rig.host.frames)
+        EXPECT_FALSE(f.signature);  // the model never signs
 }
 
 TEST(FcModelTest, HeartbeatStopSilencesOnlyTheHeartbeat) {

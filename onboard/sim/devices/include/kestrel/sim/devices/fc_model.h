@@ -3,7 +3,8 @@
 // the simulator the VehicleCommand its attitude loop is to follow. Pure: bytes in, bytes out,
 // times passed in (the simulator's seconds); no I/O, no clock. Built on the drivers' MAVLink
 // codec (onboard/drivers/mavlink): StreamDecoder for the host's bytes (MAVLink 2 and 1), encodeV2
-// for every frame the model sends (its own sequence numbers, never signed).
+// for every frame the model sends (its own sequence numbers, never signed). Signing is absent:
+// a signed host frame is read like an unsigned one (its signature is not verified).
 //
 // Identity (the wire conventions shared with the companion side, issue 19): system 1,
 // component 1 (MAV_COMP_ID_AUTOPILOT1); HEARTBEAT type 13 (MAV_TYPE_HEXAROTOR), autopilot 12
@@ -236,7 +237,6 @@ class FcModel {
     std::uint8_t seq_ = 0;
     FcCounters counters_;
     std::vector<std::string> status_log_;
-    Frames pending_;  // frames raised between calls, sent by the next due()
 
     FcMode mode_;
     bool armed_ = false;
