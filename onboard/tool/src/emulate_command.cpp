@@ -31,7 +31,7 @@ const char* const kEmulateUsage =
     "usage: kestrel-tool emulate --scenario SCENARIO --dir DIR [--seed N] [--tcp-port P]\n"
     "                            [--duration SECONDS] [--mti-baud B] [--sonar-address A]\n"
     "                            [--fc-baud B] [--fc-autopilot px4|ardupilot] [--no-fc]\n"
-    "                            [--fc-refuse-arm] [--fc-refuse-mode]\n"
+    "                            [--fc-sonar] [--fc-refuse-arm] [--fc-refuse-mode]\n"
     "                            [--fault DEVICE:KIND:AT:DURATION]...\n"
     "\n"
     "Runs the simulator in real time (400 Hz steps) behind emulated devices that speak the real\n"
@@ -54,6 +54,9 @@ const char* const kEmulateUsage =
     "  --no-fc              no DIR/fc: the motors stay off\n"
     "  --fc-autopilot A     px4 (default: OFFBOARD, PX4 custom modes) or ardupilot (ArduCopter:\n"
     "                       GUIDED_NOGPS, SET_ATTITUDE_TARGET thrust as a climb rate)\n"
+    "  --fc-sonar           the sim's sonar is also wired to the flight controller: "
+    "DISTANCE_SENSOR\n"
+    "                       on DIR/fc (DIR/sonar stays)\n"
     "  --fc-refuse-arm      the flight controller denies every arm request (a failed preflight\n"
     "                       check); --fc-refuse-mode: every mode switch\n"
     "  --fault DEVICE:KIND:AT:DURATION\n"
@@ -153,7 +156,7 @@ int runEmulate(const std::vector<std::string>& args, std::ostream& out, std::ost
     unsigned mti_baud = 115200;
     unsigned sonar_address = 0;
     unsigned fc_baud = 921600;
-    bool fc = true, fc_refuse_arm = false, fc_refuse_mode = false;
+    bool fc = true, fc_refuse_arm = false, fc_refuse_mode = false, fc_sonar = false;
     devices::Autopilot autopilot = devices::Autopilot::Px4;
     std::vector<ScheduledFault> faults;
     try {
@@ -198,6 +201,8 @@ int runEmulate(const std::vector<std::string>& args, std::ostream& out, std::ost
                     autopilot = devices::Autopilot::ArduPilot;
                 else
                     throw UsageError("--fc-autopilot takes px4 or ardupilot, got '" + v + "'");
+            } else if (a == "--fc-sonar") {
+                fc_sonar = true;
             } else if (a == "--no-fc") {
                 fc = false;
             } else if (a == "--fc-refuse-arm") {
@@ -261,6 +266,9 @@ int runEmulate(const std::vector<std::string>& args, std::ostream& out, std::ost
         c.fc_config.refuse_arm = fc_refuse_arm;
         c.fc_config.refuse_mode = fc_refuse_mode;
         c.fc_config.autopilot = autopilot;
+        c.fc_config.distance_sensor = fc_sonar;
+        c.fc_config.sonar_min = sim_config.sonar.min_range;
+        c.fc_config.sonar_max = sim_config.sonar.max_range;
         emu.emplace(c);
     } catch (const std::exception& e) {
         err << "kestrel-tool emulate: " << e.what() << "\n";

@@ -242,6 +242,7 @@ void FcModel::sense(const sensors::SensorFrame& frame) {
         }
         battery_ = frame.battery;
     }
+    if (frame.sonar && finite(frame.sonar->t) && config_.distance_sensor) sonar_ = frame.sonar;
 }
 
 std::vector<std::vector<std::uint8_t>> FcModel::receive(std::span<const std::uint8_t> host_bytes,
@@ -658,6 +659,21 @@ void FcModel::telemetry(double t, Frames& out) {
                                   ? clampTo<std::int8_t>(std::clamp(battery_->percent, 0.0, 100.0))
                                   : -1;
         emit(out, s);
+    }
+    if (sonar_) {
+        mavlink::DistanceSensor d;
+        d.time_boot_ms = static_cast<std::uint32_t>(std::max(0.0, std::round(sonar_->t * 1000)));
+        d.min_distance = clampTo<std::uint16_t>(config_.sonar_min * 100);
+        d.max_distance = clampTo<std::uint16_t>(config_.sonar_max * 100);
+        const bool lock = finite(sonar_->range) && sonar_->range >= 0;
+        d.current_distance = lock ? clampTo<std::uint16_t>(sonar_->range * 100)
+                                  : static_cast<std::uint16_t>(d.max_distance + 1);
+        d.type = 1;                       // MAV_DISTANCE_SENSOR_ULTRASOUND
+        d.orientation = 25;               // MAV_SENSOR_ROTATION_PITCH_270: facing down
+        d.covariance = 255;               // unknown
+        d.signal_quality = lock ? 0 : 1;  // 0 unknown, 1 invalid
+        emit(out, d);
+        sonar_.reset();
     }
     if (due_now(next_battery_, 1.0) && battery_) {
         mavlink::BatteryStatus b;

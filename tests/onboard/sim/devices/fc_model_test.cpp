@@ -548,6 +548,39 @@ TEST(FcModelTest, SignedFramesAreReadWithoutVerification) {
         EXPECT_FALSE(f.signature);  // the model never signs
 }
 
+TEST(FcModelTest, ASonarOnTheFlightControllerIsSentAsDistanceSensor) {
+    FcConfig c;
+    c.distance_sensor = true;
+    FcModel fc(c);
+    Host host;
+    sensors::SensorFrame f;
+    f.t = 0.1;
+    f.sonar = sensors::SonarSample{0.1, 1.234};
+    fc.sense(f);
+    host.take(fc.due(0.1));
+    f.t = 0.2;
+    f.sonar = sensors::SonarSample{0.2, NAN};  // no lock
+    fc.sense(f);
+    host.take(fc.due(0.2));
+    host.take(fc.due(0.3));  // no new sample: nothing
+    const auto d = host.all<mavlink::DistanceSensor>();
+    ASSERT_EQ(d.size(), 2u);
+    EXPECT_EQ(d[0].current_distance, 123);
+    EXPECT_EQ(d[0].min_distance, 16);
+    EXPECT_EQ(d[0].max_distance, 600);
+    EXPECT_EQ(d[0].orientation, 25);
+    EXPECT_EQ(d[0].type, 1);
+    EXPECT_EQ(d[0].time_boot_ms, 100u);
+    EXPECT_EQ(d[1].current_distance, 601);
+    EXPECT_EQ(d[1].signal_quality, 1);
+    // Off by default.
+    FcModel plain;
+    plain.sense(f);
+    Host h2;
+    h2.take(plain.due(0.2));
+    EXPECT_TRUE(h2.all<mavlink::DistanceSensor>().empty());
+}
+
 TEST(FcModelTest, HeartbeatStopSilencesOnlyTheHeartbeat) {
     Rig rig;
     rig.run(1.0);

@@ -16,7 +16,9 @@
 // What it sends (due()): HEARTBEAT 1 Hz, ATTITUDE 50 Hz and HIGHRES_IMU 50 Hz (from the latest
 // IMU sample, not sent while the IMU is silent > imu_timeout), SCALED_PRESSURE 10 Hz (the baro's
 // height through the standard atmosphere), SYS_STATUS 2 Hz, BATTERY_STATUS 1 Hz (when a battery
-// sample exists); STATUSTEXT on events (mode changes, arming, failsafes, refusals with reasons).
+// sample exists); STATUSTEXT on events (mode changes, arming, failsafes, refusals with reasons);
+// with FcConfig::distance_sensor, DISTANCE_SENSOR at the sonar's rate (a downward sonar wired to
+// the flight controller, from the sim's sonar samples).
 // What it answers (receive()): every COMMAND_LONG addressed to it (target system 1, component 1
 // or 0) gets exactly one COMMAND_ACK to its sender:
 //   176 DO_SET_MODE  param1 bit 0 (custom) set, param2 main mode, param3 sub mode:
@@ -142,6 +144,10 @@ struct FcConfig {
     bool refuse_arm = false;               // fault: every arm request DENIED
     bool refuse_mode = false;              // fault: every DO_SET_MODE DENIED
     bool heartbeat_stop = false;           // fault: no HEARTBEAT sent (the rest continues)
+    // A downward sonar on the flight controller: DISTANCE_SENSOR per sonar sample (type
+    // ULTRASOUND, orientation PITCH_270; no lock → max + 1 cm, signal quality 1 "invalid").
+    bool distance_sensor = false;
+    double sonar_min = 0.16, sonar_max = 6.0;  // m, the sensor's limits sent with each range
     // ArduPilot only.
     bool ardupilot_thrust_is_thrust = false;  // GUID_OPTIONS bit 3; false: thrust = climb rate
     double ardupilot_attitude_timeout = 1.0;  // s, then level with climb rate 0
@@ -257,6 +263,7 @@ class FcModel {
     std::optional<sensors::ImuSample> imu_;
     std::optional<sensors::BaroSample> baro_;
     std::optional<sensors::BatterySample> battery_;
+    std::optional<sensors::SonarSample> sonar_;  // a sample not yet sent as DISTANCE_SENSOR
     double consumed_mah_ = 0;
     double h_ = 0, vz_ = 0;   // vertical estimate
     double last_imu_t_ = -1;  // s, the estimate's last prediction
