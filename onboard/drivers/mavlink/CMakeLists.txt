@@ -1,15 +1,18 @@
-# kestrel_driver_mavlink: the pure MAVLink codec for the flight-controller link — MAVLink 2 and 1
+# kestrel_driver_mavlink: the pure MAVLink side of the flight-controller link — MAVLink 2 and 1
 # framing with CRC_EXTRA, a resynchronising stream decoder, MAVLink 2 signing (SHA-256 from
-# OpenSSL), and the payloads of the messages Kestrel sends or reads. No I/O, no threads, no
-# clocks: the caller gives sequence numbers and signing timestamps.
+# OpenSSL), the payloads of the messages Kestrel sends or reads, the conversions to and from
+# Kestrel's samples and frames, and the offboard session state machine. No I/O, no threads, no
+# clocks: the caller gives sequence numbers, signing timestamps and the time.
 find_package(OpenSSL REQUIRED)
 add_library(kestrel_driver_mavlink
     src/crc.cpp
     src/frame.cpp
     src/stream_decoder.cpp
     src/signing.cpp
-    src/messages.cpp)
+    src/messages.cpp
+    src/conversions.cpp
+    src/offboard_session.cpp)
 add_library(kestrel::driver_mavlink ALIAS kestrel_driver_mavlink)
 target_include_directories(kestrel_driver_mavlink PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(kestrel_driver_mavlink PUBLIC kestrel::driver_common PRIVATE OpenSSL::Crypto)
+target_link_libraries(kestrel_driver_mavlink PUBLIC kestrel::driver_common kestrel::sensors kestrel::onboard_common PRIVATE OpenSSL::Crypto)
 kestrel_warnings(kestrel_driver_mavlink)

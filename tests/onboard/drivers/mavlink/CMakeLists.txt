@@ -13,6 +13,16 @@ kestrel_add_gtest(mavlink_test
     LIBS kestrel::driver_mavlink
     TIMEOUT 60)
 
+# The pure flight-controller side: FLU/ENU ⇄ FRD/NED conversions and the telemetry samples, and
+# the offboard session against a scripted flight controller in simulated time.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+kestrel_add_gtest(mavlink_session_test
+    SOURCES
+        conversions_test.cpp
+        offboard_session_test.cpp
+    LIBS kestrel::driver_mavlink Eigen3::Eigen
+    TIMEOUT 60)
+
 # Interoperability with node-mavlink (npm), an independent implementation: CRC_EXTRA and lengths
 # compared, frames exchanged both ways, a signature made on each side verified on the other.
 # Skipped with the reason when node or the package is missing; `./kestrel setup` installs it into
