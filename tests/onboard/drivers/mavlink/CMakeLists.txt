@@ -35,3 +35,12 @@ kestrel_add_gtest(mavlink_interop_test
 target_compile_definitions(mavlink_interop_test PRIVATE
     KESTREL_INTEROP_DIR="${PROJECT_SOURCE_DIR}/.cache/test-peers"
     KESTREL_INTEROP_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/interop/interop.cjs")
+
+# The I/O part against a scripted MAVLink flight controller on a pseudo-terminal and on UDP
+# 127.0.0.1: heartbeats, mode switch, arming, a refused arm, telemetry, corrupted frames, the
+# heartbeat watchdog and a cut cable (≈ 2 s: real time, bounded waits, nothing timed).
+kestrel_add_gtest(mavlink_link_test
+    SOURCES link_io_test.cpp
+    LIBS kestrel::driver_mavlink_io
+    TIMEOUT 60
+    LABELS drivers)
