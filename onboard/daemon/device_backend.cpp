@@ -2,6 +2,7 @@
 
 #include "device_source.h"
 #include "flight_loop.h"
+#include "kestrel/drivers/mavlink/mavlink_actuator.h"
 
 namespace kestrel::daemon {
 
@@ -18,8 +19,13 @@ std::optional<BackendFactory> deviceBackendFactory(const Options& options, std::
         c.stack.slam.projection.mount_offset = devices.mounts.lidar_offset;
         c.source_name = "devices";
         c.header_config += " devices";
-        return std::make_unique<FlightLoop>(c, std::make_unique<DeviceSource>(devices.setup, clock),
-                                            std::make_unique<NoFlightController>());
+        auto source = std::make_unique<DeviceSource>(devices.setup, clock);
+        std::unique_ptr<sensors::Actuator> actuator;
+        if (auto fc = source->flightController())
+            actuator = std::make_unique<drivers::mavlink::MavlinkActuator>(std::move(fc));
+        else
+            actuator = std::make_unique<NoFlightController>();
+        return std::make_unique<FlightLoop>(c, std::move(source), std::move(actuator));
     };
 }
 

@@ -1,8 +1,9 @@
 // The daemon's vehicle on real devices (`--lidar`, `--imu`, `--sonar`, `--vehicle`, without
 // --sim): the generic FlightLoop over DeviceSource (device_source.h). The sensors, SLAM, the map,
 // TEL, STATUS per device and the pre-flight checklist all run, so an engineer can see what every
-// device says. There is no flight-controller link yet: the actuator reports itself not ready and
-// TAKEOFF is refused with that reason — never a vehicle flown blind.
+// device says. With `--fc mavlink:…` the actuator is MavlinkActuator (the flight controller in
+// OFFBOARD / GUIDED_NOGPS, kestrel/drivers/mavlink/mavlink_actuator.h); without it the actuator
+// reports itself not ready and TAKEOFF is refused with that reason — never a vehicle flown blind.
 #pragma once
 
 #include <optional>
@@ -14,14 +15,14 @@
 
 namespace kestrel::daemon {
 
-// The actuator of a vehicle whose flight-controller link is not implemented: it takes every
-// command and sends none anywhere, and says so.
+// The actuator of a vehicle without a flight-controller link (no --fc): it takes every command
+// and sends none anywhere, and says so.
 class NoFlightController final : public sensors::Actuator {
   public:
     void send(const sensors::VehicleCommand&) override {}
     sensors::ActuatorHealth health() const override {
         return {false, "none",
-                "no flight-controller link: not implemented yet (the sensors run, nothing flies)"};
+                "no flight-controller link (--fc mavlink:PATH): the sensors run, nothing flies"};
     }
 };
 

@@ -97,6 +97,24 @@ std::optional<drivers::srf02::Srf02SerialConfig> parseSonarSpec(std::string_view
     return c;
 }
 
+std::optional<drivers::mavlink::FcLinkConfig> parseFcSpec(std::string_view text,
+                                                          std::string* error) {
+    const auto rest = body(text, "mavlink", "--fc", error);
+    if (!rest) return std::nullopt;
+    const auto endpoint = drivers::mavlink::parseEndpoint(*rest);
+    if (!endpoint) {
+        *error = "--fc '" + std::string(text) + "': " + endpoint.error();
+        return std::nullopt;
+    }
+    drivers::mavlink::FcLinkConfig c;
+    c.link.endpoint = *endpoint;
+    if (auto why = drivers::mavlink::validate(c)) {
+        *error = "--fc '" + std::string(text) + "': " + *why;
+        return std::nullopt;
+    }
+    return c;
+}
+
 std::optional<VehicleDevices> parseVehicleFile(std::string_view text, const std::string& name,
                                                std::string* error) {
     using nlohmann::json;
@@ -110,7 +128,7 @@ std::optional<VehicleDevices> parseVehicleFile(std::string_view text, const std:
     } catch (const json::parse_error& e) {
         return fail(std::string("not valid JSON: ") + e.what());
     }
-    if (!doc.is_object()) return fail("expected a JSON object with lidar, imu and sonar");
+    if (!doc.is_object()) return fail("expected a JSON object with lidar, imu, sonar and fc");
     VehicleDevices out;
     auto only = [&](const json& object, const std::string& where,
                     std::initializer_list<const char*> keys) -> std::optional<std::string> {
@@ -123,7 +141,7 @@ std::optional<VehicleDevices> parseVehicleFile(std::string_view text, const std:
         }
         return std::nullopt;
     };
-    if (auto why = only(doc, "the file", {"lidar", "imu", "sonar"})) return fail(*why);
+    if (auto why = only(doc, "the file", {"lidar", "imu", "sonar", "fc"})) return fail(*why);
     auto device = [](const json& section) -> std::optional<std::string> {
         if (!section.contains("device") || !section["device"].is_string()) return std::nullopt;
         return section["device"].get<std::string>();
@@ -179,6 +197,17 @@ std::optional<VehicleDevices> parseVehicleFile(std::string_view text, const std:
         if (!c) return fail(why);
         out.setup.sonar = std::move(*c);
     }
+    if (doc.contains("fc")) {
+        const json& s = doc["fc"];
+        if (auto w = only(s, "fc", {"device"})) return fail(*w);
+        const auto spec = device(s);
+        if (!spec)
+            return fail(
+                "fc needs \"device\": \"mavlink:PATH[:BAUD]\" or \"mavlink:udp:ADDR:PORT\"");
+        auto c = parseFcSpec(*spec, &why);
+        if (!c) return fail(why);
+        out.setup.fc = std::move(*c);
+    }
     return out;
 }
 
@@ -212,6 +241,11 @@ std::optional<VehicleDevices> loadVehicleDevices(const DeviceOptions& options, s
         auto c = parseSonarSpec(*options.sonar, error);
         if (!c) return std::nullopt;
         out.setup.sonar = std::move(*c);
+    }
+    if (options.fc) {
+        auto c = parseFcSpec(*options.fc, error);
+        if (!c) return std::nullopt;
+        out.setup.fc = std::move(*c);
     }
     return out;
 }

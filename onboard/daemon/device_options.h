@@ -5,13 +5,18 @@
 //                                                port 10940 by default)
 //   --imu xbus:PATH[:BAUD]                       XSens MTi, 115200 (default) .. 921600 baud
 //   --sonar srf02:PATH[:ADDRESS]                 Devantech SRF02 in serial mode, address 0..15
+//   --fc mavlink:PATH[:BAUD] | mavlink:udp:ADDR:PORT
+//                                                a PX4 / ArduPilot flight controller over MAVLink 2
+//                                                (921600 baud by default; UDP: listen on
+//                                                ADDR:PORT, reply to the sender)
 //   --vehicle FILE                               the same as JSON, with the LiDAR's mount:
 //     { "lidar": { "device": "scip2:/dev/ttyACM0",
 //                  "mount": { "x": 0.0, "y": 0.0, "z": 0.12,        m, body frame
 //                             "yaw_deg": 0.0,                       front from body +x, CCW
 //                             "upside_down": false } },
 //       "imu":   { "device": "xbus:/dev/ttyUSB0:921600" },
-//       "sonar": { "device": "srf02:/dev/ttyUSB1" } }
+//       "sonar": { "device": "srf02:/dev/ttyUSB1" },
+//       "fc":    { "device": "mavlink:/dev/ttyAMA0:921600" } }
 //   Unknown keys are refused; a device on the command line replaces the file's.
 // A path may contain ':' (udev by-path names do): only a last field of digits is read as the
 // baud rate or the address.
@@ -33,6 +38,8 @@ std::optional<drivers::xbus::XbusSerialConfig> parseImuSpec(std::string_view tex
                                                             std::string* error);
 std::optional<drivers::srf02::Srf02SerialConfig> parseSonarSpec(std::string_view text,
                                                                 std::string* error);
+std::optional<drivers::mavlink::FcLinkConfig> parseFcSpec(std::string_view text,
+                                                          std::string* error);
 
 // Where each sensor sits on the body (what the stack needs beyond the drivers).
 struct VehicleMounts {

@@ -168,6 +168,59 @@ DeviceSensors::DeviceSensors(DeviceSetup setup, std::function<double()> clock)
         sonar_device_ = std::make_unique<srf02::Srf02SerialDevice>(io_, *setup_.sonar, clock_,
                                                                    std::move(callbacks));
     }
+    if (setup_.fc) {
+        fc_index_ = add("fc", "mavlink", setup_.fc->link.endpoint.text());
+        drivers::mavlink::FcLinkCallbacks callbacks;
+        // The FC's IMU and distance sensor stand in only for a missing XSens / SRF02: two
+        // sources of one quantity would interleave in the frames.
+        const bool fc_imu = !setup_.imu, fc_sonar = !setup_.sonar;
+        callbacks.on_imu = [this, fc_imu](const sensors::ImuSample& s) {
+            if (!fc_imu) return;
+            imu_.push_back(s);
+            fcSample(s.t, "IMU " + imuText(s));
+        };
+        callbacks.on_sonar = [this, fc_sonar](const sensors::SonarSample& s) {
+            if (!fc_sonar) return;
+            sonar_.push_back(s);
+            fcSample(s.t, "distance " + sonarText(s));
+        };
+        callbacks.on_baro = [this](const sensors::BaroSample& s) {
+            baro_.push_back(s);
+            char text[48];
+            std::snprintf(text, sizeof text, "baro %.2f m", s.height);
+            fcSample(s.t, text);
+        };
+        callbacks.on_battery = [this](const sensors::BatterySample& s) {
+            battery_.push_back(s);
+            char text[64];
+            std::snprintf(text, sizeof text, "battery %.2f V %.1f A", s.voltage, s.current);
+            fcSample(s.t, text);
+        };
+        callbacks.on_event = [this](const sensors::SourceEvent& e) {
+            // The link's and the session's lines; the device's state follows the link.
+            std::string state;
+            if (e.text.rfind("opened ", 0) == 0 || e.text.rfind("listening on ", 0) == 0 ||
+                e.text.rfind("flight controller seen", 0) == 0 ||
+                e.text.find("link up") != std::string::npos)
+                state = "ok";
+            if (e.text.rfind("reopening ", 0) == 0) state = "reconnecting";
+            if (e.text.find(": link lost") != std::string::npos) state = "stalled";
+            event(fc_index_, "FC", e.level, state, e.text);
+        };
+        // Not into the raw sink: the black box's raw records know the sensors only (absent).
+        fc_link_ = std::make_shared<drivers::mavlink::FlightControllerLink>(io_, *setup_.fc, clock_,
+                                                                            std::move(callbacks));
+    }
+}
+
+void DeviceSensors::fcSample(double t, std::string text) {
+    rates_[fc_index_].times.push_back(t);
+    std::lock_guard lock(mutex_);
+    sensors::DeviceStatus& d = status_[fc_index_];
+    ++d.samples;
+    d.rate_hz = rates_[fc_index_].hz(t);
+    d.last_sample_t = t;
+    d.last_sample = std::move(text);
 }
 
 sensors::RawTap DeviceSensors::rawTap(const char* device) {
@@ -205,6 +258,7 @@ std::optional<std::string> DeviceSensors::start() {
     if (lidar_device_) lidar_device_->start();
     if (imu_device_) imu_device_->start();
     if (sonar_device_) sonar_device_->start();
+    if (fc_link_) fc_link_->start();
     started_ = true;
     return std::nullopt;
 }
@@ -222,6 +276,10 @@ std::optional<std::string> DeviceSensors::validate() const {
         if (auto why = srf02::validate(*setup_.sonar))
             return "--sonar srf02:" + setup_.sonar->path + ": " + *why;
     }
+    if (setup_.fc) {
+        if (auto why = drivers::mavlink::validate(*setup_.fc))
+            return "--fc mavlink: " + setup_.fc->link.endpoint.text() + ": " + *why;
+    }
     return std::nullopt;
 }
 
@@ -231,6 +289,7 @@ void DeviceSensors::stop() {
     if (lidar_device_) lidar_device_->stop();
     if (imu_device_) imu_device_->stop();
     if (sonar_device_) sonar_device_->stop();
+    if (fc_link_) fc_link_->stop();
     // Run the stops (and the LiDAR's QT) to completion; the handlers they cancel finish here.
     if (io_.stopped()) io_.restart();
     io_.poll();
@@ -358,6 +417,10 @@ void DeviceSensors::refreshErrors() {
     if (sonar_device_) {
         const auto s = sonar_device_->stats();
         status_[sonar_index_].errors = s.missed + s.failures;
+    }
+    if (fc_link_) {
+        const auto s = fc_link_->stats();
+        status_[fc_index_].errors = s.crc_failures + s.failures;
     }
 }
 

@@ -18,6 +18,8 @@ std::optional<sensors::SensorFrame> takeFrame(DeviceSensors& sensors, double t) 
     take(sensors.imu(), frame.imu);
     take(sensors.lidar(), frame.lidar);
     take(sensors.sonar(), frame.sonar);
+    take(sensors.baro(), frame.baro);
+    take(sensors.battery(), frame.battery);
     if (!any) return std::nullopt;
     return frame;
 }

@@ -1,10 +1,11 @@
 // DeviceSource: the flight loop's sensor source on a real vehicle — the drivers of DeviceSensors
-// (device_sensors.h) on the host's monotonic clock. There is no barometer, battery or dosimeter
-// driver: on Kestrel's vehicle they come over the flight-controller link, which is not
-// implemented yet, so frames never carry them (the checklist says so: "barometer: no data").
+// (device_sensors.h) on the host's monotonic clock. The barometer and the battery come over the
+// flight-controller link (`--fc mavlink:…`); without it frames never carry them (the checklist
+// says so: "barometer: no data"). There is no dosimeter driver.
 //
 // Frames: each call to next() runs the drivers for at most kMaxWaitS and returns one frame when
-// a sample has arrived — one IMU sample, and the oldest queued scan and sonar sample — stamped
+// a sample has arrived — one IMU sample, and the oldest queued scan, sonar, barometer and battery
+// sample — stamped
 // with the clock at that moment (strictly increasing, never before its samples' arrival).
 // Samples carry their own times: the IMU's and the sonar's are their arrival, the scan's the
 // middle of its sweep on the host clock (the SCIP driver's clock alignment).
@@ -33,6 +34,10 @@ class DeviceSource final : public sensors::SensorSource {
     std::vector<sensors::DeviceStatus> devices() const override { return sensors_.devices(); }
     void setRawSink(sensors::RawSink sink) override { sensors_.setRawSink(std::move(sink)); }
     std::string rawDevices() const override { return sensors_.rawDevices(); }
+    // The flight-controller link (null without one): MavlinkActuator sends through it.
+    std::shared_ptr<drivers::mavlink::FlightControllerLink> flightController() const {
+        return sensors_.flightController();
+    }
 
     // The MTi's nominal output period (100 Hz): the loop's timing reference.
     static constexpr double kPeriodS = 0.01;
@@ -44,8 +49,8 @@ class DeviceSource final : public sensors::SensorSource {
     bool started_ = false;
 };
 
-// Builds one frame at `t` from what `sensors` has queued: the oldest IMU sample, scan and sonar
-// sample whose times are not after `t`. nullopt when none is.
+// Builds one frame at `t` from what `sensors` has queued: the oldest IMU sample, scan, sonar,
+// barometer and battery sample whose times are not after `t`. nullopt when none is.
 std::optional<sensors::SensorFrame> takeFrame(DeviceSensors& sensors, double t);
 
 }  // namespace kestrel::daemon

@@ -373,6 +373,7 @@ void FlightLoop::housekeeping(double wall_s) {
     if (wall_s - last_devices_wall_ >= 0.5) {
         last_devices_wall_ = wall_s;
         for (const sensors::DeviceStatus& d : source_->devices()) {
+            if (d.sensor == "fc") continue;  // no checklist item: the actuator's health gates it
             const char* item = d.sensor == "imu" ? "IMU" : d.sensor == "lidar" ? "LiDAR" : "sonar";
             stack_.describeDevice(item, d.describe());
         }

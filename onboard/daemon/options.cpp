@@ -239,7 +239,7 @@ CommandLine parseCommandLine(const std::vector<std::string>& args,
                     "--device-fault needs DEVICE:KIND:AT:DURATION (e.g. imu:unplug:20:2)");
             }
             o.device_faults.push_back(*v);
-        } else if (name == "--lidar" || name == "--imu" || name == "--sonar" ||
+        } else if (name == "--lidar" || name == "--imu" || name == "--sonar" || name == "--fc" ||
                    name == "--vehicle") {
             const auto v = value();
             if (!v || v->empty()) {
@@ -249,11 +249,13 @@ CommandLine parseCommandLine(const std::vector<std::string>& args,
                                     : " needs a device, e.g. " +
                                           std::string(name == "--lidar" ? "scip2:/dev/ttyACM0"
                                                       : name == "--imu" ? "xbus:/dev/ttyUSB0"
+                                                      : name == "--fc"  ? "mavlink:/dev/ttyAMA0:921600"
                                                                         : "srf02:/dev/ttyUSB1")));
             }
             auto& slot = name == "--lidar"   ? o.devices.lidar
                          : name == "--imu"   ? o.devices.imu
                          : name == "--sonar" ? o.devices.sonar
+                         : name == "--fc"    ? o.devices.fc
                                              : o.devices.vehicle_file;
             slot = *v;
         } else if (name == "--controller" || name == "--slam") {
@@ -344,7 +346,7 @@ CommandLine parseCommandLine(const std::vector<std::string>& args,
     }
     if (o.sim_scenario && o.devices.any()) {
         return failure(
-            "--lidar, --imu, --sonar and --vehicle name real devices: not with --sim (use "
+            "--lidar, --imu, --sonar, --fc and --vehicle name real devices: not with --sim (use "
             "--through-devices to fly the simulator through the drivers)");
     }
     if (o.record_raw && !o.through_devices && !o.devices.any()) {
@@ -354,8 +356,10 @@ CommandLine parseCommandLine(const std::vector<std::string>& args,
     }
     if (o.record_raw && !o.blackbox)
         return failure("--record-raw records into the black box: not with --no-blackbox");
-    if (o.devices.any() && o.mission) {
-        return failure("--mission needs --sim (there is no flight-controller link yet)");
+    if (o.devices.any() && o.mission && !o.devices.fc && !o.devices.vehicle_file) {
+        return failure(
+            "--mission on devices needs a flight controller (--fc mavlink:PATH, or \"fc\" in "
+            "--vehicle), or --sim");
     }
     if (o.headless && !o.mission) {
         return failure(
@@ -435,10 +439,15 @@ Options:
                         an XSens MTi on a serial adapter, 115200 (default) to 921600 baud.
   --sonar srf02:PATH[:ADDRESS]
                         a Devantech SRF02 in serial mode (9600 8N2), address 0 to 15 (default 0).
+  --fc mavlink:PATH[:BAUD]|mavlink:udp:ADDR:PORT
+                        a PX4 or ArduPilot flight controller over MAVLink 2: a serial port
+                        (921600 baud by default) or UDP (listen on ADDR:PORT, reply to the
+                        sender). It flies Kestrel's attitude targets in OFFBOARD (PX4) or
+                        GUIDED_NOGPS (ArduPilot) and gives the barometer and the battery.
   --vehicle FILE        the devices and the LiDAR's mount as JSON (README: wiring real
-                        sensors); --lidar/--imu/--sonar replace the file's ports. With devices
-                        the sensors, SLAM, map and checklist run; there is no flight-controller
-                        link yet, so TAKEOFF is refused.
+                        sensors); --lidar/--imu/--sonar/--fc replace the file's ports. With
+                        devices the sensors, SLAM, map and checklist run; without --fc there is
+                        no flight controller, so TAKEOFF is refused.
   --seed N              simulator seed, a whole number (default 1): the same seed gives the
                         same sensor noise, gusts and frames.
   --speed X|max         simulation speed: X times real time (default 1), or max = as fast as

@@ -17,7 +17,7 @@
 //                          on pseudo-terminals, read back through the real drivers (real time)
 //   --device-fault D:K:AT:DURATION  with --through-devices: a byte-level fault on an emulated
 //                          device (through_devices_source.h)
-//   --lidar SPEC, --imu SPEC, --sonar SPEC, --vehicle FILE
+//   --lidar SPEC, --imu SPEC, --sonar SPEC, --fc SPEC, --vehicle FILE
 //                          the vehicle's devices (device_options.h), e.g. scip2:/dev/ttyACM0,
 //                          xbus:/dev/ttyUSB0:921600, srf02:/dev/ttyUSB1
 //   --controller M         kestrel|thesis; --slam M: kestrel|thesis
@@ -69,7 +69,8 @@ struct DeviceOptions {
     std::optional<std::string> lidar;         // --lidar scip2:...
     std::optional<std::string> imu;           // --imu xbus:...
     std::optional<std::string> sonar;         // --sonar srf02:...
-    bool any() const { return vehicle_file || lidar || imu || sonar; }
+    std::optional<std::string> fc;            // --fc mavlink:...
+    bool any() const { return vehicle_file || lidar || imu || sonar || fc; }
 };
 
 struct Options {
@@ -85,7 +86,7 @@ struct Options {
     std::vector<FaultOption> sim_faults;      // --fault
     bool through_devices = false;             // --through-devices (with --sim)
     std::vector<std::string> device_faults;   // --device-fault DEVICE:KIND:AT:DURATION
-    DeviceOptions devices;                    // --vehicle, --lidar, --imu, --sonar
+    DeviceOptions devices;                    // --vehicle, --lidar, --imu, --sonar, --fc
     std::string controller = "kestrel";       // --controller kestrel|thesis
     std::string slam_mode = "kestrel";        // --slam kestrel|thesis
     std::string slam_timing = "auto";         // --slam-timing auto|realtime|deterministic|lockstep

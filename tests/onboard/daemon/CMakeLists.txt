@@ -33,13 +33,15 @@ kestrel_add_gtest(test_onboard_daemon_flight_loop
     TIMEOUT 120)
 
 # The vehicle's devices: the command line and vehicle file (pure), and DeviceSource over the real
-# Xbus and SRF02 drivers against the emulated devices of the driver tests on pseudo-terminals.
+# Xbus, SRF02 and MAVLink drivers against the emulated devices / scripted flight controller of the
+# driver tests on pseudo-terminals.
 kestrel_add_gtest(test_onboard_daemon_devices
-    SOURCES test_device_options.cpp test_device_source.cpp
+    SOURCES test_device_options.cpp test_device_source.cpp test_device_fc.cpp
         ${PROJECT_SOURCE_DIR}/tests/onboard/drivers/xbus/mti_emulator.cpp
         ${PROJECT_SOURCE_DIR}/tests/onboard/drivers/srf02/srf02_emulator.cpp
     LIBS kestrel_daemon kestrel::sim_devices
     TIMEOUT 60
     LABELS drivers)
 target_include_directories(test_onboard_daemon_devices PRIVATE
-    ${PROJECT_SOURCE_DIR}/tests/onboard/drivers/xbus ${PROJECT_SOURCE_DIR}/tests/onboard/drivers/srf02)
+    ${PROJECT_SOURCE_DIR}/tests/onboard/drivers/xbus ${PROJECT_SOURCE_DIR}/tests/onboard/drivers/srf02
+    ${PROJECT_SOURCE_DIR}/tests/onboard/drivers/mavlink)

@@ -112,6 +112,49 @@ TEST(DeviceOptions, CommandLineReplacesTheFilesPortsNotItsMount) {
     EXPECT_NE(error.find("/nonexistent/vehicle.json: cannot be read"), std::string::npos) << error;
 }
 
+TEST(DeviceOptions, FlightControllerSerialAndUdp) {
+    std::string error;
+    auto c = parseFcSpec("mavlink:/dev/ttyAMA0:921600", &error);
+    ASSERT_TRUE(c) << error;
+    EXPECT_EQ(c->link.endpoint.kind, drivers::mavlink::MavlinkEndpoint::Kind::Serial);
+    EXPECT_EQ(c->link.endpoint.path, "/dev/ttyAMA0");
+    EXPECT_EQ(c->link.endpoint.baud, 921600u);
+    c = parseFcSpec("mavlink:udp:0.0.0.0:14540", &error);
+    ASSERT_TRUE(c) << error;
+    EXPECT_EQ(c->link.endpoint.kind, drivers::mavlink::MavlinkEndpoint::Kind::Udp);
+    EXPECT_EQ(c->link.endpoint.port, 14540);
+    EXPECT_FALSE(parseFcSpec("px4:/dev/ttyAMA0", &error));
+    EXPECT_NE(error.find("expected mavlink:PATH"), std::string::npos) << error;
+    EXPECT_FALSE(parseFcSpec("mavlink:/dev/ttyAMA0:1234", &error));
+    EXPECT_NE(error.find("--fc 'mavlink:/dev/ttyAMA0:1234': '/dev/ttyAMA0:1234': baud rate 1234"),
+              std::string::npos)
+        << error;
+    EXPECT_FALSE(parseFcSpec("mavlink:udp:127.0.0.1:0", &error));
+    EXPECT_NE(error.find("port '0' is not 1..65535"), std::string::npos) << error;
+
+    auto v =
+        parseVehicleFile(R"({"fc": {"device": "mavlink:udp:127.0.0.1:14540"}})", "v.json", &error);
+    ASSERT_TRUE(v) << error;
+    ASSERT_TRUE(v->setup.fc);
+    EXPECT_EQ(v->setup.fc->link.endpoint.address, "127.0.0.1");
+    EXPECT_FALSE(parseVehicleFile(R"({"fc": {"port": "x"}})", "v.json", &error));
+    EXPECT_NE(error.find("unknown key 'port' in fc"), std::string::npos) << error;
+    EXPECT_FALSE(parseVehicleFile(R"({"fc": {}})", "v.json", &error));
+    EXPECT_NE(error.find("fc needs \"device\""), std::string::npos) << error;
+
+    auto cl = parse({"--fc", "mavlink:/dev/ttyAMA0", "--lidar", "scip2:/dev/ttyACM0"});
+    ASSERT_EQ(cl.action, CommandLine::Action::Run) << cl.error;
+    EXPECT_EQ(cl.options.devices.fc, "mavlink:/dev/ttyAMA0");
+    cl = parse({"--fc"});
+    EXPECT_EQ(cl.action, CommandLine::Action::Error);
+    EXPECT_NE(cl.error.find("--fc needs a device, e.g. mavlink:/dev/ttyAMA0:921600"),
+              std::string::npos)
+        << cl.error;
+    cl = parse({"--sim", "--fc", "mavlink:/dev/ttyAMA0"});
+    EXPECT_EQ(cl.action, CommandLine::Action::Error);
+    EXPECT_NE(cl.error.find("not with --sim"), std::string::npos) << cl.error;
+}
+
 TEST(DeviceOptions, CommandLineCombinations) {
     auto cl = parse({"--lidar", "scip2:/dev/ttyACM0", "--imu=xbus:/dev/ttyUSB0:921600"});
     ASSERT_EQ(cl.action, CommandLine::Action::Run) << cl.error;

@@ -16,91 +16,16 @@
 
 #include "asio_run_until.h"
 #include "kestrel/drivers/mavlink/fc_link.h"
-#include "kestrel/drivers/mavlink/stream_decoder.h"
 #include "pty_master.h"
+#include "scripted_fc.h"
 
 namespace km = kestrel::drivers::mavlink;
+using kestrel::testing::frameOf;
 using kestrel::testing::runUntil;
+using kestrel::testing::ScriptedPeer;
+using kestrel::testing::wallSeconds;
 
 namespace {
-
-double wallSeconds() {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-        .count();
-}
-
-template <class M>
-std::vector<std::uint8_t> frameOf(const M& m, std::uint8_t seq) {
-    return km::encodeV2({.seq = seq, .sysid = 1, .compid = 1}, M::kId, km::pack(m), M::kCrcExtra);
-}
-
-// A flight controller that speaks through `write` and hears through `read`: it sends HEARTBEAT,
-// SYS_STATUS and ATTITUDE every `period`, and answers COMMAND_LONGs with `result(command)`.
-struct ScriptedPeer {
-    std::function<void(const std::vector<std::uint8_t>&)> write;
-    std::function<std::vector<std::uint8_t>()> read;
-    std::function<std::uint8_t(const km::CommandLong&)> result = [](const km::CommandLong&) {
-        return std::uint8_t{0};
-    };
-    bool armed = false;
-    std::uint32_t custom_mode = 3u << 16;  // POSCTL
-    double period = 0.05;
-    double last_sent = -1;
-    bool talking = true;
-    std::uint8_t seq = 0;
-    km::StreamDecoder decoder;
-    std::vector<km::CommandLong> commands;
-    int heartbeats = 0, targets = 0;
-
-    void sendAll() {
-        km::Heartbeat h;
-        h.type = 13;
-        h.autopilot = 12;
-        h.base_mode = static_cast<std::uint8_t>(1 | (armed ? 128 : 0));
-        h.custom_mode = custom_mode;
-        h.system_status = 3;
-        std::vector<std::uint8_t> out = frameOf(h, seq++);
-        km::SysStatus s;
-        s.onboard_control_sensors_present = km::kSysStatusPrearmCheck;
-        s.onboard_control_sensors_health = km::kSysStatusPrearmCheck;
-        s.voltage_battery = 16200;
-        s.current_battery = 150;
-        s.battery_remaining = 90;
-        for (auto b : frameOf(s, seq++))
-            out.push_back(b);
-        km::Attitude a;
-        a.yaw = 0.3f;
-        for (auto b : frameOf(a, seq++))
-            out.push_back(b);
-        write(out);
-    }
-    void pump() {
-        const double now = wallSeconds();
-        if (talking && now - last_sent >= period) {
-            last_sent = now;
-            sendAll();
-        }
-        const auto bytes = read();
-        for (const auto& f : decoder.feed(bytes)) {
-            const auto m = km::unpackMessage(f.msgid, f.payload);
-            if (!m || f.sysid != 1 || f.compid != 191) continue;
-            if (std::holds_alternative<km::Heartbeat>(*m)) ++heartbeats;
-            if (std::holds_alternative<km::SetAttitudeTarget>(*m)) ++targets;
-            const auto* c = std::get_if<km::CommandLong>(&*m);
-            if (!c || !talking) continue;
-            commands.push_back(*c);
-            km::CommandAck ack;
-            ack.command = c->command;
-            ack.result = result(*c);
-            if (ack.result == 0 && c->command == km::kCmdDoSetMode)
-                custom_mode = static_cast<std::uint32_t>(c->param2) << 16;
-            if (ack.result == 0 && c->command == km::kCmdComponentArmDisarm)
-                armed = c->param1 > 0.5f;
-            write(frameOf(ack, seq++));
-            if (ack.result == 0) sendAll();  // the new state at once, as PX4 does
-        }
-    }
-};
 
 struct Received {
     std::vector<kestrel::sensors::ImuSample> imu;
