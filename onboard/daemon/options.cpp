@@ -243,14 +243,14 @@ CommandLine parseCommandLine(const std::vector<std::string>& args,
                    name == "--vehicle") {
             const auto v = value();
             if (!v || v->empty()) {
-                return failure(name +
-                               (name == "--vehicle"
-                                    ? " needs a vehicle file"
-                                    : " needs a device, e.g. " +
-                                          std::string(name == "--lidar" ? "scip2:/dev/ttyACM0"
-                                                      : name == "--imu" ? "xbus:/dev/ttyUSB0"
-                                                      : name == "--fc"  ? "mavlink:/dev/ttyAMA0:921600"
-                                                                        : "srf02:/dev/ttyUSB1")));
+                return failure(
+                    name + (name == "--vehicle"
+                                ? " needs a vehicle file"
+                                : " needs a device, e.g. " +
+                                      std::string(name == "--lidar" ? "scip2:/dev/ttyACM0"
+                                                  : name == "--imu" ? "xbus:/dev/ttyUSB0"
+                                                  : name == "--fc"  ? "mavlink:/dev/ttyAMA0:921600"
+                                                                    : "srf02:/dev/ttyUSB1")));
             }
             auto& slot = name == "--lidar"   ? o.devices.lidar
                          : name == "--imu"   ? o.devices.imu

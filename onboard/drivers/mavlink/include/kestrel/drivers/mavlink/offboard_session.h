@@ -76,7 +76,8 @@ struct OffboardSessionConfig {
     double heartbeat_timeout = 3.0;     // s without theirs → link lost
     double ack_timeout = 0.5;           // s to wait for a COMMAND_ACK before resending
     int max_attempts = 3;               // sends of one command in all
-    double px4_stream_lead = 0.5;       // s of setpoints before asking PX4 for OFFBOARD
+    double px4_stream_lead = 1.0;       // s of setpoints before asking PX4 for OFFBOARD (PX4 docs:
+                                        // the stream must run > 1 s before arming or switching)
     double stream_gap = 0.3;            // s between commands that breaks the stream
 };
 // nullopt when usable, else why not.
