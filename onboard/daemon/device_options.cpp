@@ -2,9 +2,12 @@
 
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <numbers>
 #include <sstream>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -113,6 +116,34 @@ std::optional<drivers::mavlink::FcLinkConfig> parseFcSpec(std::string_view text,
         return std::nullopt;
     }
     return c;
+}
+
+std::optional<drivers::mavlink::SigningKey> loadFcKey(const std::string& path, std::string* error) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const auto perms = fs::status(path, ec).permissions();
+    if (ec) {
+        *error = "--fc-key " + path + ": cannot be read (" + ec.message() + ")";
+        return std::nullopt;
+    }
+    // The key lets anyone who reads it command the vehicle: as the RLLC key, owner-only.
+    if ((perms & (fs::perms::group_all | fs::perms::others_all)) != fs::perms::none) {
+        *error = "--fc-key " + path + ": readable by group or others; chmod 600 it";
+        return std::nullopt;
+    }
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        *error = "--fc-key " + path + ": cannot be read";
+        return std::nullopt;
+    }
+    const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                                          std::istreambuf_iterator<char>());
+    auto key = drivers::mavlink::parseSigningKey(bytes);
+    if (!key) {
+        *error = "--fc-key " + path + ": " + key.error();
+        return std::nullopt;
+    }
+    return *key;
 }
 
 std::optional<VehicleDevices> parseVehicleFile(std::string_view text, const std::string& name,
@@ -246,6 +277,17 @@ std::optional<VehicleDevices> loadVehicleDevices(const DeviceOptions& options, s
         auto c = parseFcSpec(*options.fc, error);
         if (!c) return std::nullopt;
         out.setup.fc = std::move(*c);
+    }
+    if (options.fc_key) {
+        if (!out.setup.fc) {
+            *error =
+                "--fc-key signs the flight controller's link: it needs --fc (or \"fc\" in "
+                "--vehicle)";
+            return std::nullopt;
+        }
+        auto key = loadFcKey(*options.fc_key, error);
+        if (!key) return std::nullopt;
+        out.setup.fc->link.signing_key = *key;
     }
     return out;
 }

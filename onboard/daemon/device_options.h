@@ -9,6 +9,8 @@
 //                                                a PX4 / ArduPilot flight controller over MAVLink 2
 //                                                (921600 baud by default; UDP: listen on
 //                                                ADDR:PORT, reply to the sender)
+//   --fc-key FILE                                MAVLink 2 signing on that link: the 32-byte key
+//                                                (raw, or 64 hex digits), mode 0600
 //   --vehicle FILE                               the same as JSON, with the LiDAR's mount:
 //     { "lidar": { "device": "scip2:/dev/ttyACM0",
 //                  "mount": { "x": 0.0, "y": 0.0, "z": 0.12,        m, body frame
@@ -40,6 +42,8 @@ std::optional<drivers::srf02::Srf02SerialConfig> parseSonarSpec(std::string_view
                                                                 std::string* error);
 std::optional<drivers::mavlink::FcLinkConfig> parseFcSpec(std::string_view text,
                                                           std::string* error);
+// The signing key file of --fc-key: refused when group or others may read it.
+std::optional<drivers::mavlink::SigningKey> loadFcKey(const std::string& path, std::string* error);
 
 // Where each sensor sits on the body (what the stack needs beyond the drivers).
 struct VehicleMounts {

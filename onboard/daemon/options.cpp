@@ -258,6 +258,10 @@ CommandLine parseCommandLine(const std::vector<std::string>& args,
                          : name == "--fc"    ? o.devices.fc
                                              : o.devices.vehicle_file;
             slot = *v;
+        } else if (name == "--fc-key") {
+            const auto v = value();
+            if (!v || v->empty()) return failure("--fc-key needs the signing key file");
+            o.devices.fc_key = *v;
         } else if (name == "--controller" || name == "--slam") {
             const auto v = value();
             if (!v || (*v != "kestrel" && *v != "thesis")) {
@@ -356,6 +360,10 @@ CommandLine parseCommandLine(const std::vector<std::string>& args,
     }
     if (o.record_raw && !o.blackbox)
         return failure("--record-raw records into the black box: not with --no-blackbox");
+    if (o.devices.fc_key && !o.devices.fc && !o.devices.vehicle_file) {
+        return failure(
+            "--fc-key signs the flight controller's link: it needs --fc (or \"fc\" in --vehicle)");
+    }
     if (o.devices.any() && o.mission && !o.devices.fc && !o.devices.vehicle_file) {
         return failure(
             "--mission on devices needs a flight controller (--fc mavlink:PATH, or \"fc\" in "
@@ -444,6 +452,8 @@ Options:
                         (921600 baud by default) or UDP (listen on ADDR:PORT, reply to the
                         sender). It flies Kestrel's attitude targets in OFFBOARD (PX4) or
                         GUIDED_NOGPS (ArduPilot) and gives the barometer and the battery.
+  --fc-key FILE         MAVLink 2 message signing on the --fc link: the 32-byte secret key, raw
+                        or as 64 hex digits, in a file only its owner may read.
   --vehicle FILE        the devices and the LiDAR's mount as JSON (README: wiring real
                         sensors); --lidar/--imu/--sonar/--fc replace the file's ports. With
                         devices the sensors, SLAM, map and checklist run; without --fc there is

@@ -3,10 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
 
 #include "device_options.h"
 #include "options.h"
+#include "temp_dir.h"
 
 namespace kestrel::daemon {
 namespace {
@@ -153,6 +156,44 @@ TEST(DeviceOptions, FlightControllerSerialAndUdp) {
     cl = parse({"--sim", "--fc", "mavlink:/dev/ttyAMA0"});
     EXPECT_EQ(cl.action, CommandLine::Action::Error);
     EXPECT_NE(cl.error.find("not with --sim"), std::string::npos) << cl.error;
+}
+
+TEST(DeviceOptions, FlightControllerSigningKeyFile) {
+    kestrel::testing::TempDir dir("fc-key");
+    const std::string path = dir.file("fc.key");
+    {
+        std::ofstream out(path);
+        out << std::string(64, 'a') << "\n";
+    }
+    std::filesystem::permissions(
+        path, std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
+    DeviceOptions o;
+    o.fc = "mavlink:/dev/ttyAMA0";
+    o.fc_key = path;
+    std::string error;
+    auto v = loadVehicleDevices(o, &error);
+    ASSERT_TRUE(v) << error;
+    ASSERT_TRUE(v->setup.fc->link.signing_key);
+    EXPECT_EQ(v->setup.fc->link.signing_key->secret[0], 0xAA);
+    std::filesystem::permissions(path, std::filesystem::perms::group_read,
+                                 std::filesystem::perm_options::add);
+    EXPECT_FALSE(loadVehicleDevices(o, &error));
+    EXPECT_NE(error.find("readable by group or others; chmod 600 it"), std::string::npos) << error;
+    {
+        std::ofstream out(path);
+        out << "not a key";
+    }
+    std::filesystem::permissions(
+        path, std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
+    EXPECT_FALSE(loadVehicleDevices(o, &error));
+    EXPECT_NE(error.find("--fc-key " + path + ": "), std::string::npos) << error;
+    o.fc.reset();
+    EXPECT_FALSE(loadVehicleDevices(o, &error));
+    EXPECT_NE(error.find("it needs --fc"), std::string::npos) << error;
+    auto cl = parse({"--lidar", "scip2:/dev/ttyACM0", "--fc-key", path});
+    EXPECT_EQ(cl.action, CommandLine::Action::Error);
+    EXPECT_NE(cl.error.find("--fc-key signs the flight controller's link"), std::string::npos)
+        << cl.error;
 }
 
 TEST(DeviceOptions, CommandLineCombinations) {

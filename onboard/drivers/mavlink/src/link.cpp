@@ -1,8 +1,10 @@
 #include "kestrel/drivers/mavlink/link.h"
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <charconv>
+#include <chrono>
 #include <cmath>
 #include <deque>
 #include <mutex>
@@ -127,7 +129,9 @@ class MavlinkLink::Impl : public std::enable_shared_from_this<MavlinkLink::Impl>
           reconnect_timer_(io),
           config_(std::move(config)),
           clock_(std::move(clock)),
-          callbacks_(std::move(callbacks)) {}
+          callbacks_(std::move(callbacks)) {
+        if (config_.signing_key) verifier_.emplace(*config_.signing_key);
+    }
 
     asio::io_context& io() { return io_; }
     bool udp() const { return config_.endpoint.kind == MavlinkEndpoint::Kind::Udp; }
@@ -157,7 +161,16 @@ class MavlinkLink::Impl : public std::enable_shared_from_this<MavlinkLink::Impl>
         h.seq = seq_++;
         h.sysid = config_.system_id;
         h.compid = config_.component_id;
-        auto bytes = encodeV2(h, id, payload, info ? info->crc_extra : 0);
+        std::vector<std::uint8_t> bytes;
+        if (config_.signing_key) {
+            // Strictly increasing per stream: the receiver refuses an equal timestamp.
+            const std::uint64_t now = signingTimestampFromUnixMicros(unixMicros());
+            sign_ts_ = std::max(now, sign_ts_ + 1);
+            const SignParams sign{&*config_.signing_key, config_.signing_link_id, sign_ts_};
+            bytes = encodeV2(h, id, payload, info ? info->crc_extra : 0, &sign);
+        } else {
+            bytes = encodeV2(h, id, payload, info ? info->crc_extra : 0);
+        }
         if (udp() && !peer_) {
             std::lock_guard lock(stats_mutex_);
             ++stats_.unaddressed;
@@ -218,6 +231,7 @@ class MavlinkLink::Impl : public std::enable_shared_from_this<MavlinkLink::Impl>
         decoder_.reset();
         crc_at_open_ = decoder_.stats().crc_failures;
         crc_reported_ = false;
+        unsigned_reported_ = replay_reported_ = bad_sig_reported_ = false;
         last_failure_.clear();
         connected_ = true;
         event(LinkEventKind::Connected, udp() ? "listening on " + e.text() : "opened " + e.text());
@@ -304,9 +318,57 @@ class MavlinkLink::Impl : public std::enable_shared_from_this<MavlinkLink::Impl>
             if (!running_ || generation != generation_) return;
         }
         for (const Frame& f : frames_) {
+            if (verifier_ && !signatureOk(f)) {
+                if (!running_ || generation != generation_) return;
+                continue;
+            }
             if (callbacks_.on_frame) callbacks_.on_frame(f, now);
             if (!running_ || generation != generation_) return;
         }
+    }
+
+    std::uint64_t unixMicros() const {
+        if (config_.signing_clock) return config_.signing_clock();
+        const auto since = std::chrono::system_clock::now().time_since_epoch();
+        return static_cast<std::uint64_t>(
+            std::chrono::duration_cast<std::chrono::microseconds>(since).count());
+    }
+
+    // Signing on: whether `f` may be delivered; a refusal is counted and its first of a kind per
+    // connection is a Warning.
+    bool signatureOk(const Frame& f) {
+        const SignatureCheck c = verifier_->check(f);
+        if (c.ok()) return true;
+        std::string why;
+        bool* reported = nullptr;
+        {
+            std::lock_guard lock(stats_mutex_);
+            switch (c.verdict) {
+                case SignatureVerdict::Unsigned:
+                    ++stats_.unsigned_dropped;
+                    why = "an unsigned frame (message " + std::to_string(f.msgid) +
+                          " from system " + std::to_string(f.sysid) +
+                          ") dropped: signing is on (is the key set on "
+                          "the flight controller?)";
+                    reported = &unsigned_reported_;
+                    break;
+                case SignatureVerdict::Replayed:
+                    ++stats_.replayed;
+                    why = c.reason;
+                    reported = &replay_reported_;
+                    break;
+                default:
+                    ++stats_.bad_signatures;
+                    why = c.reason;
+                    reported = &bad_sig_reported_;
+                    break;
+            }
+        }
+        if (!*reported) {
+            *reported = true;
+            event(LinkEventKind::Warning, why + " (further ones only counted)");
+        }
+        return false;
     }
 
     void writeNext() {
@@ -350,6 +412,9 @@ class MavlinkLink::Impl : public std::enable_shared_from_this<MavlinkLink::Impl>
     std::function<double()> clock_;
     MavlinkLinkCallbacks callbacks_;
     StreamDecoder decoder_;
+    std::optional<SignatureVerifier> verifier_;
+    std::uint64_t sign_ts_ = 0;
+    bool unsigned_reported_ = false, replay_reported_ = false, bad_sig_reported_ = false;
     std::array<std::uint8_t, 2048> rx_{};
     std::vector<Frame> frames_;
     std::deque<std::vector<std::uint8_t>> tx_;

@@ -336,3 +336,54 @@ TEST(MavlinkLinkIo, UdpRepliesToTheSenderAndEngages) {
     EXPECT_FLOAT_EQ(peer.commands.back().param2, 0.0f);
     link.stop();
 }
+
+TEST(MavlinkLinkIo, SignedLinkSignsWhatItSendsAndDropsWhatIsNotSignedWithTheKey) {
+    kestrel::testing::PtyMaster pty;
+    ScriptedPeer peer;
+    attachPty(peer, pty);
+    km::SigningKey key;
+    for (std::size_t i = 0; i < key.secret.size(); ++i)
+        key.secret[i] = static_cast<std::uint8_t>(i * 7 + 3);
+    peer.key = key;
+    boost::asio::io_context io;
+    Received r;
+    km::MavlinkEndpoint ep;
+    ep.path = pty.slavePath();
+    auto config = fastConfig(ep);
+    config.link.signing_key = key;
+    km::FlightControllerLink link(io, config, wallSeconds, callbacksInto(r));
+    ASSERT_FALSE(link.start());
+    kestrel::sensors::VehicleCommand idle;
+    ASSERT_TRUE(fly(io, link, peer, idle, [&] { return link.status().ok && peer.signed_ok > 2; }))
+        << link.status().detail;
+    EXPECT_EQ(peer.signed_bad, 0) << "every frame we sent verifies with the key";
+
+    // A frame signed with another key, an unsigned one, and a replay of the peer's last: dropped.
+    km::SigningKey other = key;
+    other.secret[0] ^= 1;
+    km::Heartbeat armed;
+    armed.autopilot = 12;
+    armed.base_mode = 129;
+    armed.custom_mode = 6u << 16;
+    armed.system_status = 4;
+    const km::SignParams wrong{&other, 0, peer.sign_ts + 100};
+    auto bytes = km::encodeV2({.seq = 9, .sysid = 1, .compid = 1}, km::Heartbeat::kId,
+                              km::pack(armed), km::Heartbeat::kCrcExtra, &wrong);
+    const auto plain = frameOf(armed, 10);
+    bytes.insert(bytes.end(), plain.begin(), plain.end());
+    const km::SignParams old{&key, 0, 5};  // before the peer's first timestamp: a replay
+    const auto replay = km::encodeV2({.seq = 11, .sysid = 1, .compid = 1}, km::Heartbeat::kId,
+                                     km::pack(armed), km::Heartbeat::kCrcExtra, &old);
+    bytes.insert(bytes.end(), replay.begin(), replay.end());
+    pty.writeAll(bytes);
+    ASSERT_TRUE(fly(io, link, peer, idle, [&] {
+        const auto s = link.stats();
+        return s.bad_signatures > 0 && s.unsigned_dropped > 0 && s.replayed > 0;
+    }));
+    EXPECT_FALSE(link.status().armed) << "none of the three reached the session";
+    EXPECT_TRUE(r.said("signature does not match the key"));
+    EXPECT_TRUE(r.said("unsigned frame"));
+    EXPECT_TRUE(r.said("replayed or reordered"));
+    EXPECT_TRUE(link.status().ok) << link.status().detail;
+    link.stop();
+}

@@ -9,9 +9,11 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "kestrel/drivers/mavlink/offboard_session.h"
+#include "kestrel/drivers/mavlink/signing.h"
 #include "kestrel/drivers/mavlink/stream_decoder.h"
 
 namespace kestrel::testing {
@@ -41,6 +43,19 @@ struct ScriptedPeer {
     double period = 0.05;
     double last_sent = -1;
     bool talking = true;
+    // Signing: set, every frame sent is signed with it and every frame received is checked.
+    std::optional<km::SigningKey> key;
+    std::uint64_t sign_ts = 1000;
+    std::optional<km::SignatureVerifier> verifier;
+    int signed_ok = 0, signed_bad = 0;
+
+    template <class M>
+    std::vector<std::uint8_t> encode(const M& m) {
+        if (!key) return frameOf(m, seq++);
+        const km::SignParams sign{&*key, 0, ++sign_ts};
+        return km::encodeV2({.seq = seq++, .sysid = 1, .compid = 1}, M::kId, km::pack(m),
+                            M::kCrcExtra, &sign);
+    }
     bool full_telemetry = false;  // HIGHRES_IMU and SCALED_PRESSURE with each burst too
     std::uint8_t seq = 0;
     km::StreamDecoder decoder;
@@ -54,28 +69,28 @@ struct ScriptedPeer {
         h.base_mode = static_cast<std::uint8_t>(1 | (armed ? 128 : 0));
         h.custom_mode = custom_mode;
         h.system_status = 3;
-        std::vector<std::uint8_t> out = frameOf(h, seq++);
+        std::vector<std::uint8_t> out = encode(h);
         km::SysStatus s;
         s.onboard_control_sensors_present = km::kSysStatusPrearmCheck;
         s.onboard_control_sensors_health = km::kSysStatusPrearmCheck;
         s.voltage_battery = 16200;
         s.current_battery = 150;
         s.battery_remaining = 90;
-        for (auto b : frameOf(s, seq++))
+        for (auto b : encode(s))
             out.push_back(b);
         km::Attitude a;
         a.yaw = 0.3f;
-        for (auto b : frameOf(a, seq++))
+        for (auto b : encode(a))
             out.push_back(b);
         if (full_telemetry) {
             km::HighresImu imu;
             imu.zacc = -9.81f;
-            for (auto b : frameOf(imu, seq++))
+            for (auto b : encode(imu))
                 out.push_back(b);
             km::ScaledPressure p;
             p.press_abs = 1013.0f;
             p.temperature = 2000;
-            for (auto b : frameOf(p, seq++))
+            for (auto b : encode(p))
                 out.push_back(b);
         }
         write(out);
@@ -90,6 +105,13 @@ struct ScriptedPeer {
         for (const auto& f : decoder.feed(bytes)) {
             const auto m = km::unpackMessage(f.msgid, f.payload);
             if (!m || f.sysid != 1 || f.compid != 191) continue;
+            if (key) {
+                if (!verifier) verifier.emplace(*key);
+                if (verifier->check(f).ok())
+                    ++signed_ok;
+                else
+                    ++signed_bad;
+            }
             if (std::holds_alternative<km::Heartbeat>(*m)) ++heartbeats;
             if (std::holds_alternative<km::SetAttitudeTarget>(*m)) ++targets;
             const auto* c = std::get_if<km::CommandLong>(&*m);
@@ -102,7 +124,7 @@ struct ScriptedPeer {
                 custom_mode = static_cast<std::uint32_t>(c->param2) << 16;
             if (ack.result == 0 && c->command == km::kCmdComponentArmDisarm)
                 armed = c->param1 > 0.5f;
-            write(frameOf(ack, seq++));
+            write(encode(ack));
             if (ack.result == 0) sendAll();  // the new state at once, as PX4 does
         }
     }

@@ -16,6 +16,14 @@
 // reconnect_period opens it again, until stop(). The decoder is reset at each open.
 // Damage: the first checksum failure of a connection is a Warning; the later ones are counted
 // (stats()).
+// Signing (optional, `signing_key`): every frame sent is signed (link id `signing_link_id`,
+// timestamp from `signing_clock` in UNIX µs, strictly increasing even within one 10 µs tick);
+// every frame received must carry a signature that matches the key and a timestamp after the
+// last one accepted from its (system, component, link) — unsigned, mis-signed and replayed frames
+// are dropped, counted, and the first of each kind per connection is a Warning naming why. The
+// documentation's further rule (refuse timestamps a minute behind the local clock) is not
+// applied: an indoor flight controller without GPS or RTC signs with timestamps unrelated to the
+// wall clock. Timestamps are not kept across restarts (the clock is the only source).
 // Threads: everything runs on the caller's io_context; callbacks are called on its thread. send()
 // must be called on that thread too (FlightControllerLink dispatches onto it); start() and stop()
 // from any thread. Destroy the link before its io_context.
@@ -34,6 +42,7 @@
 #include "kestrel/drivers/mavlink/frame.h"
 #include "kestrel/drivers/mavlink/messages.h"
 #include "kestrel/drivers/mavlink/result.h"
+#include "kestrel/drivers/mavlink/signing.h"
 #include "kestrel/sensors/raw_bytes.h"
 
 namespace kestrel::drivers::mavlink {
@@ -57,8 +66,12 @@ Result<MavlinkEndpoint> parseEndpoint(std::string_view spec);
 struct MavlinkLinkConfig {
     MavlinkEndpoint endpoint;
     std::uint8_t system_id = 1;
-    std::uint8_t component_id = 191;  // MAV_COMP_ID_ONBOARD_COMPUTER
-    double reconnect_period = 0.5;    // s between a failure and the next open
+    std::uint8_t component_id = 191;        // MAV_COMP_ID_ONBOARD_COMPUTER
+    double reconnect_period = 0.5;          // s between a failure and the next open
+    std::optional<SigningKey> signing_key;  // set: sign what is sent, accept signed frames only
+    std::uint8_t signing_link_id = 0;
+    // UNIX time in µs for the signatures' timestamps; unset: the system clock.
+    std::function<std::uint64_t()> signing_clock = {};
 };
 std::optional<std::string> validate(const MavlinkLinkConfig& config);
 
@@ -74,12 +87,15 @@ struct LinkEvent {
 struct MavlinkLinkStats {
     std::uint64_t bytes_read = 0;
     std::uint64_t bytes_written = 0;
-    std::uint64_t frames = 0;         // delivered
-    std::uint64_t crc_failures = 0;   // dropped by the decoder
-    std::uint64_t unchecked = 0;      // unknown ids (delivered unverified)
-    std::uint64_t skipped_bytes = 0;  // garbage between frames
-    std::uint64_t sent = 0;           // frames written
-    std::uint64_t unaddressed = 0;    // UDP: frames dropped before any peer was heard
+    std::uint64_t frames = 0;            // delivered
+    std::uint64_t crc_failures = 0;      // dropped by the decoder
+    std::uint64_t unchecked = 0;         // unknown ids (delivered unverified)
+    std::uint64_t skipped_bytes = 0;     // garbage between frames
+    std::uint64_t sent = 0;              // frames written
+    std::uint64_t unaddressed = 0;       // UDP: frames dropped before any peer was heard
+    std::uint64_t unsigned_dropped = 0;  // signing: frames without a signature
+    std::uint64_t bad_signatures = 0;    // signing: signature not matching the key
+    std::uint64_t replayed = 0;          // signing: timestamp not after the last accepted
     std::uint64_t opens = 0;
     std::uint64_t failures = 0;
 };
