@@ -151,7 +151,7 @@ std::optional<sensors::BaroSample> FcTelemetry::onScaledPressure(const ScaledPre
 }
 
 std::optional<sensors::BatterySample> FcTelemetry::onSysStatus(const SysStatus& m, double t) {
-    if (battery_status_seen_ || m.voltage_battery == UINT16_MAX) return std::nullopt;
+    if (m.voltage_battery == UINT16_MAX) return std::nullopt;
     sensors::BatterySample s;
     s.t = t;
     s.voltage = m.voltage_battery / 1000.0;
@@ -176,7 +176,6 @@ std::optional<sensors::BatterySample> FcTelemetry::onBatteryStatus(const Battery
         ++cells;
     }
     if (cells == 0) return std::nullopt;
-    battery_status_seen_ = true;
     sensors::BatterySample s;
     s.t = t;
     s.voltage = millivolts / 1000.0;

@@ -159,7 +159,7 @@ TEST(MavlinkConversions, BarometerHeightIsHypsometricAboveTheFirstPressure) {
     EXPECT_FALSE(km::hypsometricHeight(NAN, 1000, 288));
 }
 
-TEST(MavlinkConversions, BatteryFromSysStatusUntilBatteryStatusArrives) {
+TEST(MavlinkConversions, BatteryFromSysStatusAndBatteryStatus) {
     km::FcTelemetry t;
     km::SysStatus s;
     s.voltage_battery = 16800;
@@ -193,7 +193,7 @@ TEST(MavlinkConversions, BatteryFromSysStatusUntilBatteryStatusArrives) {
     EXPECT_DOUBLE_EQ(b->voltage, 16.3);
     EXPECT_DOUBLE_EQ(b->current, 3.0);
     EXPECT_DOUBLE_EQ(b->percent, 70);
-    EXPECT_FALSE(t.onSysStatus(s, 5)) << "BATTERY_STATUS is the fuller source now";
+    EXPECT_TRUE(t.onSysStatus(s, 5)) << "both feed the monitor";
     bs.id = 1;
     EXPECT_FALSE(t.onBatteryStatus(bs, 6)) << "only battery 0";
 }

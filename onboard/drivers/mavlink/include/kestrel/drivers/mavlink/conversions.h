@@ -85,9 +85,11 @@ class FcTelemetry {
     // The next valid pressure becomes the reference (called when the flight controller arms:
     // heights are then above the take-off point).
     void rezeroBarometer() { reference_hpa_.reset(); }
-    // SYS_STATUS → battery sample, unless a BATTERY_STATUS has been seen (that one is fuller) or
-    // the voltage is "not sent" (UINT16_MAX). Current "not sent" (-1) becomes 0 A; remaining
-    // -1 becomes NaN (unknown).
+    // SYS_STATUS → battery sample, unless the voltage is "not sent" (UINT16_MAX). Current "not
+    // sent" (-1) becomes 0 A; remaining -1 becomes NaN (unknown). Both this (2 Hz) and
+    // BATTERY_STATUS (1 Hz) feed the monitor: PX4 and ArduPilot fill both from one battery
+    // estimate, and a 1 Hz source alone would go stale on the monitor's 2 s timeout after one
+    // lost message.
     std::optional<sensors::BatterySample> onSysStatus(const SysStatus& m, double t);
     // BATTERY_STATUS of battery id 0 → voltage = sum of the cells that are present (voltages[i]
     // != UINT16_MAX, voltages_ext[i] != 0), current -1 → 0 A, remaining -1 → NaN. nullopt for
@@ -111,7 +113,6 @@ class FcTelemetry {
     std::optional<Attitude> attitude_;
     std::optional<double> attitude_t_;
     std::optional<double> reference_hpa_;
-    bool battery_status_seen_ = false;
     std::uint64_t rejected_ = 0;
 };
 

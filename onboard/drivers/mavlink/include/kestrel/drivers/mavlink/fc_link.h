@@ -4,7 +4,7 @@
 //
 // Out of it come ImuSample (HIGHRES_IMU / SCALED_IMU with ATTITUDE's orientation), BaroSample
 // (SCALED_PRESSURE, height above the pressure when the link saw its first one, re-zeroed when the
-// flight controller arms), BatterySample (BATTERY_STATUS, else SYS_STATUS), SonarSample
+// flight controller arms), BatterySample (BATTERY_STATUS and SYS_STATUS), SonarSample
 // (DISTANCE_SENSOR facing down) and operator messages (source "FC": the link's events, the
 // session's, STATUSTEXT). Into it go VehicleCommands, one per control tick, each becoming one
 // SET_ATTITUDE_TARGET at once.
