@@ -313,6 +313,21 @@ void FlightLoop::iterate(const sensors::SensorFrame& raw, double wall_start) {
     // The SLAM fixes that reached the estimator in this iteration: scans of up to
     // slam_latency_s (or, in real time, longer) ago.
     const std::vector<slam::SlamFix> fixes = stack_.takeFixes();
+    // Each accepted fix to the flight controller's estimator (MAVLink ODOMETRY; the simulator's
+    // actuator ignores it).
+    for (const slam::SlamFix& f : fixes) {
+        if (!f.accepted) continue;
+        sensors::PoseReport p;
+        p.t = f.t;
+        p.x = f.x;
+        p.y = f.y;
+        p.z = f.z;
+        p.yaw = f.yaw;
+        p.var_x = f.covariance(0, 0);
+        p.var_y = f.covariance(1, 1);
+        p.var_yaw = f.covariance(2, 2);
+        actuator_->pose(p);
+    }
     if (frame.lidar) latest_scan_ = frame.lidar;
     if (frame.dose) {  // FrameGuard passed only finite, non-negative rates
         local_.dose = frame.dose->rate;

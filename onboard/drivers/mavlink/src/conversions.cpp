@@ -70,6 +70,42 @@ SetAttitudeTarget attitudeTargetFor(const sensors::VehicleCommand& command, doub
     return m;
 }
 
+Odometry odometryFor(const sensors::PoseReport& pose, double fc_roll, double fc_pitch,
+                     std::uint64_t time_usec) {
+    constexpr std::uint8_t kFrameLocalFrd = 20;
+    constexpr std::uint8_t kFrameBodyFrd = 12;
+    constexpr std::uint8_t kEstimatorVision = 2;
+    constexpr float kNotMeasured = 1e6f;  // a variance that tells the estimator to ignore it
+    Odometry m;
+    m.time_usec = time_usec;
+    m.frame_id = kFrameLocalFrd;
+    m.child_frame_id = kFrameBodyFrd;
+    m.x = static_cast<float>(pose.x);
+    m.y = static_cast<float>(-pose.y);
+    m.z = static_cast<float>(-pose.z);
+    m.q = quaternionFromEuler({finiteOr(fc_roll, 0), finiteOr(fc_pitch, 0), -pose.yaw});
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    m.vx = m.vy = m.vz = nan;
+    m.rollspeed = m.pitchspeed = m.yawspeed = nan;
+    m.velocity_covariance.fill(0);
+    m.velocity_covariance[0] = nan;
+    m.pose_covariance.fill(0);
+    if (std::isfinite(pose.var_x) && std::isfinite(pose.var_y) && std::isfinite(pose.var_yaw)) {
+        // Upper triangle of the 6x6 (x, y, z, roll, pitch, yaw), row by row: the diagonal is at
+        // 0, 6, 11, 15, 18, 20.
+        m.pose_covariance[0] = static_cast<float>(pose.var_x);
+        m.pose_covariance[6] = static_cast<float>(pose.var_y);
+        m.pose_covariance[11] = kNotMeasured;
+        m.pose_covariance[15] = kNotMeasured;
+        m.pose_covariance[18] = kNotMeasured;
+        m.pose_covariance[20] = static_cast<float>(pose.var_yaw);
+    } else {
+        m.pose_covariance[0] = nan;
+    }
+    m.estimator_type = kEstimatorVision;
+    return m;
+}
+
 std::optional<double> hypsometricHeight(double pressure, double reference_pressure,
                                         double temperature_k) {
     if (!std::isfinite(pressure) || !std::isfinite(reference_pressure) ||

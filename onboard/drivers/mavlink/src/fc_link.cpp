@@ -1,5 +1,6 @@
 #include "kestrel/drivers/mavlink/fc_link.h"
 
+#include <cmath>
 #include <mutex>
 
 #include <boost/asio/dispatch.hpp>
@@ -81,6 +82,20 @@ class FlightControllerLink::Impl : public std::enable_shared_from_this<FlightCon
             const auto& a = self->telemetry_.attitude();
             self->session_.command(c, a ? a->yaw : 0.0, now);
             self->flush();
+        });
+    }
+
+    void pose(const sensors::PoseReport& p) {
+        asio::dispatch(io_, [self = shared_from_this(), p] {
+            if (!self->running_ || !std::isfinite(p.x) || !std::isfinite(p.y) ||
+                !std::isfinite(p.yaw) || !(p.t >= 0))
+                return;
+            const auto& a = self->telemetry_.attitude();
+            const double z = std::isfinite(p.z) ? p.z : 0.0;
+            sensors::PoseReport q = p;
+            q.z = z;
+            self->link_->send(odometryFor(q, a ? a->roll : 0.0, a ? a->pitch : 0.0,
+                                          static_cast<std::uint64_t>(p.t * 1e6)));
         });
     }
 
@@ -218,6 +233,10 @@ void FlightControllerLink::stop() {
 
 void FlightControllerLink::command(const sensors::VehicleCommand& c) {
     impl_->command(c);
+}
+
+void FlightControllerLink::pose(const sensors::PoseReport& p) {
+    impl_->pose(p);
 }
 
 OffboardStatus FlightControllerLink::status() const {

@@ -228,3 +228,35 @@ TEST(MavlinkConversions, StatusTextBecomesAnFcMessage) {
     EXPECT_EQ(km::severityLevel(4), kestrel::sensors::SourceEventLevel::Warning);
     EXPECT_EQ(km::severityLevel(6), kestrel::sensors::SourceEventLevel::Info);
 }
+
+TEST(MavlinkConversions, OdometryIsTheSlamPoseInLocalFrd) {
+    kestrel::sensors::PoseReport p;
+    p.t = 3.0;
+    p.x = 1.5;    // forward of the take-off point
+    p.y = 0.5;    // left
+    p.z = 1.2;    // up
+    p.yaw = 0.3;  // anticlockwise
+    p.var_x = 0.01;
+    p.var_y = 0.02;
+    p.var_yaw = 0.001;
+    const auto m = km::odometryFor(p, 0.05, -0.02, 3000000);
+    EXPECT_EQ(m.time_usec, 3000000u);
+    EXPECT_EQ(m.frame_id, 20);        // MAV_FRAME_LOCAL_FRD
+    EXPECT_EQ(m.child_frame_id, 12);  // MAV_FRAME_BODY_FRD
+    EXPECT_FLOAT_EQ(m.x, 1.5f);
+    EXPECT_FLOAT_EQ(m.y, -0.5f);  // right
+    EXPECT_FLOAT_EQ(m.z, -1.2f);  // down
+    const Eigen::Quaterniond q(m.q[0], m.q[1], m.q[2], m.q[3]);
+    EXPECT_TRUE(q.toRotationMatrix().isApprox(zyx(0.05, -0.02, -0.3), 1e-6));
+    // The same attitude through the frame change: FLU in the take-off frame → FRD in local FRD.
+    const Eigen::Matrix3d flip = Eigen::Vector3d(1, -1, -1).asDiagonal();
+    EXPECT_TRUE((flip * zyx(0.05, 0.02, 0.3) * flip).isApprox(zyx(0.05, -0.02, -0.3), 1e-12));
+    EXPECT_FLOAT_EQ(m.pose_covariance[0], 0.01f);
+    EXPECT_FLOAT_EQ(m.pose_covariance[6], 0.02f);
+    EXPECT_FLOAT_EQ(m.pose_covariance[20], 0.001f);
+    EXPECT_TRUE(std::isnan(m.vx)) << "velocity not measured";
+    EXPECT_TRUE(std::isnan(m.velocity_covariance[0]));
+    EXPECT_EQ(m.estimator_type, 2);
+    p.var_x = NAN;
+    EXPECT_TRUE(std::isnan(km::odometryFor(p, 0, 0, 0).pose_covariance[0])) << "no covariance";
+}

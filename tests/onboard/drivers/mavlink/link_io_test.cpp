@@ -178,6 +178,19 @@ TEST(MavlinkLinkIo, SerialHeartbeatModeSwitchArmAndTelemetry) {
     EXPECT_NEAR(r.imu.back().yaw, M_PI / 2 - 0.3, 1e-6);
     EXPECT_DOUBLE_EQ(r.baro.back().height, 0.0) << "the first pressure is the reference";
     EXPECT_DOUBLE_EQ(r.sonar.back().range, 0.42);
+
+    // SLAM's pose goes out as ODOMETRY.
+    kestrel::sensors::PoseReport pose;
+    pose.t = 12.5;
+    pose.x = 1.0;
+    pose.y = 2.0;
+    pose.yaw = 0.5;
+    link.pose(pose);
+    ASSERT_TRUE(fly(io, link, peer, takeoff, [&] { return peer.odometry > 0; }));
+    EXPECT_EQ(peer.last_odometry.time_usec, 12500000u);
+    EXPECT_FLOAT_EQ(peer.last_odometry.x, 1.0f);
+    EXPECT_FLOAT_EQ(peer.last_odometry.y, -2.0f);
+    EXPECT_EQ(peer.last_odometry.frame_id, 20);
     link.stop();
 }
 

@@ -60,7 +60,8 @@ struct ScriptedPeer {
     std::uint8_t seq = 0;
     km::StreamDecoder decoder;
     std::vector<km::CommandLong> commands;
-    int heartbeats = 0, targets = 0;
+    int heartbeats = 0, targets = 0, odometry = 0;
+    km::Odometry last_odometry;
 
     void sendAll() {
         km::Heartbeat h;
@@ -114,6 +115,10 @@ struct ScriptedPeer {
             }
             if (std::holds_alternative<km::Heartbeat>(*m)) ++heartbeats;
             if (std::holds_alternative<km::SetAttitudeTarget>(*m)) ++targets;
+            if (const auto* o = std::get_if<km::Odometry>(&*m)) {
+                ++odometry;
+                last_odometry = *o;
+            }
             const auto* c = std::get_if<km::CommandLong>(&*m);
             if (!c || !talking) continue;
             commands.push_back(*c);

@@ -21,6 +21,7 @@
 #include <string>
 
 #include "kestrel/drivers/mavlink/messages.h"
+#include "kestrel/sensors/actuator.h"
 #include "kestrel/sensors/samples.h"
 #include "kestrel/sensors/sensor_source.h"
 #include "kestrel/sensors/vehicle_command.h"
@@ -55,6 +56,19 @@ std::array<float, 4> quaternionFromEuler(const Euler& e);
 SetAttitudeTarget attitudeTargetFor(const sensors::VehicleCommand& command, double fc_yaw_ned,
                                     std::uint32_t time_boot_ms, std::uint8_t target_system,
                                     std::uint8_t target_component);
+
+// ODOMETRY for one SLAM pose: pose frame MAV_FRAME_LOCAL_FRD (20: Z down, forward and right as
+// Kestrel's take-off frame — not North-aligned, so no heading offset is invented), twist frame
+// MAV_FRAME_BODY_FRD (12); position (x, -y, -z); q from the flight controller's own roll and
+// pitch (`fc_roll`, `fc_pitch`, rad, from its ATTITUDE: SLAM does not measure them; 0 when not
+// finite) and yaw_frd = -yaw. Velocities and rates NaN, velocity_covariance[0] NaN (not
+// measured). pose_covariance (upper triangle of x, y, z, roll, pitch, yaw): the x, y and yaw
+// variances on the diagonal, 1e6 for z, roll and pitch (not measured); pose_covariance[0] NaN
+// (unknown) when SLAM gave no covariance. estimator_type MAV_ESTIMATOR_TYPE_VISION (2): PX4
+// hands ODOMETRY to EKF2's external vision for VISION / VIO and refuses LIDAR (7) as
+// unsupported. `time_usec`: the pose's time in µs on the caller's clock.
+Odometry odometryFor(const sensors::PoseReport& pose, double fc_roll, double fc_pitch,
+                     std::uint64_t time_usec);
 
 // The barometer's height from pressures, hypsometric equation with the measured temperature:
 // h = (R_d * T / g) * ln(p0 / p). Pressures in any one unit (> 0), temperature in K (> 0).

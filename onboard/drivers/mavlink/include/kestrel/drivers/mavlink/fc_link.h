@@ -60,6 +60,11 @@ class FlightControllerLink {
     std::optional<std::string> start();  // an invalid configuration: the text, nothing started
     void stop();
     void command(const sensors::VehicleCommand& command);
+    // SLAM's pose as one ODOMETRY (conversions.h: odometryFor, with the flight controller's latest
+    // roll and pitch), time_usec = the pose's time on the caller's clock in µs (no TIMESYNC is
+    // run, so the flight controller cannot map it onto its own clock). Dropped while the link
+    // is down. Any thread (dispatched like command()).
+    void pose(const sensors::PoseReport& pose);
 
     // The session's status (offboard_session.h), plus the link's: a closed port is "not ok"
     // with the link's last error at once.

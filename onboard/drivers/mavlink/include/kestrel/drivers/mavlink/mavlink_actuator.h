@@ -24,6 +24,8 @@ class MavlinkActuator final : public sensors::Actuator {
     explicit MavlinkActuator(std::shared_ptr<FlightControllerLink> link) : link_(std::move(link)) {}
 
     void send(const sensors::VehicleCommand& command) override { link_->command(command); }
+    // Each accepted SLAM fix as ODOMETRY, for the flight controller's estimator to fuse.
+    void pose(const sensors::PoseReport& report) override { link_->pose(report); }
     sensors::ActuatorHealth health() const override {
         const OffboardStatus s = link_->status();
         return {s.ok, "mavlink", s.ok ? std::string() : s.detail};
