@@ -383,7 +383,11 @@ void OffboardSession::tick(double now) {
 void OffboardSession::progress(double now) {
     switch (phase_) {
         case Phase::Idle:
+            return;
         case Phase::Failed:
+            // A failed disarm ends when the flight controller is disarmed after all (its own
+            // failsafe, the link back): the refusal stays in last_refusal, take-off is possible.
+            if (!want_armed_ && !status_.armed && status_.link_up) phase_ = Phase::Idle;
             return;
         case Phase::Engaged:
             if (!status_.link_up) return;  // reported as link lost; the FC has its own failsafe

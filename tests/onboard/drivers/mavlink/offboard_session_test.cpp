@@ -369,6 +369,28 @@ TEST(MavlinkOffboardSession, AcceptedNormalDisarmNeedsNoForce) {
     EXPECT_FALSE(h.fc.armed);
 }
 
+TEST(MavlinkOffboardSession, AnUnansweredDisarmFailsThenClearsWhenTheFcIsDisarmed) {
+    km::OffboardSessionConfig c;
+    c.ack_timeout = 0.1;
+    Harness h(c);
+    h.run(0.1, false);
+    h.run(2.0, true);
+    ASSERT_TRUE(h.session.status().engaged);
+    h.fc.answer = false;  // the FC hears nothing any more (but still reports itself armed)
+    h.run(1.5, false);
+    EXPECT_EQ(h.session.status().detail,
+              "no COMMAND_ACK from the flight controller for forced disarm after 3 attempts "
+              "0.1 s apart");
+    EXPECT_FALSE(h.session.status().ok);
+    // Its own failsafe disarms it: the refusal no longer blocks a take-off.
+    h.fc.armed = false;
+    h.run(1.1, false);
+    EXPECT_TRUE(h.session.status().ok) << h.session.status().detail;
+    EXPECT_EQ(h.session.status().last_refusal,
+              "no COMMAND_ACK from the flight controller for forced disarm after 3 attempts "
+              "0.1 s apart");
+}
+
 TEST(MavlinkOffboardSession, ForeignSystemsAndGroundStationsAreIgnored) {
     km::OffboardSession s;
     km::Heartbeat gcs;
