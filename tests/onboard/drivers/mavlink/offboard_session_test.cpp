@@ -3,7 +3,9 @@
 // OFFBOARD, then arm), ArduPilot's GUIDED_NOGPS, acks refused / missing / temporarily rejected,
 // the flight controller leaving the mode, disarm and the forced disarm.
 #include <algorithm>
+#include <cmath>
 #include <functional>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -419,4 +421,65 @@ TEST(MavlinkOffboardSession, NamesOfModesAndResults) {
     EXPECT_EQ(km::modeName(km::Autopilot::ArduPilot, 1, 20), "GUIDED_NOGPS");
     EXPECT_EQ(km::resultName(2), "DENIED");
     EXPECT_EQ(km::resultName(42), "MAV_RESULT 42");
+}
+
+// Hostile input: random payloads of every known message (and unknown ids), from the flight
+// controller's ids and others, interleaved with commands — the session and the telemetry
+// conversions never crash, never put a NaN on the wire, and always give a reason when not ok.
+TEST(MavlinkOffboardSession, RandomFramesNeverBreakTheSessionOrTheTelemetry) {
+    std::mt19937 rng(19);
+    km::OffboardSession session;
+    km::FcTelemetry telemetry;
+    double now = 0;
+    for (int i = 0; i < 20000; ++i) {
+        now += 0.005;
+        const auto known = km::knownMessages();
+        const auto& info = known[rng() % known.size()];
+        std::vector<std::uint8_t> payload(rng() % (info.max_length + 4));
+        for (auto& b : payload)
+            b = static_cast<std::uint8_t>(rng());
+        km::Frame f;
+        f.msgid = (rng() % 10 == 0) ? 1000 + rng() % 100 : info.id;
+        f.checksum_verified = f.msgid == info.id;
+        f.sysid = (rng() % 4 == 0) ? static_cast<std::uint8_t>(rng()) : 1;
+        f.compid = (rng() % 4 == 0) ? static_cast<std::uint8_t>(rng()) : 1;
+        f.payload = payload;
+        session.onFrame(f, now);
+        if (const auto m = km::unpackMessage(f.msgid, f.payload)) {
+            if (const auto* a = std::get_if<km::Attitude>(&*m)) telemetry.onAttitude(*a, now);
+            if (const auto* h = std::get_if<km::HighresImu>(&*m)) {
+                if (const auto s = telemetry.onHighresImu(*h, now)) {
+                    EXPECT_TRUE(std::isfinite(s->az));
+                }
+            }
+            if (const auto* p = std::get_if<km::ScaledPressure>(&*m)) {
+                if (const auto s = telemetry.onScaledPressure(*p, now)) {
+                    EXPECT_TRUE(std::isfinite(s->height));
+                }
+            }
+            if (const auto* b = std::get_if<km::BatteryStatus>(&*m))
+                telemetry.onBatteryStatus(*b, now);
+            if (const auto* d = std::get_if<km::DistanceSensor>(&*m))
+                telemetry.onDistanceSensor(*d, now);
+            if (const auto* t = std::get_if<km::StatusText>(&*m)) telemetry.onStatusText(*t);
+        }
+        if (i % 4 == 0) {
+            kestrel::sensors::VehicleCommand c;
+            c.armed = (i / 2000) % 2 == 1;
+            c.throttle = 0.5;
+            const auto& a = telemetry.attitude();
+            session.command(c, a ? a->yaw : 0.0, now);
+        }
+        session.tick(now);
+        for (const auto& m : session.takeOutgoing()) {
+            if (const auto* t = std::get_if<km::SetAttitudeTarget>(&m)) {
+                for (float v : t->q)
+                    ASSERT_TRUE(std::isfinite(v));
+                ASSERT_TRUE(std::isfinite(t->body_yaw_rate));
+                ASSERT_TRUE(t->thrust >= 0.0f && t->thrust <= 1.0f);
+            }
+        }
+        session.takeEvents();
+        ASSERT_TRUE(session.status().ok || !session.status().detail.empty());
+    }
 }
