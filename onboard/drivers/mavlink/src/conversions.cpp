@@ -228,8 +228,33 @@ std::optional<sensors::SonarSample> FcTelemetry::onDistanceSensor(const Distance
     return sensors::SonarSample{t, locked ? m.current_distance / 100.0 : kNaN};
 }
 
-sensors::SourceEvent FcTelemetry::onStatusText(const StatusText& m) const {
-    return {severityLevel(m.severity), "FC", m.textString()};
+std::optional<sensors::SourceEvent> FcTelemetry::onStatusText(const StatusText& m) {
+    const std::string text = m.textString();
+    if (m.id == 0) return sensors::SourceEvent{severityLevel(m.severity), "FC", text};
+    std::optional<sensors::SourceEvent> cut;
+    if (chunks_ && (chunks_->id != m.id || chunks_->next_seq != m.chunk_seq)) {
+        cut =
+            sensors::SourceEvent{severityLevel(chunks_->severity), "FC", chunks_->text + " [...]"};
+        chunks_.reset();
+    }
+    if (!chunks_) {
+        if (m.chunk_seq != 0) {
+            // The start is lost: say so, keep the rest.
+            chunks_ = Chunks{m.id, m.chunk_seq, m.severity, "[...] "};
+        } else {
+            chunks_ = Chunks{m.id, 0, m.severity, {}};
+        }
+    }
+    chunks_->text += text;
+    chunks_->next_seq = static_cast<std::uint8_t>(m.chunk_seq + 1);
+    if (text.size() < m.text.size()) {  // the last chunk: NUL-terminated before the end
+        sensors::SourceEvent done{severityLevel(chunks_->severity), "FC", chunks_->text};
+        chunks_.reset();
+        // One call returns one line: a cut text and a finished one arriving together share it.
+        if (cut) done.text = cut->text + " | " + done.text;
+        return done;
+    }
+    return cut;
 }
 
 }  // namespace kestrel::drivers::mavlink

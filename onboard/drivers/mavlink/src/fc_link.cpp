@@ -151,7 +151,8 @@ class FlightControllerLink::Impl : public std::enable_shared_from_this<FlightCon
             if (auto s = telemetry_.onDistanceSensor(*d, t); s && callbacks_.on_sonar)
                 callbacks_.on_sonar(*s);
         } else if (const auto* st = std::get_if<StatusText>(&m)) {
-            if (callbacks_.on_event) callbacks_.on_event(telemetry_.onStatusText(*st));
+            if (auto e = telemetry_.onStatusText(*st); e && callbacks_.on_event)
+                callbacks_.on_event(*e);
         }
     }
 

@@ -222,9 +222,10 @@ TEST(MavlinkConversions, StatusTextBecomesAnFcMessage) {
     m.severity = 2;
     m.setText("Preflight Fail: Accel Calibration");
     const auto e = t.onStatusText(m);
-    EXPECT_EQ(e.source, "FC");
-    EXPECT_EQ(e.text, "Preflight Fail: Accel Calibration");
-    EXPECT_EQ(e.level, kestrel::sensors::SourceEventLevel::Error);
+    ASSERT_TRUE(e);
+    EXPECT_EQ(e->source, "FC");
+    EXPECT_EQ(e->text, "Preflight Fail: Accel Calibration");
+    EXPECT_EQ(e->level, kestrel::sensors::SourceEventLevel::Error);
     EXPECT_EQ(km::severityLevel(4), kestrel::sensors::SourceEventLevel::Warning);
     EXPECT_EQ(km::severityLevel(6), kestrel::sensors::SourceEventLevel::Info);
 }
@@ -259,4 +260,41 @@ TEST(MavlinkConversions, OdometryIsTheSlamPoseInLocalFrd) {
     EXPECT_EQ(m.estimator_type, 2);
     p.var_x = NAN;
     EXPECT_TRUE(std::isnan(km::odometryFor(p, 0, 0, 0).pose_covariance[0])) << "no covariance";
+}
+
+TEST(MavlinkConversions, ChunkedStatusTextIsJoinedAndALostChunkIsMarked) {
+    km::FcTelemetry t;
+    const std::string first(50, 'a'), second(50, 'b');
+    km::StatusText m;
+    m.severity = 4;
+    m.id = 7;
+    m.chunk_seq = 0;
+    m.setText(first);
+    EXPECT_FALSE(t.onStatusText(m)) << "a full chunk: more follows";
+    m.chunk_seq = 1;
+    m.setText(second);
+    EXPECT_FALSE(t.onStatusText(m));
+    m.chunk_seq = 2;
+    m.setText("end");
+    auto e = t.onStatusText(m);
+    ASSERT_TRUE(e);
+    EXPECT_EQ(e->text, first + second + "end");
+    EXPECT_EQ(e->level, kestrel::sensors::SourceEventLevel::Warning);
+
+    // Chunk 1 of the next text is lost: what came is shown, marked.
+    m.id = 8;
+    m.chunk_seq = 0;
+    m.setText(first);
+    EXPECT_FALSE(t.onStatusText(m));
+    m.chunk_seq = 2;
+    m.setText("tail");
+    e = t.onStatusText(m);
+    ASSERT_TRUE(e);
+    EXPECT_EQ(e->text, first + " [...] | [...] tail");
+    // A single-message text is never held back.
+    km::StatusText single;
+    single.setText("Takeoff detected");
+    e = t.onStatusText(single);
+    ASSERT_TRUE(e);
+    EXPECT_EQ(e->text, "Takeoff detected");
 }

@@ -113,8 +113,12 @@ class FcTelemetry {
     // sample: range in m, NaN (no lock) outside [min_distance, max_distance]. nullopt for other
     // orientations.
     std::optional<sensors::SonarSample> onDistanceSensor(const DistanceSensor& m, double t);
-    // STATUSTEXT → an operator message, source "FC". Each chunk of a chunked text is its own line.
-    sensors::SourceEvent onStatusText(const StatusText& m) const;
+    // STATUSTEXT → an operator message, source "FC". A text of one message (id 0) at once; a
+    // chunked one (id ≠ 0, chunk_seq 0, 1, …) when its last chunk (shorter than 50 characters)
+    // arrives, joined. A chunk lost on the way (a gap in chunk_seq, another id starting) ends the
+    // text there with " [...]" rather than holding it back or dropping it. nullopt while a
+    // chunked text is incomplete.
+    std::optional<sensors::SourceEvent> onStatusText(const StatusText& m);
 
     // The latest ATTITUDE, if any.
     const std::optional<Attitude>& attitude() const { return attitude_; }
@@ -127,6 +131,13 @@ class FcTelemetry {
     std::optional<Attitude> attitude_;
     std::optional<double> attitude_t_;
     std::optional<double> reference_hpa_;
+    struct Chunks {
+        std::uint16_t id = 0;
+        std::uint8_t next_seq = 0;
+        std::uint8_t severity = 0;
+        std::string text;
+    };
+    std::optional<Chunks> chunks_;  // a chunked STATUSTEXT being joined
     std::uint64_t rejected_ = 0;
 };
 
