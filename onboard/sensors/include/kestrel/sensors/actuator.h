@@ -18,8 +18,8 @@ namespace kestrel::sensors {
 
 // A pose measurement of the vehicle (SLAM's accepted fix) for an actuator whose flight controller
 // runs an estimator of its own and can fuse it (MAVLink ODOMETRY). World frame and units as
-// samples.h (m, rad; x forward at take-off, y left, z up; yaw anticlockwise). NaN = unknown
-// (roll and pitch: SLAM does not measure them; variances: no covariance).
+// samples.h (m, rad; x forward at take-off, y left, z up; yaw anticlockwise). No roll or pitch:
+// SLAM does not measure them. A NaN variance: SLAM gave no covariance (mode thesis).
 struct PoseReport {
     double t = 0;  // s, the measurement's validity time (the scan's), on the loop's clock
     double x = 0, y = 0, z = 0;
