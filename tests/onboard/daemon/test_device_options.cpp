@@ -3,10 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
 
 #include "device_options.h"
 #include "options.h"
+#include "temp_dir.h"
 
 namespace kestrel::daemon {
 namespace {
@@ -110,6 +113,87 @@ TEST(DeviceOptions, CommandLineReplacesTheFilesPortsNotItsMount) {
     o.vehicle_file = "/nonexistent/vehicle.json";
     EXPECT_FALSE(loadVehicleDevices(o, &error));
     EXPECT_NE(error.find("/nonexistent/vehicle.json: cannot be read"), std::string::npos) << error;
+}
+
+TEST(DeviceOptions, FlightControllerSerialAndUdp) {
+    std::string error;
+    auto c = parseFcSpec("mavlink:/dev/ttyAMA0:921600", &error);
+    ASSERT_TRUE(c) << error;
+    EXPECT_EQ(c->link.endpoint.kind, drivers::mavlink::MavlinkEndpoint::Kind::Serial);
+    EXPECT_EQ(c->link.endpoint.path, "/dev/ttyAMA0");
+    EXPECT_EQ(c->link.endpoint.baud, 921600u);
+    c = parseFcSpec("mavlink:udp:0.0.0.0:14540", &error);
+    ASSERT_TRUE(c) << error;
+    EXPECT_EQ(c->link.endpoint.kind, drivers::mavlink::MavlinkEndpoint::Kind::Udp);
+    EXPECT_EQ(c->link.endpoint.port, 14540);
+    EXPECT_FALSE(parseFcSpec("px4:/dev/ttyAMA0", &error));
+    EXPECT_NE(error.find("expected mavlink:PATH"), std::string::npos) << error;
+    EXPECT_FALSE(parseFcSpec("mavlink:/dev/ttyAMA0:1234", &error));
+    EXPECT_NE(error.find("--fc 'mavlink:/dev/ttyAMA0:1234': '/dev/ttyAMA0:1234': baud rate 1234"),
+              std::string::npos)
+        << error;
+    EXPECT_FALSE(parseFcSpec("mavlink:udp:127.0.0.1:0", &error));
+    EXPECT_NE(error.find("port '0' is not 1..65535"), std::string::npos) << error;
+
+    auto v =
+        parseVehicleFile(R"({"fc": {"device": "mavlink:udp:127.0.0.1:14540"}})", "v.json", &error);
+    ASSERT_TRUE(v) << error;
+    ASSERT_TRUE(v->setup.fc);
+    EXPECT_EQ(v->setup.fc->link.endpoint.address, "127.0.0.1");
+    EXPECT_FALSE(parseVehicleFile(R"({"fc": {"port": "x"}})", "v.json", &error));
+    EXPECT_NE(error.find("unknown key 'port' in fc"), std::string::npos) << error;
+    EXPECT_FALSE(parseVehicleFile(R"({"fc": {}})", "v.json", &error));
+    EXPECT_NE(error.find("fc needs \"device\""), std::string::npos) << error;
+
+    auto cl = parse({"--fc", "mavlink:/dev/ttyAMA0", "--lidar", "scip2:/dev/ttyACM0"});
+    ASSERT_EQ(cl.action, CommandLine::Action::Run) << cl.error;
+    EXPECT_EQ(cl.options.devices.fc, "mavlink:/dev/ttyAMA0");
+    cl = parse({"--fc"});
+    EXPECT_EQ(cl.action, CommandLine::Action::Error);
+    EXPECT_NE(cl.error.find("--fc needs a device, e.g. mavlink:/dev/ttyAMA0:921600"),
+              std::string::npos)
+        << cl.error;
+    cl = parse({"--sim", "--fc", "mavlink:/dev/ttyAMA0"});
+    EXPECT_EQ(cl.action, CommandLine::Action::Error);
+    EXPECT_NE(cl.error.find("not with --sim"), std::string::npos) << cl.error;
+}
+
+TEST(DeviceOptions, FlightControllerSigningKeyFile) {
+    kestrel::testing::TempDir dir("fc-key");
+    const std::string path = dir.file("fc.key");
+    {
+        std::ofstream out(path);
+        out << std::string(64, 'a') << "\n";
+    }
+    std::filesystem::permissions(
+        path, std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
+    DeviceOptions o;
+    o.fc = "mavlink:/dev/ttyAMA0";
+    o.fc_key = path;
+    std::string error;
+    auto v = loadVehicleDevices(o, &error);
+    ASSERT_TRUE(v) << error;
+    ASSERT_TRUE(v->setup.fc->link.signing_key);
+    EXPECT_EQ(v->setup.fc->link.signing_key->secret[0], 0xAA);
+    std::filesystem::permissions(path, std::filesystem::perms::group_read,
+                                 std::filesystem::perm_options::add);
+    EXPECT_FALSE(loadVehicleDevices(o, &error));
+    EXPECT_NE(error.find("readable by group or others; chmod 600 it"), std::string::npos) << error;
+    {
+        std::ofstream out(path);
+        out << "not a key";
+    }
+    std::filesystem::permissions(
+        path, std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
+    EXPECT_FALSE(loadVehicleDevices(o, &error));
+    EXPECT_NE(error.find("--fc-key " + path + ": "), std::string::npos) << error;
+    o.fc.reset();
+    EXPECT_FALSE(loadVehicleDevices(o, &error));
+    EXPECT_NE(error.find("it needs --fc"), std::string::npos) << error;
+    auto cl = parse({"--lidar", "scip2:/dev/ttyACM0", "--fc-key", path});
+    EXPECT_EQ(cl.action, CommandLine::Action::Error);
+    EXPECT_NE(cl.error.find("--fc-key signs the flight controller's link"), std::string::npos)
+        << cl.error;
 }
 
 TEST(DeviceOptions, CommandLineCombinations) {
