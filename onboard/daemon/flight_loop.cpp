@@ -192,9 +192,12 @@ void FlightLoop::stepMission(double t) {
         std::lock_guard lock(mutex_);
         if (finished_) return;
     }
-    if (!mission_->finished()) {
+    // After the actuator was lost in flight no further step is sent: the flight only lands.
+    if (!mission_->finished() && !actuator_lost_in_flight_) {
         mission::MissionProgress progress;
-        progress.ready = stack_.ready();
+        // Ready to fly: the stack's checks and an actuator that reaches the vehicle (a flight
+        // controller seen, fresh and armable).
+        progress.ready = stack_.ready() && actuator_->health().ok;
         progress.target_reached = stack_.targetReached();
         progress.target_abandoned = stack_.targetAbandoned();
         const mission::MissionStep* step = mission_->current();
@@ -220,6 +223,8 @@ void FlightLoop::stepMission(double t) {
     std::optional<std::string> done;
     if (mission_->failed()) {
         done = "mission failed: " + mission_->failure();
+    } else if (actuator_lost_in_flight_ && landed) {
+        done = "mission failed: actuator lost in flight (" + *actuator_lost_in_flight_ + ")";
     } else if (mission_->completed() && landed) {
         done = "mission complete";
     } else if (t > config_.mission_time_limit_s) {
@@ -383,6 +388,20 @@ void FlightLoop::housekeeping(double wall_s) {
         } else {
             post(rllc::Level::Error, "Control",
                  "actuator " + health.name + " not ready: " + health.detail);
+            const control::FlightState state = stack_.snapshot().state;
+            if (state != control::FlightState::Landed && state != control::FlightState::EStop &&
+                !actuator_lost_in_flight_) {
+                // Commands no longer reach the vehicle: the flight is over. The flight
+                // controller's own failsafe takes it when the setpoints stop arriving (PX4:
+                // COM_OF_LOSS_T, then COM_OBL_RC_ACT); should they reach it again, they say
+                // land, never the mission's next step.
+                actuator_lost_in_flight_ = health.name + ": " + health.detail;
+                stack_.command([](control::FlightStack& s) { return s.land(); });
+                post(rllc::Level::Error, "Control",
+                     "actuator lost in flight (" + *actuator_lost_in_flight_ +
+                         "): landing; the flight controller's failsafe acts while it hears "
+                         "nothing");
+            }
         }
     }
     if (wall_s - last_devices_wall_ >= 0.5) {

@@ -175,6 +175,9 @@ class FlightLoop final : public VehicleBackend, private server::VehicleStateSour
     double last_frame_t_ = 0;
     bool stall_noted_ = false;
     bool actuator_ok_ = true;
+    // Set when the actuator stopped reaching the vehicle while it flew (loop thread): the
+    // flight lands and a mission fails once it is down.
+    std::optional<std::string> actuator_lost_in_flight_;
     double last_finish_check_wall_ = -1e9;
     double last_devices_wall_ = -1e9;  // the checklist's device names, refreshed twice a second
     std::size_t finish_reports_seen_ = 0;

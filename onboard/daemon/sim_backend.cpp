@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "kestrel/blackbox/sim_records.h"
+#include "kestrel/drivers/mavlink/mavlink_actuator.h"
 #include "kestrel/protocol/message.h"
 #include "kestrel/sim/scenario_config.h"
 #include "through_devices_source.h"
@@ -221,8 +222,8 @@ SimBackend::SimBackend(const sim::Scenario& scenario, const Options& options,
       options_(options),
       sim_(sim::buildWorld(scenario), configFor(scenario, options)),
       evaluator_(sim_) {
-    auto actuator = std::make_unique<SimActuator>();
-    actuator_ = actuator.get();
+    auto sim_actuator = std::make_unique<SimActuator>();
+    std::unique_ptr<sensors::Actuator> actuator;
     std::unique_ptr<sensors::SensorSource> source;
     if (options.through_devices) {
         std::vector<DeviceFaultOption> faults;
@@ -233,19 +234,23 @@ SimBackend::SimBackend(const sim::Scenario& scenario, const Options& options,
             faults.push_back(*f);
         }
         auto through = std::make_unique<ThroughDevicesSource>(
-            sim_, actuator->command(), configFor(scenario, options).lidar, std::move(faults));
+            sim_, configFor(scenario, options).lidar, std::move(faults));
+        actuator = std::make_unique<drivers::mavlink::MavlinkActuator>(through->flightController());
         request_fault_ = [s = through.get()](const SimFaultRequest& r) { s->requestFault(r); };
         request_device_fault_ = [s = through.get()](const DeviceFaultOption& f) {
             s->requestDeviceFault(f);
         };
         const auto& p = through->paths();
         devices_text_ = "LiDAR " + p.lidar + " (UTM-30LX, SCIP 2.0), IMU " + p.imu +
-                        " (MTi-G-710, Xbus), sonar " + p.sonar + " (SRF02, serial)";
+                        " (MTi-G-710, Xbus), sonar " + p.sonar +
+                        " (SRF02, serial), flight controller " + p.fc + " (PX4-like, MAVLink 2)";
         source = std::move(through);
     } else {
-        auto sim_source = std::make_unique<SimSource>(sim_, actuator->command(), options.sim_speed);
+        auto sim_source =
+            std::make_unique<SimSource>(sim_, sim_actuator->command(), options.sim_speed);
         request_fault_ = [s = sim_source.get()](const SimFaultRequest& r) { s->requestFault(r); };
         source = std::move(sim_source);
+        actuator = std::move(sim_actuator);
     }
     loop_ = std::make_unique<FlightLoop>(loopConfigFor(scenario, options), std::move(source),
                                          std::move(actuator), &evaluator_, std::move(mission));
@@ -316,7 +321,7 @@ server::DispatchResult SimBackend::deviceFault(const rllc::Message& m) {
     if (!device || !kind || *device == sim::devices::Device::LidarTcp)
         return server::DispatchResult::reply(
             rllc::makeErr(rllc::ErrorCode::Range,
-                          error.empty() ? "device faults are for lidar, imu, sonar" : error));
+                          error.empty() ? "device faults are for lidar, imu, sonar, fc" : error));
     DeviceFaultOption f;
     f.device = *device;
     f.kind = *kind;

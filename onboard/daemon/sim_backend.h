@@ -138,7 +138,6 @@ class SimBackend final : public VehicleBackend {
     std::string scenario_name_;
     Options options_;
     sim::Simulator sim_;
-    SimActuator* actuator_ = nullptr;  // owned by loop_
     // FAULT requests to the source (SimSource, or ThroughDevicesSource), owned by loop_.
     std::function<void(const SimFaultRequest&)> request_fault_;
     // FAULT <sensor> device-<kind>: to the ThroughDevicesSource; empty in process.

@@ -22,6 +22,9 @@ std::string makePrivateDir() {
     return pattern;
 }
 
+// The flight controller's UART as a PX4 TELEM2 for a companion computer is usually set.
+constexpr unsigned kFcBaud = 921600;
+
 // The drivers as a vehicle would configure them, pointed at the emulators' links.
 DeviceSetup setupFor(const sim::devices::DevicePaths& paths, unsigned mti_baud) {
     DeviceSetup s;
@@ -32,6 +35,9 @@ DeviceSetup setupFor(const sim::devices::DevicePaths& paths, unsigned mti_baud) 
     s.imu->baud = mti_baud;
     s.sonar.emplace();
     s.sonar->path = paths.sonar;
+    s.fc.emplace();
+    s.fc->link.endpoint.path = paths.fc;
+    s.fc->link.endpoint.baud = kFcBaud;
     return s;
 }
 
@@ -75,15 +81,16 @@ std::optional<DeviceFaultOption> parseDeviceFault(std::string_view text, std::st
     return f;
 }
 
-ThroughDevicesSource::ThroughDevicesSource(sim::Simulator& sim,
-                                           const sensors::VehicleCommand& command,
-                                           const sim::LidarConfig& lidar,
+ThroughDevicesSource::ThroughDevicesSource(sim::Simulator& sim, const sim::LidarConfig& lidar,
                                            std::vector<DeviceFaultOption> faults)
-    : sim_(sim), inner_(sim, command, 1.0), dir_(makePrivateDir()) {
+    : sim_(sim), inner_(sim, fc_command_, 1.0), dir_(makePrivateDir()) {
+    fc_command_.armed = false;
     sim::devices::EmulatorConfig c;
     c.dir = dir_;
     c.lidar_config = lidar;
     c.mti_baud = kMtiBaud;
+    c.fc = true;
+    c.fc_baud = kFcBaud;
     try {
         emulators_ = std::make_unique<sim::devices::EmulatedDevices>(c);
     } catch (...) {
@@ -117,6 +124,9 @@ std::optional<sensors::SensorFrame> ThroughDevicesSource::next() {
         started_ = true;
         sensors_->start();  // validated in the constructor
     }
+    // The simulator flies what the emulated flight controller makes of the attitude targets it
+    // received (its own failsafes included); motors off until it has an opinion.
+    fc_command_ = emulators_->fcCommand().value_or(sensors::VehicleCommand{});
     std::optional<sensors::SensorFrame> step = inner_.next();
     const double t = sim_.time();
     {
@@ -146,9 +156,9 @@ std::optional<sensors::SensorFrame> ThroughDevicesSource::next() {
     sensors_->poll(0);
     sensors::SensorFrame out = takeFrame(*sensors_, step->t).value_or(sensors::SensorFrame{});
     out.t = step->t;
-    out.baro = step->baro;
+    // The barometer and the battery come over the flight controller's link, as on the vehicle;
+    // the dosimeter has no device yet.
     out.dose = step->dose;
-    out.battery = step->battery;
     return out;
 }
 

@@ -1,10 +1,11 @@
 // ThroughDevicesSource: `kestrel-onboard --sim S --through-devices` — the simulator's LiDAR, IMU
 // and sonar speak their real byte protocols on pseudo-terminals (sim/devices: an emulated
 // UTM-30LX, MTi-G-710 and SRF02), and the flight loop reads them back through the real drivers
-// (DeviceSensors: the same code as on the vehicle). Until the flight controller has its own
-// emulated device, the actuator stays in process (SimActuator), and so do the barometer, the
-// battery monitor and the dosimeter, which reach the stack on the flight-controller link on a real
-// vehicle: their samples pass from the simulator's frame unchanged.
+// (DeviceSensors: the same code as on the vehicle). The flight controller is emulated too (a
+// PX4-like FcModel on DIR/fc, MAVLink 2): the daemon's actuator is the MavlinkActuator on that
+// link (flightController()), the barometer and the battery arrive over it, and the simulator
+// steps with the command the emulated flight controller gives (its offboard failsafe included).
+// Only the dosimeter's samples pass from the simulator's frame unchanged.
 //
 // Each step: the simulator steps (SimSource: pacing at 1× real time, FAULT requests), its samples
 // go to the emulators, the emulators answer the drivers' commands and write what is due, the
@@ -40,10 +41,10 @@ std::optional<DeviceFaultOption> parseDeviceFault(std::string_view text, std::st
 
 class ThroughDevicesSource final : public sensors::SensorSource {
   public:
-    // `command` is the SimActuator's last command; `sim` and it outlive the source. Throws
-    // std::runtime_error when the folder or a pseudo-terminal cannot be made.
-    ThroughDevicesSource(sim::Simulator& sim, const sensors::VehicleCommand& command,
-                         const sim::LidarConfig& lidar, std::vector<DeviceFaultOption> faults);
+    // `sim` outlives the source. Throws std::runtime_error when the folder or a pseudo-terminal
+    // cannot be made.
+    ThroughDevicesSource(sim::Simulator& sim, const sim::LidarConfig& lidar,
+                         std::vector<DeviceFaultOption> faults);
     ~ThroughDevicesSource() override;
 
     std::optional<sensors::SensorFrame> next() override;
@@ -60,6 +61,10 @@ class ThroughDevicesSource final : public sensors::SensorSource {
     void requestFault(const SimFaultRequest& r) { inner_.requestFault(r); }  // any thread
     // A device fault from `f.at` (0 = now); any thread, applied at the loop's next step.
     void requestDeviceFault(const DeviceFaultOption& f);
+    // The flight-controller link to the emulated FC, for the loop's actuator (MavlinkActuator).
+    std::shared_ptr<drivers::mavlink::FlightControllerLink> flightController() const {
+        return sensors_->flightController();
+    }
     // Where the emulated devices are (a MSG at start-up names them).
     const sim::devices::DevicePaths& paths() const { return paths_; }
     sim::devices::DeviceCounters counters(sim::devices::Device d) const {
@@ -68,6 +73,7 @@ class ThroughDevicesSource final : public sensors::SensorSource {
 
   private:
     sim::Simulator& sim_;
+    sensors::VehicleCommand fc_command_;  // what the emulated flight controller commands
     SimSource inner_;
     std::string dir_;
     std::unique_ptr<sim::devices::EmulatedDevices> emulators_;

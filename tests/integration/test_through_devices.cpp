@@ -1,6 +1,7 @@
 // `kestrel-onboard --sim arena --through-devices`: the simulator's LiDAR, IMU and sonar behind
 // emulated devices on pseudo-terminals, read back through the real SCIP 2.0, Xbus and SRF02
-// drivers (issue 18 §2). The real daemon flies in real time (≈ 20 s a flight): the short hop
+// drivers (issue 18 §2), and the vehicle flown through an emulated PX4-like flight controller
+// over MAVLink 2 (issue 19 §2). The real daemon flies in real time (≈ 20 s a flight): the short hop
 // completes with no collision and RMSE from target ≤ 0.10 m; so it does again with byte-level
 // damage on every device (bad checksums, split and merged frames, garbage), which the drivers
 // drop and say; and a LiDAR unplugged for a second in the hover is a LiDAR timeout (hold on the
@@ -82,6 +83,8 @@ TEST(ThroughDevices, TheHopFliesThroughTheRealDrivers) {
     EXPECT_NE(f.log.find("UTM-30LX"), std::string::npos) << f.log;
     EXPECT_NE(f.log.find("MTi-G-710"), std::string::npos) << f.log;
     EXPECT_NE(f.log.find("Emulated devices, read through the drivers"), std::string::npos) << f.log;
+    // Flown through the emulated flight controller: OFFBOARD, armed, on Kestrel's targets.
+    EXPECT_NE(f.log.find("engaged: armed in OFFBOARD"), std::string::npos) << f.log;
 }
 
 TEST(ThroughDevices, TheDriversRideOutDamagedBytes) {
@@ -91,7 +94,8 @@ TEST(ThroughDevices, TheDriversRideOutDamagedBytes) {
         fly(dir, "hop.rllc",
             {"--device-fault", "lidar:corrupt:6:0.1", "--device-fault", "imu:split:6:2",
              "--device-fault", "imu:corrupt:9:0.05", "--device-fault", "sonar:garbage:7:2",
-             "--device-fault", "lidar:merge:10:1", "--device-fault", "sonar:split:11:2"});
+             "--device-fault", "lidar:merge:10:1", "--device-fault", "sonar:split:11:2",
+             "--device-fault", "fc:corrupt:8:1"});
     EXPECT_EQ(f.rc, 0) << f.log;
     ASSERT_FALSE(f.report.empty()) << f.log;
     EXPECT_NE(f.report.find("\"completed\": true"), std::string::npos) << f.report;
@@ -114,6 +118,24 @@ TEST(ThroughDevices, AnUnpluggedLidarIsHeldThroughAndComesBack) {
     const auto back = f.log.find("LiDAR: MSG info: UTM-30LX", timeout);
     EXPECT_NE(back, std::string::npos) << f.log;
     EXPECT_NE(f.report.find("lidar_timeout"), std::string::npos) << f.report;
+}
+
+// The flight controller's cable cut for 3 s in the hover: each side's failsafe. The flight
+// controller hears no setpoints for 0.5 s and lands on its own (AUTO.LAND, then disarms);
+// Kestrel sees the link closed, lands too, sends no further mission step, and fails the mission
+// with the reason once down; when the link is back it reports the flight controller's own mode
+// and does not switch it back to OFFBOARD.
+TEST(ThroughDevices, TheFlightControllersCableCutInFlightEndsInBothFailsafes) {
+    TempDir dir("kestrel-through-devices-fc-cut");
+    const Flight f = fly(dir, "hover-and-land.rllc", {"--device-fault", "fc:unplug:6:3"});
+    EXPECT_NE(f.rc, 0) << f.log;
+    ASSERT_FALSE(f.report.empty()) << f.log;
+    EXPECT_NE(f.report.find("\"completed\": false"), std::string::npos) << f.report;
+    EXPECT_NE(f.report.find("actuator lost in flight"), std::string::npos) << f.report;
+    EXPECT_EQ(number(f.report, "collisions"), 0) << f.report;
+    EXPECT_NE(f.log.find("actuator lost in flight"), std::string::npos) << f.log;
+    EXPECT_EQ(f.log.find("line 6: LAND"), std::string::npos) << "a mission step after the loss";
+    EXPECT_NE(f.log.find("left OFFBOARD for AUTO.LAND"), std::string::npos) << f.log;
 }
 
 // A client sees the daemon through devices exactly as a simulated one, plus one STAT component
