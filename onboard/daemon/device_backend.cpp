@@ -3,6 +3,7 @@
 #include "device_source.h"
 #include "flight_loop.h"
 #include "kestrel/drivers/mavlink/mavlink_actuator.h"
+#include "kestrel/mission/mission_script.h"
 
 namespace kestrel::daemon {
 
@@ -13,7 +14,18 @@ std::optional<BackendFactory> deviceBackendFactory(const Options& options, std::
         *error = "--vehicle " + options.devices.vehicle_file.value_or("") + ": names no device";
         return std::nullopt;
     }
-    return [devices = std::move(*devices)](
+    // A mission is read now, so that a bad one fails before anything opens (options.cpp lets it
+    // through only with a flight controller).
+    std::optional<mission::MissionScript> mission;
+    if (options.mission) {
+        std::string why;
+        mission = mission::loadMission(*options.mission, &why);
+        if (!mission) {
+            *error = "--mission: " + why;
+            return std::nullopt;
+        }
+    }
+    return [devices = std::move(*devices), mission = std::move(mission)](
                const Options& o, const onboard::Clock& clock) -> std::unique_ptr<VehicleBackend> {
         FlightLoopConfig c = loopConfigFor(o, std::nullopt);
         c.stack.slam.projection.mount_offset = devices.mounts.lidar_offset;
@@ -25,7 +37,8 @@ std::optional<BackendFactory> deviceBackendFactory(const Options& options, std::
             actuator = std::make_unique<drivers::mavlink::MavlinkActuator>(std::move(fc));
         else
             actuator = std::make_unique<NoFlightController>();
-        return std::make_unique<FlightLoop>(c, std::move(source), std::move(actuator));
+        return std::make_unique<FlightLoop>(c, std::move(source), std::move(actuator), nullptr,
+                                            mission);
     };
 }
 

@@ -337,8 +337,13 @@ CommandLine parseCommandLine(const std::vector<std::string>& args,
         }
     }
     if (cl.action != CommandLine::Action::Run) return cl;
-    if (!o.sim_scenario && (seen_sim_only || !o.sim_faults.empty() || o.mission || o.report)) {
-        return failure("--seed, --speed, --battery, --fault, --mission and --report need --sim");
+    if (!o.sim_scenario && (seen_sim_only || !o.sim_faults.empty() || o.report)) {
+        return failure("--seed, --speed, --battery, --fault and --report need --sim");
+    }
+    if (!o.sim_scenario && o.mission && !o.devices.any()) {
+        return failure(
+            "--mission needs --sim, or devices with a flight controller (--fc, or \"fc\" in "
+            "--vehicle)");
     }
     if (o.through_devices && !o.sim_scenario) return failure("--through-devices needs --sim");
     if (!o.device_faults.empty() && !o.through_devices)
@@ -486,7 +491,8 @@ Options:
   --mission FILE        fly a mission script (RLLC commands plus WAIT; see
                         resources/missions/) through the same dispatcher as the link, as the
                         pilot; the daemon stops once it is done and the vehicle has landed
-                        (needs --sim).
+                        (needs --sim, or devices with a flight controller: --fc). The first
+                        command waits until the vehicle is ready.
   --headless            with --mission: run without the RLLC server and print the flight's
                         summary (the seed's Table 7.1) on stdout.
   --report FILE         write the flight's figures as JSON (needs --sim).

@@ -92,7 +92,7 @@ struct Options {
     std::string slam_mode = "kestrel";        // --slam kestrel|thesis
     std::string slam_timing = "auto";         // --slam-timing auto|realtime|deterministic|lockstep
     double slam_delay_ms = 0;                 // --slam-delay MS: added to every scan match
-    std::optional<std::string> mission;       // --mission FILE (needs --sim)
+    std::optional<std::string> mission;       // --mission FILE (--sim, or devices with --fc)
     bool headless = false;                    // --headless: no RLLC server; summary on stdout
     std::optional<std::string> report;        // --report FILE: the flight's figures as JSON
     double link_loss_land_s = 30.0;           // --link-loss-land S: s of hold before landing

@@ -214,6 +214,15 @@ TEST(DeviceOptions, CommandLineCombinations) {
     cl = parse({"--sim", "--lidar", "scip2:/dev/ttyACM0"});
     EXPECT_EQ(cl.action, CommandLine::Action::Error);
     EXPECT_NE(cl.error.find("not with --sim"), std::string::npos) << cl.error;
+    // A mission on devices: flown through a flight controller, refused without one.
+    cl = parse({"--lidar", "scip2:/dev/ttyACM0", "--fc", "mavlink:/dev/ttyAMA0", "--mission",
+                "m.rllc", "--headless"});
+    ASSERT_EQ(cl.action, CommandLine::Action::Run) << cl.error;
+    EXPECT_EQ(cl.options.mission, "m.rllc");
+    cl = parse({"--lidar", "scip2:/dev/ttyACM0", "--mission", "m.rllc"});
+    EXPECT_EQ(cl.action, CommandLine::Action::Error);
+    EXPECT_NE(cl.error.find("--mission on devices needs a flight controller"), std::string::npos)
+        << cl.error;
     cl = parse({"--sonar"});
     EXPECT_EQ(cl.action, CommandLine::Action::Error);
     EXPECT_NE(cl.error.find("--sonar needs a device, e.g. srf02:/dev/ttyUSB1"), std::string::npos)

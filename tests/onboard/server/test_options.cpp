@@ -132,6 +132,7 @@ TEST(Options, SimulatorOptionsAreCheckedPrecisely) {
              Bad{{"--sim", "--fault", "sonar:freeze:-3"}, "AT must be"},
              Bad{{"--seed", "3"}, "need --sim"},
              Bad{{"--fault", "imu:timeout:1"}, "need --sim"},
+             Bad{{"--mission", "m.rllc"}, "--mission needs --sim, or devices with a flight"},
          }) {
         const auto cl = parse(b.args);
         EXPECT_EQ(cl.action, Action::Error) << b.args.back();

@@ -494,7 +494,7 @@ std::optional<std::string> OffboardSession::readiness() const {
     return std::nullopt;
 }
 
-void OffboardSession::refresh(double) {
+void OffboardSession::refresh(double now) {
     std::optional<std::string> why;
     switch (phase_) {
         case Phase::Engaged:
@@ -508,6 +508,13 @@ void OffboardSession::refresh(double) {
         case Phase::Idle:
         case Phase::Disengaging:
             why = readiness();
+            // PX4 takes OFFBOARD only after the stream has run px4_stream_lead: until then a
+            // TAKEOFF would wind the height loop up against a vehicle that cannot move yet.
+            if (!why && status_.autopilot == Autopilot::Px4 &&
+                (!stream_since_ || now - last_command_t_ > config_.stream_gap ||
+                 now - *stream_since_ < config_.px4_stream_lead))
+                why = "setpoint stream to the flight controller not yet " +
+                      secondsText(config_.px4_stream_lead) + " long (PX4 takes OFFBOARD after)";
             break;
     }
     status_.ok = !why;

@@ -153,8 +153,15 @@ TEST(MavlinkOffboardSession, DetectsPx4AndIsReadyWhenItsChecksPass) {
     EXPECT_EQ(h.session.status().autopilot, km::Autopilot::Px4);
     EXPECT_EQ(h.session.status().mode, "POSCTL");
     EXPECT_FALSE(h.session.readiness()) << *h.session.readiness();
-    EXPECT_TRUE(h.session.status().ok);
     EXPECT_TRUE(h.saidContaining("flight controller seen: PX4"));
+    // The flight controller is ready, the stream it needs before OFFBOARD not yet: a TAKEOFF
+    // now would climb a vehicle that cannot move for the rest of the second.
+    EXPECT_FALSE(h.session.status().ok);
+    EXPECT_NE(h.session.status().detail.find("setpoint stream to the flight controller not yet"),
+              std::string::npos)
+        << h.session.status().detail;
+    h.run(1.0, false);
+    EXPECT_TRUE(h.session.status().ok) << h.session.status().detail;
 }
 
 TEST(MavlinkOffboardSession, RefusesTakeoffWhilePrearmChecksFailOrTheFcIsCritical) {
