@@ -133,7 +133,9 @@ sensors::VehicleCommand FlightStack::update(const sensors::SensorFrame& frame,
     const Estimate& est = estimator_.estimate();
     const double roll = last_imu_ ? last_imu_->roll : 0.0;
     const double pitch = last_imu_ ? last_imu_->pitch : 0.0;
-    if (frame.sonar) height_.addSonar(*frame.sonar, roll, pitch, est.velocity.z());
+    if (frame.sonar)
+        height_.addSonar(*frame.sonar, roll, pitch, est.velocity.z(),
+                         est.velocity.head<2>().norm());
     if (frame.baro) height_.addBaro(*frame.baro);
     const bool height_was_healthy = status_.height.healthy;
     const HeightSource source_before = status_.height.source;

@@ -33,6 +33,7 @@ std::optional<std::string> validate(const HeightConfig& c) {
                "> 0, ref_settle, relock_drift_rate, ground_effect_max, edge_hold >= 0, "
                "0 < edge_inner_gate <= ins_edge_gate";
     if (!(c.floor_settle >= 0)) return "height floor_settle must be >= 0";
+    if (!(c.edge_open_max >= 0)) return "height edge_open_max must be >= 0";
     if (auto e = validate(c.floor_memory)) return "height " + *e;
     return std::nullopt;
 }
@@ -115,8 +116,8 @@ void HeightEstimator::addAccel(double t, double az, bool thrust, double vz) {
     ref_t_ = t;
 }
 
-void HeightEstimator::addSonar(const sensors::SonarSample& s, double roll, double pitch,
-                               double vz) {
+void HeightEstimator::addSonar(const sensors::SonarSample& s, double roll, double pitch, double vz,
+                               double horizontal_speed) {
     if (!std::isfinite(s.range) || s.range <= 0 || s.range > config_.sonar_max_range) {
         // No echo, or a range the sonar cannot measure (garbage: the fault campaign sends
         // 1e9 and ±50 m): no lock.
@@ -184,19 +185,37 @@ void HeightEstimator::addSonar(const sensors::SonarSample& s, double roll, doubl
         const double change = above - *last_above_ground_;
         if (ref_ok && ref_baseline_) {
             const double d = above + est_.floor_offset - ref_now - *ref_baseline_;
-            // Inside an edge (the last absorption less than edge_hold ago) the inner gate
-            // applies, so the cone's last mixed returns leave no remainder for the height.
-            const bool in_edge = s.t - last_ins_edge_t_ <= config_.edge_hold;
+            // Inside an edge (edge_hold after an absorption) the inner gate applies, so the
+            // cone's last mixed returns leave no remainder for the height. After a rise of the
+            // surface, while the cone still crosses its corner, a range shorter than the
+            // reference's by more than the inner gate is the corner's slant range shrinking
+            // towards the clearance (it can only shrink until the vehicle is over the rise),
+            // and the baseline stays as it is (the tail is no baro drift).
+            if (std::isfinite(horizontal_speed)) edge_travel_ += std::abs(horizontal_speed) * gap;
+            const double footprint =
+                2.0 * std::max(edge_start_above_, above) * std::tan(config_.sonar_half_cone);
+            const bool crossing = edge_rising_ && std::isfinite(horizontal_speed) &&
+                                  edge_travel_ < footprint &&
+                                  s.t - edge_start_t_ <= config_.edge_open_max;
+            const bool hold = s.t - last_ins_edge_t_ <= config_.edge_hold;
+            const bool tail = !hold && crossing && d < -config_.edge_inner_gate;
+            const bool in_edge = hold || tail;
             const bool beyond =
-                std::abs(d) > (in_edge ? config_.edge_inner_gate : config_.ins_edge_gate);
+                tail || std::abs(d) > (hold ? config_.edge_inner_gate : config_.ins_edge_gate);
             if (departure(beyond, in_edge)) return;
             if (beyond) {
+                if (!in_edge) {  // a new edge: the cone starts crossing it here
+                    edge_start_t_ = s.t;
+                    edge_start_above_ = *last_above_ground_;
+                    edge_travel_ = 0;
+                    edge_rising_ = d < 0;
+                }
                 est_.floor_offset -= d;  // the surface below moved by −d; r is back on r0
                 if (s.t - last_ins_edge_t_ > 1.0) ++est_.steps;  // one jumpy edge, one step
                 last_ins_edge_t_ = s.t;
                 edge_window_.clear();
                 edge_active_ = false;
-            } else if (!in_edge) {
+            } else if (!hold && !crossing) {
                 // Sub-gate: the reference's own slow drift (baro) moves the baseline.
                 *ref_baseline_ += (1.0 - std::exp(-gap / config_.edge_baseline_time_constant)) * d;
             }

@@ -125,6 +125,46 @@ TEST(HeightEstimator, AJumpyEdgeIsFollowedAgainstTheReference) {
     }
 }
 
+// Flying level at 3 m and 0.3 m/s onto a 2 m ledge with the SRF02's wide cone (27.5° half
+// angle): the ledge's face enters the cone's rim, then its corner is the nearest echo, at a
+// slant range that shrinks slowly to the 1 m clearance while the vehicle moves over it (13 cm
+// over the last 0.5 m). That tail is the ledge, not a climb: with the horizontal speed the edge
+// stays open until the cone has crossed it, and the floor offset ends at the ledge (without it,
+// 1.933 m: the baseline took the tail for baro drift).
+TEST(HeightEstimator, ACornersShrinkingSlantRangeIsTheLedgeNotAClimb) {
+    const double half = HeightConfig{}.sonar_half_cone;
+    auto range = [&](double x) {  // x: horizontal distance to the edge, > 0 before it
+        if (x <= 0) return 1.0;
+        double r = 3.0;  // the floor, straight below
+        if (std::atan2(x, 1.0) <= half) r = std::min(r, std::hypot(x, 1.0));  // the corner
+        const double depth = x / std::tan(half);  // the cone's rim on the face
+        if (depth >= 1.0 && depth <= 3.0) r = std::min(r, x / std::sin(half));
+        return std::round(r * 100) / 100;
+    };
+    for (bool with_speed : {false, true}) {
+        HeightEstimator est;
+        double t = 0;
+        const double v = 0.3;
+        for (int n = 0; n < 120; ++n) {  // 12 s: from 2 m before the edge to 1.6 m past it
+            const double x = 2.0 - v * t;
+            est.addSonar({t, range(x)}, 0, 0, 0, with_speed ? v : std::nan(""));
+            for (int k = 0; k < 10; ++k) {
+                const double tk = t + 0.01 * k;
+                est.addAccel(tk, 0.0, true);
+                if (std::lround(tk * 100) % 4 == 0) est.addBaro({tk, 2.7});
+                est.update(tk);
+            }
+            t += 0.1;
+        }
+        std::printf("[height] onto a 2 m ledge, %s the horizontal speed: floor offset %.3f m\n",
+                    with_speed ? "with" : "without", est.last().floor_offset);
+        if (with_speed) {  // within the inner gate and the sonar's 1 cm resolution
+            EXPECT_NEAR(est.last().floor_offset, 2.0, 0.05);
+            EXPECT_NEAR(est.last().height, 3.0, 0.05);
+        }
+    }
+}
+
 // Hovering 0.4 m over the floor (the rotors' ground effect: the sonar pulls the reference, the
 // baro is bent) while the baro drifts 0.2 m, then a smooth climb to 2 m over the same floor. The
 // reference is re-anchored on the baro as its pull resumes: no edge is taken for the stale

@@ -30,21 +30,20 @@
 //     sonar pulled it meanwhile, so its offset from the baro is stale). The residual
 //     r = sonar height − z_ref is constant while only the vehicle moves (both see the motion)
 //     and steps when the surface below does; its baseline r0 follows r slowly
-//     (edge_baseline_time_constant: the baro's drift). A sample with |r − r0| > ins_edge_gate is an edge: the floor offset absorbs
-//     r − r0 whole, so an edge the cone sweeps over jumpily (mixed returns: 3.0, 2.55, 2.23,
-//     1.96, 2.28, 1.64 m… over a 2 m ledge) is followed sample by sample against the vehicle's
-//     own motion. WHY NOT THE ESTIMATOR'S INS: it is fused with this very height, so an edge
-//     test against it has no restoring force — once the INS was off (a baro bent by the ground
-//     effect during a blind landing), every sonar sample of the vehicle's own climb read as an
-//     edge and was absorbed, the INS stayed on the height it was fed, and the vehicle climbed
-//     1.1 m while the estimate stayed on the target. The reference is independent of the sonar
-//     by construction, so real motion is never absorbed.
-//     A departure beyond the gate (either test, outside an edge) is held back one sample: the
-//     next sample beyond the gate too confirms an edge (absorbed then, 0.1 s late); one back
-//     within it shows a stray echo (multipath off a wall), dropped and counted
-//     (sonar_outliers), so it neither moves the floor offset nor opens an edge window.
-//     Resting (rotors off, accelerations arriving): nothing below can move, so no change is an
-//     edge; a departure confirmed by the next sample only re-seats the comparison.
+//     (edge_baseline_time_constant: the baro's drift). A sample with |r − r0| > ins_edge_gate is an
+//     edge: the floor offset absorbs r − r0 whole, so an edge the cone sweeps over jumpily (mixed
+//     returns: 3.0, 2.55, 2.23, 1.96, 2.28, 1.64 m… over a 2 m ledge) is followed sample by sample
+//     against the vehicle's own motion. WHY NOT THE ESTIMATOR'S INS: it is fused with this very
+//     height, so an edge test against it has no restoring force — once the INS was off (a baro bent
+//     by the ground effect during a blind landing), every sonar sample of the vehicle's own climb
+//     read as an edge and was absorbed, the INS stayed on the height it was fed, and the vehicle
+//     climbed 1.1 m while the estimate stayed on the target. The reference is independent of the
+//     sonar by construction, so real motion is never absorbed. A departure beyond the gate (either
+//     test, outside an edge) is held back one sample: the next sample beyond the gate too confirms
+//     an edge (absorbed then, 0.1 s late); one back within it shows a stray echo (multipath off a
+//     wall), dropped and counted (sonar_outliers), so it neither moves the floor offset nor opens
+//     an edge window. Resting (rotors off, accelerations arriving): nothing below can move, so no
+//     change is an edge; a departure confirmed by the next sample only re-seats the comparison.
 //     When the lock comes back after a gap: with the reference, r − r0 within
 //     ins_edge_gate + relock_drift_rate·gap (at most step_threshold) is the reference's drift
 //     during the gap (same floor: the offset is kept, the height re-anchors on the sonar);
@@ -52,13 +51,23 @@
 //     the reference's, i.e. baro + inertial). Without the reference: the old offset is kept if
 //     the baro-based height agrees with it within a step, else re-seated from the baro.
 //     Inside an edge (edge_hold after an absorption) the gate is edge_inner_gate, so the
-//     cone's last mixed returns leave no remainder. Near the floor with the rotors on (sonar
-//     below ground_effect_clearance) the baro is bent, so the SONAR pulls the reference
-//     (ref_sonar_omega) and only the step filter runs there (the reference is no independent
-//     witness); a relock there keeps the old offset unless the baro-based height disagrees by
-//     more than a step, widened by ground_effect_max on the low side (the ground effect only
-//     reads low). Landing blind (no sonar, near the floor), the reference is not trusted at
-//     all: the touch-down stop need not show in the accelerometer (it does not in the
+//     cone's last mixed returns leave no remainder. After a RISE of the surface, with the
+//     horizontal speed known, the edge's tail stays open until the vehicle has moved across
+//     the cone's footprint since the edge began (its diameter, 2 × clearance ×
+//     tan(sonar_half_cone), the larger clearance of before and now, so that a path crossing
+//     the edge obliquely still brings the corner from the cone's rim to below the vehicle; at
+//     most edge_open_max): a range shorter than the reference's by more than edge_inner_gate
+//     is absorbed and the baseline is held. A ledge's corner is heard at a slant range that
+//     shrinks slowly to the clearance as the vehicle moves over it (13 cm over 0.5 m at 1 m
+//     with the SRF02's cone), too slowly for edge_hold alone, and the baseline took that tail
+//     for baro drift (a ledge 13–20 cm low on the honest arena flights); it can only shrink
+//     until the vehicle is over the rise, so only shorter ranges count. Near the floor with the
+//     rotors on (sonar below ground_effect_clearance) the baro is bent, so the SONAR pulls the
+//     reference (ref_sonar_omega) and only the step filter runs there (the reference is no
+//     independent witness); a relock there keeps the old offset unless the baro-based height
+//     disagrees by more than a step, widened by ground_effect_max on the low side (the ground
+//     effect only reads low). Landing blind (no sonar, near the floor), the reference is not
+//     trusted at all: the touch-down stop need not show in the accelerometer (it does not in the
 //     simulator); the next pull re-seats it (baro/sonar height, the estimator's vz).
 //     The reference counts only while accelerations arrive (accel_timeout), within ref_coast
 //     of its last pull and ref_settle after a (re)start; otherwise only the step filters run.
@@ -123,9 +132,17 @@ struct HeightConfig {
     double relock_drift_rate = 0.03;           // m/s (baro drift + inertial error in a gap)
     double edge_hold = 0.5;                    // s after an absorption: still inside the edge
     double edge_inner_gate = 0.03;             // m, the gate inside an edge (≈1.5σ of r − r0)
-    double sonar_half_cone = 0.175;            // rad, half the sonar's beam angle (20° cone)
-    double bias_time_constant = 3.0;           // s, baro bias tracking
-    double baro_filter_time_constant = 0.3;    // s, low-pass of the baro samples
+    // s: an edge stays open (inner gate) while the vehicle crosses the cone's footprint, but
+    // never longer than this after its start (a vehicle stopped on an edge must not carry the
+    // height on the reference for ever).
+    double edge_open_max = 6.0;
+    // rad, half the sonar's beam angle: Devantech's SRF02 beam pattern is about 55° wide (the
+    // seed's "approximately 20°" is its main lobe only). The first echo comes from anywhere
+    // in it: a ledge's corner is heard at a slant range up to 1/cos of this before the
+    // vehicle is over it.
+    double sonar_half_cone = 0.48;
+    double bias_time_constant = 3.0;         // s, baro bias tracking
+    double baro_filter_time_constant = 0.3;  // s, low-pass of the baro samples
     double baro_zero_height = 0.30;        // m, world z where the baro reads 0 (centre at take-off)
     double ground_effect_clearance = 0.6;  // m above ground below which the bias is not tracked
     double ground_effect_max = 0.5;        // m, the most the baro reads low in the ground effect
@@ -176,8 +193,10 @@ class HeightEstimator {
     explicit HeightEstimator(const HeightConfig& config = {});
 
     // roll/pitch (rad) for the tilt correction; vz (m/s) from the estimator, used by the plain
-    // step filter (no reference) to tell a climb from an edge.
-    void addSonar(const sensors::SonarSample& s, double roll, double pitch, double vz = 0);
+    // step filter (no reference) to tell a climb from an edge; horizontal_speed (m/s, the
+    // estimator's; NaN: unknown) tells how far the cone has moved across an edge (step 1).
+    void addSonar(const sensors::SonarSample& s, double roll, double pitch, double vz = 0,
+                  double horizontal_speed = std::nan(""));
     void addBaro(const sensors::BaroSample& b);
     // Vertical acceleration at t (s): az in m/s², world frame, up positive, gravity removed
     // (specific force rotated to the world minus g; the estimator's bias is NOT subtracted:
@@ -223,6 +242,12 @@ class HeightEstimator {
     std::deque<EdgeSample> edge_window_;
     bool edge_active_ = false;       // a gradual edge is being absorbed
     double last_ins_edge_t_ = -1e9;  // s, last reference-gated absorption (one edge = one step)
+    // The edge being crossed: when it started, the clearance before it (m) and the horizontal
+    // distance travelled since (m).
+    double edge_start_t_ = -1e9;
+    double edge_start_above_ = 0;
+    double edge_travel_ = 0;
+    bool edge_rising_ = false;  // the surface below rose at its start (the range shortened)
     std::optional<double> pending_departure_;  // s, a departure held back for one sample
     std::optional<double> ramp_since_;
     // Baro-inertial reference (baro frame: m above the take-off centre, as the baro reads).
@@ -231,7 +256,7 @@ class HeightEstimator {
     double ref_t_ = 0, ref_since_ = 0;          // s, last acceleration, (re)start
     double ref_corrected_t_ = 0;                // s, last baro/sonar pull
     bool thrust_ = false;
-    bool baro_pull_suspended_ = false;  // the ground effect stopped the baro's pull
+    bool baro_pull_suspended_ = false;    // the ground effect stopped the baro's pull
     std::optional<double> last_accel_t_;  // s, the last acceleration (with its thrust flag)
     double vz_hint_ = 0;                  // m/s, the estimator's, for re-seating
     bool was_near_ground_ = false;
