@@ -38,6 +38,7 @@ target_link_libraries(kestrel_daemon PUBLIC kestrel::server kestrel::protocol
     kestrel::control kestrel::slam kestrel::planning kestrel::mission kestrel::blackbox
     kestrel::driver_scip2_io kestrel::driver_xbus_io kestrel::driver_srf02_io
     kestrel::driver_mavlink_io
+    kestrel::onboard_json  # the flight report (flight_report.h)
     nlohmann_json::nlohmann_json)
 kestrel_warnings(kestrel_daemon)
 

@@ -3,32 +3,18 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 
+#include "kestrel/onboard/json_figure.h"
 #include "kestrel/protocol/message.h"
 
 namespace kestrel::daemon {
 namespace {
 
-std::string jsonString(const std::string& s) {
-    std::string out = "\"";
-    for (const char c : s) {
-        if (c == '"' || c == '\\') {
-            out += '\\';
-            out += c;
-        } else if (static_cast<unsigned char>(c) < 0x20) {
-            char buf[8];
-            std::snprintf(buf, sizeof buf, "\\u%04x", c);
-            out += buf;
-        } else {
-            out += c;
-        }
-    }
-    return out + "\"";
-}
-
-std::string num(double v, int decimals) {
-    return rllc::formatNumber(std::isfinite(v) ? v : 0, decimals);
+// A figure in the table text, `unit` appended: "n/a" when not measured (NaN; null in the JSON).
+std::string num(double v, int decimals, const char* unit = "") {
+    return std::isfinite(v) ? rllc::formatNumber(v, decimals) + unit : "n/a";
 }
 
 std::string minSec(double s) {
@@ -77,10 +63,12 @@ void FlightRecorder::clearance(double metres, const Eigen::Vector3d& at) {
 
 void FlightRecorder::fill(FlightReport& r) const {
     r.flight_time_s = airborne_s_;
-    r.rmse_target_m = samples_ ? std::sqrt(sq_sum_ / static_cast<double>(samples_)) : 0;
-    r.max_drift_m = max_drift_;
-    r.slam_ate_rmse_m = fixes_ ? std::sqrt(fix_sq_sum_ / static_cast<double>(fixes_)) : 0;
-    r.slam_heading_error_deg = last_heading_error_;
+    // Without an airborne sample or a SLAM fix the figure was not measured: NaN (null), not 0.
+    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+    r.rmse_target_m = samples_ ? std::sqrt(sq_sum_ / static_cast<double>(samples_)) : kNaN;
+    r.max_drift_m = samples_ ? max_drift_ : kNaN;
+    r.slam_ate_rmse_m = fixes_ ? std::sqrt(fix_sq_sum_ / static_cast<double>(fixes_)) : kNaN;
+    r.slam_heading_error_deg = fixes_ ? last_heading_error_ : kNaN;
     r.collisions = collisions_;
     r.min_clearance_m =
         std::isfinite(min_clearance_) ? min_clearance_ : std::numeric_limits<double>::quiet_NaN();
@@ -89,47 +77,41 @@ void FlightRecorder::fill(FlightReport& r) const {
 }
 
 std::string FlightReport::toJson() const {
-    std::string fs = "[";
-    for (std::size_t i = 0; i < failsafes.size(); ++i) {
-        fs += (i ? ", " : "") + jsonString(failsafes[i]);
-    }
-    fs += "]";
-    std::string j = "{\n";
-    auto add = [&](const std::string& key, const std::string& value, bool last = false) {
-        j += "  " + jsonString(key) + ": " + value + (last ? "\n" : ",\n");
-    };
-    add("scenario", jsonString(scenario));
-    add("mission", jsonString(mission));
-    add("seed", std::to_string(seed));
-    add("controller", jsonString(controller));
-    add("slam_mode", jsonString(slam_mode));
-    add("completed", completed ? "true" : "false");
-    add("failure", jsonString(failure));
-    add("flight_time_s", num(flight_time_s, 2));
-    add("sim_time_s", num(sim_time_s, 2));
-    add("wall_time_s", num(wall_time_s, 2));
-    add("realtime_factor", num(wall_time_s > 0 ? sim_time_s / wall_time_s : 0, 1));
-    add("rmse_target_m", num(rmse_target_m, 4));
-    add("max_drift_m", num(max_drift_m, 4));
-    add("rmse_calculated_m", num(rmse_calculated_m, 4));
-    add("max_drift_calculated_m", num(max_drift_calculated_m, 4));
-    add("slam_ate_rmse_m", num(slam_ate_rmse_m, 4));
-    add("slam_heading_error_deg", num(slam_heading_error_deg, 3));
-    add("slam_update_ms_median", num(slam_update_ms_median, 3));
-    add("slam_update_ms_p99", num(slam_update_ms_p99, 3));
-    add("slam_scans", std::to_string(slam_scans));
-    add("slam_degenerate", std::to_string(slam_degenerate));
-    add("map_points", std::to_string(map_points));
-    add("collisions", std::to_string(collisions));
-    add("min_clearance_m", std::isnan(min_clearance_m) ? "null" : num(min_clearance_m, 3));
-    add("min_clearance_at", std::isnan(min_clearance_m)
-                                ? "null"
-                                : "[" + num(min_clearance_at.x(), 2) + ", " +
-                                      num(min_clearance_at.y(), 2) + ", " +
-                                      num(min_clearance_at.z(), 2) + "]");
-    add("battery_end_percent", num(battery_end_percent, 1));
-    add("failsafes", fs, true);
-    return j + "}\n";
+    using onboard::figure;
+    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+    onboard::Json j;
+    j["scenario"] = scenario;
+    j["mission"] = mission;
+    j["seed"] = seed;
+    j["controller"] = controller;
+    j["slam_mode"] = slam_mode;
+    j["completed"] = completed;
+    j["failure"] = failure;
+    j["flight_time_s"] = figure(flight_time_s, 2);
+    j["sim_time_s"] = figure(sim_time_s, 2);
+    j["wall_time_s"] = figure(wall_time_s, 2);
+    j["realtime_factor"] = figure(wall_time_s > 0 ? sim_time_s / wall_time_s : kNaN, 1);
+    j["rmse_target_m"] = figure(rmse_target_m, 4);
+    j["max_drift_m"] = figure(max_drift_m, 4);
+    j["rmse_calculated_m"] = figure(rmse_calculated_m, 4);
+    j["max_drift_calculated_m"] = figure(max_drift_calculated_m, 4);
+    j["slam_ate_rmse_m"] = figure(slam_ate_rmse_m, 4);
+    j["slam_heading_error_deg"] = figure(slam_heading_error_deg, 3);
+    j["slam_update_ms_median"] = figure(slam_update_ms_median, 3);
+    j["slam_update_ms_p99"] = figure(slam_update_ms_p99, 3);
+    j["slam_scans"] = slam_scans;
+    j["slam_degenerate"] = slam_degenerate;
+    j["map_points"] = map_points;
+    j["collisions"] = collisions;
+    j["min_clearance_m"] = figure(min_clearance_m, 3);
+    j["min_clearance_at"] = std::isnan(min_clearance_m)
+                                ? onboard::Json(nullptr)
+                                : onboard::Json::array({figure(min_clearance_at.x(), 2),
+                                                        figure(min_clearance_at.y(), 2),
+                                                        figure(min_clearance_at.z(), 2)});
+    j["battery_end_percent"] = figure(battery_end_percent, 1);
+    j["failsafes"] = failsafes;
+    return onboard::dump(j, 2) + "\n";
 }
 
 std::string FlightReport::tableText() const {
@@ -142,7 +124,8 @@ std::string FlightReport::tableText() const {
                   num(max_drift_m, 3).c_str());
     t += row;
     t += "calculated (estimate against setpoint, as the seed's Table 7.1): RMSE " +
-         num(rmse_calculated_m, 3) + " m, max drift " + num(max_drift_calculated_m, 3) + " m\n";
+         num(rmse_calculated_m, 3, " m") + ", max drift " + num(max_drift_calculated_m, 3, " m") +
+         "\n";
     t += "completed: " + std::string(completed ? "yes" : "no") +
          (completed ? "" : " (" + failure + ")") + "; collisions: " + std::to_string(collisions) +
          "; min clearance: " +
@@ -153,12 +136,13 @@ std::string FlightReport::tableText() const {
          "; failsafes: " + (failsafes.empty() ? std::string("none") : "");
     for (std::size_t i = 0; i < failsafes.size(); ++i)
         t += (i ? ", " : "") + failsafes[i];
-    t += "\nSLAM (" + slam_mode + "): ATE RMSE " + num(slam_ate_rmse_m, 3) + " m, heading error " +
-         num(slam_heading_error_deg, 2) + " deg, update " + num(slam_update_ms_median, 2) +
-         " ms median / " + num(slam_update_ms_p99, 2) + " ms p99 over " +
-         std::to_string(slam_scans) + " scans, map " + std::to_string(map_points) + " points\n";
+    t += "\nSLAM (" + slam_mode + "): ATE RMSE " + num(slam_ate_rmse_m, 3, " m") +
+         ", heading error " + num(slam_heading_error_deg, 2, " deg") + ", update " +
+         num(slam_update_ms_median, 2, " ms") + " median / " + num(slam_update_ms_p99, 2, " ms") +
+         " p99 over " + std::to_string(slam_scans) + " scans, map " + std::to_string(map_points) +
+         " points\n";
     t += "simulated " + num(sim_time_s, 1) + " s in " + num(wall_time_s, 1) + " s wall (" +
-         num(wall_time_s > 0 ? sim_time_s / wall_time_s : 0, 1) + "x real time)\n";
+         num(wall_time_s > 0 ? sim_time_s / wall_time_s : std::nan(""), 1, "x") + " real time)\n";
     return t;
 }
 

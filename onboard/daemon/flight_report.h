@@ -16,6 +16,8 @@
 //   rmse_calculated_m, max_drift_calculated_m  the same as rmse_target_m and max_drift_m with the
 //                   vehicle's own ESTIMATE in place of the true position, while the stack's state
 //                   is airborne: the quantity of the seed's Table 7.1 (it had no ground truth)
+//   A figure without its samples (never airborne, no SLAM fix, no SLAM update) is NaN, null in
+//   the JSON (never 0: a flight with no accepted SLAM fix has "slam_ate_rmse_m": null).
 // Pure; not thread-safe (the owner locks).
 #pragma once
 
@@ -38,20 +40,23 @@ struct FlightReport {
     double flight_time_s = 0;
     double sim_time_s = 0;
     double wall_time_s = 0;
-    double rmse_target_m = 0;
-    double max_drift_m = 0;
-    double rmse_calculated_m = 0;
-    double max_drift_calculated_m = 0;
-    double slam_ate_rmse_m = 0;
-    double slam_heading_error_deg = 0;
-    double slam_update_ms_median = 0;
-    double slam_update_ms_p99 = 0;
+    // NaN until measured, and after a flight without the samples (e.g. no SLAM fix): null in
+    // toJson(), "n/a" in tableText() — a missing figure never reads as 0.
+    static constexpr double kNotMeasured = std::numeric_limits<double>::quiet_NaN();
+    double rmse_target_m = kNotMeasured;
+    double max_drift_m = kNotMeasured;
+    double rmse_calculated_m = kNotMeasured;
+    double max_drift_calculated_m = kNotMeasured;
+    double slam_ate_rmse_m = kNotMeasured;
+    double slam_heading_error_deg = kNotMeasured;
+    double slam_update_ms_median = kNotMeasured;
+    double slam_update_ms_p99 = kNotMeasured;
     std::size_t slam_scans = 0, slam_degenerate = 0, map_points = 0;
     int collisions = 0;
-    double min_clearance_m = std::numeric_limits<double>::quiet_NaN();
+    double min_clearance_m = kNotMeasured;
     Eigen::Vector3d min_clearance_at{0, 0, 0};  // m, world
     std::vector<std::string> failsafes;         // each kind once, in the order first triggered
-    double battery_end_percent = 0;
+    double battery_end_percent = kNotMeasured;
 
     std::string toJson() const;
     // The seed's Table 7.1 row, with Kestrel's extra columns, as text lines.
