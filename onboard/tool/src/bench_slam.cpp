@@ -2,14 +2,17 @@
 #include "bench_slam.h"
 
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <iomanip>
+#include <limits>
 #include <numeric>
 #include <ostream>
 #include <sstream>
 
 #include "arguments.h"
 #include "bench_slam_pcl_icp.h"
+#include "kestrel/onboard/json_figure.h"
 #include "kestrel/slam/slam.h"
 #include "slam_eval_flight.h"
 
@@ -41,8 +44,8 @@ const char* const kBenchSlamUsage =
     "                   the arena, whose surfaces fill the default map at ~34 000. thesis keeps\n"
     "                   its own rule (216 points per 0.5 m moved), so its map reaches 10^5\n"
     "                   points only on a long flight (about --seconds 900 on the arena)\n"
-    "  --no-pcl         skip PCL ICP (long flights; its figures and ratio are then 0)\n"
-    "  --kestrel-only   run kestrel alone (for tuning; the ratios are then 0)\n"
+    "  --no-pcl         skip PCL ICP (long flights; its figures and ratio are then null)\n"
+    "  --kestrel-only   run kestrel alone (for tuning; the others and the ratios are then null)\n"
     "  --json           one JSON object: map_points (kestrel's final map), scans, kestrel, "
     "thesis,\n"
     "                   pcl_icp (each: median_ms, p99_ms, insert_median_ms, peak_mb, ate_rmse_m,\n"
@@ -50,28 +53,50 @@ const char* const kBenchSlamUsage =
     "                   includes the scans that rebuild an index), speedup_vs_thesis,\n"
     "                   speedup_vs_pcl_icp (medians), mean_speedup_vs_thesis; large_map_*:\n"
     "                   the same over the scans processed while that mode's map held >= 10^5\n"
-    "                   points, large_map_speedup_vs_thesis the ratio of those medians\n";
+    "                   points, large_map_speedup_vs_thesis the ratio of those medians. A figure\n"
+    "                   not measured (a mode not run, no such scans) is null\n";
 
 namespace {
 
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();  // not measured: null
+
 struct Result {
-    std::string name;
+    std::string name;  // empty: not run (--no-pcl, --kestrel-only)
     SimRunScore score;
-    double peak_mb = 0;
-    double median_ms = 0, p99_ms = 0, insert_median_ms = 0;
-    double cpu_median_ms = 0, cpu_p99_ms = 0;
-    double mean_ms = 0, cpu_mean_ms = 0;
+    double peak_mb = kNaN;
+    double median_ms = kNaN, p99_ms = kNaN, insert_median_ms = kNaN;
+    double cpu_median_ms = kNaN, cpu_p99_ms = kNaN;
+    double mean_ms = kNaN, cpu_mean_ms = kNaN;
     // Over the scans processed while the mode's map already held ≥ kLargeMap points (the
     // target's map size): how many, and their latency.
     std::size_t large_scans = 0;
-    double large_median_ms = 0, large_p99_ms = 0, large_cpu_median_ms = 0, large_cpu_p99_ms = 0;
+    double large_median_ms = kNaN, large_p99_ms = kNaN, large_cpu_median_ms = kNaN,
+           large_cpu_p99_ms = kNaN;
 };
 
 constexpr std::size_t kLargeMap = 100000;
 
+// percentile() and the mean, NaN (null) over no values: percentile() says 0 for none.
+double measured(const std::vector<double>& v, double p) {
+    return v.empty() ? kNaN : percentile(v, p);
+}
+
 double mean(const std::vector<double>& v) {
-    return v.empty() ? 0.0
+    return v.empty() ? kNaN
                      : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+}
+
+// a / b, NaN (null) when either was not measured or b is not positive.
+double ratio(double a, double b) {
+    return std::isfinite(a) && b > 0 ? a / b : kNaN;
+}
+
+// A ratio in the text output: "n/a" where the JSON has null.
+std::string ratioText(double v) {
+    if (!std::isfinite(v)) return "n/a";
+    std::ostringstream o;
+    o << std::fixed << std::setprecision(1) << v;
+    return o.str();
 }
 
 // CPU time of the calling thread: unlike wall time, not inflated when other processes share
@@ -113,38 +138,47 @@ Result measure(const std::string& name, slam::SlamEngine& engine, const SimFligh
     } peak(engine);
     r.score = runSimFlight(flight, peak);
     r.peak_mb = static_cast<double>(peak.peak) / (1024.0 * 1024.0);
-    r.median_ms = percentile(r.score.scan_ms, 50);
-    r.p99_ms = percentile(r.score.scan_ms, 99);
-    r.insert_median_ms = percentile(r.score.insert_ms, 50);
-    r.cpu_median_ms = percentile(peak.cpu_ms, 50);
-    r.cpu_p99_ms = percentile(peak.cpu_ms, 99);
+    r.median_ms = measured(r.score.scan_ms, 50);
+    r.p99_ms = measured(r.score.scan_ms, 99);
+    r.insert_median_ms = measured(r.score.insert_ms, 50);
+    r.cpu_median_ms = measured(peak.cpu_ms, 50);
+    r.cpu_p99_ms = measured(peak.cpu_ms, 99);
     r.mean_ms = mean(r.score.scan_ms);
     r.cpu_mean_ms = mean(peak.cpu_ms);
     r.large_scans = peak.large_ms.size();
-    r.large_median_ms = percentile(peak.large_ms, 50);
-    r.large_p99_ms = percentile(peak.large_ms, 99);
-    r.large_cpu_median_ms = percentile(peak.large_cpu_ms, 50);
-    r.large_cpu_p99_ms = percentile(peak.large_cpu_ms, 99);
+    r.large_median_ms = measured(peak.large_ms, 50);
+    r.large_p99_ms = measured(peak.large_ms, 99);
+    r.large_cpu_median_ms = measured(peak.large_cpu_ms, 50);
+    r.large_cpu_p99_ms = measured(peak.large_cpu_ms, 99);
     return r;
 }
 
-std::string json(const Result& r) {
-    std::ostringstream o;
-    o << std::setprecision(6) << "{\"median_ms\": " << r.median_ms << ", \"p99_ms\": " << r.p99_ms
-      << ", \"cpu_median_ms\": " << r.cpu_median_ms << ", \"cpu_p99_ms\": " << r.cpu_p99_ms
-      << ", \"mean_ms\": " << r.mean_ms << ", \"cpu_mean_ms\": " << r.cpu_mean_ms
-      << ", \"large_map_scans\": " << r.large_scans
-      << ", \"large_map_median_ms\": " << r.large_median_ms
-      << ", \"large_map_p99_ms\": " << r.large_p99_ms
-      << ", \"large_map_cpu_median_ms\": " << r.large_cpu_median_ms
-      << ", \"large_map_cpu_p99_ms\": " << r.large_cpu_p99_ms
-      << ", \"insert_median_ms\": " << r.insert_median_ms << ", \"peak_mb\": " << r.peak_mb
-      << ", \"ate_rmse_m\": " << r.score.ate_rmse_m
-      << ", \"heading_err_deg\": " << r.score.final_heading_err_deg
-      << ", \"accepted\": " << r.score.accepted << ", \"degenerate\": " << r.score.degenerate
-      << ", \"inserted\": " << r.score.inserted << ", \"map_points\": " << r.score.map_points
-      << "}";
-    return o.str();
+onboard::Json json(const Result& r) {
+    using onboard::figure;
+    onboard::Json j{{"median_ms", figure(r.median_ms)},
+                    {"p99_ms", figure(r.p99_ms)},
+                    {"cpu_median_ms", figure(r.cpu_median_ms)},
+                    {"cpu_p99_ms", figure(r.cpu_p99_ms)},
+                    {"mean_ms", figure(r.mean_ms)},
+                    {"cpu_mean_ms", figure(r.cpu_mean_ms)},
+                    {"large_map_scans", r.large_scans},
+                    {"large_map_median_ms", figure(r.large_median_ms)},
+                    {"large_map_p99_ms", figure(r.large_p99_ms)},
+                    {"large_map_cpu_median_ms", figure(r.large_cpu_median_ms)},
+                    {"large_map_cpu_p99_ms", figure(r.large_cpu_p99_ms)},
+                    {"insert_median_ms", figure(r.insert_median_ms)},
+                    {"peak_mb", figure(r.peak_mb)},
+                    {"ate_rmse_m", figure(r.score.ate_rmse_m)},
+                    {"heading_err_deg", figure(r.score.final_heading_err_deg)},
+                    {"accepted", r.score.accepted},
+                    {"degenerate", r.score.degenerate},
+                    {"inserted", r.score.inserted},
+                    {"map_points", r.score.map_points}};
+    // A mode not run keeps its keys (readers index them) with nothing measured: counts too.
+    if (r.name.empty())
+        for (auto& [key, value] : j.items())
+            value = nullptr;
+    return j;
 }
 
 }  // namespace
@@ -219,27 +253,34 @@ int runBenchSlam(const std::vector<std::string>& args, std::ostream& out, std::o
     const Result k = measure("kestrel", *kestrel, flight);
     const Result t = kestrel_only ? Result{} : measure("thesis", *thesis, flight);
     const Result p = kestrel_only || no_pcl ? Result{} : measure("pcl_icp", *pcl_icp, flight);
-    const double vs_thesis = k.median_ms > 0 ? t.median_ms / k.median_ms : 0;
-    const double vs_pcl = k.median_ms > 0 ? p.median_ms / k.median_ms : 0;
-    const double cpu_vs_thesis = k.cpu_median_ms > 0 ? t.cpu_median_ms / k.cpu_median_ms : 0;
-    const double cpu_vs_pcl = k.cpu_median_ms > 0 ? p.cpu_median_ms / k.cpu_median_ms : 0;
-    const double mean_vs_thesis = k.mean_ms > 0 ? t.mean_ms / k.mean_ms : 0;
-    const double large_vs_thesis =
-        k.large_median_ms > 0 ? t.large_median_ms / k.large_median_ms : 0;
+    const double vs_thesis = ratio(t.median_ms, k.median_ms);
+    const double vs_pcl = ratio(p.median_ms, k.median_ms);
+    const double cpu_vs_thesis = ratio(t.cpu_median_ms, k.cpu_median_ms);
+    const double cpu_vs_pcl = ratio(p.cpu_median_ms, k.cpu_median_ms);
+    const double mean_vs_thesis = ratio(t.mean_ms, k.mean_ms);
+    const double large_vs_thesis = ratio(t.large_median_ms, k.large_median_ms);
 
     if (as_json) {
-        out << std::setprecision(6) << "{\"scenario\": \"" << plan.scenario
-            << "\", \"seed\": " << plan.seed << ", \"flight_s\": " << flight.flight_seconds
-            << ", \"collided\": " << (flight.collided ? "true" : "false")
-            << ", \"map_points\": " << k.score.map_points << ", \"scans\": " << flight.scans.size()
-            << ", \"kestrel\": " << json(k) << ", \"thesis\": " << json(t)
-            << ", \"pcl_icp\": " << json(p) << ", \"speedup_vs_thesis\": " << vs_thesis
-            << ", \"speedup_vs_pcl_icp\": " << vs_pcl
-            << ", \"cpu_speedup_vs_thesis\": " << cpu_vs_thesis
-            << ", \"cpu_speedup_vs_pcl_icp\": " << cpu_vs_pcl
-            << ", \"mean_speedup_vs_thesis\": " << mean_vs_thesis
-            << ", \"large_map_speedup_vs_thesis\": " << large_vs_thesis
-            << ", \"thesis_map_points\": " << t.score.map_points << "}\n";
+        using onboard::figure;
+        const onboard::Json j{
+            {"scenario", plan.scenario},
+            {"seed", plan.seed},
+            {"flight_s", figure(flight.flight_seconds)},
+            {"collided", flight.collided},
+            {"map_points", k.score.map_points},
+            {"scans", flight.scans.size()},
+            {"kestrel", json(k)},
+            {"thesis", json(t)},
+            {"pcl_icp", json(p)},
+            {"speedup_vs_thesis", figure(vs_thesis)},
+            {"speedup_vs_pcl_icp", figure(vs_pcl)},
+            {"cpu_speedup_vs_thesis", figure(cpu_vs_thesis)},
+            {"cpu_speedup_vs_pcl_icp", figure(cpu_vs_pcl)},
+            {"mean_speedup_vs_thesis", figure(mean_vs_thesis)},
+            {"large_map_speedup_vs_thesis", figure(large_vs_thesis)},
+            {"thesis_map_points",
+             t.name.empty() ? onboard::Json(nullptr) : onboard::Json(t.score.map_points)}};
+        out << onboard::dump(j) << "\n";  // one line, as before
         return 0;
     }
     out << "bench-slam: " << plan.scenario << ", seed " << plan.seed << ", " << std::fixed
@@ -257,17 +298,17 @@ int runBenchSlam(const std::vector<std::string>& args, std::ostream& out, std::o
             << std::setprecision(2) << r->score.final_heading_err_deg << std::setw(12)
             << r->score.map_points << std::setw(12) << r->score.degenerate << "\n";
     }
-    out << std::setprecision(1) << "kestrel is " << vs_thesis << "x faster than thesis and "
-        << vs_pcl
-        << "x faster than PCL ICP (median per-scan latency, same run); CPU time: " << cpu_vs_thesis
-        << "x and " << cpu_vs_pcl << "x; mean per-scan latency: " << mean_vs_thesis << "x thesis\n";
+    out << "kestrel is " << ratioText(vs_thesis) << "x faster than thesis and " << ratioText(vs_pcl)
+        << "x faster than PCL ICP (median per-scan latency, same run); CPU time: "
+        << ratioText(cpu_vs_thesis) << "x and " << ratioText(cpu_vs_pcl)
+        << "x; mean per-scan latency: " << ratioText(mean_vs_thesis) << "x thesis\n";
     if (k.large_scans > 0 || t.large_scans > 0)
         out << "map >= 10^5 points: kestrel " << k.large_scans << " scans, median "
             << std::setprecision(3) << k.large_median_ms << " ms / p99 " << k.large_p99_ms
             << " ms (CPU " << k.large_cpu_median_ms << " / " << k.large_cpu_p99_ms << "); thesis "
             << t.large_scans << " scans, median " << t.large_median_ms << " ms / p99 "
             << t.large_p99_ms << " ms (CPU " << t.large_cpu_median_ms << " / " << t.large_cpu_p99_ms
-            << "); ratio of medians " << std::setprecision(1) << large_vs_thesis << "x\n";
+            << "); ratio of medians " << ratioText(large_vs_thesis) << "x\n";
     return 0;
 }
 

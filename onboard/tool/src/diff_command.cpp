@@ -8,6 +8,7 @@
 
 #include "arguments.h"
 #include "kestrel/cloud/cloud_diff.h"
+#include "kestrel/onboard/json_figure.h"
 
 namespace kestrel::tool {
 
@@ -46,31 +47,35 @@ std::string vec(const Eigen::Vector3d& v) {
     return buf;
 }
 
+// Coordinates to the millimetre (the table's precision); a non-finite one is null.
+onboard::Json point(const Eigen::Vector3d& v) {
+    return onboard::Json::array(
+        {onboard::figure(v.x(), 3), onboard::figure(v.y(), 3), onboard::figure(v.z(), 3)});
+}
+
 void printJson(std::ostream& out, const cloud::DiffResult& r) {
-    char buf[64];
-    out << "{\"transform\": [";
-    for (int i = 0; i < 16; ++i) {
-        std::snprintf(buf, sizeof buf, "%s%.9g", i ? ", " : "", r.b_to_a(i / 4, i % 4));
-        out << buf;
-    }
-    std::snprintf(buf, sizeof buf, "%.9g", r.fitness_m2);
-    out << "], \"fitness_m2\": " << buf << ", \"converged\": " << (r.converged ? "true" : "false")
-        << ", \"appeared_points\": " << r.appeared.size()
-        << ", \"disappeared_points\": " << r.disappeared.size() << ", \"clusters\": [";
-    for (std::size_t i = 0; i < r.clusters.size(); ++i) {
-        const auto& c = r.clusters[i];
-        out << (i ? ", " : "") << "{\"kind\": \"" << cloud::toString(c.kind)
-            << "\", \"points\": " << c.points << ", \"centroid\": " << vec(c.centroid)
-            << ", \"size\": " << vec(c.size()) << ", \"min\": " << vec(c.min)
-            << ", \"max\": " << vec(c.max) << "}";
-    }
-    out << "], \"moves\": [";
-    for (std::size_t i = 0; i < r.moves.size(); ++i) {
-        const auto& m = r.moves[i];
-        out << (i ? ", " : "") << "{\"from\": " << m.from << ", \"to\": " << m.to
-            << ", \"shift\": " << vec(m.shift) << "}";
-    }
-    out << "]}\n";
+    onboard::Json transform = onboard::Json::array();
+    for (int i = 0; i < 16; ++i)
+        transform.push_back(onboard::figure(r.b_to_a(i / 4, i % 4)));
+    onboard::Json clusters = onboard::Json::array();
+    for (const auto& c : r.clusters)
+        clusters.push_back({{"kind", cloud::toString(c.kind)},
+                            {"points", c.points},
+                            {"centroid", point(c.centroid)},
+                            {"size", point(c.size())},
+                            {"min", point(c.min)},
+                            {"max", point(c.max)}});
+    onboard::Json moves = onboard::Json::array();
+    for (const auto& m : r.moves)
+        moves.push_back({{"from", m.from}, {"to", m.to}, {"shift", point(m.shift)}});
+    const onboard::Json j{{"transform", transform},
+                          {"fitness_m2", onboard::figure(r.fitness_m2)},
+                          {"converged", r.converged},
+                          {"appeared_points", r.appeared.size()},
+                          {"disappeared_points", r.disappeared.size()},
+                          {"clusters", clusters},
+                          {"moves", moves}};
+    out << onboard::dump(j) << "\n";  // one line, as before
 }
 
 void printTable(std::ostream& out, const cloud::DiffResult& r) {

@@ -5,9 +5,11 @@
 #include <chrono>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <ostream>
 
 #include "arguments.h"
+#include "kestrel/onboard/json_figure.h"
 #include "kestrel/slam/carmen_eval.h"
 #include "slam_eval_flight.h"
 #include "slam_eval_log.h"
@@ -36,7 +38,8 @@ const char* const kSlamEvalUsage =
     "              frame_yaw_deg (first heading input − true yaw), heading_err_aligned_deg,\n"
     "              max_heading_err_aligned_deg (both less frame_yaw_deg), map_points,\n"
     "              seconds, slam_ms_median, flight_s, collided; with --sim also\n"
-    "              min_clearance_m (true closest approach) and clipped_legs\n"
+    "              min_clearance_m (true closest approach; null when never measured) and\n"
+    "              clipped_legs. A figure not measured is null\n"
     "  --trace FILE (--sim, --log) one CSV line per scan: estimate, truth, quality\n"
     "\n"
     "--log: replays a simulated flight's black-box log (kestrel-onboard --blackbox) open loop:\n"
@@ -58,9 +61,11 @@ const char* const kSlamEvalUsage =
     "  --json      one JSON object: relations, missing, trans_mean_m, trans_std_m, rot_mean_deg,\n"
     "              rot_std_deg, scans, accepted, degenerate, map_points, seconds, "
     "slam_ms_per_scan,\n"
-    "              mode\n";
+    "              mode; the errors are null when no relation was scored\n";
 
 namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();  // not measured: null
 
 template <class T>
 bool parseFile(const std::string& path, T (*parse)(std::istream&, const std::string&), T& result,
@@ -127,23 +132,29 @@ int runSimEval(const SimFlightPlan& plan, const std::string& log_path, bool from
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (json) {
-        out << std::setprecision(6) << "{\"mode\": \"" << mode << "\", \"scenario\": \""
-            << (log_path.empty() ? plan.scenario : log_path)
-            << "\", \"heading_drift_deg_per_min\": " << plan.heading_drift_deg_per_min
-            << ", \"flight_s\": " << flight.flight_seconds
-            << ", \"collided\": " << (flight.collided ? "true" : "false");
-        if (log_path.empty())
-            out << ", \"min_clearance_m\": " << flight.min_clearance_m
-                << ", \"clipped_legs\": " << flight.clipped_legs;
-        out << ", \"scans\": " << s.scans << ", \"accepted\": " << s.accepted
-            << ", \"degenerate\": " << s.degenerate << ", \"ate_rmse_m\": " << s.ate_rmse_m
-            << ", \"heading_err_deg\": " << s.final_heading_err_deg
-            << ", \"max_heading_err_deg\": " << s.max_heading_err_deg
-            << ", \"frame_yaw_deg\": " << s.frame_yaw_deg
-            << ", \"heading_err_aligned_deg\": " << s.final_heading_err_aligned_deg
-            << ", \"max_heading_err_aligned_deg\": " << s.max_heading_err_aligned_deg
-            << ", \"map_points\": " << s.map_points << ", \"seconds\": " << seconds
-            << ", \"slam_ms_median\": " << percentile(s.scan_ms, 50) << "}\n";
+        using onboard::figure;
+        onboard::Json j{{"mode", mode},
+                        {"scenario", log_path.empty() ? plan.scenario : log_path},
+                        {"heading_drift_deg_per_min", figure(plan.heading_drift_deg_per_min)},
+                        {"flight_s", figure(flight.flight_seconds)},
+                        {"collided", flight.collided}};
+        if (log_path.empty()) {
+            j["min_clearance_m"] = figure(flight.min_clearance_m);
+            j["clipped_legs"] = flight.clipped_legs;
+        }
+        j["scans"] = s.scans;
+        j["accepted"] = s.accepted;
+        j["degenerate"] = s.degenerate;
+        j["ate_rmse_m"] = figure(s.ate_rmse_m);
+        j["heading_err_deg"] = figure(s.final_heading_err_deg);
+        j["max_heading_err_deg"] = figure(s.max_heading_err_deg);
+        j["frame_yaw_deg"] = figure(s.frame_yaw_deg);
+        j["heading_err_aligned_deg"] = figure(s.final_heading_err_aligned_deg);
+        j["max_heading_err_aligned_deg"] = figure(s.max_heading_err_aligned_deg);
+        j["map_points"] = s.map_points;
+        j["seconds"] = figure(seconds);
+        j["slam_ms_median"] = figure(s.scan_ms.empty() ? kNaN : percentile(s.scan_ms, 50));
+        out << onboard::dump(j) << "\n";  // one line, as before
     } else {
         out << std::fixed << std::setprecision(4) << "mode " << mode << " on "
             << (log_path.empty() ? "simulated " + plan.scenario : "log " + log_path) << " ("
@@ -258,19 +269,29 @@ int runSlamEval(const std::vector<std::string>& args, std::ostream& out, std::os
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const auto& s = run.stats;
-    const double per_scan = run.scans > 0 ? run.slam_ms / static_cast<double>(run.scans) : 0.0;
+    // Per scan: not measured (null) over no scans.
+    const double per_scan = run.scans > 0 ? run.slam_ms / static_cast<double>(run.scans) : kNaN;
     if (json) {
-        out << std::setprecision(6) << "{\"mode\": \"" << mode
-            << "\", \"relations\": " << s.relations << ", \"missing\": " << s.missing
-            << ", \"trans_mean_m\": " << s.trans_mean << ", \"trans_std_m\": " << s.trans_std
-            << ", \"rot_mean_deg\": " << s.rot_mean << ", \"rot_std_deg\": " << s.rot_std
-            << ", \"scans\": " << run.scans << ", \"accepted\": " << run.accepted
-            << ", \"degenerate\": " << run.degenerate << ", \"map_points\": " << run.map_points
-            << ", \"seconds\": " << seconds << ", \"slam_ms_per_scan\": " << per_scan
-            << ", \"iterations_per_scan\": "
-            << (run.scans > 0 ? static_cast<double>(run.iterations) / static_cast<double>(run.scans)
-                              : 0.0)
-            << "}\n";
+        using onboard::figure;
+        const bool scored = s.relations > 0;  // else the errors were not measured (null, not 0)
+        const onboard::Json j{
+            {"mode", mode},
+            {"relations", s.relations},
+            {"missing", s.missing},
+            {"trans_mean_m", figure(scored ? s.trans_mean : kNaN)},
+            {"trans_std_m", figure(scored ? s.trans_std : kNaN)},
+            {"rot_mean_deg", figure(scored ? s.rot_mean : kNaN)},
+            {"rot_std_deg", figure(scored ? s.rot_std : kNaN)},
+            {"scans", run.scans},
+            {"accepted", run.accepted},
+            {"degenerate", run.degenerate},
+            {"map_points", run.map_points},
+            {"seconds", figure(seconds)},
+            {"slam_ms_per_scan", figure(per_scan)},
+            {"iterations_per_scan", figure(run.scans > 0 ? static_cast<double>(run.iterations) /
+                                                               static_cast<double>(run.scans)
+                                                         : kNaN)}};
+        out << onboard::dump(j) << "\n";  // one line, as before
     } else {
         out << std::fixed << std::setprecision(4) << "mode " << mode << ": " << run.scans
             << " scans (" << run.accepted << " accepted, " << run.degenerate << " degenerate), "

@@ -258,7 +258,10 @@ SimFlight recordSimFlight(const SimFlightPlan& plan) {
             last_command_t = frame.t;
         }
     }
-    if (!std::isfinite(flight.min_clearance_m)) flight.min_clearance_m = 0;
+    // Never measured (no scan once airborne): NaN, null in slam-eval's JSON; 0 would read as a
+    // touch.
+    if (!std::isfinite(flight.min_clearance_m))
+        flight.min_clearance_m = std::numeric_limits<double>::quiet_NaN();
     flight.flight_seconds = airborne_since >= 0 ? sim.time() - airborne_since : 0;
     return flight;
 }

@@ -69,7 +69,8 @@ struct SimFlight {
     bool collided = false;
     double flight_seconds = 0;
     double min_clearance_m = 0;  // true closest approach of the vehicle's centre to any geometry
-                                 // at the scans once airborne (to 1 cm; capped at 5 m)
+                                 // at the scans once airborne (to 1 cm; capped at 5 m); NaN
+                                 // when no scan was airborne (recordSimFlight)
 };
 
 // Route planning against the world (ground truth, for the evaluation path only). A point is free

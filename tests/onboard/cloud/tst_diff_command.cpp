@@ -5,7 +5,9 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "box_sampler.h"
@@ -23,6 +25,23 @@ cloud::Points sample(const std::string& name, unsigned seed) {
     const auto s = sim::loadScenario(kData + "/" + name, &error);
     EXPECT_TRUE(s) << error;
     return s ? test::sampleBoxes(*s, 0.06, seed) : cloud::Points{};
+}
+
+// The keys of a JSON object, space-separated, in their order.
+std::string keys(const nlohmann::ordered_json& object) {
+    std::string k;
+    for (const auto& [key, value] : object.items())
+        k += (k.empty() ? "" : " ") + key;
+    return k;
+}
+
+// The clusters of that kind in diff --json's output.
+std::size_t kinds(const std::string& json, const std::string& kind) {
+    const auto j = nlohmann::ordered_json::parse(json);
+    std::size_t n = 0;
+    for (const auto& c : j.at("clusters"))
+        n += c.at("kind") == kind;
+    return n;
 }
 
 std::size_t count(const std::string& text, const std::string& what) {
@@ -65,12 +84,20 @@ TEST_F(DiffCommand, ComparesTwoFilesAndWritesLabelledDifferences) {
     ASSERT_EQ(rc, 0) << err.str();
     const std::string json = out.str();
     EXPECT_EQ(json.front(), '{');
-    EXPECT_EQ(count(json, "\"kind\": \"appeared\""), 1u) << json;
-    EXPECT_EQ(count(json, "\"kind\": \"disappeared\""), 2u) << json;
-    EXPECT_NE(json.find("\"converged\": true"), std::string::npos);
+    EXPECT_EQ(std::count(json.begin(), json.end(), '\n'), 1) << "one line: " << json;
+    const auto j = nlohmann::ordered_json::parse(json);  // throws on invalid JSON
+    EXPECT_EQ(keys(j),
+              "transform fitness_m2 converged appeared_points disappeared_points "
+              "clusters moves");
+    EXPECT_EQ(j.at("transform").size(), 16u);
+    EXPECT_TRUE(j.at("fitness_m2").is_number()) << json;
+    EXPECT_EQ(kinds(json, "appeared"), 1u) << json;
+    EXPECT_EQ(kinds(json, "disappeared"), 2u) << json;
+    EXPECT_EQ(j.at("converged"), true);
+    EXPECT_EQ(keys(j.at("clusters").at(0)), "kind points centroid size min max");
     // Crate A's two clusters are one move (2.5 m towards -y), listed by cluster index.
-    EXPECT_EQ(count(json, "\"from\": "), 1u) << json;
-    EXPECT_NE(json.find("\"moves\": [{\"from\": "), std::string::npos) << json;
+    ASSERT_EQ(j.at("moves").size(), 1u) << json;
+    EXPECT_EQ(keys(j.at("moves").at(0)), "from to shift");
     const auto d = cloud::loadCloud(path("d.ply"), &error);
     ASSERT_TRUE(d) << error;
     EXPECT_GT(d->size(), 100u);
@@ -90,8 +117,8 @@ TEST_F(DiffCommand, ComparesTwoFilesAndWritesLabelledDifferences) {
                             manual, err),
               0)
         << err.str();
-    EXPECT_EQ(count(manual.str(), "\"kind\": \"appeared\""), 1u) << manual.str();
-    EXPECT_EQ(count(manual.str(), "\"kind\": \"disappeared\""), 2u) << manual.str();
+    EXPECT_EQ(kinds(manual.str(), "appeared"), 1u) << manual.str();
+    EXPECT_EQ(kinds(manual.str(), "disappeared"), 2u) << manual.str();
 }
 
 // What the station's Compare inspections window runs: two outputs, each kind alone, progress lines
@@ -138,7 +165,8 @@ TEST_F(DiffCommand, ProgressAndSeveralOutputs) {
     ASSERT_EQ(app->size() + dis->size(), d_ply->size());
     EXPECT_TRUE(std::equal(app->begin(), app->end(), d_ply->begin()));
     EXPECT_TRUE(std::equal(dis->begin(), dis->end(), d_ply->begin() + std::ptrdiff_t(app->size())));
-    EXPECT_NE(text.find("\"appeared_points\": " + std::to_string(app->size())), std::string::npos);
+    const auto j = nlohmann::ordered_json::parse(text.substr(text.rfind("\n{") + 1));
+    EXPECT_EQ(j.at("appeared_points").get<std::size_t>(), app->size()) << text;
 
     // Without alignment the two ICP stages are skipped, and the count still ends at the total.
     std::ostringstream plain;

@@ -26,7 +26,7 @@ if(TARGET kestrel_tool_pcl)
                 ${tool_src}/slam_eval_flight.cpp ${tool_src}/slam_eval_log.cpp
                 ${tool_src}/arguments.cpp
         LIBS kestrel_tool_pcl kestrel::slam kestrel::sim kestrel::sim_env kestrel::control
-             kestrel::blackbox_format kestrel::blackbox_raw
+             kestrel::blackbox_format kestrel::blackbox_raw kestrel::onboard_json
         TIMEOUT 120)
     target_include_directories(bench_slam_tool_test PRIVATE ${tool_src})
     if(TARGET kestrel-onboard AND TARGET kestrel::cloud)

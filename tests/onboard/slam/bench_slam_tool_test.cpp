@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <regex>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
@@ -12,20 +12,40 @@
 
 namespace {
 
-// The number after "key": inside the object that follows "section": (or at the top level when
-// section is empty). NaN when absent.
-double number(const std::string& json, const std::string& section, const std::string& key) {
-    std::string scope = json;
-    if (!section.empty()) {
-        const auto at = json.find("\"" + section + "\": {");
-        if (at == std::string::npos) return std::nan("");
-        scope = json.substr(at, json.find('}', at) - at);
-    }
-    std::smatch m;
-    if (!std::regex_search(scope, m, std::regex("\"" + key + "\": (-?[0-9.eE+-]+)")))
-        return std::nan("");
-    return std::stod(m[1]);
+using Json = nlohmann::ordered_json;
+
+// The value of "key" inside the object "section" (or at the top level when section is empty);
+// null when absent. Parsing throws (the test fails) unless the output is valid JSON.
+Json value(const std::string& json, const std::string& section, const std::string& key) {
+    const Json j = Json::parse(json);
+    const Json& scope = section.empty() ? j : j.at(section);
+    return scope.contains(key) ? scope.at(key) : Json(nullptr);
 }
+
+// The number there; NaN when absent or null (so that every bound on it fails).
+double number(const std::string& json, const std::string& section, const std::string& key) {
+    const Json v = value(json, section, key);
+    return v.is_number() ? v.get<double>() : std::nan("");
+}
+
+bool isNull(const std::string& json, const std::string& section, const std::string& key) {
+    const Json j = Json::parse(json);
+    const Json& scope = section.empty() ? j : j.at(section);
+    return scope.contains(key) && scope.at(key).is_null();
+}
+
+// The keys of an object, space-separated, in their order.
+std::string keys(const Json& object) {
+    std::string k;
+    for (const auto& [key, v] : object.items())
+        k += (k.empty() ? "" : " ") + key;
+    return k;
+}
+
+const char* const kModeKeys =
+    "median_ms p99_ms cpu_median_ms cpu_p99_ms mean_ms cpu_mean_ms large_map_scans "
+    "large_map_median_ms large_map_p99_ms large_map_cpu_median_ms large_map_cpu_p99_ms "
+    "insert_median_ms peak_mb ate_rmse_m heading_err_deg accepted degenerate inserted map_points";
 
 TEST(BenchSlamTool, JsonHoldsEveryModeWithSaneFigures) {
     std::ostringstream out, err;
@@ -34,6 +54,13 @@ TEST(BenchSlamTool, JsonHoldsEveryModeWithSaneFigures) {
     ASSERT_EQ(rc, 0) << err.str();
     const std::string json = out.str();
     EXPECT_EQ(json.front(), '{');
+    const Json j = Json::parse(json);
+    EXPECT_EQ(keys(j),
+              "scenario seed flight_s collided map_points scans kestrel thesis pcl_icp "
+              "speedup_vs_thesis speedup_vs_pcl_icp cpu_speedup_vs_thesis cpu_speedup_vs_pcl_icp "
+              "mean_speedup_vs_thesis large_map_speedup_vs_thesis thesis_map_points");
+    for (const char* mode : {"kestrel", "thesis", "pcl_icp"})
+        EXPECT_EQ(keys(j.at(mode)), kModeKeys) << mode;
     EXPECT_GT(number(json, "", "scans"), 40);  // ≥ 2 s at 40 Hz after take-off
     EXPECT_GT(number(json, "", "map_points"), 1000);
     EXPECT_GT(number(json, "", "speedup_vs_thesis"), 0);
@@ -67,14 +94,21 @@ TEST(BenchSlamTool, DenseMapStoresMorePointsAndNoPclSkipsIt) {
     EXPECT_GT(number(dense, "kestrel", "map_points"), 1.3 * number(plain, "kestrel", "map_points"));
     EXPECT_EQ(number(dense, "thesis", "map_points"), number(plain, "thesis", "map_points"));
     EXPECT_EQ(number(dense, "", "thesis_map_points"), number(dense, "thesis", "map_points"));
-    // PCL ICP not run: its figures and ratio are 0; the means are measured.
-    EXPECT_EQ(number(dense, "pcl_icp", "median_ms"), 0);
-    EXPECT_EQ(number(dense, "", "speedup_vs_pcl_icp"), 0);
+    // PCL ICP not run: its keys stay, every figure and its ratios null (not 0: not measured);
+    // the means are measured.
+    const Json skipped = Json::parse(dense).at("pcl_icp");
+    EXPECT_EQ(keys(skipped), kModeKeys);
+    for (const auto& [key, v] : skipped.items())
+        EXPECT_TRUE(v.is_null()) << key << " in " << dense;
+    EXPECT_TRUE(isNull(dense, "", "speedup_vs_pcl_icp")) << dense;
+    EXPECT_TRUE(isNull(dense, "", "cpu_speedup_vs_pcl_icp")) << dense;
     EXPECT_GT(number(dense, "kestrel", "mean_ms"), 0);
     EXPECT_GT(number(dense, "", "mean_speedup_vs_thesis"), 0);
-    // A 2 s flight never holds 10^5 points: no large-map scans, ratio 0.
+    // A 2 s flight never holds 10^5 points: no large-map scans (a count: 0), so no large-map
+    // latency and no ratio (null).
     EXPECT_EQ(number(dense, "kestrel", "large_map_scans"), 0);
-    EXPECT_EQ(number(dense, "", "large_map_speedup_vs_thesis"), 0);
+    EXPECT_TRUE(isNull(dense, "kestrel", "large_map_median_ms")) << dense;
+    EXPECT_TRUE(isNull(dense, "", "large_map_speedup_vs_thesis")) << dense;
 }
 
 TEST(BenchSlamTool, BadArgumentsAreRefusedWithTheReason) {
@@ -98,7 +132,13 @@ TEST(SlamEvalSim, ScoresASimulatedFlightAgainstGroundTruth) {
               0)
         << err.str();
     const std::string json = out.str();
-    EXPECT_NE(json.find("\"mode\": \"kestrel\""), std::string::npos) << json;
+    EXPECT_EQ(keys(Json::parse(json)),
+              "mode scenario heading_drift_deg_per_min flight_s collided min_clearance_m "
+              "clipped_legs scans accepted degenerate ate_rmse_m heading_err_deg "
+              "max_heading_err_deg frame_yaw_deg heading_err_aligned_deg "
+              "max_heading_err_aligned_deg map_points seconds slam_ms_median");
+    EXPECT_EQ(value(json, "", "mode"), "kestrel") << json;
+    EXPECT_GT(number(json, "", "min_clearance_m"), 0) << json;  // measured: a number
     EXPECT_GT(number(json, "", "scans"), 40);
     EXPECT_EQ(number(json, "", "heading_drift_deg_per_min"), 3);
     const double ate = number(json, "", "ate_rmse_m");
