@@ -6,6 +6,7 @@
 #include <QJsonObject>
 #include <QJsonParseError>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include <Eigen/Geometry>
@@ -78,11 +79,12 @@ std::optional<CompareResult> parseDiffJson(const QByteArray& json, QString* erro
     }
     const QJsonValue fit = o.value(QLatin1String("fitness_m2"));
     const QJsonValue conv = o.value(QLatin1String("converged"));
-    if (!fit.isDouble() || !conv.isBool()) {
+    // fitness_m2 is null when the tool did not align (--no-align): not measured, NaN here.
+    if (!(fit.isDouble() || fit.isNull()) || !conv.isBool()) {
         fail(error, QStringLiteral("'fitness_m2' or 'converged' missing"));
         return std::nullopt;
     }
-    r.fitness_m2 = fit.toDouble();
+    r.fitness_m2 = fit.isNull() ? std::numeric_limits<double>::quiet_NaN() : fit.toDouble();
     r.converged = conv.toBool();
     if (!readCount(o, "appeared_points", &r.appeared_points, error) ||
         !readCount(o, "disappeared_points", &r.disappeared_points, error))

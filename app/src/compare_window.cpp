@@ -356,8 +356,12 @@ void CompareWindow::retranslateUi() {
                 .arg(t.y(), 0, 'f', 3)
                 .arg(t.z(), 0, 'f', 3)
                 .arg(r.yawDeg(), 0, 'f', 2)
-                .arg(r.fitness_m2, 0, 'g', 3)
-                .arg(100 * std::sqrt(std::max(0.0, r.fitness_m2)), 0, 'f', 1)
+                // Not aligned (--no-align): no fitness, "—" rather than a 0 that reads as perfect.
+                .arg(std::isfinite(r.fitness_m2) ? QString::number(r.fitness_m2, 'g', 3)
+                                                 : QStringLiteral("—"))
+                .arg(std::isfinite(r.fitness_m2)
+                         ? QString::number(100 * std::sqrt(std::max(0.0, r.fitness_m2)), 'f', 1)
+                         : QStringLiteral("—"))
                 .arg(r.converged ? QString() : tr(" — ICP did not converge")));
         for (int row = 0; row < table_->rowCount(); ++row) {
             table_->item(row, kColKind)->setText(clusterKindText(row));

@@ -96,6 +96,12 @@ void TestCompare::readsTheToolsJson() {
     QCOMPARE(r->disappeared_points, 1700);
     QVERIFY(r->converged);
     QCOMPARE(r->fitness_m2, 0.00041);
+    // Without alignment (diff --no-align) the tool writes fitness null: read as not measured.
+    QByteArray unaligned = kJson;
+    unaligned.replace("\"fitness_m2\": 0.00041", "\"fitness_m2\": null");
+    const auto u = parseDiffJson(unaligned, &error);
+    QVERIFY2(u, qPrintable(error));
+    QVERIFY(std::isnan(u->fitness_m2));
     QVERIFY(std::abs(r->yawDeg() - (-2.8648)) < 1e-3);
     QCOMPARE(r->translation().x(), -0.309);
     QCOMPARE(r->b_to_a(2, 3), 0.001);

@@ -82,9 +82,11 @@ void printTable(std::ostream& out, const cloud::DiffResult& r) {
     char buf[200];
     const Eigen::Matrix3d R = r.b_to_a.topLeftCorner<3, 3>();
     const double yaw = std::atan2(R(1, 0), R(0, 0)) * 180 / 3.14159265358979323846;
-    std::snprintf(buf, sizeof buf,
-                  "alignment: B→A translation %s m, yaw %.2f deg, fitness %.4g m^2%s\n",
-                  vec(r.b_to_a.topRightCorner<3, 1>()).c_str(), yaw, r.fitness_m2,
+    char fitness[48] = "n/a (not aligned)";  // NaN: null in the JSON
+    if (std::isfinite(r.fitness_m2))
+        std::snprintf(fitness, sizeof fitness, "%.4g m^2", r.fitness_m2);
+    std::snprintf(buf, sizeof buf, "alignment: B→A translation %s m, yaw %.2f deg, fitness %s%s\n",
+                  vec(r.b_to_a.topRightCorner<3, 1>()).c_str(), yaw, fitness,
                   r.converged ? "" : " (ICP did not converge)");
     out << buf;
     out << "appeared points: " << r.appeared.size()

@@ -177,6 +177,17 @@ TEST_F(DiffCommand, ProgressAndSeveralOutputs) {
     EXPECT_EQ(plain.str().find("stage align"), std::string::npos) << plain.str();
     EXPECT_NE(plain.str().find("stage detect\nprogress 3 6\n"), std::string::npos) << plain.str();
     EXPECT_NE(plain.str().find("progress 6 6\n"), std::string::npos) << plain.str();
+    EXPECT_NE(plain.str().find("fitness n/a (not aligned)"), std::string::npos) << plain.str();
+
+    // Not aligned, no ICP fitness was measured: null in the JSON (which still parses), never 0.
+    std::ostringstream unaligned;
+    ASSERT_EQ(
+        tool::runDiff({path("a.pcd"), path("a.pcd"), "-o", path("s.ply"), "--no-align", "--json"},
+                      unaligned, err),
+        0);
+    const auto u = nlohmann::ordered_json::parse(unaligned.str());
+    EXPECT_TRUE(u.at("fitness_m2").is_null()) << unaligned.str();
+    EXPECT_EQ(u.at("appeared_points"), 0) << unaligned.str();
 }
 
 TEST_F(DiffCommand, UsageAndInputErrors) {

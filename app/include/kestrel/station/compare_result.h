@@ -12,6 +12,7 @@
 #include <QString>
 #include <QStringList>
 #include <array>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -38,7 +39,8 @@ struct CompareMove {
 
 struct CompareResult {
     Eigen::Matrix4d b_to_a = Eigen::Matrix4d::Identity();  // applied to B
-    double fitness_m2 = 0;  // ICP's mean squared correspondence distance (0 without alignment)
+    // ICP's mean squared correspondence distance; NaN without alignment (the tool's null).
+    double fitness_m2 = std::numeric_limits<double>::quiet_NaN();
     bool converged = true;
     qint64 appeared_points = 0, disappeared_points = 0;
     std::vector<CompareCluster> clusters;  // largest first, as the tool lists them

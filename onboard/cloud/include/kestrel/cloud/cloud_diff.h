@@ -24,6 +24,7 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -70,7 +71,9 @@ struct ChangeCluster {
 
 struct DiffResult {
     Eigen::Matrix4d b_to_a = Eigen::Matrix4d::Identity();  // applied to B
-    double fitness_m2 = 0;  // ICP's mean squared correspondence distance after alignment
+    // ICP's mean squared correspondence distance after alignment; NaN without alignment (not
+    // measured: null in `kestrel-tool diff --json`, not 0).
+    double fitness_m2 = std::numeric_limits<double>::quiet_NaN();
     bool converged = true;
     Points appeared;     // in A's frame
     Points disappeared;  // in A's frame
