@@ -67,6 +67,16 @@ def observed_run(opts, extra, work, tag):
         return rc, f.read()[-400:]
 
 
+def figure(value, width):
+    """A report figure for the table: null (not measured) is "n/a", never 0."""
+    return f"{'n/a':>{width}}" if value is None else f"{value:>{width}.3f}"
+
+
+def under(value, bound):
+    """A figure within its bound; a figure not measured (null) never is."""
+    return value is not None and value <= bound
+
+
 def one_run(opts, seed, delay, work):
     report = os.path.join(work, f"s{seed}_d{delay}.json")
     extra = ["--mission", opts.mission, "--slam-timing", "realtime", "--slam-delay", str(delay),
@@ -138,15 +148,16 @@ def main():
             missed.append(r)
             continue
         print(f"{r['delay_ms']:>8} {r['seed']:>4} {'yes' if r['completed'] else 'no':>5} "
-              f"{r['collisions']:>4} {r['rmse_target_m']:>7.3f} {r['max_drift_m']:>7.3f} "
-              f"{r['rmse_calculated_m']:>9.3f} {r['max_drift_calculated_m']:>10.3f} "
-              f"{r['slam_ate_rmse_m']:>6.3f}")
+              f"{r['collisions']:>4} {figure(r['rmse_target_m'], 7)} "
+              f"{figure(r['max_drift_m'], 7)} {figure(r['rmse_calculated_m'], 9)} "
+              f"{figure(r['max_drift_calculated_m'], 10)} {figure(r['slam_ate_rmse_m'], 6)}")
         if opts.controller != "kestrel":
             continue
         if r["collisions"]:
             missed.append(r)
-        elif r["delay_ms"] <= 50 and (not r["completed"] or r["rmse_target_m"] > 0.10 or
-                                      r["max_drift_m"] > 0.30):
+        elif r["delay_ms"] <= 50 and (not r["completed"] or
+                                      not under(r["rmse_target_m"], 0.10) or
+                                      not under(r["max_drift_m"], 0.30)):
             missed.append(r)
     if opts.json:
         with open(opts.json, "w") as f:
