@@ -1,5 +1,6 @@
 # onboard/: kestrel-onboard and its libraries. No Qt, ever (checked by tests/linkage).
-#   common/  clock, logging — used by every onboard library
+#   common/  clock, logging — used by every onboard library; json_figure.h (NaN as null) for
+#            the JSON writers (kestrel::onboard_json)
 #   sensors/ sample types (LiDAR scan, IMU, sonar, baro, dose) shared by sim and real drivers
 #   drivers/ one folder per real device: a pure codec and its Boost.Asio I/O
 #   sim/     the built-in simulator (scenarios, dynamics, sensors, ground truth)
