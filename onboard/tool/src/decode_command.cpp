@@ -31,6 +31,7 @@
 #include "kestrel/drivers/xbus/error_message.h"
 #include "kestrel/drivers/xbus/mtdata2.h"
 #include "kestrel/drivers/xbus/stream_decoder.h"
+#include "kestrel/onboard/json_figure.h"
 
 namespace kestrel::tool {
 
@@ -129,11 +130,11 @@ std::string textLine(const json& j) {
         s << key << '=';
         if (value.is_array()) {
             for (std::size_t i = 0; i < value.size(); ++i)
-                s << (i ? "," : "") << value[i].dump();
+                s << (i ? "," : "") << onboard::dump(value[i]);
         } else if (value.is_string()) {
             s << value.get<std::string>();
         } else {
-            s << value.dump();
+            s << onboard::dump(value);
         }
     }
     return s.str();
@@ -148,7 +149,7 @@ int decodeXbus(const std::vector<std::uint8_t>& bytes, bool as_json, std::ostrea
     for (const auto& m : messages) {
         const json j = xbusMessage(m, index++);
         if (m.mid == drivers::xbus::mid::kMtData2 && j.contains("error")) ++malformed;
-        out << (as_json ? j.dump() : textLine(j)) << '\n';
+        out << (as_json ? onboard::dump(j) : textLine(j)) << '\n';
     }
     const auto& s = decoder.stats();
     err << "xbus: " << s.messages << " messages, " << s.checksum_failures << " checksum failures, "
@@ -168,7 +169,7 @@ int decodeScip2(const std::vector<std::uint8_t>& bytes, bool as_json, std::ostre
         json j{{"index", index++}};
         if (const auto* e = std::get_if<sc::DecodeError>(&event)) {
             j["error"] = e->message;
-            out << (as_json ? j.dump() : textLine(j)) << '\n';
+            out << (as_json ? onboard::dump(j) : textLine(j)) << '\n';
             continue;
         }
         const sc::Response& r = std::get<sc::Response>(event);
@@ -236,7 +237,7 @@ int decodeScip2(const std::vector<std::uint8_t>& bytes, bool as_json, std::ostre
                 }
             }
         }
-        out << (as_json ? j.dump() : textLine(j)) << '\n';
+        out << (as_json ? onboard::dump(j) : textLine(j)) << '\n';
     }
     const auto& s = decoder.stats();
     err << "scip2: " << s.responses << " replies (" << scans << " scans), " << s.rejected
@@ -257,7 +258,7 @@ int decodeSrf02(const std::vector<std::uint8_t>& bytes, drivers::srf02::Unit uni
         j["lock"] = d.lock;
         if (d.error) j["error"] = *d.error;
         (d.lock ? locked : no_lock)++;
-        out << (as_json ? j.dump() : textLine(j)) << '\n';
+        out << (as_json ? onboard::dump(j) : textLine(j)) << '\n';
     }
     err << "srf02: " << bytes.size() / 2 << " replies, " << locked << " with lock, " << no_lock
         << " without" << (bytes.size() % 2 ? ", 1 byte left over (a truncated reply)" : "") << '\n';
@@ -267,7 +268,7 @@ int decodeSrf02(const std::vector<std::uint8_t>& bytes, drivers::srf02::Unit uni
 // A float field as the shortest decimal that reads back to the same float (0.1f prints 0.1, not
 // the 0.10000000149011612 of its double); NaN (MAVLink's "unknown") becomes null.
 json mavlinkValue(float f) {
-    if (!std::isfinite(f)) return nullptr;
+    if (!std::isfinite(f)) return onboard::figure(f);  // null
     char buf[32];
     const auto r = std::to_chars(buf, buf + sizeof buf, f);
     return std::strtod(std::string(buf, r.ptr).c_str(), nullptr);
@@ -358,7 +359,7 @@ int decodeMavlink(const std::vector<std::uint8_t>& bytes, bool raw,
     const auto emit = [&](const std::vector<ml::Frame>& frames, std::optional<std::uint64_t> t) {
         for (const ml::Frame& f : frames) {
             const json j = mavlinkFrame(f, t, verifier ? &*verifier : nullptr, counts);
-            out << (as_json ? j.dump() : textLine(j)) << '\n';
+            out << (as_json ? onboard::dump(j) : textLine(j)) << '\n';
         }
     };
     if (raw) {

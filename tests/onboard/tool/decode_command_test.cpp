@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -215,6 +216,23 @@ TEST(DecodeCommand, MavlinkTlogFramesByNameUnknownIdsByNumberDamageCounted) {
     const Decoded text = decode({"mavlink", path});
     EXPECT_NE(text.out.find("message=HEARTBEAT type=2 autopilot=12"), std::string::npos)
         << text.out;
+}
+
+// A flight controller's text is bytes, not necessarily UTF-8: the line is still written, as
+// valid JSON (the bad byte replaced), instead of the tool stopping on nlohmann's exception.
+TEST(DecodeCommand, MavlinkTextThatIsNotUtf8StillGivesValidJson) {
+    testing::TempDir dir("kestrel-decode");
+    namespace ml = drivers::mavlink;
+    std::vector<std::uint8_t> log;
+    ml::StatusText t;
+    t.severity = 4;
+    t.setText("bad \xff byte");
+    tlogRecord(log, 1700000000040000ull, mavFrame(t, 0));
+    const Decoded r = decode({"mavlink", write(dir, "text.tlog", log), "--json"});
+    EXPECT_EQ(r.rc, 0) << r.err;
+    ASSERT_EQ(lines(r.out), 1) << r.out;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j.at("text"), "bad \xef\xbf\xbd byte") << r.out;  // U+FFFD
 }
 
 TEST(DecodeCommand, MavlinkRawCaptureAndSignaturesAgainstAKeyFile) {
