@@ -76,11 +76,12 @@ struct Result {
 
 constexpr std::size_t kLargeMap = 100000;
 
-// percentile() and the mean, NaN (null) over no values: percentile() says 0 for none.
+// percentile(), NaN (null) over no values, where percentile() itself says 0.
 double measured(const std::vector<double>& v, double p) {
     return v.empty() ? kNaN : percentile(v, p);
 }
 
+// The mean, NaN (null) over no values.
 double mean(const std::vector<double>& v) {
     return v.empty() ? kNaN
                      : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
