@@ -6,9 +6,10 @@ target_include_directories(kestrel_rllc_test_client PUBLIC ${CMAKE_CURRENT_SOURC
 target_link_libraries(kestrel_rllc_test_client PUBLIC kestrel::protocol)
 kestrel_warnings(kestrel_rllc_test_client)
 
+find_package(nlohmann_json 3.10 REQUIRED)  # the flight report, parsed
 kestrel_add_gtest(test_integration_onboard
     SOURCES test_onboard_daemon.cpp
-    LIBS kestrel_rllc_test_client Threads::Threads
+    LIBS kestrel_rllc_test_client Threads::Threads nlohmann_json::nlohmann_json
     TIMEOUT 120)
 target_compile_definitions(test_integration_onboard
     PRIVATE KESTREL_ONBOARD_BINARY="$<TARGET_FILE:kestrel-onboard>"

@@ -14,6 +14,7 @@
 #include <functional>
 #include <iterator>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <thread>
 
 #include "daemon_process.h"
@@ -620,6 +621,13 @@ TEST_F(OnboardDaemon, HeadlessMissionFliesAndWritesItsReport) {
                             "\"slam_update_ms_p99\"", "\"collisions\": 0", "\"failsafes\""}) {
         EXPECT_NE(json.find(key), std::string::npos) << key << " in " << json;
     }
+    // Valid JSON, and a flight that flew with SLAM fixes has every figure measured: numbers,
+    // not the null of a figure without its samples.
+    const auto j = nlohmann::json::parse(json);
+    for (const char* key : {"flight_time_s", "rmse_target_m", "max_drift_m", "rmse_calculated_m",
+                            "slam_ate_rmse_m", "slam_heading_error_deg", "slam_update_ms_median",
+                            "realtime_factor", "battery_end_percent"})
+        EXPECT_TRUE(j.at(key).is_number()) << key << " in " << json;
 }
 
 TEST_F(OnboardDaemon, SonarBackDuringABlindLandingTheMissionStillLands) {
