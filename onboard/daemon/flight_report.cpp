@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <limits>
 #include <numbers>
 
 #include "kestrel/onboard/json_figure.h"
@@ -64,21 +63,19 @@ void FlightRecorder::clearance(double metres, const Eigen::Vector3d& at) {
 void FlightRecorder::fill(FlightReport& r) const {
     r.flight_time_s = airborne_s_;
     // Without an airborne sample or a SLAM fix the figure was not measured: NaN (null), not 0.
-    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+    constexpr double kNaN = FlightReport::kNotMeasured;
     r.rmse_target_m = samples_ ? std::sqrt(sq_sum_ / static_cast<double>(samples_)) : kNaN;
     r.max_drift_m = samples_ ? max_drift_ : kNaN;
     r.slam_ate_rmse_m = fixes_ ? std::sqrt(fix_sq_sum_ / static_cast<double>(fixes_)) : kNaN;
     r.slam_heading_error_deg = fixes_ ? last_heading_error_ : kNaN;
     r.collisions = collisions_;
-    r.min_clearance_m =
-        std::isfinite(min_clearance_) ? min_clearance_ : std::numeric_limits<double>::quiet_NaN();
+    r.min_clearance_m = std::isfinite(min_clearance_) ? min_clearance_ : kNaN;
     r.min_clearance_at = min_clearance_at_;
     r.failsafes = failsafes_;
 }
 
 std::string FlightReport::toJson() const {
     using onboard::figure;
-    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
     onboard::Json j;
     j["scenario"] = scenario;
     j["mission"] = mission;
@@ -90,7 +87,7 @@ std::string FlightReport::toJson() const {
     j["flight_time_s"] = figure(flight_time_s, 2);
     j["sim_time_s"] = figure(sim_time_s, 2);
     j["wall_time_s"] = figure(wall_time_s, 2);
-    j["realtime_factor"] = figure(wall_time_s > 0 ? sim_time_s / wall_time_s : kNaN, 1);
+    j["realtime_factor"] = figure(wall_time_s > 0 ? sim_time_s / wall_time_s : kNotMeasured, 1);
     j["rmse_target_m"] = figure(rmse_target_m, 4);
     j["max_drift_m"] = figure(max_drift_m, 4);
     j["rmse_calculated_m"] = figure(rmse_calculated_m, 4);
@@ -142,7 +139,7 @@ std::string FlightReport::tableText() const {
          " p99 over " + std::to_string(slam_scans) + " scans, map " + std::to_string(map_points) +
          " points\n";
     t += "simulated " + num(sim_time_s, 1) + " s in " + num(wall_time_s, 1) + " s wall (" +
-         num(wall_time_s > 0 ? sim_time_s / wall_time_s : std::nan(""), 1, "x") + " real time)\n";
+         num(wall_time_s > 0 ? sim_time_s / wall_time_s : kNotMeasured, 1, "x") + " real time)\n";
     return t;
 }
 
