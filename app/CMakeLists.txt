@@ -27,6 +27,7 @@ add_library(kestrel_station_core STATIC
     src/mission_report.cpp
     src/options.cpp
     src/pilot_seat_controls.cpp
+    src/quit_signals.cpp
     src/replay_bar.cpp
     src/replay_command.cpp
     src/report_command.cpp
@@ -68,6 +69,7 @@ add_library(kestrel_station_core STATIC
     include/kestrel/station/mission_report.h
     include/kestrel/station/options.h
     include/kestrel/station/pilot_seat_controls.h
+    include/kestrel/station/quit_signals.h
     include/kestrel/station/replay_bar.h
     include/kestrel/station/replay_command.h
     include/kestrel/station/report_command.h

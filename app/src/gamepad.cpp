@@ -7,6 +7,9 @@ namespace kestrel::station {
 Gamepad::Gamepad(GamepadConfig config, QObject* parent) : QObject(parent), config_(config) {
     // Events must flow although SDL owns no window (the station's windows are Qt's).
     SDL_SetHint(SDL_HINT_JOYSTICK_ALLOW_BACKGROUND_EVENTS, "1");
+    // SDL would catch SIGINT/SIGTERM itself (as an SDL_QUIT event nobody here reads), and the
+    // station would no longer end on them: the station handles them (quit_signals.h).
+    SDL_SetHint(SDL_HINT_NO_SIGNAL_HANDLERS, "1");
     if (SDL_InitSubSystem(SDL_INIT_GAMECONTROLLER) != 0) {
         init_error_ = QString::fromUtf8(SDL_GetError());
         return;

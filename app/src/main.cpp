@@ -7,6 +7,7 @@
 
 #include "kestrel/protocol/key_file.h"
 #include "kestrel/station/options.h"
+#include "kestrel/station/quit_signals.h"
 #include "kestrel/station/replay_command.h"
 #include "kestrel/station/report_command.h"
 #include "kestrel/station/smoke_test.h"
@@ -44,6 +45,9 @@ int main(int argc, char** argv) {
     if (!o.report_log.isEmpty()) return runReportCommand(o.report_log, o.report_dir);
     if (!o.replay_log.isEmpty()) return runReplay(o.replay_log, o.replay_session, o.language);
 
+    // SIGINT/SIGTERM quit through the event loop, so the shutdown below runs (the simulator
+    // child is stopped). Before the Station: its gamepad's SDL must find the handlers taken.
+    QuitSignals quit_signals;
     Station station;
     if (!o.language.isEmpty()) station.window().setLanguage(o.language);
     station.window().show();
