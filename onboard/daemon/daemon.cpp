@@ -55,6 +55,22 @@ bool createKeyDirectory(const std::string& path, std::string* error) {
     return true;
 }
 
+namespace {
+sigset_t stopSignals() {
+    sigset_t signals;
+    sigemptyset(&signals);
+    sigaddset(&signals, SIGINT);
+    sigaddset(&signals, SIGTERM);
+    sigaddset(&signals, SIGHUP);  // key rotation: re-read the key file
+    return signals;
+}
+}  // namespace
+
+void blockStopSignals() {
+    const sigset_t signals = stopSignals();
+    pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+}
+
 Daemon::Daemon(Options options, BackendFactory backend_factory, std::string version)
     : options_(std::move(options)),
       backend_factory_(std::move(backend_factory)),
@@ -106,12 +122,8 @@ int Daemon::run() {
     // Signals are received synchronously by the main loop; every thread started below inherits
     // this mask. A vanished client must not kill the daemon with SIGPIPE.
     std::signal(SIGPIPE, SIG_IGN);
-    sigset_t signals;
-    sigemptyset(&signals);
-    sigaddset(&signals, SIGINT);
-    sigaddset(&signals, SIGTERM);
-    sigaddset(&signals, SIGHUP);  // key rotation: re-read the key file
-    pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+    const sigset_t signals = stopSignals();
+    blockStopSignals();  // already, by main(); a Daemon run from elsewhere needs it too
 
     // 2. The parts.
     const onboard::SteadyClock clock;

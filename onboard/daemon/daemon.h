@@ -8,6 +8,10 @@
 //      summary on stderr.
 // Threads: construct and run() on the main thread. run() blocks SIGINT/SIGTERM in every thread
 // and receives them synchronously (sigtimedwait), so no signal handler touches daemon state.
+// A thread started before that (a backend built by main(): the simulator's SLAM worker) would
+// not block them: one sent while the main thread is not in sigtimedwait (a second SIGTERM during
+// shutdown) would be taken there and kill the daemon before its black box is closed. So main()
+// calls blockStopSignals() before it builds anything.
 #pragma once
 
 #include <string>
@@ -33,6 +37,10 @@ class Daemon {
     BackendFactory backend_factory_;
     std::string version_;
 };
+
+// Blocks SIGINT, SIGTERM and SIGHUP (the signals run() waits for) in the calling thread; every
+// thread it starts afterwards inherits the mask.
+void blockStopSignals();
 
 // Creates the missing directories of `path`'s parent with mode 0700 (existing ones are left
 // alone). Returns false with `error` set on failure.

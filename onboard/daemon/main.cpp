@@ -76,6 +76,10 @@ int main(int argc, char** argv) {
         case CommandLine::Action::Run:
             break;
     }
+    // Before any backend is built (some start threads): every thread blocks the signals that
+    // the daemon's main loop waits for (daemon.h).
+    kestrel::daemon::blockStopSignals();
+
     // The vehicle backend: the simulator with --sim; the real devices with --lidar, --imu,
     // --sonar or --vehicle; otherwise the vehicle is reported truthfully as landed and idle.
     kestrel::daemon::BackendFactory factory = kestrel::daemon::makeIdleVehicle;
