@@ -4,6 +4,9 @@
 #include <QDir>
 #include <QFileInfo>
 
+#include <sys/prctl.h>
+#include <unistd.h>
+#include <csignal>
 #include <cstdio>
 
 #include "kestrel/protocol/key_file.h"
@@ -20,6 +23,16 @@ SimProcess::SimProcess(QObject* parent) : QObject(parent) {
         fail(tr("kestrel-onboard did not report 'listening' within %1 s")
                  .arg(config_.ready_timeout.count() / 1000.0));
         stop();
+    });
+    // The child must not outlive a station that is killed or crashes (a lost X display ends
+    // the station without its destructors): in the forked child, before exec, ask the kernel for
+    // SIGTERM when the parent dies (the daemon's normal, clean shutdown). The death signal fires
+    // when the forking thread ends: QProcess forks in the thread that calls start(), the GUI
+    // thread, which lives as long as the station. If the station died between fork and prctl,
+    // the child is already orphaned: it ends itself. Async-signal-safe calls only.
+    const pid_t station_pid = ::getpid();
+    process_.setChildProcessModifier([station_pid] {
+        if (::prctl(PR_SET_PDEATHSIG, SIGTERM) != 0 || ::getppid() != station_pid) ::_exit(127);
     });
     connect(&process_, &QProcess::readyReadStandardOutput, this, &SimProcess::onStdout);
     connect(&process_, &QProcess::readyReadStandardError, this, &SimProcess::onStderr);

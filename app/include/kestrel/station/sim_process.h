@@ -4,7 +4,10 @@
 // arrives, ready() gives the endpoint to connect to. The child's stderr is forwarded to ours (and
 // its tail kept for error reports). Without the line within `ready_timeout` (15 s), or if the child
 // dies, failed() says why, with the stderr tail. stop() (also on destruction) sends SIGTERM and
-// kills the child after 3 s. GUI thread only.
+// kills the child after 3 s. A station that is killed or crashes takes its child with it: the
+// child is started with PR_SET_PDEATHSIG (SIGTERM, the daemon's clean shutdown), so it ends
+// within moments of the station's death instead of living on as an orphan that holds a port.
+// GUI thread only (the death signal is tied to the thread that started the child).
 #pragma once
 
 #include <QByteArray>
