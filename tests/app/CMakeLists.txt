@@ -72,6 +72,15 @@ if(TARGET kestrel-onboard)
                      ${CMAKE_CURRENT_BINARY_DIR}/report-from-sim)
     set_tests_properties(app_station_report_from_sim PROPERTIES TIMEOUT 240)
 
+    # The station's simulator child dies with the station: SIGTERM/SIGINT quit the station
+    # cleanly (status 0, child stopped); a killed station's child ends by itself.
+    kestrel_add_app_test(app_station_signals tst_station_signals.cpp)
+    add_dependencies(app_station_signals kestrel-station kestrel-onboard)
+    target_link_libraries(app_station_signals PRIVATE kestrel::blackbox_format)
+    target_compile_definitions(app_station_signals PRIVATE
+        KESTREL_STATION_PATH="$<TARGET_FILE:kestrel-station>")
+    set_tests_properties(app_station_signals PROPERTIES TIMEOUT 120)
+
     add_test(NAME app_station_smoke_test COMMAND kestrel-station --smoke-test --sim)
     set_tests_properties(app_station_smoke_test PROPERTIES TIMEOUT 60
         ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/smoke-config")
