@@ -26,6 +26,8 @@ target_link_libraries(app_translations PRIVATE Qt6::Xml)
 target_compile_definitions(app_translations PRIVATE
     KESTREL_LUPDATE="$<TARGET_FILE:Qt6::lupdate>" KESTREL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 kestrel_add_app_test(app_settings tst_settings.cpp recording_link.h)
+# Every instrument label readable at the default window size, in English, German and French.
+kestrel_add_app_test(app_labels_fit tst_label_fit.cpp recording_link.h)
 kestrel_add_app_test(app_pilot_seat tst_pilot_seat.cpp rllc_test_server.h)
 kestrel_add_app_test(app_replay_bar tst_replay_bar.cpp)
 target_link_libraries(app_replay_bar PRIVATE kestrel::blackbox_format)

@@ -1,7 +1,10 @@
 #include "kestrel/widgets/warning_lights.h"
 
+#include <QEvent>
 #include <QMouseEvent>
 #include <QPainter>
+
+#include <algorithm>
 
 namespace kestrel::widgets {
 
@@ -12,10 +15,16 @@ const QColor kDark(60, 60, 60);
 const QColor kAmber(255, 176, 0);
 const QColor kRed(230, 20, 20);
 const QColor kMagenta(230, 0, 200);
+constexpr int kMargin = 4;   // px, left of the lights and right of the labels
+constexpr int kGap = 6;      // px, between a light and its label
+constexpr int kSlotPad = 6;  // px, above and below a light (or a line of text) in its slot
+
+int digits(int n) {
+    return static_cast<int>(QString::number(n).size());
+}
 }  // namespace
 
 WarningLights::WarningLights(QWidget* parent) : QWidget(parent) {
-    setMinimumWidth(110);  // room for "Warning (999)"
     timer_.setInterval(kPhaseMs);
     connect(&timer_, &QTimer::timeout, this, &WarningLights::advancePhase);
     timer_.start();
@@ -39,8 +48,9 @@ int WarningLights::slot(MessageLevel level) {
 bool WarningLights::report(MessageLevel level) {
     const int s = slot(level);
     if (s < 0) return false;
-    ++counts_[static_cast<size_t>(s)];
+    const int n = ++counts_[static_cast<size_t>(s)];
     flashing_[static_cast<size_t>(s)] = true;
+    if (n > 999 && digits(n) != digits(n - 1)) updateGeometry();  // "Warning (1000)": wider
     update();
     return true;
 }
@@ -76,22 +86,69 @@ QRect WarningLights::lightRect(MessageLevel level) const {
     const int s = slot(level);
     if (s < 0) return {};
     const int h = height() / 3;
-    const int d = std::max(8, std::min(h - 6, width() / 3));
-    return {4, s * h + (h - d) / 2, d, d};
+    const int beside_label = width() - 2 * kMargin - kGap - labelWidth();
+    const int d = std::max(8, std::min({h - kSlotPad, beside_label, kMaxLight}));
+    return {kMargin, s * h + (h - d) / 2, d, d};
 }
 
-QString WarningLights::lightText(MessageLevel level) const {
+QRect WarningLights::labelRect(MessageLevel level) const {
+    const int s = slot(level);
+    if (s < 0) return {};
+    const int h = height() / 3;
+    const int left = lightRect(level).right() + 1 + kGap;
+    return {left, s * h, width() - kMargin - left, h};
+}
+
+QString WarningLights::labelFor(MessageLevel level, int n) const {
     switch (level) {
         case MessageLevel::Warning:
-            return tr("Warning (%1)").arg(count(level));
+            return tr("Warning (%1)").arg(n);
         case MessageLevel::Error:
-            return tr("Error (%1)").arg(count(level));
+            return tr("Error (%1)").arg(n);
         case MessageLevel::Fatal:
-            return tr("Fatal (%1)").arg(count(level));
+            return tr("Fatal (%1)").arg(n);
         case MessageLevel::Info:
             break;
     }
     return {};
+}
+
+QString WarningLights::lightText(MessageLevel level) const {
+    return labelFor(level, count(level));
+}
+
+int WarningLights::labelWidth() const {
+    const QFontMetrics fm = fontMetrics();
+    int w = 0;
+    for (MessageLevel level : kLevels) {
+        // At least "(999)": the layout does not change with every message that comes in.
+        w = std::max(w, fm.horizontalAdvance(labelFor(level, std::max(count(level), 999))));
+    }
+    return w;
+}
+
+QSize WarningLights::minimumSizeHint() const {
+    const int row = std::max(fontMetrics().height(), kMinLight) + kSlotPad;
+    return {2 * kMargin + kMinLight + kGap + labelWidth(), 3 * row};
+}
+
+QSize WarningLights::sizeHint() const {
+    const int row = std::max(fontMetrics().height(), kHintLight) + kSlotPad;
+    return {2 * kMargin + kHintLight + kGap + labelWidth(), std::max(150, 3 * row)};
+}
+
+void WarningLights::changeEvent(QEvent* event) {
+    switch (event->type()) {
+        case QEvent::LanguageChange:
+        case QEvent::FontChange:
+        case QEvent::StyleChange:
+            updateGeometry();
+            update();
+            break;
+        default:
+            break;
+    }
+    QWidget::changeEvent(event);
 }
 
 void WarningLights::setFlashTimerEnabled(bool on) {
@@ -145,8 +202,7 @@ void WarningLights::paintEvent(QPaintEvent* /*event*/) {
         p.setBrush(c);
         p.drawEllipse(r);
         p.setPen(palette().windowText().color());
-        p.drawText(QRect(r.right() + 6, r.top(), width() - r.right() - 8, r.height()),
-                   Qt::AlignLeft | Qt::AlignVCenter, lightText(level));
+        p.drawText(labelRect(level), Qt::AlignLeft | Qt::AlignVCenter, lightText(level));
     }
 }
 

@@ -23,7 +23,10 @@ namespace kestrel::widgets {
 class WarningLights : public QWidget {
     Q_OBJECT
   public:
-    static constexpr int kPhaseMs = 125;  // phase step; Fatal toggles every step (4 Hz)
+    static constexpr int kPhaseMs = 125;   // phase step; Fatal toggles every step (4 Hz)
+    static constexpr int kMinLight = 12;   // px: a light's diameter, at the least
+    static constexpr int kHintLight = 36;  // ... at the preferred size
+    static constexpr int kMaxLight = 48;   // ... at the most (the rest of a wide widget is label)
 
     explicit WarningLights(QWidget* parent = nullptr);
 
@@ -36,11 +39,17 @@ class WarningLights : public QWidget {
     QColor currentColour(MessageLevel level) const;
     QRect lightRect(MessageLevel level) const;    // where the light is drawn, widget pixels
     QString lightText(MessageLevel level) const;  // its label, e.g. "Error (3)"
+    // Where the label is drawn (and clipped): its slot's third of the height, right of the light.
+    // The light gives way first: a narrow widget shrinks the light, not the label.
+    QRect labelRect(MessageLevel level) const;
 
     void setFlashTimerEnabled(bool on);
     int phase() const { return phase_; }
 
-    QSize sizeHint() const override { return {130, 150}; }
+    // Room for the widest of the three labels (in the current language and font, its count at
+    // least three digits wide: "Warning (999)"), beside a light of at least kMinLight px.
+    QSize minimumSizeHint() const override;
+    QSize sizeHint() const override;  // the same labels beside a light of kHintLight px
 
   public slots:
     void acknowledge(MessageLevel level);
@@ -52,11 +61,14 @@ class WarningLights : public QWidget {
     void lightClicked(MessageLevel level);
 
   protected:
+    void changeEvent(QEvent* event) override;  // language or font: the labels' room changes
     void paintEvent(QPaintEvent* event) override;
     void mousePressEvent(QMouseEvent* event) override;
 
   private:
     static int slot(MessageLevel level);  // 0 Warning, 1 Error, 2 Fatal, -1 otherwise
+    QString labelFor(MessageLevel level, int count) const;
+    int labelWidth() const;  // px the widest label needs (counts of at least three digits)
     std::array<int, 3> counts_{};
     std::array<bool, 3> flashing_{};
     int phase_ = 0;
