@@ -1,6 +1,7 @@
 // The black box in the real kestrel-onboard --sim: kill -9 mid-flight (the log opens and holds the
 // records up to ≤ 200 ms before the kill), an unwritable --blackbox folder and a full disk (a
-// Fatal MSG, the flight goes on), and the log downloaded over RLLC (LOG list/get/sum) and opened.
+// Fatal MSG, the flight goes on), the log downloaded over RLLC (LOG list/get/sum) and opened, and
+// a log that ends cleanly however many SIGTERMs come.
 #include <grp.h>
 #include <openssl/sha.h>
 #include <signal.h>
@@ -443,6 +444,35 @@ TEST_F(BlackboxFlight, AfterTheLandingAndItsTailTheStationChoosesAndDownloadsThe
     for (const auto& e : log->read<bb::EventRecord>())
         if (e.name == "flight_state") states += e.detail + "; ";
     EXPECT_NE(states.find("landed -> takeoff"), std::string::npos) << states;
+}
+
+// SIGTERM again and again while the daemon shuts down (a station killed with several threads
+// sends its child one PR_SET_PDEATHSIG per thread; an impatient operator or service manager too):
+// the later ones find every thread blocking them, so the first one's clean shutdown runs to its
+// end: exit 0 and a log that ended cleanly. A thread that did not block them (one started before
+// the daemon's main loop) used to die of the default action there, taking the daemon with it.
+TEST_F(BlackboxFlight, RepeatedSigtermStillEndsTheLogCleanly) {
+    const std::string logs = dir.file("blackbox");
+    start(kBinary, {}, dir.file("rllc.key"), logs);
+    auto c = pilot();
+    ASSERT_TRUE(c->sendLine("PING up"));
+    EXPECT_EQ(c->readReply(), "PONG up");
+    std::optional<int> status;
+    for (int i = 0; i < 200 && !status; ++i) {  // ≤ 2 s of SIGTERMs, 10 ms apart
+        daemon->signal(SIGTERM);
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        status = daemon->waitForExit(0.0);
+    }
+    if (!status) status = daemon->waitForExit(10.0);
+    ASSERT_TRUE(status);
+    EXPECT_EQ(*status, 0) << daemon->stderrText();
+    EXPECT_NE(daemon->stderrText().find("(SIGTERM)"), std::string::npos) << daemon->stderrText();
+    const std::string path = findLog(logs);
+    ASSERT_FALSE(path.empty());
+    std::string error;
+    auto log = bb::LogReader::open(path, &error);
+    ASSERT_TRUE(log) << error;
+    EXPECT_TRUE(log->endedCleanly()) << log->damageReport();
 }
 
 // A failsafe in flight is an `event` row of its own (kind failsafe), besides its MSG.
