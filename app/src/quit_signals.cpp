@@ -14,7 +14,7 @@ namespace kestrel::station {
 namespace {
 int g_write_fd = -1;  // the handler's end of the socketpair
 
-extern "C" void onQuitSignal(int sig) {
+void onQuitSignal(int sig) {  // async-signal-safe: write(2) only
     const int saved = errno;
     const unsigned char byte = static_cast<unsigned char>(sig);
     // Non-blocking: a full pipe (signals faster than the event loop) loses nothing that matters.
