@@ -26,6 +26,8 @@ target_link_libraries(app_translations PRIVATE Qt6::Xml)
 target_compile_definitions(app_translations PRIVATE
     KESTREL_LUPDATE="$<TARGET_FILE:Qt6::lupdate>" KESTREL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 kestrel_add_app_test(app_settings tst_settings.cpp recording_link.h)
+# Every instrument label readable at the default window size, in English, German and French.
+kestrel_add_app_test(app_labels_fit tst_label_fit.cpp recording_link.h)
 kestrel_add_app_test(app_pilot_seat tst_pilot_seat.cpp rllc_test_server.h)
 kestrel_add_app_test(app_replay_bar tst_replay_bar.cpp)
 target_link_libraries(app_replay_bar PRIVATE kestrel::blackbox_format)
@@ -71,6 +73,15 @@ if(TARGET kestrel-onboard)
                      ${PROJECT_SOURCE_DIR}/tests/integration/missions/hop.rllc
                      ${CMAKE_CURRENT_BINARY_DIR}/report-from-sim)
     set_tests_properties(app_station_report_from_sim PROPERTIES TIMEOUT 240)
+
+    # The station's simulator child dies with the station: SIGTERM/SIGINT quit the station
+    # cleanly (status 0, child stopped); a killed station's child ends by itself.
+    kestrel_add_app_test(app_station_signals tst_station_signals.cpp)
+    add_dependencies(app_station_signals kestrel-station kestrel-onboard)
+    target_link_libraries(app_station_signals PRIVATE kestrel::blackbox_format)
+    target_compile_definitions(app_station_signals PRIVATE
+        KESTREL_STATION_PATH="$<TARGET_FILE:kestrel-station>")
+    set_tests_properties(app_station_signals PROPERTIES TIMEOUT 120)
 
     add_test(NAME app_station_smoke_test COMMAND kestrel-station --smoke-test --sim)
     set_tests_properties(app_station_smoke_test PROPERTIES TIMEOUT 60
