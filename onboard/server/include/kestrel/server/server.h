@@ -59,8 +59,8 @@ struct ServerConfig {
     std::size_t max_unauthenticated = 16;          // connections still in the handshake
     std::size_t max_unauthenticated_per_peer = 4;  // ... of them from one client address
     // s; 0 = off. An authenticated session that sends no line for this long is closed with
-    // ERR busy (clients keep alive with PING, RLLC.md §6). Off by default: kestrel-station does
-    // not ping yet, and an observer may legitimately be silent for hours.
+    // ERR busy (clients keep alive with PING, RLLC.md §6). Off by default: a client other than
+    // kestrel-station may not ping, and an observer may legitimately be silent for hours.
     double idle_timeout_s = 0;
     AuthThrottleConfig auth_throttle;  // delay before a failed handshake is answered
     bool first_login_pilots = true;    // the first login ever becomes pilot (PilotSeat)

@@ -1,6 +1,6 @@
 // VehicleStateSource: where TEL comes from. The daemon plugs in whatever knows the vehicle's
-// state — today an idle, landed vehicle (no simulator, no drivers); later the simulator or the
-// estimator and controller.
+// state — the flight loop's estimate and targets (simulator or real devices), or, with neither,
+// an idle, landed vehicle (VehicleBackend::stateSource(), onboard/daemon/vehicle_backend.h).
 //
 // Contract: telemetry() returns the current state with `t` in s since the daemon started, the
 // position in m (world frame, z up, take-off point origin), attitude in degrees, the current
