@@ -1,12 +1,15 @@
 # onboard/: kestrel-onboard and its libraries. No Qt, ever (checked by tests/linkage).
-#   common/  clock, logging — used by every onboard library; json_figure.h (NaN as null) for
+#   common/  the injected clock (kestrel::onboard_common); json_figure.h (NaN as null) for
 #            the JSON writers (kestrel::onboard_json)
-#   sensors/ sample types (LiDAR scan, IMU, sonar, baro, dose) shared by sim and real drivers
+#   sensors/ sample types (LiDAR scan, IMU, sonar, baro, dose, battery), SensorSource, Actuator
 #   drivers/ one folder per real device: a pure codec and its Boost.Asio I/O
 #   sim/     the built-in simulator (scenarios, dynamics, sensors, ground truth)
 #   slam/    scan projection, SLAM engines (thesis, kestrel), CARMEN parser, relation metric
 #   planning/ the free-space map and routes around obstacles (A*)
-#   server/  RLLC server (Boost.Asio): sessions, roles, broadcast, command dispatch
+#   control/ height, estimator, motion planner, controllers, PieEye
+#   mission/ mission scripts and their runner
+#   blackbox/ the flight recorder (SQLite) and its log format
+#   server/  RLLC server (Boost.Asio): sessions, roles, broadcast, command dispatch, logging
 #   daemon/  kestrel-onboard's main and wiring
 #   cloud/   inspection clouds: PLY/PCD I/O and comparing two inspections (PCL, offline only)
 #   tool/    kestrel-tool, offline commands
