@@ -1,8 +1,8 @@
 // Which error models the simulated sensors use: the scenario directive `sensors`
 // (resources/scenarios/FORMAT.md), applied by simulatorConfigFor() (physics/scenario_config.h).
 //
-//   Simple: white noise only (and the orientation output's linear heading drift) — the models
-//           every built-in scenario has flown with so far; the default.
+//   Simple: white noise only (and the orientation output's linear heading drift) — the default,
+//           and what every built-in scenario uses, so their flights stay comparable.
 //   Honest: the datasheet error models on top (onboard/sim/physics/README.md, "Honest sensors"):
 //           IMU turn-on biases, bias random walks and motor vibration; LiDAR range noise by range,
 //           mixed pixels, glancing and dark-surface dropouts, time-stamp jitter; sonar wide cone,
