@@ -2,7 +2,7 @@
 // (resources/scenarios/FORMAT.md), applied by simulatorConfigFor() (physics/scenario_config.h).
 //
 //   Simple: white noise only (and the orientation output's linear heading drift) — the default,
-//           and what every built-in scenario uses, so their flights stay comparable.
+//           and what every built-in scenario uses; a scenario file opts into Honest.
 //   Honest: the datasheet error models on top (onboard/sim/physics/README.md, "Honest sensors"):
 //           IMU turn-on biases, bias random walks and motor vibration; LiDAR range noise by range,
 //           mixed pixels, glancing and dark-surface dropouts, time-stamp jitter; sonar wide cone,
