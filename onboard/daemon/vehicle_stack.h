@@ -1,7 +1,7 @@
 // VehicleStack: the onboard flight stack as the daemon runs it — SLAM (onboard/slam) feeding the
 // flight stack (onboard/control: height, estimator, planner, controller, PieEye) — behind one
-// sensor-source-agnostic call: process(SensorFrame) → VehicleCommand. The simulator's backend
-// uses it today; real drivers will hand it the same frames.
+// sensor-source-agnostic call: process(SensorFrame) → VehicleCommand. The flight loop runs it
+// over every sensor source alike: the simulator, the emulated devices, the real drivers.
 //
 // SLAM runs on its own thread (SlamWorker, slam_worker.h): process() hands it each scan with the
 // attitude and height of that moment and goes on; a fix reaches the estimator at the first frame

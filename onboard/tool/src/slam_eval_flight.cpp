@@ -276,7 +276,7 @@ SimRunScore runSimFlight(const SimFlight& flight, slam::SlamEngine& engine, std:
     // refined by the map layers inserted at the predicted heading while the vehicle climbs —
     // so it is not exactly that first input. The heading errors are therefore absolute (they
     // include an initial offset no SLAM can observe); the *_aligned ones subtract frame_yaw,
-    // the first heading input's error. Measured (15 Dec, round 6): rotating the estimates by
+    // the first heading input's error. Measured: rotating the estimates by
     // −frame_yaw as well made arena seeds 2 / 3 worse (ATE 0.0082 → 0.0107, 0.0089 → 0.0122 m),
     // i.e. that is not the engine's actual frame, so the ATE stays unrotated.
     const Eigen::Vector2d origin = flight.scans.front().truth_position.head<2>();

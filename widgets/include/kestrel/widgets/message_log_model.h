@@ -1,5 +1,5 @@
 // MessageLogModel: the messenger's entries (time, level, source, text) as a table model, usable
-// alone (issue 6 adds the seed's tabs as further filters over it). Bounded: beyond max_rows the
+// alone (the seed's tabs are MessageLogFilter proxies over it). Bounded: beyond max_rows the
 // oldest rows are dropped, so memory stays flat. Counts per level cover the rows held.
 // GUI thread only (it is a Qt model).
 #pragma once

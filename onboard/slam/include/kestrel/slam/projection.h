@@ -45,8 +45,9 @@ using PointCloud = std::vector<Eigen::Vector3f>;
 // Unsupported on both sides, it is dropped unless it is nearer or farther than both of its two
 // valid neighbours (a wire or a pole in front of the background, a gap seen through; a merged
 // echo always lies between its neighbours in depth, and so does a surface seen near grazing).
-// With a neighbour missing it is dropped (a lone echo 17 m away, its neighbours lost, was a
-// merged echo floating 0.9 m off a tank that later stopped the vehicle beside it). So a surface's
+// With a neighbour missing it is dropped (a lone echo with its neighbours lost can be a merged
+// echo floating off a surface: one 17 m away, 0.9 m off a tank, stopped the vehicle beside the
+// tank). So a surface's
 // edge point (its other side lies on the surface) is kept, a surface seen within veil_angle of
 // grazing is dropped. Returns the kept flag per beam; an invalid return (non-finite, outside
 // [min_range, max_range]) is never kept.

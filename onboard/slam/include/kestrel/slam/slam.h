@@ -83,7 +83,7 @@ struct KestrelConfig {
     double min_motion = 0.01;     // m; prior errors below this do not update the threshold
     double reference_range = 10;  // m; lever arm converting a yaw error into metres
     int max_iterations = 30;      // Gauss-Newton cap
-    // Gauss-Newton cap on the bounded-cost path. Measured (README, round 5): with the cap at 30,
+    // Gauss-Newton cap on the bounded-cost path. Measured (onboard/slam/README.md): at 30,
     // 38 % of the arena's 1080-beam scans ran to it — each refit after converging moves the
     // estimate a few mm (correspondences switch), so "converged within 1 mm of the fits" is rarely
     // met — while capping at 10 leaves the ATE unchanged (0.0088 → 0.0086 m) at 0.59× the time.
@@ -106,11 +106,11 @@ struct KestrelConfig {
     int plane_min_points = 5;
     double plane_max_rms = 0.05;  // m
     // Constant-velocity prediction (no odometry): the velocity is an exponential average of the
-    // per-scan increments with this weight on the newest (1 = the last increment alone, the
-    // first version); after a degenerate fix it is multiplied by degenerate_velocity_decay
-    // instead. Measured (README): the seed-1 mission's slide came from one noisy increment; with
-    // 0.8 the hall's corridor (x unobservable) still slid 0.2-0.5 m at hover, 0 (the prior
-    // assumes hover during a degenerate stretch) fixed that and changed nothing else measured.
+    // per-scan increments with this weight on the newest (1 = the last increment alone); after
+    // a degenerate fix it is multiplied by degenerate_velocity_decay instead. Measured (README):
+    // the seed-1 mission's slide came from one noisy increment; with 0.8 the hall's corridor
+    // (x unobservable) still slid 0.2-0.5 m at hover, 0 (the prior assumes hover during a
+    // degenerate stretch) fixed that and changed nothing else measured.
     double velocity_smoothing = 0.3;
     double degenerate_velocity_decay = 0.0;
     double prior_sigma_xy = 0;   // m; > 0: the motion prior also enters as a soft constraint
@@ -125,16 +125,17 @@ struct KestrelConfig {
     // the full system (the degenerate direction is then free to slide; the flag still fires).
     bool remap_degenerate = true;
     // 1: a degenerate fix is inserted into the map like any other (default). 0: it is not —
-    // measured (README, round 6): in the hall's corridor the take-off scans are all degenerate,
-    // so the map never grows (ATE 0.9-1.7 m on seeds 1-5); kept as a switch for experiments.
+    // measured (onboard/slam/README.md): in the hall's corridor the take-off scans are all
+    // degenerate, so the map never grows (ATE 0.9-1.7 m on seeds 1-5); kept as a switch for
+    // experiments.
     bool insert_degenerate = true;
     // Yaw prediction without odometry (step 3): 0 = last yaw + the heading input's increment
-    // (the first version: two samples' noise plus the last fix's error); > 0 = heading input +
+    // (its error: two samples' noise plus the last fix's error); > 0 = heading input +
     // an offset (scan yaw − heading input) averaged over well-constrained fixes with this weight
     // on the newest. The offset changes only with the sensor's drift; the sensor's noise is per
     // sample. A degenerate fix keeps this prediction along a yaw-like degenerate direction.
-    // Measured (README, round 6): hall seeds 1-5 ATE 0.034/0.028/0.060/0.75/0.12 m → 0.041/
-    // 0.031/0.056/0.041/0.028 m at 0.1; 0.05 and 0.2 are more chaotic (one seed ≥ 0.16 m).
+    // Measured (onboard/slam/README.md): hall seeds 1-5 ATE 0.034/0.028/0.060/0.75/0.12 m at 0 →
+    // 0.041/0.031/0.056/0.041/0.028 m at 0.1; 0.05 and 0.2 are more chaotic (one seed ≥ 0.16 m).
     double heading_offset_smoothing = 0.1;
     // The inertial prior (step 3; ScanInput::imu_velocity: the accelerometer's horizontal
     // velocity integral and the gyro's heading integral). When a scan carries it, a Kalman filter
@@ -146,15 +147,16 @@ struct KestrelConfig {
     // are not independent) updates the filter. Along a degenerate direction the scan adds
     // nothing (remapping), so the pose follows the inertial prediction instead of assuming hover
     // (the hall's corridor) — and its uncertainty grows there until a scan constrains it again.
-    // Measured (README, round 7): hall seeds 1-30 all ≤ 0.05 m and ≤ 0.5° with these defaults.
-    // false: imu_velocity is ignored (the constant-velocity prior alone, as before).
+    // Measured (onboard/slam/README.md): hall seeds 1-30 all ≤ 0.05 m and ≤ 0.5° with these
+    // defaults. false: imu_velocity is ignored (the constant-velocity prior alone).
     bool imu_prior = true;
     // m/s/√s, the integrated acceleration's random walk: a quiet MTi measures ~0.01; motor
     // vibration (the honest model's 0.5 m/s² per axis at hover, half its power broadband,
     // white at 100 Hz) alone is σ·√Δt = 0.35 m/s² · √0.01 s = 0.035 (0.05 were it all
-    // broadband); with margin for the rotor tone and the bias estimate's own error. Measured (slam-eval --sim, seeds 1-10): 0.04 → 0.08 takes
-    // the honest arena from 0.030 to 0.023 m and the honest hall's median from 0.26 to 0.06 m;
-    // the simple sensors' figures move by under 0.003 m.
+    // broadband); with margin for the rotor tone and the bias estimate's own error. Measured
+    // (slam-eval --sim, seeds 1-10): 0.04 → 0.08 takes the honest arena from 0.030 to 0.023 m
+    // and the honest hall's median from 0.26 to 0.06 m; the simple sensors' figures move by
+    // under 0.003 m.
     double imu_accel_noise = 0.08;
     double imu_gyro_noise = 0.001;    // rad/√s
     double imu_scan_noise_scale = 4;  // ≥ 1
@@ -170,7 +172,7 @@ struct KestrelConfig {
     // bias free to wander absorbs what the corridor's axis does not constrain.
     double imu_accel_bias_sigma = 0.05;
     double imu_accel_bias_walk = 5e-4;
-    // imu_filter = false: the first version of this round instead — velocity corrected by
+    // imu_filter = false: a simpler inertial prior instead — velocity corrected by
     // imu_velocity_gain (1/s) × the fix's deviation from the prediction, the prediction a soft
     // x-y prior of imu_prior_sigma_xy m, yaw as without the IMU. Kept for comparison (README).
     bool imu_filter = true;
