@@ -157,7 +157,7 @@ std::optional<sensors::SensorFrame> ThroughDevicesSource::next() {
     sensors::SensorFrame out = takeFrame(*sensors_, step->t).value_or(sensors::SensorFrame{});
     out.t = step->t;
     // The barometer and the battery come over the flight controller's link, as on the vehicle;
-    // the dosimeter has no device yet.
+    // the dosimeter has no emulated device, so its sample comes from the simulator directly.
     out.dose = step->dose;
     return out;
 }

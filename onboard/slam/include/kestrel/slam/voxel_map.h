@@ -13,8 +13,8 @@
 // (a wall cuts up to ~2 voxels deep: ≤ 30 000), so ≤ 600 000 points ≈ 7 MB of floats plus the
 // hash table, however long the flight — and the same above 40 m, where old voxels are dropped.
 //
-// Why not std::unordered_map (the first version): measured on the ACES log, its node-based
-// lookups were 21 % and the 27-voxel search 50 % of the kestrel engine's time (perf).
+// Why not std::unordered_map: measured on the ACES log, its node-based lookups took 21 % and
+// the 27-voxel search 50 % of the kestrel engine's time (perf).
 //
 // Per-voxel plane cache (optional, PlaneOptions::enabled): each voxel keeps the surface
 // (surface_fit.h) fitted to all of its points. insert() refits exactly the voxels that gained a
