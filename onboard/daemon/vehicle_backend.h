@@ -1,7 +1,7 @@
 // VehicleBackend: what the daemon runs for the vehicle. The daemon asks a BackendFactory for one
-// (main.cpp picks it: the device backend with --lidar, --imu, --sonar or --vehicle — the generic
-// FlightLoop over the real drivers, device_backend.h —; else SimBackend with --sim — the same
-// FlightLoop over the simulator —; else IdleVehicle, reported landed and idle), then:
+// (main.cpp picks it: with --lidar, --imu, --sonar, --fc or --vehicle the device backend, the
+// generic FlightLoop over the real drivers (device_backend.h); else with --sim SimBackend, the
+// same FlightLoop over the simulator; else IdleVehicle, reported landed and idle), then:
 //   1. attach(): register command handlers (TAKEOFF, ...) and STATUS components, post start-up
 //      MSGs — called once on the main thread before the server accepts clients;
 //   2. start(): start the backend's own threads (e.g. the simulation loop);
