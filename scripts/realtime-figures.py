@@ -12,7 +12,7 @@ estimate against it).
 
   scripts/realtime-figures.py --onboard build/bin/kestrel-onboard [--seeds 1-5]
         [--delays 0,25,50,100] [--jobs 2] [--load 0] [--observer] [--controller kestrel]
-        [--json OUT]
+        [--sensors simple|honest] [--json OUT]
 
 Targets (kestrel controller): RMSE from target <= 0.10 m and max drift <= 0.30 m on every seed up
 to 50 ms; no collision at 100 ms. Exit status 1 when a target is missed, 2 on bad usage.
@@ -83,6 +83,8 @@ def one_run(opts, seed, delay, work):
              "--seed", str(seed), "--controller", opts.controller, "--report", report]
     if opts.controller == "thesis":
         extra += ["--slam", "thesis"]
+    if opts.sensors:
+        extra += ["--sensors", opts.sensors]
     if opts.observer:
         rc, err = observed_run(opts, extra, work, f"s{seed}_d{delay}")
     else:
@@ -109,6 +111,8 @@ def main():
     ap.add_argument("--scenario", default="arena")
     ap.add_argument("--mission", default="resources/missions/thesis-full.rllc")
     ap.add_argument("--controller", default="kestrel", choices=["kestrel", "thesis"])
+    ap.add_argument("--sensors", choices=["simple", "honest"],
+                    help="the daemon's --sensors: every simulated sensor's model")
     ap.add_argument("--seeds", default="1-5")
     ap.add_argument("--delays", default="0,25,50,100")
     ap.add_argument("--jobs", type=int, default=2)

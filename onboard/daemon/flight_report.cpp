@@ -82,6 +82,7 @@ std::string FlightReport::toJson() const {
     j["seed"] = seed;
     j["controller"] = controller;
     j["slam_mode"] = slam_mode;
+    j["sensors"] = sensors.empty() ? onboard::Json() : onboard::Json(sensors);
     j["completed"] = completed;
     j["failure"] = failure;
     j["flight_time_s"] = figure(flight_time_s, 2);

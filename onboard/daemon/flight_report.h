@@ -34,6 +34,9 @@ inline constexpr double kClearanceCap = 3.0;         // m, clearances beyond are
 
 struct FlightReport {
     std::string scenario, controller, slam_mode, mission;
+    // The simulated sensors' error models ("simple", "honest", or per sensor "imu=honest
+    // lidar=simple sonar=simple"); "" for a real flight (null in toJson()).
+    std::string sensors;
     std::uint64_t seed = 0;
     bool completed = false;
     std::string failure;  // why not, when !completed

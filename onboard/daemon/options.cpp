@@ -205,6 +205,13 @@ CommandLine parseCommandLine(const std::vector<std::string>& args,
             const auto seed = parseSeed(*v);
             if (!seed) return failure("--seed '" + *v + "': expected a whole number >= 0");
             o.sim_seed = *seed;
+        } else if (name == "--sensors") {
+            seen_sim_only = true;
+            const auto v = value();
+            if (!v || (*v != "simple" && *v != "honest"))
+                return failure("--sensors needs simple or honest" +
+                               (v ? ", got '" + *v + "'" : std::string()));
+            o.sim_sensors = *v;
         } else if (name == "--speed") {
             seen_sim_only = true;
             const auto v = value();
@@ -338,7 +345,7 @@ CommandLine parseCommandLine(const std::vector<std::string>& args,
     }
     if (cl.action != CommandLine::Action::Run) return cl;
     if (!o.sim_scenario && (seen_sim_only || !o.sim_faults.empty() || o.report)) {
-        return failure("--seed, --speed, --battery, --fault and --report need --sim");
+        return failure("--seed, --speed, --sensors, --battery, --fault and --report need --sim");
     }
     if (!o.sim_scenario && o.mission && !o.devices.any()) {
         return failure(
@@ -465,6 +472,9 @@ Options:
                         no flight controller, so TAKEOFF is refused.
   --seed N              simulator seed, a whole number (default 1): the same seed gives the
                         same sensor noise, gusts and frames.
+  --sensors simple|honest  every simulated sensor's error model, overriding the scenario's
+                        `sensors` directive: simple (white noise) or honest (the datasheet
+                        biases, vibration, cone and dropouts: onboard/sim/physics/README.md).
   --speed X|max         simulation speed: X times real time (default 1), or max = as fast as
                         the machine allows.
   --fault SENSOR:KIND:AT  inject a simulated sensor fault at simulation time AT (s); SENSOR is

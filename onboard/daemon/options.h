@@ -83,6 +83,8 @@ struct Options {
     bool allow_plain_remote = false;          // --allow-plain-remote
     std::optional<std::string> sim_scenario;  // set when --sim was given
     std::uint64_t sim_seed = 1;               // --seed
+    std::string sim_sensors;  // --sensors simple|honest: every simulated sensor's model; "": the
+                              // scenario's `sensors` directive
     std::optional<double> sim_speed = 1.0;    // × real time; nullopt = max
     std::vector<FaultOption> sim_faults;      // --fault
     bool through_devices = false;             // --through-devices (with --sim)

@@ -18,6 +18,18 @@ namespace {
 
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
+// The scenario's `sensors` directive, or --sensors for all three.
+sim::SensorModels sensorModelsFor(const sim::Scenario& scenario, const Options& options) {
+    if (const auto m = sim::parseSensorModel(options.sim_sensors)) return {*m, *m, *m};
+    return scenario.sensors;
+}
+
+std::string sensorsLabel(const sim::SensorModels& m) {
+    if (m.imu == m.lidar && m.lidar == m.sonar) return sim::sensorModelName(m.imu);
+    return std::string("imu=") + sim::sensorModelName(m.imu) +
+           " lidar=" + sim::sensorModelName(m.lidar) + " sonar=" + sim::sensorModelName(m.sonar);
+}
+
 sim::SimulatorConfig configFor(const sim::Scenario& scenario, const Options& options) {
     sim::SimulatorConfig base;
     for (const auto& f : options.sim_faults) {
@@ -28,7 +40,9 @@ sim::SimulatorConfig configFor(const sim::Scenario& scenario, const Options& opt
         base.faults.faults.push_back(fault);
     }
     base.battery.initial_charge = options.battery_start_percent / 100.0;
-    return sim::simulatorConfigFor(scenario, options.sim_seed, base);
+    sim::Scenario with = scenario;
+    with.sensors = sensorModelsFor(scenario, options);
+    return sim::simulatorConfigFor(with, options.sim_seed, base);
 }
 
 sensors::SourceEventLevel levelFor(sim::EventLevel level) {
@@ -219,6 +233,7 @@ std::optional<std::string> SimEvaluator::failure() const {
 SimBackend::SimBackend(const sim::Scenario& scenario, const Options& options,
                        std::optional<mission::MissionScript> mission)
     : scenario_name_(scenario.name),
+      sensors_(sensorsLabel(sensorModelsFor(scenario, options))),
       options_(options),
       sim_(sim::buildWorld(scenario), configFor(scenario, options)),
       evaluator_(sim_) {
@@ -301,7 +316,8 @@ void SimBackend::attach(server::CommandDispatcher& dispatcher,
     const std::string speed =
         options_.sim_speed ? rllc::formatNumber(*options_.sim_speed, 2) + "x" : "max";
     messenger.info("Sim", "Start-Up - Simulator: scenario '" + scenario_name_ + "', seed " +
-                              std::to_string(options_.sim_seed) + ", speed " + speed);
+                              std::to_string(options_.sim_seed) + ", speed " + speed +
+                              ", sensors " + sensors_);
     if (!devices_text_.empty())
         messenger.info("Sim",
                        "Start-Up - Emulated devices, read through the drivers: " + devices_text_);
@@ -352,6 +368,7 @@ server::DispatchResult SimBackend::deviceFault(const rllc::Message& m) {
 FlightReport SimBackend::report() const {
     FlightReport r = loop_->report();
     r.scenario = scenario_name_;
+    r.sensors = sensors_;
     r.seed = options_.sim_seed;
     return r;
 }

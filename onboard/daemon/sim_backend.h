@@ -136,6 +136,7 @@ class SimBackend final : public VehicleBackend {
     server::DispatchResult deviceFault(const rllc::Message& m);
 
     std::string scenario_name_;
+    std::string sensors_;  // the simulated sensors' models, as the report names them
     Options options_;
     sim::Simulator sim_;
     // FAULT requests to the source (SimSource, or ThroughDevicesSource), owned by loop_.

@@ -628,6 +628,28 @@ TEST_F(OnboardDaemon, HeadlessMissionFliesAndWritesItsReport) {
                             "slam_ate_rmse_m", "slam_heading_error_deg", "slam_update_ms_median",
                             "realtime_factor", "battery_end_percent"})
         EXPECT_TRUE(j.at(key).is_number()) << key << " in " << json;
+    EXPECT_EQ(j.at("sensors"), "simple");  // the built-in arena's models
+}
+
+// --sensors honest flies the built-in arena with the honest models, and the report says so.
+TEST_F(OnboardDaemon, SensorsHonestIsWhatTheReportSaysWasFlown) {
+    daemon = std::make_unique<DaemonProcess>();
+    const std::string report = dir.file("report.json");
+    ASSERT_TRUE(
+        daemon->start(kBinary,
+                      {"--key-file", dir.file("rllc.key"), "--sim", "arena", "--sensors", "honest",
+                       "--speed", "max", "--headless", "--mission",
+                       KESTREL_TEST_MISSION_DIR "/hop.rllc", "--report", report, "--no-blackbox"},
+                      dir.file("stderr.txt")));
+    const auto rc = daemon->waitForExit(scaledSeconds(110.0));
+    ASSERT_TRUE(rc) << "the mission did not end; stderr: " << daemon->stderrText();
+    EXPECT_EQ(*rc, 0) << daemon->stderrText();
+    std::ifstream in(report);
+    const auto j = nlohmann::json::parse(in);
+    EXPECT_EQ(j.at("sensors"), "honest");
+    EXPECT_EQ(j.at("completed"), true);
+    EXPECT_NE(daemon->stderrText().find("sensors honest"), std::string::npos)
+        << daemon->stderrText();
 }
 
 TEST_F(OnboardDaemon, SonarBackDuringABlindLandingTheMissionStillLands) {

@@ -116,7 +116,7 @@ TEST(FlightReport, NonFiniteFiguresStillParseAsNull) {
 
 TEST(FlightReport, KeysAreTheDocumentedOnesInTheirOrder) {
     const std::string expected =
-        "scenario mission seed controller slam_mode completed failure flight_time_s sim_time_s "
+        "scenario mission seed controller slam_mode sensors completed failure flight_time_s sim_time_s "
         "wall_time_s realtime_factor rmse_target_m max_drift_m rmse_calculated_m "
         "max_drift_calculated_m slam_ate_rmse_m slam_heading_error_deg slam_update_ms_median "
         "slam_update_ms_p99 slam_scans slam_degenerate map_points collisions min_clearance_m "
