@@ -9,6 +9,7 @@
 #include <unordered_set>
 
 #include "kestrel/protocol/blackbox/log_reader.h"
+#include "kestrel/protocol/percentile.h"
 #include "kestrel/station/beam_projection.h"
 
 namespace kestrel::station {
@@ -21,24 +22,6 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 double dist(const Vec3& a, const Vec3& b) {
     return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) +
                      (a.z - b.z) * (a.z - b.z));
-}
-
-double medianOf(std::vector<double> v) {
-    if (v.empty()) return kNaN;
-    const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-    std::nth_element(v.begin(), mid, v.end());
-    return *mid;
-}
-
-// Nearest-rank percentile (q in (0, 1]): the smallest value with at least q of the values at or
-// below it. NaN when empty.
-double percentileOf(std::vector<double> v, double q) {
-    if (v.empty()) return kNaN;
-    const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size())));
-    const auto k =
-        v.begin() + static_cast<std::ptrdiff_t>(std::clamp<std::size_t>(rank, 1, v.size()) - 1);
-    std::nth_element(v.begin(), k, v.end());
-    return *k;
 }
 
 // Index of the last sample with t ≤ `t` (0 when t precedes all). Series sorted by t.
@@ -174,10 +157,10 @@ std::optional<FlightAnalysis> analyseFlightLog(const std::string& path,
         a.fixes.push_back(fs);
     }
     s.slam_fixes = fixes.size();
-    s.slam_fix_interval_median_ms = medianOf(intervals);
+    s.slam_fix_interval_median_ms = protocol::median(intervals);
     s.slam_update_recorded = updates.size();
-    s.slam_update_median_ms = medianOf(updates);
-    s.slam_update_p99_ms = percentileOf(updates, 0.99);
+    s.slam_update_median_ms = protocol::median(updates);
+    s.slam_update_p99_ms = protocol::percentile(updates, 99);
     s.slam_ate_rmse_m = s.has_truth && !fixes.empty()
                             ? std::sqrt(fix_sq / static_cast<double>(fixes.size()))
                             : kNaN;

@@ -5,6 +5,7 @@
 #include "flight_loop.h"
 #include "kestrel/control/loop_terms.h"
 #include "kestrel/protocol/message.h"
+#include "kestrel/protocol/percentile.h"
 
 namespace kestrel::daemon {
 namespace {
@@ -97,10 +98,8 @@ FlightReport FlightLoop::report() const {
     r.sim_time_s = s.t;
     r.wall_time_s = s.wall_s;
     const SlamStats slam = stack_.slamStats();
-    if (!slam.update_ms.empty()) {  // else not measured (NaN): percentile() would say 0
-        r.slam_update_ms_median = percentile(slam.update_ms, 50);
-        r.slam_update_ms_p99 = percentile(slam.update_ms, 99);
-    }
+    r.slam_update_ms_median = protocol::median(slam.update_ms);  // NaN (null) before a scan
+    r.slam_update_ms_p99 = protocol::percentile(slam.update_ms, 99);
     r.slam_scans = slam.scans;
     r.slam_degenerate = slam.degenerate;
     r.map_points = slam.map_points;

@@ -1,7 +1,10 @@
 // FlightLoop's STATUS components: slam, control, loop, safety, actuator (RLLC.md §5.4).
+#include <cmath>
+
 #include "flight_loop.h"
 
 #include "kestrel/control/loop_terms.h"
+#include "kestrel/protocol/percentile.h"
 
 namespace kestrel::daemon {
 namespace {
@@ -29,7 +32,9 @@ void FlightLoop::addComponents(server::ComponentRegistry& components) {
         kv.set("accepted", std::to_string(s.accepted));
         kv.set("degenerate", std::to_string(s.degenerate));
         kv.set("map_points", std::to_string(s.map_points));
-        kv.set("update_ms_median", rllc::formatNumber(percentile(s.update_ms, 50), 3));
+        // Absent before the first scan: not measured is not 0 ms.
+        if (const double m = protocol::median(s.update_ms); std::isfinite(m))
+            kv.set("update_ms_median", rllc::formatNumber(m, 3));
         // The SLAM thread: scans it never matched (a newer one came while it was busy), fixes
         // that reached the estimator later than the nominal latency (vehicle_stack.h).
         kv.set("dropped", std::to_string(s.dropped));
@@ -98,7 +103,7 @@ void FlightLoop::addComponents(server::ComponentRegistry& components) {
         kv.set("slam_resets", std::to_string(stack_.slamResets()));
         std::lock_guard lock(mutex_);
         for (int i = 0; i < 4; ++i)
-            kv.set(std::string("reinit_") + sensorKey(static_cast<Sensor>(i)),
+            kv.set(std::string("reinit_") + safety::sensorKey(static_cast<safety::Sensor>(i)),
                    std::to_string(reinit_counts_[static_cast<std::size_t>(i)]));
         return kv;
     });

@@ -23,15 +23,6 @@ std::string minSec(double s) {
 
 }  // namespace
 
-double percentile(std::vector<double> values, double p) {
-    if (values.empty()) return 0;
-    std::sort(values.begin(), values.end());
-    const double rank = std::ceil(p / 100.0 * static_cast<double>(values.size()));
-    const std::size_t i =
-        static_cast<std::size_t>(std::clamp(rank, 1.0, double(values.size()))) - 1;
-    return values[i];
-}
-
 void FlightRecorder::sample(double, bool airborne, const Eigen::Vector3d& truth,
                             const Eigen::Vector3d& setpoint, double dt) {
     if (!airborne) return;

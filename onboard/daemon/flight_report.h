@@ -100,7 +100,4 @@ class FlightRecorder {
     std::set<std::string> failsafe_seen_;
 };
 
-// Median and 99th percentile (nearest rank) of `values`; 0 for none.
-double percentile(std::vector<double> values, double p);
-
 }  // namespace kestrel::daemon

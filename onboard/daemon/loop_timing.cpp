@@ -4,15 +4,12 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "kestrel/protocol/percentile.h"
+
 namespace kestrel::daemon {
 namespace {
 
-// Nearest-rank percentile of a sorted, non-empty vector.
-double rank(const std::vector<double>& sorted, double p) {
-    const auto n = static_cast<double>(sorted.size());
-    const auto k = static_cast<std::size_t>(std::clamp(std::ceil(p / 100.0 * n) - 1, 0.0, n - 1));
-    return sorted[k];
-}
+using protocol::percentile;
 
 constexpr double kUs = 1e6;
 
@@ -58,35 +55,29 @@ LoopTimingStats LoopTiming::stats() const {
     double min_offset = samples.front().offset_s;
     for (const auto& s : samples)
         min_offset = std::min(min_offset, s.offset_s);
-    const std::optional<double> nominal =
-        speed_ ? std::optional<double>(step_dt_ / *speed_) : std::nullopt;
+    // 0 without a speed: the loop runs as fast as it can, so there is no nominal period.
+    const double nominal = speed_ ? step_dt_ / *speed_ : 0.0;
     for (const auto& s : samples) {
         exec.push_back(s.exec_s * kUs);
         if (s.period_s >= 0) {
             period.push_back(s.period_s * kUs);
-            if (nominal) jitter.push_back(std::abs(s.period_s - *nominal) * kUs);
+            if (speed_) jitter.push_back(std::abs(s.period_s - nominal) * kUs);
         }
-        if (nominal) late.push_back((s.offset_s - min_offset) * kUs);
+        if (speed_) late.push_back((s.offset_s - min_offset) * kUs);
     }
-    std::sort(exec.begin(), exec.end());
-    out.exec_us_p50 = rank(exec, 50);
-    out.exec_us_p99 = rank(exec, 99);
-    out.exec_us_max = exec.back();
-    if (!period.empty()) {
-        std::sort(period.begin(), period.end());
-        out.period_us_p50 = rank(period, 50);
-    }
-    if (nominal) {
-        out.nominal_period_us = *nominal * kUs;
+    out.exec_us_p50 = percentile(exec, 50);
+    out.exec_us_p99 = percentile(exec, 99);
+    out.exec_us_max = *std::max_element(exec.begin(), exec.end());
+    if (!period.empty()) out.period_us_p50 = percentile(period, 50);
+    if (speed_) {
+        out.nominal_period_us = nominal * kUs;
         if (!jitter.empty()) {
-            std::sort(jitter.begin(), jitter.end());
-            out.jitter_us_p50 = rank(jitter, 50);
-            out.jitter_us_p99 = rank(jitter, 99);
-            out.jitter_us_max = jitter.back();
+            out.jitter_us_p50 = percentile(jitter, 50);
+            out.jitter_us_p99 = percentile(jitter, 99);
+            out.jitter_us_max = *std::max_element(jitter.begin(), jitter.end());
         }
-        std::sort(late.begin(), late.end());
-        out.late_us_p99 = rank(late, 99);
-        out.late_us_max = late.back();
+        out.late_us_p99 = percentile(late, 99);
+        out.late_us_max = *std::max_element(late.begin(), late.end());
     }
     return out;
 }

@@ -9,6 +9,7 @@ kestrel_add_gtest(test_protocol
         test_spec_table.cpp
         test_stream_codec.cpp
         test_route_line.cpp
+        test_percentile.cpp
     LIBS kestrel::protocol
     TIMEOUT 30)
 target_compile_definitions(test_protocol PRIVATE

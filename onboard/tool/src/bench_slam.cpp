@@ -13,6 +13,7 @@
 #include "arguments.h"
 #include "bench_slam_pcl_icp.h"
 #include "kestrel/onboard/json_figure.h"
+#include "kestrel/protocol/percentile.h"
 #include "kestrel/slam/slam.h"
 #include "slam_eval_flight.h"
 
@@ -76,9 +77,9 @@ struct Result {
 
 constexpr std::size_t kLargeMap = 100000;
 
-// percentile(), NaN (null) over no values, where percentile() itself says 0.
+// NaN (null) over no values.
 double measured(const std::vector<double>& v, double p) {
-    return v.empty() ? kNaN : percentile(v, p);
+    return protocol::percentile(v, p);
 }
 
 // The mean, NaN (null) over no values.

@@ -10,6 +10,7 @@
 
 #include "arguments.h"
 #include "kestrel/onboard/json_figure.h"
+#include "kestrel/protocol/percentile.h"
 #include "kestrel/slam/carmen_eval.h"
 #include "slam_eval_flight.h"
 #include "slam_eval_log.h"
@@ -153,7 +154,7 @@ int runSimEval(const SimFlightPlan& plan, const std::string& log_path, bool from
         j["max_heading_err_aligned_deg"] = figure(s.max_heading_err_aligned_deg);
         j["map_points"] = s.map_points;
         j["seconds"] = figure(seconds);
-        j["slam_ms_median"] = figure(s.scan_ms.empty() ? kNaN : percentile(s.scan_ms, 50));
+        j["slam_ms_median"] = figure(protocol::median(s.scan_ms));
         out << onboard::dump(j) << "\n";  // one line, as before
     } else {
         out << std::fixed << std::setprecision(4) << "mode " << mode << " on "
@@ -165,7 +166,7 @@ int runSimEval(const SimFlightPlan& plan, const std::string& log_path, bool from
             << "): " << s.scans << " scans (" << s.accepted << " accepted, " << s.degenerate
             << " degenerate), ATE RMSE " << s.ate_rmse_m << " m, final heading error "
             << s.final_heading_err_deg << " deg (max " << s.max_heading_err_deg << "), "
-            << s.map_points << " map points, " << percentile(s.scan_ms, 50)
+            << s.map_points << " map points, " << protocol::median(s.scan_ms)
             << " ms median per scan\n";
     }
     return 0;

@@ -125,14 +125,6 @@ std::vector<Eigen::Vector3d> planLeg(const sim::World& world, const Eigen::Vecto
     return waypoints;
 }
 
-double percentile(std::vector<double> values, double p) {
-    if (values.empty()) return 0;
-    std::sort(values.begin(), values.end());
-    const double rank = std::ceil(p / 100.0 * static_cast<double>(values.size()));
-    const auto i = static_cast<std::size_t>(std::clamp(rank, 1.0, double(values.size()))) - 1;
-    return values[i];
-}
-
 SimFlight recordSimFlight(const SimFlightPlan& plan) {
     std::string err;
     const auto scenario = sim::loadScenario(plan.scenario, &err);

@@ -123,6 +123,4 @@ struct SimRunScore {
 SimRunScore runSimFlight(const SimFlight& flight, slam::SlamEngine& engine,
                          std::ostream* trace = nullptr);
 
-double percentile(std::vector<double> values, double p);  // p in [0, 100]; 0 for none
-
 }  // namespace kestrel::tool

@@ -14,6 +14,6 @@ if(KESTREL_BUILD_BENCH AND TARGET kestrel::sim_devices AND TARGET kestrel::contr
     target_include_directories(drivers_bench PRIVATE ${PROJECT_SOURCE_DIR}/onboard/tool/src)
     target_link_libraries(drivers_bench PRIVATE kestrel::sim_devices kestrel::sim kestrel::sim_env
         kestrel::control kestrel::slam kestrel::driver_scip2_io kestrel::driver_xbus_io
-        kestrel::driver_srf02_io)
+        kestrel::driver_srf02_io kestrel::protocol)
     kestrel_warnings(drivers_bench)
 endif()

@@ -69,6 +69,7 @@
 #include "kestrel/drivers/xbus/mtdata2.h"
 #include "kestrel/drivers/xbus/serial_device.h"
 #include "kestrel/drivers/xbus/stream_decoder.h"
+#include "kestrel/protocol/percentile.h"
 #include "kestrel/sim/devices/mti_model.h"
 #include "kestrel/sim/devices/pty_port.h"
 #include "kestrel/sim/devices/srf02_model.h"
@@ -93,12 +94,7 @@ double threadCpuUs() {
     return static_cast<double>(ts.tv_sec) * 1e6 + static_cast<double>(ts.tv_nsec) * 1e-3;
 }
 
-double percentile(std::vector<double> v, double p) {
-    if (v.empty()) return std::nan("");
-    std::sort(v.begin(), v.end());
-    const auto i = static_cast<std::size_t>(std::ceil(p / 100.0 * static_cast<double>(v.size())));
-    return v[std::min(v.size() - 1, i == 0 ? 0 : i - 1)];
-}
+using kestrel::protocol::percentile;
 
 struct Figure {
     double median_us = 0, p99_us = 0, max_us = 0;

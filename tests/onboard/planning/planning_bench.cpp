@@ -19,10 +19,11 @@
 
 #include "kestrel/planning/free_space_map.h"
 #include "kestrel/planning/route_planner.h"
+#include "kestrel/protocol/percentile.h"
 #include "kestrel/slam/slam.h"
 #include "scan_rays.h"
-#include "slam_worker.h"
 #include "slam_eval_flight.h"
+#include "slam_worker.h"
 
 namespace {
 
@@ -34,12 +35,7 @@ double threadCpuUs() {
     return static_cast<double>(ts.tv_sec) * 1e6 + static_cast<double>(ts.tv_nsec) * 1e-3;
 }
 
-double percentile(std::vector<double> v, double p) {
-    if (v.empty()) return std::nan("");
-    std::sort(v.begin(), v.end());
-    const double k = p / 100.0 * static_cast<double>(v.size() - 1);
-    return v[static_cast<std::size_t>(std::lround(k))];  // nearest rank
-}
+using kestrel::protocol::percentile;
 
 double argValue(int argc, char** argv, const char* name, double fallback) {
     for (int i = 1; i + 1 < argc; ++i)
