@@ -8,12 +8,14 @@
 #   planning/ the free-space map and routes around obstacles (A*)
 #   control/ height, estimator, motion planner, controllers, PieEye
 #   mission/ mission scripts and their runner
+#   safety/  sensor watchdogs and failsafes (Table 5.2), pre-flight checklist, battery monitor,
+#            the sensor-frame guard
 #   blackbox/ the flight recorder (SQLite) and its log format
 #   server/  RLLC server (Boost.Asio): sessions, roles, broadcast, command dispatch, logging
 #   daemon/  kestrel-onboard's main and wiring
 #   cloud/   inspection clouds: PLY/PCD I/O and comparing two inspections (PCL, offline only)
 #   tool/    kestrel-tool, offline commands
-foreach(dir common sensors drivers sim slam planning control mission blackbox cloud server daemon tool)
+foreach(dir common sensors drivers sim slam planning control mission safety blackbox cloud server daemon tool)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
         add_subdirectory(${dir})
     endif()

@@ -7,7 +7,6 @@ add_library(kestrel::blackbox ALIAS kestrel_blackbox)
 target_include_directories(kestrel_blackbox PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(kestrel_blackbox
     PUBLIC kestrel::blackbox_format kestrel::protocol kestrel::onboard_common kestrel::sensors
-        kestrel::server
     PRIVATE Threads::Threads OpenSSL::Crypto)
 kestrel_warnings(kestrel_blackbox)
 
@@ -20,13 +19,3 @@ target_include_directories(kestrel_blackbox_raw PUBLIC ${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(kestrel_blackbox_raw
     PUBLIC kestrel::blackbox_format kestrel::driver_scip2 kestrel::driver_xbus)
 kestrel_warnings(kestrel_blackbox_raw)
-
-# kestrel-tool's black-box commands (export, log-info) live in onboard/tool/src/export.*. This
-# folder is added before tool/, so they are attached when onboard/ has been processed.
-function(kestrel_blackbox_attach_tool_commands)
-    if(TARGET kestrel-tool)
-        target_sources(kestrel-tool PRIVATE ${PROJECT_SOURCE_DIR}/onboard/tool/src/export.cpp)
-        target_link_libraries(kestrel-tool PRIVATE kestrel::blackbox_format kestrel::blackbox_raw)
-    endif()
-endfunction()
-cmake_language(DEFER DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/.. CALL kestrel_blackbox_attach_tool_commands)

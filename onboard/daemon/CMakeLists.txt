@@ -15,14 +15,10 @@ add_library(kestrel_daemon STATIC
     flight_loop_report.cpp
     flight_loop_record.cpp
     flight_loop_status.cpp
-    frame_guard.cpp
-    battery_monitor.cpp
     vehicle_stack.cpp
     slam_worker.cpp
     scan_rays.cpp
     thread_priority.cpp
-    safety_monitor.cpp
-    preflight_checklist.cpp
     flight_report.cpp
     loop_timing.cpp
     daemon.cpp
@@ -35,7 +31,7 @@ target_include_directories(kestrel_daemon PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
     # fault_names.h only: the --fault option's names, header-only (no simulator code).
     ${PROJECT_SOURCE_DIR}/onboard/sim/physics/include)
 target_link_libraries(kestrel_daemon PUBLIC kestrel::server kestrel::protocol
-    kestrel::control kestrel::slam kestrel::planning kestrel::mission kestrel::blackbox
+    kestrel::control kestrel::safety kestrel::slam kestrel::planning kestrel::mission kestrel::blackbox
     kestrel::driver_scip2_io kestrel::driver_xbus_io kestrel::driver_srf02_io
     kestrel::driver_mavlink_io
     kestrel::onboard_json  # the flight report (flight_report.h)

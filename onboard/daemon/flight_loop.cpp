@@ -159,7 +159,10 @@ void FlightLoop::startBlackbox(server::CommandDispatcher& dispatcher,
     // LOG list|get|sum: the station downloads the logs of this folder, this one included.
     log_store_ = std::make_unique<blackbox::LogStore>(
         blackbox_->directory(), [r = blackbox_.get()] { return r->active(); });
-    blackbox::registerLogVerbs(dispatcher, *log_store_);
+    dispatcher.registerHandler(
+        "LOG", [store = log_store_.get()](const server::SessionInfo&, const rllc::Message& m) {
+            return server::DispatchResult{blackbox::handleLog(*store, m), false};
+        });
 }
 
 void FlightLoop::start() {
@@ -369,8 +372,8 @@ void FlightLoop::housekeeping(double wall_s) {
         latest_scan_.reset();
     }
     publishMap();
-    for (const Sensor s : stack_.takeReinitRequests()) {
-        source_->reinitialise(sensorKey(s));
+    for (const safety::Sensor s : stack_.takeReinitRequests()) {
+        source_->reinitialise(safety::sensorKey(s));
         std::lock_guard lock(mutex_);
         ++reinit_counts_[static_cast<int>(s)];
     }

@@ -41,13 +41,13 @@
 
 #include "flight_evaluator.h"
 #include "flight_report.h"
-#include "frame_guard.h"
 #include "kestrel/blackbox/change_tracker.h"
 #include "kestrel/blackbox/log_store.h"
 #include "kestrel/blackbox/recorder.h"
 #include "kestrel/blackbox/rllc_tap.h"
 #include "kestrel/mission/mission_runner.h"
 #include "kestrel/protocol/route_line.h"
+#include "kestrel/safety/frame_guard.h"
 #include "kestrel/sensors/actuator.h"
 #include "kestrel/sensors/sensor_source.h"
 #include "loop_timing.h"
@@ -96,7 +96,7 @@ class FlightLoop final : public VehicleBackend, private server::VehicleStateSour
         link_monitor_ = std::move(pilot_present);
     }
     std::optional<std::string> finished() const override;
-    server::LineTap* lineTap() override { return rllc_tap_.get(); }
+    onboard::LineTap* lineTap() override { return rllc_tap_.get(); }
     std::optional<FlightReport> flightReport() const override;
 
     rllc::Telemetry telemetry() const override;
@@ -157,7 +157,7 @@ class FlightLoop final : public VehicleBackend, private server::VehicleStateSour
     std::unique_ptr<sensors::Actuator> actuator_;    // send(): loop thread; health(): any
     FlightEvaluator* evaluator_;
     VehicleStack stack_;
-    FrameGuard guard_;                               // loop thread only
+    safety::FrameGuard guard_;                       // loop thread only
     std::optional<mission::MissionRunner> mission_;  // loop thread only
     server::Messenger* messenger_ = nullptr;
     const server::CommandDispatcher* dispatcher_ = nullptr;

@@ -7,10 +7,10 @@
 #include <stdexcept>
 #include <thread>
 
-#include "kestrel/blackbox/sim_records.h"
 #include "kestrel/drivers/mavlink/mavlink_actuator.h"
 #include "kestrel/protocol/message.h"
 #include "kestrel/sim/scenario_config.h"
+#include "sim_truth_record.h"
 #include "through_devices_source.h"
 
 namespace kestrel::daemon {
@@ -203,7 +203,7 @@ void SimEvaluator::observe(const FlightObservation& o) {
 void SimEvaluator::record(blackbox::Recorder& recorder, double t, blackbox::ChangeTracker& changes,
                           std::vector<protocol::blackbox::EventRecord>& events) {
     const sim::Truth truth = sim_.groundTruth();
-    recorder.record(blackbox::truthRecord(truth, recorder.startTime()));
+    recorder.record(truthRecord(truth, recorder.startTime()));
     changes.observeFlag(t, "sim", "collided", truth.collided, events);
 }
 

@@ -125,7 +125,7 @@ class SimBackend final : public VehicleBackend {
         loop_->setLinkMonitor(std::move(pilot_present));
     }
     std::optional<std::string> finished() const override { return loop_->finished(); }
-    server::LineTap* lineTap() override { return loop_->lineTap(); }
+    onboard::LineTap* lineTap() override { return loop_->lineTap(); }
     std::optional<FlightReport> flightReport() const override { return report(); }
 
     rllc::Telemetry telemetry() const { return loop_->telemetry(); }

@@ -1,12 +1,12 @@
 // Simulation only: the simulator's ground truth as a black-box record (its own stream, "truth").
-// Header-only so that kestrel_blackbox does not depend on the simulator; include it where the
-// simulator's Truth is at hand (the daemon's sim backend).
+// Here in the daemon's simulator backend, which has both, so that neither the recorder nor the
+// simulator depends on the other.
 #pragma once
 
 #include "kestrel/protocol/blackbox/records.h"
 #include "kestrel/sim/truth.h"
 
-namespace kestrel::blackbox {
+namespace kestrel::daemon {
 
 // flight_start: s, injected-clock time of the flight's start (Recorder::startTime()).
 inline protocol::blackbox::TruthRecord truthRecord(const sim::Truth& t, double flight_start) {
@@ -15,4 +15,4 @@ inline protocol::blackbox::TruthRecord truthRecord(const sim::Truth& t, double f
             t.battery_percent,  t.battery_voltage, t.collided};
 }
 
-}  // namespace kestrel::blackbox
+}  // namespace kestrel::daemon

@@ -20,9 +20,9 @@
 
 #include "flight_report.h"
 #include "kestrel/onboard/clock.h"
+#include "kestrel/onboard/line_tap.h"
 #include "kestrel/server/command_dispatcher.h"
 #include "kestrel/server/component_registry.h"
-#include "kestrel/server/line_tap.h"
 #include "kestrel/server/messenger.h"
 #include "kestrel/server/vehicle_state_source.h"
 #include "options.h"
@@ -59,7 +59,7 @@ class VehicleBackend {
 
     // Where the server reports every RLLC line (the black box); nullptr = nobody. Valid from
     // attach() until the backend is destroyed; called on the I/O thread.
-    virtual server::LineTap* lineTap() { return nullptr; }
+    virtual onboard::LineTap* lineTap() { return nullptr; }
 
     // One line for the daemon's shutdown summary (after stop()); empty for nothing to say.
     virtual std::string summary() const { return {}; }

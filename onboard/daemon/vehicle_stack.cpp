@@ -55,20 +55,20 @@ VehicleStack::~VehicleStack() = default;
 
 void VehicleStack::buildChecklist() {
     // Each check runs under mutex_ (from process() or refusal()), at the last frame's time.
-    auto fresh = [this](Sensor s) -> std::optional<std::string> {
+    auto fresh = [this](safety::Sensor s) -> std::optional<std::string> {
         const auto age = safety_.age(s, now_);
         if (!age) return std::string("no data");
         if (safety_.timedOut(s, now_)) return "no data for " + seconds(*age);
         return std::nullopt;
     };
-    checklist_.add("IMU", [fresh] { return fresh(Sensor::Imu); });
-    checklist_.add("LiDAR", [fresh] { return fresh(Sensor::Lidar); });
+    checklist_.add("IMU", [fresh] { return fresh(safety::Sensor::Imu); });
+    checklist_.add("LiDAR", [fresh] { return fresh(safety::Sensor::Lidar); });
     checklist_.add("sonar", [this, fresh]() -> std::optional<std::string> {
-        if (auto why = fresh(Sensor::Sonar)) return why;
+        if (auto why = fresh(safety::Sensor::Sonar)) return why;
         if (!std::isfinite(flight_.status().height.above_ground)) return std::string("no echo");
         return std::nullopt;
     });
-    checklist_.add("barometer", [fresh] { return fresh(Sensor::Baro); });
+    checklist_.add("barometer", [fresh] { return fresh(safety::Sensor::Baro); });
     checklist_.add("height", [this]() -> std::optional<std::string> {
         if (!flight_.status().height.healthy) return std::string("no height source");
         return std::nullopt;
@@ -136,7 +136,7 @@ sensors::VehicleCommand VehicleStack::process(const sensors::SensorFrame& frame)
         events_.push_back({"Control", std::move(e)});
     if (in_frame->lidar) noteAbandonedGoal(state_before, goal_before);  // PieEye ran
 
-    SafetyInput in;
+    safety::SafetyInput in;
     const control::FlightStatus& s = flight_.status();
     in.state = s.state;
     in.position = s.estimate.position;
@@ -173,7 +173,7 @@ bool VehicleStack::lidarFrozen(const sensors::LidarScan& scan) {
     return same;
 }
 
-void VehicleStack::applySafety(const SafetyOutput& out) {
+void VehicleStack::applySafety(const safety::SafetyOutput& out) {
     for (const auto& e : out.events)
         events_.push_back({"Safety", e});
     failsafes_.insert(failsafes_.end(), out.failsafes.begin(), out.failsafes.end());
@@ -186,17 +186,17 @@ void VehicleStack::applySafety(const SafetyOutput& out) {
     };
     for (const auto& c : out.commands) {
         switch (c.action) {
-            case SafetyAction::Hold: {
+            case safety::SafetyAction::Hold: {
                 const control::FlightState state_before = flight_.state();
                 const std::optional<Eigen::Vector3d> goal_before = flight_.goal();
                 if (note(flight_.hold(), "failsafe HOLD") && !c.cause.empty())
                     abandon(c.cause, "Safety", state_before, goal_before);
                 break;
             }
-            case SafetyAction::Land:
+            case safety::SafetyAction::Land:
                 note(flight_.land(), "failsafe LAND");
                 break;
-            case SafetyAction::ReturnHome: {
+            case safety::SafetyAction::ReturnHome: {
                 // A take-off or move in progress is stopped first: the return starts from here.
                 if (flight_.state() != control::FlightState::Hold) flight_.hold();
                 const bool going = note(flight_.goTo(c.target), "return to the take-off point");
@@ -209,11 +209,11 @@ void VehicleStack::applySafety(const SafetyOutput& out) {
                 }
                 break;
             }
-            case SafetyAction::ResetSlam:
+            case safety::SafetyAction::ResetSlam:
                 reset_requested_ = true;  // process() resets SLAM before the next scan
                 ++slam_resets_;
                 break;
-            case SafetyAction::ReinitSensor:
+            case safety::SafetyAction::ReinitSensor:
                 reinit_requests_.push_back(c.sensor);
                 break;
         }
@@ -458,7 +458,7 @@ void VehicleStack::describeDevice(const std::string& item, std::string descripti
     checklist_.setDetail(item, std::move(description));
 }
 
-std::vector<PreflightChecklist::Result> VehicleStack::checklist() const {
+std::vector<safety::PreflightChecklist::Result> VehicleStack::checklist() const {
     std::lock_guard lock(mutex_);
     return checklist_.evaluate();
 }
@@ -595,9 +595,9 @@ std::vector<std::string> VehicleStack::takeFailsafes() {
     return out;
 }
 
-std::vector<Sensor> VehicleStack::takeReinitRequests() {
+std::vector<safety::Sensor> VehicleStack::takeReinitRequests() {
     std::lock_guard lock(mutex_);
-    std::vector<Sensor> out;
+    std::vector<safety::Sensor> out;
     out.swap(reinit_requests_);
     return out;
 }

@@ -47,15 +47,15 @@
 #include <string>
 #include <vector>
 
-#include "battery_monitor.h"
 #include "kestrel/control/flight_stack.h"
 #include "kestrel/protocol/telemetry.h"
+#include "kestrel/safety/battery_monitor.h"
+#include "kestrel/safety/preflight_checklist.h"
+#include "kestrel/safety/safety_monitor.h"
 #include "kestrel/sensors/samples.h"
 #include "kestrel/sensors/vehicle_command.h"
 #include "kestrel/slam/pose2d.h"
 #include "kestrel/slam/slam.h"
-#include "preflight_checklist.h"
-#include "safety_monitor.h"
 #include "slam_worker.h"
 
 namespace kestrel::daemon {
@@ -78,8 +78,8 @@ struct VehicleStackConfig {
     control::FlightStackConfig flight;
     planning::RoutePlannerConfig route;  // PLAN, FOLLOW, GOTO … around (RLLC.md §5.2.1)
     slam::SlamConfig slam;
-    SafetyConfig safety;
-    BatteryMonitorConfig battery;
+    safety::SafetyConfig safety;
+    safety::BatteryMonitorConfig battery;
 };
 
 // An operator message from the stack; source "Control" (flight stack) or "Safety".
@@ -154,7 +154,7 @@ class VehicleStack {
     // everything but LAND and ESTOP), as "<code> <text>"; nullopt = let the flight stack decide.
     std::optional<std::string> refusal(const std::string& verb) const;
     // The checklist's results now (STATUS safety).
-    std::vector<PreflightChecklist::Result> checklist() const;
+    std::vector<safety::PreflightChecklist::Result> checklist() const;
     std::size_t checklistSize() const { return checklist_.size(); }
     // The device behind a checklist item ("IMU", "LiDAR", "sonar"), named in its lines.
     void describeDevice(const std::string& item, std::string description);
@@ -175,7 +175,7 @@ class VehicleStack {
     // Failsafe kinds triggered since the last call (report names, e.g. "link_loss").
     std::vector<std::string> takeFailsafes();
     // Sensors the safety monitor asks the drivers to re-initialise, since the last call.
-    std::vector<Sensor> takeReinitRequests();
+    std::vector<safety::Sensor> takeReinitRequests();
     // SLAM resets (new maps) so far.
     std::size_t slamResets() const;
     bool linkLost() const;
@@ -204,9 +204,9 @@ class VehicleStack {
     // The fix due at frame time t (the newest one), after applying every finished due result.
     std::optional<control::PositionFix> collectSlam(double t);  // control thread
     control::PositionFix positionFix(const slam::SlamFix& f) const;
-    bool lidarFrozen(const sensors::LidarScan& scan);  // control thread; true: drop the scan
-    void applySafety(const SafetyOutput& out);         // under mutex_
-    bool holdingAtTarget() const;                      // under mutex_
+    bool lidarFrozen(const sensors::LidarScan& scan);   // control thread; true: drop the scan
+    void applySafety(const safety::SafetyOutput& out);  // under mutex_
+    bool holdingAtTarget() const;                       // under mutex_
     void noteAbandonedGoal(control::FlightState state_before,
                            const std::optional<Eigen::Vector3d>& goal_before);  // under mutex_
     // The motion interrupted by `cause` is abandoned, said by `component` (under mutex_).
@@ -233,16 +233,16 @@ class VehicleStack {
 
     mutable std::mutex mutex_;
     control::FlightStack flight_;
-    SafetyMonitor safety_;
-    PreflightChecklist checklist_;
+    safety::SafetyMonitor safety_;
+    safety::PreflightChecklist checklist_;
     double now_ = 0;
     std::uint64_t frames_ = 0;  // frames processed
     std::optional<bool> pilot_present_;
     std::optional<std::string> abandoned_;  // see targetAbandoned()
-    BatteryMonitor battery_;
+    safety::BatteryMonitor battery_;
     std::vector<StackEvent> events_;
     std::vector<std::string> failsafes_;
-    std::vector<Sensor> reinit_requests_;
+    std::vector<safety::Sensor> reinit_requests_;
     std::size_t slam_resets_ = 0;
     bool reset_requested_ = false;  // set under mutex_, taken by process()
     std::vector<std::array<float, 3>> new_map_points_;

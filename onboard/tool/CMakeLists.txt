@@ -11,6 +11,7 @@ add_executable(kestrel-tool
     src/postprocess.cpp
     src/decode_command.cpp
     src/emulate_command.cpp
+    src/export.cpp
 )
 find_package(nlohmann_json 3.10 REQUIRED)
 target_link_libraries(kestrel-tool PRIVATE kestrel::sim_env kestrel::sim kestrel::sim_devices

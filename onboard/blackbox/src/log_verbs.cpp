@@ -10,10 +10,10 @@
 namespace kestrel::blackbox {
 namespace {
 
-using server::DispatchResult;
+using Replies = std::vector<rllc::Message>;
 
-DispatchResult err(rllc::ErrorCode code, std::string text) {
-    return DispatchResult::reply(rllc::makeErr(code, text));
+Replies err(rllc::ErrorCode code, std::string text) {
+    return {rllc::makeErr(code, text)};
 }
 
 // A byte count or offset: a non-negative integer, nothing else.
@@ -50,20 +50,21 @@ std::vector<std::string> logFileFields(const LogFileInfo& f) {
 
 namespace {
 
-DispatchResult list(LogStore& store) {
+Replies list(LogStore& store) {
     std::string error;
     const auto files = store.list(&error);
     if (!files) return err(rllc::ErrorCode::Internal, error);
-    DispatchResult result;
+    Replies result;
     for (const auto& f : *files)
-        result.replies.push_back(rllc::Message{"LOGFILE", logFileFields(f)});
-    result.replies.push_back(rllc::makeOk("LOG", {"list", std::to_string(files->size())}));
+        result.push_back(rllc::Message{"LOGFILE", logFileFields(f)});
+    result.push_back(rllc::makeOk("LOG", {"list", std::to_string(files->size())}));
     return result;
 }
 
 }  // namespace
 
-DispatchResult handleLog(LogStore& store, const rllc::Message& m) {
+Replies handleLog(LogStore& store, const rllc::Message& m) {
+    if (m.args.empty()) return err(rllc::ErrorCode::Syntax, "LOG needs an action (list|get|sum)");
     const std::string& action = m.args[0];
     if (action == "list") {
         if (m.args.size() != 1) return err(rllc::ErrorCode::Syntax, "LOG list takes no arguments");
@@ -91,10 +92,9 @@ DispatchResult handleLog(LogStore& store, const rllc::Message& m) {
         }
         const auto digest = store.sum(name, *length, &error);
         if (!digest) return err(rllc::ErrorCode::Range, error);
-        return DispatchResult::reply(
-            rllc::makeOk("LOG", {"sum", name, std::to_string(*length),
-                                 digest->done ? "sha256=" + digest->hex
-                                              : "pending=" + std::to_string(digest->hashed)}));
+        return {rllc::makeOk("LOG", {"sum", name, std::to_string(*length),
+                                     digest->done ? "sha256=" + digest->hex
+                                                  : "pending=" + std::to_string(digest->hashed)})};
     }
     if (*length > LogStore::kMaxReadBytes) {
         return err(rllc::ErrorCode::Range, "length " + std::to_string(*length) + " exceeds " +
@@ -102,25 +102,19 @@ DispatchResult handleLog(LogStore& store, const rllc::Message& m) {
     }
     const auto chunk = store.read(name, *offset, *length, &error);
     if (!chunk) return err(rllc::ErrorCode::Range, error);
-    DispatchResult result;
+    Replies result;
     const std::string_view bytes(chunk->bytes);
     for (std::size_t at = 0; at < bytes.size(); at += kLogDataBytesPerLine) {
-        result.replies.push_back(
+        result.push_back(
             rllc::Message{"LOGDATA",
                           {name, std::to_string(*offset + at),
                            rllc::base64Encode(bytes.substr(at, kLogDataBytesPerLine))}});
     }
-    result.replies.push_back(
+    result.push_back(
         rllc::makeOk("LOG", {"get", name, std::to_string(*offset), std::to_string(bytes.size()),
                              "size=" + std::to_string(chunk->size),
                              std::string("state=") + (chunk->recording ? "recording" : "done")}));
     return result;
-}
-
-void registerLogVerbs(server::CommandDispatcher& dispatcher, LogStore& store) {
-    dispatcher.registerHandler("LOG", [&store](const server::SessionInfo&, const rllc::Message& m) {
-        return handleLog(store, m);
-    });
 }
 
 }  // namespace kestrel::blackbox

@@ -1,10 +1,10 @@
-#include "battery_monitor.h"
+#include "kestrel/safety/battery_monitor.h"
 
 #include <cmath>
 #include <cstdio>
 #include <utility>
 
-namespace kestrel::daemon {
+namespace kestrel::safety {
 
 bool plausible(const sensors::BatterySample& s) {
     const bool volts = std::isfinite(s.voltage) && s.voltage > 0 && s.voltage <= 100;
@@ -78,4 +78,4 @@ std::vector<control::FlightEvent> BatteryMonitor::takeEvents() {
     return std::exchange(events_, {});
 }
 
-}  // namespace kestrel::daemon
+}  // namespace kestrel::safety

@@ -1,10 +1,10 @@
-#include "frame_guard.h"
+#include "kestrel/safety/frame_guard.h"
 
 #include <cmath>
 #include <cstdio>
 #include <utility>
 
-namespace kestrel::daemon {
+namespace kestrel::safety {
 namespace {
 
 // More beams than this share out of range: the scan is garbage, not a scan with a few bad beams.
@@ -126,4 +126,4 @@ std::vector<FrameGuardNotice> FrameGuard::takeNotices() {
     return std::exchange(notices_, {});
 }
 
-}  // namespace kestrel::daemon
+}  // namespace kestrel::safety

@@ -1,6 +1,6 @@
-#include "preflight_checklist.h"
+#include "kestrel/safety/preflight_checklist.h"
 
-namespace kestrel::daemon {
+namespace kestrel::safety {
 
 void PreflightChecklist::add(std::string name, Check check) {
     items_.push_back({std::move(name), std::move(check), {}});
@@ -71,4 +71,4 @@ std::vector<control::FlightEvent> PreflightChecklist::update(double t) {
     return events;
 }
 
-}  // namespace kestrel::daemon
+}  // namespace kestrel::safety

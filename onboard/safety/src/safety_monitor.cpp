@@ -1,10 +1,10 @@
-#include "safety_monitor.h"
+#include "kestrel/safety/safety_monitor.h"
 
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
-namespace kestrel::daemon {
+namespace kestrel::safety {
 namespace {
 
 using control::EventLevel;
@@ -345,4 +345,4 @@ std::vector<control::FlightEvent> SafetyMonitor::onPilotCommand(double t) {
     return events;
 }
 
-}  // namespace kestrel::daemon
+}  // namespace kestrel::safety

@@ -138,7 +138,8 @@ void Session::onTooLong() {
 }
 
 void Session::onLine(std::string line) {
-    if (LineTap* tap = server_.lineTap()) tap->line(id_, LineTap::Direction::In, line);
+    if (onboard::LineTap* tap = server_.lineTap())
+        tap->line(id_, onboard::LineTap::Direction::In, line);
     last_input_ = std::chrono::steady_clock::now();
     if (!authenticated_) {
         handshakeLine(line);
@@ -312,7 +313,7 @@ void Session::doWrite() {
                               return;
                           }
                           self->server_.tel_written_ += self->queue_.inFlightDroppable();
-                          if (LineTap* tap = self->server_.lineTap()) {
+                          if (onboard::LineTap* tap = self->server_.lineTap()) {
                               self->tapWritten(*tap, *written);
                           }
                           self->queue_.endWrite();
@@ -324,13 +325,14 @@ void Session::doWrite() {
                       });
 }
 
-void Session::tapWritten(LineTap& tap, const std::string& batch) const {
+void Session::tapWritten(onboard::LineTap& tap, const std::string& batch) const {
     // The batch is whole lines, each ending in '\n' (WriteQueue::push's contract).
     std::size_t begin = 0;
     while (begin < batch.size()) {
         std::size_t end = batch.find('\n', begin);
         if (end == std::string::npos) end = batch.size();
-        tap.line(id_, LineTap::Direction::Out, std::string_view(batch).substr(begin, end - begin));
+        tap.line(id_, onboard::LineTap::Direction::Out,
+                 std::string_view(batch).substr(begin, end - begin));
         begin = end + 1;
     }
 }

@@ -14,11 +14,10 @@ kestrel_add_gtest(test_blackbox_recorder
         test_crash.cpp
         test_one_file.cpp
         test_export.cpp
-        test_sim_records.cpp
         test_rllc_tap.cpp
         test_log_store.cpp
         test_change_tracker.cpp
-    LIBS kestrel::blackbox kestrel::sim kestrel_rllc_test_client OpenSSL::Crypto
+    LIBS kestrel::blackbox kestrel::server kestrel::sim kestrel_rllc_test_client OpenSSL::Crypto
     TIMEOUT 60)
 target_include_directories(test_blackbox_recorder PRIVATE ${PROJECT_SOURCE_DIR}/tests/protocol/blackbox)
 add_dependencies(test_blackbox_recorder blackbox_crash_child)

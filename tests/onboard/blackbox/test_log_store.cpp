@@ -78,8 +78,7 @@ Message log(std::vector<std::string> args) {
 std::uint64_t download(LogStore& store, const std::string& name, std::string& out) {
     std::uint64_t size = 0;
     for (int guard = 0; guard < 100000; ++guard) {
-        const auto r =
-            handleLog(store, log({"get", name, std::to_string(out.size()), "131072"})).replies;
+        const auto r = handleLog(store, log({"get", name, std::to_string(out.size()), "131072"}));
         EXPECT_FALSE(r.empty());
         const Message& ok = r.back();
         EXPECT_EQ(ok.verb, "OK") << ok.args.at(0);
@@ -102,7 +101,7 @@ std::uint64_t download(LogStore& store, const std::string& name, std::string& ou
 
 std::string sumVerb(LogStore& store, const std::string& name, std::uint64_t length, int* calls) {
     for (*calls = 1; *calls < 1000; ++*calls) {
-        const auto r = handleLog(store, log({"sum", name, "0", std::to_string(length)})).replies;
+        const auto r = handleLog(store, log({"sum", name, "0", std::to_string(length)}));
         EXPECT_EQ(r.size(), 1u);
         EXPECT_EQ(r[0].verb, "OK");
         const std::string last = words(r[0]).back();
@@ -131,7 +130,7 @@ TEST(BlackboxLogStore, ListsOnlyLogFilesSortedWithTheirSizes) {
     EXPECT_EQ((*files)[2].name, "kestrel-20261214-170512.kbb-wal");
     EXPECT_EQ((*files)[2].size, 5000u);
     EXPECT_FALSE((*files)[2].recording);
-    const auto r = handleLog(store, log({"list"})).replies;
+    const auto r = handleLog(store, log({"list"}));
     ASSERT_EQ(r.size(), 4u);
     EXPECT_EQ(kestrel::rllc::formatLine(r[0]), "LOGFILE kestrel-20261213-090000-2.kbb 10 done");
     EXPECT_EQ(kestrel::rllc::formatLine(r[3]), "OK LOG list 3");
@@ -174,7 +173,7 @@ TEST(BlackboxLogStore, DownloadsInChunksResumesAndVerifiesBySha256) {
     EXPECT_EQ(sumVerb(store, name, 1000, &calls), sha256Hex(content.substr(0, 1000)));
     EXPECT_EQ(calls, 1);
     // Each LOGDATA line stays well inside the 4096-byte line limit.
-    const auto r = handleLog(store, log({"get", name, "0", "131072"})).replies;
+    const auto r = handleLog(store, log({"get", name, "0", "131072"}));
     ASSERT_EQ(r.size(), 131072 / kestrel::blackbox::kLogDataBytesPerLine + 1);
     for (const auto& m : r)
         EXPECT_LT(kestrel::rllc::formatLine(m).size(), kestrel::rllc::kMaxLineBytes);
@@ -187,7 +186,7 @@ TEST(BlackboxLogStore, RefusesBadNamesRangesAndActions) {
     writeFile(dir.file("secret"), "s");
     LogStore store(dir.path(), nullptr);
     auto first = [&](std::vector<std::string> args) {
-        return kestrel::rllc::formatLine(handleLog(store, log(std::move(args))).replies.front());
+        return kestrel::rllc::formatLine(handleLog(store, log(std::move(args))).front());
     };
     EXPECT_EQ(first({"get", "../secret", "0", "10"}).rfind("ERR range", 0), 0u);
     EXPECT_EQ(first({"get", "secret", "0", "10"}).rfind("ERR range", 0), 0u);
@@ -267,7 +266,7 @@ TEST(BlackboxLogStore, TheLogBeingRecordedDownloadsAsAVerifiedPrefixThatOpens) {
     ASSERT_EQ(done->size(), 1u);
     EXPECT_EQ((*done)[0].name, main_name);
     EXPECT_FALSE((*done)[0].recording);
-    const auto gone = handleLog(store, log({"get", wal_name, "0", "1024"})).replies;
+    const auto gone = handleLog(store, log({"get", wal_name, "0", "1024"}));
     ASSERT_EQ(gone.size(), 1u);
     EXPECT_EQ(gone[0].verb, "ERR");
     std::string whole;
@@ -286,7 +285,7 @@ namespace {
 // The LOGFILE lines of `LOG list` (formatted), and the key=value facts of the one for `file`.
 std::vector<std::string> listLines(LogStore& store) {
     std::vector<std::string> out;
-    for (const auto& m : handleLog(store, log({"list"})).replies)
+    for (const auto& m : handleLog(store, log({"list"})))
         out.push_back(kestrel::rllc::formatLine(m));
     return out;
 }

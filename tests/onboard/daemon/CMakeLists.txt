@@ -1,6 +1,6 @@
 kestrel_add_gtest(test_onboard_daemon
-    SOURCES test_sim_pacer.cpp test_safety_monitor.cpp test_preflight_checklist.cpp test_safety_options.cpp test_sim_options.cpp test_loop_timing.cpp
-        test_battery_monitor.cpp test_flight_report.cpp
+    SOURCES test_sim_pacer.cpp test_safety_options.cpp test_sim_options.cpp test_loop_timing.cpp
+        test_flight_report.cpp test_sim_truth_record.cpp
     LIBS kestrel_daemon_sim
     TIMEOUT 30)
 

@@ -1,9 +1,9 @@
 // The simulator's ground truth as a black-box record: every field, in flight time.
 #include <gtest/gtest.h>
 
-#include "kestrel/blackbox/sim_records.h"
+#include "sim_truth_record.h"
 
-TEST(BlackboxSimRecords, TruthRecordCopiesEveryFieldInFlightTime) {
+TEST(SimTruthRecord, TruthRecordCopiesEveryFieldInFlightTime) {
     kestrel::sim::Truth t;
     t.t = 105.25;
     t.position = {1, 2, 3};
@@ -14,7 +14,7 @@ TEST(BlackboxSimRecords, TruthRecordCopiesEveryFieldInFlightTime) {
     t.battery_percent = 77;
     t.battery_voltage = 11.5;
     t.collided = true;
-    const auto r = kestrel::blackbox::truthRecord(t, 100.0);
+    const auto r = kestrel::daemon::truthRecord(t, 100.0);
     EXPECT_DOUBLE_EQ(r.t, 5.25);
     EXPECT_EQ(r.x, 1);
     EXPECT_EQ(r.y, 2);

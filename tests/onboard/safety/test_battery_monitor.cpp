@@ -5,9 +5,9 @@
 
 #include <cmath>
 
-#include "battery_monitor.h"
+#include "kestrel/safety/battery_monitor.h"
 
-namespace kestrel::daemon {
+namespace kestrel::safety {
 namespace {
 
 sensors::BatterySample sample(double t, double v, double a, double pct) {
@@ -81,4 +81,4 @@ TEST(BatteryMonitor, AnUnknownChargeIsAProblemForTheChecklist) {
 }
 
 }  // namespace
-}  // namespace kestrel::daemon
+}  // namespace kestrel::safety

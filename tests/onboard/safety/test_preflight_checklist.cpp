@@ -2,9 +2,9 @@
 // first failing item as TAKEOFF's refusal.
 #include <gtest/gtest.h>
 
-#include "preflight_checklist.h"
+#include "kestrel/safety/preflight_checklist.h"
 
-namespace kestrel::daemon {
+namespace kestrel::safety {
 namespace {
 
 std::vector<std::string> texts(const std::vector<control::FlightEvent>& events) {
@@ -49,4 +49,4 @@ TEST(PreflightChecklist, AnnouncesTheItemsThenGoodToGoWithEachItem) {
 }
 
 }  // namespace
-}  // namespace kestrel::daemon
+}  // namespace kestrel::safety

@@ -6,9 +6,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "safety_monitor.h"
+#include "kestrel/safety/safety_monitor.h"
 
-namespace kestrel::daemon {
+namespace kestrel::safety {
 namespace {
 
 using control::EventLevel;
@@ -330,4 +330,4 @@ TEST(SafetyMonitor, InvalidConfigIsRefused) {
 }
 
 }  // namespace
-}  // namespace kestrel::daemon
+}  // namespace kestrel::safety

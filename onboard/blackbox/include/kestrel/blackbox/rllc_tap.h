@@ -1,4 +1,4 @@
-// RllcTap: the server's LineTap (kestrel/server/line_tap.h) into the black box — every RLLC line
+// RllcTap: the server's LineTap (kestrel/onboard/line_tap.h) into the black box — every RLLC line
 // every session reads or writes becomes one `rllc` record (t = the recorder's clock when the line
 // was read or its write completed, session id, "in"/"out", the line without '\n').
 //
@@ -10,11 +10,11 @@
 #pragma once
 
 #include "kestrel/blackbox/recorder.h"
-#include "kestrel/server/line_tap.h"
+#include "kestrel/onboard/line_tap.h"
 
 namespace kestrel::blackbox {
 
-class RllcTap final : public server::LineTap {
+class RllcTap final : public onboard::LineTap {
   public:
     explicit RllcTap(Recorder& recorder) : recorder_(recorder) {}
     void line(std::uint64_t session, Direction direction, std::string_view line) override {

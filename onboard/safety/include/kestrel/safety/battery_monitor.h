@@ -20,7 +20,7 @@
 #include "kestrel/control/flight_stack.h"
 #include "kestrel/sensors/samples.h"
 
-namespace kestrel::daemon {
+namespace kestrel::safety {
 
 struct BatteryMonitorConfig {
     double timeout_s = 2.0;          // s without a plausible sample (10 Hz monitor: 20 samples)
@@ -59,4 +59,4 @@ class BatteryMonitor {
 // Whether a battery sample is plausible (see above).
 bool plausible(const sensors::BatterySample& s);
 
-}  // namespace kestrel::daemon
+}  // namespace kestrel::safety

@@ -23,7 +23,7 @@
 
 #include "kestrel/sensors/samples.h"
 
-namespace kestrel::daemon {
+namespace kestrel::safety {
 
 struct FrameGuardNotice {
     std::string source;  // MSG source (one word): "Sensors"
@@ -58,4 +58,4 @@ class FrameGuard {
     std::vector<FrameGuardNotice> notices_;
 };
 
-}  // namespace kestrel::daemon
+}  // namespace kestrel::safety

@@ -19,7 +19,7 @@
 
 #include "kestrel/control/flight_stack.h"
 
-namespace kestrel::daemon {
+namespace kestrel::safety {
 
 class PreflightChecklist {
   public:
@@ -59,4 +59,4 @@ class PreflightChecklist {
     std::string reported_failures_;  // names of the failing items last announced
 };
 
-}  // namespace kestrel::daemon
+}  // namespace kestrel::safety

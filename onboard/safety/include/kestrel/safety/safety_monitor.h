@@ -35,7 +35,7 @@
 #include "kestrel/control/imu_validator.h"
 #include "kestrel/sensors/samples.h"
 
-namespace kestrel::daemon {
+namespace kestrel::safety {
 
 struct SafetyConfig {
     double imu_timeout_s = 0.1;           // s without an orientation sample → IMU timeout
@@ -144,4 +144,4 @@ class SafetyMonitor {
     bool returning_ = false;
 };
 
-}  // namespace kestrel::daemon
+}  // namespace kestrel::safety

@@ -34,12 +34,12 @@
 #include <optional>
 #include <string>
 
+#include "kestrel/onboard/line_tap.h"
 #include "kestrel/protocol/handshake.h"
 #include "kestrel/protocol/message.h"
 #include "kestrel/protocol/telemetry.h"
 #include "kestrel/server/auth_throttle.h"
 #include "kestrel/server/command_dispatcher.h"
-#include "kestrel/server/line_tap.h"
 #include "kestrel/server/messenger.h"
 #include "kestrel/server/pilot_seat.h"
 #include "kestrel/server/write_queue.h"
@@ -108,7 +108,7 @@ class Server {
 
     // Every line read or written by a session goes to `tap` (nullptr = none). Call before
     // listen(); `tap` must outlive the sessions (see line_tap.h).
-    void setLineTap(LineTap* tap) { tap_ = tap; }
+    void setLineTap(onboard::LineTap* tap) { tap_ = tap; }
 
     // Every connection accepted from now on speaks TLS with `context` (tls_identity.h); plain
     // clients fail the TLS handshake and are closed. Call before listen().
@@ -145,7 +145,7 @@ class Server {
     std::string describe(std::uint64_t session) const;  // "session 3 (127.0.0.1:4711)"
     const CommandDispatcher& dispatcher() const { return dispatcher_; }
     Messenger& messenger() { return messenger_; }
-    LineTap* lineTap() const { return tap_; }
+    onboard::LineTap* lineTap() const { return tap_; }
     const std::string& key() const { return key_; }
     boost::asio::io_context& io() { return io_; }
 
@@ -168,7 +168,7 @@ class Server {
     AuthThrottle throttle_;                                       // I/O thread only
     std::uint64_t next_id_ = 1;
     bool stopping_ = false;
-    LineTap* tap_ = nullptr;  // set before listen(), read on the I/O thread
+    onboard::LineTap* tap_ = nullptr;  // set before listen(), read on the I/O thread
 
     std::atomic<bool> listening_{false};
     std::atomic<std::uint64_t> connections_{0};

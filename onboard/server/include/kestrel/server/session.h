@@ -36,10 +36,10 @@
 #include <string>
 #include <string_view>
 
+#include "kestrel/onboard/line_tap.h"
 #include "kestrel/protocol/handshake.h"
 #include "kestrel/protocol/line_framer.h"
 #include "kestrel/protocol/message.h"
-#include "kestrel/server/line_tap.h"
 #include "kestrel/server/transport.h"
 #include "kestrel/server/write_queue.h"
 
@@ -104,7 +104,7 @@ class Session : public std::enable_shared_from_this<Session> {
     void enqueue(std::string bytes, bool droppable);
     void doWrite();
     // Reports the batch just written, line by line.
-    void tapWritten(LineTap& tap, const std::string& batch) const;
+    void tapWritten(onboard::LineTap& tap, const std::string& batch) const;
 
     std::unique_ptr<Transport> transport_;
     const std::uint64_t id_;
