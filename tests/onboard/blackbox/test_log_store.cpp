@@ -203,6 +203,7 @@ TEST(BlackboxLogStore, RefusesBadNamesRangesAndActions) {
     EXPECT_EQ(first({"sum", name, "0", "101"}).rfind("ERR range size 101 is beyond", 0), 0u);
     EXPECT_EQ(first({"delete", name}).rfind("ERR range unknown LOG action", 0), 0u);
     EXPECT_EQ(first({"list", "x"}).rfind("ERR syntax", 0), 0u);
+    EXPECT_EQ(first({}), "ERR syntax LOG needs an action (list|get|sum)");
 }
 
 TEST(BlackboxLogStore, TheLogBeingRecordedDownloadsAsAVerifiedPrefixThatOpens) {
