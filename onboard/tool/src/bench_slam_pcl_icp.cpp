@@ -1,6 +1,6 @@
 #include "bench_slam_pcl_icp.h"
 
-#include <pcl/kdtree/kdtree_flann.h>
+#include <pcl/filters/voxel_grid.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <pcl/registration/icp.h>
@@ -18,9 +18,11 @@ using Cloud = pcl::PointCloud<pcl::PointXYZ>;
 class PclIcpSlam final : public slam::SlamEngine {
   public:
     explicit PclIcpSlam(const slam::SlamConfig& config) : config_(config) {
-        icp_.setMaxCorrespondenceDistance(0.5);
-        icp_.setMaximumIterations(30);
-        icp_.setTransformationEpsilon(1e-8);
+        icp_.setMaxCorrespondenceDistance(kMaxCorrespondence);
+        icp_.setMaximumIterations(kIterations);
+        icp_.setTransformationEpsilon(kTranslationEpsilon * kTranslationEpsilon);
+        icp_.setEuclideanFitnessEpsilon(kFitnessEpsilon);
+        leaf_ = static_cast<float>(config_.kestrel.scan_voxel);
         reset();
     }
     std::string_view mode() const override { return "pcl_icp"; }
@@ -58,10 +60,12 @@ class PclIcpSlam final : public slam::SlamEngine {
                                           ? slam::scanToBody(input.scan, config_.projection)
                                           : input.body_points;
         const slam::PointCloud level = slam::levelPoints(body, input.roll, input.pitch);
-        Cloud::Ptr scan(new Cloud);
-        scan->reserve(level.size());
+        Cloud::Ptr full(new Cloud);
+        full->reserve(level.size());
         for (const auto& p : level)
-            scan->push_back({p.x(), p.y(), p.z()});
+            full->push_back({p.x(), p.y(), p.z()});
+        Cloud::Ptr scan(new Cloud);
+        downsample(full, *scan);
         fix.scan_points = static_cast<int>(scan->size());
 
         const auto placed = [&](const slam::Pose2D& p) {  // the 4×4 guess ICP takes
@@ -86,6 +90,10 @@ class PclIcpSlam final : public slam::SlamEngine {
             for (const auto& q : *scan)
                 map_->push_back(
                     pcl::PointXYZ(c * q.x - s * q.y + tx, s * q.x + c * q.y + ty, q.z + tz));
+            // One point per voxel in the map too, as the scan: re-seen walls do not pile up.
+            Cloud::Ptr thinned(new Cloud);
+            downsample(map_, *thinned);
+            map_ = thinned;
             // Build the target kd-tree here, so that its cost counts as insertion (ICP would
             // otherwise rebuild it lazily in the next align()).
             auto tree = std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>();
@@ -138,7 +146,20 @@ class PclIcpSlam final : public slam::SlamEngine {
     }
 
   private:
+    static constexpr double kMaxCorrespondence = 0.5;    // m
+    static constexpr int kIterations = 30;               //
+    static constexpr double kTranslationEpsilon = 1e-3;  // m between two iterations: converged
+    static constexpr double kFitnessEpsilon = 1e-6;      // m², change of the mean squared error
+
+    void downsample(const Cloud::Ptr& in, Cloud& out) const {
+        pcl::VoxelGrid<pcl::PointXYZ> grid;
+        grid.setLeafSize(leaf_, leaf_, leaf_);
+        grid.setInputCloud(in);
+        grid.filter(out);
+    }
+
     slam::SlamConfig config_;
+    float leaf_ = 0.05f;
     Cloud::Ptr map_;
     pcl::IterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ> icp_;
     bool started_ = false;
