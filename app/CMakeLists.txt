@@ -5,86 +5,87 @@ find_package(Qt6 REQUIRED COMPONENTS Widgets Network LinguistTools Charts)
 find_package(SDL2 REQUIRED)
 
 add_library(kestrel_station_core STATIC
-    src/command_sender.cpp
-    src/compare_result.cpp
-    src/compare_window.cpp
-    src/control_panel.cpp
-    src/device_feed.cpp
-    src/estop_guard.cpp
-    src/flight_log_analysis.cpp
-    src/flight_log_menu.cpp
-    src/gamepad.cpp
-    src/gamepad_pilot.cpp
-    src/gamepad_settings_dialog.cpp
+    src/link/command_sender.cpp
+    src/inspector/compare_result.cpp
+    src/inspector/compare_window.cpp
+    src/inspector/compare_window_view.cpp
+    src/pilot/control_panel.cpp
+    src/pilot/device_feed.cpp
+    src/pilot/estop_guard.cpp
+    src/logs/flight_log_analysis.cpp
+    src/logs/flight_log_menu.cpp
+    src/pilot/gamepad.cpp
+    src/pilot/gamepad_pilot.cpp
+    src/pilot/gamepad_settings_dialog.cpp
     src/help_dialogs.cpp
-    src/inspector_feed.cpp
-    src/inspector_window.cpp
+    src/inspector/inspector_feed.cpp
+    src/inspector/inspector_window.cpp
     src/main_window.cpp
-    src/map_feed.cpp
-    src/log_chooser_dialog.cpp
-    src/link.cpp
-    src/log_download.cpp
-    src/mission_report.cpp
+    src/pilot/map_feed.cpp
+    src/logs/log_chooser_dialog.cpp
+    src/link/link.cpp
+    src/logs/log_download.cpp
+    src/logs/mission_report.cpp
     src/options.cpp
-    src/pilot_seat_controls.cpp
+    src/pilot/pilot_seat_controls.cpp
     src/quit_signals.cpp
-    src/replay_bar.cpp
-    src/replay_command.cpp
-    src/report_command.cpp
-    src/replay_link.cpp
-    src/replay_timeline.cpp
-    src/rllc_commands.cpp
-    src/route_planner_feed.cpp
-    src/sim_process.cpp
+    src/logs/replay_bar.cpp
+    src/logs/replay_command.cpp
+    src/logs/report_command.cpp
+    src/link/replay_link.cpp
+    src/logs/replay_timeline.cpp
+    src/link/rllc_commands.cpp
+    src/pilot/route_planner_feed.cpp
+    src/link/sim_process.cpp
     src/smoke_test.cpp
     src/station.cpp
-    src/station_controls.cpp
-    src/stick_shaping.cpp
-    src/tcp_link.cpp
-    src/telemetry_panel.cpp
-    src/tool_job.cpp
+    src/pilot/station_controls.cpp
+    src/pilot/stick_shaping.cpp
+    src/link/tcp_link.cpp
+    src/pilot/telemetry_panel.cpp
+    src/inspector/tool_job.cpp
     src/translations.cpp
-    include/kestrel/station/backoff.h
+    include/kestrel/station/link/backoff.h
     include/kestrel/station/beam_projection.h
-    include/kestrel/station/command_sender.h
-    include/kestrel/station/compare_result.h
-    include/kestrel/station/compare_window.h
-    include/kestrel/station/map_feed.h
-    include/kestrel/station/control_panel.h
-    include/kestrel/station/device_feed.h
-    include/kestrel/station/estop_guard.h
-    include/kestrel/station/flight_log_analysis.h
-    include/kestrel/station/flight_log_menu.h
-    include/kestrel/station/gamepad.h
-    include/kestrel/station/gamepad_pilot.h
-    include/kestrel/station/gamepad_settings_dialog.h
+    include/kestrel/station/link/command_sender.h
+    include/kestrel/station/inspector/compare_result.h
+    include/kestrel/station/inspector/compare_window.h
+    include/kestrel/station/pilot/map_feed.h
+    include/kestrel/station/pilot/control_panel.h
+    include/kestrel/station/pilot/device_feed.h
+    include/kestrel/station/pilot/estop_guard.h
+    include/kestrel/station/logs/flight_log_analysis.h
+    include/kestrel/station/logs/flight_log_menu.h
+    include/kestrel/station/pilot/gamepad.h
+    include/kestrel/station/pilot/gamepad_pilot.h
+    include/kestrel/station/pilot/gamepad_settings_dialog.h
     include/kestrel/station/help_dialogs.h
-    include/kestrel/station/inspector_feed.h
-    include/kestrel/station/inspector_window.h
-    include/kestrel/station/link.h
+    include/kestrel/station/inspector/inspector_feed.h
+    include/kestrel/station/inspector/inspector_window.h
+    include/kestrel/station/link/link.h
     include/kestrel/station/main_window.h
-    include/kestrel/station/log_catalog.h
-    include/kestrel/station/log_chooser_dialog.h
-    include/kestrel/station/log_download.h
-    include/kestrel/station/mission_report.h
+    include/kestrel/station/logs/log_catalog.h
+    include/kestrel/station/logs/log_chooser_dialog.h
+    include/kestrel/station/logs/log_download.h
+    include/kestrel/station/logs/mission_report.h
     include/kestrel/station/options.h
-    include/kestrel/station/pilot_seat_controls.h
+    include/kestrel/station/pilot/pilot_seat_controls.h
     include/kestrel/station/quit_signals.h
-    include/kestrel/station/replay_bar.h
-    include/kestrel/station/replay_command.h
-    include/kestrel/station/report_command.h
-    include/kestrel/station/replay_link.h
-    include/kestrel/station/replay_timeline.h
-    include/kestrel/station/rllc_commands.h
-    include/kestrel/station/route_planner_feed.h
-    include/kestrel/station/sim_process.h
+    include/kestrel/station/logs/replay_bar.h
+    include/kestrel/station/logs/replay_command.h
+    include/kestrel/station/logs/report_command.h
+    include/kestrel/station/link/replay_link.h
+    include/kestrel/station/logs/replay_timeline.h
+    include/kestrel/station/link/rllc_commands.h
+    include/kestrel/station/pilot/route_planner_feed.h
+    include/kestrel/station/link/sim_process.h
     include/kestrel/station/smoke_test.h
     include/kestrel/station/station.h
-    include/kestrel/station/station_controls.h
-    include/kestrel/station/stick_shaping.h
-    include/kestrel/station/tcp_link.h
-    include/kestrel/station/telemetry_panel.h
-    include/kestrel/station/tool_job.h
+    include/kestrel/station/pilot/station_controls.h
+    include/kestrel/station/pilot/stick_shaping.h
+    include/kestrel/station/link/tcp_link.h
+    include/kestrel/station/pilot/telemetry_panel.h
+    include/kestrel/station/inspector/tool_job.h
     include/kestrel/station/translations.h
 )
 add_library(kestrel::station_core ALIAS kestrel_station_core)

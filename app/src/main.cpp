@@ -6,10 +6,10 @@
 #include <optional>
 
 #include "kestrel/protocol/key_file.h"
+#include "kestrel/station/logs/replay_command.h"
+#include "kestrel/station/logs/report_command.h"
 #include "kestrel/station/options.h"
 #include "kestrel/station/quit_signals.h"
-#include "kestrel/station/replay_command.h"
-#include "kestrel/station/report_command.h"
 #include "kestrel/station/smoke_test.h"
 #include "kestrel/station/station.h"
 #include "kestrel/station/translations.h"

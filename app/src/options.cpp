@@ -1,5 +1,5 @@
 #include "kestrel/station/options.h"
-#include "kestrel/station/tcp_link.h"
+#include "kestrel/station/link/tcp_link.h"
 
 #include <QCommandLineParser>
 #include <QCoreApplication>

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "kestrel/protocol/message.h"
-#include "kestrel/station/link.h"
+#include "kestrel/station/link/link.h"
 
 class RecordingLink : public kestrel::station::Link {
   public:

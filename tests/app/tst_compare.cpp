@@ -19,9 +19,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "kestrel/station/compare_result.h"
-#include "kestrel/station/compare_window.h"
-#include "kestrel/station/inspector_window.h"
+#include "kestrel/station/inspector/compare_result.h"
+#include "kestrel/station/inspector/compare_window.h"
+#include "kestrel/station/inspector/inspector_window.h"
 #include "kestrel/widgets/cloud_file.h"
 #include "kestrel/widgets/cloud_view.h"
 #include "kestrel/widgets/colour_legend.h"

@@ -9,14 +9,14 @@
 #include <QTest>
 #include <QToolButton>
 
-#include "kestrel/station/command_sender.h"
-#include "kestrel/station/control_panel.h"
-#include "kestrel/station/estop_guard.h"
-#include "kestrel/station/gamepad_pilot.h"
 #include "kestrel/station/help_dialogs.h"
+#include "kestrel/station/link/command_sender.h"
+#include "kestrel/station/link/rllc_commands.h"
 #include "kestrel/station/main_window.h"
-#include "kestrel/station/rllc_commands.h"
-#include "kestrel/station/station_controls.h"
+#include "kestrel/station/pilot/control_panel.h"
+#include "kestrel/station/pilot/estop_guard.h"
+#include "kestrel/station/pilot/gamepad_pilot.h"
+#include "kestrel/station/pilot/station_controls.h"
 #include "kestrel/widgets/message_log_view.h"
 #include "recording_link.h"
 

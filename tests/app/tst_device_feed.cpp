@@ -9,9 +9,9 @@
 #include <QStandardPaths>
 #include <QTest>
 
-#include "kestrel/station/command_sender.h"
-#include "kestrel/station/device_feed.h"
+#include "kestrel/station/link/command_sender.h"
 #include "kestrel/station/main_window.h"
+#include "kestrel/station/pilot/device_feed.h"
 #include "kestrel/widgets/device_table_model.h"
 #include "kestrel/widgets/devices_view.h"
 #include "kestrel/widgets/message_log_view.h"

@@ -8,11 +8,11 @@
 
 #include <SDL.h>
 
-#include "kestrel/station/gamepad.h"
-#include "kestrel/station/gamepad_pilot.h"
 #include "kestrel/station/main_window.h"
-#include "kestrel/station/station_controls.h"
-#include "kestrel/station/stick_shaping.h"
+#include "kestrel/station/pilot/gamepad.h"
+#include "kestrel/station/pilot/gamepad_pilot.h"
+#include "kestrel/station/pilot/station_controls.h"
+#include "kestrel/station/pilot/stick_shaping.h"
 #include "kestrel/widgets/message_log_view.h"
 #include "recording_link.h"
 

@@ -14,8 +14,8 @@
 #include <QtTest>
 #include <cmath>
 
-#include "kestrel/station/inspector_feed.h"
-#include "kestrel/station/inspector_window.h"
+#include "kestrel/station/inspector/inspector_feed.h"
+#include "kestrel/station/inspector/inspector_window.h"
 #include "kestrel/widgets/cloud_file.h"
 #include "kestrel/widgets/cloud_view.h"
 #include "kestrel/widgets/colour_legend.h"

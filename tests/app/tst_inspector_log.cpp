@@ -18,8 +18,8 @@
 #include <cmath>
 
 #include "kestrel/protocol/blackbox/log_writer.h"
-#include "kestrel/station/inspector_window.h"
-#include "kestrel/station/tool_job.h"
+#include "kestrel/station/inspector/inspector_window.h"
+#include "kestrel/station/inspector/tool_job.h"
 #include "kestrel/widgets/cloud_file.h"
 #include "kestrel/widgets/cloud_view.h"
 #include "kestrel/widgets/colour_legend.h"

@@ -6,7 +6,7 @@
 #include <QLabel>
 #include <QtTest>
 
-#include "kestrel/station/inspector_window.h"
+#include "kestrel/station/inspector/inspector_window.h"
 #include "kestrel/widgets/cloud_view.h"
 #include "recording_link.h"
 

@@ -10,11 +10,11 @@
 #include <cmath>
 #include <numbers>
 
-#include "kestrel/station/horizon_attitude.h"
+#include "kestrel/station/link/rllc_commands.h"
 #include "kestrel/station/main_window.h"
-#include "kestrel/station/pie_eye_telemetry.h"
-#include "kestrel/station/rllc_commands.h"
-#include "kestrel/station/station_controls.h"
+#include "kestrel/station/pilot/horizon_attitude.h"
+#include "kestrel/station/pilot/pie_eye_telemetry.h"
+#include "kestrel/station/pilot/station_controls.h"
 #include "kestrel/widgets/artificial_horizon.h"
 #include "kestrel/widgets/height_slider.h"
 #include "kestrel/widgets/map_view.h"

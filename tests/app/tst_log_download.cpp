@@ -18,10 +18,10 @@
 
 #include "kestrel/protocol/blackbox/log_reader.h"
 #include "kestrel/protocol/key_file.h"
-#include "kestrel/station/log_catalog.h"
-#include "kestrel/station/log_chooser_dialog.h"
-#include "kestrel/station/log_download.h"
-#include "kestrel/station/tcp_link.h"
+#include "kestrel/station/link/tcp_link.h"
+#include "kestrel/station/logs/log_catalog.h"
+#include "kestrel/station/logs/log_chooser_dialog.h"
+#include "kestrel/station/logs/log_download.h"
 #include "recording_link.h"
 
 using kestrel::station::LogChooserDialog;

@@ -5,9 +5,9 @@
 #include <QTest>
 
 #include "kestrel/protocol/verbs.h"
+#include "kestrel/station/link/tcp_link.h"
 #include "kestrel/station/main_window.h"
-#include "kestrel/station/tcp_link.h"
-#include "kestrel/station/telemetry_panel.h"
+#include "kestrel/station/pilot/telemetry_panel.h"
 #include "kestrel/widgets/connection_indicator.h"
 #include "kestrel/widgets/message_log_view.h"
 #include "kestrel/widgets/rllc_console.h"

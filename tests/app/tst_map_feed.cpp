@@ -3,8 +3,8 @@
 #include <QtTest>
 #include <cmath>
 
-#include "kestrel/station/command_sender.h"
-#include "kestrel/station/map_feed.h"
+#include "kestrel/station/link/command_sender.h"
+#include "kestrel/station/pilot/map_feed.h"
 #include "kestrel/widgets/map_view.h"
 #include "recording_link.h"
 

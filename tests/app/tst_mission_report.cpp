@@ -14,9 +14,9 @@
 #include <filesystem>
 
 #include "kestrel/protocol/blackbox/log_writer.h"
-#include "kestrel/station/flight_log_analysis.h"
-#include "kestrel/station/flight_log_menu.h"
-#include "kestrel/station/mission_report.h"
+#include "kestrel/station/logs/flight_log_analysis.h"
+#include "kestrel/station/logs/flight_log_menu.h"
+#include "kestrel/station/logs/mission_report.h"
 #include "kestrel/station/options.h"
 
 using namespace kestrel::station;

@@ -8,8 +8,8 @@
 
 #include <algorithm>
 
-#include "kestrel/station/pilot_seat_controls.h"
-#include "kestrel/station/tcp_link.h"
+#include "kestrel/station/link/tcp_link.h"
+#include "kestrel/station/pilot/pilot_seat_controls.h"
 #include "rllc_test_server.h"
 
 using namespace kestrel::station;

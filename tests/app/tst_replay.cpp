@@ -11,8 +11,8 @@
 #include "kestrel/protocol/key_file.h"
 #include "kestrel/protocol/message.h"
 #include "kestrel/protocol/telemetry.h"
-#include "kestrel/station/replay_link.h"
-#include "kestrel/station/tcp_link.h"
+#include "kestrel/station/link/replay_link.h"
+#include "kestrel/station/link/tcp_link.h"
 
 namespace bb = kestrel::protocol::blackbox;
 using kestrel::station::LinkStatus;

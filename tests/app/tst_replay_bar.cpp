@@ -12,10 +12,10 @@
 #include "kestrel/protocol/blackbox/log_writer.h"
 #include "kestrel/protocol/message.h"
 #include "kestrel/protocol/telemetry.h"
+#include "kestrel/station/link/replay_link.h"
+#include "kestrel/station/logs/replay_bar.h"
 #include "kestrel/station/main_window.h"
 #include "kestrel/station/options.h"
-#include "kestrel/station/replay_bar.h"
-#include "kestrel/station/replay_link.h"
 
 namespace bb = kestrel::protocol::blackbox;
 using namespace kestrel::station;

@@ -10,12 +10,12 @@
 #include <QStatusBar>
 #include <QTest>
 
-#include "kestrel/station/command_sender.h"
-#include "kestrel/station/inspector_window.h"
+#include "kestrel/station/inspector/inspector_window.h"
+#include "kestrel/station/link/command_sender.h"
+#include "kestrel/station/link/rllc_commands.h"
 #include "kestrel/station/main_window.h"
-#include "kestrel/station/rllc_commands.h"
-#include "kestrel/station/route_planner_feed.h"
-#include "kestrel/station/station_controls.h"
+#include "kestrel/station/pilot/route_planner_feed.h"
+#include "kestrel/station/pilot/station_controls.h"
 #include "kestrel/widgets/cloud_view.h"
 #include "kestrel/widgets/map_view.h"
 #include "kestrel/widgets/message_log_view.h"

@@ -4,8 +4,8 @@
 #include <QStandardPaths>
 #include <QTest>
 
-#include "kestrel/station/gamepad_settings_dialog.h"
 #include "kestrel/station/main_window.h"
+#include "kestrel/station/pilot/gamepad_settings_dialog.h"
 #include "kestrel/station/translations.h"
 #include "kestrel/widgets/message_log_view.h"
 #include "recording_link.h"

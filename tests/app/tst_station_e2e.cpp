@@ -6,9 +6,9 @@
 #include <QStatusBar>
 #include <QTest>
 
-#include "kestrel/station/command_sender.h"
+#include "kestrel/station/link/command_sender.h"
+#include "kestrel/station/pilot/station_controls.h"
 #include "kestrel/station/station.h"
-#include "kestrel/station/station_controls.h"
 #include "kestrel/widgets/map_view.h"
 #include "kestrel/widgets/message_log_view.h"
 #include "kestrel/widgets/rllc_console.h"

@@ -14,8 +14,8 @@
 #include <QSslSocket>
 #include <QTest>
 
-#include "kestrel/station/backoff.h"
-#include "kestrel/station/tcp_link.h"
+#include "kestrel/station/link/backoff.h"
+#include "kestrel/station/link/tcp_link.h"
 #include "rllc_test_server.h"
 
 namespace {

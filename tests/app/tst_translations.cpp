@@ -15,10 +15,10 @@
 #include <QToolButton>
 #include <QTranslator>
 
-#include "kestrel/station/control_panel.h"
 #include "kestrel/station/main_window.h"
 #include "kestrel/station/options.h"
-#include "kestrel/station/station_controls.h"
+#include "kestrel/station/pilot/control_panel.h"
+#include "kestrel/station/pilot/station_controls.h"
 #include "kestrel/station/translations.h"
 #include "kestrel/widgets/message_log_view.h"
 #include "kestrel/widgets/rllc_console.h"
@@ -95,11 +95,15 @@ class TestTranslations : public QObject {
         QVERIFY(dir.isValid());
         const QString ts = dir.filePath(QStringLiteral("sources.ts"));
         QProcess lupdate;
-        lupdate.start(
-            QStringLiteral(KESTREL_LUPDATE),
-            {QStringLiteral(KESTREL_SOURCE_DIR "/app"),
-             QStringLiteral(KESTREL_SOURCE_DIR "/widgets"), QStringLiteral("-ts"), ts,
-             QStringLiteral("-locations"), QStringLiteral("none"), QStringLiteral("-silent")});
+        lupdate.start(QStringLiteral(KESTREL_LUPDATE),
+                      {QStringLiteral(KESTREL_SOURCE_DIR "/app"),
+                       QStringLiteral(KESTREL_SOURCE_DIR "/widgets"),
+                       // The headers' namespaces give the contexts (kestrel::station::TcpLink):
+                       // lupdate finds a source's headers only on the include path.
+                       QStringLiteral("-I"), QStringLiteral(KESTREL_SOURCE_DIR "/app/include"),
+                       QStringLiteral("-I"), QStringLiteral(KESTREL_SOURCE_DIR "/widgets/include"),
+                       QStringLiteral("-ts"), ts, QStringLiteral("-locations"),
+                       QStringLiteral("none"), QStringLiteral("-silent")});
         QVERIFY(lupdate.waitForFinished(60000));
         QVERIFY2(lupdate.exitCode() == 0, lupdate.readAllStandardError().constData());
         QString error;

@@ -37,7 +37,7 @@
 #include "test_time_scale.h"
 // The station's reading of LOG list: a header of pure protocol-level code (no Qt), so this
 // protocol-only client applies the station's own choice to the real daemon's list.
-#include "../../app/include/kestrel/station/log_catalog.h"
+#include "../../app/include/kestrel/station/logs/log_catalog.h"
 
 namespace kestrel::testing {
 namespace {

@@ -39,7 +39,7 @@
 
 #include <memory>
 
-#include "kestrel/station/link.h"
+#include "kestrel/station/link/link.h"
 
 class QActionGroup;
 class QDockWidget;

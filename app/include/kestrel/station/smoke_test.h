@@ -9,7 +9,7 @@
 
 #include <chrono>
 
-#include "kestrel/station/link.h"
+#include "kestrel/station/link/link.h"
 
 namespace kestrel::station {
 

@@ -7,9 +7,9 @@
 
 #include <memory>
 
+#include "kestrel/station/link/sim_process.h"
+#include "kestrel/station/link/tcp_link.h"
 #include "kestrel/station/main_window.h"
-#include "kestrel/station/sim_process.h"
-#include "kestrel/station/tcp_link.h"
 
 namespace kestrel::station {
 
