@@ -1,7 +1,7 @@
 // kestrel-tool postprocess LOG -o FILE.ply|FILE.pcd [--voxel m] [--sor-k N] [--sor-std S]
 // [--progress]: the dense inspection cloud of a logged flight (issue 4 §4). --progress prints
 // `progress DONE TOTAL` before each sweep and `stage filter` before step 4, flushed, on stdout —
-// the station's post-processing progress bar (app/include/kestrel/station/tool_job.h).
+// the station's post-processing progress bar (app/include/kestrel/station/inspector/tool_job.h).
 //   1. read the black-box log (kestrel/protocol/blackbox/log_reader.h): every LiDAR sweep, the
 //      orientation sensor's attitude (latest sample at or before the sweep) and the height the
 //      live SLAM used for it (its slam_fix record's z, same t);
