@@ -1,4 +1,5 @@
 # onboard/: kestrel-onboard and its libraries. No Qt, ever (checked by tests/linkage).
+#   cli/     the command-line conventions over CLI11 (kestrel::cli): --help, "did you mean"
 #   common/  the injected clock (kestrel::onboard_common); json_figure.h (NaN as null) for
 #            the JSON writers (kestrel::onboard_json)
 #   sensors/ sample types (LiDAR scan, IMU, sonar, baro, dose, battery), SensorSource, Actuator
@@ -13,7 +14,7 @@
 #   daemon/  kestrel-onboard's main and wiring
 #   cloud/   inspection clouds: PLY/PCD I/O and comparing two inspections (PCL, offline only)
 #   tool/    kestrel-tool, offline commands
-foreach(dir common sensors drivers sim slam planning control mission blackbox cloud server daemon tool)
+foreach(dir common cli sensors drivers sim slam planning control mission blackbox cloud server daemon tool)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
         add_subdirectory(${dir})
     endif()
