@@ -8,6 +8,7 @@
 find_package(nlohmann_json 3.10 REQUIRED)  # the vehicle file (device_options.h)
 add_library(kestrel_daemon STATIC
     options.cpp
+    options_app.cpp
     idle_vehicle.cpp
     flight_loop.cpp
     flight_loop_commands.cpp
@@ -40,6 +41,8 @@ target_link_libraries(kestrel_daemon PUBLIC kestrel::server kestrel::protocol
     kestrel::driver_mavlink_io
     kestrel::onboard_json  # the flight report (flight_report.h)
     nlohmann_json::nlohmann_json)
+# The command line (options_app.h): CLI11, behind options.h.
+target_link_libraries(kestrel_daemon PRIVATE kestrel::cli)
 kestrel_warnings(kestrel_daemon)
 
 add_library(kestrel_daemon_sim STATIC sim_backend.cpp through_devices_source.cpp)

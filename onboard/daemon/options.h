@@ -37,7 +37,10 @@
 //   --idle-timeout S       close a session silent for S s, 0 = off (default), else >= 5
 //   --log-level LEVEL      debug|info|warning|error (default info)
 //   --help, --version
-// Options take their value as the next argument or after '=' (--listen=127.0.0.1:0).
+// Options take their value as the next argument or after '=' (--listen=127.0.0.1:0). Parsed with
+// CLI11 (options_app.h declares every option, its help and its check; kestrel/cli/
+// parse_arguments.h the conventions): the help is generated from those declarations, an unknown
+// option is refused naming the nearest valid one, and an error names the option.
 #pragma once
 
 #include <cstdint>
@@ -131,7 +134,7 @@ std::optional<ListenAddress> parseListenAddress(std::string_view text, std::stri
 std::optional<std::uint64_t> parseSeed(std::string_view text);
 std::optional<FaultOption> parseFaultOption(std::string_view text, std::string* error);
 
-// The --help text (every option, its default and units).
+// The --help text, generated from the options' declarations (each with its default and units).
 std::string usageText();
 
 }  // namespace kestrel::daemon

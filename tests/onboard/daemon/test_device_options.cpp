@@ -150,9 +150,7 @@ TEST(DeviceOptions, FlightControllerSerialAndUdp) {
     EXPECT_EQ(cl.options.devices.fc, "mavlink:/dev/ttyAMA0");
     cl = parse({"--fc"});
     EXPECT_EQ(cl.action, CommandLine::Action::Error);
-    EXPECT_NE(cl.error.find("--fc needs a device, e.g. mavlink:/dev/ttyAMA0:921600"),
-              std::string::npos)
-        << cl.error;
+    EXPECT_EQ(cl.error, "--fc: 1 required mavlink:PATH[:BAUD]|mavlink:udp:ADDR:PORT missing");
     cl = parse({"--sim", "--fc", "mavlink:/dev/ttyAMA0"});
     EXPECT_EQ(cl.action, CommandLine::Action::Error);
     EXPECT_NE(cl.error.find("not with --sim"), std::string::npos) << cl.error;
@@ -225,8 +223,7 @@ TEST(DeviceOptions, CommandLineCombinations) {
         << cl.error;
     cl = parse({"--sonar"});
     EXPECT_EQ(cl.action, CommandLine::Action::Error);
-    EXPECT_NE(cl.error.find("--sonar needs a device, e.g. srf02:/dev/ttyUSB1"), std::string::npos)
-        << cl.error;
+    EXPECT_EQ(cl.error, "--sonar: 1 required srf02:PATH[:ADDRESS] missing");
     // --record-raw: with devices or --through-devices only, and not without the black box.
     cl = parse({"--lidar", "scip2:/dev/ttyACM0", "--record-raw"});
     ASSERT_EQ(cl.action, CommandLine::Action::Run) << cl.error;

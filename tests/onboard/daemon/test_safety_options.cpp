@@ -29,14 +29,13 @@ TEST(SafetyOptions, DefaultsAndValues) {
 TEST(SafetyOptions, BadValuesSayWhy) {
     auto cl = parse({"--link-loss-land", "-1"});
     EXPECT_EQ(cl.action, CommandLine::Action::Error);
-    EXPECT_NE(cl.error.find("--link-loss-land must be from 0 to 3600 s"), std::string::npos)
-        << cl.error;
+    EXPECT_EQ(cl.error, "--link-loss-land: must be from 0 to 3600 s");
     cl = parse({"--low-battery", "5"});
     EXPECT_EQ(cl.action, CommandLine::Action::Error);
     EXPECT_NE(cl.error.find("critical level"), std::string::npos) << cl.error;
     cl = parse({"--sim", "--battery", "120"});
     EXPECT_EQ(cl.action, CommandLine::Action::Error);
-    EXPECT_NE(cl.error.find("--battery must be from 0 to 100 %"), std::string::npos) << cl.error;
+    EXPECT_EQ(cl.error, "--battery: must be from 0 to 100 %");
     cl = parse({"--battery", "50"});  // the simulated battery needs the simulator
     EXPECT_EQ(cl.action, CommandLine::Action::Error);
     EXPECT_NE(cl.error.find("need --sim"), std::string::npos) << cl.error;

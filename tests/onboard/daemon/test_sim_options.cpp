@@ -25,11 +25,10 @@ TEST(SimOptions, SensorsNamesEverySimulatedSensorsModel) {
 TEST(SimOptions, BadSensorsSayWhy) {
     auto cl = parse({"--sim", "--sensors", "kind"});
     EXPECT_EQ(cl.action, CommandLine::Action::Error);
-    EXPECT_NE(cl.error.find("--sensors needs simple or honest, got 'kind'"), std::string::npos)
-        << cl.error;
+    EXPECT_EQ(cl.error, "--sensors: kind not in {simple,honest}");
     cl = parse({"--sim", "--sensors"});
     EXPECT_EQ(cl.action, CommandLine::Action::Error);
-    EXPECT_NE(cl.error.find("--sensors needs simple or honest"), std::string::npos) << cl.error;
+    EXPECT_EQ(cl.error, "--sensors: 1 required simple|honest missing");
     cl = parse({"--sensors", "honest"});  // the simulated sensors need the simulator
     EXPECT_EQ(cl.action, CommandLine::Action::Error);
     EXPECT_NE(cl.error.find("need --sim"), std::string::npos) << cl.error;

@@ -188,9 +188,7 @@ TEST(VehicleStackSlam, SlamTimingOptionPicksTheMode) {
               SlamTiming::RealTime);
     const CommandLine bad = parseCommandLine({"--slam-timing", "fast"}, std::string("/h"));
     EXPECT_EQ(bad.action, CommandLine::Action::Error);
-    EXPECT_NE(bad.error.find("--slam-timing needs auto, realtime, deterministic or lockstep"),
-              std::string::npos)
-        << bad.error;
+    EXPECT_EQ(bad.error, "--slam-timing: fast not in {auto,realtime,deterministic,lockstep}");
 }
 
 }  // namespace

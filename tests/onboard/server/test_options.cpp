@@ -113,7 +113,7 @@ TEST(Options, BlackboxDirectoryOrOff) {
     EXPECT_FALSE(cl.options.blackbox);
     cl = parse({"--sim", "--blackbox"});
     EXPECT_EQ(cl.action, Action::Error);
-    EXPECT_NE(cl.error.find("--blackbox needs a directory"), std::string::npos) << cl.error;
+    EXPECT_EQ(cl.error, "--blackbox: 1 required DIR missing");
 }
 
 TEST(Options, SimulatorOptionsAreCheckedPrecisely) {
@@ -175,24 +175,29 @@ INSTANTIATE_TEST_SUITE_P(
     Options, BadOptions,
     ::testing::Values(
         Bad{{"--bogus"}, "unknown option '--bogus'"}, Bad{{"stray"}, "unexpected argument 'stray'"},
-        Bad{{"--listen"}, "--listen needs"}, Bad{{"--listen", "1300"}, "expected ADDR:PORT"},
+        Bad{{"--listen"}, "--listen: 1 required ADDR:PORT missing"},
+        Bad{{"--listen", "1300"}, "expected ADDR:PORT"},
         Bad{{"--listen", "localhost:1300"}, "not a numeric IP address"},
         Bad{{"--listen", "127.0.0.1:70000"}, "0 to 65535"},
         Bad{{"--listen", "127.0.0.1:"}, "0 to 65535"},
         Bad{{"--listen", "127.0.0.1:12x"}, "0 to 65535"},
         Bad{{"--listen", "::1:1300"}, "[ADDR]:PORT"},
-        Bad{{"--key-file"}, "--key-file needs a path"},
-        Bad{{"--key-file="}, "--key-file needs a path"}, Bad{{"--duration", "abc"}, "not a number"},
+        Bad{{"--key-file"}, "--key-file: 1 required PATH missing"},
+        Bad{{"--key-file="},
+            "--key-file= has no value (give it after '=' or as the next argument)"},
+        Bad{{"--duration", "abc"}, "--duration: 'abc' is not a number"},
         Bad{{"--duration", "0"}, "more than 0 s"}, Bad{{"--duration", "-3"}, "more than 0 s"},
-        Bad{{"--duration"}, "needs a value"}, Bad{{"--telemetry-hz", "10"}, "20 to 200 Hz"},
+        Bad{{"--duration"}, "--duration: 1 required SECONDS missing"},
+        Bad{{"--telemetry-hz", "10"}, "20 to 200 Hz"},
         Bad{{"--telemetry-hz", "500"}, "20 to 200 Hz"},
-        Bad{{"--log-level", "loud"}, "expected debug|info|warning|error"},
-        Bad{{"--help=yes"}, "takes no value"}, Bad{{"--sim="}, "needs a scenario"},
+        Bad{{"--log-level", "loud"}, "--log-level: loud not in {debug,info,warning,error}"},
+        Bad{{"--help=yes"}, "--help takes no value"},
+        Bad{{"--sim="}, "--sim= has no value (give it after '=' or as the next argument)"},
         Bad{{"--max-clients", "0"}, "1 to 1024"}, Bad{{"--max-clients", "2.5"}, "1 to 1024"},
         Bad{{"--max-clients", "5000"}, "1 to 1024"},
         Bad{{"--idle-timeout", "2"}, "0 (off) or from 5 to 86400 s"},
         Bad{{"--idle-timeout", "-1"}, "0 (off) or from 5 to 86400 s"},
-        Bad{{"--idle-timeout"}, "needs a value"}));
+        Bad{{"--idle-timeout"}, "--idle-timeout: 1 required S missing"}));
 
 TEST(Options, ServerLimits) {
     auto cl = parse({});
@@ -206,6 +211,136 @@ TEST(Options, ServerLimits) {
     const std::string usage = usageText();
     EXPECT_NE(usage.find("--max-clients"), std::string::npos);
     EXPECT_NE(usage.find("--idle-timeout"), std::string::npos);
+}
+
+// An unknown option names the nearest valid one (kestrel/cli/nearest_option.h).
+TEST(Options, UnknownOptionSuggestsTheNearest) {
+    auto cl = parse({"--sim", "--sped", "2"});
+    ASSERT_EQ(cl.action, Action::Error);
+    EXPECT_EQ(cl.error, "unknown option '--sped': did you mean --speed? (see --help)");
+    cl = parse({"--telemtry-hz=30"});
+    EXPECT_EQ(cl.error,
+              "unknown option '--telemtry-hz=30': did you mean --telemetry-hz? (see --help)");
+    cl = parse({"--tele", "30"});  // an abbreviation of one option only
+    EXPECT_EQ(cl.error, "unknown option '--tele': did you mean --telemetry-hz? (see --help)");
+    cl = parse({"--help", "--no-blackbx"});  // a typo beside --help is still refused
+    ASSERT_EQ(cl.action, Action::Error);
+    EXPECT_EQ(cl.error, "unknown option '--no-blackbx': did you mean --no-blackbox? (see --help)");
+    cl = parse({"--bogus"});  // nothing near: no guess
+    EXPECT_EQ(cl.error, "unknown option '--bogus' (see --help)");
+}
+
+// Every range the hand-written parser enforced, refused by the options' check functions.
+TEST(Options, ValuesOutOfRangeAreRefused) {
+    struct Case {
+        std::vector<std::string> args;
+        std::string error;
+    };
+    for (const auto& c : {
+             Case{{"--telemetry-hz", "500"},
+                  "--telemetry-hz: must be from 20 to 200 Hz (RLLC requires >= 20 Hz)"},
+             Case{{"--telemetry-hz", "19.9"},
+                  "--telemetry-hz: must be from 20 to 200 Hz (RLLC requires >= 20 Hz)"},
+             Case{{"--sim", "--speed", "1001"},
+                  "--speed: expected a factor from 0 to 1000, or max, got '1001'"},
+             Case{{"--duration", "2e7"}, "--duration: must be more than 0 s (and at most 1e7 s)"},
+             Case{{"--max-clients", "1025"},
+                  "--max-clients: must be a whole number from 1 to 1024"},
+             Case{{"--idle-timeout", "86401"},
+                  "--idle-timeout: must be 0 (off) or from 5 to 86400 s"},
+             Case{{"--slam-delay", "1000.5"}, "--slam-delay: must be from 0 to 1000 ms"},
+             Case{{"--low-battery", "100"},
+                  "--low-battery: must be more than 8 % (the critical level) and below 100 %"},
+             Case{{"--sim", "--battery", "0"}, "--battery: must be from 0 to 100 %"},
+             Case{{"--telemetry-hz", "inf"}, "--telemetry-hz: 'inf' is not a number"},
+             Case{{"--controller", "pid"}, "--controller: pid not in {kestrel,thesis}"},
+             Case{{"--slam-timing", "fast"},
+                  "--slam-timing: fast not in {auto,realtime,deterministic,lockstep}"},
+         }) {
+        const auto cl = parse(c.args);
+        EXPECT_EQ(cl.action, Action::Error) << c.args.back();
+        EXPECT_EQ(cl.error, c.error);
+    }
+    // The limits themselves are accepted.
+    const auto cl = parse({"--sim", "--telemetry-hz", "200", "--speed", "1000", "--max-clients",
+                           "1024", "--idle-timeout", "5", "--slam-delay", "0", "--battery", "100",
+                           "--duration", "1e7"});
+    ASSERT_EQ(cl.action, Action::Run) << cl.error;
+    EXPECT_EQ(cl.options.telemetry_hz, 200.0);
+    EXPECT_EQ(cl.options.sim_speed, 1000.0);
+    EXPECT_EQ(cl.options.max_clients, 1024u);
+    EXPECT_EQ(cl.options.duration_s, 1e7);
+}
+
+TEST(Options, RepeatedOptionsAsBefore) {
+    const auto cl = parse({"--sim", "pit", "--seed", "3", "--seed", "4", "--fault",
+                           "sonar:timeout:30", "--fault=imu:freeze:2", "--log-level", "debug"});
+    ASSERT_EQ(cl.action, Action::Run) << cl.error;
+    EXPECT_EQ(cl.options.sim_scenario, "pit");
+    EXPECT_EQ(cl.options.sim_seed, 4u);  // the last one wins
+    ASSERT_EQ(cl.options.sim_faults.size(), 2u);
+    EXPECT_EQ(cl.options.sim_faults[1].sensor, sim::SensorId::Imu);
+    EXPECT_EQ(cl.options.sim_faults[1].at, 2.0);
+    EXPECT_EQ(cl.options.log_level, server::LogLevel::Debug);
+    // One value per --fault: a second word is an argument of its own.
+    EXPECT_EQ(parse({"--sim", "--fault", "sonar:timeout:30", "imu:freeze:2"}).error,
+              "unexpected argument 'imu:freeze:2' (options start with --; see --help)");
+}
+
+// The generated help lists every option with its value name, and keeps the units and defaults.
+TEST(Options, HelpListsEveryOption) {
+    const std::string usage = usageText();
+    EXPECT_EQ(usage.rfind("The Kestrel onboard daemon", 0), 0u) << usage;
+    EXPECT_NE(usage.find("Usage: kestrel-onboard [OPTIONS]"), std::string::npos) << usage;
+    for (const char* opt : {"--listen ADDR:PORT",
+                            "--key-file PATH",
+                            "--tls",
+                            "--tls-cert PATH",
+                            "--tls-key PATH",
+                            "--allow-plain-remote",
+                            "--sim [SCENARIO]",
+                            "--through-devices",
+                            "--device-fault DEVICE:KIND:AT:DURATION",
+                            "--lidar scip2:PATH|scip2:tcp:HOST[:PORT]",
+                            "--imu xbus:PATH[:BAUD]",
+                            "--sonar srf02:PATH[:ADDRESS]",
+                            "--fc mavlink:PATH[:BAUD]|mavlink:udp:ADDR:PORT",
+                            "--fc-key FILE",
+                            "--vehicle FILE",
+                            "--seed N",
+                            "--sensors simple|honest",
+                            "--speed X|max",
+                            "--fault SENSOR:KIND:AT",
+                            "--duration SECONDS",
+                            "--telemetry-hz HZ",
+                            "--max-clients N",
+                            "--idle-timeout S",
+                            "--controller MODE",
+                            "--slam MODE",
+                            "--slam-timing T",
+                            "--slam-delay MS",
+                            "--mission FILE",
+                            "--headless",
+                            "--report FILE",
+                            "--link-loss-land S",
+                            "--low-battery PERCENT",
+                            "--battery PERCENT",
+                            "--blackbox DIR",
+                            "--no-blackbox",
+                            "--record-raw",
+                            "--log-level LEVEL",
+                            "-h,--help",
+                            "--version"}) {
+        EXPECT_NE(usage.find(std::string("  ") + opt), std::string::npos) << opt;
+    }
+    for (const char* line :
+         {"TEL broadcast rate, 20 to 200 Hz (default 25).",
+          "(default 127.0.0.1:1300; port 0 = any free port; IPv6 as [::1]:1300).",
+          "RLLC connections served at once, 1 to 1024 (default 72); more get",
+          "lands; TAKEOFF is refused at or below it (default 20; critical: 8 %,",
+          "Exit status: 0 after a clean shutdown"}) {
+        EXPECT_NE(usage.find(line), std::string::npos) << line;
+    }
 }
 
 TEST(Options, NoHomeNeedsAKeyFile) {
