@@ -35,6 +35,10 @@ std::optional<std::string> badInlineValue(const CLI::App& app,
 
 std::string unknownArgumentError(const CLI::App& app, const std::string& argument) {
     if (argument.empty() || argument.front() != '-') {
+        // An app with arguments of its own (kestrel-tool postprocess LOG) was given one too many.
+        const bool positionals =
+            !app.get_options([](const CLI::Option* o) { return o->get_positional(); }).empty();
+        if (positionals) return "unexpected argument '" + argument + "' (see --help)";
         return "unexpected argument '" + argument + "' (options start with --; see --help)";
     }
     if (const auto near = nearestOption(app, argument)) {
@@ -56,6 +60,11 @@ ParseOutcome parseArguments(CLI::App& app, const std::vector<std::string>& args)
     } catch (const CLI::CallForAllHelp&) {
         if (app.remaining_size() > 0) return refused(unknownArgumentError(app, app.remaining()[0]));
         return {ParseOutcome::Kind::Help, {}};
+    } catch (const CLI::RequiredError& e) {
+        // CLI11 checks what is required before what is unknown, but a misspelt required option
+        // (--cvs for --csv) is the one mistake: say that.
+        if (app.remaining_size() > 0) return refused(unknownArgumentError(app, app.remaining()[0]));
+        return refused(e.what());
     } catch (const CLI::ExtrasError&) {
         const auto rest = app.remaining();
         return refused(unknownArgumentError(app, rest.empty() ? std::string() : rest[0]));

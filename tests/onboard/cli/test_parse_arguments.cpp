@@ -42,6 +42,23 @@ TEST_F(ParseArguments, UnknownOptionNamesTheNearest) {
     EXPECT_EQ(outcome.error, "unexpected argument 'stray' (options start with --; see --help)");
 }
 
+TEST(ParseArgumentsWithPositionals, OneTooManyIsUnexpected) {
+    CLI::App app{"test", "test-app"};
+    std::string log;
+    app.add_option("LOG", log)->required();
+    auto outcome = parseArguments(app, {"a.kbb"});
+    ASSERT_EQ(outcome.kind, Kind::Parsed) << outcome.error;
+    EXPECT_EQ(log, "a.kbb");
+    outcome = parseArguments(app, {"a.kbb", "b.kbb"});
+    EXPECT_EQ(outcome.error, "unexpected argument 'b.kbb' (see --help)");
+    EXPECT_EQ(parseArguments(app, {}).error, "LOG is required");
+    app.add_option("--csv", log)->required();
+    EXPECT_EQ(parseArguments(app, {"a.kbb"}).error, "--csv is required");
+    // The typo, not what it leaves missing.
+    EXPECT_EQ(parseArguments(app, {"a.kbb", "--cvs", "d"}).error,
+              "unknown option '--cvs': did you mean --csv? (see --help)");
+}
+
 TEST_F(ParseArguments, HelpUnlessATypoIsBesideIt) {
     EXPECT_EQ(parseArguments(app, {"--help"}).kind, Kind::Help);
     EXPECT_EQ(parseArguments(app, {"-h"}).kind, Kind::Help);

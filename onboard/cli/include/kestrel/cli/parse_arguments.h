@@ -7,8 +7,10 @@
 //     as the value, so `--key-file= --tls` would name a key file "--tls").
 //   - an unknown option: "unknown option '--sped': did you mean --speed? (see --help)"
 //     (nearest_option.h), or "unknown option '--bogus' (see --help)" when nothing is near.
-//   - a stray word: "unexpected argument 'stray' (options start with --; see --help)".
-//   - --help with an unknown argument is that argument's error, not the help.
+//   - a stray word: "unexpected argument 'stray' (options start with --; see --help)", or
+//     "unexpected argument 'stray' (see --help)" where the app takes arguments (positionals).
+//   - --help with an unknown argument is that argument's error, not the help; so is a missing
+//     required option beside an unknown one (--cvs for --csv: the typo is the mistake).
 //   - any other refusal is CLI11's line, which names the option: "--seed: 1 required N missing",
 //     or a check function's reason ("--speed: expected a factor ...").
 // Nothing is printed; the caller prints the help (app.help()) or the error.
