@@ -2,6 +2,7 @@
 add_executable(kestrel-tool
     src/main.cpp
     src/arguments.cpp
+    src/command_line.cpp
     src/scan_command.cpp
     src/scenarios_command.cpp
     src/slam_eval.cpp
@@ -16,7 +17,8 @@ find_package(nlohmann_json 3.10 REQUIRED)
 target_link_libraries(kestrel-tool PRIVATE kestrel::sim_env kestrel::sim kestrel::sim_devices
     kestrel::control kestrel::slam kestrel::blackbox_format kestrel::blackbox_raw kestrel_tool_pcl
     kestrel::driver_xbus kestrel::driver_scip2 kestrel::driver_srf02 kestrel::driver_mavlink
-    kestrel::onboard_json nlohmann_json::nlohmann_json)
+    kestrel::onboard_json nlohmann_json::nlohmann_json
+    kestrel::cli)  # the commands' command lines (command_line.h)
 if(TARGET kestrel::cloud)  # kestrel-tool diff (onboard/cloud)
     target_sources(kestrel-tool PRIVATE src/diff_command.cpp)
     target_link_libraries(kestrel-tool PRIVATE kestrel::cloud)

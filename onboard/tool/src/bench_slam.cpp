@@ -12,49 +12,12 @@
 
 #include "arguments.h"
 #include "bench_slam_pcl_icp.h"
+#include "command_line.h"
 #include "kestrel/onboard/json_figure.h"
 #include "kestrel/slam/slam.h"
 #include "slam_eval_flight.h"
 
 namespace kestrel::tool {
-
-const char* const kBenchSlamUsage =
-    "usage: kestrel-tool bench-slam [--json] [--scenario S] [--seconds N] [--seed N]\n"
-    "                               [--heading-drift DEG_PER_MIN]\n"
-    "\n"
-    "Flies one simulated flight (the simulator and the flight stack on a scripted loop, localised\n"
-    "by a ground-truth stand-in; full 1080-beam scans at 40 Hz) and runs, on exactly the same\n"
-    "recorded sweeps, one after the other on this thread: thesis (the seed's ICP), kestrel (the\n"
-    "default) and PCL's pcl::IterativeClosestPoint (off the shelf: 6-DoF SVD ICP of the full scan\n"
-    "against the accumulated map, kd-tree rebuilt on insertion, the thesis's insertion rule).\n"
-    "For each: per-scan latency median and p99 (process() wall time), the median insertion cost\n"
-    "(map update incl. index rebuilds, inserting scans only), peak map memory (the map's own\n"
-    "containers: points, hash table or kd-tree, from their sizes; not the process's RSS), ATE "
-    "RMSE\n"
-    "of x-y against ground truth, final heading error; and the ratios of the medians. Latency\n"
-    "is wall time (median_ms, p99_ms) and this thread's CPU time (cpu_median_ms, cpu_p99_ms:\n"
-    "not inflated when other processes share the core).\n"
-    "  --scenario S     built-in name or .scn path (default arena)\n"
-    "  --seconds N      flight length after take-off (default 60)\n"
-    "  --seed N         simulator seed (default 1)\n"
-    "  --heading-drift D  orientation sensor heading drift, deg/min (default 3)\n"
-    "  --set K=V        override a SLAM config field for all modes (kestrel/slam/slam.h)\n"
-    "  --dense-map      kestrel keeps a denser map (kestrel.min_point_spacing=0.02,\n"
-    "                   kestrel.max_points_per_voxel=64; later --set wins): > 10^5 points on\n"
-    "                   the arena, whose surfaces fill the default map at ~34 000. thesis keeps\n"
-    "                   its own rule (216 points per 0.5 m moved), so its map reaches 10^5\n"
-    "                   points only on a long flight (about --seconds 900 on the arena)\n"
-    "  --no-pcl         skip PCL ICP (long flights; its figures and ratio are then null)\n"
-    "  --kestrel-only   run kestrel alone (for tuning; the others and the ratios are then null)\n"
-    "  --json           one JSON object: map_points (kestrel's final map), scans, kestrel, "
-    "thesis,\n"
-    "                   pcl_icp (each: median_ms, p99_ms, insert_median_ms, peak_mb, ate_rmse_m,\n"
-    "                   heading_err_deg, accepted, map_points, mean_ms, cpu_mean_ms — the mean\n"
-    "                   includes the scans that rebuild an index), speedup_vs_thesis,\n"
-    "                   speedup_vs_pcl_icp (medians), mean_speedup_vs_thesis; large_map_*:\n"
-    "                   the same over the scans processed while that mode's map held >= 10^5\n"
-    "                   points, large_map_speedup_vs_thesis the ratio of those medians. A figure\n"
-    "                   not measured (a mode not run, no such scans) is null\n";
 
 namespace {
 
@@ -184,50 +147,99 @@ onboard::Json json(const Result& r) {
 
 }  // namespace
 
-int runBenchSlam(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+namespace {
+
+struct BenchArguments {
     SimFlightPlan plan;
     slam::SlamConfig config;
     bool as_json = false, kestrel_only = false, no_pcl = false;
-    try {
-        for (std::size_t i = 0; i < args.size(); ++i) {
-            const auto value = [&]() -> const std::string& {
-                if (i + 1 >= args.size()) throw UsageError(args[i] + " needs a value");
-                return args[++i];
-            };
-            if (args[i] == "--json")
-                as_json = true;
-            else if (args[i] == "--dense-map") {
-                config.kestrel.min_point_spacing = 0.02;
-                config.kestrel.max_points_per_voxel = 64;
-            } else if (args[i] == "--no-pcl")
-                no_pcl = true;
-            else if (args[i] == "--scenario")
-                plan.scenario = value();
-            else if (args[i] == "--seconds")
-                plan.seconds = parseDouble(value(), "--seconds");
-            else if (args[i] == "--seed")
-                plan.seed = parseUnsigned(value(), "--seed");
-            else if (args[i] == "--heading-drift")
-                plan.heading_drift_deg_per_min = parseDouble(value(), "--heading-drift");
-            else if (args[i] == "--set") {
-                const std::string& kv = value();
-                const auto eq = kv.find('=');
-                if (eq == std::string::npos)
-                    throw UsageError("--set needs KEY=VALUE, got '" + kv + "'");
-                if (const auto e =
-                        slam::setConfigValue(config, kv.substr(0, eq), kv.substr(eq + 1));
-                    !e.empty())
-                    throw UsageError(e);
-            } else if (args[i] == "--kestrel-only")
-                kestrel_only = true;
-            else
-                throw UsageError("unexpected argument '" + args[i] + "'");
-        }
-        if (!(plan.seconds > 0)) throw UsageError("--seconds must be > 0");
-    } catch (const UsageError& e) {
-        err << "kestrel-tool bench-slam: " << e.what() << "\n" << kBenchSlamUsage;
-        return 2;
-    }
+};
+
+std::unique_ptr<CLI::App> benchSlamApp(BenchArguments& a) {
+    auto app = commandApp(
+        "bench-slam",
+        "Flies one simulated flight (the simulator and the flight stack on a scripted loop, "
+        "localised\nby a ground-truth stand-in; full 1080-beam scans at 40 Hz) and runs, on "
+        "exactly the same\nrecorded sweeps, one after the other on this thread: thesis (the "
+        "seed's ICP), kestrel (the\ndefault) and PCL's pcl::IterativeClosestPoint (off the shelf: "
+        "6-DoF SVD ICP of the full scan\nagainst the accumulated map, kd-tree rebuilt on "
+        "insertion, the thesis's insertion rule).\nFor each: per-scan latency median and p99 "
+        "(process() wall time), the median insertion cost\n(map update incl. index rebuilds, "
+        "inserting scans only), peak map memory (the map's own\ncontainers: points, hash table or "
+        "kd-tree, from their sizes; not the process's RSS), ATE RMSE\nof x-y against ground "
+        "truth, final heading error; and the ratios of the medians. Latency\nis wall time "
+        "(median_ms, p99_ms) and this thread's CPU time (cpu_median_ms, cpu_p99_ms:\nnot inflated "
+        "when other processes share the core).\n");
+    app->add_option("--scenario", a.plan.scenario, "built-in name or .scn path (default arena)")
+        ->type_name("S");
+    app->add_option("--seconds", a.plan.seconds, "flight length after take-off (default 60)")
+        ->type_name("N")
+        ->check(number([](double s) { return s > 0; }, "must be > 0"));
+    app->add_option("--seed", a.plan.seed, "simulator seed (default 1)")
+        ->type_name("N")
+        ->check(wholeNumber());
+    app->add_option("--heading-drift", a.plan.heading_drift_deg_per_min,
+                    "orientation sensor heading drift, deg/min (default 3)")
+        ->type_name("D")
+        ->check(number());
+    // --dense-map and --set apply in command-line order (a later --set wins): on parse.
+    app->add_option_function<std::string>(
+           "--set",
+           [&a](const std::string& kv) {
+               const auto eq = kv.find('=');
+               if (eq == std::string::npos)
+                   throw CLI::ValidationError("--set needs KEY=VALUE, got '" + kv + "'");
+               if (const auto e =
+                       slam::setConfigValue(a.config, kv.substr(0, eq), kv.substr(eq + 1));
+                   !e.empty())
+                   throw CLI::ValidationError(e);
+           },
+           "override a SLAM config field for all modes (kestrel/slam/slam.h)")
+        ->type_name("K=V")
+        ->trigger_on_parse()
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+    app->add_flag_callback(
+           "--dense-map",
+           [&a] {
+               a.config.kestrel.min_point_spacing = 0.02;
+               a.config.kestrel.max_points_per_voxel = 64;
+           },
+           "kestrel keeps a denser map (kestrel.min_point_spacing=0.02,\n"
+           "kestrel.max_points_per_voxel=64; later --set wins): > 10^5 points on\n"
+           "the arena, whose surfaces fill the default map at ~34 000. thesis keeps\n"
+           "its own rule (216 points per 0.5 m moved), so its map reaches 10^5\n"
+           "points only on a long flight (about --seconds 900 on the arena)")
+        ->trigger_on_parse();
+    app->add_flag("--no-pcl", a.no_pcl,
+                  "skip PCL ICP (long flights; its figures and ratio are then null)");
+    app->add_flag("--kestrel-only", a.kestrel_only,
+                  "run kestrel alone (for tuning; the others and the ratios are then null)");
+    app->add_flag("--json", a.as_json,
+                  "one JSON object: map_points (kestrel's final map), scans, kestrel, thesis,\n"
+                  "pcl_icp (each: median_ms, p99_ms, insert_median_ms, peak_mb, ate_rmse_m,\n"
+                  "heading_err_deg, accepted, map_points, mean_ms, cpu_mean_ms — the mean\n"
+                  "includes the scans that rebuild an index), speedup_vs_thesis,\n"
+                  "speedup_vs_pcl_icp (medians), mean_speedup_vs_thesis; large_map_*:\n"
+                  "the same over the scans processed while that mode's map held >= 10^5\n"
+                  "points, large_map_speedup_vs_thesis the ratio of those medians. A figure\n"
+                  "not measured (a mode not run, no such scans) is null");
+    return app;
+}
+
+}  // namespace
+
+std::string benchSlamUsage() {
+    BenchArguments unused;
+    return benchSlamApp(unused)->help();
+}
+
+int runBenchSlam(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+    BenchArguments a;
+    const auto app = benchSlamApp(a);
+    if (const auto status = parseCommandLine(*app, args, out, err)) return *status;
+    const SimFlightPlan& plan = a.plan;
+    const slam::SlamConfig& config = a.config;
+    const bool as_json = a.as_json, kestrel_only = a.kestrel_only, no_pcl = a.no_pcl;
 
     SimFlight flight;
     try {

@@ -10,6 +10,6 @@
 namespace kestrel::tool {
 
 int runBenchSlam(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
-extern const char* const kBenchSlamUsage;
+std::string benchSlamUsage();  // generated from its options (command_line.h)
 
 }  // namespace kestrel::tool

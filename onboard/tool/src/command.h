@@ -11,14 +11,14 @@ namespace kestrel::tool {
 
 struct Command {
     const char* name;
-    const char* summary;  // one line, for `kestrel-tool --help`
-    const char* usage;    // full help text, for `kestrel-tool NAME --help`
+    const char* summary;     // one line, for `kestrel-tool --help`
+    std::string (*usage)();  // full help text, for `kestrel-tool NAME --help`
     int (*run)(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 };
 
 int runScan(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
-extern const char* const kScanUsage;
+std::string scanUsage();  // generated from its options (command_line.h)
 int runScenarios(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
-extern const char* const kScenariosUsage;
+std::string scenariosUsage();
 
 }  // namespace kestrel::tool

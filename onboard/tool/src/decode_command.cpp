@@ -20,6 +20,7 @@
 #include <variant>
 #include <vector>
 
+#include "command_line.h"
 #include "kestrel/blackbox/raw_replay.h"
 #include "kestrel/drivers/mavlink/messages.h"
 #include "kestrel/drivers/mavlink/signing.h"
@@ -34,33 +35,6 @@
 #include "kestrel/onboard/json_figure.h"
 
 namespace kestrel::tool {
-
-const char* const kDecodeUsage =
-    "usage: kestrel-tool decode xbus|scip2|srf02|mavlink FILE [--json] [--unit cm|in] [--raw]\n"
-    "                           [--key KEYFILE]\n"
-    "       kestrel-tool decode xbus|scip2|srf02 LOG.kbb [--device imu|lidar|sonar] [--json] ...\n"
-    "\n"
-    "Decodes a raw byte capture of a device with the drivers' codecs (onboard/drivers/): one\n"
-    "line per message or sample (--json: one JSON object per line), then a summary line on\n"
-    "stderr with what could not be decoded (checksum failures, skipped bytes, malformed items).\n"
-    "A black-box log recorded with kestrel-onboard --record-raw is decoded from its raw stream:\n"
-    "every byte the device's driver read, in order (--device: which device; by default the one\n"
-    "of the format: scip2 lidar, xbus imu, srf02 sonar).\n"
-    "  xbus   XSens MTi, Xbus: every message by name; MTData2 with its items (counter, sample\n"
-    "         time, status word, orientation, acceleration, rate of turn, ...); Error decoded\n"
-    "  scip2  Hokuyo SCIP 2.0: every reply by command and status, every line's checksum\n"
-    "         verified; VV/PP/II decoded; scans (MD/MS/ME/GD/GS/GE) with their sensor time\n"
-    "         stamp, valid returns and range span, bearings from the capture's PP reply (a\n"
-    "         scan before any PP reply is shown by steps)\n"
-    "  srf02  Devantech SRF02 serial mode: the capture read as consecutive 2-byte range replies\n"
-    "         (the SRF02 sends no framing), in --unit (default cm); 0 or out of range: no lock\n"
-    "  mavlink  MAVLink 1 and 2 (onboard/drivers/mavlink): by default a telemetry log (.tlog:\n"
-    "         each frame preceded by its 8-byte big-endian UNIX time stamp in microseconds, as\n"
-    "         QGroundControl and MAVProxy write them); --raw: a plain byte capture. One line per\n"
-    "         frame: header, message name and fields (the MAVLink units, not converted); an\n"
-    "         unknown message id by number with its payload in hex, its checksum unchecked (no\n"
-    "         CRC_EXTRA); signed frames checked against --key (32 raw bytes or 64 hex digits)\n"
-    "Exit status: 0 decoded (damage is reported, not fatal), 1 unreadable file, 2 bad usage.\n";
 
 namespace {
 
@@ -411,65 +385,86 @@ int decodeMavlink(const std::vector<std::uint8_t>& bytes, bool raw,
     return 0;
 }
 
-}  // namespace
-
-int runDecode(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-    std::vector<std::string> positional;
+struct DecodeArguments {
+    std::string format, file;
     std::optional<std::string> device;
     bool as_json = false, raw = false;
     std::optional<std::string> key_path;
     drivers::srf02::Unit unit = drivers::srf02::Unit::Centimetres;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        if (args[i] == "--json") {
-            as_json = true;
-        } else if (args[i] == "--raw") {
-            raw = true;
-        } else if (args[i] == "--key") {
-            if (i + 1 >= args.size()) {
-                err << "decode: --key needs a key file\n";
-                return 2;
-            }
-            key_path = args[++i];
-        } else if (args[i] == "--device") {
-            if (i + 1 >= args.size()) {
-                err << "decode: --device needs lidar, imu or sonar\n";
-                return 2;
-            }
-            device = args[++i];
-            if (*device != "lidar" && *device != "imu" && *device != "sonar") {
-                err << "decode: --device must be lidar, imu or sonar, not '" << *device << "'\n";
-                return 2;
-            }
-        } else if (args[i] == "--unit") {
-            if (i + 1 >= args.size()) {
-                err << "decode: --unit needs cm or in\n";
-                return 2;
-            }
-            const std::string& u = args[++i];
-            if (u == "cm") {
-                unit = drivers::srf02::Unit::Centimetres;
-            } else if (u == "in") {
-                unit = drivers::srf02::Unit::Inches;
-            } else {
-                err << "decode: --unit must be cm or in, not '" << u << "'\n";
-                return 2;
-            }
-        } else if (args[i].starts_with("--")) {
-            err << "decode: unknown option '" << args[i] << "'\n" << kDecodeUsage;
-            return 2;
-        } else {
-            positional.push_back(args[i]);
-        }
-    }
-    if (positional.size() != 2) {
-        err << kDecodeUsage;
-        return 2;
-    }
-    const std::string& format = positional[0];
-    if (format != "xbus" && format != "scip2" && format != "srf02" && format != "mavlink") {
-        err << "decode: unknown format '" << format << "' (xbus, scip2, srf02, mavlink)\n";
-        return 2;
-    }
+};
+
+std::unique_ptr<CLI::App> decodeApp(DecodeArguments& d) {
+    auto app = commandApp(
+        "decode",
+        "Decodes a raw byte capture of a device with the drivers' codecs (onboard/drivers/): one\n"
+        "line per message or sample (--json: one JSON object per line), then a summary line on\n"
+        "stderr with what could not be decoded (checksum failures, skipped bytes, malformed "
+        "items).\nA black-box log recorded with kestrel-onboard --record-raw is decoded from its "
+        "raw stream:\nevery byte the device's driver read, in order (--device: which device; by "
+        "default the one\nof the format: scip2 lidar, xbus imu, srf02 sonar).\n"
+        "  xbus   XSens MTi, Xbus: every message by name; MTData2 with its items (counter, sample\n"
+        "         time, status word, orientation, acceleration, rate of turn, ...); Error decoded\n"
+        "  scip2  Hokuyo SCIP 2.0: every reply by command and status, every line's checksum\n"
+        "         verified; VV/PP/II decoded; scans (MD/MS/ME/GD/GS/GE) with their sensor time\n"
+        "         stamp, valid returns and range span, bearings from the capture's PP reply (a\n"
+        "         scan before any PP reply is shown by steps)\n"
+        "  srf02  Devantech SRF02 serial mode: the capture read as consecutive 2-byte range "
+        "replies\n         (the SRF02 sends no framing), in --unit (default cm); 0 or out of "
+        "range: no lock\n"
+        "  mavlink  MAVLink 1 and 2 (onboard/drivers/mavlink): by default a telemetry log (.tlog:\n"
+        "         each frame preceded by its 8-byte big-endian UNIX time stamp in microseconds, "
+        "as\n"
+        "         QGroundControl and MAVProxy write them); --raw: a plain byte capture. One line "
+        "per\n         frame: header, message name and fields (the MAVLink units, not converted); "
+        "an\n         unknown message id by number with its payload in hex, its checksum "
+        "unchecked (no\n         CRC_EXTRA); signed frames checked against --key (32 raw bytes or "
+        "64 hex digits)\n"
+        "Exit status: 0 decoded (damage is reported, not fatal), 1 unreadable file, 2 bad "
+        "usage.\n");
+    app->add_option("FORMAT", d.format, "xbus, scip2, srf02 or mavlink")
+        ->required()
+        ->check(CLI::IsMember({"xbus", "scip2", "srf02", "mavlink"}).description(""));
+    app->add_option("FILE", d.file, "the capture, or a black-box log (.kbb)")->required();
+    app->add_flag("--json", d.as_json, "one JSON object per line");
+    app->add_option_function<std::string>(
+           "--device", [&d](const std::string& v) { d.device = v; },
+           "with a log: whose bytes (default: scip2 lidar, xbus imu, srf02 sonar)")
+        ->type_name("lidar|imu|sonar")
+        ->check(CLI::IsMember({"lidar", "imu", "sonar"}).description(""));
+    app->add_option_function<std::string>(
+           "--unit",
+           [&d](const std::string& v) {
+               d.unit =
+                   v == "in" ? drivers::srf02::Unit::Inches : drivers::srf02::Unit::Centimetres;
+           },
+           "srf02: the unit the ranges were measured in (default cm)")
+        ->type_name("cm|in")
+        ->check(CLI::IsMember({"cm", "in"}).description(""));
+    app->add_flag("--raw", d.raw, "mavlink: a plain byte capture, not a .tlog");
+    app->add_option_function<std::string>(
+           "--key", [&d](const std::string& v) { d.key_path = v; },
+           "mavlink: check signed frames against this key (32 raw bytes or 64 hex digits)")
+        ->type_name("KEYFILE");
+    return app;
+}
+
+}  // namespace
+
+std::string decodeUsage() {
+    DecodeArguments unused;
+    return decodeApp(unused)->help();
+}
+
+int runDecode(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+    DecodeArguments d;
+    const auto app = decodeApp(d);
+    if (const auto status = parseCommandLine(*app, args, out, err)) return *status;
+    const std::string& format = d.format;
+    const std::vector<std::string> positional = {d.format, d.file};
+    const std::optional<std::string>& device = d.device;
+    const std::optional<std::string>& key_path = d.key_path;
+    const bool as_json = d.as_json, raw = d.raw;
+    const drivers::srf02::Unit unit = d.unit;
     if ((raw || key_path) && format != "mavlink") {
         err << "decode: --raw and --key are for mavlink only\n";
         return 2;

@@ -11,6 +11,6 @@
 namespace kestrel::tool {
 
 int runDecode(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
-extern const char* const kDecodeUsage;
+std::string decodeUsage();  // generated from its options (command_line.h)
 
 }  // namespace kestrel::tool

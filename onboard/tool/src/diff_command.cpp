@@ -7,37 +7,11 @@
 #include <string>
 
 #include "arguments.h"
+#include "command_line.h"
 #include "kestrel/cloud/cloud_diff.h"
 #include "kestrel/onboard/json_figure.h"
 
 namespace kestrel::tool {
-
-const char* const kDiffUsage =
-    "usage: kestrel-tool diff A B -o OUT [-o OUT2] [--threshold M]\n"
-    "                         [--no-align | --init X,Y,Z,YAW] [--appeared FILE]\n"
-    "                         [--disappeared FILE] [--json] [--progress]\n"
-    "\n"
-    "Compares two clouds of the same place from different inspections (PLY, PCD or XYZ). B is\n"
-    "aligned onto A (automatic initial alignment, then ICP), then every point farther than the\n"
-    "threshold from the other cloud is a change: 'appeared' (in B, not in A) or 'disappeared'\n"
-    "(in A, not in B), grouped into clusters (Euclidean clustering) with size and centroid.\n"
-    "\n"
-    "  -o OUT          the differences, .ply or .pcd: x y z label (1 appeared, 2 disappeared),\n"
-    "                  in A's frame; repeat -o to write several files (e.g. both formats)\n"
-    "  --threshold M   metres (default 0.10)\n"
-    "  --no-align      the clouds are already in one frame: compare as given\n"
-    "  --init X,Y,Z,YAW  quick manual initial alignment instead of the automatic one: turn B\n"
-    "                  by YAW degrees about z (anticlockwise), then shift it by X,Y,Z metres;\n"
-    "                  ICP refines from there\n"
-    "  --appeared FILE, --disappeared FILE\n"
-    "                  also write those points alone (.ply or .pcd, same fields as OUT)\n"
-    "  --json          print one JSON object instead of the table: transform (B to A, 4x4 row\n"
-    "                  major), fitness_m2, converged, appeared_points, disappeared_points,\n"
-    "                  clusters [{kind, points, centroid [x,y,z], size [x,y,z], min, max}],\n"
-    "                  moves [{from, to, shift [x,y,z]}] (indices into clusters: the\n"
-    "                  disappeared and the appeared cluster of an object that moved)\n"
-    "  --progress      before the result, report each step on stdout: 'stage NAME'\n"
-    "                  (load, align, refine, detect, cluster, write) and 'progress DONE TOTAL'\n";
 
 namespace {
 
@@ -111,59 +85,102 @@ void printTable(std::ostream& out, const cloud::DiffResult& r) {
 
 }  // namespace
 
-int runDiff(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-    std::vector<std::string> inputs, outputs;
+namespace {
+
+struct DiffArguments {
+    std::string a, b;
+    std::vector<std::string> outputs;
     std::string appeared_out, disappeared_out;
     bool json = false, progress = false;
     cloud::DiffConfig cfg;
-    try {
-        for (std::size_t i = 0; i < args.size(); ++i) {
-            const std::string& a = args[i];
-            auto value = [&]() -> const std::string& {
-                if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
-                return args[++i];
-            };
-            if (a == "-o" || a == "--output") {
-                outputs.push_back(value());
-            } else if (a == "--appeared") {
-                appeared_out = value();
-            } else if (a == "--disappeared") {
-                disappeared_out = value();
-            } else if (a == "--progress") {
-                progress = true;
-            } else if (a == "--threshold") {
-                cfg.threshold_m = parseDouble(value(), "--threshold");
-                if (!(cfg.threshold_m > 0)) throw UsageError("--threshold must be positive");
-            } else if (a == "--no-align") {
-                cfg.align = false;
-            } else if (a == "--init") {
-                const std::string& v = value();
-                std::vector<double> n;
-                std::size_t from = 0;
-                while (true) {
-                    const std::size_t comma = v.find(',', from);
-                    n.push_back(parseDouble(v.substr(from, comma - from), "--init"));
-                    if (comma == std::string::npos) break;
-                    from = comma + 1;
-                }
-                if (n.size() != 4) throw UsageError("--init needs X,Y,Z,YAW (4 numbers)");
-                cfg.initial =
-                    cloud::manualAlignment(n[0], n[1], n[2], n[3] * std::numbers::pi / 180);
-            } else if (a == "--json") {
-                json = true;
-            } else if (!a.empty() && a[0] == '-') {
-                throw UsageError("unknown option '" + a + "'");
-            } else {
-                inputs.push_back(a);
-            }
-        }
-        if (inputs.size() != 2) throw UsageError("expected two clouds, A and B");
-        if (cfg.initial && !cfg.align) throw UsageError("--init and --no-align exclude each other");
-        if (outputs.empty()) throw UsageError("-o OUT is required");
-    } catch (const UsageError& e) {
-        err << "kestrel-tool diff: " << e.what() << "\n" << kDiffUsage;
+};
+
+std::unique_ptr<CLI::App> diffApp(DiffArguments& d) {
+    auto app = commandApp(
+        "diff",
+        "Compares two clouds of the same place from different inspections (PLY, PCD or XYZ). B "
+        "is\naligned onto A (automatic initial alignment, then ICP), then every point farther "
+        "than the\nthreshold from the other cloud is a change: 'appeared' (in B, not in A) or "
+        "'disappeared'\n(in A, not in B), grouped into clusters (Euclidean clustering) with size "
+        "and centroid.\n");
+    app->add_option("A", d.a, "the earlier inspection's cloud")->required();
+    app->add_option("B", d.b, "the later one, aligned onto A")->required();
+    app->add_option("-o,--output", d.outputs,
+                    "the differences, .ply or .pcd: x y z label (1 appeared, 2 disappeared),\n"
+                    "in A's frame; repeat -o to write several files (e.g. both formats)")
+        ->type_name("OUT")
+        ->expected(1)
+        ->allow_extra_args(false)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+        ->required();
+    app->add_option("--threshold", d.cfg.threshold_m, "metres (default 0.10)")
+        ->type_name("M")
+        ->check(number([](double m) { return m > 0; }, "must be positive"));
+    app->add_flag_callback(
+        "--no-align", [&d] { d.cfg.align = false; },
+        "the clouds are already in one frame: compare as given");
+    app->add_option_function<std::string>(
+           "--init",
+           [&d](const std::string& v) {
+               std::vector<double> n;
+               try {
+                   std::size_t from = 0;
+                   while (true) {
+                       const std::size_t comma = v.find(',', from);
+                       n.push_back(parseDouble(v.substr(from, comma - from), "--init"));
+                       if (comma == std::string::npos) break;
+                       from = comma + 1;
+                   }
+               } catch (const UsageError& e) {
+                   throw CLI::ValidationError(e.what());
+               }
+               if (n.size() != 4) throw CLI::ValidationError("--init needs X,Y,Z,YAW (4 numbers)");
+               d.cfg.initial =
+                   cloud::manualAlignment(n[0], n[1], n[2], n[3] * std::numbers::pi / 180);
+           },
+           "quick manual initial alignment instead of the automatic one: turn B\n"
+           "by YAW degrees about z (anticlockwise), then shift it by X,Y,Z metres;\n"
+           "ICP refines from there")
+        ->type_name("X,Y,Z,YAW");
+    app->add_option("--appeared", d.appeared_out,
+                    "also write the appeared points alone (.ply or .pcd, same fields as OUT)")
+        ->type_name("FILE");
+    app->add_option("--disappeared", d.disappeared_out,
+                    "also write the disappeared points alone (.ply or .pcd, same fields as OUT)")
+        ->type_name("FILE");
+    app->add_flag("--json", d.json,
+                  "print one JSON object instead of the table: transform (B to A, 4x4 row\n"
+                  "major), fitness_m2, converged, appeared_points, disappeared_points,\n"
+                  "clusters [{kind, points, centroid [x,y,z], size [x,y,z], min, max}],\n"
+                  "moves [{from, to, shift [x,y,z]}] (indices into clusters: the\n"
+                  "disappeared and the appeared cluster of an object that moved)");
+    app->add_flag("--progress", d.progress,
+                  "before the result, report each step on stdout: 'stage NAME'\n"
+                  "(load, align, refine, detect, cluster, write) and 'progress DONE TOTAL'");
+    return app;
+}
+
+}  // namespace
+
+std::string diffUsage() {
+    DiffArguments unused;
+    return diffApp(unused)->help();
+}
+
+int runDiff(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+    DiffArguments d;
+    const auto app = diffApp(d);
+    if (const auto status = parseCommandLine(*app, args, out, err)) return *status;
+    // The rule between the options, after the parse.
+    if (d.cfg.initial && !d.cfg.align) {
+        err << "kestrel-tool diff: --init and --no-align exclude each other\n" << app->help();
         return 2;
     }
+    const std::vector<std::string> inputs = {d.a, d.b};
+    const std::vector<std::string>& outputs = d.outputs;
+    const std::string &appeared_out = d.appeared_out, &disappeared_out = d.disappeared_out;
+    const bool json = d.json, progress = d.progress;
+    const cloud::DiffConfig& cfg = d.cfg;
 
     // Steps for --progress: load, the diff's stages, write.
     const int total = cloud::kDiffStages + 2;

@@ -15,6 +15,6 @@
 namespace kestrel::tool {
 
 int runDiff(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
-extern const char* const kDiffUsage;
+std::string diffUsage();  // generated from its options (command_line.h)
 
 }  // namespace kestrel::tool

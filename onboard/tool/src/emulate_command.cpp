@@ -19,6 +19,7 @@
 #include <thread>
 
 #include "arguments.h"
+#include "command_line.h"
 #include "kestrel/sim/devices/emulated_devices.h"
 #include "kestrel/sim/scenario.h"
 #include "kestrel/sim/scenario_config.h"
@@ -26,46 +27,6 @@
 
 namespace kestrel::tool {
 namespace devices = sim::devices;
-
-const char* const kEmulateUsage =
-    "usage: kestrel-tool emulate --scenario SCENARIO --dir DIR [--seed N] [--tcp-port P]\n"
-    "                            [--duration SECONDS] [--mti-baud B] [--sonar-address A]\n"
-    "                            [--fc-baud B] [--fc-autopilot px4|ardupilot] [--no-fc]\n"
-    "                            [--fc-sonar] [--fc-refuse-arm] [--fc-refuse-mode]\n"
-    "                            [--fault DEVICE:KIND:AT:DURATION]...\n"
-    "\n"
-    "Runs the simulator in real time (400 Hz steps) behind emulated devices that speak the real\n"
-    "byte protocols:\n"
-    "  DIR/lidar   Hokuyo UTM-30LX, SCIP 2.0 (USB: any baud)\n"
-    "  DIR/imu     XSens MTi-G-710, Xbus, at --mti-baud (default 115200)\n"
-    "  DIR/sonar   Devantech SRF02, serial mode 9600 8N2\n"
-    "  DIR/fc      a PX4-like flight controller, MAVLink 2, at --fc-baud (default 921600): it\n"
-    "              flies the vehicle on the SET_ATTITUDE_TARGETs of a companion computer in\n"
-    "              OFFBOARD, and lands it when they stop (without --no-fc)\n"
-    "  127.0.0.1:P the UTM-30LX over Ethernet, with --tcp-port (0: any free port)\n"
-    "Each is a symlink to a pseudo-terminal; open it as the device. The vehicle stands disarmed\n"
-    "on its take-off mark until the flight controller is armed. Ground truth (t, x, y, z, roll,\n"
-    "pitch, yaw; s, m, rad) is written to DIR/truth.csv. Stops after --duration seconds, or at\n"
-    "SIGINT/SIGTERM, and prints a line per device.\n"
-    "\n"
-    "  --scenario SCENARIO  a built-in name (see `kestrel-tool scenarios`) or a .scn file path\n"
-    "  --dir DIR            where the links and truth.csv go (created if missing)\n"
-    "  --seed N             simulator seed (default 1)\n"
-    "  --no-fc              no DIR/fc: the motors stay off\n"
-    "  --fc-autopilot A     px4 (default: OFFBOARD, PX4 custom modes) or ardupilot (ArduCopter:\n"
-    "                       GUIDED_NOGPS, SET_ATTITUDE_TARGET thrust as a climb rate)\n"
-    "  --fc-sonar           the sim's sonar is also wired to the flight controller: "
-    "DISTANCE_SENSOR\n"
-    "                       on DIR/fc (DIR/sonar stays)\n"
-    "  --fc-refuse-arm      the flight controller denies every arm request (a failed preflight\n"
-    "                       check); --fc-refuse-mode: every mode switch\n"
-    "  --fault DEVICE:KIND:AT:DURATION\n"
-    "                       DEVICE lidar, lidar-tcp, imu, sonar or fc; KIND corrupt, split, "
-    "merge,\n"
-    "                       stop, garbage, wrong-baud or unplug (fc: the cable only, the flight\n"
-    "                       controller flies on), and for fc also heartbeat-stop, refuse-arm or\n"
-    "                       refuse-mode; AT and DURATION in seconds of simulated time\n"
-    "                       (onboard/sim/devices/README.md)\n";
 
 namespace {
 
@@ -146,9 +107,7 @@ void printCounters(std::ostream& out, const devices::EmulatedDevices& emu) {
     }
 }
 
-}  // namespace
-
-int runEmulate(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+struct EmulateArguments {
     std::string scenario_name, dir;
     unsigned long long seed = 1;
     std::optional<std::uint16_t> tcp_port;
@@ -159,73 +118,148 @@ int runEmulate(const std::vector<std::string>& args, std::ostream& out, std::ost
     bool fc = true, fc_refuse_arm = false, fc_refuse_mode = false, fc_sonar = false;
     devices::Autopilot autopilot = devices::Autopilot::Px4;
     std::vector<ScheduledFault> faults;
-    try {
-        for (std::size_t i = 0; i < args.size(); ++i) {
-            const std::string& a = args[i];
-            auto value = [&](const char* what) -> const std::string& {
-                if (i + 1 >= args.size()) throw UsageError(a + " needs " + what);
-                return args[++i];
-            };
-            if (a == "--scenario") {
-                scenario_name = value("a scenario name or path");
-            } else if (a == "--dir") {
-                dir = value("a folder");
-            } else if (a == "--seed") {
-                seed = parseUnsigned(value("a number"), "--seed");
-            } else if (a == "--tcp-port") {
-                const auto p = parseUnsigned(value("a port number"), "--tcp-port");
-                if (p > 65535) throw UsageError("--tcp-port must be 0..65535");
-                tcp_port = static_cast<std::uint16_t>(p);
-            } else if (a == "--duration") {
-                duration = parseDouble(value("seconds"), "--duration");
-                if (!(*duration > 0)) throw UsageError("--duration must be > 0 s");
-            } else if (a == "--mti-baud") {
-                const auto b = parseUnsigned(value("a baud rate"), "--mti-baud");
-                if (b != 115200 && b != 230400 && b != 460800 && b != 921600)
-                    throw UsageError("--mti-baud takes 115200, 230400, 460800 or 921600");
-                mti_baud = static_cast<unsigned>(b);
-            } else if (a == "--sonar-address") {
-                const auto s = parseUnsigned(value("an address"), "--sonar-address");
-                if (s > 15) throw UsageError("--sonar-address must be 0..15");
-                sonar_address = static_cast<unsigned>(s);
-            } else if (a == "--fc-baud") {
-                const auto b = parseUnsigned(value("a baud rate"), "--fc-baud");
-                if (b != 57600 && b != 115200 && b != 230400 && b != 460800 && b != 921600)
-                    throw UsageError("--fc-baud takes 57600, 115200, 230400, 460800 or 921600");
-                fc_baud = static_cast<unsigned>(b);
-            } else if (a == "--fc-autopilot") {
-                const std::string& v = value("px4 or ardupilot");
-                if (v == "px4")
-                    autopilot = devices::Autopilot::Px4;
-                else if (v == "ardupilot")
-                    autopilot = devices::Autopilot::ArduPilot;
-                else
-                    throw UsageError("--fc-autopilot takes px4 or ardupilot, got '" + v + "'");
-            } else if (a == "--fc-sonar") {
-                fc_sonar = true;
-            } else if (a == "--no-fc") {
-                fc = false;
-            } else if (a == "--fc-refuse-arm") {
-                fc_refuse_arm = true;
-            } else if (a == "--fc-refuse-mode") {
-                fc_refuse_mode = true;
-            } else if (a == "--fault") {
-                faults.push_back(parseFault(value("DEVICE:KIND:AT:DURATION")));
-            } else {
-                throw UsageError("unknown option '" + a + "'");
+};
+
+// A check function: a whole number (arguments.h) that `ok` accepts, else `why`.
+CLI::Validator wholeNumberWhere(bool (*ok)(unsigned long long), std::string why) {
+    return CLI::Validator(
+        [ok, why](std::string& text) -> std::string {
+            try {
+                return ok(parseUnsigned(text, "")) ? std::string() : why;
+            } catch (const UsageError&) {
+                return "'" + text + "' is not a whole number";
             }
+        },
+        "", "whole number");
+}
+
+std::unique_ptr<CLI::App> emulateApp(EmulateArguments& e) {
+    auto app = commandApp(
+        "emulate",
+        "Runs the simulator in real time (400 Hz steps) behind emulated devices that speak the "
+        "real\nbyte protocols:\n"
+        "  DIR/lidar   Hokuyo UTM-30LX, SCIP 2.0 (USB: any baud)\n"
+        "  DIR/imu     XSens MTi-G-710, Xbus, at --mti-baud (default 115200)\n"
+        "  DIR/sonar   Devantech SRF02, serial mode 9600 8N2\n"
+        "  DIR/fc      a PX4-like flight controller, MAVLink 2, at --fc-baud (default 921600): it\n"
+        "              flies the vehicle on the SET_ATTITUDE_TARGETs of a companion computer in\n"
+        "              OFFBOARD, and lands it when they stop (without --no-fc)\n"
+        "  127.0.0.1:P the UTM-30LX over Ethernet, with --tcp-port (0: any free port)\n"
+        "Each is a symlink to a pseudo-terminal; open it as the device. The vehicle stands "
+        "disarmed\non its take-off mark until the flight controller is armed. Ground truth (t, x, "
+        "y, z, roll,\npitch, yaw; s, m, rad) is written to DIR/truth.csv. Stops after --duration "
+        "seconds, or at\nSIGINT/SIGTERM, and prints a line per device.\n");
+    app->add_option("--scenario", e.scenario_name,
+                    "a built-in name (see `kestrel-tool scenarios`) or a .scn file path")
+        ->type_name("SCENARIO")
+        ->required();
+    app->add_option("--dir", e.dir, "where the links and truth.csv go (created if missing)")
+        ->type_name("DIR")
+        ->required();
+    app->add_option("--seed", e.seed, "simulator seed (default 1)")
+        ->type_name("N")
+        ->check(wholeNumber());
+    app->add_option_function<std::string>(
+           "--tcp-port",
+           [&e](const std::string& v) {
+               e.tcp_port = static_cast<std::uint16_t>(parseUnsigned(v, "--tcp-port"));
+           },
+           "the UTM-30LX over Ethernet too, on 127.0.0.1:P (0: any free port)")
+        ->type_name("P")
+        ->check(
+            wholeNumberWhere([](unsigned long long p) { return p <= 65535; }, "must be 0..65535"));
+    app->add_option_function<std::string>(
+           "--duration", [&e](const std::string& v) { e.duration = parseDouble(v, "--duration"); },
+           "stop after this many seconds (default: at SIGINT/SIGTERM)")
+        ->type_name("SECONDS")
+        ->check(number([](double s) { return s > 0; }, "must be > 0 s"));
+    app->add_option("--mti-baud", e.mti_baud, "the MTi's baud rate (default 115200)")
+        ->type_name("B")
+        ->check(wholeNumberWhere(
+            [](unsigned long long b) {
+                return b == 115200 || b == 230400 || b == 460800 || b == 921600;
+            },
+            "takes 115200, 230400, 460800 or 921600"));
+    app->add_option("--sonar-address", e.sonar_address, "the SRF02's serial address (default 0)")
+        ->type_name("A")
+        ->check(wholeNumberWhere([](unsigned long long a) { return a <= 15; }, "must be 0..15"));
+    app->add_option("--fc-baud", e.fc_baud, "the flight controller's baud rate (default 921600)")
+        ->type_name("B")
+        ->check(wholeNumberWhere(
+            [](unsigned long long b) {
+                return b == 57600 || b == 115200 || b == 230400 || b == 460800 || b == 921600;
+            },
+            "takes 57600, 115200, 230400, 460800 or 921600"));
+    app->add_flag_callback(
+        "--no-fc", [&e] { e.fc = false; }, "no DIR/fc: the motors stay off");
+    app->add_option_function<std::string>(
+           "--fc-autopilot",
+           [&e](const std::string& v) {
+               e.autopilot =
+                   v == "ardupilot" ? devices::Autopilot::ArduPilot : devices::Autopilot::Px4;
+           },
+           "px4 (default: OFFBOARD, PX4 custom modes) or ardupilot (ArduCopter:\n"
+           "GUIDED_NOGPS, SET_ATTITUDE_TARGET thrust as a climb rate)")
+        ->type_name("px4|ardupilot")
+        ->check(CLI::IsMember({"px4", "ardupilot"}).description(""));
+    app->add_flag("--fc-sonar", e.fc_sonar,
+                  "the sim's sonar is also wired to the flight controller: DISTANCE_SENSOR\n"
+                  "on DIR/fc (DIR/sonar stays)");
+    app->add_flag("--fc-refuse-arm", e.fc_refuse_arm,
+                  "the flight controller denies every arm request (a failed preflight check)");
+    app->add_flag("--fc-refuse-mode", e.fc_refuse_mode,
+                  "the flight controller denies every mode switch");
+    app->add_option_function<std::string>(
+           "--fault",
+           [&e](const std::string& v) {
+               try {
+                   e.faults.push_back(parseFault(v));
+               } catch (const UsageError& error) {
+                   throw CLI::ValidationError(error.what());
+               }
+           },
+           "DEVICE lidar, lidar-tcp, imu, sonar or fc; KIND corrupt, split, merge,\n"
+           "stop, garbage, wrong-baud or unplug (fc: the cable only, the flight\n"
+           "controller flies on), and for fc also heartbeat-stop, refuse-arm or\n"
+           "refuse-mode; AT and DURATION in seconds of simulated time\n"
+           "(onboard/sim/devices/README.md). Repeatable.")
+        ->type_name("DEVICE:KIND:AT:DURATION")
+        ->trigger_on_parse();
+    return app;
+}
+
+}  // namespace
+
+std::string emulateUsage() {
+    EmulateArguments unused;
+    return emulateApp(unused)->help();
+}
+
+int runEmulate(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+    EmulateArguments e;
+    const auto app = emulateApp(e);
+    if (const auto status = parseCommandLine(*app, args, out, err)) return *status;
+    // The rules between the options, after the parse.
+    for (const auto& f : e.faults) {
+        const char* why = nullptr;
+        if (f.device == devices::Device::LidarTcp && !e.tcp_port)
+            why = "a lidar-tcp fault needs --tcp-port";
+        else if (f.device == devices::Device::Fc && !e.fc)
+            why = "an fc fault needs the flight controller (no --no-fc)";
+        if (why) {
+            err << "kestrel-tool emulate: " << why << "\n" << app->help();
+            return 2;
         }
-        if (scenario_name.empty()) throw UsageError("--scenario is required");
-        if (dir.empty()) throw UsageError("--dir is required");
-        for (const auto& f : faults)
-            if (f.device == devices::Device::LidarTcp && !tcp_port)
-                throw UsageError("a lidar-tcp fault needs --tcp-port");
-            else if (f.device == devices::Device::Fc && !fc)
-                throw UsageError("an fc fault needs the flight controller (no --no-fc)");
-    } catch (const UsageError& e) {
-        err << "kestrel-tool emulate: " << e.what() << "\n" << kEmulateUsage;
-        return 2;
     }
+    const std::string &scenario_name = e.scenario_name, &dir = e.dir;
+    const unsigned long long seed = e.seed;
+    const std::optional<std::uint16_t> tcp_port = e.tcp_port;
+    const std::optional<double> duration = e.duration;
+    const unsigned mti_baud = e.mti_baud, sonar_address = e.sonar_address, fc_baud = e.fc_baud;
+    const bool fc = e.fc, fc_refuse_arm = e.fc_refuse_arm, fc_refuse_mode = e.fc_refuse_mode,
+               fc_sonar = e.fc_sonar;
+    const devices::Autopilot autopilot = e.autopilot;
+    std::vector<ScheduledFault>& faults = e.faults;  // sorted by time below
 
     std::string error;
     const auto scenario = sim::loadScenario(scenario_name, &error);

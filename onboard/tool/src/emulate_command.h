@@ -11,6 +11,6 @@
 namespace kestrel::tool {
 
 int runEmulate(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
-extern const char* const kEmulateUsage;
+std::string emulateUsage();  // generated from its options (command_line.h)
 
 }  // namespace kestrel::tool

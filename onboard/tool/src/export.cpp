@@ -19,6 +19,7 @@
 #include <type_traits>
 #include <variant>
 
+#include "command_line.h"
 #include "kestrel/blackbox/raw_replay.h"
 #include "kestrel/protocol/blackbox/log_finish.h"
 #include "kestrel/protocol/blackbox/log_format.h"
@@ -28,28 +29,51 @@ namespace kestrel::tool {
 
 namespace bb = protocol::blackbox;
 
-const char* const kExportUsage =
-    "usage: kestrel-tool export LOG --csv DIR\n"
-    "\n"
-    "Writes one CSV file per stream of the black-box log LOG into DIR (created if missing):\n"
-    "DIR/imu.csv, DIR/lidar.csv, ... Each has a header row whose first column is t (seconds\n"
-    "since the flight's start). NaN is an empty field; text is quoted as in RFC 4180. LiDAR:\n"
-    "one row per scan: t, first_bearing, bearing_step, n, r0 ... (metres). Raw device bytes\n"
-    "(kestrel-onboard --record-raw): raw.csv (one chunk per row, bytes as hex) and, per device,\n"
-    "DIR/raw-lidar.bin, raw-imu.bin, raw-sonar.bin: every byte the driver read, in order, for\n"
-    "kestrel-tool decode scip2|xbus|srf02 FILE. A damaged log is exported as far as it can be\n"
-    "read, and what was lost is reported on stderr.\n";
+namespace {
 
-const char* const kLogInfoUsage =
-    "usage: kestrel-tool log-info [--repair] LOG\n"
-    "\n"
-    "Prints the flight header of the black-box log LOG, the record count and time span of each\n"
-    "stream, and whether the log is complete or what a crash or cut lost.\n"
-    "\n"
-    "--repair  first makes a log a crash left as two files (LOG and LOG-wal) one file, with\n"
-    "          every complete transaction, and says what was recovered. WAL bytes that cannot\n"
-    "          be used are kept in LOG-wal.unrecovered. What cannot be made whole without loss\n"
-    "          is left as it is (exit 1). A log being recorded is refused.\n";
+std::unique_ptr<CLI::App> exportApp(std::string& log, std::string& dir) {
+    auto app = commandApp(
+        "export",
+        "Writes one CSV file per stream of the black-box log LOG into DIR (created if missing):\n"
+        "DIR/imu.csv, DIR/lidar.csv, ... Each has a header row whose first column is t (seconds\n"
+        "since the flight's start). NaN is an empty field; text is quoted as in RFC 4180. LiDAR:\n"
+        "one row per scan: t, first_bearing, bearing_step, n, r0 ... (metres). Raw device bytes\n"
+        "(kestrel-onboard --record-raw): raw.csv (one chunk per row, bytes as hex) and, per "
+        "device,\nDIR/raw-lidar.bin, raw-imu.bin, raw-sonar.bin: every byte the driver read, in "
+        "order, for\nkestrel-tool decode scip2|xbus|srf02 FILE. A damaged log is exported as far "
+        "as it can be\nread, and what was lost is reported on stderr.\n");
+    app->add_option("LOG", log, "the black-box log (.kbb)")->required();
+    app->add_option("--csv", dir, "the folder the CSV files go to")->type_name("DIR")->required();
+    return app;
+}
+
+std::unique_ptr<CLI::App> logInfoApp(std::string& log, bool& repair) {
+    auto app = commandApp(
+        "log-info",
+        "Prints the flight header of the black-box log LOG, the record count and time span of "
+        "each\nstream, and whether the log is complete or what a crash or cut lost.\n");
+    app->add_option("LOG", log, "the black-box log (.kbb)")->required();
+    app->add_flag(
+        "--repair", repair,
+        "first makes a log a crash left as two files (LOG and LOG-wal) one file, with\n"
+        "every complete transaction, and says what was recovered. WAL bytes that cannot\n"
+        "be used are kept in LOG-wal.unrecovered. What cannot be made whole without loss\n"
+        "is left as it is (exit 1). A log being recorded is refused.");
+    return app;
+}
+
+}  // namespace
+
+std::string exportUsage() {
+    std::string log, dir;
+    return exportApp(log, dir)->help();
+}
+
+std::string logInfoUsage() {
+    std::string log;
+    bool repair = false;
+    return logInfoApp(log, repair)->help();
+}
 
 namespace {
 
@@ -172,26 +196,8 @@ std::unique_ptr<bb::LogReader> openLog(const std::string& path, const char* cmd,
 
 int runExport(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
     std::string log, dir;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string& a = args[i];
-        if (a == "--csv" && i + 1 < args.size()) {
-            dir = args[++i];
-        } else if (a.rfind("--csv=", 0) == 0) {
-            dir = a.substr(6);
-        } else if (!a.empty() && a[0] == '-') {
-            err << "kestrel-tool export: unknown option '" << a << "'\n" << kExportUsage;
-            return 2;
-        } else if (log.empty()) {
-            log = a;
-        } else {
-            err << "kestrel-tool export: unexpected argument '" << a << "'\n" << kExportUsage;
-            return 2;
-        }
-    }
-    if (log.empty() || dir.empty()) {
-        err << "kestrel-tool export: needs LOG and --csv DIR\n" << kExportUsage;
-        return 2;
-    }
+    const auto app = exportApp(log, dir);
+    if (const auto status = parseCommandLine(*app, args, out, err)) return *status;
     auto reader = openLog(log, "export", err);
     if (!reader) return 1;
     std::error_code ec;
@@ -245,20 +251,8 @@ bool repairLog(const std::string& log, std::ostream& out, std::ostream& err) {
 int runLogInfo(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
     bool repair = false;
     std::string log;
-    for (const auto& a : args) {
-        if (a == "--repair" && !repair) {
-            repair = true;
-        } else if (log.empty() && !a.empty() && a[0] != '-') {
-            log = a;
-        } else {
-            err << kLogInfoUsage;
-            return 2;
-        }
-    }
-    if (log.empty()) {
-        err << kLogInfoUsage;
-        return 2;
-    }
+    const auto app = logInfoApp(log, repair);
+    if (const auto status = parseCommandLine(*app, args, out, err)) return *status;
     if (repair && !repairLog(log, out, err)) return 1;
     auto reader = openLog(log, "log-info", err);
     if (!reader) return 1;

@@ -9,8 +9,8 @@
 namespace kestrel::tool {
 
 int runExport(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
-extern const char* const kExportUsage;
+std::string exportUsage();  // generated from its options (command_line.h)
 int runLogInfo(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
-extern const char* const kLogInfoUsage;
+std::string logInfoUsage();
 
 }  // namespace kestrel::tool

@@ -1,5 +1,6 @@
 // kestrel-tool: offline commands. `kestrel-tool COMMAND [ARGS]`; add a command by adding a row to
-// kCommands (and its file).
+// kCommands (and its file). Each command parses its own arguments with CLI11 (command_line.h),
+// and its --help is generated from its options.
 #include <cstring>
 #include <iostream>
 #include <string>
@@ -11,6 +12,7 @@
 #include "diff_command.h"
 #include "emulate_command.h"
 #include "export.h"
+#include "kestrel/cli/nearest_option.h"
 #include "postprocess.h"
 #include "slam_eval.h"
 
@@ -20,25 +22,25 @@ using kestrel::tool::Command;
 
 const Command kCommands[] = {
     {"decode", "decode a raw device capture or a log's raw bytes (xbus, scip2, srf02)",
-     kestrel::tool::kDecodeUsage, kestrel::tool::runDecode},
-    {"diff", "compare two inspection clouds: aligned changes, clustered", kestrel::tool::kDiffUsage,
+     kestrel::tool::decodeUsage, kestrel::tool::runDecode},
+    {"diff", "compare two inspection clouds: aligned changes, clustered", kestrel::tool::diffUsage,
      kestrel::tool::runDiff},
     {"bench-slam", "benchmark thesis, kestrel and PCL ICP SLAM on one simulated flight",
-     kestrel::tool::kBenchSlamUsage, kestrel::tool::runBenchSlam},
+     kestrel::tool::benchSlamUsage, kestrel::tool::runBenchSlam},
     {"emulate", "the simulator in real time behind emulated devices (pty, TCP)",
-     kestrel::tool::kEmulateUsage, kestrel::tool::runEmulate},
-    {"export", "write a black-box log as one CSV file per stream", kestrel::tool::kExportUsage,
+     kestrel::tool::emulateUsage, kestrel::tool::runEmulate},
+    {"export", "write a black-box log as one CSV file per stream", kestrel::tool::exportUsage,
      kestrel::tool::runExport},
-    {"log-info", "print a black-box log's header, streams and damage", kestrel::tool::kLogInfoUsage,
+    {"log-info", "print a black-box log's header, streams and damage", kestrel::tool::logInfoUsage,
      kestrel::tool::runLogInfo},
     {"postprocess", "dense inspection cloud (PLY/PCD) from a black-box log",
-     kestrel::tool::kPostprocessUsage, kestrel::tool::runPostprocess},
+     kestrel::tool::postprocessUsage, kestrel::tool::runPostprocess},
     {"scan", "print one simulated LiDAR scan of a scenario from a given pose",
-     kestrel::tool::kScanUsage, kestrel::tool::runScan},
-    {"scenarios", "list the built-in scenarios", kestrel::tool::kScenariosUsage,
+     kestrel::tool::scanUsage, kestrel::tool::runScan},
+    {"scenarios", "list the built-in scenarios", kestrel::tool::scenariosUsage,
      kestrel::tool::runScenarios},
     {"slam-eval", "score a SLAM mode on a CARMEN log against a relations file",
-     kestrel::tool::kSlamEvalUsage, kestrel::tool::runSlamEval},
+     kestrel::tool::slamEvalUsage, kestrel::tool::runSlamEval},
 };
 
 void printHelp(std::ostream& out) {
@@ -65,13 +67,20 @@ int main(int argc, char** argv) {
         const std::vector<std::string> rest(args.begin() + 1, args.end());
         for (const auto& a : rest) {
             if (a == "--help" || a == "-h") {
-                std::cout << c.usage;
+                std::cout << c.usage();
                 return 0;
             }
         }
         return c.run(rest, std::cout, std::cerr);
     }
-    std::cerr << "kestrel-tool: unknown command '" << args[0] << "'\n";
+    // As an unknown option (kestrel/cli/nearest_option.h): name the command meant, if one is near.
+    std::vector<std::string> names;
+    for (const auto& c : kCommands)
+        names.emplace_back(c.name);
+    std::cerr << "kestrel-tool: unknown command '" << args[0] << "'";
+    if (const auto near = kestrel::cli::nearestName(args[0], names))
+        std::cerr << ": did you mean " << *near << "?";
+    std::cerr << "\n";
     printHelp(std::cerr);
     return 2;
 }

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <ostream>
 
-#include "arguments.h"
+#include "command_line.h"
 #include "kestrel/protocol/blackbox/log_reader.h"
 #include "kestrel/slam/slam.h"
 #include "postprocess_pcl.h"
@@ -14,56 +14,57 @@ namespace kestrel::tool {
 
 namespace bb = kestrel::protocol::blackbox;
 
-const char* const kPostprocessUsage =
-    "usage: kestrel-tool postprocess LOG -o FILE.ply|FILE.pcd [--voxel M] [--sor-k N]\n"
-    "                                [--sor-std S] [--progress]\n"
-    "\n"
-    "Dense post-processing of a black-box log (kestrel-onboard --blackbox DIR): re-runs the\n"
-    "kestrel SLAM engine over every logged LiDAR sweep with every point and exact nearest\n"
-    "neighbours, puts every return at its re-estimated pose, removes outliers (PCL\n"
-    "StatisticalOutlierRemoval) and thins the cloud (PCL VoxelGrid), and writes the inspection\n"
-    "cloud as binary PLY or PCD (by the extension).\n"
-    "  -o FILE      output, .ply or .pcd\n"
-    "  --voxel M    VoxelGrid leaf in m (default 0.02; 0 = keep every inlier)\n"
-    "  --sor-k N    outlier removal: neighbours per point (default 20; 0 = off)\n"
-    "  --sor-std S  outlier removal: standard deviations (default 2)\n"
-    "  --progress   print `progress DONE TOTAL` (sweeps done so far) before each sweep and\n"
-    "               `stage filter` before the filters, on stdout (for a progress bar)\n";
+namespace {
 
-int runPostprocess(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+struct PostprocessArguments {
     std::string log_path, output;
     DenseFilter filter;
     bool progress = false;
-    try {
-        for (std::size_t i = 0; i < args.size(); ++i) {
-            const auto value = [&]() -> const std::string& {
-                if (i + 1 >= args.size()) throw UsageError(args[i] + " needs a value");
-                return args[++i];
-            };
-            if (args[i] == "-o")
-                output = value();
-            else if (args[i] == "--voxel")
-                filter.voxel = parseDouble(value(), "--voxel");
-            else if (args[i] == "--sor-k")
-                filter.sor_k = static_cast<int>(parseUnsigned(value(), "--sor-k"));
-            else if (args[i] == "--sor-std")
-                filter.sor_std = parseDouble(value(), "--sor-std");
-            else if (args[i] == "--progress")
-                progress = true;
-            else if (!args[i].empty() && args[i][0] == '-')
-                throw UsageError("unexpected option '" + args[i] + "'");
-            else if (log_path.empty())
-                log_path = args[i];
-            else
-                throw UsageError("unexpected argument '" + args[i] + "'");
-        }
-        if (log_path.empty() || output.empty()) throw UsageError("LOG and -o FILE are required");
-        if (filter.voxel < 0) throw UsageError("--voxel must be >= 0");
-        if (!(filter.sor_std > 0)) throw UsageError("--sor-std must be > 0");
-    } catch (const UsageError& e) {
-        err << "kestrel-tool postprocess: " << e.what() << "\n" << kPostprocessUsage;
-        return 2;
-    }
+};
+
+std::unique_ptr<CLI::App> postprocessApp(PostprocessArguments& a) {
+    auto app = commandApp(
+        "postprocess",
+        "Dense post-processing of a black-box log (kestrel-onboard --blackbox DIR): re-runs the\n"
+        "kestrel SLAM engine over every logged LiDAR sweep with every point and exact nearest\n"
+        "neighbours, puts every return at its re-estimated pose, removes outliers (PCL\n"
+        "StatisticalOutlierRemoval) and thins the cloud (PCL VoxelGrid), and writes the "
+        "inspection\ncloud as binary PLY or PCD (by the extension).\n");
+    app->add_option("LOG", a.log_path, "the black-box log (.kbb)")->required();
+    app->add_option("-o", a.output, "output, .ply or .pcd")->type_name("FILE")->required();
+    app->add_option("--voxel", a.filter.voxel,
+                    "VoxelGrid leaf in m (default 0.02; 0 = keep every inlier)")
+        ->type_name("M")
+        ->check(number([](double m) { return m >= 0; }, "must be >= 0"));
+    app->add_option("--sor-k", a.filter.sor_k,
+                    "outlier removal: neighbours per point (default 20; 0 = off)")
+        ->type_name("N")
+        ->check(wholeNumber());
+    app->add_option("--sor-std", a.filter.sor_std,
+                    "outlier removal: standard deviations (default 2)")
+        ->type_name("S")
+        ->check(number([](double s) { return s > 0; }, "must be > 0"));
+    app->add_flag("--progress", a.progress,
+                  "print `progress DONE TOTAL` (sweeps done so far) before each sweep and\n"
+                  "`stage filter` before the filters, on stdout (for a progress bar)");
+    return app;
+}
+
+}  // namespace
+
+std::string postprocessUsage() {
+    PostprocessArguments unused;
+    return postprocessApp(unused)->help();
+}
+
+int runPostprocess(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+    PostprocessArguments a;
+    const auto app = postprocessApp(a);
+    if (const auto status = parseCommandLine(*app, args, out, err)) return *status;
+    const std::string& log_path = a.log_path;
+    const std::string& output = a.output;
+    const DenseFilter& filter = a.filter;
+    const bool progress = a.progress;
 
     std::string error;
     const auto reader = bb::LogReader::open(log_path, &error);

@@ -22,6 +22,6 @@
 namespace kestrel::tool {
 
 int runPostprocess(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
-extern const char* const kPostprocessUsage;
+std::string postprocessUsage();  // generated from its options (command_line.h)
 
 }  // namespace kestrel::tool

@@ -2,21 +2,28 @@
 #include <ostream>
 
 #include "command.h"
+#include "command_line.h"
 #include "kestrel/sim/scenario.h"
 
 namespace kestrel::tool {
 
-const char* const kScenariosUsage =
-    "usage: kestrel-tool scenarios\n"
-    "\n"
-    "Lists the built-in scenarios (name and description) and the folder they are read from.\n";
+namespace {
+
+std::unique_ptr<CLI::App> scenariosApp() {
+    return commandApp("scenarios",
+                      "Lists the built-in scenarios (name and description) and the folder they "
+                      "are read from.\n");
+}
+
+}  // namespace
+
+std::string scenariosUsage() {
+    return scenariosApp()->help();
+}
 
 int runScenarios(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-    if (!args.empty()) {
-        err << "kestrel-tool scenarios: unexpected argument '" << args.front() << "'\n"
-            << kScenariosUsage;
-        return 2;
-    }
+    const auto app = scenariosApp();
+    if (const auto status = parseCommandLine(*app, args, out, err)) return *status;
     const std::string dir = sim::builtinScenarioDirectory();
     if (dir.empty()) {
         err << "kestrel-tool scenarios: no built-in scenario folder found\n";

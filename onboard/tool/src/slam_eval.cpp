@@ -1,5 +1,6 @@
 // kestrel-tool slam-eval --carmen FILE.clf --relations FILE.relations [--mode M] [--scans N]
-// [--json]. File I/O lives here; parsing, SLAM and scoring are kestrel_slam's.
+// [--json] (or --sim, or --log). The command line is CLI11's (command_line.h). File I/O lives here;
+// parsing, SLAM and scoring are kestrel_slam's.
 #include "slam_eval.h"
 
 #include <chrono>
@@ -9,59 +10,13 @@
 #include <ostream>
 
 #include "arguments.h"
+#include "command_line.h"
 #include "kestrel/onboard/json_figure.h"
 #include "kestrel/slam/carmen_eval.h"
 #include "slam_eval_flight.h"
 #include "slam_eval_log.h"
 
 namespace kestrel::tool {
-
-const char* const kSlamEvalUsage =
-    "usage: kestrel-tool slam-eval --carmen FILE.clf --relations FILE.relations\n"
-    "                              [--mode kestrel|thesis] [--scans N] [--set KEY=VALUE]... "
-    "[--json]\n"
-    "       kestrel-tool slam-eval --sim SCENARIO [--heading-drift DEG_PER_MIN] [--seconds N]\n"
-    "                              [--seed N] [--mode M] [--set KEY=VALUE]... [--json]\n"
-    "       kestrel-tool slam-eval --log FLIGHT.kbb [--from-raw] [--mode M] [--set KEY=VALUE]...\n"
-    "                              [--json]\n"
-    "\n"
-    "--sim: flies a simulated flight (the scripted loop of bench-slam: simulator + flight stack,\n"
-    "localised by a ground-truth stand-in, full 1080-beam scans; its legs clipped against the\n"
-    "world's geometry with a 0.9 m clearance, so it flies collision-free) with the orientation "
-    "sensor's\n"
-    "heading drifting DEG_PER_MIN (default 3), runs the mode over the recorded sweeps and scores\n"
-    "it against ground truth: ATE RMSE of x-y (origin aligned), final and largest absolute\n"
-    "heading error, the same less the first heading input's error (aligned), degenerate fixes.\n"
-    "  --seconds N flight length after take-off (default 60); --seed N simulator seed (1)\n"
-    "  --json      one object: mode, scenario, heading_drift_deg_per_min, scans, accepted,\n"
-    "              degenerate, ate_rmse_m, heading_err_deg, max_heading_err_deg,\n"
-    "              frame_yaw_deg (first heading input − true yaw), heading_err_aligned_deg,\n"
-    "              max_heading_err_aligned_deg (both less frame_yaw_deg), map_points,\n"
-    "              seconds, slam_ms_median, flight_s, collided; with --sim also\n"
-    "              min_clearance_m (true closest approach; null when never measured) and\n"
-    "              clipped_legs. A figure not measured is null\n"
-    "  --trace FILE (--sim, --log) one CSV line per scan: estimate, truth, quality\n"
-    "\n"
-    "--log: replays a simulated flight's black-box log (kestrel-onboard --blackbox) open loop:\n"
-    "every sweep the live SLAM processed, with the attitude and height the daemon gave it, scored\n"
-    "against the log's ground truth like --sim (same output).\n"
-    "  --from-raw  the sweeps and attitude samples decoded again from the log's raw device bytes\n"
-    "              (kestrel-onboard --record-raw) through the drivers' codecs and the SCIP clock\n"
-    "              alignment, instead of the recorded lidar and imu streams\n"
-    "\n"
-    "--carmen:\n"
-    "Runs a SLAM mode (default kestrel) over a CARMEN log (FLASER / ROBOTLASER1 / ODOM / PARAM\n"
-    "lines), the log's odometry serving as the motion prior in place of the orientation sensor,\n"
-    "and scores the estimated poses with the relation metric of Kümmerle et al. 2009: for each\n"
-    "relation, the error of the estimated relative pose against the ground truth.\n"
-    "  --scans N   only the first N scans (relations outside them count as missing)\n"
-    "  By default the projection's maximum range is the log's sensor maximum.\n"
-    "  --set K=V   override one SLAM config field, e.g. --set kestrel.map_voxel=0.3\n"
-    "              (kestrel/slam/slam.h lists the fields; unknown keys are refused)\n"
-    "  --json      one JSON object: relations, missing, trans_mean_m, trans_std_m, rot_mean_deg,\n"
-    "              rot_std_deg, scans, accepted, degenerate, map_points, seconds, "
-    "slam_ms_per_scan,\n"
-    "              mode; the errors are null when no relation was scored\n";
 
 namespace {
 
@@ -173,7 +128,9 @@ int runSimEval(const SimFlightPlan& plan, const std::string& log_path, bool from
 
 }  // namespace
 
-int runSlamEval(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+namespace {
+
+struct SlamEvalArguments {
     std::string carmen, relations_path, mode = "kestrel";
     bool json = false;
     slam::SlamConfig config;
@@ -182,49 +139,135 @@ int runSlamEval(const std::vector<std::string>& args, std::ostream& out, std::os
     std::string sim_scenario, log_path, trace_path;
     bool from_raw = false;
     SimFlightPlan plan;
+};
+
+std::unique_ptr<CLI::App> slamEvalApp(SlamEvalArguments& a) {
+    auto app = commandApp(
+        "slam-eval",
+        "Scores a SLAM mode on one of three inputs (they exclude each other):\n"
+        "  kestrel-tool slam-eval --carmen FILE.clf --relations FILE.relations [--scans N]\n"
+        "  kestrel-tool slam-eval --sim SCENARIO [--heading-drift DEG_PER_MIN] [--seconds N] "
+        "[--seed N]\n"
+        "  kestrel-tool slam-eval --log FLIGHT.kbb [--from-raw]\n"
+        "each with [--mode M] [--set KEY=VALUE]... [--json].\n");
+    const std::string sim = "--sim: a simulated flight";
+    const std::string log = "--log: a black-box log";
+    const std::string carmen = "--carmen: a CARMEN log";
+    const std::string any = "Any input";
+    app->add_option(
+           "--sim", a.sim_scenario,
+           "flies a simulated flight (the scripted loop of bench-slam: simulator + flight\n"
+           "stack, localised by a ground-truth stand-in, full 1080-beam scans; its legs\n"
+           "clipped against the world's geometry with a 0.9 m clearance, so it flies\n"
+           "collision-free) with the orientation sensor's heading drifting DEG_PER_MIN\n"
+           "(default 3), runs the mode over the recorded sweeps and scores it against\n"
+           "ground truth: ATE RMSE of x-y (origin aligned), final and largest absolute\n"
+           "heading error, the same less the first heading input's error (aligned),\n"
+           "degenerate fixes")
+        ->type_name("SCENARIO")
+        ->group(sim);
+    app->add_option("--heading-drift", a.plan.heading_drift_deg_per_min,
+                    "the orientation sensor's heading drift, deg/min (default 3)")
+        ->type_name("DEG_PER_MIN")
+        ->check(number())
+        ->group(sim);
+    app->add_option("--seconds", a.plan.seconds, "flight length after take-off (default 60)")
+        ->type_name("N")
+        ->check(number([](double s) { return s > 0; }, "must be > 0"))
+        ->group(sim);
+    app->add_option("--seed", a.plan.seed, "simulator seed (default 1)")
+        ->type_name("N")
+        ->check(wholeNumber())
+        ->group(sim);
+    app->add_option("--log", a.log_path,
+                    "replays a simulated flight's black-box log (kestrel-onboard --blackbox) open\n"
+                    "loop: every sweep the live SLAM processed, with the attitude and height the\n"
+                    "daemon gave it, scored against the log's ground truth like --sim (same\n"
+                    "output)")
+        ->type_name("FLIGHT.kbb")
+        ->group(log);
+    app->add_flag("--from-raw", a.from_raw,
+                  "the sweeps and attitude samples decoded again from the log's raw device bytes\n"
+                  "(kestrel-onboard --record-raw) through the drivers' codecs and the SCIP clock\n"
+                  "alignment, instead of the recorded lidar and imu streams")
+        ->group(log);
+    app->add_option("--trace", a.trace_path,
+                    "(--sim, --log) one CSV line per scan: estimate, truth, quality")
+        ->type_name("FILE")
+        ->group(log);
+    app->add_option("--carmen", a.carmen,
+                    "runs the SLAM mode over a CARMEN log (FLASER / ROBOTLASER1 / ODOM / PARAM\n"
+                    "lines), the log's odometry serving as the motion prior in place of the\n"
+                    "orientation sensor, and scores the estimated poses with the relation metric\n"
+                    "of Kümmerle et al. 2009: for each relation, the error of the estimated\n"
+                    "relative pose against the ground truth. By default the projection's maximum\n"
+                    "range is the log's sensor maximum")
+        ->type_name("FILE.clf")
+        ->group(carmen);
+    app->add_option("--relations", a.relations_path, "the ground-truth relations (with --carmen)")
+        ->type_name("FILE.relations")
+        ->group(carmen);
+    app->add_option("--scans", a.max_scans,
+                    "only the first N scans (relations outside them count as missing)")
+        ->type_name("N")
+        ->check(wholeNumber())
+        ->group(carmen);
+    app->add_option("--mode", a.mode, "the SLAM mode: kestrel (default) or thesis")
+        ->type_name("M")
+        ->group(any);
+    // Applied in command-line order, as given: on parse.
+    app->add_option_function<std::string>(
+           "--set",
+           [&a](const std::string& kv) {
+               const auto eq = kv.find('=');
+               if (eq == std::string::npos)
+                   throw CLI::ValidationError("--set needs KEY=VALUE, got '" + kv + "'");
+               a.max_range_set |= kv.rfind("projection.max_range=", 0) == 0;
+               if (const auto e =
+                       slam::setConfigValue(a.config, kv.substr(0, eq), kv.substr(eq + 1));
+                   !e.empty())
+                   throw CLI::ValidationError(e);
+           },
+           "override one SLAM config field, e.g. --set kestrel.map_voxel=0.3\n"
+           "(kestrel/slam/slam.h lists the fields; unknown keys are refused)")
+        ->type_name("K=V")
+        ->trigger_on_parse()
+        ->group(any);
+    app->add_flag("--json", a.json,
+                  "one JSON object. --sim, --log: mode, scenario, heading_drift_deg_per_min,\n"
+                  "scans, accepted, degenerate, ate_rmse_m, heading_err_deg,\n"
+                  "max_heading_err_deg, frame_yaw_deg (first heading input − true yaw),\n"
+                  "heading_err_aligned_deg, max_heading_err_aligned_deg (both less\n"
+                  "frame_yaw_deg), map_points, seconds, slam_ms_median, flight_s, collided;\n"
+                  "with --sim also min_clearance_m (true closest approach; null when never\n"
+                  "measured) and clipped_legs. --carmen: relations, missing, trans_mean_m,\n"
+                  "trans_std_m, rot_mean_deg, rot_std_deg, scans, accepted, degenerate,\n"
+                  "map_points, seconds, slam_ms_per_scan, mode; the errors are null when no\n"
+                  "relation was scored. A figure not measured is null")
+        ->group(any);
+    return app;
+}
+
+}  // namespace
+
+std::string slamEvalUsage() {
+    SlamEvalArguments unused;
+    return slamEvalApp(unused)->help();
+}
+
+int runSlamEval(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+    SlamEvalArguments a;
+    const auto app = slamEvalApp(a);
+    if (const auto status = parseCommandLine(*app, args, out, err)) return *status;
+    const std::string &carmen = a.carmen, &relations_path = a.relations_path, &mode = a.mode;
+    const std::string &sim_scenario = a.sim_scenario, &log_path = a.log_path,
+                      &trace_path = a.trace_path;
+    const bool json = a.json, from_raw = a.from_raw, max_range_set = a.max_range_set;
+    const std::size_t max_scans = a.max_scans;
+    slam::SlamConfig& config = a.config;
+    SimFlightPlan& plan = a.plan;
+    // The rules between the options, after the parse.
     try {
-        for (std::size_t i = 0; i < args.size(); ++i) {
-            const auto value = [&]() -> const std::string& {
-                if (i + 1 >= args.size()) throw UsageError(args[i] + " needs a value");
-                return args[++i];
-            };
-            if (args[i] == "--carmen")
-                carmen = value();
-            else if (args[i] == "--relations")
-                relations_path = value();
-            else if (args[i] == "--mode")
-                mode = value();
-            else if (args[i] == "--scans")
-                max_scans = parseUnsigned(value(), "--scans");
-            else if (args[i] == "--json")
-                json = true;
-            else if (args[i] == "--sim")
-                sim_scenario = value();
-            else if (args[i] == "--log")
-                log_path = value();
-            else if (args[i] == "--from-raw")
-                from_raw = true;
-            else if (args[i] == "--trace")
-                trace_path = value();
-            else if (args[i] == "--heading-drift")
-                plan.heading_drift_deg_per_min = parseDouble(value(), "--heading-drift");
-            else if (args[i] == "--seconds")
-                plan.seconds = parseDouble(value(), "--seconds");
-            else if (args[i] == "--seed")
-                plan.seed = parseUnsigned(value(), "--seed");
-            else if (args[i] == "--set") {
-                const std::string& kv = value();
-                const auto eq = kv.find('=');
-                if (eq == std::string::npos)
-                    throw UsageError("--set needs KEY=VALUE, got '" + kv + "'");
-                max_range_set |= kv.rfind("projection.max_range=", 0) == 0;
-                if (const auto e =
-                        slam::setConfigValue(config, kv.substr(0, eq), kv.substr(eq + 1));
-                    !e.empty())
-                    throw UsageError(e);
-            } else
-                throw UsageError("unexpected argument '" + args[i] + "'");
-        }
         if ((!sim_scenario.empty()) + (!carmen.empty()) + (!log_path.empty()) > 1)
             throw UsageError("--sim, --log and --carmen exclude each other");
         if (sim_scenario.empty() && log_path.empty() && (carmen.empty() || relations_path.empty()))
@@ -233,9 +276,8 @@ int runSlamEval(const std::vector<std::string>& args, std::ostream& out, std::os
             throw UsageError("--from-raw needs --log (it re-decodes a log's raw device bytes)");
         if (!trace_path.empty() && sim_scenario.empty() && log_path.empty())
             throw UsageError("--trace needs --sim or --log");
-        if (!(plan.seconds > 0)) throw UsageError("--seconds must be > 0");
     } catch (const UsageError& e) {
-        err << "kestrel-tool slam-eval: " << e.what() << "\n" << kSlamEvalUsage;
+        err << "kestrel-tool slam-eval: " << e.what() << "\n" << app->help();
         return 2;
     }
 

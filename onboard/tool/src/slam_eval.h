@@ -9,6 +9,6 @@
 namespace kestrel::tool {
 
 int runSlamEval(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
-extern const char* const kSlamEvalUsage;
+std::string slamEvalUsage();  // generated from its options (command_line.h)
 
 }  // namespace kestrel::tool

@@ -204,4 +204,25 @@ TEST(BlackboxExport, BadUsageAndMissingLog) {
     EXPECT_EQ(run("log-info " + dir.file("none.kbb")).status, 1);
 }
 
+// The command lines are CLI11's (command_line.h): the first line names the option, then the help.
+TEST(BlackboxExport, UsageErrorsNameTheOption) {
+    auto first_line = [](const auto& r) { return r.out.substr(0, r.out.find('\n')); };
+    EXPECT_EQ(first_line(run("export")), "kestrel-tool export: LOG is required");
+    EXPECT_EQ(first_line(run("export a.kbb")), "kestrel-tool export: --csv is required");
+    EXPECT_EQ(first_line(run("export a.kbb --csv d --bogus")),
+              "kestrel-tool export: unknown option '--bogus' (see --help)");
+    EXPECT_EQ(first_line(run("export a.kbb --cvs d")),
+              "kestrel-tool export: unknown option '--cvs': did you mean --csv? (see --help)");
+    EXPECT_EQ(first_line(run("export a.kbb b.kbb --csv d")),
+              "kestrel-tool export: unexpected argument 'b.kbb' (see --help)");
+    EXPECT_EQ(first_line(run("log-info --repiar a.kbb")),
+              "kestrel-tool log-info: unknown option '--repiar': did you mean --repair? (see "
+              "--help)");
+    const auto help = run("log-info --help");
+    EXPECT_EQ(help.status, 0);
+    EXPECT_NE(help.out.find("Usage: kestrel-tool log-info [OPTIONS] LOG"), std::string::npos)
+        << help.out;
+    EXPECT_NE(help.out.find("  --repair"), std::string::npos) << help.out;
+}
+
 #endif  // KESTREL_TOOL

@@ -12,7 +12,8 @@ kestrel_add_gtest(cloud_diff_tool_test
     SOURCES tst_diff_command.cpp box_sampler.h
             ${PROJECT_SOURCE_DIR}/onboard/tool/src/diff_command.cpp
             ${PROJECT_SOURCE_DIR}/onboard/tool/src/arguments.cpp
-    LIBS kestrel::cloud kestrel::sim_env kestrel::onboard_json
+            ${PROJECT_SOURCE_DIR}/onboard/tool/src/command_line.cpp
+    LIBS kestrel::cloud kestrel::sim_env kestrel::onboard_json kestrel::cli
     TIMEOUT 120)
 target_include_directories(cloud_diff_tool_test PRIVATE ${PROJECT_SOURCE_DIR}/onboard/tool/src)
 target_compile_definitions(cloud_diff_tool_test PRIVATE

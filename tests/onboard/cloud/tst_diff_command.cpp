@@ -193,7 +193,7 @@ TEST_F(DiffCommand, ProgressAndSeveralOutputs) {
 TEST_F(DiffCommand, UsageAndInputErrors) {
     std::ostringstream out, err;
     EXPECT_EQ(tool::runDiff({"a.ply"}, out, err), 2);
-    EXPECT_NE(err.str().find("two clouds"), std::string::npos);
+    EXPECT_EQ(err.str().substr(0, err.str().find('\n')), "kestrel-tool diff: B is required");
     EXPECT_EQ(tool::runDiff({"a.ply", "b.ply"}, out, err), 2);  // no -o
     EXPECT_EQ(tool::runDiff({"a.ply", "b.ply", "-o", "d.ply", "--threshold", "-1"}, out, err), 2);
     EXPECT_EQ(tool::runDiff({"a.ply", "b.ply", "-o", "d.ply", "--frobnicate"}, out, err), 2);
@@ -208,4 +208,27 @@ TEST_F(DiffCommand, UsageAndInputErrors) {
     EXPECT_EQ(tool::runDiff({path("none.ply"), path("none2.ply"), "-o", path("d.ply")}, out, err),
               1);
     EXPECT_NE(err.str().find("none.ply: no such file"), std::string::npos) << err.str();
+}
+
+// The command line is CLI11's (command_line.h): the first line names the option.
+TEST_F(DiffCommand, UsageErrorsNameTheOption) {
+    auto first_line = [](const std::vector<std::string>& args) {
+        std::ostringstream out, err;
+        EXPECT_EQ(tool::runDiff(args, out, err), 2);
+        return err.str().substr(0, err.str().find('\n'));
+    };
+    EXPECT_EQ(first_line({"a.ply", "b.ply"}), "kestrel-tool diff: --output is required");
+    EXPECT_EQ(first_line({"a.ply", "b.ply", "c.ply", "-o", "d.ply"}),
+              "kestrel-tool diff: unexpected argument 'c.ply' (see --help)");
+    EXPECT_EQ(first_line({"a.ply", "b.ply", "-o", "d.ply", "--threshold", "-1"}),
+              "kestrel-tool diff: --threshold: must be positive");
+    EXPECT_EQ(first_line({"a.ply", "b.ply", "-o", "d.ply", "--treshold", "1"}),
+              "kestrel-tool diff: unknown option '--treshold': did you mean --threshold? (see "
+              "--help)");
+    EXPECT_EQ(first_line({"a.ply", "b.ply", "-o", "d.ply", "--init", "1,2,x,4"}),
+              "kestrel-tool diff: bad number 'x' for --init");
+    const std::string help = tool::diffUsage();
+    for (const char* part : {"Usage: kestrel-tool diff [OPTIONS] A B", "-o,--output OUT",
+                             "--threshold M", "--init X,Y,Z,YAW", "metres (default 0.10)"})
+        EXPECT_NE(help.find(part), std::string::npos) << part << "\n" << help;
 }

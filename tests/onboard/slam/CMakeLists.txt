@@ -24,16 +24,17 @@ if(TARGET kestrel_tool_pcl)
     kestrel_add_gtest(bench_slam_tool_test
         SOURCES bench_slam_tool_test.cpp ${tool_src}/bench_slam.cpp ${tool_src}/slam_eval.cpp
                 ${tool_src}/slam_eval_flight.cpp ${tool_src}/slam_eval_log.cpp
-                ${tool_src}/arguments.cpp
+                ${tool_src}/arguments.cpp ${tool_src}/command_line.cpp
         LIBS kestrel_tool_pcl kestrel::slam kestrel::sim kestrel::sim_env kestrel::control
-             kestrel::blackbox_format kestrel::blackbox_raw kestrel::onboard_json
+             kestrel::blackbox_format kestrel::blackbox_raw kestrel::onboard_json kestrel::cli
         TIMEOUT 120)
     target_include_directories(bench_slam_tool_test PRIVATE ${tool_src})
     if(TARGET kestrel-onboard AND TARGET kestrel::cloud)
         kestrel_add_gtest(postprocess_tool_test
             SOURCES postprocess_tool_test.cpp ${tool_src}/postprocess.cpp ${tool_src}/arguments.cpp
+                    ${tool_src}/command_line.cpp
             LIBS kestrel_tool_pcl kestrel::slam kestrel::blackbox_format kestrel::cloud
-                 kestrel::control
+                 kestrel::control kestrel::cli
             TIMEOUT 180)
         target_include_directories(postprocess_tool_test PRIVATE ${tool_src})
         target_compile_definitions(postprocess_tool_test PRIVATE

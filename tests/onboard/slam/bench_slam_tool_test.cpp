@@ -114,7 +114,8 @@ TEST(BenchSlamTool, DenseMapStoresMorePointsAndNoPclSkipsIt) {
 TEST(BenchSlamTool, BadArgumentsAreRefusedWithTheReason) {
     std::ostringstream out, err;
     EXPECT_EQ(kestrel::tool::runBenchSlam({"--seconds", "-1"}, out, err), 2);
-    EXPECT_NE(err.str().find("--seconds must be > 0"), std::string::npos) << err.str();
+    EXPECT_EQ(err.str().substr(0, err.str().find('\n')),
+              "kestrel-tool bench-slam: --seconds: must be > 0");
     std::ostringstream out2, err2;
     EXPECT_EQ(kestrel::tool::runBenchSlam({"--set", "kestrel.nope=1"}, out2, err2), 2);
     EXPECT_NE(err2.str().find("unknown SLAM config key"), std::string::npos) << err2.str();
@@ -159,6 +160,29 @@ TEST(SlamEvalSim, ScoresASimulatedFlightAgainstGroundTruth) {
     std::ostringstream out2, err2;
     EXPECT_EQ(kestrel::tool::runSlamEval({"--sim", "arena", "--carmen", "x.clf"}, out2, err2), 2);
     EXPECT_NE(err2.str().find("exclude each other"), std::string::npos) << err2.str();
+}
+
+// The command lines are CLI11's (command_line.h): the first line names the option.
+TEST(SlamEvalSim, UsageErrorsNameTheOption) {
+    auto first_line = [](const std::ostringstream& s) {
+        return s.str().substr(0, s.str().find('\n'));
+    };
+    std::ostringstream out, err;
+    EXPECT_EQ(kestrel::tool::runSlamEval({"--sim", "arena", "--seconds", "0"}, out, err), 2);
+    EXPECT_EQ(first_line(err), "kestrel-tool slam-eval: --seconds: must be > 0");
+    std::ostringstream out2, err2;
+    EXPECT_EQ(kestrel::tool::runSlamEval({"--sim", "arena", "--sed", "3"}, out2, err2), 2);
+    EXPECT_EQ(first_line(err2),
+              "kestrel-tool slam-eval: unknown option '--sed': did you mean --seed? (see --help)");
+    std::ostringstream out3, err3;
+    EXPECT_EQ(kestrel::tool::runBenchSlam({"--json", "--heading-drift", "x"}, out3, err3), 2);
+    EXPECT_EQ(first_line(err3), "kestrel-tool bench-slam: --heading-drift: 'x' is not a number");
+    const std::string help = kestrel::tool::slamEvalUsage();
+    for (const char* part :
+         {"--sim: a simulated flight:", "--log: a black-box log:", "--carmen: a CARMEN log:",
+          "--relations FILE.relations", "--set K=V", "--seconds N", "--from-raw"})
+        EXPECT_NE(help.find(part), std::string::npos) << part << "\n" << help;
+    EXPECT_NE(kestrel::tool::benchSlamUsage().find("--dense-map"), std::string::npos);
 }
 
 }  // namespace

@@ -12,9 +12,10 @@ target_include_directories(slam_eval_flight_test PRIVATE ${tool_src})
 # ../shared is there), damage counted, bad usage refused.
 find_package(nlohmann_json 3.10 REQUIRED)
 kestrel_add_gtest(decode_command_test
-    SOURCES decode_command_test.cpp ${tool_src}/decode_command.cpp
+    SOURCES decode_command_test.cpp ${tool_src}/decode_command.cpp ${tool_src}/command_line.cpp
+            ${tool_src}/arguments.cpp
     LIBS kestrel::driver_xbus kestrel::driver_scip2 kestrel::driver_srf02 kestrel::driver_mavlink
-        kestrel::blackbox_raw kestrel::onboard_json
+        kestrel::blackbox_raw kestrel::onboard_json kestrel::cli
         nlohmann_json::nlohmann_json
     TIMEOUT 60)
 target_include_directories(decode_command_test PRIVATE ${tool_src})

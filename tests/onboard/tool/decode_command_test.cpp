@@ -291,6 +291,16 @@ TEST(DecodeCommand, RefusesWhatItCannotDecode) {
     EXPECT_EQ(decode({"sicp2", "f"}).rc, 2);
     EXPECT_EQ(decode({"xbus", "f", "--frobnicate"}).rc, 2);
     EXPECT_EQ(decode({"srf02", "f", "--unit", "furlong"}).rc, 2);
+    // The command line is CLI11's (command_line.h): the first line names what was refused.
+    auto first_line = [](const Decoded& d) { return d.err.substr(0, d.err.find('\n')); };
+    EXPECT_EQ(first_line(decode({})), "kestrel-tool decode: FORMAT is required");
+    EXPECT_EQ(first_line(decode({"sicp2", "f"})),
+              "kestrel-tool decode: FORMAT: sicp2 not in {xbus,scip2,srf02,mavlink}");
+    EXPECT_EQ(first_line(decode({"srf02", "f", "--unit", "furlong"})),
+              "kestrel-tool decode: --unit: furlong not in {cm,in}");
+    EXPECT_EQ(first_line(decode({"xbus", "f", "--jsno"})),
+              "kestrel-tool decode: unknown option '--jsno': did you mean --json? (see --help)");
+    EXPECT_NE(decodeUsage().find("--device lidar|imu|sonar"), std::string::npos) << decodeUsage();
     const Decoded missing = decode({"xbus", dir.file("nothing.bin")});
     EXPECT_EQ(missing.rc, 1);
     EXPECT_NE(missing.err.find("cannot open"), std::string::npos);

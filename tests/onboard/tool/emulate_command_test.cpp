@@ -165,4 +165,32 @@ TEST(EmulateCommandTest, BadFaultsAreUsageErrors) {
         << slurp(log);
 }
 
+// The command line is CLI11's (command_line.h): a range or an enumeration refused by name.
+TEST(EmulateCommandTest, BadValuesNameTheOption) {
+    kestrel::testing::TempDir dir("emulate");
+    const std::string log = dir.file("out.txt");
+    struct Case {
+        std::vector<std::string> args;
+        std::string first_line;
+    };
+    for (const auto& c : {
+             Case{{"--tcp-port", "70000"}, "kestrel-tool emulate: --tcp-port: must be 0..65535"},
+             Case{{"--fc-autopilot", "px5"},
+                  "kestrel-tool emulate: --fc-autopilot: px5 not in {px4,ardupilot}"},
+             Case{{"--mti-baud", "9600"},
+                  "kestrel-tool emulate: --mti-baud: takes 115200, 230400, 460800 or 921600"},
+             Case{{"--no-fcc"},
+                  "kestrel-tool emulate: unknown option '--no-fcc': did you mean --no-fc? (see "
+                  "--help)"},
+         }) {
+        std::vector<std::string> args = {"--scenario", "arena", "--dir", dir.path().string()};
+        args.insert(args.end(), c.args.begin(), c.args.end());
+        Process p = spawnTool(args, log);
+        ASSERT_GT(p.pid, 0);
+        EXPECT_EQ(waitExit(p, 20s), 2);
+        const std::string text = slurp(log);
+        EXPECT_EQ(text.substr(0, text.find('\n')), c.first_line) << text;
+    }
+}
+
 }  // namespace

@@ -109,13 +109,44 @@ TEST(ToolScan, UsageErrors) {
     EXPECT_NE(r.output.find("unknown scenario 'no-such-place'"), std::string::npos) << r.output;
 }
 
+// The command line is CLI11's (command_line.h): each error names the option, then the help.
+TEST(ToolScan, ErrorsNameTheOptionAndTheNearestOne) {
+    auto first_line = [](const Result& r) { return r.output.substr(0, r.output.find('\n')); };
+    Result r = run("scan --scenario arena --pose 0 0 1 0 0 0 --sede 3");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(first_line(r),
+              "kestrel-tool scan: unknown option '--sede': did you mean --seed? (see --help)");
+    EXPECT_NE(r.output.find("Usage: kestrel-tool scan [OPTIONS]"), std::string::npos) << r.output;
+    r = run("scan --scenario arena --pose 0 0 1 0 0 0 --noise maybe");
+    EXPECT_EQ(first_line(r), "kestrel-tool scan: --noise: maybe not in {on,off}");
+    r = run("scan --scenario arena --pose 0 0 1 0 0 0 --seed -1");
+    EXPECT_EQ(first_line(r), "kestrel-tool scan: bad whole number '-1' for --seed");
+    r = run("scan --pose 0 0 1 0 0 0");
+    EXPECT_EQ(first_line(r), "kestrel-tool scan: --scenario is required");
+    r = run("scan --scenario arena --pose 0 0 1");
+    EXPECT_EQ(first_line(r), "kestrel-tool scan: --pose needs X Y Z ROLL PITCH YAW");
+    r = run("scan --scenario arena --pose 0 0 1 0 0 --noise off");
+    EXPECT_EQ(first_line(r), "kestrel-tool scan: --pose needs X Y Z ROLL PITCH YAW");
+    r = run("scna --scenario arena");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(first_line(r), "kestrel-tool: unknown command 'scna': did you mean scan?");
+    r = run("scenarios --all");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(first_line(r), "kestrel-tool scenarios: unknown option '--all' (see --help)");
+}
+
 TEST(ToolScan, Help) {
     Result r = run("--help");
     EXPECT_EQ(r.status, 0);
     EXPECT_NE(r.output.find("scan"), std::string::npos);
     r = run("scan --help");
     EXPECT_EQ(r.status, 0);
-    EXPECT_NE(r.output.find("--pose X Y Z ROLL PITCH YAW"), std::string::npos);
+    for (const char* option : {"--scenario SCENARIO REQUIRED", "--pose X Y Z ROLL PITCH YAW",
+                               "--noise on|off", "--seed N", "-h,--help"})
+        EXPECT_NE(r.output.find(option), std::string::npos) << option << "\n" << r.output;
+    EXPECT_NE(r.output.find("noise seed (default 1); the same seed gives the same scan"),
+              std::string::npos)
+        << r.output;
     r = run("scenarios");
     EXPECT_EQ(r.status, 0);
     EXPECT_NE(r.output.find("chimney"), std::string::npos);
