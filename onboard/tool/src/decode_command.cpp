@@ -421,10 +421,13 @@ std::unique_ptr<CLI::App> decodeApp(DecodeArguments& d) {
         "64 hex digits)\n"
         "Exit status: 0 decoded (damage is reported, not fatal), 1 unreadable file, 2 bad "
         "usage.\n");
-    app->add_option("FORMAT", d.format, "xbus, scip2, srf02 or mavlink")
+    app->add_option("FORMAT", d.format, "the device's protocol")
+        ->type_name("xbus|scip2|srf02|mavlink")
         ->required()
         ->check(CLI::IsMember({"xbus", "scip2", "srf02", "mavlink"}).description(""));
-    app->add_option("FILE", d.file, "the capture, or a black-box log (.kbb)")->required();
+    app->add_option("FILE", d.file, "the capture, or a black-box log (.kbb)")
+        ->type_name("PATH")
+        ->required();
     app->add_flag("--json", d.as_json, "one JSON object per line");
     app->add_option_function<std::string>(
            "--device", [&d](const std::string& v) { d.device = v; },

@@ -103,8 +103,8 @@ std::unique_ptr<CLI::App> diffApp(DiffArguments& d) {
         "than the\nthreshold from the other cloud is a change: 'appeared' (in B, not in A) or "
         "'disappeared'\n(in A, not in B), grouped into clusters (Euclidean clustering) with size "
         "and centroid.\n");
-    app->add_option("A", d.a, "the earlier inspection's cloud")->required();
-    app->add_option("B", d.b, "the later one, aligned onto A")->required();
+    app->add_option("A", d.a, "the earlier inspection's cloud")->type_name("CLOUD")->required();
+    app->add_option("B", d.b, "the later one, aligned onto A")->type_name("CLOUD")->required();
     app->add_option("-o,--output", d.outputs,
                     "the differences, .ply or .pcd: x y z label (1 appeared, 2 disappeared),\n"
                     "in A's frame; repeat -o to write several files (e.g. both formats)")

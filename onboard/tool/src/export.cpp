@@ -42,7 +42,7 @@ std::unique_ptr<CLI::App> exportApp(std::string& log, std::string& dir) {
         "device,\nDIR/raw-lidar.bin, raw-imu.bin, raw-sonar.bin: every byte the driver read, in "
         "order, for\nkestrel-tool decode scip2|xbus|srf02 FILE. A damaged log is exported as far "
         "as it can be\nread, and what was lost is reported on stderr.\n");
-    app->add_option("LOG", log, "the black-box log (.kbb)")->required();
+    app->add_option("LOG", log, "the black-box log (.kbb)")->type_name("FILE")->required();
     app->add_option("--csv", dir, "the folder the CSV files go to")->type_name("DIR")->required();
     return app;
 }
@@ -52,7 +52,7 @@ std::unique_ptr<CLI::App> logInfoApp(std::string& log, bool& repair) {
         "log-info",
         "Prints the flight header of the black-box log LOG, the record count and time span of "
         "each\nstream, and whether the log is complete or what a crash or cut lost.\n");
-    app->add_option("LOG", log, "the black-box log (.kbb)")->required();
+    app->add_option("LOG", log, "the black-box log (.kbb)")->type_name("FILE")->required();
     app->add_flag(
         "--repair", repair,
         "first makes a log a crash left as two files (LOG and LOG-wal) one file, with\n"

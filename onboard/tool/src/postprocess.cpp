@@ -30,7 +30,7 @@ std::unique_ptr<CLI::App> postprocessApp(PostprocessArguments& a) {
         "neighbours, puts every return at its re-estimated pose, removes outliers (PCL\n"
         "StatisticalOutlierRemoval) and thins the cloud (PCL VoxelGrid), and writes the "
         "inspection\ncloud as binary PLY or PCD (by the extension).\n");
-    app->add_option("LOG", a.log_path, "the black-box log (.kbb)")->required();
+    app->add_option("LOG", a.log_path, "the black-box log (.kbb)")->type_name("FILE")->required();
     app->add_option("-o", a.output, "output, .ply or .pcd")->type_name("FILE")->required();
     app->add_option("--voxel", a.filter.voxel,
                     "VoxelGrid leaf in m (default 0.02; 0 = keep every inlier)")
