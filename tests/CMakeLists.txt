@@ -3,7 +3,7 @@ include(KestrelTesting)
 # Each folder mirrors a source folder; a folder is added when its part is built.
 set(kestrel_test_dirs protocol)
 if(KESTREL_BUILD_ONBOARD)
-    list(APPEND kestrel_test_dirs onboard integration spec_client fuzz packaging)
+    list(APPEND kestrel_test_dirs onboard integration spec_client fuzz packaging figures)
 endif()
 if(KESTREL_BUILD_STATION)
     list(APPEND kestrel_test_dirs widgets app)
