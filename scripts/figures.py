@@ -126,7 +126,7 @@ def fmt(v, digits=None):
         return str(v)
     if digits is not None:
         return f"{v:.{digits}f}"
-    return f"{v:g}"
+    return f"{v:.4g}"
 
 
 def value_text(v, digits=None):
@@ -395,7 +395,8 @@ def bench_figures(out, cmd, dense):
         figs.append(figure(f"{pre} large_map_speedup_vs_thesis",
                            out.get("large_map_speedup_vs_thesis"), "×", cmd, None, g))
     else:
-        for k in ("speedup_vs_thesis", "speedup_vs_pcl_icp"):
+        for k in ("cpu_speedup_vs_thesis", "cpu_speedup_vs_pcl_icp", "speedup_vs_thesis",
+                  "speedup_vs_pcl_icp"):
             figs.append(figure(f"{pre} {k}", out.get(k), "×", cmd, None, g))
     return figs
 
