@@ -246,8 +246,12 @@ class Runner:
 
     def cmdline(self, argv):
         """The command as a reader would type it in the repository root."""
-        return " ".join(shlex.quote(os.path.relpath(a, REPO) if os.path.isabs(a)
-                                    and a.startswith(REPO + os.sep) else a) for a in argv)
+        def short(a):
+            # Paths in the repository or beside it (../shared) as the README writes them.
+            if os.path.isabs(a) and not os.path.relpath(a, REPO).startswith(".." + os.sep + ".."):
+                return os.path.relpath(a, REPO)
+            return a
+        return " ".join(shlex.quote(short(a)) for a in argv)
 
     def run(self, argv, timeout, want_json=True):
         """Runs argv in the repository root; its JSON (the last stdout line that parses), or
@@ -432,8 +436,9 @@ def measure(args):
     groups = set(args.only.split(",")) if args.only else set(GROUPS)
     unknown = groups - set(GROUPS)
     if unknown:
-        raise SystemExit(f"figures: unknown group(s) {', '.join(sorted(unknown))}; "
-                         f"known: {', '.join(GROUPS)}")
+        print(f"figures: unknown group(s) {', '.join(sorted(unknown))}; "
+              f"known: {', '.join(GROUPS)}", file=sys.stderr)
+        raise SystemExit(2)
     needs = []
     if groups & {"mission", "speed", "load"}:
         needs.append(onboard)
