@@ -166,7 +166,8 @@ def render_markdown(result):
     figs = {f["name"]: f for f in result["figures"]}
     md = ["# Kestrel's headline figures", "",
           f"Measured {result['finished']} on {result['host']} ({result['cpus']} CPUs, load "
-          f"average {result['loadavg']} at the start), `{result['command']}`; "
+          f"average {result['loadavg']} at the start, {result.get('loadavg_end', '?')} at the "
+          f"end: timings and thesis SLAM's flights depend on it), `{result['command']}`; "
           f"binaries {result['bin']}, commit {result['commit']}. ✓ a target met, ✗ missed; "
           "every figure with its target, source and command is in the last table and in "
           "figures.json.", ""]
@@ -530,6 +531,7 @@ def measure(args):
             "started": started.isoformat(timespec="seconds"),
             "finished": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
             "host": os.uname().nodename, "cpus": os.cpu_count(), "loadavg": loadavg,
+            "loadavg_end": " ".join(f"{x:.2f}" for x in os.getloadavg()),
             "bin": args.bin, "data": args.data, "commit": git_commit(), "jobs": args.jobs,
             "quick": args.quick, "seeds": args.seeds, "notes": notes, "figures": figs,
             "failures": r.failures}
