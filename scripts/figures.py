@@ -167,7 +167,7 @@ def render_markdown(result):
     md = ["# Kestrel's headline figures", "",
           f"Measured {result['finished']} on {result['host']} ({result['cpus']} CPUs, load "
           f"average {result['loadavg']} at the start, {result.get('loadavg_end', '?')} at the "
-          f"end: timings and thesis SLAM's flights depend on it), `{result['command']}`; "
+          f"end: the timings depend on it), `{result['command']}`; "
           f"binaries {result['bin']}, commit {result['commit']}. ✓ a target met, ✗ missed; "
           "every figure with its target, source and command is in the last table and in "
           "figures.json.", ""]
