@@ -244,6 +244,7 @@ class Runner:
     def __init__(self, args):
         self.args = args
         self.failures = []
+        self.outputs = []  # every command's own JSON, kept in figures.json to check against
 
     def cmdline(self, argv):
         """The command as a reader would type it in the repository root."""
@@ -279,9 +280,11 @@ class Runner:
             return p.stdout
         for out in reversed(p.stdout.strip().splitlines()):
             try:
-                return json.loads(out)
+                obj = json.loads(out)
             except ValueError:
                 continue
+            self.outputs.append({"command": line, "seconds": round(took, 1), "output": obj})
+            return obj
         self.failures.append({"command": line, "why": "no JSON object on stdout"})
         return None
 
@@ -391,14 +394,19 @@ def bench_figures(out, cmd, dense):
             if mode == "kestrel":
                 tgt = target("<=", 1.0 if "median" in k else 3.0, src)
             figs.append(figure(f"{pre} {mode} {lm}{k}", m.get(lm + k), "ms", cmd, tgt, g))
+        if dense:
+            # The whole flight's figures too: thesis's map stays below 10^5 points on the arena,
+            # and the README's dense ratio is of these medians.
+            for k in ("cpu_median_ms", "cpu_p99_ms"):
+                figs.append(figure(f"{pre} {mode} {k}", m.get(k), "ms", cmd, None, g))
         figs.append(figure(f"{pre} {mode} map_points", m.get("map_points"), "points", cmd,
                            None, g))
         if dense:
             figs.append(figure(f"{pre} {mode} large_map_scans", m.get("large_map_scans"),
                                "scans", cmd, None, g))
     if dense:
-        figs.append(figure(f"{pre} large_map_speedup_vs_thesis",
-                           out.get("large_map_speedup_vs_thesis"), "×", cmd, None, g))
+        for k in ("large_map_speedup_vs_thesis", "cpu_speedup_vs_thesis"):
+            figs.append(figure(f"{pre} {k}", out.get(k), "×", cmd, None, g))
     else:
         for k in ("cpu_speedup_vs_thesis", "cpu_speedup_vs_pcl_icp", "speedup_vs_thesis",
                   "speedup_vs_pcl_icp"):
@@ -494,7 +502,9 @@ def measure(args):
                 return key, argv, None
             try:
                 with open(rep) as f:
-                    return key, argv, json.load(f)
+                    obj = json.load(f)
+                r.outputs.append({"command": r.cmdline(argv), "output": obj})
+                return key, argv, obj
             except (OSError, ValueError) as e:
                 r.failures.append({"command": r.cmdline(argv), "why": f"report {rep}: {e}"})
                 return key, argv, None
@@ -524,7 +534,14 @@ def measure(args):
         argv = [sys.executable, os.path.join(REPO, "scripts", "load-test.py"), "--daemon",
                 onboard, "--json"] + (["--seconds", "20"] if args.quick else [])
         line = r.cmdline(argv).replace(shlex.quote(sys.executable), "python3", 1)
-        figs += load_figures(r.run(argv, 1800), line)
+        dense = {f["name"]: f for f in bench_figures(
+        {"kestrel": {"large_map_cpu_median_ms": 0.14, "large_map_cpu_p99_ms": 3.5},
+         "thesis": {"cpu_median_ms": 5.5}, "cpu_speedup_vs_thesis": 34.9}, "d", True)}
+    assert dense["bench-slam dense kestrel large_map_cpu_median_ms"]["met"] is True
+    assert dense["bench-slam dense kestrel large_map_cpu_p99_ms"]["met"] is False
+    assert dense["bench-slam dense thesis large_map_cpu_median_ms"]["met"] is None
+    assert dense["bench-slam dense cpu_speedup_vs_thesis"]["value"] == 34.9
+    figs += load_figures(r.run(argv, 1800), line)
     tmp.cleanup()
 
     return {"command": "scripts/figures.py " + " ".join(shlex.quote(a) for a in sys.argv[1:]),
@@ -534,7 +551,7 @@ def measure(args):
             "loadavg_end": " ".join(f"{x:.2f}" for x in os.getloadavg()),
             "bin": args.bin, "data": args.data, "commit": git_commit(), "jobs": args.jobs,
             "quick": args.quick, "seeds": args.seeds, "notes": notes, "figures": figs,
-            "failures": r.failures}
+            "failures": r.failures, "outputs": r.outputs}
 
 
 def git_commit():
