@@ -1,6 +1,6 @@
 # scripts/figures.py: every headline figure of the README against its target.
 # - figures_self_test (default suite, < 1 s): the script's target checks and table rendering.
-# - figures (label `figures`, `ctest -L figures`): the whole measurement, about 30-40 minutes on
+# - figures (label `figures`, `ctest -L figures`): the whole measurement, about 20 minutes on
 #   the project's 2-core machine (30 flights, the Freiburg logs, bench-slam's 60 s and 900 s runs,
 #   the load test), so `./kestrel test` leaves it out (-LE '^figures$'). It reads the Freiburg logs
 #   from KESTREL_SHARED_DIR (../shared beside the checkout, as in CI) and writes
