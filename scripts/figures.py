@@ -534,14 +534,7 @@ def measure(args):
         argv = [sys.executable, os.path.join(REPO, "scripts", "load-test.py"), "--daemon",
                 onboard, "--json"] + (["--seconds", "20"] if args.quick else [])
         line = r.cmdline(argv).replace(shlex.quote(sys.executable), "python3", 1)
-        dense = {f["name"]: f for f in bench_figures(
-        {"kestrel": {"large_map_cpu_median_ms": 0.14, "large_map_cpu_p99_ms": 3.5},
-         "thesis": {"cpu_median_ms": 5.5}, "cpu_speedup_vs_thesis": 34.9}, "d", True)}
-    assert dense["bench-slam dense kestrel large_map_cpu_median_ms"]["met"] is True
-    assert dense["bench-slam dense kestrel large_map_cpu_p99_ms"]["met"] is False
-    assert dense["bench-slam dense thesis large_map_cpu_median_ms"]["met"] is None
-    assert dense["bench-slam dense cpu_speedup_vs_thesis"]["value"] == 34.9
-    figs += load_figures(r.run(argv, 1800), line)
+        figs += load_figures(r.run(argv, 1800), line)
     tmp.cleanup()
 
     return {"command": "scripts/figures.py " + " ".join(shlex.quote(a) for a in sys.argv[1:]),
@@ -591,6 +584,13 @@ def self_test():
     assert by["mission kestrel,kestrel honest rmse_target_m"]["met"] is True
     assert by["whole stack, kestrel, honest sensors: x real time"]["met"] is True
     figs += bench_figures({"kestrel": {"cpu_median_ms": 0.16, "cpu_p99_ms": 0.25}}, "b", False)
+    dense = {f["name"]: f for f in bench_figures(
+        {"kestrel": {"large_map_cpu_median_ms": 0.14, "large_map_cpu_p99_ms": 3.5},
+         "thesis": {"cpu_median_ms": 5.5}, "cpu_speedup_vs_thesis": 34.9}, "d", True)}
+    assert dense["bench-slam dense kestrel large_map_cpu_median_ms"]["met"] is True
+    assert dense["bench-slam dense kestrel large_map_cpu_p99_ms"]["met"] is False
+    assert dense["bench-slam dense thesis large_map_cpu_median_ms"]["met"] is None
+    assert dense["bench-slam dense cpu_speedup_vs_thesis"]["value"] == 34.9
     figs += load_figures({"load": {"tel": {"clients": 65, "min_hz": 25.0, "median_hz": 25.0}}},
                          "l")
     figs += freiburg_figures({("Intel", "kestrel"): (["t"], {"trans_mean_m": 0.0227,
