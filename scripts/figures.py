@@ -28,7 +28,8 @@ command failed (both listed at the end); 2 bad usage, binaries or data missing.
   --data DIR   the shared data folder (default: ../shared beside the repository, as in CI)
   --out DIR    where figures.json and figures.md go (default: out/figures)
   --jobs N     independent runs at once (default 2: the project's machine has 2 cores;
-               bench-slam and the load test always run alone, they measure time)
+               bench-slam, the load test and the speed figure's flights run alone: they
+               measure time)
   --seeds A-B  the mission's seeds (default 1-5); fewer seeds check "every seed" on fewer
   --only G,..  only these groups (freiburg, mission, speed, bench-slam, dense, load)
   --quick      skip the 900 s dense bench-slam and the thesis SLAM on MIT Killian Court,
@@ -342,7 +343,7 @@ def mission_command(c, s, sensors, seeds):
     return " ".join(argv) + f"  # N = {seeds}"
 
 
-def mission_figures(reports, seeds, seed_text, jobs, want_speed):
+def mission_figures(reports, seeds, seed_text, want_speed):
     figs, speed = [], []
     for c, s, sensors in ROWS:
         per = [reports.get((c, s, sensors, n)) or {} for n in seeds]
@@ -374,7 +375,7 @@ def mission_figures(reports, seeds, seed_text, jobs, want_speed):
             tgt = target(">=", 30, "issue 17 §3") if sensors == "honest" else None
             speed.append(figure(f"whole stack, kestrel, {sensors} sensors: x real time",
                                 [r.get("realtime_factor") for r in per], "×", cmd, tgt, "speed",
-                                note=f"the reports' realtime_factor, {jobs} flight(s) at once"))
+                                note="the reports' realtime_factor, one flight at a time"))
     return figs + speed
 
 
@@ -478,9 +479,11 @@ def measure(args):
     figs = []
     tmp = tempfile.TemporaryDirectory(prefix="kestrel-figures-")
 
-    # Independent runs (flights, slam-eval) in a pool of --jobs; the reports name what they
-    # measured, so a flight's figures do not depend on what ran beside it except its speed.
-    pool_jobs = []
+    # Independent runs (flights, slam-eval) in a pool of --jobs: a flight's figures do not depend
+    # on what runs beside it (the seeds are deterministic at --speed max), its speed does. So with
+    # the speed figure the kestrel flights, whose realtime_factor it is, fly one at a time after
+    # the pool (on this 2-core machine two at once gave 16-23x where one at a time gave 31-36x).
+    pool_jobs, alone_jobs = [], []
     if "freiburg" in groups:
         pool_jobs += [(("freiburg",) + k, a) for k, a in freiburg_jobs(args, r, tool)]
     if groups & {"mission", "speed"}:
@@ -489,8 +492,9 @@ def measure(args):
                 continue
             for n in seeds:
                 rep = os.path.join(tmp.name, f"{c}-{s}-{sensors}-{n}.json")
-                pool_jobs.append(((("mission", c, s, sensors, n)),
-                                  mission_argv(onboard, c, s, sensors, n, rep)))
+                alone = "speed" in groups and c == s == "kestrel"
+                (alone_jobs if alone else pool_jobs).append(
+                    (("mission", c, s, sensors, n), mission_argv(onboard, c, s, sensors, n, rep)))
     results = {}
 
     def one(job):
@@ -513,12 +517,14 @@ def measure(args):
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as ex:
         for key, argv, out in ex.map(one, pool_jobs):
             results[key] = (argv, out)
+    for key, argv, out in map(one, alone_jobs):
+        results[key] = (argv, out)
 
     if "freiburg" in groups:
         figs += freiburg_figures({k[1:]: v for k, v in results.items() if k[0] == "freiburg"}, r)
     if groups & {"mission", "speed"}:
         reports = {k[1:]: v[1] for k, v in results.items() if k[0] == "mission"}
-        mf = mission_figures(reports, seeds, args.seeds, args.jobs, "speed" in groups)
+        mf = mission_figures(reports, seeds, args.seeds, "speed" in groups)
         if "mission" not in groups:
             mf = [f for f in mf if f["group"] == "speed"]
         figs += mf
@@ -578,7 +584,7 @@ def self_test():
     figs = mission_figures({("kestrel", "kestrel", "honest", 1): {
         "completed": True, "collisions": 0, "rmse_target_m": 0.065, "max_drift_m": 0.31,
         "rmse_calculated_m": 0.04, "max_drift_calculated_m": 0.12, "realtime_factor": 34.1}},
-        [1], "1", 2, True)
+        [1], "1", True)
     by = {f["name"]: f for f in figs}
     assert by["mission kestrel,kestrel honest max_drift_m"]["met"] is False
     assert by["mission kestrel,kestrel honest rmse_target_m"]["met"] is True
