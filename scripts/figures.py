@@ -479,8 +479,9 @@ def measure(args):
     figs = []
     tmp = tempfile.TemporaryDirectory(prefix="kestrel-figures-")
 
-    # Independent runs (flights, slam-eval) in a pool of --jobs: a flight's figures do not depend
-    # on what runs beside it (the seeds are deterministic at --speed max), its speed does. So with
+    # Independent runs (flights, slam-eval) in a pool of --jobs: a kestrel flight's figures do not
+    # depend on what runs beside it (a seed gives the same flight at --speed max; thesis SLAM's
+    # flights and logs were seen to vary from run to run), its speed does. So with
     # the speed figure the kestrel flights, whose realtime_factor it is, fly one at a time after
     # the pool (on this 2-core machine two at once gave 16-23x where one at a time gave 31-36x).
     pool_jobs, alone_jobs = [], []
