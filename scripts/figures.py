@@ -134,7 +134,7 @@ def value_text(v, digits=None):
     """A list of per-seed figures as the README writes it: min–max (nulls named)."""
     if not isinstance(v, list):
         return fmt(v, digits)
-    if v and all(isinstance(x, bool) or x is None for x in v):
+    if any(isinstance(x, bool) for x in v) and all(isinstance(x, bool) or x is None for x in v):
         return f"{sum(1 for x in v if x is True)} / {len(v)} yes"
     nums = [x for x in v if isinstance(x, (int, float)) and not isinstance(x, bool)]
     nulls = len(v) - len(nums)
@@ -256,24 +256,25 @@ class Runner:
             return a
         return " ".join(shlex.quote(short(a)) for a in argv)
 
-    def run(self, argv, timeout, want_json=True):
+    def run(self, argv, timeout, want_json=True, failed=None):
         """Runs argv in the repository root; its JSON (the last stdout line that parses), or
-        None with the failure recorded."""
+        None with the failure recorded (in the list failed when given, else in failures)."""
+        failures = self.failures if failed is None else failed
         line = self.cmdline(argv)
         t0 = time.monotonic()
         print(f"figures: running {line}", file=sys.stderr, flush=True)
         try:
             p = subprocess.run(argv, cwd=REPO, capture_output=True, text=True, timeout=timeout)
         except subprocess.TimeoutExpired:
-            self.failures.append({"command": line, "why": f"no result after {timeout} s"})
+            failures.append({"command": line, "why": f"no result after {timeout} s"})
             return None
         except OSError as e:
-            self.failures.append({"command": line, "why": str(e)})
+            failures.append({"command": line, "why": str(e)})
             return None
         took = time.monotonic() - t0
         if p.returncode != 0:
             tail = (p.stderr or p.stdout).strip().splitlines()[-3:]
-            self.failures.append({"command": line, "why": f"exit {p.returncode}: "
+            failures.append({"command": line, "why": f"exit {p.returncode}: "
                                   + " / ".join(tail)})
             return None
         print(f"figures: done in {took:.1f} s: {line}", file=sys.stderr, flush=True)
@@ -501,17 +502,18 @@ def measure(args):
     def one(job):
         key, argv = job
         if key[0] == "mission":
-            text = r.run(argv, 600, want_json=False)
+            # A failed mission exits 1 and still writes its report (completed false): that is a
+            # figure, not a failed command. Without a report it is one.
+            why = []
+            r.run(argv, 600, want_json=False, failed=why)
             rep = argv[argv.index("--report") + 1]
-            if text is None:
-                return key, argv, None
             try:
                 with open(rep) as f:
                     obj = json.load(f)
                 r.outputs.append({"command": r.cmdline(argv), "output": obj})
                 return key, argv, obj
             except (OSError, ValueError) as e:
-                r.failures.append({"command": r.cmdline(argv), "why": f"report {rep}: {e}"})
+                r.failures += why or [{"command": r.cmdline(argv), "why": f"report {rep}: {e}"}]
                 return key, argv, None
         return key, argv, r.run(argv, 3600)
 
@@ -581,7 +583,7 @@ def self_test():
     assert figure("x", 5.0, "m", "cmd")["met"] is None  # no target: neither met nor missed
     assert value_text([0.075, 0.063, 0.07], 3) == "0.063–0.075"
     assert value_text([0.1, None], 3) == "0.100 (1 null)" and value_text(None) == "null"
-    assert value_text([True, False, None]) == "1 / 3 yes"
+    assert value_text([True, False, None]) == "1 / 3 yes" and value_text([None]) == "null"
     figs = mission_figures({("kestrel", "kestrel", "honest", 1): {
         "completed": True, "collisions": 0, "rmse_target_m": 0.065, "max_drift_m": 0.31,
         "rmse_calculated_m": 0.04, "max_drift_calculated_m": 0.12, "realtime_factor": 34.1}},
