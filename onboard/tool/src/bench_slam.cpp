@@ -40,11 +40,6 @@ struct Result {
 
 constexpr std::size_t kLargeMap = 100000;
 
-// NaN (null) over no values.
-double measured(const std::vector<double>& v, double p) {
-    return protocol::percentile(v, p);
-}
-
 // The mean, NaN (null) over no values.
 double mean(const std::vector<double>& v) {
     return v.empty() ? kNaN
@@ -103,18 +98,18 @@ Result measure(const std::string& name, slam::SlamEngine& engine, const SimFligh
     } peak(engine);
     r.score = runSimFlight(flight, peak);
     r.peak_mb = static_cast<double>(peak.peak) / (1024.0 * 1024.0);
-    r.median_ms = measured(r.score.scan_ms, 50);
-    r.p99_ms = measured(r.score.scan_ms, 99);
-    r.insert_median_ms = measured(r.score.insert_ms, 50);
-    r.cpu_median_ms = measured(peak.cpu_ms, 50);
-    r.cpu_p99_ms = measured(peak.cpu_ms, 99);
+    r.median_ms = protocol::percentile(r.score.scan_ms, 50);
+    r.p99_ms = protocol::percentile(r.score.scan_ms, 99);
+    r.insert_median_ms = protocol::percentile(r.score.insert_ms, 50);
+    r.cpu_median_ms = protocol::percentile(peak.cpu_ms, 50);
+    r.cpu_p99_ms = protocol::percentile(peak.cpu_ms, 99);
     r.mean_ms = mean(r.score.scan_ms);
     r.cpu_mean_ms = mean(peak.cpu_ms);
     r.large_scans = peak.large_ms.size();
-    r.large_median_ms = measured(peak.large_ms, 50);
-    r.large_p99_ms = measured(peak.large_ms, 99);
-    r.large_cpu_median_ms = measured(peak.large_cpu_ms, 50);
-    r.large_cpu_p99_ms = measured(peak.large_cpu_ms, 99);
+    r.large_median_ms = protocol::percentile(peak.large_ms, 50);
+    r.large_p99_ms = protocol::percentile(peak.large_ms, 99);
+    r.large_cpu_median_ms = protocol::percentile(peak.large_cpu_ms, 50);
+    r.large_cpu_p99_ms = protocol::percentile(peak.large_cpu_ms, 99);
     return r;
 }
 
