@@ -144,7 +144,7 @@ sensors::VehicleCommand VehicleStack::process(const sensors::SensorFrame& frame)
     in.fix_good = fix && s.fix_used;  // the estimator used it (gated against the INS)
     in.pilot_present = pilot_present_;
     in.battery_percent = battery_.percent();
-    in.target_reached = !abandoned_ && holdingAtTarget();
+    in.target_reached = !abandoned_ && (reached_at_stop_ || holdingAtTarget());
     in.target_abandoned = abandoned_;
     applySafety(safety_.update(*in_frame, in));
     if (s.state == control::FlightState::Landed) {
@@ -200,7 +200,10 @@ void VehicleStack::applySafety(const safety::SafetyOutput& out) {
                 // A take-off or move in progress is stopped first: the return starts from here.
                 if (flight_.state() != control::FlightState::Hold) flight_.hold();
                 const bool going = note(flight_.goTo(c.target), "return to the take-off point");
-                if (going) abandoned_.reset();  // the return is the goal now, not an old GOTO
+                if (going) {  // the return is the goal now, not an old GOTO
+                    abandoned_.reset();
+                    reached_at_stop_ = false;
+                }
                 if (!going) {
                     events_.push_back({"Safety",
                                        {now_, control::EventLevel::Warning,
@@ -425,7 +428,10 @@ control::CommandResult VehicleStack::command(
     if (r) {
         // A new goal (or a new kind of motion) replaces the one collision avoidance abandoned;
         // a command that changes neither (a gain, a mode) leaves the abandonment standing.
-        if (flight_.state() != state_before || flight_.goal() != goal_before) abandoned_.reset();
+        if (flight_.state() != state_before || flight_.goal() != goal_before) {
+            abandoned_.reset();
+            reached_at_stop_ = false;
+        }
         // An accepted command came from the pilot, so a pilot is present now. The presence flag
         // is sampled once per simulation batch (up to 1 s at --speed max); without this, a stale
         // "absent" taken before the pilot claimed the seat would restart the link-loss countdown
@@ -550,8 +556,13 @@ void VehicleStack::abandon(const std::string& cause, const char* component,
                        : state_before == control::FlightState::TakeOff ? "TAKEOFF"
                                                                        : "VEL";
     const Eigen::Vector3d at = s.estimate.position;
-    // Stopped within the radius in which a hold counts as arrival: the goal is reached.
-    if (goal_before && (*goal_before - at).norm() < kReachedRadius) return;
+    // Stopped within the radius in which a hold counts as arrival: the goal is reached, and stays
+    // so when PieEye then pushes the vehicle off it (the hold target moves with the push, so
+    // "holding at the target" would otherwise say reached wherever the push ends).
+    if (goal_before && (*goal_before - at).norm() < kReachedRadius) {
+        reached_at_stop_ = true;
+        return;
+    }
     std::string why = cause + " stopped the " + std::string(verb) + " at (" +
                       rllc::formatNumber(at.x(), 2) + ", " + rllc::formatNumber(at.y(), 2) + ", " +
                       rllc::formatNumber(at.z(), 2) + ")";
@@ -568,7 +579,7 @@ void VehicleStack::abandon(const std::string& cause, const char* component,
 
 bool VehicleStack::targetReached() const {
     std::lock_guard lock(mutex_);
-    return !abandoned_ && holdingAtTarget();
+    return !abandoned_ && (reached_at_stop_ || holdingAtTarget());
 }
 
 std::optional<std::string> VehicleStack::targetAbandoned() const {

@@ -161,7 +161,8 @@ class VehicleStack {
 
     VehicleSnapshot snapshot() const;
     // The target is reached: holding, setpoint at rest, estimate within 0.15 m and slow, and the
-    // goal was not abandoned (below).
+    // goal was not abandoned (below); or collision avoidance stopped the motion within 0.15 m of
+    // its goal (reached then, whatever PieEye's push does after it, until the next goal).
     bool targetReached() const;
     // Why the last commanded goal will not be reached: collision avoidance, or a failsafe hold
     // with a cause (SafetyCommand::cause, e.g. a LiDAR timeout), interrupted the GOTO, TAKEOFF or
@@ -239,6 +240,7 @@ class VehicleStack {
     std::uint64_t frames_ = 0;  // frames processed
     std::optional<bool> pilot_present_;
     std::optional<std::string> abandoned_;  // see targetAbandoned()
+    bool reached_at_stop_ = false;          // see targetReached()
     safety::BatteryMonitor battery_;
     std::vector<StackEvent> events_;
     std::vector<std::string> failsafes_;
