@@ -92,6 +92,7 @@ add_library(kestrel::station_core ALIAS kestrel_station_core)
 set_target_properties(kestrel_station_core PROPERTIES AUTOMOC ON)
 target_include_directories(kestrel_station_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(kestrel_station_core PUBLIC kestrel::widgets kestrel::cloud_view kestrel::protocol
+                      kestrel::sensors
                       Qt6::Widgets Qt6::Network
                       PRIVATE SDL2::SDL2 Qt6::Charts kestrel::blackbox_format)
 kestrel_warnings(kestrel_station_core)

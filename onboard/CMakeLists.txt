@@ -2,7 +2,8 @@
 #   cli/     the command-line conventions over CLI11 (kestrel::cli): --help, "did you mean"
 #   common/  the injected clock (kestrel::onboard_common); json_figure.h (NaN as null) for
 #            the JSON writers (kestrel::onboard_json)
-#   sensors/ sample types (LiDAR scan, IMU, sonar, baro, dose, battery), SensorSource, Actuator
+#   sensors/ sample types (LiDAR scan, IMU, sonar, baro, dose, battery), their frames (frames.h:
+#            the Z-Y-X attitude, angle wrapping, beam geometry), SensorSource, Actuator
 #   drivers/ one folder per real device: a pure codec and its Boost.Asio I/O
 #   sim/     the built-in simulator (scenarios, dynamics, sensors, ground truth)
 #   slam/    scan projection, SLAM engines (thesis, kestrel), CARMEN parser, relation metric

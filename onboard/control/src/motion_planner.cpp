@@ -4,13 +4,10 @@
 #include <cmath>
 #include <numbers>
 
+#include "kestrel/control/frames.h"
+
 namespace kestrel::control {
 namespace {
-
-double wrap(double a) {
-    a = std::remainder(a, 2.0 * std::numbers::pi);
-    return a <= -std::numbers::pi ? a + 2.0 * std::numbers::pi : a;
-}
 
 std::optional<std::string> validateRamp(const RampLimits& r, const char* name) {
     if (!(r.vmax > 0) || !(r.ramp_up_time > 0) || !(r.ramp_down_time > 0))
@@ -35,7 +32,7 @@ void MotionPlanner::holdAt(double t, const Eigen::Vector3d& position, double yaw
     sp_ = Setpoint{};
     sp_.t = t;
     sp_.position = position;
-    sp_.yaw = wrap(yaw);
+    sp_.yaw = wrapAngle(yaw);
     move_.reset();
     yaw_move_.reset();
     target_ = position;
@@ -60,7 +57,7 @@ void MotionPlanner::goTo(double t, const Eigen::Vector3d& target) {
 
 void MotionPlanner::yawTo(double t, double yaw) {
     update(t);
-    startYaw(t, wrap(yaw - sp_.yaw));
+    startYaw(t, wrapAngle(yaw - sp_.yaw));
 }
 
 void MotionPlanner::rotateBy(double t, double delta) {
@@ -152,7 +149,7 @@ void MotionPlanner::evalLinear(double t) {
 void MotionPlanner::evalYaw(double t) {
     const YawMove& y = *yaw_move_;
     const RampSample s = y.profile.at(t - y.t0);
-    sp_.yaw = wrap(y.yaw0 + s.s);
+    sp_.yaw = wrapAngle(y.yaw0 + s.s);
     sp_.yaw_rate = s.v;
     if (t - y.t0 >= y.profile.duration()) yaw_move_.reset();
 }
@@ -174,7 +171,7 @@ Setpoint MotionPlanner::update(double t) {
                                      config_.yaw_rate_accel * dt);
         const double r_old = sp_.yaw_rate;
         sp_.yaw_rate += dr;
-        sp_.yaw = wrap(sp_.yaw + 0.5 * (r_old + sp_.yaw_rate) * dt);
+        sp_.yaw = wrapAngle(sp_.yaw + 0.5 * (r_old + sp_.yaw_rate) * dt);
     } else {
         if (move_) evalLinear(t);
         if (yaw_move_) evalYaw(t);

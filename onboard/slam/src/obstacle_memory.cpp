@@ -86,13 +86,12 @@ void ObstacleMemory::update(const sensors::LidarScan& scan, const ProjectionConf
     ProjectionConfig veiled = projection;
     veiled.veil_angle = std::max(projection.veil_angle, config_.veil_angle);
     const std::vector<bool> keep = dropVeilingReturns(scan, veiled);
+    const frames::LidarMount mount{projection.mount_offset, projection.mount_yaw};
     for (long i = 0; i < n; ++i) {
         if (!keep[static_cast<std::size_t>(i)]) continue;
         const double range = scan.range[static_cast<std::size_t>(i)];
-        const double b =
-            scan.first_bearing + static_cast<double>(i) * scan.bearing_step + projection.mount_yaw;
-        const Eigen::Vector3d body =
-            projection.mount_offset + range * Eigen::Vector3d(std::cos(b), std::sin(b), 0.0);
+        const Eigen::Vector3d body = frames::beamInBody(
+            mount, range, scan.first_bearing + static_cast<double>(i) * scan.bearing_step);
         const Eigen::Vector3d w = position + r * body;
         if ((w - position).head<2>().squaredNorm() > r2) continue;
         const Eigen::Vector3f wf = w.cast<float>();

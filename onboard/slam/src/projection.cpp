@@ -56,24 +56,16 @@ PointCloud scanToBody(const sensors::LidarScan& scan, const ProjectionConfig& co
     PointCloud out;
     if (step < 1) step = 1;
     out.reserve(scan.range.size() / static_cast<std::size_t>(step) + 1);
-    const Eigen::Vector3d offset = config.mount_offset;
+    const frames::LidarMount mount{config.mount_offset, config.mount_yaw};
     const std::vector<bool> keep = dropVeilingReturns(scan, config);
     for (std::size_t i = 0; i < scan.range.size(); i += static_cast<std::size_t>(step)) {
         if (!keep[i]) continue;
         const double r = scan.range[i];
-        const double b =
-            scan.first_bearing + static_cast<double>(i) * scan.bearing_step + config.mount_yaw;
-        const Eigen::Vector3d p = offset + r * Eigen::Vector3d(std::cos(b), std::sin(b), 0.0);
-        out.push_back(p.cast<float>());
+        out.push_back(frames::beamInBody(
+                          mount, r, scan.first_bearing + static_cast<double>(i) * scan.bearing_step)
+                          .cast<float>());
     }
     return out;
-}
-
-Eigen::Matrix3d bodyToWorld(double roll, double pitch, double yaw) {
-    return (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
-            Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
-            Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
-        .toRotationMatrix();
 }
 
 PointCloud levelPoints(const PointCloud& body, double roll, double pitch) {

@@ -9,7 +9,7 @@
 #include "arguments.h"
 #include "command.h"
 #include "command_line.h"
-#include "kestrel/sim/attitude.h"
+#include "kestrel/sensors/frames.h"
 #include "kestrel/sim/lidar.h"
 #include "kestrel/sim/scenario.h"
 
@@ -104,8 +104,9 @@ int runScan(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     constexpr double kDeg = std::numbers::pi / 180.0;
     const auto& p = a.pose;
     std::mt19937_64 rng(seed);
-    const auto scan = lidar.scan(*world, Eigen::Vector3d(p[0], p[1], p[2]),
-                                 sim::bodyToWorld(p[3] * kDeg, p[4] * kDeg, p[5] * kDeg), 0, rng);
+    const auto scan =
+        lidar.scan(*world, Eigen::Vector3d(p[0], p[1], p[2]),
+                   frames::bodyToWorld(p[3] * kDeg, p[4] * kDeg, p[5] * kDeg), 0, rng);
     char line[64];
     for (std::size_t i = 0; i < scan.range.size(); ++i) {
         const double bearing =

@@ -9,7 +9,6 @@
 
 #include "closed_loop.h"
 #include "kestrel/control/frames.h"
-#include "kestrel/sim/attitude.h"
 
 namespace kestrel::control {
 namespace {
@@ -406,11 +405,7 @@ TEST(FlightStack, VerticalGuardRefusesAClimbIntoAnObstacle) {
     EXPECT_TRUE(loop.stack().move({0, 0, -0.5}));
 }
 
-TEST(Frames, ControlConventionMatchesTheSimulator) {
-    for (double r : {-0.3, 0.0, 0.2})
-        for (double p : {-0.25, 0.1})
-            for (double y : {-2.0, 0.5, 3.0})
-                EXPECT_LT((bodyToWorld(r, p, y) - sim::bodyToWorld(r, p, y)).norm(), 1e-12);
+TEST(Frames, ATiltRequestLeansTheThrustThatWay) {
     double roll = 0, pitch = 0;
     tiltToRollPitch(0.1, 0, 0, roll, pitch);  // lean to +x
     EXPECT_GT((bodyToWorld(roll, pitch, 0) * Eigen::Vector3d::UnitZ()).x(), 0);

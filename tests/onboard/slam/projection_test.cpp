@@ -6,7 +6,7 @@
 #include <numbers>
 #include <random>
 
-#include "kestrel/sim/attitude.h"
+#include "kestrel/sensors/frames.h"
 #include "kestrel/sim/lidar.h"
 #include "kestrel/sim/scenario.h"
 #include "kestrel/slam/projection.h"
@@ -170,12 +170,12 @@ TEST(Projection, AgreesWithTheSimulatorsLidar) {
     const Eigen::Vector3d pos(1.0, -0.5, 1.6);
     const double roll = 0.12, pitch = -0.2, yaw = 2.3;
     const auto scan =
-        lidar.scan(*world, pos, kestrel::sim::bodyToWorld(roll, pitch, yaw), 0.0, rng);
+        lidar.scan(*world, pos, kestrel::frames::bodyToWorld(roll, pitch, yaw), 0.0, rng);
     const auto points = projectScan(scan, pc, roll, pitch, yaw, pos);
     ASSERT_GT(points.size(), 500u);
     // Each point is where a ray from the sensor origin toward it first meets a surface.
     const Eigen::Vector3d origin =
-        pos + kestrel::sim::bodyToWorld(roll, pitch, yaw) * lc.mount_offset;
+        pos + kestrel::frames::bodyToWorld(roll, pitch, yaw) * lc.mount_offset;
     for (const auto& pf : points) {
         const Eigen::Vector3d p = pf.cast<double>();
         const Eigen::Vector3d d = (p - origin).normalized();

@@ -5,6 +5,8 @@
 #include <limits>
 #include <numbers>
 
+#include "kestrel/sensors/frames.h"
+
 namespace kestrel::drivers::mavlink {
 namespace {
 
@@ -19,20 +21,13 @@ double finiteOr(double v, double fallback) {
 
 }  // namespace
 
-double wrapAngle(double a) {
-    if (!std::isfinite(a)) return a;
-    double w = std::fmod(a + kPi, 2 * kPi);
-    if (w < 0) w += 2 * kPi;
-    return w - kPi;
-}
-
 Euler enuFluToNedFrd(const Euler& e) {
-    return {e.roll, -e.pitch, wrapAngle(kPi / 2 - e.yaw)};
+    return {e.roll, -e.pitch, frames::wrapAngle(kPi / 2 - e.yaw)};
 }
 
 Euler nedFrdToEnuFlu(const Euler& e) {
     // The map is its own inverse: pitch negated twice, pi/2 - (pi/2 - yaw) = yaw.
-    return {e.roll, -e.pitch, wrapAngle(kPi / 2 - e.yaw)};
+    return {e.roll, -e.pitch, frames::wrapAngle(kPi / 2 - e.yaw)};
 }
 
 std::array<float, 4> quaternionFromEuler(const Euler& e) {

@@ -208,7 +208,7 @@ void FcModel::sense(const sensors::SensorFrame& frame) {
     if (frame.imu && finiteImu(*frame.imu)) {
         const auto& s = *frame.imu;
         // Predict the vertical state with the world-up specific force minus gravity (R's third
-        // row of euler.h's Z-Y-X rotation; yaw does not enter).
+        // row of frames::bodyToWorld's Z-Y-X rotation; yaw does not enter).
         if (last_imu_t_ >= 0) {
             const double dt = std::clamp(s.t - last_imu_t_, 0.0, 0.1);
             const double cr = std::cos(s.roll), sr = std::sin(s.roll), cp = std::cos(s.pitch),

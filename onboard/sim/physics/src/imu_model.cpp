@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "kestrel/sim/euler.h"
+#include "kestrel/sensors/frames.h"
 
 namespace kestrel::sim {
 
@@ -89,14 +89,14 @@ sensors::ImuSample ImuModel::sample(double t, const VehicleState& s, double thru
     out.roll = s.roll + n(config_.attitude_sigma);
     out.pitch = s.pitch + n(config_.attitude_sigma);
     if (config_.heading_from_gyro_bias) {
-        out.yaw = wrapAngle(s.yaw + heading_error_ + n(config_.attitude_sigma));
+        out.yaw = frames::wrapAngle(s.yaw + heading_error_ + n(config_.attitude_sigma));
     } else {
         // The pre-honest expression, term for term, so simple-model frames stay bit-identical.
         const double drift =
             config_.heading_drift_deg_per_min * std::numbers::pi / 180.0 / 60.0 * t;
-        out.yaw = wrapAngle(s.yaw + drift + n(config_.attitude_sigma));
+        out.yaw = frames::wrapAngle(s.yaw + drift + n(config_.attitude_sigma));
     }
-    const Eigen::Matrix3d r = rotationFromEuler(s.roll, s.pitch, s.yaw);
+    const Eigen::Matrix3d r = frames::bodyToWorld(s.roll, s.pitch, s.yaw);
     const Eigen::Vector3d f = r.transpose() * (s.acceleration - Eigen::Vector3d(0, 0, -gravity_));
     // Vibration: RMS ∝ thrust, split between the rotor tone (RMS amplitude / sqrt 2) and noise.
     const double rms = config_.vibration_rms_at_hover * std::max(0.0, thrust_over_weight);
@@ -110,7 +110,7 @@ sensors::ImuSample ImuModel::sample(double t, const VehicleState& s, double thru
     out.ay = f.y() + n(config_.accel_sigma) + accel_bias_.y() + vibration.y();
     out.az = f.z() + n(config_.accel_sigma) + accel_bias_.z() + vibration.z();
     const Eigen::Vector3d w =
-        bodyRatesFromEulerRates(s.roll, s.pitch, s.roll_rate, s.pitch_rate, s.yaw_rate);
+        frames::bodyRatesFromEulerRates(s.roll, s.pitch, s.roll_rate, s.pitch_rate, s.yaw_rate);
     out.gx = w.x() + n(config_.gyro_sigma) + gyro_bias_.x();
     out.gy = w.y() + n(config_.gyro_sigma) + gyro_bias_.y();
     out.gz = w.z() + n(config_.gyro_sigma) + gyro_bias_.z();

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "kestrel/sim/euler.h"
+#include "kestrel/sensors/frames.h"
 #include "kestrel/sim/rng_streams.h"
 
 namespace kestrel::sim {
@@ -103,7 +103,7 @@ sensors::SensorFrame Simulator::step(const sensors::VehicleCommand& command) {
                                power_module_.sample(t, pack.voltage(), pack.current()), t);
     }
     if (config_.lidar_enabled && due(config_.lidar.rate_hz)) {
-        auto scan = lidar_.scan(*world_, s.position, rotationFromEuler(s.roll, s.pitch, s.yaw), t,
+        auto scan = lidar_.scan(*world_, s.position, frames::bodyToWorld(s.roll, s.pitch, s.yaw), t,
                                 lidar_rng_);
         frame.lidar = lidar_out_.apply(faults_.active(SensorId::Lidar, t), std::move(scan), t);
     }

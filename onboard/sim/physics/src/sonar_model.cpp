@@ -4,7 +4,7 @@
 #include <limits>
 #include <numbers>
 
-#include "kestrel/sim/euler.h"
+#include "kestrel/sensors/frames.h"
 
 namespace kestrel::sim {
 
@@ -56,7 +56,7 @@ SonarModel::SonarModel(const SonarConfig& config, std::mt19937_64 rng, std::mt19
 }
 
 std::optional<double> SonarModel::nearestEcho(const VehicleState& s, const World& world) const {
-    const Eigen::Matrix3d r = rotationFromEuler(s.roll, s.pitch, s.yaw);
+    const Eigen::Matrix3d r = frames::bodyToWorld(s.roll, s.pitch, s.yaw);
     std::optional<double> best;
     for (const auto& ray : rays_body_) {
         const auto hit = world.cast(s.position, r * ray, config_.max_range);

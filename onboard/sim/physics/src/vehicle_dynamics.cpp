@@ -6,7 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "kestrel/sim/euler.h"
+#include "kestrel/sensors/frames.h"
 
 namespace kestrel::sim {
 
@@ -55,7 +55,7 @@ VehicleDynamics::VehicleDynamics(const VehicleConfig& config, const BatteryConfi
         state_.thrust = weight();
     }
     state_.ground_z = ground;
-    state_.yaw = wrapAngle(yaw);
+    state_.yaw = frames::wrapAngle(yaw);
 }
 
 std::optional<double> VehicleDynamics::groundBelow(const Eigen::Vector3d& centre) const {
@@ -86,11 +86,11 @@ bool VehicleDynamics::touchesEnvironment(const Eigen::Matrix3d& r, double margin
 }
 
 bool VehicleDynamics::touchesWithin(double margin) const {
-    return touchesEnvironment(rotationFromEuler(state_.roll, state_.pitch, state_.yaw), margin);
+    return touchesEnvironment(frames::bodyToWorld(state_.roll, state_.pitch, state_.yaw), margin);
 }
 
 double VehicleDynamics::extentClearance(double at_most, double tolerance) const {
-    const Eigen::Matrix3d r = rotationFromEuler(state_.roll, state_.pitch, state_.yaw);
+    const Eigen::Matrix3d r = frames::bodyToWorld(state_.roll, state_.pitch, state_.yaw);
     if (!touchesEnvironment(r, at_most)) return at_most;
     // Bisection on the margin: `lo` never touches (or is 0), `hi` always does.
     double lo = 0, hi = at_most;
@@ -141,9 +141,9 @@ void VehicleDynamics::step(double dt, double t_end, const sensors::VehicleComman
         s.pitch += s.pitch_rate * dt;
         s.yaw_rate +=
             (yaw_target - s.yaw_rate) * (1.0 - std::exp(-dt / config_.yaw_rate_time_constant));
-        s.yaw = wrapAngle(s.yaw + s.yaw_rate * dt);
+        s.yaw = frames::wrapAngle(s.yaw + s.yaw_rate * dt);
     }
-    const Eigen::Matrix3d r = rotationFromEuler(s.roll, s.pitch, s.yaw);
+    const Eigen::Matrix3d r = frames::bodyToWorld(s.roll, s.pitch, s.yaw);
 
     // 3. Forces.
     const Eigen::Vector3d thrust = r.col(2) * s.thrust;

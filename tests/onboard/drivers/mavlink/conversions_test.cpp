@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 
 #include "kestrel/drivers/mavlink/conversions.h"
+#include "kestrel/sensors/frames.h"
 
 namespace km = kestrel::drivers::mavlink;
 
@@ -40,7 +41,7 @@ TEST(MavlinkConversions, EulerMapEqualsTheFrameChangeOfTheRotation) {
                 const km::Euler back = km::nedFrdToEnuFlu(ned);
                 EXPECT_NEAR(back.roll, roll, 1e-12);
                 EXPECT_NEAR(back.pitch, pitch, 1e-12);
-                EXPECT_NEAR(km::wrapAngle(back.yaw - yaw), 0.0, 1e-12);
+                EXPECT_NEAR(kestrel::frames::wrapAngle(back.yaw - yaw), 0.0, 1e-12);
             }
 }
 
@@ -48,7 +49,7 @@ TEST(MavlinkConversions, HeadingsMapAsCompassAndMath) {
     // Facing world +x (East): NED yaw pi/2; facing +y (North): NED yaw 0.
     EXPECT_NEAR(km::enuFluToNedFrd({0, 0, 0}).yaw, kPi / 2, 1e-12);
     EXPECT_NEAR(km::enuFluToNedFrd({0, 0, kPi / 2}).yaw, 0.0, 1e-12);
-    EXPECT_NEAR(km::wrapAngle(3 * kPi), -kPi, 1e-12);
+    EXPECT_NEAR(km::enuFluToNedFrd({0, 0, -kPi / 2 - 2 * kPi}).yaw, kPi, 1e-12);  // (−π, π]
 }
 
 TEST(MavlinkConversions, QuaternionIsTheZyxRotation) {

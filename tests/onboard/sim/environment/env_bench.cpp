@@ -7,7 +7,7 @@
 #include <numbers>
 #include <random>
 
-#include "kestrel/sim/attitude.h"
+#include "kestrel/sensors/frames.h"
 #include "kestrel/sim/lidar.h"
 #include "kestrel/sim/scenario.h"
 
@@ -51,7 +51,7 @@ int main() {
     for (int k = 0; k < scans; ++k) {
         const double yaw = 2 * std::numbers::pi * k / scans;
         const auto scan = lidar.scan(*world, Eigen::Vector3d(6, -1, 1.5),
-                                     bodyToWorld(0.05, -0.03, yaw), k / 40.0, rng);
+                                     kestrel::frames::bodyToWorld(0.05, -0.03, yaw), k / 40.0, rng);
         for (const float r : scan.range)
             returns += !std::isnan(r);
     }

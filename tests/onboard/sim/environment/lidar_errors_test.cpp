@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "kestrel/sim/attitude.h"
+#include "kestrel/sensors/frames.h"
 #include "kestrel/sim/lidar.h"
 #include "test_worlds.h"
 
@@ -84,7 +84,7 @@ TEST(LidarErrors, MixedPixelFloatsBetweenTheSurfacesAtADepthEdge) {
     // Sweep the edge across the beams (yaw in fractions of a beam step) so every phase is seen.
     int mixed = 0;
     for (int k = 0; k < 20; ++k) {
-        const Eigen::Matrix3d r = bodyToWorld(0, 0, k * 0.0125 * kDeg);
+        const Eigen::Matrix3d r = frames::bodyToWorld(0, 0, k * 0.0125 * kDeg);
         mixed += floatingBetween(LidarModel(c).scan(w, Vector3d::Zero(), r, 0, rng), 2.0, 8.0);
     }
     EXPECT_GE(mixed, 10) << "about one mixed pixel per scan at the edge";
@@ -94,7 +94,7 @@ TEST(LidarErrors, MixedPixelFloatsBetweenTheSurfacesAtADepthEdge) {
     simple.beam_divergence = 0;
     int none = 0;
     for (int k = 0; k < 20; ++k) {
-        const Eigen::Matrix3d r = bodyToWorld(0, 0, k * 0.0125 * kDeg);
+        const Eigen::Matrix3d r = frames::bodyToWorld(0, 0, k * 0.0125 * kDeg);
         none += floatingBetween(LidarModel(simple).scan(w, Vector3d::Zero(), r, 0, rng), 2.0, 8.0);
     }
     EXPECT_EQ(none, 0);
@@ -108,8 +108,8 @@ TEST(LidarErrors, MixedPixelCanDropOutInstead) {
     std::mt19937_64 rng(1);
     int mixed = 0, lost_near_edge = 0;
     for (int k = 0; k < 20; ++k) {
-        const auto scan =
-            LidarModel(c).scan(w, Vector3d::Zero(), bodyToWorld(0, 0, k * 0.0125 * kDeg), 0, rng);
+        const auto scan = LidarModel(c).scan(w, Vector3d::Zero(),
+                                             frames::bodyToWorld(0, 0, k * 0.0125 * kDeg), 0, rng);
         mixed += floatingBetween(scan, 2.0, 8.0);
         for (int i = 530; i <= 550; ++i)
             lost_near_edge += std::isnan(scan.range[static_cast<std::size_t>(i)]);

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "kestrel/sim/attitude.h"
+#include "kestrel/sensors/frames.h"
 #include "kestrel/sim/lidar.h"
 #include "test_worlds.h"
 
@@ -72,7 +72,7 @@ TEST(Lidar, BearingsFollowTheBodyFrame) {
     EXPECT_NEAR(scan.range[540], 5, 1e-5);
     EXPECT_NEAR(scan.range[900], 3, 1e-5) << "+90° = left";
     EXPECT_NEAR(scan.range[180], 3, 1e-5) << "-90° = right";
-    scan = lidar.scan(w, Vector3d(1, 0, 1), bodyToWorld(0, 0, 90 * kDeg), 0, rng);
+    scan = lidar.scan(w, Vector3d(1, 0, 1), frames::bodyToWorld(0, 0, 90 * kDeg), 0, rng);
     EXPECT_NEAR(scan.range[540], 3, 1e-5);
     EXPECT_NEAR(scan.range[900], 6, 1e-5) << "left of a vehicle facing +y is -x";
 }
@@ -84,7 +84,7 @@ TEST(Lidar, RolledScanHitsTheFloorOnTheRight) {
     const LidarModel lidar(noiseless());
     std::mt19937_64 rng(1);
     const double roll = 10 * kDeg;
-    const auto scan = lidar.scan(w, Vector3d(0, 0, 1), bodyToWorld(roll, 0, 0), 0, rng);
+    const auto scan = lidar.scan(w, Vector3d(0, 0, 1), frames::bodyToWorld(roll, 0, 0), 0, rng);
     for (const int i : {180, 240, 300, 360}) {  // bearings -90, -75, -60, -45
         const double b = scan.first_bearing + i * scan.bearing_step;
         const double expected = 1 / (std::abs(std::sin(b)) * std::sin(roll));
@@ -104,7 +104,7 @@ TEST(Lidar, PitchedScanAndMountOffset) {
     const LidarModel lidar(c);
     std::mt19937_64 rng(1);
     // Nose down 15°: the forward beam leaves from 1 m + 0.2 sin15 lower... compute exactly.
-    const Eigen::Matrix3d r = bodyToWorld(0, 15 * kDeg, 0);
+    const Eigen::Matrix3d r = frames::bodyToWorld(0, 15 * kDeg, 0);
     const Vector3d origin = Vector3d(0, 0, 1) + r * c.mount_offset;
     const auto scan = lidar.scan(w, Vector3d(0, 0, 1), r, 0, rng);
     EXPECT_NEAR(scan.range[540], origin.z() / std::sin(15 * kDeg), 1e-4);
@@ -186,20 +186,21 @@ TEST(Lidar, GrazingIncidenceGivesNoReturn) {
         test::single(std::make_unique<Box>(Vector3d(0, 0, -0.5), Vector3d(200, 200, 1)));
     std::mt19937_64 rng(1);
     const LidarModel lidar(noiseless());
-    auto scan = lidar.scan(floor, Vector3d(0, 0, 1), bodyToWorld(0, 2 * kDeg, 0), 0, rng);
+    auto scan = lidar.scan(floor, Vector3d(0, 0, 1), frames::bodyToWorld(0, 2 * kDeg, 0), 0, rng);
     EXPECT_TRUE(std::isnan(scan.range[540]));
-    scan = lidar.scan(floor, Vector3d(0, 0, 1), bodyToWorld(0, 10 * kDeg, 0), 0, rng);
+    scan = lidar.scan(floor, Vector3d(0, 0, 1), frames::bodyToWorld(0, 10 * kDeg, 0), 0, rng);
     EXPECT_NEAR(scan.range[540], 1 / std::sin(10 * kDeg), 1e-4);
     LidarConfig wide = noiseless();
     wide.max_incidence = 89 * kDeg;
-    scan = LidarModel(wide).scan(floor, Vector3d(0, 0, 1), bodyToWorld(0, 2 * kDeg, 0), 0, rng);
+    scan = LidarModel(wide).scan(floor, Vector3d(0, 0, 1), frames::bodyToWorld(0, 2 * kDeg, 0), 0,
+                                 rng);
     EXPECT_NEAR(scan.range[540], 1 / std::sin(2 * kDeg), 1e-3);
 }
 
 TEST(Lidar, SameSeedSameScan) {
     const ShapeWorld w = test::roomWorld(5, 3, 4);
     const LidarModel lidar;
-    const Eigen::Matrix3d r = bodyToWorld(3 * kDeg, -2 * kDeg, 20 * kDeg);
+    const Eigen::Matrix3d r = frames::bodyToWorld(3 * kDeg, -2 * kDeg, 20 * kDeg);
     std::mt19937_64 a(99), b(99), c(100);
     const auto sa = lidar.scan(w, Vector3d(0.5, 0.2, 1.5), r, 0, a);
     const auto sb = lidar.scan(w, Vector3d(0.5, 0.2, 1.5), r, 0, b);

@@ -14,7 +14,6 @@ kestrel_add_gtest(kestrel_sim_physics_tests
         test_sensor_faults.cpp
         test_simulator.cpp
         test_wind.cpp
-        test_euler.cpp
     LIBS kestrel::sim
     TIMEOUT 60
     LABELS sim)

@@ -4,7 +4,7 @@
 //   roll  > 0: right wing down  → the horizon rotates ANTICLOCKWISE on screen;
 //   pitch > 0: nose up          → the horizon moves DOWN (more sky);
 //   yaw: the world-frame yaw of RLLC's TEL (anticlockwise from +x seen from above, degrees).
-// NOTE: the onboard simulator uses pitch > 0 = nose DOWN (onboard/sim/physics euler.h); the owner
+// NOTE: the onboard simulator uses pitch > 0 = nose DOWN (onboard/sensors frames.h); the owner
 // negates pitch before calling setAttitude. Roll agrees (positive lifts the left side).
 //
 // Scale: the instrument is the largest centred square; R = its half side minus a margin. The

@@ -1,5 +1,5 @@
 // The TEL attitude as the artificial horizon wants it. TEL (and the onboard simulator,
-// onboard/sim/physics/include/kestrel/sim/euler.h) uses pitch > 0 = nose DOWN; the horizon widget
+// onboard/sensors/include/kestrel/sensors/frames.h) uses pitch > 0 = nose DOWN; the horizon widget
 // uses the aviation convention, pitch > 0 = nose UP (widgets/README.md). Roll agrees in both (> 0 =
 // right wing down); yaw is passed through (degrees, anticlockwise from +x). Pure, any thread.
 #pragma once

@@ -1,31 +1,16 @@
-// Frame helpers of the control library (the same Z-Y-X convention as the simulator's euler.h and
-// attitude.h, restated here so control does not depend on sim/; a test checks they agree).
-// R = Rz(yaw) Ry(pitch) Rx(roll) maps body vectors into the world frame; body = x forward,
-// y left, z up; positive pitch = nose down (thrust to +x), positive roll = thrust to −y. Rad.
+// Frame helpers of the control library: the attitude rotation and angle wrapping of
+// kestrel/sensors/frames.h (R = Rz(yaw) Ry(pitch) Rx(roll), body → world; positive pitch = nose
+// down, thrust to +x; positive roll = thrust to −y), and the controller's tilt mapping. Rad.
 #pragma once
 
-#include <Eigen/Core>
 #include <cmath>
-#include <numbers>
+
+#include "kestrel/sensors/frames.h"
 
 namespace kestrel::control {
 
-inline Eigen::Matrix3d bodyToWorld(double roll, double pitch, double yaw) {
-    const double cr = std::cos(roll), sr = std::sin(roll);
-    const double cp = std::cos(pitch), sp = std::sin(pitch);
-    const double cy = std::cos(yaw), sy = std::sin(yaw);
-    Eigen::Matrix3d r;
-    r << cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,  //
-        sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,   //
-        -sp, cp * sr, cp * cr;
-    return r;
-}
-
-// Wraps an angle into (−π, π].
-inline double wrapAngle(double a) {
-    a = std::remainder(a, 2.0 * std::numbers::pi);
-    return a <= -std::numbers::pi ? a + 2.0 * std::numbers::pi : a;
-}
+using frames::bodyToWorld;
+using frames::wrapAngle;
 
 // World-frame horizontal tilt request (tx, ty: the direction and amount the thrust should lean,
 // rad, small-angle) → the vehicle's roll and pitch commands at heading `yaw`.

@@ -3,7 +3,8 @@
 #pragma once
 
 #include <cmath>
-#include <numbers>
+
+#include "kestrel/sensors/frames.h"
 
 namespace kestrel::slam {
 
@@ -11,11 +12,7 @@ struct Pose2D {
     double x = 0, y = 0, yaw = 0;  // m, m, rad
 };
 
-// Angle wrapped to (−π, π].
-inline double wrapAngle(double a) {
-    a = std::remainder(a, 2.0 * std::numbers::pi);
-    return a <= -std::numbers::pi ? a + 2.0 * std::numbers::pi : a;
-}
+using frames::wrapAngle;  // (−π, π]
 
 // a ∘ b: b expressed in a's frame, composed onto a.
 inline Pose2D compose(const Pose2D& a, const Pose2D& b) {

@@ -1,7 +1,7 @@
 // Scan projection: a 2D LiDAR sweep + the vehicle's attitude and position → 3D points.
 //
 // Frames (kestrel/sensors/samples.h): world x forward at take-off, y left, z up. Body x forward,
-// y left, z up. Attitude is Z-Y-X Euler (kestrel/sim/attitude.h): R = Rz(yaw)·Ry(pitch)·Rx(roll)
+// y left, z up. Attitude is Z-Y-X Euler (kestrel/sensors/frames.h): R = Rz(yaw)·Ry(pitch)·Rx(roll)
 // maps body vectors to the world; positive roll lowers the right (−y) side, positive pitch lowers
 // the nose, positive yaw turns anticlockwise seen from above.
 //
@@ -20,6 +20,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "kestrel/sensors/frames.h"
 #include "kestrel/sensors/samples.h"
 
 namespace kestrel::slam {
@@ -59,8 +60,7 @@ std::vector<bool> dropVeilingReturns(const sensors::LidarScan& scan,
 // 1 = all); veiling is judged against the adjacent beams, whatever the step.
 PointCloud scanToBody(const sensors::LidarScan& scan, const ProjectionConfig& config, int step = 1);
 
-// Rotation body → world, Z-Y-X (same as kestrel/sim/attitude.h).
-Eigen::Matrix3d bodyToWorld(double roll, double pitch, double yaw);
+using frames::bodyToWorld;
 
 // Body points → levelled points (tilt removed, heading kept; see above).
 PointCloud levelPoints(const PointCloud& body, double roll, double pitch);

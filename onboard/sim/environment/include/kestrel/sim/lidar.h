@@ -3,7 +3,7 @@
 // Geometry: the scan plane is the body x-y plane. Beam i leaves the sensor (vehicle position +
 // body_to_world * mount_offset) along body direction (cos b, sin b, 0) with bearing
 // b = first_bearing + i * bearing_step (0 = body +x, positive anticlockwise seen from above),
-// turned into the world by the vehicle's attitude (attitude.h: Z-Y-X). So the plane tilts with
+// turned into the world by the vehicle's attitude (kestrel/sensors/frames.h: Z-Y-X). So the plane tilts with
 // roll and pitch. The sweep is taken at one instant (no motion distortion within a sweep).
 //
 // Defaults: 1080 beams at 0.25° from -135° to +134.75° (the real sensor's 1081st beam at +135° is
@@ -91,7 +91,7 @@ class LidarModel {
     const LidarConfig& config() const { return config_; }
 
     // One sweep at time t (s) from a vehicle at `position` (m, world) with attitude
-    // `body_to_world` (attitude.h). `rng` is used only when config().noise is true.
+    // `body_to_world` (frames::bodyToWorld). `rng` is used only when config().noise is true.
     sensors::LidarScan scan(const World& world, const Eigen::Vector3d& position,
                             const Eigen::Matrix3d& body_to_world, double t,
                             std::mt19937_64& rng) const;

@@ -17,7 +17,7 @@
 // stops (horizontal velocity zeroed, motors off) and falls and settles on the ground.
 //
 // Integration: semi-implicit Euler at the caller's fixed dt (the simulator uses 400 Hz);
-// deterministic. Units: SI, rad; frames as in euler.h. Not thread-safe.
+// deterministic. Units: SI, rad; frames as in kestrel/sensors/frames.h. Not thread-safe.
 #pragma once
 
 #include <Eigen/Core>

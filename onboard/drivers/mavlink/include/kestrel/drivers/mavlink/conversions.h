@@ -38,8 +38,6 @@ struct Euler {
     double roll = 0, pitch = 0, yaw = 0;  // rad, ZYX (yaw, then pitch, then roll)
 };
 
-// Wraps to [-pi, pi).
-double wrapAngle(double a);
 // (roll, pitch, yaw) of a body FLU in world ENU → the same attitude as body FRD in world NED.
 Euler enuFluToNedFrd(const Euler& e);
 // The inverse.
