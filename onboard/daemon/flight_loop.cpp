@@ -10,6 +10,8 @@
 #include "kestrel/control/loop_terms.h"
 #include "kestrel/protocol/message.h"
 #include "kestrel/protocol/stream_codec.h"
+#include "kestrel/sensors/frames.h"
+#include "kestrel/slam/projection.h"
 #include "thread_priority.h"
 
 namespace kestrel::daemon {
@@ -129,6 +131,9 @@ void FlightLoop::startBlackbox(server::CommandDispatcher& dispatcher,
     header.seed = config_.seed;
     header.config = config_.header_config;
     if (config_.record_raw) header.raw_devices = source_->rawDevices();
+    const slam::ProjectionConfig& lidar = stack_.config().slam.projection;
+    header.lidar_mount = {lidar.mount_offset.x(), lidar.mount_offset.y(), lidar.mount_offset.z(),
+                          lidar.mount_yaw};
     // Flight time is the source's time: the recorder reads the source's clock.
     blackbox_ = std::make_unique<blackbox::Recorder>(
         rc, header, source_->clock(), [&messenger](const std::string& error) {
@@ -438,15 +443,20 @@ void FlightLoop::reportFinishedLogs() {
 
 void FlightLoop::publishScan(const sensors::LidarScan& scan) {
     const VehicleSnapshot v = stack_.snapshot();
+    // The sensor's pose, so that a client needs no mount: its origin (position + R·offset) and
+    // bearings from the body's forward axis (the mount's yaw added), RLLC.md §5.6.
+    const slam::ProjectionConfig& mount = stack_.config().slam.projection;
+    const Eigen::Vector3d origin =
+        v.position + frames::bodyToWorld(v.roll, v.pitch, v.yaw) * mount.mount_offset;
     rllc::ScanLine line;
     line.t = scan.t;
-    line.x = v.position.x();
-    line.y = v.position.y();
-    line.z = v.position.z();
+    line.x = origin.x();
+    line.y = origin.y();
+    line.z = origin.z();
     line.roll = v.roll * kRadToDeg;
     line.pitch = v.pitch * kRadToDeg;
     line.yaw = v.yaw * kRadToDeg;
-    line.first = scan.first_bearing * kRadToDeg;
+    line.first = (scan.first_bearing + mount.mount_yaw) * kRadToDeg;
     line.step = scan.bearing_step * kRadToDeg;
     // A garbage attitude sample can make the pose non-finite; RLLC has no encoding for that, and
     // a SCAN without a pose is useless to the station: skip the line rather than let the

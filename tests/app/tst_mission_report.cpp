@@ -10,8 +10,10 @@
 #include <QWidget>
 #include <QtTest>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
+#include <numbers>
 
 #include "kestrel/protocol/blackbox/log_writer.h"
 #include "kestrel/station/logs/flight_log_analysis.h"
@@ -28,9 +30,12 @@ namespace {
 // fixes (0.13, 0.04) off the truth by 0.05 m, every 10th degenerate, a dose peak of 50 µSv/h at
 // t = 10 s, one scan at t = 5 s with a 2 m return straight ahead, a repeated failsafe.
 // with_update_ms: the fixes carry their SLAM update time (format 2): fix i took 2 + 0.5·i ms.
-QString writeLog(const QString& dir, bool with_dose = true, bool with_update_ms = false) {
+// mount: the header's lidar_mount (x y z yaw).
+QString writeLog(const QString& dir, bool with_dose = true, bool with_update_ms = false,
+                 std::array<double, 4> mount = {0, 0, 0, 0}) {
     const QString path = dir + QStringLiteral("/flight.kbb");
     bb::FlightHeader h;
+    h.lidar_mount = mount;
     h.start_wall_time = "2026-12-14T10:00:00.000Z";
     h.daemon_version = "test";
     h.scenario = "unit";
@@ -115,6 +120,23 @@ class TestMissionReport : public QObject {
         // Raw velocity of motionless fixes is zero.
         QVERIFY(!a->velocity_raw.empty());
         QVERIFY(std::abs(a->velocity_raw.front().vx) < 1e-9);
+    }
+
+    void theCloudUsesTheRecordedLidarMount() {
+        // A LiDAR 0.1 m ahead of the centre and 0.2 m above it, turned 90° left: the 2 m return
+        // straight ahead of the sensor is 2 m to the body's left of the sensor.
+        QTemporaryDir dir;
+        const auto a = analyseFlightLog(
+            writeLog(dir.path(), true, false, {0.1, 0, 0.2, std::numbers::pi / 2}).toStdString(),
+            {}, nullptr);
+        QVERIFY(a);
+        QCOMPARE(a->cloud.size(), std::size_t(2));
+        QVERIFY2(std::abs(a->cloud[0].x - 0.2f) < 1e-5f && std::abs(a->cloud[0].y - 2.0f) < 1e-5f &&
+                     std::abs(a->cloud[0].z - 1.2f) < 1e-5f,
+                 qPrintable(QStringLiteral("%1 %2 %3")
+                                .arg(a->cloud[0].x)
+                                .arg(a->cloud[0].y)
+                                .arg(a->cloud[0].z)));
     }
 
     void reportFilesAreWritten() {

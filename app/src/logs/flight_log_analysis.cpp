@@ -210,12 +210,14 @@ std::optional<FlightAnalysis> analyseFlightLog(const std::string& path,
     }
 
     // Plan-view cloud: each recorded scan projected with the estimator's pose at the scan's time
-    // (BeamProjection; BLACKBOX.md frames).
+    // and the LiDAR mount the header recorded (BeamProjection; BLACKBOX.md frames).
     // The estimate, not the truth: the cloud is what the vehicle believed, like the seed's
     // Figure 7.6. Deduplicated per voxel so a long flight stays bounded.
     std::unordered_set<std::uint64_t> voxels;
     const std::size_t stride = std::max<std::size_t>(1, options.beam_stride);
     const double voxel = options.cloud_voxel_m > 0 ? options.cloud_voxel_m : 0.05;
+    const auto& m = reader->header().lidar_mount;
+    const frames::LidarMount mount{Eigen::Vector3d(m[0], m[1], m[2]), m[3]};
     reader->forEach<bb::LidarRecord>([&](const bb::LidarRecord& scan) {
         ++s.scans;
         if (estimates.empty() || a.cloud.size() >= options.cloud_max_points) return;
@@ -225,7 +227,7 @@ std::optional<FlightAnalysis> analyseFlightLog(const std::string& path,
             ++i;
         const auto& e = estimates[i];
         if (std::abs(e.t - scan.t) > 0.1) return;  // no pose near this scan
-        const BeamProjection project(e.x, e.y, e.z, e.roll, e.pitch, e.yaw);
+        const BeamProjection project(e.x, e.y, e.z, e.roll, e.pitch, e.yaw, mount);
         for (std::size_t k = 0; k < scan.ranges.size(); k += stride) {
             const double r = scan.ranges[k];
             if (!std::isfinite(r) || r <= 0) continue;

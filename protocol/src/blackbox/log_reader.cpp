@@ -4,10 +4,13 @@
 #include <stdlib.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 
 #include "kestrel/protocol/blackbox/log_format.h"
@@ -76,6 +79,21 @@ std::string fmt3(double v) {
     char buf[40];
     std::snprintf(buf, sizeof buf, "%.3f", v);
     return buf;
+}
+
+// meta lidar_mount: four finite numbers separated by single spaces, nothing else.
+std::optional<std::array<double, 4>> parseLidarMount(const std::string& v) {
+    std::array<double, 4> m{};
+    const char* p = v.c_str();
+    for (std::size_t i = 0; i < m.size(); ++i) {
+        if (i > 0 && *p++ != ' ') return std::nullopt;
+        char* end = nullptr;
+        m[i] = std::strtod(p, &end);
+        if (end == p || !std::isfinite(m[i])) return std::nullopt;
+        p = end;
+    }
+    if (*p != '\0') return std::nullopt;
+    return m;
 }
 
 }  // namespace
@@ -265,7 +283,13 @@ bool LogReader::load(const std::string& path, std::string* error) {
                 header_.log_index = std::strtoll(v.c_str(), nullptr, 10);
             else if (k == "raw_devices")
                 header_.raw_devices = v;
-            else if (k == "end_t")
+            else if (k == "lidar_mount") {
+                if (const auto m = parseLidarMount(v))
+                    header_.lidar_mount = *m;
+                else
+                    problems_.push_back("meta lidar_mount: '" + v +
+                                        "' is not four numbers (x y z yaw); taken as zero");
+            } else if (k == "end_t")
                 end_t_ = std::strtod(v.c_str(), nullptr);
         }
     }

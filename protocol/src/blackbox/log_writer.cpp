@@ -107,6 +107,8 @@ std::unique_ptr<LogWriter> LogWriter::create(const std::string& path, const Flig
         {"config", header.config},
         {"log_index", std::to_string(header.log_index)},
         {"raw_devices", header.raw_devices},
+        {"lidar_mount", num(header.lidar_mount[0]) + " " + num(header.lidar_mount[1]) + " " +
+                            num(header.lidar_mount[2]) + " " + num(header.lidar_mount[3])},
     };
     if (!w->exec(sql.c_str())) return set(w->error_);
     sqlite3_stmt* st = nullptr;

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -87,6 +88,36 @@ TEST(BlackboxFormatVersions, AVersionTwoLogOpensWithAnEmptyRawStream) {
     EXPECT_EQ(r->read<bb::SlamFixRecord>().size(), 4u);
     EXPECT_TRUE(r->header().raw_devices.empty());
     EXPECT_TRUE(r->problems().empty()) << r->damageReport();
+}
+
+TEST(BlackboxFormatVersions, ALogWithoutALidarMountReadsAZeroMount) {
+    // Recorders before the mount was recorded: the LiDAR's origin and bearings were the body's.
+    TempDir dir;
+    const std::string path = dir.file("no-mount.kbb");
+    writeLog(path, 2);
+    execSql(path, "DELETE FROM meta WHERE key='lidar_mount';");
+    std::string error;
+    auto r = bb::LogReader::open(path, &error);
+    ASSERT_TRUE(r) << error;
+    EXPECT_EQ(r->header().lidar_mount, (std::array<double, 4>{0, 0, 0, 0}));
+    EXPECT_TRUE(r->problems().empty()) << r->damageReport();
+}
+
+TEST(BlackboxFormatVersions, AMalformedLidarMountIsReportedAndReadAsZero) {
+    for (const char* value : {"0.1 0.2 0.3", "0.1 0.2 0.3 x", "0.1 0.2 0.3 0.4 0.5", "nan 0 0 0"}) {
+        TempDir dir;
+        const std::string path = dir.file("bad-mount.kbb");
+        writeLog(path, 2);
+        execSql(path,
+                std::string("UPDATE meta SET value='") + value + "' WHERE key='lidar_mount';");
+        std::string error;
+        auto r = bb::LogReader::open(path, &error);
+        ASSERT_TRUE(r) << error;
+        EXPECT_EQ(r->header().lidar_mount, (std::array<double, 4>{0, 0, 0, 0})) << value;
+        ASSERT_EQ(r->problems().size(), 1u) << value;
+        EXPECT_NE(r->problems()[0].find("lidar_mount"), std::string::npos) << r->problems()[0];
+        EXPECT_EQ(r->read<bb::SlamFixRecord>().size(), 2u) << "the records are all there";
+    }
 }
 
 TEST(BlackboxFormatVersions, AVersionThreeLogWithoutItsRawTableIsDamage) {

@@ -22,7 +22,8 @@ bb::FlightHeader sampleHeader() {
             42,
             "telemetry_hz = 25\nscenario = \"arena\"\n",
             3,
-            "lidar=scip2 imu=xbus lidar.upside_down=0 lidar.yaw=0.5 lidar.extra_latency_s=0"};
+            "lidar=scip2 imu=xbus lidar.upside_down=0 lidar.yaw=0.5 lidar.extra_latency_s=0",
+            {0.12, -0.03, 0.0875, -0.1}};
 }
 
 template <class R>
@@ -79,6 +80,7 @@ TEST(BlackboxLog, RoundTripOfEveryRecordType) {
     EXPECT_EQ(r->header().config, sampleHeader().config);
     EXPECT_EQ(r->header().log_index, 3);
     EXPECT_EQ(r->header().raw_devices, sampleHeader().raw_devices);
+    EXPECT_EQ(r->header().lidar_mount, sampleHeader().lidar_mount);
     EXPECT_TRUE(r->endedCleanly());
     EXPECT_DOUBLE_EQ(*r->endTime(), 0.3);
     EXPECT_EQ(r->totalRecords(), written.size());

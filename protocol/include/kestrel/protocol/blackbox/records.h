@@ -357,6 +357,11 @@ struct FlightHeader {
     // that shape its scans ("lidar.upside_down=0 lidar.yaw=0 lidar.extra_latency_s=0",
     // rad and s). Written as meta raw_devices.
     std::string raw_devices = {};  // (initialised: aggregate initialisers may leave it out)
+    // Where the LiDAR sits on the body: its origin x, y, z (m, body frame) and the yaw of its
+    // zero bearing from body +x (rad), as kestrel/sensors/frames.h's LidarMount; a reader
+    // projects the `lidar` records with it. Written as meta lidar_mount ("x y z yaw"); zero for
+    // a log without it (older recorders).
+    std::array<double, 4> lidar_mount = {0, 0, 0, 0};
 };
 
 // Calls f(field) for every field of R, in order.
