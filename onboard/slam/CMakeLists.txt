@@ -13,6 +13,8 @@ add_library(kestrel_slam STATIC
     src/voxel_map.cpp
     src/thesis_slam.cpp
     src/kestrel_slam.cpp
+    src/kestrel_slam_predict.cpp
+    src/kestrel_slam_register.cpp
     src/imu_velocity.cpp
     src/make_slam.cpp
     src/slam_config.cpp

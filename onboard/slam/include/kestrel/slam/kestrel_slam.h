@@ -46,6 +46,7 @@
 #include "kestrel/slam/surface_fit.h"
 #include "kestrel/slam/voxel_map.h"
 
+#include <chrono>
 #include <cstdint>
 #include <vector>
 
@@ -68,6 +69,80 @@ class KestrelSlam final : public SlamEngine {
         Surface surface;
         bool valid = false;
     };
+    // What selectRegistrationPoints() hands to registration: the levelled body-frame points that
+    // register and how their correspondences are found.
+    struct RegistrationPoints {
+        const PointCloud* points = nullptr;  // src_, or on the bounded-cost path reg_
+        bool bounded = false;                // the bounded-cost path (a 1080-beam sweep)
+        double reassociate = 0;     // m of motion before the surfaces are refitted; 0: always
+        bool voxel_planes = false;  // surfaces from the map's plane cache, not k-nearest
+    };
+    // What predict() hands on: the motion prior and how it was made, for registration and for the
+    // motion state's update afterwards.
+    struct Prediction {
+        Pose2D prior;           // world frame (the map's)
+        double dt = 0;          // s since the previous scan
+        bool odometry = false;  // the prior is the odometry increment's
+        bool gap = false;       // dt outside (0, 0.5 s]: the motion models say nothing across it
+        bool use_imu = false;   // x-y (and with the gyro, yaw) from the inertial propagation
+        bool filter = false;    // use_imu with imu_filter: imu_cov_ was propagated
+        bool bias = false;      // the filter carries the accelerometer bias
+        Eigen::Vector2d imu_velocity_predicted = Eigen::Vector2d::Zero();  // m/s, world frame
+        Eigen::Matrix2d filter_info = Eigen::Matrix2d::Zero();  // filter: P_pp⁻¹ (1/m²), else 0
+    };
+    // One linearisation of the scan's point-to-surface residuals at an estimate: the normal
+    // equations of (x, y, yaw) without any prior, and the statistics of the matched points.
+    struct ScanSystem {
+        Eigen::Matrix3d h = Eigen::Matrix3d::Zero();  // Σ w·j·jᵀ
+        Eigen::Vector3d g = Eigen::Vector3d::Zero();  // Σ w·j·r
+        double weight_sum = 0;                        // Σ w
+        double lever2_sum = 0;                        // Σ w·(horizontal lever arm)², m²
+        double inlier_r2 = 0;                         // Σ r² over the inliers (|r| < 3κ), m²
+        double wr2_sum = 0;                           // Σ w·r², m²
+        int inliers = 0;
+        int matched = 0;  // points with a surface within τ
+    };
+    // What registerScan() hands on: the estimate and its last linearisation.
+    struct Registration {
+        Pose2D est;         // world frame; the prior where registration did not run
+        ScanSystem scan;    // at the last iteration (all zero when none ran)
+        double sigma = 0;   // m, the adaptive threshold's σ this scan started from
+        double kappa2 = 0;  // m², the robust kernel's κ² of the last attempt
+        int iterations = 0;
+        int retries = 0;
+    };
+    using Clock = std::chrono::steady_clock;
+
+    // The steps of process(), in its order (kestrel_slam.cpp, kestrel_slam_predict.cpp,
+    // kestrel_slam_register.cpp; each definition states its contract).
+    void projectAndDecimate(const ScanInput& input);
+    RegistrationPoints selectRegistrationPoints();
+    void startMap(const ScanInput& input, SlamFix& fix);
+    Prediction predict(const ScanInput& input);
+    Registration registerScan(const ScanInput& input, const RegistrationPoints& scan,
+                              const Prediction& prediction);
+    void gaussNewton(const ScanInput& input, const RegistrationPoints& scan,
+                     const Prediction& prediction, double sigma_xy, double tau, double kappa,
+                     Registration& r);
+    void fitSurfaces(const RegistrationPoints& scan, double tau);
+    ScanSystem linearise(const PointCloud& reg, const Pose2D& est, double tau, double kappa,
+                         double kappa2) const;
+    Eigen::Vector3d solveStep(const ScanSystem& s, const Pose2D& est, const Prediction& prediction,
+                              double sigma_xy, double kappa2) const;
+    void assessQuality(const RegistrationPoints& scan, const Registration& r, SlamFix& fix);
+    void updateMotion(const ScanInput& input, const Prediction& prediction, const Registration& r,
+                      const SlamFix& fix);
+    void updateVelocity(const Prediction& prediction, const Registration& r, const SlamFix& fix);
+    void updateImuVelocity(const Prediction& prediction, const Registration& r, const SlamFix& fix);
+    void coast(const ScanInput& input, const Pose2D& prior, int matched, SlamFix& fix);
+    void adopt(const ScanInput& input, const Pose2D& prior, const Pose2D& est);
+    void updateMap(const ScanInput& input, const Prediction& prediction, SlamFix& fix);
+    void alignFrame(double d);
+    void pruneMap(double height, SlamFix& fix);
+    void insertScan(double height, SlamFix& fix);
+    void toWorld(const Pose2D& p, double height, const PointCloud& from, PointCloud& out) const;
+    SlamFix finish(const ScanInput& input, Clock::time_point start, SlamFix& fix);
+
     SlamConfig config_;
     VoxelMap map_;
     bool started_ = false;
