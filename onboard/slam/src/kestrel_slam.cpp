@@ -1,6 +1,6 @@
+// KestrelSlam: process(), the per-scan pipeline in step order, and the steps around registration
+// (the scan's projection and decimation, the map's start, update, frame alignment and pruning).
 #include "kestrel/slam/kestrel_slam.h"
-
-#include "kestrel/slam/surface_fit.h"
 
 #include <Eigen/Geometry>
 #include <chrono>

@@ -3,6 +3,8 @@
 // the covariance and the acceptance.
 #include "kestrel/slam/kestrel_slam.h"
 
+#include "kestrel/slam/surface_fit.h"
+
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>

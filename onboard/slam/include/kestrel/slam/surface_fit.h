@@ -3,7 +3,8 @@
 // has the signed residual n·(q − mean).
 //
 // Two users, one rule (so that both give the same kind of correspondence):
-//   - the k-nearest-neighbour path (kestrel_slam.cpp): the few map points nearest to q;
+//   - the k-nearest-neighbour path (KestrelSlam::fitSurfaces, kestrel_slam_register.cpp): the few
+//     map points nearest to q;
 //   - the voxel map's per-voxel plane cache (voxel_map.h): every point of one voxel.
 //
 // Units: metres, world frame (the map's z-scaled space, see KestrelConfig::vertical_scale).
