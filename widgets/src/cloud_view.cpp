@@ -13,32 +13,12 @@
 #include <cmath>
 #include <limits>
 
-#include <vtkActor.h>
-#include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
-#include <vtkCellArray.h>
-#include <vtkEDLShading.h>
-#include <vtkFloatArray.h>
-#include <vtkGenericOpenGLRenderWindow.h>
-#include <vtkIdTypeArray.h>
-#include <vtkLookupTable.h>
-#include <vtkNew.h>
-#include <vtkObjectFactory.h>
-#include <vtkOpenGLHelper.h>
-#include <vtkOpenGLIndexBufferObject.h>
-#include <vtkOpenGLPolyDataMapper.h>
 #include <vtkOpenGLRenderer.h>
 #include <vtkOpenGLState.h>
 #include <vtkPointData.h>
-#include <vtkPoints.h>
-#include <vtkPolyData.h>
-#include <vtkPolyDataMapper.h>
-#include <vtkProperty.h>
-#include <vtkRenderStepsPass.h>
-#include <vtkRenderer.h>
-#include <vtkUnsignedCharArray.h>
 
-#include "kestrel/widgets/height_colour_ramp.h"
+#include "cloud_view_vtk.h"
 #include "kestrel/widgets/map_route_layer.h"
 
 namespace kestrel::widgets {
@@ -53,164 +33,10 @@ QColor routeColour(Route::Style style) {
     return MapRouteLayer::colour(style);
 }
 
-// One drawable: a polydata with its mapper and actor.
-struct Layer {
-    vtkNew<vtkPoints> points;
-    vtkNew<vtkCellArray> verts;
-    vtkNew<vtkCellArray> lines;
-    vtkNew<vtkPolyData> data;
-    vtkNew<vtkPolyDataMapper> mapper;
-    vtkNew<vtkActor> actor;
-
-    Layer() {
-        points->SetDataTypeToFloat();
-        data->SetPoints(points);
-        data->SetVerts(verts);
-        data->SetLines(lines);
-        mapper->SetInputData(data);
-        mapper->ScalarVisibilityOff();
-        actor->SetMapper(mapper);
-    }
-    void clear() {
-        points->Reset();
-        verts->Reset();
-        lines->Reset();
-        modified();
-    }
-    void modified() {
-        points->Modified();
-        verts->Modified();
-        lines->Modified();
-        data->Modified();
-    }
-    vtkIdType add(const Eigen::Vector3d& p) { return points->InsertNextPoint(p.data()); }
-    void addVertex(const Eigen::Vector3d& p) {
-        const vtkIdType id = add(p);
-        verts->InsertNextCell(1, &id);
-    }
-    void addLine(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-        const vtkIdType ids[2] = {add(a), add(b)};
-        lines->InsertNextCell(2, ids);
-    }
-};
-
-// A polydata mapper that draws only the first `limit` indices of its point primitives: the
-// cloud's chunks list their points in LOD class order (cloud_lod.h), so a prefix is a uniform
-// subsample and the level of detail costs neither a second buffer nor a re-upload. The index
-// buffer's count is narrowed just for the draw call and restored, so VTK's own bookkeeping
-// (rebuilds, bounds, selection) still sees every point.
-// VTK's type macros end without a semicolon, which clang-format misreads.
-// clang-format off
-class PrefixMapper : public vtkOpenGLPolyDataMapper {
-  public:
-    static PrefixMapper* New();
-    vtkTypeMacro(PrefixMapper, vtkOpenGLPolyDataMapper)
-    std::size_t limit = std::numeric_limits<std::size_t>::max();
-    std::size_t uploads = 0;  // how often VTK (re)built this mapper's buffers
-
-  protected:
-    PrefixMapper() = default;
-    ~PrefixMapper() override = default;
-    void BuildBufferObjects(vtkRenderer* ren, vtkActor* act) override {
-        ++uploads;
-        Superclass::BuildBufferObjects(ren, act);
-    }
-    void RenderPieceDraw(vtkRenderer* ren, vtkActor* act) override {
-        vtkOpenGLIndexBufferObject* ibo = this->Primitives[PrimitivePoints].IBO;
-        const std::size_t full = ibo->IndexCount;
-        ibo->IndexCount = std::min(full, limit);
-        Superclass::RenderPieceDraw(ren, act);
-        ibo->IndexCount = full;
-    }
-};
-// clang-format on
-PrefixMapper* PrefixMapper::New() {
-    VTK_STANDARD_NEW_BODY(PrefixMapper);
-}
-
-// Up to kLodChunkPoints of the cloud: its own arrays, buffers and actor. Only the last chunk
-// grows, so an append re-uploads at most one chunk.
-struct Chunk {
-    vtkNew<vtkPoints> points;
-    vtkNew<vtkFloatArray> heights;        // colour scalars: z, m
-    vtkNew<vtkFloatArray> doses;          // µSv/h, NaN = no sample within reach
-    vtkNew<vtkUnsignedCharArray> labels;  // Label mode's palette index
-    vtkNew<vtkCellArray> verts;           // one vertex per point, in LOD class order
-    vtkNew<vtkPolyData> data;
-    vtkNew<PrefixMapper> mapper;
-    vtkNew<vtkActor> actor;
-
-    Chunk(vtkProperty* shared, vtkLookupTable* lut) {
-        points->SetDataTypeToFloat();
-        heights->SetName("height");
-        doses->SetName("dose");
-        labels->SetName("label");
-        data->SetPoints(points);
-        data->SetVerts(verts);
-        data->GetPointData()->AddArray(doses);
-        data->GetPointData()->AddArray(labels);
-        data->GetPointData()->SetScalars(heights);
-        mapper->SetInputData(data);
-        mapper->SetLookupTable(lut);
-        mapper->UseLookupTableScalarRangeOff();
-        mapper->SetColorModeToMapScalars();
-        mapper->SetScalarModeToUsePointData();
-        actor->SetMapper(mapper);
-        actor->SetProperty(shared);  // flat colour and point size follow the view's
-    }
-    std::size_t size() const { return static_cast<std::size_t>(points->GetNumberOfPoints()); }
-    const float* xyz() const { return static_cast<const float*>(points->GetVoidPointer(0)); }
-    // The vertex cells in class order, for the current size.
-    void rebuildVerts() {
-        const auto n = static_cast<std::uint32_t>(size());
-        const LodOrder lod = lodOrder(n);
-        vtkNew<vtkIdTypeArray> offsets, connectivity;
-        offsets->SetNumberOfValues(vtkIdType(n) + 1);
-        connectivity->SetNumberOfValues(vtkIdType(n));
-        for (std::uint32_t k = 0; k < n; ++k) {
-            offsets->SetValue(k, k);
-            connectivity->SetValue(k, lod.order[k]);
-        }
-        offsets->SetValue(n, n);
-        verts->SetData(offsets, connectivity);
-        points->Modified();
-        heights->Modified();
-        doses->Modified();
-        labels->Modified();
-        verts->Modified();
-        data->Modified();
-    }
-};
-
 }  // namespace
 
-struct CloudView::Vtk {
-    vtkNew<vtkGenericOpenGLRenderWindow> window;
-    vtkNew<vtkRenderer> renderer;
-    vtkNew<vtkRenderStepsPass> basic_pass;
-    vtkNew<vtkEDLShading> edl_pass;
-    vtkNew<vtkLookupTable> lut;
-    vtkNew<vtkLookupTable> dose_lut;
-    vtkNew<vtkLookupTable> label_lut;    // one entry per palette class, range (-0.5, n - 0.5)
-    vtkNew<vtkFloatArray> path_doses;    // the path's vertices: µSv/h, NaN = none within reach
-    vtkNew<vtkProperty> cloud_property;  // shared by every chunk's actor
-    std::vector<std::unique_ptr<Chunk>> chunks;
-    Layer scan, vehicle, path, picks, route;
-    vtkNew<vtkCallbackCommand> make_current, is_current, supports_gl, is_direct;
-    bool gl_ready = false;
-    bool edl_attached = false;
-
-    std::vector<std::size_t> chunkSizes() const {
-        std::vector<std::size_t> out;
-        out.reserve(chunks.size());
-        for (const auto& c : chunks)
-            out.push_back(c->size());
-        return out;
-    }
-};
-
 CloudView::CloudView(QWidget* parent)
-    : QOpenGLWidget(parent), vtk_(std::make_unique<Vtk>()), budget_(quality_.budget) {
+    : QOpenGLWidget(parent), vtk_(std::make_unique<Vtk>(this)), budget_(quality_.budget) {
     clock_.start();
     setFocusPolicy(Qt::StrongFocus);
     setMinimumSize(160, 120);
@@ -228,60 +54,7 @@ CloudView::CloudView(QWidget* parent)
     fmt.setDepthBufferSize(24);
     fmt.setSamples(0);
     setFormat(fmt);
-    Vtk& v = *vtk_;
-
-    v.window->AddRenderer(v.renderer);
-    // We blit VTK's display framebuffer into Qt's ourselves (paintGL), after Render().
-    v.window->SetFrameBlitModeToNoBlit();
-    v.window->SetMultiSamples(0);
-    v.window->SetReadyForRendering(false);
-    // VTK asks the window to make its context current, and whether it is: answer with Qt's
-    // context on its own surface (not QOpenGLWidget::makeCurrent(), which rebinds Qt's
-    // framebuffer behind VTK's state cache and gives a blank image).
-    v.make_current->SetClientData(this);
-    v.make_current->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
-        auto* view = static_cast<CloudView*>(self);
-        if (QOpenGLContext* c = view->context()) c->makeCurrent(c->surface());
-    });
-    v.is_current->SetClientData(this);
-    v.is_current->SetCallback([](vtkObject*, unsigned long, void* self, void* call) {
-        auto* view = static_cast<CloudView*>(self);
-        *static_cast<bool*>(call) =
-            view->context() != nullptr && QOpenGLContext::currentContext() == view->context();
-    });
-    v.supports_gl->SetCallback(
-        [](vtkObject*, unsigned long, void*, void* call) { *static_cast<int*>(call) = 1; });
-    v.is_direct->SetCallback(
-        [](vtkObject*, unsigned long, void*, void* call) { *static_cast<int*>(call) = 1; });
-    v.window->AddObserver(vtkCommand::WindowMakeCurrentEvent, v.make_current);
-    v.window->AddObserver(vtkCommand::WindowIsCurrentEvent, v.is_current);
-    v.window->AddObserver(vtkCommand::WindowSupportsOpenGLEvent, v.supports_gl);
-    v.window->AddObserver(vtkCommand::WindowIsDirectEvent, v.is_direct);
-
-    // Viridis, the same ramp as the 2D map's legend.
-    v.lut->SetNumberOfTableValues(HeightColourRamp::kSteps);
-    for (int i = 0; i < HeightColourRamp::kSteps; ++i) {
-        const QRgb c =
-            HeightColourRamp::viridis(static_cast<double>(i) / (HeightColourRamp::kSteps - 1));
-        v.lut->SetTableValue(i, qRed(c) / 255.0, qGreen(c) / 255.0, qBlue(c) / 255.0, 1.0);
-    }
-    v.lut->Build();
-    v.dose_lut->SetNumberOfTableValues(HeightColourRamp::kSteps);
-    for (int i = 0; i < HeightColourRamp::kSteps; ++i) {
-        const auto c = doseRampRgb(static_cast<double>(i) / (HeightColourRamp::kSteps - 1));
-        v.dose_lut->SetTableValue(i, c[0] / 255.0, c[1] / 255.0, c[2] / 255.0, 1.0);
-    }
-    v.dose_lut->SetNanColor(0.45, 0.45, 0.45, 1.0);  // no sample within reach: neutral grey
-    v.dose_lut->Build();
     setLabelPalette({});
-    v.path_doses->SetName("dose");
-    v.path.data->GetPointData()->SetScalars(v.path_doses);
-    v.path.mapper->SetLookupTable(v.dose_lut);
-    v.path.mapper->UseLookupTableScalarRangeOff();
-    v.path.mapper->SetColorModeToMapScalars();
-    v.path.mapper->SetScalarModeToUsePointData();
-    v.cloud_property->SetColor(0.85, 0.85, 0.85);
-    v.cloud_property->SetLighting(false);
     rest_timer_ = new QTimer(this);
     rest_timer_->setSingleShot(true);
     connect(rest_timer_, &QTimer::timeout, this, [this] {
@@ -293,27 +66,6 @@ CloudView::CloudView(QWidget* parent)
     });
     connect(this, &QOpenGLWidget::frameSwapped, this, &CloudView::onFrameSwapped);
 
-    v.scan.actor->GetProperty()->SetColor(1.0, 0.2, 0.2);  // the live scan: red, larger
-    v.scan.actor->GetProperty()->SetPointSize(3);
-    v.scan.actor->GetProperty()->SetLighting(false);
-    v.vehicle.actor->GetProperty()->SetColor(1.0, 0.55, 0.0);
-    v.vehicle.actor->GetProperty()->SetLineWidth(3);
-    v.vehicle.actor->GetProperty()->SetPointSize(8);
-    v.vehicle.actor->GetProperty()->SetLighting(false);
-    v.path.actor->GetProperty()->SetColor(0.2, 0.8, 1.0);
-    v.path.actor->GetProperty()->SetLineWidth(2);
-    v.path.actor->GetProperty()->SetLighting(false);
-    v.picks.actor->GetProperty()->SetColor(1.0, 0.0, 1.0);
-    v.picks.actor->GetProperty()->SetPointSize(10);
-    v.picks.actor->GetProperty()->SetLineWidth(2);
-    v.picks.actor->GetProperty()->SetLighting(false);
-    v.route.actor->GetProperty()->SetLineWidth(3);
-    v.route.actor->GetProperty()->SetPointSize(12);
-    v.route.actor->GetProperty()->SetLighting(false);
-    for (Layer* l : {&v.scan, &v.vehicle, &v.path, &v.picks, &v.route})
-        v.renderer->AddActor(l->actor);
-
-    v.edl_pass->SetDelegatePass(v.basic_pass);
     setBackground(QColor(20, 22, 28));
     setColourMode(ColourMode::Height);
     setHeightRange(height_low_, height_high_);
@@ -498,15 +250,15 @@ bool CloudView::appendPoints(const std::vector<CloudPoint>& points,
     if (labels.size() != points.size()) return false;
     if (points.empty()) return true;
     Vtk& v = *vtk_;
-    std::vector<Chunk*> touched;
+    std::vector<detail::Chunk*> touched;
     for (std::size_t i = 0; i < points.size(); ++i) {
         const CloudPoint& p = points[i];
         if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) continue;
         if (v.chunks.empty() || v.chunks.back()->size() >= kLodChunkPoints) {
-            v.chunks.push_back(std::make_unique<Chunk>(v.cloud_property, v.lut));
+            v.chunks.push_back(std::make_unique<detail::Chunk>(v.cloud_property, v.lut));
             v.renderer->AddActor(v.chunks.back()->actor);
         }
-        Chunk& c = *v.chunks.back();
+        detail::Chunk& c = *v.chunks.back();
         if (touched.empty() || touched.back() != &c) touched.push_back(&c);
         c.points->InsertNextPoint(p[0], p[1], p[2]);
         c.heights->InsertNextValue(p[2]);
@@ -515,7 +267,7 @@ bool CloudView::appendPoints(const std::vector<CloudPoint>& points,
         c.labels->InsertNextValue(labels[i]);
         bounds_.add(Eigen::Vector3d(p[0], p[1], p[2]));
     }
-    for (Chunk* c : touched)
+    for (detail::Chunk* c : touched)
         c->rebuildVerts();
     if (!touched.empty()) applyColourMode();  // new chunks take the mode's table and range
     // Until the user or the owner moves the camera, it keeps the whole cloud in view.
@@ -597,7 +349,7 @@ std::vector<CloudPoint> CloudView::points() const {
 // --- overlays ---
 
 void CloudView::setScan(const std::vector<CloudPoint>& points) {
-    Layer& s = vtk_->scan;
+    detail::Layer& s = vtk_->scan;
     s.clear();
     for (const CloudPoint& p : points) {
         if (std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]))
@@ -610,7 +362,7 @@ void CloudView::setScan(const std::vector<CloudPoint>& points) {
 void CloudView::setVehicle(const Eigen::Vector3d& position, double yaw_rad) {
     if (!position.allFinite() || !std::isfinite(yaw_rad)) return;
     // A heading arrow: a 0.6 m shaft along the heading and two 0.2 m barbs, plus a marker.
-    Layer& veh = vtk_->vehicle;
+    detail::Layer& veh = vtk_->vehicle;
     veh.clear();
     const Eigen::Vector3d fwd(std::cos(yaw_rad), std::sin(yaw_rad), 0);
     const Eigen::Vector3d left(-fwd.y(), fwd.x(), 0);
@@ -622,7 +374,7 @@ void CloudView::setVehicle(const Eigen::Vector3d& position, double yaw_rad) {
     veh.modified();
 
     if (path_.empty() || (path_.back() - position).norm() >= kPathMinStepM) {
-        Layer& p = vtk_->path;
+        detail::Layer& p = vtk_->path;
         const vtkIdType id = p.add(position);
         if (!path_.empty()) {
             const vtkIdType ids[2] = {id - 1, id};
@@ -646,7 +398,7 @@ void CloudView::clearPath() {
 
 void CloudView::setRoute(std::optional<Route> route) {
     route_ = std::move(route);
-    Layer& r = vtk_->route;
+    detail::Layer& r = vtk_->route;
     r.clear();
     if (route_ && route_->points.size() >= 2) {
         const QColor c = routeColour(route_->style);
@@ -708,7 +460,7 @@ void CloudView::applyColourMode() {
                                        : static_cast<vtkDataArray*>(c->heights.Get());
         if (c->data->GetPointData()->GetScalars() != wanted)
             c->data->GetPointData()->SetActiveScalars(array);
-        PrefixMapper& m = *c->mapper;
+        detail::PrefixMapper& m = *c->mapper;
         m.SetScalarVisibility(scalars);
         m.SetLookupTable(lut);
         m.SetScalarRange(low, high);
@@ -919,7 +671,7 @@ void CloudView::clearPicks() {
 }
 
 void CloudView::updatePickOverlay() {
-    Layer& p = vtk_->picks;
+    detail::Layer& p = vtk_->picks;
     p.clear();
     for (const auto& q : picks_)
         p.addVertex(q);
