@@ -81,6 +81,7 @@ find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel RenderingCore Re
              RenderingUI)
 add_library(kestrel_cloud_view STATIC
     src/cloud_view.cpp
+    src/cloud_view_appearance.cpp
     src/cloud_view_frame.cpp
     src/cloud_view_vtk.cpp
     src/cloud_view_vtk.h
