@@ -83,6 +83,7 @@ add_library(kestrel_cloud_view STATIC
     src/cloud_view.cpp
     src/cloud_view_appearance.cpp
     src/cloud_view_frame.cpp
+    src/cloud_view_interaction.cpp
     src/cloud_view_overlays.cpp
     src/cloud_view_vtk.cpp
     src/cloud_view_vtk.h
