@@ -144,7 +144,7 @@ sensors::VehicleCommand VehicleStack::process(const sensors::SensorFrame& frame)
     in.fix_good = fix && s.fix_used;  // the estimator used it (gated against the INS)
     in.pilot_present = pilot_present_;
     in.battery_percent = battery_.percent();
-    in.target_reached = !abandoned_ && (reached_at_stop_ || holdingAtTarget());
+    in.target_reached = goalReached();
     in.target_abandoned = abandoned_;
     applySafety(safety_.update(*in_frame, in));
     if (s.state == control::FlightState::Landed) {
@@ -200,10 +200,7 @@ void VehicleStack::applySafety(const safety::SafetyOutput& out) {
                 // A take-off or move in progress is stopped first: the return starts from here.
                 if (flight_.state() != control::FlightState::Hold) flight_.hold();
                 const bool going = note(flight_.goTo(c.target), "return to the take-off point");
-                if (going) {  // the return is the goal now, not an old GOTO
-                    abandoned_.reset();
-                    reached_at_stop_ = false;
-                }
+                if (going) newGoal();  // the return is the goal now, not an old GOTO
                 if (!going) {
                     events_.push_back({"Safety",
                                        {now_, control::EventLevel::Warning,
@@ -428,10 +425,7 @@ control::CommandResult VehicleStack::command(
     if (r) {
         // A new goal (or a new kind of motion) replaces the one collision avoidance abandoned;
         // a command that changes neither (a gain, a mode) leaves the abandonment standing.
-        if (flight_.state() != state_before || flight_.goal() != goal_before) {
-            abandoned_.reset();
-            reached_at_stop_ = false;
-        }
+        if (flight_.state() != state_before || flight_.goal() != goal_before) newGoal();
         // An accepted command came from the pilot, so a pilot is present now. The presence flag
         // is sampled once per simulation batch (up to 1 s at --speed max); without this, a stale
         // "absent" taken before the pilot claimed the seat would restart the link-loss countdown
@@ -579,7 +573,16 @@ void VehicleStack::abandon(const std::string& cause, const char* component,
 
 bool VehicleStack::targetReached() const {
     std::lock_guard lock(mutex_);
+    return goalReached();
+}
+
+bool VehicleStack::goalReached() const {
     return !abandoned_ && (reached_at_stop_ || holdingAtTarget());
+}
+
+void VehicleStack::newGoal() {
+    abandoned_.reset();
+    reached_at_stop_ = false;
 }
 
 std::optional<std::string> VehicleStack::targetAbandoned() const {

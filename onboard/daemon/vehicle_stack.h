@@ -207,7 +207,9 @@ class VehicleStack {
     control::PositionFix positionFix(const slam::SlamFix& f) const;
     bool lidarFrozen(const sensors::LidarScan& scan);   // control thread; true: drop the scan
     void applySafety(const safety::SafetyOutput& out);  // under mutex_
-    bool holdingAtTarget() const;                       // under mutex_
+    bool goalReached() const;                           // targetReached(), under mutex_
+    void newGoal();                // nothing abandoned or reached yet; under mutex_
+    bool holdingAtTarget() const;  // under mutex_
     void noteAbandonedGoal(control::FlightState state_before,
                            const std::optional<Eigen::Vector3d>& goal_before);  // under mutex_
     // The motion interrupted by `cause` is abandoned, said by `component` (under mutex_).

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -87,6 +88,8 @@ std::optional<std::array<double, 4>> parseLidarMount(const std::string& v) {
     const char* p = v.c_str();
     for (std::size_t i = 0; i < m.size(); ++i) {
         if (i > 0 && *p++ != ' ') return std::nullopt;
+        if (std::isspace(static_cast<unsigned char>(*p)))
+            return std::nullopt;  // strtod would skip it
         char* end = nullptr;
         m[i] = std::strtod(p, &end);
         if (end == p || !std::isfinite(m[i])) return std::nullopt;

@@ -104,7 +104,8 @@ TEST(BlackboxFormatVersions, ALogWithoutALidarMountReadsAZeroMount) {
 }
 
 TEST(BlackboxFormatVersions, AMalformedLidarMountIsReportedAndReadAsZero) {
-    for (const char* value : {"0.1 0.2 0.3", "0.1 0.2 0.3 x", "0.1 0.2 0.3 0.4 0.5", "nan 0 0 0"}) {
+    for (const char* value : {"0.1 0.2 0.3", "0.1 0.2 0.3 x", "0.1 0.2 0.3 0.4 0.5", "nan 0 0 0",
+                              "0.1  0.2 0.3 0.4", " 0.1 0.2 0.3 0.4"}) {
         TempDir dir;
         const std::string path = dir.file("bad-mount.kbb");
         writeLog(path, 2);

@@ -30,7 +30,7 @@ inline Eigen::Matrix3d bodyToWorld(double roll, double pitch, double yaw) {
     return r;
 }
 
-// Wraps an angle into (−π, π]. A non-finite angle stays as it is.
+// Wraps an angle into (−π, π]. NaN stays NaN; ±∞ gives NaN (no angle).
 inline double wrapAngle(double a) {
     a = std::remainder(a, 2.0 * std::numbers::pi);
     return a <= -std::numbers::pi ? a + 2.0 * std::numbers::pi : a;
