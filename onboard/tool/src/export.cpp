@@ -10,6 +10,7 @@
 // — the byte stream the driver read, which `kestrel-tool decode` reads like any capture.
 #include "export.h"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -77,11 +78,13 @@ std::string logInfoUsage() {
 
 namespace {
 
+// The shortest text that reads back to exactly v (std::to_chars): 0.08, not
+// 0.080000000000000002. NaN: an empty field.
 std::string number(double v) {
     if (std::isnan(v)) return "";
     char buf[40];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
-    return buf;
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    return std::string(buf, r.ptr);
 }
 
 std::string csvText(const std::string& s) {

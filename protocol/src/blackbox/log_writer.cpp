@@ -4,6 +4,7 @@
 #include <sqlite3.h>
 #include <unistd.h>
 
+#include <charconv>
 #include <cstdio>
 #include <filesystem>
 #include <utility>
@@ -15,10 +16,11 @@ namespace kestrel::protocol::blackbox {
 
 namespace {
 
+// The shortest text that reads back exactly (std::to_chars).
 std::string num(double v) {
     char buf[40];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
-    return buf;
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    return std::string(buf, r.ptr);
 }
 
 // Makes the directory entry of a new file durable (a power loss right after creation must not

@@ -173,6 +173,8 @@ TEST(BlackboxExport, CsvRoundTripOfEveryStream) {
     const auto lidar = parseCsv(slurp(dir.file("csv/lidar.csv")));
     EXPECT_EQ(lidar[0].size(), 4u + 1080u);
     EXPECT_EQ(lidar[0][4], "r0");
+    // Numbers are the shortest text that reads back exactly: 0.05, not 0.050000000000000003.
+    EXPECT_EQ(lidar[2][0], "0.05");
 }
 
 TEST(BlackboxExport, LogInfoShowsHeaderCountsAndDamage) {
