@@ -28,6 +28,7 @@ add_library(kestrel_blackbox_format STATIC
     src/blackbox/log_writer.cpp
     src/blackbox/log_reader.cpp
     src/blackbox/log_finish.cpp
+    src/blackbox/failsafe_episodes.cpp
 )
 add_library(kestrel::blackbox_format ALIAS kestrel_blackbox_format)
 target_include_directories(kestrel_blackbox_format PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

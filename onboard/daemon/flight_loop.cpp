@@ -357,7 +357,7 @@ void FlightLoop::iterate(const sensors::SensorFrame& raw, double wall_start) {
     const VehicleSnapshot v = stack_.snapshot();
     {
         std::lock_guard lock(mutex_);
-        calculated_.sample(frame.t, airborneState(v.state), v.position, v.setpoint,
+        calculated_.sample(frame.t, airborneState(v.state), true, v.position, v.setpoint,
                            source_->period());
     }
     if (evaluator_) {

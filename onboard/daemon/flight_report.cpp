@@ -23,10 +23,11 @@ std::string minSec(double s) {
 
 }  // namespace
 
-void FlightRecorder::sample(double, bool airborne, const Eigen::Vector3d& truth,
+void FlightRecorder::sample(double, bool armed, bool imu_frame, const Eigen::Vector3d& truth,
                             const Eigen::Vector3d& setpoint, double dt) {
-    if (!airborne) return;
+    if (!armed) return;
     airborne_s_ += dt;
+    if (!imu_frame) return;
     const double e = (truth - setpoint).norm();
     sq_sum_ += e * e;
     ++samples_;
@@ -41,8 +42,21 @@ void FlightRecorder::fix(const Eigen::Vector2d& fix_xy, double fix_yaw,
                           180 / std::numbers::pi;
 }
 
-void FlightRecorder::failsafe(const std::string& name) {
-    if (failsafe_seen_.insert(name).second) failsafes_.push_back(name);
+// Times relative to the first sensor frame: the black-box log's clock for a one-flight run.
+void FlightRecorder::inFlight(double t, bool in_flight) {
+    if (std::isnan(first_t_)) first_t_ = t;
+    last_t_ = t - first_t_;
+    failsafes_.inFlight(last_t_, in_flight);
+}
+
+void FlightRecorder::failsafeFlag(double t, const std::string& name, bool on) {
+    if (std::isnan(first_t_)) first_t_ = t;
+    failsafes_.flag(t - first_t_, name, on);
+}
+
+void FlightRecorder::failsafe(double t, const std::string& name) {
+    if (std::isnan(first_t_)) first_t_ = t;
+    failsafes_.triggered(t - first_t_, name);
 }
 
 void FlightRecorder::clearance(double metres, const Eigen::Vector3d& at) {
@@ -62,7 +76,10 @@ void FlightRecorder::fill(FlightReport& r) const {
     r.collisions = collisions_;
     r.min_clearance_m = std::isfinite(min_clearance_) ? min_clearance_ : kNaN;
     r.min_clearance_at = min_clearance_at_;
-    r.failsafes = failsafes_;
+    protocol::blackbox::FailsafeEpisodes episodes = failsafes_;
+    episodes.finish(last_t_);
+    r.failsafe_episodes = episodes.episodes();
+    r.failsafes = episodes.names();
 }
 
 std::string FlightReport::toJson() const {
@@ -100,6 +117,14 @@ std::string FlightReport::toJson() const {
                                                         figure(min_clearance_at.z(), 2)});
     j["battery_end_percent"] = figure(battery_end_percent, 1);
     j["failsafes"] = failsafes;
+    onboard::Json events = onboard::Json::array();
+    for (const auto& e : failsafe_episodes)
+        events.push_back({{"name", e.name},
+                          {"t_s", figure(e.start_s, 2)},
+                          {"duration_s", figure(e.duration(), 2)},
+                          {"one_shot", e.one_shot},
+                          {"open", e.open}});
+    j["failsafe_events"] = events;
     return onboard::dump(j, 2) + "\n";
 }
 
@@ -122,9 +147,13 @@ std::string FlightReport::tableText() const {
               ? std::string("not measured")
               : num(min_clearance_m, 2) + " m at (" + num(min_clearance_at.x(), 2) + ", " +
                     num(min_clearance_at.y(), 2) + ", " + num(min_clearance_at.z(), 2) + ")") +
-         "; failsafes: " + (failsafes.empty() ? std::string("none") : "");
-    for (std::size_t i = 0; i < failsafes.size(); ++i)
-        t += (i ? ", " : "") + failsafes[i];
+         "; failsafes: " + (failsafe_episodes.empty() ? std::string("none") : "");
+    for (std::size_t i = 0; i < failsafe_episodes.size(); ++i) {
+        const auto& e = failsafe_episodes[i];
+        t += (i ? ", " : "") + e.name + " at " + num(e.start_s, 1, " s");
+        if (!e.one_shot)
+            t += " for " + num(e.duration(), 1, " s") + (e.open ? " (to the end)" : "");
+    }
     t += "\nSLAM (" + slam_mode + "): ATE RMSE " + num(slam_ate_rmse_m, 3, " m") +
          ", heading error " + num(slam_heading_error_deg, 2, " deg") + ", update " +
          num(slam_update_ms_median, 2, " ms") + " median / " + num(slam_update_ms_p99, 2, " ms") +

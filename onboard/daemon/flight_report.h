@@ -2,9 +2,11 @@
 // Table 7.1 (flight time, RMSE from target, maximum drift) plus SLAM accuracy and timing.
 // Ground truth is used here — for evaluation only, after the stack has acted.
 //
-// Definitions (issue 5 §8):
-//   rmse_target_m   RMSE of the TRUE position against the planner's setpoint while airborne
-//   max_drift_m     largest distance between the true position and the setpoint while airborne
+// Definitions (issue 5 §8; "armed" = the vehicle command's armed flag, which the black box
+// records, so the station's report of the log gives the same figures):
+//   flight_time_s   time armed
+//   rmse_target_m   RMSE of the TRUE position against the planner's setpoint while armed
+//   max_drift_m     largest distance between the true position and the setpoint while armed
 //   slam_ate_rmse_m RMSE of the SLAM fixes' x-y against the true x-y at the scan's time
 //   slam_heading_error_deg  |SLAM heading − true heading| at the last fix
 //   min_clearance_m the smallest true clearance of the vehicle's outer extent (its collision
@@ -23,9 +25,10 @@
 
 #include <Eigen/Core>
 #include <limits>
-#include <set>
 #include <string>
 #include <vector>
+
+#include "kestrel/protocol/blackbox/failsafe_episodes.h"
 
 namespace kestrel::daemon {
 
@@ -59,6 +62,9 @@ struct FlightReport {
     double min_clearance_m = kNotMeasured;
     Eigen::Vector3d min_clearance_at{0, 0, 0};  // m, world
     std::vector<std::string> failsafes;         // each kind once, in the order first triggered
+    // Each failsafe that happened in flight, with its start (s since the run's first sensor
+    // frame, the black-box log's t of a one-flight run) and duration (failsafe_episodes.h).
+    std::vector<protocol::blackbox::FailsafeEpisode> failsafe_episodes;
     double battery_end_percent = kNotMeasured;
 
     std::string toJson() const;
@@ -68,13 +74,18 @@ struct FlightReport {
 
 class FlightRecorder {
   public:
-    // Once per simulation step.
-    void sample(double t, bool airborne, const Eigen::Vector3d& truth,
+    // Once per simulation step; `armed`: the vehicle command's. The position error is sampled
+    // only at `imu_frame`s, the instants the black box records the setpoint and the truth, so
+    // the station's figures of the log are the same samples.
+    void sample(double t, bool armed, bool imu_frame, const Eigen::Vector3d& truth,
                 const Eigen::Vector3d& setpoint, double dt);
     // Once per SLAM fix: its x-y and heading against the truth at the scan's time.
     void fix(const Eigen::Vector2d& fix_xy, double fix_yaw, const Eigen::Vector2d& truth_xy,
              double truth_yaw);
-    void failsafe(const std::string& name);  // recorded once per name
+    // Failsafes by failsafe_episodes.h's definitions; t in s of the sensor clock.
+    void inFlight(double t, bool in_flight);
+    void failsafeFlag(double t, const std::string& name, bool on);
+    void failsafe(double t, const std::string& name);  // a one-shot
     void collision() { ++collisions_; }
     // A true clearance of the outer extent (m), measured where min_clearance_m says, with the
     // vehicle's true position.
@@ -96,8 +107,9 @@ class FlightRecorder {
     int collisions_ = 0;
     double min_clearance_ = std::numeric_limits<double>::infinity();
     Eigen::Vector3d min_clearance_at_{0, 0, 0};
-    std::vector<std::string> failsafes_;
-    std::set<std::string> failsafe_seen_;
+    double first_t_ = std::numeric_limits<double>::quiet_NaN();
+    double last_t_ = 0;
+    protocol::blackbox::FailsafeEpisodes failsafes_;
 };
 
 }  // namespace kestrel::daemon

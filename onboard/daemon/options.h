@@ -88,28 +88,28 @@ struct Options {
     std::uint64_t sim_seed = 1;               // --seed
     std::string sim_sensors;  // --sensors simple|honest: every simulated sensor's model; "": the
                               // scenario's `sensors` directive
-    std::optional<double> sim_speed = 1.0;    // × real time; nullopt = max
-    std::vector<FaultOption> sim_faults;      // --fault
-    bool through_devices = false;             // --through-devices (with --sim)
-    std::vector<std::string> device_faults;   // --device-fault DEVICE:KIND:AT:DURATION
-    DeviceOptions devices;                    // --vehicle, --lidar, --imu, --sonar, --fc
-    std::string controller = "kestrel";       // --controller kestrel|thesis
-    std::string slam_mode = "kestrel";        // --slam kestrel|thesis
-    std::string slam_timing = "auto";         // --slam-timing auto|realtime|deterministic|lockstep
-    double slam_delay_ms = 0;                 // --slam-delay MS: added to every scan match
-    std::optional<std::string> mission;       // --mission FILE (--sim, or devices with --fc)
-    bool headless = false;                    // --headless: no RLLC server; summary on stdout
-    std::optional<std::string> report;        // --report FILE: the flight's figures as JSON
-    double link_loss_land_s = 30.0;           // --link-loss-land S: s of hold before landing
-    double low_battery_percent = 20.0;        // --low-battery PERCENT: return home and land
-    double battery_start_percent = 100.0;     // --battery PERCENT: simulated charge at start
-    std::string blackbox_dir;                 // --blackbox DIR; "" = the recorder's default
-    bool blackbox = true;                     // --no-blackbox turns recording off
-    bool record_raw = false;                  // --record-raw: the devices' bytes too
-    std::optional<double> duration_s;         // s, > 0
-    double telemetry_hz = 25.0;               // Hz, [kMinTelemetryHz, kMaxTelemetryHz]
-    std::size_t max_clients = 72;             // --max-clients: RLLC connections at once
-    double idle_timeout_s = 0;                // --idle-timeout: s, 0 = off (RLLC.md §6)
+    std::optional<double> sim_speed = 1.0;   // × real time; nullopt = max
+    std::vector<FaultOption> sim_faults;     // --fault
+    bool through_devices = false;            // --through-devices (with --sim)
+    std::vector<std::string> device_faults;  // --device-fault DEVICE:KIND:AT:DURATION
+    DeviceOptions devices;                   // --vehicle, --lidar, --imu, --sonar, --fc
+    std::string controller = "kestrel";      // --controller kestrel|thesis
+    std::string slam_mode = "kestrel";       // --slam kestrel|thesis
+    std::string slam_timing = "auto";        // --slam-timing auto|realtime|deterministic|lockstep
+    double slam_delay_ms = 0;                // --slam-delay MS: added to every scan match
+    std::optional<std::string> mission;      // --mission FILE (--sim, or devices with --fc)
+    bool headless = false;                   // --headless: no RLLC server; summary on stdout
+    std::optional<std::string> report;       // --report FILE: the flight's figures as JSON
+    double link_loss_land_s = 30.0;          // --link-loss-land S: s of hold before landing
+    double low_battery_percent = 20.0;       // --low-battery PERCENT: return home and land
+    double battery_start_percent = 100.0;    // --battery PERCENT: simulated charge at start
+    std::string blackbox_dir;                // --blackbox DIR; "" = the recorder's default
+    bool blackbox = true;                    // --no-blackbox turns recording off
+    bool record_raw = false;                 // --record-raw: the devices' bytes too
+    std::optional<double> duration_s;        // s, > 0
+    double telemetry_hz = 25.0;              // Hz, [kMinTelemetryHz, kMaxTelemetryHz]
+    std::size_t max_clients = 72;            // --max-clients: RLLC connections at once
+    double idle_timeout_s = 0;               // --idle-timeout: s, 0 = off (RLLC.md §6)
     server::LogLevel log_level = server::LogLevel::Info;
 };
 

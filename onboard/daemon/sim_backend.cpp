@@ -161,8 +161,10 @@ void SimEvaluator::observe(const FlightObservation& o) {
     const VehicleSnapshot& v = o.vehicle;
     std::lock_guard lock(mutex_);
     truth_ = truth;
-    recorder_.sample(o.frame.t, airborneState(v.state) && !truth.landed, truth.position, v.setpoint,
-                     o.dt);
+    // Flight time, RMSE and drift while the command is armed: the definition a black-box
+    // log can reproduce (the station's report of the log gives the same figures).
+    recorder_.sample(o.frame.t, o.command.armed, o.frame.imu.has_value(), truth.position,
+                     v.setpoint, o.dt);
     for (const auto& fix : o.fixes) {
         while (!scan_truth_.empty() && scan_truth_.front().t < fix.t)
             scan_truth_.pop_front();
@@ -170,22 +172,19 @@ void SimEvaluator::observe(const FlightObservation& o) {
         if (fix.accepted)
             recorder_.fix({fix.x, fix.y}, fix.yaw, scan_truth_.front().xy, scan_truth_.front().yaw);
     }
-    // A flag counts as a failsafe only while airborne: before take-off a sensor that has not
-    // reported yet is the checklist's business (it blocks TAKEOFF), not a failsafe that
-    // triggered.
-    const bool airborne = airborneState(v.state) && !truth.landed;
-    auto note = [&](bool flag, bool& before, const char* name) {
-        const bool now = flag && airborne;
-        if (now && !before) recorder_.failsafe(name);
-        before = before || now;
-    };
-    note(v.failsafes.imu_lost, seen_.imu_lost, "imu_lost");
-    note(v.failsafes.height_lost, seen_.height_lost, "height_lost");
-    note(v.failsafes.localisation_lost, seen_.localisation_lost, "localisation_lost");
-    note(v.failsafes.avoidance, seen_.avoidance, "pie_eye_avoidance");
-    note(v.failsafes.vertical_guard, seen_.vertical_guard, "vertical_guard");
+    // Failsafes by failsafe_episodes.h: a flag counts from when it turns on in flight (armed or
+    // airborne, the black box's in_flight); before take-off a sensor that has not reported yet is
+    // the checklist's business (it blocks TAKEOFF), not a failsafe that triggered.
+    const double t = o.frame.t;
+    recorder_.inFlight(t, o.command.armed || airborneState(v.state));
+    recorder_.failsafeFlag(t, "imu_lost", v.failsafes.imu_lost);
+    recorder_.failsafeFlag(t, "height_lost", v.failsafes.height_lost);
+    recorder_.failsafeFlag(t, "localisation_lost", v.failsafes.localisation_lost);
+    recorder_.failsafeFlag(t, "pie_eye_avoidance", v.failsafes.avoidance);
+    recorder_.failsafeFlag(t, "vertical_guard", v.failsafes.vertical_guard);
     for (const auto& name : o.new_failsafes)
-        recorder_.failsafe(name);
+        recorder_.failsafe(t, name);
+    const bool airborne = airborneState(v.state) && !truth.landed;
     if (truth.collided && !collided_) recorder_.collision();
     collided_ = truth.collided;
     // The true clearance of the outer extent (flight_report.h: min_clearance_m). Only a frame

@@ -97,7 +97,6 @@ class SimEvaluator final : public FlightEvaluator {
     // Loop thread only.
     std::deque<ScanTruth> scan_truth_;  // truth at the scans whose fixes are still to come
     bool collided_ = false;
-    control::Failsafes seen_;
     mutable std::mutex mutex_;
     sim::Truth truth_;         // guarded by mutex_
     FlightRecorder recorder_;  // guarded by mutex_

@@ -71,7 +71,8 @@ if(TARGET kestrel-onboard)
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_from_sim.sh $<TARGET_FILE:kestrel-onboard>
                      $<TARGET_FILE:kestrel-station>
                      ${PROJECT_SOURCE_DIR}/tests/integration/missions/hop.rllc
-                     ${CMAKE_CURRENT_BINARY_DIR}/report-from-sim)
+                     ${CMAKE_CURRENT_BINARY_DIR}/report-from-sim
+                     ${PROJECT_SOURCE_DIR}/tests/integration/missions/sonar-back.rllc)
     set_tests_properties(app_station_report_from_sim PROPERTIES TIMEOUT 240)
 
     # The station's simulator child dies with the station: SIGTERM/SIGINT quit the station

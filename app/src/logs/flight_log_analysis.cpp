@@ -5,9 +5,9 @@
 #include <cstdint>
 #include <filesystem>
 #include <limits>
-#include <set>
 #include <unordered_set>
 
+#include "kestrel/protocol/blackbox/failsafe_episodes.h"
 #include "kestrel/protocol/blackbox/log_reader.h"
 #include "kestrel/protocol/percentile.h"
 #include "kestrel/station/beam_projection.h"
@@ -32,9 +32,11 @@ std::size_t lastAtOrBefore(const std::vector<S>& series, double t) {
     return it == series.begin() ? 0 : static_cast<std::size_t>(it - series.begin() - 1);
 }
 
+// Half-open [begin, end): the record at the disarming instant is no longer armed (the daemon's
+// report samples the same way).
 bool inIntervals(const std::vector<std::array<double, 2>>& intervals, double t) {
     for (const auto& iv : intervals)
-        if (t >= iv[0] && t <= iv[1]) return true;
+        if (t >= iv[0] && t < iv[1]) return true;
     return false;
 }
 
@@ -179,15 +181,57 @@ std::optional<FlightAnalysis> analyseFlightLog(const std::string& path,
     for (const auto& r : truths)
         s.collided = s.collided || r.collided;
 
-    // Failsafes (each once, in order) and message counts.
-    std::set<std::string> seen;
-    for (const auto& e : events)
-        if (e.kind == "failsafe" && seen.insert(e.name).second) s.failsafes.push_back(e.name);
+    // In flight: the recorder's own take-off/landing events (armed or airborne), or the armed
+    // intervals in logs without them.
+    std::vector<std::array<double, 2>> in_flight;
+    {
+        bool any = false, on = false;
+        double since = 0;
+        for (const auto& e : events) {
+            if (e.kind != "flight") continue;
+            any = true;
+            if (e.name == "takeoff" && !on) on = true, since = e.t;
+            if (e.name == "landing" && on) on = false, in_flight.push_back({since, e.t});
+        }
+        if (on) in_flight.push_back({since, s.log_span_s});
+        if (!any) in_flight = a.airborne;
+    }
+    // Failsafes by failsafe_episodes.h, the daemon's definition: flags from their "on"/"off"
+    // change events, one-shots from "triggered" (any other detail: a one-shot too).
+    bb::FailsafeEpisodes episodes;
+    std::size_t next_edge = 0;  // edges of in_flight, in time order: 2k begin, 2k+1 end
+    auto advanceTo = [&](double t) {
+        while (next_edge < 2 * in_flight.size()) {
+            const double edge = in_flight[next_edge / 2][next_edge % 2];
+            if (edge > t) break;
+            episodes.inFlight(edge, next_edge % 2 == 0);
+            ++next_edge;
+        }
+    };
+    for (const auto& e : events) {
+        if (e.kind != "failsafe") continue;
+        advanceTo(e.t);
+        const std::string& d = e.detail;
+        const bool on = d == "on" || (d.size() > 4 && d.compare(d.size() - 4, 4, "> on") == 0);
+        const bool off = d == "off" || (d.size() > 5 && d.compare(d.size() - 5, 5, "> off") == 0);
+        if (on || off)
+            episodes.flag(e.t, e.name, on);
+        else
+            episodes.triggered(e.t, e.name);
+    }
+    advanceTo(s.log_span_s);
+    episodes.finish(s.log_span_s);
+    s.failsafes = episodes.names();
+    for (const auto& e : episodes.episodes())
+        s.failsafe_spans.push_back({e.name, e.start_s, e.duration(), e.one_shot, e.open});
     for (const auto& m : messages) {
+        a.messages.push_back({m.t, m.level, m.source, m.text});
+        const bool problem = m.level == "warning" || m.level == "error" || m.level == "fatal";
+        if (!problem || !inIntervals(in_flight, m.t)) continue;
         if (m.level == "warning") ++s.warnings;
         if (m.level == "error") ++s.errors;
         if (m.level == "fatal") ++s.fatals;
-        a.messages.push_back({m.t, m.level, m.source, m.text});
+        a.flight_problems.push_back(a.messages.back());
     }
 
     // Dose along the path and the hottest spots, at least hot_spot_separation_m apart.

@@ -52,7 +52,7 @@ TEST(FlightReport, MinClearanceNeverMeasuredIsNull) {
 TEST(FlightReport, NoAcceptedSlamFixGivesNullSlamFiguresNotZero) {
     FlightRecorder recorder;
     for (int i = 0; i < 10; ++i)  // airborne, 10 cm from the setpoint; SLAM never fixed
-        recorder.sample(0.1 * i, true, {0, 0, 1}, {0.1, 0, 1}, 0.1);
+        recorder.sample(0.1 * i, true, true, {0, 0, 1}, {0.1, 0, 1}, 0.1);
     FlightReport report;
     recorder.fill(report);
     report.sim_time_s = 1;
@@ -77,9 +77,49 @@ TEST(FlightReport, NoAcceptedSlamFixGivesNullSlamFiguresNotZero) {
     EXPECT_NEAR(parsed(report).at("slam_ate_rmse_m").get<double>(), 0.03, 1e-12);
 }
 
+TEST(FlightReport, ThePositionErrorIsSampledAtImuFramesAndTheTimeAtEveryStep) {
+    FlightRecorder recorder;
+    recorder.sample(0.00, true, true, {0, 0, 1}, {0.1, 0, 1}, 0.25);
+    recorder.sample(0.25, true, false, {0, 0, 1}, {0.5, 0, 1}, 0.25);  // between IMU frames
+    recorder.sample(0.50, true, true, {0, 0, 1}, {0.3, 0, 1}, 0.25);
+    FlightReport report;
+    recorder.fill(report);
+    EXPECT_DOUBLE_EQ(report.flight_time_s, 0.75);
+    EXPECT_DOUBLE_EQ(report.max_drift_m, 0.3);
+    EXPECT_NEAR(report.rmse_target_m, std::sqrt((0.01 + 0.09) / 2), 1e-12);
+}
+
+TEST(FlightReport, FailsafesAreTheEpisodesInFlightWithTheirTimes) {
+    FlightRecorder recorder;
+    recorder.inFlight(100.0, false);
+    recorder.failsafeFlag(100.0, "height_lost", true);  // before take-off: the checklist's
+    recorder.failsafeFlag(100.1, "height_lost", false);
+    recorder.inFlight(102.0, true);
+    recorder.failsafeFlag(110.0, "imu_lost", true);
+    recorder.inFlight(111.0, true);
+    recorder.failsafe(112.0, "sonar_timeout");
+    recorder.failsafeFlag(113.0, "imu_lost", false);
+    recorder.inFlight(120.0, false);
+    FlightReport report;
+    recorder.fill(report);
+    EXPECT_EQ(report.failsafes, (std::vector<std::string>{"imu_lost", "sonar_timeout"}));
+    ASSERT_EQ(report.failsafe_episodes.size(), 2u);
+    EXPECT_DOUBLE_EQ(report.failsafe_episodes[0].start_s, 10.0);  // since the first frame
+    EXPECT_DOUBLE_EQ(report.failsafe_episodes[0].duration(), 3.0);
+    EXPECT_TRUE(report.failsafe_episodes[1].one_shot);
+    const auto j = parsed(report);
+    EXPECT_EQ(j.at("failsafe_events").size(), 2u);
+    EXPECT_EQ(j.at("failsafe_events").at(0).at("t_s"), 10.0);
+    EXPECT_EQ(j.at("failsafe_events").at(0).at("duration_s"), 3.0);
+    EXPECT_NE(report.tableText().find("failsafes: imu_lost at 10.0 s for 3.0 s, sonar_timeout at "
+                                      "12.0 s"),
+              std::string::npos)
+        << report.tableText();
+}
+
 TEST(FlightReport, NeverAirborneGivesNullTargetFigures) {
     FlightRecorder recorder;
-    recorder.sample(0, false, {0, 0, 0}, {0, 0, 1}, 0.1);  // on the ground: not a sample
+    recorder.sample(0, false, true, {0, 0, 0}, {0, 0, 1}, 0.1);  // not armed: not a sample
     FlightReport report;
     recorder.fill(report);
     const auto j = parsed(report);
@@ -116,11 +156,12 @@ TEST(FlightReport, NonFiniteFiguresStillParseAsNull) {
 
 TEST(FlightReport, KeysAreTheDocumentedOnesInTheirOrder) {
     const std::string expected =
-        "scenario mission seed controller slam_mode sensors completed failure flight_time_s sim_time_s "
+        "scenario mission seed controller slam_mode sensors completed failure flight_time_s "
+        "sim_time_s "
         "wall_time_s realtime_factor rmse_target_m max_drift_m rmse_calculated_m "
         "max_drift_calculated_m slam_ate_rmse_m slam_heading_error_deg slam_update_ms_median "
         "slam_update_ms_p99 slam_scans slam_degenerate map_points collisions min_clearance_m "
-        "min_clearance_at battery_end_percent failsafes";
+        "min_clearance_at battery_end_percent failsafes failsafe_events";
     const auto j = parsed(FlightReport{});  // named: items() refers to it
     std::string keys;
     for (const auto& [key, value] : j.items())

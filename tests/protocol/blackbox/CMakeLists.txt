@@ -6,6 +6,7 @@ kestrel_add_gtest(test_blackbox_format
         test_truncation.cpp
         test_checkpointed_cut.cpp
         test_format_versions.cpp
+        test_failsafe_episodes.cpp
     LIBS kestrel::blackbox_format SQLite::SQLite3
     TIMEOUT 60)
 target_include_directories(test_blackbox_format PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

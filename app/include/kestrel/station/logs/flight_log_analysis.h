@@ -72,6 +72,16 @@ struct MessageLine {
     std::string level, source, text;
 };
 
+// A failsafe that happened in flight (protocol/blackbox/failsafe_episodes.h: the daemon's
+// --report uses the same definition).
+struct FailsafeSpan {
+    std::string name;
+    double t = 0;           // s, when it began
+    double duration_s = 0;  // 0 for a one-shot (link_loss, <sensor>_timeout, …)
+    bool one_shot = false;
+    bool open = false;  // still active when the flight (or the log) ended
+};
+
 // The Table 7.1 row, with Kestrel's extra figures. NaN where the log cannot say.
 struct FlightSummary {
     std::string log_name, start_wall_time, scenario, daemon_version;
@@ -92,8 +102,13 @@ struct FlightSummary {
     std::size_t slam_fixes = 0, slam_degenerate = 0;
     std::size_t scans = 0;
     bool collided = false;
-    double battery_end_percent = 0;      // NaN without truth
-    std::vector<std::string> failsafes;  // event kind "failsafe", each name once, in order
+    double battery_end_percent = 0;  // NaN without truth
+    // Failsafes in flight (armed or airborne: the log's `flight takeoff`/`landing` events, or
+    // the armed command in logs without them): each name once in order, and every episode.
+    std::vector<std::string> failsafes;
+    std::vector<FailsafeSpan> failsafe_spans;
+    // Messages of these levels recorded in flight (the log's messages before take-off and after
+    // landing are in FlightAnalysis::messages, not counted here).
     std::size_t warnings = 0, errors = 0, fatals = 0;
     bool has_dose = false;
     double dose_max = 0;  // µSv/h
@@ -122,6 +137,7 @@ struct FlightAnalysis {
     std::vector<DoseSpot> hot_spots;                // hottest first
     std::vector<CloudPoint> cloud;                  // plan-view cloud (scans re-projected)
     std::vector<MessageLine> messages;
+    std::vector<MessageLine> flight_problems;  // the warnings, errors and fatals in flight
 };
 
 // Reads and analyses the log at `path` (PATH.kbb with its -wal beside it). A damaged log is
