@@ -26,6 +26,8 @@ add_library(kestrel_station_core STATIC
     src/link/link.cpp
     src/logs/log_download.cpp
     src/logs/mission_report.cpp
+    src/logs/label_placement.cpp
+    src/logs/report_pdf.cpp
     src/options.cpp
     src/pilot/pilot_seat_controls.cpp
     src/quit_signals.cpp

@@ -42,7 +42,12 @@ int main(int argc, char** argv) {
         return 2;
     }
     const StationOptions& o = *parsed.options;
-    if (!o.report_log.isEmpty()) return runReportCommand(o.report_log, o.report_dir);
+    if (!o.report_log.isEmpty()) {
+        ReportOptions report;
+        report.site = o.report_site;
+        report.operator_name = o.report_operator;
+        return runReportCommand(o.report_log, o.report_dir, report);
+    }
     if (!o.replay_log.isEmpty()) return runReplay(o.replay_log, o.replay_session, o.language);
 
     // SIGINT/SIGTERM quit through the event loop, so the shutdown below runs (the simulator

@@ -93,6 +93,16 @@ ParsedOptions parseOptions(const QStringList& arguments) {
     const QCommandLineOption output(
         QStringList{QStringLiteral("o"), QStringLiteral("output")},
         QCoreApplication::translate("options", "The folder for --report."), QStringLiteral("DIR"));
+    const QCommandLineOption site(
+        QStringLiteral("site"),
+        QCoreApplication::translate("options",
+                                    "With --report: the site named in the PDF's title block."),
+        QStringLiteral("TEXT"));
+    const QCommandLineOption operator_name(
+        QStringLiteral("operator"),
+        QCoreApplication::translate("options",
+                                    "With --report: the operator named in the PDF's title block."),
+        QStringLiteral("NAME"));
     const QCommandLineOption replay(
         QStringLiteral("replay"),
         QCoreApplication::translate("options",
@@ -106,7 +116,7 @@ ParsedOptions parseOptions(const QStringList& arguments) {
                                     "first pilot)."),
         QStringLiteral("N"));
     parser.addOptions({connect, key_file, tls, tls_fingerprint, sim, onboard, smoke, lang, report,
-                       output, replay, replay_session});
+                       output, site, operator_name, replay, replay_session});
 
     // QCommandLineParser has no optional option values: accept `--sim=SCENARIO`, and take a
     // following word that is not an option as the scenario (`--sim arena`).
@@ -174,6 +184,13 @@ ParsedOptions parseOptions(const QStringList& arguments) {
     if (!o.replay_log.isEmpty() && (o.sim || !o.connect.isEmpty() || !o.report_log.isEmpty())) {
         result.error = QCoreApplication::translate(
             "options", "--replay excludes --sim, --connect and --report");
+        return result;
+    }
+    o.report_site = parser.value(site);
+    o.report_operator = parser.value(operator_name);
+    if (o.report_log.isEmpty() && (parser.isSet(site) || parser.isSet(operator_name))) {
+        result.error = QCoreApplication::translate(
+            "options", "--site and --operator are only used with --report");
         return result;
     }
     if (o.report_log.isEmpty() && !o.report_dir.isEmpty()) {

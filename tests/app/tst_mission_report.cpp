@@ -18,6 +18,7 @@
 #include "kestrel/protocol/blackbox/log_writer.h"
 #include "kestrel/station/logs/flight_log_analysis.h"
 #include "kestrel/station/logs/flight_log_menu.h"
+#include "kestrel/station/logs/label_placement.h"
 #include "kestrel/station/logs/mission_report.h"
 #include "kestrel/station/options.h"
 
@@ -69,6 +70,16 @@ QString writeLog(const QString& dir, bool with_dose = true, bool with_update_ms 
             w->append(scan);
         }
         if (k == 600 || k == 700) w->append(bb::EventRecord{t, "failsafe", "link_loss", "hold"});
+        // Every flag's initial value, a sonar that reports 0.08 s in (on the ground: no
+        // failsafe), and an IMU lost in flight for 1.5 s.
+        if (k == 0)
+            for (const char* flag : {"imu_lost", "height_lost", "localisation_lost"})
+                w->append(bb::EventRecord{t, "failsafe", flag,
+                                          std::string(flag) == "height_lost" ? "on" : "off"});
+        if (k == 8) w->append(bb::EventRecord{t, "failsafe", "height_lost", "on -> off"});
+        if (k == 1200) w->append(bb::EventRecord{t, "failsafe", "imu_lost", "off -> on"});
+        if (k == 1350) w->append(bb::EventRecord{t, "failsafe", "imu_lost", "on -> off"});
+        if (k == 50) w->append(bb::MessageRecord{t, "warning", "checklist", "sonar not ready"});
         if (k == 800) w->append(bb::MessageRecord{t, "warning", "safety", "link lost"});
         if (k == 900) w->append(bb::MessageRecord{t, "error", "slam", "localisation error"});
         if (k % 10 == 0) w->commit();
@@ -82,6 +93,37 @@ QString writeLog(const QString& dir, bool with_dose = true, bool with_update_ms 
 class TestMissionReport : public QObject {
     Q_OBJECT
   private slots:
+    // The radiation plot's labels: hot spots a few pixels apart (or on one point) get labels
+    // that never overlap each other or cover a marker, inside the plot.
+    void labelsNeverOverlap() {
+        const QRectF area(0, 0, 400, 300);
+        std::vector<LabelRequest> requests;
+        std::vector<QRectF> markers;
+        for (const QPointF& at : {QPointF(100, 100), QPointF(100, 100), QPointF(104, 98),
+                                  QPointF(108, 104), QPointF(395, 5), QPointF(200, 150)}) {
+            requests.push_back({at, QSizeF(60, 14)});
+            markers.push_back(QRectF(at.x() - 8, at.y() - 8, 16, 16));
+        }
+        // Twenty labels on one point: more than the rings hold near it.
+        for (int i = 0; i < 20; ++i)
+            requests.push_back({QPointF(300, 200), QSizeF(60, 14)});
+        markers.push_back(QRectF(292, 192, 16, 16));
+        const std::vector<QRectF> placed = placeLabels(requests, markers, area);
+        QCOMPARE(placed.size(), requests.size());
+        for (std::size_t i = 0; i < placed.size(); ++i) {
+            QCOMPARE(placed[i].size(), requests[i].size);
+            for (std::size_t j = i + 1; j < placed.size(); ++j)
+                QVERIFY2(!placed[i].intersects(placed[j]),
+                         qPrintable(QStringLiteral("%1 %2").arg(i).arg(j)));
+        }
+        // The first six found room beside their markers.
+        for (std::size_t i = 0; i < 6; ++i) {
+            QVERIFY(area.contains(placed[i]));
+            for (const QRectF& m : markers)
+                QVERIFY(!m.intersects(placed[i]));
+        }
+    }
+
     void analysisFindsTheFlightsFigures() {
         QTemporaryDir dir;
         const auto a = analyseFlightLog(writeLog(dir.path()).toStdString(), {}, nullptr);
@@ -99,7 +141,15 @@ class TestMissionReport : public QObject {
         QCOMPARE(s.slam_degenerate, std::size_t(9));
         QVERIFY(std::abs(s.slam_fix_interval_median_ms - 250.0) < 1e-6);
         QCOMPARE(s.scans, std::size_t(1));
-        QCOMPARE(s.failsafes, std::vector<std::string>{"link_loss"});
+        QCOMPARE(s.failsafes, (std::vector<std::string>{"link_loss", "imu_lost"}));
+        QCOMPARE(s.failsafe_spans.size(), std::size_t(3));
+        QVERIFY(s.failsafe_spans[0].one_shot && std::abs(s.failsafe_spans[0].t - 6.0) < 1e-9);
+        QCOMPARE(s.failsafe_spans[2].name, std::string("imu_lost"));
+        QVERIFY(!s.failsafe_spans[2].one_shot && !s.failsafe_spans[2].open);
+        QVERIFY(std::abs(s.failsafe_spans[2].t - 12.0) < 1e-9);
+        QVERIFY(std::abs(s.failsafe_spans[2].duration_s - 1.5) < 1e-9);
+        // The pre-flight warning is a message of the log, not a warning of the flight.
+        QCOMPARE(a->flight_problems.size(), std::size_t(2));
         QCOMPARE(s.warnings, std::size_t(1));
         QCOMPARE(s.errors, std::size_t(1));
         QVERIFY(std::abs(s.battery_end_percent - 70.0) < 1e-9);
@@ -166,14 +216,23 @@ class TestMissionReport : public QObject {
         QVERIFY(pdf.open(QIODevice::ReadOnly));
         const QByteArray bytes = pdf.readAll();
         QVERIFY(bytes.startsWith("%PDF-"));
-        QCOMPARE(bytes.count("/Type /Page") - bytes.count("/Type /Pages"),
-                 qsizetype(7));  // the summary + 6 figures
+        // The title block and the summary tables (one or two pages), then one page per figure.
+        const qsizetype pages = bytes.count("/Type /Page") - bytes.count("/Type /Pages");
+        QVERIFY2(pages >= 1 + 6 && pages <= 2 + 6, qPrintable(QString::number(pages)));
+
+        // CSV numbers are the shortest that read back exactly (0.1, not 0.10000000000000001).
+        QFile spots(out + QStringLiteral("/dose_spots.csv"));
+        QVERIFY(spots.open(QIODevice::ReadOnly));
+        const QList<QByteArray> rows = spots.readAll().split('\n');
+        QVERIFY(rows.size() > 2);
+        QCOMPARE(rows[1].trimmed(), QByteArray("10,0.1,0,1,50"));
 
         QFile json(out + QStringLiteral("/summary.json"));
         QVERIFY(json.open(QIODevice::ReadOnly));
         const QJsonObject o = QJsonDocument::fromJson(json.readAll()).object();
         QVERIFY(std::abs(o.value(QStringLiteral("rmse_target_m")).toDouble() - 0.1) < 1e-9);
-        QCOMPARE(o.value(QStringLiteral("failsafes")).toArray().size(), 1);
+        QCOMPARE(o.value(QStringLiteral("failsafes")).toArray().size(), 2);
+        QCOMPARE(o.value(QStringLiteral("failsafe_events")).toArray().size(), 3);
         QFile txt(out + QStringLiteral("/summary.txt"));
         QVERIFY(txt.open(QIODevice::ReadOnly));
         const QString summary = QString::fromUtf8(txt.readAll());
@@ -289,6 +348,17 @@ class TestMissionReport : public QObject {
                                           QStringLiteral("--report"), QStringLiteral("a.kbb")});
         QVERIFY(!no_dir.options);
         QVERIFY(no_dir.error.contains(QStringLiteral("-o")));
+        const auto named = parseOptions(
+            {QStringLiteral("kestrel-station"), QStringLiteral("--report"), QStringLiteral("a.kbb"),
+             QStringLiteral("-o"), QStringLiteral("out"), QStringLiteral("--site"),
+             QStringLiteral("Hall B30"), QStringLiteral("--operator"), QStringLiteral("A. Pilot")});
+        QVERIFY(named.options);
+        QCOMPARE(named.options->report_site, QStringLiteral("Hall B30"));
+        QCOMPARE(named.options->report_operator, QStringLiteral("A. Pilot"));
+        const auto stray = parseOptions(
+            {QStringLiteral("kestrel-station"), QStringLiteral("--site"), QStringLiteral("B30")});
+        QVERIFY(!stray.options);
+        QVERIFY(stray.error.contains(QStringLiteral("--report")));
     }
 };
 

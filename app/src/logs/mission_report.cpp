@@ -4,16 +4,16 @@
 #include <QCoreApplication>
 #include <QDir>
 #include <QFile>
+#include <QFontMetricsF>
 #include <QGraphicsScene>
 #include <QImage>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLegend>
+#include <QLineF>
 #include <QLineSeries>
-#include <QPageSize>
 #include <QPainter>
-#include <QPdfWriter>
 #include <QPolarChart>
 #include <QScatterSeries>
 #include <QTextStream>
@@ -24,6 +24,9 @@
 #include <functional>
 #include <limits>
 
+#include "kestrel/station/logs/label_placement.h"
+#include "report_pdf.h"
+
 namespace kestrel::station {
 
 namespace {
@@ -33,6 +36,11 @@ constexpr int kMaxLinePoints = 4000;  // per series: more than a figure's pixels
 
 QString num(double v, int decimals = 2) {
     return std::isfinite(v) ? QString::number(v, 'f', decimals) : QStringLiteral("n/a");
+}
+
+// CSV: the shortest text that reads back to exactly v.
+QString shortest(double v) {
+    return QString::number(v, 'g', QLocale::FloatingPointShortest);
 }
 
 QString duration(double s) {
@@ -108,6 +116,7 @@ using FigureBuilder = std::function<Underlay(QGraphicsScene& scene, const QSizeF
 struct Figure {
     QString file;
     FigureBuilder build;
+    QString caption;  // the PDF's, under "Figure N."
 };
 
 void stack(QGraphicsScene& scene, const QSizeF& size, const std::vector<QChart*>& charts) {
@@ -318,14 +327,31 @@ FigureBuilder planFigure(const FlightAnalysis& a, bool dose) {
                 painter.drawPoints(bands[b].constData(), static_cast<int>(bands[b].size()));
             }
             if (!dose) return;
-            // The hottest spots' rank and rate beside their marker (summary.txt lists them).
+            // The hottest spots' rank and rate beside their marker, placed so that no two
+            // labels overlap and none covers a marker (label_placement.h; summary.txt lists
+            // them too).
+            painter.setClipping(false);
             painter.setPen(Qt::black);
+            const QFontMetricsF metrics(painter.font());
+            std::vector<LabelRequest> requests;
+            std::vector<QRectF> markers;
+            std::vector<QString> texts;
             for (std::size_t i = 0; i < a.hot_spots.size(); ++i) {
                 const DoseSpot& h = a.hot_spots[i];
-                const QPointF at(
-                    p0.x() + (h.p.x - rx.lo) * kx + 10,
-                    p0.y() + (h.p.y - ry.lo) * ky - 10 - 14.0 * static_cast<double>(i % 2));
-                painter.drawText(at, QStringLiteral("#%1 %2").arg(i + 1).arg(num(h.rate, 2)));
+                const QPointF at(p0.x() + (h.p.x - rx.lo) * kx, p0.y() + (h.p.y - ry.lo) * ky);
+                texts.push_back(QStringLiteral("#%1 %2").arg(i + 1).arg(num(h.rate, 2)));
+                const QRectF box = metrics.boundingRect(texts.back());
+                requests.push_back({at, QSizeF(box.width() + 4, box.height())});
+                markers.push_back(QRectF(at.x() - 8, at.y() - 8, 16, 16));
+            }
+            const std::vector<QRectF> placed = placeLabels(requests, markers, c->plotArea());
+            for (std::size_t i = 0; i < placed.size(); ++i) {
+                const QRectF& r = placed[i];
+                const QPointF& at = requests[i].anchor;
+                const QPointF near(std::clamp(at.x(), r.left(), r.right()),
+                                   std::clamp(at.y(), r.top(), r.bottom()));
+                if (QLineF(at, near).length() > 12) painter.drawLine(at, near);
+                painter.drawText(r, Qt::AlignCenter, texts[i]);
             }
         };
     };
@@ -474,12 +500,27 @@ FigureBuilder velocityFigure(const FlightAnalysis& a) {
 }
 
 std::vector<Figure> figures(const FlightAnalysis& a) {
-    std::vector<Figure> f{{QStringLiteral("position.png"), positionFigure(a)},
-                          {QStringLiteral("plan.png"), planFigure(a, false)},
-                          {QStringLiteral("deviation.png"), deviationFigure(a)},
-                          {QStringLiteral("slam.png"), slamFigure(a)},
-                          {QStringLiteral("velocity.png"), velocityFigure(a)}};
-    if (a.summary.has_dose) f.push_back({QStringLiteral("radiation.png"), planFigure(a, true)});
+    const QString actual = a.truth.empty() ? QStringLiteral("the estimate")
+                                           : QStringLiteral("the ground truth (simulation)");
+    std::vector<Figure> f{
+        {QStringLiteral("position.png"), positionFigure(a),
+         QStringLiteral("Target and actual (%1) position over time: x, y and height.").arg(actual)},
+        {QStringLiteral("plan.png"), planFigure(a, false),
+         QStringLiteral("Plan view: the target and actual path over the LiDAR cloud re-projected "
+                        "with the estimated poses, coloured by height.")},
+        {QStringLiteral("deviation.png"), deviationFigure(a),
+         QStringLiteral("Lateral deviation of the actual from the target position while armed: "
+                        "direction (0° = +x) and distance.")},
+        {QStringLiteral("slam.png"), slamFigure(a),
+         QStringLiteral("SLAM: the update time per fix, the time between fixes and each match's "
+                        "residual.")},
+        {QStringLiteral("velocity.png"), velocityFigure(a),
+         QStringLiteral("Velocity: the estimator's output against the velocity differentiated "
+                        "from the SLAM fixes.")}};
+    if (a.summary.has_dose)
+        f.push_back({QStringLiteral("radiation.png"), planFigure(a, true),
+                     QStringLiteral("Dose rate along the path with the hottest readings "
+                                    "numbered (the table in section 4 lists them).")});
     return f;
 }
 
@@ -518,11 +559,20 @@ QString summaryText(const FlightAnalysis& a) {
         o << "SLAM update time per fix: not recorded in this log\n";
     o << "collision: " << (s.collided ? "yes" : "no")
       << ", battery at end: " << num(s.battery_end_percent, 1) << " %\n";
-    o << "failsafes: " << (s.failsafes.empty() ? QStringLiteral("none") : QString());
-    for (std::size_t i = 0; i < s.failsafes.size(); ++i)
-        o << (i ? ", " : "") << QString::fromStdString(s.failsafes[i]);
-    o << "\nmessages: " << s.warnings << " warnings, " << s.errors << " errors, " << s.fatals
-      << " fatal\n";
+    o << "failsafes in flight: " << (s.failsafe_spans.empty() ? QStringLiteral("none") : QString())
+      << "\n";
+    for (const FailsafeSpan& f : s.failsafe_spans)
+        o << "  " << QString::fromStdString(f.name) << " at t=" << num(f.t, 1) << " s"
+          << (f.one_shot ? QString()
+                         : QStringLiteral(" for %1 s%2")
+                               .arg(num(f.duration_s, 1),
+                                    f.open ? QStringLiteral(" (until the end)") : QString()))
+          << "\n";
+    o << "messages in flight: " << s.warnings << " warnings, " << s.errors << " errors, "
+      << s.fatals << " fatal\n";
+    for (const MessageLine& m : a.flight_problems)
+        o << "  t=" << num(m.t, 1) << " s " << QString::fromStdString(m.level) << " ["
+          << QString::fromStdString(m.source) << "] " << QString::fromStdString(m.text) << "\n";
     if (s.has_dose) {
         o << "dose rate: max " << num(s.dose_max, 2) << " µSv/h; hottest spots:\n";
         for (const DoseSpot& h : a.hot_spots)
@@ -565,6 +615,14 @@ QByteArray summaryJson(const FlightAnalysis& a) {
     for (const auto& f : s.failsafes)
         fs.append(QString::fromStdString(f));
     o[QStringLiteral("failsafes")] = fs;
+    QJsonArray spans;
+    for (const FailsafeSpan& f : s.failsafe_spans)
+        spans.append(QJsonObject{{QStringLiteral("name"), QString::fromStdString(f.name)},
+                                 {QStringLiteral("t_s"), f.t},
+                                 {QStringLiteral("duration_s"), f.duration_s},
+                                 {QStringLiteral("one_shot"), f.one_shot},
+                                 {QStringLiteral("open"), f.open}});
+    o[QStringLiteral("failsafe_events")] = spans;
     o[QStringLiteral("warnings")] = static_cast<qint64>(s.warnings);
     o[QStringLiteral("errors")] = static_cast<qint64>(s.errors);
     o[QStringLiteral("fatals")] = static_cast<qint64>(s.fatals);
@@ -601,13 +659,11 @@ bool writeMissionReport(const FlightAnalysis& a, const QString& dir, const Repor
     if (a.summary.has_dose) {
         QByteArray csv("t,x,y,z,rate_uSv_h\r\n");
         for (const DoseSpot& h : a.hot_spots)
-            csv += QStringLiteral("%1,%2,%3,%4,%5\r\n")
-                       .arg(h.t, 0, 'f', 3)
-                       .arg(h.p.x, 0, 'f', 3)
-                       .arg(h.p.y, 0, 'f', 3)
-                       .arg(h.p.z, 0, 'f', 3)
-                       .arg(h.rate, 0, 'g', 9)
-                       .toUtf8();
+            csv += QStringList{shortest(h.t), shortest(h.p.x), shortest(h.p.y), shortest(h.p.z),
+                               shortest(h.rate)}
+                       .join(QLatin1Char(','))
+                       .toUtf8() +
+                   "\r\n";
         if (!writeText(out.filePath(QStringLiteral("dose_spots.csv")), csv, error)) return false;
         done(QStringLiteral("dose_spots.csv"));
     }
@@ -630,38 +686,14 @@ bool writeMissionReport(const FlightAnalysis& a, const QString& dir, const Repor
         done(f.file);
     }
 
-    // The PDF: the summary on page 1, then one vector figure per page.
+    // The PDF: the title block and the summary tables, then one vector figure per page.
+    std::vector<PdfFigure> pdf_figures;
+    for (const Figure& f : figs)
+        pdf_figures.push_back({f.caption, [&f, size](QPainter& painter, const QRectF& target) {
+                                   renderFigure(f, painter, target, size);
+                               }});
     const QString pdf_path = out.filePath(QStringLiteral("report.pdf"));
-    {
-        QPdfWriter pdf(pdf_path);
-        pdf.setPageSize(QPageSize(QPageSize::A4));
-        pdf.setPageOrientation(QPageLayout::Landscape);
-        pdf.setResolution(150);
-        pdf.setTitle(QStringLiteral("Kestrel mission report %1")
-                         .arg(QString::fromStdString(a.summary.log_name)));
-        pdf.setCreator(QStringLiteral("kestrel-station"));
-        QPainter painter;
-        if (!painter.begin(&pdf)) {
-            if (error) *error = QStringLiteral("%1: cannot write the PDF").arg(pdf_path);
-            return false;
-        }
-        const QRectF page(QPointF(0, 0), QSizeF(pdf.width(), pdf.height()));
-        QFont mono(QStringLiteral("Monospace"));
-        mono.setStyleHint(QFont::TypeWriter);
-        mono.setPointSizeF(9);
-        painter.setFont(mono);
-        painter.drawText(page, Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap, summaryText(a));
-        for (const Figure& f : figs) {
-            pdf.newPage();
-            renderFigure(f, painter, page, size);
-        }
-        painter.end();
-    }
-    QFileInfo pdf_info(pdf_path);
-    if (!pdf_info.exists() || pdf_info.size() == 0) {
-        if (error) *error = QStringLiteral("%1: cannot write the PDF").arg(pdf_path);
-        return false;
-    }
+    if (!writeReportPdf(a, options, pdf_figures, pdf_path, error)) return false;
     done(QStringLiteral("report.pdf"));
     return true;
 }

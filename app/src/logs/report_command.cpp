@@ -9,7 +9,7 @@
 
 namespace kestrel::station {
 
-int runReportCommand(const QString& log, const QString& dir) {
+int runReportCommand(const QString& log, const QString& dir, const ReportOptions& options) {
     std::string error;
     const std::optional<FlightAnalysis> analysis =
         analyseFlightLog(log.toStdString(), AnalysisOptions{}, &error);
@@ -19,7 +19,7 @@ int runReportCommand(const QString& log, const QString& dir) {
     }
     QStringList written;
     QString write_error;
-    const bool ok = writeMissionReport(*analysis, dir, ReportOptions{}, &written, &write_error);
+    const bool ok = writeMissionReport(*analysis, dir, options, &written, &write_error);
     for (const QString& f : written)
         std::printf("wrote %s\n", qPrintable(f));
     if (!ok) {

@@ -21,6 +21,7 @@ struct StationOptions {
     QString language;                      // --lang CODE (en, de, fr); empty = the saved choice
     QString report_log;                    // --report LOG: write the mission report and exit
     QString report_dir;                    // -o DIR, with --report
+    QString report_site, report_operator;  // --site, --operator: the PDF's title block
     QString replay_log;                    // --replay LOG: the window on a recorded flight
     std::optional<qint64> replay_session;  // --replay-session N
 };

@@ -10,7 +10,9 @@
 //   velocity.png    velocity estimator output against the differentiated raw fixes (C.5)
 //   radiation.png   dose rate along the path with the hottest spots (only with dose data)
 //   dose_spots.csv  the hottest spots: t, x, y, z, rate (only with dose data)
-//   report.pdf      all of the above, one figure per page
+//   report.pdf      a title block (site, date, vehicle, operator, log), the summary, the
+//                   failsafes, warnings and errors in flight and the hottest spots as tables,
+//                   then one captioned figure per page; pages numbered (report_pdf.h)
 //
 // The seed's Figure C.4 plots each fix's processing time: black-box format 2 records it
 // (slam_fix.update_ms), and slam.png plots it with the time between consecutive fixes (a slow or
@@ -32,6 +34,10 @@ namespace kestrel::station {
 
 struct ReportOptions {
     QSize figure_size{1400, 900};  // px of each PNG
+    // The PDF's title block ("not given" when empty): where the flight was and who flew it.
+    // (Initialised: aggregate initialisers may leave them out.)
+    QString site = {};
+    QString operator_name = {};
 };
 
 // The Table 7.1 summary as text lines (English: it is a record, like the log).
