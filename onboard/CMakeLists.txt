@@ -16,8 +16,9 @@
 #   server/  RLLC server (Boost.Asio): sessions, roles, broadcast, command dispatch, logging
 #   daemon/  kestrel-onboard's main and wiring
 #   cloud/   inspection clouds: PLY/PCD I/O and comparing two inspections (PCL, offline only)
+#   dose/    radiation sources located from a flight's dose readings (Ceres; offline only)
 #   tool/    kestrel-tool, offline commands
-foreach(dir common cli sensors drivers sim slam planning control mission safety blackbox cloud server daemon tool)
+foreach(dir common cli sensors drivers sim slam planning control mission safety blackbox cloud dose server daemon tool)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
         add_subdirectory(${dir})
     endif()

@@ -1,0 +1,91 @@
+// fitSources: point radiation sources located from dose readings and the vehicle's positions —
+// a maximum-likelihood fit of dose_model.h (Poisson counts) with its uncertainty, for 0, 1, …,
+// max_sources sources, the number chosen by BIC. README.md states the model and its assumptions.
+//
+// Steps (source_fit.cpp):
+//   1. the search volume: the map's solid cells (or the positions, when nothing is mapped),
+//      grown by `margin_m` in plan, z from the floor to `margin_above_m` above the highest
+//      reading or return (a planar LiDAR maps nothing higher);
+//   2. K = 0: the background alone (closed form);
+//   3. K = 1 … max_sources: a grid over the volume (`grid_m`, shielding left out) scores a new
+//      source added to the K−1 fitted ones (its activity by Newton's method on the Poisson
+//      likelihood); the `starts` best grid points at least `start_separation_m` apart each start
+//      a joint fit of all K positions and activities, the background and τ (Ceres, bounded,
+//      iteratively reweighted least squares, whose fixed point is the Poisson MLE; the crossings
+//      recounted at every outer iteration); the best start is model K;
+//   4. the model with the lowest BIC = objective + p·ln N wins (p = 1 + 4K, +1 when τ is
+//      fitted; the objective is the Poisson deviance, or with robust_scale > 0 its Cauchy-robust
+//      Pearson form, ≈ the deviance where the model explains the readings);
+//      the search stops early once BIC rose twice in a row;
+//   5. the winner's covariance (Ceres, the inverse Fisher information): each source's position
+//      ellipsoid (1σ, 95 %) and activity interval.
+// Units: m, s, µSv/h; τ a factor. Pure: no I/O; one call at a time per thread (Ceres is
+// thread-safe, the map is only read).
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "kestrel/dose/dose_model.h"
+#include "kestrel/dose/shield_map.h"
+
+namespace kestrel::dose {
+
+struct SourceFitConfig {
+    DoseModelConstants model;
+    int max_sources = 3;
+    double grid_m = 0.5;              // m, grid spacing of the start search
+    int starts = 6;                   // grid points each model K starts a joint fit from
+    double start_separation_m = 1.5;  // m, between two starts
+    double margin_m = 1.0;            // m, the volume beyond the mapped geometry
+    double margin_above_m = 2.0;      // m, the volume's top above the highest reading or return
+    double transmission = 0.5;        // τ's start (or fixed value), per surface
+    bool fit_transmission = true;     // fit τ when some reading is shielded by the map
+    double min_transmission = 0.01;   // τ's lower bound
+    int outer_iterations = 12;        // reweighting / recounting iterations per joint fit
+    // σ; each reading's Pearson residual (k − λ)/√λ goes through Cauchy's loss at this scale, so
+    // that readings the model cannot explain (a shield the map got wrong) do not drag the fit;
+    // 0: the plain Poisson likelihood.
+    double robust_scale = 3.0;
+};
+
+struct SourceEstimate {
+    PointSource source;
+    Eigen::Matrix3d position_cov = Eigen::Matrix3d::Constant(NAN);  // m²
+    double activity_sigma = NAN;                                    // µSv/h at 1 m
+    // Position ellipsoid: semi-axes (m, descending) along the columns of `axes`.
+    Eigen::Vector3d semi_axes_1sigma = Eigen::Vector3d::Constant(NAN);
+    Eigen::Vector3d semi_axes_95 = Eigen::Vector3d::Constant(NAN);
+    Eigen::Matrix3d axes = Eigen::Matrix3d::Constant(NAN);
+    double activity_95_low = NAN, activity_95_high = NAN;  // µSv/h at 1 m, ±1.96σ, ≥ 0
+    int shielded_readings = 0;  // readings the map puts at least one surface in front of
+};
+
+struct ModelCandidate {
+    int sources = 0;
+    int parameters = 0;
+    double deviance = NAN;  // Poisson deviance, 2·(NLL − NLL of the saturated model)
+    double bic = NAN;       // the fit's objective (robust_scale) + parameters·ln(readings)
+};
+
+struct SourceFit {
+    std::vector<SourceEstimate> sources;                  // the chosen model's, strongest first
+    double background = NAN, background_sigma = NAN;      // µSv/h
+    double transmission = NAN, transmission_sigma = NAN;  // per surface; sigma NaN when fixed
+    bool transmission_fitted = false;
+    std::vector<ModelCandidate> candidates;  // every model tried, K = 0, 1, …
+    int chosen = 0;                          // index into candidates
+    std::size_t readings = 0;
+    double deviance_per_dof = NAN;  // ≈ 1 when the model explains the counting noise
+    int downweighted = 0;  // readings the chosen model misses by more than 2·robust_scale σ
+    std::optional<std::string> covariance_error;  // the covariance could not be computed
+};
+
+// nullopt and *error when there is nothing to fit (no readings).
+std::optional<SourceFit> fitSources(const std::vector<DoseObservation>& readings,
+                                    const ShieldMap& map, const SourceFitConfig& config,
+                                    std::string* error);
+
+}  // namespace kestrel::dose

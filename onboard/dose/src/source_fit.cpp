@@ -1,0 +1,501 @@
+// fitSources (source_fit.h): the numbered steps of the header, one function each.
+#include "kestrel/dose/source_fit.h"
+
+#include <ceres/ceres.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <memory>
+
+namespace kestrel::dose {
+
+namespace {
+
+// A reading as the likelihood sees it: counts k ~ Poisson(scale · rate(x)).
+struct Reading {
+    Eigen::Vector3d x;
+    double k = 0;      // counts
+    double scale = 1;  // counts per µSv/h over this reading's exposure
+};
+
+struct Model {
+    double background = 0;  // µSv/h
+    double transmission = 0.5;
+    std::vector<PointSource> sources;
+    std::vector<std::vector<int>> crossings;  // [source][reading]
+    bool transmission_fitted = false;
+    double deviance = std::numeric_limits<double>::infinity();  // Poisson
+    double cost = std::numeric_limits<double>::infinity();      // what the fit minimises
+};
+
+struct Volume {
+    Eigen::Vector3d min, max;
+};
+
+double poissonDeviance(double k, double lambda) {
+    lambda = std::max(lambda, 1e-12);
+    return 2 * (lambda - k + (k > 0 ? k * std::log(k / lambda) : 0.0));
+}
+
+std::vector<int> crossingsOf(const Eigen::Vector3d& p, const std::vector<Reading>& r,
+                             const ShieldMap& map) {
+    std::vector<int> n(r.size());
+    for (std::size_t i = 0; i < r.size(); ++i)
+        n[i] = map.crossings(p, r[i].x);
+    return n;
+}
+
+// Expected counts of reading i under the model.
+double expectedCounts(const Model& m, const std::vector<Reading>& r, std::size_t i,
+                      const DoseModelConstants& c) {
+    double rate = m.background;
+    for (std::size_t k = 0; k < m.sources.size(); ++k) {
+        const double d = std::max(c.min_distance, (r[i].x - m.sources[k].position).norm());
+        rate += m.sources[k].activity / (d * d) * std::pow(m.transmission, m.crossings[k][i]);
+    }
+    return r[i].scale * rate;
+}
+
+double devianceOf(const Model& m, const std::vector<Reading>& r, const DoseModelConstants& c) {
+    double d = 0;
+    for (std::size_t i = 0; i < r.size(); ++i)
+        d += poissonDeviance(r[i].k, expectedCounts(m, r, i, c));
+    return d;
+}
+
+// Reading i's Pearson residual (k − λ)/√λ: its miss in counting-noise σ.
+double pearson(const Model& m, const std::vector<Reading>& r, std::size_t i,
+               const DoseModelConstants& c) {
+    const double l = std::max(expectedCounts(m, r, i, c), 1.0);
+    return (r[i].k - l) / std::sqrt(l);
+}
+
+// The objective: Σ ρ(pearson²), ρ Cauchy's c²·ln(1 + s/c²) (≈ s, the Poisson χ², for a reading
+// the model explains; a reading it misses by many σ weighs ≈ ln of it), or the Poisson deviance
+// when robust_scale is 0.
+double costOf(const Model& m, const std::vector<Reading>& r, const SourceFitConfig& cfg) {
+    if (!(cfg.robust_scale > 0)) return devianceOf(m, r, cfg.model);
+    const double c2 = cfg.robust_scale * cfg.robust_scale;
+    double cost = 0;
+    for (std::size_t i = 0; i < r.size(); ++i) {
+        const double p = pearson(m, r, i, cfg.model);
+        cost += c2 * std::log1p(p * p / c2);
+    }
+    return cost;
+}
+
+// One reading's weighted residual (k − λ(θ))/√w with w = λ at the previous iterate: at the fixed
+// point the normal equations are the Poisson score equations, and JᵀJ is the Fisher information.
+// Parameter blocks: [background], [τ], then per source [position(3)], [activity].
+struct ReadingResidual {
+    Eigen::Vector3d x;
+    double k, scale, inv_sqrt_w, min_d2;
+    std::vector<int> n;  // crossings per source, fixed during one inner solve
+
+    template <class T>
+    bool operator()(T const* const* p, T* residual) const {
+        T rate = p[0][0];
+        for (std::size_t s = 0; s < n.size(); ++s) {
+            const T* pos = p[2 + 2 * s];
+            const T dx = T(x.x()) - pos[0], dy = T(x.y()) - pos[1], dz = T(x.z()) - pos[2];
+            T d2 = dx * dx + dy * dy + dz * dz;
+            if (d2 < T(min_d2)) d2 = T(min_d2);
+            T term = p[3 + 2 * s][0] / d2;
+            for (int j = 0; j < n[s]; ++j)
+                term *= p[1][0];
+            rate += term;
+        }
+        residual[0] = (T(k) - T(scale) * rate) * T(inv_sqrt_w);
+        return true;
+    }
+};
+
+// The parameters a Ceres problem works on, copied in and out of a Model.
+struct Blocks {
+    double background[1];
+    double transmission[1];
+    std::vector<std::array<double, 3>> position;
+    std::vector<double> activity;
+
+    explicit Blocks(const Model& m)
+        : background{m.background},
+          transmission{m.transmission},
+          position(m.sources.size()),
+          activity(m.sources.size()) {
+        for (std::size_t s = 0; s < m.sources.size(); ++s) {
+            for (int j = 0; j < 3; ++j)
+                position[s][static_cast<std::size_t>(j)] = m.sources[s].position[j];
+            activity[s] = m.sources[s].activity;
+        }
+    }
+    void copyTo(Model& m) const {
+        m.background = background[0];
+        m.transmission = transmission[0];
+        for (std::size_t s = 0; s < m.sources.size(); ++s) {
+            m.sources[s].position = {position[s][0], position[s][1], position[s][2]};
+            m.sources[s].activity = activity[s];
+        }
+    }
+};
+
+// The weighted least-squares problem at `m` (weights λ(m), crossings m.crossings).
+void buildProblem(ceres::Problem& problem, Blocks& b, const Model& m, const std::vector<Reading>& r,
+                  const Volume& v, const SourceFitConfig& cfg, bool fit_transmission) {
+    const double min_d2 = cfg.model.min_distance * cfg.model.min_distance;
+    for (std::size_t i = 0; i < r.size(); ++i) {
+        auto* f = new ReadingResidual{
+            r[i].x,     r[i].k,
+            r[i].scale, 1 / std::sqrt(std::max(expectedCounts(m, r, i, cfg.model), 1.0)),
+            min_d2,     {}};
+        for (std::size_t s = 0; s < m.sources.size(); ++s)
+            f->n.push_back(m.crossings[s][i]);
+        auto* cost = new ceres::DynamicAutoDiffCostFunction<ReadingResidual, 4>(f);
+        std::vector<double*> blocks{b.background, b.transmission};
+        cost->AddParameterBlock(1);
+        cost->AddParameterBlock(1);
+        for (std::size_t s = 0; s < m.sources.size(); ++s) {
+            cost->AddParameterBlock(3);
+            cost->AddParameterBlock(1);
+            blocks.push_back(b.position[s].data());
+            blocks.push_back(&b.activity[s]);
+        }
+        cost->SetNumResiduals(1);
+        problem.AddResidualBlock(
+            cost, cfg.robust_scale > 0 ? new ceres::CauchyLoss(cfg.robust_scale) : nullptr, blocks);
+    }
+    problem.SetParameterLowerBound(b.background, 0, 0.0);
+    problem.SetParameterLowerBound(b.transmission, 0, cfg.min_transmission);
+    problem.SetParameterUpperBound(b.transmission, 0, 1.0);
+    if (!fit_transmission) problem.SetParameterBlockConstant(b.transmission);
+    for (std::size_t s = 0; s < m.sources.size(); ++s) {
+        problem.SetParameterLowerBound(&b.activity[s], 0, 0.0);
+        for (int j = 0; j < 3; ++j) {
+            problem.SetParameterLowerBound(b.position[s].data(), j, v.min[j]);
+            problem.SetParameterUpperBound(b.position[s].data(), j, v.max[j]);
+        }
+    }
+}
+
+bool anyCrossing(const Model& m) {
+    for (const auto& n : m.crossings)
+        if (std::any_of(n.begin(), n.end(), [](int c) { return c > 0; })) return true;
+    return false;
+}
+
+// Step 3's joint fit from `start`: reweight, recount the crossings, solve, until nothing moves.
+Model jointFit(Model m, const std::vector<Reading>& r, const ShieldMap& map, const Volume& v,
+               const SourceFitConfig& cfg) {
+    m.crossings.assign(m.sources.size(), {});
+    for (int it = 0; it < cfg.outer_iterations; ++it) {
+        for (std::size_t s = 0; s < m.sources.size(); ++s)
+            m.crossings[s] = crossingsOf(m.sources[s].position, r, map);
+        const bool fit_tau = cfg.fit_transmission && anyCrossing(m);
+        ceres::Problem::Options po;
+        ceres::Problem problem(po);
+        Blocks b(m);
+        buildProblem(problem, b, m, r, v, cfg, fit_tau);
+        ceres::Solver::Options so;
+        so.linear_solver_type = ceres::DENSE_QR;
+        so.max_num_iterations = 100;
+        so.logging_type = ceres::SILENT;
+        so.num_threads = 1;
+        ceres::Solver::Summary summary;
+        ceres::Solve(so, &problem, &summary);
+        Model next = m;
+        b.copyTo(next);
+        next.transmission_fitted = fit_tau;
+        double moved = std::abs(next.background - m.background) / std::max(m.background, 1e-6);
+        for (std::size_t s = 0; s < m.sources.size(); ++s) {
+            moved = std::max(moved, (next.sources[s].position - m.sources[s].position).norm());
+            moved = std::max(moved, std::abs(next.sources[s].activity - m.sources[s].activity) /
+                                        std::max(m.sources[s].activity, 1e-6));
+        }
+        moved = std::max(moved, std::abs(next.transmission - m.transmission));
+        m = next;
+        if (moved < 1e-5) break;
+    }
+    for (std::size_t s = 0; s < m.sources.size(); ++s)
+        m.crossings[s] = crossingsOf(m.sources[s].position, r, map);
+    m.deviance = devianceOf(m, r, cfg.model);
+    m.cost = costOf(m, r, cfg);
+    return m;
+}
+
+// Step 3's grid score of a new source at g added to `base` (its background refitted, the other
+// sources fixed, shielding of the new one left out): the best background and activity by
+// projected Newton on the Poisson log-likelihood; returns the deviance and sets `activity`.
+double gridScore(const Eigen::Vector3d& g, const std::vector<Reading>& r,
+                 const std::vector<double>& fixed_counts, double background0,
+                 const DoseModelConstants& c, double& background, double& activity) {
+    const std::size_t n = r.size();
+    std::vector<double> u(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const double d = std::max(c.min_distance, (r[i].x - g).norm());
+        u[i] = r[i].scale / (d * d);
+    }
+    double b = background0, a = 0;
+    auto nll = [&](double bb, double aa) {
+        double v = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            const double l = std::max(fixed_counts[i] + r[i].scale * bb + aa * u[i], 1e-12);
+            v += l - r[i].k * std::log(l);
+        }
+        return v;
+    };
+    // Start the activity at the value that explains the largest reading's excess.
+    for (std::size_t i = 0; i < n; ++i) {
+        const double excess = r[i].k - fixed_counts[i] - r[i].scale * b;
+        if (excess > 0) a = std::max(a, 0.5 * excess / u[i]);
+    }
+    double f = nll(b, a);
+    for (int it = 0; it < 30; ++it) {
+        double gb = 0, ga = 0, hbb = 0, hba = 0, haa = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            const double l = std::max(fixed_counts[i] + r[i].scale * b + a * u[i], 1e-12);
+            const double q = r[i].k / l;
+            gb += r[i].scale * (1 - q);
+            ga += u[i] * (1 - q);
+            const double w = q / l;
+            hbb += w * r[i].scale * r[i].scale;
+            hba += w * r[i].scale * u[i];
+            haa += w * u[i] * u[i];
+        }
+        const double det = hbb * haa - hba * hba;
+        double db, da;
+        if (det > 1e-300) {
+            db = -(haa * gb - hba * ga) / det;
+            da = -(hbb * ga - hba * gb) / det;
+        } else {
+            db = hbb > 0 ? -gb / hbb : 0;
+            da = haa > 0 ? -ga / haa : 0;
+        }
+        double step = 1, fnew = f, nb = b, na = a;
+        for (int ls = 0; ls < 30; ++ls, step *= 0.5) {
+            nb = std::max(0.0, b + step * db);
+            na = std::max(0.0, a + step * da);
+            fnew = nll(nb, na);
+            if (fnew <= f) break;
+        }
+        if (!(fnew <= f)) break;
+        const bool done = f - fnew < 1e-9 * std::max(1.0, std::abs(f));
+        b = nb;
+        a = na;
+        f = fnew;
+        if (done) break;
+    }
+    background = b;
+    activity = a;
+    double dev = 0;
+    for (std::size_t i = 0; i < n; ++i)
+        dev += poissonDeviance(r[i].k, fixed_counts[i] + r[i].scale * b + a * u[i]);
+    return dev;
+}
+
+struct Start {
+    Eigen::Vector3d p;
+    double background, activity, deviance;
+};
+
+std::vector<Start> gridStarts(const Model& base, const std::vector<Reading>& r, const Volume& v,
+                              const SourceFitConfig& cfg) {
+    // The K−1 fitted sources' counts, with their shielding.
+    Model fixed = base;
+    fixed.background = 0;
+    std::vector<double> fixed_counts(r.size());
+    for (std::size_t i = 0; i < r.size(); ++i)
+        fixed_counts[i] = expectedCounts(fixed, r, i, cfg.model);
+    std::vector<Start> all;
+    const double h = cfg.grid_m;
+    for (double x = v.min.x() + h / 2; x < v.max.x(); x += h)
+        for (double y = v.min.y() + h / 2; y < v.max.y(); y += h)
+            for (double z = v.min.z() + h / 2; z < v.max.z(); z += h) {
+                Start s{{x, y, z}, 0, 0, 0};
+                s.deviance = gridScore(s.p, r, fixed_counts, base.background, cfg.model,
+                                       s.background, s.activity);
+                if (s.activity > 0) all.push_back(s);
+            }
+    std::sort(all.begin(), all.end(),
+              [](const Start& a, const Start& b) { return a.deviance < b.deviance; });
+    std::vector<Start> chosen;
+    for (const Start& s : all) {
+        if (static_cast<int>(chosen.size()) >= cfg.starts) break;
+        const bool near = std::any_of(chosen.begin(), chosen.end(), [&](const Start& c) {
+            return (c.p - s.p).norm() < cfg.start_separation_m;
+        });
+        if (!near) chosen.push_back(s);
+    }
+    return chosen;
+}
+
+Volume searchVolume(const std::vector<Reading>& r, const ShieldMap& map,
+                    const SourceFitConfig& cfg) {
+    Volume v{r.front().x, r.front().x};
+    for (const auto& o : r) {
+        v.min = v.min.cwiseMin(o.x);
+        v.max = v.max.cwiseMax(o.x);
+    }
+    Eigen::Vector3d lo, hi;
+    if (map.bounds(lo, hi)) {
+        v.min = v.min.cwiseMin(lo);
+        v.max = v.max.cwiseMax(hi);
+    }
+    v.min.array() -= cfg.margin_m;
+    v.max.array() += cfg.margin_m;
+    v.min.z() = map.config().floor_z;
+    v.max.z() = std::max(v.max.z() + cfg.margin_above_m - cfg.margin_m, v.min.z() + cfg.grid_m);
+    return v;
+}
+
+// Step 5: the covariance of the chosen model, at its optimum.
+void uncertainty(const Model& m, const std::vector<Reading>& r, const Volume& v,
+                 const SourceFitConfig& cfg, SourceFit& out) {
+    ceres::Problem problem;
+    Blocks b(m);
+    buildProblem(problem, b, m, r, v, cfg, m.transmission_fitted);
+    ceres::Covariance::Options co;
+    co.algorithm_type = ceres::DENSE_SVD;
+    co.null_space_rank = -1;  // a direction the readings leave unconstrained: its variance huge
+    co.apply_loss_function = true;  // the information of the readings as they were weighed
+    ceres::Covariance cov(co);
+    std::vector<std::pair<const double*, const double*>> pairs{{b.background, b.background}};
+    if (m.transmission_fitted) pairs.emplace_back(b.transmission, b.transmission);
+    for (std::size_t s = 0; s < m.sources.size(); ++s) {
+        pairs.emplace_back(b.position[s].data(), b.position[s].data());
+        pairs.emplace_back(&b.activity[s], &b.activity[s]);
+    }
+    if (!cov.Compute(pairs, &problem)) {
+        out.covariance_error = "the Fisher information is singular at the optimum";
+        return;
+    }
+    double var = 0;
+    cov.GetCovarianceBlock(b.background, b.background, &var);
+    out.background_sigma = std::sqrt(var);
+    if (m.transmission_fitted) {
+        cov.GetCovarianceBlock(b.transmission, b.transmission, &var);
+        out.transmission_sigma = std::sqrt(var);
+    }
+    constexpr double kChi2_3dof_95 = 7.814727903251178;  // 95 % quantile, 3 degrees of freedom
+    for (std::size_t s = 0; s < m.sources.size(); ++s) {
+        SourceEstimate& e = out.sources[s];
+        double pc[9];
+        cov.GetCovarianceBlock(b.position[s].data(), b.position[s].data(), pc);
+        e.position_cov = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(pc);
+        cov.GetCovarianceBlock(&b.activity[s], &b.activity[s], &var);
+        e.activity_sigma = std::sqrt(var);
+        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(e.position_cov);
+        for (int j = 0; j < 3; ++j) {  // descending
+            const double ev = std::max(0.0, eig.eigenvalues()[2 - j]);
+            e.semi_axes_1sigma[j] = std::sqrt(ev);
+            e.semi_axes_95[j] = std::sqrt(ev * kChi2_3dof_95);
+            e.axes.col(j) = eig.eigenvectors().col(2 - j);
+        }
+        e.activity_95_low = std::max(0.0, e.source.activity - 1.959963984540054 * e.activity_sigma);
+        e.activity_95_high = e.source.activity + 1.959963984540054 * e.activity_sigma;
+    }
+}
+
+}  // namespace
+
+std::optional<SourceFit> fitSources(const std::vector<DoseObservation>& readings,
+                                    const ShieldMap& map, const SourceFitConfig& cfg,
+                                    std::string* error) {
+    std::vector<Reading> r;
+    for (const auto& o : readings) {
+        if (!o.position.allFinite() || !std::isfinite(o.rate) || !(o.exposure_s > 0)) continue;
+        r.push_back(
+            {o.position, readingCounts(o, cfg.model), cfg.model.sensitivity * o.exposure_s});
+    }
+    if (r.empty()) {
+        if (error) *error = "no dose reading with a position to fit";
+        return std::nullopt;
+    }
+    const double log_n = std::log(static_cast<double>(r.size()));
+    // Step 1.
+    const Volume v = searchVolume(r, map, cfg);
+
+    // Step 2: the background alone, its MLE in closed form.
+    Model best;
+    double sum_k = 0, sum_s = 0;
+    for (const auto& o : r) {
+        sum_k += o.k;
+        sum_s += o.scale;
+    }
+    best.background = sum_k / sum_s;
+    best.transmission = cfg.transmission;
+    best.deviance = devianceOf(best, r, cfg.model);
+    best.cost = costOf(best, r, cfg);
+    std::vector<Model> models{best};
+    SourceFit out;
+    out.readings = r.size();
+    out.candidates.push_back({0, 1, best.deviance, best.cost + log_n});
+
+    // Step 3.
+    int rises = 0;
+    for (int k = 1; k <= cfg.max_sources && rises < 2; ++k) {
+        const Model& base = models.back();
+        Model model_k;
+        for (const Start& s : gridStarts(base, r, v, cfg)) {
+            Model start = base;
+            start.crossings.clear();
+            start.background = s.background;
+            start.sources.push_back({s.p, s.activity});
+            Model fitted = jointFit(start, r, map, v, cfg);
+            if (fitted.cost < model_k.cost) model_k = fitted;
+        }
+        if (model_k.sources.empty()) break;  // no grid point adds anything
+        const int p = 1 + 4 * k + (model_k.transmission_fitted ? 1 : 0);
+        out.candidates.push_back({k, p, model_k.deviance, model_k.cost + p * log_n});
+        const auto& prev = out.candidates[out.candidates.size() - 2];
+        rises = out.candidates.back().bic > prev.bic ? rises + 1 : 0;
+        models.push_back(model_k);
+    }
+
+    // Step 4.
+    std::size_t chosen = 0;
+    for (std::size_t i = 1; i < out.candidates.size(); ++i)
+        if (out.candidates[i].bic < out.candidates[chosen].bic) chosen = i;
+    out.chosen = static_cast<int>(chosen);
+    Model m = models[chosen];
+    // Strongest first (crossings move with their source).
+    std::vector<std::size_t> order(m.sources.size());
+    for (std::size_t i = 0; i < order.size(); ++i)
+        order[i] = i;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return m.sources[a].activity > m.sources[b].activity;
+    });
+    Model sorted = m;
+    for (std::size_t i = 0; i < order.size(); ++i) {
+        sorted.sources[i] = m.sources[order[i]];
+        sorted.crossings[i] = m.crossings[order[i]];
+    }
+    m = sorted;
+    out.background = m.background;
+    out.transmission = m.sources.empty() ? NAN : m.transmission;
+    out.transmission_fitted = m.transmission_fitted;
+    for (std::size_t s = 0; s < m.sources.size(); ++s) {
+        SourceEstimate e;
+        e.source = m.sources[s];
+        e.shielded_readings = static_cast<int>(std::count_if(
+            m.crossings[s].begin(), m.crossings[s].end(), [](int c) { return c > 0; }));
+        out.sources.push_back(e);
+    }
+    for (std::size_t i = 0; i < r.size(); ++i)
+        if (cfg.robust_scale > 0 && std::abs(pearson(m, r, i, cfg.model)) > 2 * cfg.robust_scale)
+            ++out.downweighted;
+    const int p = out.candidates[chosen].parameters;
+    if (static_cast<int>(r.size()) > p)
+        out.deviance_per_dof = m.deviance / static_cast<double>(static_cast<int>(r.size()) - p);
+
+    // Step 5.
+    if (m.sources.empty()) {
+        out.background_sigma = std::sqrt(m.background / sum_s);  // Poisson: var(k̄) = λ/Σs
+    } else {
+        uncertainty(m, r, v, cfg, out);
+    }
+    return out;
+}
+
+}  // namespace kestrel::dose

@@ -1,0 +1,128 @@
+// The source fit on readings drawn from its own model (dose_model.h) along a lawnmower survey:
+// Poisson counts at 100 counts/s per µSv/h, 1 s windows, background 0.1 µSv/h, seeded.
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+#include <random>
+
+#include "kestrel/dose/source_fit.h"
+
+namespace kestrel::dose {
+namespace {
+
+using Eigen::Vector3d;
+
+// Lanes along x from 0 to 20 m, 2.5 m apart across y −5 … 5, one reading per 0.5 m, at two
+// heights (one height alone leaves a source's mirror image in that plane as good a fit).
+std::vector<Vector3d> survey() {
+    std::vector<Vector3d> path;
+    for (double z : {1.5, 3.0})
+        for (int lane = 0; lane <= 4; ++lane) {
+            const double y = -5 + 2.5 * lane;
+            for (int i = 0; i <= 40; ++i)
+                path.emplace_back(lane % 2 ? 20 - 0.5 * i : 0.5 * i, y, z);
+        }
+    return path;
+}
+
+std::vector<DoseObservation> readings(const std::vector<PointSource>& sources, const ShieldMap& map,
+                                      double transmission, std::uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    std::vector<DoseObservation> out;
+    for (const Vector3d& x : survey()) {
+        std::vector<int> n;
+        for (const auto& s : sources)
+            n.push_back(map.crossings(s.position, x));
+        const double rate = expectedRate(x, 0.1, sources, n, transmission);
+        std::poisson_distribution<long long> counts(rate * 100);
+        out.push_back({x, static_cast<double>(counts(rng)) / 100, 1.0});
+    }
+    return out;
+}
+
+// The squared Mahalanobis distance of the truth from the estimate.
+double mahalanobis2(const SourceEstimate& e, const Vector3d& truth) {
+    const Vector3d d = truth - e.source.position;
+    return d.dot(e.position_cov.inverse() * d);
+}
+
+TEST(SourceFit, OneSourceIsLocatedWithAnEllipsoidThatHoldsIt) {
+    const ShieldMap empty;
+    const PointSource truth{{6.3, 1.2, 0.7}, 300};
+    std::string error;
+    const auto fit = fitSources(readings({truth}, empty, 1, 1), empty, {}, &error);
+    ASSERT_TRUE(fit) << error;
+    ASSERT_EQ(fit->sources.size(), 1u);
+    const SourceEstimate& e = fit->sources[0];
+    EXPECT_LT((e.source.position - truth.position).norm(), 0.2);
+    EXPECT_NEAR(e.source.activity, 300, 30);
+    EXPECT_NEAR(fit->background, 0.1, 0.03);
+    EXPECT_LT(mahalanobis2(e, truth.position), 7.81) << "outside the 95 % ellipsoid";
+    EXPECT_GT(e.semi_axes_1sigma[0], 0);
+    EXPECT_LE(e.activity_95_low, 300);
+    EXPECT_GE(e.activity_95_high, 300);
+    EXPECT_NEAR(fit->deviance_per_dof, 1.0, 0.3);
+    EXPECT_FALSE(fit->covariance_error);
+}
+
+TEST(SourceFit, TwoSourcesAreBothFoundAndBicPrefersTwo) {
+    const ShieldMap empty;
+    const std::vector<PointSource> truth{{{4, 2, 0.5}, 300}, {{15, -3, 1}, 120}};
+    std::string error;
+    const auto fit = fitSources(readings(truth, empty, 1, 2), empty, {}, &error);
+    ASSERT_TRUE(fit) << error;
+    ASSERT_EQ(fit->sources.size(), 2u);
+    EXPECT_EQ(fit->candidates[static_cast<std::size_t>(fit->chosen)].sources, 2);
+    ASSERT_GE(fit->candidates.size(), 3u) << "models 0, 1, 2 and more were tried";
+    EXPECT_LT(fit->candidates[2].bic, fit->candidates[1].bic);
+    for (std::size_t k = 0; k < 2; ++k) {  // strongest first
+        EXPECT_LT((fit->sources[k].source.position - truth[k].position).norm(), 0.3) << k;
+        EXPECT_NEAR(fit->sources[k].source.activity, truth[k].activity, 0.1 * truth[k].activity);
+    }
+}
+
+TEST(SourceFit, BackgroundAloneGivesNoSource) {
+    const ShieldMap empty;
+    std::string error;
+    const auto fit = fitSources(readings({}, empty, 1, 3), empty, {}, &error);
+    ASSERT_TRUE(fit) << error;
+    EXPECT_EQ(fit->chosen, 0);
+    EXPECT_TRUE(fit->sources.empty());
+    EXPECT_NEAR(fit->background, 0.1, 0.005);
+    EXPECT_GT(fit->background_sigma, 0);
+    EXPECT_TRUE(std::isnan(fit->transmission));
+}
+
+TEST(SourceFit, AShieldInTheMapIsAccountedForAndItsTransmissionFitted) {
+    // A block (both faces mapped, 2 m high) between the source and half the survey.
+    ShieldMap map;
+    for (double y = -1; y <= 5; y += 0.02)
+        for (double x : {10.05, 10.65})
+            for (double z = 1.9; z <= 2.0; z += 0.05)
+                map.insert({x, y, z});
+    const PointSource truth{{12, 2, 1}, 300};
+    std::string error;
+    const auto data = readings({truth}, map, 0.5, 4);
+    const auto fit = fitSources(data, map, {}, &error);
+    ASSERT_TRUE(fit) << error;
+    ASSERT_EQ(fit->sources.size(), 1u);
+    EXPECT_GT(fit->sources[0].shielded_readings, 20);
+    EXPECT_TRUE(fit->transmission_fitted);
+    EXPECT_NEAR(fit->transmission, 0.5, 0.05);
+    EXPECT_LT((fit->sources[0].source.position - truth.position).norm(), 0.2);
+    EXPECT_NEAR(fit->sources[0].source.activity, 300, 30);
+
+    // The same readings with the shield left out of the model fit worse.
+    const auto blind = fitSources(data, ShieldMap{}, {}, &error);
+    ASSERT_TRUE(blind) << error;
+    EXPECT_GT(blind->candidates[1].deviance, fit->candidates[1].deviance + 100);
+}
+
+TEST(SourceFit, NoReadingIsAnError) {
+    std::string error;
+    EXPECT_FALSE(fitSources({}, ShieldMap{}, {}, &error));
+    EXPECT_NE(error.find("no dose reading"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace kestrel::dose
