@@ -13,12 +13,13 @@ add_executable(kestrel-tool
     src/decode_command.cpp
     src/emulate_command.cpp
     src/export.cpp
+    src/dose_sources.cpp
 )
 find_package(nlohmann_json 3.10 REQUIRED)
 target_link_libraries(kestrel-tool PRIVATE kestrel::sim_env kestrel::sim kestrel::sim_devices
     kestrel::control kestrel::slam kestrel::blackbox_format kestrel::blackbox_raw kestrel_tool_pcl
     kestrel::driver_xbus kestrel::driver_scip2 kestrel::driver_srf02 kestrel::driver_mavlink
-    kestrel::onboard_json nlohmann_json::nlohmann_json
+    kestrel::onboard_json nlohmann_json::nlohmann_json kestrel::dose
     kestrel::cli)  # the commands' command lines (command_line.h)
 if(TARGET kestrel::cloud)  # kestrel-tool diff (onboard/cloud)
     target_sources(kestrel-tool PRIVATE src/diff_command.cpp)

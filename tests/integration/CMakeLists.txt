@@ -121,3 +121,20 @@ add_dependencies(test_integration_record_raw kestrel-onboard)
 if(TARGET kestrel-tool)
     add_dependencies(test_integration_record_raw kestrel-tool)
 endif()
+
+# kestrel-tool dose-sources on the sellafield survey (issue 23 §2): flown once for the suite at
+# --speed max with honest sensors, the estimate against the scenario file's sources; its errors.
+if(TARGET kestrel-tool)
+    find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+    kestrel_add_gtest(test_integration_dose_sources
+        SOURCES test_dose_sources.cpp
+        LIBS kestrel_rllc_test_client kestrel::blackbox_format nlohmann_json::nlohmann_json
+             Eigen3::Eigen
+        TIMEOUT 400)
+    target_compile_definitions(test_integration_dose_sources
+        PRIVATE KESTREL_ONBOARD_BINARY="$<TARGET_FILE:kestrel-onboard>"
+                KESTREL_TOOL="$<TARGET_FILE:kestrel-tool>"
+                KESTREL_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/resources/missions"
+                KESTREL_TEST_MISSION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/missions")
+    add_dependencies(test_integration_dose_sources kestrel-onboard kestrel-tool)
+endif()

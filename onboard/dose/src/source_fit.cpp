@@ -294,6 +294,13 @@ double gridScore(const Eigen::Vector3d& g, const std::vector<Reading>& r,
     return dev;
 }
 
+// The vehicle flew within standoff_m of p: free space, where no source sits (it would be in
+// matter: a drum, a pipe, a wall).
+bool inFlownSpace(const Eigen::Vector3d& p, const std::vector<Reading>& r, double standoff) {
+    return std::any_of(r.begin(), r.end(),
+                       [&](const Reading& o) { return (o.x - p).norm() < standoff; });
+}
+
 struct Start {
     Eigen::Vector3d p;
     double background, activity, deviance;
@@ -313,6 +320,7 @@ std::vector<Start> gridStarts(const Model& base, const std::vector<Reading>& r, 
         for (double y = v.min.y() + h / 2; y < v.max.y(); y += h)
             for (double z = v.min.z() + h / 2; z < v.max.z(); z += h) {
                 Start s{{x, y, z}, 0, 0, 0};
+                if (inFlownSpace(s.p, r, cfg.standoff_m)) continue;
                 s.deviance = gridScore(s.p, r, fixed_counts, base.background, cfg.model,
                                        s.background, s.activity);
                 if (s.activity > 0) all.push_back(s);
@@ -443,7 +451,10 @@ std::optional<SourceFit> fitSources(const std::vector<DoseObservation>& readings
             start.background = s.background;
             start.sources.push_back({s.p, s.activity});
             Model fitted = jointFit(start, r, map, v, cfg);
-            if (fitted.cost < model_k.cost) model_k = fitted;
+            const bool flown = std::any_of(
+                fitted.sources.begin(), fitted.sources.end(),
+                [&](const PointSource& p) { return inFlownSpace(p.position, r, cfg.standoff_m); });
+            if (!flown && fitted.cost < model_k.cost) model_k = fitted;
         }
         if (model_k.sources.empty()) break;  // no grid point adds anything
         const int p = 1 + 4 * k + (model_k.transmission_fitted ? 1 : 0);

@@ -1,6 +1,7 @@
 // kestrel-tool: offline commands. `kestrel-tool COMMAND [ARGS]`; add a command by adding a row to
 // kCommands (and its file). Each command parses its own arguments with CLI11 (command_line.h),
 // and its --help is generated from its options.
+#include <algorithm>
 #include <cstring>
 #include <iostream>
 #include <string>
@@ -10,6 +11,7 @@
 #include "command.h"
 #include "decode_command.h"
 #include "diff_command.h"
+#include "dose_sources.h"
 #include "emulate_command.h"
 #include "export.h"
 #include "kestrel/cli/nearest_option.h"
@@ -25,6 +27,8 @@ const Command kCommands[] = {
      kestrel::tool::decodeUsage, kestrel::tool::runDecode},
     {"diff", "compare two inspection clouds: aligned changes, clustered", kestrel::tool::diffUsage,
      kestrel::tool::runDiff},
+    {"dose-sources", "locate radiation sources from a log's dose readings (position, activity)",
+     kestrel::tool::doseSourcesUsage, kestrel::tool::runDoseSources},
     {"bench-slam", "benchmark thesis, kestrel and PCL ICP SLAM on one simulated flight",
      kestrel::tool::benchSlamUsage, kestrel::tool::runBenchSlam},
     {"emulate", "the simulator in real time behind emulated devices (pty, TCP)",
@@ -47,7 +51,10 @@ void printHelp(std::ostream& out) {
     out << "usage: kestrel-tool COMMAND [ARGS...]\n"
            "       kestrel-tool COMMAND --help\n\ncommands:\n";
     for (const auto& c : kCommands)
-        out << "  " << c.name << std::string(12 - std::strlen(c.name), ' ') << c.summary << "\n";
+        out << "  " << c.name
+            << std::string(std::max<std::size_t>(14, std::strlen(c.name) + 1) - std::strlen(c.name),
+                           ' ')
+            << c.summary << "\n";
 }
 
 }  // namespace

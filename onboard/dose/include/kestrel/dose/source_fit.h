@@ -7,7 +7,8 @@
 //      grown by `margin_m` in plan, z from the floor to `margin_above_m` above the highest
 //      reading or return (a planar LiDAR maps nothing higher);
 //   2. K = 0: the background alone (closed form);
-//   3. K = 1 … max_sources: a grid over the volume (`grid_m`, shielding left out) scores a new
+//   3. K = 1 … max_sources: a grid over the volume (`grid_m`, shielding left out, nothing within
+//      `standoff_m` of a reading) scores a new
 //      source added to the K−1 fitted ones (its activity by Newton's method on the Poisson
 //      likelihood); the `starts` best grid points at least `start_separation_m` apart each start
 //      a joint fit of all K positions and activities, the background and τ (Ceres, bounded,
@@ -49,6 +50,11 @@ struct SourceFitConfig {
     // that readings the model cannot explain (a shield the map got wrong) do not drag the fit;
     // 0: the plain Poisson likelihood.
     double robust_scale = 3.0;
+    // m; no source within this of a reading's position: the vehicle flew there, so it is free
+    // space, and a source sits in matter (a grid point there starts no fit, a fit that ends
+    // there is refused). Without it a faint "source" beside the path explains a few readings
+    // the shield map gets wrong (a shield's smeared corner).
+    double standoff_m = 0.5;
 };
 
 struct SourceEstimate {
