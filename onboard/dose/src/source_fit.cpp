@@ -301,6 +301,33 @@ bool inFlownSpace(const Eigen::Vector3d& p, const std::vector<Reading>& r, doubl
                        [&](const Reading& o) { return (o.x - p).norm() < standoff; });
 }
 
+bool anyInFlownSpace(const Model& m, const std::vector<Reading>& r, const SourceFitConfig& cfg) {
+    return std::any_of(m.sources.begin(), m.sources.end(), [&](const PointSource& p) {
+        return inFlownSpace(p.position, r, cfg.standoff_m);
+    });
+}
+
+// A source whose activity the fit drove to (nearly) zero: below 10⁻³ of the strongest.
+bool hasDeadSource(const Model& m) {
+    double strongest = 0;
+    for (const auto& s : m.sources)
+        strongest = std::max(strongest, s.activity);
+    return std::any_of(m.sources.begin(), m.sources.end(),
+                       [&](const PointSource& s) { return s.activity <= 1e-3 * strongest; });
+}
+
+Model withoutDeadSources(const Model& m) {
+    double strongest = 0;
+    for (const auto& s : m.sources)
+        strongest = std::max(strongest, s.activity);
+    Model out = m;
+    out.sources.clear();
+    out.crossings.clear();
+    for (const auto& s : m.sources)
+        if (s.activity > 1e-3 * strongest) out.sources.push_back(s);
+    return out;
+}
+
 struct Start {
     Eigen::Vector3d p;
     double background, activity, deviance;
@@ -451,10 +478,23 @@ std::optional<SourceFit> fitSources(const std::vector<DoseObservation>& readings
             start.background = s.background;
             start.sources.push_back({s.p, s.activity});
             Model fitted = jointFit(start, r, map, v, cfg);
-            const bool flown = std::any_of(
-                fitted.sources.begin(), fitted.sources.end(),
-                [&](const PointSource& p) { return inFlownSpace(p.position, r, cfg.standoff_m); });
-            if (!flown && fitted.cost < model_k.cost) model_k = fitted;
+            if (hasDeadSource(fitted)) {
+                // A source fitted to nothing: this start found a better model K−1, not a K-th
+                // source. It replaces model K−1 when it beats it.
+                Model fewer = withoutDeadSources(fitted);
+                fewer = jointFit(fewer, r, map, v, cfg);
+                Model& prev = models.back();
+                if (!anyInFlownSpace(fewer, r, cfg) && !hasDeadSource(fewer) &&
+                    fewer.cost < prev.cost) {
+                    prev = fewer;
+                    ModelCandidate& c = out.candidates.back();
+                    c.parameters = 1 + 4 * (k - 1) + (fewer.transmission_fitted ? 1 : 0);
+                    c.deviance = fewer.deviance;
+                    c.bic = fewer.cost + c.parameters * log_n;
+                }
+                continue;
+            }
+            if (!anyInFlownSpace(fitted, r, cfg) && fitted.cost < model_k.cost) model_k = fitted;
         }
         if (model_k.sources.empty()) break;  // no grid point adds anything
         const int p = 1 + 4 * k + (model_k.transmission_fitted ? 1 : 0);
