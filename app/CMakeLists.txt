@@ -33,6 +33,7 @@ add_library(kestrel_station_core STATIC
     src/logs/replay_command.cpp
     src/logs/report_command.cpp
     src/link/replay_link.cpp
+    src/logs/replay_lines.cpp
     src/logs/replay_timeline.cpp
     src/link/rllc_commands.cpp
     src/pilot/route_planner_feed.cpp
@@ -75,6 +76,7 @@ add_library(kestrel_station_core STATIC
     include/kestrel/station/logs/replay_command.h
     include/kestrel/station/logs/report_command.h
     include/kestrel/station/link/replay_link.h
+    include/kestrel/station/logs/replay_lines.h
     include/kestrel/station/logs/replay_timeline.h
     include/kestrel/station/link/rllc_commands.h
     include/kestrel/station/pilot/route_planner_feed.h

@@ -51,6 +51,19 @@ ReplayTimeline ReplayTimeline::fromRecords(const std::vector<protocol::blackbox:
     return tl;
 }
 
+ReplayTimeline ReplayTimeline::fromLines(std::vector<Line> lines) {
+    ReplayTimeline tl;
+    tl.lines_ = std::move(lines);
+    double last = -1e300;
+    for (std::size_t i = 0; i < tl.lines_.size(); ++i) {
+        Line& l = tl.lines_[i];
+        last = std::max(last, l.t);
+        l.t = last;
+        if (l.text.rfind("MSG ", 0) == 0) tl.messages_.push_back(i);
+    }
+    return tl;
+}
+
 std::size_t ReplayTimeline::upperBound(double t) const {
     const auto it = std::upper_bound(lines_.begin(), lines_.end(), t,
                                      [](double v, const Line& l) { return v < l.t; });

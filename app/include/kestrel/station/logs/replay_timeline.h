@@ -3,7 +3,8 @@
 // rows with direction `out`, protocol/BLACKBOX.md §4.1) into the station as if they came from
 // TcpLink, so instruments, map, messages and console run their live code.
 //
-// ReplayTimeline: the lines of one session in socket order, with their times (s since the
+// ReplayTimeline: the lines of one session in socket order (or the lines made from a log's
+// recorded streams when it holds no session, replay_lines.h), with their times (s since the
 // flight's start, the daemon's clock), the MSG lines' indices (jump to a message) and the role
 // the session got (`OK pilot|observer`).
 // ReplayClock: the playback position (s), play/pause, speed in [kMinSpeed, kMaxSpeed]; advance()
@@ -45,6 +46,9 @@ class ReplayTimeline {
     // (a line is never due before the one written before it).
     static ReplayTimeline fromRecords(const std::vector<protocol::blackbox::RllcRecord>& rllc,
                                       std::int64_t session);
+    // Lines made for a replay (replay_lines.h), in their order; times made non-decreasing as
+    // above. No role: no session logged in.
+    static ReplayTimeline fromLines(std::vector<Line> lines);
 
     std::size_t size() const { return lines_.size(); }
     const Line& at(std::size_t i) const { return lines_.at(i); }
