@@ -1215,6 +1215,14 @@
         <source>Devices</source>
         <translation>Geräte</translation>
     </message>
+    <message>
+        <source>Kestrel station — replay of %1</source>
+        <translation>Kestrel-Station — Wiedergabe von %1</translation>
+    </message>
+    <message>
+        <source>Replay: nothing is sent to a vehicle</source>
+        <translation>Wiedergabe: an kein Fahrzeug wird etwas gesendet</translation>
+    </message>
 </context>
 <context>
     <name>kestrel::station::PilotSeatControls</name>
@@ -1317,10 +1325,6 @@
 <context>
     <name>kestrel::station::ReplayLink</name>
     <message>
-        <source>the log holds no RLLC session to replay</source>
-        <translation>das Log enthält keine RLLC-Sitzung zum Abspielen</translation>
-    </message>
-    <message>
         <source>the log holds no session %1</source>
         <translation>das Log enthält keine Sitzung %1</translation>
     </message>
@@ -1331,6 +1335,10 @@
     <message>
         <source>bad %1 in the log: %2</source>
         <translation>ungültiges %1 im Log: %2</translation>
+    </message>
+    <message>
+        <source>the log holds neither an RLLC session nor flight data to replay</source>
+        <translation>das Log enthält weder eine RLLC-Sitzung noch Flugdaten zum Abspielen</translation>
     </message>
 </context>
 <context>
@@ -1699,6 +1707,14 @@
             <numerusform>%1 — neuer Versuch in %n s</numerusform>
             <numerusform>%1 — neuer Versuch in %n s</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Replay</source>
+        <translation>Wiedergabe</translation>
+    </message>
+    <message>
+        <source>Replay: %1</source>
+        <translation>Wiedergabe: %1</translation>
     </message>
 </context>
 <context>
@@ -2223,13 +2239,6 @@
     <message>
         <source>--tls-fingerprint &apos;%1&apos;: expected 64 hex digits (pairs may be separated by &apos;:&apos;)</source>
         <translation>--tls-fingerprint &apos;%1&apos;: 64 Hexadezimalziffern erwartet (Paare dürfen durch &apos;:&apos; getrennt sein)</translation>
-    </message>
-</context>
-<context>
-    <name>replay</name>
-    <message>
-        <source>Kestrel station — replay of %1</source>
-        <translation>Kestrel-Station — Wiedergabe von %1</translation>
     </message>
 </context>
 </TS>

@@ -1215,6 +1215,14 @@
         <source>Devices</source>
         <translation>Périphériques</translation>
     </message>
+    <message>
+        <source>Kestrel station — replay of %1</source>
+        <translation>Station Kestrel — relecture de %1</translation>
+    </message>
+    <message>
+        <source>Replay: nothing is sent to a vehicle</source>
+        <translation>Relecture : rien n’est envoyé à un véhicule</translation>
+    </message>
 </context>
 <context>
     <name>kestrel::station::PilotSeatControls</name>
@@ -1317,10 +1325,6 @@
 <context>
     <name>kestrel::station::ReplayLink</name>
     <message>
-        <source>the log holds no RLLC session to replay</source>
-        <translation>le journal ne contient aucune session RLLC à rejouer</translation>
-    </message>
-    <message>
         <source>the log holds no session %1</source>
         <translation>le journal ne contient pas de session %1</translation>
     </message>
@@ -1331,6 +1335,10 @@
     <message>
         <source>bad %1 in the log: %2</source>
         <translation>%1 invalide dans le journal : %2</translation>
+    </message>
+    <message>
+        <source>the log holds neither an RLLC session nor flight data to replay</source>
+        <translation>le journal ne contient ni session RLLC ni données de vol à rejouer</translation>
     </message>
 </context>
 <context>
@@ -1699,6 +1707,14 @@
             <numerusform>%1 — reconnexion dans %n s</numerusform>
             <numerusform>%1 — reconnexion dans %n s</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Replay</source>
+        <translation>Relecture</translation>
+    </message>
+    <message>
+        <source>Replay: %1</source>
+        <translation>Relecture : %1</translation>
     </message>
 </context>
 <context>
@@ -2223,13 +2239,6 @@
     <message>
         <source>--tls-fingerprint &apos;%1&apos;: expected 64 hex digits (pairs may be separated by &apos;:&apos;)</source>
         <translation>--tls-fingerprint &apos;%1&apos; : 64 chiffres hexadécimaux attendus (les paires peuvent être séparées par &apos;:&apos;)</translation>
-    </message>
-</context>
-<context>
-    <name>replay</name>
-    <message>
-        <source>Kestrel station — replay of %1</source>
-        <translation>Station Kestrel — relecture de %1</translation>
     </message>
 </context>
 </TS>

@@ -13,6 +13,7 @@
 #include <QDialog>
 #include <QDialogButtonBox>
 #include <QDockWidget>
+#include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFormLayout>
 #include <QHBoxLayout>
@@ -240,7 +241,7 @@ MainWindow::MainWindow(Link& link, QWidget* parent, MainWindowOptions options)
     using widgets::RllcConsole;
     connect(&link_, &Link::lineReceived, this, [this](const QString& line) {
         if (device_feed_->isOwnTraffic(line)) return;
-        console_->appendLine(RllcConsole::Direction::Rx, line);
+        console_->appendLine(RllcConsole::Direction::Rx, line, link_.lineTime());
     });
     connect(&link_, &Link::lineSent, this, [this](const QString& line) {
         if (device_feed_->isOwnTraffic(line)) return;
@@ -248,11 +249,18 @@ MainWindow::MainWindow(Link& link, QWidget* parent, MainWindowOptions options)
     });
     connect(&link_, &Link::statusChanged, this, &MainWindow::onStatus);
     connect(&link_, &Link::telemetryReceived, this, &MainWindow::onTelemetry);
-    connect(&link_, &Link::messageReceived, this, &MainWindow::addLog);
+    // A replayed message is shown at the time it was recorded (Link::lineTime).
+    connect(&link_, &Link::messageReceived, this,
+            [this](rllc::Level level, const QString& source, const QString& text) {
+                addLog(level, source, text, link_.lineTime());
+            });
     connect(lights_, &widgets::WarningLights::lightClicked, log_,
             &widgets::MessageLogView::showLevel);
     connect(map_, &widgets::MapView::waypointRequested, controls_, &StationControls::goToPoint);
-    connect(controls_, &StationControls::routeRequested, routes_, &RoutePlannerFeed::planTo);
+    connect(controls_, &StationControls::routeRequested, this,
+            [this](double x, double y, double z) {
+                if (!replay_) routes_->planTo(x, y, z);  // PLAN: nothing to plan with on a replay
+            });
     connect(map_, &widgets::MapView::waypointRefused, this, [this](const QString& reason) {
         statusBar()->showMessage(reason, 10000);
         report(rllc::Level::Warning, reason);
@@ -263,8 +271,9 @@ MainWindow::MainWindow(Link& link, QWidget* parent, MainWindowOptions options)
             [this](const QString& text) { report(rllc::Level::Warning, text); });
     connect(console_, &RllcConsole::commandEntered, this, &MainWindow::onCommand);
 
-    connect(controls_, &StationControls::command, sender_, &CommandSender::send);
-    connect(seat_, &PilotSeatControls::command, sender_, &CommandSender::send);
+    // Every vehicle command goes through command(): a replay sends none (its controls are off).
+    connect(controls_, &StationControls::command, this, &MainWindow::command);
+    connect(seat_, &PilotSeatControls::command, this, &MainWindow::command);
     connect(seat_, &PilotSeatControls::notice, this,
             [this](const QString& text) { report(rllc::Level::Warning, text); });
     connect(&link_, &Link::statusChanged, seat_, &PilotSeatControls::setStatus);
@@ -272,7 +281,7 @@ MainWindow::MainWindow(Link& link, QWidget* parent, MainWindowOptions options)
             [this](const QString& text) { statusBar()->showMessage(text, 5000); });
     connect(controls_, &StationControls::velocityModeChanged, pilot_,
             &GamepadPilot::setVelocityMode);
-    connect(pilot_, &GamepadPilot::command, sender_, &CommandSender::send);
+    connect(pilot_, &GamepadPilot::command, this, &MainWindow::command);
     connect(sender_, &CommandSender::refused, this, &MainWindow::onRefused);
     map_feed_ = new MapFeed(link_, *sender_, *map_, this);
     connect(sender_, &CommandSender::notSent, this, &MainWindow::onNotSent);
@@ -355,9 +364,10 @@ void MainWindow::connectGamepad() {
     });
     // The chord (LB + RB + Start held 1 s) is the pad's guard; it stops at once.
     connect(gamepad_.get(), &Gamepad::estopChord, this, [this] {
+        if (replay_) return;  // no vehicle
         report(rllc::Level::Info, QStringLiteral("Gamepad"),
                tr("emergency stop chord held: sending ESTOP CONFIRM"));
-        sender_->send(commands::estop());
+        command(commands::estop());
     });
 }
 
@@ -439,6 +449,7 @@ void MainWindow::retranslateUi() {
     lights_->update();
     map_->update();
     status_label_->setText(indicator_->text());
+    retranslateReplay();
     updateTitle();
 }
 
@@ -463,11 +474,12 @@ void MainWindow::report(rllc::Level level, const QString& text) {
 }
 
 void MainWindow::report(rllc::Level level, const QString& source, const QString& text) {
-    addLog(level, source, text);
+    addLog(level, source, text, QDateTime::currentDateTime());
 }
 
-void MainWindow::addLog(rllc::Level level, const QString& source, const QString& text) {
-    log_->addMessage(toWidget(level), source, text);
+void MainWindow::addLog(rllc::Level level, const QString& source, const QString& text,
+                        const QDateTime& time) {
+    log_->addMessage(toWidget(level), source, text, time);
     lights_->report(toWidget(level));  // Info lights nothing
 }
 
@@ -479,7 +491,13 @@ void MainWindow::onStatus(const LinkStatus& status) {
                status.state == LinkStatus::State::Failed) {
         detail = status.reason;
     }
-    indicator_->setState(toWidget(status.state), detail, status.retry_in_ms);
+    setReplayMode(status.replaying());
+    if (status.replaying()) {
+        // Whose view it is, not a role: no vehicle takes orders from this window.
+        indicator_->setState(widgets::ConnectionIndicator::State::Replay, status.replay);
+    } else {
+        indicator_->setState(toWidget(status.state), detail, status.retry_in_ms);
+    }
     status_label_->setText(indicator_->text());
     if (status.state == LinkStatus::State::Connected) {
         role_ = status.role;
@@ -561,12 +579,44 @@ void MainWindow::onNotSent(const QString& command, const QString& reason) {
 }
 
 void MainWindow::updateTitle() {
+    if (last_status_.replaying()) {
+        setWindowTitle(tr("Kestrel station — replay of %1").arg(last_status_.replay));
+        return;
+    }
     setWindowTitle(role_ ? tr("Kestrel station — %1").arg(roleName(*role_))
                          : tr("Kestrel station — not connected"));
 }
 
-void MainWindow::onCommand(const QString& command) {
-    sender_->send(command);
+void MainWindow::onCommand(const QString& line) {
+    command(line);
+}
+
+void MainWindow::command(const QString& line) {
+    if (replay_) return;  // the controls are off; a queued signal may still arrive
+    sender_->send(line);
+}
+
+void MainWindow::setReplayMode(bool on) {
+    if (on == replay_) return;
+    replay_ = on;
+    // Every way to command the vehicle: buttons, keys and gamepad actions (one QAction each),
+    // the pilot seat (PilotSeatControls follows the status), map clicks, the height slider's
+    // input, the console's command line, connecting elsewhere.
+    for (int i = 0; i < StationControls::ActionCount; ++i)
+        controls_->action(static_cast<StationControls::Id>(i))->setEnabled(!on);
+    map_->setWaypointsEnabled(!on);
+    height_->spinBox()->setEnabled(!on);
+    height_->confirmButton()->setEnabled(!on);
+    height_->scale()->setEnabled(!on);
+    console_->commandLine()->setEnabled(!on);
+    connect_action_->setEnabled(!on);
+    disconnect_action_->setEnabled(!on);
+    retranslateReplay();
+}
+
+void MainWindow::retranslateReplay() {
+    console_->commandLine()->setPlaceholderText(replay_ ? tr("Replay: nothing is sent to a vehicle")
+                                                        : QString());
 }
 
 void MainWindow::gamepadSettings() {

@@ -31,6 +31,10 @@ kestrel_add_app_test(app_labels_fit tst_label_fit.cpp recording_link.h)
 kestrel_add_app_test(app_pilot_seat tst_pilot_seat.cpp rllc_test_server.h)
 kestrel_add_app_test(app_replay_bar tst_replay_bar.cpp)
 target_link_libraries(app_replay_bar PRIVATE kestrel::blackbox_format)
+# A log without an RLLC session replayed from its streams: the lines, then the window.
+kestrel_add_app_test(app_replay_lines tst_replay_lines.cpp)
+kestrel_add_app_test(app_replay_streams tst_replay_streams.cpp)
+target_link_libraries(app_replay_streams PRIVATE kestrel::blackbox_format)
 kestrel_add_app_test(app_mission_report tst_mission_report.cpp)
 target_link_libraries(app_mission_report PRIVATE kestrel::blackbox_format)
 kestrel_add_app_test(app_gamepad tst_gamepad.cpp recording_link.h)
@@ -60,7 +64,9 @@ if(TARGET kestrel-onboard)
     add_dependencies(app_replay kestrel-onboard)
     target_link_libraries(app_replay PRIVATE kestrel::blackbox_format)
     target_compile_definitions(app_replay PRIVATE
-        KESTREL_ONBOARD_PATH="$<TARGET_FILE:kestrel-onboard>")
+        KESTREL_ONBOARD_PATH="$<TARGET_FILE:kestrel-onboard>"
+        KESTREL_HOP_MISSION="${PROJECT_SOURCE_DIR}/tests/integration/missions/hop.rllc")
+    set_tests_properties(app_replay PROPERTIES TIMEOUT 150)
     target_compile_definitions(app_station_e2e PRIVATE
         KESTREL_ONBOARD_PATH="$<TARGET_FILE:kestrel-onboard>")
 

@@ -27,6 +27,7 @@ class TestReplay : public QObject {
     void timelineTakesOneSessionsOutgoingLinesInOrder();
     void linkPlaysSeeksStepsAndJumpsToMessages();
     void replayFeedsTheStationWhatItReceivedLive();
+    void aHeadlessMissionReplaysFromItsStreams();
 };
 
 namespace {
@@ -216,6 +217,64 @@ void TestReplay::replayFeedsTheStationWhatItReceivedLive() {
         QCOMPARE(replayed_maps[i].seq, live_maps[i].seq);
         QVERIFY(replayed_maps[i].points == live_maps[i].points);
     }
+}
+
+// A mission flown without a station (`--mission … --headless`) records no RLLC line: its replay
+// is made of its streams — TEL for the whole flight, the scans and a map rebuilt from them, the
+// daemon's messages.
+void TestReplay::aHeadlessMissionReplaysFromItsStreams() {
+    QTemporaryDir dir;
+    const QString logs = dir.filePath(QStringLiteral("onboard"));
+    QProcess daemon;
+    daemon.setProcessChannelMode(QProcess::MergedChannels);
+    daemon.start(QStringLiteral(KESTREL_ONBOARD_PATH),
+                 {"--sim", "arena", "--mission", KESTREL_HOP_MISSION, "--headless", "--speed",
+                  "max", "--seed", "1", "--blackbox", logs});
+    QVERIFY(daemon.waitForStarted(5000));
+    QVERIFY(daemon.waitForFinished(50000));
+    QVERIFY2(daemon.exitCode() == 0, daemon.readAll().constData());
+    // The flight's log is the largest (the daemon may have opened the next, empty one).
+    QStringList flights;
+    for (const QString& f :
+         QDir(logs).entryList({QStringLiteral("*.kbb")}, QDir::Files, QDir::Size))
+        flights << QDir(logs).filePath(f);
+    QVERIFY(!flights.isEmpty());
+
+    ReplayLink replay;
+    QString error;
+    QVERIFY2(replay.load(flights.first(), std::nullopt, &error), qPrintable(error));
+    QVERIFY(replay.source() == ReplayLink::Source::Streams);
+    QVERIFY(replay.sessions().empty());
+    int tel = 0, scans = 0, messages = 0;
+    std::size_t map_points = 0;
+    double max_z = 0, last_t = -1;
+    bool in_order = true;
+    connect(&replay, &kestrel::station::Link::telemetryReceived,
+            [&](const kestrel::rllc::Telemetry& t) {
+                ++tel;
+                max_z = std::max(max_z, t.z);
+                in_order = in_order && t.t >= last_t;
+                last_t = t.t;
+            });
+    connect(&replay, &kestrel::station::Link::scanReceived,
+            [&](const kestrel::rllc::ScanLine&) { ++scans; });
+    connect(&replay, &kestrel::station::Link::mapReceived,
+            [&](const kestrel::rllc::MapUpdate& u) { map_points += u.points.size(); });
+    connect(&replay, &kestrel::station::Link::messageReceived,
+            [&](kestrel::rllc::Level, const QString&, const QString&) { ++messages; });
+    QSignalSpy problems(&replay, &kestrel::station::Link::problem);
+    replay.open();
+    replay.seek(replay.timeline().end());
+    // The hop climbs to 1 m: its TEL show it, 25 a second of flight, in time order.
+    const double duration = replay.timeline().end() - replay.timeline().start();
+    QVERIFY2(tel >= static_cast<int>(24 * duration), qPrintable(QString::number(tel)));
+    QVERIFY(in_order);
+    QVERIFY2(max_z > 0.9, qPrintable(QString::number(max_z)));
+    QVERIFY(scans >= static_cast<int>(9 * duration));
+    QVERIFY2(map_points > 1000, qPrintable(QString::number(map_points)));
+    QVERIFY(messages > 0);
+    QCOMPARE(problems.count(), 0);  // every made line decodes
+    QCOMPARE(replay.sendAttempts(), std::size_t(0));
 }
 
 QTEST_MAIN(TestReplay)

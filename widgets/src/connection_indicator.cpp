@@ -56,8 +56,12 @@ QString ConnectionIndicator::text() const {
         case State::Failed:
             base = tr("Failed: %1").arg(detail_);
             break;
+        case State::Replay:
+            base = detail_.isEmpty() ? tr("Replay") : tr("Replay: %1").arg(detail_);
+            break;
     }
-    if (state_ != State::Connected && state_ != State::Failed && !detail_.isEmpty()) {
+    if (state_ != State::Connected && state_ != State::Failed && state_ != State::Replay &&
+        !detail_.isEmpty()) {
         base = tr("%1 (%2)").arg(base, detail_);
     }
     if (counting_) {
@@ -82,6 +86,8 @@ QColor ConnectionIndicator::colour() const {
             return QColor(255, 120, 0);
         case State::Failed:
             return QColor(210, 0, 0);
+        case State::Replay:
+            return QColor(0, 110, 220);  // not green: no vehicle answers
     }
     return Qt::gray;
 }

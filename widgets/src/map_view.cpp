@@ -154,6 +154,14 @@ void MapView::setTool(Tool tool) {
     setCursor(tool == Tool::Measure ? Qt::CrossCursor : Qt::ArrowCursor);
 }
 
+void MapView::setWaypointsEnabled(bool on) {
+    waypoints_enabled_ = on;
+    if (!on && pending_) {
+        pending_.reset();
+        update();
+    }
+}
+
 void MapView::applyVehicleToView() {
     const double rotation = north_up_ ? 0.0 : yaw_;
     bool changed = false;
@@ -247,6 +255,7 @@ std::optional<QString> MapView::geofenceRefusal(QPointF w) const {
 }
 
 void MapView::clickAt(QPointF screen) {
+    if (!waypoints_enabled_) return;
     if (pending_) {
         const QPointF marker = view_.worldToScreen(*pending_);
         if (std::hypot(marker.x() - screen.x(), marker.y() - screen.y()) <= kConfirmRadiusPx) {
@@ -266,7 +275,7 @@ void MapView::clickAt(QPointF screen) {
 }
 
 void MapView::confirmWaypoint() {
-    if (!pending_) return;
+    if (!pending_ || !waypoints_enabled_) return;
     const QPointF w = *pending_;
     pending_.reset();
     update();

@@ -1,6 +1,10 @@
 #include "kestrel/station/link/replay_link.h"
 
+#include <QFileInfo>
+
 #include <algorithm>
+#include <cmath>
+#include <set>
 
 #include "kestrel/protocol/blackbox/log_reader.h"
 #include "kestrel/protocol/message.h"
@@ -15,20 +19,16 @@ ReplayLink::ReplayLink(QObject* parent) : Link(parent) {
 ReplayLink::~ReplayLink() = default;
 
 bool ReplayLink::load(const QString& path, std::optional<qint64> session, QString* error) {
+    namespace bb = protocol::blackbox;
     std::string why;
-    auto log = protocol::blackbox::LogReader::open(path.toStdString(), &why);
+    auto log = bb::LogReader::open(path.toStdString(), &why);
     if (!log) {
         if (error) *error = QString::fromStdString(why);
         return false;
     }
-    std::vector<protocol::blackbox::RllcRecord> rllc;
-    log->forEach<protocol::blackbox::RllcRecord>(
-        [&](const protocol::blackbox::RllcRecord& r) { rllc.push_back(r); });
+    std::vector<bb::RllcRecord> rllc;
+    log->forEach<bb::RllcRecord>([&](const bb::RllcRecord& r) { rllc.push_back(r); });
     auto sessions = ReplayTimeline::sessions(rllc);
-    if (sessions.empty()) {
-        if (error) *error = tr("the log holds no RLLC session to replay");
-        return false;
-    }
     std::optional<std::int64_t> pick;
     if (session) {
         for (const auto& s : sessions)
@@ -38,23 +38,49 @@ bool ReplayLink::load(const QString& path, std::optional<qint64> session, QStrin
             return false;
         }
     } else {
+        // A session that received no TEL is no station's view of the flight (a script, a log
+        // download): the recorded streams show more of it.
+        std::set<std::int64_t> with_tel;
+        for (const auto& r : rllc)
+            if (r.direction == "out" && r.line.rfind("TEL ", 0) == 0) with_tel.insert(r.session);
+        std::vector<ReplaySession> watched;
         for (const auto& s : sessions)
+            if (with_tel.count(s.id)) watched.push_back(s);
+        for (const auto& s : watched)
             if (!pick && s.role == rllc::Role::Pilot) pick = s.id;
-        if (!pick) {
-            pick = std::max_element(sessions.begin(), sessions.end(),
+        if (!pick && !watched.empty()) {
+            pick = std::max_element(watched.begin(), watched.end(),
                                     [](const ReplaySession& a, const ReplaySession& b) {
                                         return a.lines_out < b.lines_out;
                                     })
                        ->id;
         }
     }
+    ReplayTimeline timeline;
+    ReplayLines made;
+    if (pick) {
+        timeline = ReplayTimeline::fromRecords(rllc, *pick);
+    } else {
+        made = synthesiseReplayLines(readReplayStreams(*log));
+        if (made.lines.empty()) {
+            if (error)
+                *error = tr("the log holds neither an RLLC session nor flight data to replay");
+            return false;
+        }
+        timeline = ReplayTimeline::fromLines(std::move(made.lines));
+        made.lines.clear();
+    }
     close();
-    rllc_ = std::move(rllc);
+    source_ = pick ? Source::Session : Source::Streams;
     sessions_ = std::move(sessions);
-    session_ = *pick;
-    timeline_ = ReplayTimeline::fromRecords(rllc_, session_);
+    session_ = pick.value_or(0);
+    synthesised_ = std::move(made);
+    timeline_ = std::move(timeline);
+    name_ = QFileInfo(path).fileName();
+    start_unix_ = log->header().start_unix;
     clock_ = ReplayClock(timeline_.start(), timeline_.end());
     next_ = 0;
+    setState(LinkStatus::State::Disconnected);  // now a replay: status().replay is set
     return true;
 }
 
@@ -72,7 +98,15 @@ void ReplayLink::close() {
 }
 
 bool ReplayLink::send(const QString&) {
+    ++send_attempts_;
     return false;
+}
+
+QDateTime ReplayLink::lineTime() const {
+    const auto ms = static_cast<qint64>(std::llround((start_unix_ + line_t_) * 1000.0));
+    // Without a start the flight time itself: shown as hh:mm:ss.zzz from 00:00:00.
+    return start_unix_ > 0 ? QDateTime::fromMSecsSinceEpoch(ms)
+                           : QDateTime::fromMSecsSinceEpoch(ms, Qt::UTC);
 }
 
 void ReplayLink::play() {
@@ -132,8 +166,11 @@ void ReplayLink::tick() {
 
 void ReplayLink::feedUpTo(std::size_t end) {
     end = std::min(end, timeline_.size());
-    while (next_ < end && status_.state == LinkStatus::State::Connected)
-        emitLine(timeline_.at(next_++).text);
+    while (next_ < end && status_.state == LinkStatus::State::Connected) {
+        const ReplayTimeline::Line& line = timeline_.at(next_++);
+        line_t_ = line.t;
+        emitLine(line.text);
+    }
 }
 
 // What TcpLink does with a line of an authenticated session (Link::emitStream).
@@ -155,6 +192,7 @@ void ReplayLink::emitLine(const std::string& line) {
 void ReplayLink::setState(LinkStatus::State state) {
     status_ = {};
     status_.state = state;
+    status_.replay = name_;
     if (state == LinkStatus::State::Connected) {
         status_.role = timeline_.role();
     }

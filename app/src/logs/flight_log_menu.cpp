@@ -29,7 +29,8 @@ namespace kestrel::station {
 FlightLogMenu::FlightLogMenu(QWidget* window, Link* link)
     : QObject(window), window_(window), link_(link), menu_(new QMenu(window)) {
     download_action_ = menu_->addAction(QString(), this, &FlightLogMenu::chooseAndDownload);
-    download_action_->setEnabled(link_ != nullptr);
+    // A replay window has no vehicle to download from.
+    download_action_->setEnabled(link_ != nullptr && !qobject_cast<ReplayLink*>(link_));
     replay_action_ = menu_->addAction(QString(), this, &FlightLogMenu::chooseAndReplay);
     report_action_ = menu_->addAction(QString(), this, &FlightLogMenu::chooseAndWriteReport);
     if (link_) {

@@ -1,7 +1,6 @@
 #include "kestrel/station/logs/replay_command.h"
 
 #include <QApplication>
-#include <QFileInfo>
 
 #include <cstdio>
 
@@ -24,8 +23,6 @@ int runReplay(const QString& log, std::optional<qint64> session, const QString& 
     if (!language.isEmpty()) window.setLanguage(language);
     auto* bar = new ReplayBar(link, &window);
     window.addToolBar(Qt::BottomToolBarArea, bar);
-    window.setWindowTitle(QCoreApplication::translate("replay", "Kestrel station — replay of %1")
-                              .arg(QFileInfo(log).fileName()));
     window.show();
     link.open();
     link.play();

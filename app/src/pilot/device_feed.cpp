@@ -110,7 +110,7 @@ qint64 DeviceFeed::now() const {
 }
 
 bool DeviceFeed::connected() const {
-    return link_.status().state == LinkStatus::State::Connected;
+    return link_.status().live();  // a replay answers no STATUS: nothing to poll
 }
 
 bool DeviceFeed::polling() const {

@@ -47,6 +47,8 @@ void MapFeed::onStatus(const LinkStatus& status) {
     map_.setScan({});
     applied_.clear();
     newest_ = 0;
+    // A replay holds the lines it holds: nothing to subscribe to or resend, and no gap to fill.
+    if (status.replaying()) return;
     sender_.send(QStringLiteral("STREAM scan on"));
     sender_.send(QStringLiteral("STREAM map on"));
     requestSync(0);
@@ -73,7 +75,7 @@ void MapFeed::onMap(const rllc::MapUpdate& update) {
     for (const auto& p : update.points)
         points.push_back({p[0], p[1], p[2]});
     map_.addMapPoints(std::move(points));
-    if (gap) requestSync(first_missing);
+    if (gap && !link_.status().replaying()) requestSync(first_missing);
 }
 
 void MapFeed::onAccepted(const QString& command, const QString& reply) {

@@ -7,8 +7,9 @@ namespace kestrel::station {
 
 namespace {
 
+// A replay's recorded role is no seat: nothing can be asked of its vehicle.
 bool connected(const LinkStatus& s) {
-    return s.state == LinkStatus::State::Connected && s.role.has_value();
+    return s.live() && s.role.has_value();
 }
 
 }  // namespace

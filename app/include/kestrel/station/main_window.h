@@ -26,6 +26,13 @@
 // Connected. That periodic exchange is kept out of the RLLC console (DeviceFeed::isOwnTraffic);
 // a STATUS the operator types, and its reply, show there as usual.
 //
+// Replay (a ReplayLink: LinkStatus::replay set): the connection indicator says "Replay: <log>",
+// the title "replay of <log>"; every vehicle command is off — the StationControls actions (so
+// buttons, keys and gamepad actions), the pilot seat, map clicks, the height slider's input, the
+// console's command line, Connect/Disconnect — and the window sends nothing (command() drops
+// anything still emitted). Messages and console lines show the link's lineTime(): the time they
+// were recorded.
+//
 // Language: Language menu and setLanguage(); every text is set in retranslateUi(), called again on
 // QEvent::LanguageChange.
 //
@@ -134,12 +141,16 @@ class MainWindow : public QMainWindow {
     void retranslateUi();
     void connectGamepad();
     void onStatus(const LinkStatus& status);
-    void onCommand(const QString& command);
+    void onCommand(const QString& line);
+    void command(const QString& line);  // a vehicle command: to the sender unless replaying
+    void setReplayMode(bool on);
+    void retranslateReplay();
     void onRefused(const QString& command, const QString& code, const QString& reason);
     void onNotSent(const QString& command, const QString& reason);
     void onTelemetry(const rllc::Telemetry& tel);
     void onHeightRequested(double h_m);
-    void addLog(rllc::Level level, const QString& source, const QString& text);
+    void addLog(rllc::Level level, const QString& source, const QString& text,
+                const QDateTime& time);
     void connectDialog();
     void gamepadSettings();
     void updateTitle();
@@ -147,6 +158,7 @@ class MainWindow : public QMainWindow {
     Link& link_;
     std::optional<rllc::Role> role_;
     LinkStatus last_status_;
+    bool replay_ = false;  // a replay: nothing may be sent (see the header comment)
     widgets::ConnectionIndicator* indicator_ = nullptr;
     TelemetryPanel* telemetry_ = nullptr;
     widgets::MessageLogView* log_ = nullptr;

@@ -1,7 +1,8 @@
 // ConnectionIndicator: a small view of the link state — a coloured dot and a sentence
-// ("Connected as pilot", "Reconnecting in 3 s", "Failed: <reason>"). It only displays what it is
-// told; the countdown of "Reconnecting in N s" is run here (a 250 ms view timer) so the owner sets
-// the state once per attempt. Retranslates itself on QEvent::LanguageChange. GUI thread only.
+// ("Connected as pilot", "Reconnecting in 3 s", "Failed: <reason>", "Replay: <log>"). It only
+// displays what it is told; the countdown of "Reconnecting in N s" is run here (a 250 ms view
+// timer) so the owner sets the state once per attempt. Retranslates itself on
+// QEvent::LanguageChange. GUI thread only.
 #pragma once
 
 #include <QColor>
@@ -17,12 +18,22 @@ namespace kestrel::widgets {
 class ConnectionIndicator : public QWidget {
     Q_OBJECT
   public:
-    enum class State { Disconnected, Connecting, Authenticating, Connected, Reconnecting, Failed };
+    // Replay: a recorded flight is played back; no vehicle is connected.
+    enum class State {
+        Disconnected,
+        Connecting,
+        Authenticating,
+        Connected,
+        Reconnecting,
+        Failed,
+        Replay
+    };
     Q_ENUM(State)
 
     explicit ConnectionIndicator(QWidget* parent = nullptr);
 
-    // `detail`: for Connected the role ("pilot"), for Failed the reason, else optional extra text.
+    // `detail`: for Connected the role ("pilot"), for Failed the reason, for Replay what is
+    // replayed (the log's name), else optional extra text.
     // `retry_in_ms` >= 0 shows a countdown to the next attempt (Reconnecting, Failed).
     void setState(State state, const QString& detail = {}, int retry_in_ms = -1);
 

@@ -15,7 +15,8 @@
 //   - click: proposes a waypoint — a marker and "Go here? …" appear; a second click on the marker
 //     or Enter confirms → waypointRequested(x, y) with the first click's exact world coordinates;
 //     Escape or a click elsewhere cancels / moves the proposal. With a geofence set, a click
-//     outside it emits waypointRefused(reason) and proposes nothing;
+//     outside it emits waypointRefused(reason) and proposes nothing; with waypoints disabled
+//     (setWaypointsEnabled(false): a replay) a click proposes nothing at all;
 //   - measure (tool Measure, or Shift held): drag from A to B, or click A then B →
 //     measured(metres), the line and its length stay shown until Escape or the next measurement.
 // View options (the seed's controls): northUp ("Rotate North Up"; off = heading-up),
@@ -96,6 +97,9 @@ class MapView : public QWidget {
     void centreOn(QPointF world);
     void setTool(Tool tool);
     Tool tool() const { return tool_; }
+    // Off: clicks propose no waypoint and drop a pending one (pan, zoom and measure still work).
+    void setWaypointsEnabled(bool on);
+    bool waypointsEnabled() const { return waypoints_enabled_; }
     void setTileCacheEnabled(bool on);  // on by default; off = the benchmark's baseline
     const MapPointLayer& layer() const { return layer_; }
     const MapRouteLayer& routeLayer() const { return route_layer_; }
@@ -108,6 +112,7 @@ class MapView : public QWidget {
 
     // --- state, for the owner and tests ---
     const std::deque<QPointF>& trail() const { return trail_; }
+    const std::vector<QPointF>& scan() const { return scan_; }  // the live scan, world points
     std::optional<QPointF> pendingWaypoint() const { return pending_; }
     std::optional<double> measuredDistance() const;
     QString promptText() const;  // the inline confirmation text, empty when none
@@ -170,6 +175,7 @@ class MapView : public QWidget {
     std::optional<double> pie_push_;  // rad, from the heading
 
     Tool tool_ = Tool::Waypoint;
+    bool waypoints_enabled_ = true;
     bool north_up_ = true;
     bool show_trails_ = true;
     bool show_heading_ = true;

@@ -4,6 +4,7 @@
 // GUI thread only (signals are emitted from the Qt event loop).
 #pragma once
 
+#include <QDateTime>
 #include <QList>
 #include <QMetaType>
 #include <QObject>
@@ -47,6 +48,14 @@ struct LinkStatus {
     int retry_in_ms = -1;            // >= 0: next attempt scheduled in this many ms
     bool auth_failed = false;        // the server refused our key (Failed)
     PilotSeat seat;                  // while Connected, from ROLE pushes
+    // Non-empty on a replay (ReplayLink, in every state once a log is loaded): what is replayed,
+    // the log's file name. A replay reaches no vehicle: while it is set the station attempts no
+    // line at all (no command, no STREAM/MAPSYNC/STATUS of its own) and offers no control.
+    QString replay;
+
+    bool replaying() const { return !replay.isEmpty(); }
+    // Connected to a vehicle that can be sent lines: Connected and not a replay.
+    bool live() const { return state == State::Connected && !replaying(); }
 };
 
 class Link : public QObject {
@@ -60,6 +69,9 @@ class Link : public QObject {
     // Sends one line verbatim (no terminator). False, with nothing sent, unless Connected.
     virtual bool send(const QString& line) = 0;
     virtual LinkStatus status() const = 0;
+    // When the line being delivered now (lineReceived and the signals it decodes into) was
+    // received: now, for a live link; a replay gives the time it was recorded (replay_link.h).
+    virtual QDateTime lineTime() const { return QDateTime::currentDateTime(); }
 
   protected:
     // Decodes a stream line of an authenticated session (TEL, SCAN, MAP, MSG, ROUTE) and emits its

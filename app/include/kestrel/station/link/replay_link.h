@@ -1,15 +1,25 @@
-// ReplayLink: a Link that plays a black-box log (protocol/BLACKBOX.md) instead of a TCP session —
-// the lines one session of the daemon received from it (`rllc` rows, direction `out`) are emitted
-// and decoded exactly like TcpLink's (lineReceived, then TEL → telemetryReceived, SCAN, MAP, MSG),
-// so the window, map feed, instruments and console run their live code on the recorded flight.
+// ReplayLink: a Link that plays a black-box log (protocol/BLACKBOX.md) instead of a TCP session.
+// Two sources of lines, both emitted and decoded exactly like TcpLink's (lineReceived, then TEL →
+// telemetryReceived, SCAN, MAP, MSG), so the window, map feed, instruments and console run their
+// live code on the recorded flight:
+//   Session  the lines one session of the daemon received from it (`rllc` rows, direction
+//            `out`): a station-flown log.
+//   Streams  a log without such a session (a headless mission, a flight no station watched, or
+//            whose sessions carried no TEL): the lines made from its recorded streams
+//            (replay_lines.h: TEL, SCAN, a map rebuilt from the scans, MSG).
 //
 // Timeline in seconds of the flight (ReplayTimeline/ReplayClock): play, pause, speed 0.1–10×,
 // seek, step (one line), jump to a message. A backwards seek rebuilds derived state: the link
 // reports Disconnected then Connected (what the map feed and the trail start afresh on) and
 // re-feeds every line from the start up to the new position at once; a forward seek feeds the
-// lines in between. send() refuses everything: a replay cannot command the vehicle (the map
-// feed's STREAM/MAPSYNC requests are therefore not answered; the recorded MAP lines rebuild the
-// map).
+// lines in between.
+// Replay mode: status().replay is the log's file name in every state once loaded, and the
+// station attempts nothing over it (link.h); send() refuses everything and counts the attempts
+// (sendAttempts(): 0 in a correct station). lineTime() is the recorded time of the line being
+// delivered: the log's start (header start_unix) + the line's t, in local time like the live
+// clock; a log without a start time (start_unix 0) gives the flight time itself (UTC 00:00:00 =
+// t 0). Under `--sim` at another `--speed` t is simulated time, so that clock runs at that
+// speed from the log's real start.
 // GUI thread only.
 #pragma once
 
@@ -20,6 +30,7 @@
 #include <vector>
 
 #include "kestrel/station/link/link.h"
+#include "kestrel/station/logs/replay_lines.h"
 #include "kestrel/station/logs/replay_timeline.h"
 
 namespace kestrel::station {
@@ -27,21 +38,28 @@ namespace kestrel::station {
 class ReplayLink : public Link {
     Q_OBJECT
   public:
+    enum class Source { Session, Streams };
+
     explicit ReplayLink(QObject* parent = nullptr);
     ~ReplayLink() override;
 
-    // Reads the log at `path` (NAME.kbb, with NAME.kbb-wal beside it) and picks a session:
-    // `session`, else the first pilot session, else the one with the most lines. False with
-    // `error` set if the log cannot be read or holds no such session.
+    // Reads the log at `path` (NAME.kbb, with NAME.kbb-wal beside it) and picks what to play:
+    // `session` if given; else the first pilot session, else the session with the most lines,
+    // among the sessions that received TEL; else (none did) the recorded streams. False with
+    // `error` set if the log cannot be read, holds no session `session`, or has nothing to play.
     bool load(const QString& path, std::optional<qint64> session, QString* error);
+    Source source() const { return source_; }
     const std::vector<ReplaySession>& sessions() const { return sessions_; }
-    std::int64_t session() const { return session_; }
+    std::int64_t session() const { return session_; }  // Session only
     const ReplayTimeline& timeline() const { return timeline_; }
+    const ReplayLines& synthesised() const { return synthesised_; }  // Streams: what was made
+    std::size_t sendAttempts() const { return send_attempts_; }
 
     void open(const Endpoint& endpoint = {}) override;  // "connects" at the start of the timeline
     void close() override;
-    bool send(const QString& line) override;  // always false
+    bool send(const QString& line) override;  // always false (counted)
     LinkStatus status() const override { return status_; }
+    QDateTime lineTime() const override;
 
     void play();
     void pause();
@@ -62,9 +80,14 @@ class ReplayLink : public Link {
     void emitLine(const std::string& line);
     void setState(LinkStatus::State state);
 
-    std::vector<protocol::blackbox::RllcRecord> rllc_;
     std::vector<ReplaySession> sessions_;
+    Source source_ = Source::Session;
+    ReplayLines synthesised_;  // counts only: its lines moved into timeline_
     std::int64_t session_ = 0;
+    QString name_;           // the log's file name (status().replay)
+    double start_unix_ = 0;  // s, the log's t = 0 (header start_unix; 0 = unknown)
+    double line_t_ = 0;      // s, t of the line being delivered
+    std::size_t send_attempts_ = 0;
     ReplayTimeline timeline_;
     ReplayClock clock_;
     std::size_t next_ = 0;  // index of the next line to emit

@@ -6,7 +6,8 @@
 // live stream (lines dropped for a slow link) is refilled with `MAPSYNC <first missing>`.
 // SCAN lines are projected to world points with the pose they carry (Z-Y-X attitude, RLLC.md
 // §5.3) and replace the live scan. A daemon without a map answers `ERR unsupported`, which the
-// main window reports like any refusal; the map then shows the vehicle only.
+// main window reports like any refusal; the map then shows the vehicle only. On a replay
+// (LinkStatus::replay) it sends nothing: the replayed MAP lines are the map.
 // GUI thread only.
 #pragma once
 
