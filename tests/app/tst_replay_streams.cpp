@@ -268,6 +268,14 @@ class TestReplayStreams : public QObject {
         QCOMPARE(model->count(MessageLevel::Warning), 1);  // no MAPSYNC/STREAM "not sent"
         QCOMPARE(link.sendAttempts(), std::size_t(0));
         QVERIFY(!window.controls().action(StationControls::TakeOff)->isEnabled());
+
+        // Asked for the streams (a session that ended early shows only its part): all 3 s.
+        ReplayLink streams;
+        QVERIFY(streams.load(dir.filePath(QStringLiteral("b.kbb")), ReplayLink::kStreamsSession,
+                             nullptr));
+        QVERIFY(streams.source() == ReplayLink::Source::Streams);
+        QCOMPARE(streams.synthesised().tel, std::size_t(76));
+        QVERIFY(std::abs(streams.timeline().end() - 3.0) < 1e-9);
     }
 
     void aLogWhoseOnlySessionSawNoTelemetryReplaysItsStreams() {

@@ -30,7 +30,9 @@ bool ReplayLink::load(const QString& path, std::optional<qint64> session, QStrin
     log->forEach<bb::RllcRecord>([&](const bb::RllcRecord& r) { rllc.push_back(r); });
     auto sessions = ReplayTimeline::sessions(rllc);
     std::optional<std::int64_t> pick;
-    if (session) {
+    if (session && *session == kStreamsSession) {
+        // Asked for the streams: a session that ended early (the link lost) shows only its part.
+    } else if (session) {
         for (const auto& s : sessions)
             if (s.id == *session) pick = s.id;
         if (!pick) {

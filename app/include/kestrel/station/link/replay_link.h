@@ -39,14 +39,19 @@ class ReplayLink : public Link {
     Q_OBJECT
   public:
     enum class Source { Session, Streams };
+    // `--replay-session 0`: the recorded streams, whatever sessions the log holds (the daemon
+    // numbers its sessions from 1). For a flight whose link was lost: its session's lines end
+    // there, its streams go on to the landing.
+    static constexpr qint64 kStreamsSession = 0;
 
     explicit ReplayLink(QObject* parent = nullptr);
     ~ReplayLink() override;
 
     // Reads the log at `path` (NAME.kbb, with NAME.kbb-wal beside it) and picks what to play:
-    // `session` if given; else the first pilot session, else the session with the most lines,
-    // among the sessions that received TEL; else (none did) the recorded streams. False with
-    // `error` set if the log cannot be read, holds no session `session`, or has nothing to play.
+    // `session` if given (kStreamsSession: the streams); else the first pilot session, else the
+    // session with the most lines, among the sessions that received TEL; else (none did) the
+    // recorded streams. False with `error` set if the log cannot be read, holds no session
+    // `session`, or has nothing to play.
     bool load(const QString& path, std::optional<qint64> session, QString* error);
     Source source() const { return source_; }
     const std::vector<ReplaySession>& sessions() const { return sessions_; }
