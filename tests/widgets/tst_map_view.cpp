@@ -88,6 +88,25 @@ class TestMapView : public QObject {
         QCOMPARE(spy.at(0).at(1).toDouble(), w.y());
     }
 
+    void withWaypointsDisabledAClickProposesNothingAndAPendingOneIsDropped() {
+        QSignalSpy spy(m_.get(), &MapView::waypointRequested);
+        QTest::mouseClick(m_.get(), Qt::LeftButton, {}, QPoint(100, 100));
+        QVERIFY(m_->pendingWaypoint());
+        m_->setWaypointsEnabled(false);  // a replay
+        QVERIFY(!m_->waypointsEnabled());
+        QVERIFY(!m_->pendingWaypoint());
+        QTest::mouseClick(m_.get(), Qt::LeftButton, {}, QPoint(100, 100));
+        QTest::mouseClick(m_.get(), Qt::LeftButton, {}, QPoint(100, 100));
+        QTest::keyClick(m_.get(), Qt::Key_Return);
+        m_->confirmWaypoint();
+        QVERIFY(!m_->pendingWaypoint());
+        QCOMPARE(spy.count(), 0);
+        m_->setWaypointsEnabled(true);
+        QTest::mouseClick(m_.get(), Qt::LeftButton, {}, QPoint(100, 100));
+        QTest::keyClick(m_.get(), Qt::Key_Return);
+        QCOMPARE(spy.count(), 1);
+    }
+
     void geofenceRefuses() {
         m_->setZoom(50);
         m_->centreOn({0, 0});

@@ -26,8 +26,9 @@
 //         view of the scans, not SLAM's own map (its loop-closure corrections are not recorded).
 //   MSG   every `message` row at its time.
 // Not turned into lines: `command` (RLLC carries no vehicle command to the station), imu, sonar,
-// baro, raw (TEL carries the estimate that was made of them), ROUTE lines (routes are not
-// recorded).
+// baro, raw (TEL carries the estimate that was made of them). Not recorded, so absent: ROUTE
+// lines, TEL's pie_slices, pie_src, pie_mode and pie_push (only the PieEye level is an event),
+// battery_state.
 // Lines come sorted by t (s since the log's start; equal times keep the order above).
 // Pure: no Qt, no I/O (readReplayStreams reads a log into ReplayStreams); not thread-safe.
 #pragma once
