@@ -65,6 +65,13 @@ bool Box::overlapsSphere(const Eigen::Vector3d& center, double radius) const {
     return (p - clamped).squaredNorm() <= radius * radius;
 }
 
+double Box::distanceToSurface(const Eigen::Vector3d& point) const {
+    // q: how far beyond each pair of faces the point lies (negative: between them).
+    const Eigen::Vector3d q = toLocal(point - center_, cos_yaw_, sin_yaw_).cwiseAbs() - half_;
+    if ((q.array() > 0).any()) return q.cwiseMax(0.0).norm();
+    return -q.maxCoeff();  // inside: the nearest face
+}
+
 Eigen::AlignedBox3d Box::aabb() const {
     const double ex = std::abs(cos_yaw_) * half_.x() + std::abs(sin_yaw_) * half_.y();
     const double ey = std::abs(sin_yaw_) * half_.x() + std::abs(cos_yaw_) * half_.y();

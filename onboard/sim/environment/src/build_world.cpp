@@ -6,7 +6,7 @@
 
 namespace kestrel::sim {
 
-std::unique_ptr<World> buildWorld(const Scenario& scenario) {
+std::unique_ptr<ShapeWorld> buildShapeWorld(const Scenario& scenario) {
     std::vector<std::unique_ptr<Shape>> shapes;
     std::vector<double> reflectivity;
     for (const ShapeSpec& spec : scenario.shapes) {
@@ -36,6 +36,10 @@ std::unique_ptr<World> buildWorld(const Scenario& scenario) {
             spec);
     }
     return std::make_unique<ShapeWorld>(std::move(shapes), std::move(reflectivity));
+}
+
+std::unique_ptr<World> buildWorld(const Scenario& scenario) {
+    return buildShapeWorld(scenario);
 }
 
 }  // namespace kestrel::sim

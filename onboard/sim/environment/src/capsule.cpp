@@ -62,6 +62,13 @@ bool Capsule::overlapsSphere(const Eigen::Vector3d& center, double radius) const
     return (center - (a_ + s * ba)).squaredNorm() <= reach * reach;
 }
 
+double Capsule::distanceToSurface(const Eigen::Vector3d& point) const {
+    const Eigen::Vector3d ba = b_ - a_;
+    const double len2 = ba.squaredNorm();
+    const double s = len2 > 0 ? std::clamp((point - a_).dot(ba) / len2, 0.0, 1.0) : 0.0;
+    return std::abs((point - (a_ + s * ba)).norm() - radius_);
+}
+
 Eigen::AlignedBox3d Capsule::aabb() const {
     const Eigen::Vector3d r = Eigen::Vector3d::Constant(radius_);
     return {a_.cwiseMin(b_) - r, a_.cwiseMax(b_) + r};

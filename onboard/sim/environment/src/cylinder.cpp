@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 
 #include "kestrel/sim/shapes.h"
@@ -53,6 +54,20 @@ bool Cylinder::overlapsSphere(const Eigen::Vector3d& center, double radius) cons
     const double dr = rho < inner_ ? inner_ - rho : (rho > radius_ ? rho - radius_ : 0.0);
     const double dz = p.z() < 0 ? -p.z() : (p.z() > height_ ? p.z() - height_ : 0.0);
     return dr * dr + dz * dz <= radius * radius;
+}
+
+double Cylinder::distanceToSurface(const Eigen::Vector3d& point) const {
+    // Rotational symmetry: the closest surface point lies in the point's (radial, height)
+    // half-plane, on the boundary of the rectangle [inner, radius] x [0, height]; for a solid
+    // cylinder (inner 0) the edge at radius 0 is the axis, not a surface.
+    const Eigen::Vector3d p = point - base_;
+    const double rho = std::hypot(p.x(), p.y());
+    const double dr = rho < inner_ ? inner_ - rho : (rho > radius_ ? rho - radius_ : 0.0);
+    const double dz = p.z() < 0 ? -p.z() : (p.z() > height_ ? p.z() - height_ : 0.0);
+    if (dr > 0 || dz > 0) return std::hypot(dr, dz);
+    double d = std::min({radius_ - rho, p.z(), height_ - p.z()});
+    if (inner_ > 0) d = std::min(d, rho - inner_);
+    return d;
 }
 
 Eigen::AlignedBox3d Cylinder::aabb() const {

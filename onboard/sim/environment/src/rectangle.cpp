@@ -34,6 +34,14 @@ bool Rectangle::overlapsSphere(const Eigen::Vector3d& center, double radius) con
     return da * da + db * db + h * h <= radius * radius;
 }
 
+double Rectangle::distanceToSurface(const Eigen::Vector3d& point) const {
+    const Eigen::Vector3d p = point - center_;
+    const double a = u_.dot(p), b = v_.dot(p), h = n_.dot(p);
+    const double da = a - std::clamp(a, -half_u_, half_u_);
+    const double db = b - std::clamp(b, -half_v_, half_v_);
+    return std::sqrt(da * da + db * db + h * h);
+}
+
 Eigen::AlignedBox3d Rectangle::aabb() const {
     const Eigen::Vector3d e = (half_u_ * u_).cwiseAbs() + (half_v_ * v_).cwiseAbs();
     return {center_ - e, center_ + e};

@@ -152,6 +152,42 @@ bool ShapeWorld::intersectsSphere(const Eigen::Vector3d& center, double radius) 
     return false;
 }
 
+double ShapeWorld::distanceToSurface(const Eigen::Vector3d& p) const {
+    double best = std::numeric_limits<double>::infinity();
+    if (nodes_.empty()) return best;
+    // A shape's surface lies inside its box, so the box's distance bounds it from below: a node
+    // whose box is already farther than the best surface so far holds nothing nearer.
+    double best2 = best;
+    std::array<std::uint32_t, 128> stack;
+    std::size_t top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+        const Node& node = nodes_[stack[--top]];
+        if (node.box.squaredExteriorDistance(p) >= best2) continue;
+        if (node.count > 0) {
+            for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
+                const std::uint32_t s = order_[i];
+                if (boxes_[s].squaredExteriorDistance(p) >= best2) continue;
+                const double d = shapes_[s]->distanceToSurface(p);
+                if (d < best) {
+                    best = d;
+                    best2 = d * d;
+                }
+            }
+            continue;
+        }
+        // Visit the nearer child first (pushed last), so the bound tightens early.
+        const double dl = nodes_[node.first].box.squaredExteriorDistance(p);
+        const double dr = nodes_[node.right].box.squaredExteriorDistance(p);
+        const bool left_first = dl <= dr;
+        if (top + 2 <= stack.size()) {
+            stack[top++] = left_first ? node.right : node.first;
+            stack[top++] = left_first ? node.first : node.right;
+        }
+    }
+    return best;
+}
+
 Eigen::AlignedBox3d ShapeWorld::bounds() const {
     if (nodes_.empty())
         return Eigen::AlignedBox3d(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());

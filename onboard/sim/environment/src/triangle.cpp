@@ -53,6 +53,10 @@ bool Triangle::overlapsSphere(const Eigen::Vector3d& center, double radius) cons
     return (closestPointOnTriangle(center, a_, b_, c_) - center).squaredNorm() <= radius * radius;
 }
 
+double Triangle::distanceToSurface(const Eigen::Vector3d& point) const {
+    return (closestPointOnTriangle(point, a_, b_, c_) - point).norm();
+}
+
 Eigen::AlignedBox3d Triangle::aabb() const {
     return {a_.cwiseMin(b_).cwiseMin(c_), a_.cwiseMax(b_).cwiseMax(c_)};
 }

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -77,6 +78,18 @@ bool Wedge::overlapsSphere(const Eigen::Vector3d& center, double radius) const {
         if ((q - center).squaredNorm() <= radius * radius) return true;
     }
     return false;
+}
+
+double Wedge::distanceToSurface(const Eigen::Vector3d& point) const {
+    // The surface is the union of the faces, so the nearest face point is the answer inside and
+    // outside alike.
+    double best2 = std::numeric_limits<double>::infinity();
+    for (const auto& tri : kTriangles) {
+        const Eigen::Vector3d q =
+            closestPointOnTriangle(point, vertices_[tri[0]], vertices_[tri[1]], vertices_[tri[2]]);
+        best2 = std::min(best2, (q - point).squaredNorm());
+    }
+    return std::sqrt(best2);
 }
 
 Eigen::AlignedBox3d Wedge::aabb() const {

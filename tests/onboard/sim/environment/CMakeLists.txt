@@ -1,5 +1,5 @@
-# kestrel_sim_env: geometry, meshes, scenario files, built-in scenarios, LiDAR model, and the
-# kestrel-tool scan command's output.
+# kestrel_sim_env: geometry (ray casts, surface distances), meshes, scenario files, built-in
+# scenarios, LiDAR model, and the kestrel-tool scan command's output.
 kestrel_add_gtest(sim_env_test
     SOURCES
         geometry_test.cpp
@@ -8,6 +8,7 @@ kestrel_add_gtest(sim_env_test
         builtin_scenarios_test.cpp
         lidar_test.cpp
         lidar_errors_test.cpp
+        surface_distance_test.cpp
         tool_scan_test.cpp
     LIBS kestrel::sim_env
     TIMEOUT 60)

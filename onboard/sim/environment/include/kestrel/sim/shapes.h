@@ -1,5 +1,6 @@
-// Geometric primitives of the simulated environment. Each answers three questions exactly:
-// where a ray first meets its surface, whether a sphere overlaps it, and its axis-aligned bounds.
+// Geometric primitives of the simulated environment. Each answers four questions exactly:
+// where a ray first meets its surface, whether a sphere overlaps it, how far a point is from its
+// surface, and its axis-aligned bounds.
 //
 // Units: metres and radians, world frame (z up). Shapes are immutable after construction and safe
 // to query from any thread. Rays are origin + t * dir with dir of unit length; intersect() reports
@@ -28,6 +29,11 @@ class Shape {
     // True if any point of the shape (its solid, for solids; its surface, for sheets and
     // triangles) lies within `radius` of `center`.
     virtual bool overlapsSphere(const Eigen::Vector3d& center, double radius) const = 0;
+    // Distance in m from `p` to the closest point of the shape's surface (>= 0). For a solid the
+    // surface is its boundary, so a point inside is as far as the nearest face, not 0; a sheet or
+    // triangle is its own surface. The surface lies inside aabb(), so the distance is at least
+    // the point's distance to that box (what ShapeWorld's search prunes with).
+    virtual double distanceToSurface(const Eigen::Vector3d& p) const = 0;
     virtual Eigen::AlignedBox3d aabb() const = 0;
 };
 
@@ -39,6 +45,7 @@ class Box final : public Shape {
     std::optional<ShapeHit> intersect(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir,
                                       double t_min, double t_max) const override;
     bool overlapsSphere(const Eigen::Vector3d& center, double radius) const override;
+    double distanceToSurface(const Eigen::Vector3d& p) const override;
     Eigen::AlignedBox3d aabb() const override;
 
   private:
@@ -54,6 +61,7 @@ class Cylinder final : public Shape {
     std::optional<ShapeHit> intersect(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir,
                                       double t_min, double t_max) const override;
     bool overlapsSphere(const Eigen::Vector3d& center, double radius) const override;
+    double distanceToSurface(const Eigen::Vector3d& p) const override;
     Eigen::AlignedBox3d aabb() const override;
 
   private:
@@ -71,6 +79,7 @@ class Rectangle final : public Shape {
     std::optional<ShapeHit> intersect(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir,
                                       double t_min, double t_max) const override;
     bool overlapsSphere(const Eigen::Vector3d& center, double radius) const override;
+    double distanceToSurface(const Eigen::Vector3d& p) const override;
     Eigen::AlignedBox3d aabb() const override;
 
   private:
@@ -87,6 +96,7 @@ class Wedge final : public Shape {
     std::optional<ShapeHit> intersect(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir,
                                       double t_min, double t_max) const override;
     bool overlapsSphere(const Eigen::Vector3d& center, double radius) const override;
+    double distanceToSurface(const Eigen::Vector3d& p) const override;
     Eigen::AlignedBox3d aabb() const override;
 
   private:
@@ -106,6 +116,7 @@ class Capsule final : public Shape {
     std::optional<ShapeHit> intersect(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir,
                                       double t_min, double t_max) const override;
     bool overlapsSphere(const Eigen::Vector3d& center, double radius) const override;
+    double distanceToSurface(const Eigen::Vector3d& p) const override;
     Eigen::AlignedBox3d aabb() const override;
 
   private:
@@ -120,6 +131,7 @@ class Triangle final : public Shape {
     std::optional<ShapeHit> intersect(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir,
                                       double t_min, double t_max) const override;
     bool overlapsSphere(const Eigen::Vector3d& center, double radius) const override;
+    double distanceToSurface(const Eigen::Vector3d& p) const override;
     Eigen::AlignedBox3d aabb() const override;
 
   private:
