@@ -20,8 +20,8 @@ target_link_libraries(kestrel-tool PRIVATE kestrel::sim_env kestrel::sim kestrel
     kestrel::driver_xbus kestrel::driver_scip2 kestrel::driver_srf02 kestrel::driver_mavlink
     kestrel::onboard_json nlohmann_json::nlohmann_json
     kestrel::cli)  # the commands' command lines (command_line.h)
-if(TARGET kestrel::cloud)  # kestrel-tool diff (onboard/cloud)
-    target_sources(kestrel-tool PRIVATE src/diff_command.cpp)
+if(TARGET kestrel::cloud)  # kestrel-tool diff, cloud-accuracy (onboard/cloud)
+    target_sources(kestrel-tool PRIVATE src/diff_command.cpp src/cloud_accuracy_command.cpp)
     target_link_libraries(kestrel-tool PRIVATE kestrel::cloud)
 endif()
 set_target_properties(kestrel-tool PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

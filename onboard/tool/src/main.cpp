@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "bench_slam.h"
+#include "cloud_accuracy_command.h"
 #include "command.h"
 #include "decode_command.h"
 #include "diff_command.h"
@@ -21,6 +22,8 @@ namespace {
 using kestrel::tool::Command;
 
 const Command kCommands[] = {
+    {"cloud-accuracy", "distance of a cloud's points to a scenario's true surfaces",
+     kestrel::tool::cloudAccuracyUsage, kestrel::tool::runCloudAccuracy},
     {"decode", "decode a raw device capture or a log's raw bytes (xbus, scip2, srf02)",
      kestrel::tool::decodeUsage, kestrel::tool::runDecode},
     {"diff", "compare two inspection clouds: aligned changes, clustered", kestrel::tool::diffUsage,

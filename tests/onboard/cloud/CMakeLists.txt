@@ -24,3 +24,12 @@ if(TARGET kestrel::cloud_math)
         SOURCES tst_cloud_export_pcl.cpp
         LIBS kestrel::cloud kestrel::cloud_math)
 endif()
+
+kestrel_add_gtest(cloud_accuracy_tool_test
+    SOURCES tst_cloud_accuracy_command.cpp
+            ${PROJECT_SOURCE_DIR}/onboard/tool/src/cloud_accuracy_command.cpp
+            ${PROJECT_SOURCE_DIR}/onboard/tool/src/arguments.cpp
+            ${PROJECT_SOURCE_DIR}/onboard/tool/src/command_line.cpp
+    LIBS kestrel::cloud kestrel::sim_env kestrel::protocol kestrel::onboard_json kestrel::cli
+    TIMEOUT 60)
+target_include_directories(cloud_accuracy_tool_test PRIVATE ${PROJECT_SOURCE_DIR}/onboard/tool/src)
