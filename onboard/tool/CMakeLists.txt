@@ -31,7 +31,7 @@ kestrel_warnings(kestrel-tool)
 # PRIVATE, pcl_* targets named). VTK is hidden from find_package(PCL) so that PCL never looks for
 # Debian's Qt 5 VTK module (../shared/TOOLCHAIN.md); PCL's VTK features are not used.
 set(CMAKE_DISABLE_FIND_PACKAGE_VTK TRUE)
-find_package(PCL 1.13 REQUIRED COMPONENTS common kdtree search registration filters io)
+find_package(PCL 1.13 REQUIRED COMPONENTS common kdtree search registration filters io surface)
 unset(CMAKE_DISABLE_FIND_PACKAGE_VTK)
 add_library(kestrel_tool_pcl STATIC
     src/bench_slam_pcl_icp.cpp
@@ -39,7 +39,7 @@ add_library(kestrel_tool_pcl STATIC
 )
 target_include_directories(kestrel_tool_pcl PRIVATE ${PCL_INCLUDE_DIRS})
 target_link_libraries(kestrel_tool_pcl PUBLIC kestrel::slam
-    PRIVATE pcl_common pcl_kdtree pcl_search pcl_registration pcl_filters pcl_io)
+    PRIVATE pcl_common pcl_kdtree pcl_search pcl_registration pcl_filters pcl_io pcl_surface)
 kestrel_warnings(kestrel_tool_pcl)
 # GCC 12 false positive inside Eigen::umeyama (instantiated by PCL's SVD ICP): an SSE load of a
 # 3-float vector reported as "partly outside array bounds". Only this file, only this warning.

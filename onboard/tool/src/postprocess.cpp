@@ -28,8 +28,9 @@ std::unique_ptr<CLI::App> postprocessApp(PostprocessArguments& a) {
         "Dense post-processing of a black-box log (kestrel-onboard --blackbox DIR): re-runs the\n"
         "kestrel SLAM engine over every logged LiDAR sweep with every point and exact nearest\n"
         "neighbours, puts every return at its re-estimated pose, removes outliers (PCL\n"
-        "StatisticalOutlierRemoval) and thins the cloud (PCL VoxelGrid), and writes the "
-        "inspection\ncloud as binary PLY or PCD (by the extension).\n");
+        "StatisticalOutlierRemoval), thins the cloud (PCL VoxelGrid), moves each point onto the\n"
+        "surface fitted to its neighbours (PCL MovingLeastSquares), and writes the inspection\n"
+        "cloud as binary PLY or PCD (by the extension).\n");
     app->add_option("LOG", a.log_path, "the black-box log (.kbb)")->type_name("FILE")->required();
     app->add_option("-o", a.output, "output, .ply or .pcd")->type_name("FILE")->required();
     app->add_option("--voxel", a.filter.voxel,
@@ -44,6 +45,11 @@ std::unique_ptr<CLI::App> postprocessApp(PostprocessArguments& a) {
                     "outlier removal: standard deviations (default 2)")
         ->type_name("S")
         ->check(number([](double s) { return s > 0; }, "must be > 0"));
+    app->add_option("--smooth", a.filter.smooth,
+                    "moving-least-squares radius in m: each point moved onto the surface\n"
+                    "fitted to its neighbours, against the range noise (default 0.1; 0 = off)")
+        ->type_name("M")
+        ->check(number([](double m) { return m >= 0; }, "must be >= 0"));
     app->add_flag("--progress", a.progress,
                   "print `progress DONE TOTAL` (sweeps done so far) before each sweep and\n"
                   "`stage filter` before the filters, on stdout (for a progress bar)");
@@ -142,7 +148,8 @@ int runPostprocess(const std::vector<std::string>& args, std::ostream& out, std:
     }
     out << "postprocess: " << used << " sweeps (" << accepted << " localised), " << dense.size()
         << " points, " << result.after_outliers << " after outlier removal, " << result.after_voxel
-        << " after the " << filter.voxel << " m voxel grid → " << output
+        << " after the " << filter.voxel << " m voxel grid"
+        << (filter.smooth > 0 ? " and the smoothing" : "") << " → " << output
         << " (the dense engine's own map: " << live_points << " points)\n";
     return 0;
 }

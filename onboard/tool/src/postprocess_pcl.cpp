@@ -6,6 +6,8 @@
 #include <pcl/io/ply_io.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
+#include <pcl/search/kdtree.h>
+#include <pcl/surface/mls.h>
 
 #include <algorithm>
 #include <cctype>
@@ -49,15 +51,34 @@ bool filterAndWrite(const slam::PointCloud& points, const DenseFilter& filter,
     }
     result.after_outliers = inliers->size();
 
+    auto voxelise = [&](const pcl::PointCloud<pcl::PointXYZ>::Ptr& in,
+                        pcl::PointCloud<pcl::PointXYZ>& out) {
+        if (filter.voxel > 0) {
+            pcl::VoxelGrid<pcl::PointXYZ> grid;
+            grid.setInputCloud(in);
+            const float leaf = static_cast<float>(filter.voxel);
+            grid.setLeafSize(leaf, leaf, leaf);
+            grid.filter(out);
+        } else {
+            out = *in;
+        }
+    };
     pcl::PointCloud<pcl::PointXYZ> out;
-    if (filter.voxel > 0) {
-        pcl::VoxelGrid<pcl::PointXYZ> grid;
-        grid.setInputCloud(inliers);
-        const float leaf = static_cast<float>(filter.voxel);
-        grid.setLeafSize(leaf, leaf, leaf);
-        grid.filter(out);
+    if (filter.smooth > 0) {
+        pcl::PointCloud<pcl::PointXYZ>::Ptr thinned(new pcl::PointCloud<pcl::PointXYZ>);
+        voxelise(inliers, *thinned);
+        pcl::PointCloud<pcl::PointXYZ>::Ptr smoothed(new pcl::PointCloud<pcl::PointXYZ>);
+        pcl::MovingLeastSquares<pcl::PointXYZ, pcl::PointXYZ> mls;
+        mls.setInputCloud(thinned);
+        mls.setSearchMethod(
+            pcl::search::KdTree<pcl::PointXYZ>::Ptr(new pcl::search::KdTree<pcl::PointXYZ>));
+        mls.setSearchRadius(filter.smooth);
+        mls.setPolynomialOrder(2);
+        mls.setComputeNormals(false);
+        mls.process(*smoothed);
+        voxelise(smoothed, out);
     } else {
-        out = *inliers;
+        voxelise(inliers, out);
     }
     result.after_voxel = out.size();
     out.width = static_cast<std::uint32_t>(out.size());

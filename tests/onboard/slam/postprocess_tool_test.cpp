@@ -5,16 +5,19 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <regex>
 #include <sstream>
 #include <string>
 
 #include "kestrel/cloud/cloud_io.h"
 #include "postprocess.h"
+#include "postprocess_pcl.h"
 
 namespace {
 
@@ -59,6 +62,38 @@ TEST(PostprocessTool, DenseCloudHasMorePointsThanTheLiveMap) {
         std::printf("live map %zu points; %s", live, out.str().c_str());
     }
     fs::remove_all(dir);
+}
+
+// A 2 x 2 m plane seen with the honest LiDAR's range noise (sigma 2.5 cm, along its normal):
+// the voxel grid alone leaves the points as far off as the noise put them; the smoothing moves
+// them onto the plane.
+TEST(PostprocessTool, SmoothingMovesNoisyPointsOntoTheirSurface) {
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> along(-1, 1);
+    std::normal_distribution<double> noise(0, 0.025);
+    kestrel::slam::PointCloud plane;
+    for (int i = 0; i < 100000; ++i)
+        plane.emplace_back(along(rng), along(rng), 1 + noise(rng));
+    const std::string path =
+        (fs::temp_directory_path() / ("kestrel-smooth-" + std::to_string(::getpid()) + ".ply"))
+            .string();
+    double mean_off[2];
+    for (int k = 0; k < 2; ++k) {
+        kestrel::tool::DenseFilter filter;
+        if (k == 1) filter.smooth = 0;
+        kestrel::tool::DenseResult result;
+        std::string error;
+        ASSERT_TRUE(kestrel::tool::filterAndWrite(plane, filter, path, result, &error)) << error;
+        const auto cloud = kestrel::cloud::loadCloud(path, &error);
+        ASSERT_TRUE(cloud) << error;
+        double sum = 0;
+        for (const auto& p : *cloud)
+            sum += std::abs(p[2] - 1.0);
+        mean_off[k] = sum / static_cast<double>(cloud->size());
+    }
+    fs::remove(path);
+    EXPECT_GT(mean_off[1], 0.015);  // |N(0, 2.5 cm)| averages 2 cm
+    EXPECT_LT(mean_off[0], 0.005);
 }
 
 TEST(PostprocessTool, RefusesBadInputWithTheReason) {
