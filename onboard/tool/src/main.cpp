@@ -1,6 +1,7 @@
 // kestrel-tool: offline commands. `kestrel-tool COMMAND [ARGS]`; add a command by adding a row to
 // kCommands (and its file). Each command parses its own arguments with CLI11 (command_line.h),
 // and its --help is generated from its options.
+#include <algorithm>
 #include <cstring>
 #include <iostream>
 #include <string>
@@ -49,8 +50,12 @@ const Command kCommands[] = {
 void printHelp(std::ostream& out) {
     out << "usage: kestrel-tool COMMAND [ARGS...]\n"
            "       kestrel-tool COMMAND --help\n\ncommands:\n";
+    // The summaries in one column, past the longest name.
+    std::size_t width = 0;
     for (const auto& c : kCommands)
-        out << "  " << c.name << std::string(12 - std::strlen(c.name), ' ') << c.summary << "\n";
+        width = std::max(width, std::strlen(c.name) + 2);
+    for (const auto& c : kCommands)
+        out << "  " << c.name << std::string(width - std::strlen(c.name), ' ') << c.summary << "\n";
 }
 
 }  // namespace
