@@ -40,5 +40,21 @@ if(TARGET kestrel_tool_pcl)
         target_compile_definitions(postprocess_tool_test PRIVATE
             KESTREL_ONBOARD="$<TARGET_FILE:kestrel-onboard>")
         add_dependencies(postprocess_tool_test kestrel-onboard)
+        # Issue 23 §4: the seed's mission (arena, seed 2, honest sensors) flown, post-processed with
+        # and without the smoothing, measured against the scenario's true surfaces
+        # (kestrel-tool cloud-accuracy).
+        kestrel_add_gtest(cloud_accuracy_flight_test
+            SOURCES cloud_accuracy_flight_test.cpp ${tool_src}/postprocess.cpp
+                    ${tool_src}/cloud_accuracy_command.cpp ${tool_src}/arguments.cpp
+                    ${tool_src}/command_line.cpp
+            LIBS kestrel_tool_pcl kestrel::slam kestrel::blackbox_format kestrel::cloud
+                 kestrel::control kestrel::sim_env kestrel::protocol kestrel::onboard_json
+                 kestrel::cli
+            TIMEOUT 900)  # two dense postprocess runs of a 137 s flight: ≈ 6 min, more under load
+        target_include_directories(cloud_accuracy_flight_test PRIVATE ${tool_src})
+        target_compile_definitions(cloud_accuracy_flight_test PRIVATE
+            KESTREL_ONBOARD="$<TARGET_FILE:kestrel-onboard>"
+            KESTREL_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/resources/missions")
+        add_dependencies(cloud_accuracy_flight_test kestrel-onboard)
     endif()
 endif()
