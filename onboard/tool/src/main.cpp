@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "bench_slam.h"
+#include "cloud_accuracy_command.h"
 #include "command.h"
 #include "decode_command.h"
 #include "diff_command.h"
@@ -23,6 +24,8 @@ namespace {
 using kestrel::tool::Command;
 
 const Command kCommands[] = {
+    {"cloud-accuracy", "distance of a cloud's points to a scenario's true surfaces",
+     kestrel::tool::cloudAccuracyUsage, kestrel::tool::runCloudAccuracy},
     {"decode", "decode a raw device capture or a log's raw bytes (xbus, scip2, srf02)",
      kestrel::tool::decodeUsage, kestrel::tool::runDecode},
     {"diff", "compare two inspection clouds: aligned changes, clustered", kestrel::tool::diffUsage,
@@ -50,11 +53,12 @@ const Command kCommands[] = {
 void printHelp(std::ostream& out) {
     out << "usage: kestrel-tool COMMAND [ARGS...]\n"
            "       kestrel-tool COMMAND --help\n\ncommands:\n";
+    // The summaries in one column, past the longest name.
+    std::size_t width = 0;
     for (const auto& c : kCommands)
-        out << "  " << c.name
-            << std::string(std::max<std::size_t>(14, std::strlen(c.name) + 1) - std::strlen(c.name),
-                           ' ')
-            << c.summary << "\n";
+        width = std::max(width, std::strlen(c.name) + 2);
+    for (const auto& c : kCommands)
+        out << "  " << c.name << std::string(width - std::strlen(c.name), ' ') << c.summary << "\n";
 }
 
 }  // namespace
