@@ -28,6 +28,7 @@ add_library(kestrel_station_core STATIC
     src/logs/mission_report.cpp
     src/logs/label_placement.cpp
     src/logs/report_pdf.cpp
+    src/logs/dose_sources_result.cpp
     src/options.cpp
     src/pilot/pilot_seat_controls.cpp
     src/quit_signals.cpp

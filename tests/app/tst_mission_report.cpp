@@ -16,6 +16,7 @@
 #include <numbers>
 
 #include "kestrel/protocol/blackbox/log_writer.h"
+#include "kestrel/station/logs/dose_sources_result.h"
 #include "kestrel/station/logs/flight_log_analysis.h"
 #include "kestrel/station/logs/flight_log_menu.h"
 #include "kestrel/station/logs/label_placement.h"
@@ -335,6 +336,93 @@ class TestMissionReport : public QObject {
         QCOMPARE(done.count(), 2);
         QVERIFY(!done.at(1).at(0).toBool());
         QVERIFY(done.at(1).at(1).toString().contains(QStringLiteral("absent.kbb")));
+    }
+
+    // kestrel-tool dose-sources' JSON (onboard/dose/README.md) in the report: the summary, the
+    // JSON, dose_sources.csv and the radiation figure's markers with their ellipses.
+    void doseSourcesAreReported() {
+        const QByteArray tool_json(
+            R"({"readings":308,"criterion":"BIC","model_sources":2,"background_usvh":0.1651,)"
+            R"("transmission_per_surface":0.2728,"sources":[{"position_m":[23.936,4.222,0.506],)"
+            R"("position_sigma_m":[0.016,0.015,0.057],"ellipsoid_95_m":[0.16,0.059,0.019],)"
+            R"("ellipsoid_axes":[[-0.0044,0.0156,-0.9999],[-0.7313,-0.682,-0.0074],)"
+            R"([-0.6821,0.7311,0.0144]],"activity_usvh_1m":899.09,"activity_sigma_usvh_1m":18.93,)"
+            R"("activity_95_usvh_1m":[861.99,936.2]},{"position_m":[0.1,0.0,1.0],)"
+            R"("position_sigma_m":[0.03,0.023,0.161],"ellipsoid_95_m":[0.453,0.089,0.04],)"
+            R"("ellipsoid_axes":[[1,0,0],[0,1,0],[0,0,1]],"activity_usvh_1m":204.04,)"
+            R"("activity_95_usvh_1m":[199.3,208.78]}]})");
+        QString error;
+        const auto parsed = parseDoseSourcesJson(tool_json, &error);
+        QVERIFY2(parsed, qPrintable(error));
+        QVERIFY(parsed->estimated);
+        QCOMPARE(parsed->sources.size(), std::size_t(2));
+        QCOMPARE(parsed->criterion, QStringLiteral("BIC"));
+        QCOMPARE(parsed->sources[0].position[0], 23.936);
+        QCOMPARE(parsed->sources[0].axes[1][0], -0.7313);
+        QCOMPARE(parsed->sources[1].activity_95_high, 208.78);
+        QVERIFY(std::isnan(parsed->sources[1].activity_sigma));  // absent: not measured
+        QVERIFY(!parseDoseSourcesJson("{\"sources\":[{\"activity_usvh_1m\":1}]}", &error));
+        QVERIFY(error.contains(QStringLiteral("position_m")));
+        QVERIFY(!parseDoseSourcesJson("not json", &error));
+        QVERIFY(!parseDoseSourcesJson("{}", &error));
+
+        QTemporaryDir dir;
+        const auto a = analyseFlightLog(writeLog(dir.path()).toStdString(), {}, nullptr);
+        QVERIFY(a);
+        ReportOptions options{QSize(800, 500)};
+        options.dose_sources = *parsed;
+        const QString out = dir.path() + QStringLiteral("/report");
+        QStringList written;
+        QVERIFY2(writeMissionReport(*a, out, options, &written, &error), qPrintable(error));
+        QVERIFY(written.contains(out + QStringLiteral("/dose_sources.csv")));
+        QFile txt(out + QStringLiteral("/summary.txt"));
+        QVERIFY(txt.open(QIODevice::ReadOnly));
+        const QString summary = QString::fromUtf8(txt.readAll());
+        QVERIFY2(summary.contains(QStringLiteral("S1 at (23.94, 4.22, 0.51) m ± (0.02, 0.01, "
+                                                 "0.06) m, activity 899.1 µSv/h at 1 m (95 %: "
+                                                 "862.0–936.2)")),
+                 qPrintable(summary));
+        QFile json(out + QStringLiteral("/summary.json"));
+        QVERIFY(json.open(QIODevice::ReadOnly));
+        const QJsonObject d = QJsonDocument::fromJson(json.readAll())
+                                  .object()
+                                  .value(QStringLiteral("dose_sources"))
+                                  .toObject();
+        QVERIFY(d.value(QStringLiteral("estimated")).toBool());
+        QCOMPARE(d.value(QStringLiteral("sources")).toArray().size(), 2);
+        QFile csv(out + QStringLiteral("/dose_sources.csv"));
+        QVERIFY(csv.open(QIODevice::ReadOnly));
+        const QList<QByteArray> rows = csv.readAll().split('\n');
+        QVERIFY(rows.size() >= 3);
+        QCOMPARE(rows[2].trimmed(), QByteArray("2,0.1,0,1,0.03,0.023,0.161,204.04,199.3,208.78"));
+        // The second source sits on the flight's path, inside the figure: its red star and
+        // ellipse are drawn (the figure without sources has no such red).
+        auto redPixels = [](const QString& path) {
+            const QImage img(path);
+            int n = 0;
+            for (int y = 0; y < img.height(); ++y)
+                for (int x = 0; x < img.width(); ++x) {
+                    const QColor c = img.pixelColor(x, y);
+                    if (c.red() > 150 && c.green() < 60 && c.blue() < 60) ++n;
+                }
+            return n;
+        };
+        const int with = redPixels(out + QStringLiteral("/radiation.png"));
+        const QString plain = dir.path() + QStringLiteral("/plain");
+        QVERIFY(writeMissionReport(*a, plain, ReportOptions{QSize(800, 500)}, nullptr, &error));
+        const int without = redPixels(plain + QStringLiteral("/radiation.png"));
+        QVERIFY2(with > without + 40, qPrintable(QStringLiteral("%1 %2").arg(with).arg(without)));
+
+        // Not estimated: the reason, never a made-up source.
+        DoseSourcesResult none;
+        none.reason = QStringLiteral("kestrel-tool dose-sources failed: no LiDAR sweep");
+        QVERIFY(summaryText(*a, &none).contains(
+            QStringLiteral("radiation sources: not estimated (kestrel-tool dose-sources failed: "
+                           "no LiDAR sweep)")));
+        const DoseSourcesResult missing =
+            runDoseSources(dir.path() + QStringLiteral("/no-such-tool"), QStringLiteral("x.kbb"));
+        QVERIFY(!missing.estimated);
+        QVERIFY(missing.reason.contains(QStringLiteral("not found")));
     }
 
     void commandLine() {

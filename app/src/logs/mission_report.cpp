@@ -15,11 +15,13 @@
 #include <QLineSeries>
 #include <QPainter>
 #include <QPolarChart>
+#include <QPolygonF>
 #include <QScatterSeries>
 #include <QTextStream>
 #include <QValueAxis>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -208,8 +210,34 @@ QColor rampColour(double u) {  // 0..1 → blue … yellow (viridis-like endpoin
 
 // Plan view: the cloud by height band (floor points dropped, so walls and objects stand out),
 // the actual and target path, take-off and landing.
-FigureBuilder planFigure(const FlightAnalysis& a, bool dose) {
-    return [&a, dose](QGraphicsScene& scene, const QSizeF& size) -> Underlay {
+// The xy outline of a source's 95 % ellipsoid: the projection of {x : xᵀ M⁻¹ x ≤ 1} onto the
+// plane is the ellipse of M's xy block (M = Σ s_j² a_j a_jᵀ).
+std::vector<std::array<double, 2>> ellipseXY(const DoseSourceEstimate& e) {
+    double m[2][2] = {{0, 0}, {0, 0}};
+    for (std::size_t j = 0; j < 3; ++j) {
+        const double s2 = e.semi_axes_95[j] * e.semi_axes_95[j];
+        for (int r = 0; r < 2; ++r)
+            for (int c = 0; c < 2; ++c)
+                m[r][c] += s2 * e.axes[j][static_cast<std::size_t>(r)] *
+                           e.axes[j][static_cast<std::size_t>(c)];
+    }
+    const double mean = (m[0][0] + m[1][1]) / 2;
+    const double d = std::hypot((m[0][0] - m[1][1]) / 2, m[0][1]);
+    const double a = std::sqrt(std::max(0.0, mean + d)), b = std::sqrt(std::max(0.0, mean - d));
+    const double th = 0.5 * std::atan2(2 * m[0][1], m[0][0] - m[1][1]);
+    std::vector<std::array<double, 2>> out;
+    for (int k = 0; k <= 48; ++k) {
+        const double t = 2 * kPi * k / 48;
+        const double u = a * std::cos(t), v = b * std::sin(t);
+        out.push_back({e.position[0] + u * std::cos(th) - v * std::sin(th),
+                       e.position[1] + u * std::sin(th) + v * std::cos(th)});
+    }
+    return out;
+}
+
+FigureBuilder planFigure(const FlightAnalysis& a, bool dose,
+                         const DoseSourcesResult* sources = nullptr) {
+    return [&a, dose, sources](QGraphicsScene& scene, const QSizeF& size) -> Underlay {
         QChart* c = newChart(dose ? QStringLiteral("Dose rate along the path (µSv/h)")
                                   : QStringLiteral("Plan view of the path over the point cloud"));
         Range rx, ry, rz;
@@ -291,6 +319,17 @@ FigureBuilder planFigure(const FlightAnalysis& a, bool dose) {
             for (const DoseSpot& h : a.hot_spots)
                 hot->append(h.p.x, h.p.y);
             attach(c, hot, ax, ay);
+            if (sources && sources->estimated && !sources->sources.empty()) {
+                auto* src = new QScatterSeries;
+                src->setName(QStringLiteral("estimated source (95 % ellipse)"));
+                src->setMarkerShape(QScatterSeries::MarkerShapeStar);
+                src->setMarkerSize(18.0);
+                src->setColor(QColor(200, 0, 0));
+                src->setBorderColor(QColor(200, 0, 0));
+                for (const DoseSourceEstimate& e : sources->sources)
+                    src->append(e.position[0], e.position[1]);
+                attach(c, src, ax, ay);
+            }
         }
         if (!a.actual.empty()) {
             auto* ends = new QScatterSeries;
@@ -304,7 +343,8 @@ FigureBuilder planFigure(const FlightAnalysis& a, bool dose) {
         }
         stack(scene, size, {c});
         QAbstractSeries* anchor = c->series().first();
-        return [&a, c, anchor, band_colour, z_floor, z_top, rx, ry, dose](QPainter& painter) {
+        return [&a, c, anchor, band_colour, z_floor, z_top, rx, ry, dose,
+                sources](QPainter& painter) {
             // Data → scene is affine: take it from two mapped corners.
             const QPointF p0 = c->mapToPosition(QPointF(rx.lo, ry.lo), anchor);
             const QPointF p1 = c->mapToPosition(QPointF(rx.hi, ry.hi), anchor);
@@ -327,6 +367,19 @@ FigureBuilder planFigure(const FlightAnalysis& a, bool dose) {
                 painter.drawPoints(bands[b].constData(), static_cast<int>(bands[b].size()));
             }
             if (!dose) return;
+            if (sources && sources->estimated) {
+                QPen pen(QColor(200, 0, 0));
+                pen.setWidthF(2.0);
+                painter.setPen(pen);
+                painter.setBrush(Qt::NoBrush);
+                for (const DoseSourceEstimate& e : sources->sources) {
+                    QPolygonF outline;
+                    for (const auto& q : ellipseXY(e))
+                        outline << QPointF(p0.x() + (q[0] - rx.lo) * kx,
+                                           p0.y() + (q[1] - ry.lo) * ky);
+                    painter.drawPolygon(outline);
+                }
+            }
             // The hottest spots' rank and rate beside their marker, placed so that no two
             // labels overlap and none covers a marker (label_placement.h; summary.txt lists
             // them too).
@@ -344,6 +397,12 @@ FigureBuilder planFigure(const FlightAnalysis& a, bool dose) {
                 requests.push_back({at, QSizeF(box.width() + 4, box.height())});
                 markers.push_back(QRectF(at.x() - 8, at.y() - 8, 16, 16));
             }
+            if (sources && sources->estimated)
+                for (const DoseSourceEstimate& e : sources->sources) {
+                    const QPointF at(p0.x() + (e.position[0] - rx.lo) * kx,
+                                     p0.y() + (e.position[1] - ry.lo) * ky);
+                    markers.push_back(QRectF(at.x() - 10, at.y() - 10, 20, 20));
+                }
             const std::vector<QRectF> placed = placeLabels(requests, markers, c->plotArea());
             for (std::size_t i = 0; i < placed.size(); ++i) {
                 const QRectF& r = placed[i];
@@ -499,7 +558,7 @@ FigureBuilder velocityFigure(const FlightAnalysis& a) {
     };
 }
 
-std::vector<Figure> figures(const FlightAnalysis& a) {
+std::vector<Figure> figures(const FlightAnalysis& a, const DoseSourcesResult* sources) {
     const QString actual = a.truth.empty() ? QStringLiteral("the estimate")
                                            : QStringLiteral("the ground truth (simulation)");
     std::vector<Figure> f{
@@ -518,9 +577,11 @@ std::vector<Figure> figures(const FlightAnalysis& a) {
          QStringLiteral("Velocity: the estimator's output against the velocity differentiated "
                         "from the SLAM fixes.")}};
     if (a.summary.has_dose)
-        f.push_back({QStringLiteral("radiation.png"), planFigure(a, true),
-                     QStringLiteral("Dose rate along the path with the hottest readings "
-                                    "numbered (the table in section 4 lists them).")});
+        f.push_back({QStringLiteral("radiation.png"), planFigure(a, true, sources),
+                     QStringLiteral(
+                         "Dose rate along the path with the hottest readings "
+                         "numbered and, where estimated, the sources (red stars) with the outline "
+                         "of their 95 % ellipsoid (section 4 lists both).")});
     return f;
 }
 
@@ -533,9 +594,30 @@ bool writeText(const QString& path, const QByteArray& data, QString* error) {
     return true;
 }
 
+QString sourcesText(const DoseSourcesResult& r) {
+    QString out;
+    QTextStream o(&out);
+    if (!r.estimated) {
+        o << "radiation sources: not estimated (" << r.reason << ")\n";
+        return out;
+    }
+    o << "radiation sources (kestrel-tool dose-sources, " << r.criterion
+      << "): " << r.sources.size() << "; background " << num(r.background, 3)
+      << " µSv/h, transmission per mapped surface " << num(r.transmission, 3) << "\n";
+    for (std::size_t i = 0; i < r.sources.size(); ++i) {
+        const DoseSourceEstimate& e = r.sources[i];
+        o << "  S" << (i + 1) << " at (" << num(e.position[0]) << ", " << num(e.position[1]) << ", "
+          << num(e.position[2]) << ") m ± (" << num(e.position_sigma[0]) << ", "
+          << num(e.position_sigma[1]) << ", " << num(e.position_sigma[2]) << ") m, activity "
+          << num(e.activity, 1) << " µSv/h at 1 m (95 %: " << num(e.activity_95_low, 1) << "–"
+          << num(e.activity_95_high, 1) << ")\n";
+    }
+    return out;
+}
+
 }  // namespace
 
-QString summaryText(const FlightAnalysis& a) {
+QString summaryText(const FlightAnalysis& a, const DoseSourcesResult* sources) {
     const FlightSummary& s = a.summary;
     QString out;
     QTextStream o(&out);
@@ -578,6 +660,7 @@ QString summaryText(const FlightAnalysis& a) {
         for (const DoseSpot& h : a.hot_spots)
             o << "  " << num(h.rate, 2) << " µSv/h at (" << num(h.p.x) << ", " << num(h.p.y) << ", "
               << num(h.p.z) << ") m, t=" << num(h.t, 1) << " s\n";
+        if (sources) o << sourcesText(*sources);
     } else {
         o << "dose rate: not recorded in this flight\n";
     }
@@ -585,7 +668,7 @@ QString summaryText(const FlightAnalysis& a) {
     return out;
 }
 
-QByteArray summaryJson(const FlightAnalysis& a) {
+QByteArray summaryJson(const FlightAnalysis& a, const DoseSourcesResult* sources) {
     const FlightSummary& s = a.summary;
     auto numOrNull = [](double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(); };
     QJsonObject o;
@@ -636,6 +719,22 @@ QByteArray summaryJson(const FlightAnalysis& a) {
                                  {QStringLiteral("z"), h.p.z},
                                  {QStringLiteral("rate_uSv_h"), h.rate}});
     o[QStringLiteral("hot_spots")] = spots;
+    if (sources) {
+        QJsonObject d{{QStringLiteral("estimated"), sources->estimated}};
+        if (!sources->estimated) d[QStringLiteral("reason")] = sources->reason;
+        QJsonArray list;
+        for (const DoseSourceEstimate& e : sources->sources)
+            list.append(QJsonObject{
+                {QStringLiteral("position_m"),
+                 QJsonArray{e.position[0], e.position[1], e.position[2]}},
+                {QStringLiteral("position_sigma_m"),
+                 QJsonArray{e.position_sigma[0], e.position_sigma[1], e.position_sigma[2]}},
+                {QStringLiteral("activity_usvh_1m"), e.activity},
+                {QStringLiteral("activity_95_usvh_1m"),
+                 QJsonArray{numOrNull(e.activity_95_low), numOrNull(e.activity_95_high)}}});
+        d[QStringLiteral("sources")] = list;
+        o[QStringLiteral("dose_sources")] = d;
+    }
     o[QStringLiteral("cloud_points")] = static_cast<qint64>(a.cloud.size());
     return QJsonDocument(o).toJson(QJsonDocument::Indented);
 }
@@ -647,13 +746,15 @@ bool writeMissionReport(const FlightAnalysis& a, const QString& dir, const Repor
         return false;
     }
     const QDir out(dir);
+    const DoseSourcesResult* sources = options.dose_sources ? &*options.dose_sources : nullptr;
     auto done = [&](const QString& name) {
         if (written) written->append(out.filePath(name));
     };
-    if (!writeText(out.filePath(QStringLiteral("summary.txt")), summaryText(a).toUtf8(), error))
+    if (!writeText(out.filePath(QStringLiteral("summary.txt")), summaryText(a, sources).toUtf8(),
+                   error))
         return false;
     done(QStringLiteral("summary.txt"));
-    if (!writeText(out.filePath(QStringLiteral("summary.json")), summaryJson(a), error))
+    if (!writeText(out.filePath(QStringLiteral("summary.json")), summaryJson(a, sources), error))
         return false;
     done(QStringLiteral("summary.json"));
     if (a.summary.has_dose) {
@@ -666,9 +767,28 @@ bool writeMissionReport(const FlightAnalysis& a, const QString& dir, const Repor
                    "\r\n";
         if (!writeText(out.filePath(QStringLiteral("dose_spots.csv")), csv, error)) return false;
         done(QStringLiteral("dose_spots.csv"));
+        if (sources && sources->estimated) {
+            QByteArray src(
+                "source,x,y,z,sigma_x,sigma_y,sigma_z,activity_uSv_h_1m,activity_95_low,"
+                "activity_95_high\r\n");
+            for (std::size_t i = 0; i < sources->sources.size(); ++i) {
+                const DoseSourceEstimate& e = sources->sources[i];
+                src += QStringList{QString::number(i + 1),        shortest(e.position[0]),
+                                   shortest(e.position[1]),       shortest(e.position[2]),
+                                   shortest(e.position_sigma[0]), shortest(e.position_sigma[1]),
+                                   shortest(e.position_sigma[2]), shortest(e.activity),
+                                   shortest(e.activity_95_low),   shortest(e.activity_95_high)}
+                           .join(QLatin1Char(','))
+                           .toUtf8() +
+                       "\r\n";
+            }
+            if (!writeText(out.filePath(QStringLiteral("dose_sources.csv")), src, error))
+                return false;
+            done(QStringLiteral("dose_sources.csv"));
+        }
     }
 
-    const std::vector<Figure> figs = figures(a);
+    const std::vector<Figure> figs = figures(a, sources);
     const QSizeF size(options.figure_size);
     for (const Figure& f : figs) {
         QImage image(options.figure_size, QImage::Format_ARGB32_Premultiplied);

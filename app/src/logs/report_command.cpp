@@ -4,6 +4,8 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "kestrel/station/inspector/tool_job.h"
+#include "kestrel/station/logs/dose_sources_result.h"
 #include "kestrel/station/logs/flight_log_analysis.h"
 #include "kestrel/station/logs/mission_report.h"
 
@@ -19,14 +21,21 @@ int runReportCommand(const QString& log, const QString& dir, const ReportOptions
     }
     QStringList written;
     QString write_error;
-    const bool ok = writeMissionReport(*analysis, dir, options, &written, &write_error);
+    ReportOptions with_sources = options;
+    // The sources of a dosimeter flight, from the tool beside this program (a child process:
+    // the station never links onboard/).
+    if (analysis->summary.has_dose && !with_sources.dose_sources)
+        with_sources.dose_sources = runDoseSources(ToolJob::defaultToolPath(), log);
+    const bool ok = writeMissionReport(*analysis, dir, with_sources, &written, &write_error);
     for (const QString& f : written)
         std::printf("wrote %s\n", qPrintable(f));
     if (!ok) {
         std::fprintf(stderr, "kestrel-station: --report: %s\n", qPrintable(write_error));
         return 1;
     }
-    std::fputs(qPrintable(summaryText(*analysis)), stdout);
+    std::fputs(qPrintable(summaryText(
+                   *analysis, with_sources.dose_sources ? &*with_sources.dose_sources : nullptr)),
+               stdout);
     return 0;
 }
 

@@ -250,6 +250,38 @@ void writeContent(PageWriter& w, const FlightAnalysis& a, const ReportOptions& o
             hs.push_back({QStringLiteral("#%1").arg(i + 1), num(h.rate, 2), num(h.p.x, 2),
                           num(h.p.y, 2), num(h.p.z, 2), num(h.t, 1)});
         }
+        if (o.dose_sources && o.dose_sources->estimated) {
+            const DoseSourcesResult& r = *o.dose_sources;
+            w.paragraph(
+                QStringLiteral("Sources estimated from the readings and the flight's LiDAR map "
+                               "(kestrel-tool dose-sources: inverse-square law, a background and "
+                               "a transmission per mapped surface, fitted by maximum likelihood; "
+                               "the number of sources chosen by %1). Background %2 µSv/h, "
+                               "transmission per mapped surface %3.")
+                    .arg(r.criterion, num(r.background, 3), num(r.transmission, 3)));
+            std::vector<QStringList> ss;
+            for (std::size_t i = 0; i < r.sources.size(); ++i) {
+                const DoseSourceEstimate& e = r.sources[i];
+                ss.push_back({QStringLiteral("S%1").arg(i + 1), num(e.position[0], 2),
+                              num(e.position[1], 2), num(e.position[2], 2),
+                              QStringLiteral("%1 / %2 / %3")
+                                  .arg(num(e.position_sigma[0], 2), num(e.position_sigma[1], 2),
+                                       num(e.position_sigma[2], 2)),
+                              num(e.activity, 1),
+                              QStringLiteral("%1 – %2").arg(num(e.activity_95_low, 1),
+                                                            num(e.activity_95_high, 1))});
+            }
+            if (ss.empty())
+                w.paragraph(QStringLiteral("No source: the background explains the readings."));
+            else
+                w.table(
+                    {QStringLiteral("Source"), QStringLiteral("x (m)"), QStringLiteral("y (m)"),
+                     QStringLiteral("z (m)"), QStringLiteral("σ x/y/z (m)"),
+                     QStringLiteral("Activity (µSv/h at 1 m)"), QStringLiteral("95 % interval")},
+                    ss, {0.1, 0.11, 0.11, 0.11, 0.19, 0.19, 0.19});
+        } else if (o.dose_sources) {
+            w.paragraph(QStringLiteral("Sources not estimated: %1.").arg(o.dose_sources->reason));
+        }
         w.paragraph(
             QStringLiteral("The highest readings along the path, at least 1 m apart: "
                            "where the vehicle measured them, not where a source is."));

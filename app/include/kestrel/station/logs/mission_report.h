@@ -10,6 +10,8 @@
 //   velocity.png    velocity estimator output against the differentiated raw fixes (C.5)
 //   radiation.png   dose rate along the path with the hottest spots (only with dose data)
 //   dose_spots.csv  the hottest spots: t, x, y, z, rate (only with dose data)
+//   dose_sources.csv  the estimated sources (when ReportOptions::dose_sources holds them): x, y,
+//                   z, σ, activity and its 95 % interval
 //   report.pdf      a title block (site, date, vehicle, operator, log), the summary, the
 //                   failsafes, warnings and errors in flight and the hottest spots as tables,
 //                   then one captioned figure per page; pages numbered (report_pdf.h)
@@ -28,6 +30,9 @@
 #include <QString>
 #include <QStringList>
 
+#include <optional>
+
+#include "kestrel/station/logs/dose_sources_result.h"
 #include "kestrel/station/logs/flight_log_analysis.h"
 
 namespace kestrel::station {
@@ -38,12 +43,15 @@ struct ReportOptions {
     // (Initialised: aggregate initialisers may leave them out.)
     QString site = {};
     QString operator_name = {};
+    // The sources estimated from the flight's dose readings (dose_sources_result.h), shown in
+    // the summary, the PDF and radiation.png with their 95 % ellipse; nullopt: not asked for.
+    std::optional<DoseSourcesResult> dose_sources = {};
 };
 
 // The Table 7.1 summary as text lines (English: it is a record, like the log).
-QString summaryText(const FlightAnalysis& analysis);
+QString summaryText(const FlightAnalysis& analysis, const DoseSourcesResult* sources = nullptr);
 // The summary as one JSON object.
-QByteArray summaryJson(const FlightAnalysis& analysis);
+QByteArray summaryJson(const FlightAnalysis& analysis, const DoseSourcesResult* sources = nullptr);
 
 // Writes the report into `dir` (created if missing). Returns false + *error (the file that could
 // not be written and why); `written` lists the files written, in order.
