@@ -2240,5 +2240,17 @@
         <source>--tls-fingerprint &apos;%1&apos;: expected 64 hex digits (pairs may be separated by &apos;:&apos;)</source>
         <translation>--tls-fingerprint &apos;%1&apos;: 64 Hexadezimalziffern erwartet (Paare dürfen durch &apos;:&apos; getrennt sein)</translation>
     </message>
+    <message>
+        <source>With --report: the site named in the PDF&apos;s title block.</source>
+        <translation>Mit --report: der Einsatzort im Titelblock des PDF.</translation>
+    </message>
+    <message>
+        <source>With --report: the operator named in the PDF&apos;s title block.</source>
+        <translation>Mit --report: der Bediener im Titelblock des PDF.</translation>
+    </message>
+    <message>
+        <source>--site and --operator are only used with --report</source>
+        <translation>--site und --operator gelten nur mit --report</translation>
+    </message>
 </context>
 </TS>

@@ -2240,5 +2240,17 @@
         <source>--tls-fingerprint &apos;%1&apos;: expected 64 hex digits (pairs may be separated by &apos;:&apos;)</source>
         <translation>--tls-fingerprint &apos;%1&apos; : 64 chiffres hexadécimaux attendus (les paires peuvent être séparées par &apos;:&apos;)</translation>
     </message>
+    <message>
+        <source>With --report: the site named in the PDF&apos;s title block.</source>
+        <translation>Avec --report : le site indiqué dans l&apos;en-tête du PDF.</translation>
+    </message>
+    <message>
+        <source>With --report: the operator named in the PDF&apos;s title block.</source>
+        <translation>Avec --report : l&apos;opérateur indiqué dans l&apos;en-tête du PDF.</translation>
+    </message>
+    <message>
+        <source>--site and --operator are only used with --report</source>
+        <translation>--site et --operator ne servent qu&apos;avec --report</translation>
+    </message>
 </context>
 </TS>
