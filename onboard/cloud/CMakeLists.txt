@@ -13,9 +13,11 @@ add_library(kestrel_cloud STATIC
     src/cloud_diff.cpp
     src/cloud_io.cpp
     src/cluster_moves.cpp
+    src/visibility_map.cpp
     include/kestrel/cloud/cloud_diff.h
     include/kestrel/cloud/cluster_moves.h
     include/kestrel/cloud/cloud_io.h
+    include/kestrel/cloud/visibility_map.h
 )
 add_library(kestrel::cloud ALIAS kestrel_cloud)
 target_include_directories(kestrel_cloud PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <utility>
 
 namespace kestrel::cloud {
 
@@ -167,7 +168,15 @@ Points fromPcl(const Cloud& c, const std::vector<int>& indices) {
 }  // namespace
 
 const char* toString(ChangeKind kind) {
-    return kind == ChangeKind::Appeared ? "appeared" : "disappeared";
+    switch (kind) {
+        case ChangeKind::Appeared:
+            return "appeared";
+        case ChangeKind::Disappeared:
+            return "disappeared";
+        case ChangeKind::NotObserved:
+            return "not_observed";
+    }
+    return "?";
 }
 
 Eigen::Matrix4d manualAlignment(double x, double y, double z, double yaw_rad) {
@@ -211,15 +220,41 @@ const char* toString(DiffStage stage) {
             return "refine";
         case DiffStage::Detect:
             return "detect";
+        case DiffStage::Visibility:
+            return "visibility";
         case DiffStage::Cluster:
             return "cluster";
     }
     return "?";
 }
 
-std::optional<DiffResult> diffClouds(const Points& a_pts, const Points& b_pts,
-                                     const DiffConfig& cfg, std::string* error,
-                                     const DiffStageCallback& on_stage) {
+namespace {
+
+// Each candidate asked of the other flight's map: free there → kept as a change, a return there →
+// dropped (the same surface), never looked at → moved to `unobserved`.
+std::size_t sortByVisibility(Points& candidates, const VisibilityMap& other, Points& unobserved) {
+    Points changes;
+    std::size_t same_surface = 0;
+    for (const Point& p : candidates) {
+        switch (other.classify(Eigen::Vector3f(p[0], p[1], p[2]))) {
+            case Visibility::Free:
+                changes.push_back(p);
+                break;
+            case Visibility::Occupied:
+                ++same_surface;
+                break;
+            case Visibility::Unknown:
+                unobserved.push_back(p);
+                break;
+        }
+    }
+    candidates = std::move(changes);
+    return same_surface;
+}
+
+std::optional<DiffResult> diffImpl(const Points& a_pts, const Sweeps* a_sweeps, const Points& b_pts,
+                                   const Sweeps* b_sweeps, const DiffConfig& cfg,
+                                   std::string* error, const DiffStageCallback& on_stage) {
     auto stage = [&](DiffStage s) {
         if (on_stage) on_stage(s);
     };
@@ -293,14 +328,51 @@ std::optional<DiffResult> diffClouds(const Points& a_pts, const Points& b_pts,
     const std::vector<int> disappeared = absentFrom(b_aligned, a, cfg.threshold_m);
     result.appeared = fromPcl(*b_aligned, appeared);
     result.disappeared = fromPcl(*a, disappeared);
+    if (a_sweeps && b_sweeps) {
+        // Each flight's beams in A's frame; an appeared point (B's) is asked of A's map, a
+        // disappeared one (A's) of B's.
+        stage(DiffStage::Visibility);
+        VisibilityMap seen_by_a(cfg.visibility), seen_by_b(cfg.visibility);
+        for (const Sweep& s : *a_sweeps)
+            seen_by_a.insert(s);
+        for (const Sweep& s : *b_sweeps)
+            seen_by_b.insert(s, result.b_to_a);
+        result.same_surface_points =
+            sortByVisibility(result.appeared, seen_by_a, result.not_observed) +
+            sortByVisibility(result.disappeared, seen_by_b, result.not_observed);
+        result.visibility_checked = true;
+    }
     stage(DiffStage::Cluster);
     cluster(toPcl(result.appeared), ChangeKind::Appeared, cfg, result.clusters);
     cluster(toPcl(result.disappeared), ChangeKind::Disappeared, cfg, result.clusters);
+    if (result.visibility_checked)
+        cluster(toPcl(result.not_observed), ChangeKind::NotObserved, cfg, result.clusters);
     std::stable_sort(
         result.clusters.begin(), result.clusters.end(),
         [](const ChangeCluster& x, const ChangeCluster& y) { return x.points > y.points; });
     result.moves = findMoves(result.clusters, cfg.threshold_m);
     return result;
+}
+
+}  // namespace
+
+std::optional<DiffResult> diffClouds(const Points& a, const Points& b, const DiffConfig& config,
+                                     std::string* error, const DiffStageCallback& on_stage) {
+    return diffImpl(a, nullptr, b, nullptr, config, error, on_stage);
+}
+
+std::optional<DiffResult> diffFlights(const Points& a, const Sweeps& a_sweeps, const Points& b,
+                                      const Sweeps& b_sweeps, const DiffConfig& config,
+                                      std::string* error, const DiffStageCallback& on_stage) {
+    if (a_sweeps.empty() || b_sweeps.empty()) {
+        if (error) *error = "both flights need LiDAR sweeps";
+        return std::nullopt;
+    }
+    if (!(config.visibility.voxel_m > 0)) {
+        if (error) *error = "the visibility voxel must be positive";
+        return std::nullopt;
+    }
+    return diffImpl(a, &a_sweeps, b, &b_sweeps, config, error, on_stage);
 }
 
 }  // namespace kestrel::cloud

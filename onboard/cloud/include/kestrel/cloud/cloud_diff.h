@@ -19,7 +19,14 @@
 // (alignmentFromPointPairs) — the automatic search is skipped: the coarse ICP starts from it
 // and the fine ICP refines as above. For clouds whose offset or turn the automatic starts do not
 // cover (e.g. 45° apart, or shifted by more than the coarse ICP's reach).
-// Units: metres, radians, A's frame. Pure computation, any thread; seconds for ~10⁵ points.
+// Visibility (diffFlights, issue 23 §3): with each flight's LiDAR sweeps (visibility_map.h), a
+// candidate is a change only where the other flight's beams crossed its voxel as free space; a
+// candidate the other flight never looked at (occluded, out of its coverage) is "not observed",
+// and one in a voxel where the other flight has a return is the same surface (dropped). B's sweeps
+// are moved with the B→A alignment found on the clouds. Without sweeps (diffClouds) every
+// candidate is a change, as it cannot be told what the other flight did not see.
+// Units: metres, radians, A's frame. Pure computation, any thread; seconds for ~10⁵ points (and
+// seconds per 10⁶ beams cast).
 #pragma once
 
 #include <Eigen/Core>
@@ -31,6 +38,7 @@
 
 #include "kestrel/cloud/cloud_io.h"
 #include "kestrel/cloud/cluster_moves.h"
+#include "kestrel/cloud/visibility_map.h"
 
 namespace kestrel::cloud {
 
@@ -44,6 +52,7 @@ struct DiffConfig {
     int min_cluster_points = 15;       // smaller groups are noise, not reported as clusters
     // Rough B→A transform to start the ICP from instead of the automatic search (align only).
     std::optional<Eigen::Matrix4d> initial;
+    VisibilityConfig visibility;  // diffFlights only
 };
 
 // B→A as "turn B by yaw_rad about z (anticlockwise seen from above), then shift it by (x, y, z)".
@@ -58,7 +67,8 @@ struct PointPair {
 std::optional<Eigen::Matrix4d> alignmentFromPointPairs(const std::vector<PointPair>& pairs,
                                                        std::string* error);
 
-enum class ChangeKind { Appeared, Disappeared };
+// NotObserved (diffFlights only): a candidate of either flight where the other never looked.
+enum class ChangeKind { Appeared, Disappeared, NotObserved };
 const char* toString(ChangeKind kind);
 
 struct ChangeCluster {
@@ -77,6 +87,12 @@ struct DiffResult {
     bool converged = true;
     Points appeared;     // in A's frame
     Points disappeared;  // in A's frame
+    // diffFlights: candidates of A or B the other flight never observed (A's frame); their
+    // clusters are NotObserved, never paired into moves. Empty and unchecked for diffClouds.
+    Points not_observed;
+    bool visibility_checked = false;  // true: diffFlights, the three kinds are meaningful
+    // diffFlights: candidates dropped because the other flight has a return in their voxel.
+    std::size_t same_surface_points = 0;
     // Clusters, largest first; points in no cluster (noise) stay in appeared / disappeared.
     std::vector<ChangeCluster> clusters;
     // Disappeared/appeared pairs of the same shape: objects that moved (cluster_moves.h).
@@ -85,9 +101,11 @@ struct DiffResult {
 
 // The steps of diffClouds, in order, for a progress report (kestrel-tool diff --progress). Align
 // (the initial alignment: the automatic search or the operator's start) and Refine (the fine ICP)
-// are skipped when config.align is false.
-enum class DiffStage { Align, Refine, Detect, Cluster };
-inline constexpr int kDiffStages = 4;
+// are skipped when config.align is false; Visibility (casting both flights' beams and classifying
+// the candidates) is diffFlights' only.
+enum class DiffStage { Align, Refine, Detect, Visibility, Cluster };
+inline constexpr int kDiffStages = 4;          // diffClouds
+inline constexpr int kDiffStagesWithRays = 5;  // diffFlights
 const char* toString(DiffStage stage);
 // Called on diffClouds' thread as each stage begins.
 using DiffStageCallback = std::function<void(DiffStage)>;
@@ -96,5 +114,11 @@ using DiffStageCallback = std::function<void(DiffStage)>;
 // (converged = false: the differences are then those of the best start found).
 std::optional<DiffResult> diffClouds(const Points& a, const Points& b, const DiffConfig& config,
                                      std::string* error, const DiffStageCallback& on_stage = {});
+
+// The same comparison, visibility-aware: `a_sweeps` in A's frame, `b_sweeps` in B's (the frames of
+// the clouds `a` and `b`). nullopt with *error as diffClouds, or when a flight has no sweeps.
+std::optional<DiffResult> diffFlights(const Points& a, const Sweeps& a_sweeps, const Points& b,
+                                      const Sweeps& b_sweeps, const DiffConfig& config,
+                                      std::string* error, const DiffStageCallback& on_stage = {});
 
 }  // namespace kestrel::cloud
