@@ -24,6 +24,14 @@ if(TARGET kestrel::cloud)  # kestrel-tool diff (onboard/cloud)
     target_sources(kestrel-tool PRIVATE src/diff_command.cpp)
     target_link_libraries(kestrel-tool PRIVATE kestrel::cloud)
 endif()
+# A logged flight re-run by the dense SLAM engine (flight_reprocess.h): postprocess and diff on
+# logs, and their tests.
+add_library(kestrel_tool_reprocess STATIC src/flight_reprocess.cpp)
+target_include_directories(kestrel_tool_reprocess PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(kestrel_tool_reprocess PUBLIC kestrel::slam
+    PRIVATE kestrel::blackbox_format kestrel::control)
+kestrel_warnings(kestrel_tool_reprocess)
+target_link_libraries(kestrel-tool PRIVATE kestrel_tool_reprocess)
 set_target_properties(kestrel-tool PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 kestrel_warnings(kestrel-tool)
 

@@ -5,14 +5,10 @@
 #include <ostream>
 
 #include "command_line.h"
-#include "kestrel/protocol/blackbox/log_reader.h"
-#include "kestrel/slam/slam.h"
+#include "flight_reprocess.h"
 #include "postprocess_pcl.h"
-#include "slam_eval_imu.h"
 
 namespace kestrel::tool {
-
-namespace bb = kestrel::protocol::blackbox;
 
 namespace {
 
@@ -66,84 +62,33 @@ int runPostprocess(const std::vector<std::string>& args, std::ostream& out, std:
     const DenseFilter& filter = a.filter;
     const bool progress = a.progress;
 
+    // Steps 1-3 (flight_reprocess.h). Flushed, so that a caller reading the pipe sees each step
+    // as it happens.
     std::string error;
-    const auto reader = bb::LogReader::open(log_path, &error);
-    if (!reader) {
+    std::vector<std::string> notes;
+    const auto flight =
+        reprocessFlight(log_path, &notes, &error, [&](std::size_t done, std::size_t total) {
+            if (progress) out << "progress " << done << " " << total << std::endl;
+        });
+    for (const auto& n : notes)
+        err << "kestrel-tool postprocess: note: " << n << "\n";
+    if (!flight) {
         err << "kestrel-tool postprocess: " << error << "\n";
-        return 1;
-    }
-    const std::vector<bb::LidarRecord> scans = reader->read<bb::LidarRecord>();
-    const std::vector<bb::ImuRecord> imu = reader->read<bb::ImuRecord>();
-    const std::vector<bb::SlamFixRecord> fixes = reader->read<bb::SlamFixRecord>();
-    for (const auto& p : reader->problems())
-        err << "kestrel-tool postprocess: note: " << p << "\n";
-    if (scans.empty() || imu.empty() || fixes.empty()) {
-        err << "kestrel-tool postprocess: '" << log_path << "' holds no LiDAR sweeps with "
-            << "attitude and SLAM fixes (" << scans.size() << " sweeps, " << imu.size()
-            << " attitude samples, " << fixes.size() << " fixes)\n";
-        return 1;
-    }
-
-    // Step 2: the dense engine.
-    slam::SlamConfig config;
-    config.kestrel.scan_voxel = 0;
-    config.kestrel.max_points_per_voxel = 64;
-    config.kestrel.min_point_spacing = 0.01;
-    const auto engine = slam::makeSlam("kestrel", config);
-
-    slam::PointCloud dense;
-    std::size_t used = 0, accepted = 0, live_points = 0;
-    auto attitude = imu.begin();
-    auto fix = fixes.begin();
-    LogImuVelocity accelerometer(imu);  // the live run's accelerometer prior
-    std::size_t done = 0;
-    for (const auto& s : scans) {
-        // Flushed, so that a caller reading the pipe sees each step as it happens.
-        if (progress) out << "progress " << done++ << " " << scans.size() << std::endl;
-        while (std::next(attitude) != imu.end() && std::next(attitude)->t <= s.t)
-            ++attitude;
-        while (fix != fixes.end() && fix->t < s.t - 1e-9)
-            ++fix;
-        if (attitude->t > s.t || fix == fixes.end() || std::abs(fix->t - s.t) > 1e-6)
-            continue;  // no attitude yet, or the live SLAM did not process this sweep
-        slam::ScanInput in;
-        in.t = s.t;
-        in.scan.t = s.t;
-        in.scan.first_bearing = s.first_bearing;
-        in.scan.bearing_step = s.bearing_step;
-        in.scan.range = s.ranges;
-        in.roll = attitude->roll;
-        in.pitch = attitude->pitch;
-        in.heading = attitude->yaw;
-        in.height = fix->z;
-        in.imu_velocity = accelerometer.at(s.t);
-        ++used;
-        const slam::SlamFix f = engine->process(in);
-        if (!f.accepted) continue;
-        ++accepted;
-        // Step 3: every return at the re-estimated pose.
-        const slam::PointCloud world = slam::projectScan(in.scan, config.projection, in.roll,
-                                                         in.pitch, f.yaw, {f.x, f.y, f.z});
-        dense.insert(dense.end(), world.begin(), world.end());
-        live_points = f.map_points;
-    }
-    if (dense.empty()) {
-        err << "kestrel-tool postprocess: no sweep could be localised\n";
         return 1;
     }
 
     // Steps 4-5.
-    if (progress)
-        out << "progress " << scans.size() << " " << scans.size() << "\nstage filter" << std::endl;
+    if (progress) out << "stage filter" << std::endl;
     DenseResult result;
-    if (!filterAndWrite(dense, filter, output, result, &error)) {
+    if (!filterAndWrite(flight->points, filter, output, result, &error)) {
         err << "kestrel-tool postprocess: " << error << "\n";
         return 1;
     }
-    out << "postprocess: " << used << " sweeps (" << accepted << " localised), " << dense.size()
-        << " points, " << result.after_outliers << " after outlier removal, " << result.after_voxel
-        << " after the " << filter.voxel << " m voxel grid → " << output
-        << " (the dense engine's own map: " << live_points << " points)\n";
+    out << "postprocess: " << flight->used << " sweeps (" << flight->accepted << " localised), "
+        << flight->points.size() << " points, " << result.after_outliers
+        << " after outlier removal, " << result.after_voxel << " after the " << filter.voxel
+        << " m voxel grid → " << output << " (the dense engine's own map: " << flight->live_points
+        << " points)\n";
     return 0;
 }
 

@@ -8,7 +8,9 @@
 //   2. re-run the kestrel engine with every point: no scan decimation (scan_voxel 0), a map that
 //      keeps up to 64 points per voxel 1 cm apart, and exact k-nearest neighbours within the
 //      threshold (the voxel map's search is exhaustive over the voxels the ball touches);
-//   3. every return of every accepted sweep, at the re-estimated pose, joins the cloud;
+//   3. every return of every accepted sweep, at the re-estimated pose (with the LiDAR mount the
+//      log's header recorded), joins the cloud — steps 1-3 are flight_reprocess.h, shared with
+//      diff;
 //   4. PCL StatisticalOutlierRemoval (k neighbours, std multiplier), then VoxelGrid (--voxel);
 //   5. write PLY (binary) or PCD (binary) with PCL's writers, by the output's extension.
 // Prints the counts at each stage. The filters and writers are postprocess_pcl.h (PCL stays in

@@ -23,15 +23,9 @@ std::string lowerExtension(const std::string& path) {
     return ext;
 }
 
-}  // namespace
-
-bool filterAndWrite(const slam::PointCloud& points, const DenseFilter& filter,
-                    const std::string& path, DenseResult& result, std::string* error) {
-    const std::string ext = lowerExtension(path);
-    if (ext != ".ply" && ext != ".pcd") {
-        if (error) *error = path + ": the output must end in .ply or .pcd";
-        return false;
-    }
+// Steps 4 of postprocess.h: StatisticalOutlierRemoval, then VoxelGrid.
+pcl::PointCloud<pcl::PointXYZ> filtered(const slam::PointCloud& points, const DenseFilter& filter,
+                                        DenseResult& result) {
     pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
     cloud->reserve(points.size());
     for (const auto& p : points)
@@ -63,7 +57,29 @@ bool filterAndWrite(const slam::PointCloud& points, const DenseFilter& filter,
     out.width = static_cast<std::uint32_t>(out.size());
     out.height = 1;
     out.is_dense = true;
+    return out;
+}
 
+}  // namespace
+
+slam::PointCloud filterDense(const slam::PointCloud& points, const DenseFilter& filter,
+                             DenseResult& result) {
+    const pcl::PointCloud<pcl::PointXYZ> out = filtered(points, filter, result);
+    slam::PointCloud kept;
+    kept.reserve(out.size());
+    for (const auto& p : out.points)
+        kept.emplace_back(p.x, p.y, p.z);
+    return kept;
+}
+
+bool filterAndWrite(const slam::PointCloud& points, const DenseFilter& filter,
+                    const std::string& path, DenseResult& result, std::string* error) {
+    const std::string ext = lowerExtension(path);
+    if (ext != ".ply" && ext != ".pcd") {
+        if (error) *error = path + ": the output must end in .ply or .pcd";
+        return false;
+    }
+    const pcl::PointCloud<pcl::PointXYZ> out = filtered(points, filter, result);
     if (out.empty()) {
         if (error) *error = path + ": no points left to write";
         return false;

@@ -18,8 +18,12 @@ struct DenseResult {
     std::size_t after_outliers = 0, after_voxel = 0;
 };
 
-// Filters `points` (world frame, m) and writes them to `path` (.ply or .pcd, binary). False with
-// *error ("PATH: reason") when the extension is neither or the writer fails.
+// Filters `points` (world frame, m): outlier removal, then the voxel grid; the points kept.
+slam::PointCloud filterDense(const slam::PointCloud& points, const DenseFilter& filter,
+                             DenseResult& result);
+
+// Filters `points` (world frame, m) as filterDense and writes them to `path` (.ply or .pcd,
+// binary). False with *error ("PATH: reason") when the extension is neither or the writer fails.
 bool filterAndWrite(const slam::PointCloud& points, const DenseFilter& filter,
                     const std::string& path, DenseResult& result, std::string* error);
 

@@ -33,7 +33,8 @@ if(TARGET kestrel_tool_pcl)
         kestrel_add_gtest(postprocess_tool_test
             SOURCES postprocess_tool_test.cpp ${tool_src}/postprocess.cpp ${tool_src}/arguments.cpp
                     ${tool_src}/command_line.cpp
-            LIBS kestrel_tool_pcl kestrel::slam kestrel::blackbox_format kestrel::cloud
+            LIBS kestrel_tool_pcl kestrel_tool_reprocess kestrel::slam kestrel::blackbox_format
+                 kestrel::cloud
                  kestrel::control kestrel::cli
             TIMEOUT 180)
         target_include_directories(postprocess_tool_test PRIVATE ${tool_src})
