@@ -1,15 +1,21 @@
 #include "diff_command.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 #include <ostream>
 #include <string>
+#include <utility>
 
 #include "arguments.h"
 #include "command_line.h"
+#include "flight_reprocess.h"
 #include "kestrel/cloud/cloud_diff.h"
 #include "kestrel/onboard/json_figure.h"
+#include "postprocess_pcl.h"
 
 namespace kestrel::tool {
 
@@ -42,13 +48,20 @@ void printJson(std::ostream& out, const cloud::DiffResult& r) {
     onboard::Json moves = onboard::Json::array();
     for (const auto& m : r.moves)
         moves.push_back({{"from", m.from}, {"to", m.to}, {"shift", point(m.shift)}});
-    const onboard::Json j{{"transform", transform},
-                          {"fitness_m2", onboard::figure(r.fitness_m2)},
-                          {"converged", r.converged},
-                          {"appeared_points", r.appeared.size()},
-                          {"disappeared_points", r.disappeared.size()},
-                          {"clusters", clusters},
-                          {"moves", moves}};
+    const onboard::Json j{
+        {"transform", transform},
+        {"fitness_m2", onboard::figure(r.fitness_m2)},
+        {"converged", r.converged},
+        {"appeared_points", r.appeared.size()},
+        {"disappeared_points", r.disappeared.size()},
+        // Without the flights' rays nothing was checked: null, not 0.
+        {"visibility_checked", r.visibility_checked},
+        {"not_observed_points",
+         r.visibility_checked ? onboard::Json(r.not_observed.size()) : onboard::Json()},
+        {"same_surface_points",
+         r.visibility_checked ? onboard::Json(r.same_surface_points) : onboard::Json()},
+        {"clusters", clusters},
+        {"moves", moves}};
     out << onboard::dump(j) << "\n";  // one line, as before
 }
 
@@ -63,6 +76,14 @@ void printTable(std::ostream& out, const cloud::DiffResult& r) {
                   vec(r.b_to_a.topRightCorner<3, 1>()).c_str(), yaw, fitness,
                   r.converged ? "" : " (ICP did not converge)");
     out << buf;
+    if (r.visibility_checked) {
+        out << "visibility: checked with both flights' rays; not observed points: "
+            << r.not_observed.size() << " (the other flight never looked there), on the same "
+            << "surface: " << r.same_surface_points << "\n";
+    } else {
+        out << "visibility: not checked (clouds only): a surface the other flight never looked "
+               "at cannot be told from a change; give the flights' logs (.kbb) for that\n";
+    }
     out << "appeared points: " << r.appeared.size()
         << ", disappeared points: " << r.disappeared.size() << ", clusters: " << r.clusters.size()
         << "\n";
@@ -71,7 +92,7 @@ void printTable(std::ostream& out, const cloud::DiffResult& r) {
     for (std::size_t i = 0; i < r.clusters.size(); ++i) {
         const auto& c = r.clusters[i];
         const Eigen::Vector3d s = c.size();
-        std::snprintf(buf, sizeof buf, "%3zu  %-11s %7zu  %8.2f %6.2f %6.2f   %6.2f %5.2f %5.2f\n",
+        std::snprintf(buf, sizeof buf, "%3zu  %-12s%7zu  %8.2f %6.2f %6.2f   %6.2f %5.2f %5.2f\n",
                       i + 1, cloud::toString(c.kind), c.points, c.centroid.x(), c.centroid.y(),
                       c.centroid.z(), s.x(), s.y(), s.z());
         out << buf;
@@ -90,7 +111,7 @@ namespace {
 struct DiffArguments {
     std::string a, b;
     std::vector<std::string> outputs;
-    std::string appeared_out, disappeared_out;
+    std::string appeared_out, disappeared_out, not_observed_out;
     bool json = false, progress = false;
     cloud::DiffConfig cfg;
 };
@@ -102,12 +123,21 @@ std::unique_ptr<CLI::App> diffApp(DiffArguments& d) {
         "is\naligned onto A (automatic initial alignment, then ICP), then every point farther "
         "than the\nthreshold from the other cloud is a change: 'appeared' (in B, not in A) or "
         "'disappeared'\n(in A, not in B), grouped into clusters (Euclidean clustering) with size "
-        "and centroid.\n");
-    app->add_option("A", d.a, "the earlier inspection's cloud")->type_name("CLOUD")->required();
-    app->add_option("B", d.b, "the later one, aligned onto A")->type_name("CLOUD")->required();
+        "and centroid.\nGiven the two flights' black-box logs (.kbb) instead, each cloud is built "
+        "as postprocess\nbuilds it and every LiDAR beam is cast from where it left: a change must "
+        "then be where\nthe other flight's beams passed through free space; a point the other "
+        "flight never looked\nat is 'not_observed' (label 3), not a change. Clouds alone cannot "
+        "tell that.\n");
+    app->add_option("A", d.a, "the earlier inspection's cloud, or its flight's log (.kbb)")
+        ->type_name("CLOUD|LOG")
+        ->required();
+    app->add_option("B", d.b, "the later one, aligned onto A (a log if A is one)")
+        ->type_name("CLOUD|LOG")
+        ->required();
     app->add_option("-o,--output", d.outputs,
-                    "the differences, .ply or .pcd: x y z label (1 appeared, 2 disappeared),\n"
-                    "in A's frame; repeat -o to write several files (e.g. both formats)")
+                    "the differences, .ply or .pcd: x y z label (1 appeared, 2 disappeared,\n"
+                    "3 not observed: logs only), in A's frame; repeat -o to write several\n"
+                    "files (e.g. both formats)")
         ->type_name("OUT")
         ->expected(1)
         ->allow_extra_args(false)
@@ -148,16 +178,75 @@ std::unique_ptr<CLI::App> diffApp(DiffArguments& d) {
     app->add_option("--disappeared", d.disappeared_out,
                     "also write the disappeared points alone (.ply or .pcd, same fields as OUT)")
         ->type_name("FILE");
+    app->add_option("--not-observed", d.not_observed_out,
+                    "also write the not observed points alone (logs only; .ply or .pcd)")
+        ->type_name("FILE");
+    app->add_option("--free-passes", d.cfg.visibility.min_free_passes,
+                    "logs only: beams of the other flight that must cross a point's voxel\n"
+                    "before it counts as free space (default 3)")
+        ->type_name("N")
+        ->check(number([](double n) { return n >= 1 && n == std::floor(n); },
+                       "must be a whole number >= 1"));
     app->add_flag("--json", d.json,
                   "print one JSON object instead of the table: transform (B to A, 4x4 row\n"
                   "major), fitness_m2, converged, appeared_points, disappeared_points,\n"
-                  "clusters [{kind, points, centroid [x,y,z], size [x,y,z], min, max}],\n"
+                  "visibility_checked, not_observed_points and same_surface_points (null\n"
+                  "without logs), clusters [{kind (appeared, disappeared, not_observed),\n"
+                  "points, centroid [x,y,z], size [x,y,z], min, max}],\n"
                   "moves [{from, to, shift [x,y,z]}] (indices into clusters: the\n"
                   "disappeared and the appeared cluster of an object that moved)");
     app->add_flag("--progress", d.progress,
                   "before the result, report each step on stdout: 'stage NAME'\n"
-                  "(load, align, refine, detect, cluster, write) and 'progress DONE TOTAL'");
+                  "(load, align, refine, detect, [visibility: logs only,] cluster, write)\n"
+                  "and 'progress DONE TOTAL'");
     return app;
+}
+
+bool isLog(const std::string& path) {
+    std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : std::string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return ext == ".kbb";
+}
+
+// One side of the comparison: its cloud and, from a log, its sweeps (same frame).
+struct Flight {
+    cloud::Points cloud;
+    cloud::Sweeps sweeps;
+};
+
+std::optional<Flight> loadCloudOnly(const std::string& path, std::string* error) {
+    auto c = cloud::loadCloud(path, error);
+    if (!c) return std::nullopt;
+    return Flight{std::move(*c), {}};
+}
+
+// The log re-run as postprocess runs it (flight_reprocess.h), its cloud filtered with
+// postprocess's default filter (what `postprocess LOG -o F` writes); the sweeps unfiltered: every
+// beam is evidence of where space was free.
+std::optional<Flight> loadFlight(const std::string& path, std::ostream& err, std::string* error) {
+    std::vector<std::string> notes;
+    const auto r = tool::reprocessFlight(path, &notes, error);
+    for (const auto& n : notes)
+        err << "kestrel-tool diff: note: " << path << ": " << n << "\n";
+    if (!r) {
+        *error = path + ": " + *error;
+        return std::nullopt;
+    }
+    Flight f;
+    DenseResult counts;
+    for (const auto& p : filterDense(r->points, DenseFilter{}, counts))
+        f.cloud.push_back({p.x(), p.y(), p.z()});
+    f.sweeps.reserve(r->sweeps.size());
+    for (const auto& s : r->sweeps) {
+        cloud::Sweep sweep;
+        sweep.origin = s.origin;
+        sweep.returns.reserve(s.end - s.begin);
+        for (std::size_t i = s.begin; i < s.end; ++i)
+            sweep.returns.push_back({r->points[i].x(), r->points[i].y(), r->points[i].z()});
+        f.sweeps.push_back(std::move(sweep));
+    }
+    return f;
 }
 
 }  // namespace
@@ -176,35 +265,43 @@ int runDiff(const std::vector<std::string>& args, std::ostream& out, std::ostrea
         err << "kestrel-tool diff: --init and --no-align exclude each other\n" << app->help();
         return 2;
     }
-    const std::vector<std::string> inputs = {d.a, d.b};
-    const std::vector<std::string>& outputs = d.outputs;
-    const std::string &appeared_out = d.appeared_out, &disappeared_out = d.disappeared_out;
-    const bool json = d.json, progress = d.progress;
+    const bool logs = isLog(d.a);
+    if (logs != isLog(d.b)) {
+        err << "kestrel-tool diff: A and B must both be clouds or both be logs (.kbb)\n"
+            << app->help();
+        return 2;
+    }
+    if (!logs && !d.not_observed_out.empty()) {
+        err << "kestrel-tool diff: --not-observed needs the flights' logs (.kbb): clouds alone "
+               "cannot tell what was not observed\n"
+            << app->help();
+        return 2;
+    }
     const cloud::DiffConfig& cfg = d.cfg;
 
     // Steps for --progress: load, the diff's stages, write.
-    const int total = cloud::kDiffStages + 2;
+    const int total = (logs ? cloud::kDiffStagesWithRays : cloud::kDiffStages) + 2;
     int done = 0;
     auto report = [&](const char* name) {
-        if (!progress) return;
+        if (!d.progress) return;
         out << "stage " << name << "\nprogress " << done << " " << total << "\n" << std::flush;
         ++done;
     };
     std::string error;
     report("load");
-    const auto a = cloud::loadCloud(inputs[0], &error);
-    if (!a) {
-        err << "kestrel-tool diff: " << error << "\n";
-        return 1;
-    }
-    const auto b = cloud::loadCloud(inputs[1], &error);
-    if (!b) {
-        err << "kestrel-tool diff: " << error << "\n";
-        return 1;
+    std::optional<Flight> a, b;
+    for (auto [path, flight] : {std::pair{&d.a, &a}, std::pair{&d.b, &b}}) {
+        *flight = logs ? loadFlight(*path, err, &error) : loadCloudOnly(*path, &error);
+        if (!*flight) {
+            err << "kestrel-tool diff: " << error << "\n";
+            return 1;
+        }
     }
     if (!cfg.align) done += 2;  // align and refine do not happen
-    const auto result = cloud::diffClouds(*a, *b, cfg, &error,
-                                          [&](cloud::DiffStage s) { report(cloud::toString(s)); });
+    const auto on_stage = [&](cloud::DiffStage s) { report(cloud::toString(s)); };
+    const auto result =
+        logs ? cloud::diffFlights(a->cloud, a->sweeps, b->cloud, b->sweeps, cfg, &error, on_stage)
+             : cloud::diffClouds(a->cloud, b->cloud, cfg, &error, on_stage);
     if (!result) {
         err << "kestrel-tool diff: " << error << "\n";
         return 1;
@@ -212,25 +309,30 @@ int runDiff(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     report("write");
     cloud::Points pts = result->appeared;
     pts.insert(pts.end(), result->disappeared.begin(), result->disappeared.end());
+    pts.insert(pts.end(), result->not_observed.begin(), result->not_observed.end());
     std::vector<std::uint32_t> labels(result->appeared.size(), 1);
-    labels.resize(pts.size(), 2);
-    auto save = [&](const std::string& path, const cloud::Points& points,
-                    const std::vector<std::uint32_t>& point_labels) {
-        if (cloud::saveLabelledCloud(path, points, point_labels, &error)) return true;
+    labels.resize(result->appeared.size() + result->disappeared.size(), 2);
+    labels.resize(pts.size(), 3);
+    auto save = [&](const std::string& path, const cloud::Points& points, std::uint32_t label) {
+        if (path.empty() ||
+            cloud::saveLabelledCloud(path, points, std::vector<std::uint32_t>(points.size(), label),
+                                     &error))
+            return true;
         err << "kestrel-tool diff: " << error << "\n";
         return false;
     };
-    for (const auto& o : outputs)
-        if (!save(o, pts, labels)) return 1;
-    if (!appeared_out.empty() && !save(appeared_out, result->appeared,
-                                       std::vector<std::uint32_t>(result->appeared.size(), 1)))
+    for (const auto& o : d.outputs) {
+        if (!cloud::saveLabelledCloud(o, pts, labels, &error)) {
+            err << "kestrel-tool diff: " << error << "\n";
+            return 1;
+        }
+    }
+    if (!save(d.appeared_out, result->appeared, 1) ||
+        !save(d.disappeared_out, result->disappeared, 2) ||
+        !save(d.not_observed_out, result->not_observed, 3))
         return 1;
-    if (!disappeared_out.empty() &&
-        !save(disappeared_out, result->disappeared,
-              std::vector<std::uint32_t>(result->disappeared.size(), 2)))
-        return 1;
-    if (progress) out << "progress " << total << " " << total << "\n";
-    if (json) {
+    if (d.progress) out << "progress " << total << " " << total << "\n";
+    if (d.json) {
         printJson(out, *result);
     } else {
         printTable(out, *result);

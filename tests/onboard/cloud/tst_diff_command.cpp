@@ -88,7 +88,11 @@ TEST_F(DiffCommand, ComparesTwoFilesAndWritesLabelledDifferences) {
     const auto j = nlohmann::ordered_json::parse(json);  // throws on invalid JSON
     EXPECT_EQ(keys(j),
               "transform fitness_m2 converged appeared_points disappeared_points "
-              "clusters moves");
+              "visibility_checked not_observed_points same_surface_points clusters moves");
+    // Clouds alone: visibility not checked, its counts not measured (null, not 0).
+    EXPECT_EQ(j.at("visibility_checked"), false);
+    EXPECT_TRUE(j.at("not_observed_points").is_null()) << json;
+    EXPECT_TRUE(j.at("same_surface_points").is_null()) << json;
     EXPECT_EQ(j.at("transform").size(), 16u);
     EXPECT_TRUE(j.at("fitness_m2").is_number()) << json;
     EXPECT_EQ(kinds(json, "appeared"), 1u) << json;
@@ -108,6 +112,7 @@ TEST_F(DiffCommand, ComparesTwoFilesAndWritesLabelledDifferences) {
     EXPECT_EQ(count(table.str(), "  appeared "), 1u) << table.str();  // table rows
     EXPECT_EQ(count(table.str(), "  disappeared "), 2u) << table.str();
     EXPECT_EQ(count(table.str(), "moved: #"), 1u) << table.str();
+    EXPECT_EQ(count(table.str(), "visibility: not checked (clouds only)"), 1u) << table.str();
 
     // A quick manual initial alignment (B turned 0.05 rad ≈ 2.9°, shifted (0.3, 0.2)): roughly
     // undone by the operator, refined by ICP to the same three clusters.
@@ -208,6 +213,21 @@ TEST_F(DiffCommand, UsageAndInputErrors) {
     EXPECT_EQ(tool::runDiff({path("none.ply"), path("none2.ply"), "-o", path("d.ply")}, out, err),
               1);
     EXPECT_NE(err.str().find("none.ply: no such file"), std::string::npos) << err.str();
+    // Visibility needs both flights' logs: a cloud and a log, or --not-observed with clouds, is
+    // bad usage; a log that cannot be read fails naming it.
+    err.str("");
+    EXPECT_EQ(tool::runDiff({"a.ply", "b.kbb", "-o", "d.ply"}, out, err), 2);
+    EXPECT_NE(err.str().find("both be clouds or both be logs"), std::string::npos) << err.str();
+    err.str("");
+    EXPECT_EQ(tool::runDiff({"a.ply", "b.ply", "-o", "d.ply", "--not-observed", "n.ply"}, out, err),
+              2);
+    EXPECT_NE(err.str().find("--not-observed needs the flights' logs"), std::string::npos)
+        << err.str();
+    EXPECT_EQ(tool::runDiff({"a.kbb", "b.kbb", "-o", "d.ply", "--free-passes", "0"}, out, err), 2);
+    err.str("");
+    EXPECT_EQ(tool::runDiff({path("none.kbb"), path("none2.kbb"), "-o", path("d.ply")}, out, err),
+              1);
+    EXPECT_NE(err.str().find("none.kbb"), std::string::npos) << err.str();
 }
 
 // The command line is CLI11's (command_line.h): the first line names the option.
