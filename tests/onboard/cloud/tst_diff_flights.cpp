@@ -8,7 +8,6 @@
 
 #include <unistd.h>
 
-#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -35,9 +34,14 @@ std::string fly(const std::string& scenario, const fs::path& dir) {
     return {};
 }
 
-bool near(const nlohmann::json& c, double x, double y, double tol) {
-    const auto& p = c.at("centroid");
-    return std::hypot(p[0].get<double>() - x, p[1].get<double>() - y) < tol;
+// The object's true centre (x, y) lies within the cluster's bounds. Not the centroid: a cluster
+// holds the faces a flight saw (the cabinet's front, the crate's sides towards the vehicle), so its
+// centroid sits off the object's centre by up to half its size.
+bool holds(const nlohmann::json& c, double x, double y) {
+    const auto& lo = c.at("min");
+    const auto& hi = c.at("max");
+    return lo[0].get<double>() <= x && x <= hi[0].get<double>() && lo[1].get<double>() <= y &&
+           y <= hi[1].get<double>();
 }
 
 }  // namespace
@@ -68,8 +72,8 @@ TEST(DiffFlights, ArenaPairGivesExactlyTheTrueChanges) {
     const auto& move = j.at("moves")[0];
     const auto& from = j.at("clusters")[move.at("from").get<std::size_t>()];
     const auto& to = j.at("clusters")[move.at("to").get<std::size_t>()];
-    EXPECT_TRUE(near(from, 14, 0, 0.3)) << from;
-    EXPECT_TRUE(near(to, 13.4, 0.5, 0.3)) << to;
+    EXPECT_TRUE(holds(from, 14, 0)) << from;
+    EXPECT_TRUE(holds(to, 13.4, 0.5)) << to;
     // Centroid to centroid of what each flight saw of the crate and the other did not hide: the
     // part of the old crate behind the new one is not observed, so the shift is only near the
     // true (-0.6, 0.5).
@@ -78,7 +82,7 @@ TEST(DiffFlights, ArenaPairGivesExactlyTheTrueChanges) {
     EXPECT_NEAR(shift[1].get<double>(), 0.5, 0.25) << move;
     std::size_t cabinet = 0;
     for (const auto& c : changes)
-        if (c.at("kind") == "disappeared" && near(c, -3.2, 3.5, 0.4)) ++cabinet;
+        if (c.at("kind") == "disappeared" && holds(c, -3.2, 3.5)) ++cabinet;
     EXPECT_EQ(cabinet, 1u) << out.str();
 
     // The labelled output holds the points of the three kinds.
