@@ -1,15 +1,18 @@
 // kestrel-tool: offline commands. `kestrel-tool COMMAND [ARGS]`; add a command by adding a row to
 // kCommands (and its file). Each command parses its own arguments with CLI11 (command_line.h),
 // and its --help is generated from its options.
+#include <algorithm>
 #include <cstring>
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include "bench_slam.h"
+#include "cloud_accuracy_command.h"
 #include "command.h"
 #include "decode_command.h"
 #include "diff_command.h"
+#include "dose_sources.h"
 #include "emulate_command.h"
 #include "export.h"
 #include "kestrel/cli/nearest_option.h"
@@ -21,10 +24,14 @@ namespace {
 using kestrel::tool::Command;
 
 const Command kCommands[] = {
+    {"cloud-accuracy", "distance of a cloud's points to a scenario's true surfaces",
+     kestrel::tool::cloudAccuracyUsage, kestrel::tool::runCloudAccuracy},
     {"decode", "decode a raw device capture or a log's raw bytes (xbus, scip2, srf02)",
      kestrel::tool::decodeUsage, kestrel::tool::runDecode},
     {"diff", "compare two inspection clouds: aligned changes, clustered", kestrel::tool::diffUsage,
      kestrel::tool::runDiff},
+    {"dose-sources", "locate radiation sources from a log's dose readings (position, activity)",
+     kestrel::tool::doseSourcesUsage, kestrel::tool::runDoseSources},
     {"bench-slam", "benchmark thesis, kestrel and PCL ICP SLAM on one simulated flight",
      kestrel::tool::benchSlamUsage, kestrel::tool::runBenchSlam},
     {"emulate", "the simulator in real time behind emulated devices (pty, TCP)",
@@ -46,8 +53,12 @@ const Command kCommands[] = {
 void printHelp(std::ostream& out) {
     out << "usage: kestrel-tool COMMAND [ARGS...]\n"
            "       kestrel-tool COMMAND --help\n\ncommands:\n";
+    // The summaries in one column, past the longest name.
+    std::size_t width = 0;
     for (const auto& c : kCommands)
-        out << "  " << c.name << std::string(12 - std::strlen(c.name), ' ') << c.summary << "\n";
+        width = std::max(width, std::strlen(c.name) + 2);
+    for (const auto& c : kCommands)
+        out << "  " << c.name << std::string(width - std::strlen(c.name), ' ') << c.summary << "\n";
 }
 
 }  // namespace
