@@ -28,7 +28,11 @@ struct DenseResult {
 };
 
 // Filters `points` (world frame, m): outlier removal, voxel grid, smoothing, the voxel grid again
-// (the smoothed points of one patch of surface coincide), and writes them to `path` (.ply or .pcd,
+// (the smoothed points of one patch of surface coincide); the points kept.
+slam::PointCloud filterDense(const slam::PointCloud& points, const DenseFilter& filter,
+                             DenseResult& result);
+
+// Filters `points` (world frame, m) as filterDense and writes them to `path` (.ply or .pcd,
 // binary). False with *error ("PATH: reason") when the extension is neither or the writer fails.
 bool filterAndWrite(const slam::PointCloud& points, const DenseFilter& filter,
                     const std::string& path, DenseResult& result, std::string* error);
