@@ -466,15 +466,7 @@ void FlightLoop::publishScan(const sensors::LidarScan& scan) {
         if (!std::isfinite(value)) return;
     }
     line.ranges = scan.range;
-    if (line.ranges.size() > rllc::kMaxScanBeams) {
-        // Keep the line within RLLC's limit: every k-th beam.
-        const std::size_t k = (line.ranges.size() + rllc::kMaxScanBeams - 1) / rllc::kMaxScanBeams;
-        std::vector<float> kept;
-        for (std::size_t i = 0; i < line.ranges.size(); i += k)
-            kept.push_back(line.ranges[i]);
-        line.ranges = std::move(kept);
-        line.step *= static_cast<double>(k);
-    }
+    rllc::fitScanToLine(line);  // within RLLC's line limit: every k-th beam
     publisher_("scan", rllc::toMessage(line));
 }
 

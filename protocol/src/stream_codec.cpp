@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 namespace kestrel::rllc {
 namespace {
@@ -65,6 +66,17 @@ std::optional<std::string> base64Decode(std::string_view text) {
     if (text.size() >= 2 && text[text.size() - 2] == '=') --len;
     out.resize(len);
     return out;
+}
+
+void fitScanToLine(ScanLine& scan) {
+    if (scan.ranges.size() <= kMaxScanBeams) return;
+    const std::size_t k = (scan.ranges.size() + kMaxScanBeams - 1) / kMaxScanBeams;
+    std::vector<float> kept;
+    kept.reserve(scan.ranges.size() / k + 1);
+    for (std::size_t i = 0; i < scan.ranges.size(); i += k)
+        kept.push_back(scan.ranges[i]);
+    scan.ranges = std::move(kept);
+    scan.step *= static_cast<double>(k);
 }
 
 Message toMessage(const ScanLine& scan) {

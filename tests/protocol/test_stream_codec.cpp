@@ -78,6 +78,23 @@ TEST(ScanLine, FullHokuyoScanRoundTripsWithinAMillimetreAndFitsOneLine) {
     EXPECT_DOUBLE_EQ(back->yaw, -30.5);
 }
 
+TEST(ScanLine, FitScanToLineKeepsEveryKthBeamAndScalesTheStep) {
+    ScanLine scan;
+    scan.step = 0.25;
+    for (int i = 0; i < 3000; ++i)
+        scan.ranges.push_back(static_cast<float>(i));
+    fitScanToLine(scan);  // k = ceil(3000 / 1440) = 3
+    ASSERT_EQ(scan.ranges.size(), 1000u);
+    EXPECT_EQ(scan.ranges[1], 3.0f);
+    EXPECT_DOUBLE_EQ(scan.step, 0.75);
+    ScanLine fits;
+    fits.step = 0.25;
+    fits.ranges.assign(1440, 1.0f);
+    fitScanToLine(fits);
+    EXPECT_EQ(fits.ranges.size(), 1440u);
+    EXPECT_DOUBLE_EQ(fits.step, 0.25);
+}
+
 TEST(ScanLine, RefusesTooManyBeamsAndBadPayloads) {
     ScanLine s;
     s.ranges.assign(kMaxScanBeams + 1, 1.0f);

@@ -161,14 +161,7 @@ std::string formatScan(const bb::LidarRecord& scan, const bb::EstimatorRecord& p
     line.first = (scan.first_bearing + mount.yaw) * kRadToDeg;
     line.step = scan.bearing_step * kRadToDeg;
     line.ranges = scan.ranges;
-    if (line.ranges.size() > rllc::kMaxScanBeams) {
-        const std::size_t k = (line.ranges.size() + rllc::kMaxScanBeams - 1) / rllc::kMaxScanBeams;
-        std::vector<float> kept;
-        for (std::size_t i = 0; i < line.ranges.size(); i += k)
-            kept.push_back(line.ranges[i]);
-        line.ranges = std::move(kept);
-        line.step *= static_cast<double>(k);
-    }
+    rllc::fitScanToLine(line);                       // within RLLC's line limit: every k-th beam
     return rllc::formatLine(rllc::toMessage(line));  // throws on a non-finite pose
 }
 

@@ -59,17 +59,7 @@ std::optional<ReprocessedFlight> reprocessFlight(const std::string& log_path,
             ++fix;
         if (attitude->t > s.t || fix == fixes.end() || std::abs(fix->t - s.t) > 1e-6)
             continue;  // no attitude yet, or the live SLAM did not process this sweep
-        slam::ScanInput in;
-        in.t = s.t;
-        in.scan.t = s.t;
-        in.scan.first_bearing = s.first_bearing;
-        in.scan.bearing_step = s.bearing_step;
-        in.scan.range = s.ranges;
-        in.roll = attitude->roll;
-        in.pitch = attitude->pitch;
-        in.heading = attitude->yaw;
-        in.height = fix->z;
-        in.imu_velocity = accelerometer.at(s.t);
+        const slam::ScanInput in = scanInputOf(s, *attitude, fix->z, accelerometer);
         ++flight.used;
         const slam::SlamFix f = engine->process(in);
         if (!f.accepted) continue;

@@ -4,6 +4,7 @@
 // every sample up to a sweep's time before the sweep. So a replay gives the engine the same
 // ScanInput::imu_velocity as the live run.
 //
+// scanInputOf: a recorded sweep as the ScanInput the live SLAM was given.
 // Units: s, m/s (imu_velocity.h). Threads: none. Header-only (the tool and its tests).
 #pragma once
 
@@ -14,6 +15,7 @@
 #include "kestrel/control/imu_validator.h"
 #include "kestrel/protocol/blackbox/records.h"
 #include "kestrel/slam/imu_velocity.h"
+#include "kestrel/slam/slam.h"
 
 namespace kestrel::tool {
 
@@ -49,5 +51,24 @@ class LogImuVelocity {
     control::ImuValidator validator_;
     slam::ImuVelocityIntegrator integrator_;
 };
+
+// What the live SLAM was given for the recorded sweep `s`: the sweep, the attitude record at or
+// before it, the height of its live fix, and the accelerometer prior at its time.
+inline slam::ScanInput scanInputOf(const protocol::blackbox::LidarRecord& s,
+                                   const protocol::blackbox::ImuRecord& attitude, double height,
+                                   LogImuVelocity& accelerometer) {
+    slam::ScanInput in;
+    in.t = s.t;
+    in.scan.t = s.t;
+    in.scan.first_bearing = s.first_bearing;
+    in.scan.bearing_step = s.bearing_step;
+    in.scan.range = s.ranges;
+    in.roll = attitude.roll;
+    in.pitch = attitude.pitch;
+    in.heading = attitude.yaw;
+    in.height = height;
+    in.imu_velocity = accelerometer.at(s.t);
+    return in;
+}
 
 }  // namespace kestrel::tool

@@ -56,17 +56,7 @@ bool flightFromLog(const std::string& path, bool from_raw, SimFlight& flight, st
         if (attitude->t > s.t || fix == fixes.end() || std::abs(fix->t - s.t) > 1e-6)
             continue;  // no attitude yet, or the live SLAM did not process this sweep
         SimFlightScan scan;
-        slam::ScanInput& in = scan.input;
-        in.t = s.t;
-        in.scan.t = s.t;
-        in.scan.first_bearing = s.first_bearing;
-        in.scan.bearing_step = s.bearing_step;
-        in.scan.range = s.ranges;
-        in.roll = attitude->roll;
-        in.pitch = attitude->pitch;
-        in.heading = attitude->yaw;
-        in.height = fix->z;
-        in.imu_velocity = accelerometer.at(s.t);
+        scan.input = scanInputOf(s, *attitude, fix->z, accelerometer);
         scan.truth_position = Eigen::Vector3d(gt->x, gt->y, gt->z);
         scan.truth_velocity = Eigen::Vector3d(gt->vx, gt->vy, gt->vz);
         scan.truth_yaw = gt->yaw;

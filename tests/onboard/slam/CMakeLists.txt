@@ -48,7 +48,7 @@ if(TARGET kestrel_tool_pcl)
             SOURCES cloud_accuracy_flight_test.cpp ${tool_src}/postprocess.cpp
                     ${tool_src}/cloud_accuracy_command.cpp ${tool_src}/arguments.cpp
                     ${tool_src}/command_line.cpp
-            LIBS kestrel_tool_pcl kestrel::slam kestrel::blackbox_format kestrel::cloud
+            LIBS kestrel_tool_pcl kestrel_tool_reprocess kestrel::slam kestrel::blackbox_format kestrel::cloud
                  kestrel::control kestrel::sim_env kestrel::protocol kestrel::onboard_json
                  kestrel::cli
             TIMEOUT 900)  # two dense postprocess runs of a 137 s flight: ≈ 6 min, more under load

@@ -32,6 +32,10 @@ struct ScanLine {
 // The most beams one SCAN line can carry within kMaxLineBytes.
 inline constexpr std::size_t kMaxScanBeams = 1440;
 
+// Keeps every k-th beam (the smallest k) so that `scan` fits kMaxScanBeams, its step scaled by
+// k; a scan that fits is left as it is.
+void fitScanToLine(ScanLine& scan);
+
 // Throws std::invalid_argument if there are more than kMaxScanBeams ranges.
 Message toMessage(const ScanLine& scan);
 std::optional<ScanLine> scanFromMessage(const Message& msg, std::string* error);
