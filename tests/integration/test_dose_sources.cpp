@@ -152,7 +152,7 @@ TEST(DoseSources, TheSellafieldSurveyLocatesBothSources) {
     ASSERT_EQ(tool("dose-sources " + log + " --json", dir, &out, &err), 0) << out << err;
     const auto j = nlohmann::json::parse(out);
     std::printf("%s", out.c_str());
-    EXPECT_EQ(j.at("criterion"), "BIC");
+    EXPECT_EQ(j.at("criterion"), "QBIC");
     ASSERT_EQ(j.at("sources").size(), 2u) << out;
     EXPECT_TRUE(j.at("background_usvh").is_number());
     for (const auto& t : truth) {

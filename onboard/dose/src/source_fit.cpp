@@ -385,8 +385,9 @@ Volume searchVolume(const std::vector<Reading>& r, const ShieldMap& map,
 }
 
 // Step 5: the covariance of the chosen model, at its optimum.
+// `scale` multiplies every variance (the dispersion ĉ: quasi-Poisson).
 void uncertainty(const Model& m, const std::vector<Reading>& r, const Volume& v,
-                 const SourceFitConfig& cfg, SourceFit& out) {
+                 const SourceFitConfig& cfg, double scale, SourceFit& out) {
     ceres::Problem problem;
     Blocks b(m);
     buildProblem(problem, b, m, r, v, cfg, m.transmission_fitted);
@@ -407,19 +408,19 @@ void uncertainty(const Model& m, const std::vector<Reading>& r, const Volume& v,
     }
     double var = 0;
     cov.GetCovarianceBlock(b.background, b.background, &var);
-    out.background_sigma = std::sqrt(var);
+    out.background_sigma = std::sqrt(var * scale);
     if (m.transmission_fitted) {
         cov.GetCovarianceBlock(b.transmission, b.transmission, &var);
-        out.transmission_sigma = std::sqrt(var);
+        out.transmission_sigma = std::sqrt(var * scale);
     }
     constexpr double kChi2_3dof_95 = 7.814727903251178;  // 95 % quantile, 3 degrees of freedom
     for (std::size_t s = 0; s < m.sources.size(); ++s) {
         SourceEstimate& e = out.sources[s];
         double pc[9];
         cov.GetCovarianceBlock(b.position[s].data(), b.position[s].data(), pc);
-        e.position_cov = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(pc);
+        e.position_cov = scale * Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(pc);
         cov.GetCovarianceBlock(&b.activity[s], &b.activity[s], &var);
-        e.activity_sigma = std::sqrt(var);
+        e.activity_sigma = std::sqrt(var * scale);
         const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(e.position_cov);
         for (int j = 0; j < 3; ++j) {  // descending
             const double ev = std::max(0.0, eig.eigenvalues()[2 - j]);
@@ -504,10 +505,21 @@ std::optional<SourceFit> fitSources(const std::vector<DoseObservation>& readings
         models.push_back(model_k);
     }
 
-    // Step 4.
+    // Step 4: QBIC. Readings that scatter more than counting does (a shield mapped wrong) make
+    // the Poisson likelihood reward every extra source, so each objective is divided by the
+    // dispersion ĉ of the most complex model fitted (Burnham & Anderson, Model Selection and
+    // Multimodel Inference, §6.2), at least 1.
+    {
+        const ModelCandidate& global = out.candidates.back();
+        const int dof = static_cast<int>(r.size()) - global.parameters;
+        out.dispersion = dof > 0 ? models.back().cost / dof : NAN;
+    }
+    const double c_hat = std::isfinite(out.dispersion) ? std::max(1.0, out.dispersion) : 1.0;
+    for (std::size_t i = 0; i < out.candidates.size(); ++i)
+        out.candidates[i].qbic = models[i].cost / c_hat + out.candidates[i].parameters * log_n;
     std::size_t chosen = 0;
     for (std::size_t i = 1; i < out.candidates.size(); ++i)
-        if (out.candidates[i].bic < out.candidates[chosen].bic) chosen = i;
+        if (out.candidates[i].qbic < out.candidates[chosen].qbic) chosen = i;
     out.chosen = static_cast<int>(chosen);
     Model m = models[chosen];
     // Strongest first (crossings move with their source).
@@ -540,11 +552,13 @@ std::optional<SourceFit> fitSources(const std::vector<DoseObservation>& readings
     if (static_cast<int>(r.size()) > p)
         out.deviance_per_dof = m.deviance / static_cast<double>(static_cast<int>(r.size()) - p);
 
-    // Step 5.
+    // Step 5. Quasi-Poisson: readings that scatter ĉ times as much as counting does make every
+    // variance ĉ times the Poisson one (McCullagh & Nelder, Generalized Linear Models, §4.5).
+    const double scale = cfg.scale_by_dispersion ? c_hat : 1.0;
     if (m.sources.empty()) {
-        out.background_sigma = std::sqrt(m.background / sum_s);  // Poisson: var(k̄) = λ/Σs
+        out.background_sigma = std::sqrt(scale * m.background / sum_s);  // Poisson: b/Σs
     } else {
-        uncertainty(m, r, v, cfg, out);
+        uncertainty(m, r, v, cfg, scale, out);
     }
     return out;
 }

@@ -36,7 +36,7 @@ std::unique_ptr<CLI::App> doseSourcesApp(DoseSourcesArguments& a) {
         "Locates point radiation sources from the dose readings of the black-box log LOG and the\n"
         "vehicle's estimated poses: a maximum-likelihood fit (Poisson counts) of the inverse-"
         "square\nlaw, a background and a transmission per surface crossed in the geometry the "
-        "flight's LiDAR\nmapped, for 0 to N sources, the number chosen by BIC. Prints each "
+        "flight's LiDAR\nmapped, for 0 to N sources, the number chosen by QBIC. Prints each "
         "source's position (m),\nactivity (uSv/h at 1 m, unshielded) with their 1-sigma and "
         "95 % uncertainty, the background\n(uSv/h) and the model choice "
         "(onboard/dose/README.md).\n");
@@ -151,12 +151,14 @@ void printJson(std::ostream& out, const dose::SourceFit& f, std::size_t sweeps,
         candidates.push_back({{"sources", c.sources},
                               {"parameters", c.parameters},
                               {"deviance", onboard::figure(c.deviance, 2)},
-                              {"bic", onboard::figure(c.bic, 2)}});
+                              {"bic", onboard::figure(c.bic, 2)},
+                              {"qbic", onboard::figure(c.qbic, 2)}});
     const onboard::Json j{{"readings", f.readings},
                           {"exposure_s", onboard::figure(exposure_s, 3)},
                           {"sweeps", sweeps},
                           {"shield_cells", solid_cells},
-                          {"criterion", "BIC"},
+                          {"criterion", "QBIC"},
+                          {"dispersion", onboard::figure(f.dispersion, 3)},
                           {"model_sources", f.sources.size()},
                           {"models", candidates},
                           {"background_usvh", onboard::figure(f.background, 4)},
@@ -176,17 +178,20 @@ void printTable(std::ostream& out, const dose::SourceFit& f, std::size_t sweeps,
     std::snprintf(buf, sizeof buf,
                   "readings: %zu (%.3g s each), shield map: %zu cells from %zu sweeps\n",
                   f.readings, exposure_s, solid_cells, sweeps);
-    out << buf << "model (BIC, lowest wins):";
+    out << buf << "model (QBIC, lowest wins):";
     for (std::size_t i = 0; i < f.candidates.size(); ++i) {
         std::snprintf(buf, sizeof buf, "%s %d source%s %.1f%s", i ? "," : "",
                       f.candidates[i].sources, f.candidates[i].sources == 1 ? "" : "s",
-                      f.candidates[i].bic, static_cast<int>(i) == f.chosen ? " (chosen)" : "");
+                      f.candidates[i].qbic, static_cast<int>(i) == f.chosen ? " (chosen)" : "");
         out << buf;
     }
     std::snprintf(buf, sizeof buf,
-                  "\nbackground: %.4f ± %.4f uSv/h; deviance per dof %.3f (1: counting noise "
+                  "\ndispersion %.3f (1: the readings scatter as counting does; it divides the "
+                  "objectives and scales the variances)\n"
+                  "background: %.4f ± %.4f uSv/h; deviance per dof %.3f (1: counting noise "
                   "alone), %d readings missed by over 6 sigma (down-weighted)\n",
-                  f.background, f.background_sigma, f.deviance_per_dof, f.downweighted);
+                  f.dispersion, f.background, f.background_sigma, f.deviance_per_dof,
+                  f.downweighted);
     out << buf;
     if (f.sources.empty()) {
         out << "no source: the readings are explained by the background alone\n";

@@ -25,15 +25,22 @@ std::vector<Vector3d> survey() {
     return path;
 }
 
+// `scatter`: each reading's rate is also off by a factor with mean 1 and this coefficient of
+// variation (gamma-distributed: what a model error does, e.g. a shield mapped wrong), on top of
+// the counting noise.
 std::vector<DoseObservation> readings(const std::vector<PointSource>& sources, const ShieldMap& map,
-                                      double transmission, std::uint64_t seed) {
+                                      double transmission, std::uint64_t seed, double scatter = 0) {
     std::mt19937_64 rng(seed);
     std::vector<DoseObservation> out;
     for (const Vector3d& x : survey()) {
         std::vector<int> n;
         for (const auto& s : sources)
             n.push_back(map.crossings(s.position, x));
-        const double rate = expectedRate(x, 0.1, sources, n, transmission);
+        double rate = expectedRate(x, 0.1, sources, n, transmission);
+        if (scatter > 0) {
+            std::gamma_distribution<double> factor(1 / (scatter * scatter), scatter * scatter);
+            rate *= factor(rng);
+        }
         std::poisson_distribution<long long> counts(rate * 100);
         out.push_back({x, static_cast<double>(counts(rng)) / 100, 1.0});
     }
@@ -62,7 +69,51 @@ TEST(SourceFit, OneSourceIsLocatedWithAnEllipsoidThatHoldsIt) {
     EXPECT_LE(e.activity_95_low, 300);
     EXPECT_GE(e.activity_95_high, 300);
     EXPECT_NEAR(fit->deviance_per_dof, 1.0, 0.3);
+    EXPECT_NEAR(fit->dispersion, 1.0, 0.3);
     EXPECT_FALSE(fit->covariance_error);
+}
+
+// Readings that scatter more than counting does (a model error, 10 % per reading): the Poisson
+// likelihood rewards ghost sources and its σ leave the truth outside the 95 % regions. QBIC
+// keeps one source and the σ widen by √ĉ, so the truth is inside more often — though still far
+// less often than 95 % (1 of 5 here): this scatter grows with the rate, not with its square root
+// as ĉ assumes, and the robust loss gives the readings near the source, where it is largest,
+// the least weight.
+TEST(SourceFit, ReadingsThatScatterMoreThanCountingAreNotTakenForSources) {
+    const ShieldMap empty;
+    const PointSource truth{{6.3, 1.2, 0.7}, 300};
+    SourceFitConfig poisson_only;
+    poisson_only.scale_by_dispersion = false;
+    int held = 0, held_poisson = 0, bic_would_add = 0;
+    for (std::uint64_t seed = 11; seed <= 15; ++seed) {
+        const auto data = readings({truth}, empty, 1, seed, 0.1);
+        std::string error;
+        const auto fit = fitSources(data, empty, {}, &error);
+        const auto raw = fitSources(data, empty, poisson_only, &error);
+        ASSERT_TRUE(fit && raw) << error;
+        ASSERT_EQ(fit->sources.size(), 1u) << seed;
+        const SourceEstimate& e = fit->sources[0];
+        const SourceEstimate& p = raw->sources[0];
+        EXPECT_GT(fit->dispersion, 2) << seed;
+        EXPECT_NEAR(e.activity_sigma, p.activity_sigma * std::sqrt(fit->dispersion),
+                    1e-9 * e.activity_sigma)
+            << seed;
+        EXPECT_NEAR(e.semi_axes_95[0], p.semi_axes_95[0] * std::sqrt(fit->dispersion),
+                    1e-9 * e.semi_axes_95[0])
+            << seed;
+        std::size_t by_bic = 0;
+        for (std::size_t i = 1; i < fit->candidates.size(); ++i)
+            if (fit->candidates[i].bic < fit->candidates[by_bic].bic) by_bic = i;
+        bic_would_add += fit->candidates[by_bic].sources > 1;
+        const auto inside = [&](const SourceEstimate& s) {
+            return mahalanobis2(s, truth.position) < 7.81 && s.activity_95_low <= 300 &&
+                   s.activity_95_high >= 300;
+        };
+        held += inside(e);
+        held_poisson += inside(p);
+    }
+    EXPECT_GE(bic_would_add, 3) << "of 5: the Poisson BIC takes the scatter for sources";
+    EXPECT_GT(held, held_poisson) << "the truth inside the 95 % regions, of 5";
 }
 
 TEST(SourceFit, TwoSourcesAreBothFoundAndBicPrefersTwo) {

@@ -29,7 +29,7 @@ struct DoseSourceEstimate {
 struct DoseSourcesResult {
     bool estimated = false;
     QString reason;     // why not, when !estimated
-    QString criterion;  // the model choice ("BIC")
+    QString criterion;  // the model choice ("QBIC")
     double background = NAN;
     double transmission = NAN;  // per mapped surface
     std::vector<DoseSourceEstimate> sources;

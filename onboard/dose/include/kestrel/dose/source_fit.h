@@ -14,11 +14,13 @@
 //      a joint fit of all K positions and activities, the background and τ (Ceres, bounded,
 //      iteratively reweighted least squares, whose fixed point is the Poisson MLE; the crossings
 //      recounted at every outer iteration); the best start is model K;
-//   4. the model with the lowest BIC = objective + p·ln N wins (p = 1 + 4K, +1 when τ is
+//   4. the model with the lowest QBIC = objective / ĉ + p·ln N wins (p = 1 + 4K, +1 when τ is
 //      fitted; the objective is the Poisson deviance, or with robust_scale > 0 its Cauchy-robust
-//      Pearson form, ≈ the deviance where the model explains the readings);
-//      the search stops early once BIC rose twice in a row;
-//   5. the winner's covariance (Ceres, the inverse Fisher information): each source's position
+//      Pearson form, ≈ the deviance where the model explains the readings; ĉ ≥ 1 the
+//      dispersion of the most complex model fitted); the search stops early once BIC (ĉ = 1)
+//      rose twice in a row;
+//   5. the winner's covariance (Ceres, the inverse Fisher information), times ĉ when the
+//      readings scatter more than counting does (quasi-Poisson): each source's position
 //      ellipsoid (1σ, 95 %) and activity interval.
 // Units: m, s, µSv/h; τ a factor. Pure: no I/O; one call at a time per thread (Ceres is
 // thread-safe, the map is only read).
@@ -55,6 +57,10 @@ struct SourceFitConfig {
     // there is refused). Without it a faint "source" beside the path explains a few readings
     // the shield map gets wrong (a shield's smeared corner).
     double standoff_m = 0.5;
+    // Every variance is scaled by the dispersion ĉ (SourceFit::dispersion, at least 1): the
+    // quasi-Poisson uncertainty, for readings that scatter more than counting does (a model
+    // error: a shield mapped wrong, the pose error). Off: the Poisson information alone.
+    bool scale_by_dispersion = true;
 };
 
 struct SourceEstimate {
@@ -74,6 +80,8 @@ struct ModelCandidate {
     int parameters = 0;
     double deviance = NAN;  // Poisson deviance, 2·(NLL − NLL of the saturated model)
     double bic = NAN;       // the fit's objective (robust_scale) + parameters·ln(readings)
+    // The criterion: the objective / max(1, SourceFit::dispersion) + parameters·ln(readings).
+    double qbic = NAN;
 };
 
 struct SourceFit {
@@ -85,6 +93,11 @@ struct SourceFit {
     int chosen = 0;                          // index into candidates
     std::size_t readings = 0;
     double deviance_per_dof = NAN;  // ≈ 1 when the model explains the counting noise
+    // ĉ: the most complex model's objective (the robust Pearson χ², so a few readings missed by
+    // many σ count only ≈ ln of it) per degree of freedom; ≈ 1 when the readings scatter as
+    // counting does. It divides every objective in the model choice (QBIC), and with
+    // scale_by_dispersion every σ below is √max(1, ĉ) times the Poisson one.
+    double dispersion = NAN;
     int downweighted = 0;  // readings the chosen model misses by more than 2·robust_scale σ
     std::optional<std::string> covariance_error;  // the covariance could not be computed
 };
