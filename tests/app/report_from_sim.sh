@@ -71,7 +71,9 @@ if [ -n "$fault_mission" ]; then
     mkdir -p "$work/fault/logs"
     "$onboard" --sim arena --mission "$fault_mission" --headless --speed max --seed 3 \
         --blackbox "$work/fault/logs" --report "$work/fault/flight.json" > "$work/fault/onboard.txt" 2>&1
-    log=$(ls "$work"/fault/logs/*.kbb | head -1)
+    # The flight's log is the first; landing opens the next, "-2" when in the same second,
+    # which plain name order puts first.
+    log=$(ls -tr "$work"/fault/logs/*.kbb | head -1)
     env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM "$station" --report "$log" \
         -o "$work/fault/report" > "$work/fault/report.txt" 2>&1 || { cat "$work/fault/report.txt"; exit 1; }
     failsafes_agree "$work/fault/report/summary.json" "$work/fault/flight.json" "sonar_timeout" ||
