@@ -62,7 +62,9 @@ add_library(kestrel_cloud_math STATIC
     src/cloud_lod.cpp
     src/cloud_motion.cpp
     src/cloud_dose.cpp
+    src/cloud_ellipsoid.cpp
     include/kestrel/widgets/cloud_camera.h
+    include/kestrel/widgets/cloud_ellipsoid.h
     include/kestrel/widgets/cloud_dose.h
     include/kestrel/widgets/cloud_lod.h
     include/kestrel/widgets/cloud_motion.h

@@ -27,7 +27,8 @@ target_link_libraries(widgets_cloud_loader PRIVATE kestrel::cloud_view)
 # probes — under Xvfb, as Qt's offscreen platform has no OpenGL (TOOLCHAIN.md); it skips itself
 # when run on offscreen.
 kestrel_add_gtest(widgets_cloud_math SOURCES tst_cloud_camera.cpp tst_cloud_pick.cpp tst_cloud_lod.cpp
-                  tst_cloud_motion.cpp tst_cloud_dose.cpp LIBS kestrel::cloud_math)
+                  tst_cloud_motion.cpp tst_cloud_dose.cpp tst_cloud_ellipsoid.cpp
+                  LIBS kestrel::cloud_math)
 add_executable(widgets_cloud_view tst_cloud_view.cpp)
 set_target_properties(widgets_cloud_view PROPERTIES AUTOMOC ON)
 target_link_libraries(widgets_cloud_view PRIVATE kestrel::cloud_view Qt6::Test)

@@ -77,6 +77,7 @@ class TestCloudView : public QObject {
     void markerPlacementLeavesOutHiddenOnesAndOrdersHighlightedLast();
     void labelColoursRenderThePalette();
     void routeIsDrawnWhereTheCameraPutsItAndRemoved();
+    void ellipsoidIsDrawnAroundItsCentreAndRemoved();
 
   private:
     double devicePixelRatioOf() const { return view_->devicePixelRatioF(); }
@@ -623,6 +624,37 @@ void TestCloudView::routeIsDrawnWhereTheCameraPutsItAndRemoved() {
     QVERIFY(!view_->route());
     img = frame();
     QCOMPARE(countAll(img, proposed), 0);
+}
+
+// Seen from above, an ellipsoid of semi-axes 2 m along x and 1 m along y around (1, 0, 1): its
+// outline passes through (3, 0) and (1, 1); the two vertical sections are seen edge-on.
+void TestCloudView::ellipsoidIsDrawnAroundItsCentreAndRemoved() {
+    std::vector<CloudPoint> frame_pts;  // bounds only, far from the ellipsoid
+    for (float x : {-5.0f, 5.0f})
+        for (float y : {-5.0f, 5.0f})
+            frame_pts.push_back({x, y, 0});
+    view_->appendPoints(frame_pts);
+    view_->setCameraPreset(CameraPreset::Plan);
+    kestrel::widgets::CloudEllipsoid e;
+    e.centre = {1, 0, 1};
+    e.semi_axes = {2, 1, 0.5};
+    const QColor colour(255, 220, 0);
+    view_->setEllipsoids({e}, colour);
+    QCOMPARE(view_->ellipsoids().size(), 1u);
+    QCOMPARE(view_->ellipsoidSegmentCount(), std::size_t(3 * 48));
+    const auto px = [&](double x, double y) {
+        return *projectToPixel(view_->cameraPose(), Eigen::Vector3d(x, y, 1), kW, kH);
+    };
+    QImage img = frame();
+    for (const Eigen::Vector2d& p : {px(3, 0), px(-1, 0), px(1, 1), px(1, -1)})
+        QVERIFY2(countNear(img, p.x(), p.y(), 2, colour) > 0,
+                 qPrintable(QStringLiteral("no outline at (%1, %2)").arg(p.x()).arg(p.y())));
+    // Inside, off the two sections seen edge-on (the lines y = 0 and x = 1): nothing.
+    QCOMPARE(countNear(img, px(2, 0.5).x(), px(2, 0.5).y(), 3, colour), 0);
+    view_->setEllipsoids({}, colour);
+    QCOMPARE(view_->ellipsoidSegmentCount(), std::size_t(0));
+    img = frame();
+    QCOMPARE(countAll(img, colour), 0);
 }
 
 QTEST_MAIN(TestCloudView)

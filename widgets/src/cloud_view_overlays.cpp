@@ -1,5 +1,6 @@
 // CloudView's overlays over the cloud: the live scan, the vehicle's heading arrow and its path,
-// the route (route.h), and the named marker sets (cloud_markers.h) painted over VTK's frame.
+// the route (route.h), the uncertainty ellipsoids (cloud_ellipsoid.h), and the named marker sets
+// (cloud_markers.h) painted over VTK's frame.
 #include "kestrel/widgets/cloud_view.h"
 
 #include <QPainter>
@@ -105,6 +106,22 @@ void CloudView::setRoute(std::optional<Route> route) {
 
 std::size_t CloudView::routeSegmentCount() const {
     return static_cast<std::size_t>(vtk_->route.lines->GetNumberOfCells());
+}
+
+void CloudView::setEllipsoids(std::vector<CloudEllipsoid> ellipsoids, const QColor& colour) {
+    ellipsoids_ = std::move(ellipsoids);
+    detail::Layer& l = vtk_->ellipsoids;
+    l.clear();
+    l.actor->GetProperty()->SetColor(colour.redF(), colour.greenF(), colour.blueF());
+    for (const CloudEllipsoid& e : ellipsoids_)
+        for (const Segment3& s : ellipsoidOutline(e))
+            l.addLine(s[0], s[1]);
+    l.modified();
+    update();
+}
+
+std::size_t CloudView::ellipsoidSegmentCount() const {
+    return static_cast<std::size_t>(vtk_->ellipsoids.lines->GetNumberOfCells());
 }
 
 // --- markers ---

@@ -148,7 +148,9 @@ CloudView::Vtk::Vtk(CloudView* view) {
     route.actor->GetProperty()->SetLineWidth(3);
     route.actor->GetProperty()->SetPointSize(12);
     route.actor->GetProperty()->SetLighting(false);
-    for (detail::Layer* l : {&scan, &vehicle, &path, &picks, &route})
+    ellipsoids.actor->GetProperty()->SetLineWidth(2);
+    ellipsoids.actor->GetProperty()->SetLighting(false);
+    for (detail::Layer* l : {&scan, &vehicle, &path, &picks, &route, &ellipsoids})
         renderer->AddActor(l->actor);
 
     edl_pass->SetDelegatePass(basic_pass);

@@ -136,7 +136,7 @@ struct CloudView::Vtk {
     vtkNew<vtkFloatArray> path_doses;    // the path's vertices: µSv/h, NaN = none within reach
     vtkNew<vtkProperty> cloud_property;  // shared by every chunk's actor
     std::vector<std::unique_ptr<detail::Chunk>> chunks;
-    detail::Layer scan, vehicle, path, picks, route;
+    detail::Layer scan, vehicle, path, picks, route, ellipsoids;
     vtkNew<vtkCallbackCommand> make_current, is_current, supports_gl, is_direct;
     bool gl_ready = false;
     bool edl_attached = false;

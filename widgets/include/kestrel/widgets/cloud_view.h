@@ -11,8 +11,8 @@
 // current LiDAR scan (replaced on each setScan()); the vehicle (a heading arrow) and its path;
 // picked points and the measure line; a route (route.h: a polyline through its corners with the
 // target as a large point — proposed and abandoned dashed, flying solid, the map's colours);
-// labelled markers (cloud_markers.h) in named sets the owner
-// replaces or clears, painted over the rendered frame and never decimated.
+// uncertainty ellipsoids as wireframes (cloud_ellipsoid.h); labelled markers (cloud_markers.h) in
+// named sets the owner replaces or clears, painted over the rendered frame and never decimated.
 // Depth cue: eye-dome lighting (vtkEDLShading), on by default. Camera: presets plan / side /
 // perspective (cloud_camera.h) and free orbit with the mouse:
 //   left drag: orbit about the focal point; right drag or wheel: zoom; middle drag or Shift +
@@ -54,6 +54,7 @@
 
 #include "kestrel/widgets/cloud_camera.h"
 #include "kestrel/widgets/cloud_dose.h"
+#include "kestrel/widgets/cloud_ellipsoid.h"
 #include "kestrel/widgets/cloud_lod.h"
 #include "kestrel/widgets/cloud_markers.h"
 #include "kestrel/widgets/cloud_motion.h"
@@ -132,6 +133,11 @@ class CloudView : public QOpenGLWidget {
     const std::optional<Route>& route() const { return route_; }
     // Line segments the route's actor holds now (dashes count one each), for tests.
     std::size_t routeSegmentCount() const;
+    // Uncertainty ellipsoids (cloud_ellipsoid.h) as wireframes in one colour, replacing the
+    // previous ones (an empty list removes them).
+    void setEllipsoids(std::vector<CloudEllipsoid> ellipsoids, const QColor& colour);
+    const std::vector<CloudEllipsoid>& ellipsoids() const { return ellipsoids_; }
+    std::size_t ellipsoidSegmentCount() const;  // line segments drawn now, for tests
 
     // --- appearance ---
     void setColourMode(ColourMode mode);
@@ -246,6 +252,7 @@ class CloudView : public QOpenGLWidget {
     double dose_low_ = 0, dose_high_ = 10;
     std::vector<LabelClass> label_palette_;
     std::map<QString, std::vector<CloudMarker>> marker_sets_;
+    std::vector<CloudEllipsoid> ellipsoids_;
     double point_size_ = 2;
     bool edl_ = true;
     InteractiveQuality quality_;
