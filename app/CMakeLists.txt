@@ -18,6 +18,7 @@ add_library(kestrel_station_core STATIC
     src/pilot/gamepad_pilot.cpp
     src/pilot/gamepad_settings_dialog.cpp
     src/help_dialogs.cpp
+    src/inspector/dose_sources_overlay.cpp
     src/inspector/inspector_feed.cpp
     src/inspector/inspector_window.cpp
     src/main_window.cpp
@@ -64,6 +65,7 @@ add_library(kestrel_station_core STATIC
     include/kestrel/station/pilot/gamepad_pilot.h
     include/kestrel/station/pilot/gamepad_settings_dialog.h
     include/kestrel/station/help_dialogs.h
+    include/kestrel/station/inspector/dose_sources_overlay.h
     include/kestrel/station/inspector/inspector_feed.h
     include/kestrel/station/inspector/inspector_window.h
     include/kestrel/station/link/link.h

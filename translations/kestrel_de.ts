@@ -349,6 +349,46 @@
     </message>
 </context>
 <context>
+    <name>kestrel::station::DoseSourcesOverlay</name>
+    <message>
+        <source>%1 ± %2 µSv/h at 1 m</source>
+        <translation>%1 ± %2 µSv/h in 1 m</translation>
+    </message>
+    <message>
+        <source>%1 µSv/h at 1 m</source>
+        <translation>%1 µSv/h in 1 m</translation>
+    </message>
+    <message>
+        <source>source %1
+%2</source>
+        <translation>Quelle %1
+%2</translation>
+    </message>
+    <message>
+        <source>Radiation sources: locating…</source>
+        <translation>Strahlungsquellen: werden lokalisiert…</translation>
+    </message>
+    <message>
+        <source>Radiation sources: not estimated (%1)</source>
+        <translation>Strahlungsquellen: nicht geschätzt (%1)</translation>
+    </message>
+    <message>
+        <source>Radiation sources: not estimated (the tool&apos;s output: %1)</source>
+        <translation>Strahlungsquellen: nicht geschätzt (Ausgabe des Werkzeugs: %1)</translation>
+    </message>
+    <message>
+        <source>Radiation sources: none (the readings are the background, %1 µSv/h)</source>
+        <translation>Strahlungsquellen: keine (die Messwerte sind der Untergrund, %1 µSv/h)</translation>
+    </message>
+    <message numerus="yes">
+        <source>Radiation sources: %n found (model chosen by %1)</source>
+        <translation>
+            <numerusform>Strahlungsquellen: %n gefunden (Modell gewählt nach %1)</numerusform>
+            <numerusform>Strahlungsquellen: %n gefunden (Modell gewählt nach %1)</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>kestrel::station::FlightLogMenu</name>
     <message>
         <source>&amp;Flight logs</source>

@@ -349,6 +349,46 @@
     </message>
 </context>
 <context>
+    <name>kestrel::station::DoseSourcesOverlay</name>
+    <message>
+        <source>%1 ± %2 µSv/h at 1 m</source>
+        <translation>%1 ± %2 µSv/h à 1 m</translation>
+    </message>
+    <message>
+        <source>%1 µSv/h at 1 m</source>
+        <translation>%1 µSv/h à 1 m</translation>
+    </message>
+    <message>
+        <source>source %1
+%2</source>
+        <translation>source %1
+%2</translation>
+    </message>
+    <message>
+        <source>Radiation sources: locating…</source>
+        <translation>Sources de rayonnement : localisation…</translation>
+    </message>
+    <message>
+        <source>Radiation sources: not estimated (%1)</source>
+        <translation>Sources de rayonnement : non estimées (%1)</translation>
+    </message>
+    <message>
+        <source>Radiation sources: not estimated (the tool&apos;s output: %1)</source>
+        <translation>Sources de rayonnement : non estimées (sortie de l&apos;outil : %1)</translation>
+    </message>
+    <message>
+        <source>Radiation sources: none (the readings are the background, %1 µSv/h)</source>
+        <translation>Sources de rayonnement : aucune (les mesures sont le bruit de fond, %1 µSv/h)</translation>
+    </message>
+    <message numerus="yes">
+        <source>Radiation sources: %n found (model chosen by %1)</source>
+        <translation>
+            <numerusform>Sources de rayonnement : %n trouvée (modèle choisi par %1)</numerusform>
+            <numerusform>Sources de rayonnement : %n trouvées (modèle choisi par %1)</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>kestrel::station::FlightLogMenu</name>
     <message>
         <source>&amp;Flight logs</source>

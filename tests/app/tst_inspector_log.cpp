@@ -8,6 +8,7 @@
 #include <QAction>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QFile>
 #include <QLabel>
 #include <QProcess>
 #include <QProgressBar>
@@ -18,6 +19,7 @@
 #include <cmath>
 
 #include "kestrel/protocol/blackbox/log_writer.h"
+#include "kestrel/station/inspector/dose_sources_overlay.h"
 #include "kestrel/station/inspector/inspector_window.h"
 #include "kestrel/station/inspector/tool_job.h"
 #include "kestrel/widgets/cloud_file.h"
@@ -74,6 +76,30 @@ QString writeLog(const QString& dir, bool with_dose) {
 
 QString toolDouble() {
     return QFINDTESTDATA("tool_double.sh");
+}
+
+// kestrel-tool dose-sources' JSON for two sources, the second without an ellipsoid (its
+// covariance failed: nulls).
+const char kSourcesJson[] =
+    R"({"readings":201,"criterion":"QBIC","model_sources":2,"background_usvh":0.1,)"
+    R"("transmission_per_surface":0.5,"sources":[{"position_m":[3.5,1.0,0.5],)"
+    R"("position_sigma_m":[0.05,0.04,0.2],"ellipsoid_95_m":[0.6,0.15,0.1],)"
+    R"("ellipsoid_axes":[[0,0,1],[1,0,0],[0,1,0]],"activity_usvh_1m":412.3,)"
+    R"("activity_sigma_usvh_1m":9.87,"activity_95_usvh_1m":[393.0,431.6]},)"
+    R"({"position_m":[1.0,-2.0,0.0],"position_sigma_m":[null,null,null],)"
+    R"("ellipsoid_95_m":[null,null,null],"ellipsoid_axes":[[null,null,null],[null,null,null],)"
+    R"([null,null,null]],"activity_usvh_1m":3.2,"activity_sigma_usvh_1m":null,)"
+    R"("activity_95_usvh_1m":[null,null]}]})";
+
+// A stand-in for kestrel-tool that records its arguments in DIR/args.txt, then runs `body`.
+QString scriptedTool(const QString& dir, const QByteArray& body) {
+    const QString path = dir + QStringLiteral("/tool.sh");
+    QFile f(path);
+    if (!f.open(QIODevice::WriteOnly)) qFatal("cannot write %s", qPrintable(path));
+    f.write("#!/bin/sh\necho \"$@\" > '" + dir.toUtf8() + "/args.txt'\n" + body + "\n");
+    f.close();
+    f.setPermissions(QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner);
+    return path;
 }
 
 }  // namespace
@@ -195,6 +221,96 @@ class TestInspectorLog : public QObject {
         QVERIFY(w.openCloud(cloud, &error));
         QVERIFY(!w.startPostprocess(&error));
         QVERIFY(error.contains(QStringLiteral("flight log")));
+    }
+
+    // A log with dose readings has its sources estimated by the tool while it is shown: the
+    // markers (activity ± σ) and the 95 % ellipsoids on its view, the state under its title;
+    // opening a cloud removes them; a failing tool, or one whose output is not the estimate,
+    // is said so and shows nothing.
+    void doseSourcesOfAFlightLogAreShownOnItsView() {
+        RecordingLink link;
+        InspectorWindow w(link);
+        QTemporaryDir dir;
+        const QString log = writeLog(dir.path(), true);
+        w.setToolPath(
+            scriptedTool(dir.path(), QByteArray("sleep 0.3; echo '") + kSourcesJson + "'"));
+        QString error;
+        QVERIFY2(w.openFlightLog(log, &error), qPrintable(error));
+        DoseSourcesOverlay& sources = *w.doseSources();
+        QVERIFY(sources.running());
+        QVERIFY2(w.fileLabel()->text().contains(QStringLiteral("locating")),
+                 qPrintable(w.fileLabel()->text()));
+        QTRY_VERIFY_WITH_TIMEOUT(!sources.running(), 10000);
+        QFile args(dir.filePath(QStringLiteral("args.txt")));
+        QVERIFY(args.open(QIODevice::ReadOnly));
+        QCOMPARE(args.readAll().trimmed(), ("dose-sources " + log + " --json").toUtf8());
+        QVERIFY(sources.result());
+        QCOMPARE(sources.result()->sources.size(), 2u);
+        QVERIFY2(w.fileLabel()->text().contains(QStringLiteral("2 found (model chosen by QBIC)")),
+                 qPrintable(w.fileLabel()->text()));
+        widgets::CloudView& v = *w.fileView();
+        const auto markers = v.markers(QLatin1String(DoseSourcesOverlay::kMarkerSet));
+        QCOMPARE(markers.size(), 2u);
+        QCOMPARE(markers[0].position, Eigen::Vector3d(3.5, 1.0, 0.5));
+        QVERIFY(markers[0].highlighted);
+        QVERIFY2(markers[0].text == QStringLiteral("source 1\n412.3 ± 9.9 µSv/h at 1 m"),
+                 qPrintable(markers[0].text));
+        QVERIFY2(markers[1].text == QStringLiteral("source 2\n3.2 µSv/h at 1 m"),
+                 qPrintable(markers[1].text));
+        QCOMPARE(markers[0].colour, DoseSourcesOverlay::colour());
+        // The first source's ellipsoid (its axes as the tool gave them); none for the second.
+        QCOMPARE(v.ellipsoids().size(), 1u);
+        const widgets::CloudEllipsoid& e = v.ellipsoids()[0];
+        QCOMPARE(e.centre, Eigen::Vector3d(3.5, 1.0, 0.5));
+        QCOMPARE(e.semi_axes, Eigen::Vector3d(0.6, 0.15, 0.1));
+        QCOMPARE(Eigen::Vector3d(e.axes.col(0)), Eigen::Vector3d(0, 0, 1));
+        QCOMPARE(Eigen::Vector3d(e.axes.col(1)), Eigen::Vector3d(1, 0, 0));
+        // The hot spots stay beside them.
+        QVERIFY(!v.markers(QLatin1String(InspectorWindow::kHotSpotSet)).empty());
+
+        // Opening a cloud file removes them.
+        const QString cloud = dir.filePath(QStringLiteral("c.ply"));
+        std::string why;
+        QVERIFY(
+            widgets::writeCloud(cloud.toStdString(), widgets::CloudFormat::Ply, {{1, 2, 3}}, &why));
+        QVERIFY(w.openCloud(cloud, &error));
+        QVERIFY(v.markers(QLatin1String(DoseSourcesOverlay::kMarkerSet)).empty());
+        QVERIFY(v.ellipsoids().empty());
+        QVERIFY(sources.status().isEmpty());
+
+        // A tool that fails: the reason, nothing shown.
+        w.setToolPath(
+            scriptedTool(dir.path(), "echo 'the log holds no dose readings' >&2; exit 1"));
+        QVERIFY(w.openFlightLog(log, &error));
+        QTRY_VERIFY_WITH_TIMEOUT(!sources.running(), 10000);
+        QVERIFY2(sources.status().contains(QStringLiteral("not estimated")) &&
+                     sources.status().contains(QStringLiteral("no dose readings")),
+                 qPrintable(sources.status()));
+        QVERIFY(w.fileLabel()->text().contains(sources.status()));
+        QVERIFY(v.markers(QLatin1String(DoseSourcesOverlay::kMarkerSet)).empty());
+        // Output that is not the estimate.
+        w.setToolPath(scriptedTool(dir.path(), "echo 'not json'"));
+        QVERIFY(w.openFlightLog(log, &error));
+        QTRY_VERIFY_WITH_TIMEOUT(!sources.running(), 10000);
+        QVERIFY2(sources.status().contains(QStringLiteral("the tool's output")),
+                 qPrintable(sources.status()));
+        QVERIFY(!sources.result());
+        QVERIFY(v.ellipsoids().empty());
+        // A log opened while a run goes on replaces it: the old run reports nothing.
+        w.setToolPath(scriptedTool(dir.path(), QByteArray("sleep 2; echo '") + kSourcesJson + "'"));
+        QVERIFY(w.openFlightLog(log, &error));
+        QVERIFY(sources.running());
+        w.setToolPath(scriptedTool(dir.path(), "exit 1"));
+        QVERIFY(w.openFlightLog(log, &error));
+        QTRY_VERIFY_WITH_TIMEOUT(!sources.running(), 10000);
+        QTest::qWait(2200);  // beyond the first run's end
+        QVERIFY(!sources.result());
+        QVERIFY(v.markers(QLatin1String(DoseSourcesOverlay::kMarkerSet)).empty());
+        // A log without dose readings: no run, no state.
+        QTemporaryDir dir2;
+        QVERIFY(w.openFlightLog(writeLog(dir2.path(), false), &error));
+        QVERIFY(!sources.running());
+        QVERIFY(sources.status().isEmpty());
     }
 
 #if defined(KESTREL_TOOL_PATH) && defined(KESTREL_ONBOARD_PATH)

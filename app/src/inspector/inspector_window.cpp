@@ -19,6 +19,7 @@
 #include <cmath>
 
 #include "kestrel/station/inspector/compare_window.h"
+#include "kestrel/station/inspector/dose_sources_overlay.h"
 #include "kestrel/station/inspector/inspector_feed.h"
 #include "kestrel/station/inspector/tool_job.h"
 #include "kestrel/station/logs/flight_log_analysis.h"
@@ -144,6 +145,7 @@ InspectorWindow::InspectorWindow(Link& link, QWidget* parent) : QWidget(parent, 
     file_layout->addWidget(file_label_);
     file_layout->addWidget(file_view_, 1);
     file_box_->hide();  // until a cloud is opened
+    sources_ = new DoseSourcesOverlay(file_view_, this);
     readout_ = new QLabel(this);
     readout_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     load_label_ = new QLabel(this);
@@ -238,6 +240,7 @@ InspectorWindow::InspectorWindow(Link& link, QWidget* parent) : QWidget(parent, 
         retranslateUi();
     });
     connect(job_, &ToolJob::finished, this, &InspectorWindow::loadDenseResult);
+    connect(sources_, &DoseSourcesOverlay::changed, this, &InspectorWindow::retranslateUi);
     connect(job_, &ToolJob::failed, this, [this](const QString& why) { endJob(false, why); });
     connect(job_, &ToolJob::cancelled, this,
             [this] { endJob(false, tr("Post-processing cancelled."), false); });
@@ -350,6 +353,8 @@ void InspectorWindow::retranslateUi() {
         file_label_->setText(file_label_->text() + QLatin1Char('\n') +
                              (log_has_dose_ ? tr("Dose rate recorded; hottest: %1").arg(file_note_)
                                             : tr("No dose rate recorded in this flight.")));
+        if (!sources_->status().isEmpty())
+            file_label_->setText(file_label_->text() + QLatin1Char('\n') + sources_->status());
     }
     if (loader_ && loader_->running())
         load_label_->setText(tr("Loading %1…").arg(QFileInfo(loader_->path()).fileName()));
@@ -466,6 +471,7 @@ void InspectorWindow::showCloud(const QString& path, const std::vector<widgets::
     log_path_.clear();
     log_has_dose_ = false;
     log_hot_spots_.clear();
+    sources_->clear();
     postprocess_button_->setEnabled(false);
     postprocess_action_->setEnabled(false);
     export_opened_action_->setEnabled(true);
@@ -521,6 +527,11 @@ bool InspectorWindow::openFlightLog(const QString& path, QString* error) {
 
     log_path_ = path;
     log_has_dose_ = analysis->summary.has_dose && !samples.empty();
+    // The sources' estimate runs in the tool, while the operator looks at the flight.
+    if (log_has_dose_)
+        sources_->start(tool_path_, path);
+    else
+        sources_->clear();
     QStringList spots;
     for (const DoseSpot& h : analysis->hot_spots)
         spots << tr("%1 µSv/h at (%2, %3, %4) m")

@@ -15,7 +15,9 @@
 // dense post-processing of that log
 // (`kestrel-tool postprocess --progress` in a ToolJob, tool_job.h) with a progress bar and a
 // Cancel button; the dense cloud then replaces the log's cloud in the second view (path and dose
-// kept) and Export opened cloud… writes it as PLY, PCD or XYZ CSV.
+// kept) and Export opened cloud… writes it as PLY, PCD or XYZ CSV. A log with dose readings also
+// has its radiation sources estimated (dose_sources_overlay.h): markers with their activity and
+// 95 % ellipsoids on its view, the state under its title.
 // Dose (issue 8 §4): the live view marks the hottest spots of the link's samples so far
 // (widgets::hottestSpots: up to kHotSpotMarkers, ≥ kHotSpotSeparationM apart; the hottest
 // highlighted), the flight-log view its log's hot spots; a marker reads "rate µSv/h" and
@@ -54,6 +56,7 @@ struct Measurement;
 namespace kestrel::station {
 
 class CompareWindow;
+class DoseSourcesOverlay;
 class InspectorFeed;
 class ToolJob;
 
@@ -122,6 +125,9 @@ class InspectorWindow : public QWidget {
     // Compare inspections… (compare_window.h): opens the comparison window (made on first use).
     QAction* compareAction() const { return compare_action_; }
     CompareWindow* compareWindow() const { return compare_; }
+    // The radiation sources of the opened flight log (dose_sources_overlay.h), estimated when a
+    // log with dose readings opens.
+    DoseSourcesOverlay* doseSources() const { return sources_; }
 
   signals:
     // A post-processing job ended: ok, or not with a sentence for the operator (cancelled, or
@@ -179,6 +185,7 @@ class InspectorWindow : public QWidget {
     QAction* export_opened_action_ = nullptr;
     QAction* compare_action_ = nullptr;
     CompareWindow* compare_ = nullptr;
+    DoseSourcesOverlay* sources_ = nullptr;
     QPushButton* open_log_button_ = nullptr;
     QPushButton* postprocess_button_ = nullptr;
     QLabel* dose_label_ = nullptr;
