@@ -225,10 +225,6 @@
         <translation>Neue Wolke (B)</translation>
     </message>
     <message>
-        <source>Clouds (*.ply *.pcd *.xyz *.csv)</source>
-        <translation>Wolken (*.ply *.pcd *.xyz *.csv)</translation>
-    </message>
-    <message>
         <source>Compare inspections</source>
         <translation>Inspektionen vergleichen</translation>
     </message>
@@ -339,6 +335,30 @@
     <message>
         <source>A cloud is still loading: wait for it.</source>
         <translation>Eine Punktwolke wird noch geladen: bitte warten.</translation>
+    </message>
+    <message>
+        <source>Clouds and flight logs (*.ply *.pcd *.xyz *.csv *.kbb)</source>
+        <translation>Punktwolken und Flugprotokolle (*.ply *.pcd *.xyz *.csv *.kbb)</translation>
+    </message>
+    <message>
+        <source>Compare two flight logs or two clouds: the check of what each flight saw needs both flights&apos; beams.</source>
+        <translation>Zwei Flugprotokolle oder zwei Punktwolken vergleichen: die Prüfung, was jeder Flug gesehen hat, braucht die Strahlen beider Flüge.</translation>
+    </message>
+    <message>
+        <source>The comparison&apos;s result cannot be read: it says %1 points were seen by one flight only, its file holds %2</source>
+        <translation>Das Ergebnis des Vergleichs ist nicht lesbar: es nennt %1 Punkte, die nur ein Flug gesehen hat, seine Datei enthält %2</translation>
+    </message>
+    <message>
+        <source>%1 clusters (%2 points) seen by one flight only: not observed by the other, no change.</source>
+        <translation>%1 Cluster (%2 Punkte) nur von einem Flug gesehen: vom anderen nicht beobachtet, keine Änderung.</translation>
+    </message>
+    <message>
+        <source>not observed</source>
+        <translation>nicht beobachtet</translation>
+    </message>
+    <message>
+        <source>not observed (the other flight never looked there)</source>
+        <translation>nicht beobachtet (der andere Flug hat nie dorthin geschaut)</translation>
     </message>
 </context>
 <context>

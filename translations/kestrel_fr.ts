@@ -225,10 +225,6 @@
         <translation>Nouveau nuage (B)</translation>
     </message>
     <message>
-        <source>Clouds (*.ply *.pcd *.xyz *.csv)</source>
-        <translation>Nuages (*.ply *.pcd *.xyz *.csv)</translation>
-    </message>
-    <message>
         <source>Compare inspections</source>
         <translation>Comparer des inspections</translation>
     </message>
@@ -339,6 +335,30 @@
     <message>
         <source>A cloud is still loading: wait for it.</source>
         <translation>Un nuage est encore en cours de chargement : attendez-le.</translation>
+    </message>
+    <message>
+        <source>Clouds and flight logs (*.ply *.pcd *.xyz *.csv *.kbb)</source>
+        <translation>Nuages et journaux de vol (*.ply *.pcd *.xyz *.csv *.kbb)</translation>
+    </message>
+    <message>
+        <source>Compare two flight logs or two clouds: the check of what each flight saw needs both flights&apos; beams.</source>
+        <translation>Comparez deux journaux de vol ou deux nuages : vérifier ce que chaque vol a vu demande les faisceaux des deux vols.</translation>
+    </message>
+    <message>
+        <source>The comparison&apos;s result cannot be read: it says %1 points were seen by one flight only, its file holds %2</source>
+        <translation>Le résultat de la comparaison est illisible : il annonce %1 points vus par un seul vol, son fichier en contient %2</translation>
+    </message>
+    <message>
+        <source>%1 clusters (%2 points) seen by one flight only: not observed by the other, no change.</source>
+        <translation>%1 groupes (%2 points) vus par un seul vol : non observés par l&apos;autre, aucun changement.</translation>
+    </message>
+    <message>
+        <source>not observed</source>
+        <translation>non observé</translation>
+    </message>
+    <message>
+        <source>not observed (the other flight never looked there)</source>
+        <translation>non observé (l&apos;autre vol n&apos;a jamais regardé là)</translation>
     </message>
 </context>
 <context>

@@ -111,6 +111,7 @@ endif()
 # kestrel-tool (failure, garbage, cancel), and with kestrel-tool built the real comparison of the
 # scenario pair of tests/onboard/cloud (sampled with its box_sampler.h, hence kestrel::sim_env).
 kestrel_add_app_test(app_compare tst_compare.cpp recording_link.h)
+target_link_libraries(app_compare PRIVATE kestrel::blackbox_format)
 if(TARGET kestrel-tool AND TARGET kestrel::sim_env)
     add_dependencies(app_compare kestrel-tool)
     target_link_libraries(app_compare PRIVATE kestrel::sim_env)

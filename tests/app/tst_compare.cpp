@@ -18,7 +18,9 @@
 #include <QtTest>
 #include <cmath>
 #include <numbers>
+#include <set>
 
+#include "kestrel/protocol/blackbox/log_writer.h"
 #include "kestrel/station/inspector/compare_result.h"
 #include "kestrel/station/inspector/compare_window.h"
 #include "kestrel/station/inspector/inspector_window.h"
@@ -69,6 +71,53 @@ bool writeXyz(const QString& path, const std::vector<ComparePoint>& pts) {
 
 const std::vector<ComparePoint> kSmall = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
 
+// A 10 s flight along +x, 1 m up, a scan every 2 s with one return 1 m ahead: a log whose
+// re-projected cloud is 6 points on the line y = 0, z = 1.
+QString writeLog(const QString& path) {
+    namespace bb = kestrel::protocol::blackbox;
+    bb::FlightHeader h;
+    h.start_wall_time = "2026-12-14T10:00:00.000Z";
+    h.daemon_version = "test";
+    h.scenario = "unit";
+    std::string error;
+    auto w = bb::LogWriter::create(path.toStdString(), h, bb::WriterOptions{bb::SyncMode::Normal},
+                                   &error);
+    if (!w) qFatal("%s", error.c_str());
+    for (int k = 0; k <= 1000; ++k) {
+        const double t = k * 0.01, x = 0.2 * t;
+        w->append(bb::CommandRecord{t, 0, 0, 0, 0.5, true});
+        w->append(bb::EstimatorRecord{t, x, 0, 1, 0.2, 0, 0, 0, 0, 0});
+        if (k % 25 == 0) {
+            bb::SlamFixRecord f;
+            f.t = t, f.x = x, f.z = 1, f.rms = 0.02, f.inliers = 300;
+            w->append(f);
+        }
+        if (k % 200 == 0) {
+            bb::LidarRecord scan;
+            scan.t = t;
+            scan.first_bearing = 0;
+            scan.bearing_step = 0.01;
+            scan.ranges = {1.0f};
+            w->append(scan);
+        }
+        if (k % 10 == 0) w->commit();
+    }
+    if (!w->close(10.0)) qFatal("%s", w->lastError().c_str());
+    return path;
+}
+
+// diff's --json for two logs: a cabinet gone, a crate appeared, and a wall only B looked at.
+const QByteArray kLogsJson =
+    "{\"transform\": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1], \"fitness_m2\": 0.0002, "
+    "\"converged\": true, \"appeared_points\": 3, \"disappeared_points\": 2, "
+    "\"visibility_checked\": true, \"not_observed_points\": 4, \"same_surface_points\": 10, "
+    "\"clusters\": [{\"kind\": \"not_observed\", \"points\": 4, \"centroid\": [5.0, 3.0, 1.0], "
+    "\"size\": [0.1, 1.0, 1.0], \"min\": [4.95, 2.5, 0.5], \"max\": [5.05, 3.5, 1.5]}, "
+    "{\"kind\": \"appeared\", \"points\": 3, \"centroid\": [2.0, -1.0, 0.5], \"size\": [0.2, "
+    "0.2, 0.2], \"min\": [1.9, -1.1, 0.4], \"max\": [2.1, -0.9, 0.6]}, {\"kind\": "
+    "\"disappeared\", \"points\": 2, \"centroid\": [-1.0, 2.0, 1.0], \"size\": [0.2, 0.2, 0.2], "
+    "\"min\": [-1.1, 1.9, 0.9], \"max\": [-0.9, 2.1, 1.1]}], \"moves\": []}\n";
+
 }  // namespace
 
 class TestCompare : public QObject {
@@ -82,6 +131,7 @@ class TestCompare : public QObject {
     void windowRefusesMissingInputs();
     void loadsCloudsOffTheGuiThread();
     void failedGarbledAndCancelledRunsKeepTheState();
+    void flightLogsAreComparedWithWhatEachFlightSaw();
 #ifdef KESTREL_TOOL_PATH
     void scenarioPairAutomatic();
     void scenarioPairFromAManualGuess();
@@ -385,6 +435,120 @@ void TestCompare::failedGarbledAndCancelledRunsKeepTheState() {
     QVERIFY(!w.running());
     QVERIFY(!w.result());
     QCOMPARE(w.view()->pointCount(), kSmall.size());
+}
+
+// Two flight logs: the tool is asked for what each flight saw (--not-observed), the points only
+// one flight saw are shown, listed and marked as "not observed", apart from the changes; a log
+// and a cloud are not compared.
+void TestCompare::flightLogsAreComparedWithWhatEachFlightSaw() {
+    QTemporaryDir dir;
+    const QString a = writeLog(dir.filePath(QStringLiteral("a.kbb")));
+    const QString b = writeLog(dir.filePath(QStringLiteral("b.kbb")));
+    // The arguments: --not-observed for logs only.
+    CompareRequest req;
+    req.a = a;
+    req.b = b;
+    QVERIFY(req.logs());
+    QStringList args = diffArguments(req, dir.path());
+    QVERIFY(args.contains(QLatin1String("--not-observed")));
+    QCOMPARE(args.at(args.indexOf(QLatin1String("--not-observed")) + 1),
+             dir.filePath(QLatin1String(kNotObservedPcd)));
+    req.b = dir.filePath(QStringLiteral("b.ply"));
+    QVERIFY(!req.logs());
+    QVERIFY(!diffArguments(req, dir.path()).contains(QLatin1String("--not-observed")));
+
+    // The JSON: the third kind, its count; a log result without the count is refused.
+    QString error;
+    const auto r = parseDiffJson(kLogsJson, &error);
+    QVERIFY2(r, qPrintable(error));
+    QVERIFY(r->visibility_checked);
+    QCOMPARE(r->not_observed_points, 4);
+    QCOMPARE(r->clusters[0].kind, CompareCluster::Kind::NotObserved);
+    QVERIFY(clustersCsv(*r).split('\n')[1].startsWith("1,not_observed,4,"));
+    QByteArray no_count = kLogsJson;
+    no_count.replace("\"not_observed_points\": 4", "\"not_observed_points\": null");
+    QVERIFY(!parseDiffJson(no_count, &error));
+    QVERIFY2(error.contains(QLatin1String("not_observed_points")), qPrintable(error));
+    const auto clouds = parseDiffJson(kJson, &error);  // the tool's output for clouds
+    QVERIFY(clouds && !clouds->visibility_checked && clouds->not_observed_points == 0);
+
+    CompareWindow w;
+    QVERIFY2(w.loadReference(a, &error), qPrintable(error));
+    QCOMPARE(w.view()->pointCount(), std::size_t(6));  // the log's scans, re-projected
+    // A log against a cloud: refused, with the reason.
+    const QString cloud = dir.filePath(QStringLiteral("b.xyz"));
+    QVERIFY(writeXyz(cloud, kSmall));
+    QVERIFY(w.loadNew(cloud, &error));
+    QVERIFY(!w.run(&error));
+    QVERIFY2(error.contains(QLatin1String("two flight logs or two clouds")), qPrintable(error));
+
+    // Two logs, against a stand-in that writes the tool's point files and prints its JSON.
+    QVERIFY2(w.loadNew(b, &error), qPrintable(error));
+    const std::vector<ComparePoint> appeared = {{2, -1, 0.5}, {2.05, -1, 0.5}, {2, -0.95, 0.5}};
+    const std::vector<ComparePoint> gone = {{-1, 2, 1}, {-1.05, 2, 1}};
+    const std::vector<ComparePoint> unseen = {{5, 3, 1}, {5, 3.2, 1}, {5, 2.8, 1}, {5, 3, 1.3}};
+    std::string why;
+    for (const auto& [name, pts] :
+         {std::pair{"ap.pcd", &appeared}, std::pair{"di.pcd", &gone}, std::pair{"no.pcd", &unseen}})
+        QVERIFY(widgets::writeCloud(dir.filePath(QLatin1String(name)).toStdString(),
+                                    widgets::CloudFormat::Pcd, *pts, &why));
+    QFile json(dir.filePath(QStringLiteral("logs.json")));
+    QVERIFY(json.open(QIODevice::WriteOnly));
+    json.write(kLogsJson);
+    json.close();
+    w.setToolPath(
+        writeDouble(dir.path(), QStringLiteral("while [ $# -gt 0 ]; do case \"$1\" in\n"
+                                               "  --appeared) cp '%1/ap.pcd' \"$2\"; shift ;;\n"
+                                               "  --disappeared) cp '%1/di.pcd' \"$2\"; shift ;;\n"
+                                               "  --not-observed) cp '%1/no.pcd' \"$2\"; shift ;;\n"
+                                               "esac; shift; done\ncat '%1/logs.json'")
+                                    .arg(dir.path())));
+    QSignalSpy ended(&w, &CompareWindow::runEnded);
+    QVERIFY2(w.run(&error), qPrintable(error));
+    QVERIFY(ended.wait(10000));
+    QVERIFY2(ended.last().at(0).toBool(), qPrintable(ended.last().at(1).toString()));
+    QVERIFY2(ended.last().at(1).toString().contains(QLatin1String("2 change clusters")) &&
+                 ended.last().at(1).toString().contains(QLatin1String("not observed")),
+             qPrintable(ended.last().at(1).toString()));
+    QCOMPARE(w.notObserved().size(), unseen.size());
+
+    // The table names the three kinds.
+    QTableWidget* t = w.clusterTable();
+    QCOMPARE(t->rowCount(), 3);
+    QCOMPARE(t->item(0, 1)->text(), QStringLiteral("not observed"));
+    QCOMPARE(t->item(1, 1)->text(), QStringLiteral("appeared"));
+    QCOMPARE(t->item(2, 1)->text(), QStringLiteral("disappeared"));
+    // The view: both previews unchanged, the tool's points over them with their kinds.
+    QCOMPARE(w.view()->colourMode(), widgets::CloudView::ColourMode::Label);
+    QCOMPARE(w.view()->pointCount(), std::size_t(6 + 6 + 3 + 2 + 4));
+    std::size_t count[CompareWindow::kChangeLabels] = {};
+    for (std::size_t i = 0; i < w.view()->pointCount(); ++i)
+        ++count[w.view()->pointLabel(i)];
+    QCOMPARE(count[CompareWindow::kUnchanged], std::size_t(12));
+    QCOMPARE(count[CompareWindow::kAppeared], appeared.size());
+    QCOMPARE(count[CompareWindow::kDisappeared], gone.size());
+    QCOMPARE(count[CompareWindow::kNotObserved], unseen.size());
+    QCOMPARE(count[CompareWindow::kMoved], std::size_t(0));
+    // Each kind its own colour, named in the legend; the markers say which is which.
+    std::set<QRgb> colours;
+    for (int k = 0; k < CompareWindow::kChangeLabels; ++k)
+        colours.insert(CompareWindow::labelColour(k).rgb());
+    QCOMPARE(colours.size(), std::size_t(CompareWindow::kChangeLabels));
+    QCOMPARE(w.view()->labelPalette()[CompareWindow::kNotObserved].colour,
+             CompareWindow::labelColour(CompareWindow::kNotObserved));
+    QStringList names;
+    for (const auto& e : w.legend()->entries())
+        names << e.text;
+    QVERIFY2(names.filter(QLatin1String("not observed")).size() == 1, qPrintable(names.join(", ")));
+    const auto markers = w.view()->markers(QLatin1String(CompareWindow::kClusterMarkers));
+    QCOMPARE(markers.size(), 3u);
+    QCOMPARE(markers[0].text, QStringLiteral("#1 not observed"));
+    QCOMPARE(markers[0].colour, CompareWindow::labelColour(CompareWindow::kNotObserved));
+    QCOMPARE(markers[1].text, QStringLiteral("#2 appeared"));
+    // A cluster of them is framed and its points drawn like the changes'.
+    t->selectRow(0);
+    QCOMPARE(w.shownCluster(), 0);
+    QVERIFY((w.view()->cameraPose().focal - Eigen::Vector3d(5, 3, 1)).norm() < 1e-6);
 }
 
 #ifdef KESTREL_TOOL_PATH

@@ -89,6 +89,15 @@ std::optional<CompareResult> parseDiffJson(const QByteArray& json, QString* erro
     if (!readCount(o, "appeared_points", &r.appeared_points, error) ||
         !readCount(o, "disappeared_points", &r.disappeared_points, error))
         return std::nullopt;
+    // Absent or null without logs; with them, a count of the points seen by one flight only.
+    const QJsonValue vis = o.value(QLatin1String("visibility_checked"));
+    if (!(vis.isBool() || vis.isNull() || vis.isUndefined())) {
+        fail(error, QStringLiteral("'visibility_checked' is not true, false or null"));
+        return std::nullopt;
+    }
+    r.visibility_checked = vis.toBool(false);
+    if (r.visibility_checked && !readCount(o, "not_observed_points", &r.not_observed_points, error))
+        return std::nullopt;
     const QJsonValue clusters = o.value(QLatin1String("clusters"));
     if (!clusters.isArray()) {
         fail(error, QStringLiteral("'clusters' is not a list"));
@@ -102,6 +111,8 @@ std::optional<CompareResult> parseDiffJson(const QByteArray& json, QString* erro
             k.kind = CompareCluster::Kind::Appeared;
         } else if (kind == QLatin1String("disappeared")) {
             k.kind = CompareCluster::Kind::Disappeared;
+        } else if (kind == QLatin1String("not_observed")) {
+            k.kind = CompareCluster::Kind::NotObserved;
         } else {
             fail(error, QStringLiteral("unknown cluster kind '%1'").arg(kind));
             return std::nullopt;
@@ -143,6 +154,10 @@ std::optional<CompareResult> parseDiffJson(const QByteArray& json, QString* erro
     return r;
 }
 
+bool isFlightLog(const QString& path) {
+    return path.endsWith(QLatin1String(".kbb"), Qt::CaseInsensitive);
+}
+
 QStringList diffArguments(const CompareRequest& request, const QString& out_dir) {
     const QDir dir(out_dir);
     QStringList args{QStringLiteral("diff"),
@@ -155,9 +170,10 @@ QStringList diffArguments(const CompareRequest& request, const QString& out_dir)
                      QStringLiteral("--appeared"),
                      dir.filePath(QLatin1String(kAppearedPcd)),
                      QStringLiteral("--disappeared"),
-                     dir.filePath(QLatin1String(kDisappearedPcd)),
-                     QStringLiteral("--threshold"),
-                     QString::number(request.threshold_m, 'g', 9)};
+                     dir.filePath(QLatin1String(kDisappearedPcd))};
+    if (request.logs())
+        args << QStringLiteral("--not-observed") << dir.filePath(QLatin1String(kNotObservedPcd));
+    args << QStringLiteral("--threshold") << QString::number(request.threshold_m, 'g', 9);
     if (request.init) {
         const auto& i = *request.init;
         args << QStringLiteral("--init")
@@ -176,8 +192,9 @@ QByteArray clustersCsv(const CompareResult& result) {
     for (std::size_t i = 0; i < result.clusters.size(); ++i) {
         const CompareCluster& c = result.clusters[i];
         out += QString::number(i + 1) + QLatin1Char(',');
-        out += c.kind == CompareCluster::Kind::Appeared ? QStringLiteral("appeared")
-                                                        : QStringLiteral("disappeared");
+        out += c.kind == CompareCluster::Kind::Appeared      ? QStringLiteral("appeared")
+               : c.kind == CompareCluster::Kind::Disappeared ? QStringLiteral("disappeared")
+                                                             : QStringLiteral("not_observed");
         out += QLatin1Char(',') + QString::number(c.points);
         for (const Eigen::Vector3d* v : {&c.centroid, &c.size, &c.min, &c.max})
             for (int k = 0; k < 3; ++k)

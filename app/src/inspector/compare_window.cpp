@@ -23,10 +23,12 @@
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 #include <set>
 
 #include "kestrel/station/inspector/tool_job.h"
+#include "kestrel/station/logs/flight_log_analysis.h"
 #include "kestrel/widgets/cloud_dose.h"
 #include "kestrel/widgets/cloud_file.h"
 #include "kestrel/widgets/cloud_loader.h"
@@ -53,8 +55,21 @@ enum Column {
     kCols
 };
 
+// A cloud file, or a flight log's scans re-projected (its preview: the tool builds its own cloud).
 std::optional<std::vector<ComparePoint>> readPoints(const QString& path, QString* error) {
     std::string why;
+    if (isFlightLog(path)) {
+        const auto analysis = analyseFlightLog(path.toStdString(), AnalysisOptions{}, &why);
+        if (!analysis) {
+            *error = QString::fromStdString(why);
+            return std::nullopt;
+        }
+        std::vector<ComparePoint> pts;
+        pts.reserve(analysis->cloud.size());
+        for (const CloudPoint& p : analysis->cloud)
+            pts.push_back({p.x, p.y, p.z});
+        return pts;
+    }
     auto pts = widgets::readCloud(path.toStdString(), &why);
     if (!pts) {
         *error = QString::fromStdString(why);
@@ -412,8 +427,16 @@ CompareRequest CompareWindow::request() const {
 void CompareWindow::browse(bool reference) {
     const QString path = QFileDialog::getOpenFileName(
         this, reference ? tr("Reference cloud (A)") : tr("New cloud (B)"), QString(),
-        tr("Clouds (*.ply *.pcd *.xyz *.csv)"));
+        tr("Clouds and flight logs (*.ply *.pcd *.xyz *.csv *.kbb)"));
     if (path.isEmpty()) return;
+    if (isFlightLog(path)) {  // its analysis, here: the inspector opens a log the same way
+        QString error;
+        if (!(reference ? loadReference(path, &error) : loadNew(path, &error))) {
+            setStatus(error, true);
+            QMessageBox::warning(this, tr("Compare inspections"), error);
+        }
+        return;
+    }
     startLoad(reference, path);  // off the GUI thread; a failure is shown when it ends
 }
 
@@ -471,6 +494,12 @@ bool CompareWindow::run(QString* error) {
         *error = tr("Load the reference cloud (A) and the new cloud (B) first.");
         return false;
     }
+    if (isFlightLog(a_path_) != isFlightLog(b_path_)) {
+        *error =
+            tr("Compare two flight logs or two clouds: the check of what each flight saw "
+               "needs both flights' beams.");
+        return false;
+    }
     auto dir = std::make_unique<QTemporaryDir>();
     if (!dir->isValid()) {
         *error = tr("cannot create a temporary directory: %1").arg(dir->errorString());
@@ -517,8 +546,21 @@ void CompareWindow::onFinished() {
     const auto app = readPoints(dir.filePath(QLatin1String(kAppearedPcd)), &why);
     const auto dis =
         app ? readPoints(dir.filePath(QLatin1String(kDisappearedPcd)), &why) : std::nullopt;
-    if (!app || !dis) {
+    const bool logs = isFlightLog(a_path_);
+    auto unseen = dis && logs ? readPoints(dir.filePath(QLatin1String(kNotObservedPcd)), &why)
+                              : std::optional<std::vector<ComparePoint>>(std::in_place);
+    if (!app || !dis || !unseen) {
         endRun(false, tr("The comparison's result cannot be read: %1").arg(why), true);
+        return;
+    }
+    if (logs != parsed->visibility_checked ||
+        static_cast<qint64>(unseen->size()) != parsed->not_observed_points) {
+        endRun(false,
+               tr("The comparison's result cannot be read: it says %1 points were seen by one "
+                  "flight only, its file holds %2")
+                   .arg(parsed->not_observed_points)
+                   .arg(unseen->size()),
+               true);
         return;
     }
     if (static_cast<qint64>(app->size()) != parsed->appeared_points ||
@@ -536,19 +578,28 @@ void CompareWindow::onFinished() {
     result_ = std::move(parsed);
     appeared_ = *app;
     disappeared_ = *dis;
+    not_observed_ = std::move(*unseen);
     result_dir_ = std::move(pending_dir_);
     result_threshold_ = pending_threshold_;
     fillTable();
     showResult();
-    endRun(true,
-           tr("%1 change clusters, %2 of them a moved object; %3 points appeared, %4 "
-              "disappeared (threshold %5 m).")
-               .arg(result_->clusters.size())
-               .arg(result_->moves.size())
-               .arg(result_->appeared_points)
-               .arg(result_->disappeared_points)
-               .arg(result_threshold_, 0, 'f', 3),
-           false);
+    const auto changes = std::count_if(
+        result_->clusters.begin(), result_->clusters.end(),
+        [](const CompareCluster& c) { return c.kind != CompareCluster::Kind::NotObserved; });
+    QString summary = tr("%1 change clusters, %2 of them a moved object; %3 points appeared, %4 "
+                         "disappeared (threshold %5 m).")
+                          .arg(changes)
+                          .arg(result_->moves.size())
+                          .arg(result_->appeared_points)
+                          .arg(result_->disappeared_points)
+                          .arg(result_threshold_, 0, 'f', 3);
+    if (result_->visibility_checked)
+        summary +=
+            QLatin1Char(' ') + tr("%1 clusters (%2 points) seen by one flight only: not "
+                                  "observed by the other, no change.")
+                                   .arg(static_cast<qint64>(result_->clusters.size()) - changes)
+                                   .arg(result_->not_observed_points);
+    endRun(true, summary, false);
 }
 
 void CompareWindow::endRun(bool ok, const QString& message, bool tell) {

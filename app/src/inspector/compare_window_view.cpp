@@ -87,6 +87,18 @@ bool CompareWindow::nudge(int key, Qt::KeyboardModifiers modifiers) {
     return true;
 }
 
+const std::vector<ComparePoint>& CompareWindow::pointsOfKind(CompareCluster::Kind kind) const {
+    switch (kind) {
+        case CompareCluster::Kind::Appeared:
+            return appeared_;
+        case CompareCluster::Kind::Disappeared:
+            return disappeared_;
+        case CompareCluster::Kind::NotObserved:
+            break;
+    }
+    return not_observed_;
+}
+
 QColor CompareWindow::previewColour(bool reference) {
     return reference ? kPreviewA : kPreviewB;
 }
@@ -99,6 +111,8 @@ QColor CompareWindow::labelColour(int label) {
             return QColor(80, 140, 255);  // blue: gone from A
         case kMoved:
             return QColor(255, 170, 0);  // amber: both ends of a move
+        case kNotObserved:
+            return QColor(190, 110, 230);  // violet: seen by one flight only, no change
         default:
             return QColor::fromRgb(CloudView::kUnlabelledRgb);  // unchanged: grey
     }
@@ -106,19 +120,30 @@ QColor CompareWindow::labelColour(int label) {
 
 QString CompareWindow::clusterKindText(int row) const {
     if (!result_ || row < 0 || row >= static_cast<int>(result_->clusters.size())) return QString();
-    return result_->clusters[static_cast<std::size_t>(row)].kind == CompareCluster::Kind::Appeared
-               ? tr("appeared")
-               : tr("disappeared");
+    switch (result_->clusters[static_cast<std::size_t>(row)].kind) {
+        case CompareCluster::Kind::Appeared:
+            return tr("appeared");
+        case CompareCluster::Kind::Disappeared:
+            return tr("disappeared");
+        case CompareCluster::Kind::NotObserved:
+            break;
+    }
+    return tr("not observed");
 }
 
 void CompareWindow::updateLegend() {
     if (showing_result_) {
         legend_->setTitle(tr("Changes"));
-        legend_->setEntries({{labelColour(kUnchanged), tr("unchanged (A and aligned B)")},
-                             {labelColour(kAppeared), tr("appeared (in B only)")},
-                             {labelColour(kDisappeared), tr("disappeared (in A only)")},
-                             {labelColour(kMoved), tr("moved (both places)")},
-                             {kPreviewB, tr("selected cluster")}});
+        std::vector<widgets::ColourLegend::Entry> entries{
+            {labelColour(kUnchanged), tr("unchanged (A and aligned B)")},
+            {labelColour(kAppeared), tr("appeared (in B only)")},
+            {labelColour(kDisappeared), tr("disappeared (in A only)")},
+            {labelColour(kMoved), tr("moved (both places)")}};
+        if (result_ && result_->visibility_checked)
+            entries.push_back({labelColour(kNotObserved),
+                               tr("not observed (the other flight never looked there)")});
+        entries.push_back({kPreviewB, tr("selected cluster")});
+        legend_->setEntries(entries);
     } else {
         legend_->setTitle(tr("Preview"));
         legend_->setEntries(
@@ -146,8 +171,9 @@ void CompareWindow::updateClusterMarkers() {
             m.text = mv->from == row ? tr("#%1 moved to #%2").arg(row + 1).arg(mv->to + 1)
                                      : tr("#%1 moved from #%2").arg(row + 1).arg(mv->from + 1);
         } else {
-            const bool appeared = c.kind == CompareCluster::Kind::Appeared;
-            m.colour = labelColour(appeared ? kAppeared : kDisappeared);
+            m.colour = labelColour(c.kind == CompareCluster::Kind::Appeared      ? kAppeared
+                                   : c.kind == CompareCluster::Kind::Disappeared ? kDisappeared
+                                                                                 : kNotObserved);
             m.text = tr("#%1 %2").arg(row + 1).arg(clusterKindText(row));
         }
         markers.push_back(std::move(m));
@@ -188,11 +214,30 @@ void CompareWindow::showResult() {
     for (const CompareMove& m : result_->moves)
         for (const int index : {m.from, m.to}) {
             const CompareCluster& k = result_->clusters[static_cast<std::size_t>(index)];
-            const auto pts =
-                pointsInCluster(k.kind == CompareCluster::Kind::Appeared ? appeared_ : disappeared_,
-                                k, result_threshold_ / 2);
+            const auto pts = pointsInCluster(pointsOfKind(k.kind), k, result_threshold_ / 2);
             moved.insert(pts.begin(), pts.end());
         }
+    const std::vector<ComparePoint> b_aligned = transformed(b_, result_->b_to_a);
+    view_->setColourMode(CloudView::ColourMode::Label);
+    if (result_->visibility_checked) {
+        // Logs: A and B are the previews (the scans re-projected), not the clouds the tool built
+        // and compared, so none of their points is one of the tool's: they stay unchanged, and
+        // the tool's change and not-observed points are drawn over them with their kinds.
+        view_->appendPoints(a_, std::vector<std::uint8_t>(a_.size(), kUnchanged));
+        view_->appendPoints(b_aligned, std::vector<std::uint8_t>(b_aligned.size(), kUnchanged));
+        for (const auto* set : {&appeared_, &disappeared_, &not_observed_}) {
+            const std::uint8_t kind = set == &appeared_      ? kAppeared
+                                      : set == &disappeared_ ? kDisappeared
+                                                             : kNotObserved;
+            std::vector<std::uint8_t> labels(set->size(), kind);
+            for (std::size_t i = 0; i < set->size(); ++i)
+                if (kind != kNotObserved && moved.count((*set)[i])) labels[i] = kMoved;
+            view_->appendPoints(*set, labels);
+        }
+        view_->setCameraPreset(widgets::CameraPreset::Perspective);
+        retranslateUi();
+        return;
+    }
     // The kinds as a nearest-change lookup (its value: the label), reaching below the threshold.
     std::vector<widgets::DoseSample> samples;
     samples.reserve(appeared_.size() + disappeared_.size());
@@ -211,8 +256,6 @@ void CompareWindow::showResult() {
         }
         return labels;
     };
-    const std::vector<ComparePoint> b_aligned = transformed(b_, result_->b_to_a);
-    view_->setColourMode(CloudView::ColourMode::Label);
     view_->appendPoints(a_, labelled(a_));
     view_->appendPoints(b_aligned, labelled(b_aligned));
     view_->setCameraPreset(widgets::CameraPreset::Perspective);
@@ -225,8 +268,7 @@ void CompareWindow::showCluster(int row) {
     // Its points drawn larger, in red — both ends of a move.
     auto points_of = [&](int index) {
         const CompareCluster& k = result_->clusters[static_cast<std::size_t>(index)];
-        return pointsInCluster(k.kind == CompareCluster::Kind::Appeared ? appeared_ : disappeared_,
-                               k, result_threshold_ / 2);
+        return pointsInCluster(pointsOfKind(k.kind), k, result_threshold_ / 2);
     };
     std::vector<ComparePoint> marked = points_of(row);
     if (const CompareMove* m = result_->moveOf(row)) {

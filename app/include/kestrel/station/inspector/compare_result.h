@@ -23,7 +23,8 @@ namespace kestrel::station {
 using ComparePoint = std::array<float, 3>;  // x, y, z, metres
 
 struct CompareCluster {
-    enum class Kind { Appeared, Disappeared } kind = Kind::Appeared;
+    // NotObserved (logs only): a surface one flight saw where the other never looked — no change.
+    enum class Kind { Appeared, Disappeared, NotObserved } kind = Kind::Appeared;
     qint64 points = 0;
     Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
     Eigen::Vector3d size = Eigen::Vector3d::Zero();  // extent of its bounds, m
@@ -43,6 +44,10 @@ struct CompareResult {
     double fitness_m2 = std::numeric_limits<double>::quiet_NaN();
     bool converged = true;
     qint64 appeared_points = 0, disappeared_points = 0;
+    // Two flight logs compared: every change was checked against the other flight's beams, and
+    // not_observed_points were seen by one flight only (the tool's null without logs: false, 0).
+    bool visibility_checked = false;
+    qint64 not_observed_points = 0;
     std::vector<CompareCluster> clusters;  // largest first, as the tool lists them
     std::vector<CompareMove> moves;
 
@@ -58,9 +63,14 @@ struct CompareResult {
 // unknown cluster kind, a move whose indices are not a disappeared then an appeared cluster).
 std::optional<CompareResult> parseDiffJson(const QByteArray& json, QString* error);
 
+// A black-box flight log (.kbb), which the tool compares with visibility (not a cloud file).
+bool isFlightLog(const QString& path);
+
 // What the window asks of the comparison.
 struct CompareRequest {
-    QString a, b;  // cloud files (.ply, .pcd or .xyz: what the tool reads)
+    // Cloud files (.ply, .pcd or .xyz: what the tool reads), or two flight logs (.kbb).
+    QString a, b;
+    bool logs() const { return isFlightLog(a) && isFlightLog(b); }
     double threshold_m = 0.10;
     // Quick manual initial alignment (turn B by yaw about z, then shift); nullopt: automatic.
     struct Init {
@@ -73,15 +83,18 @@ inline constexpr char kDifferencesPly[] = "differences.ply";
 inline constexpr char kDifferencesPcd[] = "differences.pcd";
 inline constexpr char kAppearedPcd[] = "appeared.pcd";
 inline constexpr char kDisappearedPcd[] = "disappeared.pcd";
+inline constexpr char kNotObservedPcd[] = "not_observed.pcd";
 // `diff A B -o DIR/differences.ply -o DIR/differences.pcd --appeared DIR/appeared.pcd
-//  --disappeared DIR/disappeared.pcd --threshold T [--init X,Y,Z,YAW] --json --progress`.
+//  --disappeared DIR/disappeared.pcd [--not-observed DIR/not_observed.pcd: logs]
+//  --threshold T [--init X,Y,Z,YAW] --json --progress`.
 QStringList diffArguments(const CompareRequest& request, const QString& out_dir);
 
 // The clusters, one CSV row each after a header:
 // `number,kind,points,centre_x,centre_y,centre_z,size_x,size_y,size_z,min_x,min_y,min_z,max_x,
 // max_y,max_z,moved_with,moved_m` (metres, A's frame, millimetre resolution; number counts from
-// 1 as the window's table; moved_with: the number of the other cluster of a move, and moved_m
-// the distance between their centres, both empty for a cluster that is not part of one).
+// 1 as the window's table; kind appeared, disappeared or not_observed; moved_with: the number of
+// the other cluster of a move, and moved_m the distance between their centres, both empty for a
+// cluster that is not part of one).
 QByteArray clustersCsv(const CompareResult& result);
 
 // The B→A transform applied to each point.

@@ -8,6 +8,13 @@
 // threshold, and runs the comparison: `kestrel-tool diff … --json --progress` as a child process
 // (ToolJob, tool_job.h; the station never links PCL), with a progress bar and Cancel.
 //
+// Two black-box flight logs (.kbb) instead of clouds: each is previewed as its scans re-projected
+// (flight_log_analysis.h), and the tool builds each flight's cloud as postprocess does and casts
+// every beam (`diff A.kbb B.kbb`, cloud_diff.h): a change must lie where the other flight's beams
+// passed through free space, and a surface the other flight never looked at is "not observed"
+// (issue 23 §3), shown in its own colour, listed and marked like the changes but no change. A
+// log and a cloud are not compared (the visibility check needs both flights' beams).
+//
 // The result: A and B aligned onto it in one CloudView, the changed points coloured by kind
 // (appeared / disappeared; unchanged points grey; a legend under the view), the alignment found
 // (B→A translation, yaw, ICP fitness and its square root as RMS), and a table of the change
@@ -25,7 +32,9 @@
 //
 // Colouring: the result is shown in CloudView's Label mode — each point of A and of aligned B
 // carries its change kind (ChangeLabel: unchanged, appeared, disappeared, or moved for the points
-// of a cluster that is one end of a move), the legend names the kinds with their colours, and
+// of a cluster that is one end of a move; for logs, whose clouds the tool built itself, A and B
+// stay unchanged and the tool's change and not-observed points are drawn with their kinds over
+// them), the legend names the kinds with their colours, and
 // every cluster's centre carries a marker "#n kind" (cloud_markers.h), the selected one
 // highlighted. A point's kind is that of the nearest change point within kChangeReachM (the tool
 // writes the change points as its own copies of A's and aligned B's points; the reach stays below
@@ -70,8 +79,14 @@ class CompareWindow : public QWidget {
     Q_OBJECT
   public:
     // The view's point labels (CloudView Label mode) and palette order.
-    enum ChangeLabel : std::uint8_t { kUnchanged = 0, kAppeared = 1, kDisappeared = 2, kMoved = 3 };
-    static constexpr int kChangeLabels = 4;
+    enum ChangeLabel : std::uint8_t {
+        kUnchanged = 0,
+        kAppeared = 1,
+        kDisappeared = 2,
+        kMoved = 3,
+        kNotObserved = 4  // two flight logs compared: seen by one flight only, no change
+    };
+    static constexpr int kChangeLabels = 5;
     // How far from a change point a view point takes its kind (see above).
     static constexpr double kChangeReachM = 0.005;
     // The name of the view's marker set holding the clusters' centres.
@@ -119,6 +134,7 @@ class CompareWindow : public QWidget {
     // The result's change points by kind (A's frame).
     const std::vector<ComparePoint>& appeared() const { return appeared_; }
     const std::vector<ComparePoint>& disappeared() const { return disappeared_; }
+    const std::vector<ComparePoint>& notObserved() const { return not_observed_; }
     // Frames cluster `row` of the table (as selecting it does).
     void showCluster(int row);
 
@@ -211,7 +227,8 @@ class CompareWindow : public QWidget {
     std::vector<ComparePoint> a_, b_;
     std::optional<CompareResult> result_;
     double result_threshold_ = 0;
-    std::vector<ComparePoint> appeared_, disappeared_;
+    std::vector<ComparePoint> appeared_, disappeared_, not_observed_;
+    const std::vector<ComparePoint>& pointsOfKind(CompareCluster::Kind kind) const;
     int shown_cluster_ = -1;
     bool showing_result_ = false;   // the view holds the result (else the preview of A and B)
     bool preview_holds_a_ = false;  // the cloud layer holds A alone, flat (the preview's)
