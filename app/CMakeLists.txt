@@ -20,6 +20,7 @@ add_library(kestrel_station_core STATIC
     src/help_dialogs.cpp
     src/inspector/dose_sources_overlay.cpp
     src/inspector/inspector_feed.cpp
+    src/inspector/live_dose_sources.cpp
     src/inspector/inspector_window.cpp
     src/main_window.cpp
     src/pilot/map_feed.cpp
@@ -67,6 +68,7 @@ add_library(kestrel_station_core STATIC
     include/kestrel/station/help_dialogs.h
     include/kestrel/station/inspector/dose_sources_overlay.h
     include/kestrel/station/inspector/inspector_feed.h
+    include/kestrel/station/inspector/live_dose_sources.h
     include/kestrel/station/inspector/inspector_window.h
     include/kestrel/station/link/link.h
     include/kestrel/station/main_window.h

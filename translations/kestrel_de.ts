@@ -407,6 +407,10 @@
             <numerusform>Strahlungsquellen: %n gefunden (Modell gewählt nach %1)</numerusform>
         </translation>
     </message>
+    <message>
+        <source>(updating…)</source>
+        <translation>(wird aktualisiert…)</translation>
+    </message>
 </context>
 <context>
     <name>kestrel::station::FlightLogMenu</name>
@@ -823,7 +827,7 @@
     </message>
     <message>
         <source>cannot create a temporary directory: %1</source>
-        <translation>temporäres Verzeichnis kann nicht angelegt werden: %1</translation>
+        <translation>kann kein temporäres Verzeichnis anlegen: %1</translation>
     </message>
     <message>
         <source>Post-process</source>
@@ -870,6 +874,28 @@
 (%2, %3, %4) m</source>
         <translation>%1 µSv/h
 (%2, %3, %4) m</translation>
+    </message>
+</context>
+<context>
+    <name>kestrel::station::LiveDoseSources</name>
+    <message>
+        <source>A live estimate is already running.</source>
+        <translation>Eine Live-Schätzung läuft bereits.</translation>
+    </message>
+    <message>
+        <source>%1 dose readings so far: at least %2 are needed for an estimate.</source>
+        <translation>Bisher %1 Dosismesswerte: für eine Schätzung sind mindestens %2 nötig.</translation>
+    </message>
+    <message>
+        <source>cannot create a temporary directory: %1</source>
+        <translation>kann kein temporäres Verzeichnis anlegen: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Live, from %n dose readings: %1</source>
+        <translation>
+            <numerusform>Live, aus %n Dosismesswert: %1</numerusform>
+            <numerusform>Live, aus %n Dosismesswerten: %1</numerusform>
+        </translation>
     </message>
 </context>
 <context>

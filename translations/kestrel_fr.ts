@@ -407,6 +407,10 @@
             <numerusform>Sources de rayonnement : %n trouvées (modèle choisi par %1)</numerusform>
         </translation>
     </message>
+    <message>
+        <source>(updating…)</source>
+        <translation>(mise à jour…)</translation>
+    </message>
 </context>
 <context>
     <name>kestrel::station::FlightLogMenu</name>
@@ -823,7 +827,7 @@
     </message>
     <message>
         <source>cannot create a temporary directory: %1</source>
-        <translation>impossible de créer un répertoire temporaire : %1</translation>
+        <translation>impossible de créer un dossier temporaire : %1</translation>
     </message>
     <message>
         <source>Post-process</source>
@@ -870,6 +874,28 @@
 (%2, %3, %4) m</source>
         <translation>%1 µSv/h
 (%2, %3, %4) m</translation>
+    </message>
+</context>
+<context>
+    <name>kestrel::station::LiveDoseSources</name>
+    <message>
+        <source>A live estimate is already running.</source>
+        <translation>Une estimation en direct est déjà en cours.</translation>
+    </message>
+    <message>
+        <source>%1 dose readings so far: at least %2 are needed for an estimate.</source>
+        <translation>%1 mesures de dose jusqu&apos;ici : il en faut au moins %2 pour une estimation.</translation>
+    </message>
+    <message>
+        <source>cannot create a temporary directory: %1</source>
+        <translation>impossible de créer un dossier temporaire : %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Live, from %n dose readings: %1</source>
+        <translation>
+            <numerusform>En direct, d&apos;après %n mesure de dose : %1</numerusform>
+            <numerusform>En direct, d&apos;après %n mesures de dose : %1</numerusform>
+        </translation>
     </message>
 </context>
 <context>

@@ -95,10 +95,11 @@ if(TARGET kestrel-onboard)
         ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/smoke-config")
 endif()
 
-kestrel_add_app_test(app_inspector tst_inspector.cpp recording_link.h)
+kestrel_add_app_test(app_inspector tst_inspector.cpp recording_link.h dose_sources_json.h)
 # Flight logs in the inspector: dose colouring, ToolJob (tool_double.sh), and with the daemon and
 # kestrel-tool built, the real post-processing of a simulated flight from the window.
-kestrel_add_app_test(app_inspector_log tst_inspector_log.cpp recording_link.h tool_double.sh)
+kestrel_add_app_test(app_inspector_log tst_inspector_log.cpp recording_link.h dose_sources_json.h
+                     tool_double.sh)
 target_link_libraries(app_inspector_log PRIVATE kestrel::blackbox_format)
 if(TARGET kestrel-tool AND TARGET kestrel-onboard)
     add_dependencies(app_inspector_log kestrel-tool kestrel-onboard)

@@ -7,6 +7,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QFile>
 #include <QLabel>
 #include <QMenu>
 #include <QSignalSpy>
@@ -14,8 +15,11 @@
 #include <QtTest>
 #include <cmath>
 
+#include "dose_sources_json.h"
+#include "kestrel/station/inspector/dose_sources_overlay.h"
 #include "kestrel/station/inspector/inspector_feed.h"
 #include "kestrel/station/inspector/inspector_window.h"
+#include "kestrel/station/inspector/live_dose_sources.h"
 #include "kestrel/widgets/cloud_file.h"
 #include "kestrel/widgets/cloud_view.h"
 #include "kestrel/widgets/colour_legend.h"
@@ -95,6 +99,94 @@ class TestInspector : public QObject {
         link.setConnected(false);
         link.setConnected(true);
         QCOMPARE(w.view()->pathLength(), std::size_t(0));
+    }
+
+    // The live estimate of the sources: nothing before kMinReadings samples; then the tool is
+    // given the samples (time, position, rate) and the live map's points and its estimate is
+    // drawn on the live view and said under it; a new sample brings a new estimate (the old one
+    // shown meanwhile, "updating"); a new connection clears it.
+    void liveDoseSourcesFollowTheSamples() {
+        RecordingLink link;
+        InspectorWindow w(link);
+        LiveDoseSources& live = *w.liveDoseSources();
+        QTemporaryDir dir;
+        const QString script = dir.filePath(QStringLiteral("tool.sh"));
+        QFile f(script);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        // Keeps its arguments and input files, answers after 0.3 s.
+        f.write("#!/bin/sh\necho \"$@\" > '" + dir.path().toUtf8() + "/args.txt'\ncp \"$3\" '" +
+                dir.path().toUtf8() + "/readings.csv'\ncp \"$5\" '" + dir.path().toUtf8() +
+                "/map.xyz'\nsleep 0.3\necho '" + kDoseSourcesJson + "'\n");
+        f.close();
+        f.setPermissions(QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner);
+        w.setToolPath(script);
+        live.setPeriodMs(50);
+        link.setConnected(true);
+        rllc::MapUpdate u;
+        u.points = {{3.0f, 0.25f, 1.5f}, {-2.0f, 4.0f, 0.75f}};
+        emit link.mapReceived(u);
+        int seq = 0;
+        auto tel = [&](double t) {
+            rllc::Telemetry m;
+            m.t = t;
+            m.x = 0.5 * t;
+            m.y = 1;
+            m.z = 1.5;
+            m.extra.set("dose", "2.25");
+            m.extra.set("dose_seq", std::to_string(++seq));
+            emit link.telemetryReceived(m);
+        };
+        for (int i = 0; i < 29; ++i)
+            tel(i);
+        QString error;
+        QVERIFY(!live.estimateNow(&error));
+        QVERIFY2(error.contains(QLatin1String("at least 30")), qPrintable(error));
+        QTest::qWait(200);
+        QVERIFY(!live.running());
+        QVERIFY(live.status().isEmpty());
+        tel(29);  // the 30th: the next tick estimates
+        QTRY_VERIFY_WITH_TIMEOUT(live.running(), 5000);
+        QTRY_VERIFY_WITH_TIMEOUT(!live.running() && live.overlay()->result(), 10000);
+        QCOMPARE(live.readingsUsed(), std::size_t(30));
+        QFile args(dir.filePath(QStringLiteral("args.txt")));
+        QVERIFY(args.open(QIODevice::ReadOnly));
+        const QString a = QString::fromUtf8(args.readAll());
+        QVERIFY2(a.startsWith(QLatin1String("dose-sources --readings ")) &&
+                     a.contains(QLatin1String("--min-hits 3 --cell 0.1 --json")),
+                 qPrintable(a));
+        QFile csv(dir.filePath(QStringLiteral("readings.csv")));
+        QVERIFY(csv.open(QIODevice::ReadOnly));
+        const QList<QByteArray> rows = csv.readAll().trimmed().split('\n');
+        QCOMPARE(rows.size(), 31);
+        QCOMPARE(rows[0], QByteArray("t,x,y,z,rate"));
+        QCOMPARE(rows[3], QByteArray("2,1,1,1.5,2.25"));
+        QFile xyz(dir.filePath(QStringLiteral("map.xyz")));
+        QVERIFY(xyz.open(QIODevice::ReadOnly));
+        QCOMPARE(xyz.readAll(), QByteArray("3 0.25 1.5\n-2 4 0.75\n"));
+        // Drawn on the live view, said under it.
+        widgets::CloudView& view = *w.view();
+        QCOMPARE(view.markers(QLatin1String(DoseSourcesOverlay::kMarkerSet)).size(), 2u);
+        QCOMPARE(view.ellipsoids().size(), 1u);
+        auto* label = w.findChild<QLabel*>(QStringLiteral("liveDose"));
+        QVERIFY(label);
+        QVERIFY2(label->text().contains(QLatin1String("Live, from 30 dose readings")) &&
+                     label->text().contains(QLatin1String("2 found")),
+                 qPrintable(label->text()));
+        // A new sample: a new estimate, the previous one shown meanwhile.
+        tel(30);
+        QTRY_VERIFY_WITH_TIMEOUT(live.running(), 5000);
+        QCOMPARE(view.markers(QLatin1String(DoseSourcesOverlay::kMarkerSet)).size(), 2u);
+        QVERIFY2(live.status().contains(QLatin1String("updating")), qPrintable(live.status()));
+        QTRY_VERIFY_WITH_TIMEOUT(!live.running(), 10000);
+        QCOMPARE(live.readingsUsed(), std::size_t(31));
+        QTest::qWait(200);
+        QVERIFY(!live.running());  // nothing new: no new run
+        // A new connection clears it.
+        link.setConnected(false);
+        link.setConnected(true);
+        QVERIFY(view.markers(QLatin1String(DoseSourcesOverlay::kMarkerSet)).empty());
+        QVERIFY(view.ellipsoids().empty());
+        QVERIFY(live.status().isEmpty());
     }
 
     // TEL `dose`/`dose_seq` (RLLC.md §5.3): each sample once, at that TEL's position; the

@@ -18,6 +18,7 @@
 #include <QtTest>
 #include <cmath>
 
+#include "dose_sources_json.h"
 #include "kestrel/protocol/blackbox/log_writer.h"
 #include "kestrel/station/inspector/dose_sources_overlay.h"
 #include "kestrel/station/inspector/inspector_window.h"
@@ -77,19 +78,6 @@ QString writeLog(const QString& dir, bool with_dose) {
 QString toolDouble() {
     return QFINDTESTDATA("tool_double.sh");
 }
-
-// kestrel-tool dose-sources' JSON for two sources, the second without an ellipsoid (its
-// covariance failed: nulls).
-const char kSourcesJson[] =
-    R"({"readings":201,"criterion":"QBIC","model_sources":2,"background_usvh":0.1,)"
-    R"("transmission_per_surface":0.5,"sources":[{"position_m":[3.5,1.0,0.5],)"
-    R"("position_sigma_m":[0.05,0.04,0.2],"ellipsoid_95_m":[0.6,0.15,0.1],)"
-    R"("ellipsoid_axes":[[0,0,1],[1,0,0],[0,1,0]],"activity_usvh_1m":412.3,)"
-    R"("activity_sigma_usvh_1m":9.87,"activity_95_usvh_1m":[393.0,431.6]},)"
-    R"({"position_m":[1.0,-2.0,0.0],"position_sigma_m":[null,null,null],)"
-    R"("ellipsoid_95_m":[null,null,null],"ellipsoid_axes":[[null,null,null],[null,null,null],)"
-    R"([null,null,null]],"activity_usvh_1m":3.2,"activity_sigma_usvh_1m":null,)"
-    R"("activity_95_usvh_1m":[null,null]}]})";
 
 // A stand-in for kestrel-tool that records its arguments in DIR/args.txt, then runs `body`.
 QString scriptedTool(const QString& dir, const QByteArray& body) {
@@ -233,7 +221,7 @@ class TestInspectorLog : public QObject {
         QTemporaryDir dir;
         const QString log = writeLog(dir.path(), true);
         w.setToolPath(
-            scriptedTool(dir.path(), QByteArray("sleep 0.3; echo '") + kSourcesJson + "'"));
+            scriptedTool(dir.path(), QByteArray("sleep 0.3; echo '") + kDoseSourcesJson + "'"));
         QString error;
         QVERIFY2(w.openFlightLog(log, &error), qPrintable(error));
         DoseSourcesOverlay& sources = *w.doseSources();
@@ -297,7 +285,8 @@ class TestInspectorLog : public QObject {
         QVERIFY(!sources.result());
         QVERIFY(v.ellipsoids().empty());
         // A log opened while a run goes on replaces it: the old run reports nothing.
-        w.setToolPath(scriptedTool(dir.path(), QByteArray("sleep 2; echo '") + kSourcesJson + "'"));
+        w.setToolPath(
+            scriptedTool(dir.path(), QByteArray("sleep 2; echo '") + kDoseSourcesJson + "'"));
         QVERIFY(w.openFlightLog(log, &error));
         QVERIFY(sources.running());
         w.setToolPath(scriptedTool(dir.path(), "exit 1"));

@@ -15,6 +15,7 @@
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -206,6 +207,103 @@ TEST(DoseSources, AMissingCutOrDoselessLogIsAnError) {
     EXPECT_TRUE(out.empty()) << out;
     EXPECT_NE(err.find("kestrel-tool dose-sources:"), std::string::npos) << err;
     EXPECT_EQ(tool("dose-sources", dir, &out, &err), 2) << "no LOG: bad usage";
+}
+
+// The station's live estimate hands the tool its readings and map points as files
+// (--readings, --shield-points): a source behind a wall of the given points is found with its
+// activity; malformed input is named with its line; a log and --readings at once is bad usage.
+TEST(DoseSources, ReadingsAndShieldPointsFromFiles) {
+    TempDir dir("kestrel-dose-files");
+    // A wall 2 m high along x = 5, y 0..6, swept by a LiDAR: one point per 0.1 m voxel (inside
+    // it, as the daemon's MAP keeps the first return of each), stacked 0.1 m apart.
+    {
+        std::ofstream xyz(dir.file("map.xyz"));
+        for (int k = 0; k < 60; ++k)
+            for (int h = 3; h < 20; ++h)
+                xyz << 5.05 << ' ' << 0.05 + 0.1 * k << ' ' << 0.05 + 0.1 * h << '\n';
+    }
+    // Source (8, 3, 0.5), 200 µSv/h at 1 m; lanes at 1.5 m across x 0..10, those beyond the wall
+    // seen through it (τ 0.5); Poisson counts at 100 counts/s per µSv/h, 1 s each.
+    const Eigen::Vector3d src(8, 3, 0.5);
+    std::mt19937_64 rng(7);
+    std::ofstream csv(dir.file("readings.csv"));
+    csv << "t,x,y,z,rate\n";
+    double t = 0;
+    for (double y = -1; y <= 7.001; y += 1.0)
+        for (double x = 0; x <= 10.001; x += 0.25) {
+            const Eigen::Vector3d p(x, y, 1.5);
+            // Behind: the line to the source crosses the wall (x = 5, y 0..6, below its top).
+            const double y_cross = y + (src.y() - y) * (5.05 - x) / (src.x() - x);
+            const bool behind = x < 5.05 && y_cross >= 0 && y_cross <= 6;
+            const double rate = 0.1 + 200 / (p - src).squaredNorm() * (behind ? 0.5 : 1.0);
+            std::poisson_distribution<long long> counts(rate * 100);
+            csv << t << ',' << x << ',' << y << ',' << 1.5 << ',' << counts(rng) / 100.0 << '\n';
+            t += 1;
+        }
+    csv.close();
+    std::string out, err;
+    ASSERT_EQ(tool("dose-sources --readings " + dir.file("readings.csv") + " --shield-points " +
+                       dir.file("map.xyz") + " --cell 0.1 --json",
+                   dir, &out, &err),
+              0)
+        << err;
+    const auto j = nlohmann::json::parse(out);
+    ASSERT_EQ(j.at("sources").size(), 1u) << out;
+    const auto& s = j.at("sources")[0];
+    const auto& p = s.at("position_m");
+    EXPECT_LT((Eigen::Vector3d(p[0], p[1], p[2]) - src).norm(), 0.2) << out;
+    EXPECT_NEAR(s.at("activity_usvh_1m").get<double>(), 200, 20) << out;
+    EXPECT_NEAR(j.at("transmission_per_surface").get<double>(), 0.5, 0.1) << out;
+    EXPECT_EQ(j.at("sweeps"), 0);
+    EXPECT_EQ(j.at("shield_cells").get<int>(), 60);
+    // Without the points nothing shields: the fit is worse.
+    out.clear();
+    ASSERT_EQ(
+        tool("dose-sources --readings " + dir.file("readings.csv") + " --json", dir, &out, &err), 0)
+        << err;
+    const auto blind = nlohmann::json::parse(out);
+    EXPECT_EQ(blind.at("shield_cells"), 0);
+    EXPECT_GT(blind.at("models")[1].at("deviance").get<double>(),
+              j.at("models")[1].at("deviance").get<double>() + 100);
+
+    // Malformed input: the file and line, nothing on stdout.
+    {
+        std::ofstream bad(dir.file("bad.csv"));
+        bad << "t,x,y,z,rate\n0,1,2,3,0.5\n1,1,2,x,0.5\n";
+    }
+    out.clear();
+    EXPECT_EQ(tool("dose-sources --readings " + dir.file("bad.csv"), dir, &out, &err), 1);
+    EXPECT_TRUE(out.empty()) << out;
+    EXPECT_NE(err.find("bad.csv:3: 'x' is not a number"), std::string::npos) << err;
+    {
+        std::ofstream bad(dir.file("order.csv"));
+        bad << "t,x,y,z,rate\n5,1,2,3,0.5\n4,1,2,3,0.5\n";
+    }
+    EXPECT_EQ(tool("dose-sources --readings " + dir.file("order.csv"), dir, &out, &err), 1);
+    EXPECT_NE(err.find("order.csv:3: out of time order"), std::string::npos) << err;
+    {
+        std::ofstream bad(dir.file("header.csv"));
+        bad << "x,y,z,rate\n1,2,3,0.5\n";
+    }
+    EXPECT_EQ(tool("dose-sources --readings " + dir.file("header.csv"), dir, &out, &err), 1);
+    EXPECT_NE(err.find("header.csv:1: the header must be 't,x,y,z,rate'"), std::string::npos)
+        << err;
+    {
+        std::ofstream bad(dir.file("map_bad.xyz"));
+        bad << "1 2 3\n4 5\n";
+    }
+    EXPECT_EQ(tool("dose-sources --readings " + dir.file("readings.csv") + " --shield-points " +
+                       dir.file("map_bad.xyz"),
+                   dir, &out, &err),
+              1);
+    EXPECT_NE(err.find("map_bad.xyz:2: not 'x y z'"), std::string::npos) << err;
+    EXPECT_EQ(tool("dose-sources --readings " + dir.file("missing.csv"), dir, &out, &err), 1);
+    EXPECT_NE(err.find("missing.csv: cannot be opened"), std::string::npos) << err;
+    // Bad usage: a log and readings; shield points without readings.
+    EXPECT_EQ(tool("dose-sources x.kbb --readings " + dir.file("readings.csv"), dir, &out, &err),
+              2);
+    EXPECT_EQ(tool("dose-sources x.kbb --shield-points " + dir.file("map.xyz"), dir, &out, &err),
+              2);
 }
 
 }  // namespace

@@ -68,15 +68,27 @@ bool DoseSourcesOverlay::running() const {
 }
 
 void DoseSourcesOverlay::start(const QString& tool, const QString& log) {
-    clear();
+    run(tool, {QStringLiteral("dose-sources"), log, QStringLiteral("--json")});
+}
+
+void DoseSourcesOverlay::run(const QString& tool, const QStringList& args, bool keep_shown) {
+    if (keep_shown) {
+        delete job_;
+        job_ = nullptr;
+    } else {
+        clear();
+    }
     // A job per run: the previous one, killed with its child, can report nothing more.
     job_ = new ToolJob(this);
     connect(job_, &ToolJob::finished, this, &DoseSourcesOverlay::onFinished);
-    connect(job_, &ToolJob::failed, this,
-            [this](const QString& why) { setState(State::Failed, why); });
+    connect(job_, &ToolJob::failed, this, [this](const QString& why) {
+        result_.reset();
+        show();
+        setState(State::Failed, why);
+    });
     setState(State::Locating);
     // On failure ToolJob emits failed() at once, which sets the status.
-    job_->start(tool, {QStringLiteral("dose-sources"), log, QStringLiteral("--json")});
+    job_->start(tool, args);
 }
 
 void DoseSourcesOverlay::clear() {
@@ -91,6 +103,8 @@ void DoseSourcesOverlay::onFinished() {
     QString error;
     auto r = parseDoseSourcesJson(job_->output().toUtf8(), &error);
     if (!r) {
+        result_.reset();
+        show();
         setState(State::Unreadable, error);
         return;
     }
@@ -104,6 +118,7 @@ QString DoseSourcesOverlay::status() const {
         case State::None:
             return QString();
         case State::Locating:
+            if (result_) return estimateText() + QLatin1Char(' ') + tr("(updating…)");
             return tr("Radiation sources: locating…");
         case State::Failed:
             return tr("Radiation sources: not estimated (%1)").arg(reason_);
@@ -112,6 +127,10 @@ QString DoseSourcesOverlay::status() const {
         case State::Estimated:
             break;
     }
+    return estimateText();
+}
+
+QString DoseSourcesOverlay::estimateText() const {
     if (result_->sources.empty())
         return tr("Radiation sources: none (the readings are the background, %1 µSv/h)")
             .arg(result_->background, 0, 'f', 3);

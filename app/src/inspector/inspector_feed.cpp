@@ -45,6 +45,7 @@ void InspectorFeed::onTelemetry(const rllc::Telemetry& tel) {
     if (dose_seq_ && *dose_seq_ == *seq) return;  // the same sample, repeated in every TEL
     dose_seq_ = std::string(*seq);
     dose_samples_.push_back({position, *rate});
+    dose_times_.push_back(tel.t);
     if (dose_samples_.size() == 1 || *rate > dose_samples_[hottest_].rate)
         hottest_ = dose_samples_.size() - 1;
     dose_dirty_ = true;
@@ -85,6 +86,7 @@ void InspectorFeed::onStatus(const LinkStatus& status) {
         view_.clearPath();
         applied_.clear();
         dose_samples_.clear();
+        dose_times_.clear();
         dose_seq_.reset();
         dose_dirty_ = false;
         dose_timer_.stop();

@@ -21,6 +21,7 @@
 #include "kestrel/station/inspector/compare_window.h"
 #include "kestrel/station/inspector/dose_sources_overlay.h"
 #include "kestrel/station/inspector/inspector_feed.h"
+#include "kestrel/station/inspector/live_dose_sources.h"
 #include "kestrel/station/inspector/tool_job.h"
 #include "kestrel/station/logs/flight_log_analysis.h"
 #include "kestrel/widgets/cloud_dose.h"
@@ -166,10 +167,14 @@ InspectorWindow::InspectorWindow(Link& link, QWidget* parent) : QWidget(parent, 
     auto* live_dose = new QLabel(this);  // found by name in retranslateUi()
     live_dose->setObjectName(QStringLiteral("liveDose"));
     live_dose->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    live_sources_ = new LiveDoseSources(feed_, view_, this);
+    live_sources_->setToolPath(tool_path_);
     connect(feed_, &InspectorFeed::doseChanged, live_dose, [this, live_dose] {
-        live_dose->setText(liveDoseText(*feed_));
+        live_dose->setText(liveDoseLines());
         updateHotSpotMarkers();
     });
+    connect(live_sources_, &LiveDoseSources::changed, live_dose,
+            [this, live_dose] { live_dose->setText(liveDoseLines()); });
 
     auto* bar = new QHBoxLayout;
     for (QWidget* w : std::initializer_list<QWidget*>{
@@ -329,7 +334,7 @@ void InspectorWindow::retranslateUi() {
                             : tr("Post-processing: re-running SLAM over every sweep…"));
     updateLegend();
     if (auto* live_dose = findChild<QLabel*>(QStringLiteral("liveDose")))
-        live_dose->setText(liveDoseText(*feed_));
+        live_dose->setText(liveDoseLines());
     updateHotSpotMarkers();
     size_label_->setText(tr("Point size"));
     edl_->setText(tr("Depth shading"));
@@ -492,6 +497,17 @@ void InspectorWindow::exportOpenedDialog() {
     QString error;
     if (!exportOpenedCloud(path, &error))
         QMessageBox::warning(this, tr("Export opened cloud"), error);
+}
+
+void InspectorWindow::setToolPath(const QString& path) {
+    tool_path_ = path;
+    live_sources_->setToolPath(path);
+}
+
+QString InspectorWindow::liveDoseLines() const {
+    const QString sources = live_sources_->status();
+    return sources.isEmpty() ? liveDoseText(*feed_)
+                             : liveDoseText(*feed_) + QLatin1Char('\n') + sources;
 }
 
 bool InspectorWindow::openFlightLog(const QString& path, QString* error) {

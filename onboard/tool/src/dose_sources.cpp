@@ -6,7 +6,9 @@
 #include <cstdio>
 #include <fstream>
 #include <numbers>
+#include <optional>
 #include <ostream>
+#include <sstream>
 
 #include "command_line.h"
 #include "kestrel/dose/source_fit.h"
@@ -23,6 +25,7 @@ namespace {
 
 struct DoseSourcesArguments {
     std::string log;
+    std::string readings_csv, shield_points;  // instead of a log (the station's live estimate)
     bool json = false;
     dose::SourceFitConfig fit;
     double exposure_s = 0;  // 0: the readings' median spacing
@@ -40,7 +43,24 @@ std::unique_ptr<CLI::App> doseSourcesApp(DoseSourcesArguments& a) {
         "source's position (m),\nactivity (uSv/h at 1 m, unshielded) with their 1-sigma and "
         "95 % uncertainty, the background\n(uSv/h) and the model choice "
         "(onboard/dose/README.md).\n");
-    app->add_option("LOG", a.log, "the black-box log (.kbb)")->type_name("FILE")->required();
+    auto* log = app->add_option("LOG", a.log, "the black-box log (.kbb)")->type_name("FILE");
+    auto* readings =
+        app->add_option("--readings", a.readings_csv,
+                        "instead of LOG: the readings as CSV, a header 't,x,y,z,rate' then one\n"
+                        "reading a line (s, m in the world frame, uSv/h), in time order")
+            ->type_name("FILE.csv")
+            ->excludes(log);
+    app->add_option("--shield-points", a.shield_points,
+                    "with --readings: the mapped surfaces, one 'x y z' (m) a line, each point\n"
+                    "one return (without it nothing shields)")
+        ->type_name("FILE.xyz")
+        ->needs(readings);
+    app->add_option("--min-hits", a.map.min_hits,
+                    "returns before a shield map cell is a surface (default 3; 1 for a map\n"
+                    "that keeps one point per cell)")
+        ->type_name("N")
+        ->check(number([](double n) { return n >= 1 && n == std::floor(n); },
+                       "must be a whole number >= 1"));
     app->add_flag("--json", a.json, "one JSON object on one line; a figure not measured is null");
     app->add_option("--max-sources", a.fit.max_sources, "the most sources tried (default 3)")
         ->type_name("N")
@@ -57,6 +77,10 @@ std::unique_ptr<CLI::App> doseSourcesApp(DoseSourcesArguments& a) {
     app->add_option("--cell", a.map.cell_m, "the shield map's cell in m (default 0.05)")
         ->type_name("M")
         ->check(number([](double m) { return m > 0; }, "must be > 0"));
+    app->callback([&a, log, readings] {
+        if (log->count() == 0 && readings->count() == 0)
+            throw CLI::RequiredError("LOG or --readings");
+    });
     app->add_option("--shield-map", a.shield_map_out,
                     "also write the shield map's solid cells as text, one 'x y top' (m) a line")
         ->type_name("FILE.xyz");
@@ -120,6 +144,96 @@ dose::ShieldMap shieldMap(bb::LogReader& reader, const std::vector<bb::Estimator
     });
     return map;
 }
+
+// --readings: 't,x,y,z,rate' after its header; nullopt and *error "FILE:LINE: why" for anything
+// else (a reading out of time order included).
+struct CsvReading {
+    double t;
+    Eigen::Vector3d x;
+    double rate;
+};
+std::optional<std::vector<CsvReading>> readReadingsCsv(const std::string& path,
+                                                       std::string* error) {
+    std::ifstream in(path);
+    if (!in) {
+        *error = path + ": cannot be opened";
+        return std::nullopt;
+    }
+    std::string line;
+    std::size_t n = 0;
+    std::vector<CsvReading> out;
+    while (std::getline(in, line)) {
+        ++n;
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        const auto fail = [&](const std::string& why) {
+            *error = path + ":" + std::to_string(n) + ": " + why;
+            return std::nullopt;
+        };
+        if (n == 1) {
+            if (line != "t,x,y,z,rate") return fail("the header must be 't,x,y,z,rate'");
+            continue;
+        }
+        if (line.empty()) continue;
+        double v[5];
+        std::size_t from = 0;
+        for (int k = 0; k < 5; ++k) {
+            const std::size_t comma = line.find(',', from);
+            if ((k < 4) != (comma != std::string::npos))
+                return fail("not 5 comma-separated numbers");
+            const std::string field = line.substr(from, comma - from);
+            char* end = nullptr;
+            v[k] = std::strtod(field.c_str(), &end);
+            if (field.empty() || end != field.c_str() + field.size() || !std::isfinite(v[k]))
+                return fail("'" + field + "' is not a number");
+            from = comma + 1;
+        }
+        if (v[4] < 0) return fail("a negative dose rate");
+        if (!out.empty() && v[0] < out.back().t) return fail("out of time order");
+        out.push_back({v[0], Eigen::Vector3d(v[1], v[2], v[3]), v[4]});
+    }
+    if (out.empty()) {
+        *error = path + ": holds no reading";
+        return std::nullopt;
+    }
+    return out;
+}
+
+// --shield-points: 'x y z' a line (the station's .xyz); every point one return.
+bool readShieldPoints(const std::string& path, dose::ShieldMap& map, std::string* error) {
+    std::ifstream in(path);
+    if (!in) {
+        *error = path + ": cannot be opened";
+        return false;
+    }
+    std::string line;
+    for (std::size_t n = 1; std::getline(in, line); ++n) {
+        std::istringstream ss(line);
+        double x, y, z;
+        std::string rest;
+        if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+        if (!(ss >> x >> y >> z) || (ss >> rest) || !std::isfinite(x) || !std::isfinite(y) ||
+            !std::isfinite(z)) {
+            *error = path + ":" + std::to_string(n) + ": not 'x y z'";
+            return false;
+        }
+        map.insert({x, y, z});
+    }
+    return true;
+}
+
+double medianGap(const std::vector<double>& t) {
+    std::vector<double> gaps;
+    for (std::size_t i = 1; i < t.size(); ++i)
+        gaps.push_back(t[i] - t[i - 1]);
+    if (gaps.empty()) return 1.0;
+    std::nth_element(gaps.begin(), gaps.begin() + static_cast<std::ptrdiff_t>(gaps.size() / 2),
+                     gaps.end());
+    return gaps[gaps.size() / 2];
+}
+
+int fitAndPrint(const DoseSourcesArguments& a, const std::vector<dose::DoseObservation>& readings,
+                const dose::ShieldMap& map, std::size_t sweeps, double exposure, std::ostream& out,
+                std::ostream& err);
 
 onboard::Json vec(const Eigen::Vector3d& v, int decimals) {
     return onboard::Json::array({onboard::figure(v.x(), decimals), onboard::figure(v.y(), decimals),
@@ -238,8 +352,25 @@ int runDoseSources(const std::vector<std::string>& args, std::ostream& out, std:
     const auto app = doseSourcesApp(a);
     if (const auto status = parseCommandLine(*app, args, out, err)) return *status;
 
-    // Step 1.
     std::string error;
+    if (!a.readings_csv.empty()) {  // the readings as given, the map from the given points
+        const auto csv = readReadingsCsv(a.readings_csv, &error);
+        dose::ShieldMap map(a.map);
+        if (!csv || (!a.shield_points.empty() && !readShieldPoints(a.shield_points, map, &error))) {
+            err << "kestrel-tool dose-sources: " << error << "\n";
+            return 1;
+        }
+        std::vector<double> times;
+        for (const auto& r : *csv)
+            times.push_back(r.t);
+        const double exposure = a.exposure_s > 0 ? a.exposure_s : medianGap(times);
+        std::vector<dose::DoseObservation> readings;
+        for (const auto& r : *csv)
+            readings.push_back({r.x, r.rate, exposure});
+        return fitAndPrint(a, readings, map, 0, exposure, out, err);
+    }
+
+    // Step 1.
     const auto reader = bb::LogReader::open(a.log, &error);
     if (!reader) {
         err << "kestrel-tool dose-sources: " << error << "\n";
@@ -258,15 +389,10 @@ int runDoseSources(const std::vector<std::string>& args, std::ostream& out, std:
     }
 
     // Step 2.
-    double exposure = a.exposure_s;
-    if (!(exposure > 0)) {
-        std::vector<double> gaps;
-        for (std::size_t i = 1; i < dose.size(); ++i)
-            gaps.push_back(dose[i].t - dose[i - 1].t);
-        std::nth_element(gaps.begin(), gaps.begin() + static_cast<std::ptrdiff_t>(gaps.size() / 2),
-                         gaps.end());
-        exposure = gaps.empty() ? 1.0 : gaps[gaps.size() / 2];
-    }
+    std::vector<double> times;
+    for (const auto& d : dose)
+        times.push_back(d.t);
+    const double exposure = a.exposure_s > 0 ? a.exposure_s : medianGap(times);
     std::vector<dose::DoseObservation> readings;
     for (const auto& d : dose) {
         const auto p = positionAt(poses, d.t);
@@ -282,6 +408,14 @@ int runDoseSources(const std::vector<std::string>& args, std::ostream& out, std:
     // Steps 3-4.
     std::size_t sweeps = 0;
     const dose::ShieldMap map = shieldMap(*reader, poses, a.map, sweeps);
+    return fitAndPrint(a, readings, map, sweeps, exposure, out, err);
+}
+
+namespace {
+
+int fitAndPrint(const DoseSourcesArguments& a, const std::vector<dose::DoseObservation>& readings,
+                const dose::ShieldMap& map, std::size_t sweeps, double exposure, std::ostream& out,
+                std::ostream& err) {
     if (!a.shield_map_out.empty()) {
         std::ofstream xyz(a.shield_map_out);
         for (const auto& c : map.solidColumns())
@@ -291,6 +425,7 @@ int runDoseSources(const std::vector<std::string>& args, std::ostream& out, std:
             return 1;
         }
     }
+    std::string error;
     const auto fit = dose::fitSources(readings, map, a.fit, &error);
     if (!fit) {
         err << "kestrel-tool dose-sources: " << error << "\n";
@@ -302,5 +437,7 @@ int runDoseSources(const std::vector<std::string>& args, std::ostream& out, std:
         printTable(out, *fit, sweeps, map.solidCells(), exposure);
     return 0;
 }
+
+}  // namespace
 
 }  // namespace kestrel::tool

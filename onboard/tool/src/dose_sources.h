@@ -11,7 +11,11 @@
 //   4. fitSources (onboard/dose/source_fit.h); print each source's position, activity,
 //      uncertainty, the background, the transmission per surface and the model choice, as a
 //      table or (--json) one object on one line, figures not measured null.
-// Exit 0, 1 when the log cannot be read or holds no dose reading with a pose, 2 bad usage.
+// With --readings FILE.csv (t,x,y,z,rate) instead of LOG — the station's live estimate — the
+// readings are those, and the shield map is built from --shield-points FILE.xyz (x y z a line,
+// each point one return; --min-hits, --cell) or empty; steps 3-4 as above.
+// Exit 0, 1 when the log or the files cannot be read (a file's error names its line) or there is
+// no dose reading with a pose, 2 bad usage.
 #pragma once
 
 #include <iosfwd>

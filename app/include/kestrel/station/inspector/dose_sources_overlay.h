@@ -13,6 +13,7 @@
 #include <QColor>
 #include <QObject>
 #include <QString>
+#include <QStringList>
 #include <optional>
 #include <vector>
 
@@ -44,6 +45,10 @@ class DoseSourcesOverlay : public QObject {
 
     // Estimates the sources of `log` with `tool` (kestrel-tool); what was shown is removed now.
     void start(const QString& tool, const QString& log);
+    // The same with the tool's own arguments (`dose-sources … --json`), e.g. --readings. With
+    // keep_shown, the estimate shown stays until this run's replaces it (status: "updating"); a
+    // run that fails removes it all the same.
+    void run(const QString& tool, const QStringList& args, bool keep_shown = false);
     void clear();  // cancels a run, removes markers and ellipsoids, status empty
     bool running() const;
     // One line for the operator, in the current language (empty after clear()).
@@ -57,6 +62,7 @@ class DoseSourcesOverlay : public QObject {
     enum class State { None, Locating, Failed, Unreadable, Estimated };
     void onFinished();
     void show();
+    QString estimateText() const;  // of result_
     void setState(State state, const QString& reason = {});
 
     widgets::CloudView* view_;

@@ -39,6 +39,8 @@ class InspectorFeed : public QObject {
     std::size_t mapLinesApplied() const { return applied_.size(); }
     // Every dose sample of this connection, in arrival order.
     const std::vector<widgets::DoseSample>& doseSamples() const { return dose_samples_; }
+    // Their TEL times (s, the daemon's clock), one per sample.
+    const std::vector<double>& doseTimes() const { return dose_times_; }
     // The hottest sample so far (the first of equal rates); none before the first sample.
     std::optional<widgets::DoseSample> hottestDose() const;
     // Applies the samples to the view now if some arrived since the last rebuild (for tests and
@@ -61,6 +63,7 @@ class InspectorFeed : public QObject {
     bool connected_ = false;
     std::set<std::uint64_t> applied_;  // MAP seqs already in the cloud
     std::vector<widgets::DoseSample> dose_samples_;
+    std::vector<double> dose_times_;
     std::size_t hottest_ = 0;              // index into dose_samples_ (when not empty)
     std::optional<std::string> dose_seq_;  // the last `dose_seq` kept, as sent
     bool dose_dirty_ = false;              // samples not yet in the view's field

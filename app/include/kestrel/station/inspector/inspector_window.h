@@ -21,7 +21,9 @@
 // Dose (issue 8 §4): the live view marks the hottest spots of the link's samples so far
 // (widgets::hottestSpots: up to kHotSpotMarkers, ≥ kHotSpotSeparationM apart; the hottest
 // highlighted), the flight-log view its log's hot spots; a marker reads "rate µSv/h" and
-// "(x, y, z) m". The dose colour range is automatic by default — 0 to the hottest rate of both
+// "(x, y, z) m"; it also shows the current estimate of the radiation sources from the link's
+// samples (live_dose_sources.h: markers, ellipsoids, a line under the view), refreshed while
+// samples arrive. The dose colour range is automatic by default — 0 to the hottest rate of both
 // views' fields rounded up to a nice number (widgets::autoDoseHigh), following each new field —
 // and fixed by hand once "Auto" is unticked (the boxes then set it; ticking Auto again resumes).
 // The window and its menu retranslate themselves on a language change. GUI thread only.
@@ -58,6 +60,7 @@ namespace kestrel::station {
 class CompareWindow;
 class DoseSourcesOverlay;
 class InspectorFeed;
+class LiveDoseSources;
 class ToolJob;
 
 class InspectorWindow : public QWidget {
@@ -109,7 +112,7 @@ class InspectorWindow : public QWidget {
     void cancelJob();
     bool jobRunning() const;
     // Where kestrel-tool is (default: ToolJob::defaultToolPath()).
-    void setToolPath(const QString& path) { tool_path_ = path; }
+    void setToolPath(const QString& path);
     QProgressBar* progressBar() const { return progress_; }
     QAction* postprocessAction() const { return postprocess_action_; }
     QPushButton* cancelButton() const { return cancel_button_; }
@@ -128,6 +131,8 @@ class InspectorWindow : public QWidget {
     // The radiation sources of the opened flight log (dose_sources_overlay.h), estimated when a
     // log with dose readings opens.
     DoseSourcesOverlay* doseSources() const { return sources_; }
+    // The live estimate of the sources from the link's dose samples (live_dose_sources.h).
+    LiveDoseSources* liveDoseSources() const { return live_sources_; }
 
   signals:
     // A post-processing job ended: ok, or not with a sentence for the operator (cancelled, or
@@ -141,6 +146,7 @@ class InspectorWindow : public QWidget {
 
   private:
     void retranslateUi();
+    QString liveDoseLines() const;  // the live dose line, and the live sources' under it
     void exportDialog();
     void openDialog();
     void onPicked(double x, double y, double z);
@@ -186,6 +192,7 @@ class InspectorWindow : public QWidget {
     QAction* compare_action_ = nullptr;
     CompareWindow* compare_ = nullptr;
     DoseSourcesOverlay* sources_ = nullptr;
+    LiveDoseSources* live_sources_ = nullptr;
     QPushButton* open_log_button_ = nullptr;
     QPushButton* postprocess_button_ = nullptr;
     QLabel* dose_label_ = nullptr;
