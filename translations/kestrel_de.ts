@@ -494,6 +494,10 @@
         <source>Choose the vehicle&apos;s black-box logs to fetch over RLLC (the last flight&apos;s is preselected; resumable, verified by SHA-256)</source>
         <translation>Die Black-Box-Protokolle des Fahrzeugs zum Abruf über RLLC wählen (das des letzten Flugs ist vorausgewählt; fortsetzbar, per SHA-256 geprüft)</translation>
     </message>
+    <message>
+        <source>mission report: another report is still being written</source>
+        <translation>Missionsbericht: ein anderer Bericht wird noch geschrieben</translation>
+    </message>
 </context>
 <context>
     <name>kestrel::station::Gamepad</name>

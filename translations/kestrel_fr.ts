@@ -494,6 +494,10 @@
         <source>Choose the vehicle&apos;s black-box logs to fetch over RLLC (the last flight&apos;s is preselected; resumable, verified by SHA-256)</source>
         <translation>Choisir les journaux de boîte noire du véhicule à récupérer par RLLC (celui du dernier vol est présélectionné ; reprise possible, vérifiés par SHA-256)</translation>
     </message>
+    <message>
+        <source>mission report: another report is still being written</source>
+        <translation>rapport de mission : un autre rapport est encore en cours d&apos;écriture</translation>
+    </message>
 </context>
 <context>
     <name>kestrel::station::Gamepad</name>

@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <numbers>
 
+#include "dose_sources_json.h"
 #include "kestrel/protocol/blackbox/log_writer.h"
 #include "kestrel/station/logs/dose_sources_result.h"
 #include "kestrel/station/logs/flight_log_analysis.h"
@@ -318,6 +319,51 @@ class TestMissionReport : public QObject {
         QString werr;
         QVERIFY(!writeMissionReport(*a, junk + QStringLiteral("/sub"), {}, nullptr, &werr));
         QVERIFY2(werr.contains(QStringLiteral("junk.kbb/sub")), qPrintable(werr));
+    }
+
+    // A dosimeter flight's report from the menu has its sources estimated by the tool first, as
+    // --report does: done() comes when it is written, with them; meanwhile another report is
+    // refused. A tool that fails: the report is written all the same, saying why.
+    void menuReportEstimatesTheSourcesFirst() {
+        QTemporaryDir dir;
+        QWidget window;
+        FlightLogMenu menu(&window, nullptr);
+        const QString script = dir.filePath(QStringLiteral("tool.sh"));
+        QFile f(script);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(QByteArray("#!/bin/sh\nsleep 0.3\necho '") + kDoseSourcesJson + "'\n");
+        f.close();
+        f.setPermissions(QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner);
+        menu.setToolPath(script);
+        QSignalSpy done(&menu, &FlightLogMenu::done);
+        const QString log = writeLog(dir.path());
+        const QString out = dir.path() + QStringLiteral("/with-sources");
+        QVERIFY(menu.writeReport(log, out));
+        QCOMPARE(done.count(), 0);
+        QVERIFY(menu.reportRunning());
+        QVERIFY(!menu.writeReport(log, out + QStringLiteral("2")));
+        QCOMPARE(done.count(), 1);
+        QVERIFY(done.at(0).at(1).toString().contains(QStringLiteral("still being written")));
+        QTRY_COMPARE_WITH_TIMEOUT(done.count(), 2, 10000);
+        QVERIFY2(done.at(1).at(0).toBool(), qPrintable(done.at(1).at(1).toString()));
+        QVERIFY(!menu.reportRunning());
+        QFile summary(out + QStringLiteral("/summary.txt"));
+        QVERIFY(summary.open(QIODevice::ReadOnly));
+        const QString text = QString::fromUtf8(summary.readAll());
+        QVERIFY2(
+            text.contains(QStringLiteral("radiation sources (kestrel-tool dose-sources, QBIC): 2")),
+            qPrintable(text));
+        QVERIFY(QFile::exists(out + QStringLiteral("/dose_sources.csv")));
+
+        menu.setToolPath(dir.filePath(QStringLiteral("absent-tool")));
+        const QString out2 = dir.path() + QStringLiteral("/without");
+        QVERIFY(menu.writeReport(log, out2));
+        QTRY_COMPARE_WITH_TIMEOUT(done.count(), 3, 10000);
+        QVERIFY(done.at(2).at(0).toBool());
+        QFile summary2(out2 + QStringLiteral("/summary.txt"));
+        QVERIFY(summary2.open(QIODevice::ReadOnly));
+        QVERIFY(QString::fromUtf8(summary2.readAll())
+                    .contains(QStringLiteral("radiation sources: not estimated (")));
     }
 
     void menuWritesTheReportAndSaysWhere() {

@@ -12,11 +12,13 @@
 #include <QSettings>
 #include <QUrl>
 #include <QWidget>
+#include <utility>
 
 #include <QCoreApplication>
 #include <QProcess>
 #include <QStandardPaths>
 
+#include "kestrel/station/inspector/tool_job.h"
 #include "kestrel/station/link/link.h"
 #include "kestrel/station/link/replay_link.h"
 #include "kestrel/station/logs/flight_log_analysis.h"
@@ -27,7 +29,28 @@
 namespace kestrel::station {
 
 FlightLogMenu::FlightLogMenu(QWidget* window, Link* link)
-    : QObject(window), window_(window), link_(link), menu_(new QMenu(window)) {
+    : QObject(window),
+      window_(window),
+      link_(link),
+      menu_(new QMenu(window)),
+      job_(new ToolJob(this)),
+      tool_path_(ToolJob::defaultToolPath()) {
+    connect(job_, &ToolJob::finished, this, [this] {
+        QString error;
+        auto parsed = parseDoseSourcesJson(job_->output().toUtf8(), &error);
+        DoseSourcesResult r;
+        if (parsed)
+            r = std::move(*parsed);
+        else
+            r.reason =
+                QStringLiteral("kestrel-tool dose-sources: unreadable output (%1)").arg(error);
+        finishReport(r);
+    });
+    connect(job_, &ToolJob::failed, this, [this](const QString& why) {
+        DoseSourcesResult r;
+        r.reason = why;  // the report says the sources were not estimated, and why
+        finishReport(r);
+    });
     download_action_ = menu_->addAction(QString(), this, &FlightLogMenu::chooseAndDownload);
     // A replay window has no vehicle to download from.
     download_action_->setEnabled(link_ != nullptr && !qobject_cast<ReplayLink*>(link_));
@@ -100,6 +123,8 @@ void FlightLogMenu::chooseAndReplay() {
         emit done(false, tr("could not start the replay window"));
 }
 
+FlightLogMenu::~FlightLogMenu() = default;
+
 void FlightLogMenu::retranslateUi() {
     menu_->setTitle(tr("&Flight logs"));
     download_action_->setText(tr("&Download…"));
@@ -113,18 +138,42 @@ void FlightLogMenu::retranslateUi() {
         tr("Figures, PDF and the Table 7.1 summary of a black-box log (.kbb)"));
 }
 
+bool FlightLogMenu::reportRunning() const {
+    return pending_ != nullptr;
+}
+
 bool FlightLogMenu::writeReport(const QString& log, const QString& dir) {
+    if (pending_) {
+        emit done(false, tr("mission report: another report is still being written"));
+        return false;
+    }
     QApplication::setOverrideCursor(Qt::WaitCursor);
     std::string error;
-    const std::optional<FlightAnalysis> a =
+    std::optional<FlightAnalysis> a =
         analyseFlightLog(log.toStdString(), AnalysisOptions{}, &error);
-    QString write_error;
-    const bool ok = a && writeMissionReport(*a, dir, ReportOptions{}, nullptr, &write_error);
     QApplication::restoreOverrideCursor();
     if (!a) {
         emit done(false, tr("mission report: %1").arg(QString::fromStdString(error)));
         return false;
     }
+    pending_ = std::make_unique<FlightAnalysis>(std::move(*a));
+    pending_dir_ = dir;
+    if (!pending_->summary.has_dose) return finishReport(std::nullopt);
+    // On failure ToolJob emits failed() at once, which writes the report without the sources.
+    job_->start(tool_path_, {QStringLiteral("dose-sources"), log, QStringLiteral("--json")});
+    return true;
+}
+
+bool FlightLogMenu::finishReport(const std::optional<DoseSourcesResult>& sources) {
+    ReportOptions options;
+    options.dose_sources = sources;
+    QString write_error;
+    QApplication::setOverrideCursor(Qt::WaitCursor);
+    const bool ok = writeMissionReport(*pending_, pending_dir_, options, nullptr, &write_error);
+    QApplication::restoreOverrideCursor();
+    const std::unique_ptr<FlightAnalysis> a = std::move(pending_);
+    const QString dir = pending_dir_;
+    const bool ask = std::exchange(ask_open_, false);
     if (!ok) {
         emit done(false, tr("mission report: %1").arg(write_error));
         return false;
@@ -134,6 +183,10 @@ bool FlightLogMenu::writeReport(const QString& log, const QString& dir) {
                         .arg(QString::fromStdString(s.log_name), dir)
                         .arg(s.flight_time_s, 0, 'f', 1)
                         .arg(s.rmse_target_m, 0, 'f', 2));
+    if (ask && QMessageBox::question(window_, tr("Mission report"),
+                                     tr("The report is in %1. Open the folder?").arg(dir)) ==
+                   QMessageBox::Yes)
+        QDesktopServices::openUrl(QUrl::fromLocalFile(dir));
     return true;
 }
 
@@ -146,11 +199,8 @@ void FlightLogMenu::chooseAndWriteReport() {
         QFileDialog::getSaveFileName(window_, tr("Folder for the report"), suggested, QString(),
                                      nullptr, QFileDialog::ShowDirsOnly);
     if (dir.isEmpty()) return;
-    if (writeReport(log, dir) &&
-        QMessageBox::question(window_, tr("Mission report"),
-                              tr("The report is in %1. Open the folder?").arg(dir)) ==
-            QMessageBox::Yes)
-        QDesktopServices::openUrl(QUrl::fromLocalFile(dir));
+    ask_open_ = true;  // once it is written (finishReport)
+    if (!writeReport(log, dir)) ask_open_ = false;
 }
 
 }  // namespace kestrel::station
