@@ -3,6 +3,7 @@
 // parsing, SLAM and scoring are kestrel_slam's.
 #include "slam_eval.h"
 
+#include <charconv>
 #include <chrono>
 #include <fstream>
 #include <iomanip>
@@ -44,9 +45,36 @@ slam::CarmenLog parseLog(std::istream& in, const std::string& name) {
     return slam::parseCarmen(in, name);
 }
 
+// The shortest text that reads back to exactly v (std::to_chars).
+std::string num(double v) {
+    char buf[40];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    return std::string(buf, r.ptr);
+}
+
+// --poses: the estimated trajectory, one pose a line after a '#' header naming the columns, for
+// any scorer (numbers the shortest that read back exactly). false and a message when it cannot
+// be written.
+bool writePoses(const std::string& path, const std::string& header,
+                const std::vector<std::vector<double>>& rows, std::ostream& err) {
+    std::ofstream f(path);
+    f << "# " << header << "\n";
+    for (const auto& row : rows) {
+        for (std::size_t i = 0; i < row.size(); ++i)
+            f << (i ? " " : "") << num(row[i]);
+        f << '\n';
+    }
+    if (!f.flush()) {
+        err << "kestrel-tool slam-eval: cannot write '" << path << "'\n";
+        return false;
+    }
+    return true;
+}
+
 int runSimEval(const SimFlightPlan& plan, const std::string& log_path, bool from_raw,
                const std::string& mode, const slam::SlamConfig& config, bool json,
-               const std::string& trace_path, std::ostream& out, std::ostream& err) {
+               const std::string& trace_path, const std::string& poses_path, std::ostream& out,
+               std::ostream& err) {
     std::unique_ptr<slam::SlamEngine> engine;
     try {
         engine = slam::makeSlam(mode, config);
@@ -87,6 +115,16 @@ int runSimEval(const SimFlightPlan& plan, const std::string& log_path, bool from
     const SimRunScore s = runSimFlight(flight, *engine, trace_path.empty() ? nullptr : &trace);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!poses_path.empty()) {
+        std::vector<std::vector<double>> rows;
+        for (const auto& p : s.poses)
+            rows.push_back({p.t, p.x, p.y, p.z, p.roll, p.pitch, p.yaw});
+        if (!writePoses(poses_path,
+                        "timestamp x y z roll pitch yaw (s; m, the simulator's world frame; rad, "
+                        "Z-Y-X)",
+                        rows, err))
+            return 1;
+    }
     if (json) {
         using onboard::figure;
         onboard::Json j{{"mode", mode},
@@ -137,7 +175,7 @@ struct SlamEvalArguments {
     slam::SlamConfig config;
     bool max_range_set = false;
     std::size_t max_scans = 0;
-    std::string sim_scenario, log_path, trace_path;
+    std::string sim_scenario, log_path, trace_path, poses_path;
     bool from_raw = false;
     SimFlightPlan plan;
 };
@@ -196,6 +234,13 @@ std::unique_ptr<CLI::App> slamEvalApp(SlamEvalArguments& a) {
                     "(--sim, --log) one CSV line per scan: estimate, truth, quality")
         ->type_name("FILE")
         ->group(log);
+    app->add_option("--poses", a.poses_path,
+                    "write the estimated trajectory, one pose a line after a '#' header:\n"
+                    "'timestamp x y theta' (--carmen: s, m, rad, the SLAM's frame) or\n"
+                    "'timestamp x y z roll pitch yaw' (--sim, --log: the simulator's frame; z,\n"
+                    "roll and pitch the inputs the SLAM was given)")
+        ->type_name("OUT")
+        ->group(any);
     app->add_option("--carmen", a.carmen,
                     "runs the SLAM mode over a CARMEN log (FLASER / ROBOTLASER1 / ODOM / PARAM\n"
                     "lines), the log's odometry serving as the motion prior in place of the\n"
@@ -284,7 +329,8 @@ int runSlamEval(const std::vector<std::string>& args, std::ostream& out, std::os
 
     if (!sim_scenario.empty() || !log_path.empty()) {
         plan.scenario = sim_scenario;
-        return runSimEval(plan, log_path, from_raw, mode, config, json, trace_path, out, err);
+        return runSimEval(plan, log_path, from_raw, mode, config, json, trace_path, a.poses_path,
+                          out, err);
     }
 
     slam::CarmenLog log;
@@ -311,6 +357,14 @@ int runSlamEval(const std::vector<std::string>& args, std::ostream& out, std::os
     }
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!a.poses_path.empty()) {
+        std::vector<std::vector<double>> rows;
+        for (const auto& [t, p] : run.poses.all())
+            rows.push_back({t, p.x, p.y, p.yaw});
+        if (!writePoses(a.poses_path, "timestamp x y theta (s; m, rad: the SLAM's frame)", rows,
+                        err))
+            return 1;
+    }
     const auto& s = run.stats;
     // Per scan: not measured (null) over no scans.
     const double per_scan = run.scans > 0 ? run.slam_ms / static_cast<double>(run.scans) : kNaN;

@@ -300,6 +300,8 @@ SimRunScore runSimFlight(const SimFlight& flight, slam::SlamEngine& engine, std:
         }
         const Eigen::Vector2d est = origin + Eigen::Vector2d(f.x, f.y);
         sq_sum += (est - s.truth_position.head<2>()).squaredNorm();
+        score.poses.push_back(
+            {s.input.t, est.x(), est.y(), s.input.height, s.input.roll, s.input.pitch, f.yaw});
         if (trace)
             *trace << s.input.t << ',' << est.x() << ',' << est.y() << ',' << f.yaw << ','
                    << s.truth_position.x() << ',' << s.truth_position.y() << ',' << s.truth_yaw

@@ -108,6 +108,12 @@ struct SimRunScore {
     std::size_t map_points = 0;
     std::vector<double> scan_ms;    // per scan: process() wall time
     std::vector<double> insert_ms;  // per inserting scan: the insertion's wall time
+    // Per scan: the estimated pose (s; m in the simulator's frame, as scored; rad): x, y and yaw
+    // the engine's, z, roll and pitch the inputs it was given.
+    struct Pose {
+        double t, x, y, z, roll, pitch, yaw;
+    };
+    std::vector<Pose> poses;
 };
 
 // Runs `engine` over `flight` from a fresh map. The engine's world frame has its origin at the

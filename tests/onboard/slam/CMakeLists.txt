@@ -29,6 +29,8 @@ if(TARGET kestrel_tool_pcl)
              kestrel::blackbox_format kestrel::blackbox_raw kestrel::onboard_json kestrel::cli
         TIMEOUT 120)
     target_include_directories(bench_slam_tool_test PRIVATE ${tool_src})
+    target_compile_definitions(bench_slam_tool_test PRIVATE
+        KESTREL_SHARED_DIR="${KESTREL_SHARED_DIR}")
     if(TARGET kestrel-onboard AND TARGET kestrel::cloud)
         kestrel_add_gtest(postprocess_tool_test
             SOURCES postprocess_tool_test.cpp ${tool_src}/postprocess.cpp ${tool_src}/arguments.cpp

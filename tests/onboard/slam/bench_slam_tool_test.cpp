@@ -2,10 +2,15 @@
 // values (not speed: no timing is asserted beyond being measured at all).
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "bench_slam.h"
 #include "slam_eval.h"
@@ -160,6 +165,95 @@ TEST(SlamEvalSim, ScoresASimulatedFlightAgainstGroundTruth) {
     std::ostringstream out2, err2;
     EXPECT_EQ(kestrel::tool::runSlamEval({"--sim", "arena", "--carmen", "x.clf"}, out2, err2), 2);
     EXPECT_NE(err2.str().find("exclude each other"), std::string::npos) << err2.str();
+}
+
+// Lines of a text file, without its '#' header lines (kept in *header when given).
+std::vector<std::vector<double>> poseRows(const std::string& path, std::string* header) {
+    std::ifstream in(path);
+    std::vector<std::vector<double>> rows;
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.rfind("# ", 0) == 0) {
+            if (header) *header = line;
+            continue;
+        }
+        std::istringstream ss(line);
+        std::vector<double> row;
+        for (double v; ss >> v;)
+            row.push_back(v);
+        rows.push_back(row);
+    }
+    return rows;
+}
+
+// --poses: the estimated trajectory, one pose a line, for an independent scorer; the same poses
+// as the trace's (t, x, y, yaw), z, roll and pitch beside them; a CARMEN log's at its scans' times.
+TEST(SlamEval, PosesAreWrittenForAnyScorer) {
+    const auto dir =
+        std::filesystem::temp_directory_path() / ("kestrel-poses-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    const std::string poses = (dir / "sim.poses").string(), trace = (dir / "sim.csv").string();
+    std::ostringstream out, err;
+    ASSERT_EQ(kestrel::tool::runSlamEval({"--sim", "arena", "--seconds", "2", "--json", "--poses",
+                                          poses, "--trace", trace},
+                                         out, err),
+              0)
+        << err.str();
+    std::string header;
+    const auto rows = poseRows(poses, &header);
+    EXPECT_EQ(header,
+              "# timestamp x y z roll pitch yaw (s; m, the simulator's world frame; rad, "
+              "Z-Y-X)");
+    ASSERT_EQ(rows.size(), static_cast<std::size_t>(number(out.str(), "", "scans")));
+    std::ifstream t(trace);
+    std::string line;
+    std::getline(t, line);  // the trace's header
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        ASSERT_EQ(rows[i].size(), 7u) << i;
+        ASSERT_TRUE(std::getline(t, line)) << i;
+        std::vector<double> tr;
+        std::istringstream ss(line);
+        for (std::string field; std::getline(ss, field, ',') && tr.size() < 4;)
+            tr.push_back(std::stod(field));
+        // The trace prints 9 digits; the poses read back exactly.
+        for (const auto& [k, col] :
+             {std::pair{0, 0}, std::pair{1, 1}, std::pair{2, 2}, std::pair{3, 6}})
+            EXPECT_NEAR(rows[i][static_cast<std::size_t>(col)], tr[static_cast<std::size_t>(k)],
+                        1e-6 * std::max(1.0, std::abs(tr[static_cast<std::size_t>(k)])))
+                << i;
+        EXPECT_GT(rows[i][3], 0) << "z, the height input, above the floor";
+        if (i > 0) {
+            EXPECT_GT(rows[i][0], rows[i - 1][0]);
+        }
+    }
+    std::ostringstream out2, err2;
+    EXPECT_EQ(kestrel::tool::runSlamEval(
+                  {"--sim", "arena", "--seconds", "1", "--poses", (dir / "no/such/x").string()},
+                  out2, err2),
+              1);
+    EXPECT_NE(err2.str().find("cannot write"), std::string::npos) << err2.str();
+
+    const std::string clf = std::string(KESTREL_SHARED_DIR) + "/data/slam-benchmark/intel.clf";
+    if (!std::filesystem::exists(clf)) {
+        std::filesystem::remove_all(dir);
+        GTEST_SKIP() << clf << " is not here";
+    }
+    const std::string cposes = (dir / "intel.poses").string();
+    std::ostringstream out3, err3;
+    ASSERT_EQ(kestrel::tool::runSlamEval(
+                  {"--carmen", clf, "--relations",
+                   std::string(KESTREL_SHARED_DIR) + "/data/slam-benchmark/intel.relations",
+                   "--scans", "50", "--poses", cposes},
+                  out3, err3),
+              0)
+        << err3.str();
+    const auto crows = poseRows(cposes, &header);
+    EXPECT_EQ(header, "# timestamp x y theta (s; m, rad: the SLAM's frame)");
+    ASSERT_EQ(crows.size(), 50u);
+    for (const auto& r : crows)
+        EXPECT_EQ(r.size(), 4u);
+    EXPECT_GT(crows[0][0], 9e8) << "the log's own timestamps (2000-12)";
+    std::filesystem::remove_all(dir);
 }
 
 // The command lines are CLI11's (command_line.h): the first line names the option.

@@ -97,6 +97,7 @@ class PoseTimeline {
     void add(double t, const Pose2D& pose) { poses_.emplace(t, pose); }
     std::optional<Pose2D> at(double t, double tolerance = 1e-4) const;
     std::size_t size() const { return poses_.size(); }
+    const std::map<double, Pose2D>& all() const { return poses_; }  // by time
 
   private:
     std::map<double, Pose2D> poses_;
