@@ -99,6 +99,7 @@ kestrel_add_app_test(app_inspector tst_inspector.cpp recording_link.h dose_sourc
 # Flight logs in the inspector: dose colouring, ToolJob (tool_double.sh), and with the daemon and
 # kestrel-tool built, the real post-processing of a simulated flight from the window.
 kestrel_add_app_test(app_inspector_log tst_inspector_log.cpp recording_link.h dose_sources_json.h
+                     short_flight_log.h
                      tool_double.sh)
 target_link_libraries(app_inspector_log PRIVATE kestrel::blackbox_format)
 if(TARGET kestrel-tool AND TARGET kestrel-onboard)
@@ -111,7 +112,7 @@ endif()
 # Inspector ▸ Compare inspections: the diff tool's JSON and command line, scripted stand-ins for
 # kestrel-tool (failure, garbage, cancel), and with kestrel-tool built the real comparison of the
 # scenario pair of tests/onboard/cloud (sampled with its box_sampler.h, hence kestrel::sim_env).
-kestrel_add_app_test(app_compare tst_compare.cpp recording_link.h)
+kestrel_add_app_test(app_compare tst_compare.cpp recording_link.h short_flight_log.h)
 target_link_libraries(app_compare PRIVATE kestrel::blackbox_format)
 if(TARGET kestrel-tool AND TARGET kestrel::sim_env)
     add_dependencies(app_compare kestrel-tool)

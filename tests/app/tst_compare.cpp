@@ -20,7 +20,6 @@
 #include <numbers>
 #include <set>
 
-#include "kestrel/protocol/blackbox/log_writer.h"
 #include "kestrel/station/inspector/compare_result.h"
 #include "kestrel/station/inspector/compare_window.h"
 #include "kestrel/station/inspector/inspector_window.h"
@@ -28,6 +27,7 @@
 #include "kestrel/widgets/cloud_view.h"
 #include "kestrel/widgets/colour_legend.h"
 #include "recording_link.h"
+#include "short_flight_log.h"
 
 #ifdef KESTREL_TOOL_PATH
 #include <Eigen/Geometry>
@@ -70,41 +70,6 @@ bool writeXyz(const QString& path, const std::vector<ComparePoint>& pts) {
 }
 
 const std::vector<ComparePoint> kSmall = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-
-// A 10 s flight along +x, 1 m up, a scan every 2 s with one return 1 m ahead: a log whose
-// re-projected cloud is 6 points on the line y = 0, z = 1.
-QString writeLog(const QString& path) {
-    namespace bb = kestrel::protocol::blackbox;
-    bb::FlightHeader h;
-    h.start_wall_time = "2026-12-14T10:00:00.000Z";
-    h.daemon_version = "test";
-    h.scenario = "unit";
-    std::string error;
-    auto w = bb::LogWriter::create(path.toStdString(), h, bb::WriterOptions{bb::SyncMode::Normal},
-                                   &error);
-    if (!w) qFatal("%s", error.c_str());
-    for (int k = 0; k <= 1000; ++k) {
-        const double t = k * 0.01, x = 0.2 * t;
-        w->append(bb::CommandRecord{t, 0, 0, 0, 0.5, true});
-        w->append(bb::EstimatorRecord{t, x, 0, 1, 0.2, 0, 0, 0, 0, 0});
-        if (k % 25 == 0) {
-            bb::SlamFixRecord f;
-            f.t = t, f.x = x, f.z = 1, f.rms = 0.02, f.inliers = 300;
-            w->append(f);
-        }
-        if (k % 200 == 0) {
-            bb::LidarRecord scan;
-            scan.t = t;
-            scan.first_bearing = 0;
-            scan.bearing_step = 0.01;
-            scan.ranges = {1.0f};
-            w->append(scan);
-        }
-        if (k % 10 == 0) w->commit();
-    }
-    if (!w->close(10.0)) qFatal("%s", w->lastError().c_str());
-    return path;
-}
 
 // diff's --json for two logs: a cabinet gone, a crate appeared, and a wall only B looked at.
 const QByteArray kLogsJson =
@@ -442,8 +407,8 @@ void TestCompare::failedGarbledAndCancelledRunsKeepTheState() {
 // and a cloud are not compared.
 void TestCompare::flightLogsAreComparedWithWhatEachFlightSaw() {
     QTemporaryDir dir;
-    const QString a = writeLog(dir.filePath(QStringLiteral("a.kbb")));
-    const QString b = writeLog(dir.filePath(QStringLiteral("b.kbb")));
+    const QString a = writeShortFlightLog(dir.filePath(QStringLiteral("a.kbb")), false);
+    const QString b = writeShortFlightLog(dir.filePath(QStringLiteral("b.kbb")), false);
     // The arguments: --not-observed for logs only.
     CompareRequest req;
     req.a = a;
@@ -474,7 +439,7 @@ void TestCompare::flightLogsAreComparedWithWhatEachFlightSaw() {
 
     CompareWindow w;
     QVERIFY2(w.loadReference(a, &error), qPrintable(error));
-    QCOMPARE(w.view()->pointCount(), std::size_t(6));  // the log's scans, re-projected
+    QCOMPARE(w.view()->pointCount(), std::size_t(11));  // the log's scans, re-projected
     // A log against a cloud: refused, with the reason.
     const QString cloud = dir.filePath(QStringLiteral("b.xyz"));
     QVERIFY(writeXyz(cloud, kSmall));
@@ -520,11 +485,11 @@ void TestCompare::flightLogsAreComparedWithWhatEachFlightSaw() {
     QCOMPARE(t->item(2, 1)->text(), QStringLiteral("disappeared"));
     // The view: both previews unchanged, the tool's points over them with their kinds.
     QCOMPARE(w.view()->colourMode(), widgets::CloudView::ColourMode::Label);
-    QCOMPARE(w.view()->pointCount(), std::size_t(6 + 6 + 3 + 2 + 4));
+    QCOMPARE(w.view()->pointCount(), std::size_t(11 + 11 + 3 + 2 + 4));
     std::size_t count[CompareWindow::kChangeLabels] = {};
     for (std::size_t i = 0; i < w.view()->pointCount(); ++i)
         ++count[w.view()->pointLabel(i)];
-    QCOMPARE(count[CompareWindow::kUnchanged], std::size_t(12));
+    QCOMPARE(count[CompareWindow::kUnchanged], std::size_t(22));
     QCOMPARE(count[CompareWindow::kAppeared], appeared.size());
     QCOMPARE(count[CompareWindow::kDisappeared], gone.size());
     QCOMPARE(count[CompareWindow::kNotObserved], unseen.size());

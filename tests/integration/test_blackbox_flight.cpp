@@ -6,7 +6,6 @@
 #include <openssl/sha.h>
 #include <signal.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
@@ -33,6 +32,7 @@
 #include "kestrel/protocol/stream_codec.h"
 #include "kestrel/protocol/telemetry.h"
 #include "rllc_test_client.h"
+#include "shell_command.h"
 #include "temp_dir.h"
 #include "test_time_scale.h"
 // The station's reading of LOG list: a header of pure protocol-level code (no Qt), so this
@@ -526,15 +526,7 @@ TEST_F(BlackboxFlight, WithoutTheSimulatorNothingIsRecordedAndLogIsNotImplemente
 #ifdef KESTREL_TOOL
 // kestrel-tool's output and exit status.
 int tool(const std::string& args, std::string* out) {
-    const std::string cmd = std::string(KESTREL_TOOL) + " " + args + " 2>&1";
-    FILE* p = ::popen(cmd.c_str(), "r");
-    if (!p) return -1;
-    char buf[4096];
-    std::size_t n;
-    while ((n = std::fread(buf, 1, sizeof buf, p)) > 0)
-        out->append(buf, n);
-    const int status = ::pclose(p);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return runCommand(std::string(KESTREL_TOOL) + " " + args + " 2>&1", out);
 }
 
 // The first two lines of a CSV file.

@@ -6,7 +6,6 @@
 // (the log's ground truth). And the tool's errors: a missing log, a cut one, a log without dose
 // readings (an `arena` hover: no sources there), exit 1 with a message.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <Eigen/Core>
 #include <cmath>
@@ -23,6 +22,7 @@
 #include "daemon_process.h"
 #include "kestrel/protocol/blackbox/log_reader.h"
 #include "kestrel/protocol/key_file.h"
+#include "shell_command.h"
 #include "temp_dir.h"
 #include "test_time_scale.h"
 
@@ -59,17 +59,10 @@ std::vector<TruthSource> scenarioSources(const std::string& path) {
 // kestrel-tool's exit status; its stdout in *out, stderr in *err.
 int tool(const std::string& args, const TempDir& dir, std::string* out, std::string* err) {
     const std::string err_file = dir.file("tool-stderr.txt");
-    const std::string cmd = std::string(KESTREL_TOOL) + " " + args + " 2>" + err_file;
-    FILE* p = ::popen(cmd.c_str(), "r");
-    if (!p) return -1;
-    char buf[4096];
-    std::size_t n;
-    while ((n = std::fread(buf, 1, sizeof buf, p)) > 0)
-        out->append(buf, n);
-    const int status = ::pclose(p);
+    const int status = runCommand(std::string(KESTREL_TOOL) + " " + args + " 2>" + err_file, out);
     std::ifstream e(err_file);
     err->assign(std::istreambuf_iterator<char>(e), std::istreambuf_iterator<char>());
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return status;
 }
 
 // The flight's log (the one with a take-off) in `dir`.
