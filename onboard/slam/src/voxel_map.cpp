@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace kestrel::slam {
 
@@ -156,7 +157,7 @@ bool VoxelMap::nearestPlane(const Eigen::Vector3f& q, double radius, Surface& ou
     const float r = static_cast<float>(radius);
     const auto [lo, hi] = ballBox(q, r);  // the same voxels as nearest()
     const Eigen::Vector3d qd = q.cast<double>();
-    double best = radius;
+    double best = std::numeric_limits<double>::infinity();
     const Surface* found = nullptr;
     for (std::int32_t x = lo.x; x <= hi.x; ++x) {
         for (std::int32_t y = lo.y; y <= hi.y; ++y) {
@@ -164,7 +165,8 @@ bool VoxelMap::nearestPlane(const Eigen::Vector3f& q, double radius, Surface& ou
                 const std::int32_t slot = find(Key{x, y, z});
                 if (slot < 0 || plane_state_[static_cast<std::size_t>(slot)] != 1) continue;
                 const Surface& s = plane_[static_cast<std::size_t>(slot)];
-                const double d = std::abs(s.n.dot(qd - s.mean));
+                if (std::abs(s.n.dot(qd - s.mean)) > radius) continue;
+                const double d = (qd - s.mean).squaredNorm();
                 if (d <= best) {
                     best = d;
                     found = &s;

@@ -86,10 +86,13 @@ TEST(ImuVelocity, IntegratesWithAZeroOrderHoldAndStartsAnEpochAfterAGap) {
 // then the end walls are out of sight (x degenerate) while the vehicle accelerates along x at
 // 1 m/s² for 0.4 s and goes on at 0.4 m/s: 0.32 m in 1 s. The accelerometer (level, no noise)
 // says so; without it the degenerate fixes keep a zeroed velocity (degenerate_velocity_decay 0)
-// and x stays where the end walls were last seen.
+// and x stays where the end walls were last seen. Out of sight with the end walls go their
+// corners: the scan then holds the side walls to 0.5 m short of where the ends were. (A 20 m
+// open corridor put side-wall points behind the mapped end walls — seen through a wall — and
+// the end walls' voxels, nearest to them, rightly took them, constraining x.)
 TEST(ImuPrior, KeepsXOnTrackAlongADegenerateCorridorWhileAccelerating) {
     const PointCloud closed = closedCorridor(8, 1.2, -1, 1, 0.05);
-    const PointCloud open = corridor(20, 1.2, -1, 1, 0.05);
+    const PointCloud open = corridor(7, 1.2, -1, 1, 0.05);
     const auto run = [&](bool imu_prior) {
         SlamConfig config;
         config.kestrel.imu_prior = imu_prior;

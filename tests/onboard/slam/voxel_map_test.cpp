@@ -169,6 +169,32 @@ TEST(VoxelMapPlanes, NearestPlaneGivesTheSameCorrespondenceAsRefittingTheVoxel) 
     EXPECT_FALSE(off.nearestPlane({0.47f, 0.2f, 0.2f}, 0.2, got));
 }
 
+TEST(VoxelMapPlanes, NearestPlaneIsTheNearestSurfaceNotTheBestFittingExtension) {
+    // A wall x = 0.4 (voxel 0) and, in the next voxel, a wall y = 0.2 across it (x 0.6-0.95).
+    // A query 3 cm off the first wall lies exactly on the second wall's plane extended: that
+    // plane fits it better (residual 0) but its points are 0.35 m away. The correspondence is
+    // the wall the query is on; taking the smallest residual pulls every scan point towards
+    // whichever extension passes nearest, which biased the simulated flights' SLAM by 2-10×.
+    VoxelMap map(0.5, 20, 0.0, planesOn());
+    PointCloud pts;
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 3; ++j) {
+            pts.emplace_back(0.4f, 0.05f + 0.1f * i, 0.1f + 0.1f * j);
+            pts.emplace_back(0.62f + 0.1f * i, 0.2f, 0.1f + 0.1f * j);
+        }
+    map.insert(pts);
+    Surface across;
+    ASSERT_TRUE(map.planeAt({0.7f, 0.2f, 0.2f}, across));
+    ASSERT_NEAR(std::abs(across.n.y()), 1.0, 1e-6);  // the second wall has its plane
+    Surface got;
+    ASSERT_TRUE(map.nearestPlane({0.43f, 0.2f, 0.2f}, 0.2, got));
+    EXPECT_NEAR(std::abs(got.n.x()), 1.0, 1e-6);
+    EXPECT_NEAR(got.mean.x(), 0.4, 1e-6);
+    // Beside the second wall (and more than the radius off the first), the second.
+    ASSERT_TRUE(map.nearestPlane({0.7f, 0.22f, 0.2f}, 0.2, got));
+    EXPECT_NEAR(std::abs(got.n.y()), 1.0, 1e-6);
+}
+
 TEST(VoxelMapPlanes, CornersAndSparseVoxelsHaveNoPlaneAndRemovedVoxelsForgetTheirs) {
     VoxelMap map(0.5, 40, 0.0, planesOn());
     // A corner: walls x = 0.1 and y = 0.1 in one voxel — no single plane fits (RMS > 5 cm).

@@ -62,8 +62,11 @@ class VoxelMap {
     // written to out[0..k); returns how many.
     int nearest(const Eigen::Vector3f& q, double radius, int k, Eigen::Vector3f* out) const;
     // Plane cache on: among the cached planes of the voxels the ball of `radius` (≤ voxel_size)
-    // around q touches, the one nearest to q along its normal, if that distance is ≤ radius.
-    // False when there is none (or the cache is off).
+    // around q touches whose distance from q along their normal is ≤ radius, the one whose
+    // voxel's points (their mean) are nearest to q: the surface q is on, not the plane whose
+    // infinite extension happens to pass nearest (a corner's other wall, the wall behind a
+    // cable: picking the smallest residual biased registration, onboard/slam/README.md). False
+    // when there is none (or the cache is off).
     bool nearestPlane(const Eigen::Vector3f& q, double radius, Surface& out) const;
     // Plane cache on: the cached plane of the voxel containing p (false: none).
     bool planeAt(const Eigen::Vector3f& p, Surface& out) const;
