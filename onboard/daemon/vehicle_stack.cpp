@@ -324,6 +324,10 @@ control::PositionFix VehicleStack::positionFix(const slam::SlamFix& f) const {
         fix.yaw = std::nullopt;  // thesis mode: heading is the orientation sensor's, not a fix
     }
     fix.degenerate = f.degenerate;
+    // One degenerate direction, mostly rotation (in SLAM's scaled coordinates, yaw as metres at
+    // the points' lever arm): a round shaft, whose walls fix x and y but not the heading.
+    fix.heading_free = f.degenerate && f.degenerate_directions == 1 &&
+                       f.constraint_directions(2, 0) * f.constraint_directions(2, 0) >= 0.5;
     fix.matched = f.accepted;  // a skipped scan's pose is only SLAM's own prediction
     return fix;
 }

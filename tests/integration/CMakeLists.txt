@@ -27,6 +27,17 @@ target_compile_definitions(test_integration_confined_missions
             KESTREL_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/resources/missions")
 add_dependencies(test_integration_confined_missions kestrel-onboard)
 
+# Issue 20's chimney climb to 40 m and back in the real daemon (round shaft: heading-free fixes
+# must localise, no new map); ≈ 6 s.
+kestrel_add_gtest(test_integration_chimney_climb
+    SOURCES test_chimney_climb.cpp
+    LIBS kestrel_rllc_test_client
+    TIMEOUT 240)
+target_compile_definitions(test_integration_chimney_climb
+    PRIVATE KESTREL_ONBOARD_BINARY="$<TARGET_FILE:kestrel-onboard>"
+            KESTREL_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/resources/missions")
+add_dependencies(test_integration_chimney_climb kestrel-onboard)
+
 # The black box in the real daemon: kill -9 mid-flight, unwritable folder, full disk, download
 # over RLLC (LOG). Flies at --speed 1 (the download at 4), ≈ 20 s in all.
 find_package(OpenSSL REQUIRED)

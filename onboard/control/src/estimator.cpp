@@ -171,8 +171,8 @@ Estimator::Measurement Estimator::measurementOf(const PositionFix& fix, bool* pa
     for (int i = 0; i < 2; ++i)
         if (!fix.degenerate || eig.eigenvalues()(i) <= loose) keep.push_back(i);
     // Degenerate, but the covariance does not say which direction is loose: nothing in it can
-    // be trusted.
-    if (fix.degenerate && keep.size() == 2) keep.clear();
+    // be trusted — unless the loose direction is the heading, which the xy block leaves out.
+    if (fix.degenerate && !fix.heading_free && keep.size() == 2) keep.clear();
     const bool use_z = fix.z.has_value() && !fix.degenerate;
     const int n = static_cast<int>(keep.size()) + (use_z ? 1 : 0);
     Measurement m;

@@ -273,6 +273,47 @@ TEST(Estimator, ASlidingConfidentFixIsRejectedNotFollowed) {
     EXPECT_NEAR(est.estimate().position.x(), 0.0, 0.05);
 }
 
+// A round shaft: the fixes are degenerate in the heading only, their x-y tight. They keep
+// correcting the position (an INS started 0.3 m off comes back), unlike the same fixes without
+// heading_free, whose covariance does not say what is loose and which are all refused.
+TEST(Estimator, AFixDegenerateOnlyInHeadingStillCorrectsThePosition) {
+    for (const bool heading_free : {true, false}) {
+        Estimator est;
+        est.reset(0, {0.3, -0.2, 1});
+        int used = 0;
+        std::string why;
+        for (int k = 1; k <= 400; ++k) {
+            sensors::ImuSample imu;
+            imu.t = k * 0.01;
+            imu.az = 9.81;
+            est.addImu(imu);
+            if (k % 4 == 0) {
+                PositionFix f;
+                f.t = imu.t;
+                f.degenerate = true;
+                f.heading_free = heading_free;
+                f.yaw = 0.15;  // the free heading, within yaw_gate: must not move the offset
+                f.yaw_variance = 0.04;
+                f.covariance = Eigen::Matrix3d::Identity() * 4e-4;
+                used += est.addFix(f, &why) ? 1 : 0;
+            }
+        }
+        if (heading_free) {
+            // All but the first ones, held while re-acquiring (the INS starts 0.36 m off):
+            // 79 of 100 here.
+            EXPECT_GT(used, 60);
+            EXPECT_FALSE(est.estimate().coasting);
+            EXPECT_NEAR(est.estimate().position.x(), 0.0, 0.03);
+            EXPECT_NEAR(est.estimate().position.y(), 0.0, 0.03);
+            EXPECT_EQ(est.estimate().yaw_offset, 0.0);
+        } else {
+            EXPECT_EQ(used, 0);
+            EXPECT_NE(why.find("no direction constrained"), std::string::npos);
+            EXPECT_NEAR(est.estimate().position.x(), 0.3, 1e-6);
+        }
+    }
+}
+
 // Flagged degenerate with a loose x: y keeps being corrected, x is not pulled by the slide.
 TEST(Estimator, ADegenerateFixUpdatesOnlyAlongItsConstrainedDirection) {
     Estimator est;

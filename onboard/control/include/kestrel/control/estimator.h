@@ -20,7 +20,9 @@
 //   - Degenerate fixes (a direction the geometry leaves unconstrained): the xy covariance's
 //     eigen-directions with σ ≤ degenerate_sigma are used (one gated update along them), the
 //     others dropped; a degenerate fix whose covariance has no loose direction (so it does not
-//     say which one is unconstrained) or no tight one is rejected. Its heading is not used.
+//     say which one is unconstrained) or no tight one is rejected — unless it is heading_free
+//     (position_fix.h: the loose direction is the heading, a round shaft), when its tight x-y
+//     are used. Its heading is not used.
 //   - Re-acquisition: after more than reacquire_after s without an accepted fix, a fix that
 //     passes the gate is held, not applied, until reacquire_fixes consecutive ones pass it AND
 //     agree with each other (their innovations against the INS differ by less than the gate

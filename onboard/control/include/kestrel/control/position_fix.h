@@ -6,8 +6,10 @@
 // arrived: the estimator compensates the delay. covariance: rows/cols x, y, z in m² (the z row
 // and column are ignored when z is absent). degenerate: the geometry leaves a direction
 // unconstrained (corridor, featureless hall): the estimator uses only the directions the
-// covariance constrains (estimator.h). matched = false: the source could not localise this
-// scan at all (its pose is only its own prediction): not used.
+// covariance constrains (estimator.h). heading_free: the degenerate direction is the heading (a
+// round shaft constrains x and y, its centre, not the rotation about it): x and y are used along
+// every direction the covariance keeps tight, even when none is loose. matched = false: the source
+// could not localise this scan at all (its pose is only its own prediction): not used.
 #pragma once
 
 #include <Eigen/Core>
@@ -23,6 +25,7 @@ struct PositionFix {
     Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity() * 0.01;  // m²
     double yaw_variance = 0.001;                                      // rad²
     bool degenerate = false;
+    bool heading_free = false;  // degenerate in the heading only (see above)
     bool matched = true;
 };
 
