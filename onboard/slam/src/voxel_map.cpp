@@ -165,8 +165,16 @@ bool VoxelMap::nearestPlane(const Eigen::Vector3f& q, double radius, Surface& ou
                 const std::int32_t slot = find(Key{x, y, z});
                 if (slot < 0 || plane_state_[static_cast<std::size_t>(slot)] != 1) continue;
                 const Surface& s = plane_[static_cast<std::size_t>(slot)];
-                if (std::abs(s.n.dot(qd - s.mean)) > radius) continue;
-                const double d = (qd - s.mean).squaredNorm();
+                const double r = s.n.dot(qd - s.mean);
+                if (std::abs(r) > radius) continue;
+                // How far q lies outside the voxel along each axis (0 inside).
+                const auto outside = [&](std::int32_t k, double v) {
+                    const double low = k * size_, high = low + size_;
+                    return v < low ? low - v : (v > high ? v - high : 0.0);
+                };
+                const double bx = outside(x, qd.x()), by = outside(y, qd.y()),
+                             bz = outside(z, qd.z());
+                const double d = r * r + bx * bx + by * by + bz * bz;
                 if (d <= best) {
                     best = d;
                     found = &s;

@@ -89,7 +89,7 @@ TEST(ImuVelocity, IntegratesWithAZeroOrderHoldAndStartsAnEpochAfterAGap) {
 // and x stays where the end walls were last seen. Out of sight with the end walls go their
 // corners: the scan then holds the side walls to 0.5 m short of where the ends were. (A 20 m
 // open corridor put side-wall points behind the mapped end walls — seen through a wall — and
-// the end walls' voxels, nearest to them, rightly took them, constraining x.)
+// the end walls' voxels, in which they lie, rightly took them, constraining x.)
 TEST(ImuPrior, KeepsXOnTrackAlongADegenerateCorridorWhileAccelerating) {
     const PointCloud closed = closedCorridor(8, 1.2, -1, 1, 0.05);
     const PointCloud open = corridor(7, 1.2, -1, 1, 0.05);

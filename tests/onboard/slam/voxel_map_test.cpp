@@ -174,7 +174,8 @@ TEST(VoxelMapPlanes, NearestPlaneIsTheNearestSurfaceNotTheBestFittingExtension) 
     // A query 3 cm off the first wall lies exactly on the second wall's plane extended: that
     // plane fits it better (residual 0) but its points are 0.35 m away. The correspondence is
     // the wall the query is on; taking the smallest residual pulls every scan point towards
-    // whichever extension passes nearest, which biased the simulated flights' SLAM by 2-10×.
+    // whichever extension passes nearest, which biased the simulated flights' SLAM
+    // (onboard/slam/README.md, step 5).
     VoxelMap map(0.5, 20, 0.0, planesOn());
     PointCloud pts;
     for (int i = 0; i < 4; ++i)

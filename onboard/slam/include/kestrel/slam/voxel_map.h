@@ -62,11 +62,13 @@ class VoxelMap {
     // written to out[0..k); returns how many.
     int nearest(const Eigen::Vector3f& q, double radius, int k, Eigen::Vector3f* out) const;
     // Plane cache on: among the cached planes of the voxels the ball of `radius` (≤ voxel_size)
-    // around q touches whose distance from q along their normal is ≤ radius, the one whose
-    // voxel's points (their mean) are nearest to q: the surface q is on, not the plane whose
-    // infinite extension happens to pass nearest (a corner's other wall, the wall behind a
-    // cable: picking the smallest residual biased registration, onboard/slam/README.md). False
-    // when there is none (or the cache is off).
+    // around q touches whose distance from q along their normal is ≤ radius, the one nearest to
+    // q as a patch no larger than its voxel: residual² + (q's distance from the voxel's cube)².
+    // Not the smallest residual alone: an infinite plane's extension passes near other surfaces
+    // (a corner's other wall, the wall behind a cable), and taking whichever fits best biased
+    // registration (onboard/slam/README.md). Not the nearest voxel's mean either: beside a
+    // corner that gives a side wall's points to the end wall, and a corridor's x a constraint
+    // it does not have. False when there is none (or the cache is off).
     bool nearestPlane(const Eigen::Vector3f& q, double radius, Surface& out) const;
     // Plane cache on: the cached plane of the voxel containing p (false: none).
     bool planeAt(const Eigen::Vector3f& p, Surface& out) const;
