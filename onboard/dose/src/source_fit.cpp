@@ -433,6 +433,54 @@ void uncertainty(const Model& m, const std::vector<Reading>& r, const Volume& v,
     }
 }
 
+// The figures of one model, candidates[chosen], into `out`: its sources strongest first,
+// background, τ, the readings it misses, and (step 5) the covariance, every variance times
+// `scale` (ĉ or 1).
+void finalise(const Model& chosen_model, std::size_t chosen, const std::vector<Reading>& r,
+              const Volume& v, const SourceFitConfig& cfg, double sum_s, double scale,
+              SourceFit& out) {
+    out.chosen = static_cast<int>(chosen);
+    Model m = chosen_model;
+    // Strongest first (crossings move with their source).
+    std::vector<std::size_t> order(m.sources.size());
+    for (std::size_t i = 0; i < order.size(); ++i)
+        order[i] = i;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return m.sources[a].activity > m.sources[b].activity;
+    });
+    Model sorted = m;
+    for (std::size_t i = 0; i < order.size(); ++i) {
+        sorted.sources[i] = m.sources[order[i]];
+        sorted.crossings[i] = m.crossings[order[i]];
+    }
+    m = sorted;
+    out.background = m.background;
+    out.transmission = m.sources.empty() ? NAN : m.transmission;
+    out.transmission_fitted = m.transmission_fitted;
+    for (std::size_t s = 0; s < m.sources.size(); ++s) {
+        SourceEstimate e;
+        e.source = m.sources[s];
+        e.shielded_readings = static_cast<int>(std::count_if(
+            m.crossings[s].begin(), m.crossings[s].end(), [](int c) { return c > 0; }));
+        out.sources.push_back(e);
+    }
+    for (std::size_t i = 0; i < r.size(); ++i)
+        if (cfg.robust_scale > 0 && std::abs(pearson(m, r, i, cfg.model)) > 2 * cfg.robust_scale)
+            ++out.downweighted;
+    const int p = out.candidates[chosen].parameters;
+    if (static_cast<int>(r.size()) > p)
+        out.deviance_per_dof = m.deviance / static_cast<double>(static_cast<int>(r.size()) - p);
+
+    // Step 5. Quasi-Poisson: readings that scatter ĉ times as much as counting does make every
+    // variance ĉ times the Poisson one (McCullagh & Nelder, Generalized Linear Models, §4.5):
+    // `scale`.
+    if (m.sources.empty()) {
+        out.background_sigma = std::sqrt(scale * m.background / sum_s);  // Poisson: b/Σs
+    } else {
+        uncertainty(m, r, v, cfg, scale, out);
+    }
+}
+
 }  // namespace
 
 std::optional<SourceFit> fitSources(const std::vector<DoseObservation>& readings,
@@ -520,45 +568,22 @@ std::optional<SourceFit> fitSources(const std::vector<DoseObservation>& readings
     std::size_t chosen = 0;
     for (std::size_t i = 1; i < out.candidates.size(); ++i)
         if (out.candidates[i].qbic < out.candidates[chosen].qbic) chosen = i;
-    out.chosen = static_cast<int>(chosen);
-    Model m = models[chosen];
-    // Strongest first (crossings move with their source).
-    std::vector<std::size_t> order(m.sources.size());
-    for (std::size_t i = 0; i < order.size(); ++i)
-        order[i] = i;
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-        return m.sources[a].activity > m.sources[b].activity;
-    });
-    Model sorted = m;
-    for (std::size_t i = 0; i < order.size(); ++i) {
-        sorted.sources[i] = m.sources[order[i]];
-        sorted.crossings[i] = m.crossings[order[i]];
-    }
-    m = sorted;
-    out.background = m.background;
-    out.transmission = m.sources.empty() ? NAN : m.transmission;
-    out.transmission_fitted = m.transmission_fitted;
-    for (std::size_t s = 0; s < m.sources.size(); ++s) {
-        SourceEstimate e;
-        e.source = m.sources[s];
-        e.shielded_readings = static_cast<int>(std::count_if(
-            m.crossings[s].begin(), m.crossings[s].end(), [](int c) { return c > 0; }));
-        out.sources.push_back(e);
-    }
-    for (std::size_t i = 0; i < r.size(); ++i)
-        if (cfg.robust_scale > 0 && std::abs(pearson(m, r, i, cfg.model)) > 2 * cfg.robust_scale)
-            ++out.downweighted;
-    const int p = out.candidates[chosen].parameters;
-    if (static_cast<int>(r.size()) > p)
-        out.deviance_per_dof = m.deviance / static_cast<double>(static_cast<int>(r.size()) - p);
-
-    // Step 5. Quasi-Poisson: readings that scatter ĉ times as much as counting does make every
-    // variance ĉ times the Poisson one (McCullagh & Nelder, Generalized Linear Models, §4.5).
     const double scale = cfg.scale_by_dispersion ? c_hat : 1.0;
-    if (m.sources.empty()) {
-        out.background_sigma = std::sqrt(scale * m.background / sum_s);  // Poisson: b/Σs
-    } else {
-        uncertainty(m, r, v, cfg, scale, out);
+    // Steps 5 and 6: the chosen model's figures; a model whose weakest source's activity is
+    // not above zero at 95 % (A < 1.96 σ: a source the readings cannot tell from none) gives way
+    // to the best model with fewer sources, its figures computed the same way.
+    const SourceFit base = out;
+    for (;;) {
+        out = base;
+        finalise(models[chosen], chosen, r, v, cfg, sum_s, scale, out);
+        const bool weak = std::any_of(out.sources.begin(), out.sources.end(), [](const auto& e) {
+            return std::isfinite(e.activity_sigma) && e.source.activity < 1.96 * e.activity_sigma;
+        });
+        if (!weak || chosen == 0) break;
+        std::size_t fewer = 0;
+        for (std::size_t i = 1; i < chosen; ++i)
+            if (out.candidates[i].qbic < out.candidates[fewer].qbic) fewer = i;
+        chosen = fewer;
     }
     return out;
 }

@@ -1,6 +1,7 @@
 // fitSources: point radiation sources located from dose readings and the vehicle's positions —
 // a maximum-likelihood fit of dose_model.h (Poisson counts) with its uncertainty, for 0, 1, …,
-// max_sources sources, the number chosen by BIC. README.md states the model and its assumptions.
+// max_sources sources, the number chosen by QBIC (step 4) and significance (step 6). README.md
+// states the model and its assumptions.
 //
 // Steps (source_fit.cpp):
 //   1. the search volume: the map's solid cells (or the positions, when nothing is mapped),
@@ -21,7 +22,9 @@
 //      rose twice in a row;
 //   5. the winner's covariance (Ceres, the inverse Fisher information), times ĉ when the
 //      readings scatter more than counting does (quasi-Poisson): each source's position
-//      ellipsoid (1σ, 95 %) and activity interval.
+//      ellipsoid (1σ, 95 %) and activity interval;
+//   6. a winner whose weakest source has activity < 1.96 σ (not told from none at 95 %) gives
+//      way to the best model with fewer sources (steps 5-6 again).
 // Units: m, s, µSv/h; τ a factor. Pure: no I/O; one call at a time per thread (Ceres is
 // thread-safe, the map is only read).
 #pragma once
