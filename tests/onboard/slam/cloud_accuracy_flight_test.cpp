@@ -1,10 +1,9 @@
 // The inspection cloud of the seed's mission in `arena` (seed 2, honest sensor models) flown by
 // kestrel-onboard, post-processed, and measured with cloud-accuracy against the scenario's true
-// surfaces. Issue 23 §4's target (mean <= 1.5 cm, p95 <= 4 cm) is NOT asserted: this flight
-// measures mean 1.66 cm, p95 4.28 cm (onboard/cloud/README.md: the rest is the re-estimated
-// poses' yaw error, SLAM's). What is asserted is what postprocess's smoothing must do on a real
-// flight: bring mean and p95 well below the unsmoothed cloud's (2.47 / 6.24 cm), and keep the
-// share beyond 5 cm small.
+// surfaces: issue 23 §4's target, mean <= 1.5 cm and p95 <= 4 cm (measured 1.35 / 3.85 cm;
+// 1.66 / 4.28 cm before SLAM's voxel-plane choice was corrected, the rest being the re-estimated
+// poses' yaw error). And what postprocess's smoothing must do on a real flight: bring mean and
+// p95 well below the unsmoothed cloud's, and keep the share beyond 5 cm small.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -24,7 +23,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-TEST(CloudAccuracyFlight, ArenaHonestSeed2SmoothingBringsThePointsOntoTheSurfaces) {
+TEST(CloudAccuracyFlight,
+     ArenaHonestSeed2MeetsTheTargetAndSmoothingBringsThePointsOntoTheSurfaces) {
     const fs::path dir =
         fs::temp_directory_path() / ("kestrel-cloud-accuracy-flight-" + std::to_string(::getpid()));
     fs::remove_all(dir);
@@ -57,6 +57,8 @@ TEST(CloudAccuracyFlight, ArenaHonestSeed2SmoothingBringsThePointsOntoTheSurface
     }
     const double mean = figures[0].at("mean_m"), p95 = figures[0].at("p95_m");
     const double raw_mean = figures[1].at("mean_m"), raw_p95 = figures[1].at("p95_m");
+    EXPECT_LE(mean, 0.015);
+    EXPECT_LE(p95, 0.04);
     EXPECT_LT(mean, 0.8 * raw_mean);
     EXPECT_LT(p95, 0.8 * raw_p95);
     EXPECT_LT(figures[0].at("beyond_share").get<double>(), 0.05);
