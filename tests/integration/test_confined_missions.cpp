@@ -21,6 +21,7 @@
 
 #include "daemon_process.h"
 #include "kestrel/protocol/key_file.h"
+#include "report_number.h"
 #include "temp_dir.h"
 #include "test_time_scale.h"
 
@@ -47,16 +48,6 @@ std::string honestCopy(const TempDir& dir, const std::string& scenario) {
     std::filesystem::create_directory_symlink(std::filesystem::absolute(scenarios / "meshes"),
                                               dir.file("meshes"));
     return out;
-}
-
-// The number after `"key": ` in the report; NaN when absent or null.
-double number(const std::string& json, const std::string& key) {
-    const auto at = json.find("\"" + key + "\": ");
-    if (at == std::string::npos) return std::nan("");
-    const char* start = json.c_str() + at + key.size() + 4;
-    char* end = nullptr;
-    const double v = std::strtod(start, &end);
-    return end == start ? std::nan("") : v;
 }
 
 class ConfinedMission : public ::testing::TestWithParam<Mission> {};

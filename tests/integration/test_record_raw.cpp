@@ -29,6 +29,7 @@
 #include "kestrel/blackbox/raw_replay.h"
 #include "kestrel/protocol/blackbox/log_reader.h"
 #include "kestrel/protocol/key_file.h"
+#include "report_number.h"
 #include "temp_dir.h"
 #include "test_time_scale.h"
 
@@ -112,16 +113,6 @@ ToolRun tool(const std::string& args) {
 std::vector<std::uint8_t> slurp(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-// The number after `"key": ` in a JSON line; NaN when absent.
-double number(const std::string& json, const std::string& key) {
-    const auto at = json.find("\"" + key + "\":");
-    if (at == std::string::npos) return std::nan("");
-    const char* start = json.c_str() + at + key.size() + 3;
-    char* end = nullptr;
-    const double v = std::strtod(start, &end);
-    return end == start ? std::nan("") : v;
 }
 
 void checkTheLogHoldsEveryDevicesBytesBothWaysFromTheHandshakeOn() {

@@ -19,22 +19,13 @@
 
 #include "daemon_process.h"
 #include "kestrel/protocol/key_file.h"
+#include "report_number.h"
 #include "rllc_test_client.h"
 #include "temp_dir.h"
 #include "test_time_scale.h"
 
 namespace kestrel::testing {
 namespace {
-
-// The number after `"key": ` in the report; NaN when absent or null.
-double number(const std::string& json, const std::string& key) {
-    const auto at = json.find("\"" + key + "\": ");
-    if (at == std::string::npos) return std::nan("");
-    const char* start = json.c_str() + at + key.size() + 4;
-    char* end = nullptr;
-    const double v = std::strtod(start, &end);
-    return end == start ? std::nan("") : v;
-}
 
 struct Flight {
     int rc = -1;
