@@ -133,9 +133,13 @@ sensors::VehicleCommand FlightStack::update(const sensors::SensorFrame& frame,
     const Estimate& est = estimator_.estimate();
     const double roll = last_imu_ ? last_imu_->roll : 0.0;
     const double pitch = last_imu_ ? last_imu_->pitch : 0.0;
-    if (frame.sonar)
-        height_.addSonar(*frame.sonar, roll, pitch, est.velocity.z(),
-                         est.velocity.head<2>().norm());
+    if (frame.sonar) {
+        // Where the floor below is seen, while the position is held by fixes (floor memory).
+        std::optional<Eigen::Vector2d> place;
+        if (!est.coasting) place = est.position.head<2>();
+        height_.addSonar(*frame.sonar, roll, pitch, est.velocity.z(), est.velocity.head<2>().norm(),
+                         place);
+    }
     if (frame.baro) height_.addBaro(*frame.baro);
     const bool height_was_healthy = status_.height.healthy;
     const HeightSource source_before = status_.height.source;

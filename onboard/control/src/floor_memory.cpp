@@ -16,6 +16,9 @@ std::optional<std::string> validate(const FloorMemoryConfig& c) {
     if (!(c.step_sigma > 0) || !(c.drift_rate >= 0))
         return "floor memory step_sigma must be > 0, drift_rate >= 0";
     if (c.max_levels < 2) return "floor memory max_levels must be >= 2";
+    if (!(c.place_radius >= 0) || !(c.place_max_tolerance >= c.max_tolerance) || c.max_places < 1)
+        return "floor memory place_radius must be >= 0, place_max_tolerance >= max_tolerance, "
+               "max_places >= 1";
     return std::nullopt;
 }
 
@@ -30,38 +33,67 @@ void FloorMemory::clear() {
     segment_offset_ = 0;
 }
 
-FloorSettle FloorMemory::settle(double offset, double crossing) {
+bool FloorMemory::seenAt(const Level& level, const Eigen::Vector2d& place) const {
+    return std::any_of(level.places.begin(), level.places.end(), [&](const Eigen::Vector2d& p) {
+        return (p - place).norm() <= config_.place_radius;
+    });
+}
+
+void FloorMemory::addPlace(Level& level, const Eigen::Vector2d& place) const {
+    if (!place.allFinite() || seenAt(level, place)) return;
+    if (level.places.size() < config_.max_places) {
+        level.places.push_back(place);
+    } else {
+        level.places[level.next_place] = place;
+        level.next_place = (level.next_place + 1) % level.places.size();
+    }
+}
+
+void FloorMemory::seen(const Eigen::Vector2d& place) {
+    if (config_.enabled) addPlace(levels_[current_], place);
+}
+
+FloorSettle FloorMemory::settle(double offset, double crossing,
+                                const std::optional<Eigen::Vector2d>& place) {
     if (!config_.enabled || !std::isfinite(offset)) return {offset, false};
     ++visits_;
     const double step = offset - segment_offset_;
     if (std::abs(step) <= config_.merge) {
         levels_[current_].last_visit = visits_;
+        if (place) addPlace(levels_[current_], *place);
         return {levels_[current_].value, false};
     }
     const double variance =
         config_.step_sigma * config_.step_sigma + config_.drift_rate * std::max(crossing, 0.0);
-    const double gate = std::clamp(config_.gate_sigmas * std::sqrt(variance), config_.tolerance,
-                                   config_.max_tolerance);
+    const double sigmas = config_.gate_sigmas * std::sqrt(variance);
+    const double gate = std::clamp(sigmas, config_.tolerance, config_.max_tolerance);
+    const double place_gate = std::clamp(sigmas, config_.tolerance, config_.place_max_tolerance);
     // Where the step puts the vehicle, on the levels as they are known now.
     const double predicted = levels_[current_].value + step;
     std::optional<std::size_t> match;
     for (std::size_t i = 0; i < levels_.size(); ++i) {
         const double d = std::abs(levels_[i].value - predicted);
-        if (d <= gate && (!match || d < std::abs(levels_[*match].value - predicted))) match = i;
+        const bool here = place && seenAt(levels_[i], *place);
+        if (d <= (here ? place_gate : gate) &&
+            (!match || d < std::abs(levels_[*match].value - predicted)))
+            match = i;
     }
     if (match == current_) {
         // Back within the tolerance of the level left: no step, the floor it was (the offset
-        // moved by the reference's error, e.g. a stray edge and back).
+        // moved by the reference's error, e.g. a stray edge and back, or the baro's drift while
+        // the sonar was out).
         levels_[current_].last_visit = visits_;
+        if (place) addPlace(levels_[current_], *place);
         segment_offset_ = levels_[current_].value;
         return {segment_offset_, true};
     }
     const bool known = match.has_value();
     if (!match) {
         if (levels_.size() >= config_.max_levels) evict();
-        levels_.push_back({predicted, visits_});
+        levels_.push_back({predicted, visits_, {}, 0});
         match = levels_.size() - 1;
     }
+    if (place) addPlace(levels_[*match], *place);
     // One aggregated step per pair of levels (bounded memory): their weighted mean is what the
     // least squares sees of them anyway.
     std::size_t from = current_, to = *match;

@@ -117,7 +117,8 @@ void HeightEstimator::addAccel(double t, double az, bool thrust, double vz) {
 }
 
 void HeightEstimator::addSonar(const sensors::SonarSample& s, double roll, double pitch, double vz,
-                               double horizontal_speed) {
+                               double horizontal_speed,
+                               const std::optional<Eigen::Vector2d>& place) {
     if (!std::isfinite(s.range) || s.range <= 0 || s.range > config_.sonar_max_range) {
         // No echo, or a range the sonar cannot measure (garbage: the fault campaign sends
         // 1e9 and ±50 m): no lock.
@@ -276,6 +277,7 @@ void HeightEstimator::addSonar(const sensors::SonarSample& s, double roll, doubl
             if (std::abs(d) > tol) {
                 est_.floor_offset -= d;
                 ++est_.steps;
+                crossing_since_ = std::min(crossing_since_.value_or(s.t), *last_sonar_t_);
             }
         } else {
             // Against the output height (the baro's). If the surface below agrees with the old
@@ -291,6 +293,7 @@ void HeightEstimator::addSonar(const sensors::SonarSample& s, double roll, doubl
             if (diff > config_.step_threshold || diff < -low_tol) {
                 est_.floor_offset = implied;
                 ++est_.steps;
+                crossing_since_ = std::min(crossing_since_.value_or(s.t), *last_sonar_t_);
             }
         }
         edge_window_.clear();
@@ -317,6 +320,7 @@ void HeightEstimator::addSonar(const sensors::SonarSample& s, double roll, doubl
     last_above_ground_ = above;
     last_sonar_t_ = s.t;
     est_.above_ground = above;
+    place_ = place;
     rememberFloor(s.t);
     sonar_height_ = above + est_.floor_offset;
     // Track the baro bias while the sonar is trusted and clear of the ground effect.
@@ -339,15 +343,21 @@ void HeightEstimator::rememberFloor(double t) {
         floor_seen_ = est_.floor_offset;
         floor_changed_t_ = t;
     }
-    if (!crossing_since_ || est_.ramp || t - floor_changed_t_ < config_.floor_settle) return;
+    if (est_.ramp || t - floor_changed_t_ < config_.floor_settle) return;
+    if (!crossing_since_) {
+        if (place_) floor_memory_.seen(*place_);
+        return;
+    }
     const FloorSettle settled =
-        floor_memory_.settle(est_.floor_offset, floor_changed_t_ - *crossing_since_);
+        floor_memory_.settle(est_.floor_offset, floor_changed_t_ - *crossing_since_, place_);
     crossing_since_.reset();
     if (settled.known) ++est_.floor_matches;
     if (settled.level != est_.floor_offset) {
         const double delta = settled.level - est_.floor_offset;
         est_.floor_offset = floor_seen_ = settled.level;
-        if (ref_baseline_) *ref_baseline_ += delta;                  // r − r0 unchanged: no edge
+        if (ref_baseline_) *ref_baseline_ += delta;  // r − r0 unchanged: no edge
+        for (Trend& p : trend_)                      // the sonar's trend moves with it: no ramp
+            p.sonar += delta;
         if (active_ == HeightSource::Sonar) blend_offset_ -= delta;  // no jump in the output
     }
 }

@@ -3,6 +3,8 @@
 // kept.
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <optional>
@@ -70,6 +72,44 @@ TEST(FloorMemory, ALongCrossingsStepIsMatchedWithinAWiderGate) {
     EXPECT_FALSE(far.settle(2.0 - 1.55, 100.0).known);  // 0.45 m: beyond max_tolerance
 }
 
+TEST(FloorMemory, AFloorSettledWhereALevelWasSeenIsThatLevelWithinTheWiderPlaceGate) {
+    // Taken off at (0, 0), up a shaft beyond the sonar's range for 170 s and back: the relock
+    // puts the floor 0.72 m off the take-off floor (the baro's drift), beyond any height-only
+    // gate (0.40 m).
+    const Eigen::Vector2d pad{0, 0};
+    FloorMemory here, nowhere, elsewhere;
+    for (FloorMemory* m : {&here, &nowhere, &elsewhere})
+        m->seen(pad);
+    const FloorSettle back = here.settle(-0.72, 170.0, Eigen::Vector2d{0.2, -0.1});
+    EXPECT_TRUE(back.known);
+    EXPECT_EQ(back.level, 0.0);
+    EXPECT_EQ(here.levels(), 1u);
+    EXPECT_FALSE(nowhere.settle(-0.72, 170.0).known);                           // place unknown
+    EXPECT_FALSE(elsewhere.settle(-0.72, 170.0, Eigen::Vector2d{3, 0}).known);  // not that place
+    EXPECT_EQ(elsewhere.levels(), 2u);
+    // Beyond place_max_tolerance (1 m) even there: another surface.
+    FloorMemory shelf;
+    shelf.seen(pad);
+    EXPECT_FALSE(shelf.settle(1.2, 170.0, pad).known);
+    // A quick crossing's step is certain: the gate stays 3σ (here its 0.25 m floor), place or not.
+    FloorMemory quick;
+    quick.seen(pad);
+    EXPECT_FALSE(quick.settle(0.5, 0.0, pad).known);
+}
+
+TEST(FloorMemory, AtAKnownPlaceTheNearestLevelInHeightStillWins) {
+    // The take-off floor seen at (0, 0); a level at 0.9 m seen at (5, 0). Settling at 0.8 m
+    // after a long crossing at (0, 0): both are within their gates, the nearer (0.9) is taken.
+    FloorMemory m;
+    m.seen({0, 0});
+    m.settle(0.9, 1.0, Eigen::Vector2d{5, 0});
+    m.settle(0.0, 1.0, Eigen::Vector2d{1, 0});
+    ASSERT_EQ(m.levels(), 2u);
+    const FloorSettle s = m.settle(0.8, 100.0, Eigen::Vector2d{0, 0});
+    EXPECT_TRUE(s.known);
+    EXPECT_NEAR(s.level, 0.9, 0.06);  // re-estimated from both steps
+}
+
 TEST(FloorMemory, WithinTheToleranceOfTheLevelLeftIsNoStep) {
     FloorMemory m;
     const FloorSettle s = m.settle(0.15, 2.0);  // a stray edge and back, 0.15 m off
@@ -106,6 +146,12 @@ TEST(FloorMemory, ConfigIsValidated) {
     EXPECT_TRUE(validate(c));
     c = {};
     c.max_tolerance = 0.1;  // below the tolerance
+    EXPECT_TRUE(validate(c));
+    c = {};
+    c.place_max_tolerance = 0.3;  // below max_tolerance
+    EXPECT_TRUE(validate(c));
+    c = {};
+    c.max_places = 0;
     EXPECT_TRUE(validate(c));
     HeightConfig h;
     h.floor_memory.drift_rate = -1;
@@ -166,6 +212,45 @@ TEST(HeightFloorMemory, ARealStepBeyondTheToleranceIsKept) {
     EXPECT_NEAR(last.floor_offset, 0.4, 0.02);
     EXPECT_NEAR(last.height, 2.0, 0.02);
     EXPECT_EQ(last.floor_matches, 0);
+}
+
+// Up a shaft beyond the sonar's range and back down over the take-off floor, the barometer
+// drifting 0.7 m meanwhile (no accelerometer: the plain step filter). At the relock the height
+// is the baro's, 0.7 m high, so the floor below reads 0.7 m off the take-off floor; the floor
+// memory, told where the vehicle is, knows the take-off floor there and puts the floor (and the
+// height) back. Without the place the drift stays in the height.
+HeightEstimate climbAndReturn(bool with_place) {
+    HeightEstimator est;
+    const auto height = [](double t) {
+        if (t < 10) return 3.0;
+        if (t < 20) return 3.0 + 0.5 * (t - 10);  // up to 8 m: beyond the sonar's range
+        if (t < 190) return 8.0;
+        if (t < 200) return 8.0 - 0.5 * (t - 190);
+        return 3.0;
+    };
+    const auto drift = [](double t) { return 0.7 * std::clamp((t - 20) / 170, 0.0, 1.0); };
+    const std::optional<Eigen::Vector2d> place =
+        with_place ? std::optional<Eigen::Vector2d>(Eigen::Vector2d{0, 0}) : std::nullopt;
+    HeightEstimate last;
+    for (int k = 0; k < 21500; ++k) {  // 215 s
+        const double t = k * 0.01, h = height(t);
+        if (k % 10 == 0)
+            est.addSonar({t, h < 6.0 ? h : std::nan("")}, 0, 0, 0, std::nan(""), place);
+        if (k % 4 == 0) est.addBaro({t, h - 0.3 + drift(t)});
+        last = est.update(t);
+    }
+    return last;
+}
+
+TEST(HeightFloorMemory, ARelockAfterALongBaroStretchFindsTheFloorSeenThere) {
+    const HeightEstimate without = climbAndReturn(false);
+    // The baro's drift (and its low-pass lag in the descent) taken for a floor: truth 3.0 m.
+    EXPECT_GT(without.floor_offset, 0.6);
+    EXPECT_GT(without.height, 3.6);
+    const HeightEstimate with = climbAndReturn(true);
+    EXPECT_EQ(with.floor_offset, 0.0);
+    EXPECT_NEAR(with.height, 3.0, 0.03);  // blended over in the 15 s since the relock
+    EXPECT_EQ(with.floor_matches, 1);
 }
 
 }  // namespace

@@ -27,11 +27,24 @@
 // where missing a closure leaves the crossing's error on the whole floor for the rest of the
 // flight.
 //
-// settle(offset, crossing) is called once per settled segment with the floor offset the estimator
-// reached; it returns the level to use instead (the offset itself for a new level).
+//   place     where (x-y, the estimator's world frame) a level was seen settled under the
+//             vehicle. The world does not move, so a floor settled within place_radius of a
+//             level's place is the surface seen there before: its gate is 3σ of the step
+//             capped at place_max_tolerance instead of max_tolerance. That matters after a long
+//             stretch on the barometer alone (a chimney climbed beyond the sonar's range and
+//             back down): the step measured at the relock is the baro's drift over minutes
+//             (0.72 m after 170 s on the honest chimney climb, seed 4), beyond any height-only
+//             gate, and the floor is the one the vehicle took off from at the same place.
+//             Among the levels within their gates the nearest in height still wins.
+//
+// settle(offset, crossing, place) is called once per settled segment with the floor offset the
+// estimator reached and, when the estimator knows it, where the vehicle is; it returns the level
+// to use instead (the offset itself for a new level). seen(place) records a place of the level
+// under the vehicle while nothing changes (the take-off floor has no settle of its own).
 // Units: m, s. Pure, not thread-safe.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -56,6 +69,13 @@ struct FloorMemoryConfig {
     // 5 s, i.e. 0.002 m²/s).
     double drift_rate = 0.002;
     std::size_t max_levels = 32;
+    // m: the same place (the SRF02's 55° cone is 1 m across at 1 m: a place is the patch straight
+    // below, well inside it).
+    double place_radius = 0.5;
+    // m: the widest gate at a known place (a step between two surfaces seen at one place, e.g.
+    // a shelf over the floor beside a wall, is more than this; baro drift over minutes is less).
+    double place_max_tolerance = 1.0;
+    std::size_t max_places = 64;  // per level; the oldest makes room
 };
 
 std::optional<std::string> validate(const FloorMemoryConfig& c);
@@ -70,8 +90,12 @@ class FloorMemory {
     explicit FloorMemory(const FloorMemoryConfig& config = {});
 
     // The floor offset settled at `offset` (m) after a crossing of `crossing` s that began on the
-    // level settled before (the take-off floor at first).
-    FloorSettle settle(double offset, double crossing);
+    // level settled before (the take-off floor at first), at `place` (m, world x-y; none: the
+    // estimator does not know where it is).
+    FloorSettle settle(double offset, double crossing,
+                       const std::optional<Eigen::Vector2d>& place = std::nullopt);
+    // The level under the vehicle is seen at `place` (m, world x-y).
+    void seen(const Eigen::Vector2d& place);
     // The level the vehicle is over now (m).
     double current() const { return levels_[current_].value; }
     std::size_t levels() const { return levels_.size(); }
@@ -82,7 +106,11 @@ class FloorMemory {
     struct Level {
         double value = 0;            // m
         std::size_t last_visit = 0;  // settle counter
+        std::vector<Eigen::Vector2d> places;
+        std::size_t next_place = 0;  // the slot the next place takes once `places` is full
     };
+    bool seenAt(const Level& level, const Eigen::Vector2d& place) const;
+    void addPlace(Level& level, const Eigen::Vector2d& place) const;
     struct Step {
         std::size_t from, to;  // indices into levels_
         double step;           // m, level[to] − level[from] as measured

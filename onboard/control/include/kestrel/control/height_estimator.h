@@ -89,6 +89,11 @@
 //     or the offset itself for a new level. The take-off floor is level 0 by definition, so
 //     coming back over it puts the floor offset back at 0. The baseline r0 moves with a
 //     correction (the reference test does not take it for an edge); the output blends over.
+//     A floor changed at a regained lock was crossed over the whole gap (the reference drifted
+//     for all of it), so the crossing counts from the lock's loss; with the place (addSonar),
+//     a floor settled where a known level was seen is matched with a wider gate (the baro's
+//     drift over a long gap, floor_memory.h), and the level under the vehicle is seen at each
+//     place while it stays settled.
 // Time: the samples' t (s, injected clock). Pure, not thread-safe.
 #pragma once
 
@@ -194,9 +199,12 @@ class HeightEstimator {
 
     // roll/pitch (rad) for the tilt correction; vz (m/s) from the estimator, used by the plain
     // step filter (no reference) to tell a climb from an edge; horizontal_speed (m/s, the
-    // estimator's; NaN: unknown) tells how far the cone has moved across an edge (step 1).
+    // estimator's; NaN: unknown) tells how far the cone has moved across an edge (step 1);
+    // place (m, world x-y, the estimator's while it is localised; none: unknown) is where the
+    // floor below is seen (step 5).
     void addSonar(const sensors::SonarSample& s, double roll, double pitch, double vz = 0,
-                  double horizontal_speed = std::nan(""));
+                  double horizontal_speed = std::nan(""),
+                  const std::optional<Eigen::Vector2d>& place = std::nullopt);
     void addBaro(const sensors::BaroSample& b);
     // Vertical acceleration at t (s): az in m/s², world frame, up positive, gravity removed
     // (specific force rotated to the world minus g; the estimator's bias is NOT subtracted:
@@ -272,6 +280,7 @@ class HeightEstimator {
     double floor_seen_ = 0;                 // m, the floor offset at the last sonar sample
     double floor_changed_t_ = -1e9;         // s, when it last changed
     std::optional<double> crossing_since_;  // s, its first change since the last settle
+    std::optional<Eigen::Vector2d> place_;  // m, where the last sonar sample was taken
 };
 
 }  // namespace kestrel::control
