@@ -249,6 +249,20 @@ TEST(DoseSources, ReadingsAndShieldPointsFromFiles) {
     EXPECT_NEAR(j.at("transmission_per_surface").get<double>(), 0.5, 0.1) << out;
     EXPECT_EQ(j.at("sweeps"), 0);
     EXPECT_EQ(j.at("shield_cells").get<int>(), 60);
+    // Counting noise alone: no relative error is found; fixed by the option, it is the one used.
+    EXPECT_LT(j.at("relative_error").get<double>(), 0.02) << out;
+    out.clear();
+    ASSERT_EQ(tool("dose-sources --readings " + dir.file("readings.csv") + " --shield-points " +
+                       dir.file("map.xyz") + " --cell 0.1 --relative-error 0.05 --json",
+                   dir, &out, &err),
+              0)
+        << err;
+    EXPECT_EQ(nlohmann::json::parse(out).at("relative_error").get<double>(), 0.05) << out;
+    EXPECT_EQ(tool("dose-sources --readings " + dir.file("readings.csv") + " --relative-error -1",
+                   dir, &out, &err),
+              2)
+        << "a negative relative error: bad usage";
+    EXPECT_NE(err.find("--relative-error"), std::string::npos) << err;
     // Without the points nothing shields: the fit is worse.
     out.clear();
     ASSERT_EQ(

@@ -66,11 +66,18 @@ double devianceOf(const Model& m, const std::vector<Reading>& r, const DoseModel
     return d;
 }
 
-// Reading i's Pearson residual (k − λ)/√λ: its miss in counting-noise σ.
+// A reading's variance at expected counts λ: counting, λ, plus a relative model error κ
+// (SourceFitConfig::relative_error), (κλ)².
+double varianceOf(double lambda, double kappa) {
+    const double l = std::max(lambda, 1.0);
+    return l + kappa * kappa * l * l;
+}
+
+// Reading i's Pearson residual (k − λ)/√V(λ): its miss in σ.
 double pearson(const Model& m, const std::vector<Reading>& r, std::size_t i,
-               const DoseModelConstants& c) {
-    const double l = std::max(expectedCounts(m, r, i, c), 1.0);
-    return (r[i].k - l) / std::sqrt(l);
+               const SourceFitConfig& c) {
+    const double l = std::max(expectedCounts(m, r, i, c.model), 1.0);
+    return (r[i].k - l) / std::sqrt(varianceOf(l, c.relative_error));
 }
 
 // The objective: Σ ρ(pearson²), ρ Cauchy's c²·ln(1 + s/c²) (≈ s, the Poisson χ², for a reading
@@ -81,7 +88,7 @@ double costOf(const Model& m, const std::vector<Reading>& r, const SourceFitConf
     const double c2 = cfg.robust_scale * cfg.robust_scale;
     double cost = 0;
     for (std::size_t i = 0; i < r.size(); ++i) {
-        const double p = pearson(m, r, i, cfg.model);
+        const double p = pearson(m, r, i, cfg);
         cost += c2 * std::log1p(p * p / c2);
     }
     return cost;
@@ -147,9 +154,12 @@ void buildProblem(ceres::Problem& problem, Blocks& b, const Model& m, const std:
     const double min_d2 = cfg.model.min_distance * cfg.model.min_distance;
     for (std::size_t i = 0; i < r.size(); ++i) {
         auto* f = new ReadingResidual{
-            r[i].x,     r[i].k,
-            r[i].scale, 1 / std::sqrt(std::max(expectedCounts(m, r, i, cfg.model), 1.0)),
-            min_d2,     {}};
+            r[i].x,
+            r[i].k,
+            r[i].scale,
+            1 / std::sqrt(varianceOf(expectedCounts(m, r, i, cfg.model), cfg.relative_error)),
+            min_d2,
+            {}};
         for (std::size_t s = 0; s < m.sources.size(); ++s)
             f->n.push_back(m.crossings[s][i]);
         auto* cost = new ceres::DynamicAutoDiffCostFunction<ReadingResidual, 4>(f);
@@ -465,7 +475,7 @@ void finalise(const Model& chosen_model, std::size_t chosen, const std::vector<R
         out.sources.push_back(e);
     }
     for (std::size_t i = 0; i < r.size(); ++i)
-        if (cfg.robust_scale > 0 && std::abs(pearson(m, r, i, cfg.model)) > 2 * cfg.robust_scale)
+        if (cfg.robust_scale > 0 && std::abs(pearson(m, r, i, cfg)) > 2 * cfg.robust_scale)
             ++out.downweighted;
     const int p = out.candidates[chosen].parameters;
     if (static_cast<int>(r.size()) > p)
@@ -481,25 +491,10 @@ void finalise(const Model& chosen_model, std::size_t chosen, const std::vector<R
     }
 }
 
-}  // namespace
-
-std::optional<SourceFit> fitSources(const std::vector<DoseObservation>& readings,
-                                    const ShieldMap& map, const SourceFitConfig& cfg,
-                                    std::string* error) {
-    std::vector<Reading> r;
-    for (const auto& o : readings) {
-        if (!o.position.allFinite() || !std::isfinite(o.rate) || !(o.exposure_s > 0)) continue;
-        r.push_back(
-            {o.position, readingCounts(o, cfg.model), cfg.model.sensitivity * o.exposure_s});
-    }
-    if (r.empty()) {
-        if (error) *error = "no dose reading with a position to fit";
-        return std::nullopt;
-    }
+// Steps 2 and 3 with cfg's κ: the models K = 0, 1, … fitted, their candidates into `out`.
+std::vector<Model> searchModels(const std::vector<Reading>& r, const ShieldMap& map,
+                                const Volume& v, const SourceFitConfig& cfg, SourceFit& out) {
     const double log_n = std::log(static_cast<double>(r.size()));
-    // Step 1.
-    const Volume v = searchVolume(r, map, cfg);
-
     // Step 2: the background alone, its MLE in closed form.
     Model best;
     double sum_k = 0, sum_s = 0;
@@ -512,7 +507,6 @@ std::optional<SourceFit> fitSources(const std::vector<DoseObservation>& readings
     best.deviance = devianceOf(best, r, cfg.model);
     best.cost = costOf(best, r, cfg);
     std::vector<Model> models{best};
-    SourceFit out;
     out.readings = r.size();
     out.candidates.push_back({0, 1, best.deviance, best.cost + log_n});
 
@@ -553,6 +547,81 @@ std::optional<SourceFit> fitSources(const std::vector<DoseObservation>& readings
         models.push_back(model_k);
     }
 
+    return models;
+}
+
+// κ, the relative model error: the method of moments on the readings the model explains
+// (within 2·robust_scale σ, the fit's own inliers, so a shield mapped wrong does not count),
+// E[(k − λ)²] = λ + κ²λ², iterated with the inlier set; 0 when counting explains the scatter.
+double estimateRelativeError(const Model& m, const std::vector<Reading>& r,
+                             const SourceFitConfig& cfg) {
+    const double gate = cfg.robust_scale > 0 ? 2 * cfg.robust_scale : 1e9;
+    double kappa = 0;
+    for (int it = 0; it < 5; ++it) {
+        double excess = 0, weight = 0;
+        for (std::size_t i = 0; i < r.size(); ++i) {
+            const double l = std::max(expectedCounts(m, r, i, cfg.model), 1.0);
+            const double e = r[i].k - l;
+            if (std::abs(e) > gate * std::sqrt(varianceOf(l, kappa))) continue;
+            excess += e * e - l;
+            weight += l * l;
+        }
+        const double next = weight > 0 && excess > 0 ? std::sqrt(excess / weight) : 0.0;
+        if (std::abs(next - kappa) < 1e-4) return next;
+        kappa = next;
+    }
+    return kappa;
+}
+
+}  // namespace
+
+std::optional<SourceFit> fitSources(const std::vector<DoseObservation>& readings,
+                                    const ShieldMap& map, const SourceFitConfig& cfg,
+                                    std::string* error) {
+    std::vector<Reading> r;
+    for (const auto& o : readings) {
+        if (!o.position.allFinite() || !std::isfinite(o.rate) || !(o.exposure_s > 0)) continue;
+        r.push_back(
+            {o.position, readingCounts(o, cfg.model), cfg.model.sensitivity * o.exposure_s});
+    }
+    if (r.empty()) {
+        if (error) *error = "no dose reading with a position to fit";
+        return std::nullopt;
+    }
+    const double log_n = std::log(static_cast<double>(r.size()));
+    // Step 1.
+    const Volume v = searchVolume(r, map, cfg);
+
+    // Steps 2-3, with the relative error κ: when it is to be estimated, the models are first
+    // searched with κ = 0, κ estimated from the most complex of them, and each model refitted
+    // with it from its optimum (the grid search is not repeated: κ reweighs the readings, it
+    // does not move a source far).
+    SourceFitConfig run = cfg;
+    const bool estimate_kappa = !std::isfinite(cfg.relative_error);
+    if (estimate_kappa) run.relative_error = 0;
+    SourceFit out;
+    std::vector<Model> models = searchModels(r, map, v, run, out);
+    if (estimate_kappa) {
+        run.relative_error = estimateRelativeError(models.back(), r, run);
+        if (run.relative_error > 0) {
+            for (std::size_t i = 0; i < models.size(); ++i) {
+                ModelCandidate& c = out.candidates[i];
+                models[i].cost = costOf(models[i], r, run);
+                if (i > 0) {  // the refit from the optimum, unless it ends worse than it began
+                    Model refit = jointFit(models[i], r, map, v, run);
+                    if (refit.cost < models[i].cost) models[i] = refit;
+                    c.parameters = 1 + 4 * c.sources + (models[i].transmission_fitted ? 1 : 0);
+                }
+                c.deviance = models[i].deviance;
+                c.bic = models[i].cost + c.parameters * log_n;
+            }
+        }
+    }
+    out.relative_error = run.relative_error;
+    double sum_s = 0;
+    for (const auto& o : r)
+        sum_s += o.scale;
+
     // Step 4: QBIC. Readings that scatter more than counting does (a shield mapped wrong) make
     // the Poisson likelihood reward every extra source, so each objective is divided by the
     // dispersion ĉ of the most complex model fitted (Burnham & Anderson, Model Selection and
@@ -575,7 +644,7 @@ std::optional<SourceFit> fitSources(const std::vector<DoseObservation>& readings
     const SourceFit base = out;
     for (;;) {
         out = base;
-        finalise(models[chosen], chosen, r, v, cfg, sum_s, scale, out);
+        finalise(models[chosen], chosen, r, v, run, sum_s, scale, out);
         const bool weak = std::any_of(out.sources.begin(), out.sources.end(), [](const auto& e) {
             return std::isfinite(e.activity_sigma) && e.source.activity < 1.96 * e.activity_sigma;
         });

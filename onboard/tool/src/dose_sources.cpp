@@ -74,6 +74,11 @@ std::unique_ptr<CLI::App> doseSourcesApp(DoseSourcesArguments& a) {
                     "spacing)")
         ->type_name("S")
         ->check(number([](double s) { return s > 0; }, "must be > 0"));
+    app->add_option("--relative-error", a.fit.relative_error,
+                    "each reading's relative model error beyond counting, a fraction (0: "
+                    "counting alone; default: estimated from the readings)")
+        ->type_name("K")
+        ->check(number([](double k) { return k >= 0; }, "must be >= 0"));
     app->add_option("--cell", a.map.cell_m, "the shield map's cell in m (default 0.05)")
         ->type_name("M")
         ->check(number([](double m) { return m > 0; }, "must be > 0"));
@@ -273,6 +278,7 @@ void printJson(std::ostream& out, const dose::SourceFit& f, std::size_t sweeps,
                           {"shield_cells", solid_cells},
                           {"criterion", "QBIC"},
                           {"dispersion", onboard::figure(f.dispersion, 3)},
+                          {"relative_error", onboard::figure(f.relative_error, 4)},
                           {"model_sources", f.sources.size()},
                           {"models", candidates},
                           {"background_usvh", onboard::figure(f.background, 4)},
@@ -288,7 +294,7 @@ void printJson(std::ostream& out, const dose::SourceFit& f, std::size_t sweeps,
 
 void printTable(std::ostream& out, const dose::SourceFit& f, std::size_t sweeps,
                 std::size_t solid_cells, double exposure_s) {
-    char buf[256];
+    char buf[512];
     std::snprintf(buf, sizeof buf,
                   "readings: %zu (%.3g s each), shield map: %zu cells from %zu sweeps\n",
                   f.readings, exposure_s, solid_cells, sweeps);
@@ -300,12 +306,14 @@ void printTable(std::ostream& out, const dose::SourceFit& f, std::size_t sweeps,
         out << buf;
     }
     std::snprintf(buf, sizeof buf,
-                  "\ndispersion %.3f (1: the readings scatter as counting does; it divides the "
-                  "objectives and scales the variances)\n"
+                  "\nrelative error %.1f %% per reading beyond counting (each reading's "
+                  "variance: counts + (error x counts)^2)\n"
+                  "dispersion %.3f (1: the readings scatter as that variance says; it divides "
+                  "the objectives and scales the variances)\n"
                   "background: %.4f ± %.4f uSv/h; deviance per dof %.3f (1: counting noise "
                   "alone), %d readings missed by over 6 sigma (down-weighted)\n",
-                  f.dispersion, f.background, f.background_sigma, f.deviance_per_dof,
-                  f.downweighted);
+                  100 * f.relative_error, f.dispersion, f.background, f.background_sigma,
+                  f.deviance_per_dof, f.downweighted);
     out << buf;
     if (f.sources.empty()) {
         out << "no source: the readings are explained by the background alone\n";

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
+#include <cstdio>
 #include <random>
 
 #include "kestrel/dose/source_fit.h"
@@ -74,46 +75,61 @@ TEST(SourceFit, OneSourceIsLocatedWithAnEllipsoidThatHoldsIt) {
 }
 
 // Readings that scatter more than counting does (a model error, 10 % per reading): the Poisson
-// likelihood rewards ghost sources and its σ leave the truth outside the 95 % regions. QBIC
-// keeps one source and the σ widen by √ĉ, so the truth is inside more often — though still far
-// less often than 95 % (1 of 5 here): this scatter grows with the rate, not with its square root
-// as ĉ assumes, and the robust loss gives the readings near the source, where it is largest,
-// the least weight.
+// likelihood rewards ghost sources and its σ leave the truth outside the 95 % regions. With the
+// relative error κ off, QBIC keeps one source and the σ widen by √ĉ, so the truth is inside more
+// often — though still far less often than 95 %: this scatter grows with the rate, not with its
+// square root as ĉ assumes, and the robust loss gives the readings near the source, where it is
+// largest, the least weight (1 of 5 here). With κ estimated (the default) each reading's
+// variance is λ + (κλ)²: κ comes out at 0.085–0.15 and the regions hold the truth in 5 of 5.
 TEST(SourceFit, ReadingsThatScatterMoreThanCountingAreNotTakenForSources) {
     const ShieldMap empty;
     const PointSource truth{{6.3, 1.2, 0.7}, 300};
-    SourceFitConfig poisson_only;
+    SourceFitConfig poisson_only, dispersion_only;
     poisson_only.scale_by_dispersion = false;
-    int held = 0, held_poisson = 0, bic_would_add = 0;
+    poisson_only.relative_error = 0;
+    dispersion_only.relative_error = 0;
+    int held = 0, held_dispersion = 0, held_poisson = 0, bic_would_add = 0;
+    const auto inside = [&](const SourceEstimate& s) {
+        return mahalanobis2(s, truth.position) < 7.81 && s.activity_95_low <= 300 &&
+               s.activity_95_high >= 300;
+    };
     for (std::uint64_t seed = 11; seed <= 15; ++seed) {
         const auto data = readings({truth}, empty, 1, seed, 0.1);
         std::string error;
         const auto fit = fitSources(data, empty, {}, &error);
+        const auto quasi = fitSources(data, empty, dispersion_only, &error);
         const auto raw = fitSources(data, empty, poisson_only, &error);
-        ASSERT_TRUE(fit && raw) << error;
+        ASSERT_TRUE(fit && quasi && raw) << error;
         ASSERT_EQ(fit->sources.size(), 1u) << seed;
-        const SourceEstimate& e = fit->sources[0];
+        ASSERT_EQ(quasi->sources.size(), 1u) << seed;
+        // Within a factor of 2 of the 10 % drawn: a few readings near the source carry κ.
+        EXPECT_GT(fit->relative_error, 0.05) << seed;
+        EXPECT_LT(fit->relative_error, 0.2) << seed;
+        EXPECT_EQ(quasi->relative_error, 0.0);
+        const SourceEstimate& q = quasi->sources[0];
         const SourceEstimate& p = raw->sources[0];
-        EXPECT_GT(fit->dispersion, 2) << seed;
-        EXPECT_NEAR(e.activity_sigma, p.activity_sigma * std::sqrt(fit->dispersion),
-                    1e-9 * e.activity_sigma)
+        EXPECT_GT(quasi->dispersion, 2) << seed;
+        EXPECT_NEAR(q.activity_sigma, p.activity_sigma * std::sqrt(quasi->dispersion),
+                    1e-9 * q.activity_sigma)
             << seed;
-        EXPECT_NEAR(e.semi_axes_95[0], p.semi_axes_95[0] * std::sqrt(fit->dispersion),
-                    1e-9 * e.semi_axes_95[0])
+        EXPECT_NEAR(q.semi_axes_95[0], p.semi_axes_95[0] * std::sqrt(quasi->dispersion),
+                    1e-9 * q.semi_axes_95[0])
             << seed;
         std::size_t by_bic = 0;
-        for (std::size_t i = 1; i < fit->candidates.size(); ++i)
-            if (fit->candidates[i].bic < fit->candidates[by_bic].bic) by_bic = i;
-        bic_would_add += fit->candidates[by_bic].sources > 1;
-        const auto inside = [&](const SourceEstimate& s) {
-            return mahalanobis2(s, truth.position) < 7.81 && s.activity_95_low <= 300 &&
-                   s.activity_95_high >= 300;
-        };
-        held += inside(e);
+        for (std::size_t i = 1; i < quasi->candidates.size(); ++i)
+            if (quasi->candidates[i].bic < quasi->candidates[by_bic].bic) by_bic = i;
+        bic_would_add += quasi->candidates[by_bic].sources > 1;
+        held += inside(fit->sources[0]);
+        held_dispersion += inside(q);
         held_poisson += inside(p);
+        std::printf("[dose] seed %d: kappa %.3f, truth inside the 95 %% regions: kappa %d, "
+                    "dispersion %d, poisson %d\n",
+                    static_cast<int>(seed), fit->relative_error, inside(fit->sources[0]),
+                    inside(q), inside(p));
     }
     EXPECT_GE(bic_would_add, 3) << "of 5: the Poisson BIC takes the scatter for sources";
-    EXPECT_GT(held, held_poisson) << "the truth inside the 95 % regions, of 5";
+    EXPECT_GT(held_dispersion, held_poisson) << "the truth inside the 95 % regions, of 5";
+    EXPECT_GE(held, 4) << "the truth inside the 95 % regions with kappa, of 5";
 }
 
 TEST(SourceFit, TwoSourcesAreBothFoundAndBicPrefersTwo) {

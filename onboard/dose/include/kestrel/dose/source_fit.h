@@ -25,6 +25,9 @@
 //      ellipsoid (1σ, 95 %) and activity interval;
 //   6. a winner whose weakest source has activity < 1.96 σ (not told from none at 95 %) gives
 //      way to the best model with fewer sources (steps 5-6 again).
+// Each reading's variance is λ + (κλ)², κ the relative model error (relative_error): estimated
+// after step 3 from the most complex model's inliers, every model then refitted with it from
+// its optimum before step 4 (README.md, step 6 there).
 // Units: m, s, µSv/h; τ a factor. Pure: no I/O; one call at a time per thread (Ceres is
 // thread-safe, the map is only read).
 #pragma once
@@ -64,6 +67,12 @@ struct SourceFitConfig {
     // quasi-Poisson uncertainty, for readings that scatter more than counting does (a model
     // error: a shield mapped wrong, the pose error). Off: the Poisson information alone.
     bool scale_by_dispersion = true;
+    // κ, the relative model error: each reading's variance is λ + (κλ)² (counting plus an error
+    // that grows with the rate, as a shield or a pose slightly wrong makes it: the readings near
+    // a source, the most informative, carry the most of it). NaN: estimated from the readings
+    // (the method of moments on the most complex model's inliers, then every model fitted again
+    // with it); 0: counting alone.
+    double relative_error = NAN;
 };
 
 struct SourceEstimate {
@@ -101,7 +110,8 @@ struct SourceFit {
     // counting does. It divides every objective in the model choice (QBIC), and with
     // scale_by_dispersion every σ below is √max(1, ĉ) times the Poisson one.
     double dispersion = NAN;
-    int downweighted = 0;  // readings the chosen model misses by more than 2·robust_scale σ
+    double relative_error = 0;  // κ the fit used (SourceFitConfig::relative_error)
+    int downweighted = 0;       // readings the chosen model misses by more than 2·robust_scale σ
     std::optional<std::string> covariance_error;  // the covariance could not be computed
 };
 
