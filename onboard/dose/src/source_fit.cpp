@@ -3,6 +3,8 @@
 
 #include <ceres/ceres.h>
 
+#include <boost/math/distributions/normal.hpp>
+
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <array>
@@ -491,6 +493,17 @@ void finalise(const Model& chosen_model, std::size_t chosen, const std::vector<R
     }
 }
 
+// Step 6's threshold: a source was searched for everywhere in the volume, so its activity must
+// be told from none at 95 % family-wise over the volume's independent places (the look-elsewhere
+// effect; Bonferroni over volume / detection_cell_m3 trials): z = Φ⁻¹(1 − 0.025 / trials), 1.96
+// for one place.
+double detectionSigmas(const Volume& v, const SourceFitConfig& cfg) {
+    const Eigen::Vector3d size = (v.max - v.min).cwiseMax(0.0);
+    const double trials = std::max(1.0, size.prod() / cfg.detection_cell_m3);
+    return boost::math::quantile(
+        boost::math::complement(boost::math::normal_distribution<double>(), 0.025 / trials));
+}
+
 // Steps 2 and 3 with cfg's κ: the models K = 0, 1, … fitted, their candidates into `out`.
 std::vector<Model> searchModels(const std::vector<Reading>& r, const ShieldMap& map,
                                 const Volume& v, const SourceFitConfig& cfg, SourceFit& out) {
@@ -639,15 +652,30 @@ std::optional<SourceFit> fitSources(const std::vector<DoseObservation>& readings
         if (out.candidates[i].qbic < out.candidates[chosen].qbic) chosen = i;
     const double scale = cfg.scale_by_dispersion ? c_hat : 1.0;
     // Steps 5 and 6: the chosen model's figures; a model whose weakest source's activity is
-    // not above zero at 95 % (A < 1.96 σ: a source the readings cannot tell from none) gives way
-    // to the best model with fewer sources, its figures computed the same way.
+    // not above zero at 95 % over the whole search (A < z σ: a source the readings cannot tell
+    // from none, anywhere it could have been found) gives way to the best model with fewer
+    // sources, its figures computed the same way.
+    // A weak source that is still above zero at 95 % where it was found (A ≥ 1.96 σ) is kept
+    // apart as faint: a place to look again, not a source.
+    out.detection_sigmas = detectionSigmas(v, cfg);
     const SourceFit base = out;
+    std::vector<SourceEstimate> faint;
     for (;;) {
         out = base;
         finalise(models[chosen], chosen, r, v, run, sum_s, scale, out);
-        const bool weak = std::any_of(out.sources.begin(), out.sources.end(), [](const auto& e) {
-            return std::isfinite(e.activity_sigma) && e.source.activity < 1.96 * e.activity_sigma;
-        });
+        const double z = out.detection_sigmas;
+        bool weak = false;
+        for (const SourceEstimate& e : out.sources) {
+            if (!(std::isfinite(e.activity_sigma) && e.source.activity < z * e.activity_sigma))
+                continue;
+            weak = true;
+            const bool known = std::any_of(faint.begin(), faint.end(), [&](const auto& f) {
+                return (f.source.position - e.source.position).norm() < cfg.start_separation_m;
+            });
+            if (!known && e.source.activity >= 1.959963984540054 * e.activity_sigma)
+                faint.push_back(e);
+        }
+        out.faint_sources = faint;
         if (!weak || chosen == 0) break;
         std::size_t fewer = 0;
         for (std::size_t i = 1; i < chosen; ++i)

@@ -265,6 +265,14 @@ void printJson(std::ostream& out, const dose::SourceFit& f, std::size_t sweeps,
                                                   onboard::figure(s.activity_95_high, 2)})},
                            {"shielded_readings", s.shielded_readings}});
     }
+    onboard::Json faint = onboard::Json::array();
+    for (const auto& s : f.faint_sources)
+        faint.push_back({{"position_m", vec(s.source.position, 3)},
+                         {"position_sigma_m", vec(s.position_cov.diagonal().cwiseSqrt(), 3)},
+                         {"ellipsoid_95_m", vec(s.semi_axes_95, 3)},
+                         {"activity_usvh_1m", onboard::figure(s.source.activity, 2)},
+                         {"activity_sigma_usvh_1m", onboard::figure(s.activity_sigma, 2)},
+                         {"sigmas", onboard::figure(s.source.activity / s.activity_sigma, 2)}});
     onboard::Json candidates = onboard::Json::array();
     for (const auto& c : f.candidates)
         candidates.push_back({{"sources", c.sources},
@@ -279,6 +287,7 @@ void printJson(std::ostream& out, const dose::SourceFit& f, std::size_t sweeps,
                           {"criterion", "QBIC"},
                           {"dispersion", onboard::figure(f.dispersion, 3)},
                           {"relative_error", onboard::figure(f.relative_error, 4)},
+                          {"detection_sigmas", onboard::figure(f.detection_sigmas, 3)},
                           {"model_sources", f.sources.size()},
                           {"models", candidates},
                           {"background_usvh", onboard::figure(f.background, 4)},
@@ -288,7 +297,8 @@ void printJson(std::ostream& out, const dose::SourceFit& f, std::size_t sweeps,
                           {"transmission_fitted", f.transmission_fitted},
                           {"deviance_per_dof", onboard::figure(f.deviance_per_dof, 3)},
                           {"downweighted_readings", f.downweighted},
-                          {"sources", sources}};
+                          {"sources", sources},
+                          {"faint_sources", faint}};
     out << onboard::dump(j) << "\n";
 }
 
@@ -299,22 +309,38 @@ void printTable(std::ostream& out, const dose::SourceFit& f, std::size_t sweeps,
                   "readings: %zu (%.3g s each), shield map: %zu cells from %zu sweeps\n",
                   f.readings, exposure_s, solid_cells, sweeps);
     out << buf << "model (QBIC, lowest wins):";
+    std::size_t lowest = 0;
+    for (std::size_t i = 1; i < f.candidates.size(); ++i)
+        if (f.candidates[i].qbic < f.candidates[lowest].qbic) lowest = i;
     for (std::size_t i = 0; i < f.candidates.size(); ++i) {
-        std::snprintf(buf, sizeof buf, "%s %d source%s %.1f%s", i ? "," : "",
-                      f.candidates[i].sources, f.candidates[i].sources == 1 ? "" : "s",
-                      f.candidates[i].qbic, static_cast<int>(i) == f.chosen ? " (chosen)" : "");
+        const bool chosen = static_cast<int>(i) == f.chosen;
+        std::snprintf(
+            buf, sizeof buf, "%s %d source%s %.1f%s", i ? "," : "", f.candidates[i].sources,
+            f.candidates[i].sources == 1 ? "" : "s", f.candidates[i].qbic,
+            chosen ? " (chosen)"
+                   : (i == lowest ? " (lowest, but a source under the threshold below)" : ""));
         out << buf;
     }
     std::snprintf(buf, sizeof buf,
                   "\nrelative error %.1f %% per reading beyond counting (each reading's "
-                  "variance: counts + (error x counts)^2)\n"
+                  "variance: counts + (error x counts)^2); a source is reported at %.2f sigma "
+                  "or more (95 %% over the volume searched)\n"
                   "dispersion %.3f (1: the readings scatter as that variance says; it divides "
                   "the objectives and scales the variances)\n"
                   "background: %.4f ± %.4f uSv/h; deviance per dof %.3f (1: counting noise "
                   "alone), %d readings missed by over 6 sigma (down-weighted)\n",
-                  100 * f.relative_error, f.dispersion, f.background, f.background_sigma,
-                  f.deviance_per_dof, f.downweighted);
+                  100 * f.relative_error, f.detection_sigmas, f.dispersion, f.background,
+                  f.background_sigma, f.deviance_per_dof, f.downweighted);
     out << buf;
+    for (const auto& s : f.faint_sources) {
+        std::snprintf(buf, sizeof buf,
+                      "faint (told from none where it was found, not over the volume searched: "
+                      "survey there again): position (%.2f, %.2f, %.2f) m, activity %.2f ± %.2f "
+                      "uSv/h at 1 m (%.1f sigma)\n",
+                      s.source.position.x(), s.source.position.y(), s.source.position.z(),
+                      s.source.activity, s.activity_sigma, s.source.activity / s.activity_sigma);
+        out << buf;
+    }
     if (f.sources.empty()) {
         out << "no source: the readings are explained by the background alone\n";
         return;

@@ -4,6 +4,7 @@
 
 #include <Eigen/LU>
 #include <cstdio>
+#include <limits>
 #include <random>
 
 #include "kestrel/dose/source_fit.h"
@@ -130,6 +131,33 @@ TEST(SourceFit, ReadingsThatScatterMoreThanCountingAreNotTakenForSources) {
     EXPECT_GE(bic_would_add, 3) << "of 5: the Poisson BIC takes the scatter for sources";
     EXPECT_GT(held_dispersion, held_poisson) << "the truth inside the 95 % regions, of 5";
     EXPECT_GE(held, 4) << "the truth inside the 95 % regions with kappa, of 5";
+}
+
+// A faint source (0.5 µSv/h at 1 m, 1.5 m beside the survey's edge: 3.6 σ where it is found) is
+// told from none at one place (1.96 σ) but not over the whole volume searched, where chance
+// alone would give a 3.6 σ bump somewhere (the look-elsewhere threshold here: ≈ 4.1 σ). It is not
+// reported as a source; it is listed as faint, where it is.
+TEST(SourceFit, AFaintSourceIsListedApartNotReported) {
+    const ShieldMap empty;
+    const PointSource truth{{10.2, 6.5, 0.5}, 0.5};
+    const auto data = readings({truth}, empty, 1, 1);
+    SourceFitConfig one_place;
+    one_place.detection_cell_m3 = std::numeric_limits<double>::infinity();
+    std::string error;
+    const auto fit = fitSources(data, empty, {}, &error);
+    const auto local = fitSources(data, empty, one_place, &error);
+    ASSERT_TRUE(fit && local) << error;
+    EXPECT_NEAR(local->detection_sigmas, 1.96, 0.01);
+    ASSERT_EQ(local->sources.size(), 1u);
+    EXPECT_TRUE(local->faint_sources.empty());
+    EXPECT_GT(fit->detection_sigmas, 4.0);
+    EXPECT_TRUE(fit->sources.empty());
+    ASSERT_EQ(fit->faint_sources.size(), 1u);
+    const SourceEstimate& f = fit->faint_sources[0];
+    EXPECT_LT((f.source.position - truth.position).norm(), 1.0);
+    const double z = f.source.activity / f.activity_sigma;
+    EXPECT_GE(z, 1.96);
+    EXPECT_LT(z, fit->detection_sigmas);
 }
 
 TEST(SourceFit, TwoSourcesAreBothFoundAndBicPrefersTwo) {

@@ -23,8 +23,10 @@
 //   5. the winner's covariance (Ceres, the inverse Fisher information), times ĉ when the
 //      readings scatter more than counting does (quasi-Poisson): each source's position
 //      ellipsoid (1σ, 95 %) and activity interval;
-//   6. a winner whose weakest source has activity < 1.96 σ (not told from none at 95 %) gives
-//      way to the best model with fewer sources (steps 5-6 again).
+//   6. a winner whose weakest source has activity < z σ (not told from none at 95 %
+//      family-wise over the search volume, z from detection_cell_m3: the look-elsewhere
+//      effect) gives way to the best model with fewer sources (steps 5-6 again); such a source
+//      still above 1.96 σ is listed as faint.
 // Each reading's variance is λ + (κλ)², κ the relative model error (relative_error): estimated
 // after step 3 from the most complex model's inliers, every model then refitted with it from
 // its optimum before step 4 (README.md, step 6 there).
@@ -73,6 +75,10 @@ struct SourceFitConfig {
     // (the method of moments on the most complex model's inliers, then every model fitted again
     // with it); 0: counting alone.
     double relative_error = NAN;
+    // m³: the search volume's independent places for step 6's look-elsewhere threshold (a
+    // dose field's detail is about a metre at the 1–3 m a survey keeps from a source; the
+    // sellafield volume is ≈ 5·10³ of them: 4.4 σ). Infinite: one place, 1.96 σ.
+    double detection_cell_m3 = 1.0;
 };
 
 struct SourceEstimate {
@@ -110,8 +116,12 @@ struct SourceFit {
     // counting does. It divides every objective in the model choice (QBIC), and with
     // scale_by_dispersion every σ below is √max(1, ĉ) times the Poisson one.
     double dispersion = NAN;
-    double relative_error = 0;  // κ the fit used (SourceFitConfig::relative_error)
-    int downweighted = 0;       // readings the chosen model misses by more than 2·robust_scale σ
+    double relative_error = 0;       // κ the fit used (SourceFitConfig::relative_error)
+    double detection_sigmas = 1.96;  // step 6's z: every source reported has A ≥ z σ
+    // Sources of a model step 6 turned down that are told from none where they were found
+    // (1.96 σ ≤ A < z σ), with their figures in that model: places to survey again, not sources.
+    std::vector<SourceEstimate> faint_sources;
+    int downweighted = 0;  // readings the chosen model misses by more than 2·robust_scale σ
     std::optional<std::string> covariance_error;  // the covariance could not be computed
 };
 
