@@ -123,10 +123,11 @@ TEST(SourceFit, ReadingsThatScatterMoreThanCountingAreNotTakenForSources) {
         held += inside(fit->sources[0]);
         held_dispersion += inside(q);
         held_poisson += inside(p);
-        std::printf("[dose] seed %d: kappa %.3f, truth inside the 95 %% regions: kappa %d, "
-                    "dispersion %d, poisson %d\n",
-                    static_cast<int>(seed), fit->relative_error, inside(fit->sources[0]),
-                    inside(q), inside(p));
+        std::printf(
+            "[dose] seed %d: kappa %.3f, truth inside the 95 %% regions: kappa %d, "
+            "dispersion %d, poisson %d\n",
+            static_cast<int>(seed), fit->relative_error, inside(fit->sources[0]), inside(q),
+            inside(p));
     }
     EXPECT_GE(bic_would_add, 3) << "of 5: the Poisson BIC takes the scatter for sources";
     EXPECT_GT(held_dispersion, held_poisson) << "the truth inside the 95 % regions, of 5";
