@@ -266,7 +266,8 @@ void HeightEstimator::addSonar(const sensors::SonarSample& s, double roll, doubl
             edge_active_ = false;
         }
     } else if (!resting && last_sonar_t_ && has_output_ && est_.healthy) {
-        // Lock regained after a gap.
+        // Lock regained after a gap. A floor changed here was crossed over the whole gap.
+        const double offset_before = est_.floor_offset;
         if (ref_ok && ref_baseline_) {
             // Against the reference: within what it may have drifted during the gap, the same
             // floor (keep the offset: the height re-anchors on the sonar); beyond, the floor
@@ -277,7 +278,6 @@ void HeightEstimator::addSonar(const sensors::SonarSample& s, double roll, doubl
             if (std::abs(d) > tol) {
                 est_.floor_offset -= d;
                 ++est_.steps;
-                crossing_since_ = std::min(crossing_since_.value_or(s.t), *last_sonar_t_);
             }
         } else {
             // Against the output height (the baro's). If the surface below agrees with the old
@@ -293,9 +293,10 @@ void HeightEstimator::addSonar(const sensors::SonarSample& s, double roll, doubl
             if (diff > config_.step_threshold || diff < -low_tol) {
                 est_.floor_offset = implied;
                 ++est_.steps;
-                crossing_since_ = std::min(crossing_since_.value_or(s.t), *last_sonar_t_);
             }
         }
+        if (est_.floor_offset != offset_before)
+            crossing_since_ = std::min(crossing_since_.value_or(s.t), *last_sonar_t_);
         edge_window_.clear();
         edge_active_ = false;
     }
@@ -320,8 +321,7 @@ void HeightEstimator::addSonar(const sensors::SonarSample& s, double roll, doubl
     last_above_ground_ = above;
     last_sonar_t_ = s.t;
     est_.above_ground = above;
-    place_ = place;
-    rememberFloor(s.t);
+    rememberFloor(s.t, place);
     sonar_height_ = above + est_.floor_offset;
     // Track the baro bias while the sonar is trusted and clear of the ground effect.
     if (last_baro_t_ && !est_.ramp && above > config_.ground_effect_clearance &&
@@ -337,7 +337,7 @@ void HeightEstimator::addSonar(const sensors::SonarSample& s, double roll, doubl
     }
 }
 
-void HeightEstimator::rememberFloor(double t) {
+void HeightEstimator::rememberFloor(double t, const std::optional<Eigen::Vector2d>& place) {
     if (est_.floor_offset != floor_seen_) {
         if (!crossing_since_) crossing_since_ = t;
         floor_seen_ = est_.floor_offset;
@@ -345,11 +345,11 @@ void HeightEstimator::rememberFloor(double t) {
     }
     if (est_.ramp || t - floor_changed_t_ < config_.floor_settle) return;
     if (!crossing_since_) {
-        if (place_) floor_memory_.seen(*place_);
+        if (place) floor_memory_.seen(*place);
         return;
     }
     const FloorSettle settled =
-        floor_memory_.settle(est_.floor_offset, floor_changed_t_ - *crossing_since_, place_);
+        floor_memory_.settle(est_.floor_offset, floor_changed_t_ - *crossing_since_, place);
     crossing_since_.reset();
     if (settled.known) ++est_.floor_matches;
     if (settled.level != est_.floor_offset) {

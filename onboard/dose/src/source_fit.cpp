@@ -16,6 +16,13 @@ namespace kestrel::dose {
 
 namespace {
 
+constexpr double kZ95 = 1.959963984540054;  // the standard normal's 97.5 % quantile
+
+// A model's free parameters: the background, 4 per source, τ when fitted.
+int parametersOf(int sources, bool transmission_fitted) {
+    return 1 + 4 * sources + (transmission_fitted ? 1 : 0);
+}
+
 // A reading as the likelihood sees it: counts k ~ Poisson(scale · rate(x)).
 struct Reading {
     Eigen::Vector3d x;
@@ -440,8 +447,8 @@ void uncertainty(const Model& m, const std::vector<Reading>& r, const Volume& v,
             e.semi_axes_95[j] = std::sqrt(ev * kChi2_3dof_95);
             e.axes.col(j) = eig.eigenvectors().col(2 - j);
         }
-        e.activity_95_low = std::max(0.0, e.source.activity - 1.959963984540054 * e.activity_sigma);
-        e.activity_95_high = e.source.activity + 1.959963984540054 * e.activity_sigma;
+        e.activity_95_low = std::max(0.0, e.source.activity - kZ95 * e.activity_sigma);
+        e.activity_95_high = e.source.activity + kZ95 * e.activity_sigma;
     }
 }
 
@@ -544,7 +551,7 @@ std::vector<Model> searchModels(const std::vector<Reading>& r, const ShieldMap& 
                     fewer.cost < prev.cost) {
                     prev = fewer;
                     ModelCandidate& c = out.candidates.back();
-                    c.parameters = 1 + 4 * (k - 1) + (fewer.transmission_fitted ? 1 : 0);
+                    c.parameters = parametersOf(k - 1, fewer.transmission_fitted);
                     c.deviance = fewer.deviance;
                     c.bic = fewer.cost + c.parameters * log_n;
                 }
@@ -553,7 +560,7 @@ std::vector<Model> searchModels(const std::vector<Reading>& r, const ShieldMap& 
             if (!anyInFlownSpace(fitted, r, cfg) && fitted.cost < model_k.cost) model_k = fitted;
         }
         if (model_k.sources.empty()) break;  // no grid point adds anything
-        const int p = 1 + 4 * k + (model_k.transmission_fitted ? 1 : 0);
+        const int p = parametersOf(k, model_k.transmission_fitted);
         out.candidates.push_back({k, p, model_k.deviance, model_k.cost + p * log_n});
         const auto& prev = out.candidates[out.candidates.size() - 2];
         rises = out.candidates.back().bic > prev.bic ? rises + 1 : 0;
@@ -623,7 +630,7 @@ std::optional<SourceFit> fitSources(const std::vector<DoseObservation>& readings
                 if (i > 0) {  // the refit from the optimum, unless it ends worse than it began
                     Model refit = jointFit(models[i], r, map, v, run);
                     if (refit.cost < models[i].cost) models[i] = refit;
-                    c.parameters = 1 + 4 * c.sources + (models[i].transmission_fitted ? 1 : 0);
+                    c.parameters = parametersOf(c.sources, models[i].transmission_fitted);
                 }
                 c.deviance = models[i].deviance;
                 c.bic = models[i].cost + c.parameters * log_n;
@@ -672,8 +679,7 @@ std::optional<SourceFit> fitSources(const std::vector<DoseObservation>& readings
             const bool known = std::any_of(faint.begin(), faint.end(), [&](const auto& f) {
                 return (f.source.position - e.source.position).norm() < cfg.start_separation_m;
             });
-            if (!known && e.source.activity >= 1.959963984540054 * e.activity_sigma)
-                faint.push_back(e);
+            if (!known && e.source.activity >= kZ95 * e.activity_sigma) faint.push_back(e);
         }
         out.faint_sources = faint;
         if (!weak || chosen == 0) break;

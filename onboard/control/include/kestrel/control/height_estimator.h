@@ -231,7 +231,8 @@ class HeightEstimator {
     bool groundEffectPossible() const;
     void updateRamp(double t);
     void endRamp();
-    void rememberFloor(double t);
+    // Step 5 at t, the vehicle at `place` (none: unknown).
+    void rememberFloor(double t, const std::optional<Eigen::Vector2d>& place);
 
     HeightConfig config_;
     HeightEstimate est_;
@@ -280,7 +281,6 @@ class HeightEstimator {
     double floor_seen_ = 0;                 // m, the floor offset at the last sonar sample
     double floor_changed_t_ = -1e9;         // s, when it last changed
     std::optional<double> crossing_since_;  // s, its first change since the last settle
-    std::optional<Eigen::Vector2d> place_;  // m, where the last sonar sample was taken
 };
 
 }  // namespace kestrel::control
