@@ -1,5 +1,8 @@
 #include "kestrel/slam/carmen_eval.h"
 
+#include "kestrel/slam/loop_closure.h"
+#include "kestrel/slam/projection.h"
+
 namespace kestrel::slam {
 
 CarmenRun runCarmen(const CarmenLog& log, const std::vector<Relation>& relations,
@@ -10,8 +13,14 @@ CarmenRun runCarmen(const CarmenLog& log, const std::vector<Relation>& relations
         config.projection.mount_offset = Eigen::Vector3d(mount.x, mount.y, 0.0);
         config.projection.mount_yaw = mount.yaw;
     }
+    // The seed's system had no back end: its figures stay the seed's.
+    if (mode == "thesis") config.loop.enabled = false;
     auto slam = makeSlam(mode, config);
     const std::size_t n = max_scans == 0 ? log.scans.size() : std::min(max_scans, log.scans.size());
+    LoopCloser loops(config.loop);
+    PoseTimeline frontend;
+    std::vector<double> times;
+    std::vector<Eigen::Vector2d> body;
     ScanInput in;
     for (std::size_t i = 0; i < n; ++i) {
         const CarmenScan& s = log.scans[i];
@@ -20,7 +29,14 @@ CarmenRun runCarmen(const CarmenLog& log, const std::vector<Relation>& relations
         in.heading = s.odometry.yaw;
         in.odometry = s.odometry;
         const SlamFix fix = slam->process(in);
-        run.poses.add(s.t, Pose2D{fix.x, fix.y, fix.yaw});
+        frontend.add(s.t, Pose2D{fix.x, fix.y, fix.yaw});
+        if (config.loop.enabled) {
+            body.clear();
+            for (const auto& p : scanToBody(s.scan, config.projection))
+                body.emplace_back(p.x(), p.y());
+            loops.addScan(Pose2D{fix.x, fix.y, fix.yaw}, body);
+            times.push_back(s.t);
+        }
         ++run.scans;
         run.accepted += fix.accepted ? 1 : 0;
         run.degenerate += fix.degenerate ? 1 : 0;
@@ -28,7 +44,17 @@ CarmenRun runCarmen(const CarmenLog& log, const std::vector<Relation>& relations
         run.iterations += static_cast<std::size_t>(fix.iterations);
         run.map_points = fix.map_points;
     }
-    run.stats = evaluateRelations(relations, [&](double t) { return run.poses.at(t); });
+    run.frontend_stats = evaluateRelations(relations, [&](double t) { return frontend.at(t); });
+    if (config.loop.enabled) {
+        loops.finish();
+        for (std::size_t i = 0; i < times.size(); ++i)
+            run.poses.add(times[i], loops.correctedPose(i));
+        run.loops = loops.stats();
+        run.stats = evaluateRelations(relations, [&](double t) { return run.poses.at(t); });
+    } else {
+        run.poses = frontend;
+        run.stats = run.frontend_stats;
+    }
     return run;
 }
 

@@ -83,6 +83,27 @@ std::string validate(const SlamConfig& config) {
         e << "kestrel.frame_heading_scans (" << k.frame_heading_scans << ") must be >= 0";
     if (!(k.imu_prior_sigma_xy >= 0) && e.tellp() == 0)
         e << "kestrel.imu_prior_sigma_xy (" << k.imu_prior_sigma_xy << " m) must be >= 0";
+    const auto& l = config.loop;
+    positive("loop.keyframe_distance", l.keyframe_distance, " m");
+    positive("loop.keyframe_angle", l.keyframe_angle, " rad");
+    positive("loop.submap_keyframes", l.submap_keyframes, "");
+    positive("loop.submap_radius", l.submap_radius, " m");
+    positive("loop.grid_resolution", l.grid_resolution, " m");
+    positive("loop.linear_window", l.search.linear_window, " m");
+    positive("loop.angular_window", l.search.angular_window, " rad");
+    positive("loop.search_every", l.search_every, "");
+    positive("loop.max_search_distance", l.max_search_distance, " m");
+    positive("loop.loop_sigma_xy", l.loop_sigma_xy, " m");
+    positive("loop.loop_sigma_yaw", l.loop_sigma_yaw, " rad");
+    positive("loop.huber_scale", l.graph.huber_scale, "");
+    positive("loop.optimise_every", l.optimise_every, "");
+    if (!(l.search.min_score > 0 && l.search.min_score < 1) && e.tellp() == 0)
+        e << "loop.min_score (" << l.search.min_score << ") must be in (0, 1)";
+    if ((l.grid_blur < 0 || l.min_submap_gap < 0 || l.min_inlier_ratio < 0 || l.max_rms < 0 ||
+         l.min_constraint < 0 || l.odom_sigma_xy_per_m < 0 || l.odom_sigma_yaw_per_rad < 0) &&
+        e.tellp() == 0)
+        e << "loop: grid_blur, min_submap_gap, min_inlier_ratio, max_rms, min_constraint and the "
+             "odometry sigmas must be >= 0";
     return e.str();
 }
 

@@ -5,6 +5,72 @@
 
 namespace kestrel::slam {
 
+namespace {
+
+template <class Integer>
+std::string setLoopValue(LoopClosureConfig& l, const std::string& key, double v, Integer integer) {
+    if (key == "loop.enabled") {
+        if (v != 0 && v != 1) return key + " must be 0 or 1";
+        l.enabled = v != 0;
+    } else if (key == "loop.keyframe_distance")
+        l.keyframe_distance = v;
+    else if (key == "loop.keyframe_angle")
+        l.keyframe_angle = v;
+    else if (key == "loop.submap_keyframes")
+        return integer(l.submap_keyframes);
+    else if (key == "loop.submap_radius")
+        l.submap_radius = v;
+    else if (key == "loop.grid_resolution")
+        l.grid_resolution = v;
+    else if (key == "loop.grid_blur")
+        l.grid_blur = v;
+    else if (key == "loop.linear_window")
+        l.search.linear_window = v;
+    else if (key == "loop.angular_window")
+        l.search.angular_window = v;
+    else if (key == "loop.window_min")
+        l.window_min = v;
+    else if (key == "loop.window_per_m")
+        l.window_per_m = v;
+    else if (key == "loop.angle_window_min")
+        l.angle_window_min = v;
+    else if (key == "loop.angle_window_per_m")
+        l.angle_window_per_m = v;
+    else if (key == "loop.ambiguity_ratio")
+        l.search.ambiguity_ratio = v;
+    else if (key == "loop.min_score")
+        l.search.min_score = v;
+    else if (key == "loop.search_every")
+        return integer(l.search_every);
+    else if (key == "loop.min_submap_gap")
+        return integer(l.min_submap_gap);
+    else if (key == "loop.max_search_distance")
+        l.max_search_distance = v;
+    else if (key == "loop.min_inlier_ratio")
+        l.min_inlier_ratio = v;
+    else if (key == "loop.max_rms")
+        l.max_rms = v;
+    else if (key == "loop.min_constraint")
+        l.min_constraint = v;
+    else if (key == "loop.loop_sigma_xy")
+        l.loop_sigma_xy = v;
+    else if (key == "loop.loop_sigma_yaw")
+        l.loop_sigma_yaw = v;
+    else if (key == "loop.odom_sigma_xy_per_m")
+        l.odom_sigma_xy_per_m = v;
+    else if (key == "loop.odom_sigma_yaw_per_rad")
+        l.odom_sigma_yaw_per_rad = v;
+    else if (key == "loop.huber_scale")
+        l.graph.huber_scale = v;
+    else if (key == "loop.optimise_every")
+        return integer(l.optimise_every);
+    else
+        return "unknown SLAM config key '" + key + "'";
+    return {};
+}
+
+}  // namespace
+
 std::string setConfigValue(SlamConfig& c, const std::string& key, const std::string& value) {
     double v = 0;
     const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
@@ -133,6 +199,8 @@ std::string setConfigValue(SlamConfig& c, const std::string& key, const std::str
         return integer(k.min_correspondences);
     else if (key == "kestrel.min_inlier_ratio")
         k.min_inlier_ratio = v;
+    else if (key.rfind("loop.", 0) == 0)
+        return setLoopValue(c.loop, key, v, integer);
     else
         return "unknown SLAM config key '" + key + "'";
     return {};

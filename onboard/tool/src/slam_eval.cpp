@@ -388,7 +388,27 @@ int runSlamEval(const std::vector<std::string>& args, std::ostream& out, std::os
             {"iterations_per_scan", figure(run.scans > 0 ? static_cast<double>(run.iterations) /
                                                                static_cast<double>(run.scans)
                                                          : kNaN)}};
-        out << onboard::dump(j) << "\n";  // one line, as before
+        onboard::Json jj = j;
+        const auto& f = run.frontend_stats;
+        const auto& l = run.loops;
+        jj["loop_closure"] = config.loop.enabled;
+        jj["frontend_trans_mean_m"] = figure(f.relations > 0 ? f.trans_mean : kNaN);
+        jj["frontend_rot_mean_deg"] = figure(f.relations > 0 ? f.rot_mean : kNaN);
+        jj["loops"] = onboard::Json{{"keyframes", l.keyframes},
+                                    {"submaps", l.submaps},
+                                    {"searches", l.searches},
+                                    {"found", l.found},
+                                    {"ambiguous", l.ambiguous},
+                                    {"accepted", l.accepted},
+                                    {"rejected", l.rejected},
+                                    {"unconfirmed", l.unconfirmed},
+                                    {"outlying", l.outlying},
+                                    {"optimisations", l.optimisations},
+                                    {"search_ms", figure(l.search_ms)},
+                                    {"optimise_ms", figure(l.optimise_ms)},
+                                    {"last_optimise_ms", figure(l.last_optimise_ms)},
+                                    {"max_optimise_ms", figure(l.max_optimise_ms)}};
+        out << onboard::dump(jj) << "\n";  // one line, as before
     } else {
         out << std::fixed << std::setprecision(4) << "mode " << mode << ": " << run.scans
             << " scans (" << run.accepted << " accepted, " << run.degenerate << " degenerate), "
@@ -397,6 +417,19 @@ int runSlamEval(const std::vector<std::string>& args, std::ostream& out, std::os
             << s.relations << " relations (" << s.missing << " missing): translation "
             << s.trans_mean << " ± " << s.trans_std << " m, rotation " << s.rot_mean << " ± "
             << s.rot_std << " deg\n";
+        if (config.loop.enabled) {
+            const auto& l = run.loops;
+            const auto& f = run.frontend_stats;
+            out << "loop closure: " << l.keyframes << " keyframes, " << l.submaps << " submaps, "
+                << l.searches << " searches, " << l.found << " found, " << l.ambiguous
+                << " ambiguous, " << l.accepted << " accepted, " << l.rejected << " rejected, "
+                << l.unconfirmed << " unconfirmed, " << l.outlying
+                << " outlying after optimisation; " << l.optimisations << " optimisations, "
+                << l.optimise_ms << " ms (last " << l.last_optimise_ms << " ms), search "
+                << l.search_ms << " ms\n"
+                << "front end alone: translation " << f.trans_mean << " ± " << f.trans_std
+                << " m, rotation " << f.rot_mean << " ± " << f.rot_std << " deg\n";
+        }
     }
     return 0;
 }

@@ -1,5 +1,5 @@
 # kestrel_slam: projection maths (also against the simulator's LiDAR), both SLAM engines on
-# synthetic clouds, the voxel map's bounds, the CARMEN parsers, the relation metric, and a short
+# synthetic clouds, the voxel map's bounds, loop closure on synthetic 2D worlds, the CARMEN parsers, the relation metric, and a short
 # prefix of the Intel log when ../shared is there.
 kestrel_add_gtest(slam_test
     SOURCES
@@ -13,6 +13,7 @@ kestrel_add_gtest(slam_test
         carmen_test.cpp
         relations_test.cpp
         intel_prefix_test.cpp
+        loop_closure_test.cpp
     LIBS kestrel::slam kestrel::sim_env
     TIMEOUT 60)
 target_compile_definitions(slam_test PRIVATE KESTREL_SHARED_DIR="${KESTREL_SHARED_DIR}")

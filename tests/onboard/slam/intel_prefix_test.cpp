@@ -1,6 +1,6 @@
 // The first 2000 scans of the Intel log (Freiburg SLAM benchmark, ../shared/data): mode `kestrel`
-// must beat the log's raw odometry clearly on the relations inside that prefix. Skipped when the
-// data is absent.
+// must beat the log's raw odometry clearly on the relations inside that prefix, and loop closure
+// its front end. Skipped when the data is absent.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -46,6 +46,10 @@ TEST(IntelPrefix, KestrelBeatsOdometry) {
     EXPECT_LT(run.stats.trans_mean, 0.05);
     EXPECT_LT(run.stats.trans_mean, 0.5 * odo.trans_mean);
     EXPECT_LT(run.stats.rot_mean, odo.rot_mean);
+    // The prefix revisits the lab's rooms: loop closure finds loops there and its poses score
+    // better than the front end's own.
+    EXPECT_GT(run.loops.accepted, 0u);
+    EXPECT_LT(run.stats.trans_mean, run.frontend_stats.trans_mean);
     std::cout << "intel, first 2000 scans: kestrel " << run.stats.trans_mean << " m, odometry "
               << odo.trans_mean << " m over " << run.stats.relations << " relations\n";
 }

@@ -31,6 +31,7 @@
 
 #include "kestrel/sensors/samples.h"
 #include "kestrel/slam/imu_velocity.h"
+#include "kestrel/slam/loop_closure.h"
 #include "kestrel/slam/pose2d.h"
 #include "kestrel/slam/projection.h"
 
@@ -191,6 +192,7 @@ struct SlamConfig {
     ProjectionConfig projection;
     ThesisConfig thesis;
     KestrelConfig kestrel;
+    LoopClosureConfig loop;  // offline back end (loop_closure.h): slam-eval, postprocess
 };
 
 // Sets one field by its name ("section.field", e.g. "kestrel.map_voxel", units as above). Empty
