@@ -247,7 +247,9 @@ std::unique_ptr<CLI::App> slamEvalApp(SlamEvalArguments& a) {
                     "orientation sensor, and scores the estimated poses with the relation metric\n"
                     "of Kümmerle et al. 2009: for each relation, the error of the estimated\n"
                     "relative pose against the ground truth. By default the projection's maximum\n"
-                    "range is the log's sensor maximum")
+                    "range is the log's sensor maximum. Mode kestrel closes loops (submaps,\n"
+                    "branch-and-bound search, a pose graph: kestrel/slam/loop_closure.h) and\n"
+                    "scores the optimised poses; --set loop.enabled=0 scores the front end alone")
         ->type_name("FILE.clf")
         ->group(carmen);
     app->add_option("--relations", a.relations_path, "the ground-truth relations (with --carmen)")
@@ -288,7 +290,11 @@ std::unique_ptr<CLI::App> slamEvalApp(SlamEvalArguments& a) {
                   "with --sim also min_clearance_m (true closest approach; null when never\n"
                   "measured) and clipped_legs. --carmen: relations, missing, trans_mean_m,\n"
                   "trans_std_m, rot_mean_deg, rot_std_deg, scans, accepted, degenerate,\n"
-                  "map_points, seconds, slam_ms_per_scan, mode; the errors are null when no\n"
+                  "map_points, seconds, slam_ms_per_scan, mode, loop_closure,\n"
+                  "frontend_trans_mean_m, frontend_rot_mean_deg (the front end before loop\n"
+                  "closure) and loops {keyframes, submaps, searches, found, ambiguous,\n"
+                  "accepted, rejected, unconfirmed, outlying, optimisations, search_ms,\n"
+                  "optimise_ms, last_optimise_ms, max_optimise_ms}; the errors are null when no\n"
                   "relation was scored. A figure not measured is null")
         ->group(any);
     return app;
