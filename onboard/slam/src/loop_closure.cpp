@@ -28,19 +28,21 @@ Eigen::Matrix3d diagonalInformation(double sxy, double syaw) {
     return Eigen::Vector3d(1 / (sxy * sxy), 1 / (sxy * sxy), 1 / (syaw * syaw)).asDiagonal();
 }
 
+// The cell of `spacing` holding p, as one key.
+std::uint64_t cellKey(const Eigen::Vector2d& p, double spacing) {
+    const auto ix = static_cast<std::int64_t>(std::floor(p.x() / spacing));
+    const auto iy = static_cast<std::int64_t>(std::floor(p.y() / spacing));
+    return (static_cast<std::uint64_t>(ix) << 32) ^ static_cast<std::uint32_t>(iy);
+}
+
 }  // namespace
 
 std::vector<Eigen::Vector2d> decimate2d(const std::vector<Eigen::Vector2d>& points,
                                         double spacing) {
     std::unordered_set<std::uint64_t> seen;
     std::vector<Eigen::Vector2d> out;
-    for (const auto& p : points) {
-        const auto ix = static_cast<std::int64_t>(std::floor(p.x() / spacing));
-        const auto iy = static_cast<std::int64_t>(std::floor(p.y() / spacing));
-        const std::uint64_t key =
-            (static_cast<std::uint64_t>(ix) << 32) ^ static_cast<std::uint32_t>(iy);
-        if (seen.insert(key).second) out.push_back(p);
-    }
+    for (const auto& p : points)
+        if (seen.insert(cellKey(p, spacing)).second) out.push_back(p);
     return out;
 }
 
@@ -50,7 +52,7 @@ struct LoopCloser::Submap {
     std::vector<Eigen::Vector2d> points;  // submap frame, decimated
     std::unordered_set<std::uint64_t> cells;
     std::unique_ptr<SubmapGrid> grid;
-    std::vector<GridLevel> levels;
+    std::vector<GridLevel> levels;  // grid->maxGrids(search.depth)
     std::unique_ptr<SubmapPoints> tree;
     bool finished() const { return grid != nullptr; }
 };
@@ -122,11 +124,7 @@ void LoopCloser::addKeyframe(const Pose2D& frontend, const std::vector<Eigen::Ve
     const Pose2D in_submap = between(keyframe_frontend_[s.anchor], frontend);
     for (const auto& p : points) {
         const Eigen::Vector2d q = apply(in_submap, p);
-        const auto ix = static_cast<std::int64_t>(std::floor(q.x() / config_.point_spacing));
-        const auto iy = static_cast<std::int64_t>(std::floor(q.y() / config_.point_spacing));
-        if (s.cells.insert((static_cast<std::uint64_t>(ix) << 32) ^ static_cast<std::uint32_t>(iy))
-                .second)
-            s.points.push_back(q);
+        if (s.cells.insert(cellKey(q, config_.point_spacing)).second) s.points.push_back(q);
     }
     if (static_cast<int>(s.keyframes.size()) >= config_.submap_keyframes) {
         s.grid = std::make_unique<SubmapGrid>(s.points, config_.grid_resolution, config_.grid_blur);
