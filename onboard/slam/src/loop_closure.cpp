@@ -95,6 +95,7 @@ void LoopCloser::addKeyframe(const Pose2D& frontend, const std::vector<Eigen::Ve
                                              std::hypot(frontend.x - keyframe_frontend_.back().x,
                                                         frontend.y - keyframe_frontend_.back().y));
     keyframe_frontend_.push_back(frontend);
+    keyframe_scan_.push_back(scan_keyframe_.size());  // addScan records the scan after this
     if (node == 0) {
         graph_.addNode(frontend);
     } else {

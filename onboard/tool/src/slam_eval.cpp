@@ -115,6 +115,10 @@ int runSimEval(const SimFlightPlan& plan, const std::string& log_path, bool from
     const SimRunScore s = runSimFlight(flight, *engine, trace_path.empty() ? nullptr : &trace);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    // Loop closure behind the front end, scored against the truth (false loops counted); the
+    // front end's own figures above stay as they were.
+    const bool loops = mode == "kestrel" && config.loop.enabled;
+    const SimLoopScore l = loops ? scoreLoopClosure(flight, s, config) : SimLoopScore{};
     if (!poses_path.empty()) {
         std::vector<std::vector<double>> rows;
         for (const auto& p : s.poses)
@@ -148,6 +152,15 @@ int runSimEval(const SimFlightPlan& plan, const std::string& log_path, bool from
         j["map_points"] = s.map_points;
         j["seconds"] = figure(seconds);
         j["slam_ms_median"] = figure(protocol::median(s.scan_ms));
+        j["loop_closure"] = loops;
+        if (loops) {
+            j["loop_ate_rmse_m"] = figure(l.ate_rmse_m);
+            j["loops"] = onboard::Json{
+                {"keyframes", l.stats.keyframes}, {"submaps", l.stats.submaps},
+                {"searches", l.stats.searches},   {"accepted", l.stats.accepted},
+                {"false", l.false_loops},         {"max_loop_error_m", figure(l.max_loop_error_m)},
+                {"outlying", l.stats.outlying}};
+        }
         out << onboard::dump(j) << "\n";  // one line, as before
     } else {
         out << std::fixed << std::setprecision(4) << "mode " << mode << " on "
@@ -161,6 +174,11 @@ int runSimEval(const SimFlightPlan& plan, const std::string& log_path, bool from
             << s.final_heading_err_deg << " deg (max " << s.max_heading_err_deg << "), "
             << s.map_points << " map points, " << protocol::median(s.scan_ms)
             << " ms median per scan\n";
+        if (loops)
+            out << "loop closure: ATE RMSE " << l.ate_rmse_m << " m; " << l.stats.keyframes
+                << " keyframes, " << l.stats.submaps << " submaps, " << l.stats.accepted
+                << " loops accepted, " << l.false_loops << " false (> 0.3 m or 0.05 rad from the "
+                << "truth; worst " << l.max_loop_error_m << " m)\n";
     }
     return 0;
 }

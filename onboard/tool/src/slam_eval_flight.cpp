@@ -15,6 +15,8 @@
 #include "kestrel/sim/simulator.h"
 #include "kestrel/sim/world.h"
 #include "kestrel/slam/imu_velocity.h"
+#include "kestrel/slam/loop_closure.h"
+#include "kestrel/slam/projection.h"
 
 namespace kestrel::tool {
 
@@ -327,6 +329,45 @@ SimRunScore runSimFlight(const SimFlight& flight, slam::SlamEngine& engine, std:
     }
     score.ate_rmse_m = std::sqrt(sq_sum / static_cast<double>(score.scans));
     return score;
+}
+
+SimLoopScore scoreLoopClosure(const SimFlight& flight, const SimRunScore& run,
+                              const slam::SlamConfig& config, double slice, double false_distance,
+                              double false_angle) {
+    SimLoopScore out;
+    if (flight.scans.empty() || run.poses.size() != flight.scans.size()) return out;
+    slam::LoopCloser closer(config.loop);
+    std::vector<Eigen::Vector2d> points;
+    for (std::size_t i = 0; i < flight.scans.size(); ++i) {
+        const auto& in = flight.scans[i].input;
+        const slam::PointCloud body =
+            in.body_points.empty() ? slam::scanToBody(in.scan, config.projection) : in.body_points;
+        points.clear();
+        for (const auto& p : slam::levelPoints(body, in.roll, in.pitch))
+            if (std::abs(p.z()) <= slice) points.emplace_back(p.x(), p.y());
+        const auto& pose = run.poses[i];
+        closer.addScan(slam::Pose2D{pose.x, pose.y, pose.yaw}, points);
+    }
+    closer.finish();
+    out.stats = closer.stats();
+    double sq = 0;
+    for (std::size_t i = 0; i < flight.scans.size(); ++i) {
+        const slam::Pose2D c = closer.correctedPose(i);
+        sq += (Eigen::Vector2d(c.x, c.y) - flight.scans[i].truth_position.head<2>()).squaredNorm();
+    }
+    out.ate_rmse_m = std::sqrt(sq / static_cast<double>(flight.scans.size()));
+    const auto truth = [&](std::size_t node) {
+        const auto& s = flight.scans[closer.keyframeScan(node)];
+        return slam::Pose2D{s.truth_position.x(), s.truth_position.y(), s.truth_yaw};
+    };
+    for (const auto& loop : closer.loops()) {
+        const slam::Pose2D t = slam::between(truth(loop.anchor), truth(loop.keyframe));
+        const slam::Pose2D e = slam::between(t, loop.measured);
+        const double d = std::hypot(e.x, e.y);
+        out.max_loop_error_m = std::max(out.max_loop_error_m, d);
+        if (d > false_distance || std::abs(e.yaw) > false_angle) ++out.false_loops;
+    }
+    return out;
 }
 
 }  // namespace kestrel::tool

@@ -129,4 +129,19 @@ struct SimRunScore {
 SimRunScore runSimFlight(const SimFlight& flight, slam::SlamEngine& engine,
                          std::ostream* trace = nullptr);
 
+// Loop closure (kestrel/slam/loop_closure.h) behind a run's poses, scored against the truth: the
+// closer takes each scan's front-end pose (`run.poses`) and its returns within ±`slice` m of the
+// scan plane once levelled (roll, pitch inputs), as x-y points; every accepted loop is compared
+// with the true relative pose of its two keyframes, and a loop more than `false_distance` m or
+// `false_angle` rad off is false.
+struct SimLoopScore {
+    double ate_rmse_m = 0;  // of the corrected poses, scored like SimRunScore's
+    std::size_t false_loops = 0;
+    double max_loop_error_m = 0;  // of the accepted loops against the truth
+    slam::LoopClosureStats stats;
+};
+SimLoopScore scoreLoopClosure(const SimFlight& flight, const SimRunScore& run,
+                              const slam::SlamConfig& config, double slice = 0.3,
+                              double false_distance = 0.3, double false_angle = 0.05);
+
 }  // namespace kestrel::tool

@@ -142,7 +142,8 @@ TEST(SlamEvalSim, ScoresASimulatedFlightAgainstGroundTruth) {
               "mode scenario heading_drift_deg_per_min flight_s collided min_clearance_m "
               "clipped_legs scans accepted degenerate ate_rmse_m heading_err_deg "
               "max_heading_err_deg frame_yaw_deg heading_err_aligned_deg "
-              "max_heading_err_aligned_deg map_points seconds slam_ms_median");
+              "max_heading_err_aligned_deg map_points seconds slam_ms_median loop_closure "
+              "loop_ate_rmse_m loops");
     EXPECT_EQ(value(json, "", "mode"), "kestrel") << json;
     EXPECT_GT(number(json, "", "min_clearance_m"), 0) << json;  // measured: a number
     EXPECT_GT(number(json, "", "scans"), 40);
@@ -254,6 +255,28 @@ TEST(SlamEval, PosesAreWrittenForAnyScorer) {
         EXPECT_EQ(r.size(), 4u);
     EXPECT_GT(crows[0][0], 9e8) << "the log's own timestamps (2000-12)";
     std::filesystem::remove_all(dir);
+}
+
+// A minute of the arena revisits its rooms: loop closure finds loops, each within centimetres of
+// the true relative pose (none false), and its corrected poses score no worse than the front end.
+TEST(SlamEvalSim, LoopClosureBehindTheFrontEndIsScoredAgainstTheTruth) {
+    std::ostringstream out, err;
+    ASSERT_EQ(kestrel::tool::runSlamEval({"--sim", "arena", "--json"}, out, err), 0) << err.str();
+    const Json j = Json::parse(out.str());
+    EXPECT_TRUE(j.at("loop_closure").get<bool>());
+    const Json& loops = j.at("loops");
+    EXPECT_GT(loops.at("accepted").get<double>(), 0) << out.str();
+    EXPECT_EQ(loops.at("false").get<double>(), 0) << out.str();
+    EXPECT_LT(loops.at("max_loop_error_m").get<double>(), 0.05) << out.str();
+    EXPECT_LE(j.at("loop_ate_rmse_m").get<double>(), j.at("ate_rmse_m").get<double>()) << out.str();
+    std::ostringstream out2, err2;
+    ASSERT_EQ(kestrel::tool::runSlamEval(
+                  {"--sim", "arena", "--seconds", "2", "--set", "loop.enabled=0", "--json"}, out2,
+                  err2),
+              0);
+    const Json off = Json::parse(out2.str());
+    EXPECT_FALSE(off.at("loop_closure").get<bool>());
+    EXPECT_FALSE(off.contains("loops"));
 }
 
 // The command lines are CLI11's (command_line.h): the first line names the option.

@@ -121,6 +121,8 @@ class LoopCloser {
     const LoopClosureStats& stats() const { return stats_; }
     const std::vector<LoopRecord>& loops() const { return loops_; }
     const PoseGraph2D& graph() const { return graph_; }
+    // The index (in addScan order) of the scan that made graph node `node`. Throws out_of_range.
+    std::size_t keyframeScan(std::size_t node) const { return keyframe_scan_.at(node); }
 
   private:
     struct Submap;
@@ -141,6 +143,7 @@ class LoopCloser {
     PoseGraph2D graph_;
     std::vector<Pose2D> keyframe_frontend_;   // per node
     std::vector<double> keyframe_path_;       // per node: front-end path length from node 0, m
+    std::vector<std::size_t> keyframe_scan_;  // per node: its scan
     std::vector<std::size_t> scan_keyframe_;  // per scan: its node
     std::vector<Pose2D> scan_offset_;         // per scan: in its node's front-end frame
     std::vector<std::unique_ptr<Submap>> submaps_;
