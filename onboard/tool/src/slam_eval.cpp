@@ -299,21 +299,25 @@ std::unique_ptr<CLI::App> slamEvalApp(SlamEvalArguments& a) {
         ->type_name("K=V")
         ->trigger_on_parse()
         ->group(any);
-    app->add_flag("--json", a.json,
-                  "one JSON object. --sim, --log: mode, scenario, heading_drift_deg_per_min,\n"
-                  "scans, accepted, degenerate, ate_rmse_m, heading_err_deg,\n"
-                  "max_heading_err_deg, frame_yaw_deg (first heading input − true yaw),\n"
-                  "heading_err_aligned_deg, max_heading_err_aligned_deg (both less\n"
-                  "frame_yaw_deg), map_points, seconds, slam_ms_median, flight_s, collided;\n"
-                  "with --sim also min_clearance_m (true closest approach; null when never\n"
-                  "measured) and clipped_legs. --carmen: relations, missing, trans_mean_m,\n"
-                  "trans_std_m, rot_mean_deg, rot_std_deg, scans, accepted, degenerate,\n"
-                  "map_points, seconds, slam_ms_per_scan, mode, loop_closure,\n"
-                  "frontend_trans_mean_m, frontend_rot_mean_deg (the front end before loop\n"
-                  "closure) and loops {keyframes, submaps, searches, found, ambiguous,\n"
-                  "accepted, rejected, unconfirmed, outlying, optimisations, search_ms,\n"
-                  "optimise_ms, last_optimise_ms, max_optimise_ms}; the errors are null when no\n"
-                  "relation was scored. A figure not measured is null")
+    app->add_flag(
+           "--json", a.json,
+           "one JSON object. --sim, --log: mode, scenario, heading_drift_deg_per_min,\n"
+           "scans, accepted, degenerate, ate_rmse_m, heading_err_deg,\n"
+           "max_heading_err_deg, frame_yaw_deg (first heading input − true yaw),\n"
+           "heading_err_aligned_deg, max_heading_err_aligned_deg (both less\n"
+           "frame_yaw_deg), map_points, seconds, slam_ms_median, flight_s, collided;\n"
+           "with --sim also min_clearance_m (true closest approach; null when never\n"
+           "measured) and clipped_legs; loop_closure (mode kestrel), with it loop_ate_rmse_m\n"
+           "(loop closure behind the front end) and loops {keyframes, submaps, searches,\n"
+           "accepted, false (> 0.3 m or 0.05 rad from the truth), max_loop_error_m,\n"
+           "outlying}. --carmen: relations, missing, trans_mean_m,\n"
+           "trans_std_m, rot_mean_deg, rot_std_deg, scans, accepted, degenerate,\n"
+           "map_points, seconds, slam_ms_per_scan, mode, loop_closure,\n"
+           "frontend_trans_mean_m, frontend_rot_mean_deg (the front end before loop\n"
+           "closure) and loops {keyframes, submaps, searches, found, ambiguous,\n"
+           "accepted, rejected, unconfirmed, outlying, optimisations, search_ms,\n"
+           "optimise_ms, last_optimise_ms, max_optimise_ms}; the errors are null when no\n"
+           "relation was scored. A figure not measured is null")
         ->group(any);
     return app;
 }
