@@ -270,10 +270,10 @@ TEST(SlamEvalSim, LoopClosureBehindTheFrontEndIsScoredAgainstTheTruth) {
     EXPECT_LT(loops.at("max_loop_error_m").get<double>(), 0.05) << out.str();
     EXPECT_LE(j.at("loop_ate_rmse_m").get<double>(), j.at("ate_rmse_m").get<double>()) << out.str();
     std::ostringstream out2, err2;
-    ASSERT_EQ(kestrel::tool::runSlamEval(
-                  {"--sim", "arena", "--seconds", "2", "--set", "loop.enabled=0", "--json"}, out2,
-                  err2),
-              0);
+    ASSERT_EQ(
+        kestrel::tool::runSlamEval(
+            {"--sim", "arena", "--seconds", "2", "--set", "loop.enabled=0", "--json"}, out2, err2),
+        0);
     const Json off = Json::parse(out2.str());
     EXPECT_FALSE(off.at("loop_closure").get<bool>());
     EXPECT_FALSE(off.contains("loops"));
