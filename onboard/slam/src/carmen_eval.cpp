@@ -19,7 +19,6 @@ CarmenRun runCarmen(const CarmenLog& log, const std::vector<Relation>& relations
     const std::size_t n = max_scans == 0 ? log.scans.size() : std::min(max_scans, log.scans.size());
     LoopCloser loops(config.loop);
     PoseTimeline frontend;
-    std::vector<double> times;
     std::vector<Eigen::Vector2d> body;
     ScanInput in;
     for (std::size_t i = 0; i < n; ++i) {
@@ -35,7 +34,6 @@ CarmenRun runCarmen(const CarmenLog& log, const std::vector<Relation>& relations
             for (const auto& p : scanToBody(s.scan, config.projection))
                 body.emplace_back(p.x(), p.y());
             loops.addScan(Pose2D{fix.x, fix.y, fix.yaw}, body);
-            times.push_back(s.t);
         }
         ++run.scans;
         run.accepted += fix.accepted ? 1 : 0;
@@ -47,8 +45,8 @@ CarmenRun runCarmen(const CarmenLog& log, const std::vector<Relation>& relations
     run.frontend_stats = evaluateRelations(relations, [&](double t) { return frontend.at(t); });
     if (config.loop.enabled) {
         loops.finish();
-        for (std::size_t i = 0; i < times.size(); ++i)
-            run.poses.add(times[i], loops.correctedPose(i));
+        for (std::size_t i = 0; i < n; ++i)
+            run.poses.add(log.scans[i].t, loops.correctedPose(i));
         run.loops = loops.stats();
         run.stats = evaluateRelations(relations, [&](double t) { return run.poses.at(t); });
     } else {

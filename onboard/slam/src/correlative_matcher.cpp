@@ -113,6 +113,9 @@ std::optional<CorrelativeMatch> matchCorrelative(const std::vector<Eigen::Vector
     search.scoreAll(cs, top);
     const Candidate best = search.branch(cs, top, config.min_score);
     if (!(best.score > config.min_score)) return std::nullopt;
+    const auto poseOf = [&](const Candidate& c) {
+        return Pose2D{centre.x + c.x * r, centre.y + c.y * r, wrapAngle(angles[c.angle])};
+    };
     CorrelativeMatch m;
     if (config.ambiguity_ratio > 0) {
         search.exclude_x = best.x;
@@ -121,11 +124,10 @@ std::optional<CorrelativeMatch> matchCorrelative(const std::vector<Eigen::Vector
         const Candidate second = search.branch(cs, top, config.ambiguity_ratio * best.score);
         if (second.score > config.ambiguity_ratio * best.score) {
             m.runner_up = second.score;
-            m.runner_up_pose = {centre.x + second.x * r, centre.y + second.y * r,
-                                wrapAngle(angles[second.angle])};
+            m.runner_up_pose = poseOf(second);
         }
     }
-    m.pose = {centre.x + best.x * r, centre.y + best.y * r, wrapAngle(angles[best.angle])};
+    m.pose = poseOf(best);
     m.score = best.score;
     m.candidates = search.scored;
     return m;
